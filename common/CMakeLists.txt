@@ -1,0 +1,28 @@
+# Plain libraries: the algorithms know nothing of DDS (only dds/ does).
+# Helper to declare a project library with the project's warnings.
+function(naoloop_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/common)
+  target_compile_options(${name} PRIVATE ${NAOLOOP_WARNINGS})
+  target_compile_definitions(${name} PUBLIC NAOLOOP_CONFIG_DIR="${NAOLOOP_CONFIG_DIR}")
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
+endfunction()
+
+add_subdirectory(util)
+add_subdirectory(robot)
+add_subdirectory(dds)
+# --- calibration core (kinematics, camera, calibration) ---
+foreach(dir kinematics camera calibration)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+# --- vision (board, rendering, detection) ---
+foreach(dir vision)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+# --- simulated robot (the test rig behind the sensing service's sim backend) ---
+add_subdirectory(sim)

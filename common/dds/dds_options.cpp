@@ -1,0 +1,111 @@
+#include "dds/dds_options.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+namespace naoloop::dds {
+namespace {
+
+const std::map<std::string, std::string>& known_profiles() {
+  static const std::map<std::string, std::string> kProfiles = {
+      {"loopback", "loopback.xml"},
+      {"lan", "lan.xml"},
+      {"discovery-client", "discovery_client.xml"},
+  };
+  return kProfiles;
+}
+
+std::optional<std::string> env(const char* name) {
+  const char* value = std::getenv(name);
+  if (value == nullptr || *value == '\0') return std::nullopt;
+  return std::string(value);
+}
+
+int parse_domain(const std::string& text, const std::string& source) {
+  std::size_t used = 0;
+  int domain = -1;
+  try {
+    domain = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || domain < 0 || domain > kMaxDomainId) {
+    throw std::invalid_argument(source + ": domain id '" + text + "' is not an integer in 0.." +
+                                std::to_string(kMaxDomainId));
+  }
+  return domain;
+}
+
+}  // namespace
+
+std::string config_dir() {
+  if (auto dir = env("NAOLOOP_CONFIG_DIR")) return *dir;
+  return NAOLOOP_CONFIG_DIR;
+}
+
+DdsOptions resolve_dds_options(std::optional<int> domain_flag, std::optional<std::string> profile_flag) {
+  DdsOptions options;
+  if (domain_flag) {
+    options.domain_id = parse_domain(std::to_string(*domain_flag), "--domain");
+  } else if (auto text = env("NAOLOOP_DOMAIN")) {
+    options.domain_id = parse_domain(*text, "NAOLOOP_DOMAIN");
+  }
+  if (profile_flag) {
+    options.profile = *profile_flag;
+  } else if (auto text = env("NAOLOOP_DDS_PROFILE")) {
+    options.profile = *text;
+  }
+  transport_profile_path(options.profile);  // validates
+  return options;
+}
+
+std::string transport_profile_path(const std::string& profile) {
+  namespace fs = std::filesystem;
+  const bool is_path = profile.find('/') != std::string::npos ||
+                       (profile.size() > 4 && profile.compare(profile.size() - 4, 4, ".xml") == 0);
+  std::string path;
+  if (is_path) {
+    path = profile;
+  } else {
+    auto it = known_profiles().find(profile);
+    if (it == known_profiles().end()) {
+      std::string names;
+      for (const auto& [name, file] : known_profiles()) names += (names.empty() ? "" : ", ") + name;
+      throw std::invalid_argument("unknown DDS profile '" + profile + "' (known: " + names +
+                                  ", or a path to an XML file)");
+    }
+    path = config_dir() + "/dds/" + it->second;
+  }
+  if (!fs::is_regular_file(path)) {
+    throw std::invalid_argument("DDS profile file '" + path + "' does not exist");
+  }
+  return path;
+}
+
+std::string qos_profile_path() { return config_dir() + "/dds/qos.xml"; }
+
+void load_dds_profiles(const DdsOptions& options) {
+  static std::mutex mutex;
+  static std::string loaded_transport_file;
+  const std::string transport_file = transport_profile_path(options.profile);
+  std::lock_guard<std::mutex> lock(mutex);
+  if (loaded_transport_file == transport_file) return;
+  if (!loaded_transport_file.empty()) {
+    // Both files would define the participant profile "naoloop_participant".
+    throw std::runtime_error("this process already uses the DDS profile '" + loaded_transport_file +
+                             "'; it cannot switch to '" + transport_file + "'");
+  }
+  auto* factory = eprosima::fastdds::dds::DomainParticipantFactory::get_instance();
+  for (const std::string& file : {qos_profile_path(), transport_file}) {
+    if (factory->load_XML_profiles_file(file) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("Fast DDS rejected the profile file '" + file + "'");
+    }
+  }
+  loaded_transport_file = transport_file;
+}
+
+}  // namespace naoloop::dds

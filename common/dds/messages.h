@@ -1,0 +1,32 @@
+// The generated wire types and the typed writers/readers for each topic.
+#pragma once
+
+#include "calibration.h"
+#include "calibrationPubSubTypes.h"
+#include "camera.h"
+#include "cameraPubSubTypes.h"
+#include "dds/typed_reader.h"
+#include "dds/typed_writer.h"
+#include "marker.h"
+#include "markerPubSubTypes.h"
+#include "robot_state.h"
+#include "robot_statePubSubTypes.h"
+
+namespace naoloop::dds {
+
+#define NAOLOOP_DDS_ALIASES(Type)                                            \
+  using Type##Writer = TypedWriter<msg::Type, msg::Type##PubSubType>; \
+  using Type##Reader = TypedReader<msg::Type, msg::Type##PubSubType>;
+
+NAOLOOP_DDS_ALIASES(JointState)
+NAOLOOP_DDS_ALIASES(InertialState)
+NAOLOOP_DDS_ALIASES(CameraImage)
+NAOLOOP_DDS_ALIASES(MarkerDetection)
+NAOLOOP_DDS_ALIASES(CalibrationCommand)
+NAOLOOP_DDS_ALIASES(CalibrationSample)
+NAOLOOP_DDS_ALIASES(CalibrationStatus)
+NAOLOOP_DDS_ALIASES(CalibrationOffsets)
+
+#undef NAOLOOP_DDS_ALIASES
+
+}  // namespace naoloop::dds

@@ -1,0 +1,48 @@
+// The project's topics: name, type and QoS profile of each, written down once.
+//
+// Every robot-side type is keyed by robot id (images and detections also by camera), so one topic
+// carries a whole team. Services name a TopicSpec; they never set QoS themselves.
+#pragma once
+
+#include <array>
+#include <string_view>
+
+namespace naoloop::dds {
+
+struct TopicSpec {
+  std::string_view name;            // DDS topic name
+  std::string_view type_name;       // registered type name (IDL scoped name)
+  std::string_view writer_profile;  // data_writer profile in config/dds/qos.xml
+  std::string_view reader_profile;  // data_reader profile in config/dds/qos.xml
+};
+
+namespace topics {
+inline constexpr TopicSpec kJointState{"naoloop/joint_state", "naoloop::msg::JointState",
+                                       "sensor_stream_writer", "sensor_stream_reader"};
+inline constexpr TopicSpec kInertialState{"naoloop/inertial_state", "naoloop::msg::InertialState",
+                                          "sensor_stream_writer", "sensor_stream_reader"};
+inline constexpr TopicSpec kCameraImage{"naoloop/camera_image", "naoloop::msg::CameraImage", "image_writer",
+                                        "image_reader"};
+inline constexpr TopicSpec kMarkerDetection{"naoloop/marker_detection", "naoloop::msg::MarkerDetection",
+                                            "reliable_writer", "reliable_reader"};
+inline constexpr TopicSpec kCalibrationCommand{"naoloop/calibration_command",
+                                               "naoloop::msg::CalibrationCommand", "reliable_writer",
+                                               "reliable_reader"};
+inline constexpr TopicSpec kCalibrationSample{"naoloop/calibration_sample", "naoloop::msg::CalibrationSample",
+                                              "reliable_writer", "reliable_reader"};
+inline constexpr TopicSpec kCalibrationStatus{"naoloop/calibration_status", "naoloop::msg::CalibrationStatus",
+                                              "reliable_writer", "reliable_reader"};
+inline constexpr TopicSpec kCalibrationOffsets{"naoloop/calibration_offsets",
+                                               "naoloop::msg::CalibrationOffsets", "offsets_writer",
+                                               "offsets_reader"};
+
+inline constexpr std::array<TopicSpec, 8> kAll = {kJointState,         kInertialState,      kCameraImage,
+                                                  kMarkerDetection,    kCalibrationCommand, kCalibrationSample,
+                                                  kCalibrationStatus, kCalibrationOffsets};
+}  // namespace topics
+
+// The spec of a topic by its full name ("naoloop/joint_state") or short name ("joint_state");
+// nullptr if unknown.
+const TopicSpec* find_topic(std::string_view name);
+
+}  // namespace naoloop::dds

@@ -1,0 +1,1 @@
+naoloop_library(naoloop_robot SOURCES nao_joints.cpp)

@@ -1,0 +1,1 @@
+naoloop_library(naoloop_sim SOURCES simulated_robot.cpp PUBLIC_LIBS naoloop_robot)

@@ -1,0 +1,32 @@
+# The wire contract: fastddsgen generates C++ types and TopicDataTypes from each IDL at build time,
+# into the build tree (never committed).
+set(NAOLOOP_IDL_FILES robot_state camera marker calibration)
+set(NAOLOOP_IDL_GEN_DIR ${CMAKE_BINARY_DIR}/idl_gen)
+file(MAKE_DIRECTORY ${NAOLOOP_IDL_GEN_DIR})
+
+set(generated_sources)
+set(idl_paths)
+foreach(name ${NAOLOOP_IDL_FILES})
+  list(APPEND idl_paths ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
+endforeach()
+foreach(name ${NAOLOOP_IDL_FILES})
+  set(outputs
+      ${NAOLOOP_IDL_GEN_DIR}/${name}.h ${NAOLOOP_IDL_GEN_DIR}/${name}.cxx
+      ${NAOLOOP_IDL_GEN_DIR}/${name}PubSubTypes.h ${NAOLOOP_IDL_GEN_DIR}/${name}PubSubTypes.cxx)
+  add_custom_command(
+      OUTPUT ${outputs}
+      COMMAND ${FASTDDSGEN} -replace -d ${NAOLOOP_IDL_GEN_DIR} -I ${CMAKE_CURRENT_SOURCE_DIR}
+              ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl
+      DEPENDS ${idl_paths}
+      COMMENT "fastddsgen ${name}.idl"
+      VERBATIM)
+  list(APPEND generated_sources ${NAOLOOP_IDL_GEN_DIR}/${name}.cxx ${NAOLOOP_IDL_GEN_DIR}/${name}PubSubTypes.cxx)
+endforeach()
+
+add_library(naoloop_idl STATIC ${generated_sources})
+target_include_directories(naoloop_idl SYSTEM PUBLIC ${NAOLOOP_IDL_GEN_DIR})
+target_link_libraries(naoloop_idl PUBLIC fastrtps fastcdr)
+set_target_properties(naoloop_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The IDL text itself, for recorders that store the schema beside the data.
+target_compile_definitions(naoloop_idl PUBLIC NAOLOOP_IDL_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

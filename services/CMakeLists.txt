@@ -1,0 +1,2 @@
+add_subdirectory(sensing)
+add_subdirectory(naoloop)

@@ -1,0 +1,30 @@
+// One subcommand of the `naoloop` tool.
+//
+// Each subcommand lives in its own cmd_<name>.cpp and exposes one function that adds itself to the
+// top-level CLI11 app. The callback stores its exit code in `exit_code`:
+//   0 success, 1 the work failed (e.g. not converged, not found), 2 bad usage or bad input.
+// Errors at the boundary are exceptions caught in main(), printed as "naoloop <cmd>: <message>".
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace naoloop::cli {
+
+enum ExitCode : int { kOk = 0, kFailed = 1, kBadInput = 2, kInterrupted = 130 };
+
+using AddCommandFn = void (*)(CLI::App& app, int& exit_code);
+
+}  // namespace naoloop::cli
+
+namespace naoloop::cli {
+
+// Adds a subcommand to the registry at static-initialisation time; cmd_*.cpp files are compiled
+// straight into the executable, so the registrars are always linked.
+struct CommandRegistrar {
+  CommandRegistrar(const char* name, AddCommandFn add);
+};
+
+}  // namespace naoloop::cli
+
+#define NAOLOOP_REGISTER_COMMAND(name, add_fn) \
+  static const ::naoloop::cli::CommandRegistrar naoloop_registrar_##name(#name, add_fn)

@@ -1,0 +1,9 @@
+#include "executable_dir.h"
+
+#include <filesystem>
+
+namespace naoloop::cli {
+
+std::string executable_dir() { return std::filesystem::read_symlink("/proc/self/exe").parent_path().string(); }
+
+}  // namespace naoloop::cli

@@ -1,0 +1,41 @@
+// naoloop-sensing: publishes a robot's joint and inertial state (see sensing_app.h).
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "dds/cli_options.h"
+#include "sensing/sensing_app.h"
+#include "util/shutdown_signal.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"naoloop-sensing: publishes one NAO's joint and inertial state at the motion cycle rate"};
+  naoloop::sensing::SensingConfig config;
+  naoloop::dds::DdsFlags dds_flags;
+  std::string backend = "sim";
+  app.add_option("--robot", config.robot_id, "robot id, the key of every sample (e.g. nao-7)")->required();
+  app.add_option("--backend", backend, "robot backend")->check(CLI::IsMember({"sim"}));
+  app.add_option("--rate-hz", config.rate_hz, "motion cycle rate in Hz")->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--seed", config.seed, "seed of the simulated robot (hidden offsets, noise)");
+  app.add_option("--duration-s", config.duration_s, "stop after this many seconds (0: run until SIGINT/SIGTERM)")
+      ->check(CLI::NonNegativeNumber);
+  dds_flags.add_to(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; bad usage: 2
+  }
+
+  try {
+    naoloop::util::install_shutdown_handlers();
+    naoloop::sensing::SensingApp sensing(dds_flags.resolve(), config);
+    std::cerr << "naoloop-sensing: robot " << config.robot_id << " publishing at " << config.rate_hz << " Hz\n";
+    const auto cycles = sensing.run();
+    std::cerr << "naoloop-sensing: stopped after " << cycles << " cycles\n";
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "naoloop-sensing: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "naoloop-sensing: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

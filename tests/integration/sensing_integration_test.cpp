@@ -1,0 +1,113 @@
+// The sensing service and a reader in separate processes, over the loopback profile: content,
+// key and rate of what crosses the wire, locators that stay on this host, clean shutdown.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "util/child_process.h"
+
+namespace naoloop {
+namespace {
+
+using namespace std::chrono_literals;
+using util::ChildProcess;
+
+const std::string kBin = NAOLOOP_BIN_DIR;
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+std::vector<nlohmann::json> read_json_lines(ChildProcess& process, std::size_t count, std::chrono::milliseconds timeout) {
+  std::vector<nlohmann::json> lines;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (lines.size() < count && std::chrono::steady_clock::now() < deadline) {
+    auto line = process.read_line(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
+    if (!line) break;
+    lines.push_back(nlohmann::json::parse(*line));
+  }
+  return lines;
+}
+
+TEST(SensingIntegration, JointStateArrivesInAnotherProcessWithKeyContentAndRate) {
+  const std::string domain = "110";
+  ChildProcess sensing({kBin + "/naoloop-sensing", "--robot", "nao-7", "--seed", "3", "--domain", domain}, false, true);
+  ChildProcess echo({kBin + "/naoloop", "echo", "naoloop/joint_state", "--count", "200", "--timeout-s", "20",
+                     "--domain", domain});
+  const auto samples = read_json_lines(echo, 200, 25000ms);
+  ASSERT_EQ(samples.size(), 200u);
+  EXPECT_EQ(echo.wait(5000ms).value_or(-1), 0);
+  const std::vector<std::pair<std::string, double>> standing = {
+      {"LKneePitch", 0.70}, {"RKneePitch", 0.70}, {"LHipPitch", -0.35}, {"HeadYaw", 0.0}, {"LShoulderPitch", 1.57}};
+  for (const auto& s : samples) {
+    ASSERT_EQ(s["robot_id"], "nao-7");
+    ASSERT_EQ(s["position_rad"].size(), 25u);
+    for (const auto& [joint, angle] : standing) {
+      // Hidden offsets up to 3 deg plus encoder noise: within 4 deg of the standing pose.
+      EXPECT_NEAR(s["position_rad"][joint].get<double>(), angle, 4.0 * kDegToRad) << joint;
+    }
+  }
+  // Sequence numbers increase; best effort on loopback may drop a few, not many.
+  const auto first_seq = samples.front()["sequence_number"].get<std::uint64_t>();
+  const auto last_seq = samples.back()["sequence_number"].get<std::uint64_t>();
+  EXPECT_GE(last_seq - first_seq, 199u);
+  EXPECT_LE(last_seq - first_seq, 220u);
+  const double span_s = (samples.back()["stamp_ns"].get<std::uint64_t>() - samples.front()["stamp_ns"].get<std::uint64_t>()) * 1e-9;
+  const double rate_hz = static_cast<double>(last_seq - first_seq) / span_s;
+  EXPECT_NEAR(rate_hz, 100.0, 5.0);
+  EXPECT_EQ(sensing.stop(SIGTERM, 5000ms), 0) << "sensing did not shut down cleanly on SIGTERM";
+}
+
+TEST(SensingIntegration, InertialStateIsAtRestUnderGravity) {
+  const std::string domain = "111";
+  ChildProcess sensing({kBin + "/naoloop-sensing", "--robot", "nao-2", "--domain", domain}, false, true);
+  ChildProcess echo({kBin + "/naoloop", "echo", "inertial_state", "--count", "50", "--timeout-s", "20", "--domain", domain});
+  const auto samples = read_json_lines(echo, 50, 25000ms);
+  ASSERT_EQ(samples.size(), 50u);
+  for (const auto& s : samples) {
+    EXPECT_EQ(s["robot_id"], "nao-2");
+    EXPECT_NEAR(s["accel_m_s2"][2].get<double>(), 9.81, 0.2);
+    EXPECT_NEAR(s["torso_roll_rad"].get<double>(), 0.0, 1.0 * kDegToRad);
+    EXPECT_NEAR(s["gyro_rad_s"][1].get<double>(), 0.0, 0.05);
+  }
+  EXPECT_EQ(sensing.stop(SIGINT, 5000ms), 0) << "sensing did not shut down cleanly on SIGINT";
+}
+
+TEST(SensingIntegration, EveryAnnouncedLocatorStaysOnThisHost) {
+  const std::string domain = "112";
+  ChildProcess sensing({kBin + "/naoloop-sensing", "--robot", "nao-5", "--domain", domain}, false, true);
+  ChildProcess topics({kBin + "/naoloop", "topics", "--json", "--participants", "--wait-s", "2.5", "--domain", domain});
+  std::string text;
+  while (auto line = topics.read_line(10000ms)) text += *line + "\n";
+  ASSERT_EQ(topics.wait(5000ms).value_or(-1), 0) << text;
+  const auto doc = nlohmann::json::parse(text);
+  bool found_topic = false;
+  for (const auto& t : doc["topics"]) {
+    if (t["topic"] == "naoloop/joint_state") {
+      found_topic = true;
+      EXPECT_EQ(t["type"], "naoloop::msg::JointState");
+      EXPECT_EQ(t["writers"], 1);
+    }
+  }
+  EXPECT_TRUE(found_topic) << text;
+  ASSERT_FALSE(doc["participants"].empty());
+  for (const auto& p : doc["participants"]) {
+    ASSERT_FALSE(p["locators"].empty());
+    for (const auto& locator : p["locators"]) {
+      const std::string l = locator.get<std::string>();
+      EXPECT_TRUE(l.rfind("SHM:", 0) == 0 || l.find("[127.0.0.1]") != std::string::npos)
+          << p["name"] << " announces " << l;
+    }
+  }
+}
+
+TEST(SensingIntegration, BadArgumentsExitWithUsageError) {
+  ChildProcess missing_robot({kBin + "/naoloop-sensing", "--domain", "113"}, true, true);
+  EXPECT_EQ(missing_robot.wait(5000ms).value_or(-1), 2);
+  ChildProcess bad_domain({kBin + "/naoloop-sensing", "--robot", "x", "--domain", "999"}, true, true);
+  EXPECT_EQ(bad_domain.wait(5000ms).value_or(-1), 2);
+  ChildProcess unknown_topic({kBin + "/naoloop", "echo", "no_such_topic", "--domain", "113"}, true, true);
+  EXPECT_EQ(unknown_topic.wait(5000ms).value_or(-1), 2);
+}
+
+}  // namespace
+}  // namespace naoloop
