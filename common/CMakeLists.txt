@@ -12,6 +12,7 @@ endfunction()
 add_subdirectory(util)
 add_subdirectory(robot)
 add_subdirectory(dds)
+add_subdirectory(offsets)
 # --- calibration core (kinematics, camera, calibration) ---
 foreach(dir kinematics camera calibration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
@@ -26,3 +27,7 @@ foreach(dir vision)
 endforeach()
 # --- simulated robot (the test rig behind the sensing service's sim backend) ---
 add_subdirectory(sim)
+# --- recording (MCAP writer/reader; raw DDS recorder and replayer) ---
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/recording/CMakeLists.txt)
+  add_subdirectory(recording)
+endif()

@@ -85,6 +85,7 @@ nlohmann::ordered_json to_json(const msg::JointState& m) {
           {"stamp_ns", m.stamp_ns()},
           {"sequence_number", m.sequence_number()},
           {"position_rad", joints_object(m.position_rad())},
+          {"raw_position_rad", joints_object(m.raw_position_rad())},
           {"commanded_rad", joints_object(m.commanded_rad())},
           {"current_a", joints_object(m.current_a())},
           {"temperature_c", joints_object(m.temperature_c())},
@@ -98,6 +99,9 @@ nlohmann::ordered_json to_json(const msg::InertialState& m) {
           {"sequence_number", m.sequence_number()},
           {"torso_roll_rad", m.torso_roll_rad()},
           {"torso_pitch_rad", m.torso_pitch_rad()},
+          {"raw_torso_roll_rad", m.raw_torso_roll_rad()},
+          {"raw_torso_pitch_rad", m.raw_torso_pitch_rad()},
+          {"offsets_version", m.offsets_version()},
           {"gyro_rad_s", array(m.gyro_rad_s())},
           {"accel_m_s2", array(m.accel_m_s2())}};
 }

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", config.seed, "seed of the simulated robot (hidden offsets, noise)");
   app.add_option("--duration-s", config.duration_s, "stop after this many seconds (0: run until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--config-dir", config.config_dir,
+                 "where the robot stores its offsets (default: $HOME/.naoloop/robot/<robot>)");
   dds_flags.add_to(app);
   try {
     app.parse(argc, argv);

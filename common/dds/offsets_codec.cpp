@@ -1,0 +1,63 @@
+#include "dds/offsets_codec.h"
+
+namespace naoloop::dds {
+
+msg::CalibrationOffsets to_message(const offsets::RobotOffsets& o) {
+  offsets::validate(o);
+  msg::CalibrationOffsets m;
+  m.robot_id(o.robot_id);
+  m.version(o.version);
+  m.session_id(o.session_id);
+  m.station_id(o.station_id);
+  m.stamp_ns(o.stamp_ns);
+  m.joint_offset_rad(o.joint_offset_rad);
+  m.joint_stddev_rad(o.joint_stddev_rad);
+  m.camera_top_rpy_rad(o.camera_top_rpy_rad);
+  m.camera_bottom_rpy_rad(o.camera_bottom_rpy_rad);
+  m.camera_top_stddev_rad(o.camera_top_stddev_rad);
+  m.camera_bottom_stddev_rad(o.camera_bottom_stddev_rad);
+  m.inertial_offset_rad(o.inertial_offset_rad);
+  m.inertial_stddev_rad(o.inertial_stddev_rad);
+  std::vector<msg::ParameterEstimate> params;
+  for (const auto& p : o.parameters) {
+    msg::ParameterEstimate e;
+    e.name(p.name);
+    e.value_rad(p.value_rad);
+    e.stddev_rad(p.stddev_rad);
+    params.push_back(e);
+  }
+  m.parameters(params);
+  m.rms_reprojection_px(o.rms_reprojection_px);
+  m.max_reprojection_px(o.max_reprojection_px);
+  m.samples(o.samples);
+  m.accepted(o.accepted);
+  m.verdict(o.verdict);
+  return m;
+}
+
+offsets::RobotOffsets from_message(const msg::CalibrationOffsets& m) {
+  offsets::RobotOffsets o;
+  o.robot_id = m.robot_id();
+  o.version = m.version();
+  o.session_id = m.session_id();
+  o.station_id = m.station_id();
+  o.stamp_ns = m.stamp_ns();
+  o.joint_offset_rad = m.joint_offset_rad();
+  o.joint_stddev_rad = m.joint_stddev_rad();
+  o.camera_top_rpy_rad = m.camera_top_rpy_rad();
+  o.camera_bottom_rpy_rad = m.camera_bottom_rpy_rad();
+  o.camera_top_stddev_rad = m.camera_top_stddev_rad();
+  o.camera_bottom_stddev_rad = m.camera_bottom_stddev_rad();
+  o.inertial_offset_rad = m.inertial_offset_rad();
+  o.inertial_stddev_rad = m.inertial_stddev_rad();
+  for (const auto& p : m.parameters()) o.parameters.push_back({p.name(), p.value_rad(), p.stddev_rad()});
+  o.rms_reprojection_px = m.rms_reprojection_px();
+  o.max_reprojection_px = m.max_reprojection_px();
+  o.samples = m.samples();
+  o.accepted = m.accepted();
+  o.verdict = m.verdict();
+  offsets::validate(o);
+  return o;
+}
+
+}  // namespace naoloop::dds

@@ -1,0 +1,2 @@
+naoloop_library(naoloop_offsets SOURCES robot_offsets.cpp offsets_archive.cpp
+  PUBLIC_LIBS naoloop_robot PRIVATE_LIBS yaml-cpp)

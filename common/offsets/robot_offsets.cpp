@@ -1,0 +1,244 @@
+#include "offsets/robot_offsets.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace naoloop::offsets {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kMaxOffsetRad = 30.0 / kRadToDeg;
+constexpr std::array<const char*, 3> kRpy = {"roll", "pitch", "yaw"};
+constexpr std::array<const char*, 2> kTorso = {"roll", "pitch"};
+
+void check_finite(double value, const std::string& what) {
+  if (!std::isfinite(value)) throw std::invalid_argument(what + " is not a finite number");
+}
+
+void check_angle(double value_rad, double stddev_rad, const std::string& what) {
+  check_finite(value_rad, what);
+  check_finite(stddev_rad, what + " standard deviation");
+  if (std::abs(value_rad) > kMaxOffsetRad) {
+    throw std::invalid_argument(what + " offset of " + std::to_string(value_rad * kRadToDeg) +
+                                " deg is beyond 30 deg");
+  }
+  if (stddev_rad < 0.0) throw std::invalid_argument(what + " has a negative standard deviation");
+}
+
+YAML::Node require(const YAML::Node& node, const char* key, const std::string& source) {
+  const YAML::Node child = node[key];
+  if (!child) throw std::invalid_argument(source + ": missing key '" + key + "'");
+  return child;
+}
+
+template <typename T>
+T get(const YAML::Node& node, const char* key, const std::string& source) {
+  try {
+    return require(node, key, source).as<T>();
+  } catch (const YAML::Exception&) {
+    throw std::invalid_argument(source + ": key '" + key + "' has a value of the wrong type");
+  }
+}
+
+}  // namespace
+
+void validate(const RobotOffsets& o) {
+  if (o.robot_id.empty()) throw std::invalid_argument("robot id is empty");
+  for (char c : o.robot_id) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) {
+      throw std::invalid_argument("robot id '" + o.robot_id + "' may hold only letters, digits, '-', '_' and '.'");
+    }
+  }
+  if (o.robot_id == "." || o.robot_id == "..") throw std::invalid_argument("robot id '" + o.robot_id + "' is not a name");
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    check_angle(o.joint_offset_rad[i], o.joint_stddev_rad[i], "joint " + std::string(robot::kJointNames[i]));
+  }
+  for (std::size_t k = 0; k < 3; ++k) {
+    check_angle(o.camera_top_rpy_rad[k], o.camera_top_stddev_rad[k], std::string("top camera ") + kRpy[k]);
+    check_angle(o.camera_bottom_rpy_rad[k], o.camera_bottom_stddev_rad[k], std::string("bottom camera ") + kRpy[k]);
+  }
+  for (std::size_t k = 0; k < 2; ++k) {
+    check_angle(o.inertial_offset_rad[k], o.inertial_stddev_rad[k], std::string("inertial ") + kTorso[k]);
+  }
+  for (const auto& p : o.parameters) {
+    check_finite(p.value_rad, "parameter " + p.name);
+    check_finite(p.stddev_rad, "parameter " + p.name + " standard deviation");
+  }
+  check_finite(o.rms_reprojection_px, "rms_reprojection_px");
+  check_finite(o.max_reprojection_px, "max_reprojection_px");
+}
+
+std::string to_yaml(const RobotOffsets& o) {
+  validate(o);
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::Comment("naoloop robot offsets: true angle = measured angle + offset") << YAML::BeginMap;
+  out << YAML::Key << "robot_id" << YAML::Value << o.robot_id;
+  out << YAML::Key << "version" << YAML::Value << o.version;
+  out << YAML::Key << "session_id" << YAML::Value << o.session_id;
+  out << YAML::Key << "station_id" << YAML::Value << o.station_id;
+  out << YAML::Key << "stamp_ns" << YAML::Value << o.stamp_ns;
+  out << YAML::Key << "accepted" << YAML::Value << o.accepted;
+  out << YAML::Key << "verdict" << YAML::Value << o.verdict;
+  out << YAML::Key << "samples" << YAML::Value << o.samples;
+  out << YAML::Key << "rms_reprojection_px" << YAML::Value << o.rms_reprojection_px;
+  out << YAML::Key << "max_reprojection_px" << YAML::Value << o.max_reprojection_px;
+  out << YAML::Key << "joints_deg" << YAML::Value << YAML::BeginMap;
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    out << YAML::Key << std::string(robot::kJointNames[i]) << YAML::Value << YAML::Flow << YAML::BeginMap
+        << YAML::Key << "offset" << YAML::Value << o.joint_offset_rad[i] * kRadToDeg << YAML::Key << "stddev"
+        << YAML::Value << o.joint_stddev_rad[i] * kRadToDeg << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  auto camera = [&](const char* key, const std::array<double, 3>& rpy, const std::array<double, 3>& sd) {
+    out << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    for (std::size_t k = 0; k < 3; ++k) {
+      out << YAML::Key << kRpy[k] << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "offset"
+          << YAML::Value << rpy[k] * kRadToDeg << YAML::Key << "stddev" << YAML::Value << sd[k] * kRadToDeg
+          << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  };
+  camera("camera_top_deg", o.camera_top_rpy_rad, o.camera_top_stddev_rad);
+  camera("camera_bottom_deg", o.camera_bottom_rpy_rad, o.camera_bottom_stddev_rad);
+  out << YAML::Key << "inertial_deg" << YAML::Value << YAML::BeginMap;
+  for (std::size_t k = 0; k < 2; ++k) {
+    out << YAML::Key << kTorso[k] << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "offset"
+        << YAML::Value << o.inertial_offset_rad[k] * kRadToDeg << YAML::Key << "stddev" << YAML::Value
+        << o.inertial_stddev_rad[k] * kRadToDeg << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "parameters_deg" << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : o.parameters) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name << YAML::Key << "value"
+        << YAML::Value << p.value_rad * kRadToDeg << YAML::Key << "stddev" << YAML::Value
+        << p.stddev_rad * kRadToDeg << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+RobotOffsets from_yaml(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(source + ": not valid YAML (" + e.msg + ")");
+  }
+  if (!root.IsMap()) throw std::invalid_argument(source + ": expected a YAML map of offsets");
+  RobotOffsets o;
+  o.robot_id = get<std::string>(root, "robot_id", source);
+  o.version = get<std::uint32_t>(root, "version", source);
+  o.session_id = root["session_id"] ? root["session_id"].as<std::string>() : "";
+  o.station_id = root["station_id"] ? root["station_id"].as<std::string>() : "";
+  o.stamp_ns = root["stamp_ns"] ? get<std::uint64_t>(root, "stamp_ns", source) : 0;
+  o.accepted = root["accepted"] ? get<bool>(root, "accepted", source) : false;
+  o.verdict = root["verdict"] ? root["verdict"].as<std::string>() : "";
+  o.samples = root["samples"] ? get<std::uint32_t>(root, "samples", source) : 0;
+  o.rms_reprojection_px = root["rms_reprojection_px"] ? get<double>(root, "rms_reprojection_px", source) : 0.0;
+  o.max_reprojection_px = root["max_reprojection_px"] ? get<double>(root, "max_reprojection_px", source) : 0.0;
+  const YAML::Node joints = require(root, "joints_deg", source);
+  for (const auto& entry : joints) {
+    const std::string name = entry.first.as<std::string>();
+    const auto index = robot::joint_index(name);
+    if (!index) throw std::invalid_argument(source + ": joints_deg names unknown joint '" + name + "'");
+    const std::string where = source + ": joints_deg." + name;
+    o.joint_offset_rad[*index] = get<double>(entry.second, "offset", where) / kRadToDeg;
+    o.joint_stddev_rad[*index] = entry.second["stddev"] ? get<double>(entry.second, "stddev", where) / kRadToDeg : 0.0;
+  }
+  auto camera = [&](const char* key, std::array<double, 3>& rpy, std::array<double, 3>& sd) {
+    const YAML::Node node = root[key];
+    if (!node) return;
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (!node[kRpy[k]]) continue;
+      const std::string where = source + ": " + key + "." + kRpy[k];
+      rpy[k] = get<double>(node[kRpy[k]], "offset", where) / kRadToDeg;
+      sd[k] = node[kRpy[k]]["stddev"] ? get<double>(node[kRpy[k]], "stddev", where) / kRadToDeg : 0.0;
+    }
+  };
+  camera("camera_top_deg", o.camera_top_rpy_rad, o.camera_top_stddev_rad);
+  camera("camera_bottom_deg", o.camera_bottom_rpy_rad, o.camera_bottom_stddev_rad);
+  if (const YAML::Node inertial = root["inertial_deg"]) {
+    for (std::size_t k = 0; k < 2; ++k) {
+      if (!inertial[kTorso[k]]) continue;
+      const std::string where = source + ": inertial_deg." + kTorso[k];
+      o.inertial_offset_rad[k] = get<double>(inertial[kTorso[k]], "offset", where) / kRadToDeg;
+      o.inertial_stddev_rad[k] =
+          inertial[kTorso[k]]["stddev"] ? get<double>(inertial[kTorso[k]], "stddev", where) / kRadToDeg : 0.0;
+    }
+  }
+  if (const YAML::Node params = root["parameters_deg"]) {
+    for (const auto& p : params) {
+      NamedEstimate e;
+      e.name = get<std::string>(p, "name", source + ": parameters_deg");
+      e.value_rad = get<double>(p, "value", source + ": parameters_deg." + e.name) / kRadToDeg;
+      e.stddev_rad = p["stddev"] ? get<double>(p, "stddev", source + ": parameters_deg." + e.name) / kRadToDeg : 0.0;
+      o.parameters.push_back(e);
+    }
+  }
+  try {
+    validate(o);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(source + ": " + e.what());
+  }
+  return o;
+}
+
+void write_atomically(const std::string& path, const std::string& content) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  fs::create_directories(dir);
+  std::string tmp_template = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
+  const int fd = mkstemp(tmp_template.data());
+  if (fd < 0) throw std::runtime_error("cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const std::string error = std::strerror(errno);
+      ::close(fd);
+      ::unlink(tmp_template.c_str());
+      throw std::runtime_error("cannot write " + tmp_template + ": " + error);
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    ::unlink(tmp_template.c_str());
+    throw std::runtime_error("cannot flush " + tmp_template + " to disk");
+  }
+  if (::rename(tmp_template.c_str(), target.c_str()) != 0) {
+    const std::string error = std::strerror(errno);
+    ::unlink(tmp_template.c_str());
+    throw std::runtime_error("cannot rename " + tmp_template + " to " + path + ": " + error);
+  }
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dir_fd >= 0) {
+    ::fsync(dir_fd);
+    ::close(dir_fd);
+  }
+}
+
+RobotOffsets load_offsets(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read offsets file '" + path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return from_yaml(text.str(), path);
+}
+
+void save_offsets(const std::string& path, const RobotOffsets& offsets) { write_atomically(path, to_yaml(offsets)); }
+
+}  // namespace naoloop::offsets

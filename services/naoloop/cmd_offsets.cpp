@@ -1,0 +1,178 @@
+// naoloop offsets list|show ID|push FILE|revert ID: the team's offsets, managed from the station.
+//
+// The station's archive (offsets_archive.h) keeps every version of every robot; `push` and `revert`
+// store a new version there and publish it on the durable offsets topic, where each robot's
+// sensing service takes its own. `list` and `show` read what is live on DDS and in the archive.
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "dds/cli_options.h"
+#include "dds/json_codec.h"
+#include "dds/messages.h"
+#include "dds/offsets_codec.h"
+#include "offsets/offsets_archive.h"
+#include "util/shutdown_signal.h"
+
+namespace naoloop::cli {
+namespace {
+
+struct OffsetsOptions {
+  dds::DdsFlags dds;
+  std::string archive_dir;
+  std::string robot;
+  std::string file;
+  std::string station_id = "station";
+  double wait_s = 2.0;
+  bool json = false;
+};
+
+std::string archive_dir(const OffsetsOptions& o) {
+  return o.archive_dir.empty() ? offsets::default_station_dir() + "/offsets" : o.archive_dir;
+}
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+// Latest offsets per robot heard on DDS within `wait_s`.
+std::map<std::string, msg::CalibrationOffsets> listen(const OffsetsOptions& o) {
+  std::map<std::string, msg::CalibrationOffsets> latest;
+  dds::Participant participant(o.dds.resolve(), "naoloop-offsets");
+  dds::CalibrationOffsetsReader reader(participant, dds::topics::kCalibrationOffsets);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000));
+  while (std::chrono::steady_clock::now() < deadline && !util::shutdown_requested()) {
+    reader.wait_for_data(0.05);
+    for (auto& m : reader.take()) {
+      auto it = latest.find(m.robot_id());
+      if (it == latest.end() || it->second.version() < m.version()) latest[m.robot_id()] = m;
+    }
+  }
+  return latest;
+}
+
+// Publishes and waits until every matched reader acknowledged (bounded by wait_s).
+void publish(const OffsetsOptions& o, const offsets::RobotOffsets& stored) {
+  dds::Participant participant(o.dds.resolve(), "naoloop-offsets");
+  dds::CalibrationOffsetsWriter writer(participant, dds::topics::kCalibrationOffsets);
+  // Give discovery a moment so robots already running are matched before the write.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000));
+  while (writer.matched_readers() == 0 && std::chrono::steady_clock::now() < deadline) {
+    util::wait_for_shutdown(std::chrono::milliseconds(20));
+  }
+  if (!writer.write(dds::to_message(stored))) throw std::runtime_error("DDS refused the offsets sample");
+  writer.get().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(o.wait_s));
+  std::cout << "published offsets version " << stored.version << " of " << stored.robot_id << " to "
+            << writer.matched_readers() << " reader(s); stored in " << archive_dir(o) << "\n";
+}
+
+int run_list(const OffsetsOptions& o) {
+  offsets::OffsetsArchive archive(archive_dir(o));
+  const auto live = listen(o);
+  std::map<std::string, std::pair<std::uint32_t, std::uint32_t>> rows;  // robot -> (live, archived)
+  for (const auto& [robot, m] : live) rows[robot].first = m.version();
+  for (const auto& robot : archive.robots()) {
+    if (auto latest = archive.latest(robot)) rows[robot].second = latest->version;
+  }
+  if (o.json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& [robot, v] : rows) {
+      nlohmann::json row = {{"robot_id", robot}, {"live_version", v.first}, {"archived_version", v.second}};
+      if (auto it = live.find(robot); it != live.end()) {
+        row["station_id"] = it->second.station_id();
+        row["verdict"] = it->second.verdict();
+        row["rms_reprojection_px"] = it->second.rms_reprojection_px();
+      }
+      out.push_back(row);
+    }
+    std::cout << out.dump(2) << "\n";
+    return kOk;
+  }
+  std::cout << std::left << std::setw(16) << "ROBOT" << std::setw(8) << "LIVE" << std::setw(10) << "ARCHIVED"
+            << std::setw(14) << "STATION" << std::setw(10) << "RMS px" << "VERDICT\n";
+  for (const auto& [robot, v] : rows) {
+    auto it = live.find(robot);
+    std::cout << std::left << std::setw(16) << robot << std::setw(8) << (v.first ? std::to_string(v.first) : "-")
+              << std::setw(10) << (v.second ? std::to_string(v.second) : "-") << std::setw(14)
+              << (it != live.end() ? it->second.station_id() : "") << std::setw(10) << std::fixed
+              << std::setprecision(3) << (it != live.end() ? it->second.rms_reprojection_px() : 0.0)
+              << (it != live.end() ? it->second.verdict() : "") << "\n";
+  }
+  return kOk;
+}
+
+int run_show(const OffsetsOptions& o) {
+  const auto live = listen(o);
+  if (auto it = live.find(o.robot); it != live.end()) {
+    std::cout << (o.json ? dds::to_json(it->second).dump(2) + "\n" : offsets::to_yaml(dds::from_message(it->second)));
+    return kOk;
+  }
+  offsets::OffsetsArchive archive(archive_dir(o));
+  if (auto latest = archive.latest(o.robot)) {
+    std::cerr << "naoloop offsets: " << o.robot << " not heard on DDS; showing the archived version\n";
+    std::cout << (o.json ? dds::to_json(dds::to_message(*latest)).dump(2) + "\n" : offsets::to_yaml(*latest));
+    return kOk;
+  }
+  std::cerr << "naoloop offsets: no offsets known for robot '" << o.robot << "'\n";
+  return kFailed;
+}
+
+int run_push(const OffsetsOptions& o) {
+  offsets::RobotOffsets loaded = offsets::load_offsets(o.file);
+  loaded.station_id = o.station_id;
+  loaded.stamp_ns = now_ns();
+  offsets::OffsetsArchive archive(archive_dir(o));
+  publish(o, archive.store_next(loaded));
+  return kOk;
+}
+
+int run_revert(const OffsetsOptions& o) {
+  offsets::OffsetsArchive archive(archive_dir(o));
+  offsets::RobotOffsets reverted = archive.revert(o.robot);
+  publish(o, reverted);
+  std::cout << reverted.verdict << "\n";
+  return kOk;
+}
+
+void add_offsets_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<OffsetsOptions>();
+  auto* cmd = app.add_subcommand("offsets", "the team's calibration offsets: list, show, push, revert");
+  cmd->require_subcommand(1);
+  auto common = [options](CLI::App* sub) {
+    options->dds.add_to(*sub);
+    sub->add_option("--archive", options->archive_dir,
+                    "station archive directory (default: $NAOLOOP_STATION_DIR/offsets or ~/.naoloop/station/offsets)");
+    sub->add_option("--wait-s", options->wait_s, "how long to listen or wait for acknowledgements")
+        ->check(CLI::Range(0.1, 600.0));
+  };
+  auto* list = cmd->add_subcommand("list", "every robot's live and archived offsets version");
+  common(list);
+  list->add_flag("--json", options->json, "print JSON");
+  list->callback([options, &exit_code] { exit_code = run_list(*options); });
+  auto* show = cmd->add_subcommand("show", "one robot's offsets (YAML, or JSON with --json)");
+  common(show);
+  show->add_option("robot", options->robot, "robot id")->required();
+  show->add_flag("--json", options->json, "print JSON");
+  show->callback([options, &exit_code] { exit_code = run_show(*options); });
+  auto* push = cmd->add_subcommand("push", "store an offsets file as the robot's next version and publish it");
+  common(push);
+  push->add_option("file", options->file, "offsets YAML file (the format robots store)")->required()->check(CLI::ExistingFile);
+  push->add_option("--station", options->station_id, "station identity recorded with the offsets");
+  push->callback([options, &exit_code] { exit_code = run_push(*options); });
+  auto* revert = cmd->add_subcommand("revert", "publish the robot's previous offsets again, as a new version");
+  common(revert);
+  revert->add_option("robot", options->robot, "robot id")->required();
+  revert->add_option("--station", options->station_id, "station identity recorded with the offsets");
+  revert->callback([options, &exit_code] { exit_code = run_revert(*options); });
+}
+
+}  // namespace
+
+NAOLOOP_REGISTER_COMMAND(offsets, add_offsets_command);
+
+}  // namespace naoloop::cli

@@ -1,0 +1,169 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "offsets/offsets_archive.h"
+#include "offsets/robot_offsets.h"
+
+namespace naoloop::offsets {
+namespace {
+
+namespace fs = std::filesystem;
+
+RobotOffsets sample_offsets(const std::string& robot = "nao-7") {
+  RobotOffsets o;
+  o.robot_id = robot;
+  o.version = 4;
+  o.station_id = "laptop";
+  o.session_id = "s1";
+  o.stamp_ns = 1797000000000000000ull;
+  for (std::size_t i = 0; i < o.joint_offset_rad.size(); ++i) {
+    o.joint_offset_rad[i] = 0.001 * static_cast<double>(i) - 0.01;
+    o.joint_stddev_rad[i] = 1e-4 * static_cast<double>(i);
+  }
+  o.camera_top_rpy_rad = {0.01, -0.02, 0.003};
+  o.camera_bottom_rpy_rad = {-0.004, 0.05, 0.0};
+  o.inertial_offset_rad = {0.002, -0.003};
+  o.parameters = {{"HipYawPitch", 0.0123, 0.0004}, {"CameraTop.pitch", -0.02, 0.0001}};
+  o.rms_reprojection_px = 0.31;
+  o.max_reprojection_px = 1.2;
+  o.samples = 8;
+  o.accepted = true;
+  o.verdict = "accepted";
+  return o;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("naoloop-offsets-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(RobotOffsets, YamlRoundTripKeepsEveryValue) {
+  const RobotOffsets o = sample_offsets();
+  const RobotOffsets back = from_yaml(to_yaml(o));
+  EXPECT_EQ(back.robot_id, o.robot_id);
+  EXPECT_EQ(back.version, o.version);
+  EXPECT_EQ(back.stamp_ns, o.stamp_ns);
+  for (std::size_t i = 0; i < o.joint_offset_rad.size(); ++i) {
+    EXPECT_NEAR(back.joint_offset_rad[i], o.joint_offset_rad[i], 1e-15);
+    EXPECT_NEAR(back.joint_stddev_rad[i], o.joint_stddev_rad[i], 1e-15);
+  }
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(back.camera_bottom_rpy_rad[k], o.camera_bottom_rpy_rad[k], 1e-15);
+  EXPECT_NEAR(back.inertial_offset_rad[1], o.inertial_offset_rad[1], 1e-15);
+  ASSERT_EQ(back.parameters.size(), 2u);
+  EXPECT_EQ(back.parameters[0].name, "HipYawPitch");
+  EXPECT_TRUE(back.accepted);
+}
+
+TEST(RobotOffsets, RejectsBadValuesNamingThem) {
+  RobotOffsets o = sample_offsets();
+  o.joint_offset_rad[8] = std::nan("");
+  try {
+    validate(o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("LHipRoll"), std::string::npos) << e.what();
+  }
+  o = sample_offsets();
+  o.camera_top_rpy_rad[1] = 1.0;  // 57 deg
+  EXPECT_THROW(validate(o), std::invalid_argument);
+  o = sample_offsets("../etc");
+  EXPECT_THROW(validate(o), std::invalid_argument);
+  o = sample_offsets("");
+  EXPECT_THROW(validate(o), std::invalid_argument);
+}
+
+TEST(RobotOffsets, MalformedFilesAreRejectedNamingTheProblem) {
+  EXPECT_THROW(from_yaml("robot_id: [unclosed"), std::invalid_argument);
+  try {
+    from_yaml("robot_id: nao-1\nversion: 2\n", "f.yaml");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("joints_deg"), std::string::npos) << e.what();
+  }
+  try {
+    from_yaml("robot_id: nao-1\nversion: 2\njoints_deg:\n  LElbowKnee: {offset: 1}\n", "f.yaml");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("LElbowKnee"), std::string::npos) << e.what();
+  }
+  try {
+    from_yaml("robot_id: nao-1\nversion: two\njoints_deg: {}\n", "f.yaml");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("version"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotOffsets, AtomicWriteReplacesTheFileAndLeavesNoTemporaries) {
+  const fs::path dir = fresh_dir("atomic");
+  const std::string path = (dir / "offsets.yaml").string();
+  save_offsets(path, sample_offsets());
+  RobotOffsets next = sample_offsets();
+  next.version = 5;
+  save_offsets(path, next);
+  EXPECT_EQ(load_offsets(path).version, 5u);
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    ++files;
+    EXPECT_EQ(entry.path().filename(), "offsets.yaml");
+  }
+  EXPECT_EQ(files, 1);
+  fs::remove_all(dir);
+}
+
+TEST(RobotOffsets, AFailedWriteKeepsTheOldFile) {
+  const fs::path dir = fresh_dir("failed");
+  const std::string path = (dir / "offsets.yaml").string();
+  save_offsets(path, sample_offsets());
+  RobotOffsets bad = sample_offsets();
+  bad.joint_offset_rad[0] = INFINITY;
+  EXPECT_THROW(save_offsets(path, bad), std::invalid_argument);
+  EXPECT_EQ(load_offsets(path).version, 4u);
+  fs::remove_all(dir);
+}
+
+TEST(OffsetsArchive, VersionsGrowAndRevertRestoresThePreviousOne) {
+  const fs::path dir = fresh_dir("archive");
+  OffsetsArchive archive(dir.string());
+  RobotOffsets a = sample_offsets("nao-1");
+  a.joint_offset_rad[8] = 0.01;
+  EXPECT_EQ(archive.store_next(a).version, 1u);
+  a.joint_offset_rad[8] = 0.02;
+  EXPECT_EQ(archive.store_next(a).version, 2u);
+  archive.store_next(sample_offsets("nao-2"));
+  EXPECT_EQ(archive.robots(), (std::vector<std::string>{"nao-1", "nao-2"}));
+  const RobotOffsets reverted = archive.revert("nao-1");
+  EXPECT_EQ(reverted.version, 3u);
+  EXPECT_DOUBLE_EQ(archive.latest("nao-1")->joint_offset_rad[8], 0.01);
+  EXPECT_EQ(archive.history("nao-1").size(), 3u);
+  EXPECT_THROW(archive.revert("nao-2"), std::invalid_argument);
+  // Adopting an older or equal version changes nothing; a newer one is stored as is.
+  RobotOffsets old = sample_offsets("nao-1");
+  old.version = 2;
+  EXPECT_FALSE(archive.adopt(old));
+  old.version = 9;
+  EXPECT_TRUE(archive.adopt(old));
+  EXPECT_EQ(archive.latest("nao-1")->version, 9u);
+  fs::remove_all(dir);
+}
+
+TEST(OffsetsArchive, ABrokenVersionFileIsSkippedNotDeleted) {
+  const fs::path dir = fresh_dir("broken");
+  OffsetsArchive archive(dir.string());
+  archive.store_next(sample_offsets("nao-3"));
+  std::ofstream(dir / "nao-3" / "v000002.yaml") << "robot_id: nao-3\nversion: [";
+  EXPECT_EQ(archive.latest("nao-3")->version, 1u);
+  EXPECT_TRUE(fs::exists(dir / "nao-3" / "v000002.yaml"));
+  // The next version goes after the unreadable one instead of over it.
+  EXPECT_EQ(archive.store_next(sample_offsets("nao-3")).version, 3u);
+  EXPECT_TRUE(fs::exists(dir / "nao-3" / "v000002.yaml"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace naoloop::offsets
