@@ -27,6 +27,8 @@ foreach(dir vision)
 endforeach()
 # --- simulated robot (the test rig behind the sensing service's sim backend) ---
 add_subdirectory(sim)
+# --- calibration poses: pose files, planning, observability ---
+add_subdirectory(planning)
 # --- recording (MCAP writer/reader; raw DDS recorder and replayer) ---
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/recording/CMakeLists.txt)
   add_subdirectory(recording)

@@ -21,9 +21,13 @@ packages=(
   # maths, optimisation, vision, robot models
   libeigen3-dev libceres-dev libopencv-dev liburdfdom-dev
   # configuration, command lines, JSON, compression
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev libtinyxml2-dev
   # tests
   libgtest-dev iproute2
+  # tests: OpenCV's sample chessboard photographs (left01.jpg ...) for the marker detector
+  opencv-doc
+  # tests: the independent MCAP checker (tests/recording/js) runs on Node.js with npm packages
+  nodejs npm
 )
 
 as_root() {
@@ -32,10 +36,20 @@ as_root() {
   else echo "setup: need root (or sudo) to run: $*" >&2; exit 1; fi
 }
 
+# A package is present if dpkg says so; node and npm also count when their commands are on PATH
+# (a Node.js installed another way ships its own npm and conflicts with Debian's npm package).
+have_package() {
+  case "$1" in
+    nodejs) command -v node >/dev/null && return 0 ;;
+    npm) command -v npm >/dev/null && return 0 ;;
+  esac
+  dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"
+}
+
 install_deps() {
   local missing=()
   for p in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    have_package "$p" || missing+=("$p")
   done
   if [ ${#missing[@]} = 0 ]; then echo "setup: all ${#packages[@]} packages present"; return; fi
   echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
@@ -48,12 +62,25 @@ install_deps() {
   echo "setup: packages installed"
 }
 
+# The MCAP checker's npm packages, installed with `npm ci` from the committed package-lock.json
+# beside the checker's copy in the build tree; skipped while they match the lock file.
+install_js_checker() {
+  local dir="$build_dir/tests/recording/js"
+  [ -f "$dir/package-lock.json" ] || return 0
+  if cmp -s "$dir/package-lock.json" "$dir/node_modules/.naoloop-lock" 2>/dev/null; then return 0; fi
+  echo "setup: installing the MCAP checker's npm packages (npm ci in $dir)"
+  local npm_ci=(npm ci --no-audit --no-fund --loglevel=error)
+  (cd "$dir" && "${npm_ci[@]}") || { sleep 5; (cd "$dir" && "${npm_ci[@]}"); }
+  cp "$dir/package-lock.json" "$dir/node_modules/.naoloop-lock"
+}
+
 build() {
   install_deps
   if [ ! -f "$build_dir/CMakeCache.txt" ]; then
     cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
   fi
   cmake --build "$build_dir" -j "$jobs"
+  install_js_checker
 }
 
 cmd=${1:-}

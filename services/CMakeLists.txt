@@ -1,2 +1,4 @@
 add_subdirectory(sensing)
+add_subdirectory(marker_detection)
+add_subdirectory(calibration_solver)
 add_subdirectory(naoloop)

@@ -1,5 +1,7 @@
 #include "dds/dds_options.h"
 
+#include "util/config_dir.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -42,10 +44,7 @@ int parse_domain(const std::string& text, const std::string& source) {
 
 }  // namespace
 
-std::string config_dir() {
-  if (auto dir = env("NAOLOOP_CONFIG_DIR")) return *dir;
-  return NAOLOOP_CONFIG_DIR;
-}
+std::string config_dir() { return util::config_dir(); }
 
 DdsOptions resolve_dds_options(std::optional<int> domain_flag, std::optional<std::string> profile_flag) {
   DdsOptions options;

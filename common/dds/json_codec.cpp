@@ -146,6 +146,7 @@ nlohmann::ordered_json to_json(const msg::CalibrationCommand& m) {
           {"action", action_name(m.action())},
           {"pose", to_json(m.pose())},
           {"joint_target_rad", joints_object(m.joint_target_rad())},
+          {"apply_offsets", m.apply_offsets()},
           {"stamp_ns", m.stamp_ns()}};
 }
 
@@ -217,7 +218,7 @@ std::unique_ptr<JsonReader> make_json_reader(Participant& participant, const Top
   if (spec.name == t::kCalibrationStatus.name) {
     return make<CalibrationStatusReader>(participant, spec, std::move(callback));
   }
-  if (spec.name == t::kCalibrationOffsets.name) {
+  if (spec.name == t::kCalibrationOffsets.name || spec.name == t::kCalibrationResult.name) {
     return make<CalibrationOffsetsReader>(participant, spec, std::move(callback));
   }
   throw std::invalid_argument("no JSON reader for topic " + std::string(spec.name));

@@ -1,1 +1,1 @@
-naoloop_library(naoloop_util SOURCES shutdown_signal.cpp child_process.cpp)
+naoloop_library(naoloop_util SOURCES shutdown_signal.cpp child_process.cpp config_dir.cpp)

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -34,6 +35,9 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, bool capture_st
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
   if (pid_ == 0) {
+    // The child goes when its parent goes, however the parent ends (even by SIGKILL).
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() == 1) _exit(127);
     if (capture_stdout) {
       dup2(pipe_fds[1], STDOUT_FILENO);
       close(pipe_fds[0]);

@@ -1,5 +1,6 @@
 // A child process with its standard output on a pipe: started, read line by line with timeouts,
-// and always stopped (SIGTERM, then SIGKILL) by the destructor. Used by `naoloop demo` to start
+// and always stopped (SIGTERM, then SIGKILL) by the destructor; if the parent dies without
+// running it, the child receives SIGTERM (PR_SET_PDEATHSIG). Used by `naoloop demo` to start
 // the system's processes and by integration tests.
 #pragma once
 

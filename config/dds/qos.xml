@@ -5,7 +5,9 @@
 
   sensor_stream  joint and inertial state at 100 Hz: best effort, keep last, volatile.
   image          camera images: best effort, keep last 2, volatile; payloads of megabytes.
-  reliable       commands, detections, samples, status: reliable, keep last 64 per key.
+  reliable       commands, detections, status: reliable, keep last 64 per key.
+  samples        calibration samples: reliable, transient local, keep last 64 per robot, so a solver
+                 restarted mid-session receives the session's samples again from the station.
   offsets        calibration results: reliable, transient local, keep last 1 per robot, sized for a
                  whole league (128 robots), so a robot that joins late receives its latest offsets.
 -->
@@ -100,6 +102,37 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <data_writer profile_name="samples_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>8192</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="samples_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>8192</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>

@@ -13,6 +13,8 @@ center_x_mm: 600.0      # board centre in the feet frame
 center_y_mm: 0.0
 yaw_deg: 0.0            # rotation of the board about z (0: rows parallel to y)
 # Colours as RGB 0..255. The far-left square (largest x, largest y) has colour_a.
+# Optional `style`: colour (default, the colours below) or black_white (colour_a black, colour_b white).
+style: colour
 colour_a_rgb: [245, 130, 20]   # orange
 colour_b_rgb: [30, 70, 200]    # blue
 carpet_rgb: [40, 140, 50]      # field-green carpet around the board

@@ -1,106 +1,147 @@
-// naoloop demo: the main job. Starts a simulated robot on this machine and shows its live streams.
-#include <atomic>
-#include <chrono>
-#include <cmath>
+// naoloop demo: the main job. Starts a simulated robot (sensing and marker detection processes) and
+// the station (solver process and this front end) on this machine, calibrates the robot over DDS,
+// applies the offsets, and prints the hidden truth against the estimate for every parameter.
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
 #include <iostream>
-#include <mutex>
 
+#include "calibration/ground_projection.h"
+#include "calibration_session.h"
 #include "command.h"
 #include "dds/cli_options.h"
-#include "dds/messages.h"
 #include "executable_dir.h"
-#include "robot/nao_joints.h"
+#include "sim/template_robot.h"
+#include "station_cli.h"
 #include "util/child_process.h"
+#include "util/config_dir.h"
 #include "util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct DemoOptions {
   dds::DdsFlags dds;
   std::string robot = "nao-1";
-  double duration_s = 5.0;
   std::uint64_t seed = 1;
+  std::string pose_file;
+  std::string work_dir;  // empty: a fresh temporary directory
+  std::string json_out;
+  std::string image_size = "640x480";
+  bool keep = false;
+  double backlash_deg = 0.0;  // backlash robustness is still open: see --backlash-deg
 };
 
-struct StreamStats {
-  std::mutex mutex;
-  long joint_samples = 0;
-  long inertial_samples = 0;
-  msg::JointState last_joints;
-  msg::InertialState last_inertial;
-};
-
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-
-int run_demo(const DemoOptions& options) {
+int run_demo(DemoOptions& o) {
   util::install_shutdown_handlers();
-  const dds::DdsOptions dds_options = options.dds.resolve();
-  std::cout << "naoloop demo: starting the simulated robot '" << options.robot << "' on DDS domain "
-            << dds_options.domain_id << " (profile " << dds_options.profile << ")\n";
-  util::ChildProcess sensing({executable_dir() + "/naoloop-sensing", "--robot", options.robot, "--seed",
-                              std::to_string(options.seed), "--domain", std::to_string(dds_options.domain_id),
-                              "--dds-profile", dds_options.profile},
-                             /*capture_stdout=*/false);
-  StreamStats stats;
+  const dds::DdsOptions dds_options = o.dds.resolve();
+  const auto setup = calibration::CalibrationSetup::load_default();
+  // The dense set by default: the planned minimal set is observable, but leaves some joint offsets'
+  // standard deviations above the acceptance limit (see config/calibration/poses.yaml).
+  const auto plan = load_pose_plan(
+      setup, o.pose_file.empty() ? util::config_dir() + "/calibration/poses_dense.yaml" : o.pose_file);
+  const fs::path work = o.work_dir.empty() ? fs::temp_directory_path() / ("naoloop-demo-" + std::to_string(::getpid()))
+                                           : fs::path(o.work_dir);
+  fs::create_directories(work);
+  const std::string truth_file = (work / "robot-truth.yaml").string();
+  const std::string width = o.image_size.substr(0, o.image_size.find('x'));
+  const std::string height = o.image_size.substr(o.image_size.find('x') + 1);
+  const std::vector<std::string> dds_args = {"--domain", std::to_string(dds_options.domain_id), "--dds-profile",
+                                             dds_options.profile};
+  auto with_dds = [&](std::vector<std::string> args) {
+    args.insert(args.end(), dds_args.begin(), dds_args.end());
+    return args;
+  };
+  std::cout << "naoloop demo: robot '" << o.robot << "' (simulated, seed " << o.seed << ") and the station on DDS domain "
+            << dds_options.domain_id << " (profile " << dds_options.profile << "); work directory " << work << "\n";
+  const std::string bin = executable_dir();
+  util::ChildProcess sensing(with_dds({bin + "/naoloop-sensing", "--robot", o.robot, "--seed", std::to_string(o.seed),
+                                       "--truth-out", truth_file, "--config-dir", (work / "robot").string(),
+                                       "--image-width", width, "--image-height", height, "--backlash-deg",
+                                       std::to_string(o.backlash_deg)}),
+                             false);
+  util::ChildProcess detection(with_dds({bin + "/naoloop-marker-detection", "--robot", o.robot}), false);
+  util::ChildProcess solver(with_dds({bin + "/naoloop-calibration-solver", "--station-dir", (work / "station").string(),
+                                      "--station-id", "demo-station"}),
+                            false);
   dds::Participant participant(dds_options, "naoloop-demo");
-  dds::JointStateReader joints(participant, dds::topics::kJointState,
-                               [&](const msg::JointState& m, const auto&) {
-                                 std::lock_guard<std::mutex> lock(stats.mutex);
-                                 if (m.robot_id() != options.robot) return;
-                                 ++stats.joint_samples;
-                                 stats.last_joints = m;
-                               });
-  dds::InertialStateReader inertial(participant, dds::topics::kInertialState,
-                                    [&](const msg::InertialState& m, const auto&) {
-                                      std::lock_guard<std::mutex> lock(stats.mutex);
-                                      if (m.robot_id() != options.robot) return;
-                                      ++stats.inertial_samples;
-                                      stats.last_inertial = m;
-                                    });
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  long last_joint = 0;
-  long last_inertial = 0;
-  bool any = false;
-  const double period_s = 0.5;
-  while (!util::shutdown_requested() && std::chrono::duration<double>(Clock::now() - start).count() < options.duration_s) {
-    util::wait_for_shutdown(std::chrono::milliseconds(static_cast<int>(period_s * 1000)));
-    if (!sensing.running()) throw std::runtime_error("naoloop-sensing exited early");
-    std::lock_guard<std::mutex> lock(stats.mutex);
-    const double joint_hz = (stats.joint_samples - last_joint) / period_s;
-    const double inertial_hz = (stats.inertial_samples - last_inertial) / period_s;
-    last_joint = stats.joint_samples;
-    last_inertial = stats.inertial_samples;
-    if (stats.joint_samples == 0) {
-      std::cout << "  waiting for discovery ...\n";
-      continue;
-    }
-    any = true;
-    const auto& q = stats.last_joints.position_rad();
-    std::cout << std::fixed << std::setprecision(1) << "  joint_state " << std::setw(5) << joint_hz
-              << " Hz  inertial_state " << std::setw(5) << inertial_hz << " Hz  | HeadPitch "
-              << std::setprecision(2) << q[robot::index(robot::Joint::kHeadPitch)] * kRadToDeg << " deg  LKneePitch "
-              << q[robot::index(robot::Joint::kLKneePitch)] * kRadToDeg << " deg  torso roll "
-              << stats.last_inertial.torso_roll_rad() * kRadToDeg << " pitch "
-              << stats.last_inertial.torso_pitch_rad() * kRadToDeg << " deg  accel z "
-              << stats.last_inertial.accel_m_s2()[2] << " m/s^2\n";
+  station::SessionOptions session;
+  session.robot_id = o.robot;
+  session.poses = plan;
+  session.apply = true;
+  session.station_dir = (work / "station").string();
+  session.progress = [](const std::string& line) { std::cout << "  " << line << "\n" << std::flush; };
+  station::SessionOutcome outcome;
+  try {
+    outcome = station::run_calibration_session(participant, session);
+  } catch (const station::SessionInterrupted&) {
+    std::cerr << "naoloop demo: interrupted\n";
+    return kInterrupted;
+  }
+
+  // Only now, after the calibration, the test rig's truth is read for the comparison.
+  const calibration::ParamVector truth = sim::load_hidden_parameters(truth_file);
+  calibration::ParamVector estimate{};
+  std::vector<double> truth_in_order;
+  nlohmann::ordered_json params = nlohmann::ordered_json::array();
+  for (const auto& p : outcome.result.parameters()) {
+    const auto index = calibration::param_from_name(p.name());
+    const double t = index ? truth[*index] : 0.0;
+    if (index) estimate[*index] = p.value_rad();
+    truth_in_order.push_back(t);
+    params.push_back({{"name", p.name()},
+                      {"true_deg", t * 180.0 / M_PI},
+                      {"estimated_deg", p.value_rad() * 180.0 / M_PI},
+                      {"sigma_deg", p.stddev_rad() * 180.0 / M_PI}});
+  }
+  std::cout << "\n";
+  print_result_table(std::cout, outcome.result, &truth_in_order);
+  kinematics::FeetPlacement feet;
+  const auto ground = calibration::ground_projection_errors(setup, feet, kinematics::CameraId::kTop, truth, estimate,
+                                                            {1.0, 3.0});
+  std::cout << std::fixed << std::setprecision(1) << "top camera ground error: " << ground[0].error_m * 1000
+            << " mm at 1 m, " << ground[1].error_m * 1000 << " mm at 3 m\n";
+  std::cout << std::setprecision(1) << "calibrated over DDS in " << outcome.wall_s << " s: " << outcome.samples
+            << " samples from " << plan.size() << " poses (" << outcome.retaken << " retaken); offsets "
+            << (outcome.applied ? "applied on the robot" : "NOT applied") << "\n";
+  if (!o.json_out.empty()) {
+    nlohmann::ordered_json doc = {
+        {"params", params},
+        {"ground_error_mm", {{"1m", ground[0].error_m * 1000}, {"3m", ground[1].error_m * 1000}}},
+        {"rms_reprojection_px", outcome.result.rms_reprojection_px()},
+        {"poses", plan.size()},
+        {"samples", outcome.samples},
+        {"retaken", outcome.retaken},
+        {"accepted", outcome.result.accepted()},
+        {"applied", outcome.applied},
+        {"wall_s", outcome.wall_s}};
+    std::ofstream(o.json_out) << doc.dump(2) << "\n";
   }
   sensing.stop();
-  std::cout << "naoloop demo: received " << stats.joint_samples << " joint and " << stats.inertial_samples
-            << " inertial samples from " << options.robot << "\n";
-  return any ? kOk : kFailed;
+  detection.stop();
+  solver.stop();
+  if (o.work_dir.empty() && !o.keep) fs::remove_all(work);
+  return outcome.result.accepted() && outcome.applied ? kOk : kFailed;
 }
 
 void add_demo_command(CLI::App& app, int& exit_code) {
-  auto options = std::make_shared<DemoOptions>();
-  auto* cmd = app.add_subcommand("demo", "run the main job: a simulated robot on this machine, over DDS");
-  cmd->add_option("--robot", options->robot, "robot id of the simulated robot");
-  cmd->add_option("--duration-s", options->duration_s, "how long to show the streams")->check(CLI::Range(0.5, 3600.0));
-  cmd->add_option("--seed", options->seed, "seed of the simulated robot");
-  options->dds.add_to(*cmd);
-  cmd->callback([options, &exit_code] { exit_code = run_demo(*options); });
+  auto o = std::make_shared<DemoOptions>();
+  auto* cmd = app.add_subcommand("demo", "the main job: calibrate a simulated robot over DDS on this machine");
+  cmd->add_option("--robot", o->robot, "robot id of the simulated robot");
+  cmd->add_option("--seed", o->seed, "seed of the simulated robot (its hidden offsets and noise)");
+  cmd->add_option("--poses", o->pose_file, "pose file (default: config/calibration/poses_dense.yaml)")->check(CLI::ExistingFile);
+  cmd->add_option("--image-size", o->image_size, "camera images")->check(CLI::IsMember({"320x240", "640x480", "1280x960"}));
+  cmd->add_option("--work-dir", o->work_dir, "keep the robot's and the station's files here (default: temporary)");
+  cmd->add_flag("--keep", o->keep, "keep the temporary work directory");
+  cmd->add_option("--backlash-deg", o->backlash_deg, "the simulated robot's joint backlash (hysteresis half-width; 0.15 is typical of a used NAO)")
+      ->check(CLI::Range(0.0, 2.0));
+  cmd->add_option("--json", o->json_out, "write truth, estimates and figures as JSON to this file");
+  o->dds.add_to(*cmd);
+  cmd->callback([o, &exit_code] { exit_code = run_demo(*o); });
 }
 
 }  // namespace

@@ -1,26 +1,37 @@
-// The sensing service: publishes one robot's joint and inertial state every motion cycle.
+// The sensing service: one robot's joint and inertial state every motion cycle, its camera images,
+// and the calibration poses the station commands.
 //
-// WRITES  naoloop/joint_state     (JointState, keyed by robot id, sensor_stream QoS)
-//         naoloop/inertial_state  (InertialState, keyed by robot id, sensor_stream QoS)
-// READS   naoloop/calibration_offsets (durable; only this robot's key is taken). A newer version
-//         is stored atomically in <config_dir>/offsets.yaml, then applied to the joint and
-//         inertial readings (calibrated = raw + offset); on start the stored file is loaded.
+// WRITES  naoloop/joint_state          (JointState, sensor_stream QoS, every cycle)
+//         naoloop/inertial_state       (InertialState, sensor_stream QoS, every cycle)
+//         naoloop/camera_image         (CameraImage, image QoS, image_rate_hz per camera)
+//         naoloop/calibration_status   (CalibrationStatus, source "robot": moving, settled, ...)
+// READS   naoloop/calibration_command  (this robot's key only): move to pose / abort / finish
+//         naoloop/calibration_offsets  (durable; this robot's key only). A newer version is stored
+//         atomically in <config_dir>/offsets.yaml, then applied to the joint and inertial readings
+//         (calibrated = raw + offset); on start the stored file is loaded.
 // PARAMETERS
-//   robot_id     which robot this is (the key of every sample)
-//   rate_hz      motion cycle rate, 100 Hz as on the NAO's motion thread
-//   backend      "sim": the simulated NAO on the template (common/sim)
-//   config_dir   where the robot keeps its offsets ($HOME/.naoloop/robot/<robot_id> by default)
+//   robot_id       the key of every sample
+//   rate_hz        motion cycle rate (100 Hz as on the NAO's motion thread)
+//   backend        "sim": the simulated NAO in the calibration template (common/sim)
+//   seed, hidden_file  the simulated robot's hidden parameters (drawn from the seed, or a file)
+//   truth_out      where the test rig writes the hidden parameters for comparisons after the fact
+//   image_*        camera images: rate, resolution, encoding (yuv422 | bgr8 | jpeg)
+//   config_dir     where the robot keeps its offsets ($HOME/.naoloop/robot/<robot_id> by default)
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 
+#include "calibration/settings.h"
 #include "dds/messages.h"
 #include "offsets/robot_offsets.h"
-#include "sim/simulated_robot.h"
+#include "sensing/sim_camera.h"
+#include "sim/template_robot.h"
 
 namespace naoloop::sensing {
 
@@ -28,8 +39,15 @@ struct SensingConfig {
   std::string robot_id;
   double rate_hz = 100.0;
   std::uint64_t seed = 1;
+  std::string hidden_file;  // empty: hidden parameters drawn from the seed
+  std::string truth_out;    // empty: not written
   double duration_s = 0.0;  // 0: run until stopped
   std::string config_dir;   // empty: $HOME/.naoloop/robot/<robot_id>
+  double image_rate_hz = 5.0;  // per camera; 0: no images
+  int image_width_px = 640;
+  int image_height_px = 480;
+  std::string image_encoding = "yuv422";
+  double backlash_deg = 0.15;
 };
 
 // Where a robot keeps its offsets file.
@@ -38,23 +56,43 @@ std::string offsets_path(const SensingConfig& config);
 class SensingApp {
  public:
   SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& config);
+  ~SensingApp();
 
-  // Publishes until stop() or a shutdown signal (or duration_s). Returns the cycles published.
+  // Publishes until a shutdown signal (or duration_s). Returns the cycles published.
   std::uint64_t run();
 
  private:
   void publish_cycle(std::uint64_t sequence_number);
+  void publish_status(msg::CalibrationState state, const std::string& message);
   void on_offsets(const msg::CalibrationOffsets& message);
+  void on_command(const msg::CalibrationCommand& command);
+  void image_loop();
+
+  SensingConfig config_;
+  calibration::CalibrationSetup setup_;
+  kinematics::FeetPlacement feet_;
+  std::mutex robot_mutex_;  // the robot, the command state and the camera poses
+  sim::TemplateRobot robot_;
+  std::string session_id_;
+  std::uint32_t command_id_ = 0;
+  bool reported_settled_ = true;
+  std::atomic<bool> stop_images_{false};
 
   std::mutex offsets_mutex_;
   std::optional<offsets::RobotOffsets> offsets_;  // applied to every reading
 
-  SensingConfig config_;
-  sim::SimulatedRobot robot_;
+  std::unique_ptr<SimCamera> top_camera_;
+  std::unique_ptr<SimCamera> bottom_camera_;
+
   dds::Participant participant_;
   dds::JointStateWriter joint_writer_;
   dds::InertialStateWriter inertial_writer_;
-  dds::CalibrationOffsetsReader offsets_reader_;  // last: its callback uses the members above
+  dds::CameraImageWriter image_writer_;
+  dds::CalibrationStatusWriter status_writer_;
+  // Readers last: their callbacks use the members above.
+  dds::CalibrationOffsetsReader offsets_reader_;
+  dds::CalibrationCommandReader command_reader_;
+  std::thread image_thread_;
 };
 
 }  // namespace naoloop::sensing

@@ -66,9 +66,9 @@ TEST(OffsetsIntegration, EachRobotTakesOnlyItsOwnAppliesStoresAndReloadsThem) {
   ASSERT_TRUE(writer.write(dds::to_message(make_offsets("nao-b", 1, -0.03))));
   {
     ChildProcess a({kBin + "/naoloop-sensing", "--robot", "nao-a", "--domain", domain, "--config-dir",
-                    (dir / "a").string()}, false, true);
+                    (dir / "a").string(), "--image-rate-hz", "0"}, false, true);
     ChildProcess b({kBin + "/naoloop-sensing", "--robot", "nao-b", "--domain", domain, "--config-dir",
-                    (dir / "b").string()}, false, true);
+                    (dir / "b").string(), "--image-rate-hz", "0"}, false, true);
     auto sample_a = joint_sample_with_version(domain, "nao-a", 1);
     auto sample_b = joint_sample_with_version(domain, "nao-b", 1);
     ASSERT_TRUE(sample_a && sample_b);
@@ -92,7 +92,7 @@ TEST(OffsetsIntegration, EachRobotTakesOnlyItsOwnAppliesStoresAndReloadsThem) {
   // Restarted with no station on the network: the stored offsets are loaded and applied.
   dds::Participant quiet(dds::DdsOptions{115, "loopback"}, "nobody");
   ChildProcess a_again({kBin + "/naoloop-sensing", "--robot", "nao-a", "--domain", "115", "--config-dir",
-                        (dir / "a").string()}, false, true);
+                        (dir / "a").string(), "--image-rate-hz", "0"}, false, true);
   auto restarted = joint_sample_with_version("115", "nao-a", 2);
   ASSERT_TRUE(restarted);
   EXPECT_NEAR(restarted->at("position_rad")["LHipRoll"].get<double>() -
@@ -105,7 +105,7 @@ TEST(OffsetsIntegration, InvalidOffsetsAreRejectedAndTheStoredFileKept) {
   const std::string domain = "116";
   const fs::path dir = fresh_dir("invalid");
   offsets::save_offsets((dir / "offsets.yaml").string(), make_offsets("nao-c", 3, 0.01));
-  ChildProcess c({kBin + "/naoloop-sensing", "--robot", "nao-c", "--domain", domain, "--config-dir", dir.string()},
+  ChildProcess c({kBin + "/naoloop-sensing", "--robot", "nao-c", "--domain", domain, "--config-dir", dir.string(), "--image-rate-hz", "0"},
                  false, true);
   ASSERT_TRUE(joint_sample_with_version(domain, "nao-c", 3));
   dds::Participant station(dds::DdsOptions{116, "loopback"}, "bad-station");

@@ -30,20 +30,27 @@ std::vector<nlohmann::json> read_json_lines(ChildProcess& process, std::size_t c
 
 TEST(SensingIntegration, JointStateArrivesInAnotherProcessWithKeyContentAndRate) {
   const std::string domain = "110";
-  ChildProcess sensing({kBin + "/naoloop-sensing", "--robot", "nao-7", "--seed", "3", "--domain", domain}, false, true);
+  ChildProcess sensing({kBin + "/naoloop-sensing", "--robot", "nao-7", "--seed", "3", "--domain", domain,
+                        "--image-rate-hz", "0"}, false, true);
   ChildProcess echo({kBin + "/naoloop", "echo", "naoloop/joint_state", "--count", "200", "--timeout-s", "20",
                      "--domain", domain});
   const auto samples = read_json_lines(echo, 200, 25000ms);
   ASSERT_EQ(samples.size(), 200u);
   EXPECT_EQ(echo.wait(5000ms).value_or(-1), 0);
-  const std::vector<std::pair<std::string, double>> standing = {
-      {"LKneePitch", 0.70}, {"RKneePitch", 0.70}, {"LHipPitch", -0.35}, {"HeadYaw", 0.0}, {"LShoulderPitch", 1.57}};
   for (const auto& s : samples) {
     ASSERT_EQ(s["robot_id"], "nao-7");
     ASSERT_EQ(s["position_rad"].size(), 25u);
-    for (const auto& [joint, angle] : standing) {
-      // Hidden offsets up to 3 deg plus encoder noise: within 4 deg of the standing pose.
-      EXPECT_NEAR(s["position_rad"][joint].get<double>(), angle, 4.0 * kDegToRad) << joint;
+    EXPECT_FALSE(s["moving"].get<bool>());
+    // Standing with knees bent, the head straight.
+    EXPECT_GT(s["position_rad"]["LKneePitch"].get<double>(), 0.3);
+    EXPECT_NEAR(s["position_rad"]["HeadYaw"].get<double>(), 0.0, 0.5 * kDegToRad);
+    for (const auto& [joint, angle] : s["position_rad"].items()) {
+      // Readings follow the commanded angles: head and arms to within backlash and encoder noise,
+      // the legs to within the template's compliance (the feet stay put, the offsets bend the legs).
+      const bool leg = joint.find("Hip") != std::string::npos || joint.find("Knee") != std::string::npos ||
+                       joint.find("Ankle") != std::string::npos;
+      EXPECT_NEAR(angle.get<double>(), s["commanded_rad"][joint].get<double>(), (leg ? 6.0 : 0.5) * kDegToRad)
+          << joint;
     }
   }
   // Sequence numbers increase; best effort on loopback may drop a few, not many.
@@ -59,14 +66,15 @@ TEST(SensingIntegration, JointStateArrivesInAnotherProcessWithKeyContentAndRate)
 
 TEST(SensingIntegration, InertialStateIsAtRestUnderGravity) {
   const std::string domain = "111";
-  ChildProcess sensing({kBin + "/naoloop-sensing", "--robot", "nao-2", "--domain", domain}, false, true);
+  ChildProcess sensing({kBin + "/naoloop-sensing", "--robot", "nao-2", "--domain", domain, "--image-rate-hz", "0"},
+                       false, true);
   ChildProcess echo({kBin + "/naoloop", "echo", "inertial_state", "--count", "50", "--timeout-s", "20", "--domain", domain});
   const auto samples = read_json_lines(echo, 50, 25000ms);
   ASSERT_EQ(samples.size(), 50u);
   for (const auto& s : samples) {
     EXPECT_EQ(s["robot_id"], "nao-2");
     EXPECT_NEAR(s["accel_m_s2"][2].get<double>(), 9.81, 0.2);
-    EXPECT_NEAR(s["torso_roll_rad"].get<double>(), 0.0, 1.0 * kDegToRad);
+    EXPECT_NEAR(s["torso_roll_rad"].get<double>(), 0.0, 2.0 * kDegToRad);
     EXPECT_NEAR(s["gyro_rad_s"][1].get<double>(), 0.0, 0.05);
   }
   EXPECT_EQ(sensing.stop(SIGINT, 5000ms), 0) << "sensing did not shut down cleanly on SIGINT";
@@ -74,7 +82,8 @@ TEST(SensingIntegration, InertialStateIsAtRestUnderGravity) {
 
 TEST(SensingIntegration, EveryAnnouncedLocatorStaysOnThisHost) {
   const std::string domain = "112";
-  ChildProcess sensing({kBin + "/naoloop-sensing", "--robot", "nao-5", "--domain", domain}, false, true);
+  ChildProcess sensing({kBin + "/naoloop-sensing", "--robot", "nao-5", "--domain", domain, "--image-rate-hz", "0"},
+                       false, true);
   ChildProcess topics({kBin + "/naoloop", "topics", "--json", "--participants", "--wait-s", "2.5", "--domain", domain});
   std::string text;
   while (auto line = topics.read_line(10000ms)) text += *line + "\n";

@@ -1,0 +1,555 @@
+#include "calibration/calibrator.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "calibration/closed_loop_error.h"
+#include "calibration/ground_plane_error.h"
+#include "calibration/inertial_error.h"
+#include "calibration/reprojection_error.h"
+#include "robot/nao_joints.h"
+
+namespace naoloop::calibration {
+namespace {
+
+using kinematics::CameraId;
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+struct PreparedCorner {
+  int id = 0;
+  Eigen::Vector2d detected_px{};
+  Eigen::Vector3d corner_in_feet_m{};
+  Eigen::Vector2d ray_normalized{};
+};
+
+struct PreparedSample {
+  std::string id;
+  std::string camera;
+  SampleKinematics joints;
+  camera::CameraIntrinsics intrinsics;
+  std::vector<PreparedCorner> corners;
+  std::optional<InertialAngles> inertial;
+};
+
+struct Prepared {
+  std::vector<PreparedSample> samples;
+  ParamMask enabled{};
+  std::vector<std::string> notes;
+};
+
+std::string sample_where(std::size_t index, const CalibrationSample& s) {
+  return "sample " + std::to_string(index) + " ('" + s.id + "')";
+}
+
+std::string fmt(double value, int precision = 3) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(precision);
+  out << value;
+  return out.str();
+}
+
+Prepared prepare(const CalibrationSetup& setup, const SampleSet& set, const CalibrationSettings& settings) {
+  if (set.samples.empty()) throw std::invalid_argument("no samples");
+  Prepared out;
+  out.enabled = settings.enabled;
+  bool any_inertial = false;
+  for (std::size_t i = 0; i < set.samples.size(); ++i) {
+    const CalibrationSample& s = set.samples[i];
+    const std::string where = sample_where(i, s);
+    PreparedSample p;
+    p.id = s.id;
+    p.camera = s.camera;
+    const auto cam = setup.cameras.find(s.camera);
+    if (cam == setup.cameras.end() || (s.camera != "top" && s.camera != "bottom")) {
+      std::string known;
+      for (const auto& [name, c] : setup.cameras) known += (known.empty() ? "" : ", ") + name;
+      throw std::invalid_argument(where + ": unknown camera '" + s.camera + "' (known: " + known + ")");
+    }
+    p.joints = sample_kinematics(s, where);
+    p.joints.camera = kinematics::camera_from_name(s.camera);
+    p.intrinsics = cam->second;
+    if (s.image_width_px != 0 || s.image_height_px != 0) {
+      if (s.image_width_px <= 0 || s.image_height_px <= 0)
+        throw std::invalid_argument(where + ": bad image size");
+      p.intrinsics = cam->second.scaled_to(s.image_width_px, s.image_height_px);
+    }
+    if (s.inertial) {
+      if (!std::isfinite(s.inertial->roll_rad) || !std::isfinite(s.inertial->pitch_rad)) {
+        throw std::invalid_argument(where + ": inertial angle is NaN or infinite");
+      }
+      p.inertial = s.inertial;
+      any_inertial = true;
+    }
+    std::set<int> seen;
+    for (const CornerObservation& c : s.corners) {
+      if (c.id < 0 || c.id >= setup.board.num_corners()) {
+        throw std::invalid_argument(where + ": corner id " + std::to_string(c.id) +
+                                    " not on the marker (ids 0.." +
+                                    std::to_string(setup.board.num_corners() - 1) + ")");
+      }
+      if (!seen.insert(c.id).second) {
+        throw std::invalid_argument(where + ": corner id " + std::to_string(c.id) + " appears twice");
+      }
+      if (!std::isfinite(c.uv_px.x()) || !std::isfinite(c.uv_px.y())) {
+        throw std::invalid_argument(where + ": corner " + std::to_string(c.id) +
+                                    " has a NaN or infinite pixel");
+      }
+      PreparedCorner pc;
+      pc.id = c.id;
+      pc.detected_px = c.uv_px;
+      pc.corner_in_feet_m = setup.board.corner_in_feet(c.id);
+      if (settings.corner_residual == CornerResidual::kGround) {
+        try {
+          pc.ray_normalized = p.intrinsics.undistort_to_normalized(c.uv_px);
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(where + ": corner " + std::to_string(c.id) + ": " + e.what());
+        }
+      }
+      p.corners.push_back(pc);
+    }
+    if (static_cast<int>(p.corners.size()) < settings.min_corners_per_sample) {
+      throw std::invalid_argument(where + ": " + std::to_string(p.corners.size()) + " corners, at least " +
+                                  std::to_string(settings.min_corners_per_sample) + " needed");
+    }
+    out.samples.push_back(std::move(p));
+  }
+  if (!settings.inertial_residual || !any_inertial) {
+    if (out.enabled[kImuRoll] || out.enabled[kImuPitch]) {
+      out.notes.push_back(!settings.inertial_residual
+                              ? "inertial residual off: ImuRoll and ImuPitch fixed at 0"
+                              : "no inertial data in the samples: ImuRoll and ImuPitch fixed at 0");
+    }
+    out.enabled[kImuRoll] = out.enabled[kImuPitch] = false;
+  }
+  bool any_camera[2] = {false, false};
+  for (const PreparedSample& p : out.samples) any_camera[p.joints.camera == CameraId::kTop ? 0 : 1] = true;
+  for (int c = 0; c < 2; ++c) {
+    if (any_camera[c]) continue;
+    const int first = c == 0 ? kTopCameraX : kBottomCameraX;
+    if (out.enabled[first] || out.enabled[first + 1] || out.enabled[first + 2]) {
+      out.notes.push_back(std::string("no samples from the ") + (c == 0 ? "top" : "bottom") +
+                          " camera: its corrections fixed at 0");
+    }
+    for (int k = 0; k < 3; ++k) out.enabled[first + k] = false;
+  }
+  int residuals = 0, free = 0;
+  for (const PreparedSample& p : out.samples) {
+    residuals += 2 * static_cast<int>(p.corners.size());
+    if (settings.closed_loop_residual) residuals += 6;
+    if (settings.inertial_residual && p.inertial) residuals += 2;
+  }
+  for (bool e : out.enabled) free += e ? 1 : 0;
+  if (residuals < free) {
+    throw std::invalid_argument(std::to_string(residuals) + " residuals for " + std::to_string(free) +
+                                " parameters: more samples or corners needed");
+  }
+  return out;
+}
+
+// Adds every residual block; returns the number of scalar residuals. Row labels are appended
+// when `labels` is given.
+int add_residuals(ceres::Problem& problem, double* x, const Prepared& prepared, const MeasurementModel& model,
+                  const CalibrationSettings& settings, DiffMode mode, bool robust,
+                  std::vector<std::string>* labels) {
+  int rows = 0;
+  const double step = settings.numeric_relative_step;
+  for (const PreparedSample& s : prepared.samples) {
+    for (const PreparedCorner& c : s.corners) {
+      ceres::CostFunction* cost =
+          settings.corner_residual == CornerResidual::kImage
+              ? ReprojectionError::Create(mode, step, model, s.joints, s.intrinsics, c.corner_in_feet_m,
+                                          c.detected_px, settings.corner_sigma_px)
+              : GroundPlaneError::Create(mode, step, model, s.joints, c.ray_normalized, c.corner_in_feet_m,
+                                         settings.ground_sigma_m);
+      ceres::LossFunction* loss = robust ? new ceres::HuberLoss(settings.huber_threshold_sigmas) : nullptr;
+      problem.AddResidualBlock(cost, loss, x);
+      rows += 2;
+      if (labels) {
+        const std::string base = s.id + "/c" + std::to_string(c.id);
+        const bool image = settings.corner_residual == CornerResidual::kImage;
+        labels->push_back(base + (image ? "/u" : "/x"));
+        labels->push_back(base + (image ? "/v" : "/y"));
+      }
+    }
+    if (settings.closed_loop_residual) {
+      problem.AddResidualBlock(
+          ClosedLoopError::Create(mode, step, model, s.joints, settings.loop_position_sigma_m,
+                                  settings.loop_rotation_sigma_rad),
+          nullptr, x);
+      rows += 6;
+      if (labels) {
+        for (const char* axis : {"x", "y", "z", "rx", "ry", "rz"}) labels->push_back(s.id + "/loop/" + axis);
+      }
+    }
+    if (settings.inertial_residual && s.inertial) {
+      problem.AddResidualBlock(InertialError::Create(mode, step, model, s.joints, s.inertial->roll_rad,
+                                                     s.inertial->pitch_rad, settings.inertial_sigma_rad),
+                               nullptr, x);
+      rows += 2;
+      if (labels) {
+        labels->push_back(s.id + "/imu/roll");
+        labels->push_back(s.id + "/imu/pitch");
+      }
+    }
+  }
+  return rows;
+}
+
+// Holds parameter i constant unless free[i]. Returns false when nothing is free.
+bool set_free_parameters(ceres::Problem& problem, double* x, const ParamMask& free) {
+  std::vector<int> constant;
+  for (int i = 0; i < kNumParams; ++i) {
+    if (!free[i]) constant.push_back(i);
+  }
+  if (static_cast<int>(constant.size()) == kNumParams) {
+    problem.SetParameterBlockConstant(x);
+    return false;
+  }
+  if (!constant.empty()) problem.SetManifold(x, new ceres::SubsetManifold(kNumParams, constant));
+  return true;
+}
+
+ceres::Solver::Options solver_options(const CalibrationSettings& settings) {
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = settings.max_iterations;
+  options.function_tolerance = settings.function_tolerance;
+  options.gradient_tolerance = settings.gradient_tolerance;
+  options.parameter_tolerance = settings.parameter_tolerance;
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument("solver options: " + error);
+  return options;
+}
+
+struct Statistics {
+  std::vector<SampleStats> samples;
+  std::vector<CornerStats> corners;
+  double rms_px = 0, max_px = 0, ground_rms_m = 0, max_loop_position_m = 0, max_loop_rotation_rad = 0;
+};
+
+Statistics statistics(const Prepared& prepared, const MeasurementModel& model, const ParamVector& x) {
+  Statistics st;
+  double sum_px2 = 0, sum_ground2 = 0;
+  int n_px = 0, n_ground = 0;
+  for (std::size_t i = 0; i < prepared.samples.size(); ++i) {
+    const PreparedSample& s = prepared.samples[i];
+    SampleStats ss;
+    ss.id = s.id;
+    ss.camera = s.camera;
+    ss.corners = static_cast<int>(s.corners.size());
+    double sample_px2 = 0, sample_ground2 = 0;
+    int sample_ground = 0;
+    for (const PreparedCorner& c : s.corners) {
+      CornerStats cs;
+      cs.sample = static_cast<int>(i);
+      cs.corner_id = c.id;
+      const ReprojectionError reprojection(model, s.joints, s.intrinsics, c.corner_in_feet_m, c.detected_px,
+                                           1.0);
+      if (!reprojection(x.data(), cs.reprojection_px.data())) cs.reprojection_px.setConstant(std::nan(""));
+      Eigen::Vector2d ray;
+      try {
+        ray = s.intrinsics.undistort_to_normalized(c.detected_px);
+        const GroundPlaneError ground(model, s.joints, ray, c.corner_in_feet_m, 1.0);
+        if (!ground(x.data(), cs.ground_m.data())) cs.ground_m.setConstant(std::nan(""));
+      } catch (const std::invalid_argument&) {
+        cs.ground_m.setConstant(std::nan(""));
+      }
+      const double e2 = cs.reprojection_px.squaredNorm();
+      sample_px2 += e2;
+      ss.max_px = std::max(ss.max_px, std::sqrt(e2));
+      if (std::isfinite(cs.ground_m.x())) {
+        sample_ground2 += cs.ground_m.squaredNorm();
+        ++sample_ground;
+      }
+      st.corners.push_back(cs);
+    }
+    ss.rms_px = std::sqrt(sample_px2 / std::max<std::size_t>(1, s.corners.size()));
+    ss.ground_rms_m = sample_ground > 0 ? std::sqrt(sample_ground2 / sample_ground) : std::nan("");
+    sum_px2 += sample_px2;
+    n_px += static_cast<int>(s.corners.size());
+    sum_ground2 += sample_ground2;
+    n_ground += sample_ground;
+    st.max_px = std::max(st.max_px, ss.max_px);
+
+    const kinematics::Transformd predicted = model.right_sole_in_feet(x.data(), s.joints);
+    const kinematics::Transformd& known = model.feet().right_sole_in_feet;
+    ss.loop_position_m = (predicted.translation - known.translation).norm();
+    ss.loop_rotation_rad = Eigen::AngleAxisd(known.rotation.transpose() * predicted.rotation).angle();
+    st.max_loop_position_m = std::max(st.max_loop_position_m, ss.loop_position_m);
+    st.max_loop_rotation_rad = std::max(st.max_loop_rotation_rad, ss.loop_rotation_rad);
+    if (s.inertial) {
+      const InertialError inertial(model, s.joints, s.inertial->roll_rad, s.inertial->pitch_rad, 1.0);
+      double r[2];
+      inertial(x.data(), r);
+      ss.inertial_roll_rad = r[0];
+      ss.inertial_pitch_rad = r[1];
+    }
+    st.samples.push_back(ss);
+  }
+  st.rms_px = std::sqrt(sum_px2 / std::max(1, n_px));
+  st.ground_rms_m = n_ground > 0 ? std::sqrt(sum_ground2 / n_ground) : std::nan("");
+  return st;
+}
+
+struct StartOutcome {
+  ParamVector x{};
+  bool converged = false;
+  std::string termination;
+  double final_cost = 0;
+  Statistics stats;
+  bool acceptable = false;
+};
+
+bool acceptable_fit(const Statistics& st, const CalibrationSettings& settings) {
+  return st.rms_px <= settings.max_rms_px && st.max_loop_position_m <= settings.max_loop_position_m;
+}
+
+Eigen::MatrixXd dense_jacobian(const Prepared& prepared, const MeasurementModel& model,
+                               const CalibrationSettings& settings, ParamVector x, Eigen::VectorXd* residuals,
+                               std::vector<std::string>* labels) {
+  ceres::Problem problem;
+  add_residuals(problem, x.data(), prepared, model, settings, DiffMode::kAutomatic, false, labels);
+  ceres::CRSMatrix crs;
+  std::vector<double> r;
+  double cost = 0;
+  if (!problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &r, nullptr, &crs)) {
+    throw std::runtime_error(
+        "the residuals cannot be evaluated at the given parameters (a corner behind the camera?)");
+  }
+  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int row = 0; row < crs.num_rows; ++row) {
+    for (int k = crs.rows[row]; k < crs.rows[row + 1]; ++k) jac(row, crs.cols[k]) = crs.values[k];
+  }
+  if (residuals) *residuals = Eigen::Map<Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size()));
+  return jac;
+}
+
+}  // namespace
+
+SampleKinematics sample_kinematics(const CalibrationSample& s, const std::string& where) {
+  auto get = [&](const std::string& name) {
+    const auto it = s.joint_angles_rad.find(name);
+    if (it == s.joint_angles_rad.end()) throw std::invalid_argument(where + ": joint '" + name + "' missing");
+    if (!std::isfinite(it->second))
+      throw std::invalid_argument(where + ": joint '" + name + "' is NaN or infinite");
+    return it->second;
+  };
+  for (const auto& [name, value] : s.joint_angles_rad) {
+    if (name == robot::kHipYawPitchMirror) continue;
+    if (!robot::joint_index(name)) throw std::invalid_argument(where + ": unknown joint '" + name + "'");
+    (void)value;
+  }
+  SampleKinematics k;
+  for (int i = 0; i < 6; ++i) k.left_rad[i] = get(kinematics::kLeftLegJointNames[i]);
+  k.right_rad[0] = k.left_rad[0];  // one encoder for both hip yaw-pitch joints
+  for (int i = 1; i < 6; ++i) k.right_rad[i] = get(kinematics::kRightLegJointNames[i]);
+  for (int i = 0; i < 2; ++i) k.head_rad[i] = get(kinematics::kHeadJointNames[i]);
+  const auto mirror = s.joint_angles_rad.find(std::string(robot::kHipYawPitchMirror));
+  if (mirror != s.joint_angles_rad.end() && !(std::abs(mirror->second - k.left_rad[0]) <= 1e-6)) {
+    throw std::invalid_argument(where + ": RHipYawPitch differs from LHipYawPitch, but both are one encoder");
+  }
+  return k;
+}
+
+void validate_samples(const CalibrationSetup& setup, const SampleSet& samples,
+                      const CalibrationSettings& settings) {
+  prepare(setup, samples, settings);
+}
+
+CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& set,
+                            const CalibrationSettings& settings) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Prepared prepared = prepare(setup, set, settings);
+  const MeasurementModel model(setup.model, settings.feet);
+  const ceres::Solver::Options options = solver_options(settings);
+
+  CalibrationResult result;
+  result.robot_id = set.robot_id;
+  result.enabled = prepared.enabled;
+  result.notes = prepared.notes;
+  result.truth_rad = set.truth_rad;
+  result.diff = settings.diff;
+  result.corner_residual = settings.corner_residual;
+  result.hip_yaw_pitch_model = hip_yaw_pitch_model(prepared.enabled);
+
+  std::vector<Stage> stages = settings.stages;
+  if (stages.empty()) stages.push_back(Stage{"all", true, true, true, true});
+
+  std::mt19937 rng(settings.start_seed);
+  std::uniform_real_distribution<double> uniform(-settings.start_range_rad, settings.start_range_rad);
+  std::optional<StartOutcome> best;
+  for (int start = 0; start < settings.max_starts; ++start) {
+    StartOutcome outcome;
+    outcome.x.fill(0.0);
+    if (start > 0) {
+      for (int i = 0; i < kNumParams; ++i) outcome.x[i] = prepared.enabled[i] ? uniform(rng) : 0.0;
+    }
+    bool usable = true;
+    for (const Stage& stage : stages) {
+      ParamMask free{};
+      for (int i = 0; i < kNumParams; ++i) free[i] = prepared.enabled[i] && stage.frees(i);
+      ceres::Problem problem;
+      ParamVector trial = outcome.x;
+      add_residuals(problem, trial.data(), prepared, model, settings, settings.diff, true, nullptr);
+      if (!set_free_parameters(problem, trial.data(), free)) continue;
+      ceres::Solver::Summary summary;
+      ceres::Solve(options, &problem, &summary);
+      StageReport report;
+      report.name = stage.name;
+      report.start = start;
+      report.termination = ceres::TerminationTypeToString(summary.termination_type);
+      report.usable = summary.IsSolutionUsable();
+      report.iterations = static_cast<int>(summary.iterations.size()) - 1;
+      report.initial_cost = summary.initial_cost;
+      report.final_cost = summary.final_cost;
+      report.time_s = summary.total_time_in_seconds;
+      report.brief_report = summary.BriefReport();
+      result.stages.push_back(report);
+      outcome.termination = report.termination;
+      outcome.converged = summary.termination_type == ceres::CONVERGENCE && report.usable;
+      outcome.final_cost = summary.final_cost;
+      if (!report.usable) {
+        usable = false;
+        break;
+      }
+      outcome.x = trial;
+    }
+    result.starts_tried = start + 1;
+    if (!usable) continue;
+    outcome.stats = statistics(prepared, model, outcome.x);
+    outcome.acceptable = outcome.converged && acceptable_fit(outcome.stats, settings);
+    const bool better = !best || (outcome.acceptable && !best->acceptable) ||
+                        (outcome.acceptable == best->acceptable && outcome.final_cost < best->final_cost);
+    if (better) {
+      best = outcome;
+      result.chosen_start = start;
+    }
+    if (outcome.acceptable) break;
+  }
+  if (!best) {
+    result.verdict.accepted = false;
+    result.verdict.reasons.push_back("not converged: no start gave a usable solution");
+    result.std_rad.fill(std::nan(""));
+    result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+  }
+
+  result.estimate_rad = best->x;
+  result.converged = best->converged;
+  result.termination = best->termination;
+  result.final_cost = best->final_cost;
+  result.rms_px = best->stats.rms_px;
+  result.max_px = best->stats.max_px;
+  result.ground_rms_m = best->stats.ground_rms_m;
+  result.max_loop_position_m = best->stats.max_loop_position_m;
+  result.max_loop_rotation_rad = best->stats.max_loop_rotation_rad;
+  result.samples = best->stats.samples;
+  result.corners = best->stats.corners;
+
+  // Conditioning of the sigma-scaled Jacobian restricted to the estimated parameters.
+  std::vector<int> free_params;
+  for (int i = 0; i < kNumParams; ++i) {
+    if (prepared.enabled[i]) free_params.push_back(i);
+  }
+  result.free_parameters = static_cast<int>(free_params.size());
+  {
+    const Eigen::MatrixXd full = dense_jacobian(prepared, model, settings, best->x, nullptr, nullptr);
+    result.residuals = static_cast<int>(full.rows());
+    Eigen::MatrixXd jac(full.rows(), static_cast<Eigen::Index>(free_params.size()));
+    for (std::size_t k = 0; k < free_params.size(); ++k)
+      jac.col(static_cast<Eigen::Index>(k)) = full.col(free_params[k]);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jac);
+    const Eigen::VectorXd sv = svd.singularValues();
+    result.condition_number =
+        sv.size() == 0 ? 0.0 : (sv(sv.size() - 1) > 0 ? sv(0) / sv(sv.size() - 1) : INFINITY);
+  }
+  const int dof = result.residuals - result.free_parameters;
+  result.reduced_chi2 = dof > 0 ? 2.0 * result.final_cost / dof : std::nan("");
+
+  // Covariance at the solution, exact derivatives, robust loss applied as in the solve.
+  result.std_rad.fill(std::nan(""));
+  {
+    ceres::Problem problem;
+    ParamVector x = best->x;
+    add_residuals(problem, x.data(), prepared, model, settings, DiffMode::kAutomatic, true, nullptr);
+    set_free_parameters(problem, x.data(), prepared.enabled);
+    ceres::Covariance::Options cov_options;
+    cov_options.algorithm_type = ceres::DENSE_SVD;
+    cov_options.null_space_rank = 0;  // a rank-deficient problem fails instead of hiding a direction
+    cov_options.min_reciprocal_condition_number = 1e-14;
+    cov_options.num_threads = 1;
+    ceres::Covariance covariance(cov_options);
+    std::vector<std::pair<const double*, const double*>> blocks = {{x.data(), x.data()}};
+    if (!free_params.empty() && covariance.Compute(blocks, &problem)) {
+      const int n = static_cast<int>(free_params.size());
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(n, n);
+      if (covariance.GetCovarianceBlockInTangentSpace(x.data(), x.data(), c.data())) {
+        result.covariance_ok = true;
+        result.std_scale =
+            std::isfinite(result.reduced_chi2) ? std::max(1.0, std::sqrt(result.reduced_chi2)) : 1.0;
+        result.covariance_rad2 = c * (result.std_scale * result.std_scale);
+        result.covariance_params = free_params;
+        for (int k = 0; k < n; ++k) result.std_rad[free_params[k]] = std::sqrt(result.covariance_rad2(k, k));
+      }
+    }
+  }
+
+  // Verdict.
+  Verdict& v = result.verdict;
+  if (!result.converged) {
+    v.reasons.push_back("not converged: final stage ended with " + result.termination + " after " +
+                        std::to_string(result.starts_tried) + " start(s)");
+  }
+  if (result.rms_px > settings.max_rms_px) {
+    v.reasons.push_back("residual too high: corner RMS " + fmt(result.rms_px) + " px > " +
+                        fmt(settings.max_rms_px) + " px");
+  }
+  if (settings.closed_loop_residual && result.max_loop_position_m > settings.max_loop_position_m) {
+    v.reasons.push_back("residual too high: right-foot loop error " + fmt(result.max_loop_position_m * 1e3) +
+                        " mm > " + fmt(settings.max_loop_position_m * 1e3) + " mm");
+  }
+  if (!result.covariance_ok) {
+    v.reasons.push_back("ill-conditioned: the covariance cannot be computed (rank-deficient Jacobian)");
+  } else {
+    if (result.condition_number > settings.max_condition_number) {
+      v.reasons.push_back("ill-conditioned: condition number " + fmt(result.condition_number, 0) + " > " +
+                          fmt(settings.max_condition_number, 0));
+    }
+    for (int p : free_params) {
+      if (result.std_rad[p] > settings.max_std_rad) {
+        v.reasons.push_back("ill-conditioned: " + std::string(kParamNames[p]) + " std " +
+                            fmt(result.std_rad[p] * kDegPerRad) + " deg > " +
+                            fmt(settings.max_std_rad * kDegPerRad) + " deg");
+      }
+    }
+  }
+  v.accepted = v.reasons.empty();
+  result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+ResidualJacobian residual_jacobian(const CalibrationSetup& setup, const SampleSet& samples,
+                                   const CalibrationSettings& settings, const ParamVector& params) {
+  const Prepared prepared = prepare(setup, samples, settings);
+  const MeasurementModel model(setup.model, settings.feet);
+  ResidualJacobian out;
+  out.jacobian = dense_jacobian(prepared, model, settings, params, &out.residuals, &out.row_labels);
+  return out;
+}
+
+}  // namespace naoloop::calibration

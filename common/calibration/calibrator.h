@@ -1,0 +1,126 @@
+// The calibration solver: samples in, estimates with uncertainties and a verdict out. No files,
+// no DDS: the `naoloop solve` command, the solver service and the benchmarks all call calibrate().
+//
+// Problem: one parameter block of kNumParams values (parameters.h); disabled parameters and the
+// parameters a stage keeps fixed are held constant with a SubsetManifold. Residual blocks, each
+// divided by its measurement sigma (settings.h):
+//   per observed corner   ReprojectionError (px, Huber loss)  or  GroundPlaneError (m, Huber loss)
+//   per sample            ClosedLoopError (right sole in the template), InertialError (if measured)
+// Solved with Levenberg-Marquardt (dense QR), automatic derivatives by default, central numeric
+// differences on request. Strategy: the configured stages release parameter groups one after the
+// other (default: one stage, everything free from zero offsets); if the result is not accepted the
+// whole sequence restarts from random offsets (seeded, +-start_range) up to max_starts times, and
+// the result reports how many starts were needed. The covariance (ceres::Covariance, dense SVD,
+// always from exact derivatives) is taken at the solution with all enabled parameters free.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "calibration/measurement_model.h"
+#include "calibration/samples.h"
+#include "calibration/settings.h"
+
+namespace naoloop::calibration {
+
+struct StageReport {
+  std::string name;
+  int start = 0;            // which start (0: from zero offsets)
+  std::string termination;  // Ceres termination type ("CONVERGENCE", "NO_CONVERGENCE", ...)
+  bool usable = false;
+  int iterations = 0;
+  double initial_cost = 0.0;
+  double final_cost = 0.0;
+  double time_s = 0.0;
+  std::string brief_report;  // ceres::Solver::Summary::BriefReport()
+};
+
+struct CornerStats {
+  int sample = 0;  // index into the sample set
+  int corner_id = 0;
+  Eigen::Vector2d reprojection_px{};  // predicted - detected
+  Eigen::Vector2d ground_m{};         // ground intersection - known place (NaN if the ray misses)
+};
+
+struct SampleStats {
+  std::string id;
+  std::string camera;
+  int corners = 0;
+  double rms_px = 0.0;  // sqrt(mean |predicted - detected|^2)
+  double max_px = 0.0;
+  double ground_rms_m = 0.0;
+  double loop_position_m = 0.0;    // |t_pred - t_template| of the right sole
+  double loop_rotation_rad = 0.0;  // angle of R_template^T R_pred
+  double inertial_roll_rad = 0.0;  // predicted + offset - measured (0 without inertial data)
+  double inertial_pitch_rad = 0.0;
+};
+
+struct Verdict {
+  bool accepted = false;
+  std::vector<std::string>
+      reasons;  // why not: "not converged: ...", "residual too high: ...", "ill-conditioned: ..."
+};
+
+struct CalibrationResult {
+  std::string robot_id;
+  ParamVector estimate_rad{};
+  ParamMask enabled{};
+  ParamVector std_rad{};               // NaN for disabled parameters or without a covariance
+  Eigen::MatrixXd covariance_rad2;     // enabled parameters only, in index order
+  std::vector<int> covariance_params;  // the parameter index of each covariance row
+  bool covariance_ok = false;
+  double std_scale = 1.0;                // max(1, sqrt(reduced chi^2)) applied to the std
+  std::optional<ParamVector> truth_rad;  // copied from the samples (synthetic data)
+
+  bool converged = false;
+  std::string termination;  // of the final stage of the chosen start
+  int starts_tried = 0;
+  int chosen_start = 0;
+  std::vector<StageReport> stages;  // every stage of every start, in order
+
+  int residuals = 0;  // scalar residuals in the problem
+  int free_parameters = 0;
+  double final_cost = 0.0;    // Ceres cost, 0.5 * sum of squared (robustified) residuals
+  double reduced_chi2 = 0.0;  // 2 cost / (residuals - free parameters)
+  double rms_px = 0.0;        // all corners
+  double max_px = 0.0;
+  double ground_rms_m = 0.0;
+  double max_loop_position_m = 0.0;
+  double max_loop_rotation_rad = 0.0;
+  double condition_number = 0.0;  // of the sigma-scaled Jacobian, enabled columns
+  std::vector<SampleStats> samples;
+  std::vector<CornerStats> corners;
+
+  Verdict verdict;
+  std::vector<std::string> notes;  // e.g. parameters fixed for lack of data
+  std::string hip_yaw_pitch_model;
+  DiffMode diff = DiffMode::kAutomatic;
+  CornerResidual corner_residual = CornerResidual::kImage;
+  double solve_time_s = 0.0;  // all starts and stages, plus covariance
+};
+
+// Throws std::invalid_argument when the samples cannot be used (the message names the sample and
+// the problem: NaN values, missing or unknown joints, unknown camera, too few corners, ...).
+CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& samples,
+                            const CalibrationSettings& settings);
+
+// Only the input checks of calibrate(); throws as calibrate() does.
+void validate_samples(const CalibrationSetup& setup, const SampleSet& samples,
+                      const CalibrationSettings& settings);
+
+// The Jacobian of all residuals (sigma-scaled, without loss function, exact derivatives) with
+// respect to all kNumParams parameters at `params`, for observability analysis. Residual rows in
+// the order of row_labels ("s00/c3/u", "s00/loop/x", "s00/imu/roll", ...).
+struct ResidualJacobian {
+  Eigen::MatrixXd jacobian;  // rows: residuals, columns: kNumParams parameters (rad)
+  Eigen::VectorXd residuals;
+  std::vector<std::string> row_labels;
+};
+ResidualJacobian residual_jacobian(const CalibrationSetup& setup, const SampleSet& samples,
+                                   const CalibrationSettings& settings, const ParamVector& params);
+
+// The joint angles of a sample in the measurement model's order; throws like validate_samples().
+SampleKinematics sample_kinematics(const CalibrationSample& sample, const std::string& where);
+
+}  // namespace naoloop::calibration

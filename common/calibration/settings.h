@@ -1,0 +1,93 @@
+// Calibration settings (format: config/calibration/default.yaml) and the fixed set-up
+// (robot model, cameras, marker) they are used with.
+//
+// Units: SI in these structs; the YAML file writes millimetres, degrees and pixels with the unit in
+// each field's name.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "calibration/parameters.h"
+#include "camera/checkerboard.h"
+#include "camera/pinhole_camera.h"
+#include "kinematics/nao_model.h"
+
+namespace naoloop::calibration {
+
+enum class DiffMode { kAutomatic, kNumericCentral };
+enum class CornerResidual { kImage, kGround };
+
+DiffMode diff_mode_from_name(const std::string& name);              // "auto" | "numeric"
+CornerResidual corner_residual_from_name(const std::string& name);  // "image" | "ground"
+const char* name_of(DiffMode mode);
+const char* name_of(CornerResidual kind);
+
+// One step of staged parameter release: which parameter groups are free in it.
+struct Stage {
+  std::string name;
+  bool legs = true;
+  bool head = true;
+  bool cameras = true;
+  bool imu = true;
+  bool frees(int param) const;
+};
+
+struct CalibrationSettings {
+  ParamMask enabled{};  // parameters estimated; the others stay at 0
+
+  CornerResidual corner_residual = CornerResidual::kImage;
+  bool closed_loop_residual = true;
+  bool inertial_residual = true;
+
+  // Measurement standard deviations: each residual is divided by its sigma.
+  double corner_sigma_px = 0.5;
+  double ground_sigma_m = 0.005;
+  double loop_position_sigma_m = 0.001;
+  double loop_rotation_sigma_rad = 0.5 * M_PI / 180.0;
+  double inertial_sigma_rad = 0.2 * M_PI / 180.0;
+  double huber_threshold_sigmas = 3.0;  // Huber loss on corner residuals, in sigmas
+
+  kinematics::FeetPlacement feet;
+
+  // Solver.
+  DiffMode diff = DiffMode::kAutomatic;
+  int max_iterations = 200;
+  double function_tolerance = 1e-14;
+  double gradient_tolerance = 1e-14;
+  double parameter_tolerance = 1e-12;
+  double numeric_relative_step = 1e-6;          // central differences
+  std::vector<Stage> stages;                    // empty: one stage with everything free
+  int max_starts = 8;                           // multi-start: tries until one is accepted
+  double start_range_rad = 6.5 * M_PI / 180.0;  // restarts draw from +-range (uniform)
+  unsigned start_seed = 1;
+  int min_corners_per_sample = 4;
+
+  // Verdict.
+  double max_rms_px = 1.5;  // corner reprojection RMS (of the 2-D error)
+  double max_loop_position_m = 0.005;
+  double max_condition_number = 1e4;
+  double max_std_rad = 0.5 * M_PI / 180.0;
+
+  static CalibrationSettings defaults();  // the built-in defaults, same as config/calibration/default.yaml
+};
+
+// Throws std::invalid_argument naming the file and the bad field.
+CalibrationSettings load_settings(const std::string& path);
+// config/calibration/default.yaml.
+CalibrationSettings load_default_settings();
+
+// The fixed physical set-up.
+struct CalibrationSetup {
+  kinematics::NaoModel model;
+  std::map<std::string, camera::CameraIntrinsics> cameras;  // "top", "bottom"
+  camera::Checkerboard board;
+
+  static CalibrationSetup load(const std::string& urdf_path, const std::string& cameras_path,
+                               const std::string& board_path);
+  // config/robots/nao.urdf, config/cameras/nao_v6.yaml, config/markers/default_board.yaml.
+  static CalibrationSetup load_default();
+};
+
+}  // namespace naoloop::calibration

@@ -1,0 +1,239 @@
+#include "kinematics/robot_model.h"
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace naoloop::kinematics {
+namespace {
+
+Transformd to_transform(const urdf::Pose& pose) {
+  Transformd t;
+  double x, y, z, w;
+  pose.rotation.getQuaternion(x, y, z, w);
+  t.rotation = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  t.translation = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return t;
+}
+
+// Text before an XML declaration that is not at the start (a licence comment, as in some
+// published NAO URDFs) makes the XML ill-formed; the declaration is dropped in that case.
+std::string without_late_xml_declaration(std::string xml) {
+  const auto decl = xml.find("<?xml");
+  if (decl != std::string::npos && decl > 0) {
+    const auto end = xml.find("?>", decl);
+    if (end != std::string::npos) xml.erase(decl, end + 2 - decl);
+  }
+  return xml;
+}
+
+}  // namespace
+
+std::vector<int> KinematicChain::slots_in(const std::vector<std::string>& names) const {
+  std::vector<int> slots;
+  for (const std::string& v : variables_) {
+    const auto it = std::find(names.begin(), names.end(), v);
+    if (it == names.end()) {
+      throw std::invalid_argument("chain " + from_ + " -> " + to_ + " moves joint '" + v +
+                                  "', which is not among the given joints");
+    }
+    slots.push_back(static_cast<int>(it - names.begin()));
+  }
+  return slots;
+}
+
+RobotModel RobotModel::from_urdf_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot open URDF file '" + path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return from_urdf_string(text.str(), path);
+}
+
+RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& source_name) {
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(without_late_xml_declaration(xml));
+  if (!urdf) throw std::invalid_argument("cannot parse URDF '" + source_name + "'");
+  RobotModel model;
+  model.name_ = urdf->getName();
+  model.source_ = source_name;
+  model.xml_ = xml;
+  if (!urdf->getRoot()) throw std::invalid_argument("URDF '" + source_name + "' has no root link");
+  model.root_ = urdf->getRoot()->name;
+  for (const auto& [link_name, link] : urdf->links_) model.parent_joint_of_link_[link_name] = "";
+  for (const auto& [joint_name, j] : urdf->joints_) {
+    JointInfo info;
+    info.name = joint_name;
+    switch (j->type) {
+      case urdf::Joint::REVOLUTE:
+        info.type = JointType::kRevolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        info.type = JointType::kContinuous;
+        break;
+      case urdf::Joint::PRISMATIC:
+        info.type = JointType::kPrismatic;
+        break;
+      case urdf::Joint::FIXED:
+        info.type = JointType::kFixed;
+        break;
+      default:
+        throw std::invalid_argument("URDF '" + source_name + "': joint '" + joint_name +
+                                    "' has a type this model does not support (floating/planar)");
+    }
+    info.parent_link = j->parent_link_name;
+    info.child_link = j->child_link_name;
+    info.origin = to_transform(j->parent_to_joint_origin_transform);
+    const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+    if (info.movable()) {
+      if (axis.norm() < 1e-9) {
+        throw std::invalid_argument("URDF '" + source_name + "': joint '" + joint_name + "' has a zero axis");
+      }
+      info.axis = axis.normalized();
+    }
+    if (j->limits && info.type != JointType::kContinuous) {
+      info.has_limits = true;
+      info.lower = j->limits->lower;
+      info.upper = j->limits->upper;
+    }
+    if (j->mimic) info.mimic = JointMimic{j->mimic->joint_name, j->mimic->multiplier, j->mimic->offset};
+    if (j->calibration && j->calibration->rising) info.calibration_rising_rad = *j->calibration->rising;
+    model.parent_joint_of_link_[info.child_link] = joint_name;
+    model.joints_.emplace(joint_name, std::move(info));
+  }
+  for (const auto& [name, info] : model.joints_) {
+    if (info.mimic && !model.has_joint(info.mimic->master)) {
+      throw std::invalid_argument("URDF '" + source_name + "': joint '" + name + "' mimics unknown joint '" +
+                                  info.mimic->master + "'");
+    }
+  }
+  return model;
+}
+
+bool RobotModel::has_link(const std::string& link) const { return parent_joint_of_link_.count(link) > 0; }
+
+const JointInfo& RobotModel::joint(const std::string& name) const {
+  const auto it = joints_.find(name);
+  if (it == joints_.end())
+    throw std::invalid_argument("robot model '" + name_ + "' has no joint '" + name + "'");
+  return it->second;
+}
+
+const JointInfo* RobotModel::parent_joint(const std::string& link) const {
+  const auto it = parent_joint_of_link_.find(link);
+  if (it == parent_joint_of_link_.end()) {
+    throw std::invalid_argument("robot model '" + name_ + "' has no link '" + link + "'");
+  }
+  return it->second.empty() ? nullptr : &joints_.at(it->second);
+}
+
+std::vector<std::string> RobotModel::movable_joints() const {
+  std::vector<std::string> out;
+  for (const auto& [name, info] : joints_) {
+    if (info.movable()) out.push_back(name);
+  }
+  return out;
+}
+
+KinematicChain RobotModel::chain(const std::string& from, const std::string& to) const {
+  // Joints from each link up to the root.
+  auto path_to_root = [this](const std::string& link) {
+    std::vector<const JointInfo*> path;
+    for (const JointInfo* j = parent_joint(link); j != nullptr; j = parent_joint(j->parent_link)) {
+      path.push_back(j);
+      if (path.size() > joints_.size()) throw std::invalid_argument("URDF '" + source_ + "' has a loop");
+    }
+    return path;
+  };
+  std::vector<const JointInfo*> up = path_to_root(from);              // from -> root
+  std::vector<const JointInfo*> down = path_to_root(to);              // to -> root
+  while (!up.empty() && !down.empty() && up.back() == down.back()) {  // drop the common part
+    up.pop_back();
+    down.pop_back();
+  }
+  std::reverse(down.begin(), down.end());  // common ancestor -> to
+
+  auto set_axis = [](KinematicChain::Step& step, const Eigen::Vector3d& axis) {
+    step.axis = axis;
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(std::abs(axis(i)) - 1.0) < 1e-15) {
+        step.axis_index = i;
+        step.axis_sign = axis(i) > 0 ? 1.0 : -1.0;
+      }
+    }
+  };
+  KinematicChain chain;
+  chain.from_ = from;
+  chain.to_ = to;
+  Transformd pending;  // fixed transform not yet attached to a step
+  auto add_variable = [&chain](const std::string& name) {
+    const auto it = std::find(chain.variables_.begin(), chain.variables_.end(), name);
+    if (it != chain.variables_.end()) return static_cast<int>(it - chain.variables_.begin());
+    chain.variables_.push_back(name);
+    return static_cast<int>(chain.variables_.size()) - 1;
+  };
+  // Walking up, child -> parent: T_child_parent = (T_origin * M(q))^-1 = M(-q) * T_origin^-1.
+  for (const JointInfo* j : up) {
+    if (j->movable()) {
+      KinematicChain::Step step;
+      step.fixed_before = pending;
+      step.type = j->type;
+      set_axis(step, j->axis);
+      step.variable = add_variable(j->name);
+      step.reverse = true;
+      chain.steps_.push_back(step);
+      pending = j->origin.inverse();
+    } else {
+      pending = pending * j->origin.inverse();
+    }
+  }
+  // Walking down, parent -> child: T_origin * M(q).
+  for (const JointInfo* j : down) {
+    pending = pending * j->origin;
+    if (j->movable()) {
+      KinematicChain::Step step;
+      step.fixed_before = pending;
+      step.type = j->type;
+      set_axis(step, j->axis);
+      step.variable = add_variable(j->name);
+      chain.steps_.push_back(step);
+      pending = Transformd::Identity();
+    }
+  }
+  chain.fixed_after_ = pending;
+  return chain;
+}
+
+Transformd RobotModel::transform(const std::string& from, const std::string& to,
+                                 const std::map<std::string, double>& joint_values,
+                                 bool apply_calibration) const {
+  for (const auto& [name, value] : joint_values) {
+    const JointInfo& j = joint(name);  // throws for an unknown joint
+    if (!j.movable()) throw std::invalid_argument("joint '" + name + "' is fixed and takes no value");
+    if (j.mimic) {
+      throw std::invalid_argument("joint '" + name + "' mimics '" + j.mimic->master + "'; give '" +
+                                  j.mimic->master + "' instead");
+    }
+    (void)value;
+  }
+  const KinematicChain c = chain(from, to);
+  std::vector<double> values;
+  for (const std::string& v : c.variables()) {
+    const JointInfo& j = joint(v);
+    auto given = [&](const std::string& name) {
+      const auto it = joint_values.find(name);
+      return it == joint_values.end() ? 0.0 : it->second;
+    };
+    // A mimic joint copies its master's (measured) value; each joint then adds its own calibration.
+    double q = j.mimic ? j.mimic->multiplier * given(j.mimic->master) + j.mimic->offset : given(j.name);
+    if (apply_calibration && j.calibration_rising_rad) q += *j.calibration_rising_rad;
+    values.push_back(q);
+  }
+  return c.transform(values.data());
+}
+
+}  // namespace naoloop::kinematics

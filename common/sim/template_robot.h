@@ -1,0 +1,113 @@
+// A simulated NAO standing with both feet fixed in the calibration template: the robot side of the
+// test rig behind the sensing service's `sim` backend.
+//
+// REQUIRES  the robot model (kinematics::NaoModel), the template's feet placement, hidden true
+//           calibration parameters (from a seed or a file; never published), a noise model.
+// PROVIDES  per motion cycle: measured joint angles and inertial readings, as a real NAO's would be;
+//           the true pose of each camera (for rendering its image); whether it is still moving.
+//
+// Physics, per cycle of dt:
+//   * Joint targets are measured angles (the controller servos on the encoders). Commanded angles
+//     ramp towards them at the joint speed limit; after arrival the body settles for settle_time_s
+//     with a decaying sway.
+//   * True angles theta = commanded + offset (+ sway), then projected to the nearest configuration
+//     in which both soles stay at their template places (the template is rigid, the legs comply):
+//     minimum-norm change of the 11 leg degrees of freedom (the two HipYawPitch joints share one
+//     motor) that closes the loop, by damped Newton steps.
+//   * Measured angle = theta - offset + backlash + encoder noise, quantised to the 12-bit encoder.
+//     Backlash is a hysteresis of +-backlash_rad: the gear rests on the side of the last approach
+//     direction, pushed towards the side the gravity load presses it to.
+//   * Inertial torso angles = true torso roll/pitch in the feet frame + hidden offset + noise; gyro
+//     from the torso's rotation rate; accelerometer = gravity's reaction in the torso frame.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <string>
+
+#include "calibration/parameters.h"
+#include "kinematics/nao_model.h"
+#include "robot/nao_joints.h"
+#include "sim/sensor_readings.h"
+
+namespace naoloop::sim {
+
+struct TemplateRobotOptions {
+  SensorNoiseModel noise;
+  double backlash_rad = 0.0026;            // hysteresis half-width (0.15 deg)
+  double backlash_load_weight = 0.6;       // 0: approach direction only, 1: gravity load only
+  double leg_speed_rad_s = 0.6;            // joint speed limits while moving
+  double head_speed_rad_s = 1.2;
+  double settle_time_s = 0.5;              // after arrival, until `moving` clears
+  double sway_amplitude_rad = 0.004;       // initial sway after a motion, decays over settle_time_s
+  // Hidden offset ranges when drawn from the seed (uniform in +-range).
+  double joint_offset_range_rad = 0.052;   // 3 deg
+  double camera_offset_range_rad = 0.035;  // 2 deg
+  double imu_offset_range_rad = 0.0175;    // 1 deg
+};
+
+class TemplateRobot {
+ public:
+  // Hidden parameters drawn from `seed`.
+  TemplateRobot(const kinematics::NaoModel& model, const kinematics::FeetPlacement& feet, std::uint64_t seed,
+                const TemplateRobotOptions& options = {});
+  // Hidden parameters given (rad, calibration::Param order).
+  TemplateRobot(const kinematics::NaoModel& model, const kinematics::FeetPlacement& feet,
+                const calibration::ParamVector& hidden_rad, std::uint64_t seed,
+                const TemplateRobotOptions& options = {});
+
+  // New joint targets, as measured angles in wire order (arms and hands follow too).
+  void command(const std::array<double, robot::kNumJoints>& target_measured_rad);
+  // The standing pose (the stance the robot holds in the template at start).
+  const std::array<double, robot::kNumJoints>& standing_targets() const { return standing_; }
+
+  void step(double dt_s);
+  bool moving() const { return moving_; }
+
+  JointReading read_joints();
+  InertialReading read_inertial();
+
+  // True pose of a camera's optical frame in the feet frame (the test rig renders its image from it).
+  kinematics::Transformd optical_in_feet(kinematics::CameraId camera) const;
+  kinematics::Transformd torso_in_feet() const { return torso_in_feet_; }
+  // Largest remaining foot constraint error of the last projection (m or rad).
+  double loop_residual() const { return loop_residual_; }
+
+  // Test rig only: the hidden parameters. The station never sees them; the demo compares with them
+  // after the calibration.
+  const calibration::ParamVector& hidden_parameters_rad() const { return hidden_; }
+
+ private:
+  void update_true_configuration(double dt_s);
+  double gaussian(double sigma) { return sigma * normal_(rng_); }
+
+  const kinematics::NaoModel& model_;
+  kinematics::FeetPlacement feet_;
+  TemplateRobotOptions options_;
+  calibration::ParamVector hidden_{};
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+
+  std::array<double, robot::kNumJoints> standing_{};
+  std::array<double, robot::kNumJoints> target_{};
+  std::array<double, robot::kNumJoints> commanded_{};
+  std::array<double, robot::kNumJoints> approach_sign_{};  // +1 / -1: last direction of motion
+  std::array<double, robot::kNumJoints> true_{};            // true angles, wire order (legs: projected)
+  double right_hyp_true_ = 0.0;                             // true RHipYawPitch
+  kinematics::Transformd torso_in_feet_;
+  kinematics::Transformd previous_torso_in_feet_;
+  std::array<double, 3> gyro_rad_s_{};
+  bool moving_ = false;
+  double settle_left_s_ = 0.0;
+  double sway_phase_ = 0.0;
+  double loop_residual_ = 0.0;
+  std::array<double, 2> imu_bias_drift_{};
+  std::array<double, 3> gyro_bias_rad_s_{};
+};
+
+// Reads hidden parameters from YAML: `offsets_deg: {LHipRoll: 1.5, TopCameraY: -0.8, ...}` with the
+// calibration's parameter names; absent ones are 0. Throws std::invalid_argument naming a bad key.
+calibration::ParamVector load_hidden_parameters(const std::string& path);
+
+}  // namespace naoloop::sim

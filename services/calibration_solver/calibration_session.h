@@ -1,0 +1,59 @@
+// The station's front end of one calibration session (the `naoloop calibrate` workflow):
+//   find the robot -> check that the marker is visible -> for each planned pose: command it (every
+//   joint approaching from the same side), wait until the robot has settled, capture a synchronised sample (joint state, inertial state and a
+//   detection from the same instant; samples taken while moving or with a poor detection are
+//   rejected and retaken), store it on disk, publish it -> FINISH -> wait for the solver's result
+//   -> (apply) wait until the robot runs on the new offsets.
+// A session interrupted (Ctrl-C, crash) continues with `resume`: stored samples are published
+// again and their poses skipped. Ctrl-C sends ABORT, so the robot returns to its standing pose.
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dds/messages.h"
+#include "planning/pose_file.h"
+
+namespace naoloop::station {
+
+struct SessionOptions {
+  std::string robot_id;
+  std::vector<planning::PlannedPose> poses;
+  bool apply = false;
+  bool resume = false;
+  std::string station_dir;       // empty: offsets::default_station_dir()
+  std::string session_id;        // empty: a new one (or the latest one with resume)
+  double robot_timeout_s = 20.0;
+  double settle_timeout_s = 40.0;
+  double detection_timeout_s = 20.0;
+  double result_timeout_s = 300.0;
+  int max_attempts = 5;          // detections tried per pose before giving up
+  double min_quality = 0.5;      // detector quality needed for a sample
+  double max_sync_s = 0.015;     // joint / inertial reading to image stamp, at most
+  // Every leg and head joint approaches its target from below (first to target - approach), so the
+  // gears' backlash rests on the same side in every sample; 0 moves straight to the target.
+  double approach_rad = 2.0 * M_PI / 180.0;
+  std::function<void(const std::string&)> progress;  // one line per step, for people
+};
+
+struct SessionOutcome {
+  std::string session_id;
+  msg::CalibrationOffsets result;  // the solver's result
+  bool applied = false;            // the robot runs on the result's offsets
+  int samples = 0;
+  int retaken = 0;                 // captures rejected and taken again
+  double wall_s = 0.0;
+};
+
+struct SessionInterrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throws std::runtime_error for a robot that does not answer, a marker that is not visible or a
+// pose that cannot be captured; SessionInterrupted after Ctrl-C (the robot has been sent ABORT).
+SessionOutcome run_calibration_session(dds::Participant& participant, const SessionOptions& options);
+
+}  // namespace naoloop::station

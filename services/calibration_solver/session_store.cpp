@@ -1,0 +1,112 @@
+#include "session_store.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "dds/json_codec.h"
+#include "offsets/robot_offsets.h"
+#include "robot/nao_joints.h"
+#include "station_conversions.h"
+
+namespace naoloop::station {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+msg::CameraId camera_id(const std::string& name) { return name == "top" ? msg::CAMERA_TOP : msg::CAMERA_BOTTOM; }
+
+// The inverse of dds::to_json(CalibrationSample).
+msg::CalibrationSample sample_from_json(const json& j) {
+  msg::CalibrationSample m;
+  m.robot_id(j.at("robot_id").get<std::string>());
+  m.session_id(j.at("session_id").get<std::string>());
+  m.sample_index(j.at("sample_index").get<std::uint32_t>());
+  m.stamp_ns(j.at("stamp_ns").get<std::uint64_t>());
+  const json& p = j.at("pose");
+  msg::CalibrationPose pose;
+  pose.torso_roll_rad(p.at("torso_roll_rad").get<double>());
+  pose.torso_pitch_rad(p.at("torso_pitch_rad").get<double>());
+  pose.torso_yaw_rad(p.at("torso_yaw_rad").get<double>());
+  pose.head_yaw_rad(p.at("head_yaw_rad").get<double>());
+  pose.head_pitch_rad(p.at("head_pitch_rad").get<double>());
+  pose.camera(camera_id(p.at("camera").get<std::string>()));
+  m.pose(pose);
+  std::array<double, robot::kNumJoints> q{};
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    q[i] = j.at("joint_position_rad").at(std::string(robot::kJointNames[i])).get<double>();
+  }
+  m.joint_position_rad(q);
+  m.torso_roll_rad(j.at("torso_roll_rad").get<double>());
+  m.torso_pitch_rad(j.at("torso_pitch_rad").get<double>());
+  const json& d = j.at("detection");
+  msg::MarkerDetection det;
+  det.robot_id(d.at("robot_id").get<std::string>());
+  det.camera(camera_id(d.at("camera").get<std::string>()));
+  det.image_stamp_ns(d.at("image_stamp_ns").get<std::uint64_t>());
+  det.image_sequence_number(d.at("image_sequence_number").get<std::uint64_t>());
+  det.width_px(d.at("width_px").get<std::uint32_t>());
+  det.height_px(d.at("height_px").get<std::uint32_t>());
+  det.found(d.at("found").get<bool>());
+  det.quality(d.at("quality").get<double>());
+  std::vector<msg::MarkerCorner> corners;
+  for (const auto& c : d.at("corners")) {
+    msg::MarkerCorner corner;
+    corner.id(c.at("id").get<std::uint32_t>());
+    corner.u_px(c.at("u_px").get<double>());
+    corner.v_px(c.at("v_px").get<double>());
+    corners.push_back(corner);
+  }
+  det.corners(corners);
+  m.detection(det);
+  return m;
+}
+
+}  // namespace
+
+SessionStore::SessionStore(const std::string& station_dir, const std::string& robot_id, const std::string& session_id)
+    : dir_((fs::path(station_dir) / "sessions" / robot_id / session_id).string()), robot_id_(robot_id) {
+  fs::create_directories(fs::path(dir_) / "wire");
+  for (const auto& entry : fs::directory_iterator(fs::path(dir_) / "wire")) {
+    if (entry.path().extension() != ".json") continue;
+    try {
+      std::ifstream in(entry.path());
+      const msg::CalibrationSample sample = sample_from_json(json::parse(in));
+      samples_[sample.sample_index()] = sample;
+    } catch (const std::exception& e) {
+      std::cerr << "session store: skipping " << entry.path() << ": " << e.what() << "\n";
+    }
+  }
+}
+
+void SessionStore::add(const msg::CalibrationSample& sample) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%04u.json", sample.sample_index());
+  offsets::write_atomically((fs::path(dir_) / "wire" / name).string(), dds::to_json(sample).dump(1) + "\n");
+  samples_[sample.sample_index()] = sample;
+  offsets::write_atomically((fs::path(dir_) / "samples.json").string(), calibration::samples_to_json(sample_set()));
+}
+
+calibration::SampleSet SessionStore::sample_set() const {
+  calibration::SampleSet set;
+  set.robot_id = robot_id_;
+  for (const auto& [index, sample] : samples_) set.samples.push_back(to_calibration_sample(sample));
+  return set;
+}
+
+std::string latest_session(const std::string& station_dir, const std::string& robot_id) {
+  const fs::path robot_dir = fs::path(station_dir) / "sessions" / robot_id;
+  if (!fs::is_directory(robot_dir)) return "";
+  std::vector<std::string> sessions;
+  for (const auto& entry : fs::directory_iterator(robot_dir)) {
+    if (entry.is_directory()) sessions.push_back(entry.path().filename().string());
+  }
+  if (sessions.empty()) return "";
+  return *std::max_element(sessions.begin(), sessions.end());  // ids start with a sortable time stamp
+}
+
+}  // namespace naoloop::station

@@ -1,0 +1,21 @@
+// Between the wire and the calibration core: samples in, offsets out.
+#pragma once
+
+#include <string>
+
+#include "calibration/calibrator.h"
+#include "calibration/samples.h"
+#include "dds/messages.h"
+#include "offsets/robot_offsets.h"
+
+namespace naoloop::station {
+
+// A wire sample (raw joint angles, raw inertial angles, detected corners) as the solver's sample.
+calibration::CalibrationSample to_calibration_sample(const msg::CalibrationSample& sample);
+
+// A solver result as the offsets a robot applies (calibrated = raw + offset; the inertial offset is
+// the negative of the ImuRoll/ImuPitch parameters, which are reading - true).
+offsets::RobotOffsets to_robot_offsets(const calibration::CalibrationResult& result, const std::string& session_id,
+                                       const std::string& station_id, std::uint32_t samples);
+
+}  // namespace naoloop::station

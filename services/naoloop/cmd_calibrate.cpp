@@ -1,0 +1,66 @@
+// naoloop calibrate --robot ID: calibrates a robot over DDS from the station (see calibration_session.h).
+#include <fstream>
+#include <iostream>
+
+#include "calibration_session.h"
+#include "command.h"
+#include "dds/cli_options.h"
+#include "dds/json_codec.h"
+#include "station_cli.h"
+#include "util/shutdown_signal.h"
+
+namespace naoloop::cli {
+namespace {
+
+struct CalibrateOptions {
+  dds::DdsFlags dds;
+  station::SessionOptions session;
+  std::string pose_file;
+  std::string json_out;
+};
+
+int run_calibrate(CalibrateOptions& o) {
+  util::install_shutdown_handlers();
+  const auto setup = calibration::CalibrationSetup::load_default();
+  if (o.pose_file.empty()) o.pose_file = planning::default_pose_file();
+  o.session.poses = load_pose_plan(setup, o.pose_file);
+  o.session.progress = [](const std::string& line) { std::cerr << line << "\n"; };
+  dds::Participant participant(o.dds.resolve(), "naoloop-calibrate");
+  station::SessionOutcome outcome;
+  try {
+    outcome = station::run_calibration_session(participant, o.session);
+  } catch (const station::SessionInterrupted&) {
+    std::cerr << "naoloop calibrate: interrupted; the robot returns to its standing pose. Continue with --resume.\n";
+    return kInterrupted;
+  }
+  print_result_table(std::cout, outcome.result);
+  std::cout << "session " << outcome.session_id << ": " << outcome.samples << " samples (" << outcome.retaken
+            << " retaken) in " << outcome.wall_s << " s"
+            << (o.session.apply ? (outcome.applied ? "; offsets applied" : "; offsets NOT applied") : "") << "\n";
+  if (!o.json_out.empty()) {
+    nlohmann::ordered_json doc = {{"session_id", outcome.session_id}, {"samples", outcome.samples},
+                                  {"retaken", outcome.retaken},      {"applied", outcome.applied},
+                                  {"wall_s", outcome.wall_s},        {"result", dds::to_json(outcome.result)}};
+    std::ofstream(o.json_out) << doc.dump(2) << "\n";
+  }
+  return outcome.result.accepted() ? kOk : kFailed;
+}
+
+void add_calibrate_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<CalibrateOptions>();
+  auto* cmd = app.add_subcommand("calibrate", "calibrate a robot over DDS: poses, samples, solve, offsets");
+  cmd->add_option("--robot", o->session.robot_id, "robot id")->required();
+  cmd->add_option("--poses", o->pose_file, "pose file (default: config/calibration/poses.yaml)")->check(CLI::ExistingFile);
+  cmd->add_flag("--apply", o->session.apply, "publish an accepted result as the robot's offsets");
+  cmd->add_flag("--resume", o->session.resume, "continue the robot's latest session with its stored samples");
+  cmd->add_option("--station-dir", o->session.station_dir, "sessions and offsets archive (default: ~/.naoloop/station)");
+  cmd->add_option("--json", o->json_out, "write the result as JSON to this file");
+  o->dds.add_to(*cmd);
+  cmd->callback([o, &exit_code] { exit_code = run_calibrate(*o); });
+}
+
+}  // namespace
+
+NAOLOOP_REGISTER_COMMAND(calibrate, add_calibrate_command);
+
+}  // namespace naoloop::cli

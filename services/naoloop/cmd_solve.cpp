@@ -1,0 +1,148 @@
+// naoloop solve: joint and camera calibration from a samples file (format: calibration/samples.h).
+//
+//   naoloop solve --samples FILE [--diff auto|numeric] [--residual image|ground] [--json OUT]
+//                 [--export-dir DIR] [--config YAML] [--urdf FILE] [--cameras YAML] [--board YAML]
+//                 [--max-starts N]
+// Prints a table (parameter, estimate and standard deviation in degrees) and the verdict.
+// Exit code: 0 accepted, 1 rejected (the reasons are printed), 2 bad input.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "calibration/calibrator.h"
+#include "calibration/exports.h"
+#include "command.h"
+
+namespace naoloop::cli {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+struct SolveOptions {
+  std::string samples;
+  std::string diff;      // empty: from the settings
+  std::string residual;  // empty: from the settings
+  std::string json_out;
+  std::string export_dir;
+  std::string config = std::string(NAOLOOP_CONFIG_DIR) + "/calibration/default.yaml";
+  std::string urdf = std::string(NAOLOOP_CONFIG_DIR) + "/robots/nao.urdf";
+  std::string cameras = std::string(NAOLOOP_CONFIG_DIR) + "/cameras/nao_v6.yaml";
+  std::string board = std::string(NAOLOOP_CONFIG_DIR) + "/markers/default_board.yaml";
+  int max_starts = 0;  // 0: from the settings
+};
+
+std::string cell(double value, int width, int precision, bool scientific = false) {
+  if (!std::isfinite(value)) return std::string(static_cast<std::size_t>(width - 1), ' ') + "-";
+  std::ostringstream out;
+  if (scientific) {
+    out << std::scientific;
+  } else {
+    out << std::fixed;
+  }
+  out << std::setprecision(precision) << std::setw(width) << value;
+  return out.str();
+}
+
+void print_table(const calibration::CalibrationResult& r) {
+  const bool truth = r.truth_rad.has_value();
+  std::cout << "robot " << r.robot_id << ": " << r.samples.size() << " samples, " << r.corners.size()
+            << " corners, " << r.free_parameters << " parameters, " << calibration::name_of(r.corner_residual)
+            << " residual, " << calibration::name_of(r.diff) << " derivatives\n\n";
+  std::cout << std::left << std::setw(20) << "parameter" << std::right << std::setw(14) << "estimate_deg"
+            << std::setw(10) << "std_deg";
+  if (truth) std::cout << std::setw(12) << "truth_deg" << std::setw(12) << "error_deg";
+  std::cout << "\n";
+  for (int i = 0; i < calibration::kNumParams; ++i) {
+    std::cout << std::left << std::setw(20) << calibration::kParamNames[i] << std::right;
+    if (!r.enabled[i]) {
+      std::cout << std::setw(14) << "fixed 0" << std::setw(10) << "-";
+    } else {
+      std::cout << cell(r.estimate_rad[i] * kDegPerRad, 14, 4) << cell(r.std_rad[i] * kDegPerRad, 10, 4);
+    }
+    if (truth) {
+      std::cout << cell((*r.truth_rad)[i] * kDegPerRad, 12, 4)
+                << cell((r.estimate_rad[i] - (*r.truth_rad)[i]) * kDegPerRad, 12, 1, true);
+    }
+    std::cout << "\n";
+  }
+  std::cout << "\nHipYawPitch: " << r.hip_yaw_pitch_model << "\n";
+  for (const std::string& note : r.notes) std::cout << "note: " << note << "\n";
+  std::cout << "convergence: " << (r.converged ? "converged" : "NOT converged") << " (" << r.termination
+            << "), start " << r.chosen_start + 1 << " of " << r.starts_tried << " tried";
+  int iterations = 0;
+  for (const auto& s : r.stages) {
+    if (s.start == r.chosen_start) iterations += s.iterations;
+  }
+  std::cout << ", " << iterations << " iterations, " << std::fixed << std::setprecision(3) << r.solve_time_s
+            << " s\n";
+  std::cout << "residuals: corner RMS " << std::setprecision(3) << r.rms_px << " px (max " << r.max_px
+            << " px)";
+  if (std::isfinite(r.ground_rms_m)) std::cout << ", ground RMS " << r.ground_rms_m * 1e3 << " mm";
+  std::cout << ", right-foot loop max " << r.max_loop_position_m * 1e3 << " mm / "
+            << r.max_loop_rotation_rad * kDegPerRad << " deg\n";
+  std::cout << "conditioning: condition number " << std::setprecision(1) << r.condition_number
+            << ", reduced chi^2 " << std::setprecision(3) << r.reduced_chi2 << " (std scaled by "
+            << r.std_scale << ")\n";
+  std::cout << "verdict: " << (r.verdict.accepted ? "ACCEPTED" : "REJECTED") << "\n";
+  for (const std::string& reason : r.verdict.reasons) std::cout << "  - " << reason << "\n";
+}
+
+int run_solve(const SolveOptions& options) {
+  calibration::CalibrationSettings settings = calibration::load_settings(options.config);
+  if (!options.diff.empty()) settings.diff = calibration::diff_mode_from_name(options.diff);
+  if (!options.residual.empty())
+    settings.corner_residual = calibration::corner_residual_from_name(options.residual);
+  if (options.max_starts < 0) throw std::invalid_argument("--max-starts must be >= 1");
+  if (options.max_starts > 0) settings.max_starts = options.max_starts;
+  const calibration::CalibrationSetup setup =
+      calibration::CalibrationSetup::load(options.urdf, options.cameras, options.board);
+  const calibration::SampleSet samples = calibration::read_samples_file(options.samples);
+  const calibration::CalibrationResult result = calibration::calibrate(setup, samples, settings);
+  print_table(result);
+  if (!options.json_out.empty()) {
+    std::ofstream out(options.json_out);
+    if (!out) throw std::runtime_error("cannot write '" + options.json_out + "'");
+    out << calibration::result_json(result) << "\n";
+    std::cout << "result: " << options.json_out << "\n";
+  }
+  if (!options.export_dir.empty()) {
+    const calibration::ExportPaths paths =
+        calibration::write_exports(options.export_dir, setup.model, result);
+    std::cout << "exports: " << paths.urdf << ", " << paths.joint_cfg << ", " << paths.camera_cfg << ", "
+              << paths.yaml << "\n";
+  }
+  return result.verdict.accepted ? kOk : kFailed;
+}
+
+void add_solve_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<SolveOptions>();
+  CLI::App* cmd = app.add_subcommand("solve", "Calibrate joint offsets and camera rotations from samples");
+  cmd->add_option("--samples", options->samples, "Samples file (JSON, naoloop-calibration-samples)")
+      ->required();
+  cmd->add_option("--diff", options->diff, "Derivatives: auto (exact) or numeric (central differences)")
+      ->check(CLI::IsMember({"auto", "numeric"}));
+  cmd->add_option("--residual", options->residual, "Corner residual: image (pixels) or ground (mm)")
+      ->check(CLI::IsMember({"image", "ground"}));
+  cmd->add_option("--json", options->json_out, "Write the full result as JSON to this file");
+  cmd->add_option(
+      "--export-dir", options->export_dir,
+      "Write nao_calibrated.urdf, jointCalibration.cfg, cameraCalibration.cfg, calibration.yaml here");
+  cmd->add_option("--config", options->config, "Calibration settings (YAML)");
+  cmd->add_option("--urdf", options->urdf, "Robot model (URDF)");
+  cmd->add_option("--cameras", options->cameras, "Camera intrinsics (YAML)");
+  cmd->add_option("--board", options->board, "Marker definition (YAML)");
+  cmd->add_option("--max-starts", options->max_starts, "Override the settings' number of starts");
+  cmd->callback([options, &exit_code] { exit_code = run_solve(*options); });
+}
+
+}  // namespace
+
+NAOLOOP_REGISTER_COMMAND(solve, add_solve_command);
+
+}  // namespace naoloop::cli

@@ -1,0 +1,56 @@
+// The whole calibration over DDS with real processes: simulated robot (sensing + marker detection),
+// solver service and the station front end, through `naoloop demo`.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "util/child_process.h"
+
+namespace naoloop {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+const std::string kBin = NAOLOOP_BIN_DIR;
+
+TEST(StationIntegration, AFullCalibrationOverDdsRecoversTheHiddenOffsetsAndAppliesThem) {
+  const fs::path dir = fs::temp_directory_path() / ("naoloop-station-it-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string json_path = (dir / "demo.json").string();
+  util::ChildProcess demo({kBin + "/naoloop", "demo", "--domain", "117", "--seed", "2", "--work-dir",
+                           (dir / "work").string(), "--json", json_path});
+  std::string log;
+  while (auto line = demo.read_line(300000ms)) log += *line + "\n";
+  const auto status = demo.wait(10000ms);
+  ASSERT_TRUE(status.has_value()) << log;
+  ASSERT_EQ(*status, 0) << log;
+  std::ifstream in(json_path);
+  const auto doc = nlohmann::json::parse(in);
+  EXPECT_TRUE(doc["accepted"].get<bool>());
+  EXPECT_TRUE(doc["applied"].get<bool>());
+  EXPECT_EQ(doc["samples"], doc["poses"]);
+  ASSERT_GE(doc["params"].size(), 20u);
+  for (const auto& p : doc["params"]) {
+    const double error = std::abs(p["estimated_deg"].get<double>() - p["true_deg"].get<double>());
+    EXPECT_LE(error, 3.0 * p["sigma_deg"].get<double>() + 0.02) << p["name"] << "\n" << log;
+  }
+  EXPECT_LT(doc["ground_error_mm"]["1m"].get<double>(), 5.0) << log;
+  EXPECT_LT(doc["ground_error_mm"]["3m"].get<double>(), 40.0) << log;
+  // The robot stored the offsets it runs on.
+  EXPECT_TRUE(fs::exists(dir / "work" / "robot" / "offsets.yaml"));
+  // The station kept every sample of the session on disk, in the solver's samples format.
+  bool found_samples = false;
+  for (const auto& entry : fs::recursive_directory_iterator(dir / "work" / "station" / "sessions")) {
+    if (entry.path().filename() == "samples.json") found_samples = true;
+  }
+  EXPECT_TRUE(found_samples);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace naoloop

@@ -1,0 +1,27 @@
+# Recording tests: the MCAP library (unit), the record/replay/bag commands as processes
+# (integration), and a benchmark that is built but not run by ctest.
+find_package(ZLIB REQUIRED)
+
+# The Node.js checker runs from the build tree, where deploy/setup.sh installs its npm packages
+# (`npm ci` beside the copied package-lock.json).
+set(NAOLOOP_RECORDING_JS_DIR ${CMAKE_CURRENT_BINARY_DIR}/js)
+foreach(name package.json package-lock.json check_mcap.mjs)
+  configure_file(js/${name} ${NAOLOOP_RECORDING_JS_DIR}/${name} COPYONLY)
+endforeach()
+
+naoloop_test(recording_tests
+  SOURCES mcap_test.cpp
+  LIBS naoloop_recording naoloop_dds naoloop_util ZLIB::ZLIB
+  LABELS unit)
+target_compile_definitions(recording_tests PRIVATE NAOLOOP_RECORDING_JS_DIR="${NAOLOOP_RECORDING_JS_DIR}")
+
+naoloop_test(recording_process_tests
+  SOURCES recording_process_test.cpp
+  LIBS naoloop_dds_raw naoloop_recording naoloop_dds naoloop_util ZLIB::ZLIB
+  LABELS integration)
+target_compile_definitions(recording_process_tests PRIVATE NAOLOOP_RECORDING_JS_DIR="${NAOLOOP_RECORDING_JS_DIR}")
+add_dependencies(recording_process_tests naoloop)
+
+add_executable(recording_benchmark recording_benchmark.cpp)
+target_compile_options(recording_benchmark PRIVATE ${NAOLOOP_WARNINGS})
+target_link_libraries(recording_benchmark PRIVATE naoloop_dds_raw naoloop_recording naoloop_dds CLI11::CLI11)

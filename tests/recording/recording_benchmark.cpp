@@ -1,0 +1,304 @@
+// Recording throughput, with a baseline in the same process.
+//
+//   recording_benchmark [--duration-s 10] [--domain 160] [--zstd-level 1] [--dir /tmp]
+//
+// Live: one participant publishes camera images (640x480 YUV422, 30 Hz), joint and inertial
+// states (100 Hz, best effort by design), marker detections (30 Hz) and calibration status
+// (10 Hz), both reliable; a Recorder (the same class as `naoloop record`) in a second participant
+// records everything over the loopback profile. Reported: samples published, recorded and lost
+// per topic (no reliable sample may be lost), recorded MB/s and the process's CPU share.
+// Offline: the recorded messages are written again as fast as possible, once as MCAP (zstd
+// chunks, indexes, CRCs) and once as their bare payload bytes to a plain file, both with a final
+// fsync; the ratio is the cost of the MCAP writer against the bare disk write.
+// Exit code 1 if a reliable sample was lost.
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dds/messages.h"
+#include "dds/raw_recorder.h"
+#include "recording/mcap_reader.h"
+#include "recording/mcap_writer.h"
+
+namespace naoloop {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double cpu_seconds() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+std::uint64_t realtime_ns() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+// A few distinct camera frames: a smooth scene with sensor noise, as a real YUV422 image.
+std::vector<std::vector<std::uint8_t>> make_frames(int count) {
+  std::mt19937 random(42);
+  std::normal_distribution<double> noise(0.0, 3.0);
+  std::vector<std::vector<std::uint8_t>> frames;
+  for (int f = 0; f < count; ++f) {
+    std::vector<std::uint8_t> frame(640 * 480 * 2);
+    for (int y = 0; y < 480; ++y) {
+      for (int x = 0; x < 640; ++x) {
+        const std::size_t p = (static_cast<std::size_t>(y) * 640 + x) * 2;
+        const double luma = 60 + 0.2 * x + 0.1 * y + 40 * (((x + 4 * f) / 80 + y / 80) % 2) + noise(random);
+        frame[p] = static_cast<std::uint8_t>(std::clamp(luma, 0.0, 255.0));
+        frame[p + 1] = static_cast<std::uint8_t>(x % 2 == 0 ? 110 + (y / 60) : 140 - (x / 80));
+      }
+    }
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+struct Counts {
+  std::uint64_t published = 0;
+};
+
+struct Message {
+  std::uint16_t channel;
+  std::uint64_t log_time;
+  std::vector<std::uint8_t> data;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+int run(double duration_s, int domain, int zstd_level, const std::string& dir) {
+  dds::DdsOptions options;
+  options.domain_id = domain;
+  options.profile = "loopback";
+  const std::string file = dir + "/naoloop-recording-benchmark.mcap";
+
+  dds::RecorderOptions recorder_options;
+  recorder_options.output = file;
+  recorder_options.mcap.zstd_level = zstd_level;
+  auto recorder = std::make_unique<dds::Recorder>(options, recorder_options, "benchmark-recorder");
+
+  dds::Participant participant(options, "benchmark-publisher");
+  dds::CameraImageWriter images(participant, dds::topics::kCameraImage);
+  dds::JointStateWriter joints(participant, dds::topics::kJointState);
+  dds::InertialStateWriter inertial(participant, dds::topics::kInertialState);
+  dds::MarkerDetectionWriter detections(participant, dds::topics::kMarkerDetection);
+  dds::CalibrationStatusWriter status(participant, dds::topics::kCalibrationStatus);
+  const auto matched = [&] {
+    return images.matched_readers() > 0 && joints.matched_readers() > 0 && inertial.matched_readers() > 0 &&
+           detections.matched_readers() > 0 && status.matched_readers() > 0;
+  };
+  const auto match_deadline = Clock::now() + std::chrono::seconds(10);
+  while (!matched() && Clock::now() < match_deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  if (!matched()) {
+    std::cerr << "recording_benchmark: the recorder's readers did not match in 10 s\n";
+    return 1;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+
+  const auto frames = make_frames(8);
+  std::map<std::string, Counts> published;
+  msg::CameraImage image;
+  image.robot_id("nao-1");
+  image.camera(msg::CAMERA_TOP);
+  image.width_px(640);
+  image.height_px(480);
+  image.format(msg::PIXEL_YUV422);
+  msg::JointState joint;
+  joint.robot_id("nao-1");
+  msg::InertialState imu;
+  imu.robot_id("nao-1");
+  msg::MarkerDetection detection;
+  detection.robot_id("nao-1");
+  detection.found(true);
+  detection.corners().resize(9);
+  msg::CalibrationStatus state;
+  state.robot_id("nao-1");
+  state.source("robot");
+  state.message("benchmark");
+
+  const double cpu_start = cpu_seconds();
+  const auto start = Clock::now();
+  const auto end =
+      start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(duration_s));
+  std::uint64_t tick = 0;  // 1 ms ticks: 100 Hz = every 10, 30 Hz = every 33.3, 10 Hz = every 100
+  std::uint64_t frames_sent = 0;
+  std::uint64_t refused = 0;
+  for (auto next = start; next < end; next += std::chrono::milliseconds(1), ++tick) {
+    std::this_thread::sleep_until(next);
+    const std::uint64_t now = realtime_ns();
+    if (tick % 10 == 0) {
+      joint.stamp_ns(now);
+      joint.sequence_number(tick / 10);
+      for (int k = 0; k < 25; ++k)
+        joint.position_rad()[k] = 0.001 * static_cast<double>(tick % 1000) + 0.01 * k;
+      joints.write(joint);
+      ++published["naoloop/joint_state"].published;
+      imu.stamp_ns(now);
+      imu.sequence_number(tick / 10);
+      imu.accel_m_s2()[2] = 9.81;
+      inertial.write(imu);
+      ++published["naoloop/inertial_state"].published;
+    }
+    if (tick * 30 / 1000 != (tick == 0 ? std::uint64_t(-1) : (tick - 1) * 30 / 1000)) {
+      image.stamp_ns(now);
+      image.sequence_number(frames_sent);
+      image.data(frames[frames_sent % frames.size()]);
+      images.write(image);
+      ++published["naoloop/camera_image"].published;
+      detection.image_stamp_ns(now);
+      detection.image_sequence_number(frames_sent);
+      if (!detections.write(detection)) ++refused;
+      ++published["naoloop/marker_detection"].published;
+      ++frames_sent;
+    }
+    if (tick % 100 == 0) {
+      state.stamp_ns(now);
+      state.command_id(static_cast<std::uint32_t>(tick / 100));
+      if (!status.write(state)) ++refused;
+      ++published["naoloop/calibration_status"].published;
+    }
+  }
+  detections.get().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+  status.get().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const double live_s = std::chrono::duration<double>(Clock::now() - start).count();
+  recorder->close();
+  const double cpu_live = cpu_seconds() - cpu_start;
+
+  std::cout << std::fixed << std::setprecision(2);
+  std::cout << "== live recording, " << duration_s << " s, zstd level " << zstd_level << " ==\n";
+  std::cout << std::left << std::setw(30) << "topic" << std::right << std::setw(11) << "published"
+            << std::setw(10) << "recorded" << std::setw(8) << "lost"
+            << "  qos\n";
+  std::uint64_t lost_reliable = 0;
+  std::uint64_t lost_best_effort = 0;
+  for (const auto& t : recorder->topics()) {
+    auto p = published.find(t.topic);
+    if (p == published.end()) continue;
+    const std::uint64_t lost = p->second.published > t.written ? p->second.published - t.written : 0;
+    (t.reliable ? lost_reliable : lost_best_effort) += lost;
+    std::cout << std::left << std::setw(30) << t.topic << std::right << std::setw(11) << p->second.published
+              << std::setw(10) << t.written << std::setw(8) << lost << "  "
+              << (t.reliable ? "reliable" : "best effort") << "\n";
+  }
+  const double payload_mb = static_cast<double>(recorder->payload_bytes_written()) / 1e6;
+  const double file_mb = static_cast<double>(std::filesystem::file_size(file)) / 1e6;
+  std::cout << "recorded " << recorder->messages_written() << " messages, " << payload_mb
+            << " MB of payload in " << live_s << " s = " << payload_mb / live_s << " MB/s; file " << file_mb
+            << " MB (compression " << payload_mb / file_mb << "x)\n"
+            << "process CPU (publisher + recorder + DDS): " << 100.0 * cpu_live / live_s << " % of one core\n"
+            << "lost reliable samples: " << lost_reliable
+            << "; best-effort samples not recorded: " << lost_best_effort << "; writes refused: " << refused
+            << "\n";
+
+  // --- offline: the same messages, MCAP writer against a plain file ---
+  std::vector<Message> messages;
+  std::map<std::uint16_t, recording::Channel> channels;
+  std::map<std::uint16_t, recording::Schema> schemas;
+  {
+    const recording::McapReader reader(file);
+    channels = reader.channels();
+    schemas = reader.schemas();
+    reader.for_each_message({}, [&](const recording::MessageView& m) {
+      messages.push_back({m.channel->id, m.log_time_ns, std::vector<std::uint8_t>(m.data, m.data + m.size)});
+    });
+  }
+  std::uint64_t bytes = 0;
+  for (const auto& m : messages) bytes += m.data.size();
+  const double total_mb = static_cast<double>(bytes) / 1e6;
+  const std::string mcap_out = dir + "/naoloop-recording-benchmark-offline.mcap";
+  const std::string plain_out = dir + "/naoloop-recording-benchmark-plain.bin";
+  const auto time_mcap = [&](int level) {
+    const auto t0 = Clock::now();
+    recording::McapWriterOptions o;
+    o.zstd_level = level;
+    recording::McapWriter w(mcap_out, o);
+    std::map<std::uint16_t, std::uint16_t> schema_ids;
+    std::map<std::uint16_t, std::uint16_t> channel_ids;
+    for (const auto& [id, s] : schemas) schema_ids[id] = w.add_schema(s.name, s.encoding, s.data);
+    for (const auto& [id, c] : channels) {
+      channel_ids[id] = w.add_channel(schema_ids[c.schema_id], c.topic, c.message_encoding, c.metadata);
+    }
+    std::uint32_t sequence = 0;
+    for (const auto& m : messages) {
+      w.write(channel_ids[m.channel], sequence++, m.log_time, m.log_time, m.data.data(), m.data.size());
+    }
+    w.close();
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  const auto time_plain = [&] {
+    const auto t0 = Clock::now();
+    const int fd = ::open(plain_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    for (const auto& m : messages) {
+      if (::write(fd, m.data.data(), m.data.size()) != static_cast<ssize_t>(m.data.size()))
+        std::perror("write");
+    }
+    ::fsync(fd);
+    ::close(fd);
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  std::vector<double> plain, mcap, mcap_stored;
+  for (int i = 0; i < 3; ++i) {
+    plain.push_back(time_plain());
+    mcap.push_back(time_mcap(zstd_level));
+    mcap_stored.push_back(time_mcap(0));
+  }
+  const double plain_s = median(plain);
+  const double mcap_s = median(mcap);
+  const double stored_s = median(mcap_stored);
+  std::cout << "== offline, " << messages.size() << " messages, " << total_mb << " MB, median of 3 ==\n"
+            << "plain file (write + fsync):           " << total_mb / plain_s << " MB/s\n"
+            << "MCAP, zstd level " << zstd_level << " chunks:            " << total_mb / mcap_s << " MB/s  ("
+            << plain_s / mcap_s << "x the plain file)\n"
+            << "MCAP, uncompressed chunks:            " << total_mb / stored_s << " MB/s  ("
+            << plain_s / stored_s << "x the plain file)\n"
+            << "the live streams need " << payload_mb / live_s << " MB/s: MCAP with zstd has "
+            << (total_mb / mcap_s) / (payload_mb / live_s) << "x headroom\n";
+  std::filesystem::remove(file);
+  std::filesystem::remove(mcap_out);
+  std::filesystem::remove(plain_out);
+  return lost_reliable == 0 ? 0 : 1;
+}
+
+}  // namespace
+}  // namespace naoloop
+
+int main(int argc, char** argv) {
+  CLI::App app{"recording throughput: live DDS recording, and the MCAP writer against a plain file"};
+  double duration_s = 10.0;
+  int domain = 160;
+  int zstd_level = 1;
+  std::string dir = std::filesystem::temp_directory_path().string();
+  app.add_option("--duration-s", duration_s, "how long to publish")->check(CLI::Range(1.0, 600.0));
+  app.add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
+  app.add_option("--zstd-level", zstd_level, "chunk compression level (0: none)")->check(CLI::Range(0, 19));
+  app.add_option("--dir", dir, "where to write the files (removed at the end)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return naoloop::run(duration_s, domain, zstd_level, dir);
+  } catch (const std::exception& e) {
+    std::cerr << "recording_benchmark: " << e.what() << "\n";
+    return 1;
+  }
+}
