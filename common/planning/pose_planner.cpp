@@ -1,0 +1,768 @@
+#include "planning/pose_planner.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "util/config_dir.h"
+
+namespace naoloop::planning {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+using calibration::kNumParams;
+
+// --- settings file -------------------------------------------------------------------------------
+
+void check_keys(const YAML::Node& node, const std::string& where, const std::vector<std::string>& keys) {
+  if (!node.IsMap()) throw std::invalid_argument(where + ": expected a map");
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+      throw std::invalid_argument(where + ": unknown key '" + key + "'");
+    }
+  }
+}
+
+double number(const YAML::Node& node, const std::string& key, const std::string& where, double fallback) {
+  const YAML::Node value = node[key];
+  if (!value) return fallback;
+  double out = 0.0;
+  try {
+    out = value.as<double>();
+  } catch (const YAML::Exception&) {
+    throw std::invalid_argument(where + ": '" + key + "' is not a number");
+  }
+  if (!std::isfinite(out)) throw std::invalid_argument(where + ": '" + key + "' is not finite");
+  return out;
+}
+
+std::vector<double> numbers(const YAML::Node& node, const std::string& key, const std::string& where,
+                            const std::vector<double>& fallback, double unit) {
+  const YAML::Node value = node[key];
+  if (!value) return fallback;
+  if (!value.IsSequence() || value.size() == 0) {
+    throw std::invalid_argument(where + ": '" + key + "' must be a non-empty list of numbers");
+  }
+  std::vector<double> out;
+  for (const auto& v : value) {
+    double x = 0.0;
+    try {
+      x = v.as<double>();
+    } catch (const YAML::Exception&) {
+      throw std::invalid_argument(where + ": '" + key + "' has an entry that is not a number");
+    }
+    if (!std::isfinite(x)) throw std::invalid_argument(where + ": '" + key + "' has an entry that is not finite");
+    out.push_back(x * unit);
+  }
+  return out;
+}
+
+StanceOffset stance_offset(const YAML::Node& node, const std::string& where, const StanceOffset& fallback) {
+  if (!node) return fallback;
+  check_keys(node, where, {"torso_roll_deg", "torso_pitch_deg", "hip_height_mm", "head_yaw_deg", "head_pitch_deg"});
+  StanceOffset o;
+  o.torso_roll_rad = number(node, "torso_roll_deg", where, fallback.torso_roll_rad / kDeg) * kDeg;
+  o.torso_pitch_rad = number(node, "torso_pitch_deg", where, fallback.torso_pitch_rad / kDeg) * kDeg;
+  o.hip_height_m = number(node, "hip_height_mm", where, fallback.hip_height_m * 1e3) * 1e-3;
+  o.head_yaw_rad = number(node, "head_yaw_deg", where, fallback.head_yaw_rad / kDeg) * kDeg;
+  o.head_pitch_rad = number(node, "head_pitch_deg", where, fallback.head_pitch_rad / kDeg) * kDeg;
+  return o;
+}
+
+std::vector<double> range_deg(double from, double to, double step) {
+  std::vector<double> out;
+  for (double x = from; x <= to + 1e-9; x += step) out.push_back(x * kDeg);
+  return out;
+}
+
+// --- poses ---------------------------------------------------------------------------------------
+
+double scaled2(double value, double scale) { return scale > 0 ? (value / scale) * (value / scale) : 0.0; }
+
+double stance_distance2(const kinematics::StancePose& a, const kinematics::StancePose& b, const StanceOffset& scale) {
+  return scaled2(a.torso_roll_rad - b.torso_roll_rad, scale.torso_roll_rad) +
+         scaled2(a.torso_pitch_rad - b.torso_pitch_rad, scale.torso_pitch_rad) +
+         scaled2(a.hip_height_m - b.hip_height_m, scale.hip_height_m) +
+         scaled2(a.head_yaw_rad - b.head_yaw_rad, scale.head_yaw_rad) +
+         scaled2(a.head_pitch_rad - b.head_pitch_rad, scale.head_pitch_rad);
+}
+
+std::string fmt(double value, int precision) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(precision) << value;
+  return out.str();
+}
+
+// --- selection -----------------------------------------------------------------------------------
+
+class Selector {
+ public:
+  Selector(const std::vector<Candidate>& candidates, const PlannerSettings& planner, const Eigen::MatrixXd& task_weight,
+           int n)
+      : candidates_(candidates), planner_(planner), task_weight_(task_weight), n_(n) {
+    prior_ = Eigen::MatrixXd::Identity(n, n) / (planner.prior_std_rad * planner.prior_std_rad);
+  }
+
+  double value(const std::vector<int>& set) const {
+    Eigen::MatrixXd a = prior_;
+    double distance = 0;
+    for (int c : set) {
+      a += candidates_[static_cast<std::size_t>(c)].information;
+      distance += candidates_[static_cast<std::size_t>(c)].distance2;
+    }
+    const Eigen::LLT<Eigen::MatrixXd> llt(a);
+    double score;
+    if (planner_.criterion == Criterion::kDOptimal) {
+      score = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
+    } else if (planner_.criterion == Criterion::kAOptimal) {
+      score = -std::log(llt.solve(Eigen::MatrixXd::Identity(n_, n_)).trace());
+    } else if (planner_.criterion == Criterion::kSolveStd) {
+      score = -std::log(predicted_solve_variance(set));
+    } else {
+      score = -std::log((llt.solve(task_weight_)).trace());
+    }
+    return score - planner_.proximity_weight * distance;
+  }
+
+  // The largest variance calibrate() will report for `set` (weights as independent residuals,
+  // scaled by the expected reduced chi^2 with encoder noise), with the prior for ranking.
+  double predicted_solve_variance(const std::vector<int>& set) const {
+    Eigen::MatrixXd a = prior_, b = Eigen::MatrixXd::Zero(n_, n_);
+    double trace = 0;
+    int rows = 0;
+    for (int c : set) {
+      const Candidate& cand = candidates_[static_cast<std::size_t>(c)];
+      a += cand.raw_information;
+      b += cand.raw_noise_information;
+      trace += cand.noise_trace;
+      rows += cand.rows;
+    }
+    const Eigen::MatrixXd covariance = a.llt().solve(Eigen::MatrixXd::Identity(n_, n_));
+    const double chi2 = rows > n_ ? (trace - (covariance * b).trace()) / (rows - n_) : 1.0;
+    return std::max(1.0, chi2) * covariance.diagonal().maxCoeff();
+  }
+
+  // The best candidate to add to `set` (not already in it), or -1.
+  int best_addition(const std::vector<int>& set, double* best_value) const {
+    int best = -1;
+    *best_value = -std::numeric_limits<double>::infinity();
+    std::vector<int> trial = set;
+    trial.push_back(-1);
+    for (int c = 0; c < static_cast<int>(candidates_.size()); ++c) {
+      if (std::find(set.begin(), set.end(), c) != set.end()) continue;
+      trial.back() = c;
+      const double v = value(trial);
+      if (v > *best_value) {
+        *best_value = v;
+        best = c;
+      }
+    }
+    return best;
+  }
+
+  // Fedorov exchange: swap members for candidates while the value improves.
+  double exchange(std::vector<int>& set, int max_passes) const {
+    double current = value(set);
+    for (int pass = 0; pass < max_passes; ++pass) {
+      bool improved = false;
+      for (std::size_t i = 0; i < set.size(); ++i) {
+        std::vector<int> trial = set;
+        for (int c = 0; c < static_cast<int>(candidates_.size()); ++c) {
+          if (std::find(set.begin(), set.end(), c) != set.end()) continue;
+          trial[i] = c;
+          const double v = value(trial);
+          if (v > current + 1e-9) {
+            current = v;
+            set[i] = c;
+            improved = true;
+          }
+        }
+      }
+      if (!improved) break;
+    }
+    return current;
+  }
+
+ private:
+  const std::vector<Candidate>& candidates_;
+  const PlannerSettings& planner_;
+  const Eigen::MatrixXd& task_weight_;
+  int n_;
+  Eigen::MatrixXd prior_;
+};
+
+}  // namespace
+
+Criterion criterion_from_name(const std::string& name) {
+  if (name == "d-optimal") return Criterion::kDOptimal;
+  if (name == "a-optimal") return Criterion::kAOptimal;
+  if (name == "solve-std") return Criterion::kSolveStd;
+  if (name == "task") return Criterion::kTask;
+  throw std::invalid_argument("unknown criterion '" + name + "' (d-optimal | a-optimal | solve-std | task)");
+}
+
+const char* name_of(Criterion criterion) {
+  switch (criterion) {
+    case Criterion::kDOptimal:
+      return "d-optimal";
+    case Criterion::kAOptimal:
+      return "a-optimal";
+    case Criterion::kSolveStd:
+      return "solve-std";
+    case Criterion::kTask:
+      return "task";
+  }
+  return "?";
+}
+
+PlannerSettings PlannerSettings::defaults() {
+  PlannerSettings s;
+  s.torso_roll_rad = range_deg(-20, 20, 5);
+  s.torso_pitch_rad = range_deg(-10, 35, 5);
+  s.hip_height_m = {0.19, 0.21, 0.23};
+  s.cameras = {"bottom", "top"};
+  s.head_yaw_offset_rad = {-15 * kDeg, 0.0, 15 * kDeg};
+  s.head_pitch_offset_rad = {-8 * kDeg, 0.0, 8 * kDeg};
+  s.working = kinematics::StancePose{};
+  s.working.hip_height_m = 0.22;
+  s.distance_scale = StanceOffset{10 * kDeg, 10 * kDeg, 0.02, 30 * kDeg, 30 * kDeg};
+  s.proximity_weight = 0.05;
+  s.approach_offset = StanceOffset{2 * kDeg, 2 * kDeg, 0.01, 2 * kDeg, 2 * kDeg};
+  s.joint_noise_rad = 0.025 * kDeg;
+  s.max_ground_bound_m = {};
+  return s;
+}
+
+PlannerSettings load_planner_settings(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument("cannot read planner settings '" + path + "'");
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ": not valid YAML (" + e.msg + ")");
+  }
+  PlannerSettings s = PlannerSettings::defaults();
+  if (!root || root.IsNull()) return s;
+  check_keys(root, path, {"candidates", "working", "distance_scale", "proximity_weight", "approach", "selection"});
+  if (const YAML::Node c = root["candidates"]) {
+    const std::string where = path + ": candidates";
+    check_keys(c, where,
+               {"torso_roll_deg", "torso_pitch_deg", "hip_height_mm", "cameras", "head_yaw_offsets_deg",
+                "head_pitch_offsets_deg", "margin_px"});
+    s.torso_roll_rad = numbers(c, "torso_roll_deg", where, s.torso_roll_rad, kDeg);
+    s.torso_pitch_rad = numbers(c, "torso_pitch_deg", where, s.torso_pitch_rad, kDeg);
+    s.hip_height_m = numbers(c, "hip_height_mm", where, s.hip_height_m, 1e-3);
+    s.head_yaw_offset_rad = numbers(c, "head_yaw_offsets_deg", where, s.head_yaw_offset_rad, kDeg);
+    s.head_pitch_offset_rad = numbers(c, "head_pitch_offsets_deg", where, s.head_pitch_offset_rad, kDeg);
+    s.margin_px = number(c, "margin_px", where, s.margin_px);
+    if (const YAML::Node cams = c["cameras"]) {
+      if (!cams.IsSequence() || cams.size() == 0) throw std::invalid_argument(where + ": 'cameras' must be a list");
+      s.cameras.clear();
+      for (const auto& cam : cams) {
+        const std::string name = cam.as<std::string>();
+        if (name != "top" && name != "bottom") {
+          throw std::invalid_argument(where + ": camera '" + name + "' is neither top nor bottom");
+        }
+        s.cameras.push_back(name);
+      }
+    }
+  }
+  if (const YAML::Node w = root["working"]) {
+    const StanceOffset o = stance_offset(w, path + ": working",
+                                         StanceOffset{0, 0, s.working.hip_height_m, 0, 0});
+    s.working.torso_roll_rad = o.torso_roll_rad;
+    s.working.torso_pitch_rad = o.torso_pitch_rad;
+    s.working.hip_height_m = o.hip_height_m;
+    s.working.head_yaw_rad = o.head_yaw_rad;
+    s.working.head_pitch_rad = o.head_pitch_rad;
+  }
+  s.distance_scale = stance_offset(root["distance_scale"], path + ": distance_scale", s.distance_scale);
+  s.proximity_weight = number(root, "proximity_weight", path, s.proximity_weight);
+  if (const YAML::Node a = root["approach"]) {
+    const std::string where = path + ": approach";
+    check_keys(a, where, {"offset", "require_fixed_side", "min_move_deg"});
+    s.approach_offset = stance_offset(a["offset"], where + ": offset", s.approach_offset);
+    if (a["require_fixed_side"]) s.require_fixed_approach = a["require_fixed_side"].as<bool>();
+    s.min_approach_move_rad = number(a, "min_move_deg", where, s.min_approach_move_rad / kDeg) * kDeg;
+  }
+  if (const YAML::Node sel = root["selection"]) {
+    const std::string where = path + ": selection";
+    check_keys(sel, where,
+               {"criterion", "max_poses", "prior_std_deg", "joint_noise_deg", "rank_tolerance",
+                "max_exchange_passes", "task_distances_m", "max_condition_number", "max_ground_bound_mm",
+                "max_torso_bound_deg", "verdict_std_margin"});
+    if (sel["criterion"]) s.criterion = criterion_from_name(sel["criterion"].as<std::string>());
+    s.max_poses = static_cast<int>(number(sel, "max_poses", where, s.max_poses));
+    s.prior_std_rad = number(sel, "prior_std_deg", where, s.prior_std_rad / kDeg) * kDeg;
+    s.joint_noise_rad = number(sel, "joint_noise_deg", where, s.joint_noise_rad / kDeg) * kDeg;
+    s.rank_tolerance = number(sel, "rank_tolerance", where, s.rank_tolerance);
+    s.max_exchange_passes = static_cast<int>(number(sel, "max_exchange_passes", where, s.max_exchange_passes));
+    s.task_distances_m = numbers(sel, "task_distances_m", where, s.task_distances_m, 1.0);
+    s.max_condition_number = number(sel, "max_condition_number", where, s.max_condition_number);
+    s.max_ground_bound_m = numbers(sel, "max_ground_bound_mm", where, s.max_ground_bound_m, 1e-3);
+    s.max_torso_bound_rad = number(sel, "max_torso_bound_deg", where, s.max_torso_bound_rad / kDeg) * kDeg;
+    s.verdict_std_margin = number(sel, "verdict_std_margin", where, s.verdict_std_margin);
+  }
+  if (s.max_poses < 1) throw std::invalid_argument(path + ": selection: max_poses must be >= 1");
+  if (!(s.prior_std_rad > 0)) throw std::invalid_argument(path + ": selection: prior_std_deg must be > 0");
+  if (s.joint_noise_rad < 0) throw std::invalid_argument(path + ": selection: joint_noise_deg must be >= 0");
+  if (!s.max_ground_bound_m.empty() && s.max_ground_bound_m.size() != s.task_distances_m.size()) {
+    throw std::invalid_argument(path + ": selection: max_ground_bound_mm needs one value per task distance");
+  }
+  return s;
+}
+
+std::string default_planner_settings_file() { return util::config_dir() + "/calibration/planner.yaml"; }
+
+const std::array<int, kApproachJoints>& approach_joint_params() {
+  static const std::array<int, kApproachJoints> params = {
+      calibration::kHipYawPitch, calibration::kLHipRoll,    calibration::kLHipPitch,  calibration::kLKneePitch,
+      calibration::kLAnklePitch, calibration::kLAnkleRoll,  calibration::kRHipRoll,   calibration::kRHipPitch,
+      calibration::kRKneePitch,  calibration::kRAnklePitch, calibration::kRAnkleRoll, calibration::kHeadYaw,
+      calibration::kHeadPitch};
+  return params;
+}
+
+CalibrationPose approach_pose(const CalibrationPose& pose, const StanceOffset& offset) {
+  CalibrationPose out = pose;
+  out.stance.torso_roll_rad += offset.torso_roll_rad;
+  out.stance.torso_pitch_rad += offset.torso_pitch_rad;
+  out.stance.hip_height_m += offset.hip_height_m;
+  out.stance.head_yaw_rad += offset.head_yaw_rad;
+  out.stance.head_pitch_rad += offset.head_pitch_rad;
+  return out;
+}
+
+std::array<double, kApproachJoints> pose_joint_angles(const calibration::CalibrationSetup& setup,
+                                                      const kinematics::FeetPlacement& feet,
+                                                      const CalibrationPose& pose) {
+  const kinematics::StanceSolution s = kinematics::solve_stance(setup.model, feet, pose.stance);
+  std::array<double, kApproachJoints> out{};
+  out[0] = s.left_leg_rad[0];
+  for (int i = 1; i < 6; ++i) {
+    out[static_cast<std::size_t>(i)] = s.left_leg_rad[static_cast<std::size_t>(i)];
+    out[static_cast<std::size_t>(5 + i)] = s.right_leg_rad[static_cast<std::size_t>(i)];
+  }
+  out[11] = s.head_rad[0];
+  out[12] = s.head_rad[1];
+  return out;
+}
+
+ApproachSigns move_signs(const std::array<double, kApproachJoints>& from, const std::array<double, kApproachJoints>& to,
+                         double min_move_rad) {
+  ApproachSigns s{};
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    const double d = to[j] - from[j];
+    s[j] = std::abs(d) < min_move_rad ? 0 : (d > 0 ? 1 : -1);
+  }
+  return s;
+}
+
+Approach approach_from_name(const std::string& name) {
+  if (name == "fixed") return Approach::kFixed;
+  if (name == "direct") return Approach::kDirect;
+  throw std::invalid_argument("unknown approach '" + name + "' (fixed | direct)");
+}
+
+const char* name_of(Approach approach) { return approach == Approach::kFixed ? "fixed" : "direct"; }
+
+BacklashSides backlash_sides(const calibration::CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
+                             const std::vector<CalibrationPose>& poses, Approach approach,
+                             const StanceOffset& approach_offset, const kinematics::StancePose& working_stance,
+                             double dead_band_rad) {
+  auto keep_unless_moved = [](const ApproachSigns& side, const ApproachSigns& move) {
+    ApproachSigns out = side;
+    for (std::size_t j = 0; j < out.size(); ++j) {
+      if (move[j] != 0) out[j] = move[j];
+    }
+    return out;
+  };
+  CalibrationPose working;
+  working.stance = working_stance;
+  const auto working_angles = pose_joint_angles(setup, feet, working);
+  ApproachSigns all_up{};
+  all_up.fill(1);
+  BacklashSides out;
+  out.working = keep_unless_moved(
+      all_up, move_signs(pose_joint_angles(setup, feet, approach_pose(working, approach_offset)), working_angles,
+                         dead_band_rad));
+  ApproachSigns side = out.working;
+  auto at = working_angles;
+  for (const CalibrationPose& pose : poses) {
+    const auto target = pose_joint_angles(setup, feet, pose);
+    if (approach == Approach::kFixed) {
+      const auto before = pose_joint_angles(setup, feet, approach_pose(pose, approach_offset));
+      side = keep_unless_moved(side, move_signs(at, before, dead_band_rad));
+      side = keep_unless_moved(side, move_signs(before, target, dead_band_rad));
+    } else {
+      side = keep_unless_moved(side, move_signs(at, target, dead_band_rad));
+    }
+    out.poses.push_back(side);
+    at = target;
+  }
+  return out;
+}
+
+std::array<double, 2> centre_marker_head_angles(const calibration::CalibrationSetup& setup,
+                                                const kinematics::FeetPlacement& feet,
+                                                const kinematics::StancePose& stance, const std::string& camera) {
+  const kinematics::StanceSolution s = kinematics::solve_stance(setup.model, feet, stance);
+  const kinematics::CameraId cam = kinematics::camera_from_name(camera);
+  const Eigen::Vector3d target = setup.board.center_in_feet_m;
+  const auto yaw_limits = setup.model.limits_rad("HeadYaw");
+  const auto pitch_limits = setup.model.limits_rad("HeadPitch");
+  // Offset of the target from the principal point in normalised coordinates (through the axis
+  // direction, defined also when the target is far off the image).
+  auto offset = [&](const std::array<double, 2>& head) {
+    const kinematics::Transformd optical =
+        s.torso_in_feet * setup.model.optical_in_torso(cam, head.data(), static_cast<const double*>(nullptr));
+    const Eigen::Vector3d p = optical.inverse() * target;
+    return Eigen::Vector2d(std::atan2(p.x(), p.z()), std::atan2(p.y(), p.z()));
+  };
+  std::array<double, 2> head = {0.0, 0.0};
+  for (int iteration = 0; iteration < 10; ++iteration) {
+    const Eigen::Vector2d f = offset(head);
+    if (f.norm() < 1e-7) break;
+    Eigen::Matrix2d jac;
+    for (int k = 0; k < 2; ++k) {
+      std::array<double, 2> hp = head, hm = head;
+      hp[static_cast<std::size_t>(k)] += 1e-6;
+      hm[static_cast<std::size_t>(k)] -= 1e-6;
+      jac.col(k) = (offset(hp) - offset(hm)) / 2e-6;
+    }
+    const Eigen::Vector2d step = jac.fullPivLu().solve(-f);
+    if (!step.allFinite()) break;
+    head[0] = std::clamp(head[0] + step(0), yaw_limits[0], yaw_limits[1]);
+    head[1] = std::clamp(head[1] + step(1), pitch_limits[0], pitch_limits[1]);
+  }
+  return head;
+}
+
+PosePlan plan_poses(const calibration::CalibrationSetup& setup, const calibration::CalibrationSettings& settings,
+                    const PlannerSettings& planner, const Progress& progress) {
+  auto say = [&](const std::string& text) {
+    if (progress) progress(text);
+  };
+  PosePlan plan;
+  plan.params = enabled_params(settings.enabled);
+  plan.approach_offset = planner.approach_offset;
+  const int n = static_cast<int>(plan.params.size());
+  const auto yaw_limits = setup.model.limits_rad("HeadYaw");
+  const auto pitch_limits = setup.model.limits_rad("HeadPitch");
+
+  // The side each joint takes in the working configuration, reached from its approach pose.
+  CalibrationPose working;
+  working.stance = planner.working;
+  working.camera = "top";
+  const auto working_angles = pose_joint_angles(setup, settings.feet, working);
+  plan.working_signs = move_signs(pose_joint_angles(setup, settings.feet, approach_pose(working, planner.approach_offset)),
+                                  working_angles, planner.min_approach_move_rad);
+
+  // Candidates.
+  std::vector<CalibrationPose> kept;
+  std::vector<double> distances;
+  for (double roll : planner.torso_roll_rad) {
+    for (double pitch : planner.torso_pitch_rad) {
+      for (double hip : planner.hip_height_m) {
+        kinematics::StancePose stance;
+        stance.torso_roll_rad = roll;
+        stance.torso_pitch_rad = pitch;
+        stance.hip_height_m = hip;
+        const int per_stance = static_cast<int>(planner.cameras.size() * planner.head_yaw_offset_rad.size() *
+                                                planner.head_pitch_offset_rad.size());
+        plan.candidates_total += per_stance;
+        std::array<double, kApproachJoints> approach_angles{};
+        try {
+          CalibrationPose probe;
+          probe.stance = stance;
+          approach_angles = pose_joint_angles(setup, settings.feet, approach_pose(probe, planner.approach_offset));
+          const kinematics::StanceSolution a =
+              kinematics::solve_stance(setup.model, settings.feet, approach_pose(probe, planner.approach_offset).stance);
+          if (!a.within_limits()) continue;
+        } catch (const std::exception&) {
+          continue;
+        }
+        for (const std::string& camera : planner.cameras) {
+          std::array<double, 2> centre{};
+          try {
+            centre = centre_marker_head_angles(setup, settings.feet, stance, camera);
+          } catch (const std::exception&) {
+            continue;
+          }
+          for (double dyaw : planner.head_yaw_offset_rad) {
+            for (double dpitch : planner.head_pitch_offset_rad) {
+              CalibrationPose pose;
+              pose.camera = camera;
+              pose.stance = stance;
+              pose.stance.head_yaw_rad = std::round((centre[0] + dyaw) / kDeg * 10.0) / 10.0 * kDeg;
+              pose.stance.head_pitch_rad = std::round((centre[1] + dpitch) / kDeg * 10.0) / 10.0 * kDeg;
+              const CalibrationPose before = approach_pose(pose, planner.approach_offset);
+              if (before.stance.head_yaw_rad < yaw_limits[0] || before.stance.head_yaw_rad > yaw_limits[1] ||
+                  before.stance.head_pitch_rad < pitch_limits[0] || before.stance.head_pitch_rad > pitch_limits[1]) {
+                continue;
+              }
+              const PlannedPose planned = plan_pose(setup, settings.feet, pose, planner.margin_px);
+              if (!planned.usable()) continue;
+              ++plan.candidates_reachable;
+              const std::array<double, kApproachJoints> angles = pose_joint_angles(setup, settings.feet, pose);
+              approach_angles[11] = before.stance.head_yaw_rad;
+              approach_angles[12] = before.stance.head_pitch_rad;
+              const ApproachSigns signs = move_signs(approach_angles, angles, planner.min_approach_move_rad);
+              if (planner.require_fixed_approach) {
+                bool fixed = true;
+                for (std::size_t j = 0; j < signs.size() && fixed; ++j) {
+                  if (plan.working_signs[j] != 0) {
+                    fixed = signs[j] == plan.working_signs[j];
+                  } else {  // not moved by the approach: must stay inside the dead band around working
+                    fixed = signs[j] == 0 &&
+                            std::abs(angles[j] - working_angles[j]) <= 0.5 * planner.min_approach_move_rad;
+                  }
+                }
+                if (!fixed) continue;
+              }
+              kept.push_back(pose);
+              distances.push_back(stance_distance2(pose.stance, planner.working, planner.distance_scale));
+            }
+          }
+        }
+      }
+    }
+  }
+  plan.candidates_fixed_side = static_cast<int>(kept.size());
+  say("candidates: " + std::to_string(plan.candidates_total) + " in the grid, " +
+      std::to_string(plan.candidates_reachable) + " within limits with the marker in view, " +
+      std::to_string(plan.candidates_fixed_side) + " with every joint approached from its fixed side");
+  if (kept.empty()) throw std::invalid_argument("no candidate pose is usable: widen the candidate grid");
+
+  // Information of each candidate (one Jacobian evaluation for all of them).
+  const calibration::SampleSet samples = nominal_samples(setup, settings, kept);
+  const calibration::ResidualJacobian jacobian =
+      calibration::residual_jacobian(setup, samples, settings, calibration::ParamVector{});
+  const Eigen::MatrixXd whitened = whitened_jacobian(jacobian, plan.params, planner.joint_noise_rad);
+  {
+    std::size_t row = 0;
+    for (std::size_t c = 0; c < kept.size(); ++c) {
+      const std::string& id = samples.samples[c].id;
+      std::size_t end = row;
+      while (end < jacobian.row_labels.size() && jacobian.row_labels[end].compare(0, id.size() + 1, id + "/") == 0) {
+        ++end;
+      }
+      if (end == row) throw std::logic_error("plan_poses: no Jacobian rows for candidate " + id);
+      Candidate cand;
+      cand.pose = kept[c];
+      cand.distance2 = distances[c];
+      const auto first = static_cast<Eigen::Index>(row);
+      const auto count = static_cast<Eigen::Index>(end - row);
+      cand.jacobian = whitened.middleRows(first, count);
+      cand.information = cand.jacobian.transpose() * cand.jacobian;
+      Eigen::MatrixXd raw(count, n), jq(count, kApproachJoints);
+      for (int k = 0; k < n; ++k) raw.col(k) = jacobian.jacobian.block(first, plan.params[static_cast<std::size_t>(k)], count, 1);
+      for (int k = 0; k < kApproachJoints; ++k) {
+        jq.col(k) = jacobian.jacobian.block(first, approach_joint_params()[static_cast<std::size_t>(k)], count, 1);
+      }
+      const double q2 = planner.joint_noise_rad * planner.joint_noise_rad;
+      const Eigen::MatrixXd rq = raw.transpose() * jq;
+      cand.raw_information = raw.transpose() * raw;
+      cand.raw_noise_information = cand.raw_information + q2 * rq * rq.transpose();
+      cand.noise_trace = static_cast<double>(count) + q2 * jq.squaredNorm();
+      cand.rows = static_cast<int>(count);
+      plan.candidates.push_back(std::move(cand));
+      row = end;
+    }
+  }
+
+  // Task weight: squared angular errors of the working stance (top camera).
+  const TaskSensitivity sensitivity = task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop,
+                                                       calibration::ParamVector{}, planner.task_distances_m);
+  Eigen::MatrixXd weight = Eigen::MatrixXd::Zero(n, n);
+  auto restrict = [&](const ParamRow2& g) {
+    Eigen::MatrixXd out(2, n);
+    for (int k = 0; k < n; ++k) out.col(k) = g.col(plan.params[static_cast<std::size_t>(k)]);
+    return out;
+  };
+  for (std::size_t d = 0; d < sensitivity.ground.size(); ++d) {
+    const Eigen::MatrixXd g = restrict(sensitivity.ground[d]);
+    weight += g.transpose() * g / (sensitivity.distances_m[d] * sensitivity.distances_m[d]);
+  }
+  {
+    const Eigen::MatrixXd t = restrict(sensitivity.torso);
+    weight += t.transpose() * t;
+  }
+
+  const Selector selector(plan.candidates, planner, weight, n);
+  std::vector<int> set;
+  const int last = planner.exact_poses > 0 ? planner.exact_poses : planner.max_poses;
+  for (int count = 1; count <= last && count <= static_cast<int>(plan.candidates.size()); ++count) {
+    double value = 0;
+    set.push_back(selector.best_addition(set, &value));
+    value = selector.exchange(set, planner.max_exchange_passes);
+    PlanStep step;
+    step.poses = count;
+    step.chosen = set;
+    step.criterion = value;
+    Eigen::MatrixXd j(0, n);
+    for (int c : set) {
+      const Eigen::MatrixXd& rows = plan.candidates[static_cast<std::size_t>(c)].jacobian;
+      Eigen::MatrixXd grown(j.rows() + rows.rows(), n);
+      grown << j, rows;
+      j = grown;
+    }
+    step.observability = analyse_jacobian(j, plan.params, count, planner.rank_tolerance);
+    if (step.observability.full_rank()) {
+      const Eigen::MatrixXd covariance = (j.transpose() * j).inverse();
+      step.task_bound = task_bounds(sensitivity, covariance, plan.params);
+    } else {
+      const double inf = std::numeric_limits<double>::infinity();
+      step.task_bound.ground_m.assign(planner.task_distances_m.size(), inf);
+      step.task_bound.torso_roll_rad = step.task_bound.torso_pitch_rad = inf;
+    }
+    // calibrate()'s std, predicted: (J^T J)^-1 of the sigma-scaled rows, scaled by the expected
+    // reduced chi^2 = (sum trace(S) - trace((J^T J)^-1 J^T S J)) / (rows - parameters).
+    {
+      Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n), b = Eigen::MatrixXd::Zero(n, n);
+      double trace = 0;
+      int rows = 0;
+      for (int c : set) {
+        const Candidate& cand = plan.candidates[static_cast<std::size_t>(c)];
+        a += cand.raw_information;
+        b += cand.raw_noise_information;
+        trace += cand.noise_trace;
+        rows += cand.rows;
+      }
+      const Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
+      const double inf = std::numeric_limits<double>::infinity();
+      step.verdict_std_rad.assign(static_cast<std::size_t>(n), inf);
+      step.expected_reduced_chi2 = inf;
+      if (lu.rank() == n && rows > n) {
+        const Eigen::MatrixXd covariance = lu.inverse();
+        step.expected_reduced_chi2 = (trace - (covariance * b).trace()) / (rows - n);
+        const double scale = std::max(1.0, std::sqrt(step.expected_reduced_chi2));
+        for (int k = 0; k < n; ++k) {
+          step.verdict_std_rad[static_cast<std::size_t>(k)] = scale * std::sqrt(covariance(k, k));
+        }
+      }
+    }
+    step.meets_targets =
+        step.observability.full_rank() && step.observability.condition_number <= planner.max_condition_number;
+    if (planner.verdict_std_margin > 0) {
+      for (double v : step.verdict_std_rad) {
+        step.meets_targets = step.meets_targets && v <= planner.verdict_std_margin * settings.max_std_rad;
+      }
+    }
+    for (std::size_t d = 0; d < planner.max_ground_bound_m.size(); ++d) {
+      step.meets_targets = step.meets_targets && step.task_bound.ground_m[d] <= planner.max_ground_bound_m[d];
+    }
+    if (planner.max_torso_bound_rad > 0) {
+      step.meets_targets = step.meets_targets && step.task_bound.torso_roll_rad <= planner.max_torso_bound_rad &&
+                           step.task_bound.torso_pitch_rad <= planner.max_torso_bound_rad;
+    }
+    say("N = " + std::to_string(count) + ": rank " + std::to_string(step.observability.rank) + "/" +
+        std::to_string(n) +
+        (step.observability.full_rank() ? ", condition " + fmt(step.observability.condition_number, 1) : "") +
+        ", log det " + fmt(step.observability.log_det, 2));
+    plan.steps.push_back(step);
+    if (plan.chosen_step < 0 && step.meets_targets && planner.exact_poses == 0) {
+      plan.chosen_step = static_cast<int>(plan.steps.size()) - 1;
+    }
+  }
+  if (planner.exact_poses > 0) {
+    plan.chosen_step = static_cast<int>(plan.steps.size()) - 1;
+    plan.targets_met = plan.steps.back().meets_targets;
+  } else {
+    plan.targets_met = plan.chosen_step >= 0;
+    if (plan.chosen_step < 0) plan.chosen_step = static_cast<int>(plan.steps.size()) - 1;
+  }
+
+  // Station order: nearest neighbour from the working configuration.
+  std::vector<int> remaining = plan.steps[static_cast<std::size_t>(plan.chosen_step)].chosen;
+  kinematics::StancePose at = planner.working;
+  while (!remaining.empty()) {
+    auto nearest = std::min_element(remaining.begin(), remaining.end(), [&](int a, int b) {
+      return stance_distance2(plan.candidates[static_cast<std::size_t>(a)].pose.stance, at, planner.distance_scale) <
+             stance_distance2(plan.candidates[static_cast<std::size_t>(b)].pose.stance, at, planner.distance_scale);
+    });
+    plan.poses.push_back(plan.candidates[static_cast<std::size_t>(*nearest)].pose);
+    at = plan.poses.back().stance;
+    remaining.erase(nearest);
+  }
+  const BacklashSides sides = backlash_sides(setup, settings.feet, plan.poses, Approach::kFixed, planner.approach_offset,
+                                             planner.working, planner.min_approach_move_rad);
+  for (std::size_t k = 0; k < sides.poses.size(); ++k) {
+    for (int j = 0; j < kApproachJoints; ++j) {
+      if (sides.poses[k][static_cast<std::size_t>(j)] != sides.working[static_cast<std::size_t>(j)]) {
+        plan.side_problems.push_back("pose " + std::to_string(k) + ": " +
+                                     calibration::kParamNames[approach_joint_params()[static_cast<std::size_t>(j)]] +
+                                     " on the other side than in the working configuration");
+      }
+    }
+  }
+  plan.fixed_side_verified = plan.side_problems.empty();
+  return plan;
+}
+
+std::string plan_to_yaml(const PosePlan& plan, const PlannerSettings& planner) {
+  const PlanStep& step = plan.steps.at(static_cast<std::size_t>(plan.chosen_step));
+  const ObservabilityReport& r = step.observability;
+  std::ostringstream out;
+  out << "# Calibration poses the station commands, one sample each (format: common/planning/pose_file.h).\n"
+      << "# Planned by `naoloop plan-poses` (config/calibration/planner.yaml, criterion " << name_of(planner.criterion)
+      << ") from " << plan.candidates.size() << " candidate poses:\n"
+      << "#   " << step.poses << " poses, rank " << r.rank << " of " << r.params.size()
+      << " parameters, condition number " << fmt(r.condition_number, 1) << ", log det(J^T J) " << fmt(r.log_det, 2)
+      << "\n#   Cramer-Rao bounds (deg, noise at the configured sigmas";
+  if (planner.joint_noise_rad > 0) out << ", encoder noise " << fmt(planner.joint_noise_rad / kDeg, 3) << " deg";
+  out << "):\n";
+  std::string line = "#    ";
+  for (std::size_t i = 0; i < r.params.size(); ++i) {
+    const std::string item =
+        " " + std::string(calibration::kParamNames[r.params[i]]) + " " + fmt(r.bound_rad[i] / kDeg, 3);
+    if (line.size() + item.size() > 110) {
+      out << line << "\n";
+      line = "#    ";
+    }
+    line += item;
+  }
+  out << line << "\n#   working stance, top camera: ground bound";
+  for (std::size_t d = 0; d < planner.task_distances_m.size(); ++d) {
+    out << " " << fmt(step.task_bound.ground_m[d] * 1e3, 1) << " mm at " << fmt(planner.task_distances_m[d], 1)
+        << " m" << (d + 1 < planner.task_distances_m.size() ? "," : ";");
+  }
+  out << " torso roll " << fmt(step.task_bound.torso_roll_rad / kDeg, 3) << " deg, pitch "
+      << fmt(step.task_bound.torso_pitch_rad / kDeg, 3) << " deg\n"
+      << "# Backlash: the station reaches every pose from its approach pose (the pose plus the offset below),\n"
+      << "# so each joint moves last in the same direction in every pose as in the working configuration.\n"
+      << "approach:\n"
+      << "  torso_roll_deg: " << fmt(plan.approach_offset.torso_roll_rad / kDeg, 3) << "\n"
+      << "  torso_pitch_deg: " << fmt(plan.approach_offset.torso_pitch_rad / kDeg, 3) << "\n"
+      << "  hip_height_mm: " << fmt(plan.approach_offset.hip_height_m * 1e3, 1) << "\n"
+      << "  head_yaw_deg: " << fmt(plan.approach_offset.head_yaw_rad / kDeg, 3) << "\n"
+      << "  head_pitch_deg: " << fmt(plan.approach_offset.head_pitch_rad / kDeg, 3) << "\n"
+      << poses_to_yaml(plan.poses);
+  return out.str();
+}
+
+std::optional<StanceOffset> read_approach_offset(const std::string& pose_file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(pose_file);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument("cannot read pose file '" + pose_file + "'");
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(pose_file + ": not valid YAML (" + e.msg + ")");
+  }
+  if (!root["approach"]) return std::nullopt;
+  return stance_offset(root["approach"], pose_file + ": approach", StanceOffset{});
+}
+
+}  // namespace naoloop::planning

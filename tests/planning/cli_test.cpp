@@ -1,0 +1,98 @@
+// The `naoloop observe`, `plan-poses` and `bench-accuracy` commands, when the tool has been built.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "planning_support.h"
+
+namespace naoloop::planning {
+namespace {
+
+std::string tool() { return std::string(NAOLOOP_BIN_DIR) + "/naoloop"; }
+
+int run(const std::string& command, std::string* output) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return -1;
+  std::array<char, 4096> buffer{};
+  output->clear();
+  while (fgets(buffer.data(), buffer.size(), pipe)) *output += buffer.data();
+  const int status = pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return nlohmann::json::parse(text.str());
+}
+
+TEST(Cli, HelpForEveryCommand) {
+  if (!std::filesystem::exists(tool())) GTEST_SKIP() << "no " << tool();
+  std::string out;
+  for (const char* command : {"observe", "plan-poses", "bench-accuracy"}) {
+    EXPECT_EQ(run(tool() + " " + command + " --help", &out), 0) << command << ": " << out;
+    EXPECT_NE(out.find("--json"), std::string::npos) << command;
+  }
+}
+
+TEST(Cli, ObserveExitCodesAndJson) {
+  if (!std::filesystem::exists(tool())) GTEST_SKIP() << "no " << tool();
+  std::string out;
+  const std::string json = ::testing::TempDir() + "/observe.json";
+  ASSERT_EQ(run(tool() + " observe --json " + json, &out), 0) << out;
+  const auto j = read_json(json);
+  EXPECT_TRUE(j["full_rank"].get<bool>());
+  EXPECT_EQ(j["rank"], j["enabled_parameters"]);
+  for (const char* key : {"singular_values", "condition_number", "O1", "O2", "O3", "O4", "O5", "log_det_jtj",
+                          "bound_deg", "ground_bound_mm"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(run(tool() + " observe --no-closed-loop --json " + json, &out), 1) << out;
+  const auto l = read_json(json);
+  EXPECT_FALSE(l["full_rank"].get<bool>());
+  EXPECT_EQ(l["unobservable"].size(), 5u);
+  EXPECT_EQ(l["unobservable"][0]["text"], "RHipRoll");
+  EXPECT_EQ(run(tool() + " observe --poses /nonexistent.yaml", &out), 2) << out;
+  EXPECT_EQ(run(tool() + " observe --enable NoSuchJoint", &out), 2) << out;
+}
+
+TEST(Cli, PlanPosesWritesAFullRankPoseFile) {
+  if (!std::filesystem::exists(tool())) GTEST_SKIP() << "no " << tool();
+  std::string out;
+  const std::string poses = ::testing::TempDir() + "/planned.yaml";
+  const std::string json = ::testing::TempDir() + "/plan.json";
+  ASSERT_EQ(run(tool() + " plan-poses --max-poses 6 --out " + poses + " --json " + json, &out), 0) << out;
+  const auto j = read_json(json);
+  EXPECT_EQ(j["steps"].size(), 6u);
+  EXPECT_TRUE(j["targets_met"].get<bool>());
+  EXPECT_TRUE(j["fixed_side_verified"].get<bool>());
+  ASSERT_EQ(run(tool() + " observe --poses " + poses, &out), 0) << out;
+  EXPECT_EQ(run(tool() + " plan-poses --criterion e-optimal", &out), 2) << out;
+}
+
+TEST(Cli, BenchAccuracyJsonFields) {
+  if (!std::filesystem::exists(tool())) GTEST_SKIP() << "no " << tool();
+  std::string out;
+  const std::string json = ::testing::TempDir() + "/bench.json";
+  const int code = run(tool() + " bench-accuracy --trials 2 --seed 3 --compare-diff --json " + json, &out);
+  EXPECT_TRUE(code == 0 || code == 1) << out;  // two trials decide no target
+  const auto j = read_json(json);
+  for (const char* key : {"success_rate", "rms_error_deg", "crlb_deg", "efficiency", "median_solve_ms",
+                          "median_iterations", "ground_error_mm", "ground_bound_mm", "by_diff",
+                          "numeric_over_auto_median_time"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_TRUE(j["ground_error_mm"].contains("1m"));
+  EXPECT_TRUE(j["ground_bound_mm"].contains("3m"));
+  EXPECT_EQ(j["trials"], 2);
+  EXPECT_EQ(run(tool() + " bench-accuracy --trials 1 --noise-px 0", &out), 2) << out;
+}
+
+}  // namespace
+}  // namespace naoloop::planning
