@@ -70,7 +70,12 @@ install_js_checker() {
   if cmp -s "$dir/package-lock.json" "$dir/node_modules/.naoloop-lock" 2>/dev/null; then return 0; fi
   echo "setup: installing the MCAP checker's npm packages (npm ci in $dir)"
   local npm_ci=(npm ci --no-audit --no-fund --loglevel=error)
-  (cd "$dir" && "${npm_ci[@]}") || { sleep 5; (cd "$dir" && "${npm_ci[@]}"); }
+  if ! (cd "$dir" && "${npm_ci[@]}") && ! { sleep 5; (cd "$dir" && "${npm_ci[@]}"); }; then
+    # Without the registry (no network, or a proxy whose certificate npm does not trust) the build
+    # and every other test still work; the independent MCAP checks then report themselves skipped.
+    echo "setup: WARNING: npm could not install the MCAP checker's packages; its tests will be skipped" >&2
+    return 0
+  fi
   cp "$dir/package-lock.json" "$dir/node_modules/.naoloop-lock"
 }
 
