@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <chrono>
@@ -15,6 +16,7 @@
 #include "calibration/ground_plane_error.h"
 #include "calibration/inertial_error.h"
 #include "calibration/reprojection_error.h"
+#include "calibration/task_accuracy.h"
 #include "robot/nao_joints.h"
 
 namespace naoloop::calibration {
@@ -156,53 +158,163 @@ Prepared prepare(const CalibrationSetup& setup, const SampleSet& set, const Cali
   return out;
 }
 
-// Adds every residual block; returns the number of scalar residuals. Row labels are appended
-// when `labels` is given.
-int add_residuals(ceres::Problem& problem, double* x, const Prepared& prepared, const MeasurementModel& model,
-                  const CalibrationSettings& settings, DiffMode mode, bool robust,
-                  std::vector<std::string>* labels) {
+// The cost functions of one sample, in row order: its corners (2 rows each), then the closed
+// loop (6) and the inertial residual (2) when on. `is_corner` tells which take the robust loss.
+struct SampleCosts {
+  std::vector<ceres::CostFunction*> costs;
+  std::vector<bool> is_corner;
   int rows = 0;
+};
+
+SampleCosts sample_costs(const PreparedSample& s, const MeasurementModel& model, const CalibrationSettings& settings,
+                         DiffMode mode, std::vector<std::string>* labels) {
+  SampleCosts out;
   const double step = settings.numeric_relative_step;
-  for (const PreparedSample& s : prepared.samples) {
-    for (const PreparedCorner& c : s.corners) {
-      ceres::CostFunction* cost =
-          settings.corner_residual == CornerResidual::kImage
-              ? ReprojectionError::Create(mode, step, model, s.joints, s.intrinsics, c.corner_in_feet_m,
-                                          c.detected_px, settings.corner_sigma_px)
-              : GroundPlaneError::Create(mode, step, model, s.joints, c.ray_normalized, c.corner_in_feet_m,
-                                         settings.ground_sigma_m);
-      ceres::LossFunction* loss = robust ? new ceres::HuberLoss(settings.huber_threshold_sigmas) : nullptr;
-      problem.AddResidualBlock(cost, loss, x);
-      rows += 2;
-      if (labels) {
-        const std::string base = s.id + "/c" + std::to_string(c.id);
-        const bool image = settings.corner_residual == CornerResidual::kImage;
-        labels->push_back(base + (image ? "/u" : "/x"));
-        labels->push_back(base + (image ? "/v" : "/y"));
-      }
+  for (const PreparedCorner& c : s.corners) {
+    out.costs.push_back(settings.corner_residual == CornerResidual::kImage
+                            ? ReprojectionError::Create(mode, step, model, s.joints, s.intrinsics,
+                                                        c.corner_in_feet_m, c.detected_px, settings.corner_sigma_px)
+                            : GroundPlaneError::Create(mode, step, model, s.joints, c.ray_normalized,
+                                                       c.corner_in_feet_m, settings.ground_sigma_m));
+    out.is_corner.push_back(true);
+    out.rows += 2;
+    if (labels) {
+      const std::string base = s.id + "/c" + std::to_string(c.id);
+      const bool image = settings.corner_residual == CornerResidual::kImage;
+      labels->push_back(base + (image ? "/u" : "/x"));
+      labels->push_back(base + (image ? "/v" : "/y"));
     }
-    if (settings.closed_loop_residual) {
-      problem.AddResidualBlock(
-          ClosedLoopError::Create(mode, step, model, s.joints, settings.loop_position_sigma_m,
-                                  settings.loop_rotation_sigma_rad),
-          nullptr, x);
-      rows += 6;
-      if (labels) {
-        for (const char* axis : {"x", "y", "z", "rx", "ry", "rz"}) labels->push_back(s.id + "/loop/" + axis);
-      }
+  }
+  if (settings.closed_loop_residual) {
+    out.costs.push_back(ClosedLoopError::Create(mode, step, model, s.joints, settings.loop_position_sigma_m,
+                                                settings.loop_rotation_sigma_rad));
+    out.is_corner.push_back(false);
+    out.rows += 6;
+    if (labels) {
+      for (const char* axis : {"x", "y", "z", "rx", "ry", "rz"}) labels->push_back(s.id + "/loop/" + axis);
     }
-    if (settings.inertial_residual && s.inertial) {
-      problem.AddResidualBlock(InertialError::Create(mode, step, model, s.joints, s.inertial->roll_rad,
-                                                     s.inertial->pitch_rad, settings.inertial_sigma_rad),
-                               nullptr, x);
-      rows += 2;
-      if (labels) {
-        labels->push_back(s.id + "/imu/roll");
-        labels->push_back(s.id + "/imu/pitch");
-      }
+  }
+  if (settings.inertial_residual && s.inertial) {
+    out.costs.push_back(InertialError::Create(mode, step, model, s.joints, s.inertial->roll_rad,
+                                              s.inertial->pitch_rad, settings.inertial_sigma_rad));
+    out.is_corner.push_back(false);
+    out.rows += 2;
+    if (labels) {
+      labels->push_back(s.id + "/imu/roll");
+      labels->push_back(s.id + "/imu/pitch");
+    }
+  }
+  return out;
+}
+
+// The joint readings of a sample enter every one of its residuals, so a reading's error (sigma_q
+// per joint) correlates them: their covariance is S = I + sigma_q^2 J_q J_q^T (residuals already
+// divided by their own sigmas), J_q the derivatives by the 13 readings. Since theta = q + dq,
+// J_q is the Jacobian by the joint offsets (HipYawPitch: one reading for both legs).
+// One residual block per sample: the stacked residuals and Jacobian of its cost functions,
+// multiplied by W = L^-1 (S = L L^T, fixed at a linearisation point), so the squared norm is the
+// sample's Mahalanobis distance: generalised least squares.
+constexpr std::array<int, 13> kJointReadingParams = {kHipYawPitch, kLHipRoll,   kLHipPitch, kLKneePitch, kLAnklePitch,
+                                                     kLAnkleRoll,  kRHipRoll,   kRHipPitch, kRKneePitch, kRAnklePitch,
+                                                     kRAnkleRoll,  kHeadYaw,    kHeadPitch};
+
+class WhitenedSampleCost final : public ceres::CostFunction {
+ public:
+  WhitenedSampleCost(SampleCosts costs, Eigen::MatrixXd whitening)
+      : costs_(std::move(costs)), whitening_(std::move(whitening)) {
+    set_num_residuals(costs_.rows);
+    mutable_parameter_block_sizes()->push_back(kNumParams);
+  }
+  ~WhitenedSampleCost() override {
+    for (ceres::CostFunction* c : costs_.costs) delete c;
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const int m = costs_.rows;
+    Eigen::VectorXd r(m);
+    Eigen::Matrix<double, Eigen::Dynamic, kNumParams, Eigen::RowMajor> j(m, kNumParams);
+    int row = 0;
+    for (const ceres::CostFunction* c : costs_.costs) {
+      const int n = c->num_residuals();
+      double* jac[1] = {j.data() + row * kNumParams};
+      if (!c->Evaluate(parameters, r.data() + row, jacobians ? jac : nullptr)) return false;
+      row += n;
+    }
+    Eigen::Map<Eigen::VectorXd>(residuals, m) = whitening_ * r;
+    if (jacobians && jacobians[0]) {
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kNumParams, Eigen::RowMajor>>(jacobians[0], m, kNumParams) =
+          whitening_ * j;
+    }
+    return true;
+  }
+
+ private:
+  SampleCosts costs_;
+  Eigen::MatrixXd whitening_;
+};
+
+// W = L^-1 for S = I + sigma_q^2 J_q J_q^T at x; identity for sigma_q = 0.
+Eigen::MatrixXd sample_whitening(const SampleCosts& costs, const ParamVector& x, double joint_sigma_rad) {
+  const int m = costs.rows;
+  if (joint_sigma_rad <= 0) return Eigen::MatrixXd::Identity(m, m);
+  Eigen::VectorXd r(m);
+  Eigen::Matrix<double, Eigen::Dynamic, kNumParams, Eigen::RowMajor> j(m, kNumParams);
+  const double* params[1] = {x.data()};
+  int row = 0;
+  for (const ceres::CostFunction* c : costs.costs) {
+    double* jac[1] = {j.data() + row * kNumParams};
+    if (!c->Evaluate(params, r.data() + row, jac)) {
+      throw std::runtime_error("the residuals cannot be evaluated at the estimate (a corner behind the camera?)");
+    }
+    row += c->num_residuals();
+  }
+  Eigen::MatrixXd jq(m, static_cast<Eigen::Index>(kJointReadingParams.size()));
+  for (std::size_t k = 0; k < kJointReadingParams.size(); ++k)
+    jq.col(static_cast<Eigen::Index>(k)) = j.col(kJointReadingParams[k]);
+  const Eigen::MatrixXd s =
+      Eigen::MatrixXd::Identity(m, m) + joint_sigma_rad * joint_sigma_rad * jq * jq.transpose();
+  const Eigen::LLT<Eigen::MatrixXd> llt(s);
+  return llt.matrixL().solve(Eigen::MatrixXd::Identity(m, m));
+}
+
+enum class Weighting {
+  kRobust,     // every residual on its own, Huber loss on corners (the robust solve)
+  kPlain,      // every residual on its own, no loss (Jacobians for analysis)
+  kWhitened,   // one block per sample, whitened for the joint readings' error (GLS), no loss
+};
+
+// Adds every residual block; returns the number of scalar residuals. Row labels are appended
+// when `labels` is given. kWhitened needs one whitening matrix per sample.
+int add_residuals(ceres::Problem& problem, double* x, const Prepared& prepared, const MeasurementModel& model,
+                  const CalibrationSettings& settings, DiffMode mode, Weighting weighting,
+                  std::vector<std::string>* labels, const std::vector<Eigen::MatrixXd>* whitening = nullptr) {
+  int rows = 0;
+  for (std::size_t i = 0; i < prepared.samples.size(); ++i) {
+    SampleCosts costs = sample_costs(prepared.samples[i], model, settings, mode, labels);
+    rows += costs.rows;
+    if (weighting == Weighting::kWhitened) {
+      problem.AddResidualBlock(new WhitenedSampleCost(std::move(costs), (*whitening)[i]), nullptr, x);
+      continue;
+    }
+    for (std::size_t k = 0; k < costs.costs.size(); ++k) {
+      ceres::LossFunction* loss = weighting == Weighting::kRobust && costs.is_corner[k]
+                                      ? new ceres::HuberLoss(settings.huber_threshold_sigmas)
+                                      : nullptr;
+      problem.AddResidualBlock(costs.costs[k], loss, x);
     }
   }
   return rows;
+}
+
+std::vector<Eigen::MatrixXd> whitening_at(const Prepared& prepared, const MeasurementModel& model,
+                                          const CalibrationSettings& settings, const ParamVector& x) {
+  std::vector<Eigen::MatrixXd> out;
+  for (const PreparedSample& s : prepared.samples) {
+    const SampleCosts costs = sample_costs(s, model, settings, DiffMode::kAutomatic, nullptr);
+    out.push_back(sample_whitening(costs, x, settings.joint_sigma_rad));
+    for (ceres::CostFunction* c : costs.costs) delete c;
+  }
+  return out;
 }
 
 // Holds parameter i constant unless free[i]. Returns false when nothing is free.
@@ -321,9 +433,10 @@ bool acceptable_fit(const Statistics& st, const CalibrationSettings& settings) {
 
 Eigen::MatrixXd dense_jacobian(const Prepared& prepared, const MeasurementModel& model,
                                const CalibrationSettings& settings, ParamVector x, Eigen::VectorXd* residuals,
-                               std::vector<std::string>* labels) {
+                               std::vector<std::string>* labels, Weighting weighting = Weighting::kPlain,
+                               const std::vector<Eigen::MatrixXd>* whitening = nullptr) {
   ceres::Problem problem;
-  add_residuals(problem, x.data(), prepared, model, settings, DiffMode::kAutomatic, false, labels);
+  add_residuals(problem, x.data(), prepared, model, settings, DiffMode::kAutomatic, weighting, labels, whitening);
   ceres::CRSMatrix crs;
   std::vector<double> r;
   double cost = 0;
@@ -405,7 +518,7 @@ CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& set,
       for (int i = 0; i < kNumParams; ++i) free[i] = prepared.enabled[i] && stage.frees(i);
       ceres::Problem problem;
       ParamVector trial = outcome.x;
-      add_residuals(problem, trial.data(), prepared, model, settings, settings.diff, true, nullptr);
+      add_residuals(problem, trial.data(), prepared, model, settings, settings.diff, Weighting::kRobust, nullptr);
       if (!set_free_parameters(problem, trial.data(), free)) continue;
       ceres::Solver::Summary summary;
       ceres::Solve(options, &problem, &summary);
@@ -449,56 +562,137 @@ CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& set,
     return result;
   }
 
-  result.estimate_rad = best->x;
-  result.converged = best->converged;
-  result.termination = best->termination;
-  result.final_cost = best->final_cost;
-  result.rms_px = best->stats.rms_px;
-  result.max_px = best->stats.max_px;
-  result.ground_rms_m = best->stats.ground_rms_m;
-  result.max_loop_position_m = best->stats.max_loop_position_m;
-  result.max_loop_rotation_rad = best->stats.max_loop_rotation_rad;
-  result.samples = best->stats.samples;
-  result.corners = best->stats.corners;
+  // Generalised least squares for the joint readings' error, from the robust solution, on the
+  // corners that are not outliers; the whitening is taken again at the new estimate once.
+  ParamVector x = best->x;
+  bool converged = best->converged;
+  std::string termination = best->termination;
+  Prepared fit = prepared;
+  std::optional<std::vector<Eigen::MatrixXd>> whitening;
+  if (settings.joint_sigma_rad > 0 && best->converged) {
+    int dropped = 0, kept_samples = 0;
+    std::size_t corner_index = 0;
+    for (PreparedSample& s : fit.samples) {
+      std::vector<PreparedCorner> inliers;
+      for (const PreparedCorner& c : s.corners) {
+        const CornerStats& cs = best->stats.corners[corner_index++];
+        const double z = settings.corner_residual == CornerResidual::kImage
+                             ? cs.reprojection_px.norm() / settings.corner_sigma_px
+                             : cs.ground_m.norm() / settings.ground_sigma_m;
+        if (std::isfinite(z) && z <= settings.outlier_sigmas) inliers.push_back(c);
+      }
+      if (static_cast<int>(inliers.size()) >= settings.min_corners_per_sample) {
+        dropped += static_cast<int>(s.corners.size() - inliers.size());
+        s.corners = std::move(inliers);
+      } else {
+        ++kept_samples;
+      }
+    }
+    if (dropped > 0) {
+      result.notes.push_back(std::to_string(dropped) + " corner(s) beyond " + fmt(settings.outlier_sigmas, 1) +
+                             " sigma left out of the generalised least-squares step");
+    }
+    if (kept_samples > 0) {
+      result.notes.push_back(std::to_string(kept_samples) +
+                             " sample(s) with too few inlier corners kept whole in the generalised least-squares step");
+    }
+    for (int round = 0; round < 2; ++round) {
+      std::vector<Eigen::MatrixXd> w = whitening_at(fit, model, settings, x);
+      ceres::Problem problem;
+      ParamVector trial = x;
+      add_residuals(problem, trial.data(), fit, model, settings, settings.diff, Weighting::kWhitened, nullptr, &w);
+      set_free_parameters(problem, trial.data(), prepared.enabled);
+      ceres::Solver::Summary summary;
+      ceres::Solve(options, &problem, &summary);
+      StageReport report;
+      report.name = "joint-noise GLS " + std::to_string(round + 1);
+      report.start = result.chosen_start;
+      report.termination = ceres::TerminationTypeToString(summary.termination_type);
+      report.usable = summary.IsSolutionUsable();
+      report.iterations = static_cast<int>(summary.iterations.size()) - 1;
+      report.initial_cost = summary.initial_cost;
+      report.final_cost = summary.final_cost;
+      report.time_s = summary.total_time_in_seconds;
+      report.brief_report = summary.BriefReport();
+      result.stages.push_back(report);
+      if (!report.usable) {
+        result.notes.push_back("generalised least-squares step failed (" + report.termination +
+                               "): the robust solution is reported");
+        whitening.reset();
+        x = best->x;
+        break;
+      }
+      x = trial;
+      converged = summary.termination_type == ceres::CONVERGENCE;
+      termination = report.termination;
+      whitening = std::move(w);
+    }
+    if (whitening) whitening = whitening_at(fit, model, settings, x);  // the weights at the estimate
+  }
+  const Prepared& final_problem = whitening ? fit : prepared;
+  const Weighting final_weighting = whitening ? Weighting::kWhitened : Weighting::kRobust;
+  const std::vector<Eigen::MatrixXd>* final_whitening = whitening ? &*whitening : nullptr;
 
-  // Conditioning of the sigma-scaled Jacobian restricted to the estimated parameters.
+  const Statistics stats = statistics(prepared, model, x);
+  result.estimate_rad = x;
+  result.converged = converged;
+  result.termination = termination;
+  result.joint_sigma_rad = whitening ? settings.joint_sigma_rad : 0.0;
+  result.rms_px = stats.rms_px;
+  result.max_px = stats.max_px;
+  result.ground_rms_m = stats.ground_rms_m;
+  result.max_loop_position_m = stats.max_loop_position_m;
+  result.max_loop_rotation_rad = stats.max_loop_rotation_rad;
+  result.samples = stats.samples;
+  result.corners = stats.corners;
+
+  // Conditioning of the weighted Jacobian restricted to the estimated parameters, and the cost.
   std::vector<int> free_params;
   for (int i = 0; i < kNumParams; ++i) {
     if (prepared.enabled[i]) free_params.push_back(i);
   }
   result.free_parameters = static_cast<int>(free_params.size());
   {
-    const Eigen::MatrixXd full = dense_jacobian(prepared, model, settings, best->x, nullptr, nullptr);
-    result.residuals = static_cast<int>(full.rows());
-    Eigen::MatrixXd jac(full.rows(), static_cast<Eigen::Index>(free_params.size()));
+    Eigen::VectorXd r;
+    const Eigen::MatrixXd full =
+        dense_jacobian(final_problem, model, settings, x, &r, nullptr, Weighting::kPlain, nullptr);
+    const Eigen::MatrixXd weighted = whitening ? dense_jacobian(final_problem, model, settings, x, &r, nullptr,
+                                                                Weighting::kWhitened, final_whitening)
+                                               : full;
+    result.residuals = static_cast<int>(weighted.rows());
+    Eigen::MatrixXd jac(weighted.rows(), static_cast<Eigen::Index>(free_params.size()));
     for (std::size_t k = 0; k < free_params.size(); ++k)
-      jac.col(static_cast<Eigen::Index>(k)) = full.col(free_params[k]);
+      jac.col(static_cast<Eigen::Index>(k)) = weighted.col(free_params[k]);
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jac);
     const Eigen::VectorXd sv = svd.singularValues();
     result.condition_number =
         sv.size() == 0 ? 0.0 : (sv(sv.size() - 1) > 0 ? sv(0) / sv(sv.size() - 1) : INFINITY);
   }
-  const int dof = result.residuals - result.free_parameters;
-  result.reduced_chi2 = dof > 0 ? 2.0 * result.final_cost / dof : std::nan("");
 
-  // Covariance at the solution, exact derivatives, robust loss applied as in the solve.
+  // Covariance at the solution, exact derivatives, weighted as in the final solve.
   result.std_rad.fill(std::nan(""));
   {
     ceres::Problem problem;
-    ParamVector x = best->x;
-    add_residuals(problem, x.data(), prepared, model, settings, DiffMode::kAutomatic, true, nullptr);
-    set_free_parameters(problem, x.data(), prepared.enabled);
+    ParamVector xc = x;
+    add_residuals(problem, xc.data(), final_problem, model, settings, DiffMode::kAutomatic, final_weighting,
+                  nullptr, final_whitening);
+    set_free_parameters(problem, xc.data(), prepared.enabled);
+    double cost = 0;
+    problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
+    result.final_cost = cost;
+    const int dof = result.residuals - result.free_parameters;
+    result.reduced_chi2 = dof > 0 ? 2.0 * result.final_cost / dof : std::nan("");
     ceres::Covariance::Options cov_options;
     cov_options.algorithm_type = ceres::DENSE_SVD;
     cov_options.null_space_rank = 0;  // a rank-deficient problem fails instead of hiding a direction
     cov_options.min_reciprocal_condition_number = 1e-14;
     cov_options.num_threads = 1;
     ceres::Covariance covariance(cov_options);
-    std::vector<std::pair<const double*, const double*>> blocks = {{x.data(), x.data()}};
+    std::vector<std::pair<const double*, const double*>> blocks = {{xc.data(), xc.data()}};
     if (!free_params.empty() && covariance.Compute(blocks, &problem)) {
       const int n = static_cast<int>(free_params.size());
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(n, n);
-      if (covariance.GetCovarianceBlockInTangentSpace(x.data(), x.data(), c.data())) {
+      if (covariance.GetCovarianceBlockInTangentSpace(xc.data(), xc.data(), c.data())) {
         result.covariance_ok = true;
         result.std_scale =
             std::isfinite(result.reduced_chi2) ? std::max(1.0, std::sqrt(result.reduced_chi2)) : 1.0;
@@ -506,6 +700,23 @@ CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& set,
         result.covariance_params = free_params;
         for (int k = 0; k < n; ++k) result.std_rad[free_params[k]] = std::sqrt(result.covariance_rad2(k, k));
       }
+    }
+  }
+
+  // Task-oriented figures: the top camera in the working stance, one sigma from the covariance,
+  // sensitivities taken at the estimate.
+  if (result.covariance_ok) {
+    try {
+      const TaskSensitivity sensitivity =
+          task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop, x, {1.0, 3.0});
+      const TaskFigures bounds = task_bounds(sensitivity, result.covariance_rad2, result.covariance_params);
+      result.task_std.available = true;
+      result.task_std.ground_1m_m = bounds.ground_m[0];
+      result.task_std.ground_3m_m = bounds.ground_m[1];
+      result.task_std.torso_roll_rad = bounds.torso_roll_rad;
+      result.task_std.torso_pitch_rad = bounds.torso_pitch_rad;
+    } catch (const std::exception& e) {
+      result.notes.push_back(std::string("task-oriented figures not available: ") + e.what());
     }
   }
 
@@ -530,6 +741,20 @@ CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& set,
       v.reasons.push_back("ill-conditioned: condition number " + fmt(result.condition_number, 0) + " > " +
                           fmt(settings.max_condition_number, 0));
     }
+    if (result.task_std.available) {
+      const TaskStd& t = result.task_std;
+      if (t.ground_1m_m > settings.max_ground_std_1m_m || t.ground_3m_m > settings.max_ground_std_3m_m) {
+        v.reasons.push_back("imprecise: top camera ground projection std " + fmt(t.ground_1m_m * 1e3, 1) +
+                            " mm at 1 m, " + fmt(t.ground_3m_m * 1e3, 1) + " mm at 3 m > " +
+                            fmt(settings.max_ground_std_1m_m * 1e3, 1) + " / " +
+                            fmt(settings.max_ground_std_3m_m * 1e3, 1) + " mm");
+      }
+      if (std::max(t.torso_roll_rad, t.torso_pitch_rad) > settings.max_torso_std_rad) {
+        v.reasons.push_back("imprecise: torso orientation std " + fmt(t.torso_roll_rad * kDegPerRad) + " / " +
+                            fmt(t.torso_pitch_rad * kDegPerRad) + " deg (roll / pitch) > " +
+                            fmt(settings.max_torso_std_rad * kDegPerRad) + " deg");
+      }
+    }
     for (int p : free_params) {
       if (result.std_rad[p] > settings.max_std_rad) {
         v.reasons.push_back("ill-conditioned: " + std::string(kParamNames[p]) + " std " +
@@ -541,6 +766,25 @@ CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& set,
   v.accepted = v.reasons.empty();
   result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
+}
+
+double objective(const CalibrationSetup& setup, const SampleSet& samples, const CalibrationSettings& settings,
+                 const ParamVector& params) {
+  const Prepared prepared = prepare(setup, samples, settings);
+  const MeasurementModel model(setup.model, settings.feet);
+  ceres::Problem problem;
+  ParamVector x = params;
+  if (settings.joint_sigma_rad > 0) {
+    const std::vector<Eigen::MatrixXd> w = whitening_at(prepared, model, settings, x);
+    add_residuals(problem, x.data(), prepared, model, settings, DiffMode::kAutomatic, Weighting::kWhitened, nullptr, &w);
+  } else {
+    add_residuals(problem, x.data(), prepared, model, settings, DiffMode::kAutomatic, Weighting::kRobust, nullptr);
+  }
+  double cost = 0;
+  if (!problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr)) {
+    throw std::runtime_error("the residuals cannot be evaluated at the given parameters (a corner behind the camera?)");
+  }
+  return cost;
 }
 
 ResidualJacobian residual_jacobian(const CalibrationSetup& setup, const SampleSet& samples,

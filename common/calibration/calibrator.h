@@ -10,8 +10,18 @@
 // differences on request. Strategy: the configured stages release parameter groups one after the
 // other (default: one stage, everything free from zero offsets); if the result is not accepted the
 // whole sequence restarts from random offsets (seeded, +-start_range) up to max_starts times, and
-// the result reports how many starts were needed. The covariance (ceres::Covariance, dense SVD,
-// always from exact derivatives) is taken at the solution with all enabled parameters free.
+// the result reports how many starts were needed.
+// Joint readings: the error of a joint reading (encoder noise, quantisation, residual backlash;
+// settings.joint_sigma_rad) is shared by every residual of its sample. After the robust solve, the
+// corners within settings.outlier_sigmas are solved again by generalised least squares: one
+// residual block per sample, whitened with W = L^-1 (S = L L^T = I + sigma_q^2 J_q J_q^T, J_q: derivatives
+// by the sample's 13 joint readings), taken at the robust solution and once more at the new one.
+// This is the maximum-likelihood estimate for that noise model, and the covariance (ceres::Covariance,
+// dense SVD, always from exact derivatives, at the solution with all enabled parameters free) of
+// the whitened problem is then honest about the joints.
+// Verdict: converged; corner RMS and right-foot loop error; covariance computable, condition number;
+// task-oriented precision (top camera ground projection and torso orientation in the working
+// stance, calibration/task_accuracy.h); and no single parameter beyond settings.max_std_rad.
 #pragma once
 
 #include <Eigen/Core>
@@ -62,6 +72,16 @@ struct Verdict {
       reasons;  // why not: "not converged: ...", "residual too high: ...", "ill-conditioned: ..."
 };
 
+// One sigma of what a user of the calibration needs (calibration/task_accuracy.h): where the top
+// camera's pixels land on the ground and the torso's orientation, in the working stance.
+struct TaskStd {
+  bool available = false;
+  double ground_1m_m = 0.0;
+  double ground_3m_m = 0.0;
+  double torso_roll_rad = 0.0;
+  double torso_pitch_rad = 0.0;
+};
+
 struct CalibrationResult {
   std::string robot_id;
   ParamVector estimate_rad{};
@@ -88,7 +108,9 @@ struct CalibrationResult {
   double ground_rms_m = 0.0;
   double max_loop_position_m = 0.0;
   double max_loop_rotation_rad = 0.0;
-  double condition_number = 0.0;  // of the sigma-scaled Jacobian, enabled columns
+  double condition_number = 0.0;  // of the weighted Jacobian, enabled columns
+  double joint_sigma_rad = 0.0;   // joint reading error whitened in (0: robust solve only)
+  TaskStd task_std;
   std::vector<SampleStats> samples;
   std::vector<CornerStats> corners;
 
@@ -108,6 +130,13 @@ CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& samp
 // Only the input checks of calibrate(); throws as calibrate() does.
 void validate_samples(const CalibrationSetup& setup, const SampleSet& samples,
                       const CalibrationSettings& settings);
+
+// The cost calibrate() minimises in its final step, at `params`, on all corners: Ceres' cost
+// (0.5 sum of squares) of the residuals whitened for the joint readings at `params` when
+// settings.joint_sigma_rad > 0, of the robust (Huber) residuals otherwise. For comparing an
+// estimate with another point, e.g. the truth of synthetic samples.
+double objective(const CalibrationSetup& setup, const SampleSet& samples, const CalibrationSettings& settings,
+                 const ParamVector& params);
 
 // The Jacobian of all residuals (sigma-scaled, without loss function, exact derivatives) with
 // respect to all kNumParams parameters at `params`, for observability analysis. Residual rows in

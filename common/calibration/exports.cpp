@@ -206,6 +206,13 @@ std::string calibration_yaml(const CalibrationResult& r) {
   out << YAML::Key << "max_loop_position_mm" << YAML::Value << r.max_loop_position_m * 1e3;
   out << YAML::Key << "condition_number" << YAML::Value << r.condition_number;
   out << YAML::Key << "reduced_chi2" << YAML::Value << r.reduced_chi2;
+  out << YAML::Key << "joint_sigma_deg" << YAML::Value << r.joint_sigma_rad * kDegPerRad;
+  if (r.task_std.available) {
+    out << YAML::Key << "ground_std_1m_mm" << YAML::Value << r.task_std.ground_1m_m * 1e3;
+    out << YAML::Key << "ground_std_3m_mm" << YAML::Value << r.task_std.ground_3m_m * 1e3;
+    out << YAML::Key << "torso_roll_std_deg" << YAML::Value << r.task_std.torso_roll_rad * kDegPerRad;
+    out << YAML::Key << "torso_pitch_std_deg" << YAML::Value << r.task_std.torso_pitch_rad * kDegPerRad;
+  }
   out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string("# naoloop calibration result\n") + out.c_str() + "\n";
@@ -267,7 +274,13 @@ std::string result_json(const CalibrationResult& r) {
                      {"max_px", r.max_px},
                      {"ground_rms_mm", finite_or_null(r.ground_rms_m * 1e3)},
                      {"max_loop_position_mm", r.max_loop_position_m * 1e3},
-                     {"max_loop_rotation_deg", r.max_loop_rotation_rad * kDegPerRad}};
+                     {"max_loop_rotation_deg", r.max_loop_rotation_rad * kDegPerRad},
+                     {"joint_sigma_deg", r.joint_sigma_rad * kDegPerRad}};
+  if (r.task_std.available) {
+    j["task_std"] = {{"ground_mm", {{"1m", r.task_std.ground_1m_m * 1e3}, {"3m", r.task_std.ground_3m_m * 1e3}}},
+                     {"torso_roll_deg", r.task_std.torso_roll_rad * kDegPerRad},
+                     {"torso_pitch_deg", r.task_std.torso_pitch_rad * kDegPerRad}};
+  }
   j["samples"] = json::array();
   for (const SampleStats& s : r.samples) {
     j["samples"].push_back({{"id", s.id},

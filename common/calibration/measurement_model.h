@@ -32,25 +32,32 @@ class MeasurementModel {
   const kinematics::NaoModel& nao() const { return *model_; }
   const kinematics::FeetPlacement& feet() const { return *feet_; }
 
+  // Products in place (kinematics::NaoModel::append_*): no 3x3 product of Jets is formed.
   template <typename T>
   kinematics::Transform<T> torso_in_feet(const T* p, const SampleKinematics& k) const {
     T left[6];
     true_left_leg(p, k.left_rad.data(), left);
-    return feet_->left_sole_in_feet.cast<T>() * model_->torso_in_sole(kinematics::Leg::kLeft, left);
+    kinematics::Transform<T> out = feet_->left_sole_in_feet.cast<T>();
+    model_->append_torso_in_sole(kinematics::Leg::kLeft, left, out);
+    return out;
   }
 
   template <typename T>
   kinematics::Transform<T> optical_in_feet(const T* p, const SampleKinematics& k) const {
     T head[2];
     true_head(p, k.head_rad.data(), head);
-    return torso_in_feet(p, k) * model_->optical_in_torso(k.camera, head, camera_correction(p, k.camera));
+    kinematics::Transform<T> out = torso_in_feet(p, k);
+    model_->append_optical_in_torso(k.camera, head, camera_correction(p, k.camera), out);
+    return out;
   }
 
   template <typename T>
   kinematics::Transform<T> right_sole_in_feet(const T* p, const SampleKinematics& k) const {
     T right[6];
     true_right_leg(p, k.right_rad.data(), right);
-    return torso_in_feet(p, k) * model_->sole_in_torso(kinematics::Leg::kRight, right);
+    kinematics::Transform<T> out = torso_in_feet(p, k);
+    model_->append_sole_in_torso(kinematics::Leg::kRight, right, out);
+    return out;
   }
 
  private:

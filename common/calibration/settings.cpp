@@ -98,6 +98,12 @@ CalibrationSettings load_settings(const std::string& path) {
   read(sigmas, "loop_rotation_deg", s.loop_rotation_sigma_rad, kRadPerDeg);
   read(sigmas, "inertial_deg", s.inertial_sigma_rad, kRadPerDeg);
   read(sigmas, "huber_threshold_sigmas", s.huber_threshold_sigmas);
+  read(sigmas, "joint_deg", s.joint_sigma_rad, kRadPerDeg);
+  read(sigmas, "outlier_sigmas", s.outlier_sigmas);
+  if (!(s.joint_sigma_rad >= 0) || !std::isfinite(s.joint_sigma_rad))
+    throw std::invalid_argument(path + ": sigmas.joint_deg must be >= 0 (0: exact joint readings)");
+  if (!(s.outlier_sigmas > s.huber_threshold_sigmas))
+    throw std::invalid_argument(path + ": sigmas.outlier_sigmas must be larger than huber_threshold_sigmas");
   for (double v : {s.corner_sigma_px, s.ground_sigma_m, s.loop_position_sigma_m, s.loop_rotation_sigma_rad,
                    s.inertial_sigma_rad, s.huber_threshold_sigmas}) {
     if (!(v > 0)) throw std::invalid_argument(path + ": every sigma must be positive");
@@ -145,6 +151,9 @@ CalibrationSettings load_settings(const std::string& path) {
   read(verdict, "max_loop_position_mm", s.max_loop_position_m, 1e-3);
   read(verdict, "max_condition_number", s.max_condition_number);
   read(verdict, "max_std_deg", s.max_std_rad, kRadPerDeg);
+  read(verdict, "max_ground_std_1m_mm", s.max_ground_std_1m_m, 1e-3);
+  read(verdict, "max_ground_std_3m_mm", s.max_ground_std_3m_m, 1e-3);
+  read(verdict, "max_torso_std_deg", s.max_torso_std_rad, kRadPerDeg);
   return s;
 }
 

@@ -33,6 +33,10 @@ NaoModel::NaoModel(RobotModel model, NaoFrameNames frames)
   right_sole_torso_ = robot_.chain(frames_.right_sole, frames_.torso);
   left_slots_ = left_sole_torso_.slots_in(left);
   right_slots_ = right_sole_torso_.slots_in(right);
+  torso_sole_[0] = robot_.chain(frames_.torso, frames_.left_sole);
+  torso_sole_[1] = robot_.chain(frames_.torso, frames_.right_sole);
+  torso_sole_slots_[0] = torso_sole_[0].slots_in(left);
+  torso_sole_slots_[1] = torso_sole_[1].slots_in(right);
   const std::string* camera_frames[2] = {&frames_.top_camera, &frames_.bottom_camera};
   const std::string* optical_frames[2] = {&frames_.top_optical, &frames_.bottom_optical};
   for (int c = 0; c < 2; ++c) {

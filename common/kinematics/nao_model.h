@@ -87,6 +87,34 @@ class NaoModel {
     return t * camera_optical_[c].cast<T>();
   }
 
+  // In-place forms, out = out * T (robot_model.h: KinematicChain::append_to), for long products on
+  // ceres::Jet: T_sole_torso, T_torso_sole and T_torso_optical as above.
+  template <typename T>
+  void append_torso_in_sole(Leg leg, const T* leg_angles, Transform<T>& out) const {
+    if (leg == Leg::kLeft) {
+      left_sole_torso_.append_to(out, leg_angles, left_slots_);
+    } else {
+      right_sole_torso_.append_to(out, leg_angles, right_slots_);
+    }
+  }
+  template <typename T>
+  void append_sole_in_torso(Leg leg, const T* leg_angles, Transform<T>& out) const {
+    const int l = leg == Leg::kLeft ? 0 : 1;
+    torso_sole_[l].append_to(out, leg_angles, torso_sole_slots_[l]);
+  }
+  template <typename T>
+  void append_optical_in_torso(CameraId camera, const T* head_angles, const T* correction_xyz,
+                               Transform<T>& out) const {
+    const int c = camera == CameraId::kTop ? 0 : 1;
+    torso_camera_[c].append_to(out, head_angles, head_slots_[c]);
+    if (correction_xyz != nullptr) {  // R = Rz(z) * Ry(y) * Rx(x)
+      post_rotate_about_axis(out.rotation, 2, correction_xyz[2]);
+      post_rotate_about_axis(out.rotation, 1, correction_xyz[1]);
+      post_rotate_about_axis(out.rotation, 0, correction_xyz[0]);
+    }
+    post_multiply(out, camera_optical_[c]);
+  }
+
   // The fixed transform from camera body frame to optical frame.
   const Transformd& camera_to_optical(CameraId camera) const {
     return camera_optical_[camera == CameraId::kTop ? 0 : 1];
@@ -100,6 +128,8 @@ class NaoModel {
   NaoFrameNames frames_;
   KinematicChain left_sole_torso_, right_sole_torso_;
   std::vector<int> left_slots_, right_slots_;
+  std::array<KinematicChain, 2> torso_sole_;  // torso -> l_sole, torso -> r_sole
+  std::array<std::vector<int>, 2> torso_sole_slots_;
   std::array<KinematicChain, 2> torso_camera_;
   std::array<std::vector<int>, 2> head_slots_;
   std::array<Transformd, 2> camera_optical_;

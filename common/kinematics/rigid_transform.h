@@ -98,6 +98,39 @@ Matrix3<T> rotation_z(const T& angle) {
   return r;
 }
 
+// out = out * fixed, written out row by row (Eigen's products on Jet scalars copy temporaries),
+// skipping an identity rotation or a zero translation: most URDF origins have one of them.
+template <typename T>
+void post_multiply(Transform<T>& out, const Transformd& fixed) {
+  const bool rotates = !fixed.rotation.isIdentity(0.0);
+  const bool moves = !fixed.translation.isZero(0.0);
+  if (!rotates && !moves) return;
+  const Eigen::Matrix3d& f = fixed.rotation;
+  const Eigen::Vector3d& t = fixed.translation;
+  for (int row = 0; row < 3; ++row) {
+    const T a = out.rotation(row, 0), b = out.rotation(row, 1), c = out.rotation(row, 2);
+    if (moves) out.translation(row) += a * t.x() + b * t.y() + c * t.z();
+    if (rotates) {
+      for (int col = 0; col < 3; ++col) out.rotation(row, col) = a * f(0, col) + b * f(1, col) + c * f(2, col);
+    }
+  }
+}
+
+// r = r * Rot_axis(angle) for axis 0, 1, 2 (x, y, z), in place: only the two columns orthogonal
+// to the axis change, so no 3x3 product is formed (what makes it cheap for ceres::Jet).
+template <typename T>
+void post_rotate_about_axis(Matrix3<T>& r, int axis, const T& angle) {
+  using std::cos;
+  using std::sin;
+  const T c = cos(angle), s = sin(angle);
+  const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+  for (int row = 0; row < 3; ++row) {
+    const T ra = r(row, a), rb = r(row, b);
+    r(row, a) = c * ra + s * rb;
+    r(row, b) = c * rb - s * ra;
+  }
+}
+
 // Rotation by `angle` about a unit axis given in double (Rodrigues' formula).
 template <typename T>
 Matrix3<T> axis_angle_rotation(const Eigen::Vector3d& unit_axis, const T& angle) {

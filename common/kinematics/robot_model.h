@@ -67,6 +67,19 @@ class KinematicChain {
     return evaluate<T>([values, &slot](int v) { return values[slot[v]]; });
   }
 
+  // out = out * T_from_to, in place, variable v taking values[slot[v]]. Cheaper than a product with
+  // transform() for ceres::Jet: the fixed parts enter as double (mixed products) and each joint
+  // only mixes two columns, so no 3x3 product of Jets is formed.
+  template <typename T>
+  void append_to(Transform<T>& out, const T* values, const std::vector<int>& slot) const {
+    for (const Step& step : steps_) {
+      post_multiply(out, step.fixed_before);
+      const T q = step.reverse ? T(-values[slot[step.variable]]) : values[slot[step.variable]];
+      apply_motion(out, step, q);
+    }
+    post_multiply(out, fixed_after_);
+  }
+
   // For each variable, its index in `names`; throws std::invalid_argument naming a missing one.
   std::vector<int> slots_in(const std::vector<std::string>& names) const;
 
@@ -84,6 +97,17 @@ class KinematicChain {
 
   // Evaluation avoids needless products for ceres::Jet: fixed transforms stay in double (mixed
   // products, Ceres defines the Eigen traits), and rotations about a frame axis mix two columns.
+  template <typename T>
+  static void apply_motion(Transform<T>& out, const Step& step, const T& q) {
+    if (step.type == JointType::kPrismatic) {
+      out.translation = out.translation + out.rotation * step.axis * q;
+    } else if (step.axis_index < 0) {
+      out.rotation = (out.rotation * axis_angle_rotation(step.axis, q)).eval();
+    } else {
+      post_rotate_about_axis(out.rotation, step.axis_index, T(step.axis_sign * q));
+    }
+  }
+
   template <typename T, typename Get>
   Transform<T> evaluate(Get get) const {
     Transform<T> out;
@@ -93,31 +117,13 @@ class KinematicChain {
         out = step.fixed_before.cast<T>();
         first = false;
       } else {
-        out.translation = out.translation + out.rotation * step.fixed_before.translation;
-        out.rotation = (out.rotation * step.fixed_before.rotation).eval();
+        post_multiply(out, step.fixed_before);
       }
       const T q = step.reverse ? T(-get(step.variable)) : T(get(step.variable));
-      if (step.type == JointType::kPrismatic) {
-        out.translation = out.translation + out.rotation * step.axis * q;
-        continue;
-      }
-      if (step.axis_index < 0) {
-        out.rotation = (out.rotation * axis_angle_rotation(step.axis, q)).eval();
-        continue;
-      }
-      using std::cos;
-      using std::sin;
-      const T angle = step.axis_sign * q;
-      const T c = cos(angle), s = sin(angle);
-      // R * Rot_axis(angle): only the two columns orthogonal to the axis change.
-      const int a = (step.axis_index + 1) % 3, b = (step.axis_index + 2) % 3;
-      const Vector3<T> col_a = out.rotation.col(a), col_b = out.rotation.col(b);
-      out.rotation.col(a) = c * col_a + s * col_b;
-      out.rotation.col(b) = c * col_b - s * col_a;
+      apply_motion(out, step, q);
     }
     if (first) return fixed_after_.cast<T>();
-    out.translation = out.translation + out.rotation * fixed_after_.translation;
-    out.rotation = (out.rotation * fixed_after_.rotation).eval();
+    post_multiply(out, fixed_after_);
     return out;
   }
 

@@ -1,6 +1,6 @@
 # Calibration poses: pose files, inverse kinematics and visibility checks, observability analysis,
 # pose planning and the accuracy benchmark.
 naoloop_library(naoloop_planning
-  SOURCES pose_file.cpp observability.cpp task_accuracy.cpp pose_planner.cpp accuracy_benchmark.cpp
+  SOURCES pose_file.cpp observability.cpp pose_planner.cpp accuracy_benchmark.cpp
   PUBLIC_LIBS naoloop_calibration naoloop_kinematics naoloop_robot
   PRIVATE_LIBS naoloop_util yaml-cpp nlohmann_json::nlohmann_json)

@@ -38,43 +38,6 @@ std::string distance_key(double d) {
 
 nlohmann::json finite_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
 
-// Ceres' cost of the residuals: 0.5 sum rho(|r_block|^2), Huber on the corner blocks (u, v).
-double robust_cost(const calibration::ResidualJacobian& rj, double huber_threshold) {
-  const double b = huber_threshold * huber_threshold;
-  double cost = 0;
-  const auto& labels = rj.row_labels;
-  for (std::size_t i = 0; i < labels.size();) {
-    const std::string& label = labels[i];
-    const bool corner = label.find("/c") != std::string::npos && label.size() > 2 &&
-                        (label.compare(label.size() - 2, 2, "/u") == 0 || label.compare(label.size() - 2, 2, "/x") == 0);
-    if (corner && i + 1 < labels.size()) {
-      const double sq = rj.residuals(static_cast<Eigen::Index>(i)) * rj.residuals(static_cast<Eigen::Index>(i)) +
-                        rj.residuals(static_cast<Eigen::Index>(i + 1)) * rj.residuals(static_cast<Eigen::Index>(i + 1));
-      cost += sq <= b ? sq : 2.0 * std::sqrt(b * sq) - b;
-      i += 2;
-    } else {
-      cost += rj.residuals(static_cast<Eigen::Index>(i)) * rj.residuals(static_cast<Eigen::Index>(i));
-      ++i;
-    }
-  }
-  return 0.5 * cost;
-}
-
-// Gauss-Newton on the whitened residuals from `x` (enabled parameters only).
-ParamVector refine(const calibration::CalibrationSetup& setup, const calibration::SampleSet& samples,
-                   const calibration::CalibrationSettings& settings, const std::vector<int>& params,
-                   double joint_noise_rad, ParamVector x) {
-  for (int iteration = 0; iteration < 6; ++iteration) {
-    const calibration::ResidualJacobian rj = calibration::residual_jacobian(setup, samples, settings, x);
-    Eigen::VectorXd r;
-    const Eigen::MatrixXd j = whitened_jacobian(rj, params, joint_noise_rad, &r);
-    const Eigen::VectorXd step = (j.transpose() * j).ldlt().solve(-(j.transpose() * r));
-    for (std::size_t k = 0; k < params.size(); ++k) x[params[k]] += step(static_cast<Eigen::Index>(k));
-    if (step.norm() < 1e-12) break;
-  }
-  return x;
-}
-
 }  // namespace
 
 BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setup,
@@ -100,6 +63,7 @@ BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setu
   settings.inertial_sigma_rad = o.inertial_noise_rad;
   settings.loop_position_sigma_m = o.template_position_m;
   settings.loop_rotation_sigma_rad = o.template_rotation_rad;
+  settings.joint_sigma_rad = o.joint_noise_rad;
 
   BenchmarkResult result;
   result.options = o;
@@ -205,19 +169,18 @@ BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setu
     torso_roll_variance += tb.torso_roll_rad * tb.torso_roll_rad;
     torso_pitch_variance += tb.torso_pitch_rad * tb.torso_pitch_rad;
 
-    const double truth_cost =
-        robust_cost(calibration::residual_jacobian(setup, samples, settings, truth), settings.huber_threshold_sigmas);
+    const double truth_cost = calibration::objective(setup, samples, settings, truth);
     for (std::size_t m = 0; m < o.modes.size(); ++m) {
       calibration::CalibrationSettings s = settings;
       s.diff = o.modes[m];
       const auto solve_start = std::chrono::steady_clock::now();
       calibration::CalibrationResult r = calibration::calibrate(setup, samples, s);
-      if (o.refine_encoder_noise) r.estimate_rad = refine(setup, samples, settings, result.params, o.joint_noise_rad, r.estimate_rad);
       const double solve_ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - solve_start).count();
       Accumulator& a = acc[m];
-      a.times_ms.push_back(o.refine_encoder_noise ? solve_ms : r.solve_time_s * 1e3);
-      if (!(r.final_cost <= truth_cost * (1.0 + 1e-9) + 1e-12)) ++a.local_minima;
+      a.times_ms.push_back(solve_ms);
+      if (!(calibration::objective(setup, samples, s, r.estimate_rad) <= truth_cost * (1.0 + 1e-9) + 1e-12))
+        ++a.local_minima;
       if (r.verdict.accepted) {
         ++a.accepted;
       } else if (a.rejections.size() < 5 && !r.verdict.reasons.empty()) {
@@ -369,7 +332,8 @@ std::string benchmark_json(const BenchmarkResult& r, const std::string& poses_fi
   j["template_noise_deg"] = o.template_rotation_rad / kDeg;
   j["backlash_deg"] = o.backlash_rad / kDeg;
   j["approach"] = name_of(o.approach);
-  j["estimator"] = o.refine_encoder_noise ? "calibrate() + generalised least squares for encoder noise" : "calibrate()";
+  j["estimator"] = o.joint_noise_rad > 0 ? "calibrate(): robust solve, then generalised least squares for encoder noise"
+                                         : "calibrate(): robust solve (exact joint readings)";
   j["success_criterion"] = "every parameter within max(" + std::to_string(o.success_abs_rad / kDeg).substr(0, 4) +
                            " deg, " + std::to_string(static_cast<int>(o.success_bounds)) + " x its bound) of the truth";
   nlohmann::json names = nlohmann::json::array();

@@ -15,7 +15,7 @@
 //                       working stance reached from its approach pose: the offsets to estimate are
 //                       offset + backlash * side there.
 // and solves it with calibrate() from zero offsets with the configured strategy, the estimator's
-// sigmas set to the simulated noise (corner, inertial, template). The Fisher information at the
+// sigmas set to the simulated noise (corner, inertial, template, encoder). The Fisher information at the
 // truth (residual_jacobian() of the noise-free samples, rows whitened for encoder noise) gives each
 // trial's bound; the reported bound is the RMS over trials, sqrt(mean of the per-trial variances),
 // comparable with the RMS error. Task figures (task_accuracy.h): the top camera's ground error at
@@ -23,11 +23,10 @@
 // A trial succeeds ("reached the true minimum") when every parameter is within
 // max(success_abs, success_bounds * its bound) of the truth; RMS errors, efficiency and the task
 // errors are taken over the successful trials. Apart from that criterion, a trial whose final
-// (robust) cost exceeds the cost at the truth certainly missed the global minimum: it is counted
-// as a local minimum. Deterministic per seed (timings aside).
-// calibrate() weighs the residuals as independent; encoder noise makes one sample's residuals
-// correlated, so it is not efficient then. refine_encoder_noise adds the generalised least-squares
-// steps that are (to first order), to show how much of the gap to the bound that explains.
+// cost (calibration::objective) exceeds the cost at the truth certainly missed the global minimum:
+// it is counted as a local minimum. Deterministic per seed (timings aside). Encoder noise makes one
+// sample's residuals correlated; calibrate() whitens them (generalised least squares), which is
+// what brings the estimate to the bound.
 #pragma once
 
 #include <functional>
@@ -57,9 +56,6 @@ struct BenchmarkOptions {
   std::vector<double> task_distances_m = {1.0, 3.0};
   double success_abs_rad = 0.2 * M_PI / 180.0;
   double success_bounds = 4.0;
-  // After calibrate(): Gauss-Newton steps on the residuals whitened for encoder noise
-  // (observability.h), the generalised least-squares estimate calibrate() does not make.
-  bool refine_encoder_noise = false;
 };
 
 struct ModeStatistics {

@@ -44,6 +44,12 @@ sigmas:
   loop_rotation_deg: 0.5
   inertial_deg: 0.2           # inertial unit roll/pitch at rest
   huber_threshold_sigmas: 3.0 # Huber loss on corner residuals beyond this many sigmas
+  # Error of a joint reading, shared by every residual of its sample: encoder noise and 12-bit
+  # quantisation (0.088 deg steps: 0.025 deg std) plus what backlash leaves once every joint
+  # approaches its pose from the same side. After the robust solve the estimate is refined by
+  # generalised least squares with this error whitened in; 0 treats joint readings as exact.
+  joint_deg: 0.03
+  outlier_sigmas: 6.0         # corners beyond this after the robust solve leave the refinement
 
 # Where the template holds the soles in the feet frame (origin midway between the feet on the ground).
 template:
@@ -74,4 +80,9 @@ verdict:
   max_rms_px: 1.5             # corner reprojection RMS (of the 2-D error)
   max_loop_position_mm: 5.0
   max_condition_number: 10000
-  max_std_deg: 0.5
+  max_std_deg: 1.5            # any single parameter (a weak direction the poses do not fix)
+  # Task-oriented precision (one sigma, from the covariance): where the top camera's pixels land on
+  # the ground and how the torso is oriented, in the working stance (upright, head straight).
+  max_ground_std_1m_mm: 5.0
+  max_ground_std_3m_mm: 40.0
+  max_torso_std_deg: 0.3

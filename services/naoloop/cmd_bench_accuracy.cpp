@@ -5,7 +5,7 @@
 //                          [--diff auto|numeric | --compare-diff] [--poses FILE] [--json OUT]
 //                          [--joint-noise-deg S] [--inertial-noise-deg S] [--template-noise-mm S]
 //                          [--template-noise-deg S] [--backlash-deg B] [--dead-band-deg D]
-//                          [--approach fixed|direct] [--refine-encoder-noise]
+//                          [--approach fixed|direct]
 //                          [--target-success R] [--target-efficiency X] [--target-ground-ratio X]
 //                          [--settings YAML] [--config YAML] [--urdf FILE] [--cameras YAML] [--board YAML]
 // Progress on stderr; a table of bound and RMS error per parameter, success rate, efficiency, solve
@@ -41,7 +41,6 @@ struct BenchCliOptions {
   double template_noise_mm = 1.0;
   double template_noise_deg = 0.5;
   double backlash_deg = 0.0;
-  bool refine = false;
   double dead_band_deg = -1.0;
   std::string approach = "fixed";
   double target_success = 0.99;
@@ -81,7 +80,6 @@ int run_bench(const BenchCliOptions& c) {
   o.template_rotation_rad = c.template_noise_deg * kDeg;
   o.backlash_rad = c.backlash_deg * kDeg;
   o.approach = planning::approach_from_name(c.approach);
-  o.refine_encoder_noise = c.refine;
   o.approach_offset = planning::read_approach_offset(c.poses).value_or(planner.approach_offset);
   o.working = planner.working;
   o.dead_band_rad = c.dead_band_deg >= 0 ? c.dead_band_deg * kDeg : -1.0;
@@ -227,8 +225,6 @@ void add_bench_accuracy_command(CLI::App& app, int& exit_code) {
                   "fixed: every pose from its approach pose (the pose file's offset); direct: from the previous pose")
       ->check(CLI::IsMember({"fixed", "direct"}))
       ->capture_default_str();
-  cmd->add_flag("--refine-encoder-noise", c->refine,
-                "After calibrate(), generalised least-squares steps with the encoder noise whitened in");
   cmd->add_option("--target-success", c->target_success, "Target: success rate at least")->capture_default_str();
   cmd->add_option("--target-efficiency", c->target_efficiency, "Target: efficiency at most")->capture_default_str();
   cmd->add_option("--target-ground-ratio", c->target_ground_ratio, "Target: ground error / bound at most")

@@ -101,9 +101,8 @@ TEST(Benchmark, FixedApproachAbsorbsBacklashDirectApproachDoesNot) {
   EXPECT_GT(worst, 1.0 * kDeg);
 }
 
-TEST(Benchmark, RefinementForEncoderNoiseKeepsTheTrueMinimum) {
+TEST(Benchmark, AutomaticAndNumericDerivativesReachTheSameMinimumWithEncoderNoise) {
   BenchmarkOptions o = options(3, 31);
-  o.refine_encoder_noise = true;
   o.modes = {calibration::DiffMode::kAutomatic, calibration::DiffMode::kNumericCentral};
   const BenchmarkResult r = run(o);
   ASSERT_EQ(r.modes.size(), 2u);

@@ -1,4 +1,4 @@
-#include "planning/task_accuracy.h"
+#include "calibration/task_accuracy.h"
 
 #include <ceres/jet.h>
 
@@ -8,34 +8,32 @@
 #include "calibration/measurement_model.h"
 #include "kinematics/stance_ik.h"
 
-namespace naoloop::planning {
+namespace naoloop::calibration {
 namespace {
 
-using calibration::kNumParams;
-using calibration::ParamVector;
 using Jet = ceres::Jet<double, kNumParams>;
 
-constexpr double kWorkingHipHeightM = 0.22;  // as calibration::ground_projection_errors
+constexpr double kWorkingHipHeightM = 0.22;  // as ground_projection_errors
 
 // Measured joint angles of the working stance with the head pitched by head_pitch_rad (true angles
 // from the IK, measured = true - offset).
-calibration::SampleKinematics working_stance(const calibration::CalibrationSetup& setup,
+SampleKinematics working_stance(const CalibrationSetup& setup,
                                              const kinematics::FeetPlacement& feet, kinematics::CameraId camera,
                                              const ParamVector& truth, double head_pitch_rad) {
   kinematics::StancePose pose;
   pose.hip_height_m = kWorkingHipHeightM;
   pose.head_pitch_rad = head_pitch_rad;
   const kinematics::StanceSolution s =
-      kinematics::solve_stance(setup.model, feet, pose, truth[calibration::kRHipYawPitchDelta]);
-  calibration::SampleKinematics k;
+      kinematics::solve_stance(setup.model, feet, pose, truth[kRHipYawPitchDelta]);
+  SampleKinematics k;
   k.camera = camera;
-  k.left_rad[0] = s.left_leg_rad[0] - truth[calibration::kHipYawPitch];
+  k.left_rad[0] = s.left_leg_rad[0] - truth[kHipYawPitch];
   for (int i = 1; i < 6; ++i) {
-    k.left_rad[i] = s.left_leg_rad[i] - truth[calibration::kLHipRoll + i - 1];
-    k.right_rad[i] = s.right_leg_rad[i] - truth[calibration::kRHipRoll + i - 1];
+    k.left_rad[i] = s.left_leg_rad[i] - truth[kLHipRoll + i - 1];
+    k.right_rad[i] = s.right_leg_rad[i] - truth[kRHipRoll + i - 1];
   }
   k.right_rad[0] = k.left_rad[0];
-  k.head_rad = {s.head_rad[0] - truth[calibration::kHeadYaw], s.head_rad[1] - truth[calibration::kHeadPitch]};
+  k.head_rad = {s.head_rad[0] - truth[kHeadYaw], s.head_rad[1] - truth[kHeadPitch]};
   return k;
 }
 
@@ -54,18 +52,18 @@ ParamRow2 derivatives(const Jet& a, const Jet& b) {
 
 }  // namespace
 
-TaskSensitivity task_sensitivity(const calibration::CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
+TaskSensitivity task_sensitivity(const CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
                                  kinematics::CameraId camera, const ParamVector& truth,
                                  const std::vector<double>& distances_m) {
-  const calibration::MeasurementModel model(setup.model, feet);
+  const MeasurementModel model(setup.model, feet);
   // The head pitch looking at each point, as the ground error figure uses it.
-  const std::vector<calibration::GroundErrorPoint> aims =
-      calibration::ground_projection_errors(setup, feet, camera, truth, truth, distances_m);
+  const std::vector<GroundErrorPoint> aims =
+      ground_projection_errors(setup, feet, camera, truth, truth, distances_m);
   const std::array<Jet, kNumParams> p = jets_at(truth);
   TaskSensitivity out;
   out.distances_m = distances_m;
   for (std::size_t i = 0; i < distances_m.size(); ++i) {
-    const calibration::SampleKinematics k = working_stance(setup, feet, camera, truth, aims[i].head_pitch_rad);
+    const SampleKinematics k = working_stance(setup, feet, camera, truth, aims[i].head_pitch_rad);
     // The pixel's normalised ray through the true model (undistort(distort(x)) = x).
     const Eigen::Vector3d point(distances_m[i], 0.0, 0.0);
     const Eigen::Vector3d in_optical = model.optical_in_feet(truth.data(), k).inverse() * point;
@@ -77,7 +75,7 @@ TaskSensitivity task_sensitivity(const calibration::CalibrationSetup& setup, con
     out.head_pitch_rad.push_back(aims[i].head_pitch_rad);
     out.ground.push_back(derivatives(o.x() + scale * d.x(), o.y() + scale * d.y()));
   }
-  const calibration::SampleKinematics k = working_stance(setup, feet, camera, truth, 0.0);
+  const SampleKinematics k = working_stance(setup, feet, camera, truth, 0.0);
   const kinematics::Transform<Jet> torso = model.torso_in_feet(p.data(), k);
   const Eigen::Matrix<Jet, 2, 1> rp = kinematics::roll_pitch_from_up(torso.rotation);
   out.torso = derivatives(rp(0), rp(1));
@@ -104,15 +102,15 @@ TaskFigures task_bounds(const TaskSensitivity& sensitivity, const Eigen::MatrixX
   return f;
 }
 
-TaskFigures task_errors(const calibration::CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
+TaskFigures task_errors(const CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
                         kinematics::CameraId camera, const ParamVector& truth, const ParamVector& estimate,
                         const std::vector<double>& distances_m) {
   TaskFigures f;
-  for (const auto& g : calibration::ground_projection_errors(setup, feet, camera, truth, estimate, distances_m)) {
+  for (const auto& g : ground_projection_errors(setup, feet, camera, truth, estimate, distances_m)) {
     f.ground_m.push_back(g.error_m);
   }
-  const calibration::MeasurementModel model(setup.model, feet);
-  const calibration::SampleKinematics k = working_stance(setup, feet, camera, truth, 0.0);
+  const MeasurementModel model(setup.model, feet);
+  const SampleKinematics k = working_stance(setup, feet, camera, truth, 0.0);
   const Eigen::Vector2d est = kinematics::roll_pitch_from_up(model.torso_in_feet(estimate.data(), k).rotation);
   const Eigen::Vector2d tru = kinematics::roll_pitch_from_up(model.torso_in_feet(truth.data(), k).rotation);
   f.torso_roll_rad = est(0) - tru(0);
@@ -120,4 +118,4 @@ TaskFigures task_errors(const calibration::CalibrationSetup& setup, const kinema
   return f;
 }
 
-}  // namespace naoloop::planning
+}  // namespace naoloop::calibration
