@@ -70,7 +70,10 @@ TEST(Solver, StagedReleaseAndSettingsFromYaml) {
   ParamVector hidden = random_offsets(settings.enabled, 4 * kDeg, 27);
   hidden[kRHipYawPitchDelta] = 0.5 * kDeg;  // a small linkage twist
   const CalibrationResult r = calibrate(default_setup(), synthetic(hidden), settings);
-  EXPECT_EQ(r.stages.size(), 2u);
+  ASSERT_EQ(r.stages.size(), 4u);  // the two configured stages, then the two GLS rounds
+  EXPECT_EQ(r.stages[0].name, "cameras");
+  EXPECT_EQ(r.stages[1].name, "all");
+  EXPECT_EQ(r.stages[2].name, "joint-noise GLS 1");
   EXPECT_EQ(r.free_parameters, 22);
   EXPECT_LT(max_error_deg(r, hidden), 1e-6);
   EXPECT_NE(r.hip_yaw_pitch_model.find("RHipYawPitchDelta (estimated)"), std::string::npos);
@@ -81,6 +84,7 @@ TEST(Solver, StandardDeviationsMatchTheScatter) {
   CalibrationSettings settings = CalibrationSettings::defaults();
   settings.stages.clear();
   settings.max_starts = 1;
+  settings.joint_sigma_rad = 0.0;  // the synthetic joint readings are exact
   const ParamVector hidden = random_offsets(settings.enabled, 2 * kDeg, 24);
   double sum_z2 = 0.0;
   int n = 0;
@@ -187,6 +191,62 @@ TEST_F(MalformedSamples, NotEnoughData) {
   expect_rejected("more samples or corners needed");
   samples.samples.clear();
   expect_rejected("no samples");
+}
+
+// Mean squared |error| / std over a few noisy sample sets with joint reading noise.
+double mean_z2_with_joint_noise(double joint_sigma_in_solver_rad) {
+  CalibrationSettings settings = CalibrationSettings::defaults();
+  settings.max_starts = 1;
+  settings.joint_sigma_rad = joint_sigma_in_solver_rad;
+  const ParamVector hidden = random_offsets(settings.enabled, 2 * kDeg, 25);
+  double sum_z2 = 0.0;
+  int n = 0;
+  for (unsigned seed = 0; seed < 8; ++seed) {
+    SyntheticOptions options;
+    options.hidden_offsets_rad = hidden;
+    options.pixel_noise_px = 0.3;
+    options.joint_noise_rad = 0.08 * kDeg;  // shared by every residual of its sample
+    options.seed = 2000 + seed;
+    const SampleSet samples =
+        make_synthetic_samples(default_setup(), settings.feet, default_calibration_poses(), options);
+    const CalibrationResult r = calibrate(default_setup(), samples, settings);
+    EXPECT_TRUE(r.covariance_ok);
+    for (int i = 0; i < kNumParams; ++i) {
+      if (!r.enabled[i]) continue;
+      const double z = (r.estimate_rad[i] - hidden[i]) / r.std_rad[i];
+      sum_z2 += z * z;
+      ++n;
+    }
+  }
+  return sum_z2 / n;
+}
+
+TEST(Solver, JointReadingNoiseIsWhitenedSoTheStandardDeviationsStayHonest) {
+  // The robust solve alone treats a sample's residuals as independent: its sigmas are too small
+  // when the joint readings are noisy. Whitening the readings' error (GLS) makes them honest.
+  const double whitened = mean_z2_with_joint_noise(0.08 * kDeg);
+  const double independent = mean_z2_with_joint_noise(0.0);
+  EXPECT_GT(whitened, 0.4);
+  EXPECT_LT(whitened, 1.8);
+  EXPECT_GT(independent, 2.0 * whitened) << "whitened " << whitened << ", independent " << independent;
+}
+
+TEST(Settings, JointSigmaAndTaskVerdictAreRead) {
+  const CalibrationSettings file = load_default_settings();
+  const CalibrationSettings built_in = CalibrationSettings::defaults();
+  EXPECT_DOUBLE_EQ(file.joint_sigma_rad, built_in.joint_sigma_rad);
+  EXPECT_DOUBLE_EQ(file.max_ground_std_1m_m, built_in.max_ground_std_1m_m);
+  EXPECT_DOUBLE_EQ(file.max_ground_std_3m_m, built_in.max_ground_std_3m_m);
+  EXPECT_DOUBLE_EQ(file.max_torso_std_rad, built_in.max_torso_std_rad);
+  EXPECT_DOUBLE_EQ(file.max_std_rad, built_in.max_std_rad);
+  const std::string path = ::testing::TempDir() + "/bad_joint_sigma.yaml";
+  std::ofstream(path) << "sigmas:\n  joint_deg: -1\n";
+  try {
+    load_settings(path);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("joint_deg"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Settings, FileMatchesBuiltInDefaultsAndNamesErrors) {

@@ -35,14 +35,11 @@ TEST(StationIntegration, AFullCalibrationOverDdsRecoversTheHiddenOffsetsAndAppli
   EXPECT_TRUE(doc["applied"].get<bool>());
   EXPECT_EQ(doc["samples"], doc["poses"]);
   ASSERT_GE(doc["params"].size(), 20u);
-  // Every estimate within 6 of its reported standard deviations. 3 sigma is the aim, but the
-  // reported sigmas are optimistic: the encoder's quantisation error is shared by all residuals of a
-  // sample and the solver treats them as independent (runs of this test reached 3.1 and 5.0 sigma,
-  // on the weakly observable sagittal leg joints). What the robot uses, the camera's ground
-  // projection, is held to the targets below.
+  // Every estimate within 3 of its reported standard deviations: the solver whitens the error of
+  // the joint readings that all residuals of a sample share, so its sigmas are honest.
   for (const auto& p : doc["params"]) {
     const double error = std::abs(p["estimated_deg"].get<double>() - p["true_deg"].get<double>());
-    EXPECT_LE(error, 6.0 * p["sigma_deg"].get<double>() + 0.05) << p["name"] << "\n" << log;
+    EXPECT_LE(error, 3.0 * p["sigma_deg"].get<double>()) << p["name"] << "\n" << log;
   }
   EXPECT_LT(doc["ground_error_mm"]["1m"].get<double>(), 5.0) << log;
   EXPECT_LT(doc["ground_error_mm"]["3m"].get<double>(), 40.0) << log;
