@@ -29,6 +29,8 @@ endforeach()
 add_subdirectory(sim)
 # --- calibration poses: pose files, planning, observability ---
 add_subdirectory(planning)
+# --- calibration report (HTML page and PNG figures) ---
+add_subdirectory(report)
 # --- recording (MCAP writer/reader; raw DDS recorder and replayer) ---
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/recording/CMakeLists.txt)
   add_subdirectory(recording)

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -42,11 +44,23 @@ int parse_domain(const std::string& text, const std::string& source) {
   return domain;
 }
 
+// Parses a ROS_DISCOVERY_SERVER style list with Fast DDS's own parser.
+eprosima::fastdds::rtps::RemoteServerList_t parse_discovery_server(const std::string& list,
+                                                                   const std::string& source) {
+  eprosima::fastdds::rtps::RemoteServerList_t servers;
+  if (!eprosima::fastdds::rtps::load_environment_server_info(list, servers) || servers.empty()) {
+    throw std::invalid_argument(source + ": discovery server '" + list +
+                                "' is not a list of IP[:PORT] separated by ';' (e.g. 192.168.1.10:11811)");
+  }
+  return servers;
+}
+
 }  // namespace
 
 std::string config_dir() { return util::config_dir(); }
 
-DdsOptions resolve_dds_options(std::optional<int> domain_flag, std::optional<std::string> profile_flag) {
+DdsOptions resolve_dds_options(std::optional<int> domain_flag, std::optional<std::string> profile_flag,
+                               std::optional<std::string> discovery_server_flag) {
   DdsOptions options;
   if (domain_flag) {
     options.domain_id = parse_domain(std::to_string(*domain_flag), "--domain");
@@ -59,7 +73,33 @@ DdsOptions resolve_dds_options(std::optional<int> domain_flag, std::optional<std
     options.profile = *text;
   }
   transport_profile_path(options.profile);  // validates
+  std::string server_source = "--discovery-server";
+  if (discovery_server_flag) {
+    options.discovery_server = *discovery_server_flag;
+  } else {
+    for (const char* name : {"NAOLOOP_DISCOVERY_SERVER", "ROS_DISCOVERY_SERVER"}) {
+      if (auto text = env(name)) {
+        options.discovery_server = *text;
+        server_source = name;
+        break;
+      }
+    }
+  }
+  if (!options.discovery_server.empty()) parse_discovery_server(options.discovery_server, server_source);
   return options;
+}
+
+void apply_discovery_server(const DdsOptions& options, eprosima::fastdds::dds::DomainParticipantQos& qos) {
+  using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  if (!options.discovery_server.empty()) {
+    discovery.discoveryProtocol = DiscoveryProtocol_t::CLIENT;
+    discovery.m_DiscoveryServers = parse_discovery_server(options.discovery_server, "discovery server");
+  }
+  // A plain client hears only of participants with matching endpoints (Discovery Server v2).
+  if (options.watch_all && discovery.discoveryProtocol == DiscoveryProtocol_t::CLIENT) {
+    discovery.discoveryProtocol = DiscoveryProtocol_t::SUPER_CLIENT;
+  }
 }
 
 std::string transport_profile_path(const std::string& profile) {

@@ -31,6 +31,7 @@ Participant::Participant(const DdsOptions& options, const std::string& name,
                              "' not found in " + transport_profile_path(options_.profile));
   }
   qos.name(name);
+  apply_discovery_server(options_, qos);  // --discovery-server: a client of that server
   // The listener hears discovery; data callbacks stay with the readers' own listeners.
   fdds::StatusMask mask = fdds::StatusMask::all();
   mask >> fdds::StatusMask::data_available() >> fdds::StatusMask::data_on_readers();

@@ -5,12 +5,17 @@
 #include <cstdio>
 #include <ctime>
 #include <deque>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 
+#include "dds/offsets_codec.h"
+#include "marker_detection/marker_detection_app.h"
 #include "offsets/offsets_archive.h"
 #include "robot/nao_joints.h"
 #include "session_store.h"
+#include "station_conversions.h"
 #include "util/shutdown_signal.h"
 
 namespace naoloop::station {
@@ -41,6 +46,16 @@ class Listener {
   void detection(const msg::MarkerDetection& m) { push(detections_, m); }
   void status(const msg::CalibrationStatus& m) { push(statuses_, m); }
   void result(const msg::CalibrationOffsets& m) { push(results_, m); }
+  void offsets(const msg::CalibrationOffsets& m) { push(offsets_, m); }
+  // The latest few images of each camera: a detection names the image it was made from by stamp.
+  void image(const msg::CameraImage& m) {
+    if (m.robot_id() != robot_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& queue = images_[static_cast<int>(m.camera())];
+    queue.push_back(m);
+    while (queue.size() > kImagesKept) queue.pop_front();
+    changed_.notify_all();
+  }
 
   // Waits until `predicate(*this)` (called under the lock) is true; false on timeout. Throws
   // SessionInterrupted on Ctrl-C.
@@ -61,6 +76,9 @@ class Listener {
   std::deque<msg::MarkerDetection> detections_;
   std::deque<msg::CalibrationStatus> statuses_;
   std::deque<msg::CalibrationOffsets> results_;
+  std::deque<msg::CalibrationOffsets> offsets_;
+  static constexpr std::size_t kImagesKept = 8;  // per camera (1.6 s at the robot's 5 Hz)
+  std::map<int, std::deque<msg::CameraImage>> images_;
 
  private:
   template <typename T>
@@ -91,6 +109,58 @@ const T* nearest(const std::deque<T>& queue, std::uint64_t stamp_ns) {
 
 double gap_s(std::uint64_t a, std::uint64_t b) { return (a > b ? a - b : b - a) * 1e-9; }
 
+// What the robot runs with now: the offsets version its joint state names, from the durable
+// offsets topic; without that message, the joint and inertial offsets it applies (calibrated -
+// raw readings) and no camera corrections.
+BeforeOffsets current_offsets(Listener& heard) {
+  BeforeOffsets before;
+  std::uint32_t version = 0;
+  heard.wait(0.0, [&](Listener& l) {
+    version = l.joints_.empty() ? 0 : l.joints_.back().offsets_version();
+    return true;
+  });
+  if (version == 0) {
+    before.label = "the robot ran without offsets (all zero)";
+    return before;
+  }
+  std::optional<msg::CalibrationOffsets> message;
+  heard.wait(3.0, [&](Listener& l) {
+    for (const auto& m : l.offsets_) {
+      if (m.version() == version) message = m;
+    }
+    return message.has_value();
+  });
+  if (message) {
+    try {
+      const offsets::RobotOffsets stored = dds::from_message(*message);
+      before.params_rad = to_param_vector(stored);
+      before.label = "offsets version " + std::to_string(version) + " (session " + stored.session_id +
+                     " of station " + stored.station_id + ")";
+      return before;
+    } catch (const std::exception&) {
+      // fall through to what the readings show
+    }
+  }
+  offsets::RobotOffsets applied;
+  heard.wait(0.0, [&](Listener& l) {
+    const auto& j = l.joints_.back();
+    for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+      applied.joint_offset_rad[i] = j.position_rad()[i] - j.raw_position_rad()[i];
+    }
+    if (!l.inertials_.empty()) {
+      const auto& m = l.inertials_.back();
+      applied.inertial_offset_rad = {m.torso_roll_rad() - m.raw_torso_roll_rad(),
+                                     m.torso_pitch_rad() - m.raw_torso_pitch_rad()};
+    }
+    return true;
+  });
+  before.params_rad = to_param_vector(applied);
+  before.label = "offsets version " + std::to_string(version) +
+                 " as applied to the readings (calibrated - raw); its camera corrections were not received"
+                 " (zero)";
+  return before;
+}
+
 }  // namespace
 
 SessionOutcome run_calibration_session(dds::Participant& participant, const SessionOptions& o) {
@@ -107,6 +177,8 @@ SessionOutcome run_calibration_session(dds::Participant& participant, const Sess
     outcome.session_id = new_session_id();
   }
   SessionStore store(station_dir, o.robot_id, outcome.session_id);
+  outcome.station_dir = station_dir;
+  outcome.session_dir = store.dir();
 
   Listener heard(o.robot_id);
   dds::JointStateReader joints(participant, dds::topics::kJointState,
@@ -119,6 +191,14 @@ SessionOutcome run_calibration_session(dds::Participant& participant, const Sess
                                         [&](const msg::CalibrationStatus& m, const auto&) { heard.status(m); });
   dds::CalibrationOffsetsReader results(participant, dds::topics::kCalibrationResult,
                                         [&](const msg::CalibrationOffsets& m, const auto&) { heard.result(m); });
+  dds::CalibrationOffsetsReader applied_offsets(
+      participant, dds::topics::kCalibrationOffsets,
+      [&](const msg::CalibrationOffsets& m, const auto&) { heard.offsets(m); });
+  std::unique_ptr<dds::CameraImageReader> images;
+  if (o.keep_images) {
+    images = std::make_unique<dds::CameraImageReader>(
+        participant, dds::topics::kCameraImage, [&](const msg::CameraImage& m, const auto&) { heard.image(m); });
+  }
   dds::CalibrationCommandWriter commands(participant, dds::topics::kCalibrationCommand);
   dds::CalibrationSampleWriter samples(participant, dds::topics::kCalibrationSample);
 
@@ -160,6 +240,15 @@ SessionOutcome run_calibration_session(dds::Participant& participant, const Sess
         })) {
       throw std::runtime_error("the marker is not visible to robot " + o.robot_id +
                                " (no detection found it); is the robot standing in the template?");
+    }
+    if (const auto stored = store.before()) {  // a resumed session keeps what it started from
+      outcome.before_rad = stored->params_rad;
+      outcome.before_label = stored->label;
+    } else {
+      const BeforeOffsets before = current_offsets(heard);
+      store.set_before(before);
+      outcome.before_rad = before.params_rad;
+      outcome.before_label = before.label;
     }
     for (const auto& [index, sample] : store.samples()) {
       samples.write(sample);  // a resumed session hands its stored samples to the solver again
@@ -263,10 +352,31 @@ SessionOutcome run_calibration_session(dds::Participant& participant, const Sess
                                  std::to_string(o.max_attempts) + " detections");
       }
       store.add(*captured);  // on disk before anything else happens
+      if (images) {
+        // The image the accepted detection was made from; it was published before the detection.
+        std::optional<msg::CameraImage> image;
+        const std::uint64_t stamp = captured->detection().image_stamp_ns();
+        heard.wait(1.0, [&](Listener& l) {
+          for (const auto& m : l.images_[static_cast<int>(camera)]) {
+            if (m.stamp_ns() == stamp) image = m;
+          }
+          return image.has_value();
+        });
+        try {
+          if (!image) throw std::runtime_error("no image with the detection's stamp was received");
+          store.add_image(static_cast<std::uint32_t>(i), marker_detection::decode_image(*image));
+        } catch (const std::exception& e) {
+          say(std::string("    image not stored (") + e.what() +
+              "); the report draws this sample on a grey canvas");
+        }
+      }
       samples.write(*captured);
       say("    captured " + std::to_string(captured->detection().corners().size()) + " corners");
     }
     outcome.samples = static_cast<int>(store.samples().size());
+    for (const auto& [index, sample] : store.samples()) {
+      if (store.has_image(index)) ++outcome.images;
+    }
     samples.get().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5.0));
     say("all " + std::to_string(outcome.samples) + " samples captured; solving ...");
     const std::uint64_t finish_ns = now_ns();

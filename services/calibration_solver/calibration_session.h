@@ -6,6 +6,9 @@
 //   -> (apply) wait until the robot runs on the new offsets.
 // A session interrupted (Ctrl-C, crash) continues with `resume`: stored samples are published
 // again and their poses skipped. Ctrl-C sends ABORT, so the robot returns to its standing pose.
+// For the report, the session also keeps the image each accepted detection was made from (the
+// robot's camera image with the detection's image stamp, stored as PNG beside the sample) and the
+// offsets the robot ran with before the session (session_store.h).
 #pragma once
 
 #include <cmath>
@@ -14,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/parameters.h"
 #include "dds/messages.h"
 #include "planning/pose_file.h"
 
@@ -36,6 +40,9 @@ struct SessionOptions {
   // Every leg and head joint approaches its target from below (first to target - approach), so the
   // gears' backlash rests on the same side in every sample; 0 moves straight to the target.
   double approach_rad = 2.0 * M_PI / 180.0;
+  // Subscribe to the robot's camera images and store each sample's image beside it (for the
+  // report); off: only the detections cross the network.
+  bool keep_images = true;
   std::function<void(const std::string&)> progress;  // one line per step, for people
 };
 
@@ -46,6 +53,12 @@ struct SessionOutcome {
   int samples = 0;
   int retaken = 0;                 // captures rejected and taken again
   double wall_s = 0.0;
+  std::string station_dir;         // resolved (options.station_dir or the default)
+  std::string session_dir;         // where the session's samples and images are stored
+  int images = 0;                  // samples stored with their image
+  // The parameters the robot ran with before the session (zero if none), for the report.
+  calibration::ParamVector before_rad{};
+  std::string before_label;
 };
 
 struct SessionInterrupted : std::runtime_error {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -94,8 +95,59 @@ void SessionStore::add(const msg::CalibrationSample& sample) {
 calibration::SampleSet SessionStore::sample_set() const {
   calibration::SampleSet set;
   set.robot_id = robot_id_;
-  for (const auto& [index, sample] : samples_) set.samples.push_back(to_calibration_sample(sample));
+  for (const auto& [index, sample] : samples_) {
+    set.samples.push_back(to_calibration_sample(sample));
+    if (has_image(index)) set.samples.back().image_path = fs::relative(image_path(index), dir_).string();
+  }
   return set;
+}
+
+std::string SessionStore::image_path(std::uint32_t index) const {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%04u.png", index);
+  return (fs::path(dir_) / "images" / name).string();
+}
+
+bool SessionStore::has_image(std::uint32_t index) const { return fs::exists(image_path(index)); }
+
+void SessionStore::add_image(std::uint32_t index, const cv::Mat& image) {
+  std::vector<unsigned char> png;
+  if (image.empty() || !cv::imencode(".png", image, png)) {
+    throw std::runtime_error("cannot encode the image of sample " + std::to_string(index) + " as PNG");
+  }
+  fs::create_directories(fs::path(dir_) / "images");
+  offsets::write_atomically(image_path(index), std::string(png.begin(), png.end()));
+  offsets::write_atomically((fs::path(dir_) / "samples.json").string(), calibration::samples_to_json(sample_set()));
+}
+
+cv::Mat SessionStore::image(std::uint32_t index) const {
+  if (!has_image(index)) return {};
+  return cv::imread(image_path(index), cv::IMREAD_COLOR);
+}
+
+void SessionStore::set_before(const BeforeOffsets& before) {
+  nlohmann::ordered_json params = nlohmann::ordered_json::object();
+  for (int p = 0; p < calibration::kNumParams; ++p) params[calibration::kParamNames[p]] = before.params_rad[p];
+  const nlohmann::ordered_json doc = {{"label", before.label}, {"params_rad", params}};
+  offsets::write_atomically((fs::path(dir_) / "before.json").string(), doc.dump(1) + "\n");
+}
+
+std::optional<BeforeOffsets> SessionStore::before() const {
+  const fs::path path = fs::path(dir_) / "before.json";
+  if (!fs::exists(path)) return std::nullopt;
+  try {
+    std::ifstream in(path);
+    const json doc = json::parse(in);
+    BeforeOffsets out;
+    out.label = doc.at("label").get<std::string>();
+    for (const auto& [name, value] : doc.at("params_rad").items()) {
+      if (const auto p = calibration::param_from_name(name)) out.params_rad[*p] = value.get<double>();
+    }
+    return out;
+  } catch (const std::exception& e) {
+    std::cerr << "session store: ignoring " << path << ": " << e.what() << "\n";
+    return std::nullopt;
+  }
 }
 
 std::string latest_session(const std::string& station_dir, const std::string& robot_id) {

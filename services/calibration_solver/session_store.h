@@ -2,16 +2,30 @@
 //   <station_dir>/sessions/<robot_id>/<session_id>/samples.json   (the solver's samples format,
 //                                                                 so `naoloop solve --samples` reads it)
 //   <station_dir>/sessions/<robot_id>/<session_id>/wire/<index>.json  (the wire samples, for resuming)
+//   <station_dir>/sessions/<robot_id>/<session_id>/images/<index>.png (the image each sample's
+//                                                                 detection was made from, BGR)
+//   <station_dir>/sessions/<robot_id>/<session_id>/before.json    (the parameters the robot ran with
+//                                                                 before the session, for the report)
 // Every file is written atomically: a crash leaves the previous complete set.
 #pragma once
 
 #include <map>
+#include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 
+#include "calibration/parameters.h"
 #include "calibration/samples.h"
 #include "dds/messages.h"
 
 namespace naoloop::station {
+
+// The calibration parameters the robot ran with before a session (zero if it had no offsets), and
+// where they come from, in words.
+struct BeforeOffsets {
+  calibration::ParamVector params_rad{};
+  std::string label;
+};
 
 class SessionStore {
  public:
@@ -23,7 +37,18 @@ class SessionStore {
   void add(const msg::CalibrationSample& sample);
   // The wire samples stored so far, by pose index (loaded from disk on construction).
   const std::map<std::uint32_t, msg::CalibrationSample>& samples() const { return samples_; }
+  // Each sample's `image` field names its stored image (relative to dir()) when there is one.
   calibration::SampleSet sample_set() const;
+
+  // Stores (or replaces) the image of a pose index as PNG and rewrites samples.json. Throws
+  // std::runtime_error if it cannot be encoded or written.
+  void add_image(std::uint32_t index, const cv::Mat& image);
+  std::string image_path(std::uint32_t index) const;  // where the image of an index is (or would be)
+  bool has_image(std::uint32_t index) const;
+  cv::Mat image(std::uint32_t index) const;  // empty if there is none or it does not decode
+
+  void set_before(const BeforeOffsets& before);
+  std::optional<BeforeOffsets> before() const;  // nullopt if not stored (or unreadable)
 
  private:
   std::string dir_;

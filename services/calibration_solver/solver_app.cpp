@@ -1,5 +1,6 @@
 #include "solver_app.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 
@@ -40,7 +41,10 @@ SolverApp::SolverApp(const dds::DdsOptions& dds_options, const SolverConfig& con
                       [this](const msg::CalibrationOffsets& o, const auto&) { on_offsets(o); }) {
   // Keep every robot's latest offsets on the durable topic.
   for (const auto& robot : archive_.robots()) {
-    if (auto latest = archive_.latest(robot)) offsets_writer_.write(dds::to_message(*latest));
+    if (auto latest = archive_.latest(robot)) {
+      published_[robot] = latest->version;  // before the write: on_offsets hears our own samples
+      offsets_writer_.write(dds::to_message(*latest));
+    }
   }
 }
 
@@ -70,12 +74,25 @@ void SolverApp::on_command(const msg::CalibrationCommand& command) {
 void SolverApp::on_offsets(const msg::CalibrationOffsets& message) {
   try {
     const auto received = dds::from_message(message);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (archive_.adopt(received)) {
-      std::cerr << "naoloop-calibration-solver: adopted offsets version " << received.version << " of "
-                << received.robot_id << " from " << received.station_id << "\n";
-      offsets_writer_.write(message);
+    bool republish = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (archive_.adopt(received)) {
+        std::cerr << "naoloop-calibration-solver: adopted offsets version " << received.version << " of "
+                  << received.robot_id << " from " << received.station_id << "\n";
+      }
+      // Adopted now, or stored in this archive by its publisher (`naoloop offsets push` on this
+      // station): the archive's latest stays on the durable topic after its publisher has gone.
+      const auto latest = archive_.latest(received.robot_id);
+      auto& published = published_[received.robot_id];
+      if (latest && latest->version == received.version && received.version > published) {
+        published = received.version;
+        republish = true;
+      }
     }
+    // Outside the lock: Fast DDS delivers our own sample to our own reader in this thread, and
+    // that callback takes the lock again.
+    if (republish) offsets_writer_.write(message);
   } catch (const std::exception& e) {
     std::cerr << "naoloop-calibration-solver: ignoring offsets of " << message.robot_id() << ": " << e.what() << "\n";
   }
@@ -122,7 +139,13 @@ void SolverApp::solve(const msg::CalibrationCommand& finish) {
       }
     }
     result_writer_.write(dds::to_message(offsets));
-    if (finish.apply_offsets() && offsets.accepted) offsets_writer_.write(dds::to_message(offsets));
+    if (finish.apply_offsets() && offsets.accepted) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        published_[robot] = std::max(published_[robot], offsets.version);
+      }
+      offsets_writer_.write(dds::to_message(offsets));
+    }
     publish_status(robot, session, offsets.accepted ? msg::STATE_DONE : msg::STATE_FAILED, offsets.verdict, count);
     std::cerr << "naoloop-calibration-solver: " << robot << " " << offsets.verdict << ", rms "
               << result.rms_px << " px\n";

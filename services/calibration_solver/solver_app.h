@@ -57,6 +57,7 @@ class SolverApp {
   std::condition_variable wake_;
   std::map<std::pair<std::string, std::string>, std::unique_ptr<SessionStore>> sessions_;
   std::deque<msg::CalibrationCommand> pending_;  // FINISH commands waiting for a solve
+  std::map<std::string, std::uint32_t> published_;  // latest version on offsets_writer_, per robot
 
   dds::Participant participant_;
   dds::CalibrationOffsetsWriter result_writer_;

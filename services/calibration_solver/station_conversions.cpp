@@ -81,4 +81,18 @@ offsets::RobotOffsets to_robot_offsets(const calibration::CalibrationResult& r, 
   return o;
 }
 
+calibration::ParamVector to_param_vector(const offsets::RobotOffsets& o) {
+  calibration::ParamVector p{};
+  for (const auto& [param, joint] : kJointParams) p[param] = o.joint_offset_rad[robot::index(joint)];
+  for (int k = 0; k < 3; ++k) {
+    p[calibration::kTopCameraX + k] = o.camera_top_rpy_rad[k];
+    p[calibration::kBottomCameraX + k] = o.camera_bottom_rpy_rad[k];
+  }
+  for (int k = 0; k < 2; ++k) p[calibration::kImuRoll + k] = -o.inertial_offset_rad[k];
+  for (const auto& named : o.parameters) {
+    if (const auto index = calibration::param_from_name(named.name)) p[*index] = named.value_rad;
+  }
+  return p;
+}
+
 }  // namespace naoloop::station

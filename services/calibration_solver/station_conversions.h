@@ -18,4 +18,8 @@ calibration::CalibrationSample to_calibration_sample(const msg::CalibrationSampl
 offsets::RobotOffsets to_robot_offsets(const calibration::CalibrationResult& result, const std::string& session_id,
                                        const std::string& station_id, std::uint32_t samples);
 
+// The inverse of to_robot_offsets(): the calibration parameters of stored offsets (named
+// parameters win over the per-joint arrays; RHipYawPitchDelta is only in the named ones).
+calibration::ParamVector to_param_vector(const offsets::RobotOffsets& offsets);
+
 }  // namespace naoloop::station

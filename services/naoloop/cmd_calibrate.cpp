@@ -17,12 +17,17 @@ struct CalibrateOptions {
   station::SessionOptions session;
   std::string pose_file;
   std::string json_out;
+  bool keep_images = false;
+  std::string report_dir;
 };
 
 int run_calibrate(CalibrateOptions& o) {
   util::install_shutdown_handlers();
   const auto setup = calibration::CalibrationSetup::load_default();
   if (o.pose_file.empty()) o.pose_file = planning::default_pose_file();
+  // Camera images cross the link only when something needs them (raw 640x480 at 5 Hz per camera
+  // is about 5.5 MB/s): the report, or --keep-images to store them with the session.
+  o.session.keep_images = o.keep_images || !o.report_dir.empty();
   o.session.poses = load_pose_plan(setup, o.pose_file);
   o.session.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   dds::Participant participant(o.dds.resolve(), "naoloop-calibrate");
@@ -37,6 +42,17 @@ int run_calibrate(CalibrateOptions& o) {
   std::cout << "session " << outcome.session_id << ": " << outcome.samples << " samples (" << outcome.retaken
             << " retaken) in " << outcome.wall_s << " s"
             << (o.session.apply ? (outcome.applied ? "; offsets applied" : "; offsets NOT applied") : "") << "\n";
+  if (!o.report_dir.empty()) {
+    try {
+      const auto figures = write_session_report(o.report_dir, setup, outcome, o.session.robot_id);
+      std::cout << "report: " << figures.index_html << " (" << outcome.images << " of " << outcome.samples
+                << " samples with their image; rms " << figures.rms_before_px << " px before, "
+                << figures.rms_after_px << " px after)\n";
+    } catch (const std::exception& e) {
+      std::cerr << "naoloop calibrate: cannot write the report into " << o.report_dir << ": " << e.what() << "\n";
+      return kFailed;
+    }
+  }
   if (!o.json_out.empty()) {
     nlohmann::ordered_json doc = {{"session_id", outcome.session_id}, {"samples", outcome.samples},
                                   {"retaken", outcome.retaken},      {"applied", outcome.applied},
@@ -55,6 +71,12 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--resume", o->session.resume, "continue the robot's latest session with its stored samples");
   cmd->add_option("--station-dir", o->session.station_dir, "sessions and offsets archive (default: ~/.naoloop/station)");
   cmd->add_option("--json", o->json_out, "write the result as JSON to this file");
+  cmd->add_option("--report", o->report_dir,
+                  "write an HTML report into this directory: each sample's image with its detected and "
+                  "predicted corners, residuals, parameters");
+  cmd->add_flag("--keep-images", o->keep_images,
+                "receive the robot's camera images and store each sample's image with the session "
+                "(always on with --report; otherwise off to spare the link)");
   o->dds.add_to(*cmd);
   cmd->callback([o, &exit_code] { exit_code = run_calibrate(*o); });
 }

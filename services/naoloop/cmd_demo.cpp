@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 #include <iostream>
+#include <memory>
+#include <signal.h>
 
 #include "calibration/ground_projection.h"
 #include "calibration_session.h"
@@ -31,9 +33,51 @@ struct DemoOptions {
   std::string pose_file;
   std::string work_dir;  // empty: a fresh temporary directory
   std::string json_out;
+  std::string report_dir;  // --report: HTML report of the session
   std::string image_size = "640x480";
   bool keep = false;
-  double backlash_deg = 0.0;  // backlash robustness is still open: see --backlash-deg
+  double backlash_deg = 0.0;  // 0.15 shows the effect of backlash (the note in README.md)
+  std::string record_file;    // empty: no recording
+};
+
+// `naoloop record` of every topic on the demo's domain, from before the robot starts until after
+// the result; stop() ends it with SIGINT so the file is complete.
+class DemoRecording {
+ public:
+  DemoRecording(const std::string& bin, const std::string& file, const std::vector<std::string>& dds_args)
+      : file_(file) {
+    if (file_.empty()) return;
+    std::vector<std::string> args = {bin + "/naoloop", "record", "-o", file_};
+    args.insert(args.end(), dds_args.begin(), dds_args.end());
+    recorder_ = std::make_unique<util::ChildProcess>(args, true);
+    const auto line = recorder_->read_line(std::chrono::seconds(15));  // "recording N topics to FILE"
+    if (!line || line->rfind("recording", 0) != 0) {
+      throw std::runtime_error("naoloop record did not start (recording to " + file_ + ")");
+    }
+    std::cout << "  " << *line << "\n";
+  }
+  ~DemoRecording() { stop(); }  // also when the demo fails or is interrupted
+  DemoRecording(const DemoRecording&) = delete;
+  DemoRecording& operator=(const DemoRecording&) = delete;
+
+  void stop() {
+    if (!recorder_) return;
+    const int status = recorder_->stop(SIGINT, std::chrono::seconds(30));
+    recorder_.reset();
+    if (status != 0) {
+      std::cerr << "naoloop demo: the recorder ended with status " << status << "; " << file_
+                << ".part may need `naoloop bag recover`\n";
+    } else {
+      std::error_code ignored;
+      const auto bytes = fs::file_size(file_, ignored);
+      std::cout << std::fixed << std::setprecision(1) << "recording: " << fs::absolute(file_, ignored).string() << " ("
+                << static_cast<double>(bytes) / 1e6 << " MB; `naoloop bag info " << file_ << "`)\n";
+    }
+  }
+
+ private:
+  std::string file_;
+  std::unique_ptr<util::ChildProcess> recorder_;
 };
 
 int run_demo(DemoOptions& o) {
@@ -50,8 +94,11 @@ int run_demo(DemoOptions& o) {
   const std::string truth_file = (work / "robot-truth.yaml").string();
   const std::string width = o.image_size.substr(0, o.image_size.find('x'));
   const std::string height = o.image_size.substr(o.image_size.find('x') + 1);
-  const std::vector<std::string> dds_args = {"--domain", std::to_string(dds_options.domain_id), "--dds-profile",
-                                             dds_options.profile};
+  std::vector<std::string> dds_args = {"--domain", std::to_string(dds_options.domain_id), "--dds-profile",
+                                       dds_options.profile};
+  if (!dds_options.discovery_server.empty()) {
+    dds_args.insert(dds_args.end(), {"--discovery-server", dds_options.discovery_server});
+  }
   auto with_dds = [&](std::vector<std::string> args) {
     args.insert(args.end(), dds_args.begin(), dds_args.end());
     return args;
@@ -59,6 +106,7 @@ int run_demo(DemoOptions& o) {
   std::cout << "naoloop demo: robot '" << o.robot << "' (simulated, seed " << o.seed << ") and the station on DDS domain "
             << dds_options.domain_id << " (profile " << dds_options.profile << "); work directory " << work << "\n";
   const std::string bin = executable_dir();
+  DemoRecording recording(bin, o.record_file, dds_args);
   util::ChildProcess sensing(with_dds({bin + "/naoloop-sensing", "--robot", o.robot, "--seed", std::to_string(o.seed),
                                        "--truth-out", truth_file, "--config-dir", (work / "robot").string(),
                                        "--image-width", width, "--image-height", height, "--backlash-deg",
@@ -73,6 +121,7 @@ int run_demo(DemoOptions& o) {
   session.robot_id = o.robot;
   session.poses = plan;
   session.apply = true;
+  session.keep_images = !o.report_dir.empty();  // only the report draws on them
   session.station_dir = (work / "station").string();
   session.progress = [](const std::string& line) { std::cout << "  " << line << "\n" << std::flush; };
   station::SessionOutcome outcome;
@@ -108,6 +157,31 @@ int run_demo(DemoOptions& o) {
   std::cout << std::setprecision(1) << "calibrated over DDS in " << outcome.wall_s << " s: " << outcome.samples
             << " samples from " << plan.size() << " poses (" << outcome.retaken << " retaken); offsets "
             << (outcome.applied ? "applied on the robot" : "NOT applied") << "\n";
+  bool report_failed = false;
+  if (!o.report_dir.empty()) {
+    report::ReportOptions report_options;
+    report_options.title =
+        "Calibration report: simulated robot " + o.robot + " (seed " + std::to_string(o.seed) + ")";
+    report_options.truth_rad = truth;
+    for (const auto camera : {kinematics::CameraId::kTop, kinematics::CameraId::kBottom}) {
+      const auto before =
+          calibration::ground_projection_errors(setup, feet, camera, truth, outcome.before_rad, {1.0, 3.0});
+      const auto after =
+          calibration::ground_projection_errors(setup, feet, camera, truth, estimate, {1.0, 3.0});
+      for (std::size_t k = 0; k < after.size(); ++k) {
+        report_options.ground.push_back(
+            {kinematics::camera_name(camera), after[k].distance_m, before[k].error_m, after[k].error_m});
+      }
+    }
+    try {
+      const auto figures = write_session_report(o.report_dir, setup, outcome, o.robot, report_options);
+      std::cout << "report: " << figures.index_html << " (" << outcome.images << " of " << outcome.samples
+                << " samples with their image)\n";
+    } catch (const std::exception& e) {
+      std::cerr << "naoloop demo: cannot write the report into " << o.report_dir << ": " << e.what() << "\n";
+      report_failed = true;
+    }
+  }
   if (!o.json_out.empty()) {
     nlohmann::ordered_json doc = {
         {"params", params},
@@ -121,11 +195,12 @@ int run_demo(DemoOptions& o) {
         {"wall_s", outcome.wall_s}};
     std::ofstream(o.json_out) << doc.dump(2) << "\n";
   }
+  recording.stop();
   sensing.stop();
   detection.stop();
   solver.stop();
   if (o.work_dir.empty() && !o.keep) fs::remove_all(work);
-  return outcome.result.accepted() && outcome.applied ? kOk : kFailed;
+  return outcome.result.accepted() && outcome.applied && !report_failed ? kOk : kFailed;
 }
 
 void add_demo_command(CLI::App& app, int& exit_code) {
@@ -140,6 +215,8 @@ void add_demo_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--backlash-deg", o->backlash_deg, "the simulated robot's joint backlash (hysteresis half-width; 0.15 is typical of a used NAO)")
       ->check(CLI::Range(0.0, 2.0));
   cmd->add_option("--json", o->json_out, "write truth, estimates and figures as JSON to this file");
+  cmd->add_option("--record", o->record_file, "record every topic of the demo into this MCAP file (naoloop record)");
+  cmd->add_option("--report", o->report_dir, "write the session's HTML report with figures into this directory");
   o->dds.add_to(*cmd);
   cmd->callback([o, &exit_code] { exit_code = run_demo(*o); });
 }

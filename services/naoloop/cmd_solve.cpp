@@ -1,8 +1,12 @@
-// naoloop solve: joint and camera calibration from a samples file (format: calibration/samples.h).
+// naoloop solve: joint and camera calibration from a samples file (format: calibration/samples.h)
+// or from the calibration samples of a recording (recorded_samples.h).
 //
-//   naoloop solve --samples FILE [--diff auto|numeric] [--residual image|ground] [--json OUT]
+//   naoloop solve (--samples FILE | --from FILE.mcap [--robot ID] [--session ID])
+//                 [--diff auto|numeric] [--residual image|ground] [--json OUT]
 //                 [--export-dir DIR] [--config YAML] [--urdf FILE] [--cameras YAML] [--board YAML]
 //                 [--max-starts N]
+// The defaults of the settings and the model are the files the solver service loads, so a
+// recorded session solved again without options gives the service's result.
 // Prints a table (parameter, estimate and standard deviation in degrees) and the verdict.
 // Exit code: 0 accepted, 1 rejected (the reasons are printed), 2 bad input.
 #include <cmath>
@@ -18,6 +22,8 @@
 #include "calibration/calibrator.h"
 #include "calibration/exports.h"
 #include "command.h"
+#include "recorded_samples.h"
+#include "recording/mcap_reader.h"
 
 namespace naoloop::cli {
 namespace {
@@ -26,6 +32,9 @@ constexpr double kDegPerRad = 180.0 / M_PI;
 
 struct SolveOptions {
   std::string samples;
+  std::string from;      // a recording
+  std::string robot;     // with --from
+  std::string session;   // with --from; empty: the robot's latest
   std::string diff;      // empty: from the settings
   std::string residual;  // empty: from the settings
   std::string json_out;
@@ -93,7 +102,35 @@ void print_table(const calibration::CalibrationResult& r) {
   for (const std::string& reason : r.verdict.reasons) std::cout << "  - " << reason << "\n";
 }
 
+// The chosen session of the recording, as the solver service would have received it.
+calibration::SampleSet recorded_sample_set(const SolveOptions& options) {
+  std::unique_ptr<recording::McapReader> reader;
+  RecordedSessions sessions;
+  try {
+    reader = std::make_unique<recording::McapReader>(options.from);
+    sessions = read_recorded_sessions(*reader);
+  } catch (const recording::McapError& e) {
+    throw std::invalid_argument(e.what());  // not a sound recording: bad input
+  }
+  const RecordedSession& session =
+      pick_recorded_session(sessions, options.robot, options.session, options.from);
+  const std::size_t robot_sessions = sessions.by_robot.at(session.robot_id).size();
+  std::cout << options.from << ": robot " << session.robot_id << ", session " << session.session_id << " ("
+            << (options.session.empty() && robot_sessions > 1
+                    ? "the latest of " + std::to_string(robot_sessions) + ", "
+                    : std::string())
+            << session.samples.size() << " samples";
+  if (session.messages > session.samples.size()) {
+    std::cout << "; " << session.messages - session.samples.size() << " repeated samples ignored";
+  }
+  std::cout << ")\n";
+  return to_sample_set(session);
+}
+
 int run_solve(const SolveOptions& options) {
+  if (options.samples.empty() == options.from.empty()) {
+    throw std::invalid_argument("give either --samples FILE or --from FILE.mcap");
+  }
   calibration::CalibrationSettings settings = calibration::load_settings(options.config);
   if (!options.diff.empty()) settings.diff = calibration::diff_mode_from_name(options.diff);
   if (!options.residual.empty())
@@ -102,7 +139,8 @@ int run_solve(const SolveOptions& options) {
   if (options.max_starts > 0) settings.max_starts = options.max_starts;
   const calibration::CalibrationSetup setup =
       calibration::CalibrationSetup::load(options.urdf, options.cameras, options.board);
-  const calibration::SampleSet samples = calibration::read_samples_file(options.samples);
+  const calibration::SampleSet samples =
+      options.from.empty() ? calibration::read_samples_file(options.samples) : recorded_sample_set(options);
   const calibration::CalibrationResult result = calibration::calibrate(setup, samples, settings);
   print_table(result);
   if (!options.json_out.empty()) {
@@ -123,8 +161,16 @@ int run_solve(const SolveOptions& options) {
 void add_solve_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<SolveOptions>();
   CLI::App* cmd = app.add_subcommand("solve", "Calibrate joint offsets and camera rotations from samples");
-  cmd->add_option("--samples", options->samples, "Samples file (JSON, naoloop-calibration-samples)")
-      ->required();
+  CLI::Option* samples =
+      cmd->add_option("--samples", options->samples, "Samples file (JSON, naoloop-calibration-samples)");
+  CLI::Option* from = cmd->add_option("--from", options->from,
+                                      "Recording (MCAP): solve a session of its calibration samples again")
+                          ->check(CLI::ExistingFile)
+                          ->excludes(samples);
+  cmd->add_option("--robot", options->robot, "With --from: the robot (needed if the recording holds several)")
+      ->needs(from);
+  cmd->add_option("--session", options->session, "With --from: the session (default: the robot's latest)")
+      ->needs(from);
   cmd->add_option("--diff", options->diff, "Derivatives: auto (exact) or numeric (central differences)")
       ->check(CLI::IsMember({"auto", "numeric"}));
   cmd->add_option("--residual", options->residual, "Corner residual: image (pixels) or ground (mm)")

@@ -23,7 +23,9 @@ struct TopicsOptions {
 int run_topics(const TopicsOptions& options) {
   util::install_shutdown_handlers();
   dds::DiscoveryMonitor monitor;
-  dds::Participant participant(options.dds.resolve(), "naoloop-topics", &monitor);
+  dds::DdsOptions dds_options = options.dds.resolve();
+  dds_options.watch_all = true;  // through a Discovery Server too: every participant, not just matches
+  dds::Participant participant(dds_options, "naoloop-topics", &monitor);
   util::wait_for_shutdown(std::chrono::milliseconds(static_cast<long>(options.wait_s * 1000)));
   const auto topics = monitor.topics();
   if (options.json) {

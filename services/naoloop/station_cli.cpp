@@ -5,6 +5,8 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "session_store.h"
+
 namespace naoloop::cli {
 
 std::vector<planning::PlannedPose> load_pose_plan(const calibration::CalibrationSetup& setup,
@@ -41,6 +43,51 @@ void print_result_table(std::ostream& out, const msg::CalibrationOffsets& result
   out << std::setprecision(3) << "reprojection rms " << result.rms_reprojection_px() << " px, max "
       << result.max_reprojection_px() << " px, " << result.samples() << " samples; verdict: " << result.verdict()
       << "\n";
+}
+
+calibration::CalibrationResult result_from_message(const msg::CalibrationOffsets& m) {
+  calibration::CalibrationResult r;
+  r.robot_id = m.robot_id();
+  r.enabled.fill(false);
+  r.std_rad.fill(std::nan(""));
+  for (const auto& p : m.parameters()) {
+    const auto index = calibration::param_from_name(p.name());
+    if (!index) continue;
+    r.enabled[*index] = true;
+    r.estimate_rad[*index] = p.value_rad();
+    r.std_rad[*index] = p.stddev_rad();
+  }
+  r.rms_px = m.rms_reprojection_px();
+  r.max_px = m.max_reprojection_px();
+  r.converged = m.accepted();
+  r.verdict.accepted = m.accepted();
+  if (!m.accepted()) {
+    const std::string& text = m.verdict();
+    std::size_t from = 0;
+    while (from <= text.size()) {
+      const std::size_t to = std::min(text.find("; ", from), text.size());
+      if (to > from) r.verdict.reasons.push_back(text.substr(from, to - from));
+      from = to + 2;
+    }
+  }
+  return r;
+}
+
+report::ReportFigures write_session_report(const std::string& dir, const calibration::CalibrationSetup& setup,
+                                           const station::SessionOutcome& outcome, const std::string& robot_id,
+                                           report::ReportOptions options) {
+  const station::SessionStore store(outcome.station_dir, robot_id, outcome.session_id);
+  const calibration::SampleSet samples = store.sample_set();
+  std::vector<cv::Mat> images;
+  for (const auto& [index, sample] : store.samples()) images.push_back(store.image(index));
+  options.robot_id = robot_id;
+  options.session_id = outcome.session_id;
+  options.before_label = outcome.before_label;
+  options.feet = calibration::load_default_settings().feet;  // as the solver service uses them by default
+  if (options.title == report::ReportOptions{}.title) options.title = "Calibration report: " + robot_id;
+  options.notes.push_back("samples and images from " + store.dir());
+  return report::write_calibration_report(dir, setup, samples, images, outcome.before_rad,
+                                          result_from_message(outcome.result), options);
 }
 
 }  // namespace naoloop::cli

@@ -1,14 +1,17 @@
-// Shared by `naoloop calibrate` and `naoloop demo`: loading and checking the pose plan, and the
-// result table people read.
+// Shared by `naoloop calibrate` and `naoloop demo`: loading and checking the pose plan, the
+// result table people read, and the session's report (--report DIR).
 #pragma once
 
 #include <iosfwd>
 #include <string>
 #include <vector>
 
+#include "calibration/calibrator.h"
 #include "calibration/settings.h"
+#include "calibration_session.h"
 #include "dds/messages.h"
 #include "planning/pose_file.h"
+#include "report/calibration_report.h"
 
 namespace naoloop::cli {
 
@@ -19,5 +22,17 @@ std::vector<planning::PlannedPose> load_pose_plan(const calibration::Calibration
 // parameter | estimate deg | std deg (| truth deg | error deg when truth is given, in the same order).
 void print_result_table(std::ostream& out, const msg::CalibrationOffsets& result,
                         const std::vector<double>* truth_rad = nullptr);
+
+// The solver's result as the report reads it: estimates and sigmas by parameter name (the named
+// parameters are the estimated ones), rms, and the verdict with its reasons (split at "; ").
+calibration::CalibrationResult result_from_message(const msg::CalibrationOffsets& result);
+
+// Writes the report of a finished session into `dir`: its stored samples and images (from the
+// session directory), the offsets the robot ran with before, and the result. `options` gives the
+// extras (truth and ground figures in simulation); robot, session, before label and the feet
+// placement (config/calibration/default.yaml, as the solver service's default) are filled in.
+report::ReportFigures write_session_report(const std::string& dir, const calibration::CalibrationSetup& setup,
+                                           const station::SessionOutcome& outcome, const std::string& robot_id,
+                                           report::ReportOptions options = {});
 
 }  // namespace naoloop::cli

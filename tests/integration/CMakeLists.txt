@@ -10,3 +10,23 @@ naoloop_test(station_integration_tests
   LIBS naoloop_util nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(station_integration_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
+
+# Across hosts: robot and station in two network namespaces (needs root; skipped otherwise).
+naoloop_test(netns_integration_tests
+  SOURCES netns_integration_test.cpp netns.cpp
+  LIBS naoloop_util naoloop_calibration naoloop_sim nlohmann_json::nlohmann_json
+  LABELS netns)
+add_dependencies(netns_integration_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
+
+naoloop_test(report_integration_tests
+  SOURCES report_integration_test.cpp
+  LIBS naoloop_util nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(report_integration_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
+
+# Two robots at once, a late robot, a robot and a station killed mid-session (real processes).
+naoloop_test(station_recovery_tests
+  SOURCES station_recovery_test.cpp
+  LIBS naoloop_util naoloop_offsets nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(station_recovery_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)

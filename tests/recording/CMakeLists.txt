@@ -25,3 +25,19 @@ add_dependencies(recording_process_tests naoloop)
 add_executable(recording_benchmark recording_benchmark.cpp)
 target_compile_options(recording_benchmark PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(recording_benchmark PRIVATE naoloop_dds_raw naoloop_recording naoloop_dds CLI11::CLI11)
+
+# `naoloop solve --from`: the samples of a recording (the unit, compiled from services/naoloop).
+naoloop_test(recorded_samples_tests
+  SOURCES recorded_samples_test.cpp ${CMAKE_SOURCE_DIR}/services/naoloop/recorded_samples.cpp
+  LIBS naoloop_station naoloop_recording naoloop_dds naoloop_util ZLIB::ZLIB
+  LABELS unit)
+target_include_directories(recorded_samples_tests PRIVATE ${CMAKE_SOURCE_DIR}/services/naoloop)
+target_compile_definitions(recorded_samples_tests PRIVATE NAOLOOP_RECORDING_JS_DIR="${NAOLOOP_RECORDING_JS_DIR}")
+
+# The demo recorded, checked by the Node reader, replayed into echo and solved again (real processes).
+naoloop_test(demo_recording_tests
+  SOURCES demo_recording_test.cpp
+  LIBS naoloop_recording naoloop_dds naoloop_util ZLIB::ZLIB
+  LABELS integration)
+target_compile_definitions(demo_recording_tests PRIVATE NAOLOOP_RECORDING_JS_DIR="${NAOLOOP_RECORDING_JS_DIR}")
+add_dependencies(demo_recording_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)

@@ -342,12 +342,16 @@ inline std::string node_checker_missing() {
   return {};
 }
 
-// Runs check_mcap.mjs on `file` and returns its JSON report (bounded in time).
-inline json run_node_checker(const std::string& file) {
-  util::ChildProcess node(
-      {*find_in_path("node"), std::string(NAOLOOP_RECORDING_JS_DIR) + "/check_mcap.mjs", file});
+// Runs check_mcap.mjs on `file` (with `extra_args`, e.g. {"--max-decoded", "3"}) and returns its
+// JSON report; gives up after `timeout`.
+inline json run_node_checker(const std::string& file, const std::vector<std::string>& extra_args = {},
+                             std::chrono::seconds timeout = std::chrono::seconds(40)) {
+  std::vector<std::string> argv = {*find_in_path("node"), std::string(NAOLOOP_RECORDING_JS_DIR) + "/check_mcap.mjs",
+                                   file};
+  argv.insert(argv.end(), extra_args.begin(), extra_args.end());
+  util::ChildProcess node(argv);
   std::string out;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(40);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < deadline) {
     auto line = node.read_line(
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));

@@ -37,10 +37,28 @@ for (let i = 1; i < args.length; ++i) {
 const errors = [];
 const fail = (text) => errors.push(text);
 
+// Every chunk is read three times (indexed reader, stream reader, index checks below); fzstd is
+// plain JavaScript, so each chunk is decompressed once and handed out again, keyed by its
+// compressed bytes (length and CRC). Both readers check the uncompressed CRC of what they get.
+const decompressed = new Map();
+let decompressedBytes = 0;
+const kMaxCachedBytes = 2 ** 31;
+const decompressStats = { decompressed: 0, reused: 0 };
 const decompressHandlers = {
   zstd: (buffer, size) => {
+    const key = `${buffer.byteLength}:${size}:${crc32(buffer)}`;
+    const cached = decompressed.get(key);
+    if (cached) {
+      ++decompressStats.reused;
+      return cached;
+    }
     const out = zstdDecompress(buffer, new Uint8Array(Number(size)));
     if (out.byteLength !== Number(size)) throw new Error(`zstd: ${out.byteLength} bytes, expected ${size}`);
+    ++decompressStats.decompressed;
+    if (decompressedBytes + out.byteLength <= kMaxCachedBytes) {
+      decompressed.set(key, out);
+      decompressedBytes += out.byteLength;
+    }
     return out;
   },
 };
@@ -279,6 +297,8 @@ async function main() {
     if (view.getUint8(Number(offset.groupStart)) !== offset.groupOpcode) fail(`summary offset of opcode ${offset.groupOpcode} is wrong`);
   }
   checks.summary_offsets = reader.summaryOffsetsByOpcode.size;
+  checks.chunks_decompressed = decompressStats.decompressed;
+  checks.chunks_reused = decompressStats.reused;
   await handle.close();
 
   return {

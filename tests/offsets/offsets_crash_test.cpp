@@ -1,0 +1,117 @@
+// A process killed (SIGKILL) while it writes a robot's offsets file leaves the old file or the new
+// one, never a broken one: a forked writer rewrites the file in a loop and is killed at a random
+// instant, again and again, and the file is read after every kill.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "offsets/robot_offsets.h"
+
+namespace naoloop::offsets {
+namespace {
+
+namespace fs = std::filesystem;
+
+RobotOffsets offsets_version(std::uint32_t version, double scale) {
+  RobotOffsets o;
+  o.robot_id = "nao-crash";
+  o.version = version;
+  o.station_id = "laptop";
+  o.session_id = "s" + std::to_string(version);
+  o.stamp_ns = 1797000000000000000ull + version;
+  for (std::size_t i = 0; i < o.joint_offset_rad.size(); ++i) {
+    o.joint_offset_rad[i] = scale * (0.001 * static_cast<double>(i) - 0.01);
+    o.joint_stddev_rad[i] = 1e-4 * static_cast<double>(i + 1);
+  }
+  o.camera_top_rpy_rad = {0.01 * scale, -0.02, 0.003};
+  o.inertial_offset_rad = {0.002 * scale, -0.003};
+  for (int p = 0; p < 21; ++p) o.parameters.push_back({"P" + std::to_string(p), 0.001 * p * scale, 1e-4});
+  o.samples = 18;
+  o.accepted = true;
+  o.verdict = "accepted";
+  return o;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(RobotOffsetsCrash, AWriterKilledMidWriteLeavesTheOldOrTheNewFile) {
+  const fs::path dir = fs::temp_directory_path() / ("naoloop-offsets-crash-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path path = dir / "offsets.yaml";
+  const RobotOffsets old_offsets = offsets_version(1, 1.0);
+  const RobotOffsets new_offsets = offsets_version(2, -2.0);
+  const std::string old_text = to_yaml(old_offsets);
+  const std::string new_text = to_yaml(new_offsets);
+  save_offsets(path.string(), old_offsets);
+
+  std::mt19937 rng(20240611);  // the kill instants, reproducible
+  std::uniform_int_distribution<int> delay_us(100, 30000);
+  constexpr int kKills = 80;
+  int mid_write = 0;  // kills that left a temporary file: they landed between create and rename
+  int saw_old = 0;
+  int saw_new = 0;
+  bool on_disk_is_old = true;
+  for (int round = 0; round < kKills; ++round) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0) << "fork failed";
+    if (pid == 0) {
+      // The writer: the other version than the one on disk first, then alternating, until it is
+      // killed; so every completed write changes the file.
+      try {
+        for (std::uint64_t n = on_disk_is_old ? 0 : 1;; ++n) {
+          save_offsets(path.string(), n % 2 == 0 ? new_offsets : old_offsets);
+        }
+      } catch (...) {
+        ::_exit(3);
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
+    ASSERT_EQ(::kill(pid, SIGKILL), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the writer stopped on its own (status " << status << ")";
+
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path() == path) continue;
+      ++mid_write;
+      fs::remove(entry.path());  // what a half-done write leaves: its temporary file, never the target
+    }
+    ASSERT_TRUE(fs::exists(path)) << "after kill " << round;
+    const std::string text = read_text(path);
+    const bool is_old = text == old_text;
+    const bool is_new = text == new_text;
+    ASSERT_TRUE(is_old || is_new) << "after kill " << round << " the file is neither version:\n" << text;
+    RobotOffsets loaded;
+    ASSERT_NO_THROW(loaded = load_offsets(path.string())) << "after kill " << round;
+    EXPECT_EQ(loaded.version, is_old ? 1u : 2u);
+    on_disk_is_old = is_old;
+    saw_old += is_old ? 1 : 0;
+    saw_new += is_new ? 1 : 0;
+  }
+  // The kills must really have hit writes in progress, and both outcomes must have occurred;
+  // otherwise the test proved nothing.
+  EXPECT_GE(mid_write, 5) << "of " << kKills << " kills";
+  EXPECT_GT(saw_old, 0);
+  EXPECT_GT(saw_new, 0);
+  std::cout << kKills << " kills: " << mid_write << " mid-write (temporary file left), old file " << saw_old
+            << " times, new file " << saw_new << " times\n";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace naoloop::offsets
