@@ -41,7 +41,15 @@ class Listener {
  public:
   explicit Listener(const std::string& robot) : robot_(robot) {}
 
-  void joint(const msg::JointState& m) { push(joints_, m); }
+  void joint(const msg::JointState& m) {
+    if (m.robot_id() == robot_) {
+      // A sensing service numbers its cycles from 0: a lower number than the last one means it
+      // restarted, and its robot stands again whatever pose it was commanded to.
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!joints_.empty() && m.sequence_number() < joints_.back().sequence_number()) ++restarts_;
+    }
+    push(joints_, m);
+  }
   void inertial(const msg::InertialState& m) { push(inertials_, m); }
   void detection(const msg::MarkerDetection& m) { push(detections_, m); }
   void status(const msg::CalibrationStatus& m) { push(statuses_, m); }
@@ -72,6 +80,7 @@ class Listener {
   }
 
   std::deque<msg::JointState> joints_;
+  int restarts_ = 0;  // restarts of the robot's sensing service seen
   std::deque<msg::InertialState> inertials_;
   std::deque<msg::MarkerDetection> detections_;
   std::deque<msg::CalibrationStatus> statuses_;
@@ -266,10 +275,17 @@ SessionOutcome run_calibration_session(dds::Participant& participant, const Sess
                     pose.pose.stance.head_yaw_rad * 180 / M_PI, pose.pose.stance.head_pitch_rad * 180 / M_PI,
                     pose.pose.camera.c_str());
       say(line);
+      int restarts_seen = 0;
+      auto restarted = [&] {
+        bool again = false;
+        heard.wait(0.0, [&](Listener& l) { again = l.restarts_ != restarts_seen; return true; });
+        return again;
+      };
       auto move_and_settle = [&](const planning::PlannedPose& target) {
         send(msg::ACTION_MOVE_TO_POSE, &target);
         const std::uint32_t moved = command_id;
         if (!heard.wait(o.settle_timeout_s, [&](Listener& l) {
+              if (l.restarts_ != restarts_seen) return true;  // the command was lost with the old service
               for (const auto& s : l.statuses_) {
                 if (s.source() == "robot" && s.command_id() == moved && s.state() == msg::STATE_IDLE) return true;
               }
@@ -279,20 +295,39 @@ SessionOutcome run_calibration_session(dds::Participant& participant, const Sess
                                    std::to_string(static_cast<int>(o.settle_timeout_s)) + " s");
         }
       };
-      if (o.approach_rad > 0.0) {
-        planning::PlannedPose below = pose;
-        for (std::size_t j = 0; j <= robot::index(robot::Joint::kRAnkleRoll); ++j) {
-          const bool head = j <= robot::index(robot::Joint::kHeadPitch);
-          const bool leg = j >= robot::index(robot::Joint::kLHipYawPitch);
-          if (head || leg) below.targets_rad[j] -= o.approach_rad;
+      // The approach, then the pose; a robot whose service restarted on the way is sent both again.
+      auto reach_pose = [&] {
+        for (int tries = 0;; ++tries) {
+          heard.wait(0.0, [&](Listener& l) { restarts_seen = l.restarts_; return true; });
+          if (o.approach_rad > 0.0) {
+            planning::PlannedPose below = pose;
+            for (std::size_t j = 0; j <= robot::index(robot::Joint::kRAnkleRoll); ++j) {
+              const bool head = j <= robot::index(robot::Joint::kHeadPitch);
+              const bool leg = j >= robot::index(robot::Joint::kLHipYawPitch);
+              if (head || leg) below.targets_rad[j] -= o.approach_rad;
+            }
+            move_and_settle(below);
+          }
+          if (!restarted()) move_and_settle(pose);
+          if (!restarted()) return;
+          if (tries >= 2) {
+            throw std::runtime_error("robot " + o.robot_id + " restarted " + std::to_string(tries + 1) +
+                                     " times in pose " + std::to_string(i + 1) +
+                                     "; the samples so far are stored: continue with --resume");
+          }
+          say("    robot " + o.robot_id + " restarted (its readings began again from cycle 0); commanding pose " +
+              std::to_string(i + 1) + " again");
         }
-        move_and_settle(below);
-      }
-      move_and_settle(pose);
-      const std::uint64_t settled_ns = now_ns();
+      };
+      reach_pose();
       std::optional<msg::CalibrationSample> captured;
-      std::uint64_t after_ns = settled_ns;
+      std::uint64_t after_ns = now_ns();
       for (int attempt = 0; attempt < o.max_attempts && !captured; ++attempt) {
+        if (restarted()) {  // after the robot settled: it stands again
+          say("    robot " + o.robot_id + " restarted; commanding pose " + std::to_string(i + 1) + " again");
+          reach_pose();
+          after_ns = now_ns();
+        }
         std::optional<msg::MarkerDetection> detection;
         if (!heard.wait(o.detection_timeout_s, [&](Listener& l) {
               for (const auto& d : l.detections_) {
@@ -320,6 +355,7 @@ SessionOutcome run_calibration_session(dds::Participant& participant, const Sess
           else if (joint == nullptr || imu == nullptr) why = "no readings";
           else if (gap_s(joint->stamp_ns(), after_ns) > o.max_sync_s || gap_s(imu->stamp_ns(), after_ns) > o.max_sync_s) why = "readings not from the image's instant";
           else if (joint->moving()) why = "robot moving";
+          else if (l.restarts_ != restarts_seen) why = "the robot restarted";
           if (why.empty()) {
             sample.robot_id(o.robot_id);
             sample.session_id(outcome.session_id);

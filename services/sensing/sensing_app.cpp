@@ -36,6 +36,25 @@ void write_truth(const std::string& path, const std::string& robot_id, const cal
   offsets::write_atomically(path, text);
 }
 
+// A write of the offsets file that was cut short (the service killed mid-write) leaves its
+// temporary file (".offsets.yaml.XXXXXX", see offsets::write_atomically) beside the intact old
+// file. Only this service writes there, so on start every such leftover is removed.
+void remove_unfinished_writes(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.parent_path();
+  std::error_code error;
+  if (!fs::is_directory(dir, error)) return;
+  const std::string prefix = "." + target.filename().string() + ".";
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0 || !entry.is_regular_file(error)) continue;
+    if (fs::remove(entry.path(), error)) {
+      std::cerr << "naoloop-sensing: removed " << entry.path().string() << ", left by an unfinished write\n";
+    }
+  }
+}
+
 }  // namespace
 
 std::string offsets_path(const SensingConfig& config) {
@@ -69,6 +88,7 @@ SensingApp::SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& 
   }
   if (!config_.truth_out.empty()) write_truth(config_.truth_out, config_.robot_id, robot_.hidden_parameters_rad());
   const std::string path = offsets_path(config_);
+  remove_unfinished_writes(path);
   if (std::filesystem::exists(path)) {
     try {
       auto stored = offsets::load_offsets(path);

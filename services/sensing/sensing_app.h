@@ -8,7 +8,8 @@
 // READS   naoloop/calibration_command  (this robot's key only): move to pose / abort / finish
 //         naoloop/calibration_offsets  (durable; this robot's key only). A newer version is stored
 //         atomically in <config_dir>/offsets.yaml, then applied to the joint and inertial readings
-//         (calibrated = raw + offset); on start the stored file is loaded.
+//         (calibrated = raw + offset); on start the stored file is loaded, and the temporary
+//         files of writes a crash cut short are removed (the file itself is then the old one).
 // PARAMETERS
 //   robot_id       the key of every sample
 //   rate_hz        motion cycle rate (100 Hz as on the NAO's motion thread)

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -96,7 +97,7 @@ int pose_lines(const std::string& log, int index) {
 // The station front end (`naoloop calibrate`), its progress and result lines on one pipe.
 class FrontEnd {
  public:
-  FrontEnd(const std::vector<std::string>& argv) : process_(start(argv, "2>&1", true)) {}
+  explicit FrontEnd(const std::vector<std::string>& argv) : process_(start(argv, "2>&1", true)) {}
 
   // Reads lines until `done(line)` is true (returns true), the output ends or the time is up.
   bool read_until(const std::function<bool(const std::string&)>& done, std::chrono::seconds limit) {
@@ -393,9 +394,7 @@ TEST(StationRecovery, TwoRobotsCalibratedAtTheSameTimeEachReceiveOnlyTheirOwnOff
             << seconds_since(started) << " s\n";
 }
 
-// Disabled: the late robot does not yet receive the second of two offsets pushed before it starts
-// (the solver sees version 1 twice); open in issue 6.
-TEST(StationRecovery, DISABLED_ALateRobotReceivesItsLatestOffsets) {
+TEST(StationRecovery, ALateRobotReceivesItsLatestOffsets) {
   const auto started = Clock::now();
   Rig rig("late", 121);
   rig.solver();
@@ -459,11 +458,16 @@ TEST(StationRecovery, ARobotRestartedMidSessionFinishesWithTheSamplesItHad) {
   const auto killed_at = Clock::now();
   const auto before = rig.stored_samples(robot);
   offsets_file(rig.config_dir(robot), robot, "after the kill");
+  // What a write cut short by the kill would have left: its temporary file, half written.
+  const fs::path unfinished = rig.config_dir(robot) / ".offsets.yaml.Xy12Z9";
+  std::ofstream(unfinished) << "robot_id: " << robot << "\nversion: 7\njoints_deg: {LHipRo";
   std::this_thread::sleep_for(500ms);
   rig.sensing(robot, 5);  // the same robot: same seed, same config directory
+  ASSERT_TRUE(joint_sample_with_version(rig, robot, 1)) << "the restarted robot does not run on its stored version";
   const auto reloaded = offsets_file(rig.config_dir(robot), robot, "after the restart");
   ASSERT_TRUE(reloaded);
   EXPECT_EQ(reloaded->version, 1u);
+  EXPECT_FALSE(fs::exists(unfinished)) << "the restarted robot left the unfinished write behind";
 
   auto status = front.finish(120s);
   ASSERT_TRUE(status.has_value()) << "the front end did not end\n" << front.log();
@@ -471,6 +475,10 @@ TEST(StationRecovery, ARobotRestartedMidSessionFinishesWithTheSamplesItHad) {
   if (*status != 0) {
     // Allowed: the session fails with a clear message, and --resume completes it.
     EXPECT_NE(front.log().find(robot), std::string::npos) << front.log();
+    const std::string& log = front.log();
+    const std::size_t last = log.rfind('\n', log.size() >= 2 ? log.size() - 2 : 0);
+    std::cout << "the session failed (exit " << *status << "): "
+              << log.substr(last == std::string::npos ? 0 : last + 1);
     offsets_file(rig.config_dir(robot), robot, "after the failed session");
     FrontEnd resumed(rig.calibrate(robot, json_out, true));
     status = resumed.finish(120s);
@@ -479,6 +487,15 @@ TEST(StationRecovery, ARobotRestartedMidSessionFinishesWithTheSamplesItHad) {
     EXPECT_NE(resumed_log.find("with " + std::to_string(before.size()) + " stored samples"),
               std::string::npos)
         << resumed_log;
+  }
+  std::string noticed;  // the front end's words on the restart, when the session went on
+  if (resumed_log.empty()) {
+    std::istringstream lines(front.log());
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find("restarted") != std::string::npos) noticed += line + "\n";
+    }
+    EXPECT_FALSE(noticed.empty()) << "the session went on without noticing the restart\n" << front.log();
+    std::cout << noticed;
   }
   const json doc = read_json(json_out);
   ASSERT_TRUE(doc.is_object());
@@ -502,7 +519,8 @@ TEST(StationRecovery, ARobotRestartedMidSessionFinishesWithTheSamplesItHad) {
   expect_same_offsets(*stored, doc["result"], "the restarted robot's file against the result");
   std::cout << "robot restarted: " << before.size() << " samples stored before the kill, " << reused
             << " reused, " << kPoses - reused << " taken after it; "
-            << (resumed_log.empty() ? "the session continued" : "finished with --resume") << "; "
+            << (resumed_log.empty() ? "the session continued" : "finished with --resume") << " ("
+            << std::count(front.log().begin(), front.log().end(), '\n') << " progress lines); "
             << seconds_since(killed_at) << " s from the kill to the result; test " << seconds_since(started)
             << " s\n";
 }

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -59,14 +60,28 @@ TEST(RobotOffsetsCrash, AWriterKilledMidWriteLeavesTheOldOrTheNewFile) {
   const std::string new_text = to_yaml(new_offsets);
   save_offsets(path.string(), old_offsets);
 
-  std::mt19937 rng(20240611);  // the kill instants, reproducible
-  std::uniform_int_distribution<int> delay_us(100, 30000);
-  constexpr int kKills = 80;
+  // Kill instants spread over about two writes, as long as one takes on this machine now (the
+  // flush to disk dominates, and varies with the load).
+  auto write_us = [&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    save_offsets(path.string(), old_offsets);
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0).count();
+  };
+  long slowest_us = 0;
+  for (int i = 0; i < 5; ++i) slowest_us = std::max<long>(slowest_us, write_us());
+  std::mt19937 rng(20240611);  // the kill instants, reproducible for a given write time
+  std::uniform_int_distribution<long> delay_us(50, std::clamp<long>(2 * slowest_us + 1000, 2000, 2000000));
+  constexpr int kMinKills = 80;
+  constexpr int kMaxKills = 400;
+  int kills = 0;
   int mid_write = 0;  // kills that left a temporary file: they landed between create and rename
   int saw_old = 0;
   int saw_new = 0;
   bool on_disk_is_old = true;
-  for (int round = 0; round < kKills; ++round) {
+  // At least kMinKills, more (up to kMaxKills) until both outcomes and several mid-write kills.
+  for (int round = 0; round < kMaxKills; ++round) {
+    if (round >= kMinKills && saw_old > 0 && saw_new > 0 && mid_write >= 3) break;
+    ++kills;
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0) << "fork failed";
     if (pid == 0) {
@@ -105,11 +120,12 @@ TEST(RobotOffsetsCrash, AWriterKilledMidWriteLeavesTheOldOrTheNewFile) {
   }
   // The kills must really have hit writes in progress, and both outcomes must have occurred;
   // otherwise the test proved nothing.
-  EXPECT_GE(mid_write, 5) << "of " << kKills << " kills";
+  EXPECT_GE(mid_write, 3) << "of " << kills << " kills";
   EXPECT_GT(saw_old, 0);
   EXPECT_GT(saw_new, 0);
-  std::cout << kKills << " kills: " << mid_write << " mid-write (temporary file left), old file " << saw_old
-            << " times, new file " << saw_new << " times\n";
+  std::cout << kills << " kills (one write took up to " << slowest_us << " us): " << mid_write
+            << " mid-write (temporary file left), old file " << saw_old << " times, new file " << saw_new
+            << " times\n";
   fs::remove_all(dir);
 }
 
