@@ -348,6 +348,20 @@ ceres::Solver::Options solver_options(const CalibrationSettings& settings) {
   return options;
 }
 
+StageReport stage_report(const std::string& name, int start, const ceres::Solver::Summary& summary) {
+  StageReport report;
+  report.name = name;
+  report.start = start;
+  report.termination = ceres::TerminationTypeToString(summary.termination_type);
+  report.usable = summary.IsSolutionUsable();
+  report.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  report.initial_cost = summary.initial_cost;
+  report.final_cost = summary.final_cost;
+  report.time_s = summary.total_time_in_seconds;
+  report.brief_report = summary.BriefReport();
+  return report;
+}
+
 struct Statistics {
   std::vector<SampleStats> samples;
   std::vector<CornerStats> corners;
@@ -522,16 +536,7 @@ CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& set,
       if (!set_free_parameters(problem, trial.data(), free)) continue;
       ceres::Solver::Summary summary;
       ceres::Solve(options, &problem, &summary);
-      StageReport report;
-      report.name = stage.name;
-      report.start = start;
-      report.termination = ceres::TerminationTypeToString(summary.termination_type);
-      report.usable = summary.IsSolutionUsable();
-      report.iterations = static_cast<int>(summary.iterations.size()) - 1;
-      report.initial_cost = summary.initial_cost;
-      report.final_cost = summary.final_cost;
-      report.time_s = summary.total_time_in_seconds;
-      report.brief_report = summary.BriefReport();
+      const StageReport report = stage_report(stage.name, start, summary);
       result.stages.push_back(report);
       outcome.termination = report.termination;
       outcome.converged = summary.termination_type == ceres::CONVERGENCE && report.usable;
@@ -604,16 +609,8 @@ CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& set,
       set_free_parameters(problem, trial.data(), prepared.enabled);
       ceres::Solver::Summary summary;
       ceres::Solve(options, &problem, &summary);
-      StageReport report;
-      report.name = "joint-noise GLS " + std::to_string(round + 1);
-      report.start = result.chosen_start;
-      report.termination = ceres::TerminationTypeToString(summary.termination_type);
-      report.usable = summary.IsSolutionUsable();
-      report.iterations = static_cast<int>(summary.iterations.size()) - 1;
-      report.initial_cost = summary.initial_cost;
-      report.final_cost = summary.final_cost;
-      report.time_s = summary.total_time_in_seconds;
-      report.brief_report = summary.BriefReport();
+      const StageReport report =
+          stage_report("joint-noise GLS " + std::to_string(round + 1), result.chosen_start, summary);
       result.stages.push_back(report);
       if (!report.usable) {
         result.notes.push_back("generalised least-squares step failed (" + report.termination +
