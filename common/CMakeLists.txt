@@ -5,7 +5,6 @@ function(naoloop_library name)
   add_library(${name} STATIC ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/common)
   target_compile_options(${name} PRIVATE ${NAOLOOP_WARNINGS})
-  target_compile_definitions(${name} PUBLIC NAOLOOP_CONFIG_DIR="${NAOLOOP_CONFIG_DIR}")
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
 endfunction()
 

@@ -1,4 +1,5 @@
 #include "calibration/settings.h"
+#include "util/config_dir.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,7 +11,6 @@ namespace {
 
 constexpr double kRadPerDeg = M_PI / 180.0;
 
-std::string config_path(const char* relative) { return std::string(NAOLOOP_CONFIG_DIR) + "/" + relative; }
 
 }  // namespace
 
@@ -157,7 +157,7 @@ CalibrationSettings load_settings(const std::string& path) {
   return s;
 }
 
-CalibrationSettings load_default_settings() { return load_settings(config_path("calibration/default.yaml")); }
+CalibrationSettings load_default_settings() { return load_settings(util::config_path("calibration/default.yaml")); }
 
 CalibrationSetup CalibrationSetup::load(const std::string& urdf_path, const std::string& cameras_path,
                                         const std::string& board_path) {
@@ -166,8 +166,8 @@ CalibrationSetup CalibrationSetup::load(const std::string& urdf_path, const std:
 }
 
 CalibrationSetup CalibrationSetup::load_default() {
-  return load(config_path("robots/nao.urdf"), config_path("cameras/nao_v6.yaml"),
-              config_path("markers/default_board.yaml"));
+  return load(util::config_path("robots/nao.urdf"), util::config_path("cameras/nao_v6.yaml"),
+              util::config_path("markers/default_board.yaml"));
 }
 
 }  // namespace naoloop::calibration

@@ -2,4 +2,4 @@
 naoloop_library(naoloop_camera
   SOURCES pinhole_camera.cpp checkerboard.cpp
   PUBLIC_LIBS Eigen3::Eigen
-  PRIVATE_LIBS yaml-cpp)
+  PRIVATE_LIBS yaml-cpp naoloop_util)

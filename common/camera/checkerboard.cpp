@@ -1,4 +1,5 @@
 #include "camera/checkerboard.h"
+#include "util/config_dir.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -65,7 +66,7 @@ Checkerboard load_checkerboard(const std::string& path) {
 }
 
 Checkerboard load_default_checkerboard() {
-  return load_checkerboard(std::string(NAOLOOP_CONFIG_DIR) + "/markers/default_board.yaml");
+  return load_checkerboard(util::config_path("markers/default_board.yaml"));
 }
 
 }  // namespace naoloop::camera

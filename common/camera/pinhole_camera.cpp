@@ -1,4 +1,5 @@
 #include "camera/pinhole_camera.h"
+#include "util/config_dir.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -106,7 +107,7 @@ std::map<std::string, CameraIntrinsics> load_camera_config(const std::string& pa
 }
 
 std::map<std::string, CameraIntrinsics> load_default_cameras() {
-  return load_camera_config(std::string(NAOLOOP_CONFIG_DIR) + "/cameras/nao_v6.yaml");
+  return load_camera_config(util::config_path("cameras/nao_v6.yaml"));
 }
 
 }  // namespace naoloop::camera

@@ -117,7 +117,7 @@ std::string transport_profile_path(const std::string& profile) {
       throw std::invalid_argument("unknown DDS profile '" + profile + "' (known: " + names +
                                   ", or a path to an XML file)");
     }
-    path = config_dir() + "/dds/" + it->second;
+    path = util::config_path("dds/" + it->second);
   }
   if (!fs::is_regular_file(path)) {
     throw std::invalid_argument("DDS profile file '" + path + "' does not exist");
@@ -125,7 +125,7 @@ std::string transport_profile_path(const std::string& profile) {
   return path;
 }
 
-std::string qos_profile_path() { return config_dir() + "/dds/qos.xml"; }
+std::string qos_profile_path() { return util::config_path("dds/qos.xml"); }
 
 void load_dds_profiles(const DdsOptions& options) {
   static std::mutex mutex;

@@ -2,4 +2,4 @@
 naoloop_library(naoloop_kinematics
   SOURCES robot_model.cpp nao_model.cpp stance_ik.cpp
   PUBLIC_LIBS Eigen3::Eigen naoloop_robot
-  PRIVATE_LIBS urdfdom::urdfdom_model)
+  PRIVATE_LIBS urdfdom::urdfdom_model naoloop_util)

@@ -1,4 +1,5 @@
 #include "kinematics/nao_model.h"
+#include "util/config_dir.h"
 
 #include <stdexcept>
 
@@ -59,7 +60,7 @@ NaoModel NaoModel::load(const std::string& urdf_path, NaoFrameNames frames) {
   return NaoModel(RobotModel::from_urdf_file(urdf_path), std::move(frames));
 }
 
-NaoModel NaoModel::load_default() { return load(std::string(NAOLOOP_CONFIG_DIR) + "/robots/nao.urdf"); }
+NaoModel NaoModel::load_default() { return load(util::config_path("robots/nao.urdf")); }
 
 const std::string& NaoModel::camera_frame(CameraId camera) const {
   return camera == CameraId::kTop ? frames_.top_camera : frames_.bottom_camera;

@@ -100,7 +100,7 @@ std::string poses_to_yaml(const std::vector<CalibrationPose>& poses) {
   return out.str();
 }
 
-std::string default_pose_file() { return util::config_dir() + "/calibration/poses.yaml"; }
+std::string default_pose_file() { return util::config_path("calibration/poses.yaml"); }
 
 PlannedPose plan_pose(const calibration::CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
                       const CalibrationPose& pose, double margin_px) {

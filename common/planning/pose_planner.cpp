@@ -323,7 +323,7 @@ PlannerSettings load_planner_settings(const std::string& path) {
   return s;
 }
 
-std::string default_planner_settings_file() { return util::config_dir() + "/calibration/planner.yaml"; }
+std::string default_planner_settings_file() { return util::config_path("calibration/planner.yaml"); }
 
 const std::array<int, kApproachJoints>& approach_joint_params() {
   static const std::array<int, kApproachJoints> params = {

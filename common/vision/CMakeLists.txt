@@ -3,4 +3,4 @@ naoloop_library(naoloop_vision
   SOURCES board.cpp camera_model.cpp yuv422.cpp renderer.cpp view_sampler.cpp corner_refine.cpp detector.cpp
           marker_tool.cpp
   PUBLIC_LIBS ${OpenCV_LIBS}
-  PRIVATE_LIBS yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS naoloop_util yaml-cpp Eigen3::Eigen nlohmann_json::nlohmann_json)

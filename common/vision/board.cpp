@@ -1,4 +1,5 @@
 #include "vision/board.h"
+#include "util/config_dir.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -131,6 +132,6 @@ BoardDefinition load_board_yaml(const std::string& path) {
   return b;
 }
 
-std::string default_board_path() { return std::string(NAOLOOP_CONFIG_DIR) + "/markers/default_board.yaml"; }
+std::string default_board_path() { return util::config_path("markers/default_board.yaml"); }
 
 }  // namespace naoloop::vision

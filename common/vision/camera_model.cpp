@@ -1,4 +1,5 @@
 #include "vision/camera_model.h"
+#include "util/config_dir.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -145,6 +146,6 @@ CameraIntrinsics load_camera_yaml(const std::string& path, const std::string& ca
   return c;
 }
 
-std::string default_camera_path() { return std::string(NAOLOOP_CONFIG_DIR) + "/cameras/nao_v6.yaml"; }
+std::string default_camera_path() { return util::config_path("cameras/nao_v6.yaml"); }
 
 }  // namespace naoloop::vision

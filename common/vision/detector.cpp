@@ -1,4 +1,5 @@
 #include "vision/detector.h"
+#include "util/config_dir.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -587,7 +588,7 @@ DetectorSettings load_detector_settings(const std::string& path, DetectorSetting
 }
 
 std::string default_detector_settings_path() {
-  return std::string(NAOLOOP_CONFIG_DIR) + "/vision/detector.yaml";
+  return util::config_path("vision/detector.yaml");
 }
 
 MarkerDetector::MarkerDetector(PatternSize pattern, DetectorSettings settings)

@@ -1,4 +1,5 @@
 #include "vision/renderer.h"
+#include "util/config_dir.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -242,7 +243,7 @@ RenderSettings load_render_settings(const std::string& path) {
   return s;
 }
 
-std::string default_render_settings_path() { return std::string(NAOLOOP_CONFIG_DIR) + "/vision/render.yaml"; }
+std::string default_render_settings_path() { return util::config_path("vision/render.yaml"); }
 
 bool RenderedFrame::all_corners_visible() const {
   return !corner_visible.empty() &&

@@ -34,7 +34,7 @@ struct BenchCliOptions {
   double init_error_deg = 6.5;
   std::string diff = "auto";
   bool compare_diff = false;
-  std::string poses = util::config_dir() + "/calibration/poses.yaml";
+  std::string poses = util::config_path("calibration/poses.yaml");
   std::string json_out;
   double joint_noise_deg = 0.025;
   double inertial_noise_deg = 0.2;
@@ -46,11 +46,11 @@ struct BenchCliOptions {
   double target_success = 0.99;
   double target_efficiency = 1.2;
   double target_ground_ratio = 1.2;
-  std::string settings = util::config_dir() + "/calibration/planner.yaml";
-  std::string config = util::config_dir() + "/calibration/default.yaml";
-  std::string urdf = util::config_dir() + "/robots/nao.urdf";
-  std::string cameras = util::config_dir() + "/cameras/nao_v6.yaml";
-  std::string board = util::config_dir() + "/markers/default_board.yaml";
+  std::string settings = util::config_path("calibration/planner.yaml");
+  std::string config = util::config_path("calibration/default.yaml");
+  std::string urdf = util::config_path("robots/nao.urdf");
+  std::string cameras = util::config_path("cameras/nao_v6.yaml");
+  std::string board = util::config_path("markers/default_board.yaml");
 };
 
 std::string number(double value, int precision, int width) {

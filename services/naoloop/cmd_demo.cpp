@@ -87,7 +87,7 @@ int run_demo(DemoOptions& o) {
   // The dense set by default: the planned minimal set is observable, but leaves some joint offsets'
   // standard deviations above the acceptance limit (see config/calibration/poses.yaml).
   const auto plan = load_pose_plan(
-      setup, o.pose_file.empty() ? util::config_dir() + "/calibration/poses_dense.yaml" : o.pose_file);
+      setup, o.pose_file.empty() ? util::config_path("calibration/poses_dense.yaml") : o.pose_file);
   const fs::path work = o.work_dir.empty() ? fs::temp_directory_path() / ("naoloop-demo-" + std::to_string(::getpid()))
                                            : fs::path(o.work_dir);
   fs::create_directories(work);

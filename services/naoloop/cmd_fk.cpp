@@ -14,13 +14,14 @@
 #include <string>
 
 #include "command.h"
+#include "util/config_dir.h"
 #include "kinematics/robot_model.h"
 
 namespace naoloop::cli {
 namespace {
 
 struct FkOptions {
-  std::string urdf = std::string(NAOLOOP_CONFIG_DIR) + "/robots/nao.urdf";
+  std::string urdf = util::config_path("robots/nao.urdf");
   std::string from;
   std::string to;
   std::string joints;

@@ -31,7 +31,7 @@ namespace {
 constexpr double kDegPerRad = 180.0 / M_PI;
 
 struct ObserveCliOptions {
-  std::string poses = util::config_dir() + "/calibration/poses.yaml";
+  std::string poses = util::config_path("calibration/poses.yaml");
   std::string json_out;
   std::string formulation = "closed-loop";
   bool no_closed_loop = false;
@@ -40,10 +40,10 @@ struct ObserveCliOptions {
   std::vector<std::string> enable, disable;
   double joint_noise_deg = 0.0;
   double rank_tolerance = 1e-9;
-  std::string config = util::config_dir() + "/calibration/default.yaml";
-  std::string urdf = util::config_dir() + "/robots/nao.urdf";
-  std::string cameras = util::config_dir() + "/cameras/nao_v6.yaml";
-  std::string board = util::config_dir() + "/markers/default_board.yaml";
+  std::string config = util::config_path("calibration/default.yaml");
+  std::string urdf = util::config_path("robots/nao.urdf");
+  std::string cameras = util::config_path("cameras/nao_v6.yaml");
+  std::string board = util::config_path("markers/default_board.yaml");
 };
 
 int param_or_throw(const std::string& name) {

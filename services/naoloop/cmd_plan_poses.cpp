@@ -38,11 +38,11 @@ struct PlanCliOptions {
   std::vector<double> roll_deg, pitch_deg, hip_mm;
   std::vector<std::string> cameras;
   std::vector<std::string> enable, disable;
-  std::string settings = util::config_dir() + "/calibration/planner.yaml";
-  std::string config = util::config_dir() + "/calibration/default.yaml";
-  std::string urdf = util::config_dir() + "/robots/nao.urdf";
-  std::string camera_intrinsics = util::config_dir() + "/cameras/nao_v6.yaml";
-  std::string board = util::config_dir() + "/markers/default_board.yaml";
+  std::string settings = util::config_path("calibration/planner.yaml");
+  std::string config = util::config_path("calibration/default.yaml");
+  std::string urdf = util::config_path("robots/nao.urdf");
+  std::string camera_intrinsics = util::config_path("cameras/nao_v6.yaml");
+  std::string board = util::config_path("markers/default_board.yaml");
 };
 
 std::string number(double value, int precision, int width) {

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "calibration/calibrator.h"
+#include "util/config_dir.h"
 #include "calibration/exports.h"
 #include "command.h"
 #include "recorded_samples.h"
@@ -39,10 +40,10 @@ struct SolveOptions {
   std::string residual;  // empty: from the settings
   std::string json_out;
   std::string export_dir;
-  std::string config = std::string(NAOLOOP_CONFIG_DIR) + "/calibration/default.yaml";
-  std::string urdf = std::string(NAOLOOP_CONFIG_DIR) + "/robots/nao.urdf";
-  std::string cameras = std::string(NAOLOOP_CONFIG_DIR) + "/cameras/nao_v6.yaml";
-  std::string board = std::string(NAOLOOP_CONFIG_DIR) + "/markers/default_board.yaml";
+  std::string config = util::config_path("calibration/default.yaml");
+  std::string urdf = util::config_path("robots/nao.urdf");
+  std::string cameras = util::config_path("cameras/nao_v6.yaml");
+  std::string board = util::config_path("markers/default_board.yaml");
   int max_starts = 0;  // 0: from the settings
 };
 

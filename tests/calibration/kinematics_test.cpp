@@ -7,6 +7,7 @@
 #include <random>
 
 #include "kinematics/nao_model.h"
+#include "util/config_dir.h"
 #include "kinematics/stance_ik.h"
 #include "test_support.h"
 
@@ -32,7 +33,7 @@ std::map<std::string, double> random_configuration(const RobotModel& model, std:
 
 TEST(Kinematics, ProjectModelAgreesWithPublicUrdf) {
   if (!std::filesystem::exists(public_urdf_path())) GTEST_SKIP() << "no " << public_urdf_path();
-  const RobotModel mine = RobotModel::from_urdf_file(std::string(NAOLOOP_CONFIG_DIR) + "/robots/nao.urdf");
+  const RobotModel mine = RobotModel::from_urdf_file(util::config_path("robots/nao.urdf"));
   const RobotModel reference = RobotModel::from_urdf_file(public_urdf_path());
   const std::vector<std::pair<std::string, std::string>> chains = {{"l_sole", "torso"},
                                                                    {"torso", "r_sole"},
@@ -91,7 +92,7 @@ TEST(Kinematics, NaoModelChainsAgreeWithPublicUrdf) {
 }
 
 TEST(Kinematics, PublishedDimensionsAtZero) {
-  const RobotModel model = RobotModel::from_urdf_file(std::string(NAOLOOP_CONFIG_DIR) + "/robots/nao.urdf");
+  const RobotModel model = RobotModel::from_urdf_file(util::config_path("robots/nao.urdf"));
   const std::map<std::string, double> zero;
   // Sole below the hip: HipOffsetZ 85 + thigh 100 + tibia 102.9 + sole 45.11 mm.
   const Transformd sole = model.transform("torso", "l_sole", zero);
@@ -112,7 +113,7 @@ TEST(Kinematics, PublishedDimensionsAtZero) {
 }
 
 TEST(Kinematics, ChainsWalkUpAndDown) {
-  const RobotModel model = RobotModel::from_urdf_file(std::string(NAOLOOP_CONFIG_DIR) + "/robots/nao.urdf");
+  const RobotModel model = RobotModel::from_urdf_file(util::config_path("robots/nao.urdf"));
   std::mt19937 rng(5);
   const auto q = random_configuration(model, rng);
   const Transformd a = model.transform("l_sole", "r_sole", q);
@@ -143,7 +144,7 @@ TEST(Kinematics, JetDerivativesMatchFiniteDifferences) {
 }
 
 TEST(Kinematics, MimicJointFollowsItsMaster) {
-  const RobotModel model = RobotModel::from_urdf_file(std::string(NAOLOOP_CONFIG_DIR) + "/robots/nao.urdf");
+  const RobotModel model = RobotModel::from_urdf_file(util::config_path("robots/nao.urdf"));
   const Transformd a = model.transform("torso", "r_sole", {{"LHipYawPitch", -0.3}});
   const Transformd b = model.transform("torso", "r_sole", {});
   EXPECT_GT((a.translation - b.translation).norm(), 1e-3);  // the right leg moved with LHipYawPitch
@@ -156,7 +157,7 @@ TEST(Kinematics, MimicJointFollowsItsMaster) {
 }
 
 TEST(Kinematics, BadInputIsNamed) {
-  const RobotModel model = RobotModel::from_urdf_file(std::string(NAOLOOP_CONFIG_DIR) + "/robots/nao.urdf");
+  const RobotModel model = RobotModel::from_urdf_file(util::config_path("robots/nao.urdf"));
   try {
     model.chain("torso", "l_foot_nonexistent");
     FAIL();

@@ -65,7 +65,7 @@ TEST_F(DdsOptionsTest, ConfigDirFollowsEnvironment) {
   setenv("NAOLOOP_CONFIG_DIR", "/tmp/naoloop-config-test", 1);
   EXPECT_EQ(config_dir(), "/tmp/naoloop-config-test");
   unsetenv("NAOLOOP_CONFIG_DIR");
-  EXPECT_EQ(config_dir(), NAOLOOP_CONFIG_DIR);
+  EXPECT_EQ(config_dir(), std::string(NAOLOOP_SOURCE_DIR) + "/config");
 }
 
 }  // namespace
