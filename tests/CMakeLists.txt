@@ -1,8 +1,16 @@
 include(GoogleTest)
 
 # naoloop_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l]) adds a GoogleTest executable run by ctest.
+# Names: <area>_tests for a library's tests in one process, <area>_cli_tests and
+# <area>_integration_tests for tests that start the project's executables. Labels: the kind first,
+# `unit` (one process, no DDS peers outside it) or `integration` (real processes; `netns` as well when
+# it needs root for network namespaces), then the area: `ctest -L unit` runs the fast suite.
 function(naoloop_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  list(GET ARG_LABELS 0 kind)
+  if(NOT kind STREQUAL "unit" AND NOT kind STREQUAL "integration")
+    message(FATAL_ERROR "naoloop_test(${name}): the first label must be unit or integration, got '${kind}'")
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_compile_options(${name} PRIVATE ${NAOLOOP_WARNINGS})

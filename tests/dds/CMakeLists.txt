@@ -1,4 +1,4 @@
 naoloop_test(dds_tests
   SOURCES dds_options_test.cpp profiles_test.cpp pubsub_test.cpp
   LIBS naoloop_dds
-  LABELS dds)
+  LABELS unit dds)

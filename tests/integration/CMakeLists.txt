@@ -1,9 +1,9 @@
-naoloop_test(integration_tests
+naoloop_test(sensing_integration_tests
   SOURCES sensing_integration_test.cpp offsets_integration_test.cpp
   LIBS naoloop_util naoloop_dds naoloop_offsets nlohmann_json::nlohmann_json
   LABELS integration)
 # The processes under test must be built first.
-add_dependencies(integration_tests naoloop naoloop-sensing)
+add_dependencies(sensing_integration_tests naoloop naoloop-sensing)
 
 naoloop_test(station_integration_tests
   SOURCES station_integration_test.cpp
@@ -15,7 +15,7 @@ add_dependencies(station_integration_tests naoloop naoloop-sensing naoloop-marke
 naoloop_test(netns_integration_tests
   SOURCES netns_integration_test.cpp netns.cpp
   LIBS naoloop_util naoloop_calibration naoloop_sim nlohmann_json::nlohmann_json
-  LABELS netns)
+  LABELS integration netns)
 add_dependencies(netns_integration_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
 
 naoloop_test(report_integration_tests

@@ -1,6 +1,12 @@
-# Observability, pose planning and accuracy benchmark tests. The CLI tests run build/bin/naoloop
-# when it has been built (skipped otherwise).
-naoloop_test(planning_test
-  SOURCES observability_test.cpp planner_test.cpp benchmark_test.cpp cli_test.cpp
+# Observability, pose planning and the accuracy benchmark.
+naoloop_test(planning_tests
+  SOURCES observability_test.cpp planner_test.cpp benchmark_test.cpp
   LIBS naoloop_planning nlohmann_json::nlohmann_json
-  LABELS planning)
+  LABELS unit planning)
+
+# `naoloop observe`, `plan-poses` and `bench-accuracy` as a user runs them.
+naoloop_test(planning_cli_tests
+  SOURCES cli_test.cpp
+  LIBS naoloop_planning nlohmann_json::nlohmann_json
+  LABELS integration planning)
+add_dependencies(planning_cli_tests naoloop)

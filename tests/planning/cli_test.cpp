@@ -33,7 +33,7 @@ nlohmann::json read_json(const std::string& path) {
 }
 
 TEST(Cli, HelpForEveryCommand) {
-  if (!std::filesystem::exists(tool())) GTEST_SKIP() << "no " << tool();
+  ASSERT_TRUE(std::filesystem::exists(tool())) << "no " << tool();
   std::string out;
   for (const char* command : {"observe", "plan-poses", "bench-accuracy"}) {
     EXPECT_EQ(run(tool() + " " + command + " --help", &out), 0) << command << ": " << out;
@@ -42,7 +42,7 @@ TEST(Cli, HelpForEveryCommand) {
 }
 
 TEST(Cli, ObserveExitCodesAndJson) {
-  if (!std::filesystem::exists(tool())) GTEST_SKIP() << "no " << tool();
+  ASSERT_TRUE(std::filesystem::exists(tool())) << "no " << tool();
   std::string out;
   const std::string json = ::testing::TempDir() + "/observe.json";
   ASSERT_EQ(run(tool() + " observe --json " + json, &out), 0) << out;
@@ -63,7 +63,7 @@ TEST(Cli, ObserveExitCodesAndJson) {
 }
 
 TEST(Cli, PlanPosesWritesAFullRankPoseFile) {
-  if (!std::filesystem::exists(tool())) GTEST_SKIP() << "no " << tool();
+  ASSERT_TRUE(std::filesystem::exists(tool())) << "no " << tool();
   std::string out;
   const std::string poses = ::testing::TempDir() + "/planned.yaml";
   const std::string json = ::testing::TempDir() + "/plan.json";
@@ -77,7 +77,7 @@ TEST(Cli, PlanPosesWritesAFullRankPoseFile) {
 }
 
 TEST(Cli, BenchAccuracyJsonFields) {
-  if (!std::filesystem::exists(tool())) GTEST_SKIP() << "no " << tool();
+  ASSERT_TRUE(std::filesystem::exists(tool())) << "no " << tool();
   std::string out;
   const std::string json = ::testing::TempDir() + "/bench.json";
   const int code = run(tool() + " bench-accuracy --trials 2 --seed 3 --compare-diff --json " + json, &out);

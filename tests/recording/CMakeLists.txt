@@ -12,13 +12,13 @@ endforeach()
 naoloop_test(recording_tests
   SOURCES mcap_test.cpp
   LIBS naoloop_recording naoloop_dds naoloop_util ZLIB::ZLIB
-  LABELS unit)
+  LABELS unit recording)
 target_compile_definitions(recording_tests PRIVATE NAOLOOP_RECORDING_JS_DIR="${NAOLOOP_RECORDING_JS_DIR}")
 
 naoloop_test(recording_process_tests
   SOURCES recording_process_test.cpp
   LIBS naoloop_dds_raw naoloop_recording naoloop_dds naoloop_util ZLIB::ZLIB
-  LABELS integration)
+  LABELS integration recording)
 target_compile_definitions(recording_process_tests PRIVATE NAOLOOP_RECORDING_JS_DIR="${NAOLOOP_RECORDING_JS_DIR}")
 add_dependencies(recording_process_tests naoloop)
 
@@ -30,7 +30,7 @@ target_link_libraries(recording_benchmark PRIVATE naoloop_dds_raw naoloop_record
 naoloop_test(recorded_samples_tests
   SOURCES recorded_samples_test.cpp ${CMAKE_SOURCE_DIR}/services/naoloop/recorded_samples.cpp
   LIBS naoloop_station naoloop_recording naoloop_dds naoloop_util ZLIB::ZLIB
-  LABELS unit)
+  LABELS unit recording)
 target_include_directories(recorded_samples_tests PRIVATE ${CMAKE_SOURCE_DIR}/services/naoloop)
 target_compile_definitions(recorded_samples_tests PRIVATE NAOLOOP_RECORDING_JS_DIR="${NAOLOOP_RECORDING_JS_DIR}")
 
@@ -38,6 +38,6 @@ target_compile_definitions(recorded_samples_tests PRIVATE NAOLOOP_RECORDING_JS_D
 naoloop_test(demo_recording_tests
   SOURCES demo_recording_test.cpp
   LIBS naoloop_recording naoloop_dds naoloop_util ZLIB::ZLIB
-  LABELS integration)
+  LABELS integration recording)
 target_compile_definitions(demo_recording_tests PRIVATE NAOLOOP_RECORDING_JS_DIR="${NAOLOOP_RECORDING_JS_DIR}")
 add_dependencies(demo_recording_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)

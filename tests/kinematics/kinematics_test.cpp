@@ -9,7 +9,7 @@
 #include "kinematics/nao_model.h"
 #include "util/config_dir.h"
 #include "kinematics/stance_ik.h"
-#include "test_support.h"
+#include "calibration/test_support.h"
 
 namespace naoloop::kinematics {
 namespace {
