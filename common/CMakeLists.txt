@@ -13,7 +13,7 @@ add_subdirectory(robot)
 add_subdirectory(dds)
 add_subdirectory(offsets)
 # --- calibration core (kinematics, camera, calibration) ---
-foreach(dir kinematics camera calibration)
+foreach(dir kinematics camera calibration_data calibration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
@@ -24,6 +24,8 @@ foreach(dir vision)
     add_subdirectory(${dir})
   endif()
 endforeach()
+# --- wire conversions (IDL types <-> domain types) ---
+add_subdirectory(wire)
 # --- simulated robot (the test rig behind the sensing service's sim backend) ---
 add_subdirectory(sim)
 # --- calibration poses: pose files, planning, observability ---

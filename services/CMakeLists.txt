@@ -1,4 +1,5 @@
 add_subdirectory(sensing)
 add_subdirectory(marker_detection)
+add_subdirectory(station)
 add_subdirectory(calibration_solver)
 add_subdirectory(naoloop)

@@ -29,8 +29,8 @@
 #include <vector>
 
 #include "calibration/measurement_model.h"
-#include "calibration/samples.h"
-#include "calibration/settings.h"
+#include "calibration_data/samples.h"
+#include "calibration_data/settings.h"
 
 namespace naoloop::calibration {
 

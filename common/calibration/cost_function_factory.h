@@ -5,8 +5,8 @@
 #include <ceres/autodiff_cost_function.h>
 #include <ceres/numeric_diff_cost_function.h>
 
-#include "calibration/parameters.h"
-#include "calibration/settings.h"
+#include "calibration_data/parameters.h"
+#include "calibration_data/settings.h"
 
 namespace naoloop::calibration {
 

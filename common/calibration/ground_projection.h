@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "calibration/measurement_model.h"
-#include "calibration/settings.h"
+#include "calibration_data/settings.h"
 
 namespace naoloop::calibration {
 

@@ -10,7 +10,7 @@
 
 #include <array>
 
-#include "calibration/parameters.h"
+#include "calibration_data/parameters.h"
 #include "kinematics/nao_model.h"
 
 namespace naoloop::calibration {

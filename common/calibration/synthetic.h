@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "calibration/samples.h"
-#include "calibration/settings.h"
+#include "calibration_data/samples.h"
+#include "calibration_data/settings.h"
 #include "kinematics/stance_ik.h"
 
 namespace naoloop::calibration {

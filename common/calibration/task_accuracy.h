@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "calibration/settings.h"
+#include "calibration_data/settings.h"
 #include "kinematics/nao_model.h"
 
 namespace naoloop::calibration {

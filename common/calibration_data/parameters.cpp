@@ -1,4 +1,4 @@
-#include "calibration/parameters.h"
+#include "calibration_data/parameters.h"
 
 namespace naoloop::calibration {
 

@@ -1,4 +1,4 @@
-#include "calibration/samples.h"
+#include "calibration_data/samples.h"
 
 #include <cmath>
 #include <fstream>

@@ -34,7 +34,7 @@
 #include <string>
 #include <vector>
 
-#include "calibration/parameters.h"
+#include "calibration_data/parameters.h"
 
 namespace naoloop::calibration {
 

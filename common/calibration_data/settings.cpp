@@ -1,4 +1,4 @@
-#include "calibration/settings.h"
+#include "calibration_data/settings.h"
 #include "util/config_dir.h"
 
 #include <yaml-cpp/yaml.h>

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "calibration/parameters.h"
+#include "calibration_data/parameters.h"
 #include "camera/checkerboard.h"
 #include "camera/pinhole_camera.h"
 #include "kinematics/nao_model.h"

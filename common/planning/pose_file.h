@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "calibration/settings.h"
+#include "calibration_data/settings.h"
 #include "kinematics/stance_ik.h"
 #include "robot/nao_joints.h"
 

@@ -32,8 +32,8 @@
 #include <vector>
 
 #include "calibration/calibrator.h"
-#include "calibration/samples.h"
-#include "calibration/settings.h"
+#include "calibration_data/samples.h"
+#include "calibration_data/settings.h"
 
 namespace naoloop::report {
 

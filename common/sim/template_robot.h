@@ -26,7 +26,7 @@
 #include <random>
 #include <string>
 
-#include "calibration/parameters.h"
+#include "calibration_data/parameters.h"
 #include "kinematics/nao_model.h"
 #include "robot/nao_joints.h"
 #include "sim/sensor_readings.h"

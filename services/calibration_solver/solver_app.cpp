@@ -4,7 +4,7 @@
 #include <chrono>
 #include <iostream>
 
-#include "dds/offsets_codec.h"
+#include "wire/calibration_codec.h"
 #include "station_conversions.h"
 #include "util/shutdown_signal.h"
 
@@ -43,7 +43,7 @@ SolverApp::SolverApp(const dds::DdsOptions& dds_options, const SolverConfig& con
   for (const auto& robot : archive_.robots()) {
     if (auto latest = archive_.latest(robot)) {
       published_[robot] = latest->version;  // before the write: on_offsets hears our own samples
-      offsets_writer_.write(dds::to_message(*latest));
+      offsets_writer_.write(wire::to_message(*latest));
     }
   }
 }
@@ -73,7 +73,7 @@ void SolverApp::on_command(const msg::CalibrationCommand& command) {
 
 void SolverApp::on_offsets(const msg::CalibrationOffsets& message) {
   try {
-    const auto received = dds::from_message(message);
+    const auto received = wire::from_message(message);
     bool republish = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -138,13 +138,13 @@ void SolverApp::solve(const msg::CalibrationCommand& finish) {
         offsets.version = last ? last->version : 0;
       }
     }
-    result_writer_.write(dds::to_message(offsets));
+    result_writer_.write(wire::to_message(offsets));
     if (finish.apply_offsets() && offsets.accepted) {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         published_[robot] = std::max(published_[robot], offsets.version);
       }
-      offsets_writer_.write(dds::to_message(offsets));
+      offsets_writer_.write(wire::to_message(offsets));
     }
     publish_status(robot, session, offsets.accepted ? msg::STATE_DONE : msg::STATE_FAILED, offsets.verdict, count);
     std::cerr << "naoloop-calibration-solver: " << robot << " " << offsets.verdict << ", rms "

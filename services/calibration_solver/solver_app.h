@@ -21,7 +21,7 @@
 #include <mutex>
 #include <string>
 
-#include "calibration/settings.h"
+#include "calibration_data/settings.h"
 #include "dds/messages.h"
 #include "offsets/offsets_archive.h"
 #include "session_store.h"

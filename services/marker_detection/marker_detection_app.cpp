@@ -2,12 +2,11 @@
 
 #include <chrono>
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
 #include "util/shutdown_signal.h"
 #include "vision/board.h"
-#include "vision/yuv422.h"
+#include "wire/camera_codec.h"
 
 namespace naoloop::marker_detection {
 namespace {
@@ -17,38 +16,6 @@ vision::BoardDefinition load_board(const std::string& file) {
 }
 
 }  // namespace
-
-cv::Mat decode_image(const msg::CameraImage& image) {
-  const int w = static_cast<int>(image.width_px());
-  const int h = static_cast<int>(image.height_px());
-  const auto& data = image.data();
-  auto expect_bytes = [&](std::size_t bytes_per_pixel) {
-    if (w <= 0 || h <= 0 || data.size() != static_cast<std::size_t>(w) * h * bytes_per_pixel) {
-      throw std::invalid_argument("image of " + std::to_string(w) + "x" + std::to_string(h) + " has " +
-                                  std::to_string(data.size()) + " bytes, expected " +
-                                  std::to_string(static_cast<std::size_t>(std::max(w, 0)) * std::max(h, 0) * bytes_per_pixel));
-    }
-  };
-  switch (image.format()) {
-    case msg::PIXEL_YUV422: {
-      expect_bytes(2);
-      const cv::Mat yuyv(h, w, CV_8UC2, const_cast<std::uint8_t*>(data.data()));
-      return vision::yuyv_to_bgr(yuyv);
-    }
-    case msg::PIXEL_BGR8:
-      expect_bytes(3);
-      return cv::Mat(h, w, CV_8UC3, const_cast<std::uint8_t*>(data.data())).clone();
-    case msg::PIXEL_MONO8:
-      expect_bytes(1);
-      return cv::Mat(h, w, CV_8UC1, const_cast<std::uint8_t*>(data.data())).clone();
-    case msg::PIXEL_JPEG: {
-      cv::Mat decoded = cv::imdecode(data, cv::IMREAD_COLOR);
-      if (decoded.empty()) throw std::invalid_argument("JPEG image does not decode");
-      return decoded;
-    }
-  }
-  throw std::invalid_argument("unknown pixel format");
-}
 
 MarkerDetectionApp::MarkerDetectionApp(const dds::DdsOptions& dds_options, const MarkerDetectionConfig& config)
     : config_(config),
@@ -97,7 +64,7 @@ std::uint64_t MarkerDetectionApp::run() {
     out.width_px(image.width_px());
     out.height_px(image.height_px());
     try {
-      const vision::Detection detection = detector_.detect(decode_image(image));
+      const vision::Detection detection = detector_.detect(wire::decode_image(image));
       out.found(detection.found);
       out.quality(detection.quality);
       std::vector<msg::MarkerCorner> corners;

@@ -27,9 +27,6 @@ struct MarkerDetectionConfig {
   double duration_s = 0.0;
 };
 
-// Decodes a CameraImage into BGR (or grey); throws std::invalid_argument for a malformed one.
-cv::Mat decode_image(const msg::CameraImage& image);
-
 class MarkerDetectionApp {
  public:
   MarkerDetectionApp(const dds::DdsOptions& dds_options, const MarkerDetectionConfig& config);

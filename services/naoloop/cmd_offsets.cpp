@@ -13,7 +13,7 @@
 #include "dds/cli_options.h"
 #include "dds/json_codec.h"
 #include "dds/messages.h"
-#include "dds/offsets_codec.h"
+#include "wire/calibration_codec.h"
 #include "offsets/offsets_archive.h"
 #include "util/shutdown_signal.h"
 
@@ -65,7 +65,7 @@ void publish(const OffsetsOptions& o, const offsets::RobotOffsets& stored) {
   while (writer.matched_readers() == 0 && std::chrono::steady_clock::now() < deadline) {
     util::wait_for_shutdown(std::chrono::milliseconds(20));
   }
-  if (!writer.write(dds::to_message(stored))) throw std::runtime_error("DDS refused the offsets sample");
+  if (!writer.write(wire::to_message(stored))) throw std::runtime_error("DDS refused the offsets sample");
   writer.get().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(o.wait_s));
   std::cout << "published offsets version " << stored.version << " of " << stored.robot_id << " to "
             << writer.matched_readers() << " reader(s); stored in " << archive_dir(o) << "\n";
@@ -109,13 +109,13 @@ int run_list(const OffsetsOptions& o) {
 int run_show(const OffsetsOptions& o) {
   const auto live = listen(o);
   if (auto it = live.find(o.robot); it != live.end()) {
-    std::cout << (o.json ? dds::to_json(it->second).dump(2) + "\n" : offsets::to_yaml(dds::from_message(it->second)));
+    std::cout << (o.json ? dds::to_json(it->second).dump(2) + "\n" : offsets::to_yaml(wire::from_message(it->second)));
     return kOk;
   }
   offsets::OffsetsArchive archive(archive_dir(o));
   if (auto latest = archive.latest(o.robot)) {
     std::cerr << "naoloop offsets: " << o.robot << " not heard on DDS; showing the archived version\n";
-    std::cout << (o.json ? dds::to_json(dds::to_message(*latest)).dump(2) + "\n" : offsets::to_yaml(*latest));
+    std::cout << (o.json ? dds::to_json(wire::to_message(*latest)).dump(2) + "\n" : offsets::to_yaml(*latest));
     return kOk;
   }
   std::cerr << "naoloop offsets: no offsets known for robot '" << o.robot << "'\n";

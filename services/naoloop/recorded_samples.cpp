@@ -5,7 +5,7 @@
 
 #include "dds/topics.h"
 #include "recording/cdr_decode.h"
-#include "station_conversions.h"
+#include "wire/calibration_codec.h"
 
 namespace naoloop::cli {
 namespace {
@@ -97,7 +97,7 @@ calibration::SampleSet to_sample_set(const RecordedSession& session) {
   calibration::SampleSet set;
   set.robot_id = session.robot_id;
   for (const auto& [index, sample] : session.samples)
-    set.samples.push_back(station::to_calibration_sample(sample));
+    set.samples.push_back(wire::to_calibration_sample(sample));
   return set;
 }
 

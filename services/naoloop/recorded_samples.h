@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "calibration/samples.h"
+#include "calibration_data/samples.h"
 #include "dds/messages.h"
 #include "recording/mcap_reader.h"
 

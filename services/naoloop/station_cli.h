@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "calibration/calibrator.h"
-#include "calibration/settings.h"
+#include "calibration_data/settings.h"
 #include "calibration_session.h"
 #include "dds/messages.h"
 #include "planning/pose_file.h"

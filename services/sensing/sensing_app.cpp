@@ -7,7 +7,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "dds/offsets_codec.h"
+#include "wire/calibration_codec.h"
 #include "util/shutdown_signal.h"
 
 namespace naoloop::sensing {
@@ -197,7 +197,7 @@ void SensingApp::on_offsets(const msg::CalibrationOffsets& message) {
   if (message.robot_id() != config_.robot_id) return;
   offsets::RobotOffsets received;
   try {
-    received = dds::from_message(message);
+    received = wire::from_message(message);
   } catch (const std::exception& e) {
     std::cerr << "naoloop-sensing: rejecting offsets version " << message.version() << ": " << e.what() << "\n";
     return;

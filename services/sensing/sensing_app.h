@@ -28,7 +28,7 @@
 #include <string>
 #include <thread>
 
-#include "calibration/settings.h"
+#include "calibration_data/settings.h"
 #include "dds/messages.h"
 #include "offsets/robot_offsets.h"
 #include "sensing/sim_camera.h"

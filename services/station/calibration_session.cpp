@@ -10,8 +10,8 @@
 #include <mutex>
 #include <optional>
 
-#include "dds/offsets_codec.h"
-#include "marker_detection/marker_detection_app.h"
+#include "wire/calibration_codec.h"
+#include "wire/camera_codec.h"
 #include "offsets/offsets_archive.h"
 #include "robot/nao_joints.h"
 #include "session_store.h"
@@ -141,7 +141,7 @@ BeforeOffsets current_offsets(Listener& heard) {
   });
   if (message) {
     try {
-      const offsets::RobotOffsets stored = dds::from_message(*message);
+      const offsets::RobotOffsets stored = wire::from_message(*message);
       before.params_rad = to_param_vector(stored);
       before.label = "offsets version " + std::to_string(version) + " (session " + stored.session_id +
                      " of station " + stored.station_id + ")";
@@ -400,7 +400,7 @@ SessionOutcome run_calibration_session(dds::Participant& participant, const Sess
         });
         try {
           if (!image) throw std::runtime_error("no image with the detection's stamp was received");
-          store.add_image(static_cast<std::uint32_t>(i), marker_detection::decode_image(*image));
+          store.add_image(static_cast<std::uint32_t>(i), wire::decode_image(*image));
         } catch (const std::exception& e) {
           say(std::string("    image not stored (") + e.what() +
               "); the report draws this sample on a grey canvas");

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "calibration/parameters.h"
+#include "calibration_data/parameters.h"
 #include "dds/messages.h"
 #include "planning/pose_file.h"
 

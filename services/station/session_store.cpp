@@ -11,7 +11,7 @@
 #include "dds/json_codec.h"
 #include "offsets/robot_offsets.h"
 #include "robot/nao_joints.h"
-#include "station_conversions.h"
+#include "wire/calibration_codec.h"
 
 namespace naoloop::station {
 namespace {
@@ -96,7 +96,7 @@ calibration::SampleSet SessionStore::sample_set() const {
   calibration::SampleSet set;
   set.robot_id = robot_id_;
   for (const auto& [index, sample] : samples_) {
-    set.samples.push_back(to_calibration_sample(sample));
+    set.samples.push_back(wire::to_calibration_sample(sample));
     if (has_image(index)) set.samples.back().image_path = fs::relative(image_path(index), dir_).string();
   }
   return set;

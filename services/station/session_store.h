@@ -14,8 +14,8 @@
 #include <optional>
 #include <string>
 
-#include "calibration/parameters.h"
-#include "calibration/samples.h"
+#include "calibration_data/parameters.h"
+#include "calibration_data/samples.h"
 #include "dds/messages.h"
 
 namespace naoloop::station {

@@ -25,22 +25,6 @@ double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
 
 }  // namespace
 
-calibration::CalibrationSample to_calibration_sample(const msg::CalibrationSample& m) {
-  calibration::CalibrationSample s;
-  s.id = "s" + std::to_string(m.sample_index());
-  s.camera = m.detection().camera() == msg::CAMERA_TOP ? "top" : "bottom";
-  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
-    s.joint_angles_rad[std::string(robot::kJointNames[i])] = m.joint_position_rad()[i];
-  }
-  s.inertial = calibration::InertialAngles{m.torso_roll_rad(), m.torso_pitch_rad()};
-  for (const auto& c : m.detection().corners()) {
-    s.corners.push_back({static_cast<int>(c.id()), Eigen::Vector2d(c.u_px(), c.v_px())});
-  }
-  s.image_width_px = static_cast<int>(m.detection().width_px());
-  s.image_height_px = static_cast<int>(m.detection().height_px());
-  return s;
-}
-
 offsets::RobotOffsets to_robot_offsets(const calibration::CalibrationResult& r, const std::string& session_id,
                                        const std::string& station_id, std::uint32_t samples) {
   offsets::RobotOffsets o;

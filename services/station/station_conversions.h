@@ -1,17 +1,12 @@
-// Between the wire and the calibration core: samples in, offsets out.
+// Between the solver and the robots' offsets (the wire conversions are in common/wire).
 #pragma once
 
 #include <string>
 
 #include "calibration/calibrator.h"
-#include "calibration/samples.h"
-#include "dds/messages.h"
 #include "offsets/robot_offsets.h"
 
 namespace naoloop::station {
-
-// A wire sample (raw joint angles, raw inertial angles, detected corners) as the solver's sample.
-calibration::CalibrationSample to_calibration_sample(const msg::CalibrationSample& sample);
 
 // A solver result as the offsets a robot applies (calibrated = raw + offset; the inertial offset is
 // the negative of the ImuRoll/ImuPitch parameters, which are reading - true).

@@ -1,5 +1,5 @@
 // The samples file format.
-#include "calibration/samples.h"
+#include "calibration_data/samples.h"
 
 #include <gtest/gtest.h>
 

@@ -27,7 +27,7 @@
 #include <set>
 
 #include "calibration/ground_projection.h"
-#include "calibration/settings.h"
+#include "calibration_data/settings.h"
 #include "integration/netns.h"
 #include "sim/template_robot.h"
 #include "util/child_process.h"

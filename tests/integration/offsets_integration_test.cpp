@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dds/messages.h"
-#include "dds/offsets_codec.h"
+#include "wire/calibration_codec.h"
 #include "offsets/robot_offsets.h"
 #include "util/child_process.h"
 
@@ -62,8 +62,8 @@ TEST(OffsetsIntegration, EachRobotTakesOnlyItsOwnAppliesStoresAndReloadsThem) {
   dds::Participant station(dds::DdsOptions{114, "loopback"}, "test-station");
   dds::CalibrationOffsetsWriter writer(station, dds::topics::kCalibrationOffsets);
   // Published before either robot exists: durable, so both receive them when they join.
-  ASSERT_TRUE(writer.write(dds::to_message(make_offsets("nao-a", 1, 0.02))));
-  ASSERT_TRUE(writer.write(dds::to_message(make_offsets("nao-b", 1, -0.03))));
+  ASSERT_TRUE(writer.write(wire::to_message(make_offsets("nao-a", 1, 0.02))));
+  ASSERT_TRUE(writer.write(wire::to_message(make_offsets("nao-b", 1, -0.03))));
   {
     ChildProcess a({kBin + "/naoloop-sensing", "--robot", "nao-a", "--domain", domain, "--config-dir",
                     (dir / "a").string(), "--image-rate-hz", "0"}, false, true);
@@ -80,7 +80,7 @@ TEST(OffsetsIntegration, EachRobotTakesOnlyItsOwnAppliesStoresAndReloadsThem) {
     EXPECT_NEAR(applied(*sample_b, "LHipRoll"), -0.03, 1e-12);
     EXPECT_NEAR(applied(*sample_a, "HeadYaw"), 0.0, 1e-15);
     // A newer version for robot a only.
-    ASSERT_TRUE(writer.write(dds::to_message(make_offsets("nao-a", 2, 0.04))));
+    ASSERT_TRUE(writer.write(wire::to_message(make_offsets("nao-a", 2, 0.04))));
     auto newer_a = joint_sample_with_version(domain, "nao-a", 2);
     ASSERT_TRUE(newer_a);
     EXPECT_NEAR(applied(*newer_a, "LHipRoll"), 0.04, 1e-12);
@@ -110,7 +110,7 @@ TEST(OffsetsIntegration, InvalidOffsetsAreRejectedAndTheStoredFileKept) {
   ASSERT_TRUE(joint_sample_with_version(domain, "nao-c", 3));
   dds::Participant station(dds::DdsOptions{116, "loopback"}, "bad-station");
   dds::CalibrationOffsetsWriter writer(station, dds::topics::kCalibrationOffsets);
-  msg::CalibrationOffsets bad = dds::to_message(make_offsets("nao-c", 4, 0.01));
+  msg::CalibrationOffsets bad = wire::to_message(make_offsets("nao-c", 4, 0.01));
   auto joints = bad.joint_offset_rad();
   joints[kLHipRoll] = std::nan("");
   bad.joint_offset_rad(joints);

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "calibration/settings.h"
+#include "calibration_data/settings.h"
 #include "planning/pose_file.h"
 
 namespace naoloop::planning::testing {

@@ -10,7 +10,7 @@
 #include "recording/mcap_reader.h"
 #include "recording/mcap_writer.h"
 #include "recording_test_support.h"
-#include "station_conversions.h"
+#include "wire/calibration_codec.h"
 
 namespace naoloop {
 namespace {
@@ -141,13 +141,13 @@ TEST(RecordedSamples, OneRobotNeedsNoName) {
   const calibration::SampleSet set = cli::to_sample_set(session);
   EXPECT_EQ(set.robot_id, "nao-5");
   ASSERT_EQ(set.samples.size(), 2u);
-  const calibration::CalibrationSample expected = station::to_calibration_sample(sample("nao-5", "s1", 0));
+  const calibration::CalibrationSample expected = wire::to_calibration_sample(sample("nao-5", "s1", 0));
   EXPECT_EQ(set.samples[0].id, expected.id);
   EXPECT_EQ(set.samples[0].camera, expected.camera);
   EXPECT_EQ(set.samples[0].joint_angles_rad, expected.joint_angles_rad);
   ASSERT_EQ(set.samples[0].corners.size(), expected.corners.size());
   EXPECT_EQ(set.samples[0].corners.front().uv_px, expected.corners.front().uv_px);
-  EXPECT_EQ(set.samples[1].id, station::to_calibration_sample(sample("nao-5", "s1", 1)).id);
+  EXPECT_EQ(set.samples[1].id, wire::to_calibration_sample(sample("nao-5", "s1", 1)).id);
 }
 
 TEST(RecordedSamples, ARecordingWithoutSamplesSaysSo) {

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "calibration/samples.h"
+#include "calibration_data/samples.h"
 #include "report/calibration_report.h"
 #include "session_store.h"
 #include "station_conversions.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "calibration/calibrator.h"
-#include "calibration/settings.h"
+#include "calibration_data/settings.h"
 #include "calibration/synthetic.h"
 #include "kinematics/stance_ik.h"
 #include "sim/template_robot.h"

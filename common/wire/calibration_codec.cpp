@@ -1,6 +1,10 @@
-#include "dds/offsets_codec.h"
+#include "wire/calibration_codec.h"
 
-namespace naoloop::dds {
+#include <string>
+
+#include "robot/nao_joints.h"
+
+namespace naoloop::wire {
 
 msg::CalibrationOffsets to_message(const offsets::RobotOffsets& o) {
   offsets::validate(o);
@@ -60,4 +64,20 @@ offsets::RobotOffsets from_message(const msg::CalibrationOffsets& m) {
   return o;
 }
 
-}  // namespace naoloop::dds
+calibration::CalibrationSample to_calibration_sample(const msg::CalibrationSample& m) {
+  calibration::CalibrationSample s;
+  s.id = "s" + std::to_string(m.sample_index());
+  s.camera = m.detection().camera() == msg::CAMERA_TOP ? "top" : "bottom";
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    s.joint_angles_rad[std::string(robot::kJointNames[i])] = m.joint_position_rad()[i];
+  }
+  s.inertial = calibration::InertialAngles{m.torso_roll_rad(), m.torso_pitch_rad()};
+  for (const auto& c : m.detection().corners()) {
+    s.corners.push_back({static_cast<int>(c.id()), Eigen::Vector2d(c.u_px(), c.v_px())});
+  }
+  s.image_width_px = static_cast<int>(m.detection().width_px());
+  s.image_height_px = static_cast<int>(m.detection().height_px());
+  return s;
+}
+
+}  // namespace naoloop::wire

@@ -1,0 +1,45 @@
+#include "wire/camera_codec.h"
+
+#include <algorithm>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "vision/yuv422.h"
+
+namespace naoloop::wire {
+
+cv::Mat decode_image(const msg::CameraImage& image) {
+  const int w = static_cast<int>(image.width_px());
+  const int h = static_cast<int>(image.height_px());
+  const auto& data = image.data();
+  auto expect_bytes = [&](std::size_t bytes_per_pixel) {
+    if (w <= 0 || h <= 0 || data.size() != static_cast<std::size_t>(w) * h * bytes_per_pixel) {
+      throw std::invalid_argument(
+          "image of " + std::to_string(w) + "x" + std::to_string(h) + " has " + std::to_string(data.size()) +
+          " bytes, expected " +
+          std::to_string(static_cast<std::size_t>(std::max(w, 0)) * std::max(h, 0) * bytes_per_pixel));
+    }
+  };
+  switch (image.format()) {
+    case msg::PIXEL_YUV422: {
+      expect_bytes(2);
+      const cv::Mat yuyv(h, w, CV_8UC2, const_cast<std::uint8_t*>(data.data()));
+      return vision::yuyv_to_bgr(yuyv);
+    }
+    case msg::PIXEL_BGR8:
+      expect_bytes(3);
+      return cv::Mat(h, w, CV_8UC3, const_cast<std::uint8_t*>(data.data())).clone();
+    case msg::PIXEL_MONO8:
+      expect_bytes(1);
+      return cv::Mat(h, w, CV_8UC1, const_cast<std::uint8_t*>(data.data())).clone();
+    case msg::PIXEL_JPEG: {
+      cv::Mat decoded = cv::imdecode(data, cv::IMREAD_COLOR);
+      if (decoded.empty()) throw std::invalid_argument("JPEG image does not decode");
+      return decoded;
+    }
+  }
+  throw std::invalid_argument("unknown pixel format");
+}
+
+}  // namespace naoloop::wire

@@ -1,0 +1,14 @@
+// Wire <-> domain for the camera family (idl/camera.idl): a CameraImage as an OpenCV image.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "camera.h"
+
+namespace naoloop::wire {
+
+// Decodes a CameraImage into BGR (or grey for MONO8); throws std::invalid_argument for a malformed
+// one (sizes that do not match the bytes, a JPEG that does not decode, an unknown pixel format).
+cv::Mat decode_image(const msg::CameraImage& image);
+
+}  // namespace naoloop::wire
