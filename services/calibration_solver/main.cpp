@@ -1,38 +1,45 @@
 // naoloop-calibration-solver: the station's solver service (see solver_app.h).
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 
 #include "dds/cli_options.h"
 #include "solver_app.h"
+#include "util/application.h"
 #include "util/shutdown_signal.h"
+
+namespace {
+
+class SolverService final : public naoloop::util::Application {
+ public:
+  SolverService(const naoloop::dds::DdsOptions& dds_options, const naoloop::station::SolverConfig& config)
+      : solver_(dds_options, config) {}
+
+  void run() override {
+    std::cerr << "naoloop-calibration-solver: ready\n";
+    const auto solves = solver_.run();
+    std::cerr << "naoloop-calibration-solver: stopped after " << solves << " solves\n";
+  }
+  void stop() override { naoloop::util::request_shutdown(); }
+
+ private:
+  naoloop::station::SolverApp solver_;
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"naoloop-calibration-solver: stores calibration samples, solves sessions, publishes offsets"};
   naoloop::station::SolverConfig config;
   naoloop::dds::DdsFlags dds_flags;
-  app.add_option("--station-dir", config.station_dir, "sessions and offsets archive (default: ~/.naoloop/station)");
+  app.add_option("--station-dir", config.station_dir,
+                 "sessions and offsets archive (default: ~/.naoloop/station)");
   app.add_option("--station-id", config.station_id, "identity written into every result");
   app.add_option("--settings", config.settings_file, "calibration settings YAML")->check(CLI::ExistingFile);
   app.add_option("--duration-s", config.duration_s, "stop after this many seconds (0: until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
   dds_flags.add_to(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  try {
-    naoloop::util::install_shutdown_handlers();
-    naoloop::station::SolverApp solver(dds_flags.resolve(), config);
-    std::cerr << "naoloop-calibration-solver: ready\n";
-    const auto solves = solver.run();
-    std::cerr << "naoloop-calibration-solver: stopped after " << solves << " solves\n";
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "naoloop-calibration-solver: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "naoloop-calibration-solver: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  return naoloop::util::run_service("naoloop-calibration-solver", app, argc, argv, [&] {
+    return std::make_unique<SolverService>(dds_flags.resolve(), config);
+  });
 }

@@ -3,14 +3,22 @@
 // Each subcommand lives in its own cmd_<name>.cpp and exposes one function that adds itself to the
 // top-level CLI11 app. The callback stores its exit code in `exit_code`:
 //   0 success, 1 the work failed (e.g. not converged, not found), 2 bad usage or bad input.
-// Errors at the boundary are exceptions caught in main(), printed as "naoloop <cmd>: <message>".
+// Errors at the boundary are exceptions caught in main() and mapped to these codes by their kind in
+// one place (util/exit_codes.h, shared with the services), printed as "naoloop <cmd>: <message>".
 #pragma once
 
 #include <CLI/CLI.hpp>
 
+#include "util/exit_codes.h"
+
 namespace naoloop::cli {
 
-enum ExitCode : int { kOk = 0, kFailed = 1, kBadInput = 2, kInterrupted = 130 };
+enum ExitCode : int {
+  kOk = util::kExitOk,
+  kFailed = util::kExitFailed,
+  kBadInput = util::kExitBadInput,
+  kInterrupted = 130
+};
 
 using AddCommandFn = void (*)(CLI::App& app, int& exit_code);
 

@@ -1,10 +1,10 @@
 // naoloop: the user tool. One executable with subcommands, like git; each lives in cmd_<name>.cpp.
-#include <iostream>
+#include <exception>
 #include <map>
-#include <stdexcept>
 #include <string>
 
 #include "command.h"
+#include "util/exit_codes.h"
 
 namespace naoloop::cli {
 namespace {
@@ -27,18 +27,13 @@ int main(int argc, char** argv) {
   int exit_code = naoloop::cli::kOk;
   for (const auto& [name, add] : naoloop::cli::registry()) add(app, exit_code);
   try {
-    app.parse(argc, argv);
+    app.parse(argc, argv);  // runs the chosen subcommand's callback
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : naoloop::cli::kBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "naoloop " << (app.get_subcommands().empty() ? "" : app.get_subcommands().front()->get_name())
-              << ": " << e.what() << "\n";
-    return naoloop::cli::kBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "naoloop " << (app.get_subcommands().empty() ? "" : app.get_subcommands().front()->get_name())
-              << ": " << e.what() << "\n";
-    return naoloop::cli::kFailed;
+    return naoloop::util::report_parse_error(app, e);
+  } catch (...) {
+    const std::string command =
+        app.get_subcommands().empty() ? "" : " " + app.get_subcommands().front()->get_name();
+    return naoloop::util::report_error("naoloop" + command, std::current_exception());
   }
   return exit_code;
 }
