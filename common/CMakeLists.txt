@@ -9,6 +9,7 @@ function(naoloop_library name)
 endfunction()
 
 add_subdirectory(util)
+add_subdirectory(config)
 add_subdirectory(robot)
 add_subdirectory(dds)
 add_subdirectory(offsets)
