@@ -1,18 +1,13 @@
 #include "calibration/settings.h"
-#include "util/config_dir.h"
-
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <stdexcept>
 
+#include "config/yaml_fields.h"
+#include "util/angles.h"
+#include "util/config_dir.h"
+
 namespace naoloop::calibration {
-namespace {
-
-constexpr double kRadPerDeg = M_PI / 180.0;
-
-
-}  // namespace
 
 DiffMode diff_mode_from_name(const std::string& name) {
   if (name == "auto") return DiffMode::kAutomatic;
@@ -45,115 +40,97 @@ CalibrationSettings CalibrationSettings::defaults() {
 }
 
 CalibrationSettings load_settings(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument("cannot read calibration settings '" + path + "': " + e.what());
-  }
+  using config::Range;
+  const config::Fields root = config::YamlFile::load(path).root();
+  root.allow_only({"parameters", "residuals", "sigmas", "template", "solver", "verdict"});
   CalibrationSettings s = CalibrationSettings::defaults();
-  auto section = [&](const char* name) { return root[name]; };
-  auto read = [&](const YAML::Node& node, const char* key, auto& target, double scale = 1.0) {
-    if (!node || !node[key]) return;
-    try {
-      using Target = std::decay_t<decltype(target)>;
-      if constexpr (std::is_same_v<Target, bool>) {
-        target = node[key].as<bool>();
-      } else if constexpr (std::is_same_v<Target, std::string>) {
-        target = node[key].as<std::string>();
-      } else if constexpr (std::is_integral_v<Target>) {
-        target = node[key].as<Target>();
-      } else {
-        target = node[key].as<double>() * scale;
-      }
-    } catch (const YAML::Exception&) {
-      throw std::invalid_argument(path + ": field '" + key + "' has the wrong type");
-    }
-  };
 
-  if (const YAML::Node params = section("parameters")) {
-    if (!params.IsMap()) throw std::invalid_argument(path + ": 'parameters' must map names to true/false");
-    for (const auto& kv : params) {
-      const std::string name = kv.first.as<std::string>();
+  if (const auto params = root.optional_map("parameters")) {
+    for (const std::string& name : params->keys()) {
       const auto p = param_from_name(name);
-      if (!p) throw std::invalid_argument(path + ": unknown parameter '" + name + "'");
-      try {
-        s.enabled[*p] = kv.second.as<bool>();
-      } catch (const YAML::Exception&) {
-        throw std::invalid_argument(path + ": parameter '" + name + "' must be true or false");
-      }
+      if (!p) throw params->error(name, "unknown parameter (see calibration/parameters.h for the names)");
+      s.enabled[*p] = params->flag(name);
     }
   }
-  const YAML::Node residuals = section("residuals");
-  std::string corner = name_of(s.corner_residual);
-  read(residuals, "corners", corner);
-  s.corner_residual = corner_residual_from_name(corner);
-  read(residuals, "closed_loop", s.closed_loop_residual);
-  read(residuals, "inertial", s.inertial_residual);
-
-  const YAML::Node sigmas = section("sigmas");
-  read(sigmas, "corner_px", s.corner_sigma_px);
-  read(sigmas, "ground_mm", s.ground_sigma_m, 1e-3);
-  read(sigmas, "loop_position_mm", s.loop_position_sigma_m, 1e-3);
-  read(sigmas, "loop_rotation_deg", s.loop_rotation_sigma_rad, kRadPerDeg);
-  read(sigmas, "inertial_deg", s.inertial_sigma_rad, kRadPerDeg);
-  read(sigmas, "huber_threshold_sigmas", s.huber_threshold_sigmas);
-  read(sigmas, "joint_deg", s.joint_sigma_rad, kRadPerDeg);
-  read(sigmas, "outlier_sigmas", s.outlier_sigmas);
-  if (!(s.joint_sigma_rad >= 0) || !std::isfinite(s.joint_sigma_rad))
-    throw std::invalid_argument(path + ": sigmas.joint_deg must be >= 0 (0: exact joint readings)");
-  if (!(s.outlier_sigmas > s.huber_threshold_sigmas))
-    throw std::invalid_argument(path + ": sigmas.outlier_sigmas must be larger than huber_threshold_sigmas");
-  for (double v : {s.corner_sigma_px, s.ground_sigma_m, s.loop_position_sigma_m, s.loop_rotation_sigma_rad,
-                   s.inertial_sigma_rad, s.huber_threshold_sigmas}) {
-    if (!(v > 0)) throw std::invalid_argument(path + ": every sigma must be positive");
+  if (const auto r = root.optional_map("residuals")) {
+    r->allow_only({"corners", "closed_loop", "inertial"});
+    s.corner_residual =
+        corner_residual_from_name(r->choice_or("corners", name_of(s.corner_residual), {"image", "ground"}));
+    s.closed_loop_residual = r->flag_or("closed_loop", s.closed_loop_residual);
+    s.inertial_residual = r->flag_or("inertial", s.inertial_residual);
   }
-
-  if (const YAML::Node t = section("template")) {
-    double left_y = 0.05, right_y = -0.05, x = 0.0;
-    read(t, "left_sole_y_mm", left_y, 1e-3);
-    read(t, "right_sole_y_mm", right_y, 1e-3);
-    read(t, "soles_x_mm", x, 1e-3);
+  if (const auto sg = root.optional_map("sigmas")) {
+    sg->allow_only({"corner_px", "ground_mm", "loop_position_mm", "loop_rotation_deg", "inertial_deg",
+                    "huber_threshold_sigmas", "joint_deg", "outlier_sigmas"});
+    const auto sigma = [&](const char* key, double current, double unit, double max) {
+      return sg->has(key) ? sg->number(key, Range::positive(max)) * unit : current;
+    };
+    s.corner_sigma_px = sigma("corner_px", s.corner_sigma_px, 1.0, 100.0);
+    s.ground_sigma_m = sigma("ground_mm", s.ground_sigma_m, 1e-3, 1000.0);
+    s.loop_position_sigma_m = sigma("loop_position_mm", s.loop_position_sigma_m, 1e-3, 1000.0);
+    s.loop_rotation_sigma_rad = sigma("loop_rotation_deg", s.loop_rotation_sigma_rad, util::kRadPerDeg, 90.0);
+    s.inertial_sigma_rad = sigma("inertial_deg", s.inertial_sigma_rad, util::kRadPerDeg, 90.0);
+    s.huber_threshold_sigmas = sigma("huber_threshold_sigmas", s.huber_threshold_sigmas, 1.0, 1000.0);
+    if (sg->has("joint_deg"))
+      s.joint_sigma_rad = sg->number("joint_deg", Range::closed(0.0, 90.0)) * util::kRadPerDeg;
+    s.outlier_sigmas = sigma("outlier_sigmas", s.outlier_sigmas, 1.0, 1000.0);
+    if (!(s.outlier_sigmas > s.huber_threshold_sigmas))
+      throw sg->error("outlier_sigmas", "must be larger than huber_threshold_sigmas");
+  }
+  if (const auto t = root.optional_map("template")) {
+    t->allow_only({"left_sole_y_mm", "right_sole_y_mm", "soles_x_mm"});
+    const Range place = Range::closed(-1000.0, 1000.0);
+    const double left_y = t->number_or("left_sole_y_mm", 50.0, place) * 1e-3;
+    const double right_y = t->number_or("right_sole_y_mm", -50.0, place) * 1e-3;
+    const double x = t->number_or("soles_x_mm", 0.0, place) * 1e-3;
     s.feet.left_sole_in_feet = kinematics::Transformd::FromTranslation({x, left_y, 0.0});
     s.feet.right_sole_in_feet = kinematics::Transformd::FromTranslation({x, right_y, 0.0});
   }
-
-  const YAML::Node solver = section("solver");
-  std::string diff = name_of(s.diff);
-  read(solver, "diff", diff);
-  s.diff = diff_mode_from_name(diff);
-  read(solver, "max_iterations", s.max_iterations);
-  read(solver, "function_tolerance", s.function_tolerance);
-  read(solver, "gradient_tolerance", s.gradient_tolerance);
-  read(solver, "parameter_tolerance", s.parameter_tolerance);
-  read(solver, "numeric_relative_step", s.numeric_relative_step);
-  read(solver, "max_starts", s.max_starts);
-  read(solver, "start_range_deg", s.start_range_rad, kRadPerDeg);
-  read(solver, "start_seed", s.start_seed);
-  read(solver, "min_corners_per_sample", s.min_corners_per_sample);
-  if (s.max_iterations < 1 || s.max_starts < 1)
-    throw std::invalid_argument(path + ": max_iterations and max_starts must be >= 1");
-  if (solver && solver["stages"]) {
-    s.stages.clear();
-    for (const auto& node : solver["stages"]) {
-      Stage st;
-      st.name = node["name"] ? node["name"].as<std::string>() : "stage" + std::to_string(s.stages.size());
-      read(node, "legs", st.legs);
-      read(node, "head", st.head);
-      read(node, "cameras", st.cameras);
-      read(node, "imu", st.imu);
-      s.stages.push_back(st);
+  if (const auto sv = root.optional_map("solver")) {
+    sv->allow_only({"diff", "numeric_relative_step", "max_iterations", "function_tolerance",
+                    "gradient_tolerance", "parameter_tolerance", "stages", "max_starts", "start_range_deg",
+                    "start_seed", "min_corners_per_sample"});
+    s.diff = diff_mode_from_name(sv->choice_or("diff", name_of(s.diff), {"auto", "numeric"}));
+    s.max_iterations = sv->integer_or("max_iterations", s.max_iterations, 1, 100000);
+    s.function_tolerance = sv->number_or("function_tolerance", s.function_tolerance, Range::positive(1.0));
+    s.gradient_tolerance = sv->number_or("gradient_tolerance", s.gradient_tolerance, Range::positive(1.0));
+    s.parameter_tolerance = sv->number_or("parameter_tolerance", s.parameter_tolerance, Range::positive(1.0));
+    s.numeric_relative_step =
+        sv->number_or("numeric_relative_step", s.numeric_relative_step, Range::positive(0.1));
+    s.max_starts = sv->integer_or("max_starts", s.max_starts, 1, 10000);
+    if (sv->has("start_range_deg"))
+      s.start_range_rad = sv->number("start_range_deg", Range::closed(0.0, 90.0)) * util::kRadPerDeg;
+    s.start_seed =
+        static_cast<unsigned>(sv->integer_or("start_seed", static_cast<int>(s.start_seed), 0, 2147483647));
+    s.min_corners_per_sample = sv->integer_or("min_corners_per_sample", s.min_corners_per_sample, 1, 10000);
+    if (sv->has("stages")) {
+      s.stages.clear();
+      for (const config::Fields& st : sv->maps("stages", 1, 100)) {
+        st.allow_only({"name", "legs", "head", "cameras", "imu"});
+        Stage stage;
+        stage.name = st.text_or("name", "stage" + std::to_string(s.stages.size()));
+        stage.legs = st.flag_or("legs", stage.legs);
+        stage.head = st.flag_or("head", stage.head);
+        stage.cameras = st.flag_or("cameras", stage.cameras);
+        stage.imu = st.flag_or("imu", stage.imu);
+        s.stages.push_back(stage);
+      }
     }
   }
-
-  const YAML::Node verdict = section("verdict");
-  read(verdict, "max_rms_px", s.max_rms_px);
-  read(verdict, "max_loop_position_mm", s.max_loop_position_m, 1e-3);
-  read(verdict, "max_condition_number", s.max_condition_number);
-  read(verdict, "max_std_deg", s.max_std_rad, kRadPerDeg);
-  read(verdict, "max_ground_std_1m_mm", s.max_ground_std_1m_m, 1e-3);
-  read(verdict, "max_ground_std_3m_mm", s.max_ground_std_3m_m, 1e-3);
-  read(verdict, "max_torso_std_deg", s.max_torso_std_rad, kRadPerDeg);
+  if (const auto v = root.optional_map("verdict")) {
+    v->allow_only({"max_rms_px", "max_loop_position_mm", "max_condition_number", "max_std_deg",
+                   "max_ground_std_1m_mm", "max_ground_std_3m_mm", "max_torso_std_deg"});
+    const auto limit = [&](const char* key, double current, double unit) {
+      return v->has(key) ? v->number(key, Range::positive()) * unit : current;
+    };
+    s.max_rms_px = limit("max_rms_px", s.max_rms_px, 1.0);
+    s.max_loop_position_m = limit("max_loop_position_mm", s.max_loop_position_m, 1e-3);
+    s.max_condition_number = limit("max_condition_number", s.max_condition_number, 1.0);
+    s.max_std_rad = limit("max_std_deg", s.max_std_rad, util::kRadPerDeg);
+    s.max_ground_std_1m_m = limit("max_ground_std_1m_mm", s.max_ground_std_1m_m, 1e-3);
+    s.max_ground_std_3m_m = limit("max_ground_std_3m_mm", s.max_ground_std_3m_m, 1e-3);
+    s.max_torso_std_rad = limit("max_torso_std_deg", s.max_torso_std_rad, util::kRadPerDeg);
+  }
   return s;
 }
 

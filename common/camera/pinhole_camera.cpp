@@ -1,16 +1,32 @@
 #include "camera/pinhole_camera.h"
-#include "util/config_dir.h"
 
-#include <yaml-cpp/yaml.h>
-
-#include <Eigen/Dense>
 #include <cmath>
 #include <stdexcept>
 
+#include "config/yaml_fields.h"
+#include "util/config_dir.h"
+
 namespace naoloop::camera {
+namespace {
+
+constexpr int kMaxNewtonIterations = 60;
+constexpr double kNewtonStepTolerance = 1e-14;  // |dx| + |dy|, normalised coordinates
+constexpr double kMinJacobianDeterminant = 1e-9;
+constexpr double kUnconvergedTolerancePx = 1e-9;  // re-projection error still accepted after the iterations
+
+void check_side(int side_px, const char* name) {
+  if (side_px < 1 || side_px > kMaxImageSidePx) {
+    throw std::invalid_argument(std::string("camera ") + name + " must be in 1.." +
+                                std::to_string(kMaxImageSidePx) + " px (kMaxImageSidePx), got " +
+                                std::to_string(side_px));
+  }
+}
+
+}  // namespace
 
 CameraIntrinsics CameraIntrinsics::scaled_to(int width, int height) const {
-  if (width <= 0 || height <= 0) throw std::invalid_argument("image size must be positive");
+  check_side(width, "width");
+  check_side(height, "height");
   CameraIntrinsics out = *this;
   const double sx = static_cast<double>(width) / width_px;
   const double sy = static_cast<double>(height) / height_px;
@@ -29,85 +45,101 @@ Eigen::Vector2d CameraIntrinsics::project(const Eigen::Vector3d& point_optical) 
   return uv;
 }
 
-Eigen::Vector2d CameraIntrinsics::undistort_to_normalized(const Eigen::Vector2d& uv_px) const {
-  const Eigen::Vector2d target((uv_px.x() - cx_px) / fx_px, (uv_px.y() - cy_px) / fy_px);
-  const double k1 = distortion[0], k2 = distortion[1], p1 = distortion[2], p2 = distortion[3],
-               k3 = distortion[4];
-  auto distort = [&](const Eigen::Vector2d& p, Eigen::Matrix2d* jac) {
-    const double x = p.x(), y = p.y(), r2 = x * x + y * y;
-    const double radial = 1 + r2 * (k1 + r2 * (k2 + r2 * k3));
-    const double dradial = k1 + r2 * (2 * k2 + 3 * k3 * r2);  // d radial / d r2
-    if (jac != nullptr) {
-      (*jac)(0, 0) = radial + x * dradial * 2 * x + 2 * p1 * y + p2 * 6 * x;
-      (*jac)(0, 1) = x * dradial * 2 * y + 2 * p1 * x + p2 * 2 * y;
-      (*jac)(1, 0) = y * dradial * 2 * x + p1 * 2 * x + 2 * p2 * y;
-      (*jac)(1, 1) = radial + y * dradial * 2 * y + p1 * 6 * y + 2 * p2 * x;
-    }
-    return Eigen::Vector2d(x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x),
-                           y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y);
-  };
-  Eigen::Vector2d p = target;
-  for (int i = 0; i < 50; ++i) {
-    Eigen::Matrix2d jac;
-    const Eigen::Vector2d err = distort(p, &jac) - target;
-    if (err.norm() < 1e-15) break;
-    p -= jac.inverse() * err;
+Eigen::Vector2d CameraIntrinsics::distort_normalized(const Eigen::Vector2d& xy) const {
+  Eigen::Vector2d uv;
+  distort(xy.x(), xy.y(), uv.data());
+  return uv;
+}
+
+std::optional<Eigen::Vector2d> CameraIntrinsics::try_undistort(const Eigen::Vector2d& uv_px) const {
+  const auto& [k1, k2, p1, p2, k3] = distortion;
+  const double tx = (uv_px.x() - cx_px) / fx_px;
+  const double ty = (uv_px.y() - cy_px) / fy_px;
+  double x = tx, y = ty;
+  for (int it = 0; it < kMaxNewtonIterations; ++it) {
+    const double r2 = x * x + y * y;
+    const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+    const double drad = k1 + r2 * (2.0 * k2 + 3.0 * k3 * r2);  // d radial / d r2
+    const double fx = x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x) - tx;
+    const double fy = y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y - ty;
+    const double jxx = radial + 2.0 * x * x * drad + 2.0 * p1 * y + 6.0 * p2 * x;
+    const double jxy = 2.0 * x * y * drad + 2.0 * p1 * x + 2.0 * p2 * y;
+    const double jyx = jxy;
+    const double jyy = radial + 2.0 * y * y * drad + 6.0 * p1 * y + 2.0 * p2 * x;
+    const double det = jxx * jyy - jxy * jyx;
+    if (!(det > kMinJacobianDeterminant)) return std::nullopt;  // the model folds over here
+    const double dx = (jyy * fx - jxy * fy) / det;
+    const double dy = (jxx * fy - jyx * fx) / det;
+    x -= dx;
+    y -= dy;
+    if (std::abs(dx) + std::abs(dy) < kNewtonStepTolerance) return Eigen::Vector2d(x, y);
   }
-  const Eigen::Vector2d err = distort(p, nullptr) - target;
-  if (!(err.norm() < 1e-12)) {
+  const Eigen::Vector2d back = distort_normalized({x, y});
+  if (!((back - uv_px).norm() < kUnconvergedTolerancePx)) return std::nullopt;
+  return Eigen::Vector2d(x, y);
+}
+
+Eigen::Vector2d CameraIntrinsics::undistort_to_normalized(const Eigen::Vector2d& uv_px) const {
+  const auto xy = try_undistort(uv_px);
+  if (!xy) {
     throw std::invalid_argument("pixel (" + std::to_string(uv_px.x()) + ", " + std::to_string(uv_px.y()) +
                                 ") cannot be undistorted with this camera's distortion");
   }
-  return p;
+  return *xy;
 }
 
-namespace {
-
-double require_double(const YAML::Node& node, const std::string& key, const std::string& where) {
-  if (!node[key]) throw std::invalid_argument(where + ": missing field '" + key + "'");
-  try {
-    return node[key].as<double>();
-  } catch (const YAML::Exception&) {
-    throw std::invalid_argument(where + ": field '" + key + "' is not a number");
+void CameraIntrinsics::validate() const {
+  check_side(width_px, "width");
+  check_side(height_px, "height");
+  if (!(fx_px > 0.0 && fx_px <= kMaxFocalLengthPx) || !(fy_px > 0.0 && fy_px <= kMaxFocalLengthPx)) {
+    throw std::invalid_argument("camera focal lengths fx_px, fy_px must be in (0, 1e6] (kMaxFocalLengthPx)");
+  }
+  if (!(cx_px >= 0.0 && cx_px <= width_px) || !(cy_px >= 0.0 && cy_px <= height_px)) {
+    throw std::invalid_argument("camera principal point cx_px, cy_px must lie inside the image");
+  }
+  for (double d : distortion) {
+    if (!std::isfinite(d)) throw std::invalid_argument("camera distortion not finite");
   }
 }
-
-}  // namespace
 
 std::map<std::string, CameraIntrinsics> load_camera_config(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument("cannot read camera config '" + path + "': " + e.what());
-  }
-  const int width = static_cast<int>(require_double(root, "reference_width_px", path));
-  const int height = static_cast<int>(require_double(root, "reference_height_px", path));
+  const config::Fields root = config::YamlFile::load(path).root();
+  root.allow_only({"reference_width_px", "reference_height_px", "top", "bottom"});
+  const int width = root.integer("reference_width_px", 1, kMaxImageSidePx);
+  const int height = root.integer("reference_height_px", 1, kMaxImageSidePx);
   std::map<std::string, CameraIntrinsics> out;
   for (const char* name : {"top", "bottom"}) {
-    const YAML::Node cam = root[name];
+    const auto cam = root.optional_map(name);
     if (!cam) continue;
-    const std::string where = path + " (" + name + ")";
+    cam->allow_only({"fx_px", "fy_px", "cx_px", "cy_px", "distortion"});
     CameraIntrinsics c;
-    c.fx_px = require_double(cam, "fx_px", where);
-    c.fy_px = require_double(cam, "fy_px", where);
-    c.cx_px = require_double(cam, "cx_px", where);
-    c.cy_px = require_double(cam, "cy_px", where);
     c.width_px = width;
     c.height_px = height;
-    if (cam["distortion"]) {
-      const auto d = cam["distortion"].as<std::vector<double>>();
-      if (d.size() > 5) throw std::invalid_argument(where + ": distortion has more than 5 coefficients");
-      for (std::size_t i = 0; i < d.size(); ++i) c.distortion[i] = d[i];
-    }
+    c.fx_px = cam->number("fx_px", config::Range::positive(kMaxFocalLengthPx));
+    c.fy_px = cam->number("fy_px", config::Range::positive(kMaxFocalLengthPx));
+    c.cx_px = cam->number("cx_px", config::Range::closed(0.0, width));
+    c.cy_px = cam->number("cy_px", config::Range::closed(0.0, height));
+    const std::vector<double> d = cam->numbers("distortion", 5, 5, config::Range::finite());
+    for (std::size_t i = 0; i < 5; ++i) c.distortion[i] = d[i];
     out[name] = c;
   }
-  if (out.empty()) throw std::invalid_argument(path + ": no 'top' or 'bottom' camera");
+  if (out.empty()) throw root.error("", "has no 'top' or 'bottom' camera");
   return out;
 }
 
+CameraIntrinsics load_camera(const std::string& path, const std::string& name) {
+  const auto cameras = load_camera_config(path);
+  const auto it = cameras.find(name);
+  if (it == cameras.end()) {
+    throw util::InputError(path, name, "no such camera in the file (cameras: top, bottom)");
+  }
+  return it->second;
+}
+
+std::string default_camera_path() { return util::config_path("cameras/nao_v6.yaml"); }
+
 std::map<std::string, CameraIntrinsics> load_default_cameras() {
-  return load_camera_config(util::config_path("cameras/nao_v6.yaml"));
+  return load_camera_config(default_camera_path());
 }
 
 }  // namespace naoloop::camera

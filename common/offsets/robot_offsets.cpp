@@ -12,11 +12,17 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/yaml_fields.h"
+#include "util/angles.h"
+
 namespace naoloop::offsets {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-constexpr double kMaxOffsetRad = 30.0 / kRadToDeg;
+constexpr double kRadToDeg = 180.0 / util::kPi;
+constexpr double kMaxOffsetDeg = 30.0;
+constexpr double kMaxOffsetRad = kMaxOffsetDeg / kRadToDeg;
+constexpr double kMaxStddevDeg = 180.0;       // a standard deviation an offsets file may state
+constexpr std::size_t kMaxParameters = 1000;  // entries of parameters_deg
 constexpr std::array<const char*, 3> kRpy = {"roll", "pitch", "yaw"};
 constexpr std::array<const char*, 2> kTorso = {"roll", "pitch"};
 
@@ -32,21 +38,6 @@ void check_angle(double value_rad, double stddev_rad, const std::string& what) {
                                 " deg is beyond 30 deg");
   }
   if (stddev_rad < 0.0) throw std::invalid_argument(what + " has a negative standard deviation");
-}
-
-YAML::Node require(const YAML::Node& node, const char* key, const std::string& source) {
-  const YAML::Node child = node[key];
-  if (!child) throw std::invalid_argument(source + ": missing key '" + key + "'");
-  return child;
-}
-
-template <typename T>
-T get(const YAML::Node& node, const char* key, const std::string& source) {
-  try {
-    return require(node, key, source).as<T>();
-  } catch (const YAML::Exception&) {
-    throw std::invalid_argument(source + ": key '" + key + "' has a value of the wrong type");
-  }
 }
 
 }  // namespace
@@ -128,67 +119,68 @@ std::string to_yaml(const RobotOffsets& o) {
 }
 
 RobotOffsets from_yaml(const std::string& text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(source + ": not valid YAML (" + e.msg + ")");
-  }
-  if (!root.IsMap()) throw std::invalid_argument(source + ": expected a YAML map of offsets");
+  const config::Fields root = config::YamlFile::parse(text, source).root();
+  root.allow_only({"robot_id", "version", "session_id", "station_id", "stamp_ns", "accepted", "verdict",
+                   "samples", "rms_reprojection_px", "max_reprojection_px", "joints_deg", "camera_top_deg",
+                   "camera_bottom_deg", "inertial_deg", "parameters_deg"});
+  const config::Range angle_deg = config::Range::closed(-kMaxOffsetDeg, kMaxOffsetDeg);
+  const config::Range stddev_deg = config::Range::closed(0.0, kMaxStddevDeg);
+  constexpr std::uint64_t kMaxU32 = 0xFFFFFFFFu;
   RobotOffsets o;
-  o.robot_id = get<std::string>(root, "robot_id", source);
-  o.version = get<std::uint32_t>(root, "version", source);
-  o.session_id = root["session_id"] ? root["session_id"].as<std::string>() : "";
-  o.station_id = root["station_id"] ? root["station_id"].as<std::string>() : "";
-  o.stamp_ns = root["stamp_ns"] ? get<std::uint64_t>(root, "stamp_ns", source) : 0;
-  o.accepted = root["accepted"] ? get<bool>(root, "accepted", source) : false;
-  o.verdict = root["verdict"] ? root["verdict"].as<std::string>() : "";
-  o.samples = root["samples"] ? get<std::uint32_t>(root, "samples", source) : 0;
-  o.rms_reprojection_px = root["rms_reprojection_px"] ? get<double>(root, "rms_reprojection_px", source) : 0.0;
-  o.max_reprojection_px = root["max_reprojection_px"] ? get<double>(root, "max_reprojection_px", source) : 0.0;
-  const YAML::Node joints = require(root, "joints_deg", source);
-  for (const auto& entry : joints) {
-    const std::string name = entry.first.as<std::string>();
+  o.robot_id = root.text("robot_id");
+  o.version = static_cast<std::uint32_t>(root.natural("version", kMaxU32));
+  o.session_id = root.text_or("session_id", "");
+  o.station_id = root.text_or("station_id", "");
+  o.stamp_ns = root.natural_or("stamp_ns", 0, UINT64_MAX);
+  o.accepted = root.flag_or("accepted", false);
+  o.verdict = root.text_or("verdict", "");
+  o.samples = static_cast<std::uint32_t>(root.natural_or("samples", 0, kMaxU32));
+  o.rms_reprojection_px = root.number_or("rms_reprojection_px", 0.0, config::Range::at_least(0.0));
+  o.max_reprojection_px = root.number_or("max_reprojection_px", 0.0, config::Range::at_least(0.0));
+  // One {offset, stddev} entry in degrees.
+  const auto estimate = [&](const config::Fields& e, double* value_rad, double* stddev_rad) {
+    e.allow_only({"offset", "stddev"});
+    *value_rad = e.number("offset", angle_deg) / kRadToDeg;
+    *stddev_rad = e.number_or("stddev", 0.0, stddev_deg) / kRadToDeg;
+  };
+  const config::Fields joints = root.map("joints_deg");
+  for (const std::string& name : joints.keys()) {
     const auto index = robot::joint_index(name);
-    if (!index) throw std::invalid_argument(source + ": joints_deg names unknown joint '" + name + "'");
-    const std::string where = source + ": joints_deg." + name;
-    o.joint_offset_rad[*index] = get<double>(entry.second, "offset", where) / kRadToDeg;
-    o.joint_stddev_rad[*index] = entry.second["stddev"] ? get<double>(entry.second, "stddev", where) / kRadToDeg : 0.0;
+    if (!index) throw joints.error(name, "unknown joint");
+    estimate(joints.map(name), &o.joint_offset_rad[*index], &o.joint_stddev_rad[*index]);
   }
   auto camera = [&](const char* key, std::array<double, 3>& rpy, std::array<double, 3>& sd) {
-    const YAML::Node node = root[key];
+    const auto node = root.optional_map(key);
     if (!node) return;
+    node->allow_only({kRpy.begin(), kRpy.end()});
     for (std::size_t k = 0; k < 3; ++k) {
-      if (!node[kRpy[k]]) continue;
-      const std::string where = source + ": " + key + "." + kRpy[k];
-      rpy[k] = get<double>(node[kRpy[k]], "offset", where) / kRadToDeg;
-      sd[k] = node[kRpy[k]]["stddev"] ? get<double>(node[kRpy[k]], "stddev", where) / kRadToDeg : 0.0;
+      if (node->has(kRpy[k])) estimate(node->map(kRpy[k]), &rpy[k], &sd[k]);
     }
   };
   camera("camera_top_deg", o.camera_top_rpy_rad, o.camera_top_stddev_rad);
   camera("camera_bottom_deg", o.camera_bottom_rpy_rad, o.camera_bottom_stddev_rad);
-  if (const YAML::Node inertial = root["inertial_deg"]) {
+  if (const auto inertial = root.optional_map("inertial_deg")) {
+    inertial->allow_only({kTorso.begin(), kTorso.end()});
     for (std::size_t k = 0; k < 2; ++k) {
-      if (!inertial[kTorso[k]]) continue;
-      const std::string where = source + ": inertial_deg." + kTorso[k];
-      o.inertial_offset_rad[k] = get<double>(inertial[kTorso[k]], "offset", where) / kRadToDeg;
-      o.inertial_stddev_rad[k] =
-          inertial[kTorso[k]]["stddev"] ? get<double>(inertial[kTorso[k]], "stddev", where) / kRadToDeg : 0.0;
+      if (inertial->has(kTorso[k])) {
+        estimate(inertial->map(kTorso[k]), &o.inertial_offset_rad[k], &o.inertial_stddev_rad[k]);
+      }
     }
   }
-  if (const YAML::Node params = root["parameters_deg"]) {
-    for (const auto& p : params) {
+  if (root.has("parameters_deg") && !root.node()["parameters_deg"].IsNull()) {
+    for (const config::Fields& p : root.maps("parameters_deg", 0, kMaxParameters)) {
+      p.allow_only({"name", "value", "stddev"});
       NamedEstimate e;
-      e.name = get<std::string>(p, "name", source + ": parameters_deg");
-      e.value_rad = get<double>(p, "value", source + ": parameters_deg." + e.name) / kRadToDeg;
-      e.stddev_rad = p["stddev"] ? get<double>(p, "stddev", source + ": parameters_deg." + e.name) / kRadToDeg : 0.0;
+      e.name = p.text("name");
+      e.value_rad = p.number("value", config::Range::finite()) / kRadToDeg;
+      e.stddev_rad = p.number_or("stddev", 0.0, stddev_deg) / kRadToDeg;
       o.parameters.push_back(e);
     }
   }
   try {
     validate(o);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(source + ": " + e.what());
+    throw util::InputError(source, "", e.what());
   }
   return o;
 }
@@ -233,7 +225,7 @@ void write_atomically(const std::string& path, const std::string& content) {
 
 RobotOffsets load_offsets(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read offsets file '" + path + "'");
+  if (!in) throw util::InputError(path, "", "cannot read the offsets file");
   std::stringstream text;
   text << in.rdbuf();
   return from_yaml(text.str(), path);

@@ -48,14 +48,15 @@ struct RobotOffsets {
 void validate(const RobotOffsets& offsets);
 
 std::string to_yaml(const RobotOffsets& offsets);
-// Parses and validates; throws std::invalid_argument naming the key that is missing or wrong.
+// Parses and validates; throws util::InputError naming the source and the key that is missing,
+// unknown or wrong (with its line).
 RobotOffsets from_yaml(const std::string& text, const std::string& source = "offsets");
 
 // Writes atomically: a temporary file in the same directory, flushed to disk, then renamed over
 // `path`, then the directory flushed. A crash leaves the old file or the new one, never a mix.
 void write_atomically(const std::string& path, const std::string& content);
 
-// Reads and validates `path`; throws std::invalid_argument if it is malformed.
+// Reads and validates `path`; throws util::InputError if it is malformed.
 RobotOffsets load_offsets(const std::string& path);
 void save_offsets(const std::string& path, const RobotOffsets& offsets);
 

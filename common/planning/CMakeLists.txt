@@ -3,4 +3,4 @@
 naoloop_library(naoloop_planning
   SOURCES pose_file.cpp observability.cpp pose_planner.cpp accuracy_benchmark.cpp
   PUBLIC_LIBS naoloop_calibration naoloop_kinematics naoloop_robot
-  PRIVATE_LIBS naoloop_util yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS naoloop_config naoloop_util nlohmann_json::nlohmann_json)

@@ -1,75 +1,42 @@
 #include "planning/pose_file.h"
 
-#include <yaml-cpp/yaml.h>
-
-#include <algorithm>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "config/yaml_fields.h"
+#include "util/angles.h"
 #include "util/config_dir.h"
 
 namespace naoloop::planning {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-
-double number(const YAML::Node& node, const char* key, const std::string& where, bool required, double fallback) {
-  const YAML::Node value = node[key];
-  if (!value) {
-    if (required) throw std::invalid_argument(where + ": missing key '" + key + "'");
-    return fallback;
-  }
-  double out = 0.0;
-  try {
-    out = value.as<double>();
-  } catch (const YAML::Exception&) {
-    throw std::invalid_argument(where + ": '" + key + "' is not a number");
-  }
-  if (!std::isfinite(out)) throw std::invalid_argument(where + ": '" + key + "' is not finite");
-  return out;
-}
+constexpr double kDeg = util::kRadPerDeg;
+// The most poses a pose file may list (a session takes one sample per pose).
+constexpr std::size_t kMaxPoses = 1000;
 
 }  // namespace
 
 std::vector<CalibrationPose> parse_poses_yaml(const std::string& text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(source + ": not valid YAML (" + e.msg + ")");
-  }
-  const YAML::Node list = root["poses"];
-  if (!list || !list.IsSequence()) throw std::invalid_argument(source + ": expected a list 'poses'");
-  if (list.size() == 0) throw std::invalid_argument(source + ": the list 'poses' is empty");
+  using config::Range;
+  const config::Fields root = config::YamlFile::parse(text, source).root();
+  root.allow_only({"approach", "poses"});
+  const Range angle_deg = Range::closed(-180.0, 180.0);
   std::vector<CalibrationPose> poses;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const YAML::Node p = list[i];
-    const std::string where = source + ": pose " + std::to_string(i);
-    if (!p.IsMap()) throw std::invalid_argument(where + ": expected a map");
-    for (const auto& entry : p) {
-      static const std::vector<std::string> kKeys = {"torso_roll_deg", "torso_pitch_deg", "torso_yaw_deg",
-                                                     "head_yaw_deg",   "head_pitch_deg",  "camera",
-                                                     "hip_height_mm"};
-      const std::string key = entry.first.as<std::string>();
-      if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
-        throw std::invalid_argument(where + ": unknown key '" + key + "'");
-      }
-    }
+  for (const config::Fields& p : root.maps("poses", 1, kMaxPoses)) {
+    p.allow_only({"torso_roll_deg", "torso_pitch_deg", "torso_yaw_deg", "head_yaw_deg", "head_pitch_deg",
+                  "camera", "hip_height_mm"});
     CalibrationPose pose;
-    pose.stance.torso_roll_rad = number(p, "torso_roll_deg", where, true, 0) * kDeg;
-    pose.stance.torso_pitch_rad = number(p, "torso_pitch_deg", where, true, 0) * kDeg;
-    pose.stance.torso_yaw_rad = number(p, "torso_yaw_deg", where, false, 0) * kDeg;
-    pose.stance.head_yaw_rad = number(p, "head_yaw_deg", where, true, 0) * kDeg;
-    pose.stance.head_pitch_rad = number(p, "head_pitch_deg", where, true, 0) * kDeg;
-    pose.stance.hip_height_m = number(p, "hip_height_mm", where, false, 200.0) * 1e-3;
-    if (!p["camera"]) throw std::invalid_argument(where + ": missing key 'camera'");
-    pose.camera = p["camera"].as<std::string>();
-    if (pose.camera != "top" && pose.camera != "bottom") {
-      throw std::invalid_argument(where + ": camera '" + pose.camera + "' is neither top nor bottom");
-    }
+    pose.stance.torso_roll_rad = p.number("torso_roll_deg", angle_deg) * kDeg;
+    pose.stance.torso_pitch_rad = p.number("torso_pitch_deg", angle_deg) * kDeg;
+    pose.stance.torso_yaw_rad = p.number_or("torso_yaw_deg", 0, angle_deg) * kDeg;
+    pose.stance.head_yaw_rad = p.number("head_yaw_deg", angle_deg) * kDeg;
+    pose.stance.head_pitch_rad = p.number("head_pitch_deg", angle_deg) * kDeg;
+    pose.stance.hip_height_m = p.number_or("hip_height_mm", 200.0, Range::positive(1000.0)) * 1e-3;
+    pose.camera = p.choice("camera", {"top", "bottom"});
     poses.push_back(pose);
   }
   return poses;
@@ -77,7 +44,7 @@ std::vector<CalibrationPose> parse_poses_yaml(const std::string& text, const std
 
 std::vector<CalibrationPose> read_pose_file(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read pose file '" + path + "'");
+  if (!in) throw util::InputError(path, "", "cannot read the pose file");
   std::stringstream text;
   text << in.rdbuf();
   return parse_poses_yaml(text.str(), path);

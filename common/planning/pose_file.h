@@ -29,7 +29,7 @@ struct CalibrationPose {
   std::string camera = "bottom";
 };
 
-// Throws std::invalid_argument naming the pose index and key that is missing or wrong.
+// Throws util::InputError naming the file, the pose (poses[i]) and the key that is missing or wrong.
 std::vector<CalibrationPose> read_pose_file(const std::string& path);
 std::vector<CalibrationPose> parse_poses_yaml(const std::string& text, const std::string& source = "poses");
 std::string poses_to_yaml(const std::vector<CalibrationPose>& poses);

@@ -1,7 +1,5 @@
 #include "planning/pose_planner.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
@@ -13,69 +11,43 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/yaml_fields.h"
+#include "util/angles.h"
 #include "util/config_dir.h"
 
 namespace naoloop::planning {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = util::kRadPerDeg;
 using calibration::kNumParams;
 
 // --- settings file -------------------------------------------------------------------------------
 
-void check_keys(const YAML::Node& node, const std::string& where, const std::vector<std::string>& keys) {
-  if (!node.IsMap()) throw std::invalid_argument(where + ": expected a map");
-  for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
-    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
-      throw std::invalid_argument(where + ": unknown key '" + key + "'");
-    }
-  }
-}
-
-double number(const YAML::Node& node, const std::string& key, const std::string& where, double fallback) {
-  const YAML::Node value = node[key];
-  if (!value) return fallback;
-  double out = 0.0;
-  try {
-    out = value.as<double>();
-  } catch (const YAML::Exception&) {
-    throw std::invalid_argument(where + ": '" + key + "' is not a number");
-  }
-  if (!std::isfinite(out)) throw std::invalid_argument(where + ": '" + key + "' is not finite");
+// A list of numbers in `unit` (e.g. kDeg), or `fallback` when absent.
+std::vector<double> numbers(const config::Fields& f, const std::string& key,
+                            const std::vector<double>& fallback, double unit, const config::Range& range) {
+  if (!f.has(key)) return fallback;
+  std::vector<double> out = f.numbers(key, 1, 1000, range);
+  for (double& x : out) x *= unit;
   return out;
 }
 
-std::vector<double> numbers(const YAML::Node& node, const std::string& key, const std::string& where,
-                            const std::vector<double>& fallback, double unit) {
-  const YAML::Node value = node[key];
-  if (!value) return fallback;
-  if (!value.IsSequence() || value.size() == 0) {
-    throw std::invalid_argument(where + ": '" + key + "' must be a non-empty list of numbers");
-  }
-  std::vector<double> out;
-  for (const auto& v : value) {
-    double x = 0.0;
-    try {
-      x = v.as<double>();
-    } catch (const YAML::Exception&) {
-      throw std::invalid_argument(where + ": '" + key + "' has an entry that is not a number");
-    }
-    if (!std::isfinite(x)) throw std::invalid_argument(where + ": '" + key + "' has an entry that is not finite");
-    out.push_back(x * unit);
-  }
-  return out;
+double number(const config::Fields& f, const std::string& key, double fallback, double unit,
+              const config::Range& range) {
+  return f.has(key) ? f.number(key, range) * unit : fallback;
 }
 
-StanceOffset stance_offset(const YAML::Node& node, const std::string& where, const StanceOffset& fallback) {
-  if (!node) return fallback;
-  check_keys(node, where, {"torso_roll_deg", "torso_pitch_deg", "hip_height_mm", "head_yaw_deg", "head_pitch_deg"});
+StanceOffset stance_offset(const std::optional<config::Fields>& f, const StanceOffset& fallback) {
+  if (!f) return fallback;
+  f->allow_only({"torso_roll_deg", "torso_pitch_deg", "hip_height_mm", "head_yaw_deg", "head_pitch_deg"});
+  const config::Range angle = config::Range::closed(-180.0, 180.0);
   StanceOffset o;
-  o.torso_roll_rad = number(node, "torso_roll_deg", where, fallback.torso_roll_rad / kDeg) * kDeg;
-  o.torso_pitch_rad = number(node, "torso_pitch_deg", where, fallback.torso_pitch_rad / kDeg) * kDeg;
-  o.hip_height_m = number(node, "hip_height_mm", where, fallback.hip_height_m * 1e3) * 1e-3;
-  o.head_yaw_rad = number(node, "head_yaw_deg", where, fallback.head_yaw_rad / kDeg) * kDeg;
-  o.head_pitch_rad = number(node, "head_pitch_deg", where, fallback.head_pitch_rad / kDeg) * kDeg;
+  o.torso_roll_rad = number(*f, "torso_roll_deg", fallback.torso_roll_rad, kDeg, angle);
+  o.torso_pitch_rad = number(*f, "torso_pitch_deg", fallback.torso_pitch_rad, kDeg, angle);
+  o.hip_height_m =
+      number(*f, "hip_height_mm", fallback.hip_height_m, 1e-3, config::Range::closed(-1000.0, 1000.0));
+  o.head_yaw_rad = number(*f, "head_yaw_deg", fallback.head_yaw_rad, kDeg, angle);
+  o.head_pitch_rad = number(*f, "head_pitch_deg", fallback.head_pitch_rad, kDeg, angle);
   return o;
 }
 
@@ -227,98 +199,95 @@ const char* name_of(Criterion criterion) {
 
 PlannerSettings PlannerSettings::defaults() {
   PlannerSettings s;
-  s.torso_roll_rad = range_deg(-20, 20, 5);
+  s.torso_roll_rad = range_deg(-10, 10, 2.5);
   s.torso_pitch_rad = range_deg(-10, 35, 5);
   s.hip_height_m = {0.19, 0.21, 0.23};
   s.cameras = {"bottom", "top"};
-  s.head_yaw_offset_rad = {-15 * kDeg, 0.0, 15 * kDeg};
-  s.head_pitch_offset_rad = {-8 * kDeg, 0.0, 8 * kDeg};
+  s.head_yaw_offset_rad = {-8 * kDeg, 0.0, 8 * kDeg};
+  s.head_pitch_offset_rad = {-4 * kDeg, 0.0, 4 * kDeg};
+  s.margin_px = 8.0;
   s.working = kinematics::StancePose{};
   s.working.hip_height_m = 0.22;
   s.distance_scale = StanceOffset{10 * kDeg, 10 * kDeg, 0.02, 30 * kDeg, 30 * kDeg};
   s.proximity_weight = 0.05;
   s.approach_offset = StanceOffset{2 * kDeg, 2 * kDeg, 0.01, 2 * kDeg, 2 * kDeg};
+  s.require_fixed_approach = true;
+  s.min_approach_move_rad = 0.5 * kDeg;
+  s.criterion = Criterion::kDOptimal;
+  s.max_poses = 8;
+  s.prior_std_rad = 3.75 * kDeg;
   s.joint_noise_rad = 0.025 * kDeg;
-  s.max_ground_bound_m = {};
+  s.rank_tolerance = 1e-9;
+  s.max_exchange_passes = 30;
+  s.task_distances_m = {1.0, 3.0};
+  s.max_condition_number = 1e4;
+  s.max_ground_bound_m = {0.0025, 0.025};
+  s.max_torso_bound_rad = 0.15 * kDeg;
+  s.verdict_std_margin = 0.0;
   return s;
 }
 
 PlannerSettings load_planner_settings(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument("cannot read planner settings '" + path + "'");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ": not valid YAML (" + e.msg + ")");
-  }
+  using config::Range;
+  const config::YamlFile file = config::YamlFile::load(path);
   PlannerSettings s = PlannerSettings::defaults();
-  if (!root || root.IsNull()) return s;
-  check_keys(root, path, {"candidates", "working", "distance_scale", "proximity_weight", "approach", "selection"});
-  if (const YAML::Node c = root["candidates"]) {
-    const std::string where = path + ": candidates";
-    check_keys(c, where,
-               {"torso_roll_deg", "torso_pitch_deg", "hip_height_mm", "cameras", "head_yaw_offsets_deg",
-                "head_pitch_offsets_deg", "margin_px"});
-    s.torso_roll_rad = numbers(c, "torso_roll_deg", where, s.torso_roll_rad, kDeg);
-    s.torso_pitch_rad = numbers(c, "torso_pitch_deg", where, s.torso_pitch_rad, kDeg);
-    s.hip_height_m = numbers(c, "hip_height_mm", where, s.hip_height_m, 1e-3);
-    s.head_yaw_offset_rad = numbers(c, "head_yaw_offsets_deg", where, s.head_yaw_offset_rad, kDeg);
-    s.head_pitch_offset_rad = numbers(c, "head_pitch_offsets_deg", where, s.head_pitch_offset_rad, kDeg);
-    s.margin_px = number(c, "margin_px", where, s.margin_px);
-    if (const YAML::Node cams = c["cameras"]) {
-      if (!cams.IsSequence() || cams.size() == 0) throw std::invalid_argument(where + ": 'cameras' must be a list");
-      s.cameras.clear();
-      for (const auto& cam : cams) {
-        const std::string name = cam.as<std::string>();
-        if (name != "top" && name != "bottom") {
-          throw std::invalid_argument(where + ": camera '" + name + "' is neither top nor bottom");
-        }
-        s.cameras.push_back(name);
-      }
-    }
+  if (file.empty()) return s;
+  const config::Fields root = file.root();
+  root.allow_only({"candidates", "working", "distance_scale", "proximity_weight", "approach", "selection"});
+  const Range angle_deg = Range::closed(-180.0, 180.0);
+  if (const auto c = root.optional_map("candidates")) {
+    c->allow_only({"torso_roll_deg", "torso_pitch_deg", "hip_height_mm", "cameras", "head_yaw_offsets_deg",
+                   "head_pitch_offsets_deg", "margin_px"});
+    s.torso_roll_rad = numbers(*c, "torso_roll_deg", s.torso_roll_rad, kDeg, angle_deg);
+    s.torso_pitch_rad = numbers(*c, "torso_pitch_deg", s.torso_pitch_rad, kDeg, angle_deg);
+    s.hip_height_m = numbers(*c, "hip_height_mm", s.hip_height_m, 1e-3, Range::positive(1000.0));
+    s.head_yaw_offset_rad = numbers(*c, "head_yaw_offsets_deg", s.head_yaw_offset_rad, kDeg, angle_deg);
+    s.head_pitch_offset_rad = numbers(*c, "head_pitch_offsets_deg", s.head_pitch_offset_rad, kDeg, angle_deg);
+    s.margin_px = c->number_or("margin_px", s.margin_px, Range::closed(0.0, 1000.0));
+    if (c->has("cameras")) s.cameras = c->texts("cameras", 1, 2, {"top", "bottom"});
   }
-  if (const YAML::Node w = root["working"]) {
-    const StanceOffset o = stance_offset(w, path + ": working",
-                                         StanceOffset{0, 0, s.working.hip_height_m, 0, 0});
+  if (const auto w = root.optional_map("working")) {
+    const StanceOffset o = stance_offset(w, StanceOffset{0, 0, s.working.hip_height_m, 0, 0});
     s.working.torso_roll_rad = o.torso_roll_rad;
     s.working.torso_pitch_rad = o.torso_pitch_rad;
     s.working.hip_height_m = o.hip_height_m;
     s.working.head_yaw_rad = o.head_yaw_rad;
     s.working.head_pitch_rad = o.head_pitch_rad;
   }
-  s.distance_scale = stance_offset(root["distance_scale"], path + ": distance_scale", s.distance_scale);
-  s.proximity_weight = number(root, "proximity_weight", path, s.proximity_weight);
-  if (const YAML::Node a = root["approach"]) {
-    const std::string where = path + ": approach";
-    check_keys(a, where, {"offset", "require_fixed_side", "min_move_deg"});
-    s.approach_offset = stance_offset(a["offset"], where + ": offset", s.approach_offset);
-    if (a["require_fixed_side"]) s.require_fixed_approach = a["require_fixed_side"].as<bool>();
-    s.min_approach_move_rad = number(a, "min_move_deg", where, s.min_approach_move_rad / kDeg) * kDeg;
+  s.distance_scale = stance_offset(root.optional_map("distance_scale"), s.distance_scale);
+  s.proximity_weight = root.number_or("proximity_weight", s.proximity_weight, Range::closed(0.0, 1e6));
+  if (const auto a = root.optional_map("approach")) {
+    a->allow_only({"offset", "require_fixed_side", "min_move_deg"});
+    s.approach_offset = stance_offset(a->optional_map("offset"), s.approach_offset);
+    s.require_fixed_approach = a->flag_or("require_fixed_side", s.require_fixed_approach);
+    s.min_approach_move_rad =
+        number(*a, "min_move_deg", s.min_approach_move_rad, kDeg, Range::closed(0.0, 90.0));
   }
-  if (const YAML::Node sel = root["selection"]) {
-    const std::string where = path + ": selection";
-    check_keys(sel, where,
-               {"criterion", "max_poses", "prior_std_deg", "joint_noise_deg", "rank_tolerance",
-                "max_exchange_passes", "task_distances_m", "max_condition_number", "max_ground_bound_mm",
-                "max_torso_bound_deg", "verdict_std_margin"});
-    if (sel["criterion"]) s.criterion = criterion_from_name(sel["criterion"].as<std::string>());
-    s.max_poses = static_cast<int>(number(sel, "max_poses", where, s.max_poses));
-    s.prior_std_rad = number(sel, "prior_std_deg", where, s.prior_std_rad / kDeg) * kDeg;
-    s.joint_noise_rad = number(sel, "joint_noise_deg", where, s.joint_noise_rad / kDeg) * kDeg;
-    s.rank_tolerance = number(sel, "rank_tolerance", where, s.rank_tolerance);
-    s.max_exchange_passes = static_cast<int>(number(sel, "max_exchange_passes", where, s.max_exchange_passes));
-    s.task_distances_m = numbers(sel, "task_distances_m", where, s.task_distances_m, 1.0);
-    s.max_condition_number = number(sel, "max_condition_number", where, s.max_condition_number);
-    s.max_ground_bound_m = numbers(sel, "max_ground_bound_mm", where, s.max_ground_bound_m, 1e-3);
-    s.max_torso_bound_rad = number(sel, "max_torso_bound_deg", where, s.max_torso_bound_rad / kDeg) * kDeg;
-    s.verdict_std_margin = number(sel, "verdict_std_margin", where, s.verdict_std_margin);
-  }
-  if (s.max_poses < 1) throw std::invalid_argument(path + ": selection: max_poses must be >= 1");
-  if (!(s.prior_std_rad > 0)) throw std::invalid_argument(path + ": selection: prior_std_deg must be > 0");
-  if (s.joint_noise_rad < 0) throw std::invalid_argument(path + ": selection: joint_noise_deg must be >= 0");
-  if (!s.max_ground_bound_m.empty() && s.max_ground_bound_m.size() != s.task_distances_m.size()) {
-    throw std::invalid_argument(path + ": selection: max_ground_bound_mm needs one value per task distance");
+  if (const auto sel = root.optional_map("selection")) {
+    sel->allow_only({"criterion", "max_poses", "prior_std_deg", "joint_noise_deg", "rank_tolerance",
+                     "max_exchange_passes", "task_distances_m", "max_condition_number", "max_ground_bound_mm",
+                     "max_torso_bound_deg", "verdict_std_margin"});
+    if (sel->has("criterion")) {
+      s.criterion =
+          criterion_from_name(sel->choice("criterion", {"d-optimal", "a-optimal", "solve-std", "task"}));
+    }
+    s.max_poses = sel->integer_or("max_poses", s.max_poses, 1, 1000);
+    s.prior_std_rad = number(*sel, "prior_std_deg", s.prior_std_rad, kDeg, Range::positive(180.0));
+    s.joint_noise_rad = number(*sel, "joint_noise_deg", s.joint_noise_rad, kDeg, Range::closed(0.0, 90.0));
+    s.rank_tolerance = sel->number_or("rank_tolerance", s.rank_tolerance, Range::positive(1.0));
+    s.max_exchange_passes = sel->integer_or("max_exchange_passes", s.max_exchange_passes, 0, 100000);
+    s.task_distances_m = numbers(*sel, "task_distances_m", s.task_distances_m, 1.0, Range::positive(100.0));
+    s.max_condition_number =
+        sel->number_or("max_condition_number", s.max_condition_number, Range::positive());
+    s.max_ground_bound_m =
+        numbers(*sel, "max_ground_bound_mm", s.max_ground_bound_m, 1e-3, Range::at_least(0.0));
+    s.max_torso_bound_rad =
+        number(*sel, "max_torso_bound_deg", s.max_torso_bound_rad, kDeg, Range::closed(0.0, 90.0));
+    s.verdict_std_margin =
+        sel->number_or("verdict_std_margin", s.verdict_std_margin, Range::closed(0.0, 1.0));
+    if (!s.max_ground_bound_m.empty() && s.max_ground_bound_m.size() != s.task_distances_m.size()) {
+      throw sel->error("max_ground_bound_mm", "needs one value per task distance (task_distances_m)");
+    }
   }
   return s;
 }
@@ -753,16 +722,9 @@ std::string plan_to_yaml(const PosePlan& plan, const PlannerSettings& planner) {
 }
 
 std::optional<StanceOffset> read_approach_offset(const std::string& pose_file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(pose_file);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument("cannot read pose file '" + pose_file + "'");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(pose_file + ": not valid YAML (" + e.msg + ")");
-  }
-  if (!root["approach"]) return std::nullopt;
-  return stance_offset(root["approach"], pose_file + ": approach", StanceOffset{});
+  const config::Fields root = config::YamlFile::load(pose_file).root();
+  if (!root.has("approach")) return std::nullopt;
+  return stance_offset(root.map("approach"), StanceOffset{});
 }
 
 }  // namespace naoloop::planning

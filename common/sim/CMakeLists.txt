@@ -1,4 +1,4 @@
 # The simulated robot in the calibration template (the test rig behind the sensing service's sim
 # backend). It needs the robot model of the calibration core.
 naoloop_library(naoloop_sim SOURCES template_robot.cpp
-  PUBLIC_LIBS naoloop_robot naoloop_kinematics naoloop_calibration PRIVATE_LIBS yaml-cpp)
+  PUBLIC_LIBS naoloop_robot naoloop_kinematics naoloop_calibration PRIVATE_LIBS naoloop_config)

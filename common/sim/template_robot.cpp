@@ -1,14 +1,14 @@
 #include "sim/template_robot.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "config/yaml_fields.h"
 #include "kinematics/stance_ik.h"
+#include "util/angles.h"
 
 namespace naoloop::sim {
 namespace {
@@ -19,6 +19,7 @@ using robot::Joint;
 using robot::index;
 
 constexpr double kGravity_m_s2 = 9.80665;
+constexpr double kMaxHiddenOffsetDeg = 30.0;  // a hidden-parameters file sets at most +-30 deg
 constexpr int kLegDof = 11;  // shared HipYawPitch + 5 per leg
 
 // Wire indices of the kinematics' leg arrays (element 0 of both legs: the shared HipYawPitch).
@@ -270,29 +271,15 @@ Transformd TemplateRobot::optical_in_feet(kinematics::CameraId camera) const {
 }
 
 calibration::ParamVector load_hidden_parameters(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument("cannot read hidden parameters '" + path + "': " + e.msg);
-  }
+  const config::Fields root = config::YamlFile::load(path).root();
+  root.allow_only({"offsets_deg"});
+  const config::Fields offsets = root.map("offsets_deg");
   calibration::ParamVector p{};
-  const YAML::Node offsets = root["offsets_deg"];
-  if (!offsets || !offsets.IsMap()) throw std::invalid_argument(path + ": expected a map 'offsets_deg'");
-  for (const auto& entry : offsets) {
-    const std::string name = entry.first.as<std::string>();
+  for (const std::string& name : offsets.keys()) {
     const auto param = calibration::param_from_name(name);
-    if (!param) throw std::invalid_argument(path + ": unknown parameter '" + name + "'");
-    double deg = 0.0;
-    try {
-      deg = entry.second.as<double>();
-    } catch (const YAML::Exception&) {
-      throw std::invalid_argument(path + ": offsets_deg." + name + " is not a number");
-    }
-    if (!std::isfinite(deg) || std::abs(deg) > 30.0) {
-      throw std::invalid_argument(path + ": offsets_deg." + name + " must be finite and within +-30 deg");
-    }
-    p[*param] = deg * M_PI / 180.0;
+    if (!param) throw offsets.error(name, "unknown parameter (see calibration/parameters.h for the names)");
+    p[*param] = util::deg_to_rad(
+        offsets.number(name, config::Range::closed(-kMaxHiddenOffsetDeg, kMaxHiddenOffsetDeg)));
   }
   return p;
 }

@@ -107,7 +107,8 @@ class TemplateRobot {
 };
 
 // Reads hidden parameters from YAML: `offsets_deg: {LHipRoll: 1.5, TopCameraY: -0.8, ...}` with the
-// calibration's parameter names; absent ones are 0. Throws std::invalid_argument naming a bad key.
+// calibration's parameter names, each within +-30 deg; absent ones are 0. Throws util::InputError
+// naming the file and the key.
 calibration::ParamVector load_hidden_parameters(const std::string& path);
 
 }  // namespace naoloop::sim

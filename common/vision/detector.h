@@ -82,7 +82,7 @@ struct DetectorSettings {
 };
 
 // Settings for a board file: its colours, defaults otherwise.
-DetectorSettings detector_settings_for(const BoardDefinition& board);
+DetectorSettings detector_settings_for(const Checkerboard& board);
 
 // Reads detector settings (format of config/vision/detector.yaml) over `base`.
 DetectorSettings load_detector_settings(const std::string& path, DetectorSettings base = {});

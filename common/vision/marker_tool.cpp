@@ -13,6 +13,7 @@
 
 #include "vision/board.h"
 #include "vision/camera_model.h"
+#include "vision/image_file.h"
 #include "vision/renderer.h"
 
 namespace naoloop::vision {
@@ -122,9 +123,9 @@ int run_detect_tool(const DetectToolOptions& o, std::ostream& out, std::ostream&
         throw BadInput(e.what());
       }
     }();
-    BoardDefinition board;
+    Checkerboard board;
     try {
-      board = load_board_yaml(o.board_path.value_or(default_board_path()));
+      board = camera::load_checkerboard(o.board_path.value_or(camera::default_board_path()));
     } catch (const std::exception& e) {
       throw BadInput(e.what());
     }
@@ -144,8 +145,7 @@ int run_detect_tool(const DetectToolOptions& o, std::ostream& out, std::ostream&
     std::error_code ec;
     if (!std::filesystem::is_regular_file(o.image_path, ec))
       throw BadInput("no such image file '" + o.image_path + "'");
-    const cv::Mat image = cv::imread(o.image_path, cv::IMREAD_COLOR | cv::IMREAD_IGNORE_ORIENTATION);
-    if (image.empty()) throw BadInput("cannot decode image '" + o.image_path + "' (not a PNG or JPEG?)");
+    const cv::Mat image = read_image_file(o.image_path);
     if (image.cols < 16 || image.rows < 16) throw BadInput("image '" + o.image_path + "' is too small");
     if (o.overlay_path && !has_png_extension(*o.overlay_path)) {
       throw BadInput("overlay file '" + *o.overlay_path + "' must end in .png");
@@ -197,15 +197,15 @@ int run_detect_tool(const DetectToolOptions& o, std::ostream& out, std::ostream&
 
 int run_render_tool(const RenderToolOptions& o, std::ostream& out, std::ostream& err) {
   try {
-    BoardDefinition board;
+    Checkerboard board;
     CameraIntrinsics camera;
     RenderSettings settings;
     BoardPose pose;
     try {
-      board = load_board_yaml(o.board_path.value_or(default_board_path()));
+      board = camera::load_checkerboard(o.board_path.value_or(camera::default_board_path()));
       if (o.camera != "top" && o.camera != "bottom")
         throw BadInput("camera must be 'top' or 'bottom', not '" + o.camera + "'");
-      camera = load_camera_yaml(o.camera_path.value_or(default_camera_path()), o.camera);
+      camera = camera::load_camera(o.camera_path.value_or(camera::default_camera_path()), o.camera);
       if (o.ideal) {
         settings = RenderSettings::ideal();
       } else {
@@ -224,7 +224,7 @@ int run_render_tool(const RenderToolOptions& o, std::ostream& out, std::ostream&
     }
     if (settings.yuv422 && o.width % 2 != 0) throw BadInput("width must be even (YUV422 pairs pixels)");
     if (o.out_path.empty() || !has_png_extension(o.out_path)) throw BadInput("--out must name a .png file");
-    if (!(pose.camera_centre_marker().z > 0.0))
+    if (!(pose.camera_centre_feet().z > 0.0))
       throw BadInput("the pose puts the camera on or below the ground");
 
     const BoardRenderer renderer(board, camera.scaled_to(o.width, o.height));

@@ -34,7 +34,7 @@ struct RenderToolOptions {
   std::optional<std::string> board_path;   // default: the project's board
   std::optional<std::string> camera_path;  // default: config/cameras/nao_v6.yaml
   std::string camera = "bottom";           // top | bottom
-  std::string rvec;                        // "a,b,c": Rodrigues vector, marker -> camera optical frame
+  std::string rvec;                        // "a,b,c": Rodrigues vector, feet frame -> camera optical frame
   std::string tvec;                        // "x,y,z": metres
   int width = 640;
   int height = 480;

@@ -1,7 +1,4 @@
 #include "vision/renderer.h"
-#include "util/config_dir.h"
-
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <array>
@@ -11,13 +8,16 @@
 #include <random>
 #include <stdexcept>
 
+#include "config/yaml_fields.h"
+#include "util/angles.h"
+#include "util/config_dir.h"
 #include "vision/yuv422.h"
 
 namespace naoloop::vision {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using util::kPi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A small convex polygon with a fixed capacity (a quadrilateral clipped by at most four half-planes).
@@ -148,17 +148,17 @@ double draw(std::mt19937_64& rng, const Range& r) {
   return std::uniform_real_distribution<double>(r.min, r.max)(rng);
 }
 
-void read_range(const YAML::Node& root, const char* field, Range* r) {
-  const YAML::Node n = root[field];
-  if (!n) return;
-  if (n.IsScalar()) {
-    r->min = r->max = n.as<double>();
-  } else if (n.IsSequence() && n.size() == 2) {
-    r->min = n[0].as<double>();
-    r->max = n[1].as<double>();
-  } else {
-    throw std::runtime_error(std::string("field '") + field + "' must be a number or [min, max]");
+// A number or [min, max] inside `bounds`.
+void read_range(const config::Fields& f, const std::string& key, const config::Range& bounds, Range* r) {
+  if (!f.has(key)) return;
+  if (f.node()[key].IsScalar()) {
+    r->min = r->max = f.number(key, bounds);
+    return;
   }
+  const std::vector<double> v = f.numbers(key, 2, 2, bounds);
+  if (!(v[0] <= v[1])) throw f.error(key, "must be [min, max] with min <= max");
+  r->min = v[0];
+  r->max = v[1];
 }
 
 }  // namespace
@@ -204,41 +204,35 @@ void RenderSettings::validate() const {
 }
 
 RenderSettings load_render_settings(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error("cannot read render settings '" + path + "'");
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("render settings '" + path + "' are not valid YAML: " + e.what());
-  }
+  const config::Fields root = config::YamlFile::load(path).root();
+  root.allow_only({"exposure", "white_balance_jitter", "saturation", "illumination_gradient", "vignetting",
+                   "blur_sigma_px", "read_noise_dn", "shot_noise_dn2_per_dn", "gamma", "yuv422",
+                   "random_occluder_probability", "carpet_radius_m", "background_rgb"});
+  using config::Range;
   RenderSettings s;
+  read_range(root, "exposure", Range::closed(0.01, 100.0), &s.exposure);
+  read_range(root, "saturation", Range::closed(0.0, 1.0), &s.saturation);
+  read_range(root, "illumination_gradient", Range::closed(0.0, 0.9), &s.illumination_gradient);
+  read_range(root, "vignetting", Range::closed(0.0, 0.95), &s.vignetting);
+  read_range(root, "blur_sigma_px", Range::closed(0.0, 20.0), &s.blur_sigma_px);
+  read_range(root, "read_noise_dn", Range::closed(0.0, 100.0), &s.read_noise_dn);
+  s.white_balance_jitter =
+      root.number_or("white_balance_jitter", s.white_balance_jitter, {0.0, 0.9, false, true});
+  s.shot_noise_dn2_per_dn =
+      root.number_or("shot_noise_dn2_per_dn", s.shot_noise_dn2_per_dn, Range::closed(0.0, 100.0));
+  s.gamma = root.number_or("gamma", s.gamma, Range::closed(0.2, 5.0));
+  s.yuv422 = root.flag_or("yuv422", s.yuv422);
+  s.carpet_radius_m = root.number_or("carpet_radius_m", s.carpet_radius_m, Range::positive(1000.0));
+  s.random_occluder_probability =
+      root.number_or("random_occluder_probability", s.random_occluder_probability, Range::closed(0.0, 1.0));
+  if (root.has("background_rgb")) {
+    const std::vector<double> c = root.numbers("background_rgb", 3, 3, Range::closed(0.0, 255.0));
+    s.background = {c[0], c[1], c[2]};
+  }
   try {
-    read_range(root, "exposure", &s.exposure);
-    read_range(root, "saturation", &s.saturation);
-    read_range(root, "illumination_gradient", &s.illumination_gradient);
-    read_range(root, "vignetting", &s.vignetting);
-    read_range(root, "blur_sigma_px", &s.blur_sigma_px);
-    read_range(root, "read_noise_dn", &s.read_noise_dn);
-    if (root["white_balance_jitter"]) s.white_balance_jitter = root["white_balance_jitter"].as<double>();
-    if (root["shot_noise_dn2_per_dn"]) s.shot_noise_dn2_per_dn = root["shot_noise_dn2_per_dn"].as<double>();
-    if (root["gamma"]) s.gamma = root["gamma"].as<double>();
-    if (root["yuv422"]) s.yuv422 = root["yuv422"].as<bool>();
-    if (root["carpet_radius_m"]) s.carpet_radius_m = root["carpet_radius_m"].as<double>();
-    if (root["random_occluder_probability"]) {
-      s.random_occluder_probability = root["random_occluder_probability"].as<double>();
-    }
-    if (root["background_rgb"]) {
-      const YAML::Node c = root["background_rgb"];
-      if (!c.IsSequence() || c.size() != 3)
-        throw std::runtime_error("field 'background_rgb' needs three numbers");
-      s.background = {c[0].as<double>(), c[1].as<double>(), c[2].as<double>()};
-    }
     s.validate();
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("render settings '" + path + "': " + e.what());
-  } catch (const std::exception& e) {
-    throw std::runtime_error("render settings '" + path + "': " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw util::InputError(path, "", e.what());
   }
   return s;
 }
@@ -254,7 +248,7 @@ int RenderedFrame::visible_count() const {
   return static_cast<int>(std::count(corner_visible.begin(), corner_visible.end(), true));
 }
 
-BoardRenderer::BoardRenderer(BoardDefinition board, CameraIntrinsics camera)
+BoardRenderer::BoardRenderer(Checkerboard board, CameraIntrinsics camera)
     : board_(std::move(board)), camera_(std::move(camera)) {
   board_.validate();
   camera_.validate();
@@ -264,7 +258,7 @@ BoardRenderer::BoardRenderer(BoardDefinition board, CameraIntrinsics camera)
     auto* row = grid_rays_.ptr<cv::Vec2d>(j);
     for (int i = 0; i <= w; ++i) {
       cv::Point2d xy;
-      if (camera_.undistort({i - 0.5, j - 0.5}, &xy)) {
+      if (undistort(camera_, {i - 0.5, j - 0.5}, &xy)) {
         row[i] = {xy.x, xy.y};
       } else {
         row[i] = {kNaN, kNaN};
@@ -275,9 +269,9 @@ BoardRenderer::BoardRenderer(BoardDefinition board, CameraIntrinsics camera)
 
 std::vector<cv::Point2d> BoardRenderer::project_corners(const BoardPose& pose) const {
   std::vector<cv::Point2d> out;
-  for (const auto& p : board_.inner_corners_m()) {
+  for (const auto& p : inner_corners_m(board_)) {
     const cv::Point3d q = pose.to_camera(p);
-    out.push_back(q.z > 1e-9 ? camera_.project(q) : cv::Point2d(kNaN, kNaN));
+    out.push_back(q.z > 1e-9 ? project(camera_, q) : cv::Point2d(kNaN, kNaN));
   }
   return out;
 }
@@ -288,9 +282,9 @@ RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings&
   const int w = camera_.width_px, h = camera_.height_px;
   if (s.yuv422 && w % 2 != 0) throw std::invalid_argument("render: YUV422 needs an even image width");
   const cv::Matx33d rt = pose.rotation().t();
-  const cv::Point3d cam = pose.camera_centre_marker();
+  const cv::Point3d cam = pose.camera_centre_feet();
   if (!(cam.z > 1e-6))
-    throw std::invalid_argument("render: the camera must be above the ground (z > 0 in the marker frame)");
+    throw std::invalid_argument("render: the camera must be above the ground (z > 0 in the feet frame)");
 
   std::mt19937_64 rng(seed);
   RenderedFrame out;
@@ -319,10 +313,10 @@ RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings&
   colour[static_cast<std::size_t>(kFar)] = to_linear_bgr(s.background, s.gamma);
   colour[static_cast<std::size_t>(kSky)] = colour[static_cast<std::size_t>(kFar)];
 
-  // Cell coordinates as an affine function of the marker-frame ground point.
-  const cv::Point2d c0 = board_.marker_to_cell(0.0, 0.0);
-  const cv::Point2d cx_ = board_.marker_to_cell(1.0, 0.0) - c0;
-  const cv::Point2d cy_ = board_.marker_to_cell(0.0, 1.0) - c0;
+  // Cell coordinates as an affine function of the feet-frame ground point.
+  const cv::Point2d c0 = feet_to_cell(board_, 0.0, 0.0);
+  const cv::Point2d cx_ = feet_to_cell(board_, 1.0, 0.0) - c0;
+  const cv::Point2d cy_ = feet_to_cell(board_, 0.0, 1.0) - c0;
 
   // Pixel-boundary grid, one row at a time: cell coordinates and labels.
   const double r2_max = s.carpet_radius_m * s.carpet_radius_m;
@@ -356,9 +350,9 @@ RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings&
   cv::Mat force(h, w, CV_8U, cv::Scalar(0));
   const std::array<std::pair<int, int>, 4> outer{{{0, 0}, {0, sy}, {sx, 0}, {sx, sy}}};
   for (const auto& [a, b] : outer) {
-    const cv::Point3d q = pose.to_camera(board_.cell_to_marker_m(a, b));
+    const cv::Point3d q = pose.to_camera(cell_to_feet_m(board_, a, b));
     if (q.z <= 1e-9) continue;
-    const cv::Point2d p = camera_.project(q);
+    const cv::Point2d p = project(camera_, q);
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
     const int u = static_cast<int>(std::lround(p.x)), v = static_cast<int>(std::lround(p.y));
     for (int dv = -1; dv <= 1; ++dv) {

@@ -1,7 +1,7 @@
 // Synthetic camera images of the marker board on the carpet: the ground truth for the detector.
 //
 // REQUIRES  a board (board.h), a camera at the render resolution (camera_model.h), a board pose
-//           (marker frame -> camera optical frame) with the camera above the ground, render settings
+//           (feet frame -> camera optical frame) with the camera above the ground, render settings
 //           and a seed.
 // PROVIDES  an 8-bit BGR image, the true corner pixels (distorted projection of the inner corners, in
 //           corner-id order) and which of them are visible.
@@ -82,9 +82,9 @@ struct RenderedFrame {
 class BoardRenderer {
  public:
   // `camera` is at the resolution to render. Precomputes the rays of the pixel-boundary grid.
-  BoardRenderer(BoardDefinition board, CameraIntrinsics camera);
+  BoardRenderer(Checkerboard board, CameraIntrinsics camera);
 
-  const BoardDefinition& board() const { return board_; }
+  const Checkerboard& board() const { return board_; }
   const CameraIntrinsics& camera() const { return camera_; }
 
   // Throws std::invalid_argument for a pose with the camera on or below the ground.
@@ -94,7 +94,7 @@ class BoardRenderer {
   std::vector<cv::Point2d> project_corners(const BoardPose& pose) const;
 
  private:
-  BoardDefinition board_;
+  Checkerboard board_;
   CameraIntrinsics camera_;
   cv::Mat grid_rays_;  // (h+1) x (w+1) CV_64FC2: normalised undistorted coordinates of pixel-boundary points
 };

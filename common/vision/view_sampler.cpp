@@ -12,14 +12,14 @@ BoardPose pose_from_placement(const CameraPlacement& pl) {
   const cv::Matx33d rz(cy, -sy, 0, sy, cy, 0, 0, 0, 1);
   const cv::Matx33d ry(cp, 0, sp, 0, 1, 0, -sp, 0, cp);  // turns +x down towards -z
   const cv::Matx33d rx(1, 0, 0, 0, cr, -sr, 0, sr, cr);  // about the viewing direction
-  // Optical axes in the marker frame for a level camera looking along +x: x_opt = -y, y_opt = -z, z_opt = +x.
+  // Optical axes in the feet frame for a level camera looking along +x: x_opt = -y, y_opt = -z, z_opt = +x.
   const cv::Matx33d base(0, 0, 1, -1, 0, 0, 0, -1, 0);
-  const cv::Matx33d marker_from_camera = rz * ry * rx * base;
-  const cv::Matx33d camera_from_marker = marker_from_camera.t();
+  const cv::Matx33d feet_from_camera = rz * ry * rx * base;
+  const cv::Matx33d camera_from_feet = feet_from_camera.t();
   BoardPose pose;
-  cv::Rodrigues(camera_from_marker, pose.rvec);
+  cv::Rodrigues(camera_from_feet, pose.rvec);
   const cv::Vec3d c(pl.position_m.x, pl.position_m.y, pl.position_m.z);
-  pose.tvec = -(camera_from_marker * c);
+  pose.tvec = -(camera_from_feet * c);
   return pose;
 }
 
@@ -33,19 +33,19 @@ CameraPlacement look_at(const cv::Point3d& position_m, const cv::Point3d& target
   return pl;
 }
 
-std::optional<BoardPose> sample_calibration_view(std::mt19937_64& rng, const BoardDefinition& board,
+std::optional<BoardPose> sample_calibration_view(std::mt19937_64& rng, const Checkerboard& board,
                                                  const CameraIntrinsics& camera, const ViewRanges& r,
                                                  CameraPlacement* placement) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
-  const cv::Point3d centre(board.center_x_mm * 1e-3, board.center_y_mm * 1e-3, 0.0);
+  const cv::Point3d centre(board.center_in_feet_m.x(), board.center_in_feet_m.y(), 0.0);
   std::vector<cv::Point3d> corners;
   if (r.full_board) {
     for (int a = 0; a <= board.squares_x; ++a) {
-      for (int b = 0; b <= board.squares_y; ++b) corners.push_back(board.cell_to_marker_m(a, b));
+      for (int b = 0; b <= board.squares_y; ++b) corners.push_back(cell_to_feet_m(board, a, b));
     }
   } else {
-    corners = board.inner_corners_m();
+    corners = inner_corners_m(board);
   }
   const double margin = r.margin_fraction * camera.width_px;
   for (int attempt = 0; attempt < 1000; ++attempt) {
@@ -63,7 +63,7 @@ std::optional<BoardPose> sample_calibration_view(std::mt19937_64& rng, const Boa
         ok = false;
         break;
       }
-      const cv::Point2d px = camera.project(q);
+      const cv::Point2d px = project(camera, q);
       if (!(px.x >= margin && px.y >= margin && px.x <= camera.width_px - 1 - margin &&
             px.y <= camera.height_px - 1 - margin)) {
         ok = false;

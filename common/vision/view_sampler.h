@@ -1,6 +1,6 @@
 // Camera views of the board as a NAO sees it while calibrating, for tests, benchmarks and simulation.
 //
-// A view is given as a camera placement in the marker frame (position, heading, depression, roll
+// A view is given as a camera placement in the feet frame (position, heading, depression, roll
 // about the optical axis) and turned into a BoardPose. The sampler draws placements like the
 // calibration poses of the MRL procedure: camera 0.45-0.50 m above the ground, board centre 0.5-0.7 m
 // ahead, roll from torso roll within +-25 deg, heading and depression spread by head yaw / pitch and
@@ -17,7 +17,7 @@
 namespace naoloop::vision {
 
 struct CameraPlacement {
-  cv::Point3d position_m{0.0, 0.0, 0.48};  // camera centre in the marker frame
+  cv::Point3d position_m{0.0, 0.0, 0.48};  // camera centre in the feet frame
   double yaw_rad = 0.0;                    // heading about z; 0 looks along +x
   double pitch_rad = 0.0;                  // depression below the horizon; positive looks down
   double roll_rad = 0.0;                   // about the optical axis; positive turns the image content
@@ -26,7 +26,7 @@ struct CameraPlacement {
 
 BoardPose pose_from_placement(const CameraPlacement& placement);
 
-// A placement looking from `position_m` straight at `target_m` (marker frame), rolled by `roll_rad`.
+// A placement looking from `position_m` straight at `target_m` (feet frame), rolled by `roll_rad`.
 CameraPlacement look_at(const cv::Point3d& position_m, const cv::Point3d& target_m, double roll_rad);
 
 struct ViewRanges {
@@ -42,7 +42,7 @@ struct ViewRanges {
 
 // Draws placements until every inner corner (with full_board: every corner of every square) projects
 // inside the image with the margin (at most 1000 tries); nullopt if none did.
-std::optional<BoardPose> sample_calibration_view(std::mt19937_64& rng, const BoardDefinition& board,
+std::optional<BoardPose> sample_calibration_view(std::mt19937_64& rng, const Checkerboard& board,
                                                  const CameraIntrinsics& camera,
                                                  const ViewRanges& ranges = {},
                                                  CameraPlacement* placement = nullptr);

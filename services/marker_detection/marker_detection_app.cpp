@@ -12,8 +12,8 @@
 namespace naoloop::marker_detection {
 namespace {
 
-vision::BoardDefinition load_board(const std::string& file) {
-  return vision::load_board_yaml(file.empty() ? vision::default_board_path() : file);
+camera::Checkerboard load_board(const std::string& file) {
+  return camera::load_checkerboard(file.empty() ? camera::default_board_path() : file);
 }
 
 }  // namespace

@@ -12,12 +12,12 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "command.h"
 #include "planning/pose_file.h"
 #include "sim/template_robot.h"
+#include "util/angles.h"
 #include "vision/board.h"
 #include "vision/camera_model.h"
 #include "vision/renderer.h"
@@ -35,27 +35,14 @@ struct SimRenderOptions {
   bool ideal = false;
 };
 
-vision::BoardPose board_pose(const kinematics::Transformd& optical_in_feet) {
-  const kinematics::Transformd feet_in_optical = optical_in_feet.inverse();
-  cv::Matx33d rotation;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) rotation(r, c) = feet_in_optical.rotation(r, c);
-  }
-  vision::BoardPose pose;
-  cv::Rodrigues(rotation, pose.rvec);
-  pose.tvec = cv::Vec3d(feet_in_optical.translation.x(), feet_in_optical.translation.y(),
-                        feet_in_optical.translation.z());
-  return pose;
-}
-
 int run_sim_render(const SimRenderOptions& o) {
   const auto setup = calibration::CalibrationSetup::load_default();
   const kinematics::FeetPlacement feet;
   const auto poses = planning::read_pose_file(o.pose_file.empty() ? planning::default_pose_file() : o.pose_file);
   sim::TemplateRobotOptions robot_options;
-  robot_options.backlash_rad = o.backlash_deg * M_PI / 180.0;
+  robot_options.backlash_rad = util::deg_to_rad(o.backlash_deg);
   sim::TemplateRobot robot(setup.model, feet, o.seed, robot_options);
-  const auto board = vision::load_board_yaml(vision::default_board_path());
+  const auto board = camera::load_checkerboard(camera::default_board_path());
   const vision::RenderSettings settings =
       o.ideal ? vision::RenderSettings::ideal() : vision::load_render_settings(vision::default_render_settings_path());
   std::filesystem::create_directories(o.out_dir);
@@ -66,9 +53,13 @@ int run_sim_render(const SimRenderOptions& o) {
     robot.command(plan.targets_rad);
     for (int cycle = 0; cycle < 6000 && (cycle < 2 || robot.moving()); ++cycle) robot.step(0.01);
     const auto camera = kinematics::camera_from_name(poses[i].camera);
-    const vision::BoardRenderer renderer(
-        board, vision::load_camera_yaml(vision::default_camera_path(), poses[i].camera).scaled_to(o.width_px, o.height_px));
-    const vision::RenderedFrame frame = renderer.render(board_pose(robot.optical_in_feet(camera)), settings, o.seed * 7919 + i);
+    const vision::BoardRenderer renderer(board,
+                                         camera::load_camera(camera::default_camera_path(), poses[i].camera)
+                                             .scaled_to(o.width_px, o.height_px));
+    const kinematics::Transformd optical_in_feet = robot.optical_in_feet(camera);
+    const vision::RenderedFrame frame = renderer.render(
+        vision::BoardPose::from_optical_in_feet(optical_in_feet.rotation, optical_in_feet.translation),
+        settings, o.seed * 7919 + i);
     char stem[32];
     std::snprintf(stem, sizeof(stem), "pose_%02zu", i);
     const std::filesystem::path base = std::filesystem::path(o.out_dir) / stem;

@@ -1,7 +1,6 @@
 #include "sensing/sim_camera.h"
 
 #include <filesystem>
-#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
@@ -22,8 +21,8 @@ SimCamera::SimCamera(const std::string& camera, int width_px, int height_px, Ima
                      int jpeg_quality)
     : encoding_(encoding), jpeg_quality_(jpeg_quality) {
   const auto intrinsics =
-      vision::load_camera_yaml(vision::default_camera_path(), camera).scaled_to(width_px, height_px);
-  renderer_ = std::make_unique<vision::BoardRenderer>(vision::load_board_yaml(vision::default_board_path()),
+      camera::load_camera(camera::default_camera_path(), camera).scaled_to(width_px, height_px);
+  renderer_ = std::make_unique<vision::BoardRenderer>(camera::load_checkerboard(camera::default_board_path()),
                                                       intrinsics);
   // The project's render settings when present; the renderer's defaults otherwise.
   const std::string settings_path = vision::default_render_settings_path();
@@ -33,15 +32,8 @@ SimCamera::SimCamera(const std::string& camera, int width_px, int height_px, Ima
 }
 
 EncodedImage SimCamera::render(const kinematics::Transformd& optical_in_feet, std::uint64_t seed) const {
-  const kinematics::Transformd feet_in_optical = optical_in_feet.inverse();
-  cv::Matx33d rotation;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) rotation(r, c) = feet_in_optical.rotation(r, c);
-  }
-  vision::BoardPose pose;
-  cv::Rodrigues(rotation, pose.rvec);
-  pose.tvec = cv::Vec3d(feet_in_optical.translation.x(), feet_in_optical.translation.y(),
-                        feet_in_optical.translation.z());
+  const auto pose =
+      vision::BoardPose::from_optical_in_feet(optical_in_feet.rotation, optical_in_feet.translation);
   const vision::RenderedFrame frame = renderer_->render(pose, settings_, seed);
   EncodedImage out;
   out.width_px = frame.bgr.cols;

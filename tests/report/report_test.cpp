@@ -7,7 +7,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -38,19 +37,6 @@ struct Fixture {
   std::vector<cv::Mat> images;
 };
 
-vision::BoardPose board_pose(const kinematics::Transformd& optical_in_feet) {
-  const kinematics::Transformd feet_in_optical = optical_in_feet.inverse();
-  cv::Matx33d rotation;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) rotation(r, c) = feet_in_optical.rotation(r, c);
-  }
-  vision::BoardPose pose;
-  cv::Rodrigues(rotation, pose.rvec);
-  pose.tvec = cv::Vec3d(feet_in_optical.translation.x(), feet_in_optical.translation.y(),
-                        feet_in_optical.translation.z());
-  return pose;
-}
-
 // 20 synthetic samples of a robot with hidden offsets, solved, and each sample's camera image
 // rendered from the true camera pose (the joint readings are noise-free, so the pose follows from
 // the measured angles and the hidden offsets).
@@ -70,7 +56,7 @@ const Fixture& fixture() {
                                                     calibration::default_calibration_poses(), options);
     x.result = calibration::calibrate(x.setup, x.samples, x.settings);
     const calibration::MeasurementModel model(x.setup.model, x.settings.feet);
-    const auto board = vision::load_board_yaml(vision::default_board_path());
+    const auto board = camera::load_checkerboard(camera::default_board_path());
     for (std::size_t i = 0; i < x.samples.samples.size(); ++i) {
       const auto& s = x.samples.samples[i];
       if (i == kMissingImage) {
@@ -80,12 +66,11 @@ const Fixture& fixture() {
       calibration::SampleKinematics k = calibration::sample_kinematics(s, s.id);
       k.camera = kinematics::camera_from_name(s.camera);
       const vision::BoardRenderer renderer(
-          board,
-          vision::load_camera_yaml(vision::default_camera_path(), s.camera).scaled_to(kWidth, kHeight));
-      x.images.push_back(renderer
-                             .render(board_pose(model.optical_in_feet(x.truth.data(), k)),
-                                     vision::RenderSettings::ideal(), i)
-                             .bgr);
+          board, camera::load_camera(camera::default_camera_path(), s.camera).scaled_to(kWidth, kHeight));
+      const kinematics::Transformd optical_in_feet = model.optical_in_feet(x.truth.data(), k);
+      const auto pose =
+          vision::BoardPose::from_optical_in_feet(optical_in_feet.rotation, optical_in_feet.translation);
+      x.images.push_back(renderer.render(pose, vision::RenderSettings::ideal(), i).bgr);
     }
     return x;
   }();

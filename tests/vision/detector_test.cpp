@@ -22,13 +22,13 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-nv::BoardDefinition default_board() { return nv::load_board_yaml(nv::default_board_path()); }
+nv::Checkerboard default_board() { return naoloop::camera::load_default_checkerboard(); }
 
 nv::CameraIntrinsics camera(const std::string& which, int w, int h) {
-  return nv::load_camera_yaml(nv::default_camera_path(), which).scaled_to(w, h);
+  return naoloop::camera::load_camera(naoloop::camera::default_camera_path(), which).scaled_to(w, h);
 }
 
-nv::MarkerDetector board_detector(const nv::BoardDefinition& b) {
+nv::MarkerDetector board_detector(const nv::Checkerboard& b) {
   return nv::MarkerDetector(b.pattern(), nv::detector_settings_for(b));
 }
 
@@ -49,7 +49,7 @@ Errors errors(const std::vector<cv::Point2d>& found, const std::vector<cv::Point
 
 // Detection rate and corner RMS over seeded calibration views at one resolution, both cameras.
 void expect_accurate(int w, int h, int views, double max_rms, const nv::RenderSettings& settings,
-                     const nv::BoardDefinition& board) {
+                     const nv::Checkerboard& board) {
   const nv::MarkerDetector det = board_detector(board);
   std::mt19937_64 rng(static_cast<std::uint64_t>(w) * 31 + 7);
   double sq = 0.0, worst = 0.0;
@@ -84,7 +84,7 @@ void expect_accurate(int w, int h, int views, double max_rms, const nv::RenderSe
 }  // namespace
 
 TEST(Detector, FindsAnIdealRenderAtTheTrueCorners) {
-  const nv::BoardDefinition b = default_board();
+  const nv::Checkerboard b = default_board();
   const nv::BoardRenderer r(b, camera("bottom", 640, 480));
   const nv::BoardPose pose = nv::pose_from_placement(nv::look_at({0.0, 0.02, 0.47}, {0.6, 0.0, 0.0}, 0.15));
   const nv::RenderedFrame f = r.render(pose, nv::RenderSettings::ideal(), 0);
@@ -117,7 +117,7 @@ TEST(Detector, FindsAFadedDimBoardAt320) {
 // Orange and blue of equal luminance: a grayscale detector sees a flat grey board, the colour
 // projection still separates the squares.
 TEST(Detector, ColourProjectionFindsABoardInvisibleInGrey) {
-  nv::BoardDefinition b = default_board();
+  nv::Checkerboard b = default_board();
   b.colour_a = {200, 100, 40};
   b.colour_b = {70, 125, 255};
   const nv::BoardRenderer r(b, camera("bottom", 320, 240));
@@ -140,7 +140,7 @@ TEST(Detector, ColourProjectionFindsABoardInvisibleInGrey) {
 }
 
 TEST(Detector, OrderIsStableUnderRoll) {
-  const nv::BoardDefinition b = default_board();
+  const nv::Checkerboard b = default_board();
   const nv::MarkerDetector det = board_detector(b);
   const nv::BoardRenderer r(b, camera("bottom", 640, 480));
   for (int roll_deg = -45; roll_deg <= 45; roll_deg += 5) {
@@ -155,7 +155,7 @@ TEST(Detector, OrderIsStableUnderRoll) {
 }
 
 TEST(Detector, WithoutColoursASquarePatternFollowsImageUp) {
-  nv::BoardDefinition b = default_board();
+  nv::Checkerboard b = default_board();
   b.colour_a = {20, 20, 20};
   b.colour_b = {235, 235, 235};
   const nv::MarkerDetector det(b.pattern(), nv::DetectorSettings{});  // no colours
@@ -180,7 +180,7 @@ TEST(Detector, WithoutColoursASquarePatternFollowsImageUp) {
 }
 
 TEST(Detector, OccludedCornerIsNotFound) {
-  const nv::BoardDefinition b = default_board();
+  const nv::Checkerboard b = default_board();
   const nv::BoardRenderer r(b, camera("bottom", 640, 480));
   const nv::BoardPose pose = nv::pose_from_placement(nv::look_at({0.0, 0.0, 0.48}, {0.6, 0.0, 0.0}, 0.1));
   const auto truth = r.project_corners(pose);
@@ -201,7 +201,7 @@ TEST(Detector, OccludedCornerIsNotFound) {
 
 // Random occluders near or over the board: a frame is either not found or right to a tenth of a pixel.
 TEST(Detector, OccludersNeverGiveWrongCorners) {
-  const nv::BoardDefinition b = default_board();
+  const nv::Checkerboard b = default_board();
   const nv::MarkerDetector det = board_detector(b);
   const nv::BoardRenderer r(b, camera("bottom", 320, 240));
   nv::RenderSettings s;
@@ -224,7 +224,7 @@ TEST(Detector, OccludersNeverGiveWrongCorners) {
 }
 
 TEST(Detector, BoardClippedByTheImageBorderIsNotFound) {
-  const nv::BoardDefinition b = default_board();
+  const nv::Checkerboard b = default_board();
   const nv::BoardRenderer r(b, camera("bottom", 640, 480));
   int tried = 0;
   for (double yaw_deg = 12.0; yaw_deg <= 44.0; yaw_deg += 2.0) {
@@ -243,10 +243,10 @@ TEST(Detector, BoardClippedByTheImageBorderIsNotFound) {
 }
 
 TEST(Detector, BoardBiggerThanThePatternIsNotFound) {
-  nv::BoardDefinition big = default_board();
+  nv::Checkerboard big = default_board();
   big.squares_x = 6;
   big.squares_y = 6;
-  big.square_size_mm = 70.0;
+  big.square_size_m = 0.070;
   const nv::BoardRenderer r(big, camera("bottom", 640, 480));
   const nv::BoardPose pose = nv::pose_from_placement(nv::look_at({0.0, 0.0, 0.48}, {0.6, 0.0, 0.0}, 0.1));
   const nv::RenderedFrame f = r.render(pose, nv::RenderSettings(), 4);

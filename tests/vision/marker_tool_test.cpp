@@ -3,11 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+
+#include "vision/camera_model.h"
 
 namespace nv = naoloop::vision;
 
@@ -19,7 +22,7 @@ std::string temp_path(const std::string& name) { return ::testing::TempDir() + "
 int render(const std::string& png, int w = 640, int h = 480, const std::string& rvec = "",
            const std::string& tvec = "") {
   nv::RenderToolOptions o;
-  // Camera 0.48 m up at the feet, looking at the board centre (marker -> camera optical frame).
+  // Camera 0.48 m up at the feet, looking at the board centre (feet frame -> camera optical frame).
   o.rvec = rvec.empty() ? "1.686444,-1.686444,0.810547" : rvec;
   o.tvec = tvec.empty() ? "0,0.374817,0.299854" : tvec;
   o.width = w;
@@ -155,4 +158,53 @@ TEST(DetectTool, BadInputsExitWithTwoAndNameTheProblem) {
   err.str("");
   EXPECT_EQ(nv::run_detect_tool(o, out, err), 2);
   EXPECT_NE(err.str().find("no_board.yaml"), std::string::npos) << err.str();
+}
+
+// A PNG whose header states `width` x `height` pixels, with no image data after it.
+std::string png_header(std::uint32_t width, std::uint32_t height) {
+  std::string bytes = "\x89PNG\r\n\x1a\n";
+  bytes += std::string("\0\0\0\x0dIHDR", 8);
+  for (std::uint32_t v : {width, height}) {
+    for (int shift = 24; shift >= 0; shift -= 8) bytes += static_cast<char>((v >> shift) & 0xFF);
+  }
+  bytes += std::string("\x08\x02\0\0\0", 5);
+  return bytes;
+}
+
+TEST(DetectTool, OversizedImagesAreRefusedBeforeDecodingWithTheLimitNamed) {
+  std::ostringstream out, err;
+  nv::DetectToolOptions o;
+  o.image_path = temp_path("huge.png");
+  std::ofstream(o.image_path, std::ios::binary) << png_header(30000, 30000);
+  EXPECT_EQ(nv::run_detect_tool(o, out, err), 2);
+  EXPECT_NE(err.str().find("huge.png"), std::string::npos) << err.str();
+  EXPECT_NE(err.str().find("8192"), std::string::npos) << err.str();
+}
+
+TEST(DetectTool, TruncatedImagesAreBadInputNamingTheFile) {
+  const std::string whole = temp_path("whole.png");
+  ASSERT_EQ(render(whole), 0);
+  std::ifstream in(whole, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::size_t keep : {std::size_t{20}, std::size_t{40}, bytes.size() / 2}) {
+    nv::DetectToolOptions o;
+    o.image_path = temp_path("cut.png");
+    std::ofstream(o.image_path, std::ios::binary) << bytes.substr(0, keep);
+    std::ostringstream out, err;
+    EXPECT_EQ(nv::run_detect_tool(o, out, err), 2) << keep;
+    EXPECT_NE(err.str().find("cut.png"), std::string::npos) << err.str();
+  }
+}
+
+TEST(BoardPose, FromTheOpticalFramesPlaceInTheFeetFrame) {
+  // A camera 0.5 m above the feet origin looking straight down (optical z = -feet z, x = -feet y).
+  Eigen::Matrix3d rotation;
+  rotation << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+  const nv::BoardPose pose = nv::BoardPose::from_optical_in_feet(rotation, Eigen::Vector3d(0.0, 0.0, 0.5));
+  const cv::Point3d origin = pose.to_camera({0.0, 0.0, 0.0});
+  EXPECT_NEAR(origin.z, 0.5, 1e-12);
+  EXPECT_NEAR(origin.x, 0.0, 1e-12);
+  const cv::Point3d ahead = pose.to_camera({0.1, 0.0, 0.0});
+  EXPECT_NEAR(ahead.y, -0.1, 1e-12);
+  EXPECT_NEAR(pose.camera_centre_feet().z, 0.5, 1e-12);
 }

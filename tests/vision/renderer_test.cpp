@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "util/input_error.h"
 #include "vision/board.h"
 #include "vision/camera_model.h"
 #include "vision/view_sampler.h"
@@ -18,10 +19,10 @@ namespace nv = naoloop::vision;
 
 namespace {
 
-nv::BoardDefinition default_board() { return nv::load_board_yaml(nv::default_board_path()); }
+nv::Checkerboard default_board() { return naoloop::camera::load_default_checkerboard(); }
 
 nv::CameraIntrinsics camera(int w, int h) {
-  return nv::load_camera_yaml(nv::default_camera_path(), "bottom").scaled_to(w, h);
+  return naoloop::camera::load_camera(naoloop::camera::default_camera_path(), "bottom").scaled_to(w, h);
 }
 
 // A typical calibration view: camera 0.48 m up, 0.6 m behind the board centre, rolled.
@@ -32,9 +33,9 @@ nv::BoardPose typical_pose(double roll_rad = 0.1) {
 }  // namespace
 
 TEST(Board, DefaultFileCornerIdsFollowTheBoardFile) {
-  const nv::BoardDefinition b = default_board();
+  const nv::Checkerboard b = default_board();
   EXPECT_EQ(b.pattern(), (nv::PatternSize{3, 3}));
-  const auto c = b.inner_corners_m();
+  const auto c = nv::inner_corners_m(b);
   ASSERT_EQ(c.size(), 9u);
   // id 0 = (700, 100), id 1 = (700, 0), id 2 = (700, -100), ..., id 8 = (500, -100) mm.
   EXPECT_NEAR(c[0].x, 0.7, 1e-12);
@@ -43,7 +44,7 @@ TEST(Board, DefaultFileCornerIdsFollowTheBoardFile) {
   EXPECT_NEAR(c[2].y, -0.1, 1e-12);
   EXPECT_NEAR(c[8].x, 0.5, 1e-12);
   EXPECT_NEAR(c[8].y, -0.1, 1e-12);
-  const cv::Point2d cell = b.marker_to_cell(c[4].x, c[4].y);
+  const cv::Point2d cell = nv::feet_to_cell(b, c[4].x, c[4].y);
   EXPECT_NEAR(cell.x, 2.0, 1e-12);
   EXPECT_NEAR(cell.y, 2.0, 1e-12);
   // The far-left square has colour_a.
@@ -57,12 +58,12 @@ TEST(Board, BadFilesAreRejectedWithTheFieldNamed) {
     f << "squares_x: 4\nsquare_size_mm: 100\ncenter_x_mm: 600\ncenter_y_mm: 0\n";
   }
   try {
-    nv::load_board_yaml(path);
+    naoloop::camera::load_checkerboard(path);
     FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
+  } catch (const naoloop::util::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("squares_y"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(nv::load_board_yaml("/nonexistent/board.yaml"), std::runtime_error);
+  EXPECT_THROW(naoloop::camera::load_checkerboard("/nonexistent/board.yaml"), naoloop::util::InputError);
 }
 
 TEST(Board, PatternSizeParsing) {
@@ -77,16 +78,16 @@ TEST(Camera, ProjectionMatchesOpenCV) {
   nv::CameraIntrinsics cam = camera(640, 480);
   cam.distortion = {0.05, -0.08, 0.001, -0.0015, 0.01};
   const nv::BoardPose pose = typical_pose(0.3);
-  const auto pts = default_board().inner_corners_m();
+  const auto pts = nv::inner_corners_m(default_board());
   std::vector<cv::Point2d> ref;
-  cv::projectPoints(pts, pose.rvec, pose.tvec, cam.camera_matrix(), cam.distortion_mat(), ref);
+  cv::projectPoints(pts, pose.rvec, pose.tvec, nv::camera_matrix(cam), nv::distortion_mat(cam), ref);
   for (std::size_t k = 0; k < pts.size(); ++k) {
-    const cv::Point2d p = cam.project(pose.to_camera(pts[k]));
+    const cv::Point2d p = nv::project(cam, pose.to_camera(pts[k]));
     EXPECT_NEAR(p.x, ref[k].x, 1e-9);
     EXPECT_NEAR(p.y, ref[k].y, 1e-9);
     cv::Point2d xy;
-    ASSERT_TRUE(cam.undistort(p, &xy));
-    const cv::Point2d back = cam.distort_normalised(xy);
+    ASSERT_TRUE(nv::undistort(cam, p, &xy));
+    const cv::Point2d back = nv::distort_normalised(cam, xy);
     EXPECT_NEAR(back.x, p.x, 1e-9);
     EXPECT_NEAR(back.y, p.y, 1e-9);
   }
@@ -101,8 +102,8 @@ TEST(Renderer, TrueCornersAreOpenCVsProjectionInIdOrder) {
     ASSERT_EQ(f.bgr.size(), cv::Size(w, h));
     ASSERT_EQ(f.bgr.type(), CV_8UC3);
     std::vector<cv::Point2d> ref;
-    cv::projectPoints(default_board().inner_corners_m(), pose.rvec, pose.tvec, cam.camera_matrix(),
-                      cam.distortion_mat(), ref);
+    cv::projectPoints(nv::inner_corners_m(default_board()), pose.rvec, pose.tvec, nv::camera_matrix(cam),
+                      nv::distortion_mat(cam), ref);
     ASSERT_EQ(f.corners_px.size(), 9u);
     for (std::size_t k = 0; k < 9; ++k) {
       EXPECT_NEAR(f.corners_px[k].x, ref[k].x, 1e-9);
@@ -119,7 +120,7 @@ TEST(Renderer, TrueCornersAreOpenCVsProjectionInIdOrder) {
 // ideal render, the image sum is the projected area of the white squares. That area is computed
 // independently from the densely sampled projected square outlines (shoelace formula).
 TEST(Renderer, PixelCoverageIsExactArea) {
-  nv::BoardDefinition b = default_board();
+  nv::Checkerboard b = default_board();
   b.colour_a = {255, 255, 255};
   b.colour_b = {0, 0, 0};
   b.carpet = {0, 0, 0};
@@ -143,7 +144,7 @@ TEST(Renderer, PixelCoverageIsExactArea) {
           const double t = static_cast<double>(k) / n;
           const double a = side == 0 ? ia + t : side == 1 ? ia + 1.0 : side == 2 ? ia + 1.0 - t : ia;
           const double bb = side == 0 ? ib : side == 1 ? ib + t : side == 2 ? ib + 1.0 : ib + 1.0 - t;
-          outline.push_back(cam.project(pose.to_camera(b.cell_to_marker_m(a, bb))));
+          outline.push_back(nv::project(cam, pose.to_camera(nv::cell_to_feet_m(b, a, bb))));
         }
       }
       double area = 0.0;
@@ -170,12 +171,12 @@ TEST(Renderer, SameSeedSameImageOtherSeedOtherNoise) {
 }
 
 TEST(Renderer, ColoursAreOrangeAndBlueOnGreen) {
-  const nv::BoardDefinition b = default_board();
+  const nv::Checkerboard b = default_board();
   const nv::BoardRenderer r(b, camera(640, 480));
   const nv::BoardPose pose = typical_pose(0.0);
   const nv::RenderedFrame f = r.render(pose, nv::RenderSettings::ideal(), 0);
   const auto pixel_at_cell = [&](double a, double bb) {
-    const cv::Point2d p = r.camera().project(pose.to_camera(b.cell_to_marker_m(a, bb)));
+    const cv::Point2d p = nv::project(r.camera(), pose.to_camera(nv::cell_to_feet_m(b, a, bb)));
     return f.bgr.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)), static_cast<int>(std::lround(p.x)));
   };
   const cv::Vec3b orange = pixel_at_cell(0.5, 0.5), blue = pixel_at_cell(0.5, 1.5),
@@ -251,18 +252,18 @@ TEST(Yuv422, RoundTripKeepsColoursAndRejectsOddWidths) {
 }
 
 TEST(ViewSampler, ViewsShowTheWholeBoard) {
-  const nv::BoardDefinition b = default_board();
+  const nv::Checkerboard b = default_board();
   const nv::CameraIntrinsics cam = camera(640, 480);
   std::mt19937_64 rng(9);
   for (int i = 0; i < 20; ++i) {
     nv::CameraPlacement pl;
     const auto pose = nv::sample_calibration_view(rng, b, cam, {}, &pl);
     ASSERT_TRUE(pose.has_value());
-    EXPECT_NEAR(pose->camera_centre_marker().z, pl.position_m.z, 1e-9);
+    EXPECT_NEAR(pose->camera_centre_feet().z, pl.position_m.z, 1e-9);
     EXPECT_GE(pl.position_m.z, 0.45);
     EXPECT_LE(pl.position_m.z, 0.50);
-    for (const auto& p : b.inner_corners_m()) {
-      const cv::Point2d px = cam.project(pose->to_camera(p));
+    for (const auto& p : nv::inner_corners_m(b)) {
+      const cv::Point2d px = nv::project(cam, pose->to_camera(p));
       EXPECT_TRUE(px.x > 0 && px.y > 0 && px.x < 639 && px.y < 479);
     }
   }

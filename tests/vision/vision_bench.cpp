@@ -125,9 +125,11 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   cv::setNumThreads(1);
-  const nv::BoardDefinition board = nv::load_board_yaml(nv::default_board_path());
-  const nv::CameraIntrinsics top = nv::load_camera_yaml(nv::default_camera_path(), "top");
-  const nv::CameraIntrinsics bottom = nv::load_camera_yaml(nv::default_camera_path(), "bottom");
+  const nv::Checkerboard board = naoloop::camera::load_default_checkerboard();
+  const nv::CameraIntrinsics top =
+      naoloop::camera::load_camera(naoloop::camera::default_camera_path(), "top");
+  const nv::CameraIntrinsics bottom =
+      naoloop::camera::load_camera(naoloop::camera::default_camera_path(), "bottom");
   const nv::MarkerDetector ours(board.pattern(), nv::detector_settings_for(board));
   const cv::Size pattern(board.pattern().cols, board.pattern().rows);
   const int sb_flags = cv::CALIB_CB_NORMALIZE_IMAGE | (sb_accuracy ? cv::CALIB_CB_ACCURACY : 0) |
