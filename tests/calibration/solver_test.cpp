@@ -264,7 +264,8 @@ TEST(Settings, FileMatchesBuiltInDefaultsAndNamesErrors) {
     load_settings(path);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown parameter 'LKnee'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("parameters.LKnee (line 2): unknown parameter"), std::string::npos)
+        << e.what();
   }
 }
 
