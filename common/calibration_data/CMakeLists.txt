@@ -3,4 +3,4 @@
 naoloop_library(naoloop_calibration_data
   SOURCES parameters.cpp settings.cpp samples.cpp
   PUBLIC_LIBS naoloop_kinematics naoloop_camera naoloop_robot Eigen3::Eigen
-  PRIVATE_LIBS naoloop_util yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS naoloop_config naoloop_util yaml-cpp nlohmann_json::nlohmann_json)

@@ -1,7 +1,4 @@
 #include "vision/detector.h"
-#include "util/config_dir.h"
-
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <array>
@@ -12,11 +9,15 @@
 #include <stdexcept>
 #include <utility>
 
+#include "config/yaml_fields.h"
+#include "util/angles.h"
+#include "util/config_dir.h"
+
 namespace naoloop::vision {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using util::kPi;
 
 // ---------------------------------------------------------------------------------------------
 // Projections and noise.
@@ -548,48 +549,40 @@ void DetectorSettings::validate() const {
   }
 }
 
-DetectorSettings detector_settings_for(const BoardDefinition& board) {
+DetectorSettings detector_settings_for(const Checkerboard& board) {
   DetectorSettings s;
   s.colours = BoardColours{board.colour_a, board.colour_b};
   return s;
 }
 
 DetectorSettings load_detector_settings(const std::string& path, DetectorSettings s) {
-  YAML::Node root;
+  const config::Fields root = config::YamlFile::load(path).root();
+  root.allow_only({"min_contrast", "min_snr", "max_misfit", "misfit_ratio", "max_misfit_cap",
+                   "max_misfit_noise", "min_contrast_ratio", "max_grid_error", "orientation_margin",
+                   "refine_blur_px", "try_luminance", "max_candidates", "max_seeds"});
+  using config::Range;
+  s.min_contrast = root.number_or("min_contrast", s.min_contrast, Range::closed(0.0, 255.0));
+  s.min_snr = root.number_or("min_snr", s.min_snr, Range::closed(0.0, 1e4));
+  s.max_misfit = root.number_or("max_misfit", s.max_misfit, Range::positive(10.0));
+  s.misfit_ratio = root.number_or("misfit_ratio", s.misfit_ratio, Range::closed(1.0, 1e3));
+  s.max_misfit_cap = root.number_or("max_misfit_cap", s.max_misfit_cap, Range::positive(10.0));
+  s.max_misfit_noise = root.number_or("max_misfit_noise", s.max_misfit_noise, Range::closed(0.0, 1e3));
+  s.min_contrast_ratio = root.number_or("min_contrast_ratio", s.min_contrast_ratio, Range::closed(0.0, 1.0));
+  s.max_grid_error = root.number_or("max_grid_error", s.max_grid_error, Range::positive(10.0));
+  s.orientation_margin = root.number_or("orientation_margin", s.orientation_margin, Range::closed(0.0, 10.0));
+  s.refine_blur_px = root.number_or("refine_blur_px", s.refine_blur_px, {0.0, 5.0, true, true});
+  s.try_luminance = root.flag_or("try_luminance", s.try_luminance);
+  s.max_candidates = root.integer_or("max_candidates", s.max_candidates, 4, 100000);
+  s.max_seeds = root.integer_or("max_seeds", s.max_seeds, 1, 10000);
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error("cannot read detector settings '" + path + "'");
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("detector settings '" + path + "' are not valid YAML: " + e.what());
-  }
-  try {
-    const auto num = [&](const char* f, double* v) {
-      if (root[f]) *v = root[f].as<double>();
-    };
-    num("min_contrast", &s.min_contrast);
-    num("min_snr", &s.min_snr);
-    num("max_misfit", &s.max_misfit);
-    num("max_misfit_noise", &s.max_misfit_noise);
-    num("max_grid_error", &s.max_grid_error);
-    num("orientation_margin", &s.orientation_margin);
-    num("refine_blur_px", &s.refine_blur_px);
-    num("min_contrast_ratio", &s.min_contrast_ratio);
-    num("misfit_ratio", &s.misfit_ratio);
-    num("max_misfit_cap", &s.max_misfit_cap);
-    if (root["try_luminance"]) s.try_luminance = root["try_luminance"].as<bool>();
-    if (root["max_candidates"]) s.max_candidates = root["max_candidates"].as<int>();
-    if (root["max_seeds"]) s.max_seeds = root["max_seeds"].as<int>();
     s.validate();
-  } catch (const std::exception& e) {
-    throw std::runtime_error("detector settings '" + path + "': " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw util::InputError(path, "", e.what());
   }
   return s;
 }
 
-std::string default_detector_settings_path() {
-  return util::config_path("vision/detector.yaml");
-}
+std::string default_detector_settings_path() { return util::config_path("vision/detector.yaml"); }
 
 MarkerDetector::MarkerDetector(PatternSize pattern, DetectorSettings settings)
     : pattern_(pattern), settings_(std::move(settings)) {
@@ -601,50 +594,111 @@ MarkerDetector::MarkerDetector(PatternSize pattern, DetectorSettings settings)
 
 namespace {
 
-Attempt detect_in_projection(const Projection& proj, const PatternSize& pat, const DetectorSettings& s) {
-  Attempt at;
-  Detection& det = at.det;
-  det.projection = proj.name;
-  const cv::Mat& full = proj.image;
-  det.noise_sigma = estimate_noise(full);
-  const double sigma_n = det.noise_sigma;
+// ---------------------------------------------------------------------------------------------
+// The search in one projection, phase by phase (detector.h, steps 2 to 5).
 
-  // Candidate search at a working width of at most 800 px.
-  cv::Mat work = full;
-  double scale = 1.0;
-  while (work.cols > 800) {
+// Step 2: candidates are searched at a working width of at most this, smoothed by this blur, with a
+// contrast threshold of this fraction of the corner threshold (the working image is smoothed) and a
+// noise floor in DN.
+constexpr int kMaxSearchWidthPx = 800;
+constexpr double kCandidateBlurSigmaPx = 1.0;
+constexpr double kCandidateContrastFraction = 0.5;
+constexpr double kMinSearchNoiseDn = 0.3;
+// Step 3: a square's brightness is the mean over a disc of this fraction of the corner spacing; the
+// squares alternate when each differs from the mean by this fraction of the corner contrast.
+constexpr double kSquareSampleRadius = 0.15;
+constexpr double kMinAlternation = 0.2;
+// Step 3: one step beyond each side, X-junctions are looked for on circles of this fraction of the
+// spacing (at least kMinBeyondRadiusPx), at this fraction of the board's corner contrast.
+constexpr double kBeyondRadiusFraction = 0.25;
+constexpr double kMinBeyondRadiusPx = 2.5;
+constexpr double kBeyondContrastFraction = 0.4;
+// Step 4: the fit window's radius: at most kRefineRadiusPx (per kRefineReferenceWidthPx of image
+// width, never less), at most this fraction of the distance to the neighbouring grid lines, and at
+// least kMinRefineRadiusPx.
+constexpr double kRefineRadiusPx = 12.0;
+constexpr double kRefineReferenceWidthPx = 900.0;
+constexpr double kRefineWindowFraction = 0.45;
+constexpr double kMinRefineRadiusPx = 2.5;
+// Step 5: a fitted corner's edges may deviate this much from the grid's lines (15 deg).
+constexpr double kMaxEdgeDeviationRad = 0.26;
+// Quality: the signal-to-noise ratio at which q_snr reaches 1 - 1/e.
+constexpr double kQualitySnrScale = 20.0;
+
+// How far an attempt got: the most telling failure over the projections is reported.
+enum Rank : int {
+  kRankCandidates = 1,
+  kRankLattice = 2,
+  kRankAmbiguous = 3,
+  kRankOrder = 4,
+  kRankBoardEnds = 5,
+  kRankRefinement = 6,
+  kRankCornerChecks = 7,
+  kRankFound = 8,
+};
+
+struct Failure {
+  std::string reason;
+  int rank = 0;
+};
+
+// What the phases of one projection's search share.
+struct Search {
+  const Projection& projection;
+  const PatternSize& pat;
+  const DetectorSettings& s;
+  cv::Mat work;          // the projection at most kMaxSearchWidthPx wide
+  cv::Mat smooth;        // `work`, blurred for the candidate search
+  double scale = 1.0;    // full resolution / work resolution
+  double sigma_n = 0.0;  // noise sigma of the full-resolution projection
+  const cv::Mat& full() const { return projection.image; }
+};
+
+Search prepare_search(const Projection& proj, const PatternSize& pat, const DetectorSettings& s) {
+  Search search{proj, pat, s, proj.image, cv::Mat(), 1.0, estimate_noise(proj.image)};
+  while (search.work.cols > kMaxSearchWidthPx) {
     cv::Mat half;
-    cv::pyrDown(work, half);
-    work = half;
-    scale *= 2.0;
+    cv::pyrDown(search.work, half);
+    search.work = half;
+    search.scale *= 2.0;
   }
-  cv::Mat smooth;
-  cv::GaussianBlur(work, smooth, cv::Size(0, 0), 1.0, 1.0, cv::BORDER_REFLECT);
-  const double work_noise = sigma_n / scale;
-  const double min_c = std::max(s.min_contrast, s.min_snr * std::max(work_noise, 0.3)) * 0.5;
-  const std::vector<Candidate> cands = find_candidates(smooth, min_c, s.max_candidates);
-  if (cands.size() < static_cast<std::size_t>(pat.count())) {
-    det.reason = "too few corner candidates (" + std::to_string(cands.size()) + " for " +
-                 std::to_string(pat.count()) + " corners)";
-    at.rank = 1;
-    return at;
-  }
+  cv::GaussianBlur(search.work, search.smooth, cv::Size(0, 0), kCandidateBlurSigmaPx, kCandidateBlurSigmaPx,
+                   cv::BORDER_REFLECT);
+  return search;
+}
 
-  // Lattices from seeds, strongest first.
+// Step 2: X-junction candidates in the working image.
+std::optional<Failure> search_candidates(const Search& x, std::vector<Candidate>* cands) {
+  const double work_noise = x.sigma_n / x.scale;
+  const double min_c = std::max(x.s.min_contrast, x.s.min_snr * std::max(work_noise, kMinSearchNoiseDn)) *
+                       kCandidateContrastFraction;
+  *cands = find_candidates(x.smooth, min_c, x.s.max_candidates);
+  if (cands->size() < static_cast<std::size_t>(x.pat.count())) {
+    return Failure{"too few corner candidates (" + std::to_string(cands->size()) + " for " +
+                       std::to_string(x.pat.count()) + " corners)",
+                   kRankCandidates};
+  }
+  return std::nullopt;
+}
+
+// Step 3: lattices grown from seeds, strongest first; exactly one complete grid of the pattern's size.
+std::optional<Failure> find_board_lattice(const Search& x, const std::vector<Candidate>& cands,
+                                          Lattice* board) {
+  const PatternSize& pat = x.pat;
   std::vector<int> order(cands.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     return cands[static_cast<std::size_t>(a)].score > cands[static_cast<std::size_t>(b)].score;
   });
   std::vector<bool> visited(cands.size(), false);
-  const double max_step = 0.5 * std::hypot(work.cols, work.rows);
+  const double max_step = 0.5 * std::hypot(x.work.cols, x.work.rows);
   std::vector<Lattice> matches;
   int best_size = 0;
   std::string best_reason = "no checkerboard grid found";
   int seeds = 0;
   for (int seed : order) {
     if (visited[static_cast<std::size_t>(seed)]) continue;
-    if (++seeds > s.max_seeds) break;
+    if (++seeds > x.s.max_seeds) break;
     Lattice lat = grow_lattice(cands, seed, max_step);
     visited[static_cast<std::size_t>(seed)] = true;
     if (!lat.consistent || lat.nodes.size() < 2) continue;  // its members may still seed a good grid
@@ -677,25 +731,34 @@ Attempt detect_in_projection(const Projection& proj, const PatternSize& pat, con
       }
     }
   }
-  if (matches.empty()) {
-    det.reason = best_reason;
-    at.rank = 2;
-    return at;
-  }
+  if (matches.empty()) return Failure{best_reason, kRankLattice};
   if (matches.size() > 1) {
-    det.reason = "ambiguous: " + std::to_string(matches.size()) + " boards of this pattern in view";
-    at.rank = 3;
-    return at;
+    return Failure{"ambiguous: " + std::to_string(matches.size()) + " boards of this pattern in view",
+                   kRankAmbiguous};
   }
-  const Lattice& lat = matches.front();
+  *board = std::move(matches.front());
+  return std::nullopt;
+}
 
-  // Orientation: handedness, colour, then image-up.
-  struct Scored {
-    Orientation o;
-    std::vector<cv::Point2d> pts;
-    double score;
-  };
-  std::vector<Scored> options;
+double mean_corner_contrast(const Lattice& lat, const std::vector<Candidate>& cands) {
+  double sum = 0.0;
+  for (const auto& [idx, n] : lat.nodes) sum += cands[static_cast<std::size_t>(n.cand)].contrast;
+  return sum / static_cast<double>(lat.nodes.size());
+}
+
+// An orientation of the lattice with its corners in pattern order and its image-up score.
+struct ScoredOrientation {
+  Orientation o;
+  std::vector<cv::Point2d> pts;
+  double score;
+};
+
+// The orientations that keep the board's handedness, scored by how nearly rows run left to right
+// and columns top to bottom.
+std::vector<ScoredOrientation> unmirrored_orientations(const Lattice& lat,
+                                                       const std::vector<Candidate>& cands,
+                                                       const PatternSize& pat) {
+  std::vector<ScoredOrientation> options;
   for (int t = 0; t < 2; ++t) {
     const bool transpose = t == 1;
     const int rows = transpose ? lat.nj() : lat.ni();
@@ -720,112 +783,114 @@ Attempt detect_in_projection(const Projection& proj, const PatternSize& pat, con
       }
     }
   }
-  if (options.empty()) {
-    det.reason = "degenerate grid";
-    at.rank = 4;
-    return at;
+  return options;
+}
+
+// Step 3, corner order: handedness, the squares' light / dark alternation (in work resolution),
+// colour, then image-up. The corners in corner-id order at work resolution.
+std::optional<Failure> order_corners(const Search& x, const Lattice& lat, const std::vector<Candidate>& cands,
+                                     std::vector<cv::Point2d>* work_pts) {
+  const PatternSize& pat = x.pat;
+  std::vector<ScoredOrientation> options = unmirrored_orientations(lat, cands, pat);
+  if (options.empty()) return Failure{"degenerate grid", kRankOrder};
+  const std::vector<cv::Point2d>& pts = options.front().pts;
+  const double spacing = mean_spacing(pts, pat);
+  std::vector<double> vals;
+  for (int r = 0; r + 1 < pat.rows; ++r) {
+    for (int c = 0; c + 1 < pat.cols; ++c)
+      vals.push_back(disc_mean(x.smooth, square_centre(pts, pat, r, c), kSquareSampleRadius * spacing));
   }
-  // Light / dark alternation of the squares (in work resolution).
-  {
-    const std::vector<cv::Point2d>& pts = options.front().pts;
-    const double spacing = mean_spacing(pts, pat);
-    std::vector<double> vals;
-    for (int r = 0; r + 1 < pat.rows; ++r) {
-      for (int c = 0; c + 1 < pat.cols; ++c)
-        vals.push_back(disc_mean(smooth, square_centre(pts, pat, r, c), 0.15 * spacing));
-    }
-    double mid = 0.0;
-    for (double v : vals) mid += v;
-    mid /= static_cast<double>(vals.size());
-    double contrast_sum = 0.0;
-    for (const auto& [idx, n] : lat.nodes) contrast_sum += cands[static_cast<std::size_t>(n.cand)].contrast;
-    const double corner_contrast = contrast_sum / static_cast<double>(lat.nodes.size());
-    const double sign0 = vals[0] > mid ? 1.0 : -1.0;
-    for (int r = 0; r + 1 < pat.rows; ++r) {
-      for (int c = 0; c + 1 < pat.cols; ++c) {
-        const double v = vals[static_cast<std::size_t>(r * (pat.cols - 1) + c)] - mid;
-        const double expect = ((r + c) % 2 == 0) ? sign0 : -sign0;
-        if (pat.rows * pat.cols > 4 && (v * expect < 0.2 * corner_contrast)) {
-          det.reason = "squares do not alternate like a checkerboard";
-          at.rank = 4;
-          return at;
-        }
+  double mid = 0.0;
+  for (double v : vals) mid += v;
+  mid /= static_cast<double>(vals.size());
+  const double corner_contrast = mean_corner_contrast(lat, cands);
+  const double sign0 = vals[0] > mid ? 1.0 : -1.0;
+  for (int r = 0; r + 1 < pat.rows; ++r) {
+    for (int c = 0; c + 1 < pat.cols; ++c) {
+      const double v = vals[static_cast<std::size_t>(r * (pat.cols - 1) + c)] - mid;
+      const double expect = ((r + c) % 2 == 0) ? sign0 : -sign0;
+      if (pat.rows * pat.cols > 4 && (v * expect < kMinAlternation * corner_contrast)) {
+        return Failure{"squares do not alternate like a checkerboard", kRankOrder};
       }
     }
-    // The square diagonally inside corner 0: colour_a when the colours are known; otherwise, for a
-    // pattern whose half-turn swaps the square colours (rows + cols odd), the darker one.
-    double want = 0.0;
-    if (s.colours && proj.a_lighter != 0.0) {
-      want = proj.a_lighter;
-    } else if ((pat.rows + pat.cols) % 2 == 1) {
-      want = -1.0;
+  }
+  // The square diagonally inside corner 0: colour_a when the colours are known; otherwise, for a
+  // pattern whose half-turn swaps the square colours (rows + cols odd), the darker one.
+  double want = 0.0;
+  if (x.s.colours && x.projection.a_lighter != 0.0) {
+    want = x.projection.a_lighter;
+  } else if ((pat.rows + pat.cols) % 2 == 1) {
+    want = -1.0;
+  }
+  if (want != 0.0) {
+    std::vector<ScoredOrientation> kept;
+    for (auto& opt : options) {
+      const double v =
+          disc_mean(x.smooth, square_centre(opt.pts, pat, 0, 0), kSquareSampleRadius * spacing) - mid;
+      if (v * want > 0) kept.push_back(std::move(opt));
     }
-    if (want != 0.0) {
-      std::vector<Scored> kept;
-      for (auto& opt : options) {
-        const double v = disc_mean(smooth, square_centre(opt.pts, pat, 0, 0), 0.15 * spacing) - mid;
-        if (v * want > 0) kept.push_back(std::move(opt));
-      }
-      if (kept.empty()) {
-        det.reason = "square colours do not match the board";
-        at.rank = 4;
-        return at;
-      }
-      options = std::move(kept);
-    }
+    if (kept.empty()) return Failure{"square colours do not match the board", kRankOrder};
+    options = std::move(kept);
   }
   std::sort(options.begin(), options.end(),
-            [](const Scored& a, const Scored& b) { return a.score > b.score; });
-  if (options.size() > 1 && options[0].score - options[1].score < s.orientation_margin) {
-    det.reason = "orientation ambiguous: the image roll is too close to the limit to tell the top row";
-    at.rank = 4;
-    return at;
+            [](const ScoredOrientation& a, const ScoredOrientation& b) { return a.score > b.score; });
+  if (options.size() > 1 && options[0].score - options[1].score < x.s.orientation_margin) {
+    return Failure{"orientation ambiguous: the image roll is too close to the limit to tell the top row",
+                   kRankOrder};
   }
-  const std::vector<cv::Point2d> work_pts = options.front().pts;
-  const double work_spacing = mean_spacing(work_pts, pat);
+  *work_pts = options.front().pts;
+  return std::nullopt;
+}
 
-  // The board must end one step beyond each side, inside the image.
-  {
-    const cv::Matx33d h = fit_homography(work_pts, pat);
-    double cc = 0.0;
-    for (const auto& [idx, n] : lat.nodes) cc += cands[static_cast<std::size_t>(n.cand)].contrast;
-    cc /= static_cast<double>(lat.nodes.size());
-    const std::array<std::pair<const char*, int>, 4> sides{
-        {{"top", 0}, {"bottom", 1}, {"left", 2}, {"right", 3}}};
-    for (const auto& [name, side] : sides) {
-      const int n = side < 2 ? pat.cols : pat.rows;
-      int inside = 0, xs = 0;
-      for (int k = 0; k < n; ++k) {
-        cv::Point2d q;
-        if (side == 0) q = apply_h(h, k, -1.0);
-        if (side == 1) q = apply_h(h, k, pat.rows);
-        if (side == 2) q = apply_h(h, -1.0, k);
-        if (side == 3) q = apply_h(h, pat.cols, k);
-        const double rho = std::max(2.5, 0.25 * work_spacing);
-        if (!(q.x - rho >= 1 && q.y - rho >= 1 && q.x + rho <= work.cols - 2 && q.y + rho <= work.rows - 2))
-          continue;
-        ++inside;
-        const XJunction xj = classify_x(smooth, q, rho);
-        if (xj.ok && xj.contrast > 0.4 * cc) ++xs;
-      }
-      if (inside == 0) {
-        det.reason = std::string("board runs out of the image at the ") + name;
-        at.rank = 5;
-        return at;
-      }
-      if (2 * xs >= inside) {
-        det.reason = std::string("board has more corners than the pattern (") + name + ")";
-        at.rank = 5;
-        return at;
-      }
+// Step 3, board ends: one step beyond each side the board must end (no X-junction there), inside
+// the image.
+std::optional<Failure> check_board_ends(const Search& x, const Lattice& lat,
+                                        const std::vector<Candidate>& cands,
+                                        const std::vector<cv::Point2d>& work_pts) {
+  const PatternSize& pat = x.pat;
+  const double work_spacing = mean_spacing(work_pts, pat);
+  const cv::Matx33d h = fit_homography(work_pts, pat);
+  const double cc = mean_corner_contrast(lat, cands);
+  const std::array<std::pair<const char*, int>, 4> sides{
+      {{"top", 0}, {"bottom", 1}, {"left", 2}, {"right", 3}}};
+  for (const auto& [name, side] : sides) {
+    const int n = side < 2 ? pat.cols : pat.rows;
+    int inside = 0, xs = 0;
+    for (int k = 0; k < n; ++k) {
+      cv::Point2d q;
+      if (side == 0) q = apply_h(h, k, -1.0);
+      if (side == 1) q = apply_h(h, k, pat.rows);
+      if (side == 2) q = apply_h(h, -1.0, k);
+      if (side == 3) q = apply_h(h, pat.cols, k);
+      const double rho = std::max(kMinBeyondRadiusPx, kBeyondRadiusFraction * work_spacing);
+      if (!(q.x - rho >= 1 && q.y - rho >= 1 && q.x + rho <= x.work.cols - 2 && q.y + rho <= x.work.rows - 2))
+        continue;
+      ++inside;
+      const XJunction xj = classify_x(x.smooth, q, rho);
+      if (xj.ok && xj.contrast > kBeyondContrastFraction * cc) ++xs;
+    }
+    if (inside == 0)
+      return Failure{std::string("board runs out of the image at the ") + name, kRankBoardEnds};
+    if (2 * xs >= inside) {
+      return Failure{std::string("board has more corners than the pattern (") + name + ")", kRankBoardEnds};
     }
   }
+  return std::nullopt;
+}
 
-  // Sub-pixel refinement at full resolution.
-  std::vector<cv::Point2d> pts(work_pts.size());
+// Step 4: each corner fitted at full resolution with the X-junction model (corner_refine.h) in a
+// lightly blurred copy of the board's region; the fits' checks of step 5 that need only one corner.
+std::optional<Failure> refine_corners(const Search& x, const std::vector<cv::Point2d>& work_pts,
+                                      std::vector<cv::Point2d>* corners, std::vector<XCornerFit>* fits,
+                                      double* fit_noise) {
+  const PatternSize& pat = x.pat;
+  const DetectorSettings& s = x.s;
+  const cv::Mat& full = x.full();
+  std::vector<cv::Point2d>& pts = *corners;
+  pts.resize(work_pts.size());
   for (std::size_t k = 0; k < pts.size(); ++k)
-    pts[k] = (work_pts[k] + cv::Point2d(0.5, 0.5)) * scale - cv::Point2d(0.5, 0.5);
-  const double radius_cap = 12.0 * std::max(1.0, full.cols / 900.0);
+    pts[k] = (work_pts[k] + cv::Point2d(0.5, 0.5)) * x.scale - cv::Point2d(0.5, 0.5);
+  const double radius_cap = kRefineRadiusPx * std::max(1.0, full.cols / kRefineReferenceWidthPx);
   // A light blur makes every edge at least a few tenths of a pixel wide, so the smooth model matches it
   // at any sub-pixel phase (a sharp edge sampled at pixel centres locks the fit to the pixel grid).
   // Blur only the board's region (plus the windows and the blur kernel) into a full-size image.
@@ -837,9 +902,8 @@ Attempt detect_in_projection(const Projection& proj, const PatternSize& pat, con
   cv::GaussianBlur(full(roi), fit_image(roi), cv::Size(0, 0), s.refine_blur_px, s.refine_blur_px,
                    cv::BORDER_REFLECT);
   // White noise of sigma_n has sigma_n / (2 sqrt(pi) b) after a Gaussian blur of b.
-  const double fit_noise = sigma_n / (2.0 * std::sqrt(kPi) * s.refine_blur_px);
-  det.fits.resize(pts.size());
-  double quality = 1.0;
+  *fit_noise = x.sigma_n / (2.0 * std::sqrt(kPi) * s.refine_blur_px);
+  fits->resize(pts.size());
   for (int r = 0; r < pat.rows; ++r) {
     for (int c = 0; c < pat.cols; ++c) {
       const auto at_rc = [&](int rr, int cc) { return pts[static_cast<std::size_t>(rr * pat.cols + cc)]; };
@@ -857,98 +921,116 @@ Attempt detect_in_projection(const Projection& proj, const PatternSize& pat, con
         if (c + dc >= 0 && c + dc < pat.cols)
           dmin = std::min(dmin, std::abs(cross(ur, at_rc(r, c + dc) - p)));
       }
-      const double radius = std::min(radius_cap, 0.45 * dmin);
-      XCornerFit& fit = det.fits[static_cast<std::size_t>(r * pat.cols + c)];
-      if (radius < 2.5) {
-        det.reason = "squares too small to refine the corners";
-        at.rank = 6;
-        return at;
-      }
+      const double radius = std::min(radius_cap, kRefineWindowFraction * dmin);
+      XCornerFit& fit = (*fits)[static_cast<std::size_t>(r * pat.cols + c)];
+      if (radius < kMinRefineRadiusPx)
+        return Failure{"squares too small to refine the corners", kRankRefinement};
       fit = fit_x_corner(fit_image, p, std::atan2(uc.y, uc.x), std::atan2(ur.y, ur.x), radius);
       const std::string where = "corner " + std::to_string(r * pat.cols + c);
       if (!fit.ok) {
-        det.reason = where + ": refinement failed (near the image border or not a corner)";
-        at.rank = 6;
-        return at;
+        return Failure{where + ": refinement failed (near the image border or not a corner)",
+                       kRankRefinement};
       }
-      const double snr = fit.contrast / sigma_n;
-      if (fit.contrast < s.min_contrast || snr < s.min_snr) {
-        det.reason = where + ": contrast too low";
-        at.rank = 6;
-        return at;
-      }
+      const double snr = fit.contrast / x.sigma_n;
+      if (fit.contrast < s.min_contrast || snr < s.min_snr)
+        return Failure{where + ": contrast too low", kRankRefinement};
       const double e1 = std::min(line_diff(fit.phi1_rad, std::atan2(uc.y, uc.x)),
                                  line_diff(fit.phi2_rad, std::atan2(uc.y, uc.x)));
       const double e2 = std::min(line_diff(fit.phi1_rad, std::atan2(ur.y, ur.x)),
                                  line_diff(fit.phi2_rad, std::atan2(ur.y, ur.x)));
-      if (e1 > 0.26 || e2 > 0.26) {
-        det.reason = where + ": edges do not follow the grid";
-        at.rank = 6;
-        return at;
+      if (e1 > kMaxEdgeDeviationRad || e2 > kMaxEdgeDeviationRad) {
+        return Failure{where + ": edges do not follow the grid", kRankRefinement};
       }
       pts[static_cast<std::size_t>(r * pat.cols + c)] = fit.position_px;
     }
   }
+  return std::nullopt;
+}
 
-  // Misfit and contrast against the board's own typical corner: something covering part of a
-  // corner's window (a foot, a hand, the image border) leaves a sector that the model cannot follow,
-  // and lowers the corner's contrast. The median tells how well the model suits this image at all
-  // (sharpness, compression, print).
-  {
-    const auto median_of = [](std::vector<double> v) {
-      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-      return v[v.size() / 2];
-    };
-    std::vector<double> misfit, contrast;
-    for (const auto& f : det.fits) {
-      misfit.push_back(f.max_sector_rms / f.contrast);
-      contrast.push_back(f.contrast);
+// Step 5, misfit and contrast against the board's own typical corner: something covering part of a
+// corner's window (a foot, a hand, the image border) leaves a sector that the model cannot follow,
+// and lowers the corner's contrast. The median tells how well the model suits this image at all
+// (sharpness, compression, print). The board's quality: its weakest corner's.
+std::optional<Failure> check_corner_fits(const Search& x, const std::vector<XCornerFit>& fits,
+                                         double fit_noise, double* quality) {
+  const DetectorSettings& s = x.s;
+  const auto median_of = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  std::vector<double> misfit, contrast;
+  for (const auto& f : fits) {
+    misfit.push_back(f.max_sector_rms / f.contrast);
+    contrast.push_back(f.contrast);
+  }
+  const double median_misfit = median_of(misfit), median_contrast = median_of(contrast);
+  const double allowed = std::min(s.max_misfit_cap, std::max(s.max_misfit, s.misfit_ratio * median_misfit));
+  *quality = 1.0;
+  for (std::size_t k = 0; k < fits.size(); ++k) {
+    const XCornerFit& f = fits[k];
+    const double limit = allowed * f.contrast + s.max_misfit_noise * fit_noise;
+    if (f.max_sector_rms > limit) {
+      return Failure{
+          "corner " + std::to_string(k) + ": does not look like a clean corner (occluded or cluttered)",
+          kRankCornerChecks};
     }
-    const double median_misfit = median_of(misfit), median_contrast = median_of(contrast);
-    const double allowed = std::min(s.max_misfit_cap, std::max(s.max_misfit, s.misfit_ratio * median_misfit));
-    for (std::size_t k = 0; k < det.fits.size(); ++k) {
-      const XCornerFit& f = det.fits[k];
-      const double limit = allowed * f.contrast + s.max_misfit_noise * fit_noise;
-      if (f.max_sector_rms > limit) {
-        det.reason =
-            "corner " + std::to_string(k) + ": does not look like a clean corner (occluded or cluttered)";
-        at.rank = 7;
-        return at;
-      }
-      if (f.contrast < s.min_contrast_ratio * median_contrast) {
-        det.reason = "corner " + std::to_string(k) + ": contrast well below the others (partly hidden?)";
-        at.rank = 7;
-        return at;
-      }
-      const double q_fit = std::clamp(1.0 - f.max_sector_rms / (s.max_misfit_cap * f.contrast), 0.0, 1.0);
-      const double q_snr = 1.0 - std::exp(-(f.contrast / sigma_n) / 20.0);
-      quality = std::min(quality, std::sqrt(q_fit * q_snr));
+    if (f.contrast < s.min_contrast_ratio * median_contrast) {
+      return Failure{"corner " + std::to_string(k) + ": contrast well below the others (partly hidden?)",
+                     kRankCornerChecks};
+    }
+    const double q_fit = std::clamp(1.0 - f.max_sector_rms / (s.max_misfit_cap * f.contrast), 0.0, 1.0);
+    const double q_snr = 1.0 - std::exp(-(f.contrast / x.sigma_n) / kQualitySnrScale);
+    *quality = std::min(*quality, std::sqrt(q_fit * q_snr));
+  }
+  return std::nullopt;
+}
+
+// Step 5: the refined grid must be close to a homography of the ideal grid.
+std::optional<Failure> check_regular_grid(const Search& x, const std::vector<cv::Point2d>& pts) {
+  const PatternSize& pat = x.pat;
+  const cv::Matx33d h = fit_homography(pts, pat);
+  const double spacing = mean_spacing(pts, pat);
+  double sq = 0.0;
+  for (int r = 0; r < pat.rows; ++r) {
+    for (int c = 0; c < pat.cols; ++c) {
+      const cv::Point2d d = apply_h(h, c, r) - pts[static_cast<std::size_t>(r * pat.cols + c)];
+      sq += dot(d, d);
     }
   }
+  const double rms = std::sqrt(sq / pat.count()) / std::max(spacing, 1e-9);
+  if (!(rms <= x.s.max_grid_error)) return Failure{"corners do not form a regular grid", kRankCornerChecks};
+  return std::nullopt;
+}
 
-  // The refined grid must be close to a homography of the ideal grid.
-  {
-    const cv::Matx33d h = fit_homography(pts, pat);
-    const double spacing = mean_spacing(pts, pat);
-    double sq = 0.0;
-    for (int r = 0; r < pat.rows; ++r) {
-      for (int c = 0; c < pat.cols; ++c) {
-        const cv::Point2d d = apply_h(h, c, r) - pts[static_cast<std::size_t>(r * pat.cols + c)];
-        sq += dot(d, d);
-      }
-    }
-    const double rms = std::sqrt(sq / pat.count()) / std::max(spacing, 1e-9);
-    if (!(rms <= s.max_grid_error)) {
-      det.reason = "corners do not form a regular grid";
-      at.rank = 7;
-      return at;
-    }
-  }
+Attempt detect_in_projection(const Projection& proj, const PatternSize& pat, const DetectorSettings& s) {
+  Attempt at;
+  Detection& det = at.det;
+  det.projection = proj.name;
+  const Search search = prepare_search(proj, pat, s);
+  det.noise_sigma = search.sigma_n;
+  const auto failed = [&](const Failure& f) {
+    det.reason = f.reason;
+    at.rank = f.rank;
+    return at;
+  };
+  std::vector<Candidate> cands;
+  if (auto f = search_candidates(search, &cands)) return failed(*f);
+  Lattice lattice;
+  if (auto f = find_board_lattice(search, cands, &lattice)) return failed(*f);
+  std::vector<cv::Point2d> work_pts;
+  if (auto f = order_corners(search, lattice, cands, &work_pts)) return failed(*f);
+  if (auto f = check_board_ends(search, lattice, cands, work_pts)) return failed(*f);
+  std::vector<cv::Point2d> corners;
+  double fit_noise = 0.0;
+  if (auto f = refine_corners(search, work_pts, &corners, &det.fits, &fit_noise)) return failed(*f);
+  double quality = 1.0;
+  if (auto f = check_corner_fits(search, det.fits, fit_noise, &quality)) return failed(*f);
+  if (auto f = check_regular_grid(search, corners)) return failed(*f);
   det.found = true;
-  det.corners = std::move(pts);
+  det.corners = std::move(corners);
   det.quality = quality;
   det.reason.clear();
-  at.rank = 8;
+  at.rank = kRankFound;
   return at;
 }
 
