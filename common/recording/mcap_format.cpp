@@ -5,8 +5,10 @@
 #include <zlib.h>
 #include <zstd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <memory>
 
 namespace naoloop::recording::mcap {
 
@@ -261,16 +263,46 @@ ChunkHeader parse_chunk(ByteReader r) {
   return c;
 }
 
+namespace {
+
+// Decompresses zstd frames, growing the output as it is produced: the size a file claims is a
+// limit, never an allocation, so a corrupt header cannot make a reader take gigabytes. Returns at
+// most `limit` + 1 bytes (more than `limit` is the caller's size mismatch).
+Bytes zstd_decompress(const std::uint8_t* data, std::size_t size, std::uint64_t limit) {
+  const std::unique_ptr<ZSTD_DCtx, std::size_t (*)(ZSTD_DCtx*)> context(ZSTD_createDCtx(), ZSTD_freeDCtx);
+  if (!context) throw McapError("cannot create a zstd context");
+  const std::uint64_t capacity = limit + 1;
+  Bytes out(static_cast<std::size_t>(
+      std::min<std::uint64_t>(capacity, std::max<std::uint64_t>(size * 4, 1 << 16))));
+  ZSTD_inBuffer in{data, size, 0};
+  std::size_t produced = 0;
+  while (true) {
+    ZSTD_outBuffer o{out.data(), out.size(), produced};
+    const std::size_t hint = ZSTD_decompressStream(context.get(), &o, &in);
+    if (ZSTD_isError(hint))
+      throw McapError(std::string("zstd chunk does not decompress: ") + ZSTD_getErrorName(hint));
+    produced = o.pos;
+    if (in.pos == in.size && hint == 0) break;  // every frame complete
+    if (produced == out.size()) {
+      if (out.size() >= capacity) break;  // more than `limit`
+      out.resize(static_cast<std::size_t>(
+          std::min<std::uint64_t>(capacity, 2 * static_cast<std::uint64_t>(out.size()))));
+    } else if (in.pos == in.size) {
+      throw McapError("zstd chunk ends inside a frame");
+    }
+  }
+  out.resize(produced);
+  return out;
+}
+
+}  // namespace
+
 Bytes decompress_chunk(const ChunkHeader& chunk) {
   Bytes out;
   if (chunk.compression.empty()) {
     out.assign(chunk.records, chunk.records + chunk.records_size);
   } else if (chunk.compression == "zstd") {
-    out.resize(chunk.uncompressed_size);
-    const std::size_t n = ZSTD_decompress(out.data(), out.size(), chunk.records, chunk.records_size);
-    if (ZSTD_isError(n))
-      throw McapError(std::string("zstd chunk does not decompress: ") + ZSTD_getErrorName(n));
-    out.resize(n);
+    out = zstd_decompress(chunk.records, chunk.records_size, chunk.uncompressed_size);
   } else {
     throw McapError("unsupported chunk compression '" + chunk.compression + "'");
   }

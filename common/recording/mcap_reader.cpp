@@ -42,6 +42,15 @@ int open_input(const std::string& path, std::uint64_t& size) {
 
 // Reads exactly `n` bytes at `offset`; throws McapError if the file is shorter.
 Bytes read_at(int fd, std::uint64_t offset, std::uint64_t n, const std::string& path) {
+  // Sizes and offsets come from the file: check a large read against the file before allocating.
+  constexpr std::uint64_t kLargeRead = 1 << 16;
+  struct stat st {};
+  if (n > kLargeRead && ::fstat(fd, &st) == 0 &&
+      (offset > static_cast<std::uint64_t>(st.st_size) ||
+       n > static_cast<std::uint64_t>(st.st_size) - offset)) {
+    throw McapError(path + " is " + std::to_string(st.st_size) + " bytes, shorter than a record of " +
+                    std::to_string(n) + " bytes at " + std::to_string(offset) + " says");
+  }
   Bytes out(n);
   std::uint64_t done = 0;
   while (done < n) {
@@ -71,7 +80,7 @@ struct ParsedMessage {
 };
 
 ParsedMessage parse_message_at(const Bytes& records, std::uint64_t offset) {
-  if (offset + mcap::kRecordPrefixSize > records.size()) {
+  if (offset > records.size() || records.size() - offset < mcap::kRecordPrefixSize) {
     throw McapError("message index offset " + std::to_string(offset) + " lies outside its chunk");
   }
   ByteReader r(records.data() + offset, records.size() - offset);
@@ -113,6 +122,19 @@ struct ScannedChunk {
   std::uint64_t indexes_end = 0;                              // end of its last Message Index found
   std::map<std::uint16_t, std::vector<IndexEntry>> contents;  // from its messages
   std::map<std::uint16_t, std::vector<IndexEntry>> found;     // from the Message Index records after it
+  std::set<std::uint16_t> schema_ids;                         // of the Schema records inside it
+  std::set<std::uint16_t> channel_ids;                        // of the Channel records inside it
+};
+
+// A record of the data section as recovery finds it, in file order. Message Index records are
+// not among them: recovery writes every kept chunk's indexes anew.
+struct FoundRecord {
+  std::uint64_t offset = 0;
+  std::uint64_t end = 0;
+  Opcode opcode{};
+  std::uint16_t id = 0;        // Schema, Channel: its id; Message: its channel
+  std::uint64_t log_time = 0;  // Message
+  std::size_t chunk = 0;       // Chunk: its position in Scan::chunks
 };
 
 struct Scan {
@@ -123,6 +145,11 @@ struct Scan {
   bool data_end_found = false;
   std::uint32_t data_end_crc = 0;
   std::string stop_reason;  // why the walk ended before Data End (empty if it reached it)
+  // Resynchronising walks (recovery) only:
+  std::vector<FoundRecord> records;
+  std::vector<DroppedRange> dropped;
+  std::set<std::uint16_t> conflicting_schemas;   // ids given to two different schemas
+  std::set<std::uint16_t> conflicting_channels;  // ids given to two different channels
 };
 
 void count_message(mcap::SummaryState& state, std::uint16_t channel, std::uint64_t log_time) {
@@ -137,20 +164,176 @@ void count_message(mcap::SummaryState& state, std::uint16_t channel, std::uint64
   ++s.channel_message_counts[channel];
 }
 
-void add_schema(mcap::SummaryState& state, Schema schema) {
+bool same_schema(const Schema& a, const Schema& b) {
+  return std::tie(a.name, a.encoding, a.data) == std::tie(b.name, b.encoding, b.data);
+}
+
+bool same_channel(const Channel& a, const Channel& b) {
+  return std::tie(a.schema_id, a.topic, a.message_encoding, a.metadata) ==
+         std::tie(b.schema_id, b.topic, b.message_encoding, b.metadata);
+}
+
+void add_schema(Scan& scan, Schema schema) {
   if (schema.id == 0) return;  // invalid by the specification; readers ignore it
-  state.schemas.emplace(schema.id, std::move(schema));
-  state.statistics.schema_count = static_cast<std::uint16_t>(state.schemas.size());
+  auto [it, added] = scan.state.schemas.emplace(schema.id, schema);
+  if (!added && !same_schema(it->second, schema)) scan.conflicting_schemas.insert(schema.id);
+  scan.state.statistics.schema_count = static_cast<std::uint16_t>(scan.state.schemas.size());
 }
 
-void add_channel(mcap::SummaryState& state, Channel channel) {
+void add_channel(Scan& scan, Channel channel) {
   const auto id = channel.id;
-  state.channels.emplace(id, std::move(channel));
-  state.statistics.channel_message_counts.emplace(id, 0);
-  state.statistics.channel_count = static_cast<std::uint32_t>(state.channels.size());
+  auto [it, added] = scan.state.channels.emplace(id, channel);
+  if (!added && !same_channel(it->second, channel)) scan.conflicting_channels.insert(id);
+  scan.state.statistics.channel_message_counts.emplace(id, 0);
+  scan.state.statistics.channel_count = static_cast<std::uint32_t>(scan.state.channels.size());
 }
 
-Scan scan_data_section(int fd, std::uint64_t size, const std::string& path) {
+// The Chunk record at `offset` (content `r`, ending at `end`): decompressed, CRC-checked and
+// parsed whole, so a torn chunk counts for nothing. Throws McapError.
+ScannedChunk read_chunk(const ByteReader& r, std::uint64_t offset, std::uint64_t end,
+                        std::vector<Schema>& schemas, std::vector<Channel>& channels) {
+  const mcap::ChunkHeader header = mcap::parse_chunk(r);
+  const Bytes records = mcap::decompress_chunk(header);
+  ScannedChunk chunk;
+  ByteReader inner(records.data(), records.size());
+  while (inner.remaining() > 0) {
+    const std::uint64_t at = inner.offset();
+    const auto inner_opcode = static_cast<Opcode>(inner.u8());
+    const std::uint64_t inner_length = inner.u64();
+    const ByteReader body(inner.take(inner_length), inner_length);
+    if (inner_opcode == Opcode::kMessage) {
+      ByteReader m = body;
+      const std::uint16_t channel = m.u16();
+      m.u32();
+      chunk.contents[channel].emplace_back(m.u64(), at);
+    } else if (inner_opcode == Opcode::kSchema) {
+      schemas.push_back(mcap::parse_schema(body));
+      chunk.schema_ids.insert(schemas.back().id);
+    } else if (inner_opcode == Opcode::kChannel) {
+      channels.push_back(mcap::parse_channel(body));
+      chunk.channel_ids.insert(channels.back().id);
+    }
+  }
+  chunk.index.message_start_time = header.message_start_time;
+  chunk.index.message_end_time = header.message_end_time;
+  chunk.index.chunk_start_offset = offset;
+  chunk.index.chunk_length = end - offset;
+  chunk.index.compression = header.compression;
+  chunk.index.compressed_size = header.records_size;
+  chunk.index.uncompressed_size = header.uncompressed_size;
+  chunk.chunk_end = chunk.indexes_end = end;
+  return chunk;
+}
+
+// --- resynchronisation: where the next sound record starts after unreadable bytes ---
+
+std::uint64_t schema_content_size(const Schema& s) {
+  return 2 + 4 + s.name.size() + 4 + s.encoding.size() + 4 + s.data.size();
+}
+
+std::uint64_t channel_content_size(const Channel& c) {
+  std::uint64_t metadata = 0;
+  for (const auto& [key, value] : c.metadata) metadata += 4 + key.size() + 4 + value.size();
+  return 2 + 2 + 4 + c.topic.size() + 4 + c.message_encoding.size() + 4 + metadata;
+}
+
+// A record prefix at `at` with a known opcode and a length that fits the file (or the file's end).
+bool plausible_prefix_at(int fd, std::uint64_t size, std::uint64_t at, const std::string& path) {
+  if (at == size) return true;
+  if (at + mcap::kRecordPrefixSize > size) return false;
+  const Bytes prefix = read_at(fd, at, mcap::kRecordPrefixSize, path);
+  return prefix[0] >= static_cast<std::uint8_t>(Opcode::kHeader) &&
+         prefix[0] <= static_cast<std::uint8_t>(Opcode::kDataEnd) &&
+         le64(prefix.data() + 1) <= size - at - mcap::kRecordPrefixSize;
+}
+
+// Whether a sound record starts at `at` (`prefix`: its first 9 bytes): a Chunk whose header is
+// consistent and whose records decompress and match their CRC; a Message Index whose array fills
+// its length; a Schema or Channel whose fields fill its length exactly, followed by a plausible
+// record; or Data End.
+bool sound_record_at(int fd, std::uint64_t size, std::uint64_t at, const std::uint8_t* prefix,
+                     const std::string& path) {
+  constexpr std::uint64_t kMaxSchemaOrChannelBytes = 64 << 20;
+  const auto opcode = static_cast<Opcode>(prefix[0]);
+  const std::uint64_t length = le64(prefix + 1);
+  if (length > size - at - mcap::kRecordPrefixSize) return false;
+  const std::uint64_t content = at + mcap::kRecordPrefixSize;
+  try {
+    switch (opcode) {
+      case Opcode::kDataEnd:
+        return length == 4;
+      case Opcode::kMessageIndex: {
+        if (length < 6) return false;
+        const Bytes head = read_at(fd, content, 6, path);
+        ByteReader r(head.data(), head.size());
+        r.u16();
+        const std::uint32_t bytes = r.u32();
+        return bytes % 16 == 0 && bytes == length - 6;
+      }
+      case Opcode::kSchema:
+      case Opcode::kChannel: {
+        if (length > kMaxSchemaOrChannelBytes) return false;
+        const Bytes body = read_at(fd, content, length, path);
+        const ByteReader r(body.data(), body.size());
+        const std::uint64_t fields = opcode == Opcode::kSchema ? schema_content_size(mcap::parse_schema(r))
+                                                               : channel_content_size(mcap::parse_channel(r));
+        return fields == length && plausible_prefix_at(fd, size, content + length, path);
+      }
+      case Opcode::kChunk: {
+        constexpr std::uint64_t kFixed = 8 + 8 + 8 + 4;  // times, uncompressed size, CRC
+        constexpr std::uint64_t kMaxCompressionName = 16;
+        if (length < kFixed + 4 + 8) return false;
+        const Bytes head = read_at(fd, content, std::min(length, kFixed + 4 + kMaxCompressionName + 8), path);
+        ByteReader r(head.data(), head.size());
+        r.take(kFixed);
+        const std::uint32_t name_size = r.u32();
+        if (name_size > kMaxCompressionName) return false;
+        const std::string compression(reinterpret_cast<const char*>(r.take(name_size)), name_size);
+        if (!compression.empty() && compression != "zstd") return false;
+        if (r.u64() != length - kFixed - 4 - name_size - 8) return false;  // records fill the record
+        const Bytes body = read_at(fd, content, length, path);
+        std::vector<Schema> schemas;
+        std::vector<Channel> channels;
+        read_chunk(ByteReader(body.data(), body.size()), at, content + length, schemas, channels);
+        return true;
+      }
+      default:
+        return false;
+    }
+  } catch (const McapError&) {
+    return false;
+  }
+}
+
+constexpr std::uint64_t kNotFound = ~std::uint64_t{0};
+
+// The offset of the first sound record at or after `from`, or kNotFound.
+std::uint64_t find_next_record(int fd, std::uint64_t size, std::uint64_t from, const std::string& path) {
+  constexpr std::uint64_t kWindow = 1 << 20;
+  for (std::uint64_t start = from; start + mcap::kRecordPrefixSize <= size; start += kWindow) {
+    const std::uint64_t n = std::min(kWindow + mcap::kRecordPrefixSize - 1, size - start);
+    const Bytes window = read_at(fd, start, n, path);
+    for (std::uint64_t i = 0; i < kWindow && i + mcap::kRecordPrefixSize <= n; ++i) {
+      switch (static_cast<Opcode>(window[i])) {
+        case Opcode::kChunk:
+        case Opcode::kMessageIndex:
+        case Opcode::kSchema:
+        case Opcode::kChannel:
+        case Opcode::kDataEnd:
+          if (sound_record_at(fd, size, start + i, window.data() + i, path)) return start + i;
+          break;
+        default:
+          break;
+      }
+    }
+  }
+  return kNotFound;
+}
+
+// Walks the data section record by record. Without `resync` the walk stops at the first record
+// that is cut short or does not parse (stop_reason says which); with it (recovery) the walk drops
+// that record, continues at the next sound record and lists what it dropped.
+Scan scan_data_section(int fd, std::uint64_t size, const std::string& path, bool resync = false) {
   Scan scan;
   if (size < sizeof(mcap::kMagic) + mcap::kRecordPrefixSize) throw McapError(path + " is too short for MCAP");
   const Bytes magic = read_at(fd, 0, sizeof(mcap::kMagic), path);
@@ -159,20 +342,38 @@ Scan scan_data_section(int fd, std::uint64_t size, const std::string& path) {
   std::uint64_t offset = sizeof(mcap::kMagic);
   bool first = true;
   ScannedChunk* pending = nullptr;  // the last chunk, while Message Index records may follow it
+  DroppedRange* lost = nullptr;     // a dropped chunk, while its Message Index records may follow it
+  // Drops the bytes from `offset` to the next sound record; false when none follows.
+  const auto skip = [&](const std::string& reason, std::uint8_t opcode) {
+    const std::uint64_t next = find_next_record(fd, size, offset + 1, path);
+    DroppedRange range;
+    range.begin = offset;
+    range.end = next == kNotFound ? size : next;
+    range.reason = reason;
+    range.chunks = opcode == static_cast<std::uint8_t>(Opcode::kChunk) ? 1 : 0;
+    scan.dropped.push_back(std::move(range));
+    lost = &scan.dropped.back();
+    pending = nullptr;
+    offset = next;
+    return next != kNotFound;
+  };
   while (true) {
     if (offset + mcap::kRecordPrefixSize > size) {
       scan.stop_reason = "file ends after " + std::to_string(offset) + " bytes, before Data End";
+      if (resync && offset < size) scan.dropped.push_back({offset, size, 0, 0, "torn record at the end"});
       break;
     }
     const Bytes prefix = read_at(fd, offset, mcap::kRecordPrefixSize, path);
     const auto opcode = static_cast<Opcode>(prefix[0]);
     const std::uint64_t length = le64(prefix.data() + 1);
+    if (first && opcode != Opcode::kHeader) throw McapError(path + " has no MCAP header");
     if (length > size - offset - mcap::kRecordPrefixSize) {
       scan.stop_reason = "record at " + std::to_string(offset) + " is cut short";
+      if (resync && !first && skip("record runs past the end of the file", prefix[0])) continue;
+      if (resync && first) throw McapError(path + " ends inside its MCAP header");
       break;
     }
     const std::uint64_t end = offset + mcap::kRecordPrefixSize + length;
-    if (first && opcode != Opcode::kHeader) throw McapError(path + " has no MCAP header");
     if (opcode == Opcode::kDataEnd) {
       const Bytes content = read_at(fd, offset + mcap::kRecordPrefixSize, length, path);
       scan.data_end_crc = ByteReader(content.data(), content.size()).u32();
@@ -183,61 +384,43 @@ Scan scan_data_section(int fd, std::uint64_t size, const std::string& path) {
       const Bytes content = read_at(fd, offset + mcap::kRecordPrefixSize, length, path);
       const ByteReader r(content.data(), content.size());
       if (opcode != Opcode::kMessageIndex) pending = nullptr;
+      if (opcode != Opcode::kMessageIndex) lost = nullptr;
+      FoundRecord found{offset, end, opcode, 0, 0, 0};
       switch (opcode) {
         case Opcode::kHeader:
           if (!first) throw McapError("second Header record");
           scan.header = mcap::parse_header(r);
           break;
-        case Opcode::kSchema:
-          add_schema(scan.state, mcap::parse_schema(r));
+        case Opcode::kSchema: {
+          Schema schema = mcap::parse_schema(r);
+          found.id = schema.id;
+          add_schema(scan, std::move(schema));
           break;
-        case Opcode::kChannel:
-          add_channel(scan.state, mcap::parse_channel(r));
+        }
+        case Opcode::kChannel: {
+          Channel channel = mcap::parse_channel(r);
+          found.id = channel.id;
+          add_channel(scan, std::move(channel));
           break;
+        }
         case Opcode::kMessage: {
           ByteReader m = r;
-          const std::uint16_t channel = m.u16();
+          found.id = m.u16();
           m.u32();
-          count_message(scan.state, channel, m.u64());
+          found.log_time = m.u64();
+          count_message(scan.state, found.id, found.log_time);
           break;
         }
         case Opcode::kChunk: {
-          const mcap::ChunkHeader header = mcap::parse_chunk(r);
-          const Bytes records = mcap::decompress_chunk(header);
-          // Parse the whole chunk before taking anything from it: a torn chunk counts for nothing.
-          ScannedChunk chunk;
           std::vector<Schema> schemas;
           std::vector<Channel> channels;
-          ByteReader inner(records.data(), records.size());
-          while (inner.remaining() > 0) {
-            const std::uint64_t at = inner.offset();
-            const auto inner_opcode = static_cast<Opcode>(inner.u8());
-            const std::uint64_t inner_length = inner.u64();
-            const ByteReader body(inner.take(inner_length), inner_length);
-            if (inner_opcode == Opcode::kMessage) {
-              ByteReader m = body;
-              const std::uint16_t channel = m.u16();
-              m.u32();
-              chunk.contents[channel].emplace_back(m.u64(), at);
-            } else if (inner_opcode == Opcode::kSchema) {
-              schemas.push_back(mcap::parse_schema(body));
-            } else if (inner_opcode == Opcode::kChannel) {
-              channels.push_back(mcap::parse_channel(body));
-            }
-          }
-          for (auto& s : schemas) add_schema(scan.state, std::move(s));
-          for (auto& c : channels) add_channel(scan.state, std::move(c));
+          ScannedChunk chunk = read_chunk(r, offset, end, schemas, channels);
+          for (auto& s : schemas) add_schema(scan, std::move(s));
+          for (auto& c : channels) add_channel(scan, std::move(c));
           for (const auto& [channel, entries] : chunk.contents) {
             for (const auto& entry : entries) count_message(scan.state, channel, entry.first);
           }
-          chunk.index.message_start_time = header.message_start_time;
-          chunk.index.message_end_time = header.message_end_time;
-          chunk.index.chunk_start_offset = offset;
-          chunk.index.chunk_length = end - offset;
-          chunk.index.compression = header.compression;
-          chunk.index.compressed_size = header.records_size;
-          chunk.index.uncompressed_size = header.uncompressed_size;
-          chunk.chunk_end = chunk.indexes_end = end;
+          found.chunk = scan.chunks.size();
           scan.chunks.push_back(std::move(chunk));
           ++scan.state.statistics.chunk_count;
           pending = &scan.chunks.back();
@@ -253,6 +436,9 @@ Scan scan_data_section(int fd, std::uint64_t size, const std::string& path) {
             pending->index.message_index_offsets[channel] = offset;
             pending->index.message_index_length += end - offset;
             pending->indexes_end = end;
+          } else if (lost != nullptr) {
+            std::uint16_t channel = 0;
+            lost->messages += parse_message_index_entries(r, channel).size();
           }
           break;
         case Opcode::kFooter:
@@ -263,8 +449,11 @@ Scan scan_data_section(int fd, std::uint64_t size, const std::string& path) {
         default:
           break;  // attachments, metadata, unknown records: kept as they are
       }
+      if (opcode != Opcode::kMessageIndex) scan.records.push_back(found);
     } catch (const McapError& e) {
       scan.stop_reason = "record at " + std::to_string(offset) + ": " + e.what();
+      if (resync && !first && skip(e.what(), prefix[0])) continue;
+      if (resync && first) throw McapError(path + " has an unreadable MCAP header: " + e.what());
       break;
     }
     first = false;
@@ -431,8 +620,8 @@ bool McapReader::for_each_message_while(const std::vector<std::string>& topics,
       for (const auto id : wanted) {
         auto it = offsets.find(id);
         if (it == offsets.end()) continue;
-        if (it->second < region_start ||
-            it->second - region_start + mcap::kRecordPrefixSize > region.size()) {
+        if (it->second < region_start || region.size() < mcap::kRecordPrefixSize ||
+            it->second - region_start > region.size() - mcap::kRecordPrefixSize) {
           throw McapError(path_ + ": message index offset outside its chunk's index records");
         }
         ByteReader r(region.data() + (it->second - region_start),
@@ -573,6 +762,91 @@ McapReader::Verification McapReader::verify() const {
 
 // --- recovery ---
 
+namespace {
+
+bool is_text(const std::string& s, bool multiline) {
+  return std::all_of(s.begin(), s.end(), [multiline](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u == '\n' || u == '\r' || u == '\t') return multiline;
+    return u >= 0x20 && u != 0x7f;
+  });
+}
+
+// Why `schema` cannot be used, or "" if it is well-formed: a name, an encoding with its data (or
+// neither), and text where text belongs.
+std::string schema_problem(const Schema& schema) {
+  if (schema.name.empty()) return "has no name";
+  if (!is_text(schema.name, false)) return "has a name that is not text";
+  if (!is_text(schema.encoding, false)) return "has an encoding that is not text";
+  if (schema.encoding.empty() && !schema.data.empty()) return "has data but no encoding";
+  if (!schema.encoding.empty() && schema.data.empty()) return "has an encoding but no data";
+  // Every encoding but the binary ones (protobuf and flatbuffer descriptors) is text.
+  if (schema.encoding != "protobuf" && schema.encoding != "flatbuffer" && !is_text(schema.data, true))
+    return "has " + schema.encoding + " data that is not text";
+  return {};
+}
+
+std::string describe(const Schema& s) { return "schema " + std::to_string(s.id) + " (" + s.name + ")"; }
+std::string describe(const Channel& c) { return "channel " + std::to_string(c.id) + " (" + c.topic + ")"; }
+
+// A chunk's records without the messages of channels not in `channels` and without the Schema and
+// Channel records recovery dropped, as an uncompressed Chunk record; `contents` and the times get
+// the kept messages. Returns the number of messages left out.
+std::uint64_t filter_chunk(const Bytes& record, const std::map<std::uint16_t, Schema>& schemas,
+                           const std::map<std::uint16_t, Channel>& channels, Bytes& out,
+                           std::map<std::uint16_t, std::vector<IndexEntry>>& contents, ChunkIndex& index) {
+  const mcap::ChunkHeader header = mcap::parse_chunk(
+      ByteReader(record.data() + mcap::kRecordPrefixSize, record.size() - mcap::kRecordPrefixSize));
+  const Bytes records = mcap::decompress_chunk(header);
+  Bytes kept;
+  std::uint64_t left_out = 0;
+  contents.clear();
+  ByteReader r(records.data(), records.size());
+  while (r.remaining() > 0) {
+    const std::uint64_t at = r.offset();
+    const auto opcode = static_cast<Opcode>(r.u8());
+    const std::uint64_t length = r.u64();
+    ByteReader body(r.take(length), length);
+    if (opcode == Opcode::kMessage) {
+      const std::uint16_t channel = body.u16();
+      body.u32();
+      if (channels.count(channel) == 0) {
+        ++left_out;
+        continue;
+      }
+      const std::uint64_t log_time = body.u64();
+      if (contents.empty()) {
+        index.message_start_time = index.message_end_time = log_time;
+      } else {
+        index.message_start_time = std::min(index.message_start_time, log_time);
+        index.message_end_time = std::max(index.message_end_time, log_time);
+      }
+      contents[channel].emplace_back(log_time, kept.size());
+    } else if ((opcode == Opcode::kSchema && schemas.count(body.u16()) == 0) ||
+               (opcode == Opcode::kChannel && channels.count(body.u16()) == 0)) {
+      continue;
+    }
+    kept.insert(kept.end(), records.begin() + static_cast<std::ptrdiff_t>(at),
+                records.begin() + static_cast<std::ptrdiff_t>(r.offset()));
+  }
+  out.clear();
+  mcap::RecordBuilder b(out);
+  b.u8(static_cast<std::uint8_t>(Opcode::kChunk));
+  b.u64(8 + 8 + 8 + 4 + 4 + 8 + kept.size());
+  b.u64(index.message_start_time);
+  b.u64(index.message_end_time);
+  b.u64(kept.size());
+  b.u32(mcap::crc32(0, kept.data(), kept.size()));
+  b.string("");
+  b.u64(kept.size());
+  b.raw(kept.data(), kept.size());
+  index.compression.clear();
+  index.compressed_size = index.uncompressed_size = kept.size();
+  return left_out;
+}
+
+}  // namespace
+
 RecoveryReport recover(const std::string& input, const std::string& output) {
   std::uint64_t size = 0;
   const int fd = open_input(input, size);
@@ -581,20 +855,43 @@ RecoveryReport recover(const std::string& input, const std::string& output) {
     ~Closer() { ::close(fd); }
   } closer{fd};
 
-  Scan scan = scan_data_section(fd, size, input);
+  Scan scan = scan_data_section(fd, size, input, /*resync=*/true);
   RecoveryReport report;
   report.input_was_finished = scan.data_end_found;
-  std::uint64_t cut = scan.good_end;
-  // A cut among the last chunk's message indexes: drop those found and write them all anew.
-  bool rebuild = false;
+  report.dropped = scan.dropped;
+  for (const auto& range : scan.dropped) {
+    report.bytes_dropped += range.end - range.begin;
+    report.messages_dropped += range.messages;
+  }
   if (!scan.chunks.empty()) {
-    ScannedChunk& last = scan.chunks.back();
-    if (last.found.size() != last.contents.size() && last.indexes_end == scan.good_end) {
-      rebuild = true;
-      cut = last.chunk_end;
-      last.found.clear();
-      last.index.message_index_offsets.clear();
-      last.index.message_index_length = 0;
+    const ScannedChunk& last = scan.chunks.back();
+    report.rebuilt_last_indexes = last.found.size() != last.contents.size();
+  }
+
+  // Schemas that are well-formed, and the channels whose schema is among them.
+  mcap::SummaryState state;
+  for (const auto& [id, schema] : scan.state.schemas) {
+    std::string problem = scan.conflicting_schemas.count(id) != 0 ? "is given to two different schemas"
+                                                                  : schema_problem(schema);
+    if (problem.empty()) {
+      state.schemas.emplace(id, schema);
+    } else {
+      report.dropped_records.push_back(describe(schema) + " " + problem);
+    }
+  }
+  for (const auto& [id, channel] : scan.state.channels) {
+    std::string problem;
+    if (scan.conflicting_channels.count(id) != 0) {
+      problem = "is given to two different channels";
+    } else if (channel.schema_id != 0 && state.schemas.count(channel.schema_id) == 0) {
+      problem = "refers to schema " + std::to_string(channel.schema_id) + ", which " +
+                (scan.state.schemas.count(channel.schema_id) != 0 ? "was dropped" : "is missing");
+    }
+    if (problem.empty()) {
+      state.channels.emplace(id, channel);
+      state.statistics.channel_message_counts.emplace(id, 0);
+    } else {
+      report.dropped_records.push_back(describe(channel) + " " + problem);
     }
   }
 
@@ -602,31 +899,77 @@ RecoveryReport recover(const std::string& input, const std::string& output) {
   const std::string temp = output + ".recovering";
   if (temp == input) throw McapError("cannot recover " + input + " onto itself");
   mcap::FileSink sink(temp);
-  constexpr std::uint64_t kBlock = 4 << 20;
-  for (std::uint64_t at = 0; at < cut; at += kBlock)
-    sink.write(read_at(fd, at, std::min(kBlock, cut - at), input));
-  if (rebuild) {
-    ScannedChunk& last = scan.chunks.back();
-    Bytes indexes;
-    for (const auto& [channel, entries] : last.contents) {
-      last.index.message_index_offsets[channel] = sink.offset() + indexes.size();
-      mcap::append_message_index(indexes, channel, entries);
+  sink.write(mcap::kMagic, sizeof(mcap::kMagic));
+  std::uint64_t orphans = 0;  // messages of channels that are dropped or were never found
+  for (const FoundRecord& found : scan.records) {
+    Bytes record = read_at(fd, found.offset, found.end - found.offset, input);
+    report.bytes_kept += record.size();
+    switch (found.opcode) {
+      case Opcode::kSchema:
+        if (state.schemas.count(found.id) == 0) continue;
+        break;
+      case Opcode::kChannel:
+        if (state.channels.count(found.id) == 0) continue;
+        break;
+      case Opcode::kMessage:
+        if (state.channels.count(found.id) == 0) {
+          ++orphans;
+          continue;
+        }
+        count_message(state, found.id, found.log_time);
+        break;
+      case Opcode::kChunk: {
+        const ScannedChunk& chunk = scan.chunks[found.chunk];
+        ChunkIndex index = chunk.index;
+        auto contents = chunk.contents;
+        const bool clean =
+            std::all_of(contents.begin(), contents.end(),
+                        [&](const auto& c) { return state.channels.count(c.first); }) &&
+            std::all_of(chunk.schema_ids.begin(), chunk.schema_ids.end(),
+                        [&](std::uint16_t id) { return id == 0 || state.schemas.count(id) != 0; }) &&
+            std::all_of(chunk.channel_ids.begin(), chunk.channel_ids.end(),
+                        [&](std::uint16_t id) { return state.channels.count(id) != 0; });
+        if (!clean) {
+          Bytes filtered;
+          orphans += filter_chunk(record, state.schemas, state.channels, filtered, contents, index);
+          record = std::move(filtered);
+          if (contents.empty()) continue;  // nothing of it is left
+        }
+        index.chunk_start_offset = sink.offset();
+        index.chunk_length = record.size();
+        sink.write(record);
+        Bytes indexes;
+        index.message_index_offsets.clear();
+        for (const auto& [channel, entries] : contents) {
+          index.message_index_offsets[channel] = sink.offset() + indexes.size();
+          mcap::append_message_index(indexes, channel, entries);
+          for (const auto& entry : entries) count_message(state, channel, entry.first);
+        }
+        index.message_index_length = indexes.size();
+        sink.write(indexes);
+        state.chunk_indexes.push_back(std::move(index));
+        ++state.statistics.chunk_count;
+        continue;
+      }
+      default:
+        break;  // the header, attachments, metadata, unknown records: as they are
     }
-    last.index.message_index_length = indexes.size();
-    sink.write(indexes);
-    report.rebuilt_last_indexes = true;
+    sink.write(record);
   }
-  for (const auto& chunk : scan.chunks) scan.state.chunk_indexes.push_back(chunk.index);
-  mcap::write_tail(sink, scan.state);
+  state.statistics.schema_count = static_cast<std::uint16_t>(state.schemas.size());
+  state.statistics.channel_count = static_cast<std::uint32_t>(state.channels.size());
+  mcap::write_tail(sink, state);
   sink.sync_and_close();
   if (std::rename(temp.c_str(), output.c_str()) != 0) {
     throw McapError("cannot rename " + temp + " to " + output + ": " + std::strerror(errno));
   }
-  report.messages = scan.state.statistics.message_count;
-  report.chunks = scan.chunks.size();
-  report.bytes_kept = cut;
-  report.bytes_dropped = size - cut;
-  if (scan.data_end_found) report.bytes_dropped = 0;
+  report.messages = state.statistics.message_count;
+  report.chunks = state.chunk_indexes.size();
+  report.messages_dropped += orphans;
+  if (orphans > 0) {
+    report.dropped_records.push_back(std::to_string(orphans) +
+                                     " messages of channels dropped or never found");
+  }
   return report;
 }
 

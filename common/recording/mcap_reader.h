@@ -76,19 +76,36 @@ class McapReader {
   std::uint32_t data_section_crc_ = 0;
 };
 
+// Bytes of the input's data section that recovery could not use.
+struct DroppedRange {
+  std::uint64_t begin = 0;     // offset in the input
+  std::uint64_t end = 0;       // the next sound record (or the end of the file)
+  std::uint64_t chunks = 0;    // chunk records in the range (1 when a chunk itself is unreadable)
+  std::uint64_t messages = 0;  // messages lost with it, as far as its message indexes tell
+  std::string reason;          // what was wrong with the record at `begin`
+};
+
 struct RecoveryReport {
-  std::uint64_t messages = 0;         // messages in the recovered file
-  std::uint64_t chunks = 0;           // complete chunks kept
-  std::uint64_t bytes_kept = 0;       // of the input's data section
-  std::uint64_t bytes_dropped = 0;    // torn or unreadable bytes after the last good record
+  std::uint64_t messages = 0;          // messages in the recovered file
+  std::uint64_t chunks = 0;            // complete chunks kept
+  std::uint64_t bytes_kept = 0;        // of the input's data section
+  std::uint64_t bytes_dropped = 0;     // in `dropped`
+  std::uint64_t messages_dropped = 0;  // known lost: in dropped chunks and on dropped channels
+  std::vector<DroppedRange> dropped;   // unreadable ranges, in file order (a torn end is the last)
+  // Schemas and channels left out, each with why ("schema 1 (a::B) has no name", "channel 2 (/c)
+  // refers to schema 1, which was dropped"), and the count of messages on such channels.
+  std::vector<std::string> dropped_records;
   bool rebuilt_last_indexes = false;  // the last chunk's message indexes were missing and were rebuilt
   bool input_was_finished = false;    // the input already had its Data End record
 };
 
-// Copies every complete record of `input` (a finished file or a .part file cut short) up to the
-// last chunk that decompresses and passes its CRC, rebuilds message indexes where the cut fell
-// among them, and appends a fresh summary and footer; writes `output` via `output + ".recovering"`.
-// Throws McapError if `input` does not even hold the magic and the header.
+// Copies every sound record of `input` (a finished file, a .part file cut short, or a file with
+// corrupt records): after a record that is cut short, does not parse or fails its CRC, it
+// continues at the next sound record (a chunk whose CRC matches, a well-formed Schema, Channel
+// or Message Index record, or Data End). Schemas that are not well-formed are left out, and so are
+// channels whose schema is missing and messages whose channel is; every chunk's message indexes
+// are written anew, and a fresh summary and footer appended. Writes `output` via
+// `output + ".recovering"`. Throws McapError if `input` does not even hold the magic and the header.
 RecoveryReport recover(const std::string& input, const std::string& output);
 
 }  // namespace naoloop::recording

@@ -3,7 +3,8 @@
 //   naoloop bag info FILE [--json]                  duration, topics, types, counts, size
 //   naoloop bag export FILE --topic T --csv OUT     one CSV row per message, one column per field
 //   naoloop bag check FILE                          CRCs, indexes and statistics against the data
-//   naoloop bag recover FILE [-o OUT]               rebuilds a file cut short (FILE or FILE.part)
+//   naoloop bag recover FILE [-o OUT]               rebuilds a file cut short (FILE or FILE.part) or
+//                                                   with corrupt records, keeping every sound chunk
 #include <sys/stat.h>
 
 #include <fstream>
@@ -264,8 +265,18 @@ int run_recover(const RecoverOptions& options) {
     const auto report = recording::recover(input, output);
     std::cout << "recovered " << report.messages << " messages in " << report.chunks << " chunks from "
               << input << " to " << output << "\n";
-    if (report.bytes_dropped > 0)
-      std::cout << "dropped " << report.bytes_dropped << " torn bytes at the end\n";
+    for (const auto& range : report.dropped) {
+      std::cout << "dropped bytes " << range.begin << ".." << range.end << " (" << (range.end - range.begin)
+                << " bytes";
+      if (range.chunks > 0) std::cout << ", " << range.chunks << " chunk" << (range.chunks == 1 ? "" : "s");
+      if (range.messages > 0) std::cout << ", " << range.messages << " messages";
+      std::cout << "): " << range.reason << "\n";
+    }
+    for (const auto& record : report.dropped_records) std::cout << "dropped " << record << "\n";
+    if (report.bytes_dropped > 0 || report.messages_dropped > 0) {
+      std::cout << "in all dropped " << report.bytes_dropped << " bytes and " << report.messages_dropped
+                << " messages known to be lost\n";
+    }
     if (report.rebuilt_last_indexes) std::cout << "rebuilt the message indexes of the last chunk\n";
     if (report.input_was_finished) std::cout << "the input was already complete; its summary was rebuilt\n";
     return kOk;

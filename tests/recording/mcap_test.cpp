@@ -262,6 +262,177 @@ TEST(McapRecover, KeepsEveryCompleteChunkWhereverTheFileWasCut) {
   EXPECT_THROW(recording::recover(dir.file("junk.mcap"), dir.file("out.mcap")), McapError);
 }
 
+// The offset of the `nth` record (from 0) with `opcode` in the data section of `bytes`.
+std::uint64_t record_offset(const std::vector<std::uint8_t>& bytes, std::uint8_t opcode, int nth = 0) {
+  std::uint64_t at = 8;  // after the magic
+  while (at + 9 <= bytes.size()) {
+    std::uint64_t length = 0;
+    for (int i = 8; i >= 1; --i) length = (length << 8) | bytes[at + static_cast<std::uint64_t>(i)];
+    if (bytes[at] == opcode && nth-- == 0) return at;
+    at += 9 + length;
+  }
+  ADD_FAILURE() << "no record " << int{opcode};
+  return 0;
+}
+
+struct RecoveredFile {
+  std::vector<std::uint64_t> log_times;  // of every message read back through the indexes
+  std::vector<std::string> topics;       // of its channels
+};
+
+RecoveredFile read_recovered(const std::string& path) {
+  const McapReader r(path);
+  const auto v = r.verify();
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
+  RecoveredFile out;
+  r.for_each_message({}, [&](const MessageView& m) { out.log_times.push_back(m.log_time_ns); });
+  for (const auto& [id, channel] : r.channels()) out.topics.push_back(channel.topic);
+  return out;
+}
+
+// A chunk header's uncompressed size is a claim of the file: a corrupt one is refused as a bad
+// chunk, never allocated.
+TEST(McapReader, RefusesAChunkWhoseHeaderClaimsAHugeUncompressedSize) {
+  ScratchDir dir("huge_chunk");
+  const std::string path = dir.file("a.mcap");
+  {
+    McapWriter w(path);
+    write_three_channels(w, 9);
+    w.close();
+  }
+  auto bytes = read_bytes(path);
+  const auto chunk = McapReader(path).chunk_indexes().at(0);
+  ASSERT_EQ(chunk.compression, "zstd");
+  const std::uint64_t size_field = chunk.chunk_start_offset + 9 + 8 + 8;  // after the two times
+  bytes[size_field + 6] = 0x04;                                           // 2^50 bytes and more
+  write_bytes(dir.file("huge.mcap"), bytes, bytes.size());
+  const McapReader reader(dir.file("huge.mcap"));
+  EXPECT_THROW(reader.for_each_message({}, [](const MessageView&) {}), McapError);
+  EXPECT_FALSE(reader.verify().ok());
+}
+
+// A corrupt chunk in the middle (its records, or its length so that its end is lost) costs that
+// chunk only: recovery continues at the next sound chunk and reports what it dropped.
+TEST(McapRecover, ContinuesPastACorruptChunkToTheChunksAfterIt) {
+  ScratchDir dir("recover_middle");
+  const std::string path = dir.file("full.mcap");
+  constexpr int kPerChunk = 30;
+  constexpr int kChunks = 5;
+  McapWriterOptions options;
+  options.chunk_size_bytes = 1 << 24;
+  std::vector<Written> written;
+  {
+    McapWriter w(path, options);
+    written = write_three_channels(w, kPerChunk * kChunks, kPerChunk);
+    w.close();
+  }
+  const auto bytes = read_bytes(path);
+  const auto chunks = McapReader(path).chunk_indexes();
+  ASSERT_EQ(chunks.size(), static_cast<std::size_t>(kChunks));
+  const auto& bad = chunks[2];
+  std::vector<std::uint64_t> expected;  // every log time but those of chunk 2
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    if (i / kPerChunk != 2) expected.push_back(written[i].log_time);
+  }
+
+  struct Corruption {
+    std::string what;
+    std::uint64_t at;
+    std::uint8_t mask;
+    bool finished;  // the file keeps its summary (else it is cut after the last chunk, as a .part)
+  };
+  const std::vector<Corruption> corruptions = {
+      {"records", bad.chunk_start_offset + bad.chunk_length - 3, 0x5a, true},
+      {"length", bad.chunk_start_offset + 1 + 4, 0x01, true},  // 4 GiB longer: its end is lost
+      {"records of a .part", bad.chunk_start_offset + bad.chunk_length - 3, 0x5a, false},
+      {"length in a .part", bad.chunk_start_offset + 1 + 4, 0x01, false},
+  };
+  for (const auto& c : corruptions) {
+    SCOPED_TRACE(c.what);
+    auto damaged = bytes;
+    damaged[c.at] ^= c.mask;
+    const std::uint64_t size = c.finished ? damaged.size()
+                                          : chunks.back().chunk_start_offset + chunks.back().chunk_length +
+                                                chunks.back().message_index_length;
+    const std::string in = dir.file("damaged.mcap.part");
+    write_bytes(in, damaged, size);
+    const std::string out = dir.file("damaged.mcap");
+    const auto report = recording::recover(in, out);
+    EXPECT_EQ(report.messages, expected.size());
+    EXPECT_EQ(report.chunks, static_cast<std::uint64_t>(kChunks - 1));
+    ASSERT_EQ(report.dropped.size(), 1u);
+    EXPECT_EQ(report.dropped[0].begin, bad.chunk_start_offset);
+    EXPECT_EQ(report.dropped[0].end, bad.chunk_start_offset + bad.chunk_length);
+    EXPECT_EQ(report.dropped[0].chunks, 1u);
+    EXPECT_EQ(report.dropped[0].messages, static_cast<std::uint64_t>(kPerChunk));  // its message indexes tell
+    EXPECT_EQ(report.messages_dropped, static_cast<std::uint64_t>(kPerChunk));
+    EXPECT_EQ(report.bytes_dropped, bad.chunk_length);
+    EXPECT_EQ(read_recovered(out).log_times, expected);
+  }
+}
+
+// A Schema record that does not parse, or parses into a malformed schema, is dropped with the
+// channels that use it and their messages; the other channels and every chunk stay.
+TEST(McapRecover, DropsACorruptSchemaWithTheChannelsThatUseIt) {
+  ScratchDir dir("recover_schema");
+  const std::string path = dir.file("full.mcap");
+  {
+    McapWriter w(path);
+    const auto blob =
+        w.add_schema("test::Blob", "omgidl", "module test { struct Blob { sequence<octet> d; }; };");
+    const auto other = w.add_schema("test::Other", "omgidl", "module test { struct Other { long x; }; };");
+    const std::uint16_t a = w.add_channel(blob, "a", "cdr", {});
+    const std::uint16_t b = w.add_channel(other, "b", "cdr", {});
+    const std::uint16_t c = w.add_channel(0, "c", "", {});
+    const std::uint8_t byte = 7;
+    for (std::uint64_t t = 0; t < 60; ++t) {
+      w.write(t % 3 == 0 ? a : t % 3 == 1 ? b : c, 0, 1000 + t, 1000 + t, &byte, 1);
+      if (t % 20 == 19) w.flush();
+    }
+    w.close();
+  }
+  const auto bytes = read_bytes(path);
+  const std::uint64_t schema = record_offset(bytes, 0x03);  // test::Blob
+  // Schema content: u16 id, u32 name length, name, u32 encoding length, encoding, u32 data length, data.
+  const std::uint64_t name_length = schema + 9 + 2;
+  const std::uint64_t data_text = name_length + 4 + 10 + 4 + 6 + 4;
+  struct Corruption {
+    std::string what;
+    std::uint64_t at;
+    std::uint8_t value;
+    std::string reason;  // expected in the report
+  };
+  const std::vector<Corruption> corruptions = {
+      {"name length", name_length + 3, 0x40, "is missing"},  // runs past the record: unreadable
+      {"schema text", data_text + 3, 0x00, "was dropped"},   // parses, but the IDL is not text
+      {"name", name_length + 4, 0x00, "was dropped"},        // a name that is not text
+  };
+  for (const auto& c : corruptions) {
+    SCOPED_TRACE(c.what);
+    auto damaged = bytes;
+    damaged[c.at] = c.value;
+    const std::string in = dir.file("damaged.mcap");
+    write_bytes(in, damaged, damaged.size());
+    const std::string out = dir.file("recovered.mcap");
+    const auto report = recording::recover(in, out);
+    EXPECT_EQ(report.messages, 40u);
+    EXPECT_EQ(report.chunks, 3u);
+    EXPECT_EQ(report.messages_dropped, 20u);
+    const auto recovered = read_recovered(out);
+    EXPECT_EQ(recovered.topics, (std::vector<std::string>{"b", "c"}));
+    EXPECT_EQ(recovered.log_times.size(), 40u);
+    bool channel_reported = false;
+    for (const auto& line : report.dropped_records) {
+      if (line.find("channel 1 (a) refers to schema 1, which " + c.reason) != std::string::npos)
+        channel_reported = true;
+    }
+    EXPECT_TRUE(channel_reported) << ::testing::PrintToString(report.dropped_records);
+    const McapReader r(out);
+    EXPECT_EQ(r.schemas().size(), 1u);
+    EXPECT_EQ(r.schemas().begin()->second.name, "test::Other");
+  }
+}
+
 TEST(IdlSchema, InlinesIncludesOnceInDependencyOrderWithoutPreprocessorLines) {
   const std::string idl = recording::omgidl_schema("naoloop::msg::CalibrationSample");
   EXPECT_EQ(idl.find('#'), std::string::npos);
