@@ -14,6 +14,24 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # Warnings for the project's own code only (generated IDL code is compiled without them).
 set(NAOLOOP_WARNINGS -Wall -Wextra -Wpedantic)
 
+# Sanitized builds (see tests/fuzz/README.md). NAOLOOP_SANITIZE compiles everything with
+# AddressSanitizer and UndefinedBehaviorSanitizer; NAOLOOP_FUZZ adds libFuzzer's coverage
+# instrumentation and the fuzz targets of tests/fuzz (clang only).
+option(NAOLOOP_SANITIZE "build with -fsanitize=address,undefined" OFF)
+option(NAOLOOP_FUZZ "build the libFuzzer targets in tests/fuzz (clang only; implies NAOLOOP_SANITIZE)" OFF)
+if(NAOLOOP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "NAOLOOP_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  set(NAOLOOP_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(NAOLOOP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+                      -O1 -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -3,10 +3,12 @@
 #
 #   bash deploy/setup.sh deps    install the Debian packages the project needs (skips what is there)
 #   bash deploy/setup.sh build   deps, then configure and build incrementally into build/
-#   bash deploy/setup.sh test    build, then run every test (ctest)
+#   bash deploy/setup.sh test    build, then run every test (ctest), then the sanitizer job: the unit
+#                                tests built with ASan and UBSan, and a short run of every fuzz target
 #   bash deploy/setup.sh demo    build, then run the main job (naoloop demo) on this machine
 #
 # Extra arguments after `demo` go to `naoloop demo`. BUILD_DIR overrides build/; JOBS the parallelism.
+# SANITIZE_BUILD_DIR overrides build-sanitize/; FUZZ_SECONDS (15) bounds each fuzz target's run.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -24,6 +26,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev libtinyxml2-dev
   # tests
   libgtest-dev iproute2
+  # tests: AddressSanitizer, UBSan and libFuzzer (clang and its runtime libraries)
+  clang libclang-rt-14-dev
   # tests: OpenCV's sample chessboard photographs (left01.jpg ...) for the marker detector
   opencv-doc
   # tests: the independent MCAP checker (tests/recording/js) runs on Node.js with npm packages
@@ -88,6 +92,22 @@ build() {
   install_js_checker
 }
 
+# The unit tests (no processes, no DDS participants) built with clang, AddressSanitizer and
+# UndefinedBehaviorSanitizer, then run; and the fuzz targets of tests/fuzz, each run for
+# FUZZ_SECONDS on its seed corpus. Only the libraries those need are built.
+sanitize() {
+  local dir=${SANITIZE_BUILD_DIR:-$here/build-sanitize}
+  if [ ! -f "$dir/CMakeCache.txt" ]; then
+    cmake -S "$here" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DNAOLOOP_FUZZ=ON >/dev/null
+  fi
+  cmake --build "$dir" -j "$jobs" --target naoloop_unit_tests naoloop_fuzz_targets
+  ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions=$here/tests/fuzz/lsan.supp:print_suppressions=0 \
+    ctest --test-dir "$dir" -j "$jobs" --output-on-failure --timeout 600 -LE 'integration|netns|dds' -E '_NOT_BUILT$'
+  bash "$here/tests/fuzz/run_fuzz.sh" "$dir" "${FUZZ_SECONDS:-15}"
+}
+
 cmd=${1:-}
 [ $# -gt 0 ] && shift
 case "$cmd" in
@@ -96,6 +116,7 @@ case "$cmd" in
   test)
     build
     ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 300 "$@"
+    sanitize
     ;;
   demo)
     build

@@ -1,5 +1,9 @@
 include(GoogleTest)
 
+# Every test binary that starts no processes and no DDS participants (labels other than
+# integration, netns and dds): what the sanitizer job of deploy/setup.sh builds and runs.
+add_custom_target(naoloop_unit_tests)
+
 # naoloop_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l]) adds a GoogleTest executable run by ctest.
 function(naoloop_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -11,6 +15,9 @@ function(naoloop_test name)
       NAOLOOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" NAOLOOP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  if(NOT ARG_LABELS MATCHES "integration|netns|dds")
+    add_dependencies(naoloop_unit_tests ${name})
+  endif()
 endfunction()
 
 file(GLOB NAOLOOP_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -1,0 +1,42 @@
+# libFuzzer targets, one per parser of outside input (built with -DNAOLOOP_FUZZ=ON and clang; see
+# README.md). Each links the library that owns its parser; run_fuzz.sh runs them all for a while.
+if(NOT NAOLOOP_FUZZ)
+  return()
+endif()
+
+add_custom_target(naoloop_fuzz_targets)
+
+# naoloop_fuzz_target(NAME LIBS lib...) builds NAME.cpp as bin/fuzz/NAME.
+function(naoloop_fuzz_target name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/fuzz)
+  target_compile_options(${name} PRIVATE ${NAOLOOP_WARNINGS})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(naoloop_fuzz_targets ${name})
+  # Every seed must pass: a regression test of each target on its committed corpus.
+  add_test(NAME fuzz_seeds_${name} COMMAND ${name} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  set_tests_properties(fuzz_seeds_${name} PROPERTIES LABELS fuzz)
+endfunction()
+
+naoloop_fuzz_target(fuzz_samples_json LIBS naoloop_calibration)
+naoloop_fuzz_target(fuzz_settings_yaml LIBS naoloop_calibration)
+naoloop_fuzz_target(fuzz_pose_yaml LIBS naoloop_planning)
+naoloop_fuzz_target(fuzz_camera_yaml LIBS naoloop_camera)
+naoloop_fuzz_target(fuzz_board_yaml LIBS naoloop_camera)
+naoloop_fuzz_target(fuzz_vision_camera_yaml LIBS naoloop_vision)
+naoloop_fuzz_target(fuzz_vision_board_yaml LIBS naoloop_vision)
+naoloop_fuzz_target(fuzz_detector_settings_yaml LIBS naoloop_vision)
+naoloop_fuzz_target(fuzz_urdf LIBS naoloop_kinematics)
+naoloop_fuzz_target(fuzz_offsets_yaml LIBS naoloop_offsets)
+naoloop_fuzz_target(fuzz_mcap_reader LIBS naoloop_recording)
+naoloop_fuzz_target(fuzz_mcap_recover LIBS naoloop_recording)
+naoloop_fuzz_target(fuzz_camera_image LIBS naoloop_marker_detection_app)
+naoloop_fuzz_target(fuzz_image_file LIBS naoloop_vision)
+
+# Not a fuzz target: writes the committed binary seeds (see make_fuzz_seeds.cpp).
+add_executable(make_fuzz_seeds make_fuzz_seeds.cpp)
+target_compile_options(make_fuzz_seeds PRIVATE ${NAOLOOP_WARNINGS})
+target_link_libraries(make_fuzz_seeds PRIVATE naoloop_recording naoloop_offsets naoloop_vision)

@@ -1,0 +1,10 @@
+// Board YAML through the calibration's loader (common/camera): one call to the path-based loader.
+#include "camera/checkerboard.h"
+#include "fuzz/fuzz_support.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static naoloop::fuzz::InputFile file("board.yaml");
+  const std::string& path = file.write(data, size);
+  naoloop::fuzz::refuse_or_accept([&] { naoloop::camera::load_checkerboard(path); });
+  return 0;
+}

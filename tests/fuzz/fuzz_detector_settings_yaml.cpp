@@ -1,0 +1,10 @@
+// Detector settings YAML (common/vision/detector.cpp): load_detector_settings on a file.
+#include "fuzz/fuzz_support.h"
+#include "vision/detector.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static naoloop::fuzz::InputFile file("detector.yaml");
+  const std::string& path = file.write(data, size);
+  naoloop::fuzz::refuse_or_accept([&] { naoloop::vision::load_detector_settings(path); });
+  return 0;
+}
