@@ -30,7 +30,10 @@ SampleSet parse_samples_json(const std::string& text, const std::string& source_
   try {
     root = json::parse(text);
   } catch (const json::exception& e) {
-    fail(source_name, std::string("not valid JSON: ") + e.what());
+    // nlohmann's text without its "[json.exception.parse_error.101] " tag: the place and the problem.
+    const std::string what = e.what();
+    const auto tag_end = what.rfind("[json.exception", 0) == 0 ? what.find("] ") : std::string::npos;
+    fail(source_name, "not valid JSON: " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
   }
   if (!root.is_object()) fail(source_name, "top level is not an object");
   if (root.value("format", std::string()) != kSamplesFormat) {

@@ -1,15 +1,17 @@
 #include "dds/dds_options.h"
 
-#include "util/config_dir.h"
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 
 #include <cstdlib>
-#include <filesystem>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
-#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <stdexcept>
+
+#include "util/config_dir.h"
+#include "util/input_error.h"
 
 namespace naoloop::dds {
 namespace {
@@ -114,13 +116,15 @@ std::string transport_profile_path(const std::string& profile) {
     if (it == known_profiles().end()) {
       std::string names;
       for (const auto& [name, file] : known_profiles()) names += (names.empty() ? "" : ", ") + name;
-      throw std::invalid_argument("unknown DDS profile '" + profile + "' (known: " + names +
-                                  ", or a path to an XML file)");
+      throw util::InputError("--dds-profile", "",
+                             "unknown DDS profile '" + profile +
+                                 "' (from --dds-profile or $NAOLOOP_DDS_PROFILE; known: " + names +
+                                 ", or a path to an XML file)");
     }
     path = util::config_path("dds/" + it->second);
   }
   if (!fs::is_regular_file(path)) {
-    throw std::invalid_argument("DDS profile file '" + path + "' does not exist");
+    throw util::InputError(path, "", "no such DDS profile file (from --dds-profile or $NAOLOOP_DDS_PROFILE)");
   }
   return path;
 }
@@ -141,7 +145,11 @@ void load_dds_profiles(const DdsOptions& options) {
   auto* factory = eprosima::fastdds::dds::DomainParticipantFactory::get_instance();
   for (const std::string& file : {qos_profile_path(), transport_file}) {
     if (factory->load_XML_profiles_file(file) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("Fast DDS rejected the profile file '" + file + "'");
+      // Bad input, not a failure: a file named by --dds-profile or $NAOLOOP_DDS_PROFILE, or the
+      // project's QoS profiles in the configuration directory.
+      const std::string named_by =
+          file == transport_file ? "--dds-profile or $NAOLOOP_DDS_PROFILE" : "the configuration";
+      throw util::InputError(file, "", "Fast DDS rejects this file as a profile (named by " + named_by + ")");
     }
   }
   loaded_transport_file = transport_file;

@@ -1,13 +1,17 @@
 #include "kinematics/robot_model.h"
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
+
+#include "util/input_error.h"
 
 namespace naoloop::kinematics {
 namespace {
@@ -47,17 +51,52 @@ std::vector<int> KinematicChain::slots_in(const std::vector<std::string>& names)
   return slots;
 }
 
+namespace {
+
+// urdfdom says why a file does not parse through console_bridge (on stderr, with its own source
+// lines). While parsing, its messages are collected instead, for the error that names the file.
+class CollectedUrdfMessages final : public console_bridge::OutputHandler {
+ public:
+  CollectedUrdfMessages() { console_bridge::useOutputHandler(this); }
+  ~CollectedUrdfMessages() override { console_bridge::restorePreviousOutputHandler(); }
+  CollectedUrdfMessages(const CollectedUrdfMessages&) = delete;
+  CollectedUrdfMessages& operator=(const CollectedUrdfMessages&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) first_error_ = text;
+  }
+  const std::string& first_error() const { return first_error_; }
+
+ private:
+  std::string first_error_;
+};
+
+urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::string& source_name) {
+  static std::mutex mutex;  // console_bridge's handler is process-wide
+  std::lock_guard<std::mutex> lock(mutex);
+  const CollectedUrdfMessages messages;
+  urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
+  if (!urdf) {
+    throw util::InputError(
+        source_name, "",
+        "not a valid URDF" +
+            (messages.first_error().empty() ? std::string() : ": " + messages.first_error()));
+  }
+  return urdf;
+}
+
+}  // namespace
+
 RobotModel RobotModel::from_urdf_file(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot open URDF file '" + path + "'");
+  if (!in) throw util::InputError(path, "", "cannot open the URDF file");
   std::stringstream text;
   text << in.rdbuf();
   return from_urdf_string(text.str(), path);
 }
 
 RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& source_name) {
-  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(without_late_xml_declaration(xml));
-  if (!urdf) throw std::invalid_argument("cannot parse URDF '" + source_name + "'");
+  const urdf::ModelInterfaceSharedPtr urdf = parse_urdf(without_late_xml_declaration(xml), source_name);
   RobotModel model;
   model.name_ = urdf->getName();
   model.source_ = source_name;

@@ -14,8 +14,9 @@
 #include <string>
 
 #include "command.h"
-#include "util/config_dir.h"
 #include "kinematics/robot_model.h"
+#include "util/config_dir.h"
+#include "util/input_error.h"
 
 namespace naoloop::cli {
 namespace {
@@ -59,6 +60,13 @@ std::map<std::string, double> parse_joints(const std::string& text) {
 int run_fk(const FkOptions& options) {
   const kinematics::RobotModel model = kinematics::RobotModel::from_urdf_file(options.urdf);
   const std::map<std::string, double> joints = parse_joints(options.joints);
+  // The flags name what the model lacks (the model's own error would name neither flag nor file).
+  for (const auto& [flag, link] : {std::pair{"--from", options.from}, std::pair{"--to", options.to}}) {
+    if (!model.has_link(link)) throw util::InputError(flag, "", "no link '" + link + "' in " + options.urdf);
+  }
+  for (const auto& [name, rad] : joints) {
+    if (!model.has_joint(name)) throw util::InputError("--joints", name, "no such joint in " + options.urdf);
+  }
   const kinematics::Transformd t = model.transform(options.from, options.to, joints, options.calibrated);
   const Eigen::Vector3d rpy = kinematics::rpy_from_rotation(t.rotation);
   const Eigen::Matrix4d m = t.matrix();

@@ -30,3 +30,9 @@ naoloop_test(station_recovery_tests
   LIBS naoloop_util naoloop_offsets nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(station_recovery_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
+
+# Bad input exits 2 and names the file or flag, for every tool and service (real processes).
+naoloop_test(bad_input_tests
+  SOURCES bad_input_test.cpp
+  LABELS integration)
+add_dependencies(bad_input_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
