@@ -321,6 +321,8 @@ Bytes decompress_chunk(const ChunkHeader& chunk) {
 }
 
 std::uint32_t crc32(std::uint32_t crc, const void* data, std::size_t size) {
+  // zlib returns its initial value for a null buffer (an empty vector's data()): nothing to add.
+  if (size == 0) return crc;
   return static_cast<std::uint32_t>(::crc32_z(crc, static_cast<const Bytef*>(data), size));
 }
 

@@ -9,6 +9,7 @@
 
 #include "recording/cdr_decode.h"
 #include "recording/idl_schema.h"
+#include "recording/mcap_format.h"
 #include "recording/mcap_reader.h"
 #include "recording/mcap_writer.h"
 #include "recording_test_support.h"
@@ -309,6 +310,20 @@ TEST(McapReader, RefusesAChunkWhoseHeaderClaimsAHugeUncompressedSize) {
   const McapReader reader(dir.file("huge.mcap"));
   EXPECT_THROW(reader.for_each_message({}, [](const MessageView&) {}), McapError);
   EXPECT_FALSE(reader.verify().ok());
+}
+
+// Writing nothing (an empty buffer, as for a chunk left without messages) keeps the running
+// CRC: zlib would restart it for the null data() of an empty vector.
+TEST(McapFormat, AnEmptyWriteKeepsTheRunningCrc) {
+  ScratchDir dir("empty_write");
+  recording::mcap::FileSink sink(dir.file("a.bin"));
+  const std::vector<std::uint8_t> some = {1, 2, 3};
+  sink.write(some);
+  const std::uint32_t crc = sink.crc();
+  ASSERT_NE(crc, 0u);
+  sink.write(std::vector<std::uint8_t>{});
+  EXPECT_EQ(sink.crc(), crc);
+  sink.sync_and_close();
 }
 
 // A corrupt chunk in the middle (its records, or its length so that its end is lost) costs that
