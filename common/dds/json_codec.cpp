@@ -90,6 +90,8 @@ nlohmann::ordered_json to_json(const msg::JointState& m) {
           {"current_a", joints_object(m.current_a())},
           {"temperature_c", joints_object(m.temperature_c())},
           {"offsets_version", m.offsets_version()},
+          {"offsets_station_id", m.offsets_station_id()},
+          {"offsets_stamp_ns", m.offsets_stamp_ns()},
           {"moving", m.moving()}};
 }
 
@@ -142,6 +144,7 @@ nlohmann::ordered_json to_json(const msg::CalibrationPose& m) {
 nlohmann::ordered_json to_json(const msg::CalibrationCommand& m) {
   return {{"robot_id", m.robot_id()},
           {"session_id", m.session_id()},
+          {"station_id", m.station_id()},
           {"command_id", m.command_id()},
           {"action", action_name(m.action())},
           {"pose", to_json(m.pose())},
@@ -153,6 +156,7 @@ nlohmann::ordered_json to_json(const msg::CalibrationCommand& m) {
 nlohmann::ordered_json to_json(const msg::CalibrationSample& m) {
   return {{"robot_id", m.robot_id()},
           {"session_id", m.session_id()},
+          {"station_id", m.station_id()},
           {"sample_index", m.sample_index()},
           {"stamp_ns", m.stamp_ns()},
           {"pose", to_json(m.pose())},

@@ -7,6 +7,8 @@
 #include <iostream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 namespace naoloop::offsets {
 
 namespace fs = std::filesystem;
@@ -50,7 +52,14 @@ std::vector<RobotOffsets> OffsetsArchive::history(const std::string& robot_id) c
     const std::string name = entry.path().filename().string();
     if (name.size() != 12 || name[0] != 'v' || entry.path().extension() != ".yaml") continue;
     try {
-      out.push_back(load_offsets(entry.path().string()));
+      RobotOffsets stored = load_offsets(entry.path().string());
+      // A file is the version its name says, of the robot its folder names; any other is not
+      // this archive's and is never published from it.
+      if (stored.robot_id != robot_id || entry.path().string() != path_of(robot_id, stored.version)) {
+        throw std::invalid_argument("it holds version " + std::to_string(stored.version) + " of robot '" +
+                                    stored.robot_id + "'");
+      }
+      out.push_back(std::move(stored));
     } catch (const std::exception& e) {
       std::cerr << "offsets archive: skipping " << entry.path() << ": " << e.what() << "\n";
     }
@@ -89,6 +98,13 @@ RobotOffsets OffsetsArchive::revert(const std::string& robot_id) {
   RobotOffsets previous = all[all.size() - 2];
   previous.verdict = "reverted to version " + std::to_string(previous.version);
   return store_next(previous);
+}
+
+std::string default_station_id() {
+  if (const char* id = std::getenv("NAOLOOP_STATION_ID"); id != nullptr && *id != '\0') return id;
+  char host[256] = {};
+  if (::gethostname(host, sizeof(host) - 1) == 0 && host[0] != '\0') return host;
+  return "station";
 }
 
 std::string default_station_dir() {

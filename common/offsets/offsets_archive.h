@@ -18,7 +18,8 @@ class OffsetsArchive {
   const std::string& dir() const { return dir_; }
 
   std::vector<std::string> robots() const;
-  // Every stored version of `robot_id`, oldest first. Unreadable files are skipped with a warning
+  // Every stored version of `robot_id`, oldest first. Unreadable files, and files whose robot id
+  // or version differ from their place (<robot_id>/v<version>.yaml), are skipped with a warning
   // on stderr (nothing is deleted).
   std::vector<RobotOffsets> history(const std::string& robot_id) const;
   std::optional<RobotOffsets> latest(const std::string& robot_id) const;
@@ -41,5 +42,10 @@ class OffsetsArchive {
 
 // The station's default archive directory: $NAOLOOP_STATION_DIR, else $HOME/.naoloop/station.
 std::string default_station_dir();
+
+// The station's default identity: $NAOLOOP_STATION_ID, else the host name, so two stations on one
+// network differ unless told otherwise. A station's solver solves only the sessions its front end
+// commanded under the same identity.
+std::string default_station_id();
 
 }  // namespace naoloop::offsets

@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -34,18 +35,87 @@ void check_angle(double value_rad, double stddev_rad, const std::string& what) {
   if (stddev_rad < 0.0) throw std::invalid_argument(what + " has a negative standard deviation");
 }
 
-YAML::Node require(const YAML::Node& node, const char* key, const std::string& source) {
+YAML::Node require(const YAML::Node& node, const std::string& key, const std::string& source) {
   const YAML::Node child = node[key];
   if (!child) throw std::invalid_argument(source + ": missing key '" + key + "'");
   return child;
 }
 
 template <typename T>
-T get(const YAML::Node& node, const char* key, const std::string& source) {
+T get(const YAML::Node& node, const std::string& key, const std::string& source) {
   try {
     return require(node, key, source).as<T>();
   } catch (const YAML::Exception&) {
     throw std::invalid_argument(source + ": key '" + key + "' has a value of the wrong type");
+  }
+}
+
+const std::vector<std::string> kTopKeys = {
+    "robot_id", "version",    "session_id", "station_id",     "stamp_ns",          "accepted",     "verdict",
+    "samples",  "rms_reprojection_px", "max_reprojection_px", "joints_deg", "camera_top_deg", "camera_bottom_deg",
+    "inertial_deg", "parameters_deg"};
+
+// Refuses a key that is not in `allowed` (a misspelt key would otherwise be silently ignored).
+void check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& source) {
+  if (!map.IsMap()) throw std::invalid_argument(source + ": expected a map");
+  for (const auto& entry : map) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      throw std::invalid_argument(source + ": unknown key '" + key + "'");
+    }
+  }
+}
+
+YAML::Node require_map(const YAML::Node& node, const std::string& key, const std::string& source) {
+  const YAML::Node child = require(node, key, source);
+  if (!child.IsMap()) throw std::invalid_argument(source + ": '" + key + "' must be a map");
+  return child;
+}
+
+// {offset: DEG, stddev: DEG}, both required, into radians.
+void read_estimate(const YAML::Node& node, const std::string& where, double& value_rad, double& stddev_rad) {
+  check_keys(node, {"offset", "stddev"}, where);
+  value_rad = get<double>(node, "offset", where) / kRadToDeg;
+  stddev_rad = get<double>(node, "stddev", where) / kRadToDeg;
+}
+
+// The array value a named estimate restates (nullptr for a parameter with no array field, such as
+// RHipYawPitchDelta), and its sign there: the names are the calibration's (common/calibration/
+// parameters.h); its IMU parameters are the negated inertial offsets.
+const double* restated_value(const RobotOffsets& o, const std::string& name, double& sign) {
+  sign = 1.0;
+  if (name == "HipYawPitch") return &o.joint_offset_rad[robot::index(robot::Joint::kLHipYawPitch)];
+  if (name == "RHipYawPitchDelta") return nullptr;
+  if (const auto joint = robot::joint_index(name)) return &o.joint_offset_rad[*joint];
+  static const char* const kAxes[] = {"X", "Y", "Z"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (name == std::string("TopCamera") + kAxes[k]) return &o.camera_top_rpy_rad[k];
+    if (name == std::string("BottomCamera") + kAxes[k]) return &o.camera_bottom_rpy_rad[k];
+  }
+  sign = -1.0;
+  if (name == "ImuRoll") return &o.inertial_offset_rad[0];
+  if (name == "ImuPitch") return &o.inertial_offset_rad[1];
+  throw std::invalid_argument("parameter '" + name + "' is not a calibration parameter");
+}
+
+// The named estimates agree with the arrays the robot applies, and none is named twice.
+void check_parameters(const RobotOffsets& o) {
+  constexpr double kToleranceRad = 1e-9;
+  for (std::size_t i = 0; i < o.parameters.size(); ++i) {
+    const auto& p = o.parameters[i];
+    check_finite(p.value_rad, "parameter " + p.name);
+    check_finite(p.stddev_rad, "parameter " + p.name + " standard deviation");
+    if (p.stddev_rad < 0.0) throw std::invalid_argument("parameter " + p.name + " has a negative standard deviation");
+    for (std::size_t j = 0; j < i; ++j) {
+      if (o.parameters[j].name == p.name) throw std::invalid_argument("parameter " + p.name + " is named twice");
+    }
+    double sign = 1.0;
+    const double* value = restated_value(o, p.name, sign);
+    if (value != nullptr && std::abs(sign * *value - p.value_rad) > kToleranceRad) {
+      throw std::invalid_argument("parameter " + p.name + " (" + std::to_string(p.value_rad * kRadToDeg) +
+                                  " deg) disagrees with the offset applied for it (" +
+                                  std::to_string(sign * *value * kRadToDeg) + " deg)");
+    }
   }
 }
 
@@ -69,10 +139,7 @@ void validate(const RobotOffsets& o) {
   for (std::size_t k = 0; k < 2; ++k) {
     check_angle(o.inertial_offset_rad[k], o.inertial_stddev_rad[k], std::string("inertial ") + kTorso[k]);
   }
-  for (const auto& p : o.parameters) {
-    check_finite(p.value_rad, "parameter " + p.name);
-    check_finite(p.stddev_rad, "parameter " + p.name + " standard deviation");
-  }
+  check_parameters(o);
   check_finite(o.rms_reprojection_px, "rms_reprojection_px");
   check_finite(o.max_reprojection_px, "max_reprojection_px");
 }
@@ -135,53 +202,50 @@ RobotOffsets from_yaml(const std::string& text, const std::string& source) {
     throw std::invalid_argument(source + ": not valid YAML (" + e.msg + ")");
   }
   if (!root.IsMap()) throw std::invalid_argument(source + ": expected a YAML map of offsets");
+  check_keys(root, kTopKeys, source);
   RobotOffsets o;
   o.robot_id = get<std::string>(root, "robot_id", source);
   o.version = get<std::uint32_t>(root, "version", source);
-  o.session_id = root["session_id"] ? root["session_id"].as<std::string>() : "";
-  o.station_id = root["station_id"] ? root["station_id"].as<std::string>() : "";
+  o.session_id = root["session_id"] ? get<std::string>(root, "session_id", source) : "";
+  o.station_id = root["station_id"] ? get<std::string>(root, "station_id", source) : "";
   o.stamp_ns = root["stamp_ns"] ? get<std::uint64_t>(root, "stamp_ns", source) : 0;
   o.accepted = root["accepted"] ? get<bool>(root, "accepted", source) : false;
-  o.verdict = root["verdict"] ? root["verdict"].as<std::string>() : "";
+  o.verdict = root["verdict"] ? get<std::string>(root, "verdict", source) : "";
   o.samples = root["samples"] ? get<std::uint32_t>(root, "samples", source) : 0;
   o.rms_reprojection_px = root["rms_reprojection_px"] ? get<double>(root, "rms_reprojection_px", source) : 0.0;
   o.max_reprojection_px = root["max_reprojection_px"] ? get<double>(root, "max_reprojection_px", source) : 0.0;
-  const YAML::Node joints = require(root, "joints_deg", source);
+  // Every value the robot applies must be there: a file cut short is refused, not read as zeros.
+  const YAML::Node joints = require_map(root, "joints_deg", source);
   for (const auto& entry : joints) {
     const std::string name = entry.first.as<std::string>();
-    const auto index = robot::joint_index(name);
-    if (!index) throw std::invalid_argument(source + ": joints_deg names unknown joint '" + name + "'");
-    const std::string where = source + ": joints_deg." + name;
-    o.joint_offset_rad[*index] = get<double>(entry.second, "offset", where) / kRadToDeg;
-    o.joint_stddev_rad[*index] = entry.second["stddev"] ? get<double>(entry.second, "stddev", where) / kRadToDeg : 0.0;
+    if (!robot::joint_index(name)) throw std::invalid_argument(source + ": joints_deg names unknown joint '" + name + "'");
   }
-  auto camera = [&](const char* key, std::array<double, 3>& rpy, std::array<double, 3>& sd) {
-    const YAML::Node node = root[key];
-    if (!node) return;
-    for (std::size_t k = 0; k < 3; ++k) {
-      if (!node[kRpy[k]]) continue;
-      const std::string where = source + ": " + key + "." + kRpy[k];
-      rpy[k] = get<double>(node[kRpy[k]], "offset", where) / kRadToDeg;
-      sd[k] = node[kRpy[k]]["stddev"] ? get<double>(node[kRpy[k]], "stddev", where) / kRadToDeg : 0.0;
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    const std::string name(robot::kJointNames[i]);
+    const YAML::Node entry = require_map(joints, name, source + ": joints_deg");
+    read_estimate(entry, source + ": joints_deg." + name, o.joint_offset_rad[i], o.joint_stddev_rad[i]);
+  }
+  if (joints.size() != robot::kNumJoints) throw std::invalid_argument(source + ": joints_deg names a joint twice");
+  auto angles = [&](const char* key, const auto& axes, auto& value, auto& stddev) {
+    const YAML::Node node = require_map(root, key, source);
+    const std::string where = source + ": " + key;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      read_estimate(require_map(node, axes[k], where), where + "." + axes[k], value[k], stddev[k]);
     }
+    check_keys(node, std::vector<std::string>(axes.begin(), axes.end()), where);
   };
-  camera("camera_top_deg", o.camera_top_rpy_rad, o.camera_top_stddev_rad);
-  camera("camera_bottom_deg", o.camera_bottom_rpy_rad, o.camera_bottom_stddev_rad);
-  if (const YAML::Node inertial = root["inertial_deg"]) {
-    for (std::size_t k = 0; k < 2; ++k) {
-      if (!inertial[kTorso[k]]) continue;
-      const std::string where = source + ": inertial_deg." + kTorso[k];
-      o.inertial_offset_rad[k] = get<double>(inertial[kTorso[k]], "offset", where) / kRadToDeg;
-      o.inertial_stddev_rad[k] =
-          inertial[kTorso[k]]["stddev"] ? get<double>(inertial[kTorso[k]], "stddev", where) / kRadToDeg : 0.0;
-    }
-  }
+  angles("camera_top_deg", kRpy, o.camera_top_rpy_rad, o.camera_top_stddev_rad);
+  angles("camera_bottom_deg", kRpy, o.camera_bottom_rpy_rad, o.camera_bottom_stddev_rad);
+  angles("inertial_deg", kTorso, o.inertial_offset_rad, o.inertial_stddev_rad);
   if (const YAML::Node params = root["parameters_deg"]) {
+    if (!params.IsSequence()) throw std::invalid_argument(source + ": parameters_deg must be a list");
     for (const auto& p : params) {
       NamedEstimate e;
       e.name = get<std::string>(p, "name", source + ": parameters_deg");
-      e.value_rad = get<double>(p, "value", source + ": parameters_deg." + e.name) / kRadToDeg;
-      e.stddev_rad = p["stddev"] ? get<double>(p, "stddev", source + ": parameters_deg." + e.name) / kRadToDeg : 0.0;
+      const std::string where = source + ": parameters_deg." + e.name;
+      check_keys(p, {"name", "value", "stddev"}, where);
+      e.value_rad = get<double>(p, "value", where) / kRadToDeg;
+      e.stddev_rad = get<double>(p, "stddev", where) / kRadToDeg;
       o.parameters.push_back(e);
     }
   }

@@ -16,7 +16,7 @@
 namespace naoloop::offsets {
 
 struct NamedEstimate {
-  std::string name;       // "LHipRoll", "HipYawPitch", "CameraTop.pitch", "Torso.roll", ...
+  std::string name;       // a calibration parameter: "LHipRoll", "HipYawPitch", "TopCameraY", "ImuRoll", ...
   double value_rad = 0.0;
   double stddev_rad = 0.0;
 };
@@ -44,11 +44,16 @@ struct RobotOffsets {
 };
 
 // Throws std::invalid_argument naming the first problem: empty or unsafe robot id (it becomes a
-// file name), a non-finite value, an offset beyond 30 deg, a negative standard deviation.
+// file name), a non-finite value, an offset beyond 30 deg, a negative standard deviation, a named
+// parameter that is unknown, named twice or disagrees with the offset applied for it (joints and
+// cameras as they are, ImuRoll/ImuPitch as the negated inertial offsets).
 void validate(const RobotOffsets& offsets);
 
 std::string to_yaml(const RobotOffsets& offsets);
-// Parses and validates; throws std::invalid_argument naming the key that is missing or wrong.
+// Parses and validates; throws std::invalid_argument naming the key that is missing, unknown or
+// wrong. Every value a robot applies must be present with its standard deviation: all 25 joints,
+// roll/pitch/yaw of both cameras, inertial roll/pitch (a file cut short is refused, never read
+// as zero offsets).
 RobotOffsets from_yaml(const std::string& text, const std::string& source = "offsets");
 
 // Writes atomically: a temporary file in the same directory, flushed to disk, then renamed over

@@ -100,6 +100,7 @@ std::optional<int> ChildProcess::wait(std::chrono::milliseconds timeout) {
     int status = 0;
     const pid_t r = waitpid(pid_, &status, WNOHANG);
     if (r == pid_) {
+      raw_status_ = status;
       status_ = decode_status(status);
       return status_;
     }
@@ -113,6 +114,17 @@ std::optional<int> ChildProcess::wait(std::chrono::milliseconds timeout) {
 }
 
 bool ChildProcess::running() { return !wait(std::chrono::milliseconds(0)).has_value(); }
+
+std::string ChildProcess::how_it_ended() {
+  if (running()) return "";
+  if (WIFSIGNALED(raw_status_)) {
+    const int number = WTERMSIG(raw_status_);
+    const char* name = strsignal(number);
+    return "was killed by signal " + std::to_string(number) + (name != nullptr ? " (" + std::string(name) + ")" : "");
+  }
+  if (WIFEXITED(raw_status_)) return "exited with code " + std::to_string(WEXITSTATUS(raw_status_));
+  return "ended (status " + std::to_string(*status_) + ")";
+}
 
 int ChildProcess::stop(int signal_number, std::chrono::milliseconds grace) {
   if (status_) return *status_;

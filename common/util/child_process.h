@@ -36,11 +36,16 @@ class ChildProcess {
   bool running();
   pid_t pid() const { return pid_; }
 
+  // How the process ended, in words ("exited with code 3", "was killed by signal 9 (Killed)"), or
+  // "" while it runs.
+  std::string how_it_ended();
+
  private:
   pid_t pid_ = -1;
   int stdout_fd_ = -1;
   std::string buffer_;
   std::optional<int> status_;
+  int raw_status_ = 0;  // as from waitpid, valid once status_ is set
 };
 
 }  // namespace naoloop::util

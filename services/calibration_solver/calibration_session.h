@@ -19,6 +19,7 @@
 
 #include "calibration/parameters.h"
 #include "dds/messages.h"
+#include "offsets/offsets_archive.h"
 #include "planning/pose_file.h"
 
 namespace naoloop::station {
@@ -30,6 +31,9 @@ struct SessionOptions {
   bool resume = false;
   std::string station_dir;       // empty: offsets::default_station_dir()
   std::string session_id;        // empty: a new one (or the latest one with resume)
+  // The station's identity, carried by every command and sample: only the solver started with the
+  // same --station-id solves the session (offsets::default_station_id(), as the solver's default).
+  std::string station_id = offsets::default_station_id();
   double robot_timeout_s = 20.0;
   double settle_timeout_s = 40.0;
   double detection_timeout_s = 20.0;
@@ -44,12 +48,15 @@ struct SessionOptions {
   // report); off: only the detections cross the network.
   bool keep_images = true;
   std::function<void(const std::string&)> progress;  // one line per step, for people
+  // Called every few milliseconds in every wait of the session; ends the session by throwing (a
+  // front end that started the services throws util::ChildEnded when one of them has died).
+  std::function<void()> check;
 };
 
 struct SessionOutcome {
   std::string session_id;
   msg::CalibrationOffsets result;  // the solver's result
-  bool applied = false;            // the robot runs on the result's offsets
+  bool applied = false;            // the robot runs on the result's offsets (version, station and stamp)
   int samples = 0;
   int retaken = 0;                 // captures rejected and taken again
   double wall_s = 0.0;
@@ -66,7 +73,8 @@ struct SessionInterrupted : std::runtime_error {
 };
 
 // Throws std::runtime_error for a robot that does not answer, a marker that is not visible or a
-// pose that cannot be captured; SessionInterrupted after Ctrl-C (the robot has been sent ABORT).
+// pose that cannot be captured; SessionInterrupted after Ctrl-C and whatever `check` throws (the
+// robot has been sent ABORT in both cases).
 SessionOutcome run_calibration_session(dds::Participant& participant, const SessionOptions& options);
 
 }  // namespace naoloop::station

@@ -54,8 +54,19 @@ SessionStore& SolverApp::store(const std::string& robot, const std::string& sess
   return *slot;
 }
 
+bool SolverApp::owned(const std::string& robot, const std::string& session, const std::string& station) {
+  if (station == config_.station_id) return true;
+  if (foreign_.insert({robot, session}).second) {
+    std::cerr << "naoloop-calibration-solver: ignoring session " << session << " of " << robot
+              << ": commanded by station '" << station << "', not by this station ('" << config_.station_id
+              << "')\n";
+  }
+  return false;
+}
+
 void SolverApp::on_sample(const msg::CalibrationSample& sample) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!owned(sample.robot_id(), sample.session_id(), sample.station_id())) return;
   try {
     store(sample.robot_id(), sample.session_id()).add(sample);
   } catch (const std::exception& e) {
@@ -67,6 +78,7 @@ void SolverApp::on_sample(const msg::CalibrationSample& sample) {
 void SolverApp::on_command(const msg::CalibrationCommand& command) {
   if (command.action() != msg::ACTION_FINISH) return;
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!owned(command.robot_id(), command.session_id(), command.station_id())) return;
   pending_.push_back(command);
   wake_.notify_one();
 }

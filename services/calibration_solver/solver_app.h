@@ -1,7 +1,7 @@
 // The calibration solver service (runs on the station).
 //
 // READS   naoloop/calibration_sample   (durable, reliable): stored on disk as they arrive (SessionStore)
-//         naoloop/calibration_command  FINISH of a session: solve its samples
+//         naoloop/calibration_command  FINISH of a session this station commanded: solve its samples
 //         naoloop/calibration_offsets  offsets pushed by other station tools: adopted into the archive
 // WRITES  naoloop/calibration_result   every solve's result (accepted or not), keyed by robot
 //         naoloop/calibration_offsets  accepted results that were to be applied; on start, the latest
@@ -10,7 +10,8 @@
 //         naoloop/calibration_status   source "solver": solving, done, failed
 // PARAMETERS
 //   station_dir   sessions and the offsets archive ($NAOLOOP_STATION_DIR or ~/.naoloop/station)
-//   station_id    identity written into every result
+//   station_id    identity written into every result; only samples and FINISH commands of this
+//                 station's sessions are stored and solved (another station's are ignored)
 //   settings      calibration settings file (config/calibration/default.yaml)
 #pragma once
 
@@ -19,6 +20,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 
 #include "calibration/settings.h"
@@ -30,7 +32,7 @@ namespace naoloop::station {
 
 struct SolverConfig {
   std::string station_dir;  // empty: offsets::default_station_dir()
-  std::string station_id = "station";
+  std::string station_id = offsets::default_station_id();
   std::string settings_file;  // empty: the default settings
   double duration_s = 0.0;
 };
@@ -41,6 +43,8 @@ class SolverApp {
   std::uint64_t run();  // until a shutdown signal (or duration_s); returns the solves done
 
  private:
+  // True for a session this station commanded; reports another station's session once. Under mutex_.
+  bool owned(const std::string& robot, const std::string& session, const std::string& station);
   void on_sample(const msg::CalibrationSample& sample);
   void on_command(const msg::CalibrationCommand& command);
   void on_offsets(const msg::CalibrationOffsets& offsets);
@@ -58,6 +62,7 @@ class SolverApp {
   std::map<std::pair<std::string, std::string>, std::unique_ptr<SessionStore>> sessions_;
   std::deque<msg::CalibrationCommand> pending_;  // FINISH commands waiting for a solve
   std::map<std::string, std::uint32_t> published_;  // latest version on offsets_writer_, per robot
+  std::set<std::pair<std::string, std::string>> foreign_;  // (robot, session) of other stations, reported once
 
   dds::Participant participant_;
   dds::CalibrationOffsetsWriter result_writer_;

@@ -18,6 +18,7 @@
 #include "sim/template_robot.h"
 #include "station_cli.h"
 #include "util/child_process.h"
+#include "util/child_watch.h"
 #include "util/config_dir.h"
 #include "util/shutdown_signal.h"
 
@@ -57,6 +58,9 @@ class DemoRecording {
     std::cout << "  " << *line << "\n";
   }
   ~DemoRecording() { stop(); }  // also when the demo fails or is interrupted
+  void watch_by(util::ChildWatch& watch) {
+    if (recorder_) watch.add("naoloop record", *recorder_);
+  }
   DemoRecording(const DemoRecording&) = delete;
   DemoRecording& operator=(const DemoRecording&) = delete;
 
@@ -116,6 +120,12 @@ int run_demo(DemoOptions& o) {
   util::ChildProcess solver(with_dds({bin + "/naoloop-calibration-solver", "--station-dir", (work / "station").string(),
                                       "--station-id", "demo-station"}),
                             false);
+  // A child that dies ends the session at once, naming it, instead of the session's timeouts.
+  util::ChildWatch watch;
+  watch.add("naoloop-sensing", sensing);
+  watch.add("naoloop-marker-detection", detection);
+  watch.add("naoloop-calibration-solver", solver);
+  recording.watch_by(watch);
   dds::Participant participant(dds_options, "naoloop-demo");
   station::SessionOptions session;
   session.robot_id = o.robot;
@@ -123,13 +133,25 @@ int run_demo(DemoOptions& o) {
   session.apply = true;
   session.keep_images = !o.report_dir.empty();  // only the report draws on them
   session.station_dir = (work / "station").string();
+  session.station_id = "demo-station";  // the solver's --station-id above
   session.progress = [](const std::string& line) { std::cout << "  " << line << "\n" << std::flush; };
+  session.check = [&watch] {
+    if (auto ended = watch.first_ended()) throw util::ChildEnded(*ended);
+  };
   station::SessionOutcome outcome;
   try {
     outcome = station::run_calibration_session(participant, session);
   } catch (const station::SessionInterrupted&) {
     std::cerr << "naoloop demo: interrupted\n";
     return kInterrupted;
+  } catch (const util::ChildEnded& e) {
+    std::cerr << "naoloop demo: " << e.what() << " during the session; stopping the other processes\n";
+    for (auto* child : {&sensing, &detection, &solver}) {
+      if (child->running()) ::kill(child->pid(), SIGTERM);  // all at once, then each waited for
+    }
+    for (auto* child : {&sensing, &detection, &solver}) child->stop();
+    recording.stop();
+    return kFailed;
   }
 
   // Only now, after the calibration, the test rig's truth is read for the comparison.

@@ -2,11 +2,14 @@
 //
 // The station's archive (offsets_archive.h) keeps every version of every robot; `push` and `revert`
 // store a new version there and publish it on the durable offsets topic, where each robot's
-// sensing service takes its own. `list` and `show` read what is live on DDS and in the archive.
+// sensing service takes its own. `list` and `show` read what is live on DDS and in the archive;
+// `list` also shows the version each robot reports it applies (its joint state). `push` refuses a
+// file that is incomplete or inconsistent (offsets::from_yaml) before anything is stored or sent.
 #include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "command.h"
@@ -25,7 +28,7 @@ struct OffsetsOptions {
   std::string archive_dir;
   std::string robot;
   std::string file;
-  std::string station_id = "station";
+  std::string station_id = offsets::default_station_id();
   double wait_s = 2.0;
   bool json = false;
 };
@@ -40,11 +43,22 @@ std::uint64_t now_ns() {
                                         .count());
 }
 
-// Latest offsets per robot heard on DDS within `wait_s`.
-std::map<std::string, msg::CalibrationOffsets> listen(const OffsetsOptions& o) {
+// The offsets a robot reports it applies (its joint state): version, station and stamp.
+struct Applied {
+  std::uint32_t version = 0;
+  std::string station_id;
+  std::uint64_t stamp_ns = 0;
+};
+
+// Latest offsets per robot heard on DDS within `wait_s`, and (with `applied`) what each robot
+// that publishes joint state reports it applies.
+std::map<std::string, msg::CalibrationOffsets> listen(const OffsetsOptions& o,
+                                                      std::map<std::string, Applied>* applied = nullptr) {
   std::map<std::string, msg::CalibrationOffsets> latest;
   dds::Participant participant(o.dds.resolve(), "naoloop-offsets");
   dds::CalibrationOffsetsReader reader(participant, dds::topics::kCalibrationOffsets);
+  std::unique_ptr<dds::JointStateReader> joints;
+  if (applied != nullptr) joints = std::make_unique<dds::JointStateReader>(participant, dds::topics::kJointState);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000));
   while (std::chrono::steady_clock::now() < deadline && !util::shutdown_requested()) {
     reader.wait_for_data(0.05);
@@ -52,8 +66,18 @@ std::map<std::string, msg::CalibrationOffsets> listen(const OffsetsOptions& o) {
       auto it = latest.find(m.robot_id());
       if (it == latest.end() || it->second.version() < m.version()) latest[m.robot_id()] = m;
     }
+    if (joints) {
+      for (const auto& j : joints->take()) {
+        (*applied)[j.robot_id()] = {j.offsets_version(), j.offsets_station_id(), j.offsets_stamp_ns()};
+      }
+    }
   }
   return latest;
+}
+
+// True if the robot applies exactly the live offsets (not another station's of the same number).
+bool applies_live(const Applied& a, const msg::CalibrationOffsets& live) {
+  return a.version == live.version() && a.station_id == live.station_id() && a.stamp_ns == live.stamp_ns();
 }
 
 // Publishes and waits until every matched reader acknowledged (bounded by wait_s).
@@ -73,9 +97,11 @@ void publish(const OffsetsOptions& o, const offsets::RobotOffsets& stored) {
 
 int run_list(const OffsetsOptions& o) {
   offsets::OffsetsArchive archive(archive_dir(o));
-  const auto live = listen(o);
+  std::map<std::string, Applied> applied;
+  const auto live = listen(o, &applied);
   std::map<std::string, std::pair<std::uint32_t, std::uint32_t>> rows;  // robot -> (live, archived)
   for (const auto& [robot, m] : live) rows[robot].first = m.version();
+  for (const auto& [robot, a] : applied) rows[robot];
   for (const auto& robot : archive.robots()) {
     if (auto latest = archive.latest(robot)) rows[robot].second = latest->version;
   }
@@ -83,10 +109,17 @@ int run_list(const OffsetsOptions& o) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& [robot, v] : rows) {
       nlohmann::json row = {{"robot_id", robot}, {"live_version", v.first}, {"archived_version", v.second}};
-      if (auto it = live.find(robot); it != live.end()) {
+      const auto it = live.find(robot);
+      if (it != live.end()) {
         row["station_id"] = it->second.station_id();
         row["verdict"] = it->second.verdict();
         row["rms_reprojection_px"] = it->second.rms_reprojection_px();
+      }
+      if (auto a = applied.find(robot); a != applied.end()) {
+        row["applied_version"] = a->second.version;
+        row["applied_station_id"] = a->second.station_id;
+        row["applied_stamp_ns"] = a->second.stamp_ns;
+        if (it != live.end()) row["applies_live"] = applies_live(a->second, it->second);
       }
       out.push_back(row);
     }
@@ -94,11 +127,20 @@ int run_list(const OffsetsOptions& o) {
     return kOk;
   }
   std::cout << std::left << std::setw(16) << "ROBOT" << std::setw(8) << "LIVE" << std::setw(10) << "ARCHIVED"
-            << std::setw(14) << "STATION" << std::setw(10) << "RMS px" << "VERDICT\n";
+            << std::setw(10) << "APPLIED" << std::setw(14) << "STATION" << std::setw(10) << "RMS px" << "VERDICT\n";
   for (const auto& [robot, v] : rows) {
     auto it = live.find(robot);
+    // The version the robot reports; "*" marks offsets other than the live ones under that number.
+    std::string applied_text = "-";
+    if (auto a = applied.find(robot); a != applied.end()) {
+      applied_text = std::to_string(a->second.version);
+      if (it != live.end() && a->second.version == it->second.version() && !applies_live(a->second, it->second)) {
+        applied_text += "*";
+      }
+    }
     std::cout << std::left << std::setw(16) << robot << std::setw(8) << (v.first ? std::to_string(v.first) : "-")
-              << std::setw(10) << (v.second ? std::to_string(v.second) : "-") << std::setw(14)
+              << std::setw(10) << (v.second ? std::to_string(v.second) : "-") << std::setw(10) << applied_text
+              << std::setw(14)
               << (it != live.end() ? it->second.station_id() : "") << std::setw(10) << std::fixed
               << std::setprecision(3) << (it != live.end() ? it->second.rms_reprojection_px() : 0.0)
               << (it != live.end() ? it->second.verdict() : "") << "\n";
@@ -150,7 +192,7 @@ void add_offsets_command(CLI::App& app, int& exit_code) {
     sub->add_option("--wait-s", options->wait_s, "how long to listen or wait for acknowledgements")
         ->check(CLI::Range(0.1, 600.0));
   };
-  auto* list = cmd->add_subcommand("list", "every robot's live and archived offsets version");
+  auto* list = cmd->add_subcommand("list", "every robot's live, archived and applied offsets version");
   common(list);
   list->add_flag("--json", options->json, "print JSON");
   list->callback([options, &exit_code] { exit_code = run_list(*options); });

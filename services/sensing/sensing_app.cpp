@@ -73,7 +73,8 @@ SensingApp::SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& 
                  ? sim::TemplateRobot(setup_.model, feet_, config.seed, robot_options(config))
                  : sim::TemplateRobot(setup_.model, feet_, sim::load_hidden_parameters(config.hidden_file),
                                       config.seed, robot_options(config))),
-      participant_(dds_options, "sensing/" + config.robot_id),
+      participant_(dds_options, "sensing/" + config.robot_id, &discovery_),
+      robot_id_guard_(participant_, discovery_, config.robot_id, config.duplicate_check_s),
       joint_writer_(participant_, dds::topics::kJointState),
       inertial_writer_(participant_, dds::topics::kInertialState),
       image_writer_(participant_, dds::topics::kCameraImage),
@@ -125,6 +126,10 @@ std::uint64_t SensingApp::run() {
   std::uint64_t cycles = 0;
   while (!util::shutdown_requested()) {
     if (config_.duration_s > 0.0 && Clock::now() - start >= std::chrono::duration<double>(config_.duration_s)) break;
+    if (const std::string other = robot_id_guard_.conflict(); !other.empty()) {
+      stop_images_ = true;
+      throw std::runtime_error(other);
+    }
     bool settled_now = false;
     {
       std::lock_guard<std::mutex> lock(robot_mutex_);
@@ -195,6 +200,10 @@ void SensingApp::publish_status(msg::CalibrationState state, const std::string& 
 
 void SensingApp::on_offsets(const msg::CalibrationOffsets& message) {
   if (message.robot_id() != config_.robot_id) return;
+  if (message.version() == 0) {  // 0 means "never calibrated": no offsets to apply
+    std::cerr << "naoloop-sensing: rejecting offsets without a version from station '" << message.station_id() << "'\n";
+    return;
+  }
   offsets::RobotOffsets received;
   try {
     received = dds::from_message(message);
@@ -227,12 +236,16 @@ void SensingApp::publish_cycle(std::uint64_t sequence_number) {
   std::array<double, robot::kNumJoints> calibrated = joints.position_rad;
   std::array<double, 2> inertial_offset{};
   std::uint32_t version = 0;
+  std::string offsets_station;
+  std::uint64_t offsets_stamp_ns = 0;
   {
     std::lock_guard<std::mutex> lock(offsets_mutex_);
     if (offsets_) {
       for (std::size_t i = 0; i < calibrated.size(); ++i) calibrated[i] += offsets_->joint_offset_rad[i];
       inertial_offset = offsets_->inertial_offset_rad;
       version = offsets_->version;
+      offsets_station = offsets_->station_id;
+      offsets_stamp_ns = offsets_->stamp_ns;
     }
   }
   msg::JointState joint_state;
@@ -244,7 +257,9 @@ void SensingApp::publish_cycle(std::uint64_t sequence_number) {
   joint_state.commanded_rad(joints.commanded_rad);
   joint_state.current_a(joints.current_a);
   joint_state.temperature_c(joints.temperature_c);
-  joint_state.offsets_version(version);
+  joint_state.offsets_version(version);  // the offsets applied above: the ones in the stored file
+  joint_state.offsets_station_id(offsets_station);
+  joint_state.offsets_stamp_ns(offsets_stamp_ns);
   joint_state.moving(joints.moving);
   joint_writer_.write(joint_state);
 

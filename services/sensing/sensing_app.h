@@ -1,11 +1,14 @@
 // The sensing service: one robot's joint and inertial state every motion cycle, its camera images,
 // and the calibration poses the station commands.
 //
-// WRITES  naoloop/joint_state          (JointState, sensor_stream QoS, every cycle)
+// WRITES  naoloop/joint_state          (JointState, sensor_stream QoS, every cycle; names the offsets
+//                                      applied: version, station, stamp of the stored file's offsets)
 //         naoloop/inertial_state       (InertialState, sensor_stream QoS, every cycle)
 //         naoloop/camera_image         (CameraImage, image QoS, image_rate_hz per camera)
 //         naoloop/calibration_status   (CalibrationStatus, source "robot": moving, settled, ...)
-// READS   naoloop/calibration_command  (this robot's key only): move to pose / abort / finish
+// READS   naoloop/joint_state          (other writers of this robot's key: the robot id is in use; the
+//                                      service refuses to start, or ends, saying which participant)
+//         naoloop/calibration_command  (this robot's key only): move to pose / abort / finish
 //         naoloop/calibration_offsets  (durable; this robot's key only). A newer version is stored
 //         atomically in <config_dir>/offsets.yaml, then applied to the joint and inertial readings
 //         (calibrated = raw + offset); on start the stored file is loaded, and the temporary
@@ -31,6 +34,8 @@
 #include "calibration/settings.h"
 #include "dds/messages.h"
 #include "offsets/robot_offsets.h"
+#include "dds/discovery_monitor.h"
+#include "sensing/robot_id_guard.h"
 #include "sensing/sim_camera.h"
 #include "sim/template_robot.h"
 
@@ -49,6 +54,8 @@ struct SensingConfig {
   int image_height_px = 480;
   std::string image_encoding = "yuv422";
   double backlash_deg = 0.15;
+  // How long the service listens for another publisher of its robot id before it publishes.
+  double duplicate_check_s = 1.5;
 };
 
 // Where a robot keeps its offsets file.
@@ -59,7 +66,8 @@ class SensingApp {
   SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& config);
   ~SensingApp();
 
-  // Publishes until a shutdown signal (or duration_s). Returns the cycles published.
+  // Publishes until a shutdown signal (or duration_s). Returns the cycles published. Throws
+  // std::runtime_error when another participant starts publishing this robot's id.
   std::uint64_t run();
 
  private:
@@ -85,7 +93,9 @@ class SensingApp {
   std::unique_ptr<SimCamera> top_camera_;
   std::unique_ptr<SimCamera> bottom_camera_;
 
+  dds::DiscoveryMonitor discovery_;  // names the participant that uses this robot id too
   dds::Participant participant_;
+  RobotIdGuard robot_id_guard_;  // before any writer or reader: refuses a robot id in use
   dds::JointStateWriter joint_writer_;
   dds::InertialStateWriter inertial_writer_;
   dds::CameraImageWriter image_writer_;

@@ -6,7 +6,7 @@ naoloop_test(integration_tests
 add_dependencies(integration_tests naoloop naoloop-sensing)
 
 naoloop_test(station_integration_tests
-  SOURCES station_integration_test.cpp
+  SOURCES station_integration_test.cpp demo_watch_test.cpp station_ownership_test.cpp
   LIBS naoloop_util nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(station_integration_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)

@@ -160,7 +160,7 @@ void run_across_hosts(const Variant& v) {
                             false);
   util::ChildProcess calibrate(
       station_cmd({kBin + "/naoloop", "calibrate", "--robot", kRobot, "--poses", pose_file, "--apply",
-                   "--station-dir", (dir / "station").string(), "--json", json_path}));
+                   "--station-dir", (dir / "station").string(), "--json", json_path, "--station-id", "netns-station"}));
   // While the session runs: who the station discovers, and on which locators.
   const Participants seen = discovered_from_station(*net, station_dds, log);
 

@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
 #include <nlohmann/json.hpp>
 
 #include "dds/messages.h"
 #include "dds/offsets_codec.h"
+#include "offsets/offsets_archive.h"
 #include "offsets/robot_offsets.h"
 #include "util/child_process.h"
 
@@ -119,6 +123,127 @@ TEST(OffsetsIntegration, InvalidOffsetsAreRejectedAndTheStoredFileKept) {
   auto sample = joint_sample_with_version(domain, "nao-c", 3);
   ASSERT_TRUE(sample);
   EXPECT_EQ(offsets::load_offsets((dir / "offsets.yaml").string()).version, 3u);
+  fs::remove_all(dir);
+}
+
+// One joint sample of `robot` (any offsets version).
+std::optional<nlohmann::json> joint_sample(const std::string& domain, const std::string& robot) {
+  ChildProcess echo({kBin + "/naoloop", "echo", "joint_state", "--robot", robot, "--count", "1", "--timeout-s", "5",
+                     "--domain", domain});
+  auto line = echo.read_line(8000ms);
+  if (!line) return std::nullopt;
+  return nlohmann::json::parse(*line);
+}
+
+// `naoloop offsets push FILE` with its output (stdout and stderr); the exit status.
+int push(const std::string& domain, const fs::path& archive, const fs::path& file, std::string& output) {
+  ChildProcess p({"/bin/sh", "-c", "exec '" + kBin + "/naoloop' offsets push '" + file.string() + "' --archive '" +
+                                       archive.string() + "' --wait-s 1 --domain " + domain + " 2>&1"});
+  while (auto line = p.read_line(20000ms)) output += *line + "\n";
+  return p.wait(5000ms).value_or(-1);
+}
+
+TEST(OffsetsIntegration, AnIncompleteInconsistentOrNonFinitePushIsRefusedAndNothingReachesTheRobot) {
+  const std::string domain = "121";
+  const fs::path dir = fresh_dir("push");
+  const fs::path archive_dir = dir / "archive";
+  offsets::OffsetsArchive archive(archive_dir.string());
+  offsets::RobotOffsets current;
+  for (int v = 1; v <= 3; ++v) current = archive.store_next(make_offsets("nao-d", 0, 0.01 * v));
+  ASSERT_EQ(current.version, 3u);
+  offsets::save_offsets((dir / "robot" / "offsets.yaml").string(), current);
+  ChildProcess robot({kBin + "/naoloop-sensing", "--robot", "nao-d", "--domain", domain, "--config-dir",
+                      (dir / "robot").string(), "--image-rate-hz", "0"},
+                     false, true);
+  ASSERT_TRUE(joint_sample_with_version(domain, "nao-d", 3));
+
+  offsets::RobotOffsets next = make_offsets("nao-d", 3, 0.05);
+  next.parameters = {{"LHipRoll", 0.05, 0.001}, {"ImuRoll", -0.01, 0.001}};
+  const std::string good = offsets::to_yaml(next);
+  std::map<std::string, std::string> bad;
+  bad["truncated"] = good.substr(0, good.find("  RHipPitch:"));  // cut in the middle of joints_deg
+  bad["without-cameras"] = good.substr(0, good.find("camera_top_deg:"));
+  bad["inconsistent"] = std::regex_replace(good, std::regex("name: LHipRoll, value: [^,]*"), "name: LHipRoll, value: 4.5");
+  bad["not-finite"] = std::regex_replace(good, std::regex("(LKneePitch: \\{offset: )[^,]*"), "$1.nan");
+  for (const auto& [name, text] : bad) {
+    ASSERT_NE(text, good) << name;
+    const fs::path file = dir / (name + ".yaml");
+    std::ofstream(file) << text;
+    std::string output;
+    EXPECT_EQ(push(domain, archive_dir, file, output), 2) << name << ": " << output;
+    EXPECT_NE(output.find(file.string()), std::string::npos) << name << ": the refusal does not name the file\n" << output;
+    EXPECT_EQ(archive.history("nao-d").size(), 3u) << name << ": stored";
+  }
+  std::this_thread::sleep_for(1000ms);
+  auto sample = joint_sample(domain, "nao-d");
+  ASSERT_TRUE(sample);
+  EXPECT_EQ((*sample)["offsets_version"], 3) << "the robot took a refused push";
+  EXPECT_EQ(offsets::load_offsets((dir / "robot" / "offsets.yaml").string()).version, 3u);
+
+  // The same push, complete: stored as version 4 and applied (so the refusals above are the files').
+  std::ofstream(dir / "good.yaml") << good;
+  std::string output;
+  ASSERT_EQ(push(domain, archive_dir, dir / "good.yaml", output), 0) << output;
+  EXPECT_TRUE(joint_sample_with_version(domain, "nao-d", 4));
+  fs::remove_all(dir);
+}
+
+// The row of `robot` in `naoloop offsets list --json`, or null.
+nlohmann::json offsets_list_row(const std::string& domain, const fs::path& archive, const std::string& robot) {
+  ChildProcess list({kBin + "/naoloop", "offsets", "list", "--json", "--wait-s", "2", "--archive", archive.string(),
+                     "--domain", domain},
+                    true, true);
+  std::string text;
+  while (auto line = list.read_line(10000ms)) text += *line + "\n";
+  for (const auto& row : nlohmann::json::parse(text)) {
+    if (row["robot_id"] == robot) return row;
+  }
+  return nullptr;
+}
+
+TEST(OffsetsIntegration, ARobotReportsTheOffsetsOfItsStoredFileNotAnotherStationsOfTheSameVersion) {
+  const std::string domain = "123";
+  const fs::path dir = fresh_dir("applied");
+  offsets::RobotOffsets stored = make_offsets("nao-e", 3, 0.02);
+  stored.station_id = "station-a";
+  stored.stamp_ns = 1111;
+  offsets::save_offsets((dir / "robot" / "offsets.yaml").string(), stored);
+  // Another station's version 3 of the same robot, live on the durable topic before the robot starts.
+  offsets::RobotOffsets other = make_offsets("nao-e", 3, -0.04);
+  other.station_id = "station-b";
+  other.stamp_ns = 2222;
+  dds::Participant station(dds::DdsOptions{123, "loopback"}, "station-b");
+  dds::CalibrationOffsetsWriter writer(station, dds::topics::kCalibrationOffsets);
+  ASSERT_TRUE(writer.write(dds::to_message(other)));
+  ChildProcess robot({kBin + "/naoloop-sensing", "--robot", "nao-e", "--domain", domain, "--config-dir",
+                      (dir / "robot").string(), "--image-rate-hz", "0"},
+                     false, true);
+  auto sample = joint_sample_with_version(domain, "nao-e", 3);
+  ASSERT_TRUE(sample);
+  const auto in_file = offsets::load_offsets((dir / "robot" / "offsets.yaml").string());
+  EXPECT_EQ((*sample)["offsets_station_id"], in_file.station_id);
+  EXPECT_EQ((*sample)["offsets_stamp_ns"], in_file.stamp_ns);
+  EXPECT_NEAR((*sample)["position_rad"]["LHipRoll"].get<double>() - (*sample)["raw_position_rad"]["LHipRoll"].get<double>(),
+              in_file.joint_offset_rad[kLHipRoll], 1e-12);
+  // `naoloop offsets list` sees what the robot applies, and that it is not the live version 3.
+  auto row = offsets_list_row(domain, dir / "archive", "nao-e");
+  ASSERT_FALSE(row.is_null());
+  EXPECT_EQ(row["live_version"], 3);
+  EXPECT_EQ(row["applied_version"], 3) << row.dump();
+  EXPECT_EQ(row["applied_station_id"], "station-a") << row.dump();
+  EXPECT_EQ(row["applies_live"], false) << row.dump();
+
+  // A newer version is stored, then applied and reported as what the file now holds.
+  other.version = 4;
+  ASSERT_TRUE(writer.write(dds::to_message(other)));
+  sample = joint_sample_with_version(domain, "nao-e", 4);
+  ASSERT_TRUE(sample);
+  const auto newer_file = offsets::load_offsets((dir / "robot" / "offsets.yaml").string());
+  EXPECT_EQ(newer_file.version, 4u);
+  EXPECT_EQ((*sample)["offsets_station_id"], newer_file.station_id);
+  EXPECT_EQ((*sample)["offsets_stamp_ns"], newer_file.stamp_ns);
+  row = offsets_list_row(domain, dir / "archive", "nao-e");
+  EXPECT_EQ(row["applies_live"], true) << row.dump();
   fs::remove_all(dir);
 }
 

@@ -2,7 +2,11 @@
 // key and rate of what crosses the wire, locators that stay on this host, clean shutdown.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -116,6 +120,50 @@ TEST(SensingIntegration, BadArgumentsExitWithUsageError) {
   EXPECT_EQ(bad_domain.wait(5000ms).value_or(-1), 2);
   ChildProcess unknown_topic({kBin + "/naoloop", "echo", "no_such_topic", "--domain", "113"}, true, true);
   EXPECT_EQ(unknown_topic.wait(5000ms).value_or(-1), 2);
+}
+
+// Output (stdout and stderr) of a process until it ends or `limit` passes; its exit status.
+std::optional<int> run_to_end(ChildProcess& process, std::string& output, std::chrono::milliseconds limit) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (std::chrono::steady_clock::now() < deadline) {
+    auto line = process.read_line(200ms);
+    if (line) output += *line + "\n";
+    else if (!process.running()) break;
+  }
+  return process.wait(1000ms);
+}
+
+ChildProcess sensing_with_output(const std::string& robot, const std::string& domain, const std::string& dir) {
+  return ChildProcess({"/bin/sh", "-c",
+                       "exec '" + kBin + "/naoloop-sensing' --robot " + robot + " --domain " + domain +
+                           " --image-rate-hz 0 --config-dir '" + dir + "' 2>&1"});
+}
+
+TEST(SensingIntegration, ASecondRobotWithTheSameIdIsRefusedNamingTheFirst) {
+  const std::string domain = "122";
+  const std::string dir = "/tmp/naoloop-sensing-dup-" + std::to_string(::getpid());
+  ChildProcess first({kBin + "/naoloop-sensing", "--robot", "nao-dup", "--domain", domain, "--image-rate-hz", "0",
+                      "--config-dir", dir + "/first"},
+                     false, true);
+  ChildProcess echo({kBin + "/naoloop", "echo", "joint_state", "--robot", "nao-dup", "--count", "1", "--timeout-s",
+                     "10", "--domain", domain});
+  ASSERT_TRUE(echo.read_line(12000ms)) << "the first robot does not publish";
+  ChildProcess second = sensing_with_output("nao-dup", domain, dir + "/second");
+  std::string output;
+  const auto status = run_to_end(second, output, 15000ms);
+  ASSERT_TRUE(status.has_value()) << "the second robot with the same id still runs\n" << output;
+  EXPECT_EQ(*status, 2) << output;
+  EXPECT_NE(output.find("'nao-dup'"), std::string::npos) << output;
+  EXPECT_NE(output.find("participant 'sensing/nao-dup'"), std::string::npos) << output;
+  EXPECT_TRUE(first.running()) << "the robot that was there first must keep running";
+
+  // A robot that was killed publishes nothing: started again at once, it is not refused.
+  first.stop(SIGKILL, 2000ms);
+  ChildProcess again = sensing_with_output("nao-dup", domain, dir + "/first");
+  std::string again_output;
+  EXPECT_FALSE(run_to_end(again, again_output, 5000ms).has_value()) << again_output;
+  EXPECT_EQ(again.stop(), 0) << again_output;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -219,7 +219,7 @@ class Rig {
                                      bool resume = false) const {
     std::vector<std::string> argv = {kBin + "/naoloop", "calibrate", "--robot", robot,
                                      "--poses",         pose_file(), "--apply", "--station-dir",
-                                     station_dir(),     "--json",    json_out};
+                                     station_dir(),     "--json",    json_out, "--station-id", "recovery-station"};
     if (resume) argv.push_back("--resume");
     return with_dds(argv);
   }

@@ -35,7 +35,10 @@ RobotOffsets offsets_version(std::uint32_t version, double scale) {
   }
   o.camera_top_rpy_rad = {0.01 * scale, -0.02, 0.003};
   o.inertial_offset_rad = {0.002 * scale, -0.003};
-  for (int p = 0; p < 21; ++p) o.parameters.push_back({"P" + std::to_string(p), 0.001 * p * scale, 1e-4});
+  // Named estimates restate the joint offsets they name.
+  for (std::size_t p = 0; p < 21; ++p) {
+    o.parameters.push_back({std::string(robot::kJointNames[p]), o.joint_offset_rad[p], 1e-4});
+  }
   o.samples = 18;
   o.accepted = true;
   o.verdict = "accepted";

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include "offsets/offsets_archive.h"
 #include "offsets/robot_offsets.h"
@@ -26,7 +27,10 @@ RobotOffsets sample_offsets(const std::string& robot = "nao-7") {
   o.camera_top_rpy_rad = {0.01, -0.02, 0.003};
   o.camera_bottom_rpy_rad = {-0.004, 0.05, 0.0};
   o.inertial_offset_rad = {0.002, -0.003};
-  o.parameters = {{"HipYawPitch", 0.0123, 0.0004}, {"CameraTop.pitch", -0.02, 0.0001}};
+  // Named estimates restate the arrays: HipYawPitch is LHipYawPitch (index 7), ImuRoll the negated
+  // inertial roll offset.
+  o.parameters = {{"HipYawPitch", o.joint_offset_rad[7], 0.0004}, {"TopCameraY", -0.02, 0.0001},
+                  {"ImuRoll", -0.002, 1e-4}, {"RHipYawPitchDelta", 0.001, 1e-4}};
   o.rms_reprojection_px = 0.31;
   o.max_reprojection_px = 1.2;
   o.samples = 8;
@@ -54,7 +58,7 @@ TEST(RobotOffsets, YamlRoundTripKeepsEveryValue) {
   }
   for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(back.camera_bottom_rpy_rad[k], o.camera_bottom_rpy_rad[k], 1e-15);
   EXPECT_NEAR(back.inertial_offset_rad[1], o.inertial_offset_rad[1], 1e-15);
-  ASSERT_EQ(back.parameters.size(), 2u);
+  ASSERT_EQ(back.parameters.size(), 4u);
   EXPECT_EQ(back.parameters[0].name, "HipYawPitch");
   EXPECT_TRUE(back.accepted);
 }
@@ -97,6 +101,80 @@ TEST(RobotOffsets, MalformedFilesAreRejectedNamingTheProblem) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("version"), std::string::npos) << e.what();
   }
+}
+
+// The message of from_yaml(text), or "" if it was accepted.
+std::string refusal(const std::string& text) {
+  try {
+    from_yaml(text, "f.yaml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RobotOffsets, AFileCutShortAnywhereIsRefusedNotReadAsZeros) {
+  const std::string full = to_yaml(sample_offsets());
+  ASSERT_EQ(refusal(full), "");
+  // Cut after every line but the last: each prefix lacks a value the robot applies.
+  std::size_t refused = 0, cuts = 0;
+  for (std::size_t at = full.find('\n'); at + 1 < full.size(); at = full.find('\n', at + 1)) {
+    // The named estimates (the last key) are optional: a cut before them leaves a complete file.
+    if (full.compare(at + 1, 14, "parameters_deg") == 0) break;
+    const std::string prefix = full.substr(0, at + 1);
+    ++cuts;
+    if (!refusal(prefix).empty()) ++refused;
+  }
+  EXPECT_GT(cuts, 30u);
+  EXPECT_EQ(refused, cuts);
+  EXPECT_NE(refusal(std::regex_replace(full, std::regex("  RAnkleRoll: .*\n"), "")).find("RAnkleRoll"), std::string::npos);
+  EXPECT_NE(refusal(std::regex_replace(full, std::regex(", stddev: [^}]*\\}"), "}")).find("stddev"), std::string::npos);
+}
+
+TEST(RobotOffsets, InconsistentOrUnknownContentIsRefusedNamingIt) {
+  RobotOffsets o = sample_offsets();
+  o.parameters[0].value_rad += 0.01;  // HipYawPitch no longer the applied LHipYawPitch offset
+  EXPECT_THROW(validate(o), std::invalid_argument);
+  o = sample_offsets();
+  o.parameters.push_back(o.parameters[1]);
+  EXPECT_THROW(validate(o), std::invalid_argument);
+  o = sample_offsets();
+  o.parameters.push_back({"CameraTop.pitch", 0.0, 0.0});
+  EXPECT_THROW(validate(o), std::invalid_argument);
+  const std::string full = to_yaml(sample_offsets());
+  EXPECT_NE(refusal(std::regex_replace(full, std::regex("camera_top_deg"), "camera_tpo_deg")).find("camera_tpo_deg"),
+            std::string::npos);
+  EXPECT_NE(refusal(std::regex_replace(full, std::regex("name: ImuRoll, value: [^,]*"), "name: ImuRoll, value: 0.5"))
+                .find("ImuRoll"),
+            std::string::npos);
+}
+
+TEST(RobotOffsets, NonFiniteValuesAnywhereAreRefused) {
+  const std::string full = to_yaml(sample_offsets());
+  for (const char* pattern : {"(HeadYaw: \\{offset: )[^,]*", "(LHipRoll: \\{offset: [^,]*, stddev: )[^}]*",
+                              "(rms_reprojection_px: ).*", "(name: TopCameraY, value: )[^,]*"}) {
+    for (const char* bad : {".nan", ".inf", "-.inf"}) {
+      const std::string text = std::regex_replace(full, std::regex(pattern), std::string("$1") + bad);
+      ASSERT_NE(text, full) << pattern;
+      EXPECT_NE(refusal(text), "") << pattern << " " << bad;
+    }
+  }
+}
+
+TEST(OffsetsArchive, AVersionFileInTheWrongPlaceIsSkipped) {
+  const fs::path dir = fresh_dir("misplaced");
+  OffsetsArchive archive(dir.string());
+  archive.store_next(sample_offsets("nao-4"));
+  RobotOffsets other = sample_offsets("nao-5");
+  other.version = 2;
+  save_offsets((dir / "nao-4" / "v000002.yaml").string(), other);  // another robot's offsets
+  RobotOffsets renumbered = sample_offsets("nao-4");
+  renumbered.version = 9;
+  save_offsets((dir / "nao-4" / "v000003.yaml").string(), renumbered);  // a name that is not its version
+  ASSERT_TRUE(archive.latest("nao-4"));
+  EXPECT_EQ(archive.latest("nao-4")->version, 1u);
+  EXPECT_EQ(archive.history("nao-4").size(), 1u);
+  fs::remove_all(dir);
 }
 
 TEST(RobotOffsets, AtomicWriteReplacesTheFileAndLeavesNoTemporaries) {
