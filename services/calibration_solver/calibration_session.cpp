@@ -253,7 +253,7 @@ class Session {
       abort(2.0);
       throw;
     } catch (const util::ChildEnded&) {
-      abort(1.0);  // the robot returns to standing if its service still runs
+      abort(0.3);  // the robot returns to standing if its service still runs; the front end is in a hurry
       throw;
     }
     outcome_.wall_s = std::chrono::duration<double>(Clock::now() - started).count();

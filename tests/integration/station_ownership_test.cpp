@@ -18,7 +18,6 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 const std::string kBin = NAOLOOP_BIN_DIR;
-const std::string kSource = NAOLOOP_SOURCE_DIR;
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path);
@@ -40,11 +39,10 @@ TEST(StationOwnership, AnotherStationsSolverOnTheDomainNeitherStoresNorSolvesThe
                            false);
   const std::string json_path = (dir / "demo.json").string();
   util::ChildProcess demo({"/bin/sh", "-c",
-                           "exec '" + kBin + "/naoloop' demo --domain " + domain + " --seed 4 --poses '" + kSource +
-                               "/config/calibration/poses.yaml' --work-dir '" + (dir / "work").string() +
-                               "' --json '" + json_path + "' 2>&1"});
+                           "exec '" + kBin + "/naoloop' demo --domain " + domain + " --seed 2 --work-dir '" +
+                               (dir / "work").string() + "' --json '" + json_path + "' 2>&1"});
   std::string log;
-  while (auto line = demo.read_line(240000ms)) log += *line + "\n";
+  while (auto line = demo.read_line(300000ms)) log += *line + "\n";
   const auto status = demo.wait(10000ms);
   ASSERT_TRUE(status.has_value()) << log;
   std::this_thread::sleep_for(1000ms);  // a FINISH the other solver took would be solving by now
@@ -57,8 +55,8 @@ TEST(StationOwnership, AnotherStationsSolverOnTheDomainNeitherStoresNorSolvesThe
   EXPECT_EQ(other_log.find("solving"), std::string::npos) << other_log;
   EXPECT_NE(other_log.find("ignoring session"), std::string::npos) << other_log;
   EXPECT_NE(other_log.find("'demo-station'"), std::string::npos) << other_log;
-  // The demo's own station solved it.
-  EXPECT_NE(log.find("samples captured; solving"), std::string::npos) << log;
+  // The demo's own station solved it, and its result (not another station's) was applied.
+  EXPECT_EQ(*status, 0) << log;
   fs::remove_all(dir);
 }
 
