@@ -1,13 +1,13 @@
 #include "offsets/offsets_archive.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
-
-#include <unistd.h>
 
 namespace naoloop::offsets {
 

@@ -51,9 +51,9 @@ T get(const YAML::Node& node, const std::string& key, const std::string& source)
 }
 
 const std::vector<std::string> kTopKeys = {
-    "robot_id", "version",    "session_id", "station_id",     "stamp_ns",          "accepted",     "verdict",
-    "samples",  "rms_reprojection_px", "max_reprojection_px", "joints_deg", "camera_top_deg", "camera_bottom_deg",
-    "inertial_deg", "parameters_deg"};
+    "robot_id",   "version",        "session_id",        "station_id",          "stamp_ns",
+    "accepted",   "verdict",        "samples",           "rms_reprojection_px", "max_reprojection_px",
+    "joints_deg", "camera_top_deg", "camera_bottom_deg", "inertial_deg",        "parameters_deg"};
 
 // Refuses a key that is not in `allowed` (a misspelt key would otherwise be silently ignored).
 void check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& source) {
@@ -105,9 +105,11 @@ void check_parameters(const RobotOffsets& o) {
     const auto& p = o.parameters[i];
     check_finite(p.value_rad, "parameter " + p.name);
     check_finite(p.stddev_rad, "parameter " + p.name + " standard deviation");
-    if (p.stddev_rad < 0.0) throw std::invalid_argument("parameter " + p.name + " has a negative standard deviation");
+    if (p.stddev_rad < 0.0)
+      throw std::invalid_argument("parameter " + p.name + " has a negative standard deviation");
     for (std::size_t j = 0; j < i; ++j) {
-      if (o.parameters[j].name == p.name) throw std::invalid_argument("parameter " + p.name + " is named twice");
+      if (o.parameters[j].name == p.name)
+        throw std::invalid_argument("parameter " + p.name + " is named twice");
     }
     double sign = 1.0;
     const double* value = restated_value(o, p.name, sign);
@@ -218,14 +220,16 @@ RobotOffsets from_yaml(const std::string& text, const std::string& source) {
   const YAML::Node joints = require_map(root, "joints_deg", source);
   for (const auto& entry : joints) {
     const std::string name = entry.first.as<std::string>();
-    if (!robot::joint_index(name)) throw std::invalid_argument(source + ": joints_deg names unknown joint '" + name + "'");
+    if (!robot::joint_index(name))
+      throw std::invalid_argument(source + ": joints_deg names unknown joint '" + name + "'");
   }
   for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
     const std::string name(robot::kJointNames[i]);
     const YAML::Node entry = require_map(joints, name, source + ": joints_deg");
     read_estimate(entry, source + ": joints_deg." + name, o.joint_offset_rad[i], o.joint_stddev_rad[i]);
   }
-  if (joints.size() != robot::kNumJoints) throw std::invalid_argument(source + ": joints_deg names a joint twice");
+  if (joints.size() != robot::kNumJoints)
+    throw std::invalid_argument(source + ": joints_deg names a joint twice");
   auto angles = [&](const char* key, const auto& axes, auto& value, auto& stddev) {
     const YAML::Node node = require_map(root, key, source);
     const std::string where = source + ": " + key;

@@ -16,7 +16,7 @@
 namespace naoloop::offsets {
 
 struct NamedEstimate {
-  std::string name;       // a calibration parameter: "LHipRoll", "HipYawPitch", "TopCameraY", "ImuRoll", ...
+  std::string name;  // a calibration parameter: "LHipRoll", "HipYawPitch", "TopCameraY", "ImuRoll", ...
   double value_rad = 0.0;
   double stddev_rad = 0.0;
 };

@@ -120,7 +120,8 @@ std::string ChildProcess::how_it_ended() {
   if (WIFSIGNALED(raw_status_)) {
     const int number = WTERMSIG(raw_status_);
     const char* name = strsignal(number);
-    return "was killed by signal " + std::to_string(number) + (name != nullptr ? " (" + std::string(name) + ")" : "");
+    return "was killed by signal " + std::to_string(number) +
+           (name != nullptr ? " (" + std::string(name) + ")" : "");
   }
   if (WIFEXITED(raw_status_)) return "exited with code " + std::to_string(WEXITSTATUS(raw_status_));
   return "ended (status " + std::to_string(*status_) + ")";

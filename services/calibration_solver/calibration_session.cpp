@@ -214,7 +214,8 @@ class Session {
         outcome_(start_outcome()),
         store_(station_dir_, o.robot_id, outcome_.session_id),
         heard_(o.robot_id, o.check),
-        joints_(participant, dds::topics::kJointState, [this](const msg::JointState& m, const auto&) { heard_.joint(m); }),
+        joints_(participant, dds::topics::kJointState,
+                [this](const msg::JointState& m, const auto&) { heard_.joint(m); }),
         inertials_(participant, dds::topics::kInertialState,
                    [this](const msg::InertialState& m, const auto&) { heard_.inertial(m); }),
         detections_(participant, dds::topics::kMarkerDetection,
@@ -232,7 +233,8 @@ class Session {
     outcome_.session_dir = store_.dir();
     if (o.keep_images) {
       images_ = std::make_unique<dds::CameraImageReader>(
-          participant, dds::topics::kCameraImage, [this](const msg::CameraImage& m, const auto&) { heard_.image(m); });
+          participant, dds::topics::kCameraImage,
+          [this](const msg::CameraImage& m, const auto&) { heard_.image(m); });
     }
   }
 
@@ -269,7 +271,8 @@ class Session {
   SessionOutcome start_outcome() const {
     SessionOutcome outcome;
     outcome.session_id = o_.session_id;
-    if (outcome.session_id.empty() && o_.resume) outcome.session_id = latest_session(station_dir_, o_.robot_id);
+    if (outcome.session_id.empty() && o_.resume)
+      outcome.session_id = latest_session(station_dir_, o_.robot_id);
     if (outcome.session_id.empty()) {
       if (o_.resume) say("no session of " + o_.robot_id + " to resume; starting a new one");
       outcome.session_id = new_session_id();
@@ -301,8 +304,10 @@ class Session {
   // Phase: find the robot (joint and inertial state), and let its command reader match ours.
   void find_robot() {
     say("looking for robot " + o_.robot_id + " ...");
-    if (!heard_.wait(o_.robot_timeout_s, [](Listener& l) { return !l.joints_.empty() && !l.inertials_.empty(); })) {
-      throw std::runtime_error("robot " + o_.robot_id + " does not publish joint and inertial state (waited " +
+    if (!heard_.wait(o_.robot_timeout_s,
+                     [](Listener& l) { return !l.joints_.empty() && !l.inertials_.empty(); })) {
+      throw std::runtime_error("robot " + o_.robot_id +
+                               " does not publish joint and inertial state (waited " +
                                std::to_string(static_cast<int>(o_.robot_timeout_s)) + " s)");
     }
     // The robot listens for commands once its reader has matched our writer.
@@ -391,8 +396,9 @@ class Session {
                                  " times in pose " + std::to_string(i + 1) +
                                  "; the samples so far are stored: continue with --resume");
       }
-      say("    robot " + o_.robot_id + " restarted (its readings began again from cycle 0); commanding pose " +
-          std::to_string(i + 1) + " again");
+      say("    robot " + o_.robot_id +
+          " restarted (its readings began again from cycle 0); commanding pose " + std::to_string(i + 1) +
+          " again");
     }
   }
 
@@ -408,14 +414,15 @@ class Session {
           }
           return false;
         })) {
-      throw std::runtime_error("no image of the " + o_.poses[i].pose.camera + " camera was processed in pose " +
-                               std::to_string(i + 1));
+      throw std::runtime_error("no image of the " + o_.poses[i].pose.camera +
+                               " camera was processed in pose " + std::to_string(i + 1));
     }
     return *detection;
   }
 
   // A synchronised sample from `detection` and the readings of its instant, or why there is none.
-  std::optional<msg::CalibrationSample> synchronised_sample(std::size_t i, const msg::MarkerDetection& detection,
+  std::optional<msg::CalibrationSample> synchronised_sample(std::size_t i,
+                                                            const msg::MarkerDetection& detection,
                                                             int restarts_seen, std::string& why) {
     const std::uint64_t image_ns = detection.image_stamp_ns();
     heard_.wait(0.5, [&](Listener& l) {  // readings up to a little after the image
@@ -425,12 +432,19 @@ class Session {
     heard_.wait(0.0, [&](Listener& l) {
       const auto* joint = nearest(l.joints_, image_ns);
       const auto* imu = nearest(l.inertials_, image_ns);
-      if (!detection.found()) why = "board not found";
-      else if (detection.quality() < o_.min_quality) why = "poor detection (quality " + std::to_string(detection.quality()) + ")";
-      else if (joint == nullptr || imu == nullptr) why = "no readings";
-      else if (gap_s(joint->stamp_ns(), image_ns) > o_.max_sync_s || gap_s(imu->stamp_ns(), image_ns) > o_.max_sync_s) why = "readings not from the image's instant";
-      else if (joint->moving()) why = "robot moving";
-      else if (l.restarts_ != restarts_seen) why = "the robot restarted";
+      if (!detection.found())
+        why = "board not found";
+      else if (detection.quality() < o_.min_quality)
+        why = "poor detection (quality " + std::to_string(detection.quality()) + ")";
+      else if (joint == nullptr || imu == nullptr)
+        why = "no readings";
+      else if (gap_s(joint->stamp_ns(), image_ns) > o_.max_sync_s ||
+               gap_s(imu->stamp_ns(), image_ns) > o_.max_sync_s)
+        why = "readings not from the image's instant";
+      else if (joint->moving())
+        why = "robot moving";
+      else if (l.restarts_ != restarts_seen)
+        why = "the robot restarted";
       if (why.empty()) {
         sample.emplace();
         sample->robot_id(o_.robot_id);
@@ -485,7 +499,8 @@ class Session {
       if (!image) throw std::runtime_error("no image with the detection's stamp was received");
       store_.add_image(static_cast<std::uint32_t>(i), marker_detection::decode_image(*image));
     } catch (const std::exception& e) {
-      say(std::string("    image not stored (") + e.what() + "); the report draws this sample on a grey canvas");
+      say(std::string("    image not stored (") + e.what() +
+          "); the report draws this sample on a grey canvas");
     }
   }
 
@@ -493,8 +508,9 @@ class Session {
   void capture_pose(std::size_t i) {
     const planning::PlannedPose& pose = o_.poses[i];
     char line[160];
-    std::snprintf(line, sizeof(line), "[%zu/%zu] pose roll %.1f pitch %.1f deg, head yaw %.1f pitch %.1f deg, %s camera",
-                  i + 1, o_.poses.size(), pose.pose.stance.torso_roll_rad * 180 / M_PI,
+    std::snprintf(line, sizeof(line),
+                  "[%zu/%zu] pose roll %.1f pitch %.1f deg, head yaw %.1f pitch %.1f deg, %s camera", i + 1,
+                  o_.poses.size(), pose.pose.stance.torso_roll_rad * 180 / M_PI,
                   pose.pose.stance.torso_pitch_rad * 180 / M_PI, pose.pose.stance.head_yaw_rad * 180 / M_PI,
                   pose.pose.stance.head_pitch_rad * 180 / M_PI, pose.pose.camera.c_str());
     say(line);
@@ -522,14 +538,15 @@ class Session {
     send(msg::ACTION_FINISH, nullptr);
     if (!heard_.wait(o_.result_timeout_s, [&](Listener& l) {
           for (const auto& r : l.results_) {
-            if (r.session_id() == outcome_.session_id && r.station_id() == o_.station_id && r.stamp_ns() >= finish_ns) {
+            if (r.session_id() == outcome_.session_id && r.station_id() == o_.station_id &&
+                r.stamp_ns() >= finish_ns) {
               outcome_.result = r;
               return true;
             }
           }
           for (const auto& s : l.statuses_) {
-            if (s.source() == "solver" && s.session_id() == outcome_.session_id && s.state() == msg::STATE_FAILED &&
-                s.stamp_ns() >= finish_ns) {
+            if (s.source() == "solver" && s.session_id() == outcome_.session_id &&
+                s.state() == msg::STATE_FAILED && s.stamp_ns() >= finish_ns) {
               throw std::runtime_error("the solver failed: " + s.message());
             }
           }

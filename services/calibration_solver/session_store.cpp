@@ -26,7 +26,8 @@ msg::CalibrationSample sample_from_json(const json& j) {
   msg::CalibrationSample m;
   m.robot_id(j.at("robot_id").get<std::string>());
   m.session_id(j.at("session_id").get<std::string>());
-  if (j.contains("station_id")) m.station_id(j.at("station_id").get<std::string>());  // older sessions lack it
+  if (j.contains("station_id"))
+    m.station_id(j.at("station_id").get<std::string>());  // older sessions lack it
   m.sample_index(j.at("sample_index").get<std::uint32_t>());
   m.stamp_ns(j.at("stamp_ns").get<std::uint64_t>());
   const json& p = j.at("pose");

@@ -62,7 +62,8 @@ class SolverApp {
   std::map<std::pair<std::string, std::string>, std::unique_ptr<SessionStore>> sessions_;
   std::deque<msg::CalibrationCommand> pending_;  // FINISH commands waiting for a solve
   std::map<std::string, std::uint32_t> published_;  // latest version on offsets_writer_, per robot
-  std::set<std::pair<std::string, std::string>> foreign_;  // (robot, session) of other stations, reported once
+  std::set<std::pair<std::string, std::string>>
+      foreign_;  // (robot, session) of other stations, reported once
 
   dds::Participant participant_;
   dds::CalibrationOffsetsWriter result_writer_;

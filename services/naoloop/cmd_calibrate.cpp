@@ -70,9 +70,10 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--apply", o->session.apply, "publish an accepted result as the robot's offsets");
   cmd->add_flag("--resume", o->session.resume, "continue the robot's latest session with its stored samples");
   cmd->add_option("--station-dir", o->session.station_dir, "sessions and offsets archive (default: ~/.naoloop/station)");
-  cmd->add_option("--station-id", o->session.station_id,
-                  "this station's identity, as given to its naoloop-calibration-solver (default: $NAOLOOP_STATION_ID "
-                  "or the host name); another station's solver ignores the session");
+  cmd->add_option(
+      "--station-id", o->session.station_id,
+      "this station's identity, as given to its naoloop-calibration-solver (default: $NAOLOOP_STATION_ID "
+      "or the host name); another station's solver ignores the session");
   cmd->add_option("--json", o->json_out, "write the result as JSON to this file");
   cmd->add_option("--report", o->report_dir,
                   "write an HTML report into this directory: each sample's image with its detected and "

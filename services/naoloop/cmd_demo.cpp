@@ -1,14 +1,15 @@
 // naoloop demo: the main job. Starts a simulated robot (sensing and marker detection processes) and
 // the station (solver process and this front end) on this machine, calibrates the robot over DDS,
 // applies the offsets, and prints the hidden truth against the estimate for every parameter.
+#include <signal.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <nlohmann/json.hpp>
-#include <unistd.h>
 #include <iostream>
 #include <memory>
-#include <signal.h>
+#include <nlohmann/json.hpp>
 
 #include "calibration/ground_projection.h"
 #include "calibration_session.h"

@@ -58,7 +58,8 @@ std::map<std::string, msg::CalibrationOffsets> listen(const OffsetsOptions& o,
   dds::Participant participant(o.dds.resolve(), "naoloop-offsets");
   dds::CalibrationOffsetsReader reader(participant, dds::topics::kCalibrationOffsets);
   std::unique_ptr<dds::JointStateReader> joints;
-  if (applied != nullptr) joints = std::make_unique<dds::JointStateReader>(participant, dds::topics::kJointState);
+  if (applied != nullptr)
+    joints = std::make_unique<dds::JointStateReader>(participant, dds::topics::kJointState);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000));
   while (std::chrono::steady_clock::now() < deadline && !util::shutdown_requested()) {
     reader.wait_for_data(0.05);
@@ -127,20 +128,22 @@ int run_list(const OffsetsOptions& o) {
     return kOk;
   }
   std::cout << std::left << std::setw(16) << "ROBOT" << std::setw(8) << "LIVE" << std::setw(10) << "ARCHIVED"
-            << std::setw(10) << "APPLIED" << std::setw(14) << "STATION" << std::setw(10) << "RMS px" << "VERDICT\n";
+            << std::setw(10) << "APPLIED" << std::setw(14) << "STATION" << std::setw(10) << "RMS px"
+            << "VERDICT\n";
   for (const auto& [robot, v] : rows) {
     auto it = live.find(robot);
     // The version the robot reports; "*" marks offsets other than the live ones under that number.
     std::string applied_text = "-";
     if (auto a = applied.find(robot); a != applied.end()) {
       applied_text = std::to_string(a->second.version);
-      if (it != live.end() && a->second.version == it->second.version() && !applies_live(a->second, it->second)) {
+      if (it != live.end() && a->second.version == it->second.version() &&
+          !applies_live(a->second, it->second)) {
         applied_text += "*";
       }
     }
-    std::cout << std::left << std::setw(16) << robot << std::setw(8) << (v.first ? std::to_string(v.first) : "-")
-              << std::setw(10) << (v.second ? std::to_string(v.second) : "-") << std::setw(10) << applied_text
-              << std::setw(14)
+    std::cout << std::left << std::setw(16) << robot << std::setw(8)
+              << (v.first ? std::to_string(v.first) : "-") << std::setw(10)
+              << (v.second ? std::to_string(v.second) : "-") << std::setw(10) << applied_text << std::setw(14)
               << (it != live.end() ? it->second.station_id() : "") << std::setw(10) << std::fixed
               << std::setprecision(3) << (it != live.end() ? it->second.rms_reprojection_px() : 0.0)
               << (it != live.end() ? it->second.verdict() : "") << "\n";

@@ -61,8 +61,9 @@ void RobotIdGuard::on_joint_state(const msg::JointState& m, const eprosima::fast
   }
   std::lock_guard<std::mutex> lock(mutex_);
   if (!conflict_.empty()) return;
-  conflict_ = "robot id '" + robot_id_ + "' is already in use on DDS domain " + std::to_string(domain_id_) + ": " +
-              name + " (GUID prefix " + prefix + ") publishes its joint state; give this robot another --robot or "
+  conflict_ = "robot id '" + robot_id_ + "' is already in use on DDS domain " + std::to_string(domain_id_) +
+              ": " + name + " (GUID prefix " + prefix +
+              ") publishes its joint state; give this robot another --robot or "
               "stop the other one";
 }
 

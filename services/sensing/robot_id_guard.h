@@ -20,8 +20,8 @@ class RobotIdGuard {
   // writer has matched for 1 s (at most 5 s). Throws util::InputError (--robot)
   // naming the robot id and the other participant if another writer publishes this robot's key.
   // `discovery` is the participant's listener (names the other participant); both outlive the guard.
-  RobotIdGuard(dds::Participant& participant, const dds::DiscoveryMonitor& discovery, const std::string& robot_id,
-               double window_s);
+  RobotIdGuard(dds::Participant& participant, const dds::DiscoveryMonitor& discovery,
+               const std::string& robot_id, double window_s);
 
   // "" while no other writer has published this robot's key; else what to tell the user.
   std::string conflict() const;

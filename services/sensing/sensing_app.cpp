@@ -201,7 +201,8 @@ void SensingApp::publish_status(msg::CalibrationState state, const std::string& 
 void SensingApp::on_offsets(const msg::CalibrationOffsets& message) {
   if (message.robot_id() != config_.robot_id) return;
   if (message.version() == 0) {  // 0 means "never calibrated": no offsets to apply
-    std::cerr << "naoloop-sensing: rejecting offsets without a version from station '" << message.station_id() << "'\n";
+    std::cerr << "naoloop-sensing: rejecting offsets without a version from station '" << message.station_id()
+              << "'\n";
     return;
   }
   offsets::RobotOffsets received;

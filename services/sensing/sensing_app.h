@@ -32,9 +32,9 @@
 #include <thread>
 
 #include "calibration/settings.h"
+#include "dds/discovery_monitor.h"
 #include "dds/messages.h"
 #include "offsets/robot_offsets.h"
-#include "dds/discovery_monitor.h"
 #include "sensing/robot_id_guard.h"
 #include "sensing/sim_camera.h"
 #include "sim/template_robot.h"

@@ -70,7 +70,8 @@ TEST(DemoWatch, ASolverKilledMidSessionEndsTheDemoAtOnceNamingIt) {
   const auto children = children_of(demo.pid());
   pid_t solver = 0;
   for (const auto& [pid, argv0] : children) {
-    if (argv0.size() >= 26 && argv0.compare(argv0.size() - 26, 26, "naoloop-calibration-solver") == 0) solver = pid;
+    if (argv0.size() >= 26 && argv0.compare(argv0.size() - 26, 26, "naoloop-calibration-solver") == 0)
+      solver = pid;
   }
   ASSERT_NE(solver, 0) << "no solver among the demo's " << children.size() << " children\n" << log;
   ASSERT_EQ(::kill(solver, SIGKILL), 0);
@@ -90,16 +91,19 @@ TEST(DemoWatch, ASolverKilledMidSessionEndsTheDemoAtOnceNamingIt) {
   }
   const auto status = demo.wait(100ms);
   const double noticed_s = std::chrono::duration<double>(Clock::now() - killed).count();
-  ASSERT_TRUE(status.has_value()) << "the demo still runs " << noticed_s << " s after its solver was killed\n" << log;
+  ASSERT_TRUE(status.has_value()) << "the demo still runs " << noticed_s << " s after its solver was killed\n"
+                                  << log;
   EXPECT_NE(*status, 0) << log;
   EXPECT_LT(noticed_s, 5.0) << log;
   EXPECT_GE(named_s, 0.0) << log;
   EXPECT_LT(named_s, 1.5) << log;
-  EXPECT_NE(log.find("naoloop-calibration-solver (pid " + std::to_string(solver) + ") was killed by signal 9"),
-            std::string::npos)
+  EXPECT_NE(
+      log.find("naoloop-calibration-solver (pid " + std::to_string(solver) + ") was killed by signal 9"),
+      std::string::npos)
       << log;
   for (const auto& [pid, argv0] : children) EXPECT_FALSE(alive(pid)) << argv0 << " still runs";
-  std::cout << "the demo named the killed solver after " << named_s << " s and ended after " << noticed_s << " s\n";
+  std::cout << "the demo named the killed solver after " << named_s << " s and ended after " << noticed_s
+            << " s\n";
   fs::remove_all(dir);
 }
 

@@ -158,9 +158,9 @@ void run_across_hosts(const Variant& v) {
   util::ChildProcess solver(station_cmd({kBin + "/naoloop-calibration-solver", "--station-dir",
                                          (dir / "station").string(), "--station-id", "netns-station"}),
                             false);
-  util::ChildProcess calibrate(
-      station_cmd({kBin + "/naoloop", "calibrate", "--robot", kRobot, "--poses", pose_file, "--apply",
-                   "--station-dir", (dir / "station").string(), "--json", json_path, "--station-id", "netns-station"}));
+  util::ChildProcess calibrate(station_cmd({kBin + "/naoloop", "calibrate", "--robot", kRobot, "--poses",
+                                            pose_file, "--apply", "--station-dir", (dir / "station").string(),
+                                            "--json", json_path, "--station-id", "netns-station"}));
   // While the session runs: who the station discovers, and on which locators.
   const Participants seen = discovered_from_station(*net, station_dds, log);
 

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "dds/messages.h"
 #include "dds/offsets_codec.h"
@@ -128,8 +128,8 @@ TEST(OffsetsIntegration, InvalidOffsetsAreRejectedAndTheStoredFileKept) {
 
 // One joint sample of `robot` (any offsets version).
 std::optional<nlohmann::json> joint_sample(const std::string& domain, const std::string& robot) {
-  ChildProcess echo({kBin + "/naoloop", "echo", "joint_state", "--robot", robot, "--count", "1", "--timeout-s", "5",
-                     "--domain", domain});
+  ChildProcess echo({kBin + "/naoloop", "echo", "joint_state", "--robot", robot, "--count", "1",
+                     "--timeout-s", "5", "--domain", domain});
   auto line = echo.read_line(8000ms);
   if (!line) return std::nullopt;
   return nlohmann::json::parse(*line);
@@ -137,8 +137,9 @@ std::optional<nlohmann::json> joint_sample(const std::string& domain, const std:
 
 // `naoloop offsets push FILE` with its output (stdout and stderr); the exit status.
 int push(const std::string& domain, const fs::path& archive, const fs::path& file, std::string& output) {
-  ChildProcess p({"/bin/sh", "-c", "exec '" + kBin + "/naoloop' offsets push '" + file.string() + "' --archive '" +
-                                       archive.string() + "' --wait-s 1 --domain " + domain + " 2>&1"});
+  ChildProcess p({"/bin/sh", "-c",
+                  "exec '" + kBin + "/naoloop' offsets push '" + file.string() + "' --archive '" +
+                      archive.string() + "' --wait-s 1 --domain " + domain + " 2>&1"});
   while (auto line = p.read_line(20000ms)) output += *line + "\n";
   return p.wait(5000ms).value_or(-1);
 }
@@ -163,7 +164,8 @@ TEST(OffsetsIntegration, AnIncompleteInconsistentOrNonFinitePushIsRefusedAndNoth
   std::map<std::string, std::string> bad;
   bad["truncated"] = good.substr(0, good.find("  RHipPitch:"));  // cut in the middle of joints_deg
   bad["without-cameras"] = good.substr(0, good.find("camera_top_deg:"));
-  bad["inconsistent"] = std::regex_replace(good, std::regex("name: LHipRoll, value: [^,]*"), "name: LHipRoll, value: 4.5");
+  bad["inconsistent"] =
+      std::regex_replace(good, std::regex("name: LHipRoll, value: [^,]*"), "name: LHipRoll, value: 4.5");
   bad["not-finite"] = std::regex_replace(good, std::regex("(LKneePitch: \\{offset: )[^,]*"), "$1.nan");
   for (const auto& [name, text] : bad) {
     ASSERT_NE(text, good) << name;
@@ -171,7 +173,9 @@ TEST(OffsetsIntegration, AnIncompleteInconsistentOrNonFinitePushIsRefusedAndNoth
     std::ofstream(file) << text;
     std::string output;
     EXPECT_EQ(push(domain, archive_dir, file, output), 2) << name << ": " << output;
-    EXPECT_NE(output.find(file.string()), std::string::npos) << name << ": the refusal does not name the file\n" << output;
+    EXPECT_NE(output.find(file.string()), std::string::npos)
+        << name << ": the refusal does not name the file\n"
+        << output;
     EXPECT_EQ(archive.history("nao-d").size(), 3u) << name << ": stored";
   }
   std::this_thread::sleep_for(1000ms);
@@ -189,9 +193,10 @@ TEST(OffsetsIntegration, AnIncompleteInconsistentOrNonFinitePushIsRefusedAndNoth
 }
 
 // The row of `robot` in `naoloop offsets list --json`, or null.
-nlohmann::json offsets_list_row(const std::string& domain, const fs::path& archive, const std::string& robot) {
-  ChildProcess list({kBin + "/naoloop", "offsets", "list", "--json", "--wait-s", "2", "--archive", archive.string(),
-                     "--domain", domain},
+nlohmann::json offsets_list_row(const std::string& domain, const fs::path& archive,
+                                const std::string& robot) {
+  ChildProcess list({kBin + "/naoloop", "offsets", "list", "--json", "--wait-s", "2", "--archive",
+                     archive.string(), "--domain", domain},
                     true, true);
   std::string text;
   while (auto line = list.read_line(10000ms)) text += *line + "\n";
@@ -223,7 +228,8 @@ TEST(OffsetsIntegration, ARobotReportsTheOffsetsOfItsStoredFileNotAnotherStation
   const auto in_file = offsets::load_offsets((dir / "robot" / "offsets.yaml").string());
   EXPECT_EQ((*sample)["offsets_station_id"], in_file.station_id);
   EXPECT_EQ((*sample)["offsets_stamp_ns"], in_file.stamp_ns);
-  EXPECT_NEAR((*sample)["position_rad"]["LHipRoll"].get<double>() - (*sample)["raw_position_rad"]["LHipRoll"].get<double>(),
+  EXPECT_NEAR((*sample)["position_rad"]["LHipRoll"].get<double>() -
+                  (*sample)["raw_position_rad"]["LHipRoll"].get<double>(),
               in_file.joint_offset_rad[kLHipRoll], 1e-12);
   // `naoloop offsets list` sees what the robot applies, and that it is not the live version 3.
   auto row = offsets_list_row(domain, dir / "archive", "nao-e");

@@ -1,7 +1,6 @@
 // The sensing service and a reader in separate processes, over the loopback profile: content,
 // key and rate of what crosses the wire, locators that stay on this host, clean shutdown.
 #include <gtest/gtest.h>
-
 #include <signal.h>
 
 #include <filesystem>
@@ -127,13 +126,16 @@ std::optional<int> run_to_end(ChildProcess& process, std::string& output, std::c
   const auto deadline = std::chrono::steady_clock::now() + limit;
   while (std::chrono::steady_clock::now() < deadline) {
     auto line = process.read_line(200ms);
-    if (line) output += *line + "\n";
-    else if (!process.running()) break;
+    if (line)
+      output += *line + "\n";
+    else if (!process.running())
+      break;
   }
   return process.wait(1000ms);
 }
 
-ChildProcess sensing_with_output(const std::string& robot, const std::string& domain, const std::string& dir) {
+ChildProcess sensing_with_output(const std::string& robot, const std::string& domain,
+                                 const std::string& dir) {
   return ChildProcess({"/bin/sh", "-c",
                        "exec '" + kBin + "/naoloop-sensing' --robot " + robot + " --domain " + domain +
                            " --image-rate-hz 0 --config-dir '" + dir + "' 2>&1"});
@@ -142,11 +144,11 @@ ChildProcess sensing_with_output(const std::string& robot, const std::string& do
 TEST(SensingIntegration, ASecondRobotWithTheSameIdIsRefusedNamingTheFirst) {
   const std::string domain = "122";
   const std::string dir = "/tmp/naoloop-sensing-dup-" + std::to_string(::getpid());
-  ChildProcess first({kBin + "/naoloop-sensing", "--robot", "nao-dup", "--domain", domain, "--image-rate-hz", "0",
-                      "--config-dir", dir + "/first"},
+  ChildProcess first({kBin + "/naoloop-sensing", "--robot", "nao-dup", "--domain", domain, "--image-rate-hz",
+                      "0", "--config-dir", dir + "/first"},
                      false, true);
-  ChildProcess echo({kBin + "/naoloop", "echo", "joint_state", "--robot", "nao-dup", "--count", "1", "--timeout-s",
-                     "10", "--domain", domain});
+  ChildProcess echo({kBin + "/naoloop", "echo", "joint_state", "--robot", "nao-dup", "--count", "1",
+                     "--timeout-s", "10", "--domain", domain});
   ASSERT_TRUE(echo.read_line(12000ms)) << "the first robot does not publish";
   ChildProcess second = sensing_with_output("nao-dup", domain, dir + "/second");
   std::string output;

@@ -32,11 +32,11 @@ TEST(StationOwnership, AnotherStationsSolverOnTheDomainNeitherStoresNorSolvesThe
   fs::create_directories(dir);
   const std::string domain = "124";
   // The other station's solver, already running when the demo's station starts its session.
-  util::ChildProcess other({"/bin/sh", "-c",
-                            "exec '" + kBin + "/naoloop-calibration-solver' --station-id other-station --station-dir '" +
-                                (dir / "other").string() + "' --domain " + domain + " 2>'" +
-                                (dir / "other.log").string() + "'"},
-                           false);
+  util::ChildProcess other(
+      {"/bin/sh", "-c",
+       "exec '" + kBin + "/naoloop-calibration-solver' --station-id other-station --station-dir '" +
+           (dir / "other").string() + "' --domain " + domain + " 2>'" + (dir / "other.log").string() + "'"},
+      false);
   const std::string json_path = (dir / "demo.json").string();
   util::ChildProcess demo({"/bin/sh", "-c",
                            "exec '" + kBin + "/naoloop' demo --domain " + domain + " --seed 2 --work-dir '" +
@@ -51,7 +51,7 @@ TEST(StationOwnership, AnotherStationsSolverOnTheDomainNeitherStoresNorSolvesThe
   ASSERT_TRUE(fs::exists(json_path)) << log;
   EXPECT_TRUE(nlohmann::json::parse(read_text(json_path))["samples"].get<int>() > 0) << log;
   EXPECT_FALSE(fs::exists(dir / "other" / "sessions" / "nao-1")) << "the other station stored the session\n"
-                                                                  << other_log;
+                                                                 << other_log;
   EXPECT_EQ(other_log.find("solving"), std::string::npos) << other_log;
   EXPECT_NE(other_log.find("ignoring session"), std::string::npos) << other_log;
   EXPECT_NE(other_log.find("'demo-station'"), std::string::npos) << other_log;

@@ -217,9 +217,9 @@ class Rig {
   }
   std::vector<std::string> calibrate(const std::string& robot, const std::string& json_out,
                                      bool resume = false) const {
-    std::vector<std::string> argv = {kBin + "/naoloop", "calibrate", "--robot", robot,
-                                     "--poses",         pose_file(), "--apply", "--station-dir",
-                                     station_dir(),     "--json",    json_out, "--station-id", "recovery-station"};
+    std::vector<std::string> argv = {
+        kBin + "/naoloop", "calibrate",   "--robot", robot,    "--poses",      pose_file(),       "--apply",
+        "--station-dir",   station_dir(), "--json",  json_out, "--station-id", "recovery-station"};
     if (resume) argv.push_back("--resume");
     return with_dds(argv);
   }

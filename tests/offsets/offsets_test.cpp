@@ -29,8 +29,10 @@ RobotOffsets sample_offsets(const std::string& robot = "nao-7") {
   o.inertial_offset_rad = {0.002, -0.003};
   // Named estimates restate the arrays: HipYawPitch is LHipYawPitch (index 7), ImuRoll the negated
   // inertial roll offset.
-  o.parameters = {{"HipYawPitch", o.joint_offset_rad[7], 0.0004}, {"TopCameraY", -0.02, 0.0001},
-                  {"ImuRoll", -0.002, 1e-4}, {"RHipYawPitchDelta", 0.001, 1e-4}};
+  o.parameters = {{"HipYawPitch", o.joint_offset_rad[7], 0.0004},
+                  {"TopCameraY", -0.02, 0.0001},
+                  {"ImuRoll", -0.002, 1e-4},
+                  {"RHipYawPitchDelta", 0.001, 1e-4}};
   o.rms_reprojection_px = 0.31;
   o.max_reprojection_px = 1.2;
   o.samples = 8;
@@ -127,8 +129,10 @@ TEST(RobotOffsets, AFileCutShortAnywhereIsRefusedNotReadAsZeros) {
   }
   EXPECT_GT(cuts, 30u);
   EXPECT_EQ(refused, cuts);
-  EXPECT_NE(refusal(std::regex_replace(full, std::regex("  RAnkleRoll: .*\n"), "")).find("RAnkleRoll"), std::string::npos);
-  EXPECT_NE(refusal(std::regex_replace(full, std::regex(", stddev: [^}]*\\}"), "}")).find("stddev"), std::string::npos);
+  EXPECT_NE(refusal(std::regex_replace(full, std::regex("  RAnkleRoll: .*\n"), "")).find("RAnkleRoll"),
+            std::string::npos);
+  EXPECT_NE(refusal(std::regex_replace(full, std::regex(", stddev: [^}]*\\}"), "}")).find("stddev"),
+            std::string::npos);
 }
 
 TEST(RobotOffsets, InconsistentOrUnknownContentIsRefusedNamingIt) {
@@ -142,9 +146,11 @@ TEST(RobotOffsets, InconsistentOrUnknownContentIsRefusedNamingIt) {
   o.parameters.push_back({"CameraTop.pitch", 0.0, 0.0});
   EXPECT_THROW(validate(o), std::invalid_argument);
   const std::string full = to_yaml(sample_offsets());
-  EXPECT_NE(refusal(std::regex_replace(full, std::regex("camera_top_deg"), "camera_tpo_deg")).find("camera_tpo_deg"),
+  EXPECT_NE(refusal(std::regex_replace(full, std::regex("camera_top_deg"), "camera_tpo_deg"))
+                .find("camera_tpo_deg"),
             std::string::npos);
-  EXPECT_NE(refusal(std::regex_replace(full, std::regex("name: ImuRoll, value: [^,]*"), "name: ImuRoll, value: 0.5"))
+  EXPECT_NE(refusal(std::regex_replace(full, std::regex("name: ImuRoll, value: [^,]*"),
+                                       "name: ImuRoll, value: 0.5"))
                 .find("ImuRoll"),
             std::string::npos);
 }
