@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -40,6 +41,46 @@ void check_angle(double value_rad, double stddev_rad, const std::string& what) {
   if (stddev_rad < 0.0) throw std::invalid_argument(what + " has a negative standard deviation");
 }
 
+// The array value a named estimate restates (nullptr for a parameter with no array field, such as
+// RHipYawPitchDelta), and its sign there: the names are the calibration's (common/calibration_data/
+// parameters.h); its IMU parameters are the negated inertial offsets.
+const double* restated_value(const RobotOffsets& o, const std::string& name, double& sign) {
+  sign = 1.0;
+  if (name == "HipYawPitch") return &o.joint_offset_rad[robot::index(robot::Joint::kLHipYawPitch)];
+  if (name == "RHipYawPitchDelta") return nullptr;
+  if (const auto joint = robot::joint_index(name)) return &o.joint_offset_rad[*joint];
+  static const char* const kAxes[] = {"X", "Y", "Z"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (name == std::string("TopCamera") + kAxes[k]) return &o.camera_top_rpy_rad[k];
+    if (name == std::string("BottomCamera") + kAxes[k]) return &o.camera_bottom_rpy_rad[k];
+  }
+  sign = -1.0;
+  if (name == "ImuRoll") return &o.inertial_offset_rad[0];
+  if (name == "ImuPitch") return &o.inertial_offset_rad[1];
+  throw std::invalid_argument("parameter '" + name + "' is not a calibration parameter");
+}
+
+// The named estimates agree with the arrays the robot applies, and none is named twice.
+void check_parameters(const RobotOffsets& o) {
+  constexpr double kToleranceRad = 1e-9;
+  for (std::size_t i = 0; i < o.parameters.size(); ++i) {
+    const auto& p = o.parameters[i];
+    check_finite(p.value_rad, "parameter " + p.name);
+    check_finite(p.stddev_rad, "parameter " + p.name + " standard deviation");
+    if (p.stddev_rad < 0.0) throw std::invalid_argument("parameter " + p.name + " has a negative standard deviation");
+    for (std::size_t j = 0; j < i; ++j) {
+      if (o.parameters[j].name == p.name) throw std::invalid_argument("parameter " + p.name + " is named twice");
+    }
+    double sign = 1.0;
+    const double* value = restated_value(o, p.name, sign);
+    if (value != nullptr && std::abs(sign * *value - p.value_rad) > kToleranceRad) {
+      throw std::invalid_argument("parameter " + p.name + " (" + std::to_string(p.value_rad * kRadToDeg) +
+                                  " deg) disagrees with the offset applied for it (" +
+                                  std::to_string(sign * *value * kRadToDeg) + " deg)");
+    }
+  }
+}
+
 }  // namespace
 
 void validate(const RobotOffsets& o) {
@@ -60,10 +101,7 @@ void validate(const RobotOffsets& o) {
   for (std::size_t k = 0; k < 2; ++k) {
     check_angle(o.inertial_offset_rad[k], o.inertial_stddev_rad[k], std::string("inertial ") + kTorso[k]);
   }
-  for (const auto& p : o.parameters) {
-    check_finite(p.value_rad, "parameter " + p.name);
-    check_finite(p.stddev_rad, "parameter " + p.name + " standard deviation");
-  }
+  check_parameters(o);
   check_finite(o.rms_reprojection_px, "rms_reprojection_px");
   check_finite(o.max_reprojection_px, "max_reprojection_px");
 }
@@ -137,43 +175,40 @@ RobotOffsets from_yaml(const std::string& text, const std::string& source) {
   o.samples = static_cast<std::uint32_t>(root.natural_or("samples", 0, kMaxU32));
   o.rms_reprojection_px = root.number_or("rms_reprojection_px", 0.0, config::Range::at_least(0.0));
   o.max_reprojection_px = root.number_or("max_reprojection_px", 0.0, config::Range::at_least(0.0));
-  // One {offset, stddev} entry in degrees.
+  // One {offset, stddev} entry in degrees, both required. Every value the robot applies must be
+  // there: a file cut short is refused, never read as zero offsets.
   const auto estimate = [&](const config::Fields& e, double* value_rad, double* stddev_rad) {
     e.allow_only({"offset", "stddev"});
     *value_rad = e.number("offset", angle_deg) / kRadToDeg;
-    *stddev_rad = e.number_or("stddev", 0.0, stddev_deg) / kRadToDeg;
+    *stddev_rad = e.number("stddev", stddev_deg) / kRadToDeg;
   };
   const config::Fields joints = root.map("joints_deg");
   for (const std::string& name : joints.keys()) {
-    const auto index = robot::joint_index(name);
-    if (!index) throw joints.error(name, "unknown joint");
-    estimate(joints.map(name), &o.joint_offset_rad[*index], &o.joint_stddev_rad[*index]);
+    if (!robot::joint_index(name)) throw joints.error(name, "unknown joint");
   }
-  auto camera = [&](const char* key, std::array<double, 3>& rpy, std::array<double, 3>& sd) {
-    const auto node = root.optional_map(key);
-    if (!node) return;
-    node->allow_only({kRpy.begin(), kRpy.end()});
-    for (std::size_t k = 0; k < 3; ++k) {
-      if (node->has(kRpy[k])) estimate(node->map(kRpy[k]), &rpy[k], &sd[k]);
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    const std::string name(robot::kJointNames[i]);
+    if (!joints.has(name)) throw joints.error(name, "missing (every one of the 25 joints must be given)");
+    estimate(joints.map(name), &o.joint_offset_rad[i], &o.joint_stddev_rad[i]);
+  }
+  const auto angles = [&](const char* key, const auto& axes, auto& value, auto& stddev) {
+    const config::Fields node = root.map(key);
+    node.allow_only({axes.begin(), axes.end()});
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      if (!node.has(axes[k])) throw node.error(axes[k], "missing");
+      estimate(node.map(axes[k]), &value[k], &stddev[k]);
     }
   };
-  camera("camera_top_deg", o.camera_top_rpy_rad, o.camera_top_stddev_rad);
-  camera("camera_bottom_deg", o.camera_bottom_rpy_rad, o.camera_bottom_stddev_rad);
-  if (const auto inertial = root.optional_map("inertial_deg")) {
-    inertial->allow_only({kTorso.begin(), kTorso.end()});
-    for (std::size_t k = 0; k < 2; ++k) {
-      if (inertial->has(kTorso[k])) {
-        estimate(inertial->map(kTorso[k]), &o.inertial_offset_rad[k], &o.inertial_stddev_rad[k]);
-      }
-    }
-  }
+  angles("camera_top_deg", kRpy, o.camera_top_rpy_rad, o.camera_top_stddev_rad);
+  angles("camera_bottom_deg", kRpy, o.camera_bottom_rpy_rad, o.camera_bottom_stddev_rad);
+  angles("inertial_deg", kTorso, o.inertial_offset_rad, o.inertial_stddev_rad);
   if (root.has("parameters_deg") && !root.node()["parameters_deg"].IsNull()) {
     for (const config::Fields& p : root.maps("parameters_deg", 0, kMaxParameters)) {
       p.allow_only({"name", "value", "stddev"});
       NamedEstimate e;
       e.name = p.text("name");
       e.value_rad = p.number("value", config::Range::finite()) / kRadToDeg;
-      e.stddev_rad = p.number_or("stddev", 0.0, stddev_deg) / kRadToDeg;
+      e.stddev_rad = p.number("stddev", stddev_deg) / kRadToDeg;
       o.parameters.push_back(e);
     }
   }

@@ -1,8 +1,8 @@
 // The camera_image wire message as the marker detection service decodes it
-// (services/marker_detection decode_image: YUV422, BGR8, MONO8 and JPEG through common/vision).
+// (common/wire decode_image: YUV422, BGR8, MONO8 and JPEG through common/vision).
 // Input layout: u8 format, u16 width, u16 height (little endian), then the pixel data.
 #include "fuzz/fuzz_support.h"
-#include "marker_detection/marker_detection_app.h"
+#include "wire/camera_codec.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 5) return 0;
@@ -11,6 +11,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   image.width_px(static_cast<std::uint32_t>(data[1] | data[2] << 8));
   image.height_px(static_cast<std::uint32_t>(data[3] | data[4] << 8));
   image.data().assign(data + 5, data + size);
-  naoloop::fuzz::refuse_or_accept([&] { naoloop::marker_detection::decode_image(image); });
+  naoloop::fuzz::refuse_or_accept([&] { naoloop::wire::decode_image(image); });
   return 0;
 }
