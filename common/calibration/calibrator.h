@@ -122,12 +122,15 @@ struct CalibrationResult {
   double solve_time_s = 0.0;  // all starts and stages, plus covariance
 };
 
-// Throws std::invalid_argument when the samples cannot be used (the message names the sample and
-// the problem: NaN values, missing or unknown joints, unknown camera, too few corners, ...).
+// Throws util::InputError when the samples or the settings cannot be used (the message names the
+// source, the sample, the field and the problem: the checks of sample_checks.h, missing joints,
+// unknown camera, corner ids not on the marker, corners far outside the image, too few corners or
+// residuals, no parameter enabled).
 CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& samples,
                             const CalibrationSettings& settings);
 
-// Only the input checks of calibrate(); throws as calibrate() does.
+// Only the input checks of calibrate(); throws as calibrate() does. The station applies them to
+// samples arriving over DDS and `naoloop solve` to a samples file, through calibrate().
 void validate_samples(const CalibrationSetup& setup, const SampleSet& samples,
                       const CalibrationSettings& settings);
 
@@ -149,7 +152,8 @@ struct ResidualJacobian {
 ResidualJacobian residual_jacobian(const CalibrationSetup& setup, const SampleSet& samples,
                                    const CalibrationSettings& settings, const ParamVector& params);
 
-// The joint angles of a sample in the measurement model's order; throws like validate_samples().
+// The joint angles of a sample in the measurement model's order; throws util::InputError (source
+// `where`) for a missing, unknown or non-finite joint.
 SampleKinematics sample_kinematics(const CalibrationSample& sample, const std::string& where);
 
 }  // namespace naoloop::calibration

@@ -11,10 +11,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "util/angles.h"
+
 namespace naoloop::calibration {
 namespace {
-
-constexpr double kDegPerRad = 180.0 / M_PI;
 
 std::string number(double value, int precision = 9) {
   std::ostringstream out;
@@ -26,7 +26,7 @@ std::string degrees(double rad) {
   std::ostringstream out;
   out.setf(std::ios::fixed);
   out.precision(4);
-  out << rad * kDegPerRad << "deg";
+  out << util::rad_to_deg(rad) << "deg";
   return out.str();
 }
 
@@ -187,10 +187,10 @@ std::string calibration_yaml(const CalibrationResult& r) {
   out << YAML::Key << "parameters_deg" << YAML::Value << YAML::BeginMap;
   for (int i = 0; i < kNumParams; ++i) {
     out << YAML::Key << kParamNames[i] << YAML::Value << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "estimate" << YAML::Value << r.estimate_rad[i] * kDegPerRad;
+    out << YAML::Key << "estimate" << YAML::Value << util::rad_to_deg(r.estimate_rad[i]);
     out << YAML::Key << "std" << YAML::Value;
     if (std::isfinite(r.std_rad[i])) {
-      out << r.std_rad[i] * kDegPerRad;
+      out << util::rad_to_deg(r.std_rad[i]);
     } else {
       out << YAML::Null;
     }
@@ -206,12 +206,12 @@ std::string calibration_yaml(const CalibrationResult& r) {
   out << YAML::Key << "max_loop_position_mm" << YAML::Value << r.max_loop_position_m * 1e3;
   out << YAML::Key << "condition_number" << YAML::Value << r.condition_number;
   out << YAML::Key << "reduced_chi2" << YAML::Value << r.reduced_chi2;
-  out << YAML::Key << "joint_sigma_deg" << YAML::Value << r.joint_sigma_rad * kDegPerRad;
+  out << YAML::Key << "joint_sigma_deg" << YAML::Value << util::rad_to_deg(r.joint_sigma_rad);
   if (r.task_std.available) {
     out << YAML::Key << "ground_std_1m_mm" << YAML::Value << r.task_std.ground_1m_m * 1e3;
     out << YAML::Key << "ground_std_3m_mm" << YAML::Value << r.task_std.ground_3m_m * 1e3;
-    out << YAML::Key << "torso_roll_std_deg" << YAML::Value << r.task_std.torso_roll_rad * kDegPerRad;
-    out << YAML::Key << "torso_pitch_std_deg" << YAML::Value << r.task_std.torso_pitch_rad * kDegPerRad;
+    out << YAML::Key << "torso_roll_std_deg" << YAML::Value << util::rad_to_deg(r.task_std.torso_roll_rad);
+    out << YAML::Key << "torso_pitch_std_deg" << YAML::Value << util::rad_to_deg(r.task_std.torso_pitch_rad);
   }
   out << YAML::EndMap;
   out << YAML::EndMap;
@@ -234,10 +234,10 @@ std::string result_json(const CalibrationResult& r) {
   for (int i = 0; i < kNumParams; ++i) {
     json p = {{"name", kParamNames[i]},
               {"estimated", static_cast<bool>(r.enabled[i])},
-              {"estimate_deg", r.estimate_rad[i] * kDegPerRad},
-              {"std_deg", finite_or_null(r.std_rad[i] * kDegPerRad)},
+              {"estimate_deg", util::rad_to_deg(r.estimate_rad[i])},
+              {"std_deg", finite_or_null(util::rad_to_deg(r.std_rad[i]))},
               {"description", param_description(i)}};
-    if (r.truth_rad) p["truth_deg"] = (*r.truth_rad)[i] * kDegPerRad;
+    if (r.truth_rad) p["truth_deg"] = util::rad_to_deg((*r.truth_rad)[i]);
     j["parameters"].push_back(p);
   }
   json cov = json::array();
@@ -274,12 +274,13 @@ std::string result_json(const CalibrationResult& r) {
                      {"max_px", r.max_px},
                      {"ground_rms_mm", finite_or_null(r.ground_rms_m * 1e3)},
                      {"max_loop_position_mm", r.max_loop_position_m * 1e3},
-                     {"max_loop_rotation_deg", r.max_loop_rotation_rad * kDegPerRad},
-                     {"joint_sigma_deg", r.joint_sigma_rad * kDegPerRad}};
+                     {"max_loop_rotation_deg", util::rad_to_deg(r.max_loop_rotation_rad)},
+                     {"joint_sigma_deg", util::rad_to_deg(r.joint_sigma_rad)}};
   if (r.task_std.available) {
-    j["task_std"] = {{"ground_mm", {{"1m", r.task_std.ground_1m_m * 1e3}, {"3m", r.task_std.ground_3m_m * 1e3}}},
-                     {"torso_roll_deg", r.task_std.torso_roll_rad * kDegPerRad},
-                     {"torso_pitch_deg", r.task_std.torso_pitch_rad * kDegPerRad}};
+    j["task_std"] = {
+        {"ground_mm", {{"1m", r.task_std.ground_1m_m * 1e3}, {"3m", r.task_std.ground_3m_m * 1e3}}},
+        {"torso_roll_deg", util::rad_to_deg(r.task_std.torso_roll_rad)},
+        {"torso_pitch_deg", util::rad_to_deg(r.task_std.torso_pitch_rad)}};
   }
   j["samples"] = json::array();
   for (const SampleStats& s : r.samples) {
@@ -290,9 +291,9 @@ std::string result_json(const CalibrationResult& r) {
                             {"max_px", s.max_px},
                             {"ground_rms_mm", finite_or_null(s.ground_rms_m * 1e3)},
                             {"loop_position_mm", s.loop_position_m * 1e3},
-                            {"loop_rotation_deg", s.loop_rotation_rad * kDegPerRad},
-                            {"inertial_roll_deg", s.inertial_roll_rad * kDegPerRad},
-                            {"inertial_pitch_deg", s.inertial_pitch_rad * kDegPerRad}});
+                            {"loop_rotation_deg", util::rad_to_deg(s.loop_rotation_rad)},
+                            {"inertial_roll_deg", util::rad_to_deg(s.inertial_roll_rad)},
+                            {"inertial_pitch_deg", util::rad_to_deg(s.inertial_pitch_rad)}});
   }
   j["corners"] = json::array();
   for (const CornerStats& c : r.corners) {

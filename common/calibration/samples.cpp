@@ -1,20 +1,31 @@
 #include "calibration/samples.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
+
+#include "calibration/sample_checks.h"
+#include "util/angles.h"
+#include "util/input_error.h"
 
 namespace naoloop::calibration {
 namespace {
 
 using nlohmann::json;
 
-constexpr double kDegPerRad = 180.0 / M_PI;
-
+// `where` is the file, then the sample and the field when known ("a.json: sample 2 ('s02') corner 4").
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
-  throw std::invalid_argument(where + ": " + what);
+  throw util::InputError(where, "", what);
+}
+
+void check_count(std::size_t count, std::size_t limit, const std::string& where, const std::string& what) {
+  if (count > limit) {
+    fail(where, std::to_string(count) + " " + what + ", more than the limit of " + std::to_string(limit));
+  }
 }
 
 double number(const json& j, const std::string& key, const std::string& where) {
@@ -42,7 +53,9 @@ SampleSet parse_samples_json(const std::string& text, const std::string& source_
   SampleSet set;
   if (!root.contains("robot_id") || !root["robot_id"].is_string()) fail(source_name, "missing 'robot_id'");
   set.robot_id = root["robot_id"].get<std::string>();
+  set.source = source_name;
   if (!root.contains("samples") || !root["samples"].is_array()) fail(source_name, "missing 'samples' array");
+  check_count(root["samples"].size(), kMaxSamples, source_name + ": samples", "samples");
   int index = 0;
   for (const json& js : root["samples"]) {
     CalibrationSample s;
@@ -71,14 +84,17 @@ SampleSet parse_samples_json(const std::string& text, const std::string& source_
     if (js.contains("image_size_px")) {
       const json& size = js["image_size_px"];
       if (!size.is_array() || size.size() != 2 || !size[0].is_number_integer() ||
-          !size[1].is_number_integer()) {
-        fail(where, "'image_size_px' must be [width, height]");
+          !size[1].is_number_integer() || std::abs(size[0].get<double>()) > kMaxImageSidePx ||
+          std::abs(size[1].get<double>()) > kMaxImageSidePx) {
+        fail(where,
+             "'image_size_px' must be [width, height], each at most " + std::to_string(kMaxImageSidePx));
       }
       s.image_width_px = size[0].get<int>();
       s.image_height_px = size[1].get<int>();
     }
     if (js.contains("image") && js["image"].is_string()) s.image_path = js["image"].get<std::string>();
     if (!js.contains("corners") || !js["corners"].is_array()) fail(where, "missing 'corners' array");
+    check_count(js["corners"].size(), kMaxCornersPerSample, where + ": corners", "corners");
     for (const json& jc : js["corners"]) {
       if (!jc.contains("id") || !jc["id"].is_number_integer()) fail(where, "a corner has no integer 'id'");
       CornerObservation c;
@@ -103,16 +119,24 @@ SampleSet parse_samples_json(const std::string& text, const std::string& source_
       const auto p = param_from_name(name);
       if (!p) fail(source_name, "truth: unknown parameter '" + name + "'");
       if (!value.is_number()) fail(source_name, "truth: '" + name + "' is not a number");
-      truth[*p] = value.get<double>() / kDegPerRad;
+      truth[*p] = util::deg_to_rad(value.get<double>());
     }
     set.truth_rad = truth;
   }
+  check_sample_set(set);
   return set;
 }
 
 SampleSet read_samples_file(const std::string& path) {
+  std::error_code error;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+  if (!error && bytes > kMaxSamplesFileBytes) {
+    throw util::InputError(path, "",
+                           std::to_string(bytes) + " bytes, more than the limit of " +
+                               std::to_string(kMaxSamplesFileBytes) + " bytes of a samples file");
+  }
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot open samples file '" + path + "'");
+  if (!in) throw util::InputError(path, "", "cannot open the samples file");
   std::stringstream text;
   text << in.rdbuf();
   return parse_samples_json(text.str(), path);
@@ -141,7 +165,7 @@ std::string samples_to_json(const SampleSet& set) {
   }
   if (set.truth_rad) {
     json offsets = json::object();
-    for (int i = 0; i < kNumParams; ++i) offsets[kParamNames[i]] = (*set.truth_rad)[i] * kDegPerRad;
+    for (int i = 0; i < kNumParams; ++i) offsets[kParamNames[i]] = util::rad_to_deg((*set.truth_rad)[i]);
     root["truth"] = {{"offsets_deg", offsets}};
   }
   return root.dump(2);

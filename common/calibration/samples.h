@@ -60,6 +60,7 @@ struct CalibrationSample {
 };
 
 struct SampleSet {
+  std::string source;  // the file it was read from; empty for samples from elsewhere (DDS, synthetic)
   std::string robot_id;
   std::vector<CalibrationSample> samples;
   std::optional<ParamVector> truth_rad;  // hidden offsets (synthetic data only)
@@ -67,7 +68,9 @@ struct SampleSet {
 
 inline constexpr const char* kSamplesFormat = "naoloop-calibration-samples";
 
-// Throws std::invalid_argument naming the file, the sample and the field that is wrong.
+// Throw util::InputError naming the file, the sample and the field that is wrong; the file is
+// bounded (kMaxSamplesFileBytes, kMaxSamples, kMaxCornersPerSample) and checked with
+// check_sample_set() (sample_checks.h).
 SampleSet read_samples_file(const std::string& path);
 SampleSet parse_samples_json(const std::string& text, const std::string& source_name = "<string>");
 std::string samples_to_json(const SampleSet& samples);  // pretty printed

@@ -13,6 +13,7 @@
 #include "camera/checkerboard.h"
 #include "camera/pinhole_camera.h"
 #include "kinematics/nao_model.h"
+#include "util/angles.h"
 
 namespace naoloop::calibration {
 
@@ -45,13 +46,13 @@ struct CalibrationSettings {
   double corner_sigma_px = 0.5;
   double ground_sigma_m = 0.005;
   double loop_position_sigma_m = 0.001;
-  double loop_rotation_sigma_rad = 0.5 * M_PI / 180.0;
-  double inertial_sigma_rad = 0.2 * M_PI / 180.0;
+  double loop_rotation_sigma_rad = util::deg_to_rad(0.5);
+  double inertial_sigma_rad = util::deg_to_rad(0.2);
   double huber_threshold_sigmas = 3.0;  // Huber loss on corner residuals, in sigmas
   // Joint angle error of a reading that is the same for every residual of its sample: encoder noise
   // and quantisation, plus what backlash leaves after a fixed approach direction. With it > 0 the
   // robust solve is followed by generalised least squares (calibrator.h); 0 treats readings as exact.
-  double joint_sigma_rad = 0.03 * M_PI / 180.0;
+  double joint_sigma_rad = util::deg_to_rad(0.03);
   double outlier_sigmas = 6.0;  // corners beyond this (after the robust solve) leave the GLS step
 
   kinematics::FeetPlacement feet;
@@ -65,7 +66,7 @@ struct CalibrationSettings {
   double numeric_relative_step = 1e-6;          // central differences
   std::vector<Stage> stages;                    // empty: one stage with everything free
   int max_starts = 8;                           // multi-start: tries until one is accepted
-  double start_range_rad = 6.5 * M_PI / 180.0;  // restarts draw from +-range (uniform)
+  double start_range_rad = util::deg_to_rad(6.5);  // restarts draw from +-range (uniform)
   unsigned start_seed = 1;
   int min_corners_per_sample = 4;
 
@@ -73,12 +74,12 @@ struct CalibrationSettings {
   double max_rms_px = 1.5;  // corner reprojection RMS (of the 2-D error)
   double max_loop_position_m = 0.005;
   double max_condition_number = 1e4;
-  double max_std_rad = 1.5 * M_PI / 180.0;  // any single parameter (catches weak directions)
+  double max_std_rad = util::deg_to_rad(1.5);  // any single parameter (catches weak directions)
   // Task-oriented acceptance (calibration/task_accuracy.h): the top camera's ground projection and
   // the torso orientation in the working stance, one sigma from the covariance.
   double max_ground_std_1m_m = 0.005;
   double max_ground_std_3m_m = 0.040;
-  double max_torso_std_rad = 0.3 * M_PI / 180.0;
+  double max_torso_std_rad = util::deg_to_rad(0.3);
 
   static CalibrationSettings defaults();  // the built-in defaults, same as config/calibration/default.yaml
 };

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "calibration/measurement_model.h"
+#include "util/angles.h"
 
 namespace naoloop::calibration {
 
@@ -121,16 +122,15 @@ SampleSet make_synthetic_samples(const CalibrationSetup& setup, const kinematics
 }
 
 std::vector<SyntheticPose> default_calibration_poses() {
-  constexpr double d = M_PI / 180.0;
-  auto pose = [d](const char* camera, double hip_height_m, double roll_deg, double pitch_deg,
-                  double head_yaw_deg, double head_pitch_deg) {
+  auto pose = [](const char* camera, double hip_height_m, double roll_deg, double pitch_deg,
+                 double head_yaw_deg, double head_pitch_deg) {
     SyntheticPose p;
     p.camera = camera;
     p.stance.hip_height_m = hip_height_m;
-    p.stance.torso_roll_rad = roll_deg * d;
-    p.stance.torso_pitch_rad = pitch_deg * d;
-    p.stance.head_yaw_rad = head_yaw_deg * d;
-    p.stance.head_pitch_rad = head_pitch_deg * d;
+    p.stance.torso_roll_rad = util::deg_to_rad(roll_deg);
+    p.stance.torso_pitch_rad = util::deg_to_rad(pitch_deg);
+    p.stance.head_yaw_rad = util::deg_to_rad(head_yaw_deg);
+    p.stance.head_pitch_rad = util::deg_to_rad(head_pitch_deg);
     return p;
   };
   std::vector<SyntheticPose> poses;

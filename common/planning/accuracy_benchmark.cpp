@@ -11,10 +11,11 @@
 #include <stdexcept>
 #include <thread>
 
+#include "util/angles.h"
+
 namespace naoloop::planning {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 using calibration::kNumParams;
 using calibration::ParamVector;
 
@@ -276,7 +277,7 @@ std::string benchmark_json(const BenchmarkResult& r, const std::string& poses_fi
   auto per_param = [&](const std::vector<double>& values_rad) {
     nlohmann::json out = nlohmann::json::object();
     for (std::size_t i = 0; i < r.params.size(); ++i) {
-      out[calibration::kParamNames[r.params[i]]] = finite_or_null(values_rad[i] / kDeg);
+      out[calibration::kParamNames[r.params[i]]] = finite_or_null(util::rad_to_deg(values_rad[i]));
     }
     return out;
   };
@@ -288,8 +289,8 @@ std::string benchmark_json(const BenchmarkResult& r, const std::string& poses_fi
     return out;
   };
   auto torso_deg = [&](const TaskFigures& f) {
-    return nlohmann::json{{"roll", finite_or_null(f.torso_roll_rad / kDeg)},
-                          {"pitch", finite_or_null(f.torso_pitch_rad / kDeg)}};
+    return nlohmann::json{{"roll", finite_or_null(util::rad_to_deg(f.torso_roll_rad))},
+                          {"pitch", finite_or_null(util::rad_to_deg(f.torso_pitch_rad))}};
   };
   auto mode_json = [&](const ModeStatistics& m) {
     nlohmann::json out;
@@ -325,17 +326,18 @@ std::string benchmark_json(const BenchmarkResult& r, const std::string& poses_fi
   j["trials"] = o.trials;
   j["seed"] = o.seed;
   j["noise_px"] = o.noise_px;
-  j["init_error_deg"] = o.init_error_rad / kDeg;
-  j["joint_noise_deg"] = o.joint_noise_rad / kDeg;
-  j["inertial_noise_deg"] = o.inertial_noise_rad / kDeg;
+  j["init_error_deg"] = util::rad_to_deg(o.init_error_rad);
+  j["joint_noise_deg"] = util::rad_to_deg(o.joint_noise_rad);
+  j["inertial_noise_deg"] = util::rad_to_deg(o.inertial_noise_rad);
   j["template_noise_mm"] = o.template_position_m * 1e3;
-  j["template_noise_deg"] = o.template_rotation_rad / kDeg;
-  j["backlash_deg"] = o.backlash_rad / kDeg;
+  j["template_noise_deg"] = util::rad_to_deg(o.template_rotation_rad);
+  j["backlash_deg"] = util::rad_to_deg(o.backlash_rad);
   j["approach"] = name_of(o.approach);
   j["estimator"] = o.joint_noise_rad > 0 ? "calibrate(): robust solve, then generalised least squares for encoder noise"
                                          : "calibrate(): robust solve (exact joint readings)";
-  j["success_criterion"] = "every parameter within max(" + std::to_string(o.success_abs_rad / kDeg).substr(0, 4) +
-                           " deg, " + std::to_string(static_cast<int>(o.success_bounds)) + " x its bound) of the truth";
+  j["success_criterion"] = "every parameter within max(" +
+                           std::to_string(util::rad_to_deg(o.success_abs_rad)).substr(0, 4) + " deg, " +
+                           std::to_string(static_cast<int>(o.success_bounds)) + " x its bound) of the truth";
   nlohmann::json names = nlohmann::json::array();
   for (int p : r.params) names.push_back(calibration::kParamNames[p]);
   j["parameters"] = names;

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "planning/pose_planner.h"
+#include "util/angles.h"
 
 namespace naoloop::planning {
 
@@ -42,11 +43,11 @@ struct BenchmarkOptions {
   int trials = 100;
   unsigned seed = 1;
   double noise_px = 0.5;
-  double init_error_rad = 6.5 * M_PI / 180.0;
-  double joint_noise_rad = 0.025 * M_PI / 180.0;  // 12-bit encoder quantisation: 0.088 deg / sqrt(12)
-  double inertial_noise_rad = 0.2 * M_PI / 180.0;
+  double init_error_rad = util::deg_to_rad(6.5);
+  double joint_noise_rad = util::deg_to_rad(0.025);  // 12-bit encoder quantisation: 0.088 deg / sqrt(12)
+  double inertial_noise_rad = util::deg_to_rad(0.2);
   double template_position_m = 0.001;
-  double template_rotation_rad = 0.5 * M_PI / 180.0;
+  double template_rotation_rad = util::deg_to_rad(0.5);
   double backlash_rad = 0.0;
   Approach approach = Approach::kFixed;
   StanceOffset approach_offset;          // the pose file's, or the planner's default
@@ -54,7 +55,7 @@ struct BenchmarkOptions {
   double dead_band_rad = -1.0;  // a smaller move keeps the side; < 0: 2 * backlash
   std::vector<calibration::DiffMode> modes = {calibration::DiffMode::kAutomatic};
   std::vector<double> task_distances_m = {1.0, 3.0};
-  double success_abs_rad = 0.2 * M_PI / 180.0;
+  double success_abs_rad = util::deg_to_rad(0.2);
   double success_bounds = 4.0;
 };
 

@@ -13,12 +13,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "util/angles.h"
 #include "util/config_dir.h"
 
 namespace naoloop::planning {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = util::deg_to_rad(1.0);  // the settings file's unit
 using calibration::kNumParams;
 
 // --- settings file -------------------------------------------------------------------------------
@@ -449,29 +450,119 @@ std::array<double, 2> centre_marker_head_angles(const calibration::CalibrationSe
   return head;
 }
 
-PosePlan plan_poses(const calibration::CalibrationSetup& setup, const calibration::CalibrationSettings& settings,
-                    const PlannerSettings& planner, const Progress& progress) {
-  auto say = [&](const std::string& text) {
-    if (progress) progress(text);
-  };
-  PosePlan plan;
-  plan.params = enabled_params(settings.enabled);
-  plan.approach_offset = planner.approach_offset;
-  const int n = static_cast<int>(plan.params.size());
-  const auto yaw_limits = setup.model.limits_rad("HeadYaw");
-  const auto pitch_limits = setup.model.limits_rad("HeadPitch");
+namespace {
 
-  // The side each joint takes in the working configuration, reached from its approach pose.
+// --- plan_poses(), phase by phase ----------------------------------------------------------------
+
+constexpr double kHeadStepsPerDeg = 10.0;  // planned head angles are rounded to 0.1 deg
+constexpr std::size_t kHeadYawJoint = 11;  // in approach_joint_params() order
+constexpr std::size_t kHeadPitchJoint = 12;
+
+double round_to_head_resolution(double angle_rad) {
+  return util::deg_to_rad(std::round(util::rad_to_deg(angle_rad) * kHeadStepsPerDeg) / kHeadStepsPerDeg);
+}
+
+// The working configuration reached from its approach pose: its joint angles and the side each
+// joint takes.
+struct WorkingSides {
+  std::array<double, kApproachJoints> angles{};
+  ApproachSigns signs{};
+};
+
+WorkingSides working_sides(const calibration::CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
+                           const PlannerSettings& planner) {
   CalibrationPose working;
   working.stance = planner.working;
   working.camera = "top";
-  const auto working_angles = pose_joint_angles(setup, settings.feet, working);
-  plan.working_signs = move_signs(pose_joint_angles(setup, settings.feet, approach_pose(working, planner.approach_offset)),
-                                  working_angles, planner.min_approach_move_rad);
+  WorkingSides out;
+  out.angles = pose_joint_angles(setup, feet, working);
+  out.signs = move_signs(pose_joint_angles(setup, feet, approach_pose(working, planner.approach_offset)),
+                         out.angles, planner.min_approach_move_rad);
+  return out;
+}
 
-  // Candidates.
-  std::vector<CalibrationPose> kept;
-  std::vector<double> distances;
+// With require_fixed_approach: every joint the approach moves in the working configuration moves
+// the same way here; a joint it does not move stays within half the dead band of its working angle.
+bool on_fixed_side(const ApproachSigns& signs, const std::array<double, kApproachJoints>& angles,
+                   const WorkingSides& working, double dead_band_rad) {
+  for (std::size_t j = 0; j < signs.size(); ++j) {
+    if (working.signs[j] != 0) {
+      if (signs[j] != working.signs[j]) return false;
+    } else if (!(signs[j] == 0 && std::abs(angles[j] - working.angles[j]) <= 0.5 * dead_band_rad)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+struct CandidatePoses {
+  std::vector<CalibrationPose> poses;
+  std::vector<double> distances2;  // to the working configuration
+};
+
+// The candidates of one stance of the grid: each camera and head offset around the head angles
+// centring the marker, within limits, with the marker in view, from the fixed side.
+void add_stance_candidates(const calibration::CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
+                           const PlannerSettings& planner, const WorkingSides& working,
+                           const kinematics::StancePose& stance, PosePlan& plan, CandidatePoses& kept) {
+  const auto yaw_limits = setup.model.limits_rad("HeadYaw");
+  const auto pitch_limits = setup.model.limits_rad("HeadPitch");
+  std::array<double, kApproachJoints> approach_angles{};
+  try {
+    CalibrationPose probe;
+    probe.stance = stance;
+    approach_angles = pose_joint_angles(setup, feet, approach_pose(probe, planner.approach_offset));
+    const kinematics::StanceSolution a =
+        kinematics::solve_stance(setup.model, feet, approach_pose(probe, planner.approach_offset).stance);
+    if (!a.within_limits()) return;
+  } catch (const std::exception&) {
+    return;
+  }
+  for (const std::string& camera : planner.cameras) {
+    std::array<double, 2> centre{};
+    try {
+      centre = centre_marker_head_angles(setup, feet, stance, camera);
+    } catch (const std::exception&) {
+      continue;
+    }
+    for (double dyaw : planner.head_yaw_offset_rad) {
+      for (double dpitch : planner.head_pitch_offset_rad) {
+        CalibrationPose pose;
+        pose.camera = camera;
+        pose.stance = stance;
+        pose.stance.head_yaw_rad = round_to_head_resolution(centre[0] + dyaw);
+        pose.stance.head_pitch_rad = round_to_head_resolution(centre[1] + dpitch);
+        const CalibrationPose before = approach_pose(pose, planner.approach_offset);
+        if (before.stance.head_yaw_rad < yaw_limits[0] || before.stance.head_yaw_rad > yaw_limits[1] ||
+            before.stance.head_pitch_rad < pitch_limits[0] ||
+            before.stance.head_pitch_rad > pitch_limits[1]) {
+          continue;
+        }
+        const PlannedPose planned = plan_pose(setup, feet, pose, planner.margin_px);
+        if (!planned.usable()) continue;
+        ++plan.candidates_reachable;
+        const std::array<double, kApproachJoints> angles = pose_joint_angles(setup, feet, pose);
+        approach_angles[kHeadYawJoint] = before.stance.head_yaw_rad;
+        approach_angles[kHeadPitchJoint] = before.stance.head_pitch_rad;
+        const ApproachSigns signs = move_signs(approach_angles, angles, planner.min_approach_move_rad);
+        if (planner.require_fixed_approach &&
+            !on_fixed_side(signs, angles, working, planner.min_approach_move_rad)) {
+          continue;
+        }
+        kept.poses.push_back(pose);
+        kept.distances2.push_back(stance_distance2(pose.stance, planner.working, planner.distance_scale));
+      }
+    }
+  }
+}
+
+// Candidates: every stance of the grid; counts go to the plan.
+CandidatePoses candidate_poses(const calibration::CalibrationSetup& setup,
+                               const kinematics::FeetPlacement& feet, const PlannerSettings& planner,
+                               const WorkingSides& working, PosePlan& plan) {
+  CandidatePoses kept;
+  const int per_stance = static_cast<int>(planner.cameras.size() * planner.head_yaw_offset_rad.size() *
+                                          planner.head_pitch_offset_rad.size());
   for (double roll : planner.torso_roll_rad) {
     for (double pitch : planner.torso_pitch_rad) {
       for (double hip : planner.hip_height_m) {
@@ -479,194 +570,167 @@ PosePlan plan_poses(const calibration::CalibrationSetup& setup, const calibratio
         stance.torso_roll_rad = roll;
         stance.torso_pitch_rad = pitch;
         stance.hip_height_m = hip;
-        const int per_stance = static_cast<int>(planner.cameras.size() * planner.head_yaw_offset_rad.size() *
-                                                planner.head_pitch_offset_rad.size());
         plan.candidates_total += per_stance;
-        std::array<double, kApproachJoints> approach_angles{};
-        try {
-          CalibrationPose probe;
-          probe.stance = stance;
-          approach_angles = pose_joint_angles(setup, settings.feet, approach_pose(probe, planner.approach_offset));
-          const kinematics::StanceSolution a =
-              kinematics::solve_stance(setup.model, settings.feet, approach_pose(probe, planner.approach_offset).stance);
-          if (!a.within_limits()) continue;
-        } catch (const std::exception&) {
-          continue;
-        }
-        for (const std::string& camera : planner.cameras) {
-          std::array<double, 2> centre{};
-          try {
-            centre = centre_marker_head_angles(setup, settings.feet, stance, camera);
-          } catch (const std::exception&) {
-            continue;
-          }
-          for (double dyaw : planner.head_yaw_offset_rad) {
-            for (double dpitch : planner.head_pitch_offset_rad) {
-              CalibrationPose pose;
-              pose.camera = camera;
-              pose.stance = stance;
-              pose.stance.head_yaw_rad = std::round((centre[0] + dyaw) / kDeg * 10.0) / 10.0 * kDeg;
-              pose.stance.head_pitch_rad = std::round((centre[1] + dpitch) / kDeg * 10.0) / 10.0 * kDeg;
-              const CalibrationPose before = approach_pose(pose, planner.approach_offset);
-              if (before.stance.head_yaw_rad < yaw_limits[0] || before.stance.head_yaw_rad > yaw_limits[1] ||
-                  before.stance.head_pitch_rad < pitch_limits[0] || before.stance.head_pitch_rad > pitch_limits[1]) {
-                continue;
-              }
-              const PlannedPose planned = plan_pose(setup, settings.feet, pose, planner.margin_px);
-              if (!planned.usable()) continue;
-              ++plan.candidates_reachable;
-              const std::array<double, kApproachJoints> angles = pose_joint_angles(setup, settings.feet, pose);
-              approach_angles[11] = before.stance.head_yaw_rad;
-              approach_angles[12] = before.stance.head_pitch_rad;
-              const ApproachSigns signs = move_signs(approach_angles, angles, planner.min_approach_move_rad);
-              if (planner.require_fixed_approach) {
-                bool fixed = true;
-                for (std::size_t j = 0; j < signs.size() && fixed; ++j) {
-                  if (plan.working_signs[j] != 0) {
-                    fixed = signs[j] == plan.working_signs[j];
-                  } else {  // not moved by the approach: must stay inside the dead band around working
-                    fixed = signs[j] == 0 &&
-                            std::abs(angles[j] - working_angles[j]) <= 0.5 * planner.min_approach_move_rad;
-                  }
-                }
-                if (!fixed) continue;
-              }
-              kept.push_back(pose);
-              distances.push_back(stance_distance2(pose.stance, planner.working, planner.distance_scale));
-            }
-          }
-        }
+        add_stance_candidates(setup, feet, planner, working, stance, plan, kept);
       }
     }
   }
-  plan.candidates_fixed_side = static_cast<int>(kept.size());
-  say("candidates: " + std::to_string(plan.candidates_total) + " in the grid, " +
-      std::to_string(plan.candidates_reachable) + " within limits with the marker in view, " +
-      std::to_string(plan.candidates_fixed_side) + " with every joint approached from its fixed side");
-  if (kept.empty()) throw std::invalid_argument("no candidate pose is usable: widen the candidate grid");
+  plan.candidates_fixed_side = static_cast<int>(kept.poses.size());
+  return kept;
+}
 
-  // Information of each candidate (one Jacobian evaluation for all of them).
-  const calibration::SampleSet samples = nominal_samples(setup, settings, kept);
+// Information of each candidate (one Jacobian evaluation for all of them).
+std::vector<Candidate> candidate_information(const calibration::CalibrationSetup& setup,
+                                             const calibration::CalibrationSettings& settings,
+                                             const PlannerSettings& planner, const std::vector<int>& params,
+                                             const CandidatePoses& kept) {
+  const int n = static_cast<int>(params.size());
+  const calibration::SampleSet samples = nominal_samples(setup, settings, kept.poses);
   const calibration::ResidualJacobian jacobian =
       calibration::residual_jacobian(setup, samples, settings, calibration::ParamVector{});
-  const Eigen::MatrixXd whitened = whitened_jacobian(jacobian, plan.params, planner.joint_noise_rad);
-  {
-    std::size_t row = 0;
-    for (std::size_t c = 0; c < kept.size(); ++c) {
-      const std::string& id = samples.samples[c].id;
-      std::size_t end = row;
-      while (end < jacobian.row_labels.size() && jacobian.row_labels[end].compare(0, id.size() + 1, id + "/") == 0) {
-        ++end;
-      }
-      if (end == row) throw std::logic_error("plan_poses: no Jacobian rows for candidate " + id);
-      Candidate cand;
-      cand.pose = kept[c];
-      cand.distance2 = distances[c];
-      const auto first = static_cast<Eigen::Index>(row);
-      const auto count = static_cast<Eigen::Index>(end - row);
-      cand.jacobian = whitened.middleRows(first, count);
-      cand.information = cand.jacobian.transpose() * cand.jacobian;
-      Eigen::MatrixXd raw(count, n), jq(count, kApproachJoints);
-      for (int k = 0; k < n; ++k) raw.col(k) = jacobian.jacobian.block(first, plan.params[static_cast<std::size_t>(k)], count, 1);
-      for (int k = 0; k < kApproachJoints; ++k) {
-        jq.col(k) = jacobian.jacobian.block(first, approach_joint_params()[static_cast<std::size_t>(k)], count, 1);
-      }
-      const double q2 = planner.joint_noise_rad * planner.joint_noise_rad;
-      const Eigen::MatrixXd rq = raw.transpose() * jq;
-      cand.raw_information = raw.transpose() * raw;
-      cand.raw_noise_information = cand.raw_information + q2 * rq * rq.transpose();
-      cand.noise_trace = static_cast<double>(count) + q2 * jq.squaredNorm();
-      cand.rows = static_cast<int>(count);
-      plan.candidates.push_back(std::move(cand));
-      row = end;
+  const Eigen::MatrixXd whitened = whitened_jacobian(jacobian, params, planner.joint_noise_rad);
+  const double q2 = planner.joint_noise_rad * planner.joint_noise_rad;
+  std::vector<Candidate> out;
+  std::size_t row = 0;
+  for (std::size_t c = 0; c < kept.poses.size(); ++c) {
+    const std::string& id = samples.samples[c].id;
+    std::size_t end = row;
+    while (end < jacobian.row_labels.size() &&
+           jacobian.row_labels[end].compare(0, id.size() + 1, id + "/") == 0) {
+      ++end;
     }
+    if (end == row) throw std::logic_error("plan_poses: no Jacobian rows for candidate " + id);
+    Candidate cand;
+    cand.pose = kept.poses[c];
+    cand.distance2 = kept.distances2[c];
+    const auto first = static_cast<Eigen::Index>(row);
+    const auto count = static_cast<Eigen::Index>(end - row);
+    cand.jacobian = whitened.middleRows(first, count);
+    cand.information = cand.jacobian.transpose() * cand.jacobian;
+    Eigen::MatrixXd raw(count, n), jq(count, kApproachJoints);
+    for (int k = 0; k < n; ++k)
+      raw.col(k) = jacobian.jacobian.block(first, params[static_cast<std::size_t>(k)], count, 1);
+    for (int k = 0; k < kApproachJoints; ++k) {
+      jq.col(k) =
+          jacobian.jacobian.block(first, approach_joint_params()[static_cast<std::size_t>(k)], count, 1);
+    }
+    const Eigen::MatrixXd rq = raw.transpose() * jq;
+    cand.raw_information = raw.transpose() * raw;
+    cand.raw_noise_information = cand.raw_information + q2 * rq * rq.transpose();
+    cand.noise_trace = static_cast<double>(count) + q2 * jq.squaredNorm();
+    cand.rows = static_cast<int>(count);
+    out.push_back(std::move(cand));
+    row = end;
   }
+  return out;
+}
 
-  // Task weight: squared angular errors of the working stance (top camera).
-  const TaskSensitivity sensitivity = task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop,
-                                                       calibration::ParamVector{}, planner.task_distances_m);
+// Task weight: squared angular errors of the working stance (top camera).
+Eigen::MatrixXd task_weight(const TaskSensitivity& sensitivity, const std::vector<int>& params) {
+  const int n = static_cast<int>(params.size());
   Eigen::MatrixXd weight = Eigen::MatrixXd::Zero(n, n);
   auto restrict = [&](const ParamRow2& g) {
     Eigen::MatrixXd out(2, n);
-    for (int k = 0; k < n; ++k) out.col(k) = g.col(plan.params[static_cast<std::size_t>(k)]);
+    for (int k = 0; k < n; ++k) out.col(k) = g.col(params[static_cast<std::size_t>(k)]);
     return out;
   };
   for (std::size_t d = 0; d < sensitivity.ground.size(); ++d) {
     const Eigen::MatrixXd g = restrict(sensitivity.ground[d]);
     weight += g.transpose() * g / (sensitivity.distances_m[d] * sensitivity.distances_m[d]);
   }
-  {
-    const Eigen::MatrixXd t = restrict(sensitivity.torso);
-    weight += t.transpose() * t;
-  }
+  const Eigen::MatrixXd t = restrict(sensitivity.torso);
+  weight += t.transpose() * t;
+  return weight;
+}
 
-  const Selector selector(plan.candidates, planner, weight, n);
+// calibrate()'s std, predicted: (J^T J)^-1 of the sigma-scaled rows, scaled by the expected
+// reduced chi^2 = (sum trace(S) - trace((J^T J)^-1 J^T S J)) / (rows - parameters).
+void predict_verdict_std(const std::vector<Candidate>& candidates, const std::vector<int>& set, int n,
+                         PlanStep& step) {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n), b = Eigen::MatrixXd::Zero(n, n);
+  double trace = 0;
+  int rows = 0;
+  for (int c : set) {
+    const Candidate& cand = candidates[static_cast<std::size_t>(c)];
+    a += cand.raw_information;
+    b += cand.raw_noise_information;
+    trace += cand.noise_trace;
+    rows += cand.rows;
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
+  const double inf = std::numeric_limits<double>::infinity();
+  step.verdict_std_rad.assign(static_cast<std::size_t>(n), inf);
+  step.expected_reduced_chi2 = inf;
+  if (lu.rank() == n && rows > n) {
+    const Eigen::MatrixXd covariance = lu.inverse();
+    step.expected_reduced_chi2 = (trace - (covariance * b).trace()) / (rows - n);
+    const double scale = std::max(1.0, std::sqrt(step.expected_reduced_chi2));
+    for (int k = 0; k < n; ++k) {
+      step.verdict_std_rad[static_cast<std::size_t>(k)] = scale * std::sqrt(covariance(k, k));
+    }
+  }
+}
+
+bool meets_targets(const PlanStep& step, const PlannerSettings& planner,
+                   const calibration::CalibrationSettings& settings) {
+  bool met =
+      step.observability.full_rank() && step.observability.condition_number <= planner.max_condition_number;
+  if (planner.verdict_std_margin > 0) {
+    for (double v : step.verdict_std_rad) met = met && v <= planner.verdict_std_margin * settings.max_std_rad;
+  }
+  for (std::size_t d = 0; d < planner.max_ground_bound_m.size(); ++d) {
+    met = met && step.task_bound.ground_m[d] <= planner.max_ground_bound_m[d];
+  }
+  if (planner.max_torso_bound_rad > 0) {
+    met = met && step.task_bound.torso_roll_rad <= planner.max_torso_bound_rad &&
+          step.task_bound.torso_pitch_rad <= planner.max_torso_bound_rad;
+  }
+  return met;
+}
+
+// The figures of a chosen set: observability, task bounds, predicted verdict std, targets.
+PlanStep evaluate_set(const std::vector<Candidate>& candidates, const std::vector<int>& set, double criterion,
+                      const std::vector<int>& params, const TaskSensitivity& sensitivity,
+                      const PlannerSettings& planner, const calibration::CalibrationSettings& settings) {
+  const int n = static_cast<int>(params.size());
+  PlanStep step;
+  step.poses = static_cast<int>(set.size());
+  step.chosen = set;
+  step.criterion = criterion;
+  Eigen::MatrixXd j(0, n);
+  for (int c : set) {
+    const Eigen::MatrixXd& rows = candidates[static_cast<std::size_t>(c)].jacobian;
+    Eigen::MatrixXd grown(j.rows() + rows.rows(), n);
+    grown << j, rows;
+    j = grown;
+  }
+  step.observability = analyse_jacobian(j, params, step.poses, planner.rank_tolerance);
+  if (step.observability.full_rank()) {
+    const Eigen::MatrixXd covariance = (j.transpose() * j).inverse();
+    step.task_bound = task_bounds(sensitivity, covariance, params);
+  } else {
+    const double inf = std::numeric_limits<double>::infinity();
+    step.task_bound.ground_m.assign(planner.task_distances_m.size(), inf);
+    step.task_bound.torso_roll_rad = step.task_bound.torso_pitch_rad = inf;
+  }
+  predict_verdict_std(candidates, set, n, step);
+  step.meets_targets = meets_targets(step, planner, settings);
+  return step;
+}
+
+// For N = 1 .. max_poses (or exact_poses): the set of N-1 plus the best addition, then exchanges.
+void select_sets(const Selector& selector, const TaskSensitivity& sensitivity, const PlannerSettings& planner,
+                 const calibration::CalibrationSettings& settings,
+                 const std::function<void(const std::string&)>& say, PosePlan& plan) {
+  const int n = static_cast<int>(plan.params.size());
   std::vector<int> set;
   const int last = planner.exact_poses > 0 ? planner.exact_poses : planner.max_poses;
   for (int count = 1; count <= last && count <= static_cast<int>(plan.candidates.size()); ++count) {
     double value = 0;
     set.push_back(selector.best_addition(set, &value));
     value = selector.exchange(set, planner.max_exchange_passes);
-    PlanStep step;
-    step.poses = count;
-    step.chosen = set;
-    step.criterion = value;
-    Eigen::MatrixXd j(0, n);
-    for (int c : set) {
-      const Eigen::MatrixXd& rows = plan.candidates[static_cast<std::size_t>(c)].jacobian;
-      Eigen::MatrixXd grown(j.rows() + rows.rows(), n);
-      grown << j, rows;
-      j = grown;
-    }
-    step.observability = analyse_jacobian(j, plan.params, count, planner.rank_tolerance);
-    if (step.observability.full_rank()) {
-      const Eigen::MatrixXd covariance = (j.transpose() * j).inverse();
-      step.task_bound = task_bounds(sensitivity, covariance, plan.params);
-    } else {
-      const double inf = std::numeric_limits<double>::infinity();
-      step.task_bound.ground_m.assign(planner.task_distances_m.size(), inf);
-      step.task_bound.torso_roll_rad = step.task_bound.torso_pitch_rad = inf;
-    }
-    // calibrate()'s std, predicted: (J^T J)^-1 of the sigma-scaled rows, scaled by the expected
-    // reduced chi^2 = (sum trace(S) - trace((J^T J)^-1 J^T S J)) / (rows - parameters).
-    {
-      Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n), b = Eigen::MatrixXd::Zero(n, n);
-      double trace = 0;
-      int rows = 0;
-      for (int c : set) {
-        const Candidate& cand = plan.candidates[static_cast<std::size_t>(c)];
-        a += cand.raw_information;
-        b += cand.raw_noise_information;
-        trace += cand.noise_trace;
-        rows += cand.rows;
-      }
-      const Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
-      const double inf = std::numeric_limits<double>::infinity();
-      step.verdict_std_rad.assign(static_cast<std::size_t>(n), inf);
-      step.expected_reduced_chi2 = inf;
-      if (lu.rank() == n && rows > n) {
-        const Eigen::MatrixXd covariance = lu.inverse();
-        step.expected_reduced_chi2 = (trace - (covariance * b).trace()) / (rows - n);
-        const double scale = std::max(1.0, std::sqrt(step.expected_reduced_chi2));
-        for (int k = 0; k < n; ++k) {
-          step.verdict_std_rad[static_cast<std::size_t>(k)] = scale * std::sqrt(covariance(k, k));
-        }
-      }
-    }
-    step.meets_targets =
-        step.observability.full_rank() && step.observability.condition_number <= planner.max_condition_number;
-    if (planner.verdict_std_margin > 0) {
-      for (double v : step.verdict_std_rad) {
-        step.meets_targets = step.meets_targets && v <= planner.verdict_std_margin * settings.max_std_rad;
-      }
-    }
-    for (std::size_t d = 0; d < planner.max_ground_bound_m.size(); ++d) {
-      step.meets_targets = step.meets_targets && step.task_bound.ground_m[d] <= planner.max_ground_bound_m[d];
-    }
-    if (planner.max_torso_bound_rad > 0) {
-      step.meets_targets = step.meets_targets && step.task_bound.torso_roll_rad <= planner.max_torso_bound_rad &&
-                           step.task_bound.torso_pitch_rad <= planner.max_torso_bound_rad;
-    }
+    const PlanStep step =
+        evaluate_set(plan.candidates, set, value, plan.params, sensitivity, planner, settings);
     say("N = " + std::to_string(count) + ": rank " + std::to_string(step.observability.rank) + "/" +
         std::to_string(n) +
         (step.observability.full_rank() ? ", condition " + fmt(step.observability.condition_number, 1) : "") +
@@ -683,30 +747,78 @@ PosePlan plan_poses(const calibration::CalibrationSetup& setup, const calibratio
     plan.targets_met = plan.chosen_step >= 0;
     if (plan.chosen_step < 0) plan.chosen_step = static_cast<int>(plan.steps.size()) - 1;
   }
+}
 
-  // Station order: nearest neighbour from the working configuration.
-  std::vector<int> remaining = plan.steps[static_cast<std::size_t>(plan.chosen_step)].chosen;
+// Station order: nearest neighbour from the working configuration.
+std::vector<CalibrationPose> station_order(const std::vector<Candidate>& candidates,
+                                           std::vector<int> remaining, const PlannerSettings& planner) {
+  std::vector<CalibrationPose> poses;
   kinematics::StancePose at = planner.working;
   while (!remaining.empty()) {
     auto nearest = std::min_element(remaining.begin(), remaining.end(), [&](int a, int b) {
-      return stance_distance2(plan.candidates[static_cast<std::size_t>(a)].pose.stance, at, planner.distance_scale) <
-             stance_distance2(plan.candidates[static_cast<std::size_t>(b)].pose.stance, at, planner.distance_scale);
+      return stance_distance2(candidates[static_cast<std::size_t>(a)].pose.stance, at,
+                              planner.distance_scale) <
+             stance_distance2(candidates[static_cast<std::size_t>(b)].pose.stance, at,
+                              planner.distance_scale);
     });
-    plan.poses.push_back(plan.candidates[static_cast<std::size_t>(*nearest)].pose);
-    at = plan.poses.back().stance;
+    poses.push_back(candidates[static_cast<std::size_t>(*nearest)].pose);
+    at = poses.back().stance;
     remaining.erase(nearest);
   }
-  const BacklashSides sides = backlash_sides(setup, settings.feet, plan.poses, Approach::kFixed, planner.approach_offset,
+  return poses;
+}
+
+// Backlash check of the plan in station order: every joint on its working-configuration side.
+std::vector<std::string> side_problems(const calibration::CalibrationSetup& setup,
+                                       const kinematics::FeetPlacement& feet, const PlannerSettings& planner,
+                                       const std::vector<CalibrationPose>& poses) {
+  const BacklashSides sides = backlash_sides(setup, feet, poses, Approach::kFixed, planner.approach_offset,
                                              planner.working, planner.min_approach_move_rad);
+  std::vector<std::string> problems;
   for (std::size_t k = 0; k < sides.poses.size(); ++k) {
     for (int j = 0; j < kApproachJoints; ++j) {
       if (sides.poses[k][static_cast<std::size_t>(j)] != sides.working[static_cast<std::size_t>(j)]) {
-        plan.side_problems.push_back("pose " + std::to_string(k) + ": " +
-                                     calibration::kParamNames[approach_joint_params()[static_cast<std::size_t>(j)]] +
-                                     " on the other side than in the working configuration");
+        problems.push_back("pose " + std::to_string(k) + ": " +
+                           calibration::kParamNames[approach_joint_params()[static_cast<std::size_t>(j)]] +
+                           " on the other side than in the working configuration");
       }
     }
   }
+  return problems;
+}
+
+}  // namespace
+
+PosePlan plan_poses(const calibration::CalibrationSetup& setup,
+                    const calibration::CalibrationSettings& settings, const PlannerSettings& planner,
+                    const Progress& progress) {
+  auto say = [&](const std::string& text) {
+    if (progress) progress(text);
+  };
+  PosePlan plan;
+  plan.params = enabled_params(settings.enabled);
+  plan.approach_offset = planner.approach_offset;
+  const int n = static_cast<int>(plan.params.size());
+
+  const WorkingSides working = working_sides(setup, settings.feet, planner);
+  plan.working_signs = working.signs;
+  const CandidatePoses kept = candidate_poses(setup, settings.feet, planner, working, plan);
+  say("candidates: " + std::to_string(plan.candidates_total) + " in the grid, " +
+      std::to_string(plan.candidates_reachable) + " within limits with the marker in view, " +
+      std::to_string(plan.candidates_fixed_side) + " with every joint approached from its fixed side");
+  if (kept.poses.empty())
+    throw std::invalid_argument("no candidate pose is usable: widen the candidate grid");
+  plan.candidates = candidate_information(setup, settings, planner, plan.params, kept);
+
+  const TaskSensitivity sensitivity = task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop,
+                                                       calibration::ParamVector{}, planner.task_distances_m);
+  const Eigen::MatrixXd weight = task_weight(sensitivity, plan.params);
+  const Selector selector(plan.candidates, planner, weight, n);
+  select_sets(selector, sensitivity, planner, settings, say, plan);
+
+  plan.poses =
+      station_order(plan.candidates, plan.steps[static_cast<std::size_t>(plan.chosen_step)].chosen, planner);
+  plan.side_problems = side_problems(setup, settings.feet, planner, plan.poses);
   plan.fixed_side_verified = plan.side_problems.empty();
   return plan;
 }
@@ -716,17 +828,18 @@ std::string plan_to_yaml(const PosePlan& plan, const PlannerSettings& planner) {
   const ObservabilityReport& r = step.observability;
   std::ostringstream out;
   out << "# Calibration poses the station commands, one sample each (format: common/planning/pose_file.h).\n"
-      << "# Planned by `naoloop plan-poses` (config/calibration/planner.yaml, criterion " << name_of(planner.criterion)
-      << ") from " << plan.candidates.size() << " candidate poses:\n"
+      << "# Planned by `naoloop plan-poses` (config/calibration/planner.yaml, criterion "
+      << name_of(planner.criterion) << ") from " << plan.candidates.size() << " candidate poses:\n"
       << "#   " << step.poses << " poses, rank " << r.rank << " of " << r.params.size()
-      << " parameters, condition number " << fmt(r.condition_number, 1) << ", log det(J^T J) " << fmt(r.log_det, 2)
-      << "\n#   Cramer-Rao bounds (deg, noise at the configured sigmas";
-  if (planner.joint_noise_rad > 0) out << ", encoder noise " << fmt(planner.joint_noise_rad / kDeg, 3) << " deg";
+      << " parameters, condition number " << fmt(r.condition_number, 1) << ", log det(J^T J) "
+      << fmt(r.log_det, 2) << "\n#   Cramer-Rao bounds (deg, noise at the configured sigmas";
+  if (planner.joint_noise_rad > 0)
+    out << ", encoder noise " << fmt(util::rad_to_deg(planner.joint_noise_rad), 3) << " deg";
   out << "):\n";
   std::string line = "#    ";
   for (std::size_t i = 0; i < r.params.size(); ++i) {
-    const std::string item =
-        " " + std::string(calibration::kParamNames[r.params[i]]) + " " + fmt(r.bound_rad[i] / kDeg, 3);
+    const std::string item = " " + std::string(calibration::kParamNames[r.params[i]]) + " " +
+                             fmt(util::rad_to_deg(r.bound_rad[i]), 3);
     if (line.size() + item.size() > 110) {
       out << line << "\n";
       line = "#    ";
@@ -735,19 +848,21 @@ std::string plan_to_yaml(const PosePlan& plan, const PlannerSettings& planner) {
   }
   out << line << "\n#   working stance, top camera: ground bound";
   for (std::size_t d = 0; d < planner.task_distances_m.size(); ++d) {
-    out << " " << fmt(step.task_bound.ground_m[d] * 1e3, 1) << " mm at " << fmt(planner.task_distances_m[d], 1)
-        << " m" << (d + 1 < planner.task_distances_m.size() ? "," : ";");
+    out << " " << fmt(step.task_bound.ground_m[d] * 1e3, 1) << " mm at "
+        << fmt(planner.task_distances_m[d], 1) << " m"
+        << (d + 1 < planner.task_distances_m.size() ? "," : ";");
   }
-  out << " torso roll " << fmt(step.task_bound.torso_roll_rad / kDeg, 3) << " deg, pitch "
-      << fmt(step.task_bound.torso_pitch_rad / kDeg, 3) << " deg\n"
-      << "# Backlash: the station reaches every pose from its approach pose (the pose plus the offset below),\n"
+  out << " torso roll " << fmt(util::rad_to_deg(step.task_bound.torso_roll_rad), 3) << " deg, pitch "
+      << fmt(util::rad_to_deg(step.task_bound.torso_pitch_rad), 3) << " deg\n"
+      << "# Backlash: the station reaches every pose from its approach pose (the pose plus the offset "
+         "below),\n"
       << "# so each joint moves last in the same direction in every pose as in the working configuration.\n"
       << "approach:\n"
-      << "  torso_roll_deg: " << fmt(plan.approach_offset.torso_roll_rad / kDeg, 3) << "\n"
-      << "  torso_pitch_deg: " << fmt(plan.approach_offset.torso_pitch_rad / kDeg, 3) << "\n"
+      << "  torso_roll_deg: " << fmt(util::rad_to_deg(plan.approach_offset.torso_roll_rad), 3) << "\n"
+      << "  torso_pitch_deg: " << fmt(util::rad_to_deg(plan.approach_offset.torso_pitch_rad), 3) << "\n"
       << "  hip_height_mm: " << fmt(plan.approach_offset.hip_height_m * 1e3, 1) << "\n"
-      << "  head_yaw_deg: " << fmt(plan.approach_offset.head_yaw_rad / kDeg, 3) << "\n"
-      << "  head_pitch_deg: " << fmt(plan.approach_offset.head_pitch_rad / kDeg, 3) << "\n"
+      << "  head_yaw_deg: " << fmt(util::rad_to_deg(plan.approach_offset.head_yaw_rad), 3) << "\n"
+      << "  head_pitch_deg: " << fmt(util::rad_to_deg(plan.approach_offset.head_pitch_rad), 3) << "\n"
       << poses_to_yaml(plan.poses);
   return out.str();
 }

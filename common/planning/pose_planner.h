@@ -49,6 +49,7 @@
 #include "planning/observability.h"
 #include "planning/pose_file.h"
 #include "planning/task_accuracy.h"
+#include "util/angles.h"
 
 namespace naoloop::planning {
 
@@ -84,12 +85,12 @@ struct PlannerSettings {
   // Approach.
   StanceOffset approach_offset;  // approach pose = pose + offset
   bool require_fixed_approach = true;
-  double min_approach_move_rad = 0.5 * M_PI / 180.0;  // the dead band: a smaller move keeps the side
+  double min_approach_move_rad = util::deg_to_rad(0.5);  // the dead band: a smaller move keeps the side
 
   // Selection.
   Criterion criterion = Criterion::kDOptimal;
   int max_poses = 8;
-  double prior_std_rad = 6.5 / std::sqrt(3.0) * M_PI / 180.0;
+  double prior_std_rad = util::deg_to_rad(6.5 / std::sqrt(3.0));
   double joint_noise_rad = 0.0;  // encoder noise in the information (whitening, observability.h)
   double rank_tolerance = 1e-9;
   int max_exchange_passes = 30;

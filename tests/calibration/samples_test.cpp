@@ -3,7 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include "calibration/sample_checks.h"
 #include "test_support.h"
+#include "util/input_error.h"
 
 namespace naoloop::calibration {
 namespace {
@@ -61,6 +66,60 @@ TEST(SamplesFile, MalformedFilesAreNamed) {
                    "samples": [{"camera": "top", "joint_angles_rad": {}, "corners": [{"id": 1, "u_px": 3}]}]})",
                "v_px");
   EXPECT_THROW(read_samples_file("/nonexistent/samples.json"), std::invalid_argument);
+}
+
+TEST(SamplesFile, RepeatedSamplesAreRefusedWithTheFileNamed) {
+  SampleSet set = testing::synthetic(ParamVector{}, 0.3);
+  set.samples.push_back(set.samples[3]);
+  set.samples.back().id = "s99";
+  try {
+    parse_samples_json(samples_to_json(set), "nao-23.json");
+    FAIL() << "a copied sample was accepted";
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.source(), "nao-23.json");
+    EXPECT_NE(std::string(e.what()).find("repeats sample 3 ('s03')"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SamplesFile, SampleAndCornerCountsAreBoundedBeforeTheyAreRead) {
+  std::string many =
+      R"({"format": "naoloop-calibration-samples", "version": 1, "robot_id": "r", "samples": [)";
+  for (std::size_t i = 0; i <= kMaxSamples; ++i) many += std::string(i ? "," : "") + "{}";
+  many += "]}";
+  expect_error(many, "samples: 1001 samples, more than the limit of 1000");
+  std::string corners = R"({"format": "naoloop-calibration-samples", "version": 1, "robot_id": "r",
+      "samples": [{"camera": "top", "joint_angles_rad": {}, "corners": [)";
+  for (std::size_t i = 0; i <= kMaxCornersPerSample; ++i) corners += std::string(i ? "," : "") + "{}";
+  corners += "]}]}";
+  expect_error(corners, "corners: 101 corners, more than the limit of 100");
+}
+
+TEST(SamplesFile, AnOversizedFileIsRefusedWithTheLimitNamed) {
+  const std::string path = ::testing::TempDir() + "oversized_samples.json";
+  {
+    std::ofstream out(path);
+    out << std::string(kMaxSamplesFileBytes + 1, ' ');
+  }
+  try {
+    read_samples_file(path);
+    FAIL() << "an oversized file was read";
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.source(), path);
+    EXPECT_NE(std::string(e.what()).find("more than the limit of 33554432 bytes"), std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(SamplesFile, NullJointReadingIsNamed) {
+  SampleSet set = testing::synthetic(ParamVector{});
+  std::string text = samples_to_json(set);
+  const std::string key = "\"LKneePitch\": ";
+  const std::size_t at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t end = text.find_first_of(",\n}", at + key.size());
+  text.replace(at + key.size(), end - at - key.size(), "null");
+  expect_error(text, "test.json: sample 0 ('s00'): joint_angles_rad.LKneePitch: joint 'LKneePitch' is NaN");
 }
 
 }  // namespace

@@ -2,10 +2,14 @@
 // from several degrees, verdicts, and rejection of malformed samples.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "calibration/ground_projection.h"
+#include "calibration/sample_checks.h"
+#include "robot/nao_joints.h"
 #include "test_support.h"
+#include "util/input_error.h"
 
 namespace naoloop::calibration {
 namespace {
@@ -146,7 +150,7 @@ class MalformedSamples : public ::testing::Test {
 
 TEST_F(MalformedSamples, NaNJoint) {
   samples.samples[3].joint_angles_rad["LKneePitch"] = std::nan("");
-  expect_rejected("sample 3 ('s03'): joint 'LKneePitch' is NaN");
+  expect_rejected("sample 3 ('s03'): joint_angles_rad.LKneePitch: joint 'LKneePitch' is NaN");
 }
 TEST_F(MalformedSamples, MissingJoint) {
   samples.samples[2].joint_angles_rad.erase("RAnkleRoll");
@@ -191,6 +195,105 @@ TEST_F(MalformedSamples, NotEnoughData) {
   expect_rejected("more samples or corners needed");
   samples.samples.clear();
   expect_rejected("no samples");
+}
+
+TEST_F(MalformedSamples, BadInputIsAnInputErrorNamingSourceSampleAndField) {
+  samples.source = "nao-23.json";
+  samples.samples[3].joint_angles_rad["LKneePitch"] = 3.5;  // 200 deg: no knee bends that far
+  try {
+    validate_samples(default_setup(), samples, settings);
+    FAIL() << "accepted a knee reading of 200 deg";
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.source(), "nao-23.json");
+    EXPECT_EQ(e.field(), "sample 3 ('s03'): joint_angles_rad.LKneePitch");
+    EXPECT_NE(std::string(e.what()).find("outside its range"), std::string::npos) << e.what();
+  }
+}
+TEST_F(MalformedSamples, JointReadingOutsideItsRange) {
+  samples.samples[1].joint_angles_rad["HeadPitch"] = -1.2;  // range -38.5 .. 29.5 deg
+  expect_rejected(
+      "sample 1 ('s01'): joint_angles_rad.HeadPitch: joint 'HeadPitch' reads -68.75 deg, outside");
+}
+TEST_F(MalformedSamples, JointReadingWithinAnOffsetOfItsRangeIsAccepted) {
+  // A measured reading carries the joint's offset: a few degrees beyond the range are real data.
+  const robot::JointLimits limits = robot::joint_limits(robot::Joint::kHeadPitch);
+  samples.samples[1].joint_angles_rad["HeadPitch"] = limits.upper_rad + 5 * kDeg;
+  EXPECT_NO_THROW(validate_samples(default_setup(), samples, settings));
+}
+TEST_F(MalformedSamples, RepeatedSampleId) {
+  samples.samples[4].id = samples.samples[2].id;
+  expect_rejected("sample 4 ('s02'): id: sample id 's02' already used by sample 2");
+}
+TEST_F(MalformedSamples, SampleCopiedUnderAnotherId) {
+  CalibrationSample copy = samples.samples[0];
+  copy.id = "s00-again";
+  std::reverse(copy.corners.begin(), copy.corners.end());  // the order of the corners does not matter
+  samples.samples.push_back(copy);
+  expect_rejected("repeats sample 0 ('s00')");
+}
+TEST_F(MalformedSamples, CornerFarOutsideTheImage) {
+  samples.samples[2].corners[1].uv_px = Eigen::Vector2d(5000.0, 100.0);
+  expect_rejected("sample 2 ('s02'): corners[1]: corner");
+  expect_rejected("far outside the 640 x 480 image");
+}
+TEST_F(MalformedSamples, CornerOutsideAGivenImageSize) {
+  samples.samples[2].image_width_px = 320;
+  samples.samples[2].image_height_px = 240;
+  samples.samples[2].corners[0].uv_px = Eigen::Vector2d(600.0, 100.0);  // inside 640 x 480, not 320 x 240
+  expect_rejected("far outside the 320 x 240 image");
+}
+TEST_F(MalformedSamples, ImpossibleCornerIdsAndCounts) {
+  samples.samples[5].corners[0].id = -1;
+  expect_rejected("corners[0].id: corner id -1 is negative");
+  samples = synthetic(ParamVector{});
+  samples.samples[5].corners.resize(kMaxCornersPerSample + 1, samples.samples[5].corners[0]);
+  expect_rejected("101 corners, more than the limit of 100");
+}
+TEST_F(MalformedSamples, ImpossibleImageSize) {
+  samples.samples[0].image_width_px = 100000;
+  samples.samples[0].image_height_px = 75000;
+  expect_rejected("image_size_px: bad image size 100000 x 75000 (each side 1 .. 8192 px)");
+}
+TEST_F(MalformedSamples, TooManySamples) {
+  const std::vector<CalibrationSample> one_set = samples.samples;
+  while (samples.samples.size() <= kMaxSamples) {
+    for (CalibrationSample s : one_set) {
+      s.id = "s" + std::to_string(samples.samples.size());
+      s.joint_angles_rad["HeadYaw"] += 1e-6 * static_cast<double>(samples.samples.size());
+      samples.samples.push_back(s);
+    }
+  }
+  expect_rejected("samples: " + std::to_string(samples.samples.size()) +
+                  " samples, more than the limit of 1000");
+}
+TEST(Solver, NoEnabledParameterIsBadInputNotACrash) {
+  CalibrationSettings settings = CalibrationSettings::defaults();
+  settings.enabled.fill(false);
+  EXPECT_THROW(
+      {
+        try {
+          calibrate(default_setup(), synthetic(ParamVector{}), settings);
+        } catch (const util::InputError& e) {
+          EXPECT_NE(std::string(e.what()).find("no parameter is enabled"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      util::InputError);
+  // Only parameters the samples cannot reach: nothing is left to estimate.
+  settings.enabled[kImuRoll] = settings.enabled[kImuPitch] = true;
+  SampleSet no_inertial = synthetic(ParamVector{});
+  for (CalibrationSample& s : no_inertial.samples) s.inertial.reset();
+  EXPECT_THROW(calibrate(default_setup(), no_inertial, settings), util::InputError);
+}
+TEST(Solver, RepeatedSamplesAreRefusedNotSolvedWithTooSmallDeviations) {
+  SampleSet samples = synthetic(ParamVector{}, 0.3);
+  const std::size_t n = samples.samples.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    CalibrationSample copy = samples.samples[i];
+    copy.id += "-copy";
+    samples.samples.push_back(copy);
+  }
+  EXPECT_THROW(calibrate(default_setup(), samples, CalibrationSettings::defaults()), util::InputError);
 }
 
 // Mean squared |error| / std over a few noisy sample sets with joint reading noise.
