@@ -51,6 +51,28 @@ TEST(Cli, FkAgreesWithThePublicUrdf) {
   EXPECT_NE(out.find("naoloop fk: "), std::string::npos) << out;
 }
 
+TEST(Cli, SolveRefusesRepeatedOrImpossibleSamplesAsBadInput) {
+  if (!std::filesystem::exists(tool())) GTEST_SKIP() << "no " << tool();
+  const std::string dir = ::testing::TempDir() + "/naoloop_cli_bad_samples";
+  std::filesystem::create_directories(dir);
+  SampleSet repeated = testing::synthetic(ParamVector{}, 0.3);
+  for (std::size_t i = 0, n = repeated.samples.size(); i < n; ++i) {
+    repeated.samples.push_back(repeated.samples[i]);
+    repeated.samples.back().id += "b";
+  }
+  write_samples_file(repeated, dir + "/repeated.json");
+  std::string out;
+  EXPECT_EQ(run(tool() + " solve --samples " + dir + "/repeated.json", &out), 2) << out;
+  EXPECT_NE(out.find(dir + "/repeated.json: sample 20 ('s00b')"), std::string::npos) << out;
+  EXPECT_NE(out.find("repeats sample 0 ('s00')"), std::string::npos) << out;
+
+  SampleSet impossible = testing::synthetic(ParamVector{});
+  impossible.samples[2].joint_angles_rad["RKneePitch"] = -2.0;
+  write_samples_file(impossible, dir + "/impossible.json");
+  EXPECT_EQ(run(tool() + " solve --samples " + dir + "/impossible.json", &out), 2) << out;
+  EXPECT_NE(out.find("sample 2 ('s02'): joint_angles_rad.RKneePitch"), std::string::npos) << out;
+}
+
 TEST(Cli, SolveRecoversAndExports) {
   if (!std::filesystem::exists(tool())) GTEST_SKIP() << "no " << tool();
   const ParamVector hidden = random_offsets(CalibrationSettings::defaults().enabled, 3 * testing::kDeg, 41);
