@@ -4,24 +4,24 @@ set(NAOLOOP_IDL_FILES robot_state camera marker calibration)
 set(NAOLOOP_IDL_GEN_DIR ${CMAKE_BINARY_DIR}/idl_gen)
 file(MAKE_DIRECTORY ${NAOLOOP_IDL_GEN_DIR})
 
+# One fastddsgen run generates every file: the IDL files include each other, and separate runs in a
+# parallel build could rewrite a header another compile is reading.
 set(generated_sources)
+set(generated_outputs)
 set(idl_paths)
 foreach(name ${NAOLOOP_IDL_FILES})
   list(APPEND idl_paths ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
-endforeach()
-foreach(name ${NAOLOOP_IDL_FILES})
-  set(outputs
-      ${NAOLOOP_IDL_GEN_DIR}/${name}.h ${NAOLOOP_IDL_GEN_DIR}/${name}.cxx
-      ${NAOLOOP_IDL_GEN_DIR}/${name}PubSubTypes.h ${NAOLOOP_IDL_GEN_DIR}/${name}PubSubTypes.cxx)
-  add_custom_command(
-      OUTPUT ${outputs}
-      COMMAND ${FASTDDSGEN} -replace -d ${NAOLOOP_IDL_GEN_DIR} -I ${CMAKE_CURRENT_SOURCE_DIR}
-              ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl
-      DEPENDS ${idl_paths}
-      COMMENT "fastddsgen ${name}.idl"
-      VERBATIM)
+  list(APPEND generated_outputs
+       ${NAOLOOP_IDL_GEN_DIR}/${name}.h ${NAOLOOP_IDL_GEN_DIR}/${name}.cxx
+       ${NAOLOOP_IDL_GEN_DIR}/${name}PubSubTypes.h ${NAOLOOP_IDL_GEN_DIR}/${name}PubSubTypes.cxx)
   list(APPEND generated_sources ${NAOLOOP_IDL_GEN_DIR}/${name}.cxx ${NAOLOOP_IDL_GEN_DIR}/${name}PubSubTypes.cxx)
 endforeach()
+add_custom_command(
+    OUTPUT ${generated_outputs}
+    COMMAND ${FASTDDSGEN} -replace -d ${NAOLOOP_IDL_GEN_DIR} -I ${CMAKE_CURRENT_SOURCE_DIR} ${idl_paths}
+    DEPENDS ${idl_paths}
+    COMMENT "fastddsgen ${NAOLOOP_IDL_FILES}"
+    VERBATIM)
 
 add_library(naoloop_idl STATIC ${generated_sources})
 target_include_directories(naoloop_idl SYSTEM PUBLIC ${NAOLOOP_IDL_GEN_DIR})
