@@ -18,7 +18,11 @@ foreach(name ${NAOLOOP_IDL_FILES})
 endforeach()
 add_custom_command(
     OUTPUT ${generated_outputs}
-    COMMAND ${FASTDDSGEN} -replace -d ${NAOLOOP_IDL_GEN_DIR} -I ${CMAKE_CURRENT_SOURCE_DIR} ${idl_paths}
+    # fastddsgen keeps intermediate files in Java's temporary directory (/tmp by default): a private
+    # one keeps two builds on one machine from reading each other's.
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${NAOLOOP_IDL_GEN_DIR}/tmp
+    COMMAND ${CMAKE_COMMAND} -E env JAVA_TOOL_OPTIONS=-Djava.io.tmpdir=${NAOLOOP_IDL_GEN_DIR}/tmp
+            ${FASTDDSGEN} -replace -d ${NAOLOOP_IDL_GEN_DIR} -I ${CMAKE_CURRENT_SOURCE_DIR} ${idl_paths}
     DEPENDS ${idl_paths}
     COMMENT "fastddsgen ${NAOLOOP_IDL_FILES}"
     VERBATIM)
