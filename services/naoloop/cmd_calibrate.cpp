@@ -8,6 +8,7 @@
 #include "dds/json_codec.h"
 #include "station_cli.h"
 #include "util/shutdown_signal.h"
+#include "util/cli_validators.h"
 
 namespace naoloop::cli {
 namespace {
@@ -65,7 +66,7 @@ int run_calibrate(CalibrateOptions& o) {
 void add_calibrate_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<CalibrateOptions>();
   auto* cmd = app.add_subcommand("calibrate", "calibrate a robot over DDS: poses, samples, solve, offsets");
-  cmd->add_option("--robot", o->session.robot_id, "robot id")->required();
+  cmd->add_option("--robot", o->session.robot_id, "robot id")->required()->check(util::safe_name_validator());
   cmd->add_option("--poses", o->pose_file, "pose file (default: config/calibration/poses.yaml)")->check(CLI::ExistingFile);
   cmd->add_flag("--apply", o->session.apply, "publish an accepted result as the robot's offsets");
   cmd->add_flag("--resume", o->session.resume, "continue the robot's latest session with its stored samples");

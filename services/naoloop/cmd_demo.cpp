@@ -22,6 +22,7 @@
 #include "util/child_watch.h"
 #include "util/config_dir.h"
 #include "util/shutdown_signal.h"
+#include "util/cli_validators.h"
 
 namespace naoloop::cli {
 namespace {
@@ -229,7 +230,7 @@ int run_demo(DemoOptions& o) {
 void add_demo_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<DemoOptions>();
   auto* cmd = app.add_subcommand("demo", "the main job: calibrate a simulated robot over DDS on this machine");
-  cmd->add_option("--robot", o->robot, "robot id of the simulated robot");
+  cmd->add_option("--robot", o->robot, "robot id of the simulated robot")->check(util::safe_name_validator());
   cmd->add_option("--seed", o->seed, "seed of the simulated robot (its hidden offsets and noise)");
   cmd->add_option("--poses", o->pose_file, "pose file (default: config/calibration/poses_dense.yaml)")->check(CLI::ExistingFile);
   cmd->add_option("--image-size", o->image_size, "camera images")->check(CLI::IsMember({"320x240", "640x480", "1280x960"}));

@@ -7,6 +7,7 @@
 #include "sensing/sensing_app.h"
 #include "util/application.h"
 #include "util/shutdown_signal.h"
+#include "util/cli_validators.h"
 
 namespace {
 
@@ -35,7 +36,9 @@ int main(int argc, char** argv) {
   naoloop::sensing::SensingConfig config;
   naoloop::dds::DdsFlags dds_flags;
   std::string backend = "sim";
-  app.add_option("--robot", config.robot_id, "robot id, the key of every sample (e.g. nao-7)")->required();
+  app.add_option("--robot", config.robot_id, "robot id, the key of every sample (e.g. nao-7)")
+      ->required()
+      ->check(naoloop::util::safe_name_validator());
   app.add_option("--backend", backend, "robot backend")->check(CLI::IsMember({"sim"}));
   app.add_option("--rate-hz", config.rate_hz, "motion cycle rate in Hz")->check(CLI::Range(1.0, 1000.0));
   app.add_option("--seed", config.seed, "seed of the simulated robot (hidden offsets, noise)");

@@ -1,4 +1,5 @@
 #include "session_store.h"
+#include "util/safe_name.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -15,6 +16,12 @@
 
 namespace naoloop::station {
 namespace {
+
+// An id that names a folder of the station (sessions/<robot>/<session>) must be one safe component.
+const std::string& checked_name(const std::string& id, const char* field) {
+  util::require_safe_name(id, "calibration session", field);
+  return id;
+}
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -72,7 +79,10 @@ msg::CalibrationSample sample_from_json(const json& j) {
 }  // namespace
 
 SessionStore::SessionStore(const std::string& station_dir, const std::string& robot_id, const std::string& session_id)
-    : dir_((fs::path(station_dir) / "sessions" / robot_id / session_id).string()), robot_id_(robot_id) {
+    : dir_((fs::path(station_dir) / "sessions" / checked_name(robot_id, "robot_id") /
+            checked_name(session_id, "session_id"))
+               .string()),
+      robot_id_(robot_id) {
   fs::create_directories(fs::path(dir_) / "wire");
   for (const auto& entry : fs::directory_iterator(fs::path(dir_) / "wire")) {
     if (entry.path().extension() != ".json") continue;
@@ -153,6 +163,7 @@ std::optional<BeforeOffsets> SessionStore::before() const {
 }
 
 std::string latest_session(const std::string& station_dir, const std::string& robot_id) {
+  checked_name(robot_id, "robot_id");
   const fs::path robot_dir = fs::path(station_dir) / "sessions" / robot_id;
   if (!fs::is_directory(robot_dir)) return "";
   std::vector<std::string> sessions;

@@ -194,6 +194,8 @@ std::vector<BadInputCase> catalogue() {
        {},
        "{dir}/broken.xml"},
       {"SensingRateOutOfRange", {kSensing, "--robot", "nao-1", "--rate-hz", "0"}, {}, {}, "--rate-hz"},
+      {"SensingRobotIdThatIsAPath", {kSensing, "--robot", "../../etc", "--duration-s", "1"}, {}, {}, "--robot"},
+      {"CalibrateRobotIdThatIsAPath", {kNaoloop, "calibrate", "--robot", "a/b"}, {}, {}, "--robot"},
       {"DetectionMissingBoard", {kDetection, "--board", "{dir}/missing.yaml"}, {}, {}, "--board"},
       {"DetectionUnknownDdsProfile",
        {kDetection, "--duration-s", "1", "--dds-profile", "nosuch"},

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "util/child_process.h"
+#include "util/safe_name.h"
 
 namespace naoloop {
 namespace {
@@ -27,6 +28,14 @@ TEST(ChildProcess, ReadLineTimesOut) {
   const auto start = std::chrono::steady_clock::now();
   EXPECT_FALSE(p.read_line(100ms).has_value());
   EXPECT_LT(std::chrono::steady_clock::now() - start, 2s);
+}
+
+TEST(SafeName, IdsThatWouldLeaveTheirFolderAreRefused) {
+  for (const std::string good : {"nao-7", "nao_12", "s20261215.1", "A"}) EXPECT_TRUE(util::is_safe_name(good)) << good;
+  for (const std::string bad : {"", ".", "..", "../x", "a/b", "a\\b", "nao 7", "x\n", std::string(65, 'a')}) {
+    EXPECT_FALSE(util::is_safe_name(bad)) << bad;
+  }
+  EXPECT_THROW(util::require_safe_name("../../etc", "--robot", ""), util::InputError);
 }
 
 }  // namespace
