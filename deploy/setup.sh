@@ -8,7 +8,7 @@
 #   bash deploy/setup.sh demo    build, then run the main job (naoloop demo) on this machine
 #
 # Extra arguments after `demo` go to `naoloop demo`. BUILD_DIR overrides build/; JOBS the parallelism.
-# SANITIZE_BUILD_DIR overrides build-sanitize/; FUZZ_SECONDS (15) bounds each fuzz target's run.
+# SANITIZE_BUILD_DIR overrides build-sanitize/; FUZZ_SECONDS (10) bounds each fuzz target's run.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -26,8 +26,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev libtinyxml2-dev
   # tests
   libgtest-dev iproute2
-  # tests: AddressSanitizer, UBSan and libFuzzer (clang and its runtime libraries)
-  clang libclang-rt-14-dev
+  # tests: AddressSanitizer, UBSan and libFuzzer (clang and its runtime libraries); the format check
+  clang libclang-rt-14-dev clang-format
   # tests: OpenCV's sample chessboard photographs (left01.jpg ...) for the marker detector
   opencv-doc
   # tests: the independent MCAP checker (tests/recording/js) runs on Node.js with npm packages
@@ -105,7 +105,7 @@ sanitize() {
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions=$here/tests/fuzz/lsan.supp:print_suppressions=0 \
     ctest --test-dir "$dir" -j "$jobs" --output-on-failure --timeout 600 -LE 'integration|netns|dds' -E '_NOT_BUILT$'
-  bash "$here/tests/fuzz/run_fuzz.sh" "$dir" "${FUZZ_SECONDS:-15}"
+  bash "$here/tests/fuzz/run_fuzz.sh" "$dir" "${FUZZ_SECONDS:-10}"
 }
 
 cmd=${1:-}

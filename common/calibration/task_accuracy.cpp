@@ -17,9 +17,9 @@ constexpr double kWorkingHipHeightM = 0.22;  // as ground_projection_errors
 
 // Measured joint angles of the working stance with the head pitched by head_pitch_rad (true angles
 // from the IK, measured = true - offset).
-SampleKinematics working_stance(const CalibrationSetup& setup,
-                                             const kinematics::FeetPlacement& feet, kinematics::CameraId camera,
-                                             const ParamVector& truth, double head_pitch_rad) {
+SampleKinematics working_stance(const CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
+                                kinematics::CameraId camera, const ParamVector& truth,
+                                double head_pitch_rad) {
   kinematics::StancePose pose;
   pose.hip_height_m = kWorkingHipHeightM;
   pose.head_pitch_rad = head_pitch_rad;
@@ -69,7 +69,8 @@ TaskSensitivity task_sensitivity(const CalibrationSetup& setup, const kinematics
     const Eigen::Vector3d in_optical = model.optical_in_feet(truth.data(), k).inverse() * point;
     const Eigen::Vector2d xy = in_optical.head<2>() / in_optical.z();
     const kinematics::Transform<Jet> optical = model.optical_in_feet(p.data(), k);
-    const kinematics::Vector3<Jet> d = optical.rotation * kinematics::Vector3<Jet>(Jet(xy.x()), Jet(xy.y()), Jet(1.0));
+    const kinematics::Vector3<Jet> d =
+        optical.rotation * kinematics::Vector3<Jet>(Jet(xy.x()), Jet(xy.y()), Jet(1.0));
     const kinematics::Vector3<Jet>& o = optical.translation;
     const Jet scale = -o.z() / d.z();
     out.head_pitch_rad.push_back(aims[i].head_pitch_rad);
@@ -111,7 +112,8 @@ TaskFigures task_errors(const CalibrationSetup& setup, const kinematics::FeetPla
   }
   const MeasurementModel model(setup.model, feet);
   const SampleKinematics k = working_stance(setup, feet, camera, truth, 0.0);
-  const Eigen::Vector2d est = kinematics::roll_pitch_from_up(model.torso_in_feet(estimate.data(), k).rotation);
+  const Eigen::Vector2d est =
+      kinematics::roll_pitch_from_up(model.torso_in_feet(estimate.data(), k).rotation);
   const Eigen::Vector2d tru = kinematics::roll_pitch_from_up(model.torso_in_feet(truth.data(), k).rotation);
   f.torso_roll_rad = est(0) - tru(0);
   f.torso_pitch_rad = est(1) - tru(1);

@@ -134,7 +134,9 @@ CalibrationSettings load_settings(const std::string& path) {
   return s;
 }
 
-CalibrationSettings load_default_settings() { return load_settings(util::config_path("calibration/default.yaml")); }
+CalibrationSettings load_default_settings() {
+  return load_settings(util::config_path("calibration/default.yaml"));
+}
 
 CalibrationSetup CalibrationSetup::load(const std::string& urdf_path, const std::string& cameras_path,
                                         const std::string& board_path) {

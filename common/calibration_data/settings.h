@@ -63,9 +63,9 @@ struct CalibrationSettings {
   double function_tolerance = 1e-14;
   double gradient_tolerance = 1e-14;
   double parameter_tolerance = 1e-12;
-  double numeric_relative_step = 1e-6;          // central differences
-  std::vector<Stage> stages;                    // empty: one stage with everything free
-  int max_starts = 8;                           // multi-start: tries until one is accepted
+  double numeric_relative_step = 1e-6;             // central differences
+  std::vector<Stage> stages;                       // empty: one stage with everything free
+  int max_starts = 8;                              // multi-start: tries until one is accepted
   double start_range_rad = util::deg_to_rad(6.5);  // restarts draw from +-range (uniform)
   unsigned start_seed = 1;
   int min_corners_per_sample = 4;

@@ -14,8 +14,8 @@ namespace naoloop::dds {
 struct DiscoveredTopic {
   std::string name;
   std::string type_name;
-  std::set<std::string> writers;  // writer GUIDs
-  std::set<std::string> readers;  // reader GUIDs
+  std::set<std::string> writers;              // writer GUIDs
+  std::set<std::string> readers;              // reader GUIDs
   std::set<std::string> writer_participants;  // participant names that write it
 };
 

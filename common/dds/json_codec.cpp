@@ -23,34 +23,50 @@ json array(const Array& values) {
 
 const char* action_name(msg::CalibrationAction a) {
   switch (a) {
-    case msg::ACTION_MOVE_TO_POSE: return "move_to_pose";
-    case msg::ACTION_CAPTURE: return "capture";
-    case msg::ACTION_ABORT: return "abort";
-    case msg::ACTION_FINISH: return "finish";
+    case msg::ACTION_MOVE_TO_POSE:
+      return "move_to_pose";
+    case msg::ACTION_CAPTURE:
+      return "capture";
+    case msg::ACTION_ABORT:
+      return "abort";
+    case msg::ACTION_FINISH:
+      return "finish";
   }
   return "unknown";
 }
 
 const char* state_name(msg::CalibrationState s) {
   switch (s) {
-    case msg::STATE_IDLE: return "idle";
-    case msg::STATE_MOVING: return "moving";
-    case msg::STATE_SETTLING: return "settling";
-    case msg::STATE_CAPTURING: return "capturing";
-    case msg::STATE_SOLVING: return "solving";
-    case msg::STATE_DONE: return "done";
-    case msg::STATE_FAILED: return "failed";
-    case msg::STATE_ABORTED: return "aborted";
+    case msg::STATE_IDLE:
+      return "idle";
+    case msg::STATE_MOVING:
+      return "moving";
+    case msg::STATE_SETTLING:
+      return "settling";
+    case msg::STATE_CAPTURING:
+      return "capturing";
+    case msg::STATE_SOLVING:
+      return "solving";
+    case msg::STATE_DONE:
+      return "done";
+    case msg::STATE_FAILED:
+      return "failed";
+    case msg::STATE_ABORTED:
+      return "aborted";
   }
   return "unknown";
 }
 
 const char* format_name(msg::PixelFormat f) {
   switch (f) {
-    case msg::PIXEL_YUV422: return "yuv422";
-    case msg::PIXEL_BGR8: return "bgr8";
-    case msg::PIXEL_MONO8: return "mono8";
-    case msg::PIXEL_JPEG: return "jpeg";
+    case msg::PIXEL_YUV422:
+      return "yuv422";
+    case msg::PIXEL_BGR8:
+      return "bgr8";
+    case msg::PIXEL_MONO8:
+      return "mono8";
+    case msg::PIXEL_JPEG:
+      return "jpeg";
   }
   return "unknown";
 }
@@ -73,7 +89,7 @@ class TypedJsonReader final : public JsonReader {
 template <typename Reader>
 std::unique_ptr<JsonReader> make(Participant& participant, const TopicSpec& spec, JsonCallback callback) {
   return std::make_unique<TypedJsonReader<Reader>>(participant, spec, std::move(callback),
-                                                  [](const auto& m) { return to_json(m); });
+                                                   [](const auto& m) { return to_json(m); });
 }
 
 }  // namespace
@@ -109,21 +125,18 @@ nlohmann::ordered_json to_json(const msg::InertialState& m) {
 }
 
 nlohmann::ordered_json to_json(const msg::CameraImage& m, bool with_data) {
-  json out = {{"robot_id", m.robot_id()},
-              {"camera", camera_name(m.camera())},
-              {"stamp_ns", m.stamp_ns()},
-              {"sequence_number", m.sequence_number()},
-              {"width_px", m.width_px()},
-              {"height_px", m.height_px()},
-              {"format", format_name(m.format())},
-              {"data_bytes", m.data().size()}};
+  json out = {{"robot_id", m.robot_id()},          {"camera", camera_name(m.camera())},
+              {"stamp_ns", m.stamp_ns()},          {"sequence_number", m.sequence_number()},
+              {"width_px", m.width_px()},          {"height_px", m.height_px()},
+              {"format", format_name(m.format())}, {"data_bytes", m.data().size()}};
   if (with_data) out["data"] = m.data();
   return out;
 }
 
 nlohmann::ordered_json to_json(const msg::MarkerDetection& m) {
   json corners = json::array();
-  for (const auto& c : m.corners()) corners.push_back({{"id", c.id()}, {"u_px", c.u_px()}, {"v_px", c.v_px()}});
+  for (const auto& c : m.corners())
+    corners.push_back({{"id", c.id()}, {"u_px", c.u_px()}, {"v_px", c.v_px()}});
   return {{"robot_id", m.robot_id()},
           {"camera", camera_name(m.camera())},
           {"image_stamp_ns", m.image_stamp_ns()},
@@ -167,10 +180,14 @@ nlohmann::ordered_json to_json(const msg::CalibrationSample& m) {
 }
 
 nlohmann::ordered_json to_json(const msg::CalibrationStatus& m) {
-  return {{"robot_id", m.robot_id()},         {"session_id", m.session_id()},
-          {"source", m.source()},             {"state", state_name(m.state())},
-          {"command_id", m.command_id()},     {"samples_done", m.samples_done()},
-          {"samples_total", m.samples_total()}, {"message", m.message()},
+  return {{"robot_id", m.robot_id()},
+          {"session_id", m.session_id()},
+          {"source", m.source()},
+          {"state", state_name(m.state())},
+          {"command_id", m.command_id()},
+          {"samples_done", m.samples_done()},
+          {"samples_total", m.samples_total()},
+          {"message", m.message()},
           {"stamp_ns", m.stamp_ns()}};
 }
 
@@ -204,7 +221,8 @@ std::unique_ptr<JsonReader> make_json_reader(Participant& participant, const Top
                                              JsonCallback callback, bool with_image_data) {
   namespace t = topics;
   if (spec.name == t::kJointState.name) return make<JointStateReader>(participant, spec, std::move(callback));
-  if (spec.name == t::kInertialState.name) return make<InertialStateReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kInertialState.name)
+    return make<InertialStateReader>(participant, spec, std::move(callback));
   if (spec.name == t::kCameraImage.name) {
     return std::make_unique<TypedJsonReader<CameraImageReader>>(
         participant, spec, std::move(callback),

@@ -14,7 +14,7 @@
 
 namespace naoloop::dds {
 
-#define NAOLOOP_DDS_ALIASES(Type)                                            \
+#define NAOLOOP_DDS_ALIASES(Type)                                     \
   using Type##Writer = TypedWriter<msg::Type, msg::Type##PubSubType>; \
   using Type##Reader = TypedReader<msg::Type, msg::Type##PubSubType>;
 

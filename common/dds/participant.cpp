@@ -49,7 +49,8 @@ Participant::~Participant() {
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-fdds::Topic* create_topic(fdds::DomainParticipant& participant, const TopicSpec& spec, fdds::TypeSupport type) {
+fdds::Topic* create_topic(fdds::DomainParticipant& participant, const TopicSpec& spec,
+                          fdds::TypeSupport type) {
   const std::string type_name(spec.type_name);
   if (type.get_type_name() != type_name) {
     throw std::logic_error("topic " + std::string(spec.name) + " expects type " + type_name + ", given " +

@@ -25,23 +25,21 @@ inline constexpr TopicSpec kCameraImage{"naoloop/camera_image", "naoloop::msg::C
                                         "image_reader"};
 inline constexpr TopicSpec kMarkerDetection{"naoloop/marker_detection", "naoloop::msg::MarkerDetection",
                                             "reliable_writer", "reliable_reader"};
-inline constexpr TopicSpec kCalibrationCommand{"naoloop/calibration_command",
-                                               "naoloop::msg::CalibrationCommand", "reliable_writer",
-                                               "reliable_reader"};
+inline constexpr TopicSpec kCalibrationCommand{
+    "naoloop/calibration_command", "naoloop::msg::CalibrationCommand", "reliable_writer", "reliable_reader"};
 inline constexpr TopicSpec kCalibrationSample{"naoloop/calibration_sample", "naoloop::msg::CalibrationSample",
                                               "samples_writer", "samples_reader"};
 inline constexpr TopicSpec kCalibrationStatus{"naoloop/calibration_status", "naoloop::msg::CalibrationStatus",
                                               "reliable_writer", "reliable_reader"};
-inline constexpr TopicSpec kCalibrationOffsets{"naoloop/calibration_offsets",
-                                               "naoloop::msg::CalibrationOffsets", "offsets_writer",
-                                               "offsets_reader"};
+inline constexpr TopicSpec kCalibrationOffsets{
+    "naoloop/calibration_offsets", "naoloop::msg::CalibrationOffsets", "offsets_writer", "offsets_reader"};
 // Every solve's result, applied or not (same type as the offsets).
-inline constexpr TopicSpec kCalibrationResult{"naoloop/calibration_result", "naoloop::msg::CalibrationOffsets",
-                                              "offsets_writer", "offsets_reader"};
+inline constexpr TopicSpec kCalibrationResult{
+    "naoloop/calibration_result", "naoloop::msg::CalibrationOffsets", "offsets_writer", "offsets_reader"};
 
-inline constexpr std::array<TopicSpec, 9> kAll = {kJointState,         kInertialState,      kCameraImage,
-                                                  kMarkerDetection,    kCalibrationCommand, kCalibrationSample,
-                                                  kCalibrationStatus, kCalibrationOffsets, kCalibrationResult};
+inline constexpr std::array<TopicSpec, 9> kAll = {
+    kJointState,        kInertialState,     kCameraImage,        kMarkerDetection,  kCalibrationCommand,
+    kCalibrationSample, kCalibrationStatus, kCalibrationOffsets, kCalibrationResult};
 }  // namespace topics
 
 // The spec of a topic by its full name ("naoloop/joint_state") or short name ("joint_state");

@@ -28,7 +28,8 @@ class TypedReader : private eprosima::fastdds::dds::DataReaderListener {
     auto& dp = participant_.get();
     subscriber_ = dp.create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
     if (subscriber_ == nullptr) throw std::runtime_error("could not create a DDS subscriber");
-    const std::string profile = profile_override.empty() ? std::string(spec.reader_profile) : profile_override;
+    const std::string profile =
+        profile_override.empty() ? std::string(spec.reader_profile) : profile_override;
     auto& topic = participant_.topic<PubSubType>(spec);
     auto mask = callback_ ? eprosima::fastdds::dds::StatusMask::data_available()
                           : eprosima::fastdds::dds::StatusMask::none();
@@ -52,7 +53,8 @@ class TypedReader : private eprosima::fastdds::dds::DataReaderListener {
     std::vector<Message> out;
     Message message;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&message, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (reader_->take_next_sample(&message, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) out.push_back(message);
     }
     return out;

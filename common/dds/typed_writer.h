@@ -20,7 +20,8 @@ class TypedWriter {
     auto& dp = participant_.get();
     publisher_ = dp.create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
     if (publisher_ == nullptr) throw std::runtime_error("could not create a DDS publisher");
-    const std::string profile = profile_override.empty() ? std::string(spec.writer_profile) : profile_override;
+    const std::string profile =
+        profile_override.empty() ? std::string(spec.writer_profile) : profile_override;
     auto& topic = participant_.topic<PubSubType>(spec);
     writer_ = publisher_->create_datawriter_with_profile(&topic, profile);
     if (writer_ == nullptr) {

@@ -1,7 +1,8 @@
 #include "kinematics/nao_model.h"
-#include "util/config_dir.h"
 
 #include <stdexcept>
+
+#include "util/config_dir.h"
 
 namespace naoloop::kinematics {
 

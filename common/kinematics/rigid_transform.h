@@ -111,7 +111,8 @@ void post_multiply(Transform<T>& out, const Transformd& fixed) {
     const T a = out.rotation(row, 0), b = out.rotation(row, 1), c = out.rotation(row, 2);
     if (moves) out.translation(row) += a * t.x() + b * t.y() + c * t.z();
     if (rotates) {
-      for (int col = 0; col < 3; ++col) out.rotation(row, col) = a * f(0, col) + b * f(1, col) + c * f(2, col);
+      for (int col = 0; col < 3; ++col)
+        out.rotation(row, col) = a * f(0, col) + b * f(1, col) + c * f(2, col);
     }
   }
 }

@@ -25,8 +25,8 @@ struct StancePose {
   double torso_roll_rad = 0.0;   // torso orientation in the feet frame, URDF rpy
   double torso_pitch_rad = 0.0;  // positive: leaning forward
   double torso_yaw_rad = 0.0;    // start; adjusted, see above
-  double hip_height_m = 0.20;  // hip centre above the ground
-  double hip_forward_m = 0.0;  // hip centre's x in the feet frame (start; adjusted, see above)
+  double hip_height_m = 0.20;    // hip centre above the ground
+  double hip_forward_m = 0.0;    // hip centre's x in the feet frame (start; adjusted, see above)
   double head_yaw_rad = 0.0;
   double head_pitch_rad = 0.0;  // positive: looking down
 };

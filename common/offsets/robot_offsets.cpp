@@ -67,9 +67,11 @@ void check_parameters(const RobotOffsets& o) {
     const auto& p = o.parameters[i];
     check_finite(p.value_rad, "parameter " + p.name);
     check_finite(p.stddev_rad, "parameter " + p.name + " standard deviation");
-    if (p.stddev_rad < 0.0) throw std::invalid_argument("parameter " + p.name + " has a negative standard deviation");
+    if (p.stddev_rad < 0.0)
+      throw std::invalid_argument("parameter " + p.name + " has a negative standard deviation");
     for (std::size_t j = 0; j < i; ++j) {
-      if (o.parameters[j].name == p.name) throw std::invalid_argument("parameter " + p.name + " is named twice");
+      if (o.parameters[j].name == p.name)
+        throw std::invalid_argument("parameter " + p.name + " is named twice");
     }
     double sign = 1.0;
     const double* value = restated_value(o, p.name, sign);
@@ -87,16 +89,19 @@ void validate(const RobotOffsets& o) {
   if (o.robot_id.empty()) throw std::invalid_argument("robot id is empty");
   for (char c : o.robot_id) {
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) {
-      throw std::invalid_argument("robot id '" + o.robot_id + "' may hold only letters, digits, '-', '_' and '.'");
+      throw std::invalid_argument("robot id '" + o.robot_id +
+                                  "' may hold only letters, digits, '-', '_' and '.'");
     }
   }
-  if (o.robot_id == "." || o.robot_id == "..") throw std::invalid_argument("robot id '" + o.robot_id + "' is not a name");
+  if (o.robot_id == "." || o.robot_id == "..")
+    throw std::invalid_argument("robot id '" + o.robot_id + "' is not a name");
   for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
     check_angle(o.joint_offset_rad[i], o.joint_stddev_rad[i], "joint " + std::string(robot::kJointNames[i]));
   }
   for (std::size_t k = 0; k < 3; ++k) {
     check_angle(o.camera_top_rpy_rad[k], o.camera_top_stddev_rad[k], std::string("top camera ") + kRpy[k]);
-    check_angle(o.camera_bottom_rpy_rad[k], o.camera_bottom_stddev_rad[k], std::string("bottom camera ") + kRpy[k]);
+    check_angle(o.camera_bottom_rpy_rad[k], o.camera_bottom_stddev_rad[k],
+                std::string("bottom camera ") + kRpy[k]);
   }
   for (std::size_t k = 0; k < 2; ++k) {
     check_angle(o.inertial_offset_rad[k], o.inertial_stddev_rad[k], std::string("inertial ") + kTorso[k]);
@@ -148,8 +153,8 @@ std::string to_yaml(const RobotOffsets& o) {
   out << YAML::EndMap;
   out << YAML::Key << "parameters_deg" << YAML::Value << YAML::BeginSeq;
   for (const auto& p : o.parameters) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name << YAML::Key << "value"
-        << YAML::Value << p.value_rad * kRadToDeg << YAML::Key << "stddev" << YAML::Value
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name << YAML::Key
+        << "value" << YAML::Value << p.value_rad * kRadToDeg << YAML::Key << "stddev" << YAML::Value
         << p.stddev_rad * kRadToDeg << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
@@ -227,7 +232,9 @@ void write_atomically(const std::string& path, const std::string& content) {
   fs::create_directories(dir);
   std::string tmp_template = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
   const int fd = mkstemp(tmp_template.data());
-  if (fd < 0) throw std::runtime_error("cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
+  if (fd < 0)
+    throw std::runtime_error("cannot create a temporary file in " + dir.string() + ": " +
+                             std::strerror(errno));
   const char* data = content.data();
   std::size_t left = content.size();
   while (left > 0) {
@@ -266,6 +273,8 @@ RobotOffsets load_offsets(const std::string& path) {
   return from_yaml(text.str(), path);
 }
 
-void save_offsets(const std::string& path, const RobotOffsets& offsets) { write_atomically(path, to_yaml(offsets)); }
+void save_offsets(const std::string& path, const RobotOffsets& offsets) {
+  write_atomically(path, to_yaml(offsets));
+}
 
 }  // namespace naoloop::offsets

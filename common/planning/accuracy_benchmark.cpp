@@ -21,8 +21,8 @@ using calibration::ParamVector;
 
 // Wire names of the approach joints (approach_joint_params() order).
 const std::array<const char*, kApproachJoints> kApproachJointNames = {
-    "LHipYawPitch", "LHipRoll",    "LHipPitch",  "LKneePitch", "LAnklePitch", "LAnkleRoll", "RHipRoll",
-    "RHipPitch",    "RKneePitch",  "RAnklePitch", "RAnkleRoll", "HeadYaw",     "HeadPitch"};
+    "LHipYawPitch", "LHipRoll",   "LHipPitch",   "LKneePitch", "LAnklePitch", "LAnkleRoll", "RHipRoll",
+    "RHipPitch",    "RKneePitch", "RAnklePitch", "RAnkleRoll", "HeadYaw",     "HeadPitch"};
 
 double median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
@@ -37,7 +37,9 @@ std::string distance_key(double d) {
   return s.str();
 }
 
-nlohmann::json finite_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
+}
 
 }  // namespace
 
@@ -51,7 +53,8 @@ BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setu
   if (!(o.noise_px > 0) || !(o.inertial_noise_rad > 0) || !(o.template_position_m > 0) ||
       !(o.template_rotation_rad > 0)) {
     throw std::invalid_argument(
-        "corner, inertial and template noise must be > 0 (they are the estimator's sigmas and the bound's noise)");
+        "corner, inertial and template noise must be > 0 (they are the estimator's sigmas and the bound's "
+        "noise)");
   }
   if (o.joint_noise_rad < 0 || o.backlash_rad < 0 || !(o.init_error_rad >= 0)) {
     throw std::invalid_argument("encoder noise, backlash and initial error must be >= 0");
@@ -75,8 +78,9 @@ BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setu
   const std::size_t nd = o.task_distances_m.size();
   const std::vector<calibration::SyntheticPose> synthetic = synthetic_poses(poses);
 
-  const BacklashSides sides = backlash_sides(setup, settings.feet, poses, o.approach, o.approach_offset, o.working,
-                                             o.dead_band_rad >= 0 ? o.dead_band_rad : 2.0 * o.backlash_rad);
+  const BacklashSides sides =
+      backlash_sides(setup, settings.feet, poses, o.approach, o.approach_offset, o.working,
+                     o.dead_band_rad >= 0 ? o.dead_band_rad : 2.0 * o.backlash_rad);
 
   struct Accumulator {
     int successes = 0;
@@ -120,11 +124,12 @@ BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setu
     for (std::size_t k = 0; k < poses.size(); ++k) {
       kinematics::FeetPlacement feet = settings.feet;
       const Eigen::Vector3d dt(normal(rng), normal(rng), normal(rng));
-      const Eigen::Vector3d dr = o.template_rotation_rad * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+      const Eigen::Vector3d dr =
+          o.template_rotation_rad * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
       feet.right_sole_in_feet.translation += o.template_position_m * dt;
       if (dr.norm() > 0) {
-        feet.right_sole_in_feet.rotation =
-            feet.right_sole_in_feet.rotation * Eigen::AngleAxisd(dr.norm(), dr.normalized()).toRotationMatrix();
+        feet.right_sole_in_feet.rotation = feet.right_sole_in_feet.rotation *
+                                           Eigen::AngleAxisd(dr.norm(), dr.normalized()).toRotationMatrix();
       }
       calibration::SyntheticOptions so;
       so.hidden_offsets_rad = hidden;
@@ -154,7 +159,8 @@ BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setu
     exact.min_corners = 0;
     const calibration::SampleSet noise_free =
         calibration::make_synthetic_samples(setup, settings.feet, synthetic, exact);
-    const calibration::ResidualJacobian rj = calibration::residual_jacobian(setup, noise_free, settings, truth);
+    const calibration::ResidualJacobian rj =
+        calibration::residual_jacobian(setup, noise_free, settings, truth);
     const Eigen::MatrixXd j = whitened_jacobian(rj, result.params, o.joint_noise_rad);
     const ObservabilityReport obs = analyse_jacobian(j, result.params, result.poses);
     if (!obs.full_rank()) {
@@ -162,7 +168,8 @@ BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setu
                                   std::to_string(n) + "): no bound; check it with naoloop observe");
     }
     const Eigen::MatrixXd covariance = (j.transpose() * j).inverse();
-    for (std::size_t i = 0; i < n; ++i) sum_variance[i] += covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));
+    for (std::size_t i = 0; i < n; ++i)
+      sum_variance[i] += covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));
     const TaskSensitivity sensitivity =
         task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop, truth, o.task_distances_m);
     const TaskFigures tb = task_bounds(sensitivity, covariance, result.params);
@@ -197,11 +204,12 @@ BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setu
         const int p = result.params[i];
         error[i] = r.estimate_rad[p] - truth[p];
         a.max_error[i] = std::max(a.max_error[i], std::abs(error[i]));
-        const double bound = std::sqrt(covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)));
+        const double bound =
+            std::sqrt(covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)));
         if (!(std::abs(error[i]) <= std::max(o.success_abs_rad, o.success_bounds * bound))) success = false;
       }
-      const TaskFigures te =
-          task_errors(setup, settings.feet, kinematics::CameraId::kTop, truth, r.estimate_rad, o.task_distances_m);
+      const TaskFigures te = task_errors(setup, settings.feet, kinematics::CameraId::kTop, truth,
+                                         r.estimate_rad, o.task_distances_m);
       for (std::size_t i = 0; i < n; ++i) a.all_error2[i] += error[i] * error[i];
       for (std::size_t d = 0; d < nd; ++d) a.all_ground2[d] += te.ground_m[d] * te.ground_m[d];
       a.all_roll2 += te.torso_roll_rad * te.torso_roll_rad;
@@ -216,8 +224,8 @@ BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setu
     if (progress) {
       std::ostringstream status;
       for (std::size_t m = 0; m < o.modes.size(); ++m) {
-        status << (m ? ", " : "") << calibration::name_of(o.modes[m]) << " " << acc[m].successes << "/" << trial + 1
-               << " reached the true minimum";
+        status << (m ? ", " : "") << calibration::name_of(o.modes[m]) << " " << acc[m].successes << "/"
+               << trial + 1 << " reached the true minimum";
       }
       progress(trial + 1, o.trials, status.str());
     }
@@ -225,7 +233,8 @@ BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setu
 
   const double trials = o.trials;
   for (std::size_t i = 0; i < n; ++i) result.bound_rad.push_back(std::sqrt(sum_variance[i] / trials));
-  for (std::size_t d = 0; d < nd; ++d) result.task_bound.ground_m.push_back(std::sqrt(ground_variance[d] / trials));
+  for (std::size_t d = 0; d < nd; ++d)
+    result.task_bound.ground_m.push_back(std::sqrt(ground_variance[d] / trials));
   result.task_bound.torso_roll_rad = std::sqrt(torso_roll_variance / trials);
   result.task_bound.torso_pitch_rad = std::sqrt(torso_pitch_variance / trials);
   for (std::size_t m = 0; m < o.modes.size(); ++m) {
@@ -260,7 +269,8 @@ BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setu
       st.task_rms.ground_m.push_back(a.successes > 0 ? std::sqrt(a.ground_error2[d] / k) : nan);
     }
     for (std::size_t i = 0; i < n; ++i) st.rms_error_all_rad.push_back(std::sqrt(a.all_error2[i] / trials));
-    for (std::size_t d = 0; d < nd; ++d) st.task_rms_all.ground_m.push_back(std::sqrt(a.all_ground2[d] / trials));
+    for (std::size_t d = 0; d < nd; ++d)
+      st.task_rms_all.ground_m.push_back(std::sqrt(a.all_ground2[d] / trials));
     st.task_rms_all.torso_roll_rad = std::sqrt(a.all_roll2 / trials);
     st.task_rms_all.torso_pitch_rad = std::sqrt(a.all_pitch2 / trials);
     st.task_rms.torso_roll_rad = a.successes > 0 ? std::sqrt(a.torso_roll2 / k) : nan;
@@ -311,7 +321,8 @@ std::string benchmark_json(const BenchmarkResult& r, const std::string& poses_fi
     out["ground_error_mm"] = per_distance_mm(m.task_rms.ground_m);
     nlohmann::json ratio = nlohmann::json::object();
     for (std::size_t d = 0; d < o.task_distances_m.size(); ++d) {
-      ratio[distance_key(o.task_distances_m[d])] = finite_or_null(m.task_rms.ground_m[d] / r.task_bound.ground_m[d]);
+      ratio[distance_key(o.task_distances_m[d])] =
+          finite_or_null(m.task_rms.ground_m[d] / r.task_bound.ground_m[d]);
     }
     out["ground_error_to_bound"] = ratio;
     out["torso_error_deg"] = torso_deg(m.task_rms);
@@ -333,8 +344,9 @@ std::string benchmark_json(const BenchmarkResult& r, const std::string& poses_fi
   j["template_noise_deg"] = util::rad_to_deg(o.template_rotation_rad);
   j["backlash_deg"] = util::rad_to_deg(o.backlash_rad);
   j["approach"] = name_of(o.approach);
-  j["estimator"] = o.joint_noise_rad > 0 ? "calibrate(): robust solve, then generalised least squares for encoder noise"
-                                         : "calibrate(): robust solve (exact joint readings)";
+  j["estimator"] = o.joint_noise_rad > 0
+                       ? "calibrate(): robust solve, then generalised least squares for encoder noise"
+                       : "calibrate(): robust solve (exact joint readings)";
   j["success_criterion"] = "every parameter within max(" +
                            std::to_string(util::rad_to_deg(o.success_abs_rad)).substr(0, 4) + " deg, " +
                            std::to_string(static_cast<int>(o.success_bounds)) + " x its bound) of the truth";

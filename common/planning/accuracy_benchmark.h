@@ -50,9 +50,9 @@ struct BenchmarkOptions {
   double template_rotation_rad = util::deg_to_rad(0.5);
   double backlash_rad = 0.0;
   Approach approach = Approach::kFixed;
-  StanceOffset approach_offset;          // the pose file's, or the planner's default
-  kinematics::StancePose working;        // the working stance (planner settings)
-  double dead_band_rad = -1.0;  // a smaller move keeps the side; < 0: 2 * backlash
+  StanceOffset approach_offset;    // the pose file's, or the planner's default
+  kinematics::StancePose working;  // the working stance (planner settings)
+  double dead_band_rad = -1.0;     // a smaller move keeps the side; < 0: 2 * backlash
   std::vector<calibration::DiffMode> modes = {calibration::DiffMode::kAutomatic};
   std::vector<double> task_distances_m = {1.0, 3.0};
   double success_abs_rad = util::deg_to_rad(0.2);
@@ -66,17 +66,17 @@ struct ModeStatistics {
   int local_minima = 0;  // trials whose final cost exceeds the cost at the truth: not the global minimum
   int accepted = 0;      // trials calibrate()'s verdict accepted
   std::vector<std::string> rejections;  // the verdict's first reason, per rejected trial (at most 5 kept)
-  std::vector<double> rms_error_rad;  // per enabled parameter, successful trials
-  double efficiency = 0.0;            // max over parameters of rms error / bound
+  std::vector<double> rms_error_rad;    // per enabled parameter, successful trials
+  double efficiency = 0.0;              // max over parameters of rms error / bound
   int efficiency_param = -1;
   double median_solve_ms = 0.0;
   double mean_solve_ms = 0.0;
   double median_iterations = 0.0;
   double mean_starts = 0.0;
-  TaskFigures task_rms;  // RMS over successful trials (torso: of the signed errors)
+  TaskFigures task_rms;                   // RMS over successful trials (torso: of the signed errors)
   std::vector<double> rms_error_all_rad;  // per enabled parameter, all trials
   TaskFigures task_rms_all;               // all trials
-  std::vector<double> max_error_rad;  // worst |error| per parameter over all trials
+  std::vector<double> max_error_rad;      // worst |error| per parameter over all trials
 };
 
 struct BenchmarkResult {
@@ -95,8 +95,8 @@ using TrialProgress = std::function<void(int done, int total, const std::string&
 // Throws std::invalid_argument for bad options or poses.
 BenchmarkResult run_accuracy_benchmark(const calibration::CalibrationSetup& setup,
                                        const calibration::CalibrationSettings& settings,
-                                       const std::vector<CalibrationPose>& poses, const BenchmarkOptions& options,
-                                       const TrialProgress& progress = {});
+                                       const std::vector<CalibrationPose>& poses,
+                                       const BenchmarkOptions& options, const TrialProgress& progress = {});
 
 // The result as JSON (the fields of the issue: success_rate, rms_error_deg, crlb_deg, efficiency,
 // median_solve_ms, median_iterations, ground_error_mm, ground_bound_mm, ...).

@@ -18,9 +18,9 @@ using calibration::kNumParams;
 // The parameters that are offsets of measured joints: the derivative of every residual with respect
 // to the measured angle equals the one with respect to its offset (the model sees q + dq).
 constexpr std::array<int, 13> kMeasuredJointParams = {
-    calibration::kHipYawPitch, calibration::kLHipRoll,    calibration::kLHipPitch,   calibration::kLKneePitch,
-    calibration::kLAnklePitch, calibration::kLAnkleRoll,  calibration::kRHipRoll,    calibration::kRHipPitch,
-    calibration::kRKneePitch,  calibration::kRAnklePitch, calibration::kRAnkleRoll,  calibration::kHeadYaw,
+    calibration::kHipYawPitch, calibration::kLHipRoll,    calibration::kLHipPitch,  calibration::kLKneePitch,
+    calibration::kLAnklePitch, calibration::kLAnkleRoll,  calibration::kRHipRoll,   calibration::kRHipPitch,
+    calibration::kRKneePitch,  calibration::kRAnklePitch, calibration::kRAnkleRoll, calibration::kHeadYaw,
     calibration::kHeadPitch};
 
 std::string sample_of(const std::string& row_label) { return row_label.substr(0, row_label.find('/')); }
@@ -84,8 +84,9 @@ calibration::SampleSet nominal_samples(const calibration::CalibrationSetup& setu
   return set;
 }
 
-Eigen::MatrixXd whitened_jacobian(const calibration::ResidualJacobian& jacobian, const std::vector<int>& params,
-                                  double joint_noise_rad, Eigen::VectorXd* residuals) {
+Eigen::MatrixXd whitened_jacobian(const calibration::ResidualJacobian& jacobian,
+                                  const std::vector<int>& params, double joint_noise_rad,
+                                  Eigen::VectorXd* residuals) {
   const Eigen::MatrixXd& full = jacobian.jacobian;
   Eigen::MatrixXd out(full.rows(), static_cast<Eigen::Index>(params.size()));
   for (std::size_t k = 0; k < params.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = full.col(params[k]);
@@ -96,14 +97,15 @@ Eigen::MatrixXd whitened_jacobian(const calibration::ResidualJacobian& jacobian,
   while (begin < full.rows()) {
     const std::string sample = sample_of(jacobian.row_labels[static_cast<std::size_t>(begin)]);
     Eigen::Index end = begin;
-    while (end < full.rows() && sample_of(jacobian.row_labels[static_cast<std::size_t>(end)]) == sample) ++end;
+    while (end < full.rows() && sample_of(jacobian.row_labels[static_cast<std::size_t>(end)]) == sample)
+      ++end;
     const Eigen::Index rows = end - begin;
     Eigen::MatrixXd jq(rows, static_cast<Eigen::Index>(kMeasuredJointParams.size()));
     for (std::size_t k = 0; k < kMeasuredJointParams.size(); ++k) {
       jq.col(static_cast<Eigen::Index>(k)) = full.block(begin, kMeasuredJointParams[k], rows, 1);
     }
-    const Eigen::MatrixXd cov = Eigen::MatrixXd::Identity(rows, rows) +
-                                joint_noise_rad * joint_noise_rad * jq * jq.transpose();
+    const Eigen::MatrixXd cov =
+        Eigen::MatrixXd::Identity(rows, rows) + joint_noise_rad * joint_noise_rad * jq * jq.transpose();
     const Eigen::LLT<Eigen::MatrixXd> llt(cov);
     out.middleRows(begin, rows) = llt.matrixL().solve(out.middleRows(begin, rows));
     if (residuals) residuals->segment(begin, rows) = llt.matrixL().solve(residuals->segment(begin, rows));
@@ -135,8 +137,8 @@ Direction describe_direction(const Eigen::VectorXd& vector, const std::vector<in
   return d;
 }
 
-ObservabilityReport analyse_jacobian(const Eigen::MatrixXd& jacobian, const std::vector<int>& params, int poses,
-                                     double rank_tolerance) {
+ObservabilityReport analyse_jacobian(const Eigen::MatrixXd& jacobian, const std::vector<int>& params,
+                                     int poses, double rank_tolerance) {
   if (jacobian.cols() != static_cast<Eigen::Index>(params.size())) {
     throw std::invalid_argument("analyse_jacobian: one column per parameter expected");
   }

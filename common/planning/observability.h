@@ -59,8 +59,9 @@ calibration::SampleSet nominal_samples(const calibration::CalibrationSetup& setu
 // The Jacobian of `jacobian` restricted to the columns `params`, each sample's rows whitened for
 // encoder noise of standard deviation joint_noise_rad (see the file comment; 0: unchanged).
 // With `residuals`, the residual vector is whitened the same way and written there.
-Eigen::MatrixXd whitened_jacobian(const calibration::ResidualJacobian& jacobian, const std::vector<int>& params,
-                                  double joint_noise_rad, Eigen::VectorXd* residuals = nullptr);
+Eigen::MatrixXd whitened_jacobian(const calibration::ResidualJacobian& jacobian,
+                                  const std::vector<int>& params, double joint_noise_rad,
+                                  Eigen::VectorXd* residuals = nullptr);
 
 struct ParameterTerm {
   int param = 0;
@@ -78,10 +79,10 @@ struct ObservabilityReport {
   int residuals = 0;
   Eigen::VectorXd singular_values;  // descending
   int rank = 0;
-  double rank_tolerance = 0.0;      // relative to s_1
-  double condition_number = 0.0;    // infinite when rank deficient
+  double rank_tolerance = 0.0;    // relative to s_1
+  double condition_number = 0.0;  // infinite when rank deficient
   double o1 = 0, o2 = 0, o3 = 0, o4 = 0, o5 = 0;
-  double log_det = 0.0;               // log det(J^T J); -infinity when rank deficient
+  double log_det = 0.0;                 // log det(J^T J); -infinity when rank deficient
   std::vector<Direction> unobservable;  // one per missing rank
   Direction weakest;                    // right singular vector of s_L (scaled like the others)
   std::vector<double> bound_rad;        // per analysed parameter; infinite when rank deficient
@@ -90,8 +91,8 @@ struct ObservabilityReport {
   bool full_rank() const { return rank == static_cast<int>(params.size()); }
 };
 
-ObservabilityReport analyse_jacobian(const Eigen::MatrixXd& jacobian, const std::vector<int>& params, int poses,
-                                     double rank_tolerance = 1e-9);
+ObservabilityReport analyse_jacobian(const Eigen::MatrixXd& jacobian, const std::vector<int>& params,
+                                     int poses, double rank_tolerance = 1e-9);
 
 struct ObserveOptions {
   Formulation formulation = Formulation::kClosedLoop;
@@ -102,7 +103,8 @@ struct ObserveOptions {
 // The analysis of a pose set at the nominal model with the settings' enabled parameters.
 ObservabilityReport observe_poses(const calibration::CalibrationSetup& setup,
                                   const calibration::CalibrationSettings& settings,
-                                  const std::vector<CalibrationPose>& poses, const ObserveOptions& options = {});
+                                  const std::vector<CalibrationPose>& poses,
+                                  const ObserveOptions& options = {});
 
 // A direction as parameter names with coefficients (`vector` indexed like `params`).
 Direction describe_direction(const Eigen::VectorXd& vector, const std::vector<int>& params);

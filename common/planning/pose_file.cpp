@@ -59,10 +59,12 @@ std::string poses_to_yaml(const std::vector<CalibrationPose>& poses) {
     return s.str();
   };
   for (const auto& p : poses) {
-    out << "  - {torso_roll_deg: " << deg(p.stance.torso_roll_rad) << ", torso_pitch_deg: "
-        << deg(p.stance.torso_pitch_rad) << ", torso_yaw_deg: " << deg(p.stance.torso_yaw_rad)
-        << ", head_yaw_deg: " << deg(p.stance.head_yaw_rad) << ", head_pitch_deg: " << deg(p.stance.head_pitch_rad)
-        << ", camera: " << p.camera << ", hip_height_mm: " << std::round(p.stance.hip_height_m * 1e4) / 10 << "}\n";
+    out << "  - {torso_roll_deg: " << deg(p.stance.torso_roll_rad)
+        << ", torso_pitch_deg: " << deg(p.stance.torso_pitch_rad)
+        << ", torso_yaw_deg: " << deg(p.stance.torso_yaw_rad)
+        << ", head_yaw_deg: " << deg(p.stance.head_yaw_rad)
+        << ", head_pitch_deg: " << deg(p.stance.head_pitch_rad) << ", camera: " << p.camera
+        << ", hip_height_mm: " << std::round(p.stance.hip_height_m * 1e4) / 10 << "}\n";
   }
   return out.str();
 }
@@ -88,7 +90,9 @@ PlannedPose plan_pose(const calibration::CalibrationSetup& setup, const kinemati
   const auto camera = kinematics::camera_from_name(pose.camera);
   const double head[2] = {out.stance.head_rad[0], out.stance.head_rad[1]};
   const kinematics::Transformd feet_to_optical =
-      (out.stance.torso_in_feet * setup.model.optical_in_torso(camera, head, static_cast<const double*>(nullptr))).inverse();
+      (out.stance.torso_in_feet *
+       setup.model.optical_in_torso(camera, head, static_cast<const double*>(nullptr)))
+          .inverse();
   const auto& intrinsics = setup.cameras.at(pose.camera);
   auto in_image = [&](const Eigen::Vector3d& point_in_feet) {
     const Eigen::Vector3d p = feet_to_optical * point_in_feet;
@@ -97,9 +101,9 @@ PlannedPose plan_pose(const calibration::CalibrationSetup& setup, const kinemati
   const auto corners = setup.board.corners_in_feet();
   for (const auto& corner : corners) out.corners_visible += in_image(corner) ? 1 : 0;
   if (out.corners_visible < static_cast<int>(corners.size())) {
-    out.problems.push_back("marker not fully visible to the " + pose.camera + " camera: " +
-                           std::to_string(out.corners_visible) + " of " + std::to_string(corners.size()) +
-                           " corners in the image");
+    out.problems.push_back("marker not fully visible to the " + pose.camera +
+                           " camera: " + std::to_string(out.corners_visible) + " of " +
+                           std::to_string(corners.size()) + " corners in the image");
     return out;
   }
   // The detector needs the whole board with its outer edge (to know it is not a larger board).
@@ -110,7 +114,8 @@ PlannedPose plan_pose(const calibration::CalibrationSetup& setup, const kinemati
   for (int i = 0; i <= b.squares_x; ++i) {
     for (int j = 0; j <= b.squares_y; ++j) {
       if (i != 0 && i != b.squares_x && j != 0 && j != b.squares_y) continue;
-      const Eigen::Vector3d local((i - 0.5 * b.squares_x) * b.square_size_m, (j - 0.5 * b.squares_y) * b.square_size_m, 0);
+      const Eigen::Vector3d local((i - 0.5 * b.squares_x) * b.square_size_m,
+                                  (j - 0.5 * b.squares_y) * b.square_size_m, 0);
       ++edge_points;
       edge_visible += in_image(b.center_in_feet_m + yaw * local) ? 1 : 0;
     }

@@ -39,10 +39,10 @@ std::string default_pose_file();
 
 struct PlannedPose {
   CalibrationPose pose;
-  kinematics::StanceSolution stance;                  // nominal true angles of the pose
+  kinematics::StanceSolution stance;                    // nominal true angles of the pose
   std::array<double, robot::kNumJoints> targets_rad{};  // joint targets, wire order (arms standing)
-  int corners_visible = 0;                            // marker corners in the camera's image (nominal)
-  std::vector<std::string> problems;                  // empty: usable
+  int corners_visible = 0;                              // marker corners in the camera's image (nominal)
+  std::vector<std::string> problems;                    // empty: usable
 
   bool usable() const { return problems.empty(); }
 };

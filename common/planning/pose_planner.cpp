@@ -61,7 +61,8 @@ std::vector<double> range_deg(double from, double to, double step) {
 
 double scaled2(double value, double scale) { return scale > 0 ? (value / scale) * (value / scale) : 0.0; }
 
-double stance_distance2(const kinematics::StancePose& a, const kinematics::StancePose& b, const StanceOffset& scale) {
+double stance_distance2(const kinematics::StancePose& a, const kinematics::StancePose& b,
+                        const StanceOffset& scale) {
   return scaled2(a.torso_roll_rad - b.torso_roll_rad, scale.torso_roll_rad) +
          scaled2(a.torso_pitch_rad - b.torso_pitch_rad, scale.torso_pitch_rad) +
          scaled2(a.hip_height_m - b.hip_height_m, scale.hip_height_m) +
@@ -79,8 +80,8 @@ std::string fmt(double value, int precision) {
 
 class Selector {
  public:
-  Selector(const std::vector<Candidate>& candidates, const PlannerSettings& planner, const Eigen::MatrixXd& task_weight,
-           int n)
+  Selector(const std::vector<Candidate>& candidates, const PlannerSettings& planner,
+           const Eigen::MatrixXd& task_weight, int n)
       : candidates_(candidates), planner_(planner), task_weight_(task_weight), n_(n) {
     prior_ = Eigen::MatrixXd::Identity(n, n) / (planner.prior_std_rad * planner.prior_std_rad);
   }
@@ -296,9 +297,10 @@ std::string default_planner_settings_file() { return util::config_path("calibrat
 
 const std::array<int, kApproachJoints>& approach_joint_params() {
   static const std::array<int, kApproachJoints> params = {
-      calibration::kHipYawPitch, calibration::kLHipRoll,    calibration::kLHipPitch,  calibration::kLKneePitch,
-      calibration::kLAnklePitch, calibration::kLAnkleRoll,  calibration::kRHipRoll,   calibration::kRHipPitch,
-      calibration::kRKneePitch,  calibration::kRAnklePitch, calibration::kRAnkleRoll, calibration::kHeadYaw,
+      calibration::kHipYawPitch, calibration::kLHipRoll,    calibration::kLHipPitch,
+      calibration::kLKneePitch,  calibration::kLAnklePitch, calibration::kLAnkleRoll,
+      calibration::kRHipRoll,    calibration::kRHipPitch,   calibration::kRKneePitch,
+      calibration::kRAnklePitch, calibration::kRAnkleRoll,  calibration::kHeadYaw,
       calibration::kHeadPitch};
   return params;
 }
@@ -328,8 +330,8 @@ std::array<double, kApproachJoints> pose_joint_angles(const calibration::Calibra
   return out;
 }
 
-ApproachSigns move_signs(const std::array<double, kApproachJoints>& from, const std::array<double, kApproachJoints>& to,
-                         double min_move_rad) {
+ApproachSigns move_signs(const std::array<double, kApproachJoints>& from,
+                         const std::array<double, kApproachJoints>& to, double min_move_rad) {
   ApproachSigns s{};
   for (std::size_t j = 0; j < s.size(); ++j) {
     const double d = to[j] - from[j];
@@ -346,10 +348,10 @@ Approach approach_from_name(const std::string& name) {
 
 const char* name_of(Approach approach) { return approach == Approach::kFixed ? "fixed" : "direct"; }
 
-BacklashSides backlash_sides(const calibration::CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
-                             const std::vector<CalibrationPose>& poses, Approach approach,
-                             const StanceOffset& approach_offset, const kinematics::StancePose& working_stance,
-                             double dead_band_rad) {
+BacklashSides backlash_sides(const calibration::CalibrationSetup& setup,
+                             const kinematics::FeetPlacement& feet, const std::vector<CalibrationPose>& poses,
+                             Approach approach, const StanceOffset& approach_offset,
+                             const kinematics::StancePose& working_stance, double dead_band_rad) {
   auto keep_unless_moved = [](const ApproachSigns& side, const ApproachSigns& move) {
     ApproachSigns out = side;
     for (std::size_t j = 0; j < out.size(); ++j) {
@@ -364,8 +366,8 @@ BacklashSides backlash_sides(const calibration::CalibrationSetup& setup, const k
   all_up.fill(1);
   BacklashSides out;
   out.working = keep_unless_moved(
-      all_up, move_signs(pose_joint_angles(setup, feet, approach_pose(working, approach_offset)), working_angles,
-                         dead_band_rad));
+      all_up, move_signs(pose_joint_angles(setup, feet, approach_pose(working, approach_offset)),
+                         working_angles, dead_band_rad));
   ApproachSigns side = out.working;
   auto at = working_angles;
   for (const CalibrationPose& pose : poses) {
@@ -385,7 +387,8 @@ BacklashSides backlash_sides(const calibration::CalibrationSetup& setup, const k
 
 std::array<double, 2> centre_marker_head_angles(const calibration::CalibrationSetup& setup,
                                                 const kinematics::FeetPlacement& feet,
-                                                const kinematics::StancePose& stance, const std::string& camera) {
+                                                const kinematics::StancePose& stance,
+                                                const std::string& camera) {
   const kinematics::StanceSolution s = kinematics::solve_stance(setup.model, feet, stance);
   const kinematics::CameraId cam = kinematics::camera_from_name(camera);
   const Eigen::Vector3d target = setup.board.center_in_feet_m;

@@ -16,8 +16,8 @@
 // (min_approach_move); a candidate qualifies when these signs equal those of the working
 // configuration approached the same way, and a joint the approach does not move there (ankle rolls
 // and HipYawPitch barely move with the stance offset) stays within half the dead band of its
-// working angle, so that no travel between poses moves it across the dead band. The planned order is then checked move by move
-// (backlash_sides()): with every joint on the same side in every pose and in the working
+// working angle, so that no travel between poses moves it across the dead band. The planned order is then
+// checked move by move (backlash_sides()): with every joint on the same side in every pose and in the working
 // configuration, the backlash is one constant per joint, which the offsets absorb.
 //
 // Selection on the Fisher information of each candidate (its rows of the sigma-scaled Jacobian at
@@ -35,8 +35,8 @@
 // The plan is the smallest N whose set is full rank, has a condition number at most
 // max_condition_number, ground bounds at most max_ground_bound (one per task distance), torso
 // bounds at most max_torso_bound, and (with verdict_std_margin > 0) whose predicted calibrate() std
-// stays below that fraction of the verdict's max_std for every parameter; without such an N the plan is the largest N (and reports that
-// its targets are not met). With exact_poses the plan has that many poses.
+// stays below that fraction of the verdict's max_std for every parameter; without such an N the plan is the
+// largest N (and reports that its targets are not met). With exact_poses the plan has that many poses.
 #pragma once
 
 #include <Eigen/Core>
@@ -101,8 +101,8 @@ struct PlannerSettings {
   // every predicted std must stay below this fraction of it (the realised reduced chi^2 scatters
   // around its expectation); 0: only reported.
   double verdict_std_margin = 0.0;
-  double max_torso_bound_rad = 0.0;        // roll and pitch; 0: no bound target
-  int exact_poses = 0;                     // > 0: plan exactly this many poses (targets only reported)
+  double max_torso_bound_rad = 0.0;  // roll and pitch; 0: no bound target
+  int exact_poses = 0;               // > 0: plan exactly this many poses (targets only reported)
 
   static PlannerSettings defaults();  // the same as config/calibration/planner.yaml
 };
@@ -123,8 +123,8 @@ std::array<double, kApproachJoints> pose_joint_angles(const calibration::Calibra
                                                       const kinematics::FeetPlacement& feet,
                                                       const CalibrationPose& pose);
 // sign(theta(to) - theta(from)) per joint, 0 for moves below min_move_rad.
-ApproachSigns move_signs(const std::array<double, kApproachJoints>& from, const std::array<double, kApproachJoints>& to,
-                         double min_move_rad);
+ApproachSigns move_signs(const std::array<double, kApproachJoints>& from,
+                         const std::array<double, kApproachJoints>& to, double min_move_rad);
 
 // Backlash sides: a joint's side is the direction of its last move larger than the dead band
 // (a smaller move does not cross the gear's play). The robot starts in the working stance reached
@@ -138,20 +138,21 @@ struct BacklashSides {
   std::vector<ApproachSigns> poses;  // per pose, in order
   ApproachSigns working{};
 };
-BacklashSides backlash_sides(const calibration::CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
-                             const std::vector<CalibrationPose>& poses, Approach approach,
-                             const StanceOffset& approach_offset, const kinematics::StancePose& working,
-                             double dead_band_rad);
+BacklashSides backlash_sides(const calibration::CalibrationSetup& setup,
+                             const kinematics::FeetPlacement& feet, const std::vector<CalibrationPose>& poses,
+                             Approach approach, const StanceOffset& approach_offset,
+                             const kinematics::StancePose& working, double dead_band_rad);
 
 // Head yaw and pitch that put the marker's centre at the image centre for a stance (nominal model),
 // within the head's limits.
 std::array<double, 2> centre_marker_head_angles(const calibration::CalibrationSetup& setup,
                                                 const kinematics::FeetPlacement& feet,
-                                                const kinematics::StancePose& stance, const std::string& camera);
+                                                const kinematics::StancePose& stance,
+                                                const std::string& camera);
 
 struct Candidate {
   CalibrationPose pose;
-  double distance2 = 0.0;   // squared scaled distance to the working configuration
+  double distance2 = 0.0;    // squared scaled distance to the working configuration
   Eigen::MatrixXd jacobian;  // whitened rows of its sample, enabled-parameter columns
   Eigen::MatrixXd information;
   // For the prediction of calibrate()'s reported uncertainty (it weighs residuals as independent):
@@ -196,8 +197,9 @@ struct PosePlan {
 
 using Progress = std::function<void(const std::string&)>;
 
-PosePlan plan_poses(const calibration::CalibrationSetup& setup, const calibration::CalibrationSettings& settings,
-                    const PlannerSettings& planner, const Progress& progress = {});
+PosePlan plan_poses(const calibration::CalibrationSetup& setup,
+                    const calibration::CalibrationSettings& settings, const PlannerSettings& planner,
+                    const Progress& progress = {});
 
 // The planned pose file: a comment header with the plan's figures, an `approach` block and the
 // `poses` list (read_pose_file() reads the poses and ignores the rest).

@@ -15,23 +15,41 @@
 namespace naoloop::robot {
 
 enum class Joint : std::size_t {
-  kHeadYaw, kHeadPitch,
-  kLShoulderPitch, kLShoulderRoll, kLElbowYaw, kLElbowRoll, kLWristYaw,
-  kLHipYawPitch, kLHipRoll, kLHipPitch, kLKneePitch, kLAnklePitch, kLAnkleRoll,
-  kRHipRoll, kRHipPitch, kRKneePitch, kRAnklePitch, kRAnkleRoll,
-  kRShoulderPitch, kRShoulderRoll, kRElbowYaw, kRElbowRoll, kRWristYaw,
-  kLHand, kRHand,
+  kHeadYaw,
+  kHeadPitch,
+  kLShoulderPitch,
+  kLShoulderRoll,
+  kLElbowYaw,
+  kLElbowRoll,
+  kLWristYaw,
+  kLHipYawPitch,
+  kLHipRoll,
+  kLHipPitch,
+  kLKneePitch,
+  kLAnklePitch,
+  kLAnkleRoll,
+  kRHipRoll,
+  kRHipPitch,
+  kRKneePitch,
+  kRAnklePitch,
+  kRAnkleRoll,
+  kRShoulderPitch,
+  kRShoulderRoll,
+  kRElbowYaw,
+  kRElbowRoll,
+  kRWristYaw,
+  kLHand,
+  kRHand,
 };
 
 inline constexpr std::size_t kNumJoints = 25;
 
 inline constexpr std::array<std::string_view, kNumJoints> kJointNames = {
-    "HeadYaw",        "HeadPitch",
-    "LShoulderPitch", "LShoulderRoll", "LElbowYaw",    "LElbowRoll",  "LWristYaw",
-    "LHipYawPitch",   "LHipRoll",      "LHipPitch",    "LKneePitch",  "LAnklePitch", "LAnkleRoll",
-    "RHipRoll",       "RHipPitch",     "RKneePitch",   "RAnklePitch", "RAnkleRoll",
-    "RShoulderPitch", "RShoulderRoll", "RElbowYaw",    "RElbowRoll",  "RWristYaw",
-    "LHand",          "RHand",
+    "HeadYaw",    "HeadPitch",   "LShoulderPitch", "LShoulderRoll",  "LElbowYaw",
+    "LElbowRoll", "LWristYaw",   "LHipYawPitch",   "LHipRoll",       "LHipPitch",
+    "LKneePitch", "LAnklePitch", "LAnkleRoll",     "RHipRoll",       "RHipPitch",
+    "RKneePitch", "RAnklePitch", "RAnkleRoll",     "RShoulderPitch", "RShoulderRoll",
+    "RElbowYaw",  "RElbowRoll",  "RWristYaw",      "LHand",          "RHand",
 };
 
 // The URDF joint that has no encoder of its own: it always equals LHipYawPitch.

@@ -11,8 +11,8 @@ namespace naoloop::sim {
 
 struct SensorNoiseModel {
   double encoder_resolution_rad = 2.0 * 3.14159265358979323846 / 4096.0;  // 12-bit magnetic encoder
-  double encoder_noise_rad = 0.0003;         // white noise before quantisation (about 0.02 deg)
-  double imu_angle_noise_rad = 0.0015;       // filtered torso angle noise (about 0.09 deg)
+  double encoder_noise_rad = 0.0003;    // white noise before quantisation (about 0.02 deg)
+  double imu_angle_noise_rad = 0.0015;  // filtered torso angle noise (about 0.09 deg)
   double gyro_noise_rad_s = 0.004;
   double gyro_bias_max_rad_s = 0.01;
   double accel_noise_m_s2 = 0.03;

@@ -15,12 +15,12 @@ namespace {
 
 using calibration::Param;
 using kinematics::Transformd;
-using robot::Joint;
 using robot::index;
+using robot::Joint;
 
 constexpr double kGravity_m_s2 = 9.80665;
 constexpr double kMaxHiddenOffsetDeg = 30.0;  // a hidden-parameters file sets at most +-30 deg
-constexpr int kLegDof = 11;  // shared HipYawPitch + 5 per leg
+constexpr int kLegDof = 11;                   // shared HipYawPitch + 5 per leg
 
 // Wire indices of the kinematics' leg arrays (element 0 of both legs: the shared HipYawPitch).
 constexpr std::array<std::size_t, 6> kLeftWire = {index(Joint::kLHipYawPitch), index(Joint::kLHipRoll),
@@ -33,24 +33,40 @@ constexpr std::array<std::size_t, 6> kRightWire = {index(Joint::kLHipYawPitch), 
 // The calibration parameter holding each wire joint's offset, or -1.
 int offset_param(std::size_t wire) {
   switch (static_cast<Joint>(wire)) {
-    case Joint::kHeadYaw: return calibration::kHeadYaw;
-    case Joint::kHeadPitch: return calibration::kHeadPitch;
-    case Joint::kLHipYawPitch: return calibration::kHipYawPitch;
-    case Joint::kLHipRoll: return calibration::kLHipRoll;
-    case Joint::kLHipPitch: return calibration::kLHipPitch;
-    case Joint::kLKneePitch: return calibration::kLKneePitch;
-    case Joint::kLAnklePitch: return calibration::kLAnklePitch;
-    case Joint::kLAnkleRoll: return calibration::kLAnkleRoll;
-    case Joint::kRHipRoll: return calibration::kRHipRoll;
-    case Joint::kRHipPitch: return calibration::kRHipPitch;
-    case Joint::kRKneePitch: return calibration::kRKneePitch;
-    case Joint::kRAnklePitch: return calibration::kRAnklePitch;
-    case Joint::kRAnkleRoll: return calibration::kRAnkleRoll;
-    default: return -1;
+    case Joint::kHeadYaw:
+      return calibration::kHeadYaw;
+    case Joint::kHeadPitch:
+      return calibration::kHeadPitch;
+    case Joint::kLHipYawPitch:
+      return calibration::kHipYawPitch;
+    case Joint::kLHipRoll:
+      return calibration::kLHipRoll;
+    case Joint::kLHipPitch:
+      return calibration::kLHipPitch;
+    case Joint::kLKneePitch:
+      return calibration::kLKneePitch;
+    case Joint::kLAnklePitch:
+      return calibration::kLAnklePitch;
+    case Joint::kLAnkleRoll:
+      return calibration::kLAnkleRoll;
+    case Joint::kRHipRoll:
+      return calibration::kRHipRoll;
+    case Joint::kRHipPitch:
+      return calibration::kRHipPitch;
+    case Joint::kRKneePitch:
+      return calibration::kRKneePitch;
+    case Joint::kRAnklePitch:
+      return calibration::kRAnklePitch;
+    case Joint::kRAnkleRoll:
+      return calibration::kRAnkleRoll;
+    default:
+      return -1;
   }
 }
 
-bool is_leg(std::size_t wire) { return wire >= index(Joint::kLHipYawPitch) && wire <= index(Joint::kRAnkleRoll); }
+bool is_leg(std::size_t wire) {
+  return wire >= index(Joint::kLHipYawPitch) && wire <= index(Joint::kRAnkleRoll);
+}
 bool is_head(std::size_t wire) { return wire <= index(Joint::kHeadPitch); }
 
 // Leg degrees of freedom <-> wire angles.
@@ -74,18 +90,24 @@ Eigen::Vector3d rotation_log(const Eigen::Matrix3d& r) {
 // Gravity pushes a joint's gear to one side: a load figure in [-1, 1] per joint (sign = side).
 double gravity_load(std::size_t wire, double torso_roll, double torso_pitch, double head_pitch) {
   switch (static_cast<Joint>(wire)) {
-    case Joint::kHeadPitch: return std::clamp(0.6 + std::sin(head_pitch), -1.0, 1.0);  // the head tips forward
+    case Joint::kHeadPitch:
+      return std::clamp(0.6 + std::sin(head_pitch), -1.0, 1.0);  // the head tips forward
     case Joint::kLKneePitch:
-    case Joint::kRKneePitch: return 1.0;  // the body's weight bends the knees
+    case Joint::kRKneePitch:
+      return 1.0;  // the body's weight bends the knees
     case Joint::kLHipPitch:
-    case Joint::kRHipPitch: return std::clamp(-4.0 * std::sin(torso_pitch), -1.0, 1.0);
+    case Joint::kRHipPitch:
+      return std::clamp(-4.0 * std::sin(torso_pitch), -1.0, 1.0);
     case Joint::kLAnklePitch:
-    case Joint::kRAnklePitch: return std::clamp(-0.3 - 4.0 * std::sin(torso_pitch), -1.0, 1.0);
+    case Joint::kRAnklePitch:
+      return std::clamp(-0.3 - 4.0 * std::sin(torso_pitch), -1.0, 1.0);
     case Joint::kLHipRoll:
     case Joint::kRHipRoll:
     case Joint::kLAnkleRoll:
-    case Joint::kRAnkleRoll: return std::clamp(4.0 * std::sin(torso_roll), -1.0, 1.0);
-    default: return 0.0;
+    case Joint::kRAnkleRoll:
+      return std::clamp(4.0 * std::sin(torso_roll), -1.0, 1.0);
+    default:
+      return 0.0;
   }
 }
 
@@ -93,19 +115,22 @@ double gravity_load(std::size_t wire, double torso_roll, double torso_pitch, dou
 
 TemplateRobot::TemplateRobot(const kinematics::NaoModel& model, const kinematics::FeetPlacement& feet,
                              std::uint64_t seed, const TemplateRobotOptions& options)
-    : TemplateRobot(model, feet, [&] {
-        std::mt19937_64 rng(seed ^ 0x5bd1e995ULL);
-        std::uniform_real_distribution<double> u(-1.0, 1.0);
-        calibration::ParamVector p{};
-        for (int i = 0; i < calibration::kNumParams; ++i) {
-          if (i == calibration::kRHipYawPitchDelta) continue;  // one rigid linkage by default
-          const double range = calibration::is_camera_param(i) ? options.camera_offset_range_rad
-                               : calibration::is_imu_param(i)  ? options.imu_offset_range_rad
-                                                               : options.joint_offset_range_rad;
-          p[i] = range * u(rng);
-        }
-        return p;
-      }(), seed, options) {}
+    : TemplateRobot(
+          model, feet,
+          [&] {
+            std::mt19937_64 rng(seed ^ 0x5bd1e995ULL);
+            std::uniform_real_distribution<double> u(-1.0, 1.0);
+            calibration::ParamVector p{};
+            for (int i = 0; i < calibration::kNumParams; ++i) {
+              if (i == calibration::kRHipYawPitchDelta) continue;  // one rigid linkage by default
+              const double range = calibration::is_camera_param(i) ? options.camera_offset_range_rad
+                                   : calibration::is_imu_param(i)  ? options.imu_offset_range_rad
+                                                                   : options.joint_offset_range_rad;
+              p[i] = range * u(rng);
+            }
+            return p;
+          }(),
+          seed, options) {}
 
 TemplateRobot::TemplateRobot(const kinematics::NaoModel& model, const kinematics::FeetPlacement& feet,
                              const calibration::ParamVector& hidden_rad, std::uint64_t seed,
@@ -172,10 +197,10 @@ void TemplateRobot::step(double dt_s) {
 
 void TemplateRobot::update_true_configuration(double dt_s) {
   // Desired true angles: the servos hold commanded + offset; the body sways while settling.
-  const double sway = options_.settle_time_s > 0.0
-                          ? options_.sway_amplitude_rad * (settle_left_s_ / options_.settle_time_s) *
-                                std::sin(sway_phase_)
-                          : 0.0;
+  const double sway =
+      options_.settle_time_s > 0.0
+          ? options_.sway_amplitude_rad * (settle_left_s_ / options_.settle_time_s) * std::sin(sway_phase_)
+          : 0.0;
   for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
     const int p = offset_param(i);
     true_[i] = commanded_[i] + (p >= 0 ? hidden_[p] : 0.0);
@@ -192,7 +217,8 @@ void TemplateRobot::update_true_configuration(double dt_s) {
     for (int i = 0; i < 6; ++i) left[i] = x[i];
     right[0] = x[0] + delta_hyp;
     for (int i = 1; i < 6; ++i) right[i] = x[5 + i];
-    const Transformd torso = feet_.left_sole_in_feet * model_.torso_in_sole(kinematics::Leg::kLeft, left.data());
+    const Transformd torso =
+        feet_.left_sole_in_feet * model_.torso_in_sole(kinematics::Leg::kLeft, left.data());
     const Transformd rsole = torso * model_.sole_in_torso(kinematics::Leg::kRight, right.data());
     Eigen::Matrix<double, 6, 1> e;
     e.head<3>() = rsole.translation - feet_.right_sole_in_feet.translation;
@@ -208,7 +234,8 @@ void TemplateRobot::update_true_configuration(double dt_s) {
       xp[k] += 1e-7;
       jacobian.col(k) = (right_sole_error(xp) - e) / 1e-7;
     }
-    const Eigen::Matrix<double, 6, 6> jjt = jacobian * jacobian.transpose() + 1e-12 * Eigen::Matrix<double, 6, 6>::Identity();
+    const Eigen::Matrix<double, 6, 6> jjt =
+        jacobian * jacobian.transpose() + 1e-12 * Eigen::Matrix<double, 6, 6>::Identity();
     const Eigen::Matrix<double, kLegDof, 1> step = -jacobian.transpose() * jjt.ldlt().solve(e);
     for (int k = 0; k < kLegDof; ++k) x[k] += step(k);
     e = right_sole_error(x);
@@ -222,7 +249,8 @@ void TemplateRobot::update_true_configuration(double dt_s) {
   previous_torso_in_feet_ = torso_in_feet_;
   torso_in_feet_ = feet_.left_sole_in_feet * model_.torso_in_sole(kinematics::Leg::kLeft, left.data());
   if (dt_s > 0.0) {
-    const Eigen::Vector3d w = rotation_log(previous_torso_in_feet_.rotation.transpose() * torso_in_feet_.rotation) / dt_s;
+    const Eigen::Vector3d w =
+        rotation_log(previous_torso_in_feet_.rotation.transpose() * torso_in_feet_.rotation) / dt_s;
     for (int k = 0; k < 3; ++k) gyro_rad_s_[k] = w(k);
   }
 }
@@ -239,8 +267,10 @@ JointReading TemplateRobot::read_joints() {
       const double side = std::clamp((1.0 - w) * approach_sign_[i] + w * (load >= 0 ? 1.0 : -1.0), -1.0, 1.0);
       backlash = options_.backlash_rad * side;
     }
-    const double raw = true_[i] - (p >= 0 ? hidden_[p] : 0.0) + backlash + gaussian(options_.noise.encoder_noise_rad);
-    out.position_rad[i] = std::round(raw / options_.noise.encoder_resolution_rad) * options_.noise.encoder_resolution_rad;
+    const double raw =
+        true_[i] - (p >= 0 ? hidden_[p] : 0.0) + backlash + gaussian(options_.noise.encoder_noise_rad);
+    out.position_rad[i] =
+        std::round(raw / options_.noise.encoder_resolution_rad) * options_.noise.encoder_resolution_rad;
     out.commanded_rad[i] = target_[i];
     out.current_a[i] = static_cast<float>((is_leg(i) ? 0.25 : 0.05) + std::abs(gaussian(0.01)));
     out.temperature_c[i] = 38.0f;
@@ -253,7 +283,8 @@ InertialReading TemplateRobot::read_inertial() {
   const Eigen::Vector2d rp = kinematics::roll_pitch_from_up(torso_in_feet_.rotation);
   InertialReading out;
   out.torso_roll_rad = rp(0) + hidden_[calibration::kImuRoll] + gaussian(options_.noise.imu_angle_noise_rad);
-  out.torso_pitch_rad = rp(1) + hidden_[calibration::kImuPitch] + gaussian(options_.noise.imu_angle_noise_rad);
+  out.torso_pitch_rad =
+      rp(1) + hidden_[calibration::kImuPitch] + gaussian(options_.noise.imu_angle_noise_rad);
   for (int k = 0; k < 3; ++k) {
     out.gyro_rad_s[k] = gyro_rad_s_[k] + gyro_bias_rad_s_[k] + gaussian(options_.noise.gyro_noise_rad_s);
   }

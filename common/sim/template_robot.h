@@ -35,12 +35,12 @@ namespace naoloop::sim {
 
 struct TemplateRobotOptions {
   SensorNoiseModel noise;
-  double backlash_rad = 0.0026;            // hysteresis half-width (0.15 deg)
-  double backlash_load_weight = 0.6;       // 0: approach direction only, 1: gravity load only
-  double leg_speed_rad_s = 0.6;            // joint speed limits while moving
+  double backlash_rad = 0.0026;       // hysteresis half-width (0.15 deg)
+  double backlash_load_weight = 0.6;  // 0: approach direction only, 1: gravity load only
+  double leg_speed_rad_s = 0.6;       // joint speed limits while moving
   double head_speed_rad_s = 1.2;
-  double settle_time_s = 0.5;              // after arrival, until `moving` clears
-  double sway_amplitude_rad = 0.004;       // initial sway after a motion, decays over settle_time_s
+  double settle_time_s = 0.5;         // after arrival, until `moving` clears
+  double sway_amplitude_rad = 0.004;  // initial sway after a motion, decays over settle_time_s
   // Hidden offset ranges when drawn from the seed (uniform in +-range).
   double joint_offset_range_rad = 0.052;   // 3 deg
   double camera_offset_range_rad = 0.035;  // 2 deg
@@ -93,8 +93,8 @@ class TemplateRobot {
   std::array<double, robot::kNumJoints> target_{};
   std::array<double, robot::kNumJoints> commanded_{};
   std::array<double, robot::kNumJoints> approach_sign_{};  // +1 / -1: last direction of motion
-  std::array<double, robot::kNumJoints> true_{};            // true angles, wire order (legs: projected)
-  double right_hyp_true_ = 0.0;                             // true RHipYawPitch
+  std::array<double, robot::kNumJoints> true_{};           // true angles, wire order (legs: projected)
+  double right_hyp_true_ = 0.0;                            // true RHipYawPitch
   kinematics::Transformd torso_in_feet_;
   kinematics::Transformd previous_torso_in_feet_;
   std::array<double, 3> gyro_rad_s_{};

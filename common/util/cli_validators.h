@@ -11,9 +11,10 @@ namespace naoloop::util {
 inline CLI::Validator safe_name_validator() {
   return CLI::Validator(
       [](const std::string& value) {
-        return is_safe_name(value) ? std::string()
-                                   : "'" + value + "' is not a safe id (1 to " + std::to_string(kMaxNameLength) +
-                                         " letters, digits, '-', '_' or '.'; not '.' or '..')";
+        return is_safe_name(value)
+                   ? std::string()
+                   : "'" + value + "' is not a safe id (1 to " + std::to_string(kMaxNameLength) +
+                         " letters, digits, '-', '_' or '.'; not '.' or '..')";
       },
       "ID");
 }

@@ -6,7 +6,8 @@ namespace naoloop::util {
 
 std::string config_dir() {
   const char* dir = std::getenv("NAOLOOP_CONFIG_DIR");
-  std::string result = (dir != nullptr && *dir != '\0') ? std::string(dir) : std::string(NAOLOOP_SOURCE_CONFIG_DIR);
+  std::string result =
+      (dir != nullptr && *dir != '\0') ? std::string(dir) : std::string(NAOLOOP_SOURCE_CONFIG_DIR);
   while (result.size() > 1 && result.back() == '/') result.pop_back();
   return result;
 }

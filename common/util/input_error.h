@@ -18,7 +18,9 @@ class InputError : public std::invalid_argument {
   // source: a file path or a flag ("--poses"); field: the key inside it ("" when the whole source is
   // at fault); problem: what is wrong, in words ("must be positive, got -3").
   InputError(std::string source, std::string field, const std::string& problem)
-      : std::invalid_argument(format(source, field, problem)), source_(std::move(source)), field_(std::move(field)) {}
+      : std::invalid_argument(format(source, field, problem)),
+        source_(std::move(source)),
+        field_(std::move(field)) {}
 
   const std::string& source() const { return source_; }
   const std::string& field() const { return field_; }

@@ -1,8 +1,8 @@
 #include "util/shutdown_signal.h"
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
-#include <algorithm>
 #include <thread>
 
 namespace naoloop::util {
@@ -32,8 +32,8 @@ bool wait_for_shutdown(std::chrono::steady_clock::duration duration) {
   while (!g_shutdown.load()) {
     const auto now = std::chrono::steady_clock::now();
     if (now >= deadline) return false;
-    std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(deadline - now,
-                                                                              std::chrono::milliseconds(5)));
+    std::this_thread::sleep_for(
+        std::min<std::chrono::steady_clock::duration>(deadline - now, std::chrono::milliseconds(5)));
   }
   return true;
 }

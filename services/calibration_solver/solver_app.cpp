@@ -4,9 +4,9 @@
 #include <chrono>
 #include <iostream>
 
-#include "wire/calibration_codec.h"
 #include "station_conversions.h"
 #include "util/shutdown_signal.h"
+#include "wire/calibration_codec.h"
 
 namespace naoloop::station {
 namespace {
@@ -106,12 +106,14 @@ void SolverApp::on_offsets(const msg::CalibrationOffsets& message) {
     // that callback takes the lock again.
     if (republish) offsets_writer_.write(message);
   } catch (const std::exception& e) {
-    std::cerr << "naoloop-calibration-solver: ignoring offsets of " << message.robot_id() << ": " << e.what() << "\n";
+    std::cerr << "naoloop-calibration-solver: ignoring offsets of " << message.robot_id() << ": " << e.what()
+              << "\n";
   }
 }
 
-void SolverApp::publish_status(const std::string& robot, const std::string& session, msg::CalibrationState state,
-                               const std::string& message, std::uint32_t samples) {
+void SolverApp::publish_status(const std::string& robot, const std::string& session,
+                               msg::CalibrationState state, const std::string& message,
+                               std::uint32_t samples) {
   msg::CalibrationStatus status;
   status.robot_id(robot);
   status.session_id(session);
@@ -158,12 +160,14 @@ void SolverApp::solve(const msg::CalibrationCommand& finish) {
       }
       offsets_writer_.write(wire::to_message(offsets));
     }
-    publish_status(robot, session, offsets.accepted ? msg::STATE_DONE : msg::STATE_FAILED, offsets.verdict, count);
+    publish_status(robot, session, offsets.accepted ? msg::STATE_DONE : msg::STATE_FAILED, offsets.verdict,
+                   count);
     std::cerr << "naoloop-calibration-solver: " << robot << " " << offsets.verdict << ", rms "
               << result.rms_px << " px\n";
   } catch (const std::exception& e) {
     publish_status(robot, session, msg::STATE_FAILED, e.what(), count);
-    std::cerr << "naoloop-calibration-solver: session " << session << " of " << robot << ": " << e.what() << "\n";
+    std::cerr << "naoloop-calibration-solver: session " << session << " of " << robot << ": " << e.what()
+              << "\n";
   }
 }
 
@@ -172,7 +176,8 @@ std::uint64_t SolverApp::run() {
   const auto start = Clock::now();
   std::uint64_t solves = 0;
   while (!util::shutdown_requested()) {
-    if (config_.duration_s > 0.0 && Clock::now() - start >= std::chrono::duration<double>(config_.duration_s)) break;
+    if (config_.duration_s > 0.0 && Clock::now() - start >= std::chrono::duration<double>(config_.duration_s))
+      break;
     msg::CalibrationCommand finish;
     {
       std::unique_lock<std::mutex> lock(mutex_);

@@ -60,7 +60,7 @@ class SolverApp {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::map<std::pair<std::string, std::string>, std::unique_ptr<SessionStore>> sessions_;
-  std::deque<msg::CalibrationCommand> pending_;  // FINISH commands waiting for a solve
+  std::deque<msg::CalibrationCommand> pending_;     // FINISH commands waiting for a solve
   std::map<std::string, std::uint32_t> published_;  // latest version on offsets_writer_, per robot
   std::set<std::pair<std::string, std::string>>
       foreign_;  // (robot, session) of other stations, reported once

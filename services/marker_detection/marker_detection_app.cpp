@@ -17,7 +17,8 @@ camera::Checkerboard load_board(const std::string& file) {
 
 }  // namespace
 
-MarkerDetectionApp::MarkerDetectionApp(const dds::DdsOptions& dds_options, const MarkerDetectionConfig& config)
+MarkerDetectionApp::MarkerDetectionApp(const dds::DdsOptions& dds_options,
+                                       const MarkerDetectionConfig& config)
     : config_(config),
       detector_([&] {
         const auto board = load_board(config.board_file);
@@ -42,7 +43,8 @@ std::uint64_t MarkerDetectionApp::run() {
   const auto start = Clock::now();
   std::uint64_t processed = 0;
   while (!util::shutdown_requested()) {
-    if (config_.duration_s > 0.0 && Clock::now() - start >= std::chrono::duration<double>(config_.duration_s)) break;
+    if (config_.duration_s > 0.0 && Clock::now() - start >= std::chrono::duration<double>(config_.duration_s))
+      break;
     msg::CameraImage image;
     {
       std::unique_lock<std::mutex> lock(mutex_);

@@ -19,8 +19,8 @@
 #include <string>
 
 #include "command.h"
-#include "util/config_dir.h"
 #include "planning/accuracy_benchmark.h"
+#include "util/config_dir.h"
 
 namespace naoloop::cli {
 namespace {
@@ -103,8 +103,9 @@ int run_bench(const BenchCliOptions& c) {
   std::cout << "poses: " << r.poses << " (" << c.poses << "), trials " << o.trials << ", seed " << o.seed
             << ", offsets uniform +-" << c.init_error_deg << " deg\n"
             << "noise: corners " << o.noise_px << " px, encoders " << c.joint_noise_deg << " deg, inertial "
-            << c.inertial_noise_deg << " deg, template " << c.template_noise_mm << " mm / " << c.template_noise_deg
-            << " deg; backlash " << c.backlash_deg << " deg (" << planning::name_of(o.approach) << " approach)\n\n";
+            << c.inertial_noise_deg << " deg, template " << c.template_noise_mm << " mm / "
+            << c.template_noise_deg << " deg; backlash " << c.backlash_deg << " deg ("
+            << planning::name_of(o.approach) << " approach)\n\n";
   std::cout << std::left << std::setw(20) << "parameter" << std::right << std::setw(10) << "crlb_deg";
   for (const auto& m : r.modes) {
     const std::string name = calibration::name_of(m.mode);
@@ -115,24 +116,26 @@ int run_bench(const BenchCliOptions& c) {
     std::cout << std::left << std::setw(20) << calibration::kParamNames[r.params[i]] << std::right
               << number(r.bound_rad[i] / kDeg, 4, 10);
     for (const auto& m : r.modes) {
-      std::cout << number(m.rms_error_rad[i] / kDeg, 4, 12) << number(m.rms_error_rad[i] / r.bound_rad[i], 2, 8);
+      std::cout << number(m.rms_error_rad[i] / kDeg, 4, 12)
+                << number(m.rms_error_rad[i] / r.bound_rad[i], 2, 8);
     }
     std::cout << "\n";
   }
   bool ok = true;
   for (const auto& m : r.modes) {
     const std::string name = calibration::name_of(m.mode);
-    std::cout << "\n" << name << " derivatives:\n"
-              << "  success rate " << std::fixed << std::setprecision(3) << m.success_rate << " (" << m.successes << "/"
-              << o.trials << " reached the true minimum; " << m.local_minima
+    std::cout << "\n"
+              << name << " derivatives:\n"
+              << "  success rate " << std::fixed << std::setprecision(3) << m.success_rate << " ("
+              << m.successes << "/" << o.trials << " reached the true minimum; " << m.local_minima
               << " ended above the cost at the truth)\n"
               << "  verdict of calibrate(): " << m.accepted << "/" << o.trials << " accepted"
               << (m.rejections.empty() ? std::string() : " (e.g. " + m.rejections.front() + ")") << "\n"
               << "  efficiency " << std::setprecision(3) << m.efficiency << " (largest RMS / bound, "
               << (m.efficiency_param >= 0 ? calibration::kParamNames[m.efficiency_param] : "-") << ")\n"
-              << "  solve time median " << std::setprecision(1) << m.median_solve_ms << " ms (mean " << m.mean_solve_ms
-              << " ms), iterations median " << std::setprecision(0) << m.median_iterations << ", starts mean "
-              << std::setprecision(2) << m.mean_starts << "\n";
+              << "  solve time median " << std::setprecision(1) << m.median_solve_ms << " ms (mean "
+              << m.mean_solve_ms << " ms), iterations median " << std::setprecision(0) << m.median_iterations
+              << ", starts mean " << std::setprecision(2) << m.mean_starts << "\n";
     bool ground_ok = true;
     for (std::size_t d = 0; d < o.task_distances_m.size(); ++d) {
       const double ratio = m.task_rms.ground_m[d] / r.task_bound.ground_m[d];
@@ -141,10 +144,10 @@ int run_bench(const BenchCliOptions& c) {
                 << " mm (ratio " << ratio << ")\n";
       ground_ok = ground_ok && ratio <= c.target_ground_ratio;
     }
-    std::cout << "  torso in the working stance: roll " << std::setprecision(4) << m.task_rms.torso_roll_rad / kDeg
-              << " deg RMS (bound " << r.task_bound.torso_roll_rad / kDeg << "), pitch "
-              << m.task_rms.torso_pitch_rad / kDeg << " deg RMS (bound " << r.task_bound.torso_pitch_rad / kDeg
-              << ")\n";
+    std::cout << "  torso in the working stance: roll " << std::setprecision(4)
+              << m.task_rms.torso_roll_rad / kDeg << " deg RMS (bound " << r.task_bound.torso_roll_rad / kDeg
+              << "), pitch " << m.task_rms.torso_pitch_rad / kDeg << " deg RMS (bound "
+              << r.task_bound.torso_pitch_rad / kDeg << ")\n";
     if (m.successes < o.trials) {
       double worst = 0;
       int worst_param = -1;
@@ -158,32 +161,34 @@ int run_bench(const BenchCliOptions& c) {
                 << (worst_param >= 0 ? calibration::kParamNames[worst_param] : "-") << "), ground error "
                 << std::setprecision(2);
       for (std::size_t d = 0; d < o.task_distances_m.size(); ++d) {
-        std::cout << (d ? ", " : "") << m.task_rms_all.ground_m[d] * 1e3 << " mm at " << o.task_distances_m[d] << " m";
+        std::cout << (d ? ", " : "") << m.task_rms_all.ground_m[d] * 1e3 << " mm at " << o.task_distances_m[d]
+                  << " m";
       }
       std::cout << "\n";
     }
     const bool success_ok = m.success_rate >= c.target_success;
     const bool efficiency_ok = m.efficiency <= c.target_efficiency;
-    std::cout << std::defaultfloat << "  targets: success >= " << c.target_success << (success_ok ? " met" : " MISSED")
-              << ", efficiency <= " << c.target_efficiency << (efficiency_ok ? " met" : " MISSED")
-              << ", ground error <= " << c.target_ground_ratio << " x bound" << (ground_ok ? " met" : " MISSED")
-              << "\n";
+    std::cout << std::defaultfloat << "  targets: success >= " << c.target_success
+              << (success_ok ? " met" : " MISSED") << ", efficiency <= " << c.target_efficiency
+              << (efficiency_ok ? " met" : " MISSED") << ", ground error <= " << c.target_ground_ratio
+              << " x bound" << (ground_ok ? " met" : " MISSED") << "\n";
     ok = ok && success_ok && efficiency_ok && ground_ok;
   }
   if (r.modes.size() == 2) {
     const auto& a = r.modes[0];
     const auto& n = r.modes[1];
     double worst = 0;
-    for (std::size_t i = 0; i < r.params.size(); ++i) worst = std::max(worst, a.rms_error_rad[i] / n.rms_error_rad[i]);
+    for (std::size_t i = 0; i < r.params.size(); ++i)
+      worst = std::max(worst, a.rms_error_rad[i] / n.rms_error_rad[i]);
     const double speed = n.median_solve_ms / a.median_solve_ms;
-    std::cout << "\nauto against numeric on the same trials: numeric / auto median solve time " << std::setprecision(2)
-              << speed << " (auto " << (speed >= 1 ? "faster" : "SLOWER") << "), worst auto / numeric RMS ratio "
-              << std::setprecision(4) << worst << " (auto " << (worst <= 1.0 + 1e-3 ? "as accurate" : "LESS accurate")
-              << ")\n";
+    std::cout << "\nauto against numeric on the same trials: numeric / auto median solve time "
+              << std::setprecision(2) << speed << " (auto " << (speed >= 1 ? "faster" : "SLOWER")
+              << "), worst auto / numeric RMS ratio " << std::setprecision(4) << worst << " (auto "
+              << (worst <= 1.0 + 1e-3 ? "as accurate" : "LESS accurate") << ")\n";
     ok = ok && speed >= 1.0 && worst <= 1.0 + 1e-3;
   }
-  std::cout << std::defaultfloat << "\nmachine: " << r.machine_cpus << " cpus, one solver thread; total " << std::fixed
-            << std::setprecision(1) << r.total_time_s << " s\n";
+  std::cout << std::defaultfloat << "\nmachine: " << r.machine_cpus << " cpus, one solver thread; total "
+            << std::fixed << std::setprecision(1) << r.total_time_s << " s\n";
   if (!c.json_out.empty()) {
     std::ofstream out(c.json_out);
     if (!out) throw std::runtime_error("cannot write '" + c.json_out + "'");
@@ -197,36 +202,45 @@ void add_bench_accuracy_command(CLI::App& app, int& exit_code) {
   auto c = std::make_shared<BenchCliOptions>();
   CLI::App* cmd = app.add_subcommand(
       "bench-accuracy", "Monte Carlo accuracy of the calibration against the Cramer-Rao bound (no images)");
-  cmd->add_option("--trials", c->trials, "Number of trials")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--seed", c->seed, "Random seed (the results are deterministic per seed)")->capture_default_str();
+  cmd->add_option("--trials", c->trials, "Number of trials")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--seed", c->seed, "Random seed (the results are deterministic per seed)")
+      ->capture_default_str();
   cmd->add_option("--noise-px", c->noise_px, "Corner noise (std, px per coordinate)")->capture_default_str();
   cmd->add_option("--init-error-deg", c->init_error_deg, "Hidden offsets uniform in +- this (deg)")
       ->capture_default_str();
   cmd->add_option("--diff", c->diff, "Derivatives: auto (exact) or numeric (central differences)")
       ->check(CLI::IsMember({"auto", "numeric"}))
       ->capture_default_str();
-  cmd->add_flag("--compare-diff", c->compare_diff,
-                "Solve every trial with both auto and numeric derivatives; print the speed and accuracy ratio");
+  cmd->add_flag(
+      "--compare-diff", c->compare_diff,
+      "Solve every trial with both auto and numeric derivatives; print the speed and accuracy ratio");
   cmd->add_option("--poses", c->poses, "Pose file (YAML)")->capture_default_str();
   cmd->add_option("--json", c->json_out, "Write the result as JSON to this file");
   cmd->add_option("--joint-noise-deg", c->joint_noise_deg, "Encoder noise (std, deg)")->capture_default_str();
   cmd->add_option("--inertial-noise-deg", c->inertial_noise_deg, "Inertial roll/pitch noise (std, deg)")
       ->capture_default_str();
-  cmd->add_option("--template-noise-mm", c->template_noise_mm, "Right sole position in the template (std, mm)")
+  cmd->add_option("--template-noise-mm", c->template_noise_mm,
+                  "Right sole position in the template (std, mm)")
       ->capture_default_str();
-  cmd->add_option("--template-noise-deg", c->template_noise_deg, "Right sole rotation in the template (std, deg)")
+  cmd->add_option("--template-noise-deg", c->template_noise_deg,
+                  "Right sole rotation in the template (std, deg)")
       ->capture_default_str();
   cmd->add_option("--backlash-deg", c->backlash_deg,
                   "Simulated backlash: true = measured + offset +- B by the direction of the last move")
       ->capture_default_str();
   cmd->add_option("--dead-band-deg", c->dead_band_deg,
                   "A joint moving less keeps its backlash side (default: 2 x backlash)");
-  cmd->add_option("--approach", c->approach,
-                  "fixed: every pose from its approach pose (the pose file's offset); direct: from the previous pose")
+  cmd->add_option(
+         "--approach", c->approach,
+         "fixed: every pose from its approach pose (the pose file's offset); direct: from the previous pose")
       ->check(CLI::IsMember({"fixed", "direct"}))
       ->capture_default_str();
-  cmd->add_option("--target-success", c->target_success, "Target: success rate at least")->capture_default_str();
-  cmd->add_option("--target-efficiency", c->target_efficiency, "Target: efficiency at most")->capture_default_str();
+  cmd->add_option("--target-success", c->target_success, "Target: success rate at least")
+      ->capture_default_str();
+  cmd->add_option("--target-efficiency", c->target_efficiency, "Target: efficiency at most")
+      ->capture_default_str();
   cmd->add_option("--target-ground-ratio", c->target_ground_ratio, "Target: ground error / bound at most")
       ->capture_default_str();
   cmd->add_option("--settings", c->settings, "Planner settings (working stance, approach offset)")

@@ -7,8 +7,8 @@
 #include "dds/cli_options.h"
 #include "dds/json_codec.h"
 #include "station_cli.h"
-#include "util/shutdown_signal.h"
 #include "util/cli_validators.h"
+#include "util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {
@@ -36,13 +36,15 @@ int run_calibrate(CalibrateOptions& o) {
   try {
     outcome = station::run_calibration_session(participant, o.session);
   } catch (const station::SessionInterrupted&) {
-    std::cerr << "naoloop calibrate: interrupted; the robot returns to its standing pose. Continue with --resume.\n";
+    std::cerr << "naoloop calibrate: interrupted; the robot returns to its standing pose. Continue with "
+                 "--resume.\n";
     return kInterrupted;
   }
   print_result_table(std::cout, outcome.result);
   std::cout << "session " << outcome.session_id << ": " << outcome.samples << " samples (" << outcome.retaken
             << " retaken) in " << outcome.wall_s << " s"
-            << (o.session.apply ? (outcome.applied ? "; offsets applied" : "; offsets NOT applied") : "") << "\n";
+            << (o.session.apply ? (outcome.applied ? "; offsets applied" : "; offsets NOT applied") : "")
+            << "\n";
   if (!o.report_dir.empty()) {
     try {
       const auto figures = write_session_report(o.report_dir, setup, outcome, o.session.robot_id);
@@ -50,14 +52,16 @@ int run_calibrate(CalibrateOptions& o) {
                 << " samples with their image; rms " << figures.rms_before_px << " px before, "
                 << figures.rms_after_px << " px after)\n";
     } catch (const std::exception& e) {
-      std::cerr << "naoloop calibrate: cannot write the report into " << o.report_dir << ": " << e.what() << "\n";
+      std::cerr << "naoloop calibrate: cannot write the report into " << o.report_dir << ": " << e.what()
+                << "\n";
       return kFailed;
     }
   }
   if (!o.json_out.empty()) {
-    nlohmann::ordered_json doc = {{"session_id", outcome.session_id}, {"samples", outcome.samples},
-                                  {"retaken", outcome.retaken},      {"applied", outcome.applied},
-                                  {"wall_s", outcome.wall_s},        {"result", dds::to_json(outcome.result)}};
+    nlohmann::ordered_json doc = {
+        {"session_id", outcome.session_id}, {"samples", outcome.samples},
+        {"retaken", outcome.retaken},       {"applied", outcome.applied},
+        {"wall_s", outcome.wall_s},         {"result", dds::to_json(outcome.result)}};
     std::ofstream(o.json_out) << doc.dump(2) << "\n";
   }
   return outcome.result.accepted() ? kOk : kFailed;
@@ -67,10 +71,12 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<CalibrateOptions>();
   auto* cmd = app.add_subcommand("calibrate", "calibrate a robot over DDS: poses, samples, solve, offsets");
   cmd->add_option("--robot", o->session.robot_id, "robot id")->required()->check(util::safe_name_validator());
-  cmd->add_option("--poses", o->pose_file, "pose file (default: config/calibration/poses.yaml)")->check(CLI::ExistingFile);
+  cmd->add_option("--poses", o->pose_file, "pose file (default: config/calibration/poses.yaml)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--apply", o->session.apply, "publish an accepted result as the robot's offsets");
   cmd->add_flag("--resume", o->session.resume, "continue the robot's latest session with its stored samples");
-  cmd->add_option("--station-dir", o->session.station_dir, "sessions and offsets archive (default: ~/.naoloop/station)");
+  cmd->add_option("--station-dir", o->session.station_dir,
+                  "sessions and offsets archive (default: ~/.naoloop/station)");
   cmd->add_option(
       "--station-id", o->session.station_id,
       "this station's identity, as given to its naoloop-calibration-solver (default: $NAOLOOP_STATION_ID "

@@ -20,9 +20,9 @@
 #include "station_cli.h"
 #include "util/child_process.h"
 #include "util/child_watch.h"
+#include "util/cli_validators.h"
 #include "util/config_dir.h"
 #include "util/shutdown_signal.h"
-#include "util/cli_validators.h"
 
 namespace naoloop::cli {
 namespace {
@@ -76,7 +76,8 @@ class DemoRecording {
     } else {
       std::error_code ignored;
       const auto bytes = fs::file_size(file_, ignored);
-      std::cout << std::fixed << std::setprecision(1) << "recording: " << fs::absolute(file_, ignored).string() << " ("
+      std::cout << std::fixed << std::setprecision(1)
+                << "recording: " << fs::absolute(file_, ignored).string() << " ("
                 << static_cast<double>(bytes) / 1e6 << " MB; `naoloop bag info " << file_ << "`)\n";
     }
   }
@@ -94,8 +95,9 @@ int run_demo(DemoOptions& o) {
   // standard deviations above the acceptance limit (see config/calibration/poses.yaml).
   const auto plan = load_pose_plan(
       setup, o.pose_file.empty() ? util::config_path("calibration/poses_dense.yaml") : o.pose_file);
-  const fs::path work = o.work_dir.empty() ? fs::temp_directory_path() / ("naoloop-demo-" + std::to_string(::getpid()))
-                                           : fs::path(o.work_dir);
+  const fs::path work = o.work_dir.empty()
+                            ? fs::temp_directory_path() / ("naoloop-demo-" + std::to_string(::getpid()))
+                            : fs::path(o.work_dir);
   fs::create_directories(work);
   const std::string truth_file = (work / "robot-truth.yaml").string();
   const std::string width = o.image_size.substr(0, o.image_size.find('x'));
@@ -109,18 +111,19 @@ int run_demo(DemoOptions& o) {
     args.insert(args.end(), dds_args.begin(), dds_args.end());
     return args;
   };
-  std::cout << "naoloop demo: robot '" << o.robot << "' (simulated, seed " << o.seed << ") and the station on DDS domain "
-            << dds_options.domain_id << " (profile " << dds_options.profile << "); work directory " << work << "\n";
+  std::cout << "naoloop demo: robot '" << o.robot << "' (simulated, seed " << o.seed
+            << ") and the station on DDS domain " << dds_options.domain_id << " (profile "
+            << dds_options.profile << "); work directory " << work << "\n";
   const std::string bin = executable_dir();
   DemoRecording recording(bin, o.record_file, dds_args);
-  util::ChildProcess sensing(with_dds({bin + "/naoloop-sensing", "--robot", o.robot, "--seed", std::to_string(o.seed),
-                                       "--truth-out", truth_file, "--config-dir", (work / "robot").string(),
-                                       "--image-width", width, "--image-height", height, "--backlash-deg",
-                                       std::to_string(o.backlash_deg)}),
-                             false);
+  util::ChildProcess sensing(
+      with_dds({bin + "/naoloop-sensing", "--robot", o.robot, "--seed", std::to_string(o.seed), "--truth-out",
+                truth_file, "--config-dir", (work / "robot").string(), "--image-width", width,
+                "--image-height", height, "--backlash-deg", std::to_string(o.backlash_deg)}),
+      false);
   util::ChildProcess detection(with_dds({bin + "/naoloop-marker-detection", "--robot", o.robot}), false);
-  util::ChildProcess solver(with_dds({bin + "/naoloop-calibration-solver", "--station-dir", (work / "station").string(),
-                                      "--station-id", "demo-station"}),
+  util::ChildProcess solver(with_dds({bin + "/naoloop-calibration-solver", "--station-dir",
+                                      (work / "station").string(), "--station-id", "demo-station"}),
                             false);
   // A child that dies ends the session at once, naming it, instead of the session's timeouts.
   util::ChildWatch watch;
@@ -174,13 +177,13 @@ int run_demo(DemoOptions& o) {
   std::cout << "\n";
   print_result_table(std::cout, outcome.result, &truth_in_order);
   kinematics::FeetPlacement feet;
-  const auto ground = calibration::ground_projection_errors(setup, feet, kinematics::CameraId::kTop, truth, estimate,
-                                                            {1.0, 3.0});
+  const auto ground = calibration::ground_projection_errors(setup, feet, kinematics::CameraId::kTop, truth,
+                                                            estimate, {1.0, 3.0});
   std::cout << std::fixed << std::setprecision(1) << "top camera ground error: " << ground[0].error_m * 1000
             << " mm at 1 m, " << ground[1].error_m * 1000 << " mm at 3 m\n";
-  std::cout << std::setprecision(1) << "calibrated over DDS in " << outcome.wall_s << " s: " << outcome.samples
-            << " samples from " << plan.size() << " poses (" << outcome.retaken << " retaken); offsets "
-            << (outcome.applied ? "applied on the robot" : "NOT applied") << "\n";
+  std::cout << std::setprecision(1) << "calibrated over DDS in " << outcome.wall_s
+            << " s: " << outcome.samples << " samples from " << plan.size() << " poses (" << outcome.retaken
+            << " retaken); offsets " << (outcome.applied ? "applied on the robot" : "NOT applied") << "\n";
   bool report_failed = false;
   if (!o.report_dir.empty()) {
     report::ReportOptions report_options;
@@ -229,18 +232,26 @@ int run_demo(DemoOptions& o) {
 
 void add_demo_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<DemoOptions>();
-  auto* cmd = app.add_subcommand("demo", "the main job: calibrate a simulated robot over DDS on this machine");
+  auto* cmd =
+      app.add_subcommand("demo", "the main job: calibrate a simulated robot over DDS on this machine");
   cmd->add_option("--robot", o->robot, "robot id of the simulated robot")->check(util::safe_name_validator());
   cmd->add_option("--seed", o->seed, "seed of the simulated robot (its hidden offsets and noise)");
-  cmd->add_option("--poses", o->pose_file, "pose file (default: config/calibration/poses_dense.yaml)")->check(CLI::ExistingFile);
-  cmd->add_option("--image-size", o->image_size, "camera images")->check(CLI::IsMember({"320x240", "640x480", "1280x960"}));
-  cmd->add_option("--work-dir", o->work_dir, "keep the robot's and the station's files here (default: temporary)");
+  cmd->add_option("--poses", o->pose_file, "pose file (default: config/calibration/poses_dense.yaml)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--image-size", o->image_size, "camera images")
+      ->check(CLI::IsMember({"320x240", "640x480", "1280x960"}));
+  cmd->add_option("--work-dir", o->work_dir,
+                  "keep the robot's and the station's files here (default: temporary)");
   cmd->add_flag("--keep", o->keep, "keep the temporary work directory");
-  cmd->add_option("--backlash-deg", o->backlash_deg, "the simulated robot's joint backlash (hysteresis half-width; 0.15 is typical of a used NAO)")
+  cmd->add_option(
+         "--backlash-deg", o->backlash_deg,
+         "the simulated robot's joint backlash (hysteresis half-width; 0.15 is typical of a used NAO)")
       ->check(CLI::Range(0.0, 2.0));
   cmd->add_option("--json", o->json_out, "write truth, estimates and figures as JSON to this file");
-  cmd->add_option("--record", o->record_file, "record every topic of the demo into this MCAP file (naoloop record)");
-  cmd->add_option("--report", o->report_dir, "write the session's HTML report with figures into this directory");
+  cmd->add_option("--record", o->record_file,
+                  "record every topic of the demo into this MCAP file (naoloop record)");
+  cmd->add_option("--report", o->report_dir,
+                  "write the session's HTML report with figures into this directory");
   o->dds.add_to(*cmd);
   cmd->callback([o, &exit_code] { exit_code = run_demo(*o); });
 }

@@ -46,11 +46,13 @@ int run_echo(const EchoOptions& options) {
       },
       options.with_data);
   using Clock = std::chrono::steady_clock;
-  const auto deadline = options.timeout_s > 0 ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                                    std::chrono::duration<double>(options.timeout_s))
-                                              : Clock::time_point::max();
+  const auto deadline = options.timeout_s > 0
+                            ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                 std::chrono::duration<double>(options.timeout_s))
+                            : Clock::time_point::max();
   std::unique_lock<std::mutex> lock(mutex);
-  while (!util::shutdown_requested() && Clock::now() < deadline && (options.count == 0 || printed < options.count)) {
+  while (!util::shutdown_requested() && Clock::now() < deadline &&
+         (options.count == 0 || printed < options.count)) {
     done.wait_for(lock, std::chrono::milliseconds(20));
   }
   reader.reset();
@@ -67,8 +69,10 @@ void add_echo_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<EchoOptions>();
   auto* cmd = app.add_subcommand("echo", "print the samples of a topic as JSON lines");
   cmd->add_option("topic", options->topic, "topic name, e.g. naoloop/joint_state or joint_state")->required();
-  cmd->add_option("--count,-n", options->count, "stop after N samples (0: until Ctrl-C)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--timeout-s", options->timeout_s, "give up after this many seconds (exit 1 if short of --count)")
+  cmd->add_option("--count,-n", options->count, "stop after N samples (0: until Ctrl-C)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--timeout-s", options->timeout_s,
+                  "give up after this many seconds (exit 1 if short of --count)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--robot", options->robot, "only samples of this robot id");
   cmd->add_flag("--with-data", options->with_data, "include image bytes");

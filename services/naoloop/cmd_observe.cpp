@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "command.h"
-#include "util/config_dir.h"
 #include "planning/observability.h"
 #include "planning/pose_file.h"
 #include "planning/task_accuracy.h"
+#include "util/config_dir.h"
 
 namespace naoloop::cli {
 namespace {
@@ -52,7 +52,9 @@ int param_or_throw(const std::string& name) {
   return *p;
 }
 
-nlohmann::json finite_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
+}
 
 nlohmann::json direction_json(const planning::Direction& d) {
   nlohmann::json terms = nlohmann::json::object();
@@ -66,7 +68,8 @@ int run_observe(const ObserveCliOptions& o) {
   if (o.no_inertial) settings.inertial_residual = false;
   for (const auto& name : o.enable) settings.enabled[param_or_throw(name)] = true;
   for (const auto& name : o.disable) settings.enabled[param_or_throw(name)] = false;
-  if (!(o.rank_tolerance > 0 && o.rank_tolerance < 1)) throw std::invalid_argument("--rank-tol must be in (0, 1)");
+  if (!(o.rank_tolerance > 0 && o.rank_tolerance < 1))
+    throw std::invalid_argument("--rank-tol must be in (0, 1)");
   if (!(o.joint_noise_deg >= 0)) throw std::invalid_argument("--joint-noise-deg must be >= 0");
   planning::ObserveOptions options;
   options.formulation =
@@ -81,12 +84,13 @@ int run_observe(const ObserveCliOptions& o) {
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const planning::PlannedPose planned = planning::plan_pose(setup, settings.feet, poses[i]);
     std::cout << "  pose " << std::setw(2) << i << ": " << std::setw(6) << poses[i].camera << " roll "
-              << std::fixed << std::setprecision(1) << std::setw(6) << poses[i].stance.torso_roll_rad * kDegPerRad
-              << " pitch " << std::setw(6) << poses[i].stance.torso_pitch_rad * kDegPerRad << " hip "
-              << std::setw(5) << poses[i].stance.hip_height_m * 1e3 << " mm, head yaw " << std::setw(6)
+              << std::fixed << std::setprecision(1) << std::setw(6)
+              << poses[i].stance.torso_roll_rad * kDegPerRad << " pitch " << std::setw(6)
+              << poses[i].stance.torso_pitch_rad * kDegPerRad << " hip " << std::setw(5)
+              << poses[i].stance.hip_height_m * 1e3 << " mm, head yaw " << std::setw(6)
               << poses[i].stance.head_yaw_rad * kDegPerRad << " pitch " << std::setw(6)
-              << poses[i].stance.head_pitch_rad * kDegPerRad << ": " << planned.corners_visible << "/9 corners"
-              << (planned.usable() ? "" : "  UNUSABLE") << "\n";
+              << poses[i].stance.head_pitch_rad * kDegPerRad << ": " << planned.corners_visible
+              << "/9 corners" << (planned.usable() ? "" : "  UNUSABLE") << "\n";
     for (const auto& p : planned.problems) {
       std::cout << "           " << p << "\n";
       problems.push_back("pose " + std::to_string(i) + ": " + p);
@@ -106,19 +110,23 @@ int run_observe(const ObserveCliOptions& o) {
             << std::setprecision(0) << r.rank_tolerance << " * s_1)\n"
             << std::setprecision(4);
   std::cout << "condition number: "
-            << (std::isfinite(r.condition_number) ? std::to_string(r.condition_number) : std::string("infinite"))
+            << (std::isfinite(r.condition_number) ? std::to_string(r.condition_number)
+                                                  : std::string("infinite"))
             << "\n";
-  std::cout << "O1 " << r.o1 << "  O2 " << r.o2 << "  O3 " << r.o3 << "  O4 " << r.o4 << "  O5 " << r.o5 << "\n";
+  std::cout << "O1 " << r.o1 << "  O2 " << r.o2 << "  O3 " << r.o3 << "  O4 " << r.o4 << "  O5 " << r.o5
+            << "\n";
   std::cout << "log det(J^T J): " << std::fixed << std::setprecision(3) << r.log_det << "\n\n";
   std::cout << "singular values (descending):";
   for (int i = 0; i < n; ++i) {
-    std::cout << (i % 7 == 0 ? "\n  " : " ") << std::scientific << std::setprecision(3) << r.singular_values(i);
+    std::cout << (i % 7 == 0 ? "\n  " : " ") << std::scientific << std::setprecision(3)
+              << r.singular_values(i);
   }
-  std::cout << "\n\n" << std::left << std::setw(20) << "parameter" << std::right << std::setw(12) << "bound_deg"
+  std::cout << "\n\n"
+            << std::left << std::setw(20) << "parameter" << std::right << std::setw(12) << "bound_deg"
             << "\n";
   for (int i = 0; i < n; ++i) {
-    std::cout << std::left << std::setw(20) << calibration::kParamNames[r.params[i]] << std::right << std::fixed
-              << std::setw(12) << std::setprecision(4);
+    std::cout << std::left << std::setw(20) << calibration::kParamNames[r.params[i]] << std::right
+              << std::fixed << std::setw(12) << std::setprecision(4);
     if (std::isfinite(r.bound_rad[i])) {
       std::cout << r.bound_rad[i] * kDegPerRad;
     } else {
@@ -134,8 +142,9 @@ int run_observe(const ObserveCliOptions& o) {
                                                             calibration::ParamVector{}, distances),
                                  r.covariance_rad2, r.params);
     std::cout << "working stance, top camera: ground bound " << std::setprecision(2) << task.ground_m[0] * 1e3
-              << " mm at 1 m, " << task.ground_m[1] * 1e3 << " mm at 3 m; torso bound roll " << std::setprecision(4)
-              << task.torso_roll_rad * kDegPerRad << " deg, pitch " << task.torso_pitch_rad * kDegPerRad << " deg\n";
+              << " mm at 1 m, " << task.ground_m[1] * 1e3 << " mm at 3 m; torso bound roll "
+              << std::setprecision(4) << task.torso_roll_rad * kDegPerRad << " deg, pitch "
+              << task.torso_pitch_rad * kDegPerRad << " deg\n";
     std::cout << "weakest direction: " << r.weakest.text << "\n";
   } else {
     std::cout << "\nunobservable directions (" << r.unobservable.size() << "):\n";
@@ -170,7 +179,8 @@ int run_observe(const ObserveCliOptions& o) {
     j["bound_deg"] = bounds;
     if (r.full_rank()) {
       j["ground_bound_mm"] = {{"1m", task.ground_m[0] * 1e3}, {"3m", task.ground_m[1] * 1e3}};
-      j["torso_bound_deg"] = {{"roll", task.torso_roll_rad * kDegPerRad}, {"pitch", task.torso_pitch_rad * kDegPerRad}};
+      j["torso_bound_deg"] = {{"roll", task.torso_roll_rad * kDegPerRad},
+                              {"pitch", task.torso_pitch_rad * kDegPerRad}};
     }
     nlohmann::json unobservable = nlohmann::json::array();
     for (const auto& d : r.unobservable) unobservable.push_back(direction_json(d));
@@ -190,15 +200,18 @@ void add_observe_command(CLI::App& app, int& exit_code) {
       "observe", "Observability of the calibration parameters for a pose set: rank, conditioning, bounds");
   cmd->add_option("--poses", o->poses, "Pose file (YAML, planning/pose_file.h)")->capture_default_str();
   cmd->add_option("--json", o->json_out, "Write the analysis as JSON to this file");
-  cmd->add_option("--formulation", o->formulation,
-                  "closed-loop: right leg through the closed-loop residual; left-leg: the torso from the left "
-                  "leg only, no closed loop (the MRL-SPL published code)")
+  cmd->add_option(
+         "--formulation", o->formulation,
+         "closed-loop: right leg through the closed-loop residual; left-leg: the torso from the left "
+         "leg only, no closed loop (the MRL-SPL published code)")
       ->check(CLI::IsMember({"closed-loop", "left-leg"}))
       ->capture_default_str();
   cmd->add_flag("--no-closed-loop", o->no_closed_loop, "Same as --formulation left-leg");
-  cmd->add_option("--residual", o->residual, "Corner residual: image (pixels) or ground (mm); default: settings")
+  cmd->add_option("--residual", o->residual,
+                  "Corner residual: image (pixels) or ground (mm); default: settings")
       ->check(CLI::IsMember({"image", "ground"}));
-  cmd->add_flag("--no-inertial", o->no_inertial, "Drop the inertial residual (ImuRoll/ImuPitch then unobservable)");
+  cmd->add_flag("--no-inertial", o->no_inertial,
+                "Drop the inertial residual (ImuRoll/ImuPitch then unobservable)");
   cmd->add_option("--enable", o->enable, "Also estimate this parameter (e.g. RHipYawPitchDelta); repeatable");
   cmd->add_option("--disable", o->disable, "Do not estimate this parameter; repeatable");
   cmd->add_option("--joint-noise-deg", o->joint_noise_deg,

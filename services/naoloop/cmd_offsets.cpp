@@ -16,9 +16,9 @@
 #include "dds/cli_options.h"
 #include "dds/json_codec.h"
 #include "dds/messages.h"
-#include "wire/calibration_codec.h"
 #include "offsets/offsets_archive.h"
 #include "util/shutdown_signal.h"
+#include "wire/calibration_codec.h"
 
 namespace naoloop::cli {
 namespace {
@@ -60,7 +60,8 @@ std::map<std::string, msg::CalibrationOffsets> listen(const OffsetsOptions& o,
   std::unique_ptr<dds::JointStateReader> joints;
   if (applied != nullptr)
     joints = std::make_unique<dds::JointStateReader>(participant, dds::topics::kJointState);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000));
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000));
   while (std::chrono::steady_clock::now() < deadline && !util::shutdown_requested()) {
     reader.wait_for_data(0.05);
     for (auto& m : reader.take()) {
@@ -86,7 +87,8 @@ void publish(const OffsetsOptions& o, const offsets::RobotOffsets& stored) {
   dds::Participant participant(o.dds.resolve(), "naoloop-offsets");
   dds::CalibrationOffsetsWriter writer(participant, dds::topics::kCalibrationOffsets);
   // Give discovery a moment so robots already running are matched before the write.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000));
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000));
   while (writer.matched_readers() == 0 && std::chrono::steady_clock::now() < deadline) {
     util::wait_for_shutdown(std::chrono::milliseconds(20));
   }
@@ -154,13 +156,15 @@ int run_list(const OffsetsOptions& o) {
 int run_show(const OffsetsOptions& o) {
   const auto live = listen(o);
   if (auto it = live.find(o.robot); it != live.end()) {
-    std::cout << (o.json ? dds::to_json(it->second).dump(2) + "\n" : offsets::to_yaml(wire::from_message(it->second)));
+    std::cout << (o.json ? dds::to_json(it->second).dump(2) + "\n"
+                         : offsets::to_yaml(wire::from_message(it->second)));
     return kOk;
   }
   offsets::OffsetsArchive archive(archive_dir(o));
   if (auto latest = archive.latest(o.robot)) {
     std::cerr << "naoloop offsets: " << o.robot << " not heard on DDS; showing the archived version\n";
-    std::cout << (o.json ? dds::to_json(wire::to_message(*latest)).dump(2) + "\n" : offsets::to_yaml(*latest));
+    std::cout << (o.json ? dds::to_json(wire::to_message(*latest)).dump(2) + "\n"
+                         : offsets::to_yaml(*latest));
     return kOk;
   }
   std::cerr << "naoloop offsets: no offsets known for robot '" << o.robot << "'\n";
@@ -190,8 +194,9 @@ void add_offsets_command(CLI::App& app, int& exit_code) {
   cmd->require_subcommand(1);
   auto common = [options](CLI::App* sub) {
     options->dds.add_to(*sub);
-    sub->add_option("--archive", options->archive_dir,
-                    "station archive directory (default: $NAOLOOP_STATION_DIR/offsets or ~/.naoloop/station/offsets)");
+    sub->add_option(
+        "--archive", options->archive_dir,
+        "station archive directory (default: $NAOLOOP_STATION_DIR/offsets or ~/.naoloop/station/offsets)");
     sub->add_option("--wait-s", options->wait_s, "how long to listen or wait for acknowledgements")
         ->check(CLI::Range(0.1, 600.0));
   };
@@ -204,12 +209,16 @@ void add_offsets_command(CLI::App& app, int& exit_code) {
   show->add_option("robot", options->robot, "robot id")->required();
   show->add_flag("--json", options->json, "print JSON");
   show->callback([options, &exit_code] { exit_code = run_show(*options); });
-  auto* push = cmd->add_subcommand("push", "store an offsets file as the robot's next version and publish it");
+  auto* push =
+      cmd->add_subcommand("push", "store an offsets file as the robot's next version and publish it");
   common(push);
-  push->add_option("file", options->file, "offsets YAML file (the format robots store)")->required()->check(CLI::ExistingFile);
+  push->add_option("file", options->file, "offsets YAML file (the format robots store)")
+      ->required()
+      ->check(CLI::ExistingFile);
   push->add_option("--station", options->station_id, "station identity recorded with the offsets");
   push->callback([options, &exit_code] { exit_code = run_push(*options); });
-  auto* revert = cmd->add_subcommand("revert", "publish the robot's previous offsets again, as a new version");
+  auto* revert =
+      cmd->add_subcommand("revert", "publish the robot's previous offsets again, as a new version");
   common(revert);
   revert->add_option("robot", options->robot, "robot id")->required();
   revert->add_option("--station", options->station_id, "station identity recorded with the offsets");

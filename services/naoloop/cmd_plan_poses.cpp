@@ -1,9 +1,11 @@
 // naoloop plan-poses: the smallest fully observable, best conditioned calibration pose set
 // (planning/pose_planner.h; settings config/calibration/planner.yaml).
 //
-//   naoloop plan-poses [--out FILE] [--max-poses N | --count N] [--criterion d-optimal|a-optimal|solve-std|task] [--json OUT]
+//   naoloop plan-poses [--out FILE] [--max-poses N | --count N] [--criterion
+//   d-optimal|a-optimal|solve-std|task] [--json OUT]
 //                      [--torso-roll-deg A,B,..] [--torso-pitch-deg A,B,..] [--hip-height-mm A,B,..]
-//                      [--candidate-cameras top,bottom] [--enable P]... [--disable P]... [--settings YAML] [--config YAML] [--urdf FILE]
+//                      [--candidate-cameras top,bottom] [--enable P]... [--disable P]... [--settings YAML]
+//                      [--config YAML] [--urdf FILE]
 //                      [--cameras YAML] [--board YAML]
 // Prints, for each number of poses N up to --max-poses, the rank, condition number, log det, the
 // largest Cramer-Rao bound and the task-oriented bounds (top camera ground error at 1 m and 3 m and
@@ -21,8 +23,8 @@
 #include <vector>
 
 #include "command.h"
-#include "util/config_dir.h"
 #include "planning/pose_planner.h"
+#include "util/config_dir.h"
 
 namespace naoloop::cli {
 namespace {
@@ -55,7 +57,9 @@ std::string number(double value, int precision, int width) {
   return s.str();
 }
 
-nlohmann::json finite_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
+}
 
 int run_plan(const PlanCliOptions& o) {
   calibration::CalibrationSettings settings = calibration::load_settings(o.config);
@@ -80,7 +84,8 @@ int run_plan(const PlanCliOptions& o) {
   for (double v : o.hip_mm) planner.hip_height_m.push_back(v * 1e-3);
   if (!o.cameras.empty()) planner.cameras = o.cameras;
   if (!o.criterion.empty()) planner.criterion = planning::criterion_from_name(o.criterion);
-  const calibration::CalibrationSetup setup = calibration::CalibrationSetup::load(o.urdf, o.camera_intrinsics, o.board);
+  const calibration::CalibrationSetup setup =
+      calibration::CalibrationSetup::load(o.urdf, o.camera_intrinsics, o.board);
 
   const planning::PosePlan plan = planning::plan_poses(
       setup, settings, planner, [](const std::string& text) { std::cerr << "plan-poses: " << text << "\n"; });
@@ -92,8 +97,8 @@ int run_plan(const PlanCliOptions& o) {
             << planner.joint_noise_rad * kDegPerRad << " deg in the information, " << plan.params.size()
             << " parameters\n\n";
   std::cout << std::setw(3) << "N" << std::setw(7) << "rank" << std::setw(12) << "condition" << std::setw(10)
-            << "log_det" << std::setw(11) << "max_bound" << "  " << std::left << std::setw(14) << "(parameter)"
-            << std::right;
+            << "log_det" << std::setw(11) << "max_bound"
+            << "  " << std::left << std::setw(14) << "(parameter)" << std::right;
   for (double d : planner.task_distances_m) std::cout << std::setw(9) << ("g" + number(d, 0, 0) + "m_mm");
   std::cout << std::setw(11) << "torso_roll" << std::setw(12) << "torso_pitch" << std::setw(12) << "solve_std"
             << "\n";
@@ -111,16 +116,19 @@ int run_plan(const PlanCliOptions& o) {
     std::cout << std::setw(3) << s.poses << std::setw(4) << r.rank << "/" << std::setw(2) << r.params.size()
               << number(r.condition_number, 1, 12) << number(r.log_det, 2, 10)
               << number(r.full_rank() ? worst * kDegPerRad : NAN, 3, 11) << "  " << std::left << std::setw(14)
-              << (r.full_rank() && worst_param >= 0 ? calibration::kParamNames[worst_param] : "") << std::right;
+              << (r.full_rank() && worst_param >= 0 ? calibration::kParamNames[worst_param] : "")
+              << std::right;
     for (double g : s.task_bound.ground_m) std::cout << number(g * 1e3, 1, 9);
     std::cout << number(s.task_bound.torso_roll_rad * kDegPerRad, 3, 11)
               << number(s.task_bound.torso_pitch_rad * kDegPerRad, 3, 12)
-              << number(*std::max_element(s.verdict_std_rad.begin(), s.verdict_std_rad.end()) * kDegPerRad, 3, 12)
+              << number(*std::max_element(s.verdict_std_rad.begin(), s.verdict_std_rad.end()) * kDegPerRad, 3,
+                        12)
               << (static_cast<int>(k) == plan.chosen_step ? "  <- chosen" : "") << "\n";
   }
-  std::cout << "(bounds: Cramer-Rao, deg and mm, noise at the configured sigmas; ground: top camera in the working"
-               " stance;\n solve_std: the largest std calibrate() will report, against its verdict's "
-            << settings.max_std_rad * kDegPerRad << " deg)\n\n";
+  std::cout
+      << "(bounds: Cramer-Rao, deg and mm, noise at the configured sigmas; ground: top camera in the working"
+         " stance;\n solve_std: the largest std calibrate() will report, against its verdict's "
+      << settings.max_std_rad * kDegPerRad << " deg)\n\n";
   const planning::PlanStep& chosen = plan.steps[static_cast<std::size_t>(plan.chosen_step)];
   std::cout << "chosen: " << chosen.poses << " poses ("
             << (plan.targets_met ? "targets met" : "TARGETS NOT MET: the largest set is given") << ")\n";
@@ -133,9 +141,10 @@ int run_plan(const PlanCliOptions& o) {
               << number(p.stance.head_yaw_rad * kDegPerRad, 1, 6) << " pitch "
               << number(p.stance.head_pitch_rad * kDegPerRad, 1, 6) << "\n";
   }
-  std::cout << "backlash: every joint on its working-configuration side in every pose (approach offset, dead band "
-            << planner.min_approach_move_rad * kDegPerRad << " deg): " << (plan.fixed_side_verified ? "yes" : "NO")
-            << "\n";
+  std::cout
+      << "backlash: every joint on its working-configuration side in every pose (approach offset, dead band "
+      << planner.min_approach_move_rad * kDegPerRad << " deg): " << (plan.fixed_side_verified ? "yes" : "NO")
+      << "\n";
   for (const auto& p : plan.side_problems) std::cout << "  " << p << "\n";
   if (!o.out.empty()) {
     std::ofstream out(o.out);
@@ -174,7 +183,8 @@ int run_plan(const PlanCliOptions& o) {
                                  {"pitch", finite_or_null(s.task_bound.torso_pitch_rad * kDegPerRad)}};
       nlohmann::json verdict = nlohmann::json::object();
       for (std::size_t i = 0; i < s.observability.params.size(); ++i) {
-        verdict[calibration::kParamNames[s.observability.params[i]]] = finite_or_null(s.verdict_std_rad[i] * kDegPerRad);
+        verdict[calibration::kParamNames[s.observability.params[i]]] =
+            finite_or_null(s.verdict_std_rad[i] * kDegPerRad);
       }
       step["predicted_solve_std_deg"] = verdict;
       step["expected_reduced_chi2"] = finite_or_null(s.expected_reduced_chi2);
@@ -206,12 +216,15 @@ void add_plan_poses_command(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   cmd->add_option("--hip-height-mm", o->hip_mm, "Candidate hip heights (replaces the settings' list)")
       ->delimiter(',');
-  cmd->add_option("--candidate-cameras", o->cameras, "Candidate cameras: top, bottom (replaces the settings' list)")
+  cmd->add_option("--candidate-cameras", o->cameras,
+                  "Candidate cameras: top, bottom (replaces the settings' list)")
       ->delimiter(',')
       ->check(CLI::IsMember({"top", "bottom"}));
   cmd->add_option("--enable", o->enable, "Also estimate this parameter (e.g. RHipYawPitchDelta); repeatable");
   cmd->add_option("--disable", o->disable, "Do not estimate this parameter; repeatable");
-  cmd->add_option("--criterion", o->criterion, "d-optimal (log det), a-optimal (sum of variances), solve-std (largest std calibrate() reports) or task "
+  cmd->add_option("--criterion", o->criterion,
+                  "d-optimal (log det), a-optimal (sum of variances), solve-std (largest std calibrate() "
+                  "reports) or task "
                   "(working-stance errors)")
       ->check(CLI::IsMember({"d-optimal", "a-optimal", "solve-std", "task"}));
   cmd->add_option("--json", o->json_out, "Write the figures for each N as JSON to this file");

@@ -38,18 +38,21 @@ struct SimRenderOptions {
 int run_sim_render(const SimRenderOptions& o) {
   const auto setup = calibration::CalibrationSetup::load_default();
   const kinematics::FeetPlacement feet;
-  const auto poses = planning::read_pose_file(o.pose_file.empty() ? planning::default_pose_file() : o.pose_file);
+  const auto poses =
+      planning::read_pose_file(o.pose_file.empty() ? planning::default_pose_file() : o.pose_file);
   sim::TemplateRobotOptions robot_options;
   robot_options.backlash_rad = util::deg_to_rad(o.backlash_deg);
   sim::TemplateRobot robot(setup.model, feet, o.seed, robot_options);
   const auto board = camera::load_checkerboard(camera::default_board_path());
   const vision::RenderSettings settings =
-      o.ideal ? vision::RenderSettings::ideal() : vision::load_render_settings(vision::default_render_settings_path());
+      o.ideal ? vision::RenderSettings::ideal()
+              : vision::load_render_settings(vision::default_render_settings_path());
   std::filesystem::create_directories(o.out_dir);
   int written = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const auto plan = planning::plan_pose(setup, feet, poses[i]);
-    for (const auto& problem : plan.problems) std::cerr << "naoloop sim-render: pose " << i << ": " << problem << "\n";
+    for (const auto& problem : plan.problems)
+      std::cerr << "naoloop sim-render: pose " << i << ": " << problem << "\n";
     robot.command(plan.targets_rad);
     for (int cycle = 0; cycle < 6000 && (cycle < 2 || robot.moving()); ++cycle) robot.step(0.01);
     const auto camera = kinematics::camera_from_name(poses[i].camera);
@@ -63,12 +66,15 @@ int run_sim_render(const SimRenderOptions& o) {
     char stem[32];
     std::snprintf(stem, sizeof(stem), "pose_%02zu", i);
     const std::filesystem::path base = std::filesystem::path(o.out_dir) / stem;
-    if (!cv::imwrite(base.string() + ".png", frame.bgr)) throw std::runtime_error("cannot write " + base.string() + ".png");
+    if (!cv::imwrite(base.string() + ".png", frame.bgr))
+      throw std::runtime_error("cannot write " + base.string() + ".png");
     nlohmann::json corners = nlohmann::json::array();
     for (const auto& c : frame.corners_px) {
-      corners.push_back(std::isfinite(c.x) && std::isfinite(c.y) ? nlohmann::json::array({c.x, c.y}) : nlohmann::json());
+      corners.push_back(std::isfinite(c.x) && std::isfinite(c.y) ? nlohmann::json::array({c.x, c.y})
+                                                                 : nlohmann::json());
     }
-    nlohmann::json doc = {{"camera", poses[i].camera}, {"corners", corners}, {"visible", frame.corner_visible}};
+    nlohmann::json doc = {
+        {"camera", poses[i].camera}, {"corners", corners}, {"visible", frame.corner_visible}};
     std::ofstream(base.string() + ".json") << doc.dump(1) << "\n";
     std::cerr << "naoloop sim-render: [" << i + 1 << "/" << poses.size() << "] " << base.string() << ".png ("
               << poses[i].camera << " camera, " << frame.visible_count() << " corners visible)\n";
@@ -79,8 +85,10 @@ int run_sim_render(const SimRenderOptions& o) {
 
 void add_sim_render_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<SimRenderOptions>();
-  auto* cmd = app.add_subcommand("sim-render", "render the simulated robot's camera images in every pose of a pose file");
-  cmd->add_option("--poses", o->pose_file, "pose file (default: config/calibration/poses.yaml)")->check(CLI::ExistingFile);
+  auto* cmd = app.add_subcommand("sim-render",
+                                 "render the simulated robot's camera images in every pose of a pose file");
+  cmd->add_option("--poses", o->pose_file, "pose file (default: config/calibration/poses.yaml)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out_dir, "output directory (PNG and true-corner JSON per pose)")->required();
   cmd->add_option("--seed", o->seed, "seed of the simulated robot (hidden offsets) and of the image noise");
   cmd->add_option("--width", o->width_px, "image width")->check(CLI::IsMember({320, 640, 1280}));

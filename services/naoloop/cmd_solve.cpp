@@ -20,11 +20,11 @@
 #include <string>
 
 #include "calibration/calibrator.h"
-#include "util/config_dir.h"
 #include "calibration/exports.h"
 #include "command.h"
 #include "recorded_samples.h"
 #include "recording/mcap_reader.h"
+#include "util/config_dir.h"
 
 namespace naoloop::cli {
 namespace {

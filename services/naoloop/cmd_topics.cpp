@@ -40,13 +40,15 @@ int run_topics(const TopicsOptions& options) {
     nlohmann::json doc = {{"topics", out}};
     if (options.participants) {
       nlohmann::json ps = nlohmann::json::array();
-      for (const auto& p : monitor.participants()) ps.push_back({{"name", p.name}, {"guid_prefix", p.guid_prefix}, {"locators", p.locators}});
+      for (const auto& p : monitor.participants())
+        ps.push_back({{"name", p.name}, {"guid_prefix", p.guid_prefix}, {"locators", p.locators}});
       doc["participants"] = ps;
     }
     std::cout << doc.dump(2) << "\n";
   } else {
     std::cout << std::left << std::setw(32) << "TOPIC" << std::setw(36) << "TYPE" << std::setw(9) << "WRITERS"
-              << std::setw(9) << "READERS" << "WRITTEN BY\n";
+              << std::setw(9) << "READERS"
+              << "WRITTEN BY\n";
     for (const auto& t : topics) {
       std::string by;
       for (const auto& name : t.writer_participants) by += (by.empty() ? "" : ", ") + name;
@@ -70,7 +72,8 @@ void add_topics_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<TopicsOptions>();
   auto* cmd = app.add_subcommand("topics", "list discovered topics with their types, writers and readers");
   options->dds.add_to(*cmd);
-  cmd->add_option("--wait-s", options->wait_s, "how long to listen to discovery")->check(CLI::Range(0.1, 600.0));
+  cmd->add_option("--wait-s", options->wait_s, "how long to listen to discovery")
+      ->check(CLI::Range(0.1, 600.0));
   cmd->add_flag("--json", options->json, "print JSON instead of a table");
   cmd->add_flag("--participants", options->participants, "also list participants and their locators");
   cmd->callback([options, &exit_code] { exit_code = run_topics(*options); });

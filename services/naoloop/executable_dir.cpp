@@ -4,6 +4,8 @@
 
 namespace naoloop::cli {
 
-std::string executable_dir() { return std::filesystem::read_symlink("/proc/self/exe").parent_path().string(); }
+std::string executable_dir() {
+  return std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
+}
 
 }  // namespace naoloop::cli

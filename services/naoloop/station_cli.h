@@ -32,7 +32,7 @@ calibration::CalibrationResult result_from_message(const msg::CalibrationOffsets
 // extras (truth and ground figures in simulation); robot, session, before label and the feet
 // placement (config/calibration/default.yaml, as the solver service's default) are filled in.
 report::ReportFigures write_session_report(const std::string& dir, const calibration::CalibrationSetup& setup,
-                                           const station::SessionOutcome& outcome, const std::string& robot_id,
-                                           report::ReportOptions options = {});
+                                           const station::SessionOutcome& outcome,
+                                           const std::string& robot_id, report::ReportOptions options = {});
 
 }  // namespace naoloop::cli

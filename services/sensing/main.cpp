@@ -6,8 +6,8 @@
 #include "dds/cli_options.h"
 #include "sensing/sensing_app.h"
 #include "util/application.h"
-#include "util/shutdown_signal.h"
 #include "util/cli_validators.h"
+#include "util/shutdown_signal.h"
 
 namespace {
 

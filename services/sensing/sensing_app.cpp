@@ -7,16 +7,16 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "wire/calibration_codec.h"
 #include "util/shutdown_signal.h"
+#include "wire/calibration_codec.h"
 
 namespace naoloop::sensing {
 namespace {
 
 std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-          .count());
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
 }
 
 sim::TemplateRobotOptions robot_options(const SensingConfig& config) {
@@ -26,8 +26,10 @@ sim::TemplateRobotOptions robot_options(const SensingConfig& config) {
 }
 
 // The test rig's record of the hidden parameters, for comparisons after a calibration.
-void write_truth(const std::string& path, const std::string& robot_id, const calibration::ParamVector& hidden) {
-  std::string text = "# hidden parameters of simulated robot " + robot_id + " (test rig only)\noffsets_deg:\n";
+void write_truth(const std::string& path, const std::string& robot_id,
+                 const calibration::ParamVector& hidden) {
+  std::string text =
+      "# hidden parameters of simulated robot " + robot_id + " (test rig only)\noffsets_deg:\n";
   for (int p = 0; p < calibration::kNumParams; ++p) {
     char line[96];
     std::snprintf(line, sizeof(line), "  %s: %.12f\n", calibration::kParamNames[p], hidden[p] * 180.0 / M_PI);
@@ -87,7 +89,8 @@ SensingApp::SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& 
   if (!(config_.rate_hz > 0.0 && config_.rate_hz <= 1000.0)) {
     throw std::invalid_argument("rate " + std::to_string(config_.rate_hz) + " Hz is outside (0, 1000]");
   }
-  if (!config_.truth_out.empty()) write_truth(config_.truth_out, config_.robot_id, robot_.hidden_parameters_rad());
+  if (!config_.truth_out.empty())
+    write_truth(config_.truth_out, config_.robot_id, robot_.hidden_parameters_rad());
   const std::string path = offsets_path(config_);
   remove_unfinished_writes(path);
   if (std::filesystem::exists(path)) {
@@ -98,7 +101,8 @@ SensingApp::SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& 
       }
       std::lock_guard<std::mutex> lock(offsets_mutex_);
       offsets_ = std::move(stored);
-      std::cerr << "naoloop-sensing: applying stored offsets version " << offsets_->version << " from " << path << "\n";
+      std::cerr << "naoloop-sensing: applying stored offsets version " << offsets_->version << " from "
+                << path << "\n";
     } catch (const std::exception& e) {
       // Left in place untouched; a newer valid version from the station replaces it.
       std::cerr << "naoloop-sensing: ignoring stored offsets " << path << ": " << e.what() << "\n";
@@ -106,8 +110,10 @@ SensingApp::SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& 
   }
   if (config_.image_rate_hz > 0.0) {
     const ImageEncoding encoding = image_encoding_from_name(config_.image_encoding);
-    top_camera_ = std::make_unique<SimCamera>("top", config_.image_width_px, config_.image_height_px, encoding);
-    bottom_camera_ = std::make_unique<SimCamera>("bottom", config_.image_width_px, config_.image_height_px, encoding);
+    top_camera_ =
+        std::make_unique<SimCamera>("top", config_.image_width_px, config_.image_height_px, encoding);
+    bottom_camera_ =
+        std::make_unique<SimCamera>("bottom", config_.image_width_px, config_.image_height_px, encoding);
     image_thread_ = std::thread([this] { image_loop(); });
   }
 }
@@ -125,7 +131,8 @@ std::uint64_t SensingApp::run() {
   auto next = start;
   std::uint64_t cycles = 0;
   while (!util::shutdown_requested()) {
-    if (config_.duration_s > 0.0 && Clock::now() - start >= std::chrono::duration<double>(config_.duration_s)) break;
+    if (config_.duration_s > 0.0 && Clock::now() - start >= std::chrono::duration<double>(config_.duration_s))
+      break;
     if (const std::string other = robot_id_guard_.conflict(); !other.empty()) {
       stop_images_ = true;
       throw std::runtime_error(other);
@@ -209,7 +216,8 @@ void SensingApp::on_offsets(const msg::CalibrationOffsets& message) {
   try {
     received = wire::from_message(message);
   } catch (const std::exception& e) {
-    std::cerr << "naoloop-sensing: rejecting offsets version " << message.version() << ": " << e.what() << "\n";
+    std::cerr << "naoloop-sensing: rejecting offsets version " << message.version() << ": " << e.what()
+              << "\n";
     return;
   }
   std::lock_guard<std::mutex> lock(offsets_mutex_);
@@ -217,7 +225,8 @@ void SensingApp::on_offsets(const msg::CalibrationOffsets& message) {
   try {
     offsets::save_offsets(offsets_path(config_), received);  // stored before it is applied
   } catch (const std::exception& e) {
-    std::cerr << "naoloop-sensing: cannot store offsets version " << received.version << ": " << e.what() << "\n";
+    std::cerr << "naoloop-sensing: cannot store offsets version " << received.version << ": " << e.what()
+              << "\n";
     return;
   }
   std::cerr << "naoloop-sensing: applying offsets version " << received.version << " from station '"
@@ -280,7 +289,8 @@ void SensingApp::publish_cycle(std::uint64_t sequence_number) {
 
 void SensingApp::image_loop() {
   using Clock = std::chrono::steady_clock;
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.image_rate_hz));
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.image_rate_hz));
   auto next = Clock::now();
   std::uint64_t frame = 0;
   while (!stop_images_ && !util::shutdown_requested()) {
@@ -294,9 +304,11 @@ void SensingApp::image_loop() {
       const SimCamera& sim_camera = camera == kinematics::CameraId::kTop ? *top_camera_ : *bottom_camera_;
       EncodedImage image;
       try {
-        image = sim_camera.render(pose, config_.seed * 1000003ULL + frame * 2 + (camera == kinematics::CameraId::kTop ? 0 : 1));
+        image = sim_camera.render(
+            pose, config_.seed * 1000003ULL + frame * 2 + (camera == kinematics::CameraId::kTop ? 0 : 1));
       } catch (const std::exception& e) {
-        std::cerr << "naoloop-sensing: cannot render the " << kinematics::camera_name(camera) << " camera: " << e.what() << "\n";
+        std::cerr << "naoloop-sensing: cannot render the " << kinematics::camera_name(camera)
+                  << " camera: " << e.what() << "\n";
         continue;
       }
       msg::CameraImage m;

@@ -45,10 +45,10 @@ struct SensingConfig {
   std::string robot_id;
   double rate_hz = 100.0;
   std::uint64_t seed = 1;
-  std::string hidden_file;  // empty: hidden parameters drawn from the seed
-  std::string truth_out;    // empty: not written
-  double duration_s = 0.0;  // 0: run until stopped
-  std::string config_dir;   // empty: $HOME/.naoloop/robot/<robot_id>
+  std::string hidden_file;     // empty: hidden parameters drawn from the seed
+  std::string truth_out;       // empty: not written
+  double duration_s = 0.0;     // 0: run until stopped
+  std::string config_dir;      // empty: $HOME/.naoloop/robot/<robot_id>
   double image_rate_hz = 5.0;  // per camera; 0: no images
   int image_width_px = 640;
   int image_height_px = 480;

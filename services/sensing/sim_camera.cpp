@@ -41,8 +41,12 @@ EncodedImage SimCamera::render(const kinematics::Transformd& optical_in_feet, st
   out.encoding = encoding_;
   cv::Mat pixels;
   switch (encoding_) {
-    case ImageEncoding::kYuv422: pixels = vision::bgr_to_yuyv(frame.bgr); break;
-    case ImageEncoding::kBgr8: pixels = frame.bgr; break;
+    case ImageEncoding::kYuv422:
+      pixels = vision::bgr_to_yuyv(frame.bgr);
+      break;
+    case ImageEncoding::kBgr8:
+      pixels = frame.bgr;
+      break;
     case ImageEncoding::kJpeg: {
       cv::imencode(".jpg", frame.bgr, out.bytes, {cv::IMWRITE_JPEG_QUALITY, jpeg_quality_});
       return out;

@@ -26,7 +26,8 @@ struct EncodedImage {
 class SimCamera {
  public:
   // `camera` is "top" or "bottom" of config/cameras; images at width x height.
-  SimCamera(const std::string& camera, int width_px, int height_px, ImageEncoding encoding, int jpeg_quality = 90);
+  SimCamera(const std::string& camera, int width_px, int height_px, ImageEncoding encoding,
+            int jpeg_quality = 90);
 
   // The image seen from `optical_in_feet` (the camera's true optical frame in the feet frame).
   EncodedImage render(const kinematics::Transformd& optical_in_feet, std::uint64_t seed) const;

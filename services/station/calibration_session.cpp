@@ -10,14 +10,14 @@
 #include <mutex>
 #include <optional>
 
-#include "wire/calibration_codec.h"
-#include "wire/camera_codec.h"
 #include "offsets/offsets_archive.h"
 #include "robot/nao_joints.h"
 #include "session_store.h"
 #include "station_conversions.h"
 #include "util/child_watch.h"
 #include "util/shutdown_signal.h"
+#include "wire/calibration_codec.h"
+#include "wire/camera_codec.h"
 
 namespace naoloop::station {
 namespace {
@@ -70,7 +70,8 @@ class Listener {
   // SessionInterrupted on Ctrl-C.
   template <typename Predicate>
   bool wait(double timeout_s, Predicate predicate) {
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+    const auto deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
     std::unique_lock<std::mutex> lock(mutex_);
     while (!predicate(*this)) {
       if (util::shutdown_requested()) throw SessionInterrupted("interrupted");
@@ -117,7 +118,8 @@ const T* nearest(const std::deque<T>& queue, std::uint64_t stamp_ns) {
   const T* best = nullptr;
   for (const auto& m : queue) {
     const auto d = m.stamp_ns() > stamp_ns ? m.stamp_ns() - stamp_ns : stamp_ns - m.stamp_ns();
-    if (best == nullptr || d < (best->stamp_ns() > stamp_ns ? best->stamp_ns() - stamp_ns : stamp_ns - best->stamp_ns())) {
+    if (best == nullptr ||
+        d < (best->stamp_ns() > stamp_ns ? best->stamp_ns() - stamp_ns : stamp_ns - best->stamp_ns())) {
       best = &m;
     }
   }

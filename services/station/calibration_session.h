@@ -1,8 +1,9 @@
 // The station's front end of one calibration session (the `naoloop calibrate` workflow):
 //   find the robot -> check that the marker is visible -> for each planned pose: command it (every
-//   joint approaching from the same side), wait until the robot has settled, capture a synchronised sample (joint state, inertial state and a
-//   detection from the same instant; samples taken while moving or with a poor detection are
-//   rejected and retaken), store it on disk, publish it -> FINISH -> wait for the solver's result
+//   joint approaching from the same side), wait until the robot has settled, capture a synchronised sample
+//   (joint state, inertial state and a detection from the same instant; samples taken while moving or with a
+//   poor detection are rejected and retaken), store it on disk, publish it -> FINISH -> wait for the solver's
+//   result
 //   -> (apply) wait until the robot runs on the new offsets.
 // A session interrupted (Ctrl-C, crash) continues with `resume`: stored samples are published
 // again and their poses skipped. Ctrl-C sends ABORT, so the robot returns to its standing pose.
@@ -29,8 +30,8 @@ struct SessionOptions {
   std::vector<planning::PlannedPose> poses;
   bool apply = false;
   bool resume = false;
-  std::string station_dir;       // empty: offsets::default_station_dir()
-  std::string session_id;        // empty: a new one (or the latest one with resume)
+  std::string station_dir;  // empty: offsets::default_station_dir()
+  std::string session_id;   // empty: a new one (or the latest one with resume)
   // The station's identity, carried by every command and sample: only the solver started with the
   // same --station-id solves the session (offsets::default_station_id(), as the solver's default).
   std::string station_id = offsets::default_station_id();
@@ -38,9 +39,9 @@ struct SessionOptions {
   double settle_timeout_s = 40.0;
   double detection_timeout_s = 20.0;
   double result_timeout_s = 300.0;
-  int max_attempts = 5;          // detections tried per pose before giving up
-  double min_quality = 0.5;      // detector quality needed for a sample
-  double max_sync_s = 0.015;     // joint / inertial reading to image stamp, at most
+  int max_attempts = 5;       // detections tried per pose before giving up
+  double min_quality = 0.5;   // detector quality needed for a sample
+  double max_sync_s = 0.015;  // joint / inertial reading to image stamp, at most
   // Every leg and head joint approaches its target from below (first to target - approach), so the
   // gears' backlash rests on the same side in every sample; 0 moves straight to the target.
   double approach_rad = 2.0 * M_PI / 180.0;
@@ -58,11 +59,11 @@ struct SessionOutcome {
   msg::CalibrationOffsets result;  // the solver's result
   bool applied = false;            // the robot runs on the result's offsets (version, station and stamp)
   int samples = 0;
-  int retaken = 0;                 // captures rejected and taken again
+  int retaken = 0;  // captures rejected and taken again
   double wall_s = 0.0;
-  std::string station_dir;         // resolved (options.station_dir or the default)
-  std::string session_dir;         // where the session's samples and images are stored
-  int images = 0;                  // samples stored with their image
+  std::string station_dir;  // resolved (options.station_dir or the default)
+  std::string session_dir;  // where the session's samples and images are stored
+  int images = 0;           // samples stored with their image
   // The parameters the robot ran with before the session (zero if none), for the report.
   calibration::ParamVector before_rad{};
   std::string before_label;

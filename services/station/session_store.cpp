@@ -1,5 +1,4 @@
 #include "session_store.h"
-#include "util/safe_name.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -12,6 +11,7 @@
 #include "dds/json_codec.h"
 #include "offsets/robot_offsets.h"
 #include "robot/nao_joints.h"
+#include "util/safe_name.h"
 #include "wire/calibration_codec.h"
 
 namespace naoloop::station {
@@ -26,7 +26,9 @@ const std::string& checked_name(const std::string& id, const char* field) {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-msg::CameraId camera_id(const std::string& name) { return name == "top" ? msg::CAMERA_TOP : msg::CAMERA_BOTTOM; }
+msg::CameraId camera_id(const std::string& name) {
+  return name == "top" ? msg::CAMERA_TOP : msg::CAMERA_BOTTOM;
+}
 
 // The inverse of dds::to_json(CalibrationSample).
 msg::CalibrationSample sample_from_json(const json& j) {
@@ -78,7 +80,8 @@ msg::CalibrationSample sample_from_json(const json& j) {
 
 }  // namespace
 
-SessionStore::SessionStore(const std::string& station_dir, const std::string& robot_id, const std::string& session_id)
+SessionStore::SessionStore(const std::string& station_dir, const std::string& robot_id,
+                           const std::string& session_id)
     : dir_((fs::path(station_dir) / "sessions" / checked_name(robot_id, "robot_id") /
             checked_name(session_id, "session_id"))
                .string()),
@@ -101,7 +104,8 @@ void SessionStore::add(const msg::CalibrationSample& sample) {
   std::snprintf(name, sizeof(name), "%04u.json", sample.sample_index());
   offsets::write_atomically((fs::path(dir_) / "wire" / name).string(), dds::to_json(sample).dump(1) + "\n");
   samples_[sample.sample_index()] = sample;
-  offsets::write_atomically((fs::path(dir_) / "samples.json").string(), calibration::samples_to_json(sample_set()));
+  offsets::write_atomically((fs::path(dir_) / "samples.json").string(),
+                            calibration::samples_to_json(sample_set()));
 }
 
 calibration::SampleSet SessionStore::sample_set() const {
@@ -129,7 +133,8 @@ void SessionStore::add_image(std::uint32_t index, const cv::Mat& image) {
   }
   fs::create_directories(fs::path(dir_) / "images");
   offsets::write_atomically(image_path(index), std::string(png.begin(), png.end()));
-  offsets::write_atomically((fs::path(dir_) / "samples.json").string(), calibration::samples_to_json(sample_set()));
+  offsets::write_atomically((fs::path(dir_) / "samples.json").string(),
+                            calibration::samples_to_json(sample_set()));
 }
 
 cv::Mat SessionStore::image(std::uint32_t index) const {
@@ -139,7 +144,8 @@ cv::Mat SessionStore::image(std::uint32_t index) const {
 
 void SessionStore::set_before(const BeforeOffsets& before) {
   nlohmann::ordered_json params = nlohmann::ordered_json::object();
-  for (int p = 0; p < calibration::kNumParams; ++p) params[calibration::kParamNames[p]] = before.params_rad[p];
+  for (int p = 0; p < calibration::kNumParams; ++p)
+    params[calibration::kParamNames[p]] = before.params_rad[p];
   const nlohmann::ordered_json doc = {{"label", before.label}, {"params_rad", params}};
   offsets::write_atomically((fs::path(dir_) / "before.json").string(), doc.dump(1) + "\n");
 }

@@ -12,12 +12,18 @@ using calibration::Param;
 
 // The wire joint each joint parameter corrects.
 constexpr std::pair<Param, robot::Joint> kJointParams[] = {
-    {calibration::kHipYawPitch, robot::Joint::kLHipYawPitch}, {calibration::kLHipRoll, robot::Joint::kLHipRoll},
-    {calibration::kLHipPitch, robot::Joint::kLHipPitch},     {calibration::kLKneePitch, robot::Joint::kLKneePitch},
-    {calibration::kLAnklePitch, robot::Joint::kLAnklePitch}, {calibration::kLAnkleRoll, robot::Joint::kLAnkleRoll},
-    {calibration::kRHipRoll, robot::Joint::kRHipRoll},       {calibration::kRHipPitch, robot::Joint::kRHipPitch},
-    {calibration::kRKneePitch, robot::Joint::kRKneePitch},   {calibration::kRAnklePitch, robot::Joint::kRAnklePitch},
-    {calibration::kRAnkleRoll, robot::Joint::kRAnkleRoll},   {calibration::kHeadYaw, robot::Joint::kHeadYaw},
+    {calibration::kHipYawPitch, robot::Joint::kLHipYawPitch},
+    {calibration::kLHipRoll, robot::Joint::kLHipRoll},
+    {calibration::kLHipPitch, robot::Joint::kLHipPitch},
+    {calibration::kLKneePitch, robot::Joint::kLKneePitch},
+    {calibration::kLAnklePitch, robot::Joint::kLAnklePitch},
+    {calibration::kLAnkleRoll, robot::Joint::kLAnkleRoll},
+    {calibration::kRHipRoll, robot::Joint::kRHipRoll},
+    {calibration::kRHipPitch, robot::Joint::kRHipPitch},
+    {calibration::kRKneePitch, robot::Joint::kRKneePitch},
+    {calibration::kRAnklePitch, robot::Joint::kRAnklePitch},
+    {calibration::kRAnkleRoll, robot::Joint::kRAnkleRoll},
+    {calibration::kHeadYaw, robot::Joint::kHeadYaw},
     {calibration::kHeadPitch, robot::Joint::kHeadPitch},
 };
 

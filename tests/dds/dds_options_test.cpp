@@ -58,7 +58,8 @@ TEST_F(DdsOptionsTest, RejectsUnknownProfileListingTheKnownOnes) {
     EXPECT_NE(what.find("loopback"), std::string::npos);
     EXPECT_NE(what.find("lan"), std::string::npos);
   }
-  EXPECT_THROW(resolve_dds_options(std::nullopt, std::string("/nonexistent/profile.xml")), std::invalid_argument);
+  EXPECT_THROW(resolve_dds_options(std::nullopt, std::string("/nonexistent/profile.xml")),
+               std::invalid_argument);
 }
 
 TEST_F(DdsOptionsTest, ConfigDirFollowsEnvironment) {

@@ -1,15 +1,15 @@
 // The XML profiles: every file parses, and the QoS of each kind of topic is what the design says.
-#include <gtest/gtest.h>
-
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
-#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/xmlparser/XMLParser.h>
 #include <fastrtps/xmlparser/XMLTree.h>
+#include <gtest/gtest.h>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
 #include "dds/dds_options.h"
 #include "dds/participant.h"
@@ -83,10 +83,8 @@ TEST_F(LoadedProfiles, LoopbackParticipantUsesOnlyShmAndLoopbackUdpWithUnicastDi
 TEST_F(LoadedProfiles, SensorStreamsAreBestEffortKeepLast) {
   fdds::DataWriterQos writer;
   fdds::DataReaderQos reader;
-  ASSERT_EQ(writer_qos(topics::kJointState.writer_profile, writer),
-            ReturnCode_t::RETCODE_OK);
-  ASSERT_EQ(reader_qos(topics::kJointState.reader_profile, reader),
-            ReturnCode_t::RETCODE_OK);
+  ASSERT_EQ(writer_qos(topics::kJointState.writer_profile, writer), ReturnCode_t::RETCODE_OK);
+  ASSERT_EQ(reader_qos(topics::kJointState.reader_profile, reader), ReturnCode_t::RETCODE_OK);
   EXPECT_EQ(writer.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(writer.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
   EXPECT_EQ(writer.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
@@ -96,14 +94,12 @@ TEST_F(LoadedProfiles, SensorStreamsAreBestEffortKeepLast) {
 }
 
 TEST_F(LoadedProfiles, CommandsAndSamplesAreReliable) {
-  for (const TopicSpec& spec : {topics::kCalibrationCommand, topics::kCalibrationSample, topics::kMarkerDetection,
-                                topics::kCalibrationStatus}) {
+  for (const TopicSpec& spec : {topics::kCalibrationCommand, topics::kCalibrationSample,
+                                topics::kMarkerDetection, topics::kCalibrationStatus}) {
     fdds::DataWriterQos writer;
     fdds::DataReaderQos reader;
-    ASSERT_EQ(writer_qos(spec.writer_profile, writer),
-              ReturnCode_t::RETCODE_OK);
-    ASSERT_EQ(reader_qos(spec.reader_profile, reader),
-              ReturnCode_t::RETCODE_OK);
+    ASSERT_EQ(writer_qos(spec.writer_profile, writer), ReturnCode_t::RETCODE_OK);
+    ASSERT_EQ(reader_qos(spec.reader_profile, reader), ReturnCode_t::RETCODE_OK);
     EXPECT_EQ(writer.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS) << spec.name;
     EXPECT_EQ(reader.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS) << spec.name;
     EXPECT_GE(reader.resource_limits().max_instances, 64) << spec.name;
@@ -113,10 +109,8 @@ TEST_F(LoadedProfiles, CommandsAndSamplesAreReliable) {
 TEST_F(LoadedProfiles, OffsetsAreDurableKeepLastOnePerRobotForAWholeLeague) {
   fdds::DataWriterQos writer;
   fdds::DataReaderQos reader;
-  ASSERT_EQ(writer_qos(topics::kCalibrationOffsets.writer_profile, writer),
-            ReturnCode_t::RETCODE_OK);
-  ASSERT_EQ(reader_qos(topics::kCalibrationOffsets.reader_profile, reader),
-            ReturnCode_t::RETCODE_OK);
+  ASSERT_EQ(writer_qos(topics::kCalibrationOffsets.writer_profile, writer), ReturnCode_t::RETCODE_OK);
+  ASSERT_EQ(reader_qos(topics::kCalibrationOffsets.reader_profile, reader), ReturnCode_t::RETCODE_OK);
   for (const auto* q : {&writer.reliability(), &reader.reliability()}) {
     EXPECT_EQ(q->kind, fdds::RELIABLE_RELIABILITY_QOS);
   }
@@ -132,8 +126,7 @@ TEST_F(LoadedProfiles, OffsetsAreDurableKeepLastOnePerRobotForAWholeLeague) {
 
 TEST_F(LoadedProfiles, ImagesAreBestEffortWithDynamicPayloads) {
   fdds::DataWriterQos writer;
-  ASSERT_EQ(writer_qos(topics::kCameraImage.writer_profile, writer),
-            ReturnCode_t::RETCODE_OK);
+  ASSERT_EQ(writer_qos(topics::kCameraImage.writer_profile, writer), ReturnCode_t::RETCODE_OK);
   EXPECT_EQ(writer.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(writer.endpoint().history_memory_policy, eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE);
 }

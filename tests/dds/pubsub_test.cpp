@@ -75,10 +75,13 @@ TEST(PubSub, LateReaderReceivesTheLatestOffsetsOfEveryRobot) {
   Participant robot(DdsOptions{102, "loopback"}, "late-robot");
   CalibrationOffsetsReader reader(robot, topics::kCalibrationOffsets);
   std::map<std::string, unsigned> latest;
-  ASSERT_TRUE(eventually([&] {
-    for (auto& m : reader.take()) latest[m.robot_id()] = std::max(latest[m.robot_id()], m.version());
-    return latest.size() == kRobots;
-  }, 10000ms)) << latest.size();
+  ASSERT_TRUE(eventually(
+      [&] {
+        for (auto& m : reader.take()) latest[m.robot_id()] = std::max(latest[m.robot_id()], m.version());
+        return latest.size() == kRobots;
+      },
+      10000ms))
+      << latest.size();
   for (const auto& [robot_id, version] : latest) EXPECT_EQ(version, 3u) << robot_id;
 }
 

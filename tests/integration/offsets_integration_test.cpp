@@ -10,9 +10,9 @@
 
 #include "dds/messages.h"
 #include "offsets/offsets_archive.h"
-#include "wire/calibration_codec.h"
 #include "offsets/robot_offsets.h"
 #include "util/child_process.h"
+#include "wire/calibration_codec.h"
 
 namespace naoloop {
 namespace {
@@ -39,7 +39,8 @@ offsets::RobotOffsets make_offsets(const std::string& robot, std::uint32_t versi
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("naoloop-offsets-it-" + name + "-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("naoloop-offsets-it-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -49,8 +50,8 @@ fs::path fresh_dir(const std::string& name) {
 std::optional<nlohmann::json> joint_sample_with_version(const std::string& domain, const std::string& robot,
                                                         std::uint32_t version) {
   for (int attempt = 0; attempt < 40; ++attempt) {
-    ChildProcess echo({kBin + "/naoloop", "echo", "joint_state", "--robot", robot, "--count", "1", "--timeout-s",
-                       "5", "--domain", domain});
+    ChildProcess echo({kBin + "/naoloop", "echo", "joint_state", "--robot", robot, "--count", "1",
+                       "--timeout-s", "5", "--domain", domain});
     auto line = echo.read_line(8000ms);
     if (!line) continue;
     auto sample = nlohmann::json::parse(*line);
@@ -70,9 +71,11 @@ TEST(OffsetsIntegration, EachRobotTakesOnlyItsOwnAppliesStoresAndReloadsThem) {
   ASSERT_TRUE(writer.write(wire::to_message(make_offsets("nao-b", 1, -0.03))));
   {
     ChildProcess a({kBin + "/naoloop-sensing", "--robot", "nao-a", "--domain", domain, "--config-dir",
-                    (dir / "a").string(), "--image-rate-hz", "0"}, false, true);
+                    (dir / "a").string(), "--image-rate-hz", "0"},
+                   false, true);
     ChildProcess b({kBin + "/naoloop-sensing", "--robot", "nao-b", "--domain", domain, "--config-dir",
-                    (dir / "b").string(), "--image-rate-hz", "0"}, false, true);
+                    (dir / "b").string(), "--image-rate-hz", "0"},
+                   false, true);
     auto sample_a = joint_sample_with_version(domain, "nao-a", 1);
     auto sample_b = joint_sample_with_version(domain, "nao-b", 1);
     ASSERT_TRUE(sample_a && sample_b);
@@ -96,7 +99,8 @@ TEST(OffsetsIntegration, EachRobotTakesOnlyItsOwnAppliesStoresAndReloadsThem) {
   // Restarted with no station on the network: the stored offsets are loaded and applied.
   dds::Participant quiet(dds::DdsOptions{115, "loopback"}, "nobody");
   ChildProcess a_again({kBin + "/naoloop-sensing", "--robot", "nao-a", "--domain", "115", "--config-dir",
-                        (dir / "a").string(), "--image-rate-hz", "0"}, false, true);
+                        (dir / "a").string(), "--image-rate-hz", "0"},
+                       false, true);
   auto restarted = joint_sample_with_version("115", "nao-a", 2);
   ASSERT_TRUE(restarted);
   EXPECT_NEAR(restarted->at("position_rad")["LHipRoll"].get<double>() -
@@ -109,7 +113,8 @@ TEST(OffsetsIntegration, InvalidOffsetsAreRejectedAndTheStoredFileKept) {
   const std::string domain = "116";
   const fs::path dir = fresh_dir("invalid");
   offsets::save_offsets((dir / "offsets.yaml").string(), make_offsets("nao-c", 3, 0.01));
-  ChildProcess c({kBin + "/naoloop-sensing", "--robot", "nao-c", "--domain", domain, "--config-dir", dir.string(), "--image-rate-hz", "0"},
+  ChildProcess c({kBin + "/naoloop-sensing", "--robot", "nao-c", "--domain", domain, "--config-dir",
+                  dir.string(), "--image-rate-hz", "0"},
                  false, true);
   ASSERT_TRUE(joint_sample_with_version(domain, "nao-c", 3));
   dds::Participant station(dds::DdsOptions{116, "loopback"}, "bad-station");

@@ -20,11 +20,13 @@ using util::ChildProcess;
 const std::string kBin = NAOLOOP_BIN_DIR;
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
-std::vector<nlohmann::json> read_json_lines(ChildProcess& process, std::size_t count, std::chrono::milliseconds timeout) {
+std::vector<nlohmann::json> read_json_lines(ChildProcess& process, std::size_t count,
+                                            std::chrono::milliseconds timeout) {
   std::vector<nlohmann::json> lines;
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (lines.size() < count && std::chrono::steady_clock::now() < deadline) {
-    auto line = process.read_line(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
+    auto line = process.read_line(
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
     if (!line) break;
     lines.push_back(nlohmann::json::parse(*line));
   }
@@ -34,7 +36,8 @@ std::vector<nlohmann::json> read_json_lines(ChildProcess& process, std::size_t c
 TEST(SensingIntegration, JointStateArrivesInAnotherProcessWithKeyContentAndRate) {
   const std::string domain = "110";
   ChildProcess sensing({kBin + "/naoloop-sensing", "--robot", "nao-7", "--seed", "3", "--domain", domain,
-                        "--image-rate-hz", "0"}, false, true);
+                        "--image-rate-hz", "0"},
+                       false, true);
   ChildProcess echo({kBin + "/naoloop", "echo", "naoloop/joint_state", "--count", "200", "--timeout-s", "20",
                      "--domain", domain});
   const auto samples = read_json_lines(echo, 200, 25000ms);
@@ -61,7 +64,9 @@ TEST(SensingIntegration, JointStateArrivesInAnotherProcessWithKeyContentAndRate)
   const auto last_seq = samples.back()["sequence_number"].get<std::uint64_t>();
   EXPECT_GE(last_seq - first_seq, 199u);
   EXPECT_LE(last_seq - first_seq, 220u);
-  const double span_s = (samples.back()["stamp_ns"].get<std::uint64_t>() - samples.front()["stamp_ns"].get<std::uint64_t>()) * 1e-9;
+  const double span_s =
+      (samples.back()["stamp_ns"].get<std::uint64_t>() - samples.front()["stamp_ns"].get<std::uint64_t>()) *
+      1e-9;
   const double rate_hz = static_cast<double>(last_seq - first_seq) / span_s;
   EXPECT_NEAR(rate_hz, 100.0, 5.0);
   EXPECT_EQ(sensing.stop(SIGTERM, 5000ms), 0) << "sensing did not shut down cleanly on SIGTERM";
@@ -69,9 +74,11 @@ TEST(SensingIntegration, JointStateArrivesInAnotherProcessWithKeyContentAndRate)
 
 TEST(SensingIntegration, InertialStateIsAtRestUnderGravity) {
   const std::string domain = "111";
-  ChildProcess sensing({kBin + "/naoloop-sensing", "--robot", "nao-2", "--domain", domain, "--image-rate-hz", "0"},
-                       false, true);
-  ChildProcess echo({kBin + "/naoloop", "echo", "inertial_state", "--count", "50", "--timeout-s", "20", "--domain", domain});
+  ChildProcess sensing(
+      {kBin + "/naoloop-sensing", "--robot", "nao-2", "--domain", domain, "--image-rate-hz", "0"}, false,
+      true);
+  ChildProcess echo({kBin + "/naoloop", "echo", "inertial_state", "--count", "50", "--timeout-s", "20",
+                     "--domain", domain});
   const auto samples = read_json_lines(echo, 50, 25000ms);
   ASSERT_EQ(samples.size(), 50u);
   for (const auto& s : samples) {
@@ -85,9 +92,11 @@ TEST(SensingIntegration, InertialStateIsAtRestUnderGravity) {
 
 TEST(SensingIntegration, EveryAnnouncedLocatorStaysOnThisHost) {
   const std::string domain = "112";
-  ChildProcess sensing({kBin + "/naoloop-sensing", "--robot", "nao-5", "--domain", domain, "--image-rate-hz", "0"},
-                       false, true);
-  ChildProcess topics({kBin + "/naoloop", "topics", "--json", "--participants", "--wait-s", "2.5", "--domain", domain});
+  ChildProcess sensing(
+      {kBin + "/naoloop-sensing", "--robot", "nao-5", "--domain", domain, "--image-rate-hz", "0"}, false,
+      true);
+  ChildProcess topics(
+      {kBin + "/naoloop", "topics", "--json", "--participants", "--wait-s", "2.5", "--domain", domain});
   std::string text;
   while (auto line = topics.read_line(10000ms)) text += *line + "\n";
   ASSERT_EQ(topics.wait(5000ms).value_or(-1), 0) << text;

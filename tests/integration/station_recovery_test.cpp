@@ -463,7 +463,8 @@ TEST(StationRecovery, ARobotRestartedMidSessionFinishesWithTheSamplesItHad) {
   std::ofstream(unfinished) << "robot_id: " << robot << "\nversion: 7\njoints_deg: {LHipRo";
   std::this_thread::sleep_for(500ms);
   rig.sensing(robot, 5);  // the same robot: same seed, same config directory
-  ASSERT_TRUE(joint_sample_with_version(rig, robot, 1)) << "the restarted robot does not run on its stored version";
+  ASSERT_TRUE(joint_sample_with_version(rig, robot, 1))
+      << "the restarted robot does not run on its stored version";
   const auto reloaded = offsets_file(rig.config_dir(robot), robot, "after the restart");
   ASSERT_TRUE(reloaded);
   EXPECT_EQ(reloaded->version, 1u);
@@ -477,8 +478,8 @@ TEST(StationRecovery, ARobotRestartedMidSessionFinishesWithTheSamplesItHad) {
     EXPECT_NE(front.log().find(robot), std::string::npos) << front.log();
     const std::string& log = front.log();
     const std::size_t last = log.rfind('\n', log.size() >= 2 ? log.size() - 2 : 0);
-    std::cout << "the session failed (exit " << *status << "): "
-              << log.substr(last == std::string::npos ? 0 : last + 1);
+    std::cout << "the session failed (exit " << *status
+              << "): " << log.substr(last == std::string::npos ? 0 : last + 1);
     offsets_file(rig.config_dir(robot), robot, "after the failed session");
     FrontEnd resumed(rig.calibrate(robot, json_out, true));
     status = resumed.finish(120s);

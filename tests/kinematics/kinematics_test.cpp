@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <random>
 
-#include "kinematics/nao_model.h"
-#include "util/config_dir.h"
-#include "kinematics/stance_ik.h"
 #include "calibration/test_support.h"
+#include "kinematics/nao_model.h"
+#include "kinematics/stance_ik.h"
+#include "util/config_dir.h"
 
 namespace naoloop::kinematics {
 namespace {

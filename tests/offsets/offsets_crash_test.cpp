@@ -68,7 +68,8 @@ TEST(RobotOffsetsCrash, AWriterKilledMidWriteLeavesTheOldOrTheNewFile) {
   auto write_us = [&] {
     const auto t0 = std::chrono::steady_clock::now();
     save_offsets(path.string(), old_offsets);
-    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0).count();
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0)
+        .count();
   };
   long slowest_us = 0;
   for (int i = 0; i < 5; ++i) slowest_us = std::max<long>(slowest_us, write_us());

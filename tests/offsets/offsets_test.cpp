@@ -42,7 +42,8 @@ RobotOffsets sample_offsets(const std::string& robot = "nao-7") {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("naoloop-offsets-test-" + name + "-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("naoloop-offsets-test-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -58,7 +59,8 @@ TEST(RobotOffsets, YamlRoundTripKeepsEveryValue) {
     EXPECT_NEAR(back.joint_offset_rad[i], o.joint_offset_rad[i], 1e-15);
     EXPECT_NEAR(back.joint_stddev_rad[i], o.joint_stddev_rad[i], 1e-15);
   }
-  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(back.camera_bottom_rpy_rad[k], o.camera_bottom_rpy_rad[k], 1e-15);
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_NEAR(back.camera_bottom_rpy_rad[k], o.camera_bottom_rpy_rad[k], 1e-15);
   EXPECT_NEAR(back.inertial_offset_rad[1], o.inertial_offset_rad[1], 1e-15);
   ASSERT_EQ(back.parameters.size(), 4u);
   EXPECT_EQ(back.parameters[0].name, "HipYawPitch");

@@ -75,9 +75,9 @@ TEST(Benchmark, DeterministicPerSeed) {
   EXPECT_EQ(a.bound_rad, b.bound_rad);
   EXPECT_NE(a.modes[0].rms_error_rad, c.modes[0].rms_error_rad);
   const std::string json = benchmark_json(a, "poses.yaml");
-  for (const char* key : {"\"success_rate\"", "\"rms_error_deg\"", "\"crlb_deg\"", "\"efficiency\"",
-                          "\"median_solve_ms\"", "\"median_iterations\"", "\"ground_error_mm\"",
-                          "\"ground_bound_mm\"", "\"1m\"", "\"3m\""}) {
+  for (const char* key :
+       {"\"success_rate\"", "\"rms_error_deg\"", "\"crlb_deg\"", "\"efficiency\"", "\"median_solve_ms\"",
+        "\"median_iterations\"", "\"ground_error_mm\"", "\"ground_bound_mm\"", "\"1m\"", "\"3m\""}) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   }
 }

@@ -83,9 +83,9 @@ TEST(Cli, BenchAccuracyJsonFields) {
   const int code = run(tool() + " bench-accuracy --trials 2 --seed 3 --compare-diff --json " + json, &out);
   EXPECT_TRUE(code == 0 || code == 1) << out;  // two trials decide no target
   const auto j = read_json(json);
-  for (const char* key : {"success_rate", "rms_error_deg", "crlb_deg", "efficiency", "median_solve_ms",
-                          "median_iterations", "ground_error_mm", "ground_bound_mm", "by_diff",
-                          "numeric_over_auto_median_time"}) {
+  for (const char* key :
+       {"success_rate", "rms_error_deg", "crlb_deg", "efficiency", "median_solve_ms", "median_iterations",
+        "ground_error_mm", "ground_bound_mm", "by_diff", "numeric_over_auto_median_time"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_TRUE(j["ground_error_mm"].contains("1m"));

@@ -1,11 +1,12 @@
 // Observability: the analysis of a Jacobian (rank, indices, directions by name) and the rank claims
 // of the MRL-SPL report on numbers, with the fixtures in tests/planning/poses/ (one hip height,
 // bottom camera, 18 parameters: the top camera's are disabled) and the planned set.
+#include "planning/observability.h"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "planning/observability.h"
 #include "planning_support.h"
 
 namespace naoloop::planning {
@@ -61,12 +62,14 @@ TEST(AnalyseJacobian, NamesTheUnobservableDirections) {
   ASSERT_EQ(s.unobservable.size(), 2u);
   std::set<std::string> texts = {s.unobservable[0].text, s.unobservable[1].text};
   EXPECT_TRUE(texts.count("HeadPitch")) << s.unobservable[0].text << " / " << s.unobservable[1].text;
-  EXPECT_TRUE(texts.count("HeadYaw - 0.50 ImuRoll")) << s.unobservable[0].text << " / " << s.unobservable[1].text;
+  EXPECT_TRUE(texts.count("HeadYaw - 0.50 ImuRoll"))
+      << s.unobservable[0].text << " / " << s.unobservable[1].text;
 }
 
 TEST(Observability, LeftLegOnlyLosesTheRightLegWhichTheClosedLoopRecovers) {
   const auto settings = testing::settings_without_top_camera();
-  const std::vector<std::string> right_leg = {"RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll"};
+  const std::vector<std::string> right_leg = {"RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch",
+                                              "RAnkleRoll"};
   for (const char* name : {"roll_only", "pitch_only", "roll_and_pitch"}) {
     const auto poses = read_pose_file(fixture(name));
     ObserveOptions left;
@@ -97,12 +100,14 @@ TEST(Observability, WithoutTorsoRotationTheTorsoYawHidesBehindHeadYaw) {
   for (const auto& d : l.unobservable) {
     std::set<int> terms;
     for (const auto& t : d.terms) terms.insert(t.param);
-    yaw_direction = yaw_direction || (terms.count(calibration::kHipYawPitch) && terms.count(calibration::kHeadYaw));
+    yaw_direction =
+        yaw_direction || (terms.count(calibration::kHipYawPitch) && terms.count(calibration::kHeadYaw));
   }
   EXPECT_TRUE(yaw_direction);
   const ObservabilityReport closed = observe_poses(default_setup(), settings, flat);
   EXPECT_TRUE(closed.full_rank());
-  const ObservabilityReport both = observe_poses(default_setup(), settings, read_pose_file(fixture("roll_and_pitch")));
+  const ObservabilityReport both =
+      observe_poses(default_setup(), settings, read_pose_file(fixture("roll_and_pitch")));
   EXPECT_GT(closed.condition_number, 1.5 * both.condition_number);
 }
 

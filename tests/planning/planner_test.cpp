@@ -39,11 +39,13 @@ TEST(Planner, PlanIsFullRankSmallAndUsable) {
   for (const auto& pose : plan.poses) {
     const PlannedPose p = plan_pose(default_setup(), settings.feet, pose, planner.margin_px);
     EXPECT_TRUE(p.usable()) << (p.problems.empty() ? "" : p.problems.front());
-    EXPECT_TRUE(plan_pose(default_setup(), settings.feet, approach_pose(pose, plan.approach_offset)).stance.within_limits());
+    EXPECT_TRUE(plan_pose(default_setup(), settings.feet, approach_pose(pose, plan.approach_offset))
+                    .stance.within_limits());
   }
   // Its own analysis agrees with observe.
-  const ObservabilityReport again = observe_poses(default_setup(), settings, plan.poses,
-                                                  ObserveOptions{Formulation::kClosedLoop, 1e-9, planner.joint_noise_rad});
+  const ObservabilityReport again =
+      observe_poses(default_setup(), settings, plan.poses,
+                    ObserveOptions{Formulation::kClosedLoop, 1e-9, planner.joint_noise_rad});
   EXPECT_NEAR(again.log_det, step.observability.log_det, 1e-6 * std::abs(again.log_det));
 }
 
@@ -51,14 +53,14 @@ TEST(Planner, EveryJointKeepsOneBacklashSide) {
   const PosePlan& plan = default_plan();
   const PlannerSettings planner = load_planner_settings(default_planner_settings_file());
   EXPECT_TRUE(plan.fixed_side_verified) << (plan.side_problems.empty() ? "" : plan.side_problems.front());
-  const BacklashSides sides = backlash_sides(default_setup(), calibration::load_default_settings().feet, plan.poses,
-                                             Approach::kFixed, plan.approach_offset, planner.working,
-                                             planner.min_approach_move_rad);
+  const BacklashSides sides =
+      backlash_sides(default_setup(), calibration::load_default_settings().feet, plan.poses, Approach::kFixed,
+                     plan.approach_offset, planner.working, planner.min_approach_move_rad);
   for (const auto& s : sides.poses) EXPECT_EQ(s, sides.working);
   // Straight from pose to pose, some joint changes sides (the reason for the approach poses).
-  const BacklashSides direct = backlash_sides(default_setup(), calibration::load_default_settings().feet, plan.poses,
-                                              Approach::kDirect, plan.approach_offset, planner.working,
-                                              planner.min_approach_move_rad);
+  const BacklashSides direct =
+      backlash_sides(default_setup(), calibration::load_default_settings().feet, plan.poses,
+                     Approach::kDirect, plan.approach_offset, planner.working, planner.min_approach_move_rad);
   bool changes = false;
   for (const auto& s : direct.poses) changes = changes || s != direct.working;
   EXPECT_TRUE(changes);
@@ -84,8 +86,8 @@ TEST(Planner, ShippedPoseFileIsAPlannedSet) {
     const PlannedPose p = plan_pose(default_setup(), settings.feet, pose);
     EXPECT_TRUE(p.usable()) << (p.problems.empty() ? "" : p.problems.front());
   }
-  const BacklashSides sides = backlash_sides(default_setup(), settings.feet, poses, Approach::kFixed, *approach,
-                                             planner.working, planner.min_approach_move_rad);
+  const BacklashSides sides = backlash_sides(default_setup(), settings.feet, poses, Approach::kFixed,
+                                             *approach, planner.working, planner.min_approach_move_rad);
   for (const auto& s : sides.poses) EXPECT_EQ(s, sides.working);
 }
 
@@ -103,7 +105,8 @@ TEST(Planner, SettingsAreCheckedByName) {
   std::ofstream(path) << "approach:\n  offset: {torso_roll_deg: 3}\nselection:\n  max_poses: 4\n";
   const PlannerSettings s = load_planner_settings(path);
   EXPECT_NEAR(s.approach_offset.torso_roll_rad, 3 * kDeg, 1e-12);
-  EXPECT_NEAR(s.approach_offset.hip_height_m, PlannerSettings::defaults().approach_offset.hip_height_m, 1e-12);
+  EXPECT_NEAR(s.approach_offset.hip_height_m, PlannerSettings::defaults().approach_offset.hip_height_m,
+              1e-12);
   EXPECT_EQ(s.max_poses, 4);
   EXPECT_THROW(criterion_from_name("e-optimal"), std::invalid_argument);
 }
@@ -129,7 +132,8 @@ TEST(Planner, CentredHeadPutsTheMarkerInTheImageCentre) {
   kinematics::StancePose stance;
   stance.torso_pitch_rad = 20 * kDeg;
   stance.hip_height_m = 0.21;
-  const auto head = centre_marker_head_angles(default_setup(), calibration::load_default_settings().feet, stance, "bottom");
+  const auto head =
+      centre_marker_head_angles(default_setup(), calibration::load_default_settings().feet, stance, "bottom");
   CalibrationPose pose;
   pose.stance = stance;
   pose.stance.head_yaw_rad = head[0];

@@ -25,8 +25,8 @@ inline std::string fixture(const std::string& name) {
 // camera only).
 inline calibration::CalibrationSettings settings_without_top_camera() {
   calibration::CalibrationSettings s = calibration::load_default_settings();
-  s.enabled[calibration::kTopCameraX] = s.enabled[calibration::kTopCameraY] = s.enabled[calibration::kTopCameraZ] =
-      false;
+  s.enabled[calibration::kTopCameraX] = s.enabled[calibration::kTopCameraY] =
+      s.enabled[calibration::kTopCameraZ] = false;
   return s;
 }
 

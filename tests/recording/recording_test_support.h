@@ -346,8 +346,8 @@ inline std::string node_checker_missing() {
 // JSON report; gives up after `timeout`.
 inline json run_node_checker(const std::string& file, const std::vector<std::string>& extra_args = {},
                              std::chrono::seconds timeout = std::chrono::seconds(40)) {
-  std::vector<std::string> argv = {*find_in_path("node"), std::string(NAOLOOP_RECORDING_JS_DIR) + "/check_mcap.mjs",
-                                   file};
+  std::vector<std::string> argv = {*find_in_path("node"),
+                                   std::string(NAOLOOP_RECORDING_JS_DIR) + "/check_mcap.mjs", file};
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
   util::ChildProcess node(argv);
   std::string out;

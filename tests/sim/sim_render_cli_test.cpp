@@ -21,13 +21,15 @@ TEST(SimRenderCli, WritesImagesWithTrueCornersTheDetectorFinds) {
   const fs::path dir = fs::temp_directory_path() / ("naoloop-sim-render-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::ofstream(dir / "poses.yaml")
-      << "poses:\n"
-         "  - {torso_roll_deg: 0, torso_pitch_deg: 0, head_yaw_deg: 0, head_pitch_deg: 0, camera: bottom, hip_height_mm: 190}\n"
-         "  - {torso_roll_deg: 15, torso_pitch_deg: 18, head_yaw_deg: 0, head_pitch_deg: -15, camera: bottom, hip_height_mm: 230}\n"
-         "  - {torso_roll_deg: -10, torso_pitch_deg: 15, head_yaw_deg: 2, head_pitch_deg: 28, camera: top, hip_height_mm: 190}\n";
-  util::ChildProcess render({kBin + "/naoloop", "sim-render", "--poses", (dir / "poses.yaml").string(), "--out",
-                             (dir / "out").string(), "--seed", "4"},
+  std::ofstream(dir / "poses.yaml") << "poses:\n"
+                                       "  - {torso_roll_deg: 0, torso_pitch_deg: 0, head_yaw_deg: 0, "
+                                       "head_pitch_deg: 0, camera: bottom, hip_height_mm: 190}\n"
+                                       "  - {torso_roll_deg: 15, torso_pitch_deg: 18, head_yaw_deg: 0, "
+                                       "head_pitch_deg: -15, camera: bottom, hip_height_mm: 230}\n"
+                                       "  - {torso_roll_deg: -10, torso_pitch_deg: 15, head_yaw_deg: 2, "
+                                       "head_pitch_deg: 28, camera: top, hip_height_mm: 190}\n";
+  util::ChildProcess render({kBin + "/naoloop", "sim-render", "--poses", (dir / "poses.yaml").string(),
+                             "--out", (dir / "out").string(), "--seed", "4"},
                             true, true);
   ASSERT_EQ(render.wait(120000ms).value_or(-1), 0);
   for (int i = 0; i < 3; ++i) {
@@ -55,9 +57,10 @@ TEST(SimRenderCli, WritesImagesWithTrueCornersTheDetectorFinds) {
 TEST(SimRenderCli, RejectsAMalformedPoseFileNamingTheKey) {
   const fs::path dir = fs::temp_directory_path() / ("naoloop-sim-render-bad-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  std::ofstream(dir / "poses.yaml") << "poses:\n  - {torso_roll_deg: 0, torso_pitch_deg: 0, head_yaw_deg: 0, camera: left}\n";
-  util::ChildProcess render({kBin + "/naoloop", "sim-render", "--poses", (dir / "poses.yaml").string(), "--out",
-                             (dir / "out").string()},
+  std::ofstream(dir / "poses.yaml")
+      << "poses:\n  - {torso_roll_deg: 0, torso_pitch_deg: 0, head_yaw_deg: 0, camera: left}\n";
+  util::ChildProcess render({kBin + "/naoloop", "sim-render", "--poses", (dir / "poses.yaml").string(),
+                             "--out", (dir / "out").string()},
                             true, true);
   EXPECT_EQ(render.wait(30000ms).value_or(-1), 2);
   fs::remove_all(dir);

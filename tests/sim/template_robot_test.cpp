@@ -1,14 +1,15 @@
 // The simulated robot in the template: it obeys pose commands with its speed limits, keeps both
 // feet in the template, and its readings carry the hidden offsets (checked through the solver).
+#include "sim/template_robot.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "calibration/calibrator.h"
-#include "calibration_data/settings.h"
 #include "calibration/synthetic.h"
+#include "calibration_data/settings.h"
 #include "kinematics/stance_ik.h"
-#include "sim/template_robot.h"
 
 namespace naoloop::sim {
 namespace {
@@ -61,7 +62,8 @@ TEST(TemplateRobot, MovesAtItsSpeedLimitSettlesAndKeepsBothFeetInTheTemplate) {
   const double took_s = settle(robot);
   EXPECT_FALSE(robot.moving());
   EXPECT_GE(took_s, largest_move / options.leg_speed_rad_s);
-  EXPECT_LE(took_s, largest_move / options.head_speed_rad_s * 2 + options.settle_time_s + 0.1 + largest_move / options.leg_speed_rad_s);
+  EXPECT_LE(took_s, largest_move / options.head_speed_rad_s * 2 + options.settle_time_s + 0.1 +
+                        largest_move / options.leg_speed_rad_s);
   EXPECT_LT(robot.loop_residual(), 1e-9);
   // The torso leans as commanded (to within the hidden offsets' effect).
   const Eigen::Vector2d rp = kinematics::roll_pitch_from_up(robot.torso_in_feet().rotation);
@@ -81,7 +83,8 @@ TEST(TemplateRobot, JointReadingsAreQuantisedToTheTwelveBitEncoder) {
 
 TEST(TemplateRobot, SameSeedSameRobotDifferentSeedDifferentRobot) {
   Rig rig;
-  TemplateRobot a(rig.setup.model, rig.feet, 7), b(rig.setup.model, rig.feet, 7), c(rig.setup.model, rig.feet, 8);
+  TemplateRobot a(rig.setup.model, rig.feet, 7), b(rig.setup.model, rig.feet, 7),
+      c(rig.setup.model, rig.feet, 8);
   EXPECT_EQ(a.hidden_parameters_rad(), b.hidden_parameters_rad());
   EXPECT_NE(a.hidden_parameters_rad(), c.hidden_parameters_rad());
   EXPECT_EQ(a.read_joints().position_rad, b.read_joints().position_rad);
@@ -166,7 +169,8 @@ TEST(TemplateRobot, ItsReadingsCarryTheHiddenOffsetsTheSolverRecovers) {
   ASSERT_TRUE(result.converged);
   for (int p = 0; p < calibration::kNumParams; ++p) {
     if (!result.enabled[p]) continue;
-    EXPECT_NEAR(result.estimate_rad[p], robot.hidden_parameters_rad()[p], 0.01 * kDeg) << calibration::kParamNames[p];
+    EXPECT_NEAR(result.estimate_rad[p], robot.hidden_parameters_rad()[p], 0.01 * kDeg)
+        << calibration::kParamNames[p];
   }
 }
 
@@ -183,7 +187,8 @@ TEST(TemplateRobot, WithNoiseEveryEstimateIsWithinItsUncertaintyOfTheTruth) {
   ASSERT_TRUE(result.converged);
   for (int p = 0; p < calibration::kNumParams; ++p) {
     if (!result.enabled[p]) continue;
-    EXPECT_NEAR(result.estimate_rad[p], robot.hidden_parameters_rad()[p], 4.0 * result.std_rad[p] + 0.02 * kDeg)
+    EXPECT_NEAR(result.estimate_rad[p], robot.hidden_parameters_rad()[p],
+                4.0 * result.std_rad[p] + 0.02 * kDeg)
         << calibration::kParamNames[p];
     EXPECT_LT(result.std_rad[p], 0.5 * kDeg) << calibration::kParamNames[p];
   }
@@ -191,4 +196,3 @@ TEST(TemplateRobot, WithNoiseEveryEstimateIsWithinItsUncertaintyOfTheTruth) {
 
 }  // namespace
 }  // namespace naoloop::sim
-

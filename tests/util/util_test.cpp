@@ -31,7 +31,8 @@ TEST(ChildProcess, ReadLineTimesOut) {
 }
 
 TEST(SafeName, IdsThatWouldLeaveTheirFolderAreRefused) {
-  for (const std::string good : {"nao-7", "nao_12", "s20261215.1", "A"}) EXPECT_TRUE(util::is_safe_name(good)) << good;
+  for (const std::string good : {"nao-7", "nao_12", "s20261215.1", "A"})
+    EXPECT_TRUE(util::is_safe_name(good)) << good;
   for (const std::string bad : {"", ".", "..", "../x", "a/b", "a\\b", "nao 7", "x\n", std::string(65, 'a')}) {
     EXPECT_FALSE(util::is_safe_name(bad)) << bad;
   }
