@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "util/child_process.h"
 #include "util/safe_name.h"
 
@@ -31,9 +34,10 @@ TEST(ChildProcess, ReadLineTimesOut) {
 }
 
 TEST(SafeName, IdsThatWouldLeaveTheirFolderAreRefused) {
-  for (const std::string good : {"nao-7", "nao_12", "s20261215.1", "A"})
+  for (const std::string& good : std::vector<std::string>{"nao-7", "nao_12", "s20261215.1", "A"})
     EXPECT_TRUE(util::is_safe_name(good)) << good;
-  for (const std::string bad : {"", ".", "..", "../x", "a/b", "a\\b", "nao 7", "x\n", std::string(65, 'a')}) {
+  for (const std::string& bad :
+       std::vector<std::string>{"", ".", "..", "../x", "a/b", "a\\b", "nao 7", "x\n", std::string(65, 'a')}) {
     EXPECT_FALSE(util::is_safe_name(bad)) << bad;
   }
   EXPECT_THROW(util::require_safe_name("../../etc", "--robot", ""), util::InputError);
