@@ -12,6 +12,7 @@
 #include "offsets/robot_offsets.h"
 #include "planning/pose_file.h"
 #include "planning/pose_planner.h"
+#include "robot/nao_joints.h"
 #include "sim/template_robot.h"
 #include "util/config_dir.h"
 #include "util/input_error.h"
@@ -198,9 +199,18 @@ TEST(Loaders, HiddenParameterFaultsNameTheFileAndField) {
 }
 
 TEST(Loaders, OffsetsFileFaultsNameTheFileAndField) {
-  const std::string base =
-      "robot_id: nao-1\nversion: 2\njoints_deg:\n  LHipRoll:\n    offset: 1.0\n    stddev: 0.1\n"
-      "camera_top_deg:\n  roll: {offset: 0.5, stddev: 0.05}\n";
+  // A complete file (every value the robot applies), LHipRoll's offset written on a line of its own.
+  std::string base = "robot_id: nao-1\nversion: 2\njoints_deg:\n";
+  for (const auto joint : robot::kJointNames) {
+    base += "  " + std::string(joint) + ":\n    offset: " + (joint == "LHipRoll" ? "1.0" : "0.0") +
+            "\n    stddev: 0.1\n";
+  }
+  for (const char* camera : {"camera_top_deg", "camera_bottom_deg"}) {
+    base += std::string(camera) +
+            ":\n  roll: {offset: 0.5, stddev: 0.05}\n  pitch: {offset: 0, stddev: 0.05}\n"
+            "  yaw: {offset: 0, stddev: 0.05}\n";
+  }
+  base += "inertial_deg:\n  roll: {offset: 0, stddev: 0.05}\n  pitch: {offset: 0, stddev: 0.05}\n";
   auto cases = common_cases(base, "    offset: 1.0", "offset", "45", "joints_deg.LHipRoll.offset");
   cases.push_back({"negative version", replaced(base, "version: 2", "version: -2"), "version"});
   cases.push_back({"unknown joint", replaced(base, "LHipRoll", "LHipRole"), "joints_deg.LHipRole"});

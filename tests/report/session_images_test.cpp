@@ -25,7 +25,8 @@ msg::CalibrationSample wire_sample(std::uint32_t index) {
   m.sample_index(index);
   m.stamp_ns(1000 + index);
   std::array<double, robot::kNumJoints> q{};
-  for (std::size_t i = 0; i < q.size(); ++i) q[i] = 0.01 * static_cast<double>(i);
+  // Each sample its own pose: a repeated sample is refused as input that fakes confidence.
+  for (std::size_t i = 0; i < q.size(); ++i) q[i] = 0.01 * static_cast<double>(i) + 0.001 * index;
   m.joint_position_rad(q);
   msg::MarkerDetection d;
   d.robot_id("nao-9");
