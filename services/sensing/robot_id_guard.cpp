@@ -29,8 +29,8 @@ RobotIdGuard::RobotIdGuard(dds::Participant& participant, const dds::DiscoveryMo
   // At least `window_s`, and until no new joint state writer has matched for kSettle (discovery of
   // a busy domain takes longer), but never more than kLongest.
   using Clock = std::chrono::steady_clock;
-  constexpr auto kSettle = std::chrono::milliseconds(1000);
-  constexpr auto kLongest = std::chrono::milliseconds(5000);
+  constexpr auto kSettle = std::chrono::milliseconds(1500);
+  constexpr auto kLongest = std::chrono::milliseconds(8000);
   const auto start = Clock::now();
   const auto shortest = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(window_s));
   auto last_match = start;

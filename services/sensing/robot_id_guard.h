@@ -17,7 +17,7 @@ namespace naoloop::sensing {
 class RobotIdGuard {
  public:
   // Listens before this robot publishes anything: at least `window_s`, and until no new joint state
-  // writer has matched for 1 s (at most 5 s). Throws util::InputError (--robot)
+  // writer has matched for 1.5 s (at most 8 s). Throws util::InputError (--robot)
   // naming the robot id and the other participant if another writer publishes this robot's key.
   // `discovery` is the participant's listener (names the other participant); both outlive the guard.
   RobotIdGuard(dds::Participant& participant, const dds::DiscoveryMonitor& discovery,

@@ -55,7 +55,7 @@ struct SensingConfig {
   std::string image_encoding = "yuv422";
   double backlash_deg = 0.15;
   // How long the service listens for another publisher of its robot id before it publishes.
-  double duplicate_check_s = 1.5;
+  double duplicate_check_s = 2.5;
 };
 
 // Where a robot keeps its offsets file.
