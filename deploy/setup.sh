@@ -94,7 +94,9 @@ build() {
 
 # The unit tests (no processes, no DDS participants) built with clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer, then run; and the fuzz targets of tests/fuzz, each run for
-# FUZZ_SECONDS on its seed corpus. Only the libraries those need are built.
+# FUZZ_SECONDS on its seed corpus. Only the libraries those need are built. The crash test of the
+# offsets file (a writer killed at random instants) runs in the normal suite only: under ASan a forked
+# writer starts too slowly for the kills to land mid-write.
 sanitize() {
   local dir=${SANITIZE_BUILD_DIR:-$here/build-sanitize}
   if [ ! -f "$dir/CMakeCache.txt" ]; then
@@ -104,7 +106,8 @@ sanitize() {
   ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions=$here/tests/fuzz/lsan.supp:print_suppressions=0 \
-    ctest --test-dir "$dir" -j "$jobs" --output-on-failure --timeout 600 -LE 'integration|netns|dds' -E '_NOT_BUILT$'
+    ctest --test-dir "$dir" -j "$jobs" --output-on-failure --timeout 600 -LE 'integration|netns|dds' \
+      -E '_NOT_BUILT$|^RobotOffsetsCrash\.'
   bash "$here/tests/fuzz/run_fuzz.sh" "$dir" "${FUZZ_SECONDS:-10}"
 }
 
