@@ -96,7 +96,9 @@ build() {
 # UndefinedBehaviorSanitizer, then run; and the fuzz targets of tests/fuzz, each run for
 # FUZZ_SECONDS on its seed corpus. Only the libraries those need are built. The crash test of the
 # offsets file (a writer killed at random instants) runs in the normal suite only: under ASan a forked
-# writer starts too slowly for the kills to land mid-write.
+# writer starts too slowly for the kills to land mid-write. So does the statistical benchmark test
+# (200 solves against the CRLB): clang's -O1 arithmetic moves one multi-start trial of its fixed seed,
+# and it checks estimator efficiency, not memory.
 sanitize() {
   local dir=${SANITIZE_BUILD_DIR:-$here/build-sanitize}
   if [ ! -f "$dir/CMakeCache.txt" ]; then
@@ -107,7 +109,7 @@ sanitize() {
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions=$here/tests/fuzz/lsan.supp:print_suppressions=0 \
     ctest --test-dir "$dir" -j "$jobs" --output-on-failure --timeout 600 -LE 'integration|netns|dds' \
-      -E '_NOT_BUILT$|^RobotOffsetsCrash\.'
+      -E '_NOT_BUILT$|^RobotOffsetsCrash\.|^Benchmark\.MonteCarloSpreadAgreesWithTheBound$'
   bash "$here/tests/fuzz/run_fuzz.sh" "$dir" "${FUZZ_SECONDS:-10}"
 }
 
