@@ -15,6 +15,7 @@
 
 #include "config/yaml_fields.h"
 #include "util/angles.h"
+#include "util/safe_name.h"
 
 namespace naoloop::offsets {
 namespace {
@@ -86,15 +87,8 @@ void check_parameters(const RobotOffsets& o) {
 }  // namespace
 
 void validate(const RobotOffsets& o) {
-  if (o.robot_id.empty()) throw std::invalid_argument("robot id is empty");
-  for (char c : o.robot_id) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) {
-      throw std::invalid_argument("robot id '" + o.robot_id +
-                                  "' may hold only letters, digits, '-', '_' and '.'");
-    }
-  }
-  if (o.robot_id == "." || o.robot_id == "..")
-    throw std::invalid_argument("robot id '" + o.robot_id + "' is not a name");
+  // The id names the robot's folder in the station's archive.
+  util::require_safe_name(o.robot_id, "offsets", "robot_id");
   for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
     check_angle(o.joint_offset_rad[i], o.joint_stddev_rad[i], "joint " + std::string(robot::kJointNames[i]));
   }
