@@ -22,6 +22,8 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # maths, optimisation, vision, robot models
   libeigen3-dev libceres-dev libopencv-dev liburdfdom-dev
+  # motion: the physics-simulated NAO (MuJoCo) and the real NAO's LoLA socket (MessagePack)
+  libmujoco-dev libmsgpack-cxx-dev
   # configuration, command lines, JSON, compression
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev libtinyxml2-dev
   # tests

@@ -1,6 +1,11 @@
 # The wire contract: fastddsgen generates C++ types and TopicDataTypes from each IDL at build time,
 # into the build tree (never committed).
 set(NAOLOOP_IDL_FILES robot_state camera marker calibration)
+foreach(name motion team)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
+    list(APPEND NAOLOOP_IDL_FILES ${name})
+  endif()
+endforeach()
 set(NAOLOOP_IDL_GEN_DIR ${CMAKE_BINARY_DIR}/idl_gen)
 file(MAKE_DIRECTORY ${NAOLOOP_IDL_GEN_DIR})
 
