@@ -108,7 +108,8 @@ nlohmann::ordered_json to_json(const msg::JointState& m) {
           {"offsets_version", m.offsets_version()},
           {"offsets_station_id", m.offsets_station_id()},
           {"offsets_stamp_ns", m.offsets_stamp_ns()},
-          {"moving", m.moving()}};
+          {"moving", m.moving()},
+          {"stiffness", joints_object(m.stiffness())}};
 }
 
 nlohmann::ordered_json to_json(const msg::InertialState& m) {
@@ -242,6 +243,15 @@ std::unique_ptr<JsonReader> make_json_reader(Participant& participant, const Top
   }
   if (spec.name == t::kCalibrationOffsets.name || spec.name == t::kCalibrationResult.name) {
     return make<CalibrationOffsetsReader>(participant, spec, std::move(callback));
+  }
+  if (spec.name == t::kJointCommand.name)
+    return make<JointCommandReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kFootPressure.name)
+    return make<FootPressureReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kWalkRequest.name)
+    return make<WalkRequestReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kStabilityState.name) {
+    return make<StabilityStateReader>(participant, spec, std::move(callback));
   }
   throw std::invalid_argument("no JSON reader for topic " + std::string(spec.name));
 }

@@ -20,6 +20,13 @@ nlohmann::ordered_json to_json(const msg::CalibrationCommand& m);
 nlohmann::ordered_json to_json(const msg::CalibrationSample& m);
 nlohmann::ordered_json to_json(const msg::CalibrationStatus& m);
 nlohmann::ordered_json to_json(const msg::CalibrationOffsets& m);
+// The motion loop's types (motion_json.cpp).
+nlohmann::ordered_json to_json(const msg::JointCommand& m);
+nlohmann::ordered_json to_json(const msg::FootPressure& m);
+nlohmann::ordered_json to_json(const msg::WalkRequest& m);
+nlohmann::ordered_json to_json(const msg::StabilityState& m);
+const char* motion_mode_name(msg::MotionMode mode);
+const char* support_foot_name(msg::SupportFoot foot);
 
 const char* camera_name(msg::CameraId camera);
 

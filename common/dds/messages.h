@@ -9,6 +9,8 @@
 #include "dds/typed_writer.h"
 #include "marker.h"
 #include "markerPubSubTypes.h"
+#include "motion.h"
+#include "motionPubSubTypes.h"
 #include "robot_state.h"
 #include "robot_statePubSubTypes.h"
 
@@ -26,6 +28,10 @@ NAOLOOP_DDS_ALIASES(CalibrationCommand)
 NAOLOOP_DDS_ALIASES(CalibrationSample)
 NAOLOOP_DDS_ALIASES(CalibrationStatus)
 NAOLOOP_DDS_ALIASES(CalibrationOffsets)
+NAOLOOP_DDS_ALIASES(JointCommand)
+NAOLOOP_DDS_ALIASES(FootPressure)
+NAOLOOP_DDS_ALIASES(WalkRequest)
+NAOLOOP_DDS_ALIASES(StabilityState)
 
 #undef NAOLOOP_DDS_ALIASES
 

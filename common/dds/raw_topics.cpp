@@ -48,6 +48,8 @@ const RawType kRawTypes[] = {
     NAOLOOP_RAW_TYPE(CameraImage),        NAOLOOP_RAW_TYPE(MarkerDetection),
     NAOLOOP_RAW_TYPE(CalibrationCommand), NAOLOOP_RAW_TYPE(CalibrationSample),
     NAOLOOP_RAW_TYPE(CalibrationStatus),  NAOLOOP_RAW_TYPE(CalibrationOffsets),
+    NAOLOOP_RAW_TYPE(JointCommand),       NAOLOOP_RAW_TYPE(FootPressure),
+    NAOLOOP_RAW_TYPE(WalkRequest),        NAOLOOP_RAW_TYPE(StabilityState),
 };
 
 #undef NAOLOOP_RAW_TYPE

@@ -36,10 +36,22 @@ inline constexpr TopicSpec kCalibrationOffsets{
 // Every solve's result, applied or not (same type as the offsets).
 inline constexpr TopicSpec kCalibrationResult{
     "naoloop/calibration_result", "naoloop::msg::CalibrationOffsets", "offsets_writer", "offsets_reader"};
+// The motion loop (idl/motion.idl). Commands are best effort, keep last: a late command is useless,
+// the robot holds its last targets and a retransmission would only arrive later still.
+inline constexpr TopicSpec kJointCommand{"naoloop/joint_command", "naoloop::msg::JointCommand",
+                                         "command_stream_writer", "command_stream_reader"};
+inline constexpr TopicSpec kFootPressure{"naoloop/foot_pressure", "naoloop::msg::FootPressure",
+                                         "sensor_stream_writer", "sensor_stream_reader"};
+// Requests are few and each matters (start cycles name when they apply): reliable, transient local.
+inline constexpr TopicSpec kWalkRequest{"naoloop/walk_request", "naoloop::msg::WalkRequest",
+                                        "walk_request_writer", "walk_request_reader"};
+inline constexpr TopicSpec kStabilityState{"naoloop/stability_state", "naoloop::msg::StabilityState",
+                                           "sensor_stream_writer", "sensor_stream_reader"};
 
-inline constexpr std::array<TopicSpec, 9> kAll = {
-    kJointState,        kInertialState,     kCameraImage,        kMarkerDetection,  kCalibrationCommand,
-    kCalibrationSample, kCalibrationStatus, kCalibrationOffsets, kCalibrationResult};
+inline constexpr std::array<TopicSpec, 13> kAll = {
+    kJointState,        kInertialState,     kCameraImage,        kMarkerDetection,   kCalibrationCommand,
+    kCalibrationSample, kCalibrationStatus, kCalibrationOffsets, kCalibrationResult, kJointCommand,
+    kFootPressure,      kWalkRequest,       kStabilityState};
 }  // namespace topics
 
 // The spec of a topic by its full name ("naoloop/joint_state") or short name ("joint_state");

@@ -10,6 +10,11 @@
                  restarted mid-session receives the session's samples again from the station.
   offsets        calibration results: reliable, transient local, keep last 1 per robot, sized for a
                  whole league (128 robots), so a robot that joins late receives its latest offsets.
+  command_stream joint commands, one per motion cycle: best effort, keep last, volatile. A late
+                 command is useless (the robot holds its last targets), so nothing is retransmitted;
+                 the reader keeps a few per robot so a lockstep robot finds the one answering its frame.
+  walk_request   walk requests: reliable, transient local, keep last 16 per robot, so a stability
+                 service started late still receives a scenario's scheduled requests.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -159,6 +164,67 @@
           <max_samples>128</max_samples>
           <max_instances>128</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+    <data_writer profile_name="command_stream_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>128</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="command_stream_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>1024</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>8</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <data_writer profile_name="walk_request_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>2048</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="walk_request_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>2048</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>

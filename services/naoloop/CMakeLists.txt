@@ -10,3 +10,4 @@ foreach(lib naoloop_kinematics naoloop_camera naoloop_calibration naoloop_planni
     target_link_libraries(naoloop PRIVATE ${lib})
   endif()
 endforeach()
+target_sources(naoloop PRIVATE motion_loop_run.cpp)

@@ -2,12 +2,19 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "dds/cli_options.h"
 #include "sensing/sensing_app.h"
 #include "util/application.h"
 #include "util/cli_validators.h"
+#include "util/input_error.h"
 #include "util/shutdown_signal.h"
+#ifdef NAOLOOP_HAVE_PHYSICS
+#include "sensing/physics_backend.h"
+#endif
 
 namespace {
 
@@ -29,6 +36,27 @@ class SensingService final : public naoloop::util::Application {
   naoloop::sensing::SensingApp sensing_;
 };
 
+#ifdef NAOLOOP_HAVE_PHYSICS
+class PhysicsSensingService final : public naoloop::util::Application {
+ public:
+  PhysicsSensingService(const naoloop::dds::DdsOptions& dds_options,
+                        const naoloop::sensing::PhysicsSensingConfig& config)
+      : config_(config), sensing_(dds_options, config) {}
+
+  void run() override {
+    std::cerr << "naoloop-sensing: robot " << config_.robot_id << " (physics) publishing at "
+              << config_.rate_hz << " Hz\n";
+    const auto cycles = sensing_.run();
+    std::cerr << "naoloop-sensing: stopped after " << cycles << " cycles\n";
+  }
+  void stop() override { naoloop::util::request_shutdown(); }
+
+ private:
+  naoloop::sensing::PhysicsSensingConfig config_;
+  naoloop::sensing::PhysicsSensingApp sensing_;
+};
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -36,16 +64,38 @@ int main(int argc, char** argv) {
   naoloop::sensing::SensingConfig config;
   naoloop::dds::DdsFlags dds_flags;
   std::string backend = "sim";
+  std::optional<double> rate_hz;
+  std::string clock = "realtime";
+  double floor_pitch_deg = 0.0;
+  std::string loop_stats_out;
+  std::vector<std::string> backends = {"sim"};
+#ifdef NAOLOOP_HAVE_PHYSICS
+  backends.push_back("physics");
+#endif
   app.add_option("--robot", config.robot_id, "robot id, the key of every sample (e.g. nao-7)")
       ->required()
       ->check(naoloop::util::safe_name_validator());
-  app.add_option("--backend", backend, "robot backend")->check(CLI::IsMember({"sim"}));
-  app.add_option("--rate-hz", config.rate_hz, "motion cycle rate in Hz")->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--backend", backend,
+                 "robot backend: sim (the calibration template) or physics (a MuJoCo NAO on a floor)")
+      ->check(CLI::IsMember(backends));
+  app.add_option("--rate-hz", rate_hz, "motion cycle rate in Hz (sim: 100; physics: 83.3 as LoLA, or 100)")
+      ->check(CLI::Range(1.0, 1000.0));
+  auto* clock_option = app.add_option("--clock", clock,
+                                      "physics: realtime (fixed-rate loop) or lockstep (each cycle waits for "
+                                      "its command; reproducible from the seed)")
+                           ->check(CLI::IsMember({"realtime", "lockstep"}));
+  auto* pitch_option = app.add_option("--floor-pitch-deg", floor_pitch_deg,
+                                      "physics: floor inclination about y (uphill along x)")
+                           ->check(CLI::Range(-20.0, 20.0));
+  auto* stats_option = app.add_option("--loop-stats-out", loop_stats_out,
+                                      "physics: write latency, missed cycles and jitter as JSON at exit");
   app.add_option("--seed", config.seed, "seed of the simulated robot (hidden offsets, noise)");
   app.add_option("--hidden", config.hidden_file,
                  "YAML file of the simulated robot's hidden parameters (offsets_deg)")
       ->check(CLI::ExistingFile);
-  app.add_option("--truth-out", config.truth_out, "test rig: write the hidden parameters to this file");
+  app.add_option(
+      "--truth-out", config.truth_out,
+      "test rig: write the hidden parameters (sim) or the ground truth summary (physics) to this file");
   app.add_option("--image-rate-hz", config.image_rate_hz, "camera images per second per camera (0: none)")
       ->check(CLI::Range(0.0, 60.0));
   app.add_option("--image-width", config.image_width_px, "image width in pixels")
@@ -64,7 +114,33 @@ int main(int argc, char** argv) {
   app.add_option("--config-dir", config.config_dir,
                  "where the robot stores its offsets (default: $HOME/.naoloop/robot/<robot>)");
   dds_flags.add_to(app);
-  return naoloop::util::run_service("naoloop-sensing", app, argc, argv, [&] {
-    return std::make_unique<SensingService>(dds_flags.resolve(), config);
-  });
+  return naoloop::util::run_service(
+      "naoloop-sensing", app, argc, argv, [&]() -> std::unique_ptr<naoloop::util::Application> {
+        if (backend == "sim") {
+          for (const auto* option : {clock_option, pitch_option, stats_option}) {
+            if (option->count() > 0) {
+              throw naoloop::util::InputError(option->get_name(), "", "only with --backend physics");
+            }
+          }
+          if (rate_hz) config.rate_hz = *rate_hz;
+          return std::make_unique<SensingService>(dds_flags.resolve(), config);
+        }
+#ifdef NAOLOOP_HAVE_PHYSICS
+        naoloop::sensing::PhysicsSensingConfig physics;
+        physics.robot_id = config.robot_id;
+        physics.clock = clock == "lockstep" ? naoloop::sensing::LoopClock::kLockstep
+                                            : naoloop::sensing::LoopClock::kRealtime;
+        if (rate_hz) physics.rate_hz = *rate_hz;
+        naoloop::sensing::physics_cycle_s(physics.rate_hz);  // a rate the physics can step: else exit 2
+        physics.seed = config.seed;
+        physics.floor_pitch_deg = floor_pitch_deg;
+        physics.duration_s = config.duration_s;
+        physics.truth_out = config.truth_out;
+        physics.loop_stats_out = loop_stats_out;
+        physics.duplicate_check_s = config.duplicate_check_s;
+        return std::make_unique<PhysicsSensingService>(dds_flags.resolve(), physics);
+#else
+        throw naoloop::util::InputError("--backend", "", "this build has no physics backend");
+#endif
+      });
 }

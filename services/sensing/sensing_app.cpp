@@ -271,6 +271,9 @@ void SensingApp::publish_cycle(std::uint64_t sequence_number) {
   joint_state.offsets_station_id(offsets_station);
   joint_state.offsets_stamp_ns(offsets_stamp_ns);
   joint_state.moving(joints.moving);
+  std::array<double, robot::kNumJoints> stiffness;
+  stiffness.fill(1.0);  // the template robot's servos are always fully stiff
+  joint_state.stiffness(stiffness);
   joint_writer_.write(joint_state);
 
   msg::InertialState inertial;

@@ -1,0 +1,57 @@
+// What `naoloop bench-loop` and `naoloop demo-walk` share: a raw Fast DDS round trip of the motion
+// loop's payload, the walk requests of a scenario, and reading the sensing service's result files.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "dds/messages.h"
+#include "util/percentiles.h"
+
+namespace naoloop::cli {
+
+// The baseline: this process publishes JointState at `rate_hz` (robot id `robot`), a child process
+// (`naoloop raw-echo`) answers each with a JointCommand from its listener thread, no physics, no
+// walking. Latency = answer received minus the JointState's stamp, as the motion loop measures it.
+struct RoundTripResult {
+  util::Percentiles latency_ms;
+  std::uint64_t sent = 0;
+  std::uint64_t answered = 0;
+};
+RoundTripResult measure_raw_round_trip(const dds::DdsOptions& dds_options,
+                                       const std::vector<std::string>& dds_args, double seconds,
+                                       double rate_hz);
+
+// The echo side (the hidden `naoloop raw-echo` command): answers every JointState of `robot` until
+// shutdown.
+void run_raw_echo(const dds::DdsOptions& dds_options, const std::string& robot);
+
+// Publishes walk requests (reliable, transient local) and waits until the stability service has them.
+class WalkRequestSender {
+ public:
+  WalkRequestSender(dds::Participant& participant, std::string robot);
+  void send(std::uint32_t request_id, std::uint64_t start_cycle, msg::MotionMode mode, double forward_mps);
+  // Waits (up to timeout_s) for a reader to match and acknowledge every request; false on timeout.
+  // `check` is called while it waits (it throws to give up, e.g. when the stability service died).
+  bool wait_delivered(double timeout_s, const std::function<void()>& check = nullptr);
+
+ private:
+  std::string robot_;
+  dds::WalkRequestWriter writer_;
+};
+
+// The `--domain ... --dds-profile ...` arguments that give a child process these options.
+std::vector<std::string> dds_arguments(const dds::DdsOptions& options);
+
+// A JSON file written by a child (truth, loop stats); throws std::runtime_error naming it if missing.
+nlohmann::json read_json_file(const std::string& path);
+
+nlohmann::ordered_json to_json(const util::Percentiles& p);
+
+// "load 1.23 0.98 0.80" from /proc/loadavg (the 1, 5 and 15 minute averages), and the count of cores.
+nlohmann::ordered_json machine_load();
+
+}  // namespace naoloop::cli

@@ -1,0 +1,318 @@
+#include "sensing/physics_backend.h"
+
+#include <time.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "offsets/robot_offsets.h"
+#include "util/input_error.h"
+#include "util/shutdown_signal.h"
+
+namespace naoloop::sensing {
+namespace {
+
+constexpr double kPhysicsStepS = 0.002;
+constexpr double kFirstFrameWaitS = 30.0;   // lockstep: discovery of the stability service
+constexpr double kFirstFrameRepeatS = 0.2;  // lockstep: the first frame again until answered
+constexpr double kCommandWaitS = 1.0;       // lockstep: a frame's answer, while commands arrive
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+physics::PhysicsConfig physics_config(const PhysicsSensingConfig& config) {
+  physics::PhysicsConfig p;
+  p.cycle_s = physics_cycle_s(config.rate_hz);
+  p.timestep_s = kPhysicsStepS;
+  p.floor_pitch_deg = config.floor_pitch_deg;
+  p.seed = config.seed;
+  return p;
+}
+
+std::int64_t to_ns(const timespec& t) {
+  return static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
+}
+
+timespec from_ns(std::int64_t ns) {
+  timespec t;
+  t.tv_sec = static_cast<time_t>(ns / 1'000'000'000);
+  t.tv_nsec = static_cast<long>(ns % 1'000'000'000);
+  return t;
+}
+
+}  // namespace
+
+double physics_cycle_s(double rate_hz) {
+  if (!(rate_hz > 0.0)) throw util::InputError("--rate-hz", "", "must be positive");
+  const double steps = std::round(1.0 / rate_hz / kPhysicsStepS);
+  const double cycle_s = steps * kPhysicsStepS;
+  if (steps < 1 || std::abs(cycle_s * rate_hz - 1.0) > 0.005) {
+    throw util::InputError("--rate-hz", "",
+                           "the physics backend needs a cycle of whole 2 ms steps (83.3 Hz = 12 ms, 100 Hz = "
+                           "10 ms), got " +
+                               std::to_string(rate_hz) + " Hz");
+  }
+  return cycle_s;
+}
+
+PhysicsSensingApp::PhysicsSensingApp(const dds::DdsOptions& dds_options, const PhysicsSensingConfig& config)
+    : config_(config),
+      robot_(physics_config(config)),
+      cycle_s_(robot_.config().cycle_s),
+      watchdog_(config.watchdog, cycle_s_),
+      truth_(robot_.total_mass_kg(), config.seed, cycle_s_, config.floor_pitch_deg, config.truth_decimation),
+      participant_(dds_options, "sensing/" + config.robot_id, &discovery_),
+      robot_id_guard_(participant_, discovery_, config.robot_id, config.duplicate_check_s),
+      joint_writer_(participant_, dds::topics::kJointState),
+      inertial_writer_(participant_, dds::topics::kInertialState),
+      feet_writer_(participant_, dds::topics::kFootPressure),
+      command_reader_(participant_, dds::topics::kJointCommand,
+                      [this](const msg::JointCommand& m, const auto&) { on_command(m); }) {
+  if (config_.robot_id.empty()) throw util::InputError("--robot", "", "is empty");
+  if (config_.duration_s > 0.0)
+    max_cycles_ = static_cast<std::uint64_t>(std::llround(config_.duration_s / cycle_s_));
+  initial_.position_rad = robot::standing_pose_rad();
+  initial_.stiffness.fill(1.0);
+  applied_ = initial_;
+  robot_.reset(initial_.position_rad);
+}
+
+PhysicsSensingApp::~PhysicsSensingApp() = default;
+
+void PhysicsSensingApp::on_command(const msg::JointCommand& command) {
+  if (command.robot_id() != config_.robot_id) return;
+  const std::uint64_t received_ns = now_ns();
+  std::lock_guard<std::mutex> lock(command_mutex_);
+  if (!newest_latency_cycle_ || command.cycle() > *newest_latency_cycle_) {
+    newest_latency_cycle_ = command.cycle();
+    const double latency_ms =
+        (static_cast<double>(received_ns) - static_cast<double>(command.sensor_stamp_ns())) * 1e-6;
+    stats_.add_latency_ms(latency_ms);
+  }
+  if (!newest_ || command.cycle() >= newest_->command.cycle()) {
+    newest_ = ReceivedCommand{command, received_ns};
+    command_arrived_.notify_all();
+  }
+}
+
+std::optional<PhysicsSensingApp::ReceivedCommand> PhysicsSensingApp::newest_command(std::uint64_t min_cycle) {
+  std::lock_guard<std::mutex> lock(command_mutex_);
+  if (newest_ && newest_->command.cycle() >= min_cycle) return newest_;
+  return std::nullopt;
+}
+
+std::optional<PhysicsSensingApp::ReceivedCommand> PhysicsSensingApp::wait_for_command(std::uint64_t cycle,
+                                                                                      double timeout_s,
+                                                                                      bool republish) {
+  using Clock = std::chrono::steady_clock;
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  std::unique_lock<std::mutex> lock(command_mutex_);
+  while (!(newest_ && newest_->command.cycle() >= cycle)) {
+    if (util::shutdown_requested() || Clock::now() >= deadline) return std::nullopt;
+    auto until = deadline;
+    if (republish)
+      until = std::min(deadline,
+                       Clock::now() + std::chrono::milliseconds(static_cast<int>(kFirstFrameRepeatS * 1000)));
+    command_arrived_.wait_until(lock, until);
+    if (republish && !(newest_ && newest_->command.cycle() >= cycle)) {
+      lock.unlock();
+      publish(cycle);
+      lock.lock();
+    }
+  }
+  return newest_;
+}
+
+void PhysicsSensingApp::apply(const std::optional<ReceivedCommand>& received) {
+  if (received && (!last_applied_cycle_ || received->command.cycle() > *last_applied_cycle_)) {
+    JointTargets targets;
+    targets.position_rad = received->command.position_rad();
+    targets.stiffness = received->command.stiffness();
+    for (auto& s : targets.stiffness) s = std::clamp(s, 0.0, 1.0);
+    applied_ = watchdog_.on_command(targets);
+    last_applied_cycle_ = received->command.cycle();
+  } else {
+    applied_ = watchdog_.on_no_command(initial_);
+  }
+  physics::JointCommandFrame frame;
+  frame.position_rad = applied_.position_rad;
+  frame.stiffness = applied_.stiffness;
+  robot_.set_command(frame);
+  const CommandState state = watchdog_.state();
+  if (state != reported_state_) {
+    const auto& p = watchdog_.parameters();
+    std::cerr << "naoloop-sensing: cycle " << cycle_ << ": " << command_state_name(state);
+    if (state == CommandState::kHolding) std::cerr << " (no joint command; holding for " << p.hold_s << " s)";
+    if (state == CommandState::kRamping) std::cerr << " to 0 over " << p.ramp_s << " s";
+    if (state == CommandState::kFollowing && reported_state_ != CommandState::kWaitingForFirst)
+      std::cerr << " again";
+    std::cerr << "\n";
+    reported_state_ = state;
+  }
+}
+
+void PhysicsSensingApp::record_truth() {
+  const physics::GroundTruth gt = robot_.ground_truth();
+  TruthSample sample;
+  sample.time_s = static_cast<double>(cycle_) * cycle_s_;
+  sample.cycle = cycle_;
+  sample.torso_in_world = gt.torso_in_world;
+  sample.left_sole_height_m = gt.left_sole_height_m;
+  sample.right_sole_height_m = gt.right_sole_height_m;
+  sample.fallen = gt.fallen;
+  const bool fell_before = truth_.fell();
+  truth_.add(sample);
+  if (!fell_before && truth_.fell()) {
+    std::cerr << "naoloop-sensing: the robot fell at " << sample.time_s << " s (cycle " << cycle_ << ")\n";
+  }
+}
+
+void PhysicsSensingApp::publish(std::uint64_t sequence_number) {
+  const physics::SensorFrame s = robot_.sensors();
+  const std::uint64_t stamp_ns = now_ns();
+  msg::JointState joints;
+  joints.robot_id(config_.robot_id);
+  joints.stamp_ns(stamp_ns);
+  joints.sequence_number(sequence_number);
+  joints.position_rad(s.position_rad);
+  joints.raw_position_rad(s.position_rad);
+  joints.commanded_rad(applied_.position_rad);
+  std::array<float, robot::kNumJoints> current{}, temperature{};
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    current[i] = static_cast<float>(s.current_a[i]);
+    temperature[i] = static_cast<float>(s.temperature_c[i]);
+  }
+  joints.current_a(current);
+  joints.temperature_c(temperature);
+  joints.offsets_version(0);
+  joints.moving(watchdog_.state() == CommandState::kFollowing);
+  joints.stiffness(s.stiffness);
+  joint_writer_.write(joints);
+
+  msg::InertialState inertial;
+  inertial.robot_id(config_.robot_id);
+  inertial.stamp_ns(stamp_ns);
+  inertial.sequence_number(sequence_number);
+  inertial.torso_roll_rad(s.torso_roll_rad);
+  inertial.torso_pitch_rad(s.torso_pitch_rad);
+  inertial.raw_torso_roll_rad(s.torso_roll_rad);
+  inertial.raw_torso_pitch_rad(s.torso_pitch_rad);
+  inertial.offsets_version(0);
+  inertial.gyro_rad_s(s.gyro_rad_s);
+  inertial.accel_m_s2(s.accel_m_s2);
+  inertial_writer_.write(inertial);
+
+  msg::FootPressure feet;
+  feet.robot_id(config_.robot_id);
+  feet.stamp_ns(stamp_ns);
+  feet.sequence_number(sequence_number);
+  feet.fsr_kg(s.fsr_kg);
+  feet.left_total_kg(s.fsr_kg[0] + s.fsr_kg[1] + s.fsr_kg[2] + s.fsr_kg[3]);
+  feet.right_total_kg(s.fsr_kg[4] + s.fsr_kg[5] + s.fsr_kg[6] + s.fsr_kg[7]);
+  feet_writer_.write(feet);
+}
+
+std::uint64_t PhysicsSensingApp::run() {
+  std::cerr << "naoloop-sensing: physics NAO, " << robot_.total_mass_kg() << " kg, cycle " << cycle_s_ * 1000
+            << " ms, " << (config_.clock == LoopClock::kLockstep ? "lockstep" : "real time") << ", seed "
+            << config_.seed << "\n";
+  try {
+    if (config_.clock == LoopClock::kLockstep) {
+      run_lockstep();
+    } else {
+      run_realtime();
+    }
+  } catch (...) {
+    write_outputs();
+    throw;
+  }
+  write_outputs();
+  return cycle_;
+}
+
+void PhysicsSensingApp::run_realtime() {
+  const std::int64_t period_ns = std::llround(cycle_s_ * 1e9);
+  timespec now_ts;
+  clock_gettime(CLOCK_MONOTONIC, &now_ts);
+  std::int64_t deadline_ns = to_ns(now_ts);
+  record_truth();
+  publish(cycle_);
+  while (!util::shutdown_requested() && (max_cycles_ == 0 || cycle_ < max_cycles_)) {
+    if (const std::string other = robot_id_guard_.conflict(); !other.empty()) throw std::runtime_error(other);
+    deadline_ns += period_ns;
+    const timespec deadline = from_ns(deadline_ns);
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) {
+    }
+    clock_gettime(CLOCK_MONOTONIC, &now_ts);
+    const std::int64_t late_ns = to_ns(now_ts) - deadline_ns;
+    stats_.add_jitter_ms(static_cast<double>(late_ns) * 1e-6);
+    if (late_ns > period_ns) stats_.count_overrun();
+    if (late_ns > 10 * period_ns) deadline_ns = to_ns(now_ts);  // overloaded: no burst to catch up
+    // The frame published last cycle (cycle_) should have its answer by now.
+    const auto received = newest_command(0);
+    if (!received || received->command.cycle() < cycle_) {
+      if (watchdog_.state() == CommandState::kWaitingForFirst) {
+        stats_.count_before_first_command();
+      } else {
+        stats_.count_missed();
+      }
+    }
+    apply(received);
+    robot_.step_cycle();
+    ++cycle_;
+    stats_.count_cycle();
+    record_truth();
+    publish(cycle_);
+  }
+}
+
+void PhysicsSensingApp::run_lockstep() {
+  record_truth();
+  publish(cycle_);
+  auto received = wait_for_command(cycle_, kFirstFrameWaitS, true);
+  while (!util::shutdown_requested() && (max_cycles_ == 0 || cycle_ < max_cycles_)) {
+    if (const std::string other = robot_id_guard_.conflict(); !other.empty()) throw std::runtime_error(other);
+    if (!received || received->command.cycle() != cycle_) {
+      received.reset();  // only the answer to this frame counts
+      if (watchdog_.state() == CommandState::kWaitingForFirst) {
+        stats_.count_before_first_command();
+      } else {
+        stats_.count_missed();
+      }
+    }
+    apply(received);
+    robot_.step_cycle();
+    ++cycle_;
+    stats_.count_cycle();
+    record_truth();
+    publish(cycle_);
+    const double bound = watchdog_.state() == CommandState::kFollowing ? kCommandWaitS : cycle_s_;
+    received = wait_for_command(cycle_, bound, false);
+  }
+}
+
+void PhysicsSensingApp::write_outputs() {
+  if (!config_.truth_out.empty()) truth_.write(config_.truth_out);
+  if (!config_.loop_stats_out.empty()) {
+    nlohmann::ordered_json doc;
+    {
+      std::lock_guard<std::mutex> lock(command_mutex_);
+      doc = stats_.to_json();
+    }
+    doc["clock"] = config_.clock == LoopClock::kLockstep ? "lockstep" : "realtime";
+    doc["rate_hz"] = 1.0 / cycle_s_;
+    doc["cycle_s"] = cycle_s_;
+    doc["watchdog"] = {{"hold_s", watchdog_.parameters().hold_s},
+                       {"ramp_s", watchdog_.parameters().ramp_s},
+                       {"state_at_end", command_state_name(watchdog_.state())}};
+    offsets::write_atomically(config_.loop_stats_out, doc.dump(2) + "\n");
+  }
+}
+
+}  // namespace naoloop::sensing

@@ -1,0 +1,59 @@
+// naoloop-stability: the walking engine and a balance controller for one robot (see stability_app.h).
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+#include "dds/cli_options.h"
+#include "stability/balance_controller.h"
+#include "stability_control/stability_app.h"
+#include "util/application.h"
+#include "util/cli_validators.h"
+#include "util/shutdown_signal.h"
+
+namespace {
+
+class StabilityService final : public naoloop::util::Application {
+ public:
+  StabilityService(const naoloop::dds::DdsOptions& dds_options,
+                   const naoloop::stability_control::StabilityConfig& config)
+      : config_(config), app_(dds_options, config) {}
+
+  void run() override {
+    std::cerr << "naoloop-stability: robot " << config_.robot_id << ", controller " << config_.controller
+              << ", " << config_.rate_hz << " Hz\n";
+    const auto counters = app_.run();
+    std::cerr << "naoloop-stability: stopped after " << counters.answered << " frames answered ("
+              << counters.repeated << " repeated, " << counters.cycles_behind << " not answered)\n";
+  }
+  void stop() override { naoloop::util::request_shutdown(); }
+
+ private:
+  naoloop::stability_control::StabilityConfig config_;
+  naoloop::stability_control::StabilityApp app_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"naoloop-stability: walks one NAO: reads its sensor frames, publishes its joint commands"};
+  naoloop::stability_control::StabilityConfig config;
+  naoloop::dds::DdsFlags dds_flags;
+  app.add_option("--robot", config.robot_id, "robot id (e.g. nao-7)")
+      ->required()
+      ->check(naoloop::util::safe_name_validator());
+  app.add_option("--controller", config.controller, "balance controller")
+      ->check(CLI::IsMember(naoloop::stability::balance_controller_names()));
+  app.add_option("--rate-hz", config.rate_hz, "the robot's cycle rate (83.3 as LoLA, or 100)")
+      ->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--walk-config", config.walk_config, "walking parameters (default: config/motion/walk.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--balance-config", config.balance_config,
+                 "balance controller parameters (default: config/motion/balance.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--duration-s", config.duration_s, "stop after this many seconds (0: until SIGINT/SIGTERM)")
+      ->check(CLI::NonNegativeNumber);
+  dds_flags.add_to(app);
+  return naoloop::util::run_service("naoloop-stability", app, argc, argv, [&] {
+    return std::make_unique<StabilityService>(dds_flags.resolve(), config);
+  });
+}
