@@ -11,3 +11,4 @@ foreach(lib naoloop_kinematics naoloop_camera naoloop_calibration naoloop_planni
   endif()
 endforeach()
 target_sources(naoloop PRIVATE motion_loop_run.cpp)
+target_sources(naoloop PRIVATE walk_plot.cpp)

@@ -1,0 +1,295 @@
+// naoloop demo-walk: a simulated NAO (naoloop-sensing --backend physics) stands up from the stance,
+// walks in place, then forward, driven over DDS by naoloop-stability; then the test rig's ground
+// truth says whether it stayed up and how far it went.
+//
+// Scenario (walk requests sent before the robot starts, each at its start cycle, so lockstep runs
+// are reproducible): stand from cycle 0, walk in place from --stand-s, walk forward at --speed-mps
+// from --stand-s + --in-place-s, until --seconds of simulated time.
+// Before the loop, a raw Fast DDS round trip of the same payload is measured for comparison.
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <mutex>
+
+#include "command.h"
+#include "dds/cli_options.h"
+#include "executable_dir.h"
+#include "motion_loop_run.h"
+#include "util/child_process.h"
+#include "util/cli_validators.h"
+#include "util/input_error.h"
+#include "util/shutdown_signal.h"
+#include "walk_plot.h"
+
+namespace naoloop::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct DemoWalkOptions {
+  dds::DdsFlags dds;
+  std::string robot = "nao-1";
+  double seconds = 20.0;
+  double speed_mps = 0.15;
+  double stand_s = 2.0;
+  double in_place_s = 2.0;
+  std::string clock = "realtime";
+  std::uint64_t seed = 1;
+  double rate_hz = 1.0 / 0.012;
+  double floor_pitch_deg = 0.0;
+  std::string controller = "torso_p";
+  double raw_seconds = 3.0;
+  std::string json_out;
+  std::string record_file;
+  std::string plot_file;
+  std::string work_dir;
+  bool keep = false;
+};
+
+// The commanded swing heights, from the stability service's state (for the plot).
+struct CommandedHeights {
+  std::mutex mutex;
+  std::vector<double> cycle, left_m, right_m;
+};
+
+int run_demo_walk(const DemoWalkOptions& o) {
+  util::install_shutdown_handlers();
+  if (o.stand_s + o.in_place_s >= o.seconds && o.speed_mps > 0.0) {
+    throw util::InputError("--seconds", "", "must be longer than --stand-s + --in-place-s");
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  const dds::DdsOptions dds_options = o.dds.resolve();
+  const auto dds_args = dds_arguments(dds_options);
+  const fs::path work = o.work_dir.empty()
+                            ? fs::temp_directory_path() / ("naoloop-demo-walk-" + std::to_string(::getpid()))
+                            : fs::path(o.work_dir);
+  fs::create_directories(work);
+  const std::string truth_file = (work / "truth.json").string();
+  const std::string stats_file = (work / "loop-stats.json").string();
+  const std::string bin = executable_dir();
+  char rate[32];
+  std::snprintf(rate, sizeof(rate), "%.6f", o.rate_hz);
+  auto with_dds = [&](std::vector<std::string> args) {
+    args.insert(args.end(), dds_args.begin(), dds_args.end());
+    return args;
+  };
+  std::cout << "naoloop demo-walk: robot '" << o.robot << "' (physics, " << o.clock << ", seed " << o.seed
+            << "), " << o.seconds << " s, forward " << o.speed_mps << " m/s; DDS domain "
+            << dds_options.domain_id << " (profile " << dds_options.profile << ")\n"
+            << std::flush;
+
+  RoundTripResult raw;
+  if (o.raw_seconds > 0.0) {
+    raw = measure_raw_round_trip(dds_options, dds_args, o.raw_seconds, o.rate_hz);
+    std::cout << std::fixed << std::setprecision(3) << "  raw DDS round trip: p50 " << raw.latency_ms.p50
+              << " ms, p99 " << raw.latency_ms.p99 << " ms\n"
+              << std::flush;
+  }
+  if (util::shutdown_requested()) return kInterrupted;
+
+  std::unique_ptr<util::ChildProcess> recorder;
+  if (!o.record_file.empty()) {
+    recorder = std::make_unique<util::ChildProcess>(
+        with_dds({bin + "/naoloop", "record", "-o", o.record_file}), true);
+    const auto line = recorder->read_line(std::chrono::seconds(15));
+    if (!line || line->rfind("recording", 0) != 0) throw std::runtime_error("naoloop record did not start");
+    std::cout << "  " << *line << "\n";
+  }
+  dds::Participant participant(dds_options, "naoloop-demo-walk");
+  CommandedHeights commanded;
+  dds::StabilityStateReader state_reader(participant, dds::topics::kStabilityState,
+                                         [&](const msg::StabilityState& m, const auto&) {
+                                           if (m.robot_id() != o.robot) return;
+                                           std::lock_guard<std::mutex> lock(commanded.mutex);
+                                           commanded.cycle.push_back(static_cast<double>(m.cycle()));
+                                           commanded.left_m.push_back(m.left_foot_height_m());
+                                           commanded.right_m.push_back(m.right_foot_height_m());
+                                         });
+  WalkRequestSender requests(participant, o.robot);
+  const auto in_place_cycle = static_cast<std::uint64_t>(std::llround(o.stand_s * o.rate_hz));
+  const auto forward_cycle =
+      in_place_cycle + static_cast<std::uint64_t>(std::llround(o.in_place_s * o.rate_hz));
+  requests.send(1, 0, msg::MOTION_STAND, 0.0);
+  requests.send(2, in_place_cycle, msg::MOTION_WALK, 0.0);
+  requests.send(3, forward_cycle, msg::MOTION_WALK, o.speed_mps);
+
+  util::ChildProcess stability(with_dds({bin + "/naoloop-stability", "--robot", o.robot, "--controller",
+                                         o.controller, "--rate-hz", rate}),
+                               false);
+  auto stability_alive = [&stability] {
+    if (!stability.running()) throw std::runtime_error("naoloop-stability " + stability.how_it_ended());
+  };
+  if (!requests.wait_delivered(30.0, stability_alive)) {
+    throw std::runtime_error("naoloop-stability did not receive the walk requests within 30 s");
+  }
+  std::vector<std::string> sensing_args = {bin + "/naoloop-sensing",
+                                           "--robot",
+                                           o.robot,
+                                           "--backend",
+                                           "physics",
+                                           "--clock",
+                                           o.clock,
+                                           "--rate-hz",
+                                           rate,
+                                           "--seed",
+                                           std::to_string(o.seed),
+                                           "--duration-s",
+                                           std::to_string(o.seconds),
+                                           "--truth-out",
+                                           truth_file,
+                                           "--loop-stats-out",
+                                           stats_file};
+  if (o.floor_pitch_deg != 0.0)
+    sensing_args.insert(sensing_args.end(), {"--floor-pitch-deg", std::to_string(o.floor_pitch_deg)});
+  util::ChildProcess sensing(with_dds(sensing_args), false);
+  const double limit_s = (o.clock == "lockstep" ? 5.0 * o.seconds : o.seconds) + 60.0;
+  std::optional<int> status;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  while (!status) {
+    status = sensing.wait(std::chrono::milliseconds(200));
+    if (status) break;
+    if (util::shutdown_requested()) {
+      sensing.stop(SIGINT);
+      stability.stop();
+      if (recorder) recorder->stop(SIGINT, std::chrono::seconds(30));
+      return kInterrupted;
+    }
+    if (!stability.running()) {
+      std::cerr << "naoloop demo-walk: naoloop-stability " << stability.how_it_ended() << "\n";
+      sensing.stop();
+      if (recorder) recorder->stop(SIGINT, std::chrono::seconds(30));
+      return kFailed;
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      sensing.stop();
+      stability.stop();
+      throw std::runtime_error("naoloop-sensing did not finish within " + std::to_string(limit_s) + " s");
+    }
+  }
+  stability.stop();
+  if (recorder) {
+    const int rs = recorder->stop(SIGINT, std::chrono::seconds(30));
+    if (rs != 0) std::cerr << "naoloop demo-walk: the recorder ended with status " << rs << "\n";
+  }
+  if (*status != 0) throw std::runtime_error("naoloop-sensing " + sensing.how_it_ended());
+  const nlohmann::json truth = read_json_file(truth_file);
+  const nlohmann::json stats = read_json_file(stats_file);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  const bool fell = truth["fell"].get<bool>();
+  const double distance_m = truth.value("distance_m", 0.0);
+  const auto& latency = stats["latency_ms"];
+  std::cout << std::fixed << std::setprecision(3) << (fell ? "FELL" : "stayed up");
+  if (fell) std::cout << " at " << truth["fall_time_s"].get<double>() << " s";
+  std::cout << "; walked " << distance_m << " m forward (" << truth.value("lateral_m", 0.0)
+            << " m sideways) in " << truth.value("seconds", 0.0) << " s; model "
+            << truth["model_mass_kg"].get<double>() << " kg\n";
+  std::cout << "loop latency p50 " << latency["p50"].get<double>() << " ms, p99 "
+            << latency["p99"].get<double>() << " ms, max " << latency["max"].get<double>() << " ms; missed "
+            << stats["missed_cycles"].get<std::uint64_t>() << " of " << stats["cycles"].get<std::uint64_t>()
+            << " cycles; wall " << std::setprecision(1) << wall_s << " s\n";
+
+  if (!o.json_out.empty()) {
+    nlohmann::ordered_json doc = {
+        {"fell", fell},
+        {"fall_time_s", truth["fall_time_s"]},
+        {"distance_m", distance_m},
+        {"lateral_m", truth.value("lateral_m", 0.0)},
+        {"seconds", truth.value("seconds", 0.0)},
+        {"model_mass_kg", truth["model_mass_kg"]},
+        {"loop_latency_ms", {{"p50", latency["p50"]}, {"p99", latency["p99"]}, {"max", latency["max"]}}},
+        {"missed_cycles", stats["missed_cycles"]},
+        {"cycles", stats["cycles"]},
+        {"raw_dds_round_trip_ms",
+         {{"p50", raw.latency_ms.p50}, {"p99", raw.latency_ms.p99}, {"max", raw.latency_ms.max}}},
+        {"wall_s", wall_s},
+        {"clock", o.clock},
+        {"seed", o.seed},
+        {"speed_mps", o.speed_mps},
+        {"controller", o.controller},
+        {"jitter_ms", stats["jitter_ms"]}};
+    std::ofstream(o.json_out) << doc.dump(2) << "\n";
+  }
+  if (!o.plot_file.empty()) {
+    PlotSeries roll{"roll", cv::Scalar(230, 60, 0), {}, {}}, pitch{"pitch", cv::Scalar(0, 0, 230), {}, {}};
+    PlotSeries left{"left sole", cv::Scalar(230, 60, 0), {}, {}},
+        right{"right sole", cv::Scalar(0, 0, 230), {}, {}};
+    for (const auto& s : truth["samples"]) {
+      const double t = s["t_s"].get<double>();
+      roll.t_s.push_back(t);
+      roll.value.push_back(s["roll_rad"].get<double>() * 180.0 / M_PI);
+      pitch.t_s.push_back(t);
+      pitch.value.push_back(s["pitch_rad"].get<double>() * 180.0 / M_PI);
+      left.t_s.push_back(t);
+      left.value.push_back(s["left_sole_m"].get<double>() * 1000.0);
+      right.t_s.push_back(t);
+      right.value.push_back(s["right_sole_m"].get<double>() * 1000.0);
+    }
+    PlotSeries left_cmd{"left commanded", cv::Scalar(240, 170, 120), {}, {}};
+    PlotSeries right_cmd{"right commanded", cv::Scalar(120, 120, 240), {}, {}};
+    {
+      std::lock_guard<std::mutex> lock(commanded.mutex);
+      const double cycle_s = truth["cycle_s"].get<double>();
+      for (std::size_t i = 0; i < commanded.cycle.size(); ++i) {
+        left_cmd.t_s.push_back(commanded.cycle[i] * cycle_s);
+        left_cmd.value.push_back(commanded.left_m[i] * 1000.0);
+        right_cmd.t_s.push_back(commanded.cycle[i] * cycle_s);
+        right_cmd.value.push_back(commanded.right_m[i] * 1000.0);
+      }
+    }
+    std::vector<PlotMark> marks = {{o.stand_s, "walk in place"}, {o.stand_s + o.in_place_s, "forward"}};
+    if (fell) marks.push_back({truth["fall_time_s"].get<double>(), "fell"});
+    const std::vector<PlotPanel> panels = {
+        {"torso angle in the world, ground truth (deg)", {roll, pitch}},
+        {"sole height above the floor: ground truth and commanded (mm)", {left, right, left_cmd, right_cmd}}};
+    write_png(o.plot_file, draw_time_series(panels, marks));
+    std::cout << "plot: " << o.plot_file << "\n";
+  }
+  if (o.work_dir.empty() && !o.keep) fs::remove_all(work);
+  return fell ? kFailed : kOk;
+}
+
+void add_demo_walk_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<DemoWalkOptions>();
+  auto* cmd = app.add_subcommand(
+      "demo-walk", "a physics-simulated NAO stands up, walks in place and forward, driven over DDS");
+  cmd->add_option("--seconds", o->seconds, "simulated time of the whole run (default 20)")
+      ->check(CLI::Range(1.0, 3600.0));
+  cmd->add_option("--speed-mps", o->speed_mps, "forward walking speed (default 0.15)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--stand-s", o->stand_s, "stand this long before walking in place (default 2)")
+      ->check(CLI::Range(0.0, 600.0));
+  cmd->add_option("--in-place-s", o->in_place_s, "walk in place this long before walking forward (default 2)")
+      ->check(CLI::Range(0.0, 600.0));
+  cmd->add_option("--clock", o->clock, "realtime, or lockstep (faster than real time, reproducible)")
+      ->check(CLI::IsMember({"realtime", "lockstep"}));
+  cmd->add_option("--seed", o->seed, "seed of the simulated robot's sensor noise");
+  cmd->add_option("--rate-hz", o->rate_hz, "the robot's cycle (83.3 as LoLA, or 100)")
+      ->check(CLI::Range(1.0, 1000.0));
+  cmd->add_option("--floor-pitch-deg", o->floor_pitch_deg, "an inclined floor (uphill along x)")
+      ->check(CLI::Range(-20.0, 20.0));
+  cmd->add_option("--controller", o->controller, "the stability service's balance controller");
+  cmd->add_option("--robot", o->robot, "robot id")->check(util::safe_name_validator());
+  cmd->add_option("--raw-seconds", o->raw_seconds, "raw DDS round trip measured first (0: none)")
+      ->check(CLI::Range(0.0, 600.0));
+  cmd->add_option("--json", o->json_out, "write the result as JSON to this file");
+  cmd->add_option("--record", o->record_file, "record every topic into this MCAP file (naoloop record)");
+  cmd->add_option("--plot", o->plot_file, "write torso angle and foot heights against time as PNG");
+  cmd->add_option("--work-dir", o->work_dir, "keep the truth and loop statistics files here");
+  cmd->add_flag("--keep", o->keep, "keep the temporary work directory");
+  o->dds.add_to(*cmd);
+  cmd->callback([o, &exit_code] { exit_code = run_demo_walk(*o); });
+}
+
+}  // namespace
+
+NAOLOOP_REGISTER_COMMAND(demo_walk, add_demo_walk_command);
+
+}  // namespace naoloop::cli
