@@ -1,0 +1,9 @@
+# Balance controllers of the walking engine (common/stability): one section per controller, keyed by
+# its name (naoloop-stability --controller NAME). A missing section keeps the controller's defaults.
+none: {}
+
+# Proportional torso-angle feedback to the support ankle(s) (common/stability/torso_p_controller.h).
+torso_p:
+  pitch_gain: 0.3          # rad of ankle pitch per rad of torso pitch error
+  roll_gain: 0.2           # rad of ankle roll per rad of torso roll error
+  max_correction_rad: 0.15 # each offset is clamped to +-this
