@@ -1,0 +1,65 @@
+#include "walk/walk_parameters.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "util/input_error.h"
+
+namespace naoloop::walk {
+namespace {
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(WalkParameters, ShippedFileLoads) {
+  const WalkParameters p = load_walk_parameters();
+  EXPECT_GT(p.period_s, 0.2);
+  EXPECT_LT(p.period_s, 0.3);
+  EXPECT_GT(p.hip_height_m, 0.2);
+}
+
+TEST(WalkParameters, ValuesComeFromTheFile) {
+  const WalkParameters p =
+      load_walk_parameters(write_file("walk_ok.yaml", "period_s: 0.3\nkick:\n  forward_m: 0.1\n"));
+  EXPECT_DOUBLE_EQ(p.period_s, 0.3);
+  EXPECT_DOUBLE_EQ(p.kick.forward_m, 0.1);
+  EXPECT_DOUBLE_EQ(p.hip_height_m, WalkParameters{}.hip_height_m);
+}
+
+TEST(WalkParameters, BadFilesAreInputErrorsNamingTheField) {
+  struct Case {
+    std::string text, field;
+  };
+  const std::vector<Case> cases = {
+      {"period_s: 0\n", "period_s"},
+      {"period_s: -0.25\n", "period_s"},
+      {"hip_height_m: 0.5\n", "hip_height_m"},
+      {"step_height_m: .inf\n", "step_height_m"},
+      {"max_forward_mps: fast\n", "max_forward_mps"},
+      {"forward_accel_mps2: 0\n", "forward_accel_mps2"},
+      {"stepheight_m: 0.02\n", "stepheight_m"},
+      {"kick:\n  swing_s: 0\n", "kick.swing_s"},
+      {"kick:\n  kick_power: 3\n", "kick_power"},
+      {"switch_timeout_phase: 0.5\n", "switch_timeout_phase"},
+      {"period_s: [0.25\n", ""},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string path = write_file("walk_bad_" + std::to_string(i) + ".yaml", cases[i].text);
+    try {
+      load_walk_parameters(path);
+      ADD_FAILURE() << "no error for: " << cases[i].text;
+    } catch (const util::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(cases[i].field), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(load_walk_parameters("/nonexistent/walk.yaml"), util::InputError);
+}
+
+}  // namespace
+}  // namespace naoloop::walk
