@@ -1,0 +1,4 @@
+naoloop_test(physics_tests
+  SOURCES physics_model_test.cpp physics_robot_test.cpp physics_parts_test.cpp
+  LIBS naoloop_physics naoloop_kinematics naoloop_robot naoloop_util yaml-cpp
+  LABELS unit physics)
