@@ -34,7 +34,7 @@ struct BenchLoopOptions {
   bool quick = false;
   double rate_hz = 1.0 / 0.012;
   double raw_seconds = 0.0;  // 0: a quarter of the loop's time, 3 s to 30 s
-  std::string controller = "torso_p";
+  std::string controller = "none";
   std::string json_out;
 };
 

@@ -44,7 +44,7 @@ struct DemoWalkOptions {
   std::uint64_t seed = 1;
   double rate_hz = 1.0 / 0.012;
   double floor_pitch_deg = 0.0;
-  std::string controller = "torso_p";
+  std::string controller = "none";
   double raw_seconds = 3.0;
   std::string json_out;
   std::string record_file;
@@ -246,9 +246,8 @@ int run_demo_walk(const DemoWalkOptions& o) {
     }
     std::vector<PlotMark> marks = {{o.stand_s, "walk in place"}, {o.stand_s + o.in_place_s, "forward"}};
     if (fell) marks.push_back({truth["fall_time_s"].get<double>(), "fell"});
-    const std::vector<PlotPanel> panels = {
-        {"torso angle in the world, ground truth (deg)", {roll, pitch}},
-        {"sole height above the floor: ground truth and commanded (mm)", {left, right, left_cmd, right_cmd}}};
+    const std::vector<PlotPanel> panels = {{"torso angle, ground truth (deg)", {roll, pitch}},
+                                           {"sole height (mm)", {left, right, left_cmd, right_cmd}}};
     write_png(o.plot_file, draw_time_series(panels, marks));
     std::cout << "plot: " << o.plot_file << "\n";
   }

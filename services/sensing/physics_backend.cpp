@@ -88,7 +88,8 @@ void PhysicsSensingApp::on_command(const msg::JointCommand& command) {
   if (command.robot_id() != config_.robot_id) return;
   const std::uint64_t received_ns = now_ns();
   std::lock_guard<std::mutex> lock(command_mutex_);
-  if (!newest_latency_cycle_ || command.cycle() > *newest_latency_cycle_) {
+  // The first frame's answer waits for discovery (lockstep publishes it until answered): not counted.
+  if (command.cycle() > 0 && (!newest_latency_cycle_ || command.cycle() > *newest_latency_cycle_)) {
     newest_latency_cycle_ = command.cycle();
     const double latency_ms =
         (static_cast<double>(received_ns) - static_cast<double>(command.sensor_stamp_ns())) * 1e-6;

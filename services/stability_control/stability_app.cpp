@@ -4,6 +4,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "dds/json_codec.h"
 #include "util/input_error.h"
 #include "util/shutdown_signal.h"
 
@@ -86,6 +87,7 @@ StabilityApp::StabilityApp(const dds::DdsOptions& dds_options, const StabilityCo
                       if (m.robot_id() != config_.robot_id) return;
                       std::lock_guard<std::mutex> lock(mutex_);
                       assembler_.add(m, now_ns());
+                      ++arrivals_;
                       wake_.notify_one();
                     }),
       inertial_reader_(participant_, dds::topics::kInertialState,
@@ -93,6 +95,7 @@ StabilityApp::StabilityApp(const dds::DdsOptions& dds_options, const StabilityCo
                          if (m.robot_id() != config_.robot_id) return;
                          std::lock_guard<std::mutex> lock(mutex_);
                          assembler_.add(m, now_ns());
+                         ++arrivals_;
                          wake_.notify_one();
                        }),
       feet_reader_(participant_, dds::topics::kFootPressure,
@@ -100,6 +103,7 @@ StabilityApp::StabilityApp(const dds::DdsOptions& dds_options, const StabilityCo
                      if (m.robot_id() != config_.robot_id) return;
                      std::lock_guard<std::mutex> lock(mutex_);
                      assembler_.add(m, now_ns());
+                     ++arrivals_;
                      wake_.notify_one();
                    }),
       request_reader_(participant_, dds::topics::kWalkRequest,
@@ -119,6 +123,7 @@ StabilityCounters StabilityApp::run() {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   std::uint64_t behind_reported = 0;
+  std::uint64_t seen_arrivals = 0;
   auto last_report = start;
   while (!util::shutdown_requested()) {
     if (config_.duration_s > 0.0 && Clock::now() - start >= std::chrono::duration<double>(config_.duration_s))
@@ -128,7 +133,9 @@ StabilityCounters StabilityApp::run() {
     std::vector<msg::WalkRequest> due;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait_for(lock, std::chrono::milliseconds(100));
+      // Samples that arrived while the last frame was computed count: no wait for them.
+      wake_.wait_for(lock, std::chrono::milliseconds(100), [&] { return arrivals_ != seen_arrivals; });
+      seen_arrivals = arrivals_;
       frame = assembler_.take_newest(&skipped);
       if (frame && (!last_answered_ || frame->sequence_number > *last_answered_)) {
         due = schedule_.due(frame->sequence_number);

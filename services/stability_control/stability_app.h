@@ -41,7 +41,7 @@ namespace naoloop::stability_control {
 
 struct StabilityConfig {
   std::string robot_id;
-  std::string controller = "torso_p";
+  std::string controller = "none";
   double rate_hz = 1.0 / 0.012;
   std::string walk_config;
   std::string balance_config;
@@ -78,6 +78,7 @@ class StabilityApp {
   std::condition_variable wake_;
   FrameAssembler assembler_;
   RequestSchedule schedule_;
+  std::uint64_t arrivals_ = 0;  // sensor samples received (the wake-up's condition)
 
   StabilityCounters counters_;
   std::optional<std::uint64_t> last_answered_;
