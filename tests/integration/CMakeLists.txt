@@ -36,3 +36,12 @@ naoloop_test(bad_input_tests
   SOURCES bad_input_test.cpp
   LABELS integration)
 add_dependencies(bad_input_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
+
+# The motion loop: physics sensing, the stability service, demo-walk and bench-loop (real processes).
+if(TARGET naoloop-stability)
+  naoloop_test(motion_loop_integration_tests
+    SOURCES motion_loop_test.cpp
+    LIBS naoloop_util naoloop_dds nlohmann_json::nlohmann_json
+    LABELS integration dds)
+  add_dependencies(motion_loop_integration_tests naoloop naoloop-sensing naoloop-stability)
+endif()
