@@ -21,6 +21,7 @@
 #include "executable_dir.h"
 #include "motion_loop_run.h"
 #include "util/child_process.h"
+#include "util/realtime_priority.h"
 #include "util/shutdown_signal.h"
 
 namespace naoloop::cli {
@@ -36,11 +37,13 @@ struct BenchLoopOptions {
   double raw_seconds = 0.0;  // 0: a quarter of the loop's time, 3 s to 30 s
   std::string controller = "none";
   std::string json_out;
+  int rt_priority = 0;  // SCHED_FIFO for every process of both measurements (0: normal scheduling)
 };
 
 struct EchoOptions {
   dds::DdsFlags dds;
   std::string robot;
+  int rt_priority = 0;
 };
 
 double ratio(double loop, double raw) { return raw > 0.0 ? loop / raw : 0.0; }
@@ -52,11 +55,18 @@ int run_bench_loop(BenchLoopOptions& o) {
   const dds::DdsOptions dds_options = o.dds.resolve();
   const auto dds_args = dds_arguments(dds_options);
   const auto load_before = machine_load();
+  // This process (the raw round trip's publisher) first; the children inherit the policy across fork
+  // and are given the flag as well.
+  if (const std::string why = util::set_realtime_priority(o.rt_priority); !why.empty()) {
+    throw std::runtime_error(why);
+  }
+  std::vector<std::string> priority_args;
+  if (o.rt_priority > 0) priority_args = {"--rt-priority", std::to_string(o.rt_priority)};
   std::cout << "naoloop bench-loop: raw round trip for " << raw_s << " s, then the loop for " << o.seconds
             << " s at " << o.rate_hz << " Hz (DDS domain " << dds_options.domain_id << ", profile "
             << dds_options.profile << ")\n"
             << std::flush;
-  const RoundTripResult raw = measure_raw_round_trip(dds_options, dds_args, raw_s, o.rate_hz);
+  const RoundTripResult raw = measure_raw_round_trip(dds_options, dds_args, raw_s, o.rate_hz, o.rt_priority);
   if (util::shutdown_requested()) return kInterrupted;
   std::cout << std::fixed << std::setprecision(3) << "raw round trip: p50 " << raw.latency_ms.p50
             << " ms, p99 " << raw.latency_ms.p99 << " ms, max " << raw.latency_ms.max << " ms ("
@@ -73,6 +83,7 @@ int run_bench_loop(BenchLoopOptions& o) {
   std::snprintf(rate, sizeof(rate), "%.6f", o.rate_hz);
   auto with_dds = [&](std::vector<std::string> args) {
     args.insert(args.end(), dds_args.begin(), dds_args.end());
+    args.insert(args.end(), priority_args.begin(), priority_args.end());
     return args;
   };
   dds::Participant participant(dds_options, "naoloop-bench-loop");
@@ -133,6 +144,7 @@ int run_bench_loop(BenchLoopOptions& o) {
     nlohmann::ordered_json doc = {{"seconds", o.seconds},
                                   {"rate_hz", o.rate_hz},
                                   {"controller", o.controller},
+                                  {"rt_priority", o.rt_priority},
                                   {"raw_dds_round_trip_ms", to_json(raw.latency_ms)},
                                   {"raw_sent", raw.sent},
                                   {"raw_answered", raw.answered},
@@ -167,6 +179,10 @@ void add_bench_loop_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1.0, 600.0));
   cmd->add_option("--controller", o->controller, "the stability service's balance controller");
   cmd->add_option("--json", o->json_out, "write the figures as JSON to this file");
+  cmd->add_option(
+         "--rt-priority", o->rt_priority,
+         "run every process under SCHED_FIFO at this priority (1..99; needs CAP_SYS_NICE; 0: normal)")
+      ->check(CLI::Range(0, 99));
   o->dds.add_to(*cmd);
   cmd->callback([o, &exit_code] { exit_code = run_bench_loop(*o); });
 }
@@ -177,9 +193,14 @@ void add_raw_echo_command(CLI::App& app, int& exit_code) {
       app.add_subcommand("raw-echo", "bench-loop's echo process: answers JointState with JointCommand");
   cmd->group("");  // internal: started by bench-loop and demo-walk
   cmd->add_option("--robot", o->robot, "robot id to answer")->required();
+  cmd->add_option("--rt-priority", o->rt_priority, "SCHED_FIFO priority (0: normal)")
+      ->check(CLI::Range(0, 99));
   o->dds.add_to(*cmd);
   cmd->callback([o, &exit_code] {
     util::install_shutdown_handlers();
+    if (const std::string why = util::set_realtime_priority(o->rt_priority); !why.empty()) {
+      std::cerr << "naoloop raw-echo: " << why << "\n";
+    }
     run_raw_echo(o->dds.resolve(), o->robot);
     exit_code = kOk;
   });

@@ -84,7 +84,7 @@ void run_raw_echo(const dds::DdsOptions& dds_options, const std::string& robot) 
 
 RoundTripResult measure_raw_round_trip(const dds::DdsOptions& dds_options,
                                        const std::vector<std::string>& dds_args, double seconds,
-                                       double rate_hz) {
+                                       double rate_hz, int rt_priority) {
   dds::Participant participant(dds_options, "raw-round-trip");
   dds::JointStateWriter writer(participant, dds::topics::kJointState);
   std::mutex mutex;
@@ -101,7 +101,9 @@ RoundTripResult measure_raw_round_trip(const dds::DdsOptions& dds_options,
         latency_ms.push_back((static_cast<double>(received) - static_cast<double>(m.sensor_stamp_ns())) *
                              1e-6);
       });
-  std::vector<std::string> args = {executable_dir() + "/naoloop", "raw-echo", "--robot", kRawRobot};
+  std::vector<std::string> args = {
+      executable_dir() + "/naoloop", "raw-echo", "--robot", kRawRobot, "--rt-priority",
+      std::to_string(rt_priority)};
   args.insert(args.end(), dds_args.begin(), dds_args.end());
   util::ChildProcess echo(args, true);
   if (!echo.read_line(std::chrono::seconds(20))) throw std::runtime_error("naoloop raw-echo did not start");

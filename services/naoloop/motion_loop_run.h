@@ -23,7 +23,7 @@ struct RoundTripResult {
 };
 RoundTripResult measure_raw_round_trip(const dds::DdsOptions& dds_options,
                                        const std::vector<std::string>& dds_args, double seconds,
-                                       double rate_hz);
+                                       double rate_hz, int rt_priority = 0);
 
 // The echo side (the hidden `naoloop raw-echo` command): answers every JointState of `robot` until
 // shutdown.

@@ -11,6 +11,7 @@
 #include "util/application.h"
 #include "util/cli_validators.h"
 #include "util/input_error.h"
+#include "util/realtime_priority.h"
 #include "util/shutdown_signal.h"
 #ifdef NAOLOOP_HAVE_PHYSICS
 #include "sensing/physics_backend.h"
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
   std::string clock = "realtime";
   double floor_pitch_deg = 0.0;
   std::string loop_stats_out;
+  int rt_priority = 0;
   std::vector<std::string> backends = {"sim"};
 #ifdef NAOLOOP_HAVE_PHYSICS
   backends.push_back("physics");
@@ -87,6 +89,10 @@ int main(int argc, char** argv) {
   auto* pitch_option = app.add_option("--floor-pitch-deg", floor_pitch_deg,
                                       "physics: floor inclination about y (uphill along x)")
                            ->check(CLI::Range(-20.0, 20.0));
+  auto* priority_option =
+      app.add_option("--rt-priority", rt_priority,
+                     "physics: run under SCHED_FIFO at this priority (1..99; 0: normal scheduling)")
+          ->check(CLI::Range(0, 99));
   auto* stats_option = app.add_option("--loop-stats-out", loop_stats_out,
                                       "physics: write latency, missed cycles and jitter as JSON at exit");
   app.add_option("--seed", config.seed, "seed of the simulated robot (hidden offsets, noise)");
@@ -117,7 +123,7 @@ int main(int argc, char** argv) {
   return naoloop::util::run_service(
       "naoloop-sensing", app, argc, argv, [&]() -> std::unique_ptr<naoloop::util::Application> {
         if (backend == "sim") {
-          for (const auto* option : {clock_option, pitch_option, stats_option}) {
+          for (const auto* option : {clock_option, pitch_option, stats_option, priority_option}) {
             if (option->count() > 0) {
               throw naoloop::util::InputError(option->get_name(), "", "only with --backend physics");
             }
@@ -138,6 +144,9 @@ int main(int argc, char** argv) {
         physics.truth_out = config.truth_out;
         physics.loop_stats_out = loop_stats_out;
         physics.duplicate_check_s = config.duplicate_check_s;
+        if (const std::string why = naoloop::util::set_realtime_priority(rt_priority); !why.empty()) {
+          std::cerr << "naoloop-sensing: " << why << "; normal scheduling\n";
+        }
         return std::make_unique<PhysicsSensingService>(dds_flags.resolve(), physics);
 #else
         throw naoloop::util::InputError("--backend", "", "this build has no physics backend");

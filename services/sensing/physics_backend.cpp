@@ -239,11 +239,11 @@ std::uint64_t PhysicsSensingApp::run() {
 
 void PhysicsSensingApp::run_realtime() {
   const std::int64_t period_ns = std::llround(cycle_s_ * 1e9);
-  timespec now_ts;
-  clock_gettime(CLOCK_MONOTONIC, &now_ts);
-  std::int64_t deadline_ns = to_ns(now_ts);
   record_truth();
   publish(cycle_);
+  timespec now_ts;
+  clock_gettime(CLOCK_MONOTONIC, &now_ts);
+  std::int64_t deadline_ns = to_ns(now_ts);  // after the first frame: its one-off set-up is not jitter
   while (!util::shutdown_requested() && (max_cycles_ == 0 || cycle_ < max_cycles_)) {
     if (const std::string other = robot_id_guard_.conflict(); !other.empty()) throw std::runtime_error(other);
     deadline_ns += period_ns;

@@ -8,6 +8,7 @@
 #include "stability_control/stability_app.h"
 #include "util/application.h"
 #include "util/cli_validators.h"
+#include "util/realtime_priority.h"
 #include "util/shutdown_signal.h"
 
 namespace {
@@ -52,8 +53,15 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--duration-s", config.duration_s, "stop after this many seconds (0: until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
+  int rt_priority = 0;
+  app.add_option("--rt-priority", rt_priority,
+                 "run under SCHED_FIFO at this priority (1..99; 0: normal scheduling)")
+      ->check(CLI::Range(0, 99));
   dds_flags.add_to(app);
   return naoloop::util::run_service("naoloop-stability", app, argc, argv, [&] {
+    if (const std::string why = naoloop::util::set_realtime_priority(rt_priority); !why.empty()) {
+      std::cerr << "naoloop-stability: " << why << "; normal scheduling\n";
+    }
     return std::make_unique<StabilityService>(dds_flags.resolve(), config);
   });
 }
