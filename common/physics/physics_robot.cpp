@@ -69,6 +69,7 @@ struct PhysicsRobot::Impl {
   mjData* d = nullptr;
   std::vector<ServoModel> servos;
   std::array<int, robot::kNumJoints> qpos{}, dof{}, actuator{};
+  std::array<std::pair<double, double>, robot::kNumJoints> range_rad{};
   int mimic_qpos = -1, mimic_dof = -1;  // RHipYawPitch
   int torso = 0, left_foot = 0, right_foot = 0, left_ankle = 0, right_ankle = 0;
   int gyro_adr = 0, accel_adr = 0;
@@ -101,6 +102,13 @@ struct PhysicsRobot::Impl {
       d->ctrl[actuator[i]] = servos[i].step(d->qpos[qpos[i]], d->qvel[dof[i]], dt);
     }
     mj_step(m, d);
+    // MuJoCo resets the state silently when the accelerations blow up: never let a run go on from there.
+    for (int warning : {mjWARN_BADQACC, mjWARN_BADQVEL, mjWARN_BADQPOS}) {
+      if (d->warning[warning].number > 0) {
+        throw std::runtime_error("physics diverged at t = " + std::to_string(d->time) +
+                                 " s (MuJoCo warning " + std::to_string(warning) + ")");
+      }
+    }
   }
 
   // The foot's contacts with anything, in its ankle frame.
@@ -183,6 +191,7 @@ PhysicsRobot::PhysicsRobot(const PhysicsConfig& config) {
     s.qpos[i] = s.m->jnt_qposadr[joint];
     s.dof[i] = s.m->jnt_dofadr[joint];
     s.actuator[i] = id_of(s.m, mjOBJ_ACTUATOR, name.c_str());
+    s.range_rad[i] = {s.m->jnt_range[2 * joint], s.m->jnt_range[2 * joint + 1]};
     s.servos.emplace_back(servo.joints[i]);
   }
   const int mimic = mj_name2id(s.m, mjOBJ_JOINT, std::string(robot::kHipYawPitchMirror).c_str());
@@ -256,8 +265,17 @@ void PhysicsRobot::reset(const JointArray& joints_rad) {
 }
 
 void PhysicsRobot::set_command(const JointCommandFrame& command) {
+  Impl& s = *impl_;
   for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
-    impl_->servos[i].set_command(command.position_rad[i], command.stiffness[i]);
+    ServoModel& servo = s.servos[i];
+    // As the motor board does: targets beyond the joint's range are clamped to it; a value that is not a
+    // number keeps the joint's previous command.
+    const double position =
+        std::isfinite(command.position_rad[i])
+            ? std::clamp(command.position_rad[i], s.range_rad[i].first, s.range_rad[i].second)
+            : servo.command_rad();
+    const double stiffness = std::isfinite(command.stiffness[i]) ? command.stiffness[i] : servo.stiffness();
+    servo.set_command(position, stiffness);
   }
 }
 

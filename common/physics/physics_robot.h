@@ -33,9 +33,11 @@ class PhysicsRobot {
   // Puts the robot on the floor at these joint angles, both soles flat on the floor, at rest. Also the
   // initial command (same angles, stiffness 1). Restarts the cycle count, the clock and the noise.
   void reset(const JointArray& joints_rad);
-  void set_command(const JointCommandFrame& command);  // applied from the next step_cycle()
-  void step_cycle();                                   // advances one robot cycle (cycle_s)
-  SensorFrame sensors() const;                         // readings at the end of the last cycle
+  // Applied from the next step_cycle(). Positions beyond a joint's range are clamped to it, stiffness to
+  // 0..1; a value that is not finite keeps that joint's previous command.
+  void set_command(const JointCommandFrame& command);
+  void step_cycle();            // advances one robot cycle (cycle_s)
+  SensorFrame sensors() const;  // readings at the end of the last cycle
   GroundTruth ground_truth() const;
   // External push on a body ("torso" or any moving link's name), world-frame force in newtons at the
   // body's centre of mass, for duration_s of simulated time from now. InputError for an unknown body.

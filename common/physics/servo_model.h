@@ -26,6 +26,7 @@ class ServoModel {
   // Torque (Nm) for the next physics step of dt_s, from the joint's measured state.
   double step(double q_rad, double qdot_rad_s, double dt_s);
 
+  double command_rad() const { return command_rad_; }
   double setpoint_rad() const { return setpoint_rad_; }
   double stiffness() const { return stiffness_; }
   double last_torque_nm() const { return torque_nm_; }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "physics_test_support.h"
 #include "util/input_error.h"
@@ -176,6 +177,27 @@ TEST(PhysicsRobot, BadConfigIsAnInputError) {
   PhysicsConfig config = test_config();
   config.cycle_s = 0.011;  // not a multiple of 2 ms
   EXPECT_THROW(PhysicsRobot{config}, util::InputError);
+}
+
+}  // namespace
+}  // namespace naoloop::physics
+
+namespace naoloop::physics {
+namespace {
+
+TEST(PhysicsRobot, CommandsThatAreNotNumbersKeepThePreviousOneAndTheRobotStands) {
+  const PhysicsConfig config = testing::test_config();
+  PhysicsRobot robot(config);
+  JointCommandFrame command = testing::hold(robot::standing_pose_rad(), 1.0);
+  command.position_rad[robot::index(robot::Joint::kLKneePitch)] = std::nan("");
+  command.stiffness[robot::index(robot::Joint::kRKneePitch)] = std::numeric_limits<double>::infinity();
+  command.position_rad[robot::index(robot::Joint::kHeadYaw)] = 50.0;  // beyond the range: clamped
+  robot.set_command(command);
+  for (int k = 0; k < testing::cycles_for(config, 2.0); ++k) robot.step_cycle();
+  EXPECT_FALSE(robot.ground_truth().fallen);
+  const JointArray q = robot.true_joint_positions_rad();
+  EXPECT_NEAR(q[robot::index(robot::Joint::kLKneePitch)], 0.70, 0.05);
+  EXPECT_NEAR(q[robot::index(robot::Joint::kHeadYaw)], robot.joint_range_rad("HeadYaw").second, 0.05);
 }
 
 }  // namespace
