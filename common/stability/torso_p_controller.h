@@ -1,13 +1,18 @@
-// "torso_p": proportional feedback of the torso angle error to the support ankle(s).
+// "torso_p": proportional feedback of the torso angle error to the support ankle(s), with rate damping.
 //
 //   e_pitch = torso_pitch - reference_pitch          (rad, positive = leaning forward too much)
 //   e_roll  = torso_roll  - reference_roll           (rad)
-//   u_pitch = clamp(pitch_gain * e_pitch, +-max_correction_rad)   added to the ankle pitch
-//   u_roll  = clamp(roll_gain  * e_roll,  +-max_correction_rad)   added to the ankle roll
+//   u_pitch = clamp(pitch_gain * e_pitch + pitch_rate_gain * gyro_y, +-max_correction_rad)  -> ankle pitch
+//   u_roll  = clamp(roll_gain  * e_roll  + roll_rate_gain  * gyro_x, +-max_correction_rad)  -> ankle roll
 // on the support foot while walking or kicking, on both ankles when standing or in double support.
 // With the sole on the floor a positive ankle pitch offset tilts the torso back and moves the centre
 // of pressure towards the toes, so leaning forward is answered by pushing the torso back (likewise
-// for roll). Gains are dimensionless (rad of ankle per rad of torso angle).
+// for roll). Angle gains are dimensionless (rad of ankle per rad of torso angle), rate gains in
+// rad per rad/s (gyro in the torso frame: +y = pitching forward, +x = rolling about +x).
+// The rate terms are there because the angle term alone destabilises the physics-simulated NAO: the
+// measured AngleY lags (inertial filter, one cycle of delay, the servos), and a pure P loop on it
+// excites the robot's fore-aft rocking (about 1 Hz) until it falls; a little rate damping (the UNSW
+// walk's 1/25) settles it. Set the rate gains to 0 for the pure P controller.
 #pragma once
 
 #include "stability/balance_controller.h"
@@ -21,10 +26,13 @@ namespace naoloop::stability {
 struct TorsoPParameters {
   double pitch_gain = 0.3;
   double roll_gain = 0.2;
+  double pitch_rate_gain = 0.04;
+  double roll_rate_gain = 0.02;
   double max_correction_rad = 0.15;
 };
 
-// Reads a `torso_p:` section (keys pitch_gain, roll_gain, max_correction_rad); InputError on bad values.
+// Reads a `torso_p:` section (keys pitch_gain, roll_gain, pitch_rate_gain,
+// roll_rate_gain, max_correction_rad); InputError on bad values.
 TorsoPParameters load_torso_p_parameters(const config::Fields& section);
 
 class TorsoPController final : public BalanceController {

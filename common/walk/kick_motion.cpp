@@ -27,6 +27,9 @@ KickPose kick_pose(const KickParameters& k, double t, bool kick_left) {
   }
   if (t >= t6) shift = 0.0;
   out.torso_left_m = -side * k.shift_m * shift;
+  // While lifted the kicking foot follows half the torso shift (keeps its leg's hip and ankle roll
+  // within their limits).
+  if (k.lift_height_m > 0) out.kicking.y_m = 0.5 * out.torso_left_m * out.kicking_lift_m / k.lift_height_m;
   return out;
 }
 

@@ -7,6 +7,8 @@
 //   return   [t3, t4): x from +forward_m to 0
 //   lower    [t4, t5): z from lift_height_m to 0
 //   unshift  [t5, T):  torso back between the feet
+// While lifted the kicking sole moves with half the torso shift: y = torso_lateral / 2 * z / lift_height_m
+// (the leg's hip and ankle roll stay within their limits).
 // smooth(s) = (1 - cos(pi s)) / 2 over each phase, so every position and speed is continuous.
 #pragma once
 

@@ -18,7 +18,7 @@ void read_kick(const config::Fields& f, KickParameters& k) {
   k.return_s = f.number_or("return_s", k.return_s, phase);
   k.lower_s = f.number_or("lower_s", k.lower_s, phase);
   k.unshift_s = f.number_or("unshift_s", k.unshift_s, phase);
-  k.shift_m = f.number_or("shift_m", k.shift_m, Range::closed(0.0, 0.08));
+  k.shift_m = f.number_or("shift_m", k.shift_m, Range::closed(0.0, 0.1));
   k.lift_height_m = f.number_or("lift_height_m", k.lift_height_m, Range::closed(0.0, 0.08));
   k.back_m = f.number_or("back_m", k.back_m, Range::closed(0.0, 0.08));
   k.forward_m = f.number_or("forward_m", k.forward_m, Range::closed(0.0, 0.12));

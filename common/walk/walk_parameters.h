@@ -13,7 +13,7 @@ struct KickParameters {
   double return_s = 0.4;        // bring it back under the hip
   double lower_s = 0.4;         // put it down
   double unshift_s = 0.8;       // move the torso back between the feet
-  double shift_m = 0.05;        // lateral torso shift towards the support foot
+  double shift_m = 0.07;        // lateral torso shift towards the support foot
   double lift_height_m = 0.04;  // kicking sole above the floor
   double back_m = 0.03;         // drawn back during the lift
   double forward_m = 0.08;      // ahead of the hip at the end of the swing

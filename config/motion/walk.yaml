@@ -29,7 +29,7 @@ kick:
   return_s: 0.4
   lower_s: 0.4
   unshift_s: 0.8
-  shift_m: 0.05
+  shift_m: 0.07
   lift_height_m: 0.04
   back_m: 0.03
   forward_m: 0.08

@@ -59,7 +59,7 @@ TEST(BalanceControllers, NoneGivesZeroWhateverTheInput) {
 }
 
 TEST(BalanceControllers, TorsoPOutputIsGainTimesErrorOnTheSupportAnkle) {
-  TorsoPController c({0.5, 0.25, 0.2});
+  TorsoPController c({0.5, 0.25, 0.0, 0.0, 0.2});
   BalanceInput in = leaning(0.10, -0.04, MotionMode::kWalk, SupportFoot::kLeft);
   in.reference_pitch_rad = 0.02;
   const BalanceAdjustment a = c.update(in);
@@ -78,8 +78,16 @@ TEST(BalanceControllers, TorsoPOutputIsGainTimesErrorOnTheSupportAnkle) {
   EXPECT_DOUBLE_EQ(a.terms[0].value, 0.08);
 }
 
+TEST(BalanceControllers, TorsoPRateTermsAddTheGyro) {
+  TorsoPController c({0.5, 0.25, 0.04, 0.02, 0.2});
+  BalanceInput in = leaning(0.10, -0.04, MotionMode::kStand, SupportFoot::kBoth);  // gyro (0.3, -0.2, 0.1)
+  const BalanceAdjustment a = c.update(in);
+  EXPECT_DOUBLE_EQ(a.left_ankle_pitch_rad, 0.5 * 0.10 + 0.04 * -0.2);
+  EXPECT_DOUBLE_EQ(a.right_ankle_roll_rad, 0.25 * -0.04 + 0.02 * 0.3);
+}
+
 TEST(BalanceControllers, TorsoPCorrectionIsClamped) {
-  TorsoPController c({2.0, 2.0, 0.1});
+  TorsoPController c({2.0, 2.0, 0.0, 0.0, 0.1});
   const BalanceAdjustment a = c.update(leaning(0.5, -0.5, MotionMode::kStand, SupportFoot::kBoth));
   EXPECT_DOUBLE_EQ(a.left_ankle_pitch_rad, 0.1);
   EXPECT_DOUBLE_EQ(a.right_ankle_roll_rad, -0.1);
@@ -89,7 +97,7 @@ TEST(BalanceControllers, TorsoPLeaningForwardPushesTheTorsoBack) {
   // Through the kinematics: with the sole flat on the floor, the ankle pitch offset torso_p gives for a
   // forward lean tilts the torso backwards.
   const kinematics::NaoModel model = kinematics::NaoModel::load_default();
-  TorsoPController c;
+  TorsoPController c({0.3, 0.2, 0.0, 0.0, 0.15});
   const BalanceAdjustment a = c.update(leaning(0.1, 0.0, MotionMode::kStand, SupportFoot::kBoth));
   ASSERT_GT(a.left_ankle_pitch_rad, 0.0);
   std::array<double, 6> leg = {0.0, 0.0, -0.4, 0.8, -0.4, 0.0};
@@ -112,7 +120,8 @@ TEST(BalanceControllers, TorsoPLeaningForwardPushesTheTorsoBack) {
 }
 
 TEST(BalanceControllers, GainsComeFromTheFile) {
-  const std::string path = write_file("balance_gains.yaml", "torso_p:\n  pitch_gain: 1.5\n");
+  const std::string path =
+      write_file("balance_gains.yaml", "torso_p:\n  pitch_gain: 1.5\n  pitch_rate_gain: 0\n");
   auto c = make_balance_controller("torso_p", path);
   const BalanceAdjustment a = c->update(leaning(0.02, 0.0, MotionMode::kStand, SupportFoot::kBoth));
   EXPECT_DOUBLE_EQ(a.left_ankle_pitch_rad, 1.5 * 0.02);
@@ -136,6 +145,7 @@ TEST(BalanceControllers, BadFilesAreInputErrorsNamingTheField) {
       {"torso_p:\n  pitch_gian: 1\n", "pitch_gian"},
       {"torso_p:\n  roll_gain: .nan\n", "roll_gain"},
       {"torso_p:\n  max_correction_rad: abc\n", "max_correction_rad"},
+      {"torso_p:\n  pitch_rate_gain: -0.1\n", "pitch_rate_gain"},
       {"torso_pp:\n  pitch_gain: 1\n", "torso_pp"},
       {"torso_p: [1, 2]\n", "torso_p"},
       {"none:\n  gain: 1\n", "gain"},

@@ -370,7 +370,8 @@ TEST(WalkEngine, KickLiftsSwingsAndReturnsTheChosenFoot) {
       max_forward = std::max(max_forward, ahead);
       min_forward = std::min(min_forward, ahead);
       // The torso moves over the support foot: that sole comes under the hip centre.
-      max_shift = std::max(max_shift, 0.05 - std::abs(soles[s].translation.y()));
+      const double support_side = kick_left ? -1.0 : 1.0;
+      max_shift = std::max(max_shift, 0.05 - support_side * soles[s].translation.y());
       EXPECT_EQ(out.clamped_joints, 0);
       EXPECT_LT(out.ik_residual, 1e-8);
     }

@@ -1,0 +1,37 @@
+// walk_speed_search [seconds] [controller...]: the fastest forward speed (steps of 0.025 m/s) each balance
+// controller walks for `seconds` (default 30) on the physics-simulated NAO without falling, with the
+// shipped walk.yaml (max_forward_mps lifted so the request is not clamped). Prints one line per speed tried.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "walk/closed_loop.h"
+
+using namespace naoloop::walk;
+using namespace naoloop::walk::testing;
+
+int main(int argc, char** argv) {
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 30.0;
+  std::vector<std::string> controllers;
+  for (int i = 2; i < argc; ++i) controllers.push_back(argv[i]);
+  if (controllers.empty()) controllers = naoloop::stability::balance_controller_names();
+  for (const std::string& name : controllers) {
+    ClosedLoopOptions o;
+    o.controller = name;
+    o.parameters.max_forward_mps = 0.6;
+    double best = 0;
+    for (double v = 0.1; v <= 0.6 + 1e-9; v += 0.025) {
+      const ClosedLoopResult r = run_closed_loop({{stand_request(), 1.5}, {walk_request(v), seconds}}, o);
+      std::printf(
+          "%-8s v %.3f m/s: %s  distance %.2f m (%.3f m/s over the ground)  heading %.2f rad  step %.3f s\n",
+          name.c_str(), v, r.fell ? "FELL" : "up  ", r.distance_m, r.distance_m / seconds,
+          r.heading_change_rad, r.mean_step_s);
+      std::fflush(stdout);
+      if (r.fell) break;
+      best = v;
+    }
+    std::printf("%-8s fastest speed up for %.0f s: %.3f m/s\n", name.c_str(), seconds, best);
+  }
+  return 0;
+}
