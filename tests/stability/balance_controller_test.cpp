@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "config/yaml_fields.h"
 #include "kinematics/nao_model.h"
 #include "stability/torso_p_controller.h"
 #include "util/input_error.h"
@@ -117,6 +118,17 @@ TEST(BalanceControllers, TorsoPLeaningForwardPushesTheTorsoBack) {
   const double roll_before = roll(leg2);
   leg2[5] += r.left_ankle_roll_rad;
   EXPECT_NEAR(roll(leg2) - roll_before, -r.left_ankle_roll_rad, 1e-9);
+}
+
+TEST(BalanceControllers, TorsoPDefaultsAreTheShippedFile) {
+  const std::string path = NAOLOOP_SOURCE_DIR "/config/motion/balance.yaml";
+  const config::Fields section = config::YamlFile::load(path).root().map("torso_p");
+  const TorsoPParameters f = load_torso_p_parameters(section), d;
+  EXPECT_EQ(f.pitch_gain, d.pitch_gain);
+  EXPECT_EQ(f.roll_gain, d.roll_gain);
+  EXPECT_EQ(f.pitch_rate_gain, d.pitch_rate_gain);
+  EXPECT_EQ(f.roll_rate_gain, d.roll_rate_gain);
+  EXPECT_EQ(f.max_correction_rad, d.max_correction_rad);
 }
 
 TEST(BalanceControllers, GainsComeFromTheFile) {

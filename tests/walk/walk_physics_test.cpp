@@ -46,6 +46,17 @@ TEST_P(ClosedLoop, WalksTwoMetresForward) {
   EXPECT_LT(std::abs(r.heading_change_rad), 0.5);
 }
 
+TEST_P(ClosedLoop, WalksThirtySecondsAtTheMaxForwardSpeed) {
+  // The shipped max_forward_mps (0.3): both controllers walk 30 s at it, straight (walk_speed_search
+  // finds 0.375 m/s for none and 0.325 m/s for torso_p).
+  const ClosedLoopOptions o = options();
+  const double speed_mps = o.parameters.max_forward_mps;
+  const ClosedLoopResult r = run_closed_loop({{stand_request(), 1.5}, {walk_request(speed_mps), 30.0}}, o);
+  EXPECT_FALSE(r.fell) << "at " << r.fell_at_s << " s";
+  EXPECT_GT(r.distance_m, 0.75 * speed_mps * 30.0);
+  EXPECT_LT(std::abs(r.heading_change_rad), 0.5);
+}
+
 TEST_P(ClosedLoop, WalksSidewaysAndTurns) {
   const ClosedLoopResult left =
       run_closed_loop({{stand_request(), 1.5}, {walk_request(0, 0.1), 6.0}}, options());
