@@ -11,6 +11,8 @@
 #include "markerPubSubTypes.h"
 #include "robot_state.h"
 #include "robot_statePubSubTypes.h"
+#include "team.h"
+#include "teamPubSubTypes.h"
 
 namespace naoloop::dds {
 
@@ -26,6 +28,10 @@ NAOLOOP_DDS_ALIASES(CalibrationCommand)
 NAOLOOP_DDS_ALIASES(CalibrationSample)
 NAOLOOP_DDS_ALIASES(CalibrationStatus)
 NAOLOOP_DDS_ALIASES(CalibrationOffsets)
+NAOLOOP_DDS_ALIASES(TeamState)
+NAOLOOP_DDS_ALIASES(TeamDecision)
+NAOLOOP_DDS_ALIASES(TeamPerception)
+NAOLOOP_DDS_ALIASES(GameControl)
 
 #undef NAOLOOP_DDS_ALIASES
 

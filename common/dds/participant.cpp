@@ -16,6 +16,9 @@ const TopicSpec* find_topic(std::string_view name) {
     const auto slash = spec.name.find('/');
     if (spec.name.substr(slash + 1) == name) return &spec;
   }
+  for (const TopicSpec& spec : topics::kTeam) {
+    if (spec.name == name || spec.name.substr(spec.name.find('/') + 1) == name) return &spec;
+  }
   return nullptr;
 }
 

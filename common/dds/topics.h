@@ -40,6 +40,17 @@ inline constexpr TopicSpec kCalibrationResult{
 inline constexpr std::array<TopicSpec, 9> kAll = {
     kJointState,        kInertialState,     kCameraImage,        kMarkerDetection,  kCalibrationCommand,
     kCalibrationSample, kCalibrationStatus, kCalibrationOffsets, kCalibrationResult};
+// Team coordination (idl/team.idl). Each robot writes its own key; the simulator writes every
+// robot's perception. GameControl: the latest per robot, durable, for late joiners and recorders.
+inline constexpr TopicSpec kTeamState{"naoloop/team_state", "naoloop::msg::TeamState", "reliable_writer",
+                                      "reliable_reader"};
+inline constexpr TopicSpec kTeamDecision{"naoloop/team_decision", "naoloop::msg::TeamDecision",
+                                         "reliable_writer", "reliable_reader"};
+inline constexpr TopicSpec kTeamPerception{"naoloop/team_perception", "naoloop::msg::TeamPerception",
+                                           "reliable_writer", "reliable_reader"};
+inline constexpr TopicSpec kGameControl{"naoloop/game_control", "naoloop::msg::GameControl", "offsets_writer",
+                                        "offsets_reader"};
+inline constexpr std::array<TopicSpec, 4> kTeam = {kTeamState, kTeamDecision, kTeamPerception, kGameControl};
 }  // namespace topics
 
 // The spec of a topic by its full name ("naoloop/joint_state") or short name ("joint_state");
