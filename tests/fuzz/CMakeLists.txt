@@ -38,3 +38,10 @@ naoloop_fuzz_target(fuzz_image_file LIBS naoloop_vision)
 add_executable(make_fuzz_seeds make_fuzz_seeds.cpp)
 target_compile_options(make_fuzz_seeds PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(make_fuzz_seeds PRIVATE naoloop_recording naoloop_offsets naoloop_vision)
+
+# The league's packet parsers (common/spl); make_spl_fuzz_seeds writes their committed seeds.
+naoloop_fuzz_target(fuzz_game_control LIBS naoloop_spl)
+naoloop_fuzz_target(fuzz_team_message LIBS naoloop_spl)
+add_executable(make_spl_fuzz_seeds make_spl_fuzz_seeds.cpp)
+target_compile_options(make_spl_fuzz_seeds PRIVATE ${NAOLOOP_WARNINGS})
+target_link_libraries(make_spl_fuzz_seeds PRIVATE naoloop_spl)
