@@ -1,0 +1,25 @@
+// The team simulation's pictures (8-bit BGR, OpenCV): the field with the robots, their roles and the
+// ball (like the report's Figures 2.1 and 2.2), and the synchronisation rate against packet loss.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "team/field_geometry.h"
+#include "team_sim/in_process_run.h"
+#include "team_sim/team_benchmark.h"
+
+namespace naoloop::team_sim {
+
+// Field lines (SPL geometry), our robots as filled circles with heading and "<player> <role>", the
+// opponents as grey circles, the ball; `title` on top. 100 px per metre plus a margin.
+cv::Mat draw_field_snapshot(const FieldSnapshot& snapshot, const team::FieldGeometry& field,
+                            const std::string& title);
+
+// Sync rate (0..1) against loss (%) for each method of the result, one line per method.
+cv::Mat draw_sync_vs_loss(const TeamBenchmarkResult& result);
+
+// Writes a PNG; throws std::runtime_error when it cannot.
+void write_png(const std::string& path, const cv::Mat& image);
+
+}  // namespace naoloop::team_sim
