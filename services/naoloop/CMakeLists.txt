@@ -1,5 +1,8 @@
 # The `naoloop` user tool: one executable, one cmd_<name>.cpp per subcommand.
 file(GLOB NAOLOOP_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+if(NOT TARGET naoloop_team_sim OR NOT TARGET naoloop_team_coordination_app)
+  list(REMOVE_ITEM NAOLOOP_CMD_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_sim_team.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cmd_bench_team.cpp)
+endif()
 add_executable(naoloop main.cpp executable_dir.cpp station_cli.cpp recorded_samples.cpp ${NAOLOOP_CMD_SOURCES})
 target_compile_options(naoloop PRIVATE ${NAOLOOP_WARNINGS})
 target_include_directories(naoloop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -10,3 +13,9 @@ foreach(lib naoloop_kinematics naoloop_camera naoloop_calibration naoloop_planni
     target_link_libraries(naoloop PRIVATE ${lib})
   endif()
 endforeach()
+# Team simulation over DDS (sim-team, bench-team): the relay and the run beside the commands.
+if(TARGET naoloop_team_coordination_app AND TARGET naoloop_team_sim)
+  target_sources(naoloop PRIVATE team_relay.cpp sim_team_run.cpp sim_team_report.cpp)
+  target_link_libraries(naoloop PRIVATE naoloop_team_coordination_app)
+  add_dependencies(naoloop naoloop-team)
+endif()

@@ -1,0 +1,57 @@
+// One run of `naoloop sim-team`: the team world of common/team_sim, five naoloop-team processes
+// over DDS, the GameController's packets and the team channel (team_relay.h) on 127.0.0.1, in
+// lockstep per team cycle.
+//
+// Cycle k: the relay delivers the team messages due at k -> GameController packets (every 0.5 s and
+// on every change of state, kicking team or penalties) to each robot's GameController port -> each
+// robot's TeamPerception k on DDS -> wait (at most decision_timeout_s) for every robot's TeamDecision
+// of cycle k -> the relay collects the team messages sent in k -> the metrics record k -> the world
+// moves every robot towards its own decided target. A robot that misses a cycle keeps its last
+// decision for the world and is counted (missed_decisions).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "dds/dds_options.h"
+#include "team/roles.h"
+#include "team_sim/in_process_run.h"
+#include "team_sim/sync_metrics.h"
+
+namespace naoloop::cli {
+
+struct SimTeamOptions {
+  team::AssignmentMethod method = team::AssignmentMethod::kPostsRoles;
+  double seconds = 60.0;      // simulated duration (default_script)
+  double loss_percent = 0.0;  // per receiver
+  int delay_cycles = 0;
+  std::uint64_t seed = 1;
+  bool opponents = true;
+  double budget_per_minute = 60.0;  // SPL: 1200 messages in 20 minutes
+  int team = 5;                     // our team number; the opponents are team + 1
+  double decision_timeout_s = 2.0;  // per cycle
+  double discovery_timeout_s = 30.0;
+  std::string team_bin;  // naoloop-team (default: beside naoloop)
+  dds::DdsOptions dds;
+};
+
+struct SimTeamResult {
+  team_sim::SyncMetrics metrics;
+  std::optional<team_sim::FieldSnapshot> end_of_ready;
+  std::optional<team_sim::FieldSnapshot> early_playing;
+  std::uint64_t cycles = 0;
+  int missed_decisions = 0;
+  int hash_mismatches = 0;      // published hash != hash of the published roles and tasks
+  int over_budget = 0;          // messages the relay refused beyond the budget
+  int messages_lost = 0;        // receptions lost by the channel
+  int gc_packets = 0;           // sent to each robot
+  int relay_dropped = 0;        // team messages the relay refused as invalid
+  double run_time_s = 0.0;      // wall clock, processes started to stopped
+  double setup_time_s = 0.0;    // until every robot was discovered
+  std::string robot_summaries;  // the robots' last stdout lines (counters), one per line
+};
+
+SimTeamResult run_sim_team(const SimTeamOptions& options);
+
+}  // namespace naoloop::cli
