@@ -22,7 +22,14 @@ function(naoloop_test name)
   target_compile_definitions(${name} PRIVATE
       NAOLOOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" NAOLOOP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Every label on every discovered test: gtest_discover_tests writes PROPERTIES unquoted into its
+  # script, so a list there would keep only the first label (ctest -L dds / -LE netns would miss
+  # them). A script run after the discovered tests are defined sets the whole list.
+  set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${label_script}
+       "foreach(test IN LISTS ${name}_TESTS)\n  set_tests_properties(\"\${test}\" PROPERTIES LABELS \"${ARG_LABELS}\")\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
   if(NOT ARG_LABELS MATCHES "integration|netns|dds")
     add_dependencies(naoloop_unit_tests ${name})
   endif()

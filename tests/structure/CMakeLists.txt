@@ -7,3 +7,10 @@ if(CMAKE_GENERATOR MATCHES "Makefiles")
                    -DFORBIDDEN=ceres -P ${CMAKE_CURRENT_SOURCE_DIR}/check_link_line.cmake)
   set_tests_properties(Structure.SensingLinksNoCeres PROPERTIES LABELS unit)
 endif()
+
+# Tests carry every label they are declared with (spl_tests: unit spl), so ctest -L / -LE select by
+# any of them.
+add_test(NAME Structure.TestsCarryEveryLabel
+         COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DLABEL=spl
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_labels.cmake)
+set_tests_properties(Structure.TestsCarryEveryLabel PROPERTIES LABELS unit)
