@@ -7,7 +7,7 @@
 // flicker_per_min, cycles_without_leader, cycles_two_leaders, cycles_two_keepers,
 // leader_time_to_ball_s (median), budget_used, ...}}}}, "config": ..., "runs": [...]}: each figure the
 // mean over the seeds. --plots: the formation in ready and playing (first seed, no loss) and the
-// sync rate against loss. --quick: one seed of 45 s per method and loss (about a minute in all).
+// sync rate against loss. --quick: one seed of 75 s per method and loss (about a minute in all).
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -76,7 +76,7 @@ int run_bench_team(BenchTeamOptions& o) {
   util::install_shutdown_handlers();
   if (o.quick) {
     o.seeds = 1;
-    o.seconds = 45.0;
+    o.seconds = 75.0;
   }
   team_sim::TeamBenchmarkResult bench;
   bench.config.seeds = o.seeds;
@@ -145,7 +145,7 @@ void add_bench_team_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("bench-team",
                                  "synchronisation of both assignment methods against team message "
                                  "loss, five naoloop-team processes over DDS per run");
-  cmd->add_flag("--quick", o->quick, "one seed of 45 s per method and loss");
+  cmd->add_flag("--quick", o->quick, "one seed of 75 s per method and loss");
   cmd->add_option("--seeds", o->seeds, "seeds per method and loss")->check(CLI::Range(1, 100));
   cmd->add_option("--seconds", o->seconds, "simulated seconds per run")->check(CLI::Range(10.0, 3600.0));
   cmd->add_option("--json", o->json_out, "write the figures as JSON");

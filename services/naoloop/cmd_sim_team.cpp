@@ -1,6 +1,7 @@
 // naoloop sim-team: five naoloop-team processes over DDS in the team simulation (sim_team_run.h).
 //
-//   naoloop sim-team [--seconds S] [--loss PERCENT] [--delay-cycles N] [--method posts_roles|auction]
+//   naoloop sim-team [--scenario game|kickoff] [--seconds S] [--loss PERCENT] [--delay-cycles N] [--method
+//   posts_roles|auction]
 //                    [--seed N] [--no-opponents] [--budget-per-minute M] [--json OUT] [--plots DIR]
 // Prints the synchronisation figures; --json writes them (OUT "-": stdout), --plots the formation
 // in ready and playing. Exit code: 0 done, 1 a robot failed or missed its decisions, 2 bad usage.
@@ -22,6 +23,7 @@ namespace {
 struct SimTeamCliOptions {
   SimTeamOptions run;
   std::string method = "posts_roles";
+  std::string scenario = "game";
   bool no_opponents = false;
   std::string json_out;
   std::string plots_dir;
@@ -43,6 +45,7 @@ int run_sim_team_command(SimTeamCliOptions& o) {
   if (!team::method_from_name(o.method, &o.run.method))
     throw util::InputError("--method", "", "unknown method " + o.method);
   o.run.opponents = !o.no_opponents;
+  o.run.scenario = o.scenario == "kickoff" ? SimTeamScenario::kKickoff : SimTeamScenario::kGame;
   o.run.dds = o.dds.resolve();
   const SimTeamResult r = run_sim_team(o.run);
   const auto& m = r.metrics;
@@ -55,7 +58,9 @@ int run_sim_team_command(SimTeamCliOptions& o) {
       << m.cycles_two_keepers << "\n"
       << "  leader_time_to_ball_s " << m.leader_time_to_ball_s << "  budget_used " << m.budget_used << " ("
       << m.messages_sent << " of " << m.message_budget << ", " << r.over_budget << " over)  missed_decisions "
-      << r.missed_decisions << "\n";
+      << r.missed_decisions << "\n"
+      << "  playing: palang in " << r.palang_cycles << " cycles, " << r.leader_players
+      << " players were Leader\n";
   if (!o.json_out.empty()) write_json(o.json_out, sim_team_json(o.run, r));
   if (!o.plots_dir.empty()) {
     for (const auto& path : write_formation_plots(r, o.plots_dir, "")) out << "  wrote " << path << "\n";
@@ -73,6 +78,10 @@ void add_sim_team_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 50));
   cmd->add_option("--method", o->method, "assignment method")
       ->check(CLI::IsMember({"posts_roles", "auction"}));
+  cmd->add_option("--scenario", o->scenario,
+                  "game: team_sim's default script (kick-offs for both teams, a fall, penalties); kickoff: "
+                  "playing on our kick-off from 27 s to the end")
+      ->check(CLI::IsMember({"game", "kickoff"}));
   cmd->add_option("--seed", o->run.seed, "seed of the world and the channel");
   cmd->add_flag("--no-opponents", o->no_opponents, "without the five opponents");
   cmd->add_option("--budget-per-minute", o->run.budget_per_minute, "team messages per simulated minute")

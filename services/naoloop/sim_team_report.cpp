@@ -23,6 +23,10 @@ nlohmann::json sim_team_json(const SimTeamOptions& o, const SimTeamResult& r) {
   j["gc_packets"] = r.gc_packets;
   j["run_time_s"] = r.run_time_s;
   j["setup_time_s"] = r.setup_time_s;
+  j["scenario"] = o.scenario == SimTeamScenario::kKickoff ? "kickoff" : "game";
+  j["playing_role_cycles"] = r.playing_role_cycles;
+  j["palang_cycles"] = r.palang_cycles;
+  j["leader_players"] = r.leader_players;
   return j;
 }
 

@@ -3,6 +3,7 @@
 #include <array>
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -89,6 +90,22 @@ struct Robot {
 
 }  // namespace
 
+team_sim::GameScript kickoff_script(double duration_s) {
+  team_sim::GameScript s;
+  s.duration_s = duration_s;
+  const auto state = [](double t, team::GameState st) {
+    team_sim::GameEvent e;
+    e.time_s = t;
+    e.kind = team_sim::GameEventKind::kState;
+    e.state = st;
+    e.our_kickoff = true;
+    return e;
+  };
+  s.events = {state(0.0, team::GameState::kInitial), state(2.0, team::GameState::kReady),
+              state(22.0, team::GameState::kSet), state(27.0, team::GameState::kPlaying)};
+  return s;
+}
+
 SimTeamResult run_sim_team(const SimTeamOptions& o) {
   if (o.seconds <= 0) throw std::invalid_argument("--seconds must be positive");
   SimTeamResult result;
@@ -97,7 +114,8 @@ SimTeamResult run_sim_team(const SimTeamOptions& o) {
   team_sim::WorldConfig world_config;
   world_config.seed = o.seed;
   world_config.opponents = o.opponents;
-  world_config.script = team_sim::default_script(o.seconds);
+  world_config.script = o.scenario == SimTeamScenario::kKickoff ? kickoff_script(o.seconds)
+                                                                : team_sim::default_script(o.seconds);
   team_sim::TeamWorld world(world_config);
   const int budget = static_cast<int>(o.budget_per_minute * o.seconds / 60.0 + 0.5);
 
@@ -174,6 +192,7 @@ SimTeamResult run_sim_team(const SimTeamOptions& o) {
   std::uint8_t packet_number = 0;
   bool seen_set = false, seen_playing = false;
   double playing_start_s = -1.0;
+  std::set<int> leaders;
 
   while (!world.finished()) {
     if (util::shutdown_requested()) throw std::runtime_error("interrupted");
@@ -228,6 +247,17 @@ SimTeamResult run_sim_team(const SimTeamOptions& o) {
     }
     const auto info = world.game_info();
     recorder.record(info, in_play, world.truth());
+    if (info.state == team::GameState::kPlaying) {
+      bool palang = false;
+      for (int p = 1; p <= kPlayers; ++p) {
+        if (!in_play[p]) continue;
+        const team::Role role = in_play[p]->role_of_player[p];
+        ++result.playing_role_cycles[team::role_name(role)];
+        if (role == team::Role::kPalang) palang = true;
+        if (role == team::Role::kLeader) leaders.insert(p);
+      }
+      if (palang) ++result.palang_cycles;
+    }
 
     team_sim::FieldSnapshot snapshot;
     snapshot.time_s = world.time_s();
@@ -246,6 +276,7 @@ SimTeamResult run_sim_team(const SimTeamOptions& o) {
     world.step(world_decisions);
   }
   result.cycles = world.cycle();
+  result.leader_players = static_cast<int>(leaders.size());
   result.metrics = recorder.finish(relay.accepted(), budget);
   result.over_budget = relay.over_budget();
   result.messages_lost = relay.lost();

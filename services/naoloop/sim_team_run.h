@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -21,9 +22,18 @@
 
 namespace naoloop::cli {
 
+enum class SimTeamScenario {
+  kGame,     // team_sim's default_script: kick-offs for both teams, a fall, penalties
+  kKickoff,  // initial, ready, set, then PLAYING on our kick-off to the end (the Palang scenario)
+};
+
+// initial (2 s), ready (to 22 s), set (to 27 s), playing on our kick-off until duration_s.
+team_sim::GameScript kickoff_script(double duration_s);
+
 struct SimTeamOptions {
   team::AssignmentMethod method = team::AssignmentMethod::kPostsRoles;
-  double seconds = 60.0;      // simulated duration (default_script)
+  SimTeamScenario scenario = SimTeamScenario::kGame;
+  double seconds = 75.0;      // simulated duration
   double loss_percent = 0.0;  // per receiver
   int delay_cycles = 0;
   std::uint64_t seed = 1;
@@ -50,6 +60,11 @@ struct SimTeamResult {
   double run_time_s = 0.0;      // wall clock, processes started to stopped
   double setup_time_s = 0.0;    // until every robot was discovered
   std::string robot_summaries;  // the robots' last stdout lines (counters), one per line
+  // What the robots claimed in PLAYING: robot-cycles per role name, cycles in which some robot was
+  // Palang, and how many different players were Leader.
+  std::map<std::string, int> playing_role_cycles;
+  int palang_cycles = 0;
+  int leader_players = 0;
 };
 
 SimTeamResult run_sim_team(const SimTeamOptions& options);

@@ -36,3 +36,13 @@ naoloop_test(bad_input_tests
   SOURCES bad_input_test.cpp
   LABELS integration)
 add_dependencies(bad_input_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
+
+# The team coordination over UDP on 127.0.0.1 and DDS: GameController, hostile packets, five
+# processes in the team simulation (real processes).
+if(TARGET naoloop-team)
+  naoloop_test(team_integration_tests
+    SOURCES team_integration_test.cpp
+    LIBS naoloop_util naoloop_dds naoloop_spl nlohmann_json::nlohmann_json
+    LABELS integration dds team)
+  add_dependencies(team_integration_tests naoloop naoloop-team)
+endif()

@@ -1,0 +1,214 @@
+// naoloop-team with real UDP on 127.0.0.1 and DDS (loopback profile): a GameController packet is
+// accepted and answered with return data, hostile GameController packets and team messages are
+// counted by reason and dropped; five processes over DDS agree in the kick-off with Palang.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dds/messages.h"
+#include "dds/participant.h"
+#include "dds/topics.h"
+#include "spl/game_control_data.h"
+#include "spl/return_data.h"
+#include "spl/team_message.h"
+#include "spl/udp_socket.h"
+#include "util/child_process.h"
+
+namespace naoloop {
+namespace {
+
+using namespace std::chrono_literals;
+using util::ChildProcess;
+
+const std::string kBin = NAOLOOP_BIN_DIR;
+constexpr int kTeam = 7;
+
+spl::GameControlData ready_game() {
+  spl::GameControlData d;
+  d.state = spl::GcState::kReady;
+  d.kicking_team = kTeam;
+  d.teams[0].team_number = kTeam;
+  d.teams[0].message_budget = 1200;
+  d.teams[1].team_number = kTeam + 1;
+  return d;
+}
+
+msg::TeamPerception perception(std::uint32_t cycle) {
+  msg::TeamPerception p;
+  p.robot_id("nao-3");
+  p.cycle(cycle);
+  p.time_s(cycle * 0.1);
+  p.pose().x_m(-1.5);
+  p.pose().y_m(0.75);
+  p.pose().theta_rad(0.25);
+  p.pose_std_m(0.1);
+  p.ball_seen(true);
+  p.ball_x_m(0.5);
+  p.ball_y_m(0.0);
+  p.ball_age_s(0.2);
+  return p;
+}
+
+TEST(TeamIntegration, GameControllerPacketIsAnsweredAndHostilePacketsAreCountedAndDropped) {
+  spl::UdpSocket controller(spl::Endpoint{"127.0.0.1", 0});  // GameController: sends data, gets returns
+  spl::UdpSocket teammates(spl::Endpoint{"127.0.0.1", 0});   // where the robot's team messages go
+  ChildProcess team({kBin + "/naoloop-team", "--robot", "nao-3", "--player", "3", "--team",
+                     std::to_string(kTeam), "--bind", "127.0.0.1", "--gc-port", "0", "--team-port", "0",
+                     "--return-port", std::to_string(controller.local().port), "--team-dest",
+                     teammates.local().to_string(), "--domain", "121"});
+  const auto ready_line = team.read_line(20000ms);
+  ASSERT_TRUE(ready_line.has_value()) << team.how_it_ended();
+  const auto ready = nlohmann::json::parse(*ready_line);
+  const spl::Endpoint gc_port{"127.0.0.1", ready.at("gc_port").get<std::uint16_t>()};
+  const spl::Endpoint team_port{"127.0.0.1", ready.at("team_port").get<std::uint16_t>()};
+
+  dds::Participant participant(dds::DdsOptions(121, "loopback"), "team-test");
+  dds::TeamPerceptionWriter perceptions(participant, dds::topics::kTeamPerception);
+  dds::TeamStateReader states(participant, dds::topics::kTeamState);
+  dds::GameControlReader game_control(participant, dds::topics::kGameControl);
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while ((perceptions.matched_readers() < 1 || states.matched_writers() < 1 ||
+          game_control.matched_writers() < 1) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(20ms);
+  ASSERT_GE(perceptions.matched_readers(), 1);
+
+  // Hostile GameController packets, one per reason.
+  auto good = spl::serialise_game_control(ready_game());
+  std::vector<std::vector<std::uint8_t>> hostile_gc;
+  hostile_gc.emplace_back(good.begin(), good.begin() + 60);  // truncated
+  auto bad = good;
+  bad[0] = 'X';
+  hostile_gc.push_back(bad);  // bad header
+  bad = good;
+  bad[4] = 17;
+  hostile_gc.push_back(bad);  // old version
+  auto foreign = ready_game();
+  foreign.teams[0].team_number = 3;
+  foreign.kicking_team = 3;
+  hostile_gc.push_back(spl::serialise_game_control(foreign));  // foreign team
+  bad = good;
+  bad[10] = 9;
+  hostile_gc.push_back(bad);  // state out of range
+  for (const auto& packet : hostile_gc) ASSERT_TRUE(controller.send_to(gc_port, packet));
+  ASSERT_TRUE(controller.send_to(gc_port, good));
+
+  // Hostile team messages, one per reason, and one valid message of player 2.
+  spl::TeamMessage m;
+  m.team = kTeam;
+  m.player = 2;
+  m.x_m = 1.0;
+  const auto valid = spl::encode_team_message(m);
+  std::vector<std::vector<std::uint8_t>> hostile_team;
+  hostile_team.emplace_back(valid.begin(), valid.begin() + 10);  // truncated
+  hostile_team.emplace_back(200, 0x4e);                          // over-size
+  auto other = m;
+  other.team = kTeam + 1;
+  hostile_team.push_back(spl::encode_team_message(other));  // foreign team
+  other = m;
+  other.player = 9;
+  hostile_team.push_back(spl::encode_team_message(other));  // bad player
+  auto range = valid;
+  range[8] = 42;
+  hostile_team.push_back(range);  // intention out of range
+  for (const auto& packet : hostile_team) ASSERT_TRUE(teammates.send_to(team_port, packet));
+  ASSERT_TRUE(teammates.send_to(team_port, valid));
+  std::this_thread::sleep_for(200ms);
+
+  // One team cycle: the robot decides, publishes its state, answers the GameController.
+  perceptions.write(perception(1));
+  std::optional<spl::ReturnData> returned;
+  const auto until = std::chrono::steady_clock::now() + 10s;
+  while (!returned && std::chrono::steady_clock::now() < until) {
+    if (auto d = controller.receive(200ms)) {
+      const auto parsed = spl::parse_return_data(d->bytes, kTeam);
+      ASSERT_TRUE(parsed.ok) << spl::drop_reason_name(parsed.reason);
+      returned = parsed.value;
+    }
+  }
+  ASSERT_TRUE(returned.has_value()) << "no return data";
+  EXPECT_EQ(returned->player, 3);
+  EXPECT_EQ(returned->team, kTeam);
+  EXPECT_NEAR(returned->pose_x_mm, -1500.0f, 1.0f);
+  EXPECT_NEAR(returned->pose_y_mm, 750.0f, 1.0f);
+  EXPECT_NEAR(returned->ball_age_s, 0.2f, 1e-4f);
+
+  // In READY the robot sends its own team message to the team destination.
+  std::optional<spl::TeamMessage> own;
+  while (!own) {
+    auto d = teammates.receive(3000ms);
+    ASSERT_TRUE(d.has_value()) << "no team message from the robot";
+    const auto parsed = spl::decode_team_message(d->bytes, kTeam, 5);
+    ASSERT_TRUE(parsed.ok) << spl::drop_reason_name(parsed.reason);
+    own = parsed.value;
+  }
+  EXPECT_EQ(own->player, 3);
+  EXPECT_NEAR(own->x_m, -1.5, 0.001);
+
+  std::optional<msg::TeamState> state;
+  const auto state_until = std::chrono::steady_clock::now() + 10s;
+  while (!state && std::chrono::steady_clock::now() < state_until) {
+    states.wait_for_data(0.2);
+    for (const auto& s : states.take()) state = s;
+  }
+  ASSERT_TRUE(state.has_value());
+  EXPECT_EQ(state->gc_packets_received(), 1u);
+  EXPECT_EQ(state->gc_packets_dropped(), hostile_gc.size());
+  EXPECT_EQ(state->messages_received(), 1u);
+  EXPECT_EQ(state->messages_dropped(), hostile_team.size());
+  EXPECT_TRUE(state->ball_seen());
+
+  std::optional<msg::GameControl> gc;
+  const auto gc_until = std::chrono::steady_clock::now() + 10s;
+  while (!gc && std::chrono::steady_clock::now() < gc_until) {
+    game_control.wait_for_data(0.2);
+    for (const auto& g : game_control.take()) gc = g;
+  }
+  ASSERT_TRUE(gc.has_value());
+  EXPECT_EQ(gc->state(), msg::TEAM_GAME_READY);
+  EXPECT_TRUE(gc->our_kickoff());
+  EXPECT_EQ(gc->message_budget(), 1200);
+  EXPECT_EQ(gc->opponent_team_number(), kTeam + 1);
+
+  EXPECT_EQ(team.stop(SIGTERM, 5000ms), 0);
+  std::optional<nlohmann::json> stopped;
+  while (auto line = team.read_line(1000ms)) stopped = nlohmann::json::parse(*line);
+  ASSERT_TRUE(stopped.has_value());
+  EXPECT_EQ((*stopped)["gc_drops"], "truncated=1 bad_header=1 old_version=1 foreign_team=1 field_range=1");
+  EXPECT_EQ((*stopped)["team_drops"], "truncated=1 wrong_size=1 foreign_team=1 bad_player=1 field_range=1");
+  EXPECT_GE((*stopped)["returns_sent"].get<int>(), 1);
+}
+
+TEST(TeamIntegration, FiveProcessesOverDdsAgreeInTheKickOffWithPalang) {
+  const std::string out = ::testing::TempDir() + "/sim_team_kickoff.json";
+  ChildProcess sim({kBin + "/naoloop", "sim-team", "--scenario", "kickoff", "--seconds", "45", "--json", out,
+                    "--domain", "122"},
+                   false);
+  const auto status = sim.wait(90000ms);
+  ASSERT_TRUE(status.has_value()) << "sim-team did not finish in 90 s";
+  ASSERT_EQ(*status, 0) << sim.how_it_ended();
+  std::ifstream file(out);
+  const auto j = nlohmann::json::parse(file);
+  EXPECT_EQ(j["missed_decisions"], 0);
+  EXPECT_EQ(j["hash_mismatches"], 0);
+  EXPECT_EQ(j["cycles"], 450);
+  EXPECT_DOUBLE_EQ(j["sync_rate"].get<double>(), 1.0);
+  EXPECT_EQ(j["cycles_two_leaders"], 0);
+  EXPECT_EQ(j["cycles_two_keepers"], 0);
+  EXPECT_EQ(j["cycles_without_leader"], 0);
+  EXPECT_GT(j["palang_cycles"].get<int>(), 50) << "nobody went to the Palang post after our kick-off";
+  EXPECT_GE(j["playing_role_cycles"]["GoalKeeper"].get<int>(), 150);
+  // The budget is spent, never exceeded.
+  EXPECT_EQ(j["over_budget"], 0);
+  EXPECT_LE(j["messages_sent"].get<int>(), j["message_budget"].get<int>());
+  EXPECT_GT(j["budget_used"].get<double>(), 0.5);
+}
+
+}  // namespace
+}  // namespace naoloop
