@@ -2,3 +2,5 @@
 naoloop_library(naoloop_dds
   SOURCES dds_options.cpp participant.cpp json_codec.cpp discovery_monitor.cpp
   PUBLIC_LIBS naoloop_idl naoloop_robot naoloop_offsets naoloop_util fastrtps fastcdr nlohmann_json::nlohmann_json)
+# JSON views of the team topics (idl/team.idl).
+target_sources(naoloop_dds PRIVATE team_json.cpp)

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "dds/team_json.h"
 #include "robot/nao_joints.h"
 
 namespace naoloop::dds {
@@ -243,6 +244,14 @@ std::unique_ptr<JsonReader> make_json_reader(Participant& participant, const Top
   if (spec.name == t::kCalibrationOffsets.name || spec.name == t::kCalibrationResult.name) {
     return make<CalibrationOffsetsReader>(participant, spec, std::move(callback));
   }
+  if (spec.name == t::kTeamState.name) return make<TeamStateReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kTeamDecision.name)
+    return make<TeamDecisionReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kTeamPerception.name) {
+    return make<TeamPerceptionReader>(participant, spec, std::move(callback));
+  }
+  if (spec.name == t::kGameControl.name)
+    return make<GameControlReader>(participant, spec, std::move(callback));
   throw std::invalid_argument("no JSON reader for topic " + std::string(spec.name));
 }
 

@@ -2,7 +2,7 @@
 // team message loss over several seeds, each run five naoloop-team processes over DDS
 // (sim_team_run.h).
 //
-//   naoloop bench-team [--quick] [--seeds N] [--seconds S] [--json OUT] [--plots DIR]
+//   naoloop bench-team [--quick] [--seeds N] [--seconds S] [--json OUT] [--plots DIR] [--in-process]
 // --json writes {"methods": {"posts_roles"|"auction": {"by_loss": {"0"|"10"|"30"|"50": {sync_rate,
 // flicker_per_min, cycles_without_leader, cycles_two_leaders, cycles_two_keepers,
 // leader_time_to_ball_s (median), budget_used, ...}}}}, "config": ..., "runs": [...]}: each figure the
@@ -14,6 +14,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "command.h"
 #include "dds/cli_options.h"
@@ -29,6 +30,7 @@ namespace {
 
 struct BenchTeamOptions {
   bool quick = false;
+  bool in_process = false;  // also team_sim's in-process benchmark, for comparison
   int seeds = 3;
   double seconds = 120.0;
   std::string json_out;
@@ -72,6 +74,21 @@ team_sim::SyncMetrics mean_of(const std::vector<team_sim::SyncMetrics>& runs) {
   return m;
 }
 
+void print_table(const team_sim::TeamBenchmarkResult& bench) {
+  std::cout << std::fixed << std::setprecision(3)
+            << "method       loss  sync   flicker/min  no_leader  two_leaders"
+            << "  two_keepers  leader_to_ball_s  budget_used\n";
+  for (const auto& [method, by_loss] : bench.mean) {
+    for (const auto& [loss, m] : by_loss) {
+      std::cout << std::left << std::setw(12) << team::method_name(method) << std::right << std::setw(5)
+                << loss << std::setw(7) << m.sync_rate << std::setw(13) << m.flicker_per_min << std::setw(11)
+                << m.cycles_without_leader << std::setw(13) << m.cycles_two_leaders << std::setw(13)
+                << m.cycles_two_keepers << std::setw(18) << m.leader_time_to_ball_s << std::setw(13)
+                << m.budget_used << "\n";
+    }
+  }
+}
+
 int run_bench_team(BenchTeamOptions& o) {
   util::install_shutdown_handlers();
   if (o.quick) {
@@ -109,17 +126,12 @@ int run_bench_team(BenchTeamOptions& o) {
   }
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::cout << std::fixed << std::setprecision(3)
-            << "method       loss  sync   flicker/min  no_leader  two_leaders"
-            << "  two_keepers  leader_to_ball_s  budget_used\n";
-  for (const auto& [method, by_loss] : bench.mean) {
-    for (const auto& [loss, m] : by_loss) {
-      std::cout << std::left << std::setw(12) << team::method_name(method) << std::right << std::setw(5)
-                << loss << std::setw(7) << m.sync_rate << std::setw(13) << m.flicker_per_min << std::setw(11)
-                << m.cycles_without_leader << std::setw(13) << m.cycles_two_leaders << std::setw(13)
-                << m.cycles_two_keepers << std::setw(18) << m.leader_time_to_ball_s << std::setw(13)
-                << m.budget_used << "\n";
-    }
+  print_table(bench);
+  std::optional<team_sim::TeamBenchmarkResult> in_process;
+  if (o.in_process) {
+    in_process = team_sim::run_team_benchmark(bench.config);
+    std::cout << "in one process (team_sim's channel and send policy, the same worlds):\n";
+    print_table(*in_process);
   }
   std::cout << "over DDS, " << o.seeds << " seed(s) of " << o.seconds << " s each, " << total_s
             << " s in all\n";
@@ -129,6 +141,7 @@ int run_bench_team(BenchTeamOptions& o) {
     j["transport"] = "dds";
     j["runs"] = runs;
     j["run_time_s"] = total_s;
+    if (in_process) j["in_process"] = team_sim::benchmark_json(*in_process);
     std::ofstream file(o.json_out);
     if (!file) throw util::InputError("--json", "", "cannot write " + o.json_out);
     file << j.dump(2) << "\n";
@@ -146,6 +159,8 @@ void add_bench_team_command(CLI::App& app, int& exit_code) {
                                  "synchronisation of both assignment methods against team message "
                                  "loss, five naoloop-team processes over DDS per run");
   cmd->add_flag("--quick", o->quick, "one seed of 75 s per method and loss");
+  cmd->add_flag("--in-process", o->in_process,
+                "also run team_sim's in-process benchmark on the same worlds, for comparison");
   cmd->add_option("--seeds", o->seeds, "seeds per method and loss")->check(CLI::Range(1, 100));
   cmd->add_option("--seconds", o->seconds, "simulated seconds per run")->check(CLI::Range(10.0, 3600.0));
   cmd->add_option("--json", o->json_out, "write the figures as JSON");
