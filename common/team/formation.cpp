@@ -70,12 +70,14 @@ void read_travel(const std::optional<Fields>& f, TravelCostParameters* p) {
 
 void read_hysteresis(const std::optional<Fields>& f, HysteresisParameters* h) {
   if (!f) return;
-  f->allow_only({"leader_bonus_s", "leader_bonus_ready_s", "task_bonus_s", "min_hold_s"});
+  f->allow_only(
+      {"leader_bonus_s", "leader_bonus_ready_s", "task_bonus_s", "min_hold_s", "bonus_from_intention"});
   const Range r = Range::closed(0.0, 60.0);
   h->leader_bonus_s = f->number_or("leader_bonus_s", h->leader_bonus_s, r);
   h->leader_bonus_ready_s = f->number_or("leader_bonus_ready_s", h->leader_bonus_ready_s, r);
   h->task_bonus_s = f->number_or("task_bonus_s", h->task_bonus_s, r);
   h->min_hold_s = f->number_or("min_hold_s", h->min_hold_s, r);
+  h->bonus_from_intention = f->flag_or("bonus_from_intention", h->bonus_from_intention);
 }
 
 std::vector<TaskSpec> read_tasks(const Fields& situations, const std::string& key,

@@ -60,6 +60,9 @@ struct HysteresisParameters {
   double leader_bonus_ready_s = 1.0;  //   in READY/SET/INITIAL
   double task_bonus_s = 1.0;          // the previous holder of any other task
   double min_hold_s = 2.0;            // an assignment stays at least this long unless forced
+  // Who is "the previous holder": true, the robot whose heard intention is that task's role (shared
+  // by every robot that heard the same); false, the holder in this assigner's own last decision.
+  bool bonus_from_intention = false;
 };
 
 struct Formation {
@@ -70,7 +73,11 @@ struct Formation {
   LeaderSpec leader;
   Leader2Rule leader2;
   double palang_duration_s = 15.0;  // playing_our_kickoff holds this long after our kick-off
-  double teammate_timeout_s = 8.0;  // a teammate not heard for longer is out of play
+  // A teammate not heard for longer is out of play. The budget allows a heartbeat of about 6 s per
+  // robot; a timeout of three heartbeats keeps one or two lost messages from dropping a robot (each
+  // drop changes the task list of the robots that missed it; measured in the team simulation, 8 s
+  // halved the agreement at 10 % loss). Penalties reach everyone through the GameController at once.
+  double teammate_timeout_s = 20.0;
   std::array<std::vector<TaskSpec>, kNumSituations> situations;
 
   const std::vector<TaskSpec>& tasks(Situation situation) const {

@@ -57,7 +57,11 @@ Assignment TaskAssigner::decide(const std::vector<TeammateState>& team, const Ga
     const bool ball_role = is_ball_role(task.role) && !(ready && task.role == Role::kLeader);
     double c = ball_role ? travel_time_s(r, bx, by, formation_.travel)
                          : travel_time_s(r, target.x_m, target.y_m, formation_.travel);
-    if (has_last_ && last_.role_of_player[static_cast<std::size_t>(r.player)] == task.role) {
+    const bool holder =
+        formation_.hysteresis.bonus_from_intention
+            ? r.intention == task.role
+            : has_last_ && last_.role_of_player[static_cast<std::size_t>(r.player)] == task.role;
+    if (holder) {
       if (task.role == Role::kLeader) {
         c -= ready ? formation_.hysteresis.leader_bonus_ready_s : formation_.hysteresis.leader_bonus_s;
       } else {

@@ -23,7 +23,8 @@ hysteresis:
   leader_bonus_ready_s: 1.0
   task_bonus_s: 1.0
   min_hold_s: 2.0
-teammate_timeout_s: 8.0     # longer than the heartbeat the message budget allows (about 6 s per robot)
+  bonus_from_intention: false   # true: the holder is who says it does the task; false: this robot's last decision
+teammate_timeout_s: 20.0    # three heartbeats (the budget allows about one per 6 s per robot)
 palang_duration_s: 15.0     # the Palang post holds this long after our kick-off (MRL)
 keeper:
   x_m: -4.2
