@@ -31,18 +31,22 @@ GameEvent robot_event(double time_s, GameEventKind kind, int player, bool oppone
 GameScript default_script(double duration_s) {
   GameScript s;
   s.duration_s = duration_s;
-  const double d = duration_s;
+  // The scripted events at fractions of the time after the first kick-off.
+  const double kickoff_s = kFirstKickoff_s;
+  const auto at = [&](double fraction) {
+    return kickoff_s + fraction * std::max(0.0, duration_s - kickoff_s);
+  };
   s.events = {state_event(0.0, GameState::kInitial, true),
               state_event(2.0, GameState::kReady, true),
               state_event(22.0, GameState::kSet, true),
-              state_event(27.0, GameState::kPlaying, true),
-              robot_event(0.35 * d, GameEventKind::kFall, 4, false, 6.0),
-              robot_event(0.45 * d, GameEventKind::kPenalty, 3, false, 30.0),
-              robot_event(0.5 * d, GameEventKind::kPenalty, 2, true, 30.0),
-              state_event(0.6 * d, GameState::kReady, false),
-              state_event(0.6 * d + 20.0, GameState::kSet, false),
-              state_event(0.6 * d + 25.0, GameState::kPlaying, false),
-              robot_event(0.8 * d, GameEventKind::kPenalty, 1, false, 20.0)};
+              state_event(kickoff_s, GameState::kPlaying, true),
+              robot_event(at(0.2), GameEventKind::kFall, 4, false, 6.0),
+              robot_event(at(0.3), GameEventKind::kPenalty, 3, false, 30.0),
+              robot_event(at(0.35), GameEventKind::kPenalty, 2, true, 30.0),
+              state_event(at(0.5), GameState::kReady, false),
+              state_event(at(0.5) + 20.0, GameState::kSet, false),
+              state_event(at(0.5) + 25.0, GameState::kPlaying, false),
+              robot_event(at(0.75), GameEventKind::kPenalty, 1, false, 20.0)};
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const GameEvent& a, const GameEvent& b) { return a.time_s < b.time_s; });
   return s;

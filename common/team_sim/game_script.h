@@ -32,9 +32,12 @@ struct GameScript {
   double set_s = 5.0;
 };
 
-// initial (2 s), ready (20 s) and set (5 s) for our kick-off, playing; a fall of player 4 at 35 % of the
-// run (6 s), a penalty of player 3 at 45 % (30 s), ready/set/playing for their kick-off at 60 %, a
-// penalty of player 1 at 80 % (20 s); finished at the end.
+// Initial (2 s), ready (20 s) and set (5 s) for our kick-off, playing from kFirstKickoff_s; then, at
+// fractions f of the time T after that kick-off (at kFirstKickoff_s + f T): a fall of player 4 at
+// 0.2 (6 s), a penalty of player 3 at 0.3 (30 s) and of the opponents' player 2 at 0.35 (30 s),
+// ready (20 s) / set (5 s) / playing for their kick-off at 0.5, a penalty of player 1 (the keeper)
+// at 0.75 (20 s). The run ends at duration_s (use 100 s or more: shorter runs crowd the events).
+inline constexpr double kFirstKickoff_s = 27.0;
 GameScript default_script(double duration_s);
 
 // The state of the game at a time, advanced cycle by cycle.

@@ -7,6 +7,8 @@ namespace {
 
 using team::GameState;
 
+constexpr double kEarlyPlaying_s = 8.0;
+
 bool sending_state(GameState s) {
   return s == GameState::kReady || s == GameState::kSet || s == GameState::kPlaying;
 }
@@ -96,7 +98,8 @@ InProcessResult run_in_process(const InProcessConfig& config) {
     if (!seen_set && game.state == GameState::kReady) result.end_of_ready = team.snapshot();
     if (game.state == GameState::kSet) seen_set = true;
     if (game.state == GameState::kPlaying && first_playing_s < 0.0) first_playing_s = team.world().time_s();
-    if (first_playing_s >= 0.0 && !result.early_playing && team.world().time_s() >= first_playing_s + 8.0) {
+    if (first_playing_s >= 0.0 && !result.early_playing &&
+        team.world().time_s() >= first_playing_s + kEarlyPlaying_s) {
       result.early_playing = team.snapshot();
     }
   }

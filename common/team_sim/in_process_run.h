@@ -42,7 +42,7 @@ struct FieldSnapshot {
 struct InProcessResult {
   SyncMetrics metrics;
   std::optional<FieldSnapshot> end_of_ready;   // the last READY cycle before the first SET
-  std::optional<FieldSnapshot> early_playing;  // 8 s after the first PLAYING
+  std::optional<FieldSnapshot> early_playing;  // 8 s after the first PLAYING (the pass to Palang played)
 };
 
 // Sets the budget from budget_per_s when channel.message_budget < 0.

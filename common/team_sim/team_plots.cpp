@@ -26,7 +26,7 @@ cv::Scalar role_colour(Role role) {
     case Role::kLeader:
       return {0, 0, 220};  // red
     case Role::kLeader2:
-      return {120, 0, 200};
+      return {255, 255, 0};  // cyan
     case Role::kSupporter:
       return {230, 120, 0};
     case Role::kDefender:

@@ -16,7 +16,10 @@ constexpr double kRobotRadius_m = 0.15;
 constexpr double kBallBehind_m = 0.15;      // where a kicker stands behind the ball
 constexpr double kHeadingNoise_rad = 0.05;  // localisation heading error (standard deviation)
 constexpr double kKickAngleNoise_rad = 0.12;
-constexpr double kKickoffHold_s = 10.0;  // the defending team waits this long (or until the ball moves)
+constexpr double kKickoffHold_s = 10.0;
+constexpr double kReceiverReady_m = 1.5;  // the kick-off pass waits until Palang is this near its post
+constexpr double kPassWait_s = 6.0;  //   or this long after the kick-off (before the defenders may come)  //
+                                     //   the defending team waits this long (or until the ball moves)
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -55,11 +58,12 @@ TeamWorld::TeamWorld(WorldConfig config)
   update_perception();
 }
 
+bool TeamWorld::kicked_since_playing() const {
+  return truth_.last_kick_s >= 0.0 && truth_.last_kick_s >= time_s() - gc_.info().secs_since_playing - 1e-9;
+}
+
 bool TeamWorld::kickoff_over() const {
-  const team::GameInfo game = gc_.info();
-  const bool kicked_since_playing =
-      truth_.last_kick_s >= 0.0 && truth_.last_kick_s >= time_s() - game.secs_since_playing;
-  return game.secs_since_playing >= kKickoffHold_s || kicked_since_playing;
+  return gc_.info().secs_since_playing >= kKickoffHold_s || kicked_since_playing();
 }
 
 void TeamWorld::move_robot(RobotTruth& robot, const Pose2& target, double speed_scale) {
@@ -111,13 +115,20 @@ void TeamWorld::step_ours(const TeamDecisions& decisions) {
       move_robot(r, {d.target.x_m - e.x_m, d.target.y_m - e.y_m, d.target.theta_rad}, 1.0);
       continue;
     }
-    // A Leader (or Leader2) goes behind the ball on the line of its kick and kicks.
+    // A Leader (or Leader2) goes behind the ball on the line of its kick and kicks. The first kick of
+    // our kick-off is a pass to the Palang post, played once the Palang holder is near it (at the
+    // latest kPassWait_s after the kick-off: a lead pass).
     double aim_x = config_.field.opponent_goal_x_m(), aim_y = 0.0;
-    const bool pass =
-        palang != 0 && palang != p && game.our_kickoff && game.secs_since_playing < config_.pass_window_s;
+    const bool pass = palang != 0 && palang != p && game.our_kickoff &&
+                      game.secs_since_playing < config_.pass_window_s && !kicked_since_playing();
+    bool hold = false;
     if (pass) {
-      aim_x = truth_.ours[static_cast<std::size_t>(palang)].pose.x_m;
-      aim_y = truth_.ours[static_cast<std::size_t>(palang)].pose.y_m;
+      const RobotDecision& receiver = decisions[static_cast<std::size_t>(palang)];
+      const team::Pose2& at = truth_.ours[static_cast<std::size_t>(palang)].pose;
+      aim_x = receiver.target.x_m;
+      aim_y = receiver.target.y_m;
+      hold = std::hypot(at.x_m - aim_x, at.y_m - aim_y) > kReceiverReady_m &&
+             game.secs_since_playing < kPassWait_s;
     }
     const double ax = aim_x - truth_.ball_x_m, ay = aim_y - truth_.ball_y_m;
     const double an = std::max(1e-9, std::hypot(ax, ay));
@@ -125,7 +136,7 @@ void TeamWorld::step_ours(const TeamDecisions& decisions) {
                        std::atan2(ay, ax)};
     move_robot(r, behind, 1.0);
     const double to_ball = std::hypot(truth_.ball_x_m - r.pose.x_m, truth_.ball_y_m - r.pose.y_m);
-    if (may_kick && to_ball <= config_.kick_distance_m &&
+    if (may_kick && !hold && to_ball <= config_.kick_distance_m &&
         time_s() - last_our_kick_s_ >= config_.kick_cooldown_s) {
       std::normal_distribution<double> angle_noise(0.0, kKickAngleNoise_rad);
       const double angle = std::atan2(ay, ax) + angle_noise(rng_);

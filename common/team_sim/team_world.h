@@ -6,10 +6,11 @@
 // robot then measures about itself and the ball (noisy), game_info() what the GameController says.
 //
 // Robots walk towards their target with a speed limit (acceleration limited) and turn at most
-// turn_speed_rad_s; a Leader (or Leader2) walks to the ball it sees and, within kick_distance_m, kicks
-// it towards the opponent goal, or during the Palang window after our kick-off passes it to the robot
-// that holds Palang. Opponents chase the ball (the closest one) and kick it towards our goal; the
-// others keep a line. Penalised robots stand outside the side line; fallen robots do not move. The
+// turn_speed_rad_s; a Leader (or Leader2) walks to the ball and, within kick_distance_m, kicks it
+// towards the opponent goal; the first kick of our kick-off is a pass to the Palang holder's post,
+// played when that robot is within 1.5 m of it, at the latest 6 s after the kick-off (a lead pass,
+// before the defenders may come at 10 s). Opponents chase the ball (the closest one) and kick it towards our
+// goal; the others keep a line. Penalised robots stand outside the side line; fallen robots do not move. The
 // ball rolls with a constant deceleration, stops at the lines; a ball into a goal is a goal.
 // Localisation: the measured pose is the true pose plus a slowly varying error (first-order Gauss-
 // Markov, standard deviation localisation_std_m); the ball is seen within ball_range_m and
@@ -95,6 +96,7 @@ class TeamWorld {
   void place_for_state();
   // The defending team may play the ball: 10 s after the kick-off or once the ball was kicked.
   bool kickoff_over() const;
+  bool kicked_since_playing() const;
   void move_robot(RobotTruth& robot, const team::Pose2& target, double speed_scale);
   void step_ours(const TeamDecisions& decisions);
   void step_opponents();
