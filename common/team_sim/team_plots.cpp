@@ -165,4 +165,29 @@ void write_png(const std::string& path, const cv::Mat& image) {
   if (!ok) throw std::runtime_error("cannot write " + path);
 }
 
+std::vector<std::string> write_team_figures(const std::string& directory, const InProcessConfig& config,
+                                            const TeamBenchmarkResult* result) {
+  std::vector<std::string> written;
+  const InProcessResult run = run_in_process(config);
+  const std::string method = team::method_name(config.method);
+  if (run.end_of_ready) {
+    written.push_back(directory + "/formation_ready.png");
+    write_png(written.back(),
+              draw_field_snapshot(*run.end_of_ready, config.formation.field,
+                                  "READY, our kick-off: Palang near the side line (" + method + ")"));
+  }
+  if (run.early_playing) {
+    written.push_back(directory + "/formation_playing.png");
+    write_png(
+        written.back(),
+        draw_field_snapshot(*run.early_playing, config.formation.field,
+                            "PLAYING after our kick-off: Palang in the opponent half (" + method + ")"));
+  }
+  if (result != nullptr) {
+    written.push_back(directory + "/sync_vs_loss.png");
+    write_png(written.back(), draw_sync_vs_loss(*result));
+  }
+  return written;
+}
+
 }  // namespace naoloop::team_sim

@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "team/field_geometry.h"
 #include "team_sim/in_process_run.h"
@@ -21,5 +22,12 @@ cv::Mat draw_sync_vs_loss(const TeamBenchmarkResult& result);
 
 // Writes a PNG; throws std::runtime_error when it cannot.
 void write_png(const std::string& path, const cv::Mat& image);
+
+// The pictures of `naoloop bench-team --plots DIR`, written into an existing directory:
+// formation_ready.png and formation_playing.png (an in-process run of `config`, loss as configured:
+// the team at the end of READY on our kick-off and 8 s into PLAYING, like the report's Figures 2.1
+// and 2.2) and, when `result` is given, sync_vs_loss.png. Returns the paths written.
+std::vector<std::string> write_team_figures(const std::string& directory, const InProcessConfig& config,
+                                            const TeamBenchmarkResult* result);
 
 }  // namespace naoloop::team_sim

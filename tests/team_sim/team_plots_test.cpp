@@ -54,6 +54,16 @@ TEST(TeamBenchmark, ReportsBothMethodsByLossInTheIssuesShape) {
   }
   const cv::Mat plot = draw_sync_vs_loss(r);
   EXPECT_FALSE(plot.empty());
+
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "naoloop_team_figures_test";
+  std::filesystem::create_directories(dir);
+  InProcessConfig run;
+  run.world.script = default_script(60.0);
+  run.channel.message_budget = -1;
+  const std::vector<std::string> paths = write_team_figures(dir.string(), run, &r);
+  EXPECT_EQ(paths.size(), 3u);
+  for (const std::string& p : paths) EXPECT_FALSE(cv::imread(p).empty()) << p;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
