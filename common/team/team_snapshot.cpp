@@ -11,9 +11,9 @@ TeamSnapshot make_snapshot(const std::vector<TeammateState>& team, const GameInf
   std::array<const TeammateState*, kMaxPlayers + 1> latest{};
   for (const TeammateState& s : team) {
     if (s.player < 1 || s.player > kMaxPlayers) continue;
-    if (!(s.heard_age_s >= 0.0) || s.heard_age_s > formation.teammate_timeout_s) continue;
+    if (std::isnan(s.heard_age_s) || s.heard_age_s > formation.teammate_timeout_s) continue;
     const TeammateState*& held = latest[static_cast<std::size_t>(s.player)];
-    if (held == nullptr || s.heard_age_s < held->heard_age_s) held = &s;
+    if (held == nullptr || s.heard_age_s < held->heard_age_s) held = &s;  // (a negative age: just heard)
   }
   TeamSnapshot snap;
   for (int p = 1; p <= kMaxPlayers; ++p) {
@@ -26,7 +26,7 @@ TeamSnapshot make_snapshot(const std::vector<TeammateState>& team, const GameInf
   double best_age_s = 0.0;
   for (const TeammateState& s : snap.active) {
     if (!s.ball_seen || !std::isfinite(s.ball_x_m) || !std::isfinite(s.ball_y_m)) continue;
-    const double age_s = std::max(0.0, s.ball_age_s) + s.heard_age_s;
+    const double age_s = std::max(0.0, s.ball_age_s) + std::max(0.0, s.heard_age_s);
     if (snap.ball_source_player == 0 || age_s < best_age_s) {
       best_age_s = age_s;
       snap.ball_source_player = s.player;

@@ -10,8 +10,9 @@
 namespace naoloop::team {
 
 struct TeamSnapshot {
-  // In play: player 1..5, not penalised, heard within the formation's teammate_timeout_s; one entry
-  // per player (the most recently heard), sorted by player number. Fallen robots stay (they pay).
+  // In play: player 1..5, not penalised, heard within the formation's teammate_timeout_s (a NaN age
+  // is never heard, a negative one, from clocks apart, counts as just heard); one entry per player
+  // (the most recently heard), sorted by player number. Fallen robots stay (they pay).
   std::vector<TeammateState> active;
   bool keeper_active = false;  // player 1 is in `active`
   // The team ball: the seen ball with the smallest age now (ball_age_s + heard_age_s), ties to the

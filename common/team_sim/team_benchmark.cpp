@@ -8,13 +8,16 @@ namespace {
 
 using team::AssignmentMethod;
 
+// Every figure the mean per run (counts rounded); leader_time_to_ball_s the mean of the runs' medians
+// that exist.
 SyncMetrics mean_of(const std::vector<SyncMetrics>& runs) {
   SyncMetrics m;
   if (runs.empty()) return m;
   const double n = static_cast<double>(runs.size());
   double leader_sum = 0.0;
   int leader_runs = 0;
-  double no_leader = 0, two_leaders = 0, two_keepers = 0;
+  double no_leader = 0, two_leaders = 0, two_keepers = 0, aba = 0, episodes = 0, sent = 0, budget = 0,
+         counted = 0;
   for (const SyncMetrics& r : runs) {
     m.sync_rate += r.sync_rate / n;
     m.flicker_per_min += r.flicker_per_min / n;
@@ -22,19 +25,25 @@ SyncMetrics mean_of(const std::vector<SyncMetrics>& runs) {
     no_leader += r.cycles_without_leader / n;
     two_leaders += r.cycles_two_leaders / n;
     two_keepers += r.cycles_two_keepers / n;
-    m.aba_oscillations += r.aba_oscillations;
-    m.leader_episodes += r.leader_episodes;
-    m.messages_sent += r.messages_sent;
-    m.message_budget += r.message_budget;
-    m.cycles_counted += r.cycles_counted;
+    aba += r.aba_oscillations / n;
+    episodes += r.leader_episodes / n;
+    sent += r.messages_sent / n;
+    budget += r.message_budget / n;
+    counted += r.cycles_counted / n;
     if (std::isfinite(r.leader_time_to_ball_s)) {
       leader_sum += r.leader_time_to_ball_s;
       ++leader_runs;
     }
   }
-  m.cycles_without_leader = static_cast<int>(std::lround(no_leader));
-  m.cycles_two_leaders = static_cast<int>(std::lround(two_leaders));
-  m.cycles_two_keepers = static_cast<int>(std::lround(two_keepers));
+  const auto round = [](double v) { return static_cast<int>(std::lround(v)); };
+  m.cycles_without_leader = round(no_leader);
+  m.cycles_two_leaders = round(two_leaders);
+  m.cycles_two_keepers = round(two_keepers);
+  m.aba_oscillations = round(aba);
+  m.leader_episodes = round(episodes);
+  m.messages_sent = round(sent);
+  m.message_budget = round(budget);
+  m.cycles_counted = round(counted);
   m.leader_time_to_ball_s = leader_runs > 0 ? leader_sum / leader_runs : std::nan("");
   return m;
 }
@@ -65,6 +74,13 @@ TeamBenchmarkResult run_team_benchmark(const TeamBenchmarkConfig& config) {
     }
   }
   return result;
+}
+
+TeamBenchmarkConfig quick_benchmark_config() {
+  TeamBenchmarkConfig c;
+  c.seeds = 2;
+  c.duration_s = 150.0;
+  return c;
 }
 
 nlohmann::json metrics_json(const SyncMetrics& m) {

@@ -20,8 +20,8 @@ struct TeamBenchmarkConfig {
   int delay_cycles = 0;
 };
 
-// Per method and loss: the mean over seeds of each figure (leader_time_to_ball_s: the mean of the
-// seeds' medians that exist), and the per-seed figures.
+// Per method and loss: the mean per run over the seeds of every figure (counts rounded;
+// leader_time_to_ball_s: the mean of the runs' medians that exist), and the per-seed figures.
 struct TeamBenchmarkResult {
   std::map<team::AssignmentMethod, std::map<int, SyncMetrics>> mean;
   std::map<team::AssignmentMethod, std::map<int, std::vector<SyncMetrics>>> per_seed;
@@ -29,6 +29,9 @@ struct TeamBenchmarkResult {
 };
 
 TeamBenchmarkResult run_team_benchmark(const TeamBenchmarkConfig& config);
+
+// `--quick`: 2 seeds of 150 s (a few seconds of computing).
+TeamBenchmarkConfig quick_benchmark_config();
 
 // {"methods": {"posts_roles": {"by_loss": {"0": {sync_rate, flicker_per_min, cycles_without_leader,
 // cycles_two_leaders, cycles_two_keepers, leader_time_to_ball_s, budget_used, ...}}}, "auction": ...},

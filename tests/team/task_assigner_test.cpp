@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "team_test_helpers.h"
@@ -105,6 +106,16 @@ TEST_P(BothMethods, PenalisedAndSilentFieldPlayersAreOutAndTheFirstTasksAreKept)
   EXPECT_EQ(count_of(a, Role::kLeader), 1);
   EXPECT_EQ(count_of(a, Role::kDefender), 1);
   EXPECT_EQ(count_of(a, Role::kSupporter) + count_of(a, Role::kForward), 0);
+}
+
+TEST_P(BothMethods, ANegativeAgeIsJustHeardAndANaNAgeNeverHeard) {
+  TaskAssigner assigner(default_formation(), GetParam(), 2);
+  std::vector<TeammateState> team = spread_team(0.0, 0.0);
+  team[2].heard_age_s = -0.004;  // clocks a few milliseconds apart
+  team[3].heard_age_s = std::nan("");
+  const Assignment a = assigner.decide(team, playing(), 0.0);
+  EXPECT_NE(a.role_of_player[3], Role::kNone);
+  EXPECT_EQ(a.role_of_player[4], Role::kNone);
 }
 
 TEST_P(BothMethods, EveryFieldPlayerGetsOneTaskOfTheList) {
