@@ -12,6 +12,9 @@
 namespace naoloop::team {
 namespace {
 
+// The tasks handed out by time to the ball (Table 2.1: the closest, the second closest).
+bool is_ranked_by_ball(Role role) { return role == Role::kLeader || role == Role::kLeader2; }
+
 // What forces a new assignment when it changes: the task list and the robots in play.
 std::uint32_t signature(Situation situation, bool leader2, const TeamSnapshot& snap, std::size_t tasks) {
   std::uint32_t s = static_cast<std::uint32_t>(situation) | (leader2 ? 0x10u : 0u) |
@@ -50,11 +53,12 @@ Assignment TaskAssigner::decide(const std::vector<TeammateState>& team, const Ga
     if (s.player != 1) field.push_back(&s);
   }
 
-  // Cost of robot r for task t, with the previous holder's bonus. The ball roles cost the time to
-  // the ball (the Leader's in READY: to its kick-off spot); posts the time to the post.
+  // Cost of robot r for task t, with the previous holder's bonus. Leader and Leader2 cost the time to
+  // the ball (the Leader's in READY: to its kick-off spot); the Supporter and the posts the time to
+  // their place.
   const auto cost_of = [&](const TeammateState& r, const TaskSpec& task) {
     const Pose2 target = task_target(task, formation_, bx, by, ready, game.our_kickoff);
-    const bool ball_role = is_ball_role(task.role) && !(ready && task.role == Role::kLeader);
+    const bool ball_role = is_ranked_by_ball(task.role) && !(ready && task.role == Role::kLeader);
     double c = ball_role ? travel_time_s(r, bx, by, formation_.travel)
                          : travel_time_s(r, target.x_m, target.y_m, formation_.travel);
     const bool holder =
@@ -104,10 +108,11 @@ Assignment TaskAssigner::decide(const std::vector<TeammateState>& team, const Ga
   if (method_ == AssignmentMethod::kAuction) {
     robot_to_task = sequential_auction(cost);
   } else {
-    // Ball roles by rank, in list order; then the posts by lexicographic min-max matching.
+    // Leader and Leader2 by rank, in list order; then the Supporter's place and the posts by
+    // lexicographic min-max matching.
     std::vector<std::size_t> post_tasks;
     for (std::size_t t = 0; t < tasks.size(); ++t) {
-      if (!is_ball_role(tasks[t].role)) {
+      if (!is_ranked_by_ball(tasks[t].role)) {
         post_tasks.push_back(t);
         continue;
       }

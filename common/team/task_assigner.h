@@ -7,10 +7,11 @@
 //   2. player 1 is the GoalKeeper when in play (a penalised or silent keeper: nobody is keeper);
 //   3. the situation's task list (task_list.h), Leader2 added while its rule holds, cut to the number
 //      of field players;
-//   4. costs: travel time (travel_cost.h) to each task's target; the previous holder of a task gets
-//      the hysteresis bonus (the Leader's is larger);
-//   5. kPostsRoles: the ball roles in list order go to the lowest cost among the free robots (Leader
-//      = lowest time to the ball), then the posts by min-max matching (min_max_assignment.h);
+//   4. costs: travel time (travel_cost.h): Leader and Leader2 to the ball, the Supporter and the posts
+//      to their place; the previous holder of a task gets the hysteresis bonus (the Leader's is larger);
+//   5. kPostsRoles: Leader (lowest time to the ball) and Leader2 (the second lowest) by rank, then the
+//      Supporter's place (relative to the ball) and the posts by min-max matching
+//      (min_max_assignment.h), so that at our kick-off the Palang comes from the side line;
 //      kAuction: every task in list order to the lowest bidder still free (auction.h);
 //   6. hold: if the new assignment differs from the previous one, the previous one was adopted less
 //      than min_hold_s ago and nothing forces a change (the same task list and the same robots in

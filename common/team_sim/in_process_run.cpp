@@ -7,7 +7,7 @@ namespace {
 
 using team::GameState;
 
-constexpr double kEarlyPlaying_s = 8.0;
+constexpr double kEarlyPlaying_s = 3.0;
 
 bool sending_state(GameState s) {
   return s == GameState::kReady || s == GameState::kSet || s == GameState::kPlaying;
@@ -81,6 +81,8 @@ FieldSnapshot InProcessTeam::snapshot() const {
   for (int p = 1; p <= team::kMaxPlayers; ++p) {
     const auto i = static_cast<std::size_t>(p);
     s.claimed[i] = decisions_[i] ? decisions_[i]->role_of_player[i] : team::Role::kNone;
+    s.has_target[i] = decisions_[i] && s.claimed[i] != team::Role::kNone;
+    if (s.has_target[i]) s.target[i] = decisions_[i]->target_of_player[i];
   }
   return s;
 }

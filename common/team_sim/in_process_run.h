@@ -37,12 +37,14 @@ struct FieldSnapshot {
   team::GameInfo game;
   WorldTruth truth;
   std::array<team::Role, 6> claimed{};  // each robot's own role
+  std::array<team::Pose2, 6> target{};  // and where its own decision sends it
+  std::array<bool, 6> has_target{};
 };
 
 struct InProcessResult {
   SyncMetrics metrics;
   std::optional<FieldSnapshot> end_of_ready;   // the last READY cycle before the first SET
-  std::optional<FieldSnapshot> early_playing;  // 8 s after the first PLAYING (the pass to Palang played)
+  std::optional<FieldSnapshot> early_playing;  // 3 s after the first PLAYING (Palang on its way)
 };
 
 // Sets the budget from budget_per_s when channel.message_budget < 0.

@@ -12,7 +12,7 @@ namespace {
 using team::Role;
 
 constexpr double kPxPerM = 80.0;
-constexpr int kTitlePx = 36;
+constexpr int kTitlePx = 52;
 const cv::Scalar kGrass(60, 140, 40);
 const cv::Scalar kLine(255, 255, 255);
 const cv::Scalar kInk(30, 30, 30);
@@ -68,7 +68,7 @@ cv::Mat draw_field_snapshot(const FieldSnapshot& s, const team::FieldGeometry& g
   const int h = kTitlePx + f.len(g.width_m + 2 * g.border_strip_m);
   cv::Mat img(h, w, CV_8UC3, kGrass);
   cv::rectangle(img, {0, 0}, {w, kTitlePx}, cv::Scalar(255, 255, 255), cv::FILLED);
-  text(img, title, {10, 24}, 0.6, kInk);
+  text(img, title, {10, 22}, 0.6, kInk);
   const double hx = g.half_length_m(), hy = g.half_width_m();
   rect(img, f, -hx, -hy, hx, hy);
   cv::line(img, f.px(0, -hy), f.px(0, hy), kLine, 2, cv::LINE_AA);
@@ -94,6 +94,11 @@ cv::Mat draw_field_snapshot(const FieldSnapshot& s, const team::FieldGeometry& g
     const RobotTruth& r = s.truth.ours[i];
     const cv::Scalar c = role_colour(s.claimed[i]);
     const cv::Point at = f.px(r.pose.x_m, r.pose.y_m);
+    if (s.has_target[i] && !r.penalised) {  // where its decision sends it
+      const cv::Point to = f.px(s.target[i].x_m, s.target[i].y_m);
+      cv::line(img, at, to, c, 1, cv::LINE_AA);
+      cv::drawMarker(img, to, c, cv::MARKER_TILTED_CROSS, 12, 2);
+    }
     cv::circle(img, at, radius, c, cv::FILLED, cv::LINE_AA);
     cv::circle(img, at, radius, kInk, 1, cv::LINE_AA);
     cv::line(
@@ -109,7 +114,7 @@ cv::Mat draw_field_snapshot(const FieldSnapshot& s, const team::FieldGeometry& g
   char stamp[96];
   std::snprintf(stamp, sizeof(stamp), "%s, %s kick-off, t = %.1f s", team::game_state_name(s.game.state),
                 s.game.our_kickoff ? "our" : "their", s.time_s);
-  text(img, stamp, {w - 300, 24}, 0.5, kInk);
+  text(img, stamp, {10, 44}, 0.5, kInk);
   return img;
 }
 

@@ -271,21 +271,21 @@ INSTANTIATE_TEST_SUITE_P(Team, BothMethods,
                          ::testing::Values(AssignmentMethod::kPostsRoles, AssignmentMethod::kAuction),
                          [](const auto& info) { return std::string(method_name(info.param)); });
 
-TEST(TaskAssigner, MinMaxPostsKeepTheLongestWalkShortest) {
-  // Posts+roles matches the posts by min-max; the auction hands them out greedily in list order,
-  // so its longest walk to a post is never shorter.
+TEST(TaskAssigner, MinMaxPlacesKeepTheLongestWalkShortest) {
+  // Posts+roles matches the Supporter's place and the posts by min-max; the auction hands them out
+  // greedily in list order, so with the same Leader its longest walk is never shorter.
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> x(-4.0, 4.0), y(-2.8, 2.8);
   const Formation f = default_formation();
-  int shorter = 0;
+  int shorter = 0, compared = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const double bx = x(rng), by = y(rng);
     std::vector<TeammateState> team = {seeing_ball(robot_at(1, -4.2, 0), bx, by)};
     for (int p = 2; p <= 5; ++p) team.push_back(seeing_ball(robot_at(p, x(rng), y(rng)), bx, by));
-    auto longest_post_walk = [&](const Assignment& a) {
+    auto longest_walk = [&](const Assignment& a) {
       double worst = 0.0;
       for (int p = 2; p <= 5; ++p) {
-        if (is_ball_role(a.role_of_player[p])) continue;
+        if (a.role_of_player[p] == Role::kLeader || a.role_of_player[p] == Role::kLeader2) continue;
         const auto& t = a.target_of_player[p];
         worst = std::max(worst, travel_time_s(team[static_cast<std::size_t>(p - 1)], t.x_m, t.y_m, f.travel));
       }
@@ -294,13 +294,12 @@ TEST(TaskAssigner, MinMaxPostsKeepTheLongestWalkShortest) {
     TaskAssigner posts(f, AssignmentMethod::kPostsRoles, 1), auction(f, AssignmentMethod::kAuction, 1);
     const Assignment a = posts.decide(team, playing(), 0.0);
     const Assignment b = auction.decide(team, playing(), 0.0);
-    if (holder_of(a, Role::kLeader) != holder_of(b, Role::kLeader) ||
-        holder_of(a, Role::kSupporter) != holder_of(b, Role::kSupporter)) {
-      continue;  // the same robots on the posts only
-    }
-    EXPECT_LE(longest_post_walk(a), longest_post_walk(b) + 1e-9) << "trial " << trial;
-    shorter += longest_post_walk(a) < longest_post_walk(b) - 1e-9 ? 1 : 0;
+    if (holder_of(a, Role::kLeader) != holder_of(b, Role::kLeader) || posts.leader2_active()) continue;
+    ++compared;
+    EXPECT_LE(longest_walk(a), longest_walk(b) + 1e-9) << "trial " << trial;
+    shorter += longest_walk(a) < longest_walk(b) - 1e-9 ? 1 : 0;
   }
+  EXPECT_GT(compared, 150);
   EXPECT_GT(shorter, 0);
 }
 

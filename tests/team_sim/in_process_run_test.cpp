@@ -85,7 +85,18 @@ TEST_P(InProcess, KicksOffWithAPassToPalang) {
   for (int p = 1; p <= 5; ++p)
     palang += r.end_of_ready->claimed[static_cast<std::size_t>(p)] == team::Role::kPalang;
   EXPECT_EQ(palang, 1);
-  EXPECT_GE(r.early_playing->truth.passes, 1);
+  int palang_playing = 0;
+  for (int p = 1; p <= 5; ++p) {
+    if (r.early_playing->claimed[static_cast<std::size_t>(p)] != team::Role::kPalang) continue;
+    ++palang_playing;
+    EXPECT_GT(r.early_playing->target[static_cast<std::size_t>(p)].x_m, 0.0);  // in the opponent half
+  }
+  EXPECT_EQ(palang_playing, 1);
+  // The first kick of our kick-off is the pass.
+  InProcessConfig c = config(GetParam(), 0.0, 1, 120.0);
+  InProcessTeam team(c);
+  while (!team.finished() && team.world().truth().kicks == 0) team.step();
+  EXPECT_EQ(team.world().truth().passes, 1);
 }
 
 TEST_P(InProcess, RepeatsForASeed) {
