@@ -7,6 +7,8 @@ namespace {
 
 using team::GameState;
 
+constexpr double kEarlyPlaying_s = 3.0;
+
 bool sending_state(GameState s) {
   return s == GameState::kReady || s == GameState::kSet || s == GameState::kPlaying;
 }
@@ -79,6 +81,8 @@ FieldSnapshot InProcessTeam::snapshot() const {
   for (int p = 1; p <= team::kMaxPlayers; ++p) {
     const auto i = static_cast<std::size_t>(p);
     s.claimed[i] = decisions_[i] ? decisions_[i]->role_of_player[i] : team::Role::kNone;
+    s.has_target[i] = decisions_[i] && s.claimed[i] != team::Role::kNone;
+    if (s.has_target[i]) s.target[i] = decisions_[i]->target_of_player[i];
   }
   return s;
 }
@@ -96,7 +100,8 @@ InProcessResult run_in_process(const InProcessConfig& config) {
     if (!seen_set && game.state == GameState::kReady) result.end_of_ready = team.snapshot();
     if (game.state == GameState::kSet) seen_set = true;
     if (game.state == GameState::kPlaying && first_playing_s < 0.0) first_playing_s = team.world().time_s();
-    if (first_playing_s >= 0.0 && !result.early_playing && team.world().time_s() >= first_playing_s + 8.0) {
+    if (first_playing_s >= 0.0 && !result.early_playing &&
+        team.world().time_s() >= first_playing_s + kEarlyPlaying_s) {
       result.early_playing = team.snapshot();
     }
   }

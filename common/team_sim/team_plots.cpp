@@ -12,7 +12,7 @@ namespace {
 using team::Role;
 
 constexpr double kPxPerM = 80.0;
-constexpr int kTitlePx = 36;
+constexpr int kTitlePx = 52;
 const cv::Scalar kGrass(60, 140, 40);
 const cv::Scalar kLine(255, 255, 255);
 const cv::Scalar kInk(30, 30, 30);
@@ -26,7 +26,7 @@ cv::Scalar role_colour(Role role) {
     case Role::kLeader:
       return {0, 0, 220};  // red
     case Role::kLeader2:
-      return {120, 0, 200};
+      return {255, 255, 0};  // cyan
     case Role::kSupporter:
       return {230, 120, 0};
     case Role::kDefender:
@@ -68,7 +68,7 @@ cv::Mat draw_field_snapshot(const FieldSnapshot& s, const team::FieldGeometry& g
   const int h = kTitlePx + f.len(g.width_m + 2 * g.border_strip_m);
   cv::Mat img(h, w, CV_8UC3, kGrass);
   cv::rectangle(img, {0, 0}, {w, kTitlePx}, cv::Scalar(255, 255, 255), cv::FILLED);
-  text(img, title, {10, 24}, 0.6, kInk);
+  text(img, title, {10, 22}, 0.6, kInk);
   const double hx = g.half_length_m(), hy = g.half_width_m();
   rect(img, f, -hx, -hy, hx, hy);
   cv::line(img, f.px(0, -hy), f.px(0, hy), kLine, 2, cv::LINE_AA);
@@ -94,6 +94,11 @@ cv::Mat draw_field_snapshot(const FieldSnapshot& s, const team::FieldGeometry& g
     const RobotTruth& r = s.truth.ours[i];
     const cv::Scalar c = role_colour(s.claimed[i]);
     const cv::Point at = f.px(r.pose.x_m, r.pose.y_m);
+    if (s.has_target[i] && !r.penalised) {  // where its decision sends it
+      const cv::Point to = f.px(s.target[i].x_m, s.target[i].y_m);
+      cv::line(img, at, to, c, 1, cv::LINE_AA);
+      cv::drawMarker(img, to, c, cv::MARKER_TILTED_CROSS, 12, 2);
+    }
     cv::circle(img, at, radius, c, cv::FILLED, cv::LINE_AA);
     cv::circle(img, at, radius, kInk, 1, cv::LINE_AA);
     cv::line(
@@ -109,7 +114,7 @@ cv::Mat draw_field_snapshot(const FieldSnapshot& s, const team::FieldGeometry& g
   char stamp[96];
   std::snprintf(stamp, sizeof(stamp), "%s, %s kick-off, t = %.1f s", team::game_state_name(s.game.state),
                 s.game.our_kickoff ? "our" : "their", s.time_s);
-  text(img, stamp, {w - 300, 24}, 0.5, kInk);
+  text(img, stamp, {10, 44}, 0.5, kInk);
   return img;
 }
 
@@ -163,6 +168,31 @@ void write_png(const std::string& path, const cv::Mat& image) {
     ok = false;
   }
   if (!ok) throw std::runtime_error("cannot write " + path);
+}
+
+std::vector<std::string> write_team_figures(const std::string& directory, const InProcessConfig& config,
+                                            const TeamBenchmarkResult* result) {
+  std::vector<std::string> written;
+  const InProcessResult run = run_in_process(config);
+  const std::string method = team::method_name(config.method);
+  if (run.end_of_ready) {
+    written.push_back(directory + "/formation_ready.png");
+    write_png(written.back(),
+              draw_field_snapshot(*run.end_of_ready, config.formation.field,
+                                  "READY, our kick-off: Palang near the side line (" + method + ")"));
+  }
+  if (run.early_playing) {
+    written.push_back(directory + "/formation_playing.png");
+    write_png(
+        written.back(),
+        draw_field_snapshot(*run.early_playing, config.formation.field,
+                            "PLAYING after our kick-off: Palang in the opponent half (" + method + ")"));
+  }
+  if (result != nullptr) {
+    written.push_back(directory + "/sync_vs_loss.png");
+    write_png(written.back(), draw_sync_vs_loss(*result));
+  }
+  return written;
 }
 
 }  // namespace naoloop::team_sim
