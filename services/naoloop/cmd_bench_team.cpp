@@ -7,7 +7,7 @@
 // flicker_per_min, cycles_without_leader, cycles_two_leaders, cycles_two_keepers,
 // leader_time_to_ball_s (median), budget_used, ...}}}}, "config": ..., "runs": [...]}: each figure the
 // mean over the seeds. --plots: the formation in ready and playing (first seed, no loss) and the
-// sync rate against loss. --quick: one seed of 75 s per method and loss (about a minute in all).
+// sync rate against loss. --quick: one seed of 100 s per method and loss (about a minute in all).
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -32,7 +32,7 @@ struct BenchTeamOptions {
   bool quick = false;
   bool in_process = false;  // also team_sim's in-process benchmark, for comparison
   int seeds = 3;
-  double seconds = 120.0;
+  double seconds = 150.0;
   std::string json_out;
   std::string plots_dir;
   dds::DdsFlags dds;
@@ -93,7 +93,7 @@ int run_bench_team(BenchTeamOptions& o) {
   util::install_shutdown_handlers();
   if (o.quick) {
     o.seeds = 1;
-    o.seconds = 75.0;
+    o.seconds = 100.0;
   }
   team_sim::TeamBenchmarkResult bench;
   bench.config.seeds = o.seeds;
@@ -158,7 +158,7 @@ void add_bench_team_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("bench-team",
                                  "synchronisation of both assignment methods against team message "
                                  "loss, five naoloop-team processes over DDS per run");
-  cmd->add_flag("--quick", o->quick, "one seed of 75 s per method and loss");
+  cmd->add_flag("--quick", o->quick, "one seed of 100 s per method and loss");
   cmd->add_flag("--in-process", o->in_process,
                 "also run team_sim's in-process benchmark on the same worlds, for comparison");
   cmd->add_option("--seeds", o->seeds, "seeds per method and loss")->check(CLI::Range(1, 100));

@@ -43,7 +43,7 @@ std::vector<std::string> write_formation_plots(const SimTeamResult& r, const std
   if (r.early_playing) {
     const std::string path = dir + "/" + prefix + "formation_playing.png";
     team_sim::write_png(path,
-                        team_sim::draw_field_snapshot(*r.early_playing, field, "playing (+8 s), over DDS"));
+                        team_sim::draw_field_snapshot(*r.early_playing, field, "playing (+3 s), over DDS"));
     written.push_back(path);
   }
   return written;

@@ -263,14 +263,18 @@ SimTeamResult run_sim_team(const SimTeamOptions& o) {
     snapshot.time_s = world.time_s();
     snapshot.game = info;
     snapshot.truth = world.truth();
-    for (int p = 1; p <= kPlayers; ++p) snapshot.claimed[p] = world_decisions[p].role;
+    for (int p = 1; p <= kPlayers; ++p) {
+      snapshot.claimed[p] = world_decisions[p].role;
+      snapshot.target[p] = world_decisions[p].target;
+      snapshot.has_target[p] = in_play[p].has_value();
+    }
     if (info.state == team::GameState::kReady && !seen_set) result.end_of_ready = snapshot;
     if (info.state == team::GameState::kSet) seen_set = true;
     if (info.state == team::GameState::kPlaying && !seen_playing) {
       seen_playing = true;
       playing_start_s = world.time_s();
     }
-    if (seen_playing && !result.early_playing && world.time_s() >= playing_start_s + 8.0)
+    if (seen_playing && !result.early_playing && world.time_s() >= playing_start_s + 3.0)
       result.early_playing = snapshot;
 
     world.step(world_decisions);

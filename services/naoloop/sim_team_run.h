@@ -33,7 +33,7 @@ team_sim::GameScript kickoff_script(double duration_s);
 struct SimTeamOptions {
   team::AssignmentMethod method = team::AssignmentMethod::kPostsRoles;
   SimTeamScenario scenario = SimTeamScenario::kGame;
-  double seconds = 75.0;      // simulated duration
+  double seconds = 150.0;     // simulated duration (default_script: 100 s or more)
   double loss_percent = 0.0;  // per receiver
   int delay_cycles = 0;
   std::uint64_t seed = 1;
