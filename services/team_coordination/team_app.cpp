@@ -235,8 +235,10 @@ struct TeamApp::Impl {
     s.gc_packets_dropped(static_cast<std::uint32_t>(gc.drops().total()));
     s.sends_held_by_budget(static_cast<std::uint32_t>(summary.held_by_budget));
     state_writer.write(s);
-    decision_writer.write(decision_to_wire(last_decision, config.robot_id, p.cycle(), config.player,
-                                           config.method, table.heard_within(now, kFreshTeammate_s)));
+    msg::TeamDecision decision = decision_to_wire(last_decision, config.robot_id, p.cycle(), config.player,
+                                                  config.method, table.heard_within(now, kFreshTeammate_s));
+    decision.stamp_ns(now_ns());
+    decision_writer.write(decision);
 
     if (now - last_return_s >= kReturnInterval_s) {
       spl::ReturnData r;
