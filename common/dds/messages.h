@@ -13,6 +13,8 @@
 #include "motionPubSubTypes.h"
 #include "robot_state.h"
 #include "robot_statePubSubTypes.h"
+#include "team.h"
+#include "teamPubSubTypes.h"
 
 namespace naoloop::dds {
 
@@ -32,6 +34,10 @@ NAOLOOP_DDS_ALIASES(JointCommand)
 NAOLOOP_DDS_ALIASES(FootPressure)
 NAOLOOP_DDS_ALIASES(WalkRequest)
 NAOLOOP_DDS_ALIASES(StabilityState)
+NAOLOOP_DDS_ALIASES(TeamState)
+NAOLOOP_DDS_ALIASES(TeamDecision)
+NAOLOOP_DDS_ALIASES(TeamPerception)
+NAOLOOP_DDS_ALIASES(GameControl)
 
 #undef NAOLOOP_DDS_ALIASES
 

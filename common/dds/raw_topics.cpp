@@ -6,6 +6,7 @@
 
 #include "dds/json_codec.h"
 #include "dds/messages.h"
+#include "dds/team_json.h"
 #include "recording/cdr_decode.h"
 
 namespace naoloop::dds {
@@ -50,6 +51,8 @@ const RawType kRawTypes[] = {
     NAOLOOP_RAW_TYPE(CalibrationStatus),  NAOLOOP_RAW_TYPE(CalibrationOffsets),
     NAOLOOP_RAW_TYPE(JointCommand),       NAOLOOP_RAW_TYPE(FootPressure),
     NAOLOOP_RAW_TYPE(WalkRequest),        NAOLOOP_RAW_TYPE(StabilityState),
+    NAOLOOP_RAW_TYPE(TeamState),          NAOLOOP_RAW_TYPE(TeamDecision),
+    NAOLOOP_RAW_TYPE(TeamPerception),     NAOLOOP_RAW_TYPE(GameControl),
 };
 
 #undef NAOLOOP_RAW_TYPE

@@ -48,10 +48,22 @@ inline constexpr TopicSpec kWalkRequest{"naoloop/walk_request", "naoloop::msg::W
 inline constexpr TopicSpec kStabilityState{"naoloop/stability_state", "naoloop::msg::StabilityState",
                                            "sensor_stream_writer", "sensor_stream_reader"};
 
-inline constexpr std::array<TopicSpec, 13> kAll = {
+// Team coordination (idl/team.idl). Each robot writes its own key; the simulator writes every
+// robot's perception. GameControl: the latest per robot, durable, for late joiners and recorders.
+inline constexpr TopicSpec kTeamState{"naoloop/team_state", "naoloop::msg::TeamState", "reliable_writer",
+                                      "reliable_reader"};
+inline constexpr TopicSpec kTeamDecision{"naoloop/team_decision", "naoloop::msg::TeamDecision",
+                                         "reliable_writer", "reliable_reader"};
+inline constexpr TopicSpec kTeamPerception{"naoloop/team_perception", "naoloop::msg::TeamPerception",
+                                           "reliable_writer", "reliable_reader"};
+inline constexpr TopicSpec kGameControl{"naoloop/game_control", "naoloop::msg::GameControl", "offsets_writer",
+                                        "offsets_reader"};
+
+inline constexpr std::array<TopicSpec, 17> kAll = {
     kJointState,        kInertialState,     kCameraImage,        kMarkerDetection,   kCalibrationCommand,
     kCalibrationSample, kCalibrationStatus, kCalibrationOffsets, kCalibrationResult, kJointCommand,
-    kFootPressure,      kWalkRequest,       kStabilityState};
+    kFootPressure,      kWalkRequest,       kStabilityState,     kTeamState,         kTeamDecision,
+    kTeamPerception,    kGameControl};
 }  // namespace topics
 
 // The spec of a topic by its full name ("naoloop/joint_state") or short name ("joint_state");
