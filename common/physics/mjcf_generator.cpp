@@ -175,9 +175,9 @@ struct Generator {
     for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
       const std::string name(robot::kJointNames[i]);
       if (!model.has_joint(name)) throw util::InputError(model.source(), "joint " + name, "missing");
-      const double limit = servo.joints[i].torque_limit_nm;
-      out << "    <motor name=\"" << name << "\" joint=\"" << name << "\" ctrllimited=\"true\" ctrlrange=\""
-          << num(-limit) << " " << num(limit) << "\"/>\n";
+      // No control range: ServoModel clamps the motor's torque (its explicit part may exceed the limit
+      // by the implicit damping it offsets).
+      out << "    <motor name=\"" << name << "\" joint=\"" << name << "\" ctrllimited=\"false\"/>\n";
     }
     out << "  </actuator>\n";
 

@@ -8,8 +8,8 @@
 // file's armature, passive damping and friction. A mimic joint (RHipYawPitch) is tied to its master
 // by an equality constraint (q_mimic = offset + multiplier * q_master): the NAO's one HipYawPitch
 // motor drives both hips.
-// Actuators: one torque motor per wire joint (common/robot/nao_joints.h), named as the joint, its
-// control range the servo's torque limit; the torque itself is computed by ServoModel every step.
+// Actuators: one torque motor per wire joint (common/robot/nao_joints.h), named as the joint; the
+// torque is computed (and limited) by ServoModel every step, its damping part as joint damping.
 // Sensors: gyro at site imu_gyro, accelerometer at site imu_accelerometer (torso IMU frames).
 // Floor: plane "floor" through the world origin, tilted by floor_pitch_deg / floor_roll_deg:
 //   R_floor = Rot_y(-pitch) * Rot_x(roll), so positive pitch rises along +x, positive roll along +y.

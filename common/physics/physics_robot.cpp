@@ -100,6 +100,13 @@ struct PhysicsRobot::Impl {
     const double dt = m->opt.timestep;
     for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
       d->ctrl[actuator[i]] = servos[i].step(d->qpos[qpos[i]], d->qvel[dof[i]], dt);
+      m->dof_damping[dof[i]] =
+          servos[i].parameters().passive_damping_nm_s_per_rad + servos[i].damping_nm_s_per_rad();
+    }
+    if (mimic_dof >= 0) {  // the one HipYawPitch motor damps both hips
+      const ServoModel& master = servos[robot::index(robot::Joint::kLHipYawPitch)];
+      m->dof_damping[mimic_dof] =
+          master.parameters().passive_damping_nm_s_per_rad + master.damping_nm_s_per_rad();
     }
     mj_step(m, d);
     // MuJoCo resets the state silently when the accelerations blow up: never let a run go on from there.

@@ -2,7 +2,7 @@
 #
 # Torque applied each physics step (common/physics/servo_model.h):
 #   setpoint moves towards the command at no more than speed_limit_rad_s,
-#   tau = s * (kp * (setpoint - q) - damping * qdot),  s = stiffness 0..1,
+#   tau = s * (kp * (setpoint - q) + damping * (setpoint_rate - qdot)),  s = stiffness 0..1,
 #   clamped to s * torque_limit * (1 - qdot_along/speed_limit) (the DC motor's torque-speed line),
 #   plus passive gearbox damping and dry friction at every stiffness (in the MuJoCo joint).
 #
@@ -17,15 +17,20 @@
 #    and a leg motor saturates at about 7-11 deg of error: kp 60 Nm/rad for the legs, which also keeps the
 #    ankle stiffness (2 x 60) well above the body's gravity stiffness m g h = 14 Nm/rad, so the robot does
 #    not sag over its ankles; arms 10, head 8, wrist 2, hand 1 (the distal joints carry little load).
-#  - damping: back-EMF damping of the driven motor, Kt^2/R x ratio^2 with Kt about 6.5 mNm/A and R about
-#    2.9 ohm: 0.25 Nm s/rad (ratio B) and 0.6 (ratio A); arms 0.05, wrist and hand 0.01.
+#  - damping (estimate): the position loop's damping on the tracking error (setpoint rate - qdot), i.e. the
+#    board's derivative action together with the motor's back-EMF (Kt^2/R x ratio^2, about 0.3-0.6 Nm s/rad
+#    alone). Chosen so that each joint's own mode is damped at about 0.3-0.4 of critical: for the legs
+#    2 Nm s/rad per joint gives the standing body's rocking mode over its ankles (2 x 60 Nm/rad against
+#    m g h = 14 Nm/rad, 0.38 kg m^2 about the ankles) a damping ratio of 0.3, so a lean settles within about
+#    1 s as on a NAO instead of rocking heel-to-toe; arms 0.2, head 0.1, wrist 0.015, hand 0.01. It acts on
+#    the tracking error, so it does not slow commanded motion; it is integrated implicitly (stable at 2 ms).
 #  - armature: rotor inertia about 1.1e-7 kg m^2 (22 mm brushed motor) x ratio^2.
 #  - torque_per_ampere: Kt x ratio x efficiency (6.5 mNm/A x 130.85 x 0.874 = 0.74 Nm/A).
 #  The estimates (kp, damping, friction, armature, current) are the figures to tune against a real robot.
 groups:
   leg_pitch:
     kp_nm_per_rad: 60.0
-    damping_nm_s_per_rad: 0.25
+    damping_nm_s_per_rad: 2.0
     passive_damping_nm_s_per_rad: 0.05
     friction_nm: 0.03
     armature_kg_m2: 0.0019
@@ -34,7 +39,7 @@ groups:
     torque_per_ampere_nm_per_a: 0.74
   leg_roll:
     kp_nm_per_rad: 60.0
-    damping_nm_s_per_rad: 0.6
+    damping_nm_s_per_rad: 2.0
     passive_damping_nm_s_per_rad: 0.08
     friction_nm: 0.04
     armature_kg_m2: 0.0045
@@ -43,7 +48,7 @@ groups:
     torque_per_ampere_nm_per_a: 1.14
   head:
     kp_nm_per_rad: 8.0
-    damping_nm_s_per_rad: 0.05
+    damping_nm_s_per_rad: 0.1
     passive_damping_nm_s_per_rad: 0.01
     friction_nm: 0.01
     armature_kg_m2: 0.0003
@@ -52,7 +57,7 @@ groups:
     torque_per_ampere_nm_per_a: 0.5
   head_pitch:
     kp_nm_per_rad: 8.0
-    damping_nm_s_per_rad: 0.05
+    damping_nm_s_per_rad: 0.1
     passive_damping_nm_s_per_rad: 0.01
     friction_nm: 0.01
     armature_kg_m2: 0.0003
@@ -61,7 +66,7 @@ groups:
     torque_per_ampere_nm_per_a: 0.5
   shoulder_pitch:
     kp_nm_per_rad: 10.0
-    damping_nm_s_per_rad: 0.05
+    damping_nm_s_per_rad: 0.2
     passive_damping_nm_s_per_rad: 0.01
     friction_nm: 0.01
     armature_kg_m2: 0.0003
@@ -70,7 +75,7 @@ groups:
     torque_per_ampere_nm_per_a: 0.5
   shoulder_roll:
     kp_nm_per_rad: 10.0
-    damping_nm_s_per_rad: 0.05
+    damping_nm_s_per_rad: 0.2
     passive_damping_nm_s_per_rad: 0.01
     friction_nm: 0.01
     armature_kg_m2: 0.0003
@@ -79,7 +84,7 @@ groups:
     torque_per_ampere_nm_per_a: 0.5
   elbow_yaw:
     kp_nm_per_rad: 10.0
-    damping_nm_s_per_rad: 0.05
+    damping_nm_s_per_rad: 0.2
     passive_damping_nm_s_per_rad: 0.01
     friction_nm: 0.01
     armature_kg_m2: 0.0003
@@ -88,7 +93,7 @@ groups:
     torque_per_ampere_nm_per_a: 0.5
   elbow_roll:
     kp_nm_per_rad: 10.0
-    damping_nm_s_per_rad: 0.05
+    damping_nm_s_per_rad: 0.2
     passive_damping_nm_s_per_rad: 0.01
     friction_nm: 0.01
     armature_kg_m2: 0.0003
@@ -97,7 +102,7 @@ groups:
     torque_per_ampere_nm_per_a: 0.5
   wrist:
     kp_nm_per_rad: 2.0
-    damping_nm_s_per_rad: 0.01
+    damping_nm_s_per_rad: 0.015
     passive_damping_nm_s_per_rad: 0.002
     friction_nm: 0.002
     armature_kg_m2: 0.00005

@@ -54,15 +54,23 @@ TEST(ServoModel, SetpointMovesAtTheSpeedLimitAndTorqueIsClamped) {
   ServoModel servo(parameters);
   servo.reset(0.0);
   servo.set_command(1.0, 1.0);
+  // First step: the setpoint moves 5 rad/s x 2 ms; P on the error plus D on the setpoint's rate.
   const double tau = servo.step(0.0, 0.0, 0.002);
   EXPECT_NEAR(servo.setpoint_rad(), 0.01, 1e-12);
-  EXPECT_NEAR(tau, 0.4, 1e-12);
+  EXPECT_NEAR(tau, 40.0 * 0.01 + 0.2 * 5.0, 1e-12);
+  EXPECT_NEAR(servo.damping_nm_s_per_rad(), 0.2, 1e-12);
   for (int k = 0; k < 100; ++k) servo.step(0.0, 0.0, 0.002);
   EXPECT_NEAR(servo.last_torque_nm(), 5.0, 1e-12);  // saturated
-  // At the no-load speed the motor gives nothing more in that direction; half stiffness halves it.
-  EXPECT_NEAR(servo.step(0.0, 5.0, 0.002), 0.0, 1e-12);
+  // At the no-load speed the motor gives nothing more in that direction: the explicit part only
+  // offsets the implicit damping (-kd qdot), the whole torque is 0.
+  const double explicit_part = servo.step(0.0, 5.0, 0.002);
+  EXPECT_NEAR(servo.last_torque_nm(), 0.0, 1e-12);
+  EXPECT_NEAR(explicit_part, 0.2 * 5.0, 1e-12);
+  // Half stiffness halves the limit and the damping.
   servo.set_command(1.0, 0.5);
-  EXPECT_NEAR(servo.step(0.0, 0.0, 0.002), 2.5, 1e-12);
+  servo.step(0.0, 0.0, 0.002);
+  EXPECT_NEAR(servo.last_torque_nm(), 2.5, 1e-12);
+  EXPECT_NEAR(servo.damping_nm_s_per_rad(), 0.1, 1e-12);
 }
 
 }  // namespace

@@ -202,3 +202,83 @@ TEST(PhysicsRobot, CommandsThatAreNotNumbersKeepThePreviousOneAndTheRobotStands)
 
 }  // namespace
 }  // namespace naoloop::physics
+
+namespace naoloop::physics {
+namespace {
+
+using robot::index;
+using robot::Joint;
+
+double foot_total_kg(const SensorFrame& frame, int foot) {
+  double total = 0.0;
+  for (int k = 0; k < 4; ++k) total += frame.fsr_kg[4 * foot + k];
+  return total;
+}
+
+// Holds `pose` for `seconds` after reset and returns the last frame.
+SensorFrame frame_after(PhysicsRobot& robot, const JointArray& pose, double seconds) {
+  robot.set_command(testing::hold(pose, 1.0));
+  for (int k = 0; k < testing::cycles_for(robot.config(), seconds); ++k) robot.step_cycle();
+  return robot.sensors();
+}
+
+TEST(PhysicsRobot, FootPressureFollowsTheWeightInLolaOrder) {
+  PhysicsRobot robot(testing::test_config());
+  const SensorFrame level = robot.sensors();
+  EXPECT_NEAR(foot_total_kg(level, 0), foot_total_kg(level, 1), 0.1);
+  // Hips rolled right with the ankles compensating: the torso moves over the left foot.
+  JointArray shifted = robot::standing_pose_rad();
+  for (Joint hip : {Joint::kLHipRoll, Joint::kRHipRoll}) shifted[index(hip)] = -0.15;
+  for (Joint ankle : {Joint::kLAnkleRoll, Joint::kRAnkleRoll}) shifted[index(ankle)] = 0.15;
+  const SensorFrame left = frame_after(robot, shifted, 1.5);
+  EXPECT_GT(foot_total_kg(left, 0), foot_total_kg(left, 1) + 0.5);
+  // Ankles pitched toes-up relative to the shins (more negative): the body leans forward onto the toes.
+  robot.reset(robot::standing_pose_rad());
+  JointArray forward = robot::standing_pose_rad();
+  for (Joint ankle : {Joint::kLAnklePitch, Joint::kRAnklePitch}) forward[index(ankle)] -= 0.12;
+  const SensorFrame front = frame_after(robot, forward, 1.5);
+  const double front_kg = front.fsr_kg[0] + front.fsr_kg[1] + front.fsr_kg[4] + front.fsr_kg[5];
+  const double rear_kg = front.fsr_kg[2] + front.fsr_kg[3] + front.fsr_kg[6] + front.fsr_kg[7];
+  EXPECT_GT(front_kg, rear_kg);
+  EXPECT_GT(front.torso_pitch_rad, 0.05);
+}
+
+TEST(PhysicsRobot, EncodersReadTwelveBitCountsNearTheTruth) {
+  PhysicsConfig config = testing::test_config();
+  config.sensor_noise = false;
+  PhysicsRobot robot(config);
+  robot.step_cycle();
+  const double count_rad = 2.0 * M_PI / 4096.0;
+  const JointArray truth = robot.true_joint_positions_rad();
+  const SensorFrame frame = robot.sensors();
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    EXPECT_NEAR(frame.position_rad[i] / count_rad, std::round(frame.position_rad[i] / count_rad), 1e-9);
+    EXPECT_LE(std::abs(frame.position_rad[i] - truth[i]), 0.5 * count_rad + 1e-12) << robot::kJointNames[i];
+  }
+}
+
+TEST(PhysicsRobot, MotorCurrentAndTemperatureFollowTheLoad) {
+  PhysicsRobot robot(testing::test_config());
+  const SensorFrame frame = frame_after(robot, robot::standing_pose_rad(), 3.0);
+  const double ambient_c = robot.servo_parameters().temperature.ambient_c;
+  // The knees carry the body; the head yaw carries nothing.
+  EXPECT_GT(frame.current_a[index(Joint::kLKneePitch)], 0.2);
+  EXPECT_LT(frame.current_a[index(Joint::kHeadYaw)], 0.05);
+  EXPECT_GT(frame.temperature_c[index(Joint::kLKneePitch)], ambient_c);
+  EXPECT_GT(frame.temperature_c[index(Joint::kLKneePitch)], frame.temperature_c[index(Joint::kHeadYaw)]);
+  EXPECT_EQ(frame.stiffness[index(Joint::kLKneePitch)], 1.0);
+}
+
+TEST(PhysicsRobot, RunsTheReportsHundredHertzCycle) {
+  PhysicsConfig config = testing::test_config();
+  config.cycle_s = 0.01;
+  PhysicsRobot robot(config);
+  robot.set_command(testing::hold(robot::standing_pose_rad(), 1.0));
+  for (int k = 0; k < 300; ++k) robot.step_cycle();
+  EXPECT_FALSE(robot.ground_truth().fallen);
+  EXPECT_EQ(robot.sensors().cycle, 300u);
+  EXPECT_NEAR(robot.sensors().time_s, 3.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace naoloop::physics
