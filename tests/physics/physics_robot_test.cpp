@@ -56,6 +56,13 @@ TEST(PhysicsRobot, FallsWithoutStiffness) {
     fallen = robot.ground_truth().fallen;
   }
   EXPECT_TRUE(fallen);
+  // It comes to rest on its collision shapes, above the floor, not through it.
+  for (int k = 0; k < cycles_for(config, 3.0); ++k) robot.step_cycle();
+  const GroundTruth truth = robot.ground_truth();
+  EXPECT_TRUE(truth.fallen);
+  EXPECT_GT(truth.torso_in_world.translation().z(), 0.03);
+  EXPECT_GT(truth.com_in_world.z(), 0.02);
+  EXPECT_LT(robot.true_joint_velocities_rad_s()[robot::index(robot::Joint::kLKneePitch)], 1.0);
 }
 
 // Pushes the standing robot forward at the torso for 0.1 s and reports whether it fell within 3 s.
