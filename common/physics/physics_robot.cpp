@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -23,7 +24,12 @@ namespace {
 // have converged when the run starts).
 constexpr double kSettleS = 1.0;
 
+// MuJoCo's warnings go to stderr (its default also writes MUJOCO_LOG.TXT into the working directory);
+// the run itself checks the warning counters after each step.
+void warn_to_stderr(const char* message) { std::fprintf(stderr, "MuJoCo: %s\n", message); }
+
 mjModel* compile(const std::string& xml) {
+  mju_user_warning = warn_to_stderr;
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "naoloop_nao.xml";

@@ -1,5 +1,6 @@
 // The generated model against the project's files: mass, centre of mass, joint limits, bad input.
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -136,25 +137,65 @@ TEST(PhysicsModel, MalformedMassesFileIsAnInputErrorNamingFileAndField) {
   }
 }
 
-TEST(PhysicsModel, MassesMatchThePublicNaoUrdf) {
-  std::string path;
+std::string public_urdf_path() {
   for (const char* candidate :
        {"/../shared/reference/nao-public.urdf", "/../../shared/reference/nao-public.urdf"}) {
     if (std::filesystem::exists(std::string(NAOLOOP_SOURCE_DIR) + candidate)) {
-      path = std::string(NAOLOOP_SOURCE_DIR) + candidate;
+      return std::string(NAOLOOP_SOURCE_DIR) + candidate;
     }
   }
-  if (path.empty()) GTEST_SKIP() << "shared/reference/nao-public.urdf is not beside the source tree";
+  return "";
+}
+
+std::string read_text(const std::string& path) {
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
-  const std::string urdf = text.str();
+  return text.str();
+}
+
+TEST(PhysicsModel, MassesMatchThePublicNaoUrdf) {
+  const std::string path = public_urdf_path();
+  if (path.empty()) GTEST_SKIP() << "shared/reference/nao-public.urdf is not beside the source tree";
+  const std::string urdf = read_text(path);
   for (const auto& [link, mass_com] : masses_from_yaml()) {
     const std::regex pattern("<link name=\"" + link + "\">\\s*<inertial>\\s*<mass value=\"([^\"]+)\"");
     std::smatch match;
     ASSERT_TRUE(std::regex_search(urdf, match, pattern)) << link;
     EXPECT_DOUBLE_EQ(std::stod(match[1]), mass_com.first) << link;
   }
+}
+
+// Removes every `open ... close` span from the text.
+std::string without(std::string text, const std::string& open, const std::string& close) {
+  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at)) {
+    const std::size_t end = text.find(close, at);
+    text.erase(at, end == std::string::npos ? std::string::npos : end + close.size() - at);
+  }
+  return text;
+}
+
+// The public URDF loaded by MuJoCo shows 4.26 kg: not missing links, but its jointless torso fused into
+// the world body. Its bodies that move weigh exactly the masses file's total minus the torso.
+TEST(PhysicsModel, ThePublicUrdfInMujocoLacksOnlyItsTorso) {
+  const std::string path = public_urdf_path();
+  if (path.empty()) GTEST_SKIP() << "shared/reference/nao-public.urdf is not beside the source tree";
+  std::string urdf = read_text(path);
+  urdf = urdf.substr(urdf.find("<robot"));
+  urdf =
+      without(without(without(urdf, "<!--", "-->"), "<visual>", "</visual>"), "<collision>", "</collision>");
+  const std::string stripped = (std::filesystem::temp_directory_path() / "naoloop_public_nao.urdf").string();
+  std::ofstream(stripped) << urdf;
+  char error[1000] = "";
+  mjModel* model = mj_loadXML(stripped.c_str(), nullptr, error, sizeof(error));
+  ASSERT_NE(model, nullptr) << error;
+  const double loaded_kg = mj_getTotalmass(model);
+  mj_deleteModel(model);
+  const auto masses = masses_from_yaml();
+  double total_kg = 0.0;
+  for (const auto& [link, mass_com] : masses) total_kg += mass_com.first;
+  EXPECT_NEAR(loaded_kg, 4.26, 0.01);
+  EXPECT_NEAR(loaded_kg, total_kg - masses.at("torso").first, 1e-3);  // finger links: 2e-6 kg each
 }
 
 }  // namespace
