@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -23,7 +24,12 @@ namespace {
 // have converged when the run starts).
 constexpr double kSettleS = 1.0;
 
+// MuJoCo's warnings go to stderr (its default also writes MUJOCO_LOG.TXT into the working directory);
+// the run itself checks the warning counters after each step.
+void warn_to_stderr(const char* message) { std::fprintf(stderr, "MuJoCo: %s\n", message); }
+
 mjModel* compile(const std::string& xml) {
+  mju_user_warning = warn_to_stderr;
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "naoloop_nao.xml";
@@ -100,6 +106,13 @@ struct PhysicsRobot::Impl {
     const double dt = m->opt.timestep;
     for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
       d->ctrl[actuator[i]] = servos[i].step(d->qpos[qpos[i]], d->qvel[dof[i]], dt);
+      m->dof_damping[dof[i]] =
+          servos[i].parameters().passive_damping_nm_s_per_rad + servos[i].damping_nm_s_per_rad();
+    }
+    if (mimic_dof >= 0) {  // the one HipYawPitch motor damps both hips
+      const ServoModel& master = servos[robot::index(robot::Joint::kLHipYawPitch)];
+      m->dof_damping[mimic_dof] =
+          master.parameters().passive_damping_nm_s_per_rad + master.damping_nm_s_per_rad();
     }
     mj_step(m, d);
     // MuJoCo resets the state silently when the accelerations blow up: never let a run go on from there.
