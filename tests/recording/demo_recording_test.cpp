@@ -114,8 +114,14 @@ TEST(DemoRecording, TheDemoRecordedDecodesEverywhereReplaysIntoEchoAndRecalibrat
                                 ? reader.statistics().channel_message_counts.at(id)
                                 : 0;
   }
-  // Every topic of the project carried traffic in the demo, and the recorder heard it.
-  for (const auto& spec : dds::topics::kAll) {
+  // Every topic of the calibration carried traffic in the demo, and the recorder heard it (the
+  // motion loop's and the team's topics have no publisher in a calibration).
+  namespace t = dds::topics;
+  const dds::TopicSpec calibration_topics[] = {
+      t::kJointState,         t::kInertialState,     t::kCameraImage,
+      t::kMarkerDetection,    t::kCalibrationCommand, t::kCalibrationSample,
+      t::kCalibrationStatus,  t::kCalibrationOffsets, t::kCalibrationResult};
+  for (const auto& spec : calibration_topics) {
     const std::string topic(spec.name);
     EXPECT_GT(counts[topic], 0u) << topic << " is missing from the recording";
     std::cout << "  " << topic << ": " << counts[topic] << " messages\n";
