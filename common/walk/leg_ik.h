@@ -33,6 +33,7 @@ struct LegIkResult {
 
 class LegIk {
  public:
+  // `model` must outlive the solver (it is kept by reference).
   explicit LegIk(const kinematics::NaoModel& model) : model_(model) {}
 
   // `start` is the first guess (the previous cycle's answer); nullptr: legs bent straight down.

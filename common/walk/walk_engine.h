@@ -96,7 +96,8 @@ struct WalkOutput {
 
 class WalkEngine {
  public:
-  // Throws std::runtime_error when the stand pose is out of the legs' reach.
+  // `model` must outlive the engine (it is kept by reference). Throws std::runtime_error when the stand
+  // pose is out of the legs' reach.
   WalkEngine(const kinematics::NaoModel& model, WalkParameters parameters);
   void request(const WalkRequest& request);  // takes effect at the next step boundary
   // One cycle: stands up from whatever pose the joints are in (first call), then follows the request.
