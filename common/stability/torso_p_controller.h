@@ -9,10 +9,12 @@
 // of pressure towards the toes, so leaning forward is answered by pushing the torso back (likewise
 // for roll). Angle gains are dimensionless (rad of ankle per rad of torso angle), rate gains in
 // rad per rad/s (gyro in the torso frame: +y = pitching forward, +x = rolling about +x).
-// The rate terms are there because the angle term alone destabilises the physics-simulated NAO: the
-// measured AngleY lags (inertial filter, one cycle of delay, the servos), and a pure P loop on it
-// excites the robot's fore-aft rocking (about 1 Hz) until it falls; a little rate damping (the UNSW
-// walk's 1/25) settles it. Set the rate gains to 0 for the pure P controller.
+// The rate terms are there because the angle term alone can destabilise the physics-simulated NAO: the
+// measured AngleY lags (inertial filter, one cycle of delay, the servos), and a P loop on it pumps the
+// robot's fore-aft rocking (about 1 Hz). With the first servo model (m-physics 5b823b6) pure P fell walking
+// in place at every gain tried (0.05..0.3) and 0.04 of gyro damping fixed it; with the damped servo
+// (ac84411) high gains (0.3 / 0.2) fall at 0.2 m/s and the shipped gains (config/motion/balance.yaml) are
+// the ones that walked every scenario of tests/walk. Set the rate gains to 0 for the pure P controller.
 #pragma once
 
 #include "stability/balance_controller.h"
@@ -24,10 +26,10 @@ class Fields;
 namespace naoloop::stability {
 
 struct TorsoPParameters {
-  double pitch_gain = 0.3;
-  double roll_gain = 0.2;
-  double pitch_rate_gain = 0.04;
-  double roll_rate_gain = 0.02;
+  double pitch_gain = 0.1;
+  double roll_gain = 0.05;
+  double pitch_rate_gain = 0.02;
+  double roll_rate_gain = 0.0;
   double max_correction_rad = 0.15;
 };
 

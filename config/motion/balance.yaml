@@ -5,8 +5,8 @@ none: {}
 # Proportional torso-angle feedback to the support ankle(s), with gyro damping
 # (common/stability/torso_p_controller.h).
 torso_p:
-  pitch_gain: 0.3          # rad of ankle pitch per rad of torso pitch error
-  roll_gain: 0.2           # rad of ankle roll per rad of torso roll error
-  pitch_rate_gain: 0.04    # rad of ankle pitch per rad/s of gyro y
-  roll_rate_gain: 0.02     # rad of ankle roll per rad/s of gyro x
+  pitch_gain: 0.1          # rad of ankle pitch per rad of torso pitch error
+  roll_gain: 0.05          # rad of ankle roll per rad of torso roll error
+  pitch_rate_gain: 0.02    # rad of ankle pitch per rad/s of gyro y
+  roll_rate_gain: 0.0      # rad of ankle roll per rad/s of gyro x
   max_correction_rad: 0.15 # each offset is clamped to +-this
