@@ -35,7 +35,7 @@ struct BenchLoopOptions {
   bool quick = false;
   double rate_hz = 1.0 / 0.012;
   double raw_seconds = 0.0;  // 0: a quarter of the loop's time, 3 s to 30 s
-  std::string controller = "none";
+  std::string controller = "torso_p";
   std::string json_out;
   int rt_priority = 0;  // SCHED_FIFO for every process of both measurements (0: normal scheduling)
 };

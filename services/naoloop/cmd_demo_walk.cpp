@@ -37,14 +37,14 @@ struct DemoWalkOptions {
   dds::DdsFlags dds;
   std::string robot = "nao-1";
   double seconds = 20.0;
-  double speed_mps = 0.15;
+  double speed_mps = 0.2;
   double stand_s = 2.0;
   double in_place_s = 2.0;
   std::string clock = "realtime";
   std::uint64_t seed = 1;
   double rate_hz = 1.0 / 0.012;
   double floor_pitch_deg = 0.0;
-  std::string controller = "none";
+  std::string controller = "torso_p";
   double raw_seconds = 3.0;
   std::string json_out;
   std::string record_file;
@@ -261,7 +261,7 @@ void add_demo_walk_command(CLI::App& app, int& exit_code) {
       "demo-walk", "a physics-simulated NAO stands up, walks in place and forward, driven over DDS");
   cmd->add_option("--seconds", o->seconds, "simulated time of the whole run (default 20)")
       ->check(CLI::Range(1.0, 3600.0));
-  cmd->add_option("--speed-mps", o->speed_mps, "forward walking speed (default 0.15)")
+  cmd->add_option("--speed-mps", o->speed_mps, "forward walking speed (default 0.2)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--stand-s", o->stand_s, "stand this long before walking in place (default 2)")
       ->check(CLI::Range(0.0, 600.0));

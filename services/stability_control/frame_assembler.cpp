@@ -1,12 +1,16 @@
 #include "stability_control/frame_assembler.h"
 
+#include <algorithm>
+
 namespace naoloop::stability_control {
 
 FrameAssembler::Pending& FrameAssembler::slot(std::uint64_t sequence_number, std::uint64_t now_ns) {
-  Pending& p = pending_[sequence_number];
-  p.last_ns = now_ns;
+  newest_seen_ = std::max(newest_seen_, sequence_number);
+  pending_[sequence_number].last_ns = now_ns;
   while (pending_.size() > kMaxPending) pending_.erase(pending_.begin());
-  return pending_[sequence_number];
+  Pending& p = pending_[sequence_number];  // again: an old frame may just have been dropped
+  p.last_ns = now_ns;
+  return p;
 }
 
 void FrameAssembler::add(const msg::JointState& m, std::uint64_t now_ns) {

@@ -31,6 +31,8 @@ class FrameAssembler {
   // The newest complete frame, removed with every older frame (complete or not); nullopt if none.
   // `skipped` (if given) receives how many complete frames older than it were dropped unread.
   std::optional<SensorFrame> take_newest(std::uint64_t* skipped = nullptr);
+  // The highest sequence number any sample has carried (0 before the first).
+  std::uint64_t newest_seen() const { return newest_seen_; }
 
  private:
   struct Pending {
@@ -43,6 +45,7 @@ class FrameAssembler {
   Pending& slot(std::uint64_t sequence_number, std::uint64_t now_ns);
 
   std::map<std::uint64_t, Pending> pending_;
+  std::uint64_t newest_seen_ = 0;
 };
 
 }  // namespace naoloop::stability_control

@@ -11,6 +11,9 @@
 namespace naoloop::stability_control {
 namespace {
 
+// After skipped frames the engine catches up in one step of several cycles, at most this many.
+constexpr std::uint64_t kMaxCyclesPerStep = 3;
+
 std::uint64_t now_ns() {
   return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                         std::chrono::system_clock::now().time_since_epoch())
@@ -130,20 +133,18 @@ StabilityCounters StabilityApp::run() {
       break;
     std::optional<SensorFrame> frame;
     std::uint64_t skipped = 0;
-    std::vector<msg::WalkRequest> due;
+    std::uint64_t newest_seen = 0;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       // Samples that arrived while the last frame was computed count: no wait for them.
       wake_.wait_for(lock, std::chrono::milliseconds(100), [&] { return arrivals_ != seen_arrivals; });
       seen_arrivals = arrivals_;
       frame = assembler_.take_newest(&skipped);
-      if (frame && (!last_answered_ || frame->sequence_number > *last_answered_)) {
-        due = schedule_.due(frame->sequence_number);
-      }
+      newest_seen = assembler_.newest_seen();
     }
     if (!frame) continue;
-    if (last_answered_ && frame->sequence_number <= *last_answered_) {
-      if (frame->sequence_number == *last_answered_) {  // the same frame again: the same answer
+    if (last_taken_ && frame->sequence_number <= *last_taken_) {
+      if (last_answered_ && frame->sequence_number == *last_answered_) {  // the same frame again
         last_command_.stamp_ns(now_ns());
         command_writer_.write(last_command_);
         ++counters_.repeated;
@@ -152,10 +153,21 @@ StabilityCounters StabilityApp::run() {
     }
     // Frames never answered: complete ones dropped unread, and gaps in the sequence numbers.
     std::uint64_t missed = skipped;
-    if (last_answered_ && frame->sequence_number > *last_answered_ + 1) {
-      missed = frame->sequence_number - *last_answered_ - 1;
-    }
+    const std::uint64_t gap = last_taken_ ? frame->sequence_number - *last_taken_ : 1;
+    if (gap > 1) missed = gap - 1;
+    last_taken_ = frame->sequence_number;
     counters_.cycles_behind += missed;
+    // A newer frame is already arriving: this one is stale (the robot has moved on); skip to it.
+    // (A lockstep robot publishes the next frame only after this one's answer: never skipped.)
+    if (newest_seen > frame->sequence_number) {
+      ++counters_.cycles_behind;
+      continue;
+    }
+    std::vector<msg::WalkRequest> due;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      due = schedule_.due(frame->sequence_number);
+    }
     for (const auto& request : due) {
       engine_.request(to_engine(request));
       request_in_force_ = request.request_id();
@@ -163,7 +175,8 @@ StabilityCounters StabilityApp::run() {
                 << dds::motion_mode_name(request.mode()) << ", forward " << request.forward_mps()
                 << " m/s) from cycle " << frame->sequence_number << "\n";
     }
-    answer(*frame);
+    const std::uint64_t cycles = last_answered_ ? frame->sequence_number - *last_answered_ : 1;
+    answer(*frame, std::min<std::uint64_t>(cycles, kMaxCyclesPerStep));
     if (counters_.cycles_behind > behind_reported && Clock::now() - last_report > std::chrono::seconds(1)) {
       std::cerr << "naoloop-stability: falling behind: " << counters_.cycles_behind - behind_reported
                 << " frames not answered (total " << counters_.cycles_behind << ", last at cycle "
@@ -175,9 +188,9 @@ StabilityCounters StabilityApp::run() {
   return counters_;
 }
 
-void StabilityApp::answer(const SensorFrame& frame) {
+void StabilityApp::answer(const SensorFrame& frame, std::uint64_t cycles) {
   walk::WalkSensors sensors;
-  sensors.dt_s = dt_s_;
+  sensors.dt_s = dt_s_ * static_cast<double>(cycles);
   sensors.joint_position_rad = frame.joints.position_rad();
   sensors.fsr_kg = frame.feet.fsr_kg();
   sensors.gyro_rad_s = frame.inertial.gyro_rad_s();

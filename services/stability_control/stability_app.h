@@ -19,8 +19,12 @@
 //
 // Each new complete frame is answered once. A frame seen again (a lockstep robot repeats its first frame
 // until discovery completes) is answered again with the same command, without stepping the engine.
-// Falling behind: when frames are skipped (newer ones arrived while it computed, or sequence numbers
-// jump) the skipped count adds to cycles_behind, and it says so on stderr.
+// Falling behind: frames never answered add to cycles_behind (and stderr says so, at most once a
+// second): complete frames dropped because a newer one was complete, gaps in the sequence numbers,
+// and a frame skipped because a newer one had begun to arrive (it is stale: answering it would only
+// delay the answer to the newer one). After skipped frames the engine steps by the cycles missed
+// (at most 3). A lockstep robot publishes frame k+1 only after the answer to frame k, so none of
+// this happens in lockstep and runs stay reproducible.
 #pragma once
 
 #include <condition_variable>
@@ -41,7 +45,7 @@ namespace naoloop::stability_control {
 
 struct StabilityConfig {
   std::string robot_id;
-  std::string controller = "none";
+  std::string controller = "torso_p";
   double rate_hz = 1.0 / 0.012;
   std::string walk_config;
   std::string balance_config;
@@ -65,7 +69,8 @@ class StabilityApp {
 
  private:
   void on_request(const msg::WalkRequest& request);
-  void answer(const SensorFrame& frame);
+  // Steps the engine by `cycles` robot cycles (more than 1 after skipped frames) and publishes.
+  void answer(const SensorFrame& frame, std::uint64_t cycles);
   void publish(const msg::JointCommand& command);
 
   StabilityConfig config_;
@@ -81,6 +86,7 @@ class StabilityApp {
   std::uint64_t arrivals_ = 0;  // sensor samples received (the wake-up's condition)
 
   StabilityCounters counters_;
+  std::optional<std::uint64_t> last_taken_;  // the newest frame taken (answered or skipped)
   std::optional<std::uint64_t> last_answered_;
   msg::JointCommand last_command_;
   msg::StabilityState last_state_;

@@ -69,5 +69,16 @@ TEST(FrameAssembler, KeepsABoundedNumberOfPartialFrames) {
   EXPECT_EQ(frame->sequence_number, 999u);
 }
 
+TEST(FrameAssembler, KnowsTheNewestSequenceNumberAnySampleCarried) {
+  FrameAssembler a;
+  EXPECT_EQ(a.newest_seen(), 0u);
+  a.add(joints(3), 1);
+  a.add(inertial(3), 1);
+  a.add(feet(3), 1);
+  a.add(feet(4), 2);  // frame 4 has begun to arrive: frame 3 is stale
+  ASSERT_TRUE(a.take_newest());
+  EXPECT_EQ(a.newest_seen(), 4u);
+}
+
 }  // namespace
 }  // namespace naoloop::stability_control
