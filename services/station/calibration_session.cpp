@@ -316,15 +316,23 @@ class Session {
     heard_.wait(5.0, [&](Listener&) { return commands_.matched_readers() > 0; });
   }
 
-  // Phase: check that the marker is visible.
+  // Phase: check that the marker is visible. A resumed session's robot stands in whatever pose the
+  // interrupted session left it, where the board may be out of view; its stored samples already
+  // show the template, and every pose still to visit waits for its own detection.
   void check_marker_visible() {
     say("robot found; checking that the marker is visible ...");
+    const bool resumed_with_samples = !store_.samples().empty();
     if (!heard_.wait(o_.detection_timeout_s, [](Listener& l) {
           for (const auto& d : l.detections_) {
             if (d.found()) return true;
           }
           return false;
         })) {
+      if (resumed_with_samples) {
+        say("the marker is not visible in the robot's current pose; the session's stored samples were "
+            "taken in the template, so the remaining poses are visited");
+        return;
+      }
       throw std::runtime_error("the marker is not visible to robot " + o_.robot_id +
                                " (no detection found it); is the robot standing in the template?");
     }

@@ -64,7 +64,9 @@ TEST(RobotOffsetsCrash, AWriterKilledMidWriteLeavesTheOldOrTheNewFile) {
   save_offsets(path.string(), old_offsets);
 
   // Kill instants spread over about two writes, as long as one takes on this machine now (the
-  // flush to disk dominates, and varies with the load).
+  // flush to disk dominates, and varies with the load), counted from the moment the writer says it
+  // starts writing: a fork takes longer than a write, so instants counted from the fork would mostly
+  // land before the first write.
   auto write_us = [&] {
     const auto t0 = std::chrono::steady_clock::now();
     save_offsets(path.string(), old_offsets);
@@ -74,9 +76,9 @@ TEST(RobotOffsetsCrash, AWriterKilledMidWriteLeavesTheOldOrTheNewFile) {
   long slowest_us = 0;
   for (int i = 0; i < 5; ++i) slowest_us = std::max<long>(slowest_us, write_us());
   std::mt19937 rng(20240611);  // the kill instants, reproducible for a given write time
-  std::uniform_int_distribution<long> delay_us(50, std::clamp<long>(2 * slowest_us + 1000, 2000, 2000000));
+  std::uniform_int_distribution<long> delay_us(0, std::clamp<long>(4 * slowest_us, 400, 2000000));
   constexpr int kMinKills = 80;
-  constexpr int kMaxKills = 400;
+  constexpr int kMaxKills = 1000;
   int kills = 0;
   int mid_write = 0;  // kills that left a temporary file: they landed between create and rename
   int saw_old = 0;
@@ -86,11 +88,16 @@ TEST(RobotOffsetsCrash, AWriterKilledMidWriteLeavesTheOldOrTheNewFile) {
   for (int round = 0; round < kMaxKills; ++round) {
     if (round >= kMinKills && saw_old > 0 && saw_new > 0 && mid_write >= 3) break;
     ++kills;
+    int ready[2];
+    ASSERT_EQ(::pipe(ready), 0);
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0) << "fork failed";
     if (pid == 0) {
       // The writer: the other version than the one on disk first, then alternating, until it is
       // killed; so every completed write changes the file.
+      ::close(ready[0]);
+      const char go = 1;
+      if (::write(ready[1], &go, 1) != 1) ::_exit(4);
       try {
         for (std::uint64_t n = on_disk_is_old ? 0 : 1;; ++n) {
           save_offsets(path.string(), n % 2 == 0 ? new_offsets : old_offsets);
@@ -99,10 +106,16 @@ TEST(RobotOffsetsCrash, AWriterKilledMidWriteLeavesTheOldOrTheNewFile) {
         ::_exit(3);
       }
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
+    ::close(ready[1]);
+    char go = 0;
+    const bool started = ::read(ready[0], &go, 1) == 1;
+    ::close(ready[0]);
+    const long delay = delay_us(rng);
+    if (delay > 0) std::this_thread::sleep_for(std::chrono::microseconds(delay));
     ASSERT_EQ(::kill(pid, SIGKILL), 0);
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(started) << "the writer did not start";
     ASSERT_TRUE(WIFSIGNALED(status)) << "the writer stopped on its own (status " << status << ")";
 
     for (const auto& entry : fs::directory_iterator(dir)) {

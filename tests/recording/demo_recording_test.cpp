@@ -118,9 +118,9 @@ TEST(DemoRecording, TheDemoRecordedDecodesEverywhereReplaysIntoEchoAndRecalibrat
   // motion loop's and the team's topics have no publisher in a calibration).
   namespace t = dds::topics;
   const dds::TopicSpec calibration_topics[] = {
-      t::kJointState,         t::kInertialState,     t::kCameraImage,
-      t::kMarkerDetection,    t::kCalibrationCommand, t::kCalibrationSample,
-      t::kCalibrationStatus,  t::kCalibrationOffsets, t::kCalibrationResult};
+      t::kJointState,        t::kInertialState,      t::kCameraImage,
+      t::kMarkerDetection,   t::kCalibrationCommand, t::kCalibrationSample,
+      t::kCalibrationStatus, t::kCalibrationOffsets, t::kCalibrationResult};
   for (const auto& spec : calibration_topics) {
     const std::string topic(spec.name);
     EXPECT_GT(counts[topic], 0u) << topic << " is missing from the recording";
