@@ -55,3 +55,13 @@ if(TARGET naoloop-team)
     LABELS integration dds team)
   add_dependencies(team_integration_tests naoloop naoloop-team)
 endif()
+
+# The benchmarks' --quick forms (bench-loop, bench-team): their JSON interface and machine-independent
+# properties; the figures are the benchmarks' to print (real processes).
+if(TARGET naoloop-stability AND TARGET naoloop-team)
+  naoloop_test(benchmark_quick_integration_tests
+    SOURCES benchmark_quick_test.cpp
+    LIBS nlohmann_json::nlohmann_json
+    LABELS integration dds)
+  add_dependencies(benchmark_quick_integration_tests naoloop naoloop-sensing naoloop-stability naoloop-team)
+endif()

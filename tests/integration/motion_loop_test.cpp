@@ -108,11 +108,11 @@ void expect_stands_then_walks_two_metres(const std::string& clock, const std::st
 }
 
 TEST(MotionLoop, LockstepRobotStandsTenSecondsThenWalksTwoMetresWithoutFalling) {
-  expect_stands_then_walks_two_metres("lockstep", "120");
+  expect_stands_then_walks_two_metres("lockstep", "130");
 }
 
 TEST(MotionLoop, RealtimeRobotStandsTenSecondsThenWalksTwoMetresWithoutFalling) {
-  expect_stands_then_walks_two_metres("realtime", "121");
+  expect_stands_then_walks_two_metres("realtime", "131");
 }
 
 TEST(MotionLoop, TwoLockstepRunsWithOneSeedAreIdentical) {
@@ -129,7 +129,7 @@ TEST(MotionLoop, TwoLockstepRunsWithOneSeedAreIdentical) {
                           "--raw-seconds",   "0",
                           "--work-dir",      (dir / run_name).string(),
                           "--record",        (dir / run_name / "run.mcap").string(),
-                          "--domain",        "122"},
+                          "--domain",        "132"},
                          &output);
     ASSERT_EQ(code, 0) << output;
   }
@@ -143,7 +143,7 @@ TEST(MotionLoop, TwoLockstepRunsWithOneSeedAreIdentical) {
       run({kBin + "/naoloop", "demo-walk", "--clock",       "lockstep", "--seconds",   "8",
            "--stand-s",       "1",         "--in-place-s",  "2",        "--speed-mps", "0.2",
            "--seed",          "12",        "--raw-seconds", "0",        "--work-dir",  (dir / "c").string(),
-           "--domain",        "122"},
+           "--domain",        "132"},
           &output),
       0)
       << output;
@@ -164,9 +164,9 @@ struct JointStateLog {
 };
 
 TEST(MotionLoop, ARobotWhoseCommandsStopHoldsThenLowersStiffnessToZero) {
-  const std::string domain = "123";
+  const std::string domain = "133";
   const fs::path dir = fresh_dir("stop");
-  dds::Participant participant(dds::DdsOptions{123, "loopback"}, "motion-loop-test");
+  dds::Participant participant(dds::DdsOptions{std::stoi(domain), "loopback"}, "motion-loop-test");
   JointStateLog log;
   dds::JointStateReader reader(participant, dds::topics::kJointState,
                                [&](const msg::JointState& m, const auto&) {
@@ -237,9 +237,9 @@ TEST(MotionLoop, ARobotWhoseCommandsStopHoldsThenLowersStiffnessToZero) {
 }
 
 TEST(MotionLoop, AStabilityServiceThatIsStoppedForASecondReportsTheFramesItMissed) {
-  const std::string domain = "124";
+  const std::string domain = "134";
   const fs::path dir = fresh_dir("starved");
-  dds::Participant participant(dds::DdsOptions{124, "loopback"}, "motion-loop-test");
+  dds::Participant participant(dds::DdsOptions{std::stoi(domain), "loopback"}, "motion-loop-test");
   std::mutex mutex;
   std::uint64_t cycles_behind = 0;
   dds::StabilityStateReader reader(participant, dds::topics::kStabilityState,

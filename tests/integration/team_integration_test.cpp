@@ -62,14 +62,14 @@ TEST(TeamIntegration, GameControllerPacketIsAnsweredAndHostilePacketsAreCountedA
   ChildProcess team({kBin + "/naoloop-team", "--robot", "nao-3", "--player", "3", "--team",
                      std::to_string(kTeam), "--bind", "127.0.0.1", "--gc-port", "0", "--team-port", "0",
                      "--return-port", std::to_string(controller.local().port), "--team-dest",
-                     teammates.local().to_string(), "--domain", "121"});
+                     teammates.local().to_string(), "--domain", "135"});
   const auto ready_line = team.read_line(20000ms);
   ASSERT_TRUE(ready_line.has_value()) << team.how_it_ended();
   const auto ready = nlohmann::json::parse(*ready_line);
   const spl::Endpoint gc_port{"127.0.0.1", ready.at("gc_port").get<std::uint16_t>()};
   const spl::Endpoint team_port{"127.0.0.1", ready.at("team_port").get<std::uint16_t>()};
 
-  dds::Participant participant(dds::DdsOptions(121, "loopback"), "team-test");
+  dds::Participant participant(dds::DdsOptions(135, "loopback"), "team-test");
   dds::TeamPerceptionWriter perceptions(participant, dds::topics::kTeamPerception);
   dds::TeamStateReader states(participant, dds::topics::kTeamState);
   dds::GameControlReader game_control(participant, dds::topics::kGameControl);
@@ -189,7 +189,7 @@ TEST(TeamIntegration, GameControllerPacketIsAnsweredAndHostilePacketsAreCountedA
 TEST(TeamIntegration, FiveProcessesOverDdsAgreeInTheKickOffWithPalang) {
   const std::string out = ::testing::TempDir() + "/sim_team_kickoff.json";
   ChildProcess sim({kBin + "/naoloop", "sim-team", "--scenario", "kickoff", "--seconds", "45", "--json", out,
-                    "--domain", "122"},
+                    "--domain", "136"},
                    false);
   const auto status = sim.wait(90000ms);
   ASSERT_TRUE(status.has_value()) << "sim-team did not finish in 90 s";

@@ -1,0 +1,128 @@
+// The benchmarks' --quick forms, as CI runs them: `naoloop bench-loop` (physics sensing and the
+// stability service against a raw Fast DDS round trip) and `naoloop bench-team` (five naoloop-team
+// processes per run, both methods, four losses). These check the interface scripts read and the
+// properties that hold on any machine (a team that hears everything agrees, the budget is never
+// exceeded, percentiles are ordered); the figures themselves are the benchmarks' to print.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace naoloop {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kBin = NAOLOOP_BIN_DIR;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("naoloop-bench-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs a command line to the end, at most `limit_s` seconds; its exit code, output in `log`.
+int run(const std::vector<std::string>& argv, int limit_s, const fs::path& log) {
+  std::string command = "timeout -s INT " + std::to_string(limit_s) + " ";
+  for (const auto& a : argv) command += "'" + a + "' ";
+  command += "> '" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+std::string text_of(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void expect_ordered_percentiles(const nlohmann::json& figures, const std::string& what) {
+  ASSERT_TRUE(figures.is_object()) << what;
+  const double p50 = figures.at("p50").get<double>();
+  const double p99 = figures.at("p99").get<double>();
+  const double max = figures.at("max").get<double>();
+  EXPECT_GT(p50, 0.0) << what;
+  EXPECT_LE(p50, p99) << what;
+  EXPECT_LE(p99, max) << what;
+}
+
+bool is_png(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, 8);
+  return in && std::string(magic + 1, 3) == "PNG";
+}
+
+TEST(BenchmarkQuick, BenchLoopMeasuresTheLoopAndTheRawRoundTripInOneRun) {
+  const fs::path dir = fresh_dir("loop");
+  const fs::path out = dir / "loop.json";
+  const int code =
+      run({kBin + "/naoloop", "bench-loop", "--quick", "--json", out.string(), "--domain", "137"}, 120,
+          dir / "log");
+  ASSERT_EQ(code, 0) << text_of(dir / "log");
+  std::ifstream in(out);
+  ASSERT_TRUE(in) << "no JSON written\n" << text_of(dir / "log");
+  const auto doc = nlohmann::json::parse(in);
+  expect_ordered_percentiles(doc.at("raw_dds_round_trip_ms"), "raw round trip");
+  expect_ordered_percentiles(doc.at("loop_latency_ms"), "loop latency");
+  EXPECT_EQ(doc.at("raw_answered"), doc.at("raw_sent")) << "the echo answered every raw sample";
+  // About 10 s at 83.3 Hz.
+  const auto cycles = doc.at("cycles").get<std::int64_t>();
+  EXPECT_GT(cycles, 600);
+  EXPECT_LT(cycles, 1000);
+  EXPECT_LE(doc.at("missed_cycles").get<std::int64_t>(), cycles);
+  EXPECT_FALSE(doc.at("fell").get<bool>()) << "the robot walking in place fell";
+  for (const char* key : {"p50", "p99", "max"})
+    EXPECT_GT(doc.at("ratio_loop_to_raw").at(key).get<double>(), 0.0);
+  fs::remove_all(dir);
+}
+
+TEST(BenchmarkQuick, BenchTeamWritesBothMethodsAtEveryLossAndAgreesWithoutLoss) {
+  const fs::path dir = fresh_dir("team");
+  const fs::path out = dir / "team.json";
+  const fs::path plots = dir / "plots";
+  const int code = run({kBin + "/naoloop", "bench-team", "--quick", "--json", out.string(), "--plots",
+                        plots.string(), "--domain", "138"},
+                       240, dir / "log");
+  ASSERT_EQ(code, 0) << text_of(dir / "log");
+  std::ifstream in(out);
+  ASSERT_TRUE(in) << "no JSON written\n" << text_of(dir / "log");
+  const auto doc = nlohmann::json::parse(in);
+  for (const char* method : {"posts_roles", "auction"}) {
+    const auto& by_loss = doc.at("methods").at(method).at("by_loss");
+    for (const char* loss : {"0", "10", "30", "50"}) {
+      const auto& m = by_loss.at(loss);
+      const std::string what = std::string(method) + " at " + loss + " %";
+      const double sync = m.at("sync_rate").get<double>();
+      EXPECT_GE(sync, 0.0) << what;
+      EXPECT_LE(sync, 1.0) << what;
+      EXPECT_GE(m.at("flicker_per_min").get<double>(), 0.0) << what;
+      for (const char* count : {"cycles_without_leader", "cycles_two_leaders", "cycles_two_keepers"}) {
+        EXPECT_GE(m.at(count).get<std::int64_t>(), 0) << what << " " << count;
+      }
+      EXPECT_TRUE(m.at("leader_time_to_ball_s").is_number()) << what;
+      const double budget = m.at("budget_used").get<double>();
+      EXPECT_GT(budget, 0.0) << what << ": the robots sent nothing";
+      EXPECT_LE(budget, 1.0) << what << ": the message budget was exceeded";
+      EXPECT_EQ(m.at("cycles_two_keepers").get<std::int64_t>(), 0) << what << ": only player 1 keeps goal";
+    }
+    // Robots that hear every message decide on the same information, so they agree in every cycle.
+    const auto& lossless = by_loss.at("0");
+    EXPECT_DOUBLE_EQ(lossless.at("sync_rate").get<double>(), 1.0) << method;
+    EXPECT_EQ(lossless.at("cycles_two_leaders").get<std::int64_t>(), 0) << method;
+    EXPECT_EQ(lossless.at("cycles_without_leader").get<std::int64_t>(), 0) << method;
+  }
+  for (const char* picture : {"formation_ready.png", "formation_playing.png", "sync_vs_loss.png"}) {
+    EXPECT_TRUE(is_png(plots / picture)) << picture;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace naoloop
