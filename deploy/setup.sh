@@ -24,6 +24,8 @@ packages=(
   libeigen3-dev libceres-dev libopencv-dev liburdfdom-dev
   # motion: the physics-simulated NAO (MuJoCo) and the real NAO's LoLA socket (MessagePack)
   libmujoco-dev libmsgpack-cxx-dev
+  # MuJoCo's CMake package asks for OpenGL (headers, libOpenGL, libGLX) even though no viewer is built
+  libgl-dev libopengl-dev
   # configuration, command lines, JSON, compression
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev libtinyxml2-dev
   # tests
