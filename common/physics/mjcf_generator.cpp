@@ -131,9 +131,10 @@ struct Generator {
       children[place_of(model, joint.parent_link).body].push_back(&joint);
     }
     for (const auto& [link, inertial] : masses.links) {
+      const std::string& name = link;  // a lambda cannot capture a structured binding in C++17
       const bool is_body =
-          link == kTorsoBody ||
-          std::any_of(movable.begin(), movable.end(), [&](const auto* j) { return j->child_link == link; });
+          name == kTorsoBody ||
+          std::any_of(movable.begin(), movable.end(), [&](const auto* j) { return j->child_link == name; });
       if (!is_body) {
         throw util::InputError(
             masses.source, "links." + link,
