@@ -258,19 +258,27 @@ void PhysicsSensingApp::run_realtime() {
     // The frame published last cycle (cycle_) should have its answer by now.
     const auto received = newest_command(0);
     if (!received || received->command.cycle() < cycle_) {
-      if (watchdog_.state() == CommandState::kWaitingForFirst) {
-        stats_.count_before_first_command();
-      } else {
-        stats_.count_missed();
-      }
+      count_unanswered_frame();
     }
-    apply(received);
-    robot_.step_cycle();
-    ++cycle_;
-    stats_.count_cycle();
-    record_truth();
-    publish(cycle_);
+    step_cycle(received);
   }
+}
+
+void PhysicsSensingApp::count_unanswered_frame() {
+  if (watchdog_.state() == CommandState::kWaitingForFirst) {
+    stats_.count_before_first_command();
+  } else {
+    stats_.count_missed();
+  }
+}
+
+void PhysicsSensingApp::step_cycle(const std::optional<ReceivedCommand>& received) {
+  apply(received);
+  robot_.step_cycle();
+  ++cycle_;
+  stats_.count_cycle();
+  record_truth();
+  publish(cycle_);
 }
 
 void PhysicsSensingApp::run_lockstep() {
@@ -281,18 +289,9 @@ void PhysicsSensingApp::run_lockstep() {
     if (const std::string other = robot_id_guard_.conflict(); !other.empty()) throw std::runtime_error(other);
     if (!received || received->command.cycle() != cycle_) {
       received.reset();  // only the answer to this frame counts
-      if (watchdog_.state() == CommandState::kWaitingForFirst) {
-        stats_.count_before_first_command();
-      } else {
-        stats_.count_missed();
-      }
+      count_unanswered_frame();
     }
-    apply(received);
-    robot_.step_cycle();
-    ++cycle_;
-    stats_.count_cycle();
-    record_truth();
-    publish(cycle_);
+    step_cycle(received);
     const double bound = watchdog_.state() == CommandState::kFollowing ? kCommandWaitS : cycle_s_;
     received = wait_for_command(cycle_, bound, false);
   }

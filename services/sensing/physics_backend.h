@@ -83,6 +83,10 @@ class PhysicsSensingApp {
   std::optional<ReceivedCommand> wait_for_command(std::uint64_t cycle, double timeout_s, bool republish);
   void apply(const std::optional<ReceivedCommand>& received);
   void record_truth();
+  // A frame without its answer: counted as missed once commands have begun.
+  void count_unanswered_frame();
+  // Applies the command (or holds), steps one cycle, records and publishes the next frame.
+  void step_cycle(const std::optional<ReceivedCommand>& received);
   void run_realtime();
   void run_lockstep();
   void write_outputs();
