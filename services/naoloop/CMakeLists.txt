@@ -8,7 +8,8 @@ target_compile_options(naoloop PRIVATE ${NAOLOOP_WARNINGS})
 target_include_directories(naoloop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(naoloop PRIVATE naoloop_dds naoloop_wire naoloop_offsets naoloop_robot naoloop_util CLI11::CLI11 nlohmann_json::nlohmann_json)
 foreach(lib naoloop_kinematics naoloop_camera naoloop_calibration naoloop_planning naoloop_vision naoloop_recording naoloop_dds_raw naoloop_station naoloop_sim naoloop_report
-    naoloop_physics naoloop_walk naoloop_stability naoloop_team naoloop_spl naoloop_team_sim)
+    naoloop_physics naoloop_walk naoloop_stability naoloop_team naoloop_spl naoloop_team_sim
+    naoloop_stability_experiments naoloop_lola naoloop_v4l2 naoloop_security)
   if(TARGET ${lib})
     target_link_libraries(naoloop PRIVATE ${lib})
   endif()
