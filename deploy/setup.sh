@@ -2,13 +2,15 @@
 # naoloop set-up: installs what the project needs on Debian 12, builds it, and runs it.
 #
 #   bash deploy/setup.sh deps    install the Debian packages the project needs (skips what is there)
-#   bash deploy/setup.sh build   deps, then configure and build incrementally into build/
+#   bash deploy/setup.sh build   deps, then configure and build everything incrementally into build/
 #   bash deploy/setup.sh test    build, then run every test (ctest), then the sanitizer job: the unit
 #                                tests built with ASan and UBSan, and a short run of every fuzz target
-#   bash deploy/setup.sh demo    build, then run the main job (naoloop demo) on this machine
+#   bash deploy/setup.sh demo    deps, build only the main job's programs, run it (naoloop demo)
 #
 # Extra arguments after `demo` go to `naoloop demo`. BUILD_DIR overrides build/; JOBS the parallelism.
 # SANITIZE_BUILD_DIR overrides build-sanitize/; FUZZ_SECONDS (10) bounds each fuzz target's run.
+# Compilations go through ccache (its cache in ~/.cache/ccache, or CCACHE_DIR): a second build of
+# the same sources, from any clone, recompiles only what changed. NAOLOOP_CCACHE=0 turns it off.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -16,8 +18,8 @@ build_dir=${BUILD_DIR:-$here/build}
 jobs=${JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 packages=(
-  # toolchain
-  g++ make cmake pkg-config ca-certificates
+  # toolchain; ccache keeps compiled objects across clones and rebuilds
+  g++ make cmake pkg-config ca-certificates ccache
   # DDS: Fast DDS 2.9, its CDR library, the IDL code generator and the fastdds CLI (discovery server)
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # maths, optimisation, vision, robot models
@@ -66,8 +68,9 @@ install_deps() {
   if [ -z "$(find /var/lib/apt/lists -maxdepth 1 -name '*_Packages' -mmin -1440 2>/dev/null | head -1)" ]; then
     as_root apt-get update -qq
   fi
+  local start=$SECONDS
   as_root apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-  echo "setup: packages installed"
+  echo "setup: packages installed in $((SECONDS - start)) s"
 }
 
 # The MCAP checker's npm packages, installed with `npm ci` from the committed package-lock.json
@@ -87,13 +90,34 @@ install_js_checker() {
   cp "$dir/package-lock.json" "$dir/node_modules/.naoloop-lock"
 }
 
+# ccache for the project's compilations, with paths taken relative to the clone so that another
+# clone of the same sources hits the same cache entries.
+launcher=()
+if [ "${NAOLOOP_CCACHE:-1}" != 0 ]; then
+  export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$here} CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
+fi
+
+# configure DIR [cmake arguments...]: configures a build directory the first time it is used.
+configure() {
+  local dir=$1
+  shift
+  if [ ! -f "$dir/CMakeCache.txt" ]; then
+    launcher=()
+    if [ "${NAOLOOP_CCACHE:-1}" != 0 ] && command -v ccache >/dev/null; then
+      launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+    fi
+    cmake -S "$here" -B "$dir" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "$@" >/dev/null
+  fi
+}
+
+# build [targets...]: deps, then the named targets (everything when none is named).
 build() {
   install_deps
-  if [ ! -f "$build_dir/CMakeCache.txt" ]; then
-    cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  fi
-  cmake --build "$build_dir" -j "$jobs"
-  install_js_checker
+  configure "$build_dir"
+  local targets=() start=$SECONDS
+  for t in "$@"; do targets+=(--target "$t"); done
+  cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
+  echo "setup: built ${*:-everything} in $((SECONDS - start)) s"
 }
 
 # The unit tests (no processes, no DDS participants) built with clang, AddressSanitizer and
@@ -105,9 +129,7 @@ build() {
 # and it checks estimator efficiency, not memory.
 sanitize() {
   local dir=${SANITIZE_BUILD_DIR:-$here/build-sanitize}
-  if [ ! -f "$dir/CMakeCache.txt" ]; then
-    cmake -S "$here" -B "$dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DNAOLOOP_FUZZ=ON >/dev/null
-  fi
+  configure "$dir" -DCMAKE_CXX_COMPILER=clang++ -DNAOLOOP_FUZZ=ON
   cmake --build "$dir" -j "$jobs" --target naoloop_unit_tests naoloop_fuzz_targets
   ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -121,18 +143,19 @@ cmd=${1:-}
 [ $# -gt 0 ] && shift
 case "$cmd" in
   deps) install_deps ;;
-  build) build ;;
+  build) build; install_js_checker ;;
   test)
     build
+    install_js_checker
     ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 300 "$@"
     sanitize
     ;;
   demo)
-    build
+    build naoloop_main_job
     "$build_dir/bin/naoloop" demo "$@"
     ;;
   *)
-    sed -n '2,9p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+    sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | grep '^#' | sed 's/^# \{0,1\}//'
     [ -z "$cmd" ] || [ "$cmd" = -h ] || [ "$cmd" = --help ] || exit 2
     ;;
 esac

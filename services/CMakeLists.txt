@@ -8,3 +8,8 @@ foreach(dir stability_control team_coordination)
   endif()
 endforeach()
 add_subdirectory(naoloop)
+
+# The main job (`naoloop demo`: a full calibration of a simulated robot over DDS) and the processes it
+# starts. `deploy/setup.sh demo` builds only this; the test command builds everything.
+add_custom_target(naoloop_main_job)
+add_dependencies(naoloop_main_job naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
