@@ -5,7 +5,8 @@
 #   bash deploy/setup.sh build   deps, then configure and build everything incrementally into build/
 #   bash deploy/setup.sh test    build, then run every test (ctest), then the sanitizer job: the unit
 #                                tests built with ASan and UBSan, and a short run of every fuzz target
-#   bash deploy/setup.sh demo    deps, build only the main job's programs, run it (naoloop demo)
+#   bash deploy/setup.sh demo    the packages the main job needs, build only its programs, run it
+#                                (naoloop demo)
 #
 # Extra arguments after `demo` go to `naoloop demo`. BUILD_DIR overrides build/; JOBS the parallelism.
 # SANITIZE_BUILD_DIR overrides build-sanitize/; FUZZ_SECONDS (10) bounds each fuzz target's run.
@@ -30,8 +31,14 @@ packages=(
   libgl-dev libopengl-dev
   # configuration, command lines, JSON, compression
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev libtinyxml2-dev
-  # tests
-  libgtest-dev iproute2
+  # the test programs (configured with the rest of the build)
+  libgtest-dev
+)
+
+# Only the test command needs these (the demo does without them).
+test_packages=(
+  # tests: network namespaces for the across-hosts tests
+  iproute2
   # tests: AddressSanitizer, UBSan and libFuzzer (clang and its runtime libraries); the format check
   clang libclang-rt-14-dev clang-format
   # tests: OpenCV's sample chessboard photographs (left01.jpg ...) for the marker detector
@@ -56,12 +63,14 @@ have_package() {
   dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"
 }
 
+# install_deps [demo]: every package, or with `demo` only those the main job needs.
 install_deps() {
-  local missing=()
-  for p in "${packages[@]}"; do
+  local wanted=("${packages[@]}") missing=()
+  [ "${1:-}" = demo ] || wanted+=("${test_packages[@]}")
+  for p in "${wanted[@]}"; do
     have_package "$p" || missing+=("$p")
   done
-  if [ ${#missing[@]} = 0 ]; then echo "setup: all ${#packages[@]} packages present"; return; fi
+  if [ ${#missing[@]} = 0 ]; then echo "setup: all ${#wanted[@]} packages present"; return; fi
   echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
   # Refresh the package lists when they are missing or older than a day.
@@ -110,9 +119,8 @@ configure() {
   fi
 }
 
-# build [targets...]: deps, then the named targets (everything when none is named).
+# build [targets...]: the named targets (everything when none is named).
 build() {
-  install_deps
   configure "$build_dir"
   local targets=() start=$SECONDS
   for t in "$@"; do targets+=(--target "$t"); done
@@ -143,14 +151,16 @@ cmd=${1:-}
 [ $# -gt 0 ] && shift
 case "$cmd" in
   deps) install_deps ;;
-  build) build; install_js_checker ;;
+  build) install_deps; build; install_js_checker ;;
   test)
+    install_deps
     build
     install_js_checker
     ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 300 "$@"
     sanitize
     ;;
   demo)
+    install_deps demo
     build naoloop_main_job
     "$build_dir/bin/naoloop" demo "$@"
     ;;
