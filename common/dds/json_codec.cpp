@@ -262,6 +262,8 @@ std::unique_ptr<JsonReader> make_json_reader(Participant& participant, const Top
   }
   if (spec.name == t::kGameControl.name)
     return make<GameControlReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kPushCommand.name)
+    return make<PushCommandReader>(participant, spec, std::move(callback));
   throw std::invalid_argument("no JSON reader for topic " + std::string(spec.name));
 }
 

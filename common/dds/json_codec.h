@@ -25,6 +25,7 @@ nlohmann::ordered_json to_json(const msg::JointCommand& m);
 nlohmann::ordered_json to_json(const msg::FootPressure& m);
 nlohmann::ordered_json to_json(const msg::WalkRequest& m);
 nlohmann::ordered_json to_json(const msg::StabilityState& m);
+nlohmann::ordered_json to_json(const msg::PushCommand& m);
 const char* motion_mode_name(msg::MotionMode mode);
 const char* support_foot_name(msg::SupportFoot foot);
 

@@ -97,4 +97,10 @@ json to_json(const msg::StabilityState& m) {
           {"compute_ms", m.compute_ms()}};
 }
 
+json to_json(const msg::PushCommand& m) {
+  return {{"robot_id", m.robot_id()}, {"push_id", m.push_id()},        {"start_cycle", m.start_cycle()},
+          {"body", m.body()},         {"force_n", array(m.force_n())}, {"duration_s", m.duration_s()},
+          {"stamp_ns", m.stamp_ns()}};
+}
+
 }  // namespace naoloop::dds

@@ -53,6 +53,7 @@ const RawType kRawTypes[] = {
     NAOLOOP_RAW_TYPE(WalkRequest),        NAOLOOP_RAW_TYPE(StabilityState),
     NAOLOOP_RAW_TYPE(TeamState),          NAOLOOP_RAW_TYPE(TeamDecision),
     NAOLOOP_RAW_TYPE(TeamPerception),     NAOLOOP_RAW_TYPE(GameControl),
+    NAOLOOP_RAW_TYPE(PushCommand),
 };
 
 #undef NAOLOOP_RAW_TYPE

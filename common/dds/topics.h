@@ -59,11 +59,18 @@ inline constexpr TopicSpec kTeamPerception{"naoloop/team_perception", "naoloop::
 inline constexpr TopicSpec kGameControl{"naoloop/game_control", "naoloop::msg::GameControl", "offsets_writer",
                                         "offsets_reader"};
 
-inline constexpr std::array<TopicSpec, 17> kAll = {
+// External pushes on a simulated robot (idl/motion.idl): reliable, volatile, keep last 16 per robot.
+// A push is an event of the running simulation: one sent before the robot runs, or to a robot
+// restarted since, must not apply, so nothing is kept for late joiners (`naoloop push` waits for
+// the robot's reader instead).
+inline constexpr TopicSpec kPushCommand{"naoloop/push_command", "naoloop::msg::PushCommand",
+                                        "push_command_writer", "push_command_reader"};
+
+inline constexpr std::array<TopicSpec, 18> kAll = {
     kJointState,        kInertialState,     kCameraImage,        kMarkerDetection,   kCalibrationCommand,
     kCalibrationSample, kCalibrationStatus, kCalibrationOffsets, kCalibrationResult, kJointCommand,
     kFootPressure,      kWalkRequest,       kStabilityState,     kTeamState,         kTeamDecision,
-    kTeamPerception,    kGameControl};
+    kTeamPerception,    kGameControl,       kPushCommand};
 }  // namespace topics
 
 // The spec of a topic by its full name ("naoloop/joint_state") or short name ("joint_state");

@@ -15,6 +15,8 @@
                  the reader keeps a few per robot so a lockstep robot finds the one answering its frame.
   walk_request   walk requests: reliable, transient local, keep last 16 per robot, so a stability
                  service started late still receives a scenario's scheduled requests.
+  push_command   pushes on a simulated robot: reliable, volatile, keep last 16 per robot. A push
+                 belongs to the run it was sent into: none is kept for a robot that starts later.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -230,6 +232,37 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <data_writer profile_name="push_command_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>2048</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="push_command_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>2048</max_samples>
+          <max_instances>128</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
