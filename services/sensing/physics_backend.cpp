@@ -67,6 +67,8 @@ PhysicsSensingApp::PhysicsSensingApp(const dds::DdsOptions& dds_options, const P
       watchdog_(config.watchdog, cycle_s_),
       truth_(robot_.total_mass_kg(), config.seed, cycle_s_, config.floor_pitch_deg, config.truth_decimation),
       participant_(dds_options, "sensing/" + config.robot_id, &discovery_),
+      pushes_(participant_, config.robot_id,
+              config.clock == LoopClock::kLockstep ? PushTiming::kLockstep : PushTiming::kRealtime),
       robot_id_guard_(participant_, discovery_, config.robot_id, config.duplicate_check_s),
       joint_writer_(participant_, dds::topics::kJointState),
       inertial_writer_(participant_, dds::topics::kInertialState),
@@ -274,6 +276,9 @@ void PhysicsSensingApp::count_unanswered_frame() {
 
 void PhysicsSensingApp::step_cycle(const std::optional<ReceivedCommand>& received) {
   apply(received);
+  pushes_.apply_due(cycle_, [this](const msg::PushCommand& p) {
+    robot_.push(p.body(), Eigen::Vector3d(p.force_n()[0], p.force_n()[1], p.force_n()[2]), p.duration_s());
+  });
   robot_.step_cycle();
   ++cycle_;
   stats_.count_cycle();

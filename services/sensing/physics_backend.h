@@ -23,6 +23,7 @@
 //   duration_s   stop after round(duration_s x rate) cycles (simulated time; 0: until stopped)
 //   truth_out    the test rig's ground truth summary at exit (truth_summary.h)
 //   loop_stats_out  latency, missed cycles, jitter at exit (loop_stats.h)
+// Pushes (naoloop/push_command, push_subscriber.h): applied before the step from their start cycle.
 // Commands that stop: command_watchdog.h (hold 0.3 s, then stiffness to 0 over 1.0 s), said on stderr.
 #pragma once
 
@@ -38,6 +39,7 @@
 #include "physics/physics_robot.h"
 #include "sensing/command_watchdog.h"
 #include "sensing/loop_stats.h"
+#include "sensing/push_subscriber.h"
 #include "sensing/robot_id_guard.h"
 #include "sensing/truth_summary.h"
 
@@ -111,6 +113,7 @@ class PhysicsSensingApp {
 
   dds::DiscoveryMonitor discovery_;
   dds::Participant participant_;
+  PushSubscriber pushes_;  // before the robot-id check's wait: senders find it early
   RobotIdGuard robot_id_guard_;
   dds::JointStateWriter joint_writer_;
   dds::InertialStateWriter inertial_writer_;

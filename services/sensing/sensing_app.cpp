@@ -84,7 +84,10 @@ SensingApp::SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& 
       offsets_reader_(participant_, dds::topics::kCalibrationOffsets,
                       [this](const msg::CalibrationOffsets& m, const auto&) { on_offsets(m); }),
       command_reader_(participant_, dds::topics::kCalibrationCommand,
-                      [this](const msg::CalibrationCommand& m, const auto&) { on_command(m); }) {
+                      [this](const msg::CalibrationCommand& m, const auto&) { on_command(m); }),
+      push_refusal_(participant_, config.robot_id,
+                    "the sim backend (the calibration template) has no physics; pushes need --backend "
+                    "physics") {
   if (config_.robot_id.empty()) throw std::invalid_argument("robot id is empty");
   if (!(config_.rate_hz > 0.0 && config_.rate_hz <= 1000.0)) {
     throw std::invalid_argument("rate " + std::to_string(config_.rate_hz) + " Hz is outside (0, 1000]");

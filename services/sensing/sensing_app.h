@@ -9,6 +9,7 @@
 // READS   naoloop/joint_state          (other writers of this robot's key: the robot id is in use; the
 //                                      service refuses to start, or ends, saying which participant)
 //         naoloop/calibration_command  (this robot's key only): move to pose / abort / finish
+//         naoloop/push_command         (this robot's key only): refused, logged (no physics here)
 //         naoloop/calibration_offsets  (durable; this robot's key only). A newer version is stored
 //         atomically in <config_dir>/offsets.yaml, then applied to the joint and inertial readings
 //         (calibrated = raw + offset); on start the stored file is loaded, and the temporary
@@ -35,6 +36,7 @@
 #include "dds/discovery_monitor.h"
 #include "dds/messages.h"
 #include "offsets/robot_offsets.h"
+#include "sensing/push_subscriber.h"
 #include "sensing/robot_id_guard.h"
 #include "sensing/sim_camera.h"
 #include "sim/template_robot.h"
@@ -103,6 +105,7 @@ class SensingApp {
   // Readers last: their callbacks use the members above.
   dds::CalibrationOffsetsReader offsets_reader_;
   dds::CalibrationCommandReader command_reader_;
+  PushSubscriber push_refusal_;  // says why a push does nothing here
   std::thread image_thread_;
 };
 
