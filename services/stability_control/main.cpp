@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "dds/cli_options.h"
-#include "stability/balance_controller.h"
+#include "stability_control/service_config.h"
 #include "stability_control/stability_app.h"
 #include "util/application.h"
 #include "util/cli_validators.h"
@@ -42,23 +42,43 @@ int main(int argc, char** argv) {
   app.add_option("--robot", config.robot_id, "robot id (e.g. nao-7)")
       ->required()
       ->check(naoloop::util::safe_name_validator());
-  app.add_option("--controller", config.controller, "balance controller")
-      ->check(CLI::IsMember(naoloop::stability::balance_controller_names()));
-  app.add_option("--rate-hz", config.rate_hz, "the robot's cycle rate (83.3 as LoLA, or 100)")
-      ->check(CLI::Range(1.0, 1000.0));
-  app.add_option("--walk-config", config.walk_config, "walking parameters (default: config/motion/walk.yaml)")
+  std::string config_file;
+  app.add_option("--config", config_file,
+                 "service settings (YAML: controller, rate_hz, walk_config, balance_config, duration_s); "
+                 "flags win over the file")
       ->check(CLI::ExistingFile);
-  app.add_option("--balance-config", config.balance_config,
-                 "balance controller parameters (default: config/motion/balance.yaml)")
-      ->check(CLI::ExistingFile);
-  app.add_option("--duration-s", config.duration_s, "stop after this many seconds (0: until SIGINT/SIGTERM)")
-      ->check(CLI::NonNegativeNumber);
+  auto* controller_option =
+      app.add_option("--controller", config.controller,
+                     "balance controller, one of: " + naoloop::stability_control::known_controller_names() +
+                         " (default " + config.controller + ")");
+  auto* rate_option =
+      app.add_option("--rate-hz", config.rate_hz, "the robot's cycle rate (83.3 as LoLA, or 100)")
+          ->check(CLI::Range(1.0, 1000.0));
+  auto* walk_option = app.add_option("--walk-config", config.walk_config,
+                                     "walking parameters (default: config/motion/walk.yaml)")
+                          ->check(CLI::ExistingFile);
+  auto* balance_option = app.add_option("--balance-config", config.balance_config,
+                                        "balance controller parameters (default: config/motion/balance.yaml)")
+                             ->check(CLI::ExistingFile);
+  auto* duration_option = app.add_option("--duration-s", config.duration_s,
+                                         "stop after this many seconds (0: until SIGINT/SIGTERM)")
+                              ->check(CLI::NonNegativeNumber);
   int rt_priority = 0;
   app.add_option("--rt-priority", rt_priority,
                  "run under SCHED_FIFO at this priority (1..99; 0: normal scheduling)")
       ->check(CLI::Range(0, 99));
   dds_flags.add_to(app);
   return naoloop::util::run_service("naoloop-stability", app, argc, argv, [&] {
+    if (!config_file.empty()) {
+      naoloop::stability_control::GivenOnCommandLine given;
+      given.controller = controller_option->count() > 0;
+      given.rate_hz = rate_option->count() > 0;
+      given.walk_config = walk_option->count() > 0;
+      given.balance_config = balance_option->count() > 0;
+      given.duration_s = duration_option->count() > 0;
+      naoloop::stability_control::apply_config_file(config_file, given, config);
+    }
+    naoloop::stability_control::check_controller_name(config.controller, "--controller");
     if (const std::string why = naoloop::util::set_realtime_priority(rt_priority); !why.empty()) {
       std::cerr << "naoloop-stability: " << why << "; normal scheduling\n";
     }
