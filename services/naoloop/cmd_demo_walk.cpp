@@ -6,6 +6,9 @@
 // are reproducible): stand from cycle 0, walk in place from --stand-s, walk forward at --speed-mps
 // from --stand-s + --in-place-s, until --seconds of simulated time.
 // Before the loop, a raw Fast DDS round trip of the same payload is measured for comparison.
+// --push-at-s T pushes the robot at cycle round(T x rate) (naoloop/push_command, push_sender.h),
+// sent as soon as the robot's push reader is there (before its first frame); --record F records
+// every topic of the run (naoloop record, from before the robot starts until after it stopped).
 #include <signal.h>
 #include <unistd.h>
 
@@ -17,11 +20,14 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "command.h"
 #include "dds/cli_options.h"
 #include "executable_dir.h"
 #include "motion_loop_run.h"
+#include "push_sender.h"
+#include "run_recording.h"
 #include "util/child_process.h"
 #include "util/cli_validators.h"
 #include "util/input_error.h"
@@ -51,6 +57,10 @@ struct DemoWalkOptions {
   std::string plot_file;
   std::string work_dir;
   bool keep = false;
+  std::optional<double> push_at_s;  // a push at this simulated time
+  double push_impulse_ns = 0.0;
+  std::string push_direction = "front";
+  double push_duration_s = 0.1;
 };
 
 // The commanded swing heights, from the stability service's state (for the plot).
@@ -63,6 +73,19 @@ int run_demo_walk(const DemoWalkOptions& o) {
   util::install_shutdown_handlers();
   if (o.stand_s + o.in_place_s >= o.seconds && o.speed_mps > 0.0) {
     throw util::InputError("--seconds", "", "must be longer than --stand-s + --in-place-s");
+  }
+  std::optional<msg::PushCommand> push;
+  if (o.push_at_s) {
+    if (!(*o.push_at_s > 0.0 && *o.push_at_s < o.seconds)) {
+      throw util::InputError("--push-at-s", "", "must be within the run: (0, --seconds)");
+    }
+    PushSpec spec;
+    spec.robot = o.robot;
+    spec.impulse_ns = o.push_impulse_ns;
+    spec.direction = parse_push_direction(o.push_direction, "--push-direction");
+    spec.duration_s = o.push_duration_s;
+    spec.start_cycle = static_cast<std::uint64_t>(std::llround(*o.push_at_s * o.rate_hz));
+    push = make_push_command(spec, "--push-");
   }
   const auto wall_start = std::chrono::steady_clock::now();
   const dds::DdsOptions dds_options = o.dds.resolve();
@@ -94,15 +117,11 @@ int run_demo_walk(const DemoWalkOptions& o) {
   }
   if (util::shutdown_requested()) return kInterrupted;
 
-  std::unique_ptr<util::ChildProcess> recorder;
-  if (!o.record_file.empty()) {
-    recorder = std::make_unique<util::ChildProcess>(
-        with_dds({bin + "/naoloop", "record", "-o", o.record_file}), true);
-    const auto line = recorder->read_line(std::chrono::seconds(15));
-    if (!line || line->rfind("recording", 0) != 0) throw std::runtime_error("naoloop record did not start");
-    std::cout << "  " << *line << "\n";
-  }
-  dds::Participant participant(dds_options, "naoloop-demo-walk");
+  RunRecording recording("naoloop demo-walk", bin, o.record_file, dds_args);
+  dds::DiscoveryMonitor discovery;
+  dds::Participant participant(dds_options, "naoloop-demo-walk", &discovery);
+  PushSender pusher(participant, discovery, o.robot);
+  bool push_sent = false;
   CommandedHeights commanded;
   dds::StabilityStateReader state_reader(participant, dds::topics::kStabilityState,
                                          [&](const msg::StabilityState& m, const auto&) {
@@ -153,19 +172,24 @@ int run_demo_walk(const DemoWalkOptions& o) {
   std::optional<int> status;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
   while (!status) {
-    status = sensing.wait(std::chrono::milliseconds(200));
+    status = sensing.wait(std::chrono::milliseconds(push && !push_sent ? 10 : 200));
     if (status) break;
     if (util::shutdown_requested()) {
       sensing.stop(SIGINT);
       stability.stop();
-      if (recorder) recorder->stop(SIGINT, std::chrono::seconds(30));
       return kInterrupted;
     }
     if (!stability.running()) {
       std::cerr << "naoloop demo-walk: naoloop-stability " << stability.how_it_ended() << "\n";
       sensing.stop();
-      if (recorder) recorder->stop(SIGINT, std::chrono::seconds(30));
       return kFailed;
+    }
+    if (push && !push_sent && pusher.robot_ready()) {
+      if (!pusher.send(*push, 5.0)) throw std::runtime_error("the robot did not acknowledge the push");
+      push_sent = true;
+      std::cout << "  push sent: " << o.push_impulse_ns << " N s from the " << o.push_direction
+                << " at cycle " << push->start_cycle() << " (" << *o.push_at_s << " s)\n"
+                << std::flush;
     }
     if (std::chrono::steady_clock::now() > deadline) {
       sensing.stop();
@@ -174,10 +198,7 @@ int run_demo_walk(const DemoWalkOptions& o) {
     }
   }
   stability.stop();
-  if (recorder) {
-    const int rs = recorder->stop(SIGINT, std::chrono::seconds(30));
-    if (rs != 0) std::cerr << "naoloop demo-walk: the recorder ended with status " << rs << "\n";
-  }
+  const bool recorded = recording.stop();
   if (*status != 0) throw std::runtime_error("naoloop-sensing " + sensing.how_it_ended());
   const nlohmann::json truth = read_json_file(truth_file);
   const nlohmann::json stats = read_json_file(stats_file);
@@ -215,6 +236,15 @@ int run_demo_walk(const DemoWalkOptions& o) {
         {"speed_mps", o.speed_mps},
         {"controller", o.controller},
         {"jitter_ms", stats["jitter_ms"]}};
+    if (push) {
+      doc["push"] = {{"at_s", *o.push_at_s},
+                     {"start_cycle", push->start_cycle()},
+                     {"impulse_ns", o.push_impulse_ns},
+                     {"direction", o.push_direction},
+                     {"duration_s", o.push_duration_s},
+                     {"sent", push_sent}};
+    }
+    if (!o.record_file.empty()) doc["recording"] = o.record_file;
     std::ofstream(o.json_out) << doc.dump(2) << "\n";
   }
   if (!o.plot_file.empty()) {
@@ -245,6 +275,7 @@ int run_demo_walk(const DemoWalkOptions& o) {
       }
     }
     std::vector<PlotMark> marks = {{o.stand_s, "walk in place"}, {o.stand_s + o.in_place_s, "forward"}};
+    if (push) marks.push_back({*o.push_at_s, "push"});
     if (fell) marks.push_back({truth["fall_time_s"].get<double>(), "fell"});
     const std::vector<PlotPanel> panels = {{"torso angle, ground truth (deg)", {roll, pitch}},
                                            {"sole height (mm)", {left, right, left_cmd, right_cmd}}};
@@ -252,7 +283,13 @@ int run_demo_walk(const DemoWalkOptions& o) {
     std::cout << "plot: " << o.plot_file << "\n";
   }
   if (o.work_dir.empty() && !o.keep) fs::remove_all(work);
-  return fell ? kFailed : kOk;
+  if (push && !push_sent) {
+    std::cerr << "naoloop demo-walk: the push was never sent (the robot's push reader was not found)\n";
+    return kFailed;
+  }
+  if (!o.record_file.empty() && !recorded) return kFailed;
+  // A run with a push shows what the push did: falling is its result, not the demo's failure.
+  return fell && !push ? kFailed : kOk;
 }
 
 void add_demo_walk_command(CLI::App& app, int& exit_code) {
@@ -274,13 +311,24 @@ void add_demo_walk_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1.0, 1000.0));
   cmd->add_option("--floor-pitch-deg", o->floor_pitch_deg, "an inclined floor (uphill along x)")
       ->check(CLI::Range(-20.0, 20.0));
-  cmd->add_option("--controller", o->controller, "the stability service's balance controller");
+  cmd->add_option("--controller", o->controller,
+                  "the stability service's balance controller (any name `naoloop-stability --help` lists)");
   cmd->add_option("--robot", o->robot, "robot id")->check(util::safe_name_validator());
   cmd->add_option("--raw-seconds", o->raw_seconds, "raw DDS round trip measured first (0: none)")
       ->check(CLI::Range(0.0, 600.0));
   cmd->add_option("--json", o->json_out, "write the result as JSON to this file");
   cmd->add_option("--record", o->record_file, "record every topic into this MCAP file (naoloop record)");
   cmd->add_option("--plot", o->plot_file, "write torso angle and foot heights against time as PNG");
+  auto* push_at = cmd->add_option("--push-at-s", o->push_at_s,
+                                  "push the robot at this simulated time (naoloop/push_command)");
+  cmd->add_option("--push-impulse-ns", o->push_impulse_ns, "the push's impulse, N s (with --push-at-s)")
+      ->needs(push_at);
+  cmd->add_option("--push-direction", o->push_direction,
+                  "where the push comes from: front (default), back, left, right")
+      ->needs(push_at);
+  cmd->add_option("--push-duration-s", o->push_duration_s, "how long the push's force lasts (default 0.1)")
+      ->needs(push_at);
+  push_at->needs(cmd->get_option("--push-impulse-ns"));
   cmd->add_option("--work-dir", o->work_dir, "keep the truth and loop statistics files here");
   cmd->add_flag("--keep", o->keep, "keep the temporary work directory");
   o->dds.add_to(*cmd);
