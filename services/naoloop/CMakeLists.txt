@@ -22,3 +22,5 @@ if(TARGET naoloop_team_coordination_app AND TARGET naoloop_team_sim)
   target_link_libraries(naoloop PRIVATE naoloop_team_coordination_app)
   add_dependencies(naoloop naoloop-team)
 endif()
+# Pushes on a simulated robot (push, demo-walk --push-at-s), the demo-walk recording and `bag plot`.
+target_sources(naoloop PRIVATE push_sender.cpp run_recording.cpp bag_plot.cpp field_path.cpp)

@@ -5,6 +5,7 @@
 //   naoloop bag check FILE                          CRCs, indexes and statistics against the data
 //   naoloop bag recover FILE [-o OUT]               rebuilds a file cut short (FILE or FILE.part) or
 //                                                   with corrupt records, keeping every sound chunk
+//   naoloop bag plot FILE --topic T --field F --out P.png   numeric fields as a PNG (bag_plot.h)
 #include <sys/stat.h>
 
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bag_plot.h"
 #include "command.h"
 #include "dds/raw_topics.h"
 #include "dds/topics.h"
@@ -284,7 +286,7 @@ int run_recover(const RecoverOptions& options) {
 }
 
 void add_bag_command(CLI::App& app, int& exit_code) {
-  auto* bag = app.add_subcommand("bag", "look into MCAP recordings: info, export, check, recover");
+  auto* bag = app.add_subcommand("bag", "look into MCAP recordings: info, export, check, recover, plot");
   bag->require_subcommand(1);
 
   auto info = std::make_shared<InfoOptions>();
@@ -311,6 +313,8 @@ void add_bag_command(CLI::App& app, int& exit_code) {
   recover_cmd->add_option("-o,--output", rec->output, "where to write (default: FILE without .part)");
   recover_cmd->add_flag("--force", rec->force, "overwrite the output if it exists");
   recover_cmd->callback([rec, &exit_code] { exit_code = run_recover(*rec); });
+
+  add_bag_plot_command(*bag, exit_code);
 }
 
 }  // namespace

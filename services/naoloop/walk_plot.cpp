@@ -90,7 +90,7 @@ cv::Mat draw_time_series(const std::vector<PlotPanel>& panels, const std::vector
       text(img, m.label, {x_of(m.t_s) + 4, y0 + 14}, 0.4, kMark);
     }
     text(img, panel.title, {kLeft, y0 - 10}, 0.5);
-    text(img, "time (s)", {8, y0 + plot_h + 18}, 0.4);
+    text(img, panel.x_label, {8, y0 + plot_h + 18}, 0.4);
     int legend_x = kLeft + plot_w - 10;
     for (auto it = panel.series.rbegin(); it != panel.series.rend(); ++it) {
       int baseline = 0;

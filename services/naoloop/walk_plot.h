@@ -18,6 +18,7 @@ struct PlotSeries {
 struct PlotPanel {
   std::string title;  // with the unit, e.g. "torso angle (deg)"
   std::vector<PlotSeries> series;
+  std::string x_label = "time (s)";  // under the panel's x axis (t_s need not be a time)
 };
 
 // Panels top to bottom; each panel's y range covers its data. Marks (vertical lines with labels)
