@@ -80,6 +80,8 @@ int run_plot(const PlotOptions& o) {
   std::vector<bool> field_seen(paths.size(), false);  // the path exists in some message
   std::optional<json> first;                          // of the chosen robot, for messages naming fields
   std::uint64_t messages = 0, chosen = 0;
+  std::map<std::string, std::uint64_t> index_in_robot;  // each robot's messages, counted from 0
+  bool has_cycle = true;                                // every chosen message names its cycle
   std::uint64_t x0 = std::numeric_limits<std::uint64_t>::max();
   std::vector<std::vector<std::uint64_t>> stamps;  // per series, before they become seconds
   try {
@@ -91,6 +93,15 @@ int run_plot(const PlotOptions& o) {
       if (!o.robot.empty() && robot != o.robot) return;
       ++chosen;
       if (!first) first = message;
+      const std::uint64_t index = index_in_robot[robot]++;
+      double cycle = -1.0;
+      for (const char* key : {"cycle", "sequence_number"}) {
+        if (const auto it = message.find(key); it != message.end() && it->is_number()) {
+          cycle = it->get<double>();
+          break;
+        }
+      }
+      if (cycle < 0) has_cycle = false;
       std::uint64_t stamp_ns = m.log_time_ns;
       if (const auto it = message.find("stamp_ns"); it != message.end() && it->is_number_unsigned()) {
         stamp_ns = it->get<std::uint64_t>();
@@ -107,7 +118,7 @@ int run_plot(const PlotOptions& o) {
           stamps.emplace_back();
         }
         Series& s = series[it->second];
-        s.x.push_back(static_cast<double>(s.value.size()));
+        s.x.push_back(o.x == "cycle" ? cycle : static_cast<double>(index));
         s.value.push_back(*value);
         stamps[it->second].push_back(stamp_ns);
         x0 = std::min(x0, stamp_ns);
@@ -134,6 +145,10 @@ int run_plot(const PlotOptions& o) {
                            "no field '" + paths[f].text() + "' in " + channel->topic + " (" + schema->name +
                                "); its numeric fields: " + joined(numeric_paths(*first), 80));
   }
+  if (o.x == "cycle" && !has_cycle) {
+    throw util::InputError("--x", "",
+                           channel->topic + " has no cycle or sequence_number field; use stamp or index");
+  }
   if (o.x == "stamp") {
     for (std::size_t i = 0; i < series.size(); ++i) {
       for (std::size_t k = 0; k < stamps[i].size(); ++k) {
@@ -144,7 +159,7 @@ int run_plot(const PlotOptions& o) {
 
   PlotPanel panel;
   panel.title = channel->topic + (o.robot.empty() ? "" : " (" + o.robot + ")") + "  [" + o.file + "]";
-  panel.x_label = o.x == "stamp" ? "time (s)" : "message";
+  panel.x_label = o.x == "stamp" ? "time (s)" : o.x == "cycle" ? "cycle" : "message";
   const bool name_robots = o.robot.empty() && robots.size() > 1;
   std::size_t points = 0;
   for (std::size_t i = 0; i < series.size(); ++i) {
@@ -176,8 +191,10 @@ void add_bag_plot_command(CLI::App& bag, int& exit_code) {
       ->required()
       ->take_all();
   cmd->add_option("--robot", o->robot, "only this robot's messages (default: every robot, a series each)");
-  cmd->add_option("--x", o->x, "stamp: seconds from the first message (default); index: message count")
-      ->check(CLI::IsMember({"stamp", "index"}));
+  cmd->add_option("--x", o->x,
+                  "stamp: seconds from the first message by its stamp_ns (default); index: the robot's "
+                  "message count; cycle: its cycle or sequence_number (simulated time in lockstep)")
+      ->check(CLI::IsMember({"stamp", "index", "cycle"}));
   cmd->add_option("--out", o->out, "the PNG to write")->required();
   cmd->add_option("--width-px", o->width_px, "image width (default 1200)")->check(CLI::Range(320, 8000));
   cmd->add_option("--height-px", o->height_px, "image height (default 420)")->check(CLI::Range(200, 8000));

@@ -9,6 +9,7 @@
 // backend refuses it and says so on its stderr. Exit 0 delivered, 1 no such robot (or no
 // acknowledgment) in time, 2 bad input.
 #include <iostream>
+#include <sstream>
 
 #include "command.h"
 #include "dds/cli_options.h"
@@ -52,8 +53,10 @@ int run_push(const PushOptions& o) {
   std::string failure;
   if (!sender.wait_for_robot(o.wait_s)) {
     if (util::shutdown_requested()) return kInterrupted;
-    failure = "no sensing service of robot '" + o.robot + "' with a push reader on domain " +
-              std::to_string(dds_options.domain_id) + " within " + std::to_string(o.wait_s) + " s";
+    std::ostringstream why;
+    why << "no sensing service of robot '" << o.robot << "' with a push reader on domain "
+        << dds_options.domain_id << " within " << o.wait_s << " s";
+    failure = why.str();
   } else {
     if (!sender.send(push, 5.0)) failure = "the push was not acknowledged within 5 s";
   }

@@ -195,20 +195,12 @@ TEST(Push, TheSimBackendRefusesAPushAndSaysWhyAndAnAbsentRobotIsNotFound) {
       << output;
   EXPECT_NE(output.find("nao-6"), std::string::npos) << output;
   EXPECT_EQ(sensing.stop(SIGINT, 5000ms), 0);
-  // Bad input: exit 2 naming the flag.
-  for (const auto& [argv, mentions] : std::vector<std::pair<std::vector<std::string>, std::string>>{
-           {{"--robot", "nao-5", "--impulse-ns", "5", "--direction", "up"}, "--direction"},
-           {{"--robot", "nao-5", "--impulse-ns", "-1", "--direction", "back"}, "--impulse-ns"},
-           {{"--robot", "nao-5", "--impulse-ns", "5", "--direction", "back", "--duration-s", "0"},
-            "--duration-s"},
-           {{"--robot", "nao-5", "--direction", "back"}, "--impulse-ns"}}) {
-    std::vector<std::string> full = {kBin + "/naoloop", "push"};
-    full.insert(full.end(), argv.begin(), argv.end());
-    EXPECT_EQ(run(full, &output), 2) << output;
-    EXPECT_NE(output.find(mentions), std::string::npos) << output;
-  }
-  EXPECT_EQ(run({kBin + "/naoloop", "push", "--help"}, &output), 0);
-  EXPECT_NE(output.find("--start-cycle"), std::string::npos) << output;
+  // Bad input: exit 2 naming the flag (the values themselves: push_command_test.cpp).
+  EXPECT_EQ(
+      run({kBin + "/naoloop", "push", "--robot", "nao-5", "--impulse-ns", "5", "--direction", "up"}, &output),
+      2)
+      << output;
+  EXPECT_NE(output.find("--direction"), std::string::npos) << output;
   fs::remove_all(dir);
 }
 
@@ -369,7 +361,7 @@ TEST(DemoWalk, ItsRecordingHoldsTheLoopAndBagPlotDrawsTheTorsoPitchFromIt) {
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
   EXPECT_NE(output.find("series"), std::string::npos) << output;
   ASSERT_EQ(run({kBin + "/naoloop", "bag", "plot", mcap, "--topic", "naoloop/joint_command", "--field",
-                 "position_rad[3]", "--field", "stiffness.LHipPitch", "--x", "index", "--out",
+                 "position_rad[3]", "--field", "stiffness.LHipPitch", "--x", "cycle", "--out",
                  (dir / "joints.png").string()},
                 &output),
             0)
@@ -393,18 +385,29 @@ TEST(DemoWalk, ItsRecordingHoldsTheLoopAndBagPlotDrawsTheTorsoPitchFromIt) {
       {{mcap, "--topic", "inertial_state", "--field", "torso_pitch_rad", "--robot", "nao-99", "--out", out},
        {"nao-99", "nao-1"}},
       {{mcap, "--topic", "inertial_state", "--field", "gyro_rad_s[", "--out", out}, {"--field"}},
-      {{mcap, "--topic", "inertial_state", "--field", "torso_pitch_rad", "--x", "cycle", "--out", out},
+      {{mcap, "--topic", "inertial_state", "--field", "torso_pitch_rad", "--x", "frames", "--out", out},
        {"--x"}},
       {{mcap, "--topic", "inertial_state", "--out", out}, {"--field"}},
       {{text_file, "--topic", "inertial_state", "--field", "torso_pitch_rad", "--out", out}, {text_file}},
       {{(dir / "missing.mcap").string(), "--topic", "inertial_state", "--field", "x", "--out", out},
        {"missing.mcap"}},
   };
+  // Each a process of its own, run side by side (a process start is most of each case's time).
+  std::vector<std::future<std::pair<int, std::string>>> results;
   for (const auto& c : cases) {
     std::vector<std::string> argv = {kBin + "/naoloop", "bag", "plot"};
     argv.insert(argv.end(), c.args.begin(), c.args.end());
-    EXPECT_EQ(run(argv, &output), 2) << c.args[2] << " " << c.args[4] << "\n" << output;
-    for (const auto& m : c.mentions) EXPECT_NE(output.find(m), std::string::npos) << m << " in:\n" << output;
+    results.push_back(std::async(std::launch::async, [argv] {
+      std::string text;
+      const int code = run(argv, &text);
+      return std::make_pair(code, text);
+    }));
+  }
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto [code, text] = results[i].get();
+    EXPECT_EQ(code, 2) << cases[i].args[2] << " " << cases[i].args[4] << "\n" << text;
+    for (const auto& m : cases[i].mentions)
+      EXPECT_NE(text.find(m), std::string::npos) << m << " in:\n" << text;
   }
   EXPECT_FALSE(fs::exists(out));
   fs::remove_all(dir);
