@@ -1,6 +1,5 @@
 add_library(naoloop_sensing_app STATIC sensing_app.cpp sim_camera.cpp robot_id_guard.cpp command_watchdog.cpp
     loop_stats.cpp truth_summary.cpp)
-target_sources(naoloop_sensing_app PRIVATE push_schedule.cpp push_subscriber.cpp)
 target_compile_options(naoloop_sensing_app PRIVATE ${NAOLOOP_WARNINGS})
 target_include_directories(naoloop_sensing_app PUBLIC ${CMAKE_SOURCE_DIR}/services)
 target_link_libraries(naoloop_sensing_app PUBLIC naoloop_dds naoloop_wire naoloop_offsets naoloop_calibration_data naoloop_sim naoloop_vision naoloop_util)
@@ -15,3 +14,6 @@ endif()
 add_executable(naoloop-sensing main.cpp)
 target_compile_options(naoloop-sensing PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(naoloop-sensing PRIVATE naoloop_sensing_app CLI11::CLI11)
+
+# Pushes on the simulated robot (naoloop/push_command): every backend has the subscriber.
+target_sources(naoloop_sensing_app PRIVATE push_schedule.cpp push_subscriber.cpp)

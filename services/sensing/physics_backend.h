@@ -9,6 +9,8 @@
 // READS   naoloop/joint_command   (command_stream; this robot's key): the targets, applied from the next
 //                                 physics cycle; the first command per frame counts
 //         naoloop/joint_state     (other writers of this robot's key: robot_id_guard.h)
+//         naoloop/push_command    (reliable; this robot's key; push_subscriber.h): pushes, applied
+//                                 before the step from their start cycle
 // PARAMETERS
 //   clock        realtime: a fixed-rate loop on absolute deadlines (clock_nanosleep, CLOCK_MONOTONIC);
 //                  each cycle applies the latest command, steps, publishes. A cycle whose previous frame
@@ -23,7 +25,6 @@
 //   duration_s   stop after round(duration_s x rate) cycles (simulated time; 0: until stopped)
 //   truth_out    the test rig's ground truth summary at exit (truth_summary.h)
 //   loop_stats_out  latency, missed cycles, jitter at exit (loop_stats.h)
-// Pushes (naoloop/push_command, push_subscriber.h): applied before the step from their start cycle.
 // Commands that stop: command_watchdog.h (hold 0.3 s, then stiffness to 0 over 1.0 s), said on stderr.
 #pragma once
 
