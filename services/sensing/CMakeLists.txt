@@ -14,3 +14,6 @@ endif()
 add_executable(naoloop-sensing main.cpp)
 target_compile_options(naoloop-sensing PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(naoloop-sensing PRIVATE naoloop_sensing_app CLI11::CLI11)
+
+# Pushes on the simulated robot (naoloop/push_command): every backend has the subscriber.
+target_sources(naoloop_sensing_app PRIVATE push_schedule.cpp push_subscriber.cpp)

@@ -9,6 +9,8 @@
 // READS   naoloop/joint_command   (command_stream; this robot's key): the targets, applied from the next
 //                                 physics cycle; the first command per frame counts
 //         naoloop/joint_state     (other writers of this robot's key: robot_id_guard.h)
+//         naoloop/push_command    (reliable; this robot's key; push_subscriber.h): pushes, applied
+//                                 before the step from their start cycle
 // PARAMETERS
 //   clock        realtime: a fixed-rate loop on absolute deadlines (clock_nanosleep, CLOCK_MONOTONIC);
 //                  each cycle applies the latest command, steps, publishes. A cycle whose previous frame
@@ -38,6 +40,7 @@
 #include "physics/physics_robot.h"
 #include "sensing/command_watchdog.h"
 #include "sensing/loop_stats.h"
+#include "sensing/push_subscriber.h"
 #include "sensing/robot_id_guard.h"
 #include "sensing/truth_summary.h"
 
@@ -111,6 +114,7 @@ class PhysicsSensingApp {
 
   dds::DiscoveryMonitor discovery_;
   dds::Participant participant_;
+  PushSubscriber pushes_;  // before the robot-id check's wait: senders find it early
   RobotIdGuard robot_id_guard_;
   dds::JointStateWriter joint_writer_;
   dds::InertialStateWriter inertial_writer_;
