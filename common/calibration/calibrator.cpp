@@ -899,6 +899,10 @@ CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& set,
   return result;
 }
 
+Verdict judge_calibration(const CalibrationResult& result, const CalibrationSettings& settings) {
+  return judge(result, settings, enabled_indices(result.enabled));
+}
+
 double objective(const CalibrationSetup& setup, const SampleSet& samples, const CalibrationSettings& settings,
                  const ParamVector& params) {
   const Prepared prepared = prepare(setup, samples, settings);

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/backlash.h"
 #include "calibration/measurement_model.h"
 #include "calibration_data/samples.h"
 #include "calibration_data/settings.h"
@@ -120,6 +121,8 @@ struct CalibrationResult {
   DiffMode diff = DiffMode::kAutomatic;
   CornerResidual corner_residual = CornerResidual::kImage;
   double solve_time_s = 0.0;  // all starts and stages, plus covariance
+  // Set by calibrate_with_backlash() (backlash_solve.h) for samples from both approach directions.
+  BacklashReport backlash;
 };
 
 // Throws util::InputError when the samples or the settings cannot be used (the message names the
@@ -128,6 +131,10 @@ struct CalibrationResult {
 // residuals, no parameter enabled).
 CalibrationResult calibrate(const CalibrationSetup& setup, const SampleSet& samples,
                             const CalibrationSettings& settings);
+
+// The verdict calibrate() gives `result` (its converged flag, residuals, covariance, task figures and
+// the standard deviation of each enabled parameter), for a result refined after calibrate().
+Verdict judge_calibration(const CalibrationResult& result, const CalibrationSettings& settings);
 
 // Only the input checks of calibrate(); throws as calibrate() does. The station applies them to
 // samples arriving over DDS and `naoloop solve` to a samples file, through calibrate().

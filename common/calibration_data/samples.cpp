@@ -96,6 +96,11 @@ SampleSet parse_samples_json(const std::string& text, const std::string& source_
       s.image_height_px = size[1].get<int>();
     }
     if (js.contains("image") && js["image"].is_string()) s.image_path = js["image"].get<std::string>();
+    if (js.contains("approach_sign")) {
+      if (!js["approach_sign"].is_number_integer() || std::abs(js["approach_sign"].get<int>()) > 1)
+        fail(where, "'approach_sign' must be -1, 0 or 1");
+      s.approach_sign = js["approach_sign"].get<int>();
+    }
     if (!js.contains("corners") || !js["corners"].is_array()) fail(where, "missing 'corners' array");
     check_count(js["corners"].size(), kMaxCornersPerSample, where + ": corners", "corners");
     for (const json& jc : js["corners"]) {
@@ -160,6 +165,7 @@ std::string samples_to_json(const SampleSet& set) {
     if (s.inertial) js["inertial_rad"] = {{"roll", s.inertial->roll_rad}, {"pitch", s.inertial->pitch_rad}};
     if (s.image_width_px > 0) js["image_size_px"] = {s.image_width_px, s.image_height_px};
     if (!s.image_path.empty()) js["image"] = s.image_path;
+    if (s.approach_sign != 0) js["approach_sign"] = s.approach_sign;
     js["corners"] = json::array();
     for (const CornerObservation& c : s.corners) {
       js["corners"].push_back({{"id", c.id}, {"u_px", c.uv_px.x()}, {"v_px", c.uv_px.y()}});

@@ -18,6 +18,9 @@
 //       "inertial_rad": {"roll": 0.01, "pitch": 0.2},// optional: torso angles from the inertial unit
 //       "image_size_px": [640, 480],                 // optional, default: the camera's reference size
 //       "image": "images/s00.png",                   // optional, not read by the solver
+//       "approach_sign": 1,                          // optional: +1 every leg and head joint reached its
+//                                                    // target from below, -1 from above, 0 (default)
+//                                                    // not recorded; both signs: backlash is estimated
 //       "corners": [{"id": 0, "u_px": 312.4, "v_px": 201.0}, ...]
 //                                                    // required: marker inner corners seen, ids as in
 //                                                    // config/markers/*.yaml
@@ -57,6 +60,7 @@ struct CalibrationSample {
   int image_width_px = 0;  // 0: the camera's reference resolution
   int image_height_px = 0;
   std::string image_path;
+  int approach_sign = 0;  // +1 from below, -1 from above, 0 not recorded (calibration/backlash.h)
 };
 
 struct SampleSet {

@@ -178,7 +178,8 @@ nlohmann::ordered_json to_json(const msg::CalibrationSample& m) {
           {"joint_position_rad", joints_object(m.joint_position_rad())},
           {"torso_roll_rad", m.torso_roll_rad()},
           {"torso_pitch_rad", m.torso_pitch_rad()},
-          {"detection", to_json(m.detection())}};
+          {"detection", to_json(m.detection())},
+          {"approach_sign", m.approach_sign()}};
 }
 
 nlohmann::ordered_json to_json(const msg::CalibrationStatus& m) {

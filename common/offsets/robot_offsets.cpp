@@ -49,6 +49,11 @@ const double* restated_value(const RobotOffsets& o, const std::string& name, dou
   sign = 1.0;
   if (name == "HipYawPitch") return &o.joint_offset_rad[robot::index(robot::Joint::kLHipYawPitch)];
   if (name == "RHipYawPitchDelta") return nullptr;
+  // A joint's backlash half-width ("Backlash/LKneePitch"): measured, not applied.
+  if (name.rfind("Backlash/", 0) == 0) {
+    const std::string joint = name.substr(9);
+    if (joint == "HipYawPitch" || robot::joint_index(joint)) return nullptr;
+  }
   if (const auto joint = robot::joint_index(name)) return &o.joint_offset_rad[*joint];
   static const char* const kAxes[] = {"X", "Y", "Z"};
   for (std::size_t k = 0; k < 3; ++k) {

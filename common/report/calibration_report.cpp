@@ -45,7 +45,35 @@ std::string escape(const std::string& s) {
   return out;
 }
 
-std::string fmt(double value, int precision = 3) {
+std::string fmt(double value, int precision = 3);
+
+// The wear list: each joint's measured play with its standard deviation, joints above the
+// threshold marked for replacement.
+void write_backlash_table(std::ostream& h, const calibration::BacklashReport& b,
+                          const std::optional<calibration::BacklashVector>& truth) {
+  if (!b.estimated) return;
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  h << "<h2>Joint play (backlash)</h2>\n<p class=\"note\">Half-width of each joint's gear play, measured "
+       "from poses reached from below and from above; joints above "
+    << fmt(b.wear_threshold_rad * kDeg, 2) << " deg are worn (replace them).</p>\n<table>\n<tr><th>joint</th>"
+    << "<th>play deg</th><th>std deg</th>" << (truth ? "<th>true deg</th>" : "") << "<th>state</th></tr>\n";
+  for (int k = 0; k < calibration::kNumBacklashJoints; ++k) {
+    const char* name = calibration::kParamNames[calibration::kBacklashJointParams[k]];
+    if (!b.observable[k]) {
+      h << "<tr><td>" << name << "</td><td colspan=\"" << (truth ? 4 : 3)
+        << "\">not observable with these samples</td></tr>\n";
+      continue;
+    }
+    const bool worn = b.value_rad[k] > b.wear_threshold_rad;
+    h << "<tr" << (worn ? " class=\"rejected\"" : "") << "><td>" << name << "</td><td class=\"num\">"
+      << fmt(b.value_rad[k] * kDeg) << "</td><td class=\"num\">" << fmt(b.std_rad[k] * kDeg) << "</td>";
+    if (truth) h << "<td class=\"num\">" << fmt((*truth)[k] * kDeg) << "</td>";
+    h << "<td>" << (worn ? "worn: replace" : "ok") << "</td></tr>\n";
+  }
+  h << "</table>\n";
+}
+
+std::string fmt(double value, int precision) {
   if (!std::isfinite(value)) return "n/a";
   char text[48];
   std::snprintf(text, sizeof(text), "%.*f", precision, value);
@@ -207,6 +235,7 @@ ReportFigures write_calibration_report(const std::string& dir, const calibration
   }
   h << "</table>\n";
   if (!fixed.empty()) h << "<p class=\"note\">not estimated (held at 0): " << escape(fixed) << "</p>\n";
+  write_backlash_table(h, result.backlash, o.backlash_truth_rad);
 
   // Ground projection.
   h << "<h2>Ground projection</h2>\n";

@@ -90,6 +90,8 @@ struct ReportOptions {
   std::vector<GroundAccuracy> ground;                 // empty: not available (no truth)
   std::optional<calibration::ParamVector> truth_rad;  // simulation: a "true" column in the table
   std::vector<std::string> notes;                     // extra lines shown under the header
+  // Simulation: each joint's true backlash half-width (a "true" column in the joint play table).
+  std::optional<calibration::BacklashVector> backlash_truth_rad;
 };
 
 // The predicted corners and residuals of every sample for the before and after parameters.

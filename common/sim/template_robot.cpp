@@ -148,6 +148,14 @@ TemplateRobot::TemplateRobot(const kinematics::NaoModel& model, const kinematics
   }
   target_ = standing_;
   commanded_ = standing_;
+  // Per-joint backlash from its own stream of the seed, so the other draws stay as they were.
+  std::mt19937_64 wear(seed ^ 0x8a5cd789635d2dffULL);
+  std::uniform_real_distribution<double> spread(-1.0, 1.0);
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    const double u = spread(wear);
+    if (is_leg(i) || is_head(i))
+      backlash_[i] = std::max(0.0, options_.backlash_rad * (1.0 + options_.backlash_spread * u));
+  }
   std::uniform_int_distribution<int> coin(0, 1);
   for (double& s : approach_sign_) s = coin(rng_) ? 1.0 : -1.0;
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -260,13 +268,8 @@ JointReading TemplateRobot::read_joints() {
   JointReading out;
   for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
     const int p = offset_param(i);
-    double backlash = 0.0;
-    if (is_leg(i) || is_head(i)) {
-      const double load = gravity_load(i, rp(0), rp(1), true_[index(Joint::kHeadPitch)]);
-      const double w = options_.backlash_load_weight * std::abs(load);
-      const double side = std::clamp((1.0 - w) * approach_sign_[i] + w * (load >= 0 ? 1.0 : -1.0), -1.0, 1.0);
-      backlash = options_.backlash_rad * side;
-    }
+    const double backlash =
+        backlash_reading_error_rad(i, approach_sign_[i], rp(0), rp(1), true_[index(Joint::kHeadPitch)]);
     const double raw =
         true_[i] - (p >= 0 ? hidden_[p] : 0.0) + backlash + gaussian(options_.noise.encoder_noise_rad);
     out.position_rad[i] =
@@ -295,6 +298,22 @@ InertialReading TemplateRobot::read_inertial() {
   return out;
 }
 
+double backlash_reading_error_rad(double half_width_rad, std::size_t wire, double approach_sign,
+                                  double torso_roll_rad, double torso_pitch_rad, double head_pitch_rad,
+                                  double load_weight) {
+  if (!(is_leg(wire) || is_head(wire))) return 0.0;
+  const double load = gravity_load(wire, torso_roll_rad, torso_pitch_rad, head_pitch_rad);
+  const double w = load_weight * std::abs(load);
+  const double side = std::clamp((1.0 - w) * approach_sign + w * (load >= 0 ? 1.0 : -1.0), -1.0, 1.0);
+  return half_width_rad * side;
+}
+
+double TemplateRobot::backlash_reading_error_rad(std::size_t wire, double approach_sign, double torso_roll_rad,
+                                                 double torso_pitch_rad, double head_pitch_rad) const {
+  return sim::backlash_reading_error_rad(backlash_[wire], wire, approach_sign, torso_roll_rad, torso_pitch_rad,
+                                         head_pitch_rad, options_.backlash_load_weight);
+}
+
 Transformd TemplateRobot::optical_in_feet(kinematics::CameraId camera) const {
   const double head[2] = {true_[index(Joint::kHeadYaw)], true_[index(Joint::kHeadPitch)]};
   const double* correction = calibration::camera_correction(hidden_.data(), camera);
@@ -303,7 +322,7 @@ Transformd TemplateRobot::optical_in_feet(kinematics::CameraId camera) const {
 
 calibration::ParamVector load_hidden_parameters(const std::string& path) {
   const config::Fields root = config::YamlFile::load(path).root();
-  root.allow_only({"offsets_deg"});
+  root.allow_only({"offsets_deg", "backlash_deg"});
   const config::Fields offsets = root.map("offsets_deg");
   calibration::ParamVector p{};
   for (const std::string& name : offsets.keys()) {
@@ -313,6 +332,20 @@ calibration::ParamVector load_hidden_parameters(const std::string& path) {
         offsets.number(name, config::Range::closed(-kMaxHiddenOffsetDeg, kMaxHiddenOffsetDeg)));
   }
   return p;
+}
+
+std::array<double, robot::kNumJoints> load_hidden_backlash(const std::string& path) {
+  const config::Fields root = config::YamlFile::load(path).root();
+  root.allow_only({"offsets_deg", "backlash_deg"});
+  std::array<double, robot::kNumJoints> b{};
+  if (!root.has("backlash_deg")) return b;
+  const config::Fields backlash = root.map("backlash_deg");
+  for (const std::string& name : backlash.keys()) {
+    const auto joint = robot::joint_index(name);
+    if (!joint) throw backlash.error(name, "unknown joint (wire names, robot/nao_joints.h)");
+    b[*joint] = util::deg_to_rad(backlash.number(name, config::Range::closed(0.0, kMaxHiddenOffsetDeg)));
+  }
+  return b;
 }
 
 }  // namespace naoloop::sim

@@ -15,8 +15,9 @@
 //     minimum-norm change of the 11 leg degrees of freedom (the two HipYawPitch joints share one
 //     motor) that closes the loop, by damped Newton steps.
 //   * Measured angle = theta - offset + backlash + encoder noise, quantised to the 12-bit encoder.
-//     Backlash is a hysteresis of +-backlash_rad: the gear rests on the side of the last approach
-//     direction, pushed towards the side the gravity load presses it to.
+//     Backlash is a hysteresis of +-b_j per joint (b_j drawn from the seed around backlash_rad, within
+//     +-backlash_spread of it; HipYawPitch: one motor, one reading, one value): the gear rests on the side of the
+//     last approach direction, pushed towards the side the gravity load presses it to.
 //   * Inertial torso angles = true torso roll/pitch in the feet frame + hidden offset + noise; gyro
 //     from the torso's rotation rate; accelerometer = gravity's reaction in the torso frame.
 #pragma once
@@ -35,7 +36,8 @@ namespace naoloop::sim {
 
 struct TemplateRobotOptions {
   SensorNoiseModel noise;
-  double backlash_rad = 0.0026;       // hysteresis half-width (0.15 deg)
+  double backlash_rad = 0.0026;       // typical hysteresis half-width (0.15 deg)
+  double backlash_spread = 0.6;       // per joint: backlash_rad * (1 + spread * u), u uniform in [-1, 1]
   double backlash_load_weight = 0.6;  // 0: approach direction only, 1: gravity load only
   double leg_speed_rad_s = 0.6;       // joint speed limits while moving
   double head_speed_rad_s = 1.2;
@@ -77,6 +79,13 @@ class TemplateRobot {
   // Test rig only: the hidden parameters. The station never sees them; the demo compares with them
   // after the calibration.
   const calibration::ParamVector& hidden_parameters_rad() const { return hidden_; }
+  // Test rig only: each wire joint's backlash half-width b_j (0 for arms and hands).
+  const std::array<double, robot::kNumJoints>& hidden_backlash_rad() const { return backlash_; }
+  // Test rig only: the reading error b_j * side that backlash adds to wire joint `wire` when it last
+  // approached its target with `approach_sign` (+1 from below) in a pose with these torso angles (feet
+  // frame) and true head pitch.
+  double backlash_reading_error_rad(std::size_t wire, double approach_sign, double torso_roll_rad,
+                                    double torso_pitch_rad, double head_pitch_rad) const;
 
  private:
   void update_true_configuration(double dt_s);
@@ -86,6 +95,7 @@ class TemplateRobot {
   kinematics::FeetPlacement feet_;
   TemplateRobotOptions options_;
   calibration::ParamVector hidden_{};
+  std::array<double, robot::kNumJoints> backlash_{};
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
 
@@ -109,6 +119,15 @@ class TemplateRobot {
 // Reads hidden parameters from YAML: `offsets_deg: {LHipRoll: 1.5, TopCameraY: -0.8, ...}` with the
 // calibration's parameter names, each within +-30 deg; absent ones are 0. Throws util::InputError
 // naming the file and the key.
+// Test rig: the reading error b * side of wire joint `wire` with half-width `half_width_rad` (the
+// robot's own physics, as TemplateRobot::backlash_reading_error_rad()).
+double backlash_reading_error_rad(double half_width_rad, std::size_t wire, double approach_sign,
+                                  double torso_roll_rad, double torso_pitch_rad, double head_pitch_rad,
+                                  double load_weight = TemplateRobotOptions{}.backlash_load_weight);
+
+// The file may also hold `backlash_deg: {LKneePitch: 0.2, ...}` (wire joint names), read by
+// load_hidden_backlash(); absent joints are 0.
 calibration::ParamVector load_hidden_parameters(const std::string& path);
+std::array<double, robot::kNumJoints> load_hidden_backlash(const std::string& path);
 
 }  // namespace naoloop::sim

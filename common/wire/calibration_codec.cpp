@@ -77,6 +77,7 @@ calibration::CalibrationSample to_calibration_sample(const msg::CalibrationSampl
   }
   s.image_width_px = static_cast<int>(m.detection().width_px());
   s.image_height_px = static_cast<int>(m.detection().height_px());
+  s.approach_sign = m.approach_sign();
   return s;
 }
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "calibration/backlash_solve.h"
 #include "station_conversions.h"
 #include "util/shutdown_signal.h"
 #include "wire/calibration_codec.h"
@@ -139,7 +140,9 @@ void SolverApp::solve(const msg::CalibrationCommand& finish) {
   std::cerr << "naoloop-calibration-solver: solving session " << session << " of " << robot << " (" << count
             << " samples)\n";
   try {
-    calibration::CalibrationResult result = calibration::calibrate(setup_, samples, settings_);
+    // Samples from both approach directions (a --measure-backlash session): backlash estimated too.
+    calibration::CalibrationResult result =
+        calibration::calibrate_with_backlash(setup_, samples, settings_, calibration::default_backlash_settings());
     result.robot_id = robot;
     offsets::RobotOffsets offsets = to_robot_offsets(result, session, config_.station_id, count);
     {

@@ -18,6 +18,9 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "backlash_cli.h"
 #include "command.h"
 #include "planning/accuracy_benchmark.h"
 #include "util/config_dir.h"
@@ -41,6 +44,7 @@ struct BenchCliOptions {
   double template_noise_mm = 1.0;
   double template_noise_deg = 0.5;
   double backlash_deg = 0.0;
+  bool quick = false;  // 5 trials: seconds, for tests
   double dead_band_deg = -1.0;
   std::string approach = "fixed";
   double target_success = 0.99;
@@ -70,7 +74,7 @@ int run_bench(const BenchCliOptions& c) {
   const std::vector<planning::CalibrationPose> poses = planning::read_pose_file(c.poses);
 
   planning::BenchmarkOptions o;
-  o.trials = c.trials;
+  o.trials = c.quick ? 5 : c.trials;
   o.seed = c.seed;
   o.noise_px = c.noise_px;
   o.init_error_rad = c.init_error_deg * kDeg;
@@ -187,12 +191,21 @@ int run_bench(const BenchCliOptions& c) {
               << (worst <= 1.0 + 1e-3 ? "as accurate" : "LESS accurate") << ")\n";
     ok = ok && speed >= 1.0 && worst <= 1.0 + 1e-3;
   }
+  nlohmann::ordered_json measured;
+  if (c.backlash_deg > 0) {
+    bool measured_ok = true;
+    measured = run_backlash_bench(setup, settings, poses, o.backlash_rad, o.trials, o.seed, o.noise_px,
+                                  o.joint_noise_rad, c.target_efficiency, std::cout, measured_ok);
+    ok = ok && measured_ok;
+  }
   std::cout << std::defaultfloat << "\nmachine: " << r.machine_cpus << " cpus, one solver thread; total "
             << std::fixed << std::setprecision(1) << r.total_time_s << " s\n";
   if (!c.json_out.empty()) {
     std::ofstream out(c.json_out);
     if (!out) throw std::runtime_error("cannot write '" + c.json_out + "'");
-    out << planning::benchmark_json(r, c.poses) << "\n";
+    nlohmann::ordered_json doc = nlohmann::ordered_json::parse(planning::benchmark_json(r, c.poses));
+    if (!measured.is_null()) doc["measured_backlash"] = measured;
+    out << doc.dump(2) << "\n";
     std::cout << "result: " << c.json_out << "\n";
   }
   return ok ? kOk : kFailed;
@@ -228,8 +241,11 @@ void add_bench_accuracy_command(CLI::App& app, int& exit_code) {
                   "Right sole rotation in the template (std, deg)")
       ->capture_default_str();
   cmd->add_option("--backlash-deg", c->backlash_deg,
-                  "Simulated backlash: true = measured + offset +- B by the direction of the last move")
+                  "Simulated backlash: true = measured + offset +- B by the direction of the last move; "
+                  "B > 0 also runs the measured-backlash Monte Carlo (poses from both sides, offsets and "
+                  "each joint's play against their Cramer-Rao bounds)")
       ->capture_default_str();
+  cmd->add_flag("--quick", c->quick, "5 trials (seconds; the form tests run)");
   cmd->add_option("--dead-band-deg", c->dead_band_deg,
                   "A joint moving less keeps its backlash side (default: 2 x backlash)");
   cmd->add_option(

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "calibration_session.h"
+#include "backlash_cli.h"
 #include "command.h"
 #include "dds/cli_options.h"
 #include "dds/json_codec.h"
@@ -20,6 +21,7 @@ struct CalibrateOptions {
   std::string json_out;
   bool keep_images = false;
   std::string report_dir;
+  bool backlash = false;  // revisit poses from above: each joint's play measured (wear list)
 };
 
 int run_calibrate(CalibrateOptions& o) {
@@ -30,6 +32,7 @@ int run_calibrate(CalibrateOptions& o) {
   // is about 5.5 MB/s): the report, or --keep-images to store them with the session.
   o.session.keep_images = o.keep_images || !o.report_dir.empty();
   o.session.poses = load_pose_plan(setup, o.pose_file);
+  if (o.backlash) o.session.poses = plan_with_backlash(setup, o.session.poses, std::cerr);
   o.session.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   dds::Participant participant(o.dds.resolve(), "naoloop-calibrate");
   station::SessionOutcome outcome;
@@ -41,6 +44,7 @@ int run_calibrate(CalibrateOptions& o) {
     return kInterrupted;
   }
   print_result_table(std::cout, outcome.result);
+  print_backlash_table(std::cout, outcome.result, calibration::default_backlash_settings().wear_threshold_rad);
   std::cout << "session " << outcome.session_id << ": " << outcome.samples << " samples (" << outcome.retaken
             << " retaken) in " << outcome.wall_s << " s"
             << (o.session.apply ? (outcome.applied ? "; offsets applied" : "; offsets NOT applied") : "")
@@ -85,6 +89,10 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--report", o->report_dir,
                   "write an HTML report into this directory: each sample's image with its detected and "
                   "predicted corners, residuals, parameters");
+  cmd->add_flag("--backlash,--measure-backlash", o->backlash,
+                "revisit the planned poses with every joint approaching from above and measure each joint's "
+                "play (backlash half-width with its std; joints above config/calibration/backlash.yaml "
+                "wear_threshold_deg are flagged worn)");
   cmd->add_flag("--keep-images", o->keep_images,
                 "receive the robot's camera images and store each sample's image with the session "
                 "(always on with --report; otherwise off to spare the link)");

@@ -11,6 +11,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "backlash_cli.h"
 #include "calibration/ground_projection.h"
 #include "calibration_session.h"
 #include "command.h"
@@ -41,6 +42,7 @@ struct DemoOptions {
   bool keep = false;
   double backlash_deg = 0.0;  // 0.15 shows the effect of backlash (the note in README.md)
   std::string record_file;    // empty: no recording
+  bool measure_backlash = false;  // revisit poses from above and estimate each joint's play
 };
 
 // `naoloop record` of every topic on the demo's domain, from before the robot starts until after
@@ -93,8 +95,9 @@ int run_demo(DemoOptions& o) {
   const auto setup = calibration::CalibrationSetup::load_default();
   // The dense set by default: the planned minimal set is observable, but leaves some joint offsets'
   // standard deviations above the acceptance limit (see config/calibration/poses.yaml).
-  const auto plan = load_pose_plan(
+  auto plan = load_pose_plan(
       setup, o.pose_file.empty() ? util::config_path("calibration/poses_dense.yaml") : o.pose_file);
+  if (o.measure_backlash) plan = plan_with_backlash(setup, plan, std::cout);
   const fs::path work = o.work_dir.empty()
                             ? fs::temp_directory_path() / ("naoloop-demo-" + std::to_string(::getpid()))
                             : fs::path(o.work_dir);
@@ -161,14 +164,19 @@ int run_demo(DemoOptions& o) {
 
   // Only now, after the calibration, the test rig's truth is read for the comparison.
   const calibration::ParamVector truth = sim::load_hidden_parameters(truth_file);
+  // With backlash measured, the offsets are those of the working stance's backlash state: judged
+  // against the truth in that state, and in the opposite one.
+  const calibration::BacklashVector true_play = true_backlash(truth_file);
+  const auto truth_working = o.measure_backlash ? offsets_in_state(setup, truth, true_play, +1) : truth;
   calibration::ParamVector estimate{};
   std::vector<double> truth_in_order;
   nlohmann::ordered_json params = nlohmann::ordered_json::array();
   for (const auto& p : outcome.result.parameters()) {
     const auto index = calibration::param_from_name(p.name());
-    const double t = index ? truth[*index] : 0.0;
+    const double t = index ? truth_working[*index] : 0.0;
     if (index) estimate[*index] = p.value_rad();
     truth_in_order.push_back(t);
+    if (!index) continue;  // a joint's play ("Backlash/J"): the backlash list
     params.push_back({{"name", p.name()},
                       {"true_deg", t * 180.0 / M_PI},
                       {"estimated_deg", p.value_rad() * 180.0 / M_PI},
@@ -177,10 +185,21 @@ int run_demo(DemoOptions& o) {
   std::cout << "\n";
   print_result_table(std::cout, outcome.result, &truth_in_order);
   kinematics::FeetPlacement feet;
-  const auto ground = calibration::ground_projection_errors(setup, feet, kinematics::CameraId::kTop, truth,
-                                                            estimate, {1.0, 3.0});
-  std::cout << std::fixed << std::setprecision(1) << "top camera ground error: " << ground[0].error_m * 1000
+  const auto ground = calibration::ground_projection_errors(setup, feet, kinematics::CameraId::kTop,
+                                                            truth_working, estimate, {1.0, 3.0});
+  const auto ground_opposite = calibration::ground_projection_errors(
+      setup, feet, kinematics::CameraId::kTop, offsets_in_state(setup, truth, true_play, -1), estimate, {1.0, 3.0});
+  if (o.measure_backlash) {
+    print_backlash_table(std::cout, outcome.result, calibration::default_backlash_settings().wear_threshold_rad,
+                         &true_play);
+  }
+  std::cout << std::fixed << std::setprecision(1) << "top camera ground error"
+            << (o.measure_backlash ? " (working stance's backlash state)" : "") << ": " << ground[0].error_m * 1000
             << " mm at 1 m, " << ground[1].error_m * 1000 << " mm at 3 m\n";
+  if (o.measure_backlash) {
+    std::cout << "top camera ground error (opposite backlash state): " << ground_opposite[0].error_m * 1000
+              << " mm at 1 m, " << ground_opposite[1].error_m * 1000 << " mm at 3 m\n";
+  }
   std::cout << std::setprecision(1) << "calibrated over DDS in " << outcome.wall_s
             << " s: " << outcome.samples << " samples from " << plan.size() << " poses (" << outcome.retaken
             << " retaken); offsets " << (outcome.applied ? "applied on the robot" : "NOT applied") << "\n";
@@ -189,12 +208,13 @@ int run_demo(DemoOptions& o) {
     report::ReportOptions report_options;
     report_options.title =
         "Calibration report: simulated robot " + o.robot + " (seed " + std::to_string(o.seed) + ")";
-    report_options.truth_rad = truth;
+    report_options.truth_rad = truth_working;
+    if (o.measure_backlash) report_options.backlash_truth_rad = true_play;
     for (const auto camera : {kinematics::CameraId::kTop, kinematics::CameraId::kBottom}) {
       const auto before =
-          calibration::ground_projection_errors(setup, feet, camera, truth, outcome.before_rad, {1.0, 3.0});
+          calibration::ground_projection_errors(setup, feet, camera, truth_working, outcome.before_rad, {1.0, 3.0});
       const auto after =
-          calibration::ground_projection_errors(setup, feet, camera, truth, estimate, {1.0, 3.0});
+          calibration::ground_projection_errors(setup, feet, camera, truth_working, estimate, {1.0, 3.0});
       for (std::size_t k = 0; k < after.size(); ++k) {
         report_options.ground.push_back(
             {kinematics::camera_name(camera), after[k].distance_m, before[k].error_m, after[k].error_m});
@@ -220,6 +240,11 @@ int run_demo(DemoOptions& o) {
         {"accepted", outcome.result.accepted()},
         {"applied", outcome.applied},
         {"wall_s", outcome.wall_s}};
+    if (o.measure_backlash) {
+      doc["backlash"] = backlash_json(outcome.result, true_play);
+      doc["ground_error_opposite_mm"] = {{"1m", ground_opposite[0].error_m * 1000},
+                                         {"3m", ground_opposite[1].error_m * 1000}};
+    }
     std::ofstream(o.json_out) << doc.dump(2) << "\n";
   }
   recording.stop();
@@ -247,6 +272,9 @@ void add_demo_command(CLI::App& app, int& exit_code) {
          "--backlash-deg", o->backlash_deg,
          "the simulated robot's joint backlash (hysteresis half-width; 0.15 is typical of a used NAO)")
       ->check(CLI::Range(0.0, 2.0));
+  cmd->add_flag("--measure-backlash", o->measure_backlash,
+                "revisit the planned poses from above and estimate each joint's play; ground errors then in "
+                "the working stance's backlash state and the opposite one");
   cmd->add_option("--json", o->json_out, "write truth, estimates and figures as JSON to this file");
   cmd->add_option("--record", o->record_file,
                   "record every topic of the demo into this MCAP file (naoloop record)");

@@ -1,4 +1,5 @@
-// naoloop offsets list|show ID|push FILE|revert ID: the team's offsets, managed from the station.
+// naoloop offsets list|show ID|push FILE|revert ID|history ID: the team's offsets, managed from the
+// station. `history` reads the archive only: each joint's measured play per version (wear).
 //
 // The station's archive (offsets_archive.h) keeps every version of every robot; `push` and `revert`
 // store a new version there and publish it on the durable offsets topic, where each robot's
@@ -6,6 +7,7 @@
 // `list` also shows the version each robot reports it applies (its joint state). `push` refuses a
 // file that is incomplete or inconsistent (offsets::from_yaml) before anything is stored or sent.
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -16,7 +18,10 @@
 #include "dds/cli_options.h"
 #include "dds/json_codec.h"
 #include "dds/messages.h"
+#include "calibration/backlash.h"
 #include "offsets/offsets_archive.h"
+#include "offsets/wear_history.h"
+#include "report/wear_plot.h"
 #include "util/shutdown_signal.h"
 #include "wire/calibration_codec.h"
 
@@ -31,6 +36,7 @@ struct OffsetsOptions {
   std::string station_id = offsets::default_station_id();
   double wait_s = 2.0;
   bool json = false;
+  std::string plot;  // history --plot
 };
 
 std::string archive_dir(const OffsetsOptions& o) {
@@ -188,9 +194,57 @@ int run_revert(const OffsetsOptions& o) {
   return kOk;
 }
 
+// Each joint's play per archived version, oldest first; the joints above the wear threshold marked.
+int run_history(const OffsetsOptions& o) {
+  constexpr double kDeg = 180.0 / M_PI;
+  offsets::OffsetsArchive archive(archive_dir(o));
+  const offsets::WearHistory history = offsets::wear_history(o.robot, archive.history(o.robot));
+  if (history.versions == 0) {
+    std::cerr << "naoloop offsets: no archived offsets for robot '" << o.robot << "' in " << archive.dir() << "\n";
+    return kFailed;
+  }
+  const double threshold_rad = calibration::default_backlash_settings().wear_threshold_rad;
+  if (!o.plot.empty()) report::write_wear_plot(o.plot, history, threshold_rad);
+  if (o.json) {
+    nlohmann::ordered_json joints = nlohmann::ordered_json::object();
+    for (const auto& [joint, points] : history.joints) {
+      nlohmann::ordered_json list = nlohmann::ordered_json::array();
+      for (const auto& p : points) {
+        list.push_back({{"version", p.version},
+                        {"stamp_ns", p.stamp_ns},
+                        {"session_id", p.session_id},
+                        {"play_deg", p.play_rad * kDeg},
+                        {"sigma_deg", p.stddev_rad * kDeg},
+                        {"worn", p.play_rad > threshold_rad}});
+      }
+      joints[joint] = list;
+    }
+    std::cout << nlohmann::ordered_json{{"robot_id", history.robot_id},
+                                        {"versions", history.versions},
+                                        {"wear_threshold_deg", threshold_rad * kDeg},
+                                        {"joints", joints}}
+                     .dump(2)
+              << "\n";
+    return kOk;
+  }
+  std::cout << o.robot << ": " << history.versions << " archived versions, " << history.joints.size()
+            << " joints with measured play (deg +- std; worn above " << std::fixed << std::setprecision(2)
+            << threshold_rad * kDeg << " deg)\n";
+  for (const auto& [joint, points] : history.joints) {
+    std::cout << std::left << std::setw(14) << joint << std::right;
+    for (const auto& p : points) {
+      std::cout << "  v" << p.version << " " << std::setprecision(3) << p.play_rad * kDeg << "+-" << p.stddev_rad * kDeg
+                << (p.play_rad > threshold_rad ? " WORN" : "");
+    }
+    std::cout << "\n";
+  }
+  if (!o.plot.empty()) std::cout << "plot: " << o.plot << "\n";
+  return kOk;
+}
+
 void add_offsets_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<OffsetsOptions>();
-  auto* cmd = app.add_subcommand("offsets", "the team's calibration offsets: list, show, push, revert");
+  auto* cmd = app.add_subcommand("offsets", "the team's calibration offsets: list, show, push, revert, history");
   cmd->require_subcommand(1);
   auto common = [options](CLI::App* sub) {
     options->dds.add_to(*sub);
@@ -223,6 +277,13 @@ void add_offsets_command(CLI::App& app, int& exit_code) {
   revert->add_option("robot", options->robot, "robot id")->required();
   revert->add_option("--station", options->station_id, "station identity recorded with the offsets");
   revert->callback([options, &exit_code] { exit_code = run_revert(*options); });
+  auto* history = cmd->add_subcommand("history", "one robot's joint play per archived version (wear over time)");
+  history->add_option("--archive", options->archive_dir,
+                      "station archive directory (default: $NAOLOOP_STATION_DIR/offsets or ~/.naoloop/station/offsets)");
+  history->add_option("robot", options->robot, "robot id")->required();
+  history->add_option("--plot", options->plot, "write the wear plot as PNG to this file");
+  history->add_flag("--json", options->json, "print JSON");
+  history->callback([options, &exit_code] { exit_code = run_history(*options); });
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ void print_result_table(std::ostream& out, const msg::CalibrationOffsets& result
   out << "\n";
   const auto& params = result.parameters();
   for (std::size_t i = 0; i < params.size(); ++i) {
+    if (params[i].name().rfind(calibration::kBacklashPrefix, 0) == 0) continue;  // print_backlash_table()
     out << std::left << std::setw(20) << params[i].name() << std::right << std::fixed << std::setprecision(3)
         << std::setw(13) << params[i].value_rad() * kDeg << std::setw(10) << params[i].stddev_rad() * kDeg;
     if (truth_rad != nullptr && i < truth_rad->size()) {
@@ -49,6 +50,50 @@ void print_result_table(std::ostream& out, const msg::CalibrationOffsets& result
       << " samples; verdict: " << result.verdict() << "\n";
 }
 
+calibration::BacklashReport backlash_from_message(const msg::CalibrationOffsets& m, double threshold_rad) {
+  calibration::BacklashReport b;
+  b.wear_threshold_rad = threshold_rad;
+  b.std_rad.fill(std::nan(""));
+  for (const auto& p : m.parameters()) {
+    for (int k = 0; k < calibration::kNumBacklashJoints; ++k) {
+      if (p.name() != calibration::backlash_param_name(k)) continue;
+      b.estimated = true;
+      b.observable[k] = true;
+      b.value_rad[k] = p.value_rad();
+      b.std_rad[k] = p.stddev_rad();
+      if (p.value_rad() > threshold_rad) b.worn.push_back(k);
+    }
+  }
+  return b;
+}
+
+void print_backlash_table(std::ostream& out, const msg::CalibrationOffsets& result, double threshold_rad,
+                          const calibration::BacklashVector* truth_rad) {
+  const calibration::BacklashReport b = backlash_from_message(result, threshold_rad);
+  if (!b.estimated) return;
+  constexpr double kDeg = 180.0 / M_PI;
+  out << "joint play (backlash half-width; worn above " << std::fixed << std::setprecision(2)
+      << threshold_rad * kDeg << " deg)\n"
+      << std::left << std::setw(20) << "JOINT" << std::right << std::setw(10) << "PLAY deg" << std::setw(10)
+      << "STD deg";
+  if (truth_rad) out << std::setw(10) << "TRUE deg" << std::setw(9) << "ERR/STD";
+  out << "  STATE\n";
+  for (int k = 0; k < calibration::kNumBacklashJoints; ++k) {
+    out << std::left << std::setw(20) << calibration::kParamNames[calibration::kBacklashJointParams[k]]
+        << std::right;
+    if (!b.observable[k]) {
+      out << "  not observable with these samples\n";
+      continue;
+    }
+    out << std::setprecision(3) << std::setw(10) << b.value_rad[k] * kDeg << std::setw(10) << b.std_rad[k] * kDeg;
+    if (truth_rad) {
+      out << std::setw(10) << (*truth_rad)[k] * kDeg << std::setw(9) << std::setprecision(2)
+          << (b.std_rad[k] > 0 ? std::abs(b.value_rad[k] - (*truth_rad)[k]) / b.std_rad[k] : 0.0);
+    }
+    out << (b.value_rad[k] > threshold_rad ? "  WORN: replace" : "  ok") << "\n";
+  }
+}
+
 calibration::CalibrationResult result_from_message(const msg::CalibrationOffsets& m) {
   calibration::CalibrationResult r;
   r.robot_id = m.robot_id();
@@ -61,6 +106,7 @@ calibration::CalibrationResult result_from_message(const msg::CalibrationOffsets
     r.estimate_rad[*index] = p.value_rad();
     r.std_rad[*index] = p.stddev_rad();
   }
+  r.backlash = backlash_from_message(m, calibration::default_backlash_settings().wear_threshold_rad);
   r.rms_px = m.rms_reprojection_px();
   r.max_px = m.max_reprojection_px();
   r.converged = m.accepted();

@@ -23,6 +23,14 @@ std::vector<planning::PlannedPose> load_pose_plan(const calibration::Calibration
 void print_result_table(std::ostream& out, const msg::CalibrationOffsets& result,
                         const std::vector<double>* truth_rad = nullptr);
 
+// The wear list of a result from a session that measured backlash (named estimates "Backlash/J"):
+// joint | play deg | std deg (| true deg | error/std with truth, wire-joint half-widths) | state, the
+// joints above `threshold_rad` marked worn. Prints nothing for a result without backlash.
+void print_backlash_table(std::ostream& out, const msg::CalibrationOffsets& result, double threshold_rad,
+                          const calibration::BacklashVector* truth_rad = nullptr);
+// The backlash estimates of a result message (estimated = false when it holds none).
+calibration::BacklashReport backlash_from_message(const msg::CalibrationOffsets& result, double threshold_rad);
+
 // The solver's result as the report reads it: estimates and sigmas by parameter name (the named
 // parameters are the estimated ones), rms, and the verdict with its reasons (split at "; ").
 calibration::CalibrationResult result_from_message(const msg::CalibrationOffsets& result);

@@ -26,8 +26,8 @@ sim::TemplateRobotOptions robot_options(const SensingConfig& config) {
 }
 
 // The test rig's record of the hidden parameters, for comparisons after a calibration.
-void write_truth(const std::string& path, const std::string& robot_id,
-                 const calibration::ParamVector& hidden) {
+void write_truth(const std::string& path, const std::string& robot_id, const calibration::ParamVector& hidden,
+                 const std::array<double, robot::kNumJoints>& backlash) {
   std::string text =
       "# hidden parameters of simulated robot " + robot_id + " (test rig only)\noffsets_deg:\n";
   for (int p = 0; p < calibration::kNumParams; ++p) {
@@ -35,6 +35,15 @@ void write_truth(const std::string& path, const std::string& robot_id,
     std::snprintf(line, sizeof(line), "  %s: %.12f\n", calibration::kParamNames[p], hidden[p] * 180.0 / M_PI);
     text += line;
   }
+  std::string play;
+  for (std::size_t j = 0; j < robot::kNumJoints; ++j) {
+    if (backlash[j] <= 0.0) continue;
+    char line[96];
+    std::snprintf(line, sizeof(line), "  %s: %.12f\n", std::string(robot::kJointNames[j]).c_str(),
+                  backlash[j] * 180.0 / M_PI);
+    play += line;
+  }
+  if (!play.empty()) text += "backlash_deg:\n" + play;
   offsets::write_atomically(path, text);
 }
 
@@ -90,7 +99,7 @@ SensingApp::SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& 
     throw std::invalid_argument("rate " + std::to_string(config_.rate_hz) + " Hz is outside (0, 1000]");
   }
   if (!config_.truth_out.empty())
-    write_truth(config_.truth_out, config_.robot_id, robot_.hidden_parameters_rad());
+    write_truth(config_.truth_out, config_.robot_id, robot_.hidden_parameters_rad(), robot_.hidden_backlash_rad());
   const std::string path = offsets_path(config_);
   remove_unfinished_writes(path);
   if (std::filesystem::exists(path)) {

@@ -195,13 +195,15 @@ msg::CalibrationPose pose_message(const planning::PlannedPose& pose) {
   return p;
 }
 
-// The pose with every head and leg joint `approach_rad` below its target (the approach).
-planning::PlannedPose below(const planning::PlannedPose& pose, double approach_rad) {
+// The pose with every head and leg joint `approach_rad` on the side it approaches from (the
+// approach): below its target for approach_sign +1, above for -1.
+planning::PlannedPose approach_of(const planning::PlannedPose& pose, double approach_rad) {
   planning::PlannedPose out = pose;
+  const double step = pose.approach_sign < 0 ? -approach_rad : approach_rad;
   for (std::size_t j = 0; j <= robot::index(robot::Joint::kRAnkleRoll); ++j) {
     const bool head = j <= robot::index(robot::Joint::kHeadPitch);
     const bool leg = j >= robot::index(robot::Joint::kLHipYawPitch);
-    if (head || leg) out.targets_rad[j] -= approach_rad;
+    if (head || leg) out.targets_rad[j] -= step;
   }
   return out;
 }
@@ -398,7 +400,7 @@ class Session {
         restarts_seen = l.restarts_;
         return true;
       });
-      if (o_.approach_rad > 0.0) move_and_settle(below(pose, o_.approach_rad), i, restarts_seen);
+      if (o_.approach_rad > 0.0) move_and_settle(approach_of(pose, o_.approach_rad), i, restarts_seen);
       if (!restarted_since(restarts_seen)) move_and_settle(pose, i, restarts_seen);
       if (!restarted_since(restarts_seen)) return;
       if (tries >= 2) {
@@ -467,6 +469,8 @@ class Session {
         sample->torso_pitch_rad(imu->raw_torso_pitch_rad());
         sample->detection(detection);
         sample->pose(pose_message(o_.poses[i]));
+        sample->approach_sign(static_cast<std::int16_t>(
+            o_.approach_rad > 0.0 ? (o_.poses[i].approach_sign < 0 ? -1 : 1) : 0));
       }
       return true;
     });
@@ -517,12 +521,13 @@ class Session {
   // Phase, per pose: command it, wait until settled, capture, store on disk, publish.
   void capture_pose(std::size_t i) {
     const planning::PlannedPose& pose = o_.poses[i];
-    char line[160];
+    char line[192];
     std::snprintf(line, sizeof(line),
-                  "[%zu/%zu] pose roll %.1f pitch %.1f deg, head yaw %.1f pitch %.1f deg, %s camera", i + 1,
+                  "[%zu/%zu] pose roll %.1f pitch %.1f deg, head yaw %.1f pitch %.1f deg, %s camera%s", i + 1,
                   o_.poses.size(), pose.pose.stance.torso_roll_rad * 180 / M_PI,
                   pose.pose.stance.torso_pitch_rad * 180 / M_PI, pose.pose.stance.head_yaw_rad * 180 / M_PI,
-                  pose.pose.stance.head_pitch_rad * 180 / M_PI, pose.pose.camera.c_str());
+                  pose.pose.stance.head_pitch_rad * 180 / M_PI, pose.pose.camera.c_str(),
+                  pose.approach_sign < 0 ? ", joints from above" : "");
     say(line);
     int restarts_seen = 0;
     reach_pose(i, restarts_seen);

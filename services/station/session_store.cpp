@@ -75,6 +75,7 @@ msg::CalibrationSample sample_from_json(const json& j) {
   }
   det.corners(corners);
   m.detection(det);
+  if (j.contains("approach_sign")) m.approach_sign(j.at("approach_sign").get<std::int16_t>());  // older: none
   return m;
 }
 

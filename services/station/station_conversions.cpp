@@ -58,6 +58,13 @@ offsets::RobotOffsets to_robot_offsets(const calibration::CalibrationResult& r, 
     if (!r.enabled[p]) continue;
     o.parameters.push_back({calibration::kParamNames[p], r.estimate_rad[p], finite_or_zero(r.std_rad[p])});
   }
+  if (r.backlash.estimated) {
+    for (int k = 0; k < calibration::kNumBacklashJoints; ++k) {
+      if (!r.backlash.observable[k]) continue;
+      o.parameters.push_back({calibration::backlash_param_name(k), r.backlash.value_rad[k],
+                              finite_or_zero(r.backlash.std_rad[k])});
+    }
+  }
   o.rms_reprojection_px = finite_or_zero(r.rms_px);
   o.max_reprojection_px = finite_or_zero(r.max_px);
   o.samples = samples;

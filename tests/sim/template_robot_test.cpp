@@ -115,7 +115,31 @@ TEST(TemplateRobot, BacklashDependsOnTheApproachDirection) {
   robot.command(targets);
   settle(robot);
   const double from_below = robot.read_joints().position_rad[yaw];
-  EXPECT_NEAR(from_below - from_above, 2 * options.backlash_rad, 1e-9);
+  EXPECT_NEAR(from_below - from_above, 2 * robot.hidden_backlash_rad()[yaw], 1e-9);
+}
+
+TEST(TemplateRobot, EachJointHasItsOwnSeededBacklashAroundTheTypicalSize) {
+  Rig rig;
+  TemplateRobotOptions options;
+  options.backlash_rad = 0.15 * kDeg;
+  const TemplateRobot a(rig.setup.model, rig.feet, 7, options), b(rig.setup.model, rig.feet, 7, options),
+      c(rig.setup.model, rig.feet, 8, options);
+  EXPECT_EQ(a.hidden_backlash_rad(), b.hidden_backlash_rad());
+  EXPECT_NE(a.hidden_backlash_rad(), c.hidden_backlash_rad());
+  double lo = 1.0, hi = 0.0;
+  for (std::size_t j = robot::index(robot::Joint::kLHipYawPitch); j <= robot::index(robot::Joint::kRAnkleRoll); ++j) {
+    const double v = a.hidden_backlash_rad()[j];
+    EXPECT_GE(v, (1.0 - options.backlash_spread) * options.backlash_rad - 1e-12);
+    EXPECT_LE(v, (1.0 + options.backlash_spread) * options.backlash_rad + 1e-12);
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  EXPECT_GT(hi - lo, 0.3 * options.backlash_rad);  // the joints differ
+  EXPECT_EQ(a.hidden_backlash_rad()[robot::index(robot::Joint::kLShoulderPitch)], 0.0);
+  // The same robot without backlash draws the same offsets: the play has its own stream of the seed.
+  options.backlash_rad = 0.0;
+  const TemplateRobot d(rig.setup.model, rig.feet, 7, options);
+  EXPECT_EQ(a.hidden_parameters_rad(), d.hidden_parameters_rad());
 }
 
 // Samples the way the station takes them: settled robot, measured angles and inertial reading, and
