@@ -16,6 +16,7 @@ foreach(lib naoloop_kinematics naoloop_camera naoloop_calibration naoloop_planni
 endforeach()
 target_sources(naoloop PRIVATE motion_loop_run.cpp)
 target_sources(naoloop PRIVATE walk_plot.cpp)
+target_sources(naoloop PRIVATE dds_bench.cpp)
 # Team simulation over DDS (sim-team, bench-team): the relay and the run beside the commands.
 if(TARGET naoloop_team_coordination_app AND TARGET naoloop_team_sim)
   target_sources(naoloop PRIVATE team_relay.cpp sim_team_run.cpp sim_team_report.cpp)

@@ -1,16 +1,19 @@
 // The benchmarks' --quick forms, as CI runs them: `naoloop bench-loop` (physics sensing and the
-// stability service against a raw Fast DDS round trip) and `naoloop bench-team` (five naoloop-team
-// processes per run, both methods, four losses). These check the interface scripts read and the
-// properties that hold on any machine (a team that hears everything agrees, the budget is never
-// exceeded, percentiles are ordered); the figures themselves are the benchmarks' to print.
+// stability service against a raw Fast DDS round trip), `naoloop bench-team` (five naoloop-team
+// processes per run, both methods, four losses) and `naoloop bench-dds` (the project's DDS path
+// against raw Fast DDS, every message type, shared memory and UDP). These check the interface
+// scripts read and the properties that hold on any machine (a team that hears everything agrees,
+// the budget is never exceeded, percentiles are ordered); the figures are the benchmarks' to print.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -121,6 +124,69 @@ TEST(BenchmarkQuick, BenchTeamWritesBothMethodsAtEveryLossAndAgreesWithoutLoss) 
   for (const char* picture : {"formation_ready.png", "formation_playing.png", "sync_vs_loss.png"}) {
     EXPECT_TRUE(is_png(plots / picture)) << picture;
   }
+  fs::remove_all(dir);
+}
+
+// bench-dds: every message type over both transports, the project's path and raw Fast DDS each with
+// ordered percentiles from samples that arrived, ratios that are the quotients of the figures, and
+// the reliable topics delivering every latency sample.
+TEST(BenchmarkQuick, BenchDdsMeasuresBothPathsForEveryTypeOverBothTransports) {
+  const fs::path dir = fresh_dir("dds");
+  const fs::path out = dir / "dds.json";
+  const int code = run({kBin + "/naoloop", "bench-dds", "--quick", "--json", out.string(), "--domain", "200"},
+                       120, dir / "log");
+  ASSERT_EQ(code, 0) << text_of(dir / "log");
+  const std::string log = text_of(dir / "log");
+  std::ifstream in(out);
+  ASSERT_TRUE(in) << "no JSON written\n" << log;
+  const auto doc = nlohmann::json::parse(in);
+  const auto& rows = doc.at("rows");
+  ASSERT_TRUE(rows.is_array());
+  const std::vector<std::string> types = {"joint_state",           "inertial_state",   "camera_image_640x480",
+                                          "camera_image_1280x960", "marker_detection", "calibration_sample",
+                                          "calibration_offsets"};
+  const std::vector<std::string> reliable = {"marker_detection", "calibration_sample", "calibration_offsets"};
+  std::set<std::pair<std::string, std::string>> seen;
+  for (const auto& row : rows) {
+    const std::string type = row.at("type").get<std::string>();
+    const std::string transport = row.at("transport").get<std::string>();
+    const std::string what = type + " over " + transport;
+    EXPECT_TRUE(transport == "shm" || transport == "udp") << what;
+    EXPECT_TRUE(seen.emplace(type, transport).second) << what << " twice";
+    EXPECT_NE(std::find(types.begin(), types.end(), type), types.end()) << what;
+    expect_ordered_percentiles(row.at("project_us"), what + " project");
+    expect_ordered_percentiles(row.at("raw_us"), what + " raw");
+    const double project_p50 = row.at("project_us").at("p50").get<double>();
+    const double raw_p50 = row.at("raw_us").at("p50").get<double>();
+    const double project_p99 = row.at("project_us").at("p99").get<double>();
+    const double raw_p99 = row.at("raw_us").at("p99").get<double>();
+    EXPECT_NEAR(row.at("ratio_p50").get<double>(), project_p50 / raw_p50, 1e-9 * project_p50 / raw_p50)
+        << what;
+    EXPECT_NEAR(row.at("ratio_p99").get<double>(), project_p99 / raw_p99, 1e-9 * project_p99 / raw_p99)
+        << what;
+    const auto bytes = row.at("bytes").get<std::int64_t>();
+    if (type == "camera_image_640x480") {
+      EXPECT_GT(bytes, 640 * 480 * 2) << what;
+    }
+    if (type == "camera_image_1280x960") {
+      EXPECT_GT(bytes, 1280 * 960 * 2) << what;
+    }
+    EXPECT_GT(bytes, 0) << what;
+    const auto sent = row.at("sent").get<std::int64_t>();
+    for (const char* path : {"project_received", "raw_received"}) {
+      const auto received = row.at(path).get<std::int64_t>();
+      EXPECT_GT(received, 0) << what << " " << path;
+      EXPECT_LE(received, sent) << what << " " << path;
+      if (std::find(reliable.begin(), reliable.end(), type) != reliable.end()) {
+        EXPECT_EQ(received, sent) << what << " " << path << ": a reliable topic lost latency samples";
+      }
+    }
+    for (const char* figure : {"project_msgs_s", "raw_msgs_s", "project_mb_s", "raw_mb_s"}) {
+      EXPECT_GT(row.at("throughput").at(figure).get<double>(), 0.0) << what << " " << figure;
+    }
+  }
+  EXPECT_EQ(seen.size(), types.size() * 2) << "one row per type and transport";
+  EXPECT_NE(log.find("ratio"), std::string::npos) << "the table has its ratio columns";
   fs::remove_all(dir);
 }
 
