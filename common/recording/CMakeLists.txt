@@ -16,7 +16,7 @@ add_custom_command(
     VERBATIM)
 
 naoloop_library(naoloop_recording
-  SOURCES mcap_format.cpp mcap_writer.cpp mcap_reader.cpp idl_schema.cpp ${embedded_idl}
+  SOURCES mcap_format.cpp mcap_writer.cpp chunk_pipeline.cpp mcap_reader.cpp idl_schema.cpp ${embedded_idl}
   PRIVATE_LIBS PkgConfig::ZSTD ZLIB::ZLIB)
 
 naoloop_library(naoloop_dds_raw

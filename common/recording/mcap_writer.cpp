@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <unistd.h>
-#include <zstd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -16,20 +15,21 @@ using mcap::Bytes;
 using mcap::Opcode;
 using mcap::RecordBuilder;
 
-struct McapWriter::ZstdContext {
-  ZSTD_CCtx* cctx = ZSTD_createCCtx();
-  Bytes buffer;
-  ~ZstdContext() { ZSTD_freeCCtx(cctx); }
-};
-
 McapWriter::McapWriter(std::string path, McapWriterOptions options)
-    : path_(std::move(path)), options_(std::move(options)), zstd_(std::make_unique<ZstdContext>()) {
-  if (zstd_->cctx == nullptr) throw McapError("cannot create a zstd compression context");
+    : path_(std::move(path)), options_(std::move(options)) {
   sink_ = std::make_unique<mcap::FileSink>(temp_path());
   Bytes head(mcap::kMagic, mcap::kMagic + sizeof(mcap::kMagic));
   mcap::append_header(head, Header{options_.profile, options_.library});
   sink_->write(head);
   chunk_.reserve(options_.chunk_size_bytes + (1 << 20));
+  pipeline_ = std::make_unique<ChunkPipeline>(options_.zstd_level, options_.compression_threads,
+                                              options_.chunks_in_flight,
+                                              [this](const ChunkJob& job) { write_compressed_chunk(job); });
+}
+
+std::uint64_t McapWriter::size_estimate() const {
+  std::lock_guard<std::mutex> lock(sink_mutex_);
+  return sink_->offset() + (pipeline_ ? pipeline_->pending_bytes() : 0) + chunk_.size();
 }
 
 McapWriter::~McapWriter() {
@@ -50,7 +50,10 @@ std::uint16_t McapWriter::add_schema(std::string name, std::string encoding, std
   schema.data = std::move(data);
   scratch_.clear();
   mcap::append_schema(scratch_, schema);
-  sink_->write(scratch_);
+  {
+    std::lock_guard<std::mutex> lock(sink_mutex_);
+    sink_->write(scratch_);
+  }
   const auto id = schema.id;
   state_.schemas.emplace(id, std::move(schema));
   state_.statistics.schema_count = static_cast<std::uint16_t>(state_.schemas.size());
@@ -72,7 +75,10 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, std::string topic
   channel.metadata = std::move(metadata);
   scratch_.clear();
   mcap::append_channel(scratch_, channel);
-  sink_->write(scratch_);
+  {
+    std::lock_guard<std::mutex> lock(sink_mutex_);
+    sink_->write(scratch_);
+  }
   const auto id = channel.id;
   state_.channels.emplace(id, std::move(channel));
   state_.statistics.channel_count = static_cast<std::uint32_t>(state_.channels.size());
@@ -114,7 +120,9 @@ void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::ui
 }
 
 void McapWriter::flush() {
-  if (!closed_ && !chunk_index_.empty()) write_chunk();
+  if (closed_) return;
+  if (!chunk_index_.empty()) write_chunk();
+  pipeline_->wait_idle();
 }
 
 void McapWriter::flush_if_older(std::uint64_t now_ns) {
@@ -125,64 +133,66 @@ void McapWriter::flush_if_older(std::uint64_t now_ns) {
 }
 
 void McapWriter::write_chunk() {
-  const std::string compression = options_.zstd_level > 0 ? "zstd" : "";
-  const std::uint32_t crc = mcap::crc32(0, chunk_.data(), chunk_.size());
-  const std::uint8_t* records = chunk_.data();
-  std::size_t records_size = chunk_.size();
-  if (!compression.empty()) {
-    auto& buffer = zstd_->buffer;
-    buffer.resize(ZSTD_compressBound(chunk_.size()));
-    const std::size_t n = ZSTD_compressCCtx(zstd_->cctx, buffer.data(), buffer.size(), chunk_.data(),
-                                            chunk_.size(), options_.zstd_level);
-    if (ZSTD_isError(n)) throw McapError(std::string("zstd compression failed: ") + ZSTD_getErrorName(n));
-    records = buffer.data();
-    records_size = n;
-  }
+  std::unique_ptr<ChunkJob> job = pipeline_->take_empty();
+  job->records.swap(chunk_);  // the recycled job's buffer keeps its capacity for the next chunk
+  job->index.swap(chunk_index_);
+  job->start_time_ns = chunk_start_time_;
+  job->end_time_ns = chunk_end_time_;
+  chunk_.clear();
+  chunk_.reserve(options_.chunk_size_bytes + (1 << 20));
+  chunk_index_.clear();
+  pipeline_->submit(std::move(job));
+}
 
+void McapWriter::write_compressed_chunk(const ChunkJob& job) {
+  const std::string compression = options_.zstd_level > 0 ? "zstd" : "";
+  const std::uint8_t* records = compression.empty() ? job.records.data() : job.compressed.data();
+  const std::size_t records_size = compression.empty() ? job.records.size() : job.compressed.size();
+
+  std::lock_guard<std::mutex> lock(sink_mutex_);
   ChunkIndex index;
-  index.message_start_time = chunk_start_time_;
-  index.message_end_time = chunk_end_time_;
+  index.message_start_time = job.start_time_ns;
+  index.message_end_time = job.end_time_ns;
   index.chunk_start_offset = sink_->offset();
   index.compression = compression;
   index.compressed_size = records_size;
-  index.uncompressed_size = chunk_.size();
+  index.uncompressed_size = job.records.size();
 
   // The chunk record's fixed fields, then its records straight from the buffer.
-  scratch_.clear();
-  RecordBuilder b(scratch_);
+  Bytes head;
+  RecordBuilder b(head);
   b.u8(static_cast<std::uint8_t>(Opcode::kChunk));
   b.u64(8 + 8 + 8 + 4 + 4 + compression.size() + 8 + records_size);
-  b.u64(chunk_start_time_);
-  b.u64(chunk_end_time_);
-  b.u64(chunk_.size());
-  b.u32(crc);
+  b.u64(job.start_time_ns);
+  b.u64(job.end_time_ns);
+  b.u64(job.records.size());
+  b.u32(job.crc);
   b.string(compression);
   b.u64(records_size);
   // One write for the whole chunk and its indexes would need a copy of the records; two writes
   // leave at worst a torn chunk at the end of a killed file, which recovery drops.
-  sink_->write(scratch_);
+  sink_->write(head);
   sink_->write(records, records_size);
   index.chunk_length = sink_->offset() - index.chunk_start_offset;
 
-  scratch_.clear();
+  Bytes indexes;
   const std::uint64_t indexes_start = sink_->offset();
-  for (const auto& [channel, entries] : chunk_index_) {
-    index.message_index_offsets[channel] = indexes_start + scratch_.size();
-    mcap::append_message_index(scratch_, channel, entries);
+  for (const auto& [channel, entries] : job.index) {
+    index.message_index_offsets[channel] = indexes_start + indexes.size();
+    mcap::append_message_index(indexes, channel, entries);
   }
-  sink_->write(scratch_);
-  index.message_index_length = scratch_.size();
+  sink_->write(indexes);
+  index.message_index_length = indexes.size();
 
   state_.chunk_indexes.push_back(std::move(index));
   ++state_.statistics.chunk_count;
-  chunk_.clear();
-  chunk_index_.clear();
 }
 
 void McapWriter::close() {
   if (closed_) return;
   flush();
   closed_ = true;
+  pipeline_.reset();  // every chunk is written: stop the workers
   mcap::write_tail(*sink_, state_);
   sink_->sync_and_close();
   if (std::rename(temp_path().c_str(), path_.c_str()) != 0) {

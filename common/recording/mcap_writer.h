@@ -7,17 +7,21 @@
 // handed to the kernel at once, so after a kill -9 the .part file holds every complete chunk and
 // `recover()` (mcap_reader.h) turns it into a valid file.
 //
-// Not thread-safe: one thread writes (the recorder queues messages to its writer thread).
+// Chunks are compressed on `compression_threads` worker threads (chunk_pipeline.h) and written in
+// order as soon as each is compressed; the caller's thread only copies records into the open chunk.
+// Not thread-safe: one thread calls the writer (the recorder queues messages to its writer thread).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "recording/chunk_pipeline.h"
 #include "recording/mcap_format.h"
 #include "recording/mcap_types.h"
 
@@ -27,6 +31,8 @@ struct McapWriterOptions {
   std::size_t chunk_size_bytes = 4 << 20;       // a chunk closes when its records reach this size
   std::uint64_t chunk_span_ns = 1'000'000'000;  // ... or when it spans this much log time
   int zstd_level = 1;                           // 1 (fastest) .. 19; 0 stores chunks uncompressed
+  int compression_threads = 2;                  // workers compressing chunks; 0: on the caller's thread
+  std::size_t chunks_in_flight = 4;             // chunks waiting to be compressed or written, at most
   std::string profile;                          // MCAP profile: "" (no well-known profile applies)
   std::string library = "naoloop";              // MCAP header: who wrote the file
 };
@@ -49,10 +55,10 @@ class McapWriter {
   void write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
              std::uint64_t publish_time_ns, const std::uint8_t* data, std::size_t size);
 
-  // Writes the open chunk (if it has messages) to the file now.
+  // Writes the open chunk (if it has messages) to the file now, and waits for every chunk before it.
   void flush();
-  // Writes the open chunk if its first message was logged at least chunk_span_ns before `now_ns`
-  // (so a quiet recording still reaches the disk chunk by chunk).
+  // Hands the open chunk to the compressors if its first message was logged at least chunk_span_ns
+  // before `now_ns` (so a quiet recording still reaches the disk chunk by chunk).
   void flush_if_older(std::uint64_t now_ns);
   // Finishes the file and renames it to its final path; throws McapError.
   void close();
@@ -61,19 +67,19 @@ class McapWriter {
   std::string temp_path() const { return path_ + ".part"; }
   // Bytes in the file so far plus the open chunk's uncompressed records (an upper bound of the
   // size the file would have if flushed now, short of the summary).
-  std::uint64_t size_estimate() const { return sink_->offset() + chunk_.size(); }
+  std::uint64_t size_estimate() const;
   std::uint64_t message_count() const { return state_.statistics.message_count; }
   std::uint64_t payload_bytes() const { return payload_bytes_; }
   bool closed() const { return closed_; }
 
  private:
-  void write_chunk();
+  void write_chunk();                                // hands the open chunk to the pipeline
+  void write_compressed_chunk(const ChunkJob& job);  // the pipeline's in-order write
 
   std::string path_;
   McapWriterOptions options_;
   std::unique_ptr<mcap::FileSink> sink_;
-  struct ZstdContext;
-  std::unique_ptr<ZstdContext> zstd_;
+  mutable std::mutex sink_mutex_;  // the sink and state_.chunk_indexes: the caller and the pipeline
   mcap::SummaryState state_;
   // The open chunk: its uncompressed records and, per channel, (log_time, offset) of each message.
   mcap::Bytes chunk_;
@@ -83,6 +89,7 @@ class McapWriter {
   mcap::Bytes scratch_;
   std::uint64_t payload_bytes_ = 0;
   bool closed_ = false;
+  std::unique_ptr<ChunkPipeline> pipeline_;  // last: stopped before the members it writes to
 };
 
 }  // namespace naoloop::recording

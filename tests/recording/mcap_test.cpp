@@ -587,5 +587,59 @@ TEST(NodeChecker, ReadsAndDecodesEveryProjectTypeAsWritten) {
   }
 }
 
+// The chunk pipeline: chunks compressed on worker threads are written in the order they were
+// filled, so the file is byte for byte the one a writer compressing on its own thread writes.
+TEST(McapWriter, ChunksCompressedOnWorkerThreadsMakeTheSameFileAsOneThread) {
+  ScratchDir dir("pipeline");
+  auto write_file = [&](const std::string& name, int threads) {
+    McapWriterOptions options;
+    options.chunk_size_bytes = 1024;  // about 80 chunks: many in flight at once
+    options.compression_threads = threads;
+    options.chunks_in_flight = 3;
+    const std::string path = dir.file(name);
+    McapWriter w(path, options);
+    write_three_channels(w, 2000, 700);  // flushes in the middle as well
+    w.close();
+    return path;
+  };
+  const std::string inline_path = write_file("inline.mcap", 0);
+  const std::string pipelined_path = write_file("pipelined.mcap", 3);
+  const McapReader r(pipelined_path);
+  EXPECT_GT(r.chunk_indexes().size(), 50u);
+  const auto v = r.verify();
+  EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
+  EXPECT_EQ(v.messages, 2000u);
+  std::uint64_t sequence = 0;
+  r.for_each_message({}, [&](const MessageView& m) { EXPECT_EQ(m.sequence, sequence++); });
+  EXPECT_EQ(sequence, 2000u);
+  EXPECT_EQ(read_bytes(pipelined_path), read_bytes(inline_path));
+}
+
+// Crash safety with the pipeline: once flush() returns, every chunk so far is in the .part file,
+// so a recorder killed at that moment loses nothing written before it.
+TEST(McapWriter, AfterAFlushThePartFileRecoversEveryMessageWhileTheWriterRuns) {
+  ScratchDir dir("pipeline-crash");
+  McapWriterOptions options;
+  options.chunk_size_bytes = 512;
+  options.compression_threads = 2;
+  const std::string path = dir.file("live.mcap");
+  McapWriter w(path, options);
+  const auto written = write_three_channels(w, 900);
+  w.flush();
+  const std::string copy = dir.file("killed.mcap.part");
+  test::fs::copy_file(path + ".part", copy);  // the file as a kill -9 now would leave it
+  const auto report = recording::recover(copy, dir.file("recovered.mcap"));
+  EXPECT_EQ(report.messages, written.size());
+  const McapReader r(dir.file("recovered.mcap"));
+  std::size_t i = 0;
+  r.for_each_message({}, [&](const MessageView& m) {
+    ASSERT_LT(i, written.size());
+    EXPECT_EQ(std::vector<std::uint8_t>(m.data, m.data + m.size), written[i].data);
+    ++i;
+  });
+  EXPECT_EQ(i, written.size());
+  w.close();
+}
+
 }  // namespace
 }  // namespace naoloop
