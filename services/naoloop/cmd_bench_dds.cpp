@@ -80,8 +80,8 @@ BenchSettings settings_for(bool quick) {
 void print_table(const nlohmann::ordered_json& rows) {
   std::cout << std::left << std::setw(22) << "type" << std::setw(4) << "tr" << std::right << std::setw(9)
             << "bytes"
-            << "   project us p50   p99    max      raw us p50   p99    max   ratio p50   p99"
-            << "   MB/s project    raw\n";
+            << "  project us:  p50     p99     max   raw us:  p50     p99     max   ratio p50   p99"
+            << "   MB/s project     raw\n";
   std::cout << std::fixed;
   for (const auto& r : rows) {
     const auto& p = r.at("project_us");
@@ -90,12 +90,12 @@ void print_table(const nlohmann::ordered_json& rows) {
     std::cout << std::left << std::setw(22) << r.at("type").get<std::string>() << std::setw(4)
               << r.at("transport").get<std::string>() << std::right << std::setw(9)
               << r.at("bytes").get<std::uint64_t>() << std::setprecision(0) << std::setw(17)
-              << p.at("p50").get<double>() << std::setw(6) << p.at("p99").get<double>() << std::setw(7)
-              << p.at("max").get<double>() << std::setw(16) << w.at("p50").get<double>() << std::setw(6)
-              << w.at("p99").get<double>() << std::setw(7) << w.at("max").get<double>()
+              << p.at("p50").get<double>() << std::setw(8) << p.at("p99").get<double>() << std::setw(8)
+              << p.at("max").get<double>() << std::setw(14) << w.at("p50").get<double>() << std::setw(8)
+              << w.at("p99").get<double>() << std::setw(8) << w.at("max").get<double>()
               << std::setprecision(2) << std::setw(12) << r.at("ratio_p50").get<double>() << std::setw(6)
               << r.at("ratio_p99").get<double>() << std::setprecision(1) << std::setw(15)
-              << t.at("project_mb_s").get<double>() << std::setw(7) << t.at("raw_mb_s").get<double>();
+              << t.at("project_mb_s").get<double>() << std::setw(8) << t.at("raw_mb_s").get<double>();
     const auto sent = r.at("sent").get<std::uint64_t>();
     const auto project_in = r.at("project_received").get<std::uint64_t>();
     const auto raw_in = r.at("raw_received").get<std::uint64_t>();

@@ -4,7 +4,6 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <time.h>
 
-#include <atomic>
 #include <chrono>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -13,6 +12,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -58,30 +58,42 @@ void switch_off_intraprocess_delivery() {
 class Reception {
  public:
   void start(std::size_t capacity) {
-    since_ns_.store(std::numeric_limits<std::uint64_t>::max());
-    latency_us_.assign(capacity, 0.0);
-    count_.store(0);
-    last_ns_.store(0);
-    since_ns_.store(monotonic_ns());
+    std::lock_guard<std::mutex> lock(mutex_);
+    latency_us_.clear();
+    latency_us_.reserve(capacity);
+    capacity_ = capacity;
+    count_ = 0;
+    last_ns_ = 0;
+    since_ns_ = monotonic_ns();
   }
   void record(std::uint64_t stamp_ns) {
     const std::uint64_t now = monotonic_ns();
-    if (stamp_ns < since_ns_.load()) return;
-    const std::size_t i = count_.fetch_add(1);
-    if (i < latency_us_.size()) latency_us_[i] = static_cast<double>(now - stamp_ns) / 1000.0;
-    last_ns_.store(now);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stamp_ns < since_ns_) return;
+    ++count_;
+    if (latency_us_.size() < capacity_) latency_us_.push_back(static_cast<double>(now - stamp_ns) / 1000.0);
+    last_ns_ = now;
   }
-  std::size_t count() const { return count_.load(); }
-  std::uint64_t last_ns() const { return last_ns_.load(); }
+  std::size_t count() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return count_;
+  }
+  std::uint64_t last_ns() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return last_ns_;
+  }
   std::vector<double> latencies_us() const {
-    return {latency_us_.begin(), latency_us_.begin() + std::min(count(), latency_us_.size())};
+    std::lock_guard<std::mutex> lock(mutex_);
+    return latency_us_;
   }
 
  private:
-  std::atomic<std::uint64_t> since_ns_{std::numeric_limits<std::uint64_t>::max()};
+  mutable std::mutex mutex_;
+  std::uint64_t since_ns_ = std::numeric_limits<std::uint64_t>::max();
+  std::size_t capacity_ = 0;
   std::vector<double> latency_us_;
-  std::atomic<std::size_t> count_{0};
-  std::atomic<std::uint64_t> last_ns_{0};
+  std::size_t count_ = 0;
+  std::uint64_t last_ns_ = 0;
 };
 
 fdds::DomainParticipant* create_raw_participant(const dds::DdsOptions& base, BenchTransport transport,
