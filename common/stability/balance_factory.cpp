@@ -4,8 +4,11 @@
 
 #include "config/yaml_fields.h"
 #include "stability/balance_controller.h"
+#include "stability/capture_point_controller.h"
+#include "stability/mrl_pid_controller.h"
 #include "stability/no_balance.h"
 #include "stability/torso_p_controller.h"
+#include "stability/unsw_gyro_controller.h"
 #include "util/config_dir.h"
 #include "util/input_error.h"
 
@@ -26,6 +29,21 @@ const std::map<std::string, Factory>& factories() {
        [](const config::Fields* section) -> std::unique_ptr<BalanceController> {
          return std::make_unique<TorsoPController>(section ? load_torso_p_parameters(*section)
                                                            : TorsoPParameters{});
+       }},
+      {"unsw",
+       [](const config::Fields* section) -> std::unique_ptr<BalanceController> {
+         return std::make_unique<UnswGyroController>(section ? load_unsw_gyro_parameters(*section)
+                                                             : UnswGyroParameters{});
+       }},
+      {"mrl",
+       [](const config::Fields* section) -> std::unique_ptr<BalanceController> {
+         return std::make_unique<MrlPidController>(section ? load_mrl_pid_parameters(*section)
+                                                           : MrlPidParameters{});
+       }},
+      {"ours",
+       [](const config::Fields* section) -> std::unique_ptr<BalanceController> {
+         return std::make_unique<CapturePointController>(section ? load_capture_point_parameters(*section)
+                                                                 : CapturePointParameters{});
        }},
   };
   return table;
