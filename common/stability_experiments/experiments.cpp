@@ -23,6 +23,25 @@ const char* impulse_direction_name(ImpulseDirection direction) {
 ExperimentPlan ExperimentPlan::quick() {
   ExperimentPlan p;
   p.seeds = {1};
+  p.stand_s = 1.1;
+  p.impulse_ns = {1.5};
+  p.settle_before_s = 0.6;
+  p.after_s = 1.5;
+  p.kick_after_s = 0.5;
+  p.bisect_max_ns = 4.0;
+  p.bisect_iterations = 2;
+  p.walk_before_s = 1.2;
+  p.slopes_deg = {4};
+  p.incline_seconds = 2.0;
+  p.speed_seconds = 2.5;
+  p.speed_start_mps = 0.2;
+  p.speed_step_mps = 0.15;
+  return p;
+}
+
+ExperimentPlan ExperimentPlan::tuning() {
+  ExperimentPlan p;
+  p.seeds = {1};
   p.stand_s = 1.2;
   p.impulse_ns = {1.5};
   p.settle_before_s = 0.8;

@@ -65,7 +65,8 @@ struct ExperimentPlan {
   double speed_start_mps = 0.1, speed_step_mps = 0.025, speed_max_mps = 0.6;
 
   static ExperimentPlan full() { return {}; }
-  static ExperimentPlan quick();  // one seed, short runs, coarse searches: seconds on two cores
+  static ExperimentPlan quick();   // one seed, short runs, coarse searches: seconds on two cores (CI)
+  static ExperimentPlan tuning();  // the runs the tuner's objective is made of (tuning.h)
 };
 
 Scenario walk_in_place_impulse(const ExperimentPlan& plan, ImpulseDirection direction, double impulse_ns);

@@ -38,7 +38,7 @@ std::string gains_yaml(const std::string& controller, const std::vector<GainSpec
                        const std::vector<double>& values);
 
 struct TuningPlan {
-  ExperimentPlan experiments = ExperimentPlan::quick();
+  ExperimentPlan experiments = ExperimentPlan::tuning();
   std::vector<double> tuning_impulses_ns = {1.5, 2.25};
   double tuning_speed_mps = 0.25;
   int iterations = 40;

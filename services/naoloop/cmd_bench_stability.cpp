@@ -122,7 +122,7 @@ void print_table(const std::vector<se::ControllerSummary>& results) {
   std::cout << std::left << std::setw(8) << "ctrl" << std::right << std::setw(9) << "front_Ns" << std::setw(9)
             << "back_Ns" << std::setw(9) << "kick_Ns" << std::setw(10) << "settle_s" << std::setw(10)
             << "peak_rad" << std::setw(9) << "rms_rad" << std::setw(11) << "falls/runs" << std::setw(10)
-            << "speed_mps" << std::setw(11) << "incline_deg"
+            << "speed_mps" << std::setw(12) << "incline_deg"
             << "\n";
   std::cout << std::fixed;
   for (const auto& r : results) {
@@ -133,7 +133,7 @@ void print_table(const std::vector<se::ControllerSummary>& results) {
               << std::setw(9) << r.max_impulse_side_kick_ns << std::setw(10) << r.settle_s
               << std::setprecision(3) << std::setw(10) << r.peak_torso_rad << std::setw(9) << r.rms_torso_rad
               << std::setw(11) << falls.str() << std::setw(10) << r.max_speed_mps << std::setprecision(1)
-              << std::setw(11) << r.incline_deg_survived << "\n";
+              << std::setw(12) << r.incline_deg_survived << "\n";
   }
   if (unsw == nullptr) return;
   std::cout
@@ -147,7 +147,7 @@ void print_table(const std::vector<se::ControllerSummary>& results) {
               << ratio(r.settle_s, unsw->settle_s) << std::setw(10)
               << ratio(r.peak_torso_rad, unsw->peak_torso_rad) << std::setw(9)
               << ratio(r.rms_torso_rad, unsw->rms_torso_rad) << std::setw(11) << "" << std::setw(10)
-              << ratio(r.max_speed_mps, unsw->max_speed_mps) << std::setw(11)
+              << ratio(r.max_speed_mps, unsw->max_speed_mps) << std::setw(12)
               << ratio(r.incline_deg_survived, unsw->incline_deg_survived) << "\n";
   }
 }

@@ -25,11 +25,13 @@ struct TuneBalanceOptions {
   std::string out;
   int iterations = 40;
   int seeds = 1;
+  bool quick = false;
 };
 
 int run_tune_balance(const TuneBalanceOptions& o) {
   se::TuningPlan plan;
   plan.iterations = o.iterations;
+  if (o.quick) plan.tuning_impulses_ns = {2.0};  // one impulse each way: a smoke test of the tuner
   plan.experiments.seeds.clear();
   for (int k = 1; k <= o.seeds; ++k) plan.experiments.seeds.push_back(static_cast<std::uint64_t>(k));
   const se::RunSettings settings;
@@ -57,7 +59,7 @@ int run_tune_balance(const TuneBalanceOptions& o) {
 
   std::ostringstream text;
   text << "# Tuned by: naoloop tune-balance --controller " << o.controller << " --method " << o.method
-       << " --iterations " << o.iterations << " --seeds " << o.seeds << "\n"
+       << " --iterations " << o.iterations << " --seeds " << o.seeds << (o.quick ? " --quick" : "") << "\n"
        << "# objective " << result.objective << " after " << result.evaluations
        << " evaluations (common/stability_experiments/tuning.h; lower is better)\n";
   if (!result.notes.empty()) text << "# " << result.notes << "\n";
@@ -83,6 +85,7 @@ void add_tune_balance_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 10000));
   cmd->add_option("--seeds", o->seeds, "seeds 1..N per objective evaluation (default 1)")
       ->check(CLI::Range(1, 20));
+  cmd->add_flag("--quick", o->quick, "a smaller objective (one impulse each way): for tests");
   cmd->callback([o, &exit_code] { exit_code = run_tune_balance(*o); });
 }
 
