@@ -73,7 +73,8 @@ void V4l2Camera::fail_unusable(const std::string& what, int error) const {
 }
 
 void V4l2Camera::fail_streaming(const std::string& what, int error) const {
-  throw std::runtime_error(settings_.device + ": " + settings_.name + " camera: " + what + ": " + reason(error));
+  throw std::runtime_error(settings_.device + ": " + settings_.name + " camera: " + what + ": " +
+                           reason(error));
 }
 
 void V4l2Camera::check_capabilities() {
@@ -82,15 +83,17 @@ void V4l2Camera::check_capabilities() {
   negotiated_.driver = text_of(caps.driver, sizeof(caps.driver));
   negotiated_.card = text_of(caps.card, sizeof(caps.card));
   // device_caps describe this node; capabilities the whole physical device.
-  const std::uint32_t node_caps = (caps.capabilities & V4L2_CAP_DEVICE_CAPS) ? caps.device_caps : caps.capabilities;
+  const std::uint32_t node_caps =
+      (caps.capabilities & V4L2_CAP_DEVICE_CAPS) ? caps.device_caps : caps.capabilities;
   if (!(node_caps & V4L2_CAP_VIDEO_CAPTURE)) {
     throw util::InputError(settings_.device, "",
-                           settings_.name + " camera: not a video capture device (" + negotiated_.driver + ", " +
-                               negotiated_.card + ")");
+                           settings_.name + " camera: not a video capture device (" + negotiated_.driver +
+                               ", " + negotiated_.card + ")");
   }
   if (!(node_caps & V4L2_CAP_STREAMING)) {
-    throw util::InputError(settings_.device, "",
-                           settings_.name + " camera: the device offers no streaming I/O (memory-mapped buffers)");
+    throw util::InputError(
+        settings_.device, "",
+        settings_.name + " camera: the device offers no streaming I/O (memory-mapped buffers)");
   }
 }
 
@@ -108,11 +111,13 @@ void V4l2Camera::set_format() {
                            settings_.name + " camera: the device does not deliver YUYV (it offers " +
                                fourcc_name(pix.pixelformat) + ")");
   }
-  if (static_cast<int>(pix.width) != settings_.width_px || static_cast<int>(pix.height) != settings_.height_px) {
-    throw util::InputError(settings_.source.empty() ? settings_.device : settings_.source, settings_.key("width_px"),
+  if (static_cast<int>(pix.width) != settings_.width_px ||
+      static_cast<int>(pix.height) != settings_.height_px) {
+    throw util::InputError(settings_.source.empty() ? settings_.device : settings_.source,
+                           settings_.key("width_px"),
                            std::to_string(settings_.width_px) + " x " + std::to_string(settings_.height_px) +
-                               " is not a size of " + settings_.device + " (it offers " + std::to_string(pix.width) +
-                               " x " + std::to_string(pix.height) + " instead)");
+                               " is not a size of " + settings_.device + " (it offers " +
+                               std::to_string(pix.width) + " x " + std::to_string(pix.height) + " instead)");
   }
   const int row_bytes = settings_.width_px * 2;
   negotiated_.width_px = static_cast<int>(pix.width);
@@ -138,15 +143,16 @@ void V4l2Camera::set_rate() {
   const auto& interval = parm.parm.capture.timeperframe;
   if (!(parm.parm.capture.capability & V4L2_CAP_TIMEPERFRAME) || interval.numerator == 0 ||
       interval.denominator == 0) {
-    throw util::InputError(settings_.source.empty() ? settings_.device : settings_.source, settings_.key("rate_hz"),
-                           settings_.device + " cannot set its frame rate");
+    throw util::InputError(settings_.source.empty() ? settings_.device : settings_.source,
+                           settings_.key("rate_hz"), settings_.device + " cannot set its frame rate");
   }
   negotiated_.rate_hz = static_cast<double>(interval.denominator) / interval.numerator;
   if (std::abs(negotiated_.rate_hz - settings_.rate_hz) > 0.01 * settings_.rate_hz) {
-    throw util::InputError(settings_.source.empty() ? settings_.device : settings_.source, settings_.key("rate_hz"),
-                           std::to_string(settings_.rate_hz) + " Hz is not a rate of " + settings_.device + " at " +
-                               std::to_string(settings_.width_px) + " x " + std::to_string(settings_.height_px) +
-                               " (it offers " + std::to_string(negotiated_.rate_hz) + " Hz instead)");
+    throw util::InputError(
+        settings_.source.empty() ? settings_.device : settings_.source, settings_.key("rate_hz"),
+        std::to_string(settings_.rate_hz) + " Hz is not a rate of " + settings_.device + " at " +
+            std::to_string(settings_.width_px) + " x " + std::to_string(settings_.height_px) +
+            " (it offers " + std::to_string(negotiated_.rate_hz) + " Hz instead)");
   }
 }
 
@@ -166,22 +172,25 @@ void V4l2Camera::set_controls() {
     if (setting.value < query.minimum || setting.value > query.maximum) {
       // Drivers clamp an integer out of range silently: refused here instead, with the range.
       throw util::InputError(source, key,
-                             std::to_string(setting.value) + " is outside the range of " + settings_.device + ", [" +
-                                 std::to_string(query.minimum) + ", " + std::to_string(query.maximum) + "]");
+                             std::to_string(setting.value) + " is outside the range of " + settings_.device +
+                                 ", [" + std::to_string(query.minimum) + ", " +
+                                 std::to_string(query.maximum) + "]");
     }
     v4l2_control control{};
     control.id = setting.id;
     control.value = setting.value;
     if (xioctl(VIDIOC_S_CTRL, &control, "VIDIOC_S_CTRL") < 0) {
       if (errno == EINVAL || errno == ERANGE || errno == EACCES) {
-        throw util::InputError(source, key,
-                               settings_.device + " refuses " + std::to_string(setting.value) + ": " + reason(errno));
+        throw util::InputError(
+            source, key,
+            settings_.device + " refuses " + std::to_string(setting.value) + ": " + reason(errno));
       }
       fail_unusable("VIDIOC_S_CTRL " + setting.key, errno);
     }
     v4l2_control readback{};
     readback.id = setting.id;
-    if (xioctl(VIDIOC_G_CTRL, &readback, "VIDIOC_G_CTRL") < 0) fail_unusable("VIDIOC_G_CTRL " + setting.key, errno);
+    if (xioctl(VIDIOC_G_CTRL, &readback, "VIDIOC_G_CTRL") < 0)
+      fail_unusable("VIDIOC_G_CTRL " + setting.key, errno);
     if (readback.value != setting.value) {
       throw util::InputError(source, key,
                              settings_.device + " set " + std::to_string(readback.value) + " instead of " +
@@ -197,7 +206,8 @@ void V4l2Camera::map_buffers() {
   request.memory = V4L2_MEMORY_MMAP;
   if (xioctl(VIDIOC_REQBUFS, &request, "VIDIOC_REQBUFS") < 0) fail_unusable("VIDIOC_REQBUFS", errno);
   if (request.count < 2) {
-    fail_streaming("VIDIOC_REQBUFS gave " + std::to_string(request.count) + " buffers, at least 2 needed", ENOMEM);
+    fail_streaming("VIDIOC_REQBUFS gave " + std::to_string(request.count) + " buffers, at least 2 needed",
+                   ENOMEM);
   }
   buffers_.resize(request.count);
   negotiated_.buffer_count = static_cast<int>(request.count);
@@ -245,13 +255,15 @@ void V4l2Camera::stop() {
     buffer.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     buffer.memory = V4L2_MEMORY_MMAP;
     buffer.index = index;
-    if (xioctl(VIDIOC_QBUF, &buffer, "VIDIOC_QBUF") < 0) fail_streaming("VIDIOC_QBUF after VIDIOC_STREAMOFF", errno);
+    if (xioctl(VIDIOC_QBUF, &buffer, "VIDIOC_QBUF") < 0)
+      fail_streaming("VIDIOC_QBUF after VIDIOC_STREAMOFF", errno);
   }
 }
 
 std::optional<Frame> V4l2Camera::next(int timeout_ms) {
   if (!streaming_) throw std::logic_error("V4l2Camera::next before start()");
-  const std::int64_t deadline_ns = io_.clock_ns(CLOCK_MONOTONIC) + static_cast<std::int64_t>(timeout_ms) * 1000000;
+  const std::int64_t deadline_ns =
+      io_.clock_ns(CLOCK_MONOTONIC) + static_cast<std::int64_t>(timeout_ms) * 1000000;
   while (true) {
     const std::int64_t left_ns = deadline_ns - io_.clock_ns(CLOCK_MONOTONIC);
     if (left_ns <= 0) break;
@@ -289,8 +301,8 @@ std::optional<Frame> V4l2Camera::next(int timeout_ms) {
     last_sequence_ = buffer.sequence;
     const bool corrupt = (buffer.flags & V4L2_BUF_FLAG_ERROR) ||
                          buffer.bytesused < static_cast<std::uint32_t>(negotiated_.bytes_per_line *
-                                                                         (negotiated_.height_px - 1) +
-                                                                     negotiated_.width_px * 2);
+                                                                           (negotiated_.height_px - 1) +
+                                                                       negotiated_.width_px * 2);
     std::optional<Frame> frame;
     if (corrupt) {
       ++stats_.corrupt_frames;

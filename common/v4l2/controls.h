@@ -14,9 +14,9 @@ struct ControlInfo {
   std::uint32_t id;  // V4L2_CID_*
   int min;           // the range cameras.yaml accepts; the device's own range is checked on open
   int max;
-  bool is_flag;                  // true/false in YAML
-  const char* automatic_key;     // the automatic mode that must be false for this value ("" if none)
-  const char* unit;              // for messages
+  bool is_flag;               // true/false in YAML
+  const char* automatic_key;  // the automatic mode that must be false for this value ("" if none)
+  const char* unit;           // for messages
 };
 
 // Every control, in the order of application.

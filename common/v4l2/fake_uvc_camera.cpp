@@ -23,23 +23,40 @@ int fail(int error) {
 
 const char* request_name(unsigned long request) {
   switch (request) {
-    case VIDIOC_QUERYCAP: return "VIDIOC_QUERYCAP";
-    case VIDIOC_ENUM_FMT: return "VIDIOC_ENUM_FMT";
-    case VIDIOC_G_FMT: return "VIDIOC_G_FMT";
-    case VIDIOC_S_FMT: return "VIDIOC_S_FMT";
-    case VIDIOC_TRY_FMT: return "VIDIOC_TRY_FMT";
-    case VIDIOC_G_PARM: return "VIDIOC_G_PARM";
-    case VIDIOC_S_PARM: return "VIDIOC_S_PARM";
-    case VIDIOC_QUERYCTRL: return "VIDIOC_QUERYCTRL";
-    case VIDIOC_G_CTRL: return "VIDIOC_G_CTRL";
-    case VIDIOC_S_CTRL: return "VIDIOC_S_CTRL";
-    case VIDIOC_REQBUFS: return "VIDIOC_REQBUFS";
-    case VIDIOC_QUERYBUF: return "VIDIOC_QUERYBUF";
-    case VIDIOC_QBUF: return "VIDIOC_QBUF";
-    case VIDIOC_DQBUF: return "VIDIOC_DQBUF";
-    case VIDIOC_STREAMON: return "VIDIOC_STREAMON";
-    case VIDIOC_STREAMOFF: return "VIDIOC_STREAMOFF";
-    default: return "VIDIOC_?";
+    case VIDIOC_QUERYCAP:
+      return "VIDIOC_QUERYCAP";
+    case VIDIOC_ENUM_FMT:
+      return "VIDIOC_ENUM_FMT";
+    case VIDIOC_G_FMT:
+      return "VIDIOC_G_FMT";
+    case VIDIOC_S_FMT:
+      return "VIDIOC_S_FMT";
+    case VIDIOC_TRY_FMT:
+      return "VIDIOC_TRY_FMT";
+    case VIDIOC_G_PARM:
+      return "VIDIOC_G_PARM";
+    case VIDIOC_S_PARM:
+      return "VIDIOC_S_PARM";
+    case VIDIOC_QUERYCTRL:
+      return "VIDIOC_QUERYCTRL";
+    case VIDIOC_G_CTRL:
+      return "VIDIOC_G_CTRL";
+    case VIDIOC_S_CTRL:
+      return "VIDIOC_S_CTRL";
+    case VIDIOC_REQBUFS:
+      return "VIDIOC_REQBUFS";
+    case VIDIOC_QUERYBUF:
+      return "VIDIOC_QUERYBUF";
+    case VIDIOC_QBUF:
+      return "VIDIOC_QBUF";
+    case VIDIOC_DQBUF:
+      return "VIDIOC_DQBUF";
+    case VIDIOC_STREAMON:
+      return "VIDIOC_STREAMON";
+    case VIDIOC_STREAMOFF:
+      return "VIDIOC_STREAMOFF";
+    default:
+      return "VIDIOC_?";
   }
 }
 
@@ -79,7 +96,9 @@ struct FakeUvcCamera::Device {
   std::deque<std::uint32_t> queued;  // in QBUF order
   std::deque<std::uint32_t> done;    // filled, in capture order
 
-  std::size_t bytes_per_line() const { return static_cast<std::size_t>(width_px) * 2 + spec.padding_bytes_per_line; }
+  std::size_t bytes_per_line() const {
+    return static_cast<std::size_t>(width_px) * 2 + spec.padding_bytes_per_line;
+  }
   std::size_t image_bytes() const { return bytes_per_line() * static_cast<std::size_t>(height_px); }
   FakeControl* control(std::uint32_t id) {
     for (auto& c : spec.controls) {
@@ -92,12 +111,26 @@ struct FakeUvcCamera::Device {
 
 std::vector<FakeControl> FakeCameraSpec::default_controls() {
   return {
-      {V4L2_CID_EXPOSURE_AUTO, "Auto Exposure", V4L2_CTRL_TYPE_MENU, 0, 3, 1, V4L2_EXPOSURE_APERTURE_PRIORITY,
-       {V4L2_EXPOSURE_MANUAL, V4L2_EXPOSURE_APERTURE_PRIORITY}, V4L2_EXPOSURE_APERTURE_PRIORITY},
+      {V4L2_CID_EXPOSURE_AUTO,
+       "Auto Exposure",
+       V4L2_CTRL_TYPE_MENU,
+       0,
+       3,
+       1,
+       V4L2_EXPOSURE_APERTURE_PRIORITY,
+       {V4L2_EXPOSURE_MANUAL, V4L2_EXPOSURE_APERTURE_PRIORITY},
+       V4L2_EXPOSURE_APERTURE_PRIORITY},
       {V4L2_CID_EXPOSURE_ABSOLUTE, "Exposure, Absolute", V4L2_CTRL_TYPE_INTEGER, 1, 1048576, 1, 512, {}, 512},
       {V4L2_CID_AUTO_WHITE_BALANCE, "White Balance, Automatic", V4L2_CTRL_TYPE_BOOLEAN, 0, 1, 1, 1, {}, 1},
-      {V4L2_CID_WHITE_BALANCE_TEMPERATURE, "White Balance Temperature", V4L2_CTRL_TYPE_INTEGER, 2500, 6500, 1, 2500,
-       {}, 2500},
+      {V4L2_CID_WHITE_BALANCE_TEMPERATURE,
+       "White Balance Temperature",
+       V4L2_CTRL_TYPE_INTEGER,
+       2500,
+       6500,
+       1,
+       2500,
+       {},
+       2500},
       {V4L2_CID_GAIN, "Gain", V4L2_CTRL_TYPE_INTEGER, 0, 1023, 1, 32, {}, 32},
       {V4L2_CID_BRIGHTNESS, "Brightness", V4L2_CTRL_TYPE_INTEGER, -255, 255, 1, 0, {}, 0},
       {V4L2_CID_CONTRAST, "Contrast", V4L2_CTRL_TYPE_INTEGER, 0, 255, 1, 32, {}, 32},
@@ -123,8 +156,12 @@ void FakeUvcCamera::add_non_v4l2(const std::string& path) {
 }
 
 void FakeUvcCamera::set_busy(const std::string& path, bool busy) { devices_.at(path)->busy = busy; }
-void FakeUvcCamera::set_stalled(const std::string& path, bool stalled) { devices_.at(path)->stalled = stalled; }
-void FakeUvcCamera::corrupt_next(const std::string& path, int count) { devices_.at(path)->corrupt_left = count; }
+void FakeUvcCamera::set_stalled(const std::string& path, bool stalled) {
+  devices_.at(path)->stalled = stalled;
+}
+void FakeUvcCamera::corrupt_next(const std::string& path, int count) {
+  devices_.at(path)->corrupt_left = count;
+}
 
 const std::vector<std::string>& FakeUvcCamera::calls(const std::string& path) const {
   return devices_.at(path)->calls;
@@ -192,7 +229,8 @@ int FakeUvcCamera::close(int fd) {
   device->queued.clear();
   device->done.clear();
   for (auto& buffer : device->buffers) buffer.state = BufferState::kDequeued;
-  if (std::none_of(device->buffers.begin(), device->buffers.end(), [](const auto& b) { return b.mappings > 0; })) {
+  if (std::none_of(device->buffers.begin(), device->buffers.end(),
+                   [](const auto& b) { return b.mappings > 0; })) {
     device->buffers.clear();
   }
   handles_.erase(fd);
@@ -300,7 +338,8 @@ int FakeUvcCamera::handle_ioctl(Device& device, const Handle& handle, unsigned l
       query->default_value = c->default_value;
       const FakeControl* exposure_auto = device.control(V4L2_CID_EXPOSURE_AUTO);
       const FakeControl* white_auto = device.control(V4L2_CID_AUTO_WHITE_BALANCE);
-      if ((id == V4L2_CID_EXPOSURE_ABSOLUTE && exposure_auto && exposure_auto->value != V4L2_EXPOSURE_MANUAL) ||
+      if ((id == V4L2_CID_EXPOSURE_ABSOLUTE && exposure_auto &&
+           exposure_auto->value != V4L2_EXPOSURE_MANUAL) ||
           (id == V4L2_CID_WHITE_BALANCE_TEMPERATURE && white_auto && white_auto->value != 0)) {
         query->flags |= V4L2_CTRL_FLAG_INACTIVE;
       }
@@ -364,8 +403,8 @@ int FakeUvcCamera::handle_ioctl(Device& device, const Handle& handle, unsigned l
         buffer->m.offset = static_cast<__u32>(index * b.bytes.size());
         buffer->field = V4L2_FIELD_NONE;
         buffer->sequence = b.sequence;
-        buffer->flags = b.flags | V4L2_BUF_FLAG_MAPPED | V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC |
-                        V4L2_BUF_FLAG_TSTAMP_SRC_SOE;
+        buffer->flags =
+            b.flags | V4L2_BUF_FLAG_MAPPED | V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC | V4L2_BUF_FLAG_TSTAMP_SRC_SOE;
         buffer->timestamp.tv_sec = b.stamp_ns / 1000000000LL;
         buffer->timestamp.tv_usec = (b.stamp_ns % 1000000000LL) / 1000;
         return 0;
@@ -497,7 +536,8 @@ void FakeUvcCamera::deliver(Device& device, std::int64_t until_ns) {
       const auto image = test_pattern(device.width_px, device.height_px, sequence);
       const std::size_t row_bytes = static_cast<std::size_t>(device.width_px) * 2;
       for (int row = 0; row < device.height_px; ++row) {
-        std::memcpy(buffer.bytes.data() + row * device.bytes_per_line(), image.data() + row * row_bytes, row_bytes);
+        std::memcpy(buffer.bytes.data() + row * device.bytes_per_line(), image.data() + row * row_bytes,
+                    row_bytes);
       }
       buffer.state = BufferState::kDone;
       buffer.sequence = sequence;

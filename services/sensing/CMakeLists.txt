@@ -1,8 +1,8 @@
 add_library(naoloop_sensing_app STATIC sensing_app.cpp sim_camera.cpp robot_id_guard.cpp command_watchdog.cpp
-    loop_stats.cpp truth_summary.cpp)
+    loop_stats.cpp truth_summary.cpp v4l2_cameras.cpp)
 target_compile_options(naoloop_sensing_app PRIVATE ${NAOLOOP_WARNINGS})
 target_include_directories(naoloop_sensing_app PUBLIC ${CMAKE_SOURCE_DIR}/services)
-target_link_libraries(naoloop_sensing_app PUBLIC naoloop_dds naoloop_wire naoloop_offsets naoloop_calibration_data naoloop_sim naoloop_vision naoloop_util)
+target_link_libraries(naoloop_sensing_app PUBLIC naoloop_dds naoloop_wire naoloop_offsets naoloop_calibration_data naoloop_sim naoloop_vision naoloop_v4l2 naoloop_util)
 
 # The physics backend (a MuJoCo NAO) when common/physics is in the tree.
 if(TARGET naoloop_physics)

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   std::string loop_stats_out;
   int rt_priority = 0;
   std::vector<std::string> backends = {"sim"};
+  std::string cameras = "sim";
 #ifdef NAOLOOP_HAVE_PHYSICS
   backends.push_back("physics");
 #endif
@@ -119,9 +120,23 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--config-dir", config.config_dir,
                  "where the robot stores its offsets (default: $HOME/.naoloop/robot/<robot>)");
+  // Cameras: rendered (sim) or the robot's own through V4L2 (v4l2_cameras.h).
+  app.add_option("--cameras", cameras, "sim (rendered images) or v4l2 (/dev/video-top and /dev/video-bottom)")
+      ->check(CLI::IsMember({"sim", "v4l2"}));
+  auto* cameras_config_option =
+      app.add_option("--cameras-config", config.cameras_config,
+                     "v4l2: camera settings (default: config/robots/cameras.yaml)")
+          ->check(CLI::ExistingFile);
   dds_flags.add_to(app);
   return naoloop::util::run_service(
       "naoloop-sensing", app, argc, argv, [&]() -> std::unique_ptr<naoloop::util::Application> {
+        if (cameras_config_option->count() > 0 && cameras != "v4l2") {
+          throw naoloop::util::InputError("--cameras-config", "", "only with --cameras v4l2");
+        }
+        config.cameras = cameras;
+        if (cameras == "v4l2" && backend != "sim") {
+          throw naoloop::util::InputError("--cameras", "", "v4l2 is not available with --backend " + backend);
+        }
         if (backend == "sim") {
           for (const auto* option : {clock_option, pitch_option, stats_option, priority_option}) {
             if (option->count() > 0) {

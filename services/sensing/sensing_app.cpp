@@ -75,6 +75,8 @@ SensingApp::SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& 
                  ? sim::TemplateRobot(setup_.model, feet_, config.seed, robot_options(config))
                  : sim::TemplateRobot(setup_.model, feet_, sim::load_hidden_parameters(config.hidden_file),
                                       config.seed, robot_options(config))),
+      v4l2_cameras_(config.cameras == "v4l2" ? std::make_unique<V4l2Cameras>(config.cameras_config, config.robot_id)
+                                             : nullptr),
       participant_(dds_options, "sensing/" + config.robot_id, &discovery_),
       robot_id_guard_(participant_, discovery_, config.robot_id, config.duplicate_check_s),
       joint_writer_(participant_, dds::topics::kJointState),
@@ -108,7 +110,9 @@ SensingApp::SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& 
       std::cerr << "naoloop-sensing: ignoring stored offsets " << path << ": " << e.what() << "\n";
     }
   }
-  if (config_.image_rate_hz > 0.0) {
+  if (v4l2_cameras_) {
+    v4l2_cameras_->start([this](msg::CameraImage& image) { image_writer_.write(image); });
+  } else if (config_.image_rate_hz > 0.0) {
     const ImageEncoding encoding = image_encoding_from_name(config_.image_encoding);
     top_camera_ =
         std::make_unique<SimCamera>("top", config_.image_width_px, config_.image_height_px, encoding);
@@ -119,6 +123,7 @@ SensingApp::SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& 
 }
 
 SensingApp::~SensingApp() {
+  if (v4l2_cameras_) v4l2_cameras_->stop();
   stop_images_ = true;
   if (image_thread_.joinable()) image_thread_.join();
 }
@@ -137,6 +142,7 @@ std::uint64_t SensingApp::run() {
       stop_images_ = true;
       throw std::runtime_error(other);
     }
+    if (v4l2_cameras_ && !v4l2_cameras_->failure().empty()) throw std::runtime_error(v4l2_cameras_->failure());
     bool settled_now = false;
     {
       std::lock_guard<std::mutex> lock(robot_mutex_);

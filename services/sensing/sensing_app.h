@@ -20,6 +20,8 @@
 //   seed, hidden_file  the simulated robot's hidden parameters (drawn from the seed, or a file)
 //   truth_out      where the test rig writes the hidden parameters for comparisons after the fact
 //   image_*        camera images: rate, resolution, encoding (yuv422 | bgr8 | jpeg)
+//   cameras        "sim": rendered images (image_*); "v4l2": the robot's cameras (v4l2_cameras.h),
+//                  set up by cameras_config (config/robots/cameras.yaml by default)
 //   config_dir     where the robot keeps its offsets ($HOME/.naoloop/robot/<robot_id> by default)
 #pragma once
 
@@ -37,6 +39,7 @@
 #include "offsets/robot_offsets.h"
 #include "sensing/robot_id_guard.h"
 #include "sensing/sim_camera.h"
+#include "sensing/v4l2_cameras.h"
 #include "sim/template_robot.h"
 
 namespace naoloop::sensing {
@@ -56,6 +59,8 @@ struct SensingConfig {
   double backlash_deg = 0.15;
   // How long the service listens for another publisher of its robot id before it publishes.
   double duplicate_check_s = 2.5;
+  std::string cameras = "sim";  // "sim" | "v4l2"
+  std::string cameras_config;   // v4l2: empty = config/robots/cameras.yaml
 };
 
 // Where a robot keeps its offsets file.
@@ -92,6 +97,8 @@ class SensingApp {
 
   std::unique_ptr<SimCamera> top_camera_;
   std::unique_ptr<SimCamera> bottom_camera_;
+  // Opened before any DDS entity exists, so a missing camera ends the service before it joins.
+  std::unique_ptr<V4l2Cameras> v4l2_cameras_;
 
   dds::DiscoveryMonitor discovery_;  // names the participant that uses this robot id too
   dds::Participant participant_;

@@ -3,3 +3,9 @@ naoloop_test(v4l2_tests
   SOURCES capture_test.cpp fake_uvc_camera_test.cpp camera_settings_test.cpp
   LIBS naoloop_v4l2
   LABELS unit v4l2)
+
+# naoloop-sensing --cameras v4l2 without a usable device (real processes; domain 190).
+naoloop_test(v4l2_cli_tests
+  SOURCES sensing_cameras_cli_test.cpp
+  LABELS integration v4l2)
+add_dependencies(v4l2_cli_tests naoloop-sensing)

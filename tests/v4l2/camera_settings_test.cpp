@@ -1,4 +1,6 @@
 // config/robots/cameras.yaml: the shipped file loads, and every bad value is named by its key.
+#include "v4l2/camera_settings.h"
+
 #include <gtest/gtest.h>
 #include <linux/videodev2.h>
 #include <unistd.h>
@@ -8,13 +10,13 @@
 #include <string>
 
 #include "util/input_error.h"
-#include "v4l2/camera_settings.h"
 
 namespace naoloop::v4l2 {
 namespace {
 
 std::string error_of(const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("naoloop_cameras_" + std::to_string(::getpid()) + ".yaml");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("naoloop_cameras_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(path) << text;
   std::string message;
   try {
@@ -27,7 +29,8 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(CameraSettings, TheShippedFileNamesTheNaoDevicesWithManualExposureAndWhiteBalance) {
-  const auto settings = load_cameras_settings(std::string(NAOLOOP_SOURCE_DIR) + "/config/robots/cameras.yaml");
+  const auto settings =
+      load_cameras_settings(std::string(NAOLOOP_SOURCE_DIR) + "/config/robots/cameras.yaml");
   EXPECT_EQ(settings.top.device, "/dev/video-top");
   EXPECT_EQ(settings.bottom.device, "/dev/video-bottom");
   EXPECT_EQ(settings.top.width_px, 640);

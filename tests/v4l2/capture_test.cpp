@@ -1,6 +1,8 @@
 // The capture code of the robot (common/v4l2/capture.h) against the fake UVC camera: the ioctl
 // sequence, format and rate negotiation, buffers, time stamps, controls and the errors of a device
 // that is missing, busy, or not a capture device (the last also with the real system calls).
+#include "v4l2/capture.h"
+
 #include <gtest/gtest.h>
 #include <linux/videodev2.h>
 #include <unistd.h>
@@ -12,7 +14,6 @@
 #include <vector>
 
 #include "util/input_error.h"
-#include "v4l2/capture.h"
 #include "v4l2/fake_uvc_camera.h"
 
 namespace naoloop::v4l2 {
@@ -28,7 +29,8 @@ CameraSettings top_settings() {
 
 std::vector<std::string> without_polls(const std::vector<std::string>& calls) {
   std::vector<std::string> out;
-  std::copy_if(calls.begin(), calls.end(), std::back_inserter(out), [](const auto& c) { return c != "poll"; });
+  std::copy_if(calls.begin(), calls.end(), std::back_inserter(out),
+               [](const auto& c) { return c != "poll"; });
   return out;
 }
 
@@ -56,16 +58,43 @@ TEST(V4l2Capture, OpensConfiguresStreamsAndClosesInTheKernelApiOrder) {
     ASSERT_TRUE(camera.next(1000).has_value());
     camera.stop();
   }
-  const std::vector<std::string> expected = {
-      "open", "VIDIOC_QUERYCAP", "VIDIOC_S_FMT", "VIDIOC_S_PARM",
-      "VIDIOC_QUERYCTRL", "VIDIOC_S_CTRL", "VIDIOC_G_CTRL",   // auto exposure off first
-      "VIDIOC_QUERYCTRL", "VIDIOC_S_CTRL", "VIDIOC_G_CTRL",   // then the manual exposure
-      "VIDIOC_REQBUFS",
-      "VIDIOC_QUERYBUF", "mmap", "VIDIOC_QUERYBUF", "mmap", "VIDIOC_QUERYBUF", "mmap", "VIDIOC_QUERYBUF", "mmap",
-      "VIDIOC_QBUF", "VIDIOC_QBUF", "VIDIOC_QBUF", "VIDIOC_QBUF",
-      "VIDIOC_STREAMON", "VIDIOC_DQBUF", "VIDIOC_QBUF",
-      "VIDIOC_STREAMOFF", "VIDIOC_QBUF", "VIDIOC_QBUF", "VIDIOC_QBUF", "VIDIOC_QBUF",
-      "munmap", "munmap", "munmap", "munmap", "VIDIOC_REQBUFS", "close"};
+  const std::vector<std::string> expected = {"open",
+                                             "VIDIOC_QUERYCAP",
+                                             "VIDIOC_S_FMT",
+                                             "VIDIOC_S_PARM",
+                                             "VIDIOC_QUERYCTRL",
+                                             "VIDIOC_S_CTRL",
+                                             "VIDIOC_G_CTRL",  // auto exposure off first
+                                             "VIDIOC_QUERYCTRL",
+                                             "VIDIOC_S_CTRL",
+                                             "VIDIOC_G_CTRL",  // then the manual exposure
+                                             "VIDIOC_REQBUFS",
+                                             "VIDIOC_QUERYBUF",
+                                             "mmap",
+                                             "VIDIOC_QUERYBUF",
+                                             "mmap",
+                                             "VIDIOC_QUERYBUF",
+                                             "mmap",
+                                             "VIDIOC_QUERYBUF",
+                                             "mmap",
+                                             "VIDIOC_QBUF",
+                                             "VIDIOC_QBUF",
+                                             "VIDIOC_QBUF",
+                                             "VIDIOC_QBUF",
+                                             "VIDIOC_STREAMON",
+                                             "VIDIOC_DQBUF",
+                                             "VIDIOC_QBUF",
+                                             "VIDIOC_STREAMOFF",
+                                             "VIDIOC_QBUF",
+                                             "VIDIOC_QBUF",
+                                             "VIDIOC_QBUF",
+                                             "VIDIOC_QBUF",
+                                             "munmap",
+                                             "munmap",
+                                             "munmap",
+                                             "munmap",
+                                             "VIDIOC_REQBUFS",
+                                             "close"};
   EXPECT_EQ(without_polls(fake.calls(kTop)), expected);
   EXPECT_EQ(fake.open_descriptors(), 0);
   EXPECT_EQ(fake.mapped_buffers(), 0);
@@ -91,7 +120,8 @@ TEST(V4l2Capture, DeliversBothNaoResolutionsAsPackedYuyvWithTheDevicePattern) {
       EXPECT_EQ(frame->width_px, width);
       EXPECT_EQ(frame->height_px, height);
       EXPECT_EQ(frame->sequence, n);
-      EXPECT_EQ(frame->yuyv, FakeUvcCamera::test_pattern(width, height, n)) << width << "x" << height << " #" << n;
+      EXPECT_EQ(frame->yuyv, FakeUvcCamera::test_pattern(width, height, n))
+          << width << "x" << height << " #" << n;
     }
   }
 }
@@ -181,7 +211,8 @@ TEST(V4l2Capture, AppliesControlsAndRefusesValuesOutsideTheDeviceRangeNamingTheK
   // The device would clamp 9000 K to 6500 K silently: refused with its range instead.
   settings.controls = {{"white_balance_temperature_k", V4L2_CID_WHITE_BALANCE_TEMPERATURE, 9000}};
   const std::string message = input_error_of([&] { V4l2Camera camera(fake, settings); });
-  EXPECT_NE(message.find("cameras.yaml: top.controls.white_balance_temperature_k"), std::string::npos) << message;
+  EXPECT_NE(message.find("cameras.yaml: top.controls.white_balance_temperature_k"), std::string::npos)
+      << message;
   EXPECT_NE(message.find("[2500, 6500]"), std::string::npos) << message;
   EXPECT_EQ(fake.open_descriptors(), 0);
 
@@ -191,8 +222,9 @@ TEST(V4l2Capture, AppliesControlsAndRefusesValuesOutsideTheDeviceRangeNamingTheK
   spec.controls.clear();
   plain.add_device(kTop, spec);
   settings.controls = {{"gain", V4L2_CID_GAIN, 64}};
-  EXPECT_NE(input_error_of([&] { V4l2Camera camera(plain, settings); }).find("top.controls.gain: " + kTop +
-                                                                             " has no such control"),
+  EXPECT_NE(input_error_of([&] {
+              V4l2Camera camera(plain, settings);
+            }).find("top.controls.gain: " + kTop + " has no such control"),
             std::string::npos);
 }
 
@@ -206,8 +238,10 @@ TEST(V4l2Capture, RefusesASizeOrRateTheDeviceAdjustsNamingTheKey) {
   settings.width_px = 1280;
   settings.height_px = 960;
   std::string message = input_error_of([&] { V4l2Camera camera(fake, settings); });
-  EXPECT_NE(message.find("cameras.yaml: top.width_px: 1280 x 960 is not a size of /dev/video-top (it offers 640 x 480"),
-            std::string::npos)
+  EXPECT_NE(
+      message.find(
+          "cameras.yaml: top.width_px: 1280 x 960 is not a size of /dev/video-top (it offers 640 x 480"),
+      std::string::npos)
       << message;
   settings.width_px = 640;
   settings.height_px = 480;
@@ -225,7 +259,8 @@ TEST(V4l2Capture, NamesAMissingBusyOrNonCaptureDeviceAndTheReason) {
   fake.add_device(kTop);
   fake.set_busy(kTop, true);
   message = input_error_of([&] { V4l2Camera camera(fake, top_settings()); });
-  EXPECT_NE(message.find(kTop + ": top camera: VIDIOC_S_FMT: the device is busy"), std::string::npos) << message;
+  EXPECT_NE(message.find(kTop + ": top camera: VIDIOC_S_FMT: the device is busy"), std::string::npos)
+      << message;
 
   FakeUvcCamera metadata;
   FakeCameraSpec spec;
@@ -245,14 +280,18 @@ TEST(V4l2Capture, TheRealSystemCallsNameAMissingDeviceAndFilesThatAreNoCameras) 
   LibcDeviceIo io;
   CameraSettings settings = top_settings();
   settings.device = "/nonexistent/video-top";
-  EXPECT_NE(input_error_of([&] { V4l2Camera camera(io, settings); }).find("/nonexistent/video-top: top camera: cannot open: no such device"),
+  EXPECT_NE(input_error_of([&] {
+              V4l2Camera camera(io, settings);
+            }).find("/nonexistent/video-top: top camera: cannot open: no such device"),
             std::string::npos);
-  const auto file = std::filesystem::temp_directory_path() / ("naoloop_v4l2_not_a_camera_" + std::to_string(::getpid()));
+  const auto file =
+      std::filesystem::temp_directory_path() / ("naoloop_v4l2_not_a_camera_" + std::to_string(::getpid()));
   std::ofstream(file) << "not a camera\n";
   for (const std::string& path : {std::string("/dev/null"), file.string()}) {
     settings.device = path;
     const std::string message = input_error_of([&] { V4l2Camera camera(io, settings); });
-    EXPECT_NE(message.find(path + ": top camera: VIDIOC_QUERYCAP: not a V4L2 device"), std::string::npos) << message;
+    EXPECT_NE(message.find(path + ": top camera: VIDIOC_QUERYCAP: not a V4L2 device"), std::string::npos)
+        << message;
   }
   std::filesystem::remove(file);
 }

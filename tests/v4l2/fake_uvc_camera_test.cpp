@@ -1,13 +1,13 @@
 // The fake UVC camera keeps the kernel's V4L2 rules, checked with raw ioctls: what the capture code
 // is tested against must refuse what a real driver refuses.
+#include "v4l2/fake_uvc_camera.h"
+
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <linux/videodev2.h>
 #include <sys/mman.h>
 
 #include <cerrno>
-
-#include "v4l2/fake_uvc_camera.h"
 
 namespace naoloop::v4l2 {
 namespace {
