@@ -1,0 +1,1 @@
+int naoloop_deploy_fixture() { return 0; }
