@@ -1,5 +1,6 @@
 // naoloop-sensing: publishes a robot's joint and inertial state (see sensing_app.h).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -123,10 +124,9 @@ int main(int argc, char** argv) {
   // Cameras: rendered (sim) or the robot's own through V4L2 (v4l2_cameras.h).
   app.add_option("--cameras", cameras, "sim (rendered images) or v4l2 (/dev/video-top and /dev/video-bottom)")
       ->check(CLI::IsMember({"sim", "v4l2"}));
-  auto* cameras_config_option =
-      app.add_option("--cameras-config", config.cameras_config,
-                     "v4l2: camera settings (default: config/robots/cameras.yaml)")
-          ->check(CLI::ExistingFile);
+  auto* cameras_config_option = app.add_option("--cameras-config", config.cameras_config,
+                                               "v4l2: camera settings (default: config/robots/cameras.yaml)")
+                                    ->check(CLI::ExistingFile);
   dds_flags.add_to(app);
   return naoloop::util::run_service(
       "naoloop-sensing", app, argc, argv, [&]() -> std::unique_ptr<naoloop::util::Application> {
@@ -134,8 +134,20 @@ int main(int argc, char** argv) {
           throw naoloop::util::InputError("--cameras-config", "", "only with --cameras v4l2");
         }
         config.cameras = cameras;
-        if (cameras == "v4l2" && backend != "sim") {
-          throw naoloop::util::InputError("--cameras", "", "v4l2 is not available with --backend " + backend);
+        const std::vector<std::string> backends_with_v4l2 = {"sim"};  // the backends owning a V4l2Cameras
+        if (cameras == "v4l2") {
+          if (std::find(backends_with_v4l2.begin(), backends_with_v4l2.end(), backend) ==
+              backends_with_v4l2.end()) {
+            throw naoloop::util::InputError("--cameras", "",
+                                            "v4l2 is not available with --backend " + backend);
+          }
+          for (const char* name :
+               {"--image-rate-hz", "--image-width", "--image-height", "--image-encoding"}) {
+            if (app.get_option(name)->count() > 0) {
+              throw naoloop::util::InputError(name, "",
+                                              "only with --cameras sim (v4l2: config/robots/cameras.yaml)");
+            }
+          }
         }
         if (backend == "sim") {
           for (const auto* option : {clock_option, pitch_option, stats_option, priority_option}) {

@@ -75,8 +75,9 @@ SensingApp::SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& 
                  ? sim::TemplateRobot(setup_.model, feet_, config.seed, robot_options(config))
                  : sim::TemplateRobot(setup_.model, feet_, sim::load_hidden_parameters(config.hidden_file),
                                       config.seed, robot_options(config))),
-      v4l2_cameras_(config.cameras == "v4l2" ? std::make_unique<V4l2Cameras>(config.cameras_config, config.robot_id)
-                                             : nullptr),
+      v4l2_cameras_(config.cameras == "v4l2"
+                        ? std::make_unique<V4l2Cameras>(config.cameras_config, config.robot_id)
+                        : nullptr),
       participant_(dds_options, "sensing/" + config.robot_id, &discovery_),
       robot_id_guard_(participant_, discovery_, config.robot_id, config.duplicate_check_s),
       joint_writer_(participant_, dds::topics::kJointState),
@@ -142,7 +143,8 @@ std::uint64_t SensingApp::run() {
       stop_images_ = true;
       throw std::runtime_error(other);
     }
-    if (v4l2_cameras_ && !v4l2_cameras_->failure().empty()) throw std::runtime_error(v4l2_cameras_->failure());
+    if (v4l2_cameras_ && !v4l2_cameras_->failure().empty())
+      throw std::runtime_error(v4l2_cameras_->failure());
     bool settled_now = false;
     {
       std::lock_guard<std::mutex> lock(robot_mutex_);

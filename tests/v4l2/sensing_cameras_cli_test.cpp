@@ -94,6 +94,10 @@ TEST_F(SensingCameras, BadSettingsExit2NamingTheKey) {
   out = run("--cameras-config " + path.string());  // settings of cameras that are not used
   EXPECT_EQ(out.exit_code, 2) << out.stderr_text;
   EXPECT_NE(out.stderr_text.find("--cameras-config"), std::string::npos) << out.stderr_text;
+  out = run("--cameras v4l2 --image-width 320");  // the rendered images' settings
+  EXPECT_EQ(out.exit_code, 2) << out.stderr_text;
+  EXPECT_NE(out.stderr_text.find("--image-width: only with --cameras sim"), std::string::npos)
+      << out.stderr_text;
 }
 
 }  // namespace
