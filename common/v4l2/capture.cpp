@@ -63,10 +63,7 @@ V4l2Camera::V4l2Camera(DeviceIo& io, const CameraSettings& settings) : io_(io), 
 
 V4l2Camera::~V4l2Camera() { release(); }
 
-int V4l2Camera::xioctl(unsigned long request, void* arg, const char* name) {
-  (void)name;
-  return io_.ioctl(fd_, request, arg);
-}
+int V4l2Camera::xioctl(unsigned long request, void* arg) { return io_.ioctl(fd_, request, arg); }
 
 void V4l2Camera::fail_unusable(const std::string& what, int error) const {
   throw util::InputError(settings_.device, "", settings_.name + " camera: " + what + ": " + reason(error));
@@ -79,7 +76,7 @@ void V4l2Camera::fail_streaming(const std::string& what, int error) const {
 
 void V4l2Camera::check_capabilities() {
   v4l2_capability caps{};
-  if (xioctl(VIDIOC_QUERYCAP, &caps, "VIDIOC_QUERYCAP") < 0) fail_unusable("VIDIOC_QUERYCAP", errno);
+  if (xioctl(VIDIOC_QUERYCAP, &caps) < 0) fail_unusable("VIDIOC_QUERYCAP", errno);
   negotiated_.driver = text_of(caps.driver, sizeof(caps.driver));
   negotiated_.card = text_of(caps.card, sizeof(caps.card));
   // device_caps describe this node; capabilities the whole physical device.
@@ -104,7 +101,7 @@ void V4l2Camera::set_format() {
   format.fmt.pix.height = static_cast<__u32>(settings_.height_px);
   format.fmt.pix.pixelformat = V4L2_PIX_FMT_YUYV;
   format.fmt.pix.field = V4L2_FIELD_NONE;
-  if (xioctl(VIDIOC_S_FMT, &format, "VIDIOC_S_FMT") < 0) fail_unusable("VIDIOC_S_FMT", errno);
+  if (xioctl(VIDIOC_S_FMT, &format) < 0) fail_unusable("VIDIOC_S_FMT", errno);
   const auto& pix = format.fmt.pix;
   if (pix.pixelformat != V4L2_PIX_FMT_YUYV) {
     throw util::InputError(settings_.device, "",
@@ -139,7 +136,7 @@ void V4l2Camera::set_rate() {
   // 1 / rate as a fraction the driver can compare with its intervals (30 Hz: 1000 / 30000).
   parm.parm.capture.timeperframe.numerator = 1000;
   parm.parm.capture.timeperframe.denominator = static_cast<__u32>(std::lround(settings_.rate_hz * 1000.0));
-  if (xioctl(VIDIOC_S_PARM, &parm, "VIDIOC_S_PARM") < 0) fail_unusable("VIDIOC_S_PARM", errno);
+  if (xioctl(VIDIOC_S_PARM, &parm) < 0) fail_unusable("VIDIOC_S_PARM", errno);
   const auto& interval = parm.parm.capture.timeperframe;
   if (!(parm.parm.capture.capability & V4L2_CAP_TIMEPERFRAME) || interval.numerator == 0 ||
       interval.denominator == 0) {
@@ -162,7 +159,7 @@ void V4l2Camera::set_controls() {
     const std::string key = settings_.key("controls." + setting.key);
     v4l2_queryctrl query{};
     query.id = setting.id;
-    if (xioctl(VIDIOC_QUERYCTRL, &query, "VIDIOC_QUERYCTRL") < 0) {
+    if (xioctl(VIDIOC_QUERYCTRL, &query) < 0) {
       if (errno == EINVAL) throw util::InputError(source, key, settings_.device + " has no such control");
       fail_unusable("VIDIOC_QUERYCTRL " + setting.key, errno);
     }
@@ -179,7 +176,7 @@ void V4l2Camera::set_controls() {
     v4l2_control control{};
     control.id = setting.id;
     control.value = setting.value;
-    if (xioctl(VIDIOC_S_CTRL, &control, "VIDIOC_S_CTRL") < 0) {
+    if (xioctl(VIDIOC_S_CTRL, &control) < 0) {
       if (errno == EINVAL || errno == ERANGE || errno == EACCES) {
         throw util::InputError(
             source, key,
@@ -189,8 +186,7 @@ void V4l2Camera::set_controls() {
     }
     v4l2_control readback{};
     readback.id = setting.id;
-    if (xioctl(VIDIOC_G_CTRL, &readback, "VIDIOC_G_CTRL") < 0)
-      fail_unusable("VIDIOC_G_CTRL " + setting.key, errno);
+    if (xioctl(VIDIOC_G_CTRL, &readback) < 0) fail_unusable("VIDIOC_G_CTRL " + setting.key, errno);
     if (readback.value != setting.value) {
       throw util::InputError(source, key,
                              settings_.device + " set " + std::to_string(readback.value) + " instead of " +
@@ -204,7 +200,7 @@ void V4l2Camera::map_buffers() {
   request.count = static_cast<__u32>(settings_.buffer_count);
   request.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
   request.memory = V4L2_MEMORY_MMAP;
-  if (xioctl(VIDIOC_REQBUFS, &request, "VIDIOC_REQBUFS") < 0) fail_unusable("VIDIOC_REQBUFS", errno);
+  if (xioctl(VIDIOC_REQBUFS, &request) < 0) fail_unusable("VIDIOC_REQBUFS", errno);
   if (request.count < 2) {
     fail_streaming("VIDIOC_REQBUFS gave " + std::to_string(request.count) + " buffers, at least 2 needed",
                    ENOMEM);
@@ -216,7 +212,7 @@ void V4l2Camera::map_buffers() {
     buffer.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     buffer.memory = V4L2_MEMORY_MMAP;
     buffer.index = index;
-    if (xioctl(VIDIOC_QUERYBUF, &buffer, "VIDIOC_QUERYBUF") < 0) fail_streaming("VIDIOC_QUERYBUF", errno);
+    if (xioctl(VIDIOC_QUERYBUF, &buffer) < 0) fail_streaming("VIDIOC_QUERYBUF", errno);
     if (buffer.length < static_cast<std::uint32_t>(negotiated_.image_bytes)) {
       fail_streaming("buffer " + std::to_string(index) + " is smaller than an image", EINVAL);
     }
@@ -229,14 +225,14 @@ void V4l2Camera::map_buffers() {
     buffer.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     buffer.memory = V4L2_MEMORY_MMAP;
     buffer.index = index;
-    if (xioctl(VIDIOC_QBUF, &buffer, "VIDIOC_QBUF") < 0) fail_streaming("VIDIOC_QBUF", errno);
+    if (xioctl(VIDIOC_QBUF, &buffer) < 0) fail_streaming("VIDIOC_QBUF", errno);
   }
 }
 
 void V4l2Camera::start() {
   if (streaming_) return;
   int type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-  if (xioctl(VIDIOC_STREAMON, &type, "VIDIOC_STREAMON") < 0) {
+  if (xioctl(VIDIOC_STREAMON, &type) < 0) {
     if (errno == EBUSY || errno == ENOSPC) fail_unusable("VIDIOC_STREAMON", errno);
     fail_streaming("VIDIOC_STREAMON", errno);
   }
@@ -247,7 +243,7 @@ void V4l2Camera::start() {
 void V4l2Camera::stop() {
   if (!streaming_) return;
   int type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-  xioctl(VIDIOC_STREAMOFF, &type, "VIDIOC_STREAMOFF");
+  xioctl(VIDIOC_STREAMOFF, &type);
   streaming_ = false;
   // STREAMOFF returned every buffer to the application: queue them again for the next start().
   for (std::uint32_t index = 0; index < buffers_.size(); ++index) {
@@ -255,8 +251,7 @@ void V4l2Camera::stop() {
     buffer.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     buffer.memory = V4L2_MEMORY_MMAP;
     buffer.index = index;
-    if (xioctl(VIDIOC_QBUF, &buffer, "VIDIOC_QBUF") < 0)
-      fail_streaming("VIDIOC_QBUF after VIDIOC_STREAMOFF", errno);
+    if (xioctl(VIDIOC_QBUF, &buffer) < 0) fail_streaming("VIDIOC_QBUF after VIDIOC_STREAMOFF", errno);
   }
 }
 
@@ -278,7 +273,7 @@ std::optional<Frame> V4l2Camera::next(int timeout_ms) {
     v4l2_buffer buffer{};
     buffer.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     buffer.memory = V4L2_MEMORY_MMAP;
-    if (xioctl(VIDIOC_DQBUF, &buffer, "VIDIOC_DQBUF") < 0) {
+    if (xioctl(VIDIOC_DQBUF, &buffer) < 0) {
       if (errno == EAGAIN) continue;  // woken without a buffer
       fail_streaming("VIDIOC_DQBUF", errno);
     }
@@ -307,10 +302,10 @@ std::optional<Frame> V4l2Camera::next(int timeout_ms) {
     if (corrupt) {
       ++stats_.corrupt_frames;
     } else {
-      frame = copy_out(buffer.index, buffer.bytesused, buffer.sequence, monotonic_ns);
+      frame = copy_out(buffer.index, buffer.sequence, monotonic_ns);
       frame->stamp_ns = monotonic_ns + offset_ns;
     }
-    if (xioctl(VIDIOC_QBUF, &buffer, "VIDIOC_QBUF") < 0) fail_streaming("VIDIOC_QBUF", errno);
+    if (xioctl(VIDIOC_QBUF, &buffer) < 0) fail_streaming("VIDIOC_QBUF", errno);
     if (frame) {
       ++stats_.frames;
       return frame;
@@ -320,9 +315,7 @@ std::optional<Frame> V4l2Camera::next(int timeout_ms) {
   return std::nullopt;
 }
 
-Frame V4l2Camera::copy_out(std::uint32_t index, std::uint32_t bytes_used, std::uint32_t sequence,
-                           std::int64_t monotonic_ns) {
-  (void)bytes_used;
+Frame V4l2Camera::copy_out(std::uint32_t index, std::uint32_t sequence, std::int64_t monotonic_ns) {
   Frame frame;
   frame.width_px = negotiated_.width_px;
   frame.height_px = negotiated_.height_px;
@@ -345,7 +338,7 @@ void V4l2Camera::release() {
   if (fd_ < 0) return;
   if (streaming_) {
     int type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-    xioctl(VIDIOC_STREAMOFF, &type, "VIDIOC_STREAMOFF");
+    xioctl(VIDIOC_STREAMOFF, &type);
     streaming_ = false;
   }
   for (auto& buffer : buffers_) {
@@ -356,7 +349,7 @@ void V4l2Camera::release() {
     request.count = 0;
     request.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     request.memory = V4L2_MEMORY_MMAP;
-    xioctl(VIDIOC_REQBUFS, &request, "VIDIOC_REQBUFS");
+    xioctl(VIDIOC_REQBUFS, &request);
   }
   buffers_.clear();
   io_.close(fd_);

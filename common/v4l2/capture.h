@@ -85,7 +85,7 @@ class V4l2Camera {
     std::size_t length = 0;
   };
 
-  int xioctl(unsigned long request, void* arg, const char* name);
+  int xioctl(unsigned long request, void* arg);
   [[noreturn]] void fail_unusable(const std::string& what, int error) const;
   [[noreturn]] void fail_streaming(const std::string& what, int error) const;
   void check_capabilities();
@@ -94,8 +94,7 @@ class V4l2Camera {
   void set_controls();
   void map_buffers();
   void release();
-  Frame copy_out(std::uint32_t index, std::uint32_t bytes_used, std::uint32_t sequence,
-                 std::int64_t monotonic_ns);
+  Frame copy_out(std::uint32_t index, std::uint32_t sequence, std::int64_t monotonic_ns);
 
   DeviceIo& io_;
   CameraSettings settings_;

@@ -144,6 +144,7 @@ FakeUvcCamera::FakeUvcCamera() = default;
 FakeUvcCamera::~FakeUvcCamera() = default;
 
 void FakeUvcCamera::add_device(const std::string& path, const FakeCameraSpec& spec) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   auto device = std::make_unique<Device>();
   device->path = path;
   device->spec = spec;
@@ -151,32 +152,44 @@ void FakeUvcCamera::add_device(const std::string& path, const FakeCameraSpec& sp
 }
 
 void FakeUvcCamera::add_non_v4l2(const std::string& path) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   add_device(path);
   devices_[path]->v4l2 = false;
 }
 
-void FakeUvcCamera::set_busy(const std::string& path, bool busy) { devices_.at(path)->busy = busy; }
+void FakeUvcCamera::set_busy(const std::string& path, bool busy) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  devices_.at(path)->busy = busy;
+}
 void FakeUvcCamera::set_stalled(const std::string& path, bool stalled) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   devices_.at(path)->stalled = stalled;
 }
 void FakeUvcCamera::corrupt_next(const std::string& path, int count) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   devices_.at(path)->corrupt_left = count;
 }
 
 const std::vector<std::string>& FakeUvcCamera::calls(const std::string& path) const {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   return devices_.at(path)->calls;
 }
 
 std::int32_t FakeUvcCamera::control_value(const std::string& path, std::uint32_t id) const {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   for (const auto& c : devices_.at(path)->spec.controls) {
     if (c.id == id) return c.value;
   }
   throw std::out_of_range("no such control");
 }
 
-int FakeUvcCamera::open_descriptors() const { return static_cast<int>(handles_.size()); }
+int FakeUvcCamera::open_descriptors() const {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
+  return static_cast<int>(handles_.size());
+}
 
 int FakeUvcCamera::mapped_buffers() const {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   int count = 0;
   for (const auto& [path, device] : devices_) {
     for (const auto& buffer : device->buffers) count += buffer.mappings;
@@ -206,21 +219,18 @@ FakeUvcCamera::Device* FakeUvcCamera::device_of(int fd) {
 }
 
 int FakeUvcCamera::open(const char* path, int flags) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   const auto it = devices_.find(path);
   if (it == devices_.end()) return fail(ENOENT);
   Device& device = *it->second;
   device.calls.emplace_back("open");
-  if ((flags & O_ACCMODE) != O_RDWR && device.v4l2) {
-    // uvcvideo opens read-only too, but streaming needs write access to queue buffers: the
-    // capture code must ask for O_RDWR.
-    return fail(EACCES);
-  }
   const int fd = next_fd_++;
-  handles_[fd] = {&device, (flags & O_NONBLOCK) != 0};
+  handles_[fd] = {&device, (flags & O_NONBLOCK) != 0, (flags & O_ACCMODE) != O_RDONLY};
   return fd;
 }
 
 int FakeUvcCamera::close(int fd) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   Device* device = device_of(fd);
   if (device == nullptr) return fail(EBADF);
   device->calls.emplace_back("close");
@@ -238,6 +248,7 @@ int FakeUvcCamera::close(int fd) {
 }
 
 int FakeUvcCamera::ioctl(int fd, unsigned long request, void* arg) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   const auto it = handles_.find(fd);
   if (it == handles_.end()) return fail(EBADF);
   Device& device = *it->second.device;
@@ -453,12 +464,17 @@ int FakeUvcCamera::handle_ioctl(Device& device, const Handle& handle, unsigned l
 }
 
 void* FakeUvcCamera::mmap(std::size_t length, int prot, int flags, int fd, off_t offset) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   Device* device = device_of(fd);
   if (device == nullptr) {
     errno = EBADF;
     return MAP_FAILED;
   }
   device->calls.emplace_back("mmap");
+  if ((prot & PROT_WRITE) && !handles_.at(fd).writable) {
+    errno = EACCES;  // a shared writable mapping of a descriptor opened read-only
+    return MAP_FAILED;
+  }
   if (!device->v4l2 || device->buffers.empty() || !(flags & MAP_SHARED) || !(prot & PROT_READ)) {
     errno = EINVAL;
     return MAP_FAILED;
@@ -474,6 +490,7 @@ void* FakeUvcCamera::mmap(std::size_t length, int prot, int flags, int fd, off_t
 }
 
 int FakeUvcCamera::munmap(void* address, std::size_t length) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   (void)length;
   for (auto& [path, device] : devices_) {
     for (auto& buffer : device->buffers) {
@@ -488,6 +505,7 @@ int FakeUvcCamera::munmap(void* address, std::size_t length) {
 }
 
 int FakeUvcCamera::poll(int fd, short events, short* revents, int timeout_ms) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   Device* device = device_of(fd);
   *revents = 0;
   if (device == nullptr) {
@@ -519,6 +537,7 @@ int FakeUvcCamera::poll(int fd, short events, short* revents, int timeout_ms) {
 }
 
 void FakeUvcCamera::advance_ns(std::int64_t duration_ns) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   monotonic_ns_ += duration_ns;
   for (auto& [path, device] : devices_) deliver(*device, monotonic_ns_);
 }
@@ -555,6 +574,7 @@ void FakeUvcCamera::deliver(Device& device, std::int64_t until_ns) {
 }
 
 std::int64_t FakeUvcCamera::clock_ns(clockid_t clock) {
+  std::lock_guard<std::recursive_mutex> lock(mutex_);
   return clock == CLOCK_REALTIME ? monotonic_ns_ + kRealtimeOffsetNs : monotonic_ns_;
 }
 

@@ -2,7 +2,7 @@
 // (capture.h) is the code that runs on the robot; only the system calls below it are replaced.
 //
 // It implements the V4L2 semantics of a UVC camera driven by uvcvideo + videobuf2, in memory:
-//   open        ENOENT for an unknown path; EBUSY for a device set busy(); a path added with
+//   open        ENOENT for an unknown path; a path added with
 //               add_non_v4l2() opens, and answers every ioctl with ENOTTY (a regular file, /dev/null)
 //   QUERYCAP    driver "uvcvideo", capture + streaming (each can be removed)
 //   S_FMT/G_FMT/TRY_FMT  YUYV only (another pixel format is replaced by YUYV, as uvcvideo does); a
@@ -15,6 +15,7 @@
 //   REQBUFS     MMAP only (EINVAL otherwise); count clamped to [2, 32]; EBUSY while streaming or
 //               while a buffer is still mapped when freeing; 0 frees
 //   QUERYBUF/mmap  offsets of page-aligned buffers; a wrong offset or length EINVAL
+//               (a writable shared mapping of a descriptor opened read-only: EACCES)
 //   QBUF/DQBUF  EINVAL for a bad index or a buffer already queued; DQBUF EINVAL when not
 //               streaming, EAGAIN (O_NONBLOCK) when no frame is done
 //   STREAMON/OFF  EINVAL without buffers; STREAMOFF returns every buffer to the application
@@ -23,13 +24,14 @@
 // fills the oldest queued buffer (sequence number, V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC stamp at the
 // frame's start, `latency_ns` before it becomes ready); a frame due with nothing queued is
 // dropped (the sequence number still counts it). Images are YUYV colour bars shifted by two
-// pixels per frame (test_pattern()). Every call is logged by name (calls()).
+// pixels per frame (test_pattern()). Every call is logged by name (calls()). Thread-safe.
 #pragma once
 
 #include <cstdint>
 #include <deque>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -105,11 +107,13 @@ class FakeUvcCamera final : public DeviceIo {
   struct Handle {
     Device* device = nullptr;
     bool nonblocking = false;
+    bool writable = false;
   };
   Device* device_of(int fd);
   int handle_ioctl(Device& device, const Handle& handle, unsigned long request, void* arg);
   void deliver(Device& device, std::int64_t until_ns);
 
+  mutable std::recursive_mutex mutex_;  // every call: capture threads share one fake
   std::map<std::string, std::unique_ptr<Device>> devices_;
   std::map<int, Handle> handles_;
   int next_fd_ = 100;

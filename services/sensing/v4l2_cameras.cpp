@@ -6,8 +6,8 @@
 
 namespace naoloop::sensing {
 
-V4l2Cameras::V4l2Cameras(const std::string& settings_path, const std::string& robot_id)
-    : robot_id_(robot_id) {
+V4l2Cameras::V4l2Cameras(const std::string& settings_path, const std::string& robot_id, v4l2::DeviceIo* io)
+    : robot_id_(robot_id), io_(io != nullptr ? *io : libc_io_) {
   const auto settings = v4l2::load_cameras_settings(
       settings_path.empty() ? v4l2::default_cameras_settings_path() : settings_path);
   top_ = std::make_unique<v4l2::V4l2Camera>(io_, settings.top);

@@ -26,8 +26,9 @@ class V4l2Cameras {
  public:
   using Publish = std::function<void(msg::CameraImage&)>;
 
-  // `settings_path`: cameras.yaml ("" = config/robots/cameras.yaml).
-  V4l2Cameras(const std::string& settings_path, const std::string& robot_id);
+  // `settings_path`: cameras.yaml ("" = config/robots/cameras.yaml). `io`: the system calls (nullptr:
+  // the real ones; tests pass a fake camera, which must outlive this object).
+  V4l2Cameras(const std::string& settings_path, const std::string& robot_id, v4l2::DeviceIo* io = nullptr);
   ~V4l2Cameras();
   V4l2Cameras(const V4l2Cameras&) = delete;
   V4l2Cameras& operator=(const V4l2Cameras&) = delete;
@@ -42,7 +43,8 @@ class V4l2Cameras {
   void capture_loop(v4l2::V4l2Camera& camera, msg::CameraId id);
 
   std::string robot_id_;
-  v4l2::LibcDeviceIo io_;
+  v4l2::LibcDeviceIo libc_io_;
+  v4l2::DeviceIo& io_;
   std::unique_ptr<v4l2::V4l2Camera> top_;
   std::unique_ptr<v4l2::V4l2Camera> bottom_;
   Publish publish_;

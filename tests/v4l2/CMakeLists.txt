@@ -9,3 +9,9 @@ naoloop_test(v4l2_cli_tests
   SOURCES sensing_cameras_cli_test.cpp
   LABELS integration v4l2)
 add_dependencies(v4l2_cli_tests naoloop-sensing)
+
+# The sensing service's V4L2 cameras over the fake camera (no DDS participant).
+naoloop_test(v4l2_sensing_tests
+  SOURCES v4l2_cameras_test.cpp
+  LIBS naoloop_sensing_app
+  LABELS unit v4l2)

@@ -129,6 +129,27 @@ TEST(FakeUvcCamera, ClampsIntegerControlsAndRefusesInvalidMenuEntries) {
   EXPECT_TRUE(q.flags & V4L2_CTRL_FLAG_INACTIVE);  // auto exposure is on by default
 }
 
+TEST(FakeUvcCamera, RefusesAWritableMappingOfAReadOnlyDescriptor) {
+  FakeUvcCamera fake;
+  fake.add_device(kPath);
+  const int fd = fake.open(kPath, O_RDONLY);
+  ASSERT_GE(fd, 0);
+  v4l2_requestbuffers r{};
+  r.count = 2;
+  r.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  r.memory = V4L2_MEMORY_MMAP;
+  ASSERT_EQ(fake.ioctl(fd, VIDIOC_REQBUFS, &r), 0);
+  v4l2_buffer b{};
+  b.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  b.memory = V4L2_MEMORY_MMAP;
+  ASSERT_EQ(fake.ioctl(fd, VIDIOC_QUERYBUF, &b), 0);
+  EXPECT_EQ(fake.mmap(b.length, PROT_READ | PROT_WRITE, MAP_SHARED, fd, b.m.offset), MAP_FAILED);
+  EXPECT_EQ(errno, EACCES);
+  void* mapped = fake.mmap(b.length, PROT_READ, MAP_SHARED, fd, b.m.offset);
+  ASSERT_NE(mapped, MAP_FAILED);
+  EXPECT_EQ(fake.munmap(mapped, b.length), 0);
+}
+
 TEST(FakeUvcCamera, RefusesWhatIsNotAV4l2Device) {
   FakeUvcCamera fake;
   EXPECT_EQ(fake.open("/dev/video9", O_RDWR), -1);
