@@ -1,4 +1,4 @@
-add_library(naoloop_sensing_app STATIC sensing_app.cpp sim_camera.cpp robot_id_guard.cpp command_watchdog.cpp
+add_library(naoloop_sensing_app STATIC sensing_app.cpp sim_camera.cpp robot_id_guard.cpp joint_safety.cpp
     loop_stats.cpp truth_summary.cpp)
 target_compile_options(naoloop_sensing_app PRIVATE ${NAOLOOP_WARNINGS})
 target_include_directories(naoloop_sensing_app PUBLIC ${CMAKE_SOURCE_DIR}/services)

@@ -34,6 +34,14 @@ physics::PhysicsConfig physics_config(const PhysicsSensingConfig& config) {
   return p;
 }
 
+// The pose the robot is put down in: standing, stiffness 1.
+JointTargets standing_initial() {
+  JointTargets initial;
+  initial.position_rad = robot::standing_pose_rad();
+  initial.stiffness.fill(1.0);
+  return initial;
+}
+
 std::int64_t to_ns(const timespec& t) {
   return static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
 }
@@ -64,7 +72,7 @@ PhysicsSensingApp::PhysicsSensingApp(const dds::DdsOptions& dds_options, const P
     : config_(config),
       robot_(physics_config(config)),
       cycle_s_(robot_.config().cycle_s),
-      watchdog_(config.watchdog, cycle_s_),
+      safety_(config.safety, cycle_s_, standing_initial()),
       truth_(robot_.total_mass_kg(), config.seed, cycle_s_, config.floor_pitch_deg, config.truth_decimation),
       participant_(dds_options, "sensing/" + config.robot_id, &discovery_),
       robot_id_guard_(participant_, discovery_, config.robot_id, config.duplicate_check_s),
@@ -76,8 +84,7 @@ PhysicsSensingApp::PhysicsSensingApp(const dds::DdsOptions& dds_options, const P
   if (config_.robot_id.empty()) throw util::InputError("--robot", "", "is empty");
   if (config_.duration_s > 0.0)
     max_cycles_ = static_cast<std::uint64_t>(std::llround(config_.duration_s / cycle_s_));
-  initial_.position_rad = robot::standing_pose_rad();
-  initial_.stiffness.fill(1.0);
+  initial_ = standing_initial();
   applied_ = initial_;
   robot_.reset(initial_.position_rad);
 }
@@ -131,27 +138,27 @@ std::optional<PhysicsSensingApp::ReceivedCommand> PhysicsSensingApp::wait_for_co
 }
 
 void PhysicsSensingApp::apply(const std::optional<ReceivedCommand>& received) {
+  std::optional<JointTargets> command;
   if (received && (!last_applied_cycle_ || received->command.cycle() > *last_applied_cycle_)) {
     JointTargets targets;
     targets.position_rad = received->command.position_rad();
     targets.stiffness = received->command.stiffness();
-    for (auto& s : targets.stiffness) s = std::clamp(s, 0.0, 1.0);
-    applied_ = watchdog_.on_command(targets);
+    command = targets;
     last_applied_cycle_ = received->command.cycle();
-  } else {
-    applied_ = watchdog_.on_no_command(initial_);
   }
+  applied_ = safety_.step(command);
   physics::JointCommandFrame frame;
   frame.position_rad = applied_.position_rad;
   frame.stiffness = applied_.stiffness;
   robot_.set_command(frame);
-  const CommandState state = watchdog_.state();
+  const SafetyState state = safety_.state();
   if (state != reported_state_) {
-    const auto& p = watchdog_.parameters();
-    std::cerr << "naoloop-sensing: cycle " << cycle_ << ": " << command_state_name(state);
-    if (state == CommandState::kHolding) std::cerr << " (no joint command; holding for " << p.hold_s << " s)";
-    if (state == CommandState::kRamping) std::cerr << " to 0 over " << p.ramp_s << " s";
-    if (state == CommandState::kFollowing && reported_state_ != CommandState::kWaitingForFirst)
+    const auto& p = safety_.parameters();
+    std::cerr << "naoloop-sensing: cycle " << cycle_ << ": " << safety_state_name(state);
+    if (state == SafetyState::kHolding) std::cerr << " (no joint command; holding for " << p.hold_s << " s)";
+    if (state == SafetyState::kCrouching) std::cerr << " over " << p.crouch_s << " s";
+    if (state == SafetyState::kRamping) std::cerr << " to 0 over " << p.ramp_s << " s";
+    if (state == SafetyState::kFollowing && reported_state_ != SafetyState::kWaitingForFirst)
       std::cerr << " again";
     std::cerr << "\n";
     reported_state_ = state;
@@ -192,7 +199,7 @@ void PhysicsSensingApp::publish(std::uint64_t sequence_number) {
   joints.current_a(current);
   joints.temperature_c(temperature);
   joints.offsets_version(0);
-  joints.moving(watchdog_.state() == CommandState::kFollowing);
+  joints.moving(safety_.state() == SafetyState::kFollowing);
   joints.stiffness(s.stiffness);
   joint_writer_.write(joints);
 
@@ -265,7 +272,7 @@ void PhysicsSensingApp::run_realtime() {
 }
 
 void PhysicsSensingApp::count_unanswered_frame() {
-  if (watchdog_.state() == CommandState::kWaitingForFirst) {
+  if (safety_.state() == SafetyState::kWaitingForFirst) {
     stats_.count_before_first_command();
   } else {
     stats_.count_missed();
@@ -292,7 +299,7 @@ void PhysicsSensingApp::run_lockstep() {
       count_unanswered_frame();
     }
     step_cycle(received);
-    const double bound = watchdog_.state() == CommandState::kFollowing ? kCommandWaitS : cycle_s_;
+    const double bound = safety_.state() == SafetyState::kFollowing ? kCommandWaitS : cycle_s_;
     received = wait_for_command(cycle_, bound, false);
   }
 }
@@ -308,9 +315,12 @@ void PhysicsSensingApp::write_outputs() {
     doc["clock"] = config_.clock == LoopClock::kLockstep ? "lockstep" : "realtime";
     doc["rate_hz"] = 1.0 / cycle_s_;
     doc["cycle_s"] = cycle_s_;
-    doc["watchdog"] = {{"hold_s", watchdog_.parameters().hold_s},
-                       {"ramp_s", watchdog_.parameters().ramp_s},
-                       {"state_at_end", command_state_name(watchdog_.state())}};
+    doc["watchdog"] = {{"hold_s", safety_.parameters().hold_s},
+                       {"crouch_s", safety_.parameters().crouch_s},
+                       {"ramp_s", safety_.parameters().ramp_s},
+                       {"state_at_end", safety_state_name(safety_.state())},
+                       {"speed_limited_cycles", safety_.speed_limited_cycles()},
+                       {"clamped_cycles", safety_.clamped_cycles()}};
     offsets::write_atomically(config_.loop_stats_out, doc.dump(2) + "\n");
   }
 }

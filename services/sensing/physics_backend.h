@@ -23,7 +23,8 @@
 //   duration_s   stop after round(duration_s x rate) cycles (simulated time; 0: until stopped)
 //   truth_out    the test rig's ground truth summary at exit (truth_summary.h)
 //   loop_stats_out  latency, missed cycles, jitter at exit (loop_stats.h)
-// Commands that stop: command_watchdog.h (hold 0.3 s, then stiffness to 0 over 1.0 s), said on stderr.
+// Every command passes the one safety path (joint_safety.h: limits, speed, stiffness ramps; when
+// commands stop: hold 0.3 s, crouch over 1.0 s, stiffness to 0 over 1.0 s), its state said on stderr.
 #pragma once
 
 #include <condition_variable>
@@ -36,7 +37,7 @@
 #include "dds/discovery_monitor.h"
 #include "dds/messages.h"
 #include "physics/physics_robot.h"
-#include "sensing/command_watchdog.h"
+#include "sensing/joint_safety.h"
 #include "sensing/loop_stats.h"
 #include "sensing/robot_id_guard.h"
 #include "sensing/truth_summary.h"
@@ -54,7 +55,7 @@ struct PhysicsSensingConfig {
   double duration_s = 0.0;
   std::string truth_out;
   std::string loop_stats_out;
-  WatchdogParameters watchdog;
+  SafetyParameters safety;
   double duplicate_check_s = 2.5;
   int truth_decimation = 4;  // a ground truth sample every 4 cycles (48 ms at 83.3 Hz)
 };
@@ -96,8 +97,8 @@ class PhysicsSensingApp {
   double cycle_s_;
   std::uint64_t max_cycles_ = 0;  // 0: unbounded
   std::uint64_t cycle_ = 0;       // the frame being published / answered
-  CommandWatchdog watchdog_;
-  CommandState reported_state_ = CommandState::kWaitingForFirst;
+  JointSafety safety_;
+  SafetyState reported_state_ = SafetyState::kWaitingForFirst;
   JointTargets initial_;
   JointTargets applied_;
   std::optional<std::uint64_t> last_applied_cycle_;
