@@ -93,6 +93,24 @@ void FrameStream::write(const Bytes& bytes) {
   }
 }
 
+std::vector<Bytes> split_frames(const Bytes& bytes) {
+  std::vector<Bytes> frames;
+  std::size_t offset = 0;
+  while (offset < bytes.size()) {
+    const Bytes rest(bytes.begin() + static_cast<std::ptrdiff_t>(offset), bytes.end());
+    std::size_t size = 0;
+    try {
+      size = first_object_size(rest);
+    } catch (const FrameError&) {
+      throw FrameError("", "frame " + std::to_string(frames.size()) + " is not MessagePack");
+    }
+    if (size == 0) throw FrameError("", "frame " + std::to_string(frames.size()) + " is cut short");
+    frames.emplace_back(rest.begin(), rest.begin() + static_cast<std::ptrdiff_t>(size));
+    offset += size;
+  }
+  return frames;
+}
+
 std::unique_ptr<FrameStream> connect_lola(const std::string& path) {
   const sockaddr_un address = address_of(path);
   const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);

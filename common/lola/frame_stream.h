@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "lola/codec.h"
 
@@ -33,6 +34,10 @@ class FrameStream {
   int fd_;
   Bytes pending_;  // received bytes not yet returned as a frame
 };
+
+// Frames back to back (a recording: what --record-out writes, what --replay reads) split into one
+// Bytes per map; FrameError names the frame that is not MessagePack or is cut short.
+std::vector<Bytes> split_frames(const Bytes& bytes);
 
 // Connects to LoLA's socket (default /tmp/robocup); throws std::runtime_error naming the path.
 std::unique_ptr<FrameStream> connect_lola(const std::string& path);

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <msgpack.hpp>
 #include <string>
 #include <vector>
@@ -69,7 +70,7 @@ class MapWriter {
   void numbers(const char* key, const std::array<double, N>& values) {
     this->key(key);
     packer_.pack_array(static_cast<std::uint32_t>(N));
-    for (double v : values) packer_.pack_float(static_cast<float>(v));
+    for (double v : values) float32(static_cast<float>(v));
   }
   template <std::size_t N>
   void booleans(const char* key, const std::array<bool, N>& values) {
@@ -92,6 +93,16 @@ class MapWriter {
   }
 
  private:
+  // Always float 32 (0xca, big-endian): msgpack-c's pack_float writes whole numbers as integers,
+  // which is not the robot's layout.
+  void float32(float v) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &v, sizeof(bits));
+    const char bytes[5] = {static_cast<char>(0xca), static_cast<char>(bits >> 24),
+                           static_cast<char>(bits >> 16), static_cast<char>(bits >> 8),
+                           static_cast<char>(bits)};
+    buffer_.write(bytes, sizeof(bytes));
+  }
   void key(const char* name) {
     const auto length = static_cast<std::uint32_t>(std::char_traits<char>::length(name));
     packer_.pack_str(length);

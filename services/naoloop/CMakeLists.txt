@@ -9,13 +9,17 @@ target_include_directories(naoloop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(naoloop PRIVATE naoloop_dds naoloop_wire naoloop_offsets naoloop_robot naoloop_util CLI11::CLI11 nlohmann_json::nlohmann_json)
 foreach(lib naoloop_kinematics naoloop_camera naoloop_calibration naoloop_planning naoloop_vision naoloop_recording naoloop_dds_raw naoloop_station naoloop_sim naoloop_report
     naoloop_physics naoloop_walk naoloop_stability naoloop_team naoloop_spl naoloop_team_sim
-    naoloop_stability_experiments naoloop_lola naoloop_v4l2 naoloop_security)
+    naoloop_stability_experiments naoloop_lola naoloop_v4l2 naoloop_security
+    naoloop_sensing_app)
   if(TARGET ${lib})
     target_link_libraries(naoloop PRIVATE ${lib})
   endif()
 endforeach()
 target_sources(naoloop PRIVATE motion_loop_run.cpp)
 target_sources(naoloop PRIVATE walk_plot.cpp)
+if(TARGET naoloop_lola)
+  target_sources(naoloop PRIVATE demo_lola.cpp)
+endif()
 # Team simulation over DDS (sim-team, bench-team): the relay and the run beside the commands.
 if(TARGET naoloop_team_coordination_app AND TARGET naoloop_team_sim)
   target_sources(naoloop PRIVATE team_relay.cpp sim_team_run.cpp sim_team_report.cpp)

@@ -9,11 +9,13 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "calibration/ground_projection.h"
 #include "calibration_session.h"
 #include "command.h"
+#include "demo_lola.h"
 #include "dds/cli_options.h"
 #include "executable_dir.h"
 #include "sim/template_robot.h"
@@ -41,6 +43,7 @@ struct DemoOptions {
   bool keep = false;
   double backlash_deg = 0.0;  // 0.15 shows the effect of backlash (the note in README.md)
   std::string record_file;    // empty: no recording
+  std::string robot_io = "sim";  // lola: the robot side behind a fake LoLA (demo_lola.h)
 };
 
 // `naoloop record` of every topic on the demo's domain, from before the robot starts until after
@@ -116,11 +119,19 @@ int run_demo(DemoOptions& o) {
             << dds_options.profile << "); work directory " << work << "\n";
   const std::string bin = executable_dir();
   DemoRecording recording(bin, o.record_file, dds_args);
-  util::ChildProcess sensing(
-      with_dds({bin + "/naoloop-sensing", "--robot", o.robot, "--seed", std::to_string(o.seed), "--truth-out",
-                truth_file, "--config-dir", (work / "robot").string(), "--image-width", width,
-                "--image-height", height, "--backlash-deg", std::to_string(o.backlash_deg)}),
-      false);
+  std::vector<std::string> sensing_args = {bin + "/naoloop-sensing", "--robot", o.robot, "--seed",
+                                           std::to_string(o.seed), "--truth-out", truth_file, "--config-dir",
+                                           (work / "robot").string(), "--image-width", width, "--image-height",
+                                           height, "--backlash-deg", std::to_string(o.backlash_deg)};
+  // --robot-io lola: the fake LoLA is the robot (and its cameras); the sensing service talks LoLA.
+  std::unique_ptr<util::ChildProcess> fake_lola;
+  LolaDemoSide lola_side;
+  if (o.robot_io == "lola") {
+    lola_side = lola_demo_side(bin, o.robot, o.seed, truth_file, work.string(), width, height, o.backlash_deg);
+    fake_lola = std::make_unique<util::ChildProcess>(with_dds(lola_side.fake_args), false);
+    sensing_args = lola_side.sensing_args;
+  }
+  util::ChildProcess sensing(with_dds(sensing_args), false);
   util::ChildProcess detection(with_dds({bin + "/naoloop-marker-detection", "--robot", o.robot}), false);
   util::ChildProcess solver(with_dds({bin + "/naoloop-calibration-solver", "--station-dir",
                                       (work / "station").string(), "--station-id", "demo-station"}),
@@ -131,6 +142,7 @@ int run_demo(DemoOptions& o) {
   watch.add("naoloop-marker-detection", detection);
   watch.add("naoloop-calibration-solver", solver);
   recording.watch_by(watch);
+  if (fake_lola) watch.add("naoloop fake-lola", *fake_lola);
   dds::Participant participant(dds_options, "naoloop-demo");
   station::SessionOptions session;
   session.robot_id = o.robot;
@@ -155,6 +167,7 @@ int run_demo(DemoOptions& o) {
       if (child->running()) ::kill(child->pid(), SIGTERM);  // all at once, then each waited for
     }
     for (auto* child : {&sensing, &detection, &solver}) child->stop();
+    if (fake_lola) fake_lola->stop();
     recording.stop();
     return kFailed;
   }
@@ -209,6 +222,14 @@ int run_demo(DemoOptions& o) {
       report_failed = true;
     }
   }
+  std::optional<LolaDemoCounts> lola_counts;
+  if (fake_lola) {  // the sensing service lowers the robot and ends, then the fake writes its counts
+    sensing.stop(SIGTERM, std::chrono::seconds(10));
+    fake_lola->stop(SIGTERM, std::chrono::seconds(10));
+    lola_counts = read_lola_demo_counts(lola_side.stats_file);
+    std::cout << "LoLA: " << lola_counts->cycles << " cycles answered by the sensing service, "
+              << lola_counts->missed << " missed\n";
+  }
   if (!o.json_out.empty()) {
     nlohmann::ordered_json doc = {
         {"params", params},
@@ -220,6 +241,10 @@ int run_demo(DemoOptions& o) {
         {"accepted", outcome.result.accepted()},
         {"applied", outcome.applied},
         {"wall_s", outcome.wall_s}};
+    if (lola_counts) {
+      doc["lola_cycles"] = lola_counts->cycles;
+      doc["lola_missed_cycles"] = lola_counts->missed;
+    }
     std::ofstream(o.json_out) << doc.dump(2) << "\n";
   }
   recording.stop();
@@ -252,6 +277,10 @@ void add_demo_command(CLI::App& app, int& exit_code) {
                   "record every topic of the demo into this MCAP file (naoloop record)");
   cmd->add_option("--report", o->report_dir,
                   "write the session's HTML report with figures into this directory");
+  cmd->add_option("--robot-io", o->robot_io,
+                  "sim: the sensing service simulates the robot; lola: the robot behind a fake LoLA socket "
+                  "(naoloop fake-lola --sim), the sensing service on its LoLA backend")
+      ->check(CLI::IsMember({"sim", "lola"}));
   o->dds.add_to(*cmd);
   cmd->callback([o, &exit_code] { exit_code = run_demo(*o); });
 }

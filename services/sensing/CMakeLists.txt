@@ -11,6 +11,13 @@ if(TARGET naoloop_physics)
   target_compile_definitions(naoloop_sensing_app PUBLIC NAOLOOP_HAVE_PHYSICS)
 endif()
 
+# The LoLA backend (a NAO V6, or naoloop fake-lola) when common/lola is in the tree.
+if(TARGET naoloop_lola)
+  target_sources(naoloop_sensing_app PRIVATE lola_backend.cpp pose_executor.cpp fake_lola.cpp fake_lola_robots.cpp)
+  target_link_libraries(naoloop_sensing_app PUBLIC naoloop_lola)
+  target_compile_definitions(naoloop_sensing_app PUBLIC NAOLOOP_HAVE_LOLA)
+endif()
+
 add_executable(naoloop-sensing main.cpp)
 target_compile_options(naoloop-sensing PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(naoloop-sensing PRIVATE naoloop_sensing_app CLI11::CLI11)

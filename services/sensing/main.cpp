@@ -16,6 +16,9 @@
 #ifdef NAOLOOP_HAVE_PHYSICS
 #include "sensing/physics_backend.h"
 #endif
+#ifdef NAOLOOP_HAVE_LOLA
+#include "sensing/lola_backend.h"
+#endif
 
 namespace {
 
@@ -58,6 +61,22 @@ class PhysicsSensingService final : public naoloop::util::Application {
 };
 #endif
 
+#ifdef NAOLOOP_HAVE_LOLA
+class LolaSensingService final : public naoloop::util::Application {
+ public:
+  LolaSensingService(const naoloop::dds::DdsOptions& dds_options, const naoloop::sensing::LolaSensingConfig& config)
+      : sensing_(dds_options, config) {}
+  void run() override {
+    const auto cycles = sensing_.run();
+    std::cerr << "naoloop-sensing: stopped after " << cycles << " LoLA cycles\n";
+  }
+  void stop() override { naoloop::util::request_shutdown(); }
+
+ private:
+  naoloop::sensing::LolaSensingApp sensing_;
+};
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,11 +93,17 @@ int main(int argc, char** argv) {
 #ifdef NAOLOOP_HAVE_PHYSICS
   backends.push_back("physics");
 #endif
-  app.add_option("--robot", config.robot_id, "robot id, the key of every sample (e.g. nao-7)")
-      ->required()
-      ->check(naoloop::util::safe_name_validator());
+  std::string lola_socket = "/tmp/robocup";
+#ifdef NAOLOOP_HAVE_LOLA
+  backends.push_back("lola");
+#endif
+  auto* robot_option = app.add_option("--robot", config.robot_id,
+                                      "robot id, the key of every sample (e.g. nao-7); lola: the body id by default")
+                           ->check(naoloop::util::safe_name_validator());
+  auto* socket_option = app.add_option("--lola-socket", lola_socket, "lola: LoLA's Unix socket");
   app.add_option("--backend", backend,
-                 "robot backend: sim (the calibration template) or physics (a MuJoCo NAO on a floor)")
+                 "robot backend: sim (the calibration template), physics (a MuJoCo NAO on a floor) or lola (a NAO "
+                 "V6 behind LoLA's socket)")
       ->check(CLI::IsMember(backends));
   app.add_option("--rate-hz", rate_hz, "motion cycle rate in Hz (sim: 100; physics: 83.3 as LoLA, or 100)")
       ->check(CLI::Range(1.0, 1000.0));
@@ -122,6 +147,29 @@ int main(int argc, char** argv) {
   dds_flags.add_to(app);
   return naoloop::util::run_service(
       "naoloop-sensing", app, argc, argv, [&]() -> std::unique_ptr<naoloop::util::Application> {
+        if (backend != "lola" && robot_option->count() == 0) {
+          throw naoloop::util::InputError("--robot", "", "is required with --backend " + backend);
+        }
+        if (backend != "lola" && socket_option->count() > 0) {
+          throw naoloop::util::InputError("--lola-socket", "", "only with --backend lola");
+        }
+#ifdef NAOLOOP_HAVE_LOLA
+        if (backend == "lola") {
+          for (const auto* option : {clock_option, pitch_option, priority_option}) {
+            if (option->count() > 0) {
+              throw naoloop::util::InputError(option->get_name(), "", "not with --backend lola");
+            }
+          }
+          naoloop::sensing::LolaSensingConfig lola;
+          lola.robot_id = config.robot_id;
+          lola.socket_path = lola_socket;
+          lola.config_dir = config.config_dir;
+          lola.duration_s = config.duration_s;
+          lola.loop_stats_out = loop_stats_out;
+          lola.duplicate_check_s = config.duplicate_check_s;
+          return std::make_unique<LolaSensingService>(dds_flags.resolve(), lola);
+        }
+#endif
         if (backend == "sim") {
           for (const auto* option : {clock_option, pitch_option, stats_option, priority_option}) {
             if (option->count() > 0) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "dds/messages.h"
+#include "robot/nao_joints.h"
 #include "util/child_process.h"
 
 namespace naoloop {
@@ -197,8 +198,9 @@ TEST(MotionLoop, ARobotWhoseCommandsStopHoldsThenLowersStiffnessToZero) {
   ASSERT_GT(stiffness_before, 0.3);
   stability.stop(SIGKILL);
   const auto killed = std::chrono::steady_clock::now();
-  std::this_thread::sleep_for(2500ms);
+  std::this_thread::sleep_for(3500ms);
   std::vector<std::pair<double, double>> after;  // seconds after the kill, max stiffness over the joints
+  std::vector<std::pair<double, double>> knee;   // seconds after the kill, the left knee's target
   {
     std::lock_guard<std::mutex> lock(log.mutex);
     for (const auto& [t, m] : log.samples) {
@@ -206,25 +208,31 @@ TEST(MotionLoop, ARobotWhoseCommandsStopHoldsThenLowersStiffnessToZero) {
       double s = 0.0;
       for (double v : m.stiffness()) s = std::max(s, v);
       after.emplace_back(std::chrono::duration<double>(t - killed).count(), s);
+      knee.emplace_back(after.back().first, m.commanded_rad()[robot::index(robot::Joint::kLKneePitch)]);
     }
   }
   ASSERT_GT(after.size(), 150u);
-  // Hold 0.3 s, then a ramp of 1.0 s to 0 (command_watchdog.h); a cycle or two of slack for delivery.
+  // Hold 0.3 s, crouch over 1.0 s at that stiffness, then a ramp of 1.0 s to 0 (joint_safety.h); a
+  // cycle or two of slack for delivery.
   for (std::size_t i = 1; i < after.size(); ++i) {
     EXPECT_LE(after[i].second, after[i - 1].second + 1e-9)
         << "stiffness rose again at " << after[i].first << " s";
   }
   for (const auto& [t, s] : after) {
-    if (t < 0.2) {
+    if (t < 1.2) {
       EXPECT_NEAR(s, stiffness_before, 0.05) << "held at " << t << " s";
     }
-    if (t > 0.5 && t < 1.1) {
+    if (t > 1.5 && t < 2.1) {
       EXPECT_LT(s, stiffness_before) << "lowering at " << t << " s";
       EXPECT_GT(s, 0.0) << "gradually, not at once, at " << t << " s";
     }
-    if (t > 1.45) {
+    if (t > 2.45) {
       EXPECT_EQ(s, 0.0) << "limp at " << t << " s";
     }
+  }
+  for (const auto& [t, q] : knee) {
+    if (t > 1.45)
+      EXPECT_NEAR(q, 1.7 /* joint_safety.h crouch_pose_rad() */, 1e-6) << "crouched at " << t << " s";
   }
   // The robot still publishes (the service did not stop with its controller).
   EXPECT_TRUE(sensing.running());

@@ -1,0 +1,413 @@
+#include "sensing/lola_backend.h"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "sensing/sensing_app.h"
+#include "util/input_error.h"
+#include "util/shutdown_signal.h"
+#include "wire/calibration_codec.h"
+
+namespace naoloop::sensing {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kFrameTimeout = std::chrono::milliseconds(1000);  // LoLA silent this long: it is gone
+constexpr double kReportEveryS = 10.0;
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+JointTargets initial_targets(const lola::SensorFrame& first) {
+  JointTargets t;
+  t.position_rad = first.position_rad;
+  t.stiffness = first.stiffness;
+  return t;
+}
+
+// The LEDs say what the safety path does: chest green following, blue waiting for the first
+// command, yellow holding, red crouching or limp; eyes blue while a pose is being reached, green
+// when settled there; both ears on while connected.
+lola::ActuatorFrame actuator_frame(const JointTargets& out, SafetyState state, bool session, bool moving) {
+  lola::ActuatorFrame a;
+  a.position_rad = out.position_rad;
+  a.stiffness = out.stiffness;
+  switch (state) {
+    case SafetyState::kFollowing:
+      a.chest = {0.0, 1.0, 0.0};
+      break;
+    case SafetyState::kWaitingForFirst:
+      a.chest = {0.0, 0.0, 1.0};
+      break;
+    case SafetyState::kHolding:
+      a.chest = {1.0, 1.0, 0.0};
+      break;
+    default:
+      a.chest = {1.0, 0.0, 0.0};
+  }
+  if (session) {
+    for (int i = 0; i < 8; ++i) {
+      const int colour = moving ? 16 : 8;  // blue block or green block of the 24 values
+      a.l_eye[static_cast<std::size_t>(colour + i)] = 1.0;
+      a.r_eye[static_cast<std::size_t>(colour + i)] = 1.0;
+    }
+  }
+  a.l_ear.fill(1.0);
+  a.r_ear.fill(1.0);
+  return a;
+}
+
+}  // namespace
+
+LolaSensingApp::Connection LolaSensingApp::connect(const LolaSensingConfig& config) {
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(config.connect_timeout_s));
+  Connection c;
+  while (true) {
+    try {
+      c.stream = lola::connect_lola(config.socket_path);
+      break;
+    } catch (const std::exception& e) {
+      if (Clock::now() >= deadline || util::shutdown_requested()) throw;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  const auto bytes = c.stream->read(std::chrono::milliseconds(5000));
+  if (!bytes) throw std::runtime_error("LoLA at " + config.socket_path + " sent no frame within 5 s");
+  c.first = lola::decode_sensor_frame(*bytes);
+  return c;
+}
+
+LolaSensingConfig LolaSensingApp::with_robot_id(LolaSensingConfig config, const lola::SensorFrame& first) {
+  if (config.robot_id.empty()) {
+    config.robot_id = first.robot_config.body_id;
+    if (config.robot_id.empty())
+      throw util::InputError("--robot", "", "not given, and LoLA's body id is empty");
+  }
+  return config;
+}
+
+LolaSensingApp::LolaSensingApp(const dds::DdsOptions& dds_options, LolaSensingConfig config)
+    : connection_(connect(config)),
+      config_(with_robot_id(std::move(config), connection_.first)),
+      safety_(config_.safety, kLolaCycleS, initial_targets(connection_.first)),
+      poses_(config_.poses, kLolaCycleS),
+      participant_(dds_options, "sensing/" + config_.robot_id, &discovery_),
+      robot_id_guard_(participant_, discovery_, config_.robot_id, config_.duplicate_check_s),
+      joint_writer_(participant_, dds::topics::kJointState),
+      inertial_writer_(participant_, dds::topics::kInertialState),
+      feet_writer_(participant_, dds::topics::kFootPressure),
+      status_writer_(participant_, dds::topics::kCalibrationStatus),
+      offsets_reader_(participant_, dds::topics::kCalibrationOffsets,
+                      [this](const msg::CalibrationOffsets& m, const auto&) { on_offsets(m); }),
+      calibration_reader_(
+          participant_, dds::topics::kCalibrationCommand,
+          [this](const msg::CalibrationCommand& m, const auto&) { on_calibration_command(m); }),
+      command_reader_(participant_, dds::topics::kJointCommand,
+                      [this](const msg::JointCommand& m, const auto&) { on_joint_command(m); }) {
+  SensingConfig paths;
+  paths.robot_id = config_.robot_id;
+  paths.config_dir = config_.config_dir;
+  const std::string path = offsets_path(paths);
+  if (std::filesystem::exists(path)) {
+    try {
+      auto stored = offsets::load_offsets(path);
+      if (stored.robot_id != config_.robot_id)
+        throw std::invalid_argument("it belongs to robot '" + stored.robot_id + "'");
+      offsets_ = std::move(stored);
+      std::cerr << "naoloop-sensing: applying stored offsets version " << offsets_->version << " from "
+                << path << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "naoloop-sensing: ignoring stored offsets " << path << ": " << e.what() << "\n";
+    }
+  }
+}
+
+LolaSensingApp::~LolaSensingApp() = default;
+
+void LolaSensingApp::on_joint_command(const msg::JointCommand& command) {
+  if (command.robot_id() != config_.robot_id) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!newest_command_ || command.cycle() >= newest_command_->cycle()) newest_command_ = command;
+}
+
+void LolaSensingApp::on_calibration_command(const msg::CalibrationCommand& command) {
+  if (command.robot_id() != config_.robot_id) return;
+  std::string reply;
+  msg::CalibrationState state = msg::STATE_MOVING;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    session_id_ = command.session_id();
+    command_id_ = command.command_id();
+    try {
+      switch (command.action()) {
+        case msg::ACTION_MOVE_TO_POSE:
+          if (!poses_.active()) session_start_ = safety_.output().position_rad;
+          poses_.move_to(command.joint_target_rad(), safety_.output().position_rad);
+          pending_release_ = false;
+          reply = "moving to pose";
+          break;
+        case msg::ACTION_ABORT:
+        case msg::ACTION_FINISH:
+          if (poses_.active()) {
+            poses_.move_to(session_start_, safety_.output().position_rad);
+            pending_release_ = true;
+          }
+          state = command.action() == msg::ACTION_ABORT ? msg::STATE_ABORTED : msg::STATE_DONE;
+          reply = "returning to the pose it stood in";
+          break;
+        case msg::ACTION_CAPTURE:
+          state = poses_.moving() ? msg::STATE_MOVING : msg::STATE_CAPTURING;
+          reply = poses_.moving() ? "still moving" : "holding still";
+          break;
+      }
+      reported_settled_ = command.action() == msg::ACTION_CAPTURE;
+    } catch (const std::exception& e) {
+      state = msg::STATE_FAILED;
+      reply = std::string("command rejected: ") + e.what();
+    }
+  }
+  publish_status(state, reply);
+}
+
+void LolaSensingApp::on_offsets(const msg::CalibrationOffsets& message) {
+  if (message.robot_id() != config_.robot_id || message.version() == 0) return;
+  offsets::RobotOffsets received;
+  try {
+    received = wire::from_message(message);
+  } catch (const std::exception& e) {
+    std::cerr << "naoloop-sensing: rejecting offsets version " << message.version() << ": " << e.what()
+              << "\n";
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (offsets_ && offsets_->version >= received.version) return;
+  SensingConfig paths;
+  paths.robot_id = config_.robot_id;
+  paths.config_dir = config_.config_dir;
+  try {
+    offsets::save_offsets(offsets_path(paths), received);  // stored before it is applied
+  } catch (const std::exception& e) {
+    std::cerr << "naoloop-sensing: cannot store offsets version " << received.version << ": " << e.what()
+              << "\n";
+    return;
+  }
+  std::cerr << "naoloop-sensing: applying offsets version " << received.version << " from station '"
+            << received.station_id << "'\n";
+  offsets_ = std::move(received);
+}
+
+void LolaSensingApp::publish_status(msg::CalibrationState state, const std::string& message) {
+  msg::CalibrationStatus status;
+  status.robot_id(config_.robot_id);
+  status.source("robot");
+  status.state(state);
+  status.message(message);
+  status.stamp_ns(now_ns());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    status.session_id(session_id_);
+    status.command_id(command_id_);
+  }
+  status_writer_.write(status);
+}
+
+void LolaSensingApp::cycle(const lola::SensorFrame& frame) {
+  bool settled_now = false;
+  lola::ActuatorFrame answer;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::optional<JointTargets> command;
+    if (poses_.active()) {
+      command = poses_.step(frame.position_rad);  // the calibration session drives the joints
+      if (!poses_.moving()) {
+        if (!reported_settled_) {
+          reported_settled_ = true;
+          settled_now = true;
+        }
+        if (pending_release_) {
+          poses_.release();
+          pending_release_ = false;
+        }
+      }
+    } else if (newest_command_ &&
+               (!applied_command_cycle_ || newest_command_->cycle() > *applied_command_cycle_)) {
+      JointTargets t;
+      t.position_rad = newest_command_->position_rad();
+      t.stiffness = newest_command_->stiffness();
+      command = t;
+      applied_command_cycle_ = newest_command_->cycle();
+    }
+    const JointTargets& out = safety_.step(command);
+    answer = actuator_frame(out, safety_.state(), poses_.active(), poses_.moving());
+  }
+  connection_.stream->write(lola::encode_actuator_frame(answer));
+  ++counts_.cycles;
+  publish(frame);
+  if (settled_now) publish_status(msg::STATE_IDLE, "settled");
+  const SafetyState state = safety_.state();
+  if (state != reported_state_) {
+    std::cerr << "naoloop-sensing: LoLA cycle " << counts_.cycles << ": " << safety_state_name(state) << "\n";
+    reported_state_ = state;
+  }
+}
+
+void LolaSensingApp::publish(const lola::SensorFrame& frame) {
+  const std::uint64_t stamp_ns = now_ns();
+  const std::uint64_t sequence = sequence_++;
+  std::array<double, robot::kNumJoints> calibrated = frame.position_rad;
+  std::array<double, 2> inertial_offset{};
+  msg::JointState joints;
+  JointTargets sent;
+  bool moving = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (offsets_) {
+      for (std::size_t i = 0; i < calibrated.size(); ++i) calibrated[i] += offsets_->joint_offset_rad[i];
+      inertial_offset = offsets_->inertial_offset_rad;
+      joints.offsets_version(offsets_->version);
+      joints.offsets_station_id(offsets_->station_id);
+      joints.offsets_stamp_ns(offsets_->stamp_ns);
+    }
+    sent = safety_.output();
+    moving = poses_.active() ? poses_.moving() : safety_.state() == SafetyState::kFollowing;
+  }
+  joints.robot_id(config_.robot_id);
+  joints.stamp_ns(stamp_ns);
+  joints.sequence_number(sequence);
+  joints.position_rad(calibrated);
+  joints.raw_position_rad(frame.position_rad);
+  joints.commanded_rad(sent.position_rad);
+  std::array<float, robot::kNumJoints> current{}, temperature{};
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    current[i] = static_cast<float>(frame.current_a[i]);
+    temperature[i] = static_cast<float>(frame.temperature_c[i]);
+  }
+  joints.current_a(current);
+  joints.temperature_c(temperature);
+  joints.moving(moving);
+  joints.stiffness(frame.stiffness);
+  joint_writer_.write(joints);
+
+  msg::InertialState inertial;
+  inertial.robot_id(config_.robot_id);
+  inertial.stamp_ns(stamp_ns);
+  inertial.sequence_number(sequence);
+  inertial.torso_roll_rad(frame.angles_rad[0] + inertial_offset[0]);
+  inertial.torso_pitch_rad(frame.angles_rad[1] + inertial_offset[1]);
+  inertial.raw_torso_roll_rad(frame.angles_rad[0]);
+  inertial.raw_torso_pitch_rad(frame.angles_rad[1]);
+  inertial.offsets_version(joints.offsets_version());
+  inertial.gyro_rad_s(frame.gyro_rad_s);
+  inertial.accel_m_s2(frame.accel_m_s2);
+  inertial_writer_.write(inertial);
+
+  msg::FootPressure feet;
+  feet.robot_id(config_.robot_id);
+  feet.stamp_ns(stamp_ns);
+  feet.sequence_number(sequence);
+  feet.fsr_kg(frame.fsr_kg);
+  feet.left_total_kg(frame.fsr_kg[0] + frame.fsr_kg[1] + frame.fsr_kg[2] + frame.fsr_kg[3]);
+  feet.right_total_kg(frame.fsr_kg[4] + frame.fsr_kg[5] + frame.fsr_kg[6] + frame.fsr_kg[7]);
+  feet_writer_.write(feet);
+}
+
+void LolaSensingApp::report_counts(const char* when) {
+  std::cerr << "naoloop-sensing: LoLA " << when << ": " << counts_.cycles << " cycles, " << counts_.late
+            << " late, " << counts_.missed << " missed, " << counts_.malformed << " malformed frames\n";
+}
+
+void LolaSensingApp::write_stats() {
+  if (config_.loop_stats_out.empty()) return;
+  nlohmann::ordered_json doc = {{"robot_id", config_.robot_id},
+                                {"body_id", connection_.first.robot_config.body_id},
+                                {"head_id", connection_.first.robot_config.head_id},
+                                {"cycle_s", kLolaCycleS},
+                                {"cycles", counts_.cycles},
+                                {"late_cycles", counts_.late},
+                                {"missed_cycles", counts_.missed},
+                                {"malformed_frames", counts_.malformed},
+                                {"safety_state_at_end", safety_state_name(safety_.state())},
+                                {"speed_limited_cycles", safety_.speed_limited_cycles()},
+                                {"clamped_cycles", safety_.clamped_cycles()}};
+  offsets::write_atomically(config_.loop_stats_out, doc.dump(2) + "\n");
+}
+
+std::uint64_t LolaSensingApp::run() {
+  const auto& rc = connection_.first.robot_config;
+  std::cerr << "naoloop-sensing: LoLA at " << config_.socket_path << ", body " << rc.body_id << " ("
+            << rc.body_version << "), head " << rc.head_id << " (" << rc.head_version << "); robot id "
+            << config_.robot_id << "\n";
+  const std::uint64_t max_cycles =
+      config_.duration_s > 0.0 ? static_cast<std::uint64_t>(std::llround(config_.duration_s / kLolaCycleS))
+                               : 0;
+  try {
+    // The frames that queued while DDS started: only the newest is answered.
+    lola::SensorFrame newest = connection_.first;
+    std::uint64_t skipped = 0;
+    while (const auto queued = connection_.stream->read(std::chrono::milliseconds(0))) {
+      newest = lola::decode_sensor_frame(*queued);
+      ++skipped;
+    }
+    if (skipped > 0)
+      std::cerr << "naoloop-sensing: skipped " << skipped << " LoLA frames that queued during start-up\n";
+    cycle(newest);
+    auto last_arrival = Clock::now();
+    auto last_report = last_arrival;
+    LolaCycleCounts reported = counts_;
+    while (true) {
+      const bool stop = util::shutdown_requested() || (max_cycles > 0 && counts_.cycles >= max_cycles);
+      if (stop && !safety_.shutting_down()) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        safety_.begin_shutdown();
+        std::cerr << "naoloop-sensing: stopping: lowering to the crouch, then stiffness 0\n";
+      }
+      if (safety_.shutdown_done()) break;  // the last answer sent had stiffness 0
+      if (const std::string other = robot_id_guard_.conflict(); !other.empty())
+        throw std::runtime_error(other);
+      const auto bytes = connection_.stream->read(kFrameTimeout);
+      if (!bytes)
+        throw std::runtime_error("LoLA sent no frame for 1 s (after " + std::to_string(counts_.cycles) +
+                                 " cycles)");
+      const auto arrival = Clock::now();
+      const double gap_cycles = std::chrono::duration<double>(arrival - last_arrival).count() / kLolaCycleS;
+      last_arrival = arrival;
+      if (gap_cycles > 1.5) {
+        ++counts_.late;
+        counts_.missed += static_cast<std::uint64_t>(std::max(0.0, std::round(gap_cycles) - 1.0));
+      }
+      lola::SensorFrame frame;
+      try {
+        frame = lola::decode_sensor_frame(*bytes);
+      } catch (const lola::FrameError& e) {
+        if (counts_.malformed++ < 5)
+          std::cerr << "naoloop-sensing: " << e.what() << "; holding the last answer\n";
+        std::lock_guard<std::mutex> lock(mutex_);
+        connection_.stream->write(lola::encode_actuator_frame(
+            actuator_frame(safety_.output(), safety_.state(), poses_.active(), poses_.moving())));
+        continue;
+      }
+      cycle(frame);
+      if (std::chrono::duration<double>(arrival - last_report).count() >= kReportEveryS) {
+        if (counts_.late != reported.late || counts_.malformed != reported.malformed) report_counts("so far");
+        reported = counts_;
+        last_report = arrival;
+      }
+    }
+  } catch (...) {
+    report_counts("at exit");
+    write_stats();
+    throw;
+  }
+  report_counts("at exit");
+  write_stats();
+  return counts_.cycles;
+}
+
+}  // namespace naoloop::sensing
