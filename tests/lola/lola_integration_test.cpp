@@ -1,0 +1,66 @@
+// Through the fake LoLA (naoloop fake-lola) on DDS domains 185-189: a calibration session end to end,
+// and the sensing service's answers when it stops (crouch, then stiffness 0), read from the bytes
+// the fake recorded.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+
+#include "lola/codec.h"
+#include "lola/frame_stream.h"
+#include "util/child_process.h"
+
+namespace naoloop {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+const std::string kBin = NAOLOOP_BIN_DIR;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("naoloop-lola-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(LolaIntegration, ACalibrationThroughTheFakeLolaRecoversTheHiddenOffsets) {
+  const fs::path dir = scratch("demo");
+  const std::string json_path = (dir / "demo.json").string();
+  util::ChildProcess demo({kBin + "/naoloop", "demo", "--robot-io", "lola", "--domain", "185", "--seed", "2",
+                           "--work-dir", (dir / "work").string(), "--json", json_path});
+  std::string log;
+  while (auto line = demo.read_line(300000ms)) log += *line + "\n";
+  const auto status = demo.wait(20000ms);
+  ASSERT_TRUE(status.has_value()) << log;
+  ASSERT_EQ(*status, 0) << log;
+  std::ifstream in(json_path);
+  const auto doc = nlohmann::json::parse(in);
+  EXPECT_TRUE(doc["accepted"].get<bool>());
+  EXPECT_TRUE(doc["applied"].get<bool>());
+  EXPECT_EQ(doc["samples"], doc["poses"]);
+  for (const auto& p : doc["params"]) {
+    const double error = std::abs(p["estimated_deg"].get<double>() - p["true_deg"].get<double>());
+    EXPECT_LE(error, 3.0 * p["sigma_deg"].get<double>() + 0.05) << p["name"] << "\n" << log;
+  }
+  EXPECT_LT(doc["ground_error_mm"]["1m"].get<double>(), 5.0) << log;
+  // Every 12 ms cycle of the session answered; a loaded machine may miss a few.
+  const auto cycles = doc["lola_cycles"].get<std::uint64_t>();
+  EXPECT_GT(cycles, 1000u) << log;
+  EXPECT_LT(doc["lola_missed_cycles"].get<double>(), 0.02 * static_cast<double>(cycles)) << log;
+  // The answers the fake recorded: the robot was left crouched with stiffness 0 at the end.
+  std::ifstream record(dir / "work" / "lola-answers.msgpack", std::ios::binary);
+  const lola::Bytes bytes((std::istreambuf_iterator<char>(record)), std::istreambuf_iterator<char>());
+  const auto frames = lola::split_frames(bytes);
+  ASSERT_GT(frames.size(), 200u);
+  const auto last = lola::decode_actuator_frame(frames.back());
+  for (double s : last.stiffness) EXPECT_EQ(s, 0.0);
+  EXPECT_NEAR(last.position_rad[10], 1.7, 1e-6);  // LKneePitch at the crouch (joint_safety.h)
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace naoloop
