@@ -191,7 +191,16 @@ FakeLolaCounts run_fake_lola(const FakeLolaConfig& config, const dds::DdsOptions
       ++counts.cycles;
       deadline += kCycleNs;
       const auto left_ms = std::max<std::int64_t>(0, (deadline - monotonic_ns()) / 1'000'000);
-      const auto answer = client->read(std::chrono::milliseconds(left_ms));
+      auto answer = client->read(std::chrono::milliseconds(left_ms));
+      // An answer that came too late for its cycle is still queued: record it, use the newest.
+      while (answer) {
+        auto newer = client->read(std::chrono::milliseconds(0));
+        if (!newer) break;
+        if (record)
+          record.write(reinterpret_cast<const char*>(answer->data()),
+                       static_cast<std::streamsize>(answer->size()));
+        answer = std::move(newer);
+      }
       if (answer) {
         if (record)
           record.write(reinterpret_cast<const char*>(answer->data()),
