@@ -9,14 +9,14 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "calibration/ground_projection.h"
 #include "calibration_session.h"
 #include "command.h"
-#include "demo_lola.h"
 #include "dds/cli_options.h"
+#include "demo_lola.h"
 #include "executable_dir.h"
 #include "sim/template_robot.h"
 #include "station_cli.h"
@@ -41,8 +41,8 @@ struct DemoOptions {
   std::string report_dir;  // --report: HTML report of the session
   std::string image_size = "640x480";
   bool keep = false;
-  double backlash_deg = 0.0;  // 0.15 shows the effect of backlash (the note in README.md)
-  std::string record_file;    // empty: no recording
+  double backlash_deg = 0.0;     // 0.15 shows the effect of backlash (the note in README.md)
+  std::string record_file;       // empty: no recording
   std::string robot_io = "sim";  // lola: the robot side behind a fake LoLA (demo_lola.h)
 };
 
@@ -119,15 +119,27 @@ int run_demo(DemoOptions& o) {
             << dds_options.profile << "); work directory " << work << "\n";
   const std::string bin = executable_dir();
   DemoRecording recording(bin, o.record_file, dds_args);
-  std::vector<std::string> sensing_args = {bin + "/naoloop-sensing", "--robot", o.robot, "--seed",
-                                           std::to_string(o.seed), "--truth-out", truth_file, "--config-dir",
-                                           (work / "robot").string(), "--image-width", width, "--image-height",
-                                           height, "--backlash-deg", std::to_string(o.backlash_deg)};
+  std::vector<std::string> sensing_args = {bin + "/naoloop-sensing",
+                                           "--robot",
+                                           o.robot,
+                                           "--seed",
+                                           std::to_string(o.seed),
+                                           "--truth-out",
+                                           truth_file,
+                                           "--config-dir",
+                                           (work / "robot").string(),
+                                           "--image-width",
+                                           width,
+                                           "--image-height",
+                                           height,
+                                           "--backlash-deg",
+                                           std::to_string(o.backlash_deg)};
   // --robot-io lola: the fake LoLA is the robot (and its cameras); the sensing service talks LoLA.
   std::unique_ptr<util::ChildProcess> fake_lola;
   LolaDemoSide lola_side;
   if (o.robot_io == "lola") {
-    lola_side = lola_demo_side(bin, o.robot, o.seed, truth_file, work.string(), width, height, o.backlash_deg);
+    lola_side =
+        lola_demo_side(bin, o.robot, o.seed, truth_file, work.string(), width, height, o.backlash_deg);
     fake_lola = std::make_unique<util::ChildProcess>(with_dds(lola_side.fake_args), false);
     sensing_args = lola_side.sensing_args;
   }

@@ -64,7 +64,8 @@ class PhysicsSensingService final : public naoloop::util::Application {
 #ifdef NAOLOOP_HAVE_LOLA
 class LolaSensingService final : public naoloop::util::Application {
  public:
-  LolaSensingService(const naoloop::dds::DdsOptions& dds_options, const naoloop::sensing::LolaSensingConfig& config)
+  LolaSensingService(const naoloop::dds::DdsOptions& dds_options,
+                     const naoloop::sensing::LolaSensingConfig& config)
       : sensing_(dds_options, config) {}
   void run() override {
     const auto cycles = sensing_.run();
@@ -97,13 +98,15 @@ int main(int argc, char** argv) {
 #ifdef NAOLOOP_HAVE_LOLA
   backends.push_back("lola");
 #endif
-  auto* robot_option = app.add_option("--robot", config.robot_id,
-                                      "robot id, the key of every sample (e.g. nao-7); lola: the body id by default")
-                           ->check(naoloop::util::safe_name_validator());
+  auto* robot_option =
+      app.add_option("--robot", config.robot_id,
+                     "robot id, the key of every sample (e.g. nao-7); lola: the body id by default")
+          ->check(naoloop::util::safe_name_validator());
   auto* socket_option = app.add_option("--lola-socket", lola_socket, "lola: LoLA's Unix socket");
-  app.add_option("--backend", backend,
-                 "robot backend: sim (the calibration template), physics (a MuJoCo NAO on a floor) or lola (a NAO "
-                 "V6 behind LoLA's socket)")
+  app.add_option(
+         "--backend", backend,
+         "robot backend: sim (the calibration template), physics (a MuJoCo NAO on a floor) or lola (a NAO "
+         "V6 behind LoLA's socket)")
       ->check(CLI::IsMember(backends));
   app.add_option("--rate-hz", rate_hz, "motion cycle rate in Hz (sim: 100; physics: 83.3 as LoLA, or 100)")
       ->check(CLI::Range(1.0, 1000.0));
