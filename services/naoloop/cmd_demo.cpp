@@ -10,12 +10,14 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "backlash_cli.h"
 #include "calibration/ground_projection.h"
 #include "calibration_session.h"
 #include "command.h"
 #include "dds/cli_options.h"
+#include "demo_lola.h"
 #include "executable_dir.h"
 #include "sim/template_robot.h"
 #include "station_cli.h"
@@ -40,9 +42,10 @@ struct DemoOptions {
   std::string report_dir;  // --report: HTML report of the session
   std::string image_size = "640x480";
   bool keep = false;
-  double backlash_deg = 0.0;  // 0.15 shows the effect of backlash (the note in README.md)
-  std::string record_file;    // empty: no recording
+  double backlash_deg = 0.0;      // 0.15 shows the effect of backlash (the note in README.md)
+  std::string record_file;        // empty: no recording
   bool measure_backlash = false;  // revisit poses from above and estimate each joint's play
+  std::string robot_io = "sim";   // lola: the robot side behind a fake LoLA (demo_lola.h)
 };
 
 // `naoloop record` of every topic on the demo's domain, from before the robot starts until after
@@ -119,11 +122,31 @@ int run_demo(DemoOptions& o) {
             << dds_options.profile << "); work directory " << work << "\n";
   const std::string bin = executable_dir();
   DemoRecording recording(bin, o.record_file, dds_args);
-  util::ChildProcess sensing(
-      with_dds({bin + "/naoloop-sensing", "--robot", o.robot, "--seed", std::to_string(o.seed), "--truth-out",
-                truth_file, "--config-dir", (work / "robot").string(), "--image-width", width,
-                "--image-height", height, "--backlash-deg", std::to_string(o.backlash_deg)}),
-      false);
+  std::vector<std::string> sensing_args = {bin + "/naoloop-sensing",
+                                           "--robot",
+                                           o.robot,
+                                           "--seed",
+                                           std::to_string(o.seed),
+                                           "--truth-out",
+                                           truth_file,
+                                           "--config-dir",
+                                           (work / "robot").string(),
+                                           "--image-width",
+                                           width,
+                                           "--image-height",
+                                           height,
+                                           "--backlash-deg",
+                                           std::to_string(o.backlash_deg)};
+  // --robot-io lola: the fake LoLA is the robot (and its cameras); the sensing service talks LoLA.
+  std::unique_ptr<util::ChildProcess> fake_lola;
+  LolaDemoSide lola_side;
+  if (o.robot_io == "lola") {
+    lola_side =
+        lola_demo_side(bin, o.robot, o.seed, truth_file, work.string(), width, height, o.backlash_deg);
+    fake_lola = std::make_unique<util::ChildProcess>(with_dds(lola_side.fake_args), false);
+    sensing_args = lola_side.sensing_args;
+  }
+  util::ChildProcess sensing(with_dds(sensing_args), false);
   util::ChildProcess detection(with_dds({bin + "/naoloop-marker-detection", "--robot", o.robot}), false);
   util::ChildProcess solver(with_dds({bin + "/naoloop-calibration-solver", "--station-dir",
                                       (work / "station").string(), "--station-id", "demo-station"}),
@@ -134,6 +157,7 @@ int run_demo(DemoOptions& o) {
   watch.add("naoloop-marker-detection", detection);
   watch.add("naoloop-calibration-solver", solver);
   recording.watch_by(watch);
+  if (fake_lola) watch.add("naoloop fake-lola", *fake_lola);
   dds::Participant participant(dds_options, "naoloop-demo");
   station::SessionOptions session;
   session.robot_id = o.robot;
@@ -158,6 +182,7 @@ int run_demo(DemoOptions& o) {
       if (child->running()) ::kill(child->pid(), SIGTERM);  // all at once, then each waited for
     }
     for (auto* child : {&sensing, &detection, &solver}) child->stop();
+    if (fake_lola) fake_lola->stop();
     recording.stop();
     return kFailed;
   }
@@ -229,6 +254,14 @@ int run_demo(DemoOptions& o) {
       report_failed = true;
     }
   }
+  std::optional<LolaDemoCounts> lola_counts;
+  if (fake_lola) {  // the sensing service lowers the robot and ends, then the fake writes its counts
+    sensing.stop(SIGTERM, std::chrono::seconds(10));
+    fake_lola->stop(SIGTERM, std::chrono::seconds(10));
+    lola_counts = read_lola_demo_counts(lola_side.stats_file);
+    std::cout << "LoLA: " << lola_counts->cycles << " cycles answered by the sensing service, "
+              << lola_counts->missed << " missed\n";
+  }
   if (!o.json_out.empty()) {
     nlohmann::ordered_json doc = {
         {"params", params},
@@ -244,6 +277,10 @@ int run_demo(DemoOptions& o) {
       doc["backlash"] = backlash_json(outcome.result, true_play);
       doc["ground_error_opposite_mm"] = {{"1m", ground_opposite[0].error_m * 1000},
                                          {"3m", ground_opposite[1].error_m * 1000}};
+    }
+    if (lola_counts) {
+      doc["lola_cycles"] = lola_counts->cycles;
+      doc["lola_missed_cycles"] = lola_counts->missed;
     }
     std::ofstream(o.json_out) << doc.dump(2) << "\n";
   }
@@ -280,6 +317,10 @@ void add_demo_command(CLI::App& app, int& exit_code) {
                   "record every topic of the demo into this MCAP file (naoloop record)");
   cmd->add_option("--report", o->report_dir,
                   "write the session's HTML report with figures into this directory");
+  cmd->add_option("--robot-io", o->robot_io,
+                  "sim: the sensing service simulates the robot; lola: the robot behind a fake LoLA socket "
+                  "(naoloop fake-lola --sim), the sensing service on its LoLA backend")
+      ->check(CLI::IsMember({"sim", "lola"}));
   o->dds.add_to(*cmd);
   cmd->callback([o, &exit_code] { exit_code = run_demo(*o); });
 }

@@ -1,4 +1,4 @@
-add_library(naoloop_sensing_app STATIC sensing_app.cpp sim_camera.cpp robot_id_guard.cpp command_watchdog.cpp
+add_library(naoloop_sensing_app STATIC sensing_app.cpp sim_camera.cpp robot_id_guard.cpp joint_safety.cpp
     loop_stats.cpp truth_summary.cpp v4l2_cameras.cpp)
 target_compile_options(naoloop_sensing_app PRIVATE ${NAOLOOP_WARNINGS})
 target_include_directories(naoloop_sensing_app PUBLIC ${CMAKE_SOURCE_DIR}/services)
@@ -9,6 +9,13 @@ if(TARGET naoloop_physics)
   target_sources(naoloop_sensing_app PRIVATE physics_backend.cpp)
   target_link_libraries(naoloop_sensing_app PUBLIC naoloop_physics)
   target_compile_definitions(naoloop_sensing_app PUBLIC NAOLOOP_HAVE_PHYSICS)
+endif()
+
+# The LoLA backend (a NAO V6, or naoloop fake-lola) when common/lola is in the tree.
+if(TARGET naoloop_lola)
+  target_sources(naoloop_sensing_app PRIVATE lola_backend.cpp pose_executor.cpp fake_lola.cpp fake_lola_robots.cpp)
+  target_link_libraries(naoloop_sensing_app PUBLIC naoloop_lola)
+  target_compile_definitions(naoloop_sensing_app PUBLIC NAOLOOP_HAVE_LOLA)
 endif()
 
 add_executable(naoloop-sensing main.cpp)
