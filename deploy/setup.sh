@@ -36,6 +36,8 @@ packages=(
   opencv-doc
   # tests: the independent MCAP checker (tests/recording/js) runs on Node.js with npm packages
   nodejs npm
+  # DDS Security: the team PKI (certificates, S/MIME-signed governance and permissions)
+  libssl-dev
 )
 
 as_root() {
