@@ -1,4 +1,5 @@
-// The --domain and --dds-profile flags every DDS process takes (see dds_options.h).
+// The --domain, --dds-profile, --discovery-server and --security flags every DDS process takes
+// (see dds_options.h, dds_security.h).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -6,6 +7,7 @@
 #include <string>
 
 #include "dds/dds_options.h"
+#include "dds/dds_security.h"
 
 namespace naoloop::dds {
 
@@ -13,6 +15,8 @@ struct DdsFlags {
   std::optional<int> domain;
   std::optional<std::string> profile;
   std::optional<std::string> discovery_server;
+  std::optional<std::string> security_dir;
+  std::optional<std::string> security_identity;
 
   void add_to(CLI::App& app) {
     app.add_option("--domain", domain, "DDS domain id (default: $NAOLOOP_DOMAIN or 0)");
@@ -23,8 +27,18 @@ struct DdsFlags {
                    "discover through the Fast DDS Discovery Server at IP[:PORT] (several: ';'-separated, "
                    "position = server id; default: $NAOLOOP_DISCOVERY_SERVER, $ROS_DISCOVERY_SERVER, or "
                    "the profile's discovery)");
+    app.add_option("--security", security_dir,
+                   "DDS Security: the team security directory (naoloop security init; default: "
+                   "$NAOLOOP_SECURITY_DIR; unset: no security)");
+    app.add_option("--security-identity", security_identity,
+                   "the identity in the security directory (default: $NAOLOOP_SECURITY_IDENTITY, or the "
+                   "directory's only one)");
   }
-  DdsOptions resolve() const { return resolve_dds_options(domain, profile, discovery_server); }
+  DdsOptions resolve() const {
+    DdsOptions options = resolve_dds_options(domain, profile, discovery_server);
+    resolve_security_options(options, security_dir, security_identity);
+    return options;
+  }
 };
 
 }  // namespace naoloop::dds

@@ -41,6 +41,10 @@ struct DdsOptions {
   // For tools that watch discovery (naoloop topics): as a discovery client, be told of every
   // participant (SUPER_CLIENT), not only of those whose topics match this participant's own.
   bool watch_all = false;
+  // DDS Security (dds_security.h): the team security directory; empty: no security. The identity in
+  // it; empty: the directory's only one.
+  std::string security_dir;
+  std::string security_identity;
 };
 
 // The config/ directory: NAOLOOP_CONFIG_DIR if set, else the source tree's config/.

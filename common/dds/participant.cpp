@@ -3,6 +3,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <stdexcept>
 
+#include "dds/dds_security.h"
 #include "dds/topics.h"
 
 namespace naoloop::dds {
@@ -32,14 +33,19 @@ Participant::Participant(const DdsOptions& options, const std::string& name,
   }
   qos.name(name);
   apply_discovery_server(options_, qos);  // --discovery-server: a client of that server
+  apply_security_options(options_, qos);  // --security DIR: checked files, the secure profile's plugins
   // The listener hears discovery; data callbacks stay with the readers' own listeners.
   fdds::StatusMask mask = fdds::StatusMask::all();
   mask >> fdds::StatusMask::data_available() >> fdds::StatusMask::data_on_readers();
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options_.domain_id), qos, listener,
                                              listener != nullptr ? mask : fdds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw std::runtime_error("could not create a DDS participant on domain " +
-                             std::to_string(options_.domain_id) + " with profile " + options_.profile);
+    throw std::runtime_error(
+        "could not create a DDS participant on domain " + std::to_string(options_.domain_id) +
+        " with profile " + options_.profile +
+        (options_.security_dir.empty()
+             ? ""
+             : " and the security directory " + options_.security_dir + " (Fast DDS's log says why)"));
   }
 }
 

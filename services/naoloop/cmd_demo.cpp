@@ -16,6 +16,7 @@
 #include "command.h"
 #include "dds/cli_options.h"
 #include "executable_dir.h"
+#include "security/team_pki.h"
 #include "sim/template_robot.h"
 #include "station_cli.h"
 #include "util/child_process.h"
@@ -41,6 +42,7 @@ struct DemoOptions {
   bool keep = false;
   double backlash_deg = 0.0;  // 0.15 shows the effect of backlash (the note in README.md)
   std::string record_file;    // empty: no recording
+  bool secure = false;        // DDS Security: --security DIR, or a team PKI made in the work directory
 };
 
 // `naoloop record` of every topic on the demo's domain, from before the robot starts until after
@@ -89,7 +91,7 @@ class DemoRecording {
 
 int run_demo(DemoOptions& o) {
   util::install_shutdown_handlers();
-  const dds::DdsOptions dds_options = o.dds.resolve();
+  dds::DdsOptions dds_options = o.dds.resolve();
   const auto setup = calibration::CalibrationSetup::load_default();
   // The dense set by default: the planned minimal set is observable, but leaves some joint offsets'
   // standard deviations above the acceptance limit (see config/calibration/poses.yaml).
@@ -107,21 +109,36 @@ int run_demo(DemoOptions& o) {
   if (!dds_options.discovery_server.empty()) {
     dds_args.insert(dds_args.end(), {"--discovery-server", dds_options.discovery_server});
   }
-  auto with_dds = [&](std::vector<std::string> args) {
+  // --secure: every process with its identity of the team PKI (--security DIR, else one made here).
+  const bool secure = o.secure || !dds_options.security_dir.empty();
+  const std::string station_identity =
+      dds_options.security_identity.empty() ? "demo-station" : dds_options.security_identity;
+  if (secure && dds_options.security_dir.empty()) {
+    dds_options.security_dir = (work / "security").string();
+    security::make_run_team(dds_options.security_dir, {o.robot}, station_identity);
+  }
+  dds_options.security_identity = station_identity;  // the front end's participant and the recorder
+  if (secure) dds_args.insert(dds_args.end(), {"--security", dds_options.security_dir});
+  auto with_dds = [&](std::vector<std::string> args, const std::string& identity = "") {
     args.insert(args.end(), dds_args.begin(), dds_args.end());
+    if (secure)
+      args.insert(args.end(), {"--security-identity", identity.empty() ? station_identity : identity});
     return args;
   };
   std::cout << "naoloop demo: robot '" << o.robot << "' (simulated, seed " << o.seed
             << ") and the station on DDS domain " << dds_options.domain_id << " (profile "
-            << dds_options.profile << "); work directory " << work << "\n";
+            << dds_options.profile << (secure ? ", DDS Security on: " + dds_options.security_dir : "")
+            << "); work directory " << work << "\n";
   const std::string bin = executable_dir();
-  DemoRecording recording(bin, o.record_file, dds_args);
+  DemoRecording recording(bin, o.record_file, with_dds({}));
   util::ChildProcess sensing(
       with_dds({bin + "/naoloop-sensing", "--robot", o.robot, "--seed", std::to_string(o.seed), "--truth-out",
                 truth_file, "--config-dir", (work / "robot").string(), "--image-width", width,
-                "--image-height", height, "--backlash-deg", std::to_string(o.backlash_deg)}),
+                "--image-height", height, "--backlash-deg", std::to_string(o.backlash_deg)},
+               o.robot),
       false);
-  util::ChildProcess detection(with_dds({bin + "/naoloop-marker-detection", "--robot", o.robot}), false);
+  util::ChildProcess detection(with_dds({bin + "/naoloop-marker-detection", "--robot", o.robot}, o.robot),
+                               false);
   util::ChildProcess solver(with_dds({bin + "/naoloop-calibration-solver", "--station-dir",
                                       (work / "station").string(), "--station-id", "demo-station"}),
                             false);
@@ -219,7 +236,8 @@ int run_demo(DemoOptions& o) {
         {"retaken", outcome.retaken},
         {"accepted", outcome.result.accepted()},
         {"applied", outcome.applied},
-        {"wall_s", outcome.wall_s}};
+        {"wall_s", outcome.wall_s},
+        {"secure", secure}};
     std::ofstream(o.json_out) << doc.dump(2) << "\n";
   }
   recording.stop();
@@ -252,6 +270,9 @@ void add_demo_command(CLI::App& app, int& exit_code) {
                   "record every topic of the demo into this MCAP file (naoloop record)");
   cmd->add_option("--report", o->report_dir,
                   "write the session's HTML report with figures into this directory");
+  cmd->add_flag("--secure", o->secure,
+                "DDS Security on: a team PKI made for the run in the work directory, or --security DIR "
+                "(identities: the robot id and demo-station, or --security-identity)");
   o->dds.add_to(*cmd);
   cmd->callback([o, &exit_code] { exit_code = run_demo(*o); });
 }
