@@ -15,8 +15,10 @@
 
 #include "command.h"
 #include "dds_bench.h"
+#include "dds_bench_secure.h"
 #include "executable_dir.h"
 #include "motion_loop_run.h"
+#include "security/team_pki.h"
 #include "util/child_process.h"
 #include "util/input_error.h"
 #include "util/shutdown_signal.h"
@@ -30,6 +32,7 @@ struct BenchDdsOptions {
   std::optional<int> domain;
   bool quick = false;
   std::string json_out;
+  bool secure = false;  // also every row with DDS Security on (dds_bench_secure.h)
 };
 
 struct BenchRowsOptions {
@@ -37,6 +40,7 @@ struct BenchRowsOptions {
   bool quick = false;
   std::string transport = "shm";
   std::string out;
+  std::string security_dir;  // the project path with DDS Security (its only identity)
 };
 
 double ratio(double project, double raw) { return raw > 0.0 ? project / raw : 0.0; }
@@ -113,7 +117,8 @@ int run_bench_rows(const BenchRowsOptions& o) {
     throw util::InputError("--transport", "", "'" + o.transport + "' is neither shm nor udp");
   }
   const BenchTransport transport = o.transport == "shm" ? BenchTransport::kShm : BenchTransport::kUdp;
-  const dds::DdsOptions base = dds::resolve_dds_options(o.domain, std::string("loopback"));
+  dds::DdsOptions base = dds::resolve_dds_options(o.domain, std::string("loopback"));
+  base.security_dir = o.security_dir;
   BenchRunner runner(base, transport);
   const std::vector<BenchRow> rows = runner.run_all(settings_for(o.quick));
   if (util::shutdown_requested()) return kInterrupted;
@@ -135,43 +140,52 @@ int run_bench_dds(const BenchDdsOptions& o) {
   const fs::path work = fs::temp_directory_path() / ("naoloop-bench-dds-" + std::to_string(::getpid()));
   fs::create_directories(work);
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  for (const char* transport : {"shm", "udp"}) {
-    const std::string out = (work / (std::string(transport) + ".json")).string();
-    std::vector<std::string> argv = {executable_dir() + "/naoloop",
-                                     "bench-dds-rows",
-                                     "--transport",
-                                     transport,
-                                     "--domain",
-                                     std::to_string(base.domain_id),
-                                     "--out",
-                                     out};
-    if (o.quick) argv.push_back("--quick");
-    util::ChildProcess child(argv, false);
-    std::optional<int> status;
-    while (!(status = child.wait(std::chrono::milliseconds(200)))) {
-      if (util::shutdown_requested()) {
-        child.stop();
-        fs::remove_all(work);
-        return kInterrupted;
+  nlohmann::ordered_json secure_rows = nlohmann::ordered_json::array();
+  if (o.secure) security::make_run_team((work / "security").string(), {}, "bench-station");
+  for (const bool secure : {false, true}) {
+    if (secure && !o.secure) break;
+    for (const char* transport : {"shm", "udp"}) {
+      const std::string out =
+          (work / (std::string(transport) + (secure ? "-secure" : "") + ".json")).string();
+      std::vector<std::string> argv = {executable_dir() + "/naoloop",
+                                       "bench-dds-rows",
+                                       "--transport",
+                                       transport,
+                                       "--domain",
+                                       std::to_string(base.domain_id),
+                                       "--out",
+                                       out};
+      if (o.quick) argv.push_back("--quick");
+      if (secure) argv.insert(argv.end(), {"--security", (work / "security").string()});
+      util::ChildProcess child(argv, false);
+      std::optional<int> status;
+      while (!(status = child.wait(std::chrono::milliseconds(200)))) {
+        if (util::shutdown_requested()) {
+          child.stop();
+          fs::remove_all(work);
+          return kInterrupted;
+        }
       }
+      if (*status != 0) {
+        fs::remove_all(work);
+        throw std::runtime_error(std::string("the ") + transport + " rows (naoloop bench-dds-rows) " +
+                                 child.how_it_ended());
+      }
+      std::ifstream in(out);
+      if (!in) throw std::runtime_error("the " + std::string(transport) + " rows wrote no " + out);
+      for (const auto& row : nlohmann::ordered_json::parse(in)) (secure ? secure_rows : rows).push_back(row);
     }
-    if (*status != 0) {
-      fs::remove_all(work);
-      throw std::runtime_error(std::string("the ") + transport + " rows (naoloop bench-dds-rows) " +
-                               child.how_it_ended());
-    }
-    std::ifstream in(out);
-    if (!in) throw std::runtime_error("the " + std::string(transport) + " rows wrote no " + out);
-    for (const auto& row : nlohmann::ordered_json::parse(in)) rows.push_back(row);
   }
   fs::remove_all(work);
+  merge_secure_rows(rows, secure_rows);
   const auto load_after = machine_load();
   print_table(rows);
+  if (o.secure) print_secure_table(rows);
   std::cout << std::setprecision(2) << "machine load " << load_before["load_1min"].get<double>()
             << " before, " << load_after["load_1min"].get<double>() << " after (1 min average, "
             << load_after["cores"].get<unsigned>() << " cores)\n";
   if (!o.json_out.empty()) {
-    nlohmann::ordered_json doc = {{"quick", o.quick}, {"domain", base.domain_id}};
+    nlohmann::ordered_json doc = {{"quick", o.quick}, {"domain", base.domain_id}, {"secure", o.secure}};
     doc["rows"] = rows;
     doc["load_before"] = load_before;
     doc["load_after"] = load_after;
@@ -190,6 +204,8 @@ void add_bench_dds_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quick", o->quick, "a few samples per row, seconds in all (CI)");
   cmd->add_option("--json", o->json_out, "write the rows as JSON to this file");
   cmd->add_option("--domain", o->domain, "DDS domain id (default: $NAOLOOP_DOMAIN or 0)");
+  cmd->add_flag("--secure", o->secure,
+                "also every row with DDS Security on (a run PKI): secure_us, secure_ratio_p50 per row");
   cmd->callback([o, &exit_code] { exit_code = run_bench_dds(*o); });
 }
 
@@ -201,6 +217,7 @@ void add_bench_dds_rows_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out, "where to write the rows (JSON)")->required();
   cmd->add_option("--domain", o->domain, "DDS domain id");
   cmd->add_flag("--quick", o->quick, "a few samples per row");
+  cmd->add_option("--security", o->security_dir, "the project path with DDS Security from this directory");
   cmd->callback([o, &exit_code] { exit_code = run_bench_rows(*o); });
 }
 
