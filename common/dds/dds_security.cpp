@@ -76,6 +76,18 @@ void apply_security(fdds::DomainParticipantQos& qos, const security::SecurityFil
 
 void apply_security_options(const DdsOptions& options, fdds::DomainParticipantQos& qos) {
   if (options.security_dir.empty()) return;
+  // Fast DDS 2.9 authenticates participants only with its simple (multicast or initial peers)
+  // discovery: a discovery client's endpoints are never matched (a secure Discovery Server came
+  // with Fast DDS 2.10). Refuse at once instead of a participant that hears nothing.
+  using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+  const auto protocol = qos.wire_protocol().builtin.discovery_config.discoveryProtocol;
+  if (protocol != DiscoveryProtocol_t::SIMPLE) {
+    throw util::InputError("--security", "",
+                           "DDS Security needs simple discovery with this Fast DDS (2.9): a Discovery "
+                           "Server's clients are never matched when secured (secure Discovery Server: "
+                           "Fast DDS 2.10). Use the lan profile (multicast) or a profile with initial "
+                           "peers, without --discovery-server / $NAOLOOP_DISCOVERY_SERVER");
+  }
   const security::SecurityFiles files =
       security::team_security_files(options.security_dir, options.security_identity);
   security::check_security_files(files);

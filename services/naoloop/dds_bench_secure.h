@@ -21,8 +21,9 @@ inline void merge_secure_rows(nlohmann::ordered_json& rows, const nlohmann::orde
       if (s.at("type") == row.at("type") && s.at("transport") == row.at("transport")) match = &s;
     }
     if (match == nullptr) continue;  // a transport not run with security
-    const auto& plain = row.at("project_us");
-    const auto& secure = match->at("project_us");
+    // Copies: inserting into an ordered_json moves its elements.
+    const nlohmann::ordered_json plain = row.at("project_us");
+    const nlohmann::ordered_json secure = match->at("project_us");
     auto ratio = [](double a, double b) { return b > 0.0 ? a / b : 0.0; };
     row["secure_us"] = secure;
     row["secure_ratio_p50"] = ratio(secure.at("p50").get<double>(), plain.at("p50").get<double>());
