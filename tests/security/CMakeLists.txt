@@ -10,7 +10,7 @@ if(TARGET naoloop_security)
     SOURCES secure_dds_test.cpp
     LIBS naoloop_dds naoloop_security naoloop_wire naoloop_util
     LABELS integration dds security)
-  add_dependencies(security_dds_integration_tests naoloop-sensing)
+  add_dependencies(security_dds_integration_tests naoloop naoloop-sensing)
 endif()
 
 if(TARGET naoloop_security)

@@ -208,3 +208,26 @@ TEST(SecureDds, AnExpiredCertificateIsRefusedByTheCheckAndByFastDds) {
 
 }  // namespace
 }  // namespace naoloop
+
+namespace naoloop {
+namespace {
+
+// Fast DDS 2.9 never matches a secured Discovery Server client: refused at start, saying so.
+TEST(SecureDds, ASecuredDiscoveryServerClientIsRefusedAtStart) {
+  security::TestDir dir("discovery-server");
+  security::make_run_team(dir.str("team"), {}, "station-1");
+  util::ChildProcess echo({"/bin/sh", "-c",
+                           kBin +
+                               "/naoloop echo joint_state --count 1 --timeout-s 2 --domain 198 --dds-profile "
+                               "discovery-client --security '" +
+                               dir.str("team") + "' 2>&1"});
+  std::string log;
+  while (auto line = echo.read_line(10000ms)) log += *line + "\n";
+  const auto status = echo.wait(10000ms);
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 2) << log;
+  EXPECT_NE(log.find("--security: DDS Security needs simple discovery"), std::string::npos) << log;
+}
+
+}  // namespace
+}  // namespace naoloop
