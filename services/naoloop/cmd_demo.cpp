@@ -19,6 +19,7 @@
 #include "dds/cli_options.h"
 #include "demo_lola.h"
 #include "executable_dir.h"
+#include "security/team_pki.h"
 #include "sim/template_robot.h"
 #include "station_cli.h"
 #include "util/child_process.h"
@@ -46,6 +47,7 @@ struct DemoOptions {
   std::string record_file;        // empty: no recording
   bool measure_backlash = false;  // revisit poses from above and estimate each joint's play
   std::string robot_io = "sim";   // lola: the robot side behind a fake LoLA (demo_lola.h)
+  bool secure = false;            // DDS Security: --security DIR, or a team PKI made in the work directory
 };
 
 // `naoloop record` of every topic on the demo's domain, from before the robot starts until after
@@ -94,7 +96,7 @@ class DemoRecording {
 
 int run_demo(DemoOptions& o) {
   util::install_shutdown_handlers();
-  const dds::DdsOptions dds_options = o.dds.resolve();
+  dds::DdsOptions dds_options = o.dds.resolve();
   const auto setup = calibration::CalibrationSetup::load_default();
   // The dense set by default: the planned minimal set is observable, but leaves some joint offsets'
   // standard deviations above the acceptance limit (see config/calibration/poses.yaml).
@@ -113,15 +115,28 @@ int run_demo(DemoOptions& o) {
   if (!dds_options.discovery_server.empty()) {
     dds_args.insert(dds_args.end(), {"--discovery-server", dds_options.discovery_server});
   }
-  auto with_dds = [&](std::vector<std::string> args) {
+  // --secure: every process with its identity of the team PKI (--security DIR, else one made here).
+  const bool secure = o.secure || !dds_options.security_dir.empty();
+  const std::string station_identity =
+      dds_options.security_identity.empty() ? "demo-station" : dds_options.security_identity;
+  if (secure && dds_options.security_dir.empty()) {
+    dds_options.security_dir = (work / "security").string();
+    security::make_run_team(dds_options.security_dir, {o.robot}, station_identity);
+  }
+  dds_options.security_identity = station_identity;  // the front end's participant and the recorder
+  if (secure) dds_args.insert(dds_args.end(), {"--security", dds_options.security_dir});
+  auto with_dds = [&](std::vector<std::string> args, const std::string& identity = "") {
     args.insert(args.end(), dds_args.begin(), dds_args.end());
+    if (secure)
+      args.insert(args.end(), {"--security-identity", identity.empty() ? station_identity : identity});
     return args;
   };
   std::cout << "naoloop demo: robot '" << o.robot << "' (simulated, seed " << o.seed
             << ") and the station on DDS domain " << dds_options.domain_id << " (profile "
-            << dds_options.profile << "); work directory " << work << "\n";
+            << dds_options.profile << (secure ? ", DDS Security on: " + dds_options.security_dir : "")
+            << "); work directory " << work << "\n";
   const std::string bin = executable_dir();
-  DemoRecording recording(bin, o.record_file, dds_args);
+  DemoRecording recording(bin, o.record_file, with_dds({}));
   std::vector<std::string> sensing_args = {bin + "/naoloop-sensing",
                                            "--robot",
                                            o.robot,
@@ -143,11 +158,12 @@ int run_demo(DemoOptions& o) {
   if (o.robot_io == "lola") {
     lola_side =
         lola_demo_side(bin, o.robot, o.seed, truth_file, work.string(), width, height, o.backlash_deg);
-    fake_lola = std::make_unique<util::ChildProcess>(with_dds(lola_side.fake_args), false);
+    fake_lola = std::make_unique<util::ChildProcess>(with_dds(lola_side.fake_args, o.robot), false);
     sensing_args = lola_side.sensing_args;
   }
-  util::ChildProcess sensing(with_dds(sensing_args), false);
-  util::ChildProcess detection(with_dds({bin + "/naoloop-marker-detection", "--robot", o.robot}), false);
+  util::ChildProcess sensing(with_dds(sensing_args, o.robot), false);
+  util::ChildProcess detection(with_dds({bin + "/naoloop-marker-detection", "--robot", o.robot}, o.robot),
+                               false);
   util::ChildProcess solver(with_dds({bin + "/naoloop-calibration-solver", "--station-dir",
                                       (work / "station").string(), "--station-id", "demo-station"}),
                             false);
@@ -213,14 +229,15 @@ int run_demo(DemoOptions& o) {
   const auto ground = calibration::ground_projection_errors(setup, feet, kinematics::CameraId::kTop,
                                                             truth_working, estimate, {1.0, 3.0});
   const auto ground_opposite = calibration::ground_projection_errors(
-      setup, feet, kinematics::CameraId::kTop, offsets_in_state(setup, truth, true_play, -1), estimate, {1.0, 3.0});
+      setup, feet, kinematics::CameraId::kTop, offsets_in_state(setup, truth, true_play, -1), estimate,
+      {1.0, 3.0});
   if (o.measure_backlash) {
-    print_backlash_table(std::cout, outcome.result, calibration::default_backlash_settings().wear_threshold_rad,
-                         &true_play);
+    print_backlash_table(std::cout, outcome.result,
+                         calibration::default_backlash_settings().wear_threshold_rad, &true_play);
   }
   std::cout << std::fixed << std::setprecision(1) << "top camera ground error"
-            << (o.measure_backlash ? " (working stance's backlash state)" : "") << ": " << ground[0].error_m * 1000
-            << " mm at 1 m, " << ground[1].error_m * 1000 << " mm at 3 m\n";
+            << (o.measure_backlash ? " (working stance's backlash state)" : "") << ": "
+            << ground[0].error_m * 1000 << " mm at 1 m, " << ground[1].error_m * 1000 << " mm at 3 m\n";
   if (o.measure_backlash) {
     std::cout << "top camera ground error (opposite backlash state): " << ground_opposite[0].error_m * 1000
               << " mm at 1 m, " << ground_opposite[1].error_m * 1000 << " mm at 3 m\n";
@@ -236,8 +253,8 @@ int run_demo(DemoOptions& o) {
     report_options.truth_rad = truth_working;
     if (o.measure_backlash) report_options.backlash_truth_rad = true_play;
     for (const auto camera : {kinematics::CameraId::kTop, kinematics::CameraId::kBottom}) {
-      const auto before =
-          calibration::ground_projection_errors(setup, feet, camera, truth_working, outcome.before_rad, {1.0, 3.0});
+      const auto before = calibration::ground_projection_errors(setup, feet, camera, truth_working,
+                                                                outcome.before_rad, {1.0, 3.0});
       const auto after =
           calibration::ground_projection_errors(setup, feet, camera, truth_working, estimate, {1.0, 3.0});
       for (std::size_t k = 0; k < after.size(); ++k) {
@@ -272,7 +289,8 @@ int run_demo(DemoOptions& o) {
         {"retaken", outcome.retaken},
         {"accepted", outcome.result.accepted()},
         {"applied", outcome.applied},
-        {"wall_s", outcome.wall_s}};
+        {"wall_s", outcome.wall_s},
+        {"secure", secure}};
     if (o.measure_backlash) {
       doc["backlash"] = backlash_json(outcome.result, true_play);
       doc["ground_error_opposite_mm"] = {{"1m", ground_opposite[0].error_m * 1000},
@@ -321,6 +339,9 @@ void add_demo_command(CLI::App& app, int& exit_code) {
                   "sim: the sensing service simulates the robot; lola: the robot behind a fake LoLA socket "
                   "(naoloop fake-lola --sim), the sensing service on its LoLA backend")
       ->check(CLI::IsMember({"sim", "lola"}));
+  cmd->add_flag("--secure", o->secure,
+                "DDS Security on: a team PKI made for the run in the work directory, or --security DIR "
+                "(identities: the robot id and demo-station, or --security-identity)");
   o->dds.add_to(*cmd);
   cmd->callback([o, &exit_code] { exit_code = run_demo(*o); });
 }
