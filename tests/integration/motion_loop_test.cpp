@@ -231,8 +231,9 @@ TEST(MotionLoop, ARobotWhoseCommandsStopHoldsThenLowersStiffnessToZero) {
     }
   }
   for (const auto& [t, q] : knee) {
-    if (t > 1.45)
+    if (t > 1.45) {
       EXPECT_NEAR(q, 1.7 /* joint_safety.h crouch_pose_rad() */, 1e-6) << "crouched at " << t << " s";
+    }
   }
   // The robot still publishes (the service did not stop with its controller).
   EXPECT_TRUE(sensing.running());
