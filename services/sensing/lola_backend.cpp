@@ -96,6 +96,9 @@ LolaSensingConfig LolaSensingApp::with_robot_id(LolaSensingConfig config, const 
 LolaSensingApp::LolaSensingApp(const dds::DdsOptions& dds_options, LolaSensingConfig config)
     : connection_(connect(config)),
       config_(with_robot_id(std::move(config), connection_.first)),
+      cameras_(config_.cameras == "v4l2"
+                   ? std::make_unique<V4l2Cameras>(config_.cameras_config, config_.robot_id)
+                   : nullptr),
       safety_(config_.safety, kLolaCycleS, initial_targets(connection_.first)),
       poses_(config_.poses, kLolaCycleS),
       participant_(dds_options, "sensing/" + config_.robot_id, &discovery_),
@@ -104,6 +107,7 @@ LolaSensingApp::LolaSensingApp(const dds::DdsOptions& dds_options, LolaSensingCo
       inertial_writer_(participant_, dds::topics::kInertialState),
       feet_writer_(participant_, dds::topics::kFootPressure),
       status_writer_(participant_, dds::topics::kCalibrationStatus),
+      image_writer_(participant_, dds::topics::kCameraImage),
       offsets_reader_(participant_, dds::topics::kCalibrationOffsets,
                       [this](const msg::CalibrationOffsets& m, const auto&) { on_offsets(m); }),
       calibration_reader_(
@@ -347,6 +351,7 @@ std::uint64_t LolaSensingApp::run() {
   const std::uint64_t max_cycles =
       config_.duration_s > 0.0 ? static_cast<std::uint64_t>(std::llround(config_.duration_s / kLolaCycleS))
                                : 0;
+  if (cameras_) cameras_->start([this](msg::CameraImage& image) { image_writer_.write(image); });
   try {
     // The frames that queued while DDS started: only the newest is answered.
     lola::SensorFrame newest = connection_.first;
@@ -371,6 +376,7 @@ std::uint64_t LolaSensingApp::run() {
       if (safety_.shutdown_done()) break;  // the last answer sent had stiffness 0
       if (const std::string other = robot_id_guard_.conflict(); !other.empty())
         throw std::runtime_error(other);
+      if (cameras_ && !cameras_->failure().empty()) throw std::runtime_error(cameras_->failure());
       const auto bytes = connection_.stream->read(kFrameTimeout);
       if (!bytes)
         throw std::runtime_error("LoLA sent no frame for 1 s (after " + std::to_string(counts_.cycles) +
@@ -401,10 +407,12 @@ std::uint64_t LolaSensingApp::run() {
       }
     }
   } catch (...) {
+    if (cameras_) cameras_->stop();
     report_counts("at exit");
     write_stats();
     throw;
   }
+  if (cameras_) cameras_->stop();
   report_counts("at exit");
   write_stats();
   return counts_.cycles;

@@ -41,6 +41,7 @@
 #include "sensing/joint_safety.h"
 #include "sensing/pose_executor.h"
 #include "sensing/robot_id_guard.h"
+#include "sensing/v4l2_cameras.h"
 
 namespace naoloop::sensing {
 
@@ -54,6 +55,10 @@ struct LolaSensingConfig {
   double connect_timeout_s = 10.0;  // LoLA starts with the robot: the socket may appear late
   SafetyParameters safety;
   PoseExecutorParameters poses;
+  // "v4l2": the robot's two cameras (v4l2_cameras.h) are published with the LoLA frames' robot id;
+  // anything else: no camera images from this process.
+  std::string cameras;
+  std::string cameras_config;  // empty: config/robots/cameras.yaml
 };
 
 inline constexpr double kLolaCycleS = 0.012;
@@ -93,6 +98,7 @@ class LolaSensingApp {
 
   Connection connection_;
   LolaSensingConfig config_;
+  std::unique_ptr<V4l2Cameras> cameras_;  // opened before DDS: a missing device fails early
   JointSafety safety_;
   PoseExecutor poses_;
   LolaCycleCounts counts_;
@@ -116,6 +122,7 @@ class LolaSensingApp {
   dds::InertialStateWriter inertial_writer_;
   dds::FootPressureWriter feet_writer_;
   dds::CalibrationStatusWriter status_writer_;
+  dds::CameraImageWriter image_writer_;
   // Readers last: their callbacks use the members above.
   dds::CalibrationOffsetsReader offsets_reader_;
   dds::CalibrationCommandReader calibration_reader_;

@@ -150,7 +150,9 @@ int main(int argc, char** argv) {
   app.add_option("--config-dir", config.config_dir,
                  "where the robot stores its offsets (default: $HOME/.naoloop/robot/<robot>)");
   // Cameras: rendered (sim) or the robot's own through V4L2 (v4l2_cameras.h).
-  app.add_option("--cameras", cameras, "sim (rendered images) or v4l2 (/dev/video-top and /dev/video-bottom)")
+  app.add_option(
+         "--cameras", cameras,
+         "sim (rendered images; none with --backend lola) or v4l2 (/dev/video-top and /dev/video-bottom)")
       ->check(CLI::IsMember({"sim", "v4l2"}));
   auto* cameras_config_option = app.add_option("--cameras-config", config.cameras_config,
                                                "v4l2: camera settings (default: config/robots/cameras.yaml)")
@@ -162,7 +164,8 @@ int main(int argc, char** argv) {
           throw naoloop::util::InputError("--cameras-config", "", "only with --cameras v4l2");
         }
         config.cameras = cameras;
-        const std::vector<std::string> backends_with_v4l2 = {"sim"};  // the backends owning a V4l2Cameras
+        const std::vector<std::string> backends_with_v4l2 = {"sim",
+                                                             "lola"};  // the backends owning a V4l2Cameras
         if (cameras == "v4l2") {
           if (std::find(backends_with_v4l2.begin(), backends_with_v4l2.end(), backend) ==
               backends_with_v4l2.end()) {
@@ -197,6 +200,8 @@ int main(int argc, char** argv) {
           lola.duration_s = config.duration_s;
           lola.loop_stats_out = loop_stats_out;
           lola.duplicate_check_s = config.duplicate_check_s;
+          lola.cameras = cameras;
+          lola.cameras_config = config.cameras_config;
           return std::make_unique<LolaSensingService>(dds_flags.resolve(), lola);
         }
 #endif
