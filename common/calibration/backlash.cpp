@@ -33,10 +33,12 @@ BacklashSettings load_backlash_settings(const std::string& path) {
   if (root.has("tilt_load_gain")) s.tilt_load_gain = root.number("tilt_load_gain", Range::closed(0.0, 100.0));
   if (root.has("ankle_pitch_load"))
     s.ankle_pitch_load = root.number("ankle_pitch_load", Range::closed(-1.0, 1.0));
-  if (root.has("head_pitch_load")) s.head_pitch_load = root.number("head_pitch_load", Range::closed(-1.0, 1.0));
+  if (root.has("head_pitch_load"))
+    s.head_pitch_load = root.number("head_pitch_load", Range::closed(-1.0, 1.0));
   if (root.has("wear_threshold_deg"))
     s.wear_threshold_rad = util::deg_to_rad(root.number("wear_threshold_deg", Range::closed(0.0, 10.0)));
-  if (root.has("min_side_spread")) s.min_side_spread = root.number("min_side_spread", Range::closed(0.0, 2.0));
+  if (root.has("min_side_spread"))
+    s.min_side_spread = root.number("min_side_spread", Range::closed(0.0, 2.0));
   if (root.has("extra_poses")) s.extra_poses = root.integer("extra_poses", 0, 1000);
   if (root.has("working_approach")) {
     const config::Fields w = root.map("working_approach");
@@ -49,7 +51,8 @@ BacklashSettings load_backlash_settings(const std::string& path) {
       for (int k = 0; k < kNumBacklashJoints; ++k) {
         if (name == kParamNames[kBacklashJointParams[k]]) joint = k;
       }
-      if (joint < 0) throw w.error(name, "not a joint with a reading (HipYawPitch, LHipRoll, ..., HeadPitch)");
+      if (joint < 0)
+        throw w.error(name, "not a joint with a reading (HipYawPitch, LHipRoll, ..., HeadPitch)");
       const int sign = w.integer(name, -1, 1);
       if (sign == 0) throw w.error(name, "must be 1 (from below) or -1 (from above)");
       s.working_approach[joint] = sign;

@@ -89,8 +89,8 @@ struct BacklashReport {
   BacklashVector value_rad{};  // half-width b per joint; 0 where not observable
   BacklashVector std_rad{};    // NaN where not observable
   BacklashMask observable{};
-  BacklashVector working_side{};   // contact sides of the working stance the offsets are published for
-  BacklashVector opposite_side{};  // every joint approached from the other side
+  BacklashVector working_side{};         // contact sides of the working stance the offsets are published for
+  BacklashVector opposite_side{};        // every joint approached from the other side
   std::vector<double> distances_m;       // of the ground figures below (1 m, 3 m)
   std::vector<double> opposite_shift_m;  // top camera ground projection moved in the opposite state
   std::vector<int> worn;                 // joints above wear_threshold_rad

@@ -84,9 +84,10 @@ class BacklashSampleCost final : public ceres::CostFunction {
     const RowJacobian wj = whitening_ * j;
     if (jacobians[0]) Eigen::Map<RowJacobian>(jacobians[0], m, kNumParams) = wj;
     if (jacobians[1]) {
-      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kNumBacklashJoints, Eigen::RowMajor>> jb(jacobians[1], m,
-                                                                                               kNumBacklashJoints);
-      for (int k = 0; k < kNumBacklashJoints; ++k) jb.col(k) = -sample_.sides[k] * wj.col(kBacklashJointParams[k]);
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kNumBacklashJoints, Eigen::RowMajor>> jb(
+          jacobians[1], m, kNumBacklashJoints);
+      for (int k = 0; k < kNumBacklashJoints; ++k)
+        jb.col(k) = -sample_.sides[k] * wj.col(kBacklashJointParams[k]);
     }
     return true;
   }
@@ -128,19 +129,19 @@ std::vector<BacklashSample> prepare(const CalibrationSetup& setup, const SampleS
       const Eigen::Vector3d corner = setup.board.corner_in_feet(c.id);
       b.corners.emplace_back(corner, c.uv_px);
       if (settings.corner_residual == CornerResidual::kImage) {
-        b.costs.emplace_back(ReprojectionError::Create(DiffMode::kAutomatic, settings.numeric_relative_step, model,
-                                                       b.joints, b.intrinsics, corner, c.uv_px,
+        b.costs.emplace_back(ReprojectionError::Create(DiffMode::kAutomatic, settings.numeric_relative_step,
+                                                       model, b.joints, b.intrinsics, corner, c.uv_px,
                                                        settings.corner_sigma_px));
       } else {
-        b.costs.emplace_back(GroundPlaneError::Create(DiffMode::kAutomatic, settings.numeric_relative_step, model,
-                                                      b.joints, b.intrinsics.undistort_to_normalized(c.uv_px),
-                                                      corner, settings.ground_sigma_m));
+        b.costs.emplace_back(GroundPlaneError::Create(
+            DiffMode::kAutomatic, settings.numeric_relative_step, model, b.joints,
+            b.intrinsics.undistort_to_normalized(c.uv_px), corner, settings.ground_sigma_m));
       }
       b.rows += 2;
     }
     if (settings.closed_loop_residual) {
-      b.costs.emplace_back(ClosedLoopError::Create(DiffMode::kAutomatic, settings.numeric_relative_step, model,
-                                                   b.joints, settings.loop_position_sigma_m,
+      b.costs.emplace_back(ClosedLoopError::Create(DiffMode::kAutomatic, settings.numeric_relative_step,
+                                                   model, b.joints, settings.loop_position_sigma_m,
                                                    settings.loop_rotation_sigma_rad));
       b.rows += 6;
     }
@@ -186,8 +187,9 @@ void build(Problem& out, std::vector<BacklashSample>& samples, const std::vector
 
 }  // namespace
 
-void refine_with_backlash(const CalibrationSetup& setup, const SampleSet& set, const CalibrationSettings& settings,
-                          const BacklashSettings& bs, CalibrationResult& result) {
+void refine_with_backlash(const CalibrationSetup& setup, const SampleSet& set,
+                          const CalibrationSettings& settings, const BacklashSettings& bs,
+                          CalibrationResult& result) {
   if (!has_both_approaches(set)) return;
   BacklashReport report;
   for (const CalibrationSample& s : set.samples) {
@@ -240,7 +242,8 @@ void refine_with_backlash(const CalibrationSetup& setup, const SampleSet& set, c
     stage.brief_report = summary.BriefReport();
     result.stages.push_back(stage);
     if (!stage.usable) {
-      result.notes.push_back("backlash step failed (" + stage.termination + "): offsets without backlash reported");
+      result.notes.push_back("backlash step failed (" + stage.termination +
+                             "): offsets without backlash reported");
       return;
     }
     x = xt;
@@ -321,7 +324,8 @@ void refine_with_backlash(const CalibrationSetup& setup, const SampleSet& set, c
   }
 
   // Task figures in the working state; the ground shift in the opposite state.
-  sensitivity = task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop, published, kTaskDistancesM);
+  sensitivity =
+      task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop, published, kTaskDistancesM);
   if (ok) {
     const TaskFigures bounds = task_bounds(sensitivity, result.covariance_rad2, result.covariance_params);
     result.task_std.available = true;
@@ -375,10 +379,11 @@ void refine_with_backlash(const CalibrationSetup& setup, const SampleSet& set, c
                          " from above; offsets published for the working stance's backlash state "
                          "(config/calibration/backlash.yaml working_approach)");
   if (report.opposite_shift_m.size() == 2) {
-    result.notes.push_back("with every joint in the opposite backlash state the top camera's ground projection "
-                           "moves " +
-                           fmt(report.opposite_shift_m[0] * 1e3, 1) + " mm at 1 m, " +
-                           fmt(report.opposite_shift_m[1] * 1e3, 1) + " mm at 3 m");
+    result.notes.push_back(
+        "with every joint in the opposite backlash state the top camera's ground projection "
+        "moves " +
+        fmt(report.opposite_shift_m[0] * 1e3, 1) + " mm at 1 m, " + fmt(report.opposite_shift_m[1] * 1e3, 1) +
+        " mm at 3 m");
   }
   result.backlash = report;
 }

@@ -10,7 +10,8 @@ WearHistory wear_history(const std::string& robot_id, const std::vector<RobotOff
   for (const RobotOffsets& v : versions) {
     for (const NamedEstimate& p : v.parameters) {
       if (p.name.rfind(kPrefix, 0) != 0) continue;
-      out.joints[p.name.substr(9)].push_back({v.version, v.stamp_ns, v.session_id, p.value_rad, p.stddev_rad});
+      out.joints[p.name.substr(9)].push_back(
+          {v.version, v.stamp_ns, v.session_id, p.value_rad, p.stddev_rad});
     }
   }
   return out;

@@ -22,8 +22,9 @@ struct WearPoint {
 
 struct WearHistory {
   std::string robot_id;
-  int versions = 0;                                    // versions in the archive (with or without backlash)
-  std::map<std::string, std::vector<WearPoint>> joints;  // by joint name ("LKneePitch", "HipYawPitch"), oldest first
+  int versions = 0;  // versions in the archive (with or without backlash)
+  std::map<std::string, std::vector<WearPoint>>
+      joints;  // by joint name ("LKneePitch", "HipYawPitch"), oldest first
 };
 
 // From the archive's versions of one robot, oldest first.

@@ -56,8 +56,7 @@ BacklashBenchmarkResult run_backlash_benchmark(const calibration::CalibrationSet
     auto visit = [&](std::size_t i, int sign, const std::string& id) {
       const auto& stance = poses[i].stance;
       const calibration::BacklashVector sides = calibration::contact_sides(
-          sign, stance.torso_roll_rad, stance.torso_pitch_rad, stance.head_pitch_rad,
-          backlash);
+          sign, stance.torso_roll_rad, stance.torso_pitch_rad, stance.head_pitch_rad, backlash);
       calibration::ParamVector effective = hidden;
       calibration::apply_backlash(sides, play.data(), effective.data());
       calibration::SyntheticOptions so;
@@ -68,7 +67,8 @@ BacklashBenchmarkResult run_backlash_benchmark(const calibration::CalibrationSet
       so.seed = static_cast<unsigned>(rng());
       so.check_joint_limits = false;
       so.min_corners = 0;
-      calibration::SampleSet one = calibration::make_synthetic_samples(setup, settings.feet, synthetic_poses({poses[i]}), so);
+      calibration::SampleSet one =
+          calibration::make_synthetic_samples(setup, settings.feet, synthetic_poses({poses[i]}), so);
       for (auto& s : one.samples) {
         s.id = id;
         s.approach_sign = sign;
@@ -102,7 +102,8 @@ BacklashBenchmarkResult run_backlash_benchmark(const calibration::CalibrationSet
     for (std::size_t kb = n; kb < keep.size(); ++kb) {
       const int joint = keep[kb] - n;
       const auto row = std::find(r.params.begin(), r.params.end(), kBacklashJointParams[joint]);
-      if (row != r.params.end()) a(row - r.params.begin(), static_cast<Eigen::Index>(kb)) = -result.backlash.working_side[joint];
+      if (row != r.params.end())
+        a(row - r.params.begin(), static_cast<Eigen::Index>(kb)) = -result.backlash.working_side[joint];
     }
     const Eigen::MatrixXd cp = a * c * a.transpose();
     for (int k = 0; k < n; ++k) {
@@ -116,8 +117,8 @@ BacklashBenchmarkResult run_backlash_benchmark(const calibration::CalibrationSet
       play_se[joint] += e * e;
       play_var[joint] += c(kb, kb);
     }
-    const auto ground = calibration::ground_projection_errors(setup, settings.feet, kinematics::CameraId::kTop,
-                                                              published, result.estimate_rad, {1.0, 3.0});
+    const auto ground = calibration::ground_projection_errors(
+        setup, settings.feet, kinematics::CameraId::kTop, published, result.estimate_rad, {1.0, 3.0});
     for (std::size_t d = 0; d < 2; ++d) ground_se[d] += ground[d].error_m * ground[d].error_m;
   }
   const double m = std::max(1, r.trials_used);

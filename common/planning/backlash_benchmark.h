@@ -35,12 +35,12 @@ struct BacklashBenchmarkOptions {
 struct BacklashBenchmarkResult {
   BacklashBenchmarkOptions options;
   int poses = 0, revisits = 0, trials_used = 0;
-  std::vector<int> params;                 // enabled parameters (published offsets)
+  std::vector<int> params;  // enabled parameters (published offsets)
   std::vector<double> offset_rms_rad, offset_bound_rad;
   calibration::BacklashMask observable{};  // of the plan (as the solver decides it, first trial)
   calibration::BacklashVector play_rms_rad{}, play_bound_rad{};
   double offset_efficiency = 0.0, play_efficiency = 0.0;  // max rms / bound
-  std::vector<double> ground_rms_m;  // top camera, working state, 1 m and 3 m
+  std::vector<double> ground_rms_m;                       // top camera, working state, 1 m and 3 m
   double mean_solve_ms = 0.0;
 };
 

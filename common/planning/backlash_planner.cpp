@@ -51,7 +51,8 @@ BacklashVector play_variances(Eigen::MatrixXd f, int n, bool prior) {
 std::vector<PoseRows> pose_rows(const calibration::CalibrationSetup& setup,
                                 const calibration::CalibrationSettings& settings,
                                 const calibration::BacklashSettings& backlash,
-                                const std::vector<CalibrationPose>& poses, const calibration::ParamVector& nominal) {
+                                const std::vector<CalibrationPose>& poses,
+                                const calibration::ParamVector& nominal) {
   const calibration::SampleSet samples = nominal_samples(setup, settings, poses, nominal);
   const calibration::ResidualJacobian rj = calibration::residual_jacobian(setup, samples, settings, nominal);
   std::vector<int> all(calibration::kNumParams);
@@ -71,7 +72,8 @@ std::vector<PoseRows> pose_rows(const calibration::CalibrationSetup& setup,
     p.params.resize(end - begin, n);
     for (int k = 0; k < n; ++k) p.params.col(k) = wj.block(begin, params[k], end - begin, 1);
     p.joints.resize(end - begin, kNumBacklashJoints);
-    for (int k = 0; k < kNumBacklashJoints; ++k) p.joints.col(k) = wj.block(begin, kBacklashJointParams[k], end - begin, 1);
+    for (int k = 0; k < kNumBacklashJoints; ++k)
+      p.joints.col(k) = wj.block(begin, kBacklashJointParams[k], end - begin, 1);
     const calibration::SampleKinematics joints = calibration::sample_kinematics(samples.samples[i], "plan");
     p.below = calibration::sample_sides(model, joints, +1, nominal, backlash);
     p.above = calibration::sample_sides(model, joints, -1, nominal, backlash);
@@ -99,7 +101,8 @@ BacklashPlan plan_backlash_revisits(const calibration::CalibrationSetup& setup,
     sides.push_back(p.below);
   }
   BacklashPlan plan;
-  const int wanted = extra <= 0 ? static_cast<int>(rows.size()) : std::min<int>(extra, static_cast<int>(rows.size()));
+  const int wanted =
+      extra <= 0 ? static_cast<int>(rows.size()) : std::min<int>(extra, static_cast<int>(rows.size()));
   std::vector<bool> used(rows.size(), false);
   auto observable_count = [&](const Eigen::MatrixXd& info, const std::vector<BacklashVector>& s,
                               calibration::BacklashMask* mask, BacklashVector* bound) {
@@ -159,8 +162,8 @@ BacklashPlan plan_backlash_revisits(const calibration::CalibrationSetup& setup,
 Eigen::MatrixXd backlash_information(const calibration::CalibrationSetup& setup,
                                      const calibration::CalibrationSettings& settings,
                                      const calibration::BacklashSettings& backlash,
-                                     const std::vector<CalibrationPose>& poses, const std::vector<int>& revisits,
-                                     const calibration::ParamVector& at) {
+                                     const std::vector<CalibrationPose>& poses,
+                                     const std::vector<int>& revisits, const calibration::ParamVector& at) {
   const std::vector<PoseRows> rows = pose_rows(setup, settings, backlash, poses, at);
   const int n = static_cast<int>(enabled_params(settings.enabled).size());
   Eigen::MatrixXd f = Eigen::MatrixXd::Zero(n + kNumBacklashJoints, n + kNumBacklashJoints);
@@ -169,13 +172,15 @@ Eigen::MatrixXd backlash_information(const calibration::CalibrationSetup& setup,
     f += r.transpose() * r;
   }
   for (int i : revisits) {
-    const Eigen::MatrixXd r = rows_of(rows[static_cast<std::size_t>(i)], rows[static_cast<std::size_t>(i)].above);
+    const Eigen::MatrixXd r =
+        rows_of(rows[static_cast<std::size_t>(i)], rows[static_cast<std::size_t>(i)].above);
     f += r.transpose() * r;
   }
   return f;
 }
 
-std::vector<PlannedPose> with_backlash_revisits(const std::vector<PlannedPose>& plan, const BacklashPlan& revisits) {
+std::vector<PlannedPose> with_backlash_revisits(const std::vector<PlannedPose>& plan,
+                                                const BacklashPlan& revisits) {
   std::vector<PlannedPose> out = plan;
   for (int i : revisits.revisits) {
     PlannedPose p = plan[static_cast<std::size_t>(i)];

@@ -39,10 +39,11 @@ BacklashPlan plan_backlash_revisits(const calibration::CalibrationSetup& setup,
 Eigen::MatrixXd backlash_information(const calibration::CalibrationSetup& setup,
                                      const calibration::CalibrationSettings& settings,
                                      const calibration::BacklashSettings& backlash,
-                                     const std::vector<CalibrationPose>& poses, const std::vector<int>& revisits,
-                                     const calibration::ParamVector& at);
+                                     const std::vector<CalibrationPose>& poses,
+                                     const std::vector<int>& revisits, const calibration::ParamVector& at);
 
 // The plan followed by its revisits, each approached from above (PlannedPose::approach_sign -1).
-std::vector<PlannedPose> with_backlash_revisits(const std::vector<PlannedPose>& plan, const BacklashPlan& revisits);
+std::vector<PlannedPose> with_backlash_revisits(const std::vector<PlannedPose>& plan,
+                                                const BacklashPlan& revisits);
 
 }  // namespace naoloop::planning

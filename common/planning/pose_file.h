@@ -43,7 +43,7 @@ struct PlannedPose {
   std::array<double, robot::kNumJoints> targets_rad{};  // joint targets, wire order (arms standing)
   int corners_visible = 0;                              // marker corners in the camera's image (nominal)
   int approach_sign = 1;  // +1: every leg and head joint reaches its target from below, -1: from above
-  std::vector<std::string> problems;                    // empty: usable
+  std::vector<std::string> problems;  // empty: usable
 
   bool usable() const { return problems.empty(); }
 };

@@ -16,9 +16,9 @@ constexpr double kDeg = 180.0 / 3.14159265358979323846;
 constexpr int kWidth = 900, kHeight = 520, kLeft = 70, kRight = 190, kTop = 40, kBottom = 50;
 
 cv::Scalar colour_of(std::size_t i) {
-  static const cv::Scalar kColours[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44},  {40, 39, 214},
-                                        {189, 103, 148}, {75, 86, 140}, {194, 119, 227}, {127, 127, 127},
-                                        {34, 189, 188}, {207, 190, 23}, {0, 0, 0},       {120, 200, 120},
+  static const cv::Scalar kColours[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
+                                        {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
+                                        {34, 189, 188},  {207, 190, 23}, {0, 0, 0},       {120, 200, 120},
                                         {200, 120, 200}};
   return kColours[i % (sizeof(kColours) / sizeof(kColours[0]))];
 }
@@ -50,7 +50,8 @@ cv::Mat draw_wear_history(const offsets::WearHistory& history, double threshold_
   }
   if (v_max == v_min) ++v_max;
   auto px = [&](double version) {
-    return static_cast<int>(x0 + 20 + (x1 - x0 - 40) * (version - v_min) / static_cast<double>(v_max - v_min));
+    return static_cast<int>(x0 + 20 +
+                            (x1 - x0 - 40) * (version - v_min) / static_cast<double>(v_max - v_min));
   };
   auto py = [&](double deg) { return static_cast<int>(y0 - (y0 - y1) * deg / y_max); };
   for (int k = 0; k <= 4; ++k) {
@@ -66,7 +67,8 @@ cv::Mat draw_wear_history(const offsets::WearHistory& history, double threshold_
   }
   text(img, "offsets version", {(x0 + x1) / 2 - 50, y0 + 40}, 0.45);
   for (int x = x0; x < x1; x += 12) {
-    cv::line(img, {x, py(threshold_rad * kDeg)}, {std::min(x + 6, x1), py(threshold_rad * kDeg)}, {0, 0, 220}, 1);
+    cv::line(img, {x, py(threshold_rad * kDeg)}, {std::min(x + 6, x1), py(threshold_rad * kDeg)}, {0, 0, 220},
+             1);
   }
   text(img, "worn", {x1 - 40, py(threshold_rad * kDeg) - 5}, 0.4, {0, 0, 220});
   std::size_t i = 0;
@@ -75,13 +77,14 @@ cv::Mat draw_wear_history(const offsets::WearHistory& history, double threshold_
     cv::Point previous(-1, -1);
     for (const auto& p : points) {
       const cv::Point at(px(p.version), py(p.play_rad * kDeg));
-      cv::line(img, {at.x, py((p.play_rad - p.stddev_rad) * kDeg)}, {at.x, py((p.play_rad + p.stddev_rad) * kDeg)},
-               c, 1);
+      cv::line(img, {at.x, py((p.play_rad - p.stddev_rad) * kDeg)},
+               {at.x, py((p.play_rad + p.stddev_rad) * kDeg)}, c, 1);
       cv::circle(img, at, 3, c, cv::FILLED, cv::LINE_AA);
       if (previous.x >= 0) cv::line(img, previous, at, c, 1, cv::LINE_AA);
       previous = at;
     }
-    cv::line(img, {x1 + 12, kTop + 12 + 18 * static_cast<int>(i)}, {x1 + 32, kTop + 12 + 18 * static_cast<int>(i)}, c, 2);
+    cv::line(img, {x1 + 12, kTop + 12 + 18 * static_cast<int>(i)},
+             {x1 + 32, kTop + 12 + 18 * static_cast<int>(i)}, c, 2);
     text(img, joint, {x1 + 38, kTop + 16 + 18 * static_cast<int>(i)}, 0.42);
     ++i;
   }

@@ -308,10 +308,11 @@ double backlash_reading_error_rad(double half_width_rad, std::size_t wire, doubl
   return half_width_rad * side;
 }
 
-double TemplateRobot::backlash_reading_error_rad(std::size_t wire, double approach_sign, double torso_roll_rad,
-                                                 double torso_pitch_rad, double head_pitch_rad) const {
-  return sim::backlash_reading_error_rad(backlash_[wire], wire, approach_sign, torso_roll_rad, torso_pitch_rad,
-                                         head_pitch_rad, options_.backlash_load_weight);
+double TemplateRobot::backlash_reading_error_rad(std::size_t wire, double approach_sign,
+                                                 double torso_roll_rad, double torso_pitch_rad,
+                                                 double head_pitch_rad) const {
+  return sim::backlash_reading_error_rad(backlash_[wire], wire, approach_sign, torso_roll_rad,
+                                         torso_pitch_rad, head_pitch_rad, options_.backlash_load_weight);
 }
 
 Transformd TemplateRobot::optical_in_feet(kinematics::CameraId camera) const {

@@ -16,8 +16,8 @@
 //     motor) that closes the loop, by damped Newton steps.
 //   * Measured angle = theta - offset + backlash + encoder noise, quantised to the 12-bit encoder.
 //     Backlash is a hysteresis of +-b_j per joint (b_j drawn from the seed around backlash_rad, within
-//     +-backlash_spread of it; HipYawPitch: one motor, one reading, one value): the gear rests on the side of the
-//     last approach direction, pushed towards the side the gravity load presses it to.
+//     +-backlash_spread of it; HipYawPitch: one motor, one reading, one value): the gear rests on the side of
+//     the last approach direction, pushed towards the side the gravity load presses it to.
 //   * Inertial torso angles = true torso roll/pitch in the feet frame + hidden offset + noise; gyro
 //     from the torso's rotation rate; accelerometer = gravity's reaction in the torso frame.
 #pragma once

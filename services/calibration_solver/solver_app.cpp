@@ -141,8 +141,8 @@ void SolverApp::solve(const msg::CalibrationCommand& finish) {
             << " samples)\n";
   try {
     // Samples from both approach directions (a --measure-backlash session): backlash estimated too.
-    calibration::CalibrationResult result =
-        calibration::calibrate_with_backlash(setup_, samples, settings_, calibration::default_backlash_settings());
+    calibration::CalibrationResult result = calibration::calibrate_with_backlash(
+        setup_, samples, settings_, calibration::default_backlash_settings());
     result.robot_id = robot;
     offsets::RobotOffsets offsets = to_robot_offsets(result, session, config_.station_id, count);
     {

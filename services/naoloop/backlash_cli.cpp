@@ -75,7 +75,8 @@ calibration::BacklashVector true_backlash(const std::string& truth_file) {
   return out;
 }
 
-nlohmann::ordered_json backlash_json(const msg::CalibrationOffsets& result, const calibration::BacklashVector& truth) {
+nlohmann::ordered_json backlash_json(const msg::CalibrationOffsets& result,
+                                     const calibration::BacklashVector& truth) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (int k = 0; k < calibration::kNumBacklashJoints; ++k) {
     for (const auto& p : result.parameters()) {
@@ -91,9 +92,10 @@ nlohmann::ordered_json backlash_json(const msg::CalibrationOffsets& result, cons
 
 nlohmann::ordered_json run_backlash_bench(const calibration::CalibrationSetup& setup,
                                           const calibration::CalibrationSettings& settings,
-                                          const std::vector<planning::CalibrationPose>& poses, double backlash_rad,
-                                          int trials, unsigned seed, double noise_px, double joint_noise_rad,
-                                          double target_efficiency, std::ostream& out, bool& ok) {
+                                          const std::vector<planning::CalibrationPose>& poses,
+                                          double backlash_rad, int trials, unsigned seed, double noise_px,
+                                          double joint_noise_rad, double target_efficiency, std::ostream& out,
+                                          bool& ok) {
   const calibration::BacklashSettings backlash = calibration::default_backlash_settings();
   planning::BacklashBenchmarkOptions o;
   o.trials = trials;
@@ -102,12 +104,14 @@ nlohmann::ordered_json run_backlash_bench(const calibration::CalibrationSetup& s
   o.joint_noise_rad = joint_noise_rad;
   o.backlash_rad = backlash_rad;
   o.extra_poses = backlash.extra_poses;
-  const planning::BacklashBenchmarkResult r = planning::run_backlash_benchmark(setup, settings, backlash, poses, o);
-  out << "\nmeasured backlash (--measure-backlash sessions): " << r.poses << " poses from below + " << r.revisits
-      << " revisits from above, play per joint " << backlash_rad * kDeg << " deg x (1 +- " << o.spread << "), "
-      << r.trials_used << "/" << trials << " trials\n";
-  out << std::left << std::setw(20) << "parameter" << std::right << std::setw(10) << "crlb_deg" << std::setw(10)
-      << "rms_deg" << std::setw(8) << "ratio" << "\n";
+  const planning::BacklashBenchmarkResult r =
+      planning::run_backlash_benchmark(setup, settings, backlash, poses, o);
+  out << "\nmeasured backlash (--measure-backlash sessions): " << r.poses << " poses from below + "
+      << r.revisits << " revisits from above, play per joint " << backlash_rad * kDeg << " deg x (1 +- "
+      << o.spread << "), " << r.trials_used << "/" << trials << " trials\n";
+  out << std::left << std::setw(20) << "parameter" << std::right << std::setw(10) << "crlb_deg"
+      << std::setw(10) << "rms_deg" << std::setw(8) << "ratio"
+      << "\n";
   nlohmann::ordered_json offsets = nlohmann::ordered_json::array(), plays = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < r.params.size(); ++i) {
     out << std::left << std::setw(20) << calibration::kParamNames[r.params[i]] << std::right << std::fixed
@@ -124,14 +128,15 @@ nlohmann::ordered_json run_backlash_bench(const calibration::CalibrationSetup& s
       out << std::left << std::setw(20) << name << std::right << "  not observable\n";
       continue;
     }
-    out << std::left << std::setw(20) << name << std::right << std::fixed << std::setprecision(4) << std::setw(10)
-        << r.play_bound_rad[k] * kDeg << std::setw(10) << r.play_rms_rad[k] * kDeg << std::setprecision(2)
-        << std::setw(8) << r.play_rms_rad[k] / r.play_bound_rad[k] << "\n";
+    out << std::left << std::setw(20) << name << std::right << std::fixed << std::setprecision(4)
+        << std::setw(10) << r.play_bound_rad[k] * kDeg << std::setw(10) << r.play_rms_rad[k] * kDeg
+        << std::setprecision(2) << std::setw(8) << r.play_rms_rad[k] / r.play_bound_rad[k] << "\n";
     plays.push_back({{"joint", calibration::kParamNames[calibration::kBacklashJointParams[k]]},
                      {"crlb_deg", r.play_bound_rad[k] * kDeg},
                      {"rms_error_deg", r.play_rms_rad[k] * kDeg}});
   }
-  ok = r.trials_used > 0 && r.offset_efficiency <= target_efficiency && r.play_efficiency <= target_efficiency;
+  ok =
+      r.trials_used > 0 && r.offset_efficiency <= target_efficiency && r.play_efficiency <= target_efficiency;
   out << std::setprecision(2) << "efficiency (max rms / bound): offsets " << r.offset_efficiency << ", plays "
       << r.play_efficiency << " (target <= " << target_efficiency << (ok ? ", met" : ", MISSED")
       << "); top camera ground error in the working state " << std::setprecision(1) << r.ground_rms_m[0] * 1e3

@@ -31,15 +31,17 @@ calibration::ParamVector offsets_in_state(const calibration::CalibrationSetup& s
 calibration::BacklashVector true_backlash(const std::string& truth_file);
 
 // [{joint, true_deg, estimated_deg, sigma_deg}] for the joints the result measured.
-nlohmann::ordered_json backlash_json(const msg::CalibrationOffsets& result, const calibration::BacklashVector& truth);
+nlohmann::ordered_json backlash_json(const msg::CalibrationOffsets& result,
+                                     const calibration::BacklashVector& truth);
 
 // bench-accuracy --backlash-deg B: the joint estimate of offsets and plays against its Cramer-Rao bound
 // (planning/backlash_benchmark.h), printed on `out`; returns its JSON and sets `ok` to whether both
 // efficiencies (max RMS / bound) are at most `target_efficiency`.
 nlohmann::ordered_json run_backlash_bench(const calibration::CalibrationSetup& setup,
                                           const calibration::CalibrationSettings& settings,
-                                          const std::vector<planning::CalibrationPose>& poses, double backlash_rad,
-                                          int trials, unsigned seed, double noise_px, double joint_noise_rad,
-                                          double target_efficiency, std::ostream& out, bool& ok);
+                                          const std::vector<planning::CalibrationPose>& poses,
+                                          double backlash_rad, int trials, unsigned seed, double noise_px,
+                                          double joint_noise_rad, double target_efficiency, std::ostream& out,
+                                          bool& ok);
 
 }  // namespace naoloop::cli

@@ -16,9 +16,8 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "backlash_cli.h"
 #include "command.h"

@@ -2,8 +2,8 @@
 #include <fstream>
 #include <iostream>
 
-#include "calibration_session.h"
 #include "backlash_cli.h"
+#include "calibration_session.h"
 #include "command.h"
 #include "dds/cli_options.h"
 #include "dds/json_codec.h"
@@ -44,7 +44,8 @@ int run_calibrate(CalibrateOptions& o) {
     return kInterrupted;
   }
   print_result_table(std::cout, outcome.result);
-  print_backlash_table(std::cout, outcome.result, calibration::default_backlash_settings().wear_threshold_rad);
+  print_backlash_table(std::cout, outcome.result,
+                       calibration::default_backlash_settings().wear_threshold_rad);
   std::cout << "session " << outcome.session_id << ": " << outcome.samples << " samples (" << outcome.retaken
             << " retaken) in " << outcome.wall_s << " s"
             << (o.session.apply ? (outcome.applied ? "; offsets applied" : "; offsets NOT applied") : "")

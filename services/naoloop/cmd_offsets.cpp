@@ -14,11 +14,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "calibration/backlash.h"
 #include "command.h"
 #include "dds/cli_options.h"
 #include "dds/json_codec.h"
 #include "dds/messages.h"
-#include "calibration/backlash.h"
 #include "offsets/offsets_archive.h"
 #include "offsets/wear_history.h"
 #include "report/wear_plot.h"
@@ -200,7 +200,8 @@ int run_history(const OffsetsOptions& o) {
   offsets::OffsetsArchive archive(archive_dir(o));
   const offsets::WearHistory history = offsets::wear_history(o.robot, archive.history(o.robot));
   if (history.versions == 0) {
-    std::cerr << "naoloop offsets: no archived offsets for robot '" << o.robot << "' in " << archive.dir() << "\n";
+    std::cerr << "naoloop offsets: no archived offsets for robot '" << o.robot << "' in " << archive.dir()
+              << "\n";
     return kFailed;
   }
   const double threshold_rad = calibration::default_backlash_settings().wear_threshold_rad;
@@ -233,8 +234,8 @@ int run_history(const OffsetsOptions& o) {
   for (const auto& [joint, points] : history.joints) {
     std::cout << std::left << std::setw(14) << joint << std::right;
     for (const auto& p : points) {
-      std::cout << "  v" << p.version << " " << std::setprecision(3) << p.play_rad * kDeg << "+-" << p.stddev_rad * kDeg
-                << (p.play_rad > threshold_rad ? " WORN" : "");
+      std::cout << "  v" << p.version << " " << std::setprecision(3) << p.play_rad * kDeg << "+-"
+                << p.stddev_rad * kDeg << (p.play_rad > threshold_rad ? " WORN" : "");
     }
     std::cout << "\n";
   }
@@ -244,7 +245,8 @@ int run_history(const OffsetsOptions& o) {
 
 void add_offsets_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<OffsetsOptions>();
-  auto* cmd = app.add_subcommand("offsets", "the team's calibration offsets: list, show, push, revert, history");
+  auto* cmd =
+      app.add_subcommand("offsets", "the team's calibration offsets: list, show, push, revert, history");
   cmd->require_subcommand(1);
   auto common = [options](CLI::App* sub) {
     options->dds.add_to(*sub);
@@ -277,9 +279,11 @@ void add_offsets_command(CLI::App& app, int& exit_code) {
   revert->add_option("robot", options->robot, "robot id")->required();
   revert->add_option("--station", options->station_id, "station identity recorded with the offsets");
   revert->callback([options, &exit_code] { exit_code = run_revert(*options); });
-  auto* history = cmd->add_subcommand("history", "one robot's joint play per archived version (wear over time)");
-  history->add_option("--archive", options->archive_dir,
-                      "station archive directory (default: $NAOLOOP_STATION_DIR/offsets or ~/.naoloop/station/offsets)");
+  auto* history =
+      cmd->add_subcommand("history", "one robot's joint play per archived version (wear over time)");
+  history->add_option(
+      "--archive", options->archive_dir,
+      "station archive directory (default: $NAOLOOP_STATION_DIR/offsets or ~/.naoloop/station/offsets)");
   history->add_option("robot", options->robot, "robot id")->required();
   history->add_option("--plot", options->plot, "write the wear plot as PNG to this file");
   history->add_flag("--json", options->json, "print JSON");

@@ -143,8 +143,8 @@ int run_solve(const SolveOptions& options) {
       calibration::CalibrationSetup::load(options.urdf, options.cameras, options.board);
   const calibration::SampleSet samples =
       options.from.empty() ? calibration::read_samples_file(options.samples) : recorded_sample_set(options);
-  const calibration::CalibrationResult result =
-      calibration::calibrate_with_backlash(setup, samples, settings, calibration::default_backlash_settings());
+  const calibration::CalibrationResult result = calibration::calibrate_with_backlash(
+      setup, samples, settings, calibration::default_backlash_settings());
   print_table(result);
   if (!options.json_out.empty()) {
     std::ofstream out(options.json_out);

@@ -85,7 +85,8 @@ void print_backlash_table(std::ostream& out, const msg::CalibrationOffsets& resu
       out << "  not observable with these samples\n";
       continue;
     }
-    out << std::setprecision(3) << std::setw(10) << b.value_rad[k] * kDeg << std::setw(10) << b.std_rad[k] * kDeg;
+    out << std::setprecision(3) << std::setw(10) << b.value_rad[k] * kDeg << std::setw(10)
+        << b.std_rad[k] * kDeg;
     if (truth_rad) {
       out << std::setw(10) << (*truth_rad)[k] * kDeg << std::setw(9) << std::setprecision(2)
           << (b.std_rad[k] > 0 ? std::abs(b.value_rad[k] - (*truth_rad)[k]) / b.std_rad[k] : 0.0);

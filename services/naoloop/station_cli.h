@@ -29,7 +29,8 @@ void print_result_table(std::ostream& out, const msg::CalibrationOffsets& result
 void print_backlash_table(std::ostream& out, const msg::CalibrationOffsets& result, double threshold_rad,
                           const calibration::BacklashVector* truth_rad = nullptr);
 // The backlash estimates of a result message (estimated = false when it holds none).
-calibration::BacklashReport backlash_from_message(const msg::CalibrationOffsets& result, double threshold_rad);
+calibration::BacklashReport backlash_from_message(const msg::CalibrationOffsets& result,
+                                                  double threshold_rad);
 
 // The solver's result as the report reads it: estimates and sigmas by parameter name (the named
 // parameters are the estimated ones), rms, and the verdict with its reasons (split at "; ").

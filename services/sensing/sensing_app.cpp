@@ -105,7 +105,8 @@ SensingApp::SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& 
     throw std::invalid_argument("rate " + std::to_string(config_.rate_hz) + " Hz is outside (0, 1000]");
   }
   if (!config_.truth_out.empty())
-    write_truth(config_.truth_out, config_.robot_id, robot_.hidden_parameters_rad(), robot_.hidden_backlash_rad());
+    write_truth(config_.truth_out, config_.robot_id, robot_.hidden_parameters_rad(),
+                robot_.hidden_backlash_rad());
   const std::string path = offsets_path(config_);
   remove_unfinished_writes(path);
   if (std::filesystem::exists(path)) {

@@ -469,8 +469,8 @@ class Session {
         sample->torso_pitch_rad(imu->raw_torso_pitch_rad());
         sample->detection(detection);
         sample->pose(pose_message(o_.poses[i]));
-        sample->approach_sign(static_cast<std::int16_t>(
-            o_.approach_rad > 0.0 ? (o_.poses[i].approach_sign < 0 ? -1 : 1) : 0));
+        sample->approach_sign(
+            static_cast<std::int16_t>(o_.approach_rad > 0.0 ? (o_.poses[i].approach_sign < 0 ? -1 : 1) : 0));
       }
       return true;
     });

@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 const std::string kBin = NAOLOOP_BIN_DIR;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("naoloop-lola-" + name + "-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("naoloop-lola-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

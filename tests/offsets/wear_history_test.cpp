@@ -1,11 +1,12 @@
 // The archive keeps each joint's measured play per version, so a team sees a joint wearing.
+#include "offsets/wear_history.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "offsets/offsets_archive.h"
 #include "offsets/robot_offsets.h"
-#include "offsets/wear_history.h"
 
 namespace naoloop::offsets {
 namespace {
@@ -19,7 +20,8 @@ RobotOffsets with_play(const std::string& robot, double knee_play_rad, const std
   o.station_id = "laptop";
   o.accepted = true;
   o.verdict = "accepted";
-  o.parameters = {{"LKneePitch", 0.0, 1e-4}, {"Backlash/LKneePitch", knee_play_rad, 2e-4},
+  o.parameters = {{"LKneePitch", 0.0, 1e-4},
+                  {"Backlash/LKneePitch", knee_play_rad, 2e-4},
                   {"Backlash/HipYawPitch", 0.002, 3e-4}};
   return o;
 }

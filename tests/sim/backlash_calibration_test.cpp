@@ -116,7 +116,8 @@ TEST(Backlash, AWornRobotsPlayIsMeasuredJointByJointWithinItsUncertainty) {
   for (std::size_t i = 0; i < poses.size(); ++i)
     samples.samples.push_back(capture(rig, robot, poses[i], +1, rng, "b" + std::to_string(i)));
   for (int i : plan.revisits)
-    samples.samples.push_back(capture(rig, robot, poses[static_cast<std::size_t>(i)], -1, rng, "a" + std::to_string(i)));
+    samples.samples.push_back(
+        capture(rig, robot, poses[static_cast<std::size_t>(i)], -1, rng, "a" + std::to_string(i)));
 
   const auto result = calibration::calibrate_with_backlash(rig.setup, samples, settings, backlash);
   ASSERT_TRUE(result.converged);
@@ -128,7 +129,8 @@ TEST(Backlash, AWornRobotsPlayIsMeasuredJointByJointWithinItsUncertainty) {
     if (!b.observable[k]) continue;
     ++observable;
     const double truth = robot.hidden_backlash_rad()[wire_of(k)];
-    EXPECT_NEAR(b.value_rad[k], truth, 4.0 * b.std_rad[k]) << calibration::kParamNames[kBacklashJointParams[k]];
+    EXPECT_NEAR(b.value_rad[k], truth, 4.0 * b.std_rad[k])
+        << calibration::kParamNames[kBacklashJointParams[k]];
     EXPECT_LT(b.std_rad[k], backlash.wear_threshold_rad) << calibration::kParamNames[kBacklashJointParams[k]];
     const bool worn = std::find(b.worn.begin(), b.worn.end(), k) != b.worn.end();
     EXPECT_EQ(worn, b.value_rad[k] > backlash.wear_threshold_rad);
@@ -143,7 +145,8 @@ TEST(Backlash, AWornRobotsPlayIsMeasuredJointByJointWithinItsUncertainty) {
     const double truth = robot.hidden_parameters_rad()[p] -
                          robot.backlash_reading_error_rad(wire_of(k), backlash.working_approach[k], 0.0, 0.0,
                                                           sensitivity.head_pitch_rad[0]);
-    EXPECT_NEAR(result.estimate_rad[p], truth, 4.0 * result.std_rad[p] + 0.01 * kDeg) << calibration::kParamNames[p];
+    EXPECT_NEAR(result.estimate_rad[p], truth, 4.0 * result.std_rad[p] + 0.01 * kDeg)
+        << calibration::kParamNames[p];
   }
   bool named = b.worn.empty();
   for (const auto& reason : result.verdict.reasons) named = named || reason.rfind("worn: ", 0) == 0;
@@ -180,13 +183,15 @@ TEST(Backlash, OnlySamplesFromBothSidesMakeAJointsPlayObservable) {
   EXPECT_TRUE(mask[8]);   // RKneePitch
   EXPECT_TRUE(mask[11]);  // HeadYaw
 
-  const planning::BacklashPlan plan = planning::plan_backlash_revisits(rig.setup, settings, backlash, poses, 6);
+  const planning::BacklashPlan plan =
+      planning::plan_backlash_revisits(rig.setup, settings, backlash, poses, 6);
   ASSERT_EQ(plan.observable_after.size(), 6u);
   for (std::size_t i = 1; i < plan.observable_after.size(); ++i)
     EXPECT_GE(plan.observable_after[i], plan.observable_after[i - 1]);
   EXPECT_TRUE(plan.observable[11]);
   EXPECT_LT(plan.bound_rad[11], backlash.wear_threshold_rad / 3.0);
-  const auto planned = planning::with_backlash_revisits(std::vector<planning::PlannedPose>(poses.size()), plan);
+  const auto planned =
+      planning::with_backlash_revisits(std::vector<planning::PlannedPose>(poses.size()), plan);
   ASSERT_EQ(planned.size(), poses.size() + 6);
   EXPECT_EQ(planned.back().approach_sign, -1);
   EXPECT_EQ(planned.front().approach_sign, 1);

@@ -127,7 +127,8 @@ TEST(TemplateRobot, EachJointHasItsOwnSeededBacklashAroundTheTypicalSize) {
   EXPECT_EQ(a.hidden_backlash_rad(), b.hidden_backlash_rad());
   EXPECT_NE(a.hidden_backlash_rad(), c.hidden_backlash_rad());
   double lo = 1.0, hi = 0.0;
-  for (std::size_t j = robot::index(robot::Joint::kLHipYawPitch); j <= robot::index(robot::Joint::kRAnkleRoll); ++j) {
+  for (std::size_t j = robot::index(robot::Joint::kLHipYawPitch);
+       j <= robot::index(robot::Joint::kRAnkleRoll); ++j) {
     const double v = a.hidden_backlash_rad()[j];
     EXPECT_GE(v, (1.0 - options.backlash_spread) * options.backlash_rad - 1e-12);
     EXPECT_LE(v, (1.0 + options.backlash_spread) * options.backlash_rad + 1e-12);
