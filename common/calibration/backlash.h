@@ -52,6 +52,13 @@ using BacklashMask = std::array<bool, kNumBacklashJoints>;
 std::string backlash_param_name(int joint);
 inline constexpr const char* kBacklashPrefix = "Backlash/";
 
+// A joint is reported worn only when its play exceeds the threshold by this many standard deviations:
+// a poorly observed play above the threshold is a note (measure again), not a verdict.
+inline constexpr double kWearSignificanceSigmas = 2.0;
+inline bool is_worn(double play_rad, double std_rad, double threshold_rad) {
+  return play_rad - kWearSignificanceSigmas * (std_rad > 0.0 ? std_rad : 0.0) > threshold_rad;
+}
+
 struct BacklashSettings {
   double load_weight = 0.6;
   double tilt_load_gain = 4.0;
@@ -93,7 +100,8 @@ struct BacklashReport {
   BacklashVector opposite_side{};        // every joint approached from the other side
   std::vector<double> distances_m;       // of the ground figures below (1 m, 3 m)
   std::vector<double> opposite_shift_m;  // top camera ground projection moved in the opposite state
-  std::vector<int> worn;                 // joints above wear_threshold_rad
+  std::vector<int> worn;                 // joints whose play is above wear_threshold_rad by more than
+                                         // kWearSignificanceSigmas standard deviations
   double wear_threshold_rad = 0.0;
   int samples_below = 0, samples_above = 0;
 };

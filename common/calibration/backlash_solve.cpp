@@ -366,6 +366,14 @@ void refine_with_backlash(const CalibrationSetup& setup, const SampleSet& set,
   result.verdict = judge_calibration(result, settings);
   for (int k : bp) {
     if (report.value_rad[k] <= bs.wear_threshold_rad) continue;
+    if (!is_worn(report.value_rad[k], report.std_rad[k], bs.wear_threshold_rad)) {
+      result.notes.push_back(std::string(kParamNames[kBacklashJointParams[k]]) + " play " +
+                             fmt(util::rad_to_deg(report.value_rad[k])) + " +- " +
+                             fmt(util::rad_to_deg(report.std_rad[k])) + " deg may be above " +
+                             fmt(util::rad_to_deg(bs.wear_threshold_rad), 2) +
+                             " deg, but not by 2 standard deviations: measure it again");
+      continue;
+    }
     report.worn.push_back(k);
     result.verdict.reasons.push_back("worn: " + std::string(kParamNames[kBacklashJointParams[k]]) + " play " +
                                      fmt(util::rad_to_deg(report.value_rad[k])) + " +- " +

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "calibration/backlash.h"
 #include "report/report_plots.h"
 
 namespace naoloop::report {
@@ -55,7 +56,8 @@ void write_backlash_table(std::ostream& h, const calibration::BacklashReport& b,
   constexpr double kDeg = 180.0 / 3.14159265358979323846;
   h << "<h2>Joint play (backlash)</h2>\n<p class=\"note\">Half-width of each joint's gear play, measured "
        "from poses reached from below and from above; joints above "
-    << fmt(b.wear_threshold_rad * kDeg, 2) << " deg are worn (replace them).</p>\n<table>\n<tr><th>joint</th>"
+    << fmt(b.wear_threshold_rad * kDeg, 2)
+    << " deg by more than two standard deviations are worn (replace them).</p>\n<table>\n<tr><th>joint</th>"
     << "<th>play deg</th><th>std deg</th>" << (truth ? "<th>true deg</th>" : "") << "<th>state</th></tr>\n";
   for (int k = 0; k < calibration::kNumBacklashJoints; ++k) {
     const char* name = calibration::kParamNames[calibration::kBacklashJointParams[k]];
@@ -64,7 +66,7 @@ void write_backlash_table(std::ostream& h, const calibration::BacklashReport& b,
         << "\">not observable with these samples</td></tr>\n";
       continue;
     }
-    const bool worn = b.value_rad[k] > b.wear_threshold_rad;
+    const bool worn = calibration::is_worn(b.value_rad[k], b.std_rad[k], b.wear_threshold_rad);
     h << "<tr" << (worn ? " class=\"rejected\"" : "") << "><td>" << name << "</td><td class=\"num\">"
       << fmt(b.value_rad[k] * kDeg) << "</td><td class=\"num\">" << fmt(b.std_rad[k] * kDeg) << "</td>";
     if (truth) h << "<td class=\"num\">" << fmt((*truth)[k] * kDeg) << "</td>";

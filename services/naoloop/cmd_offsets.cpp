@@ -216,7 +216,7 @@ int run_history(const OffsetsOptions& o) {
                         {"session_id", p.session_id},
                         {"play_deg", p.play_rad * kDeg},
                         {"sigma_deg", p.stddev_rad * kDeg},
-                        {"worn", p.play_rad > threshold_rad}});
+                        {"worn", calibration::is_worn(p.play_rad, p.stddev_rad, threshold_rad)}});
       }
       joints[joint] = list;
     }
@@ -235,7 +235,8 @@ int run_history(const OffsetsOptions& o) {
     std::cout << std::left << std::setw(14) << joint << std::right;
     for (const auto& p : points) {
       std::cout << "  v" << p.version << " " << std::setprecision(3) << p.play_rad * kDeg << "+-"
-                << p.stddev_rad * kDeg << (p.play_rad > threshold_rad ? " WORN" : "");
+                << p.stddev_rad * kDeg
+                << (calibration::is_worn(p.play_rad, p.stddev_rad, threshold_rad) ? " WORN" : "");
     }
     std::cout << "\n";
   }

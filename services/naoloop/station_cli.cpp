@@ -5,6 +5,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "calibration/backlash.h"
 #include "session_store.h"
 
 namespace naoloop::cli {
@@ -61,7 +62,7 @@ calibration::BacklashReport backlash_from_message(const msg::CalibrationOffsets&
       b.observable[k] = true;
       b.value_rad[k] = p.value_rad();
       b.std_rad[k] = p.stddev_rad();
-      if (p.value_rad() > threshold_rad) b.worn.push_back(k);
+      if (calibration::is_worn(p.value_rad(), p.stddev_rad(), threshold_rad)) b.worn.push_back(k);
     }
   }
   return b;
@@ -91,7 +92,10 @@ void print_backlash_table(std::ostream& out, const msg::CalibrationOffsets& resu
       out << std::setw(10) << (*truth_rad)[k] * kDeg << std::setw(9) << std::setprecision(2)
           << (b.std_rad[k] > 0 ? std::abs(b.value_rad[k] - (*truth_rad)[k]) / b.std_rad[k] : 0.0);
     }
-    out << (b.value_rad[k] > threshold_rad ? "  WORN: replace" : "  ok") << "\n";
+    out << (calibration::is_worn(b.value_rad[k], b.std_rad[k], threshold_rad) ? "  WORN: replace"
+            : b.value_rad[k] > threshold_rad                                  ? "  check again"
+                                                                              : "  ok")
+        << "\n";
   }
 }
 

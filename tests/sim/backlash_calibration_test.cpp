@@ -133,7 +133,7 @@ TEST(Backlash, AWornRobotsPlayIsMeasuredJointByJointWithinItsUncertainty) {
         << calibration::kParamNames[kBacklashJointParams[k]];
     EXPECT_LT(b.std_rad[k], backlash.wear_threshold_rad) << calibration::kParamNames[kBacklashJointParams[k]];
     const bool worn = std::find(b.worn.begin(), b.worn.end(), k) != b.worn.end();
-    EXPECT_EQ(worn, b.value_rad[k] > backlash.wear_threshold_rad);
+    EXPECT_EQ(worn, calibration::is_worn(b.value_rad[k], b.std_rad[k], backlash.wear_threshold_rad));
   }
   EXPECT_GE(observable, 10);
   // Published offsets: the hidden ones in the working stance's state (upright; as the estimator, the

@@ -8,7 +8,7 @@ naoloop_test(v4l2_tests
 naoloop_test(v4l2_cli_tests
   SOURCES sensing_cameras_cli_test.cpp
   LABELS integration v4l2)
-add_dependencies(v4l2_cli_tests naoloop-sensing)
+add_dependencies(v4l2_cli_tests naoloop-sensing naoloop)
 
 # The sensing service's V4L2 cameras over the fake camera (no DDS participant).
 naoloop_test(v4l2_sensing_tests

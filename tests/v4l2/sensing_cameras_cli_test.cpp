@@ -64,6 +64,29 @@ TEST_F(SensingCameras, AMissingDeviceExits2NamingTheDevice) {
   EXPECT_EQ(out.stderr_text.find("publishing"), std::string::npos) << out.stderr_text;
 }
 
+// On a NAO the cameras come with the LoLA backend: behind a fake LoLA socket (the generated standing
+// robot), a missing camera still ends the service with exit 2 naming the device.
+TEST_F(SensingCameras, TheLolaBackendOpensTheCamerasAndAMissingOneExits2NamingIt) {
+  const std::string device = (dir_ / "video-top").string();
+  const fs::path socket = dir_ / "robocup";
+  const fs::path err = dir_ / "stderr.txt";
+  const std::string bin = NAOLOOP_BIN_DIR;
+  const std::string script = "timeout 15 " + bin + "/naoloop fake-lola --socket " + socket.string() +
+                             " --duration-s 10 --domain 190 > /dev/null 2>&1 & fake=$!; timeout 20 " + bin +
+                             "/naoloop-sensing --backend lola --lola-socket " + socket.string() +
+                             " --domain 190 --duration-s 3 --cameras v4l2 --cameras-config " +
+                             settings(device) + " 2> " + err.string() +
+                             " > /dev/null; rc=$?; kill $fake 2> /dev/null; wait $fake; exit $rc";
+  const int status = std::system(("bash -c '" + script + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  std::ifstream in(err);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(WEXITSTATUS(status), 2) << text.str();
+  EXPECT_NE(text.str().find(device + ": top camera: cannot open: no such device"), std::string::npos)
+      << text.str();
+}
+
 TEST_F(SensingCameras, TheDefaultSettingsNameTheNaoDevice) {
   if (fs::exists("/dev/video-top")) GTEST_SKIP() << "this machine has a /dev/video-top";
   const auto out = run("--cameras v4l2");
