@@ -212,7 +212,7 @@ nlohmann::json offsets_list_row(const std::string& domain, const fs::path& archi
 }
 
 TEST(OffsetsIntegration, ARobotReportsTheOffsetsOfItsStoredFileNotAnotherStationsOfTheSameVersion) {
-  const std::string domain = "123";
+  const std::string domain = "175";  // a domain of its own (StationRecovery uses 123)
   const fs::path dir = fresh_dir("applied");
   offsets::RobotOffsets stored = make_offsets("nao-e", 3, 0.02);
   stored.station_id = "station-a";

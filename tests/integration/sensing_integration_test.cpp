@@ -95,8 +95,9 @@ TEST(SensingIntegration, EveryAnnouncedLocatorStaysOnThisHost) {
   ChildProcess sensing(
       {kBin + "/naoloop-sensing", "--robot", "nao-5", "--domain", domain, "--image-rate-hz", "0"}, false,
       true);
+  // The service creates its writers after its 2.5 s check that no other robot has its id: wait longer.
   ChildProcess topics(
-      {kBin + "/naoloop", "topics", "--json", "--participants", "--wait-s", "2.5", "--domain", domain});
+      {kBin + "/naoloop", "topics", "--json", "--participants", "--wait-s", "5", "--domain", domain});
   std::string text;
   while (auto line = topics.read_line(10000ms)) text += *line + "\n";
   ASSERT_EQ(topics.wait(5000ms).value_or(-1), 0) << text;
