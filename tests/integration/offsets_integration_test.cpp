@@ -150,7 +150,7 @@ int push(const std::string& domain, const fs::path& archive, const fs::path& fil
 }
 
 TEST(OffsetsIntegration, AnIncompleteInconsistentOrNonFinitePushIsRefusedAndNothingReachesTheRobot) {
-  const std::string domain = "121";
+  const std::string domain = "129";  // a domain of its own (the station recovery test uses 121)
   const fs::path dir = fresh_dir("push");
   const fs::path archive_dir = dir / "archive";
   offsets::OffsetsArchive archive(archive_dir.string());
@@ -212,7 +212,7 @@ nlohmann::json offsets_list_row(const std::string& domain, const fs::path& archi
 }
 
 TEST(OffsetsIntegration, ARobotReportsTheOffsetsOfItsStoredFileNotAnotherStationsOfTheSameVersion) {
-  const std::string domain = "175";  // a domain of its own (StationRecovery uses 123)
+  const std::string domain = "139";  // a domain of its own (the station recovery test uses 123)
   const fs::path dir = fresh_dir("applied");
   offsets::RobotOffsets stored = make_offsets("nao-e", 3, 0.02);
   stored.station_id = "station-a";
@@ -222,7 +222,7 @@ TEST(OffsetsIntegration, ARobotReportsTheOffsetsOfItsStoredFileNotAnotherStation
   offsets::RobotOffsets other = make_offsets("nao-e", 3, -0.04);
   other.station_id = "station-b";
   other.stamp_ns = 2222;
-  dds::Participant station(dds::DdsOptions{123, "loopback"}, "station-b");
+  dds::Participant station(dds::DdsOptions{std::stoi(domain), "loopback"}, "station-b");
   dds::CalibrationOffsetsWriter writer(station, dds::topics::kCalibrationOffsets);
   ASSERT_TRUE(writer.write(wire::to_message(other)));
   ChildProcess robot({kBin + "/naoloop-sensing", "--robot", "nao-e", "--domain", domain, "--config-dir",
