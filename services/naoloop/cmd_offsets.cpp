@@ -100,8 +100,14 @@ void publish(const OffsetsOptions& o, const offsets::RobotOffsets& stored) {
   }
   if (!writer.write(wire::to_message(stored))) throw std::runtime_error("DDS refused the offsets sample");
   writer.get().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(o.wait_s));
+  const int readers = writer.matched_readers();
   std::cout << "published offsets version " << stored.version << " of " << stored.robot_id << " to "
-            << writer.matched_readers() << " reader(s); stored in " << archive_dir(o) << "\n";
+            << readers << " reader(s); stored in " << archive_dir(o) << "\n";
+  if (readers == 0) {
+    std::cerr << "naoloop offsets: no robot or station heard within " << o.wait_s
+              << " s; the version is archived, and a calibration solver started on this archive publishes it "
+                 "(or push again with a longer --wait-s)\n";
+  }
 }
 
 int run_list(const OffsetsOptions& o) {

@@ -140,12 +140,14 @@ std::optional<nlohmann::json> joint_sample(const std::string& domain, const std:
   return nlohmann::json::parse(*line);
 }
 
-// `naoloop offsets push FILE` with its output (stdout and stderr); the exit status.
+// `naoloop offsets push FILE` with its output (stdout and stderr); the exit status. The wait for the
+// robot's reader ends as soon as it is matched, so a generous one costs nothing on an idle machine and
+// keeps a loaded one from publishing before discovery has found the robot.
 int push(const std::string& domain, const fs::path& archive, const fs::path& file, std::string& output) {
   ChildProcess p({"/bin/sh", "-c",
                   "exec '" + kBin + "/naoloop' offsets push '" + file.string() + "' --archive '" +
-                      archive.string() + "' --wait-s 1 --domain " + domain + " 2>&1"});
-  while (auto line = p.read_line(20000ms)) output += *line + "\n";
+                      archive.string() + "' --wait-s 15 --domain " + domain + " 2>&1"});
+  while (auto line = p.read_line(40000ms)) output += *line + "\n";
   return p.wait(5000ms).value_or(-1);
 }
 
