@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "calibration/closed_loop_error.h"
+#include "calibration/corner_cost_factory.h"
 #include "calibration/ground_plane_error.h"
 #include "calibration/inertial_error.h"
 #include "calibration/reprojection_error.h"
@@ -125,18 +126,15 @@ std::vector<BacklashSample> prepare(const CalibrationSetup& setup, const SampleS
     b.intrinsics = s.image_width_px != 0 || s.image_height_px != 0
                        ? reference.scaled_to(s.image_width_px, s.image_height_px)
                        : reference;
+    const CornerCostFactory corner_costs(model, b.joints, DiffMode::kAutomatic,
+                                         settings.numeric_relative_step);
     for (const CornerObservation& c : s.corners) {
       const Eigen::Vector3d corner = setup.board.corner_in_feet(c.id);
       b.corners.emplace_back(corner, c.uv_px);
-      if (settings.corner_residual == CornerResidual::kImage) {
-        b.costs.emplace_back(ReprojectionError::Create(DiffMode::kAutomatic, settings.numeric_relative_step,
-                                                       model, b.joints, b.intrinsics, corner, c.uv_px,
-                                                       settings.corner_sigma_px));
-      } else {
-        b.costs.emplace_back(GroundPlaneError::Create(
-            DiffMode::kAutomatic, settings.numeric_relative_step, model, b.joints,
-            b.intrinsics.undistort_to_normalized(c.uv_px), corner, settings.ground_sigma_m));
-      }
+      b.costs.emplace_back(settings.corner_residual == CornerResidual::kImage
+                               ? corner_costs.image(b.intrinsics, corner, c.uv_px, settings.corner_sigma_px)
+                               : corner_costs.ground(b.intrinsics.undistort_to_normalized(c.uv_px), corner,
+                                                     settings.ground_sigma_m));
       b.rows += 2;
     }
     if (settings.closed_loop_residual) {

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "calibration/closed_loop_error.h"
+#include "calibration/corner_cost_factory.h"
 #include "calibration/ground_plane_error.h"
 #include "calibration/inertial_error.h"
 #include "calibration/reprojection_error.h"
@@ -198,13 +199,12 @@ SampleCosts sample_costs(const PreparedSample& s, const MeasurementModel& model,
                          std::vector<std::string>* labels) {
   SampleCosts out;
   const double step = settings.numeric_relative_step;
+  const CornerCostFactory corners(model, s.joints, mode, step);
   for (const PreparedCorner& c : s.corners) {
-    out.costs.push_back(settings.corner_residual == CornerResidual::kImage
-                            ? ReprojectionError::Create(mode, step, model, s.joints, s.intrinsics,
-                                                        c.corner_in_feet_m, c.detected_px,
-                                                        settings.corner_sigma_px)
-                            : GroundPlaneError::Create(mode, step, model, s.joints, c.ray_normalized,
-                                                       c.corner_in_feet_m, settings.ground_sigma_m));
+    out.costs.push_back(
+        settings.corner_residual == CornerResidual::kImage
+            ? corners.image(s.intrinsics, c.corner_in_feet_m, c.detected_px, settings.corner_sigma_px)
+            : corners.ground(c.ray_normalized, c.corner_in_feet_m, settings.ground_sigma_m));
     out.is_corner.push_back(true);
     out.rows += 2;
     if (labels) {

@@ -28,7 +28,12 @@ struct GroundPlaneError {
 
   template <typename T>
   bool operator()(const T* p, T* residual) const {
-    const kinematics::Transform<T> feet_optical = model->optical_in_feet(p, joints);
+    return from_optical(model->optical_in_feet(p, joints), residual);
+  }
+
+  // The corner's part once the camera chain T_F_optical is known (cached_corner_cost.h).
+  template <typename T>
+  bool from_optical(const kinematics::Transform<T>& feet_optical, T* residual) const {
     const kinematics::Vector3<T> ray_optical(T(ray_normalized.x()), T(ray_normalized.y()), T(1));
     const kinematics::Vector3<T> d = feet_optical.rotation * ray_optical;
     const kinematics::Vector3<T>& o = feet_optical.translation;

@@ -29,7 +29,12 @@ struct ReprojectionError {
 
   template <typename T>
   bool operator()(const T* p, T* residual) const {
-    const kinematics::Transform<T> feet_optical = model->optical_in_feet(p, joints);
+    return from_optical(model->optical_in_feet(p, joints), residual);
+  }
+
+  // The corner's part once the camera chain T_F_optical is known (cached_corner_cost.h).
+  template <typename T>
+  bool from_optical(const kinematics::Transform<T>& feet_optical, T* residual) const {
     const kinematics::Vector3<T> corner_optical = feet_optical.inverse() * corner_in_feet_m.cast<T>();
     T uv[2];
     if (!intrinsics.project(corner_optical.data(), uv)) return false;  // corner behind the camera

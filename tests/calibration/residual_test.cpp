@@ -7,6 +7,7 @@
 #include <random>
 
 #include "calibration/closed_loop_error.h"
+#include "calibration/corner_cost_factory.h"
 #include "calibration/ground_plane_error.h"
 #include "calibration/inertial_error.h"
 #include "calibration/reprojection_error.h"
@@ -85,6 +86,47 @@ TEST_F(ResidualTest, AutomaticAndNumericJacobiansAgree) {
     EXPECT_LT(
         jacobian_mismatch(make_inertial(DiffMode::kAutomatic), make_inertial(DiffMode::kNumericCentral), x),
         1e-6);
+  }
+}
+
+// The corners of a sample share one camera chain: each gives exactly what its own automatic
+// cost function gives, with or without derivatives, at one point after another (so a value kept
+// for the last point is never returned for the next), whichever corner asks first.
+TEST_F(ResidualTest, CornersSharingTheirSamplesChainEqualTheirOwnAutomaticCosts) {
+  const CalibrationSample& sample = samples.samples[3];
+  SampleKinematics k = sample_kinematics(sample, "test");
+  k.camera = kinematics::camera_from_name(sample.camera);
+  const camera::CameraIntrinsics& intr = default_setup().cameras.at(sample.camera);
+  const CornerCostFactory shared(model, k, DiffMode::kAutomatic, 1e-6);
+  std::vector<std::unique_ptr<ceres::CostFunction>> cached, own;
+  for (const CornerObservation& c : sample.corners) {
+    const Eigen::Vector3d corner = default_setup().board.corner_in_feet(c.id);
+    const Eigen::Vector2d ray = intr.undistort_to_normalized(c.uv_px);
+    cached.emplace_back(shared.image(intr, corner, c.uv_px, 0.5));
+    own.emplace_back(
+        ReprojectionError::Create(DiffMode::kAutomatic, 1e-6, model, k, intr, corner, c.uv_px, 0.5));
+    cached.emplace_back(shared.ground(ray, corner, 0.005));
+    own.emplace_back(GroundPlaneError::Create(DiffMode::kAutomatic, 1e-6, model, k, ray, corner, 0.005));
+  }
+  ASSERT_GE(cached.size(), 8u);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1 * kDeg, 1 * kDeg);
+  ParamVector p = x;
+  for (int point = 0; point < 6; ++point) {
+    for (double& v : p) v += u(rng);
+    const bool with_jacobian = point % 3 != 1;  // values alone in between
+    for (std::size_t n = 0; n < cached.size(); ++n) {
+      const std::size_t i = point % 2 == 0 ? n : cached.size() - 1 - n;  // both orders
+      double r_cached[2], r_own[2], j_cached[2 * kNumParams], j_own[2 * kNumParams];
+      const double* params[] = {p.data()};
+      double* jc[] = {j_cached};
+      double* jo[] = {j_own};
+      ASSERT_TRUE(cached[i]->Evaluate(params, r_cached, with_jacobian ? jc : nullptr));
+      ASSERT_TRUE(own[i]->Evaluate(params, r_own, with_jacobian ? jo : nullptr));
+      for (int row = 0; row < 2; ++row) EXPECT_DOUBLE_EQ(r_cached[row], r_own[row]) << "cost " << i;
+      if (!with_jacobian) continue;
+      for (int e = 0; e < 2 * kNumParams; ++e) EXPECT_DOUBLE_EQ(j_cached[e], j_own[e]) << "cost " << i;
+    }
   }
 }
 
