@@ -31,6 +31,8 @@ packages=(
   libgl-dev libopengl-dev
   # configuration, command lines, JSON, compression
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev libtinyxml2-dev
+  # the recorder's CRC-32 (libdeflate's is carry-less-multiply accelerated)
+  libdeflate-dev
   # DDS Security: the team PKI (certificates, S/MIME-signed governance and permissions)
   libssl-dev
   # the test programs (configured with the rest of the build)

@@ -2,6 +2,7 @@
 # that records and replays the project's topics as raw CDR (sources in common/dds/raw_*).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # CRC-32, several times zlib's speed
 find_package(ZLIB REQUIRED)
 
 # The IDL text, embedded at build time for the schemas recordings carry.
@@ -16,8 +17,8 @@ add_custom_command(
     VERBATIM)
 
 naoloop_library(naoloop_recording
-  SOURCES mcap_format.cpp mcap_writer.cpp chunk_pipeline.cpp mcap_reader.cpp idl_schema.cpp ${embedded_idl}
-  PRIVATE_LIBS PkgConfig::ZSTD ZLIB::ZLIB)
+  SOURCES mcap_format.cpp mcap_writer.cpp chunk_pipeline.cpp chunk_buffer.cpp mcap_reader.cpp idl_schema.cpp ${embedded_idl}
+  PRIVATE_LIBS PkgConfig::ZSTD PkgConfig::DEFLATE ZLIB::ZLIB)
 
 naoloop_library(naoloop_dds_raw
   SOURCES ${CMAKE_SOURCE_DIR}/common/dds/raw_topics.cpp ${CMAKE_SOURCE_DIR}/common/dds/raw_recorder.cpp

@@ -115,13 +115,16 @@ void ChunkPipeline::compress_and_write(Compressor& compressor, ChunkJob& job,
 
 void ChunkPipeline::compress(Compressor& compressor, ChunkJob& job) const {
   job.crc = mcap::crc32(0, job.records.data(), job.records.size());
-  job.compressed.clear();
+  job.compressed_size = 0;
+  job.compressed_crc = 0;
   if (zstd_level_ <= 0) return;
-  job.compressed.resize(ZSTD_compressBound(job.records.size()));
+  const std::size_t bound = ZSTD_compressBound(job.records.size());
+  if (job.compressed.size() < bound) job.compressed.resize(bound);  // grows only: zeroed once
   const std::size_t n = ZSTD_compressCCtx(compressor.cctx, job.compressed.data(), job.compressed.size(),
                                           job.records.data(), job.records.size(), zstd_level_);
   if (ZSTD_isError(n)) throw McapError(std::string("zstd compression failed: ") + ZSTD_getErrorName(n));
-  job.compressed.resize(n);
+  job.compressed_size = n;
+  job.compressed_crc = mcap::crc32(0, job.compressed.data(), n);  // for the data section's CRC
 }
 
 // Called with the lock held. One thread at a time writes; it keeps going while the oldest pending

@@ -30,13 +30,19 @@ namespace naoloop::recording {
 
 struct ChunkJob {
   // Filled by the submitter.
-  mcap::Bytes records;                                           // the chunk's uncompressed records
+  ChunkBytes records;                                            // the chunk's uncompressed records
   std::map<std::uint16_t, std::vector<mcap::IndexEntry>> index;  // per channel: (log time, offset)
   std::uint64_t start_time_ns = 0;
   std::uint64_t end_time_ns = 0;
   // Filled by the pipeline before the write callback sees the job.
-  std::uint32_t crc = 0;   // CRC-32 of `records`
-  mcap::Bytes compressed;  // the zstd frame (empty when the level is 0)
+  std::uint32_t crc = 0;             // CRC-32 of `records`
+  ChunkBytes compressed;             // the zstd frame in its first compressed_size bytes (the
+  std::size_t compressed_size = 0;   // buffer keeps its size across chunks: no zeroing each time)
+  std::uint32_t compressed_crc = 0;  // CRC-32 of the zstd frame (0 when the level is 0)
+
+  const std::uint8_t* stored() const { return compressed_size ? compressed.data() : records.data(); }
+  std::size_t stored_size() const { return compressed_size ? compressed_size : records.size(); }
+  std::uint32_t stored_crc() const { return compressed_size ? compressed_crc : crc; }
   bool done = false;
   bool failed = false;
 };

@@ -1,6 +1,7 @@
 #include "recording/mcap_format.h"
 
 #include <fcntl.h>
+#include <libdeflate.h>
 #include <unistd.h>
 #include <zlib.h>
 #include <zstd.h>
@@ -139,16 +140,23 @@ void append_channel(Bytes& out, const Channel& channel) {
   b.end(start);
 }
 
-void append_message(Bytes& out, std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
+void append_message(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
                     std::uint64_t publish_time, const std::uint8_t* data, std::size_t size) {
-  RecordBuilder b(out);
-  b.u8(static_cast<std::uint8_t>(Opcode::kMessage));
-  b.u64(2 + 4 + 8 + 8 + size);
-  b.u16(channel_id);
-  b.u32(sequence);
-  b.u64(log_time);
-  b.u64(publish_time);
-  b.raw(data, size);
+  constexpr std::size_t kHead = 1 + 8 + 2 + 4 + 8 + 8;  // opcode, length, channel, sequence, 2 times
+  std::uint8_t head[kHead];
+  const auto put = [&head](std::size_t at, std::uint64_t v, int bytes) {
+    for (int i = 0; i < bytes; ++i) head[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
+  };
+  head[0] = static_cast<std::uint8_t>(Opcode::kMessage);
+  put(1, kHead - 9 + size, 8);
+  put(9, channel_id, 2);
+  put(11, sequence, 4);
+  put(15, log_time, 8);
+  put(23, publish_time, 8);
+  const std::size_t at = out.size();
+  out.resize(at + kHead + size);  // not zeroed (ChunkAllocator): both parts are copied in
+  std::memcpy(out.data() + at, head, kHead);
+  if (size > 0) std::memcpy(out.data() + at + kHead, data, size);
 }
 
 void append_message_index(Bytes& out, std::uint16_t channel_id, const std::vector<IndexEntry>& entries) {
@@ -321,9 +329,12 @@ Bytes decompress_chunk(const ChunkHeader& chunk) {
 }
 
 std::uint32_t crc32(std::uint32_t crc, const void* data, std::size_t size) {
-  // zlib returns its initial value for a null buffer (an empty vector's data()): nothing to add.
-  if (size == 0) return crc;
-  return static_cast<std::uint32_t>(::crc32_z(crc, static_cast<const Bytef*>(data), size));
+  if (size == 0) return crc;  // an empty vector's data() may be null
+  return ::libdeflate_crc32(crc, data, size);
+}
+
+std::uint32_t crc32_combine(std::uint32_t crc_a, std::uint32_t crc_b, std::size_t size_b) {
+  return static_cast<std::uint32_t>(::crc32_combine64(crc_a, crc_b, static_cast<z_off64_t>(size_b)));
 }
 
 // --- FileSink ---
@@ -338,6 +349,12 @@ FileSink::~FileSink() {
 }
 
 void FileSink::write(const void* data, std::size_t size) {
+  write_bytes(data, size);
+  crc_ = crc32(crc_, data, size);
+  offset_ += size;
+}
+
+void FileSink::write_bytes(const void* data, std::size_t size) {
   const auto* p = static_cast<const std::uint8_t*>(data);
   std::size_t left = size;
   while (left > 0) {
@@ -349,7 +366,11 @@ void FileSink::write(const void* data, std::size_t size) {
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  crc_ = crc32(crc_, data, size);
+}
+
+void FileSink::write(const void* data, std::size_t size, std::uint32_t crc_of_data) {
+  write_bytes(data, size);
+  crc_ = crc32_combine(crc_, crc_of_data, size);
   offset_ += size;
 }
 

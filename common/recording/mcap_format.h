@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "recording/chunk_buffer.h"
 #include "recording/mcap_types.h"
 
 namespace naoloop::recording::mcap {
@@ -68,7 +69,7 @@ class ByteReader {
 void append_header(Bytes& out, const Header& header);
 void append_schema(Bytes& out, const Schema& schema);
 void append_channel(Bytes& out, const Channel& channel);
-void append_message(Bytes& out, std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
+void append_message(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
                     std::uint64_t publish_time, const std::uint8_t* data, std::size_t size);
 void append_message_index(Bytes& out, std::uint16_t channel_id, const std::vector<IndexEntry>& entries);
 
@@ -95,6 +96,8 @@ Bytes decompress_chunk(const ChunkHeader& chunk);
 
 // zlib's CRC-32 (the one MCAP uses), continuing from `crc` (0 to start).
 std::uint32_t crc32(std::uint32_t crc, const void* data, std::size_t size);
+// The CRC-32 of A followed by B, from the CRCs of each and B's length.
+std::uint32_t crc32_combine(std::uint32_t crc_a, std::uint32_t crc_b, std::size_t size_b);
 
 // An output file written with write(2): no user-space buffer, so whatever write() returned from is
 // in the kernel and survives the process being killed. Keeps the offset and a running CRC.
@@ -107,12 +110,16 @@ class FileSink {
 
   void write(const void* data, std::size_t size);
   void write(const Bytes& bytes) { write(bytes.data(), bytes.size()); }
+  // The same, for bytes whose CRC-32 the caller already has (computed on another thread).
+  void write(const void* data, std::size_t size, std::uint32_t crc_of_data);
   std::uint64_t offset() const { return offset_; }
   std::uint32_t crc() const { return crc_; }
   void reset_crc() { crc_ = 0; }
   void sync_and_close();  // fsync, close; throws McapError
 
  private:
+  void write_bytes(const void* data, std::size_t size);
+
   int fd_ = -1;
   std::string path_;
   std::uint64_t offset_ = 0;

@@ -146,8 +146,8 @@ void McapWriter::write_chunk() {
 
 void McapWriter::write_compressed_chunk(const ChunkJob& job) {
   const std::string compression = options_.zstd_level > 0 ? "zstd" : "";
-  const std::uint8_t* records = compression.empty() ? job.records.data() : job.compressed.data();
-  const std::size_t records_size = compression.empty() ? job.records.size() : job.compressed.size();
+  const std::uint8_t* records = job.stored();
+  const std::size_t records_size = job.stored_size();
 
   std::lock_guard<std::mutex> lock(sink_mutex_);
   ChunkIndex index;
@@ -172,7 +172,7 @@ void McapWriter::write_compressed_chunk(const ChunkJob& job) {
   // One write for the whole chunk and its indexes would need a copy of the records; two writes
   // leave at worst a torn chunk at the end of a killed file, which recovery drops.
   sink_->write(head);
-  sink_->write(records, records_size);
+  sink_->write(records, records_size, job.stored_crc());  // its CRC comes from the worker
   index.chunk_length = sink_->offset() - index.chunk_start_offset;
 
   Bytes indexes;

@@ -82,7 +82,7 @@ class McapWriter {
   mutable std::mutex sink_mutex_;  // the sink and state_.chunk_indexes: the caller and the pipeline
   mcap::SummaryState state_;
   // The open chunk: its uncompressed records and, per channel, (log_time, offset) of each message.
-  mcap::Bytes chunk_;
+  ChunkBytes chunk_;
   std::map<std::uint16_t, std::vector<mcap::IndexEntry>> chunk_index_;
   std::uint64_t chunk_start_time_ = 0;
   std::uint64_t chunk_end_time_ = 0;
