@@ -4,7 +4,9 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
+#include <utility>
 
 namespace naoloop::stability_experiments {
 
@@ -20,98 +22,96 @@ const char* impulse_direction_name(ImpulseDirection direction) {
   return "front";
 }
 
-ExperimentPlan ExperimentPlan::quick() {
+namespace {
+
+// The run lengths (s) that set quick() and tuning() apart, in this order.
+struct RunLengths {
+  double stand_s, settle_before_s, after_s, kick_after_s, walk_before_s, incline_seconds, speed_seconds;
+};
+
+// One seed, one impulse, one slope, two halvings and speeds from 0.2 m/s: the coarse searches of the
+// quick and the tuning plans, with their run lengths.
+ExperimentPlan coarse_plan(const RunLengths& lengths, double speed_step_mps) {
   ExperimentPlan p;
   p.seeds = {1};
-  p.stand_s = 1.1;
   p.impulse_ns = {1.5};
-  p.settle_before_s = 0.6;
-  p.after_s = 1.5;
-  p.kick_after_s = 0.5;
-  p.bisect_max_ns = 4.0;
   p.bisect_iterations = 2;
-  p.walk_before_s = 1.2;
   p.slopes_deg = {4};
-  p.incline_seconds = 2.0;
-  p.speed_seconds = 2.5;
   p.speed_start_mps = 0.2;
-  p.speed_step_mps = 0.15;
+  p.speed_step_mps = speed_step_mps;
+  p.stand_s = lengths.stand_s;
+  p.settle_before_s = lengths.settle_before_s;
+  p.after_s = lengths.after_s;
+  p.kick_after_s = lengths.kick_after_s;
+  p.walk_before_s = lengths.walk_before_s;
+  p.incline_seconds = lengths.incline_seconds;
+  p.speed_seconds = lengths.speed_seconds;
   return p;
 }
 
-ExperimentPlan ExperimentPlan::tuning() {
-  ExperimentPlan p;
-  p.seeds = {1};
-  p.stand_s = 1.2;
-  p.impulse_ns = {1.5};
-  p.settle_before_s = 0.8;
-  p.after_s = 2.0;
-  p.kick_after_s = 0.8;
-  p.bisect_iterations = 2;
-  p.walk_before_s = 1.5;
-  p.slopes_deg = {4};
-  p.incline_seconds = 3.0;
-  p.speed_seconds = 3.0;
-  p.speed_start_mps = 0.2;
-  p.speed_step_mps = 0.1;
+// Stand for plan.stand_s, then `request` for `seconds`; judged from `window_start_s` on.
+Scenario after_stand(const ExperimentPlan& plan, std::string name, const walk::WalkRequest& request,
+                     double seconds, double window_start_s) {
+  Scenario s;
+  s.name = std::move(name);
+  s.parts = {{stand_request(), plan.stand_s}, {request, seconds}};
+  s.window_start_s = window_start_s;
+  s.settle_band_rad = plan.settle_band_rad;
+  return s;
+}
+
+// A push of `impulse_ns` along the unit vector `direction`, spread over `duration_s` from `at_s` on.
+Push impulse_push(double at_s, const Eigen::Vector3d& direction, double impulse_ns, double duration_s) {
+  return {at_s, direction * (impulse_ns / duration_s), duration_s};
+}
+
+}  // namespace
+
+// Run lengths: stand, settle before, after, kick after, walk before, incline, speed (s).
+ExperimentPlan ExperimentPlan::quick() {
+  ExperimentPlan p = coarse_plan({1.1, 0.6, 1.5, 0.5, 1.2, 2.0, 2.5}, 0.15);
+  p.bisect_max_ns = 4.0;
   return p;
 }
+
+ExperimentPlan ExperimentPlan::tuning() { return coarse_plan({1.2, 0.8, 2.0, 0.8, 1.5, 3.0, 3.0}, 0.1); }
 
 Scenario walk_in_place_impulse(const ExperimentPlan& plan, ImpulseDirection direction, double impulse_ns) {
-  Scenario s;
-  s.name = std::string("walk_in_place_") + impulse_direction_name(direction);
-  s.parts = {{stand_request(), plan.stand_s}, {walk_request(0.0), plan.settle_before_s + plan.after_s}};
   const double at_s = plan.stand_s + plan.settle_before_s;
   const double sign = direction == ImpulseDirection::kFront ? -1.0 : 1.0;
-  s.pushes = {{at_s, Eigen::Vector3d(sign * impulse_ns / plan.push_duration_s, 0, 0), plan.push_duration_s}};
-  s.window_start_s = at_s;
-  s.settle_band_rad = plan.settle_band_rad;
+  Scenario s = after_stand(plan, std::string("walk_in_place_") + impulse_direction_name(direction),
+                           walk_request(0.0), plan.settle_before_s + plan.after_s, at_s);
+  s.pushes = {impulse_push(at_s, Eigen::Vector3d(sign, 0, 0), impulse_ns, plan.push_duration_s)};
   return s;
 }
 
 Scenario kick_side_impulse(const ExperimentPlan& plan, double impulse_ns) {
-  Scenario s;
-  s.name = "kick_side";
-  const double kick_s = plan.kick_total_s;
-  s.parts = {{stand_request(), plan.stand_s},
-             {kick_request(walk::WalkRequest::KickFoot::kLeft), kick_s + plan.kick_after_s}};
   const double at_s = plan.stand_s + plan.kick_push_at_s;
-  s.pushes = {{at_s, Eigen::Vector3d(0, impulse_ns / plan.push_duration_s, 0), plan.push_duration_s}};
+  Scenario s = after_stand(plan, "kick_side", kick_request(walk::WalkRequest::KickFoot::kLeft),
+                           plan.kick_total_s + plan.kick_after_s, at_s);
+  s.pushes = {impulse_push(at_s, Eigen::Vector3d(0, 1, 0), impulse_ns, plan.push_duration_s)};
   s.axis = Axis::kRoll;
-  s.window_start_s = at_s;
-  s.settle_band_rad = plan.settle_band_rad;
   return s;
 }
 
 Scenario obstacle_collision(const ExperimentPlan& plan) {
-  Scenario s;
-  s.name = "obstacle";
-  s.parts = {{stand_request(), plan.stand_s},
-             {walk_request(plan.collision_speed_mps), plan.walk_before_s + plan.after_s}};
   const double at_s = plan.stand_s + plan.walk_before_s;
-  s.pushes = {{at_s, Eigen::Vector3d(-plan.collision_impulse_ns / plan.collision_duration_s, 0, 0),
-               plan.collision_duration_s}};
-  s.window_start_s = at_s;
-  s.settle_band_rad = plan.settle_band_rad;
+  Scenario s = after_stand(plan, "obstacle", walk_request(plan.collision_speed_mps),
+                           plan.walk_before_s + plan.after_s, at_s);
+  s.pushes = {
+      impulse_push(at_s, Eigen::Vector3d(-1, 0, 0), plan.collision_impulse_ns, plan.collision_duration_s)};
   return s;
 }
 
 Scenario incline_walk(const ExperimentPlan& plan, double slope_deg) {
-  Scenario s;
-  s.name = slope_deg >= 0 ? "incline_up" : "incline_down";
-  s.parts = {{stand_request(), plan.stand_s}, {walk_request(plan.incline_speed_mps), plan.incline_seconds}};
+  Scenario s = after_stand(plan, slope_deg >= 0 ? "incline_up" : "incline_down",
+                           walk_request(plan.incline_speed_mps), plan.incline_seconds, plan.stand_s);
   s.floor_pitch_deg = slope_deg;
-  s.window_start_s = plan.stand_s;
-  s.settle_band_rad = plan.settle_band_rad;
   return s;
 }
 
 Scenario forward_walk(const ExperimentPlan& plan, double speed_mps) {
-  Scenario s;
-  s.name = "forward_walk";
-  s.parts = {{stand_request(), plan.stand_s}, {walk_request(speed_mps), plan.speed_seconds}};
-  s.window_start_s = plan.stand_s;
-  s.settle_band_rad = plan.settle_band_rad;
+  Scenario s = after_stand(plan, "forward_walk", walk_request(speed_mps), plan.speed_seconds, plan.stand_s);
   s.max_heading_change_rad = 0.5;
   return s;
 }
