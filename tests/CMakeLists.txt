@@ -4,6 +4,13 @@ include(GoogleTest)
 # integration, netns and dds): what the sanitizer job of deploy/setup.sh builds and runs.
 add_custom_target(naoloop_unit_tests)
 
+# What the tests that start the project's programs share (support/process_helpers.h): linked into
+# every test by naoloop_test().
+add_library(naoloop_test_support STATIC support/process_helpers.cpp)
+target_compile_options(naoloop_test_support PRIVATE ${NAOLOOP_WARNINGS})
+target_include_directories(naoloop_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(naoloop_test_support PUBLIC naoloop_util nlohmann_json::nlohmann_json)
+
 # naoloop_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l]) adds a GoogleTest executable run by ctest.
 # Names: <area>_tests for a library's tests in one process, <area>_cli_tests and
 # <area>_integration_tests for tests that start the project's executables. Labels: the kind first,
@@ -21,7 +28,7 @@ function(naoloop_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
       NAOLOOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" NAOLOOP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} naoloop_test_support GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   # Every label on every discovered test: gtest_discover_tests writes PROPERTIES unquoted into its
   # script, so a list there would keep only the first label (ctest -L dds / -LE netns would miss

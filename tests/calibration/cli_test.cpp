@@ -1,36 +1,29 @@
 // The `naoloop fk` and `naoloop solve` commands, when the tool has been built.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "kinematics/robot_model.h"
+#include "support/process_helpers.h"
 #include "test_support.h"
 
 namespace naoloop::calibration {
 namespace {
 
-std::string tool() { return std::string(NAOLOOP_BIN_DIR) + "/naoloop"; }
+using test::run_shell;
 
-int run(const std::string& command, std::string* output) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  std::array<char, 4096> buffer{};
-  output->clear();
-  while (fgets(buffer.data(), buffer.size(), pipe)) *output += buffer.data();
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+std::string tool() { return std::string(NAOLOOP_BIN_DIR) + "/naoloop"; }
 
 TEST(Cli, FkAgreesWithThePublicUrdf) {
   if (!std::filesystem::exists(tool())) GTEST_SKIP() << "no " << tool();
   std::string out;
   const std::string joints = "HeadYaw=0.3,HeadPitch=-0.2,LHipYawPitch=-0.1,LHipRoll=0.1,LKneePitch=0.8";
   ASSERT_EQ(
-      run(tool() + " fk --from l_sole --to CameraTop_optical_frame --joints " + joints + " --json", &out), 0)
+      run_shell(tool() + " fk --from l_sole --to CameraTop_optical_frame --joints " + joints + " --json",
+                &out),
+      0)
       << out;
   const auto j = nlohmann::json::parse(out);
   if (std::filesystem::exists(testing::public_urdf_path())) {
@@ -47,7 +40,7 @@ TEST(Cli, FkAgreesWithThePublicUrdf) {
       EXPECT_NEAR(j["matrix"][r][3].get<double>(), t.translation(r), 1e-9);
     }
   }
-  EXPECT_EQ(run(tool() + " fk --from torso --to nowhere", &out), 2) << out;
+  EXPECT_EQ(run_shell(tool() + " fk --from torso --to nowhere", &out), 2) << out;
   EXPECT_NE(out.find("naoloop fk: "), std::string::npos) << out;
 }
 
@@ -62,14 +55,14 @@ TEST(Cli, SolveRefusesRepeatedOrImpossibleSamplesAsBadInput) {
   }
   write_samples_file(repeated, dir + "/repeated.json");
   std::string out;
-  EXPECT_EQ(run(tool() + " solve --samples " + dir + "/repeated.json", &out), 2) << out;
+  EXPECT_EQ(run_shell(tool() + " solve --samples " + dir + "/repeated.json", &out), 2) << out;
   EXPECT_NE(out.find(dir + "/repeated.json: sample 20 ('s00b')"), std::string::npos) << out;
   EXPECT_NE(out.find("repeats sample 0 ('s00')"), std::string::npos) << out;
 
   SampleSet impossible = testing::synthetic(ParamVector{});
   impossible.samples[2].joint_angles_rad["RKneePitch"] = -2.0;
   write_samples_file(impossible, dir + "/impossible.json");
-  EXPECT_EQ(run(tool() + " solve --samples " + dir + "/impossible.json", &out), 2) << out;
+  EXPECT_EQ(run_shell(tool() + " solve --samples " + dir + "/impossible.json", &out), 2) << out;
   EXPECT_NE(out.find("sample 2 ('s02'): joint_angles_rad.RKneePitch"), std::string::npos) << out;
 }
 
@@ -80,9 +73,9 @@ TEST(Cli, SolveRecoversAndExports) {
   std::filesystem::create_directories(dir);
   write_samples_file(testing::synthetic(hidden), dir + "/samples.json");
   std::string out;
-  ASSERT_EQ(run(tool() + " solve --samples " + dir + "/samples.json --json " + dir +
-                    "/result.json --export-dir " + dir,
-                &out),
+  ASSERT_EQ(run_shell(tool() + " solve --samples " + dir + "/samples.json --json " + dir +
+                          "/result.json --export-dir " + dir,
+                      &out),
             0)
       << out;
   EXPECT_NE(out.find("ACCEPTED"), std::string::npos) << out;
@@ -100,7 +93,7 @@ TEST(Cli, SolveRecoversAndExports) {
   std::ofstream(dir + "/broken.json")
       << R"({"format": "naoloop-calibration-samples", "version": 1, "robot_id": "r",
       "samples": [{"camera": "left", "joint_angles_rad": {}, "corners": []}]})";
-  EXPECT_EQ(run(tool() + " solve --samples " + dir + "/broken.json", &out), 2) << out;
+  EXPECT_EQ(run_shell(tool() + " solve --samples " + dir + "/broken.json", &out), 2) << out;
   EXPECT_NE(out.find("naoloop solve: "), std::string::npos) << out;
   EXPECT_NE(out.find("unknown camera 'left'"), std::string::npos) << out;
 }

@@ -3,21 +3,18 @@
 // service's --truth-out file (the test rig's), timing from its --loop-stats-out file.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "dds/messages.h"
 #include "robot/nao_joints.h"
+#include "support/process_helpers.h"
 #include "util/child_process.h"
 
 namespace naoloop {
@@ -25,43 +22,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
+using test::read_json;
+using test::read_text;
+using test::run;
 using util::ChildProcess;
 
 const std::string kBin = NAOLOOP_BIN_DIR;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("naoloop-motion-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-nlohmann::json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) return nullptr;
-  return nlohmann::json::parse(in);
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs a command line to the end; its exit code (128 + signal if killed), stdout+stderr in `output`.
-int run(const std::vector<std::string>& argv, std::string* output = nullptr) {
-  const fs::path out = fs::temp_directory_path() / ("naoloop-motion-out-" + std::to_string(::getpid()));
-  std::string command;
-  for (const auto& a : argv) command += "'" + a + "' ";
-  command += "> '" + out.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  if (output != nullptr) *output = read_text(out);
-  fs::remove(out);
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("motion-" + name); }
 
 // demo-walk: stand 10 s, walk in place 2 s, then forward; true torso x over the first 10 s and the
 // distance at the end.

@@ -11,6 +11,7 @@
 #include "dds/messages.h"
 #include "offsets/offsets_archive.h"
 #include "offsets/robot_offsets.h"
+#include "support/process_helpers.h"
 #include "util/child_process.h"
 #include "wire/calibration_codec.h"
 
@@ -38,13 +39,7 @@ offsets::RobotOffsets make_offsets(const std::string& robot, std::uint32_t versi
   return o;
 }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("naoloop-offsets-it-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("offsets-it-" + name); }
 
 // One joint sample of `robot` with the given offsets version, read by `naoloop echo`.
 std::optional<nlohmann::json> joint_sample_with_version(const std::string& domain, const std::string& robot,

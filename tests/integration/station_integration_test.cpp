@@ -4,10 +4,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "util/child_process.h"
+#include "support/process_helpers.h"
 
 namespace naoloop {
 namespace {
@@ -18,19 +17,13 @@ namespace fs = std::filesystem;
 const std::string kBin = NAOLOOP_BIN_DIR;
 
 TEST(StationIntegration, AFullCalibrationOverDdsRecoversTheHiddenOffsetsAndAppliesThem) {
-  const fs::path dir = fs::temp_directory_path() / ("naoloop-station-it-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_dir("station-it");
   const std::string json_path = (dir / "demo.json").string();
-  util::ChildProcess demo({kBin + "/naoloop", "demo", "--domain", "117", "--seed", "2", "--work-dir",
-                           (dir / "work").string(), "--json", json_path});
-  std::string log;
-  while (auto line = demo.read_line(300000ms)) log += *line + "\n";
-  const auto status = demo.wait(10000ms);
-  ASSERT_TRUE(status.has_value()) << log;
-  ASSERT_EQ(*status, 0) << log;
-  std::ifstream in(json_path);
-  const auto doc = nlohmann::json::parse(in);
+  const auto [status, log] = test::run_command({kBin + "/naoloop", "demo", "--domain", "117", "--seed", "2",
+                                                "--work-dir", (dir / "work").string(), "--json", json_path},
+                                               300000ms, test::Stderr::kInherited);
+  ASSERT_EQ(status, 0) << log;
+  const auto doc = test::read_json(json_path);
   EXPECT_TRUE(doc["accepted"].get<bool>());
   EXPECT_TRUE(doc["applied"].get<bool>());
   EXPECT_EQ(doc["samples"], doc["poses"]);

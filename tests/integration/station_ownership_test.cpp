@@ -4,32 +4,24 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <thread>
 
+#include "support/process_helpers.h"
 #include "util/child_process.h"
 
 namespace naoloop {
 namespace {
+
+using test::read_text;
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 const std::string kBin = NAOLOOP_BIN_DIR;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(StationOwnership, AnotherStationsSolverOnTheDomainNeitherStoresNorSolvesTheSession) {
-  const fs::path dir = fs::temp_directory_path() / ("naoloop-ownership-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_dir("ownership");
   const std::string domain = "124";
   // The other station's solver, already running when the demo's station starts its session.
   util::ChildProcess other(

@@ -2,7 +2,6 @@
 // and the sensing service's answers when it stops (crouch, then stiffness 0), read from the bytes
 // the fake recorded.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,7 +10,7 @@
 
 #include "lola/codec.h"
 #include "lola/frame_stream.h"
-#include "util/child_process.h"
+#include "support/process_helpers.h"
 
 namespace naoloop {
 namespace {
@@ -20,26 +19,15 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 const std::string kBin = NAOLOOP_BIN_DIR;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("naoloop-lola-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 TEST(LolaIntegration, ACalibrationThroughTheFakeLolaRecoversTheHiddenOffsets) {
-  const fs::path dir = scratch("demo");
+  const fs::path dir = test::fresh_dir("lola-demo");
   const std::string json_path = (dir / "demo.json").string();
-  util::ChildProcess demo({kBin + "/naoloop", "demo", "--robot-io", "lola", "--domain", "185", "--seed", "2",
-                           "--work-dir", (dir / "work").string(), "--json", json_path});
-  std::string log;
-  while (auto line = demo.read_line(300000ms)) log += *line + "\n";
-  const auto status = demo.wait(20000ms);
-  ASSERT_TRUE(status.has_value()) << log;
-  ASSERT_EQ(*status, 0) << log;
-  std::ifstream in(json_path);
-  const auto doc = nlohmann::json::parse(in);
+  const auto [status, log] =
+      test::run_command({kBin + "/naoloop", "demo", "--robot-io", "lola", "--domain", "185", "--seed", "2",
+                         "--work-dir", (dir / "work").string(), "--json", json_path},
+                        300000ms, test::Stderr::kInherited);
+  ASSERT_EQ(status, 0) << log;
+  const auto doc = test::read_json(json_path);
   EXPECT_TRUE(doc["accepted"].get<bool>());
   EXPECT_TRUE(doc["applied"].get<bool>());
   EXPECT_EQ(doc["samples"], doc["poses"]);

@@ -3,25 +3,22 @@
 // file, compared with a run without the push), the sim backend's refusal, `naoloop-stability
 // --controller` for every listed controller, `naoloop demo-walk --record` and `naoloop bag plot`.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "dds/messages.h"
 #include "stability/balance_controller.h"
+#include "support/process_helpers.h"
 #include "util/child_process.h"
 
 namespace naoloop {
@@ -29,51 +26,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
+using test::read_json;
+using test::read_text;
+using test::run;
 using util::ChildProcess;
 
 const std::string kBin = NAOLOOP_BIN_DIR;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("naoloop-motion-dds-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-nlohmann::json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) return nullptr;
-  return nlohmann::json::parse(in, nullptr, false);
-}
-
-// Runs a command line to the end; its exit code (128 + signal if killed), stdout+stderr in `output`.
-int run(const std::vector<std::string>& argv, std::string* output = nullptr) {
-  static std::mutex counter_mutex;
-  static int counter = 0;
-  int n = 0;
-  {
-    std::lock_guard<std::mutex> lock(counter_mutex);
-    n = ++counter;
-  }
-  const fs::path out = fs::temp_directory_path() /
-                       ("naoloop-motion-dds-out-" + std::to_string(::getpid()) + "-" + std::to_string(n));
-  std::string command;
-  for (const auto& a : argv) command += "'" + a + "' ";
-  command += "> '" + out.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  if (output != nullptr) *output = read_text(out);
-  fs::remove(out);
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("motion-dds-" + name); }
 
 struct RobotRun {
   int sensing_code = -1;

@@ -9,16 +9,17 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <random>
-#include <sstream>
 #include <thread>
 
 #include "offsets/robot_offsets.h"
+#include "support/process_helpers.h"
 
 namespace naoloop::offsets {
 namespace {
+
+using test::read_text;
 
 namespace fs = std::filesystem;
 
@@ -45,17 +46,8 @@ RobotOffsets offsets_version(std::uint32_t version, double scale) {
   return o;
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(RobotOffsetsCrash, AWriterKilledMidWriteLeavesTheOldOrTheNewFile) {
-  const fs::path dir = fs::temp_directory_path() / ("naoloop-offsets-crash-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_dir("offsets-crash");
   const fs::path path = dir / "offsets.yaml";
   const RobotOffsets old_offsets = offsets_version(1, 1.0);
   const RobotOffsets new_offsets = offsets_version(2, -2.0);

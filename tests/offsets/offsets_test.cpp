@@ -7,6 +7,7 @@
 
 #include "offsets/offsets_archive.h"
 #include "offsets/robot_offsets.h"
+#include "support/process_helpers.h"
 
 namespace naoloop::offsets {
 namespace {
@@ -41,13 +42,7 @@ RobotOffsets sample_offsets(const std::string& robot = "nao-7") {
   return o;
 }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("naoloop-offsets-test-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("offsets-test-" + name); }
 
 TEST(RobotOffsets, YamlRoundTripKeepsEveryValue) {
   const RobotOffsets o = sample_offsets();

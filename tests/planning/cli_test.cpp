@@ -1,42 +1,25 @@
 // The `naoloop observe`, `plan-poses` and `bench-accuracy` commands, when the tool has been built.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "planning_support.h"
+#include "support/process_helpers.h"
 
 namespace naoloop::planning {
 namespace {
 
+using test::read_json;
+using test::run_shell;
+
 std::string tool() { return std::string(NAOLOOP_BIN_DIR) + "/naoloop"; }
-
-int run(const std::string& command, std::string* output) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  std::array<char, 4096> buffer{};
-  output->clear();
-  while (fgets(buffer.data(), buffer.size(), pipe)) *output += buffer.data();
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return nlohmann::json::parse(text.str());
-}
 
 TEST(Cli, HelpForEveryCommand) {
   ASSERT_TRUE(std::filesystem::exists(tool())) << "no " << tool();
   std::string out;
   for (const char* command : {"observe", "plan-poses", "bench-accuracy"}) {
-    EXPECT_EQ(run(tool() + " " + command + " --help", &out), 0) << command << ": " << out;
+    EXPECT_EQ(run_shell(tool() + " " + command + " --help", &out), 0) << command << ": " << out;
     EXPECT_NE(out.find("--json"), std::string::npos) << command;
   }
 }
@@ -45,7 +28,7 @@ TEST(Cli, ObserveExitCodesAndJson) {
   ASSERT_TRUE(std::filesystem::exists(tool())) << "no " << tool();
   std::string out;
   const std::string json = ::testing::TempDir() + "/observe.json";
-  ASSERT_EQ(run(tool() + " observe --json " + json, &out), 0) << out;
+  ASSERT_EQ(run_shell(tool() + " observe --json " + json, &out), 0) << out;
   const auto j = read_json(json);
   EXPECT_TRUE(j["full_rank"].get<bool>());
   EXPECT_EQ(j["rank"], j["enabled_parameters"]);
@@ -53,13 +36,13 @@ TEST(Cli, ObserveExitCodesAndJson) {
                           "bound_deg", "ground_bound_mm"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
-  EXPECT_EQ(run(tool() + " observe --no-closed-loop --json " + json, &out), 1) << out;
+  EXPECT_EQ(run_shell(tool() + " observe --no-closed-loop --json " + json, &out), 1) << out;
   const auto l = read_json(json);
   EXPECT_FALSE(l["full_rank"].get<bool>());
   EXPECT_EQ(l["unobservable"].size(), 5u);
   EXPECT_EQ(l["unobservable"][0]["text"], "RHipRoll");
-  EXPECT_EQ(run(tool() + " observe --poses /nonexistent.yaml", &out), 2) << out;
-  EXPECT_EQ(run(tool() + " observe --enable NoSuchJoint", &out), 2) << out;
+  EXPECT_EQ(run_shell(tool() + " observe --poses /nonexistent.yaml", &out), 2) << out;
+  EXPECT_EQ(run_shell(tool() + " observe --enable NoSuchJoint", &out), 2) << out;
 }
 
 TEST(Cli, PlanPosesWritesAFullRankPoseFile) {
@@ -67,20 +50,22 @@ TEST(Cli, PlanPosesWritesAFullRankPoseFile) {
   std::string out;
   const std::string poses = ::testing::TempDir() + "/planned.yaml";
   const std::string json = ::testing::TempDir() + "/plan.json";
-  ASSERT_EQ(run(tool() + " plan-poses --max-poses 6 --out " + poses + " --json " + json, &out), 0) << out;
+  ASSERT_EQ(run_shell(tool() + " plan-poses --max-poses 6 --out " + poses + " --json " + json, &out), 0)
+      << out;
   const auto j = read_json(json);
   EXPECT_EQ(j["steps"].size(), 6u);
   EXPECT_TRUE(j["targets_met"].get<bool>());
   EXPECT_TRUE(j["fixed_side_verified"].get<bool>());
-  ASSERT_EQ(run(tool() + " observe --poses " + poses, &out), 0) << out;
-  EXPECT_EQ(run(tool() + " plan-poses --criterion e-optimal", &out), 2) << out;
+  ASSERT_EQ(run_shell(tool() + " observe --poses " + poses, &out), 0) << out;
+  EXPECT_EQ(run_shell(tool() + " plan-poses --criterion e-optimal", &out), 2) << out;
 }
 
 TEST(Cli, BenchAccuracyJsonFields) {
   ASSERT_TRUE(std::filesystem::exists(tool())) << "no " << tool();
   std::string out;
   const std::string json = ::testing::TempDir() + "/bench.json";
-  const int code = run(tool() + " bench-accuracy --trials 2 --seed 3 --compare-diff --json " + json, &out);
+  const int code =
+      run_shell(tool() + " bench-accuracy --trials 2 --seed 3 --compare-diff --json " + json, &out);
   EXPECT_TRUE(code == 0 || code == 1) << out;  // two trials decide no target
   const auto j = read_json(json);
   for (const char* key :
@@ -91,7 +76,7 @@ TEST(Cli, BenchAccuracyJsonFields) {
   EXPECT_TRUE(j["ground_error_mm"].contains("1m"));
   EXPECT_TRUE(j["ground_bound_mm"].contains("3m"));
   EXPECT_EQ(j["trials"], 2);
-  EXPECT_EQ(run(tool() + " bench-accuracy --trials 1 --noise-px 0", &out), 2) << out;
+  EXPECT_EQ(run_shell(tool() + " bench-accuracy --trials 1 --noise-px 0", &out), 2) << out;
 }
 
 }  // namespace

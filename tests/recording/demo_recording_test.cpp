@@ -18,6 +18,7 @@
 #include "recording/mcap_reader.h"
 #include "recording/mcap_writer.h"
 #include "recording_test_support.h"
+#include "util/child_process.h"
 
 namespace naoloop {
 namespace {
@@ -26,26 +27,13 @@ using namespace std::chrono_literals;
 using recording::McapReader;
 using recording::MessageView;
 using test::json;
+using test::run_for_stdout;
 using test::ScratchDir;
 using util::ChildProcess;
 
 const std::string kNaoloop = std::string(NAOLOOP_BIN_DIR) + "/naoloop";
 const std::string kSamplesTopic(dds::topics::kCalibrationSample.name);
 constexpr std::size_t kCompared = 3;  // decoded messages per topic compared with the C++ decoding
-
-// Runs a command to its end (bounded); its exit status and stdout.
-std::pair<int, std::string> run(const std::vector<std::string>& argv, std::chrono::milliseconds timeout) {
-  ChildProcess process(argv, true, true);
-  std::string out;
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    auto line = process.read_line(
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
-    if (!line) break;
-    out += *line + "\n";
-  }
-  return {process.wait(5000ms).value_or(-1), out};
-}
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -95,9 +83,10 @@ TEST(DemoRecording, TheDemoRecordedDecodesEverywhereReplaysIntoEchoAndRecalibrat
 
   // --- the demo, recorded ---
   const auto demo_started = std::chrono::steady_clock::now();
-  const auto [demo_status, demo_log] = run({kNaoloop, "demo", "--seed", "3", "--record", file, "--json",
-                                            demo_json, "--domain", "160", "--work-dir", dir.file("work")},
-                                           120000ms);
+  const auto [demo_status, demo_log] =
+      run_for_stdout({kNaoloop, "demo", "--seed", "3", "--record", file, "--json", demo_json, "--domain",
+                      "160", "--work-dir", dir.file("work")},
+                     120000ms);
   const double demo_s = seconds_since(demo_started);
   ASSERT_EQ(demo_status, 0) << demo_log;
   EXPECT_NE(demo_log.find("recording: "), std::string::npos) << demo_log;
@@ -136,9 +125,10 @@ TEST(DemoRecording, TheDemoRecordedDecodesEverywhereReplaysIntoEchoAndRecalibrat
   // --- replay of the samples into `naoloop echo` on another domain ---
   ChildProcess echo({kNaoloop, "echo", kSamplesTopic, "--count", std::to_string(samples.size()),
                      "--timeout-s", "30", "--domain", "161"});
-  const auto [replay_status, replay_out] = run({kNaoloop, "replay", file, "--topics", kSamplesTopic, "--rate",
-                                                "0", "--wait-s", "10", "--domain", "161"},
-                                               30000ms);
+  const auto [replay_status, replay_out] =
+      run_for_stdout({kNaoloop, "replay", file, "--topics", kSamplesTopic, "--rate", "0", "--wait-s", "10",
+                      "--domain", "161"},
+                     30000ms);
   EXPECT_EQ(replay_status, 0) << replay_out;
   EXPECT_NE(replay_out.find("replaying 1 topics"), std::string::npos) << replay_out;
   std::vector<json> echoed;
@@ -162,7 +152,7 @@ TEST(DemoRecording, TheDemoRecordedDecodesEverywhereReplaysIntoEchoAndRecalibrat
   // --- offline recalibration: the same estimate as the solver service's ---
   const auto solve_started = std::chrono::steady_clock::now();
   const auto [solve_status, solve_out] =
-      run({kNaoloop, "solve", "--from", file, "--json", solved_json}, 60000ms);
+      run_for_stdout({kNaoloop, "solve", "--from", file, "--json", solved_json}, 60000ms);
   std::cout << "naoloop solve --from: " << seconds_since(solve_started) << " s\n";
   EXPECT_EQ(solve_status, 0) << solve_out;
   EXPECT_NE(solve_out.find("robot nao-1, session " + samples.front().session_id() + " (" +
@@ -217,9 +207,9 @@ TEST(DemoRecording, SolvingFromARecordingWithoutSamplesIsABadInput) {
     }
     w.close();
   }
-  // Its stderr on stdout, to read the message.
+  // Its stdout and stderr together (run_command), to read the message.
   const auto solve = [&](const std::string& path) {
-    return run({"/bin/sh", "-c", "exec \"$0\" solve --from \"$1\" 2>&1", kNaoloop, path}, 20000ms);
+    return test::run_command({kNaoloop, "solve", "--from", path}, 20000ms);
   };
   const auto [status, out] = solve(file);
   EXPECT_EQ(status, 2) << out;
@@ -233,7 +223,7 @@ TEST(DemoRecording, SolvingFromARecordingWithoutSamplesIsABadInput) {
   EXPECT_NE(garbage_out.find("not.mcap"), std::string::npos) << garbage_out;
   // --robot belongs to --from.
   const auto [usage_status, usage_out] =
-      run({"/bin/sh", "-c", "exec \"$0\" solve --samples x.json --robot nao-1 2>&1", kNaoloop}, 20000ms);
+      test::run_command({kNaoloop, "solve", "--samples", "x.json", "--robot", "nao-1"}, 20000ms);
   EXPECT_EQ(usage_status, 2) << usage_out;
 }
 

@@ -20,6 +20,7 @@
 #include "recording/mcap_reader.h"
 #include "recording/mcap_writer.h"
 #include "recording_test_support.h"
+#include "util/child_process.h"
 
 namespace naoloop {
 namespace {
@@ -28,6 +29,7 @@ using namespace std::chrono_literals;
 using recording::McapReader;
 using recording::MessageView;
 using test::json;
+using test::run_for_stdout;
 using test::ScratchDir;
 using util::ChildProcess;
 
@@ -54,19 +56,6 @@ bool eventually(Predicate predicate, std::chrono::milliseconds timeout) {
     std::this_thread::sleep_for(20ms);
   }
   return predicate();
-}
-
-// Runs a command to its end (bounded); its exit status and stdout.
-std::pair<int, std::string> run(const std::vector<std::string>& argv,
-                                std::chrono::milliseconds timeout = 20000ms) {
-  ChildProcess process(argv, true, true);
-  std::string out;
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (auto line = process.read_line(std::chrono::duration_cast<std::chrono::milliseconds>(
-             deadline - std::chrono::steady_clock::now()))) {
-    out += *line + "\n";
-  }
-  return {process.wait(5000ms).value_or(-1), out};
 }
 
 // Payload bytes per topic, in file order.
@@ -280,7 +269,7 @@ TEST(ReplayProcess, ARecordThenReplayRoundTripGivesByteIdenticalPayloads) {
   ASSERT_EQ(wait_for_line(recorder).rfind("recording", 0), 0u);
   const auto started = std::chrono::steady_clock::now();
   const auto [status, out] =
-      run({kNaoloop, "replay", source, "--rate", "2", "--wait-s", "10", "--domain", "151"});
+      run_for_stdout({kNaoloop, "replay", source, "--rate", "2", "--wait-s", "10", "--domain", "151"});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   EXPECT_EQ(status, 0) << out;
   EXPECT_NE(out.find("replaying 6 topics"), std::string::npos) << out;
@@ -317,8 +306,8 @@ TEST(ReplayProcess, EchoSeesTheReplayedTraffic) {
   write_source_recording(source, kN);
   ChildProcess echo({kNaoloop, "echo", "calibration_status", "--count", std::to_string(kN), "--timeout-s",
                      "20", "--domain", "152"});
-  const auto [status, out] = run({kNaoloop, "replay", source, "--topics", "calibration_status", "--rate", "0",
-                                  "--wait-s", "10", "--domain", "152"});
+  const auto [status, out] = run_for_stdout({kNaoloop, "replay", source, "--topics", "calibration_status",
+                                             "--rate", "0", "--wait-s", "10", "--domain", "152"});
   EXPECT_EQ(status, 0) << out;
   std::vector<json> lines;
   while (lines.size() < static_cast<std::size_t>(kN)) {
@@ -370,17 +359,17 @@ TEST(RecordProcess, AFileLeftByAKilledRecorderIsRecoveredUpToItsLastChunk) {
   ASSERT_TRUE(test::fs::exists(file + ".part"));
   EXPECT_THROW(McapReader{file + ".part"}, recording::McapError);
 
-  const auto [recover_status, recover_out] = run({kNaoloop, "bag", "recover", file});
+  const auto [recover_status, recover_out] = run_for_stdout({kNaoloop, "bag", "recover", file});
   ASSERT_EQ(recover_status, 0) << recover_out;
   ASSERT_TRUE(test::fs::exists(file));
-  const auto [check_status, check_out] = run({kNaoloop, "bag", "check", file});
+  const auto [check_status, check_out] = run_for_stdout({kNaoloop, "bag", "check", file});
   EXPECT_EQ(check_status, 0) << check_out;
   const auto recovered = payloads(file);
   EXPECT_EQ(expect_published_bytes(recovered.at("naoloop/calibration_status"), kN, test::calibration_status),
             kN);
   EXPECT_EQ(expect_published_bytes(recovered.at("naoloop/marker_detection"), kN, test::marker_detection), kN);
   // Recovering again refuses to overwrite.
-  EXPECT_EQ(run({kNaoloop, "bag", "recover", file + ".part"}).first, 2);
+  EXPECT_EQ(run_for_stdout({kNaoloop, "bag", "recover", file + ".part"}).status, 2);
 
   const std::string missing = test::node_checker_missing();
   if (!missing.empty()) GTEST_SKIP() << missing;
@@ -414,7 +403,8 @@ TEST(RecordProcess, SizeAndDurationLimitsEndARecordingByThemselves) {
   {
     const std::string file = dir.file("timed.mcap");
     const auto started = std::chrono::steady_clock::now();
-    const auto [status, out] = run({kNaoloop, "record", "-o", file, "--duration", "1", "--domain", "155"});
+    const auto [status, out] =
+        run_for_stdout({kNaoloop, "record", "-o", file, "--duration", "1", "--domain", "155"});
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     EXPECT_EQ(status, 0) << out;
     EXPECT_GE(seconds, 1.0);
@@ -429,7 +419,7 @@ TEST(BagProcess, InfoAndExportReportTheRecording) {
   constexpr int kN = 40;
   write_source_recording(source, kN);
 
-  const auto [info_status, info_out] = run({kNaoloop, "bag", "info", source, "--json"});
+  const auto [info_status, info_out] = run_for_stdout({kNaoloop, "bag", "info", source, "--json"});
   ASSERT_EQ(info_status, 0) << info_out;
   const auto info = json::parse(info_out);
   EXPECT_EQ(info["message_count"], 5 * kN + kN / 4);
@@ -442,11 +432,11 @@ TEST(BagProcess, InfoAndExportReportTheRecording) {
   EXPECT_EQ(topics["naoloop/joint_state"]["message_count"], kN);
   EXPECT_NEAR(topics["naoloop/joint_state"]["frequency_hz"].get<double>(), 66.67, 0.01);
   EXPECT_EQ(topics["naoloop/camera_image"]["message_count"], kN / 4);
-  EXPECT_EQ(run({kNaoloop, "bag", "info", source}).first, 0);
+  EXPECT_EQ(run_for_stdout({kNaoloop, "bag", "info", source}).status, 0);
 
   const std::string csv = dir.file("joints.csv");
   const auto [export_status, export_out] =
-      run({kNaoloop, "bag", "export", source, "--topic", "joint_state", "--csv", csv});
+      run_for_stdout({kNaoloop, "bag", "export", source, "--topic", "joint_state", "--csv", csv});
   ASSERT_EQ(export_status, 0) << export_out;
   std::ifstream in(csv);
   std::string header;
@@ -478,10 +468,10 @@ TEST(BagProcess, InfoAndExportReportTheRecording) {
 
   // The status messages hold commas and quotes: exported quoted.
   const std::string status_csv = dir.file("status.csv");
-  ASSERT_EQ(
-      run({kNaoloop, "bag", "export", source, "--topic", "naoloop/calibration_status", "--csv", status_csv})
-          .first,
-      0);
+  ASSERT_EQ(run_for_stdout({kNaoloop, "bag", "export", source, "--topic", "naoloop/calibration_status",
+                            "--csv", status_csv})
+                .status,
+            0);
   std::ifstream status_in(status_csv);
   const std::string text((std::istreambuf_iterator<char>(status_in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"step 0, with \"\"quotes\"\", commas\""), std::string::npos) << text.substr(0, 400);
@@ -506,18 +496,18 @@ TEST(BagProcess, BadInputExitsWithUsageError) {
   ScratchDir dir("bad");
   const std::string text = dir.file("not.mcap");
   std::ofstream(text) << "hello, this is not MCAP at all\n";
-  EXPECT_EQ(run({kNaoloop, "bag", "info", text}).first, 2);
-  EXPECT_EQ(run({kNaoloop, "bag", "info", dir.file("missing.mcap")}).first, 2);
-  EXPECT_EQ(run({kNaoloop, "replay", text, "--domain", "156"}).first, 2);
-  EXPECT_EQ(
-      run({kNaoloop, "record", "-o", dir.file("x.mcap"), "--topics", "no_such_topic", "--domain", "156"})
-          .first,
-      2);
+  EXPECT_EQ(run_for_stdout({kNaoloop, "bag", "info", text}).status, 2);
+  EXPECT_EQ(run_for_stdout({kNaoloop, "bag", "info", dir.file("missing.mcap")}).status, 2);
+  EXPECT_EQ(run_for_stdout({kNaoloop, "replay", text, "--domain", "156"}).status, 2);
+  EXPECT_EQ(run_for_stdout({kNaoloop, "record", "-o", dir.file("x.mcap"), "--topics", "no_such_topic",
+                            "--domain", "156"})
+                .status,
+            2);
   EXPECT_FALSE(test::fs::exists(dir.file("x.mcap")));
   write_source_recording(dir.file("ok.mcap"), 4);
-  EXPECT_EQ(run({kNaoloop, "bag", "export", dir.file("ok.mcap"), "--topic", "calibration_offsets", "--csv",
-                 dir.file("o.csv")})
-                .first,
+  EXPECT_EQ(run_for_stdout({kNaoloop, "bag", "export", dir.file("ok.mcap"), "--topic", "calibration_offsets",
+                            "--csv", dir.file("o.csv")})
+                .status,
             2);
 }
 

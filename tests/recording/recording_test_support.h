@@ -15,7 +15,7 @@
 
 #include "dds/messages.h"
 #include "recording/cdr_decode.h"
-#include "util/child_process.h"
+#include "support/process_helpers.h"
 
 namespace naoloop::test {
 
@@ -25,11 +25,7 @@ using nlohmann::json;
 // A fresh directory under the system's temporary directory, removed with its contents.
 class ScratchDir {
  public:
-  explicit ScratchDir(const std::string& name)
-      : path_(fs::temp_directory_path() / ("naoloop-recording-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
+  explicit ScratchDir(const std::string& name) : path_(fresh_dir("recording-" + name)) {}
   ~ScratchDir() {
     std::error_code ignored;
     fs::remove_all(path_, ignored);
@@ -39,6 +35,12 @@ class ScratchDir {
  private:
   fs::path path_;
 };
+
+// Runs a command to its end (bounded); its exit status and its stdout (stderr discarded).
+inline CommandResult run_for_stdout(const std::vector<std::string>& argv,
+                                    std::chrono::milliseconds timeout = std::chrono::milliseconds(20000)) {
+  return run_command(argv, timeout, Stderr::kDiscarded);
+}
 
 // --- deterministic samples: sample i of each type differs in every field that is set ---
 
@@ -349,17 +351,8 @@ inline json run_node_checker(const std::string& file, const std::vector<std::str
   std::vector<std::string> argv = {*find_in_path("node"),
                                    std::string(NAOLOOP_RECORDING_JS_DIR) + "/check_mcap.mjs", file};
   argv.insert(argv.end(), extra_args.begin(), extra_args.end());
-  util::ChildProcess node(argv);
-  std::string out;
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    auto line = node.read_line(
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
-    if (!line) break;
-    out += *line;
-  }
-  const auto status = node.wait(std::chrono::seconds(5));
-  EXPECT_TRUE(status.has_value()) << "the Node checker did not finish";
+  const auto [status, out] = run_command(argv, timeout, Stderr::kInherited);
+  EXPECT_NE(status, -1) << "the Node checker did not finish";
   if (out.empty()) return json{{"ok", false}, {"errors", {"the Node checker printed nothing"}}};
   return json::parse(out);
 }

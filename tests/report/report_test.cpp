@@ -8,19 +8,21 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
-#include <sstream>
 
 #include "calibration/calibrator.h"
 #include "calibration/measurement_model.h"
 #include "calibration/synthetic.h"
 #include "report/calibration_report.h"
 #include "report/report_plots.h"
+#include "support/process_helpers.h"
 #include "vision/board.h"
 #include "vision/camera_model.h"
 #include "vision/renderer.h"
 
 namespace naoloop::report {
 namespace {
+
+using test::read_text;
 
 namespace fs = std::filesystem;
 constexpr double kDeg = M_PI / 180.0;
@@ -75,13 +77,6 @@ const Fixture& fixture() {
     return x;
   }();
   return f;
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 class ReportTest : public ::testing::Test {
