@@ -1,5 +1,6 @@
 add_library(naoloop_sensing_app STATIC sensing_app.cpp sim_camera.cpp robot_id_guard.cpp joint_safety.cpp
-    loop_stats.cpp truth_summary.cpp v4l2_cameras.cpp)
+    loop_stats.cpp truth_summary.cpp v4l2_cameras.cpp robot_calibration_link.cpp sample_publisher.cpp
+    sim_camera_stream.cpp calibration_command.cpp)
 target_compile_options(naoloop_sensing_app PRIVATE ${NAOLOOP_WARNINGS})
 target_include_directories(naoloop_sensing_app PUBLIC ${CMAKE_SOURCE_DIR}/services)
 target_link_libraries(naoloop_sensing_app PUBLIC naoloop_dds naoloop_wire naoloop_offsets naoloop_calibration_data naoloop_sim naoloop_vision naoloop_v4l2 naoloop_util)

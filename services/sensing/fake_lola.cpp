@@ -2,18 +2,16 @@
 
 #include <time.h>
 
-#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "dds/messages.h"
 #include "lola/codec.h"
 #include "lola/frame_stream.h"
 #include "offsets/robot_offsets.h"
-#include "sensing/sim_camera.h"
+#include "sensing/sim_camera_stream.h"
 #include "util/input_error.h"
 #include "util/shutdown_signal.h"
 
@@ -36,12 +34,6 @@ void sleep_until_ns(std::int64_t ns) {
   }
 }
 
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
-
 // The test rig's record of the hidden parameters (the format of sim::load_hidden_parameters).
 void write_truth(const std::string& path, const std::string& robot_id,
                  const calibration::ParamVector& hidden) {
@@ -55,73 +47,23 @@ void write_truth(const std::string& path, const std::string& robot_id,
   offsets::write_atomically(path, text);
 }
 
-// The robot's two cameras: renders from the simulated robot's true camera poses and publishes.
+// The robot's two cameras: rendered from the simulated robot's true camera poses and published by
+// a participant of their own.
 class CameraPublisher {
  public:
   CameraPublisher(const dds::DdsOptions& dds_options, const FakeLolaConfig& config, SimLolaRobot& robot)
-      : config_(config),
-        robot_(robot),
-        top_("top", config.image_width_px, config.image_height_px,
-             image_encoding_from_name(config.image_encoding)),
-        bottom_("bottom", config.image_width_px, config.image_height_px,
-                image_encoding_from_name(config.image_encoding)),
-        participant_(dds_options, "fake-lola-cameras/" + config.robot_id),
+      : participant_(dds_options, "fake-lola-cameras/" + config.robot_id),
         writer_(participant_, dds::topics::kCameraImage),
-        thread_([this] { loop(); }) {}
-  ~CameraPublisher() {
-    stop_ = true;
-    thread_.join();
-  }
+        stream_(
+            writer_,
+            SimCameraStreamConfig{config.robot_id, config.seed, config.image_rate_hz, config.image_width_px,
+                                  config.image_height_px, config.image_encoding, "naoloop fake-lola"},
+            [&robot](kinematics::CameraId camera) { return robot.camera_pose(camera); }) {}
 
  private:
-  void loop() {
-    using Clock = std::chrono::steady_clock;
-    const auto period = std::chrono::duration_cast<Clock::duration>(
-        std::chrono::duration<double>(1.0 / config_.image_rate_hz));
-    auto next = Clock::now();
-    std::uint64_t frame = 0;
-    while (!stop_ && !util::shutdown_requested()) {
-      for (auto camera : {kinematics::CameraId::kTop, kinematics::CameraId::kBottom}) {
-        const kinematics::Transformd pose = robot_.camera_pose(camera);
-        const std::uint64_t stamp_ns = now_ns();
-        const SimCamera& sim_camera = camera == kinematics::CameraId::kTop ? top_ : bottom_;
-        EncodedImage image;
-        try {
-          image = sim_camera.render(
-              pose, config_.seed * 1000003ULL + frame * 2 + (camera == kinematics::CameraId::kTop ? 0 : 1));
-        } catch (const std::exception& e) {
-          std::cerr << "naoloop fake-lola: cannot render the " << kinematics::camera_name(camera)
-                    << " camera: " << e.what() << "\n";
-          continue;
-        }
-        msg::CameraImage m;
-        m.robot_id(config_.robot_id);
-        m.camera(camera == kinematics::CameraId::kTop ? msg::CAMERA_TOP : msg::CAMERA_BOTTOM);
-        m.stamp_ns(stamp_ns);
-        m.sequence_number(frame);
-        m.width_px(static_cast<std::uint32_t>(image.width_px));
-        m.height_px(static_cast<std::uint32_t>(image.height_px));
-        m.format(image.encoding == ImageEncoding::kYuv422 ? msg::PIXEL_YUV422
-                 : image.encoding == ImageEncoding::kBgr8 ? msg::PIXEL_BGR8
-                                                          : msg::PIXEL_JPEG);
-        m.data(std::move(image.bytes));
-        writer_.write(m);
-      }
-      ++frame;
-      next += period;
-      std::this_thread::sleep_until(next);
-      if (Clock::now() - next > 5 * period) next = Clock::now();
-    }
-  }
-
-  const FakeLolaConfig& config_;
-  SimLolaRobot& robot_;
-  SimCamera top_;
-  SimCamera bottom_;
-  std::atomic<bool> stop_{false};
   dds::Participant participant_;
   dds::CameraImageWriter writer_;
-  std::thread thread_;  // last: it uses the members above
+  SimCameraStream stream_;  // last: it writes on writer_
 };
 
 void write_stats(const std::string& path, const FakeLolaCounts& c, const std::string& kind) {

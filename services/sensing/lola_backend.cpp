@@ -6,10 +6,10 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "sensing/sensing_app.h"
+#include "offsets/robot_offsets.h"
+#include "sensing/wall_clock.h"
 #include "util/input_error.h"
 #include "util/shutdown_signal.h"
-#include "wire/calibration_codec.h"
 
 namespace naoloop::sensing {
 namespace {
@@ -17,12 +17,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr auto kFrameTimeout = std::chrono::milliseconds(1000);  // LoLA silent this long: it is gone
 constexpr double kReportEveryS = 10.0;
-
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
 
 JointTargets initial_targets(const lola::SensorFrame& first) {
   JointTargets t;
@@ -103,35 +97,15 @@ LolaSensingApp::LolaSensingApp(const dds::DdsOptions& dds_options, LolaSensingCo
       poses_(config_.poses, kLolaCycleS),
       participant_(dds_options, "sensing/" + config_.robot_id, &discovery_),
       robot_id_guard_(participant_, discovery_, config_.robot_id, config_.duplicate_check_s),
-      joint_writer_(participant_, dds::topics::kJointState),
-      inertial_writer_(participant_, dds::topics::kInertialState),
-      feet_writer_(participant_, dds::topics::kFootPressure),
-      status_writer_(participant_, dds::topics::kCalibrationStatus),
+      samples_(participant_, config_.robot_id, true),
       image_writer_(participant_, dds::topics::kCameraImage),
-      offsets_reader_(participant_, dds::topics::kCalibrationOffsets,
-                      [this](const msg::CalibrationOffsets& m, const auto&) { on_offsets(m); }),
+      calibration_(participant_, config_.robot_id, robot_offsets_path(config_.config_dir, config_.robot_id),
+                   {/*report_unversioned_offsets=*/false, /*remove_unfinished_writes=*/false}),
       calibration_reader_(
           participant_, dds::topics::kCalibrationCommand,
           [this](const msg::CalibrationCommand& m, const auto&) { on_calibration_command(m); }),
       command_reader_(participant_, dds::topics::kJointCommand,
-                      [this](const msg::JointCommand& m, const auto&) { on_joint_command(m); }) {
-  SensingConfig paths;
-  paths.robot_id = config_.robot_id;
-  paths.config_dir = config_.config_dir;
-  const std::string path = offsets_path(paths);
-  if (std::filesystem::exists(path)) {
-    try {
-      auto stored = offsets::load_offsets(path);
-      if (stored.robot_id != config_.robot_id)
-        throw std::invalid_argument("it belongs to robot '" + stored.robot_id + "'");
-      offsets_ = std::move(stored);
-      std::cerr << "naoloop-sensing: applying stored offsets version " << offsets_->version << " from "
-                << path << "\n";
-    } catch (const std::exception& e) {
-      std::cerr << "naoloop-sensing: ignoring stored offsets " << path << ": " << e.what() << "\n";
-    }
-  }
-}
+                      [this](const msg::JointCommand& m, const auto&) { on_joint_command(m); }) {}
 
 LolaSensingApp::~LolaSensingApp() = default;
 
@@ -143,84 +117,29 @@ void LolaSensingApp::on_joint_command(const msg::JointCommand& command) {
 
 void LolaSensingApp::on_calibration_command(const msg::CalibrationCommand& command) {
   if (command.robot_id() != config_.robot_id) return;
-  std::string reply;
-  msg::CalibrationState state = msg::STATE_MOVING;
+  CalibrationReply reply;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    session_id_ = command.session_id();
-    command_id_ = command.command_id();
-    try {
-      switch (command.action()) {
-        case msg::ACTION_MOVE_TO_POSE:
-          if (!poses_.active()) session_start_ = safety_.output().position_rad;
-          poses_.move_to(command.joint_target_rad(), safety_.output().position_rad);
-          pending_release_ = false;
-          reply = "moving to pose";
-          break;
-        case msg::ACTION_ABORT:
-        case msg::ACTION_FINISH:
-          if (poses_.active()) {
-            poses_.move_to(session_start_, safety_.output().position_rad);
-            pending_release_ = true;
-          }
-          state = command.action() == msg::ACTION_ABORT ? msg::STATE_ABORTED : msg::STATE_DONE;
-          reply = "returning to the pose it stood in";
-          break;
-        case msg::ACTION_CAPTURE:
-          state = poses_.moving() ? msg::STATE_MOVING : msg::STATE_CAPTURING;
-          reply = poses_.moving() ? "still moving" : "holding still";
-          break;
-      }
-      reported_settled_ = command.action() == msg::ACTION_CAPTURE;
-    } catch (const std::exception& e) {
-      state = msg::STATE_FAILED;
-      reply = std::string("command rejected: ") + e.what();
-    }
+    calibration_.answer_command(command.session_id(), command.command_id());
+    reply = execute_calibration_command(command, *this, "returning to the pose it stood in");
+    if (reply.executed) reported_settled_ = command.action() == msg::ACTION_CAPTURE;
   }
-  publish_status(state, reply);
+  calibration_.publish_status(reply.state, reply.message);
 }
 
-void LolaSensingApp::on_offsets(const msg::CalibrationOffsets& message) {
-  if (message.robot_id() != config_.robot_id || message.version() == 0) return;
-  offsets::RobotOffsets received;
-  try {
-    received = wire::from_message(message);
-  } catch (const std::exception& e) {
-    std::cerr << "naoloop-sensing: rejecting offsets version " << message.version() << ": " << e.what()
-              << "\n";
-    return;
-  }
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (offsets_ && offsets_->version >= received.version) return;
-  SensingConfig paths;
-  paths.robot_id = config_.robot_id;
-  paths.config_dir = config_.config_dir;
-  try {
-    offsets::save_offsets(offsets_path(paths), received);  // stored before it is applied
-  } catch (const std::exception& e) {
-    std::cerr << "naoloop-sensing: cannot store offsets version " << received.version << ": " << e.what()
-              << "\n";
-    return;
-  }
-  std::cerr << "naoloop-sensing: applying offsets version " << received.version << " from station '"
-            << received.station_id << "'\n";
-  offsets_ = std::move(received);
+void LolaSensingApp::move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad) {
+  if (!poses_.active()) session_start_ = safety_.output().position_rad;
+  poses_.move_to(joint_target_rad, safety_.output().position_rad);
+  pending_release_ = false;
 }
 
-void LolaSensingApp::publish_status(msg::CalibrationState state, const std::string& message) {
-  msg::CalibrationStatus status;
-  status.robot_id(config_.robot_id);
-  status.source("robot");
-  status.state(state);
-  status.message(message);
-  status.stamp_ns(now_ns());
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    status.session_id(session_id_);
-    status.command_id(command_id_);
-  }
-  status_writer_.write(status);
+void LolaSensingApp::return_from_session() {
+  if (!poses_.active()) return;
+  poses_.move_to(session_start_, safety_.output().position_rad);
+  pending_release_ = true;
 }
+
+bool LolaSensingApp::pose_moving() const { return poses_.moving(); }
 
 void LolaSensingApp::cycle(const lola::SensorFrame& frame) {
   bool settled_now = false;
@@ -254,7 +173,7 @@ void LolaSensingApp::cycle(const lola::SensorFrame& frame) {
   connection_.stream->write(lola::encode_actuator_frame(answer));
   ++counts_.cycles;
   publish(frame);
-  if (settled_now) publish_status(msg::STATE_IDLE, "settled");
+  if (settled_now) calibration_.publish_status(msg::STATE_IDLE, "settled");
   const SafetyState state = safety_.state();
   if (state != reported_state_) {
     std::cerr << "naoloop-sensing: LoLA cycle " << counts_.cycles << ": " << safety_state_name(state) << "\n";
@@ -263,63 +182,23 @@ void LolaSensingApp::cycle(const lola::SensorFrame& frame) {
 }
 
 void LolaSensingApp::publish(const lola::SensorFrame& frame) {
-  const std::uint64_t stamp_ns = now_ns();
-  const std::uint64_t sequence = sequence_++;
-  std::array<double, robot::kNumJoints> calibrated = frame.position_rad;
-  std::array<double, 2> inertial_offset{};
-  msg::JointState joints;
-  JointTargets sent;
-  bool moving = false;
+  const std::uint64_t stamp_ns = wall_clock_ns();
+  RobotSample sample;
+  sample.position_rad = frame.position_rad;
+  sample.stiffness = frame.stiffness;
+  sample.current_a = frame.current_a;
+  sample.temperature_c = frame.temperature_c;
+  sample.torso_roll_rad = frame.angles_rad[0];
+  sample.torso_pitch_rad = frame.angles_rad[1];
+  sample.gyro_rad_s = frame.gyro_rad_s;
+  sample.accel_m_s2 = frame.accel_m_s2;
+  sample.fsr_kg = frame.fsr_kg;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (offsets_) {
-      for (std::size_t i = 0; i < calibrated.size(); ++i) calibrated[i] += offsets_->joint_offset_rad[i];
-      inertial_offset = offsets_->inertial_offset_rad;
-      joints.offsets_version(offsets_->version);
-      joints.offsets_station_id(offsets_->station_id);
-      joints.offsets_stamp_ns(offsets_->stamp_ns);
-    }
-    sent = safety_.output();
-    moving = poses_.active() ? poses_.moving() : safety_.state() == SafetyState::kFollowing;
+    sample.commanded_rad = safety_.output().position_rad;  // the targets sent
+    sample.moving = poses_.active() ? poses_.moving() : safety_.state() == SafetyState::kFollowing;
   }
-  joints.robot_id(config_.robot_id);
-  joints.stamp_ns(stamp_ns);
-  joints.sequence_number(sequence);
-  joints.position_rad(calibrated);
-  joints.raw_position_rad(frame.position_rad);
-  joints.commanded_rad(sent.position_rad);
-  std::array<float, robot::kNumJoints> current{}, temperature{};
-  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
-    current[i] = static_cast<float>(frame.current_a[i]);
-    temperature[i] = static_cast<float>(frame.temperature_c[i]);
-  }
-  joints.current_a(current);
-  joints.temperature_c(temperature);
-  joints.moving(moving);
-  joints.stiffness(frame.stiffness);
-  joint_writer_.write(joints);
-
-  msg::InertialState inertial;
-  inertial.robot_id(config_.robot_id);
-  inertial.stamp_ns(stamp_ns);
-  inertial.sequence_number(sequence);
-  inertial.torso_roll_rad(frame.angles_rad[0] + inertial_offset[0]);
-  inertial.torso_pitch_rad(frame.angles_rad[1] + inertial_offset[1]);
-  inertial.raw_torso_roll_rad(frame.angles_rad[0]);
-  inertial.raw_torso_pitch_rad(frame.angles_rad[1]);
-  inertial.offsets_version(joints.offsets_version());
-  inertial.gyro_rad_s(frame.gyro_rad_s);
-  inertial.accel_m_s2(frame.accel_m_s2);
-  inertial_writer_.write(inertial);
-
-  msg::FootPressure feet;
-  feet.robot_id(config_.robot_id);
-  feet.stamp_ns(stamp_ns);
-  feet.sequence_number(sequence);
-  feet.fsr_kg(frame.fsr_kg);
-  feet.left_total_kg(frame.fsr_kg[0] + frame.fsr_kg[1] + frame.fsr_kg[2] + frame.fsr_kg[3]);
-  feet.right_total_kg(frame.fsr_kg[4] + frame.fsr_kg[5] + frame.fsr_kg[6] + frame.fsr_kg[7]);
-  feet_writer_.write(feet);
+  samples_.publish(stamp_ns, sequence_++, sample, calibration_.applied());
 }
 
 void LolaSensingApp::report_counts(const char* when) {

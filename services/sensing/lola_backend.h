@@ -37,10 +37,12 @@
 #include "dds/discovery_monitor.h"
 #include "dds/messages.h"
 #include "lola/frame_stream.h"
-#include "offsets/robot_offsets.h"
+#include "sensing/calibration_command.h"
 #include "sensing/joint_safety.h"
 #include "sensing/pose_executor.h"
+#include "sensing/robot_calibration_link.h"
 #include "sensing/robot_id_guard.h"
+#include "sensing/sample_publisher.h"
 #include "sensing/v4l2_cameras.h"
 
 namespace naoloop::sensing {
@@ -70,7 +72,7 @@ struct LolaCycleCounts {
   std::uint64_t malformed = 0;
 };
 
-class LolaSensingApp {
+class LolaSensingApp : private CalibrationPoses {
  public:
   // Connects to LoLA and reads the first frame (the robot id); then DDS.
   LolaSensingApp(const dds::DdsOptions& dds_options, LolaSensingConfig config);
@@ -89,10 +91,12 @@ class LolaSensingApp {
 
   void on_joint_command(const msg::JointCommand& command);
   void on_calibration_command(const msg::CalibrationCommand& command);
-  void on_offsets(const msg::CalibrationOffsets& message);
+  // CalibrationPoses, with mutex_ held: poses through pose_executor.h, then the safety path.
+  void move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad) override;
+  void return_from_session() override;  // to the pose it stood in before the first pose
+  bool pose_moving() const override;
   void cycle(const lola::SensorFrame& frame);
   void publish(const lola::SensorFrame& frame);
-  void publish_status(msg::CalibrationState state, const std::string& message);
   void report_counts(const char* when);
   void write_stats();
 
@@ -111,20 +115,14 @@ class LolaSensingApp {
   std::array<double, robot::kNumJoints> session_start_{};  // the pose before the first calibration pose
   bool pending_release_ = false;
   bool reported_settled_ = true;
-  std::string session_id_;
-  std::uint32_t command_id_ = 0;
-  std::optional<offsets::RobotOffsets> offsets_;
 
   dds::DiscoveryMonitor discovery_;
   dds::Participant participant_;
   RobotIdGuard robot_id_guard_;
-  dds::JointStateWriter joint_writer_;
-  dds::InertialStateWriter inertial_writer_;
-  dds::FootPressureWriter feet_writer_;
-  dds::CalibrationStatusWriter status_writer_;
+  SamplePublisher samples_;  // joint state, inertial state, foot pressure
   dds::CameraImageWriter image_writer_;
+  RobotCalibrationLink calibration_;  // statuses; stored and received offsets
   // Readers last: their callbacks use the members above.
-  dds::CalibrationOffsetsReader offsets_reader_;
   dds::CalibrationCommandReader calibration_reader_;
   dds::JointCommandReader command_reader_;
 };

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "offsets/robot_offsets.h"
+#include "sensing/wall_clock.h"
 #include "util/input_error.h"
 #include "util/shutdown_signal.h"
 
@@ -18,12 +19,6 @@ constexpr double kPhysicsStepS = 0.002;
 constexpr double kFirstFrameWaitS = 30.0;   // lockstep: discovery of the stability service
 constexpr double kFirstFrameRepeatS = 0.2;  // lockstep: the first frame again until answered
 constexpr double kCommandWaitS = 1.0;       // lockstep: a frame's answer, while commands arrive
-
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
 
 physics::PhysicsConfig physics_config(const PhysicsSensingConfig& config) {
   physics::PhysicsConfig p;
@@ -78,9 +73,7 @@ PhysicsSensingApp::PhysicsSensingApp(const dds::DdsOptions& dds_options, const P
       pushes_(participant_, config.robot_id,
               config.clock == LoopClock::kLockstep ? PushTiming::kLockstep : PushTiming::kRealtime),
       robot_id_guard_(participant_, discovery_, config.robot_id, config.duplicate_check_s),
-      joint_writer_(participant_, dds::topics::kJointState),
-      inertial_writer_(participant_, dds::topics::kInertialState),
-      feet_writer_(participant_, dds::topics::kFootPressure),
+      samples_(participant_, config.robot_id, true),
       command_reader_(participant_, dds::topics::kJointCommand,
                       [this](const msg::JointCommand& m, const auto&) { on_command(m); }) {
   if (config_.robot_id.empty()) throw util::InputError("--robot", "", "is empty");
@@ -95,7 +88,7 @@ PhysicsSensingApp::~PhysicsSensingApp() = default;
 
 void PhysicsSensingApp::on_command(const msg::JointCommand& command) {
   if (command.robot_id() != config_.robot_id) return;
-  const std::uint64_t received_ns = now_ns();
+  const std::uint64_t received_ns = wall_clock_ns();
   std::lock_guard<std::mutex> lock(command_mutex_);
   // The first frame's answer waits for discovery (lockstep publishes it until answered): not counted.
   if (command.cycle() > 0 && (!newest_latency_cycle_ || command.cycle() > *newest_latency_cycle_)) {
@@ -185,47 +178,19 @@ void PhysicsSensingApp::record_truth() {
 
 void PhysicsSensingApp::publish(std::uint64_t sequence_number) {
   const physics::SensorFrame s = robot_.sensors();
-  const std::uint64_t stamp_ns = now_ns();
-  msg::JointState joints;
-  joints.robot_id(config_.robot_id);
-  joints.stamp_ns(stamp_ns);
-  joints.sequence_number(sequence_number);
-  joints.position_rad(s.position_rad);
-  joints.raw_position_rad(s.position_rad);
-  joints.commanded_rad(applied_.position_rad);
-  std::array<float, robot::kNumJoints> current{}, temperature{};
-  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
-    current[i] = static_cast<float>(s.current_a[i]);
-    temperature[i] = static_cast<float>(s.temperature_c[i]);
-  }
-  joints.current_a(current);
-  joints.temperature_c(temperature);
-  joints.offsets_version(0);
-  joints.moving(safety_.state() == SafetyState::kFollowing);
-  joints.stiffness(s.stiffness);
-  joint_writer_.write(joints);
-
-  msg::InertialState inertial;
-  inertial.robot_id(config_.robot_id);
-  inertial.stamp_ns(stamp_ns);
-  inertial.sequence_number(sequence_number);
-  inertial.torso_roll_rad(s.torso_roll_rad);
-  inertial.torso_pitch_rad(s.torso_pitch_rad);
-  inertial.raw_torso_roll_rad(s.torso_roll_rad);
-  inertial.raw_torso_pitch_rad(s.torso_pitch_rad);
-  inertial.offsets_version(0);
-  inertial.gyro_rad_s(s.gyro_rad_s);
-  inertial.accel_m_s2(s.accel_m_s2);
-  inertial_writer_.write(inertial);
-
-  msg::FootPressure feet;
-  feet.robot_id(config_.robot_id);
-  feet.stamp_ns(stamp_ns);
-  feet.sequence_number(sequence_number);
-  feet.fsr_kg(s.fsr_kg);
-  feet.left_total_kg(s.fsr_kg[0] + s.fsr_kg[1] + s.fsr_kg[2] + s.fsr_kg[3]);
-  feet.right_total_kg(s.fsr_kg[4] + s.fsr_kg[5] + s.fsr_kg[6] + s.fsr_kg[7]);
-  feet_writer_.write(feet);
+  RobotSample sample;
+  sample.position_rad = s.position_rad;
+  sample.commanded_rad = applied_.position_rad;
+  sample.stiffness = s.stiffness;
+  sample.current_a = s.current_a;
+  sample.temperature_c = s.temperature_c;
+  sample.moving = safety_.state() == SafetyState::kFollowing;
+  sample.torso_roll_rad = s.torso_roll_rad;
+  sample.torso_pitch_rad = s.torso_pitch_rad;
+  sample.gyro_rad_s = s.gyro_rad_s;
+  sample.accel_m_s2 = s.accel_m_s2;
+  sample.fsr_kg = s.fsr_kg;
+  samples_.publish(wall_clock_ns(), sequence_number, sample, std::nullopt);  // no offsets: version 0
 }
 
 std::uint64_t PhysicsSensingApp::run() {

@@ -43,6 +43,7 @@
 #include "sensing/loop_stats.h"
 #include "sensing/push_subscriber.h"
 #include "sensing/robot_id_guard.h"
+#include "sensing/sample_publisher.h"
 #include "sensing/truth_summary.h"
 
 namespace naoloop::sensing {
@@ -117,9 +118,7 @@ class PhysicsSensingApp {
   dds::Participant participant_;
   PushSubscriber pushes_;  // before the robot-id check's wait: senders find it early
   RobotIdGuard robot_id_guard_;
-  dds::JointStateWriter joint_writer_;
-  dds::InertialStateWriter inertial_writer_;
-  dds::FootPressureWriter feet_writer_;
+  SamplePublisher samples_;                 // joint state (no offsets), inertial state, foot pressure
   dds::JointCommandReader command_reader_;  // last: its callback uses the members above
 };
 

@@ -26,21 +26,20 @@
 //   config_dir     where the robot keeps its offsets ($HOME/.naoloop/robot/<robot_id> by default)
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <string>
-#include <thread>
 
 #include "calibration_data/settings.h"
 #include "dds/discovery_monitor.h"
 #include "dds/messages.h"
-#include "offsets/robot_offsets.h"
+#include "sensing/calibration_command.h"
 #include "sensing/push_subscriber.h"
+#include "sensing/robot_calibration_link.h"
 #include "sensing/robot_id_guard.h"
-#include "sensing/sim_camera.h"
+#include "sensing/sample_publisher.h"
+#include "sensing/sim_camera_stream.h"
 #include "sensing/v4l2_cameras.h"
 #include "sim/template_robot.h"
 
@@ -65,10 +64,7 @@ struct SensingConfig {
   std::string cameras_config;   // v4l2: empty = config/robots/cameras.yaml
 };
 
-// Where a robot keeps its offsets file.
-std::string offsets_path(const SensingConfig& config);
-
-class SensingApp {
+class SensingApp : private CalibrationPoses {
  public:
   SensingApp(const dds::DdsOptions& dds_options, const SensingConfig& config);
   ~SensingApp();
@@ -78,42 +74,34 @@ class SensingApp {
   std::uint64_t run();
 
  private:
+  static SensingConfig checked(const SensingConfig& config);
   void publish_cycle(std::uint64_t sequence_number);
-  void publish_status(msg::CalibrationState state, const std::string& message);
-  void on_offsets(const msg::CalibrationOffsets& message);
   void on_command(const msg::CalibrationCommand& command);
-  void image_loop();
+  // CalibrationPoses, with robot_mutex_ held: the template robot moves at its own joint speeds.
+  void move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad) override;
+  void return_from_session() override;  // to the standing pose
+  bool pose_moving() const override;
 
   SensingConfig config_;
   calibration::CalibrationSetup setup_;
   kinematics::FeetPlacement feet_;
-  std::mutex robot_mutex_;  // the robot, the command state and the camera poses
+  std::mutex robot_mutex_;  // the robot, reported_settled_ and the camera poses
   sim::TemplateRobot robot_;
-  std::string session_id_;
-  std::uint32_t command_id_ = 0;
   bool reported_settled_ = true;
-  std::atomic<bool> stop_images_{false};
 
-  std::mutex offsets_mutex_;
-  std::optional<offsets::RobotOffsets> offsets_;  // applied to every reading
-
-  std::unique_ptr<SimCamera> top_camera_;
-  std::unique_ptr<SimCamera> bottom_camera_;
   // Opened before any DDS entity exists, so a missing camera ends the service before it joins.
   std::unique_ptr<V4l2Cameras> v4l2_cameras_;
 
   dds::DiscoveryMonitor discovery_;  // names the participant that uses this robot id too
   dds::Participant participant_;
   RobotIdGuard robot_id_guard_;  // before any writer or reader: refuses a robot id in use
-  dds::JointStateWriter joint_writer_;
-  dds::InertialStateWriter inertial_writer_;
+  SamplePublisher samples_;      // joint and inertial state
   dds::CameraImageWriter image_writer_;
-  dds::CalibrationStatusWriter status_writer_;
+  RobotCalibrationLink calibration_;  // statuses; stored and received offsets
   // Readers last: their callbacks use the members above.
-  dds::CalibrationOffsetsReader offsets_reader_;
   dds::CalibrationCommandReader command_reader_;
-  PushSubscriber push_refusal_;  // says why a push does nothing here
-  std::thread image_thread_;
+  PushSubscriber push_refusal_;                  // says why a push does nothing here
+  std::unique_ptr<SimCameraStream> sim_images_;  // rendered images (cameras "sim")
 };
 
 }  // namespace naoloop::sensing
