@@ -1,13 +1,16 @@
 #include "kinematics/robot_model.h"
 
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -71,7 +74,57 @@ class CollectedUrdfMessages final : public console_bridge::OutputHandler {
   std::string first_error_;
 };
 
+// The joints must form a tree: no joint whose parent is its child, no link with two parent joints,
+// no loop. urdfdom links children to parents with shared pointers before it looks for the root, so
+// a loop is both refused and leaked there; it is refused here first, naming the joint. XML that
+// does not parse is left to urdfdom, which says why.
+void check_joint_tree(const std::string& xml, const std::string& source_name) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) return;
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  if (robot == nullptr) return;
+  struct Parent {
+    std::string link, joint;
+  };
+  std::map<std::string, Parent> parent_of;  // child link -> its parent link and joint
+  for (const auto* joint = robot->FirstChildElement("joint"); joint;
+       joint = joint->NextSiblingElement("joint")) {
+    const char* name = joint->Attribute("name");
+    const auto* parent = joint->FirstChildElement("parent");
+    const auto* child = joint->FirstChildElement("child");
+    const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+    const char* child_link = child ? child->Attribute("link") : nullptr;
+    if (!name || !parent_link || !child_link) continue;  // urdfdom names what is missing
+    const std::string field = std::string("joint '") + name + "'";
+    if (std::string(parent_link) == child_link) {
+      throw util::InputError(source_name, field,
+                             std::string("link '") + child_link + "' is both its parent and its child");
+    }
+    const auto [it, inserted] = parent_of.emplace(child_link, Parent{parent_link, name});
+    if (!inserted) {
+      throw util::InputError(
+          source_name, field,
+          std::string("link '") + child_link + "' already has the parent joint '" + it->second.joint + "'");
+    }
+  }
+  // Walk up from every link; a link already known to reach a root ends the walk (linear time).
+  std::set<std::string> reaches_root;
+  for (const auto& [start, unused] : parent_of) {
+    std::set<std::string> path;
+    std::string link = start;
+    while (parent_of.count(link) && !reaches_root.count(link)) {
+      if (!path.insert(link).second) {
+        throw util::InputError(source_name, "joint '" + parent_of.at(link).joint + "'",
+                               "the joints form a loop through link '" + link + "'");
+      }
+      link = parent_of.at(link).link;
+    }
+    reaches_root.insert(path.begin(), path.end());
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::string& source_name) {
+  check_joint_tree(xml, source_name);
   static std::mutex mutex;  // console_bridge's handler is process-wide
   std::lock_guard<std::mutex> lock(mutex);
   const CollectedUrdfMessages messages;

@@ -169,6 +169,31 @@ TEST(Kinematics, BadInputIsNamed) {
   EXPECT_THROW(RobotModel::from_urdf_file("/nonexistent/robot.urdf"), std::invalid_argument);
 }
 
+// The joints must form a tree; each way of breaking it is refused with the joint named.
+TEST(Kinematics, JointsThatDoNotFormATreeAreRefusedNamingTheJoint) {
+  const auto joint = [](const std::string& name, const std::string& parent, const std::string& child) {
+    return "<joint name='" + name + "' type='fixed'><parent link='" + parent + "'/><child link='" + child +
+           "'/></joint>";
+  };
+  const std::string links = "<link name='a'/><link name='b'/><link name='c'/>";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {joint("j1", "a", "b") + joint("j2", "b", "b"), "joint 'j2'"},                          // own parent
+      {joint("j1", "a", "b") + joint("j2", "b", "c") + joint("j3", "c", "a"), "loop"},        // a-b-c-a
+      {joint("j1", "a", "b") + joint("j2", "a", "c") + joint("j3", "b", "c"), "joint 'j3'"},  // two parents
+  };
+  for (const auto& [joints, expected] : cases) {
+    try {
+      RobotModel::from_urdf_string("<robot name='x'>" + links + joints + "</robot>", "bad.urdf");
+      ADD_FAILURE() << joints;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("bad.urdf"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(RobotModel::from_urdf_string(
+      "<robot name='x'>" + links + joint("j1", "a", "b") + joint("j2", "b", "c") + "</robot>", "good.urdf"));
+}
+
 TEST(StanceIk, BothFeetLandInTheTemplate) {
   const NaoModel model = NaoModel::load_default();
   const FeetPlacement feet;
