@@ -25,6 +25,8 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # maths, optimisation, vision, robot models
   libeigen3-dev libceres-dev libopencv-dev liburdfdom-dev
+  # urdfdom's XML parser, read directly to check a URDF's joint tree first
+  libtinyxml-dev
   # motion: the physics-simulated NAO (MuJoCo) and the real NAO's LoLA socket (MessagePack)
   libmujoco-dev libmsgpack-cxx-dev
   # MuJoCo's CMake package asks for OpenGL (headers, libOpenGL, libGLX) even though no viewer is built

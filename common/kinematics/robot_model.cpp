@@ -1,7 +1,7 @@
 #include "kinematics/robot_model.h"
 
 #include <console_bridge/console.h>
-#include <tinyxml2.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
@@ -76,12 +76,14 @@ class CollectedUrdfMessages final : public console_bridge::OutputHandler {
 
 // The joints must form a tree: no joint whose parent is its child, no link with two parent joints,
 // no loop. urdfdom links children to parents with shared pointers before it looks for the root, so
-// a loop is both refused and leaked there; it is refused here first, naming the joint. XML that
+// a loop is both refused and leaked there; it is refused here first, naming the joint. The XML is
+// read with urdfdom's own parser (TinyXML), so this sees exactly the joints urdfdom would; XML that
 // does not parse is left to urdfdom, which says why.
 void check_joint_tree(const std::string& xml, const std::string& source_name) {
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) return;
-  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) return;
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (robot == nullptr) return;
   struct Parent {
     std::string link, joint;
