@@ -194,18 +194,25 @@ TEST(OffsetsIntegration, AnIncompleteInconsistentOrNonFinitePushIsRefusedAndNoth
   fs::remove_all(dir);
 }
 
-// The row of `robot` in `naoloop offsets list --json`, or null.
+// The row of `robot` in `naoloop offsets list --json` once it has heard both the live offsets and
+// what the robot applies, or the last row heard (null if none). `list` listens for a fixed time, and
+// a loaded machine may take longer than that to discover the station and the robot: asked again.
 nlohmann::json offsets_list_row(const std::string& domain, const fs::path& archive,
                                 const std::string& robot) {
-  ChildProcess list({kBin + "/naoloop", "offsets", "list", "--json", "--wait-s", "2", "--archive",
-                     archive.string(), "--domain", domain},
-                    true, true);
-  std::string text;
-  while (auto line = list.read_line(10000ms)) text += *line + "\n";
-  for (const auto& row : nlohmann::json::parse(text)) {
-    if (row["robot_id"] == robot) return row;
+  nlohmann::json last = nullptr;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    ChildProcess list({kBin + "/naoloop", "offsets", "list", "--json", "--wait-s", "3", "--archive",
+                       archive.string(), "--domain", domain},
+                      true, true);
+    std::string text;
+    while (auto line = list.read_line(10000ms)) text += *line + "\n";
+    for (const auto& row : nlohmann::json::parse(text)) {
+      if (row["robot_id"] != robot) continue;
+      last = row;
+      if (row["live_version"] != 0 && row.contains("applied_version")) return row;
+    }
   }
-  return nullptr;
+  return last;
 }
 
 TEST(OffsetsIntegration, ARobotReportsTheOffsetsOfItsStoredFileNotAnotherStationsOfTheSameVersion) {
