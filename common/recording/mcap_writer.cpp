@@ -145,7 +145,7 @@ void McapWriter::write_chunk() {
 }
 
 void McapWriter::write_compressed_chunk(const ChunkJob& job) {
-  const std::string compression = options_.zstd_level > 0 ? "zstd" : "";
+  const std::string compression = job.compressed_size > 0 ? "zstd" : "";  // as the pipeline stored it
   const std::uint8_t* records = job.stored();
   const std::size_t records_size = job.stored_size();
 
