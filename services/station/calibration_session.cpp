@@ -1,5 +1,6 @@
 #include "calibration_session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -284,12 +285,13 @@ class Session {
     return outcome;
   }
 
-  void send(msg::CalibrationAction action, const planning::PlannedPose* pose) {
+  // Sends a new command (the next id), or again the command `again_id` names (the same id).
+  void send(msg::CalibrationAction action, const planning::PlannedPose* pose, std::uint32_t again_id = 0) {
     msg::CalibrationCommand c;
     c.robot_id(o_.robot_id);
     c.session_id(outcome_.session_id);
     c.station_id(o_.station_id);
-    c.command_id(++command_id_);
+    c.command_id(again_id != 0 ? again_id : ++command_id_);
     c.action(action);
     c.apply_offsets(o_.apply);
     c.stamp_ns(now_ns());
@@ -376,18 +378,41 @@ class Session {
   }
 
   // Commands `target` and waits until the robot reports it settled (or restarted on the way).
+  // The robot answers a command at once; one it has not answered within kUnansweredResendS is
+  // sent again under the same id: its command reader may have matched our writer only after the
+  // write (a volatile reader never receives what was written before it matched; the solver's
+  // reader can match first), or its answer was lost with the same race. Moving to the same pose
+  // twice is harmless.
   void move_and_settle(const planning::PlannedPose& target, std::size_t i, int restarts_seen) {
+    constexpr double kUnansweredResendS = 2.0;
     send(msg::ACTION_MOVE_TO_POSE, &target);
     const std::uint32_t moved = command_id_;
-    if (!heard_.wait(o_.settle_timeout_s, [&](Listener& l) {
-          if (l.restarts_ != restarts_seen) return true;  // the command was lost with the old service
-          for (const auto& s : l.statuses_) {
-            if (s.source() == "robot" && s.command_id() == moved && s.state() == msg::STATE_IDLE) return true;
-          }
-          return false;
-        })) {
-      throw std::runtime_error("robot did not settle in pose " + std::to_string(i + 1) + " within " +
-                               std::to_string(static_cast<int>(o_.settle_timeout_s)) + " s");
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(o_.settle_timeout_s));
+    bool answered = false;
+    for (;;) {
+      const double left_s = std::chrono::duration<double>(deadline - Clock::now()).count();
+      if (left_s <= 0.0) {
+        throw std::runtime_error("robot did not settle in pose " + std::to_string(i + 1) + " within " +
+                                 std::to_string(static_cast<int>(o_.settle_timeout_s)) + " s" +
+                                 (answered ? "" : " (it never answered the command)"));
+      }
+      bool settled = false;
+      heard_.wait(answered ? left_s : std::min(left_s, kUnansweredResendS), [&](Listener& l) {
+        if (l.restarts_ != restarts_seen) return settled = true;  // the command was lost with the old service
+        for (const auto& s : l.statuses_) {
+          if (s.source() != "robot" || s.command_id() != moved) continue;
+          answered = true;
+          if (s.state() == msg::STATE_IDLE) return settled = true;
+        }
+        return false;
+      });
+      if (settled) return;
+      if (!answered && Clock::now() < deadline) {
+        say("    robot " + o_.robot_id + " has not answered command " + std::to_string(moved) +
+            "; sending it again");
+        send(msg::ACTION_MOVE_TO_POSE, &target, moved);
+      }
     }
   }
 
