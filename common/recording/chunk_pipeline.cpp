@@ -1,24 +1,16 @@
 #include "recording/chunk_pipeline.h"
 
-#include <zstd.h>
-
 #include <string>
 
 #include "recording/mcap_types.h"
 
 namespace naoloop::recording {
 
-struct ChunkPipeline::Compressor {
-  ZSTD_CCtx* cctx = ZSTD_createCCtx();
-  ~Compressor() { ZSTD_freeCCtx(cctx); }
-};
-
 ChunkPipeline::ChunkPipeline(int zstd_level, int threads, std::size_t max_in_flight, WriteFn write)
     : zstd_level_(zstd_level),
       max_in_flight_(max_in_flight < 1 ? 1 : max_in_flight),
       write_(std::move(write)) {
-  caller_compressor_ = std::make_unique<Compressor>();
-  if (caller_compressor_->cctx == nullptr) throw McapError("cannot create a zstd compression context");
+  caller_compressor_ = std::make_unique<ZstdChunkCompressor>(zstd_level_);
   for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { worker_loop(); });
 }
 
@@ -70,7 +62,7 @@ void ChunkPipeline::finish_locked(std::unique_lock<std::mutex>& lock, std::size_
     }
     ChunkJob* job = to_compress_.front();
     to_compress_.pop_front();
-    compress_and_write(*caller_compressor_, *job, lock);
+    compress_and_write(caller_compressor_.get(), *job, lock);
   }
   rethrow_locked();
 }
@@ -81,25 +73,30 @@ std::uint64_t ChunkPipeline::pending_bytes() const {
 }
 
 void ChunkPipeline::worker_loop() {
-  Compressor compressor;
+  std::unique_ptr<ZstdChunkCompressor>
+      compressor;  // null if zstd could not set one up: each chunk then fails
+  try {
+    compressor = std::make_unique<ZstdChunkCompressor>(zstd_level_);
+  } catch (...) {
+  }
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     work_ready_.wait(lock, [this] { return stop_ || !to_compress_.empty(); });
     if (to_compress_.empty()) return;  // stop_ and nothing left
     ChunkJob* job = to_compress_.front();
     to_compress_.pop_front();
-    compress_and_write(compressor, *job, lock);
+    compress_and_write(compressor.get(), *job, lock);
   }
 }
 
 // Called with the lock held; compresses without it, then writes what is ready in order.
-void ChunkPipeline::compress_and_write(Compressor& compressor, ChunkJob& job,
+void ChunkPipeline::compress_and_write(ZstdChunkCompressor* compressor, ChunkJob& job,
                                        std::unique_lock<std::mutex>& lock) {
   lock.unlock();
   std::exception_ptr failure;
   try {
-    if (compressor.cctx == nullptr) throw McapError("cannot create a zstd compression context");
-    compress(compressor, job);
+    if (compressor == nullptr) throw McapError("cannot create a zstd compression context");
+    compress(*compressor, job);
   } catch (...) {
     failure = std::current_exception();
   }
@@ -113,18 +110,14 @@ void ChunkPipeline::compress_and_write(Compressor& compressor, ChunkJob& job,
   write_done_in_order(lock);
 }
 
-void ChunkPipeline::compress(Compressor& compressor, ChunkJob& job) const {
+void ChunkPipeline::compress(ZstdChunkCompressor& compressor, ChunkJob& job) const {
   job.crc = mcap::crc32(0, job.records.data(), job.records.size());
   job.compressed_size = 0;
   job.compressed_crc = 0;
-  if (zstd_level_ <= 0) return;
-  const std::size_t bound = ZSTD_compressBound(job.records.size());
-  if (job.compressed.size() < bound) job.compressed.resize(bound);  // grows only: zeroed once
-  const std::size_t n = ZSTD_compressCCtx(compressor.cctx, job.compressed.data(), job.compressed.size(),
-                                          job.records.data(), job.records.size(), zstd_level_);
-  if (ZSTD_isError(n)) throw McapError(std::string("zstd compression failed: ") + ZSTD_getErrorName(n));
-  job.compressed_size = n;
-  job.compressed_crc = mcap::crc32(0, job.compressed.data(), n);  // for the data section's CRC
+  if (zstd_level_ == 0) return;
+  job.compressed_size = compressor.compress(job.records.data(), job.records.size(), job.compressed);
+  job.compressed_crc =
+      mcap::crc32(0, job.compressed.data(), job.compressed_size);  // for the data section's CRC
 }
 
 // Called with the lock held. One thread at a time writes; it keeps going while the oldest pending

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "recording/mcap_format.h"
+#include "recording/zstd_chunk_compressor.h"
 
 namespace naoloop::recording {
 
@@ -51,7 +52,9 @@ class ChunkPipeline {
  public:
   using WriteFn = std::function<void(const ChunkJob&)>;
 
-  // `zstd_level` 0 stores chunks uncompressed. Throws McapError if zstd cannot be set up.
+  // `zstd_level` 1..19 as zstd's, kMinZstdLevel..-1 its fast levels (with literals still entropy
+  // coded), 0 stores chunks uncompressed. Throws McapError for a level outside these or if zstd
+  // cannot be set up.
   ChunkPipeline(int zstd_level, int threads, std::size_t max_in_flight, WriteFn write);
   // Waits for the submitted chunks, then stops the workers (errors are lost: call wait_idle()).
   ~ChunkPipeline();
@@ -67,18 +70,17 @@ class ChunkPipeline {
   std::uint64_t pending_bytes() const;
 
  private:
-  struct Compressor;
   void worker_loop();
   void finish_locked(std::unique_lock<std::mutex>& lock, std::size_t keep);
-  void compress_and_write(Compressor& compressor, ChunkJob& job, std::unique_lock<std::mutex>& lock);
-  void compress(Compressor& compressor, ChunkJob& job) const;
+  void compress_and_write(ZstdChunkCompressor* compressor, ChunkJob& job, std::unique_lock<std::mutex>& lock);
+  void compress(ZstdChunkCompressor& compressor, ChunkJob& job) const;
   void write_done_in_order(std::unique_lock<std::mutex>& lock);
   void rethrow_locked();
 
   const int zstd_level_;
   const std::size_t max_in_flight_;
   WriteFn write_;
-  std::unique_ptr<Compressor> caller_compressor_;  // the submitting thread's, when it helps
+  std::unique_ptr<ZstdChunkCompressor> caller_compressor_;  // the submitting thread's, when it helps
 
   mutable std::mutex mutex_;
   std::condition_variable work_ready_;  // a job to compress, or stop

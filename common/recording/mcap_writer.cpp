@@ -17,6 +17,7 @@ using mcap::RecordBuilder;
 
 McapWriter::McapWriter(std::string path, McapWriterOptions options)
     : path_(std::move(path)), options_(std::move(options)) {
+  check_zstd_level(options_.zstd_level);  // before the file exists
   sink_ = std::make_unique<mcap::FileSink>(temp_path());
   Bytes head(mcap::kMagic, mcap::kMagic + sizeof(mcap::kMagic));
   mcap::append_header(head, Header{options_.profile, options_.library});

@@ -30,7 +30,8 @@ namespace naoloop::recording {
 struct McapWriterOptions {
   std::size_t chunk_size_bytes = 4 << 20;       // a chunk closes when its records reach this size
   std::uint64_t chunk_span_ns = 1'000'000'000;  // ... or when it spans this much log time
-  int zstd_level = 1;                           // 1 (fastest) .. 19; 0 stores chunks uncompressed
+  int zstd_level = 1;                           // 1 .. 19, or -1 .. -50 (zstd's fast levels, faster
+                                                // still); 0 stores chunks uncompressed
   int compression_threads = 2;                  // workers compressing chunks; 0: on the caller's thread
   std::size_t chunks_in_flight = 4;             // chunks waiting to be compressed or written, at most
   std::string profile;                          // MCAP profile: "" (no well-known profile applies)

@@ -105,8 +105,10 @@ void add_record_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--chunk-span-s", options->chunk_span_s,
                   "close a chunk after this many seconds (what a crash can lose at most)")
       ->check(CLI::Range(0.01, 3600.0));
-  cmd->add_option("--zstd-level", options->zstd_level, "chunk compression level, 1..19 (0: none)")
-      ->check(CLI::Range(0, 19));
+  cmd->add_option("--zstd-level", options->zstd_level,
+                  "chunk compression: zstd level 1..19, or -1..-50 for zstd's fast levels (faster, files a "
+                  "little larger), 0 for none")
+      ->check(CLI::Range(recording::kMinZstdLevel, recording::kMaxZstdLevel));
   options->dds.add_to(*cmd);
   cmd->callback([options, &exit_code] { exit_code = run_record(*options); });
 }

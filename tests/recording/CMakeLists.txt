@@ -1,5 +1,5 @@
 # Recording tests: the MCAP library (unit), the record/replay/bag commands as processes
-# (integration), and a benchmark that is built but not run by ctest.
+# (integration), and the recording benchmark, which ctest runs only in its --quick form.
 find_package(ZLIB REQUIRED)
 
 # The Node.js checker runs from the build tree, where deploy/setup.sh installs its npm packages
@@ -25,6 +25,13 @@ add_dependencies(recording_process_tests naoloop)
 add_executable(recording_benchmark recording_benchmark.cpp)
 target_compile_options(recording_benchmark PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(recording_benchmark PRIVATE naoloop_dds_raw naoloop_recording naoloop_dds CLI11::CLI11)
+
+naoloop_test(recording_benchmark_quick_tests
+  SOURCES recording_benchmark_quick_test.cpp
+  LABELS integration recording dds)
+target_compile_definitions(recording_benchmark_quick_tests
+  PRIVATE NAOLOOP_RECORDING_BENCHMARK="$<TARGET_FILE:recording_benchmark>")
+add_dependencies(recording_benchmark_quick_tests recording_benchmark)
 
 # `naoloop solve --from`: the samples of a recording (the unit, compiled from services/naoloop).
 naoloop_test(recorded_samples_tests

@@ -3,8 +3,10 @@
 // checker on a file holding every project type.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
+#include <random>
 #include <regex>
 
 #include "recording/cdr_decode.h"
@@ -589,6 +591,37 @@ TEST(NodeChecker, ReadsAndDecodesEveryProjectTypeAsWritten) {
 
 // The chunk pipeline: chunks compressed on worker threads are written in the order they were
 // filled, so the file is byte for byte the one a writer compressing on its own thread writes.
+// A fast level's chunks are ordinary zstd frames: the independent reader decodes them.
+TEST(NodeChecker, ReadsAFileWrittenAtTheFastestZstdLevel) {
+  const std::string missing = test::node_checker_missing();
+  if (!missing.empty()) GTEST_SKIP() << missing;
+  ScratchDir dir("node-fast");
+  const std::string path = dir.file("fast.mcap");
+  constexpr int kN = 6;
+  {
+    McapWriterOptions options;
+    options.zstd_level = recording::kMinZstdLevel;
+    McapWriter w(path, options);
+    const auto schema = w.add_schema("naoloop::msg::CameraImage", "omgidl",
+                                     recording::omgidl_schema("naoloop::msg::CameraImage"));
+    const auto channel = w.add_channel(schema, "naoloop/camera_image", "cdr", {});
+    for (int i = 0; i < kN; ++i) {
+      const auto bytes = recording::encode_cdr(test::camera_image(i));
+      w.write(channel, static_cast<std::uint32_t>(i), 1000u + i, 1000u + i, bytes.data(), bytes.size());
+    }
+    w.close();
+  }
+  const auto report = test::run_node_checker(path);
+  ASSERT_TRUE(report["ok"].get<bool>()) << report["errors"].dump(2);
+  EXPECT_EQ(report["checks"]["data_section_crc"], "ok");
+  const auto& images = report["topics"]["naoloop/camera_image"];
+  ASSERT_EQ(images["count"], kN);
+  EXPECT_EQ(images["decode_errors"], 0);
+  for (int i = 0; i < kN; ++i) {
+    test::expect_decoded(images["decoded"][static_cast<std::size_t>(i)]["message"], test::camera_image(i));
+  }
+}
+
 TEST(McapWriter, ChunksCompressedOnWorkerThreadsMakeTheSameFileAsOneThread) {
   ScratchDir dir("pipeline");
   auto write_file = [&](const std::string& name, int threads) {
@@ -613,6 +646,85 @@ TEST(McapWriter, ChunksCompressedOnWorkerThreadsMakeTheSameFileAsOneThread) {
   r.for_each_message({}, [&](const MessageView& m) { EXPECT_EQ(m.sequence, sequence++); });
   EXPECT_EQ(sequence, 2000u);
   EXPECT_EQ(read_bytes(pipelined_path), read_bytes(inline_path));
+}
+
+// A camera-like image: a smooth scene with sensor noise, Y and UV bytes interleaved (YUV422).
+std::vector<std::uint8_t> noisy_yuv422_image(unsigned seed) {
+  std::mt19937 random(seed);
+  std::normal_distribution<double> noise(0.0, 3.0);
+  std::vector<std::uint8_t> image(320 * 240 * 2);
+  for (std::size_t p = 0; p < image.size(); p += 2) {
+    const double x = static_cast<double>((p / 2) % 320);
+    const double luma = 60 + 0.4 * x + noise(random);
+    image[p] = static_cast<std::uint8_t>(std::clamp(luma, 0.0, 255.0));
+    image[p + 1] = static_cast<std::uint8_t>(120 + static_cast<int>(x) / 64);
+  }
+  return image;
+}
+
+// zstd's fast levels would store such images' literals raw (about 1.1x); the writer keeps them
+// Huffman-coded, so a fast level compresses them nearly as well as level 1. Both read back.
+TEST(McapWriter, FastLevelsStillEntropyCodeNoisyCameraImages) {
+  ScratchDir dir("fast-level");
+  std::vector<std::vector<std::uint8_t>> images;
+  for (unsigned i = 0; i < 12; ++i) images.push_back(noisy_yuv422_image(i));
+  const auto compression = [&](int level) {
+    McapWriterOptions options;
+    options.zstd_level = level;
+    options.chunk_size_bytes = 512 << 10;
+    const std::string path = dir.file("level" + std::to_string(level) + ".mcap");
+    {
+      McapWriter w(path, options);
+      const auto schema =
+          w.add_schema("test::Image", "omgidl", "module test { struct Image { sequence<octet> d; }; };");
+      const auto channel = w.add_channel(schema, "image", "cdr", {});
+      for (std::size_t i = 0; i < images.size(); ++i) {
+        w.write(channel, static_cast<std::uint32_t>(i), 1000 + i, 1000 + i, images[i].data(),
+                images[i].size());
+      }
+      w.close();
+    }
+    const McapReader r(path);
+    std::uint64_t stored = 0;
+    std::uint64_t uncompressed = 0;
+    for (const auto& c : r.chunk_indexes()) {
+      EXPECT_EQ(c.compression, level == 0 ? "" : "zstd");
+      stored += c.compressed_size;
+      uncompressed += c.uncompressed_size;
+    }
+    std::size_t i = 0;
+    r.for_each_message({}, [&](const MessageView& m) {
+      ASSERT_LT(i, images.size());
+      EXPECT_EQ(std::vector<std::uint8_t>(m.data, m.data + m.size), images[i]) << "image " << i;
+      ++i;
+    });
+    EXPECT_EQ(i, images.size());
+    EXPECT_TRUE(r.verify().ok());
+    return static_cast<double>(uncompressed) / static_cast<double>(stored);
+  };
+  const double level_1 = compression(1);
+  const double fast = compression(-5);
+  const double fastest = compression(recording::kMinZstdLevel);
+  EXPECT_DOUBLE_EQ(compression(0), 1.0);
+  EXPECT_GT(level_1, 1.3);
+  EXPECT_GT(fast, 1.25) << "level 1: " << level_1;
+  EXPECT_GT(fastest, 1.2) << "level 1: " << level_1;
+}
+
+TEST(McapWriter, RefusesAZstdLevelOutsideTheRangeNamingIt) {
+  ScratchDir dir("bad-level");
+  for (const int level : {recording::kMinZstdLevel - 1, 20}) {
+    McapWriterOptions options;
+    options.zstd_level = level;
+    try {
+      McapWriter w(dir.file("bad.mcap"), options);
+      ADD_FAILURE() << "level " << level << " accepted";
+    } catch (const McapError& e) {
+      EXPECT_NE(std::string(e.what()).find("zstd level " + std::to_string(level)), std::string::npos)
+          << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir.file("bad.mcap.part")));
+  }
 }
 
 // Crash safety with the pipeline: once flush() returns, every chunk so far is in the .part file,

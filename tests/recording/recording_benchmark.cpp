@@ -1,15 +1,17 @@
 // Recording throughput, with a baseline in the same process.
 //
-//   recording_benchmark [--duration-s 10] [--domain 160] [--zstd-level 1] [--dir /tmp]
+//   recording_benchmark [--quick] [--duration-s 10] [--domain 160] [--zstd-level 1] [--fast-level -50]
+//                       [--dir /tmp]
 //
 // Live: one participant publishes camera images (640x480 YUV422, 30 Hz), joint and inertial
 // states (100 Hz, best effort by design), marker detections (30 Hz) and calibration status
 // (10 Hz), both reliable; a Recorder (the same class as `naoloop record`) in a second participant
 // records everything over the loopback profile. Reported: samples published, recorded and lost
 // per topic (no reliable sample may be lost), recorded MB/s and the process's CPU share.
-// Offline: the recorded messages are written again as fast as possible, once as MCAP (zstd
-// chunks, indexes, CRCs) and once as their bare payload bytes to a plain file, both with a final
-// fsync; the ratio is the cost of the MCAP writer against the bare disk write.
+// Offline: the recorded messages are written again as fast as possible, as MCAP (chunks with zstd
+// at --zstd-level, at the fast --fast-level, and uncompressed; indexes, CRCs) and as their bare
+// payload bytes to a plain file, each with a final fsync, interleaved; the ratios are the cost of
+// the MCAP writer against the bare disk write, and each line gives its file's compression.
 // Exit code 1 if a reliable sample was lost.
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -32,6 +34,7 @@
 #include "dds/raw_recorder.h"
 #include "recording/mcap_reader.h"
 #include "recording/mcap_writer.h"
+#include "recording/zstd_chunk_compressor.h"
 
 namespace naoloop {
 namespace {
@@ -86,18 +89,29 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-int run(double duration_s, int domain, int zstd_level, const std::string& dir) {
-  dds::DdsOptions options;
-  options.domain_id = domain;
-  options.profile = "loopback";
-  const std::string file = dir + "/naoloop-recording-benchmark.mcap";
+struct BenchmarkOptions {
+  double duration_s = 10.0;
+  int domain = 160;
+  int zstd_level = 1;                         // the live recording's level, and the first offline MCAP line's
+  int fast_level = recording::kMinZstdLevel;  // the second offline MCAP line's: the fastest level
+  bool quick = false;  // 2 s live, one offline repetition: checks that it runs, figures rough
+  std::string dir = std::filesystem::temp_directory_path().string();
+};
+
+int run(const BenchmarkOptions& options) {
+  dds::DdsOptions dds_options;
+  dds_options.domain_id = options.domain;
+  dds_options.profile = "loopback";
+  const std::string file = options.dir + "/naoloop-recording-benchmark.mcap";
+  const double duration_s = options.duration_s;
+  const int zstd_level = options.zstd_level;
 
   dds::RecorderOptions recorder_options;
   recorder_options.output = file;
   recorder_options.mcap.zstd_level = zstd_level;
-  auto recorder = std::make_unique<dds::Recorder>(options, recorder_options, "benchmark-recorder");
+  auto recorder = std::make_unique<dds::Recorder>(dds_options, recorder_options, "benchmark-recorder");
 
-  dds::Participant participant(options, "benchmark-publisher");
+  dds::Participant participant(dds_options, "benchmark-publisher");
   dds::CameraImageWriter images(participant, dds::topics::kCameraImage);
   dds::JointStateWriter joints(participant, dds::topics::kJointState);
   dds::InertialStateWriter inertial(participant, dds::topics::kInertialState);
@@ -227,8 +241,8 @@ int run(double duration_s, int domain, int zstd_level, const std::string& dir) {
   std::uint64_t bytes = 0;
   for (const auto& m : messages) bytes += m.data.size();
   const double total_mb = static_cast<double>(bytes) / 1e6;
-  const std::string mcap_out = dir + "/naoloop-recording-benchmark-offline.mcap";
-  const std::string plain_out = dir + "/naoloop-recording-benchmark-plain.bin";
+  const std::string mcap_out = options.dir + "/naoloop-recording-benchmark-offline.mcap";
+  const std::string plain_out = options.dir + "/naoloop-recording-benchmark-plain.bin";
   const auto time_mcap = [&](int level) {
     const auto t0 = Clock::now();
     recording::McapWriterOptions o;
@@ -258,23 +272,72 @@ int run(double duration_s, int domain, int zstd_level, const std::string& dir) {
     ::close(fd);
     return std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  std::vector<double> plain, mcap, mcap_stored;
-  for (int i = 0; i < 3; ++i) {
+  // zstd alone on the same bytes in memory, chunk by chunk on as many threads as the writer has
+  // workers: what any zstd recorder could reach on this machine at that level.
+  const int workers = recording::McapWriterOptions{}.compression_threads;
+  std::vector<std::vector<std::uint8_t>> chunks(1);
+  for (const auto& m : messages) {
+    if (chunks.back().size() >= recording::McapWriterOptions{}.chunk_size_bytes) chunks.emplace_back();
+    chunks.back().insert(chunks.back().end(), m.data.begin(), m.data.end());
+  }
+  const auto time_zstd_alone = [&](int level) {
+    const auto t0 = Clock::now();
+    std::vector<std::thread> threads;
+    for (int t = 0; t < workers; ++t) {
+      threads.emplace_back([&, t] {
+        recording::ZstdChunkCompressor compressor(level);
+        recording::ChunkBytes out;
+        for (std::size_t k = static_cast<std::size_t>(t); k < chunks.size();
+             k += static_cast<std::size_t>(workers))
+          compressor.compress(chunks[k].data(), chunks[k].size(), out);
+      });
+    }
+    for (auto& t : threads) t.join();
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  struct Variant {
+    Variant(std::string line_start, int zstd_level) : label(std::move(line_start)), level(zstd_level) {}
+    std::string label;  // the line's start, padded to line up
+    int level;
+    std::vector<double> seconds;
+    double file_mb = 0;
+    std::vector<double> zstd_alone_seconds;  // for zstd levels
+  };
+  const auto label = [](const std::string& text) {
+    return text + std::string(38 - std::min<std::size_t>(38, text.size()), ' ');
+  };
+  std::vector<Variant> variants = {
+      {label("MCAP, zstd level " + std::to_string(options.zstd_level) + " chunks:"), options.zstd_level},
+      {label("MCAP, zstd level " + std::to_string(options.fast_level) + " chunks:"), options.fast_level},
+      {label("MCAP, uncompressed chunks:"), 0}};
+  std::vector<double> plain;
+  const int repetitions = options.quick ? 1 : 3;
+  for (int i = 0; i < repetitions; ++i) {  // interleaved: each variant sees the same machine
     plain.push_back(time_plain());
-    mcap.push_back(time_mcap(zstd_level));
-    mcap_stored.push_back(time_mcap(0));
+    for (auto& v : variants) {
+      v.seconds.push_back(time_mcap(v.level));
+      v.file_mb = static_cast<double>(std::filesystem::file_size(mcap_out)) / 1e6;
+      if (v.level != 0) v.zstd_alone_seconds.push_back(time_zstd_alone(v.level));
+    }
   }
   const double plain_s = median(plain);
-  const double mcap_s = median(mcap);
-  const double stored_s = median(mcap_stored);
-  std::cout << "== offline, " << messages.size() << " messages, " << total_mb << " MB, median of 3 ==\n"
-            << "plain file (write + fsync):           " << total_mb / plain_s << " MB/s\n"
-            << "MCAP, zstd level " << zstd_level << " chunks:            " << total_mb / mcap_s << " MB/s  ("
-            << plain_s / mcap_s << "x the plain file)\n"
-            << "MCAP, uncompressed chunks:            " << total_mb / stored_s << " MB/s  ("
-            << plain_s / stored_s << "x the plain file)\n"
-            << "the live streams need " << payload_mb / live_s << " MB/s: MCAP with zstd has "
-            << (total_mb / mcap_s) / (payload_mb / live_s) << "x headroom\n";
+  std::cout << "== offline, " << messages.size() << " messages, " << total_mb << " MB, median of "
+            << repetitions << " ==\n"
+            << label("plain file (write + fsync):") << total_mb / plain_s << " MB/s\n";
+  for (const auto& v : variants) {
+    const double s = median(v.seconds);
+    std::cout << v.label << total_mb / s << " MB/s  (" << plain_s / s << "x the plain file)  compression "
+              << total_mb / v.file_mb << "x\n";
+    if (v.level == 0) continue;
+    const double alone_s = median(v.zstd_alone_seconds);
+    std::cout << label("  zstd level " + std::to_string(v.level) + " alone, " + std::to_string(workers) +
+                       " threads:")
+              << total_mb / alone_s << " MB/s  (the MCAP writer reaches " << alone_s / s << "x of it)\n";
+  }
+  const double level_s = median(variants[0].seconds);
+  std::cout << "the live streams need " << payload_mb / live_s << " MB/s: MCAP with zstd level "
+            << options.zstd_level << " has " << (total_mb / level_s) / (payload_mb / live_s)
+            << "x headroom\n";
   std::filesystem::remove(file);
   std::filesystem::remove(mcap_out);
   std::filesystem::remove(plain_out);
@@ -286,17 +349,21 @@ int run(double duration_s, int domain, int zstd_level, const std::string& dir) {
 
 int main(int argc, char** argv) {
   CLI::App app{"recording throughput: live DDS recording, and the MCAP writer against a plain file"};
-  double duration_s = 10.0;
-  int domain = 160;
-  int zstd_level = 1;
-  std::string dir = std::filesystem::temp_directory_path().string();
-  app.add_option("--duration-s", duration_s, "how long to publish")->check(CLI::Range(1.0, 600.0));
-  app.add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
-  app.add_option("--zstd-level", zstd_level, "chunk compression level (0: none)")->check(CLI::Range(0, 19));
-  app.add_option("--dir", dir, "where to write the files (removed at the end)");
+  naoloop::BenchmarkOptions options;
+  auto* duration = app.add_option("--duration-s", options.duration_s, "how long to publish (10; --quick: 2)")
+                       ->check(CLI::Range(1.0, 600.0));
+  app.add_option("--domain", options.domain, "DDS domain")->check(CLI::Range(0, 232));
+  app.add_option("--zstd-level", options.zstd_level,
+                 "live and first offline chunk compression level (0: none)")
+      ->check(CLI::Range(naoloop::recording::kMinZstdLevel, naoloop::recording::kMaxZstdLevel));
+  app.add_option("--fast-level", options.fast_level, "the second offline line's zstd level")
+      ->check(CLI::Range(naoloop::recording::kMinZstdLevel, naoloop::recording::kMaxZstdLevel));
+  app.add_flag("--quick", options.quick, "2 s live, one offline repetition (checks that it runs)");
+  app.add_option("--dir", options.dir, "where to write the files (removed at the end)");
   CLI11_PARSE(app, argc, argv);
+  if (options.quick && duration->count() == 0) options.duration_s = 2.0;
   try {
-    return naoloop::run(duration_s, domain, zstd_level, dir);
+    return naoloop::run(options);
   } catch (const std::exception& e) {
     std::cerr << "recording_benchmark: " << e.what() << "\n";
     return 1;
