@@ -73,8 +73,8 @@ std::uint64_t ChunkPipeline::pending_bytes() const {
 }
 
 void ChunkPipeline::worker_loop() {
-  std::unique_ptr<ZstdChunkCompressor>
-      compressor;  // null if zstd could not set one up: each chunk then fails
+  // Null if zstd could not set one up (the caller's, with the same level, could): each chunk then fails.
+  std::unique_ptr<ZstdChunkCompressor> compressor;
   try {
     compressor = std::make_unique<ZstdChunkCompressor>(zstd_level_);
   } catch (...) {

@@ -2,8 +2,8 @@
 // time: levels 1..19 as zstd's, and zstd's fast (negative) levels with the literals still
 // Huffman-coded. Camera images are mostly sensor noise, which LZ matching cannot use: the entropy
 // coding of their literals is nearly all the gain, and zstd's fast levels would store literals raw
-// (1.1x instead of 1.33x on the benchmark's YUV422 frames); with it kept, a fast level only shortens
-// the match search (level -50: 2.4x level 1's speed for files 10 % larger).
+// (1.0-1.1x instead of 1.33-1.38x on the benchmark's YUV422 frames); with it kept, a fast level
+// only shortens the match search (level -50: 2.4x level 1's speed for files 10 % larger).
 #pragma once
 
 #include <cstddef>

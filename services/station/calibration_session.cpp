@@ -397,17 +397,17 @@ class Session {
                                  std::to_string(static_cast<int>(o_.settle_timeout_s)) + " s" +
                                  (answered ? "" : " (it never answered the command)"));
       }
-      bool settled = false;
+      bool done = false;  // settled, or restarted (the command was lost with the old service)
       heard_.wait(answered ? left_s : std::min(left_s, kUnansweredResendS), [&](Listener& l) {
-        if (l.restarts_ != restarts_seen) return settled = true;  // the command was lost with the old service
+        if (l.restarts_ != restarts_seen) return done = true;
         for (const auto& s : l.statuses_) {
           if (s.source() != "robot" || s.command_id() != moved) continue;
           answered = true;
-          if (s.state() == msg::STATE_IDLE) return settled = true;
+          if (s.state() == msg::STATE_IDLE) return done = true;
         }
         return false;
       });
-      if (settled) return;
+      if (done) return;
       if (!answered && Clock::now() < deadline) {
         say("    robot " + o_.robot_id + " has not answered command " + std::to_string(moved) +
             "; sending it again");

@@ -589,8 +589,6 @@ TEST(NodeChecker, ReadsAndDecodesEveryProjectTypeAsWritten) {
   }
 }
 
-// The chunk pipeline: chunks compressed on worker threads are written in the order they were
-// filled, so the file is byte for byte the one a writer compressing on its own thread writes.
 // A fast level's chunks are ordinary zstd frames: the independent reader decodes them.
 TEST(NodeChecker, ReadsAFileWrittenAtTheFastestZstdLevel) {
   const std::string missing = test::node_checker_missing();
@@ -622,6 +620,8 @@ TEST(NodeChecker, ReadsAFileWrittenAtTheFastestZstdLevel) {
   }
 }
 
+// The chunk pipeline: chunks compressed on worker threads are written in the order they were
+// filled, so the file is byte for byte the one a writer compressing on its own thread writes.
 TEST(McapWriter, ChunksCompressedOnWorkerThreadsMakeTheSameFileAsOneThread) {
   ScratchDir dir("pipeline");
   auto write_file = [&](const std::string& name, int threads) {
@@ -662,7 +662,7 @@ std::vector<std::uint8_t> noisy_yuv422_image(unsigned seed) {
   return image;
 }
 
-// zstd's fast levels would store such images' literals raw (about 1.1x); the writer keeps them
+// zstd's fast levels would store such images' literals raw (little gain left); the writer keeps them
 // Huffman-coded, so a fast level compresses them nearly as well as level 1. Both read back.
 TEST(McapWriter, FastLevelsStillEntropyCodeNoisyCameraImages) {
   ScratchDir dir("fast-level");

@@ -2,7 +2,7 @@
 // without losing a reliable sample and prints the lines scripts read. The figures themselves are
 // the benchmark's to print; only what holds on any machine is checked here: every line is there,
 // and each compressed variant's file is smaller than the payload (the fast level by keeping the
-// literals of the noisy camera images entropy coded: raw literals would give about 1.1x).
+// literals of the noisy camera images entropy coded: raw literals would give 1.0-1.1x).
 #include <gtest/gtest.h>
 
 #include <regex>
