@@ -62,7 +62,7 @@ std::string calibrated_urdf(const kinematics::NaoModel& model, const Calibration
     if (end != std::string::npos) xml.erase(decl, end + 2 - decl);
   }
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(xml.c_str()) != tinyxml2::XML_SUCCESS) {
+  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
     throw std::runtime_error("cannot parse the URDF '" + model.robot().source() + "' for export");
   }
   tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
@@ -114,6 +114,12 @@ std::string calibrated_urdf(const kinematics::NaoModel& model, const Calibration
       << ". Inertial offsets (reading - true): roll " << degrees(result.estimate_rad[kImuRoll]) << ", pitch "
       << degrees(result.estimate_rad[kImuPitch]) << ". ";
   robot->InsertFirstChild(doc.NewComment(comment.str().c_str()));
+  // One declaration, first: the source's own is dropped (two would not be well-formed XML).
+  for (tinyxml2::XMLNode* node = doc.FirstChild(); node;) {
+    tinyxml2::XMLNode* next = node->NextSibling();
+    if (node->ToDeclaration()) doc.DeleteNode(node);
+    node = next;
+  }
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   return std::string("<?xml version=\"1.0\"?>\n") + printer.CStr();

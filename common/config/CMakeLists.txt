@@ -1,2 +1,5 @@
-# YAML helpers of every config/ loader: typed fields with ranges, unknown keys rejected, InputError.
-naoloop_library(naoloop_config SOURCES yaml_fields.cpp PUBLIC_LIBS yaml-cpp naoloop_util)
+# YAML helpers of every config/ loader: typed fields with ranges, unknown keys rejected, InputError;
+# and the one check of XML text (UTF-8, no NUL, well-formed, bounded) before any XML parser.
+find_package(tinyxml2 REQUIRED)  # libtinyxml2-dev (also Fast DDS's XML parser)
+naoloop_library(naoloop_config SOURCES yaml_fields.cpp xml_text.cpp PUBLIC_LIBS yaml-cpp naoloop_util
+  PRIVATE_LIBS tinyxml2::tinyxml2)

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "config/xml_text.h"
 #include "util/config_dir.h"
 #include "util/input_error.h"
 
@@ -144,7 +145,11 @@ void load_dds_profiles(const DdsOptions& options) {
   }
   auto* factory = eprosima::fastdds::dds::DomainParticipantFactory::get_instance();
   for (const std::string& file : {qos_profile_path(), transport_file}) {
-    if (factory->load_XML_profiles_file(file) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    // Checked first (UTF-8, no NUL, well-formed, bounded: config/xml_text.h); Fast DDS then parses
+    // the very text that was checked.
+    const std::string xml = config::read_xml_file(file);
+    if (factory->load_XML_profiles_string(xml.c_str(), xml.size()) !=
+        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       // Bad input, not a failure: a file named by --dds-profile or $NAOLOOP_DDS_PROFILE, or the
       // project's QoS profiles in the configuration directory.
       const std::string named_by =

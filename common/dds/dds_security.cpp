@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <mutex>
 
+#include "config/xml_text.h"
 #include "util/config_dir.h"
 #include "util/input_error.h"
 
@@ -31,14 +32,25 @@ const eprosima::fastrtps::rtps::PropertySeq& secure_profile_properties() {
   std::call_once(once, [] {
     auto* factory = fdds::DomainParticipantFactory::get_instance();
     fdds::DomainParticipantQos qos;
-    if (factory->load_XML_profiles_file(secure_profile_path()) != ReturnCode_t::RETCODE_OK ||
+    std::string xml;
+    try {
+      xml = config::read_xml_file(secure_profile_path());
+    } catch (const util::InputError& e) {
+      failure = e.what();
+      return;
+    }
+    if (factory->load_XML_profiles_string(xml.c_str(), xml.size()) != ReturnCode_t::RETCODE_OK ||
         factory->get_participant_qos_from_profile(kSecureProfile, qos) != ReturnCode_t::RETCODE_OK) {
       failure = "Fast DDS rejects this file, or it lacks the participant profile naoloop_secure";
       return;
     }
     properties = qos.properties().properties();
   });
-  if (!failure.empty()) throw util::InputError(secure_profile_path(), "", failure);
+  if (!failure.empty()) {
+    const std::string prefix = secure_profile_path() + ": ";
+    throw util::InputError(secure_profile_path(), "",
+                           failure.rfind(prefix, 0) == 0 ? failure.substr(prefix.size()) : failure);
+  }
   return properties;
 }
 

@@ -4,4 +4,4 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # urdfdom's XML par
 naoloop_library(naoloop_kinematics
   SOURCES robot_model.cpp nao_model.cpp stance_ik.cpp
   PUBLIC_LIBS Eigen3::Eigen naoloop_robot
-  PRIVATE_LIBS urdfdom::urdfdom_model PkgConfig::TINYXML naoloop_util)
+  PRIVATE_LIBS urdfdom::urdfdom_model PkgConfig::TINYXML naoloop_config naoloop_util)

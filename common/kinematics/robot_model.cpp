@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -14,6 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/xml_text.h"
 #include "util/input_error.h"
 
 namespace naoloop::kinematics {
@@ -126,6 +128,7 @@ void check_joint_tree(const std::string& xml, const std::string& source_name) {
 }
 
 urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::string& source_name) {
+  config::check_xml_text(xml, source_name);  // before TinyXML sees it: see xml_text.h
   check_joint_tree(xml, source_name);
   static std::mutex mutex;  // console_bridge's handler is process-wide
   std::lock_guard<std::mutex> lock(mutex);
@@ -145,6 +148,13 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::stri
 RobotModel RobotModel::from_urdf_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw util::InputError(path, "", "cannot open the URDF file");
+  std::error_code unknown;
+  if (const auto bytes = std::filesystem::file_size(path, unknown);
+      !unknown && bytes > config::kMaxXmlTextBytes) {
+    throw util::InputError(path, "",
+                           "the URDF file has " + std::to_string(bytes) + " bytes, more than the " +
+                               std::to_string(config::kMaxXmlTextBytes) + " accepted (kMaxXmlTextBytes)");
+  }
   std::stringstream text;
   text << in.rdbuf();
   return from_urdf_string(text.str(), path);

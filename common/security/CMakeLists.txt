@@ -4,4 +4,5 @@ find_package(OpenSSL 3 REQUIRED)
 naoloop_library(naoloop_security
   SOURCES openssl_util.cpp pem_files.cpp certificates.cpp smime.cpp access_rules.cpp team_pki.cpp
           security_files.cpp
-  PUBLIC_LIBS naoloop_util OpenSSL::Crypto)
+  PUBLIC_LIBS naoloop_util OpenSSL::Crypto
+  PRIVATE_LIBS naoloop_config)

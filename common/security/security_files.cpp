@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <regex>
 
+#include "config/xml_text.h"
 #include "security/certificates.h"
 #include "security/pem_files.h"
 #include "security/smime.h"
@@ -26,6 +27,7 @@ std::string element_text(const std::string& xml, const std::string& name) {
 std::string verified_document(const std::string& path, X509* permissions_ca) {
   const SmimeCheck check = verify_smime(read_text_file(path), permissions_ca);
   if (!check.content) throw util::InputError(path, "", check.problem);
+  config::check_xml_text(*check.content, path + " (the signed document)");  // before Fast DDS parses it
   return *check.content;
 }
 

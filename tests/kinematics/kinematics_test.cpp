@@ -4,12 +4,15 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 #include "calibration/test_support.h"
 #include "kinematics/nao_model.h"
 #include "kinematics/stance_ik.h"
 #include "util/config_dir.h"
+#include "util/input_error.h"
 
 namespace naoloop::kinematics {
 namespace {
@@ -192,6 +195,23 @@ TEST(Kinematics, JointsThatDoNotFormATreeAreRefusedNamingTheJoint) {
   }
   EXPECT_NO_THROW(RobotModel::from_urdf_string(
       "<robot name='x'>" + links + joint("j1", "a", "b") + joint("j2", "b", "c") + "</robot>", "good.urdf"));
+}
+
+// The fuzzer's input that made TinyXML read past the end of the text (config/xml_text.h): refused,
+// naming the file and the byte, before urdfdom or the joint-tree check parse it.
+TEST(Kinematics, AUrdfEndingInsideAUtf8SequenceIsRefusedBeforeAnyXmlParserSeesIt) {
+  std::ifstream in(
+      std::string(NAOLOOP_SOURCE_DIR) + "/tests/fuzz/corpus/fuzz_urdf/truncated-utf8-lead-byte.urdf",
+      std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_EQ(text.str().size(), 2638u);
+  try {
+    RobotModel::from_urdf_string(text.str(), "cut.urdf");
+    ADD_FAILURE() << "accepted";
+  } catch (const util::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.urdf: not UTF-8 at byte 2637"), std::string::npos) << e.what();
+  }
 }
 
 TEST(StanceIk, BothFeetLandInTheTemplate) {
