@@ -3,12 +3,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
 
 #include "calibration_data/sample_checks.h"
+#include "config/json_integer.h"
 #include "util/angles.h"
 #include "util/input_error.h"
 
@@ -50,7 +52,8 @@ SampleSet parse_samples_json(const std::string& text, const std::string& source_
   if (root.value("format", std::string()) != kSamplesFormat) {
     fail(source_name, std::string("'format' must be \"") + kSamplesFormat + "\"");
   }
-  if (!root.contains("version") || !root["version"].is_number_integer() || root["version"].get<int>() != 1) {
+  // Compared as a JSON integer: get<int>() would take 4294967297 for 1.
+  if (!root.contains("version") || !root["version"].is_number_integer() || root["version"] != json(1)) {
     fail(source_name, "'version' must be 1");
   }
   SampleSet set;
@@ -86,27 +89,25 @@ SampleSet parse_samples_json(const std::string& text, const std::string& source_
     }
     if (js.contains("image_size_px")) {
       const json& size = js["image_size_px"];
-      if (!size.is_array() || size.size() != 2 || !size[0].is_number_integer() ||
-          !size[1].is_number_integer() || std::abs(size[0].get<double>()) > kMaxImageSidePx ||
-          std::abs(size[1].get<double>()) > kMaxImageSidePx) {
+      if (!size.is_array() || size.size() != 2) {
         fail(where,
              "'image_size_px' must be [width, height], each at most " + std::to_string(kMaxImageSidePx));
       }
-      s.image_width_px = size[0].get<int>();
-      s.image_height_px = size[1].get<int>();
+      s.image_width_px = config::json_integer<int>(size[0], where, "image_size_px[0]", 0, kMaxImageSidePx);
+      s.image_height_px = config::json_integer<int>(size[1], where, "image_size_px[1]", 0, kMaxImageSidePx);
     }
     if (js.contains("image") && js["image"].is_string()) s.image_path = js["image"].get<std::string>();
     if (js.contains("approach_sign")) {
-      if (!js["approach_sign"].is_number_integer() || std::abs(js["approach_sign"].get<int>()) > 1)
-        fail(where, "'approach_sign' must be -1, 0 or 1");
-      s.approach_sign = js["approach_sign"].get<int>();
+      s.approach_sign = config::json_integer<int>(js["approach_sign"], where, "approach_sign", -1, 1);
     }
     if (!js.contains("corners") || !js["corners"].is_array()) fail(where, "missing 'corners' array");
     check_count(js["corners"].size(), kMaxCornersPerSample, where + ": corners", "corners");
-    for (const json& jc : js["corners"]) {
-      if (!jc.contains("id") || !jc["id"].is_number_integer()) fail(where, "a corner has no integer 'id'");
+    for (std::size_t corner = 0; corner < js["corners"].size(); ++corner) {
+      const json& jc = js["corners"][corner];
+      if (!jc.contains("id")) fail(where, "a corner has no integer 'id'");
       CornerObservation c;
-      c.id = jc["id"].get<int>();
+      c.id = config::json_integer<int>(jc["id"], where, "corners[" + std::to_string(corner) + "].id", 0,
+                                       std::numeric_limits<int>::max());
       const std::string cw = where + " corner " + std::to_string(c.id);
       for (int k = 0; k < 2; ++k) {
         const char* key = k == 0 ? "u_px" : "v_px";

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
 
 #include "calibration_data/sample_checks.h"
 #include "test_support.h"
@@ -18,7 +20,7 @@ using testing::kDeg;
 void expect_error(const std::string& json, const std::string& fragment) {
   try {
     parse_samples_json(json, "test.json");
-    FAIL() << "accepted: " << json;
+    FAIL() << "accepted: " << json.substr(0, 200);
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
   }
@@ -120,6 +122,48 @@ TEST(SamplesFile, NullJointReadingIsNamed) {
   const std::size_t end = text.find_first_of(",\n}", at + key.size());
   text.replace(at + key.size(), end - at - key.size(), "null");
   expect_error(text, "test.json: sample 0 ('s00'): joint_angles_rad.LKneePitch: joint 'LKneePitch' is NaN");
+}
+
+// A valid samples file (synthetic samples) with one edit.
+std::string with_field(const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json doc = nlohmann::json::parse(samples_to_json(testing::synthetic(ParamVector{})));
+  edit(doc);
+  return doc.dump();
+}
+
+TEST(SamplesFile, AVersionThatWrapsToOneIsRefused) {
+  // 2^32 + 1: an int reads it as 1.
+  expect_error(with_field([](nlohmann::json& doc) { doc["version"] = 4294967297ULL; }),
+               "'version' must be 1");
+}
+
+TEST(SamplesFile, ACornerIdThatDoesNotFitAnIntIsRefusedNamingTheField) {
+  const auto corner_id = [](const nlohmann::json& id) {
+    return with_field([&](nlohmann::json& doc) { doc["samples"][0]["corners"][2]["id"] = id; });
+  };
+  const std::string field =
+      "test.json: sample 0 ('s00'): corners[2].id: must be an integer in [0, 2147483647], got ";
+  expect_error(corner_id(4294967296ULL + 77), field + "4294967373");  // an int reads 77
+  expect_error(corner_id(-4294967294LL), field + "-4294967294");      // an int reads 2
+  expect_error(corner_id(3.7), field + "3.7");
+  expect_error(corner_id(1e12), field + "1000000000000.0");
+}
+
+TEST(SamplesFile, AnApproachSignThatWrapsIsRefusedNamingTheField) {
+  expect_error(with_field([](nlohmann::json& doc) { doc["samples"][1]["approach_sign"] = 4294967297ULL; }),
+               "test.json: sample 1 ('s01'): approach_sign: must be an integer in [-1, 1], got 4294967297");
+}
+
+TEST(SamplesFile, AnImageSizeThatDoesNotFitAnIntIsRefusedNamingTheField) {
+  const auto image_size = [](const nlohmann::json& width) {
+    return with_field([&](nlohmann::json& doc) { doc["samples"][0]["image_size_px"] = {width, 240}; });
+  };
+  const std::string field =
+      "test.json: sample 0 ('s00'): image_size_px[0]: must be an integer in [0, 8192], got ";
+  expect_error(image_size(4294967297ULL), field + "4294967297");
+  expect_error(image_size(-640), field + "-640");
+  expect_error(image_size(640.5), field + "640.5");
+  expect_error(image_size(true), field + "true");
 }
 
 }  // namespace
