@@ -1,10 +1,26 @@
 #include "wire/calibration_codec.h"
 
+#include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "robot/nao_joints.h"
 
 namespace naoloop::wire {
+namespace {
+
+// A 32-bit unsigned wire field as the solver's int: refused above INT_MAX, where a cast turns it negative.
+int as_int(std::uint32_t value, std::uint32_t sample_index, const std::string& field) {
+  constexpr auto kMax = static_cast<std::uint32_t>(std::numeric_limits<int>::max());
+  if (value > kMax) {
+    throw std::invalid_argument("sample " + std::to_string(sample_index) + ": " + field +
+                                " must be at most " + std::to_string(kMax) + ", got " +
+                                std::to_string(value));
+  }
+  return static_cast<int>(value);
+}
+
+}  // namespace
 
 msg::CalibrationOffsets to_message(const offsets::RobotOffsets& o) {
   offsets::validate(o);
@@ -72,11 +88,14 @@ calibration::CalibrationSample to_calibration_sample(const msg::CalibrationSampl
     s.joint_angles_rad[std::string(robot::kJointNames[i])] = m.joint_position_rad()[i];
   }
   s.inertial = calibration::InertialAngles{m.torso_roll_rad(), m.torso_pitch_rad()};
-  for (const auto& c : m.detection().corners()) {
-    s.corners.push_back({static_cast<int>(c.id()), Eigen::Vector2d(c.u_px(), c.v_px())});
+  const auto& corners = m.detection().corners();
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const int id =
+        as_int(corners[k].id(), m.sample_index(), "detection.corners[" + std::to_string(k) + "].id");
+    s.corners.push_back({id, Eigen::Vector2d(corners[k].u_px(), corners[k].v_px())});
   }
-  s.image_width_px = static_cast<int>(m.detection().width_px());
-  s.image_height_px = static_cast<int>(m.detection().height_px());
+  s.image_width_px = as_int(m.detection().width_px(), m.sample_index(), "detection.width_px");
+  s.image_height_px = as_int(m.detection().height_px(), m.sample_index(), "detection.height_px");
   s.approach_sign = m.approach_sign();
   return s;
 }

@@ -14,6 +14,8 @@ msg::CalibrationOffsets to_message(const offsets::RobotOffsets& offsets);
 offsets::RobotOffsets from_message(const msg::CalibrationOffsets& message);
 
 // A wire sample (raw joint angles, raw inertial angles, detected corners) as the solver's sample.
+// Throws std::invalid_argument naming the field when a corner id or the image size does not fit the
+// solver's int (above 2147483647).
 calibration::CalibrationSample to_calibration_sample(const msg::CalibrationSample& sample);
 
 }  // namespace naoloop::wire

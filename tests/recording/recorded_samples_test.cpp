@@ -165,5 +165,27 @@ TEST(RecordedSamples, ARecordingWithoutSamplesSaysSo) {
   EXPECT_NE(none.find(std::string(dds::topics::kCalibrationSample.name)), std::string::npos) << none;
 }
 
+TEST(RecordedSamples, ACornerIdOrImageSizePastAnIntIsRefusedNotReadAsNegative) {
+  // The wire's 32-bit unsigned fields in the solver's int: 4294967295 read as an int is -1.
+  const auto refusal = [](const msg::CalibrationSample& m) -> std::string {
+    try {
+      wire::to_calibration_sample(m);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  msg::CalibrationSample corner = sample("nao-5", "s1", 4);
+  corner.detection().corners().at(1).id(4294967295u);
+  EXPECT_EQ(refusal(corner), "sample 4: detection.corners[1].id must be at most 2147483647, got 4294967295");
+  msg::CalibrationSample width = sample("nao-5", "s1", 5);
+  width.detection().width_px(2147483648u);
+  EXPECT_EQ(refusal(width), "sample 5: detection.width_px must be at most 2147483647, got 2147483648");
+  msg::CalibrationSample height = sample("nao-5", "s1", 6);
+  height.detection().height_px(4294967295u);
+  EXPECT_EQ(refusal(height), "sample 6: detection.height_px must be at most 2147483647, got 4294967295");
+  EXPECT_EQ(refusal(sample("nao-5", "s1", 4)), "");
+}
+
 }  // namespace
 }  // namespace naoloop
