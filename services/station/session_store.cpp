@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/json_integer.h"
 #include "dds/json_codec.h"
 #include "offsets/robot_offsets.h"
 #include "robot/nao_joints.h"
@@ -30,15 +31,16 @@ msg::CameraId camera_id(const std::string& name) {
   return name == "top" ? msg::CAMERA_TOP : msg::CAMERA_BOTTOM;
 }
 
-// The inverse of dds::to_json(CalibrationSample).
-msg::CalibrationSample sample_from_json(const json& j) {
+// The inverse of dds::to_json(CalibrationSample). `source` (the file) names a field out of its
+// type's range in the InputError.
+msg::CalibrationSample sample_from_json(const json& j, const std::string& source) {
   msg::CalibrationSample m;
   m.robot_id(j.at("robot_id").get<std::string>());
   m.session_id(j.at("session_id").get<std::string>());
   if (j.contains("station_id"))
     m.station_id(j.at("station_id").get<std::string>());  // older sessions lack it
-  m.sample_index(j.at("sample_index").get<std::uint32_t>());
-  m.stamp_ns(j.at("stamp_ns").get<std::uint64_t>());
+  m.sample_index(config::json_integer<std::uint32_t>(j.at("sample_index"), source, "sample_index"));
+  m.stamp_ns(config::json_integer<std::uint64_t>(j.at("stamp_ns"), source, "stamp_ns"));
   const json& p = j.at("pose");
   msg::CalibrationPose pose;
   pose.torso_roll_rad(p.at("torso_roll_rad").get<double>());
@@ -59,23 +61,31 @@ msg::CalibrationSample sample_from_json(const json& j) {
   msg::MarkerDetection det;
   det.robot_id(d.at("robot_id").get<std::string>());
   det.camera(camera_id(d.at("camera").get<std::string>()));
-  det.image_stamp_ns(d.at("image_stamp_ns").get<std::uint64_t>());
-  det.image_sequence_number(d.at("image_sequence_number").get<std::uint64_t>());
-  det.width_px(d.at("width_px").get<std::uint32_t>());
-  det.height_px(d.at("height_px").get<std::uint32_t>());
+  det.image_stamp_ns(
+      config::json_integer<std::uint64_t>(d.at("image_stamp_ns"), source, "detection.image_stamp_ns"));
+  det.image_sequence_number(config::json_integer<std::uint64_t>(d.at("image_sequence_number"), source,
+                                                                "detection.image_sequence_number"));
+  det.width_px(config::json_integer<std::uint32_t>(d.at("width_px"), source, "detection.width_px"));
+  det.height_px(config::json_integer<std::uint32_t>(d.at("height_px"), source, "detection.height_px"));
   det.found(d.at("found").get<bool>());
   det.quality(d.at("quality").get<double>());
   std::vector<msg::MarkerCorner> corners;
-  for (const auto& c : d.at("corners")) {
+  const json& stored_corners = d.at("corners");
+  for (std::size_t k = 0; k < stored_corners.size(); ++k) {
+    const json& c = stored_corners.at(k);
     msg::MarkerCorner corner;
-    corner.id(c.at("id").get<std::uint32_t>());
+    corner.id(config::json_integer<std::uint32_t>(c.at("id"), source,
+                                                  "detection.corners[" + std::to_string(k) + "].id"));
     corner.u_px(c.at("u_px").get<double>());
     corner.v_px(c.at("v_px").get<double>());
     corners.push_back(corner);
   }
   det.corners(corners);
   m.detection(det);
-  if (j.contains("approach_sign")) m.approach_sign(j.at("approach_sign").get<std::int16_t>());  // older: none
+  if (j.contains("approach_sign")) {  // older sessions: none
+    m.approach_sign(
+        config::json_integer<std::int16_t>(j.at("approach_sign"), source, "approach_sign", -1, 1));
+  }
   return m;
 }
 
@@ -92,7 +102,8 @@ SessionStore::SessionStore(const std::string& station_dir, const std::string& ro
     if (entry.path().extension() != ".json") continue;
     try {
       std::ifstream in(entry.path());
-      const msg::CalibrationSample sample = sample_from_json(json::parse(in));
+      const msg::CalibrationSample sample = sample_from_json(json::parse(in), entry.path().string());
+      wire::to_calibration_sample(sample);  // refuses what the solver's types cannot hold
       samples_[sample.sample_index()] = sample;
     } catch (const std::exception& e) {
       std::cerr << "session store: skipping " << entry.path() << ": " << e.what() << "\n";
@@ -101,6 +112,7 @@ SessionStore::SessionStore(const std::string& station_dir, const std::string& ro
 }
 
 void SessionStore::add(const msg::CalibrationSample& sample) {
+  wire::to_calibration_sample(sample);  // refused before it is stored: a corner id past an int
   char name[32];
   std::snprintf(name, sizeof(name), "%04u.json", sample.sample_index());
   offsets::write_atomically((fs::path(dir_) / "wire" / name).string(), dds::to_json(sample).dump(1) + "\n");

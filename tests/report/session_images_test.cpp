@@ -109,6 +109,51 @@ TEST_F(SessionImagesTest, TheOffsetsBeforeTheSessionAreStoredWithIt) {
   EXPECT_FALSE(store.before().has_value());
 }
 
+// A stored sample's file with one field replaced by `value` as written in JSON.
+void damage_stored_sample(const std::string& file, const std::string& key, const std::string& value) {
+  std::stringstream text;
+  text << std::ifstream(file).rdbuf();
+  std::string json = text.str();
+  const std::string quoted = "\"" + key + "\": ";
+  const std::size_t at = json.find(quoted);
+  ASSERT_NE(at, std::string::npos) << key;
+  const std::size_t begin = at + quoted.size();
+  json.replace(begin, json.find_first_of(",\n}", begin) - begin, value);
+  std::ofstream(file) << json;
+}
+
+TEST_F(SessionImagesTest, AStoredSampleWhoseNumbersDoNotFitTheirTypesIsSkippedNotWrapped) {
+  // Each a damaged file on disk: nlohmann's get<std::uint32_t> reads 4294967299 as a sample 3, -3
+  // as 4294967293, 3.7 as 3; the file is skipped with its field named, sample 2 alone is loaded.
+  const std::vector<std::pair<std::string, std::string>> damages = {
+      {"sample_index", "4294967299"},
+      {"sample_index", "-3"},
+      {"sample_index", "3.7"},
+      {"stamp_ns", "-1"},
+      {"width_px", "4294967360"},
+      {"height_px", "-48"},
+      {"id", "4294967296"},
+      {"approach_sign", "65537"},
+      {"image_sequence_number", "1.5"},
+  };
+  for (const auto& [key, value] : damages) {
+    fs::remove_all(dir_);
+    {
+      SessionStore store(dir_.string(), "nao-9", "s");
+      store.add(wire_sample(1));
+      msg::CalibrationSample two = wire_sample(2);
+      two.approach_sign(1);
+      store.add(two);
+    }
+    damage_stored_sample((dir_ / "sessions/nao-9/s/wire/0001.json").string(), key, value);
+    const SessionStore resumed(dir_.string(), "nao-9", "s");
+    EXPECT_EQ(resumed.samples().size(), 1u) << key << ": " << value;
+    const auto two = resumed.samples().find(2);
+    ASSERT_NE(two, resumed.samples().end()) << key << ": " << value;
+    EXPECT_EQ(two->second.stamp_ns(), 1002u) << key << ": " << value;  // sample 2's own file
+  }
+}
+
 TEST(StationConversions, StoredOffsetsGiveBackTheParametersTheyWereMadeOf) {
   calibration::CalibrationResult result;
   result.robot_id = "nao-9";
