@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
+#include <string_view>
+
+#include "util/integer_text.h"
 
 namespace naoloop::offsets {
 
@@ -26,10 +29,12 @@ std::uint32_t OffsetsArchive::highest_version_on_disk(const std::string& robot_i
   const fs::path robot_dir = fs::path(dir_) / robot_id;
   if (!fs::is_directory(robot_dir)) return 0;
   for (const auto& entry : fs::directory_iterator(robot_dir)) {
+    // "v" six digits ".yaml", as path_of() names it: no sign, no space (sscanf("%6u") read "v-00001"
+    // as 4294967295).
     const std::string name = entry.path().filename().string();
-    unsigned version = 0;
-    if (name.size() == 12 && std::sscanf(name.c_str(), "v%6u.yaml", &version) == 1) {
-      highest = std::max<std::uint32_t>(highest, version);
+    if (name.size() != 12 || name[0] != 'v' || name.compare(7, 5, ".yaml") != 0) continue;
+    if (const auto version = util::integer_from_text<std::uint32_t>(std::string_view(name).substr(1, 6))) {
+      highest = std::max(highest, *version);
     }
   }
   return highest;

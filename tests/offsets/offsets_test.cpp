@@ -233,6 +233,18 @@ TEST(OffsetsArchive, VersionsGrowAndRevertRestoresThePreviousOne) {
   fs::remove_all(dir);
 }
 
+TEST(OffsetsArchive, AFileNameWithASignOrASpaceDoesNotNumberTheNextVersion) {
+  // sscanf("%6u") reads "v-00001" as version 4294967295 (the next one wraps to 0) and "v+00007" as 7.
+  for (const char* stray : {"v-00001.yaml", "v+00007.yaml", "v 00007.yaml"}) {
+    const fs::path dir = fresh_dir("signed");
+    OffsetsArchive archive(dir.string());
+    archive.store_next(sample_offsets("nao-6"));
+    std::ofstream(dir / "nao-6" / stray) << "robot_id: nao-6\n";
+    EXPECT_EQ(archive.store_next(sample_offsets("nao-6")).version, 2u) << stray;
+    fs::remove_all(dir);
+  }
+}
+
 TEST(OffsetsArchive, ABrokenVersionFileIsSkippedNotDeleted) {
   const fs::path dir = fresh_dir("broken");
   OffsetsArchive archive(dir.string());
