@@ -12,6 +12,7 @@
 
 #include "util/config_dir.h"
 #include "util/input_error.h"
+#include "util/integer_text.h"
 
 namespace naoloop::dds {
 namespace {
@@ -31,19 +32,10 @@ std::optional<std::string> env(const char* name) {
   return std::string(value);
 }
 
+// A domain id from a flag or the environment: one whole number in 0..kMaxDomainId, else an
+// InputError naming `source`.
 int parse_domain(const std::string& text, const std::string& source) {
-  std::size_t used = 0;
-  int domain = -1;
-  try {
-    domain = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || domain < 0 || domain > kMaxDomainId) {
-    throw std::invalid_argument(source + ": domain id '" + text + "' is not an integer in 0.." +
-                                std::to_string(kMaxDomainId));
-  }
-  return domain;
+  return util::integer_from_text<int>(text, source, "", 0, kMaxDomainId);
 }
 
 // Parses a ROS_DISCOVERY_SERVER style list with Fast DDS's own parser.

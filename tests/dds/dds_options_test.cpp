@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "util/input_error.h"
+
 namespace naoloop::dds {
 namespace {
 
@@ -46,6 +48,20 @@ TEST_F(DdsOptionsTest, RejectsBadDomainNamingTheSource) {
   }
   EXPECT_THROW(resolve_dds_options(233, std::nullopt), std::invalid_argument);
   EXPECT_THROW(resolve_dds_options(-1, std::nullopt), std::invalid_argument);
+}
+
+TEST_F(DdsOptionsTest, ADomainThatIsNotOneWholeNumberInRangeIsAnInputError) {
+  // std::stoi skipped the space and the '+'; 4294967338 is 42 in 32 bits.
+  for (const char* text : {" 7", "+7", "7 ", "4294967338", "233", "-1", "0x10"}) {
+    setenv("NAOLOOP_DOMAIN", text, 1);
+    try {
+      resolve_dds_options(std::nullopt, std::nullopt);
+      ADD_FAILURE() << "'" << text << "' accepted";
+    } catch (const util::InputError& e) {
+      EXPECT_EQ(e.source(), "NAOLOOP_DOMAIN") << e.what();
+      EXPECT_NE(std::string(e.what()).find("[0, 232]"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST_F(DdsOptionsTest, RejectsUnknownProfileListingTheKnownOnes) {
