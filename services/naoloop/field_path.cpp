@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "util/input_error.h"
+#include "util/integer_text.h"
 
 namespace naoloop::cli {
 namespace {
@@ -58,8 +59,10 @@ FieldPath::FieldPath(const std::string& text, const std::string& flag) : text_(t
             throw bad("'[" + inside + "]' is neither an index nor key=value");
           }
         }
+        const auto index = util::integer_from_text<std::size_t>(inside);
+        if (!index) throw bad("the index '[" + inside + "]' is larger than any array");
         step.kind = Step::Kind::kIndex;
-        step.index = static_cast<std::size_t>(std::stoull(inside));
+        step.index = *index;
       }
       steps_.push_back(step);
       expect_segment = false;

@@ -56,6 +56,17 @@ TEST(FieldPath, MalformedPathsNameTheFlag) {
   }
 }
 
+TEST(FieldPath, AnIndexTooLargeForAnArrayPositionIsAnInputErrorNamingTheFlag) {
+  // std::stoull threw std::out_of_range, which no boundary turns into exit code 2.
+  try {
+    FieldPath("position_rad[18446744073709551616]", "--field");
+    FAIL() << "an index past 2^64 parsed";
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.source(), "--field");
+    EXPECT_NE(std::string(e.what()).find("18446744073709551616"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FieldPath, NumericPathsListEveryNumberInOrder) {
   const auto paths = numeric_paths(kMessage);
   ASSERT_GE(paths.size(), 4u);
