@@ -3,6 +3,7 @@
 #include <arpa/inet.h>
 
 #include "util/input_error.h"
+#include "util/integer_text.h"
 
 namespace naoloop::spl {
 
@@ -15,12 +16,7 @@ Endpoint parse_endpoint(const std::string& text, const std::string& flag) {
   in_addr addr{};
   if (::inet_pton(AF_INET, e.address.c_str(), &addr) != 1)
     throw util::InputError(flag, "address", "not an IPv4 address: '" + e.address + "'");
-  const std::string port = text.substr(colon + 1);
-  if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos)
-    throw util::InputError(flag, "port", "not a port number: '" + port + "'");
-  const int p = std::stoi(port);
-  if (p < 1 || p > 65535) throw util::InputError(flag, "port", "must be 1..65535, got " + port);
-  e.port = static_cast<std::uint16_t>(p);
+  e.port = util::integer_from_text<std::uint16_t>(text.substr(colon + 1), flag, "port", 1, 65535);
   return e;
 }
 

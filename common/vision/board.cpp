@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "util/integer_text.h"
+
 namespace naoloop::vision {
 
 PatternSize parse_pattern_size(const std::string& text) {
@@ -11,11 +13,9 @@ PatternSize parse_pattern_size(const std::string& text) {
   };
   if (x == std::string::npos || x == 0 || x + 1 >= text.size()) throw bad("missing 'x'");
   const auto parse_int = [&](const std::string& part) {
-    if (part.empty() || part.size() > 3) throw bad("not a small positive integer");
-    for (char ch : part) {
-      if (ch < '0' || ch > '9') throw bad("not a small positive integer");
-    }
-    return std::stoi(part);
+    const auto value = util::integer_from_text<int>(part);
+    if (!value || *value < 0) throw bad("not a small positive integer");
+    return *value;
   };
   PatternSize p{parse_int(text.substr(0, x)), parse_int(text.substr(x + 1))};
   if (p.cols < 2 || p.rows < 2) throw bad("need at least 2 corners each way");
