@@ -1,6 +1,8 @@
 #include "physics/physics_config.h"
 
 #include <cmath>
+#include <limits>
+#include <sstream>
 
 #include "util/config_dir.h"
 #include "util/input_error.h"
@@ -42,6 +44,17 @@ void validate(const PhysicsConfig& config) {
     throw util::InputError(source, "cycle_s",
                            "must be a whole multiple of timestep_s (" + std::to_string(config.timestep_s) +
                                " s), got " + std::to_string(config.cycle_s));
+  }
+  // steps_per_cycle() is an int: more steps than it holds would wrap (2^33 read as 0).
+  constexpr int kMaxStepsPerCycle = std::numeric_limits<int>::max();
+  if (ratio > kMaxStepsPerCycle) {
+    std::ostringstream steps;
+    steps.precision(10);
+    steps << ratio;
+    throw util::InputError(source, "timestep_s",
+                           "makes " + steps.str() + " steps per cycle, more than " +
+                               std::to_string(kMaxStepsPerCycle) + " (got " +
+                               std::to_string(config.timestep_s) + " s)");
   }
   for (const auto& [name, value] :
        {std::pair<const char*, double>{"floor_pitch_deg", config.floor_pitch_deg},

@@ -1,4 +1,4 @@
-// The physics model's small parts: FSR distribution, torso angle filter, servo model.
+// The physics model's small parts: FSR distribution, torso angle filter, servo model, the config's checks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +7,7 @@
 #include "physics/physics_config.h"
 #include "physics/servo_model.h"
 #include "physics/torso_angle_filter.h"
+#include "util/input_error.h"
 
 namespace naoloop::physics {
 namespace {
@@ -71,6 +72,25 @@ TEST(ServoModel, SetpointMovesAtTheSpeedLimitAndTorqueIsClamped) {
   servo.step(0.0, 0.0, 0.002);
   EXPECT_NEAR(servo.last_torque_nm(), 2.5, 1e-12);
   EXPECT_NEAR(servo.damping_nm_s_per_rad(), 0.1, 1e-12);
+}
+
+TEST(PhysicsConfig, ATimestepGivingMoreStepsPerCycleThanAnIntIsRefused) {
+  // 2^-7 s cycles of 2^-40 s steps: 2^33 steps per cycle, which steps_per_cycle() read as 0.
+  PhysicsConfig config;
+  config.cycle_s = std::ldexp(1.0, -7);
+  config.timestep_s = std::ldexp(1.0, -40);
+  try {
+    validate(config);
+    FAIL() << "accepted " << steps_per_cycle(config) << " steps per cycle";
+  } catch (const util::InputError& e) {
+    EXPECT_EQ(e.field(), "timestep_s");
+    EXPECT_NE(std::string(e.what()).find("8589934592 steps per cycle, more than 2147483647"),
+              std::string::npos)
+        << e.what();
+  }
+  config.timestep_s = std::ldexp(1.0, -17);  // 1024 steps
+  EXPECT_NO_THROW(validate(config));
+  EXPECT_EQ(steps_per_cycle(config), 1024);
 }
 
 }  // namespace
