@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "calibration_data/samples.h"
+#include "dds/json_codec.h"
 #include "report/calibration_report.h"
 #include "session_store.h"
 #include "station_conversions.h"
@@ -152,6 +153,23 @@ TEST_F(SessionImagesTest, AStoredSampleWhoseNumbersDoNotFitTheirTypesIsSkippedNo
     ASSERT_NE(two, resumed.samples().end()) << key << ": " << value;
     EXPECT_EQ(two->second.stamp_ns(), 1002u) << key << ": " << value;  // sample 2's own file
   }
+}
+
+TEST_F(SessionImagesTest, ASampleWhoseCornerIdDoesNotFitTheSolversIntIsNotStored) {
+  // A uint32 on the wire, an int in the solver: 4294967295 would be stored and solved as -1.
+  SessionStore store(dir_.string(), "nao-9", "s");
+  msg::CalibrationSample bad = wire_sample(1);
+  bad.detection().corners().at(2).id(4294967295u);
+  EXPECT_THROW(store.add(bad), std::invalid_argument);
+  EXPECT_TRUE(store.samples().empty());
+  EXPECT_FALSE(fs::exists(dir_ / "sessions/nao-9/s/wire/0001.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "sessions/nao-9/s/samples.json"));
+  // Nor is such a file, written by an older station, loaded again.
+  store.add(wire_sample(2));
+  std::ofstream(dir_ / "sessions/nao-9/s/wire/0001.json") << dds::to_json(bad).dump(1);
+  const SessionStore resumed(dir_.string(), "nao-9", "s");
+  EXPECT_EQ(resumed.samples().size(), 1u);
+  EXPECT_EQ(resumed.samples().count(2), 1u);
 }
 
 TEST(StationConversions, StoredOffsetsGiveBackTheParametersTheyWereMadeOf) {
