@@ -4,6 +4,6 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 naoloop_test(config_tests
-  SOURCES yaml_fields_test.cpp loaders_test.cpp shipped_defaults_test.cpp xml_text_test.cpp
+  SOURCES yaml_fields_test.cpp json_integer_test.cpp loaders_test.cpp shipped_defaults_test.cpp xml_text_test.cpp
   LIBS naoloop_config naoloop_planning naoloop_vision naoloop_sim naoloop_offsets PkgConfig::TINYXML
   LABELS unit)
