@@ -25,6 +25,9 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # maths, optimisation, vision, robot models
   libeigen3-dev libceres-dev libopencv-dev liburdfdom-dev
+  # the strict image decoder calls libjpeg(-turbo) and libpng itself: OpenCV's imdecode hides their
+  # warnings and returns a truncated or corrupt JPEG as a whole image (common/vision/image_decode.h)
+  libjpeg62-turbo-dev libpng-dev
   # urdfdom's XML parser, read directly to check a URDF's joint tree first
   libtinyxml-dev
   # motion: the physics-simulated NAO (MuJoCo) and the real NAO's LoLA socket (MessagePack)

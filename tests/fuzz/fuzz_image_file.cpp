@@ -1,5 +1,6 @@
-// An image file as `naoloop detect` reads it (common/vision/marker_tool.cpp: imread of a PNG or
-// JPEG, then the marker detector), with the project's board and detector settings.
+// An image file as `naoloop detect` reads it (common/vision/marker_tool.cpp: read_image_file, the
+// strict PNG / JPEG decoder of image_decode.h, then the marker detector), with the project's board
+// and detector settings. A damaged image is refused (util::InputError), never searched as half an image.
 #include <sstream>
 
 #include "fuzz/fuzz_support.h"
