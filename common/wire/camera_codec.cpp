@@ -1,10 +1,10 @@
 #include "wire/camera_codec.h"
 
 #include <algorithm>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 #include <string>
 
+#include "vision/image_decode.h"
 #include "vision/yuv422.h"
 
 namespace naoloop::wire {
@@ -34,8 +34,17 @@ cv::Mat decode_image(const msg::CameraImage& image) {
       expect_bytes(1);
       return cv::Mat(h, w, CV_8UC1, const_cast<std::uint8_t*>(data.data())).clone();
     case msg::PIXEL_JPEG: {
-      cv::Mat decoded = cv::imdecode(data, cv::IMREAD_COLOR);
-      if (decoded.empty()) throw std::invalid_argument("JPEG image does not decode");
+      // The strict decoder: a damaged frame (cut short on the link, corrupt scan data) is refused
+      // with libjpeg's message, never decoded with its missing part filled in.
+      if (vision::image_format(data.data(), data.size()) != vision::ImageFormat::kJpeg) {
+        throw std::invalid_argument("PIXEL_JPEG image data is not a JPEG");
+      }
+      cv::Mat decoded = vision::decode_image_bytes(data, "JPEG image");
+      if (decoded.cols != w || decoded.rows != h) {
+        throw std::invalid_argument("JPEG of " + std::to_string(decoded.cols) + " x " +
+                                    std::to_string(decoded.rows) + " px in an image of " + std::to_string(w) +
+                                    " x " + std::to_string(h) + " px");
+      }
       return decoded;
     }
   }

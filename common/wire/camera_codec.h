@@ -8,7 +8,9 @@
 namespace naoloop::wire {
 
 // Decodes a CameraImage into BGR (or grey for MONO8); throws std::invalid_argument for a malformed
-// one (sizes that do not match the bytes, a JPEG that does not decode, an unknown pixel format).
+// one (sizes that do not match the bytes, an unknown pixel format) and for a JPEG that is not whole
+// (vision::decode_image_bytes: util::InputError, "damaged JPEG: <libjpeg's message>"), is not a JPEG,
+// or is not of the image's width and height.
 cv::Mat decode_image(const msg::CameraImage& image);
 
 }  // namespace naoloop::wire
