@@ -13,6 +13,7 @@
 
 #include "calibration/backlash.h"
 #include "report/report_plots.h"
+#include "vision/image_file.h"
 
 namespace naoloop::report {
 namespace {
@@ -321,7 +322,11 @@ std::vector<cv::Mat> load_sample_images(const calibration::SampleSet& samples, c
     }
     const fs::path path =
         fs::path(s.image_path).is_absolute() ? fs::path(s.image_path) : fs::path(base_dir) / s.image_path;
-    images.push_back(cv::imread(path.string(), cv::IMREAD_COLOR));
+    if (!fs::exists(path)) {
+      images.emplace_back();
+      continue;
+    }
+    images.push_back(vision::read_image_file(path.string()));  // a damaged file: util::InputError
   }
   return images;
 }

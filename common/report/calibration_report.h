@@ -114,7 +114,8 @@ ReportFigures write_calibration_report(const std::string& dir, const calibration
                                        const ReportOptions& options = {});
 
 // Each sample's image from its `image` field (samples.h), relative to `base_dir`; an empty
-// matrix where the field is empty or the file does not decode.
+// matrix where the field is empty or names no file. Throws util::InputError naming the file for one
+// that is there but damaged or not a PNG or JPEG (vision::read_image_file): never half an image.
 std::vector<cv::Mat> load_sample_images(const calibration::SampleSet& samples, const std::string& base_dir);
 
 }  // namespace naoloop::report

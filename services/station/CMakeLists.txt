@@ -5,4 +5,4 @@ add_library(naoloop_station STATIC station_conversions.cpp session_store.cpp cal
 target_compile_options(naoloop_station PRIVATE ${NAOLOOP_WARNINGS})
 target_include_directories(naoloop_station PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(naoloop_station PUBLIC naoloop_dds naoloop_wire naoloop_offsets naoloop_calibration
-                      naoloop_planning naoloop_util)
+                      naoloop_planning naoloop_util naoloop_vision)

@@ -12,6 +12,7 @@
 #include "offsets/robot_offsets.h"
 #include "robot/nao_joints.h"
 #include "util/safe_name.h"
+#include "vision/image_file.h"
 #include "wire/calibration_codec.h"
 
 namespace naoloop::station {
@@ -140,7 +141,7 @@ void SessionStore::add_image(std::uint32_t index, const cv::Mat& image) {
 
 cv::Mat SessionStore::image(std::uint32_t index) const {
   if (!has_image(index)) return {};
-  return cv::imread(image_path(index), cv::IMREAD_COLOR);
+  return vision::read_image_file(image_path(index));  // a damaged file: util::InputError
 }
 
 void SessionStore::set_before(const BeforeOffsets& before) {

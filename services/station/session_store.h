@@ -45,8 +45,9 @@ class SessionStore {
   void add_image(std::uint32_t index, const cv::Mat& image);
   std::string image_path(std::uint32_t index) const;  // where the image of an index is (or would be)
   bool has_image(std::uint32_t index) const;
-  cv::Mat image(std::uint32_t index) const;  // empty if there is none or it does not decode
-
+  // The stored image of an index; empty if there is none. Throws util::InputError naming the file if
+  // it is damaged (a disk full, a killed copy): never half an image.
+  cv::Mat image(std::uint32_t index) const;
   void set_before(const BeforeOffsets& before);
   std::optional<BeforeOffsets> before() const;  // nullopt if not stored (or unreadable)
 

@@ -12,6 +12,8 @@
 #include "report/calibration_report.h"
 #include "session_store.h"
 #include "station_conversions.h"
+#include "support/damaged_images.h"
+#include "util/input_error.h"
 
 namespace naoloop::station {
 namespace {
@@ -88,6 +90,38 @@ TEST_F(SessionImagesTest, ASamplesImageIsStoredBesideItAndFoundAgainOnResume) {
   ASSERT_EQ(images.size(), 2u);
   EXPECT_TRUE(images[0].empty());
   EXPECT_EQ(images[1].size(), image.size());
+}
+
+TEST_F(SessionImagesTest, ADamagedStoredImageIsRefusedNamingTheFileNotDrawnAsHalfAnImage) {
+  SessionStore store(dir_.string(), "nao-9", "20240101T000000");
+  store.add(wire_sample(2));
+  store.add_image(2, test::textured_image());
+  const std::string path = store.dir() + "/images/0002.png";
+  const calibration::SampleSet set = calibration::read_samples_file(store.dir() + "/samples.json");
+  const auto damage = [&](const test::ImageBytes& bytes) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc)
+        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  };
+  // A stored image cut short (a disk full, a killed copy), one with a bad CRC, and a JPEG cut short
+  // under the same name (samples.json may name images that the user recorded).
+  for (const test::ImageBytes& bytes :
+       {test::truncated_png(), test::png_with_bad_text_chunk_crc(), test::truncated_jpeg()}) {
+    damage(bytes);
+    try {
+      store.image(2);
+      ADD_FAILURE() << "the session store returned a damaged image";
+    } catch (const util::InputError& e) {
+      EXPECT_EQ(e.source(), path);
+      EXPECT_NE(std::string(e.what()).find("damaged"), std::string::npos) << e.what();
+    }
+    try {
+      report::load_sample_images(set, store.dir());
+      ADD_FAILURE() << "the report loaded a damaged image";
+    } catch (const util::InputError& e) {
+      EXPECT_EQ(e.source(), path);
+      EXPECT_NE(std::string(e.what()).find("damaged"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST_F(SessionImagesTest, TheOffsetsBeforeTheSessionAreStoredWithIt) {
