@@ -89,6 +89,9 @@ int main(int argc, char** argv) {
   cv::imencode(".jpg", board, jpeg);
   write_bytes(dir + "/fuzz_image_file/board.png", png);
   write_bytes(dir + "/fuzz_image_file/board.jpg", jpeg);
+  // The end of the scan and the end marker cut off: libjpeg decodes it with the rest filled in and
+  // only warns (OpenCV returns it as whole); the strict decoder refuses it.
+  write_bytes(dir + "/fuzz_image_file/board_truncated.jpg", Bytes(jpeg.begin(), jpeg.end() - 24));
   const cv::Mat yuyv = naoloop::vision::bgr_to_yuyv(board);
   write_bytes(dir + "/fuzz_camera_image/yuv422",
               camera_image(0, board.cols, board.rows, Bytes(yuyv.datastart, yuyv.dataend)));
@@ -99,6 +102,8 @@ int main(int argc, char** argv) {
   write_bytes(dir + "/fuzz_camera_image/mono8",
               camera_image(2, board.cols, board.rows, Bytes(gray.datastart, gray.dataend)));
   write_bytes(dir + "/fuzz_camera_image/jpeg", camera_image(3, board.cols, board.rows, jpeg));
+  write_bytes(dir + "/fuzz_camera_image/jpeg_truncated",
+              camera_image(3, board.cols, board.rows, Bytes(jpeg.begin(), jpeg.end() - 24)));
 
   naoloop::offsets::RobotOffsets offsets;
   offsets.robot_id = "nao-1";
