@@ -36,3 +36,11 @@ struct CommandRegistrar {
 
 #define NAOLOOP_REGISTER_COMMAND(name, add_fn) \
   static const ::naoloop::cli::CommandRegistrar naoloop_registrar_##name(#name, add_fn)
+
+namespace naoloop::cli {
+
+// The whole `naoloop` command tree: every registered command added to `app`, in name order. What
+// main() parses, and what the tests walk.
+void add_registered_commands(CLI::App& app, int& exit_code);
+
+}  // namespace naoloop::cli

@@ -1,31 +1,16 @@
 // naoloop: the user tool. One executable with subcommands, like git; each lives in cmd_<name>.cpp.
 #include <exception>
-#include <map>
 #include <string>
 
 #include "command.h"
 #include "util/exit_codes.h"
-
-namespace naoloop::cli {
-namespace {
-
-std::map<std::string, AddCommandFn>& registry() {
-  static std::map<std::string, AddCommandFn> commands;
-  return commands;
-}
-
-}  // namespace
-
-CommandRegistrar::CommandRegistrar(const char* name, AddCommandFn add) { registry()[name] = add; }
-
-}  // namespace naoloop::cli
 
 int main(int argc, char** argv) {
   CLI::App app{"naoloop: NAO joint and camera calibration over DDS"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "naoloop 0.1.0");
   int exit_code = naoloop::cli::kOk;
-  for (const auto& [name, add] : naoloop::cli::registry()) add(app, exit_code);
+  naoloop::cli::add_registered_commands(app, exit_code);
   try {
     app.parse(argc, argv);  // runs the chosen subcommand's callback
   } catch (const CLI::ParseError& e) {
