@@ -46,7 +46,8 @@ TEST(FieldPath, MissingOrTextValuesAreNotNumbers) {
 }
 
 TEST(FieldPath, MalformedPathsNameTheFlag) {
-  for (const char* path : {"", "a..b", ".a", "a.", "a[", "a[]", "a]", "a[x]", "a[=1]", "a[k=]", "a[0]b"}) {
+  for (const char* path : {"", "a..b", ".a", "a.", "a[", "a[]", "a]", "a[x]", "a[=1]", "a[k=]", "a[0]b",
+                           "a[99999999999999999999]"}) {
     try {
       FieldPath(path, "--field");
       FAIL() << "'" << path << "' parsed";

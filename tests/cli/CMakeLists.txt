@@ -1,0 +1,16 @@
+# Every numeric flag of every program refuses NaN, infinity and integers its type cannot hold: the
+# naoloop command tree walked in the test's process (the executable's own objects), and every
+# executable run as a process.
+set(NAOLOOP_SERVICE_EXECUTABLES naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
+foreach(service naoloop-stability naoloop-team)
+  if(TARGET ${service})
+    list(APPEND NAOLOOP_SERVICE_EXECUTABLES ${service})
+  endif()
+endforeach()
+naoloop_test(cli_numeric_flags_tests
+  SOURCES numeric_flags_test.cpp
+  LIBS naoloop_commands
+  LABELS integration cli)
+string(REPLACE ";" "," NAOLOOP_SERVICE_LIST "${NAOLOOP_SERVICE_EXECUTABLES}")
+target_compile_definitions(cli_numeric_flags_tests PRIVATE NAOLOOP_SERVICES="${NAOLOOP_SERVICE_LIST}")
+add_dependencies(cli_numeric_flags_tests naoloop ${NAOLOOP_SERVICE_EXECUTABLES})
