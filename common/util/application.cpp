@@ -4,6 +4,7 @@
 #include <chrono>
 #include <thread>
 
+#include "util/cli_numbers.h"
 #include "util/exit_codes.h"
 #include "util/shutdown_signal.h"
 
@@ -11,6 +12,7 @@ namespace naoloop::util {
 
 int run_service(const std::string& program, CLI::App& cli, int argc, char** argv,
                 const ApplicationFactory& make) {
+  add_number_checks(cli);  // NaN, infinity and out-of-range integers: exit 2, the flag named
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,8 +3,9 @@
 // work until stop() or its own end, stop() is called from another thread (SIGINT, SIGTERM).
 //
 // run_service() is the whole main() of every service:
-//   parse the command line -> build the application -> run it, SIGINT/SIGTERM mapped to stop()
-//   -> the exit code of util/exit_codes.h (0 done, 1 failed, 2 bad input or bad usage).
+//   check every numeric flag (util/cli_numbers.h) -> parse the command line -> build the application
+//   -> run it, SIGINT/SIGTERM mapped to stop() -> the exit code of util/exit_codes.h (0 done,
+//   1 failed, 2 bad input or bad usage).
 #pragma once
 
 #include <CLI/CLI.hpp>

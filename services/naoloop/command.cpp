@@ -4,6 +4,8 @@
 #include <map>
 #include <string>
 
+#include "util/cli_numbers.h"
+
 namespace naoloop::cli {
 namespace {
 
@@ -18,6 +20,7 @@ CommandRegistrar::CommandRegistrar(const char* name, AddCommandFn add) { registr
 
 void add_registered_commands(CLI::App& app, int& exit_code) {
   for (const auto& [name, add] : registry()) add(app, exit_code);
+  util::add_number_checks(app);  // NaN, infinity and out-of-range integers: exit 2, the flag named
 }
 
 }  // namespace naoloop::cli

@@ -39,8 +39,8 @@ struct CommandRegistrar {
 
 namespace naoloop::cli {
 
-// The whole `naoloop` command tree: every registered command added to `app`, in name order. What
-// main() parses, and what the tests walk.
+// The whole `naoloop` command tree: every registered command added to `app`, in name order, and
+// every numeric option checked (util/cli_numbers.h). What main() parses, and what the tests walk.
 void add_registered_commands(CLI::App& app, int& exit_code);
 
 }  // namespace naoloop::cli

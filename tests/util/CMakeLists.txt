@@ -1,1 +1,1 @@
-naoloop_test(util_tests SOURCES util_test.cpp exit_codes_test.cpp LIBS naoloop_util LABELS unit util)
+naoloop_test(util_tests SOURCES util_test.cpp exit_codes_test.cpp cli_numbers_test.cpp LIBS naoloop_util LABELS unit util)
