@@ -4,6 +4,7 @@
 // prints T_from_to (maps coordinates in `to` to coordinates in `from`), metres and radians. Joints
 // not given are 0; mimic joints (RHipYawPitch on a NAO) follow their master. --calibrated adds
 // each joint's <calibration rising> (a calibrated URDF written by `naoloop solve`).
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -51,6 +52,9 @@ std::map<std::string, double> parse_joints(const std::string& text) {
     }
     if (used == 0 || used != value.size())
       throw std::invalid_argument("--joints: '" + value + "' is not a number");
+    // stod takes "nan" and "inf" ("1e999" it throws for: not a number above); an angle is finite.
+    if (!std::isfinite(rad))
+      throw std::invalid_argument("--joints: " + name + " must be a finite number, got " + value);
     if (!out.emplace(name, rad).second)
       throw std::invalid_argument("--joints: joint '" + name + "' given twice");
   }

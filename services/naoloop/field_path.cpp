@@ -1,6 +1,7 @@
 #include "field_path.h"
 
 #include <cctype>
+#include <stdexcept>
 
 #include "util/input_error.h"
 
@@ -59,7 +60,11 @@ FieldPath::FieldPath(const std::string& text, const std::string& flag) : text_(t
           }
         }
         step.kind = Step::Kind::kIndex;
-        step.index = static_cast<std::size_t>(std::stoull(inside));
+        try {
+          step.index = static_cast<std::size_t>(std::stoull(inside));
+        } catch (const std::out_of_range&) {
+          throw bad("index '[" + inside + "]' is beyond any array");
+        }
       }
       steps_.push_back(step);
       expect_segment = false;
