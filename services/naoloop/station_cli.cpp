@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <ostream>
 #include <stdexcept>
 
 #include "calibration/backlash.h"
 #include "session_store.h"
+#include "util/input_error.h"
 
 namespace naoloop::cli {
 
@@ -133,14 +135,26 @@ report::ReportFigures write_session_report(const std::string& dir, const calibra
                                            const std::string& robot_id, report::ReportOptions options) {
   const station::SessionStore store(outcome.station_dir, robot_id, outcome.session_id);
   const calibration::SampleSet samples = store.sample_set();
+  // A damaged stored image is drawn as missing, never as half an image; the report and stderr say
+  // which file and what is wrong, and the rest of the report (the calibration is done) is written.
   std::vector<cv::Mat> images;
-  for (const auto& [index, sample] : store.samples()) images.push_back(store.image(index));
+  std::vector<std::string> damaged;
+  for (const auto& [index, sample] : store.samples()) {
+    try {
+      images.push_back(store.image(index));
+    } catch (const util::InputError& e) {
+      images.emplace_back();
+      damaged.push_back(std::string("image of sample ") + std::to_string(index) + " not drawn: " + e.what());
+      std::cerr << "report: " << damaged.back() << "\n";
+    }
+  }
   options.robot_id = robot_id;
   options.session_id = outcome.session_id;
   options.before_label = outcome.before_label;
   options.feet = calibration::load_default_settings().feet;  // as the solver service uses them by default
   if (options.title == report::ReportOptions{}.title) options.title = "Calibration report: " + robot_id;
   options.notes.push_back("samples and images from " + store.dir());
+  options.notes.insert(options.notes.end(), damaged.begin(), damaged.end());
   return report::write_calibration_report(dir, setup, samples, images, outcome.before_rad,
                                           result_from_message(outcome.result), options);
 }
