@@ -4,12 +4,13 @@
 #   bash deploy/setup.sh deps    install the Debian packages the project needs (skips what is there)
 #   bash deploy/setup.sh build   deps, then configure and build everything incrementally into build/
 #   bash deploy/setup.sh test    build, then run every test (ctest), then the sanitizer job: the unit
-#                                tests built with ASan and UBSan, and a short run of every fuzz target
+#                                tests built with ASan and UBSan, the fuzz targets' seeds, and a
+#                                reproducible bounded run of every fuzz target (fixed seed and inputs)
 #   bash deploy/setup.sh demo    the packages the main job needs, build only its programs, run it
 #                                (naoloop demo)
 #
 # Extra arguments after `demo` go to `naoloop demo`. BUILD_DIR overrides build/; JOBS the parallelism.
-# SANITIZE_BUILD_DIR overrides build-sanitize/; FUZZ_SECONDS (10) bounds each fuzz target's run.
+# SANITIZE_BUILD_DIR overrides build-sanitize/. Longer exploratory fuzzing is deploy/fuzz.sh.
 # Compilations go through ccache (its cache in ~/.cache/ccache, or CCACHE_DIR): a second build of
 # the same sources, from any clone, recompiles only what changed. NAOLOOP_CCACHE=0 turns it off.
 set -euo pipefail
@@ -138,8 +139,9 @@ build() {
 }
 
 # The unit tests (no processes, no DDS participants) built with clang, AddressSanitizer and
-# UndefinedBehaviorSanitizer, then run; and the fuzz targets of tests/fuzz, each run for
-# FUZZ_SECONDS on its seed corpus. Only the libraries those need are built. The crash test of the
+# UndefinedBehaviorSanitizer, then run (with them the replay of every committed fuzz seed, ctest -L
+# fuzz); then every fuzz target of tests/fuzz explores a fixed number of inputs from a fixed seed
+# (tests/fuzz/run_fuzz.sh: the same verdict on every machine). Only the libraries those need are built. The crash test of the
 # offsets file (a writer killed at random instants) runs in the normal suite only: under ASan a forked
 # writer starts too slowly for the kills to land mid-write. So does the statistical benchmark test
 # (200 solves against the CRLB): clang's -O1 arithmetic moves one multi-start trial of its fixed seed,
@@ -153,7 +155,7 @@ sanitize() {
   LSAN_OPTIONS=suppressions=$here/tests/fuzz/lsan.supp:print_suppressions=0 \
     ctest --test-dir "$dir" -j "$jobs" --output-on-failure --timeout 600 -LE 'integration|netns|dds' \
       -E '_NOT_BUILT$|^RobotOffsetsCrash\.|^Benchmark\.MonteCarloSpreadAgreesWithTheBound$'
-  bash "$here/tests/fuzz/run_fuzz.sh" "$dir" "${FUZZ_SECONDS:-10}"
+  bash "$here/tests/fuzz/run_fuzz.sh" "$dir"
 }
 
 cmd=${1:-}
