@@ -3,11 +3,12 @@
 # budget from a random seed on its committed corpus plus what earlier runs of this command found,
 # keeps the new inputs, and saves any crash, leak, hang or OOM as a reproducer.
 #
-#   bash deploy/fuzz.sh [--minutes M] [--parallel P] [--seed S] [TARGET...]
+#   bash deploy/fuzz.sh [--minutes M] [--parallel P] [--seed S] [--no-build] [TARGET...]
 #
 #   --minutes M    wall time per target (default 10)
 #   --parallel P   targets run at once (default 1; each uses one core)
 #   --seed S       libFuzzer's -seed (default 0: a new random seed each run, printed in the log)
+#   --no-build     run the fuzz binaries already in BUILD/bin/fuzz as they are
 #
 # Builds the sanitizer build first if needed (build-sanitize/, or SANITIZE_BUILD_DIR; clang with
 # -DNAOLOOP_FUZZ=ON). Per target, in BUILD/fuzz-work/<target>/: corpus/ (new inputs, kept across runs),
@@ -22,6 +23,7 @@ build_dir=${SANITIZE_BUILD_DIR:-$here/build-sanitize}
 minutes=10
 parallel=1
 seed=0
+build=1
 targets=()
 usage() { sed -n '2,/^set -uo/p' "${BASH_SOURCE[0]}" | grep '^#' | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
@@ -29,6 +31,7 @@ while [ $# -gt 0 ]; do
     --minutes) minutes=${2:-}; shift 2 ;;
     --parallel) parallel=${2:-}; shift 2 ;;
     --seed) seed=${2:-}; shift 2 ;;
+    --no-build) build=0; shift ;;
     -h | --help) usage; exit 0 ;;
     -*) echo "fuzz: unknown option $1" >&2; usage >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
@@ -55,10 +58,19 @@ for target in "${targets[@]}"; do
   fi
 done
 
-if [ ! -f "$build_dir/CMakeCache.txt" ]; then
-  cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DNAOLOOP_FUZZ=ON >/dev/null
+if [ $build = 1 ]; then
+  if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+    cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DNAOLOOP_FUZZ=ON >/dev/null
+  fi
+  echo "fuzz: building the fuzz targets in $build_dir"
+  cmake --build "$build_dir" -j "$(nproc)" --target naoloop_fuzz_targets >/dev/null || exit 1
 fi
-cmake --build "$build_dir" -j "$(nproc)" --target naoloop_fuzz_targets >/dev/null || exit 1
+for target in "${targets[@]}"; do
+  if [ ! -x "$build_dir/bin/fuzz/$target" ]; then
+    echo "fuzz: $build_dir/bin/fuzz/$target is not built" >&2
+    exit 2
+  fi
+done
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
