@@ -24,10 +24,11 @@ naoloop_test(report_integration_tests
   LABELS integration)
 add_dependencies(report_integration_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
 
-# Two robots at once, a late robot, a robot and a station killed mid-session (real processes).
+# Two robots at once, a late robot, a robot and a station killed mid-session, a robot whose command
+# reader matches after the station's first command (real processes).
 naoloop_test(station_recovery_tests
   SOURCES station_recovery_test.cpp
-  LIBS naoloop_util naoloop_offsets nlohmann_json::nlohmann_json
+  LIBS naoloop_util naoloop_dds naoloop_offsets nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(station_recovery_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
 

@@ -3,7 +3,10 @@
 //   - a robot that joins late receives its latest offsets;
 //   - a robot whose sensing service is killed (SIGKILL) mid-session and restarted, and a station
 //     front end killed mid-session and resumed, finish the session with the samples captured before
-//     the crash (not taken again), and the robot's offsets file parses after every step.
+//     the crash (not taken again), and the robot's offsets file parses after every step;
+//   - a robot whose command reader matched the station's writer only after the station's first
+//     command (a volatile reader never receives that write) is sent the command again, and the
+//     session completes.
 // Each test uses eight poses of the dense set (config/calibration/poses_dense.yaml) to stay short.
 // Eight poses leave standard deviations of up to ~0.8 deg, above the default acceptance limit of
 // 0.5 deg, so the solver runs with a copy of the default settings whose only change is
@@ -24,6 +27,8 @@
 #include <sstream>
 #include <thread>
 
+#include "dds/messages.h"
+#include "dds/participant.h"
 #include "offsets/robot_offsets.h"
 #include "robot/nao_joints.h"
 #include "util/child_process.h"
@@ -326,6 +331,64 @@ offsets::RobotOffsets pushed_offsets(const std::string& robot, double lhiproll_d
   return o;
 }
 
+std::uint64_t wall_ns() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+// What the station hears of a robot before its first command, without the robot's command reader:
+// joint and inertial state (cycle 0, standing still) and a detection that found the board, all
+// under `robot`'s key, and a reader of the command topic that sees the station's first command.
+// Gone with the object (its participant deleted), before the robot's own services start.
+class ReadingsWithoutCommandReader {
+ public:
+  ReadingsWithoutCommandReader(int domain, const std::string& robot)
+      : robot_(robot),
+        participant_(dds::DdsOptions{domain, "loopback"}, "recovery-test/readings-of-" + robot),
+        joints_(participant_, dds::topics::kJointState),
+        inertials_(participant_, dds::topics::kInertialState),
+        detections_(participant_, dds::topics::kMarkerDetection),
+        commands_(participant_, dds::topics::kCalibrationCommand) {}
+
+  // Publishes one cycle of readings (and every 20th a detection); the first MOVE_TO_POSE command
+  // to `robot` taken so far, if any.
+  std::optional<msg::CalibrationCommand> cycle() {
+    const std::uint64_t now = wall_ns();
+    msg::JointState j;
+    j.robot_id(robot_);
+    j.stamp_ns(now);
+    j.sequence_number(0);  // the robot's own service numbers from 0 too: no restart is seen
+    joints_.write(j);
+    msg::InertialState imu;
+    imu.robot_id(robot_);
+    imu.stamp_ns(now);
+    inertials_.write(imu);
+    if (cycles_++ % 20 == 0) {
+      msg::MarkerDetection d;
+      d.robot_id(robot_);
+      d.camera(msg::CAMERA_BOTTOM);
+      d.image_stamp_ns(now);
+      d.found(true);
+      d.quality(1.0);
+      detections_.write(d);
+    }
+    for (const auto& c : commands_.take()) {
+      if (c.robot_id() == robot_ && c.action() == msg::ACTION_MOVE_TO_POSE) return c;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::string robot_;
+  std::uint64_t cycles_ = 0;
+  dds::Participant participant_;
+  dds::JointStateWriter joints_;
+  dds::InertialStateWriter inertials_;
+  dds::MarkerDetectionWriter detections_;
+  dds::CalibrationCommandReader commands_;
+};
+
 json read_json(const std::string& path) {
   std::ifstream in(path);
   if (!in) return json();
@@ -579,6 +642,49 @@ TEST(StationRecovery, AStationKilledMidSessionResumesWithItsStoredSamples) {
   std::cout << "station killed: " << before.size() << " samples stored before the kill, " << reused
             << " reused, " << resumed.all_pose_lines() << " poses visited after --resume; resumed session "
             << seconds_since(resumed_at) << " s; test " << seconds_since(started) << " s\n";
+}
+
+// The station's first command is written before the robot's command reader exists: the readings
+// the station waits for come from the test until it sees that command, and only then are the
+// robot's services started. Without the resend of an unanswered command the robot never receives
+// it and the session ends after settle_timeout_s ("it never answered the command").
+TEST(StationRecovery, ARobotWhoseCommandReaderMatchedAfterTheFirstCommandIsSentItAgain) {
+  const auto started = Clock::now();
+  constexpr int kDomain = 125;
+  Rig rig("late-reader", kDomain);
+  const std::string robot = "nao-l";
+  rig.solver();
+  const std::string json_out = (rig.dir() / "result.json").string();
+  FrontEnd front(rig.calibrate(robot, json_out));
+  std::optional<msg::CalibrationCommand> first;
+  {
+    ReadingsWithoutCommandReader readings(kDomain, robot);
+    const auto deadline = Clock::now() + 60s;
+    while (!first && Clock::now() < deadline && front.poll()) {
+      first = readings.cycle();
+      std::this_thread::sleep_for(10ms);
+    }
+  }
+  ASSERT_TRUE(first) << "the station sent no pose command\n" << front.log();
+  const auto written_at = Clock::now();
+  rig.sensing(robot, 8);
+  rig.detection(robot);
+  const auto status = front.finish(150s);
+  ASSERT_TRUE(status && *status == 0) << front.log();
+  const std::string resent = "robot " + robot + " has not answered command " +
+                             std::to_string(first->command_id()) + "; sending it again";
+  EXPECT_NE(front.log().find(resent), std::string::npos) << front.log();
+  const json doc = read_json(json_out);
+  ASSERT_TRUE(doc.is_object());
+  EXPECT_EQ(doc["samples"], kPoses);
+  EXPECT_TRUE(doc["result"]["accepted"].get<bool>()) << front.log();
+  EXPECT_TRUE(doc["applied"].get<bool>()) << front.log();
+  const auto stored = offsets_file(rig.config_dir(robot), robot, "after the session");
+  ASSERT_TRUE(stored);
+  expect_same_offsets(*stored, doc["result"], "the robot's file against the result");
+  std::cout << "late command reader: command " << first->command_id() << " written before the robot started, "
+            << "session " << seconds_since(written_at) << " s from then; test " << seconds_since(started)
+            << " s\n";
 }
 
 }  // namespace
