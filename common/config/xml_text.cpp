@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <utility>
 #include <vector>
 
+#include "util/bounded_file.h"
 #include "util/input_error.h"
 
 namespace naoloop::config {
@@ -143,19 +143,7 @@ void check_xml_text(std::string_view text, const std::string& source) {
 }
 
 std::string read_xml_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw util::InputError(path, "", "cannot open the XML file");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw util::InputError(path, "", "cannot read the XML file");
-  if (static_cast<std::uint64_t>(size) > kMaxXmlTextBytes) {
-    throw util::InputError(path, "",
-                           "the XML file has " + std::to_string(size) + " bytes, more than the " +
-                               std::to_string(kMaxXmlTextBytes) + " accepted (kMaxXmlTextBytes)");
-  }
-  in.seekg(0);
-  std::string text(static_cast<std::size_t>(size), '\0');
-  if (!in.read(text.data(), size)) throw util::InputError(path, "", "cannot read the XML file");
+  std::string text = util::read_bounded_file(path, kMaxXmlTextBytes, "XML", "kMaxXmlTextBytes");
   check_xml_text(text, path);
   return text;
 }

@@ -7,15 +7,13 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include "config/xml_text.h"
+#include "util/bounded_file.h"
 #include "util/input_error.h"
 
 namespace naoloop::kinematics {
@@ -146,18 +144,8 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, const std::stri
 }  // namespace
 
 RobotModel RobotModel::from_urdf_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw util::InputError(path, "", "cannot open the URDF file");
-  std::error_code unknown;
-  if (const auto bytes = std::filesystem::file_size(path, unknown);
-      !unknown && bytes > config::kMaxXmlTextBytes) {
-    throw util::InputError(path, "",
-                           "the URDF file has " + std::to_string(bytes) + " bytes, more than the " +
-                               std::to_string(config::kMaxXmlTextBytes) + " accepted (kMaxXmlTextBytes)");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return from_urdf_string(text.str(), path);
+  return from_urdf_string(util::read_bounded_file(path, config::kMaxXmlTextBytes, "URDF", "kMaxXmlTextBytes"),
+                          path);
 }
 
 RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& source_name) {
