@@ -10,7 +10,7 @@
 # -seed=1 and -runs=N instead of a wall-time limit, the committed seeds given in sorted order
 # (-seed_inputs; a corpus directory would be read in the filesystem's order), no corpus carried over
 # from an earlier run (new inputs stay in memory), -reload=0, and no address randomisation (below). So the same commit gives the same
-# executions, new inputs, coverage and verdict on any machine; only the seconds differ. (The replay of
+# executions, new inputs, coverage and verdict on every run; only the seconds differ. (The replay of
 # the committed seeds alone is ctest -L fuzz.) Longer, random exploration that keeps what it finds is
 # deploy/fuzz.sh. Crash reproducers go to BUILD_DIR/fuzz-gate/<target>/.
 set -uo pipefail
