@@ -37,7 +37,7 @@ find_package(fastrtps 2.9 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
-# The strict image decoder (common/vision/image_decode.h) calls libjpeg and libpng itself: OpenCV's
+# The strict image decoder (common/calibration/vision/image_decode.h) calls libjpeg and libpng itself: OpenCV's
 # imdecode hides their warnings and returns a truncated JPEG as a whole image.
 find_package(JPEG REQUIRED)
 find_package(PNG REQUIRED)

@@ -8,50 +8,9 @@ function(naoloop_library name)
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
 endfunction()
 
-add_subdirectory(util)
-add_subdirectory(config)
-add_subdirectory(robot)
-add_subdirectory(dds)
-add_subdirectory(offsets)
-# --- calibration core (kinematics, camera, calibration) ---
-foreach(dir kinematics camera calibration_data calibration)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
-# --- vision (board, rendering, detection) ---
-foreach(dir vision)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
-# --- wire conversions (IDL types <-> domain types) ---
-add_subdirectory(wire)
-# --- simulated robot (the test rig behind the sensing service's sim backend) ---
-add_subdirectory(sim)
-# --- calibration poses: pose files, planning, observability ---
-add_subdirectory(planning)
-# --- calibration report (HTML page and PNG figures) ---
-add_subdirectory(report)
-# --- recording (MCAP writer/reader; raw DDS recorder and replayer) ---
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/recording/CMakeLists.txt)
-  add_subdirectory(recording)
-endif()
-# --- motion: physics-simulated NAO, walking engine, balance controllers ---
-foreach(dir physics walk stability)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
-# --- team coordination: assignment, the league's protocols, the team simulation ---
-foreach(dir team spl team_sim)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
-# --- the real robot and the team's network: stability experiments, LoLA, V4L2 cameras, DDS Security ---
-foreach(dir stability_experiments lola v4l2 security)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# One folder per system; each system's CMakeLists adds its libraries in dependency order.
+add_subdirectory(platform)     # util, config, robot, kinematics, dds, recording, security
+add_subdirectory(calibration)  # camera, core, vision, wire, offsets, rig, pose_planning, report
+add_subdirectory(motion)       # physics, walk, stability, stability_experiments
+add_subdirectory(team)         # core, spl, team_sim
+add_subdirectory(robot_io)     # lola, v4l2

@@ -27,7 +27,7 @@ packages=(
   # maths, optimisation, vision, robot models
   libeigen3-dev libceres-dev libopencv-dev liburdfdom-dev
   # the strict image decoder calls libjpeg(-turbo) and libpng itself: OpenCV's imdecode hides their
-  # warnings and returns a truncated or corrupt JPEG as a whole image (common/vision/image_decode.h)
+  # warnings and returns a truncated or corrupt JPEG as a whole image (common/calibration/vision/image_decode.h)
   libjpeg62-turbo-dev libpng-dev
   # urdfdom's XML parser, read directly to check a URDF's joint tree first
   libtinyxml-dev
@@ -53,7 +53,7 @@ test_packages=(
   clang libclang-rt-14-dev clang-format
   # tests: OpenCV's sample chessboard photographs (left01.jpg ...) for the marker detector
   opencv-doc
-  # tests: the independent MCAP checker (tests/recording/js) runs on Node.js with npm packages
+  # tests: the independent MCAP checker (tests/platform/recording/js) runs on Node.js with npm packages
   nodejs npm
 )
 
@@ -95,7 +95,7 @@ install_deps() {
 # The MCAP checker's npm packages, installed with `npm ci` from the committed package-lock.json
 # beside the checker's copy in the build tree; skipped while they match the lock file.
 install_js_checker() {
-  local dir="$build_dir/tests/recording/js"
+  local dir="$build_dir/tests/platform/recording/js"
   [ -f "$dir/package-lock.json" ] || return 0
   if cmp -s "$dir/package-lock.json" "$dir/node_modules/.naoloop-lock" 2>/dev/null; then return 0; fi
   echo "setup: installing the MCAP checker's npm packages (npm ci in $dir)"

@@ -1,13 +1,8 @@
-add_subdirectory(sensing)
-add_subdirectory(marker_detection)
-add_subdirectory(station)
-add_subdirectory(calibration_solver)
-foreach(dir stability_control team_coordination)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
-add_subdirectory(naoloop)
+add_subdirectory(robot)        # naoloop-sensing
+add_subdirectory(calibration)  # naoloop-marker-detection, the station, naoloop-calibration-solver
+add_subdirectory(motion)       # naoloop-stability
+add_subdirectory(team)         # naoloop-team
+add_subdirectory(naoloop)      # the naoloop command line
 
 # The main job (`naoloop demo`: a full calibration of a simulated robot over DDS) and the processes it
 # starts. `deploy/setup.sh demo` builds only this; the test command builds everything.

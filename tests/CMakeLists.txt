@@ -42,9 +42,17 @@ function(naoloop_test name)
   endif()
 endfunction()
 
-file(GLOB NAOLOOP_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(dir ${NAOLOOP_TEST_DIRS})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# The tests of each system sit in a folder of that system (tests/calibration/core, ...), beside the
+# tests of the whole (cli, deploy, format, fuzz, integration, structure): every folder with a
+# CMakeLists.txt, one or two levels down.
+function(naoloop_add_test_folders parent)
+  file(GLOB children LIST_DIRECTORIES true ${parent}/*)
+  foreach(dir ${children})
+    if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    elseif(IS_DIRECTORY ${dir} AND parent STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+      naoloop_add_test_folders(${dir})
+    endif()
+  endforeach()
+endfunction()
+naoloop_add_test_folders(${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,8 +1,9 @@
-# Calibration core: residual functors, the Ceres solver, uncertainty, synthetic samples and exports.
-# A plain library: no DDS. Its data (parameters, settings, samples) is naoloop_calibration_data.
-find_package(tinyxml2 REQUIRED)  # comes with libfastrtps-dev (libtinyxml2-dev)
-naoloop_library(naoloop_calibration
-  SOURCES calibrator.cpp synthetic.cpp ground_projection.cpp task_accuracy.cpp exports.cpp
-          backlash.cpp backlash_solve.cpp
-  PUBLIC_LIBS naoloop_calibration_data naoloop_kinematics naoloop_camera naoloop_robot Ceres::ceres Eigen3::Eigen
-  PRIVATE_LIBS naoloop_config naoloop_util yaml-cpp nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+# The calibration system: camera model, the problem and its solver, marker vision, wire conversions, offsets, the template rig, pose planning, the report.
+add_subdirectory(camera)
+add_subdirectory(core)
+add_subdirectory(vision)
+add_subdirectory(wire)
+add_subdirectory(offsets)
+add_subdirectory(rig)
+add_subdirectory(pose_planning)
+add_subdirectory(report)

@@ -1,4 +1,4 @@
-# Joint backlash (gear play) as calibration parameters (common/calibration/backlash.h).
+# Joint backlash (gear play) as calibration parameters (common/calibration/core/backlash.h).
 # Read by the calibration solver when a session reached its poses from both sides
 # (`naoloop calibrate --measure-backlash`, `naoloop demo --measure-backlash`).
 

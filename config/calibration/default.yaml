@@ -1,4 +1,4 @@
-# naoloop calibration settings (read by common/calibration/settings.h; the built-in defaults are the
+# naoloop calibration settings (read by common/calibration/core/settings.h; the built-in defaults are the
 # same). Units are in the field names: _mm, _deg, _px.
 
 # Parameters estimated (true) or held at 0 (false). Joint offsets follow true = measured + offset.

@@ -1,4 +1,4 @@
-# naoloop pose planner settings (read by common/planning/pose_planner.h; the built-in defaults are
+# naoloop pose planner settings (read by common/calibration/pose_planning/pose_planner.h; the built-in defaults are
 # the same). Units are in the field names: _deg, _mm, _px, _m.
 
 # Candidate poses: every torso roll x torso pitch x hip height, for each camera, with the head angles

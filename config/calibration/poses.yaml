@@ -1,4 +1,4 @@
-# Calibration poses the station commands, one sample each (format: common/planning/pose_file.h).
+# Calibration poses the station commands, one sample each (format: common/calibration/pose_planning/pose_file.h).
 # Planned by `naoloop plan-poses` (config/calibration/planner.yaml, criterion d-optimal) from 1171 candidate poses:
 #   6 poses, rank 21 of 21 parameters, condition number 163.7, log det(J^T J) 266.20
 #   Cramer-Rao bounds (deg, noise at the configured sigmas, encoder noise 0.025 deg):

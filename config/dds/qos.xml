@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
   QoS per kind of topic. Services never set QoS in code: they name one of these profiles
-  (see common/dds/topics.h for which topic uses which).
+  (see common/platform/dds/topics.h for which topic uses which).
 
   sensor_stream  joint and inertial state at 100 Hz: best effort, keep last, volatile.
   image          camera images: best effort, keep last 2, volatile; payloads of megabytes.

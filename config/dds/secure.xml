@@ -5,7 +5,7 @@
   team security directory (the option security, or NAOLOOP_SECURITY_DIR); without one nothing
   changes. The participant's files (identity CA, certificate, private key, permissions CA,
   governance, permissions) are added from that directory as file:// properties, after a check of
-  each (see common/security/security_files.h). `naoloop security init DIR` makes the directory.
+  each (see common/platform/security/security_files.h). `naoloop security init DIR` makes the directory.
     PKI-DH              authentication: X.509 certificates of the team's identity CA, ECDH key
                         agreement during the handshake
     Access-Permissions  the governance (how each topic is protected) and the participant's

@@ -1,5 +1,5 @@
-# The walking engine (common/walk, equations in walk_engine.h). Every key is optional; the code's
-# defaults are in common/walk/walk_parameters.h.
+# The walking engine (common/motion/walk, equations in walk_engine.h). Every key is optional; the code's
+# defaults are in common/motion/walk/walk_parameters.h.
 period_s: 0.25            # one step (single support), s
 hip_height_m: 0.23        # hip joints above the floor
 step_height_m: 0.02       # swing sole's peak lift

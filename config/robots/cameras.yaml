@@ -1,4 +1,4 @@
-# The NAO V6's two cameras through V4L2 (naoloop-sensing --cameras v4l2; common/v4l2/camera_settings.h).
+# The NAO V6's two cameras through V4L2 (naoloop-sensing --cameras v4l2; common/robot_io/v4l2/camera_settings.h).
 # Images are YUYV (2 bytes a pixel) at 640 x 480 or 1280 x 960. Each value is checked against the
 # device's own range when the camera opens; a value it refuses stops the service with exit 2.
 # Controls: auto_exposure and auto_white_balance (true/false) are set first; exposure_100us

@@ -1,4 +1,4 @@
-# NAO V6 sensor model for the physics simulation (common/physics/sensor_model.h).
+# NAO V6 sensor model for the physics simulation (common/motion/physics/sensor_model.h).
 #
 #  encoder: 12-bit magnetic encoder on each joint's output (2 pi / 4096 = 0.088 deg per count),
 #    plus Gaussian noise before the quantisation.

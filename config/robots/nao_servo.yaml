@@ -1,6 +1,6 @@
 # NAO V6 joint servos for the physics model: motor + gearbox + the motor board's position loop.
 #
-# Torque applied each physics step (common/physics/servo_model.h):
+# Torque applied each physics step (common/motion/physics/servo_model.h):
 #   setpoint moves towards the command at no more than speed_limit_rad_s,
 #   tau = s * (kp * (setpoint - q) + damping * (setpoint_rate - qdot)),  s = stiffness 0..1,
 #   clamped to s * torque_limit * (1 - qdot_along/speed_limit) (the DC motor's torque-speed line),

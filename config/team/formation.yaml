@@ -1,4 +1,4 @@
-# Team formation and task assignment (common/team, formation.h). Field frame: origin at the centre,
+# Team formation and task assignment (common/team/core, formation.h). Field frame: origin at the centre,
 # x towards the opponent goal, y to the left; metres, seconds, radians.
 field:                      # SPL field since 2020, inside the lines
   length_m: 9.0

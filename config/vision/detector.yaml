@@ -1,4 +1,4 @@
-# Marker detector thresholds (common/vision/detector.h). Absent fields keep the built-in defaults,
+# Marker detector thresholds (common/calibration/vision/detector.h). Absent fields keep the built-in defaults,
 # which are the values below. Contrasts are in the units of the image projection (8-bit DN).
 min_contrast: 12.0         # smallest light-dark difference of a corner
 min_snr: 6.0               # corner contrast / image noise sigma, at least

@@ -1,4 +1,4 @@
-# Appearance of rendered marker images (common/vision/renderer.h). A range [min, max] is drawn
+# Appearance of rendered marker images (common/calibration/vision/renderer.h). A range [min, max] is drawn
 # uniformly once per frame from the frame's seed; a single number fixes the value.
 exposure: [0.8, 1.2]               # linear-light gain
 white_balance_jitter: 0.08         # red and blue gains drawn from [1 - j, 1 + j]

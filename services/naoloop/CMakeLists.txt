@@ -12,7 +12,7 @@ add_executable(naoloop main.cpp)
 target_compile_options(naoloop PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(naoloop PRIVATE naoloop_commands)
 target_link_libraries(naoloop_commands PUBLIC naoloop_dds naoloop_wire naoloop_offsets naoloop_robot naoloop_util CLI11::CLI11 nlohmann_json::nlohmann_json)
-foreach(lib naoloop_kinematics naoloop_camera naoloop_calibration naoloop_planning naoloop_vision naoloop_recording naoloop_dds_raw naoloop_station naoloop_sim naoloop_report
+foreach(lib naoloop_kinematics naoloop_camera naoloop_calibration naoloop_pose_planning naoloop_vision naoloop_recording naoloop_dds_raw naoloop_station naoloop_rig naoloop_report
     naoloop_physics naoloop_walk naoloop_stability naoloop_team naoloop_spl naoloop_team_sim
     naoloop_stability_experiments naoloop_lola naoloop_v4l2 naoloop_security
     naoloop_sensing_app)

@@ -4,12 +4,12 @@
 #include <iomanip>
 #include <ostream>
 
-#include "calibration/task_accuracy.h"
-#include "calibration_data/settings.h"
-#include "planning/backlash_benchmark.h"
-#include "planning/backlash_planner.h"
-#include "robot/nao_joints.h"
-#include "sim/template_robot.h"
+#include "calibration/core/settings.h"
+#include "calibration/core/task_accuracy.h"
+#include "calibration/pose_planning/backlash_benchmark.h"
+#include "calibration/pose_planning/backlash_planner.h"
+#include "calibration/rig/template_robot.h"
+#include "platform/robot/nao_joints.h"
 
 namespace naoloop::cli {
 namespace {
@@ -24,15 +24,15 @@ std::size_t wire_of(int joint) {
 
 }  // namespace
 
-std::vector<planning::PlannedPose> plan_with_backlash(const calibration::CalibrationSetup& setup,
-                                                      const std::vector<planning::PlannedPose>& plan,
-                                                      std::ostream& out) {
+std::vector<pose_planning::PlannedPose> plan_with_backlash(
+    const calibration::CalibrationSetup& setup, const std::vector<pose_planning::PlannedPose>& plan,
+    std::ostream& out) {
   const calibration::CalibrationSettings settings = calibration::load_default_settings();
   const calibration::BacklashSettings backlash = calibration::default_backlash_settings();
-  std::vector<planning::CalibrationPose> poses;
+  std::vector<pose_planning::CalibrationPose> poses;
   for (const auto& p : plan) poses.push_back(p.pose);
-  const planning::BacklashPlan revisits =
-      planning::plan_backlash_revisits(setup, settings, backlash, poses, backlash.extra_poses);
+  const pose_planning::BacklashPlan revisits =
+      pose_planning::plan_backlash_revisits(setup, settings, backlash, poses, backlash.extra_poses);
   out << "backlash: " << revisits.revisits.size() << " of " << plan.size()
       << " poses revisited with every joint approaching from above; play observable (Cramer-Rao bound):";
   int observable = 0;
@@ -48,7 +48,7 @@ std::vector<planning::PlannedPose> plan_with_backlash(const calibration::Calibra
     for (int n : revisits.observable_after) out << " " << n;
   }
   out << ")\n";
-  return planning::with_backlash_revisits(plan, revisits);
+  return pose_planning::with_backlash_revisits(plan, revisits);
 }
 
 calibration::ParamVector offsets_in_state(const calibration::CalibrationSetup& setup,
@@ -63,13 +63,13 @@ calibration::ParamVector offsets_in_state(const calibration::CalibrationSetup& s
   for (int k = 0; k < calibration::kNumBacklashJoints; ++k) {
     const double approach = (state >= 0 ? 1.0 : -1.0) * backlash.working_approach[k];
     out[calibration::kBacklashJointParams[k]] -=
-        sim::backlash_reading_error_rad(backlash_rad[k], wire_of(k), approach, 0.0, 0.0, head_pitch);
+        rig::backlash_reading_error_rad(backlash_rad[k], wire_of(k), approach, 0.0, 0.0, head_pitch);
   }
   return out;
 }
 
 calibration::BacklashVector true_backlash(const std::string& truth_file) {
-  const auto wire = sim::load_hidden_backlash(truth_file);
+  const auto wire = rig::load_hidden_backlash(truth_file);
   calibration::BacklashVector out{};
   for (int k = 0; k < calibration::kNumBacklashJoints; ++k) out[k] = wire[wire_of(k)];
   return out;
@@ -92,20 +92,20 @@ nlohmann::ordered_json backlash_json(const msg::CalibrationOffsets& result,
 
 nlohmann::ordered_json run_backlash_bench(const calibration::CalibrationSetup& setup,
                                           const calibration::CalibrationSettings& settings,
-                                          const std::vector<planning::CalibrationPose>& poses,
+                                          const std::vector<pose_planning::CalibrationPose>& poses,
                                           double backlash_rad, int trials, unsigned seed, double noise_px,
                                           double joint_noise_rad, double target_efficiency, std::ostream& out,
                                           bool& ok) {
   const calibration::BacklashSettings backlash = calibration::default_backlash_settings();
-  planning::BacklashBenchmarkOptions o;
+  pose_planning::BacklashBenchmarkOptions o;
   o.trials = trials;
   o.seed = seed;
   o.noise_px = noise_px;
   o.joint_noise_rad = joint_noise_rad;
   o.backlash_rad = backlash_rad;
   o.extra_poses = backlash.extra_poses;
-  const planning::BacklashBenchmarkResult r =
-      planning::run_backlash_benchmark(setup, settings, backlash, poses, o);
+  const pose_planning::BacklashBenchmarkResult r =
+      pose_planning::run_backlash_benchmark(setup, settings, backlash, poses, o);
   out << "\nmeasured backlash (--measure-backlash sessions): " << r.poses << " poses from below + "
       << r.revisits << " revisits from above, play per joint " << backlash_rad * kDeg << " deg x (1 +- "
       << o.spread << "), " << r.trials_used << "/" << trials << " trials\n";

@@ -6,18 +6,18 @@
 #include <string>
 #include <vector>
 
-#include "calibration/backlash.h"
-#include "calibration/ground_projection.h"
-#include "dds/messages.h"
-#include "planning/pose_file.h"
+#include "calibration/core/backlash.h"
+#include "calibration/core/ground_projection.h"
+#include "calibration/pose_planning/pose_file.h"
+#include "platform/dds/messages.h"
 
 namespace naoloop::cli {
 
 // The plan followed by the poses the planner revisits from above (config/calibration/backlash.yaml
 // extra_poses); prints which joints' play the plan can measure.
-std::vector<planning::PlannedPose> plan_with_backlash(const calibration::CalibrationSetup& setup,
-                                                      const std::vector<planning::PlannedPose>& plan,
-                                                      std::ostream& out);
+std::vector<pose_planning::PlannedPose> plan_with_backlash(
+    const calibration::CalibrationSetup& setup, const std::vector<pose_planning::PlannedPose>& plan,
+    std::ostream& out);
 
 // Test rig only: the hidden offsets of the working stance's backlash state (state +1) or of the
 // opposite one (-1): true = measured + offset - b * side with the simulated robot's own physics
@@ -39,7 +39,7 @@ nlohmann::ordered_json backlash_json(const msg::CalibrationOffsets& result,
 // efficiencies (max RMS / bound) are at most `target_efficiency`.
 nlohmann::ordered_json run_backlash_bench(const calibration::CalibrationSetup& setup,
                                           const calibration::CalibrationSettings& settings,
-                                          const std::vector<planning::CalibrationPose>& poses,
+                                          const std::vector<pose_planning::CalibrationPose>& poses,
                                           double backlash_rad, int trials, unsigned seed, double noise_px,
                                           double joint_noise_rad, double target_efficiency, std::ostream& out,
                                           bool& ok);

@@ -8,11 +8,11 @@
 #include <set>
 
 #include "command.h"
-#include "dds/raw_topics.h"
-#include "dds/topics.h"
 #include "field_path.h"
-#include "recording/mcap_reader.h"
-#include "util/input_error.h"
+#include "platform/dds/raw_topics.h"
+#include "platform/dds/topics.h"
+#include "platform/recording/mcap_reader.h"
+#include "platform/util/input_error.h"
 #include "walk_plot.h"
 
 namespace naoloop::cli {

@@ -17,9 +17,9 @@
 
 #include "bag_plot.h"
 #include "command.h"
-#include "dds/raw_topics.h"
-#include "dds/topics.h"
-#include "recording/mcap_reader.h"
+#include "platform/dds/raw_topics.h"
+#include "platform/dds/topics.h"
+#include "platform/recording/mcap_reader.h"
 
 namespace naoloop::cli {
 namespace {

@@ -20,9 +20,9 @@
 #include <string>
 
 #include "backlash_cli.h"
+#include "calibration/pose_planning/accuracy_benchmark.h"
 #include "command.h"
-#include "planning/accuracy_benchmark.h"
-#include "util/config_dir.h"
+#include "platform/util/config_dir.h"
 
 namespace naoloop::cli {
 namespace {
@@ -68,11 +68,11 @@ std::string number(double value, int precision, int width) {
 
 int run_bench(const BenchCliOptions& c) {
   const calibration::CalibrationSettings settings = calibration::load_settings(c.config);
-  const planning::PlannerSettings planner = planning::load_planner_settings(c.settings);
+  const pose_planning::PlannerSettings planner = pose_planning::load_planner_settings(c.settings);
   const calibration::CalibrationSetup setup = calibration::CalibrationSetup::load(c.urdf, c.cameras, c.board);
-  const std::vector<planning::CalibrationPose> poses = planning::read_pose_file(c.poses);
+  const std::vector<pose_planning::CalibrationPose> poses = pose_planning::read_pose_file(c.poses);
 
-  planning::BenchmarkOptions o;
+  pose_planning::BenchmarkOptions o;
   o.trials = c.quick ? 5 : c.trials;
   o.seed = c.seed;
   o.noise_px = c.noise_px;
@@ -82,8 +82,8 @@ int run_bench(const BenchCliOptions& c) {
   o.template_position_m = c.template_noise_mm * 1e-3;
   o.template_rotation_rad = c.template_noise_deg * kDeg;
   o.backlash_rad = c.backlash_deg * kDeg;
-  o.approach = planning::approach_from_name(c.approach);
-  o.approach_offset = planning::read_approach_offset(c.poses).value_or(planner.approach_offset);
+  o.approach = pose_planning::approach_from_name(c.approach);
+  o.approach_offset = pose_planning::read_approach_offset(c.poses).value_or(planner.approach_offset);
   o.working = planner.working;
   o.dead_band_rad = c.dead_band_deg >= 0 ? c.dead_band_deg * kDeg : -1.0;
   o.task_distances_m = planner.task_distances_m;
@@ -96,7 +96,7 @@ int run_bench(const BenchCliOptions& c) {
   std::cerr << "bench-accuracy: " << poses.size() << " poses from " << c.poses << ", " << o.trials
             << " trials, seed " << o.seed << "\n";
   const int every = std::max(1, o.trials / 20);
-  const planning::BenchmarkResult r = planning::run_accuracy_benchmark(
+  const pose_planning::BenchmarkResult r = pose_planning::run_accuracy_benchmark(
       setup, settings, poses, o, [every](int done, int total, const std::string& status) {
         if (done % every == 0 || done == total) {
           std::cerr << "bench-accuracy: trial " << done << "/" << total << ": " << status << "\n";
@@ -108,7 +108,7 @@ int run_bench(const BenchCliOptions& c) {
             << "noise: corners " << o.noise_px << " px, encoders " << c.joint_noise_deg << " deg, inertial "
             << c.inertial_noise_deg << " deg, template " << c.template_noise_mm << " mm / "
             << c.template_noise_deg << " deg; backlash " << c.backlash_deg << " deg ("
-            << planning::name_of(o.approach) << " approach)\n\n";
+            << pose_planning::name_of(o.approach) << " approach)\n\n";
   std::cout << std::left << std::setw(20) << "parameter" << std::right << std::setw(10) << "crlb_deg";
   for (const auto& m : r.modes) {
     const std::string name = calibration::name_of(m.mode);
@@ -202,7 +202,7 @@ int run_bench(const BenchCliOptions& c) {
   if (!c.json_out.empty()) {
     std::ofstream out(c.json_out);
     if (!out) throw std::runtime_error("cannot write '" + c.json_out + "'");
-    nlohmann::ordered_json doc = nlohmann::ordered_json::parse(planning::benchmark_json(r, c.poses));
+    nlohmann::ordered_json doc = nlohmann::ordered_json::parse(pose_planning::benchmark_json(r, c.poses));
     if (!measured.is_null()) doc["measured_backlash"] = measured;
     out << doc.dump(2) << "\n";
     std::cout << "result: " << c.json_out << "\n";

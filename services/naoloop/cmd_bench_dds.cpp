@@ -18,10 +18,10 @@
 #include "dds_bench_secure.h"
 #include "executable_dir.h"
 #include "motion_loop_run.h"
-#include "security/team_pki.h"
-#include "util/child_process.h"
-#include "util/input_error.h"
-#include "util/shutdown_signal.h"
+#include "platform/security/team_pki.h"
+#include "platform/util/child_process.h"
+#include "platform/util/input_error.h"
+#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {

@@ -17,12 +17,12 @@
 #include <memory>
 
 #include "command.h"
-#include "dds/cli_options.h"
 #include "executable_dir.h"
 #include "motion_loop_run.h"
-#include "util/child_process.h"
-#include "util/realtime_priority.h"
-#include "util/shutdown_signal.h"
+#include "platform/dds/cli_options.h"
+#include "platform/util/child_process.h"
+#include "platform/util/realtime_priority.h"
+#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {

@@ -1,5 +1,5 @@
 // naoloop bench-stability: every balance controller (none, unsw, mrl, ours) on every experiment of the
-// MRL-SPL report's section 1.2 (common/stability_experiments), with several seeds, in process on the
+// MRL-SPL report's section 1.2 (common/motion/stability_experiments), with several seeds, in process on the
 // physics-simulated NAO (lockstep, 10 ms cycles). Prints one table with ratios against unsw measured in
 // the same run, writes the JSON scripts read (--json) and the report's figures as PNG (--plots).
 #include <cmath>
@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "command.h"
-#include "stability_experiments/stability_benchmark.h"
-#include "util/input_error.h"
+#include "motion/stability_experiments/stability_benchmark.h"
+#include "platform/util/input_error.h"
 #include "walk_plot.h"
 
 namespace naoloop::cli {

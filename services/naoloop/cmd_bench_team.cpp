@@ -17,13 +17,13 @@
 #include <optional>
 
 #include "command.h"
-#include "dds/cli_options.h"
+#include "platform/dds/cli_options.h"
+#include "platform/util/input_error.h"
+#include "platform/util/shutdown_signal.h"
 #include "sim_team_report.h"
 #include "sim_team_run.h"
-#include "team_sim/team_benchmark.h"
-#include "team_sim/team_plots.h"
-#include "util/input_error.h"
-#include "util/shutdown_signal.h"
+#include "team/team_sim/team_benchmark.h"
+#include "team/team_sim/team_plots.h"
 
 namespace naoloop::cli {
 namespace {

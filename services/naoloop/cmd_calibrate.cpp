@@ -3,13 +3,13 @@
 #include <iostream>
 
 #include "backlash_cli.h"
-#include "calibration_session.h"
+#include "calibration/station/calibration_session.h"
 #include "command.h"
-#include "dds/cli_options.h"
-#include "dds/json_codec.h"
+#include "platform/dds/cli_options.h"
+#include "platform/dds/json_codec.h"
+#include "platform/util/cli_validators.h"
+#include "platform/util/shutdown_signal.h"
 #include "station_cli.h"
-#include "util/cli_validators.h"
-#include "util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {
@@ -27,7 +27,7 @@ struct CalibrateOptions {
 int run_calibrate(CalibrateOptions& o) {
   util::install_shutdown_handlers();
   const auto setup = calibration::CalibrationSetup::load_default();
-  if (o.pose_file.empty()) o.pose_file = planning::default_pose_file();
+  if (o.pose_file.empty()) o.pose_file = pose_planning::default_pose_file();
   // Camera images cross the link only when something needs them (raw 640x480 at 5 Hz per camera
   // is about 5.5 MB/s): the report, or --keep-images to store them with the session.
   o.session.keep_images = o.keep_images || !o.report_dir.empty();

@@ -13,20 +13,20 @@
 #include <optional>
 
 #include "backlash_cli.h"
-#include "calibration/ground_projection.h"
-#include "calibration_session.h"
+#include "calibration/core/ground_projection.h"
+#include "calibration/rig/template_robot.h"
+#include "calibration/station/calibration_session.h"
 #include "command.h"
-#include "dds/cli_options.h"
 #include "demo_lola.h"
 #include "executable_dir.h"
-#include "security/team_pki.h"
-#include "sim/template_robot.h"
+#include "platform/dds/cli_options.h"
+#include "platform/security/team_pki.h"
+#include "platform/util/child_process.h"
+#include "platform/util/child_watch.h"
+#include "platform/util/cli_validators.h"
+#include "platform/util/config_dir.h"
+#include "platform/util/shutdown_signal.h"
 #include "station_cli.h"
-#include "util/child_process.h"
-#include "util/child_watch.h"
-#include "util/cli_validators.h"
-#include "util/config_dir.h"
-#include "util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {
@@ -204,7 +204,7 @@ int run_demo(DemoOptions& o) {
   }
 
   // Only now, after the calibration, the test rig's truth is read for the comparison.
-  const calibration::ParamVector truth = sim::load_hidden_parameters(truth_file);
+  const calibration::ParamVector truth = rig::load_hidden_parameters(truth_file);
   // With backlash measured, the offsets are those of the working stance's backlash state: judged
   // against the truth in that state, and in the opposite one.
   const calibration::BacklashVector true_play = true_backlash(truth_file);

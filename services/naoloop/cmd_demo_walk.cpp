@@ -23,15 +23,15 @@
 #include <optional>
 
 #include "command.h"
-#include "dds/cli_options.h"
 #include "executable_dir.h"
 #include "motion_loop_run.h"
+#include "platform/dds/cli_options.h"
+#include "platform/util/child_process.h"
+#include "platform/util/cli_validators.h"
+#include "platform/util/input_error.h"
+#include "platform/util/shutdown_signal.h"
 #include "push_sender.h"
 #include "run_recording.h"
-#include "util/child_process.h"
-#include "util/cli_validators.h"
-#include "util/input_error.h"
-#include "util/shutdown_signal.h"
 #include "walk_plot.h"
 
 namespace naoloop::cli {

@@ -1,5 +1,5 @@
 // `naoloop detect` and `naoloop render`: the marker detector on one image file, and one rendered
-// marker image with its true corners. The work is in common/vision/marker_tool.h.
+// marker image with its true corners. The work is in common/calibration/vision/marker_tool.h.
 //
 //   naoloop detect --image FILE [--pattern COLSxROWS] [--board FILE] [--json] [--overlay OUT.png]
 //   naoloop render --rvec a,b,c --tvec x,y,z --out OUT.png [--board FILE] [--camera top|bottom]
@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
+#include "calibration/vision/marker_tool.h"
 #include "command.h"
-#include "vision/marker_tool.h"
 
 namespace {
 

@@ -6,10 +6,10 @@
 #include <mutex>
 
 #include "command.h"
-#include "dds/cli_options.h"
-#include "dds/json_codec.h"
-#include "dds/participant.h"
-#include "util/shutdown_signal.h"
+#include "platform/dds/cli_options.h"
+#include "platform/dds/json_codec.h"
+#include "platform/dds/participant.h"
+#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {

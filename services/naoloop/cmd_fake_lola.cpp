@@ -1,12 +1,12 @@
 // naoloop fake-lola: serves LoLA's socket at 12 ms with the robot's exact frames, for tests and for
-// users without a NAO (services/sensing/fake_lola.h).
+// users without a NAO (services/robot/sensing/fake_lola.h).
 #include <memory>
 
 #include "command.h"
-#include "dds/cli_options.h"
-#include "sensing/fake_lola.h"
-#include "util/cli_validators.h"
-#include "util/shutdown_signal.h"
+#include "platform/dds/cli_options.h"
+#include "platform/util/cli_validators.h"
+#include "platform/util/shutdown_signal.h"
+#include "robot/sensing/fake_lola.h"
 
 namespace naoloop::cli {
 namespace {

@@ -15,9 +15,9 @@
 #include <string>
 
 #include "command.h"
-#include "kinematics/robot_model.h"
-#include "util/config_dir.h"
-#include "util/input_error.h"
+#include "platform/kinematics/robot_model.h"
+#include "platform/util/config_dir.h"
+#include "platform/util/input_error.h"
 
 namespace naoloop::cli {
 namespace {

@@ -19,11 +19,11 @@
 #include <string>
 #include <vector>
 
+#include "calibration/pose_planning/observability.h"
+#include "calibration/pose_planning/pose_file.h"
+#include "calibration/pose_planning/task_accuracy.h"
 #include "command.h"
-#include "planning/observability.h"
-#include "planning/pose_file.h"
-#include "planning/task_accuracy.h"
-#include "util/config_dir.h"
+#include "platform/util/config_dir.h"
 
 namespace naoloop::cli {
 namespace {
@@ -56,7 +56,7 @@ nlohmann::json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
 }
 
-nlohmann::json direction_json(const planning::Direction& d) {
+nlohmann::json direction_json(const pose_planning::Direction& d) {
   nlohmann::json terms = nlohmann::json::object();
   for (const auto& t : d.terms) terms[calibration::kParamNames[t.param]] = t.coefficient;
   return {{"text", d.text}, {"terms", terms}};
@@ -71,18 +71,18 @@ int run_observe(const ObserveCliOptions& o) {
   if (!(o.rank_tolerance > 0 && o.rank_tolerance < 1))
     throw std::invalid_argument("--rank-tol must be in (0, 1)");
   if (!(o.joint_noise_deg >= 0)) throw std::invalid_argument("--joint-noise-deg must be >= 0");
-  planning::ObserveOptions options;
-  options.formulation =
-      o.no_closed_loop ? planning::Formulation::kLeftLegOnly : planning::formulation_from_name(o.formulation);
+  pose_planning::ObserveOptions options;
+  options.formulation = o.no_closed_loop ? pose_planning::Formulation::kLeftLegOnly
+                                         : pose_planning::formulation_from_name(o.formulation);
   options.rank_tolerance = o.rank_tolerance;
   options.joint_noise_rad = o.joint_noise_deg / kDegPerRad;
   const calibration::CalibrationSetup setup = calibration::CalibrationSetup::load(o.urdf, o.cameras, o.board);
-  const std::vector<planning::CalibrationPose> poses = planning::read_pose_file(o.poses);
+  const std::vector<pose_planning::CalibrationPose> poses = pose_planning::read_pose_file(o.poses);
 
   std::cout << "poses: " << o.poses << " (" << poses.size() << ")\n";
   std::vector<std::string> problems;
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const planning::PlannedPose planned = planning::plan_pose(setup, settings.feet, poses[i]);
+    const pose_planning::PlannedPose planned = pose_planning::plan_pose(setup, settings.feet, poses[i]);
     std::cout << "  pose " << std::setw(2) << i << ": " << std::setw(6) << poses[i].camera << " roll "
               << std::fixed << std::setprecision(1) << std::setw(6)
               << poses[i].stance.torso_roll_rad * kDegPerRad << " pitch " << std::setw(6)
@@ -97,11 +97,12 @@ int run_observe(const ObserveCliOptions& o) {
     }
   }
 
-  const planning::ObservabilityReport r = planning::observe_poses(setup, settings, poses, options);
+  const pose_planning::ObservabilityReport r = pose_planning::observe_poses(setup, settings, poses, options);
   const int n = static_cast<int>(r.params.size());
-  std::cout << "\nformulation: " << planning::name_of(options.formulation) << " ("
+  std::cout << "\nformulation: " << pose_planning::name_of(options.formulation) << " ("
             << calibration::name_of(settings.corner_residual) << " corners"
-            << (options.formulation == planning::Formulation::kClosedLoop && settings.closed_loop_residual
+            << (options.formulation == pose_planning::Formulation::kClosedLoop &&
+                        settings.closed_loop_residual
                     ? ", closed loop"
                     : "")
             << (settings.inertial_residual ? ", inertial" : "") << "), " << r.residuals << " residuals\n";
@@ -135,12 +136,13 @@ int run_observe(const ObserveCliOptions& o) {
     std::cout << "\n";
   }
   std::cout << "(Cramer-Rao bound of each parameter for noise at the configured sigmas)\n";
-  planning::TaskFigures task;
+  pose_planning::TaskFigures task;
   const std::vector<double> distances = {1.0, 3.0};
   if (r.full_rank()) {
-    task = planning::task_bounds(planning::task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop,
-                                                            calibration::ParamVector{}, distances),
-                                 r.covariance_rad2, r.params);
+    task = pose_planning::task_bounds(
+        pose_planning::task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop,
+                                        calibration::ParamVector{}, distances),
+        r.covariance_rad2, r.params);
     std::cout << "working stance, top camera: ground bound " << std::setprecision(2) << task.ground_m[0] * 1e3
               << " mm at 1 m, " << task.ground_m[1] * 1e3 << " mm at 3 m; torso bound roll "
               << std::setprecision(4) << task.torso_roll_rad * kDegPerRad << " deg, pitch "
@@ -155,7 +157,7 @@ int run_observe(const ObserveCliOptions& o) {
     nlohmann::json j;
     j["poses_file"] = o.poses;
     j["poses"] = r.poses;
-    j["formulation"] = planning::name_of(options.formulation);
+    j["formulation"] = pose_planning::name_of(options.formulation);
     j["corner_residual"] = calibration::name_of(settings.corner_residual);
     j["residuals"] = r.residuals;
     nlohmann::json names = nlohmann::json::array(), bounds = nlohmann::json::object();

@@ -14,16 +14,16 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "calibration/backlash.h"
+#include "calibration/core/backlash.h"
+#include "calibration/offsets/offsets_archive.h"
+#include "calibration/offsets/wear_history.h"
+#include "calibration/report/wear_plot.h"
+#include "calibration/wire/calibration_codec.h"
 #include "command.h"
-#include "dds/cli_options.h"
-#include "dds/json_codec.h"
-#include "dds/messages.h"
-#include "offsets/offsets_archive.h"
-#include "offsets/wear_history.h"
-#include "report/wear_plot.h"
-#include "util/shutdown_signal.h"
-#include "wire/calibration_codec.h"
+#include "platform/dds/cli_options.h"
+#include "platform/dds/json_codec.h"
+#include "platform/dds/messages.h"
+#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {

@@ -2,7 +2,7 @@
 //
 //   naoloop physics-model --out FILE [--floor-pitch-deg D] [--floor-roll-deg D] [--timestep-s S]
 //                         [--urdf FILE] [--masses FILE] [--servo FILE] [--stand-seconds S]
-// The model is generated from the project's URDF, link masses and servo files (common/physics),
+// The model is generated from the project's URDF, link masses and servo files (common/motion/physics),
 // exactly as the physics backend runs it; prints the file written and the model's total mass.
 // --stand-seconds S also runs the robot holding robot::standing_pose_rad() for S simulated seconds
 // (12 ms cycles) and prints its CoM height, whether it fell and how much faster than real time it ran.
@@ -14,11 +14,11 @@
 #include <string>
 
 #include "command.h"
-#include "physics/link_masses.h"
-#include "physics/mjcf_generator.h"
-#include "physics/physics_robot.h"
-#include "robot/nao_joints.h"
-#include "util/input_error.h"
+#include "motion/physics/link_masses.h"
+#include "motion/physics/mjcf_generator.h"
+#include "motion/physics/physics_robot.h"
+#include "platform/robot/nao_joints.h"
+#include "platform/util/input_error.h"
 
 namespace naoloop::cli {
 namespace {

@@ -22,9 +22,9 @@
 #include <string>
 #include <vector>
 
+#include "calibration/pose_planning/pose_planner.h"
 #include "command.h"
-#include "planning/pose_planner.h"
-#include "util/config_dir.h"
+#include "platform/util/config_dir.h"
 
 namespace naoloop::cli {
 namespace {
@@ -70,7 +70,7 @@ int run_plan(const PlanCliOptions& o) {
       settings.enabled[*p] = names.second;
     }
   }
-  planning::PlannerSettings planner = planning::load_planner_settings(o.settings);
+  pose_planning::PlannerSettings planner = pose_planning::load_planner_settings(o.settings);
   if (o.max_poses < 0) throw std::invalid_argument("--max-poses must be >= 1");
   if (o.max_poses > 0) planner.max_poses = o.max_poses;
   if (o.count < 0) throw std::invalid_argument("--count must be >= 1");
@@ -83,17 +83,17 @@ int run_plan(const PlanCliOptions& o) {
   if (!o.hip_mm.empty()) planner.hip_height_m.clear();
   for (double v : o.hip_mm) planner.hip_height_m.push_back(v * 1e-3);
   if (!o.cameras.empty()) planner.cameras = o.cameras;
-  if (!o.criterion.empty()) planner.criterion = planning::criterion_from_name(o.criterion);
+  if (!o.criterion.empty()) planner.criterion = pose_planning::criterion_from_name(o.criterion);
   const calibration::CalibrationSetup setup =
       calibration::CalibrationSetup::load(o.urdf, o.camera_intrinsics, o.board);
 
-  const planning::PosePlan plan = planning::plan_poses(
+  const pose_planning::PosePlan plan = pose_planning::plan_poses(
       setup, settings, planner, [](const std::string& text) { std::cerr << "plan-poses: " << text << "\n"; });
 
   std::cout << "candidates: " << plan.candidates_total << " in the grid, " << plan.candidates_reachable
             << " reachable with the marker in view, " << plan.candidates_fixed_side
             << " with every joint approached from its working-configuration side\n";
-  std::cout << "criterion: " << planning::name_of(planner.criterion) << ", encoder noise "
+  std::cout << "criterion: " << pose_planning::name_of(planner.criterion) << ", encoder noise "
             << planner.joint_noise_rad * kDegPerRad << " deg in the information, " << plan.params.size()
             << " parameters\n\n";
   std::cout << std::setw(3) << "N" << std::setw(7) << "rank" << std::setw(12) << "condition" << std::setw(10)
@@ -103,8 +103,8 @@ int run_plan(const PlanCliOptions& o) {
   std::cout << std::setw(11) << "torso_roll" << std::setw(12) << "torso_pitch" << std::setw(12) << "solve_std"
             << "\n";
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
-    const planning::PlanStep& s = plan.steps[k];
-    const planning::ObservabilityReport& r = s.observability;
+    const pose_planning::PlanStep& s = plan.steps[k];
+    const pose_planning::ObservabilityReport& r = s.observability;
     double worst = -1;
     int worst_param = -1;
     for (std::size_t i = 0; i < r.params.size(); ++i) {
@@ -129,7 +129,7 @@ int run_plan(const PlanCliOptions& o) {
       << "(bounds: Cramer-Rao, deg and mm, noise at the configured sigmas; ground: top camera in the working"
          " stance;\n solve_std: the largest std calibrate() will report, against its verdict's "
       << settings.max_std_rad * kDegPerRad << " deg)\n\n";
-  const planning::PlanStep& chosen = plan.steps[static_cast<std::size_t>(plan.chosen_step)];
+  const pose_planning::PlanStep& chosen = plan.steps[static_cast<std::size_t>(plan.chosen_step)];
   std::cout << "chosen: " << chosen.poses << " poses ("
             << (plan.targets_met ? "targets met" : "TARGETS NOT MET: the largest set is given") << ")\n";
   for (std::size_t i = 0; i < plan.poses.size(); ++i) {
@@ -149,7 +149,7 @@ int run_plan(const PlanCliOptions& o) {
   if (!o.out.empty()) {
     std::ofstream out(o.out);
     if (!out) throw std::runtime_error("cannot write '" + o.out + "'");
-    out << planning::plan_to_yaml(plan, planner);
+    out << pose_planning::plan_to_yaml(plan, planner);
     std::cout << "pose file: " << o.out << "\n";
   }
   if (!o.json_out.empty()) {
@@ -157,7 +157,7 @@ int run_plan(const PlanCliOptions& o) {
     j["candidates"] = {{"grid", plan.candidates_total},
                        {"reachable", plan.candidates_reachable},
                        {"fixed_side", plan.candidates_fixed_side}};
-    j["criterion"] = planning::name_of(planner.criterion);
+    j["criterion"] = pose_planning::name_of(planner.criterion);
     nlohmann::json steps = nlohmann::json::array();
     for (const auto& s : plan.steps) {
       nlohmann::json step;

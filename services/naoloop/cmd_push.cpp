@@ -12,11 +12,11 @@
 #include <sstream>
 
 #include "command.h"
-#include "dds/cli_options.h"
-#include "dds/json_codec.h"
+#include "platform/dds/cli_options.h"
+#include "platform/dds/json_codec.h"
+#include "platform/util/cli_validators.h"
+#include "platform/util/shutdown_signal.h"
 #include "push_sender.h"
-#include "util/cli_validators.h"
-#include "util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {

@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "command.h"
-#include "dds/cli_options.h"
-#include "dds/raw_recorder.h"
-#include "util/shutdown_signal.h"
+#include "platform/dds/cli_options.h"
+#include "platform/dds/raw_recorder.h"
+#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {

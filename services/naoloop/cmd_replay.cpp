@@ -7,10 +7,10 @@
 #include <memory>
 
 #include "command.h"
-#include "dds/cli_options.h"
-#include "dds/raw_replayer.h"
-#include "recording/mcap_types.h"
-#include "util/shutdown_signal.h"
+#include "platform/dds/cli_options.h"
+#include "platform/dds/raw_replayer.h"
+#include "platform/recording/mcap_types.h"
+#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {

@@ -1,4 +1,4 @@
-// naoloop security: the team's DDS Security PKI (common/security/team_pki.h).
+// naoloop security: the team's DDS Security PKI (common/platform/security/team_pki.h).
 //   init DIR            identity CA, permissions CA and the signed governance
 //   add-robot ID        a robot's certificate, private key (0600) and signed permissions
 //   add-station ID      the same for a station (the solver, the front end, the tools)
@@ -10,9 +10,9 @@
 #include <memory>
 
 #include "command.h"
-#include "security/security_files.h"
-#include "security/team_pki.h"
-#include "util/input_error.h"
+#include "platform/security/security_files.h"
+#include "platform/security/team_pki.h"
+#include "platform/util/input_error.h"
 
 namespace naoloop::cli {
 namespace {

@@ -14,13 +14,13 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "calibration/pose_planning/pose_file.h"
+#include "calibration/rig/template_robot.h"
+#include "calibration/vision/board.h"
+#include "calibration/vision/camera_model.h"
+#include "calibration/vision/renderer.h"
 #include "command.h"
-#include "planning/pose_file.h"
-#include "sim/template_robot.h"
-#include "util/angles.h"
-#include "vision/board.h"
-#include "vision/camera_model.h"
-#include "vision/renderer.h"
+#include "platform/util/angles.h"
 
 namespace naoloop::cli {
 namespace {
@@ -39,10 +39,10 @@ int run_sim_render(const SimRenderOptions& o) {
   const auto setup = calibration::CalibrationSetup::load_default();
   const kinematics::FeetPlacement feet;
   const auto poses =
-      planning::read_pose_file(o.pose_file.empty() ? planning::default_pose_file() : o.pose_file);
-  sim::TemplateRobotOptions robot_options;
+      pose_planning::read_pose_file(o.pose_file.empty() ? pose_planning::default_pose_file() : o.pose_file);
+  rig::TemplateRobotOptions robot_options;
   robot_options.backlash_rad = util::deg_to_rad(o.backlash_deg);
-  sim::TemplateRobot robot(setup.model, feet, o.seed, robot_options);
+  rig::TemplateRobot robot(setup.model, feet, o.seed, robot_options);
   const auto board = camera::load_checkerboard(camera::default_board_path());
   const vision::RenderSettings settings =
       o.ideal ? vision::RenderSettings::ideal()
@@ -50,7 +50,7 @@ int run_sim_render(const SimRenderOptions& o) {
   std::filesystem::create_directories(o.out_dir);
   int written = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const auto plan = planning::plan_pose(setup, feet, poses[i]);
+    const auto plan = pose_planning::plan_pose(setup, feet, poses[i]);
     for (const auto& problem : plan.problems)
       std::cerr << "naoloop sim-render: pose " << i << ": " << problem << "\n";
     robot.command(plan.targets_rad);

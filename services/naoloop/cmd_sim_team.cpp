@@ -11,11 +11,11 @@
 #include <memory>
 
 #include "command.h"
-#include "dds/cli_options.h"
+#include "platform/dds/cli_options.h"
+#include "platform/util/input_error.h"
+#include "platform/util/shutdown_signal.h"
 #include "sim_team_report.h"
 #include "sim_team_run.h"
-#include "util/input_error.h"
-#include "util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {

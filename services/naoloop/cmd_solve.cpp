@@ -19,13 +19,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "calibration/backlash_solve.h"
-#include "calibration/calibrator.h"
-#include "calibration/exports.h"
+#include "calibration/core/backlash_solve.h"
+#include "calibration/core/calibrator.h"
+#include "calibration/core/exports.h"
 #include "command.h"
+#include "platform/recording/mcap_reader.h"
+#include "platform/util/config_dir.h"
 #include "recorded_samples.h"
-#include "recording/mcap_reader.h"
-#include "util/config_dir.h"
 
 namespace naoloop::cli {
 namespace {

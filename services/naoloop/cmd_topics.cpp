@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
-#include "dds/cli_options.h"
-#include "dds/discovery_monitor.h"
-#include "dds/participant.h"
-#include "util/shutdown_signal.h"
+#include "platform/dds/cli_options.h"
+#include "platform/dds/discovery_monitor.h"
+#include "platform/dds/participant.h"
+#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {

@@ -1,6 +1,6 @@
 // naoloop tune-balance --controller NAME --method tyreus-luyben|nelder-mead [--out FILE]: tunes a balance
-// controller's gains on the simulated stability experiments (common/stability_experiments/tuning.h) and
-// writes them as a balance.yaml section whose comment gives the command, the objective and the date-free
+// controller's gains on the simulated stability experiments (common/motion/stability_experiments/tuning.h)
+// and writes them as a balance.yaml section whose comment gives the command, the objective and the date-free
 // run description (so the shipped gains can be reproduced).
 #include <unistd.h>
 
@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "command.h"
-#include "stability_experiments/tuning.h"
-#include "util/input_error.h"
+#include "motion/stability_experiments/tuning.h"
+#include "platform/util/input_error.h"
 
 namespace naoloop::cli {
 namespace {
@@ -61,7 +61,7 @@ int run_tune_balance(const TuneBalanceOptions& o) {
   text << "# Tuned by: naoloop tune-balance --controller " << o.controller << " --method " << o.method
        << " --iterations " << o.iterations << " --seeds " << o.seeds << (o.quick ? " --quick" : "") << "\n"
        << "# objective " << result.objective << " after " << result.evaluations
-       << " evaluations (common/stability_experiments/tuning.h; lower is better)\n";
+       << " evaluations (common/motion/stability_experiments/tuning.h; lower is better)\n";
   if (!result.notes.empty()) text << "# " << result.notes << "\n";
   text << se::gains_yaml(o.controller, result.gains, result.values);
   std::cout << text.str();

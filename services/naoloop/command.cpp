@@ -4,7 +4,7 @@
 #include <map>
 #include <string>
 
-#include "util/cli_numbers.h"
+#include "platform/util/cli_numbers.h"
 
 namespace naoloop::cli {
 namespace {

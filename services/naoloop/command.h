@@ -9,7 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "util/exit_codes.h"
+#include "platform/util/exit_codes.h"
 
 namespace naoloop::cli {
 

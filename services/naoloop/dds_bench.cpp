@@ -16,9 +16,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "dds/messages.h"
-#include "util/config_dir.h"
-#include "util/shutdown_signal.h"
+#include "platform/dds/messages.h"
+#include "platform/util/config_dir.h"
+#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::cli {
 

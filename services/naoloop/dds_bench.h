@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "dds/dds_options.h"
-#include "util/percentiles.h"
+#include "platform/dds/dds_options.h"
+#include "platform/util/percentiles.h"
 
 namespace naoloop::cli {
 

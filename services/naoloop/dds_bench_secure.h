@@ -1,5 +1,5 @@
-// bench-dds --secure: the same rows with DDS Security on (the team rules of common/security; a run PKI
-// with one station identity at both ends of the project's path), merged into the plain rows:
+// bench-dds --secure: the same rows with DDS Security on (the team rules of common/platform/security; a run
+// PKI with one station identity at both ends of the project's path), merged into the plain rows:
 //   secure_us         {p50, p99, max} of the project's path with security on
 //   secure_ratio_p50  secure p50 / plain project p50 (and secure_ratio_p99)
 //   secure_mb_s       the secure path's burst throughput

@@ -2,8 +2,8 @@
 
 #include <cctype>
 
-#include "util/input_error.h"
-#include "util/integer_text.h"
+#include "platform/util/input_error.h"
+#include "platform/util/integer_text.h"
 
 namespace naoloop::cli {
 namespace {

@@ -7,7 +7,7 @@
 //   torso_pitch_rad              a member
 //   gyro_rad_s[1]                an array element
 //   position_rad[3]              the 4th member of a map in its order (joint maps keep the wire
-//   position_rad.LShoulderPitch  order of common/robot/nao_joints.h), or the member by name
+//   position_rad.LShoulderPitch  order of common/platform/robot/nao_joints.h), or the member by name
 //   terms[name=pitch_error_rad]  in an array of maps, the one whose `key` is `value`; in a map of
 //   terms.pitch_error_rad        named values (StabilityState terms), the value of that name
 //

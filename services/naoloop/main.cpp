@@ -3,7 +3,7 @@
 #include <string>
 
 #include "command.h"
-#include "util/exit_codes.h"
+#include "platform/util/exit_codes.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"naoloop: NAO joint and camera calibration over DDS"};

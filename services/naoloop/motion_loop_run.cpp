@@ -11,9 +11,9 @@
 #include <thread>
 
 #include "executable_dir.h"
-#include "robot/nao_joints.h"
-#include "util/child_process.h"
-#include "util/shutdown_signal.h"
+#include "platform/robot/nao_joints.h"
+#include "platform/util/child_process.h"
+#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "dds/messages.h"
-#include "util/percentiles.h"
+#include "platform/dds/messages.h"
+#include "platform/util/percentiles.h"
 
 namespace naoloop::cli {
 

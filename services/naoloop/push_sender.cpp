@@ -4,8 +4,8 @@
 #include <cmath>
 #include <thread>
 
-#include "util/input_error.h"
-#include "util/shutdown_signal.h"
+#include "platform/util/input_error.h"
+#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {

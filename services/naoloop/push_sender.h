@@ -11,8 +11,8 @@
 #include <functional>
 #include <string>
 
-#include "dds/discovery_monitor.h"
-#include "dds/messages.h"
+#include "platform/dds/discovery_monitor.h"
+#include "platform/dds/messages.h"
 
 namespace naoloop::cli {
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "dds/topics.h"
-#include "recording/cdr_decode.h"
-#include "wire/calibration_codec.h"
+#include "calibration/wire/calibration_codec.h"
+#include "platform/dds/topics.h"
+#include "platform/recording/cdr_decode.h"
 
 namespace naoloop::cli {
 namespace {

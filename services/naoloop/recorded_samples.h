@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "calibration_data/samples.h"
-#include "dds/messages.h"
-#include "recording/mcap_reader.h"
+#include "calibration/core/samples.h"
+#include "platform/dds/messages.h"
+#include "platform/recording/mcap_reader.h"
 
 namespace naoloop::cli {
 

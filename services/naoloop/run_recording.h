@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "util/child_process.h"
+#include "platform/util/child_process.h"
 
 namespace naoloop::cli {
 

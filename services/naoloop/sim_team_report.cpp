@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "team_sim/team_benchmark.h"
-#include "team_sim/team_plots.h"
+#include "team/team_sim/team_benchmark.h"
+#include "team/team_sim/team_plots.h"
 
 namespace naoloop::cli {
 

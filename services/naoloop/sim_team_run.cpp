@@ -7,18 +7,18 @@
 #include <stdexcept>
 #include <vector>
 
-#include "dds/messages.h"
-#include "dds/participant.h"
-#include "dds/topics.h"
 #include "executable_dir.h"
-#include "spl/game_control_data.h"
-#include "spl/udp_socket.h"
-#include "team/formation.h"
-#include "team_coordination/team_wire.h"
+#include "platform/dds/messages.h"
+#include "platform/dds/participant.h"
+#include "platform/dds/topics.h"
+#include "platform/util/child_process.h"
+#include "platform/util/shutdown_signal.h"
+#include "team/core/formation.h"
+#include "team/spl/game_control_data.h"
+#include "team/spl/udp_socket.h"
+#include "team/team_coordination/team_wire.h"
+#include "team/team_sim/team_world.h"
 #include "team_relay.h"
-#include "team_sim/team_world.h"
-#include "util/child_process.h"
-#include "util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {

@@ -1,4 +1,4 @@
-// One run of `naoloop sim-team`: the team world of common/team_sim, five naoloop-team processes
+// One run of `naoloop sim-team`: the team world of common/team/team_sim, five naoloop-team processes
 // over DDS, the GameController's packets and the team channel (team_relay.h) on 127.0.0.1, in
 // lockstep per team cycle.
 //
@@ -15,10 +15,10 @@
 #include <optional>
 #include <string>
 
-#include "dds/dds_options.h"
-#include "team/roles.h"
-#include "team_sim/in_process_run.h"
-#include "team_sim/sync_metrics.h"
+#include "platform/dds/dds_options.h"
+#include "team/core/roles.h"
+#include "team/team_sim/in_process_run.h"
+#include "team/team_sim/sync_metrics.h"
 
 namespace naoloop::cli {
 

@@ -6,20 +6,20 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "calibration/backlash.h"
-#include "session_store.h"
-#include "util/input_error.h"
+#include "calibration/core/backlash.h"
+#include "calibration/station/session_store.h"
+#include "platform/util/input_error.h"
 
 namespace naoloop::cli {
 
-std::vector<planning::PlannedPose> load_pose_plan(const calibration::CalibrationSetup& setup,
-                                                  const std::string& pose_file) {
-  const auto poses = planning::read_pose_file(pose_file);
-  std::vector<planning::PlannedPose> plan;
+std::vector<pose_planning::PlannedPose> load_pose_plan(const calibration::CalibrationSetup& setup,
+                                                       const std::string& pose_file) {
+  const auto poses = pose_planning::read_pose_file(pose_file);
+  std::vector<pose_planning::PlannedPose> plan;
   std::string problems;
   kinematics::FeetPlacement feet;
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    plan.push_back(planning::plan_pose(setup, feet, poses[i]));
+    plan.push_back(pose_planning::plan_pose(setup, feet, poses[i]));
     for (const auto& p : plan.back().problems) problems += "\n  pose " + std::to_string(i) + ": " + p;
   }
   if (!problems.empty())

@@ -6,18 +6,18 @@
 #include <string>
 #include <vector>
 
-#include "calibration/calibrator.h"
-#include "calibration_data/settings.h"
-#include "calibration_session.h"
-#include "dds/messages.h"
-#include "planning/pose_file.h"
-#include "report/calibration_report.h"
+#include "calibration/core/calibrator.h"
+#include "calibration/core/settings.h"
+#include "calibration/pose_planning/pose_file.h"
+#include "calibration/report/calibration_report.h"
+#include "calibration/station/calibration_session.h"
+#include "platform/dds/messages.h"
 
 namespace naoloop::cli {
 
 // Plans every pose of the file; throws std::invalid_argument listing each unusable pose and why.
-std::vector<planning::PlannedPose> load_pose_plan(const calibration::CalibrationSetup& setup,
-                                                  const std::string& pose_file);
+std::vector<pose_planning::PlannedPose> load_pose_plan(const calibration::CalibrationSetup& setup,
+                                                       const std::string& pose_file);
 
 // parameter | estimate deg | std deg (| truth deg | error deg when truth is given, in the same order).
 void print_result_table(std::ostream& out, const msg::CalibrationOffsets& result,

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <tuple>
 
-#include "spl/team_message.h"
+#include "team/spl/team_message.h"
 
 namespace naoloop::cli {
 

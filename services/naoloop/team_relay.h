@@ -14,8 +14,8 @@
 #include <random>
 #include <vector>
 
-#include "spl/drop_reason.h"
-#include "spl/udp_socket.h"
+#include "team/spl/drop_reason.h"
+#include "team/spl/udp_socket.h"
 
 namespace naoloop::cli {
 

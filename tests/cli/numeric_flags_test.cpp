@@ -26,8 +26,8 @@
 #include <vector>
 
 #include "command.h"
+#include "platform/util/exit_codes.h"
 #include "support/process_helpers.h"
-#include "util/exit_codes.h"
 
 namespace naoloop {
 namespace {

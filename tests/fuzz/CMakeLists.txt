@@ -23,7 +23,7 @@ endfunction()
 
 naoloop_fuzz_target(fuzz_samples_json LIBS naoloop_calibration_data)
 naoloop_fuzz_target(fuzz_settings_yaml LIBS naoloop_calibration_data)
-naoloop_fuzz_target(fuzz_pose_yaml LIBS naoloop_planning)
+naoloop_fuzz_target(fuzz_pose_yaml LIBS naoloop_pose_planning)
 naoloop_fuzz_target(fuzz_camera_yaml LIBS naoloop_camera)
 naoloop_fuzz_target(fuzz_board_yaml LIBS naoloop_camera)
 naoloop_fuzz_target(fuzz_detector_settings_yaml LIBS naoloop_vision)
@@ -41,7 +41,7 @@ add_executable(make_fuzz_seeds make_fuzz_seeds.cpp)
 target_compile_options(make_fuzz_seeds PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(make_fuzz_seeds PRIVATE naoloop_recording naoloop_offsets naoloop_vision)
 
-# The league's packet parsers (common/spl); make_spl_fuzz_seeds writes their committed seeds.
+# The league's packet parsers (common/team/spl); make_spl_fuzz_seeds writes their committed seeds.
 naoloop_fuzz_target(fuzz_game_control LIBS naoloop_spl)
 naoloop_fuzz_target(fuzz_team_message LIBS naoloop_spl)
 add_executable(make_spl_fuzz_seeds make_spl_fuzz_seeds.cpp)

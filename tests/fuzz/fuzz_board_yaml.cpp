@@ -1,5 +1,5 @@
-// Board YAML through the calibration's loader (common/camera): one call to the path-based loader.
-#include "camera/checkerboard.h"
+// Board YAML through the calibration's loader (common/calibration/camera): one call to the path-based loader.
+#include "calibration/camera/checkerboard.h"
 #include "fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

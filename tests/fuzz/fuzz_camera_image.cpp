@@ -1,8 +1,8 @@
 // The camera_image wire message as the marker detection service decodes it
-// (common/wire decode_image: YUV422, BGR8, MONO8 and JPEG through common/vision).
+// (common/calibration/wire decode_image: YUV422, BGR8, MONO8 and JPEG through common/calibration/vision).
 // Input layout: u8 format, u16 width, u16 height (little endian), then the pixel data.
+#include "calibration/wire/camera_codec.h"
 #include "fuzz/fuzz_support.h"
-#include "wire/camera_codec.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 5) return 0;

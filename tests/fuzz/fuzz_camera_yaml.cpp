@@ -1,5 +1,6 @@
-// Camera YAML through the calibration's loader (common/camera): one call to the path-based loader.
-#include "camera/pinhole_camera.h"
+// Camera YAML through the calibration's loader (common/calibration/camera): one call to the path-based
+// loader.
+#include "calibration/camera/pinhole_camera.h"
 #include "fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

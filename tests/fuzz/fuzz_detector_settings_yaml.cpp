@@ -1,6 +1,6 @@
-// Detector settings YAML (common/vision/detector.cpp): load_detector_settings on a file.
+// Detector settings YAML (common/calibration/vision/detector.cpp): load_detector_settings on a file.
+#include "calibration/vision/detector.h"
 #include "fuzz/fuzz_support.h"
-#include "vision/detector.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static naoloop::fuzz::InputFile file("detector.yaml");

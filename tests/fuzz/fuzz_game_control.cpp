@@ -1,11 +1,11 @@
-// GameController data v18 and return data v4 (common/spl): every input is refused with a reason or
+// GameController data v18 and return data v4 (common/team/spl): every input is refused with a reason or
 // accepted; an accepted packet serialises back to exactly its bytes. The first byte picks our team
 // (0: any game) and which parser, the rest is the packet.
 #include <cstdlib>
 #include <vector>
 
-#include "spl/game_control_data.h"
-#include "spl/return_data.h"
+#include "team/spl/game_control_data.h"
+#include "team/spl/return_data.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;

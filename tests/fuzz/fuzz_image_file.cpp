@@ -1,10 +1,10 @@
-// An image file as `naoloop detect` reads it (common/vision/marker_tool.cpp: read_image_file, the
+// An image file as `naoloop detect` reads it (common/calibration/vision/marker_tool.cpp: read_image_file, the
 // strict PNG / JPEG decoder of image_decode.h, then the marker detector), with the project's board
 // and detector settings. A damaged image is refused (util::InputError), never searched as half an image.
 #include <sstream>
 
+#include "calibration/vision/marker_tool.h"
 #include "fuzz/fuzz_support.h"
-#include "vision/marker_tool.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static naoloop::fuzz::InputFile file("image");

@@ -1,7 +1,7 @@
-// MCAP reading (common/recording/mcap_reader.cpp): open through the summary, verify the whole
+// MCAP reading (common/platform/recording/mcap_reader.cpp): open through the summary, verify the whole
 // file, and read every message through the indexes.
 #include "fuzz/fuzz_support.h"
-#include "recording/mcap_reader.h"
+#include "platform/recording/mcap_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static naoloop::fuzz::InputFile file("input.mcap");

@@ -1,10 +1,10 @@
-// MCAP recovery (common/recording/mcap_reader.cpp): recover() of any input, then the recovered
+// MCAP recovery (common/platform/recording/mcap_reader.cpp): recover() of any input, then the recovered
 // file must open and verify as sound.
 #include <cstdio>
 #include <cstdlib>
 
 #include "fuzz/fuzz_support.h"
-#include "recording/mcap_reader.h"
+#include "platform/recording/mcap_reader.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
-// Offsets files (common/offsets/robot_offsets.cpp): load_offsets on a file, as the archive and the
-// robots read them.
+// Offsets files (common/calibration/offsets/robot_offsets.cpp): load_offsets on a file, as the archive and
+// the robots read them.
+#include "calibration/offsets/robot_offsets.h"
 #include "fuzz/fuzz_support.h"
-#include "offsets/robot_offsets.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static naoloop::fuzz::InputFile file("offsets.yaml");

@@ -1,5 +1,5 @@
-// Samples JSON (common/calibration/samples.cpp): parse_samples_json on the raw text.
-#include "calibration_data/samples.h"
+// Samples JSON (common/calibration/core/samples.cpp): parse_samples_json on the raw text.
+#include "calibration/core/samples.h"
 #include "fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

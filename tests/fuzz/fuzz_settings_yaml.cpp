@@ -1,5 +1,5 @@
-// Calibration settings (common/calibration/settings.cpp): load_settings on a file.
-#include "calibration_data/settings.h"
+// Calibration settings (common/calibration/core/settings.cpp): load_settings on a file.
+#include "calibration/core/settings.h"
 #include "fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

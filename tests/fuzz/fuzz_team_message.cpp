@@ -1,10 +1,10 @@
-// The team message (common/spl/team_message.h): every input is refused with a reason or accepted
+// The team message (common/team/spl/team_message.h): every input is refused with a reason or accepted
 // with every field in its documented range, and an accepted message encodes to one that decodes to
 // the same values. The first byte is our team, the rest the message.
 #include <cmath>
 #include <cstdlib>
 
-#include "spl/team_message.h"
+#include "team/spl/team_message.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;

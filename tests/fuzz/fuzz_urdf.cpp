@@ -1,4 +1,4 @@
-// URDF (common/kinematics/robot_model.cpp): RobotModel::from_urdf_string on the raw text.
+// URDF (common/platform/kinematics/robot_model.cpp): RobotModel::from_urdf_string on the raw text.
 //
 // And the guard of config::check_xml_text: any text it accepts, urdfdom's parser (TinyXML) must
 // parse without reading past the terminating NUL. The text is parsed again from a copy that ends at
@@ -6,9 +6,9 @@
 // string happens to hold something parseable (seed truncated-utf8-lead-byte.urdf).
 #include <tinyxml.h>
 
-#include "config/xml_text.h"
 #include "fuzz/fuzz_support.h"
-#include "kinematics/robot_model.h"
+#include "platform/config/xml_text.h"
+#include "platform/kinematics/robot_model.h"
 #include "support/guarded_c_string.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

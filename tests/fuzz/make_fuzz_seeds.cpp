@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "offsets/robot_offsets.h"
-#include "recording/mcap_writer.h"
-#include "vision/yuv422.h"
+#include "calibration/offsets/robot_offsets.h"
+#include "calibration/vision/yuv422.h"
+#include "platform/recording/mcap_writer.h"
 
 namespace {
 

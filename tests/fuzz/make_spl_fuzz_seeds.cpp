@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "spl/game_control_data.h"
-#include "spl/return_data.h"
-#include "spl/team_message.h"
+#include "team/spl/game_control_data.h"
+#include "team/spl/return_data.h"
+#include "team/spl/team_message.h"
 
 namespace {
 

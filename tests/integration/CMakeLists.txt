@@ -14,7 +14,7 @@ add_dependencies(station_integration_tests naoloop naoloop-sensing naoloop-marke
 # Across hosts: robot and station in two network namespaces (needs root; skipped otherwise).
 naoloop_test(netns_integration_tests
   SOURCES netns_integration_test.cpp netns.cpp
-  LIBS naoloop_util naoloop_calibration naoloop_sim nlohmann_json::nlohmann_json
+  LIBS naoloop_util naoloop_calibration naoloop_rig nlohmann_json::nlohmann_json
   LABELS integration netns)
 add_dependencies(netns_integration_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "util/child_process.h"
+#include "platform/util/child_process.h"
 
 namespace naoloop {
 namespace {

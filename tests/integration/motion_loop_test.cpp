@@ -12,10 +12,10 @@
 #include <thread>
 #include <vector>
 
-#include "dds/messages.h"
-#include "robot/nao_joints.h"
+#include "platform/dds/messages.h"
+#include "platform/robot/nao_joints.h"
+#include "platform/util/child_process.h"
 #include "support/process_helpers.h"
-#include "util/child_process.h"
 
 namespace naoloop {
 namespace {

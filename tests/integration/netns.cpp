@@ -10,7 +10,7 @@
 #include <sstream>
 #include <thread>
 
-#include "util/child_process.h"
+#include "platform/util/child_process.h"
 
 namespace naoloop::netns {
 namespace {

@@ -26,11 +26,11 @@
 #include <optional>
 #include <set>
 
-#include "calibration/ground_projection.h"
-#include "calibration_data/settings.h"
+#include "calibration/core/ground_projection.h"
+#include "calibration/core/settings.h"
+#include "calibration/rig/template_robot.h"
 #include "integration/netns.h"
-#include "sim/template_robot.h"
-#include "util/child_process.h"
+#include "platform/util/child_process.h"
 
 namespace naoloop {
 namespace {
@@ -191,7 +191,7 @@ void run_across_hosts(const Variant& v) {
   EXPECT_TRUE(result["accepted"].get<bool>()) << result["verdict"];
   EXPECT_TRUE(doc["applied"].get<bool>());
   ASSERT_GE(result["parameters"].size(), 20u);
-  const calibration::ParamVector truth = sim::load_hidden_parameters(truth_file);
+  const calibration::ParamVector truth = rig::load_hidden_parameters(truth_file);
   calibration::ParamVector estimate{};
   double worst_sigmas = 0.0;
   for (const auto& p : result["parameters"]) {

@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "dds/messages.h"
-#include "offsets/offsets_archive.h"
-#include "offsets/robot_offsets.h"
+#include "calibration/offsets/offsets_archive.h"
+#include "calibration/offsets/robot_offsets.h"
+#include "calibration/wire/calibration_codec.h"
+#include "platform/dds/messages.h"
+#include "platform/util/child_process.h"
 #include "support/process_helpers.h"
-#include "util/child_process.h"
-#include "wire/calibration_codec.h"
 
 namespace naoloop {
 namespace {

@@ -10,7 +10,7 @@
 #include <set>
 #include <sstream>
 
-#include "util/child_process.h"
+#include "platform/util/child_process.h"
 
 namespace naoloop {
 namespace {

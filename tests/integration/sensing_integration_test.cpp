@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "util/child_process.h"
+#include "platform/util/child_process.h"
 
 namespace naoloop {
 namespace {

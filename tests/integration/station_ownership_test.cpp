@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "platform/util/child_process.h"
 #include "support/process_helpers.h"
-#include "util/child_process.h"
 
 namespace naoloop {
 namespace {

@@ -27,11 +27,11 @@
 #include <sstream>
 #include <thread>
 
-#include "dds/messages.h"
-#include "dds/participant.h"
-#include "offsets/robot_offsets.h"
-#include "robot/nao_joints.h"
-#include "util/child_process.h"
+#include "calibration/offsets/robot_offsets.h"
+#include "platform/dds/messages.h"
+#include "platform/dds/participant.h"
+#include "platform/robot/nao_joints.h"
+#include "platform/util/child_process.h"
 
 namespace naoloop {
 namespace {

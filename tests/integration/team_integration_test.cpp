@@ -12,14 +12,14 @@
 #include <thread>
 #include <vector>
 
-#include "dds/messages.h"
-#include "dds/participant.h"
-#include "dds/topics.h"
-#include "spl/game_control_data.h"
-#include "spl/return_data.h"
-#include "spl/team_message.h"
-#include "spl/udp_socket.h"
-#include "util/child_process.h"
+#include "platform/dds/messages.h"
+#include "platform/dds/participant.h"
+#include "platform/dds/topics.h"
+#include "platform/util/child_process.h"
+#include "team/spl/game_control_data.h"
+#include "team/spl/return_data.h"
+#include "team/spl/team_message.h"
+#include "team/spl/udp_socket.h"
 
 namespace naoloop {
 namespace {

@@ -3,7 +3,7 @@
 if(CMAKE_GENERATOR MATCHES "Makefiles")
   add_test(NAME Structure.SensingLinksNoCeres
            COMMAND ${CMAKE_COMMAND}
-                   -DLINK_FILE=${CMAKE_BINARY_DIR}/services/sensing/CMakeFiles/naoloop-sensing.dir/link.txt
+                   -DLINK_FILE=${CMAKE_BINARY_DIR}/services/robot/sensing/CMakeFiles/naoloop-sensing.dir/link.txt
                    -DFORBIDDEN=ceres -P ${CMAKE_CURRENT_SOURCE_DIR}/check_link_line.cmake)
   set_tests_properties(Structure.SensingLinksNoCeres PROPERTIES LABELS unit)
 endif()

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <utility>
 
-#include "util/child_process.h"
+#include "platform/util/child_process.h"
 
 namespace naoloop::test {
 

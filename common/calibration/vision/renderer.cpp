@@ -1,0 +1,560 @@
+#include "calibration/vision/renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <stdexcept>
+
+#include "calibration/vision/yuv422.h"
+#include "platform/config/yaml_fields.h"
+#include "platform/util/angles.h"
+#include "platform/util/config_dir.h"
+
+namespace naoloop::vision {
+
+namespace {
+
+using util::kPi;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A small convex polygon with a fixed capacity (a quadrilateral clipped by at most four half-planes).
+struct Poly {
+  std::array<cv::Point2d, 16> p;
+  int n = 0;
+};
+
+// Keeps the part of `in` where nx * x + ny * y + d >= 0.
+void clip_halfplane(const Poly& in, double nx, double ny, double d, Poly* out) {
+  out->n = 0;
+  if (in.n == 0) return;
+  for (int i = 0; i < in.n; ++i) {
+    const cv::Point2d& a = in.p[static_cast<std::size_t>(i)];
+    const cv::Point2d& b = in.p[static_cast<std::size_t>((i + 1) % in.n)];
+    const double sa = nx * a.x + ny * a.y + d;
+    const double sb = nx * b.x + ny * b.y + d;
+    if (sa >= 0.0 && out->n < 16) out->p[static_cast<std::size_t>(out->n++)] = a;
+    if ((sa >= 0.0) != (sb >= 0.0) && out->n < 16) {
+      const double t = sa / (sa - sb);
+      out->p[static_cast<std::size_t>(out->n++)] = a + t * (b - a);
+    }
+  }
+}
+
+double poly_area(const Poly& q) {
+  double s = 0.0;
+  for (int i = 0; i < q.n; ++i) {
+    const cv::Point2d& a = q.p[static_cast<std::size_t>(i)];
+    const cv::Point2d& b = q.p[static_cast<std::size_t>((i + 1) % q.n)];
+    s += a.x * b.y - a.y * b.x;
+  }
+  return 0.5 * std::abs(s);
+}
+
+// Area of q inside the axis-aligned box [a0, a1] x [b0, b1].
+double area_in_box(const Poly& q, double a0, double a1, double b0, double b1) {
+  Poly t1, t2;
+  clip_halfplane(q, 1.0, 0.0, -a0, &t1);
+  clip_halfplane(t1, -1.0, 0.0, a1, &t2);
+  clip_halfplane(t2, 0.0, 1.0, -b0, &t1);
+  clip_halfplane(t1, 0.0, -1.0, b1, &t2);
+  return poly_area(t2);
+}
+
+cv::Vec3f to_linear_bgr(const Rgb& c, double gamma) {
+  const auto lin = [gamma](double v) {
+    return static_cast<float>(std::pow(std::clamp(v / 255.0, 0.0, 1.0), gamma));
+  };
+  return {lin(c.b), lin(c.g), lin(c.r)};
+}
+
+cv::Vec3f desaturate(const cv::Vec3f& c, double s) {
+  const float grey = (c[0] + c[1] + c[2]) / 3.0f;
+  const float k = static_cast<float>(s);
+  return {grey + k * (c[0] - grey), grey + k * (c[1] - grey), grey + k * (c[2] - grey)};
+}
+
+// A convex polygon as inward half-planes (unit normals), for coverage tests.
+struct ConvexRegion {
+  std::vector<cv::Vec3d> planes;  // nx, ny, d: inside where nx * x + ny * y + d >= 0
+  cv::Rect bbox;
+};
+
+ConvexRegion make_region(const std::vector<cv::Point2d>& poly_in, int w, int h) {
+  std::vector<cv::Point2f> pts(poly_in.begin(), poly_in.end()), hull;
+  ConvexRegion r;
+  if (pts.size() < 3) return r;
+  cv::convexHull(pts, hull, /*clockwise=*/false);
+  if (hull.size() < 3) return r;
+  double signed_area = 0.0;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const auto& a = hull[i];
+    const auto& b = hull[(i + 1) % hull.size()];
+    signed_area += static_cast<double>(a.x) * b.y - static_cast<double>(a.y) * b.x;
+  }
+  const double orient = signed_area > 0.0 ? 1.0 : -1.0;
+  double minx = 1e18, miny = 1e18, maxx = -1e18, maxy = -1e18;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const cv::Point2d a = hull[i];
+    const cv::Point2d b = hull[(i + 1) % hull.size()];
+    const cv::Point2d e = b - a;
+    const double len = std::hypot(e.x, e.y);
+    if (len < 1e-12) continue;
+    // Inward normal for counter-clockwise order (in a y-down image, orient handles either winding).
+    const double nx = -e.y / len * orient, ny = e.x / len * orient;
+    r.planes.emplace_back(nx, ny, -(nx * a.x + ny * a.y));
+    minx = std::min(minx, a.x), maxx = std::max(maxx, a.x);
+    miny = std::min(miny, a.y), maxy = std::max(maxy, a.y);
+  }
+  const int x0 = std::max(0, static_cast<int>(std::floor(minx)) - 1);
+  const int y0 = std::max(0, static_cast<int>(std::floor(miny)) - 1);
+  const int x1 = std::min(w - 1, static_cast<int>(std::ceil(maxx)) + 1);
+  const int y1 = std::min(h - 1, static_cast<int>(std::ceil(maxy)) + 1);
+  r.bbox = (x1 >= x0 && y1 >= y0) ? cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) : cv::Rect();
+  return r;
+}
+
+bool region_contains(const ConvexRegion& r, const cv::Point2d& p) {
+  if (r.planes.empty()) return false;
+  for (const auto& pl : r.planes) {
+    if (pl[0] * p.x + pl[1] * p.y + pl[2] < 0.0) return false;
+  }
+  return true;
+}
+
+// Fraction of pixel (u, v) covered by the region.
+double region_coverage(const ConvexRegion& r, int u, int v) {
+  double min_d = 1e18;
+  for (const auto& pl : r.planes) min_d = std::min(min_d, pl[0] * u + pl[1] * v + pl[2]);
+  if (min_d >= 0.7072) return 1.0;
+  if (min_d <= -0.7072) return 0.0;
+  Poly a, b;
+  a.n = 4;
+  a.p[0] = {u - 0.5, v - 0.5};
+  a.p[1] = {u + 0.5, v - 0.5};
+  a.p[2] = {u + 0.5, v + 0.5};
+  a.p[3] = {u - 0.5, v + 0.5};
+  for (const auto& pl : r.planes) {
+    clip_halfplane(a, pl[0], pl[1], pl[2], &b);
+    a = b;
+  }
+  return poly_area(a);
+}
+
+double draw(std::mt19937_64& rng, const Range& r) {
+  if (r.max <= r.min) return r.min;
+  return std::uniform_real_distribution<double>(r.min, r.max)(rng);
+}
+
+// A number or [min, max] inside `bounds`.
+void read_range(const config::Fields& f, const std::string& key, const config::Range& bounds, Range* r) {
+  if (!f.has(key)) return;
+  if (f.node()[key].IsScalar()) {
+    r->min = r->max = f.number(key, bounds);
+    return;
+  }
+  const std::vector<double> v = f.numbers(key, 2, 2, bounds);
+  if (!(v[0] <= v[1])) throw f.error(key, "must be [min, max] with min <= max");
+  r->min = v[0];
+  r->max = v[1];
+}
+
+}  // namespace
+
+RenderSettings RenderSettings::ideal() {
+  RenderSettings s;
+  s.exposure = {1.0, 1.0};
+  s.white_balance_jitter = 0.0;
+  s.saturation = {1.0, 1.0};
+  s.illumination_gradient = {0.0, 0.0};
+  s.vignetting = {0.0, 0.0};
+  s.blur_sigma_px = {0.0, 0.0};
+  s.read_noise_dn = {0.0, 0.0};
+  s.shot_noise_dn2_per_dn = 0.0;
+  s.gamma = 1.0;
+  s.yuv422 = false;
+  return s;
+}
+
+void RenderSettings::validate() const {
+  const auto check = [](const Range& r, double lo, double hi, const char* name) {
+    if (!(r.min >= lo && r.max <= hi && r.min <= r.max)) {
+      throw std::invalid_argument(std::string("render setting '") + name + "' out of range");
+    }
+  };
+  check(exposure, 0.01, 100.0, "exposure");
+  check(saturation, 0.0, 1.0, "saturation");
+  check(illumination_gradient, 0.0, 0.9, "illumination_gradient");
+  check(vignetting, 0.0, 0.95, "vignetting");
+  check(blur_sigma_px, 0.0, 20.0, "blur_sigma_px");
+  check(read_noise_dn, 0.0, 100.0, "read_noise_dn");
+  if (!(white_balance_jitter >= 0.0 && white_balance_jitter < 0.9)) {
+    throw std::invalid_argument("render setting 'white_balance_jitter' out of range");
+  }
+  if (!(shot_noise_dn2_per_dn >= 0.0))
+    throw std::invalid_argument("render setting 'shot_noise_dn2_per_dn' < 0");
+  if (!(gamma >= 0.2 && gamma <= 5.0)) throw std::invalid_argument("render setting 'gamma' out of range");
+  if (!(carpet_radius_m > 0.0))
+    throw std::invalid_argument("render setting 'carpet_radius_m' must be positive");
+  if (!(random_occluder_probability >= 0.0 && random_occluder_probability <= 1.0)) {
+    throw std::invalid_argument("render setting 'random_occluder_probability' must be in [0, 1]");
+  }
+}
+
+RenderSettings load_render_settings(const std::string& path) {
+  const config::Fields root = config::YamlFile::load(path).root();
+  root.allow_only({"exposure", "white_balance_jitter", "saturation", "illumination_gradient", "vignetting",
+                   "blur_sigma_px", "read_noise_dn", "shot_noise_dn2_per_dn", "gamma", "yuv422",
+                   "random_occluder_probability", "carpet_radius_m", "background_rgb"});
+  using config::Range;
+  RenderSettings s;
+  read_range(root, "exposure", Range::closed(0.01, 100.0), &s.exposure);
+  read_range(root, "saturation", Range::closed(0.0, 1.0), &s.saturation);
+  read_range(root, "illumination_gradient", Range::closed(0.0, 0.9), &s.illumination_gradient);
+  read_range(root, "vignetting", Range::closed(0.0, 0.95), &s.vignetting);
+  read_range(root, "blur_sigma_px", Range::closed(0.0, 20.0), &s.blur_sigma_px);
+  read_range(root, "read_noise_dn", Range::closed(0.0, 100.0), &s.read_noise_dn);
+  s.white_balance_jitter =
+      root.number_or("white_balance_jitter", s.white_balance_jitter, {0.0, 0.9, false, true});
+  s.shot_noise_dn2_per_dn =
+      root.number_or("shot_noise_dn2_per_dn", s.shot_noise_dn2_per_dn, Range::closed(0.0, 100.0));
+  s.gamma = root.number_or("gamma", s.gamma, Range::closed(0.2, 5.0));
+  s.yuv422 = root.flag_or("yuv422", s.yuv422);
+  s.carpet_radius_m = root.number_or("carpet_radius_m", s.carpet_radius_m, Range::positive(1000.0));
+  s.random_occluder_probability =
+      root.number_or("random_occluder_probability", s.random_occluder_probability, Range::closed(0.0, 1.0));
+  if (root.has("background_rgb")) {
+    const std::vector<double> c = root.numbers("background_rgb", 3, 3, Range::closed(0.0, 255.0));
+    s.background = {c[0], c[1], c[2]};
+  }
+  try {
+    s.validate();
+  } catch (const std::invalid_argument& e) {
+    throw util::InputError(path, "", e.what());
+  }
+  return s;
+}
+
+std::string default_render_settings_path() { return util::config_path("vision/render.yaml"); }
+
+bool RenderedFrame::all_corners_visible() const {
+  return !corner_visible.empty() &&
+         std::all_of(corner_visible.begin(), corner_visible.end(), [](bool v) { return v; });
+}
+
+int RenderedFrame::visible_count() const {
+  return static_cast<int>(std::count(corner_visible.begin(), corner_visible.end(), true));
+}
+
+BoardRenderer::BoardRenderer(Checkerboard board, CameraIntrinsics camera)
+    : board_(std::move(board)), camera_(std::move(camera)) {
+  board_.validate();
+  camera_.validate();
+  const int w = camera_.width_px, h = camera_.height_px;
+  grid_rays_.create(h + 1, w + 1, CV_64FC2);
+  for (int j = 0; j <= h; ++j) {
+    auto* row = grid_rays_.ptr<cv::Vec2d>(j);
+    for (int i = 0; i <= w; ++i) {
+      cv::Point2d xy;
+      if (undistort(camera_, {i - 0.5, j - 0.5}, &xy)) {
+        row[i] = {xy.x, xy.y};
+      } else {
+        row[i] = {kNaN, kNaN};
+      }
+    }
+  }
+}
+
+std::vector<cv::Point2d> BoardRenderer::project_corners(const BoardPose& pose) const {
+  std::vector<cv::Point2d> out;
+  for (const auto& p : inner_corners_m(board_)) {
+    const cv::Point3d q = pose.to_camera(p);
+    out.push_back(q.z > 1e-9 ? project(camera_, q) : cv::Point2d(kNaN, kNaN));
+  }
+  return out;
+}
+
+RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings& s,
+                                    std::uint64_t seed) const {
+  s.validate();
+  const int w = camera_.width_px, h = camera_.height_px;
+  if (s.yuv422 && w % 2 != 0) throw std::invalid_argument("render: YUV422 needs an even image width");
+  const cv::Matx33d rt = pose.rotation().t();
+  const cv::Point3d cam = pose.camera_centre_feet();
+  if (!(cam.z > 1e-6))
+    throw std::invalid_argument("render: the camera must be above the ground (z > 0 in the feet frame)");
+
+  std::mt19937_64 rng(seed);
+  RenderedFrame out;
+  out.exposure = draw(rng, s.exposure);
+  const double wb_r = 1.0 + std::uniform_real_distribution<double>(-1.0, 1.0)(rng) * s.white_balance_jitter;
+  const double wb_b = 1.0 + std::uniform_real_distribution<double>(-1.0, 1.0)(rng) * s.white_balance_jitter;
+  out.saturation = draw(rng, s.saturation);
+  const double gradient = draw(rng, s.illumination_gradient);
+  const double gradient_angle = std::uniform_real_distribution<double>(0.0, 2.0 * kPi)(rng);
+  out.vignetting = draw(rng, s.vignetting);
+  out.blur_sigma_px = draw(rng, s.blur_sigma_px) * w / 640.0;
+  out.read_noise_dn = draw(rng, s.read_noise_dn);
+
+  // Colour table: squares, then carpet, far ground, sky.
+  const int sx = board_.squares_x, sy = board_.squares_y;
+  const int n_sq = sx * sy;
+  const int kCarpet = n_sq, kFar = n_sq + 1, kSky = n_sq + 2;
+  std::vector<cv::Vec3f> colour(static_cast<std::size_t>(n_sq + 3));
+  const cv::Vec3f lin_a = desaturate(to_linear_bgr(board_.colour_a, s.gamma), out.saturation);
+  const cv::Vec3f lin_b = desaturate(to_linear_bgr(board_.colour_b, s.gamma), out.saturation);
+  for (int ia = 0; ia < sx; ++ia) {
+    for (int ib = 0; ib < sy; ++ib)
+      colour[static_cast<std::size_t>(ia * sy + ib)] = ((ia + ib) % 2 == 0) ? lin_a : lin_b;
+  }
+  colour[static_cast<std::size_t>(kCarpet)] = to_linear_bgr(board_.carpet, s.gamma);
+  colour[static_cast<std::size_t>(kFar)] = to_linear_bgr(s.background, s.gamma);
+  colour[static_cast<std::size_t>(kSky)] = colour[static_cast<std::size_t>(kFar)];
+
+  // Cell coordinates as an affine function of the feet-frame ground point.
+  const cv::Point2d c0 = feet_to_cell(board_, 0.0, 0.0);
+  const cv::Point2d cx_ = feet_to_cell(board_, 1.0, 0.0) - c0;
+  const cv::Point2d cy_ = feet_to_cell(board_, 0.0, 1.0) - c0;
+
+  // Pixel-boundary grid, one row at a time: cell coordinates and labels.
+  const double r2_max = s.carpet_radius_m * s.carpet_radius_m;
+  const auto grid_row = [&](int j, std::vector<cv::Vec2d>& ab, std::vector<int>& lab) {
+    const auto* ray = grid_rays_.ptr<cv::Vec2d>(j);
+    for (int i = 0; i <= w; ++i) {
+      const double x = ray[i][0], y = ray[i][1];
+      const double dz = rt(2, 0) * x + rt(2, 1) * y + rt(2, 2);
+      if (std::isnan(x) || !(dz < -1e-12)) {
+        lab[static_cast<std::size_t>(i)] = kSky;
+        ab[static_cast<std::size_t>(i)] = {kNaN, kNaN};
+        continue;
+      }
+      const double lam = -cam.z / dz;
+      const double px = cam.x + lam * (rt(0, 0) * x + rt(0, 1) * y + rt(0, 2));
+      const double py = cam.y + lam * (rt(1, 0) * x + rt(1, 1) * y + rt(1, 2));
+      const double a = c0.x + cx_.x * px + cy_.x * py;
+      const double b = c0.y + cx_.y * px + cy_.y * py;
+      ab[static_cast<std::size_t>(i)] = {a, b};
+      if (px * px + py * py > r2_max) {
+        lab[static_cast<std::size_t>(i)] = kFar;
+      } else if (a >= 0.0 && b >= 0.0 && a < sx && b < sy) {
+        lab[static_cast<std::size_t>(i)] = static_cast<int>(a) * sy + static_cast<int>(b);
+      } else {
+        lab[static_cast<std::size_t>(i)] = kCarpet;
+      }
+    }
+  };
+
+  // Pixels holding an outer board corner must take the exact path even if their grid points agree.
+  cv::Mat force(h, w, CV_8U, cv::Scalar(0));
+  const std::array<std::pair<int, int>, 4> outer{{{0, 0}, {0, sy}, {sx, 0}, {sx, sy}}};
+  for (const auto& [a, b] : outer) {
+    const cv::Point3d q = pose.to_camera(cell_to_feet_m(board_, a, b));
+    if (q.z <= 1e-9) continue;
+    const cv::Point2d p = project(camera_, q);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    const int u = static_cast<int>(std::lround(p.x)), v = static_cast<int>(std::lround(p.y));
+    for (int dv = -1; dv <= 1; ++dv) {
+      for (int du = -1; du <= 1; ++du) {
+        if (u + du >= 0 && u + du < w && v + dv >= 0 && v + dv < h) force.at<uchar>(v + dv, u + du) = 1;
+      }
+    }
+  }
+
+  cv::Mat linear(h, w, CV_32FC3);
+  std::vector<cv::Vec2d> ab_top(static_cast<std::size_t>(w + 1)), ab_bottom(static_cast<std::size_t>(w + 1));
+  std::vector<int> lab_top(static_cast<std::size_t>(w + 1)), lab_bottom(static_cast<std::size_t>(w + 1));
+  grid_row(0, ab_top, lab_top);
+  for (int v = 0; v < h; ++v) {
+    grid_row(v + 1, ab_bottom, lab_bottom);
+    const int* l0 = lab_top.data();
+    const int* l1 = lab_bottom.data();
+    const cv::Vec2d* ab0 = ab_top.data();
+    const cv::Vec2d* ab1 = ab_bottom.data();
+    const uchar* fr = force.ptr<uchar>(v);
+    auto* px = linear.ptr<cv::Vec3f>(v);
+    for (int u = 0; u < w; ++u) {
+      const int la = l0[u], lb = l0[u + 1], lc = l1[u + 1], ld = l1[u];
+      if (la == lb && la == lc && la == ld && !fr[u]) {
+        px[u] = colour[static_cast<std::size_t>(la)];
+        continue;
+      }
+      const cv::Vec3f mean =
+          0.25f * (colour[static_cast<std::size_t>(la)] + colour[static_cast<std::size_t>(lb)] +
+                   colour[static_cast<std::size_t>(lc)] + colour[static_cast<std::size_t>(ld)]);
+      if (la == kSky || lb == kSky || lc == kSky || ld == kSky) {
+        px[u] = mean;  // the horizon: not part of the ground truth
+        continue;
+      }
+      Poly q;
+      q.n = 4;
+      q.p[0] = {ab0[u][0], ab0[u][1]};
+      q.p[1] = {ab0[u + 1][0], ab0[u + 1][1]};
+      q.p[2] = {ab1[u + 1][0], ab1[u + 1][1]};
+      q.p[3] = {ab1[u][0], ab1[u][1]};
+      const double area = poly_area(q);
+      double amin = q.p[0].x, amax = amin, bmin = q.p[0].y, bmax = bmin;
+      for (int k = 1; k < 4; ++k) {
+        amin = std::min(amin, q.p[static_cast<std::size_t>(k)].x),
+        amax = std::max(amax, q.p[static_cast<std::size_t>(k)].x);
+        bmin = std::min(bmin, q.p[static_cast<std::size_t>(k)].y),
+        bmax = std::max(bmax, q.p[static_cast<std::size_t>(k)].y);
+      }
+      const int ia0 = std::max(0, static_cast<int>(std::floor(amin)));
+      const int ia1 = std::min(sx - 1, static_cast<int>(std::floor(amax)));
+      const int ib0 = std::max(0, static_cast<int>(std::floor(bmin)));
+      const int ib1 = std::min(sy - 1, static_cast<int>(std::floor(bmax)));
+      if (!(area > 1e-300) || (ia1 - ia0 + 1) * (ib1 - ib0 + 1) > 36) {
+        px[u] = mean;  // the whole board inside one pixel: far from any use as ground truth
+        continue;
+      }
+      cv::Vec3d acc(0, 0, 0);
+      double covered = 0.0;
+      for (int ia = ia0; ia <= ia1; ++ia) {
+        for (int ib = ib0; ib <= ib1; ++ib) {
+          const double f = area_in_box(q, ia, ia + 1.0, ib, ib + 1.0) / area;
+          if (f <= 0.0) continue;
+          const cv::Vec3f& c = colour[static_cast<std::size_t>(ia * sy + ib)];
+          acc += f * cv::Vec3d(c[0], c[1], c[2]);
+          covered += f;
+        }
+      }
+      const double rest = std::max(0.0, 1.0 - covered);
+      if (rest > 0.0) {
+        int n_far = 0, n_ground = 0;
+        for (int l : {la, lb, lc, ld}) {
+          n_far += (l == kFar);
+          n_ground += (l == kFar || l == kCarpet);
+        }
+        const double far_share = n_ground > 0 ? static_cast<double>(n_far) / n_ground : 0.0;
+        const cv::Vec3f& cc = colour[static_cast<std::size_t>(kCarpet)];
+        const cv::Vec3f& cf = colour[static_cast<std::size_t>(kFar)];
+        acc += rest * ((1.0 - far_share) * cv::Vec3d(cc[0], cc[1], cc[2]) +
+                       far_share * cv::Vec3d(cf[0], cf[1], cf[2]));
+      }
+      px[u] = cv::Vec3f(static_cast<float>(acc[0]), static_cast<float>(acc[1]), static_cast<float>(acc[2]));
+    }
+    std::swap(ab_top, ab_bottom);
+    std::swap(lab_top, lab_bottom);
+  }
+
+  // True corners.
+  out.corners_px = project_corners(pose);
+
+  // Occluders: the given ones, then maybe one random one over a visible corner.
+  out.occluders = s.occluders;
+  if (s.random_occluder_probability > 0.0 &&
+      std::uniform_real_distribution<double>(0.0, 1.0)(rng) < s.random_occluder_probability) {
+    std::vector<cv::Point2d> inside;
+    for (const auto& p : out.corners_px) {
+      if (std::isfinite(p.x) && p.x >= 0 && p.y >= 0 && p.x <= w - 1 && p.y <= h - 1) inside.push_back(p);
+    }
+    if (!inside.empty()) {
+      double spacing = 0.0;
+      int n_spacing = 0;
+      const PatternSize pat = board_.pattern();
+      for (int r = 0; r < pat.rows; ++r) {
+        for (int c = 0; c + 1 < pat.cols; ++c) {
+          const cv::Point2d d = out.corners_px[static_cast<std::size_t>(r * pat.cols + c + 1)] -
+                                out.corners_px[static_cast<std::size_t>(r * pat.cols + c)];
+          if (std::isfinite(d.x)) spacing += std::hypot(d.x, d.y), ++n_spacing;
+        }
+      }
+      spacing = n_spacing > 0 ? spacing / n_spacing : 0.05 * w;
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      const cv::Point2d target = inside[static_cast<std::size_t>(unit(rng) * inside.size()) % inside.size()];
+      const cv::Point2d centre =
+          target + cv::Point2d((unit(rng) - 0.5) * 1.2 * spacing, (unit(rng) - 0.5) * 1.2 * spacing);
+      const double radius = (0.5 + unit(rng)) * spacing;
+      Occluder occ;
+      for (int k = 0; k < 6; ++k) {
+        const double ang = 2.0 * kPi * k / 6.0 + (unit(rng) - 0.5) * 0.6;
+        const double rad = radius * (0.6 + 0.4 * unit(rng));
+        occ.polygon_px.push_back(centre + cv::Point2d(rad * std::cos(ang), rad * std::sin(ang)));
+      }
+      const double grey = 40.0 + 190.0 * unit(rng);
+      occ.colour = {grey, grey, grey};
+      out.occluders.push_back(occ);
+    }
+  }
+  std::vector<ConvexRegion> regions;
+  for (const auto& occ : out.occluders) {
+    regions.push_back(make_region(occ.polygon_px, w, h));
+    const ConvexRegion& reg = regions.back();
+    if (reg.planes.empty() || reg.bbox.area() == 0) continue;
+    const cv::Vec3f oc = to_linear_bgr(occ.colour, s.gamma);
+    for (int v = reg.bbox.y; v < reg.bbox.y + reg.bbox.height; ++v) {
+      auto* px = linear.ptr<cv::Vec3f>(v);
+      for (int u = reg.bbox.x; u < reg.bbox.x + reg.bbox.width; ++u) {
+        const float f = static_cast<float>(region_coverage(reg, u, v));
+        if (f > 0.0f) px[u] = (1.0f - f) * px[u] + f * oc;
+      }
+    }
+  }
+
+  out.corner_visible.resize(out.corners_px.size());
+  for (std::size_t k = 0; k < out.corners_px.size(); ++k) {
+    const cv::Point2d& p = out.corners_px[k];
+    bool vis = std::isfinite(p.x) && std::isfinite(p.y) && p.x >= 0.0 && p.y >= 0.0 && p.x <= w - 1.0 &&
+               p.y <= h - 1.0;
+    for (const auto& reg : regions) vis = vis && !region_contains(reg, p);
+    out.corner_visible[k] = vis;
+  }
+
+  // Lens blur in linear light.
+  if (out.blur_sigma_px > 0.02) {
+    cv::GaussianBlur(linear, linear, cv::Size(0, 0), out.blur_sigma_px, out.blur_sigma_px,
+                     cv::BORDER_REFLECT);
+  }
+
+  // Illumination, white balance, gamma, noise and quantisation, per pixel.
+  constexpr int kLut = 4096;
+  std::vector<float> lut(kLut + 2);
+  for (int k = 0; k <= kLut + 1; ++k) {
+    lut[static_cast<std::size_t>(k)] =
+        static_cast<float>(255.0 * std::pow(std::min(1.0, static_cast<double>(k) / kLut), 1.0 / s.gamma));
+  }
+  cv::Mat noise(1, w, CV_32FC3);
+  cv::RNG cvrng(seed * 0x9E3779B97F4A7C15ULL + 0x2545F4914F6CDD1DULL);
+  const float gain[3] = {static_cast<float>(out.exposure * wb_b), static_cast<float>(out.exposure),
+                         static_cast<float>(out.exposure * wb_r)};
+  const double half_diag = 0.5 * std::hypot(w, h);
+  const double gdx = std::cos(gradient_angle) * gradient / half_diag;
+  const double gdy = std::sin(gradient_angle) * gradient / half_diag;
+  const float read2 = static_cast<float>(out.read_noise_dn * out.read_noise_dn);
+  const float shot = static_cast<float>(s.shot_noise_dn2_per_dn);
+  const bool linear_lut = std::abs(s.gamma - 1.0) < 1e-12;
+  out.bgr.create(h, w, CV_8UC3);
+  for (int v = 0; v < h; ++v) {
+    const auto* px = linear.ptr<cv::Vec3f>(v);
+    cvrng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+    const auto* nz = noise.ptr<cv::Vec3f>(0);
+    auto* o = out.bgr.ptr<cv::Vec3b>(v);
+    const double dy = v - 0.5 * (h - 1);
+    for (int u = 0; u < w; ++u) {
+      const double dx = u - 0.5 * (w - 1);
+      const double r2 = (dx * dx + dy * dy) / (half_diag * half_diag);
+      const float field = static_cast<float>((1.0 + gdx * dx + gdy * dy) * (1.0 - out.vignetting * r2));
+      for (int ch = 0; ch < 3; ++ch) {
+        const float lin = std::clamp(px[u][ch] * gain[ch] * field, 0.0f, 1.0f);
+        float dn;
+        if (linear_lut) {
+          dn = 255.0f * lin;
+        } else {
+          const float x = lin * kLut;
+          const int k = static_cast<int>(x);
+          const float t = x - static_cast<float>(k);
+          dn = lut[static_cast<std::size_t>(k)] +
+               t * (lut[static_cast<std::size_t>(k + 1)] - lut[static_cast<std::size_t>(k)]);
+        }
+        if (read2 > 0.0f || shot > 0.0f) dn += std::sqrt(read2 + shot * dn) * nz[u][ch];
+        o[u][ch] = cv::saturate_cast<uchar>(dn);
+      }
+    }
+  }
+  if (s.yuv422) out.bgr = yuyv_to_bgr(bgr_to_yuyv(out.bgr));
+  return out;
+}
+
+}  // namespace naoloop::vision

@@ -1,0 +1,6 @@
+# Wire conversions: the generated IDL types <-> the domain types, one file per message family.
+# No participants (common/platform/dds), no Ceres.
+naoloop_library(naoloop_wire
+  SOURCES calibration_codec.cpp camera_codec.cpp
+  PUBLIC_LIBS naoloop_idl naoloop_offsets naoloop_calibration_data naoloop_robot ${OpenCV_LIBS}
+  PRIVATE_LIBS naoloop_vision)

@@ -1,0 +1,8 @@
+# The platform every system builds on: utilities, configuration files, joint names, kinematics, DDS, recording, security.
+add_subdirectory(util)
+add_subdirectory(config)
+add_subdirectory(robot)
+add_subdirectory(kinematics)
+add_subdirectory(dds)
+add_subdirectory(recording)
+add_subdirectory(security)

@@ -1,0 +1,271 @@
+#include "platform/dds/json_codec.h"
+
+#include <stdexcept>
+
+#include "platform/dds/team_json.h"
+#include "platform/robot/nao_joints.h"
+
+namespace naoloop::dds {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+template <typename Array>
+json joints_object(const Array& values) {
+  json out = json::object();
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) out[std::string(robot::kJointNames[i])] = values[i];
+  return out;
+}
+
+template <typename Array>
+json array(const Array& values) {
+  return json(std::vector<double>(values.begin(), values.end()));
+}
+
+const char* action_name(msg::CalibrationAction a) {
+  switch (a) {
+    case msg::ACTION_MOVE_TO_POSE:
+      return "move_to_pose";
+    case msg::ACTION_CAPTURE:
+      return "capture";
+    case msg::ACTION_ABORT:
+      return "abort";
+    case msg::ACTION_FINISH:
+      return "finish";
+  }
+  return "unknown";
+}
+
+const char* state_name(msg::CalibrationState s) {
+  switch (s) {
+    case msg::STATE_IDLE:
+      return "idle";
+    case msg::STATE_MOVING:
+      return "moving";
+    case msg::STATE_SETTLING:
+      return "settling";
+    case msg::STATE_CAPTURING:
+      return "capturing";
+    case msg::STATE_SOLVING:
+      return "solving";
+    case msg::STATE_DONE:
+      return "done";
+    case msg::STATE_FAILED:
+      return "failed";
+    case msg::STATE_ABORTED:
+      return "aborted";
+  }
+  return "unknown";
+}
+
+const char* format_name(msg::PixelFormat f) {
+  switch (f) {
+    case msg::PIXEL_YUV422:
+      return "yuv422";
+    case msg::PIXEL_BGR8:
+      return "bgr8";
+    case msg::PIXEL_MONO8:
+      return "mono8";
+    case msg::PIXEL_JPEG:
+      return "jpeg";
+  }
+  return "unknown";
+}
+
+template <typename Message>
+class TypedJsonReader final : public JsonReader {
+ public:
+  template <typename ToJson>
+  TypedJsonReader(Participant& participant, const TopicSpec& spec, JsonCallback callback, ToJson to_json_fn)
+      : reader_(participant, spec,
+                [callback = std::move(callback), to_json_fn](const auto& message, const auto&) {
+                  callback(to_json_fn(message));
+                }) {}
+  int matched_writers() const override { return reader_.matched_writers(); }
+
+ private:
+  Message reader_;
+};
+
+template <typename Reader>
+std::unique_ptr<JsonReader> make(Participant& participant, const TopicSpec& spec, JsonCallback callback) {
+  return std::make_unique<TypedJsonReader<Reader>>(participant, spec, std::move(callback),
+                                                   [](const auto& m) { return to_json(m); });
+}
+
+}  // namespace
+
+const char* camera_name(msg::CameraId camera) { return camera == msg::CAMERA_TOP ? "top" : "bottom"; }
+
+nlohmann::ordered_json to_json(const msg::JointState& m) {
+  return {{"robot_id", m.robot_id()},
+          {"stamp_ns", m.stamp_ns()},
+          {"sequence_number", m.sequence_number()},
+          {"position_rad", joints_object(m.position_rad())},
+          {"raw_position_rad", joints_object(m.raw_position_rad())},
+          {"commanded_rad", joints_object(m.commanded_rad())},
+          {"current_a", joints_object(m.current_a())},
+          {"temperature_c", joints_object(m.temperature_c())},
+          {"offsets_version", m.offsets_version()},
+          {"offsets_station_id", m.offsets_station_id()},
+          {"offsets_stamp_ns", m.offsets_stamp_ns()},
+          {"moving", m.moving()},
+          {"stiffness", joints_object(m.stiffness())}};
+}
+
+nlohmann::ordered_json to_json(const msg::InertialState& m) {
+  return {{"robot_id", m.robot_id()},
+          {"stamp_ns", m.stamp_ns()},
+          {"sequence_number", m.sequence_number()},
+          {"torso_roll_rad", m.torso_roll_rad()},
+          {"torso_pitch_rad", m.torso_pitch_rad()},
+          {"raw_torso_roll_rad", m.raw_torso_roll_rad()},
+          {"raw_torso_pitch_rad", m.raw_torso_pitch_rad()},
+          {"offsets_version", m.offsets_version()},
+          {"gyro_rad_s", array(m.gyro_rad_s())},
+          {"accel_m_s2", array(m.accel_m_s2())}};
+}
+
+nlohmann::ordered_json to_json(const msg::CameraImage& m, bool with_data) {
+  json out = {{"robot_id", m.robot_id()},          {"camera", camera_name(m.camera())},
+              {"stamp_ns", m.stamp_ns()},          {"sequence_number", m.sequence_number()},
+              {"width_px", m.width_px()},          {"height_px", m.height_px()},
+              {"format", format_name(m.format())}, {"data_bytes", m.data().size()}};
+  if (with_data) out["data"] = m.data();
+  return out;
+}
+
+nlohmann::ordered_json to_json(const msg::MarkerDetection& m) {
+  json corners = json::array();
+  for (const auto& c : m.corners())
+    corners.push_back({{"id", c.id()}, {"u_px", c.u_px()}, {"v_px", c.v_px()}});
+  return {{"robot_id", m.robot_id()},
+          {"camera", camera_name(m.camera())},
+          {"image_stamp_ns", m.image_stamp_ns()},
+          {"image_sequence_number", m.image_sequence_number()},
+          {"width_px", m.width_px()},
+          {"height_px", m.height_px()},
+          {"found", m.found()},
+          {"quality", m.quality()},
+          {"corners", corners}};
+}
+
+nlohmann::ordered_json to_json(const msg::CalibrationPose& m) {
+  return {{"torso_roll_rad", m.torso_roll_rad()}, {"torso_pitch_rad", m.torso_pitch_rad()},
+          {"torso_yaw_rad", m.torso_yaw_rad()},   {"head_yaw_rad", m.head_yaw_rad()},
+          {"head_pitch_rad", m.head_pitch_rad()}, {"camera", camera_name(m.camera())}};
+}
+
+nlohmann::ordered_json to_json(const msg::CalibrationCommand& m) {
+  return {{"robot_id", m.robot_id()},
+          {"session_id", m.session_id()},
+          {"station_id", m.station_id()},
+          {"command_id", m.command_id()},
+          {"action", action_name(m.action())},
+          {"pose", to_json(m.pose())},
+          {"joint_target_rad", joints_object(m.joint_target_rad())},
+          {"apply_offsets", m.apply_offsets()},
+          {"stamp_ns", m.stamp_ns()}};
+}
+
+nlohmann::ordered_json to_json(const msg::CalibrationSample& m) {
+  return {{"robot_id", m.robot_id()},
+          {"session_id", m.session_id()},
+          {"station_id", m.station_id()},
+          {"sample_index", m.sample_index()},
+          {"stamp_ns", m.stamp_ns()},
+          {"pose", to_json(m.pose())},
+          {"joint_position_rad", joints_object(m.joint_position_rad())},
+          {"torso_roll_rad", m.torso_roll_rad()},
+          {"torso_pitch_rad", m.torso_pitch_rad()},
+          {"detection", to_json(m.detection())},
+          {"approach_sign", m.approach_sign()}};
+}
+
+nlohmann::ordered_json to_json(const msg::CalibrationStatus& m) {
+  return {{"robot_id", m.robot_id()},
+          {"session_id", m.session_id()},
+          {"source", m.source()},
+          {"state", state_name(m.state())},
+          {"command_id", m.command_id()},
+          {"samples_done", m.samples_done()},
+          {"samples_total", m.samples_total()},
+          {"message", m.message()},
+          {"stamp_ns", m.stamp_ns()}};
+}
+
+nlohmann::ordered_json to_json(const msg::CalibrationOffsets& m) {
+  json params = json::array();
+  for (const auto& p : m.parameters()) {
+    params.push_back({{"name", p.name()}, {"value_rad", p.value_rad()}, {"stddev_rad", p.stddev_rad()}});
+  }
+  return {{"robot_id", m.robot_id()},
+          {"version", m.version()},
+          {"session_id", m.session_id()},
+          {"station_id", m.station_id()},
+          {"stamp_ns", m.stamp_ns()},
+          {"joint_offset_rad", joints_object(m.joint_offset_rad())},
+          {"joint_stddev_rad", joints_object(m.joint_stddev_rad())},
+          {"camera_top_rpy_rad", array(m.camera_top_rpy_rad())},
+          {"camera_bottom_rpy_rad", array(m.camera_bottom_rpy_rad())},
+          {"camera_top_stddev_rad", array(m.camera_top_stddev_rad())},
+          {"camera_bottom_stddev_rad", array(m.camera_bottom_stddev_rad())},
+          {"inertial_offset_rad", array(m.inertial_offset_rad())},
+          {"inertial_stddev_rad", array(m.inertial_stddev_rad())},
+          {"parameters", params},
+          {"rms_reprojection_px", m.rms_reprojection_px()},
+          {"max_reprojection_px", m.max_reprojection_px()},
+          {"samples", m.samples()},
+          {"accepted", m.accepted()},
+          {"verdict", m.verdict()}};
+}
+
+std::unique_ptr<JsonReader> make_json_reader(Participant& participant, const TopicSpec& spec,
+                                             JsonCallback callback, bool with_image_data) {
+  namespace t = topics;
+  if (spec.name == t::kJointState.name) return make<JointStateReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kInertialState.name)
+    return make<InertialStateReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kCameraImage.name) {
+    return std::make_unique<TypedJsonReader<CameraImageReader>>(
+        participant, spec, std::move(callback),
+        [with_image_data](const msg::CameraImage& m) { return to_json(m, with_image_data); });
+  }
+  if (spec.name == t::kMarkerDetection.name) {
+    return make<MarkerDetectionReader>(participant, spec, std::move(callback));
+  }
+  if (spec.name == t::kCalibrationCommand.name) {
+    return make<CalibrationCommandReader>(participant, spec, std::move(callback));
+  }
+  if (spec.name == t::kCalibrationSample.name) {
+    return make<CalibrationSampleReader>(participant, spec, std::move(callback));
+  }
+  if (spec.name == t::kCalibrationStatus.name) {
+    return make<CalibrationStatusReader>(participant, spec, std::move(callback));
+  }
+  if (spec.name == t::kCalibrationOffsets.name || spec.name == t::kCalibrationResult.name) {
+    return make<CalibrationOffsetsReader>(participant, spec, std::move(callback));
+  }
+  if (spec.name == t::kJointCommand.name)
+    return make<JointCommandReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kFootPressure.name)
+    return make<FootPressureReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kWalkRequest.name)
+    return make<WalkRequestReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kStabilityState.name) {
+    return make<StabilityStateReader>(participant, spec, std::move(callback));
+  }
+  if (spec.name == t::kTeamState.name) return make<TeamStateReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kTeamDecision.name)
+    return make<TeamDecisionReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kTeamPerception.name) {
+    return make<TeamPerceptionReader>(participant, spec, std::move(callback));
+  }
+  if (spec.name == t::kGameControl.name)
+    return make<GameControlReader>(participant, spec, std::move(callback));
+  if (spec.name == t::kPushCommand.name)
+    return make<PushCommandReader>(participant, spec, std::move(callback));
+  throw std::invalid_argument("no JSON reader for topic " + std::string(spec.name));
+}
+
+}  // namespace naoloop::dds

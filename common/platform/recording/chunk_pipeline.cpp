@@ -1,0 +1,155 @@
+#include "platform/recording/chunk_pipeline.h"
+
+#include <string>
+
+#include "platform/recording/mcap_types.h"
+
+namespace naoloop::recording {
+
+ChunkPipeline::ChunkPipeline(int zstd_level, int threads, std::size_t max_in_flight, WriteFn write)
+    : zstd_level_(zstd_level),
+      max_in_flight_(max_in_flight < 1 ? 1 : max_in_flight),
+      write_(std::move(write)) {
+  caller_compressor_ = std::make_unique<ZstdChunkCompressor>(zstd_level_);
+  for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { worker_loop(); });
+}
+
+ChunkPipeline::~ChunkPipeline() {
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    try {
+      finish_locked(lock, 0);
+    } catch (...) {  // kept in error_; the caller did not ask for it
+    }
+    stop_ = true;
+  }
+  work_ready_.notify_all();
+  for (auto& worker : workers_) worker.join();
+}
+
+std::unique_ptr<ChunkJob> ChunkPipeline::take_empty() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (free_.empty()) return std::make_unique<ChunkJob>();
+  auto job = std::move(free_.back());
+  free_.pop_back();
+  return job;
+}
+
+void ChunkPipeline::submit(std::unique_ptr<ChunkJob> job) {
+  job->done = job->failed = false;
+  std::unique_lock<std::mutex> lock(mutex_);
+  rethrow_locked();
+  pending_bytes_ += job->records.size();
+  to_compress_.push_back(job.get());
+  in_order_.push_back(std::move(job));
+  if (!workers_.empty()) work_ready_.notify_one();
+  finish_locked(lock, workers_.empty() ? 0 : max_in_flight_);
+}
+
+void ChunkPipeline::wait_idle() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  finish_locked(lock, 0);
+}
+
+// Until at most `keep` chunks are in flight: the caller compresses the oldest waiting chunk itself
+// rather than sleep while there is work (on a busy machine a sleeping thread may wait long for the
+// processor again), and only waits when the workers hold every chunk left.
+void ChunkPipeline::finish_locked(std::unique_lock<std::mutex>& lock, std::size_t keep) {
+  while (in_order_.size() > keep && error_ == nullptr) {
+    if (to_compress_.empty()) {
+      progress_.wait(lock);
+      continue;
+    }
+    ChunkJob* job = to_compress_.front();
+    to_compress_.pop_front();
+    compress_and_write(caller_compressor_.get(), *job, lock);
+  }
+  rethrow_locked();
+}
+
+std::uint64_t ChunkPipeline::pending_bytes() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return pending_bytes_;
+}
+
+void ChunkPipeline::worker_loop() {
+  // Null if zstd could not set one up (the caller's, with the same level, could): each chunk then fails.
+  std::unique_ptr<ZstdChunkCompressor> compressor;
+  try {
+    compressor = std::make_unique<ZstdChunkCompressor>(zstd_level_);
+  } catch (...) {
+  }
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    work_ready_.wait(lock, [this] { return stop_ || !to_compress_.empty(); });
+    if (to_compress_.empty()) return;  // stop_ and nothing left
+    ChunkJob* job = to_compress_.front();
+    to_compress_.pop_front();
+    compress_and_write(compressor.get(), *job, lock);
+  }
+}
+
+// Called with the lock held; compresses without it, then writes what is ready in order.
+void ChunkPipeline::compress_and_write(ZstdChunkCompressor* compressor, ChunkJob& job,
+                                       std::unique_lock<std::mutex>& lock) {
+  lock.unlock();
+  std::exception_ptr failure;
+  try {
+    if (compressor == nullptr) throw McapError("cannot create a zstd compression context");
+    compress(*compressor, job);
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  lock.lock();
+  job.done = true;
+  if (failure) {
+    job.failed = true;
+    if (!error_) error_ = failure;
+    progress_.notify_all();
+  }
+  write_done_in_order(lock);
+}
+
+void ChunkPipeline::compress(ZstdChunkCompressor& compressor, ChunkJob& job) const {
+  job.crc = mcap::crc32(0, job.records.data(), job.records.size());
+  job.compressed_size = 0;
+  job.compressed_crc = 0;
+  if (zstd_level_ == 0) return;
+  job.compressed_size = compressor.compress(job.records.data(), job.records.size(), job.compressed);
+  job.compressed_crc =
+      mcap::crc32(0, job.compressed.data(), job.compressed_size);  // for the data section's CRC
+}
+
+// Called with the lock held. One thread at a time writes; it keeps going while the oldest pending
+// job is done, so a job finished while another thread writes is picked up by that thread.
+void ChunkPipeline::write_done_in_order(std::unique_lock<std::mutex>& lock) {
+  if (writing_) return;
+  writing_ = true;
+  while (!in_order_.empty() && in_order_.front()->done) {
+    std::unique_ptr<ChunkJob> job = std::move(in_order_.front());
+    in_order_.pop_front();
+    if (!job->failed && !error_) {
+      lock.unlock();
+      std::exception_ptr failure;
+      try {
+        write_(*job);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      lock.lock();
+      if (failure && !error_) error_ = failure;
+    }
+    pending_bytes_ -= job->records.size();
+    job->records.clear();
+    job->index.clear();
+    free_.push_back(std::move(job));
+    progress_.notify_all();
+  }
+  writing_ = false;
+}
+
+void ChunkPipeline::rethrow_locked() {
+  if (error_) std::rethrow_exception(error_);
+}
+
+}  // namespace naoloop::recording

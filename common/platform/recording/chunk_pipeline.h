@@ -1,0 +1,98 @@
+// Compresses MCAP chunks on worker threads and hands them back in the order they were submitted.
+//
+// The thread that fills chunks (the MCAP writer's caller) only copies records; each finished chunk
+// is submitted, a worker computes its CRC and compresses it (zstd, one context per worker), and the
+// chunks are written, one at a time and strictly in submission order, by whichever worker finds
+// the oldest pending chunk done. At most `max_in_flight` chunks wait at once: beyond that submit()
+// compresses waiting chunks itself (and waits only for chunks a worker holds), so a writer faster
+// than the compressors is slowed down, never buffered without end, and a busy machine that leaves
+// the workers no processor is never slower than compressing on one thread.
+//
+// With 0 threads everything happens inside submit() on the caller's thread.
+// A failure (compression or the write callback throwing) is kept and thrown by the next submit()
+// or wait_idle(); chunks after it are not written.
+#pragma once
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <exception>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "platform/recording/mcap_format.h"
+#include "platform/recording/zstd_chunk_compressor.h"
+
+namespace naoloop::recording {
+
+struct ChunkJob {
+  // Filled by the submitter.
+  ChunkBytes records;                                            // the chunk's uncompressed records
+  std::map<std::uint16_t, std::vector<mcap::IndexEntry>> index;  // per channel: (log time, offset)
+  std::uint64_t start_time_ns = 0;
+  std::uint64_t end_time_ns = 0;
+  // Filled by the pipeline before the write callback sees the job.
+  std::uint32_t crc = 0;             // CRC-32 of `records`
+  ChunkBytes compressed;             // the zstd frame in its first compressed_size bytes (the
+  std::size_t compressed_size = 0;   // buffer keeps its size across chunks: no zeroing each time)
+  std::uint32_t compressed_crc = 0;  // CRC-32 of the zstd frame (0 when the level is 0)
+
+  const std::uint8_t* stored() const { return compressed_size ? compressed.data() : records.data(); }
+  std::size_t stored_size() const { return compressed_size ? compressed_size : records.size(); }
+  std::uint32_t stored_crc() const { return compressed_size ? compressed_crc : crc; }
+  bool done = false;
+  bool failed = false;
+};
+
+class ChunkPipeline {
+ public:
+  using WriteFn = std::function<void(const ChunkJob&)>;
+
+  // `zstd_level` 1..19 as zstd's, kMinZstdLevel..-1 its fast levels (with literals still entropy
+  // coded), 0 stores chunks uncompressed. Throws McapError for a level outside these or if zstd
+  // cannot be set up.
+  ChunkPipeline(int zstd_level, int threads, std::size_t max_in_flight, WriteFn write);
+  // Waits for the submitted chunks, then stops the workers (errors are lost: call wait_idle()).
+  ~ChunkPipeline();
+  ChunkPipeline(const ChunkPipeline&) = delete;
+  ChunkPipeline& operator=(const ChunkPipeline&) = delete;
+
+  // An empty job to fill (recycled: its buffers keep their capacity).
+  std::unique_ptr<ChunkJob> take_empty();
+  void submit(std::unique_ptr<ChunkJob> job);
+  // Returns once every submitted chunk is written; rethrows a failure.
+  void wait_idle();
+  // Uncompressed bytes submitted but not yet written.
+  std::uint64_t pending_bytes() const;
+
+ private:
+  void worker_loop();
+  void finish_locked(std::unique_lock<std::mutex>& lock, std::size_t keep);
+  void compress_and_write(ZstdChunkCompressor* compressor, ChunkJob& job, std::unique_lock<std::mutex>& lock);
+  void compress(ZstdChunkCompressor& compressor, ChunkJob& job) const;
+  void write_done_in_order(std::unique_lock<std::mutex>& lock);
+  void rethrow_locked();
+
+  const int zstd_level_;
+  const std::size_t max_in_flight_;
+  WriteFn write_;
+  std::unique_ptr<ZstdChunkCompressor> caller_compressor_;  // the submitting thread's, when it helps
+
+  mutable std::mutex mutex_;
+  std::condition_variable work_ready_;  // a job to compress, or stop
+  std::condition_variable progress_;    // a job written (room to submit, maybe idle)
+  std::deque<ChunkJob*> to_compress_;
+  std::deque<std::unique_ptr<ChunkJob>> in_order_;  // every job submitted and not yet written
+  std::vector<std::unique_ptr<ChunkJob>> free_;
+  std::uint64_t pending_bytes_ = 0;
+  bool writing_ = false;
+  bool stop_ = false;
+  std::exception_ptr error_;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace naoloop::recording

@@ -1,0 +1,212 @@
+#include "platform/recording/mcap_writer.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <utility>
+
+namespace naoloop::recording {
+
+using mcap::Bytes;
+using mcap::Opcode;
+using mcap::RecordBuilder;
+
+McapWriter::McapWriter(std::string path, McapWriterOptions options)
+    : path_(std::move(path)), options_(std::move(options)) {
+  check_zstd_level(options_.zstd_level);  // before the file exists
+  sink_ = std::make_unique<mcap::FileSink>(temp_path());
+  Bytes head(mcap::kMagic, mcap::kMagic + sizeof(mcap::kMagic));
+  mcap::append_header(head, Header{options_.profile, options_.library});
+  sink_->write(head);
+  chunk_.reserve(options_.chunk_size_bytes + (1 << 20));
+  pipeline_ = std::make_unique<ChunkPipeline>(options_.zstd_level, options_.compression_threads,
+                                              options_.chunks_in_flight,
+                                              [this](const ChunkJob& job) { write_compressed_chunk(job); });
+}
+
+std::uint64_t McapWriter::size_estimate() const {
+  std::lock_guard<std::mutex> lock(sink_mutex_);
+  return sink_->offset() + (pipeline_ ? pipeline_->pending_bytes() : 0) + chunk_.size();
+}
+
+McapWriter::~McapWriter() {
+  if (closed_) return;
+  try {
+    close();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mcap: could not finish %s: %s\n", path_.c_str(), e.what());
+  }
+}
+
+std::uint16_t McapWriter::add_schema(std::string name, std::string encoding, std::string data) {
+  if (closed_) throw McapError("add_schema on a closed MCAP writer");
+  Schema schema;
+  schema.id = static_cast<std::uint16_t>(state_.schemas.size() + 1);
+  schema.name = std::move(name);
+  schema.encoding = std::move(encoding);
+  schema.data = std::move(data);
+  scratch_.clear();
+  mcap::append_schema(scratch_, schema);
+  {
+    std::lock_guard<std::mutex> lock(sink_mutex_);
+    sink_->write(scratch_);
+  }
+  const auto id = schema.id;
+  state_.schemas.emplace(id, std::move(schema));
+  state_.statistics.schema_count = static_cast<std::uint16_t>(state_.schemas.size());
+  return id;
+}
+
+std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, std::string topic,
+                                      std::string message_encoding,
+                                      std::map<std::string, std::string> metadata) {
+  if (closed_) throw McapError("add_channel on a closed MCAP writer");
+  if (schema_id != 0 && state_.schemas.count(schema_id) == 0) {
+    throw McapError("channel " + topic + " refers to unknown schema " + std::to_string(schema_id));
+  }
+  Channel channel;
+  channel.id = static_cast<std::uint16_t>(state_.channels.size() + 1);
+  channel.schema_id = schema_id;
+  channel.topic = std::move(topic);
+  channel.message_encoding = std::move(message_encoding);
+  channel.metadata = std::move(metadata);
+  scratch_.clear();
+  mcap::append_channel(scratch_, channel);
+  {
+    std::lock_guard<std::mutex> lock(sink_mutex_);
+    sink_->write(scratch_);
+  }
+  const auto id = channel.id;
+  state_.channels.emplace(id, std::move(channel));
+  state_.statistics.channel_count = static_cast<std::uint32_t>(state_.channels.size());
+  state_.statistics.channel_message_counts[id] = 0;
+  return id;
+}
+
+void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
+                       std::uint64_t publish_time_ns, const std::uint8_t* data, std::size_t size) {
+  if (closed_) throw McapError("write on a closed MCAP writer");
+  auto count = state_.statistics.channel_message_counts.find(channel_id);
+  if (count == state_.statistics.channel_message_counts.end()) {
+    throw McapError("message on unknown channel " + std::to_string(channel_id));
+  }
+  if (chunk_index_.empty()) {
+    chunk_start_time_ = chunk_end_time_ = log_time_ns;
+  } else {
+    chunk_start_time_ = std::min(chunk_start_time_, log_time_ns);
+    chunk_end_time_ = std::max(chunk_end_time_, log_time_ns);
+  }
+  chunk_index_[channel_id].emplace_back(log_time_ns, chunk_.size());
+  mcap::append_message(chunk_, channel_id, sequence, log_time_ns, publish_time_ns, data, size);
+
+  auto& stats = state_.statistics;
+  if (stats.message_count == 0) {
+    stats.message_start_time = stats.message_end_time = log_time_ns;
+  } else {
+    stats.message_start_time = std::min(stats.message_start_time, log_time_ns);
+    stats.message_end_time = std::max(stats.message_end_time, log_time_ns);
+  }
+  ++stats.message_count;
+  ++count->second;
+  payload_bytes_ += size;
+
+  if (chunk_.size() >= options_.chunk_size_bytes ||
+      chunk_end_time_ - chunk_start_time_ >= options_.chunk_span_ns) {
+    write_chunk();
+  }
+}
+
+void McapWriter::flush() {
+  if (closed_) return;
+  if (!chunk_index_.empty()) write_chunk();
+  pipeline_->wait_idle();
+}
+
+void McapWriter::flush_if_older(std::uint64_t now_ns) {
+  if (!closed_ && !chunk_index_.empty() && now_ns >= chunk_start_time_ &&
+      now_ns - chunk_start_time_ >= options_.chunk_span_ns) {
+    write_chunk();
+  }
+}
+
+void McapWriter::write_chunk() {
+  std::unique_ptr<ChunkJob> job = pipeline_->take_empty();
+  job->records.swap(chunk_);  // the recycled job's buffer keeps its capacity for the next chunk
+  job->index.swap(chunk_index_);
+  job->start_time_ns = chunk_start_time_;
+  job->end_time_ns = chunk_end_time_;
+  chunk_.clear();
+  chunk_.reserve(options_.chunk_size_bytes + (1 << 20));
+  chunk_index_.clear();
+  pipeline_->submit(std::move(job));
+}
+
+void McapWriter::write_compressed_chunk(const ChunkJob& job) {
+  const std::string compression = job.compressed_size > 0 ? "zstd" : "";  // as the pipeline stored it
+  const std::uint8_t* records = job.stored();
+  const std::size_t records_size = job.stored_size();
+
+  std::lock_guard<std::mutex> lock(sink_mutex_);
+  ChunkIndex index;
+  index.message_start_time = job.start_time_ns;
+  index.message_end_time = job.end_time_ns;
+  index.chunk_start_offset = sink_->offset();
+  index.compression = compression;
+  index.compressed_size = records_size;
+  index.uncompressed_size = job.records.size();
+
+  // The chunk record's fixed fields, then its records straight from the buffer.
+  Bytes head;
+  RecordBuilder b(head);
+  b.u8(static_cast<std::uint8_t>(Opcode::kChunk));
+  b.u64(8 + 8 + 8 + 4 + 4 + compression.size() + 8 + records_size);
+  b.u64(job.start_time_ns);
+  b.u64(job.end_time_ns);
+  b.u64(job.records.size());
+  b.u32(job.crc);
+  b.string(compression);
+  b.u64(records_size);
+  // One write for the whole chunk and its indexes would need a copy of the records; two writes
+  // leave at worst a torn chunk at the end of a killed file, which recovery drops.
+  sink_->write(head);
+  sink_->write(records, records_size, job.stored_crc());  // its CRC comes from the worker
+  index.chunk_length = sink_->offset() - index.chunk_start_offset;
+
+  Bytes indexes;
+  const std::uint64_t indexes_start = sink_->offset();
+  for (const auto& [channel, entries] : job.index) {
+    index.message_index_offsets[channel] = indexes_start + indexes.size();
+    mcap::append_message_index(indexes, channel, entries);
+  }
+  sink_->write(indexes);
+  index.message_index_length = indexes.size();
+
+  state_.chunk_indexes.push_back(std::move(index));
+  ++state_.statistics.chunk_count;
+}
+
+void McapWriter::close() {
+  if (closed_) return;
+  flush();
+  closed_ = true;
+  pipeline_.reset();  // every chunk is written: stop the workers
+  mcap::write_tail(*sink_, state_);
+  sink_->sync_and_close();
+  if (std::rename(temp_path().c_str(), path_.c_str()) != 0) {
+    throw McapError("cannot rename " + temp_path() + " to " + path_ + ": " + std::strerror(errno));
+  }
+  // Make the rename itself durable.
+  const auto slash = path_.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : path_.substr(0, slash + 1);
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+}  // namespace naoloop::recording

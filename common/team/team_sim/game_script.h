@@ -1,0 +1,73 @@
+// The GameController of the team simulation: a scripted sequence of game states (initial, ready,
+// set, playing with the kick-off for either team, finished), penalties and falls at scripted times,
+// and goals, which start a new ready/set/playing for the team that conceded.
+#pragma once
+
+#include <vector>
+
+#include "team/core/team_state.h"
+
+namespace naoloop::team_sim {
+
+enum class GameEventKind {
+  kState,    // the game state becomes `state`; `our_kickoff` names the kicking team of ready/set/playing
+  kPenalty,  // `player` (of `opponent` side) is penalised for `duration_s` (removed to the side line)
+  kFall,     // `player` falls and lies for `duration_s`
+};
+
+struct GameEvent {
+  double time_s = 0.0;
+  GameEventKind kind = GameEventKind::kState;
+  team::GameState state = team::GameState::kInitial;
+  bool our_kickoff = true;
+  int player = 0;         // 1..5
+  bool opponent = false;  // the opponents' player (penalties, falls)
+  double duration_s = 0.0;
+};
+
+struct GameScript {
+  double duration_s = 120.0;      // the run ends here
+  std::vector<GameEvent> events;  // sorted by time
+  double ready_s = 20.0;          // a goal's ready phase lasts this long, then set_s of SET
+  double set_s = 5.0;
+};
+
+// Initial (2 s), ready (20 s) and set (5 s) for our kick-off, playing from kFirstKickoff_s; then, at
+// fractions f of the time T after that kick-off (at kFirstKickoff_s + f T): a fall of player 4 at
+// 0.2 (6 s), a penalty of player 3 at 0.3 (30 s) and of the opponents' player 2 at 0.35 (30 s),
+// ready (20 s) / set (5 s) / playing for their kick-off at 0.5, a penalty of player 1 (the keeper)
+// at 0.75 (20 s). The run ends at duration_s (use 100 s or more: shorter runs crowd the events).
+inline constexpr double kFirstKickoff_s = 27.0;
+GameScript default_script(double duration_s);
+
+// The state of the game at a time, advanced cycle by cycle.
+class GameControllerModel {
+ public:
+  explicit GameControllerModel(GameScript script);
+  // Advances to time_s (>= the previous). `goal_for_us` / `goal_for_them`: a goal was scored this
+  // cycle (in PLAYING): ready/set/playing follow with the kick-off for the team that conceded.
+  void advance(double time_s, bool goal_for_us, bool goal_for_them);
+  team::GameInfo info() const;
+  // Penalised / fallen by the script (index 1..5; [0] unused).
+  bool penalised(int player, bool opponent) const;
+  bool fallen(int player, bool opponent) const;
+  // True in the cycle the game state or the kicking team changed.
+  bool state_changed() const { return state_changed_; }
+  const GameScript& script() const { return script_; }
+
+ private:
+  void set_state(team::GameState state, bool our_kickoff, double time_s);
+
+  GameScript script_;
+  std::size_t next_event_ = 0;
+  double time_s_ = 0.0;
+  team::GameInfo info_;
+  double playing_since_s_ = 0.0;
+  double goal_ready_until_s_ = -1.0;  // a goal's ready phase, then SET until goal_set_until_s_
+  double goal_set_until_s_ = -1.0;
+  bool state_changed_ = false;
+  double penalised_until_s_[2][6] = {};
+  double fallen_until_s_[2][6] = {};
+};
+
+}  // namespace naoloop::team_sim

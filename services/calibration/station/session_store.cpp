@@ -1,0 +1,197 @@
+#include "calibration/station/session_store.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "calibration/offsets/robot_offsets.h"
+#include "calibration/vision/image_file.h"
+#include "calibration/wire/calibration_codec.h"
+#include "platform/config/json_integer.h"
+#include "platform/dds/json_codec.h"
+#include "platform/robot/nao_joints.h"
+#include "platform/util/safe_name.h"
+
+namespace naoloop::station {
+namespace {
+
+// An id that names a folder of the station (sessions/<robot>/<session>) must be one safe component.
+const std::string& checked_name(const std::string& id, const char* field) {
+  util::require_safe_name(id, "calibration session", field);
+  return id;
+}
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+msg::CameraId camera_id(const std::string& name) {
+  return name == "top" ? msg::CAMERA_TOP : msg::CAMERA_BOTTOM;
+}
+
+// The inverse of dds::to_json(CalibrationSample). `source` (the file) names a field out of its
+// type's range in the InputError.
+msg::CalibrationSample sample_from_json(const json& j, const std::string& source) {
+  msg::CalibrationSample m;
+  m.robot_id(j.at("robot_id").get<std::string>());
+  m.session_id(j.at("session_id").get<std::string>());
+  if (j.contains("station_id"))
+    m.station_id(j.at("station_id").get<std::string>());  // older sessions lack it
+  m.sample_index(config::json_integer<std::uint32_t>(j.at("sample_index"), source, "sample_index"));
+  m.stamp_ns(config::json_integer<std::uint64_t>(j.at("stamp_ns"), source, "stamp_ns"));
+  const json& p = j.at("pose");
+  msg::CalibrationPose pose;
+  pose.torso_roll_rad(p.at("torso_roll_rad").get<double>());
+  pose.torso_pitch_rad(p.at("torso_pitch_rad").get<double>());
+  pose.torso_yaw_rad(p.at("torso_yaw_rad").get<double>());
+  pose.head_yaw_rad(p.at("head_yaw_rad").get<double>());
+  pose.head_pitch_rad(p.at("head_pitch_rad").get<double>());
+  pose.camera(camera_id(p.at("camera").get<std::string>()));
+  m.pose(pose);
+  std::array<double, robot::kNumJoints> q{};
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    q[i] = j.at("joint_position_rad").at(std::string(robot::kJointNames[i])).get<double>();
+  }
+  m.joint_position_rad(q);
+  m.torso_roll_rad(j.at("torso_roll_rad").get<double>());
+  m.torso_pitch_rad(j.at("torso_pitch_rad").get<double>());
+  const json& d = j.at("detection");
+  msg::MarkerDetection det;
+  det.robot_id(d.at("robot_id").get<std::string>());
+  det.camera(camera_id(d.at("camera").get<std::string>()));
+  det.image_stamp_ns(
+      config::json_integer<std::uint64_t>(d.at("image_stamp_ns"), source, "detection.image_stamp_ns"));
+  det.image_sequence_number(config::json_integer<std::uint64_t>(d.at("image_sequence_number"), source,
+                                                                "detection.image_sequence_number"));
+  det.width_px(config::json_integer<std::uint32_t>(d.at("width_px"), source, "detection.width_px"));
+  det.height_px(config::json_integer<std::uint32_t>(d.at("height_px"), source, "detection.height_px"));
+  det.found(d.at("found").get<bool>());
+  det.quality(d.at("quality").get<double>());
+  std::vector<msg::MarkerCorner> corners;
+  const json& stored_corners = d.at("corners");
+  for (std::size_t k = 0; k < stored_corners.size(); ++k) {
+    const json& c = stored_corners.at(k);
+    msg::MarkerCorner corner;
+    corner.id(config::json_integer<std::uint32_t>(c.at("id"), source,
+                                                  "detection.corners[" + std::to_string(k) + "].id"));
+    corner.u_px(c.at("u_px").get<double>());
+    corner.v_px(c.at("v_px").get<double>());
+    corners.push_back(corner);
+  }
+  det.corners(corners);
+  m.detection(det);
+  if (j.contains("approach_sign")) {  // older sessions: none
+    m.approach_sign(
+        config::json_integer<std::int16_t>(j.at("approach_sign"), source, "approach_sign", -1, 1));
+  }
+  return m;
+}
+
+}  // namespace
+
+SessionStore::SessionStore(const std::string& station_dir, const std::string& robot_id,
+                           const std::string& session_id)
+    : dir_((fs::path(station_dir) / "sessions" / checked_name(robot_id, "robot_id") /
+            checked_name(session_id, "session_id"))
+               .string()),
+      robot_id_(robot_id) {
+  fs::create_directories(fs::path(dir_) / "wire");
+  for (const auto& entry : fs::directory_iterator(fs::path(dir_) / "wire")) {
+    if (entry.path().extension() != ".json") continue;
+    try {
+      std::ifstream in(entry.path());
+      const msg::CalibrationSample sample = sample_from_json(json::parse(in), entry.path().string());
+      wire::to_calibration_sample(sample);  // refuses what the solver's types cannot hold
+      samples_[sample.sample_index()] = sample;
+    } catch (const std::exception& e) {
+      std::cerr << "session store: skipping " << entry.path() << ": " << e.what() << "\n";
+    }
+  }
+}
+
+void SessionStore::add(const msg::CalibrationSample& sample) {
+  wire::to_calibration_sample(sample);  // refused before it is stored: a corner id past an int
+  char name[32];
+  std::snprintf(name, sizeof(name), "%04u.json", sample.sample_index());
+  offsets::write_atomically((fs::path(dir_) / "wire" / name).string(), dds::to_json(sample).dump(1) + "\n");
+  samples_[sample.sample_index()] = sample;
+  offsets::write_atomically((fs::path(dir_) / "samples.json").string(),
+                            calibration::samples_to_json(sample_set()));
+}
+
+calibration::SampleSet SessionStore::sample_set() const {
+  calibration::SampleSet set;
+  set.robot_id = robot_id_;
+  for (const auto& [index, sample] : samples_) {
+    set.samples.push_back(wire::to_calibration_sample(sample));
+    if (has_image(index)) set.samples.back().image_path = fs::relative(image_path(index), dir_).string();
+  }
+  return set;
+}
+
+std::string SessionStore::image_path(std::uint32_t index) const {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%04u.png", index);
+  return (fs::path(dir_) / "images" / name).string();
+}
+
+bool SessionStore::has_image(std::uint32_t index) const { return fs::exists(image_path(index)); }
+
+void SessionStore::add_image(std::uint32_t index, const cv::Mat& image) {
+  std::vector<unsigned char> png;
+  if (image.empty() || !cv::imencode(".png", image, png)) {
+    throw std::runtime_error("cannot encode the image of sample " + std::to_string(index) + " as PNG");
+  }
+  fs::create_directories(fs::path(dir_) / "images");
+  offsets::write_atomically(image_path(index), std::string(png.begin(), png.end()));
+  offsets::write_atomically((fs::path(dir_) / "samples.json").string(),
+                            calibration::samples_to_json(sample_set()));
+}
+
+cv::Mat SessionStore::image(std::uint32_t index) const {
+  if (!has_image(index)) return {};
+  return vision::read_image_file(image_path(index));  // a damaged file: util::InputError
+}
+
+void SessionStore::set_before(const BeforeOffsets& before) {
+  nlohmann::ordered_json params = nlohmann::ordered_json::object();
+  for (int p = 0; p < calibration::kNumParams; ++p)
+    params[calibration::kParamNames[p]] = before.params_rad[p];
+  const nlohmann::ordered_json doc = {{"label", before.label}, {"params_rad", params}};
+  offsets::write_atomically((fs::path(dir_) / "before.json").string(), doc.dump(1) + "\n");
+}
+
+std::optional<BeforeOffsets> SessionStore::before() const {
+  const fs::path path = fs::path(dir_) / "before.json";
+  if (!fs::exists(path)) return std::nullopt;
+  try {
+    std::ifstream in(path);
+    const json doc = json::parse(in);
+    BeforeOffsets out;
+    out.label = doc.at("label").get<std::string>();
+    for (const auto& [name, value] : doc.at("params_rad").items()) {
+      if (const auto p = calibration::param_from_name(name)) out.params_rad[*p] = value.get<double>();
+    }
+    return out;
+  } catch (const std::exception& e) {
+    std::cerr << "session store: ignoring " << path << ": " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
+std::string latest_session(const std::string& station_dir, const std::string& robot_id) {
+  checked_name(robot_id, "robot_id");
+  const fs::path robot_dir = fs::path(station_dir) / "sessions" / robot_id;
+  if (!fs::is_directory(robot_dir)) return "";
+  std::vector<std::string> sessions;
+  for (const auto& entry : fs::directory_iterator(robot_dir)) {
+    if (entry.is_directory()) sessions.push_back(entry.path().filename().string());
+  }
+  if (sessions.empty()) return "";
+  return *std::max_element(sessions.begin(), sessions.end());  // ids start with a sortable time stamp
+}
+
+}  // namespace naoloop::station

@@ -1,0 +1,2 @@
+# The motion process: stability control.
+add_subdirectory(stability_control)

@@ -1,0 +1,101 @@
+// naoloop-team: one robot's team coordination (see team_app.h).
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "platform/dds/cli_options.h"
+#include "platform/util/application.h"
+#include "platform/util/cli_validators.h"
+#include "platform/util/input_error.h"
+#include "platform/util/shutdown_signal.h"
+#include "team/core/roles.h"
+#include "team/team_coordination/team_app.h"
+
+namespace {
+
+using naoloop::team_coordination::TeamApp;
+using naoloop::team_coordination::TeamConfig;
+
+class TeamService final : public naoloop::util::Application {
+ public:
+  TeamService(const naoloop::dds::DdsOptions& dds_options, const TeamConfig& config)
+      : config_(config), app_(dds_options, config) {}
+
+  void run() override {
+    // One line on stdout when the ports are bound (tests and tools read the real ports from it).
+    std::cout << nlohmann::json{{"event", "ready"},
+                                {"robot", config_.robot_id},
+                                {"player", config_.player},
+                                {"gc_port", app_.gc_endpoint().port},
+                                {"team_port", app_.team_endpoint().port}}
+                     .dump()
+              << std::endl;
+    const auto s = app_.run();
+    std::cout << nlohmann::json{{"event", "stopped"},
+                                {"cycles", s.cycles},
+                                {"messages_sent", s.messages_sent},
+                                {"messages_received", s.messages_received},
+                                {"messages_dropped", s.messages_dropped},
+                                {"team_drops", s.team_drops},
+                                {"gc_accepted", s.gc_accepted},
+                                {"gc_dropped", s.gc_dropped},
+                                {"gc_drops", s.gc_drops},
+                                {"returns_sent", s.returns_sent},
+                                {"held_by_budget", s.held_by_budget}}
+                     .dump()
+              << std::endl;
+  }
+  void stop() override { naoloop::util::request_shutdown(); }
+
+ private:
+  TeamConfig config_;
+  TeamApp app_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "naoloop-team: one robot's team coordination: GameController, SPL team messages, task assignment"};
+  TeamConfig config;
+  naoloop::dds::DdsFlags dds_flags;
+  std::string method = "posts_roles";
+  app.add_option("--robot", config.robot_id, "robot id, the key of every sample (e.g. nao-3)")
+      ->required()
+      ->check(naoloop::util::safe_name_validator());
+  app.add_option("--player", config.player, "player number 1..5 (1: goalkeeper)")
+      ->required()
+      ->check(CLI::Range(1, 5));
+  app.add_option("--team", config.team, "team number 1..254 (team port 10000 + team)")
+      ->check(CLI::Range(1, 254));
+  app.add_option("--method", method, "assignment method")->check(CLI::IsMember({"posts_roles", "auction"}));
+  app.add_option("--formation", config.formation_file, "formation YAML (default: config/team/formation.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--bind", config.bind_address, "address the UDP ports are bound to (0.0.0.0: all)");
+  app.add_option("--gc-port", config.gc_port, "GameController data port (0: any free port)")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--return-port", config.return_port, "GameController return data port")
+      ->check(CLI::Range(1, 65535));
+  app.add_option("--team-port", config.team_port,
+                 "team message port to listen on (default 10000 + team; 0: any free port)")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--team-dest", config.team_dest,
+                 "where team messages go, ADDR:PORT (default: broadcast 255.255.255.255:10000+team)");
+  app.add_option("--team-size", config.team_size, "robots sharing the message budget")
+      ->check(CLI::Range(1, 5));
+  app.add_option("--budget-reserve", config.budget_reserve, "team messages kept back for the end of the game")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--heartbeat-s", config.send.heartbeat_s, "send at least this often (budget permitting)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--min-interval-s", config.send.min_interval_s, "never send more often than this")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--duration-s", config.duration_s, "stop after this many seconds (0: until SIGINT/SIGTERM)")
+      ->check(CLI::NonNegativeNumber);
+  dds_flags.add_to(app);
+  return naoloop::util::run_service("naoloop-team", app, argc, argv, [&] {
+    if (!naoloop::team::method_from_name(method, &config.method))
+      throw naoloop::util::InputError("--method", "", "unknown method " + method);
+    return std::make_unique<TeamService>(dds_flags.resolve(), config);
+  });
+}

@@ -1,0 +1,314 @@
+#include "team/team_coordination/team_app.h"
+
+#include <poll.h>
+#include <sys/eventfd.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <mutex>
+#include <optional>
+
+#include "platform/dds/messages.h"
+#include "platform/dds/participant.h"
+#include "platform/dds/topics.h"
+#include "platform/util/input_error.h"
+#include "platform/util/shutdown_signal.h"
+#include "team/core/formation.h"
+#include "team/core/task_assigner.h"
+#include "team/spl/message_budget.h"
+#include "team/team_coordination/game_controller_link.h"
+#include "team/team_coordination/team_bridge.h"
+#include "team/team_coordination/team_wire.h"
+#include "team/team_coordination/teammate_table.h"
+
+namespace naoloop::team_coordination {
+namespace {
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count());
+}
+
+constexpr double kHalfDuration_s = 600.0;
+constexpr double kReturnInterval_s = 1.0;
+constexpr double kFreshTeammate_s = 10.0;
+
+TeamBridgeConfig bridge_config(const TeamConfig& c) {
+  TeamBridgeConfig b;
+  b.team = c.team;
+  b.player = c.player;
+  b.max_player = c.team_size;
+  const int port = c.team_port >= 0 ? c.team_port : spl::team_port(c.team);
+  b.bind = spl::Endpoint{c.bind_address, static_cast<std::uint16_t>(port)};
+  if (c.team_dest.empty()) {
+    b.destination = spl::Endpoint{"255.255.255.255", static_cast<std::uint16_t>(spl::team_port(c.team))};
+    b.broadcast = true;
+  } else {
+    b.destination = spl::parse_endpoint(c.team_dest, "--team-dest");
+    b.broadcast = b.destination.address.size() >= 4 &&
+                  b.destination.address.compare(b.destination.address.size() - 4, 4, ".255") == 0;
+  }
+  return b;
+}
+
+void validate(const TeamConfig& c) {
+  if (c.player < 1 || c.player > c.team_size)
+    throw util::InputError("--player", "", "must be 1.." + std::to_string(c.team_size));
+  if (c.team < 1 || c.team > 254) throw util::InputError("--team", "", "must be 1..254");
+  if (c.team_size < 1 || c.team_size > team::kMaxPlayers)
+    throw util::InputError("--team-size", "", "must be 1.." + std::to_string(team::kMaxPlayers));
+}
+
+// The eventfd that wakes the loop when a perception arrives; declared before the reader so it
+// outlives the reader's callbacks.
+struct WakeFd {
+  int fd = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
+  ~WakeFd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+struct TeamApp::Impl {
+  TeamConfig config;
+  dds::Participant participant;
+  dds::TeamStateWriter state_writer;
+  dds::TeamDecisionWriter decision_writer;
+  dds::GameControlWriter gc_writer;
+  std::mutex mutex;
+  std::deque<msg::TeamPerception> perceptions;
+  WakeFd wake;
+  dds::TeamPerceptionReader perception_reader;
+  GameControllerLink gc;
+  TeamBridge bridge;
+  TeammateTable table;
+  team::TaskAssigner assigner;
+  spl::MessageBudget budget;
+  spl::SendPolicy policy;
+  team::Assignment last_decision;
+  std::uint32_t last_cycle = 0;
+  double last_time_s = 0.0;
+  double last_return_s = -1e9;
+  std::optional<double> playing_since_s;
+  std::optional<spl::GcState> gc_state;
+  TeamRunSummary summary;
+
+  Impl(const dds::DdsOptions& options, const TeamConfig& c)
+      : config(c),
+        participant(options, "team/" + c.robot_id),
+        state_writer(participant, dds::topics::kTeamState),
+        decision_writer(participant, dds::topics::kTeamDecision),
+        gc_writer(participant, dds::topics::kGameControl),
+        perception_reader(participant, dds::topics::kTeamPerception,
+                          [this](const msg::TeamPerception& p, const eprosima::fastdds::dds::SampleInfo&) {
+                            if (p.robot_id() != config.robot_id) return;
+                            {
+                              std::lock_guard<std::mutex> lock(mutex);
+                              perceptions.push_back(p);
+                            }
+                            const std::uint64_t one = 1;
+                            if (::write(wake.fd, &one, sizeof(one)) < 0) {
+                              // The counter saturating only means the loop is already awake.
+                            }
+                          }),
+        gc(spl::Endpoint{c.bind_address, static_cast<std::uint16_t>(c.gc_port)}, c.team,
+           static_cast<std::uint16_t>(c.return_port)),
+        bridge(bridge_config(c)),
+        assigner(team::load_formation(c.formation_file), c.method, c.player),
+        budget(c.team_size, c.budget_reserve),
+        policy(c.send) {}
+
+  std::array<bool, 6> penalties() const {
+    std::array<bool, 6> out{};
+    if (!gc.latest()) return out;
+    const spl::TeamInfo* t = gc.latest()->team(config.team);
+    for (int p = 1; p <= team::kMaxPlayers; ++p) out[p] = t->players[p - 1].penalty != spl::kPenaltyNone;
+    return out;
+  }
+
+  team::GameInfo game_info(double now_s) const {
+    team::GameInfo g;
+    if (!gc.latest()) return g;
+    const auto& d = *gc.latest();
+    g.state = game_state_from_gc(d.state);
+    g.our_kickoff = d.kicking_team == config.team;
+    g.secs_since_playing =
+        (g.state == team::GameState::kPlaying && playing_since_s) ? now_s - *playing_since_s : 0.0;
+    g.set_play_active = d.set_play != spl::GcSetPlay::kNone;
+    return g;
+  }
+
+  void on_game_controller() {
+    const auto& d = *gc.latest();
+    const spl::TeamInfo* ours = d.team(config.team);
+    const double secs_left = d.secs_remaining + (d.first_half ? kHalfDuration_s : 0.0);
+    budget.update(ours->message_budget, secs_left);
+    if (d.state == spl::GcState::kPlaying && gc_state != spl::GcState::kPlaying)
+      playing_since_s = last_time_s;
+    gc_state = d.state;
+
+    msg::GameControl m;
+    m.robot_id(config.robot_id);
+    m.stamp_ns(now_ns());
+    m.packet_number(d.packet_number);
+    m.state(game_state_to_wire(d.state));
+    m.set_play(static_cast<std::uint8_t>(d.set_play));
+    m.first_half(d.first_half);
+    m.kicking_team(d.kicking_team);
+    m.our_kickoff(d.kicking_team == config.team);
+    m.secs_remaining(d.secs_remaining);
+    m.secondary_time(d.secondary_time);
+    m.team_number(ours->team_number);
+    m.opponent_team_number(d.teams[0].team_number == config.team ? d.teams[1].team_number
+                                                                 : d.teams[0].team_number);
+    m.message_budget(ours->message_budget);
+    for (int p = 1; p <= spl::kMaxNumPlayers; ++p) m.penalty_of_player()[p] = ours->players[p - 1].penalty;
+    m.packets_received(static_cast<std::uint32_t>(gc.accepted()));
+    m.packets_dropped(static_cast<std::uint32_t>(gc.drops().total()));
+    gc_writer.write(m);
+  }
+
+  void drain_udp() {
+    if (gc.drain(std::chrono::milliseconds(0))) on_game_controller();
+    bridge.drain(table, last_time_s, std::chrono::milliseconds(0));
+  }
+
+  void cycle(const msg::TeamPerception& p) {
+    const double now = p.time_s();
+    last_time_s = now;
+    last_cycle = p.cycle();
+    const auto penalised = penalties();
+    team::TeammateState own = perception_from_wire(p, config.player);
+    own.penalised = penalised[config.player];
+    own.intention = last_decision.role_of_player[config.player];
+
+    const spl::TeamMessage message =
+        message_from_state(own, config.team, bridge.next_sequence(), last_decision.hash(),
+                           static_cast<std::uint16_t>(p.cycle()));
+    // As the league allows: team messages in READY, SET and PLAYING only, never while penalised.
+    const auto state = game_info(now).state;
+    const bool may_send = (state == team::GameState::kReady || state == team::GameState::kSet ||
+                           state == team::GameState::kPlaying) &&
+                          !own.penalised;
+    if (!may_send) {
+      // Nothing to send.
+    } else if (policy.should_send(message, now, budget)) {
+      if (bridge.send(message)) {
+        policy.on_sent(message, now);
+        budget.on_sent();
+      }
+    } else if (!budget.allows_send() && policy.changed(message)) {
+      ++summary.held_by_budget;
+    }
+
+    const auto team_states = table.team(now, penalised, gc.latest().has_value());
+    last_decision = assigner.decide(team_states, game_info(now), now);
+    ++summary.cycles;
+
+    msg::TeamState s;
+    s.robot_id(config.robot_id);
+    s.stamp_ns(now_ns());
+    s.cycle(p.cycle());
+    s.team_number(static_cast<std::uint8_t>(config.team));
+    s.player(static_cast<std::uint8_t>(config.player));
+    s.pose().x_m(own.pose.x_m);
+    s.pose().y_m(own.pose.y_m);
+    s.pose().theta_rad(own.pose.theta_rad);
+    s.pose_std_m(own.pose_std_m);
+    s.ball_seen(own.ball_seen);
+    s.ball_x_m(own.ball_x_m);
+    s.ball_y_m(own.ball_y_m);
+    s.ball_age_s(own.ball_age_s);
+    s.fallen(own.fallen);
+    s.penalised(own.penalised);
+    s.intention(role_to_wire(last_decision.role_of_player[config.player]));
+    s.assignment_hash(last_decision.hash());
+    s.messages_sent(static_cast<std::uint32_t>(bridge.sent()));
+    s.messages_received(static_cast<std::uint32_t>(bridge.received()));
+    s.messages_dropped(static_cast<std::uint32_t>(bridge.drops().total()));
+    s.gc_packets_received(static_cast<std::uint32_t>(gc.accepted()));
+    s.gc_packets_dropped(static_cast<std::uint32_t>(gc.drops().total()));
+    s.sends_held_by_budget(static_cast<std::uint32_t>(summary.held_by_budget));
+    state_writer.write(s);
+    msg::TeamDecision decision = decision_to_wire(last_decision, config.robot_id, p.cycle(), config.player,
+                                                  config.method, table.heard_within(now, kFreshTeammate_s));
+    decision.stamp_ns(now_ns());
+    decision_writer.write(decision);
+
+    if (now - last_return_s >= kReturnInterval_s) {
+      spl::ReturnData r;
+      r.player = static_cast<std::uint8_t>(config.player);
+      r.team = static_cast<std::uint8_t>(config.team);
+      r.fallen = own.fallen;
+      r.pose_x_mm = static_cast<float>(own.pose.x_m * 1000.0);
+      r.pose_y_mm = static_cast<float>(own.pose.y_m * 1000.0);
+      r.pose_theta_rad = static_cast<float>(own.pose.theta_rad);
+      r.ball_age_s = own.ball_seen ? static_cast<float>(own.ball_age_s) : -1.0f;
+      if (own.ball_seen) {
+        // Robot frame: the ball relative to the robot's pose.
+        const double dx = own.ball_x_m - own.pose.x_m, dy = own.ball_y_m - own.pose.y_m;
+        const double c = std::cos(own.pose.theta_rad), sn = std::sin(own.pose.theta_rad);
+        r.ball_x_mm = static_cast<float>((c * dx + sn * dy) * 1000.0);
+        r.ball_y_mm = static_cast<float>((-sn * dx + c * dy) * 1000.0);
+      }
+      if (gc.send_return(r)) last_return_s = now;
+    }
+  }
+
+  // Handles what is waiting; waits up to timeout_ms when nothing is.
+  void step(int timeout_ms) {
+    pollfd fds[3] = {{gc.fd(), POLLIN, 0}, {bridge.fd(), POLLIN, 0}, {wake.fd, POLLIN, 0}};
+    ::poll(fds, 3, timeout_ms);
+    std::uint64_t counter = 0;
+    if (::read(wake.fd, &counter, sizeof(counter)) < 0) counter = 0;
+    // Packets first: whatever was sent before a perception was published belongs before its cycle.
+    drain_udp();
+    std::deque<msg::TeamPerception> todo;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      todo.swap(perceptions);
+    }
+    for (const auto& p : todo) {
+      drain_udp();
+      cycle(p);
+    }
+  }
+};
+
+TeamApp::TeamApp(const dds::DdsOptions& dds_options, const TeamConfig& config) {
+  validate(config);
+  impl_ = std::make_unique<Impl>(dds_options, config);
+}
+
+TeamApp::~TeamApp() = default;
+
+spl::Endpoint TeamApp::gc_endpoint() const { return impl_->gc.local(); }
+spl::Endpoint TeamApp::team_endpoint() const { return impl_->bridge.local(); }
+
+TeamRunSummary TeamApp::run() {
+  const auto start = std::chrono::steady_clock::now();
+  while (!util::shutdown_requested()) {
+    if (impl_->config.duration_s > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
+            impl_->config.duration_s)
+      break;
+    impl_->step(50);
+  }
+  auto& s = impl_->summary;
+  s.messages_sent = impl_->bridge.sent();
+  s.messages_received = impl_->bridge.received();
+  s.messages_dropped = impl_->bridge.drops().total();
+  s.gc_accepted = impl_->gc.accepted();
+  s.gc_dropped = impl_->gc.drops().total();
+  s.returns_sent = impl_->gc.returns_sent();
+  s.team_drops = impl_->bridge.drops().summary();
+  s.gc_drops = impl_->gc.drops().summary();
+  return s;
+}
+
+}  // namespace naoloop::team_coordination

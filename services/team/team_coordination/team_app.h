@@ -1,0 +1,84 @@
+// The team coordination service of one robot: the league's protocols on one side, DDS on the other,
+// common/team/core's TaskAssigner in between.
+//
+// WRITES  naoloop/team_state      (TeamState, reliable; own key, every team cycle: own state, the
+//                                  bridge's counters)
+//         naoloop/team_decision   (TeamDecision, reliable; own key, every team cycle: role, target
+//                                  and task of every player, the hash, the cycle it answers)
+//         naoloop/game_control    (GameControl, durable latest; own key, each accepted packet)
+//         UDP team messages       (spl/team_message.h, to team_dest: the team's broadcast address on
+//                                  a field, the simulator's relay on one machine) in READY, SET
+//                                  and PLAYING while not penalised, when the send policy and this
+//                                  robot's share of the message budget allow
+//         UDP return data         (RGrt v4, to the GameController's address, return_port, 1 Hz)
+// READS   naoloop/team_perception (TeamPerception, reliable; own key only): each sample is one team
+//                                  cycle: its own pose and ball (from the simulator, or a robot's
+//                                  localisation)
+//         UDP GameController data (RGme v18 on gc_port): state, kick-off, penalties, budget
+//         UDP team messages       (on team_port; own broadcast heard back included)
+// Every UDP packet is validated field by field; a refused one is counted by reason and dropped.
+//
+// Each team cycle k (a perception): take the waiting GameController packets and team messages ->
+// own state (the perception, the GameController's penalty, the last decision's role as intention)
+// -> send it if the policy says so -> TaskAssigner::decide on what was heard (own message included,
+// as every teammate hears it) -> publish state and decision k. Teammates therefore decide on the
+// same messages, which is what makes their decisions agree.
+// PARAMETERS
+//   robot_id, player (1..5), team (1..255), method (posts_roles | auction), formation_file
+//   bind_address (where the UDP ports are bound), gc_port, return_port, team_port (default
+//   10000 + team), team_dest (ADDR:PORT; default the broadcast 255.255.255.255:10000 + team)
+//   send: min_interval_s, heartbeat_s, pose/ball change thresholds; budget_reserve
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "platform/dds/dds_options.h"
+#include "team/core/roles.h"
+#include "team/spl/endpoint.h"
+#include "team/spl/send_policy.h"
+
+namespace naoloop::team_coordination {
+
+struct TeamConfig {
+  std::string robot_id;
+  int player = 1;
+  int team = 1;
+  team::AssignmentMethod method = team::AssignmentMethod::kPostsRoles;
+  std::string formation_file;  // empty: config/team/formation.yaml
+  std::string bind_address = "0.0.0.0";
+  int gc_port = 3838;
+  int return_port = 3939;
+  int team_port = -1;     // -1: 10000 + team; 0: any free port
+  std::string team_dest;  // empty: broadcast 255.255.255.255:<team port>
+  int team_size = 5;
+  int budget_reserve = 0;
+  spl::SendPolicyConfig send{1.0, 6.0, 1.0, 1.0, 3.0};
+  double duration_s = 0.0;  // 0: until stopped
+};
+
+// Counters at the end of a run.
+struct TeamRunSummary {
+  std::uint64_t cycles = 0;
+  std::uint64_t messages_sent = 0, messages_received = 0, messages_dropped = 0;
+  std::uint64_t gc_accepted = 0, gc_dropped = 0, returns_sent = 0, held_by_budget = 0;
+  std::string team_drops, gc_drops;  // by reason
+};
+
+class TeamApp {
+ public:
+  TeamApp(const dds::DdsOptions& dds_options, const TeamConfig& config);
+  ~TeamApp();
+  // Runs until a shutdown signal or duration_s.
+  TeamRunSummary run();
+  // The bound UDP ports (the real ones when given as 0).
+  spl::Endpoint gc_endpoint() const;
+  spl::Endpoint team_endpoint() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace naoloop::team_coordination

@@ -1,0 +1,137 @@
+#include "team/team_coordination/team_wire.h"
+
+#include <cmath>
+
+namespace naoloop::team_coordination {
+
+msg::TeamRole role_to_wire(team::Role role) { return static_cast<msg::TeamRole>(static_cast<int>(role)); }
+
+team::Role role_from_wire(msg::TeamRole role) { return role_from_index(static_cast<int>(role)); }
+
+team::Role role_from_index(int index) {
+  if (index < 0 || index >= team::kNumRoles) return team::Role::kNone;
+  return static_cast<team::Role>(index);
+}
+
+team::TeammateState state_from_message(const spl::TeamMessage& m) {
+  team::TeammateState s;
+  s.player = m.player;
+  s.pose = team::Pose2{m.x_m, m.y_m, m.theta_rad};
+  s.pose_std_m = m.pose_std_m;
+  s.ball_seen = m.ball_seen;
+  s.ball_x_m = m.ball_x_m;
+  s.ball_y_m = m.ball_y_m;
+  s.ball_age_s = m.ball_age_s;
+  s.fallen = m.fallen;
+  s.penalised = m.penalised;
+  s.intention = role_from_index(m.intention);
+  return s;
+}
+
+spl::TeamMessage message_from_state(const team::TeammateState& s, int team_number, std::uint16_t sequence,
+                                    std::uint32_t assignment_hash, std::uint16_t decision_cycle) {
+  spl::TeamMessage m;
+  m.team = static_cast<std::uint8_t>(team_number);
+  m.player = static_cast<std::uint8_t>(s.player);
+  m.sequence = sequence;
+  m.fallen = s.fallen;
+  m.penalised = s.penalised;
+  m.ball_seen = s.ball_seen;
+  m.intention = static_cast<std::uint8_t>(s.intention);
+  m.x_m = s.pose.x_m;
+  m.y_m = s.pose.y_m;
+  m.theta_rad = s.pose.theta_rad;
+  m.pose_std_m = s.pose_std_m;
+  m.ball_x_m = s.ball_x_m;
+  m.ball_y_m = s.ball_y_m;
+  m.ball_age_s = s.ball_age_s;
+  m.assignment_hash = assignment_hash;
+  m.decision_cycle = decision_cycle;
+  return m;
+}
+
+msg::TeamPerception perception_to_wire(const team::TeammateState& s, const std::string& robot_id,
+                                       std::uint32_t cycle, double time_s) {
+  msg::TeamPerception p;
+  p.robot_id(robot_id);
+  p.cycle(cycle);
+  p.time_s(time_s);
+  p.pose().x_m(s.pose.x_m);
+  p.pose().y_m(s.pose.y_m);
+  p.pose().theta_rad(s.pose.theta_rad);
+  p.pose_std_m(s.pose_std_m);
+  p.ball_seen(s.ball_seen);
+  p.ball_x_m(s.ball_x_m);
+  p.ball_y_m(s.ball_y_m);
+  p.ball_age_s(s.ball_age_s);
+  p.fallen(s.fallen);
+  return p;
+}
+
+team::TeammateState perception_from_wire(const msg::TeamPerception& p, int player) {
+  team::TeammateState s;
+  s.player = player;
+  s.pose = team::Pose2{p.pose().x_m(), p.pose().y_m(), p.pose().theta_rad()};
+  s.pose_std_m = p.pose_std_m();
+  s.ball_seen = p.ball_seen();
+  s.ball_x_m = p.ball_x_m();
+  s.ball_y_m = p.ball_y_m();
+  s.ball_age_s = p.ball_age_s();
+  s.fallen = p.fallen();
+  return s;
+}
+
+msg::TeamDecision decision_to_wire(const team::Assignment& a, const std::string& robot_id,
+                                   std::uint32_t cycle, int player, team::AssignmentMethod method,
+                                   int teammates_heard) {
+  msg::TeamDecision d;
+  d.robot_id(robot_id);
+  d.cycle(cycle);
+  d.player(static_cast<std::uint8_t>(player));
+  d.method(method == team::AssignmentMethod::kAuction ? msg::TEAM_METHOD_AUCTION
+                                                      : msg::TEAM_METHOD_POSTS_ROLES);
+  for (int p = 0; p < 6; ++p) {
+    d.role_of_player()[p] = role_to_wire(a.role_of_player[p]);
+    d.target_of_player()[p].x_m(a.target_of_player[p].x_m);
+    d.target_of_player()[p].y_m(a.target_of_player[p].y_m);
+    d.target_of_player()[p].theta_rad(a.target_of_player[p].theta_rad);
+    d.task_of_player()[p] = static_cast<std::int16_t>(a.task_of_player[p]);
+  }
+  d.hash(a.hash());
+  d.teammates_heard(static_cast<std::uint8_t>(teammates_heard));
+  return d;
+}
+
+team::Assignment decision_from_wire(const msg::TeamDecision& d) {
+  team::Assignment a;
+  for (int p = 0; p < 6; ++p) {
+    a.role_of_player[p] = role_from_wire(d.role_of_player()[p]);
+    const auto& t = d.target_of_player()[p];
+    a.target_of_player[p] = team::Pose2{t.x_m(), t.y_m(), t.theta_rad()};
+    a.task_of_player[p] = d.task_of_player()[p];
+  }
+  return a;
+}
+
+team::GameState game_state_from_gc(spl::GcState state) {
+  switch (state) {
+    case spl::GcState::kReady:
+      return team::GameState::kReady;
+    case spl::GcState::kSet:
+      return team::GameState::kSet;
+    case spl::GcState::kPlaying:
+      return team::GameState::kPlaying;
+    case spl::GcState::kFinished:
+      return team::GameState::kFinished;
+    case spl::GcState::kInitial:
+    case spl::GcState::kStandby:
+      break;
+  }
+  return team::GameState::kInitial;
+}
+
+msg::TeamGameState game_state_to_wire(spl::GcState state) {
+  return static_cast<msg::TeamGameState>(static_cast<int>(state));
+}
+
+}  // namespace naoloop::team_coordination

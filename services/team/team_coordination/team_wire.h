@@ -1,0 +1,40 @@
+// Conversions between common/team/core's types, the SPL team message and the team IDL (idl/team.idl).
+// Role and game-state enumerations keep common/team/core's order on both wires.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "platform/dds/messages.h"
+#include "team/core/assignment.h"
+#include "team/core/roles.h"
+#include "team/core/team_state.h"
+#include "team/spl/game_control_data.h"
+#include "team/spl/team_message.h"
+
+namespace naoloop::team_coordination {
+
+msg::TeamRole role_to_wire(team::Role role);
+team::Role role_from_wire(msg::TeamRole role);
+// A team message's intention byte (0..8) as a Role; out of range: kNone.
+team::Role role_from_index(int index);
+
+team::TeammateState state_from_message(const spl::TeamMessage& message);
+spl::TeamMessage message_from_state(const team::TeammateState& state, int team_number, std::uint16_t sequence,
+                                    std::uint32_t assignment_hash, std::uint16_t decision_cycle);
+
+msg::TeamPerception perception_to_wire(const team::TeammateState& state, const std::string& robot_id,
+                                       std::uint32_t cycle, double time_s);
+// Player, intention and heard age are left as in TeammateState's defaults but for `player`.
+team::TeammateState perception_from_wire(const msg::TeamPerception& perception, int player);
+
+msg::TeamDecision decision_to_wire(const team::Assignment& assignment, const std::string& robot_id,
+                                   std::uint32_t cycle, int player, team::AssignmentMethod method,
+                                   int teammates_heard);
+team::Assignment decision_from_wire(const msg::TeamDecision& decision);
+
+// The GameController's data as common/team/core sees it; kStandby counts as kInitial.
+team::GameState game_state_from_gc(spl::GcState state);
+msg::TeamGameState game_state_to_wire(spl::GcState state);
+
+}  // namespace naoloop::team_coordination

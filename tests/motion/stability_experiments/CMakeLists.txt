@@ -1,0 +1,20 @@
+# The stability experiments: metrics from traces (unit), the physics runs and the bench (integration).
+naoloop_test(stability_experiments_tests
+  SOURCES run_metrics_test.cpp
+  LIBS naoloop_stability_experiments
+  LABELS unit stability)
+naoloop_test(stability_experiments_physics_tests
+  SOURCES experiments_test.cpp
+  LIBS naoloop_stability_experiments
+  LABELS integration stability physics)
+naoloop_test(stability_experiments_cli_tests
+  SOURCES bench_stability_cli_test.cpp
+  LIBS naoloop_util nlohmann_json::nlohmann_json
+  LABELS integration stability)
+add_dependencies(stability_experiments_cli_tests naoloop)
+
+# Tool: one stability experiment run and its metrics (common/motion/stability_experiments/README.md).
+add_executable(stability_probe stability_probe.cpp)
+set_target_properties(stability_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+target_compile_options(stability_probe PRIVATE ${NAOLOOP_WARNINGS})
+target_link_libraries(stability_probe PRIVATE naoloop_stability_experiments)

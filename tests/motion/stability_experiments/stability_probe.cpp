@@ -1,0 +1,65 @@
+// stability_probe CONTROLLER EXPERIMENT VALUE [--balance FILE] [--seed N] [--trace]: one experiment run
+// (common/motion/stability_experiments) and its metrics, for exploring gains by hand. EXPERIMENT: front,
+// back, side_kick (VALUE = impulse, N s), obstacle (VALUE = impulse), incline (VALUE = signed slope, deg),
+// speed (VALUE = m/s, 30 s). --trace prints the measured angle every 10 cycles.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "motion/stability_experiments/experiments.h"
+
+using namespace naoloop::stability_experiments;
+
+int main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(
+        stderr, "usage: stability_probe CONTROLLER EXPERIMENT VALUE [--balance FILE] [--seed N] [--trace]\n");
+    return 2;
+  }
+  const std::string controller = argv[1], experiment = argv[2];
+  const double value = std::atof(argv[3]);
+  std::string balance;
+  RunSettings settings;
+  bool print_trace = false;
+  for (int i = 4; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--balance" && i + 1 < argc)
+      balance = argv[++i];
+    else if (a == "--seed" && i + 1 < argc)
+      settings.seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--trace")
+      print_trace = true;
+  }
+  ExperimentPlan plan;
+  Scenario s;
+  if (experiment == "front")
+    s = walk_in_place_impulse(plan, ImpulseDirection::kFront, value);
+  else if (experiment == "back")
+    s = walk_in_place_impulse(plan, ImpulseDirection::kBack, value);
+  else if (experiment == "side_kick")
+    s = kick_side_impulse(plan, value);
+  else if (experiment == "obstacle") {
+    plan.collision_impulse_ns = value;
+    s = obstacle_collision(plan);
+  } else if (experiment == "incline")
+    s = incline_walk(plan, value);
+  else if (experiment == "speed") {
+    settings.walk.max_forward_mps = 0.6;
+    s = forward_walk(plan, value);
+  } else {
+    std::fprintf(stderr, "unknown experiment %s\n", experiment.c_str());
+    return 2;
+  }
+  Trace trace;
+  const RunMetrics m = run_scenario(s, named_controller(controller, balance), settings, &trace);
+  if (print_trace) {
+    for (std::size_t k = 0; k < trace.time_s.size(); k += 10) {
+      std::printf("%6zu %7.3f %8.4f\n", k, trace.time_s[k], trace.angle_rad[k]);
+    }
+  }
+  std::printf(
+      "%s %s %.3f: %s at %.2f s, peak %.3f rad, settle %.2f s, rms %.3f rad, distance %.2f m, heading %.2f\n",
+      controller.c_str(), experiment.c_str(), value, m.fell ? "FELL" : "up", m.fell_at_s, m.peak_torso_rad,
+      m.settle_s, m.rms_torso_rad, m.distance_m, m.heading_change_rad);
+  return 0;
+}

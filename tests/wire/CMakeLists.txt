@@ -1,5 +1,0 @@
-# Wire <-> domain conversions (common/wire) without a participant.
-naoloop_test(wire_tests
-  SOURCES camera_codec_test.cpp
-  LIBS naoloop_wire opencv_imgcodecs
-  LABELS unit wire)
