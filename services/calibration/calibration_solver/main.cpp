@@ -12,7 +12,8 @@ namespace {
 
 class SolverService final : public naoloop::util::Application {
  public:
-  SolverService(const naoloop::dds::DdsOptions& dds_options, const naoloop::station::SolverConfig& config)
+  SolverService(const naoloop::dds::DdsOptions& dds_options,
+                const naoloop::calibration_solver::SolverConfig& config)
       : solver_(dds_options, config) {}
 
   void run() override {
@@ -23,14 +24,14 @@ class SolverService final : public naoloop::util::Application {
   void stop() override { naoloop::util::request_shutdown(); }
 
  private:
-  naoloop::station::SolverApp solver_;
+  naoloop::calibration_solver::SolverApp solver_;
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"naoloop-calibration-solver: stores calibration samples, solves sessions, publishes offsets"};
-  naoloop::station::SolverConfig config;
+  naoloop::calibration_solver::SolverConfig config;
   naoloop::dds::DdsFlags dds_flags;
   app.add_option("--station-dir", config.station_dir,
                  "sessions and offsets archive (default: ~/.naoloop/station)");

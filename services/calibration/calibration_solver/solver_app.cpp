@@ -9,7 +9,7 @@
 #include "calibration/wire/calibration_codec.h"
 #include "platform/util/shutdown_signal.h"
 
-namespace naoloop::station {
+namespace naoloop::calibration_solver {
 namespace {
 
 std::uint64_t now_ns() {
@@ -49,9 +49,9 @@ SolverApp::SolverApp(const dds::DdsOptions& dds_options, const SolverConfig& con
   }
 }
 
-SessionStore& SolverApp::store(const std::string& robot, const std::string& session) {
+station::SessionStore& SolverApp::store(const std::string& robot, const std::string& session) {
   auto& slot = sessions_[{robot, session}];
-  if (!slot) slot = std::make_unique<SessionStore>(station_dir(config_), robot, session);
+  if (!slot) slot = std::make_unique<station::SessionStore>(station_dir(config_), robot, session);
   return *slot;
 }
 
@@ -144,7 +144,7 @@ void SolverApp::solve(const msg::CalibrationCommand& finish) {
     calibration::CalibrationResult result = calibration::calibrate_with_backlash(
         setup_, samples, settings_, calibration::default_backlash_settings());
     result.robot_id = robot;
-    offsets::RobotOffsets offsets = to_robot_offsets(result, session, config_.station_id, count);
+    offsets::RobotOffsets offsets = station::to_robot_offsets(result, session, config_.station_id, count);
     {
       std::lock_guard<std::mutex> lock(mutex_);
       // Numbered as the robot's next version whether applied or not, so versions stay unique.
@@ -197,4 +197,4 @@ std::uint64_t SolverApp::run() {
   return solves;
 }
 
-}  // namespace naoloop::station
+}  // namespace naoloop::calibration_solver

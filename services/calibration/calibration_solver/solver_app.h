@@ -28,7 +28,7 @@
 #include "calibration/station/session_store.h"
 #include "platform/dds/messages.h"
 
-namespace naoloop::station {
+namespace naoloop::calibration_solver {
 
 struct SolverConfig {
   std::string station_dir;  // empty: offsets::default_station_dir()
@@ -51,7 +51,7 @@ class SolverApp {
   void solve(const msg::CalibrationCommand& finish);
   void publish_status(const std::string& robot, const std::string& session, msg::CalibrationState state,
                       const std::string& message, std::uint32_t samples);
-  SessionStore& store(const std::string& robot, const std::string& session);
+  station::SessionStore& store(const std::string& robot, const std::string& session);
 
   SolverConfig config_;
   calibration::CalibrationSetup setup_;
@@ -59,7 +59,7 @@ class SolverApp {
   offsets::OffsetsArchive archive_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::map<std::pair<std::string, std::string>, std::unique_ptr<SessionStore>> sessions_;
+  std::map<std::pair<std::string, std::string>, std::unique_ptr<station::SessionStore>> sessions_;
   std::deque<msg::CalibrationCommand> pending_;     // FINISH commands waiting for a solve
   std::map<std::string, std::uint32_t> published_;  // latest version on offsets_writer_, per robot
   std::set<std::pair<std::string, std::string>>
@@ -74,4 +74,4 @@ class SolverApp {
   dds::CalibrationOffsetsReader offsets_reader_;
 };
 
-}  // namespace naoloop::station
+}  // namespace naoloop::calibration_solver

@@ -453,9 +453,40 @@ class Session {
           return false;
         })) {
       throw std::runtime_error("no image of the " + o_.poses[i].pose.camera +
-                               " camera was processed in pose " + std::to_string(i + 1));
+                               " camera was processed in pose " + std::to_string(i + 1) + " (" +
+                               heard_from_the_robot(camera, after_ns) + ")");
     }
     return *detection;
+  }
+
+  // What the station heard of the robot's camera since `after_ns`, for the error that none of it
+  // made a detection: which link (images, detections, clocks) failed.
+  std::string heard_from_the_robot(msg::CameraId camera, std::uint64_t after_ns) {
+    std::size_t detections_of_camera = 0, detections_after = 0, images_after = 0;
+    std::uint64_t newest_detection_ns = 0, newest_joint_ns = 0;
+    heard_.wait(0.0, [&](Listener& l) {
+      for (const auto& d : l.detections_) {
+        if (d.camera() != camera) continue;
+        ++detections_of_camera;
+        detections_after += d.image_stamp_ns() > after_ns ? 1 : 0;
+        newest_detection_ns = std::max<std::uint64_t>(newest_detection_ns, d.image_stamp_ns());
+      }
+      for (const auto& m : l.images_[static_cast<int>(camera)])
+        images_after += m.stamp_ns() > after_ns ? 1 : 0;
+      if (!l.joints_.empty()) newest_joint_ns = l.joints_.back().stamp_ns();
+      return true;
+    });
+    const auto since_s = [after_ns](std::uint64_t stamp_ns) {
+      char text[32];
+      std::snprintf(text, sizeof(text), "%+.1f s",
+                    (static_cast<double>(stamp_ns) - static_cast<double>(after_ns)) * 1e-9);
+      return std::string(stamp_ns == 0 ? "none" : text);
+    };
+    return std::to_string(detections_of_camera) + " detections of this camera kept, " +
+           std::to_string(detections_after) + " of a later image, the newest image detected at " +
+           since_s(newest_detection_ns) +
+           (images_ ? ", " + std::to_string(images_after) + " later images received" : "") +
+           "; the robot's newest joint reading at " + since_s(newest_joint_ns);
   }
 
   // A synchronised sample from `detection` and the readings of its instant, or why there is none.
