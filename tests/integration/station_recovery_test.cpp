@@ -231,7 +231,10 @@ class Rig {
   // `naoloop offsets push FILE` into the station's archive; its output.
   std::string push(const std::string& file) const {
     ChildProcess p(with_dds({kBin + "/naoloop", "offsets", "push", file, "--archive",
-                             station_dir() + "/offsets", "--station", "recovery-station"}));
+                             station_dir() + "/offsets", "--station", "recovery-station",
+                             // discovery alone takes up to 2 s with both cores loaded; the push
+                             // returns as soon as a reader acknowledged
+                             "--wait-s", "10"}));
     std::string out;
     while (auto line = p.read_line(15000ms)) out += *line + "\n";
     const auto status = p.wait(5000ms);

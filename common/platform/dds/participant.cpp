@@ -1,15 +1,39 @@
 #include "platform/dds/participant.h"
 
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+
+#include <algorithm>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <limits>
 #include <stdexcept>
 
 #include "platform/dds/dds_security.h"
+#include "platform/dds/participant_id.h"
 #include "platform/dds/topics.h"
 
 namespace naoloop::dds {
 
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+// The ids a participant of this profile may take so that its peers still find it: those its
+// transports poll at each initial peer (maxInitialPeersRange); 0 when it uses no shared memory.
+std::uint32_t shared_memory_participant_ids(const fdds::DomainParticipantQos& qos) {
+  bool shared_memory = false;
+  std::uint32_t polled = std::numeric_limits<std::uint32_t>::max();
+  for (const auto& transport : qos.transport().user_transports) {
+    if (std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(transport)) {
+      shared_memory = true;
+    } else {
+      polled = std::min(polled, transport->max_initial_peers_range());
+    }
+  }
+  return shared_memory && polled != std::numeric_limits<std::uint32_t>::max() ? polled : 0;
+}
+
+}  // namespace
 
 const TopicSpec* find_topic(std::string_view name) {
   for (const TopicSpec& spec : topics::kAll) {
@@ -37,8 +61,20 @@ Participant::Participant(const DdsOptions& options, const std::string& name,
   // The listener hears discovery; data callbacks stay with the readers' own listeners.
   fdds::StatusMask mask = fdds::StatusMask::all();
   mask >> fdds::StatusMask::data_available() >> fdds::StatusMask::data_on_readers();
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options_.domain_id), qos, listener,
-                                             listener != nullptr ? mask : fdds::StatusMask::none());
+  const auto mask_or_none = listener != nullptr ? mask : fdds::StatusMask::none();
+  const auto domain = static_cast<fdds::DomainId_t>(options_.domain_id);
+  // Never the shared-memory port of a killed process (participant_id.h); if that id is taken
+  // after all (a participant without shared memory holds it), Fast DDS chooses.
+  if (qos.wire_protocol().participant_id < 0) {
+    if (const auto id = unused_shared_memory_participant_id(static_cast<std::uint32_t>(options_.domain_id),
+                                                            shared_memory_participant_ids(qos))) {
+      qos.wire_protocol().participant_id = static_cast<std::int32_t>(*id);
+      participant_ = factory->create_participant(domain, qos, listener, mask_or_none);
+      qos.wire_protocol().participant_id = -1;
+    }
+  }
+  if (participant_ == nullptr)
+    participant_ = factory->create_participant(domain, qos, listener, mask_or_none);
   if (participant_ == nullptr) {
     throw std::runtime_error(
         "could not create a DDS participant on domain " + std::to_string(options_.domain_id) +

@@ -1,4 +1,4 @@
 naoloop_test(dds_tests
-  SOURCES dds_options_test.cpp profiles_test.cpp pubsub_test.cpp
+  SOURCES dds_options_test.cpp profiles_test.cpp pubsub_test.cpp participant_id_test.cpp
   LIBS naoloop_dds
   LABELS unit dds)
