@@ -1,7 +1,7 @@
-// One subcommand of the `naoloop` tool.
+// The `naoloop` command tree: one command library per system (<system>/<system>_commands.h), each
+// command in its cmd_<name>.cpp with one add_<name>_command(app, exit_code).
 //
-// Each subcommand lives in its own cmd_<name>.cpp and exposes one function that adds itself to the
-// top-level CLI11 app. The callback stores its exit code in `exit_code`:
+// A command's callback stores its exit code in `exit_code`:
 //   0 success, 1 the work failed (e.g. not converged, not found), 2 bad usage or bad input.
 // Errors at the boundary are exceptions caught in main() and mapped to these codes by their kind in
 // one place (util/exit_codes.h, shared with the services), printed as "naoloop <cmd>: <message>".
@@ -20,27 +20,9 @@ enum ExitCode : int {
   kInterrupted = 130
 };
 
-using AddCommandFn = void (*)(CLI::App& app, int& exit_code);
-
-}  // namespace naoloop::cli
-
-namespace naoloop::cli {
-
-// Adds a subcommand to the registry at static-initialisation time; cmd_*.cpp files are compiled
-// straight into the executable, so the registrars are always linked.
-struct CommandRegistrar {
-  CommandRegistrar(const char* name, AddCommandFn add);
-};
-
-}  // namespace naoloop::cli
-
-#define NAOLOOP_REGISTER_COMMAND(name, add_fn) \
-  static const ::naoloop::cli::CommandRegistrar naoloop_registrar_##name(#name, add_fn)
-
-namespace naoloop::cli {
-
-// The whole `naoloop` command tree: every registered command added to `app`, in name order, and
-// every numeric option checked (util/cli_numbers.h). What main() parses, and what the tests walk.
-void add_registered_commands(CLI::App& app, int& exit_code);
+// Every system's commands added to `app` (add_platform_commands, add_robot_commands,
+// add_calibration_commands, add_motion_commands, add_team_commands), listed in name order, and every
+// numeric option checked (util/cli_numbers.h). What main() parses, and what the tests walk.
+void add_all_commands(CLI::App& app, int& exit_code);
 
 }  // namespace naoloop::cli

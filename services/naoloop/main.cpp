@@ -1,4 +1,5 @@
-// naoloop: the user tool. One executable with subcommands, like git; each lives in cmd_<name>.cpp.
+// naoloop: the user tool. One executable with subcommands, like git; one command library per system
+// (README.md), each command in its <system>/cmd_<name>.cpp.
 #include <exception>
 #include <string>
 
@@ -10,7 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "naoloop 0.1.0");
   int exit_code = naoloop::cli::kOk;
-  naoloop::cli::add_registered_commands(app, exit_code);
+  naoloop::cli::add_all_commands(app, exit_code);
   try {
     app.parse(argc, argv);  // runs the chosen subcommand's callback
   } catch (const CLI::ParseError& e) {

@@ -1,12 +1,8 @@
 # Every numeric flag of every program refuses NaN, infinity and integers its type cannot hold: the
 # naoloop command tree walked in the test's process (the executable's own objects), and every
 # executable run as a process.
-set(NAOLOOP_SERVICE_EXECUTABLES naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
-foreach(service naoloop-stability naoloop-team)
-  if(TARGET ${service})
-    list(APPEND NAOLOOP_SERVICE_EXECUTABLES ${service})
-  endif()
-endforeach()
+set(NAOLOOP_SERVICE_EXECUTABLES naoloop-sensing naoloop-marker-detection naoloop-calibration-solver naoloop-stability
+    naoloop-team)
 naoloop_test(cli_numeric_flags_tests
   SOURCES numeric_flags_test.cpp
   LIBS naoloop_commands

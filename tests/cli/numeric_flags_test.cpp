@@ -3,7 +3,7 @@
 // integer flag a value beyond 64 bits and, when unsigned, a negative one. Exit 2, the message naming
 // the flag and the value.
 //
-// `naoloop`: the real command tree (the executable's own objects, registrars included) is walked here,
+// `naoloop`: the real command tree (the libraries the executable links) is walked here,
 // hidden commands and option groups too, and every numeric option is parsed with every bad value. The
 // tree's callbacks are removed first, so a value that is let through runs nothing: it shows as a parse
 // that did not throw. The walk reads CLI11's type names itself (not through the code under test) and
@@ -121,7 +121,7 @@ struct Tree {
   CLI::App app{"naoloop"};
   int exit_code = 0;
   Tree() {
-    cli::add_registered_commands(app, exit_code);
+    cli::add_all_commands(app, exit_code);
     // Nothing runs: a value let through is a parse that returns.
     for_each_app(app, [](CLI::App& a) {
       a.final_callback({});

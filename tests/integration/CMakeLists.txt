@@ -39,30 +39,24 @@ naoloop_test(bad_input_tests
 add_dependencies(bad_input_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
 
 # The motion loop: physics sensing, the stability service, demo-walk and bench-loop (real processes).
-if(TARGET naoloop-stability)
-  naoloop_test(motion_loop_integration_tests
-    SOURCES motion_loop_test.cpp
-    LIBS naoloop_util naoloop_dds nlohmann_json::nlohmann_json
-    LABELS integration dds)
-  add_dependencies(motion_loop_integration_tests naoloop naoloop-sensing naoloop-stability)
-endif()
+naoloop_test(motion_loop_integration_tests
+  SOURCES motion_loop_test.cpp
+  LIBS naoloop_util naoloop_dds nlohmann_json::nlohmann_json
+  LABELS integration dds)
+add_dependencies(motion_loop_integration_tests naoloop naoloop-sensing naoloop-stability)
 
 # The team coordination over UDP on 127.0.0.1 and DDS: GameController, hostile packets, five
 # processes in the team simulation (real processes).
-if(TARGET naoloop-team)
-  naoloop_test(team_integration_tests
-    SOURCES team_integration_test.cpp
-    LIBS naoloop_util naoloop_dds naoloop_spl nlohmann_json::nlohmann_json
-    LABELS integration dds team)
-  add_dependencies(team_integration_tests naoloop naoloop-team)
-endif()
+naoloop_test(team_integration_tests
+  SOURCES team_integration_test.cpp
+  LIBS naoloop_util naoloop_dds naoloop_spl nlohmann_json::nlohmann_json
+  LABELS integration dds team)
+add_dependencies(team_integration_tests naoloop naoloop-team)
 
 # The benchmarks' --quick forms (bench-loop, bench-team): their JSON interface and machine-independent
 # properties; the figures are the benchmarks' to print (real processes).
-if(TARGET naoloop-stability AND TARGET naoloop-team)
-  naoloop_test(benchmark_quick_integration_tests
-    SOURCES benchmark_quick_test.cpp
-    LIBS nlohmann_json::nlohmann_json
-    LABELS integration dds)
-  add_dependencies(benchmark_quick_integration_tests naoloop naoloop-sensing naoloop-stability naoloop-team)
-endif()
+naoloop_test(benchmark_quick_integration_tests
+  SOURCES benchmark_quick_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS integration dds)
+add_dependencies(benchmark_quick_integration_tests naoloop naoloop-sensing naoloop-stability naoloop-team)

@@ -5,19 +5,15 @@ target_compile_options(naoloop_sensing_app PRIVATE ${NAOLOOP_WARNINGS})
 target_include_directories(naoloop_sensing_app PUBLIC ${CMAKE_SOURCE_DIR}/services)
 target_link_libraries(naoloop_sensing_app PUBLIC naoloop_dds naoloop_wire naoloop_offsets naoloop_calibration_data naoloop_rig naoloop_vision naoloop_v4l2 naoloop_util)
 
-# The physics backend (a MuJoCo NAO) when common/motion/physics is in the tree.
-if(TARGET naoloop_physics)
-  target_sources(naoloop_sensing_app PRIVATE physics_backend.cpp)
-  target_link_libraries(naoloop_sensing_app PUBLIC naoloop_physics)
-  target_compile_definitions(naoloop_sensing_app PUBLIC NAOLOOP_HAVE_PHYSICS)
-endif()
+# The physics backend (a MuJoCo NAO).
+target_sources(naoloop_sensing_app PRIVATE physics_backend.cpp)
+target_link_libraries(naoloop_sensing_app PUBLIC naoloop_physics)
+target_compile_definitions(naoloop_sensing_app PUBLIC NAOLOOP_HAVE_PHYSICS)
 
-# The LoLA backend (a NAO V6, or naoloop fake-lola) when common/robot_io/lola is in the tree.
-if(TARGET naoloop_lola)
-  target_sources(naoloop_sensing_app PRIVATE lola_backend.cpp pose_executor.cpp fake_lola.cpp fake_lola_robots.cpp)
-  target_link_libraries(naoloop_sensing_app PUBLIC naoloop_lola)
-  target_compile_definitions(naoloop_sensing_app PUBLIC NAOLOOP_HAVE_LOLA)
-endif()
+# The LoLA backend (a NAO V6, or naoloop fake-lola).
+target_sources(naoloop_sensing_app PRIVATE lola_backend.cpp pose_executor.cpp fake_lola.cpp fake_lola_robots.cpp)
+target_link_libraries(naoloop_sensing_app PUBLIC naoloop_lola)
+target_compile_definitions(naoloop_sensing_app PUBLIC NAOLOOP_HAVE_LOLA)
 
 add_executable(naoloop-sensing main.cpp)
 target_compile_options(naoloop-sensing PRIVATE ${NAOLOOP_WARNINGS})

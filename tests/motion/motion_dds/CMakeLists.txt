@@ -1,14 +1,9 @@
 # The motion loop's DDS tools: pushes (schedule, message, the physics backend over DDS), the
 # stability service's controller by name and config file, demo-walk's recording and `bag plot`.
-if(NOT TARGET naoloop_stability_app)
-  return()
-endif()
 naoloop_test(motion_dds_tests
   SOURCES push_schedule_test.cpp push_command_test.cpp field_path_test.cpp service_config_test.cpp
-          ${CMAKE_SOURCE_DIR}/services/naoloop/push_sender.cpp ${CMAKE_SOURCE_DIR}/services/naoloop/field_path.cpp
-  LIBS naoloop_sensing_app naoloop_stability_app naoloop_dds naoloop_util nlohmann_json::nlohmann_json
+  LIBS naoloop_sensing_app naoloop_stability_app naoloop_motion_loop naoloop_dds naoloop_util nlohmann_json::nlohmann_json
   LABELS unit)
-target_include_directories(motion_dds_tests PRIVATE ${CMAKE_SOURCE_DIR}/services/naoloop)
 
 # Real processes on DDS domains 180-184.
 naoloop_test(motion_dds_integration_tests

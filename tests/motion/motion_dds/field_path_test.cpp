@@ -1,11 +1,11 @@
 // Field paths into a message's JSON view, as `naoloop bag plot --field` takes them.
-#include "field_path.h"
+#include "platform/dds/field_path.h"
 
 #include <gtest/gtest.h>
 
 #include "platform/util/input_error.h"
 
-namespace naoloop::cli {
+namespace naoloop::dds {
 namespace {
 
 using json = nlohmann::ordered_json;
@@ -79,4 +79,4 @@ TEST(FieldPath, NumericPathsListEveryNumberInOrder) {
 }
 
 }  // namespace
-}  // namespace naoloop::cli
+}  // namespace naoloop::dds

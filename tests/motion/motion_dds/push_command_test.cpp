@@ -1,10 +1,10 @@
 // The push a command line asks for: direction to world-frame force, impulse = force x duration.
 #include <gtest/gtest.h>
 
+#include "motion/stability_control/push_sender.h"
 #include "platform/util/input_error.h"
-#include "push_sender.h"
 
-namespace naoloop::cli {
+namespace naoloop::stability_control {
 namespace {
 
 TEST(PushCommand, EachDirectionPushesFromThatSideWithTheImpulseAsked) {
@@ -57,4 +57,4 @@ TEST(PushCommand, BadValuesNameTheirFlag) {
 }
 
 }  // namespace
-}  // namespace naoloop::cli
+}  // namespace naoloop::stability_control

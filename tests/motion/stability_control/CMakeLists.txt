@@ -1,7 +1,5 @@
 # The stability service's DDS-free parts: joining a sensor frame, the walk request schedule.
-if(TARGET naoloop_stability_app)
-  naoloop_test(stability_control_tests
-    SOURCES frame_assembler_test.cpp request_schedule_test.cpp
-    LIBS naoloop_stability_app
-    LABELS unit)
-endif()
+naoloop_test(stability_control_tests
+  SOURCES frame_assembler_test.cpp request_schedule_test.cpp
+  LIBS naoloop_stability_app
+  LABELS unit)

@@ -33,12 +33,11 @@ target_compile_definitions(recording_benchmark_quick_tests
   PRIVATE NAOLOOP_RECORDING_BENCHMARK="$<TARGET_FILE:recording_benchmark>")
 add_dependencies(recording_benchmark_quick_tests recording_benchmark)
 
-# `naoloop solve --from`: the samples of a recording (the unit, compiled from services/naoloop).
+# `naoloop solve --from`: the samples of a recording (common/calibration/wire).
 naoloop_test(recorded_samples_tests
-  SOURCES recorded_samples_test.cpp ${CMAKE_SOURCE_DIR}/services/naoloop/recorded_samples.cpp
-  LIBS naoloop_station naoloop_recording naoloop_dds naoloop_util ZLIB::ZLIB
+  SOURCES recorded_samples_test.cpp
+  LIBS naoloop_recorded_samples naoloop_station naoloop_recording naoloop_dds naoloop_util ZLIB::ZLIB
   LABELS unit recording)
-target_include_directories(recorded_samples_tests PRIVATE ${CMAKE_SOURCE_DIR}/services/naoloop)
 target_compile_definitions(recorded_samples_tests PRIVATE NAOLOOP_RECORDING_JS_DIR="${NAOLOOP_RECORDING_JS_DIR}")
 
 # The demo recorded, checked by the Node reader, replayed into echo and solved again (real processes).

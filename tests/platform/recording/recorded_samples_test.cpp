@@ -1,7 +1,7 @@
-// The calibration samples of a recording for `naoloop solve --from` (services/naoloop/
+// The calibration samples of a recording for `naoloop solve --from` (common/calibration/wire/
 // recorded_samples.h), without DDS: grouping by robot and session, the latest session, repeats of a
 // resumed session, the errors that name what the file holds, and the conversion the solver uses.
-#include "recorded_samples.h"
+#include "calibration/wire/recorded_samples.h"
 
 #include <gtest/gtest.h>
 
@@ -15,10 +15,10 @@
 namespace naoloop {
 namespace {
 
-using cli::pick_recorded_session;
-using cli::read_recorded_sessions;
 using recording::McapReader;
 using test::ScratchDir;
+using wire::pick_recorded_session;
+using wire::read_recorded_sessions;
 
 constexpr std::uint64_t kT0 = 1'700'000'000'000'000'000ull;
 
@@ -77,7 +77,7 @@ std::string write_two_robots(const ScratchDir& dir) {
   return path;
 }
 
-std::string error_of(const cli::RecordedSessions& sessions, const std::string& robot,
+std::string error_of(const wire::RecordedSessions& sessions, const std::string& robot,
                      const std::string& session) {
   try {
     pick_recorded_session(sessions, robot, session, "rec.mcap");
@@ -138,7 +138,7 @@ TEST(RecordedSamples, OneRobotNeedsNoName) {
   const auto& session = pick_recorded_session(sessions, "", "", path);
   EXPECT_EQ(session.robot_id, "nao-5");
   // Converted as the solver converts them, in index order.
-  const calibration::SampleSet set = cli::to_sample_set(session);
+  const calibration::SampleSet set = wire::to_sample_set(session);
   EXPECT_EQ(set.robot_id, "nao-5");
   ASSERT_EQ(set.samples.size(), 2u);
   const calibration::CalibrationSample expected = wire::to_calibration_sample(sample("nao-5", "s1", 0));

@@ -4,10 +4,7 @@ naoloop_test(spl_tests
   LIBS naoloop_spl
   LABELS unit spl)
 
-if(TARGET naoloop_team_coordination_app)
-  naoloop_test(team_coordination_tests
-    SOURCES teammate_table_test.cpp team_relay_test.cpp ${CMAKE_SOURCE_DIR}/services/naoloop/team_relay.cpp
-    LIBS naoloop_team_coordination_app
-    LABELS unit spl team)
-  target_include_directories(team_coordination_tests PRIVATE ${CMAKE_SOURCE_DIR}/services/naoloop)
-endif()
+naoloop_test(team_coordination_tests
+  SOURCES teammate_table_test.cpp team_relay_test.cpp
+  LIBS naoloop_team_coordination_app naoloop_team_sim
+  LABELS unit spl team)

@@ -1,6 +1,6 @@
 // The simulator's team channel: the sender always hears its own message, others lose it at the
 // configured rate, deliveries wait for their cycle, the budget is counted and never exceeded.
-#include "team_relay.h"
+#include "team/team_sim/team_relay.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "team/spl/team_message.h"
 
-namespace naoloop::cli {
+namespace naoloop::team_sim {
 namespace {
 
 using namespace std::chrono_literals;
@@ -84,4 +84,4 @@ TEST(TeamRelay, DelaysAndCountsTheBudgetAndDropsForeignMessages) {
 }
 
 }  // namespace
-}  // namespace naoloop::cli
+}  // namespace naoloop::team_sim

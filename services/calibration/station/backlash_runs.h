@@ -1,0 +1,47 @@
+// The backlash parts of `naoloop demo --measure-backlash` and `naoloop calibrate --backlash`:
+// the pose plan with its revisits from above, and (demo) the test rig's truth in both backlash states.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "calibration/core/backlash.h"
+#include "calibration/core/ground_projection.h"
+#include "calibration/pose_planning/pose_file.h"
+#include "platform/dds/messages.h"
+
+namespace naoloop::station {
+
+// The plan followed by the poses the planner revisits from above (config/calibration/backlash.yaml
+// extra_poses); prints which joints' play the plan can measure.
+std::vector<pose_planning::PlannedPose> plan_with_backlash(
+    const calibration::CalibrationSetup& setup, const std::vector<pose_planning::PlannedPose>& plan,
+    std::ostream& out);
+
+// Test rig only: the hidden offsets of the working stance's backlash state (state +1) or of the
+// opposite one (-1): true = measured + offset - b * side with the simulated robot's own physics
+// (sim/template_robot.h), upright, the head at the working stance's pitch.
+calibration::ParamVector offsets_in_state(const calibration::CalibrationSetup& setup,
+                                          const calibration::ParamVector& hidden_rad,
+                                          const calibration::BacklashVector& backlash_rad, int state);
+
+// Each joint's true half-width (wire joint of the parameter; HipYawPitch: LHipYawPitch) from the
+// truth file's backlash_deg.
+calibration::BacklashVector true_backlash(const std::string& truth_file);
+
+// [{joint, true_deg, estimated_deg, sigma_deg}] for the joints the result measured.
+nlohmann::ordered_json backlash_json(const msg::CalibrationOffsets& result,
+                                     const calibration::BacklashVector& truth);
+
+// bench-accuracy --backlash-deg B: the joint estimate of offsets and plays against its Cramer-Rao bound
+// (planning/backlash_benchmark.h), printed on `out`; returns its JSON and sets `ok` to whether both
+// efficiencies (max RMS / bound) are at most `target_efficiency`.
+nlohmann::ordered_json run_backlash_bench(const calibration::CalibrationSetup& setup,
+                                          const calibration::CalibrationSettings& settings,
+                                          const std::vector<pose_planning::CalibrationPose>& poses,
+                                          double backlash_rad, int trials, unsigned seed, double noise_px,
+                                          double joint_noise_rad, double target_efficiency, std::ostream& out,
+                                          bool& ok);
+
+}  // namespace naoloop::station

@@ -1,0 +1,286 @@
+#include "team/team_coordination/sim_team_run.h"
+
+#include <array>
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+#include <vector>
+
+#include "platform/dds/messages.h"
+#include "platform/dds/participant.h"
+#include "platform/dds/topics.h"
+#include "platform/launch/executable_dir.h"
+#include "platform/launch/service_launch.h"
+#include "platform/util/child_process.h"
+#include "platform/util/shutdown_signal.h"
+#include "team/core/formation.h"
+#include "team/spl/game_control_data.h"
+#include "team/spl/udp_socket.h"
+#include "team/team_coordination/team_wire.h"
+#include "team/team_sim/team_relay.h"
+#include "team/team_sim/team_world.h"
+
+namespace naoloop::team_coordination {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+constexpr int kPlayers = 5;
+constexpr int kGcEveryCycles = 5;        // 2 Hz at 0.1 s cycles
+constexpr std::uint8_t kSimPenalty = 5;  // the code the simulated GameController uses (illegal position)
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string robot_id(int player) { return "nao-" + std::to_string(player); }
+
+spl::GameControlData game_control(const team_sim::TeamWorld& world, int team, int budget_remaining,
+                                  std::uint8_t packet_number) {
+  spl::GameControlData d;
+  d.packet_number = packet_number;
+  d.players_per_team = kPlayers;
+  const auto info = world.game_info();
+  switch (info.state) {
+    case team::GameState::kInitial:
+      d.state = spl::GcState::kInitial;
+      break;
+    case team::GameState::kReady:
+      d.state = spl::GcState::kReady;
+      break;
+    case team::GameState::kSet:
+      d.state = spl::GcState::kSet;
+      break;
+    case team::GameState::kPlaying:
+      d.state = spl::GcState::kPlaying;
+      break;
+    case team::GameState::kFinished:
+      d.state = spl::GcState::kFinished;
+      break;
+  }
+  d.set_play = info.set_play_active ? spl::GcSetPlay::kKickIn : spl::GcSetPlay::kNone;
+  d.first_half = false;
+  d.kicking_team = static_cast<std::uint8_t>(info.our_kickoff ? team : team + 1);
+  const double left = world.config().script.duration_s - world.time_s();
+  d.secs_remaining = static_cast<std::int16_t>(std::max(0.0, left));
+  d.teams[0].team_number = static_cast<std::uint8_t>(team);
+  d.teams[1].team_number = static_cast<std::uint8_t>(team + 1);
+  d.teams[1].field_player_colour = 1;
+  d.teams[0].message_budget = static_cast<std::uint16_t>(std::max(0, budget_remaining));
+  d.teams[1].message_budget = d.teams[0].message_budget;
+  for (int side = 0; side < 2; ++side) {
+    for (int p = 1; p <= kPlayers; ++p) {
+      if (world.game_controller().penalised(p, side == 1)) d.teams[side].players[p - 1].penalty = kSimPenalty;
+    }
+  }
+  return d;
+}
+
+// The GameController fields whose change is sent at once.
+std::vector<std::uint8_t> gc_signature(const spl::GameControlData& d) {
+  std::vector<std::uint8_t> s = {static_cast<std::uint8_t>(d.state), static_cast<std::uint8_t>(d.set_play),
+                                 d.kicking_team};
+  for (const auto& p : d.teams[0].players) s.push_back(p.penalty);
+  return s;
+}
+
+struct Robot {
+  std::unique_ptr<util::ChildProcess> process;
+  spl::Endpoint gc;
+  spl::Endpoint team;
+};
+
+}  // namespace
+
+team_sim::GameScript kickoff_script(double duration_s) {
+  team_sim::GameScript s;
+  s.duration_s = duration_s;
+  const auto state = [](double t, team::GameState st) {
+    team_sim::GameEvent e;
+    e.time_s = t;
+    e.kind = team_sim::GameEventKind::kState;
+    e.state = st;
+    e.our_kickoff = true;
+    return e;
+  };
+  s.events = {state(0.0, team::GameState::kInitial), state(2.0, team::GameState::kReady),
+              state(22.0, team::GameState::kSet), state(27.0, team::GameState::kPlaying)};
+  return s;
+}
+
+SimTeamResult run_sim_team(const SimTeamOptions& o) {
+  if (o.seconds <= 0) throw std::invalid_argument("--seconds must be positive");
+  SimTeamResult result;
+  const auto start = Clock::now();
+
+  team_sim::WorldConfig world_config;
+  world_config.seed = o.seed;
+  world_config.opponents = o.opponents;
+  world_config.script = o.scenario == SimTeamScenario::kKickoff ? kickoff_script(o.seconds)
+                                                                : team_sim::default_script(o.seconds);
+  team_sim::TeamWorld world(world_config);
+  const int budget = static_cast<int>(o.budget_per_minute * o.seconds / 60.0 + 0.5);
+
+  team_sim::TeamRelayConfig relay_config;
+  relay_config.team = o.team;
+  relay_config.loss_rate = o.loss_percent / 100.0;
+  relay_config.delay_cycles = o.delay_cycles;
+  relay_config.message_budget = budget;
+  relay_config.seed = o.seed;
+  team_sim::TeamRelay relay(relay_config);
+  spl::UdpSocket gc_socket(spl::Endpoint{"127.0.0.1", 0});
+
+  // The robots' processes: each binds free ports and says which on its first stdout line.
+  launch::TeamLaunch robot_launch;
+  robot_launch.program = o.team_bin;
+  robot_launch.team = o.team;
+  robot_launch.method = team::method_name(o.method);
+  robot_launch.bind = "127.0.0.1";
+  robot_launch.return_port = gc_socket.local().port;
+  robot_launch.team_dest = relay.local().to_string();
+  robot_launch.dds = launch::ChildDds::from(o.dds);
+  const std::string bin = launch::executable_dir();
+  std::array<Robot, kPlayers + 1> robots;
+  for (int p = 1; p <= kPlayers; ++p) {
+    robot_launch.robot = robot_id(p);
+    robot_launch.player = p;
+    robots[p].process = std::make_unique<util::ChildProcess>(robot_launch.argv(bin), true, false);
+  }
+  std::vector<spl::Endpoint> team_ports;
+  for (int p = 1; p <= kPlayers; ++p) {
+    const auto line = robots[p].process->read_line(20000ms);
+    if (!line)
+      throw std::runtime_error("naoloop-team player " + std::to_string(p) + " did not start (" +
+                               robots[p].process->how_it_ended() + ")");
+    const auto ready = nlohmann::json::parse(*line);
+    robots[p].gc = spl::Endpoint{"127.0.0.1", ready.at("gc_port").get<std::uint16_t>()};
+    robots[p].team = spl::Endpoint{"127.0.0.1", ready.at("team_port").get<std::uint16_t>()};
+    team_ports.push_back(robots[p].team);
+  }
+  relay.set_robots(team_ports);
+
+  dds::Participant participant(o.dds, "sim-team");
+  dds::TeamPerceptionWriter perception_writer(participant, dds::topics::kTeamPerception);
+  dds::TeamDecisionReader decision_reader(participant, dds::topics::kTeamDecision);
+  while (perception_writer.matched_readers() < kPlayers || decision_reader.matched_writers() < kPlayers) {
+    if (seconds_since(start) > o.discovery_timeout_s)
+      throw std::runtime_error("the team processes were not discovered within " +
+                               std::to_string(o.discovery_timeout_s) + " s (" +
+                               std::to_string(perception_writer.matched_readers()) + " readers, " +
+                               std::to_string(decision_reader.matched_writers()) + " writers)");
+    if (util::wait_for_shutdown(20ms)) throw std::runtime_error("interrupted");
+  }
+  result.setup_time_s = seconds_since(start);
+
+  const team::Formation formation = team::load_formation("");
+  team_sim::SyncMetricsRecorder recorder(world_config.cycle_s, 1.0, 0.3, formation.palang_duration_s);
+  team_sim::TeamDecisions world_decisions{};
+  std::array<std::optional<team::Assignment>, 6> last_assignment{};
+  std::vector<std::uint8_t> last_gc_signature;
+  std::uint8_t packet_number = 0;
+  bool seen_set = false, seen_playing = false;
+  double playing_start_s = -1.0;
+  std::set<int> leaders;
+
+  while (!world.finished()) {
+    if (util::shutdown_requested()) throw std::runtime_error("interrupted");
+    const std::uint64_t k = world.cycle();
+    relay.deliver(k);
+
+    const auto gc = game_control(world, o.team, relay.budget_remaining(), packet_number);
+    const auto signature = gc_signature(gc);
+    if (k % kGcEveryCycles == 0 || signature != last_gc_signature) {
+      const auto bytes = spl::serialise_game_control(gc);
+      for (int p = 1; p <= kPlayers; ++p) gc_socket.send_to(robots[p].gc, bytes);
+      ++packet_number;
+      ++result.gc_packets;
+      last_gc_signature = signature;
+    }
+    while (gc_socket.receive(0ms)) {
+      // Return data: read and discarded (their validity is checked by the integration tests).
+    }
+
+    for (int p = 1; p <= kPlayers; ++p) {
+      perception_writer.write(team_coordination::perception_to_wire(
+          world.perception(p), robot_id(p), static_cast<std::uint32_t>(k), world.time_s()));
+    }
+
+    std::array<std::optional<team::Assignment>, 6> decided{};
+    int answered = 0;
+    const auto deadline = Clock::now() + std::chrono::duration<double>(o.decision_timeout_s);
+    while (answered < kPlayers && Clock::now() < deadline) {
+      decision_reader.wait_for_data(0.05);
+      for (const auto& d : decision_reader.take()) {
+        const int p = d.player();
+        if (d.cycle() != k || p < 1 || p > kPlayers || decided[p]) continue;
+        decided[p] = team_coordination::decision_from_wire(d);
+        if (decided[p]->hash() != d.hash()) ++result.hash_mismatches;
+        ++answered;
+      }
+    }
+    result.missed_decisions += kPlayers - answered;
+    relay.collect(k);
+
+    std::array<std::optional<team::Assignment>, 6> in_play{};
+    for (int p = 1; p <= kPlayers; ++p) {
+      if (decided[p]) last_assignment[p] = decided[p];
+      // A penalised robot keeps deciding but is out of play (as in team_sim's in-process run).
+      if (world.truth().ours[p].penalised || !last_assignment[p]) {
+        world_decisions[p] = {};
+        continue;
+      }
+      in_play[p] = last_assignment[p];
+      world_decisions[p].role = last_assignment[p]->role_of_player[p];
+      world_decisions[p].target = last_assignment[p]->target_of_player[p];
+    }
+    const auto info = world.game_info();
+    recorder.record(info, in_play, world.truth());
+    if (info.state == team::GameState::kPlaying) {
+      bool palang = false;
+      for (int p = 1; p <= kPlayers; ++p) {
+        if (!in_play[p]) continue;
+        const team::Role role = in_play[p]->role_of_player[p];
+        ++result.playing_role_cycles[team::role_name(role)];
+        if (role == team::Role::kPalang) palang = true;
+        if (role == team::Role::kLeader) leaders.insert(p);
+      }
+      if (palang) ++result.palang_cycles;
+    }
+
+    team_sim::FieldSnapshot snapshot;
+    snapshot.time_s = world.time_s();
+    snapshot.game = info;
+    snapshot.truth = world.truth();
+    for (int p = 1; p <= kPlayers; ++p) {
+      snapshot.claimed[p] = world_decisions[p].role;
+      snapshot.target[p] = world_decisions[p].target;
+      snapshot.has_target[p] = in_play[p].has_value();
+    }
+    if (info.state == team::GameState::kReady && !seen_set) result.end_of_ready = snapshot;
+    if (info.state == team::GameState::kSet) seen_set = true;
+    if (info.state == team::GameState::kPlaying && !seen_playing) {
+      seen_playing = true;
+      playing_start_s = world.time_s();
+    }
+    if (seen_playing && !result.early_playing && world.time_s() >= playing_start_s + 3.0)
+      result.early_playing = snapshot;
+
+    world.step(world_decisions);
+  }
+  result.cycles = world.cycle();
+  result.leader_players = static_cast<int>(leaders.size());
+  result.metrics = recorder.finish(relay.accepted(), budget);
+  result.over_budget = relay.over_budget();
+  result.messages_lost = relay.lost();
+  result.relay_dropped = static_cast<int>(relay.drops().total());
+
+  for (int p = 1; p <= kPlayers; ++p) robots[p].process->stop(15, 5000ms);
+  for (int p = 1; p <= kPlayers; ++p) {
+    std::string last;
+    while (auto line = robots[p].process->read_line(200ms)) last = *line;
+    result.robot_summaries += last + "\n";
+  }
+  result.run_time_s = seconds_since(start);
+  return result;
+}
+
+}  // namespace naoloop::team_coordination
