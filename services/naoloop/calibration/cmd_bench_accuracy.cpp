@@ -67,12 +67,9 @@ std::string number(double value, int precision, int width) {
   return s.str();
 }
 
-int run_bench(const BenchCliOptions& c) {
-  const calibration::CalibrationSettings settings = calibration::load_settings(c.config);
-  const pose_planning::PlannerSettings planner = pose_planning::load_planner_settings(c.settings);
-  const calibration::CalibrationSetup setup = calibration::CalibrationSetup::load(c.urdf, c.cameras, c.board);
-  const std::vector<pose_planning::CalibrationPose> poses = pose_planning::read_pose_file(c.poses);
-
+// The trials' options: the flags' noise, errors and approach, the planner's working stance.
+pose_planning::BenchmarkOptions benchmark_options(const BenchCliOptions& c,
+                                                  const pose_planning::PlannerSettings& planner) {
   pose_planning::BenchmarkOptions o;
   o.trials = c.quick ? 5 : c.trials;
   o.seed = c.seed;
@@ -93,17 +90,12 @@ int run_bench(const BenchCliOptions& c) {
   } else {
     o.modes = {calibration::diff_mode_from_name(c.diff)};
   }
+  return o;
+}
 
-  std::cerr << "bench-accuracy: " << poses.size() << " poses from " << c.poses << ", " << o.trials
-            << " trials, seed " << o.seed << "\n";
-  const int every = std::max(1, o.trials / 20);
-  const pose_planning::BenchmarkResult r = pose_planning::run_accuracy_benchmark(
-      setup, settings, poses, o, [every](int done, int total, const std::string& status) {
-        if (done % every == 0 || done == total) {
-          std::cerr << "bench-accuracy: trial " << done << "/" << total << ": " << status << "\n";
-        }
-      });
-
+// What ran, then each parameter's bound and RMS error per derivative mode.
+void print_error_table(const BenchCliOptions& c, const pose_planning::BenchmarkOptions& o,
+                       const pose_planning::BenchmarkResult& r) {
   std::cout << "poses: " << r.poses << " (" << c.poses << "), trials " << o.trials << ", seed " << o.seed
             << ", offsets uniform +-" << c.init_error_deg << " deg\n"
             << "noise: corners " << o.noise_px << " px, encoders " << c.joint_noise_deg << " deg, inertial "
@@ -125,72 +117,101 @@ int run_bench(const BenchCliOptions& c) {
     }
     std::cout << "\n";
   }
-  bool ok = true;
-  for (const auto& m : r.modes) {
-    const std::string name = calibration::name_of(m.mode);
-    std::cout << "\n"
-              << name << " derivatives:\n"
-              << "  success rate " << std::fixed << std::setprecision(3) << m.success_rate << " ("
-              << m.successes << "/" << o.trials << " reached the true minimum; " << m.local_minima
-              << " ended above the cost at the truth)\n"
-              << "  verdict of calibrate(): " << m.accepted << "/" << o.trials << " accepted"
-              << (m.rejections.empty() ? std::string() : " (e.g. " + m.rejections.front() + ")") << "\n"
-              << "  efficiency " << std::setprecision(3) << m.efficiency << " (largest RMS / bound, "
-              << (m.efficiency_param >= 0 ? calibration::kParamNames[m.efficiency_param] : "-") << ")\n"
-              << "  solve time median " << std::setprecision(1) << m.median_solve_ms << " ms (mean "
-              << m.mean_solve_ms << " ms), iterations median " << std::setprecision(0) << m.median_iterations
-              << ", starts mean " << std::setprecision(2) << m.mean_starts << "\n";
-    bool ground_ok = true;
-    for (std::size_t d = 0; d < o.task_distances_m.size(); ++d) {
-      const double ratio = m.task_rms.ground_m[d] / r.task_bound.ground_m[d];
-      std::cout << "  ground error at " << o.task_distances_m[d] << " m: " << std::setprecision(2)
-                << m.task_rms.ground_m[d] * 1e3 << " mm RMS, bound " << r.task_bound.ground_m[d] * 1e3
-                << " mm (ratio " << ratio << ")\n";
-      ground_ok = ground_ok && ratio <= c.target_ground_ratio;
-    }
-    std::cout << "  torso in the working stance: roll " << std::setprecision(4)
-              << m.task_rms.torso_roll_rad / kDeg << " deg RMS (bound " << r.task_bound.torso_roll_rad / kDeg
-              << "), pitch " << m.task_rms.torso_pitch_rad / kDeg << " deg RMS (bound "
-              << r.task_bound.torso_pitch_rad / kDeg << ")\n";
-    if (m.successes < o.trials) {
-      double worst = 0;
-      int worst_param = -1;
-      for (std::size_t i = 0; i < r.params.size(); ++i) {
-        if (m.rms_error_all_rad[i] > worst) {
-          worst = m.rms_error_all_rad[i];
-          worst_param = r.params[i];
-        }
-      }
-      std::cout << "  over all trials: largest RMS error " << std::setprecision(3) << worst / kDeg << " deg ("
-                << (worst_param >= 0 ? calibration::kParamNames[worst_param] : "-") << "), ground error "
-                << std::setprecision(2);
-      for (std::size_t d = 0; d < o.task_distances_m.size(); ++d) {
-        std::cout << (d ? ", " : "") << m.task_rms_all.ground_m[d] * 1e3 << " mm at " << o.task_distances_m[d]
-                  << " m";
-      }
-      std::cout << "\n";
-    }
-    const bool success_ok = m.success_rate >= c.target_success;
-    const bool efficiency_ok = m.efficiency <= c.target_efficiency;
-    std::cout << std::defaultfloat << "  targets: success >= " << c.target_success
-              << (success_ok ? " met" : " MISSED") << ", efficiency <= " << c.target_efficiency
-              << (efficiency_ok ? " met" : " MISSED") << ", ground error <= " << c.target_ground_ratio
-              << " x bound" << (ground_ok ? " met" : " MISSED") << "\n";
-    ok = ok && success_ok && efficiency_ok && ground_ok;
+}
+
+// One derivative mode: success, verdicts, efficiency, timing, task errors; true when it meets the targets.
+bool print_mode(const BenchCliOptions& c, const pose_planning::BenchmarkOptions& o,
+                const pose_planning::BenchmarkResult& r, const pose_planning::ModeStatistics& m) {
+  const std::string name = calibration::name_of(m.mode);
+  std::cout << "\n"
+            << name << " derivatives:\n"
+            << "  success rate " << std::fixed << std::setprecision(3) << m.success_rate << " ("
+            << m.successes << "/" << o.trials << " reached the true minimum; " << m.local_minima
+            << " ended above the cost at the truth)\n"
+            << "  verdict of calibrate(): " << m.accepted << "/" << o.trials << " accepted"
+            << (m.rejections.empty() ? std::string() : " (e.g. " + m.rejections.front() + ")") << "\n"
+            << "  efficiency " << std::setprecision(3) << m.efficiency << " (largest RMS / bound, "
+            << (m.efficiency_param >= 0 ? calibration::kParamNames[m.efficiency_param] : "-") << ")\n"
+            << "  solve time median " << std::setprecision(1) << m.median_solve_ms << " ms (mean "
+            << m.mean_solve_ms << " ms), iterations median " << std::setprecision(0) << m.median_iterations
+            << ", starts mean " << std::setprecision(2) << m.mean_starts << "\n";
+  bool ground_ok = true;
+  for (std::size_t d = 0; d < o.task_distances_m.size(); ++d) {
+    const double ratio = m.task_rms.ground_m[d] / r.task_bound.ground_m[d];
+    std::cout << "  ground error at " << o.task_distances_m[d] << " m: " << std::setprecision(2)
+              << m.task_rms.ground_m[d] * 1e3 << " mm RMS, bound " << r.task_bound.ground_m[d] * 1e3
+              << " mm (ratio " << ratio << ")\n";
+    ground_ok = ground_ok && ratio <= c.target_ground_ratio;
   }
-  if (r.modes.size() == 2) {
-    const auto& a = r.modes[0];
-    const auto& n = r.modes[1];
+  std::cout << "  torso in the working stance: roll " << std::setprecision(4)
+            << m.task_rms.torso_roll_rad / kDeg << " deg RMS (bound " << r.task_bound.torso_roll_rad / kDeg
+            << "), pitch " << m.task_rms.torso_pitch_rad / kDeg << " deg RMS (bound "
+            << r.task_bound.torso_pitch_rad / kDeg << ")\n";
+  if (m.successes < o.trials) {
     double worst = 0;
-    for (std::size_t i = 0; i < r.params.size(); ++i)
-      worst = std::max(worst, a.rms_error_rad[i] / n.rms_error_rad[i]);
-    const double speed = n.median_solve_ms / a.median_solve_ms;
-    std::cout << "\nauto against numeric on the same trials: numeric / auto median solve time "
-              << std::setprecision(2) << speed << " (auto " << (speed >= 1 ? "faster" : "SLOWER")
-              << "), worst auto / numeric RMS ratio " << std::setprecision(4) << worst << " (auto "
-              << (worst <= 1.0 + 1e-3 ? "as accurate" : "LESS accurate") << ")\n";
-    ok = ok && speed >= 1.0 && worst <= 1.0 + 1e-3;
+    int worst_param = -1;
+    for (std::size_t i = 0; i < r.params.size(); ++i) {
+      if (m.rms_error_all_rad[i] > worst) {
+        worst = m.rms_error_all_rad[i];
+        worst_param = r.params[i];
+      }
+    }
+    std::cout << "  over all trials: largest RMS error " << std::setprecision(3) << worst / kDeg << " deg ("
+              << (worst_param >= 0 ? calibration::kParamNames[worst_param] : "-") << "), ground error "
+              << std::setprecision(2);
+    for (std::size_t d = 0; d < o.task_distances_m.size(); ++d) {
+      std::cout << (d ? ", " : "") << m.task_rms_all.ground_m[d] * 1e3 << " mm at " << o.task_distances_m[d]
+                << " m";
+    }
+    std::cout << "\n";
   }
+  const bool success_ok = m.success_rate >= c.target_success;
+  const bool efficiency_ok = m.efficiency <= c.target_efficiency;
+  std::cout << std::defaultfloat << "  targets: success >= " << c.target_success
+            << (success_ok ? " met" : " MISSED") << ", efficiency <= " << c.target_efficiency
+            << (efficiency_ok ? " met" : " MISSED") << ", ground error <= " << c.target_ground_ratio
+            << " x bound" << (ground_ok ? " met" : " MISSED") << "\n";
+  return success_ok && efficiency_ok && ground_ok;
+}
+
+// --compare-diff: automatic against numeric derivatives on the same trials; true when auto is faster
+// and as accurate.
+bool print_auto_against_numeric(const pose_planning::BenchmarkResult& r) {
+  const auto& a = r.modes[0];
+  const auto& n = r.modes[1];
+  double worst = 0;
+  for (std::size_t i = 0; i < r.params.size(); ++i)
+    worst = std::max(worst, a.rms_error_rad[i] / n.rms_error_rad[i]);
+  const double speed = n.median_solve_ms / a.median_solve_ms;
+  std::cout << "\nauto against numeric on the same trials: numeric / auto median solve time "
+            << std::setprecision(2) << speed << " (auto " << (speed >= 1 ? "faster" : "SLOWER")
+            << "), worst auto / numeric RMS ratio " << std::setprecision(4) << worst << " (auto "
+            << (worst <= 1.0 + 1e-3 ? "as accurate" : "LESS accurate") << ")\n";
+  return speed >= 1.0 && worst <= 1.0 + 1e-3;
+}
+
+int run_bench(const BenchCliOptions& c) {
+  const calibration::CalibrationSettings settings = calibration::load_settings(c.config);
+  const pose_planning::PlannerSettings planner = pose_planning::load_planner_settings(c.settings);
+  const calibration::CalibrationSetup setup = calibration::CalibrationSetup::load(c.urdf, c.cameras, c.board);
+  const std::vector<pose_planning::CalibrationPose> poses = pose_planning::read_pose_file(c.poses);
+
+  const pose_planning::BenchmarkOptions o = benchmark_options(c, planner);
+
+  std::cerr << "bench-accuracy: " << poses.size() << " poses from " << c.poses << ", " << o.trials
+            << " trials, seed " << o.seed << "\n";
+  const int every = std::max(1, o.trials / 20);
+  const pose_planning::BenchmarkResult r = pose_planning::run_accuracy_benchmark(
+      setup, settings, poses, o, [every](int done, int total, const std::string& status) {
+        if (done % every == 0 || done == total) {
+          std::cerr << "bench-accuracy: trial " << done << "/" << total << ": " << status << "\n";
+        }
+      });
+
+  print_error_table(c, o, r);
+  bool ok = true;
+  for (const auto& m : r.modes) ok = print_mode(c, o, r, m) && ok;
+  if (r.modes.size() == 2) ok = print_auto_against_numeric(r) && ok;
   nlohmann::ordered_json measured;
   if (c.backlash_deg > 0) {
     bool measured_ok = true;

@@ -63,7 +63,8 @@ nlohmann::json direction_json(const pose_planning::Direction& d) {
   return {{"text", d.text}, {"terms", terms}};
 }
 
-int run_observe(const ObserveCliOptions& o) {
+// The settings file with the flags' changes.
+calibration::CalibrationSettings observe_settings(const ObserveCliOptions& o) {
   calibration::CalibrationSettings settings = calibration::load_settings(o.config);
   if (!o.residual.empty()) settings.corner_residual = calibration::corner_residual_from_name(o.residual);
   if (o.no_inertial) settings.inertial_residual = false;
@@ -72,15 +73,13 @@ int run_observe(const ObserveCliOptions& o) {
   if (!(o.rank_tolerance > 0 && o.rank_tolerance < 1))
     throw std::invalid_argument("--rank-tol must be in (0, 1)");
   if (!(o.joint_noise_deg >= 0)) throw std::invalid_argument("--joint-noise-deg must be >= 0");
-  pose_planning::ObserveOptions options;
-  options.formulation = o.no_closed_loop ? pose_planning::Formulation::kLeftLegOnly
-                                         : pose_planning::formulation_from_name(o.formulation);
-  options.rank_tolerance = o.rank_tolerance;
-  options.joint_noise_rad = o.joint_noise_deg / kDegPerRad;
-  const calibration::CalibrationSetup setup = calibration::CalibrationSetup::load(o.urdf, o.cameras, o.board);
-  const std::vector<pose_planning::CalibrationPose> poses = pose_planning::read_pose_file(o.poses);
+  return settings;
+}
 
-  std::cout << "poses: " << o.poses << " (" << poses.size() << ")\n";
+// Each pose planned, printed with its visible corners; the problems of the unusable ones.
+std::vector<std::string> check_poses(const calibration::CalibrationSetup& setup,
+                                     const calibration::CalibrationSettings& settings,
+                                     const std::vector<pose_planning::CalibrationPose>& poses) {
   std::vector<std::string> problems;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const pose_planning::PlannedPose planned = pose_planning::plan_pose(setup, settings.feet, poses[i]);
@@ -97,8 +96,13 @@ int run_observe(const ObserveCliOptions& o) {
       problems.push_back("pose " + std::to_string(i) + ": " + p);
     }
   }
+  return problems;
+}
 
-  const pose_planning::ObservabilityReport r = pose_planning::observe_poses(setup, settings, poses, options);
+// Formulation, rank, conditioning, singular values and each parameter's bound.
+void print_observability(const pose_planning::ObservabilityReport& r,
+                         const pose_planning::ObserveOptions& options,
+                         const calibration::CalibrationSettings& settings) {
   const int n = static_cast<int>(r.params.size());
   std::cout << "\nformulation: " << pose_planning::name_of(options.formulation) << " ("
             << calibration::name_of(settings.corner_residual) << " corners"
@@ -137,6 +141,12 @@ int run_observe(const ObserveCliOptions& o) {
     std::cout << "\n";
   }
   std::cout << "(Cramer-Rao bound of each parameter for noise at the configured sigmas)\n";
+}
+
+// The working stance's ground and torso bounds (full rank), or the unobservable directions.
+pose_planning::TaskFigures print_task_figures(const calibration::CalibrationSetup& setup,
+                                              const calibration::CalibrationSettings& settings,
+                                              const pose_planning::ObservabilityReport& r) {
   pose_planning::TaskFigures task;
   const std::vector<double> distances = {1.0, 3.0};
   if (r.full_rank()) {
@@ -153,47 +163,72 @@ int run_observe(const ObserveCliOptions& o) {
     std::cout << "\nunobservable directions (" << r.unobservable.size() << "):\n";
     for (const auto& d : r.unobservable) std::cout << "  " << d.text << "\n";
   }
+  return task;
+}
 
-  if (!o.json_out.empty()) {
-    nlohmann::json j;
-    j["poses_file"] = o.poses;
-    j["poses"] = r.poses;
-    j["formulation"] = pose_planning::name_of(options.formulation);
-    j["corner_residual"] = calibration::name_of(settings.corner_residual);
-    j["residuals"] = r.residuals;
-    nlohmann::json names = nlohmann::json::array(), bounds = nlohmann::json::object();
-    for (int i = 0; i < n; ++i) {
-      names.push_back(calibration::kParamNames[r.params[i]]);
-      bounds[calibration::kParamNames[r.params[i]]] = finite_or_null(r.bound_rad[i] * kDegPerRad);
-    }
-    j["parameters"] = names;
-    j["singular_values"] = std::vector<double>(r.singular_values.data(), r.singular_values.data() + n);
-    j["rank"] = r.rank;
-    j["enabled_parameters"] = n;
-    j["full_rank"] = r.full_rank();
-    j["rank_tolerance"] = r.rank_tolerance;
-    j["condition_number"] = finite_or_null(r.condition_number);
-    j["O1"] = r.o1;
-    j["O2"] = r.o2;
-    j["O3"] = r.o3;
-    j["O4"] = r.o4;
-    j["O5"] = r.o5;
-    j["log_det_jtj"] = finite_or_null(r.log_det);
-    j["bound_deg"] = bounds;
-    if (r.full_rank()) {
-      j["ground_bound_mm"] = {{"1m", task.ground_m[0] * 1e3}, {"3m", task.ground_m[1] * 1e3}};
-      j["torso_bound_deg"] = {{"roll", task.torso_roll_rad * kDegPerRad},
-                              {"pitch", task.torso_pitch_rad * kDegPerRad}};
-    }
-    nlohmann::json unobservable = nlohmann::json::array();
-    for (const auto& d : r.unobservable) unobservable.push_back(direction_json(d));
-    j["unobservable"] = unobservable;
-    j["weakest"] = direction_json(r.weakest);
-    j["pose_problems"] = problems;
-    std::ofstream out(o.json_out);
-    if (!out) throw std::runtime_error("cannot write '" + o.json_out + "'");
-    out << j.dump(2) << "\n";
+void write_observe_json(const ObserveCliOptions& o, const pose_planning::ObservabilityReport& r,
+                        const pose_planning::ObserveOptions& options,
+                        const calibration::CalibrationSettings& settings,
+                        const pose_planning::TaskFigures& task, const std::vector<std::string>& problems) {
+  const int n = static_cast<int>(r.params.size());
+  nlohmann::json j;
+  j["poses_file"] = o.poses;
+  j["poses"] = r.poses;
+  j["formulation"] = pose_planning::name_of(options.formulation);
+  j["corner_residual"] = calibration::name_of(settings.corner_residual);
+  j["residuals"] = r.residuals;
+  nlohmann::json names = nlohmann::json::array(), bounds = nlohmann::json::object();
+  for (int i = 0; i < n; ++i) {
+    names.push_back(calibration::kParamNames[r.params[i]]);
+    bounds[calibration::kParamNames[r.params[i]]] = finite_or_null(r.bound_rad[i] * kDegPerRad);
   }
+  j["parameters"] = names;
+  j["singular_values"] = std::vector<double>(r.singular_values.data(), r.singular_values.data() + n);
+  j["rank"] = r.rank;
+  j["enabled_parameters"] = n;
+  j["full_rank"] = r.full_rank();
+  j["rank_tolerance"] = r.rank_tolerance;
+  j["condition_number"] = finite_or_null(r.condition_number);
+  j["O1"] = r.o1;
+  j["O2"] = r.o2;
+  j["O3"] = r.o3;
+  j["O4"] = r.o4;
+  j["O5"] = r.o5;
+  j["log_det_jtj"] = finite_or_null(r.log_det);
+  j["bound_deg"] = bounds;
+  if (r.full_rank()) {
+    j["ground_bound_mm"] = {{"1m", task.ground_m[0] * 1e3}, {"3m", task.ground_m[1] * 1e3}};
+    j["torso_bound_deg"] = {{"roll", task.torso_roll_rad * kDegPerRad},
+                            {"pitch", task.torso_pitch_rad * kDegPerRad}};
+  }
+  nlohmann::json unobservable = nlohmann::json::array();
+  for (const auto& d : r.unobservable) unobservable.push_back(direction_json(d));
+  j["unobservable"] = unobservable;
+  j["weakest"] = direction_json(r.weakest);
+  j["pose_problems"] = problems;
+  std::ofstream out(o.json_out);
+  if (!out) throw std::runtime_error("cannot write '" + o.json_out + "'");
+  out << j.dump(2) << "\n";
+}
+
+int run_observe(const ObserveCliOptions& o) {
+  const calibration::CalibrationSettings settings = observe_settings(o);
+  pose_planning::ObserveOptions options;
+  options.formulation = o.no_closed_loop ? pose_planning::Formulation::kLeftLegOnly
+                                         : pose_planning::formulation_from_name(o.formulation);
+  options.rank_tolerance = o.rank_tolerance;
+  options.joint_noise_rad = o.joint_noise_deg / kDegPerRad;
+  const calibration::CalibrationSetup setup = calibration::CalibrationSetup::load(o.urdf, o.cameras, o.board);
+  const std::vector<pose_planning::CalibrationPose> poses = pose_planning::read_pose_file(o.poses);
+
+  std::cout << "poses: " << o.poses << " (" << poses.size() << ")\n";
+  const std::vector<std::string> problems = check_poses(setup, settings, poses);
+
+  const pose_planning::ObservabilityReport r = pose_planning::observe_poses(setup, settings, poses, options);
+  print_observability(r, options, settings);
+  const pose_planning::TaskFigures task = print_task_figures(setup, settings, r);
+
+  if (!o.json_out.empty()) write_observe_json(o, r, options, settings, task, problems);
   return r.full_rank() && problems.empty() ? kOk : kFailed;
 }
 

@@ -62,7 +62,8 @@ nlohmann::json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
 }
 
-int run_plan(const PlanCliOptions& o) {
+// The calibration settings with --enable and --disable.
+calibration::CalibrationSettings plan_settings(const PlanCliOptions& o) {
   calibration::CalibrationSettings settings = calibration::load_settings(o.config);
   for (const auto& names : {std::make_pair(&o.enable, true), std::make_pair(&o.disable, false)}) {
     for (const auto& name : *names.first) {
@@ -71,6 +72,11 @@ int run_plan(const PlanCliOptions& o) {
       settings.enabled[*p] = names.second;
     }
   }
+  return settings;
+}
+
+// The planner settings with the flags' candidates, counts and criterion.
+pose_planning::PlannerSettings planner_settings(const PlanCliOptions& o) {
   pose_planning::PlannerSettings planner = pose_planning::load_planner_settings(o.settings);
   if (o.max_poses < 0) throw std::invalid_argument("--max-poses must be >= 1");
   if (o.max_poses > 0) planner.max_poses = o.max_poses;
@@ -85,12 +91,12 @@ int run_plan(const PlanCliOptions& o) {
   for (double v : o.hip_mm) planner.hip_height_m.push_back(v * 1e-3);
   if (!o.cameras.empty()) planner.cameras = o.cameras;
   if (!o.criterion.empty()) planner.criterion = pose_planning::criterion_from_name(o.criterion);
-  const calibration::CalibrationSetup setup =
-      calibration::CalibrationSetup::load(o.urdf, o.camera_intrinsics, o.board);
+  return planner;
+}
 
-  const pose_planning::PosePlan plan = pose_planning::plan_poses(
-      setup, settings, planner, [](const std::string& text) { std::cerr << "plan-poses: " << text << "\n"; });
-
+// The candidates, then one row per number of poses: rank, conditioning, bounds, the predicted std.
+void print_plan_steps(const pose_planning::PosePlan& plan, const pose_planning::PlannerSettings& planner,
+                      const calibration::CalibrationSettings& settings) {
   std::cout << "candidates: " << plan.candidates_total << " in the grid, " << plan.candidates_reachable
             << " reachable with the marker in view, " << plan.candidates_fixed_side
             << " with every joint approached from its working-configuration side\n";
@@ -130,6 +136,10 @@ int run_plan(const PlanCliOptions& o) {
       << "(bounds: Cramer-Rao, deg and mm, noise at the configured sigmas; ground: top camera in the working"
          " stance;\n solve_std: the largest std calibrate() will report, against its verdict's "
       << settings.max_std_rad * kDegPerRad << " deg)\n\n";
+}
+
+// The chosen set, pose by pose, and whether every joint stays on its working-configuration side.
+void print_chosen_poses(const pose_planning::PosePlan& plan, const pose_planning::PlannerSettings& planner) {
   const pose_planning::PlanStep& chosen = plan.steps[static_cast<std::size_t>(plan.chosen_step)];
   std::cout << "chosen: " << chosen.poses << " poses ("
             << (plan.targets_met ? "targets met" : "TARGETS NOT MET: the largest set is given") << ")\n";
@@ -147,60 +157,76 @@ int run_plan(const PlanCliOptions& o) {
       << planner.min_approach_move_rad * kDegPerRad << " deg): " << (plan.fixed_side_verified ? "yes" : "NO")
       << "\n";
   for (const auto& p : plan.side_problems) std::cout << "  " << p << "\n";
+}
+
+void write_plan_json(const std::string& path, const pose_planning::PosePlan& plan,
+                     const pose_planning::PlannerSettings& planner) {
+  nlohmann::json j;
+  j["candidates"] = {{"grid", plan.candidates_total},
+                     {"reachable", plan.candidates_reachable},
+                     {"fixed_side", plan.candidates_fixed_side}};
+  j["criterion"] = pose_planning::name_of(planner.criterion);
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& s : plan.steps) {
+    nlohmann::json step;
+    step["poses"] = s.poses;
+    step["rank"] = s.observability.rank;
+    step["full_rank"] = s.observability.full_rank();
+    step["condition_number"] = finite_or_null(s.observability.condition_number);
+    step["log_det_jtj"] = finite_or_null(s.observability.log_det);
+    nlohmann::json bounds = nlohmann::json::object();
+    for (std::size_t i = 0; i < s.observability.params.size(); ++i) {
+      bounds[calibration::kParamNames[s.observability.params[i]]] =
+          finite_or_null(s.observability.bound_rad[i] * kDegPerRad);
+    }
+    step["crlb_deg"] = bounds;
+    nlohmann::json ground = nlohmann::json::object();
+    for (std::size_t d = 0; d < planner.task_distances_m.size(); ++d) {
+      std::ostringstream key;
+      key << planner.task_distances_m[d] << "m";
+      ground[key.str()] = finite_or_null(s.task_bound.ground_m[d] * 1e3);
+    }
+    step["ground_bound_mm"] = ground;
+    step["torso_bound_deg"] = {{"roll", finite_or_null(s.task_bound.torso_roll_rad * kDegPerRad)},
+                               {"pitch", finite_or_null(s.task_bound.torso_pitch_rad * kDegPerRad)}};
+    nlohmann::json verdict = nlohmann::json::object();
+    for (std::size_t i = 0; i < s.observability.params.size(); ++i) {
+      verdict[calibration::kParamNames[s.observability.params[i]]] =
+          finite_or_null(s.verdict_std_rad[i] * kDegPerRad);
+    }
+    step["predicted_solve_std_deg"] = verdict;
+    step["expected_reduced_chi2"] = finite_or_null(s.expected_reduced_chi2);
+    step["meets_targets"] = s.meets_targets;
+    steps.push_back(step);
+  }
+  j["steps"] = steps;
+  j["chosen_poses"] = plan.steps[static_cast<std::size_t>(plan.chosen_step)].poses;
+  j["targets_met"] = plan.targets_met;
+  j["fixed_side_verified"] = plan.fixed_side_verified;
+  j["side_problems"] = plan.side_problems;
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  out << j.dump(2) << "\n";
+}
+
+int run_plan(const PlanCliOptions& o) {
+  const calibration::CalibrationSettings settings = plan_settings(o);
+  const pose_planning::PlannerSettings planner = planner_settings(o);
+  const calibration::CalibrationSetup setup =
+      calibration::CalibrationSetup::load(o.urdf, o.camera_intrinsics, o.board);
+
+  const pose_planning::PosePlan plan = pose_planning::plan_poses(
+      setup, settings, planner, [](const std::string& text) { std::cerr << "plan-poses: " << text << "\n"; });
+
+  print_plan_steps(plan, planner, settings);
+  print_chosen_poses(plan, planner);
   if (!o.out.empty()) {
     std::ofstream out(o.out);
     if (!out) throw std::runtime_error("cannot write '" + o.out + "'");
     out << pose_planning::plan_to_yaml(plan, planner);
     std::cout << "pose file: " << o.out << "\n";
   }
-  if (!o.json_out.empty()) {
-    nlohmann::json j;
-    j["candidates"] = {{"grid", plan.candidates_total},
-                       {"reachable", plan.candidates_reachable},
-                       {"fixed_side", plan.candidates_fixed_side}};
-    j["criterion"] = pose_planning::name_of(planner.criterion);
-    nlohmann::json steps = nlohmann::json::array();
-    for (const auto& s : plan.steps) {
-      nlohmann::json step;
-      step["poses"] = s.poses;
-      step["rank"] = s.observability.rank;
-      step["full_rank"] = s.observability.full_rank();
-      step["condition_number"] = finite_or_null(s.observability.condition_number);
-      step["log_det_jtj"] = finite_or_null(s.observability.log_det);
-      nlohmann::json bounds = nlohmann::json::object();
-      for (std::size_t i = 0; i < s.observability.params.size(); ++i) {
-        bounds[calibration::kParamNames[s.observability.params[i]]] =
-            finite_or_null(s.observability.bound_rad[i] * kDegPerRad);
-      }
-      step["crlb_deg"] = bounds;
-      nlohmann::json ground = nlohmann::json::object();
-      for (std::size_t d = 0; d < planner.task_distances_m.size(); ++d) {
-        std::ostringstream key;
-        key << planner.task_distances_m[d] << "m";
-        ground[key.str()] = finite_or_null(s.task_bound.ground_m[d] * 1e3);
-      }
-      step["ground_bound_mm"] = ground;
-      step["torso_bound_deg"] = {{"roll", finite_or_null(s.task_bound.torso_roll_rad * kDegPerRad)},
-                                 {"pitch", finite_or_null(s.task_bound.torso_pitch_rad * kDegPerRad)}};
-      nlohmann::json verdict = nlohmann::json::object();
-      for (std::size_t i = 0; i < s.observability.params.size(); ++i) {
-        verdict[calibration::kParamNames[s.observability.params[i]]] =
-            finite_or_null(s.verdict_std_rad[i] * kDegPerRad);
-      }
-      step["predicted_solve_std_deg"] = verdict;
-      step["expected_reduced_chi2"] = finite_or_null(s.expected_reduced_chi2);
-      step["meets_targets"] = s.meets_targets;
-      steps.push_back(step);
-    }
-    j["steps"] = steps;
-    j["chosen_poses"] = chosen.poses;
-    j["targets_met"] = plan.targets_met;
-    j["fixed_side_verified"] = plan.fixed_side_verified;
-    j["side_problems"] = plan.side_problems;
-    std::ofstream out(o.json_out);
-    if (!out) throw std::runtime_error("cannot write '" + o.json_out + "'");
-    out << j.dump(2) << "\n";
-  }
+  if (!o.json_out.empty()) write_plan_json(o.json_out, plan, planner);
   return plan.targets_met ? kOk : kFailed;
 }
 

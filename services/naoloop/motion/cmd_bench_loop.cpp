@@ -51,29 +51,15 @@ struct EchoOptions {
 
 double ratio(double loop, double raw) { return raw > 0.0 ? loop / raw : 0.0; }
 
-int run_bench_loop(BenchLoopOptions& o) {
-  util::install_shutdown_handlers();
-  if (o.quick) o.seconds = 10.0;
-  const double raw_s = o.raw_seconds > 0.0 ? o.raw_seconds : std::clamp(o.seconds / 4.0, 3.0, 30.0);
-  const dds::DdsOptions dds_options = o.dds.resolve();
-  const auto load_before = launch::machine_load();
-  // This process (the raw round trip's publisher) first; the children inherit the policy across fork
-  // and are given the flag as well.
-  if (const std::string why = util::set_realtime_priority(o.rt_priority); !why.empty()) {
-    throw std::runtime_error(why);
-  }
-  std::cout << "naoloop bench-loop: raw round trip for " << raw_s << " s, then the loop for " << o.seconds
-            << " s at " << o.rate_hz << " Hz (DDS domain " << dds_options.domain_id << ", profile "
-            << dds_options.profile << ")\n"
-            << std::flush;
-  const stability_control::RoundTripResult raw =
-      stability_control::measure_raw_round_trip(dds_options, raw_s, o.rate_hz, o.rt_priority);
-  if (util::shutdown_requested()) return kInterrupted;
-  std::cout << std::fixed << std::setprecision(3) << "raw round trip: p50 " << raw.latency_ms.p50
-            << " ms, p99 " << raw.latency_ms.p99 << " ms, max " << raw.latency_ms.max << " ms ("
-            << raw.answered << " of " << raw.sent << " answered)\n"
-            << std::flush;
+// What the sensing service measured of the loop (--loop-stats-out) and the test rig's truth.
+struct LoopRun {
+  nlohmann::json stats;
+  nlohmann::json truth;
+};
 
+// The loop: naoloop-stability walking in place, then naoloop-sensing (physics, real time) for
+// --seconds, both with --rt-priority.
+LoopRun run_loop(const BenchLoopOptions& o, const dds::DdsOptions& dds_options) {
   const fs::path work = fs::temp_directory_path() / ("naoloop-bench-loop-" + std::to_string(::getpid()));
   fs::create_directories(work);
   const std::string stats_file = (work / "loop-stats.json").string();
@@ -114,11 +100,16 @@ int run_bench_loop(BenchLoopOptions& o) {
   }
   stability.stop();
   if (*status != 0) throw std::runtime_error("naoloop-sensing " + sensing.how_it_ended());
-  const nlohmann::json stats = launch::read_json_file(stats_file);
-  const nlohmann::json truth = launch::read_json_file(truth_file);
+  LoopRun run{launch::read_json_file(stats_file), launch::read_json_file(truth_file)};
   fs::remove_all(work);
-  const auto load_after = launch::machine_load();
+  return run;
+}
 
+// The raw round trip against the loop: p50, p99, max, their ratios, missed cycles, jitter, load.
+void print_loop_table(const stability_control::RoundTripResult& raw, const LoopRun& loop,
+                      const nlohmann::ordered_json& load_before, const nlohmann::ordered_json& load_after) {
+  const auto& stats = loop.stats;
+  const auto& truth = loop.truth;
   const auto& latency = stats["latency_ms"];
   const auto& jitter = stats["jitter_ms"];
   const double cycle_ms = stats["cycle_s"].get<double>() * 1000.0;
@@ -144,28 +135,63 @@ int run_bench_loop(BenchLoopOptions& o) {
             << " before, " << load_after["load_1min"].get<double>() << " after (1 min average, "
             << load_after["cores"].get<unsigned>() << " cores); robot "
             << (truth["fell"].get<bool>() ? "fell" : "stood") << "\n";
-  if (!o.json_out.empty()) {
-    nlohmann::ordered_json doc = {{"seconds", o.seconds},
-                                  {"rate_hz", o.rate_hz},
-                                  {"controller", o.controller},
-                                  {"rt_priority", o.rt_priority},
-                                  {"raw_dds_round_trip_ms", launch::to_json(raw.latency_ms)},
-                                  {"raw_sent", raw.sent},
-                                  {"raw_answered", raw.answered},
-                                  {"loop_latency_ms", stats["latency_ms"]},
-                                  {"ratio_loop_to_raw",
-                                   {{"p50", ratio(latency["p50"].get<double>(), raw.latency_ms.p50)},
-                                    {"p99", ratio(latency["p99"].get<double>(), raw.latency_ms.p99)},
-                                    {"max", ratio(latency["max"].get<double>(), raw.latency_ms.max)}}},
-                                  {"missed_cycles", stats["missed_cycles"]},
-                                  {"cycles", stats["cycles"]},
-                                  {"overruns", stats["overruns"]},
-                                  {"jitter_ms", stats["jitter_ms"]},
-                                  {"fell", truth["fell"]},
-                                  {"load_before", load_before},
-                                  {"load_after", load_after}};
-    std::ofstream(o.json_out) << doc.dump(2) << "\n";
+}
+
+void write_loop_json(const BenchLoopOptions& o, const stability_control::RoundTripResult& raw,
+                     const LoopRun& loop, const nlohmann::ordered_json& load_before,
+                     const nlohmann::ordered_json& load_after) {
+  const auto& stats = loop.stats;
+  const auto& latency = stats["latency_ms"];
+  nlohmann::ordered_json doc = {{"seconds", o.seconds},
+                                {"rate_hz", o.rate_hz},
+                                {"controller", o.controller},
+                                {"rt_priority", o.rt_priority},
+                                {"raw_dds_round_trip_ms", launch::to_json(raw.latency_ms)},
+                                {"raw_sent", raw.sent},
+                                {"raw_answered", raw.answered},
+                                {"loop_latency_ms", stats["latency_ms"]},
+                                {"ratio_loop_to_raw",
+                                 {{"p50", ratio(latency["p50"].get<double>(), raw.latency_ms.p50)},
+                                  {"p99", ratio(latency["p99"].get<double>(), raw.latency_ms.p99)},
+                                  {"max", ratio(latency["max"].get<double>(), raw.latency_ms.max)}}},
+                                {"missed_cycles", stats["missed_cycles"]},
+                                {"cycles", stats["cycles"]},
+                                {"overruns", stats["overruns"]},
+                                {"jitter_ms", stats["jitter_ms"]},
+                                {"fell", loop.truth["fell"]},
+                                {"load_before", load_before},
+                                {"load_after", load_after}};
+  std::ofstream(o.json_out) << doc.dump(2) << "\n";
+}
+
+int run_bench_loop(BenchLoopOptions& o) {
+  util::install_shutdown_handlers();
+  if (o.quick) o.seconds = 10.0;
+  const double raw_s = o.raw_seconds > 0.0 ? o.raw_seconds : std::clamp(o.seconds / 4.0, 3.0, 30.0);
+  const dds::DdsOptions dds_options = o.dds.resolve();
+  const auto load_before = launch::machine_load();
+  // This process (the raw round trip's publisher) first; the children inherit the policy across fork
+  // and are given the flag as well.
+  if (const std::string why = util::set_realtime_priority(o.rt_priority); !why.empty()) {
+    throw std::runtime_error(why);
   }
+  std::cout << "naoloop bench-loop: raw round trip for " << raw_s << " s, then the loop for " << o.seconds
+            << " s at " << o.rate_hz << " Hz (DDS domain " << dds_options.domain_id << ", profile "
+            << dds_options.profile << ")\n"
+            << std::flush;
+  const stability_control::RoundTripResult raw =
+      stability_control::measure_raw_round_trip(dds_options, raw_s, o.rate_hz, o.rt_priority);
+  if (util::shutdown_requested()) return kInterrupted;
+  std::cout << std::fixed << std::setprecision(3) << "raw round trip: p50 " << raw.latency_ms.p50
+            << " ms, p99 " << raw.latency_ms.p99 << " ms, max " << raw.latency_ms.max << " ms ("
+            << raw.answered << " of " << raw.sent << " answered)\n"
+            << std::flush;
+
+  const LoopRun loop = run_loop(o, dds_options);
+  const auto load_after = launch::machine_load();
+
+  print_loop_table(raw, loop, load_before, load_after);
+  if (!o.json_out.empty()) write_loop_json(o, raw, loop, load_before, load_after);
   return kOk;
 }
 
