@@ -9,6 +9,7 @@
 #include "platform/dds/json_codec.h"
 #include "platform/util/cli_validators.h"
 #include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 #include "station_cli.h"
 
 namespace naoloop::cli {
@@ -36,8 +37,10 @@ int run_calibrate(CalibrateOptions& o) {
   o.session.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   dds::Participant participant(o.dds.resolve(), "naoloop-calibrate");
   station::SessionOutcome outcome;
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM: the session aborts
   try {
-    outcome = station::run_calibration_session(participant, o.session);
+    outcome = station::run_calibration_session(participant, o.session, stop);
   } catch (const station::SessionInterrupted&) {
     std::cerr << "naoloop calibrate: interrupted; the robot returns to its standing pose. Continue with "
                  "--resume.\n";

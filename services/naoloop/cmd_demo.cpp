@@ -26,6 +26,7 @@
 #include "platform/util/cli_validators.h"
 #include "platform/util/config_dir.h"
 #include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 #include "station_cli.h"
 
 namespace naoloop::cli {
@@ -187,8 +188,10 @@ int run_demo(DemoOptions& o) {
     if (auto ended = watch.first_ended()) throw util::ChildEnded(*ended);
   };
   station::SessionOutcome outcome;
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM: the session aborts
   try {
-    outcome = station::run_calibration_session(participant, session);
+    outcome = station::run_calibration_session(participant, session, stop);
   } catch (const station::SessionInterrupted&) {
     std::cerr << "naoloop demo: interrupted\n";
     return kInterrupted;

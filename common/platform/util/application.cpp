@@ -1,12 +1,9 @@
 #include "platform/util/application.h"
 
-#include <atomic>
-#include <chrono>
-#include <thread>
-
 #include "platform/util/cli_numbers.h"
 #include "platform/util/exit_codes.h"
 #include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 
 namespace naoloop::util {
 
@@ -19,27 +16,10 @@ int run_service(const std::string& program, CLI::App& cli, int argc, char** argv
     return report_parse_error(cli, e);
   }
   try {
-    install_shutdown_handlers();
+    install_shutdown_handlers();  // a signal while the application is built stops it once built
     const std::unique_ptr<Application> app = make();
-    // Signal handlers may only set a flag; this thread turns the flag into stop().
-    std::atomic<bool> finished{false};
-    std::thread watcher([&] {
-      while (!finished.load()) {
-        if (wait_for_shutdown(std::chrono::milliseconds(50))) {
-          app->stop();
-          return;
-        }
-      }
-    });
-    try {
-      app->run();
-    } catch (...) {
-      finished.store(true);
-      watcher.join();
-      throw;
-    }
-    finished.store(true);
-    watcher.join();
+    const StopOnSignal on_signal([&app] { app->stop(); });
+    app->run();
   } catch (...) {
     return report_error(program, std::current_exception());
   }

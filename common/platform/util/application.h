@@ -1,11 +1,13 @@
 // A long-running process (a service) as Fast DDS's own examples shape it: one object built from the
 // parsed command line (its constructor creates what it needs and throws on failure), run() does the
-// work until stop() or its own end, stop() is called from another thread (SIGINT, SIGTERM).
+// work until stop() or its own end, stop() is called from another thread (SIGINT, SIGTERM). Each
+// application owns its stop signal (util::StopSignal, stop_signal.h): two applications in one
+// process are stopped one by one.
 //
 // run_service() is the whole main() of every service:
 //   check every numeric flag (util/cli_numbers.h) -> parse the command line -> build the application
-//   -> run it, SIGINT/SIGTERM mapped to stop() -> the exit code of util/exit_codes.h (0 done,
-//   1 failed, 2 bad input or bad usage).
+//   -> run it, SIGINT/SIGTERM mapped to stop() (util::StopOnSignal) -> the exit code of util/exit_codes.h (0
+//   done, 1 failed, 2 bad input or bad usage).
 #pragma once
 
 #include <CLI/CLI.hpp>

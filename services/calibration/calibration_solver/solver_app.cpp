@@ -7,7 +7,6 @@
 #include "calibration/core/backlash_solve.h"
 #include "calibration/station/station_conversions.h"
 #include "calibration/wire/calibration_codec.h"
-#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::station {
 namespace {
@@ -174,11 +173,22 @@ void SolverApp::solve(const msg::CalibrationCommand& finish) {
   }
 }
 
-std::uint64_t SolverApp::run() {
+void SolverApp::run() {
+  std::cerr << "naoloop-calibration-solver: ready\n";
+  const auto solves = solve_until_stopped();
+  std::cerr << "naoloop-calibration-solver: stopped after " << solves << " solves\n";
+}
+
+void SolverApp::stop() {
+  stop_.request();
+  wake_.notify_all();
+}
+
+std::uint64_t SolverApp::solve_until_stopped() {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   std::uint64_t solves = 0;
-  while (!util::shutdown_requested()) {
+  while (!stop_.requested()) {
     if (config_.duration_s > 0.0 && Clock::now() - start >= std::chrono::duration<double>(config_.duration_s))
       break;
     msg::CalibrationCommand finish;

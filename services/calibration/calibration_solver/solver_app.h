@@ -27,6 +27,8 @@
 #include "calibration/offsets/offsets_archive.h"
 #include "calibration/station/session_store.h"
 #include "platform/dds/messages.h"
+#include "platform/util/application.h"
+#include "platform/util/stop_signal.h"
 
 namespace naoloop::station {
 
@@ -37,12 +39,15 @@ struct SolverConfig {
   double duration_s = 0.0;
 };
 
-class SolverApp {
+class SolverApp final : public util::Application {
  public:
   SolverApp(const dds::DdsOptions& dds_options, const SolverConfig& config);
-  std::uint64_t run();  // until a shutdown signal (or duration_s); returns the solves done
+  // Solves until stop() (or duration_s); says on stderr how many solves it did.
+  void run() override;
+  void stop() override;
 
  private:
+  std::uint64_t solve_until_stopped();  // returns the solves done
   // True for a session this station commanded; reports another station's session once. Under mutex_.
   bool owned(const std::string& robot, const std::string& session, const std::string& station);
   void on_sample(const msg::CalibrationSample& sample);
@@ -54,6 +59,7 @@ class SolverApp {
   SessionStore& store(const std::string& robot, const std::string& session);
 
   SolverConfig config_;
+  util::StopSignal stop_;
   calibration::CalibrationSetup setup_;
   calibration::CalibrationSettings settings_;
   offsets::OffsetsArchive archive_;

@@ -1,33 +1,10 @@
 // naoloop-marker-detection: finds the marker board's corners in camera images (see marker_detection_app.h).
 #include <CLI/CLI.hpp>
-#include <iostream>
 #include <memory>
 
 #include "calibration/marker_detection/marker_detection_app.h"
 #include "platform/dds/cli_options.h"
 #include "platform/util/application.h"
-#include "platform/util/shutdown_signal.h"
-
-namespace {
-
-class MarkerDetectionService final : public naoloop::util::Application {
- public:
-  MarkerDetectionService(const naoloop::dds::DdsOptions& dds_options,
-                         const naoloop::marker_detection::MarkerDetectionConfig& config)
-      : detection_(dds_options, config) {}
-
-  void run() override {
-    std::cerr << "naoloop-marker-detection: waiting for camera images\n";
-    const auto processed = detection_.run();
-    std::cerr << "naoloop-marker-detection: stopped after " << processed << " images\n";
-  }
-  void stop() override { naoloop::util::request_shutdown(); }
-
- private:
-  naoloop::marker_detection::MarkerDetectionApp detection_;
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"naoloop-marker-detection: finds the calibration board's corners in camera images"};
@@ -41,6 +18,6 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   dds_flags.add_to(app);
   return naoloop::util::run_service("naoloop-marker-detection", app, argc, argv, [&] {
-    return std::make_unique<MarkerDetectionService>(dds_flags.resolve(), config);
+    return std::make_unique<naoloop::marker_detection::MarkerDetectionApp>(dds_flags.resolve(), config);
   });
 }

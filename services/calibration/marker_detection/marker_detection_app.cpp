@@ -6,7 +6,6 @@
 
 #include "calibration/vision/board.h"
 #include "calibration/wire/camera_codec.h"
-#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::marker_detection {
 namespace {
@@ -38,11 +37,22 @@ void MarkerDetectionApp::on_image(const msg::CameraImage& image) {
   wake_.notify_one();
 }
 
-std::uint64_t MarkerDetectionApp::run() {
+void MarkerDetectionApp::run() {
+  std::cerr << "naoloop-marker-detection: waiting for camera images\n";
+  const auto processed = detect_until_stopped();
+  std::cerr << "naoloop-marker-detection: stopped after " << processed << " images\n";
+}
+
+void MarkerDetectionApp::stop() {
+  stop_.request();
+  wake_.notify_all();
+}
+
+std::uint64_t MarkerDetectionApp::detect_until_stopped() {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   std::uint64_t processed = 0;
-  while (!util::shutdown_requested()) {
+  while (!stop_.requested()) {
     if (config_.duration_s > 0.0 && Clock::now() - start >= std::chrono::duration<double>(config_.duration_s))
       break;
     msg::CameraImage image;

@@ -18,6 +18,8 @@
 
 #include "calibration/vision/detector.h"
 #include "platform/dds/messages.h"
+#include "platform/util/application.h"
+#include "platform/util/stop_signal.h"
 
 namespace naoloop::marker_detection {
 
@@ -27,16 +29,20 @@ struct MarkerDetectionConfig {
   double duration_s = 0.0;
 };
 
-class MarkerDetectionApp {
+class MarkerDetectionApp final : public util::Application {
  public:
   MarkerDetectionApp(const dds::DdsOptions& dds_options, const MarkerDetectionConfig& config);
-  ~MarkerDetectionApp();
+  ~MarkerDetectionApp() override;
 
-  // Detects until a shutdown signal (or duration_s). Returns the images processed.
-  std::uint64_t run();
+  // Detects until stop() (or duration_s); says on stderr how many images it processed.
+  void run() override;
+  void stop() override;
 
  private:
   void on_image(const msg::CameraImage& image);
+  std::uint64_t detect_until_stopped();  // returns the images processed
+
+  util::StopSignal stop_;
 
   MarkerDetectionConfig config_;
   vision::MarkerDetector detector_;

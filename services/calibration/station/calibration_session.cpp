@@ -18,7 +18,6 @@
 #include "calibration/wire/camera_codec.h"
 #include "platform/robot/nao_joints.h"
 #include "platform/util/child_watch.h"
-#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::station {
 namespace {
@@ -41,7 +40,8 @@ std::string new_session_id() {
 // What the station hears from the robot and the solver, kept for the session's waits.
 class Listener {
  public:
-  Listener(const std::string& robot, std::function<void()> check) : robot_(robot), check_(std::move(check)) {}
+  Listener(const std::string& robot, std::function<void()> check, const util::StopSignal& stop)
+      : robot_(robot), check_(std::move(check)), stop_(stop) {}
 
   void joint(const msg::JointState& m) {
     if (m.robot_id() == robot_) {
@@ -68,14 +68,14 @@ class Listener {
   }
 
   // Waits until `predicate(*this)` (called under the lock) is true; false on timeout. Throws
-  // SessionInterrupted on Ctrl-C.
+  // SessionInterrupted once the front end's stop signal is set (Ctrl-C).
   template <typename Predicate>
   bool wait(double timeout_s, Predicate predicate) {
     const auto deadline =
         Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
     std::unique_lock<std::mutex> lock(mutex_);
     while (!predicate(*this)) {
-      if (util::shutdown_requested()) throw SessionInterrupted("interrupted");
+      if (stop_.requested()) throw SessionInterrupted("interrupted");
       if (check_) {
         lock.unlock();  // the hook may take its time; the callbacks keep filling the queues
         check_();
@@ -110,6 +110,7 @@ class Listener {
 
   std::string robot_;
   std::function<void()> check_;
+  const util::StopSignal& stop_;
   std::mutex mutex_;
   std::condition_variable changed_;
 };
@@ -213,12 +214,12 @@ pose_planning::PlannedPose approach_of(const pose_planning::PlannedPose& pose, d
 // as long as the session; each phase is one method.
 class Session {
  public:
-  Session(dds::Participant& participant, const SessionOptions& o)
+  Session(dds::Participant& participant, const SessionOptions& o, const util::StopSignal& stop)
       : o_(o),
         station_dir_(o.station_dir.empty() ? offsets::default_station_dir() : o.station_dir),
         outcome_(start_outcome()),
         store_(station_dir_, o.robot_id, outcome_.session_id),
-        heard_(o.robot_id, o.check),
+        heard_(o.robot_id, o.check, stop),
         joints_(participant, dds::topics::kJointState,
                 [this](const msg::JointState& m, const auto&) { heard_.joint(m); }),
         inertials_(participant, dds::topics::kInertialState,
@@ -631,8 +632,9 @@ class Session {
 
 }  // namespace
 
-SessionOutcome run_calibration_session(dds::Participant& participant, const SessionOptions& options) {
-  Session session(participant, options);
+SessionOutcome run_calibration_session(dds::Participant& participant, const SessionOptions& options,
+                                       const util::StopSignal& stop) {
+  Session session(participant, options, stop);
   return session.run();
 }
 

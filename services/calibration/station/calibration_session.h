@@ -6,7 +6,8 @@
 //   result
 //   -> (apply) wait until the robot runs on the new offsets.
 // A session interrupted (Ctrl-C, crash) continues with `resume`: stored samples are published
-// again and their poses skipped. Ctrl-C sends ABORT, so the robot returns to its standing pose.
+// again and their poses skipped. A stop (the front end's stop signal: Ctrl-C, SIGTERM) sends ABORT,
+// so the robot returns to its standing pose.
 // For the report, the session also keeps the image each accepted detection was made from (the
 // robot's camera image with the detection's image stamp, stored as PNG beside the sample) and the
 // offsets the robot ran with before the session (session_store.h).
@@ -22,6 +23,7 @@
 #include "calibration/offsets/offsets_archive.h"
 #include "calibration/pose_planning/pose_file.h"
 #include "platform/dds/messages.h"
+#include "platform/util/stop_signal.h"
 
 namespace naoloop::station {
 
@@ -75,8 +77,9 @@ struct SessionInterrupted : std::runtime_error {
 };
 
 // Throws std::runtime_error for a robot that does not answer, a marker that is not visible or a
-// pose that cannot be captured; SessionInterrupted after Ctrl-C and whatever `check` throws (the
-// robot has been sent ABORT in both cases).
-SessionOutcome run_calibration_session(dds::Participant& participant, const SessionOptions& options);
+// pose that cannot be captured; SessionInterrupted once `stop` is requested (every wait of the
+// session watches it) and whatever `check` throws (the robot has been sent ABORT in both cases).
+SessionOutcome run_calibration_session(dds::Participant& participant, const SessionOptions& options,
+                                       const util::StopSignal& stop);
 
 }  // namespace naoloop::station

@@ -9,31 +9,6 @@
 #include "platform/util/application.h"
 #include "platform/util/cli_validators.h"
 #include "platform/util/realtime_priority.h"
-#include "platform/util/shutdown_signal.h"
-
-namespace {
-
-class StabilityService final : public naoloop::util::Application {
- public:
-  StabilityService(const naoloop::dds::DdsOptions& dds_options,
-                   const naoloop::stability_control::StabilityConfig& config)
-      : config_(config), app_(dds_options, config) {}
-
-  void run() override {
-    std::cerr << "naoloop-stability: robot " << config_.robot_id << ", controller " << config_.controller
-              << ", " << config_.rate_hz << " Hz\n";
-    const auto counters = app_.run();
-    std::cerr << "naoloop-stability: stopped after " << counters.answered << " frames answered ("
-              << counters.repeated << " repeated, " << counters.cycles_behind << " not answered)\n";
-  }
-  void stop() override { naoloop::util::request_shutdown(); }
-
- private:
-  naoloop::stability_control::StabilityConfig config_;
-  naoloop::stability_control::StabilityApp app_;
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"naoloop-stability: walks one NAO: reads its sensor frames, publishes its joint commands"};
@@ -82,6 +57,6 @@ int main(int argc, char** argv) {
     if (const std::string why = naoloop::util::set_realtime_priority(rt_priority); !why.empty()) {
       std::cerr << "naoloop-stability: " << why << "; normal scheduling\n";
     }
-    return std::make_unique<StabilityService>(dds_flags.resolve(), config);
+    return std::make_unique<naoloop::stability_control::StabilityApp>(dds_flags.resolve(), config);
   });
 }

@@ -6,7 +6,6 @@
 
 #include "platform/dds/json_codec.h"
 #include "platform/util/input_error.h"
-#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::stability_control {
 namespace {
@@ -122,13 +121,26 @@ void StabilityApp::on_request(const msg::WalkRequest& request) {
   schedule_.add(request);
 }
 
-StabilityCounters StabilityApp::run() {
+void StabilityApp::run() {
+  std::cerr << "naoloop-stability: robot " << config_.robot_id << ", controller " << config_.controller
+            << ", " << config_.rate_hz << " Hz\n";
+  const auto counters = answer_until_stopped();
+  std::cerr << "naoloop-stability: stopped after " << counters.answered << " frames answered ("
+            << counters.repeated << " repeated, " << counters.cycles_behind << " not answered)\n";
+}
+
+void StabilityApp::stop() {
+  stop_.request();
+  wake_.notify_all();
+}
+
+StabilityCounters StabilityApp::answer_until_stopped() {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   std::uint64_t behind_reported = 0;
   std::uint64_t seen_arrivals = 0;
   auto last_report = start;
-  while (!util::shutdown_requested()) {
+  while (!stop_.requested()) {
     if (config_.duration_s > 0.0 && Clock::now() - start >= std::chrono::duration<double>(config_.duration_s))
       break;
     std::optional<SensorFrame> frame;

@@ -40,6 +40,8 @@
 #include "motion/walk/walk_engine.h"
 #include "platform/dds/messages.h"
 #include "platform/kinematics/nao_model.h"
+#include "platform/util/application.h"
+#include "platform/util/stop_signal.h"
 
 namespace naoloop::stability_control {
 
@@ -58,22 +60,25 @@ struct StabilityCounters {
   std::uint64_t cycles_behind = 0;  // frames never answered
 };
 
-class StabilityApp {
+class StabilityApp final : public util::Application {
  public:
   // Throws util::InputError for an unknown controller or a bad parameter file.
   StabilityApp(const dds::DdsOptions& dds_options, const StabilityConfig& config);
-  ~StabilityApp();
+  ~StabilityApp() override;
 
-  // Answers frames until shutdown (or duration_s).
-  StabilityCounters run();
+  // Answers frames until stop() (or duration_s); says the counters on stderr.
+  void run() override;
+  void stop() override;
 
  private:
+  StabilityCounters answer_until_stopped();
   void on_request(const msg::WalkRequest& request);
   // Steps the engine by `cycles` robot cycles (more than 1 after skipped frames) and publishes.
   void answer(const SensorFrame& frame, std::uint64_t cycles);
   void publish(const msg::JointCommand& command);
 
   StabilityConfig config_;
+  util::StopSignal stop_;
   double dt_s_;
   kinematics::NaoModel model_;
   walk::WalkEngine engine_;

@@ -1,59 +1,16 @@
 // naoloop-team: one robot's team coordination (see team_app.h).
 #include <CLI/CLI.hpp>
-#include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "platform/dds/cli_options.h"
 #include "platform/util/application.h"
 #include "platform/util/cli_validators.h"
 #include "platform/util/input_error.h"
-#include "platform/util/shutdown_signal.h"
 #include "team/core/roles.h"
 #include "team/team_coordination/team_app.h"
 
-namespace {
-
 using naoloop::team_coordination::TeamApp;
 using naoloop::team_coordination::TeamConfig;
-
-class TeamService final : public naoloop::util::Application {
- public:
-  TeamService(const naoloop::dds::DdsOptions& dds_options, const TeamConfig& config)
-      : config_(config), app_(dds_options, config) {}
-
-  void run() override {
-    // One line on stdout when the ports are bound (tests and tools read the real ports from it).
-    std::cout << nlohmann::json{{"event", "ready"},
-                                {"robot", config_.robot_id},
-                                {"player", config_.player},
-                                {"gc_port", app_.gc_endpoint().port},
-                                {"team_port", app_.team_endpoint().port}}
-                     .dump()
-              << std::endl;
-    const auto s = app_.run();
-    std::cout << nlohmann::json{{"event", "stopped"},
-                                {"cycles", s.cycles},
-                                {"messages_sent", s.messages_sent},
-                                {"messages_received", s.messages_received},
-                                {"messages_dropped", s.messages_dropped},
-                                {"team_drops", s.team_drops},
-                                {"gc_accepted", s.gc_accepted},
-                                {"gc_dropped", s.gc_dropped},
-                                {"gc_drops", s.gc_drops},
-                                {"returns_sent", s.returns_sent},
-                                {"held_by_budget", s.held_by_budget}}
-                     .dump()
-              << std::endl;
-  }
-  void stop() override { naoloop::util::request_shutdown(); }
-
- private:
-  TeamConfig config_;
-  TeamApp app_;
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -96,6 +53,6 @@ int main(int argc, char** argv) {
   return naoloop::util::run_service("naoloop-team", app, argc, argv, [&] {
     if (!naoloop::team::method_from_name(method, &config.method))
       throw naoloop::util::InputError("--method", "", "unknown method " + method);
-    return std::make_unique<TeamService>(dds_flags.resolve(), config);
+    return std::make_unique<TeamApp>(dds_flags.resolve(), config);
   });
 }

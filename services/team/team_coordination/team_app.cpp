@@ -8,14 +8,15 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <iostream>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "platform/dds/messages.h"
 #include "platform/dds/participant.h"
 #include "platform/dds/topics.h"
 #include "platform/util/input_error.h"
-#include "platform/util/shutdown_signal.h"
 #include "team/core/formation.h"
 #include "team/core/task_assigner.h"
 #include "team/spl/message_budget.h"
@@ -178,6 +179,8 @@ struct TeamApp::Impl {
     bridge.drain(table, last_time_s, std::chrono::milliseconds(0));
   }
 
+  // One perception of this robot, phase by phase: its team message (if the rules and the budget
+  // allow), the team's decision, the state and decision on DDS, the GameController's return data.
   void cycle(const msg::TeamPerception& p) {
     const double now = p.time_s();
     last_time_s = now;
@@ -187,6 +190,16 @@ struct TeamApp::Impl {
     own.penalised = penalised[config.player];
     own.intention = last_decision.role_of_player[config.player];
 
+    send_team_message(own, p, now);
+    const auto team_states = table.team(now, penalised, gc.latest().has_value());
+    last_decision = assigner.decide(team_states, game_info(now), now);
+    ++summary.cycles;
+
+    publish_state_and_decision(own, p, now);
+    send_return_data(own, now);
+  }
+
+  void send_team_message(const team::TeammateState& own, const msg::TeamPerception& p, double now) {
     const spl::TeamMessage message =
         message_from_state(own, config.team, bridge.next_sequence(), last_decision.hash(),
                            static_cast<std::uint16_t>(p.cycle()));
@@ -205,11 +218,9 @@ struct TeamApp::Impl {
     } else if (!budget.allows_send() && policy.changed(message)) {
       ++summary.held_by_budget;
     }
+  }
 
-    const auto team_states = table.team(now, penalised, gc.latest().has_value());
-    last_decision = assigner.decide(team_states, game_info(now), now);
-    ++summary.cycles;
-
+  void publish_state_and_decision(const team::TeammateState& own, const msg::TeamPerception& p, double now) {
     msg::TeamState s;
     s.robot_id(config.robot_id);
     s.stamp_ns(now_ns());
@@ -239,25 +250,26 @@ struct TeamApp::Impl {
                                                   config.method, table.heard_within(now, kFreshTeammate_s));
     decision.stamp_ns(now_ns());
     decision_writer.write(decision);
+  }
 
-    if (now - last_return_s >= kReturnInterval_s) {
-      spl::ReturnData r;
-      r.player = static_cast<std::uint8_t>(config.player);
-      r.team = static_cast<std::uint8_t>(config.team);
-      r.fallen = own.fallen;
-      r.pose_x_mm = static_cast<float>(own.pose.x_m * 1000.0);
-      r.pose_y_mm = static_cast<float>(own.pose.y_m * 1000.0);
-      r.pose_theta_rad = static_cast<float>(own.pose.theta_rad);
-      r.ball_age_s = own.ball_seen ? static_cast<float>(own.ball_age_s) : -1.0f;
-      if (own.ball_seen) {
-        // Robot frame: the ball relative to the robot's pose.
-        const double dx = own.ball_x_m - own.pose.x_m, dy = own.ball_y_m - own.pose.y_m;
-        const double c = std::cos(own.pose.theta_rad), sn = std::sin(own.pose.theta_rad);
-        r.ball_x_mm = static_cast<float>((c * dx + sn * dy) * 1000.0);
-        r.ball_y_mm = static_cast<float>((-sn * dx + c * dy) * 1000.0);
-      }
-      if (gc.send_return(r)) last_return_s = now;
+  void send_return_data(const team::TeammateState& own, double now) {
+    if (now - last_return_s < kReturnInterval_s) return;
+    spl::ReturnData r;
+    r.player = static_cast<std::uint8_t>(config.player);
+    r.team = static_cast<std::uint8_t>(config.team);
+    r.fallen = own.fallen;
+    r.pose_x_mm = static_cast<float>(own.pose.x_m * 1000.0);
+    r.pose_y_mm = static_cast<float>(own.pose.y_m * 1000.0);
+    r.pose_theta_rad = static_cast<float>(own.pose.theta_rad);
+    r.ball_age_s = own.ball_seen ? static_cast<float>(own.ball_age_s) : -1.0f;
+    if (own.ball_seen) {
+      // Robot frame: the ball relative to the robot's pose.
+      const double dx = own.ball_x_m - own.pose.x_m, dy = own.ball_y_m - own.pose.y_m;
+      const double c = std::cos(own.pose.theta_rad), sn = std::sin(own.pose.theta_rad);
+      r.ball_x_mm = static_cast<float>((c * dx + sn * dy) * 1000.0);
+      r.ball_y_mm = static_cast<float>((-sn * dx + c * dy) * 1000.0);
     }
+    if (gc.send_return(r)) last_return_s = now;
   }
 
   // Handles what is waiting; waits up to timeout_ms when nothing is.
@@ -290,9 +302,34 @@ TeamApp::~TeamApp() = default;
 spl::Endpoint TeamApp::gc_endpoint() const { return impl_->gc.local(); }
 spl::Endpoint TeamApp::team_endpoint() const { return impl_->bridge.local(); }
 
-TeamRunSummary TeamApp::run() {
+void TeamApp::run() {
+  const TeamConfig& config = impl_->config;
+  std::cout << nlohmann::json{{"event", "ready"},
+                              {"robot", config.robot_id},
+                              {"player", config.player},
+                              {"gc_port", gc_endpoint().port},
+                              {"team_port", team_endpoint().port}}
+                   .dump()
+            << std::endl;
+  const auto s = run_until_stopped();
+  std::cout << nlohmann::json{{"event", "stopped"},
+                              {"cycles", s.cycles},
+                              {"messages_sent", s.messages_sent},
+                              {"messages_received", s.messages_received},
+                              {"messages_dropped", s.messages_dropped},
+                              {"team_drops", s.team_drops},
+                              {"gc_accepted", s.gc_accepted},
+                              {"gc_dropped", s.gc_dropped},
+                              {"gc_drops", s.gc_drops},
+                              {"returns_sent", s.returns_sent},
+                              {"held_by_budget", s.held_by_budget}}
+                   .dump()
+            << std::endl;
+}
+
+TeamRunSummary TeamApp::run_until_stopped() {
   const auto start = std::chrono::steady_clock::now();
-  while (!util::shutdown_requested()) {
+  while (!stop_.requested()) {
     if (impl_->config.duration_s > 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
             impl_->config.duration_s)

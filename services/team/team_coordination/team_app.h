@@ -35,6 +35,8 @@
 #include <string>
 
 #include "platform/dds/dds_options.h"
+#include "platform/util/application.h"
+#include "platform/util/stop_signal.h"
 #include "team/core/roles.h"
 #include "team/spl/endpoint.h"
 #include "team/spl/send_policy.h"
@@ -66,19 +68,24 @@ struct TeamRunSummary {
   std::string team_drops, gc_drops;  // by reason
 };
 
-class TeamApp {
+class TeamApp final : public util::Application {
  public:
   TeamApp(const dds::DdsOptions& dds_options, const TeamConfig& config);
-  ~TeamApp();
-  // Runs until a shutdown signal or duration_s.
-  TeamRunSummary run();
+  ~TeamApp() override;
+  // Runs until stop() or duration_s. One JSON line on stdout when the ports are bound ("ready":
+  // tools and tests read the real ports from it), one at the end ("stopped": the counters).
+  void run() override;
+  void stop() override { stop_.request(); }
   // The bound UDP ports (the real ones when given as 0).
   spl::Endpoint gc_endpoint() const;
   spl::Endpoint team_endpoint() const;
 
  private:
+  TeamRunSummary run_until_stopped();
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  util::StopSignal stop_;
 };
 
 }  // namespace naoloop::team_coordination
