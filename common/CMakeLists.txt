@@ -13,4 +13,4 @@ add_subdirectory(platform)     # util, config, robot, kinematics, dds, recording
 add_subdirectory(calibration)  # camera, core, vision, wire, offsets, rig, pose_planning, report
 add_subdirectory(motion)       # physics, walk, stability, stability_experiments
 add_subdirectory(team)         # core, spl, team_sim
-add_subdirectory(robot_io)     # lola, v4l2
+add_subdirectory(robot_io)     # lola, v4l2, fakes (test doubles)

@@ -15,7 +15,7 @@ target_link_libraries(naoloop_commands PUBLIC naoloop_dds naoloop_wire naoloop_o
 foreach(lib naoloop_kinematics naoloop_camera naoloop_calibration naoloop_pose_planning naoloop_vision naoloop_recording naoloop_dds_raw naoloop_station naoloop_rig naoloop_report
     naoloop_physics naoloop_walk naoloop_stability naoloop_team naoloop_spl naoloop_team_sim
     naoloop_stability_experiments naoloop_lola naoloop_v4l2 naoloop_security
-    naoloop_sensing_app)
+    naoloop_sensing_app naoloop_sensing_fakes)
   if(TARGET ${lib})
     target_link_libraries(naoloop_commands PUBLIC ${lib})
   endif()

@@ -6,6 +6,7 @@
 #include "platform/dds/cli_options.h"
 #include "platform/util/cli_validators.h"
 #include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 #include "robot/sensing/fake_lola.h"
 
 namespace naoloop::cli {
@@ -26,7 +27,9 @@ int run_fake_lola_command(FakeLolaOptions& o) {
                         : o.sim                         ? "sim"
                         : !o.config.replay_file.empty() ? "replay"
                                                         : "standing";
-  sensing::run_fake_lola(o.config, o.dds.resolve());
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM end the serving
+  sensing::run_fake_lola(o.config, o.dds.resolve(), stop);
   return kOk;
 }
 

@@ -24,8 +24,6 @@ void install_shutdown_handlers() {
 
 bool shutdown_requested() { return g_shutdown.load(); }
 
-void request_shutdown() { g_shutdown.store(true); }
-
 bool wait_for_shutdown(std::chrono::steady_clock::duration duration) {
   // Signal handlers can only set a flag; poll it in short steps.
   const auto deadline = std::chrono::steady_clock::now() + duration;

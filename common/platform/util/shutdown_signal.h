@@ -1,4 +1,6 @@
-// Maps SIGINT and SIGTERM to a shutdown request that loops poll or wait on.
+// SIGINT and SIGTERM as one process-wide flag (a signal handler may only set a flag). Applications
+// do not poll it: util::StopOnSignal (stop_on_signal.h) turns it into their stop(); the naoloop
+// commands that are not yet Applications still wait on it here.
 #pragma once
 
 #include <chrono>
@@ -9,9 +11,6 @@ namespace naoloop::util {
 void install_shutdown_handlers();
 
 bool shutdown_requested();
-
-// Requests shutdown from code (e.g. a --duration limit), waking every waiter.
-void request_shutdown();
 
 // Sleeps up to `duration`, returning early (true) if shutdown was requested.
 bool wait_for_shutdown(std::chrono::steady_clock::duration duration);

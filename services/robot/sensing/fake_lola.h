@@ -1,27 +1,22 @@
-// `naoloop fake-lola`: serves LoLA's socket as a NAO V6 does, for tests and for users without a robot.
-//
-// Every 12 ms, on absolute deadlines (CLOCK_MONOTONIC), it sends one sensor frame in the robot's
-// exact layout (lola/codec.h) and waits for the answer until the next deadline; the answer is
-// decoded, recorded (record_out: the bytes received, MessagePack maps back to back) and given to the
-// robot behind it (fake_lola_robots.h), which then steps one cycle. A cycle whose answer did not
-// arrive before the next deadline is missed (counted from the first answer on; the frames before it
-// went to a client still starting); a client that disconnects is waited for again.
-// With the sim robot it also publishes the camera images as the robot's cameras would:
+// `naoloop fake-lola`: serves LoLA's socket as a NAO V6 does, for tests and for users without a
+// robot. A test double (library naoloop_sensing_fakes; naoloop-sensing does not link it): the robot
+// behind the socket and the socket side are common/robot_io/fakes (no DDS); this adds what needs
+// DDS, the sim robot's cameras:
 // WRITES  naoloop/camera_image (image QoS; robot_id's key, image_rate_hz per camera) rendered from
 //         the simulated robot's true camera poses, which only this process knows.
-// stats_out (at exit): "cycles" (frames sent), "answered", "missed_cycles", "cycles_before_first_answer",
-// "malformed_answers",
-// "clients".
+// stats_out and the counts: common/robot_io/fakes/fake_lola_server.h.
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <string>
 
-#include "platform/dds/cli_options.h"
-#include "robot/sensing/fake_lola_robots.h"
+#include "platform/dds/dds_options.h"
+#include "platform/util/stop_signal.h"
+#include "robot_io/fakes/fake_lola_server.h"
 
 namespace naoloop::sensing {
+
+using lola::FakeLolaCounts;
 
 struct FakeLolaConfig {
   std::string socket_path = "/tmp/robocup";
@@ -30,7 +25,7 @@ struct FakeLolaConfig {
   std::string record_out;
   std::string stats_out;
   std::string body_id = "P0000000000000000000";
-  double duration_s = 0.0;  // wall time from the start; 0: until SIGINT/SIGTERM
+  double duration_s = 0.0;  // wall time from the start; 0: until the stop signal
   // sim only
   std::string robot_id;  // the key of the camera images
   std::uint64_t seed = 1;
@@ -43,16 +38,10 @@ struct FakeLolaConfig {
   std::string image_encoding = "yuv422";
 };
 
-struct FakeLolaCounts {
-  std::uint64_t cycles = 0;
-  std::uint64_t answered = 0;
-  std::uint64_t missed = 0;               // no answer before the next frame, after the first answer
-  std::uint64_t before_first_answer = 0;  // frames sent before the client's first answer
-  std::uint64_t malformed = 0;
-  std::uint64_t clients = 0;
-};
-
-// Serves until shutdown or duration_s; returns the counts (also written to stats_out).
-FakeLolaCounts run_fake_lola(const FakeLolaConfig& config, const dds::DdsOptions& dds_options);
+// Builds the robot of config.robot_kind (util::InputError for a missing --robot with sim, a
+// replay file that cannot be read), its cameras (sim), and serves until `stop` or duration_s;
+// returns the counts (also written to stats_out).
+FakeLolaCounts run_fake_lola(const FakeLolaConfig& config, const dds::DdsOptions& dds_options,
+                             const util::StopSignal& stop);
 
 }  // namespace naoloop::sensing

@@ -8,7 +8,6 @@
 
 #include "calibration/offsets/robot_offsets.h"
 #include "platform/util/input_error.h"
-#include "platform/util/shutdown_signal.h"
 #include "robot/sensing/wall_clock.h"
 
 namespace naoloop::sensing {
@@ -59,26 +58,27 @@ lola::ActuatorFrame actuator_frame(const JointTargets& out, SafetyState state, b
 
 }  // namespace
 
-LolaSensingApp::Connection LolaSensingApp::connect(const LolaSensingConfig& config) {
+LolaBackend::Connection LolaBackend::connect(const SensingConfig& config, const util::StopSignal& stop) {
+  const std::string& socket_path = config.lola.socket_path;
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(config.connect_timeout_s));
+                                           std::chrono::duration<double>(config.lola.connect_timeout_s));
   Connection c;
   while (true) {
     try {
-      c.stream = lola::connect_lola(config.socket_path);
+      c.stream = lola::connect_lola(socket_path);
       break;
     } catch (const std::exception& e) {
-      if (Clock::now() >= deadline || util::shutdown_requested()) throw;
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (Clock::now() >= deadline || stop.requested()) throw;
+      stop.wait_for(std::chrono::milliseconds(100));
     }
   }
   const auto bytes = c.stream->read(std::chrono::milliseconds(5000));
-  if (!bytes) throw std::runtime_error("LoLA at " + config.socket_path + " sent no frame within 5 s");
+  if (!bytes) throw std::runtime_error("LoLA at " + socket_path + " sent no frame within 5 s");
   c.first = lola::decode_sensor_frame(*bytes);
   return c;
 }
 
-LolaSensingConfig LolaSensingApp::with_robot_id(LolaSensingConfig config, const lola::SensorFrame& first) {
+SensingConfig LolaBackend::with_robot_id(SensingConfig config, const lola::SensorFrame& first) {
   if (config.robot_id.empty()) {
     config.robot_id = first.robot_config.body_id;
     if (config.robot_id.empty())
@@ -87,16 +87,18 @@ LolaSensingConfig LolaSensingApp::with_robot_id(LolaSensingConfig config, const 
   return config;
 }
 
-LolaSensingApp::LolaSensingApp(const dds::DdsOptions& dds_options, LolaSensingConfig config)
-    : connection_(connect(config)),
-      config_(with_robot_id(std::move(config), connection_.first)),
+LolaBackend::LolaBackend(const dds::DdsOptions& dds_options, const SensingConfig& config,
+                         const util::StopSignal& stop)
+    : stop_(stop),
+      connection_(connect(config, stop)),
+      config_(with_robot_id(config, connection_.first)),
       cameras_(config_.cameras == "v4l2"
                    ? std::make_unique<V4l2Cameras>(config_.cameras_config, config_.robot_id)
                    : nullptr),
-      safety_(config_.safety, kLolaCycleS, initial_targets(connection_.first)),
-      poses_(config_.poses, kLolaCycleS),
+      safety_(config_.lola.safety, kLolaCycleS, initial_targets(connection_.first)),
+      poses_(config_.lola.poses, kLolaCycleS),
       participant_(dds_options, "sensing/" + config_.robot_id, &discovery_),
-      robot_id_guard_(participant_, discovery_, config_.robot_id, config_.duplicate_check_s),
+      robot_id_guard_(participant_, discovery_, config_.robot_id, config_.duplicate_check_s, stop),
       samples_(participant_, config_.robot_id, true),
       image_writer_(participant_, dds::topics::kCameraImage),
       calibration_(participant_, config_.robot_id, robot_offsets_path(config_.config_dir, config_.robot_id),
@@ -107,15 +109,15 @@ LolaSensingApp::LolaSensingApp(const dds::DdsOptions& dds_options, LolaSensingCo
       command_reader_(participant_, dds::topics::kJointCommand,
                       [this](const msg::JointCommand& m, const auto&) { on_joint_command(m); }) {}
 
-LolaSensingApp::~LolaSensingApp() = default;
+LolaBackend::~LolaBackend() = default;
 
-void LolaSensingApp::on_joint_command(const msg::JointCommand& command) {
+void LolaBackend::on_joint_command(const msg::JointCommand& command) {
   if (command.robot_id() != config_.robot_id) return;
   std::lock_guard<std::mutex> lock(mutex_);
   if (!newest_command_ || command.cycle() >= newest_command_->cycle()) newest_command_ = command;
 }
 
-void LolaSensingApp::on_calibration_command(const msg::CalibrationCommand& command) {
+void LolaBackend::on_calibration_command(const msg::CalibrationCommand& command) {
   if (command.robot_id() != config_.robot_id) return;
   CalibrationReply reply;
   {
@@ -127,21 +129,21 @@ void LolaSensingApp::on_calibration_command(const msg::CalibrationCommand& comma
   calibration_.publish_status(reply.state, reply.message);
 }
 
-void LolaSensingApp::move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad) {
+void LolaBackend::move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad) {
   if (!poses_.active()) session_start_ = safety_.output().position_rad;
   poses_.move_to(joint_target_rad, safety_.output().position_rad);
   pending_release_ = false;
 }
 
-void LolaSensingApp::return_from_session() {
+void LolaBackend::return_from_session() {
   if (!poses_.active()) return;
   poses_.move_to(session_start_, safety_.output().position_rad);
   pending_release_ = true;
 }
 
-bool LolaSensingApp::pose_moving() const { return poses_.moving(); }
+bool LolaBackend::pose_moving() const { return poses_.moving(); }
 
-void LolaSensingApp::cycle(const lola::SensorFrame& frame) {
+void LolaBackend::cycle(const lola::SensorFrame& frame) {
   bool settled_now = false;
   lola::ActuatorFrame answer;
   {
@@ -181,7 +183,7 @@ void LolaSensingApp::cycle(const lola::SensorFrame& frame) {
   }
 }
 
-void LolaSensingApp::publish(const lola::SensorFrame& frame) {
+void LolaBackend::publish(const lola::SensorFrame& frame) {
   const std::uint64_t stamp_ns = wall_clock_ns();
   RobotSample sample;
   sample.position_rad = frame.position_rad;
@@ -201,12 +203,12 @@ void LolaSensingApp::publish(const lola::SensorFrame& frame) {
   samples_.publish(stamp_ns, sequence_++, sample, calibration_.applied());
 }
 
-void LolaSensingApp::report_counts(const char* when) {
+void LolaBackend::report_counts(const char* when) {
   std::cerr << "naoloop-sensing: LoLA " << when << ": " << counts_.cycles << " cycles, " << counts_.late
             << " late, " << counts_.missed << " missed, " << counts_.malformed << " malformed frames\n";
 }
 
-void LolaSensingApp::write_stats() {
+void LolaBackend::write_stats() {
   if (config_.loop_stats_out.empty()) return;
   nlohmann::ordered_json doc = {{"robot_id", config_.robot_id},
                                 {"body_id", connection_.first.robot_config.body_id},
@@ -222,69 +224,14 @@ void LolaSensingApp::write_stats() {
   offsets::write_atomically(config_.loop_stats_out, doc.dump(2) + "\n");
 }
 
-std::uint64_t LolaSensingApp::run() {
+std::uint64_t LolaBackend::run() {
   const auto& rc = connection_.first.robot_config;
-  std::cerr << "naoloop-sensing: LoLA at " << config_.socket_path << ", body " << rc.body_id << " ("
+  std::cerr << "naoloop-sensing: LoLA at " << config_.lola.socket_path << ", body " << rc.body_id << " ("
             << rc.body_version << "), head " << rc.head_id << " (" << rc.head_version << "); robot id "
             << config_.robot_id << "\n";
-  const std::uint64_t max_cycles =
-      config_.duration_s > 0.0 ? static_cast<std::uint64_t>(std::llround(config_.duration_s / kLolaCycleS))
-                               : 0;
   if (cameras_) cameras_->start([this](msg::CameraImage& image) { image_writer_.write(image); });
   try {
-    // The frames that queued while DDS started: only the newest is answered.
-    lola::SensorFrame newest = connection_.first;
-    std::uint64_t skipped = 0;
-    while (const auto queued = connection_.stream->read(std::chrono::milliseconds(0))) {
-      newest = lola::decode_sensor_frame(*queued);
-      ++skipped;
-    }
-    if (skipped > 0)
-      std::cerr << "naoloop-sensing: skipped " << skipped << " LoLA frames that queued during start-up\n";
-    cycle(newest);
-    auto last_arrival = Clock::now();
-    auto last_report = last_arrival;
-    LolaCycleCounts reported = counts_;
-    while (true) {
-      const bool stop = util::shutdown_requested() || (max_cycles > 0 && counts_.cycles >= max_cycles);
-      if (stop && !safety_.shutting_down()) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        safety_.begin_shutdown();
-        std::cerr << "naoloop-sensing: stopping: lowering to the crouch, then stiffness 0\n";
-      }
-      if (safety_.shutdown_done()) break;  // the last answer sent had stiffness 0
-      if (const std::string other = robot_id_guard_.conflict(); !other.empty())
-        throw std::runtime_error(other);
-      if (cameras_ && !cameras_->failure().empty()) throw std::runtime_error(cameras_->failure());
-      const auto bytes = connection_.stream->read(kFrameTimeout);
-      if (!bytes)
-        throw std::runtime_error("LoLA sent no frame for 1 s (after " + std::to_string(counts_.cycles) +
-                                 " cycles)");
-      const auto arrival = Clock::now();
-      const double gap_cycles = std::chrono::duration<double>(arrival - last_arrival).count() / kLolaCycleS;
-      last_arrival = arrival;
-      if (gap_cycles > 1.5) {
-        ++counts_.late;
-        counts_.missed += static_cast<std::uint64_t>(std::max(0.0, std::round(gap_cycles) - 1.0));
-      }
-      lola::SensorFrame frame;
-      try {
-        frame = lola::decode_sensor_frame(*bytes);
-      } catch (const lola::FrameError& e) {
-        if (counts_.malformed++ < 5)
-          std::cerr << "naoloop-sensing: " << e.what() << "; holding the last answer\n";
-        std::lock_guard<std::mutex> lock(mutex_);
-        connection_.stream->write(lola::encode_actuator_frame(
-            actuator_frame(safety_.output(), safety_.state(), poses_.active(), poses_.moving())));
-        continue;
-      }
-      cycle(frame);
-      if (std::chrono::duration<double>(arrival - last_report).count() >= kReportEveryS) {
-        if (counts_.late != reported.late || counts_.malformed != reported.malformed) report_counts("so far");
-        reported = counts_;
-        last_report = arrival;
-      }
-    }
+    answer_until_stopped();
   } catch (...) {
     if (cameras_) cameras_->stop();
     report_counts("at exit");
@@ -294,6 +241,69 @@ std::uint64_t LolaSensingApp::run() {
   if (cameras_) cameras_->stop();
   report_counts("at exit");
   write_stats();
+  std::cerr << "naoloop-sensing: stopped after " << counts_.cycles << " LoLA cycles\n";
+  return counts_.cycles;
+}
+
+void LolaBackend::answer_queued_frames() {
+  lola::SensorFrame newest = connection_.first;
+  std::uint64_t skipped = 0;
+  while (const auto queued = connection_.stream->read(std::chrono::milliseconds(0))) {
+    newest = lola::decode_sensor_frame(*queued);
+    ++skipped;
+  }
+  if (skipped > 0)
+    std::cerr << "naoloop-sensing: skipped " << skipped << " LoLA frames that queued during start-up\n";
+  cycle(newest);
+}
+
+std::uint64_t LolaBackend::answer_until_stopped() {
+  const std::uint64_t max_cycles =
+      config_.duration_s > 0.0 ? static_cast<std::uint64_t>(std::llround(config_.duration_s / kLolaCycleS))
+                               : 0;
+  answer_queued_frames();
+  auto last_arrival = Clock::now();
+  auto last_report = last_arrival;
+  LolaCycleCounts reported = counts_;
+  while (true) {
+    const bool stop = stop_.requested() || (max_cycles > 0 && counts_.cycles >= max_cycles);
+    if (stop && !safety_.shutting_down()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      safety_.begin_shutdown();
+      std::cerr << "naoloop-sensing: stopping: lowering to the crouch, then stiffness 0\n";
+    }
+    if (safety_.shutdown_done()) break;  // the last answer sent had stiffness 0
+    if (const std::string other = robot_id_guard_.conflict(); !other.empty()) throw std::runtime_error(other);
+    if (cameras_ && !cameras_->failure().empty()) throw std::runtime_error(cameras_->failure());
+    const auto bytes = connection_.stream->read(kFrameTimeout);
+    if (!bytes)
+      throw std::runtime_error("LoLA sent no frame for 1 s (after " + std::to_string(counts_.cycles) +
+                               " cycles)");
+    const auto arrival = Clock::now();
+    const double gap_cycles = std::chrono::duration<double>(arrival - last_arrival).count() / kLolaCycleS;
+    last_arrival = arrival;
+    if (gap_cycles > 1.5) {
+      ++counts_.late;
+      counts_.missed += static_cast<std::uint64_t>(std::max(0.0, std::round(gap_cycles) - 1.0));
+    }
+    lola::SensorFrame frame;
+    try {
+      frame = lola::decode_sensor_frame(*bytes);
+    } catch (const lola::FrameError& e) {
+      if (counts_.malformed++ < 5)
+        std::cerr << "naoloop-sensing: " << e.what() << "; holding the last answer\n";
+      std::lock_guard<std::mutex> lock(mutex_);
+      connection_.stream->write(lola::encode_actuator_frame(
+          actuator_frame(safety_.output(), safety_.state(), poses_.active(), poses_.moving())));
+      continue;
+    }
+    cycle(frame);
+    if (std::chrono::duration<double>(arrival - last_report).count() >= kReportEveryS) {
+      if (counts_.late != reported.late || counts_.malformed != reported.malformed) report_counts("so far");
+      reported = counts_;
+      last_report = arrival;
+    }
+  }
   return counts_.cycles;
 }
 

@@ -15,17 +15,19 @@
 //         naoloop/joint_command        (this robot's key): the motion loop's targets, when no
 //                                      calibration session drives the joints
 //         naoloop/joint_state          (other writers of this robot's key: robot_id_guard.h)
-// PARAMETERS
+// PARAMETERS (sensing_config.h: the shared fields and LolaBackendConfig)
 //   robot_id     empty: RobotConfig's body id from the first frame
-//   socket_path  LoLA's socket (/tmp/robocup)
-//   duration_s   stop after round(duration_s / 12 ms) frames (0: until SIGINT/SIGTERM)
+//   lola.socket_path  LoLA's socket (/tmp/robocup)
+//   duration_s   stop after round(duration_s / 12 ms) frames (0: until the stop signal)
 //   loop_stats_out  the LoLA cycle counts at exit (JSON)
+//   cameras      "v4l2": the robot's two cameras (v4l2_cameras.h) are published with the LoLA
+//                frames' robot id; anything else: no camera images from this process
 // Cycle counts: a frame that arrives more than 1.5 cycles after the one before is late, and the
 // whole cycles it skipped are missed (LoLA sends nothing for a cycle whose answer it did not get in
 // time). Counted from the first frame; said on stderr every 10 s when they grew, at exit, and in
 // loop_stats_out ("cycles", "late_cycles", "missed_cycles", "malformed_frames").
-// SIGTERM / SIGINT: the safety path lowers the robot to its crouch and removes stiffness; the
-// service ends after the frame that answered with stiffness 0.
+// The stop signal (SIGTERM / SIGINT): the safety path lowers the robot to its crouch and removes stiffness;
+// the service ends after the frame that answered with stiffness 0.
 #pragma once
 
 #include <cstdint>
@@ -36,9 +38,11 @@
 
 #include "platform/dds/discovery_monitor.h"
 #include "platform/dds/messages.h"
+#include "platform/util/stop_signal.h"
 #include "robot/sensing/calibration_command.h"
 #include "robot/sensing/joint_safety.h"
 #include "robot/sensing/pose_executor.h"
+#include "robot/sensing/robot_backend.h"
 #include "robot/sensing/robot_calibration_link.h"
 #include "robot/sensing/robot_id_guard.h"
 #include "robot/sensing/sample_publisher.h"
@@ -46,22 +50,6 @@
 #include "robot_io/lola/frame_stream.h"
 
 namespace naoloop::sensing {
-
-struct LolaSensingConfig {
-  std::string robot_id;  // empty: the body id
-  std::string socket_path = "/tmp/robocup";
-  std::string config_dir;  // empty: $HOME/.naoloop/robot/<robot_id>
-  double duration_s = 0.0;
-  std::string loop_stats_out;
-  double duplicate_check_s = 2.5;
-  double connect_timeout_s = 10.0;  // LoLA starts with the robot: the socket may appear late
-  SafetyParameters safety;
-  PoseExecutorParameters poses;
-  // "v4l2": the robot's two cameras (v4l2_cameras.h) are published with the LoLA frames' robot id;
-  // anything else: no camera images from this process.
-  std::string cameras;
-  std::string cameras_config;  // empty: config/robots/cameras.yaml
-};
 
 inline constexpr double kLolaCycleS = 0.012;
 
@@ -72,13 +60,15 @@ struct LolaCycleCounts {
   std::uint64_t malformed = 0;
 };
 
-class LolaSensingApp : private CalibrationPoses {
+class LolaBackend final : public RobotBackend, private CalibrationPoses {
  public:
-  // Connects to LoLA and reads the first frame (the robot id); then DDS.
-  LolaSensingApp(const dds::DdsOptions& dds_options, LolaSensingConfig config);
-  ~LolaSensingApp();
+  // Connects to LoLA (retrying until lola.connect_timeout_s or `stop`) and reads the first frame
+  // (the robot id); then DDS. `stop` outlives the backend.
+  LolaBackend(const dds::DdsOptions& dds_options, const SensingConfig& config, const util::StopSignal& stop);
+  ~LolaBackend() override;
 
-  std::uint64_t run();
+  // Answers every frame until `stop` (then crouch, stiffness 0) or duration_s. Returns the cycles.
+  std::uint64_t run() override;
   const std::string& robot_id() const { return config_.robot_id; }
 
  private:
@@ -86,8 +76,10 @@ class LolaSensingApp : private CalibrationPoses {
     std::unique_ptr<lola::FrameStream> stream;
     lola::SensorFrame first;
   };
-  static Connection connect(const LolaSensingConfig& config);
-  static LolaSensingConfig with_robot_id(LolaSensingConfig config, const lola::SensorFrame& first);
+  static Connection connect(const SensingConfig& config, const util::StopSignal& stop);
+  static SensingConfig with_robot_id(SensingConfig config, const lola::SensorFrame& first);
+  std::uint64_t answer_until_stopped();
+  void answer_queued_frames();  // the frames that queued while DDS started: only the newest
 
   void on_joint_command(const msg::JointCommand& command);
   void on_calibration_command(const msg::CalibrationCommand& command);
@@ -100,8 +92,9 @@ class LolaSensingApp : private CalibrationPoses {
   void report_counts(const char* when);
   void write_stats();
 
+  const util::StopSignal& stop_;
   Connection connection_;
-  LolaSensingConfig config_;
+  SensingConfig config_;
   std::unique_ptr<V4l2Cameras> cameras_;  // opened before DDS: a missing device fails early
   JointSafety safety_;
   PoseExecutor poses_;

@@ -9,7 +9,6 @@
 
 #include "calibration/offsets/robot_offsets.h"
 #include "platform/util/input_error.h"
-#include "platform/util/shutdown_signal.h"
 #include "robot/sensing/wall_clock.h"
 
 namespace naoloop::sensing {
@@ -20,11 +19,11 @@ constexpr double kFirstFrameWaitS = 30.0;   // lockstep: discovery of the stabil
 constexpr double kFirstFrameRepeatS = 0.2;  // lockstep: the first frame again until answered
 constexpr double kCommandWaitS = 1.0;       // lockstep: a frame's answer, while commands arrive
 
-physics::PhysicsConfig physics_config(const PhysicsSensingConfig& config) {
+physics::PhysicsConfig physics_config(const SensingConfig& config) {
   physics::PhysicsConfig p;
-  p.cycle_s = physics_cycle_s(config.rate_hz);
+  p.cycle_s = physics_cycle_s(physics_rate_hz(config));
   p.timestep_s = kPhysicsStepS;
-  p.floor_pitch_deg = config.floor_pitch_deg;
+  p.floor_pitch_deg = config.physics.floor_pitch_deg;
   p.seed = config.seed;
   return p;
 }
@@ -50,6 +49,8 @@ timespec from_ns(std::int64_t ns) {
 
 }  // namespace
 
+double physics_rate_hz(const SensingConfig& config) { return config.rate_hz.value_or(kPhysicsRateHz); }
+
 double physics_cycle_s(double rate_hz) {
   if (!(rate_hz > 0.0)) throw util::InputError("--rate-hz", "", "must be positive");
   const double steps = std::round(1.0 / rate_hz / kPhysicsStepS);
@@ -63,16 +64,20 @@ double physics_cycle_s(double rate_hz) {
   return cycle_s;
 }
 
-PhysicsSensingApp::PhysicsSensingApp(const dds::DdsOptions& dds_options, const PhysicsSensingConfig& config)
+PhysicsBackend::PhysicsBackend(const dds::DdsOptions& dds_options, const SensingConfig& config,
+                               const util::StopSignal& stop)
     : config_(config),
+      physics_(config.physics),
+      stop_(stop),
       robot_(physics_config(config)),
       cycle_s_(robot_.config().cycle_s),
-      safety_(config.safety, cycle_s_, standing_initial()),
-      truth_(robot_.total_mass_kg(), config.seed, cycle_s_, config.floor_pitch_deg, config.truth_decimation),
+      safety_(physics_.safety, cycle_s_, standing_initial()),
+      truth_(robot_.total_mass_kg(), config.seed, cycle_s_, physics_.floor_pitch_deg,
+             physics_.truth_decimation),
       participant_(dds_options, "sensing/" + config.robot_id, &discovery_),
       pushes_(participant_, config.robot_id,
-              config.clock == LoopClock::kLockstep ? PushTiming::kLockstep : PushTiming::kRealtime),
-      robot_id_guard_(participant_, discovery_, config.robot_id, config.duplicate_check_s),
+              physics_.clock == LoopClock::kLockstep ? PushTiming::kLockstep : PushTiming::kRealtime),
+      robot_id_guard_(participant_, discovery_, config.robot_id, config.duplicate_check_s, stop),
       samples_(participant_, config.robot_id, true),
       command_reader_(participant_, dds::topics::kJointCommand,
                       [this](const msg::JointCommand& m, const auto&) { on_command(m); }) {
@@ -84,9 +89,9 @@ PhysicsSensingApp::PhysicsSensingApp(const dds::DdsOptions& dds_options, const P
   robot_.reset(initial_.position_rad);
 }
 
-PhysicsSensingApp::~PhysicsSensingApp() = default;
+PhysicsBackend::~PhysicsBackend() = default;
 
-void PhysicsSensingApp::on_command(const msg::JointCommand& command) {
+void PhysicsBackend::on_command(const msg::JointCommand& command) {
   if (command.robot_id() != config_.robot_id) return;
   const std::uint64_t received_ns = wall_clock_ns();
   std::lock_guard<std::mutex> lock(command_mutex_);
@@ -103,21 +108,21 @@ void PhysicsSensingApp::on_command(const msg::JointCommand& command) {
   }
 }
 
-std::optional<PhysicsSensingApp::ReceivedCommand> PhysicsSensingApp::newest_command(std::uint64_t min_cycle) {
+std::optional<PhysicsBackend::ReceivedCommand> PhysicsBackend::newest_command(std::uint64_t min_cycle) {
   std::lock_guard<std::mutex> lock(command_mutex_);
   if (newest_ && newest_->command.cycle() >= min_cycle) return newest_;
   return std::nullopt;
 }
 
-std::optional<PhysicsSensingApp::ReceivedCommand> PhysicsSensingApp::wait_for_command(std::uint64_t cycle,
-                                                                                      double timeout_s,
-                                                                                      bool republish) {
+std::optional<PhysicsBackend::ReceivedCommand> PhysicsBackend::wait_for_command(std::uint64_t cycle,
+                                                                                double timeout_s,
+                                                                                bool republish) {
   using Clock = std::chrono::steady_clock;
   const auto deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   std::unique_lock<std::mutex> lock(command_mutex_);
   while (!(newest_ && newest_->command.cycle() >= cycle)) {
-    if (util::shutdown_requested() || Clock::now() >= deadline) return std::nullopt;
+    if (stop_.requested() || Clock::now() >= deadline) return std::nullopt;
     auto until = deadline;
     if (republish)
       until = std::min(deadline,
@@ -132,7 +137,7 @@ std::optional<PhysicsSensingApp::ReceivedCommand> PhysicsSensingApp::wait_for_co
   return newest_;
 }
 
-void PhysicsSensingApp::apply(const std::optional<ReceivedCommand>& received) {
+void PhysicsBackend::apply(const std::optional<ReceivedCommand>& received) {
   std::optional<JointTargets> command;
   if (received && (!last_applied_cycle_ || received->command.cycle() > *last_applied_cycle_)) {
     JointTargets targets;
@@ -160,7 +165,7 @@ void PhysicsSensingApp::apply(const std::optional<ReceivedCommand>& received) {
   }
 }
 
-void PhysicsSensingApp::record_truth() {
+void PhysicsBackend::record_truth() {
   const physics::GroundTruth gt = robot_.ground_truth();
   TruthSample sample;
   sample.time_s = static_cast<double>(cycle_) * cycle_s_;
@@ -176,7 +181,7 @@ void PhysicsSensingApp::record_truth() {
   }
 }
 
-void PhysicsSensingApp::publish(std::uint64_t sequence_number) {
+void PhysicsBackend::publish(std::uint64_t sequence_number) {
   const physics::SensorFrame s = robot_.sensors();
   RobotSample sample;
   sample.position_rad = s.position_rad;
@@ -193,32 +198,39 @@ void PhysicsSensingApp::publish(std::uint64_t sequence_number) {
   samples_.publish(wall_clock_ns(), sequence_number, sample, std::nullopt);  // no offsets: version 0
 }
 
-std::uint64_t PhysicsSensingApp::run() {
+std::uint64_t PhysicsBackend::run() {
+  std::cerr << "naoloop-sensing: robot " << config_.robot_id << " (physics) publishing at "
+            << physics_rate_hz(config_) << " Hz\n";
   std::cerr << "naoloop-sensing: physics NAO, " << robot_.total_mass_kg() << " kg, cycle " << cycle_s_ * 1000
-            << " ms, " << (config_.clock == LoopClock::kLockstep ? "lockstep" : "real time") << ", seed "
+            << " ms, " << (physics_.clock == LoopClock::kLockstep ? "lockstep" : "real time") << ", seed "
             << config_.seed << "\n";
   try {
-    if (config_.clock == LoopClock::kLockstep) {
-      run_lockstep();
-    } else {
-      run_realtime();
-    }
+    run_loop();
   } catch (...) {
     write_outputs();
     throw;
   }
   write_outputs();
+  std::cerr << "naoloop-sensing: stopped after " << cycle_ << " cycles\n";
   return cycle_;
 }
 
-void PhysicsSensingApp::run_realtime() {
+void PhysicsBackend::run_loop() {
+  if (physics_.clock == LoopClock::kLockstep) {
+    run_lockstep();
+  } else {
+    run_realtime();
+  }
+}
+
+void PhysicsBackend::run_realtime() {
   const std::int64_t period_ns = std::llround(cycle_s_ * 1e9);
   record_truth();
   publish(cycle_);
   timespec now_ts;
   clock_gettime(CLOCK_MONOTONIC, &now_ts);
   std::int64_t deadline_ns = to_ns(now_ts);  // after the first frame: its one-off set-up is not jitter
-  while (!util::shutdown_requested() && (max_cycles_ == 0 || cycle_ < max_cycles_)) {
+  while (!stop_.requested() && (max_cycles_ == 0 || cycle_ < max_cycles_)) {
     if (const std::string other = robot_id_guard_.conflict(); !other.empty()) throw std::runtime_error(other);
     deadline_ns += period_ns;
     const timespec deadline = from_ns(deadline_ns);
@@ -238,7 +250,7 @@ void PhysicsSensingApp::run_realtime() {
   }
 }
 
-void PhysicsSensingApp::count_unanswered_frame() {
+void PhysicsBackend::count_unanswered_frame() {
   if (safety_.state() == SafetyState::kWaitingForFirst) {
     stats_.count_before_first_command();
   } else {
@@ -246,7 +258,7 @@ void PhysicsSensingApp::count_unanswered_frame() {
   }
 }
 
-void PhysicsSensingApp::step_cycle(const std::optional<ReceivedCommand>& received) {
+void PhysicsBackend::step_cycle(const std::optional<ReceivedCommand>& received) {
   apply(received);
   pushes_.apply_due(cycle_, [this](const msg::PushCommand& p) {
     robot_.push(p.body(), Eigen::Vector3d(p.force_n()[0], p.force_n()[1], p.force_n()[2]), p.duration_s());
@@ -258,11 +270,11 @@ void PhysicsSensingApp::step_cycle(const std::optional<ReceivedCommand>& receive
   publish(cycle_);
 }
 
-void PhysicsSensingApp::run_lockstep() {
+void PhysicsBackend::run_lockstep() {
   record_truth();
   publish(cycle_);
   auto received = wait_for_command(cycle_, kFirstFrameWaitS, true);
-  while (!util::shutdown_requested() && (max_cycles_ == 0 || cycle_ < max_cycles_)) {
+  while (!stop_.requested() && (max_cycles_ == 0 || cycle_ < max_cycles_)) {
     if (const std::string other = robot_id_guard_.conflict(); !other.empty()) throw std::runtime_error(other);
     if (!received || received->command.cycle() != cycle_) {
       received.reset();  // only the answer to this frame counts
@@ -274,7 +286,7 @@ void PhysicsSensingApp::run_lockstep() {
   }
 }
 
-void PhysicsSensingApp::write_outputs() {
+void PhysicsBackend::write_outputs() {
   if (!config_.truth_out.empty()) truth_.write(config_.truth_out);
   if (!config_.loop_stats_out.empty()) {
     nlohmann::ordered_json doc;
@@ -282,7 +294,7 @@ void PhysicsSensingApp::write_outputs() {
       std::lock_guard<std::mutex> lock(command_mutex_);
       doc = stats_.to_json();
     }
-    doc["clock"] = config_.clock == LoopClock::kLockstep ? "lockstep" : "realtime";
+    doc["clock"] = physics_.clock == LoopClock::kLockstep ? "lockstep" : "realtime";
     doc["rate_hz"] = 1.0 / cycle_s_;
     doc["cycle_s"] = cycle_s_;
     doc["watchdog"] = {{"hold_s", safety_.parameters().hold_s},

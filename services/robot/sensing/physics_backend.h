@@ -11,8 +11,9 @@
 //         naoloop/joint_state     (other writers of this robot's key: robot_id_guard.h)
 //         naoloop/push_command    (reliable; this robot's key; push_subscriber.h): pushes, applied
 //                                 before the step from their start cycle
-// PARAMETERS
-//   clock        realtime: a fixed-rate loop on absolute deadlines (clock_nanosleep, CLOCK_MONOTONIC);
+// PARAMETERS (sensing_config.h: the shared fields and PhysicsBackendConfig)
+//   physics.clock        realtime: a fixed-rate loop on absolute deadlines (clock_nanosleep,
+//   CLOCK_MONOTONIC);
 //                  each cycle applies the latest command, steps, publishes. A cycle whose previous frame
 //                  had no answer before the cycle's start counts as missed.
 //                lockstep: publish frame k, wait for the command answering frame k (bounded: 30 s for the
@@ -21,7 +22,7 @@
 //                  and the loop goes on. Same seed, same commands: the same run, bit for bit.
 //   rate_hz      83.3 (LoLA's 12 ms) by default, or 100; 1/rate must be a whole number of 2 ms steps
 //   seed         sensor noise
-//   floor_pitch_deg  an inclined floor (positive: uphill along +x)
+//   physics.floor_pitch_deg  an inclined floor (positive: uphill along +x)
 //   duration_s   stop after round(duration_s x rate) cycles (simulated time; 0: until stopped)
 //   truth_out    the test rig's ground truth summary at exit (truth_summary.h)
 //   loop_stats_out  latency, missed cycles, jitter at exit (loop_stats.h)
@@ -39,42 +40,35 @@
 #include "motion/physics/physics_robot.h"
 #include "platform/dds/discovery_monitor.h"
 #include "platform/dds/messages.h"
+#include "platform/util/stop_signal.h"
 #include "robot/sensing/joint_safety.h"
 #include "robot/sensing/loop_stats.h"
 #include "robot/sensing/push_subscriber.h"
+#include "robot/sensing/robot_backend.h"
 #include "robot/sensing/robot_id_guard.h"
 #include "robot/sensing/sample_publisher.h"
 #include "robot/sensing/truth_summary.h"
 
 namespace naoloop::sensing {
 
-enum class LoopClock { kRealtime, kLockstep };
+inline constexpr double kPhysicsRateHz = 1.0 / 0.012;  // the default of rate_hz, as LoLA
 
-struct PhysicsSensingConfig {
-  std::string robot_id;
-  LoopClock clock = LoopClock::kRealtime;
-  double rate_hz = 1.0 / 0.012;
-  std::uint64_t seed = 1;
-  double floor_pitch_deg = 0.0;
-  double duration_s = 0.0;
-  std::string truth_out;
-  std::string loop_stats_out;
-  SafetyParameters safety;
-  double duplicate_check_s = 2.5;
-  int truth_decimation = 4;  // a ground truth sample every 4 cycles (48 ms at 83.3 Hz)
-};
+// config.rate_hz, or the physics backend's default.
+double physics_rate_hz(const SensingConfig& config);
 
 // The physics cycle for a rate: 1/rate_hz rounded to whole 2 ms steps; throws util::InputError
 // (--rate-hz) when the rate is not within 0.5 % of such a cycle.
 double physics_cycle_s(double rate_hz);
 
-class PhysicsSensingApp {
+class PhysicsBackend final : public RobotBackend {
  public:
-  PhysicsSensingApp(const dds::DdsOptions& dds_options, const PhysicsSensingConfig& config);
-  ~PhysicsSensingApp();
+  // `stop` outlives the backend: it ends the robot-id check's wait and run() at once.
+  PhysicsBackend(const dds::DdsOptions& dds_options, const SensingConfig& config,
+                 const util::StopSignal& stop);
+  ~PhysicsBackend() override;
 
-  // Runs the loop until shutdown or duration_s; writes the truth and loop stats files. Returns cycles.
-  std::uint64_t run();
+  // Runs the loop until `stop` or duration_s; writes the truth and loop stats files. Returns cycles.
+  std::uint64_t run() override;
 
  private:
   struct ReceivedCommand {
@@ -92,11 +86,14 @@ class PhysicsSensingApp {
   void count_unanswered_frame();
   // Applies the command (or holds), steps one cycle, records and publishes the next frame.
   void step_cycle(const std::optional<ReceivedCommand>& received);
+  void run_loop();  // the clock's loop; the outputs are written after it, also after a failure
   void run_realtime();
   void run_lockstep();
   void write_outputs();
 
-  PhysicsSensingConfig config_;
+  SensingConfig config_;
+  PhysicsBackendConfig physics_;  // config_.physics
+  const util::StopSignal& stop_;
   physics::PhysicsRobot robot_;
   double cycle_s_;
   std::uint64_t max_cycles_ = 0;  // 0: unbounded

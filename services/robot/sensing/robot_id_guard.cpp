@@ -4,7 +4,6 @@
 #include <thread>
 
 #include "platform/util/input_error.h"
-#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::sensing {
 namespace {
@@ -19,7 +18,7 @@ std::string str(const T& value) {
 }  // namespace
 
 RobotIdGuard::RobotIdGuard(dds::Participant& participant, const dds::DiscoveryMonitor& discovery,
-                           const std::string& robot_id, double window_s)
+                           const std::string& robot_id, double window_s, const util::StopSignal& stop)
     : discovery_(discovery),
       robot_id_(robot_id),
       own_prefix_(str(participant.get().guid().guidPrefix)),
@@ -41,7 +40,7 @@ RobotIdGuard::RobotIdGuard(dds::Participant& participant, const dds::DiscoveryMo
       last_match = Clock::now();
     }
     if (Clock::now() - start >= shortest && Clock::now() - last_match >= kSettle) break;
-    if (util::wait_for_shutdown(std::chrono::milliseconds(20))) break;
+    if (stop.wait_for(std::chrono::milliseconds(20))) break;
   }
   if (const std::string other = conflict(); !other.empty()) throw util::InputError("--robot", "", other);
 }

@@ -11,6 +11,7 @@
 
 #include "platform/dds/discovery_monitor.h"
 #include "platform/dds/messages.h"
+#include "platform/util/stop_signal.h"
 
 namespace naoloop::sensing {
 
@@ -20,8 +21,9 @@ class RobotIdGuard {
   // writer has matched for 1.5 s (at most 8 s). Throws util::InputError (--robot)
   // naming the robot id and the other participant if another writer publishes this robot's key.
   // `discovery` is the participant's listener (names the other participant); both outlive the guard.
+  // A stop requested on `stop` (the service's) ends the wait early.
   RobotIdGuard(dds::Participant& participant, const dds::DiscoveryMonitor& discovery,
-               const std::string& robot_id, double window_s);
+               const std::string& robot_id, double window_s, const util::StopSignal& stop);
 
   // "" while no other writer has published this robot's key; else what to tell the user.
   std::string conflict() const;

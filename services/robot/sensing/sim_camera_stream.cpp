@@ -3,7 +3,6 @@
 #include <chrono>
 #include <iostream>
 
-#include "platform/util/shutdown_signal.h"
 #include "robot/sensing/wall_clock.h"
 
 namespace naoloop::sensing {
@@ -30,7 +29,7 @@ void SimCameraStream::loop() {
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.image_rate_hz));
   auto next = Clock::now();
   std::uint64_t frame = 0;
-  while (!stop_ && !util::shutdown_requested()) {
+  while (!stop_) {
     for (auto camera : {kinematics::CameraId::kTop, kinematics::CameraId::kBottom}) {
       const kinematics::Transformd pose = camera_pose_(camera);
       const std::uint64_t stamp_ns = wall_clock_ns();

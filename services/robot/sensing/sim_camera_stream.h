@@ -8,7 +8,7 @@
 //   robot_id, seed          the images' key; the render noise (seed x 1000003 + 2 x frame + camera)
 //   image_*                 rate (> 0), resolution, encoding (yuv422 | bgr8 | jpeg)
 //   log_name                starts its stderr lines ("naoloop-sensing", "naoloop fake-lola")
-// The thread ends on stop(), on a shutdown signal, or with the object.
+// The thread ends on stop() (its owner's, when the owner stops) or with the object.
 #pragma once
 
 #include <atomic>

@@ -2,8 +2,6 @@
 
 #include <iostream>
 
-#include "platform/util/shutdown_signal.h"
-
 namespace naoloop::sensing {
 
 V4l2Cameras::V4l2Cameras(const std::string& settings_path, const std::string& robot_id, v4l2::DeviceIo* io)
@@ -47,7 +45,7 @@ void V4l2Cameras::capture_loop(v4l2::V4l2Camera& camera, msg::CameraId id) {
   int silent_ms = 0;
   bool reported = false;
   try {
-    while (!stop_ && !util::shutdown_requested()) {
+    while (!stop_) {
       auto frame = camera.next(kPollMs);
       if (!frame) {
         silent_ms += kPollMs;

@@ -4,3 +4,10 @@ naoloop_test(sensing_tests
   SOURCES joint_safety_test.cpp loop_stats_test.cpp
   LIBS naoloop_sensing_app
   LABELS unit)
+
+# Two applications in one process stop one by one (each owns its stop signal); the robot backend
+# chosen by name. DDS inside the test process only.
+naoloop_test(sensing_app_tests
+  SOURCES sensing_app_test.cpp
+  LIBS naoloop_sensing_app naoloop_marker_detection_app
+  LABELS unit dds sensing)

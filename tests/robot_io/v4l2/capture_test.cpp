@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "platform/util/input_error.h"
-#include "robot_io/v4l2/fake_uvc_camera.h"
+#include "robot_io/fakes/fake_uvc_camera.h"
 
 namespace naoloop::v4l2 {
 namespace {

@@ -1,6 +1,6 @@
 // The fake UVC camera keeps the kernel's V4L2 rules, checked with raw ioctls: what the capture code
 // is tested against must refuse what a real driver refuses.
-#include "robot_io/v4l2/fake_uvc_camera.h"
+#include "robot_io/fakes/fake_uvc_camera.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
-// A fake UVC camera behind the DeviceIo interface, for tests: the capture code under test
-// (capture.h) is the code that runs on the robot; only the system calls below it are replaced.
+// A fake UVC camera behind the DeviceIo interface (robot_io/v4l2/device_io.h), for tests: the
+// capture code under test (v4l2/capture.h) is the code that runs on the robot; only the system
+// calls below it are replaced. A test double: no production library links it.
 //
 // It implements the V4L2 semantics of a UVC camera driven by uvcvideo + videobuf2, in memory:
 //   open        ENOENT for an unknown path; a path added with
@@ -110,7 +111,18 @@ class FakeUvcCamera final : public DeviceIo {
     bool writable = false;
   };
   Device* device_of(int fd);
+  // One ioctl: logged and checked by ioctl(), dispatched here to one family of requests each
+  // (`arg` as V4L2 defines it for `request`); 0 or fail(errno) as the driver answers.
   int handle_ioctl(Device& device, const Handle& handle, unsigned long request, void* arg);
+  int query_capabilities(const Device& device, void* arg);
+  int format(Device& device, unsigned long request, void* arg);             // G_FMT, S_FMT, TRY_FMT
+  int stream_parameters(Device& device, unsigned long request, void* arg);  // G_PARM, S_PARM
+  int query_control(Device& device, void* arg);
+  int get_or_set_control(Device& device, unsigned long request, void* arg);
+  int request_buffers(Device& device, void* arg);
+  int dequeue_buffer(Device& device, const Handle& handle, void* arg);
+  int query_or_queue_buffer(Device& device, unsigned long request, void* arg);  // QUERYBUF, QBUF
+  int stream_on_or_off(Device& device, unsigned long request, void* arg);
   void deliver(Device& device, std::int64_t until_ns);
 
   mutable std::recursive_mutex mutex_;  // every call: capture threads share one fake

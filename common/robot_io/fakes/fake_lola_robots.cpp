@@ -1,4 +1,4 @@
-#include "robot/sensing/fake_lola_robots.h"
+#include "robot_io/fakes/fake_lola_robots.h"
 
 #include <cmath>
 #include <fstream>
@@ -11,7 +11,7 @@
 #include "motion/physics/physics_robot.h"
 #endif
 
-namespace naoloop::sensing {
+namespace naoloop::lola {
 namespace {
 
 constexpr double kCycleS = 0.012;
@@ -191,4 +191,4 @@ kinematics::Transformd SimLolaRobot::camera_pose(kinematics::CameraId camera) {
   return robot_.optical_in_feet(camera);
 }
 
-}  // namespace naoloop::sensing
+}  // namespace naoloop::lola

@@ -1,10 +1,11 @@
-// What stands behind `naoloop fake-lola`'s socket: a source of sensor frames that takes the
-// answers. Four kinds:
+// What stands behind `naoloop fake-lola`'s socket (fake_lola_server.h): a source of sensor frames
+// that takes the answers. A test double: no production library links it. Four kinds:
 //   standing  generated values: an upright robot whose joints reach the sent targets at once, the
 //             sent stiffness, 9.81 m/s^2 up, 1.3 kg on each FSR
 //   physics   the MuJoCo NAO of common/motion/physics on a floor (the motion loop through LoLA framing)
 //   sim       the calibration template's robot of common/calibration/rig with hidden offsets (naoloop demo
-//             --robot-io lola); its true camera poses render the camera images (fake_lola.h)
+//             --robot-io lola); its true camera poses render the camera images
+//             (services/robot/sensing/fake_lola.h)
 //   replay    the sensor frames of a file (MessagePack maps back to back), in turn, then again
 #pragma once
 
@@ -19,7 +20,7 @@
 #include "platform/kinematics/rigid_transform.h"
 #include "robot_io/lola/frames.h"
 
-namespace naoloop::sensing {
+namespace naoloop::lola {
 
 class FakeLolaRobot {
  public:
@@ -59,4 +60,4 @@ class SimLolaRobot final : public FakeLolaRobot {
   bool commanded_ = false;
 };
 
-}  // namespace naoloop::sensing
+}  // namespace naoloop::lola

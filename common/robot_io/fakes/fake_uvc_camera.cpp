@@ -1,4 +1,4 @@
-#include "robot_io/v4l2/fake_uvc_camera.h"
+#include "robot_io/fakes/fake_uvc_camera.h"
 
 #include <fcntl.h>
 #include <linux/videodev2.h>
@@ -258,209 +258,239 @@ int FakeUvcCamera::ioctl(int fd, unsigned long request, void* arg) {
 }
 
 int FakeUvcCamera::handle_ioctl(Device& device, const Handle& handle, unsigned long request, void* arg) {
-  const auto& spec = device.spec;
   switch (request) {
-    case VIDIOC_QUERYCAP: {
-      auto* caps = static_cast<v4l2_capability*>(arg);
-      std::memset(caps, 0, sizeof(*caps));
-      copy_text(caps->driver, sizeof(caps->driver), "uvcvideo");
-      copy_text(caps->card, sizeof(caps->card), spec.card);
-      copy_text(caps->bus_info, sizeof(caps->bus_info), "usb-0000:00:14.0-" + device.path);
-      caps->version = (6u << 16) | (1u << 8);
-      caps->device_caps = (spec.capture ? V4L2_CAP_VIDEO_CAPTURE : V4L2_CAP_META_CAPTURE) |
-                          (spec.streaming ? V4L2_CAP_STREAMING : 0u);
-      caps->capabilities = caps->device_caps | V4L2_CAP_DEVICE_CAPS;
-      return 0;
-    }
+    case VIDIOC_QUERYCAP:
+      return query_capabilities(device, arg);
     case VIDIOC_G_FMT:
     case VIDIOC_S_FMT:
-    case VIDIOC_TRY_FMT: {
-      auto* format = static_cast<v4l2_format*>(arg);
-      if (format->type != V4L2_BUF_TYPE_VIDEO_CAPTURE || !spec.capture) return fail(EINVAL);
-      int width = device.width_px;
-      int height = device.height_px;
-      if (request != VIDIOC_G_FMT) {
-        if (request == VIDIOC_S_FMT && (device.busy || !device.buffers.empty())) return fail(EBUSY);
-        // uvcvideo's nearest size: the least area outside the intersection of the two rectangles.
-        const long want_w = format->fmt.pix.width;
-        const long want_h = format->fmt.pix.height;
-        long best = -1;
-        for (const auto& [w, h] : spec.sizes) {
-          const long overlap = std::min<long>(w, want_w) * std::min<long>(h, want_h);
-          const long distance = static_cast<long>(w) * h + want_w * want_h - 2 * overlap;
-          if (best < 0 || distance < best) {
-            best = distance;
-            width = w;
-            height = h;
-          }
-        }
-      }
-      std::memset(&format->fmt.pix, 0, sizeof(format->fmt.pix));
-      format->fmt.pix.width = static_cast<__u32>(width);
-      format->fmt.pix.height = static_cast<__u32>(height);
-      format->fmt.pix.pixelformat = V4L2_PIX_FMT_YUYV;  // the only format: anything else becomes YUYV
-      format->fmt.pix.field = V4L2_FIELD_NONE;
-      format->fmt.pix.bytesperline = static_cast<__u32>(width * 2 + spec.padding_bytes_per_line);
-      format->fmt.pix.sizeimage = format->fmt.pix.bytesperline * static_cast<__u32>(height);
-      format->fmt.pix.colorspace = V4L2_COLORSPACE_SRGB;
-      if (request == VIDIOC_S_FMT) {
-        device.width_px = width;
-        device.height_px = height;
-      }
-      return 0;
-    }
+    case VIDIOC_TRY_FMT:
+      return format(device, request, arg);
     case VIDIOC_G_PARM:
-    case VIDIOC_S_PARM: {
-      auto* parm = static_cast<v4l2_streamparm*>(arg);
-      if (parm->type != V4L2_BUF_TYPE_VIDEO_CAPTURE) return fail(EINVAL);
-      if (request == VIDIOC_S_PARM) {
-        if (device.streaming || device.busy) return fail(EBUSY);
-        const auto& interval = parm->parm.capture.timeperframe;
-        if (interval.numerator != 0 && interval.denominator != 0) {
-          const double want_s = static_cast<double>(interval.numerator) / interval.denominator;
-          double best = -1.0;
-          for (int rate : spec.rates_hz) {
-            const double distance = std::abs(1.0 / rate - want_s);
-            if (best < 0.0 || distance < best) {
-              best = distance;
-              device.rate_hz = rate;
-            }
-          }
-        }
-      }
-      std::memset(&parm->parm, 0, sizeof(parm->parm));
-      parm->parm.capture.capability = V4L2_CAP_TIMEPERFRAME;
-      parm->parm.capture.timeperframe = {1, static_cast<__u32>(device.rate_hz)};
-      parm->parm.capture.readbuffers = 0;
-      return 0;
-    }
-    case VIDIOC_QUERYCTRL: {
-      auto* query = static_cast<v4l2_queryctrl*>(arg);
-      const FakeControl* c = device.control(query->id);
-      if (c == nullptr) return fail(EINVAL);
-      const std::uint32_t id = query->id;
-      std::memset(query, 0, sizeof(*query));
-      query->id = id;
-      query->type = c->type;
-      copy_text(query->name, sizeof(query->name), c->name);
-      query->minimum = c->minimum;
-      query->maximum = c->maximum;
-      query->step = c->step;
-      query->default_value = c->default_value;
-      const FakeControl* exposure_auto = device.control(V4L2_CID_EXPOSURE_AUTO);
-      const FakeControl* white_auto = device.control(V4L2_CID_AUTO_WHITE_BALANCE);
-      if ((id == V4L2_CID_EXPOSURE_ABSOLUTE && exposure_auto &&
-           exposure_auto->value != V4L2_EXPOSURE_MANUAL) ||
-          (id == V4L2_CID_WHITE_BALANCE_TEMPERATURE && white_auto && white_auto->value != 0)) {
-        query->flags |= V4L2_CTRL_FLAG_INACTIVE;
-      }
-      return 0;
-    }
+    case VIDIOC_S_PARM:
+      return stream_parameters(device, request, arg);
+    case VIDIOC_QUERYCTRL:
+      return query_control(device, arg);
     case VIDIOC_G_CTRL:
-    case VIDIOC_S_CTRL: {
-      auto* control = static_cast<v4l2_control*>(arg);
-      FakeControl* c = device.control(control->id);
-      if (c == nullptr) return fail(EINVAL);
-      if (request == VIDIOC_G_CTRL) {
-        control->value = c->value;
-        return 0;
-      }
-      if (c->type == V4L2_CTRL_TYPE_MENU) {
-        if (std::find(c->menu.begin(), c->menu.end(), control->value) == c->menu.end()) return fail(EINVAL);
-        c->value = control->value;
-      } else {
-        c->value = std::clamp(control->value, c->minimum, c->maximum);  // uvcvideo clamps integers
-      }
-      return 0;
-    }
-    case VIDIOC_REQBUFS: {
-      auto* request_buffers = static_cast<v4l2_requestbuffers*>(arg);
-      if (request_buffers->type != V4L2_BUF_TYPE_VIDEO_CAPTURE) return fail(EINVAL);
-      if (request_buffers->memory != V4L2_MEMORY_MMAP) return fail(EINVAL);
-      if (device.busy || device.streaming) return fail(EBUSY);
-      for (const auto& buffer : device.buffers) {
-        if (buffer.mappings > 0) return fail(EBUSY);  // "memory in use, cannot free"
-      }
-      device.buffers.clear();
-      device.queued.clear();
-      device.done.clear();
-      if (request_buffers->count == 0) return 0;
-      request_buffers->count = std::clamp<__u32>(request_buffers->count, 2, 32);
-      device.buffers.resize(request_buffers->count);
-      for (auto& buffer : device.buffers) buffer.bytes.assign(page_aligned(device.image_bytes()), 0);
-      return 0;
-    }
+    case VIDIOC_S_CTRL:
+      return get_or_set_control(device, request, arg);
+    case VIDIOC_REQBUFS:
+      return request_buffers(device, arg);
+    case VIDIOC_DQBUF:
+      return dequeue_buffer(device, handle, arg);
     case VIDIOC_QUERYBUF:
     case VIDIOC_QBUF:
-    case VIDIOC_DQBUF: {
-      auto* buffer = static_cast<v4l2_buffer*>(arg);
-      if (buffer->type != V4L2_BUF_TYPE_VIDEO_CAPTURE) return fail(EINVAL);
-      if (request == VIDIOC_DQBUF) {
-        if (buffer->memory != V4L2_MEMORY_MMAP || !device.streaming) return fail(EINVAL);
-        if (!device.ready(monotonic_ns_)) {
-          if (handle.nonblocking || device.stalled || device.queued.empty()) return fail(EAGAIN);
-          advance_ns(std::max<std::int64_t>(0, device.next_frame_ns + spec.latency_ns - monotonic_ns_));
-        }
-        const std::uint32_t index = device.done.front();
-        device.done.pop_front();
-        auto& b = device.buffers[index];
-        b.state = BufferState::kDequeued;
-        std::memset(buffer, 0, sizeof(*buffer));
-        buffer->type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-        buffer->memory = V4L2_MEMORY_MMAP;
-        buffer->index = index;
-        buffer->bytesused = static_cast<__u32>(device.image_bytes());
-        buffer->length = static_cast<__u32>(b.bytes.size());
-        buffer->m.offset = static_cast<__u32>(index * b.bytes.size());
-        buffer->field = V4L2_FIELD_NONE;
-        buffer->sequence = b.sequence;
-        buffer->flags =
-            b.flags | V4L2_BUF_FLAG_MAPPED | V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC | V4L2_BUF_FLAG_TSTAMP_SRC_SOE;
-        buffer->timestamp.tv_sec = b.stamp_ns / 1000000000LL;
-        buffer->timestamp.tv_usec = (b.stamp_ns % 1000000000LL) / 1000;
-        return 0;
-      }
-      if (buffer->memory != V4L2_MEMORY_MMAP || buffer->index >= device.buffers.size()) return fail(EINVAL);
-      auto& b = device.buffers[buffer->index];
-      if (request == VIDIOC_QBUF) {
-        if (b.state != BufferState::kDequeued) return fail(EINVAL);  // already queued or not yet dequeued
-        b.state = BufferState::kQueued;
-        device.queued.push_back(buffer->index);
-      }
-      const std::uint32_t index = buffer->index;
-      std::memset(buffer, 0, sizeof(*buffer));
-      buffer->type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-      buffer->memory = V4L2_MEMORY_MMAP;
-      buffer->index = index;
-      buffer->length = static_cast<__u32>(b.bytes.size());
-      buffer->m.offset = static_cast<__u32>(index * b.bytes.size());
-      buffer->flags = V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC | (b.mappings > 0 ? V4L2_BUF_FLAG_MAPPED : 0u) |
-                      (b.state == BufferState::kQueued ? V4L2_BUF_FLAG_QUEUED : 0u) |
-                      (b.state == BufferState::kDone ? V4L2_BUF_FLAG_DONE : 0u);
-      return 0;
-    }
+      return query_or_queue_buffer(device, request, arg);
     case VIDIOC_STREAMON:
-    case VIDIOC_STREAMOFF: {
-      const int type = *static_cast<int*>(arg);
-      if (type != V4L2_BUF_TYPE_VIDEO_CAPTURE) return fail(EINVAL);
-      if (request == VIDIOC_STREAMON) {
-        if (device.buffers.empty()) return fail(EINVAL);
-        if (device.busy) return fail(EBUSY);
-        if (device.streaming) return 0;
-        device.streaming = true;
-        device.sequence = 0;
-        device.next_frame_ns = monotonic_ns_ + 1000000000LL / device.rate_hz;
-        return 0;
-      }
-      device.streaming = false;
-      device.queued.clear();
-      device.done.clear();
-      for (auto& buffer : device.buffers) buffer.state = BufferState::kDequeued;
-      return 0;
-    }
+    case VIDIOC_STREAMOFF:
+      return stream_on_or_off(device, request, arg);
     default:
       return fail(ENOTTY);
   }
+}
+
+int FakeUvcCamera::query_capabilities(const Device& device, void* arg) {
+  const auto& spec = device.spec;
+  auto* caps = static_cast<v4l2_capability*>(arg);
+  std::memset(caps, 0, sizeof(*caps));
+  copy_text(caps->driver, sizeof(caps->driver), "uvcvideo");
+  copy_text(caps->card, sizeof(caps->card), spec.card);
+  copy_text(caps->bus_info, sizeof(caps->bus_info), "usb-0000:00:14.0-" + device.path);
+  caps->version = (6u << 16) | (1u << 8);
+  caps->device_caps = (spec.capture ? V4L2_CAP_VIDEO_CAPTURE : V4L2_CAP_META_CAPTURE) |
+                      (spec.streaming ? V4L2_CAP_STREAMING : 0u);
+  caps->capabilities = caps->device_caps | V4L2_CAP_DEVICE_CAPS;
+  return 0;
+}
+
+int FakeUvcCamera::format(Device& device, unsigned long request, void* arg) {
+  const auto& spec = device.spec;
+  auto* format = static_cast<v4l2_format*>(arg);
+  if (format->type != V4L2_BUF_TYPE_VIDEO_CAPTURE || !spec.capture) return fail(EINVAL);
+  int width = device.width_px;
+  int height = device.height_px;
+  if (request != VIDIOC_G_FMT) {
+    if (request == VIDIOC_S_FMT && (device.busy || !device.buffers.empty())) return fail(EBUSY);
+    // uvcvideo's nearest size: the least area outside the intersection of the two rectangles.
+    const long want_w = format->fmt.pix.width;
+    const long want_h = format->fmt.pix.height;
+    long best = -1;
+    for (const auto& [w, h] : spec.sizes) {
+      const long overlap = std::min<long>(w, want_w) * std::min<long>(h, want_h);
+      const long distance = static_cast<long>(w) * h + want_w * want_h - 2 * overlap;
+      if (best < 0 || distance < best) {
+        best = distance;
+        width = w;
+        height = h;
+      }
+    }
+  }
+  std::memset(&format->fmt.pix, 0, sizeof(format->fmt.pix));
+  format->fmt.pix.width = static_cast<__u32>(width);
+  format->fmt.pix.height = static_cast<__u32>(height);
+  format->fmt.pix.pixelformat = V4L2_PIX_FMT_YUYV;  // the only format: anything else becomes YUYV
+  format->fmt.pix.field = V4L2_FIELD_NONE;
+  format->fmt.pix.bytesperline = static_cast<__u32>(width * 2 + spec.padding_bytes_per_line);
+  format->fmt.pix.sizeimage = format->fmt.pix.bytesperline * static_cast<__u32>(height);
+  format->fmt.pix.colorspace = V4L2_COLORSPACE_SRGB;
+  if (request == VIDIOC_S_FMT) {
+    device.width_px = width;
+    device.height_px = height;
+  }
+  return 0;
+}
+
+int FakeUvcCamera::stream_parameters(Device& device, unsigned long request, void* arg) {
+  const auto& spec = device.spec;
+  auto* parm = static_cast<v4l2_streamparm*>(arg);
+  if (parm->type != V4L2_BUF_TYPE_VIDEO_CAPTURE) return fail(EINVAL);
+  if (request == VIDIOC_S_PARM) {
+    if (device.streaming || device.busy) return fail(EBUSY);
+    const auto& interval = parm->parm.capture.timeperframe;
+    if (interval.numerator != 0 && interval.denominator != 0) {
+      const double want_s = static_cast<double>(interval.numerator) / interval.denominator;
+      double best = -1.0;
+      for (int rate : spec.rates_hz) {
+        const double distance = std::abs(1.0 / rate - want_s);
+        if (best < 0.0 || distance < best) {
+          best = distance;
+          device.rate_hz = rate;
+        }
+      }
+    }
+  }
+  std::memset(&parm->parm, 0, sizeof(parm->parm));
+  parm->parm.capture.capability = V4L2_CAP_TIMEPERFRAME;
+  parm->parm.capture.timeperframe = {1, static_cast<__u32>(device.rate_hz)};
+  parm->parm.capture.readbuffers = 0;
+  return 0;
+}
+
+int FakeUvcCamera::query_control(Device& device, void* arg) {
+  auto* query = static_cast<v4l2_queryctrl*>(arg);
+  const FakeControl* c = device.control(query->id);
+  if (c == nullptr) return fail(EINVAL);
+  const std::uint32_t id = query->id;
+  std::memset(query, 0, sizeof(*query));
+  query->id = id;
+  query->type = c->type;
+  copy_text(query->name, sizeof(query->name), c->name);
+  query->minimum = c->minimum;
+  query->maximum = c->maximum;
+  query->step = c->step;
+  query->default_value = c->default_value;
+  const FakeControl* exposure_auto = device.control(V4L2_CID_EXPOSURE_AUTO);
+  const FakeControl* white_auto = device.control(V4L2_CID_AUTO_WHITE_BALANCE);
+  if ((id == V4L2_CID_EXPOSURE_ABSOLUTE && exposure_auto && exposure_auto->value != V4L2_EXPOSURE_MANUAL) ||
+      (id == V4L2_CID_WHITE_BALANCE_TEMPERATURE && white_auto && white_auto->value != 0)) {
+    query->flags |= V4L2_CTRL_FLAG_INACTIVE;
+  }
+  return 0;
+}
+
+int FakeUvcCamera::get_or_set_control(Device& device, unsigned long request, void* arg) {
+  auto* control = static_cast<v4l2_control*>(arg);
+  FakeControl* c = device.control(control->id);
+  if (c == nullptr) return fail(EINVAL);
+  if (request == VIDIOC_G_CTRL) {
+    control->value = c->value;
+    return 0;
+  }
+  if (c->type == V4L2_CTRL_TYPE_MENU) {
+    if (std::find(c->menu.begin(), c->menu.end(), control->value) == c->menu.end()) return fail(EINVAL);
+    c->value = control->value;
+  } else {
+    c->value = std::clamp(control->value, c->minimum, c->maximum);  // uvcvideo clamps integers
+  }
+  return 0;
+}
+
+int FakeUvcCamera::request_buffers(Device& device, void* arg) {
+  auto* request_buffers = static_cast<v4l2_requestbuffers*>(arg);
+  if (request_buffers->type != V4L2_BUF_TYPE_VIDEO_CAPTURE) return fail(EINVAL);
+  if (request_buffers->memory != V4L2_MEMORY_MMAP) return fail(EINVAL);
+  if (device.busy || device.streaming) return fail(EBUSY);
+  for (const auto& buffer : device.buffers) {
+    if (buffer.mappings > 0) return fail(EBUSY);  // "memory in use, cannot free"
+  }
+  device.buffers.clear();
+  device.queued.clear();
+  device.done.clear();
+  if (request_buffers->count == 0) return 0;
+  request_buffers->count = std::clamp<__u32>(request_buffers->count, 2, 32);
+  device.buffers.resize(request_buffers->count);
+  for (auto& buffer : device.buffers) buffer.bytes.assign(page_aligned(device.image_bytes()), 0);
+  return 0;
+}
+
+int FakeUvcCamera::dequeue_buffer(Device& device, const Handle& handle, void* arg) {
+  const auto& spec = device.spec;
+  auto* buffer = static_cast<v4l2_buffer*>(arg);
+  if (buffer->type != V4L2_BUF_TYPE_VIDEO_CAPTURE) return fail(EINVAL);
+  if (buffer->memory != V4L2_MEMORY_MMAP || !device.streaming) return fail(EINVAL);
+  if (!device.ready(monotonic_ns_)) {
+    if (handle.nonblocking || device.stalled || device.queued.empty()) return fail(EAGAIN);
+    advance_ns(std::max<std::int64_t>(0, device.next_frame_ns + spec.latency_ns - monotonic_ns_));
+  }
+  const std::uint32_t index = device.done.front();
+  device.done.pop_front();
+  auto& b = device.buffers[index];
+  b.state = BufferState::kDequeued;
+  std::memset(buffer, 0, sizeof(*buffer));
+  buffer->type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  buffer->memory = V4L2_MEMORY_MMAP;
+  buffer->index = index;
+  buffer->bytesused = static_cast<__u32>(device.image_bytes());
+  buffer->length = static_cast<__u32>(b.bytes.size());
+  buffer->m.offset = static_cast<__u32>(index * b.bytes.size());
+  buffer->field = V4L2_FIELD_NONE;
+  buffer->sequence = b.sequence;
+  buffer->flags =
+      b.flags | V4L2_BUF_FLAG_MAPPED | V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC | V4L2_BUF_FLAG_TSTAMP_SRC_SOE;
+  buffer->timestamp.tv_sec = b.stamp_ns / 1000000000LL;
+  buffer->timestamp.tv_usec = (b.stamp_ns % 1000000000LL) / 1000;
+  return 0;
+}
+
+int FakeUvcCamera::query_or_queue_buffer(Device& device, unsigned long request, void* arg) {
+  auto* buffer = static_cast<v4l2_buffer*>(arg);
+  if (buffer->type != V4L2_BUF_TYPE_VIDEO_CAPTURE) return fail(EINVAL);
+  if (buffer->memory != V4L2_MEMORY_MMAP || buffer->index >= device.buffers.size()) return fail(EINVAL);
+  auto& b = device.buffers[buffer->index];
+  if (request == VIDIOC_QBUF) {
+    if (b.state != BufferState::kDequeued) return fail(EINVAL);  // already queued or not yet dequeued
+    b.state = BufferState::kQueued;
+    device.queued.push_back(buffer->index);
+  }
+  const std::uint32_t index = buffer->index;
+  std::memset(buffer, 0, sizeof(*buffer));
+  buffer->type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
+  buffer->memory = V4L2_MEMORY_MMAP;
+  buffer->index = index;
+  buffer->length = static_cast<__u32>(b.bytes.size());
+  buffer->m.offset = static_cast<__u32>(index * b.bytes.size());
+  buffer->flags = V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC | (b.mappings > 0 ? V4L2_BUF_FLAG_MAPPED : 0u) |
+                  (b.state == BufferState::kQueued ? V4L2_BUF_FLAG_QUEUED : 0u) |
+                  (b.state == BufferState::kDone ? V4L2_BUF_FLAG_DONE : 0u);
+  return 0;
+}
+
+int FakeUvcCamera::stream_on_or_off(Device& device, unsigned long request, void* arg) {
+  const int type = *static_cast<int*>(arg);
+  if (type != V4L2_BUF_TYPE_VIDEO_CAPTURE) return fail(EINVAL);
+  if (request == VIDIOC_STREAMON) {
+    if (device.buffers.empty()) return fail(EINVAL);
+    if (device.busy) return fail(EBUSY);
+    if (device.streaming) return 0;
+    device.streaming = true;
+    device.sequence = 0;
+    device.next_frame_ns = monotonic_ns_ + 1000000000LL / device.rate_hz;
+    return 0;
+  }
+  device.streaming = false;
+  device.queued.clear();
+  device.done.clear();
+  for (auto& buffer : device.buffers) buffer.state = BufferState::kDequeued;
+  return 0;
 }
 
 void* FakeUvcCamera::mmap(std::size_t length, int prot, int flags, int fd, off_t offset) {
