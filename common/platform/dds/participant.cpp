@@ -63,9 +63,11 @@ Participant::Participant(const DdsOptions& options, const std::string& name,
   mask >> fdds::StatusMask::data_available() >> fdds::StatusMask::data_on_readers();
   const auto mask_or_none = listener != nullptr ? mask : fdds::StatusMask::none();
   const auto domain = static_cast<fdds::DomainId_t>(options_.domain_id);
-  // Never the shared-memory port of a killed process (participant_id.h); if that id is taken
-  // after all (a participant without shared memory holds it), Fast DDS chooses.
-  if (qos.wire_protocol().participant_id < 0) {
+  // Never the shared-memory port of a killed process (participant_id.h). Only for the process's
+  // first participant on the domain: the ids of the others are Fast DDS's (it knows which ids this
+  // process holds); and if the id is taken after all (by a participant without shared memory),
+  // Fast DDS chooses.
+  if (qos.wire_protocol().participant_id < 0 && factory->lookup_participants(domain).empty()) {
     if (const auto id = unused_shared_memory_participant_id(static_cast<std::uint32_t>(options_.domain_id),
                                                             shared_memory_participant_ids(qos))) {
       qos.wire_protocol().participant_id = static_cast<std::int32_t>(*id);

@@ -9,8 +9,9 @@
 // into it, so nothing they send reaches the restarted process (its readings still reach them:
 // their ports are intact). A station restarted with --resume hears no detection, a restarted robot
 // never receives the station's command. Fast DDS fixed this after 2.9 (eProsima/Fast-DDS#4728);
-// here a participant takes the lowest id whose port does not exist. A clean exit removes the
-// port, so only the ports of killed processes are skipped.
+// here a process's first participant on a domain takes the lowest id whose port does not exist (a
+// restarted service has one). A clean exit removes the port, so only the ports of killed processes
+// are skipped.
 #pragma once
 
 #include <cstdint>

@@ -30,6 +30,7 @@
 #include "platform/util/cli_validators.h"
 #include "platform/util/config_dir.h"
 #include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 
 namespace naoloop::cli {
 namespace {
@@ -341,8 +342,10 @@ int run_demo(DemoOptions& o) {
   session.progress = [](const std::string& line) { std::cout << "  " << line << "\n" << std::flush; };
   session.check = [&processes] { processes.check(); };
   station::SessionOutcome outcome;
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM: the session aborts
   try {
-    outcome = station::run_calibration_session(participant, session);
+    outcome = station::run_calibration_session(participant, session, stop);
   } catch (const station::SessionInterrupted&) {
     std::cerr << "naoloop demo: interrupted\n";
     return kInterrupted;
