@@ -139,57 +139,55 @@ double line_diff(double a, double b) {
   return std::min(d, kPi - d);
 }
 
-XJunction classify_x(const cv::Mat& g, const cv::Point2d& p, double rho) {
-  constexpr int kN = 48;
-  XJunction x;
-  if (p.x - rho < 1 || p.y - rho < 1 || p.x + rho > g.cols - 2 || p.y + rho > g.rows - 2) return x;
-  std::array<double, kN> v{};
-  for (int k = 0; k < kN; ++k) {
-    const double a = 2.0 * kPi * k / kN;
-    v[static_cast<std::size_t>(k)] = bilinear(g, p.x + rho * std::cos(a), p.y + rho * std::sin(a));
-  }
-  std::array<double, kN> sorted = v;
-  std::sort(sorted.begin(), sorted.end());
-  double lo = 0.0, hi = 0.0;
-  for (int k = 0; k < kN / 4; ++k)
-    lo += sorted[static_cast<std::size_t>(k)], hi += sorted[static_cast<std::size_t>(kN - 1 - k)];
-  lo /= kN / 4;
-  hi /= kN / 4;
-  const double range = hi - lo;
-  if (!(range > 1e-6)) return x;
-  const double mid = 0.5 * (hi + lo);
-  // Signs with a dead band, then the cyclic runs of equal sign.
-  std::array<int, kN> sign{};
-  for (int k = 0; k < kN; ++k) {
+// The grey-level profile on a circle round a candidate, kRing points.
+constexpr int kRing = 48;
+using Ring = std::array<double, kRing>;
+using RingSigns = std::array<int, kRing>;
+
+// A run of equal sign on the ring; first and last count steps from the walk's start.
+struct Run {
+  int sign, first, last, count;
+  double sum;
+};
+
+// Signs of the profile against `mid`, with a dead band of 12 % of the range.
+RingSigns ring_signs(const Ring& v, double mid, double range) {
+  RingSigns sign{};
+  for (int k = 0; k < kRing; ++k) {
     const double d = v[static_cast<std::size_t>(k)] - mid;
     sign[static_cast<std::size_t>(k)] = d > 0.12 * range ? 1 : (d < -0.12 * range ? -1 : 0);
   }
+  return sign;
+}
+
+// Where the walk round the ring starts: at a sign change, else at one across a dead-band gap; -1
+// when the sign never changes.
+int walk_start(const RingSigns& sign) {
   int start = -1;
-  for (int k = 0; k < kN; ++k) {
+  for (int k = 0; k < kRing; ++k) {
     if (sign[static_cast<std::size_t>(k)] != 0 &&
-        sign[static_cast<std::size_t>(k)] != sign[static_cast<std::size_t>((k + kN - 1) % kN)] &&
-        sign[static_cast<std::size_t>((k + kN - 1) % kN)] != 0) {
+        sign[static_cast<std::size_t>(k)] != sign[static_cast<std::size_t>((k + kRing - 1) % kRing)] &&
+        sign[static_cast<std::size_t>((k + kRing - 1) % kRing)] != 0) {
       start = k;
       break;
     }
   }
   if (start < 0) {  // no direct sign change: look for one across a dead-band gap
-    for (int k = 0; k < kN && start < 0; ++k) {
+    for (int k = 0; k < kRing && start < 0; ++k) {
       if (sign[static_cast<std::size_t>(k)] == 0) continue;
-      int j = (k + 1) % kN;
-      while (sign[static_cast<std::size_t>(j)] == 0 && j != k) j = (j + 1) % kN;
+      int j = (k + 1) % kRing;
+      while (sign[static_cast<std::size_t>(j)] == 0 && j != k) j = (j + 1) % kRing;
       if (sign[static_cast<std::size_t>(j)] != sign[static_cast<std::size_t>(k)]) start = j;
     }
   }
-  if (start < 0) return x;
-  // Walk once around from `start`, collecting runs of non-zero signs.
-  struct Run {
-    int sign, first, last, count;
-    double sum;
-  };
+  return start;
+}
+
+// Walks once around from `start`, collecting runs of non-zero signs (a run the walk split is joined).
+std::vector<Run> sign_runs(const Ring& v, const RingSigns& sign, int start) {
   std::vector<Run> runs;
-  for (int n = 0; n < kN; ++n) {
-    const int k = (start + n) % kN;
+  for (int n = 0; n < kRing; ++n) {
+    const int k = (start + n) % kRing;
     const int s = sign[static_cast<std::size_t>(k)];
     if (s == 0) continue;
     if (runs.empty() || runs.back().sign != s) {
@@ -204,29 +202,62 @@ XJunction classify_x(const cv::Mat& g, const cv::Point2d& p, double rho) {
     runs.front().sum += runs.back().sum;
     runs.pop_back();
   }
+  return runs;
+}
+
+// Crossing angles of the four runs: where the profile passes `mid` between consecutive runs;
+// false when one is not found.
+bool crossing_angles(const Ring& v, const std::vector<Run>& runs, int start, double mid,
+                     std::array<double, 4>& cross) {
+  for (int m = 0; m < 4; ++m) {
+    const Run& r = runs[static_cast<std::size_t>(m)];
+    const Run& nx = runs[static_cast<std::size_t>((m + 1) % 4)];
+    const int end = (m + 1 < 4) ? nx.first : nx.first + kRing;
+    double angle = -1.0;
+    for (int n = r.last; n < end; ++n) {
+      const double a = v[static_cast<std::size_t>((start + n) % kRing)] - mid;
+      const double b = v[static_cast<std::size_t>((start + n + 1) % kRing)] - mid;
+      if ((a > 0) != (b > 0) || b == 0.0) {
+        const double t = a / (a - b);
+        angle = 2.0 * kPi * ((start + n) + t) / kRing;
+        break;
+      }
+    }
+    if (angle < 0) return false;
+    cross[static_cast<std::size_t>(m)] = angle;
+  }
+  return true;
+}
+
+XJunction classify_x(const cv::Mat& g, const cv::Point2d& p, double rho) {
+  XJunction x;
+  if (p.x - rho < 1 || p.y - rho < 1 || p.x + rho > g.cols - 2 || p.y + rho > g.rows - 2) return x;
+  Ring v{};
+  for (int k = 0; k < kRing; ++k) {
+    const double a = 2.0 * kPi * k / kRing;
+    v[static_cast<std::size_t>(k)] = bilinear(g, p.x + rho * std::cos(a), p.y + rho * std::sin(a));
+  }
+  Ring sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  double lo = 0.0, hi = 0.0;
+  for (int k = 0; k < kRing / 4; ++k)
+    lo += sorted[static_cast<std::size_t>(k)], hi += sorted[static_cast<std::size_t>(kRing - 1 - k)];
+  lo /= kRing / 4;
+  hi /= kRing / 4;
+  const double range = hi - lo;
+  if (!(range > 1e-6)) return x;
+  const double mid = 0.5 * (hi + lo);
+  // Signs with a dead band, then the cyclic runs of equal sign.
+  const RingSigns sign = ring_signs(v, mid, range);
+  const int start = walk_start(sign);
+  if (start < 0) return x;
+  const std::vector<Run> runs = sign_runs(v, sign, start);
   if (runs.size() != 4) return x;
   for (const auto& r : runs) {
     if (r.count < 2) return x;
   }
-  // Crossing angles: where the profile passes `mid` between consecutive runs.
   std::array<double, 4> cross{};
-  for (int m = 0; m < 4; ++m) {
-    const Run& r = runs[static_cast<std::size_t>(m)];
-    const Run& nx = runs[static_cast<std::size_t>((m + 1) % 4)];
-    const int end = (m + 1 < 4) ? nx.first : nx.first + kN;
-    double angle = -1.0;
-    for (int n = r.last; n < end; ++n) {
-      const double a = v[static_cast<std::size_t>((start + n) % kN)] - mid;
-      const double b = v[static_cast<std::size_t>((start + n + 1) % kN)] - mid;
-      if ((a > 0) != (b > 0) || b == 0.0) {
-        const double t = a / (a - b);
-        angle = 2.0 * kPi * ((start + n) + t) / kN;
-        break;
-      }
-    }
-    if (angle < 0) return x;
-    cross[static_cast<std::size_t>(m)] = angle;
-  }
+  if (!crossing_angles(v, runs, start, mid, cross)) return x;
   const double m0 = runs[0].sum / runs[0].count, m1 = runs[1].sum / runs[1].count;
   const double m2 = runs[2].sum / runs[2].count, m3 = runs[3].sum / runs[3].count;
   const double contrast = std::abs(0.5 * (m0 + m2) - 0.5 * (m1 + m3));

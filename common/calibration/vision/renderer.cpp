@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -276,83 +277,119 @@ std::vector<cv::Point2d> BoardRenderer::project_corners(const BoardPose& pose) c
   return out;
 }
 
-RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings& s,
-                                    std::uint64_t seed) const {
-  s.validate();
-  const int w = camera_.width_px, h = camera_.height_px;
-  if (s.yuv422 && w % 2 != 0) throw std::invalid_argument("render: YUV422 needs an even image width");
-  const cv::Matx33d rt = pose.rotation().t();
-  const cv::Point3d cam = pose.camera_centre_feet();
-  if (!(cam.z > 1e-6))
-    throw std::invalid_argument("render: the camera must be above the ground (z > 0 in the feet frame)");
+namespace {
 
-  std::mt19937_64 rng(seed);
-  RenderedFrame out;
+// Labels of the colour table: the squares (ia * squares_y + ib), then carpet, far ground and sky.
+struct Labels {
+  int carpet, far, sky;
+};
+
+Labels labels_of(const Checkerboard& board) {
+  const int n_sq = board.squares_x * board.squares_y;
+  return {n_sq, n_sq + 1, n_sq + 2};
+}
+
+// The frame's random draws, in the order they take values from the seed's stream; the ones the
+// frame reports go to `out`, the others are returned.
+struct Lighting {
+  double wb_r, wb_b, gradient, gradient_angle;
+};
+
+Lighting draw_lighting(std::mt19937_64& rng, const RenderSettings& s, int w, RenderedFrame& out) {
+  Lighting l;
   out.exposure = draw(rng, s.exposure);
-  const double wb_r = 1.0 + std::uniform_real_distribution<double>(-1.0, 1.0)(rng) * s.white_balance_jitter;
-  const double wb_b = 1.0 + std::uniform_real_distribution<double>(-1.0, 1.0)(rng) * s.white_balance_jitter;
+  l.wb_r = 1.0 + std::uniform_real_distribution<double>(-1.0, 1.0)(rng) * s.white_balance_jitter;
+  l.wb_b = 1.0 + std::uniform_real_distribution<double>(-1.0, 1.0)(rng) * s.white_balance_jitter;
   out.saturation = draw(rng, s.saturation);
-  const double gradient = draw(rng, s.illumination_gradient);
-  const double gradient_angle = std::uniform_real_distribution<double>(0.0, 2.0 * kPi)(rng);
+  l.gradient = draw(rng, s.illumination_gradient);
+  l.gradient_angle = std::uniform_real_distribution<double>(0.0, 2.0 * kPi)(rng);
   out.vignetting = draw(rng, s.vignetting);
   out.blur_sigma_px = draw(rng, s.blur_sigma_px) * w / 640.0;
   out.read_noise_dn = draw(rng, s.read_noise_dn);
+  return l;
+}
 
-  // Colour table: squares, then carpet, far ground, sky.
-  const int sx = board_.squares_x, sy = board_.squares_y;
-  const int n_sq = sx * sy;
-  const int kCarpet = n_sq, kFar = n_sq + 1, kSky = n_sq + 2;
-  std::vector<cv::Vec3f> colour(static_cast<std::size_t>(n_sq + 3));
-  const cv::Vec3f lin_a = desaturate(to_linear_bgr(board_.colour_a, s.gamma), out.saturation);
-  const cv::Vec3f lin_b = desaturate(to_linear_bgr(board_.colour_b, s.gamma), out.saturation);
+// Colour table in linear light: squares, then carpet, far ground, sky.
+std::vector<cv::Vec3f> colour_table(const Checkerboard& board, const RenderSettings& s, double saturation) {
+  const int sx = board.squares_x, sy = board.squares_y;
+  const Labels labels = labels_of(board);
+  std::vector<cv::Vec3f> colour(static_cast<std::size_t>(sx * sy + 3));
+  const cv::Vec3f lin_a = desaturate(to_linear_bgr(board.colour_a, s.gamma), saturation);
+  const cv::Vec3f lin_b = desaturate(to_linear_bgr(board.colour_b, s.gamma), saturation);
   for (int ia = 0; ia < sx; ++ia) {
     for (int ib = 0; ib < sy; ++ib)
       colour[static_cast<std::size_t>(ia * sy + ib)] = ((ia + ib) % 2 == 0) ? lin_a : lin_b;
   }
-  colour[static_cast<std::size_t>(kCarpet)] = to_linear_bgr(board_.carpet, s.gamma);
-  colour[static_cast<std::size_t>(kFar)] = to_linear_bgr(s.background, s.gamma);
-  colour[static_cast<std::size_t>(kSky)] = colour[static_cast<std::size_t>(kFar)];
+  colour[static_cast<std::size_t>(labels.carpet)] = to_linear_bgr(board.carpet, s.gamma);
+  colour[static_cast<std::size_t>(labels.far)] = to_linear_bgr(s.background, s.gamma);
+  colour[static_cast<std::size_t>(labels.sky)] = colour[static_cast<std::size_t>(labels.far)];
+  return colour;
+}
 
-  // Cell coordinates as an affine function of the feet-frame ground point.
-  const cv::Point2d c0 = feet_to_cell(board_, 0.0, 0.0);
-  const cv::Point2d cx_ = feet_to_cell(board_, 1.0, 0.0) - c0;
-  const cv::Point2d cy_ = feet_to_cell(board_, 0.0, 1.0) - c0;
+// The pixel-boundary grid on the ground, one row at a time: cell coordinates and labels of where
+// each boundary point's ray meets the ground.
+struct GroundGrid {
+  const cv::Mat& rays;     // (h+1) x (w+1) CV_64FC2, normalised undistorted coordinates
+  cv::Matx33d rt;          // optical -> feet rotation
+  cv::Point3d cam;         // camera centre in the feet frame
+  cv::Point2d c0, cx, cy;  // cell coordinates as an affine function of the feet-frame ground point
+  double r2_max;           // carpet radius squared
+  int w, sx, sy;
+  Labels labels;
 
-  // Pixel-boundary grid, one row at a time: cell coordinates and labels.
-  const double r2_max = s.carpet_radius_m * s.carpet_radius_m;
-  const auto grid_row = [&](int j, std::vector<cv::Vec2d>& ab, std::vector<int>& lab) {
-    const auto* ray = grid_rays_.ptr<cv::Vec2d>(j);
+  void row(int j, std::vector<cv::Vec2d>& ab, std::vector<int>& lab) const {
+    const auto* ray = rays.ptr<cv::Vec2d>(j);
     for (int i = 0; i <= w; ++i) {
       const double x = ray[i][0], y = ray[i][1];
       const double dz = rt(2, 0) * x + rt(2, 1) * y + rt(2, 2);
       if (std::isnan(x) || !(dz < -1e-12)) {
-        lab[static_cast<std::size_t>(i)] = kSky;
+        lab[static_cast<std::size_t>(i)] = labels.sky;
         ab[static_cast<std::size_t>(i)] = {kNaN, kNaN};
         continue;
       }
       const double lam = -cam.z / dz;
       const double px = cam.x + lam * (rt(0, 0) * x + rt(0, 1) * y + rt(0, 2));
       const double py = cam.y + lam * (rt(1, 0) * x + rt(1, 1) * y + rt(1, 2));
-      const double a = c0.x + cx_.x * px + cy_.x * py;
-      const double b = c0.y + cx_.y * px + cy_.y * py;
+      const double a = c0.x + cx.x * px + cy.x * py;
+      const double b = c0.y + cx.y * px + cy.y * py;
       ab[static_cast<std::size_t>(i)] = {a, b};
       if (px * px + py * py > r2_max) {
-        lab[static_cast<std::size_t>(i)] = kFar;
+        lab[static_cast<std::size_t>(i)] = labels.far;
       } else if (a >= 0.0 && b >= 0.0 && a < sx && b < sy) {
         lab[static_cast<std::size_t>(i)] = static_cast<int>(a) * sy + static_cast<int>(b);
       } else {
-        lab[static_cast<std::size_t>(i)] = kCarpet;
+        lab[static_cast<std::size_t>(i)] = labels.carpet;
       }
     }
-  };
+  }
+};
 
-  // Pixels holding an outer board corner must take the exact path even if their grid points agree.
+GroundGrid ground_grid(const Checkerboard& board, const cv::Mat& rays, const BoardPose& pose,
+                       const RenderSettings& s, int w) {
+  const cv::Point2d c0 = feet_to_cell(board, 0.0, 0.0);
+  return GroundGrid{rays,
+                    pose.rotation().t(),
+                    pose.camera_centre_feet(),
+                    c0,
+                    feet_to_cell(board, 1.0, 0.0) - c0,
+                    feet_to_cell(board, 0.0, 1.0) - c0,
+                    s.carpet_radius_m * s.carpet_radius_m,
+                    w,
+                    board.squares_x,
+                    board.squares_y,
+                    labels_of(board)};
+}
+
+// Pixels holding an outer board corner must take the exact path even if their grid points agree.
+cv::Mat outer_corner_mask(const Checkerboard& board, const CameraIntrinsics& camera, const BoardPose& pose,
+                          int w, int h) {
+  const int sx = board.squares_x, sy = board.squares_y;
   cv::Mat force(h, w, CV_8U, cv::Scalar(0));
   const std::array<std::pair<int, int>, 4> outer{{{0, 0}, {0, sy}, {sx, 0}, {sx, sy}}};
   for (const auto& [a, b] : outer) {
-    const cv::Point3d q = pose.to_camera(cell_to_feet_m(board_, a, b));
+    const cv::Point3d q = pose.to_camera(cell_to_feet_m(board, a, b));
     if (q.z <= 1e-9) continue;
-    const cv::Point2d p = project(camera_, q);
+    const cv::Point2d p = project(camera, q);
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
     const int u = static_cast<int>(std::lround(p.x)), v = static_cast<int>(std::lround(p.y));
     for (int dv = -1; dv <= 1; ++dv) {
@@ -361,13 +398,79 @@ RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings&
       }
     }
   }
+  return force;
+}
 
+// A pixel whose four corners do not see one label: the exact area integral of the squares over its
+// footprint (corners a, b, c, d: top left, top right, bottom right, bottom left), the rest shared
+// between carpet and far ground by the corners' labels.
+cv::Vec3f boundary_pixel(const std::array<int, 4>& l, const std::array<cv::Vec2d, 4>& ab,
+                         const std::vector<cv::Vec3f>& colour, const GroundGrid& grid) {
+  const int la = l[0], lb = l[1], lc = l[2], ld = l[3];
+  const Labels& labels = grid.labels;
+  const int sx = grid.sx, sy = grid.sy;
+  const cv::Vec3f mean =
+      0.25f * (colour[static_cast<std::size_t>(la)] + colour[static_cast<std::size_t>(lb)] +
+               colour[static_cast<std::size_t>(lc)] + colour[static_cast<std::size_t>(ld)]);
+  if (la == labels.sky || lb == labels.sky || lc == labels.sky || ld == labels.sky) {
+    return mean;  // the horizon: not part of the ground truth
+  }
+  Poly q;
+  q.n = 4;
+  for (int k = 0; k < 4; ++k) q.p[static_cast<std::size_t>(k)] = {ab[k][0], ab[k][1]};
+  const double area = poly_area(q);
+  double amin = q.p[0].x, amax = amin, bmin = q.p[0].y, bmax = bmin;
+  for (int k = 1; k < 4; ++k) {
+    amin = std::min(amin, q.p[static_cast<std::size_t>(k)].x),
+    amax = std::max(amax, q.p[static_cast<std::size_t>(k)].x);
+    bmin = std::min(bmin, q.p[static_cast<std::size_t>(k)].y),
+    bmax = std::max(bmax, q.p[static_cast<std::size_t>(k)].y);
+  }
+  const int ia0 = std::max(0, static_cast<int>(std::floor(amin)));
+  const int ia1 = std::min(sx - 1, static_cast<int>(std::floor(amax)));
+  const int ib0 = std::max(0, static_cast<int>(std::floor(bmin)));
+  const int ib1 = std::min(sy - 1, static_cast<int>(std::floor(bmax)));
+  if (!(area > 1e-300) || (ia1 - ia0 + 1) * (ib1 - ib0 + 1) > 36) {
+    return mean;  // the whole board inside one pixel: far from any use as ground truth
+  }
+  cv::Vec3d acc(0, 0, 0);
+  double covered = 0.0;
+  for (int ia = ia0; ia <= ia1; ++ia) {
+    for (int ib = ib0; ib <= ib1; ++ib) {
+      const double f = area_in_box(q, ia, ia + 1.0, ib, ib + 1.0) / area;
+      if (f <= 0.0) continue;
+      const cv::Vec3f& c = colour[static_cast<std::size_t>(ia * sy + ib)];
+      acc += f * cv::Vec3d(c[0], c[1], c[2]);
+      covered += f;
+    }
+  }
+  const double rest = std::max(0.0, 1.0 - covered);
+  if (rest > 0.0) {
+    int n_far = 0, n_ground = 0;
+    for (int lab : {la, lb, lc, ld}) {
+      n_far += (lab == labels.far);
+      n_ground += (lab == labels.far || lab == labels.carpet);
+    }
+    const double far_share = n_ground > 0 ? static_cast<double>(n_far) / n_ground : 0.0;
+    const cv::Vec3f& cc = colour[static_cast<std::size_t>(labels.carpet)];
+    const cv::Vec3f& cf = colour[static_cast<std::size_t>(labels.far)];
+    acc += rest *
+           ((1.0 - far_share) * cv::Vec3d(cc[0], cc[1], cc[2]) + far_share * cv::Vec3d(cf[0], cf[1], cf[2]));
+  }
+  return cv::Vec3f(static_cast<float>(acc[0]), static_cast<float>(acc[1]), static_cast<float>(acc[2]));
+}
+
+// The scene in linear light, pixel by pixel: one colour where a pixel's four corners agree (and no
+// outer board corner is inside), the exact area integral elsewhere.
+cv::Mat render_scene(const GroundGrid& grid, const cv::Mat& force, const std::vector<cv::Vec3f>& colour,
+                     int h) {
+  const int w = grid.w;
   cv::Mat linear(h, w, CV_32FC3);
   std::vector<cv::Vec2d> ab_top(static_cast<std::size_t>(w + 1)), ab_bottom(static_cast<std::size_t>(w + 1));
   std::vector<int> lab_top(static_cast<std::size_t>(w + 1)), lab_bottom(static_cast<std::size_t>(w + 1));
-  grid_row(0, ab_top, lab_top);
+  grid.row(0, ab_top, lab_top);
   for (int v = 0; v < h; ++v) {
-    grid_row(v + 1, ab_bottom, lab_bottom);
+    grid.row(v + 1, ab_bottom, lab_bottom);
     const int* l0 = lab_top.data();
     const int* l1 = lab_bottom.data();
     const cv::Vec2d* ab0 = ab_top.data();
@@ -380,110 +483,62 @@ RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings&
         px[u] = colour[static_cast<std::size_t>(la)];
         continue;
       }
-      const cv::Vec3f mean =
-          0.25f * (colour[static_cast<std::size_t>(la)] + colour[static_cast<std::size_t>(lb)] +
-                   colour[static_cast<std::size_t>(lc)] + colour[static_cast<std::size_t>(ld)]);
-      if (la == kSky || lb == kSky || lc == kSky || ld == kSky) {
-        px[u] = mean;  // the horizon: not part of the ground truth
-        continue;
-      }
-      Poly q;
-      q.n = 4;
-      q.p[0] = {ab0[u][0], ab0[u][1]};
-      q.p[1] = {ab0[u + 1][0], ab0[u + 1][1]};
-      q.p[2] = {ab1[u + 1][0], ab1[u + 1][1]};
-      q.p[3] = {ab1[u][0], ab1[u][1]};
-      const double area = poly_area(q);
-      double amin = q.p[0].x, amax = amin, bmin = q.p[0].y, bmax = bmin;
-      for (int k = 1; k < 4; ++k) {
-        amin = std::min(amin, q.p[static_cast<std::size_t>(k)].x),
-        amax = std::max(amax, q.p[static_cast<std::size_t>(k)].x);
-        bmin = std::min(bmin, q.p[static_cast<std::size_t>(k)].y),
-        bmax = std::max(bmax, q.p[static_cast<std::size_t>(k)].y);
-      }
-      const int ia0 = std::max(0, static_cast<int>(std::floor(amin)));
-      const int ia1 = std::min(sx - 1, static_cast<int>(std::floor(amax)));
-      const int ib0 = std::max(0, static_cast<int>(std::floor(bmin)));
-      const int ib1 = std::min(sy - 1, static_cast<int>(std::floor(bmax)));
-      if (!(area > 1e-300) || (ia1 - ia0 + 1) * (ib1 - ib0 + 1) > 36) {
-        px[u] = mean;  // the whole board inside one pixel: far from any use as ground truth
-        continue;
-      }
-      cv::Vec3d acc(0, 0, 0);
-      double covered = 0.0;
-      for (int ia = ia0; ia <= ia1; ++ia) {
-        for (int ib = ib0; ib <= ib1; ++ib) {
-          const double f = area_in_box(q, ia, ia + 1.0, ib, ib + 1.0) / area;
-          if (f <= 0.0) continue;
-          const cv::Vec3f& c = colour[static_cast<std::size_t>(ia * sy + ib)];
-          acc += f * cv::Vec3d(c[0], c[1], c[2]);
-          covered += f;
-        }
-      }
-      const double rest = std::max(0.0, 1.0 - covered);
-      if (rest > 0.0) {
-        int n_far = 0, n_ground = 0;
-        for (int l : {la, lb, lc, ld}) {
-          n_far += (l == kFar);
-          n_ground += (l == kFar || l == kCarpet);
-        }
-        const double far_share = n_ground > 0 ? static_cast<double>(n_far) / n_ground : 0.0;
-        const cv::Vec3f& cc = colour[static_cast<std::size_t>(kCarpet)];
-        const cv::Vec3f& cf = colour[static_cast<std::size_t>(kFar)];
-        acc += rest * ((1.0 - far_share) * cv::Vec3d(cc[0], cc[1], cc[2]) +
-                       far_share * cv::Vec3d(cf[0], cf[1], cf[2]));
-      }
-      px[u] = cv::Vec3f(static_cast<float>(acc[0]), static_cast<float>(acc[1]), static_cast<float>(acc[2]));
+      px[u] = boundary_pixel({la, lb, lc, ld}, {ab0[u], ab0[u + 1], ab1[u + 1], ab1[u]}, colour, grid);
     }
     std::swap(ab_top, ab_bottom);
     std::swap(lab_top, lab_bottom);
   }
+  return linear;
+}
 
-  // True corners.
-  out.corners_px = project_corners(pose);
-
-  // Occluders: the given ones, then maybe one random one over a visible corner.
-  out.occluders = s.occluders;
-  if (s.random_occluder_probability > 0.0 &&
-      std::uniform_real_distribution<double>(0.0, 1.0)(rng) < s.random_occluder_probability) {
-    std::vector<cv::Point2d> inside;
-    for (const auto& p : out.corners_px) {
-      if (std::isfinite(p.x) && p.x >= 0 && p.y >= 0 && p.x <= w - 1 && p.y <= h - 1) inside.push_back(p);
-    }
-    if (!inside.empty()) {
-      double spacing = 0.0;
-      int n_spacing = 0;
-      const PatternSize pat = board_.pattern();
-      for (int r = 0; r < pat.rows; ++r) {
-        for (int c = 0; c + 1 < pat.cols; ++c) {
-          const cv::Point2d d = out.corners_px[static_cast<std::size_t>(r * pat.cols + c + 1)] -
-                                out.corners_px[static_cast<std::size_t>(r * pat.cols + c)];
-          if (std::isfinite(d.x)) spacing += std::hypot(d.x, d.y), ++n_spacing;
-        }
-      }
-      spacing = n_spacing > 0 ? spacing / n_spacing : 0.05 * w;
-      std::uniform_real_distribution<double> unit(0.0, 1.0);
-      const cv::Point2d target = inside[static_cast<std::size_t>(unit(rng) * inside.size()) % inside.size()];
-      const cv::Point2d centre =
-          target + cv::Point2d((unit(rng) - 0.5) * 1.2 * spacing, (unit(rng) - 0.5) * 1.2 * spacing);
-      const double radius = (0.5 + unit(rng)) * spacing;
-      Occluder occ;
-      for (int k = 0; k < 6; ++k) {
-        const double ang = 2.0 * kPi * k / 6.0 + (unit(rng) - 0.5) * 0.6;
-        const double rad = radius * (0.6 + 0.4 * unit(rng));
-        occ.polygon_px.push_back(centre + cv::Point2d(rad * std::cos(ang), rad * std::sin(ang)));
-      }
-      const double grey = 40.0 + 190.0 * unit(rng);
-      occ.colour = {grey, grey, grey};
-      out.occluders.push_back(occ);
+// With probability random_occluder_probability, a random hexagon over one visible corner.
+std::optional<Occluder> random_occluder(std::mt19937_64& rng, const RenderSettings& s,
+                                        const std::vector<cv::Point2d>& corners_px, const PatternSize& pat,
+                                        int w, int h) {
+  if (!(s.random_occluder_probability > 0.0 &&
+        std::uniform_real_distribution<double>(0.0, 1.0)(rng) < s.random_occluder_probability)) {
+    return std::nullopt;
+  }
+  std::vector<cv::Point2d> inside;
+  for (const auto& p : corners_px) {
+    if (std::isfinite(p.x) && p.x >= 0 && p.y >= 0 && p.x <= w - 1 && p.y <= h - 1) inside.push_back(p);
+  }
+  if (inside.empty()) return std::nullopt;
+  double spacing = 0.0;
+  int n_spacing = 0;
+  for (int r = 0; r < pat.rows; ++r) {
+    for (int c = 0; c + 1 < pat.cols; ++c) {
+      const cv::Point2d d = corners_px[static_cast<std::size_t>(r * pat.cols + c + 1)] -
+                            corners_px[static_cast<std::size_t>(r * pat.cols + c)];
+      if (std::isfinite(d.x)) spacing += std::hypot(d.x, d.y), ++n_spacing;
     }
   }
+  spacing = n_spacing > 0 ? spacing / n_spacing : 0.05 * w;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const cv::Point2d target = inside[static_cast<std::size_t>(unit(rng) * inside.size()) % inside.size()];
+  const cv::Point2d centre =
+      target + cv::Point2d((unit(rng) - 0.5) * 1.2 * spacing, (unit(rng) - 0.5) * 1.2 * spacing);
+  const double radius = (0.5 + unit(rng)) * spacing;
+  Occluder occ;
+  for (int k = 0; k < 6; ++k) {
+    const double ang = 2.0 * kPi * k / 6.0 + (unit(rng) - 0.5) * 0.6;
+    const double rad = radius * (0.6 + 0.4 * unit(rng));
+    occ.polygon_px.push_back(centre + cv::Point2d(rad * std::cos(ang), rad * std::sin(ang)));
+  }
+  const double grey = 40.0 + 190.0 * unit(rng);
+  occ.colour = {grey, grey, grey};
+  return occ;
+}
+
+// Paints the occluders over the linear image (by pixel coverage); their regions, in the same order.
+std::vector<ConvexRegion> paint_occluders(cv::Mat& linear, const std::vector<Occluder>& occluders,
+                                          double gamma) {
   std::vector<ConvexRegion> regions;
-  for (const auto& occ : out.occluders) {
-    regions.push_back(make_region(occ.polygon_px, w, h));
+  for (const auto& occ : occluders) {
+    regions.push_back(make_region(occ.polygon_px, linear.cols, linear.rows));
     const ConvexRegion& reg = regions.back();
     if (reg.planes.empty() || reg.bbox.area() == 0) continue;
-    const cv::Vec3f oc = to_linear_bgr(occ.colour, s.gamma);
+    const cv::Vec3f oc = to_linear_bgr(occ.colour, gamma);
     for (int v = reg.bbox.y; v < reg.bbox.y + reg.bbox.height; ++v) {
       auto* px = linear.ptr<cv::Vec3f>(v);
       for (int u = reg.bbox.x; u < reg.bbox.x + reg.bbox.width; ++u) {
@@ -492,23 +547,27 @@ RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings&
       }
     }
   }
+  return regions;
+}
 
-  out.corner_visible.resize(out.corners_px.size());
-  for (std::size_t k = 0; k < out.corners_px.size(); ++k) {
-    const cv::Point2d& p = out.corners_px[k];
+// A corner is visible when it is in front, inside [0, w-1] x [0, h-1] and under no occluder.
+std::vector<bool> corner_visibility(const std::vector<cv::Point2d>& corners_px,
+                                    const std::vector<ConvexRegion>& regions, int w, int h) {
+  std::vector<bool> visible(corners_px.size());
+  for (std::size_t k = 0; k < corners_px.size(); ++k) {
+    const cv::Point2d& p = corners_px[k];
     bool vis = std::isfinite(p.x) && std::isfinite(p.y) && p.x >= 0.0 && p.y >= 0.0 && p.x <= w - 1.0 &&
                p.y <= h - 1.0;
     for (const auto& reg : regions) vis = vis && !region_contains(reg, p);
-    out.corner_visible[k] = vis;
+    visible[k] = vis;
   }
+  return visible;
+}
 
-  // Lens blur in linear light.
-  if (out.blur_sigma_px > 0.02) {
-    cv::GaussianBlur(linear, linear, cv::Size(0, 0), out.blur_sigma_px, out.blur_sigma_px,
-                     cv::BORDER_REFLECT);
-  }
-
-  // Illumination, white balance, gamma, noise and quantisation, per pixel.
+// Illumination, white balance, gamma, noise and quantisation, per pixel: the 8-bit image.
+cv::Mat expose(const cv::Mat& linear, const RenderSettings& s, const RenderedFrame& frame, const Lighting& l,
+               std::uint64_t seed) {
+  const int w = linear.cols, h = linear.rows;
   constexpr int kLut = 4096;
   std::vector<float> lut(kLut + 2);
   for (int k = 0; k <= kLut + 1; ++k) {
@@ -517,25 +576,25 @@ RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings&
   }
   cv::Mat noise(1, w, CV_32FC3);
   cv::RNG cvrng(seed * 0x9E3779B97F4A7C15ULL + 0x2545F4914F6CDD1DULL);
-  const float gain[3] = {static_cast<float>(out.exposure * wb_b), static_cast<float>(out.exposure),
-                         static_cast<float>(out.exposure * wb_r)};
+  const float gain[3] = {static_cast<float>(frame.exposure * l.wb_b), static_cast<float>(frame.exposure),
+                         static_cast<float>(frame.exposure * l.wb_r)};
   const double half_diag = 0.5 * std::hypot(w, h);
-  const double gdx = std::cos(gradient_angle) * gradient / half_diag;
-  const double gdy = std::sin(gradient_angle) * gradient / half_diag;
-  const float read2 = static_cast<float>(out.read_noise_dn * out.read_noise_dn);
+  const double gdx = std::cos(l.gradient_angle) * l.gradient / half_diag;
+  const double gdy = std::sin(l.gradient_angle) * l.gradient / half_diag;
+  const float read2 = static_cast<float>(frame.read_noise_dn * frame.read_noise_dn);
   const float shot = static_cast<float>(s.shot_noise_dn2_per_dn);
   const bool linear_lut = std::abs(s.gamma - 1.0) < 1e-12;
-  out.bgr.create(h, w, CV_8UC3);
+  cv::Mat bgr(h, w, CV_8UC3);
   for (int v = 0; v < h; ++v) {
     const auto* px = linear.ptr<cv::Vec3f>(v);
     cvrng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
     const auto* nz = noise.ptr<cv::Vec3f>(0);
-    auto* o = out.bgr.ptr<cv::Vec3b>(v);
+    auto* o = bgr.ptr<cv::Vec3b>(v);
     const double dy = v - 0.5 * (h - 1);
     for (int u = 0; u < w; ++u) {
       const double dx = u - 0.5 * (w - 1);
       const double r2 = (dx * dx + dy * dy) / (half_diag * half_diag);
-      const float field = static_cast<float>((1.0 + gdx * dx + gdy * dy) * (1.0 - out.vignetting * r2));
+      const float field = static_cast<float>((1.0 + gdx * dx + gdy * dy) * (1.0 - frame.vignetting * r2));
       for (int ch = 0; ch < 3; ++ch) {
         const float lin = std::clamp(px[u][ch] * gain[ch] * field, 0.0f, 1.0f);
         float dn;
@@ -553,6 +612,45 @@ RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings&
       }
     }
   }
+  return bgr;
+}
+
+}  // namespace
+
+RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings& s,
+                                    std::uint64_t seed) const {
+  s.validate();
+  const int w = camera_.width_px, h = camera_.height_px;
+  if (s.yuv422 && w % 2 != 0) throw std::invalid_argument("render: YUV422 needs an even image width");
+  if (!(pose.camera_centre_feet().z > 1e-6))
+    throw std::invalid_argument("render: the camera must be above the ground (z > 0 in the feet frame)");
+
+  std::mt19937_64 rng(seed);
+  RenderedFrame out;
+  const Lighting lighting = draw_lighting(rng, s, w, out);
+
+  // The board, carpet and background by exact area integrals.
+  const std::vector<cv::Vec3f> colour = colour_table(board_, s, out.saturation);
+  cv::Mat linear = render_scene(ground_grid(board_, grid_rays_, pose, s, w),
+                                outer_corner_mask(board_, camera_, pose, w, h), colour, h);
+
+  // True corners.
+  out.corners_px = project_corners(pose);
+
+  // Occluders: the given ones, then maybe one random one over a visible corner.
+  out.occluders = s.occluders;
+  if (auto occ = random_occluder(rng, s, out.corners_px, board_.pattern(), w, h))
+    out.occluders.push_back(std::move(*occ));
+  const std::vector<ConvexRegion> regions = paint_occluders(linear, out.occluders, s.gamma);
+  out.corner_visible = corner_visibility(out.corners_px, regions, w, h);
+
+  // Lens blur in linear light.
+  if (out.blur_sigma_px > 0.02) {
+    cv::GaussianBlur(linear, linear, cv::Size(0, 0), out.blur_sigma_px, out.blur_sigma_px,
+                     cv::BORDER_REFLECT);
+  }
+
+  out.bgr = expose(linear, s, out, lighting, seed);
   if (s.yuv422) out.bgr = yuyv_to_bgr(bgr_to_yuyv(out.bgr));
   return out;
 }
