@@ -183,6 +183,197 @@ void build(Problem& out, std::vector<BacklashSample>& samples, const std::vector
   hold_constant(out.problem, b.data(), kNumBacklashJoints, cb);
 }
 
+// The GLS solves' options: calibrate()'s tolerances.
+ceres::Solver::Options gls_options(const CalibrationSettings& settings) {
+  ceres::Solver::Options options;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = settings.max_iterations;
+  options.function_tolerance = settings.function_tolerance;
+  options.gradient_tolerance = settings.gradient_tolerance;
+  options.parameter_tolerance = settings.parameter_tolerance;
+  options.logging_type = ceres::SILENT;
+  return options;
+}
+
+// Covariance of (x, b) at the solution, scaled by max(1, sqrt(reduced chi2)).
+struct JointCovariance {
+  std::vector<int> xp, bp;  // the estimated parameters, then the observable joints: the matrix's order
+  Eigen::MatrixXd c;        // (n + nb) x (n + nb), n = xp.size(), nb = bp.size()
+  bool ok = false;
+};
+
+// The fit's size, cost and reduced chi2 go to `result` with the scale.
+JointCovariance joint_covariance(std::vector<BacklashSample>& samples, const ParamVector& x,
+                                 const BacklashVector& b, const CalibrationSettings& settings,
+                                 const BacklashMask& observable, int nb, CalibrationResult& result) {
+  std::vector<Eigen::MatrixXd> w;
+  for (const BacklashSample& s : samples) w.push_back(whitening(s, x, b, settings.joint_sigma_rad));
+  Problem p;
+  ParamVector xc = x;
+  BacklashVector bc = b;
+  build(p, samples, w, xc, bc, result.enabled, observable);
+  double cost = 0;
+  p.problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
+  JointCovariance out;
+  std::vector<int>& xp = out.xp;
+  std::vector<int>& bp = out.bp;
+  for (int k = 0; k < kNumParams; ++k)
+    if (result.enabled[k]) xp.push_back(k);
+  for (int k = 0; k < kNumBacklashJoints; ++k)
+    if (observable[k]) bp.push_back(k);
+  const int n = static_cast<int>(xp.size());
+  result.residuals = p.rows;
+  result.free_parameters = n + nb;
+  result.final_cost = cost;
+  const int dof = p.rows - n - nb;
+  result.reduced_chi2 = dof > 0 ? 2.0 * cost / dof : std::nan("");
+  ceres::Covariance::Options cov_options;
+  cov_options.algorithm_type = ceres::DENSE_SVD;
+  cov_options.null_space_rank = 0;
+  cov_options.min_reciprocal_condition_number = kCovarianceMinReciprocalCondition;
+  ceres::Covariance covariance(cov_options);
+  std::vector<std::pair<const double*, const double*>> blocks = {
+      {xc.data(), xc.data()}, {xc.data(), bc.data()}, {bc.data(), bc.data()}};
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n + nb, n + nb);
+  bool ok = covariance.Compute(blocks, &p.problem);
+  if (ok) {
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cxx(n, n), cxb(n, nb), cbb(nb, nb);
+    ok = covariance.GetCovarianceBlockInTangentSpace(xc.data(), xc.data(), cxx.data()) &&
+         covariance.GetCovarianceBlockInTangentSpace(xc.data(), bc.data(), cxb.data()) &&
+         covariance.GetCovarianceBlockInTangentSpace(bc.data(), bc.data(), cbb.data());
+    c.topLeftCorner(n, n) = cxx;
+    c.topRightCorner(n, nb) = cxb;
+    c.bottomLeftCorner(nb, n) = cxb.transpose();
+    c.bottomRightCorner(nb, nb) = cbb;
+  }
+  result.std_scale = std::isfinite(result.reduced_chi2) ? std::max(1.0, std::sqrt(result.reduced_chi2)) : 1.0;
+  c *= result.std_scale * result.std_scale;
+  out.c = c;
+  out.ok = ok;
+  return out;
+}
+
+// The working stance's state: upright, the head pitched at the 1 m point. The offsets published for
+// it (x with the play applied) and their covariance A C A^T into `result`; the play into `report`.
+void publish_working_state(const CalibrationSetup& setup, const CalibrationSettings& settings,
+                           const BacklashSettings& bs, const ParamVector& x, const BacklashVector& b,
+                           const JointCovariance& cov, BacklashReport& report, CalibrationResult& result) {
+  const std::vector<int>& xp = cov.xp;
+  const std::vector<int>& bp = cov.bp;
+  const int n = static_cast<int>(xp.size()), nb = static_cast<int>(bp.size());
+  const TaskSensitivity sensitivity =
+      task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop, x, kTaskDistancesM);
+  const double head_pitch = sensitivity.head_pitch_rad.empty() ? 0.0 : sensitivity.head_pitch_rad[0];
+  report.working_side = working_sides(+1, 0.0, 0.0, head_pitch, bs);
+  report.opposite_side = working_sides(-1, 0.0, 0.0, head_pitch, bs);
+  ParamVector published = x;
+  apply_backlash(report.working_side, b.data(), published.data());
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n + nb);
+  a.leftCols(n).setIdentity();
+  for (int kb = 0; kb < nb; ++kb) {
+    const int param = kBacklashJointParams[bp[kb]];
+    const auto row = std::find(xp.begin(), xp.end(), param);
+    if (row != xp.end()) a(row - xp.begin(), n + kb) = -report.working_side[bp[kb]];
+  }
+  result.estimate_rad = published;
+  result.std_rad.fill(std::nan(""));
+  result.covariance_ok = cov.ok;
+  if (cov.ok) {
+    result.covariance_rad2 = a * cov.c * a.transpose();
+    result.covariance_params = xp;
+    for (int k = 0; k < n; ++k) result.std_rad[xp[k]] = std::sqrt(result.covariance_rad2(k, k));
+  }
+  report.std_rad.fill(std::nan(""));
+  for (int kb = 0; kb < nb; ++kb) {
+    report.value_rad[bp[kb]] = b[bp[kb]];
+    if (cov.ok) report.std_rad[bp[kb]] = std::sqrt(cov.c(n + kb, n + kb));
+  }
+}
+
+// Task figures in the working state (at the published offsets); the ground shift in the opposite
+// state.
+void task_figures(const CalibrationSetup& setup, const CalibrationSettings& settings, const BacklashVector& b,
+                  bool covariance_ok, BacklashReport& report, CalibrationResult& result) {
+  const TaskSensitivity sensitivity = task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop,
+                                                       result.estimate_rad, kTaskDistancesM);
+  if (covariance_ok) {
+    const TaskFigures bounds = task_bounds(sensitivity, result.covariance_rad2, result.covariance_params);
+    result.task_std.available = true;
+    result.task_std.ground_1m_m = bounds.ground_m[0];
+    result.task_std.ground_3m_m = bounds.ground_m[1];
+    result.task_std.torso_roll_rad = bounds.torso_roll_rad;
+    result.task_std.torso_pitch_rad = bounds.torso_pitch_rad;
+  }
+  Eigen::Matrix<double, kNumParams, 1> flip = Eigen::Matrix<double, kNumParams, 1>::Zero();
+  for (int k = 0; k < kNumBacklashJoints; ++k)
+    flip(kBacklashJointParams[k]) = b[k] * (report.opposite_side[k] - report.working_side[k]);
+  report.distances_m = kTaskDistancesM;
+  for (std::size_t d = 0; d < sensitivity.ground.size(); ++d)
+    report.opposite_shift_m.push_back((sensitivity.ground[d] * flip).norm());
+}
+
+// Fit statistics at the new estimate (each sample at its effective offsets).
+void fit_statistics(const std::vector<BacklashSample>& samples, const MeasurementModel& model,
+                    const ParamVector& x, const BacklashVector& b, CalibrationResult& result) {
+  double sum_px2 = 0, max_px = 0;
+  int corners = 0;
+  for (const BacklashSample& s : samples) {
+    const ParamVector pe = s.effective(x.data(), b.data());
+    for (const auto& [corner, uv] : s.corners) {
+      const ReprojectionError e(model, s.joints, s.intrinsics, corner, uv, 1.0);
+      double r[2];
+      if (!e(pe.data(), r)) continue;
+      const double e2 = r[0] * r[0] + r[1] * r[1];
+      sum_px2 += e2;
+      max_px = std::max(max_px, std::sqrt(e2));
+      ++corners;
+    }
+  }
+  if (corners > 0) {
+    result.rms_px = std::sqrt(sum_px2 / corners);
+    result.max_px = max_px;
+  }
+}
+
+// Joints whose play is above the wear threshold by 2 standard deviations reject the calibration
+// ("worn: replace"); the ones above it by less get a note.
+void judge_wear(const std::vector<int>& bp, const BacklashSettings& bs, BacklashReport& report,
+                CalibrationResult& result) {
+  for (int k : bp) {
+    if (report.value_rad[k] <= bs.wear_threshold_rad) continue;
+    if (!is_worn(report.value_rad[k], report.std_rad[k], bs.wear_threshold_rad)) {
+      result.notes.push_back(std::string(kParamNames[kBacklashJointParams[k]]) + " play " +
+                             fmt(util::rad_to_deg(report.value_rad[k])) + " +- " +
+                             fmt(util::rad_to_deg(report.std_rad[k])) + " deg may be above " +
+                             fmt(util::rad_to_deg(bs.wear_threshold_rad), 2) +
+                             " deg, but not by 2 standard deviations: measure it again");
+      continue;
+    }
+    report.worn.push_back(k);
+    result.verdict.reasons.push_back("worn: " + std::string(kParamNames[kBacklashJointParams[k]]) + " play " +
+                                     fmt(util::rad_to_deg(report.value_rad[k])) + " +- " +
+                                     fmt(util::rad_to_deg(report.std_rad[k])) + " deg > " +
+                                     fmt(util::rad_to_deg(bs.wear_threshold_rad), 2) + " deg");
+  }
+  result.verdict.accepted = result.verdict.reasons.empty();
+}
+
+void add_backlash_notes(const BacklashReport& report, int nb, CalibrationResult& result) {
+  result.notes.push_back("backlash estimated for " + std::to_string(nb) + " joints from " +
+                         std::to_string(report.samples_below) + " samples approached from below and " +
+                         std::to_string(report.samples_above) +
+                         " from above; offsets published for the working stance's backlash state "
+                         "(config/calibration/backlash.yaml working_approach)");
+  if (report.opposite_shift_m.size() == 2) {
+    result.notes.push_back(
+        "with every joint in the opposite backlash state the top camera's ground projection "
+        "moves " +
+        fmt(report.opposite_shift_m[0] * 1e3, 1) + " mm at 1 m, " + fmt(report.opposite_shift_m[1] * 1e3, 1) +
+        " mm at 3 m");
+  }
+}
+
 }  // namespace
 
 void refine_with_backlash(const CalibrationSetup& setup, const SampleSet& set,
@@ -211,14 +402,7 @@ void refine_with_backlash(const CalibrationSetup& setup, const SampleSet& set,
 
   ParamVector x = result.estimate_rad;
   BacklashVector b{};
-  ceres::Solver::Options options;
-  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = settings.max_iterations;
-  options.function_tolerance = settings.function_tolerance;
-  options.gradient_tolerance = settings.gradient_tolerance;
-  options.parameter_tolerance = settings.parameter_tolerance;
-  options.logging_type = ceres::SILENT;
+  const ceres::Solver::Options options = gls_options(settings);
   std::vector<Eigen::MatrixXd> w;
   for (int round = 0; round < kRounds; ++round) {
     w.clear();
@@ -250,147 +434,16 @@ void refine_with_backlash(const CalibrationSetup& setup, const SampleSet& set,
     result.termination = stage.termination;
   }
 
-  // Covariance of (x, b) at the solution.
-  w.clear();
-  for (const BacklashSample& s : samples) w.push_back(whitening(s, x, b, settings.joint_sigma_rad));
-  Problem p;
-  ParamVector xc = x;
-  BacklashVector bc = b;
-  build(p, samples, w, xc, bc, result.enabled, report.observable);
-  double cost = 0;
-  p.problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
-  std::vector<int> xp, bp;
-  for (int k = 0; k < kNumParams; ++k)
-    if (result.enabled[k]) xp.push_back(k);
-  for (int k = 0; k < kNumBacklashJoints; ++k)
-    if (report.observable[k]) bp.push_back(k);
-  const int n = static_cast<int>(xp.size());
-  result.residuals = p.rows;
-  result.free_parameters = n + nb;
-  result.final_cost = cost;
-  const int dof = p.rows - n - nb;
-  result.reduced_chi2 = dof > 0 ? 2.0 * cost / dof : std::nan("");
-  ceres::Covariance::Options cov_options;
-  cov_options.algorithm_type = ceres::DENSE_SVD;
-  cov_options.null_space_rank = 0;
-  cov_options.min_reciprocal_condition_number = kCovarianceMinReciprocalCondition;
-  ceres::Covariance covariance(cov_options);
-  std::vector<std::pair<const double*, const double*>> blocks = {
-      {xc.data(), xc.data()}, {xc.data(), bc.data()}, {bc.data(), bc.data()}};
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n + nb, n + nb);
-  bool ok = covariance.Compute(blocks, &p.problem);
-  if (ok) {
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cxx(n, n), cxb(n, nb), cbb(nb, nb);
-    ok = covariance.GetCovarianceBlockInTangentSpace(xc.data(), xc.data(), cxx.data()) &&
-         covariance.GetCovarianceBlockInTangentSpace(xc.data(), bc.data(), cxb.data()) &&
-         covariance.GetCovarianceBlockInTangentSpace(bc.data(), bc.data(), cbb.data());
-    c.topLeftCorner(n, n) = cxx;
-    c.topRightCorner(n, nb) = cxb;
-    c.bottomLeftCorner(nb, n) = cxb.transpose();
-    c.bottomRightCorner(nb, nb) = cbb;
-  }
-  result.std_scale = std::isfinite(result.reduced_chi2) ? std::max(1.0, std::sqrt(result.reduced_chi2)) : 1.0;
-  c *= result.std_scale * result.std_scale;
-
-  // The working stance's state: upright, the head pitched at the 1 m point.
-  TaskSensitivity sensitivity =
-      task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop, x, kTaskDistancesM);
-  const double head_pitch = sensitivity.head_pitch_rad.empty() ? 0.0 : sensitivity.head_pitch_rad[0];
-  report.working_side = working_sides(+1, 0.0, 0.0, head_pitch, bs);
-  report.opposite_side = working_sides(-1, 0.0, 0.0, head_pitch, bs);
-  ParamVector published = x;
-  apply_backlash(report.working_side, b.data(), published.data());
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n + nb);
-  a.leftCols(n).setIdentity();
-  for (int kb = 0; kb < nb; ++kb) {
-    const int param = kBacklashJointParams[bp[kb]];
-    const auto row = std::find(xp.begin(), xp.end(), param);
-    if (row != xp.end()) a(row - xp.begin(), n + kb) = -report.working_side[bp[kb]];
-  }
-  result.estimate_rad = published;
-  result.std_rad.fill(std::nan(""));
-  result.covariance_ok = ok;
-  if (ok) {
-    result.covariance_rad2 = a * c * a.transpose();
-    result.covariance_params = xp;
-    for (int k = 0; k < n; ++k) result.std_rad[xp[k]] = std::sqrt(result.covariance_rad2(k, k));
-  }
-  report.std_rad.fill(std::nan(""));
-  for (int kb = 0; kb < nb; ++kb) {
-    report.value_rad[bp[kb]] = b[bp[kb]];
-    if (ok) report.std_rad[bp[kb]] = std::sqrt(c(n + kb, n + kb));
-  }
-
-  // Task figures in the working state; the ground shift in the opposite state.
-  sensitivity =
-      task_sensitivity(setup, settings.feet, kinematics::CameraId::kTop, published, kTaskDistancesM);
-  if (ok) {
-    const TaskFigures bounds = task_bounds(sensitivity, result.covariance_rad2, result.covariance_params);
-    result.task_std.available = true;
-    result.task_std.ground_1m_m = bounds.ground_m[0];
-    result.task_std.ground_3m_m = bounds.ground_m[1];
-    result.task_std.torso_roll_rad = bounds.torso_roll_rad;
-    result.task_std.torso_pitch_rad = bounds.torso_pitch_rad;
-  }
-  Eigen::Matrix<double, kNumParams, 1> flip = Eigen::Matrix<double, kNumParams, 1>::Zero();
-  for (int k = 0; k < kNumBacklashJoints; ++k)
-    flip(kBacklashJointParams[k]) = b[k] * (report.opposite_side[k] - report.working_side[k]);
-  report.distances_m = kTaskDistancesM;
-  for (std::size_t d = 0; d < sensitivity.ground.size(); ++d)
-    report.opposite_shift_m.push_back((sensitivity.ground[d] * flip).norm());
-
-  // Fit statistics at the new estimate (each sample at its effective offsets).
-  double sum_px2 = 0, max_px = 0;
-  int corners = 0;
-  for (const BacklashSample& s : samples) {
-    const ParamVector pe = s.effective(x.data(), b.data());
-    for (const auto& [corner, uv] : s.corners) {
-      const ReprojectionError e(model, s.joints, s.intrinsics, corner, uv, 1.0);
-      double r[2];
-      if (!e(pe.data(), r)) continue;
-      const double e2 = r[0] * r[0] + r[1] * r[1];
-      sum_px2 += e2;
-      max_px = std::max(max_px, std::sqrt(e2));
-      ++corners;
-    }
-  }
-  if (corners > 0) {
-    result.rms_px = std::sqrt(sum_px2 / corners);
-    result.max_px = max_px;
-  }
+  const JointCovariance cov = joint_covariance(samples, x, b, settings, report.observable, nb, result);
+  publish_working_state(setup, settings, bs, x, b, cov, report, result);
+  task_figures(setup, settings, b, cov.ok, report, result);
+  fit_statistics(samples, model, x, b, result);
 
   report.wear_threshold_rad = bs.wear_threshold_rad;
   report.estimated = true;
   result.verdict = judge_calibration(result, settings);
-  for (int k : bp) {
-    if (report.value_rad[k] <= bs.wear_threshold_rad) continue;
-    if (!is_worn(report.value_rad[k], report.std_rad[k], bs.wear_threshold_rad)) {
-      result.notes.push_back(std::string(kParamNames[kBacklashJointParams[k]]) + " play " +
-                             fmt(util::rad_to_deg(report.value_rad[k])) + " +- " +
-                             fmt(util::rad_to_deg(report.std_rad[k])) + " deg may be above " +
-                             fmt(util::rad_to_deg(bs.wear_threshold_rad), 2) +
-                             " deg, but not by 2 standard deviations: measure it again");
-      continue;
-    }
-    report.worn.push_back(k);
-    result.verdict.reasons.push_back("worn: " + std::string(kParamNames[kBacklashJointParams[k]]) + " play " +
-                                     fmt(util::rad_to_deg(report.value_rad[k])) + " +- " +
-                                     fmt(util::rad_to_deg(report.std_rad[k])) + " deg > " +
-                                     fmt(util::rad_to_deg(bs.wear_threshold_rad), 2) + " deg");
-  }
-  result.verdict.accepted = result.verdict.reasons.empty();
-  result.notes.push_back("backlash estimated for " + std::to_string(nb) + " joints from " +
-                         std::to_string(report.samples_below) + " samples approached from below and " +
-                         std::to_string(report.samples_above) +
-                         " from above; offsets published for the working stance's backlash state "
-                         "(config/calibration/backlash.yaml working_approach)");
-  if (report.opposite_shift_m.size() == 2) {
-    result.notes.push_back(
-        "with every joint in the opposite backlash state the top camera's ground projection "
-        "moves " +
-        fmt(report.opposite_shift_m[0] * 1e3, 1) + " mm at 1 m, " + fmt(report.opposite_shift_m[1] * 1e3, 1) +
-        " mm at 3 m");
-  }
+  judge_wear(cov.bp, bs, report, result);
+  add_backlash_notes(report, nb, result);
   result.backlash = report;
 }
 

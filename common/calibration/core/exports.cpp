@@ -224,19 +224,14 @@ std::string calibration_yaml(const CalibrationResult& r) {
   return std::string("# naoloop calibration result\n") + out.c_str() + "\n";
 }
 
-std::string result_json(const CalibrationResult& r) {
-  using nlohmann::json;
-  auto finite_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-  json j;
-  j["format"] = "naoloop-calibration-result";
-  j["version"] = 1;
-  j["robot_id"] = r.robot_id;
-  j["verdict"] = {{"accepted", r.verdict.accepted}, {"reasons", r.verdict.reasons}};
-  j["notes"] = r.notes;
-  j["hip_yaw_pitch_model"] = r.hip_yaw_pitch_model;
-  j["diff"] = name_of(r.diff);
-  j["corner_residual"] = name_of(r.corner_residual);
-  j["parameters"] = json::array();
+namespace {
+
+using nlohmann::json;
+
+json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json parameters_json(const CalibrationResult& r) {
+  json out = json::array();
   for (int i = 0; i < kNumParams; ++i) {
     json p = {{"name", kParamNames[i]},
               {"estimated", static_cast<bool>(r.enabled[i])},
@@ -244,8 +239,12 @@ std::string result_json(const CalibrationResult& r) {
               {"std_deg", finite_or_null(util::rad_to_deg(r.std_rad[i]))},
               {"description", param_description(i)}};
     if (r.truth_rad) p["truth_deg"] = util::rad_to_deg((*r.truth_rad)[i]);
-    j["parameters"].push_back(p);
+    out.push_back(p);
   }
+  return out;
+}
+
+json covariance_json(const CalibrationResult& r) {
   json cov = json::array();
   for (Eigen::Index row = 0; row < r.covariance_rad2.rows(); ++row) {
     json line = json::array();
@@ -255,7 +254,67 @@ std::string result_json(const CalibrationResult& r) {
   }
   json cov_names = json::array();
   for (int p : r.covariance_params) cov_names.push_back(kParamNames[p]);
-  j["covariance_rad2"] = {{"parameters", cov_names}, {"matrix", cov}, {"std_scale", r.std_scale}};
+  return {{"parameters", cov_names}, {"matrix", cov}, {"std_scale", r.std_scale}};
+}
+
+json stages_json(const CalibrationResult& r) {
+  json out = json::array();
+  for (const StageReport& s : r.stages) {
+    out.push_back({{"name", s.name},
+                   {"start", s.start},
+                   {"termination", s.termination},
+                   {"iterations", s.iterations},
+                   {"initial_cost", s.initial_cost},
+                   {"final_cost", s.final_cost},
+                   {"time_s", s.time_s}});
+  }
+  return out;
+}
+
+json samples_json(const CalibrationResult& r) {
+  json out = json::array();
+  for (const SampleStats& s : r.samples) {
+    out.push_back({{"id", s.id},
+                   {"camera", s.camera},
+                   {"corners", s.corners},
+                   {"rms_px", s.rms_px},
+                   {"max_px", s.max_px},
+                   {"ground_rms_mm", finite_or_null(s.ground_rms_m * 1e3)},
+                   {"loop_position_mm", s.loop_position_m * 1e3},
+                   {"loop_rotation_deg", util::rad_to_deg(s.loop_rotation_rad)},
+                   {"inertial_roll_deg", util::rad_to_deg(s.inertial_roll_rad)},
+                   {"inertial_pitch_deg", util::rad_to_deg(s.inertial_pitch_rad)}});
+  }
+  return out;
+}
+
+json corners_json(const CalibrationResult& r) {
+  json out = json::array();
+  for (const CornerStats& c : r.corners) {
+    out.push_back({{"sample", c.sample},
+                   {"id", c.corner_id},
+                   {"du_px", finite_or_null(c.reprojection_px.x())},
+                   {"dv_px", finite_or_null(c.reprojection_px.y())},
+                   {"ground_dx_mm", finite_or_null(c.ground_m.x() * 1e3)},
+                   {"ground_dy_mm", finite_or_null(c.ground_m.y() * 1e3)}});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string result_json(const CalibrationResult& r) {
+  json j;
+  j["format"] = "naoloop-calibration-result";
+  j["version"] = 1;
+  j["robot_id"] = r.robot_id;
+  j["verdict"] = {{"accepted", r.verdict.accepted}, {"reasons", r.verdict.reasons}};
+  j["notes"] = r.notes;
+  j["hip_yaw_pitch_model"] = r.hip_yaw_pitch_model;
+  j["diff"] = name_of(r.diff);
+  j["corner_residual"] = name_of(r.corner_residual);
+  j["parameters"] = parameters_json(r);
+  j["covariance_rad2"] = covariance_json(r);
   j["convergence"] = {{"converged", r.converged},
                       {"termination", r.termination},
                       {"starts_tried", r.starts_tried},
@@ -266,16 +325,7 @@ std::string result_json(const CalibrationResult& r) {
                       {"residuals", r.residuals},
                       {"free_parameters", r.free_parameters},
                       {"solve_time_s", r.solve_time_s}};
-  j["stages"] = json::array();
-  for (const StageReport& s : r.stages) {
-    j["stages"].push_back({{"name", s.name},
-                           {"start", s.start},
-                           {"termination", s.termination},
-                           {"iterations", s.iterations},
-                           {"initial_cost", s.initial_cost},
-                           {"final_cost", s.final_cost},
-                           {"time_s", s.time_s}});
-  }
+  j["stages"] = stages_json(r);
   j["statistics"] = {{"rms_px", r.rms_px},
                      {"max_px", r.max_px},
                      {"ground_rms_mm", finite_or_null(r.ground_rms_m * 1e3)},
@@ -288,28 +338,8 @@ std::string result_json(const CalibrationResult& r) {
         {"torso_roll_deg", util::rad_to_deg(r.task_std.torso_roll_rad)},
         {"torso_pitch_deg", util::rad_to_deg(r.task_std.torso_pitch_rad)}};
   }
-  j["samples"] = json::array();
-  for (const SampleStats& s : r.samples) {
-    j["samples"].push_back({{"id", s.id},
-                            {"camera", s.camera},
-                            {"corners", s.corners},
-                            {"rms_px", s.rms_px},
-                            {"max_px", s.max_px},
-                            {"ground_rms_mm", finite_or_null(s.ground_rms_m * 1e3)},
-                            {"loop_position_mm", s.loop_position_m * 1e3},
-                            {"loop_rotation_deg", util::rad_to_deg(s.loop_rotation_rad)},
-                            {"inertial_roll_deg", util::rad_to_deg(s.inertial_roll_rad)},
-                            {"inertial_pitch_deg", util::rad_to_deg(s.inertial_pitch_rad)}});
-  }
-  j["corners"] = json::array();
-  for (const CornerStats& c : r.corners) {
-    j["corners"].push_back({{"sample", c.sample},
-                            {"id", c.corner_id},
-                            {"du_px", finite_or_null(c.reprojection_px.x())},
-                            {"dv_px", finite_or_null(c.reprojection_px.y())},
-                            {"ground_dx_mm", finite_or_null(c.ground_m.x() * 1e3)},
-                            {"ground_dy_mm", finite_or_null(c.ground_m.y() * 1e3)}});
-  }
+  j["samples"] = samples_json(r);
+  j["corners"] = corners_json(r);
   return j.dump(2);
 }
 

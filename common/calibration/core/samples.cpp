@@ -36,18 +36,101 @@ double number(const json& j, const std::string& key, const std::string& where) {
   return j[key].get<double>();
 }
 
-}  // namespace
-
-SampleSet parse_samples_json(const std::string& text, const std::string& source_name) {
-  json root;
+// The document, or an InputError naming the place and the problem.
+json parse_document(const std::string& text, const std::string& source_name) {
   try {
-    root = json::parse(text);
+    return json::parse(text);
   } catch (const json::exception& e) {
     // nlohmann's text without its "[json.exception.parse_error.101] " tag: the place and the problem.
     const std::string what = e.what();
     const auto tag_end = what.rfind("[json.exception", 0) == 0 ? what.find("] ") : std::string::npos;
     fail(source_name, "not valid JSON: " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
   }
+}
+
+// Joint readings by name; a null (NaN is not JSON) reads as NaN so validation names it.
+void parse_joint_angles(const json& js, const std::string& where, CalibrationSample& s) {
+  if (!js.contains("joint_angles_rad") || !js["joint_angles_rad"].is_object())
+    fail(where, "missing 'joint_angles_rad'");
+  for (const auto& [name, value] : js["joint_angles_rad"].items()) {
+    if (value.is_null()) {
+      s.joint_angles_rad[name] = std::nan("");
+    } else if (!value.is_number()) {
+      fail(where, "joint '" + name + "' is not a number");
+    } else {
+      s.joint_angles_rad[name] = value.get<double>();
+    }
+  }
+}
+
+void parse_corners(const json& js, const std::string& where, CalibrationSample& s) {
+  if (!js.contains("corners") || !js["corners"].is_array()) fail(where, "missing 'corners' array");
+  check_count(js["corners"].size(), kMaxCornersPerSample, where + ": corners", "corners");
+  for (std::size_t corner = 0; corner < js["corners"].size(); ++corner) {
+    const json& jc = js["corners"][corner];
+    if (!jc.contains("id")) fail(where, "a corner has no integer 'id'");
+    CornerObservation c;
+    c.id = config::json_integer<int>(jc["id"], where, "corners[" + std::to_string(corner) + "].id", 0,
+                                     std::numeric_limits<int>::max());
+    const std::string cw = where + " corner " + std::to_string(c.id);
+    for (int k = 0; k < 2; ++k) {
+      const char* key = k == 0 ? "u_px" : "v_px";
+      if (jc.contains(key) && jc[key].is_null()) {
+        c.uv_px[k] = std::nan("");
+      } else {
+        c.uv_px[k] = number(jc, key, cw);
+      }
+    }
+    s.corners.push_back(c);
+  }
+}
+
+CalibrationSample parse_sample(const json& js, int index, const std::string& source_name) {
+  CalibrationSample s;
+  s.id =
+      js.contains("id") && js["id"].is_string() ? js["id"].get<std::string>() : "s" + std::to_string(index);
+  const std::string where = source_name + ": sample " + std::to_string(index) + " ('" + s.id + "')";
+  if (!js.contains("camera") || !js["camera"].is_string()) fail(where, "missing 'camera'");
+  s.camera = js["camera"].get<std::string>();
+  parse_joint_angles(js, where, s);
+  if (js.contains("inertial_rad") && !js["inertial_rad"].is_null()) {
+    const json& ji = js["inertial_rad"];
+    s.inertial = InertialAngles{number(ji, "roll", where + " inertial_rad"),
+                                number(ji, "pitch", where + " inertial_rad")};
+  }
+  if (js.contains("image_size_px")) {
+    const json& size = js["image_size_px"];
+    if (!size.is_array() || size.size() != 2) {
+      fail(where, "'image_size_px' must be [width, height], each at most " + std::to_string(kMaxImageSidePx));
+    }
+    s.image_width_px = config::json_integer<int>(size[0], where, "image_size_px[0]", 0, kMaxImageSidePx);
+    s.image_height_px = config::json_integer<int>(size[1], where, "image_size_px[1]", 0, kMaxImageSidePx);
+  }
+  if (js.contains("image") && js["image"].is_string()) s.image_path = js["image"].get<std::string>();
+  if (js.contains("approach_sign")) {
+    s.approach_sign = config::json_integer<int>(js["approach_sign"], where, "approach_sign", -1, 1);
+  }
+  parse_corners(js, where, s);
+  return s;
+}
+
+// The simulated truth, when the file carries one.
+void parse_truth(const json& root, const std::string& source_name, SampleSet& set) {
+  if (!(root.contains("truth") && root["truth"].is_object() && root["truth"].contains("offsets_deg"))) return;
+  ParamVector truth{};
+  for (const auto& [name, value] : root["truth"]["offsets_deg"].items()) {
+    const auto p = param_from_name(name);
+    if (!p) fail(source_name, "truth: unknown parameter '" + name + "'");
+    if (!value.is_number()) fail(source_name, "truth: '" + name + "' is not a number");
+    truth[*p] = util::deg_to_rad(value.get<double>());
+  }
+  set.truth_rad = truth;
+}
+
+}  // namespace
+
+SampleSet parse_samples_json(const std::string& text, const std::string& source_name) {
+  const json root = parse_document(text, source_name);
   if (!root.is_object()) fail(source_name, "top level is not an object");
   if (root.value("format", std::string()) != kSamplesFormat) {
     fail(source_name, std::string("'format' must be \"") + kSamplesFormat + "\"");
@@ -63,75 +146,8 @@ SampleSet parse_samples_json(const std::string& text, const std::string& source_
   if (!root.contains("samples") || !root["samples"].is_array()) fail(source_name, "missing 'samples' array");
   check_count(root["samples"].size(), kMaxSamples, source_name + ": samples", "samples");
   int index = 0;
-  for (const json& js : root["samples"]) {
-    CalibrationSample s;
-    s.id =
-        js.contains("id") && js["id"].is_string() ? js["id"].get<std::string>() : "s" + std::to_string(index);
-    const std::string where = source_name + ": sample " + std::to_string(index) + " ('" + s.id + "')";
-    if (!js.contains("camera") || !js["camera"].is_string()) fail(where, "missing 'camera'");
-    s.camera = js["camera"].get<std::string>();
-    if (!js.contains("joint_angles_rad") || !js["joint_angles_rad"].is_object())
-      fail(where, "missing 'joint_angles_rad'");
-    for (const auto& [name, value] : js["joint_angles_rad"].items()) {
-      // NaN is not JSON; a null written in its place reads as NaN so validation names it.
-      if (value.is_null()) {
-        s.joint_angles_rad[name] = std::nan("");
-      } else if (!value.is_number()) {
-        fail(where, "joint '" + name + "' is not a number");
-      } else {
-        s.joint_angles_rad[name] = value.get<double>();
-      }
-    }
-    if (js.contains("inertial_rad") && !js["inertial_rad"].is_null()) {
-      const json& ji = js["inertial_rad"];
-      s.inertial = InertialAngles{number(ji, "roll", where + " inertial_rad"),
-                                  number(ji, "pitch", where + " inertial_rad")};
-    }
-    if (js.contains("image_size_px")) {
-      const json& size = js["image_size_px"];
-      if (!size.is_array() || size.size() != 2) {
-        fail(where,
-             "'image_size_px' must be [width, height], each at most " + std::to_string(kMaxImageSidePx));
-      }
-      s.image_width_px = config::json_integer<int>(size[0], where, "image_size_px[0]", 0, kMaxImageSidePx);
-      s.image_height_px = config::json_integer<int>(size[1], where, "image_size_px[1]", 0, kMaxImageSidePx);
-    }
-    if (js.contains("image") && js["image"].is_string()) s.image_path = js["image"].get<std::string>();
-    if (js.contains("approach_sign")) {
-      s.approach_sign = config::json_integer<int>(js["approach_sign"], where, "approach_sign", -1, 1);
-    }
-    if (!js.contains("corners") || !js["corners"].is_array()) fail(where, "missing 'corners' array");
-    check_count(js["corners"].size(), kMaxCornersPerSample, where + ": corners", "corners");
-    for (std::size_t corner = 0; corner < js["corners"].size(); ++corner) {
-      const json& jc = js["corners"][corner];
-      if (!jc.contains("id")) fail(where, "a corner has no integer 'id'");
-      CornerObservation c;
-      c.id = config::json_integer<int>(jc["id"], where, "corners[" + std::to_string(corner) + "].id", 0,
-                                       std::numeric_limits<int>::max());
-      const std::string cw = where + " corner " + std::to_string(c.id);
-      for (int k = 0; k < 2; ++k) {
-        const char* key = k == 0 ? "u_px" : "v_px";
-        if (jc.contains(key) && jc[key].is_null()) {
-          c.uv_px[k] = std::nan("");
-        } else {
-          c.uv_px[k] = number(jc, key, cw);
-        }
-      }
-      s.corners.push_back(c);
-    }
-    set.samples.push_back(std::move(s));
-    ++index;
-  }
-  if (root.contains("truth") && root["truth"].is_object() && root["truth"].contains("offsets_deg")) {
-    ParamVector truth{};
-    for (const auto& [name, value] : root["truth"]["offsets_deg"].items()) {
-      const auto p = param_from_name(name);
-      if (!p) fail(source_name, "truth: unknown parameter '" + name + "'");
-      if (!value.is_number()) fail(source_name, "truth: '" + name + "' is not a number");
-      truth[*p] = util::deg_to_rad(value.get<double>());
-    }
-    set.truth_rad = truth;
-  }
+  for (const json& js : root["samples"]) set.samples.push_back(parse_sample(js, index++, source_name));
+  parse_truth(root, source_name, set);
   check_sample_set(set);
   return set;
 }

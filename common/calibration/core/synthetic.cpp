@@ -8,6 +8,92 @@
 
 namespace naoloop::calibration {
 
+namespace {
+
+// The true joint angles of a pose: HipYawPitch and the leg joints of each leg, head yaw and pitch.
+struct TrueAngles {
+  std::array<double, 6> left{}, right{};
+  std::array<double, 2> head{};
+};
+
+// From the stance by inverse kinematics, or as given (then checked to put the right foot in the
+// template).
+TrueAngles true_angles(const CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
+                       const SyntheticPose& pose, const ParamVector& dq, const SyntheticOptions& options,
+                       const std::string& where) {
+  TrueAngles t;
+  if (pose.true_joint_angles_rad.empty()) {
+    kinematics::StanceSolution stance;
+    try {
+      stance = kinematics::solve_stance(setup.model, feet, pose.stance, dq[kRHipYawPitchDelta]);
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(where + ": " + e.what());
+    }
+    if (options.check_joint_limits && !stance.within_limits()) {
+      throw std::invalid_argument(where + ": outside the joint limits: " + stance.limit_violations.front());
+    }
+    t.left = stance.left_leg_rad;
+    t.right = stance.right_leg_rad;
+    t.head = stance.head_rad;
+    return t;
+  }
+  auto get = [&](const char* name) {
+    const auto it = pose.true_joint_angles_rad.find(name);
+    if (it == pose.true_joint_angles_rad.end())
+      throw std::invalid_argument(where + ": joint '" + std::string(name) + "' missing");
+    return it->second;
+  };
+  for (int i = 0; i < 6; ++i) t.left[i] = get(kinematics::kLeftLegJointNames[i]);
+  t.right[0] = t.left[0] + dq[kRHipYawPitchDelta];
+  for (int i = 1; i < 6; ++i) t.right[i] = get(kinematics::kRightLegJointNames[i]);
+  for (int i = 0; i < 2; ++i) t.head[i] = get(kinematics::kHeadJointNames[i]);
+  const kinematics::Transformd rsole = feet.left_sole_in_feet *
+                                       setup.model.torso_in_sole(kinematics::Leg::kLeft, t.left.data()) *
+                                       setup.model.sole_in_torso(kinematics::Leg::kRight, t.right.data());
+  if ((rsole.translation - feet.right_sole_in_feet.translation).norm() > 1e-6 ||
+      (rsole.rotation - feet.right_sole_in_feet.rotation).norm() > 1e-6) {
+    throw std::invalid_argument(where + ": the true joint angles do not put the right foot in the template");
+  }
+  return t;
+}
+
+// Measured angles: q = theta - dq; the robot has one HipYawPitch encoder.
+SampleKinematics measured_angles(const TrueAngles& t, const ParamVector& dq, const std::string& camera) {
+  SampleKinematics measured;
+  measured.camera = kinematics::camera_from_name(camera);
+  measured.left_rad[0] = t.left[0] - dq[kHipYawPitch];
+  for (int i = 1; i < 6; ++i) {
+    measured.left_rad[i] = t.left[i] - dq[kLHipRoll + i - 1];
+    measured.right_rad[i] = t.right[i] - dq[kRHipRoll + i - 1];
+  }
+  measured.right_rad[0] = measured.left_rad[0];
+  measured.head_rad = {t.head[0] - dq[kHeadYaw], t.head[1] - dq[kHeadPitch]};
+  return measured;
+}
+
+// The encoder noise on the readings, in the random stream's order.
+void add_joint_noise(double sigma_rad, std::mt19937& rng, std::normal_distribution<double>& normal,
+                     SampleKinematics& measured) {
+  const double hyp_noise = sigma_rad * normal(rng);
+  measured.left_rad[0] += hyp_noise;
+  for (int i = 1; i < 6; ++i) {
+    measured.left_rad[i] += sigma_rad * normal(rng);
+    measured.right_rad[i] += sigma_rad * normal(rng);
+  }
+  for (double& h : measured.head_rad) h += sigma_rad * normal(rng);
+}
+
+void write_joint_angles(const SampleKinematics& measured, CalibrationSample& sample) {
+  for (int i = 0; i < 6; ++i)
+    sample.joint_angles_rad[kinematics::kLeftLegJointNames[i]] = measured.left_rad[i];
+  for (int i = 1; i < 6; ++i)
+    sample.joint_angles_rad[kinematics::kRightLegJointNames[i]] = measured.right_rad[i];
+  sample.joint_angles_rad["HeadYaw"] = measured.head_rad[0];
+  sample.joint_angles_rad["HeadPitch"] = measured.head_rad[1];
+}
+
+}  // namespace
+
 SampleSet make_synthetic_samples(const CalibrationSetup& setup, const kinematics::FeetPlacement& feet,
                                  const std::vector<SyntheticPose>& poses, const SyntheticOptions& options) {
   const ParamVector& dq = options.hidden_offsets_rad;
@@ -27,53 +113,8 @@ SampleSet make_synthetic_samples(const CalibrationSetup& setup, const kinematics
     if (options.image_width_px > 0)
       intrinsics = intrinsics.scaled_to(options.image_width_px, options.image_height_px);
 
-    // True angles.
-    std::array<double, 6> left{}, right{};
-    std::array<double, 2> head{};
-    if (pose.true_joint_angles_rad.empty()) {
-      kinematics::StanceSolution stance;
-      try {
-        stance = kinematics::solve_stance(setup.model, feet, pose.stance, dq[kRHipYawPitchDelta]);
-      } catch (const std::runtime_error& e) {
-        throw std::invalid_argument(where + ": " + e.what());
-      }
-      if (options.check_joint_limits && !stance.within_limits()) {
-        throw std::invalid_argument(where + ": outside the joint limits: " + stance.limit_violations.front());
-      }
-      left = stance.left_leg_rad;
-      right = stance.right_leg_rad;
-      head = stance.head_rad;
-    } else {
-      auto get = [&](const char* name) {
-        const auto it = pose.true_joint_angles_rad.find(name);
-        if (it == pose.true_joint_angles_rad.end())
-          throw std::invalid_argument(where + ": joint '" + std::string(name) + "' missing");
-        return it->second;
-      };
-      for (int i = 0; i < 6; ++i) left[i] = get(kinematics::kLeftLegJointNames[i]);
-      right[0] = left[0] + dq[kRHipYawPitchDelta];
-      for (int i = 1; i < 6; ++i) right[i] = get(kinematics::kRightLegJointNames[i]);
-      for (int i = 0; i < 2; ++i) head[i] = get(kinematics::kHeadJointNames[i]);
-      const kinematics::Transformd rsole = feet.left_sole_in_feet *
-                                           setup.model.torso_in_sole(kinematics::Leg::kLeft, left.data()) *
-                                           setup.model.sole_in_torso(kinematics::Leg::kRight, right.data());
-      if ((rsole.translation - feet.right_sole_in_feet.translation).norm() > 1e-6 ||
-          (rsole.rotation - feet.right_sole_in_feet.rotation).norm() > 1e-6) {
-        throw std::invalid_argument(where +
-                                    ": the true joint angles do not put the right foot in the template");
-      }
-    }
-
-    // Measured angles: q = theta - dq; the robot has one HipYawPitch encoder.
-    SampleKinematics measured;
-    measured.camera = kinematics::camera_from_name(pose.camera);
-    measured.left_rad[0] = left[0] - dq[kHipYawPitch];
-    for (int i = 1; i < 6; ++i) {
-      measured.left_rad[i] = left[i] - dq[kLHipRoll + i - 1];
-      measured.right_rad[i] = right[i] - dq[kRHipRoll + i - 1];
-    }
-    measured.right_rad[0] = measured.left_rad[0];
-    measured.head_rad = {head[0] - dq[kHeadYaw], head[1] - dq[kHeadPitch]};
+    SampleKinematics measured =
+        measured_angles(true_angles(setup, feet, pose, dq, options, where), dq, pose.camera);
 
     // What the camera and the inertial unit see (through the true model: q + dq = theta).
     const kinematics::Transformd optical_feet = model.optical_in_feet(dq.data(), measured).inverse();
@@ -101,21 +142,8 @@ SampleSet make_synthetic_samples(const CalibrationSetup& setup, const kinematics
       sample.inertial = InertialAngles{rp(0) + dq[kImuRoll] + options.inertial_noise_rad * normal(rng),
                                        rp(1) + dq[kImuPitch] + options.inertial_noise_rad * normal(rng)};
     }
-    if (options.joint_noise_rad > 0) {
-      const double hyp_noise = options.joint_noise_rad * normal(rng);
-      measured.left_rad[0] += hyp_noise;
-      for (int i = 1; i < 6; ++i) {
-        measured.left_rad[i] += options.joint_noise_rad * normal(rng);
-        measured.right_rad[i] += options.joint_noise_rad * normal(rng);
-      }
-      for (double& h : measured.head_rad) h += options.joint_noise_rad * normal(rng);
-    }
-    for (int i = 0; i < 6; ++i)
-      sample.joint_angles_rad[kinematics::kLeftLegJointNames[i]] = measured.left_rad[i];
-    for (int i = 1; i < 6; ++i)
-      sample.joint_angles_rad[kinematics::kRightLegJointNames[i]] = measured.right_rad[i];
-    sample.joint_angles_rad["HeadYaw"] = measured.head_rad[0];
-    sample.joint_angles_rad["HeadPitch"] = measured.head_rad[1];
+    if (options.joint_noise_rad > 0) add_joint_noise(options.joint_noise_rad, rng, normal, measured);
+    write_joint_angles(measured, sample);
     set.samples.push_back(std::move(sample));
   }
   return set;
