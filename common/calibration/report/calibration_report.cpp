@@ -137,6 +137,153 @@ td.num { text-align: right; font-family: monospace; }
 .key-a { color: #03e; font-weight: bold; }
 )";
 
+// The page's head: title, robot, session, when, and the notes under the header.
+void write_header(std::ostringstream& h, const ReportOptions& o, const std::string& robot,
+                  const calibration::SampleSet& samples) {
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escape(o.title)
+    << " - " << escape(robot) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n";
+  h << "<h1>" << escape(o.title) << "</h1>\n<p>robot <b>" << escape(robot) << "</b>";
+  if (!o.session_id.empty()) h << ", session <b>" << escape(o.session_id) << "</b>";
+  {
+    const std::time_t t = std::time(nullptr);
+    char when[32];
+    std::strftime(when, sizeof(when), "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
+    h << "; " << samples.samples.size() << " samples; written " << when << "</p>\n";
+  }
+  h << "<p class=\"note\">before: " << escape(o.before_label) << "; after: the estimate. Angles in degrees; "
+    << "true angle = measured + offset.</p>\n";
+  for (const auto& note : o.notes) h << "<p class=\"note\">" << escape(note) << "</p>\n";
+}
+
+void write_verdict(std::ostringstream& h, const calibration::CalibrationResult& result,
+                   const ReportFigures& figures) {
+  h << "<h2>Verdict</h2>\n<div class=\"" << (result.verdict.accepted ? "accepted" : "rejected") << "\"><b>"
+    << (result.verdict.accepted ? "accepted" : "rejected") << "</b>";
+  if (!result.verdict.reasons.empty()) {
+    h << "<ul>\n";
+    for (const auto& reason : result.verdict.reasons) h << "<li>" << escape(reason) << "</li>\n";
+    h << "</ul>";
+  }
+  h << "</div>\n<table>\n"
+    << "<tr><th>reprojection rms, before</th><td class=\"num\">" << fmt(figures.rms_before_px)
+    << " px</td></tr>\n"
+    << "<tr><th>reprojection rms, after</th><td class=\"num\">" << fmt(figures.rms_after_px)
+    << " px</td></tr>\n"
+    << "<tr><th>largest corner error, after</th><td class=\"num\">" << fmt(figures.max_after_px)
+    << " px</td></tr>\n";
+  if (result.residuals > 0) {
+    h << "<tr><th>solver</th><td>" << escape(result.termination) << ", " << result.starts_tried
+      << " start(s), " << result.residuals << " residuals, " << result.free_parameters
+      << " parameters, condition number " << fmt(result.condition_number, 0) << ", reduced chi2 "
+      << fmt(result.reduced_chi2) << "</td></tr>\n";
+  }
+  if (!result.hip_yaw_pitch_model.empty()) {
+    h << "<tr><th>HipYawPitch</th><td>" << escape(result.hip_yaw_pitch_model) << "</td></tr>\n";
+  }
+  h << "</table>\n";
+  for (const auto& note : result.notes) h << "<p class=\"note\">" << escape(note) << "</p>\n";
+}
+
+void write_parameters(std::ostringstream& h, const calibration::CalibrationResult& result,
+                      const calibration::ParamVector& before_rad, const ReportOptions& o) {
+  h << "<h2>Parameters</h2>\n<table>\n<tr><th>parameter</th><th>before deg</th><th>estimate deg</th>"
+    << "<th>sigma deg</th><th>change deg</th>";
+  if (o.truth_rad) h << "<th>true deg</th><th>error deg</th><th>|error| / sigma</th>";
+  h << "</tr>\n";
+  std::string fixed;
+  for (int p = 0; p < calibration::kNumParams; ++p) {
+    if (!result.enabled[p]) {
+      fixed += (fixed.empty() ? "" : ", ") + std::string(calibration::kParamNames[p]);
+      continue;
+    }
+    const double est = result.estimate_rad[p];
+    h << "<tr><td>" << calibration::kParamNames[p] << "</td><td class=\"num\">" << fmt(before_rad[p] * kDeg)
+      << "</td><td class=\"num\">" << fmt(est * kDeg) << "</td><td class=\"num\">"
+      << fmt(result.std_rad[p] * kDeg) << "</td><td class=\"num\">" << fmt((est - before_rad[p]) * kDeg)
+      << "</td>";
+    if (o.truth_rad) {
+      const double error = est - (*o.truth_rad)[p];
+      h << "<td class=\"num\">" << fmt((*o.truth_rad)[p] * kDeg) << "</td><td class=\"num\">"
+        << fmt(error * kDeg) << "</td><td class=\"num\">" << fmt(std::abs(error) / result.std_rad[p], 2)
+        << "</td>";
+    }
+    h << "</tr>\n";
+  }
+  h << "</table>\n";
+  if (!fixed.empty()) h << "<p class=\"note\">not estimated (held at 0): " << escape(fixed) << "</p>\n";
+}
+
+void write_ground_projection(std::ostringstream& h, const ReportOptions& o) {
+  h << "<h2>Ground projection</h2>\n";
+  if (!o.ground.empty()) {
+    h << "<p class=\"note\">A ground point straight ahead, seen with the true parameters and projected back "
+         "to "
+         "the ground with the before and the estimated ones (simulation: the truth is known).</p>\n"
+      << "<table>\n<tr><th>camera</th><th>distance m</th><th>error before mm</th><th>error after "
+         "mm</th></tr>\n";
+    for (const auto& g : o.ground) {
+      h << "<tr><td>" << escape(g.camera) << "</td><td class=\"num\">" << fmt(g.distance_m, 1)
+        << "</td><td class=\"num\">" << fmt(g.before_error_m * 1000, 1) << "</td><td class=\"num\">"
+        << fmt(g.after_error_m * 1000, 1) << "</td></tr>\n";
+    }
+    h << "</table>\n";
+  } else {
+    h << "<p class=\"note\">Against a known truth: not available (no truth for a real robot). The per-sample "
+         "table gives where the detected corners' rays meet the ground against the corners' known "
+         "places.</p>\n";
+  }
+}
+
+void write_sample_table(std::ostringstream& h, const ReportFigures& figures, int missing) {
+  h << "<h2>Residuals per sample</h2>\n";
+  if (missing > 0) {
+    h << "<p class=\"missing\">" << missing << " of " << figures.samples.size()
+      << " samples have no stored image: their corners are drawn on a grey canvas of the image size.</p>\n";
+  }
+  h << "<p><img src=\"rms_per_sample.png\" alt=\"rms per sample, before and after\"> "
+       "<img src=\"corner_residuals.png\" alt=\"corner residuals after calibration\"></p>\n";
+  h << "<table>\n<tr><th>sample</th><th>camera</th><th>corners</th><th>rms before px</th><th>rms after "
+       "px</th>"
+       "<th>max after px</th><th>ground rms before mm</th><th>ground rms after mm</th><th>image</th></tr>\n";
+  for (const SampleFigure& f : figures.samples) {
+    h << "<tr><td><a href=\"#sample-" << escape(file_safe(f.id)) << "\">" << escape(f.id) << "</a></td><td>"
+      << escape(f.camera) << "</td><td class=\"num\">" << f.corners.size() << "</td><td class=\"num\">"
+      << fmt(f.rms_before_px) << "</td><td class=\"num\">" << fmt(f.rms_after_px) << "</td><td class=\"num\">"
+      << fmt(f.max_after_px) << "</td><td class=\"num\">" << fmt(f.ground_rms_before_m * 1000, 1)
+      << "</td><td class=\"num\">" << fmt(f.ground_rms_after_m * 1000, 1) << "</td><td>"
+      << (f.image_missing ? "<span class=\"missing\">missing</span>"
+                          : std::to_string(f.width_px) + "x" + std::to_string(f.height_px))
+      << "</td></tr>\n";
+  }
+  h << "</table>\n";
+}
+
+void write_images(std::ostringstream& h, const ReportFigures& figures) {
+  h << "<h2>Images</h2>\n<p><span class=\"key-d\">+ green cross</span>: detected corner; "
+       "<span class=\"key-b\">o red circle</span>: predicted with the before parameters (line from the "
+       "detected "
+       "corner); <span class=\"key-a\">o blue circle</span>: predicted with the estimate.</p>\n";
+  for (const SampleFigure& f : figures.samples) {
+    h << "<div class=\"sample\" id=\"sample-" << escape(file_safe(f.id)) << "\">\n<h3>" << escape(f.id)
+      << " (" << escape(f.camera) << " camera): rms " << fmt(f.rms_before_px, 2) << " px before, "
+      << fmt(f.rms_after_px, 2) << " px after"
+      << (f.image_missing ? " <span class=\"missing\">image missing</span>" : "") << "</h3>\n"
+      << "<img src=\"" << escape(f.image_file) << "\" alt=\"sample " << escape(f.id) << "\">\n"
+      << "<details><summary>corner residuals (" << f.corners.size() << ")</summary>\n<table>\n"
+      << "<tr><th>corner</th><th>detected u</th><th>detected v</th><th>after du</th><th>after dv</th>"
+         "<th>|after| px</th><th>|before| px</th><th>ground after mm</th></tr>\n";
+    for (const CornerFigure& c : f.corners) {
+      const Eigen::Vector2d r = c.after_px - c.detected_px;
+      h << "<tr><td class=\"num\">" << c.id << "</td><td class=\"num\">" << fmt(c.detected_px.x(), 2)
+        << "</td><td class=\"num\">" << fmt(c.detected_px.y(), 2) << "</td><td class=\"num\">" << fmt(r.x())
+        << "</td><td class=\"num\">" << fmt(r.y()) << "</td><td class=\"num\">" << fmt(r.norm())
+        << "</td><td class=\"num\">" << fmt((c.before_px - c.detected_px).norm(), 2)
+        << "</td><td class=\"num\">" << fmt(c.ground_after_m * 1000, 1) << "</td></tr>\n";
+    }
+    h << "</table>\n</details>\n</div>\n";
+  }
+}
+
 }  // namespace
 
 ReportFigures write_calibration_report(const std::string& dir, const calibration::CalibrationSetup& setup,
@@ -171,141 +318,13 @@ ReportFigures write_calibration_report(const std::string& dir, const calibration
 
   const std::string robot = o.robot_id.empty() ? samples.robot_id : o.robot_id;
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escape(o.title)
-    << " - " << escape(robot) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n";
-  h << "<h1>" << escape(o.title) << "</h1>\n<p>robot <b>" << escape(robot) << "</b>";
-  if (!o.session_id.empty()) h << ", session <b>" << escape(o.session_id) << "</b>";
-  {
-    const std::time_t t = std::time(nullptr);
-    char when[32];
-    std::strftime(when, sizeof(when), "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
-    h << "; " << samples.samples.size() << " samples; written " << when << "</p>\n";
-  }
-  h << "<p class=\"note\">before: " << escape(o.before_label) << "; after: the estimate. Angles in degrees; "
-    << "true angle = measured + offset.</p>\n";
-  for (const auto& note : o.notes) h << "<p class=\"note\">" << escape(note) << "</p>\n";
-
-  // Verdict.
-  h << "<h2>Verdict</h2>\n<div class=\"" << (result.verdict.accepted ? "accepted" : "rejected") << "\"><b>"
-    << (result.verdict.accepted ? "accepted" : "rejected") << "</b>";
-  if (!result.verdict.reasons.empty()) {
-    h << "<ul>\n";
-    for (const auto& reason : result.verdict.reasons) h << "<li>" << escape(reason) << "</li>\n";
-    h << "</ul>";
-  }
-  h << "</div>\n<table>\n"
-    << "<tr><th>reprojection rms, before</th><td class=\"num\">" << fmt(figures.rms_before_px)
-    << " px</td></tr>\n"
-    << "<tr><th>reprojection rms, after</th><td class=\"num\">" << fmt(figures.rms_after_px)
-    << " px</td></tr>\n"
-    << "<tr><th>largest corner error, after</th><td class=\"num\">" << fmt(figures.max_after_px)
-    << " px</td></tr>\n";
-  if (result.residuals > 0) {
-    h << "<tr><th>solver</th><td>" << escape(result.termination) << ", " << result.starts_tried
-      << " start(s), " << result.residuals << " residuals, " << result.free_parameters
-      << " parameters, condition number " << fmt(result.condition_number, 0) << ", reduced chi2 "
-      << fmt(result.reduced_chi2) << "</td></tr>\n";
-  }
-  if (!result.hip_yaw_pitch_model.empty()) {
-    h << "<tr><th>HipYawPitch</th><td>" << escape(result.hip_yaw_pitch_model) << "</td></tr>\n";
-  }
-  h << "</table>\n";
-  for (const auto& note : result.notes) h << "<p class=\"note\">" << escape(note) << "</p>\n";
-
-  // Parameters.
-  h << "<h2>Parameters</h2>\n<table>\n<tr><th>parameter</th><th>before deg</th><th>estimate deg</th>"
-    << "<th>sigma deg</th><th>change deg</th>";
-  if (o.truth_rad) h << "<th>true deg</th><th>error deg</th><th>|error| / sigma</th>";
-  h << "</tr>\n";
-  std::string fixed;
-  for (int p = 0; p < calibration::kNumParams; ++p) {
-    if (!result.enabled[p]) {
-      fixed += (fixed.empty() ? "" : ", ") + std::string(calibration::kParamNames[p]);
-      continue;
-    }
-    const double est = result.estimate_rad[p];
-    h << "<tr><td>" << calibration::kParamNames[p] << "</td><td class=\"num\">" << fmt(before_rad[p] * kDeg)
-      << "</td><td class=\"num\">" << fmt(est * kDeg) << "</td><td class=\"num\">"
-      << fmt(result.std_rad[p] * kDeg) << "</td><td class=\"num\">" << fmt((est - before_rad[p]) * kDeg)
-      << "</td>";
-    if (o.truth_rad) {
-      const double error = est - (*o.truth_rad)[p];
-      h << "<td class=\"num\">" << fmt((*o.truth_rad)[p] * kDeg) << "</td><td class=\"num\">"
-        << fmt(error * kDeg) << "</td><td class=\"num\">" << fmt(std::abs(error) / result.std_rad[p], 2)
-        << "</td>";
-    }
-    h << "</tr>\n";
-  }
-  h << "</table>\n";
-  if (!fixed.empty()) h << "<p class=\"note\">not estimated (held at 0): " << escape(fixed) << "</p>\n";
+  write_header(h, o, robot, samples);
+  write_verdict(h, result, figures);
+  write_parameters(h, result, before_rad, o);
   write_backlash_table(h, result.backlash, o.backlash_truth_rad);
-
-  // Ground projection.
-  h << "<h2>Ground projection</h2>\n";
-  if (!o.ground.empty()) {
-    h << "<p class=\"note\">A ground point straight ahead, seen with the true parameters and projected back "
-         "to "
-         "the ground with the before and the estimated ones (simulation: the truth is known).</p>\n"
-      << "<table>\n<tr><th>camera</th><th>distance m</th><th>error before mm</th><th>error after "
-         "mm</th></tr>\n";
-    for (const auto& g : o.ground) {
-      h << "<tr><td>" << escape(g.camera) << "</td><td class=\"num\">" << fmt(g.distance_m, 1)
-        << "</td><td class=\"num\">" << fmt(g.before_error_m * 1000, 1) << "</td><td class=\"num\">"
-        << fmt(g.after_error_m * 1000, 1) << "</td></tr>\n";
-    }
-    h << "</table>\n";
-  } else {
-    h << "<p class=\"note\">Against a known truth: not available (no truth for a real robot). The per-sample "
-         "table gives where the detected corners' rays meet the ground against the corners' known "
-         "places.</p>\n";
-  }
-
-  // Samples.
-  h << "<h2>Residuals per sample</h2>\n";
-  if (missing > 0) {
-    h << "<p class=\"missing\">" << missing << " of " << figures.samples.size()
-      << " samples have no stored image: their corners are drawn on a grey canvas of the image size.</p>\n";
-  }
-  h << "<p><img src=\"rms_per_sample.png\" alt=\"rms per sample, before and after\"> "
-       "<img src=\"corner_residuals.png\" alt=\"corner residuals after calibration\"></p>\n";
-  h << "<table>\n<tr><th>sample</th><th>camera</th><th>corners</th><th>rms before px</th><th>rms after "
-       "px</th>"
-       "<th>max after px</th><th>ground rms before mm</th><th>ground rms after mm</th><th>image</th></tr>\n";
-  for (const SampleFigure& f : figures.samples) {
-    h << "<tr><td><a href=\"#sample-" << escape(file_safe(f.id)) << "\">" << escape(f.id) << "</a></td><td>"
-      << escape(f.camera) << "</td><td class=\"num\">" << f.corners.size() << "</td><td class=\"num\">"
-      << fmt(f.rms_before_px) << "</td><td class=\"num\">" << fmt(f.rms_after_px) << "</td><td class=\"num\">"
-      << fmt(f.max_after_px) << "</td><td class=\"num\">" << fmt(f.ground_rms_before_m * 1000, 1)
-      << "</td><td class=\"num\">" << fmt(f.ground_rms_after_m * 1000, 1) << "</td><td>"
-      << (f.image_missing ? "<span class=\"missing\">missing</span>"
-                          : std::to_string(f.width_px) + "x" + std::to_string(f.height_px))
-      << "</td></tr>\n";
-  }
-  h << "</table>\n";
-
-  h << "<h2>Images</h2>\n<p><span class=\"key-d\">+ green cross</span>: detected corner; "
-       "<span class=\"key-b\">o red circle</span>: predicted with the before parameters (line from the "
-       "detected "
-       "corner); <span class=\"key-a\">o blue circle</span>: predicted with the estimate.</p>\n";
-  for (const SampleFigure& f : figures.samples) {
-    h << "<div class=\"sample\" id=\"sample-" << escape(file_safe(f.id)) << "\">\n<h3>" << escape(f.id)
-      << " (" << escape(f.camera) << " camera): rms " << fmt(f.rms_before_px, 2) << " px before, "
-      << fmt(f.rms_after_px, 2) << " px after"
-      << (f.image_missing ? " <span class=\"missing\">image missing</span>" : "") << "</h3>\n"
-      << "<img src=\"" << escape(f.image_file) << "\" alt=\"sample " << escape(f.id) << "\">\n"
-      << "<details><summary>corner residuals (" << f.corners.size() << ")</summary>\n<table>\n"
-      << "<tr><th>corner</th><th>detected u</th><th>detected v</th><th>after du</th><th>after dv</th>"
-         "<th>|after| px</th><th>|before| px</th><th>ground after mm</th></tr>\n";
-    for (const CornerFigure& c : f.corners) {
-      const Eigen::Vector2d r = c.after_px - c.detected_px;
-      h << "<tr><td class=\"num\">" << c.id << "</td><td class=\"num\">" << fmt(c.detected_px.x(), 2)
-        << "</td><td class=\"num\">" << fmt(c.detected_px.y(), 2) << "</td><td class=\"num\">" << fmt(r.x())
-        << "</td><td class=\"num\">" << fmt(r.y()) << "</td><td class=\"num\">" << fmt(r.norm())
-        << "</td><td class=\"num\">" << fmt((c.before_px - c.detected_px).norm(), 2)
-        << "</td><td class=\"num\">" << fmt(c.ground_after_m * 1000, 1) << "</td></tr>\n";
-    }
-    h << "</table>\n</details>\n</div>\n";
-  }
+  write_ground_projection(h, o);
+  write_sample_table(h, figures, missing);
+  write_images(h, figures);
   h << "</body>\n</html>\n";
   figures.index_html = (root / "index.html").string();
   write_file(figures.index_html, h.str());
