@@ -27,6 +27,48 @@ bool is_stiffness_leg(std::size_t j) {
   return j >= index(Joint::kLHipYawPitch) && j <= index(Joint::kRAnkleRoll);
 }
 
+void set_stiffness(const WalkParameters& p, WalkOutput& out) {
+  for (std::size_t j = 0; j < robot::kNumJoints; ++j) {
+    out.stiffness[j] = is_stiffness_leg(j)             ? p.leg_stiffness
+                       : j <= index(Joint::kHeadPitch) ? p.head_stiffness
+                                                       : p.arm_stiffness;
+  }
+}
+
+stability::BalanceInput balance_input(double dt, const WalkSensors& sensors, const WalkOutput& out) {
+  stability::BalanceInput in;
+  in.dt_s = dt;
+  in.gyro_rad_s = sensors.gyro_rad_s;
+  in.torso_roll_rad = sensors.torso_roll_rad;
+  in.torso_pitch_rad = sensors.torso_pitch_rad;
+  in.reference_roll_rad = out.reference_roll_rad;
+  in.reference_pitch_rad = out.reference_pitch_rad;
+  in.fsr_kg = sensors.fsr_kg;
+  in.mode = out.mode;
+  in.support = out.support;
+  in.phase = out.phase;
+  return in;
+}
+
+// The balance offsets added to the targets, then the targets clamped to the joint limits.
+void add_balance_and_clamp(WalkOutput& out) {
+  const stability::BalanceAdjustment& b = out.balance;
+  out.position_rad[index(Joint::kLAnklePitch)] += b.left_ankle_pitch_rad;
+  out.position_rad[index(Joint::kRAnklePitch)] += b.right_ankle_pitch_rad;
+  out.position_rad[index(Joint::kLAnkleRoll)] += b.left_ankle_roll_rad;
+  out.position_rad[index(Joint::kRAnkleRoll)] += b.right_ankle_roll_rad;
+  out.position_rad[index(Joint::kLHipPitch)] += b.left_hip_pitch_rad;
+  out.position_rad[index(Joint::kRHipPitch)] += b.right_hip_pitch_rad;
+  out.position_rad[index(Joint::kLHipRoll)] += b.left_hip_roll_rad;
+  out.position_rad[index(Joint::kRHipRoll)] += b.right_hip_roll_rad;
+  for (std::size_t j = 0; j < robot::kNumJoints; ++j) {
+    const robot::JointLimits lim = robot::joint_limits(static_cast<Joint>(j));
+    const double clamped = std::clamp(out.position_rad[j], lim.lower_rad, lim.upper_rad);
+    if (clamped != out.position_rad[j]) ++out.clamped_joints;
+    out.position_rad[j] = clamped;
+  }
+}
+
 }  // namespace
 
 WalkEngine::WalkEngine(const kinematics::NaoModel& model, WalkParameters parameters)
@@ -122,22 +164,19 @@ void WalkEngine::end_step() {
   stage_time_s_ = 0;
 }
 
-WalkOutput WalkEngine::step(const WalkSensors& sensors, stability::BalanceController* balance) {
-  WalkOutput out;
-  const double dt = sensors.dt_s;
-  if (!started_) {
-    started_ = true;
-    stand_up_from_ = sensors.joint_position_rad;
-    stage_ = Stage::kStandUp;
-    stage_time_s_ = 0;
-  }
+void WalkEngine::start_kick() {
+  kick_pending_ = false;
+  kick_left_ = request_.kick_foot == WalkRequest::KickFoot::kLeft;
+  stage_ = Stage::kKick;
+  stage_time_s_ = 0;
+}
 
-  // 1. Advance the stage's clock and take the transitions it allows.
-  FeetAtPhase feet{};
-  double phase = 0;
-  SupportFoot support = SupportFoot::kBoth;
-  MotionMode mode = MotionMode::kStand;
-  bool kick_left = kick_left_;
+// 1. Advances the stage's clock and takes the transitions it allows (the stand-up writes its targets).
+WalkEngine::StageCycle WalkEngine::advance_stage(const WalkSensors& sensors,
+                                                 stability::BalanceController* balance, WalkOutput& out) {
+  const double dt = sensors.dt_s;
+  StageCycle cycle;
+  cycle.kick_left = kick_left_;
   if (stage_ == Stage::kStandUp) {
     stage_time_s_ += dt;
     if (stage_time_s_ >= parameters_.stand_up_s) {
@@ -149,101 +188,69 @@ WalkOutput WalkEngine::step(const WalkSensors& sensors, stability::BalanceContro
         out.position_rad[j] = stand_up_from_[j] + (stand_pose_[j] - stand_up_from_[j]) * s;
       }
       out.standing_up = true;
-      phase = s;
+      cycle.phase = s;
     }
   }
   if (stage_ == Stage::kStand) {
     if (kick_pending_) {
-      kick_pending_ = false;
-      kick_left_ = request_.kick_foot == WalkRequest::KickFoot::kLeft;
-      stage_ = Stage::kKick;
-      stage_time_s_ = 0;
+      start_kick();
     } else if (request_.mode == MotionMode::kWalk) {
       start_walk();
     }
   }
-  if (stage_ == Stage::kWalk) {
-    stage_time_s_ += dt;
-    double s = stage_time_s_ / parameters_.period_s;
-    const double left_kg = left_load_kg(sensors.fsr_kg), right_kg = right_load_kg(sensors.fsr_kg);
-    const bool swing_left = plan_.support == SupportFoot::kRight;
-    const double swing_kg = swing_left ? left_kg : right_kg, support_kg = swing_left ? right_kg : left_kg;
-    const bool contact_data = left_kg + right_kg >= parameters_.fsr_min_total_kg;
-    const bool switch_now = contact_data ? (s >= parameters_.switch_min_phase && swing_kg > support_kg) ||
-                                               s >= parameters_.switch_timeout_phase
-                                         : s >= 1.0 - 1e-9;
-    if (switch_now) {
-      // The next step starts where the feet are now (the end places when the step ran its course).
-      const FeetAtPhase now = feet_at_phase(applied_plan_, std::min(s, 1.0), parameters_);
-      feet_ = now.places;
-      lift_at_switch_m_ = swing_left ? now.left_lift_m : now.right_lift_m;
-      end_step();
-      if (stage_ == Stage::kWalk) stage_time_s_ = 0;
-      s = 0;
-      if (stage_ == Stage::kStand && kick_pending_) {
-        kick_pending_ = false;
-        kick_left_ = request_.kick_foot == WalkRequest::KickFoot::kLeft;
-        stage_ = Stage::kKick;
-        stage_time_s_ = 0;
-      }
-    }
-    if (stage_ == Stage::kWalk) {
-      phase = std::min(s, 1.0);
-      support = plan_.support;
-      mode = MotionMode::kWalk;
-    }
-  }
+  if (stage_ == Stage::kWalk) advance_walk(dt, sensors, cycle);
   if (stage_ == Stage::kKick) {
     stage_time_s_ += dt;
-    kick_left = kick_left_;
+    cycle.kick_left = kick_left_;
     if (stage_time_s_ >= parameters_.kick.total_s()) {
       stage_ = Stage::kStand;
       stage_time_s_ = 0;
     } else {
-      mode = MotionMode::kKick;
-      support = kick_left ? SupportFoot::kRight : SupportFoot::kLeft;
-      phase = stage_time_s_ / parameters_.kick.total_s();
+      cycle.mode = MotionMode::kKick;
+      cycle.support = cycle.kick_left ? SupportFoot::kRight : SupportFoot::kLeft;
+      cycle.phase = stage_time_s_ / parameters_.kick.total_s();
     }
   }
+  return cycle;
+}
 
-  out.mode = mode;
-  out.support = support;
-  out.phase = phase;
-  out.step_count = step_count_;
-  out.forward_mps = stage_ == Stage::kWalk ? speeds_.forward_mps : 0.0;
-  out.left_mps = stage_ == Stage::kWalk ? speeds_.left_mps : 0.0;
-  out.turn_rad_s = stage_ == Stage::kWalk ? speeds_.turn_rad_s : 0.0;
-  out.reference_pitch_rad = parameters_.torso_pitch_rad;
-  out.reference_roll_rad = 0.0;
-  for (std::size_t j = 0; j < robot::kNumJoints; ++j) {
-    out.stiffness[j] = is_stiffness_leg(j)             ? parameters_.leg_stiffness
-                       : j <= index(Joint::kHeadPitch) ? parameters_.head_stiffness
-                                                       : parameters_.arm_stiffness;
+// The walk's clock: the support switch from foot pressure, then the phase of the step.
+void WalkEngine::advance_walk(double dt, const WalkSensors& sensors, StageCycle& cycle) {
+  stage_time_s_ += dt;
+  double s = stage_time_s_ / parameters_.period_s;
+  const double left_kg = left_load_kg(sensors.fsr_kg), right_kg = right_load_kg(sensors.fsr_kg);
+  const bool swing_left = plan_.support == SupportFoot::kRight;
+  const double swing_kg = swing_left ? left_kg : right_kg, support_kg = swing_left ? right_kg : left_kg;
+  const bool contact_data = left_kg + right_kg >= parameters_.fsr_min_total_kg;
+  const bool switch_now = contact_data ? (s >= parameters_.switch_min_phase && swing_kg > support_kg) ||
+                                             s >= parameters_.switch_timeout_phase
+                                       : s >= 1.0 - 1e-9;
+  if (switch_now) {
+    // The next step starts where the feet are now (the end places when the step ran its course).
+    const FeetAtPhase now = feet_at_phase(applied_plan_, std::min(s, 1.0), parameters_);
+    feet_ = now.places;
+    lift_at_switch_m_ = swing_left ? now.left_lift_m : now.right_lift_m;
+    end_step();
+    if (stage_ == Stage::kWalk) stage_time_s_ = 0;
+    s = 0;
+    if (stage_ == Stage::kStand && kick_pending_) start_kick();
   }
-  if (out.standing_up) return out;
-
-  // 2. The balance controller (it may move the swing foot's landing place).
-  if (balance != nullptr) {
-    stability::BalanceInput in;
-    in.dt_s = dt;
-    in.gyro_rad_s = sensors.gyro_rad_s;
-    in.torso_roll_rad = sensors.torso_roll_rad;
-    in.torso_pitch_rad = sensors.torso_pitch_rad;
-    in.reference_roll_rad = out.reference_roll_rad;
-    in.reference_pitch_rad = out.reference_pitch_rad;
-    in.fsr_kg = sensors.fsr_kg;
-    in.mode = mode;
-    in.support = support;
-    in.phase = phase;
-    out.balance = balance->update(in);
+  if (stage_ == Stage::kWalk) {
+    cycle.phase = std::min(s, 1.0);
+    cycle.support = plan_.support;
+    cycle.mode = MotionMode::kWalk;
   }
+}
 
-  // 3. Where the feet are, then the joints.
+// 3. Where the feet are this cycle (the balance controller may move the swing foot's landing place).
+FeetAtPhase WalkEngine::place_feet(double phase, bool kick_left,
+                                   const stability::BalanceAdjustment& balance) {
+  FeetAtPhase feet{};
   if (stage_ == Stage::kWalk) {
     StepPlan plan = plan_;
     FootPlace& landing = plan.support == SupportFoot::kRight ? plan.end.left : plan.end.right;
-    landing.x_m += out.balance.step_forward_m;
-    landing.y_m += out.balance.step_left_m;
+    landing.x_m += balance.step_forward_m;
+    landing.y_m += balance.step_left_m;
     applied_plan_ = plan;
     feet = feet_at_phase(plan, phase, parameters_);
     // A foot that landed early (before phase 1) goes down over the first half of the next step.
@@ -259,6 +266,37 @@ WalkOutput WalkEngine::step(const WalkSensors& sensors, stability::BalanceContro
   } else {
     feet_ = FeetPlaces{};
   }
+  return feet;
+}
+
+WalkOutput WalkEngine::step(const WalkSensors& sensors, stability::BalanceController* balance) {
+  WalkOutput out;
+  if (!started_) {
+    started_ = true;
+    stand_up_from_ = sensors.joint_position_rad;
+    stage_ = Stage::kStandUp;
+    stage_time_s_ = 0;
+  }
+
+  // 1. Advance the stage's clock and take the transitions it allows.
+  const StageCycle cycle = advance_stage(sensors, balance, out);
+  out.mode = cycle.mode;
+  out.support = cycle.support;
+  out.phase = cycle.phase;
+  out.step_count = step_count_;
+  out.forward_mps = stage_ == Stage::kWalk ? speeds_.forward_mps : 0.0;
+  out.left_mps = stage_ == Stage::kWalk ? speeds_.left_mps : 0.0;
+  out.turn_rad_s = stage_ == Stage::kWalk ? speeds_.turn_rad_s : 0.0;
+  out.reference_pitch_rad = parameters_.torso_pitch_rad;
+  out.reference_roll_rad = 0.0;
+  set_stiffness(parameters_, out);
+  if (out.standing_up) return out;
+
+  // 2. The balance controller (it may move the swing foot's landing place).
+  if (balance != nullptr) out.balance = balance->update(balance_input(sensors.dt_s, sensors, out));
+
+  // 3. Where the feet are, then the joints.
+  const FeetAtPhase feet = place_feet(cycle.phase, cycle.kick_left, out.balance);
   out.position_rad = joints_for(feet.places, feet.left_lift_m, feet.right_lift_m, feet.sway_left_m, out);
   out.left_foot_height_m = feet.left_lift_m;
   out.right_foot_height_m = feet.right_lift_m;
@@ -266,21 +304,7 @@ WalkOutput WalkEngine::step(const WalkSensors& sensors, stability::BalanceContro
   out.sway_left_m = feet.sway_left_m;
 
   // 4. The balance offsets, then the joint limits.
-  const stability::BalanceAdjustment& b = out.balance;
-  out.position_rad[index(Joint::kLAnklePitch)] += b.left_ankle_pitch_rad;
-  out.position_rad[index(Joint::kRAnklePitch)] += b.right_ankle_pitch_rad;
-  out.position_rad[index(Joint::kLAnkleRoll)] += b.left_ankle_roll_rad;
-  out.position_rad[index(Joint::kRAnkleRoll)] += b.right_ankle_roll_rad;
-  out.position_rad[index(Joint::kLHipPitch)] += b.left_hip_pitch_rad;
-  out.position_rad[index(Joint::kRHipPitch)] += b.right_hip_pitch_rad;
-  out.position_rad[index(Joint::kLHipRoll)] += b.left_hip_roll_rad;
-  out.position_rad[index(Joint::kRHipRoll)] += b.right_hip_roll_rad;
-  for (std::size_t j = 0; j < robot::kNumJoints; ++j) {
-    const robot::JointLimits lim = robot::joint_limits(static_cast<Joint>(j));
-    const double clamped = std::clamp(out.position_rad[j], lim.lower_rad, lim.upper_rad);
-    if (clamped != out.position_rad[j]) ++out.clamped_joints;
-    out.position_rad[j] = clamped;
-  }
+  add_balance_and_clamp(out);
   return out;
 }
 

@@ -114,7 +114,23 @@ class WalkEngine {
  private:
   enum class Stage { kStandUp, kStand, kWalk, kKick };
 
+  // What the stage gives this cycle: the phase, the support foot and the mode the balance controller
+  // sees, and the kicking foot.
+  struct StageCycle {
+    double phase = 0;
+    stability::SupportFoot support = stability::SupportFoot::kBoth;
+    stability::MotionMode mode = stability::MotionMode::kStand;
+    bool kick_left = true;
+  };
+
+  // The phases of step(), in order (no allocation in any of them).
+  StageCycle advance_stage(const WalkSensors& sensors, stability::BalanceController* balance,
+                           WalkOutput& out);
+  void advance_walk(double dt, const WalkSensors& sensors, StageCycle& cycle);
+  FeetAtPhase place_feet(double phase, bool kick_left, const stability::BalanceAdjustment& balance);
+
   void start_walk();
+  void start_kick();
   void end_step();
   std::array<double, robot::kNumJoints> joints_for(const FeetPlaces& feet, double left_lift_m,
                                                    double right_lift_m, double sway_left_m, WalkOutput& out);
