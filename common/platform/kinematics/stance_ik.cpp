@@ -59,6 +59,87 @@ struct StanceProblem {
   }
 };
 
+using Unknowns = Eigen::Matrix<double, kUnknowns, 1>;
+using Residual = Eigen::Matrix<double, kEquations, 1>;
+
+// Initial guess: legs straight down from the hips, knee bent for the hip height.
+Unknowns initial_guess(const StancePose& pose) {
+  const double thigh = 0.100, tibia = 0.1029, sole = 0.04511;
+  const double d = std::clamp(pose.hip_height_m - sole, 0.05, thigh + tibia - 1e-6);
+  const double knee =
+      std::acos(std::clamp((d * d - thigh * thigh - tibia * tibia) / (2 * thigh * tibia), -1.0, 1.0));
+  const double beta = std::asin(std::clamp(tibia * std::sin(knee) / d, -1.0, 1.0));
+  Unknowns x = Unknowns::Zero();
+  for (int leg = 0; leg < 2; ++leg) {
+    const int o = leg == 0 ? 0 : 5;
+    x(o + 1) = -pose.torso_roll_rad;          // hip roll
+    x(o + 2) = -beta - pose.torso_pitch_rad;  // hip pitch
+    x(o + 3) = knee;                          // knee
+    x(o + 4) = -(knee - beta);                // ankle pitch
+    x(o + 5) = 0.0;                           // ankle roll
+  }
+  x(11) = pose.hip_forward_m;
+  x(12) = 0.0;
+  x(13) = pose.torso_yaw_rad;
+  return x;
+}
+
+// Damped minimum-norm Newton steps (12 equations, 14 unknowns: the solution closest to the start
+// on the solution manifold), central-difference Jacobian; the residual decides the accuracy.
+// Moves x to the solution and returns its residual.
+Residual solve_newton(const StanceProblem& problem, Unknowns& x) {
+  double lambda = 1e-6;
+  Residual r = problem.residual(x);
+  for (int iteration = 0; iteration < 400 && r.norm() > 1e-13; ++iteration) {
+    Eigen::Matrix<double, kEquations, kUnknowns> jac;
+    for (int k = 0; k < kUnknowns; ++k) {
+      const double h = 1e-7;
+      Unknowns xp = x, xm = x;
+      xp(k) += h;
+      xm(k) -= h;
+      jac.col(k) = (problem.residual(xp) - problem.residual(xm)) / (2 * h);
+    }
+    bool improved = false;
+    for (int attempt = 0; attempt < 20 && !improved; ++attempt) {
+      const Eigen::Matrix<double, kEquations, kEquations> a =
+          jac * jac.transpose() + lambda * Eigen::Matrix<double, kEquations, kEquations>::Identity();
+      Unknowns step = -jac.transpose() * a.ldlt().solve(r);
+      if (step.norm() > 0.05) step *= 0.05 / step.norm();  // short steps: stay on the nearest branch
+      const Unknowns candidate = x + step;
+      const Residual rc = problem.residual(candidate);
+      if (rc.norm() < r.norm()) {
+        x = candidate;
+        r = rc;
+        lambda = std::max(lambda * 0.1, 1e-12);
+        improved = true;
+      } else {
+        lambda *= 10.0;
+      }
+    }
+    if (!improved) break;
+  }
+  return r;
+}
+
+// The joints of a solution outside their URDF limits, one line each.
+std::vector<std::string> limit_violations(const RobotModel& robot, const StanceSolution& solution) {
+  std::vector<std::string> out;
+  for (const auto& [name, angle] : solution.joint_angles_rad()) {
+    const JointInfo& j = robot.joint(name);
+    if (!j.has_limits) continue;
+    std::ostringstream msg;
+    if (angle < j.lower) {
+      msg << name << " = " << angle << " rad below " << j.lower << " rad";
+    } else if (angle > j.upper) {
+      msg << name << " = " << angle << " rad above " << j.upper << " rad";
+    } else {
+      continue;
+    }
+    out.push_back(msg.str());
+  }
+  return out;
+}
+
 }  // namespace
 
 std::map<std::string, double> StanceSolution::joint_angles_rad() const {
@@ -79,57 +160,8 @@ StanceSolution solve_stance(const NaoModel& model, const FeetPlacement& feet, co
                                             robot.joint(kRightLegJointNames[0]).origin.translation);
   StanceProblem problem{model, feet, pose, right_minus_left_hyp_rad, hip_centre};
 
-  // Initial guess: legs straight down from the hips, knee bent for the hip height.
-  const double thigh = 0.100, tibia = 0.1029, sole = 0.04511;
-  const double d = std::clamp(pose.hip_height_m - sole, 0.05, thigh + tibia - 1e-6);
-  const double knee =
-      std::acos(std::clamp((d * d - thigh * thigh - tibia * tibia) / (2 * thigh * tibia), -1.0, 1.0));
-  const double beta = std::asin(std::clamp(tibia * std::sin(knee) / d, -1.0, 1.0));
-  Eigen::Matrix<double, kUnknowns, 1> x = Eigen::Matrix<double, kUnknowns, 1>::Zero();
-  for (int leg = 0; leg < 2; ++leg) {
-    const int o = leg == 0 ? 0 : 5;
-    x(o + 1) = -pose.torso_roll_rad;          // hip roll
-    x(o + 2) = -beta - pose.torso_pitch_rad;  // hip pitch
-    x(o + 3) = knee;                          // knee
-    x(o + 4) = -(knee - beta);                // ankle pitch
-    x(o + 5) = 0.0;                           // ankle roll
-  }
-  x(11) = pose.hip_forward_m;
-  x(12) = 0.0;
-  x(13) = pose.torso_yaw_rad;
-
-  // Damped minimum-norm Newton steps (12 equations, 14 unknowns: the solution closest to the start
-  // on the solution manifold), central-difference Jacobian; the residual decides the accuracy.
-  double lambda = 1e-6;
-  Eigen::Matrix<double, kEquations, 1> r = problem.residual(x);
-  for (int iteration = 0; iteration < 400 && r.norm() > 1e-13; ++iteration) {
-    Eigen::Matrix<double, kEquations, kUnknowns> jac;
-    for (int k = 0; k < kUnknowns; ++k) {
-      const double h = 1e-7;
-      Eigen::Matrix<double, kUnknowns, 1> xp = x, xm = x;
-      xp(k) += h;
-      xm(k) -= h;
-      jac.col(k) = (problem.residual(xp) - problem.residual(xm)) / (2 * h);
-    }
-    bool improved = false;
-    for (int attempt = 0; attempt < 20 && !improved; ++attempt) {
-      const Eigen::Matrix<double, kEquations, kEquations> a =
-          jac * jac.transpose() + lambda * Eigen::Matrix<double, kEquations, kEquations>::Identity();
-      Eigen::Matrix<double, kUnknowns, 1> step = -jac.transpose() * a.ldlt().solve(r);
-      if (step.norm() > 0.05) step *= 0.05 / step.norm();  // short steps: stay on the nearest branch
-      const Eigen::Matrix<double, kUnknowns, 1> candidate = x + step;
-      const Eigen::Matrix<double, kEquations, 1> rc = problem.residual(candidate);
-      if (rc.norm() < r.norm()) {
-        x = candidate;
-        r = rc;
-        lambda = std::max(lambda * 0.1, 1e-12);
-        improved = true;
-      } else {
-        lambda *= 10.0;
-      }
-    }
-    if (!improved) break;
-  }
+  Unknowns x = initial_guess(pose);
+  const Residual r = solve_newton(problem, x);
   if (!(r.cwiseAbs().maxCoeff() < 1e-10)) {
     std::ostringstream msg;
     msg << "stance out of reach: torso rpy (" << pose.torso_roll_rad << ", " << pose.torso_pitch_rad << ", "
@@ -146,19 +178,7 @@ StanceSolution solve_stance(const NaoModel& model, const FeetPlacement& feet, co
   out.head_rad = {pose.head_yaw_rad, pose.head_pitch_rad};
   out.torso_in_feet = problem.torso_in_feet(x(11), x(12), x(13));
   out.max_residual = r.cwiseAbs().maxCoeff();
-  for (const auto& [name, angle] : out.joint_angles_rad()) {
-    const JointInfo& j = robot.joint(name);
-    if (!j.has_limits) continue;
-    std::ostringstream msg;
-    if (angle < j.lower) {
-      msg << name << " = " << angle << " rad below " << j.lower << " rad";
-    } else if (angle > j.upper) {
-      msg << name << " = " << angle << " rad above " << j.upper << " rad";
-    } else {
-      continue;
-    }
-    out.limit_violations.push_back(msg.str());
-  }
+  out.limit_violations = limit_violations(robot, out);
   return out;
 }
 

@@ -330,6 +330,95 @@ std::uint64_t find_next_record(int fd, std::uint64_t size, std::uint64_t from, c
   return kNotFound;
 }
 
+// What the walk carries from one record to the next: the last chunk while Message Index records
+// may follow it, or a dropped chunk while its Message Index records may follow it.
+struct Trailing {
+  ScannedChunk* pending = nullptr;
+  DroppedRange* lost = nullptr;
+};
+
+// A Chunk record: its schemas, channels and messages counted; its position in scan.chunks.
+std::size_t take_chunk(Scan& scan, const ByteReader& r, std::uint64_t offset, std::uint64_t end) {
+  std::vector<Schema> schemas;
+  std::vector<Channel> channels;
+  ScannedChunk chunk = read_chunk(r, offset, end, schemas, channels);
+  for (auto& s : schemas) add_schema(scan, std::move(s));
+  for (auto& c : channels) add_channel(scan, std::move(c));
+  for (const auto& [channel, entries] : chunk.contents) {
+    for (const auto& entry : entries) count_message(scan.state, channel, entry.first);
+  }
+  scan.chunks.push_back(std::move(chunk));
+  ++scan.state.statistics.chunk_count;
+  return scan.chunks.size() - 1;
+}
+
+// A Message Index record: kept with the chunk before it, or counted as lost with a dropped chunk.
+void take_message_index(Trailing& trailing, const ByteReader& r, std::uint64_t offset, std::uint64_t end) {
+  if (trailing.pending != nullptr) {
+    ScannedChunk* pending = trailing.pending;
+    std::uint16_t channel = 0;
+    auto entries = parse_message_index_entries(r, channel);
+    if (pending->found.count(channel) != 0) throw McapError("two Message Index records for one channel");
+    pending->found.emplace(channel, std::move(entries));
+    pending->index.message_index_offsets[channel] = offset;
+    pending->index.message_index_length += end - offset;
+    pending->indexes_end = end;
+  } else if (trailing.lost != nullptr) {
+    std::uint16_t channel = 0;
+    trailing.lost->messages += parse_message_index_entries(r, channel).size();
+  }
+}
+
+// One record of the data section before Data End, its content in `r`, taken into the scan;
+// McapError when it does not parse.
+void take_record(Scan& scan, Trailing& trailing, Opcode opcode, const ByteReader& r, std::uint64_t offset,
+                 std::uint64_t end, bool first) {
+  if (opcode != Opcode::kMessageIndex) trailing.pending = nullptr;
+  if (opcode != Opcode::kMessageIndex) trailing.lost = nullptr;
+  FoundRecord found{offset, end, opcode, 0, 0, 0};
+  switch (opcode) {
+    case Opcode::kHeader:
+      if (!first) throw McapError("second Header record");
+      scan.header = mcap::parse_header(r);
+      break;
+    case Opcode::kSchema: {
+      Schema schema = mcap::parse_schema(r);
+      found.id = schema.id;
+      add_schema(scan, std::move(schema));
+      break;
+    }
+    case Opcode::kChannel: {
+      Channel channel = mcap::parse_channel(r);
+      found.id = channel.id;
+      add_channel(scan, std::move(channel));
+      break;
+    }
+    case Opcode::kMessage: {
+      ByteReader m = r;
+      found.id = m.u16();
+      m.u32();
+      found.log_time = m.u64();
+      count_message(scan.state, found.id, found.log_time);
+      break;
+    }
+    case Opcode::kChunk:
+      found.chunk = take_chunk(scan, r, offset, end);
+      trailing.pending = &scan.chunks.back();
+      break;
+    case Opcode::kMessageIndex:
+      take_message_index(trailing, r, offset, end);
+      break;
+    case Opcode::kFooter:
+    case Opcode::kChunkIndex:
+    case Opcode::kStatistics:
+    case Opcode::kSummaryOffset:
+      throw McapError("summary record in the data section");
+    default:
+      break;  // attachments, metadata, unknown records: kept as they are
+  }
+  if (opcode != Opcode::kMessageIndex) scan.records.push_back(found);
+}
+
 // Walks the data section record by record. Without `resync` the walk stops at the first record
 // that is cut short or does not parse (stop_reason says which); with it (recovery) the walk drops
 // that record, continues at the next sound record and lists what it dropped.
@@ -341,8 +430,7 @@ Scan scan_data_section(int fd, std::uint64_t size, const std::string& path, bool
     throw McapError(path + " does not start with the MCAP magic");
   std::uint64_t offset = sizeof(mcap::kMagic);
   bool first = true;
-  ScannedChunk* pending = nullptr;  // the last chunk, while Message Index records may follow it
-  DroppedRange* lost = nullptr;     // a dropped chunk, while its Message Index records may follow it
+  Trailing trailing;
   // Drops the bytes from `offset` to the next sound record; false when none follows.
   const auto skip = [&](const std::string& reason, std::uint8_t opcode) {
     const std::uint64_t next = find_next_record(fd, size, offset + 1, path);
@@ -352,8 +440,8 @@ Scan scan_data_section(int fd, std::uint64_t size, const std::string& path, bool
     range.reason = reason;
     range.chunks = opcode == static_cast<std::uint8_t>(Opcode::kChunk) ? 1 : 0;
     scan.dropped.push_back(std::move(range));
-    lost = &scan.dropped.back();
-    pending = nullptr;
+    trailing.lost = &scan.dropped.back();
+    trailing.pending = nullptr;
     offset = next;
     return next != kNotFound;
   };
@@ -382,74 +470,7 @@ Scan scan_data_section(int fd, std::uint64_t size, const std::string& path, bool
     }
     try {
       const Bytes content = read_at(fd, offset + mcap::kRecordPrefixSize, length, path);
-      const ByteReader r(content.data(), content.size());
-      if (opcode != Opcode::kMessageIndex) pending = nullptr;
-      if (opcode != Opcode::kMessageIndex) lost = nullptr;
-      FoundRecord found{offset, end, opcode, 0, 0, 0};
-      switch (opcode) {
-        case Opcode::kHeader:
-          if (!first) throw McapError("second Header record");
-          scan.header = mcap::parse_header(r);
-          break;
-        case Opcode::kSchema: {
-          Schema schema = mcap::parse_schema(r);
-          found.id = schema.id;
-          add_schema(scan, std::move(schema));
-          break;
-        }
-        case Opcode::kChannel: {
-          Channel channel = mcap::parse_channel(r);
-          found.id = channel.id;
-          add_channel(scan, std::move(channel));
-          break;
-        }
-        case Opcode::kMessage: {
-          ByteReader m = r;
-          found.id = m.u16();
-          m.u32();
-          found.log_time = m.u64();
-          count_message(scan.state, found.id, found.log_time);
-          break;
-        }
-        case Opcode::kChunk: {
-          std::vector<Schema> schemas;
-          std::vector<Channel> channels;
-          ScannedChunk chunk = read_chunk(r, offset, end, schemas, channels);
-          for (auto& s : schemas) add_schema(scan, std::move(s));
-          for (auto& c : channels) add_channel(scan, std::move(c));
-          for (const auto& [channel, entries] : chunk.contents) {
-            for (const auto& entry : entries) count_message(scan.state, channel, entry.first);
-          }
-          found.chunk = scan.chunks.size();
-          scan.chunks.push_back(std::move(chunk));
-          ++scan.state.statistics.chunk_count;
-          pending = &scan.chunks.back();
-          break;
-        }
-        case Opcode::kMessageIndex:
-          if (pending != nullptr) {
-            std::uint16_t channel = 0;
-            auto entries = parse_message_index_entries(r, channel);
-            if (pending->found.count(channel) != 0)
-              throw McapError("two Message Index records for one channel");
-            pending->found.emplace(channel, std::move(entries));
-            pending->index.message_index_offsets[channel] = offset;
-            pending->index.message_index_length += end - offset;
-            pending->indexes_end = end;
-          } else if (lost != nullptr) {
-            std::uint16_t channel = 0;
-            lost->messages += parse_message_index_entries(r, channel).size();
-          }
-          break;
-        case Opcode::kFooter:
-        case Opcode::kChunkIndex:
-        case Opcode::kStatistics:
-        case Opcode::kSummaryOffset:
-          throw McapError("summary record in the data section");
-        default:
-          break;  // attachments, metadata, unknown records: kept as they are
-      }
-      if (opcode != Opcode::kMessageIndex) scan.records.push_back(found);
+      take_record(scan, trailing, opcode, ByteReader(content.data(), content.size()), offset, end, first);
     } catch (const McapError& e) {
       scan.stop_reason = "record at " + std::to_string(offset) + ": " + e.what();
       if (resync && !first && skip(e.what(), prefix[0])) continue;
@@ -461,6 +482,99 @@ Scan scan_data_section(int fd, std::uint64_t size, const std::string& path, bool
     offset = end;
   }
   return scan;
+}
+
+// The chunks that may hold a wanted channel, by start time (then offset).
+std::vector<const ChunkIndex*> chunks_in_time_order(const std::vector<ChunkIndex>& chunk_indexes,
+                                                    const std::set<std::uint16_t>& wanted) {
+  std::vector<const ChunkIndex*> order;
+  for (const auto& index : chunk_indexes) {
+    const auto& offsets = index.message_index_offsets;
+    if (!offsets.empty() &&
+        std::none_of(wanted.begin(), wanted.end(), [&](auto id) { return offsets.count(id) != 0; })) {
+      continue;  // nothing wanted in this chunk
+    }
+    order.push_back(&index);
+  }
+  std::stable_sort(order.begin(), order.end(), [](const ChunkIndex* a, const ChunkIndex* b) {
+    return std::tie(a->message_start_time, a->chunk_start_offset) <
+           std::tie(b->message_start_time, b->chunk_start_offset);
+  });
+  return order;
+}
+
+// A message due in the k-way merge: its log time, its chunk's position in the merge order and its
+// offset in the chunk's records.
+struct DueMessage {
+  std::uint64_t time;
+  std::size_t chunk;
+  std::uint64_t offset;
+  std::shared_ptr<const Bytes> records;
+  bool operator>(const DueMessage& o) const {
+    return std::tie(time, chunk, offset) > std::tie(o.time, o.chunk, o.offset);
+  }
+};
+using DueQueue = std::priority_queue<DueMessage, std::vector<DueMessage>, std::greater<DueMessage>>;
+
+// The wanted messages of a decompressed chunk from its Message Index records.
+void queue_indexed_messages(int fd, const std::string& path, const ChunkIndex& index, std::size_t position,
+                            const std::set<std::uint16_t>& wanted,
+                            const std::shared_ptr<const Bytes>& records, DueQueue& due) {
+  const auto& offsets = index.message_index_offsets;
+  const std::uint64_t region_start = index.chunk_start_offset + index.chunk_length;
+  const Bytes region = read_at(fd, region_start, index.message_index_length, path);
+  for (const auto id : wanted) {
+    auto it = offsets.find(id);
+    if (it == offsets.end()) continue;
+    if (it->second < region_start || region.size() < mcap::kRecordPrefixSize ||
+        it->second - region_start > region.size() - mcap::kRecordPrefixSize) {
+      throw McapError(path + ": message index offset outside its chunk's index records");
+    }
+    ByteReader r(region.data() + (it->second - region_start), region.size() - (it->second - region_start));
+    if (r.u8() != static_cast<std::uint8_t>(Opcode::kMessageIndex)) {
+      throw McapError(path + ": chunk index does not point to a Message Index record");
+    }
+    const std::uint64_t length = r.u64();
+    std::uint16_t channel = 0;
+    for (const auto& [time, offset] :
+         parse_message_index_entries(ByteReader(r.take(length), length), channel)) {
+      due.push({time, position, offset, records});
+    }
+    if (channel != id) throw McapError(path + ": message index of the wrong channel");
+  }
+}
+
+// No message indexes: the wanted messages found by walking the chunk's records.
+void queue_walked_messages(std::size_t position, const std::set<std::uint16_t>& wanted,
+                           const std::shared_ptr<const Bytes>& records, DueQueue& due) {
+  ByteReader r(records->data(), records->size());
+  while (r.remaining() > 0) {
+    const std::uint64_t at = r.offset();
+    const auto opcode = static_cast<Opcode>(r.u8());
+    const std::uint64_t length = r.u64();
+    ByteReader body(r.take(length), length);
+    if (opcode != Opcode::kMessage) continue;
+    const std::uint16_t channel = body.u16();
+    body.u32();
+    if (wanted.count(channel) != 0) due.push({body.u64(), position, at, records});
+  }
+}
+
+// Reads and decompresses the chunk at `position` of the merge order and queues its wanted messages.
+void load_chunk(int fd, const std::string& path, const ChunkIndex& index, std::size_t position,
+                const std::set<std::uint16_t>& wanted, DueQueue& due) {
+  const Bytes record = read_at(fd, index.chunk_start_offset, index.chunk_length, path);
+  if (record.size() < mcap::kRecordPrefixSize || record[0] != static_cast<std::uint8_t>(Opcode::kChunk)) {
+    throw McapError(path + ": chunk index points to offset " + std::to_string(index.chunk_start_offset) +
+                    ", which is not a chunk");
+  }
+  auto records = std::make_shared<const Bytes>(mcap::decompress_chunk(mcap::parse_chunk(
+      ByteReader(record.data() + mcap::kRecordPrefixSize, record.size() - mcap::kRecordPrefixSize))));
+  if (!index.message_index_offsets.empty()) {
+    queue_indexed_messages(fd, path, index, position, wanted, records, due);
+  } else {
+    queue_walked_messages(position, wanted, records, due);
+  }
 }
 
 }  // namespace
@@ -578,89 +692,20 @@ bool McapReader::for_each_message_while(const std::vector<std::string>& topics,
       wanted.insert(id);
   }
   if (wanted.empty()) return true;
-  std::vector<const ChunkIndex*> order;
-  for (const auto& index : chunk_indexes_) {
-    const auto& offsets = index.message_index_offsets;
-    if (!offsets.empty() &&
-        std::none_of(wanted.begin(), wanted.end(), [&](auto id) { return offsets.count(id) != 0; })) {
-      continue;  // nothing wanted in this chunk
-    }
-    order.push_back(&index);
-  }
-  std::stable_sort(order.begin(), order.end(), [](const ChunkIndex* a, const ChunkIndex* b) {
-    return std::tie(a->message_start_time, a->chunk_start_offset) <
-           std::tie(b->message_start_time, b->chunk_start_offset);
-  });
+  const std::vector<const ChunkIndex*> order = chunks_in_time_order(chunk_indexes_, wanted);
 
   // A k-way merge by log time: a chunk is loaded once the next message due is not earlier than its
   // start, so chunks that overlap in time interleave correctly and others are read one at a time.
-  struct Pending {
-    std::uint64_t time;
-    std::size_t chunk;  // position in `order`
-    std::uint64_t offset;
-    std::shared_ptr<const Bytes> records;
-    bool operator>(const Pending& o) const {
-      return std::tie(time, chunk, offset) > std::tie(o.time, o.chunk, o.offset);
-    }
-  };
-  std::priority_queue<Pending, std::vector<Pending>, std::greater<Pending>> due;
-  const auto load = [&](std::size_t position) {
-    const ChunkIndex& index = *order[position];
-    const Bytes record = read_at(fd_, index.chunk_start_offset, index.chunk_length, path_);
-    if (record.size() < mcap::kRecordPrefixSize || record[0] != static_cast<std::uint8_t>(Opcode::kChunk)) {
-      throw McapError(path_ + ": chunk index points to offset " + std::to_string(index.chunk_start_offset) +
-                      ", which is not a chunk");
-    }
-    auto records = std::make_shared<const Bytes>(mcap::decompress_chunk(mcap::parse_chunk(
-        ByteReader(record.data() + mcap::kRecordPrefixSize, record.size() - mcap::kRecordPrefixSize))));
-    const auto& offsets = index.message_index_offsets;
-    if (!offsets.empty()) {
-      const std::uint64_t region_start = index.chunk_start_offset + index.chunk_length;
-      const Bytes region = read_at(fd_, region_start, index.message_index_length, path_);
-      for (const auto id : wanted) {
-        auto it = offsets.find(id);
-        if (it == offsets.end()) continue;
-        if (it->second < region_start || region.size() < mcap::kRecordPrefixSize ||
-            it->second - region_start > region.size() - mcap::kRecordPrefixSize) {
-          throw McapError(path_ + ": message index offset outside its chunk's index records");
-        }
-        ByteReader r(region.data() + (it->second - region_start),
-                     region.size() - (it->second - region_start));
-        if (r.u8() != static_cast<std::uint8_t>(Opcode::kMessageIndex)) {
-          throw McapError(path_ + ": chunk index does not point to a Message Index record");
-        }
-        const std::uint64_t length = r.u64();
-        std::uint16_t channel = 0;
-        for (const auto& [time, offset] :
-             parse_message_index_entries(ByteReader(r.take(length), length), channel)) {
-          due.push({time, position, offset, records});
-        }
-        if (channel != id) throw McapError(path_ + ": message index of the wrong channel");
-      }
-    } else {
-      // No message indexes: find the messages by walking the chunk.
-      ByteReader r(records->data(), records->size());
-      while (r.remaining() > 0) {
-        const std::uint64_t at = r.offset();
-        const auto opcode = static_cast<Opcode>(r.u8());
-        const std::uint64_t length = r.u64();
-        ByteReader body(r.take(length), length);
-        if (opcode != Opcode::kMessage) continue;
-        const std::uint16_t channel = body.u16();
-        body.u32();
-        if (wanted.count(channel) != 0) due.push({body.u64(), position, at, records});
-      }
-    }
-  };
-
+  DueQueue due;
   std::size_t next_chunk = 0;
   while (true) {
     while (next_chunk < order.size() &&
            (due.empty() || order[next_chunk]->message_start_time <= due.top().time)) {
-      load(next_chunk++);
+      load_chunk(fd_, path_, *order[next_chunk], next_chunk, wanted, due);
+      ++next_chunk;
     }
     if (due.empty()) return true;
-    const Pending e = due.top();
+    const DueMessage e = due.top();
     due.pop();
     const ParsedMessage m = parse_message_at(*e.records, e.offset);
     auto channel = channels_.find(m.channel_id);
@@ -845,17 +890,8 @@ std::uint64_t filter_chunk(const Bytes& record, const std::map<std::uint16_t, Sc
   return left_out;
 }
 
-}  // namespace
-
-RecoveryReport recover(const std::string& input, const std::string& output) {
-  std::uint64_t size = 0;
-  const int fd = open_input(input, size);
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-
-  Scan scan = scan_data_section(fd, size, input, /*resync=*/true);
+// What the walk dropped, in the report.
+RecoveryReport report_of_scan(const Scan& scan) {
   RecoveryReport report;
   report.input_was_finished = scan.data_end_found;
   report.dropped = scan.dropped;
@@ -867,8 +903,12 @@ RecoveryReport recover(const std::string& input, const std::string& output) {
     const ScannedChunk& last = scan.chunks.back();
     report.rebuilt_last_indexes = last.found.size() != last.contents.size();
   }
+  return report;
+}
 
-  // Schemas that are well-formed, and the channels whose schema is among them.
+// Schemas that are well-formed, and the channels whose schema is among them; the others listed in
+// the report.
+mcap::SummaryState kept_schemas_and_channels(const Scan& scan, RecoveryReport& report) {
   mcap::SummaryState state;
   for (const auto& [id, schema] : scan.state.schemas) {
     std::string problem = scan.conflicting_schemas.count(id) != 0 ? "is given to two different schemas"
@@ -894,12 +934,47 @@ RecoveryReport recover(const std::string& input, const std::string& output) {
       report.dropped_records.push_back(describe(channel) + " " + problem);
     }
   }
+  return state;
+}
 
-  // Not output + ".part": that is usually the input.
-  const std::string temp = output + ".recovering";
-  if (temp == input) throw McapError("cannot recover " + input + " onto itself");
-  mcap::FileSink sink(temp);
-  sink.write(mcap::kMagic, sizeof(mcap::kMagic));
+// Writes a chunk with what is kept of it and its Message Index records; the messages left out
+// (of channels dropped or never found) are added to `orphans`.
+void copy_chunk(const ScannedChunk& chunk, Bytes record, mcap::SummaryState& state, mcap::FileSink& sink,
+                std::uint64_t& orphans) {
+  ChunkIndex index = chunk.index;
+  auto contents = chunk.contents;
+  const bool clean = std::all_of(contents.begin(), contents.end(),
+                                 [&](const auto& c) { return state.channels.count(c.first); }) &&
+                     std::all_of(chunk.schema_ids.begin(), chunk.schema_ids.end(),
+                                 [&](std::uint16_t id) { return id == 0 || state.schemas.count(id) != 0; }) &&
+                     std::all_of(chunk.channel_ids.begin(), chunk.channel_ids.end(),
+                                 [&](std::uint16_t id) { return state.channels.count(id) != 0; });
+  if (!clean) {
+    Bytes filtered;
+    orphans += filter_chunk(record, state.schemas, state.channels, filtered, contents, index);
+    record = std::move(filtered);
+    if (contents.empty()) return;  // nothing of it is left
+  }
+  index.chunk_start_offset = sink.offset();
+  index.chunk_length = record.size();
+  sink.write(record);
+  Bytes indexes;
+  index.message_index_offsets.clear();
+  for (const auto& [channel, entries] : contents) {
+    index.message_index_offsets[channel] = sink.offset() + indexes.size();
+    mcap::append_message_index(indexes, channel, entries);
+    for (const auto& entry : entries) count_message(state, channel, entry.first);
+  }
+  index.message_index_length = indexes.size();
+  sink.write(indexes);
+  state.chunk_indexes.push_back(std::move(index));
+  ++state.statistics.chunk_count;
+}
+
+// Copies the sound records the walk found whose schemas and channels are kept; the number of
+// messages left out.
+std::uint64_t copy_records(int fd, const std::string& input, const Scan& scan, mcap::SummaryState& state,
+                           mcap::FileSink& sink, RecoveryReport& report) {
   std::uint64_t orphans = 0;  // messages of channels that are dropped or were never found
   for (const FoundRecord& found : scan.records) {
     Bytes record = read_at(fd, found.offset, found.end - found.offset, input);
@@ -918,44 +993,37 @@ RecoveryReport recover(const std::string& input, const std::string& output) {
         }
         count_message(state, found.id, found.log_time);
         break;
-      case Opcode::kChunk: {
-        const ScannedChunk& chunk = scan.chunks[found.chunk];
-        ChunkIndex index = chunk.index;
-        auto contents = chunk.contents;
-        const bool clean =
-            std::all_of(contents.begin(), contents.end(),
-                        [&](const auto& c) { return state.channels.count(c.first); }) &&
-            std::all_of(chunk.schema_ids.begin(), chunk.schema_ids.end(),
-                        [&](std::uint16_t id) { return id == 0 || state.schemas.count(id) != 0; }) &&
-            std::all_of(chunk.channel_ids.begin(), chunk.channel_ids.end(),
-                        [&](std::uint16_t id) { return state.channels.count(id) != 0; });
-        if (!clean) {
-          Bytes filtered;
-          orphans += filter_chunk(record, state.schemas, state.channels, filtered, contents, index);
-          record = std::move(filtered);
-          if (contents.empty()) continue;  // nothing of it is left
-        }
-        index.chunk_start_offset = sink.offset();
-        index.chunk_length = record.size();
-        sink.write(record);
-        Bytes indexes;
-        index.message_index_offsets.clear();
-        for (const auto& [channel, entries] : contents) {
-          index.message_index_offsets[channel] = sink.offset() + indexes.size();
-          mcap::append_message_index(indexes, channel, entries);
-          for (const auto& entry : entries) count_message(state, channel, entry.first);
-        }
-        index.message_index_length = indexes.size();
-        sink.write(indexes);
-        state.chunk_indexes.push_back(std::move(index));
-        ++state.statistics.chunk_count;
+      case Opcode::kChunk:
+        copy_chunk(scan.chunks[found.chunk], std::move(record), state, sink, orphans);
         continue;
-      }
       default:
         break;  // the header, attachments, metadata, unknown records: as they are
     }
     sink.write(record);
   }
+  return orphans;
+}
+
+}  // namespace
+
+RecoveryReport recover(const std::string& input, const std::string& output) {
+  std::uint64_t size = 0;
+  const int fd = open_input(input, size);
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+
+  const Scan scan = scan_data_section(fd, size, input, /*resync=*/true);
+  RecoveryReport report = report_of_scan(scan);
+  mcap::SummaryState state = kept_schemas_and_channels(scan, report);
+
+  // Not output + ".part": that is usually the input.
+  const std::string temp = output + ".recovering";
+  if (temp == input) throw McapError("cannot recover " + input + " onto itself");
+  mcap::FileSink sink(temp);
+  sink.write(mcap::kMagic, sizeof(mcap::kMagic));
+  const std::uint64_t orphans = copy_records(fd, input, scan, state, sink, report);
   state.statistics.schema_count = static_cast<std::uint16_t>(state.schemas.size());
   state.statistics.channel_count = static_cast<std::uint32_t>(state.channels.size());
   mcap::write_tail(sink, state);
