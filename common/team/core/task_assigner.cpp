@@ -23,6 +23,89 @@ std::uint32_t signature(Situation situation, bool leader2, const TeamSnapshot& s
   return s;
 }
 
+// Cost of robot r for task t, with the previous holder's bonus. Leader and Leader2 cost the time to
+// the ball (the Leader's in READY: to its kick-off spot); the Supporter and the posts the time to
+// their place.
+struct TaskCost {
+  const Formation& formation;
+  double bx, by;  // the team ball
+  bool ready, our_kickoff;
+  const Assignment* last;  // the previous assignment; null before the first
+
+  double operator()(const TeammateState& r, const TaskSpec& task) const {
+    const Pose2 target = task_target(task, formation, bx, by, ready, our_kickoff);
+    const bool ball_role = is_ranked_by_ball(task.role) && !(ready && task.role == Role::kLeader);
+    double c = ball_role ? travel_time_s(r, bx, by, formation.travel)
+                         : travel_time_s(r, target.x_m, target.y_m, formation.travel);
+    const bool holder =
+        formation.hysteresis.bonus_from_intention
+            ? r.intention == task.role
+            : last != nullptr && last->role_of_player[static_cast<std::size_t>(r.player)] == task.role;
+    if (holder) {
+      if (task.role == Role::kLeader) {
+        c -= ready ? formation.hysteresis.leader_bonus_ready_s : formation.hysteresis.leader_bonus_s;
+      } else {
+        c -= formation.hysteresis.task_bonus_s;
+      }
+    }
+    return c;
+  }
+};
+
+// MRL's Leader2 rule with its hysteresis: the ball is deep in our half and the Leader (lowest cost
+// for the Leader task: both methods agree on it) is beyond it. `active`: the rule held last cycle.
+bool leader2_holds(const std::vector<const TeammateState*>& field, const TaskSpec& leader_task,
+                   const TaskCost& cost_of, const Leader2Rule& rule, bool active) {
+  const TeammateState* leader = nullptr;
+  double best = 0.0;
+  for (const TeammateState* r : field) {
+    const double c = cost_of(*r, leader_task);
+    if (leader == nullptr || c < best) {
+      best = c;
+      leader = r;
+    }
+  }
+  const double bx = cost_of.bx;
+  const double lx = leader->pose.x_m;
+  if (active) return bx < rule.ball_x_below_m + rule.hysteresis_m && lx > bx - rule.leader_beyond_ball_m;
+  return bx < rule.ball_x_below_m - rule.hysteresis_m && lx > bx + rule.leader_beyond_ball_m;
+}
+
+// Leader and Leader2 by rank, in list order; then the Supporter's place and the posts by
+// lexicographic min-max matching. cost[robot][task]; the task of each robot, -1 for none.
+std::vector<int> rank_then_match(const std::vector<TaskSpec>& tasks,
+                                 const std::vector<std::vector<double>>& cost) {
+  std::vector<int> robot_to_task(cost.size(), -1);
+  std::vector<std::size_t> post_tasks;
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    if (!is_ranked_by_ball(tasks[t].role)) {
+      post_tasks.push_back(t);
+      continue;
+    }
+    int winner = -1;
+    for (std::size_t r = 0; r < cost.size(); ++r) {
+      if (robot_to_task[r] >= 0) continue;
+      if (winner < 0 || cost[r][t] < cost[static_cast<std::size_t>(winner)][t]) winner = static_cast<int>(r);
+    }
+    if (winner >= 0) robot_to_task[static_cast<std::size_t>(winner)] = static_cast<int>(t);
+  }
+  std::vector<std::size_t> free_robots;
+  for (std::size_t r = 0; r < cost.size(); ++r) {
+    if (robot_to_task[r] < 0) free_robots.push_back(r);
+  }
+  std::vector<std::vector<double>> post_cost(free_robots.size(), std::vector<double>(post_tasks.size()));
+  for (std::size_t i = 0; i < free_robots.size(); ++i) {
+    for (std::size_t j = 0; j < post_tasks.size(); ++j) post_cost[i][j] = cost[free_robots[i]][post_tasks[j]];
+  }
+  const std::vector<int> matched = min_max_assignment(post_cost);
+  for (std::size_t i = 0; i < free_robots.size(); ++i) {
+    if (matched[i] >= 0) {
+      robot_to_task[free_robots[i]] = static_cast<int>(post_tasks[static_cast<std::size_t>(matched[i])]);
+    }
+  }
+  return robot_to_task;
+}
+
 }  // namespace
 
 TaskAssigner::TaskAssigner(Formation formation, AssignmentMethod method, int own_player)
@@ -52,49 +135,13 @@ Assignment TaskAssigner::decide(const std::vector<TeammateState>& team, const Ga
   for (const TeammateState& s : snap.active) {
     if (s.player != 1) field.push_back(&s);
   }
+  const TaskCost cost_of{formation_, bx, by, ready, game.our_kickoff, has_last_ ? &last_ : nullptr};
 
-  // Cost of robot r for task t, with the previous holder's bonus. Leader and Leader2 cost the time to
-  // the ball (the Leader's in READY: to its kick-off spot); the Supporter and the posts the time to
-  // their place.
-  const auto cost_of = [&](const TeammateState& r, const TaskSpec& task) {
-    const Pose2 target = task_target(task, formation_, bx, by, ready, game.our_kickoff);
-    const bool ball_role = is_ranked_by_ball(task.role) && !(ready && task.role == Role::kLeader);
-    double c = ball_role ? travel_time_s(r, bx, by, formation_.travel)
-                         : travel_time_s(r, target.x_m, target.y_m, formation_.travel);
-    const bool holder =
-        formation_.hysteresis.bonus_from_intention
-            ? r.intention == task.role
-            : has_last_ && last_.role_of_player[static_cast<std::size_t>(r.player)] == task.role;
-    if (holder) {
-      if (task.role == Role::kLeader) {
-        c -= ready ? formation_.hysteresis.leader_bonus_ready_s : formation_.hysteresis.leader_bonus_s;
-      } else {
-        c -= formation_.hysteresis.task_bonus_s;
-      }
-    }
-    return c;
-  };
-
-  // The Leader decides the Leader2 rule: lowest cost for the Leader task (both methods agree on it).
+  // The Leader decides the Leader2 rule.
   bool leader2 = false;
   if (!ready && field.size() >= 2 && !formation_.tasks(situation).empty()) {
-    const TaskSpec& leader_task = formation_.tasks(situation).front();
-    const TeammateState* leader = nullptr;
-    double best = 0.0;
-    for (const TeammateState* r : field) {
-      const double c = cost_of(*r, leader_task);
-      if (leader == nullptr || c < best) {
-        best = c;
-        leader = r;
-      }
-    }
-    const Leader2Rule& rule = formation_.leader2;
-    const double lx = leader->pose.x_m;
-    if (leader2_active_) {
-      leader2 = bx < rule.ball_x_below_m + rule.hysteresis_m && lx > bx - rule.leader_beyond_ball_m;
-    } else {
-      leader2 = bx < rule.ball_x_below_m - rule.hysteresis_m && lx > bx + rule.leader_beyond_ball_m;
-    }
+    leader2 = leader2_holds(field, formation_.tasks(situation).front(), cost_of, formation_.leader2,
+                            leader2_active_);
   }
 
   const std::vector<TaskSpec> tasks =
@@ -103,43 +150,8 @@ Assignment TaskAssigner::decide(const std::vector<TeammateState>& team, const Ga
   for (std::size_t r = 0; r < field.size(); ++r) {
     for (std::size_t t = 0; t < tasks.size(); ++t) cost[r][t] = cost_of(*field[r], tasks[t]);
   }
-
-  std::vector<int> robot_to_task(field.size(), -1);
-  if (method_ == AssignmentMethod::kAuction) {
-    robot_to_task = sequential_auction(cost);
-  } else {
-    // Leader and Leader2 by rank, in list order; then the Supporter's place and the posts by
-    // lexicographic min-max matching.
-    std::vector<std::size_t> post_tasks;
-    for (std::size_t t = 0; t < tasks.size(); ++t) {
-      if (!is_ranked_by_ball(tasks[t].role)) {
-        post_tasks.push_back(t);
-        continue;
-      }
-      int winner = -1;
-      for (std::size_t r = 0; r < field.size(); ++r) {
-        if (robot_to_task[r] >= 0) continue;
-        if (winner < 0 || cost[r][t] < cost[static_cast<std::size_t>(winner)][t])
-          winner = static_cast<int>(r);
-      }
-      if (winner >= 0) robot_to_task[static_cast<std::size_t>(winner)] = static_cast<int>(t);
-    }
-    std::vector<std::size_t> free_robots;
-    for (std::size_t r = 0; r < field.size(); ++r) {
-      if (robot_to_task[r] < 0) free_robots.push_back(r);
-    }
-    std::vector<std::vector<double>> post_cost(free_robots.size(), std::vector<double>(post_tasks.size()));
-    for (std::size_t i = 0; i < free_robots.size(); ++i) {
-      for (std::size_t j = 0; j < post_tasks.size(); ++j)
-        post_cost[i][j] = cost[free_robots[i]][post_tasks[j]];
-    }
-    const std::vector<int> matched = min_max_assignment(post_cost);
-    for (std::size_t i = 0; i < free_robots.size(); ++i) {
-      if (matched[i] >= 0) {
-        robot_to_task[free_robots[i]] = static_cast<int>(post_tasks[static_cast<std::size_t>(matched[i])]);
-      }
-    }
-  }
+  const std::vector<int> robot_to_task =
+      method_ == AssignmentMethod::kAuction ? sequential_auction(cost) : rank_then_match(tasks, cost);
 
   Assignment a;
   if (snap.keeper_active) {

@@ -17,6 +17,67 @@ bool counted_state(GameState s) {
   return s == GameState::kReady || s == GameState::kSet || s == GameState::kPlaying;
 }
 
+using Decisions = std::array<std::optional<team::Assignment>, 6>;
+
+// The players that decided this cycle, as a bit mask (bit p for player p), and how many.
+std::uint32_t in_play_mask(const Decisions& decisions, int& count) {
+  std::uint32_t in_play = 0;
+  count = 0;
+  for (int p = 1; p <= team::kMaxPlayers; ++p) {
+    if (decisions[static_cast<std::size_t>(p)]) {
+      in_play |= 1u << p;
+      ++count;
+    }
+  }
+  return in_play;
+}
+
+// Every robot that decided holds the same assignment (by hash).
+bool all_agree(const Decisions& decisions) {
+  bool same = true;
+  std::uint32_t first = 0;
+  bool have_first = false;
+  for (int p = 1; p <= team::kMaxPlayers; ++p) {
+    const auto& d = decisions[static_cast<std::size_t>(p)];
+    if (!d) continue;
+    if (!have_first) {
+      first = d->hash();
+      have_first = true;
+    } else if (d->hash() != first) {
+      same = false;
+    }
+  }
+  return same;
+}
+
+// How many robots in play claim the GoalKeeper and the Leader.
+struct Claims {
+  int keepers = 0, leaders = 0;
+};
+
+Claims count_claims(const std::array<Role, 6>& role, const Decisions& decisions) {
+  Claims c;
+  for (int p = 1; p <= team::kMaxPlayers; ++p) {
+    const Role r = role[static_cast<std::size_t>(p)];
+    if (!decisions[static_cast<std::size_t>(p)]) continue;
+    c.keepers += r == Role::kGoalKeeper ? 1 : 0;
+    c.leaders += r == Role::kLeader ? 1 : 0;
+  }
+  return c;
+}
+
+// A robot in play claiming the Leader is within `reach_m` of the ball.
+bool leader_at_ball(const std::array<Role, 6>& role, const Decisions& decisions, const WorldTruth& truth,
+                    double reach_m) {
+  for (int p = 1; p <= team::kMaxPlayers; ++p) {
+    const auto i = static_cast<std::size_t>(p);
+    if (!decisions[i] || role[i] != Role::kLeader) continue;
+    const auto& r = truth.ours[i].pose;
+    if (std::hypot(r.x_m - truth.ball_x_m, r.y_m - truth.ball_y_m) <= reach_m) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 SyncMetricsRecorder::SyncMetricsRecorder(double cycle_s, double settle_s, double reach_m,
@@ -32,14 +93,8 @@ void SyncMetricsRecorder::record(const team::GameInfo& game,
                                  const WorldTruth& truth) {
   time_s_ += cycle_s_;
   const double t = time_s_;
-  std::uint32_t in_play = 0;
   int in_play_count = 0;
-  for (int p = 1; p <= team::kMaxPlayers; ++p) {
-    if (decisions[static_cast<std::size_t>(p)]) {
-      in_play |= 1u << p;
-      ++in_play_count;
-    }
-  }
+  const std::uint32_t in_play = in_play_mask(decisions, in_play_count);
   const bool palang_window =
       game.state == GameState::kPlaying && game.our_kickoff && game.secs_since_playing < palang_duration_s_;
   if (!have_previous_ || game.state != previous_state_ || game.our_kickoff != previous_kickoff_ ||
@@ -69,32 +124,13 @@ void SyncMetricsRecorder::record(const team::GameInfo& game,
     counted_robot_minutes_ += in_play_count * cycle_s_ / 60.0;
     if (in_play_count >= 2) {
       ++with_two_;
-      bool same = true;
-      std::uint32_t first = 0;
-      bool have_first = false;
-      for (int p = 1; p <= team::kMaxPlayers; ++p) {
-        const auto& d = decisions[static_cast<std::size_t>(p)];
-        if (!d) continue;
-        if (!have_first) {
-          first = d->hash();
-          have_first = true;
-        } else if (d->hash() != first) {
-          same = false;
-        }
-      }
-      if (same) ++synced_;
+      if (all_agree(decisions)) ++synced_;
     }
-    int keepers = 0, leaders = 0;
-    for (int p = 1; p <= team::kMaxPlayers; ++p) {
-      const Role r = role_[static_cast<std::size_t>(p)];
-      if (!decisions[static_cast<std::size_t>(p)]) continue;
-      keepers += r == Role::kGoalKeeper ? 1 : 0;
-      leaders += r == Role::kLeader ? 1 : 0;
-    }
-    if (keepers >= 2) ++two_keepers_;
+    const Claims claims = count_claims(role_, decisions);
+    if (claims.keepers >= 2) ++two_keepers_;
     if (game.state == GameState::kPlaying) {
-      if (leaders == 0) ++no_leader_;
-      if (leaders >= 2) ++two_leaders_;
+      if (claims.leaders == 0) ++no_leader_;
+      if (claims.leaders >= 2) ++two_leaders_;
     }
   }
 
@@ -104,17 +140,9 @@ void SyncMetricsRecorder::record(const team::GameInfo& game,
     if (previous_state_ != GameState::kPlaying || !have_previous_ || (ball_was_rolling_ && !rolling)) {
       episode_start_s_ = t;
     }
-    if (episode_start_s_ >= 0.0 && !rolling) {
-      for (int p = 1; p <= team::kMaxPlayers; ++p) {
-        const auto i = static_cast<std::size_t>(p);
-        if (!decisions[i] || role_[i] != Role::kLeader) continue;
-        const auto& r = truth.ours[i].pose;
-        if (std::hypot(r.x_m - truth.ball_x_m, r.y_m - truth.ball_y_m) <= reach_m_) {
-          leader_times_s_.push_back(t - episode_start_s_);
-          episode_start_s_ = -1.0;
-          break;
-        }
-      }
+    if (episode_start_s_ >= 0.0 && !rolling && leader_at_ball(role_, decisions, truth, reach_m_)) {
+      leader_times_s_.push_back(t - episode_start_s_);
+      episode_start_s_ = -1.0;
     }
   } else {
     episode_start_s_ = -1.0;
