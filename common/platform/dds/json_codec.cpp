@@ -1,8 +1,9 @@
 #include "platform/dds/json_codec.h"
 
 #include <stdexcept>
+#include <string_view>
+#include <vector>
 
-#include "platform/dds/team_json.h"
 #include "platform/robot/nao_joints.h"
 
 namespace naoloop::dds {
@@ -75,23 +76,33 @@ const char* format_name(msg::PixelFormat f) {
 template <typename Message>
 class TypedJsonReader final : public JsonReader {
  public:
-  template <typename ToJson>
-  TypedJsonReader(Participant& participant, const TopicSpec& spec, JsonCallback callback, ToJson to_json_fn)
-      : reader_(participant, spec,
-                [callback = std::move(callback), to_json_fn](const auto& message, const auto&) {
-                  callback(to_json_fn(message));
+  TypedJsonReader(Participant& participant, const TopicSpec& spec, JsonCallback callback,
+                  bool with_image_data)
+      : reader_(participant, Topic<Message>::checked(spec),
+                [callback = std::move(callback), with_image_data](const Message& message, const auto&) {
+                  callback(json_view(message, with_image_data));
                 }) {}
   int matched_writers() const override { return reader_.matched_writers(); }
 
  private:
-  Message reader_;
+  TypedReader<Message, typename WireType<Message>::PubSubType> reader_;
 };
 
-template <typename Reader>
-std::unique_ptr<JsonReader> make(Participant& participant, const TopicSpec& spec, JsonCallback callback) {
-  return std::make_unique<TypedJsonReader<Reader>>(participant, spec, std::move(callback),
-                                                   [](const auto& m) { return to_json(m); });
+// One entry per wire type (wire_types.h): its name and how to read its topics as JSON.
+struct JsonType {
+  std::string_view type_name;
+  std::unique_ptr<JsonReader> (*make)(Participant&, const TopicSpec&, JsonCallback, bool with_image_data);
+};
+
+template <typename Message>
+std::unique_ptr<JsonReader> make(Participant& participant, const TopicSpec& spec, JsonCallback callback,
+                                 bool with_image_data) {
+  return std::make_unique<TypedJsonReader<Message>>(participant, spec, std::move(callback), with_image_data);
 }
+
+#define NAOLOOP_JSON_TYPE(Type) JsonType{WireType<msg::Type>::name, &make<msg::Type>},
+constexpr JsonType kJsonTypes[] = {NAOLOOP_WIRE_TYPES(NAOLOOP_JSON_TYPE)};
+#undef NAOLOOP_JSON_TYPE
 
 }  // namespace
 
@@ -222,50 +233,92 @@ nlohmann::ordered_json to_json(const msg::CalibrationOffsets& m) {
 
 std::unique_ptr<JsonReader> make_json_reader(Participant& participant, const TopicSpec& spec,
                                              JsonCallback callback, bool with_image_data) {
-  namespace t = topics;
-  if (spec.name == t::kJointState.name) return make<JointStateReader>(participant, spec, std::move(callback));
-  if (spec.name == t::kInertialState.name)
-    return make<InertialStateReader>(participant, spec, std::move(callback));
-  if (spec.name == t::kCameraImage.name) {
-    return std::make_unique<TypedJsonReader<CameraImageReader>>(
-        participant, spec, std::move(callback),
-        [with_image_data](const msg::CameraImage& m) { return to_json(m, with_image_data); });
+  for (const JsonType& t : kJsonTypes) {
+    if (t.type_name == spec.type_name) return t.make(participant, spec, std::move(callback), with_image_data);
   }
-  if (spec.name == t::kMarkerDetection.name) {
-    return make<MarkerDetectionReader>(participant, spec, std::move(callback));
-  }
-  if (spec.name == t::kCalibrationCommand.name) {
-    return make<CalibrationCommandReader>(participant, spec, std::move(callback));
-  }
-  if (spec.name == t::kCalibrationSample.name) {
-    return make<CalibrationSampleReader>(participant, spec, std::move(callback));
-  }
-  if (spec.name == t::kCalibrationStatus.name) {
-    return make<CalibrationStatusReader>(participant, spec, std::move(callback));
-  }
-  if (spec.name == t::kCalibrationOffsets.name || spec.name == t::kCalibrationResult.name) {
-    return make<CalibrationOffsetsReader>(participant, spec, std::move(callback));
-  }
-  if (spec.name == t::kJointCommand.name)
-    return make<JointCommandReader>(participant, spec, std::move(callback));
-  if (spec.name == t::kFootPressure.name)
-    return make<FootPressureReader>(participant, spec, std::move(callback));
-  if (spec.name == t::kWalkRequest.name)
-    return make<WalkRequestReader>(participant, spec, std::move(callback));
-  if (spec.name == t::kStabilityState.name) {
-    return make<StabilityStateReader>(participant, spec, std::move(callback));
-  }
-  if (spec.name == t::kTeamState.name) return make<TeamStateReader>(participant, spec, std::move(callback));
-  if (spec.name == t::kTeamDecision.name)
-    return make<TeamDecisionReader>(participant, spec, std::move(callback));
-  if (spec.name == t::kTeamPerception.name) {
-    return make<TeamPerceptionReader>(participant, spec, std::move(callback));
-  }
-  if (spec.name == t::kGameControl.name)
-    return make<GameControlReader>(participant, spec, std::move(callback));
-  if (spec.name == t::kPushCommand.name)
-    return make<PushCommandReader>(participant, spec, std::move(callback));
   throw std::invalid_argument("no JSON reader for topic " + std::string(spec.name));
+}
+
+// --- idl/motion.idl ---
+
+const char* motion_mode_name(msg::MotionMode mode) {
+  switch (mode) {
+    case msg::MOTION_STAND:
+      return "stand";
+    case msg::MOTION_WALK:
+      return "walk";
+    case msg::MOTION_KICK:
+      return "kick";
+  }
+  return "unknown";
+}
+
+const char* support_foot_name(msg::SupportFoot foot) {
+  switch (foot) {
+    case msg::SUPPORT_BOTH:
+      return "both";
+    case msg::SUPPORT_LEFT:
+      return "left";
+    case msg::SUPPORT_RIGHT:
+      return "right";
+  }
+  return "unknown";
+}
+
+nlohmann::ordered_json to_json(const msg::JointCommand& m) {
+  return {{"robot_id", m.robot_id()},
+          {"cycle", m.cycle()},
+          {"sensor_stamp_ns", m.sensor_stamp_ns()},
+          {"stamp_ns", m.stamp_ns()},
+          {"position_rad", joints_object(m.position_rad())},
+          {"stiffness", joints_object(m.stiffness())}};
+}
+
+nlohmann::ordered_json to_json(const msg::FootPressure& m) {
+  return {{"robot_id", m.robot_id()},
+          {"stamp_ns", m.stamp_ns()},
+          {"sequence_number", m.sequence_number()},
+          {"fsr_kg", array(m.fsr_kg())},
+          {"left_total_kg", m.left_total_kg()},
+          {"right_total_kg", m.right_total_kg()}};
+}
+
+nlohmann::ordered_json to_json(const msg::WalkRequest& m) {
+  return {{"robot_id", m.robot_id()},       {"request_id", m.request_id()},
+          {"start_cycle", m.start_cycle()}, {"mode", motion_mode_name(m.mode())},
+          {"forward_mps", m.forward_mps()}, {"left_mps", m.left_mps()},
+          {"turn_rad_s", m.turn_rad_s()},   {"kick_foot", m.kick_foot() == msg::KICK_LEFT ? "left" : "right"},
+          {"stamp_ns", m.stamp_ns()}};
+}
+
+nlohmann::ordered_json to_json(const msg::StabilityState& m) {
+  json terms = json::object();
+  for (const auto& term : m.terms()) terms[term.name()] = term.value();
+  return {{"robot_id", m.robot_id()},
+          {"cycle", m.cycle()},
+          {"stamp_ns", m.stamp_ns()},
+          {"controller", m.controller()},
+          {"mode", motion_mode_name(m.mode())},
+          {"phase", m.phase()},
+          {"support_foot", support_foot_name(m.support_foot())},
+          {"step_count", m.step_count()},
+          {"torso_roll_error_rad", m.torso_roll_error_rad()},
+          {"torso_pitch_error_rad", m.torso_pitch_error_rad()},
+          {"forward_mps", m.forward_mps()},
+          {"left_mps", m.left_mps()},
+          {"turn_rad_s", m.turn_rad_s()},
+          {"left_foot_height_m", m.left_foot_height_m()},
+          {"right_foot_height_m", m.right_foot_height_m()},
+          {"terms", terms},
+          {"cycles_behind", m.cycles_behind()},
+          {"request_id", m.request_id()},
+          {"compute_ms", m.compute_ms()}};
+}
+
+nlohmann::ordered_json to_json(const msg::PushCommand& m) {
+  return {{"robot_id", m.robot_id()}, {"push_id", m.push_id()},        {"start_cycle", m.start_cycle()},
+          {"body", m.body()},         {"force_n", array(m.force_n())}, {"duration_s", m.duration_s()},
+          {"stamp_ns", m.stamp_ns()}};
 }
 
 }  // namespace naoloop::dds

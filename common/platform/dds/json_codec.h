@@ -1,4 +1,6 @@
-// JSON views of the wire types, for `naoloop echo`, exports and logs.
+// JSON views of the wire types, one `to_json` per type, for `naoloop echo`, the recorder's and
+// `naoloop bag`'s exports, the station's session files and logs. Every type of the wire-type list
+// (wire_types.h) has one; `json_view` shows any of them the same way.
 // Joint arrays are printed as objects keyed by joint name (wire order kept); image bytes are
 // summarised by their count unless asked for.
 #pragma once
@@ -6,11 +8,13 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "platform/dds/messages.h"
 
 namespace naoloop::dds {
 
+// idl/robot_state.idl, idl/camera.idl, idl/marker.idl, idl/calibration.idl
 nlohmann::ordered_json to_json(const msg::JointState& m);
 nlohmann::ordered_json to_json(const msg::InertialState& m);
 nlohmann::ordered_json to_json(const msg::CameraImage& m, bool with_data = false);
@@ -20,16 +24,33 @@ nlohmann::ordered_json to_json(const msg::CalibrationCommand& m);
 nlohmann::ordered_json to_json(const msg::CalibrationSample& m);
 nlohmann::ordered_json to_json(const msg::CalibrationStatus& m);
 nlohmann::ordered_json to_json(const msg::CalibrationOffsets& m);
-// The motion loop's types (motion_json.cpp).
+// idl/motion.idl
 nlohmann::ordered_json to_json(const msg::JointCommand& m);
 nlohmann::ordered_json to_json(const msg::FootPressure& m);
 nlohmann::ordered_json to_json(const msg::WalkRequest& m);
 nlohmann::ordered_json to_json(const msg::StabilityState& m);
 nlohmann::ordered_json to_json(const msg::PushCommand& m);
+// idl/team.idl (team_json.cpp)
+nlohmann::ordered_json to_json(const msg::TeamState& m);
+nlohmann::ordered_json to_json(const msg::TeamDecision& m);
+nlohmann::ordered_json to_json(const msg::TeamPerception& m);
+nlohmann::ordered_json to_json(const msg::GameControl& m);
+
 const char* motion_mode_name(msg::MotionMode mode);
 const char* support_foot_name(msg::SupportFoot foot);
-
 const char* camera_name(msg::CameraId camera);
+const char* team_role_name(msg::TeamRole role);  // "GoalKeeper", ..., "None" (common/team/core's names)
+
+// The view of any wire type; `with_image_data` adds an image's bytes (CameraImage only).
+template <typename Message>
+nlohmann::ordered_json json_view(const Message& m, bool with_image_data = false) {
+  if constexpr (std::is_same_v<Message, msg::CameraImage>) {
+    return to_json(m, with_image_data);
+  } else {
+    (void)with_image_data;
+    return to_json(m);
+  }
+}
 
 // A reader on any project topic that hands each sample over as JSON (on the listener thread).
 class JsonReader {
@@ -40,7 +61,7 @@ class JsonReader {
 
 using JsonCallback = std::function<void(const nlohmann::ordered_json&)>;
 
-// Throws std::invalid_argument for a topic that is not one of the project's.
+// Throws std::invalid_argument for a topic whose type is not one of the project's.
 std::unique_ptr<JsonReader> make_json_reader(Participant& participant, const TopicSpec& spec,
                                              JsonCallback callback, bool with_image_data = false);
 

@@ -1,4 +1,4 @@
-// The generated wire types and the typed writers/readers for each topic.
+// The generated wire types and the typed writer and reader of each (one per entry of wire_types.h).
 #pragma once
 
 #include "calibration.h"
@@ -11,6 +11,7 @@
 #include "motionPubSubTypes.h"
 #include "platform/dds/typed_reader.h"
 #include "platform/dds/typed_writer.h"
+#include "platform/dds/wire_types.h"
 #include "robot_state.h"
 #include "robot_statePubSubTypes.h"
 #include "team.h"
@@ -22,23 +23,7 @@ namespace naoloop::dds {
   using Type##Writer = TypedWriter<msg::Type, msg::Type##PubSubType>; \
   using Type##Reader = TypedReader<msg::Type, msg::Type##PubSubType>;
 
-NAOLOOP_DDS_ALIASES(JointState)
-NAOLOOP_DDS_ALIASES(InertialState)
-NAOLOOP_DDS_ALIASES(CameraImage)
-NAOLOOP_DDS_ALIASES(MarkerDetection)
-NAOLOOP_DDS_ALIASES(CalibrationCommand)
-NAOLOOP_DDS_ALIASES(CalibrationSample)
-NAOLOOP_DDS_ALIASES(CalibrationStatus)
-NAOLOOP_DDS_ALIASES(CalibrationOffsets)
-NAOLOOP_DDS_ALIASES(JointCommand)
-NAOLOOP_DDS_ALIASES(FootPressure)
-NAOLOOP_DDS_ALIASES(WalkRequest)
-NAOLOOP_DDS_ALIASES(StabilityState)
-NAOLOOP_DDS_ALIASES(TeamState)
-NAOLOOP_DDS_ALIASES(TeamDecision)
-NAOLOOP_DDS_ALIASES(TeamPerception)
-NAOLOOP_DDS_ALIASES(GameControl)
-NAOLOOP_DDS_ALIASES(PushCommand)
+NAOLOOP_WIRE_TYPES(NAOLOOP_DDS_ALIASES)
 
 #undef NAOLOOP_DDS_ALIASES
 

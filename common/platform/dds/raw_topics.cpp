@@ -6,7 +6,6 @@
 
 #include "platform/dds/json_codec.h"
 #include "platform/dds/messages.h"
-#include "platform/dds/team_json.h"
 #include "platform/recording/cdr_decode.h"
 
 namespace naoloop::dds {
@@ -33,29 +32,14 @@ nlohmann::ordered_json json_of(const std::uint8_t* data, std::size_t size, bool 
   if (!recording::decode_cdr(data, size, message)) {
     throw std::runtime_error(std::string("a sample does not decode as ") + PubSubType().getName());
   }
-  if constexpr (std::is_same_v<typename PubSubType::type, msg::CameraImage>) {
-    return to_json(message, with_image_data);
-  } else {
-    (void)with_image_data;
-    return to_json(message);
-  }
+  return json_view(message, with_image_data);
 }
 
-#define NAOLOOP_RAW_TYPE(Type) \
-  RawType { "naoloop::msg::" #Type, &topic_of<msg::Type##PubSubType>, &json_of<msg::Type##PubSubType> }
-
-const RawType kRawTypes[] = {
-    NAOLOOP_RAW_TYPE(JointState),         NAOLOOP_RAW_TYPE(InertialState),
-    NAOLOOP_RAW_TYPE(CameraImage),        NAOLOOP_RAW_TYPE(MarkerDetection),
-    NAOLOOP_RAW_TYPE(CalibrationCommand), NAOLOOP_RAW_TYPE(CalibrationSample),
-    NAOLOOP_RAW_TYPE(CalibrationStatus),  NAOLOOP_RAW_TYPE(CalibrationOffsets),
-    NAOLOOP_RAW_TYPE(JointCommand),       NAOLOOP_RAW_TYPE(FootPressure),
-    NAOLOOP_RAW_TYPE(WalkRequest),        NAOLOOP_RAW_TYPE(StabilityState),
-    NAOLOOP_RAW_TYPE(TeamState),          NAOLOOP_RAW_TYPE(TeamDecision),
-    NAOLOOP_RAW_TYPE(TeamPerception),     NAOLOOP_RAW_TYPE(GameControl),
-    NAOLOOP_RAW_TYPE(PushCommand),
-};
-
+// Derived from the wire-type list (wire_types.h).
+#define NAOLOOP_RAW_TYPE(Type)                                                   \
+  RawType{WireType<msg::Type>::name, &topic_of<WireType<msg::Type>::PubSubType>, \
+          &json_of<WireType<msg::Type>::PubSubType>},
+const RawType kRawTypes[] = {NAOLOOP_WIRE_TYPES(NAOLOOP_RAW_TYPE)};
 #undef NAOLOOP_RAW_TYPE
 
 const RawType& raw_type(std::string_view type_name) {

@@ -1,4 +1,5 @@
-#include "platform/dds/team_json.h"
+// JSON views of the team topics (idl/team.idl), declared in json_codec.h.
+#include "platform/dds/json_codec.h"
 
 namespace naoloop::dds {
 namespace {

@@ -1,11 +1,19 @@
 // The project's topics: name, type and QoS profile of each, written down once.
 //
 // Every robot-side type is keyed by robot id (images and detections also by camera), so one topic
-// carries a whole team. Services name a TopicSpec; they never set QoS themselves.
+// carries a whole team. Services name a topic of this file; they never set QoS themselves.
+//
+// Each topic is a `Topic<T>`: its type is the C++ type T of the wire-type list (wire_types.h), and
+// its registered type name comes from T, so a topic cannot name a type it does not carry, and a
+// typed writer or reader of another type does not compile on it.
 #pragma once
 
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <string_view>
+
+#include "platform/dds/wire_types.h"
 
 namespace naoloop::dds {
 
@@ -16,55 +24,72 @@ struct TopicSpec {
   std::string_view reader_profile;  // data_reader profile in config/dds/qos.xml
 };
 
+// A topic whose type is fixed at compile time; usable wherever a TopicSpec is.
+template <typename Message>
+struct Topic : TopicSpec {
+  using message_type = Message;
+  constexpr Topic(std::string_view topic_name, std::string_view writer, std::string_view reader)
+      : TopicSpec{topic_name, WireType<Message>::name, writer, reader} {}
+
+  // A topic known only at run time (find_topic, a recording): throws std::invalid_argument unless
+  // it carries Message.
+  static Topic checked(const TopicSpec& spec) {
+    if (spec.type_name != WireType<Message>::name) {
+      throw std::invalid_argument("topic " + std::string(spec.name) + " carries " +
+                                  std::string(spec.type_name) + ", not " +
+                                  std::string(WireType<Message>::name));
+    }
+    return Topic(spec.name, spec.writer_profile, spec.reader_profile);
+  }
+};
+
 namespace topics {
-inline constexpr TopicSpec kJointState{"naoloop/joint_state", "naoloop::msg::JointState",
-                                       "sensor_stream_writer", "sensor_stream_reader"};
-inline constexpr TopicSpec kInertialState{"naoloop/inertial_state", "naoloop::msg::InertialState",
-                                          "sensor_stream_writer", "sensor_stream_reader"};
-inline constexpr TopicSpec kCameraImage{"naoloop/camera_image", "naoloop::msg::CameraImage", "image_writer",
-                                        "image_reader"};
-inline constexpr TopicSpec kMarkerDetection{"naoloop/marker_detection", "naoloop::msg::MarkerDetection",
-                                            "reliable_writer", "reliable_reader"};
-inline constexpr TopicSpec kCalibrationCommand{
-    "naoloop/calibration_command", "naoloop::msg::CalibrationCommand", "reliable_writer", "reliable_reader"};
-inline constexpr TopicSpec kCalibrationSample{"naoloop/calibration_sample", "naoloop::msg::CalibrationSample",
-                                              "samples_writer", "samples_reader"};
-inline constexpr TopicSpec kCalibrationStatus{"naoloop/calibration_status", "naoloop::msg::CalibrationStatus",
-                                              "reliable_writer", "reliable_reader"};
-inline constexpr TopicSpec kCalibrationOffsets{
-    "naoloop/calibration_offsets", "naoloop::msg::CalibrationOffsets", "offsets_writer", "offsets_reader"};
+inline constexpr Topic<msg::JointState> kJointState{"naoloop/joint_state", "sensor_stream_writer",
+                                                    "sensor_stream_reader"};
+inline constexpr Topic<msg::InertialState> kInertialState{"naoloop/inertial_state", "sensor_stream_writer",
+                                                          "sensor_stream_reader"};
+inline constexpr Topic<msg::CameraImage> kCameraImage{"naoloop/camera_image", "image_writer", "image_reader"};
+inline constexpr Topic<msg::MarkerDetection> kMarkerDetection{"naoloop/marker_detection", "reliable_writer",
+                                                              "reliable_reader"};
+inline constexpr Topic<msg::CalibrationCommand> kCalibrationCommand{"naoloop/calibration_command",
+                                                                    "reliable_writer", "reliable_reader"};
+inline constexpr Topic<msg::CalibrationSample> kCalibrationSample{"naoloop/calibration_sample",
+                                                                  "samples_writer", "samples_reader"};
+inline constexpr Topic<msg::CalibrationStatus> kCalibrationStatus{"naoloop/calibration_status",
+                                                                  "reliable_writer", "reliable_reader"};
+inline constexpr Topic<msg::CalibrationOffsets> kCalibrationOffsets{"naoloop/calibration_offsets",
+                                                                    "offsets_writer", "offsets_reader"};
 // Every solve's result, applied or not (same type as the offsets).
-inline constexpr TopicSpec kCalibrationResult{
-    "naoloop/calibration_result", "naoloop::msg::CalibrationOffsets", "offsets_writer", "offsets_reader"};
+inline constexpr Topic<msg::CalibrationOffsets> kCalibrationResult{"naoloop/calibration_result",
+                                                                   "offsets_writer", "offsets_reader"};
 // The motion loop (idl/motion.idl). Commands are best effort, keep last: a late command is useless,
 // the robot holds its last targets and a retransmission would only arrive later still.
-inline constexpr TopicSpec kJointCommand{"naoloop/joint_command", "naoloop::msg::JointCommand",
-                                         "command_stream_writer", "command_stream_reader"};
-inline constexpr TopicSpec kFootPressure{"naoloop/foot_pressure", "naoloop::msg::FootPressure",
-                                         "sensor_stream_writer", "sensor_stream_reader"};
+inline constexpr Topic<msg::JointCommand> kJointCommand{"naoloop/joint_command", "command_stream_writer",
+                                                        "command_stream_reader"};
+inline constexpr Topic<msg::FootPressure> kFootPressure{"naoloop/foot_pressure", "sensor_stream_writer",
+                                                        "sensor_stream_reader"};
 // Requests are few and each matters (start cycles name when they apply): reliable, transient local.
-inline constexpr TopicSpec kWalkRequest{"naoloop/walk_request", "naoloop::msg::WalkRequest",
-                                        "walk_request_writer", "walk_request_reader"};
-inline constexpr TopicSpec kStabilityState{"naoloop/stability_state", "naoloop::msg::StabilityState",
-                                           "sensor_stream_writer", "sensor_stream_reader"};
+inline constexpr Topic<msg::WalkRequest> kWalkRequest{"naoloop/walk_request", "walk_request_writer",
+                                                      "walk_request_reader"};
+inline constexpr Topic<msg::StabilityState> kStabilityState{"naoloop/stability_state", "sensor_stream_writer",
+                                                            "sensor_stream_reader"};
 
 // Team coordination (idl/team.idl). Each robot writes its own key; the simulator writes every
 // robot's perception. GameControl: the latest per robot, durable, for late joiners and recorders.
-inline constexpr TopicSpec kTeamState{"naoloop/team_state", "naoloop::msg::TeamState", "reliable_writer",
-                                      "reliable_reader"};
-inline constexpr TopicSpec kTeamDecision{"naoloop/team_decision", "naoloop::msg::TeamDecision",
-                                         "reliable_writer", "reliable_reader"};
-inline constexpr TopicSpec kTeamPerception{"naoloop/team_perception", "naoloop::msg::TeamPerception",
-                                           "reliable_writer", "reliable_reader"};
-inline constexpr TopicSpec kGameControl{"naoloop/game_control", "naoloop::msg::GameControl", "offsets_writer",
-                                        "offsets_reader"};
+inline constexpr Topic<msg::TeamState> kTeamState{"naoloop/team_state", "reliable_writer", "reliable_reader"};
+inline constexpr Topic<msg::TeamDecision> kTeamDecision{"naoloop/team_decision", "reliable_writer",
+                                                        "reliable_reader"};
+inline constexpr Topic<msg::TeamPerception> kTeamPerception{"naoloop/team_perception", "reliable_writer",
+                                                            "reliable_reader"};
+inline constexpr Topic<msg::GameControl> kGameControl{"naoloop/game_control", "offsets_writer",
+                                                      "offsets_reader"};
 
 // External pushes on a simulated robot (idl/motion.idl): reliable, volatile, keep last 16 per robot.
 // A push is an event of the running simulation: one sent before the robot runs, or to a robot
 // restarted since, must not apply, so nothing is kept for late joiners (`naoloop push` waits for
 // the robot's reader instead).
-inline constexpr TopicSpec kPushCommand{"naoloop/push_command", "naoloop::msg::PushCommand",
-                                        "push_command_writer", "push_command_reader"};
+inline constexpr Topic<msg::PushCommand> kPushCommand{"naoloop/push_command", "push_command_writer",
+                                                      "push_command_reader"};
 
 inline constexpr std::array<TopicSpec, 18> kAll = {
     kJointState,        kInertialState,     kCameraImage,        kMarkerDetection,   kCalibrationCommand,

@@ -22,7 +22,8 @@ class TypedReader : private eprosima::fastdds::dds::DataReaderListener {
  public:
   using Callback = std::function<void(const Message&, const eprosima::fastdds::dds::SampleInfo&)>;
 
-  TypedReader(Participant& participant, const TopicSpec& spec, Callback callback = nullptr,
+  // The topic's type is part of its C++ type (topics.h): a reader of another type does not compile on it.
+  TypedReader(Participant& participant, const Topic<Message>& spec, Callback callback = nullptr,
               const std::string& profile_override = "")
       : participant_(participant), callback_(std::move(callback)) {
     auto& dp = participant_.get();

@@ -11,11 +11,12 @@
 
 namespace naoloop::dds {
 
+// The topic's type is part of its C++ type (topics.h): a writer of another type does not compile on it.
 template <typename Message, typename PubSubType>
 class TypedWriter {
  public:
   // Creates the writer from `spec.writer_profile` (or `profile_override` if not empty).
-  TypedWriter(Participant& participant, const TopicSpec& spec, const std::string& profile_override = "")
+  TypedWriter(Participant& participant, const Topic<Message>& spec, const std::string& profile_override = "")
       : participant_(participant) {
     auto& dp = participant_.get();
     publisher_ = dp.create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);

@@ -11,7 +11,6 @@
 #include "platform/dds/json_codec.h"
 #include "platform/dds/messages.h"
 #include "platform/dds/raw_topics.h"
-#include "platform/dds/team_json.h"
 #include "platform/recording/cdr_decode.h"
 
 namespace naoloop::dds {
@@ -384,6 +383,25 @@ TEST(JsonViews, EveryWireTypeIsShownAsBefore) {
   std::stringstream golden;
   golden << in.rdbuf();
   EXPECT_EQ(views, golden.str());
+}
+
+// The list's names are the generated types' registered names, and every topic's type is on it.
+TEST(WireTypes, EveryListedNameIsTheRegisteredNameAndEveryTopicHasARawType) {
+  int listed = 0;
+#define CHECK_WIRE_TYPE(Type)                                                       \
+  EXPECT_EQ(WireType<msg::Type>::name, msg::Type##PubSubType().getName()) << #Type; \
+  EXPECT_TRUE(has_raw_type(WireType<msg::Type>::name)) << #Type;                    \
+  ++listed;
+  NAOLOOP_WIRE_TYPES(CHECK_WIRE_TYPE)
+#undef CHECK_WIRE_TYPE
+  EXPECT_EQ(listed, kNumWireTypes);
+  for (const TopicSpec& t : topics::kAll) EXPECT_TRUE(has_raw_type(t.type_name)) << t.name;
+  static_assert(std::is_same_v<decltype(topics::kCalibrationResult)::message_type, msg::CalibrationOffsets>);
+}
+
+TEST(WireTypes, ATopicFoundAtRunTimeIsCheckedAgainstItsType) {
+  EXPECT_EQ(Topic<msg::JointState>::checked(*find_topic("joint_state")).name, topics::kJointState.name);
+  EXPECT_THROW(Topic<msg::JointState>::checked(*find_topic("inertial_state")), std::invalid_argument);
 }
 
 }  // namespace
