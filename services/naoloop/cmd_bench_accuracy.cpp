@@ -23,6 +23,7 @@
 #include "calibration/pose_planning/accuracy_benchmark.h"
 #include "command.h"
 #include "platform/util/config_dir.h"
+#include "platform/util/format.h"
 
 namespace naoloop::cli {
 namespace {
@@ -55,16 +56,6 @@ struct BenchCliOptions {
   std::string cameras = util::config_path("cameras/nao_v6.yaml");
   std::string board = util::config_path("markers/default_board.yaml");
 };
-
-std::string number(double value, int precision, int width) {
-  std::ostringstream s;
-  if (std::isfinite(value)) {
-    s << std::fixed << std::setprecision(precision) << std::setw(width) << value;
-  } else {
-    s << std::setw(width) << "-";
-  }
-  return s.str();
-}
 
 int run_bench(const BenchCliOptions& c) {
   const calibration::CalibrationSettings settings = calibration::load_settings(c.config);
@@ -117,10 +108,10 @@ int run_bench(const BenchCliOptions& c) {
   std::cout << "\n";
   for (std::size_t i = 0; i < r.params.size(); ++i) {
     std::cout << std::left << std::setw(20) << calibration::kParamNames[r.params[i]] << std::right
-              << number(r.bound_rad[i] / kDeg, 4, 10);
+              << util::format_column(r.bound_rad[i] / kDeg, 4, 10);
     for (const auto& m : r.modes) {
-      std::cout << number(m.rms_error_rad[i] / kDeg, 4, 12)
-                << number(m.rms_error_rad[i] / r.bound_rad[i], 2, 8);
+      std::cout << util::format_column(m.rms_error_rad[i] / kDeg, 4, 12)
+                << util::format_column(m.rms_error_rad[i] / r.bound_rad[i], 2, 8);
     }
     std::cout << "\n";
   }

@@ -23,6 +23,7 @@
 #include "platform/dds/cli_options.h"
 #include "platform/dds/json_codec.h"
 #include "platform/dds/messages.h"
+#include "platform/util/clock.h"
 #include "platform/util/shutdown_signal.h"
 
 namespace naoloop::cli {
@@ -43,11 +44,7 @@ std::string archive_dir(const OffsetsOptions& o) {
   return o.archive_dir.empty() ? offsets::default_station_dir() + "/offsets" : o.archive_dir;
 }
 
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
+using util::now_ns;
 
 // The offsets a robot reports it applies (its joint state): version, station and stamp.
 struct Applied {

@@ -25,6 +25,7 @@
 #include "calibration/pose_planning/pose_planner.h"
 #include "command.h"
 #include "platform/util/config_dir.h"
+#include "platform/util/format.h"
 
 namespace naoloop::cli {
 namespace {
@@ -46,16 +47,6 @@ struct PlanCliOptions {
   std::string camera_intrinsics = util::config_path("cameras/nao_v6.yaml");
   std::string board = util::config_path("markers/default_board.yaml");
 };
-
-std::string number(double value, int precision, int width) {
-  std::ostringstream s;
-  if (std::isfinite(value)) {
-    s << std::fixed << std::setprecision(precision) << std::setw(width) << value;
-  } else {
-    s << std::setw(width) << "-";
-  }
-  return s.str();
-}
 
 nlohmann::json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
@@ -99,7 +90,8 @@ int run_plan(const PlanCliOptions& o) {
   std::cout << std::setw(3) << "N" << std::setw(7) << "rank" << std::setw(12) << "condition" << std::setw(10)
             << "log_det" << std::setw(11) << "max_bound"
             << "  " << std::left << std::setw(14) << "(parameter)" << std::right;
-  for (double d : planner.task_distances_m) std::cout << std::setw(9) << ("g" + number(d, 0, 0) + "m_mm");
+  for (double d : planner.task_distances_m)
+    std::cout << std::setw(9) << ("g" + util::format_column(d, 0, 0) + "m_mm");
   std::cout << std::setw(11) << "torso_roll" << std::setw(12) << "torso_pitch" << std::setw(12) << "solve_std"
             << "\n";
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
@@ -114,15 +106,17 @@ int run_plan(const PlanCliOptions& o) {
       }
     }
     std::cout << std::setw(3) << s.poses << std::setw(4) << r.rank << "/" << std::setw(2) << r.params.size()
-              << number(r.condition_number, 1, 12) << number(r.log_det, 2, 10)
-              << number(r.full_rank() ? worst * kDegPerRad : NAN, 3, 11) << "  " << std::left << std::setw(14)
+              << util::format_column(r.condition_number, 1, 12) << util::format_column(r.log_det, 2, 10)
+              << util::format_column(r.full_rank() ? worst * kDegPerRad : NAN, 3, 11) << "  " << std::left
+              << std::setw(14)
               << (r.full_rank() && worst_param >= 0 ? calibration::kParamNames[worst_param] : "")
               << std::right;
-    for (double g : s.task_bound.ground_m) std::cout << number(g * 1e3, 1, 9);
-    std::cout << number(s.task_bound.torso_roll_rad * kDegPerRad, 3, 11)
-              << number(s.task_bound.torso_pitch_rad * kDegPerRad, 3, 12)
-              << number(*std::max_element(s.verdict_std_rad.begin(), s.verdict_std_rad.end()) * kDegPerRad, 3,
-                        12)
+    for (double g : s.task_bound.ground_m) std::cout << util::format_column(g * 1e3, 1, 9);
+    std::cout << util::format_column(s.task_bound.torso_roll_rad * kDegPerRad, 3, 11)
+              << util::format_column(s.task_bound.torso_pitch_rad * kDegPerRad, 3, 12)
+              << util::format_column(
+                     *std::max_element(s.verdict_std_rad.begin(), s.verdict_std_rad.end()) * kDegPerRad, 3,
+                     12)
               << (static_cast<int>(k) == plan.chosen_step ? "  <- chosen" : "") << "\n";
   }
   std::cout
@@ -135,11 +129,11 @@ int run_plan(const PlanCliOptions& o) {
   for (std::size_t i = 0; i < plan.poses.size(); ++i) {
     const auto& p = plan.poses[i];
     std::cout << "  " << std::setw(2) << i << ": " << std::setw(6) << p.camera << " roll "
-              << number(p.stance.torso_roll_rad * kDegPerRad, 1, 6) << " pitch "
-              << number(p.stance.torso_pitch_rad * kDegPerRad, 1, 6) << " hip "
-              << number(p.stance.hip_height_m * 1e3, 0, 4) << " mm, head yaw "
-              << number(p.stance.head_yaw_rad * kDegPerRad, 1, 6) << " pitch "
-              << number(p.stance.head_pitch_rad * kDegPerRad, 1, 6) << "\n";
+              << util::format_column(p.stance.torso_roll_rad * kDegPerRad, 1, 6) << " pitch "
+              << util::format_column(p.stance.torso_pitch_rad * kDegPerRad, 1, 6) << " hip "
+              << util::format_column(p.stance.hip_height_m * 1e3, 0, 4) << " mm, head yaw "
+              << util::format_column(p.stance.head_yaw_rad * kDegPerRad, 1, 6) << " pitch "
+              << util::format_column(p.stance.head_pitch_rad * kDegPerRad, 1, 6) << "\n";
   }
   std::cout
       << "backlash: every joint on its working-configuration side in every pose (approach offset, dead band "

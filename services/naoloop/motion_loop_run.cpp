@@ -13,16 +13,13 @@
 #include "executable_dir.h"
 #include "platform/robot/nao_joints.h"
 #include "platform/util/child_process.h"
+#include "platform/util/clock.h"
 #include "platform/util/shutdown_signal.h"
 
 namespace naoloop::cli {
 namespace {
 
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
+using util::now_ns;
 
 constexpr const char* kRawRobot = "raw-round-trip";
 

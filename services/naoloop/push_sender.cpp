@@ -4,6 +4,7 @@
 #include <cmath>
 #include <thread>
 
+#include "platform/util/clock.h"
 #include "platform/util/input_error.h"
 #include "platform/util/shutdown_signal.h"
 
@@ -13,11 +14,7 @@ namespace {
 constexpr double kMaxImpulseNs = 200.0;
 constexpr double kMaxDurationS = 5.0;
 
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
+using util::now_ns;
 
 }  // namespace
 

@@ -10,6 +10,6 @@ naoloop_library(naoloop_calibration_data
 find_package(tinyxml2 REQUIRED)  # comes with libfastrtps-dev (libtinyxml2-dev)
 naoloop_library(naoloop_calibration
   SOURCES calibrator.cpp synthetic.cpp ground_projection.cpp task_accuracy.cpp exports.cpp
-          backlash.cpp backlash_solve.cpp
+          backlash.cpp backlash_solve.cpp stage_report.cpp
   PUBLIC_LIBS naoloop_calibration_data naoloop_kinematics naoloop_camera naoloop_robot Ceres::ceres Eigen3::Eigen
   PRIVATE_LIBS naoloop_config naoloop_util yaml-cpp nlohmann_json::nlohmann_json tinyxml2::tinyxml2)

@@ -14,8 +14,10 @@
 #include "calibration/core/inertial_error.h"
 #include "calibration/core/reprojection_error.h"
 #include "calibration/core/sample_checks.h"
+#include "calibration/core/stage_report.h"
 #include "calibration/core/task_accuracy.h"
 #include "platform/util/angles.h"
+#include "platform/util/format.h"
 
 namespace naoloop::calibration {
 namespace {
@@ -26,13 +28,7 @@ const std::vector<double> kTaskDistancesM = {1.0, 3.0};
 
 using RowJacobian = Eigen::Matrix<double, Eigen::Dynamic, kNumParams, Eigen::RowMajor>;
 
-std::string fmt(double value, int precision = 3) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(precision);
-  out << value;
-  return out.str();
-}
+std::string fmt(double value, int precision = 3) { return util::format_fixed(value, precision); }
 
 // One sample's residual functors (owned) and its contact sides.
 struct BacklashSample {
@@ -229,15 +225,7 @@ void refine_with_backlash(const CalibrationSetup& setup, const SampleSet& set,
     build(p, samples, w, xt, bt, result.enabled, report.observable);
     ceres::Solver::Summary summary;
     ceres::Solve(options, &p.problem, &summary);
-    StageReport stage;
-    stage.name = "backlash GLS " + std::to_string(round + 1);
-    stage.termination = ceres::TerminationTypeToString(summary.termination_type);
-    stage.usable = summary.IsSolutionUsable();
-    stage.iterations = static_cast<int>(summary.iterations.size()) - 1;
-    stage.initial_cost = summary.initial_cost;
-    stage.final_cost = summary.final_cost;
-    stage.time_s = summary.total_time_in_seconds;
-    stage.brief_report = summary.BriefReport();
+    const StageReport stage = stage_report("backlash GLS " + std::to_string(round + 1), 0, summary);
     result.stages.push_back(stage);
     if (!stage.usable) {
       result.notes.push_back("backlash step failed (" + stage.termination +

@@ -18,9 +18,11 @@
 #include "calibration/core/inertial_error.h"
 #include "calibration/core/reprojection_error.h"
 #include "calibration/core/sample_checks.h"
+#include "calibration/core/stage_report.h"
 #include "calibration/core/task_accuracy.h"
 #include "platform/robot/nao_joints.h"
 #include "platform/util/angles.h"
+#include "platform/util/format.h"
 #include "platform/util/input_error.h"
 
 namespace naoloop::calibration {
@@ -50,13 +52,7 @@ struct Prepared {
   std::vector<std::string> notes;
 };
 
-std::string fmt(double value, int precision = 3) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(precision);
-  out << value;
-  return out.str();
-}
+std::string fmt(double value, int precision = 3) { return util::format_fixed(value, precision); }
 
 // A sample's camera and its intrinsics at the sample's resolution.
 const camera::CameraIntrinsics& known_camera(const CalibrationSetup& setup, const CalibrationSample& s,
@@ -376,20 +372,6 @@ ceres::Solver::Options solver_options(const CalibrationSettings& settings) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument("solver options: " + error);
   return options;
-}
-
-StageReport stage_report(const std::string& name, int start, const ceres::Solver::Summary& summary) {
-  StageReport report;
-  report.name = name;
-  report.start = start;
-  report.termination = ceres::TerminationTypeToString(summary.termination_type);
-  report.usable = summary.IsSolutionUsable();
-  report.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  report.initial_cost = summary.initial_cost;
-  report.final_cost = summary.final_cost;
-  report.time_s = summary.total_time_in_seconds;
-  report.brief_report = summary.BriefReport();
-  return report;
 }
 
 struct Statistics {

@@ -14,6 +14,7 @@
 #include "platform/config/yaml_fields.h"
 #include "platform/util/angles.h"
 #include "platform/util/config_dir.h"
+#include "platform/util/format.h"
 
 namespace naoloop::pose_planning {
 namespace {
@@ -68,12 +69,6 @@ double stance_distance2(const kinematics::StancePose& a, const kinematics::Stanc
          scaled2(a.hip_height_m - b.hip_height_m, scale.hip_height_m) +
          scaled2(a.head_yaw_rad - b.head_yaw_rad, scale.head_yaw_rad) +
          scaled2(a.head_pitch_rad - b.head_pitch_rad, scale.head_pitch_rad);
-}
-
-std::string fmt(double value, int precision) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(precision) << value;
-  return out.str();
 }
 
 // --- selection -----------------------------------------------------------------------------------
@@ -704,8 +699,10 @@ void select_sets(const Selector& selector, const TaskSensitivity& sensitivity, c
         evaluate_set(plan.candidates, set, value, plan.params, sensitivity, planner, settings);
     say("N = " + std::to_string(count) + ": rank " + std::to_string(step.observability.rank) + "/" +
         std::to_string(n) +
-        (step.observability.full_rank() ? ", condition " + fmt(step.observability.condition_number, 1) : "") +
-        ", log det " + fmt(step.observability.log_det, 2));
+        (step.observability.full_rank()
+             ? ", condition " + util::format_fixed(step.observability.condition_number, 1)
+             : "") +
+        ", log det " + util::format_fixed(step.observability.log_det, 2));
     plan.steps.push_back(step);
     if (plan.chosen_step < 0 && step.meets_targets && planner.exact_poses == 0) {
       plan.chosen_step = static_cast<int>(plan.steps.size()) - 1;
@@ -803,15 +800,15 @@ std::string plan_to_yaml(const PosePlan& plan, const PlannerSettings& planner) {
       << "# Planned by `naoloop plan-poses` (config/calibration/planner.yaml, criterion "
       << name_of(planner.criterion) << ") from " << plan.candidates.size() << " candidate poses:\n"
       << "#   " << step.poses << " poses, rank " << r.rank << " of " << r.params.size()
-      << " parameters, condition number " << fmt(r.condition_number, 1) << ", log det(J^T J) "
-      << fmt(r.log_det, 2) << "\n#   Cramer-Rao bounds (deg, noise at the configured sigmas";
+      << " parameters, condition number " << util::format_fixed(r.condition_number, 1) << ", log det(J^T J) "
+      << util::format_fixed(r.log_det, 2) << "\n#   Cramer-Rao bounds (deg, noise at the configured sigmas";
   if (planner.joint_noise_rad > 0)
-    out << ", encoder noise " << fmt(util::rad_to_deg(planner.joint_noise_rad), 3) << " deg";
+    out << ", encoder noise " << util::format_fixed(util::rad_to_deg(planner.joint_noise_rad), 3) << " deg";
   out << "):\n";
   std::string line = "#    ";
   for (std::size_t i = 0; i < r.params.size(); ++i) {
     const std::string item = " " + std::string(calibration::kParamNames[r.params[i]]) + " " +
-                             fmt(util::rad_to_deg(r.bound_rad[i]), 3);
+                             util::format_fixed(util::rad_to_deg(r.bound_rad[i]), 3);
     if (line.size() + item.size() > 110) {
       out << line << "\n";
       line = "#    ";
@@ -820,21 +817,26 @@ std::string plan_to_yaml(const PosePlan& plan, const PlannerSettings& planner) {
   }
   out << line << "\n#   working stance, top camera: ground bound";
   for (std::size_t d = 0; d < planner.task_distances_m.size(); ++d) {
-    out << " " << fmt(step.task_bound.ground_m[d] * 1e3, 1) << " mm at "
-        << fmt(planner.task_distances_m[d], 1) << " m"
+    out << " " << util::format_fixed(step.task_bound.ground_m[d] * 1e3, 1) << " mm at "
+        << util::format_fixed(planner.task_distances_m[d], 1) << " m"
         << (d + 1 < planner.task_distances_m.size() ? "," : ";");
   }
-  out << " torso roll " << fmt(util::rad_to_deg(step.task_bound.torso_roll_rad), 3) << " deg, pitch "
-      << fmt(util::rad_to_deg(step.task_bound.torso_pitch_rad), 3) << " deg\n"
+  out << " torso roll " << util::format_fixed(util::rad_to_deg(step.task_bound.torso_roll_rad), 3)
+      << " deg, pitch " << util::format_fixed(util::rad_to_deg(step.task_bound.torso_pitch_rad), 3)
+      << " deg\n"
       << "# Backlash: the station reaches every pose from its approach pose (the pose plus the offset "
          "below),\n"
       << "# so each joint moves last in the same direction in every pose as in the working configuration.\n"
       << "approach:\n"
-      << "  torso_roll_deg: " << fmt(util::rad_to_deg(plan.approach_offset.torso_roll_rad), 3) << "\n"
-      << "  torso_pitch_deg: " << fmt(util::rad_to_deg(plan.approach_offset.torso_pitch_rad), 3) << "\n"
-      << "  hip_height_mm: " << fmt(plan.approach_offset.hip_height_m * 1e3, 1) << "\n"
-      << "  head_yaw_deg: " << fmt(util::rad_to_deg(plan.approach_offset.head_yaw_rad), 3) << "\n"
-      << "  head_pitch_deg: " << fmt(util::rad_to_deg(plan.approach_offset.head_pitch_rad), 3) << "\n"
+      << "  torso_roll_deg: " << util::format_fixed(util::rad_to_deg(plan.approach_offset.torso_roll_rad), 3)
+      << "\n"
+      << "  torso_pitch_deg: "
+      << util::format_fixed(util::rad_to_deg(plan.approach_offset.torso_pitch_rad), 3) << "\n"
+      << "  hip_height_mm: " << util::format_fixed(plan.approach_offset.hip_height_m * 1e3, 1) << "\n"
+      << "  head_yaw_deg: " << util::format_fixed(util::rad_to_deg(plan.approach_offset.head_yaw_rad), 3)
+      << "\n"
+      << "  head_pitch_deg: " << util::format_fixed(util::rad_to_deg(plan.approach_offset.head_pitch_rad), 3)
+      << "\n"
       << poses_to_yaml(plan.poses);
   return out.str();
 }

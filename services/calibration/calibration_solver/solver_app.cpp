@@ -7,16 +7,13 @@
 #include "calibration/core/backlash_solve.h"
 #include "calibration/station/station_conversions.h"
 #include "calibration/wire/calibration_codec.h"
+#include "platform/util/clock.h"
 #include "platform/util/shutdown_signal.h"
 
 namespace naoloop::station {
 namespace {
 
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
+using util::now_ns;
 
 std::string station_dir(const SolverConfig& config) {
   return config.station_dir.empty() ? offsets::default_station_dir() : config.station_dir;

@@ -18,6 +18,7 @@
 #include "calibration/wire/camera_codec.h"
 #include "platform/robot/nao_joints.h"
 #include "platform/util/child_watch.h"
+#include "platform/util/clock.h"
 #include "platform/util/shutdown_signal.h"
 
 namespace naoloop::station {
@@ -25,11 +26,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
+using util::now_ns;
 
 std::string new_session_id() {
   const std::time_t t = std::time(nullptr);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "platform/dds/json_codec.h"
+#include "platform/util/clock.h"
 #include "platform/util/input_error.h"
 #include "platform/util/shutdown_signal.h"
 
@@ -14,11 +15,7 @@ namespace {
 // After skipped frames the engine catches up in one step of several cycles, at most this many.
 constexpr std::uint64_t kMaxCyclesPerStep = 3;
 
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
+using util::now_ns;
 
 stability::MotionMode to_engine(msg::MotionMode mode) {
   switch (mode) {

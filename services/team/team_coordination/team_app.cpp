@@ -14,6 +14,7 @@
 #include "platform/dds/messages.h"
 #include "platform/dds/participant.h"
 #include "platform/dds/topics.h"
+#include "platform/util/clock.h"
 #include "platform/util/input_error.h"
 #include "platform/util/shutdown_signal.h"
 #include "team/core/formation.h"
@@ -27,11 +28,7 @@
 namespace naoloop::team_coordination {
 namespace {
 
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
+using util::now_ns;
 
 constexpr double kHalfDuration_s = 600.0;
 constexpr double kReturnInterval_s = 1.0;
