@@ -1,4 +1,4 @@
-# The platform every system builds on: utilities, configuration files, joint names, kinematics, DDS, recording, security.
+# The platform every system builds on: utilities, configuration files, joint names, kinematics, DDS, recording, security, plot.
 add_subdirectory(util)
 add_subdirectory(config)
 add_subdirectory(robot)
@@ -6,3 +6,4 @@ add_subdirectory(kinematics)
 add_subdirectory(dds)
 add_subdirectory(recording)
 add_subdirectory(security)
+add_subdirectory(plot)

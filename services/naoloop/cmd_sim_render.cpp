@@ -12,7 +12,6 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "calibration/pose_planning/pose_file.h"
 #include "calibration/rig/template_robot.h"
@@ -20,6 +19,7 @@
 #include "calibration/vision/camera_model.h"
 #include "calibration/vision/renderer.h"
 #include "command.h"
+#include "platform/plot/plot.h"
 #include "platform/util/angles.h"
 
 namespace naoloop::cli {
@@ -66,8 +66,7 @@ int run_sim_render(const SimRenderOptions& o) {
     char stem[32];
     std::snprintf(stem, sizeof(stem), "pose_%02zu", i);
     const std::filesystem::path base = std::filesystem::path(o.out_dir) / stem;
-    if (!cv::imwrite(base.string() + ".png", frame.bgr))
-      throw std::runtime_error("cannot write " + base.string() + ".png");
+    plot::write_png(base.string() + ".png", frame.bgr);
     nlohmann::json corners = nlohmann::json::array();
     for (const auto& c : frame.corners_px) {
       corners.push_back(std::isfinite(c.x) && std::isfinite(c.y) ? nlohmann::json::array({c.x, c.y})

@@ -14,6 +14,8 @@
 #include "calibration/core/backlash.h"
 #include "calibration/report/report_plots.h"
 #include "calibration/vision/image_file.h"
+#include "platform/plot/plot.h"
+#include "platform/util/format.h"
 
 namespace naoloop::report {
 namespace {
@@ -76,12 +78,7 @@ void write_backlash_table(std::ostream& h, const calibration::BacklashReport& b,
   h << "</table>\n";
 }
 
-std::string fmt(double value, int precision) {
-  if (!std::isfinite(value)) return "n/a";
-  char text[48];
-  std::snprintf(text, sizeof(text), "%.*f", precision, value);
-  return text;
-}
+std::string fmt(double value, int precision) { return util::format_fixed_or_na(value, precision); }
 
 // A file name part made of [A-Za-z0-9_-] only.
 std::string file_safe(const std::string& s) {
@@ -111,12 +108,7 @@ void write_file(const fs::path& path, const std::string& bytes) {
   }
 }
 
-void write_png(const fs::path& path, const cv::Mat& image) {
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", image, png))
-    throw std::runtime_error("cannot encode " + path.string() + " as PNG");
-  write_file(path, std::string(png.begin(), png.end()));
-}
+void write_png(const fs::path& path, const cv::Mat& image) { plot::write_png(path.string(), image); }
 
 const char* kStyle = R"(
 body { font-family: sans-serif; margin: 1.5em; color: #222; max-width: 1400px; }

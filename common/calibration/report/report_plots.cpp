@@ -6,57 +6,23 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "platform/plot/plot.h"
+#include "platform/util/format.h"
+
 namespace naoloop::report {
 namespace {
 
-constexpr int kShift = 4;  // sub-pixel drawing: coordinates in 1/16 px
-constexpr double kSub = 1 << kShift;
-const cv::Scalar kWhite(255, 255, 255);
-const cv::Scalar kInk(40, 40, 40);
+using plot::circle;
+using plot::cross;
+using plot::kInk;
+using plot::kWhite;
+using plot::text;
+using plot::text_width;
+
 const cv::Scalar kGrid(215, 215, 215);
 const cv::Scalar kTopColour(0, 140, 255);  // orange
 
-std::string fmt(double value, int precision) {
-  if (!std::isfinite(value)) return "n/a";
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.*f", precision, value);
-  return text;
-}
-
-cv::Point sub(double x, double y) {
-  return {static_cast<int>(std::lround(x * kSub)), static_cast<int>(std::lround(y * kSub))};
-}
-
-void text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45,
-          const cv::Scalar& colour = kInk, int thickness = 1) {
-  cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, thickness, cv::LINE_AA);
-}
-
-int text_width(const std::string& s, double scale = 0.45) {
-  int baseline = 0;
-  return cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width;
-}
-
-void cross(cv::Mat& img, double x, double y, double half, const cv::Scalar& colour, int thickness = 1) {
-  cv::line(img, sub(x - half, y), sub(x + half, y), colour, thickness, cv::LINE_AA, kShift);
-  cv::line(img, sub(x, y - half), sub(x, y + half), colour, thickness, cv::LINE_AA, kShift);
-}
-
-void circle(cv::Mat& img, double x, double y, double radius, const cv::Scalar& colour, int thickness = 1) {
-  cv::circle(img, sub(x, y), static_cast<int>(std::lround(radius * kSub)), colour, thickness, cv::LINE_AA,
-             kShift);
-}
-
 bool finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
-
-// The smallest of 1, 2, 5 times a power of ten that is at least `value` (> 0).
-double nice_ceiling(double value) {
-  const double decade = std::pow(10.0, std::floor(std::log10(value)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * decade >= value * (1 - 1e-12)) return m * decade;
-  }
-  return 10 * decade;
-}
 
 }  // namespace
 
@@ -97,7 +63,7 @@ cv::Mat draw_sample_image(const cv::Mat& image, const SampleFigure& f) {
       const double len = std::hypot(b.x - a.x, b.y - a.y);
       const double limit = 2.0 * (base.cols + base.rows);
       if (len > limit) b = a + (b - a) * (limit / len);
-      cv::line(base, sub(a.x, a.y), sub(b.x, b.y), kBeforeColour, 1, cv::LINE_AA, kShift);
+      plot::line(base, a.x, a.y, b.x, b.y, kBeforeColour);
       circle(base, bu, bv, 8.0, kWhite, 3);  // a white halo keeps the marks visible on any colour
       circle(base, bu, bv, 8.0, kBeforeColour, 1);
     } else {
@@ -125,12 +91,12 @@ cv::Mat draw_sample_image(const cv::Mat& image, const SampleFigure& f) {
   text(out, "detected", {x + 10, y2});
   x += 20 + text_width("detected") + 14;
   circle(out, x, y2 - 5, 6.0, kBeforeColour, 2);
-  std::string before = "before: rms " + fmt(f.rms_before_px, 2) + " px";
+  std::string before = "before: rms " + util::format_fixed_or_na(f.rms_before_px, 2) + " px";
   if (before_outside > 0) before += " (" + std::to_string(before_outside) + " off the image)";
   text(out, before, {x + 10, y2});
   x += 20 + text_width(before) + 14;
   circle(out, x, y2 - 5, 4.0, kAfterColour, 2);
-  text(out, "after: rms " + fmt(f.rms_after_px, 2) + " px", {x + 10, y2});
+  text(out, "after: rms " + util::format_fixed_or_na(f.rms_after_px, 2) + " px", {x + 10, y2});
   return out;
 }
 
@@ -143,11 +109,10 @@ cv::Mat draw_rms_chart(const ReportFigures& figures) {
   cv::Mat img(height, width, CV_8UC3, kWhite);
   const int plot_w = width - left - right, plot_h = height - top - bottom;
   text(img, "rms reprojection error per sample (px, log scale)", {left, 18}, 0.5);
-  const int lx = width - right - 220;
-  cv::rectangle(img, {lx, 24}, {lx + 12, 34}, kBeforeColour, cv::FILLED);
-  text(img, "before", {lx + 16, 34});
-  cv::rectangle(img, {lx + 90, 24}, {lx + 102, 34}, kAfterColour, cv::FILLED);
-  text(img, "after", {lx + 106, 34});
+  plot::draw_legend_row(img,
+                        {{"before", kBeforeColour, plot::LegendEntry::Symbol::kBox},
+                         {"after", kAfterColour, plot::LegendEntry::Symbol::kBox}},
+                        width - right, 34);
 
   double lo = INFINITY, hi = 0;
   for (const SampleFigure& s : figures.samples) {
@@ -173,7 +138,7 @@ cv::Mat draw_rms_chart(const ReportFigures& figures) {
     const double v = std::pow(10.0, d);
     const int y = static_cast<int>(std::lround(y_of(v)));
     cv::line(img, {left, y}, {left + plot_w, y}, kGrid, 1);
-    const std::string label = d < 0 ? fmt(v, -d) : fmt(v, 0);
+    const std::string label = d < 0 ? util::format_fixed_or_na(v, -d) : util::format_fixed_or_na(v, 0);
     text(img, label, {left - 8 - text_width(label, 0.4), y + 4}, 0.4);
   }
   cv::line(img, {left, top}, {left, top + plot_h}, kInk, 1);
@@ -186,12 +151,10 @@ cv::Mat draw_rms_chart(const ReportFigures& figures) {
     const double bar = std::max(2.0, step * 0.36);
     const double base_y = top + plot_h;
     if (std::isfinite(s.rms_before_px)) {
-      cv::rectangle(img, sub(x0 + step * 0.12, y_of(s.rms_before_px)), sub(x0 + step * 0.12 + bar, base_y),
-                    kBeforeColour, cv::FILLED, cv::LINE_8, kShift);
+      plot::bar(img, x0 + step * 0.12, x0 + step * 0.12 + bar, y_of(s.rms_before_px), base_y, kBeforeColour);
     }
     if (std::isfinite(s.rms_after_px)) {
-      cv::rectangle(img, sub(x0 + step * 0.52, y_of(s.rms_after_px)), sub(x0 + step * 0.52 + bar, base_y),
-                    kAfterColour, cv::FILLED, cv::LINE_8, kShift);
+      plot::bar(img, x0 + step * 0.52, x0 + step * 0.52 + bar, y_of(s.rms_after_px), base_y, kAfterColour);
     }
     if (i % label_every == 0) {
       const int tw = text_width(s.id, 0.35);
@@ -217,16 +180,14 @@ cv::Mat draw_residual_scatter(const ReportFigures& figures) {
       extent = std::max({extent, std::abs(r.x()), std::abs(r.y())});
     }
   }
-  const double range = nice_ceiling(extent > 0 ? extent * 1.05 : 1.0);
+  const double range = plot::nice_ceiling(extent > 0 ? extent * 1.05 : 1.0);
   const double cx = margin_left + plot / 2.0, cy = margin_top + plot / 2.0;
   auto px = [&](double v) { return v / range * (plot / 2.0); };
   for (double g : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
     const double x = cx + px(g * range), y = cy - px(g * range);
-    cv::line(img, sub(x, margin_top), sub(x, margin_top + plot), g == 0 ? kInk : kGrid, 1, cv::LINE_AA,
-             kShift);
-    cv::line(img, sub(margin_left, y), sub(margin_left + plot, y), g == 0 ? kInk : kGrid, 1, cv::LINE_AA,
-             kShift);
-    const std::string label = fmt(g * range, range < 1 ? 2 : 1);
+    plot::line(img, x, margin_top, x, margin_top + plot, g == 0 ? kInk : kGrid);
+    plot::line(img, margin_left, y, margin_left + plot, y, g == 0 ? kInk : kGrid);
+    const std::string label = util::format_fixed_or_na(g * range, range < 1 ? 2 : 1);
     text(img, label, {static_cast<int>(x - text_width(label, 0.35) / 2.0), margin_top + plot + 16}, 0.35);
     text(img, label, {margin_left - 6 - text_width(label, 0.35), static_cast<int>(y + 4)}, 0.35);
   }
@@ -242,8 +203,7 @@ cv::Mat draw_residual_scatter(const ReportFigures& figures) {
       if (!finite(c.after_px)) continue;
       const Eigen::Vector2d r = c.after_px - c.detected_px;
       // Image v grows downwards; the plot's dv grows upwards like a mathematical y axis.
-      cv::circle(img, sub(cx + px(r.x()), cy - px(r.y())), static_cast<int>(2.2 * kSub),
-                 top_camera ? kTopColour : kAfterColour, cv::FILLED, cv::LINE_AA, kShift);
+      plot::disc(img, cx + px(r.x()), cy - px(r.y()), 2.2, top_camera ? kTopColour : kAfterColour);
       ++(top_camera ? top_n : bottom_n);
     }
   }
@@ -252,8 +212,8 @@ cv::Mat draw_residual_scatter(const ReportFigures& figures) {
   text(img, "top camera (" + std::to_string(top_n) + ")", {margin_left + 14, ly}, 0.4);
   cv::circle(img, {margin_left + 156, ly - 4}, 4, kAfterColour, cv::FILLED, cv::LINE_AA);
   text(img, "bottom camera (" + std::to_string(bottom_n) + ")", {margin_left + 164, ly}, 0.4);
-  text(img, "circle: rms " + fmt(figures.rms_after_px, 3) + " px", {margin_left + 200, margin_top - 6 + 0},
-       0.35, cv::Scalar(110, 110, 110));
+  text(img, "circle: rms " + util::format_fixed_or_na(figures.rms_after_px, 3) + " px",
+       {margin_left + 200, margin_top - 6 + 0}, 0.35, cv::Scalar(110, 110, 110));
   return img;
 }
 

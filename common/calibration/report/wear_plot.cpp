@@ -2,31 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <stdexcept>
 #include <vector>
 
-#include "calibration/offsets/robot_offsets.h"
+#include "platform/plot/plot.h"
+#include "platform/util/format.h"
 
 namespace naoloop::report {
 namespace {
 
+using plot::text;
+
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 constexpr int kWidth = 900, kHeight = 520, kLeft = 70, kRight = 190, kTop = 40, kBottom = 50;
-
-cv::Scalar colour_of(std::size_t i) {
-  static const cv::Scalar kColours[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
-                                        {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
-                                        {34, 189, 188},  {207, 190, 23}, {0, 0, 0},       {120, 200, 120},
-                                        {200, 120, 200}};
-  return kColours[i % (sizeof(kColours) / sizeof(kColours[0]))];
-}
-
-void text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45,
-          const cv::Scalar& colour = {0, 0, 0}) {
-  cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
-}
 
 }  // namespace
 
@@ -49,17 +37,14 @@ cv::Mat draw_wear_history(const offsets::WearHistory& history, double threshold_
     return img;
   }
   if (v_max == v_min) ++v_max;
-  auto px = [&](double version) {
-    return static_cast<int>(x0 + 20 +
-                            (x1 - x0 - 40) * (version - v_min) / static_cast<double>(v_max - v_min));
-  };
-  auto py = [&](double deg) { return static_cast<int>(y0 - (y0 - y1) * deg / y_max); };
-  for (int k = 0; k <= 4; ++k) {
-    const double deg = y_max * k / 4.0;
+  const plot::Axis x_axis{static_cast<double>(v_min), static_cast<double>(v_max), x0 + 20.0, x1 - 20.0};
+  const plot::Axis y_axis{0.0, y_max, static_cast<double>(y0), static_cast<double>(y1)};
+  auto px = [&](double version) { return static_cast<int>(x_axis.to_px(version)); };
+  auto py = [&](double deg) { return static_cast<int>(y_axis.to_px(deg)); };
+  for (double deg : plot::nice_ticks(0.0, y_max, 5)) {
     cv::line(img, {x0 - 4, py(deg)}, {x0, py(deg)}, {0, 0, 0}, 1);
-    char label[32];
-    std::snprintf(label, sizeof(label), "%.2f", deg);
-    text(img, label, {x0 - 50, py(deg) + 4}, 0.4);
+    const std::string label = util::format_fixed(deg, 2);
+    text(img, label, {x0 - 8 - plot::text_width(label, 0.4), py(deg) + 4}, 0.4);
   }
   for (std::uint32_t v = v_min; v <= v_max; ++v) {
     text(img, "v" + std::to_string(v), {px(v) - 8, y0 + 18}, 0.4);
@@ -72,8 +57,9 @@ cv::Mat draw_wear_history(const offsets::WearHistory& history, double threshold_
   }
   text(img, "worn", {x1 - 40, py(threshold_rad * kDeg) - 5}, 0.4, {0, 0, 220});
   std::size_t i = 0;
+  std::vector<plot::LegendEntry> legend;
   for (const auto& [joint, points] : history.joints) {
-    const cv::Scalar c = colour_of(i);
+    const cv::Scalar c = plot::palette(i);
     cv::Point previous(-1, -1);
     for (const auto& p : points) {
       const cv::Point at(px(p.version), py(p.play_rad * kDeg));
@@ -83,19 +69,15 @@ cv::Mat draw_wear_history(const offsets::WearHistory& history, double threshold_
       if (previous.x >= 0) cv::line(img, previous, at, c, 1, cv::LINE_AA);
       previous = at;
     }
-    cv::line(img, {x1 + 12, kTop + 12 + 18 * static_cast<int>(i)},
-             {x1 + 32, kTop + 12 + 18 * static_cast<int>(i)}, c, 2);
-    text(img, joint, {x1 + 38, kTop + 16 + 18 * static_cast<int>(i)}, 0.42);
+    legend.push_back({joint, c});
     ++i;
   }
+  plot::draw_legend(img, legend, {x1 + 12, kTop + 12}, 0.42);
   return img;
 }
 
 void write_wear_plot(const std::string& path, const offsets::WearHistory& history, double threshold_rad) {
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", draw_wear_history(history, threshold_rad), png))
-    throw std::runtime_error("cannot encode the wear plot as PNG");
-  offsets::write_atomically(path, std::string(png.begin(), png.end()));
+  plot::write_png(path, draw_wear_history(history, threshold_rad));
 }
 
 }  // namespace naoloop::report

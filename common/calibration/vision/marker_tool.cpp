@@ -5,7 +5,6 @@
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <ostream>
 #include <sstream>
@@ -15,6 +14,7 @@
 #include "calibration/vision/camera_model.h"
 #include "calibration/vision/image_file.h"
 #include "calibration/vision/renderer.h"
+#include "platform/plot/plot.h"
 
 namespace naoloop::vision {
 
@@ -155,13 +155,12 @@ int run_detect_tool(const DetectToolOptions& o, std::ostream& out, std::ostream&
     const Detection det = detector.detect(image);
 
     if (o.overlay_path) {
-      bool written = false;
+      const cv::Mat overlay = draw_detection(image, det, pattern);
       try {
-        written = cv::imwrite(*o.overlay_path, draw_detection(image, det, pattern));
-      } catch (const cv::Exception&) {
-        written = false;
+        plot::write_png(*o.overlay_path, overlay);
+      } catch (const std::runtime_error&) {
+        throw BadInput("cannot write overlay '" + *o.overlay_path + "'");
       }
-      if (!written) throw BadInput("cannot write overlay '" + *o.overlay_path + "'");
     }
     if (o.json) {
       nlohmann::ordered_json j;
@@ -229,13 +228,11 @@ int run_render_tool(const RenderToolOptions& o, std::ostream& out, std::ostream&
 
     const BoardRenderer renderer(board, camera.scaled_to(o.width, o.height));
     const RenderedFrame frame = renderer.render(pose, settings, o.seed);
-    bool written = false;
     try {
-      written = cv::imwrite(o.out_path, frame.bgr);
-    } catch (const cv::Exception&) {
-      written = false;
+      plot::write_png(o.out_path, frame.bgr);
+    } catch (const std::runtime_error&) {
+      throw BadInput("cannot write '" + o.out_path + "'");
     }
-    if (!written) throw BadInput("cannot write '" + o.out_path + "'");
     const std::string json_path = std::filesystem::path(o.out_path).replace_extension(".json").string();
     nlohmann::ordered_json j;
     j["corners"] = corners_json(frame.corners_px);

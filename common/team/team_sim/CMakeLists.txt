@@ -3,4 +3,4 @@
 naoloop_library(naoloop_team_sim
   SOURCES game_script.cpp in_process_run.cpp lossy_channel.cpp send_policy.cpp sync_metrics.cpp team_benchmark.cpp
           team_plots.cpp team_world.cpp teammate_inbox.cpp
-  PUBLIC_LIBS naoloop_team nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  PUBLIC_LIBS naoloop_team naoloop_plot nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -1,11 +1,13 @@
-// The team simulation's pictures (8-bit BGR, OpenCV): the field with the robots, their roles and the
-// ball (like the report's Figures 2.1 and 2.2), and the synchronisation rate against packet loss.
+// The team simulation's pictures (8-bit BGR, drawn with common/platform/plot): the field with the robots,
+// their roles and the ball (like the report's Figures 2.1 and 2.2), and the synchronisation rate against
+// packet loss.
 #pragma once
 
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
+#include "platform/plot/plot.h"
 #include "team/core/field_geometry.h"
 #include "team/team_sim/in_process_run.h"
 #include "team/team_sim/team_benchmark.h"
@@ -21,8 +23,8 @@ cv::Mat draw_field_snapshot(const FieldSnapshot& snapshot, const team::FieldGeom
 // Sync rate (0..1) against loss (%) for each method of the result, one line per method.
 cv::Mat draw_sync_vs_loss(const TeamBenchmarkResult& result);
 
-// Writes a PNG; throws std::runtime_error when it cannot.
-void write_png(const std::string& path, const cv::Mat& image);
+// Writes a PNG; throws std::runtime_error when it cannot (the plotting library's one writer).
+using plot::write_png;
 
 // The pictures of `naoloop bench-team --plots DIR`, written into an existing directory:
 // formation_ready.png and formation_playing.png (an in-process run of `config`, loss as configured:
