@@ -337,7 +337,7 @@ class BenchRig {
 
   // One row: `sample` through both paths. `stamp` gives the sample's stamp field to write into.
   template <typename Message, typename PubSubType, typename Stamp>
-  BenchRow run_row(const std::string& type, const dds::TopicSpec& spec, Message sample, Stamp stamp,
+  BenchRow run_row(const std::string& type, const dds::Topic<Message>& spec, Message sample, Stamp stamp,
                    int samples, double rate_hz, int burst) {
     BenchRow row;
     row.type = type;

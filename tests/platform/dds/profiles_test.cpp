@@ -94,8 +94,9 @@ TEST_F(LoadedProfiles, SensorStreamsAreBestEffortKeepLast) {
 }
 
 TEST_F(LoadedProfiles, CommandsAndSamplesAreReliable) {
-  for (const TopicSpec& spec : {topics::kCalibrationCommand, topics::kCalibrationSample,
-                                topics::kMarkerDetection, topics::kCalibrationStatus}) {
+  for (const TopicSpec& spec :
+       std::initializer_list<TopicSpec>{topics::kCalibrationCommand, topics::kCalibrationSample,
+                                        topics::kMarkerDetection, topics::kCalibrationStatus}) {
     fdds::DataWriterQos writer;
     fdds::DataReaderQos reader;
     ASSERT_EQ(writer_qos(spec.writer_profile, writer), ReturnCode_t::RETCODE_OK);
