@@ -2,15 +2,12 @@
 // nanoseconds since the Unix epoch, so the station can compare stamps of different robots.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
+
+#include "platform/util/clock.h"
 
 namespace naoloop::sensing {
 
-inline std::uint64_t wall_clock_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
+inline std::uint64_t wall_clock_ns() { return util::now_ns(); }
 
 }  // namespace naoloop::sensing
