@@ -4,6 +4,7 @@
 #include <string_view>
 #include <vector>
 
+#include "platform/config/json_integer.h"
 #include "platform/robot/nao_joints.h"
 
 namespace naoloop::dds {
@@ -71,6 +72,10 @@ const char* format_name(msg::PixelFormat f) {
       return "jpeg";
   }
   return "unknown";
+}
+
+msg::CameraId camera_from_name(const std::string& name) {
+  return name == "top" ? msg::CAMERA_TOP : msg::CAMERA_BOTTOM;
 }
 
 template <typename Message>
@@ -229,6 +234,62 @@ nlohmann::ordered_json to_json(const msg::CalibrationOffsets& m) {
           {"samples", m.samples()},
           {"accepted", m.accepted()},
           {"verdict", m.verdict()}};
+}
+
+msg::CalibrationSample calibration_sample_from_json(const nlohmann::json& j, const std::string& source) {
+  msg::CalibrationSample m;
+  m.robot_id(j.at("robot_id").get<std::string>());
+  m.session_id(j.at("session_id").get<std::string>());
+  if (j.contains("station_id"))
+    m.station_id(j.at("station_id").get<std::string>());  // older sessions lack it
+  m.sample_index(config::json_integer<std::uint32_t>(j.at("sample_index"), source, "sample_index"));
+  m.stamp_ns(config::json_integer<std::uint64_t>(j.at("stamp_ns"), source, "stamp_ns"));
+  const nlohmann::json& p = j.at("pose");
+  msg::CalibrationPose pose;
+  pose.torso_roll_rad(p.at("torso_roll_rad").get<double>());
+  pose.torso_pitch_rad(p.at("torso_pitch_rad").get<double>());
+  pose.torso_yaw_rad(p.at("torso_yaw_rad").get<double>());
+  pose.head_yaw_rad(p.at("head_yaw_rad").get<double>());
+  pose.head_pitch_rad(p.at("head_pitch_rad").get<double>());
+  pose.camera(camera_from_name(p.at("camera").get<std::string>()));
+  m.pose(pose);
+  std::array<double, robot::kNumJoints> q{};
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    q[i] = j.at("joint_position_rad").at(std::string(robot::kJointNames[i])).get<double>();
+  }
+  m.joint_position_rad(q);
+  m.torso_roll_rad(j.at("torso_roll_rad").get<double>());
+  m.torso_pitch_rad(j.at("torso_pitch_rad").get<double>());
+  const nlohmann::json& d = j.at("detection");
+  msg::MarkerDetection det;
+  det.robot_id(d.at("robot_id").get<std::string>());
+  det.camera(camera_from_name(d.at("camera").get<std::string>()));
+  det.image_stamp_ns(
+      config::json_integer<std::uint64_t>(d.at("image_stamp_ns"), source, "detection.image_stamp_ns"));
+  det.image_sequence_number(config::json_integer<std::uint64_t>(d.at("image_sequence_number"), source,
+                                                                "detection.image_sequence_number"));
+  det.width_px(config::json_integer<std::uint32_t>(d.at("width_px"), source, "detection.width_px"));
+  det.height_px(config::json_integer<std::uint32_t>(d.at("height_px"), source, "detection.height_px"));
+  det.found(d.at("found").get<bool>());
+  det.quality(d.at("quality").get<double>());
+  std::vector<msg::MarkerCorner> corners;
+  const nlohmann::json& stored_corners = d.at("corners");
+  for (std::size_t k = 0; k < stored_corners.size(); ++k) {
+    const nlohmann::json& c = stored_corners.at(k);
+    msg::MarkerCorner corner;
+    corner.id(config::json_integer<std::uint32_t>(c.at("id"), source,
+                                                  "detection.corners[" + std::to_string(k) + "].id"));
+    corner.u_px(c.at("u_px").get<double>());
+    corner.v_px(c.at("v_px").get<double>());
+    corners.push_back(corner);
+  }
+  det.corners(corners);
+  m.detection(det);
+  if (j.contains("approach_sign")) {  // older sessions: none
+    m.approach_sign(
+        config::json_integer<std::int16_t>(j.at("approach_sign"), source, "approach_sign", -1, 1));
+  }
+  return m;
 }
 
 std::unique_ptr<JsonReader> make_json_reader(Participant& participant, const TopicSpec& spec,

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <type_traits>
 
 #include "platform/dds/messages.h"
@@ -35,6 +36,11 @@ nlohmann::ordered_json to_json(const msg::TeamState& m);
 nlohmann::ordered_json to_json(const msg::TeamDecision& m);
 nlohmann::ordered_json to_json(const msg::TeamPerception& m);
 nlohmann::ordered_json to_json(const msg::GameControl& m);
+
+// The inverse of to_json(CalibrationSample), for the station's session files (wire/NNNN.json);
+// files older than station_id and approach_sign are read as well. Throws util::InputError naming
+// `source` for a field out of its type's range, nlohmann::json::exception for a missing one.
+msg::CalibrationSample calibration_sample_from_json(const nlohmann::json& j, const std::string& source);
 
 const char* motion_mode_name(msg::MotionMode mode);
 const char* support_foot_name(msg::SupportFoot foot);

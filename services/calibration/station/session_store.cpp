@@ -11,7 +11,6 @@
 #include "calibration/offsets/robot_offsets.h"
 #include "calibration/vision/image_file.h"
 #include "calibration/wire/calibration_codec.h"
-#include "platform/config/json_integer.h"
 #include "platform/dds/json_codec.h"
 #include "platform/robot/nao_joints.h"
 #include "platform/util/safe_name.h"
@@ -28,68 +27,6 @@ const std::string& checked_name(const std::string& id, const char* field) {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-msg::CameraId camera_id(const std::string& name) {
-  return name == "top" ? msg::CAMERA_TOP : msg::CAMERA_BOTTOM;
-}
-
-// The inverse of dds::to_json(CalibrationSample). `source` (the file) names a field out of its
-// type's range in the InputError.
-msg::CalibrationSample sample_from_json(const json& j, const std::string& source) {
-  msg::CalibrationSample m;
-  m.robot_id(j.at("robot_id").get<std::string>());
-  m.session_id(j.at("session_id").get<std::string>());
-  if (j.contains("station_id"))
-    m.station_id(j.at("station_id").get<std::string>());  // older sessions lack it
-  m.sample_index(config::json_integer<std::uint32_t>(j.at("sample_index"), source, "sample_index"));
-  m.stamp_ns(config::json_integer<std::uint64_t>(j.at("stamp_ns"), source, "stamp_ns"));
-  const json& p = j.at("pose");
-  msg::CalibrationPose pose;
-  pose.torso_roll_rad(p.at("torso_roll_rad").get<double>());
-  pose.torso_pitch_rad(p.at("torso_pitch_rad").get<double>());
-  pose.torso_yaw_rad(p.at("torso_yaw_rad").get<double>());
-  pose.head_yaw_rad(p.at("head_yaw_rad").get<double>());
-  pose.head_pitch_rad(p.at("head_pitch_rad").get<double>());
-  pose.camera(camera_id(p.at("camera").get<std::string>()));
-  m.pose(pose);
-  std::array<double, robot::kNumJoints> q{};
-  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
-    q[i] = j.at("joint_position_rad").at(std::string(robot::kJointNames[i])).get<double>();
-  }
-  m.joint_position_rad(q);
-  m.torso_roll_rad(j.at("torso_roll_rad").get<double>());
-  m.torso_pitch_rad(j.at("torso_pitch_rad").get<double>());
-  const json& d = j.at("detection");
-  msg::MarkerDetection det;
-  det.robot_id(d.at("robot_id").get<std::string>());
-  det.camera(camera_id(d.at("camera").get<std::string>()));
-  det.image_stamp_ns(
-      config::json_integer<std::uint64_t>(d.at("image_stamp_ns"), source, "detection.image_stamp_ns"));
-  det.image_sequence_number(config::json_integer<std::uint64_t>(d.at("image_sequence_number"), source,
-                                                                "detection.image_sequence_number"));
-  det.width_px(config::json_integer<std::uint32_t>(d.at("width_px"), source, "detection.width_px"));
-  det.height_px(config::json_integer<std::uint32_t>(d.at("height_px"), source, "detection.height_px"));
-  det.found(d.at("found").get<bool>());
-  det.quality(d.at("quality").get<double>());
-  std::vector<msg::MarkerCorner> corners;
-  const json& stored_corners = d.at("corners");
-  for (std::size_t k = 0; k < stored_corners.size(); ++k) {
-    const json& c = stored_corners.at(k);
-    msg::MarkerCorner corner;
-    corner.id(config::json_integer<std::uint32_t>(c.at("id"), source,
-                                                  "detection.corners[" + std::to_string(k) + "].id"));
-    corner.u_px(c.at("u_px").get<double>());
-    corner.v_px(c.at("v_px").get<double>());
-    corners.push_back(corner);
-  }
-  det.corners(corners);
-  m.detection(det);
-  if (j.contains("approach_sign")) {  // older sessions: none
-    m.approach_sign(
-        config::json_integer<std::int16_t>(j.at("approach_sign"), source, "approach_sign", -1, 1));
-  }
-  return m;
-}
-
 }  // namespace
 
 SessionStore::SessionStore(const std::string& station_dir, const std::string& robot_id,
@@ -103,7 +40,8 @@ SessionStore::SessionStore(const std::string& station_dir, const std::string& ro
     if (entry.path().extension() != ".json") continue;
     try {
       std::ifstream in(entry.path());
-      const msg::CalibrationSample sample = sample_from_json(json::parse(in), entry.path().string());
+      const msg::CalibrationSample sample =
+          dds::calibration_sample_from_json(json::parse(in), entry.path().string());
       wire::to_calibration_sample(sample);  // refuses what the solver's types cannot hold
       samples_[sample.sample_index()] = sample;
     } catch (const std::exception& e) {

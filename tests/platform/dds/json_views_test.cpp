@@ -61,6 +61,24 @@ msg::FieldPose field_pose(double x) {
   return p;
 }
 
+msg::CalibrationSample calibration_sample() {
+  msg::CalibrationSample m;
+  m.robot_id("nao-7");
+  m.session_id("20260101-s1");
+  m.station_id("station-a");
+  m.sample_index(4);
+  m.stamp_ns(32);
+  m.pose(pose());
+  auto a = m.joint_position_rad();
+  ramp(a, 0.1, -0.03);
+  m.joint_position_rad(a);
+  m.torso_roll_rad(0.001);
+  m.torso_pitch_rad(0.002);
+  m.detection(detection());
+  m.approach_sign(-1);
+  return m;
+}
+
 template <typename Message>
 void add(std::ostringstream& out, const char* type, const Message& m) {
   out << type << " " << to_json(m).dump() << "\n";
@@ -144,23 +162,7 @@ std::string all_views() {
     m.stamp_ns(31);
     add(out, "CalibrationCommand", m);
   }
-  {
-    msg::CalibrationSample m;
-    m.robot_id("nao-7");
-    m.session_id("20260101-s1");
-    m.station_id("station-a");
-    m.sample_index(4);
-    m.stamp_ns(32);
-    m.pose(pose());
-    auto a = m.joint_position_rad();
-    ramp(a, 0.1, -0.03);
-    m.joint_position_rad(a);
-    m.torso_roll_rad(0.001);
-    m.torso_pitch_rad(0.002);
-    m.detection(detection());
-    m.approach_sign(-1);
-    add(out, "CalibrationSample", m);
-  }
+  add(out, "CalibrationSample", calibration_sample());
   {
     msg::CalibrationStatus m;
     m.robot_id("nao-7");
@@ -383,6 +385,25 @@ TEST(JsonViews, EveryWireTypeIsShownAsBefore) {
   std::stringstream golden;
   golden << in.rdbuf();
   EXPECT_EQ(views, golden.str());
+}
+
+// The station's session files: the view read back is the sample; files older than station_id and
+// approach_sign (the first sessions' format) are still read.
+TEST(JsonViews, ACalibrationSampleReadsBackFromItsViewAndFromTheOlderFormat) {
+  const msg::CalibrationSample m = calibration_sample();
+  const nlohmann::json view = nlohmann::json::parse(to_json(m).dump());
+  EXPECT_EQ(calibration_sample_from_json(view, "0004.json"), m);
+  nlohmann::json old = view;
+  old.erase("station_id");
+  old.erase("approach_sign");
+  const msg::CalibrationSample read = calibration_sample_from_json(old, "0004.json");
+  EXPECT_EQ(read.station_id(), "");
+  EXPECT_EQ(read.approach_sign(), 0);
+  EXPECT_EQ(read.joint_position_rad(), m.joint_position_rad());
+  EXPECT_EQ(read.detection(), m.detection());
+  nlohmann::json bad = view;
+  bad["sample_index"] = -1;
+  EXPECT_ANY_THROW(calibration_sample_from_json(bad, "0004.json"));
 }
 
 // The list's names are the generated types' registered names, and every topic's type is on it.
