@@ -24,6 +24,7 @@
 #include "calibration_commands.h"
 #include "command.h"
 #include "platform/util/config_dir.h"
+#include "platform/util/format.h"
 
 namespace naoloop::cli {
 namespace {
@@ -110,10 +111,10 @@ void print_error_table(const BenchCliOptions& c, const pose_planning::BenchmarkO
   std::cout << "\n";
   for (std::size_t i = 0; i < r.params.size(); ++i) {
     std::cout << std::left << std::setw(20) << calibration::kParamNames[r.params[i]] << std::right
-              << number(r.bound_rad[i] / kDeg, 4, 10);
+              << util::format_column(r.bound_rad[i] / kDeg, 4, 10);
     for (const auto& m : r.modes) {
-      std::cout << number(m.rms_error_rad[i] / kDeg, 4, 12)
-                << number(m.rms_error_rad[i] / r.bound_rad[i], 2, 8);
+      std::cout << util::format_column(m.rms_error_rad[i] / kDeg, 4, 12)
+                << util::format_column(m.rms_error_rad[i] / r.bound_rad[i], 2, 8);
     }
     std::cout << "\n";
   }

@@ -16,6 +16,7 @@
 #include "platform/dds/messages.h"
 #include "platform/dds/participant.h"
 #include "platform/dds/topics.h"
+#include "platform/util/clock.h"
 #include "platform/util/input_error.h"
 #include "team/core/formation.h"
 #include "team/core/task_assigner.h"
@@ -28,11 +29,7 @@
 namespace naoloop::team_coordination {
 namespace {
 
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                        std::chrono::system_clock::now().time_since_epoch())
-                                        .count());
-}
+using util::now_ns;
 
 constexpr double kHalfDuration_s = 600.0;
 constexpr double kReturnInterval_s = 1.0;
