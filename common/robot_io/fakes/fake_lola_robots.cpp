@@ -11,7 +11,7 @@
 #include "motion/physics/physics_robot.h"
 #endif
 
-namespace naoloop::lola {
+namespace naoloop::fakes {
 namespace {
 
 constexpr double kCycleS = 0.012;
@@ -191,4 +191,4 @@ kinematics::Transformd SimLolaRobot::camera_pose(kinematics::CameraId camera) {
   return robot_.optical_in_feet(camera);
 }
 
-}  // namespace naoloop::lola
+}  // namespace naoloop::fakes

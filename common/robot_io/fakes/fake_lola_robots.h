@@ -20,7 +20,7 @@
 #include "platform/kinematics/rigid_transform.h"
 #include "robot_io/lola/frames.h"
 
-namespace naoloop::lola {
+namespace naoloop::fakes {
 
 class FakeLolaRobot {
  public:
@@ -60,4 +60,4 @@ class SimLolaRobot final : public FakeLolaRobot {
   bool commanded_ = false;
 };
 
-}  // namespace naoloop::lola
+}  // namespace naoloop::fakes

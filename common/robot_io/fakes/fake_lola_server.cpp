@@ -14,7 +14,13 @@
 #include "robot_io/lola/codec.h"
 #include "robot_io/lola/frame_stream.h"
 
-namespace naoloop::lola {
+namespace naoloop::fakes {
+
+using lola::Bytes;
+using lola::decode_actuator_frame;
+using lola::FrameError;
+using lola::FrameStream;
+using lola::LolaListener;
 namespace {
 
 constexpr std::int64_t kCycleNs = 12'000'000;
@@ -163,4 +169,4 @@ FakeLolaCounts serve_fake_lola(const FakeLolaServerConfig& config, FakeLolaRobot
   return server.serve(stop);
 }
 
-}  // namespace naoloop::lola
+}  // namespace naoloop::fakes

@@ -17,7 +17,7 @@
 #include "platform/util/stop_signal.h"
 #include "robot_io/fakes/fake_lola_robots.h"
 
-namespace naoloop::lola {
+namespace naoloop::fakes {
 
 struct FakeLolaServerConfig {
   std::string socket_path = "/tmp/robocup";
@@ -42,4 +42,4 @@ struct FakeLolaCounts {
 FakeLolaCounts serve_fake_lola(const FakeLolaServerConfig& config, FakeLolaRobot& robot,
                                const util::StopSignal& stop);
 
-}  // namespace naoloop::lola
+}  // namespace naoloop::fakes

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace naoloop::v4l2 {
+namespace naoloop::fakes {
 namespace {
 
 constexpr std::size_t kPageBytes = 4096;
@@ -608,4 +608,4 @@ std::int64_t FakeUvcCamera::clock_ns(clockid_t clock) {
   return clock == CLOCK_REALTIME ? monotonic_ns_ + kRealtimeOffsetNs : monotonic_ns_;
 }
 
-}  // namespace naoloop::v4l2
+}  // namespace naoloop::fakes

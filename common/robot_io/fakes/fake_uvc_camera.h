@@ -39,7 +39,7 @@
 
 #include "robot_io/v4l2/device_io.h"
 
-namespace naoloop::v4l2 {
+namespace naoloop::fakes {
 
 struct FakeControl {
   std::uint32_t id = 0;
@@ -67,7 +67,7 @@ struct FakeCameraSpec {
   static std::vector<FakeControl> default_controls();
 };
 
-class FakeUvcCamera final : public DeviceIo {
+class FakeUvcCamera final : public v4l2::DeviceIo {
  public:
   FakeUvcCamera();
   ~FakeUvcCamera() override;
@@ -132,4 +132,4 @@ class FakeUvcCamera final : public DeviceIo {
   std::int64_t monotonic_ns_ = 1000000000000LL;  // 1000 s since boot
 };
 
-}  // namespace naoloop::v4l2
+}  // namespace naoloop::fakes

@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 
 #include "command.h"
@@ -31,10 +32,6 @@ struct PlotOptions {
   int height_px = 420;
 };
 
-// Distinct colours (BGR) for the series, in order.
-const cv::Scalar kPalette[] = {{0, 0, 230},  {230, 60, 0}, {0, 150, 0},   {200, 0, 200}, {0, 140, 255},
-                               {120, 80, 0}, {80, 80, 80}, {200, 160, 0}, {60, 60, 160}, {0, 200, 200}};
-
 std::string joined(const std::vector<std::string>& names, std::size_t at_most) {
   std::string out;
   for (std::size_t i = 0; i < names.size() && i < at_most; ++i) out += (i ? ", " : "") + names[i];
@@ -48,133 +45,169 @@ struct Series {
   std::vector<double> x, value;
 };
 
-int run_plot(const PlotOptions& o) {
-  std::vector<dds::FieldPath> paths;
-  for (const auto& f : o.fields) paths.emplace_back(f, "--field");
+// The recorded topic to plot: its reader, channel and schema (a project type in CDR).
+struct RecordedTopic {
   std::unique_ptr<recording::McapReader> reader;
+  const recording::Channel* channel = nullptr;
+  const recording::Schema* schema = nullptr;
+};
+
+RecordedTopic open_topic(const PlotOptions& o) {
+  RecordedTopic t;
   try {
-    reader = std::make_unique<recording::McapReader>(o.file);
+    t.reader = std::make_unique<recording::McapReader>(o.file);
   } catch (const recording::McapError& e) {
     throw util::InputError(o.file, "", e.what());
   }
-  const recording::Channel* channel = reader->channel_for_topic(o.topic);
-  if (channel == nullptr) {
-    if (const auto* spec = dds::find_topic(o.topic)) channel = reader->channel_for_topic(spec->name);
+  t.channel = t.reader->channel_for_topic(o.topic);
+  if (t.channel == nullptr) {
+    if (const auto* spec = dds::find_topic(o.topic)) t.channel = t.reader->channel_for_topic(spec->name);
   }
-  if (channel == nullptr) {
+  if (t.channel == nullptr) {
     std::vector<std::string> names;
-    for (const auto& [id, c] : reader->channels()) names.push_back(c.topic);
+    for (const auto& [id, c] : t.reader->channels()) names.push_back(c.topic);
     throw util::InputError("--topic", "",
                            "no topic '" + o.topic + "' in " + o.file + "; it holds: " + joined(names, 64));
   }
-  const recording::Schema* schema = reader->schema_of(*channel);
-  if (schema == nullptr || channel->message_encoding != "cdr" || !dds::has_raw_type(schema->name)) {
+  t.schema = t.reader->schema_of(*t.channel);
+  if (t.schema == nullptr || t.channel->message_encoding != "cdr" || !dds::has_raw_type(t.schema->name)) {
     throw util::InputError("--topic", "",
-                           channel->topic + " is not recorded as one of the project's types (CDR)");
+                           t.channel->topic + " is not recorded as one of the project's types (CDR)");
   }
+  return t;
+}
 
-  // One series per (robot, field), in order of first appearance.
+// What the messages of the topic gave: one series per (robot, field), in order of first appearance.
+struct Collected {
   std::vector<Series> series;
   std::map<std::pair<std::string, std::size_t>, std::size_t> index_of;
   std::set<std::string> robots;
-  std::vector<bool> field_seen(paths.size(), false);  // the path exists in some message
-  std::optional<json> first;                          // of the chosen robot, for messages naming fields
+  std::vector<bool> field_seen;  // the path exists in some message
+  std::optional<json> first;     // of the chosen robot, for messages naming fields
   std::uint64_t messages = 0, chosen = 0;
   std::map<std::string, std::uint64_t> index_in_robot;  // each robot's messages, counted from 0
   bool has_cycle = true;                                // every chosen message names its cycle
   std::uint64_t x0 = std::numeric_limits<std::uint64_t>::max();
   std::vector<std::vector<std::uint64_t>> stamps;  // per series, before they become seconds
+};
+
+// The message's cycle (cycle or sequence_number), or -1.
+double cycle_of(const json& message) {
+  for (const char* key : {"cycle", "sequence_number"}) {
+    if (const auto it = message.find(key); it != message.end() && it->is_number()) return it->get<double>();
+  }
+  return -1.0;
+}
+
+void add_message(const PlotOptions& o, const std::vector<dds::FieldPath>& paths, const json& message,
+                 std::uint64_t log_time_ns, Collected& c) {
+  ++c.messages;
+  const std::string robot = message.value("robot_id", "");
+  c.robots.insert(robot);
+  if (!o.robot.empty() && robot != o.robot) return;
+  ++c.chosen;
+  if (!c.first) c.first = message;
+  const std::uint64_t index = c.index_in_robot[robot]++;
+  const double cycle = cycle_of(message);
+  if (cycle < 0) c.has_cycle = false;
+  std::uint64_t stamp_ns = log_time_ns;
+  if (const auto it = message.find("stamp_ns"); it != message.end() && it->is_number_unsigned()) {
+    stamp_ns = it->get<std::uint64_t>();
+  }
+  for (std::size_t f = 0; f < paths.size(); ++f) {
+    if (paths[f].find_in(message) != nullptr) c.field_seen[f] = true;
+    const auto value = paths[f].number_in(message);
+    if (!value) continue;
+    const auto key = std::make_pair(robot, f);
+    auto it = c.index_of.find(key);
+    if (it == c.index_of.end()) {
+      it = c.index_of.emplace(key, c.series.size()).first;
+      c.series.push_back({robot, f, {}, {}});
+      c.stamps.emplace_back();
+    }
+    Series& s = c.series[it->second];
+    s.x.push_back(o.x == "cycle" ? cycle : static_cast<double>(index));
+    s.value.push_back(*value);
+    c.stamps[it->second].push_back(stamp_ns);
+    c.x0 = std::min(c.x0, stamp_ns);
+  }
+}
+
+Collected collect(const PlotOptions& o, const std::vector<dds::FieldPath>& paths, const RecordedTopic& t) {
+  Collected c;
+  c.field_seen.assign(paths.size(), false);
   try {
-    reader->for_each_message({channel->topic}, [&](const recording::MessageView& m) {
-      ++messages;
-      const json message = dds::raw_to_json(schema->name, m.data, m.size);
-      const std::string robot = message.value("robot_id", "");
-      robots.insert(robot);
-      if (!o.robot.empty() && robot != o.robot) return;
-      ++chosen;
-      if (!first) first = message;
-      const std::uint64_t index = index_in_robot[robot]++;
-      double cycle = -1.0;
-      for (const char* key : {"cycle", "sequence_number"}) {
-        if (const auto it = message.find(key); it != message.end() && it->is_number()) {
-          cycle = it->get<double>();
-          break;
-        }
-      }
-      if (cycle < 0) has_cycle = false;
-      std::uint64_t stamp_ns = m.log_time_ns;
-      if (const auto it = message.find("stamp_ns"); it != message.end() && it->is_number_unsigned()) {
-        stamp_ns = it->get<std::uint64_t>();
-      }
-      for (std::size_t f = 0; f < paths.size(); ++f) {
-        if (paths[f].find_in(message) != nullptr) field_seen[f] = true;
-        const auto value = paths[f].number_in(message);
-        if (!value) continue;
-        const auto key = std::make_pair(robot, f);
-        auto it = index_of.find(key);
-        if (it == index_of.end()) {
-          it = index_of.emplace(key, series.size()).first;
-          series.push_back({robot, f, {}, {}});
-          stamps.emplace_back();
-        }
-        Series& s = series[it->second];
-        s.x.push_back(o.x == "cycle" ? cycle : static_cast<double>(index));
-        s.value.push_back(*value);
-        stamps[it->second].push_back(stamp_ns);
-        x0 = std::min(x0, stamp_ns);
-      }
+    t.reader->for_each_message({t.channel->topic}, [&](const recording::MessageView& m) {
+      add_message(o, paths, dds::raw_to_json(t.schema->name, m.data, m.size), m.log_time_ns, c);
     });
   } catch (const recording::McapError& e) {
     throw util::InputError(o.file, "", e.what());
   }
-  if (messages == 0) throw util::InputError("--topic", "", channel->topic + " has no messages in " + o.file);
-  if (chosen == 0) {
+  return c;
+}
+
+// Refuses what cannot be drawn: no message, no message of the robot, a field absent or not numeric,
+// --x cycle on a topic without cycles.
+void check_collected(const PlotOptions& o, const std::vector<dds::FieldPath>& paths, const RecordedTopic& t,
+                     const Collected& c) {
+  const std::string& topic = t.channel->topic;
+  if (c.messages == 0) throw util::InputError("--topic", "", topic + " has no messages in " + o.file);
+  if (c.chosen == 0) {
     throw util::InputError("--robot", "",
-                           "no message of robot '" + o.robot + "' on " + channel->topic + "; robots: " +
-                               joined(std::vector<std::string>(robots.begin(), robots.end()), 64));
+                           "no message of robot '" + o.robot + "' on " + topic + "; robots: " +
+                               joined(std::vector<std::string>(c.robots.begin(), c.robots.end()), 64));
   }
   for (std::size_t f = 0; f < paths.size(); ++f) {
     const bool plotted =
-        std::any_of(series.begin(), series.end(), [&](const Series& s) { return s.field == f; });
+        std::any_of(c.series.begin(), c.series.end(), [&](const Series& s) { return s.field == f; });
     if (plotted) continue;
-    if (field_seen[f]) {
-      throw util::InputError("--field", "",
-                             "'" + paths[f].text() + "' of " + channel->topic + " is not numeric");
+    if (c.field_seen[f]) {
+      throw util::InputError("--field", "", "'" + paths[f].text() + "' of " + topic + " is not numeric");
     }
     throw util::InputError("--field", "",
-                           "no field '" + paths[f].text() + "' in " + channel->topic + " (" + schema->name +
-                               "); its numeric fields: " + joined(dds::numeric_paths(*first), 80));
+                           "no field '" + paths[f].text() + "' in " + topic + " (" + t.schema->name +
+                               "); its numeric fields: " + joined(dds::numeric_paths(*c.first), 80));
   }
-  if (o.x == "cycle" && !has_cycle) {
-    throw util::InputError("--x", "",
-                           channel->topic + " has no cycle or sequence_number field; use stamp or index");
+  if (o.x == "cycle" && !c.has_cycle) {
+    throw util::InputError("--x", "", topic + " has no cycle or sequence_number field; use stamp or index");
   }
-  if (o.x == "stamp") {
-    for (std::size_t i = 0; i < series.size(); ++i) {
-      for (std::size_t k = 0; k < stamps[i].size(); ++k) {
-        series[i].x[k] = static_cast<double>(stamps[i][k] - x0) * 1e-9;
-      }
+}
+
+// --x stamp: seconds since the first plotted message.
+void stamps_to_seconds(Collected& c) {
+  for (std::size_t i = 0; i < c.series.size(); ++i) {
+    for (std::size_t k = 0; k < c.stamps[i].size(); ++k) {
+      c.series[i].x[k] = static_cast<double>(c.stamps[i][k] - c.x0) * 1e-9;
     }
   }
+}
+
+int run_plot(const PlotOptions& o) {
+  std::vector<dds::FieldPath> paths;
+  for (const auto& f : o.fields) paths.emplace_back(f, "--field");
+  const RecordedTopic t = open_topic(o);
+  Collected c = collect(o, paths, t);
+  check_collected(o, paths, t, c);
+  if (o.x == "stamp") stamps_to_seconds(c);
 
   PlotPanel panel;
-  panel.title = channel->topic + (o.robot.empty() ? "" : " (" + o.robot + ")") + "  [" + o.file + "]";
+  panel.title = t.channel->topic + (o.robot.empty() ? "" : " (" + o.robot + ")") + "  [" + o.file + "]";
   panel.x_label = o.x == "stamp" ? "time (s)" : o.x == "cycle" ? "cycle" : "message";
-  const bool name_robots = o.robot.empty() && robots.size() > 1;
+  const bool name_robots = o.robot.empty() && c.robots.size() > 1;
   std::size_t points = 0;
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    const Series& s = series[i];
+  for (std::size_t i = 0; i < c.series.size(); ++i) {
+    const Series& s = c.series[i];
     PlotSeries p;
     p.name = (name_robots ? s.robot + ": " : "") + paths[s.field].text();
-    p.colour = kPalette[i % (sizeof(kPalette) / sizeof(kPalette[0]))];
+    p.colour = plot::palette(i);  // the palette every picture of the project uses
     p.t_s = s.x;
     p.value = s.value;
     points += s.value.size();
     panel.series.push_back(std::move(p));
   }
   write_png(o.out, draw_time_series({panel}, {}, o.width_px, o.height_px));
-  std::cout << "naoloop bag plot: " << points << " points in " << series.size() << " series of "
-            << channel->topic << " to " << o.out << "\n";
+  std::cout << "naoloop bag plot: " << points << " points in " << c.series.size() << " series of "
+            << t.channel->topic << " to " << o.out << "\n";
   return kOk;
 }
 

@@ -28,7 +28,8 @@ void write_truth(const std::string& path, const std::string& robot_id,
 // a participant of their own.
 class CameraPublisher {
  public:
-  CameraPublisher(const dds::DdsOptions& dds_options, const FakeLolaConfig& config, lola::SimLolaRobot& robot)
+  CameraPublisher(const dds::DdsOptions& dds_options, const FakeLolaConfig& config,
+                  fakes::SimLolaRobot& robot)
       : participant_(dds_options, "fake-lola-cameras/" + config.robot_id),
         writer_(participant_, dds::topics::kCameraImage),
         stream_(
@@ -44,12 +45,12 @@ class CameraPublisher {
 };
 
 // The robot behind the socket; `sim` is set for the sim robot (its cameras need it).
-std::unique_ptr<lola::FakeLolaRobot> make_robot(const FakeLolaConfig& config, lola::SimLolaRobot** sim) {
-  if (config.robot_kind == "standing") return lola::make_standing_robot(config.body_id);
-  if (config.robot_kind == "replay") return lola::make_replay_robot(config.replay_file);
+std::unique_ptr<fakes::FakeLolaRobot> make_robot(const FakeLolaConfig& config, fakes::SimLolaRobot** sim) {
+  if (config.robot_kind == "standing") return fakes::make_standing_robot(config.body_id);
+  if (config.robot_kind == "replay") return fakes::make_replay_robot(config.replay_file);
   if (config.robot_kind == "physics") {
 #ifdef NAOLOOP_HAVE_PHYSICS
-    return lola::make_physics_robot(config.body_id, config.seed);
+    return fakes::make_physics_robot(config.body_id, config.seed);
 #else
     throw util::InputError("--physics", "", "this build has no physics simulation");
 #endif
@@ -58,8 +59,8 @@ std::unique_ptr<lola::FakeLolaRobot> make_robot(const FakeLolaConfig& config, lo
     throw std::invalid_argument("unknown fake robot '" + config.robot_kind + "'");
   if (config.robot_id.empty())
     throw util::InputError("--robot", "", "is required with --sim (the images' key)");
-  auto robot = std::make_unique<lola::SimLolaRobot>(config.body_id, config.seed, config.backlash_deg,
-                                                    config.hidden_file);
+  auto robot = std::make_unique<fakes::SimLolaRobot>(config.body_id, config.seed, config.backlash_deg,
+                                                     config.hidden_file);
   if (!config.truth_out.empty())
     write_truth(config.truth_out, config.robot_id, robot->hidden_parameters_rad());
   *sim = robot.get();
@@ -70,14 +71,14 @@ std::unique_ptr<lola::FakeLolaRobot> make_robot(const FakeLolaConfig& config, lo
 
 FakeLolaCounts run_fake_lola(const FakeLolaConfig& config, const dds::DdsOptions& dds_options,
                              const util::StopSignal& stop) {
-  lola::SimLolaRobot* sim = nullptr;
-  const std::unique_ptr<lola::FakeLolaRobot> robot = make_robot(config, &sim);
+  fakes::SimLolaRobot* sim = nullptr;
+  const std::unique_ptr<fakes::FakeLolaRobot> robot = make_robot(config, &sim);
   std::unique_ptr<CameraPublisher> cameras;
   if (sim != nullptr && config.image_rate_hz > 0.0)
     cameras = std::make_unique<CameraPublisher>(dds_options, config, *sim);
-  const lola::FakeLolaServerConfig server{config.socket_path, config.record_out, config.stats_out,
-                                          config.duration_s, config.robot_kind};
-  return lola::serve_fake_lola(server, *robot, stop);
+  const fakes::FakeLolaServerConfig server{config.socket_path, config.record_out, config.stats_out,
+                                           config.duration_s, config.robot_kind};
+  return fakes::serve_fake_lola(server, *robot, stop);
 }
 
 }  // namespace naoloop::sensing

@@ -16,7 +16,7 @@
 
 namespace naoloop::sensing {
 
-using lola::FakeLolaCounts;
+using fakes::FakeLolaCounts;
 
 struct FakeLolaConfig {
   std::string socket_path = "/tmp/robocup";

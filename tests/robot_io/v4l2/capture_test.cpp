@@ -19,6 +19,10 @@
 namespace naoloop::v4l2 {
 namespace {
 
+using fakes::FakeCameraSpec;
+using fakes::FakeControl;
+using fakes::FakeUvcCamera;
+
 const std::string kTop = "/dev/video-top";
 
 CameraSettings top_settings() {

@@ -12,6 +12,10 @@
 namespace naoloop::v4l2 {
 namespace {
 
+using fakes::FakeCameraSpec;
+using fakes::FakeControl;
+using fakes::FakeUvcCamera;
+
 const char* kPath = "/dev/video-top";
 
 struct Opened {

@@ -22,7 +22,7 @@ namespace naoloop::sensing {
 namespace {
 
 TEST(V4l2Cameras, PublishesBothCamerasAsYuyvCameraImagesWithDriverSequenceAndStamp) {
-  v4l2::FakeUvcCamera fake;
+  fakes::FakeUvcCamera fake;
   fake.add_device("/dev/video-top");
   fake.add_device("/dev/video-bottom");
   const auto settings =
@@ -58,8 +58,8 @@ TEST(V4l2Cameras, PublishesBothCamerasAsYuyvCameraImagesWithDriverSequenceAndSta
       EXPECT_EQ(image.height_px(), height);
       EXPECT_EQ(image.sequence_number(), n);
       EXPECT_EQ(image.data(),
-                v4l2::FakeUvcCamera::test_pattern(width, height, static_cast<std::uint32_t>(n)));
-      EXPECT_GT(image.stamp_ns(), static_cast<std::uint64_t>(v4l2::FakeUvcCamera::kRealtimeOffsetNs));
+                fakes::FakeUvcCamera::test_pattern(width, height, static_cast<std::uint32_t>(n)));
+      EXPECT_GT(image.stamp_ns(), static_cast<std::uint64_t>(fakes::FakeUvcCamera::kRealtimeOffsetNs));
     }
   }
   EXPECT_EQ(fake.open_descriptors(), 0);
@@ -67,7 +67,7 @@ TEST(V4l2Cameras, PublishesBothCamerasAsYuyvCameraImagesWithDriverSequenceAndSta
 }
 
 TEST(V4l2Cameras, ABusyBottomCameraIsAnInputErrorAndTheTopOneIsClosed) {
-  v4l2::FakeUvcCamera fake;
+  fakes::FakeUvcCamera fake;
   fake.add_device("/dev/video-top");
   fake.add_device("/dev/video-bottom");
   fake.set_busy("/dev/video-bottom", true);
