@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "calibration/offsets/robot_offsets.h"
@@ -120,13 +121,15 @@ void LolaBackend::on_joint_command(const msg::JointCommand& command) {
 void LolaBackend::on_calibration_command(const msg::CalibrationCommand& command) {
   if (command.robot_id() != config_.robot_id) return;
   CalibrationReply reply;
+  RobotCalibrationLink::AnsweredCommand answered;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     calibration_.answer_command(command.session_id(), command.command_id());
+    answered = calibration_.answered_command();
     reply = execute_calibration_command(command, *this, "returning to the pose it stood in");
     if (reply.executed) reported_settled_ = command.action() == msg::ACTION_CAPTURE;
   }
-  calibration_.publish_status(reply.state, reply.message);
+  calibration_.publish_status(reply.state, reply.message, answered);
 }
 
 void LolaBackend::move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad) {
@@ -144,7 +147,7 @@ void LolaBackend::return_from_session() {
 bool LolaBackend::pose_moving() const { return poses_.moving(); }
 
 void LolaBackend::cycle(const lola::SensorFrame& frame) {
-  bool settled_now = false;
+  std::optional<RobotCalibrationLink::AnsweredCommand> settled;  // the command the robot settled for
   lola::ActuatorFrame answer;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -154,7 +157,7 @@ void LolaBackend::cycle(const lola::SensorFrame& frame) {
       if (!poses_.moving()) {
         if (!reported_settled_) {
           reported_settled_ = true;
-          settled_now = true;
+          settled = calibration_.answered_command();
         }
         if (pending_release_) {
           poses_.release();
@@ -175,7 +178,7 @@ void LolaBackend::cycle(const lola::SensorFrame& frame) {
   connection_.stream->write(lola::encode_actuator_frame(answer));
   ++counts_.cycles;
   publish(frame);
-  if (settled_now) calibration_.publish_status(msg::STATE_IDLE, "settled");
+  if (settled) calibration_.publish_status(msg::STATE_IDLE, "settled", *settled);
   const SafetyState state = safety_.state();
   if (state != reported_state_) {
     std::cerr << "naoloop-sensing: LoLA cycle " << counts_.cycles << ": " << safety_state_name(state) << "\n";

@@ -75,18 +75,25 @@ void RobotCalibrationLink::answer_command(const std::string& session_id, std::ui
   command_id_ = command_id;
 }
 
+RobotCalibrationLink::AnsweredCommand RobotCalibrationLink::answered_command() {
+  std::lock_guard<std::mutex> lock(command_mutex_);
+  return {session_id_, command_id_};
+}
+
 void RobotCalibrationLink::publish_status(msg::CalibrationState state, const std::string& message) {
+  publish_status(state, message, answered_command());
+}
+
+void RobotCalibrationLink::publish_status(msg::CalibrationState state, const std::string& message,
+                                          const AnsweredCommand& answered) {
   msg::CalibrationStatus status;
   status.robot_id(robot_id_);
   status.source("robot");
   status.state(state);
   status.message(message);
   status.stamp_ns(wall_clock_ns());
-  {
-    std::lock_guard<std::mutex> lock(command_mutex_);
-    status.session_id(session_id_);
-    status.command_id(command_id_);
-  }
+  status.session_id(answered.session_id);
+  status.command_id(answered.command_id);
   status_writer_.write(status);
 }
 

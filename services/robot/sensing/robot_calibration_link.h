@@ -45,9 +45,21 @@ class RobotCalibrationLink {
   RobotCalibrationLink(dds::Participant& participant, const std::string& robot_id, std::string offsets_path,
                        RobotCalibrationLinkOptions options);
 
+  // The command a status answers: the session and the command's id.
+  struct AnsweredCommand {
+    std::string session_id;
+    std::uint32_t command_id = 0;
+  };
+
   // The calibration command the following statuses answer.
   void answer_command(const std::string& session_id, std::uint32_t command_id);
+  AnsweredCommand answered_command();
+  // A status answering the command answered now, or `answered` (a loop that saw the robot settle
+  // takes the command under the robot's lock: a command arriving before the status is written must
+  // not be reported settled).
   void publish_status(msg::CalibrationState state, const std::string& message);
+  void publish_status(msg::CalibrationState state, const std::string& message,
+                      const AnsweredCommand& answered);
 
   // The offsets applied to every reading now (calibrated = raw + offset); none before the first.
   std::optional<offsets::RobotOffsets> applied() const;

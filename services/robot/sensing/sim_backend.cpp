@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -121,17 +122,17 @@ std::uint64_t SimBackend::publish_until_stopped() {
     }
     if (v4l2_cameras_ && !v4l2_cameras_->failure().empty())
       throw std::runtime_error(v4l2_cameras_->failure());
-    bool settled_now = false;
+    std::optional<RobotCalibrationLink::AnsweredCommand> settled;  // the command the robot settled for
     {
       std::lock_guard<std::mutex> lock(robot_mutex_);
       robot_.step(dt_s);
       if (!robot_.moving() && !reported_settled_) {
         reported_settled_ = true;
-        settled_now = true;
+        settled = calibration_.answered_command();
       }
     }
     publish_cycle(cycles++);
-    if (settled_now) calibration_.publish_status(msg::STATE_IDLE, "settled");
+    if (settled) calibration_.publish_status(msg::STATE_IDLE, "settled", *settled);
     next += period;
     std::this_thread::sleep_until(next);
     if (Clock::now() - next > 10 * period) next = Clock::now();  // overloaded: do not burst to catch up
@@ -143,13 +144,15 @@ std::uint64_t SimBackend::publish_until_stopped() {
 void SimBackend::on_command(const msg::CalibrationCommand& command) {
   if (command.robot_id() != config_.robot_id) return;
   CalibrationReply reply;
+  RobotCalibrationLink::AnsweredCommand answered;
   {
     std::lock_guard<std::mutex> lock(robot_mutex_);
     calibration_.answer_command(command.session_id(), command.command_id());
+    answered = calibration_.answered_command();
     reply = execute_calibration_command(command, *this, "returning to the standing pose");
     if (reply.executed) reported_settled_ = command.action() == msg::ACTION_CAPTURE;
   }
-  calibration_.publish_status(reply.state, reply.message);
+  calibration_.publish_status(reply.state, reply.message, answered);
 }
 
 void SimBackend::move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad) {
