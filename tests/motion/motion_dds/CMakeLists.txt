@@ -2,7 +2,7 @@
 # stability service's controller by name and config file, demo-walk's recording and `bag plot`.
 naoloop_test(motion_dds_tests
   SOURCES push_schedule_test.cpp push_command_test.cpp field_path_test.cpp service_config_test.cpp
-  LIBS naoloop_sensing_app naoloop_stability_app naoloop_motion_loop naoloop_dds naoloop_util nlohmann_json::nlohmann_json
+  LIBS naoloop_sensing_app naoloop_stability_control_app naoloop_motion_loop naoloop_dds naoloop_util nlohmann_json::nlohmann_json
   LABELS unit)
 
 # Real processes on DDS domains 180-184.
