@@ -10,3 +10,10 @@ naoloop_test(cli_numeric_flags_tests
 string(REPLACE ";" "," NAOLOOP_SERVICE_LIST "${NAOLOOP_SERVICE_EXECUTABLES}")
 target_compile_definitions(cli_numeric_flags_tests PRIVATE NAOLOOP_SERVICES="${NAOLOOP_SERVICE_LIST}")
 add_dependencies(cli_numeric_flags_tests naoloop ${NAOLOOP_SERVICE_EXECUTABLES})
+
+# The commands that wait end on SIGINT with what they have.
+naoloop_test(cli_interrupt_tests
+  SOURCES interrupt_test.cpp
+  LIBS naoloop_util
+  LABELS integration cli dds)
+add_dependencies(cli_interrupt_tests naoloop)

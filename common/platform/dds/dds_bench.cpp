@@ -18,7 +18,7 @@
 
 #include "platform/dds/messages.h"
 #include "platform/util/config_dir.h"
-#include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_signal.h"
 
 namespace naoloop::dds {
 
@@ -190,12 +190,12 @@ double seconds_between(std::uint64_t from_ns, std::uint64_t to_ns) {
   return to_ns > from_ns ? static_cast<double>(to_ns - from_ns) * 1e-9 : 0.0;
 }
 
-// Waits until `done` or `timeout_s`; false on timeout.
+// Waits until `done`, `timeout_s` or a stop; false unless done.
 template <typename Done>
-bool wait_for(Done done, double timeout_s) {
+bool wait_for(Done done, double timeout_s, const util::StopSignal& stop) {
   const std::uint64_t deadline = monotonic_ns() + static_cast<std::uint64_t>(timeout_s * 1e9);
   while (!done()) {
-    if (monotonic_ns() > deadline || util::shutdown_requested()) return false;
+    if (monotonic_ns() > deadline || stop.requested()) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return true;
@@ -322,8 +322,9 @@ fdds::DomainParticipantQos raw_participant_qos(const dds::DdsOptions& base, Benc
 
 class BenchRig {
  public:
-  BenchRig(const dds::DdsOptions& base, BenchTransport transport)
+  BenchRig(const dds::DdsOptions& base, BenchTransport transport, const util::StopSignal& stop)
       : transport_(transport),
+        stop_(stop),
         project_writer_side_(project_dds_options(base, transport), "naoloop-bench-dds/project-writer"),
         project_reader_side_(project_dds_options(base, transport), "naoloop-bench-dds/project-reader"),
         raw_writer_side_(create_raw_participant(base, transport, "naoloop-bench-dds/raw-writer")),
@@ -361,7 +362,7 @@ class BenchRig {
               return project_writer.matched_readers() > 0 && project_reader.matched_writers() > 0 &&
                      raw.matched();
             },
-            kMatchTimeoutS)) {
+            kMatchTimeoutS, stop_)) {
       throw std::runtime_error("bench-dds: the " + type + " writers and readers did not match within " +
                                std::to_string(kMatchTimeoutS) + " s (" + transport_name(transport_) + ")");
     }
@@ -370,7 +371,7 @@ class BenchRig {
     const int warmup = 5;
     auto interleave = [&](int count) {
       std::uint64_t next = monotonic_ns();
-      for (int i = 0; i < count && !util::shutdown_requested(); ++i) {
+      for (int i = 0; i < count && !stop_.requested(); ++i) {
         stamp(sample) = monotonic_ns();
         project_writer.write(sample);
         sleep_until_ns(next + period_ns / 2);
@@ -392,7 +393,7 @@ class BenchRig {
       return project_in.count() >= static_cast<std::size_t>(samples) &&
              raw_in.count() >= static_cast<std::size_t>(samples);
     };
-    wait_for(all_in, 1.0);
+    wait_for(all_in, 1.0, stop_);
     row.project.sent = row.raw.sent = static_cast<std::size_t>(samples);
     row.project.received = project_in.count();
     row.raw.received = raw_in.count();
@@ -403,7 +404,7 @@ class BenchRig {
     auto measure_burst = [&](Reception& in, auto&& write_one, BenchPathResult& out) {
       in.start(0);
       const std::uint64_t start = monotonic_ns();
-      for (int i = 0; i < burst && !util::shutdown_requested(); ++i) {
+      for (int i = 0; i < burst && !stop_.requested(); ++i) {
         stamp(sample) = monotonic_ns();
         write_one();
       }
@@ -433,16 +434,18 @@ class BenchRig {
 
  private:
   BenchTransport transport_;
+  const util::StopSignal& stop_;  // the benchmark's: loops and waits end early
   dds::Participant project_writer_side_;
   dds::Participant project_reader_side_;
   fdds::DomainParticipant* raw_writer_side_ = nullptr;
   fdds::DomainParticipant* raw_reader_side_ = nullptr;
 };
 
-BenchRunner::BenchRunner(const dds::DdsOptions& base, BenchTransport transport) {
+BenchRunner::BenchRunner(const dds::DdsOptions& base, BenchTransport transport,
+                         const util::StopSignal& stop) {
   dds::load_dds_profiles(project_dds_options(base, transport));
   switch_off_intraprocess_delivery();
-  rig_ = std::make_unique<BenchRig>(base, transport);
+  rig_ = std::make_unique<BenchRig>(base, transport, stop);
 }
 
 BenchRunner::~BenchRunner() = default;

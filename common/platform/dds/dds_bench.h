@@ -23,6 +23,7 @@
 
 #include "platform/dds/dds_options.h"
 #include "platform/util/percentiles.h"
+#include "platform/util/stop_signal.h"
 
 namespace naoloop::dds {
 
@@ -69,8 +70,9 @@ class BenchRig;
 
 class BenchRunner {
  public:
-  // Switches intra-process delivery off for this process, then creates the participants.
-  BenchRunner(const dds::DdsOptions& base, BenchTransport transport);
+  // Switches intra-process delivery off for this process, then creates the participants. After
+  // `stop` is requested, run_all() ends early (its rows are then incomplete).
+  BenchRunner(const dds::DdsOptions& base, BenchTransport transport, const util::StopSignal& stop);
   // (base's profile is replaced by the transport's.)
   ~BenchRunner();
   BenchRunner(const BenchRunner&) = delete;

@@ -2,7 +2,6 @@
 
 #include "platform/util/cli_numbers.h"
 #include "platform/util/exit_codes.h"
-#include "platform/util/shutdown_signal.h"
 #include "platform/util/stop_on_signal.h"
 
 namespace naoloop::util {

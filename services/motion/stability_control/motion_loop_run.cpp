@@ -14,7 +14,6 @@
 #include "platform/robot/nao_joints.h"
 #include "platform/util/child_process.h"
 #include "platform/util/clock.h"
-#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::stability_control {
 namespace {
@@ -25,7 +24,8 @@ constexpr const char* kRawRobot = "raw-round-trip";
 
 }  // namespace
 
-void run_raw_echo(const dds::DdsOptions& dds_options, const std::string& robot) {
+void run_raw_echo(const dds::DdsOptions& dds_options, const std::string& robot,
+                  const util::StopSignal& stop) {
   dds::Participant participant(dds_options, "raw-echo/" + robot);
   dds::JointCommandWriter writer(participant, dds::topics::kJointCommand);
   msg::JointCommand answer;
@@ -43,12 +43,12 @@ void run_raw_echo(const dds::DdsOptions& dds_options, const std::string& robot) 
                                  writer.write(answer);
                                });
   std::cout << "echoing" << std::endl;
-  while (!util::wait_for_shutdown(std::chrono::milliseconds(200))) {
+  while (!stop.wait_for(std::chrono::milliseconds(200))) {
   }
 }
 
 RoundTripResult measure_raw_round_trip(const dds::DdsOptions& dds_options, double seconds, double rate_hz,
-                                       int rt_priority) {
+                                       const util::StopSignal& stop, int rt_priority) {
   dds::Participant participant(dds_options, "raw-round-trip");
   dds::JointStateWriter writer(participant, dds::topics::kJointState);
   std::mutex mutex;
@@ -72,7 +72,7 @@ RoundTripResult measure_raw_round_trip(const dds::DdsOptions& dds_options, doubl
   const auto match_deadline = Clock::now() + std::chrono::seconds(20);
   while (writer.matched_readers() < 1 || reader.matched_writers() < 1) {
     if (Clock::now() > match_deadline) throw std::runtime_error("naoloop raw-echo never matched");
-    if (util::wait_for_shutdown(std::chrono::milliseconds(20))) return {};
+    if (stop.wait_for(std::chrono::milliseconds(20))) return {};
   }
   msg::JointState state;
   state.robot_id(kRawRobot);
@@ -85,7 +85,7 @@ RoundTripResult measure_raw_round_trip(const dds::DdsOptions& dds_options, doubl
   timespec next;
   clock_gettime(CLOCK_MONOTONIC, &next);
   RoundTripResult result;
-  for (std::uint64_t k = 1; k <= cycles && !util::shutdown_requested(); ++k) {
+  for (std::uint64_t k = 1; k <= cycles && !stop.requested(); ++k) {
     if (k == warmup + 1) {
       std::lock_guard<std::mutex> lock(mutex);
       measuring = true;
@@ -125,7 +125,8 @@ void WalkRequestSender::send(std::uint32_t request_id, std::uint64_t start_cycle
   if (!writer_.write(r)) throw std::runtime_error("the walk request could not be sent");
 }
 
-bool WalkRequestSender::wait_delivered(double timeout_s, const std::function<void()>& check) {
+bool WalkRequestSender::wait_delivered(double timeout_s, const util::StopSignal& stop,
+                                       const std::function<void()>& check) {
   using Clock = std::chrono::steady_clock;
   const auto deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
@@ -136,7 +137,7 @@ bool WalkRequestSender::wait_delivered(double timeout_s, const std::function<voi
             eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       return true;
     }
-    if (Clock::now() > deadline || util::wait_for_shutdown(std::chrono::milliseconds(20))) return false;
+    if (Clock::now() > deadline || stop.wait_for(std::chrono::milliseconds(20))) return false;
   }
 }
 

@@ -6,7 +6,6 @@
 
 #include "platform/util/clock.h"
 #include "platform/util/input_error.h"
-#include "platform/util/shutdown_signal.h"
 
 namespace naoloop::stability_control {
 namespace {
@@ -96,13 +95,14 @@ bool PushSender::robot_ready() const {
   return false;
 }
 
-bool PushSender::wait_for_robot(double timeout_s, const std::function<void()>& check) {
+bool PushSender::wait_for_robot(double timeout_s, const util::StopSignal& stop,
+                                const std::function<void()>& check) {
   using Clock = std::chrono::steady_clock;
   const auto deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   while (!robot_ready()) {
     if (check) check();
-    if (Clock::now() > deadline || util::wait_for_shutdown(std::chrono::milliseconds(20))) return false;
+    if (Clock::now() > deadline || stop.wait_for(std::chrono::milliseconds(20))) return false;
   }
   return true;
 }

@@ -13,6 +13,7 @@
 
 #include "platform/dds/discovery_monitor.h"
 #include "platform/dds/messages.h"
+#include "platform/util/stop_signal.h"
 
 namespace naoloop::stability_control {
 
@@ -45,9 +46,10 @@ class PushSender {
   PushSender(dds::Participant& participant, const dds::DiscoveryMonitor& discovery, std::string robot);
 
   // True once the robot's sensing service (the participant "sensing/<robot>") has a push reader
-  // and this writer matched a reader. Waits up to timeout_s (false then); `check` is called while
-  // it waits (it throws to give up).
-  bool wait_for_robot(double timeout_s, const std::function<void()>& check = nullptr);
+  // and this writer matched a reader. Waits up to timeout_s (false then, or once `stop` is
+  // requested); `check` is called while it waits (it throws to give up).
+  bool wait_for_robot(double timeout_s, const util::StopSignal& stop,
+                      const std::function<void()>& check = nullptr);
   // Stamps the push with the time it is sent, writes it and waits up to timeout_s for every
   // matched reader to acknowledge it.
   bool send(msg::PushCommand& push, double timeout_s);

@@ -10,7 +10,6 @@
 #include "platform/dds/cli_options.h"
 #include "platform/dds/json_codec.h"
 #include "platform/util/cli_validators.h"
-#include "platform/util/shutdown_signal.h"
 #include "platform/util/stop_on_signal.h"
 
 namespace naoloop::cli {

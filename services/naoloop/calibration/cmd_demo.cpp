@@ -29,7 +29,6 @@
 #include "platform/util/child_watch.h"
 #include "platform/util/cli_validators.h"
 #include "platform/util/config_dir.h"
-#include "platform/util/shutdown_signal.h"
 #include "platform/util/stop_on_signal.h"
 
 namespace naoloop::cli {

@@ -25,7 +25,7 @@
 #include "platform/dds/json_codec.h"
 #include "platform/dds/messages.h"
 #include "platform/util/clock.h"
-#include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 
 namespace naoloop::cli {
 namespace {
@@ -54,10 +54,12 @@ struct Applied {
   std::uint64_t stamp_ns = 0;
 };
 
-// Latest offsets per robot heard on DDS within `wait_s`, and (with `applied`) what each robot
-// that publishes joint state reports it applies.
+// Latest offsets per robot heard on DDS within `wait_s` (SIGINT/SIGTERM: what was heard until
+// then), and (with `applied`) what each robot that publishes joint state reports it applies.
 std::map<std::string, msg::CalibrationOffsets> listen(const OffsetsOptions& o,
                                                       std::map<std::string, Applied>* applied = nullptr) {
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);
   std::map<std::string, msg::CalibrationOffsets> latest;
   dds::Participant participant(o.dds.resolve(), "naoloop-offsets");
   dds::CalibrationOffsetsReader reader(participant, dds::topics::kCalibrationOffsets);
@@ -66,7 +68,7 @@ std::map<std::string, msg::CalibrationOffsets> listen(const OffsetsOptions& o,
     joints = std::make_unique<dds::JointStateReader>(participant, dds::topics::kJointState);
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000));
-  while (std::chrono::steady_clock::now() < deadline && !util::shutdown_requested()) {
+  while (std::chrono::steady_clock::now() < deadline && !stop.requested()) {
     reader.wait_for_data(0.05);
     for (auto& m : reader.take()) {
       auto it = latest.find(m.robot_id());
@@ -86,15 +88,18 @@ bool applies_live(const Applied& a, const msg::CalibrationOffsets& live) {
   return a.version == live.version() && a.station_id == live.station_id() && a.stamp_ns == live.stamp_ns();
 }
 
-// Publishes and waits until every matched reader acknowledged (bounded by wait_s).
+// Publishes and waits until every matched reader acknowledged (bounded by wait_s). SIGINT/SIGTERM
+// end the wait for readers; the offsets are then written to those already matched.
 void publish(const OffsetsOptions& o, const offsets::RobotOffsets& stored) {
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);
   dds::Participant participant(o.dds.resolve(), "naoloop-offsets");
   dds::CalibrationOffsetsWriter writer(participant, dds::topics::kCalibrationOffsets);
   // Give discovery a moment so robots already running are matched before the write.
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000));
   while (writer.matched_readers() == 0 && std::chrono::steady_clock::now() < deadline) {
-    util::wait_for_shutdown(std::chrono::milliseconds(20));
+    if (stop.wait_for(std::chrono::milliseconds(20))) break;
   }
   if (!writer.write(wire::to_message(stored))) throw std::runtime_error("DDS refused the offsets sample");
   writer.get().wait_for_acknowledgments(eprosima::fastrtps::Duration_t(o.wait_s));

@@ -15,6 +15,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "command.h"
 #include "motion/stability_control/motion_loop_run.h"
@@ -25,7 +26,7 @@
 #include "platform/launch/service_launch.h"
 #include "platform/util/child_process.h"
 #include "platform/util/realtime_priority.h"
-#include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 
 namespace naoloop::cli {
 namespace {
@@ -58,8 +59,9 @@ struct LoopRun {
 };
 
 // The loop: naoloop-stability walking in place, then naoloop-sensing (physics, real time) for
-// --seconds, both with --rt-priority.
-LoopRun run_loop(const BenchLoopOptions& o, const dds::DdsOptions& dds_options) {
+// --seconds, both with --rt-priority. Nothing once `stop` is requested (both services stopped).
+std::optional<LoopRun> run_loop(const BenchLoopOptions& o, const dds::DdsOptions& dds_options,
+                                const util::StopSignal& stop) {
   const fs::path work = fs::temp_directory_path() / ("naoloop-bench-loop-" + std::to_string(::getpid()));
   fs::create_directories(work);
   const std::string stats_file = (work / "loop-stats.json").string();
@@ -79,8 +81,10 @@ LoopRun run_loop(const BenchLoopOptions& o, const dds::DdsOptions& dds_options) 
   auto stability_alive = [&stability] {
     if (!stability.running()) throw std::runtime_error("naoloop-stability " + stability.how_it_ended());
   };
-  if (!requests.wait_delivered(30.0, stability_alive))
+  if (!requests.wait_delivered(30.0, stop, stability_alive)) {
+    if (stop.requested()) return std::nullopt;
     throw std::runtime_error("naoloop-stability never received the walk request");
+  }
   launch::SensingLaunch sensing_launch;
   sensing_launch.robot = robot;
   sensing_launch.backend = "physics";
@@ -92,7 +96,17 @@ LoopRun run_loop(const BenchLoopOptions& o, const dds::DdsOptions& dds_options) 
   sensing_launch.rt_priority = o.rt_priority;
   sensing_launch.dds = launch::ChildDds::from(dds_options);
   util::ChildProcess sensing(sensing_launch.argv(bin), false);
-  const auto status = sensing.wait(std::chrono::milliseconds(static_cast<int>((o.seconds + 60.0) * 1000)));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.seconds + 60.0);
+  std::optional<int> status;
+  while (!(status = sensing.wait(std::chrono::milliseconds(200))) && !stop.requested() &&
+         std::chrono::steady_clock::now() < deadline) {
+  }
+  if (!status && stop.requested()) {
+    sensing.stop(SIGINT);
+    stability.stop();
+    fs::remove_all(work);
+    return std::nullopt;
+  }
   if (!status) {
     sensing.stop();
     stability.stop();
@@ -165,7 +179,8 @@ void write_loop_json(const BenchLoopOptions& o, const stability_control::RoundTr
 }
 
 int run_bench_loop(BenchLoopOptions& o) {
-  util::install_shutdown_handlers();
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);
   if (o.quick) o.seconds = 10.0;
   const double raw_s = o.raw_seconds > 0.0 ? o.raw_seconds : std::clamp(o.seconds / 4.0, 3.0, 30.0);
   const dds::DdsOptions dds_options = o.dds.resolve();
@@ -180,14 +195,16 @@ int run_bench_loop(BenchLoopOptions& o) {
             << dds_options.profile << ")\n"
             << std::flush;
   const stability_control::RoundTripResult raw =
-      stability_control::measure_raw_round_trip(dds_options, raw_s, o.rate_hz, o.rt_priority);
-  if (util::shutdown_requested()) return kInterrupted;
+      stability_control::measure_raw_round_trip(dds_options, raw_s, o.rate_hz, stop, o.rt_priority);
+  if (stop.requested()) return kInterrupted;
   std::cout << std::fixed << std::setprecision(3) << "raw round trip: p50 " << raw.latency_ms.p50
             << " ms, p99 " << raw.latency_ms.p99 << " ms, max " << raw.latency_ms.max << " ms ("
             << raw.answered << " of " << raw.sent << " answered)\n"
             << std::flush;
 
-  const LoopRun loop = run_loop(o, dds_options);
+  const std::optional<LoopRun> run = run_loop(o, dds_options, stop);
+  if (!run) return kInterrupted;
+  const LoopRun& loop = *run;
   const auto load_after = launch::machine_load();
 
   print_loop_table(raw, loop, load_before, load_after);
@@ -229,11 +246,12 @@ void add_raw_echo_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 99));
   o->dds.add_to(*cmd);
   cmd->callback([o, &exit_code] {
-    util::install_shutdown_handlers();
+    util::StopSignal stop;
+    const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM (from bench-loop): the echo ends
     if (const std::string why = util::set_realtime_priority(o->rt_priority); !why.empty()) {
       std::cerr << "naoloop raw-echo: " << why << "\n";
     }
-    stability_control::run_raw_echo(o->dds.resolve(), o->robot);
+    stability_control::run_raw_echo(o->dds.resolve(), o->robot, stop);
     exit_code = kOk;
   });
 }

@@ -15,8 +15,9 @@
 #include "command.h"
 #include "motion/stability_experiments/stability_benchmark.h"
 #include "motion_commands.h"
+#include "platform/plot/plot.h"
+#include "platform/plot/time_series.h"
 #include "platform/util/input_error.h"
-#include "walk_plot.h"
 
 namespace naoloop::cli {
 namespace {
@@ -65,8 +66,8 @@ cv::Scalar colour_of(const std::string& name) {
   return {120, 120, 120};
 }
 
-PlotSeries series_of(const std::string& name, const se::Trace& trace, bool reference) {
-  PlotSeries s;
+plot::PlotSeries series_of(const std::string& name, const se::Trace& trace, bool reference) {
+  plot::PlotSeries s;
   s.name = reference ? "reference" : name;
   s.colour = reference ? cv::Scalar(0, 0, 0) : colour_of(name);
   for (std::size_t k = 0; k < trace.time_s.size(); ++k) {
@@ -81,7 +82,7 @@ void write_figures(const std::string& dir, const std::vector<se::ControllerSumma
   std::filesystem::create_directories(dir);
   const std::vector<std::string> shown = {"unsw", "mrl", "ours"};
   const auto figure = [&](const std::string& file, const std::string& title, auto trace_of) {
-    PlotPanel panel;
+    plot::PlotPanel panel;
     panel.title = title;
     const se::Trace* any = nullptr;
     for (const auto& r : results) {
@@ -93,7 +94,8 @@ void write_figures(const std::string& dir, const std::vector<se::ControllerSumma
     }
     if (any == nullptr) return;
     panel.series.push_back(series_of("", *any, true));
-    write_png((std::filesystem::path(dir) / file).string(), draw_time_series({panel}, {}, 1200, 420));
+    plot::write_png((std::filesystem::path(dir) / file).string(),
+                    plot::draw_time_series({panel}, {}, 1200, 420));
     std::cerr << "bench-stability: wrote " << (std::filesystem::path(dir) / file).string() << "\n";
   };
   std::vector<double> magnitudes = plan.impulse_ns;

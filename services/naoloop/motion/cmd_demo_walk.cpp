@@ -31,11 +31,12 @@
 #include "platform/launch/run_recording.h"
 #include "platform/launch/run_report.h"
 #include "platform/launch/service_launch.h"
+#include "platform/plot/plot.h"
+#include "platform/plot/time_series.h"
 #include "platform/util/child_process.h"
 #include "platform/util/cli_validators.h"
 #include "platform/util/input_error.h"
-#include "platform/util/shutdown_signal.h"
-#include "walk_plot.h"
+#include "platform/util/stop_on_signal.h"
 
 namespace naoloop::cli {
 namespace {
@@ -88,11 +89,12 @@ std::optional<msg::PushCommand> planned_push(const DemoWalkOptions& o) {
 }
 
 // The stability service, started once the scenario's walk requests are waiting for it; returns when
-// it has them.
+// it has them (nullptr once `stop` is requested: the service is stopped).
 std::unique_ptr<util::ChildProcess> start_stability(const DemoWalkOptions& o,
                                                     const dds::DdsOptions& dds_options,
                                                     const std::string& bin,
-                                                    stability_control::WalkRequestSender& requests) {
+                                                    stability_control::WalkRequestSender& requests,
+                                                    const util::StopSignal& stop) {
   const auto in_place_cycle = static_cast<std::uint64_t>(std::llround(o.stand_s * o.rate_hz));
   const auto forward_cycle =
       in_place_cycle + static_cast<std::uint64_t>(std::llround(o.in_place_s * o.rate_hz));
@@ -108,7 +110,8 @@ std::unique_ptr<util::ChildProcess> start_stability(const DemoWalkOptions& o,
   auto stability_alive = [&stability] {
     if (!stability->running()) throw std::runtime_error("naoloop-stability " + stability->how_it_ended());
   };
-  if (!requests.wait_delivered(30.0, stability_alive)) {
+  if (!requests.wait_delivered(30.0, stop, stability_alive)) {
+    if (stop.requested()) return nullptr;
     throw std::runtime_error("naoloop-stability did not receive the walk requests within 30 s");
   }
   return stability;
@@ -138,14 +141,14 @@ struct LoopEnd {
 };
 LoopEnd wait_for_walk(const DemoWalkOptions& o, util::ChildProcess& sensing, util::ChildProcess& stability,
                       stability_control::PushSender& pusher, const std::optional<msg::PushCommand>& push,
-                      bool& push_sent) {
+                      bool& push_sent, const util::StopSignal& stop) {
   const double limit_s = (o.clock == "lockstep" ? 5.0 * o.seconds : o.seconds) + 60.0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
   while (true) {
     if (const auto status = sensing.wait(std::chrono::milliseconds(push && !push_sent ? 10 : 200))) {
       return {status, kOk};
     }
-    if (util::shutdown_requested()) {
+    if (stop.requested()) {
       sensing.stop(SIGINT);
       stability.stop();
       return {std::nullopt, kInterrupted};
@@ -231,8 +234,9 @@ void write_walk_json(const DemoWalkOptions& o, const WalkOutcome& r,
 // --plot: the torso angles and sole heights of the truth, and the commanded swing heights.
 void write_walk_plot(const DemoWalkOptions& o, const WalkOutcome& r, CommandedHeights& commanded,
                      bool pushed) {
-  PlotSeries roll{"roll", cv::Scalar(230, 60, 0), {}, {}}, pitch{"pitch", cv::Scalar(0, 0, 230), {}, {}};
-  PlotSeries left{"left sole", cv::Scalar(230, 60, 0), {}, {}},
+  plot::PlotSeries roll{"roll", cv::Scalar(230, 60, 0), {}, {}},
+      pitch{"pitch", cv::Scalar(0, 0, 230), {}, {}};
+  plot::PlotSeries left{"left sole", cv::Scalar(230, 60, 0), {}, {}},
       right{"right sole", cv::Scalar(0, 0, 230), {}, {}};
   for (const auto& s : r.truth["samples"]) {
     const double t = s["t_s"].get<double>();
@@ -245,8 +249,8 @@ void write_walk_plot(const DemoWalkOptions& o, const WalkOutcome& r, CommandedHe
     right.t_s.push_back(t);
     right.value.push_back(s["right_sole_m"].get<double>() * 1000.0);
   }
-  PlotSeries left_cmd{"left commanded", cv::Scalar(240, 170, 120), {}, {}};
-  PlotSeries right_cmd{"right commanded", cv::Scalar(120, 120, 240), {}, {}};
+  plot::PlotSeries left_cmd{"left commanded", cv::Scalar(240, 170, 120), {}, {}};
+  plot::PlotSeries right_cmd{"right commanded", cv::Scalar(120, 120, 240), {}, {}};
   {
     std::lock_guard<std::mutex> lock(commanded.mutex);
     const double cycle_s = r.truth["cycle_s"].get<double>();
@@ -257,17 +261,18 @@ void write_walk_plot(const DemoWalkOptions& o, const WalkOutcome& r, CommandedHe
       right_cmd.value.push_back(commanded.right_m[i] * 1000.0);
     }
   }
-  std::vector<PlotMark> marks = {{o.stand_s, "walk in place"}, {o.stand_s + o.in_place_s, "forward"}};
+  std::vector<plot::PlotMark> marks = {{o.stand_s, "walk in place"}, {o.stand_s + o.in_place_s, "forward"}};
   if (pushed) marks.push_back({*o.push_at_s, "push"});
   if (r.fell) marks.push_back({r.truth["fall_time_s"].get<double>(), "fell"});
-  const std::vector<PlotPanel> panels = {{"torso angle, ground truth (deg)", {roll, pitch}},
-                                         {"sole height (mm)", {left, right, left_cmd, right_cmd}}};
-  write_png(o.plot_file, draw_time_series(panels, marks));
+  const std::vector<plot::PlotPanel> panels = {{"torso angle, ground truth (deg)", {roll, pitch}},
+                                               {"sole height (mm)", {left, right, left_cmd, right_cmd}}};
+  plot::write_png(o.plot_file, plot::draw_time_series(panels, marks));
   std::cout << "plot: " << o.plot_file << "\n";
 }
 
 int run_demo_walk(const DemoWalkOptions& o) {
-  util::install_shutdown_handlers();
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM: the services are stopped
   if (o.stand_s + o.in_place_s >= o.seconds && o.speed_mps > 0.0) {
     throw util::InputError("--seconds", "", "must be longer than --stand-s + --in-place-s");
   }
@@ -288,12 +293,12 @@ int run_demo_walk(const DemoWalkOptions& o) {
 
   stability_control::RoundTripResult raw;
   if (o.raw_seconds > 0.0) {
-    raw = stability_control::measure_raw_round_trip(dds_options, o.raw_seconds, o.rate_hz);
+    raw = stability_control::measure_raw_round_trip(dds_options, o.raw_seconds, o.rate_hz, stop);
     std::cout << std::fixed << std::setprecision(3) << "  raw DDS round trip: p50 " << raw.latency_ms.p50
               << " ms, p99 " << raw.latency_ms.p99 << " ms\n"
               << std::flush;
   }
-  if (util::shutdown_requested()) return kInterrupted;
+  if (stop.requested()) return kInterrupted;
 
   launch::RunRecording recording("naoloop demo-walk", bin, o.record_file,
                                  launch::ChildDds::from(dds_options));
@@ -311,9 +316,10 @@ int run_demo_walk(const DemoWalkOptions& o) {
                                            commanded.right_m.push_back(m.right_foot_height_m());
                                          });
   stability_control::WalkRequestSender requests(participant, o.robot);
-  const auto stability = start_stability(o, dds_options, bin, requests);
+  const auto stability = start_stability(o, dds_options, bin, requests, stop);
+  if (!stability) return kInterrupted;
   util::ChildProcess sensing(physics_sensing(o, dds_options, truth_file, stats_file).argv(bin), false);
-  const LoopEnd end = wait_for_walk(o, sensing, *stability, pusher, push, push_sent);
+  const LoopEnd end = wait_for_walk(o, sensing, *stability, pusher, push, push_sent, stop);
   if (!end.sensing_status) return end.exit_code;
   stability->stop();
   const bool recorded = recording.stop();

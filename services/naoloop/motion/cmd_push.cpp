@@ -17,7 +17,7 @@
 #include "platform/dds/cli_options.h"
 #include "platform/dds/json_codec.h"
 #include "platform/util/cli_validators.h"
-#include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 
 namespace naoloop::cli {
 namespace {
@@ -45,15 +45,16 @@ int run_push(const PushOptions& o) {
   spec.start_cycle = o.start_cycle;
   spec.body = o.body;
   msg::PushCommand push = stability_control::make_push_command(spec);
-  util::install_shutdown_handlers();
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);
   const dds::DdsOptions dds_options = o.dds.resolve();
   dds::DiscoveryMonitor discovery;
   dds::Participant participant(dds_options, "naoloop-push", &discovery);
   stability_control::PushSender sender(participant, discovery, o.robot);
 
   std::string failure;
-  if (!sender.wait_for_robot(o.wait_s)) {
-    if (util::shutdown_requested()) return kInterrupted;
+  if (!sender.wait_for_robot(o.wait_s, stop)) {
+    if (stop.requested()) return kInterrupted;
     std::ostringstream why;
     why << "no sensing service of robot '" << o.robot << "' with a push reader on domain "
         << dds_options.domain_id << " within " << o.wait_s << " s";

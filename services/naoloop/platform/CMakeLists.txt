@@ -1,6 +1,5 @@
 # The platform's commands: recordings (bag, record, replay), DDS tools (echo, topics, bench-dds),
-# DDS Security (security) and kinematics (fk). walk_plot.h names the time-series figures of common/platform/plot
-# that the motion commands also draw.
+# DDS Security (security) and kinematics (fk).
 naoloop_command_library(naoloop_platform_commands
   SOURCES platform_commands.cpp cmd_bag.cpp bag_plot.cpp cmd_bench_dds.cpp cmd_echo.cpp cmd_fk.cpp
           cmd_record.cpp cmd_replay.cpp cmd_security.cpp cmd_topics.cpp

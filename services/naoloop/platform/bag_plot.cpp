@@ -12,9 +12,10 @@
 #include "platform/dds/field_path.h"
 #include "platform/dds/raw_topics.h"
 #include "platform/dds/topics.h"
+#include "platform/plot/plot.h"
+#include "platform/plot/time_series.h"
 #include "platform/recording/mcap_reader.h"
 #include "platform/util/input_error.h"
-#include "walk_plot.h"
 
 namespace naoloop::cli {
 namespace {
@@ -190,14 +191,14 @@ int run_plot(const PlotOptions& o) {
   check_collected(o, paths, t, c);
   if (o.x == "stamp") stamps_to_seconds(c);
 
-  PlotPanel panel;
+  plot::PlotPanel panel;
   panel.title = t.channel->topic + (o.robot.empty() ? "" : " (" + o.robot + ")") + "  [" + o.file + "]";
   panel.x_label = o.x == "stamp" ? "time (s)" : o.x == "cycle" ? "cycle" : "message";
   const bool name_robots = o.robot.empty() && c.robots.size() > 1;
   std::size_t points = 0;
   for (std::size_t i = 0; i < c.series.size(); ++i) {
     const Series& s = c.series[i];
-    PlotSeries p;
+    plot::PlotSeries p;
     p.name = (name_robots ? s.robot + ": " : "") + paths[s.field].text();
     p.colour = plot::palette(i);  // the palette every picture of the project uses
     p.t_s = s.x;
@@ -205,7 +206,7 @@ int run_plot(const PlotOptions& o) {
     points += s.value.size();
     panel.series.push_back(std::move(p));
   }
-  write_png(o.out, draw_time_series({panel}, {}, o.width_px, o.height_px));
+  plot::write_png(o.out, plot::draw_time_series({panel}, {}, o.width_px, o.height_px));
   std::cout << "naoloop bag plot: " << points << " points in " << c.series.size() << " series of "
             << t.channel->topic << " to " << o.out << "\n";
   return kOk;

@@ -21,7 +21,7 @@
 #include "platform/security/team_pki.h"
 #include "platform/util/child_process.h"
 #include "platform/util/input_error.h"
-#include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 #include "platform_commands.h"
 
 namespace naoloop::cli {
@@ -113,7 +113,8 @@ void print_table(const nlohmann::ordered_json& rows) {
 
 // One transport's rows, in this process (the child).
 int run_bench_rows(const BenchRowsOptions& o) {
-  util::install_shutdown_handlers();
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);
   if (o.transport != "shm" && o.transport != "udp") {
     throw util::InputError("--transport", "", "'" + o.transport + "' is neither shm nor udp");
   }
@@ -121,9 +122,9 @@ int run_bench_rows(const BenchRowsOptions& o) {
       o.transport == "shm" ? dds::BenchTransport::kShm : dds::BenchTransport::kUdp;
   dds::DdsOptions base = dds::resolve_dds_options(o.domain, std::string("loopback"));
   base.security_dir = o.security_dir;
-  dds::BenchRunner runner(base, transport);
+  dds::BenchRunner runner(base, transport, stop);
   const std::vector<dds::BenchRow> rows = runner.run_all(settings_for(o.quick));
-  if (util::shutdown_requested()) return kInterrupted;
+  if (stop.requested()) return kInterrupted;
   nlohmann::ordered_json doc = nlohmann::ordered_json::array();
   for (const dds::BenchRow& row : rows) doc.push_back(row_json(row));
   std::ofstream out(o.out);
@@ -133,7 +134,8 @@ int run_bench_rows(const BenchRowsOptions& o) {
 }
 
 int run_bench_dds(const BenchDdsOptions& o) {
-  util::install_shutdown_handlers();
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);
   const dds::DdsOptions base = dds::resolve_dds_options(o.domain, std::string("loopback"));
   const auto load_before = launch::machine_load();
   std::cout << "naoloop bench-dds: " << (o.quick ? "quick, " : "") << "DDS domain " << base.domain_id
@@ -162,7 +164,7 @@ int run_bench_dds(const BenchDdsOptions& o) {
       util::ChildProcess child(argv, false);
       std::optional<int> status;
       while (!(status = child.wait(std::chrono::milliseconds(200)))) {
-        if (util::shutdown_requested()) {
+        if (stop.requested()) {
           child.stop();
           fs::remove_all(work);
           return kInterrupted;

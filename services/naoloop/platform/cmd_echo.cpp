@@ -9,7 +9,7 @@
 #include "platform/dds/cli_options.h"
 #include "platform/dds/json_codec.h"
 #include "platform/dds/participant.h"
-#include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 #include "platform_commands.h"
 
 namespace naoloop::cli {
@@ -31,7 +31,8 @@ int run_echo(const EchoOptions& options) {
     for (const auto& t : dds::topics::kAll) names += "\n  " + std::string(t.name);
     throw std::invalid_argument("unknown topic '" + options.topic + "'; the project's topics are:" + names);
   }
-  util::install_shutdown_handlers();
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM end the echo (exit 0)
   std::mutex mutex;
   std::condition_variable done;
   long printed = 0;
@@ -52,12 +53,11 @@ int run_echo(const EchoOptions& options) {
                                                  std::chrono::duration<double>(options.timeout_s))
                             : Clock::time_point::max();
   std::unique_lock<std::mutex> lock(mutex);
-  while (!util::shutdown_requested() && Clock::now() < deadline &&
-         (options.count == 0 || printed < options.count)) {
+  while (!stop.requested() && Clock::now() < deadline && (options.count == 0 || printed < options.count)) {
     done.wait_for(lock, std::chrono::milliseconds(20));
   }
   reader.reset();
-  if (util::shutdown_requested()) return kOk;
+  if (stop.requested()) return kOk;
   if (options.count > 0 && printed < options.count) {
     std::cerr << "naoloop echo: " << printed << " of " << options.count << " samples in " << options.timeout_s
               << " s\n";

@@ -12,7 +12,7 @@
 #include "command.h"
 #include "platform/dds/cli_options.h"
 #include "platform/dds/raw_recorder.h"
-#include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 #include "platform_commands.h"
 
 namespace naoloop::cli {
@@ -37,7 +37,8 @@ std::string mb(std::uint64_t bytes) {
 }
 
 int run_record(const RecordOptions& options) {
-  util::install_shutdown_handlers();
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM: the recording is closed, readable
   dds::RecorderOptions recorder_options;
   recorder_options.output = options.output;
   recorder_options.topics = options.topics;
@@ -61,7 +62,7 @@ int run_record(const RecordOptions& options) {
                             : Clock::time_point::max();
   std::string why = "interrupted";
   while (true) {
-    if (util::wait_for_shutdown(std::chrono::milliseconds(50))) break;
+    if (stop.wait_for(std::chrono::milliseconds(50))) break;
     if (Clock::now() >= deadline) {
       why = "duration reached";
       break;

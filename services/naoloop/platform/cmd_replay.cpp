@@ -10,7 +10,7 @@
 #include "platform/dds/cli_options.h"
 #include "platform/dds/raw_replayer.h"
 #include "platform/recording/mcap_types.h"
-#include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 #include "platform_commands.h"
 
 namespace naoloop::cli {
@@ -22,7 +22,8 @@ struct ReplayCliOptions {
 };
 
 int run_replay(const ReplayCliOptions& options) {
-  util::install_shutdown_handlers();
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM: the replay stops, its figures print
   std::unique_ptr<dds::Replayer> opened;
   try {
     opened = std::make_unique<dds::Replayer>(options.dds.resolve(), options.replay);
@@ -33,7 +34,7 @@ int run_replay(const ReplayCliOptions& options) {
   for (const auto& s : replayer.skipped()) std::cerr << "naoloop replay: skipping " << s << "\n";
   std::cout << "replaying " << replayer.topics().size() << " topics from " << options.replay.input << "\n"
             << std::flush;
-  const dds::ReplayStats stats = replayer.run([] { return util::shutdown_requested(); });
+  const dds::ReplayStats stats = replayer.run([&stop] { return stop.requested(); });
   std::cerr << "naoloop replay: " << stats.published << " samples in " << std::fixed << std::setprecision(2)
             << stats.duration_s << " s (" << stats.passes << " passes" << (stats.stopped ? ", stopped" : "")
             << ")\n";

@@ -8,7 +8,7 @@
 #include "platform/dds/cli_options.h"
 #include "platform/dds/discovery_monitor.h"
 #include "platform/dds/participant.h"
-#include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 #include "platform_commands.h"
 
 namespace naoloop::cli {
@@ -22,12 +22,15 @@ struct TopicsOptions {
 };
 
 int run_topics(const TopicsOptions& options) {
-  util::install_shutdown_handlers();
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM: the table of what was heard so far
   dds::DiscoveryMonitor monitor;
   dds::DdsOptions dds_options = options.dds.resolve();
   dds_options.watch_all = true;  // through a Discovery Server too: every participant, not just matches
   dds::Participant participant(dds_options, "naoloop-topics", &monitor);
-  util::wait_for_shutdown(std::chrono::milliseconds(static_cast<long>(options.wait_s * 1000)));
+  const auto started = std::chrono::steady_clock::now();
+  stop.wait_for(std::chrono::milliseconds(static_cast<long>(options.wait_s * 1000)));
+  const double listened_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const auto topics = monitor.topics();
   if (options.json) {
     nlohmann::json out = nlohmann::json::array();
@@ -64,7 +67,10 @@ int run_topics(const TopicsOptions& options) {
         std::cout << std::left << std::setw(32) << p.name << locs << "\n";
       }
     }
-    if (topics.empty()) std::cerr << "naoloop topics: nothing discovered in " << options.wait_s << " s\n";
+    if (topics.empty()) {
+      std::cerr << "naoloop topics: nothing discovered in " << std::fixed << std::setprecision(1)
+                << listened_s << " s" << (stop.requested() ? " (interrupted)" : "") << "\n";
+    }
   }
   return topics.empty() ? kFailed : kOk;
 }

@@ -5,7 +5,6 @@
 #include "command.h"
 #include "platform/dds/cli_options.h"
 #include "platform/util/cli_validators.h"
-#include "platform/util/shutdown_signal.h"
 #include "platform/util/stop_on_signal.h"
 #include "robot/sensing/fake_lola.h"
 #include "robot_commands.h"
@@ -21,7 +20,6 @@ struct FakeLolaOptions {
 };
 
 int run_fake_lola_command(FakeLolaOptions& o) {
-  util::install_shutdown_handlers();
   const int kinds = (o.physics ? 1 : 0) + (o.sim ? 1 : 0) + (o.config.replay_file.empty() ? 0 : 1);
   if (kinds > 1) throw util::InputError("--physics/--sim/--replay", "", "choose one robot behind the socket");
   o.config.robot_kind = o.physics                       ? "physics"

@@ -19,7 +19,7 @@
 #include "command.h"
 #include "platform/dds/cli_options.h"
 #include "platform/util/input_error.h"
-#include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 #include "team/team_coordination/sim_team_report.h"
 #include "team/team_coordination/sim_team_run.h"
 #include "team/team_sim/team_benchmark.h"
@@ -91,7 +91,8 @@ void print_table(const team_sim::TeamBenchmarkResult& bench) {
 }
 
 int run_bench_team(BenchTeamOptions& o) {
-  util::install_shutdown_handlers();
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);
   if (o.quick) {
     o.seeds = 1;
     o.seconds = 100.0;
@@ -113,7 +114,13 @@ int run_bench_team(BenchTeamOptions& o) {
         run.seed = static_cast<std::uint64_t>(seed);
         run.seconds = o.seconds;
         run.dds = o.dds.resolve();
-        const team_coordination::SimTeamResult r = team_coordination::run_sim_team(run);
+        team_coordination::SimTeamResult r;
+        try {
+          r = team_coordination::run_sim_team(run, stop);
+        } catch (const team_coordination::SimTeamInterrupted& e) {
+          std::cerr << "naoloop bench-team: " << e.what() << "\n";
+          return kInterrupted;
+        }
         if (r.missed_decisions > 0 || r.hash_mismatches > 0) ++failures;
         bench.per_seed[method][loss].push_back(r.metrics);
         runs.push_back(team_coordination::sim_team_json(run, r));

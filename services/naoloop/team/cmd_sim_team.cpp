@@ -13,7 +13,7 @@
 #include "command.h"
 #include "platform/dds/cli_options.h"
 #include "platform/util/input_error.h"
-#include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 #include "team/team_coordination/sim_team_report.h"
 #include "team/team_coordination/sim_team_run.h"
 #include "team_commands.h"
@@ -42,14 +42,21 @@ void write_json(const std::string& out, const nlohmann::json& j) {
 }
 
 int run_sim_team_command(SimTeamCliOptions& o) {
-  util::install_shutdown_handlers();
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);
   if (!team::method_from_name(o.method, &o.run.method))
     throw util::InputError("--method", "", "unknown method " + o.method);
   o.run.opponents = !o.no_opponents;
   o.run.scenario = o.scenario == "kickoff" ? team_coordination::SimTeamScenario::kKickoff
                                            : team_coordination::SimTeamScenario::kGame;
   o.run.dds = o.dds.resolve();
-  const team_coordination::SimTeamResult r = team_coordination::run_sim_team(o.run);
+  team_coordination::SimTeamResult r;
+  try {
+    r = team_coordination::run_sim_team(o.run, stop);
+  } catch (const team_coordination::SimTeamInterrupted& e) {
+    std::cerr << "naoloop sim-team: " << e.what() << "\n";
+    return kInterrupted;
+  }
   const auto& m = r.metrics;
   std::ostream& out = o.json_out == "-" ? std::cerr : std::cout;
   out << std::fixed << std::setprecision(3) << "sim-team " << o.method << " loss " << o.run.loss_percent

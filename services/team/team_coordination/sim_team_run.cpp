@@ -13,7 +13,6 @@
 #include "platform/launch/executable_dir.h"
 #include "platform/launch/service_launch.h"
 #include "platform/util/child_process.h"
-#include "platform/util/shutdown_signal.h"
 #include "team/core/formation.h"
 #include "team/spl/game_control_data.h"
 #include "team/spl/udp_socket.h"
@@ -125,14 +124,14 @@ std::array<Robot, kPlayers + 1> start_robots(const SimTeamOptions& o, const spl:
 
 // Until every robot reads the perceptions and writes its decisions.
 void wait_for_team(dds::TeamPerceptionWriter& perception_writer, dds::TeamDecisionReader& decision_reader,
-                   double discovery_timeout_s, Clock::time_point start) {
+                   double discovery_timeout_s, Clock::time_point start, const util::StopSignal& stop) {
   while (perception_writer.matched_readers() < kPlayers || decision_reader.matched_writers() < kPlayers) {
     if (seconds_since(start) > discovery_timeout_s)
       throw std::runtime_error("the team processes were not discovered within " +
                                std::to_string(discovery_timeout_s) + " s (" +
                                std::to_string(perception_writer.matched_readers()) + " readers, " +
                                std::to_string(decision_reader.matched_writers()) + " writers)");
-    if (util::wait_for_shutdown(20ms)) throw std::runtime_error("interrupted");
+    if (stop.wait_for(20ms)) throw SimTeamInterrupted("interrupted while the team processes start");
   }
 }
 
@@ -271,7 +270,7 @@ team_sim::GameScript kickoff_script(double duration_s) {
   return s;
 }
 
-SimTeamResult run_sim_team(const SimTeamOptions& o) {
+SimTeamResult run_sim_team(const SimTeamOptions& o, const util::StopSignal& stop) {
   if (o.seconds <= 0) throw std::invalid_argument("--seconds must be positive");
   SimTeamResult result;
   const auto start = Clock::now();
@@ -298,7 +297,7 @@ SimTeamResult run_sim_team(const SimTeamOptions& o) {
   dds::Participant participant(o.dds, "sim-team");
   dds::TeamPerceptionWriter perception_writer(participant, dds::topics::kTeamPerception);
   dds::TeamDecisionReader decision_reader(participant, dds::topics::kTeamDecision);
-  wait_for_team(perception_writer, decision_reader, o.discovery_timeout_s, start);
+  wait_for_team(perception_writer, decision_reader, o.discovery_timeout_s, start, stop);
   result.setup_time_s = seconds_since(start);
 
   const team::Formation formation = team::load_formation("");
@@ -309,7 +308,7 @@ SimTeamResult run_sim_team(const SimTeamOptions& o) {
   GamePhase phase;
 
   while (!world.finished()) {
-    if (util::shutdown_requested()) throw std::runtime_error("interrupted");
+    if (stop.requested()) throw SimTeamInterrupted("interrupted at cycle " + std::to_string(world.cycle()));
     const std::uint64_t k = world.cycle();
     relay.deliver(k);
 

@@ -13,9 +13,11 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "platform/dds/dds_options.h"
+#include "platform/util/stop_signal.h"
 #include "team/core/roles.h"
 #include "team/team_sim/in_process_run.h"
 #include "team/team_sim/sync_metrics.h"
@@ -67,6 +69,11 @@ struct SimTeamResult {
   int leader_players = 0;
 };
 
-SimTeamResult run_sim_team(const SimTeamOptions& options);
+struct SimTeamInterrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throws SimTeamInterrupted once `stop` is requested (the robots' processes are stopped).
+SimTeamResult run_sim_team(const SimTeamOptions& options, const util::StopSignal& stop);
 
 }  // namespace naoloop::team_coordination

@@ -11,7 +11,7 @@
 
 #include "platform/util/application.h"
 #include "platform/util/input_error.h"
-#include "platform/util/shutdown_signal.h"
+#include "platform/util/stop_on_signal.h"
 
 namespace naoloop {
 namespace {
