@@ -177,6 +177,16 @@ std::vector<BadInputCase> catalogue() {
        {{"r.mcap", not_mcap}},
        {},
        "{dir}/r.mcap"},
+      {"SolveSessionDirNotASession",
+       {kNaoloop, "solve", "--session-dir", "{dir}"},
+       {{"s.json", samples_json("\"nao-1\"", "\"bottom\"")}},
+       {},
+       "not a stored calibration session"},
+      {"SolveSessionDirWithoutSamples",
+       {kNaoloop, "solve", "--session-dir", "{dir}/sessions/nao-1/s1"},
+       {{"sessions/nao-1/s1/wire/.keep", ""}},
+       {},
+       "holds no sample"},
       {"BagInfoNotMcap",
        {kNaoloop, "bag", "info", "{dir}/r.mcap"},
        {{"r.mcap", not_mcap}},
@@ -248,7 +258,10 @@ TEST_P(BadInput, ExitsTwoAndNamesTheFileOrFlag) {
       fs::temp_directory_path() / ("naoloop-bad-input-" + c.name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  for (const auto& [name, content] : c.files) std::ofstream(dir / name) << content;
+  for (const auto& [name, content] : c.files) {
+    fs::create_directories((dir / name).parent_path());
+    std::ofstream(dir / name) << content;
+  }
   std::vector<std::string> argv;
   for (const auto& a : c.argv) argv.push_back(expand(a, dir));
   const Outcome out = run(argv, c.env, dir / "stderr.txt");

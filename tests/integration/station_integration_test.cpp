@@ -38,12 +38,36 @@ TEST(StationIntegration, AFullCalibrationOverDdsRecoversTheHiddenOffsetsAndAppli
   EXPECT_LT(doc["ground_error_mm"]["3m"].get<double>(), 40.0) << log;
   // The robot stored the offsets it runs on.
   EXPECT_TRUE(fs::exists(dir / "work" / "robot" / "offsets.yaml"));
-  // The station kept every sample of the session on disk, in the solver's samples format.
-  bool found_samples = false;
+  // The station kept every sample of the session on disk, one file each, and nothing else of them.
+  std::size_t wire_files = 0;
   for (const auto& entry : fs::recursive_directory_iterator(dir / "work" / "station" / "sessions")) {
-    if (entry.path().filename() == "samples.json") found_samples = true;
+    if (entry.path().parent_path().filename() == "wire" && entry.path().extension() == ".json") ++wire_files;
+    EXPECT_NE(entry.path().filename(), "samples.json") << "a second copy of the samples: " << entry.path();
   }
-  EXPECT_TRUE(found_samples);
+  EXPECT_EQ(wire_files, doc["samples"].get<std::size_t>()) << log;
+  // `naoloop solve --session-dir` solves the stored session again, with the solver service's own
+  // defaults: the same estimates.
+  fs::path session_dir;
+  for (const auto& entry : fs::recursive_directory_iterator(dir / "work" / "station" / "sessions")) {
+    if (entry.is_directory() && entry.path().filename() == "wire") session_dir = entry.path().parent_path();
+  }
+  ASSERT_FALSE(session_dir.empty());
+  const std::string again_path = (dir / "again.json").string();
+  const auto again = test::run_command(
+      {kBin + "/naoloop", "solve", "--session-dir", session_dir.string(), "--json", again_path});
+  ASSERT_EQ(again.status, 0) << again.output;
+  const auto solved = test::read_json(again_path);
+  ASSERT_TRUE(solved.is_object()) << again.output;
+  EXPECT_EQ(solved["samples"].size(), doc["samples"].get<std::size_t>()) << again.output;
+  std::size_t compared = 0;
+  for (const auto& p : doc["params"]) {
+    for (const auto& q : solved["parameters"]) {
+      if (q["name"] != p["name"]) continue;
+      EXPECT_NEAR(q["estimate_deg"].get<double>(), p["estimated_deg"].get<double>(), 1e-6) << p["name"];
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, doc["params"].size()) << again.output;
   fs::remove_all(dir);
 }
 

@@ -13,6 +13,7 @@
 #include "calibration/wire/calibration_codec.h"
 #include "platform/dds/json_codec.h"
 #include "platform/robot/nao_joints.h"
+#include "platform/util/input_error.h"
 #include "platform/util/safe_name.h"
 
 namespace naoloop::station {
@@ -56,8 +57,6 @@ void SessionStore::add(const msg::CalibrationSample& sample) {
   std::snprintf(name, sizeof(name), "%04u.json", sample.sample_index());
   offsets::write_atomically((fs::path(dir_) / "wire" / name).string(), dds::to_json(sample).dump(1) + "\n");
   samples_[sample.sample_index()] = sample;
-  offsets::write_atomically((fs::path(dir_) / "samples.json").string(),
-                            calibration::samples_to_json(sample_set()));
 }
 
 calibration::SampleSet SessionStore::sample_set() const {
@@ -85,8 +84,6 @@ void SessionStore::add_image(std::uint32_t index, const cv::Mat& image) {
   }
   fs::create_directories(fs::path(dir_) / "images");
   offsets::write_atomically(image_path(index), std::string(png.begin(), png.end()));
-  offsets::write_atomically((fs::path(dir_) / "samples.json").string(),
-                            calibration::samples_to_json(sample_set()));
 }
 
 cv::Mat SessionStore::image(std::uint32_t index) const {
@@ -118,6 +115,22 @@ std::optional<BeforeOffsets> SessionStore::before() const {
     std::cerr << "session store: ignoring " << path << ": " << e.what() << "\n";
     return std::nullopt;
   }
+}
+
+calibration::SampleSet read_session_samples(const std::string& session_dir) {
+  const fs::path dir = fs::absolute(session_dir).lexically_normal();
+  const fs::path folder = dir.filename().empty() ? dir.parent_path() : dir;  // a trailing slash
+  const fs::path sessions = folder.parent_path().parent_path();
+  if (!fs::is_directory(folder / "wire") || sessions.filename() != "sessions") {
+    throw util::InputError(
+        session_dir, "", "not a stored calibration session (<station_dir>/sessions/<robot>/<session>/wire/)");
+  }
+  const SessionStore store(sessions.parent_path().string(), folder.parent_path().filename().string(),
+                           folder.filename().string());
+  if (store.samples().empty()) throw util::InputError(session_dir, "", "the session holds no sample");
+  calibration::SampleSet set = store.sample_set();
+  set.source = session_dir;
+  return set;
 }
 
 std::string latest_session(const std::string& station_dir, const std::string& robot_id) {

@@ -1,7 +1,10 @@
 // The station's record of a calibration session: every captured sample, on disk as it arrives.
-//   <station_dir>/sessions/<robot_id>/<session_id>/samples.json   (the solver's samples format,
-//                                                                 so `naoloop solve --samples` reads it)
-//   <station_dir>/sessions/<robot_id>/<session_id>/wire/<index>.json  (the wire samples, for resuming)
+//   <station_dir>/sessions/<robot_id>/<session_id>/wire/<index>.json  (each sample as it crossed the
+//                                                                 wire, in its JSON view (json_codec.h):
+//                                                                 what --resume and `naoloop solve
+//                                                                 --session` read; one file per sample,
+//                                                                 so a crash costs at most the one
+//                                                                 being written)
 //   <station_dir>/sessions/<robot_id>/<session_id>/images/<index>.png (the image each sample's
 //                                                                 detection was made from, BGR)
 //   <station_dir>/sessions/<robot_id>/<session_id>/before.json    (the parameters the robot ran with
@@ -33,14 +36,14 @@ class SessionStore {
 
   const std::string& dir() const { return dir_; }
 
-  // Stores (or replaces) the sample of its pose index and rewrites samples.json.
+  // Stores (or replaces) the sample of its pose index.
   void add(const msg::CalibrationSample& sample);
   // The wire samples stored so far, by pose index (loaded from disk on construction).
   const std::map<std::uint32_t, msg::CalibrationSample>& samples() const { return samples_; }
   // Each sample's `image` field names its stored image (relative to dir()) when there is one.
   calibration::SampleSet sample_set() const;
 
-  // Stores (or replaces) the image of a pose index as PNG and rewrites samples.json. Throws
+  // Stores (or replaces) the image of a pose index as PNG. Throws
   // std::runtime_error if it cannot be encoded or written.
   void add_image(std::uint32_t index, const cv::Mat& image);
   std::string image_path(std::uint32_t index) const;  // where the image of an index is (or would be)
@@ -56,6 +59,11 @@ class SessionStore {
   std::string robot_id_;
   std::map<std::uint32_t, msg::CalibrationSample> samples_;
 };
+
+// The samples of the session stored in `session_dir` (<station_dir>/sessions/<robot>/<session>), in
+// the solver's types, images named relative to it. Throws util::InputError naming the folder if it
+// holds no stored session.
+calibration::SampleSet read_session_samples(const std::string& session_dir);
 
 // The newest session of a robot in the station directory, or "" if none.
 std::string latest_session(const std::string& station_dir, const std::string& robot_id);

@@ -1,7 +1,8 @@
-// naoloop solve: joint and camera calibration from a samples file (format: calibration/samples.h)
-// or from the calibration samples of a recording (recorded_samples.h).
+// naoloop solve: joint and camera calibration from a samples file (format: calibration/samples.h),
+// a session the station stored (session_store.h) or the calibration samples of a recording
+// (recorded_samples.h).
 //
-//   naoloop solve (--samples FILE | --from FILE.mcap [--robot ID] [--session ID])
+//   naoloop solve (--samples FILE | --session-dir DIR | --from FILE.mcap [--robot ID] [--session ID])
 //                 [--diff auto|numeric] [--residual image|ground] [--json OUT]
 //                 [--export-dir DIR] [--config YAML] [--urdf FILE] [--cameras YAML] [--board YAML]
 //                 [--max-starts N]
@@ -22,6 +23,7 @@
 #include "calibration/core/backlash_solve.h"
 #include "calibration/core/calibrator.h"
 #include "calibration/core/exports.h"
+#include "calibration/station/session_store.h"
 #include "calibration/wire/recorded_samples.h"
 #include "calibration_commands.h"
 #include "command.h"
@@ -35,11 +37,12 @@ constexpr double kDegPerRad = 180.0 / M_PI;
 
 struct SolveOptions {
   std::string samples;
-  std::string from;      // a recording
-  std::string robot;     // with --from
-  std::string session;   // with --from; empty: the robot's latest
-  std::string diff;      // empty: from the settings
-  std::string residual;  // empty: from the settings
+  std::string session_dir;  // a stored session
+  std::string from;         // a recording
+  std::string robot;        // with --from
+  std::string session;      // with --from; empty: the robot's latest
+  std::string diff;         // empty: from the settings
+  std::string residual;     // empty: from the settings
   std::string json_out;
   std::string export_dir;
   std::string config = util::config_path("calibration/default.yaml");
@@ -130,9 +133,18 @@ calibration::SampleSet recorded_sample_set(const SolveOptions& options) {
   return wire::to_sample_set(session);
 }
 
+// The samples of whichever source was given: a samples file, a stored session or a recording.
+calibration::SampleSet chosen_samples(const SolveOptions& options) {
+  if (!options.samples.empty()) return calibration::read_samples_file(options.samples);
+  if (!options.session_dir.empty()) return station::read_session_samples(options.session_dir);
+  return recorded_sample_set(options);
+}
+
 int run_solve(const SolveOptions& options) {
-  if (options.samples.empty() == options.from.empty()) {
-    throw std::invalid_argument("give either --samples FILE or --from FILE.mcap");
+  const int sources = (options.samples.empty() ? 0 : 1) + (options.session_dir.empty() ? 0 : 1) +
+                      (options.from.empty() ? 0 : 1);
+  if (sources != 1) {
+    throw std::invalid_argument("give one of --samples FILE, --session-dir DIR or --from FILE.mcap");
   }
   calibration::CalibrationSettings settings = calibration::load_settings(options.config);
   if (!options.diff.empty()) settings.diff = calibration::diff_mode_from_name(options.diff);
@@ -142,8 +154,7 @@ int run_solve(const SolveOptions& options) {
   if (options.max_starts > 0) settings.max_starts = options.max_starts;
   const calibration::CalibrationSetup setup =
       calibration::CalibrationSetup::load(options.urdf, options.cameras, options.board);
-  const calibration::SampleSet samples =
-      options.from.empty() ? calibration::read_samples_file(options.samples) : recorded_sample_set(options);
+  const calibration::SampleSet samples = chosen_samples(options);
   const calibration::CalibrationResult result = calibration::calibrate_with_backlash(
       setup, samples, settings, calibration::default_backlash_settings());
   print_table(result);
@@ -173,6 +184,11 @@ void add_solve_command(CLI::App& app, int& exit_code) {
                                       "Recording (MCAP): solve a session of its calibration samples again")
                           ->check(CLI::ExistingFile)
                           ->excludes(samples);
+  cmd->add_option(
+         "--session-dir", options->session_dir,
+         "A session the station stored (<station_dir>/sessions/<robot>/<session>): solve its samples")
+      ->excludes(samples)
+      ->excludes(from);
   cmd->add_option("--robot", options->robot, "With --from: the robot (needed if the recording holds several)")
       ->needs(from);
   cmd->add_option("--session", options->session, "With --from: the session (default: the robot's latest)")

@@ -82,8 +82,8 @@ TEST_F(SessionImagesTest, ASamplesImageIsStoredBesideItAndFoundAgainOnResume) {
   const cv::Mat back = resumed.image(2);
   ASSERT_EQ(back.size(), image.size());
   EXPECT_EQ(cv::norm(back, image, cv::NORM_INF), 0.0);  // PNG is lossless
-  // samples.json names the image, relative to the session directory, for `naoloop solve` and the report.
-  const calibration::SampleSet set = calibration::read_samples_file(resumed.dir() + "/samples.json");
+  // The stored session names the image, relative to its directory, for `naoloop solve` and the report.
+  const calibration::SampleSet set = read_session_samples(resumed.dir());
   ASSERT_EQ(set.samples.size(), 2u);
   EXPECT_EQ(set.samples[0].image_path, "");
   EXPECT_EQ(set.samples[1].image_path, "images/0002.png");
@@ -98,13 +98,13 @@ TEST_F(SessionImagesTest, ADamagedStoredImageIsRefusedNamingTheFileNotDrawnAsHal
   store.add(wire_sample(2));
   store.add_image(2, test::textured_image());
   const std::string path = store.dir() + "/images/0002.png";
-  const calibration::SampleSet set = calibration::read_samples_file(store.dir() + "/samples.json");
+  const calibration::SampleSet set = read_session_samples(store.dir());
   const auto damage = [&](const test::ImageBytes& bytes) {
     std::ofstream(path, std::ios::binary | std::ios::trunc)
         .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   };
   // A stored image cut short (a disk full, a killed copy), one with a bad CRC, and a JPEG cut short
-  // under the same name (samples.json may name images that the user recorded).
+  // under the same name (a samples file may name images that the user recorded).
   for (const test::ImageBytes& bytes :
        {test::truncated_png(), test::png_with_bad_text_chunk_crc(), test::truncated_jpeg()}) {
     damage(bytes);
@@ -197,7 +197,6 @@ TEST_F(SessionImagesTest, ASampleWhoseCornerIdDoesNotFitTheSolversIntIsNotStored
   EXPECT_THROW(store.add(bad), std::invalid_argument);
   EXPECT_TRUE(store.samples().empty());
   EXPECT_FALSE(fs::exists(dir_ / "sessions/nao-9/s/wire/0001.json"));
-  EXPECT_FALSE(fs::exists(dir_ / "sessions/nao-9/s/samples.json"));
   // Nor is such a file, written by an older station, loaded again.
   store.add(wire_sample(2));
   std::ofstream(dir_ / "sessions/nao-9/s/wire/0001.json") << dds::to_json(bad).dump(1);
