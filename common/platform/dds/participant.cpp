@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <limits>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 
 #include "platform/dds/dds_security.h"
@@ -31,6 +33,42 @@ std::uint32_t shared_memory_participant_ids(const fdds::DomainParticipantQos& qo
     }
   }
   return shared_memory && polled != std::numeric_limits<std::uint32_t>::max() ? polled : 0;
+}
+
+// The participant ids this process's Participants hold, on any domain: Fast DDS's ids are
+// process-wide, and it refuses (with an error in its log) an id the process holds already.
+std::mutex g_held_ids_mutex;
+std::multiset<std::uint32_t> g_held_ids;
+
+// A participant's id: the last four bytes of its GUID prefix (Fast DDS's GuidUtils, host order).
+std::uint32_t participant_id_of(const fdds::DomainParticipant& participant) {
+  const auto& prefix = participant.guid().guidPrefix.value;
+  std::uint32_t id = 0;
+  std::copy(prefix + 8, prefix + 12, reinterpret_cast<unsigned char*>(&id));
+  return id;
+}
+
+// Never the shared-memory port of a killed process (participant_id.h): the process's first
+// participant on the domain takes the lowest id that has no port and that the process does not
+// hold. The ids of its later participants there are Fast DDS's (it knows which ids this process
+// holds). nullptr when no such id is left or every one was refused: the caller lets Fast DDS choose.
+fdds::DomainParticipant* create_on_an_unused_port(fdds::DomainParticipantFactory& factory,
+                                                  fdds::DomainId_t domain, fdds::DomainParticipantQos qos,
+                                                  fdds::DomainParticipantListener* listener,
+                                                  const fdds::StatusMask& mask) {
+  if (qos.wire_protocol().participant_id >= 0 || !factory.lookup_participants(domain).empty()) return nullptr;
+  std::set<std::uint32_t> held;
+  {
+    const std::lock_guard<std::mutex> lock(g_held_ids_mutex);
+    held.insert(g_held_ids.begin(), g_held_ids.end());
+  }
+  for (const std::uint32_t id : unused_shared_memory_participant_ids(static_cast<std::uint32_t>(domain),
+                                                                     shared_memory_participant_ids(qos))) {
+    if (held.count(id) != 0) continue;
+    qos.wire_protocol().participant_id = static_cast<std::int32_t>(id);
+    if (auto* participant = factory.create_participant(domain, qos, listener, mask)) return participant;
+  }
+  return nullptr;
 }
 
 }  // namespace
@@ -63,18 +101,7 @@ Participant::Participant(const DdsOptions& options, const std::string& name,
   mask >> fdds::StatusMask::data_available() >> fdds::StatusMask::data_on_readers();
   const auto mask_or_none = listener != nullptr ? mask : fdds::StatusMask::none();
   const auto domain = static_cast<fdds::DomainId_t>(options_.domain_id);
-  // Never the shared-memory port of a killed process (participant_id.h). Only for the process's
-  // first participant on the domain: the ids of the others are Fast DDS's (it knows which ids this
-  // process holds); and if the id is taken after all (by a participant without shared memory),
-  // Fast DDS chooses.
-  if (qos.wire_protocol().participant_id < 0 && factory->lookup_participants(domain).empty()) {
-    if (const auto id = unused_shared_memory_participant_id(static_cast<std::uint32_t>(options_.domain_id),
-                                                            shared_memory_participant_ids(qos))) {
-      qos.wire_protocol().participant_id = static_cast<std::int32_t>(*id);
-      participant_ = factory->create_participant(domain, qos, listener, mask_or_none);
-      qos.wire_protocol().participant_id = -1;
-    }
-  }
+  participant_ = create_on_an_unused_port(*factory, domain, qos, listener, mask_or_none);
   if (participant_ == nullptr)
     participant_ = factory->create_participant(domain, qos, listener, mask_or_none);
   if (participant_ == nullptr) {
@@ -85,10 +112,17 @@ Participant::Participant(const DdsOptions& options, const std::string& name,
              ? ""
              : " and the security directory " + options_.security_dir + " (Fast DDS's log says why)"));
   }
+  participant_id_ = participant_id_of(*participant_);
+  const std::lock_guard<std::mutex> lock(g_held_ids_mutex);
+  g_held_ids.insert(participant_id_);
 }
 
 Participant::~Participant() {
   if (participant_ == nullptr) return;
+  {
+    const std::lock_guard<std::mutex> lock(g_held_ids_mutex);
+    g_held_ids.erase(g_held_ids.find(participant_id_));
+  }
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }

@@ -5,6 +5,7 @@
 // participant and shared by its writers and readers. The destructor deletes every contained entity.
 #pragma once
 
+#include <cstdint>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -44,6 +45,7 @@ class Participant {
 
   DdsOptions options_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  std::uint32_t participant_id_ = 0;  // Fast DDS's, process-wide (participant_id.h)
   std::mutex mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
 };

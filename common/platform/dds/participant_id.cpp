@@ -21,14 +21,17 @@ std::string shared_memory_port_path(std::uint32_t domain_id, std::uint32_t parti
   return shm_dir + "/fastrtps_port" + std::to_string(port);
 }
 
-std::optional<std::uint32_t> unused_shared_memory_participant_id(std::uint32_t domain_id,
-                                                                 std::uint32_t id_count,
-                                                                 const std::string& shm_dir) {
+std::vector<std::uint32_t> unused_shared_memory_participant_ids(std::uint32_t domain_id,
+                                                                std::uint32_t id_count,
+                                                                const std::string& shm_dir) {
+  std::vector<std::uint32_t> ids;
   for (std::uint32_t id = 0; id < id_count; ++id) {
     std::error_code error;
-    if (!std::filesystem::exists(shared_memory_port_path(domain_id, id, shm_dir), error) && !error) return id;
+    if (!std::filesystem::exists(shared_memory_port_path(domain_id, id, shm_dir), error) && !error) {
+      ids.push_back(id);
+    }
   }
-  return std::nullopt;
+  return ids;
 }
 
 }  // namespace naoloop::dds

@@ -10,13 +10,14 @@
 // their ports are intact). A station restarted with --resume hears no detection, a restarted robot
 // never receives the station's command. Fast DDS fixed this after 2.9 (eProsima/Fast-DDS#4728);
 // here a process's first participant on a domain takes the lowest id whose port does not exist (a
-// restarted service has one). A clean exit removes the port, so only the ports of killed processes
-// are skipped.
+// restarted service has one) and that the process does not hold already (Fast DDS's ids are
+// process-wide, across domains: it refuses an id in use). A clean exit removes the port, so only
+// the ports of killed processes are skipped.
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
+#include <vector>
 
 namespace naoloop::dds {
 
@@ -24,10 +25,10 @@ namespace naoloop::dds {
 std::string shared_memory_port_path(std::uint32_t domain_id, std::uint32_t participant_id,
                                     const std::string& shm_dir = "/dev/shm");
 
-// The lowest id in [0, id_count) whose port file does not exist in `shm_dir`; nullopt when every
-// one exists (the caller leaves the choice to Fast DDS).
-std::optional<std::uint32_t> unused_shared_memory_participant_id(std::uint32_t domain_id,
-                                                                 std::uint32_t id_count,
-                                                                 const std::string& shm_dir = "/dev/shm");
+// The ids in [0, id_count) whose port file does not exist in `shm_dir`, lowest first: the caller
+// tries them in turn; empty when every one exists (the caller leaves the choice to Fast DDS).
+std::vector<std::uint32_t> unused_shared_memory_participant_ids(std::uint32_t domain_id,
+                                                                std::uint32_t id_count,
+                                                                const std::string& shm_dir = "/dev/shm");
 
 }  // namespace naoloop::dds

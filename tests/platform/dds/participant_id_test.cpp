@@ -11,7 +11,7 @@
 
 namespace fs = std::filesystem;
 using naoloop::dds::shared_memory_port_path;
-using naoloop::dds::unused_shared_memory_participant_id;
+using naoloop::dds::unused_shared_memory_participant_ids;
 
 namespace {
 
@@ -33,36 +33,69 @@ TEST(ParticipantId, ThePortFileIsFastDdsUserUnicastPortOfTheId) {
 
 TEST(ParticipantId, TheLowestIdWithoutAPortIsTaken) {
   TempDir dir;
-  EXPECT_EQ(unused_shared_memory_participant_id(5, 32, dir.path.string()), 0u);
+  EXPECT_EQ(unused_shared_memory_participant_ids(5, 4, dir.path.string()),
+            (std::vector<std::uint32_t>{0, 1, 2, 3}));
   touch(shared_memory_port_path(5, 0, dir.path.string()));
   touch(shared_memory_port_path(5, 1, dir.path.string()));
   touch(shared_memory_port_path(5, 3, dir.path.string()));
-  EXPECT_EQ(unused_shared_memory_participant_id(5, 32, dir.path.string()), 2u);
+  EXPECT_EQ(unused_shared_memory_participant_ids(5, 6, dir.path.string()),
+            (std::vector<std::uint32_t>{2, 4, 5}));
   // Another domain's ports do not count.
-  EXPECT_EQ(unused_shared_memory_participant_id(6, 32, dir.path.string()), 0u);
+  EXPECT_EQ(unused_shared_memory_participant_ids(6, 2, dir.path.string()),
+            (std::vector<std::uint32_t>{0, 1}));
 }
 
 TEST(ParticipantId, NoIdWhenEveryPolledIdHasAPort) {
   TempDir dir;
   for (std::uint32_t id = 0; id < 4; ++id) touch(shared_memory_port_path(7, id, dir.path.string()));
-  EXPECT_FALSE(unused_shared_memory_participant_id(7, 4, dir.path.string()).has_value());
-  EXPECT_EQ(unused_shared_memory_participant_id(7, 5, dir.path.string()), 4u);
+  EXPECT_TRUE(unused_shared_memory_participant_ids(7, 4, dir.path.string()).empty());
+  EXPECT_EQ(unused_shared_memory_participant_ids(7, 5, dir.path.string()), (std::vector<std::uint32_t>{4}));
 }
 
 // A participant of the loopback profile skips the port a killed process left behind: the
 // port file of the lowest free id exists beforehand, so the participant takes the next id.
 TEST(ParticipantId, AParticipantDoesNotReuseTheLeftPortOfAKilledProcess) {
   constexpr int kDomain = 147;
-  const auto first = unused_shared_memory_participant_id(kDomain, 32);
-  ASSERT_TRUE(first.has_value());
-  const std::string left_port = shared_memory_port_path(kDomain, *first);
+  const auto free_ids = unused_shared_memory_participant_ids(kDomain, 32);
+  ASSERT_FALSE(free_ids.empty());
+  const std::uint32_t first = free_ids[0];
+  const std::string left_port = shared_memory_port_path(kDomain, first);
   touch(left_port);  // what SIGKILL leaves: the port file of a participant that is gone
   {
     naoloop::dds::Participant participant(naoloop::dds::DdsOptions(kDomain, "loopback"),
                                           "participant_id_test");
-    EXPECT_TRUE(fs::exists(shared_memory_port_path(kDomain, *first + 1)))
-        << "the participant should take id " << *first + 1 << ", the next one without a port";
+    EXPECT_TRUE(fs::exists(shared_memory_port_path(kDomain, first + 1)))
+        << "the participant should take id " << first + 1 << ", the next one without a port";
   }
-  EXPECT_FALSE(fs::exists(shared_memory_port_path(kDomain, *first + 1))) << "a clean exit removes its port";
+  EXPECT_FALSE(fs::exists(shared_memory_port_path(kDomain, first + 1))) << "a clean exit removes its port";
   fs::remove(left_port);
+}
+
+// Fast DDS's participant ids are process-wide: a process that holds id 0 on one domain cannot take
+// it on another. Its first participant there takes the next id without a port, not Fast DDS's
+// choice (which would be the left port of a killed process here).
+TEST(ParticipantId, AnIdTheProcessHoldsOnAnotherDomainIsPassedOver) {
+  constexpr int kFirstDomain = 148;
+  constexpr int kSecondDomain = 149;
+  const auto on_first = unused_shared_memory_participant_ids(kFirstDomain, 32);
+  const auto on_second = unused_shared_memory_participant_ids(kSecondDomain, 32);
+  ASSERT_GE(on_first.size(), 1u);
+  ASSERT_GE(on_second.size(), 3u);
+  naoloop::dds::Participant first(naoloop::dds::DdsOptions(kFirstDomain, "loopback"), "participant_id_test");
+  ASSERT_TRUE(fs::exists(shared_memory_port_path(kFirstDomain, on_first[0])));
+  // The second domain's lowest free id is the one the process now holds; the next one has a left port.
+  if (on_second[0] != on_first[0])
+    GTEST_SKIP() << "ports left on domain " << kSecondDomain << " by other runs";
+  const std::string left_port = shared_memory_port_path(kSecondDomain, on_first[0] + 1);
+  const bool made_left_port = !fs::exists(left_port);
+  if (made_left_port) touch(left_port);
+  {
+    naoloop::dds::Participant second(naoloop::dds::DdsOptions(kSecondDomain, "loopback"),
+                                     "participant_id_test");
+    EXPECT_TRUE(fs::exists(shared_memory_port_path(kSecondDomain, on_first[0] + 2)))
+        << "the participant should take id " << on_first[0] + 2;
+    EXPECT_FALSE(fs::exists(shared_memory_port_path(kSecondDomain, on_first[0])))
+        << "id " << on_first[0] << " is the process's on domain " << kFirstDomain;
+  }
+  if (made_left_port) fs::remove(left_port);
 }
