@@ -158,6 +158,18 @@ sanitize() {
   bash "$here/tests/fuzz/run_fuzz.sh" "$dir"
 }
 
+# The DDS tests use fixed domain ids on loopback: two runs of the suite on one machine would hear each
+# other's robots (a service refuses a robot id already in use, and the test fails). A second run
+# waits for the first; the lock ends with the process that holds it.
+wait_for_other_test_runs() {
+  local lock=${TMPDIR:-/tmp}/naoloop-dds-tests.lock
+  exec 9>"$lock"
+  if ! flock -n 9; then
+    echo "setup: another naoloop test run on this machine holds $lock (the DDS tests share domain ids); waiting for it" >&2
+    flock 9
+  fi
+}
+
 cmd=${1:-}
 [ $# -gt 0 ] && shift
 case "$cmd" in
@@ -167,6 +179,7 @@ case "$cmd" in
     install_deps
     build
     install_js_checker
+    wait_for_other_test_runs
     ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 300 "$@"
     sanitize
     ;;

@@ -58,16 +58,6 @@ struct BenchCliOptions {
   std::string board = util::config_path("markers/default_board.yaml");
 };
 
-std::string number(double value, int precision, int width) {
-  std::ostringstream s;
-  if (std::isfinite(value)) {
-    s << std::fixed << std::setprecision(precision) << std::setw(width) << value;
-  } else {
-    s << std::setw(width) << "-";
-  }
-  return s.str();
-}
-
 // The trials' options: the flags' noise, errors and approach, the planner's working stance.
 pose_planning::BenchmarkOptions benchmark_options(const BenchCliOptions& c,
                                                   const pose_planning::PlannerSettings& planner) {
