@@ -243,7 +243,10 @@ int run(const BenchmarkOptions& options) {
   const double total_mb = static_cast<double>(bytes) / 1e6;
   const std::string mcap_out = options.dir + "/naoloop-recording-benchmark-offline.mcap";
   const std::string plain_out = options.dir + "/naoloop-recording-benchmark-plain.bin";
+  // Each timed write starts without the file of the last one: replacing an existing file would
+  // also time the kernel freeing the old one's pages and blocks, which is no part of writing.
   const auto time_mcap = [&](int level) {
+    std::filesystem::remove(mcap_out);
     const auto t0 = Clock::now();
     recording::McapWriterOptions o;
     o.zstd_level = level;
@@ -262,6 +265,7 @@ int run(const BenchmarkOptions& options) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
   };
   const auto time_plain = [&] {
+    std::filesystem::remove(plain_out);
     const auto t0 = Clock::now();
     const int fd = ::open(plain_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     for (const auto& m : messages) {
