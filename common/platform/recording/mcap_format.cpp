@@ -374,6 +374,13 @@ void FileSink::write(const void* data, std::size_t size, std::uint32_t crc_of_da
   offset_ += size;
 }
 
+void FileSink::start_writeback() {
+  if (fd_ < 0 || offset_ <= writeback_from_) return;
+  (void)::sync_file_range(fd_, static_cast<off64_t>(writeback_from_),
+                          static_cast<off64_t>(offset_ - writeback_from_), SYNC_FILE_RANGE_WRITE);
+  writeback_from_ = offset_;
+}
+
 void FileSink::sync_and_close() {
   if (fd_ < 0) return;
   const int synced = ::fsync(fd_);

@@ -112,6 +112,10 @@ class FileSink {
   void write(const Bytes& bytes) { write(bytes.data(), bytes.size()); }
   // The same, for bytes whose CRC-32 the caller already has (computed on another thread).
   void write(const void* data, std::size_t size, std::uint32_t crc_of_data);
+  // Asks the kernel to start writing what was written since the last call to the disk, without
+  // waiting for it: the data then reaches the disk while the recording goes on, and the fsync at
+  // the end has little left to wait for. Advice only (ignored where the call is not supported).
+  void start_writeback();
   std::uint64_t offset() const { return offset_; }
   std::uint32_t crc() const { return crc_; }
   void reset_crc() { crc_ = 0; }
@@ -123,6 +127,7 @@ class FileSink {
   int fd_ = -1;
   std::string path_;
   std::uint64_t offset_ = 0;
+  std::uint64_t writeback_from_ = 0;  // the first byte start_writeback() has not yet handed on
   std::uint32_t crc_ = 0;
 };
 

@@ -183,6 +183,7 @@ void McapWriter::write_compressed_chunk(const ChunkJob& job) {
     mcap::append_message_index(indexes, channel, entries);
   }
   sink_->write(indexes);
+  sink_->start_writeback();
   index.message_index_length = indexes.size();
 
   state_.chunk_indexes.push_back(std::move(index));

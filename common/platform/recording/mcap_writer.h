@@ -5,7 +5,8 @@
 // Crash safety: the file is written as `<path>.part` and renamed to `<path>` by close(). Schema and
 // Channel records go straight into the data section when added, and every finished chunk is
 // handed to the kernel at once, so after a kill -9 the .part file holds every complete chunk and
-// `recover()` (mcap_reader.h) turns it into a valid file.
+// `recover()` (mcap_reader.h) turns it into a valid file. The kernel is also asked to start writing
+// each chunk to the disk at once, so close()'s fsync has only the last chunks left to wait for.
 //
 // Chunks are compressed on `compression_threads` worker threads (chunk_pipeline.h) and written in
 // order as soon as each is compressed; the caller's thread only copies records into the open chunk.
