@@ -18,7 +18,7 @@ using mcap::RecordBuilder;
 McapWriter::McapWriter(std::string path, McapWriterOptions options)
     : path_(std::move(path)), options_(std::move(options)) {
   check_zstd_level(options_.zstd_level);  // before the file exists
-  sink_ = std::make_unique<mcap::FileSink>(temp_path());
+  sink_ = std::make_unique<mcap::FileSink>(temp_path(), options_.durable_every_bytes);
   Bytes head(mcap::kMagic, mcap::kMagic + sizeof(mcap::kMagic));
   mcap::append_header(head, Header{options_.profile, options_.library});
   sink_->write(head);

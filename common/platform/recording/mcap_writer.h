@@ -6,7 +6,8 @@
 // Channel records go straight into the data section when added, and every finished chunk is
 // handed to the kernel at once, so after a kill -9 the .part file holds every complete chunk and
 // `recover()` (mcap_reader.h) turns it into a valid file. The kernel is also asked to start writing
-// each chunk to the disk at once, so close()'s fsync has only the last chunks left to wait for.
+// each chunk to the disk at once, and the file is made durable every `durable_every_bytes` in the
+// background, so close()'s fsync has only the last chunks left to wait for.
 //
 // Chunks are compressed on `compression_threads` worker threads (chunk_pipeline.h) and written in
 // order as soon as each is compressed; the caller's thread only copies records into the open chunk.
@@ -29,14 +30,16 @@
 namespace naoloop::recording {
 
 struct McapWriterOptions {
-  std::size_t chunk_size_bytes = 4 << 20;       // a chunk closes when its records reach this size
-  std::uint64_t chunk_span_ns = 1'000'000'000;  // ... or when it spans this much log time
-  int zstd_level = 1;                           // 1 .. 19, or -1 .. -50 (zstd's fast levels, faster
-                                                // still); 0 stores chunks uncompressed
-  int compression_threads = 2;                  // workers compressing chunks; 0: on the caller's thread
-  std::size_t chunks_in_flight = 4;             // chunks waiting to be compressed or written, at most
-  std::string profile;                          // MCAP profile: "" (no well-known profile applies)
-  std::string library = "naoloop";              // MCAP header: who wrote the file
+  std::size_t chunk_size_bytes = 4 << 20;        // a chunk closes when its records reach this size
+  std::uint64_t chunk_span_ns = 1'000'000'000;   // ... or when it spans this much log time
+  int zstd_level = 1;                            // 1 .. 19, or -1 .. -50 (zstd's fast levels, faster
+                                                 // still); 0 stores chunks uncompressed
+  int compression_threads = 2;                   // workers compressing chunks; 0: on the caller's thread
+  std::size_t chunks_in_flight = 4;              // chunks waiting to be compressed or written, at most
+  std::uint64_t durable_every_bytes = 16 << 20;  // fdatasync on a thread of its own each time the file
+                                                 // grew this much (mcap::FileSink); 0: only on close
+  std::string profile;                           // MCAP profile: "" (no well-known profile applies)
+  std::string library = "naoloop";               // MCAP header: who wrote the file
 };
 
 class McapWriter {
