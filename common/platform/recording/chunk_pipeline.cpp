@@ -126,19 +126,22 @@ void ChunkPipeline::write_done_in_order(std::unique_lock<std::mutex>& lock) {
   if (writing_) return;
   writing_ = true;
   while (!in_order_.empty() && in_order_.front()->done) {
-    std::unique_ptr<ChunkJob> job = std::move(in_order_.front());
-    in_order_.pop_front();
-    if (!job->failed && !error_) {
+    // The job stays in in_order_ while it is written, so that wait_idle() and flush() return only
+    // once it is in the file (submit() only appends: the reference stays valid).
+    ChunkJob& oldest = *in_order_.front();
+    if (!oldest.failed && !error_) {
       lock.unlock();
       std::exception_ptr failure;
       try {
-        write_(*job);
+        write_(oldest);
       } catch (...) {
         failure = std::current_exception();
       }
       lock.lock();
       if (failure && !error_) error_ = failure;
     }
+    std::unique_ptr<ChunkJob> job = std::move(in_order_.front());
+    in_order_.pop_front();
     pending_bytes_ -= job->records.size();
     job->records.clear();
     job->index.clear();
