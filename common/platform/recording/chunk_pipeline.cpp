@@ -12,6 +12,7 @@ ChunkPipeline::ChunkPipeline(int zstd_level, int threads, std::size_t max_in_fli
       write_(std::move(write)) {
   caller_compressor_ = std::make_unique<ZstdChunkCompressor>(zstd_level_);
   for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { worker_loop(); });
+  if (threads > 0) writer_ = std::thread([this] { writer_loop(); });
 }
 
 ChunkPipeline::~ChunkPipeline() {
@@ -24,7 +25,9 @@ ChunkPipeline::~ChunkPipeline() {
     stop_ = true;
   }
   work_ready_.notify_all();
+  oldest_done_.notify_all();
   for (auto& worker : workers_) worker.join();
+  if (writer_.joinable()) writer_.join();
 }
 
 std::unique_ptr<ChunkJob> ChunkPipeline::take_empty() {
@@ -89,7 +92,19 @@ void ChunkPipeline::worker_loop() {
   }
 }
 
-// Called with the lock held; compresses without it, then writes what is ready in order.
+// Writes the chunks in order as they are compressed, so that no compressing thread waits for the
+// disk (a write can block while the kernel writes the file back or commits its journal).
+void ChunkPipeline::writer_loop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    oldest_done_.wait(lock, [this] { return stop_ || (!in_order_.empty() && in_order_.front()->done); });
+    if (in_order_.empty() || !in_order_.front()->done) return;  // stop_ and nothing left
+    write_done_in_order(lock);
+  }
+}
+
+// Called with the lock held; compresses without it, then has what is ready written in order (by
+// the writer thread if there is one, else here).
 void ChunkPipeline::compress_and_write(ZstdChunkCompressor* compressor, ChunkJob& job,
                                        std::unique_lock<std::mutex>& lock) {
   lock.unlock();
@@ -107,7 +122,11 @@ void ChunkPipeline::compress_and_write(ZstdChunkCompressor* compressor, ChunkJob
     if (!error_) error_ = failure;
     progress_.notify_all();
   }
-  write_done_in_order(lock);
+  if (!writer_.joinable()) {
+    write_done_in_order(lock);
+  } else if (in_order_.front()->done) {
+    oldest_done_.notify_one();
+  }
 }
 
 void ChunkPipeline::compress(ZstdChunkCompressor& compressor, ChunkJob& job) const {

@@ -2,11 +2,12 @@
 //
 // The thread that fills chunks (the MCAP writer's caller) only copies records; each finished chunk
 // is submitted, a worker computes its CRC and compresses it (zstd, one context per worker), and the
-// chunks are written, one at a time and strictly in submission order, by whichever worker finds
-// the oldest pending chunk done. At most `max_in_flight` chunks wait at once: beyond that submit()
-// compresses waiting chunks itself (and waits only for chunks a worker holds), so a writer faster
-// than the compressors is slowed down, never buffered without end, and a busy machine that leaves
-// the workers no processor is never slower than compressing on one thread.
+// chunks are written, one at a time and strictly in submission order, by a writer thread of the
+// pipeline's own, so no compressing thread waits while a write blocks (the kernel may hold a write
+// while it writes the file back or commits its journal). At most `max_in_flight` chunks wait at once: beyond
+// that submit() compresses waiting chunks itself (and waits only for chunks a worker holds), so a writer
+// faster than the compressors is slowed down, never buffered without end, and a busy machine that leaves the
+// workers no processor is never slower than compressing on one thread.
 //
 // With 0 threads everything happens inside submit() on the caller's thread.
 // A failure (compression or the write callback throwing) is kept and thrown by the next submit()
@@ -71,6 +72,7 @@ class ChunkPipeline {
 
  private:
   void worker_loop();
+  void writer_loop();
   void finish_locked(std::unique_lock<std::mutex>& lock, std::size_t keep);
   void compress_and_write(ZstdChunkCompressor* compressor, ChunkJob& job, std::unique_lock<std::mutex>& lock);
   void compress(ZstdChunkCompressor& compressor, ChunkJob& job) const;
@@ -83,8 +85,9 @@ class ChunkPipeline {
   std::unique_ptr<ZstdChunkCompressor> caller_compressor_;  // the submitting thread's, when it helps
 
   mutable std::mutex mutex_;
-  std::condition_variable work_ready_;  // a job to compress, or stop
-  std::condition_variable progress_;    // a job written (room to submit, maybe idle)
+  std::condition_variable work_ready_;   // a job to compress, or stop
+  std::condition_variable progress_;     // a job written (room to submit, maybe idle)
+  std::condition_variable oldest_done_;  // the oldest job is compressed (for writer_), or stop
   std::deque<ChunkJob*> to_compress_;
   std::deque<std::unique_ptr<ChunkJob>> in_order_;  // every job submitted and not yet written
   std::vector<std::unique_ptr<ChunkJob>> free_;
@@ -93,6 +96,7 @@ class ChunkPipeline {
   bool stop_ = false;
   std::exception_ptr error_;
   std::vector<std::thread> workers_;
+  std::thread writer_;  // with workers: writes every chunk, in order
 };
 
 }  // namespace naoloop::recording
