@@ -24,7 +24,9 @@ add_dependencies(recording_process_tests naoloop)
 
 add_executable(recording_benchmark recording_benchmark.cpp)
 target_compile_options(recording_benchmark PRIVATE ${NAOLOOP_WARNINGS})
-target_link_libraries(recording_benchmark PRIVATE naoloop_dds_raw naoloop_recording naoloop_dds CLI11::CLI11)
+# The second data set's frames come from a video: OpenCV reads it, vision's YUYV conversion packs it.
+target_link_libraries(recording_benchmark PRIVATE naoloop_dds_raw naoloop_recording naoloop_dds naoloop_vision
+                      opencv_videoio opencv_imgproc CLI11::CLI11)
 
 naoloop_test(recording_benchmark_quick_tests
   SOURCES recording_benchmark_quick_test.cpp

@@ -1,7 +1,7 @@
 // Recording throughput, with a baseline in the same process.
 //
 //   recording_benchmark [--quick] [--duration-s 10] [--domain 160] [--zstd-level 1] [--fast-level -50]
-//                       [--dir /tmp]
+//                       [--dir /tmp] [--video /usr/share/doc/opencv-doc/examples/data/vtest.avi]
 //
 // Live: one participant publishes camera images (640x480 YUV422, 30 Hz), joint and inertial
 // states (100 Hz, best effort by design), marker detections (30 Hz) and calibration status
@@ -11,7 +11,12 @@
 // Offline: the recorded messages are written again as fast as possible, as MCAP (chunks with zstd
 // at --zstd-level, at the fast --fast-level, and uncompressed; indexes, CRCs) and as their bare
 // payload bytes to a plain file, each with a final fsync, interleaved; the ratios are the cost of
-// the MCAP writer against the bare disk write, and each line gives its file's compression.
+// the MCAP writer against the bare disk write, and each line gives its file's compression. Under
+// each zstd line, zstd alone on the same chunks in memory on the writer's threads.
+// Two data sets, interleaved: the recorded messages as they are (camera frames with sensor noise,
+// sigma 3 on luma), and the same messages with a real video's frames as the camera images
+// (--video, cropped to 640x480 YUYV; skipped if it cannot be read). A last table puts the MCAP
+// writer's ratio to zstd alone side by side for both sets and both levels, against its target.
 // Exit code 1 if a reliable sample was lost.
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -25,13 +30,17 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 #include <random>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "calibration/vision/yuv422.h"
 #include "platform/dds/messages.h"
 #include "platform/dds/raw_recorder.h"
+#include "platform/recording/cdr_decode.h"
 #include "platform/recording/mcap_reader.h"
 #include "platform/recording/mcap_writer.h"
 #include "platform/recording/zstd_chunk_compressor.h"
@@ -96,7 +105,208 @@ struct BenchmarkOptions {
   int fast_level = recording::kMinZstdLevel;  // the second offline MCAP line's: the fastest level
   bool quick = false;  // 2 s live, one offline repetition: checks that it runs, figures rough
   std::string dir = std::filesystem::temp_directory_path().string();
+  std::string video = "/usr/share/doc/opencv-doc/examples/data/vtest.avi";  // the real frames' source
 };
+
+// One set of messages to write offline: the recorded streams, with camera images of one kind.
+struct DataSet {
+  std::string name;  // the kind of frames, for the headings
+  std::vector<Message> messages;
+};
+
+// What the offline comparison found for one data set.
+struct OfflineResult {
+  double level_ratio = 0;  // MCAP at --zstd-level against zstd alone at that level (median times)
+  double fast_ratio = 0;   // the same at --fast-level
+  double level_mb_s = 0;   // MCAP at --zstd-level, MB/s of payload
+};
+
+// The ratio the recorder should reach against zstd alone, at both levels and on both kinds of frames.
+constexpr double kTargetRatio = 0.9;
+
+// A line's start, padded so that the figures after it line up.
+std::string label(const std::string& text) {
+  return text + std::string(38 - std::min<std::size_t>(38, text.size()), ' ');
+}
+
+// The recorded messages with every camera image's pixels replaced by the next of `frames` (in turn,
+// from the first again when there are more images than frames); the other topics unchanged.
+std::vector<Message> with_camera_frames(const std::vector<Message>& messages, std::uint16_t camera_channel,
+                                        const std::vector<std::vector<std::uint8_t>>& frames) {
+  std::vector<Message> out = messages;
+  std::size_t next = 0;
+  for (auto& m : out) {
+    if (m.channel != camera_channel) continue;
+    msg::CameraImage image;
+    if (!recording::decode_cdr(m.data.data(), m.data.size(), image)) {
+      throw std::runtime_error("a recorded camera image does not decode");
+    }
+    image.data(frames[next++ % frames.size()]);
+    m.data = recording::encode_cdr(image);
+  }
+  return out;
+}
+
+// Up to `count` frames of a video as the camera's 640x480 YUYV: the centre of larger frames,
+// smaller ones scaled up. Empty if the video cannot be read.
+std::vector<std::vector<std::uint8_t>> load_video_frames(const std::string& path, std::size_t count) {
+  constexpr int kWidth = 640;
+  constexpr int kHeight = 480;
+  std::vector<std::vector<std::uint8_t>> frames;
+  cv::VideoCapture video(path);
+  if (!video.isOpened()) return frames;
+  cv::Mat bgr;
+  while (frames.size() < count && video.read(bgr)) {
+    cv::Mat sized;
+    if (bgr.cols >= kWidth && bgr.rows >= kHeight) {
+      sized = bgr(cv::Rect((bgr.cols - kWidth) / 2, (bgr.rows - kHeight) / 2, kWidth, kHeight)).clone();
+    } else {
+      cv::resize(bgr, sized, cv::Size(kWidth, kHeight), 0, 0, cv::INTER_LINEAR);
+    }
+    const cv::Mat yuyv = vision::bgr_to_yuyv(sized);
+    frames.emplace_back(yuyv.datastart, yuyv.dataend);
+  }
+  return frames;
+}
+
+// The offline comparison for each data set, the sets interleaved round by round so that each
+// line sees the same machine: the MCAP writer at the two zstd levels and uncompressed against a
+// plain file of the payloads, and zstd alone on the same chunks in memory on as many threads as
+// the writer has workers (what any zstd recorder could reach on this machine at that level).
+std::vector<OfflineResult> run_offline(const std::vector<DataSet>& sets,
+                                       const std::map<std::uint16_t, recording::Channel>& channels,
+                                       const std::map<std::uint16_t, recording::Schema>& schemas,
+                                       const BenchmarkOptions& options) {
+  const std::string mcap_out = options.dir + "/naoloop-recording-benchmark-offline.mcap";
+  const std::string plain_out = options.dir + "/naoloop-recording-benchmark-plain.bin";
+  // Each timed write starts without the file of the last one: replacing an existing file would
+  // also time the kernel freeing the old one's pages and blocks, which is no part of writing.
+  const auto time_mcap = [&](const std::vector<Message>& messages, int level) {
+    std::filesystem::remove(mcap_out);
+    const auto t0 = Clock::now();
+    recording::McapWriterOptions o;
+    o.zstd_level = level;
+    recording::McapWriter w(mcap_out, o);
+    std::map<std::uint16_t, std::uint16_t> schema_ids;
+    std::map<std::uint16_t, std::uint16_t> channel_ids;
+    for (const auto& [id, s] : schemas) schema_ids[id] = w.add_schema(s.name, s.encoding, s.data);
+    for (const auto& [id, c] : channels) {
+      channel_ids[id] = w.add_channel(schema_ids[c.schema_id], c.topic, c.message_encoding, c.metadata);
+    }
+    std::uint32_t sequence = 0;
+    for (const auto& m : messages) {
+      w.write(channel_ids[m.channel], sequence++, m.log_time, m.log_time, m.data.data(), m.data.size());
+    }
+    w.close();
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  const auto time_plain = [&](const std::vector<Message>& messages) {
+    std::filesystem::remove(plain_out);
+    const auto t0 = Clock::now();
+    const int fd = ::open(plain_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    for (const auto& m : messages) {
+      if (::write(fd, m.data.data(), m.data.size()) != static_cast<ssize_t>(m.data.size()))
+        std::perror("write");
+    }
+    ::fsync(fd);
+    ::close(fd);
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  const int workers = recording::McapWriterOptions{}.compression_threads;
+  const auto time_zstd_alone = [&](const std::vector<std::vector<std::uint8_t>>& chunks, int level) {
+    const auto t0 = Clock::now();
+    std::vector<std::thread> threads;
+    for (int t = 0; t < workers; ++t) {
+      threads.emplace_back([&, t] {
+        recording::ZstdChunkCompressor compressor(level);
+        recording::ChunkBytes out;
+        for (std::size_t k = static_cast<std::size_t>(t); k < chunks.size();
+             k += static_cast<std::size_t>(workers))
+          compressor.compress(chunks[k].data(), chunks[k].size(), out);
+      });
+    }
+    for (auto& t : threads) t.join();
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  struct Variant {
+    Variant(std::string line_start, int zstd_level) : label(std::move(line_start)), level(zstd_level) {}
+    std::string label;  // the line's start, padded to line up
+    int level;
+    std::vector<double> seconds;
+    double file_mb = 0;
+    std::vector<double> zstd_alone_seconds;  // for zstd levels
+  };
+  struct SetRun {
+    std::vector<std::vector<std::uint8_t>> chunks;  // the payloads as the writer's chunks hold them
+    double total_mb = 0;
+    std::vector<double> plain;
+    std::vector<Variant> variants;
+  };
+  std::vector<SetRun> runs(sets.size());
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    auto& run = runs[k];
+    run.chunks.emplace_back();
+    std::uint64_t bytes = 0;
+    for (const auto& m : sets[k].messages) {
+      if (run.chunks.back().size() >= recording::McapWriterOptions{}.chunk_size_bytes)
+        run.chunks.emplace_back();
+      run.chunks.back().insert(run.chunks.back().end(), m.data.begin(), m.data.end());
+      bytes += m.data.size();
+    }
+    run.total_mb = static_cast<double>(bytes) / 1e6;
+    run.variants = {
+        {label("MCAP, zstd level " + std::to_string(options.zstd_level) + " chunks:"), options.zstd_level},
+        {label("MCAP, zstd level " + std::to_string(options.fast_level) + " chunks:"), options.fast_level},
+        {label("MCAP, uncompressed chunks:"), 0}};
+  }
+  const int repetitions = options.quick ? 1 : 3;
+  for (int i = 0; i < repetitions; ++i) {
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      auto& run = runs[k];
+      run.plain.push_back(time_plain(sets[k].messages));
+      for (auto& v : run.variants) {
+        v.seconds.push_back(time_mcap(sets[k].messages, v.level));
+        v.file_mb = static_cast<double>(std::filesystem::file_size(mcap_out)) / 1e6;
+        if (v.level != 0) v.zstd_alone_seconds.push_back(time_zstd_alone(run.chunks, v.level));
+      }
+    }
+  }
+
+  std::vector<OfflineResult> results;
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const auto& run = runs[k];
+    const double plain_s = median(run.plain);
+    std::cout << "== offline, " << sets[k].name << ": " << sets[k].messages.size() << " messages, "
+              << run.total_mb << " MB, median of " << repetitions << " ==\n"
+              << label("plain file (write + fsync):") << run.total_mb / plain_s << " MB/s\n";
+    OfflineResult result;
+    for (const auto& v : run.variants) {
+      const double s = median(v.seconds);
+      std::cout << v.label << run.total_mb / s << " MB/s  (" << plain_s / s
+                << "x the plain file)  compression " << run.total_mb / v.file_mb << "x\n";
+      if (v.level == 0) continue;
+      const double alone_s = median(v.zstd_alone_seconds);
+      std::cout << label("  zstd level " + std::to_string(v.level) + " alone, " + std::to_string(workers) +
+                         " threads:")
+                << run.total_mb / alone_s << " MB/s  (the MCAP writer reaches " << alone_s / s
+                << "x of it)\n";
+      (v.level == options.zstd_level ? result.level_ratio : result.fast_ratio) = alone_s / s;
+    }
+    result.level_mb_s = run.total_mb / median(run.variants.front().seconds);
+    results.push_back(result);
+  }
+  std::cout << "== the MCAP writer against zstd alone on the same chunks and threads (target >= "
+            << kTargetRatio << "x) ==\n"
+            << label("frames") << std::setw(9) << ("level " + std::to_string(options.zstd_level))
+            << std::setw(12) << ("level " + std::to_string(options.fast_level)) << "\n";
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    std::cout << label(sets[k].name) << std::setw(8) << results[k].level_ratio << "x" << std::setw(11)
+              << results[k].fast_ratio << "x\n";
+  }
+  std::filesystem::remove(mcap_out);
+  std::filesystem::remove(plain_out);
+  return results;
+}
 
 int run(const BenchmarkOptions& options) {
   dds::DdsOptions dds_options;
@@ -226,7 +436,7 @@ int run(const BenchmarkOptions& options) {
             << "; best-effort samples not recorded: " << lost_best_effort << "; writes refused: " << refused
             << "\n";
 
-  // --- offline: the same messages, MCAP writer against a plain file ---
+  // --- offline: the same messages, MCAP writer against a plain file, on two kinds of frames ---
   std::vector<Message> messages;
   std::map<std::uint16_t, recording::Channel> channels;
   std::map<std::uint16_t, recording::Schema> schemas;
@@ -238,113 +448,28 @@ int run(const BenchmarkOptions& options) {
       messages.push_back({m.channel->id, m.log_time_ns, std::vector<std::uint8_t>(m.data, m.data + m.size)});
     });
   }
-  std::uint64_t bytes = 0;
-  for (const auto& m : messages) bytes += m.data.size();
-  const double total_mb = static_cast<double>(bytes) / 1e6;
-  const std::string mcap_out = options.dir + "/naoloop-recording-benchmark-offline.mcap";
-  const std::string plain_out = options.dir + "/naoloop-recording-benchmark-plain.bin";
-  // Each timed write starts without the file of the last one: replacing an existing file would
-  // also time the kernel freeing the old one's pages and blocks, which is no part of writing.
-  const auto time_mcap = [&](int level) {
-    std::filesystem::remove(mcap_out);
-    const auto t0 = Clock::now();
-    recording::McapWriterOptions o;
-    o.zstd_level = level;
-    recording::McapWriter w(mcap_out, o);
-    std::map<std::uint16_t, std::uint16_t> schema_ids;
-    std::map<std::uint16_t, std::uint16_t> channel_ids;
-    for (const auto& [id, s] : schemas) schema_ids[id] = w.add_schema(s.name, s.encoding, s.data);
-    for (const auto& [id, c] : channels) {
-      channel_ids[id] = w.add_channel(schema_ids[c.schema_id], c.topic, c.message_encoding, c.metadata);
-    }
-    std::uint32_t sequence = 0;
-    for (const auto& m : messages) {
-      w.write(channel_ids[m.channel], sequence++, m.log_time, m.log_time, m.data.data(), m.data.size());
-    }
-    w.close();
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  };
-  const auto time_plain = [&] {
-    std::filesystem::remove(plain_out);
-    const auto t0 = Clock::now();
-    const int fd = ::open(plain_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    for (const auto& m : messages) {
-      if (::write(fd, m.data.data(), m.data.size()) != static_cast<ssize_t>(m.data.size()))
-        std::perror("write");
-    }
-    ::fsync(fd);
-    ::close(fd);
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  };
-  // zstd alone on the same bytes in memory, chunk by chunk on as many threads as the writer has
-  // workers: what any zstd recorder could reach on this machine at that level.
-  const int workers = recording::McapWriterOptions{}.compression_threads;
-  std::vector<std::vector<std::uint8_t>> chunks(1);
-  for (const auto& m : messages) {
-    if (chunks.back().size() >= recording::McapWriterOptions{}.chunk_size_bytes) chunks.emplace_back();
-    chunks.back().insert(chunks.back().end(), m.data.begin(), m.data.end());
+  std::uint16_t camera_channel = 0;
+  for (const auto& [id, c] : channels) {
+    if (c.topic == dds::topics::kCameraImage.name) camera_channel = id;
   }
-  const auto time_zstd_alone = [&](int level) {
-    const auto t0 = Clock::now();
-    std::vector<std::thread> threads;
-    for (int t = 0; t < workers; ++t) {
-      threads.emplace_back([&, t] {
-        recording::ZstdChunkCompressor compressor(level);
-        recording::ChunkBytes out;
-        for (std::size_t k = static_cast<std::size_t>(t); k < chunks.size();
-             k += static_cast<std::size_t>(workers))
-          compressor.compress(chunks[k].data(), chunks[k].size(), out);
-      });
-    }
-    for (auto& t : threads) t.join();
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  };
-  struct Variant {
-    Variant(std::string line_start, int zstd_level) : label(std::move(line_start)), level(zstd_level) {}
-    std::string label;  // the line's start, padded to line up
-    int level;
-    std::vector<double> seconds;
-    double file_mb = 0;
-    std::vector<double> zstd_alone_seconds;  // for zstd levels
-  };
-  const auto label = [](const std::string& text) {
-    return text + std::string(38 - std::min<std::size_t>(38, text.size()), ' ');
-  };
-  std::vector<Variant> variants = {
-      {label("MCAP, zstd level " + std::to_string(options.zstd_level) + " chunks:"), options.zstd_level},
-      {label("MCAP, zstd level " + std::to_string(options.fast_level) + " chunks:"), options.fast_level},
-      {label("MCAP, uncompressed chunks:"), 0}};
-  std::vector<double> plain;
-  const int repetitions = options.quick ? 1 : 3;
-  for (int i = 0; i < repetitions; ++i) {  // interleaved: each variant sees the same machine
-    plain.push_back(time_plain());
-    for (auto& v : variants) {
-      v.seconds.push_back(time_mcap(v.level));
-      v.file_mb = static_cast<double>(std::filesystem::file_size(mcap_out)) / 1e6;
-      if (v.level != 0) v.zstd_alone_seconds.push_back(time_zstd_alone(v.level));
-    }
+  const auto camera_images = static_cast<std::size_t>(std::count_if(
+      messages.begin(), messages.end(), [&](const Message& m) { return m.channel == camera_channel; }));
+  std::vector<DataSet> sets;
+  sets.push_back({"noisy frames (sigma 3 on luma)", std::move(messages)});
+  const auto video = load_video_frames(options.video, camera_images);
+  if (video.empty()) {
+    std::cout << "video frames: cannot read " << options.video
+              << " (opencv-doc's vtest.avi): no video rows\n";
+  } else {
+    sets.push_back({"video frames (" + std::filesystem::path(options.video).filename().string() + ")",
+                    with_camera_frames(sets.front().messages, camera_channel, video)});
   }
-  const double plain_s = median(plain);
-  std::cout << "== offline, " << messages.size() << " messages, " << total_mb << " MB, median of "
-            << repetitions << " ==\n"
-            << label("plain file (write + fsync):") << total_mb / plain_s << " MB/s\n";
-  for (const auto& v : variants) {
-    const double s = median(v.seconds);
-    std::cout << v.label << total_mb / s << " MB/s  (" << plain_s / s << "x the plain file)  compression "
-              << total_mb / v.file_mb << "x\n";
-    if (v.level == 0) continue;
-    const double alone_s = median(v.zstd_alone_seconds);
-    std::cout << label("  zstd level " + std::to_string(v.level) + " alone, " + std::to_string(workers) +
-                       " threads:")
-              << total_mb / alone_s << " MB/s  (the MCAP writer reaches " << alone_s / s << "x of it)\n";
-  }
-  const double level_s = median(variants[0].seconds);
+  const auto results = run_offline(sets, channels, schemas, options);
+
+  const auto& noisy = results.front();
   std::cout << "the live streams need " << payload_mb / live_s << " MB/s: MCAP with zstd level "
-            << options.zstd_level << " has " << (total_mb / level_s) / (payload_mb / live_s)
-            << "x headroom\n";
+            << options.zstd_level << " has " << noisy.level_mb_s / (payload_mb / live_s) << "x headroom\n";
   std::filesystem::remove(file);
-  std::filesystem::remove(mcap_out);
-  std::filesystem::remove(plain_out);
   return lost_reliable == 0 ? 0 : 1;
 }
 
@@ -364,6 +489,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(naoloop::recording::kMinZstdLevel, naoloop::recording::kMaxZstdLevel));
   app.add_flag("--quick", options.quick, "2 s live, one offline repetition (checks that it runs)");
   app.add_option("--dir", options.dir, "where to write the files (removed at the end)");
+  app.add_option("--video", options.video,
+                 "the video whose frames make the second offline data set (opencv-doc's vtest.avi)");
   CLI11_PARSE(app, argc, argv);
   if (options.quick && duration->count() == 0) options.duration_s = 2.0;
   try {

@@ -5,6 +5,7 @@
 // literals of the noisy camera images entropy coded: raw literals would give 1.0-1.1x).
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <regex>
 #include <string>
 
@@ -41,6 +42,18 @@ TEST(RecordingBenchmark, QuickRunLosesNoReliableSampleAndPrintsEveryLine) {
   EXPECT_NE(out.find("zstd level 1 alone, 2 threads:"), std::string::npos) << out;
   EXPECT_NE(out.find("zstd level -50 alone, 2 threads:"), std::string::npos) << out;
   EXPECT_NE(out.find("MB/s: MCAP with zstd level 1 has"), std::string::npos) << out;
+  // Both data sets, side by side against zstd alone (the video only where opencv-doc is installed).
+  EXPECT_NE(out.find("== the MCAP writer against zstd alone on the same chunks and threads"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("== offline, noisy frames (sigma 3 on luma):"), std::string::npos) << out;
+  if (std::filesystem::exists("/usr/share/doc/opencv-doc/examples/data/vtest.avi")) {
+    EXPECT_NE(out.find("== offline, video frames (vtest.avi):"), std::string::npos) << out;
+    const auto video = out.find("== offline, video frames (vtest.avi):");
+    const double video_level_1 =
+        video == std::string::npos ? -1.0 : compression_of(out.substr(video), "MCAP, zstd level 1 chunks:");
+    EXPECT_GT(video_level_1, 1.1) << out;
+  }
   std::filesystem::remove_all(dir);
 }
 
