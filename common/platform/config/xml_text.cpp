@@ -122,7 +122,7 @@ void check_xml_text(std::string_view text, const std::string& source) {
   if (text.size() > kMaxXmlTextBytes) {
     throw util::InputError(source, "",
                            "the XML text has " + std::to_string(text.size()) + " bytes, more than the " +
-                               std::to_string(kMaxXmlTextBytes) + " accepted (kMaxXmlTextBytes)");
+                               std::to_string(kMaxXmlTextBytes) + " allowed (kMaxXmlTextBytes)");
   }
   if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
     throw util::InputError(source, "", "a NUL byte at " + where(text, nul) + " (XML text holds none)");

@@ -8,7 +8,8 @@
 namespace naoloop::util {
 
 // Throws InputError(path, "", ...): "cannot read the <kind> file", or "the <kind> file has N bytes,
-// more than the M allowed (<limit_name>)".
+// more than the M allowed (<limit_name>)" (a pipe's N is "more than M"). Reads pipes and devices
+// too (bash's process substitution, /dev/stdin).
 std::string read_bounded_file(const std::string& path, std::uint64_t max_bytes, const std::string& kind,
                               const std::string& limit_name);
 

@@ -67,9 +67,11 @@ int run_topics(const TopicsOptions& options) {
         std::cout << std::left << std::setw(32) << p.name << locs << "\n";
       }
     }
-    if (topics.empty()) {
+    if (topics.empty() && stop.requested()) {
       std::cerr << "naoloop topics: nothing discovered in " << std::fixed << std::setprecision(1)
-                << listened_s << " s" << (stop.requested() ? " (interrupted)" : "") << "\n";
+                << listened_s << " s (interrupted)\n";
+    } else if (topics.empty()) {
+      std::cerr << "naoloop topics: nothing discovered in " << options.wait_s << " s\n";
     }
   }
   return topics.empty() ? kFailed : kOk;

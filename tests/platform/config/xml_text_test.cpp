@@ -135,7 +135,7 @@ TEST(XmlText, RefusesDeclarationsTheParsersEndInDifferentPlaces) {
 
 TEST(XmlText, RefusesTextLongerThanTheLimitBeforeReadingIt) {
   const std::string text(kMaxXmlTextBytes + 1, ' ');
-  EXPECT_TRUE(contains(refusal(text), "more than the 16777216 accepted")) << refusal(text);
+  EXPECT_TRUE(contains(refusal(text), "more than the 16777216 allowed")) << refusal(text);
 }
 
 TEST(XmlText, AcceptsEveryShippedXmlFile) {
