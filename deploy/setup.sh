@@ -160,9 +160,11 @@ sanitize() {
 
 # The DDS tests use fixed domain ids on loopback: two runs of the suite on one machine would hear each
 # other's robots (a service refuses a robot id already in use, and the test fails). A second run
-# waits for the first; the lock ends with the process that holds it.
+# waits for the first; the lock ends with the process that holds it. It lives in /dev/shm, beside
+# Fast DDS's shared-memory ports, so a run in a chroot that shares them shares the lock too.
 wait_for_other_test_runs() {
-  local lock=${TMPDIR:-/tmp}/naoloop-dds-tests.lock
+  local lock=/dev/shm/naoloop-dds-tests.lock
+  [ -d /dev/shm ] && [ -w /dev/shm ] || lock=${TMPDIR:-/tmp}/naoloop-dds-tests.lock
   exec 9>"$lock"
   if ! flock -n 9; then
     echo "setup: another naoloop test run on this machine holds $lock (the DDS tests share domain ids); waiting for it" >&2
