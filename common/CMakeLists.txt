@@ -11,6 +11,6 @@ endfunction()
 # One folder per system; each system's CMakeLists adds its libraries in dependency order.
 add_subdirectory(platform)     # util, config, robot, kinematics, dds, recording, security, plot, launch
 add_subdirectory(calibration)  # camera, core, vision, wire, offsets, rig, pose_planning, report
-add_subdirectory(motion)       # physics, walk, stability, stability_experiments
+add_subdirectory(motion)       # physics, walk, preview_walk, stability, stability_experiments
 add_subdirectory(team)         # core, spl, team_sim
 add_subdirectory(robot_io)     # lola, v4l2, fakes (test doubles)
