@@ -1,4 +1,5 @@
-# The team system: posts and roles, the league's protocols, the team simulation.
+# The team system: posts and roles, the league's protocols, the claims protocol, the team simulation.
 add_subdirectory(core)
 add_subdirectory(spl)
+add_subdirectory(claims)
 add_subdirectory(team_sim)

@@ -46,7 +46,15 @@ const char* game_state_name(GameState state) {
 }
 
 const char* method_name(AssignmentMethod method) {
-  return method == AssignmentMethod::kAuction ? "auction" : "posts_roles";
+  switch (method) {
+    case AssignmentMethod::kAuction:
+      return "auction";
+    case AssignmentMethod::kClaims:
+      return "claims";
+    case AssignmentMethod::kPostsRoles:
+      break;
+  }
+  return "posts_roles";
 }
 
 bool method_from_name(const std::string& name, AssignmentMethod* method) {
@@ -54,6 +62,8 @@ bool method_from_name(const std::string& name, AssignmentMethod* method) {
     *method = AssignmentMethod::kPostsRoles;
   } else if (name == "auction") {
     *method = AssignmentMethod::kAuction;
+  } else if (name == "claims") {
+    *method = AssignmentMethod::kClaims;
   } else {
     return false;
   }

@@ -1,5 +1,5 @@
 // The tasks a robot can hold (the report's Table 2.1 plus the formation's other posts), the game
-// states the assignment distinguishes, and the two assignment methods.
+// states the assignment distinguishes, and the assignment methods.
 #pragma once
 
 #include <string>
@@ -33,8 +33,10 @@ const char* game_state_name(GameState state);  // "initial", "ready", "set", "pl
 
 // kPostsRoles: roles by time to the ball, posts by MacAlpine's lexicographic min-max matching.
 // kAuction: every task in a fixed global order goes to the lowest bidder still free.
-enum class AssignmentMethod { kPostsRoles, kAuction };
-const char* method_name(AssignmentMethod method);  // "posts_roles", "auction"
+// kClaims: the Leader as a claim, the posts from one authority's epoch (common/team/claims; not a
+// TaskAssigner method).
+enum class AssignmentMethod { kPostsRoles, kAuction, kClaims };
+const char* method_name(AssignmentMethod method);  // "posts_roles", "auction", "claims"
 // The inverse of method_name; false for an unknown name.
 bool method_from_name(const std::string& name, AssignmentMethod* method);
 

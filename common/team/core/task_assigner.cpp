@@ -114,6 +114,9 @@ TaskAssigner::TaskAssigner(Formation formation, AssignmentMethod method, int own
     throw std::invalid_argument("TaskAssigner: player must be 1.." + std::to_string(kMaxPlayers) + ", got " +
                                 std::to_string(own_player));
   }
+  if (method == AssignmentMethod::kClaims)
+    throw std::invalid_argument(
+        "TaskAssigner: claims is common/team/claims' ClaimsRobot, not a TaskAssigner method");
 }
 
 void TaskAssigner::reset() {

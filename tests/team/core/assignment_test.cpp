@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
+#include "team/core/task_assigner.h"
+
 namespace naoloop::team {
 namespace {
 
@@ -50,6 +54,13 @@ TEST(Roles, NamesAreTheReportsAndRoundTrip) {
   EXPECT_TRUE(method_from_name("auction", &m));
   EXPECT_EQ(m, AssignmentMethod::kAuction);
   EXPECT_FALSE(method_from_name("random", &m));
+  EXPECT_TRUE(method_from_name("claims", &m));
+  EXPECT_EQ(m, AssignmentMethod::kClaims);
+  EXPECT_STREQ(method_name(AssignmentMethod::kClaims), "claims");
+}
+
+TEST(Roles, ClaimsIsNotATaskAssignerMethod) {
+  EXPECT_THROW(TaskAssigner(default_formation(), AssignmentMethod::kClaims, 2), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,0 +1,92 @@
+// One robot of the claims protocol: what it hears (GameController packets, teammates' messages),
+// what it decides each cycle and what it sends. The DDS service and the in-process simulation run
+// this same class, so the simulation measures what plays.
+//
+// Each cycle (decide):
+//   1. the GameController view gives the situation, the field players in play and the keeper
+//      (game_controller_view.h); without a GameController packet the robot claims nothing;
+//   2. the Leader claim (leader_claim.h): this robot takes it when its time to the Leader's place
+//      (the ball in PLAYING, the kick-off spot before) beats the holder's by the bonus (2 s; 1 s
+//      before PLAYING, MRL), or when no claim is valid and it is the fastest it knows of;
+//   3. the posts' authority (the lowest-numbered robot in play) makes a new epoch when the situation,
+//      the Leader2 rule or the players in play changed, or when a new plan shortens the longest walk
+//      by more than replan_gain_m of walking (NaoDevils' 1 m), at most every min_epoch_interval_s;
+//   4. resolve_roles (posts_epoch.h) on the situation, the claim and the epoch.
+// Receiving: a newer claim or epoch is adopted; an older one in a teammate's message means that
+// teammate missed it, and this robot relays (sends) after relay_delay_s * its player number unless
+// another teammate's message carrying the same claim and epoch came first.
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "team/claims/claims_message.h"
+#include "team/claims/claims_send_policy.h"
+#include "team/claims/claims_table.h"
+#include "team/claims/game_controller_view.h"
+#include "team/claims/posts_epoch.h"
+#include "team/core/assignment.h"
+#include "team/core/formation.h"
+#include "team/spl/game_control_data.h"
+#include "team/spl/message_budget.h"
+
+namespace naoloop::claims {
+
+struct ClaimsRobotConfig {
+  int player = 1;
+  int team = 1;
+  int team_size = team::kMaxPlayers;
+  team::Formation formation = team::default_formation();
+  ClaimsSendConfig send;
+  double min_epoch_interval_s = 4.0;
+  double replan_gain_m = 1.0;
+  double relay_delay_s = 0.15;
+};
+
+class ClaimsRobot {
+ public:
+  explicit ClaimsRobot(ClaimsRobotConfig config);
+
+  void on_game_controller(const spl::GameControlData& data, double now_s);
+  void on_message(const ClaimsMessage& message, double now_s);
+  // This cycle's decision from `perception` (own pose, ball, fallen; player and intention ignored).
+  team::Assignment decide(const team::TeammateState& perception, double now_s);
+  // The message to send now, if the send policy says so (counted as sent).
+  std::optional<ClaimsMessage> poll_send(double now_s);
+
+  const LeaderClaim& claim() const { return claim_; }
+  const PostsEpoch& epoch() const { return epoch_; }
+  const GameControllerView& game_controller() const { return gc_; }
+  int player() const { return config_.player; }
+
+ private:
+  TeamFrame frame_for(double now_s) const;
+  double own_time_to_leader_place_s(const TeamFrame& frame) const;
+  void update_claim(const TeamFrame& frame, double own_time_s, double now_s);
+  void update_epoch(const TeamFrame& frame, double now_s);
+  bool leader2_rule(const TeamFrame& frame) const;
+  std::array<team::TeammateState, 6> states(double now_s) const;
+  void note_agreement(const ClaimsMessage& message, double now_s);
+  ClaimsMessage build_message(double now_s) const;
+
+  ClaimsRobotConfig config_;
+  GameControllerView gc_;
+  spl::MessageBudget budget_;
+  ClaimsTable table_;
+  ClaimsSendPolicy policy_;
+  team::TeammateState own_;
+  double own_time_s_ = kTimeToBallMax_s;
+  LeaderClaim claim_;
+  double claim_stamp_s_ = 0.0;  // when claim_.time_to_ball_s was valid
+  PostsEpoch epoch_;
+  double epoch_made_s_ = -1e9;
+  team::Assignment last_;
+  bool urgent_ = false;
+  bool relay_ = false;
+  double relay_due_s_ = 0.0;
+  std::uint16_t sequence_ = 0;
+  double last_sent_time_s_ = kTimeToBallMax_s;
+  bool last_sent_fallen_ = false;
+};
+
+}  // namespace naoloop::claims

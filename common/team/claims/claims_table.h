@@ -1,0 +1,38 @@
+// What a claims robot has heard: the latest message of every teammate with when it arrived. A
+// message whose sequence is not newer than the one held (and the held one fresh) is stale and
+// dropped; a sender silent for restart_after_s may start again from any sequence (it restarted).
+// The same rule as services/team/team_coordination's TeammateTable, for ClaimsMessage.
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "team/claims/claims_message.h"
+#include "team/core/team_state.h"
+
+namespace naoloop::claims {
+
+class ClaimsTable {
+ public:
+  explicit ClaimsTable(double restart_after_s = 10.0) : restart_after_s_(restart_after_s) {}
+
+  // False (stale, or a player outside 1..5) if not kept.
+  bool receive(const ClaimsMessage& message, double now_s);
+  const std::optional<ClaimsMessage>& held(int player) const {
+    return held_[static_cast<std::size_t>(player)].message;
+  }
+  double received_s(int player) const { return held_[static_cast<std::size_t>(player)].received_s; }
+  // Player p's state as last told (heard_age_s from now_s; the ball age grown by as much), or, never
+  // heard, a stand-in at `stand_in` (B-Human enters a player never heard with dummy data).
+  team::TeammateState state(int player, double now_s, const team::Pose2& stand_in) const;
+
+ private:
+  struct Held {
+    std::optional<ClaimsMessage> message;
+    double received_s = 0.0;
+  };
+  double restart_after_s_;
+  std::array<Held, 6> held_{};
+};
+
+}  // namespace naoloop::claims
