@@ -59,21 +59,31 @@ void ClaimsRobot::note_agreement(const ClaimsMessage& m, double now_s) {
   }
 }
 
-void ClaimsRobot::on_message(const ClaimsMessage& m, double now_s) {
-  if (m.player == config_.player || !table_.receive(m, now_s)) return;
+void ClaimsRobot::merge(const ClaimsMessage& m, double now_s) {
   const double stamp_s = now_s - m.leader.info_age_s;
   if (supersedes(m.leader, claim_)) {
-    if (claim_.holder == config_.player) {
+    if (claim_.holder == config_.player && m.leader.holder != config_.player) {
       urgent_ = true;  // gave up the claim
       policy_.on_urgent(now_s);
     }
     claim_ = m.leader;
     claim_stamp_s_ = stamp_s;
-  } else if (same_claim(m.leader, claim_) && stamp_s > claim_stamp_s_) {
+  } else if (same_claim(m.leader, claim_) && stamp_s > claim_stamp_s_ && claim_.holder != config_.player) {
     claim_.time_to_ball_s = m.leader.time_to_ball_s;
     claim_stamp_s_ = stamp_s;
   }
+  if (proposed_claim_ && !supersedes(*proposed_claim_, claim_)) proposed_claim_.reset();  // adopted or beaten
   if (epoch_newer(m.posts, epoch_)) epoch_ = m.posts;
+  if (proposed_epoch_ && !epoch_newer(*proposed_epoch_, epoch_)) proposed_epoch_.reset();
+}
+
+void ClaimsRobot::on_message(const ClaimsMessage& m, double now_s) {
+  if (m.player == config_.player) {  // own broadcast heard back: its proposals take effect
+    merge(m, now_s);
+    return;
+  }
+  if (!table_.receive(m, now_s)) return;
+  merge(m, now_s);
   note_agreement(m, now_s);
 }
 
@@ -118,12 +128,16 @@ double ClaimsRobot::own_time_to_leader_place_s(const TeamFrame& frame) const {
 
 void ClaimsRobot::update_claim(const TeamFrame& frame, double own_time_s, double now_s) {
   const int self = config_.player;
-  if (!contains(frame.field_players, self)) return;
+  if (!contains(frame.field_players, self)) {
+    proposed_claim_.reset();
+    return;
+  }
   if (claim_.holder == self) {
     claim_.time_to_ball_s = std::min(own_time_s, kTimeToBallMax_s);
     claim_stamp_s_ = now_s;
     return;
   }
+  if (proposed_claim_) return;  // waiting to hear it back
   const bool valid = contains(frame.field_players, claim_.holder);
   std::vector<RivalTime> rivals;
   for (int p : frame.field_players) {
@@ -136,8 +150,7 @@ void ClaimsRobot::update_claim(const TeamFrame& frame, double own_time_s, double
   const double bonus_s = frame.ready ? config_.formation.hysteresis.leader_bonus_ready_s
                                      : config_.formation.hysteresis.leader_bonus_s;
   if (decide_claim(current, valid, self, own_time_s, bonus_s, rivals).take) {
-    claim_ = next_claim(claim_, self, own_time_s);
-    claim_stamp_s_ = now_s;
+    proposed_claim_ = next_claim(claim_, self, own_time_s);
     urgent_ = true;
     policy_.on_urgent(now_s);
   }
@@ -171,7 +184,7 @@ bool ClaimsRobot::leader2_rule(const TeamFrame& frame) const {
 }
 
 void ClaimsRobot::update_epoch(const TeamFrame& frame, double now_s) {
-  if (gc_.lowest_in_play() != config_.player) return;
+  if (gc_.lowest_in_play() != config_.player || proposed_epoch_) return;
   const bool leader2 = leader2_rule(frame);
   std::vector<int> members = frame.field_players;
   const bool forced = epoch_.authority == 0 || epoch_.situation != static_cast<int>(frame.situation) ||
@@ -189,7 +202,7 @@ void ClaimsRobot::update_epoch(const TeamFrame& frame, double now_s) {
   }
   plan.epoch = static_cast<std::uint16_t>(epoch_.epoch + 1);
   plan.authority = config_.player;
-  epoch_ = plan;
+  proposed_epoch_ = plan;
   epoch_made_s_ = now_s;
   urgent_ = true;
   policy_.on_urgent(now_s);
@@ -225,9 +238,10 @@ ClaimsMessage ClaimsRobot::build_message(double now_s) const {
   m.ball_age_s = own_.ball_age_s;
   m.own_role = static_cast<std::uint8_t>(last_.role_of_player[static_cast<std::size_t>(config_.player)]);
   m.own_time_to_ball_s = own_time_s_;
-  m.leader = claim_;
-  m.leader.info_age_s = std::max(0.0, now_s - claim_stamp_s_);
-  m.posts = epoch_;
+  m.leader = proposed_claim_ ? *proposed_claim_ : claim_;
+  m.leader.info_age_s = proposed_claim_ ? 0.0 : std::max(0.0, now_s - claim_stamp_s_);
+  if (proposed_claim_) m.leader.time_to_ball_s = std::min(own_time_s_, kTimeToBallMax_s);
+  m.posts = proposed_epoch_ ? *proposed_epoch_ : epoch_;
   m.keeper = gc_.keeper();
   return m;
 }

@@ -12,9 +12,14 @@
 //      the Leader2 rule or the players in play changed, or when a new plan shortens the longest walk
 //      by more than replan_gain_m of walking (NaoDevils' 1 m), at most every min_epoch_interval_s;
 //   4. resolve_roles (posts_epoch.h) on the situation, the claim and the epoch.
-// Receiving: a newer claim or epoch is adopted; an older one in a teammate's message means that
-// teammate missed it, and this robot relays (sends) after relay_delay_s * its player number unless
-// another teammate's message carrying the same claim and epoch came first.
+// A claim this robot takes and an epoch it makes are proposals: they go out in its next message and
+// take effect for this robot too only when it hears that message back (a robot hears its own
+// broadcast), in the same cycle as the teammates that heard it, so without loss the whole team
+// switches at once (the way the TaskAssigner methods decide on the looped-back message).
+// Receiving: a newer claim or epoch is adopted (a proposal it supersedes is dropped); an older one
+// in a teammate's message means that teammate missed it, and this robot relays (sends) after
+// relay_delay_s * its player number unless another teammate's message carrying the same claim and
+// epoch came first.
 #pragma once
 
 #include <array>
@@ -48,6 +53,7 @@ class ClaimsRobot {
   explicit ClaimsRobot(ClaimsRobotConfig config);
 
   void on_game_controller(const spl::GameControlData& data, double now_s);
+  // Every message heard, this robot's own looped-back broadcast included.
   void on_message(const ClaimsMessage& message, double now_s);
   // This cycle's decision from `perception` (own pose, ball, fallen; player and intention ignored).
   team::Assignment decide(const team::TeammateState& perception, double now_s);
@@ -67,6 +73,7 @@ class ClaimsRobot {
   bool leader2_rule(const TeamFrame& frame) const;
   std::array<team::TeammateState, 6> states(double now_s) const;
   void note_agreement(const ClaimsMessage& message, double now_s);
+  void merge(const ClaimsMessage& message, double now_s);
   ClaimsMessage build_message(double now_s) const;
 
   ClaimsRobotConfig config_;
@@ -77,8 +84,10 @@ class ClaimsRobot {
   team::TeammateState own_;
   double own_time_s_ = kTimeToBallMax_s;
   LeaderClaim claim_;
-  double claim_stamp_s_ = 0.0;  // when claim_.time_to_ball_s was valid
+  double claim_stamp_s_ = 0.0;                 // when claim_.time_to_ball_s was valid
+  std::optional<LeaderClaim> proposed_claim_;  // sent or to be sent, not yet heard back
   PostsEpoch epoch_;
+  std::optional<PostsEpoch> proposed_epoch_;
   double epoch_made_s_ = -1e9;
   team::Assignment last_;
   bool urgent_ = false;

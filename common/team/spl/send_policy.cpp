@@ -11,7 +11,7 @@ bool SendPolicy::changed(const TeamMessage& c) const {
   if (!last_sent_) return true;
   const TeamMessage& l = *last_sent_;
   if (c.intention != l.intention || c.fallen != l.fallen || c.penalised != l.penalised ||
-      c.ball_seen != l.ball_seen)
+      c.ball_seen != l.ball_seen || c.assignment_hash != l.assignment_hash)
     return true;
   if (std::hypot(c.x_m - l.x_m, c.y_m - l.y_m) > config_.pose_change_m) return true;
   if (c.ball_seen && std::hypot(c.ball_x_m - l.ball_x_m, c.ball_y_m - l.ball_y_m) > config_.ball_change_m)

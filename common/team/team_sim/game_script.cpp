@@ -107,6 +107,13 @@ bool GameControllerModel::penalised(int player, bool opponent) const {
   return time_s_ < penalised_until_s_[opponent ? 1 : 0][player] - 1e-9;
 }
 
+int GameControllerModel::goalkeeper() const {
+  for (int p = 1; p <= team::kMaxPlayers; ++p) {
+    if (!penalised(p, false)) return p;
+  }
+  return 0;
+}
+
 bool GameControllerModel::fallen(int player, bool opponent) const {
   if (player < 1 || player > team::kMaxPlayers) return false;
   return time_s_ < fallen_until_s_[opponent ? 1 : 0][player] - 1e-9;

@@ -51,6 +51,10 @@ class GameControllerModel {
   // Penalised / fallen by the script (index 1..5; [0] unused).
   bool penalised(int player, bool opponent) const;
   bool fallen(int player, bool opponent) const;
+  // The goalkeeper the GameController names (RoboCupGameControlData v18 TeamInfo::goalkeeper) for our
+  // team: player 1, or while it is penalised the lowest-numbered player not penalised (the team
+  // names a substitute keeper; player 1 again when it returns); 0 when all are penalised.
+  int goalkeeper() const;
   // True in the cycle the game state or the kicking team changed.
   bool state_changed() const { return state_changed_; }
   const GameScript& script() const { return script_; }

@@ -9,10 +9,6 @@ using team::GameState;
 
 constexpr double kEarlyPlaying_s = 3.0;
 
-bool sending_state(GameState s) {
-  return s == GameState::kReady || s == GameState::kSet || s == GameState::kPlaying;
-}
-
 }  // namespace
 
 ChannelConfig InProcessTeam::channel_for(const InProcessConfig& config) {
@@ -23,45 +19,50 @@ ChannelConfig InProcessTeam::channel_for(const InProcessConfig& config) {
   return c;
 }
 
+GameControllerFeedConfig InProcessTeam::feed_for(const InProcessConfig& config) {
+  GameControllerFeedConfig f;
+  f.loss_rate = config.gc_loss ? config.channel.loss_rate : 0.0;
+  f.seed = config.channel.seed * 31 + 7;
+  f.game_duration_s = config.world.script.duration_s;
+  return f;
+}
+
 InProcessTeam::InProcessTeam(const InProcessConfig& config)
     : config_(config),
       world_(config.world),
       channel_(channel_for(config)),
+      feed_(feed_for(config)),
       recorder_(config.world.cycle_s, 1.0, 0.3, config.formation.palang_duration_s) {
-  for (int p = 1; p <= team::kMaxPlayers; ++p) assigners_.emplace_back(config.formation, config.method, p);
-  for (SendPolicy& policy : policies_) policy = SendPolicy(config.send);
+  recorder_.set_formation(config.formation);
+  for (int p = 1; p <= team::kMaxPlayers; ++p) {
+    SimRobotConfig r;
+    r.method = config.method;
+    r.formation = config.formation;
+    r.player = p;
+    r.team = kOurTeam;
+    r.send = config.send;
+    r.claims_send = config.claims_send;
+    robots_.push_back(make_sim_robot(r));
+  }
 }
 
 void InProcessTeam::step() {
   const double t = world_.time_s();
   const std::uint64_t cycle = world_.cycle();
-  const team::GameInfo game = world_.game_info();
-  std::array<bool, 6> penalised{};
-  for (int p = 1; p <= team::kMaxPlayers; ++p)
-    penalised[static_cast<std::size_t>(p)] = world_.truth().ours[static_cast<std::size_t>(p)].penalised;
-
-  if (sending_state(game.state)) {
-    const double remaining_s = config_.world.script.duration_s - t;
-    for (int p = 1; p <= team::kMaxPlayers; ++p) {
-      const auto i = static_cast<std::size_t>(p);
-      if (penalised[i]) continue;
-      team::TeammateState s = world_.perception(p);
-      s.intention = decisions_[i] ? decisions_[i]->role_of_player[i] : team::Role::kNone;
-      if (policies_[i].should_send(s, t, channel_.budget_remaining(), remaining_s) &&
-          channel_.send(p, s, cycle)) {
-        policies_[i].sent(s, t);
-      }
+  const auto packets = feed_.step(world_.game_controller(), t, cycle, channel_.budget_remaining());
+  for (int p = 1; p <= team::kMaxPlayers; ++p) {
+    const auto i = static_cast<std::size_t>(p);
+    SimRobot& robot = *robots_[i - 1];
+    if (packets[i]) {
+      const auto parsed = spl::parse_game_control(*packets[i], kOurTeam);
+      if (parsed.ok) robot.on_game_controller(parsed.value, t);
     }
+    for (const Datagram& d : channel_.deliver(p, cycle)) robot.on_datagram(d.bytes, t);
   }
   for (int p = 1; p <= team::kMaxPlayers; ++p) {
     const auto i = static_cast<std::size_t>(p);
-    for (const TeamMessage& m : channel_.deliver(p, cycle)) inboxes_[i].receive(m, t);
-  }
-  for (int p = 1; p <= team::kMaxPlayers; ++p) {
-    const auto i = static_cast<std::size_t>(p);
-    // A penalised robot keeps deciding (so its hysteresis follows the team) but is out of play.
-    const team::Assignment a = assigners_[i - 1].decide(inboxes_[i].team(t, penalised), game, t);
-    if (penalised[i]) {
+    const team::Assignment a = robots_[i - 1]->decide(world_.perception(p), t);
+    if (world_.truth().ours[i].penalised) {
       decisions_[i].reset();
       world_decisions_[i] = {};
     } else {
@@ -69,7 +70,10 @@ void InProcessTeam::step() {
       world_decisions_[i] = {a.role_of_player[i], a.target_of_player[i]};
     }
   }
-  recorder_.record(game, decisions_, world_.truth());
+  for (int p = 1; p <= team::kMaxPlayers; ++p) {
+    if (auto bytes = robots_[static_cast<std::size_t>(p - 1)]->poll_send(t)) channel_.send(p, *bytes, cycle);
+  }
+  recorder_.record(world_.game_info(), decisions_, world_.truth());
   world_.step(world_decisions_);
 }
 

@@ -1,24 +1,30 @@
-// A whole team in one process: every robot runs its own TaskAssigner on what its channel delivered,
-// sends by its SendPolicy through the LossyChannel, and walks in the TeamWorld. For unit tests and
-// the in-process benchmark (the DDS run, a process per robot, is services/team/team_coordination's).
+// A whole team in one process: every robot runs the robot's own code for its method (sim_robot.h:
+// TaskAssigner with the SPL team message, spl::SendPolicy, spl::MessageBudget and spl::TeammateTable;
+// or claims::ClaimsRobot) on bytes as on the wire, through one channel model (channel_model.h) for
+// the team messages (LossyChannel) and for the GameController's packets (GameControllerFeed, the
+// same loss rate), and walks in the TeamWorld. For unit tests and the in-process benchmark (the DDS
+// run, a process per robot, is services/team/team_coordination's).
 //
-// Each cycle k: the world's perception -> each robot builds its state (intention = its last decision)
-// and sends it if its policy says so (cycle k); each robot takes the messages delivered at k (its own
-// included) -> TaskAssigner::decide -> the decisions move the world (step).
+// Each cycle k: the GameController packets each robot received (2 Hz) -> the team messages due at k
+// (sent in k - 1 - delay, its own included) -> each robot decides on its perception -> each robot
+// sends if its policy says so -> metrics -> the decisions move the world (step). A robot the world
+// has penalised (taken off the field) still decides, but its decision does not count.
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "team/claims/claims_send_policy.h"
 #include "team/core/assignment.h"
 #include "team/core/formation.h"
-#include "team/core/task_assigner.h"
+#include "team/spl/send_policy.h"
+#include "team/team_sim/game_controller_feed.h"
 #include "team/team_sim/lossy_channel.h"
-#include "team/team_sim/send_policy.h"
+#include "team/team_sim/sim_robot.h"
 #include "team/team_sim/sync_metrics.h"
 #include "team/team_sim/team_world.h"
-#include "team/team_sim/teammate_inbox.h"
 
 namespace naoloop::team_sim {
 
@@ -28,7 +34,9 @@ struct InProcessConfig {
   WorldConfig world;
   ChannelConfig channel;                  // message_budget < 0: budget_per_s * the script's duration
   double budget_per_s = 1200.0 / 1200.0;  // SPL: 1200 messages in two 10-minute halves
-  SendPolicyConfig send;
+  bool gc_loss = true;                    // GameController packets lost at the channel's rate
+  spl::SendPolicyConfig send{1.0, 6.0, 1.0, 1.0, 3.0};  // posts_roles, auction (the service's defaults)
+  claims::ClaimsSendConfig claims_send;                 // claims
 };
 
 // The team on the field at one instant (for the formation pictures).
@@ -61,19 +69,22 @@ class InProcessTeam {
   // The decisions of the last step() (empty for penalised robots).
   const std::array<std::optional<team::Assignment>, 6>& decisions() const { return decisions_; }
   const SyncMetricsRecorder& recorder() const { return recorder_; }
-  SyncMetrics metrics() const { return recorder_.finish(channel_.sent(), channel_.budget()); }
+  SyncMetrics metrics() const {
+    return recorder_.finish(channel_.sent(), channel_.budget(), channel_.bytes_sent(), channel_.refused());
+  }
+  const GameControllerFeed& game_controller_feed() const { return feed_; }
   // The world's state with each robot's claimed role, now.
   FieldSnapshot snapshot() const;
 
  private:
   static ChannelConfig channel_for(const InProcessConfig& config);
+  static GameControllerFeedConfig feed_for(const InProcessConfig& config);
 
   InProcessConfig config_;
   TeamWorld world_;
   LossyChannel channel_;
-  std::vector<team::TaskAssigner> assigners_;  // [0] is player 1
-  std::array<SendPolicy, 6> policies_;
-  std::array<TeammateInbox, 6> inboxes_;
+  GameControllerFeed feed_;
+  std::vector<std::unique_ptr<SimRobot>> robots_;  // [0] is player 1
   std::array<std::optional<team::Assignment>, 6> decisions_;
   TeamDecisions world_decisions_{};
   SyncMetricsRecorder recorder_;

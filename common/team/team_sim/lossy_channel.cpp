@@ -1,49 +1,25 @@
 #include "team/team_sim/lossy_channel.h"
 
-#include <algorithm>
-#include <stdexcept>
-#include <string>
-
 namespace naoloop::team_sim {
 
 LossyChannel::LossyChannel(ChannelConfig config, int players)
-    : config_(config), players_(players), rng_(config.seed), queues_(static_cast<std::size_t>(players) + 1) {
-  if (!(config.loss_rate >= 0.0 && config.loss_rate <= 1.0)) {
-    throw std::invalid_argument("LossyChannel: loss_rate must be in [0, 1], got " +
-                                std::to_string(config.loss_rate));
-  }
-  if (config.delay_cycles < 0) throw std::invalid_argument("LossyChannel: delay_cycles must be >= 0");
-  if (config.message_budget < 0) throw std::invalid_argument("LossyChannel: message_budget must be >= 0");
-}
+    : model_(config, players), queues_(static_cast<std::size_t>(players) + 1) {}
 
-bool LossyChannel::send(int player, const team::TeammateState& state, std::uint64_t cycle) {
-  if (player < 1 || player > players_)
-    throw std::invalid_argument("LossyChannel: no player " + std::to_string(player));
-  if (sent_ >= config_.message_budget) {
-    ++refused_;
-    return false;
-  }
-  ++sent_;
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  const std::uint64_t due = cycle + static_cast<std::uint64_t>(config_.delay_cycles);
-  for (int receiver = 1; receiver <= players_; ++receiver) {
-    const bool lost =
-        uniform(rng_) < config_.loss_rate;  // drawn for every receiver: the stream stays aligned
-    if (receiver != player && lost) {
-      ++lost_;
-      continue;
-    }
-    queues_[static_cast<std::size_t>(receiver)].push_back({due, {player, cycle, state}});
-  }
+bool LossyChannel::send(int player, const std::vector<std::uint8_t>& bytes, std::uint64_t cycle) {
+  if (player < 1) return model_.admit(-1, cycle, &scratch_);  // throws: no such player
+  if (!model_.admit(player, cycle + 1, &scratch_)) return false;
+  bytes_sent_ += static_cast<long long>(bytes.size());
+  for (const Delivery& d : scratch_)
+    queues_[static_cast<std::size_t>(d.receiver)].push_back({d.due_cycle, {player, cycle, bytes}});
   return true;
 }
 
-std::vector<TeamMessage> LossyChannel::deliver(int player, std::uint64_t cycle) {
-  std::vector<TeamMessage> out;
-  if (player < 1 || player > players_) return out;
+std::vector<Datagram> LossyChannel::deliver(int player, std::uint64_t cycle) {
+  std::vector<Datagram> out;
+  if (player < 1 || player >= static_cast<int>(queues_.size())) return out;
   auto& queue = queues_[static_cast<std::size_t>(player)];
   while (!queue.empty() && queue.front().due_cycle <= cycle) {
-    out.push_back(queue.front().message);
+    out.push_back(std::move(queue.front().datagram));
     queue.pop_front();
   }
   return out;

@@ -1,59 +1,52 @@
-// The team channel model: SPL team messages are UDP broadcasts on a shared WiFi. Each message reaches
-// each other robot independently with probability 1 - loss_rate, delay_cycles cycles after it was sent;
-// the sender hears its own broadcast (never lost, same delay), so at no loss every robot holds the same
-// messages. The team's message budget is enforced: a send beyond it is refused (and counted).
+// The in-process team channel: the robots' encoded team messages (bytes, as on the wire) through the
+// one channel model (channel_model.h: loss per receiver, delay, the message budget). A message sent
+// in cycle k can first arrive in cycle k + 1 (a robot decides, then sends; its teammates hear it in
+// their next cycle, as through the UDP relay), plus delay_cycles.
 // Deterministic for a seed (the losses are drawn at send time, so the order of deliver() calls does
 // not matter).
 #pragma once
 
 #include <cstdint>
 #include <deque>
-#include <random>
 #include <vector>
 
 #include "team/core/team_state.h"
+#include "team/team_sim/channel_model.h"
 
 namespace naoloop::team_sim {
 
-struct ChannelConfig {
-  double loss_rate = 0.0;  // 0..1, per receiver
-  int delay_cycles = 0;    // >= 0
-  int message_budget = 1200;
-  std::uint64_t seed = 1;
-};
-
-struct TeamMessage {
+struct Datagram {
   int sender = 0;
   std::uint64_t sent_cycle = 0;
-  team::TeammateState state;
+  std::vector<std::uint8_t> bytes;
 };
 
 class LossyChannel {
  public:
   explicit LossyChannel(ChannelConfig config, int players = team::kMaxPlayers);
 
-  // Broadcasts `state` from `player` at `cycle`; false (nothing sent) when the budget is spent.
-  bool send(int player, const team::TeammateState& state, std::uint64_t cycle);
-  // The messages that reach `player` at `cycle` (due at or before it, oldest first), removed.
-  std::vector<TeamMessage> deliver(int player, std::uint64_t cycle);
+  // Broadcasts `bytes` from `player` in `cycle`; false (nothing sent) when the budget is spent.
+  bool send(int player, const std::vector<std::uint8_t>& bytes, std::uint64_t cycle);
+  // The datagrams that reach `player` at `cycle` (due at or before it, oldest first), removed.
+  std::vector<Datagram> deliver(int player, std::uint64_t cycle);
 
-  int sent() const { return sent_; }
-  int refused() const { return refused_; }
-  int lost() const { return lost_; }  // receptions lost (one message can be lost at several robots)
-  int budget() const { return config_.message_budget; }
-  int budget_remaining() const { return config_.message_budget - sent_; }
-  const ChannelConfig& config() const { return config_; }
+  int sent() const { return model_.sent(); }
+  int refused() const { return model_.refused(); }
+  int lost() const { return model_.lost(); }
+  int budget() const { return model_.budget(); }
+  int budget_remaining() const { return model_.budget_remaining(); }
+  long long bytes_sent() const { return bytes_sent_; }
+  const ChannelConfig& config() const { return model_.config(); }
 
  private:
   struct Pending {
     std::uint64_t due_cycle;
-    TeamMessage message;
+    Datagram datagram;
   };
-  ChannelConfig config_;
-  int players_;
-  std::mt19937_64 rng_;
+  ChannelModel model_;
   std::vector<std::deque<Pending>> queues_;  // per receiver [0..players]
-  int sent_ = 0, refused_ = 0, lost_ = 0;
+  std::vector<Delivery> scratch_;
+  long long bytes_sent_ = 0;
 };
 
 }  // namespace naoloop::team_sim

@@ -82,7 +82,11 @@ bool leader_at_ball(const std::array<Role, 6>& role, const Decisions& decisions,
 
 SyncMetricsRecorder::SyncMetricsRecorder(double cycle_s, double settle_s, double reach_m,
                                          double palang_duration_s)
-    : cycle_s_(cycle_s), settle_s_(settle_s), reach_m_(reach_m), palang_duration_s_(palang_duration_s) {
+    : cycle_s_(cycle_s),
+      settle_s_(settle_s),
+      reach_m_(reach_m),
+      palang_duration_s_(palang_duration_s),
+      validity_(cycle_s, team::default_formation()) {
   role_.fill(Role::kNone);
   role_before_.fill(Role::kNone);
   changed_s_.fill(-1e9);
@@ -92,6 +96,7 @@ void SyncMetricsRecorder::record(const team::GameInfo& game,
                                  const std::array<std::optional<team::Assignment>, 6>& decisions,
                                  const WorldTruth& truth) {
   time_s_ += cycle_s_;
+  validity_.record(game, decisions, truth);
   const double t = time_s_;
   int in_play_count = 0;
   const std::uint32_t in_play = in_play_mask(decisions, in_play_count);
@@ -156,8 +161,15 @@ void SyncMetricsRecorder::record(const team::GameInfo& game,
   previous_palang_window_ = palang_window;
 }
 
-SyncMetrics SyncMetricsRecorder::finish(int messages_sent, int message_budget) const {
+SyncMetrics SyncMetricsRecorder::finish(int messages_sent, int message_budget, long long bytes_sent,
+                                        int refused) const {
   SyncMetrics m;
+  m.validity = validity_.finish();
+  m.messages_per_min = time_s_ > 0 ? messages_sent / (time_s_ / 60.0) : 0.0;
+  m.bytes_per_message = bytes_sent < 0      ? std::numeric_limits<double>::quiet_NaN()
+                        : messages_sent > 0 ? static_cast<double>(bytes_sent) / messages_sent
+                                            : 0.0;
+  m.budget_exceeded = refused + std::max(0, messages_sent - message_budget);
   m.cycles_counted = counted_;
   m.sync_rate = with_two_ > 0 ? static_cast<double>(synced_) / with_two_ : 1.0;
   m.flicker_per_min = counted_robot_minutes_ > 0 ? flicker_ / counted_robot_minutes_ : 0.0;

@@ -15,7 +15,10 @@
 //   leader_time_to_ball_s: median over episodes, an episode starting when PLAYING starts or a kicked
 //     ball comes to rest, ending when a robot claiming Leader is within reach_m of the ball (episodes
 //     cut by the end of PLAYING are dropped);
-//   budget_used: messages sent / message budget of the run.
+//   budget_used: messages sent / message budget of the run; messages_per_min per minute of the run;
+//     bytes_per_message the mean size; budget_exceeded: sends refused because the budget was spent;
+//   the figures of validity_metrics.h (valid claims, one Leader, re-convergence, leader view sync);
+//     view_sync_rate is sync_rate.
 #pragma once
 
 #include <array>
@@ -24,8 +27,10 @@
 #include <vector>
 
 #include "team/core/assignment.h"
+#include "team/core/formation.h"
 #include "team/core/team_state.h"
 #include "team/team_sim/team_world.h"
+#include "team/team_sim/validity_metrics.h"
 
 namespace naoloop::team_sim {
 
@@ -42,6 +47,10 @@ struct SyncMetrics {
   int messages_sent = 0;
   int message_budget = 0;
   int cycles_counted = 0;
+  ValidityFigures validity;
+  double messages_per_min = 0.0;
+  double bytes_per_message = 0.0;  // NaN: bytes not counted
+  int budget_exceeded = 0;
 };
 
 class SyncMetricsRecorder {
@@ -55,7 +64,10 @@ class SyncMetricsRecorder {
   // world's truth (for the Leader's distance to the ball).
   void record(const team::GameInfo& game, const std::array<std::optional<team::Assignment>, 6>& decisions,
               const WorldTruth& truth);
-  SyncMetrics finish(int messages_sent, int message_budget) const;
+  // The formation whose task lists say when the Defender is due (default_formation() unless set).
+  void set_formation(const team::Formation& formation) { validity_ = ValidityRecorder(cycle_s_, formation); }
+  // bytes_sent < 0: not counted; refused: sends the channel refused for the budget.
+  SyncMetrics finish(int messages_sent, int message_budget, long long bytes_sent = -1, int refused = 0) const;
 
  private:
   double cycle_s_, settle_s_, reach_m_, palang_duration_s_;
@@ -76,6 +88,7 @@ class SyncMetricsRecorder {
   std::array<double, 6> changed_s_{};
   double episode_start_s_ = -1.0;
   std::vector<double> leader_times_s_;
+  ValidityRecorder validity_;
 };
 
 }  // namespace naoloop::team_sim

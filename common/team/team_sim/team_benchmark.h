@@ -1,5 +1,7 @@
-// The in-process benchmark: both assignment methods at several packet-loss rates over several
-// seeds, the figures of `naoloop bench-team` (the DDS bench mirrors it with a process per robot).
+// The in-process benchmark: the assignment methods (claims, posts_roles, auction) at several
+// packet-loss rates over several seeds, the figures of `naoloop bench-team` (the DDS bench mirrors
+// it with a process per robot). Every run is the robots' own code on bytes through one channel
+// model, the GameController's packets lost at the same rate (in_process_run.h).
 #pragma once
 
 #include <map>
@@ -13,6 +15,8 @@
 namespace naoloop::team_sim {
 
 struct TeamBenchmarkConfig {
+  std::vector<team::AssignmentMethod> methods{
+      team::AssignmentMethod::kClaims, team::AssignmentMethod::kPostsRoles, team::AssignmentMethod::kAuction};
   std::vector<int> loss_percent{0, 10, 30, 50};
   int seeds = 3;              // seeds 1..seeds (the world's and the channel's)
   double duration_s = 300.0;  // per run (default_script)
@@ -33,9 +37,16 @@ TeamBenchmarkResult run_team_benchmark(const TeamBenchmarkConfig& config);
 // `--quick`: 2 seeds of 150 s (a few seconds of computing).
 TeamBenchmarkConfig quick_benchmark_config();
 
-// {"methods": {"posts_roles": {"by_loss": {"0": {sync_rate, flicker_per_min, cycles_without_leader,
-// cycles_two_leaders, cycles_two_keepers, leader_time_to_ball_s, budget_used, ...}}}, "auction": ...},
-// "config": {...}} — the interface of issue 14.
+// The figures of issue 28 for one run, by name: valid_claims_rate, one_leader_rate,
+// cycles_two_leaders, cycles_no_leader, longest_two_leader_s, reconverge_p50_s, reconverge_p95_s,
+// view_sync_rate, leader_view_sync, cycles_two_keepers, messages_per_min, bytes_per_message,
+// budget_exceeded; and two_leader_share (of PLAYING cycles), playing_cycles. NaN where undefined.
+std::map<std::string, double> issue_figures(const SyncMetrics& metrics);
+
+// {"methods": {"claims" | "posts_roles" | "auction": {"by_loss": {"0": S, ...}}}, "config": {...}}, S the
+// issue's figures (each the mean over the seeds' runs; "ci95": the half-width of the 95 % interval
+// of that mean, Student's t over the seeds; "reconverge_pooled_p95_s" over every event of every
+// seed) beside the figures of issue 14 (sync_rate, flicker_per_min, ...).
 nlohmann::json benchmark_json(const TeamBenchmarkResult& result);
 nlohmann::json metrics_json(const SyncMetrics& metrics);
 

@@ -110,16 +110,21 @@ cv::Mat draw_sync_vs_loss(const TeamBenchmarkResult& result) {
   frame.label_scale = 0.45;
   plot::draw_frame(img, frame);
   plot::text(img, "packet loss (%)", {w / 2 - 60, h - 15}, 0.5, kInk);
-  plot::text(img, "synchronisation rate against packet loss (in-process team)", {left, 25}, 0.55, kInk);
-  const cv::Scalar colours[2] = {cv::Scalar(200, 80, 0), cv::Scalar(0, 0, 200)};
+  plot::text(img, "view sync (thick) and valid claims (thin) against packet loss", {left, 25}, 0.55, kInk);
+  const cv::Scalar colours[3] = {cv::Scalar(200, 80, 0), cv::Scalar(0, 0, 200), cv::Scalar(0, 150, 0)};
   std::vector<plot::LegendEntry> legend;
   for (const auto& [method, by_loss] : result.mean) {
-    const cv::Scalar c = colours[legend.size() % 2];
-    std::vector<cv::Point> points;
-    for (const auto& [loss, m] : by_loss)
-      points.emplace_back(frame.x.to_px_int(loss), frame.y.to_px_int(m.sync_rate));
-    if (points.size() >= 2) cv::polylines(img, points, false, c, 2, cv::LINE_AA);
-    for (const cv::Point& at : points) cv::circle(img, at, 4, c, cv::FILLED, cv::LINE_AA);
+    const cv::Scalar c = colours[legend.size() % 3];
+    std::vector<cv::Point> sync, valid;
+    for (const auto& [loss, m] : by_loss) {
+      sync.emplace_back(frame.x.to_px_int(loss), frame.y.to_px_int(m.sync_rate));
+      valid.emplace_back(frame.x.to_px_int(loss), frame.y.to_px_int(m.validity.valid_claims_rate));
+    }
+    if (sync.size() >= 2) cv::polylines(img, sync, false, c, 2, cv::LINE_AA);
+    if (valid.size() >= 2) cv::polylines(img, valid, false, c, 1, cv::LINE_AA);
+    for (const cv::Point& at : sync) cv::circle(img, at, 4, c, cv::FILLED, cv::LINE_AA);
+    for (const cv::Point& at : valid)
+      cv::rectangle(img, at - cv::Point(3, 3), at + cv::Point(3, 3), c, cv::FILLED);
     legend.push_back({team::method_name(method), c});
   }
   plot::draw_legend(img, legend, {left + 20, h - bottom - 40});

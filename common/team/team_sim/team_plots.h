@@ -20,7 +20,8 @@ namespace naoloop::team_sim {
 cv::Mat draw_field_snapshot(const FieldSnapshot& snapshot, const team::FieldGeometry& field,
                             const std::string& title);
 
-// Sync rate (0..1) against loss (%) for each method of the result, one line per method.
+// View sync rate (thick, dots) and valid claims rate (thin, squares), 0..1, against loss (%) for each
+// method of the result.
 cv::Mat draw_sync_vs_loss(const TeamBenchmarkResult& result);
 
 // Writes a PNG; throws std::runtime_error when it cannot (the plotting library's one writer).

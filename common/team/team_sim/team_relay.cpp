@@ -3,12 +3,20 @@
 #include <algorithm>
 #include <tuple>
 
+#include "team/claims/claims_message.h"
 #include "team/spl/team_message.h"
 
 namespace naoloop::team_sim {
 
 TeamRelay::TeamRelay(const TeamRelayConfig& config)
-    : config_(config), socket_(spl::Endpoint{"127.0.0.1", 0}), rng_(config.seed * 7919 + 17) {}
+    : config_(config), socket_(spl::Endpoint{"127.0.0.1", 0}) {}
+
+void TeamRelay::set_robots(std::vector<spl::Endpoint> robots) {
+  robots_ = std::move(robots);
+  model_.emplace(ChannelConfig{config_.loss_rate, config_.delay_cycles, config_.message_budget,
+                               config_.seed * 7919 + 17},
+                 static_cast<int>(robots_.size()));
+}
 
 void TeamRelay::collect(std::uint64_t cycle) {
   struct Arrival {
@@ -22,7 +30,17 @@ void TeamRelay::collect(std::uint64_t cycle) {
       drops_.count(spl::DropReason::kWrongSize);
       continue;
     }
-    const auto parsed = spl::decode_team_message(d->bytes, config_.team, static_cast<int>(robots_.size()));
+    const int players = static_cast<int>(robots_.size());
+    if (d->bytes.size() >= 2 && d->bytes[0] == 'N' && d->bytes[1] == 'C') {  // the claims protocol's
+      const auto parsed = claims::decode_claims_message(d->bytes, config_.team, players);
+      if (!parsed.ok) {
+        drops_.count(parsed.reason);
+        continue;
+      }
+      arrivals.push_back({parsed.value.player, parsed.value.sequence, std::move(d->bytes)});
+      continue;
+    }
+    const auto parsed = spl::decode_team_message(d->bytes, config_.team, players);
     if (!parsed.ok) {
       drops_.count(parsed.reason);
       continue;
@@ -32,21 +50,11 @@ void TeamRelay::collect(std::uint64_t cycle) {
   std::sort(arrivals.begin(), arrivals.end(), [](const Arrival& a, const Arrival& b) {
     return std::tie(a.player, a.sequence) < std::tie(b.player, b.sequence);
   });
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  if (!model_) return;
+  std::vector<Delivery> deliveries;
   for (auto& a : arrivals) {
-    if (accepted_ >= config_.message_budget) {
-      ++over_budget_;
-      continue;
-    }
-    ++accepted_;
-    for (int receiver = 1; receiver <= static_cast<int>(robots_.size()); ++receiver) {
-      const double draw = uniform(rng_);  // drawn for every receiver, so losses do not shift
-      if (receiver != a.player && draw < config_.loss_rate) {
-        ++lost_;
-        continue;
-      }
-      pending_.push_back({cycle + 1 + static_cast<std::uint64_t>(config_.delay_cycles), receiver, a.bytes});
-    }
+    if (!model_->admit(a.player, cycle + 1, &deliveries)) continue;
+    for (const Delivery& d : deliveries) pending_.push_back({d.due_cycle, d.receiver, a.bytes});
   }
 }
 

@@ -240,6 +240,7 @@ void TeamWorld::step(const TeamDecisions& decisions) {
   if (gc_.info().state == GameState::kPlaying) step_ball(&goal_for_us, &goal_for_them);
   ++cycle_;
   gc_.advance(time_s(), goal_for_us, goal_for_them);
+  truth_.goalkeeper = gc_.goalkeeper();
   if (gc_.state_changed()) place_for_state();
   for (int side = 0; side < 2; ++side) {
     for (int p = 1; p <= team::kMaxPlayers; ++p) {

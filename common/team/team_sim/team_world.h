@@ -71,6 +71,7 @@ struct WorldTruth {                     // the test rig's only: never given to t
   std::array<RobotTruth, 6> opponents;  // [1..5], when WorldConfig::opponents
   double ball_x_m = 0.0, ball_y_m = 0.0, ball_vx_mps = 0.0, ball_vy_mps = 0.0;
   int goals_for = 0, goals_against = 0;
+  int goalkeeper = 1;  // the goalkeeper the GameController names (GameControllerModel::goalkeeper)
   int kicks = 0, passes = 0;
   double last_kick_s = -1.0;  // when the ball was last kicked by anyone (-1: never)
 };

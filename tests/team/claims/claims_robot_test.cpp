@@ -1,6 +1,7 @@
 // Five claims robots on a perfect channel: one Leader and one assignment for all; a penalised
 // Leader's claim passes on; a penalised keeper is replaced by the robot the GameController names;
-// a missed claim reaches a robot relayed by another; the budget's share is never exceeded.
+// a missed claim reaches a robot relayed by another; a proposal takes effect when heard back; the
+// budget's share is never exceeded.
 #include "team/claims/claims_robot.h"
 
 #include <gtest/gtest.h>
@@ -60,7 +61,7 @@ struct Team {
       if (!m) continue;
       ++sent;
       for (auto& r : robots) {
-        if (!deaf[static_cast<std::size_t>(r.player())]) r.on_message(*m, t);
+        if (!deaf[static_cast<std::size_t>(r.player())] || r.player() == p) r.on_message(*m, t);
       }
     }
     t += 0.1;
@@ -130,6 +131,24 @@ TEST(ClaimsRobot, AClaimMissedByOneRobotReachesItThroughAnother) {
   EXPECT_EQ(team.robots[4].claim().holder, 4);
   team.cycle();
   EXPECT_EQ(team.leaders(), 1);
+}
+
+TEST(ClaimsRobot, ATakenClaimTakesEffectWhenItsMessageIsHeardBack) {
+  ClaimsRobotConfig c;
+  c.player = 3;
+  ClaimsRobot robot(c);
+  Team team;  // for its GameController packet and perception
+  robot.on_game_controller(team.gc, 0.0);
+  team::Assignment a = robot.decide(team.perception[3], 0.0);
+  EXPECT_NE(a.role_of_player[3], Role::kLeader);  // proposed, not yet heard back
+  const auto m = robot.poll_send(0.0);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->leader.holder, 3);
+  EXPECT_EQ(robot.claim().holder, 0);
+  robot.on_message(*m, 0.1);
+  EXPECT_EQ(robot.claim().holder, 3);
+  a = robot.decide(team.perception[3], 0.1);
+  EXPECT_EQ(a.role_of_player[3], Role::kLeader);
 }
 
 TEST(ClaimsRobot, NeverSendsBeyondItsShareOfTheBudget) {

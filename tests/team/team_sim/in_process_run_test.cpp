@@ -29,7 +29,8 @@ TEST_P(InProcess, AgreesEveryCycleWithoutLoss) {
     EXPECT_DOUBLE_EQ(m.sync_rate, 1.0) << "seed " << seed;
     EXPECT_EQ(m.cycles_two_leaders, 0);
     EXPECT_EQ(m.cycles_two_keepers, 0);
-    EXPECT_EQ(m.cycles_without_leader, 0);
+    // The GameController's packets come twice a second: a penalised Leader is replaced at the next one.
+    EXPECT_LE(m.cycles_without_leader, 5);
     EXPECT_GT(m.cycles_counted, 500);
   }
 }

@@ -1,0 +1,47 @@
+// What a robot has heard from its team: the latest SPL team message (team_message.h) of every player
+// (its own broadcast, heard back, included), with when it arrived. A message with a sequence number
+// not newer than the one held (and the held one fresh) is stale and dropped; a sender silent for
+// restart_after_s may start again from any sequence number (it restarted).
+//
+// team() gives common/team/core's input: heard_age_s = now - arrival; the ball age stays as the
+// sender told it (make_snapshot adds the heard age once). The robot's own code: the in-process team
+// simulation runs it, and it is the table services/team/team_coordination's TeammateTable is to
+// become (that one adds the heard age to the ball age as well, so the snapshot counts it twice).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "team/core/team_state.h"
+#include "team/spl/team_message.h"
+
+namespace naoloop::spl {
+
+// A team message as common/team/core's TeammateState (heard_age_s 0; intention 8 and beyond: kNone).
+team::TeammateState state_of_message(const TeamMessage& message);
+
+class TeammateTable {
+ public:
+  explicit TeammateTable(double restart_after_s = 10.0) : restart_after_s_(restart_after_s) {}
+
+  // False (stale, or a player outside 1..5) if not newer than the message held for its player.
+  bool receive(const TeamMessage& message, double now_s);
+  // Every player heard, heard_age_s = now_s - arrival; `penalised` (index = player) from the
+  // GameController overrides the heard flag when `penalties_known`.
+  std::vector<team::TeammateState> team(double now_s, const std::array<bool, 6>& penalised,
+                                        bool penalties_known) const;
+  const std::optional<TeamMessage>& held(int player) const {
+    return held_[static_cast<std::size_t>(player)].message;
+  }
+
+ private:
+  struct Held {
+    std::optional<TeamMessage> message;
+    double received_s = 0.0;
+  };
+  double restart_after_s_;
+  std::array<Held, 6> held_{};
+};
+
+}  // namespace naoloop::spl

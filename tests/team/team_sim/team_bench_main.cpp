@@ -1,0 +1,87 @@
+// team_sim_bench: the in-process benchmark of issue 28 (team_benchmark.h) from the command line —
+// every method at 0, 10, 30 and 50 % loss over seeds 1..N, a table on stdout and the JSON of
+// `naoloop bench-team --json` without DDS.
+//
+//   team_sim_bench [--quick] [--seeds N] [--seconds S] [--json OUT] [--plots DIR] [--no-opponents]
+// --quick: 2 seeds of 150 s. Exit code 0, or 2 for a bad argument.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <string>
+
+#include "team/team_sim/team_benchmark.h"
+#include "team/team_sim/team_plots.h"
+
+namespace {
+
+using naoloop::team_sim::TeamBenchmarkConfig;
+
+struct Options {
+  TeamBenchmarkConfig bench;
+  std::string json_out, plots_dir;
+};
+
+bool parse(int argc, char** argv, Options* o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--quick") {
+      o->bench = naoloop::team_sim::quick_benchmark_config();
+    } else if (a == "--seeds" && has_value) {
+      o->bench.seeds = std::atoi(argv[++i]);
+    } else if (a == "--seconds" && has_value) {
+      o->bench.duration_s = std::atof(argv[++i]);
+    } else if (a == "--json" && has_value) {
+      o->json_out = argv[++i];
+    } else if (a == "--plots" && has_value) {
+      o->plots_dir = argv[++i];
+    } else if (a == "--no-opponents") {
+      o->bench.opponents = false;
+    } else {
+      std::cerr << "team_sim_bench: unknown or incomplete argument " << a << "\n";
+      return false;
+    }
+  }
+  return o->bench.seeds >= 1 && o->bench.duration_s >= 100.0;
+}
+
+void print_table(const nlohmann::json& j) {
+  const char* keys[] = {"valid_claims_rate",  "one_leader_rate",    "two_leader_share",
+                        "cycles_two_leaders", "cycles_no_leader",   "longest_two_leader_s",
+                        "reconverge_p50_s",   "reconverge_p95_s",   "view_sync_rate",
+                        "leader_view_sync",   "cycles_two_keepers", "messages_per_min",
+                        "bytes_per_message",  "budget_exceeded"};
+  std::cout << std::fixed << std::setprecision(3);
+  for (const auto& [method, r] : j.at("methods").items()) {
+    for (const auto& [loss, s] : r.at("by_loss").items()) {
+      std::cout << method << " loss " << loss << " %:";
+      for (const char* k : keys) {
+        std::cout << " " << k << "=";
+        if (s.at(k).is_null()) {
+          std::cout << "n/a";
+        } else {
+          std::cout << s.at(k).get<double>() << "+-"
+                    << (s.at("ci95").at(k).is_null() ? 0.0 : s.at("ci95").at(k).get<double>());
+        }
+      }
+      std::cout << " reconverge_pooled_p95_s=" << s.at("reconverge_pooled_p95_s") << "\n";
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (!parse(argc, argv, &o)) return 2;
+  const auto result = naoloop::team_sim::run_team_benchmark(o.bench);
+  const nlohmann::json j = naoloop::team_sim::benchmark_json(result);
+  print_table(j);
+  if (!o.json_out.empty()) std::ofstream(o.json_out) << j.dump(2) << "\n";
+  if (!o.plots_dir.empty())
+    naoloop::team_sim::write_png(o.plots_dir + "/rates_vs_loss.png",
+                                 naoloop::team_sim::draw_sync_vs_loss(result));
+  return 0;
+}
