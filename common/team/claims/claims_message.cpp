@@ -69,6 +69,7 @@ void write_agreement(spl::ByteWriter& out, const ClaimsMessage& m) {
   out.u16(m.leader.sequence);
   out.u16(static_cast<std::uint16_t>(quantise_unsigned(m.leader.time_to_ball_s, 100.0, 65535)));
   out.u8(static_cast<std::uint8_t>(quantise_unsigned(m.leader.info_age_s, 10.0, 255)));
+  out.u8(static_cast<std::uint8_t>(quantise_unsigned(m.leader.activate_in_s, 10.0, 255)));
   const PostsEpoch& e = m.posts;
   out.u16(e.epoch);
   out.u8(player_byte(e.authority));
@@ -78,6 +79,7 @@ void write_agreement(spl::ByteWriter& out, const ClaimsMessage& m) {
     const int task = e.post[static_cast<std::size_t>(p)];
     out.u8(static_cast<std::uint8_t>(task >= 0 && task < kMaxMessagePlayers ? task + 1 : 0));
   }
+  out.u8(static_cast<std::uint8_t>(quantise_unsigned(e.activate_in_s, 10.0, 255)));
   out.u8(player_byte(m.keeper));
 }
 
@@ -109,12 +111,14 @@ P read_fields(spl::ByteReader& in, int our_team, int max_player) {
   m.leader.sequence = in.u16();
   m.leader.time_to_ball_s = in.u16() / 100.0;
   m.leader.info_age_s = in.u8() / 10.0;
+  m.leader.activate_in_s = in.u8() / 10.0;
   m.posts.epoch = in.u16();
   const int authority = in.u8();
   const std::uint8_t situation = in.u8();
   const int epoch_leader = in.u8();
   std::array<int, 6> posts{};
   for (int p = 1; p <= kMaxMessagePlayers; ++p) posts[static_cast<std::size_t>(p)] = in.u8();
+  m.posts.activate_in_s = in.u8() / 10.0;
   const int keeper = in.u8();
   if (in.overrun()) return P::refuse(DropReason::kTruncated);
 

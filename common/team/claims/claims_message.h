@@ -1,11 +1,13 @@
-// The claims protocol's team message: what one robot tells its teammates, in 40 bytes (the league
+// The claims protocol's team message: what one robot tells its teammates, in 42 bytes (the league
 // allows 128 of the team's own payload, UDP broadcast on port 10000 + team number).
 //
 // Besides its own state, every message carries the sender's view of the two things the team must
 // agree on, so a message one robot missed reaches it relayed by any other: the Leader claim
 // (holder, claim sequence, the holder's time to the ball and how old that figure is) and the posts
 // of the newest epoch it knows (epoch, authority, situation, the Leader the posts were made for,
-// one post per player).
+// one post per player). A claim or an epoch can be scheduled: it takes effect `activates in` after
+// the message arrives (a relay carries what is left of the delay), so the robots that heard it —
+// first-hand or relayed — switch together.
 //
 // Wire layout, little-endian, packed, kClaimsMessageSize bytes:
 //   off size field              encoding                                     range accepted
@@ -28,12 +30,14 @@
 //   24  2    leader sequence    uint16 claim sequence (wraps; newer wins)
 //   26  2    leader time        uint16 in 0.01 s: the holder's time to ball
 //   28  1    leader info age    uint8 in 0.1 s: age of that time when sent (255: 25.5 s or more)
-//   29  2    epoch              uint16 posts epoch (wraps; newer wins)
-//   31  1    authority          player that made the epoch (0: no epoch yet)  0..max_player
-//   32  1    situation          bits 0-1 Situation, bit 2 Leader2 in the list; others 0
-//   33  1    epoch leader       the Leader the posts were made for (0: none)  0..max_player
-//   34  5    posts              players 1..5: task index + 1 in the epoch's task list (0: none)  0..5
-//   39  1    keeper             the goalkeeper as the sender's GameController says (0: none)
+//   29  1    leader activates   uint8 in 0.1 s: the claim takes effect this long after arrival
+//   30  2    epoch              uint16 posts epoch (wraps; newer wins)
+//   32  1    authority          player that made the epoch (0: no epoch yet)  0..max_player
+//   33  1    situation          bits 0-1 Situation, bit 2 Leader2 in the list; others 0
+//   34  1    epoch leader       the Leader the posts were made for (0: none)  0..max_player
+//   35  5    posts              players 1..5: task index + 1 in the epoch's task list (0: none)  0..5
+//   40  1    epoch activates    uint8 in 0.1 s: the epoch takes effect this long after arrival
+//   41  1    keeper             the goalkeeper as the sender's GameController says (0: none)
 // Field frame of common/team/core/team_state.h. Encoding saturates at the range limits; decoding
 // refuses values outside them.
 #pragma once
@@ -47,7 +51,7 @@
 
 namespace naoloop::claims {
 
-inline constexpr std::size_t kClaimsMessageSize = 40;
+inline constexpr std::size_t kClaimsMessageSize = 42;
 inline constexpr std::uint8_t kClaimsMessageVersion = 1;
 inline constexpr int kMaxMessagePlayers = 5;       // posts are carried for players 1..5
 inline constexpr double kTimeToBallMax_s = 655.0;  // encoded times saturate here
@@ -58,7 +62,8 @@ struct LeaderClaim {
   int holder = 0;              // 0: no claim
   std::uint16_t sequence = 0;  // newer (wrapping) wins; equal: the lower holder
   double time_to_ball_s = kTimeToBallMax_s;
-  double info_age_s = 0.0;  // how old time_to_ball_s is (at sending / now)
+  double info_age_s = 0.0;     // how old time_to_ball_s is (at sending / now)
+  double activate_in_s = 0.0;  // takes effect this long after arrival (0: now)
 };
 
 struct PostsEpoch {
@@ -68,6 +73,7 @@ struct PostsEpoch {
   bool leader2 = false;
   int leader = 0;                                   // the Leader these posts were made for
   std::array<int, 6> post{-1, -1, -1, -1, -1, -1};  // [player]: task index, -1 none ([0] unused)
+  double activate_in_s = 0.0;                       // takes effect this long after arrival (0: now)
 };
 
 struct ClaimsMessage {

@@ -50,31 +50,78 @@ void ClaimsRobot::on_game_controller(const spl::GameControlData& data, double no
 }
 
 void ClaimsRobot::note_agreement(const ClaimsMessage& m, double now_s) {
-  const bool behind = supersedes(claim_, m.leader) || epoch_newer(epoch_, m.posts);
+  const bool behind = supersedes(newest_claim(), m.leader) || epoch_newer(newest_epoch(), m.posts);
   if (behind && !relay_) {
     relay_ = true;
     relay_due_s_ = now_s + config_.relay_delay_s * config_.player;
-  } else if (!behind && relay_ && same_claim(claim_, m.leader) && same_epoch(epoch_, m.posts)) {
+  } else if (!behind && relay_ && same_claim(newest_claim(), m.leader) &&
+             same_epoch(newest_epoch(), m.posts)) {
     relay_ = false;  // another teammate relayed it already
   }
 }
 
-void ClaimsRobot::merge(const ClaimsMessage& m, double now_s) {
-  const double stamp_s = now_s - m.leader.info_age_s;
-  if (supersedes(m.leader, claim_)) {
-    if (claim_.holder == config_.player && m.leader.holder != config_.player) {
+void ClaimsRobot::merge_claim(const LeaderClaim& c, double now_s) {
+  const double stamp_s = now_s - c.info_age_s;
+  if (supersedes(c, newest_claim())) {
+    if (c.activate_in_s > 0.0) {
+      scheduled_claim_ = c;
+      scheduled_claim_->activate_in_s = 0.0;
+      claim_due_s_ = now_s + c.activate_in_s;
+    } else {
+      claim_ = c;
+      claim_stamp_s_ = stamp_s;
+      scheduled_claim_.reset();
+    }
+  } else if (same_claim(c, claim_) && stamp_s > claim_stamp_s_ && claim_.holder != config_.player) {
+    claim_.time_to_ball_s = c.time_to_ball_s;
+    claim_stamp_s_ = stamp_s;
+  }
+  if (proposed_claim_ && !supersedes(*proposed_claim_, newest_claim()))
+    proposed_claim_.reset();  // heard or beaten
+}
+
+void ClaimsRobot::merge_epoch(const PostsEpoch& e, double now_s) {
+  if (epoch_newer(e, newest_epoch())) {
+    if (e.activate_in_s > 0.0) {
+      scheduled_epoch_ = e;
+      scheduled_epoch_->activate_in_s = 0.0;
+      epoch_due_s_ = now_s + e.activate_in_s;
+    } else {
+      epoch_ = e;
+      scheduled_epoch_.reset();
+    }
+  }
+  if (proposed_epoch_ && !epoch_newer(*proposed_epoch_, newest_epoch())) proposed_epoch_.reset();
+}
+
+void ClaimsRobot::activate_due(double now_s) {
+  if (scheduled_claim_ && now_s >= claim_due_s_ - 1e-9) {
+    if (claim_.holder == config_.player && scheduled_claim_->holder != config_.player) {
       urgent_ = true;  // gave up the claim
       policy_.on_urgent(now_s);
     }
-    claim_ = m.leader;
-    claim_stamp_s_ = stamp_s;
-  } else if (same_claim(m.leader, claim_) && stamp_s > claim_stamp_s_ && claim_.holder != config_.player) {
-    claim_.time_to_ball_s = m.leader.time_to_ball_s;
-    claim_stamp_s_ = stamp_s;
+    claim_ = *scheduled_claim_;
+    claim_stamp_s_ = now_s;
+    scheduled_claim_.reset();
   }
-  if (proposed_claim_ && !supersedes(*proposed_claim_, claim_)) proposed_claim_.reset();  // adopted or beaten
-  if (epoch_newer(m.posts, epoch_)) epoch_ = m.posts;
-  if (proposed_epoch_ && !epoch_newer(*proposed_epoch_, epoch_)) proposed_epoch_.reset();
+  if (scheduled_epoch_ && now_s >= epoch_due_s_ - 1e-9) {
+    epoch_ = *scheduled_epoch_;
+    scheduled_epoch_.reset();
+  }
+}
+
+void ClaimsRobot::merge(const ClaimsMessage& m, double now_s) {
+  const LeaderClaim before_claim = newest_claim();
+  const PostsEpoch before_epoch = newest_epoch();
+  merge_claim(m.leader, now_s);
+  merge_epoch(m.posts, now_s);
+  // A claim or epoch first heard from its originator is passed on once (the first relay cancels
+  // the others'), so a robot that missed the original hears it again soon.
+  const bool news = !same_claim(before_claim, newest_claim()) || !same_epoch(before_epoch, newest_epoch());
+  if (news && m.player != config_.player && config_.relay_news && !relay_) {
+    relay_ = true;
+    relay_due_s_ = now_s + config_.relay_delay_s * config_.player;
+  }
 }
 
 void ClaimsRobot::on_message(const ClaimsMessage& m, double now_s) {
@@ -137,8 +184,10 @@ void ClaimsRobot::update_claim(const TeamFrame& frame, double own_time_s, double
     claim_stamp_s_ = now_s;
     return;
   }
-  if (proposed_claim_) return;  // waiting to hear it back
+  if (proposed_claim_ && now_s - proposed_s_ > config_.proposal_timeout_s) proposed_claim_.reset();  // unsent
+  if (proposed_claim_ || scheduled_claim_) return;  // a claim on its way
   const bool valid = contains(frame.field_players, claim_.holder);
+  if (valid) claim_valid_s_ = now_s;
   std::vector<RivalTime> rivals;
   for (int p : frame.field_players) {
     if (p == self) continue;
@@ -149,8 +198,11 @@ void ClaimsRobot::update_claim(const TeamFrame& frame, double own_time_s, double
   current.info_age_s = now_s - claim_stamp_s_;
   const double bonus_s = frame.ready ? config_.formation.hysteresis.leader_bonus_ready_s
                                      : config_.formation.hysteresis.leader_bonus_s;
-  if (decide_claim(current, valid, self, own_time_s, bonus_s, rivals).take) {
-    proposed_claim_ = next_claim(claim_, self, own_time_s);
+  const ClaimWait wait{now_s - claim_valid_s_, config_.claim_wait_per_rank_s};
+  if (decide_claim(current, valid, self, own_time_s, bonus_s, rivals, wait).take) {
+    proposed_claim_ = next_claim(newest_claim(), self, own_time_s);
+    proposed_claim_->activate_in_s = valid ? config_.handover_delay_s : 0.0;
+    proposed_s_ = now_s;
     urgent_ = true;
     policy_.on_urgent(now_s);
   }
@@ -184,11 +236,16 @@ bool ClaimsRobot::leader2_rule(const TeamFrame& frame) const {
 }
 
 void ClaimsRobot::update_epoch(const TeamFrame& frame, double now_s) {
-  if (gc_.lowest_in_play() != config_.player || proposed_epoch_) return;
+  if (gc_.lowest_in_play() != config_.player || proposed_epoch_ || scheduled_epoch_) return;
   const bool leader2 = leader2_rule(frame);
   std::vector<int> members = frame.field_players;
-  const bool forced = epoch_.authority == 0 || epoch_.situation != static_cast<int>(frame.situation) ||
-                      epoch_.leader2 != leader2 || epoch_members(epoch_) != members;
+  // A stale epoch (another situation, Leader2 rule or team) still resolves to a valid assignment,
+  // the same on every robot that knows the same; it is re-planned once the GameController's change
+  // has reached the team (stale_replan_s), so the robots do not switch twice.
+  const bool stale = epoch_.situation != static_cast<int>(frame.situation) || epoch_.leader2 != leader2 ||
+                     epoch_members(epoch_) != members;
+  if (!stale) stale_since_s_ = now_s;
+  const bool forced = epoch_.authority == 0 || (stale && now_s - stale_since_s_ >= config_.stale_replan_s);
   if (!forced && now_s - epoch_made_s_ < config_.min_epoch_interval_s) return;
   const auto known = states(now_s);
   PostsEpoch plan = plan_posts(config_.formation, frame, leader2, known, epoch_);
@@ -202,6 +259,7 @@ void ClaimsRobot::update_epoch(const TeamFrame& frame, double now_s) {
   }
   plan.epoch = static_cast<std::uint16_t>(epoch_.epoch + 1);
   plan.authority = config_.player;
+  plan.activate_in_s = epoch_.authority == 0 ? 0.0 : config_.epoch_delay_s;
   proposed_epoch_ = plan;
   epoch_made_s_ = now_s;
   urgent_ = true;
@@ -213,6 +271,7 @@ team::Assignment ClaimsRobot::decide(const team::TeammateState& perception, doub
   own_.player = config_.player;
   own_.heard_age_s = 0.0;
   if (!gc_.known()) return last_ = team::Assignment{};
+  activate_due(now_s);
   TeamFrame frame = frame_for(now_s);
   own_time_s_ = own_time_to_leader_place_s(frame);
   update_claim(frame, own_time_s_, now_s);
@@ -238,10 +297,24 @@ ClaimsMessage ClaimsRobot::build_message(double now_s) const {
   m.ball_age_s = own_.ball_age_s;
   m.own_role = static_cast<std::uint8_t>(last_.role_of_player[static_cast<std::size_t>(config_.player)]);
   m.own_time_to_ball_s = own_time_s_;
-  m.leader = proposed_claim_ ? *proposed_claim_ : claim_;
-  m.leader.info_age_s = proposed_claim_ ? 0.0 : std::max(0.0, now_s - claim_stamp_s_);
-  if (proposed_claim_) m.leader.time_to_ball_s = std::min(own_time_s_, kTimeToBallMax_s);
-  m.posts = proposed_epoch_ ? *proposed_epoch_ : epoch_;
+  if (proposed_claim_) {
+    m.leader = *proposed_claim_;
+    m.leader.time_to_ball_s = std::min(own_time_s_, kTimeToBallMax_s);
+  } else if (scheduled_claim_) {
+    m.leader = *scheduled_claim_;
+    m.leader.activate_in_s = std::max(0.1, claim_due_s_ - now_s);
+  } else {
+    m.leader = claim_;
+    m.leader.info_age_s = std::max(0.0, now_s - claim_stamp_s_);
+  }
+  if (proposed_epoch_) {
+    m.posts = *proposed_epoch_;
+  } else if (scheduled_epoch_) {
+    m.posts = *scheduled_epoch_;
+    m.posts.activate_in_s = std::max(0.1, epoch_due_s_ - now_s);
+  } else {
+    m.posts = epoch_;
+  }
   m.keeper = gc_.keeper();
   return m;
 }

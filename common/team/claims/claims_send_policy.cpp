@@ -9,29 +9,35 @@ void ClaimsSendPolicy::on_urgent(double now_s) {
   for (double after_s : config_.repeat_after_s) repeats_due_s_.push_back(now_s + after_s);
 }
 
+void ClaimsSendPolicy::accrue(double now_s, const spl::MessageBudget& budget, double secs_left) {
+  const double dt_s = accrued_once_ ? std::max(0.0, now_s - last_accrual_s_) : 0.0;
+  if (!accrued_once_) tokens_ = config_.burst;  // a robot starts with a full bucket
+  accrued_once_ = true;
+  last_accrual_s_ = now_s;
+  if (!budget.known()) return;
+  const double remaining = budget.remaining() - budget.sent_since_update();
+  const double rate_per_s = std::max(0.0, remaining) / (config_.team_size * std::max(1.0, secs_left));
+  tokens_ = std::min(config_.burst, tokens_ + dt_s * rate_per_s);
+}
+
 bool ClaimsSendPolicy::should_send(const SendEvents& events, double now_s, const spl::MessageBudget& budget,
                                    double secs_left) {
+  accrue(now_s, budget, secs_left);
   if (!budget.allows_send()) return false;
   const double since_s = now_s - last_sent_s_;
   if (has_sent_ && since_s < config_.min_interval_s - 1e-9) return false;
-  if (!budget.known()) return events.urgent || !has_sent_ || since_s >= config_.heartbeat_s;
-  const double remaining = budget.remaining() - budget.sent_since_update();
-  if (remaining < 1) return false;
-  const double team = config_.team_size;
-  const double stretch_s = team * std::max(0.0, secs_left) / remaining;
-  const double beat_s = std::max(events.holder ? config_.leader_refresh_s : config_.heartbeat_s, stretch_s);
-  if (!has_sent_ || since_s >= beat_s - 1e-9) return true;
   const bool repeat_due = !repeats_due_s_.empty() && now_s >= repeats_due_s_.front() - 1e-9;
-  if (events.urgent || repeat_due) return true;
-  if (!events.relay && !events.changed) return false;
-  // Every robot's heartbeats to the end (the holder's faster refresh included).
-  const double reserve = secs_left * ((team - 1) / config_.heartbeat_s + 1.0 / config_.leader_refresh_s);
-  return remaining - 1 >= reserve;
+  const double beat_s = events.holder ? config_.leader_refresh_s : config_.heartbeat_s;
+  const bool beat_due = !has_sent_ || since_s >= beat_s - 1e-9;
+  if (!budget.known()) return events.urgent || repeat_due || beat_due;
+  if (events.urgent || repeat_due || beat_due) return tokens_ >= 1.0;
+  return (events.relay || events.changed) && tokens_ >= config_.event_tokens;
 }
 
 void ClaimsSendPolicy::on_sent(double now_s) {
   has_sent_ = true;
   last_sent_s_ = now_s;
+  tokens_ = std::max(0.0, tokens_ - 1.0);
   while (!repeats_due_s_.empty() && repeats_due_s_.front() <= now_s + 1e-9)
     repeats_due_s_.erase(repeats_due_s_.begin());
 }

@@ -4,12 +4,14 @@
 //   - urgent: this robot took or gave up the Leader claim, or made a new posts epoch; the message
 //     is repeated at repeat_after_s (each entry once) so one loss does not hide it;
 //   - relay: a teammate's message showed it holds an older claim or epoch than this robot;
-//   - the Leader's time to the ball changed by more than time_change_s since its last message, or
-//     this robot fell or stood up;
-//   - heartbeat: leader_refresh_s for the claim's holder, heartbeat_s for the others.
-// Pacing: never two messages within min_interval_s; heartbeats stretch to team_size * secs_left /
-// remaining when the remaining budget would not last; events other than urgent ones are sent only
-// while the budget after them still covers every robot's heartbeats to the end. The hard limit is
+//   - changed: the Leader's time to the ball changed by more than time_change_s since its last
+//     message, or this robot fell or stood up;
+//   - heartbeat: every leader_refresh_s for the claim's holder, heartbeat_s for the others.
+// Pacing: tokens accrue at this robot's share of the pace that spends the remaining budget evenly
+// to the end, remaining / (team_size * secs_left) per second (the GameController's remaining
+// budget, so what a quiet teammate leaves raises everyone's pace), up to `burst`; every message
+// spends one. Urgent messages, repeats and heartbeats need one token, relays and changes
+// event_tokens. Never two messages within min_interval_s. The hard limit is
 // spl::MessageBudget::allows_send() (this robot's share of what the GameController last announced).
 #pragma once
 
@@ -21,10 +23,12 @@ namespace naoloop::claims {
 
 struct ClaimsSendConfig {
   double min_interval_s = 0.3;
-  double heartbeat_s = 10.0;
-  double leader_refresh_s = 3.0;
+  double heartbeat_s = 12.0;
+  double leader_refresh_s = 4.0;
   double time_change_s = 1.5;
   std::vector<double> repeat_after_s{0.3, 1.0};
+  double burst = 4.0;
+  double event_tokens = 1.0;  // tokens a relay or a change needs (more keeps some for urgent ones)
   int team_size = 5;
 };
 
@@ -42,15 +46,21 @@ class ClaimsSendPolicy {
   // Whether to send now. budget: this robot's share; secs_left: the game's remaining seconds.
   bool should_send(const SendEvents& events, double now_s, const spl::MessageBudget& budget,
                    double secs_left);
-  // Records a message sent at now_s.
+  // Records a message sent at now_s (spends a token).
   void on_sent(double now_s);
   // Notes an urgent event at now_s (schedules its repeats).
   void on_urgent(double now_s);
+  double tokens() const { return tokens_; }
 
  private:
+  void accrue(double now_s, const spl::MessageBudget& budget, double secs_left);
+
   ClaimsSendConfig config_;
   bool has_sent_ = false;
   double last_sent_s_ = -1e9;
+  double tokens_ = -1.0;  // set to burst at the first accrual
+  bool accrued_once_ = false;
+  double last_accrual_s_ = 0.0;
   std::vector<double> repeats_due_s_;
 };
 

@@ -21,7 +21,7 @@ bool supersedes(const LeaderClaim& a, const LeaderClaim& b) {
 }
 
 ClaimDecision decide_claim(const LeaderClaim& current, bool current_valid, int self, double own_time_s,
-                           double bonus_s, const std::vector<RivalTime>& rivals) {
+                           double bonus_s, const std::vector<RivalTime>& rivals, const ClaimWait& wait) {
   ClaimDecision d;
   if (current_valid && current.holder == self) return d;  // held already
   if (current_valid) {
@@ -29,11 +29,12 @@ ClaimDecision decide_claim(const LeaderClaim& current, bool current_valid, int s
     d.take = own_time_s + bonus_s < holder_now_s;
     return d;
   }
-  d.take = true;
+  int faster = 0;
   for (const RivalTime& r : rivals) {
     if (r.player == self) continue;
-    if (r.time_to_ball_s < own_time_s || (r.time_to_ball_s == own_time_s && r.player < self)) d.take = false;
+    if (r.time_to_ball_s < own_time_s || (r.time_to_ball_s == own_time_s && r.player < self)) ++faster;
   }
+  d.take = faster == 0 || wait.invalid_for_s >= faster * wait.wait_per_rank_s - 1e-9;
   return d;
 }
 

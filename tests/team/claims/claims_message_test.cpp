@@ -1,4 +1,4 @@
-// The claims message: 40 bytes, a quantised round trip, hostile packets refused by reason.
+// The claims message: 42 bytes, a quantised round trip, hostile packets refused by reason.
 #include "team/claims/claims_message.h"
 
 #include <gtest/gtest.h>
@@ -27,13 +27,14 @@ ClaimsMessage sample() {
   m.ball_y_m = -2.9996;
   m.ball_age_s = 1.26;
   m.own_time_to_ball_s = 12.345;
-  m.leader = {3, 40000, 7.5, 1.2};
+  m.leader = {3, 40000, 7.5, 1.2, 0.8};
   m.posts.epoch = 65534;
   m.posts.authority = 1;
   m.posts.situation = 3;
   m.posts.leader2 = true;
   m.posts.leader = 3;
   m.posts.post = {-1, -1, 2, 0, 4, 1};
+  m.posts.activate_in_s = 1.5;
   m.keeper = 1;
   return m;
 }
@@ -62,6 +63,8 @@ TEST(ClaimsMessage, FitsTheLeaguesLimitAndRoundTripsWithinItsQuantisation) {
   EXPECT_EQ(m.leader.sequence, 40000);
   EXPECT_NEAR(m.leader.time_to_ball_s, 7.5, 0.005);
   EXPECT_NEAR(m.leader.info_age_s, 1.2, 0.05);
+  EXPECT_NEAR(m.leader.activate_in_s, 0.8, 0.05);
+  EXPECT_NEAR(m.posts.activate_in_s, 1.5, 0.05);
   EXPECT_EQ(m.posts.epoch, 65534);
   EXPECT_EQ(m.posts.authority, 1);
   EXPECT_EQ(m.posts.situation, 3);
@@ -104,9 +107,9 @@ TEST(ClaimsMessage, RefusesEachMalformedFieldByReason) {
       {4, 0, DropReason::kBadPlayer},    {4, 6, DropReason::kBadPlayer},
       {7, 4, DropReason::kFieldRange},   {9, 0x7f, DropReason::kFieldRange},
       {15, 9, DropReason::kFieldRange},  {23, 6, DropReason::kFieldRange},
-      {31, 9, DropReason::kFieldRange},  {32, 8, DropReason::kFieldRange},
-      {33, 7, DropReason::kFieldRange},  {36, 6, DropReason::kFieldRange},
-      {39, 6, DropReason::kFieldRange},
+      {32, 9, DropReason::kFieldRange},  {33, 8, DropReason::kFieldRange},
+      {34, 7, DropReason::kFieldRange},  {37, 6, DropReason::kFieldRange},
+      {41, 6, DropReason::kFieldRange},
   };
   for (const Case& c : cases) {
     auto bytes = good;
@@ -119,7 +122,7 @@ TEST(ClaimsMessage, RefusesEachMalformedFieldByReason) {
 
 TEST(ClaimsMessage, RefusesShortLongAndUnseenBallWithCoordinates) {
   auto bytes = encode_claims_message(sample());
-  for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{39}}) {
+  for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{2}, std::size_t{41}}) {
     const auto p = decode_claims_message(bytes.data(), n, 12, 5);
     EXPECT_EQ(p.reason, DropReason::kTruncated) << n;
   }

@@ -33,6 +33,8 @@ struct Team {
     gc.teams[1].team_number = 2;
     gc.teams[0].goalkeeper = 1;
     gc.teams[0].message_budget = 1200;
+    gc.first_half = false;
+    gc.secs_remaining = 120;  // a pace of 2 messages per second per robot
     gc.state = spl::GcState::kPlaying;
     gc.kicking_team = 2;
     const double xs[6] = {0, -4.2, -2.8, 0.3, -1.1, 1.5};
@@ -123,7 +125,7 @@ TEST(ClaimsRobot, AClaimMissedByOneRobotReachesItThroughAnother) {
   team.deaf[5] = true;
   team.perception[4].pose = {0.5, 0.0, 0.0};  // player 4 now right at the ball
   team.perception[3].pose = {-2.5, 2.5, 0.0};
-  for (int k = 0; k < 10; ++k) team.cycle();
+  for (int k = 0; k < 25; ++k) team.cycle();  // the handover is scheduled 1 s after the claim
   EXPECT_EQ(team.decisions[4].role_of_player[4], Role::kLeader);
   EXPECT_NE(team.robots[4].claim().holder, 4);  // player 5 missed it
   team.deaf[5] = false;
@@ -157,7 +159,8 @@ TEST(ClaimsRobot, NeverSendsBeyondItsShareOfTheBudget) {
   team.cycle();
   team.gc_silent = true;
   for (int k = 0; k < 100; ++k) team.cycle();
-  EXPECT_EQ(team.sent, 10);  // every robot spent its share (heartbeats), none more
+  EXPECT_LE(team.sent, 10);  // no robot beyond its share of 2
+  EXPECT_GE(team.sent, 5);
   team.gc_silent = false;
   team.gc.teams[0].message_budget = 0;
   const int before = team.sent;

@@ -41,6 +41,10 @@ TEST(LeaderClaim, WithoutAValidClaimTheFastestTakesItTiesToTheLowerPlayer) {
   EXPECT_TRUE(decide_claim(stale, false, 3, 3.0, 2.0, rivals).take);
   EXPECT_FALSE(decide_claim(stale, false, 4, 3.0, 2.0, rivals).take);
   EXPECT_FALSE(decide_claim(stale, false, 2, 4.0, 2.0, rivals).take);
+  // Those believed slower step in after waiting their rank's turn (the rivals' times may be old).
+  EXPECT_FALSE(decide_claim(stale, false, 2, 4.0, 2.0, rivals, {0.9, 0.5}).take);  // two faster: 1 s
+  EXPECT_TRUE(decide_claim(stale, false, 2, 4.0, 2.0, rivals, {1.0, 0.5}).take);
+  EXPECT_TRUE(decide_claim(stale, false, 4, 3.0, 2.0, rivals, {0.5, 0.5}).take);
   const LeaderClaim next = next_claim(stale, 3, 3.0);
   EXPECT_EQ(next.holder, 3);
   EXPECT_EQ(next.sequence, 11);

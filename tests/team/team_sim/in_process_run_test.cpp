@@ -108,6 +108,46 @@ TEST_P(InProcess, RepeatsForASeed) {
   EXPECT_EQ(a.messages_sent, b.messages_sent);
 }
 
+// The claims method (common/team/claims) in the same world: whole agreement without loss; a
+// penalised keeper replaced by the player the GameController names; claims that stay valid more
+// often than the TaskAssigner methods' under loss; the budget never exceeded.
+TEST(InProcessClaims, AgreesWithoutLossAndReplacesThePenalisedKeeperAsTheGameControllerSays) {
+  InProcessConfig c = config(AssignmentMethod::kClaims, 0.0, 1);
+  InProcessTeam team(c);
+  int named = 0, in_goal = 0;
+  while (!team.finished()) {
+    team.step();
+    if (!team.world().truth().ours[1].penalised) continue;
+    const int keeper = team.world().truth().goalkeeper;
+    ASSERT_NE(keeper, 1);
+    ++named;
+    const auto& d = team.decisions()[static_cast<std::size_t>(keeper)];
+    if (d && d->role_of_player[static_cast<std::size_t>(keeper)] == team::Role::kGoalKeeper) ++in_goal;
+  }
+  EXPECT_GT(named, 100);
+  EXPECT_GT(in_goal, named - 10);  // from the GameController's next packet on
+  const SyncMetrics m = team.metrics();
+  EXPECT_DOUBLE_EQ(m.sync_rate, 1.0);
+  EXPECT_EQ(m.cycles_two_leaders, 0);
+  EXPECT_EQ(m.cycles_two_keepers, 0);
+  EXPECT_EQ(m.budget_exceeded, 0);
+  EXPECT_GT(m.validity.valid_claims_rate, 0.97);
+}
+
+TEST(InProcessClaims, StayValidMoreOftenThanTheTaskAssignerUnderLoss) {
+  double claims = 0, posts_roles = 0;
+  for (std::uint64_t seed : {1u, 2u}) {
+    const SyncMetrics a = run_in_process(config(AssignmentMethod::kClaims, 0.3, seed)).metrics;
+    const SyncMetrics b = run_in_process(config(AssignmentMethod::kPostsRoles, 0.3, seed)).metrics;
+    EXPECT_EQ(a.budget_exceeded, 0);
+    EXPECT_DOUBLE_EQ(a.bytes_per_message, 42.0);
+    EXPECT_DOUBLE_EQ(b.bytes_per_message, 27.0);
+    claims += a.validity.valid_claims_rate;
+    posts_roles += b.validity.valid_claims_rate;
+  }
+  EXPECT_GT(claims, posts_roles + 0.2);
+}
+
 INSTANTIATE_TEST_SUITE_P(Team, InProcess,
                          ::testing::Values(AssignmentMethod::kPostsRoles, AssignmentMethod::kAuction),
                          [](const auto& info) { return std::string(team::method_name(info.param)); });
