@@ -115,10 +115,11 @@ void ClaimsRobot::merge(const ClaimsMessage& m, double now_s) {
   const PostsEpoch before_epoch = newest_epoch();
   merge_claim(m.leader, now_s);
   merge_epoch(m.posts, now_s);
-  // A claim or epoch first heard from its originator is passed on once (the first relay cancels
-  // the others'), so a robot that missed the original hears it again soon.
+  // A claim or epoch newly heard is passed on once by robots with tokens to spare (the first relay
+  // cancels the others'), so a robot that missed the original hears it again soon.
   const bool news = !same_claim(before_claim, newest_claim()) || !same_epoch(before_epoch, newest_epoch());
-  if (news && m.player != config_.player && config_.relay_news && !relay_) {
+  if (news && m.player != config_.player && config_.relay_news && !relay_ &&
+      policy_.tokens() >= config_.relay_news_tokens) {
     relay_ = true;
     relay_due_s_ = now_s + config_.relay_delay_s * config_.player;
   }
@@ -130,8 +131,8 @@ void ClaimsRobot::on_message(const ClaimsMessage& m, double now_s) {
     return;
   }
   if (!table_.receive(m, now_s)) return;
+  note_agreement(m, now_s);  // against what this robot knew before the message
   merge(m, now_s);
-  note_agreement(m, now_s);
 }
 
 TeamFrame ClaimsRobot::frame_for(double now_s) const {
@@ -327,6 +328,7 @@ std::optional<ClaimsMessage> ClaimsRobot::poll_send(double now_s) {
     return std::nullopt;
   SendEvents e;
   e.holder = claim_.holder == config_.player;
+  e.authority = gc_.lowest_in_play() == config_.player;
   e.urgent = urgent_;
   e.relay = relay_ && now_s >= relay_due_s_ - 1e-9;
   e.changed = own_.fallen != last_sent_fallen_ ||

@@ -53,8 +53,9 @@ struct ClaimsRobotConfig {
   double relay_delay_s = 0.15;
   double claim_wait_per_rank_s = 0.5;  // leader_claim.h: ClaimWait
   bool relay_news = true;  // pass a newly heard claim or epoch on once (the first relay cancels the rest)
-  double handover_delay_s = 1.0;
-  double epoch_delay_s = 1.0;
+  double relay_news_tokens = 3.0;  // only with this many send tokens left (claims_send_policy.h)
+  double handover_delay_s = 1.5;
+  double epoch_delay_s = 1.5;
   double stale_replan_s = 3.0;      // an epoch stale since this long is re-planned
   double proposal_timeout_s = 0.5;  // a claim not sent within this is dropped (decided again)
 };

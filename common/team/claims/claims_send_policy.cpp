@@ -9,20 +9,27 @@ void ClaimsSendPolicy::on_urgent(double now_s) {
   for (double after_s : config_.repeat_after_s) repeats_due_s_.push_back(now_s + after_s);
 }
 
-void ClaimsSendPolicy::accrue(double now_s, const spl::MessageBudget& budget, double secs_left) {
+void ClaimsSendPolicy::accrue(double now_s, const spl::MessageBudget& budget, double secs_left,
+                              double weight) {
   const double dt_s = accrued_once_ ? std::max(0.0, now_s - last_accrual_s_) : 0.0;
   if (!accrued_once_) tokens_ = config_.burst;  // a robot starts with a full bucket
   accrued_once_ = true;
   last_accrual_s_ = now_s;
   if (!budget.known()) return;
   const double remaining = budget.remaining() - budget.sent_since_update();
-  const double rate_per_s = std::max(0.0, remaining) / (config_.team_size * std::max(1.0, secs_left));
+  const double rate_per_s =
+      weight * std::max(0.0, remaining) / (config_.team_size * std::max(1.0, secs_left));
   tokens_ = std::min(config_.burst, tokens_ + dt_s * rate_per_s);
 }
 
 bool ClaimsSendPolicy::should_send(const SendEvents& events, double now_s, const spl::MessageBudget& budget,
                                    double secs_left) {
-  accrue(now_s, budget, secs_left);
+  // The holder and the authority at speaker_weight; the others share what is left (at most two speakers).
+  const double team = config_.team_size;
+  const double quiet_weight =
+      std::max(0.1, (team - 2.0 * config_.speaker_weight) / std::max(1.0, team - 2.0));
+  const int speaking = (events.holder ? 1 : 0) + (events.authority ? 1 : 0);
+  accrue(now_s, budget, secs_left, speaking > 0 ? config_.speaker_weight * speaking : quiet_weight);
   if (!budget.allows_send()) return false;
   const double since_s = now_s - last_sent_s_;
   if (has_sent_ && since_s < config_.min_interval_s - 1e-9) return false;

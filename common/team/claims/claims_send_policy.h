@@ -9,7 +9,9 @@
 //   - heartbeat: every leader_refresh_s for the claim's holder, heartbeat_s for the others.
 // Pacing: tokens accrue at this robot's share of the pace that spends the remaining budget evenly
 // to the end, remaining / (team_size * secs_left) per second (the GameController's remaining
-// budget, so what a quiet teammate leaves raises everyone's pace), up to `burst`; every message
+// budget, so what a quiet teammate leaves raises everyone's pace), speaker_weight times that for the
+// claim's holder and the posts' authority, who speak most (the others' weight is what leaves the
+// team's sum at team_size), up to `burst`; every message
 // spends one. Urgent messages, repeats and heartbeats need one token, relays and changes
 // event_tokens. Never two messages within min_interval_s. The hard limit is
 // spl::MessageBudget::allows_send() (this robot's share of what the GameController last announced).
@@ -26,17 +28,19 @@ struct ClaimsSendConfig {
   double heartbeat_s = 12.0;
   double leader_refresh_s = 4.0;
   double time_change_s = 1.5;
-  std::vector<double> repeat_after_s{0.3, 1.0};
+  std::vector<double> repeat_after_s{0.3, 0.9};
   double burst = 4.0;
-  double event_tokens = 1.0;  // tokens a relay or a change needs (more keeps some for urgent ones)
+  double event_tokens = 1.0;    // tokens a relay or a change needs (more keeps some for urgent ones)
+  double speaker_weight = 1.5;  // the claim's holder and the authority accrue this times the share
   int team_size = 5;
 };
 
 struct SendEvents {
-  bool urgent = false;   // took or gave up the claim, made an epoch
-  bool relay = false;    // a teammate is behind
-  bool changed = false;  // time to ball or fallen changed
-  bool holder = false;   // this robot holds the Leader claim
+  bool urgent = false;     // took or gave up the claim, made an epoch
+  bool relay = false;      // a teammate is behind
+  bool changed = false;    // time to ball or fallen changed
+  bool holder = false;     // this robot holds the Leader claim
+  bool authority = false;  // this robot makes the posts' epochs
 };
 
 class ClaimsSendPolicy {
@@ -53,7 +57,7 @@ class ClaimsSendPolicy {
   double tokens() const { return tokens_; }
 
  private:
-  void accrue(double now_s, const spl::MessageBudget& budget, double secs_left);
+  void accrue(double now_s, const spl::MessageBudget& budget, double secs_left, double weight);
 
   ClaimsSendConfig config_;
   bool has_sent_ = false;

@@ -91,6 +91,9 @@ TEST(SendPolicy, SendsOnChangeAndHeartbeatButNeverFasterThanTheMinimumInterval) 
   p.on_sent(m, 3.1);
   m.intention = 3;
   EXPECT_TRUE(p.should_send(m, 3.7, b));
+  p.on_sent(m, 3.7);
+  m.assignment_hash = 0x1234;  // the sender's decision changed: a change, as the header says
+  EXPECT_TRUE(p.should_send(m, 4.3, b));
 }
 
 TEST(SendPolicy, WithABudgetItWaitsForATokenOfThePace) {
