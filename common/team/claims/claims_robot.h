@@ -12,7 +12,8 @@
 //   3. the posts' authority (the lowest-numbered robot in play) makes a new epoch when the situation,
 //      the Leader2 rule or the players in play changed stale_replan_s ago (until then the stale epoch
 //      resolves the same on every robot), or when a new plan shortens the longest walk by more than
-//      replan_gain_m of walking (NaoDevils' 1 m), at most every min_epoch_interval_s;
+//      replan_gain_m of walking (NaoDevils use 1 m; 2 m here, fewer epochs under loss), at most
+//      every min_epoch_interval_s;
 //   4. resolve_roles (posts_epoch.h) on the situation, the claim and the epoch.
 // A claim this robot takes and an epoch it makes are proposals: they go out in its next message and
 // take effect for this robot too only when it hears that message back (a robot hears its own
