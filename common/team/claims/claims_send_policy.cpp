@@ -37,14 +37,15 @@ bool ClaimsSendPolicy::should_send(const SendEvents& events, double now_s, const
   const double beat_s = events.holder ? config_.leader_refresh_s : config_.heartbeat_s;
   const bool beat_due = !has_sent_ || since_s >= beat_s - 1e-9;
   if (!budget.known()) return events.urgent || repeat_due || beat_due;
-  if (events.urgent || repeat_due || beat_due) return tokens_ >= 1.0;
+  if (events.urgent || repeat_due) return tokens_ >= 1.0 - config_.urgent_debt;
+  if (beat_due) return tokens_ >= 1.0;
   return (events.relay || events.changed) && tokens_ >= config_.event_tokens;
 }
 
 void ClaimsSendPolicy::on_sent(double now_s) {
   has_sent_ = true;
   last_sent_s_ = now_s;
-  tokens_ = std::max(0.0, tokens_ - 1.0);
+  tokens_ = std::max(-config_.urgent_debt, tokens_ - 1.0);
   while (!repeats_due_s_.empty() && repeats_due_s_.front() <= now_s + 1e-9)
     repeats_due_s_.erase(repeats_due_s_.begin());
 }

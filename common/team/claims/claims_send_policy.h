@@ -12,9 +12,10 @@
 // budget, so what a quiet teammate leaves raises everyone's pace), speaker_weight times that for the
 // claim's holder and the posts' authority, who speak most (the others' weight is what leaves the
 // team's sum at team_size), up to `burst`; every message
-// spends one. Urgent messages, repeats and heartbeats need one token, relays and changes
-// event_tokens. Never two messages within min_interval_s. The hard limit is
-// spl::MessageBudget::allows_send() (this robot's share of what the GameController last announced).
+// spends one. Heartbeats need one token, relays and changes event_tokens; urgent messages and their
+// repeats may borrow up to urgent_debt (paid back by the accrual). Never two messages within min_interval_s.
+// The hard limit is spl::MessageBudget::allows_send() (this robot's share of what the GameController last
+// announced).
 #pragma once
 
 #include <vector>
@@ -25,13 +26,15 @@ namespace naoloop::claims {
 
 struct ClaimsSendConfig {
   double min_interval_s = 0.3;
-  double heartbeat_s = 12.0;
-  double leader_refresh_s = 4.0;
+  double heartbeat_s = 20.0;
+  double leader_refresh_s = 6.0;
   double time_change_s = 1.5;
   std::vector<double> repeat_after_s{0.3, 0.9};
   double burst = 4.0;
-  double event_tokens = 1.0;    // tokens a relay or a change needs (more keeps some for urgent ones)
-  double speaker_weight = 1.5;  // the claim's holder and the authority accrue this times the share
+  double event_tokens = 1.0;  // tokens a relay or a change needs (more keeps some for urgent ones)
+  double speaker_weight = 1.5;
+  double urgent_debt = 0.0;  // an urgent message or its repeat may take the bucket this far below 0  // the
+                             // claim's holder and the authority accrue this times the share
   int team_size = 5;
 };
 

@@ -45,10 +45,11 @@ TEST(ClaimsSendPolicy, RepeatsAnUrgentMessageAndNeverExceedsTheShare) {
   EXPECT_TRUE(policy.should_send(none, 0.9, budget, 99.1));  // the second
   policy.on_sent(0.9);
   EXPECT_FALSE(policy.should_send(none, 5.0, budget, 95.0));  // nothing due before the heartbeat
-  EXPECT_TRUE(policy.should_send(none, 12.9, budget, 87.1));  // heartbeat
+  EXPECT_FALSE(policy.should_send(none, 20.8, budget, 79.2));
+  EXPECT_TRUE(policy.should_send(none, 20.9, budget, 79.1));  // heartbeat, 20 s after the last
   spl::MessageBudget spent(5);
   spent.update(4, 100.0);  // a share of 0 per robot
-  EXPECT_FALSE(policy.should_send(urgent, 20.0, spent, 80.0));
+  EXPECT_FALSE(policy.should_send(urgent, 30.0, spent, 70.0));
 }
 
 TEST(ClaimsSendPolicy, ARelayWaitsForAToken) {
