@@ -135,6 +135,10 @@ void ClaimsRobot::on_message(const ClaimsMessage& m, double now_s) {
   merge(m, now_s);
 }
 
+double ClaimsRobot::proposal_tokens() const {
+  return 1.0 + static_cast<double>(config_.send.repeat_after_s.size());
+}
+
 TeamFrame ClaimsRobot::frame_for(double now_s) const {
   const team::GameInfo game = gc_.game(now_s);
   TeamFrame f;
@@ -199,6 +203,8 @@ void ClaimsRobot::update_claim(const TeamFrame& frame, double own_time_s, double
   current.info_age_s = now_s - claim_stamp_s_;
   const double bonus_s = frame.ready ? config_.formation.hysteresis.leader_bonus_ready_s
                                      : config_.formation.hysteresis.leader_bonus_s;
+  // A handover waits until this robot can send it with its repeats.
+  if (valid && policy_.tokens() < proposal_tokens()) return;
   const ClaimWait wait{now_s - claim_valid_s_, config_.claim_wait_per_rank_s};
   if (decide_claim(current, valid, self, own_time_s, bonus_s, rivals, wait).take) {
     proposed_claim_ = next_claim(newest_claim(), self, own_time_s);
@@ -248,6 +254,8 @@ void ClaimsRobot::update_epoch(const TeamFrame& frame, double now_s) {
   if (!stale) stale_since_s_ = now_s;
   const bool forced = epoch_.authority == 0 || (stale && now_s - stale_since_s_ >= config_.stale_replan_s);
   if (!forced && now_s - epoch_made_s_ < config_.min_epoch_interval_s) return;
+  // A new epoch waits until the authority can send it with its repeats (the first one does not).
+  if (epoch_.authority != 0 && policy_.tokens() < proposal_tokens()) return;
   const auto known = states(now_s);
   PostsEpoch plan = plan_posts(config_.formation, frame, leader2, known, epoch_);
   if (!forced) {

@@ -19,13 +19,13 @@
 // take effect for this robot too only when it hears that message back (a robot hears its own
 // broadcast), like for the teammates that heard it (the way the TaskAssigner methods decide on the
 // looped-back message). A handover (a claim taken from a valid holder) and every epoch but the first
-// are scheduled handover_delay_s / epoch_delay_s after arrival: the repeats and relays within that
-// time reach most of the robots that missed the first message, so the old and the new Leader switch
-// together (no two Leaders, no none) and the posts change together.
-// Receiving: a newer claim or epoch is adopted (a proposal it supersedes is dropped); an older one
-// in a teammate's message means that teammate missed it, and this robot relays (sends) after
-// relay_delay_s * its player number unless another teammate's message carrying the same claim and
-// epoch came first.
+// wait until this robot has the send tokens for the message and its repeats, and are scheduled
+// handover_delay_s / epoch_delay_s after arrival: the repeats and relays within that time reach most of the
+// robots that missed the first message, so the old and the new Leader switch together (no two Leaders, no
+// none) and the posts change together. Receiving: a newer claim or epoch is adopted (a proposal it supersedes
+// is dropped); an older one in a teammate's message means that teammate missed it, and this robot relays
+// (sends) after relay_delay_s * its player number unless another teammate's message carrying the same claim
+// and epoch came first.
 #pragma once
 
 #include <array>
@@ -85,6 +85,8 @@ class ClaimsRobot {
 
  private:
   TeamFrame frame_for(double now_s) const;
+  // Send tokens a handover or a new epoch waits for: the message and its repeats.
+  double proposal_tokens() const;
   double own_time_to_leader_place_s(const TeamFrame& frame) const;
   void update_claim(const TeamFrame& frame, double own_time_s, double now_s);
   void update_epoch(const TeamFrame& frame, double now_s);
