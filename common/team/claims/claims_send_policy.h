@@ -29,8 +29,8 @@ struct ClaimsSendConfig {
   double heartbeat_s = 20.0;
   double leader_refresh_s = 6.0;
   double time_change_s = 1.5;
-  std::vector<double> repeat_after_s{0.3, 0.8, 1.3};
-  double burst = 4.0;
+  std::vector<double> repeat_after_s{0.3, 0.7, 1.0, 1.3};
+  double burst = 5.0;
   double event_tokens = 1.0;  // tokens a relay or a change needs (more keeps some for urgent ones)
   double speaker_weight = 1.5;
   double urgent_debt = 0.0;  // an urgent message or its repeat may take the bucket this far below 0  // the

@@ -86,7 +86,9 @@ struct Team {
 
 TEST(ClaimsRobot, FiveRobotsAgreeOnOneLeaderTheNearestToTheBall) {
   Team team;
-  for (int k = 0; k < 30; ++k) team.cycle();
+  // The first claim goes to the lower player at once; the handover to the nearest waits for its
+  // sender's tokens and takes effect 1.5 s after.
+  for (int k = 0; k < 80; ++k) team.cycle();
   EXPECT_EQ(team.leaders(), 1);
   EXPECT_TRUE(team.all_agree({1, 2, 3, 4, 5}));
   EXPECT_EQ(team.decisions[3].role_of_player[3], Role::kLeader);  // at x 0.3, the ball at 0.6

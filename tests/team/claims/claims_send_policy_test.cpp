@@ -22,13 +22,17 @@ TEST(ClaimsSendPolicy, SpendsAFullBucketThenKeepsTheBudgetsPace) {
       ++sent;
     }
   }
-  // 4 tokens at the start plus 100 s * 0.04 (the remaining budget shrinks as it is spent).
-  EXPECT_GE(sent, 6);
-  EXPECT_LE(sent, 9);
+  // A full bucket (burst) at the start plus about 100 s * 0.04 (the remaining budget shrinks as it
+  // is spent).
+  const double burst = ClaimsSendConfig{}.burst;
+  EXPECT_GE(sent, burst + 2);
+  EXPECT_LE(sent, burst + 5);
 }
 
 TEST(ClaimsSendPolicy, RepeatsAnUrgentMessageAndNeverExceedsTheShare) {
-  ClaimsSendPolicy policy;
+  ClaimsSendConfig config;
+  config.repeat_after_s = {0.3, 0.9};
+  ClaimsSendPolicy policy(config);
   spl::MessageBudget budget(5);
   budget.update(1000, 100.0);
   SendEvents none;
