@@ -35,7 +35,7 @@ TEST(TeamPlots, DrawsTheFieldWithTheTeam) {
   EXPECT_THROW(write_png("/nonexistent/dir/x.png", img), std::runtime_error);
 }
 
-TEST(TeamBenchmark, ReportsBothMethodsByLossInTheIssuesShape) {
+TEST(TeamBenchmark, ReportsEveryMethodByLossInTheIssuesShape) {
   TeamBenchmarkConfig c;
   c.loss_percent = {0, 50};
   c.seeds = 1;
@@ -52,6 +52,22 @@ TEST(TeamBenchmark, ReportsBothMethodsByLossInTheIssuesShape) {
     }
     EXPECT_DOUBLE_EQ(j["methods"][method]["by_loss"]["0"]["sync_rate"].get<double>(), 1.0);
   }
+  // Issue 28's figures for every method, each a mean with its 95 % interval beside it.
+  for (const char* method : {"claims", "posts_roles", "auction"}) {
+    for (const char* loss : {"0", "50"}) {
+      const auto& m = j.at("methods").at(method).at("by_loss").at(loss);
+      for (const char* key : {"valid_claims_rate", "one_leader_rate", "cycles_two_leaders",
+                              "cycles_no_leader", "longest_two_leader_s", "reconverge_p50_s",
+                              "reconverge_p95_s", "view_sync_rate", "leader_view_sync", "cycles_two_keepers",
+                              "messages_per_min", "bytes_per_message", "budget_exceeded"}) {
+        EXPECT_TRUE(m.contains(key)) << method << " " << loss << " " << key;
+        EXPECT_TRUE(m.at("ci95").contains(key)) << method << " " << loss << " " << key;
+      }
+      EXPECT_EQ(m.at("budget_exceeded").get<double>(), 0.0) << method << " " << loss;
+    }
+  }
+  EXPECT_DOUBLE_EQ(j["methods"]["claims"]["by_loss"]["0"]["view_sync_rate"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["methods"]["claims"]["by_loss"]["0"]["bytes_per_message"].get<double>(), 42.0);
   const cv::Mat plot = draw_sync_vs_loss(r);
   EXPECT_FALSE(plot.empty());
 
