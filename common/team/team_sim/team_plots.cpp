@@ -19,6 +19,23 @@ const cv::Scalar kInk(30, 30, 30);
 const cv::Scalar kBall(0, 120, 255);
 const cv::Scalar kOpponent(150, 150, 150);
 
+plot::FieldFrame field_frame(const team::FieldGeometry& g) {
+  plot::FieldDimensions d;
+  d.length_m = g.length_m;
+  d.width_m = g.width_m;
+  d.penalty_area_length_m = g.penalty_area_length_m;
+  d.penalty_area_width_m = g.penalty_area_width_m;
+  d.goal_area_length_m = g.goal_area_length_m;
+  d.goal_area_width_m = g.goal_area_width_m;
+  d.goal_width_m = g.goal_width_m;
+  d.centre_circle_diameter_m = g.centre_circle_diameter_m;
+  d.penalty_mark_distance_m = g.penalty_mark_distance_m;
+  d.border_strip_m = g.border_strip_m;
+  return plot::FieldFrame{d, kPxPerM, kTitlePx};
+}
+
+}  // namespace
+
 cv::Scalar role_colour(Role role) {
   switch (role) {
     case Role::kGoalKeeper:
@@ -42,23 +59,6 @@ cv::Scalar role_colour(Role role) {
   }
   return {90, 90, 90};
 }
-
-plot::FieldFrame field_frame(const team::FieldGeometry& g) {
-  plot::FieldDimensions d;
-  d.length_m = g.length_m;
-  d.width_m = g.width_m;
-  d.penalty_area_length_m = g.penalty_area_length_m;
-  d.penalty_area_width_m = g.penalty_area_width_m;
-  d.goal_area_length_m = g.goal_area_length_m;
-  d.goal_area_width_m = g.goal_area_width_m;
-  d.goal_width_m = g.goal_width_m;
-  d.centre_circle_diameter_m = g.centre_circle_diameter_m;
-  d.penalty_mark_distance_m = g.penalty_mark_distance_m;
-  d.border_strip_m = g.border_strip_m;
-  return plot::FieldFrame{d, kPxPerM, kTitlePx};
-}
-
-}  // namespace
 
 cv::Mat draw_field_snapshot(const FieldSnapshot& s, const team::FieldGeometry& g, const std::string& title) {
   const plot::FieldFrame f = field_frame(g);

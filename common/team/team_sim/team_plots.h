@@ -20,6 +20,9 @@ namespace naoloop::team_sim {
 cv::Mat draw_field_snapshot(const FieldSnapshot& snapshot, const team::FieldGeometry& field,
                             const std::string& title);
 
+// The colour of a role in every team picture.
+cv::Scalar role_colour(team::Role role);
+
 // View sync rate (thick, dots) and valid claims rate (thin, squares), 0..1, against loss (%) for each
 // method of the result.
 cv::Mat draw_sync_vs_loss(const TeamBenchmarkResult& result);

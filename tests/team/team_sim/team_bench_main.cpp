@@ -3,7 +3,8 @@
 // `naoloop bench-team --json` without DDS.
 //
 //   team_sim_bench [--quick] [--seeds N] [--seconds S] [--json OUT] [--plots DIR] [--no-opponents]
-// --quick: 2 seeds of 150 s. Exit code 0, or 2 for a bad argument.
+// --quick: 2 seeds of 150 s. --plots DIR: rates_vs_loss.png and claims_timeline_<method>_loss30.png.
+// Exit code 0, or 2 for a bad argument.
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <iostream>
 #include <string>
 
+#include "team/team_sim/claims_timeline.h"
 #include "team/team_sim/team_benchmark.h"
 #include "team/team_sim/team_plots.h"
 
@@ -71,6 +73,26 @@ void print_table(const nlohmann::json& j) {
   }
 }
 
+// rates_vs_loss.png, and per method the timeline of claims of seed 1 at 30 % loss.
+void write_plots(const Options& o, const naoloop::team_sim::TeamBenchmarkResult& result) {
+  using namespace naoloop;
+  team_sim::write_png(o.plots_dir + "/rates_vs_loss.png", team_sim::draw_sync_vs_loss(result));
+  for (const auto method : o.bench.methods) {
+    team_sim::InProcessConfig run;
+    run.method = method;
+    run.world.seed = 1;
+    run.world.opponents = o.bench.opponents;
+    run.world.script = team_sim::default_script(o.bench.duration_s);
+    run.channel.loss_rate = 0.3;
+    run.channel.message_budget = -1;
+    run.channel.seed = 1000003u + 30u;  // the benchmark's channel seed of seed 1 at 30 %
+    const std::string name = team::method_name(method);
+    team_sim::write_png(o.plots_dir + "/claims_timeline_" + name + "_loss30.png",
+                        team_sim::draw_claims_timeline(team_sim::record_claims_timeline(run),
+                                                       "claimed roles, " + name + ", 30 % loss, seed 1"));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -80,8 +102,6 @@ int main(int argc, char** argv) {
   const nlohmann::json j = naoloop::team_sim::benchmark_json(result);
   print_table(j);
   if (!o.json_out.empty()) std::ofstream(o.json_out) << j.dump(2) << "\n";
-  if (!o.plots_dir.empty())
-    naoloop::team_sim::write_png(o.plots_dir + "/rates_vs_loss.png",
-                                 naoloop::team_sim::draw_sync_vs_loss(result));
+  if (!o.plots_dir.empty()) write_plots(o, result);
   return 0;
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "team/team_sim/claims_timeline.h"
 #include "team/team_sim/team_benchmark.h"
 
 namespace naoloop::team_sim {
@@ -80,6 +81,33 @@ TEST(TeamBenchmark, ReportsEveryMethodByLossInTheIssuesShape) {
   EXPECT_EQ(paths.size(), 3u);
   for (const std::string& p : paths) EXPECT_FALSE(cv::imread(p).empty()) << p;
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace naoloop::team_sim
+
+namespace naoloop::team_sim {
+namespace {
+
+TEST(ClaimsTimeline, RecordsEveryCycleAndDrawsIt) {
+  InProcessConfig run;
+  run.method = team::AssignmentMethod::kClaims;
+  run.world.script = default_script(100.0);
+  run.channel.message_budget = -1;
+  const ClaimsTimeline t = record_claims_timeline(run);
+  ASSERT_EQ(t.claimed.size(), 1000u);
+  ASSERT_EQ(t.state.size(), t.claimed.size());
+  int playing_with_one_leader = 0, playing = 0;
+  for (std::size_t k = 0; k < t.claimed.size(); ++k) {
+    if (t.state[k] != team::GameState::kPlaying) continue;
+    ++playing;
+    playing_with_one_leader += t.leaders[k] == 1 ? 1 : 0;
+  }
+  EXPECT_GT(playing, 250);
+  EXPECT_GT(playing_with_one_leader, playing - 10);
+  const cv::Mat img = draw_claims_timeline(t, "test");
+  EXPECT_EQ(img.cols, 1200);
+  EXPECT_FALSE(img.empty());
 }
 
 }  // namespace
