@@ -97,6 +97,7 @@ const std::string kNaoloop = kBin + "/naoloop";
 const std::string kSensing = kBin + "/naoloop-sensing";
 const std::string kDetection = kBin + "/naoloop-marker-detection";
 const std::string kSolver = kBin + "/naoloop-calibration-solver";
+const std::string kTeam = kBin + "/naoloop-team";
 
 // A samples file that is sound but for what each case spoils.
 std::string samples_json(const std::string& robot_id_value, const std::string& camera_value) {
@@ -177,6 +178,16 @@ std::vector<BadInputCase> catalogue() {
        {{"r.mcap", not_mcap}},
        {},
        "{dir}/r.mcap"},
+      {"TeamMethodTheServiceDoesNotRunYet",
+       {kTeam, "--robot", "nao-2", "--player", "2", "--method", "claims"},
+       {},
+       {},
+       "--method"},
+      {"SimTeamMethodTheServiceDoesNotRunYet",
+       {kNaoloop, "sim-team", "--method", "claims"},
+       {},
+       {},
+       "--method"},
       {"SolveSessionDirNotASession",
        {kNaoloop, "solve", "--session-dir", "{dir}"},
        {{"s.json", samples_json("\"nao-1\"", "\"bottom\"")}},

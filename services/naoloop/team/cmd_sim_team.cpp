@@ -46,6 +46,10 @@ int run_sim_team_command(SimTeamCliOptions& o) {
   const util::StopOnSignal stop_on_signal(stop);
   if (!team::method_from_name(o.method, &o.run.method))
     throw util::InputError("--method", "", "unknown method " + o.method);
+  if (o.run.method == team::AssignmentMethod::kClaims)
+    throw util::InputError("--method", "",
+                           "claims runs in the in-process team simulation (team_sim_bench) only; the "
+                           "naoloop-team processes do not run it yet");
   o.run.opponents = !o.no_opponents;
   o.run.scenario = o.scenario == "kickoff" ? team_coordination::SimTeamScenario::kKickoff
                                            : team_coordination::SimTeamScenario::kGame;

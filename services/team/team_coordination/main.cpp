@@ -53,6 +53,10 @@ int main(int argc, char** argv) {
   return naoloop::util::run_service("naoloop-team", app, argc, argv, [&] {
     if (!naoloop::team::method_from_name(method, &config.method))
       throw naoloop::util::InputError("--method", "", "unknown method " + method);
+    if (config.method == naoloop::team::AssignmentMethod::kClaims)
+      throw naoloop::util::InputError("--method", "",
+                                      "claims runs in the in-process team simulation (team_sim_bench) only; "
+                                      "naoloop-team does not run it yet");
     return std::make_unique<TeamApp>(dds_flags.resolve(), config);
   });
 }
