@@ -37,7 +37,7 @@ TeamBenchmarkResult run_team_benchmark(const TeamBenchmarkConfig& config);
 // `--quick`: 2 seeds of 150 s (a few seconds of computing).
 TeamBenchmarkConfig quick_benchmark_config();
 
-// The figures of issue 28 for one run, by name: valid_claims_rate, one_leader_rate,
+// The team figures of one run, by name: valid_claims_rate, one_leader_rate,
 // cycles_two_leaders, cycles_no_leader, longest_two_leader_s, reconverge_p50_s, reconverge_p95_s,
 // view_sync_rate, leader_view_sync, cycles_two_keepers, messages_per_min, bytes_per_message,
 // budget_exceeded; and two_leader_share (of PLAYING cycles), playing_cycles. NaN where undefined.
@@ -46,7 +46,7 @@ std::map<std::string, double> issue_figures(const SyncMetrics& metrics);
 // {"methods": {"claims" | "posts_roles" | "auction": {"by_loss": {"0": S, ...}}}, "config": {...}}, S the
 // issue's figures (each the mean over the seeds' runs; "ci95": the half-width of the 95 % interval
 // of that mean, Student's t over the seeds; "reconverge_pooled_p95_s" over every event of every
-// seed) beside the figures of issue 14 (sync_rate, flicker_per_min, ...).
+// seed) beside the whole-view figures (sync_rate, flicker_per_min, ...).
 nlohmann::json benchmark_json(const TeamBenchmarkResult& result);
 nlohmann::json metrics_json(const SyncMetrics& metrics);
 

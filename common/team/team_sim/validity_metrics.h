@@ -1,4 +1,4 @@
-// What a team cares about, cycle by cycle (issue 28), from the roles the robots claim for themselves
+// What a team cares about, cycle by cycle, from the roles the robots claim for themselves
 // and the GameController's truth (never given to the robots).
 //
 // Counted cycles: READY, SET and PLAYING; robots in play: those that decided (not penalised).

@@ -1,12 +1,14 @@
-// team_sim_bench: the in-process benchmark of issue 28 (team_benchmark.h) from the command line —
+// team_sim_bench: the in-process team benchmark (team_benchmark.h) from the command line —
 // every method at 0, 10, 30 and 50 % loss over seeds 1..N, a table on stdout and the JSON of
 // `naoloop bench-team --json` without DDS.
 //
 //   team_sim_bench [--quick] [--seeds N] [--seconds S] [--json OUT] [--plots DIR] [--no-opponents]
-// --quick: 2 seeds of 150 s. --plots DIR: rates_vs_loss.png and claims_timeline_<method>_loss30.png.
-// Exit code 0, or 2 for a bad argument.
+// --quick: 2 seeds of 150 s. --plots DIR (created if missing): rates_vs_loss.png and
+// claims_timeline_<method>_loss30.png. Exit code 0, 1 if a file cannot be written, 2 for a bad
+// argument.
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -31,10 +33,28 @@ bool parse(int argc, char** argv, Options* o) {
     const bool has_value = i + 1 < argc;
     if (a == "--quick") {
       o->bench = naoloop::team_sim::quick_benchmark_config();
+    } else if (a == "--help" || a == "-h") {
+      std::cout << "team_sim_bench [--quick] [--seeds N] [--seconds S] [--json OUT] [--plots DIR] "
+                   "[--no-opponents]\n"
+                   "  every team method at 0, 10, 30 and 50 % loss over seeds 1..N (S >= 100 s of game)\n";
+      std::exit(0);
     } else if (a == "--seeds" && has_value) {
-      o->bench.seeds = std::atoi(argv[++i]);
+      char* end = nullptr;
+      const long seeds = std::strtol(argv[++i], &end, 10);
+      if (*end != '\0' || seeds < 1 || seeds > 1000) {
+        std::cerr << "team_sim_bench: --seeds must be a whole number from 1 to 1000, not '" << argv[i]
+                  << "'\n";
+        return false;
+      }
+      o->bench.seeds = static_cast<int>(seeds);
     } else if (a == "--seconds" && has_value) {
-      o->bench.duration_s = std::atof(argv[++i]);
+      char* end = nullptr;
+      o->bench.duration_s = std::strtod(argv[++i], &end);
+      if (*end != '\0' || !std::isfinite(o->bench.duration_s) || o->bench.duration_s < 100.0 ||
+          o->bench.duration_s > 3600.0) {
+        std::cerr << "team_sim_bench: --seconds must be a number from 100 to 3600, not '" << argv[i] << "'\n";
+        return false;
+      }
     } else if (a == "--json" && has_value) {
       o->json_out = argv[++i];
     } else if (a == "--plots" && has_value) {
@@ -46,7 +66,7 @@ bool parse(int argc, char** argv, Options* o) {
       return false;
     }
   }
-  return o->bench.seeds >= 1 && o->bench.duration_s >= 100.0;
+  return true;
 }
 
 void print_table(const nlohmann::json& j) {
@@ -68,7 +88,13 @@ void print_table(const nlohmann::json& j) {
                     << (s.at("ci95").at(k).is_null() ? 0.0 : s.at("ci95").at(k).get<double>());
         }
       }
-      std::cout << " reconverge_pooled_p95_s=" << s.at("reconverge_pooled_p95_s") << "\n";
+      const auto& pooled = s.at("reconverge_pooled_p95_s");
+      std::cout << " reconverge_pooled_p95_s=";
+      if (pooled.is_null()) {
+        std::cout << "n/a\n";
+      } else {
+        std::cout << pooled.get<double>() << "\n";
+      }
     }
   }
 }
@@ -98,10 +124,22 @@ void write_plots(const Options& o, const naoloop::team_sim::TeamBenchmarkResult&
 int main(int argc, char** argv) {
   Options o;
   if (!parse(argc, argv, &o)) return 2;
-  const auto result = naoloop::team_sim::run_team_benchmark(o.bench);
-  const nlohmann::json j = naoloop::team_sim::benchmark_json(result);
-  print_table(j);
-  if (!o.json_out.empty()) std::ofstream(o.json_out) << j.dump(2) << "\n";
-  if (!o.plots_dir.empty()) write_plots(o, result);
+  try {
+    const auto result = naoloop::team_sim::run_team_benchmark(o.bench);
+    const nlohmann::json j = naoloop::team_sim::benchmark_json(result);
+    print_table(j);
+    if (!o.json_out.empty()) {
+      std::ofstream out(o.json_out);
+      out << j.dump(2) << "\n";
+      if (!out) throw std::runtime_error("cannot write " + o.json_out);
+    }
+    if (!o.plots_dir.empty()) {
+      std::filesystem::create_directories(o.plots_dir);
+      write_plots(o, result);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "team_sim_bench: " << e.what() << "\n";
+    return 1;
+  }
   return 0;
 }
