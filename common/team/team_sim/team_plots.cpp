@@ -127,7 +127,9 @@ cv::Mat draw_sync_vs_loss(const TeamBenchmarkResult& result) {
       cv::rectangle(img, at - cv::Point(3, 3), at + cv::Point(3, 3), c, cv::FILLED);
     legend.push_back({team::method_name(method), c});
   }
-  plot::draw_legend(img, legend, {left + 20, h - bottom - 40});
+  constexpr int kLegendRowPx = 18;  // plot::draw_legend's default
+  const int legend_top = h - bottom - 12 - kLegendRowPx * static_cast<int>(legend.size());
+  plot::draw_legend(img, legend, {left + 20, legend_top});
   return img;
 }
 
