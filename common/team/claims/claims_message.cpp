@@ -6,39 +6,22 @@
 
 #include "team/spl/byte_io.h"
 #include "team/spl/team_message.h"
+#include "team/spl/wire_quantities.h"
 
 namespace naoloop::claims {
 namespace {
 
 using spl::DropReason;
+using spl::kMaxTheta;
+using spl::kMaxX_mm;
+using spl::kMaxY_mm;
+using spl::quantise;
+using spl::quantise_unsigned;
+using spl::wrap_angle_rad;
 using P = spl::Parsed<ClaimsMessage>;
 
 constexpr char kMagic[2] = {'N', 'C'};
-constexpr int kMaxX_mm = 7000;
-constexpr int kMaxY_mm = 5000;
-constexpr int kMaxTheta = 31416;  // 1e-4 rad
 constexpr int kRoleNone = 8;
-constexpr double kPi = 3.14159265358979323846;
-
-std::int16_t quantise(double value, double scale, int limit) {
-  if (!std::isfinite(value)) return 0;
-  const double q = std::round(value * scale);
-  return static_cast<std::int16_t>(std::clamp(q, -static_cast<double>(limit), static_cast<double>(limit)));
-}
-
-double wrap_angle(double a) {
-  if (!std::isfinite(a)) return 0.0;
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0) a += 2.0 * kPi;
-  return a - kPi;
-}
-
-// Non-negative value in units of 1/scale, saturated at `max` (NaN and +inf: max; negative: 0).
-unsigned quantise_unsigned(double value, double scale, unsigned max) {
-  if (std::isnan(value)) return max;
-  if (value <= 0) return 0;
-  return static_cast<unsigned>(std::min(static_cast<double>(max), std::round(value * scale)));
-}
 
 std::uint8_t player_byte(int player) {
   return static_cast<std::uint8_t>(player >= 0 && player <= kMaxMessagePlayers ? player : 0);
@@ -53,7 +36,7 @@ void write_state(spl::ByteWriter& out, const ClaimsMessage& m) {
   out.u8(static_cast<std::uint8_t>((m.fallen ? 1 : 0) | (m.ball_seen ? 2 : 0)));
   out.i16(quantise(m.x_m, 1000.0, kMaxX_mm));
   out.i16(quantise(m.y_m, 1000.0, kMaxY_mm));
-  out.i16(quantise(wrap_angle(m.theta_rad), 1e4, kMaxTheta));
+  out.i16(quantise(wrap_angle_rad(m.theta_rad), 1e4, kMaxTheta));
   out.u8(static_cast<std::uint8_t>(quantise_unsigned(m.pose_std_m, 100.0, 255)));
   out.u8(m.own_role <= kRoleNone ? m.own_role : kRoleNone);
   out.i16(m.ball_seen ? quantise(m.ball_x_m, 1000.0, kMaxX_mm) : 0);

@@ -4,33 +4,12 @@
 #include <cmath>
 
 #include "team/spl/byte_io.h"
+#include "team/spl/wire_quantities.h"
 
 namespace naoloop::spl {
 namespace {
 
 constexpr char kMagic[2] = {'N', 'L'};
-constexpr int kMaxX_mm = 7000;
-constexpr int kMaxY_mm = 5000;
-constexpr int kMaxTheta = 31416;  // 1e-4 rad
-constexpr double kPi = 3.14159265358979323846;
-
-std::int16_t quantise(double value, double scale, int limit) {
-  if (!std::isfinite(value)) return 0;
-  const double q = std::round(value * scale);
-  return static_cast<std::int16_t>(std::clamp(q, -static_cast<double>(limit), static_cast<double>(limit)));
-}
-
-double wrap_angle(double a) {
-  if (!std::isfinite(a)) return 0.0;
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0) a += 2.0 * kPi;
-  return a - kPi;
-}
-
-std::uint8_t quantise_unsigned(double value, double scale) {
-  if (!std::isfinite(value) || value < 0) return value < 0 ? 0 : 255;
-  return static_cast<std::uint8_t>(std::min(255.0, std::round(value * scale)));
-}
 
 }  // namespace
 
@@ -45,11 +24,13 @@ std::vector<std::uint8_t> encode_team_message(const TeamMessage& m) {
   out.u8(m.intention <= kIntentionNone ? m.intention : kIntentionNone);
   out.i16(quantise(m.x_m, 1000.0, kMaxX_mm));
   out.i16(quantise(m.y_m, 1000.0, kMaxY_mm));
-  out.i16(quantise(wrap_angle(m.theta_rad), 1e4, kMaxTheta));
-  out.u8(quantise_unsigned(m.pose_std_m, 100.0));
+  out.i16(quantise(wrap_angle_rad(m.theta_rad), 1e4, kMaxTheta));
+  out.u8(static_cast<std::uint8_t>(quantise_unsigned(m.pose_std_m, 100.0, 255)));
   out.i16(m.ball_seen ? quantise(m.ball_x_m, 1000.0, kMaxX_mm) : 0);
   out.i16(m.ball_seen ? quantise(m.ball_y_m, 1000.0, kMaxY_mm) : 0);
-  out.u8(m.ball_seen && m.ball_age_s <= kBallAgeMax_s ? quantise_unsigned(m.ball_age_s, 10.0) : 255);
+  out.u8(m.ball_seen && m.ball_age_s <= kBallAgeMax_s
+             ? static_cast<std::uint8_t>(quantise_unsigned(m.ball_age_s, 10.0, 255))
+             : 255);
   out.u32(m.assignment_hash);
   out.u16(m.decision_cycle);
   return out.take();
