@@ -2,4 +2,5 @@
 add_subdirectory(core)
 add_subdirectory(spl)
 add_subdirectory(claims)
+add_subdirectory(team_robot)
 add_subdirectory(team_sim)

@@ -49,7 +49,7 @@ add_dependencies(motion_loop_integration_tests naoloop naoloop-sensing naoloop-s
 # processes in the team simulation (real processes).
 naoloop_test(team_integration_tests
   SOURCES team_integration_test.cpp
-  LIBS naoloop_util naoloop_dds naoloop_spl nlohmann_json::nlohmann_json
+  LIBS naoloop_util naoloop_dds naoloop_spl naoloop_team_sim nlohmann_json::nlohmann_json
   LABELS integration dds team)
 add_dependencies(team_integration_tests naoloop naoloop-team)
 

@@ -1,6 +1,6 @@
 // The benchmarks' --quick forms, as CI runs them: `naoloop bench-loop` (physics sensing and the
 // stability service against a raw Fast DDS round trip), `naoloop bench-team` (five naoloop-team
-// processes per run, both methods, four losses) and `naoloop bench-dds` (the project's DDS path
+// processes per run, three methods, four losses) and `naoloop bench-dds` (the project's DDS path
 // against raw Fast DDS, every message type, shared memory and UDP). These check the interface
 // scripts read and the properties that hold on any machine (a team that hears everything agrees,
 // the budget is never exceeded, percentiles are ordered); the figures are the benchmarks' to print.
@@ -86,7 +86,7 @@ TEST(BenchmarkQuick, BenchLoopMeasuresTheLoopAndTheRawRoundTripInOneRun) {
   fs::remove_all(dir);
 }
 
-TEST(BenchmarkQuick, BenchTeamWritesBothMethodsAtEveryLossAndAgreesWithoutLoss) {
+TEST(BenchmarkQuick, BenchTeamWritesEveryMethodAtEveryLossAndAgreesWithoutLoss) {
   const fs::path dir = fresh_dir("team");
   const fs::path out = dir / "team.json";
   const fs::path plots = dir / "plots";
@@ -97,31 +97,46 @@ TEST(BenchmarkQuick, BenchTeamWritesBothMethodsAtEveryLossAndAgreesWithoutLoss) 
   std::ifstream in(out);
   ASSERT_TRUE(in) << "no JSON written\n" << text_of(dir / "log");
   const auto doc = nlohmann::json::parse(in);
-  for (const char* method : {"posts_roles", "auction"}) {
+  const char* team_keys[] = {"valid_claims_rate",  "one_leader_rate",      "cycles_two_leaders",
+                             "cycles_no_leader",   "longest_two_leader_s", "reconverge_p50_s",
+                             "reconverge_p95_s",   "view_sync_rate",       "leader_view_sync",
+                             "cycles_two_keepers", "messages_per_min",     "bytes_per_message",
+                             "budget_exceeded"};
+  for (const char* method : {"claims", "posts_roles", "auction"}) {
     const auto& by_loss = doc.at("methods").at(method).at("by_loss");
     for (const char* loss : {"0", "10", "30", "50"}) {
       const auto& m = by_loss.at(loss);
       const std::string what = std::string(method) + " at " + loss + " %";
-      const double sync = m.at("sync_rate").get<double>();
-      EXPECT_GE(sync, 0.0) << what;
-      EXPECT_LE(sync, 1.0) << what;
-      EXPECT_GE(m.at("flicker_per_min").get<double>(), 0.0) << what;
-      for (const char* count : {"cycles_without_leader", "cycles_two_leaders", "cycles_two_keepers"}) {
-        EXPECT_GE(m.at(count).get<std::int64_t>(), 0) << what << " " << count;
+      for (const char* key : team_keys) {
+        EXPECT_TRUE(m.contains(key)) << what << " " << key;
+        EXPECT_TRUE(m.at("ci95").contains(key)) << what << " ci95 " << key;
       }
-      EXPECT_TRUE(m.at("leader_time_to_ball_s").is_number()) << what;
+      for (const char* rate :
+           {"valid_claims_rate", "one_leader_rate", "view_sync_rate", "leader_view_sync"}) {
+        EXPECT_GE(m.at(rate).get<double>(), 0.0) << what << " " << rate;
+        EXPECT_LE(m.at(rate).get<double>(), 1.0) << what << " " << rate;
+      }
+      EXPECT_GE(m.at("flicker_per_min").get<double>(), 0.0) << what;
       const double budget = m.at("budget_used").get<double>();
       EXPECT_GT(budget, 0.0) << what << ": the robots sent nothing";
       EXPECT_LE(budget, 1.0) << what << ": the message budget was exceeded";
-      EXPECT_EQ(m.at("cycles_two_keepers").get<std::int64_t>(), 0) << what << ": only player 1 keeps goal";
+      EXPECT_EQ(m.at("budget_exceeded").get<double>(), 0.0) << what;
+      EXPECT_EQ(m.at("cycles_two_keepers").get<double>(), 0.0) << what << ": two robots kept goal";
+      EXPECT_GT(m.at("bytes_per_message").get<double>(), 0.0) << what;
+      EXPECT_LE(m.at("bytes_per_message").get<double>(), 128.0) << what << ": over the league's 128 bytes";
     }
     // Robots that hear every message decide on the same information, so they agree in every cycle.
     const auto& lossless = by_loss.at("0");
     EXPECT_DOUBLE_EQ(lossless.at("sync_rate").get<double>(), 1.0) << method;
-    EXPECT_EQ(lossless.at("cycles_two_leaders").get<std::int64_t>(), 0) << method;
-    EXPECT_EQ(lossless.at("cycles_without_leader").get<std::int64_t>(), 0) << method;
+    EXPECT_EQ(lossless.at("cycles_two_leaders").get<double>(), 0.0) << method;
+    // The robots learn a state change from the GameController's next packet (2 Hz): posts_roles and
+    // auction may pass the cycles until then without a Leader; claims hands the claim over in time.
+    EXPECT_LE(lossless.at("cycles_without_leader").get<std::int64_t>(),
+              std::string(method) == "claims" ? 0 : 5)
+        << method;
   }
-  for (const char* picture : {"formation_ready.png", "formation_playing.png", "sync_vs_loss.png"}) {
+  for (const char* picture :
+       {"formation_ready.png", "formation_playing.png", "sync_vs_loss.png", "claims_timeline.png"}) {
     EXPECT_TRUE(is_png(plots / picture)) << picture;
   }
   fs::remove_all(dir);

@@ -1,11 +1,15 @@
 // naoloop-team with real UDP on 127.0.0.1 and DDS (loopback profile): a GameController packet is
 // accepted and answered with return data, hostile GameController packets and team messages are
-// counted by reason and dropped; five processes over DDS agree in the kick-off with Palang.
+// counted by reason and dropped; five processes over DDS agree in the kick-off with Palang, and
+// give, for each method, the figures of the in-process team on the same seed and loss (one robot
+// code, one network model).
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -20,6 +24,9 @@
 #include "team/spl/return_data.h"
 #include "team/spl/team_message.h"
 #include "team/spl/udp_socket.h"
+#include "team/team_sim/channel_model.h"
+#include "team/team_sim/in_process_run.h"
+#include "team/team_sim/team_benchmark.h"
 
 namespace naoloop {
 namespace {
@@ -210,6 +217,62 @@ TEST(TeamIntegration, FiveProcessesOverDdsAgreeInTheKickOffWithPalang) {
   EXPECT_LE(j["messages_sent"].get<int>(), j["message_budget"].get<int>());
   EXPECT_GT(j["budget_used"].get<double>(), 0.5);
 }
+
+// The team figures of an in-process run of `method` on world seed `seed` at `loss_percent` over
+// `seconds`, as bench-team's in-process benchmark builds it.
+std::map<std::string, double> in_process_figures(team::AssignmentMethod method, std::uint64_t seed,
+                                                 int loss_percent, double seconds) {
+  team_sim::InProcessConfig run;
+  run.method = method;
+  run.world.seed = seed;
+  run.world.script = team_sim::default_script(seconds);
+  run.world.opponents = true;  // as sim-team without --no-opponents
+  run.channel.loss_rate = loss_percent / 100.0;
+  run.channel.message_budget = -1;
+  run.channel.seed = team_sim::channel_seed(seed, loss_percent);
+  return team_sim::team_figures(team_sim::run_in_process(run).metrics);
+}
+
+struct MethodOnDomain {
+  const char* method;
+  const char* domain;  // each instance its own, so that ctest -j runs them side by side
+};
+
+class SameRunInProcessAndOverDds : public ::testing::TestWithParam<MethodOnDomain> {};
+
+// Five processes over DDS, a relay on UDP and the GameController's packets lost on their way give
+// the in-process team's figures to the last cycle: the robots run the same code on the same bytes,
+// through the same channel model drawn from the same seed.
+TEST_P(SameRunInProcessAndOverDds, GivesTheSameTeamFigures) {
+  const std::string method = GetParam().method;
+  team::AssignmentMethod m{};
+  ASSERT_TRUE(team::method_from_name(method, &m));
+  const std::string out = ::testing::TempDir() + "/sim_team_same_" + method + ".json";
+  ChildProcess sim({kBin + "/naoloop", "sim-team", "--method", method, "--loss", "30", "--seed", "4",
+                    "--seconds", "100", "--json", out, "--domain", GetParam().domain},
+                   false);
+  const auto status = sim.wait(120000ms);
+  ASSERT_TRUE(status.has_value()) << "sim-team did not finish in 120 s";
+  ASSERT_EQ(*status, 0) << sim.how_it_ended();
+  std::ifstream file(out);
+  const auto over_dds = nlohmann::json::parse(file);
+  EXPECT_EQ(over_dds["missed_decisions"], 0);
+  EXPECT_GT(over_dds["gc_packets_lost"].get<int>(), 0) << "the GameController's packets were never lost";
+  const auto in_process = in_process_figures(m, 4, 30, 100.0);
+  for (const auto& [key, value] : in_process) {
+    if (!std::isfinite(value)) {
+      EXPECT_TRUE(over_dds[key].is_null()) << key;
+      continue;
+    }
+    EXPECT_NEAR(over_dds[key].get<double>(), value, 1e-9) << method << " " << key;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryMethod, SameRunInProcessAndOverDds,
+                         ::testing::Values(MethodOnDomain{"claims", "143"},
+                                           MethodOnDomain{"posts_roles", "144"},
+                                           MethodOnDomain{"auction", "145"}),
+                         [](const auto& info) { return std::string(info.param.method); });
 
 }  // namespace
 }  // namespace naoloop

@@ -28,6 +28,18 @@ const char* game_state_name(msg::TeamGameState s) {
   return "unknown";
 }
 
+const char* team_method_name(msg::TeamAssignmentMethod method) {
+  switch (method) {
+    case msg::TEAM_METHOD_POSTS_ROLES:
+      return "posts_roles";
+    case msg::TEAM_METHOD_AUCTION:
+      return "auction";
+    case msg::TEAM_METHOD_CLAIMS:
+      return "claims";
+  }
+  return "unknown";
+}
+
 }  // namespace
 
 const char* team_role_name(msg::TeamRole role) {
@@ -90,7 +102,7 @@ json to_json(const msg::TeamDecision& m) {
               {"stamp_ns", m.stamp_ns()},
               {"cycle", m.cycle()},
               {"player", m.player()},
-              {"method", m.method() == msg::TEAM_METHOD_AUCTION ? "auction" : "posts_roles"},
+              {"method", team_method_name(m.method())},
               {"role_of_player", roles},
               {"target_of_player", targets},
               {"task_of_player", tasks},

@@ -38,7 +38,7 @@ bool same_epoch(const PostsEpoch& a, const PostsEpoch& b) {
 ClaimsRobot::ClaimsRobot(ClaimsRobotConfig config)
     : config_(std::move(config)),
       gc_(config_.team, config_.team_size),
-      budget_(config_.team_size),
+      budget_(config_.team_size, config_.budget_reserve),
       policy_(config_.send) {
   if (config_.player < 1 || config_.player > team::kMaxPlayers)
     throw std::invalid_argument("ClaimsRobot: player must be 1..5, got " + std::to_string(config_.player));
@@ -125,14 +125,24 @@ void ClaimsRobot::merge(const ClaimsMessage& m, double now_s) {
   }
 }
 
-void ClaimsRobot::on_message(const ClaimsMessage& m, double now_s) {
+bool ClaimsRobot::on_message(const ClaimsMessage& m, double now_s) {
   if (m.player == config_.player) {  // own broadcast heard back: its proposals take effect
+    own_heard_s_ = now_s;
     merge(m, now_s);
-    return;
+    return true;
   }
-  if (!table_.receive(m, now_s)) return;
+  if (!table_.receive(m, now_s)) return false;
   note_agreement(m, now_s);  // against what this robot knew before the message
   merge(m, now_s);
+  return true;
+}
+
+int ClaimsRobot::heard_within(double now_s, double age_s) const {
+  int n = now_s - own_heard_s_ <= age_s ? 1 : 0;
+  for (int p = 1; p <= config_.team_size; ++p) {
+    if (p != config_.player && table_.held(p) && now_s - table_.received_s(p) <= age_s) ++n;
+  }
+  return n;
 }
 
 double ClaimsRobot::proposal_tokens() const {
@@ -341,7 +351,10 @@ std::optional<ClaimsMessage> ClaimsRobot::poll_send(double now_s) {
   e.relay = relay_ && now_s >= relay_due_s_ - 1e-9;
   e.changed = own_.fallen != last_sent_fallen_ ||
               (e.holder && std::abs(own_time_s_ - last_sent_time_s_) > config_.send.time_change_s);
-  if (!policy_.should_send(e, now_s, budget_, gc_.game_secs_left(now_s))) return std::nullopt;
+  if (!policy_.should_send(e, now_s, budget_, gc_.game_secs_left(now_s))) {
+    if ((e.urgent || e.relay || e.changed) && !budget_.allows_send()) ++held_by_budget_;
+    return std::nullopt;
+  }
   ClaimsMessage m = build_message(now_s);
   ++sequence_;
   policy_.on_sent(now_s);

@@ -59,6 +59,7 @@ struct ClaimsRobotConfig {
   double epoch_delay_s = 1.5;
   double stale_replan_s = 3.0;      // an epoch stale since this long is re-planned
   double proposal_timeout_s = 0.5;  // a claim not sent within this is dropped (decided again)
+  int budget_reserve = 0;           // team messages kept back for the end of the game (spl::MessageBudget)
 };
 
 class ClaimsRobot {
@@ -66,8 +67,9 @@ class ClaimsRobot {
   explicit ClaimsRobot(ClaimsRobotConfig config);
 
   void on_game_controller(const spl::GameControlData& data, double now_s);
-  // Every message heard, this robot's own looped-back broadcast included.
-  void on_message(const ClaimsMessage& message, double now_s);
+  // Every message heard, this robot's own looped-back broadcast included. False if a teammate's
+  // message was stale (a sequence not newer than the one held) and ignored.
+  bool on_message(const ClaimsMessage& message, double now_s);
   // This cycle's decision from `perception` (own pose, ball, fallen; player and intention ignored).
   team::Assignment decide(const team::TeammateState& perception, double now_s);
   // The message to send now, if the send policy says so (counted as sent).
@@ -82,6 +84,10 @@ class ClaimsRobot {
   const GameControllerView& game_controller() const { return gc_; }
   const ClaimsSendPolicy& send_policy() const { return policy_; }
   int player() const { return config_.player; }
+  // Players heard within age_s of now_s (this robot's own broadcast included).
+  int heard_within(double now_s, double age_s) const;
+  // Sends an event asked for that this robot's share of the budget held back.
+  std::uint64_t sends_held_by_budget() const { return held_by_budget_; }
 
  private:
   TeamFrame frame_for(double now_s) const;
@@ -128,6 +134,8 @@ class ClaimsRobot {
   std::uint16_t sequence_ = 0;
   double last_sent_time_s_ = kTimeToBallMax_s;
   bool last_sent_fallen_ = false;
+  double own_heard_s_ = -1e9;  // when this robot last heard its own broadcast
+  std::uint64_t held_by_budget_ = 0;
 };
 
 }  // namespace naoloop::claims

@@ -46,4 +46,12 @@ std::vector<team::TeammateState> TeammateTable::team(double now_s, const std::ar
   return out;
 }
 
+int TeammateTable::heard_within(double now_s, double age_s) const {
+  int n = 0;
+  for (const Held& h : held_) {
+    if (h.message && now_s - h.received_s <= age_s) ++n;
+  }
+  return n;
+}
+
 }  // namespace naoloop::spl

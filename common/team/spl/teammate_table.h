@@ -4,9 +4,8 @@
 // restart_after_s may start again from any sequence number (it restarted).
 //
 // team() gives common/team/core's input: heard_age_s = now - arrival; the ball age stays as the
-// sender told it (make_snapshot adds the heard age once). The robot's own code: the in-process team
-// simulation runs it, and it is the table services/team/team_coordination's TeammateTable is to
-// become (that one adds the heard age to the ball age as well, so the snapshot counts it twice).
+// sender told it (make_snapshot adds the heard age once). The robot's own code for posts_roles and
+// auction (common/team/team_robot): the team service and the in-process simulation both run it.
 #pragma once
 
 #include <array>
@@ -31,6 +30,8 @@ class TeammateTable {
   // GameController overrides the heard flag when `penalties_known`.
   std::vector<team::TeammateState> team(double now_s, const std::array<bool, 6>& penalised,
                                         bool penalties_known) const;
+  // Players heard within age_s of now_s.
+  int heard_within(double now_s, double age_s) const;
   const std::optional<TeamMessage>& held(int player) const {
     return held_[static_cast<std::size_t>(player)].message;
   }

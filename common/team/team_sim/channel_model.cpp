@@ -5,6 +5,10 @@
 
 namespace naoloop::team_sim {
 
+std::uint64_t channel_seed(std::uint64_t seed, int loss_percent) {
+  return seed * 1000003u + static_cast<std::uint64_t>(loss_percent);
+}
+
 ChannelModel::ChannelModel(ChannelConfig config, int players)
     : config_(config), players_(players), rng_(config.seed) {
   if (!(config.loss_rate >= 0.0 && config.loss_rate <= 1.0)) {

@@ -20,6 +20,10 @@ struct ChannelConfig {
   std::uint64_t seed = 1;
 };
 
+// The channel's seed for a run of world seed `seed` at `loss_percent`, the same in one process and over
+// DDS, so a seed and a loss give one run on both.
+std::uint64_t channel_seed(std::uint64_t seed, int loss_percent);
+
 struct Delivery {
   int receiver = 0;  // player 1..players
   std::uint64_t due_cycle = 0;

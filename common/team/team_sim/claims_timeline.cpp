@@ -27,6 +27,21 @@ cv::Scalar state_colour(team::GameState s) {
 
 }  // namespace
 
+void append_cycle(ClaimsTimeline& t, team::GameState state,
+                  const std::array<std::optional<team::Assignment>, 6>& decisions) {
+  std::array<team::Role, 6> claimed{};
+  claimed.fill(team::Role::kNone);
+  int leaders = 0;
+  for (int p = 1; p <= team::kMaxPlayers; ++p) {
+    const auto i = static_cast<std::size_t>(p);
+    if (decisions[i]) claimed[i] = decisions[i]->role_of_player[i];
+    leaders += claimed[i] == team::Role::kLeader ? 1 : 0;
+  }
+  t.state.push_back(state);
+  t.claimed.push_back(claimed);
+  t.leaders.push_back(leaders);
+}
+
 ClaimsTimeline record_claims_timeline(const InProcessConfig& config) {
   ClaimsTimeline t;
   t.cycle_s = config.world.cycle_s;
@@ -34,17 +49,7 @@ ClaimsTimeline record_claims_timeline(const InProcessConfig& config) {
   while (!team.finished()) {
     const team::GameState state = team.world().game_info().state;
     team.step();
-    std::array<team::Role, 6> claimed{};
-    claimed.fill(team::Role::kNone);
-    int leaders = 0;
-    for (int p = 1; p <= team::kMaxPlayers; ++p) {
-      const auto& d = team.decisions()[static_cast<std::size_t>(p)];
-      if (d) claimed[static_cast<std::size_t>(p)] = d->role_of_player[static_cast<std::size_t>(p)];
-      leaders += claimed[static_cast<std::size_t>(p)] == team::Role::kLeader ? 1 : 0;
-    }
-    t.state.push_back(state);
-    t.claimed.push_back(claimed);
-    t.leaders.push_back(leaders);
+    append_cycle(t, state, team.decisions());
   }
   return t;
 }

@@ -26,19 +26,30 @@ constexpr std::uint8_t kPenaltyPlayerPushing = 4;  // any SPL penalty code (1..1
 
 }  // namespace
 
+GameControllerFeedConfig feed_config_for(double loss_rate, std::uint64_t channel_seed, double game_duration_s,
+                                         int our_team) {
+  GameControllerFeedConfig f;
+  f.loss_rate = loss_rate;
+  f.seed = channel_seed * 31 + 7;
+  f.game_duration_s = game_duration_s;
+  f.our_team = our_team;
+  return f;
+}
+
 spl::GameControlData game_control_packet(const GameControllerModel& gc, double time_s, int budget_remaining,
-                                         double game_duration_s, std::uint8_t packet_number) {
+                                         double game_duration_s, std::uint8_t packet_number, int our_team) {
+  const int their_team = our_team + 1;
   spl::GameControlData d;
   const team::GameInfo info = gc.info();
   d.packet_number = packet_number;
   d.players_per_team = team::kMaxPlayers;
   d.state = gc_state(info.state);
   d.first_half = false;  // the run is the whole game: secsRemaining is what is left of it
-  d.kicking_team = info.our_kickoff ? kOurTeam : kTheirTeam;
+  d.kicking_team = static_cast<std::uint8_t>(info.our_kickoff ? our_team : their_team);
   d.secs_remaining = static_cast<std::int16_t>(std::clamp(std::ceil(game_duration_s - time_s), 0.0, 32767.0));
   for (int side = 0; side < 2; ++side) {
     spl::TeamInfo& t = d.teams[static_cast<std::size_t>(side)];
-    t.team_number = static_cast<std::uint8_t>(side == 0 ? kOurTeam : kTheirTeam);
+    t.team_number = static_cast<std::uint8_t>(side == 0 ? our_team : their_team);
     t.field_player_colour = static_cast<std::uint8_t>(side);
     t.goalkeeper_colour = static_cast<std::uint8_t>(side + 2);
     t.goalkeeper = static_cast<std::uint8_t>(side == 0 ? gc.goalkeeper() : 1);
@@ -60,8 +71,9 @@ std::array<std::optional<std::vector<std::uint8_t>>, 6> GameControllerFeed::step
   std::array<std::optional<std::vector<std::uint8_t>>, 6> out;
   if (time_s < next_s_ - 1e-9) return out;
   next_s_ += config_.period_s;
-  const auto bytes = spl::serialise_game_control(game_control_packet(
-      gc, time_s, budget_remaining, config_.game_duration_s, static_cast<std::uint8_t>(packets_)));
+  const auto bytes =
+      spl::serialise_game_control(game_control_packet(gc, time_s, budget_remaining, config_.game_duration_s,
+                                                      static_cast<std::uint8_t>(packets_), config_.our_team));
   ++packets_;
   model_.admit(0, cycle, &scratch_);
   for (const Delivery& d : scratch_) out[static_cast<std::size_t>(d.receiver)] = bytes;

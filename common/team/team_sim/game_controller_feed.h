@@ -25,11 +25,18 @@ struct GameControllerFeedConfig {
   double loss_rate = 0.0;
   std::uint64_t seed = 1;
   double game_duration_s = 600.0;  // secsRemaining counts down from this (one half, no second)
+  int our_team = kOurTeam;         // the opponents are our_team + 1
 };
+
+// The feed of a run whose team channel has `loss_rate` and `channel_seed` (the GameController's
+// packets lost at the same rate, drawn from their own stream), in one process and over DDS alike.
+GameControllerFeedConfig feed_config_for(double loss_rate, std::uint64_t channel_seed, double game_duration_s,
+                                         int our_team = kOurTeam);
 
 // The packet of the simulated GameController now.
 spl::GameControlData game_control_packet(const GameControllerModel& gc, double time_s, int budget_remaining,
-                                         double game_duration_s, std::uint8_t packet_number);
+                                         double game_duration_s, std::uint8_t packet_number,
+                                         int our_team = kOurTeam);
 
 class GameControllerFeed {
  public:

@@ -20,11 +20,8 @@ ChannelConfig InProcessTeam::channel_for(const InProcessConfig& config) {
 }
 
 GameControllerFeedConfig InProcessTeam::feed_for(const InProcessConfig& config) {
-  GameControllerFeedConfig f;
-  f.loss_rate = config.gc_loss ? config.channel.loss_rate : 0.0;
-  f.seed = config.channel.seed * 31 + 7;
-  f.game_duration_s = config.world.script.duration_s;
-  return f;
+  return feed_config_for(config.gc_loss ? config.channel.loss_rate : 0.0, config.channel.seed,
+                         config.world.script.duration_s);
 }
 
 InProcessTeam::InProcessTeam(const InProcessConfig& config)
@@ -35,14 +32,14 @@ InProcessTeam::InProcessTeam(const InProcessConfig& config)
       recorder_(config.world.cycle_s, 1.0, 0.3, config.formation.palang_duration_s) {
   recorder_.set_formation(config.formation);
   for (int p = 1; p <= team::kMaxPlayers; ++p) {
-    SimRobotConfig r;
+    team_robot::TeamRobotConfig r;
     r.method = config.method;
     r.formation = config.formation;
     r.player = p;
     r.team = kOurTeam;
     r.send = config.send;
     r.claims_send = config.claims_send;
-    robots_.push_back(make_sim_robot(r));
+    robots_.push_back(team_robot::make_team_robot(r));
   }
 }
 
@@ -52,7 +49,7 @@ void InProcessTeam::step() {
   const auto packets = feed_.step(world_.game_controller(), t, cycle, channel_.budget_remaining());
   for (int p = 1; p <= team::kMaxPlayers; ++p) {
     const auto i = static_cast<std::size_t>(p);
-    SimRobot& robot = *robots_[i - 1];
+    team_robot::TeamRobot& robot = *robots_[i - 1];
     if (packets[i]) {
       const auto parsed = spl::parse_game_control(*packets[i], kOurTeam);
       if (parsed.ok) robot.on_game_controller(parsed.value, t);

@@ -1,9 +1,10 @@
-// A whole team in one process: every robot runs the robot's own code for its method (sim_robot.h:
-// TaskAssigner with the SPL team message, spl::SendPolicy, spl::MessageBudget and spl::TeammateTable;
-// or claims::ClaimsRobot) on bytes as on the wire, through one channel model (channel_model.h) for
-// the team messages (LossyChannel) and for the GameController's packets (GameControllerFeed, the
-// same loss rate), and walks in the TeamWorld. For unit tests and the in-process benchmark (the DDS
-// run, a process per robot, is services/team/team_coordination's).
+// A whole team in one process: every robot runs the robot's own code for its method
+// (team_robot::TeamRobot, the code the team service runs: TaskAssigner with the SPL team message,
+// spl::SendPolicy, spl::MessageBudget and spl::TeammateTable; or claims::ClaimsRobot) on bytes as on the
+// wire, through one channel model (channel_model.h) for the team messages (LossyChannel) and for the
+// GameController's packets (GameControllerFeed, the same loss rate), and walks in the TeamWorld. For unit
+// tests and the in-process benchmark (the DDS run, a process per robot, is
+// services/team/team_coordination's).
 //
 // Each cycle k: the GameController packets each robot received (2 Hz) -> the team messages due at k
 // (sent in k - 1 - delay, its own included) -> each robot decides on its perception -> each robot
@@ -20,9 +21,9 @@
 #include "team/core/assignment.h"
 #include "team/core/formation.h"
 #include "team/spl/send_policy.h"
+#include "team/team_robot/team_robot.h"
 #include "team/team_sim/game_controller_feed.h"
 #include "team/team_sim/lossy_channel.h"
-#include "team/team_sim/sim_robot.h"
 #include "team/team_sim/sync_metrics.h"
 #include "team/team_sim/team_world.h"
 
@@ -84,7 +85,7 @@ class InProcessTeam {
   TeamWorld world_;
   LossyChannel channel_;
   GameControllerFeed feed_;
-  std::vector<std::unique_ptr<SimRobot>> robots_;  // [0] is player 1
+  std::vector<std::unique_ptr<team_robot::TeamRobot>> robots_;  // [0] is player 1
   std::array<std::optional<team::Assignment>, 6> decisions_;
   TeamDecisions world_decisions_{};
   SyncMetricsRecorder recorder_;

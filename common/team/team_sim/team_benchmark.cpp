@@ -34,9 +34,9 @@ ValidityFigures mean_validity(const std::vector<SyncMetrics>& runs) {
   return f;
 }
 
-// Every figure the mean per run (counts rounded); leader_time_to_ball_s the mean of the runs' medians
-// that exist.
-SyncMetrics mean_of(const std::vector<SyncMetrics>& runs) {
+}  // namespace
+
+SyncMetrics mean_over_runs(const std::vector<SyncMetrics>& runs) {
   SyncMetrics m;
   if (runs.empty()) return m;
   const double n = static_cast<double>(runs.size());
@@ -79,8 +79,6 @@ SyncMetrics mean_of(const std::vector<SyncMetrics>& runs) {
   return m;
 }
 
-}  // namespace
-
 TeamBenchmarkResult run_team_benchmark(const TeamBenchmarkConfig& config) {
   if (config.seeds < 1) throw std::invalid_argument("run_team_benchmark: seeds must be >= 1");
   TeamBenchmarkResult result;
@@ -97,10 +95,10 @@ TeamBenchmarkResult run_team_benchmark(const TeamBenchmarkConfig& config) {
         run.channel.loss_rate = loss / 100.0;
         run.channel.delay_cycles = config.delay_cycles;
         run.channel.message_budget = -1;
-        run.channel.seed = static_cast<std::uint64_t>(seed) * 1000003u + static_cast<std::uint64_t>(loss);
+        run.channel.seed = channel_seed(static_cast<std::uint64_t>(seed), loss);
         runs.push_back(run_in_process(run).metrics);
       }
-      result.mean[method][loss] = mean_of(runs);
+      result.mean[method][loss] = mean_over_runs(runs);
       result.per_seed[method][loss] = runs;
     }
   }
@@ -133,7 +131,7 @@ nlohmann::json metrics_json(const SyncMetrics& m) {
   return j;
 }
 
-std::map<std::string, double> issue_figures(const SyncMetrics& m) {
+std::map<std::string, double> team_figures(const SyncMetrics& m) {
   const ValidityFigures& v = m.validity;
   return {{"valid_claims_rate", v.valid_claims_rate},
           {"one_leader_rate", v.one_leader_rate},
@@ -168,12 +166,12 @@ nlohmann::json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
 }
 
-// The issue's figures over the seeds: the mean of the finite values and its 95 % half-width.
-void add_issue_figures(const std::vector<SyncMetrics>& runs, nlohmann::json* s) {
+// The team figures over the seeds: the mean of the finite values and its 95 % half-width.
+void add_team_figures(const std::vector<SyncMetrics>& runs, nlohmann::json* s) {
   std::map<std::string, std::vector<double>> values;
   std::vector<double> pooled;
   for (const SyncMetrics& r : runs) {
-    for (const auto& [key, v] : issue_figures(r)) {
+    for (const auto& [key, v] : team_figures(r)) {
       if (std::isfinite(v))
         values[key].push_back(v);
       else
@@ -217,7 +215,7 @@ nlohmann::json benchmark_json(const TeamBenchmarkResult& result) {
       nlohmann::json s = metrics_json(metrics);
       const auto runs = result.per_seed.find(method);
       if (runs != result.per_seed.end() && runs->second.count(loss) != 0)
-        add_issue_figures(runs->second.at(loss), &s);
+        add_team_figures(runs->second.at(loss), &s);
       m["by_loss"][std::to_string(loss)] = s;
     }
   }

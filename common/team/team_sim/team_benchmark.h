@@ -34,6 +34,10 @@ struct TeamBenchmarkResult {
 
 TeamBenchmarkResult run_team_benchmark(const TeamBenchmarkConfig& config);
 
+// Every figure of `runs` as the mean per run (counts rounded; leader_time_to_ball_s the mean of the
+// runs' medians that exist; the re-convergence samples pooled).
+SyncMetrics mean_over_runs(const std::vector<SyncMetrics>& runs);
+
 // `--quick`: 2 seeds of 150 s (a few seconds of computing).
 TeamBenchmarkConfig quick_benchmark_config();
 
@@ -41,10 +45,10 @@ TeamBenchmarkConfig quick_benchmark_config();
 // cycles_two_leaders, cycles_no_leader, longest_two_leader_s, reconverge_p50_s, reconverge_p95_s,
 // view_sync_rate, leader_view_sync, cycles_two_keepers, messages_per_min, bytes_per_message,
 // budget_exceeded; and two_leader_share (of PLAYING cycles), playing_cycles. NaN where undefined.
-std::map<std::string, double> issue_figures(const SyncMetrics& metrics);
+std::map<std::string, double> team_figures(const SyncMetrics& metrics);
 
 // {"methods": {"claims" | "posts_roles" | "auction": {"by_loss": {"0": S, ...}}}, "config": {...}}, S the
-// issue's figures (each the mean over the seeds' runs; "ci95": the half-width of the 95 % interval
+// team figures (each the mean over the seeds' runs; "ci95": the half-width of the 95 % interval
 // of that mean, Student's t over the seeds; "reconverge_pooled_p95_s" over every event of every
 // seed) beside the whole-view figures (sync_rate, flicker_per_min, ...).
 nlohmann::json benchmark_json(const TeamBenchmarkResult& result);

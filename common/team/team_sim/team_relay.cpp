@@ -13,8 +13,7 @@ TeamRelay::TeamRelay(const TeamRelayConfig& config)
 
 void TeamRelay::set_robots(std::vector<spl::Endpoint> robots) {
   robots_ = std::move(robots);
-  model_.emplace(ChannelConfig{config_.loss_rate, config_.delay_cycles, config_.message_budget,
-                               config_.seed * 7919 + 17},
+  model_.emplace(ChannelConfig{config_.loss_rate, config_.delay_cycles, config_.message_budget, config_.seed},
                  static_cast<int>(robots_.size()));
 }
 
@@ -54,6 +53,7 @@ void TeamRelay::collect(std::uint64_t cycle) {
   std::vector<Delivery> deliveries;
   for (auto& a : arrivals) {
     if (!model_->admit(a.player, cycle + 1, &deliveries)) continue;
+    bytes_accepted_ += static_cast<long long>(a.bytes.size());
     for (const Delivery& d : deliveries) pending_.push_back({d.due_cycle, d.receiver, a.bytes});
   }
 }

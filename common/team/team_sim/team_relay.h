@@ -27,7 +27,7 @@ struct TeamRelayConfig {
   double loss_rate = 0.0;  // 0..1 per receiver
   int delay_cycles = 0;
   int message_budget = 1200;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;  // the channel model's (channel_seed() for a run's seed and loss)
 };
 
 class TeamRelay {
@@ -46,6 +46,7 @@ class TeamRelay {
   int over_budget() const { return model_ ? model_->refused() : 0; }  // beyond the budget (not forwarded)
   int lost() const { return model_ ? model_->lost() : 0; }            // receptions lost
   int forwarded() const { return forwarded_; }
+  long long bytes_accepted() const { return bytes_accepted_; }  // of the messages counted against the budget
   int budget_remaining() const { return config_.message_budget - accepted(); }
   const spl::DropCounters& drops() const { return drops_; }
 
@@ -62,6 +63,7 @@ class TeamRelay {
   std::deque<Pending> pending_;
   spl::DropCounters drops_;
   int forwarded_ = 0;
+  long long bytes_accepted_ = 0;
 };
 
 }  // namespace naoloop::team_sim

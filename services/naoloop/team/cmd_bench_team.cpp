@@ -1,13 +1,17 @@
-// naoloop bench-team: the synchronisation figures of both assignment methods at 0, 10, 30 and 50 %
-// team message loss over several seeds, each run five naoloop-team processes over DDS
-// (sim_team_run.h).
+// naoloop bench-team: what a team cares about, for the three assignment methods (claims,
+// posts_roles, auction) at 0, 10, 30 and 50 % loss of team messages and GameController packets over
+// several seeds, each run five naoloop-team processes over DDS (sim_team_run.h).
 //
 //   naoloop bench-team [--quick] [--seeds N] [--seconds S] [--json OUT] [--plots DIR] [--in-process]
-// --json writes {"methods": {"posts_roles"|"auction": {"by_loss": {"0"|"10"|"30"|"50": {sync_rate,
-// flicker_per_min, cycles_without_leader, cycles_two_leaders, cycles_two_keepers,
-// leader_time_to_ball_s (median), budget_used, ...}}}}, "config": ..., "runs": [...]}: each figure the
-// mean over the seeds. --plots: the formation in ready and playing (first seed, no loss) and the
-// sync rate against loss. --quick: one seed of 100 s per method and loss (about a minute in all).
+// --json writes {"methods": {"claims"|"posts_roles"|"auction": {"by_loss": {"0"|"10"|"30"|"50": S}}},
+// "config": ..., "runs": [...]}, S the team figures (valid_claims_rate, one_leader_rate,
+// cycles_two_leaders, cycles_no_leader, longest_two_leader_s, reconverge_p50_s, reconverge_p95_s,
+// view_sync_rate, leader_view_sync, cycles_two_keepers, messages_per_min, bytes_per_message,
+// budget_exceeded: each the mean over the seeds, "ci95" beside them the half-width of its 95 %
+// interval) beside the whole-view figures (sync_rate, flicker_per_min, ...). --plots: the formation
+// in ready and playing (first method, first seed, no loss), the rates against loss
+// (sync_vs_loss.png) and the claims timeline at 30 % loss (claims_timeline.png). --quick: one seed
+// of 100 s per method and loss. Exit 1 if a robot missed a decision or the budget was exceeded.
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -22,12 +26,15 @@
 #include "platform/util/stop_on_signal.h"
 #include "team/team_coordination/sim_team_report.h"
 #include "team/team_coordination/sim_team_run.h"
+#include "team/team_sim/claims_timeline.h"
 #include "team/team_sim/team_benchmark.h"
 #include "team/team_sim/team_plots.h"
 #include "team_commands.h"
 
 namespace naoloop::cli {
 namespace {
+
+constexpr int kTimelineLoss = 30;  // the claims timeline of --plots: seed 1 at this loss
 
 struct BenchTeamOptions {
   bool quick = false;
@@ -39,53 +46,19 @@ struct BenchTeamOptions {
   dds::DdsFlags dds;
 };
 
-team_sim::SyncMetrics mean_of(const std::vector<team_sim::SyncMetrics>& runs) {
-  team_sim::SyncMetrics m;
-  const double n = static_cast<double>(runs.size());
-  double leader_sum = 0.0;
-  int leader_n = 0;
-  for (const auto& r : runs) {
-    m.sync_rate += r.sync_rate / n;
-    m.flicker_per_min += r.flicker_per_min / n;
-    m.budget_used += r.budget_used / n;
-    m.aba_oscillations += r.aba_oscillations;
-    m.cycles_without_leader += r.cycles_without_leader;
-    m.cycles_two_leaders += r.cycles_two_leaders;
-    m.cycles_two_keepers += r.cycles_two_keepers;
-    m.messages_sent += r.messages_sent;
-    m.message_budget += r.message_budget;
-    m.cycles_counted += r.cycles_counted;
-    m.leader_episodes += r.leader_episodes;
-    if (std::isfinite(r.leader_time_to_ball_s)) {
-      leader_sum += r.leader_time_to_ball_s;
-      ++leader_n;
-    }
-  }
-  // Counts: the mean per run, rounded.
-  const auto per_run = [&](int total) { return static_cast<int>(std::lround(total / n)); };
-  m.aba_oscillations = per_run(m.aba_oscillations);
-  m.cycles_without_leader = per_run(m.cycles_without_leader);
-  m.cycles_two_leaders = per_run(m.cycles_two_leaders);
-  m.cycles_two_keepers = per_run(m.cycles_two_keepers);
-  m.messages_sent = per_run(m.messages_sent);
-  m.message_budget = per_run(m.message_budget);
-  m.cycles_counted = per_run(m.cycles_counted);
-  m.leader_episodes = per_run(m.leader_episodes);
-  m.leader_time_to_ball_s = leader_n > 0 ? leader_sum / leader_n : std::nan("");
-  return m;
-}
-
+// What a team cares about, a row per method and loss (means over the seeds).
 void print_table(const team_sim::TeamBenchmarkResult& bench) {
   std::cout << std::fixed << std::setprecision(3)
-            << "method       loss  sync   flicker/min  no_leader  two_leaders"
-            << "  two_keepers  leader_to_ball_s  budget_used\n";
+            << "method       loss  valid_claims  one_leader  two_leaders  reconverge_p95_s  view_sync"
+            << "  leader_sync  msgs/min  bytes/msg  over_budget\n";
   for (const auto& [method, by_loss] : bench.mean) {
     for (const auto& [loss, m] : by_loss) {
       std::cout << std::left << std::setw(12) << team::method_name(method) << std::right << std::setw(5)
-                << loss << std::setw(7) << m.sync_rate << std::setw(13) << m.flicker_per_min << std::setw(11)
-                << m.cycles_without_leader << std::setw(13) << m.cycles_two_leaders << std::setw(13)
-                << m.cycles_two_keepers << std::setw(18) << m.leader_time_to_ball_s << std::setw(13)
-                << m.budget_used << "\n";
+                << loss << std::setw(14) << m.validity.valid_claims_rate << std::setw(12)
+                << m.validity.one_leader_rate << std::setw(13) << m.cycles_two_leaders << std::setw(18)
+                << m.validity.reconverge_p95_s << std::setw(11) << m.sync_rate << std::setw(13)
+                << m.validity.leader_view_sync << std::setw(10) << m.messages_per_min << std::setw(11)
+                << m.bytes_per_message << std::setw(13) << m.budget_exceeded << "\n";
     }
   }
 }
@@ -105,7 +78,8 @@ int run_bench_team(BenchTeamOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   std::optional<team_coordination::SimTeamResult> pictured;
   int failures = 0;
-  for (const auto method : {team::AssignmentMethod::kPostsRoles, team::AssignmentMethod::kAuction}) {
+  std::optional<team_coordination::SimTeamResult> timeline_run;
+  for (const auto method : bench.config.methods) {
     for (const int loss : bench.config.loss_percent) {
       for (int seed = 1; seed <= o.seeds; ++seed) {
         team_coordination::SimTeamOptions run;
@@ -121,15 +95,17 @@ int run_bench_team(BenchTeamOptions& o) {
           std::cerr << "naoloop bench-team: " << e.what() << "\n";
           return kInterrupted;
         }
-        if (r.missed_decisions > 0 || r.hash_mismatches > 0) ++failures;
+        if (r.missed_decisions > 0 || r.hash_mismatches > 0 || r.over_budget > 0) ++failures;
         bench.per_seed[method][loss].push_back(r.metrics);
         runs.push_back(team_coordination::sim_team_json(run, r));
         std::cerr << std::fixed << std::setprecision(3) << "bench-team " << team::method_name(method)
-                  << " loss " << loss << " % seed " << seed << ": sync " << r.metrics.sync_rate << ", budget "
-                  << r.metrics.budget_used << ", " << r.run_time_s << " s\n";
-        if (method == team::AssignmentMethod::kPostsRoles && loss == 0 && seed == 1) pictured = r;
+                  << " loss " << loss << " % seed " << seed << ": valid claims "
+                  << r.metrics.validity.valid_claims_rate << ", view sync " << r.metrics.sync_rate
+                  << ", budget " << r.metrics.budget_used << ", " << r.run_time_s << " s\n";
+        if (method == bench.config.methods.front() && loss == 0 && seed == 1) pictured = r;
+        if (method == team::AssignmentMethod::kClaims && loss == kTimelineLoss && seed == 1) timeline_run = r;
       }
-      bench.mean[method][loss] = mean_of(bench.per_seed[method][loss]);
+      bench.mean[method][loss] = team_sim::mean_over_runs(bench.per_seed[method][loss]);
     }
   }
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -157,6 +133,12 @@ int run_bench_team(BenchTeamOptions& o) {
   if (!o.plots_dir.empty()) {
     if (pictured) team_coordination::write_formation_plots(*pictured, o.plots_dir, "");
     team_sim::write_png(o.plots_dir + "/sync_vs_loss.png", team_sim::draw_sync_vs_loss(bench));
+    if (timeline_run)
+      team_sim::write_png(
+          o.plots_dir + "/claims_timeline.png",
+          team_sim::draw_claims_timeline(timeline_run->timeline,
+                                         "claims at 30 % loss, seed 1, over DDS: the role each "
+                                         "robot claims"));
   }
   return failures == 0 ? kOk : kFailed;
 }
@@ -166,8 +148,9 @@ int run_bench_team(BenchTeamOptions& o) {
 void add_bench_team_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BenchTeamOptions>();
   auto* cmd = app.add_subcommand("bench-team",
-                                 "synchronisation of both assignment methods against team message "
-                                 "loss, five naoloop-team processes over DDS per run");
+                                 "the team's figures (valid claims, one Leader, re-convergence, view "
+                                 "sync) of claims, posts_roles and auction against packet loss, five "
+                                 "naoloop-team processes over DDS per run");
   cmd->add_flag("--quick", o->quick, "one seed of 100 s per method and loss");
   cmd->add_flag("--in-process", o->in_process,
                 "also run team_sim's in-process benchmark on the same worlds, for comparison");

@@ -1,8 +1,8 @@
 // naoloop sim-team: five naoloop-team processes over DDS in the team simulation (sim_team_run.h).
 //
-//   naoloop sim-team [--scenario game|kickoff] [--seconds S] [--loss PERCENT] [--delay-cycles N] [--method
-//   posts_roles|auction]
-//                    [--seed N] [--no-opponents] [--budget-per-minute M] [--json OUT] [--plots DIR]
+//   naoloop sim-team [--scenario game|kickoff] [--seconds S] [--loss PERCENT] [--delay-cycles N]
+//                    [--method claims|posts_roles|auction] [--seed N] [--no-opponents]
+//                    [--budget-per-minute M] [--json OUT] [--plots DIR]
 // Prints the synchronisation figures; --json writes them (OUT "-": stdout), --plots the formation
 // in ready and playing. Exit code: 0 done, 1 a robot failed or missed its decisions, 2 bad usage.
 #include <fstream>
@@ -46,10 +46,6 @@ int run_sim_team_command(SimTeamCliOptions& o) {
   const util::StopOnSignal stop_on_signal(stop);
   if (!team::method_from_name(o.method, &o.run.method))
     throw util::InputError("--method", "", "unknown method " + o.method);
-  if (o.run.method == team::AssignmentMethod::kClaims)
-    throw util::InputError("--method", "",
-                           "claims runs in the in-process team simulation (team_sim_bench) only; the "
-                           "naoloop-team processes do not run it yet");
   o.run.opponents = !o.no_opponents;
   o.run.scenario = o.scenario == "kickoff" ? team_coordination::SimTeamScenario::kKickoff
                                            : team_coordination::SimTeamScenario::kGame;
@@ -92,8 +88,8 @@ void add_sim_team_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 100.0));
   cmd->add_option("--delay-cycles", o->run.delay_cycles, "extra team cycles of delay")
       ->check(CLI::Range(0, 50));
-  cmd->add_option("--method", o->method, "assignment method")
-      ->check(CLI::IsMember({"posts_roles", "auction"}));
+  cmd->add_option("--method", o->method, "assignment method (claims: the loss-tolerant protocol)")
+      ->check(CLI::IsMember({"claims", "posts_roles", "auction"}));
   cmd->add_option("--scenario", o->scenario,
                   "game: team_sim's default script (kick-offs for both teams, a fall, penalties); kickoff: "
                   "playing on our kick-off from 27 s to the end")

@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 5));
   app.add_option("--team", config.team, "team number 1..254 (team port 10000 + team)")
       ->check(CLI::Range(1, 254));
-  app.add_option("--method", method, "assignment method")->check(CLI::IsMember({"posts_roles", "auction"}));
+  app.add_option("--method", method, "assignment method (claims: the loss-tolerant protocol)")
+      ->check(CLI::IsMember({"claims", "posts_roles", "auction"}));
   app.add_option("--formation", config.formation_file, "formation YAML (default: config/team/formation.yaml)")
       ->check(CLI::ExistingFile);
   app.add_option("--bind", config.bind_address, "address the UDP ports are bound to (0.0.0.0: all)");
@@ -43,9 +44,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 5));
   app.add_option("--budget-reserve", config.budget_reserve, "team messages kept back for the end of the game")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--heartbeat-s", config.send.heartbeat_s, "send at least this often (budget permitting)")
+  app.add_option("--heartbeat-s", config.send.heartbeat_s,
+                 "posts_roles, auction: send at least this often (budget permitting)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--min-interval-s", config.send.min_interval_s, "never send more often than this")
+  app.add_option("--min-interval-s", config.send.min_interval_s,
+                 "posts_roles, auction: never send more often than this")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--duration-s", config.duration_s, "stop after this many seconds (0: until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
@@ -53,10 +56,6 @@ int main(int argc, char** argv) {
   return naoloop::util::run_service("naoloop-team", app, argc, argv, [&] {
     if (!naoloop::team::method_from_name(method, &config.method))
       throw naoloop::util::InputError("--method", "", "unknown method " + method);
-    if (config.method == naoloop::team::AssignmentMethod::kClaims)
-      throw naoloop::util::InputError("--method", "",
-                                      "claims runs in the in-process team simulation (team_sim_bench) only; "
-                                      "naoloop-team does not run it yet");
     return std::make_unique<TeamApp>(dds_flags.resolve(), config);
   });
 }

@@ -1,5 +1,6 @@
 #include "team/team_coordination/sim_team_report.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "team/team_sim/team_benchmark.h"
@@ -9,6 +10,8 @@ namespace naoloop::team_coordination {
 
 nlohmann::json sim_team_json(const SimTeamOptions& o, const SimTeamResult& r) {
   nlohmann::json j = team_sim::metrics_json(r.metrics);
+  for (const auto& [key, value] : team_sim::team_figures(r.metrics))
+    j[key] = std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
   j["method"] = team::method_name(o.method);
   j["loss_percent"] = o.loss_percent;
   j["seed"] = o.seed;
@@ -21,6 +24,7 @@ nlohmann::json sim_team_json(const SimTeamOptions& o, const SimTeamResult& r) {
   j["messages_lost"] = r.messages_lost;
   j["relay_dropped"] = r.relay_dropped;
   j["gc_packets"] = r.gc_packets;
+  j["gc_packets_lost"] = r.gc_packets_lost;
   j["run_time_s"] = r.run_time_s;
   j["setup_time_s"] = r.setup_time_s;
   j["scenario"] = o.scenario == SimTeamScenario::kKickoff ? "kickoff" : "game";

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
@@ -14,9 +15,9 @@
 #include "platform/launch/service_launch.h"
 #include "platform/util/child_process.h"
 #include "team/core/formation.h"
-#include "team/spl/game_control_data.h"
 #include "team/spl/udp_socket.h"
 #include "team/team_coordination/team_wire.h"
+#include "team/team_sim/game_controller_feed.h"
 #include "team/team_sim/team_relay.h"
 #include "team/team_sim/team_world.h"
 
@@ -26,61 +27,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 constexpr int kPlayers = 5;
-constexpr int kGcEveryCycles = 5;        // 2 Hz at 0.1 s cycles
-constexpr std::uint8_t kSimPenalty = 5;  // the code the simulated GameController uses (illegal position)
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string robot_id(int player) { return "nao-" + std::to_string(player); }
-
-spl::GameControlData game_control(const team_sim::TeamWorld& world, int team, int budget_remaining,
-                                  std::uint8_t packet_number) {
-  spl::GameControlData d;
-  d.packet_number = packet_number;
-  d.players_per_team = kPlayers;
-  const auto info = world.game_info();
-  switch (info.state) {
-    case team::GameState::kInitial:
-      d.state = spl::GcState::kInitial;
-      break;
-    case team::GameState::kReady:
-      d.state = spl::GcState::kReady;
-      break;
-    case team::GameState::kSet:
-      d.state = spl::GcState::kSet;
-      break;
-    case team::GameState::kPlaying:
-      d.state = spl::GcState::kPlaying;
-      break;
-    case team::GameState::kFinished:
-      d.state = spl::GcState::kFinished;
-      break;
-  }
-  d.set_play = info.set_play_active ? spl::GcSetPlay::kKickIn : spl::GcSetPlay::kNone;
-  d.first_half = false;
-  d.kicking_team = static_cast<std::uint8_t>(info.our_kickoff ? team : team + 1);
-  const double left = world.config().script.duration_s - world.time_s();
-  d.secs_remaining = static_cast<std::int16_t>(std::max(0.0, left));
-  d.teams[0].team_number = static_cast<std::uint8_t>(team);
-  d.teams[1].team_number = static_cast<std::uint8_t>(team + 1);
-  d.teams[1].field_player_colour = 1;
-  d.teams[0].message_budget = static_cast<std::uint16_t>(std::max(0, budget_remaining));
-  d.teams[1].message_budget = d.teams[0].message_budget;
-  for (int side = 0; side < 2; ++side) {
-    for (int p = 1; p <= kPlayers; ++p) {
-      if (world.game_controller().penalised(p, side == 1)) d.teams[side].players[p - 1].penalty = kSimPenalty;
-    }
-  }
-  return d;
-}
-
-// The GameController fields whose change is sent at once.
-std::vector<std::uint8_t> gc_signature(const spl::GameControlData& d) {
-  std::vector<std::uint8_t> s = {static_cast<std::uint8_t>(d.state), static_cast<std::uint8_t>(d.set_play),
-                                 d.kicking_team};
-  for (const auto& p : d.teams[0].players) s.push_back(p.penalty);
-  return s;
-}
 
 struct Robot {
   std::unique_ptr<util::ChildProcess> process;
@@ -157,22 +107,15 @@ std::array<std::optional<team::Assignment>, 6> collect_decisions(dds::TeamDecisi
   return decided;
 }
 
-// The GameController's packets: every kGcEveryCycles cycles and on every change of its signature.
-struct GcSender {
-  std::vector<std::uint8_t> last_signature;
-  std::uint8_t packet_number = 0;
-};
-void send_game_control(const team_sim::TeamWorld& world, int team, int budget_remaining,
-                       const std::array<Robot, kPlayers + 1>& robots, spl::UdpSocket& gc_socket,
-                       GcSender& state, SimTeamResult& result) {
-  const auto gc = game_control(world, team, budget_remaining, state.packet_number);
-  const auto signature = gc_signature(gc);
-  if (world.cycle() % kGcEveryCycles == 0 || signature != state.last_signature) {
-    const auto bytes = spl::serialise_game_control(gc);
-    for (int p = 1; p <= kPlayers; ++p) gc_socket.send_to(robots[p].gc, bytes);
-    ++state.packet_number;
-    ++result.gc_packets;
-    state.last_signature = signature;
+// This cycle's GameController packets (team_sim's feed: 2 Hz, each robot's copy lost at the team
+// channel's rate) to the robots' GameController ports.
+void send_game_control(team_sim::GameControllerFeed& feed, const team_sim::TeamWorld& world,
+                       int budget_remaining, const std::array<Robot, kPlayers + 1>& robots,
+                       spl::UdpSocket& gc_socket) {
+  const auto packets = feed.step(world.game_controller(), world.time_s(), world.cycle(), budget_remaining);
+  for (int p = 1; p <= kPlayers; ++p) {
+    if (packets[static_cast<std::size_t>(p)])
+      gc_socket.send_to(robots[p].gc, *packets[static_cast<std::size_t>(p)]);
   }
 }
 
@@ -281,6 +224,7 @@ SimTeamResult run_sim_team(const SimTeamOptions& o, const util::StopSignal& stop
   world_config.script = o.scenario == SimTeamScenario::kKickoff ? kickoff_script(o.seconds)
                                                                 : team_sim::default_script(o.seconds);
   team_sim::TeamWorld world(world_config);
+  result.timeline.cycle_s = world_config.cycle_s;
   const int budget = static_cast<int>(o.budget_per_minute * o.seconds / 60.0 + 0.5);
 
   team_sim::TeamRelayConfig relay_config;
@@ -288,7 +232,9 @@ SimTeamResult run_sim_team(const SimTeamOptions& o, const util::StopSignal& stop
   relay_config.loss_rate = o.loss_percent / 100.0;
   relay_config.delay_cycles = o.delay_cycles;
   relay_config.message_budget = budget;
-  relay_config.seed = o.seed;
+  const std::uint64_t seed_of_channel =
+      team_sim::channel_seed(o.seed, static_cast<int>(std::lround(o.loss_percent)));
+  relay_config.seed = seed_of_channel;
   team_sim::TeamRelay relay(relay_config);
   spl::UdpSocket gc_socket(spl::Endpoint{"127.0.0.1", 0});
 
@@ -302,9 +248,11 @@ SimTeamResult run_sim_team(const SimTeamOptions& o, const util::StopSignal& stop
 
   const team::Formation formation = team::load_formation("");
   team_sim::SyncMetricsRecorder recorder(world_config.cycle_s, 1.0, 0.3, formation.palang_duration_s);
+  recorder.set_formation(formation);
+  team_sim::GameControllerFeed feed(team_sim::feed_config_for(o.loss_percent / 100.0, seed_of_channel,
+                                                              world_config.script.duration_s, o.team));
   team_sim::TeamDecisions world_decisions{};
   std::array<std::optional<team::Assignment>, 6> last_assignment{};
-  GcSender gc_state;
   GamePhase phase;
 
   while (!world.finished()) {
@@ -312,7 +260,7 @@ SimTeamResult run_sim_team(const SimTeamOptions& o, const util::StopSignal& stop
     const std::uint64_t k = world.cycle();
     relay.deliver(k);
 
-    send_game_control(world, o.team, relay.budget_remaining(), robots, gc_socket, gc_state, result);
+    send_game_control(feed, world, relay.budget_remaining(), robots, gc_socket);
     while (gc_socket.receive(0ms)) {
       // Return data: read and discarded (their validity is checked by the integration tests).
     }
@@ -328,13 +276,16 @@ SimTeamResult run_sim_team(const SimTeamOptions& o, const util::StopSignal& stop
     const auto in_play = apply_decisions(world, decided, last_assignment, world_decisions);
     const auto info = world.game_info();
     recorder.record(info, in_play, world.truth());
+    team_sim::append_cycle(result.timeline, info.state, in_play);
     record_cycle(world, world_decisions, in_play, phase, result);
 
     world.step(world_decisions);
   }
   result.cycles = world.cycle();
   result.leader_players = static_cast<int>(phase.leaders.size());
-  result.metrics = recorder.finish(relay.accepted(), budget);
+  result.metrics = recorder.finish(relay.accepted(), budget, relay.bytes_accepted(), relay.over_budget());
+  result.gc_packets = feed.packets();
+  result.gc_packets_lost = feed.lost();
   result.over_budget = relay.over_budget();
   result.messages_lost = relay.lost();
   result.relay_dropped = static_cast<int>(relay.drops().total());

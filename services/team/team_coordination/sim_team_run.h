@@ -2,8 +2,9 @@
 // over DDS, the GameController's packets and the team channel (team_relay.h) on 127.0.0.1, in
 // lockstep per team cycle.
 //
-// Cycle k: the relay delivers the team messages due at k -> GameController packets (every 0.5 s and
-// on every change of state, kicking team or penalties) to each robot's GameController port -> each
+// Cycle k: the relay delivers the team messages due at k -> GameController packets (team_sim's
+// GameControllerFeed: 2 Hz, the keeper named, each robot's copy lost at the team channel's rate, as
+// in the in-process team) to each robot's GameController port -> each
 // robot's TeamPerception k on DDS -> wait (at most decision_timeout_s) for every robot's TeamDecision
 // of cycle k -> the relay collects the team messages sent in k -> the metrics record k -> the world
 // moves every robot towards its own decided target. A robot that misses a cycle keeps its last
@@ -19,6 +20,7 @@
 #include "platform/dds/dds_options.h"
 #include "platform/util/stop_signal.h"
 #include "team/core/roles.h"
+#include "team/team_sim/claims_timeline.h"
 #include "team/team_sim/in_process_run.h"
 #include "team/team_sim/sync_metrics.h"
 
@@ -57,7 +59,8 @@ struct SimTeamResult {
   int hash_mismatches = 0;      // published hash != hash of the published roles and tasks
   int over_budget = 0;          // messages the relay refused beyond the budget
   int messages_lost = 0;        // receptions lost by the channel
-  int gc_packets = 0;           // sent to each robot
+  int gc_packets = 0;           // the GameController's packets (each to every robot unless lost)
+  int gc_packets_lost = 0;      // robot copies lost by the channel
   int relay_dropped = 0;        // team messages the relay refused as invalid
   double run_time_s = 0.0;      // wall clock, processes started to stopped
   double setup_time_s = 0.0;    // until every robot was discovered
@@ -67,6 +70,7 @@ struct SimTeamResult {
   std::map<std::string, int> playing_role_cycles;
   int palang_cycles = 0;
   int leader_players = 0;
+  team_sim::ClaimsTimeline timeline;  // every robot's claimed role, cycle by cycle
 };
 
 struct SimTeamInterrupted : std::runtime_error {

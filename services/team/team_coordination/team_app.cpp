@@ -19,27 +19,21 @@
 #include "platform/util/clock.h"
 #include "platform/util/input_error.h"
 #include "team/core/formation.h"
-#include "team/core/task_assigner.h"
-#include "team/spl/message_budget.h"
 #include "team/team_coordination/game_controller_link.h"
 #include "team/team_coordination/team_bridge.h"
 #include "team/team_coordination/team_wire.h"
-#include "team/team_coordination/teammate_table.h"
+#include "team/team_robot/team_robot.h"
 
 namespace naoloop::team_coordination {
 namespace {
 
 using util::now_ns;
 
-constexpr double kHalfDuration_s = 600.0;
 constexpr double kReturnInterval_s = 1.0;
 constexpr double kFreshTeammate_s = 10.0;
 
 TeamBridgeConfig bridge_config(const TeamConfig& c) {
   TeamBridgeConfig b;
-  b.team = c.team;
-  b.player = c.player;
-  b.max_player = c.team_size;
   const int port = c.team_port >= 0 ? c.team_port : spl::team_port(c.team);
   b.bind = spl::Endpoint{c.bind_address, static_cast<std::uint16_t>(port)};
   if (c.team_dest.empty()) {
@@ -51,6 +45,18 @@ TeamBridgeConfig bridge_config(const TeamConfig& c) {
                   b.destination.address.compare(b.destination.address.size() - 4, 4, ".255") == 0;
   }
   return b;
+}
+
+team_robot::TeamRobotConfig robot_config(const TeamConfig& c) {
+  team_robot::TeamRobotConfig r;
+  r.method = c.method;
+  r.formation = team::load_formation(c.formation_file);
+  r.player = c.player;
+  r.team = c.team;
+  r.team_size = c.team_size;
+  r.budget_reserve = c.budget_reserve;
+  r.send = c.send;
+  return r;
 }
 
 void validate(const TeamConfig& c) {
@@ -84,16 +90,11 @@ struct TeamApp::Impl {
   dds::TeamPerceptionReader perception_reader;
   GameControllerLink gc;
   TeamBridge bridge;
-  TeammateTable table;
-  team::TaskAssigner assigner;
-  spl::MessageBudget budget;
-  spl::SendPolicy policy;
+  std::unique_ptr<team_robot::TeamRobot> robot;
   team::Assignment last_decision;
+  bool gc_news = false;  // a GameController packet the robot's code has not taken yet
   std::uint32_t last_cycle = 0;
-  double last_time_s = 0.0;
   double last_return_s = -1e9;
-  std::optional<double> playing_since_s;
-  std::optional<spl::GcState> gc_state;
   TeamRunSummary summary;
 
   Impl(const dds::DdsOptions& options, const TeamConfig& c)
@@ -117,38 +118,18 @@ struct TeamApp::Impl {
         gc(spl::Endpoint{c.bind_address, static_cast<std::uint16_t>(c.gc_port)}, c.team,
            static_cast<std::uint16_t>(c.return_port)),
         bridge(bridge_config(c)),
-        assigner(team::load_formation(c.formation_file), c.method, c.player),
-        budget(c.team_size, c.budget_reserve),
-        policy(c.send) {}
+        robot(team_robot::make_team_robot(robot_config(c))) {}
 
-  std::array<bool, 6> penalties() const {
-    std::array<bool, 6> out{};
-    if (!gc.latest()) return out;
-    const spl::TeamInfo* t = gc.latest()->team(config.team);
-    for (int p = 1; p <= team::kMaxPlayers; ++p) out[p] = t->players[p - 1].penalty != spl::kPenaltyNone;
-    return out;
+  bool penalised_by_game_controller() const {
+    if (!gc.latest()) return false;
+    return gc.latest()->team(config.team)->players[config.player - 1].penalty != spl::kPenaltyNone;
   }
 
-  team::GameInfo game_info(double now_s) const {
-    team::GameInfo g;
-    if (!gc.latest()) return g;
-    const auto& d = *gc.latest();
-    g.state = game_state_from_gc(d.state);
-    g.our_kickoff = d.kicking_team == config.team;
-    g.secs_since_playing =
-        (g.state == team::GameState::kPlaying && playing_since_s) ? now_s - *playing_since_s : 0.0;
-    g.set_play_active = d.set_play != spl::GcSetPlay::kNone;
-    return g;
-  }
-
+  // A GameController packet accepted: on DDS at once; the robot's code takes it at its next cycle.
   void on_game_controller() {
     const auto& d = *gc.latest();
     const spl::TeamInfo* ours = d.team(config.team);
-    const double secs_left = d.secs_remaining + (d.first_half ? kHalfDuration_s : 0.0);
-    budget.update(ours->message_budget, secs_left);
-    if (d.state == spl::GcState::kPlaying && gc_state != spl::GcState::kPlaying)
-      playing_since_s = last_time_s;
-    gc_state = d.state;
+    gc_news = true;
 
     msg::GameControl m;
     m.robot_id(config.robot_id);
@@ -171,50 +152,37 @@ struct TeamApp::Impl {
     gc_writer.write(m);
   }
 
-  void drain_udp() {
+  void drain_game_controller() {
     if (gc.drain(std::chrono::milliseconds(0))) on_game_controller();
-    bridge.drain(table, last_time_s, std::chrono::milliseconds(0));
   }
 
-  // One perception of this robot, phase by phase: its team message (if the rules and the budget
-  // allow), the team's decision, the state and decision on DDS, the GameController's return data.
+  // What arrived since the last cycle, handed to the robot's code at this cycle's time: the latest
+  // GameController packet, then the team messages in their order of arrival (they wait in the team
+  // socket between cycles, as the in-process team holds them until its cycle).
+  void take_packets(double now_s) {
+    drain_game_controller();
+    if (gc_news) robot->on_game_controller(*gc.latest(), now_s);
+    gc_news = false;
+    bridge.drain(*robot, now_s, std::chrono::milliseconds(0));
+  }
+
+  // One perception of this robot, phase by phase: the team's decision, its team message (if the
+  // rules and its share of the budget allow), the state and decision on DDS, the GameController's
+  // return data.
   void cycle(const msg::TeamPerception& p) {
     const double now = p.time_s();
-    last_time_s = now;
     last_cycle = p.cycle();
-    const auto penalised = penalties();
+    take_packets(now);
     team::TeammateState own = perception_from_wire(p, config.player);
-    own.penalised = penalised[config.player];
+    own.penalised = penalised_by_game_controller();
     own.intention = last_decision.role_of_player[config.player];
 
-    send_team_message(own, p, now);
-    const auto team_states = table.team(now, penalised, gc.latest().has_value());
-    last_decision = assigner.decide(team_states, game_info(now), now);
+    last_decision = robot->decide(own, now);
+    if (auto bytes = robot->poll_send(now)) bridge.send(*bytes);
     ++summary.cycles;
 
     publish_state_and_decision(own, p, now);
     send_return_data(own, now);
-  }
-
-  void send_team_message(const team::TeammateState& own, const msg::TeamPerception& p, double now) {
-    const spl::TeamMessage message =
-        message_from_state(own, config.team, bridge.next_sequence(), last_decision.hash(),
-                           static_cast<std::uint16_t>(p.cycle()));
-    // As the league allows: team messages in READY, SET and PLAYING only, never while penalised.
-    const auto state = game_info(now).state;
-    const bool may_send = (state == team::GameState::kReady || state == team::GameState::kSet ||
-                           state == team::GameState::kPlaying) &&
-                          !own.penalised;
-    if (!may_send) {
-      // Nothing to send.
-    } else if (policy.should_send(message, now, budget)) {
-      if (bridge.send(message)) {
-        policy.on_sent(message, now);
-        budget.on_sent();
-      }
-    } else if (!budget.allows_send() && policy.changed(message)) {
-      ++summary.held_by_budget;
-    }
   }
 
   void publish_state_and_decision(const team::TeammateState& own, const msg::TeamPerception& p, double now) {
@@ -241,10 +209,10 @@ struct TeamApp::Impl {
     s.messages_dropped(static_cast<std::uint32_t>(bridge.drops().total()));
     s.gc_packets_received(static_cast<std::uint32_t>(gc.accepted()));
     s.gc_packets_dropped(static_cast<std::uint32_t>(gc.drops().total()));
-    s.sends_held_by_budget(static_cast<std::uint32_t>(summary.held_by_budget));
+    s.sends_held_by_budget(static_cast<std::uint32_t>(robot->sends_held_by_budget()));
     state_writer.write(s);
     msg::TeamDecision decision = decision_to_wire(last_decision, config.robot_id, p.cycle(), config.player,
-                                                  config.method, table.heard_within(now, kFreshTeammate_s));
+                                                  config.method, robot->heard_within(now, kFreshTeammate_s));
     decision.stamp_ns(now_ns());
     decision_writer.write(decision);
   }
@@ -271,21 +239,19 @@ struct TeamApp::Impl {
 
   // Handles what is waiting; waits up to timeout_ms when nothing is.
   void step(int timeout_ms) {
-    pollfd fds[3] = {{gc.fd(), POLLIN, 0}, {bridge.fd(), POLLIN, 0}, {wake.fd, POLLIN, 0}};
-    ::poll(fds, 3, timeout_ms);
+    // The team socket is read at each cycle (take_packets), so it is not waited on here.
+    pollfd fds[2] = {{gc.fd(), POLLIN, 0}, {wake.fd, POLLIN, 0}};
+    ::poll(fds, 2, timeout_ms);
     std::uint64_t counter = 0;
     if (::read(wake.fd, &counter, sizeof(counter)) < 0) counter = 0;
     // Packets first: whatever was sent before a perception was published belongs before its cycle.
-    drain_udp();
+    drain_game_controller();
     std::deque<msg::TeamPerception> todo;
     {
       std::lock_guard<std::mutex> lock(mutex);
       todo.swap(perceptions);
     }
-    for (const auto& p : todo) {
-      drain_udp();
-      cycle(p);
-    }
+    for (const auto& p : todo) cycle(p);
   }
 };
 
@@ -340,6 +306,7 @@ TeamRunSummary TeamApp::run_until_stopped() {
   s.gc_accepted = impl_->gc.accepted();
   s.gc_dropped = impl_->gc.drops().total();
   s.returns_sent = impl_->gc.returns_sent();
+  s.held_by_budget = impl_->robot->sends_held_by_budget();
   s.team_drops = impl_->bridge.drops().summary();
   s.gc_drops = impl_->gc.drops().summary();
   return s;

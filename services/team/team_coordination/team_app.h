@@ -6,10 +6,11 @@
 //         naoloop/team_decision   (TeamDecision, reliable; own key, every team cycle: role, target
 //                                  and task of every player, the hash, the cycle it answers)
 //         naoloop/game_control    (GameControl, durable latest; own key, each accepted packet)
-//         UDP team messages       (spl/team_message.h, to team_dest: the team's broadcast address on
-//                                  a field, the simulator's relay on one machine) in READY, SET
-//                                  and PLAYING while not penalised, when the send policy and this
-//                                  robot's share of the message budget allow
+//         UDP team messages       (the method's: claims/claims_message.h, 42 bytes, or
+//                                  spl/team_message.h, 27 bytes; to team_dest: the team's broadcast
+//                                  address on a field, the simulator's relay on one machine) in
+//                                  READY, SET and PLAYING while in play, when the method's send
+//                                  policy and this robot's share of the message budget allow
 //         UDP return data         (RGrt v4, to the GameController's address, return_port, 1 Hz)
 // READS   naoloop/team_perception (TeamPerception, reliable; own key only): each sample is one team
 //                                  cycle: its own pose and ball (from the simulator, or a robot's
@@ -18,16 +19,18 @@
 //         UDP team messages       (on team_port; own broadcast heard back included)
 // Every UDP packet is validated field by field; a refused one is counted by reason and dropped.
 //
-// Each team cycle k (a perception): take the waiting GameController packets and team messages ->
-// own state (the perception, the GameController's penalty, the last decision's role as intention)
-// -> send it if the policy says so -> TaskAssigner::decide on what was heard (own message included,
-// as every teammate hears it) -> publish state and decision k. Teammates therefore decide on the
-// same messages, which is what makes their decisions agree.
+// The robot's code is common/team/team_robot's TeamRobot for the method (the code the in-process
+// team simulation measures); this class only carries its packets and publishes what it decides.
+// Each team cycle k (a perception): the waiting GameController packets and team messages to the
+// robot -> own state (the perception, the GameController's penalty, the last decision's role as
+// intention) -> the robot decides on what was heard (own message included, as every teammate hears
+// it) -> its team message if its policy says so -> state and decision k on DDS.
 // PARAMETERS
-//   robot_id, player (1..5), team (1..255), method (posts_roles | auction), formation_file
+//   robot_id, player (1..5), team (1..255), method (claims | posts_roles | auction), formation_file
 //   bind_address (where the UDP ports are bound), gc_port, return_port, team_port (default
 //   10000 + team), team_dest (ADDR:PORT; default the broadcast 255.255.255.255:10000 + team)
-//   send: min_interval_s, heartbeat_s, pose/ball change thresholds; budget_reserve
+//   send (posts_roles, auction; claims has its own, claims_send_policy.h): min_interval_s,
+//   heartbeat_s, pose/ball change thresholds; budget_reserve
 #pragma once
 
 #include <cstdint>

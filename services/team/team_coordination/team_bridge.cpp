@@ -5,7 +5,7 @@ namespace naoloop::team_coordination {
 TeamBridge::TeamBridge(const TeamBridgeConfig& config)
     : config_(config), socket_(config.bind, config.broadcast, config.broadcast) {}
 
-int TeamBridge::drain(TeammateTable& table, double now_s, std::chrono::milliseconds timeout) {
+int TeamBridge::drain(team_robot::TeamRobot& robot, double now_s, std::chrono::milliseconds timeout) {
   int accepted = 0;
   auto wait = timeout;
   while (auto datagram = socket_.receive(wait)) {
@@ -14,13 +14,8 @@ int TeamBridge::drain(TeammateTable& table, double now_s, std::chrono::milliseco
       drops_.count(spl::DropReason::kWrongSize);
       continue;
     }
-    const auto parsed = spl::decode_team_message(datagram->bytes, config_.team, config_.max_player);
-    if (!parsed.ok) {
-      drops_.count(parsed.reason);
-      continue;
-    }
-    if (!table.receive(parsed.value, now_s)) {
-      drops_.count(spl::DropReason::kStale);
+    if (const auto refused = robot.on_datagram(datagram->bytes, now_s)) {
+      drops_.count(*refused);
       continue;
     }
     ++received_;
@@ -29,13 +24,8 @@ int TeamBridge::drain(TeammateTable& table, double now_s, std::chrono::milliseco
   return accepted;
 }
 
-bool TeamBridge::send(spl::TeamMessage message) {
-  message.team = static_cast<std::uint8_t>(config_.team);
-  message.player = static_cast<std::uint8_t>(config_.player);
-  message.sequence = sequence_;
-  const auto bytes = spl::encode_team_message(message);
+bool TeamBridge::send(const std::vector<std::uint8_t>& bytes) {
   if (!socket_.send_to(config_.destination, bytes)) return false;
-  ++sequence_;
   ++sent_;
   return true;
 }

@@ -8,46 +8,21 @@ msg::TeamRole role_to_wire(team::Role role) { return static_cast<msg::TeamRole>(
 
 team::Role role_from_wire(msg::TeamRole role) { return role_from_index(static_cast<int>(role)); }
 
+msg::TeamAssignmentMethod method_to_wire(team::AssignmentMethod method) {
+  switch (method) {
+    case team::AssignmentMethod::kAuction:
+      return msg::TEAM_METHOD_AUCTION;
+    case team::AssignmentMethod::kClaims:
+      return msg::TEAM_METHOD_CLAIMS;
+    case team::AssignmentMethod::kPostsRoles:
+      break;
+  }
+  return msg::TEAM_METHOD_POSTS_ROLES;
+}
+
 team::Role role_from_index(int index) {
   if (index < 0 || index >= team::kNumRoles) return team::Role::kNone;
   return static_cast<team::Role>(index);
-}
-
-team::TeammateState state_from_message(const spl::TeamMessage& m) {
-  team::TeammateState s;
-  s.player = m.player;
-  s.pose = team::Pose2{m.x_m, m.y_m, m.theta_rad};
-  s.pose_std_m = m.pose_std_m;
-  s.ball_seen = m.ball_seen;
-  s.ball_x_m = m.ball_x_m;
-  s.ball_y_m = m.ball_y_m;
-  s.ball_age_s = m.ball_age_s;
-  s.fallen = m.fallen;
-  s.penalised = m.penalised;
-  s.intention = role_from_index(m.intention);
-  return s;
-}
-
-spl::TeamMessage message_from_state(const team::TeammateState& s, int team_number, std::uint16_t sequence,
-                                    std::uint32_t assignment_hash, std::uint16_t decision_cycle) {
-  spl::TeamMessage m;
-  m.team = static_cast<std::uint8_t>(team_number);
-  m.player = static_cast<std::uint8_t>(s.player);
-  m.sequence = sequence;
-  m.fallen = s.fallen;
-  m.penalised = s.penalised;
-  m.ball_seen = s.ball_seen;
-  m.intention = static_cast<std::uint8_t>(s.intention);
-  m.x_m = s.pose.x_m;
-  m.y_m = s.pose.y_m;
-  m.theta_rad = s.pose.theta_rad;
-  m.pose_std_m = s.pose_std_m;
-  m.ball_x_m = s.ball_x_m;
-  m.ball_y_m = s.ball_y_m;
-  m.ball_age_s = s.ball_age_s;
-  m.assignment_hash = assignment_hash;
-  m.decision_cycle = decision_cycle;
-  return m;
 }
 
 msg::TeamPerception perception_to_wire(const team::TeammateState& s, const std::string& robot_id,
@@ -88,8 +63,7 @@ msg::TeamDecision decision_to_wire(const team::Assignment& a, const std::string&
   d.robot_id(robot_id);
   d.cycle(cycle);
   d.player(static_cast<std::uint8_t>(player));
-  d.method(method == team::AssignmentMethod::kAuction ? msg::TEAM_METHOD_AUCTION
-                                                      : msg::TEAM_METHOD_POSTS_ROLES);
+  d.method(method_to_wire(method));
   for (int p = 0; p < 6; ++p) {
     d.role_of_player()[p] = role_to_wire(a.role_of_player[p]);
     d.target_of_player()[p].x_m(a.target_of_player[p].x_m);

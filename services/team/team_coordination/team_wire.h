@@ -1,4 +1,4 @@
-// Conversions between common/team/core's types, the SPL team message and the team IDL (idl/team.idl).
+// Conversions between common/team/core's types and the team IDL (idl/team.idl).
 // Role and game-state enumerations keep common/team/core's order on both wires.
 #pragma once
 
@@ -10,7 +10,6 @@
 #include "team/core/roles.h"
 #include "team/core/team_state.h"
 #include "team/spl/game_control_data.h"
-#include "team/spl/team_message.h"
 
 namespace naoloop::team_coordination {
 
@@ -19,9 +18,7 @@ team::Role role_from_wire(msg::TeamRole role);
 // A team message's intention byte (0..8) as a Role; out of range: kNone.
 team::Role role_from_index(int index);
 
-team::TeammateState state_from_message(const spl::TeamMessage& message);
-spl::TeamMessage message_from_state(const team::TeammateState& state, int team_number, std::uint16_t sequence,
-                                    std::uint32_t assignment_hash, std::uint16_t decision_cycle);
+msg::TeamAssignmentMethod method_to_wire(team::AssignmentMethod method);
 
 msg::TeamPerception perception_to_wire(const team::TeammateState& state, const std::string& robot_id,
                                        std::uint32_t cycle, double time_s);

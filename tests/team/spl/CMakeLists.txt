@@ -5,6 +5,6 @@ naoloop_test(spl_tests
   LABELS unit spl)
 
 naoloop_test(team_coordination_tests
-  SOURCES teammate_table_test.cpp team_relay_test.cpp
+  SOURCES team_relay_test.cpp
   LIBS naoloop_team_coordination_app naoloop_team_sim
   LABELS unit spl team)
