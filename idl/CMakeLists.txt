@@ -1,7 +1,7 @@
 # The wire contract: fastddsgen generates C++ types and TopicDataTypes from each IDL at build time,
 # into the build tree (never committed).
 set(NAOLOOP_IDL_FILES robot_state camera marker calibration)
-foreach(name motion team)
+foreach(name motion team localization)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
     list(APPEND NAOLOOP_IDL_FILES ${name})
   endif()

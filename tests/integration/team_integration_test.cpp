@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -191,6 +192,100 @@ TEST(TeamIntegration, GameControllerPacketIsAnsweredAndHostilePacketsAreCountedA
   EXPECT_EQ((*stopped)["gc_drops"], "truncated=1 bad_header=1 old_version=1 foreign_team=1 field_range=1");
   EXPECT_EQ((*stopped)["team_drops"], "truncated=1 wrong_size=1 foreign_team=1 bad_player=1 field_range=1");
   EXPECT_GE((*stopped)["returns_sent"].get<int>(), 1);
+}
+
+msg::RobotPose robot_pose(double x_m, double var_x_m2, double var_y_m2) {
+  msg::RobotPose p;
+  p.robot_id("nao-3");
+  p.pose().x_m(x_m);
+  p.pose().y_m(-1.0);
+  p.pose().theta_rad(0.5);
+  std::array<double, 9> c{};
+  c[0] = var_x_m2;
+  c[4] = var_y_m2;
+  c[8] = 0.01;
+  p.covariance(c);
+  p.quality(0.9);
+  p.particle_count(300);
+  return p;
+}
+
+// The team state of cycle `cycle`, after writing its perception (and `pose` first, if given), or
+// nullopt if none came within 10 s.
+std::optional<msg::TeamState> state_of_cycle(dds::TeamPerceptionWriter& perceptions,
+                                             dds::TeamStateReader& states, std::uint32_t cycle) {
+  perceptions.write(perception(cycle));
+  const auto until = std::chrono::steady_clock::now() + 10s;
+  while (std::chrono::steady_clock::now() < until) {
+    states.wait_for_data(0.2);
+    for (const auto& s : states.take()) {
+      if (s.cycle() == cycle) return s;
+    }
+  }
+  return std::nullopt;
+}
+
+// naoloop/robot_pose, where a localization publishes it, is the robot's own pose and its spread
+// (the larger eigenvalue of the x-y covariance) in place of the perception's; a sample that is not
+// a pose is refused and counted; an estimate not renewed for --pose-timeout-cycles cycles gives
+// way to the perception's pose again.
+TEST(TeamIntegration, TheLocalizationsPoseReplacesThePerceptionsWhileItIsRenewed) {
+  ChildProcess team({kBin + "/naoloop-team", "--robot", "nao-3", "--player", "3", "--team",
+                     std::to_string(kTeam), "--bind", "127.0.0.1", "--gc-port", "0", "--team-port", "0",
+                     "--pose-timeout-cycles", "5", "--domain", "146"});
+  ASSERT_TRUE(team.read_line(20000ms).has_value()) << team.how_it_ended();
+  dds::Participant participant(dds::DdsOptions(146, "loopback"), "team-pose-test");
+  dds::TeamPerceptionWriter perceptions(participant, dds::topics::kTeamPerception);
+  dds::RobotPoseWriter poses(participant, dds::topics::kRobotPose);
+  dds::TeamStateReader states(participant, dds::topics::kTeamState);
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while ((perceptions.matched_readers() < 1 || poses.matched_readers() < 1 || states.matched_writers() < 1) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(20ms);
+  ASSERT_GE(poses.matched_readers(), 1);
+
+  std::uint32_t cycle = 1;
+  auto state = state_of_cycle(perceptions, states, cycle++);
+  ASSERT_TRUE(state.has_value());
+  EXPECT_FALSE(state->pose_from_localization());
+  EXPECT_DOUBLE_EQ(state->pose().x_m(), -1.5);
+
+  // The estimate is sent until a cycle uses it (best effort: one may be lost), at most 50 cycles.
+  for (int tries = 0; tries < 50 && !(state && state->pose_from_localization()); ++tries) {
+    poses.write(robot_pose(2.0, 0.04, 0.01));
+    std::this_thread::sleep_for(20ms);
+    state = state_of_cycle(perceptions, states, cycle++);
+    ASSERT_TRUE(state.has_value());
+  }
+  ASSERT_TRUE(state->pose_from_localization()) << "the localization's pose was never used";
+  EXPECT_DOUBLE_EQ(state->pose().x_m(), 2.0);
+  EXPECT_DOUBLE_EQ(state->pose().y_m(), -1.0);
+  EXPECT_DOUBLE_EQ(state->pose().theta_rad(), 0.5);
+  EXPECT_NEAR(state->pose_std_m(), 0.2, 1e-12);
+
+  // Not poses: refused, the last valid estimate stays in use while it is fresh.
+  auto nan_pose = robot_pose(std::nan(""), 0.04, 0.01);
+  auto negative = robot_pose(1.0, -0.04, 0.01);
+  poses.write(nan_pose);
+  poses.write(negative);
+  std::this_thread::sleep_for(100ms);
+  state = state_of_cycle(perceptions, states, cycle++);
+  ASSERT_TRUE(state.has_value());
+  EXPECT_DOUBLE_EQ(state->pose().x_m(), 2.0);
+
+  // Five cycles without a new estimate: the perception's pose again.
+  for (int k = 0; k < 5; ++k) {
+    state = state_of_cycle(perceptions, states, cycle++);
+    ASSERT_TRUE(state.has_value());
+  }
+  EXPECT_FALSE(state->pose_from_localization());
+  EXPECT_DOUBLE_EQ(state->pose().x_m(), -1.5);
+
+  EXPECT_EQ(team.stop(SIGTERM, 5000ms), 0);
+  std::optional<nlohmann::json> stopped;
+  while (auto line = team.read_line(1000ms)) stopped = nlohmann::json::parse(*line);
+  ASSERT_TRUE(stopped.has_value());
+  EXPECT_EQ((*stopped)["robot_poses_refused"], 2);
 }
 
 TEST(TeamIntegration, FiveProcessesOverDdsAgreeInTheKickOffWithPalang) {

@@ -32,7 +32,8 @@ foreach(entry ${entries})
   if(entry STREQUAL "DDS")
     list(APPEND prefixes fastdds/ fastrtps/ fastcdr/ platform/dds/ calibration.h calibrationPubSubTypes.h
          camera.h cameraPubSubTypes.h marker.h markerPubSubTypes.h motion.h motionPubSubTypes.h
-         robot_state.h robot_statePubSubTypes.h team.h teamPubSubTypes.h)
+         robot_state.h robot_statePubSubTypes.h team.h teamPubSubTypes.h localization.h
+         localizationPubSubTypes.h)
   elseif(entry STREQUAL "MuJoCo")
     list(APPEND prefixes mujoco/)
   elseif(entry STREQUAL "OpenCV")

@@ -36,6 +36,8 @@ nlohmann::ordered_json to_json(const msg::TeamState& m);
 nlohmann::ordered_json to_json(const msg::TeamDecision& m);
 nlohmann::ordered_json to_json(const msg::TeamPerception& m);
 nlohmann::ordered_json to_json(const msg::GameControl& m);
+// idl/localization.idl (team_json.cpp)
+nlohmann::ordered_json to_json(const msg::RobotPose& m);
 
 // The inverse of to_json(CalibrationSample), for the station's session files (wire/NNNN.json);
 // files older than station_id and approach_sign are read as well. Throws util::InputError naming

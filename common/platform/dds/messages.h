@@ -5,6 +5,8 @@
 #include "calibrationPubSubTypes.h"
 #include "camera.h"
 #include "cameraPubSubTypes.h"
+#include "localization.h"
+#include "localizationPubSubTypes.h"
 #include "marker.h"
 #include "markerPubSubTypes.h"
 #include "motion.h"

@@ -1,4 +1,5 @@
-// JSON views of the team topics (idl/team.idl), declared in json_codec.h.
+// JSON views of the team and localization topics (idl/team.idl, idl/localization.idl), declared in
+// json_codec.h.
 #include "platform/dds/json_codec.h"
 
 namespace naoloop::dds {
@@ -74,6 +75,7 @@ json to_json(const msg::TeamState& m) {
               {"player", m.player()},
               {"pose", pose(m.pose())},
               {"pose_std_m", m.pose_std_m()},
+              {"pose_from_localization", m.pose_from_localization()},
               {"ball_seen", m.ball_seen()},
               {"ball_x_m", m.ball_x_m()},
               {"ball_y_m", m.ball_y_m()},
@@ -136,6 +138,12 @@ json to_json(const msg::GameControl& m) {
               {"penalty_of_player", penalties},
               {"packets_received", m.packets_received()},
               {"packets_dropped", m.packets_dropped()}};
+}
+
+json to_json(const msg::RobotPose& m) {
+  return json{{"robot_id", m.robot_id()}, {"stamp_ns", m.stamp_ns()},
+              {"pose", pose(m.pose())},   {"covariance", m.covariance()},
+              {"quality", m.quality()},   {"particle_count", m.particle_count()}};
 }
 
 }  // namespace naoloop::dds

@@ -91,11 +91,16 @@ inline constexpr Topic<msg::GameControl> kGameControl{"naoloop/game_control", "o
 inline constexpr Topic<msg::PushCommand> kPushCommand{"naoloop/push_command", "push_command_writer",
                                                       "push_command_reader"};
 
-inline constexpr std::array<TopicSpec, 18> kAll = {
+// Self-localization (idl/localization.idl): each robot's latest pose estimate on its own key, best
+// effort like every stream (the next estimate replaces a lost one).
+inline constexpr Topic<msg::RobotPose> kRobotPose{"naoloop/robot_pose", "sensor_stream_writer",
+                                                  "sensor_stream_reader"};
+
+inline constexpr std::array<TopicSpec, 19> kAll = {
     kJointState,        kInertialState,     kCameraImage,        kMarkerDetection,   kCalibrationCommand,
     kCalibrationSample, kCalibrationStatus, kCalibrationOffsets, kCalibrationResult, kJointCommand,
     kFootPressure,      kWalkRequest,       kStabilityState,     kTeamState,         kTeamDecision,
-    kTeamPerception,    kGameControl,       kPushCommand};
+    kTeamPerception,    kGameControl,       kPushCommand,        kRobotPose};
 }  // namespace topics
 
 // The spec of a topic by its full name ("naoloop/joint_state") or short name ("joint_state");

@@ -28,7 +28,8 @@
   X(TeamDecision)             \
   X(TeamPerception)           \
   X(GameControl)              \
-  X(PushCommand)
+  X(PushCommand)              \
+  X(RobotPose)
 
 namespace naoloop::msg {
 #define NAOLOOP_DECLARE_WIRE_TYPE(Type) \

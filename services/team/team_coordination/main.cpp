@@ -50,6 +50,9 @@ int main(int argc, char** argv) {
   app.add_option("--min-interval-s", config.send.min_interval_s,
                  "posts_roles, auction: never send more often than this")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--pose-timeout-cycles", config.pose_timeout_cycles,
+                 "use naoloop/robot_pose while an estimate arrived within this many team cycles")
+      ->check(CLI::Range(1, 1000000));
   app.add_option("--duration-s", config.duration_s, "stop after this many seconds (0: until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
   dds_flags.add_to(app);

@@ -88,6 +88,12 @@ struct TeamApp::Impl {
   std::deque<msg::TeamPerception> perceptions;
   WakeFd wake;
   dds::TeamPerceptionReader perception_reader;
+  // The latest valid estimate of this robot's localization, and the team cycles done when it arrived.
+  std::optional<LocalizedPose> localized;
+  std::uint64_t localized_at_cycle = 0;
+  std::uint64_t poses_refused = 0;
+  std::uint64_t cycles_done = 0;  // counted under `mutex` (the pose listener reads it)
+  dds::RobotPoseReader pose_reader;
   GameControllerLink gc;
   TeamBridge bridge;
   std::unique_ptr<team_robot::TeamRobot> robot;
@@ -115,6 +121,18 @@ struct TeamApp::Impl {
                               // The counter saturating only means the loop is already awake.
                             }
                           }),
+        pose_reader(participant, dds::topics::kRobotPose,
+                    [this](const msg::RobotPose& p, const eprosima::fastdds::dds::SampleInfo&) {
+                      if (p.robot_id() != config.robot_id) return;
+                      const auto pose = localized_pose_from_wire(p);
+                      std::lock_guard<std::mutex> lock(mutex);
+                      if (!pose) {
+                        ++poses_refused;
+                        return;
+                      }
+                      localized = pose;
+                      localized_at_cycle = cycles_done;
+                    }),
         gc(spl::Endpoint{c.bind_address, static_cast<std::uint16_t>(c.gc_port)}, c.team,
            static_cast<std::uint16_t>(c.return_port)),
         bridge(bridge_config(c)),
@@ -174,6 +192,7 @@ struct TeamApp::Impl {
     last_cycle = p.cycle();
     take_packets(now);
     team::TeammateState own = perception_from_wire(p, config.player);
+    const bool from_localization = use_localized_pose(own);
     own.penalised = penalised_by_game_controller();
     own.intention = last_decision.role_of_player[config.player];
 
@@ -181,11 +200,25 @@ struct TeamApp::Impl {
     if (auto bytes = robot->poll_send(now)) bridge.send(*bytes);
     ++summary.cycles;
 
-    publish_state_and_decision(own, p, now);
+    publish_state_and_decision(own, p, now, from_localization);
     send_return_data(own, now);
   }
 
-  void publish_state_and_decision(const team::TeammateState& own, const msg::TeamPerception& p, double now) {
+  // The localization's pose replaces the perception's when one arrived within the last
+  // pose_timeout_cycles cycles.
+  bool use_localized_pose(team::TeammateState& own) {
+    std::lock_guard<std::mutex> lock(mutex);
+    ++cycles_done;
+    if (!localized ||
+        cycles_done - localized_at_cycle > static_cast<std::uint64_t>(config.pose_timeout_cycles))
+      return false;
+    own.pose = localized->pose;
+    own.pose_std_m = localized->pose_std_m;
+    return true;
+  }
+
+  void publish_state_and_decision(const team::TeammateState& own, const msg::TeamPerception& p, double now,
+                                  bool from_localization) {
     msg::TeamState s;
     s.robot_id(config.robot_id);
     s.stamp_ns(now_ns());
@@ -196,6 +229,7 @@ struct TeamApp::Impl {
     s.pose().y_m(own.pose.y_m);
     s.pose().theta_rad(own.pose.theta_rad);
     s.pose_std_m(own.pose_std_m);
+    s.pose_from_localization(from_localization);
     s.ball_seen(own.ball_seen);
     s.ball_x_m(own.ball_x_m);
     s.ball_y_m(own.ball_y_m);
@@ -285,7 +319,8 @@ void TeamApp::run() {
                               {"gc_dropped", s.gc_dropped},
                               {"gc_drops", s.gc_drops},
                               {"returns_sent", s.returns_sent},
-                              {"held_by_budget", s.held_by_budget}}
+                              {"held_by_budget", s.held_by_budget},
+                              {"robot_poses_refused", s.robot_poses_refused}}
                    .dump()
             << std::endl;
 }
@@ -307,6 +342,10 @@ TeamRunSummary TeamApp::run_until_stopped() {
   s.gc_dropped = impl_->gc.drops().total();
   s.returns_sent = impl_->gc.returns_sent();
   s.held_by_budget = impl_->robot->sends_held_by_budget();
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    s.robot_poses_refused = impl_->poses_refused;
+  }
   s.team_drops = impl_->bridge.drops().summary();
   s.gc_drops = impl_->gc.drops().summary();
   return s;

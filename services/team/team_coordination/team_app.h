@@ -14,7 +14,12 @@
 //         UDP return data         (RGrt v4, to the GameController's address, return_port, 1 Hz)
 // READS   naoloop/team_perception (TeamPerception, reliable; own key only): each sample is one team
 //                                  cycle: its own pose and ball (from the simulator, or a robot's
-//                                  localisation)
+//                                  ball tracking)
+//         naoloop/robot_pose      (RobotPose, best effort; own key only): the localization's pose
+//                                  and covariance; used instead of the perception's pose while one
+//                                  arrived within pose_timeout_cycles team cycles (team_state says
+//                                  which; cycles, not seconds, so a slow simulation ages it alike), a sample
+//                                  that is not a pose (NaN, a negative variance) refused and counted
 //         UDP GameController data (RGme v18 on gc_port): state, kick-off, penalties, budget
 //         UDP team messages       (on team_port; own broadcast heard back included)
 // Every UDP packet is validated field by field; a refused one is counted by reason and dropped.
@@ -60,7 +65,8 @@ struct TeamConfig {
   int team_size = 5;
   int budget_reserve = 0;
   spl::SendPolicyConfig send{1.0, 6.0, 1.0, 1.0, 3.0};
-  double duration_s = 0.0;  // 0: until stopped
+  double duration_s = 0.0;       // 0: until stopped
+  int pose_timeout_cycles = 10;  // a naoloop/robot_pose estimate not renewed for this many cycles is not used
 };
 
 // Counters at the end of a run.
@@ -68,7 +74,8 @@ struct TeamRunSummary {
   std::uint64_t cycles = 0;
   std::uint64_t messages_sent = 0, messages_received = 0, messages_dropped = 0;
   std::uint64_t gc_accepted = 0, gc_dropped = 0, returns_sent = 0, held_by_budget = 0;
-  std::string team_drops, gc_drops;  // by reason
+  std::uint64_t robot_poses_refused = 0;  // naoloop/robot_pose samples with numbers that are not a pose
+  std::string team_drops, gc_drops;       // by reason
 };
 
 class TeamApp final : public util::Application {

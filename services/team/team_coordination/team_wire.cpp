@@ -56,6 +56,27 @@ team::TeammateState perception_from_wire(const msg::TeamPerception& p, int playe
   return s;
 }
 
+std::optional<LocalizedPose> localized_pose_from_wire(const msg::RobotPose& p) {
+  const auto& c = p.covariance();  // row-major (x, y, theta)
+  for (double v : c) {
+    if (!std::isfinite(v)) return std::nullopt;
+  }
+  const double xx = c[0], xy = c[1], yx = c[3], yy = c[4], tt = c[8];
+  if (!std::isfinite(p.pose().x_m()) || !std::isfinite(p.pose().y_m()) ||
+      !std::isfinite(p.pose().theta_rad()))
+    return std::nullopt;
+  if (xx < 0.0 || yy < 0.0 || tt < 0.0 || xy * xy > xx * yy * (1.0 + 1e-9) ||
+      std::abs(xy - yx) > 1e-9 * (xx + yy))
+    return std::nullopt;
+  // The larger eigenvalue of [[xx, xy], [xy, yy]].
+  const double mean = 0.5 * (xx + yy);
+  const double spread = std::sqrt(0.25 * (xx - yy) * (xx - yy) + xy * xy);
+  LocalizedPose out;
+  out.pose = team::Pose2{p.pose().x_m(), p.pose().y_m(), p.pose().theta_rad()};
+  out.pose_std_m = std::sqrt(mean + spread);
+  return out;
+}
+
 msg::TeamDecision decision_to_wire(const team::Assignment& a, const std::string& robot_id,
                                    std::uint32_t cycle, int player, team::AssignmentMethod method,
                                    int teammates_heard) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "platform/dds/messages.h"
@@ -24,6 +25,15 @@ msg::TeamPerception perception_to_wire(const team::TeammateState& state, const s
                                        std::uint32_t cycle, double time_s);
 // Player, intention and heard age are left as in TeammateState's defaults but for `player`.
 team::TeammateState perception_from_wire(const msg::TeamPerception& perception, int player);
+
+// A localization's estimate as the team uses it: the pose and one standard deviation of position
+// (the square root of the larger eigenvalue of the x-y covariance). nullopt if a number is not
+// finite or the covariance is not a covariance (a negative variance, a correlation beyond 1).
+struct LocalizedPose {
+  team::Pose2 pose;
+  double pose_std_m = 0.0;
+};
+std::optional<LocalizedPose> localized_pose_from_wire(const msg::RobotPose& pose);
 
 msg::TeamDecision decision_to_wire(const team::Assignment& assignment, const std::string& robot_id,
                                    std::uint32_t cycle, int player, team::AssignmentMethod method,

@@ -301,6 +301,7 @@ std::string all_views() {
     m.gc_packets_received(30);
     m.gc_packets_dropped(1);
     m.sends_held_by_budget(4);
+    m.pose_from_localization(true);
     add(out, "TeamState", m);
   }
   {
@@ -371,6 +372,18 @@ std::string all_views() {
     m.duration_s(0.1);
     m.stamp_ns(59);
     add(out, "PushCommand", m);
+  }
+  {
+    msg::RobotPose m;
+    m.robot_id("nao-7");
+    m.stamp_ns(60);
+    m.pose(field_pose(1.25));
+    auto c = m.covariance();
+    ramp(c, 0.01, 0.001);
+    m.covariance(c);
+    m.quality(0.75);
+    m.particle_count(400);
+    add(out, "RobotPose", m);
   }
   return out.str();
 }
