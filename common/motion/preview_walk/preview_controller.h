@@ -50,8 +50,8 @@ struct PreviewGains {
 // a preview shorter than one cycle), std::runtime_error if the iteration does not converge.
 PreviewGains solve_preview_gains(const PreviewSettings& settings);
 
-// One axis of the CoM, driven from its own model (the observer that corrects it from the measured
-// ZMP is a later stage). Not thread-safe.
+// One axis of the CoM, driven from its own model, or from the observer's estimate of the robot's
+// state when set_state() is called each cycle (zmp_observer.h). Not thread-safe.
 class PreviewController {
  public:
   PreviewController(const PreviewSettings& settings, const PreviewGains& gains);
@@ -66,6 +66,8 @@ class PreviewController {
   double zmp_m() const { return (model_.C * x_).value(); }  // p(k) of the model
   // Starts again from `state`, at rest error-wise (the integral cleared).
   void reset(const Eigen::Vector3d& state);
+  // Takes `state` as x(k) for the next step (the observer's estimate), the integral kept.
+  void set_state(const Eigen::Vector3d& state) { x_ = state; }
 
  private:
   CartTable model_;
