@@ -46,6 +46,8 @@ find_package(mujoco 2.2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# naoloop view's Foxglove WebSocket server: Boost.Beast and Boost.Asio, header-only.
+find_package(Boost 1.74 REQUIRED)
 find_package(GTest REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 

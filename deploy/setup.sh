@@ -41,6 +41,8 @@ packages=(
   libdeflate-dev
   # DDS Security: the team PKI (certificates, S/MIME-signed governance and permissions)
   libssl-dev
+  # naoloop view: the Foxglove WebSocket server is Boost.Beast (header-only, on Boost.Asio)
+  libboost-dev
   # the test programs (configured with the rest of the build)
   libgtest-dev
 )
@@ -53,7 +55,8 @@ test_packages=(
   clang libclang-rt-14-dev clang-format
   # tests: OpenCV's sample chessboard photographs (left01.jpg ...) for the marker detector
   opencv-doc
-  # tests: the independent MCAP checker (tests/platform/recording/js) runs on Node.js with npm packages
+  # tests: the independent MCAP checker (tests/platform/recording/js) and the independent Foxglove
+  # client of naoloop view (tests/platform/foxglove/js) run on Node.js with npm packages
   nodejs npm
 )
 
@@ -92,18 +95,25 @@ install_deps() {
   echo "setup: packages installed in $((SECONDS - start)) s"
 }
 
-# The MCAP checker's npm packages, installed with `npm ci` from the committed package-lock.json
-# beside the checker's copy in the build tree; skipped while they match the lock file.
+# The Node.js checkers' npm packages (the MCAP checker, the Foxglove client), installed with `npm ci`
+# from the committed package-lock.json beside each checker's copy in the build tree; skipped while
+# they match the lock file.
+install_js_checkers() {
+  install_js_checker "$build_dir/tests/platform/recording/js" "the MCAP checker"
+  install_js_checker "$build_dir/tests/platform/foxglove/js" "the Foxglove client"
+}
+
+# install_js_checker DIR WHAT
 install_js_checker() {
-  local dir="$build_dir/tests/platform/recording/js"
+  local dir=$1 what=$2
   [ -f "$dir/package-lock.json" ] || return 0
   if cmp -s "$dir/package-lock.json" "$dir/node_modules/.naoloop-lock" 2>/dev/null; then return 0; fi
-  echo "setup: installing the MCAP checker's npm packages (npm ci in $dir)"
+  echo "setup: installing $what's npm packages (npm ci in $dir)"
   local npm_ci=(npm ci --no-audit --no-fund --loglevel=error)
   if ! (cd "$dir" && "${npm_ci[@]}") && ! { sleep 5; (cd "$dir" && "${npm_ci[@]}"); }; then
     # Without the registry (no network, or a proxy whose certificate npm does not trust) the build
-    # and every other test still work; the independent MCAP checks then report themselves skipped.
-    echo "setup: WARNING: npm could not install the MCAP checker's packages; its tests will be skipped" >&2
+    # and every other test still work; the independent checks then report themselves skipped.
+    echo "setup: WARNING: npm could not install $what's packages; its tests will be skipped" >&2
     return 0
   fi
   cp "$dir/package-lock.json" "$dir/node_modules/.naoloop-lock"
@@ -176,11 +186,11 @@ cmd=${1:-}
 [ $# -gt 0 ] && shift
 case "$cmd" in
   deps) install_deps ;;
-  build) install_deps; build; install_js_checker ;;
+  build) install_deps; build; install_js_checkers ;;
   test)
     install_deps
     build
-    install_js_checker
+    install_js_checkers
     wait_for_other_test_runs
     ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure --timeout 300 "$@"
     sanitize
