@@ -12,6 +12,7 @@ void add_platform_commands(CLI::App& app, int& exit_code) {
   add_replay_command(app, exit_code);
   add_security_command(app, exit_code);
   add_topics_command(app, exit_code);
+  add_view_command(app, exit_code);
 }
 
 }  // namespace naoloop::cli

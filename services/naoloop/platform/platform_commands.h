@@ -19,5 +19,6 @@ void add_record_command(CLI::App& app, int& exit_code);          // cmd_record.c
 void add_replay_command(CLI::App& app, int& exit_code);          // cmd_replay.cpp
 void add_security_command(CLI::App& app, int& exit_code);        // cmd_security.cpp
 void add_topics_command(CLI::App& app, int& exit_code);          // cmd_topics.cpp
+void add_view_command(CLI::App& app, int& exit_code);            // cmd_view.cpp
 
 }  // namespace naoloop::cli
