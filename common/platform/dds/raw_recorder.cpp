@@ -16,6 +16,7 @@
 
 #include "platform/dds/participant.h"
 #include "platform/dds/raw_topics.h"
+#include "platform/foxglove/native_recording.h"
 #include "platform/recording/idl_schema.h"
 
 namespace naoloop::dds {
@@ -131,7 +132,8 @@ struct Recorder::TopicState {
 struct Recorder::Impl {
   WriterQosBook qos_book;  // outlives the participant that calls it
   std::unique_ptr<recording::McapWriter> mcap;
-  std::map<std::string, std::uint16_t> schema_ids;  // writer thread only
+  std::map<std::string, std::uint16_t> schema_ids;    // writer thread only
+  std::unique_ptr<foxglove::NativeRecording> native;  // writer thread only; with options.foxglove_native
   std::unique_ptr<Participant> participant;
   std::vector<std::unique_ptr<TopicState>> topics;
 
@@ -159,6 +161,7 @@ Recorder::Recorder(const DdsOptions& dds, RecorderOptions options, const std::st
   if (specs.empty()) throw std::invalid_argument("no topic left to record");
   impl_->mcap = std::make_unique<recording::McapWriter>(options_.output, options_.mcap);
   file_bytes_ = impl_->mcap->size_estimate();
+  if (options_.foxglove_native) impl_->native = std::make_unique<foxglove::NativeRecording>(*impl_->mcap);
   impl_->writer = std::thread([this] { writer_loop(); });
   try {
     impl_->participant = std::make_unique<Participant>(dds, participant_name, &impl_->qos_book);
@@ -295,6 +298,10 @@ void Recorder::write_item(Item& item) {
   }
   mcap.write(state.channel_id, item.sequence, item.log_time_ns, item.publish_time_ns, item.payload.cdr.data(),
              item.payload.cdr.size());
+  if (impl_->native) {
+    impl_->native->write(state.spec.name, item.payload.cdr.data(), item.payload.cdr.size(), item.log_time_ns,
+                         item.publish_time_ns);
+  }
   ++state.written;
   ++messages_written_;
   payload_bytes_written_ += item.payload.cdr.size();

@@ -9,6 +9,9 @@
 // Each message's log time is when the recorder received it, its publish time the writer's source
 // timestamp, its sequence the low 32 bits of the writer's sequence number.
 //
+// With `foxglove_native`, the Foxglove-native channels of common/platform/foxglove are written
+// too (native_recording.h): images, corners, the field, the calibration's progress.
+//
 // Samples are queued by the listener threads and written (compressed) by one writer thread. When
 // the queue holds more than `queue_limit_bytes`, best-effort samples are dropped (and counted);
 // reliable ones wait for room, which slows reliable writers down instead of losing their samples.
@@ -32,6 +35,7 @@ struct RecorderOptions {
   std::vector<std::string> exclude;  // full or short names left out
   std::uint64_t max_size_bytes = 0;  // stop taking samples once the file reaches this (0: no limit)
   std::size_t queue_limit_bytes = 256u << 20;
+  bool foxglove_native = false;  // also the Foxglove-native channels (naoloop record --foxglove)
   recording::McapWriterOptions mcap;
 };
 

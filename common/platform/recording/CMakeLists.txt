@@ -23,4 +23,4 @@ naoloop_library(naoloop_recording
 naoloop_library(naoloop_dds_raw
   SOURCES ${CMAKE_SOURCE_DIR}/common/platform/dds/raw_topics.cpp ${CMAKE_SOURCE_DIR}/common/platform/dds/raw_recorder.cpp
           ${CMAKE_SOURCE_DIR}/common/platform/dds/raw_replayer.cpp
-  PUBLIC_LIBS naoloop_dds naoloop_recording)
+  PUBLIC_LIBS naoloop_dds naoloop_recording naoloop_foxglove)

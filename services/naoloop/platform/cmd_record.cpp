@@ -1,4 +1,5 @@
-// naoloop record -o FILE.mcap: records the project's topics into MCAP (see dds/raw_recorder.h).
+// naoloop record -o FILE.mcap: records the project's topics into MCAP (see dds/raw_recorder.h); with
+// --foxglove also their Foxglove-native channels (common/platform/foxglove/native_recording.h).
 //
 // Prints one line on stdout when its readers exist ("recording N topics to FILE"), and a summary
 // per topic on stderr at the end. Stops on Ctrl-C / SIGTERM, after --duration, or when the file
@@ -28,6 +29,7 @@ struct RecordOptions {
   double chunk_size_kb = 4096;
   double chunk_span_s = 1.0;
   int zstd_level = 1;  // the fastest: a 2-core robot or laptop keeps up with the cameras
+  bool foxglove = false;
 };
 
 std::string mb(std::uint64_t bytes) {
@@ -47,6 +49,7 @@ int run_record(const RecordOptions& options) {
   recorder_options.mcap.chunk_size_bytes = static_cast<std::size_t>(options.chunk_size_kb * 1024);
   recorder_options.mcap.chunk_span_ns = static_cast<std::uint64_t>(options.chunk_span_s * 1e9);
   recorder_options.mcap.zstd_level = options.zstd_level;
+  recorder_options.foxglove_native = options.foxglove;
   const dds::DdsOptions dds_options = options.dds.resolve();
 
   dds::Recorder recorder(dds_options, recorder_options);
@@ -113,6 +116,10 @@ void add_record_command(CLI::App& app, int& exit_code) {
                   "chunk compression: zstd level 1..19, or -1..-50 for zstd's fast levels (faster, files a "
                   "little larger), 0 for none")
       ->check(CLI::Range(recording::kMinZstdLevel, recording::kMaxZstdLevel));
+  cmd->add_flag(
+      "--foxglove", options->foxglove,
+      "also write Foxglove-native channels (images, marker corners, the field, calibration progress) "
+      "so the file opens in Foxglove without set-up");
   options->dds.add_to(*cmd);
   cmd->callback([options, &exit_code] { exit_code = run_record(*options); });
 }

@@ -2,6 +2,11 @@
 # The client runs from the build tree, where deploy/setup.sh installs its npm packages (`npm ci`
 # beside the copied package-lock.json).
 set(NAOLOOP_FOXGLOVE_JS_DIR ${CMAKE_CURRENT_BINARY_DIR}/js)
-foreach(name package.json package-lock.json)
+foreach(name package.json package-lock.json check_view.mjs check_native_mcap.mjs)
   configure_file(js/${name} ${NAOLOOP_FOXGLOVE_JS_DIR}/${name} COPYONLY)
 endforeach()
+
+naoloop_test(foxglove_tests
+  SOURCES foxglove_native_test.cpp
+  LIBS naoloop_foxglove naoloop_foxglove_ws naoloop_recording naoloop_dds
+  LABELS unit foxglove)
