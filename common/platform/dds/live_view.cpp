@@ -128,11 +128,12 @@ class NativeFeed {
 struct LiveView::Impl {
   Impl(const DdsOptions& dds, LiveViewOptions view_options, const std::string& participant_name)
       : options(std::move(view_options)),
+        selected(topics_matching(options.topic_globs)),  // a bad glob fails before anything starts
         server(options.server),
         participant(dds, participant_name),
         native(options.native_channels ? std::make_unique<NativeFeed>(server, options.native_queue_samples)
                                        : nullptr) {
-    for (const auto& spec : topics_matching(options.topic_globs)) {
+    for (const auto& spec : selected) {
       if (!has_raw_type(spec.type_name)) continue;
       auto state = std::make_unique<TopicState>();
       state->spec = spec;
@@ -177,6 +178,7 @@ struct LiveView::Impl {
   }
 
   LiveViewOptions options;
+  std::vector<TopicSpec> selected;
   foxglove_ws::Server server;
   Participant participant;
   std::unique_ptr<NativeFeed> native;

@@ -10,3 +10,11 @@ naoloop_test(foxglove_tests
   SOURCES foxglove_native_test.cpp
   LIBS naoloop_foxglove naoloop_foxglove_ws naoloop_recording naoloop_dds
   LABELS unit foxglove)
+
+# naoloop view and record --foxglove as processes, checked by the Node client (integration).
+naoloop_test(view_process_tests
+  SOURCES view_process_test.cpp
+  LIBS naoloop_dds naoloop_util
+  LABELS integration foxglove dds)
+target_compile_definitions(view_process_tests PRIVATE NAOLOOP_FOXGLOVE_JS_DIR="${NAOLOOP_FOXGLOVE_JS_DIR}")
+add_dependencies(view_process_tests naoloop)
