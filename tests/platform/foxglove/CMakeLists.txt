@@ -18,3 +18,18 @@ naoloop_test(view_process_tests
   LABELS integration foxglove dds)
 target_compile_definitions(view_process_tests PRIVATE NAOLOOP_FOXGLOVE_JS_DIR="${NAOLOOP_FOXGLOVE_JS_DIR}")
 add_dependencies(view_process_tests naoloop)
+
+# The live view's targets (latency, four clients on both cameras, a client that never reads);
+# ctest runs only its --quick form and checks that it ran, not the figures.
+add_executable(view_benchmark view_benchmark.cpp)
+target_compile_options(view_benchmark PRIVATE ${NAOLOOP_WARNINGS})
+target_include_directories(view_benchmark PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_compile_definitions(view_benchmark PRIVATE NAOLOOP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+target_link_libraries(view_benchmark PRIVATE naoloop_dds naoloop_util Boost::headers CLI11::CLI11)
+add_dependencies(view_benchmark naoloop)
+
+naoloop_test(view_benchmark_quick_tests
+  SOURCES view_benchmark_quick_test.cpp
+  LABELS integration foxglove dds)
+target_compile_definitions(view_benchmark_quick_tests PRIVATE NAOLOOP_VIEW_BENCHMARK="$<TARGET_FILE:view_benchmark>")
+add_dependencies(view_benchmark_quick_tests view_benchmark)
