@@ -53,6 +53,7 @@ std::vector<InterruptCase> cases() {
   return {
       {"Topics", {"topics", "--wait-s", "120"}, 1, "TOPIC"},  // the table; 1: nothing was discovered
       {"Echo", {"echo", "joint_state", "--timeout-s", "120"}, 0, ""},
+      {"View", {"view", "--port", "0", "--duration", "120"}, 0, "\"event\":\"stopped\""},
       {"OffsetsList", {"offsets", "list", "--wait-s", "120", "--archive", archive}, 0, "ROBOT"},
       {"PushToNoRobot",
        {"push", "--robot", "nobody", "--impulse-ns", "1", "--direction", "front", "--wait-s", "120"},

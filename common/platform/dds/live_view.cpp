@@ -108,7 +108,11 @@ class NativeFeed {
                       std::make_shared<const std::vector<std::uint8_t>>(bytes, bytes + message.json.size()));
       ++messages_;
     };
-    converter_.convert(item.topic, item.payload->data(), item.payload->size(), wanted, sink);
+    try {
+      converter_.convert(item.topic, item.payload->data(), item.payload->size(), wanted, sink);
+    } catch (const std::exception&) {
+      ++dropped_;  // a sample no native message can be made of is lost to the native channels only
+    }
   }
 
   foxglove_ws::Server& server_;

@@ -5,6 +5,7 @@
 
 #include "platform/dds/json_codec.h"
 #include "platform/foxglove/channel_names.h"
+#include "platform/foxglove/json_text.h"
 #include "platform/foxglove/json_time.h"
 
 namespace naoloop::foxglove {
@@ -177,7 +178,7 @@ std::string FieldScene::scene_json(std::uint64_t stamp_ns) const {
                             {"color", color(1, 0.4, 0)}});
     entities.push_back(std::move(b));
   }
-  return json{{"deletions", json::array()}, {"entities", std::move(entities)}}.dump();
+  return json_text(json{{"deletions", json::array()}, {"entities", std::move(entities)}});
 }
 
 }  // namespace naoloop::foxglove

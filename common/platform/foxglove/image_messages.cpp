@@ -5,6 +5,7 @@
 
 #include "platform/foxglove/base64.h"
 #include "platform/foxglove/channel_names.h"
+#include "platform/foxglove/json_text.h"
 #include "platform/foxglove/json_time.h"
 
 namespace naoloop::foxglove {
@@ -37,7 +38,7 @@ bool raw_layout(msg::PixelFormat format, RawLayout& layout) {
 // The JSON text of `head` with a last member "data" holding the bytes in base64, written by hand:
 // an image's base64 is hundreds of kilobytes that a JSON serialiser would scan for escapes.
 std::string with_base64_data(const json& head, const std::vector<std::uint8_t>& data) {
-  std::string out = head.dump();
+  std::string out = json_text(head);
   out.pop_back();  // the closing brace
   out += ",\"data\":\"";
   out.reserve(out.size() + (data.size() + 2) / 3 * 4 + 2);
@@ -109,7 +110,7 @@ std::string corners_json(const msg::MarkerDetection& detection) {
                                                     {"font_size", 18.0},
                                                     {"text_color", corner_color},
                                                     {"background_color", color(0, 0, 0, 0.6)}}})}};
-  return annotations.dump();
+  return json_text(annotations);
 }
 
 }  // namespace naoloop::foxglove

@@ -58,6 +58,8 @@ void Session::on_request(beast::error_code error, std::size_t) {
     response.set(http::field::server, "naoloop view");
   }));
   ws_.read_message_max(max_message_bytes_);
+  // One frame per message: fragmenting an image into write-buffer-sized frames costs a write each.
+  ws_.auto_fragment(false);
   ws_.async_accept(request_, beast::bind_front_handler(&Session::on_accept, shared_from_this()));
 }
 

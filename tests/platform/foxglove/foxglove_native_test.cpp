@@ -136,6 +136,17 @@ TEST(FoxgloveNative, RobotIdsFromTheWireCannotMakeUnboundedChannels) {
   EXPECT_EQ(*topics.begin(), "foxglove/camera/robot_0_.._x/top/corners");
 }
 
+TEST(FoxgloveNative, InvalidUtf8FromTheWireStillGivesValidJson) {
+  foxglove::NativeConverter converter;
+  auto state = test::view_team_state("nao-\xff\xfe", 2, 0.5, 1.0, 1);
+  const auto scene = convert(converter, "naoloop/team_state", recording::encode_cdr(state));
+  ASSERT_EQ(scene.count("foxglove/field"), 1u);
+  auto status = test::view_calibration_status(1);
+  status.message("bad \xc3 byte");
+  const auto out = convert(converter, "naoloop/calibration_status", recording::encode_cdr(status));
+  EXPECT_EQ(out.count("foxglove/calibration/log"), 1u);
+}
+
 TEST(FoxgloveNative, UnwatchedChannelIsNotBuilt) {
   foxglove::NativeConverter converter;
   const auto cdr = recording::encode_cdr(test::view_camera_image(1));
