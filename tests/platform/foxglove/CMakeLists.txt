@@ -25,7 +25,7 @@ add_executable(view_benchmark view_benchmark.cpp)
 target_compile_options(view_benchmark PRIVATE ${NAOLOOP_WARNINGS})
 target_include_directories(view_benchmark PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(view_benchmark PRIVATE NAOLOOP_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-target_link_libraries(view_benchmark PRIVATE naoloop_dds naoloop_util Boost::headers CLI11::CLI11)
+target_link_libraries(view_benchmark PRIVATE naoloop_dds naoloop_recording naoloop_util naoloop_test_support Boost::headers CLI11::CLI11)
 add_dependencies(view_benchmark naoloop)
 
 naoloop_test(view_benchmark_quick_tests

@@ -52,6 +52,11 @@ class BenchClient {
     const auto it = latencies_.find(topic);
     return it == latencies_.end() ? std::vector<std::int64_t>{} : it->second;
   }
+  // Every topic advertised to this client so far.
+  std::set<std::string> advertised() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return advertised_;
+  }
   std::size_t subscribed() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return topic_of_subscription_.size();
@@ -84,6 +89,10 @@ class BenchClient {
     if (message.is_discarded() || message.value("op", "") != "advertise") return;
     for (const auto& channel : message["channels"]) {
       const std::string topic = channel["topic"];
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        advertised_.insert(topic);
+      }
       if (topics_.count(topic) == 0) continue;
       const std::uint32_t id = channel["id"];
       {
@@ -117,6 +126,7 @@ class BenchClient {
   std::atomic<bool> stop_{false};
   mutable std::mutex mutex_;
   std::map<std::uint32_t, std::string> topic_of_subscription_;
+  std::set<std::string> advertised_;
   std::map<std::string, std::vector<std::int64_t>> latencies_;
   std::thread thread_;
 };

@@ -1,7 +1,9 @@
 // The live view's targets, measured against a `naoloop view` child process on loopback:
 //
-//   view_benchmark [--quick] [--seconds S] [--domain 224]
+//   view_benchmark [--quick] [--skip-demo] [--seconds S] [--domain 224]
 //
+// 0. (not with --quick) a running demo: `naoloop demo --record` beside the view; every topic of
+//    the recording (every topic the demo published) must have been a channel of the view;
 // 1. joint states at 83.3 Hz to one client: the latency the view adds (a message's arrival at
 //    the client minus the view's DDS reception of its sample), p50 / p99 / max; target p99 <= 5 ms;
 // 2. four clients on both cameras (640x480 YUYV, 30 Hz each) and the joint states: the DDS samples
@@ -24,7 +26,9 @@
 #include "bench_ws_client.h"
 #include "platform/dds/messages.h"
 #include "platform/dds/participant.h"
+#include "platform/recording/mcap_reader.h"
 #include "platform/util/child_process.h"
+#include "support/process_helpers.h"
 #include "view_samples.h"
 
 namespace naoloop::bench {
@@ -229,9 +233,45 @@ bool four_clients_on_both_cameras(int domain, std::chrono::milliseconds duration
   return true;
 }
 
-int run(bool quick, double seconds, int domain) {
+// Part 0: the topics of a whole demo, as the recorder saw them, against the view's channels.
+bool demo_topics_visible(int domain) {
+  View view(domain);
+  BenchClient client(view.port(), {});
+  const auto dir = test::fresh_dir("view-benchmark-demo");
+  const std::string file = (dir / "demo.mcap").string();
+  const auto result = test::run_command({kNaoloop, "demo", "--domain", std::to_string(domain), "--record",
+                                         file, "--work-dir", (dir / "work").string()},
+                                        600s, test::Stderr::kDiscarded);
+  std::this_thread::sleep_for(500ms);
+  const std::set<std::string> channels = client.advertised();
+  view.stop();
+  std::set<std::string> recorded;
+  const recording::McapReader reader(file);
+  for (const auto& [id, channel] : reader.channels()) recorded.insert(channel.topic);
+  std::string missing, native;
+  std::size_t seen = 0;
+  for (const auto& topic : recorded) {
+    if (channels.count(topic) != 0)
+      ++seen;
+    else
+      missing += " " + topic;
+  }
+  for (const auto& topic : channels) {
+    if (topic.rfind("foxglove/", 0) == 0) native += " " + topic;
+  }
+  std::printf(
+      "0. a running demo (naoloop demo, exit %d): %zu of the %zu topics it published were channels of the "
+      "view (target: all)%s%s\n  native channels:%s\n",
+      result.status, seen, recorded.size(), missing.empty() ? "" : "; missing:", missing.c_str(),
+      native.c_str());
+  std::filesystem::remove_all(dir);
+  return seen == recorded.size();
+}
+
+int run(bool quick, bool with_demo, double seconds, int domain) {
   const auto duration = std::chrono::milliseconds(static_cast<int>((quick ? 1.0 : seconds) * 1000));
   std::printf("view_benchmark: naoloop view on loopback, domain %d, %s\n", domain, quick ? "quick" : "full");
+  if (with_demo) demo_topics_visible(domain);
   const Percentiles alone = joint_latency(domain, duration, false, false);
   std::printf(
       "1. joint states at 83.3 Hz, one client: added latency p50 %.3f ms, p99 %.3f ms, max %.3f ms "
@@ -260,15 +300,17 @@ int run(bool quick, double seconds, int domain) {
 
 int main(int argc, char** argv) {
   CLI::App app("naoloop view's latency, load and slow-client targets");
-  bool quick = false;
+  bool quick = false, skip_demo = false;
   double seconds = 10;
   int domain = 224;
   app.add_flag("--quick", quick, "a few seconds per part (ctest)");
+  app.add_flag("--skip-demo", skip_demo,
+               "leave out part 0 (a whole naoloop demo; --quick leaves it out too)");
   app.add_option("--seconds", seconds, "seconds measured per part")->check(CLI::Range(0.5, 600.0));
   app.add_option("--domain", domain, "DDS domain")->check(CLI::Range(0, 232));
   CLI11_PARSE(app, argc, argv);
   try {
-    return naoloop::bench::run(quick, seconds, domain);
+    return naoloop::bench::run(quick, !quick && !skip_demo, seconds, domain);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "view_benchmark: %s\n", e.what());
     return 1;
