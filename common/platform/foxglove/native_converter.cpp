@@ -1,6 +1,7 @@
 #include "platform/foxglove/native_converter.h"
 
 #include <algorithm>
+#include <new>
 
 #include "calibration.h"
 #include "camera.h"

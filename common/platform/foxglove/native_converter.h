@@ -47,6 +47,8 @@ class NativeConverter {
   std::uint64_t channels_refused() const { return channels_refused_; }
 
  private:
+  bool convert_topic(std::string_view topic, const std::uint8_t* cdr, std::size_t size, const Wanted& wanted,
+                     const Sink& sink);
   const NativeChannel* channel(const std::string& topic, const char* schema_name, std::string (*schema)());
   void emit(const NativeChannel* channel, const Wanted& wanted, const Sink& sink,
             const std::function<std::string()>& build);
