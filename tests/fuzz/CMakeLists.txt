@@ -47,3 +47,13 @@ naoloop_fuzz_target(fuzz_team_message LIBS naoloop_spl)
 add_executable(make_spl_fuzz_seeds make_spl_fuzz_seeds.cpp)
 target_compile_options(make_spl_fuzz_seeds PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(make_spl_fuzz_seeds PRIVATE naoloop_spl)
+
+# naoloop view's inputs: clients' messages (common/platform/foxglove_ws) and samples from the wire
+# converted to native messages (common/platform/foxglove); make_foxglove_fuzz_seeds writes the
+# converter's committed seeds.
+naoloop_fuzz_target(fuzz_foxglove_client LIBS naoloop_foxglove_ws)
+naoloop_fuzz_target(fuzz_native_converter LIBS naoloop_foxglove)
+add_executable(make_foxglove_fuzz_seeds make_foxglove_fuzz_seeds.cpp)
+target_compile_options(make_foxglove_fuzz_seeds PRIVATE ${NAOLOOP_WARNINGS})
+target_include_directories(make_foxglove_fuzz_seeds PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(make_foxglove_fuzz_seeds PRIVATE naoloop_recording naoloop_dds)
