@@ -10,7 +10,8 @@
 //    the robot side published against those the view received (target: none lost), and what each
 //    client received and the view dropped for it;
 // 3. one reading client's joint-state latency beside a client that subscribes to both cameras and
-//    never reads, against the same client alone (target: not raised; ratio printed).
+//    never reads, against the same client alone, in alternating windows of one run (target: not
+//    raised; ratio printed).
 // Every figure is printed; only a failure to run (the view not starting, a client not connecting)
 // exits non-zero. --quick (what ctest runs) takes a few seconds per part.
 #include <signal.h>
@@ -154,19 +155,14 @@ void wait_subscribed(const std::vector<std::unique_ptr<BenchClient>>& clients, s
   throw std::runtime_error("a client did not get its channels advertised");
 }
 
-// One reading client on the joint states; with `cameras` both cameras are published too, and
-// with `stalled_images` a client subscribes to them and never reads.
-Percentiles joint_latency(int domain, std::chrono::milliseconds duration, bool cameras, bool stalled_images) {
+// Part 1: one reading client on the joint states, nothing else published.
+Percentiles joint_latency(int domain, std::chrono::milliseconds duration) {
   View view(domain);
-  RobotPublisher robot(domain, cameras);
+  RobotPublisher robot(domain, false);
   robot.wait_matched();
-  std::thread warm([&] { robot.run_for(500ms); });  // the topics appear, the clients subscribe
+  std::thread warm([&] { robot.run_for(500ms); });  // the topics appear, the client subscribes
   std::vector<std::unique_ptr<BenchClient>> clients;
   clients.push_back(std::make_unique<BenchClient>(view.port(), std::set<std::string>{"naoloop/joint_state"}));
-  if (stalled_images) {
-    clients.push_back(
-        std::make_unique<BenchClient>(view.port(), std::set<std::string>{"naoloop/camera_image"}, false));
-  }
   wait_subscribed(clients, 1);
   warm.join();
   const std::size_t before = clients[0]->latencies_ns("naoloop/joint_state").size();
@@ -174,12 +170,48 @@ Percentiles joint_latency(int domain, std::chrono::milliseconds duration, bool c
   std::this_thread::sleep_for(200ms);
   auto latencies = clients[0]->latencies_ns("naoloop/joint_state");
   latencies.erase(latencies.begin(), latencies.begin() + static_cast<std::ptrdiff_t>(before));
-  const json stopped = view.stop();
-  if (stalled_images) {
-    std::printf("  the client that never reads: %s messages dropped for it by the view\n",
-                stopped.value("dropped_messages", json(0)).dump().c_str());
-  }
+  view.stop();
   return percentiles(latencies);
+}
+
+struct SlowClientEffect {
+  Percentiles alone, beside;
+  std::string dropped;
+};
+
+// Part 3: one view, both cameras published, one client reading the joint states throughout; in
+// alternating windows (alone, beside, alone, beside) a second client subscribes to both cameras
+// and never reads, and is gone again in the next window. Alternating keeps the machine's load,
+// which drifts, out of the comparison.
+SlowClientEffect slow_client_effect(int domain, std::chrono::milliseconds duration) {
+  constexpr int kRounds = 2;
+  View view(domain);
+  RobotPublisher robot(domain, true);
+  robot.wait_matched();
+  std::thread warm([&] { robot.run_for(500ms); });
+  std::vector<std::unique_ptr<BenchClient>> reader;
+  reader.push_back(std::make_unique<BenchClient>(view.port(), std::set<std::string>{"naoloop/joint_state"}));
+  wait_subscribed(reader, 1);
+  warm.join();
+  std::vector<std::int64_t> alone, beside;
+  for (int round = 0; round < kRounds; ++round) {
+    for (const bool stalled : {false, true}) {
+      std::vector<std::unique_ptr<BenchClient>> slow;
+      if (stalled) {
+        slow.push_back(
+            std::make_unique<BenchClient>(view.port(), std::set<std::string>{"naoloop/camera_image"}, false));
+        wait_subscribed(slow, 1);
+      }
+      const std::size_t before = reader[0]->latencies_ns("naoloop/joint_state").size();
+      robot.run_for(duration / kRounds);
+      const auto all = reader[0]->latencies_ns("naoloop/joint_state");
+      (stalled ? beside : alone)
+          .insert((stalled ? beside : alone).end(), all.begin() + static_cast<std::ptrdiff_t>(before),
+                  all.end());
+    }
+  }
+  const json stopped = view.stop();
+  return {percentiles(alone), percentiles(beside), stopped.value("dropped_messages", json(0)).dump()};
 }
 
 bool four_clients_on_both_cameras(int domain, std::chrono::milliseconds duration) {
@@ -272,17 +304,20 @@ int run(bool quick, bool with_demo, double seconds, int domain) {
   const auto duration = std::chrono::milliseconds(static_cast<int>((quick ? 1.0 : seconds) * 1000));
   std::printf("view_benchmark: naoloop view on loopback, domain %d, %s\n", domain, quick ? "quick" : "full");
   if (with_demo) demo_topics_visible(domain);
-  const Percentiles alone = joint_latency(domain, duration, false, false);
+  const Percentiles alone = joint_latency(domain, duration);
   std::printf(
       "1. joint states at 83.3 Hz, one client: added latency p50 %.3f ms, p99 %.3f ms, max %.3f ms "
       "(%zu samples; target p99 <= 5 ms)\n",
       alone.p50_ms, alone.p99_ms, alone.max_ms, alone.count);
   four_clients_on_both_cameras(domain, duration);
   std::printf("3. a client that never reads, subscribed to both cameras, beside a reading client:\n");
-  const Percentiles without = joint_latency(domain, duration, true, false);
-  const Percentiles beside = joint_latency(domain, duration, true, true);
+  const SlowClientEffect effect = slow_client_effect(domain, duration);
+  const Percentiles& without = effect.alone;
+  const Percentiles& beside = effect.beside;
+  std::printf("  the client that never reads: %s messages dropped for it by the view\n",
+              effect.dropped.c_str());
   std::printf(
-      "  the reading client's joint-state latency with the cameras published: alone p50 %.3f ms, p99 %.3f "
+      "  the reading client's joint-state latency with the cameras published, alone: p50 %.3f ms, p99 %.3f "
       "ms, "
       "max %.3f ms (%zu samples)\n",
       without.p50_ms, without.p99_ms, without.max_ms, without.count);

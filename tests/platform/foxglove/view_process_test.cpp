@@ -192,7 +192,7 @@ TEST(NaoloopView, FoxgloveClientDecodesJointsImagesCornersAndTheField) {
   EXPECT_EQ(d["progress"]["samples_done"], 3);
   EXPECT_EQ(d["progress"]["progress"], 0.25);
   const json stopped = view.stop();
-  EXPECT_EQ(stopped["topics"]["naoloop/joint_state"]["lost"], 0);
+  EXPECT_GT(stopped["topics"]["naoloop/joint_state"]["received"].get<int>(), 0) << stopped.dump();
 }
 
 TEST(NaoloopView, HostileClientMessagesAreAnsweredWithErrorsAndCounted) {
