@@ -52,14 +52,14 @@ class NativeFeed {
   }
 
   // Queues a sample, dropping the oldest waiting one if the queue is full (never blocks long).
-  void push(std::string_view topic, Payload payload) {
+  void push(std::string_view topic, Payload payload, std::uint64_t log_time_ns) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (queue_.size() >= max_samples_) {
         queue_.pop_front();
         ++dropped_;
       }
-      queue_.push_back({topic, std::move(payload)});
+      queue_.push_back({topic, std::move(payload), log_time_ns});
     }
     wake_.notify_one();
   }
@@ -72,6 +72,7 @@ class NativeFeed {
   struct Item {
     std::string_view topic;
     Payload payload;
+    std::uint64_t log_time_ns;  // the sample's: a native message carries the time its sample arrived
   };
 
   void run() {
@@ -94,7 +95,7 @@ class NativeFeed {
       const auto it = ids_.find(&channel);
       return it == ids_.end() || server_.has_subscribers(it->second);
     };
-    const auto sink = [this](const foxglove::NativeMessage& message) {
+    const auto sink = [this, &item](const foxglove::NativeMessage& message) {
       auto it = ids_.find(message.channel);
       if (it == ids_.end()) {
         const auto& c = *message.channel;
@@ -104,7 +105,7 @@ class NativeFeed {
         ++channels_;
       }
       const auto* bytes = reinterpret_cast<const std::uint8_t*>(message.json.data());
-      server_.publish(it->second, realtime_ns(),
+      server_.publish(it->second, item.log_time_ns,
                       std::make_shared<const std::vector<std::uint8_t>>(bytes, bytes + message.json.size()));
       ++messages_;
     };
@@ -165,7 +166,7 @@ struct LiveView::Impl {
     if (log_time_ns == 0) log_time_ns = realtime_ns();
     const Payload payload = std::make_shared<const std::vector<std::uint8_t>>(std::move(raw.cdr));
     server.publish(channel, log_time_ns, payload);
-    if (state.converts) native->push(state.spec.name, payload);
+    if (state.converts) native->push(state.spec.name, payload, log_time_ns);
   }
 
   std::uint32_t advertise(TopicState& state) {

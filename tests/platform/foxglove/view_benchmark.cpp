@@ -8,7 +8,8 @@
 //    the client minus the view's DDS reception of its sample), p50 / p99 / max; target p99 <= 5 ms;
 // 2. four clients on both cameras (640x480 YUYV, 30 Hz each) and the joint states: the DDS samples
 //    the robot side published against those the view received (target: none lost), and what each
-//    client received and the view dropped for it;
+//    client received and the view dropped for it; 2b. the same with the native images (converted by
+//    the view to foxglove.RawImage JSON, base64) instead of the topic;
 // 3. one reading client's joint-state latency beside a client that subscribes to both cameras and
 //    never reads, against the same client alone, in alternating windows of one run (target: not
 //    raised; ratio printed).
@@ -214,35 +215,50 @@ SlowClientEffect slow_client_effect(int domain, std::chrono::milliseconds durati
   return {percentiles(alone), percentiles(beside), stopped.value("dropped_messages", json(0)).dump()};
 }
 
-bool four_clients_on_both_cameras(int domain, std::chrono::milliseconds duration) {
+// Part 2 (`native` false: the topics themselves) and 2b (`native`: the Foxglove-native images,
+// converted by the view, base64 in JSON).
+bool four_clients_on_both_cameras(int domain, std::chrono::milliseconds duration, bool native) {
+  const std::set<std::string> topics =
+      native ? std::set<std::string>{"foxglove/camera/nao-3/top/image", "foxglove/camera/nao-3/bottom/image",
+                                     "naoloop/joint_state"}
+             : std::set<std::string>{"naoloop/camera_image", "naoloop/joint_state"};
   View view(domain);
   RobotPublisher robot(domain, true);
   robot.wait_matched();
   std::thread warm([&] { robot.run_for(500ms); });
   std::vector<std::unique_ptr<BenchClient>> clients;
   for (int i = 0; i < 4; ++i) {
-    clients.push_back(std::make_unique<BenchClient>(
-        view.port(), std::set<std::string>{"naoloop/camera_image", "naoloop/joint_state"}));
+    clients.push_back(std::make_unique<BenchClient>(view.port(), topics));
   }
-  wait_subscribed(clients, 2);
+  wait_subscribed(clients, topics.size());
   warm.join();
+  const auto image_latencies = [&](const BenchClient& client) {
+    std::vector<std::int64_t> all;
+    for (const auto& topic : topics) {
+      if (topic == "naoloop/joint_state") continue;
+      const auto some = client.latencies_ns(topic);
+      all.insert(all.end(), some.begin(), some.end());
+    }
+    return all;
+  };
   std::vector<std::size_t> before;
-  for (const auto& c : clients) before.push_back(c->latencies_ns("naoloop/camera_image").size());
+  for (const auto& c : clients) before.push_back(image_latencies(*c).size());
   const int images_before = robot.images_sent();
   robot.run_for(duration);
   std::this_thread::sleep_for(300ms);
   const json stopped = view.stop();
-  const json& topics = stopped["topics"];
-  const std::uint64_t images_received = topics["naoloop/camera_image"].value("received", 0ull);
-  const std::uint64_t joints_received = topics["naoloop/joint_state"].value("received", 0ull);
+  const json& served = stopped["topics"];
+  const std::uint64_t images_received = served["naoloop/camera_image"].value("received", 0ull);
+  const std::uint64_t joints_received = served["naoloop/joint_state"].value("received", 0ull);
   const std::uint64_t reader_lost =
-      topics["naoloop/camera_image"].value("lost", 0ull) + topics["naoloop/joint_state"].value("lost", 0ull);
+      served["naoloop/camera_image"].value("lost", 0ull) + served["naoloop/joint_state"].value("lost", 0ull);
   const std::uint64_t images_lost =
       robot.images_sent() - std::min<std::uint64_t>(robot.images_sent(), images_received);
   const std::uint64_t joints_lost =
       robot.joints_sent() - std::min<std::uint64_t>(robot.joints_sent(), joints_received);
   std::printf(
-      "2. four clients on both cameras (640x480 YUYV, 2 x 30 Hz) and joint states (83.3 Hz), %.1f s:\n",
+      "%s four clients on both cameras (640x480 YUYV, 2 x 30 Hz)%s and joint states (83.3 Hz), %.1f s:\n",
+      native ? "2b." : "2.", native ? " as native images (foxglove.RawImage, base64 JSON)" : "",
       duration.count() / 1000.0);
   std::printf(
       "  robot side: %d images and %d joint states published; the view received %llu and %llu: "
@@ -252,7 +268,7 @@ bool four_clients_on_both_cameras(int domain, std::chrono::milliseconds duration
       static_cast<unsigned long long>(images_lost + joints_lost),
       static_cast<unsigned long long>(reader_lost));
   for (std::size_t i = 0; i < clients.size(); ++i) {
-    const auto images = clients[i]->latencies_ns("naoloop/camera_image");
+    const auto images = image_latencies(*clients[i]);
     const Percentiles p =
         percentiles({images.begin() + static_cast<std::ptrdiff_t>(before[i]), images.end()});
     std::printf(
@@ -260,8 +276,9 @@ bool four_clients_on_both_cameras(int domain, std::chrono::milliseconds duration
         "p99 %.2f ms\n",
         i + 1, p.count, robot.images_sent() - images_before, p.p50_ms, p.p99_ms);
   }
-  std::printf("  messages the view dropped for slow clients: %s\n",
-              stopped.value("dropped_messages", json(0)).dump().c_str());
+  std::printf("  messages the view dropped for slow clients: %s; samples its conversion dropped: %s\n",
+              stopped.value("dropped_messages", json(0)).dump().c_str(),
+              stopped.value("native_samples_dropped", json(0)).dump().c_str());
   return true;
 }
 
@@ -309,7 +326,8 @@ int run(bool quick, bool with_demo, double seconds, int domain) {
       "1. joint states at 83.3 Hz, one client: added latency p50 %.3f ms, p99 %.3f ms, max %.3f ms "
       "(%zu samples; target p99 <= 5 ms)\n",
       alone.p50_ms, alone.p99_ms, alone.max_ms, alone.count);
-  four_clients_on_both_cameras(domain, duration);
+  four_clients_on_both_cameras(domain, duration, false);
+  four_clients_on_both_cameras(domain, duration, true);
   std::printf("3. a client that never reads, subscribed to both cameras, beside a reading client:\n");
   const SlowClientEffect effect = slow_client_effect(domain, duration);
   const Percentiles& without = effect.alone;
