@@ -65,6 +65,10 @@ int run_view(const ViewOptions& options) {
   util::StopSignal stop;
   const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM: every connection closed, exit 0
   dds::LiveView view(options.dds.resolve(), live_view_options(options));
+  if (options.bind != "127.0.0.1" && options.bind != "::1") {
+    std::cerr << "naoloop view: listening on " << options.bind
+              << ": whoever reaches this port watches every topic (the server stays read-only)\n";
+  }
   std::cout << nlohmann::json{{"event", "listening"}, {"port", view.port()}}.dump() << "\n" << std::flush;
   using Clock = std::chrono::steady_clock;
   const auto deadline = options.duration_s > 0

@@ -2,9 +2,9 @@
 // checked by an independent Node.js client on Foxglove's own libraries (js/check_view.mjs,
 // js/check_native_mcap.mjs): what the test publishes is what a Foxglove client decodes, raw and
 // native; hostile clients are answered with status errors and counted; the client limit holds; a
-// client that never reads loses its oldest messages while another keeps receiving; a recording
-// with native channels reads in @mcap/core. Without node or its npm packages the Node checks
-// report themselves skipped.
+// client that never reads loses its oldest messages while another keeps receiving; a WebSocket
+// client that does not speak the protocol is refused; a recording with native channels reads in
+// @mcap/core. Without node or its npm packages the Node checks report themselves skipped.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -212,6 +212,16 @@ TEST(NaoloopView, HostileClientMessagesAreAnsweredWithErrorsAndCounted) {
   const json stopped = view.stop();
   EXPECT_EQ(stopped["malformed_messages"], 3);  // not JSON, unknown op, no such channel
   EXPECT_EQ(stopped["refused_requests"], 2);    // a client advertise, a binary publish
+}
+
+TEST(NaoloopView, HandshakeWithoutTheSubprotocolIsRefusedWithHttp400) {
+  SKIP_WITHOUT_NODE_CLIENT();
+  ViewProcess view(227);
+  ASSERT_FALSE(view.url().empty());
+  const json r = run_node({"check_view.mjs", "plain", view.url()});
+  ASSERT_TRUE(r.value("ok", false)) << r.dump(2);
+  EXPECT_NE(r["body"].get<std::string>().find("foxglove.websocket.v1"), std::string::npos) << r.dump();
+  EXPECT_EQ(view.stop()["clients_accepted"], 0);
 }
 
 TEST(NaoloopView, ClientOverTheLimitIsToldAndClosed) {

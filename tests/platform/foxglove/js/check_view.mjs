@@ -12,6 +12,8 @@
 //   node check_view.mjs limit   URL N       N clients connect, one more is refused
 //   node check_view.mjs slow    URL COUNT   a client subscribes to the camera images and never reads
 //                                           again; another receives COUNT images meanwhile
+//   node check_view.mjs plain   URL         a WebSocket client that does not ask for the protocol's
+//                                           subprotocol is answered with HTTP 400
 //
 // Prints one JSON document; exit 0 when it got everything it waits for, 1 otherwise (a bound of
 // SAFETY_MS ends a wait that would never finish), 2 on bad usage.
@@ -25,7 +27,7 @@ const SUBPROTOCOL = FoxgloveClient.SUPPORTED_SUBPROTOCOL;
 const SAFETY_MS = 60000;
 
 function usage() {
-  process.stderr.write("usage: node check_view.mjs decode URL ROBOT | hostile URL | limit URL N | slow URL COUNT\n");
+  process.stderr.write("usage: node check_view.mjs decode URL ROBOT | hostile URL | limit URL N | slow URL COUNT | plain URL\n");
   process.exit(2);
 }
 
@@ -228,10 +230,25 @@ function slow(url, count) {
   };
 }
 
+// --- plain ---
+function plain(url) {
+  const result = {};
+  safetyBound(result, () => "the server's answer to a handshake without the subprotocol");
+  const ws = new WebSocket(url);
+  ws.on("unexpected-response", (request, response) => {
+    result.status = response.statusCode;
+    let body = "";
+    response.on("data", (chunk) => (body += chunk));
+    response.on("end", () => finish({ ...result, body }, response.statusCode === 400));
+  });
+  ws.on("open", () => finish({ ...result, opened: true }, false));
+}
+
 const [mode, url, arg] = process.argv.slice(2);
 if (url === undefined) usage();
 if (mode === "decode" && arg !== undefined) decode(url, arg);
 else if (mode === "hostile") hostile(url);
 else if (mode === "limit" && Number(arg) > 0) limit(url, Number(arg));
 else if (mode === "slow" && Number(arg) > 0) slow(url, Number(arg));
+else if (mode === "plain") plain(url);
 else usage();
