@@ -87,16 +87,19 @@ void add_view_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<ViewOptions>();
   auto* cmd =
       app.add_subcommand("view", "serve the project's topics live to Foxglove (Foxglove WebSocket protocol)");
-  cmd->add_option("--port", options->port, "TCP port to listen on (0: the kernel picks one)");
-  cmd->add_option("--bind", options->bind,
-                  "address to listen on (default loopback; 0.0.0.0 lets other machines watch)");
+  cmd->add_option("--port", options->port, "TCP port to listen on (0: the kernel picks one)")
+      ->capture_default_str();
+  cmd->add_option("--bind", options->bind, "address to listen on (0.0.0.0 lets other machines watch)")
+      ->capture_default_str();
   cmd->add_option("--topics", options->topics,
                   "only topics matching these globs (naoloop/camera_*, joint_state; default: all)");
   cmd->add_option("--max-clients", options->max_clients, "clients served at once; one more is refused")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{64}));
+      ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
+      ->capture_default_str();
   cmd->add_option("--client-queue-mb", options->client_queue_mb,
                   "per client, MB of messages waiting to be sent; a slow client loses its oldest")
-      ->check(CLI::Range(1.0, 4096.0));
+      ->check(CLI::Range(1.0, 4096.0))
+      ->capture_default_str();
   cmd->add_flag("--no-native", options->no_native, "only the topics themselves, no Foxglove-native channels");
   cmd->add_option("--duration", options->duration_s, "stop after this many seconds (0: until Ctrl-C)")
       ->check(CLI::NonNegativeNumber);
