@@ -271,6 +271,10 @@ void Recorder::writer_loop() {
   }
 }
 
+std::uint64_t Recorder::native_messages_written() const {
+  return impl_->native ? impl_->native->messages_written() : 0;
+}
+
 void Recorder::write_item(Item& item) {
   auto& mcap = *impl_->mcap;
   TopicState& state = *impl_->topics[item.topic];

@@ -76,6 +76,8 @@ class Recorder {
   // Selected topics that cannot be recorded (their type is missing from dds/raw_topics.cpp).
   const std::vector<std::string>& skipped() const { return skipped_; }
   std::uint64_t messages_written() const { return messages_written_; }
+  // The Foxglove-native messages written (foxglove_native); read it after close().
+  std::uint64_t native_messages_written() const;
   std::uint64_t payload_bytes_written() const { return payload_bytes_written_; }
   std::uint64_t file_bytes() const { return file_bytes_; }
   const std::string& output() const { return options_.output; }

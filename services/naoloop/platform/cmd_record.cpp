@@ -84,6 +84,9 @@ int run_record(const RecordOptions& options) {
   std::cerr << "naoloop record: " << why << "; " << recorder.messages_written() << " messages, "
             << mb(recorder.file_bytes()) << " in " << std::fixed << std::setprecision(1) << seconds
             << " s to " << options.output << "\n";
+  if (options.foxglove) {
+    std::cerr << "  and " << recorder.native_messages_written() << " Foxglove-native messages\n";
+  }
   for (const auto& t : recorder.topics()) {
     if (t.received == 0) continue;
     std::cerr << "  " << std::left << std::setw(30) << t.topic << std::right << std::setw(8) << t.written
