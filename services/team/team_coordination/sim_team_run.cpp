@@ -195,6 +195,30 @@ std::string stop_robots(std::array<Robot, kPlayers + 1>& robots) {
   return summaries;
 }
 
+team_sim::WorldConfig world_config_for(const SimTeamOptions& o) {
+  team_sim::WorldConfig w;
+  w.seed = o.seed;
+  w.opponents = o.opponents;
+  w.script = o.scenario == SimTeamScenario::kKickoff ? kickoff_script(o.seconds)
+                                                     : team_sim::default_script(o.seconds);
+  return w;
+}
+
+// The team channel's seed: the in-process benchmark's for the same seed and loss.
+std::uint64_t seed_of_channel(const SimTeamOptions& o) {
+  return team_sim::channel_seed(o.seed, static_cast<int>(std::lround(o.loss_percent)));
+}
+
+team_sim::TeamRelayConfig relay_config_for(const SimTeamOptions& o, int budget) {
+  team_sim::TeamRelayConfig r;
+  r.team = o.team;
+  r.loss_rate = o.loss_percent / 100.0;
+  r.delay_cycles = o.delay_cycles;
+  r.message_budget = budget;
+  r.seed = seed_of_channel(o);
+  return r;
+}
+
 }  // namespace
 
 team_sim::GameScript kickoff_script(double duration_s) {
@@ -218,24 +242,11 @@ SimTeamResult run_sim_team(const SimTeamOptions& o, const util::StopSignal& stop
   SimTeamResult result;
   const auto start = Clock::now();
 
-  team_sim::WorldConfig world_config;
-  world_config.seed = o.seed;
-  world_config.opponents = o.opponents;
-  world_config.script = o.scenario == SimTeamScenario::kKickoff ? kickoff_script(o.seconds)
-                                                                : team_sim::default_script(o.seconds);
+  const team_sim::WorldConfig world_config = world_config_for(o);
   team_sim::TeamWorld world(world_config);
   result.timeline.cycle_s = world_config.cycle_s;
   const int budget = static_cast<int>(o.budget_per_minute * o.seconds / 60.0 + 0.5);
-
-  team_sim::TeamRelayConfig relay_config;
-  relay_config.team = o.team;
-  relay_config.loss_rate = o.loss_percent / 100.0;
-  relay_config.delay_cycles = o.delay_cycles;
-  relay_config.message_budget = budget;
-  const std::uint64_t seed_of_channel =
-      team_sim::channel_seed(o.seed, static_cast<int>(std::lround(o.loss_percent)));
-  relay_config.seed = seed_of_channel;
-  team_sim::TeamRelay relay(relay_config);
+  team_sim::TeamRelay relay(relay_config_for(o, budget));
   spl::UdpSocket gc_socket(spl::Endpoint{"127.0.0.1", 0});
 
   auto robots = start_robots(o, gc_socket, relay);
@@ -249,7 +260,7 @@ SimTeamResult run_sim_team(const SimTeamOptions& o, const util::StopSignal& stop
   const team::Formation formation = team::load_formation("");
   team_sim::SyncMetricsRecorder recorder(world_config.cycle_s, 1.0, 0.3, formation.palang_duration_s);
   recorder.set_formation(formation);
-  team_sim::GameControllerFeed feed(team_sim::feed_config_for(o.loss_percent / 100.0, seed_of_channel,
+  team_sim::GameControllerFeed feed(team_sim::feed_config_for(o.loss_percent / 100.0, seed_of_channel(o),
                                                               world_config.script.duration_s, o.team));
   team_sim::TeamDecisions world_decisions{};
   std::array<std::optional<team::Assignment>, 6> last_assignment{};
