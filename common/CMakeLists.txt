@@ -14,3 +14,4 @@ add_subdirectory(calibration)  # camera, core, vision, wire, offsets, rig, pose_
 add_subdirectory(motion)       # physics, walk, preview_walk, stability, stability_experiments
 add_subdirectory(team)         # core, spl, team_sim
 add_subdirectory(robot_io)     # lola, v4l2, fakes (test doubles)
+add_subdirectory(localization) # field, percepts, percept_sim, amcl, localization_bench
