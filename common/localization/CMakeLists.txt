@@ -1,7 +1,7 @@
 # The localization system: the field model, percepts with their ground covariance, the percept
 # simulator of the benchmarks, the AMCL filter and the benchmark that compares it (no DDS).
 add_subdirectory(field)
-# add_subdirectory(percepts)
+add_subdirectory(percepts)
 # add_subdirectory(percept_sim)
 # add_subdirectory(amcl)
 # add_subdirectory(localization_bench)

@@ -1,0 +1,92 @@
+// The covariance of a percept's ground point, two ways behind one interface.
+//
+// CalibrationAwareModel: what the robot knows of its own uncertainty.
+//   Sigma = J_pixel (s_px^2 I) J_pixel^T
+//         + J_camera diag(s_cam_roll^2, s_cam_pitch^2, s_cam_yaw^2) J_camera^T
+//         + J_torso diag(s_torso_roll^2, s_torso_pitch^2) J_torso^T
+//   s_cam: the calibration's standard deviations of the camera used (CalibrationOffsets'
+//   camera_top_stddev_rad / camera_bottom_stddev_rad, roll pitch yaw); s_torso^2 = the inertial
+//   offsets' variance (inertial_stddev_rad, roll pitch) + the torso-tilt estimate's own variance while
+//   walking (a parameter). A robot without offsets (never calibrated) uses `uncalibrated`: the
+//   default standard deviations of an uncalibrated camera and inertial unit.
+// FixedCovarianceModel: B-Human's legacy measurement covariance, a fixed deviation of the torso's
+//   rotation whatever the calibration (0.02 rad roll, 0.06 rad pitch while walking), with the same
+//   pixel noise: Sigma = J_pixel (s_px^2 I) J_pixel^T + J_torso diag(0.02^2, 0.06^2) J_torso^T.
+// Jacobians: ground_jacobians.h. A floor `min_stddev_m` (each axis) keeps a near point's covariance
+// from collapsing below what a detector can place.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <string>
+
+#include "calibration/offsets/robot_offsets.h"
+#include "localization/percepts/ground_jacobians.h"
+
+namespace naoloop::percepts {
+
+// What the calibration says of its own result (radians, one standard deviation).
+struct CalibrationUncertainty {
+  std::array<double, 3> camera_top_stddev_rad{};     // roll, pitch, yaw
+  std::array<double, 3> camera_bottom_stddev_rad{};  // roll, pitch, yaw
+  std::array<double, 2> inertial_stddev_rad{};       // torso roll, pitch
+  const std::array<double, 3>& camera(kinematics::CameraId id) const {
+    return id == kinematics::CameraId::kTop ? camera_top_stddev_rad : camera_bottom_stddev_rad;
+  }
+};
+
+struct CalibrationAwareParameters {
+  double pixel_stddev_px = 1.0;
+  std::array<double, 2> tilt_estimate_stddev_rad{0.004, 0.006};  // torso roll, pitch while walking
+  double min_stddev_m = 0.01;
+  // A camera and inertial unit never calibrated: mounting tolerances of about a degree.
+  CalibrationUncertainty uncalibrated{{0.017, 0.017, 0.017}, {0.017, 0.017, 0.017}, {0.01, 0.01}};
+};
+
+struct FixedCovarianceParameters {
+  double pixel_stddev_px = 1.0;
+  std::array<double, 2> torso_rotation_stddev_rad{0.02, 0.06};  // roll, pitch while walking
+  double min_stddev_m = 0.01;
+};
+
+// The uncertainty of a robot's offsets: theirs when it was calibrated (version > 0), else
+// `uncalibrated`. Throws std::invalid_argument for a negative or non-finite standard deviation.
+CalibrationUncertainty uncertainty_of(const offsets::RobotOffsets& offsets,
+                                      const CalibrationUncertainty& uncalibrated);
+
+class GroundCovarianceModel {
+ public:
+  virtual ~GroundCovarianceModel() = default;
+  virtual std::string name() const = 0;
+  // The 2x2 covariance (m^2, robot frame) of the ground point `g` of pixel `uv_px` of `camera`.
+  virtual Eigen::Matrix2d covariance(const GroundCamera& camera, kinematics::CameraId id, const GroundRay& g,
+                                     const Eigen::Vector2d& uv_px) const = 0;
+};
+
+class CalibrationAwareModel final : public GroundCovarianceModel {
+ public:
+  // Throws std::invalid_argument for a negative or non-finite parameter.
+  CalibrationAwareModel(const CalibrationAwareParameters& parameters,
+                        const CalibrationUncertainty& calibration);
+  std::string name() const override { return "calibration_aware"; }
+  Eigen::Matrix2d covariance(const GroundCamera& camera, kinematics::CameraId id, const GroundRay& g,
+                             const Eigen::Vector2d& uv_px) const override;
+
+ private:
+  CalibrationAwareParameters parameters_;
+  CalibrationUncertainty calibration_;
+};
+
+class FixedCovarianceModel final : public GroundCovarianceModel {
+ public:
+  explicit FixedCovarianceModel(const FixedCovarianceParameters& parameters);
+  std::string name() const override { return "fixed"; }
+  Eigen::Matrix2d covariance(const GroundCamera& camera, kinematics::CameraId id, const GroundRay& g,
+                             const Eigen::Vector2d& uv_px) const override;
+
+ private:
+  FixedCovarianceParameters parameters_;
+};
+
+}  // namespace naoloop::percepts
