@@ -2,6 +2,6 @@
 # simulator of the benchmarks, the AMCL filter and the benchmark that compares it (no DDS).
 add_subdirectory(field)
 add_subdirectory(percepts)
-# add_subdirectory(percept_sim)
+add_subdirectory(percept_sim)
 # add_subdirectory(amcl)
 # add_subdirectory(localization_bench)

@@ -4,12 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "localization/field/field_pose.h"
+
 namespace naoloop::field {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-}  // namespace
 
 const char* feature_name(FeatureType type) {
   switch (type) {
