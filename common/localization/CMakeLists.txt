@@ -3,5 +3,5 @@
 add_subdirectory(field)
 add_subdirectory(percepts)
 add_subdirectory(percept_sim)
-# add_subdirectory(amcl)
-# add_subdirectory(localization_bench)
+add_subdirectory(amcl)
+add_subdirectory(localization_bench)

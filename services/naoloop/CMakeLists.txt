@@ -20,12 +20,14 @@ add_subdirectory(robot)        # fake-lola
 add_subdirectory(calibration)  # bench-accuracy, calibrate, demo, detect, observe, offsets, plan-poses, sim-render, solve
 add_subdirectory(motion)       # bench-loop, bench-stability, demo-walk, physics-model, push, tune-balance
 add_subdirectory(team)         # bench-team, sim-team
+add_subdirectory(localization) # bench-localization
 
 # The whole command tree (command.h): what main() parses and what tests/cli walks.
 add_library(naoloop_commands STATIC command.cpp)
 target_compile_options(naoloop_commands PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(naoloop_commands PUBLIC naoloop_platform_commands naoloop_robot_commands
-                      naoloop_calibration_commands naoloop_motion_commands naoloop_team_commands)
+                      naoloop_calibration_commands naoloop_motion_commands naoloop_team_commands
+                      naoloop_localization_commands)
 
 add_executable(naoloop main.cpp)
 target_compile_options(naoloop PRIVATE ${NAOLOOP_WARNINGS})

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "calibration/calibration_commands.h"
+#include "localization/localization_commands.h"
 #include "motion/motion_commands.h"
 #include "platform/platform_commands.h"
 #include "platform/util/cli_numbers.h"
@@ -34,6 +35,7 @@ void add_all_commands(CLI::App& app, int& exit_code) {
   add_calibration_commands(app, exit_code);
   add_motion_commands(app, exit_code);
   add_team_commands(app, exit_code);
+  add_localization_commands(app, exit_code);
   sort_subcommands(app);
   util::add_number_checks(app);  // NaN, infinity and out-of-range integers: exit 2, the flag named
 }

@@ -21,8 +21,9 @@ enum ExitCode : int {
 };
 
 // Every system's commands added to `app` (add_platform_commands, add_robot_commands,
-// add_calibration_commands, add_motion_commands, add_team_commands), listed in name order, and every
-// numeric option checked (util/cli_numbers.h). What main() parses, and what the tests walk.
+// add_calibration_commands, add_motion_commands, add_team_commands, add_localization_commands), listed in
+// name order, and every numeric option checked (util/cli_numbers.h). What main() parses, and what the tests
+// walk.
 void add_all_commands(CLI::App& app, int& exit_code);
 
 }  // namespace naoloop::cli

@@ -1,0 +1,219 @@
+#include "localization/amcl/amcl.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <unordered_set>
+
+#include "localization/amcl/kld_sampling.h"
+
+namespace naoloop::amcl {
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("amcl parameters: " + what);
+}
+
+void normalise(std::vector<Particle>& particles) {
+  double sum = 0.0;
+  for (const Particle& p : particles) sum += p.weight;
+  if (!(sum > 0.0) || !std::isfinite(sum)) {
+    for (Particle& p : particles) p.weight = 1.0 / static_cast<double>(particles.size());
+    return;
+  }
+  for (Particle& p : particles) p.weight /= sum;
+}
+
+}  // namespace
+
+std::vector<field::FieldPose> penalty_reentry_poses(const field::FieldDimensions& f) {
+  const double x = -(f.half_length_m() - f.penalty_mark_distance_m);
+  return {{x, f.half_width_m(), -field::kPi / 2}, {x, -f.half_width_m(), field::kPi / 2}};
+}
+
+PoseSpread penalty_reentry_spread() { return {0.35, 0.1, 8.5 * field::kPi / 180}; }
+
+void validate(const AmclParameters& p) {
+  require(p.min_particles >= 1 && p.min_particles <= p.max_particles,
+          "need 1 <= min_particles <= max_particles");
+  require(p.max_particles <= 100000, "max_particles must be at most 100000");
+  require(p.fixed_particles >= 1 && p.fixed_particles <= 100000, "fixed_particles must be in [1, 100000]");
+  require(p.kld_epsilon > 0.0 && p.kld_epsilon < 1.0, "kld_epsilon must be in (0, 1)");
+  require(p.kld_z > 0.0 && p.kld_z < 10.0, "kld_z must be in (0, 10)");
+  require(p.bin_xy_m > 0.0 && p.bin_theta_rad > 0.0, "bins must be positive");
+  require(p.alpha_slow > 0.0 && p.alpha_slow < p.alpha_fast && p.alpha_fast <= 1.0,
+          "need 0 < alpha_slow < alpha_fast <= 1");
+  require(p.injection_ratio > 0.0 && p.injection_ratio <= 1.0, "injection_ratio must be in (0, 1]");
+  require(p.resample_ess_fraction > 0.0 && p.resample_ess_fraction <= 1.0,
+          "resample_ess_fraction must be in (0, 1]");
+  const MotionNoise& m = p.motion;
+  require(m.trans_per_m >= 0.0 && m.rot_per_rad >= 0.0 && m.rot_per_m >= 0.0 && m.trans_floor_m >= 0.0 &&
+              m.rot_floor_rad >= 0.0,
+          "motion noise must be >= 0");
+  require(p.gate_sigma > 0.0 && std::isfinite(p.gate_sigma), "gate_sigma must be positive");
+  require(p.likelihood_exponent > 0.0 && p.likelihood_exponent <= 1.0,
+          "likelihood_exponent must be in (0, 1]");
+  require(p.cluster_radius_m > 0.0 && p.cluster_radius_rad > 0.0, "cluster radii must be positive");
+}
+
+Amcl::Amcl(const field::FieldModel& field, const AmclParameters& parameters, std::uint64_t seed)
+    : field_(field),
+      parameters_((validate(parameters), parameters)),
+      grid_(field),
+      measurement_(grid_, parameters.gate_sigma, parameters.likelihood_exponent),
+      rng_(seed) {
+  reset_uniform();
+}
+
+void Amcl::reset_to(const std::vector<field::FieldPose>& poses, const PoseSpread& spread) {
+  if (poses.empty()) throw std::invalid_argument("amcl: reset_to needs at least one pose");
+  const int n = parameters_.kld_sampling ? parameters_.max_particles : parameters_.fixed_particles;
+  particles_.assign(static_cast<std::size_t>(n), {});
+  for (int i = 0; i < n; ++i) {
+    const field::FieldPose& c = poses[static_cast<std::size_t>(i) % poses.size()];
+    particles_[i].pose = {c.x_m + spread.x_m * (2 * uniform_(rng_) - 1),
+                          c.y_m + spread.y_m * (2 * uniform_(rng_) - 1),
+                          field::wrap_angle_rad(c.theta_rad + spread.theta_rad * (2 * uniform_(rng_) - 1))};
+    particles_[i].weight = 1.0 / n;
+  }
+  w_slow_ = w_fast_ = 0.0;
+  last_estimate_ = poses.front();
+}
+
+void Amcl::reset_to_penalty_reentry() {
+  reset_to(penalty_reentry_poses(field_.dimensions()), penalty_reentry_spread());
+}
+
+void Amcl::reset_uniform() {
+  const int n = parameters_.kld_sampling ? parameters_.max_particles : parameters_.fixed_particles;
+  particles_.assign(static_cast<std::size_t>(n), {});
+  for (Particle& p : particles_) {
+    p.pose = random_pose();
+    p.weight = 1.0 / n;
+  }
+  w_slow_ = w_fast_ = 0.0;
+}
+
+field::FieldPose Amcl::random_pose() {
+  const field::FieldDimensions& d = field_.dimensions();
+  const double hx = d.half_length_m() + d.border_strip_m, hy = d.half_width_m() + d.border_strip_m;
+  return {hx * (2 * uniform_(rng_) - 1), hy * (2 * uniform_(rng_) - 1),
+          field::kPi * (2 * uniform_(rng_) - 1)};
+}
+
+field::FieldPose Amcl::sample_motion(const field::FieldPose& pose, const field::FieldPose& d) {
+  const MotionNoise& m = parameters_.motion;
+  const double walked = std::hypot(d.x_m, d.y_m);
+  const double trans_sd = m.trans_per_m * walked + m.trans_floor_m;
+  const double rot_sd = m.rot_per_rad * std::abs(d.theta_rad) + m.rot_per_m * walked + m.rot_floor_rad;
+  const field::FieldPose noisy{d.x_m + trans_sd * normal_(rng_), d.y_m + trans_sd * normal_(rng_),
+                               d.theta_rad + rot_sd * normal_(rng_)};
+  return pose.moved_by(noisy);
+}
+
+void Amcl::predict(const field::FieldPose& d) {
+  if (!std::isfinite(d.x_m) || !std::isfinite(d.y_m) || !std::isfinite(d.theta_rad)) {
+    throw std::invalid_argument("amcl: odometry with a value that is not finite");
+  }
+  for (Particle& p : particles_) p.pose = sample_motion(p.pose, d);
+}
+
+double Amcl::injection_probability() const {
+  if (!parameters_.augmented || !(w_slow_ > 0.0)) return 0.0;
+  return std::max(0.0, 1.0 - w_fast_ / (parameters_.injection_ratio * w_slow_));
+}
+
+void Amcl::update(const std::vector<percepts::Percept>& percepts) {
+  const std::vector<PreparedPercept> prepared = prepare(percepts);
+  last_injected_ = 0;
+  if (prepared.empty()) return;
+  std::vector<double> log_likelihood(particles_.size());
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    log_likelihood[i] = measurement_.log_likelihood(particles_[i].pose, prepared);
+    best = std::max(best, log_likelihood[i]);
+  }
+  double average_fit = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    average_fit += particles_[i].weight * measurement_.fit(log_likelihood[i], prepared.size());
+    particles_[i].weight *= std::exp(log_likelihood[i] - best);
+  }
+  normalise(particles_);
+  if (parameters_.augmented) {
+    w_slow_ = w_slow_ > 0.0 ? w_slow_ + parameters_.alpha_slow * (average_fit - w_slow_) : average_fit;
+    w_fast_ = w_fast_ > 0.0 ? w_fast_ + parameters_.alpha_fast * (average_fit - w_fast_) : average_fit;
+  }
+  double sum_w2 = 0.0;
+  for (const Particle& p : particles_) sum_w2 += p.weight * p.weight;
+  const double ess = 1.0 / sum_w2;
+  if (ess < parameters_.resample_ess_fraction * static_cast<double>(particles_.size()) ||
+      parameters_.resample_ess_fraction >= 1.0 || injection_probability() > 0.0) {
+    resample();
+  }
+  last_estimate_ = estimate().pose;
+}
+
+int Amcl::particle_count_target(std::vector<Particle>& pool) {
+  if (!parameters_.kld_sampling) return parameters_.fixed_particles;
+  // The pool is a low-variance sample of the posterior; taken in a random order its first n are a
+  // sample of it too, so KLD-sampling adds them one by one until n reaches the bound of its bins.
+  std::shuffle(pool.begin(), pool.end(), rng_);
+  std::unordered_set<std::int64_t> bins;
+  int n = 0;
+  for (const Particle& p : pool) {
+    bins.insert(kld_bin(p.pose, parameters_.bin_xy_m, parameters_.bin_theta_rad));
+    ++n;
+    if (n >= parameters_.min_particles &&
+        n >= kld_particle_bound(static_cast<int>(bins.size()), parameters_.kld_epsilon, parameters_.kld_z)) {
+      break;
+    }
+  }
+  return std::clamp(n, parameters_.min_particles, parameters_.max_particles);
+}
+
+void Amcl::resample() {
+  const int pool_size = parameters_.kld_sampling ? parameters_.max_particles : parameters_.fixed_particles;
+  // Low-variance (systematic) resampling: one random offset, pool_size equally spaced pointers.
+  std::vector<Particle> pool(static_cast<std::size_t>(pool_size));
+  const double step = 1.0 / pool_size;
+  double u = uniform_(rng_) * step;
+  double cumulative = particles_.front().weight;
+  std::size_t i = 0;
+  for (int m = 0; m < pool_size; ++m) {
+    while (u > cumulative && i + 1 < particles_.size()) cumulative += particles_[++i].weight;
+    pool[m].pose = particles_[i].pose;
+    u += step;
+  }
+  const int n = particle_count_target(pool);
+  pool.resize(static_cast<std::size_t>(n));
+  const double inject = injection_probability();
+  for (Particle& p : pool) {
+    p.weight = 1.0 / n;
+    if (inject > 0.0 && uniform_(rng_) < inject) {
+      field::FieldPose r = random_pose();
+      if (parameters_.inject_keeps_side) {
+        const field::FieldPose m = r.mirrored();
+        if ((m.position_m() - last_estimate_.position_m()).norm() <
+            (r.position_m() - last_estimate_.position_m()).norm()) {
+          r = m;
+        }
+      }
+      p.pose = r;
+      ++last_injected_;
+    }
+  }
+  particles_ = std::move(pool);
+}
+
+PoseEstimate Amcl::estimate() const {
+  return main_cluster_estimate(particles_, parameters_.cluster_radius_m, parameters_.cluster_radius_rad);
+}
+
+double Amcl::quality() const {
+  const double fit_ratio = w_slow_ > 0.0 ? std::min(1.0, w_fast_ / w_slow_) : 1.0;
+  return estimate().cluster_weight * fit_ratio;
+}
+
+}  // namespace naoloop::amcl

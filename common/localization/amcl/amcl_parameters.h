@@ -1,0 +1,65 @@
+// The parameters of the AMCL filter (amcl.h), with their units and why each has its value.
+#pragma once
+
+namespace naoloop::amcl {
+
+// Odometry motion model (Amcl::predict): standard deviations of the noise added to each
+// particle's motion, proportional to what the odometry reports, plus a floor per step that keeps a
+// standing robot's cloud from collapsing onto duplicates.
+struct MotionNoise {
+  double trans_per_m = 0.10;     // m per m walked (the walk slips; the odometry's scale is not calibrated)
+  double rot_per_rad = 0.10;     // rad per rad turned
+  double rot_per_m = 0.05;       // rad per m walked (drift)
+  double trans_floor_m = 0.002;  // per step
+  double rot_floor_rad = 0.002;  // per step
+};
+
+struct AmclParameters {
+  // Particle count. KLD-sampling (Fox 2003) draws particles until their number bounds, with
+  // probability 1 - delta (z = its normal quantile), the KL divergence between the sample and the
+  // posterior by epsilon, over bins of bin_xy_m x bin_xy_m x bin_theta_rad. min 100: a converged
+  // cloud spans only a few bins and still needs enough particles to carry its covariance (NEES);
+  // max 2000: what keeps an update under 1 ms with 20 percepts on this machine's kind of CPU, and a
+  // lost robot's cloud needs the injection (below), not more particles, to find itself again.
+  bool kld_sampling = true;
+  int min_particles = 100;
+  int max_particles = 2000;
+  int fixed_particles = 500;  // the particle count when kld_sampling is off
+  double kld_epsilon = 0.05;
+  double kld_z = 2.33;  // delta = 0.01
+  double bin_xy_m = 0.2;
+  double bin_theta_rad = 0.1745;  // 10 deg
+
+  // Augmented MCL (Thrun, Burgard, Fox: Probabilistic Robotics, 8.3.5): short- and long-term
+  // averages of the measurement fit; random particles are injected with probability
+  // max(0, 1 - w_fast / (injection_ratio w_slow)). At 10 updates a second alpha_fast 0.1 averages over
+  // about 1 s, alpha_slow 0.005 over about 20 s; injection_ratio 0.5 keeps the ordinary scatter of the
+  // fit from injecting.
+  bool augmented = true;
+  double alpha_slow = 0.005;
+  double alpha_fast = 0.1;
+  double injection_ratio = 0.5;
+  // The field is point symmetric: of a random pose and its mirror, inject the one nearer the last
+  // estimate (a robot carried off is carried a few metres, not across the centre and turned round).
+  bool inject_keeps_side = true;
+
+  // Low-variance resampling only when the effective sample size 1 / sum(w^2) falls below this
+  // fraction of the particle count (1: every update), or while injecting.
+  double resample_ess_fraction = 0.5;
+
+  MotionNoise motion;
+
+  // Measurement model (measurement_model.h): a percept whose Mahalanobis distance to its associated
+  // feature exceeds gate_sigma counts as an outlier (its likelihood stops falling there).
+  double gate_sigma = 3.0;
+  // The percepts of one frame share their torso-tilt error and are not independent: each percept's
+  // log-likelihood is scaled by this exponent (1: independent).
+  double likelihood_exponent = 1.0;
+
+  // The estimate is the mean of the main cluster: the particles within these radii of the heaviest
+  // cell's weighted mean (the cloud as a whole may hold the field's mirror image too).
+  double cluster_radius_m = 0.5;
+  double cluster_radius_rad = 0.5;
+};
+
+}  // namespace naoloop::amcl

@@ -1,0 +1,132 @@
+#include "localization/localization_bench/localization_run.h"
+
+#include <chrono>
+#include <memory>
+#include <random>
+
+#include "localization/amcl/amcl.h"
+
+namespace naoloop::localization_bench {
+namespace {
+
+percept_sim::HiddenCameraErrors hidden_errors(Calibration c, const WorldSettings& s, std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 104729 + 3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  percept_sim::HiddenCameraErrors h;
+  for (std::size_t i = 0; i < 3; ++i) {
+    h.top_rpy_rad[i] = s.calibrated_camera_stddev_rad[i] * n(rng);
+    h.bottom_rpy_rad[i] = s.calibrated_camera_stddev_rad[i] * n(rng);
+  }
+  for (std::size_t i = 0; i < 2; ++i)
+    h.torso_tilt_offset_rp_rad[i] = s.calibrated_inertial_stddev_rad[i] * n(rng);
+  if (c == Calibration::kPitchError1Deg) {
+    h.top_rpy_rad[1] = s.pitch_error_rad;
+    h.bottom_rpy_rad[1] = s.pitch_error_rad;
+  }
+  return h;
+}
+
+offsets::RobotOffsets known_offsets(Calibration c, const WorldSettings& s) {
+  offsets::RobotOffsets o;
+  o.robot_id = "bench";
+  if (c == Calibration::kPitchError1Deg) return o;  // version 0: never calibrated
+  o.version = 1;
+  o.camera_top_stddev_rad = s.calibrated_camera_stddev_rad;
+  o.camera_bottom_stddev_rad = s.calibrated_camera_stddev_rad;
+  o.inertial_stddev_rad = s.calibrated_inertial_stddev_rad;
+  return o;
+}
+
+}  // namespace
+
+const char* calibration_name(Calibration c) {
+  return c == Calibration::kCalibrated ? "calibrated" : "pitch_error_1deg";
+}
+
+std::vector<MethodSpec> benchmark_methods() {
+  MethodSpec aware{"amcl", {}, true};
+  MethodSpec fixed{"fixed_covariance", {}, false};
+  MethodSpec baseline{"baseline", {}, false};
+  baseline.amcl.kld_sampling = false;
+  baseline.amcl.fixed_particles = 500;
+  baseline.amcl.augmented = false;
+  baseline.amcl.resample_ess_fraction = 1.0;
+  return {aware, fixed, baseline};
+}
+
+World simulate_world(const Scenario& scenario, Calibration calibration, const field::FieldModel& field,
+                     const kinematics::NaoModel& nao,
+                     const std::map<std::string, camera::CameraIntrinsics>& cameras,
+                     const WorldSettings& settings, std::uint64_t seed) {
+  World w;
+  w.truth = percept_sim::simulate_walk(scenario.script);
+  w.offsets = known_offsets(calibration, settings);
+  percept_sim::OdometrySimulator odometry(settings.odometry, seed * 31 + 1);
+  percept_sim::CameraSimulator cameras_sim(field, nao, cameras, settings.camera,
+                                           hidden_errors(calibration, settings, seed), seed * 31 + 2);
+  w.odometry.reserve(w.truth.size());
+  w.views.reserve(w.truth.size());
+  for (std::size_t i = 0; i < w.truth.size(); ++i) {
+    if (i == 0) {
+      w.odometry.push_back({});
+    } else {
+      // A kidnap is not walked: the odometry reports what the feet did (here: nothing more).
+      const field::FieldPose walked =
+          w.truth[i].kidnapped ? field::FieldPose{} : w.truth[i - 1].pose.delta_to(w.truth[i].pose);
+      w.odometry.push_back(odometry.report(walked));
+    }
+    w.views.push_back(cameras_sim.views(w.truth[i].pose, w.truth[i].t_s));
+  }
+  return w;
+}
+
+std::vector<FrameRecord> run_filter(const World& world, const Scenario& scenario, const MethodSpec& method,
+                                    const field::FieldModel& field, const WorldSettings& settings,
+                                    std::uint64_t seed) {
+  std::unique_ptr<percepts::GroundCovarianceModel> model;
+  if (method.calibration_aware) {
+    model = std::make_unique<percepts::CalibrationAwareModel>(
+        settings.aware, percepts::uncertainty_of(world.offsets, settings.aware.uncalibrated));
+  } else {
+    model = std::make_unique<percepts::FixedCovarianceModel>(settings.fixed);
+  }
+  amcl::Amcl filter(field, method.amcl, seed * 31 + 5);
+  if (scenario.start == Start::kKnownPose) {
+    filter.reset_to({scenario.script.start}, {0.1, 0.1, 0.05});
+  } else {
+    filter.reset_to_penalty_reentry();
+  }
+  std::vector<FrameRecord> out;
+  out.reserve(world.truth.size());
+  std::vector<percepts::Percept> frame_percepts;
+  for (std::size_t i = 0; i < world.truth.size(); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    frame_percepts.clear();
+    for (const percept_sim::CameraView& v : world.views[i]) {
+      for (const percepts::PixelFeature& f : v.features) {
+        if (auto p =
+                percepts::percept_from_pixel(f, v.believed, v.id, *model, settings.orientation_stddev_rad)) {
+          frame_percepts.push_back(*p);
+        }
+      }
+    }
+    if (i > 0) filter.predict(world.odometry[i]);
+    filter.update(frame_percepts);
+    const amcl::PoseEstimate e = filter.estimate();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    FrameRecord r;
+    r.t_s = world.truth[i].t_s;
+    r.truth = world.truth[i].pose;
+    r.kidnapped = world.truth[i].kidnapped;
+    r.estimate = e.pose;
+    r.covariance = e.covariance;
+    r.update_ms = ms;
+    r.particles = static_cast<int>(filter.particles().size());
+    r.percepts = static_cast<int>(frame_percepts.size());
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace naoloop::localization_bench

@@ -1,0 +1,4 @@
+# The localization system's commands: bench-localization (the filter against its baselines).
+naoloop_command_library(naoloop_localization_commands
+  SOURCES localization_commands.cpp cmd_bench_localization.cpp
+  LIBS naoloop_localization_bench naoloop_kinematics naoloop_camera)
