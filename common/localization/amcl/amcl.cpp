@@ -46,6 +46,8 @@ void validate(const AmclParameters& p) {
   require(p.alpha_slow > 0.0 && p.alpha_slow < p.alpha_fast && p.alpha_fast <= 1.0,
           "need 0 < alpha_slow < alpha_fast <= 1");
   require(p.injection_ratio > 0.0 && p.injection_ratio <= 1.0, "injection_ratio must be in (0, 1]");
+  require(p.injection_from_percepts >= 0.0 && p.injection_from_percepts <= 1.0,
+          "injection_from_percepts must be in [0, 1]");
   require(p.resample_ess_fraction > 0.0 && p.resample_ess_fraction <= 1.0,
           "resample_ess_fraction must be in (0, 1]");
   const MotionNoise& m = p.motion;
@@ -129,16 +131,16 @@ void Amcl::update(const std::vector<percepts::Percept>& percepts) {
   const std::vector<PreparedPercept> prepared = prepare(percepts);
   last_injected_ = 0;
   if (prepared.empty()) return;
-  std::vector<double> log_likelihood(particles_.size());
+  std::vector<double> gated(particles_.size());
   double best = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < particles_.size(); ++i) {
-    log_likelihood[i] = measurement_.log_likelihood(particles_[i].pose, prepared);
-    best = std::max(best, log_likelihood[i]);
+    gated[i] = measurement_.gated_sum(particles_[i].pose, prepared);
+    best = std::max(best, measurement_.log_likelihood(gated[i]));
   }
   double average_fit = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
-    average_fit += particles_[i].weight * measurement_.fit(log_likelihood[i], prepared.size());
-    particles_[i].weight *= std::exp(log_likelihood[i] - best);
+    average_fit += particles_[i].weight * measurement_.fit(gated[i], prepared.size());
+    particles_[i].weight *= std::exp(measurement_.log_likelihood(gated[i]) - best);
   }
   normalise(particles_);
   if (parameters_.augmented) {
@@ -150,7 +152,7 @@ void Amcl::update(const std::vector<percepts::Percept>& percepts) {
   const double ess = 1.0 / sum_w2;
   if (ess < parameters_.resample_ess_fraction * static_cast<double>(particles_.size()) ||
       parameters_.resample_ess_fraction >= 1.0 || injection_probability() > 0.0) {
-    resample();
+    resample(prepared);
   }
   last_estimate_ = estimate().pose;
 }
@@ -173,7 +175,42 @@ int Amcl::particle_count_target(std::vector<Particle>& pool) {
   return std::clamp(n, parameters_.min_particles, parameters_.max_particles);
 }
 
-void Amcl::resample() {
+std::optional<field::FieldPose> Amcl::pose_from_percept(const std::vector<PreparedPercept>& percepts) {
+  std::vector<const PreparedPercept*> oriented;
+  for (const PreparedPercept& p : percepts) {
+    if (p.orientation_information > 0.0) oriented.push_back(&p);
+  }
+  if (oriented.empty()) return std::nullopt;
+  const PreparedPercept& p =
+      *oriented[std::min(oriented.size() - 1, static_cast<std::size_t>(uniform_(rng_) * oriented.size()))];
+  const std::vector<field::FieldPoint>& candidates = field_.points_of(p.type);
+  const field::FieldPoint& f = candidates[std::min(
+      candidates.size() - 1, static_cast<std::size_t>(uniform_(rng_) * candidates.size()))];
+  // An X looks the same under quarter turns: any of its four.
+  const double turns = p.type == field::FeatureType::kXCross ? std::floor(4 * uniform_(rng_)) : 0.0;
+  const double theta = field::wrap_angle_rad(f.orientation_rad + turns * field::kPi / 2 - p.orientation_rad);
+  const double c = std::cos(theta), s = std::sin(theta);
+  const Eigen::Vector2d r(c * p.position_m.x() - s * p.position_m.y(),
+                          s * p.position_m.x() + c * p.position_m.y());
+  const Eigen::Vector2d at = f.position_m - r;
+  return field::FieldPose{at.x(), at.y(), theta};
+}
+
+field::FieldPose Amcl::injected_pose(const std::vector<PreparedPercept>& percepts) {
+  std::optional<field::FieldPose> pose;
+  if (uniform_(rng_) < parameters_.injection_from_percepts) pose = pose_from_percept(percepts);
+  field::FieldPose r = pose ? *pose : random_pose();
+  if (parameters_.inject_keeps_side) {
+    const field::FieldPose m = r.mirrored();
+    if ((m.position_m() - last_estimate_.position_m()).norm() <
+        (r.position_m() - last_estimate_.position_m()).norm()) {
+      r = m;
+    }
+  }
+  return r;
+}
+
+void Amcl::resample(const std::vector<PreparedPercept>& percepts) {
   const int pool_size = parameters_.kld_sampling ? parameters_.max_particles : parameters_.fixed_particles;
   // Low-variance (systematic) resampling: one random offset, pool_size equally spaced pointers.
   std::vector<Particle> pool(static_cast<std::size_t>(pool_size));
@@ -192,15 +229,7 @@ void Amcl::resample() {
   for (Particle& p : pool) {
     p.weight = 1.0 / n;
     if (inject > 0.0 && uniform_(rng_) < inject) {
-      field::FieldPose r = random_pose();
-      if (parameters_.inject_keeps_side) {
-        const field::FieldPose m = r.mirrored();
-        if ((m.position_m() - last_estimate_.position_m()).norm() <
-            (r.position_m() - last_estimate_.position_m()).norm()) {
-          r = m;
-        }
-      }
-      p.pose = r;
+      p.pose = injected_pose(percepts);
       ++last_injected_;
     }
   }

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -69,8 +70,12 @@ class Amcl {
   double quality() const;
 
  private:
-  void resample();
+  void resample(const std::vector<PreparedPercept>& percepts);
   field::FieldPose random_pose();
+  // A pose that puts a random intersection percept of the frame on a random field intersection of its
+  // type (orientation included), or empty when the frame has none.
+  std::optional<field::FieldPose> pose_from_percept(const std::vector<PreparedPercept>& percepts);
+  field::FieldPose injected_pose(const std::vector<PreparedPercept>& percepts);
   field::FieldPose sample_motion(const field::FieldPose& pose, const field::FieldPose& delta);
   int particle_count_target(std::vector<Particle>& pool);
 

@@ -39,6 +39,11 @@ struct AmclParameters {
   double alpha_slow = 0.005;
   double alpha_fast = 0.1;
   double injection_ratio = 0.5;
+  // Sensor resetting (Lenser and Veloso 2000): this share of the injected particles is put where one
+  // of the frame's intersection percepts (L, T, X) matches a field intersection of its type, position
+  // and orientation; the rest are uniform over the carpet. A kidnapped robot is found in seconds,
+  // where uniform particles alone (77 m^2 x 360 deg) rarely land near it.
+  double injection_from_percepts = 0.8;
   // The field is point symmetric: of a random pose and its mirror, inject the one nearer the last
   // estimate (a robot carried off is carried a few metres, not across the centre and turned round).
   bool inject_keeps_side = true;
@@ -52,9 +57,11 @@ struct AmclParameters {
   // Measurement model (measurement_model.h): a percept whose Mahalanobis distance to its associated
   // feature exceeds gate_sigma counts as an outlier (its likelihood stops falling there).
   double gate_sigma = 3.0;
-  // The percepts of one frame share their torso-tilt error and are not independent: each percept's
-  // log-likelihood is scaled by this exponent (1: independent).
-  double likelihood_exponent = 1.0;
+  // The percepts of one frame share their torso-tilt error (and every frame the calibration's
+  // residual), so they are not independent: each percept's log-likelihood is scaled by this exponent
+  // (1: independent). Measured in bench-localization (2 seeds): 1 gave a NEES of 5.7 (overconfident),
+  // 0.5 gave 2.3, 0.3 gave 1.7 with slower kidnap recovery.
+  double likelihood_exponent = 0.5;
 
   // The estimate is the mean of the main cluster: the particles within these radii of the heaviest
   // cell's weighted mean (the cloud as a whole may hold the field's mirror image too).

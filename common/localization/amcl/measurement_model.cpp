@@ -56,16 +56,16 @@ double MeasurementModel::squared_mahalanobis(const field::FieldPose& pose, const
   return m2;
 }
 
-double MeasurementModel::log_likelihood(const field::FieldPose& pose,
-                                        const std::vector<PreparedPercept>& percepts) const {
+double MeasurementModel::gated_sum(const field::FieldPose& pose,
+                                   const std::vector<PreparedPercept>& percepts) const {
   double sum = 0.0;
   for (const PreparedPercept& p : percepts) sum += std::min(squared_mahalanobis(pose, p), gate2_);
-  return -0.5 * exponent_ * sum;
+  return sum;
 }
 
-double MeasurementModel::fit(double log_likelihood, std::size_t percept_count) const {
+double MeasurementModel::fit(double gated_sum, std::size_t percept_count) const {
   if (percept_count == 0) return 1.0;
-  return std::exp(log_likelihood / static_cast<double>(percept_count));
+  return std::exp(-0.5 * gated_sum / static_cast<double>(percept_count));
 }
 
 }  // namespace naoloop::amcl

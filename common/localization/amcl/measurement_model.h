@@ -8,10 +8,11 @@
 //     type's period (an X is the same under quarter turns);
 //   lines: only the distance across the line counts (a line point's place along it is unknown):
 //     n the unit normal from the nearest line point q to f, m^2 = (n^T (f - q))^2 / (n^T S_f n).
-// Each percept contributes -exponent/2 min(m^2, gate^2) to the log-likelihood: beyond the gate a
-// percept is an outlier (a false detection, a wrong association) and costs the same wherever it is.
-// The fit of the frame, exp(mean of the contributions), is 1 for a perfect match and
-// exp(-exponent gate^2 / 2) for outliers only: Augmented MCL's measure (amcl.h).
+// Each percept contributes g = min(m^2, gate^2): beyond the gate a percept is an outlier (a false
+// detection, a wrong association) and costs the same wherever it is. The log-likelihood is
+// -exponent/2 sum(g) (the exponent tempers percepts that share an error, amcl_parameters.h); the fit of
+// the frame, exp(-mean(g) / 2), untempered, is 1 for a perfect match and exp(-gate^2 / 2) for outliers
+// only: Augmented MCL's measure (amcl.h).
 #pragma once
 
 #include <vector>
@@ -39,10 +40,11 @@ class MeasurementModel {
   MeasurementModel(const AssociationGrid& grid, double gate_sigma, double exponent)
       : grid_(grid), gate2_(gate_sigma * gate_sigma), exponent_(exponent) {}
 
-  // The log-likelihood of the percepts for `pose`.
-  double log_likelihood(const field::FieldPose& pose, const std::vector<PreparedPercept>& percepts) const;
-  // exp(log_likelihood / number of percepts); 1 without percepts.
-  double fit(double log_likelihood, std::size_t percept_count) const;
+  // sum(g) of the percepts for `pose`.
+  double gated_sum(const field::FieldPose& pose, const std::vector<PreparedPercept>& percepts) const;
+  double log_likelihood(double gated_sum) const { return -0.5 * exponent_ * gated_sum; }
+  // exp(-gated_sum / (2 n)); 1 without percepts.
+  double fit(double gated_sum, std::size_t percept_count) const;
 
  private:
   double squared_mahalanobis(const field::FieldPose& pose, const PreparedPercept& p) const;

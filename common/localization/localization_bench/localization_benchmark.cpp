@@ -65,7 +65,10 @@ BenchmarkResult run_localization_benchmark(const BenchmarkConfig& config, const 
       for (const auto& [scenario, seeds] : runs[m.name][c]) {
         for (const Run& run : seeds) {
           all.push_back(&run);
-          if (scenario != "kidnap") tracking.push_back(&run);
+          if (scenario != "kidnap") {
+            tracking.push_back(&run);
+            f.false_jumps_without_kidnap += false_jumps(run);
+          }
           if (scenario == "kidnap" && c == Calibration::kCalibrated) kidnap_runs.push_back(&run);
           for (const FrameRecord& r : run) {
             update_ms.push_back(r.update_ms);
@@ -96,6 +99,7 @@ nlohmann::json benchmark_json(const BenchmarkResult& r) {
     m["kidnap"] = {{"recovery_median_s", f.kidnap.recovery_median_s},
                    {"recovery_p95_s", f.kidnap.recovery_p95_s},
                    {"false_jumps", f.kidnap.false_jumps},
+                   {"false_jumps_without_kidnap", f.false_jumps_without_kidnap},
                    {"kidnaps", f.kidnap.kidnaps},
                    {"recovered", f.kidnap.recovered}};
     m["side_correct"] = f.side_correct;
@@ -163,14 +167,17 @@ void print_benchmark(std::ostream& out, const BenchmarkResult& r) {
     const MethodFigures& f = r.figures.at(name);
     char particles[32];
     std::snprintf(particles, sizeof(particles), "%d..%d", f.min_particles_seen, f.max_particles_seen);
-    std::snprintf(line, sizeof(line), "%-17s %8.1f %8.1f %5d/%-3d %6d %7.4f %8.2f %9.3f %11s\n", name.c_str(),
+    char jumps[32];
+    std::snprintf(jumps, sizeof(jumps), "%d (%d)", f.kidnap.false_jumps, f.false_jumps_without_kidnap);
+    std::snprintf(line, sizeof(line), "%-17s %8.1f %8.1f %5d/%-3d %9s %7.4f %8.2f %9.3f %11s\n", name.c_str(),
                   f.kidnap.recovery_median_s, f.kidnap.recovery_p95_s, f.kidnap.recovered, f.kidnap.kidnaps,
-                  f.kidnap.false_jumps, f.side_correct, growth(f), f.update_ms, particles);
+                  jumps, f.side_correct, growth(f), f.update_ms, particles);
     out << line;
   }
-  std::snprintf(line, sizeof(line), "%-17s %8.1f %8s %9s %6s %7.3f %8s %9.3f\n", "target",
+  std::snprintf(line, sizeof(line), "%-17s %8.1f %8s %9s %9s %7.3f %8s %9.3f\n", "target",
                 kTargetRecoveryMedianS, "", "", "", kTargetSide, "", kTargetUpdateMs);
   out << line;
+  out << "jumps: false jumps in every run (in brackets: in the runs without a kidnap)\n";
   out << "growth: position RMSE with 1 deg pitch uncalibrated / calibrated (target: amcl <= "
       << kTargetAwareGrowth << ", fixed_covariance >= " << kTargetFixedGrowth << ")\n\n";
 

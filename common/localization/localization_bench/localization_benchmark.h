@@ -28,6 +28,7 @@ struct MethodFigures {
   std::map<Calibration, TrackingFigures> tracking;
   KidnapFigures kidnap;
   double side_correct = 0.0;
+  int false_jumps_without_kidnap = 0;  // in the walk and mirrored_start runs
   double update_ms = 0.0;
   double update_p95_ms = 0.0;
   int min_particles_seen = 0;
