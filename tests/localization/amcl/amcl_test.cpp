@@ -1,0 +1,151 @@
+// The filter on the benchmark's simulated worlds (the filter reads odometry and percepts only; these
+// tests judge it against the truth): it converges from the known start, tracks a walk, recovers from
+// a kidnap, and stays on our half for a mirrored start from the re-entry poses.
+#include "localization/amcl/amcl.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "localization/localization_bench/localization_metrics.h"
+#include "localization/localization_bench/localization_run.h"
+
+namespace naoloop::amcl {
+namespace {
+
+using localization_bench::Calibration;
+using FilterRun = localization_bench::Run;
+
+const kinematics::NaoModel& nao() {
+  static const kinematics::NaoModel model = kinematics::NaoModel::load_default();
+  return model;
+}
+
+struct Fixture {
+  field::FieldModel field{field::FieldDimensions{}};
+  localization_bench::WorldSettings settings;
+  std::vector<localization_bench::Scenario> scenarios;
+
+  explicit Fixture(std::uint64_t seed) {
+    scenarios = localization_bench::benchmark_scenarios(field.dimensions(),
+                                                        localization_bench::quick_durations(), seed);
+  }
+  FilterRun run(const std::string& scenario_name, std::uint64_t seed, const std::string& method = "amcl",
+                Calibration c = Calibration::kCalibrated) {
+    for (const auto& s : scenarios) {
+      if (s.name != scenario_name) continue;
+      const auto world = localization_bench::simulate_world(s, c, field, nao(),
+                                                            camera::load_default_cameras(), settings, seed);
+      for (const auto& m : localization_bench::benchmark_methods()) {
+        if (m.name == method) return localization_bench::run_filter(world, s, m, field, settings, seed);
+      }
+    }
+    ADD_FAILURE() << "no " << scenario_name << " / " << method;
+    return {};
+  }
+};
+
+double error_m(const localization_bench::FrameRecord& r) {
+  return (r.estimate.position_m() - r.truth.position_m()).norm();
+}
+
+TEST(Amcl, ConvergesFromTheKnownStartAndTracksAWalk) {
+  Fixture f(1);
+  const FilterRun run = f.run("walk", 1);
+  ASSERT_GT(run.size(), 200u);
+  for (const auto& r : run) {
+    if (r.t_s > 1.0) {
+      EXPECT_LT(error_m(r), 0.15) << "t = " << r.t_s;
+    }
+  }
+  const auto t = localization_bench::tracking_figures({&run}, 2.0);
+  EXPECT_LT(t.position_rmse_m, 0.05);
+  EXPECT_LT(t.heading_rmse_deg, 2.0);
+  EXPECT_GT(t.nees, 0.5);
+  EXPECT_LT(t.nees, 10.0);
+}
+
+TEST(Amcl, RecoversFromAKidnap) {
+  Fixture f(1);
+  const FilterRun run = f.run("kidnap", 1);
+  const auto k = localization_bench::kidnap_figures({&run}, {&run});
+  EXPECT_EQ(k.kidnaps, 1);
+  EXPECT_EQ(k.recovered, 1);
+  EXPECT_LT(k.recovery_median_s, 5.0);
+}
+
+TEST(Amcl, StaysOnOurHalfForAMirroredStartFromTheReentryPoses) {
+  for (const std::uint64_t seed : {1u, 2u}) {
+    Fixture f(seed);
+    const FilterRun run = f.run("mirrored_start", seed);
+    EXPECT_DOUBLE_EQ(localization_bench::side_correct_share({&run}, 0.0), 1.0) << "seed " << seed;
+    for (const auto& r : run) {
+      if (r.truth.x_m < -0.5) {
+        EXPECT_LT(r.estimate.x_m, 0.0) << "t = " << r.t_s;
+      }
+      if (r.t_s > 3.0) {
+        EXPECT_LT(error_m(r), 0.2) << "t = " << r.t_s;
+      }
+    }
+  }
+}
+
+TEST(Amcl, KldSamplingShrinksAConvergedCloudWithinItsBounds) {
+  Fixture f(1);
+  const FilterRun run = f.run("walk", 1);
+  const AmclParameters p;
+  for (const auto& r : run) {
+    EXPECT_GE(r.particles, p.min_particles);
+    EXPECT_LE(r.particles, p.max_particles);
+  }
+  EXPECT_LT(run.back().particles, p.max_particles / 4);
+  const FilterRun baseline = f.run("walk", 1, "baseline");
+  for (const auto& r : baseline) EXPECT_EQ(r.particles, 500);
+}
+
+TEST(Amcl, TheSameSeedGivesTheSameEstimates) {
+  Fixture f(3);
+  const FilterRun a = f.run("walk", 3), b = f.run("walk", 3);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); i += 25) {
+    EXPECT_EQ(a[i].estimate.x_m, b[i].estimate.x_m);
+    EXPECT_EQ(a[i].estimate.theta_rad, b[i].estimate.theta_rad);
+  }
+}
+
+TEST(Amcl, ThePenaltyReentryPosesAreOnBothSideLinesOfOurHalf) {
+  const auto poses = penalty_reentry_poses(field::FieldDimensions{});
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_DOUBLE_EQ(poses[0].x_m, -3.2);
+  EXPECT_DOUBLE_EQ(poses[1].x_m, -3.2);
+  EXPECT_DOUBLE_EQ(poses[0].y_m, 3.0);
+  EXPECT_DOUBLE_EQ(poses[1].y_m, -3.0);
+  EXPECT_DOUBLE_EQ(poses[0].theta_rad, -field::kPi / 2);  // facing into the field
+  EXPECT_DOUBLE_EQ(poses[1].theta_rad, field::kPi / 2);
+
+  field::FieldModel field{field::FieldDimensions{}};
+  Amcl filter(field, {}, 1);
+  filter.reset_to_penalty_reentry();
+  int left = 0, right = 0;
+  for (const Particle& p : filter.particles()) {
+    EXPECT_LT(p.pose.x_m, -2.8);
+    (p.pose.y_m > 0 ? left : right)++;
+  }
+  EXPECT_EQ(left, right);
+}
+
+TEST(Amcl, BadInputIsRefused) {
+  field::FieldModel field{field::FieldDimensions{}};
+  AmclParameters p;
+  p.min_particles = 3000;
+  EXPECT_THROW(Amcl(field, p, 1), std::invalid_argument);
+  p = {};
+  p.alpha_fast = p.alpha_slow / 2;
+  EXPECT_THROW(Amcl(field, p, 1), std::invalid_argument);
+  Amcl filter(field, {}, 1);
+  EXPECT_THROW(filter.predict({std::nan(""), 0.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(filter.reset_to({}, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace naoloop::amcl
