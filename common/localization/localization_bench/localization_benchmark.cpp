@@ -38,7 +38,7 @@ BenchmarkResult run_localization_benchmark(const BenchmarkConfig& config, const 
   result.config = config;
   const std::vector<MethodSpec> methods = benchmark_methods();
   // runs[method][condition][scenario]: every seed's run.
-  std::map<std::string, std::map<Calibration, std::map<std::string, std::vector<Run>>>> runs;
+  std::map<std::string, std::map<Calibration, std::map<std::string, std::vector<RunFrames>>>> runs;
   for (int seed = 1; seed <= config.seeds; ++seed) {
     const auto s = static_cast<std::uint64_t>(seed);
     for (const Scenario& scenario : benchmark_scenarios(field.dimensions(), config.durations, s)) {
@@ -46,7 +46,7 @@ BenchmarkResult run_localization_benchmark(const BenchmarkConfig& config, const 
         const World world = simulate_world(scenario, c, field, nao, cameras, config.settings, s);
         PicturedRuns pictured{scenario.name, c, {}};
         for (const MethodSpec& m : methods) {
-          Run run = run_filter(world, scenario, m, field, config.settings, s);
+          RunFrames run = run_filter(world, scenario, m, field, config.settings, s);
           if (seed == 1) pictured.by_method[m.name] = run;
           runs[m.name][c][scenario.name].push_back(std::move(run));
         }
@@ -57,13 +57,13 @@ BenchmarkResult run_localization_benchmark(const BenchmarkConfig& config, const 
   for (const MethodSpec& m : methods) {
     result.methods.push_back(m.name);
     MethodFigures& f = result.figures[m.name];
-    std::vector<const Run*> all, kidnap_runs;
+    std::vector<const RunFrames*> all, kidnap_runs;
     std::vector<double> update_ms;
     f.min_particles_seen = 1 << 30;
     for (const Calibration c : kConditions) {
-      std::vector<const Run*> tracking;
+      std::vector<const RunFrames*> tracking;
       for (const auto& [scenario, seeds] : runs[m.name][c]) {
-        for (const Run& run : seeds) {
+        for (const RunFrames& run : seeds) {
           all.push_back(&run);
           if (scenario != "kidnap") {
             tracking.push_back(&run);

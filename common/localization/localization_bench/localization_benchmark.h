@@ -39,7 +39,7 @@ struct MethodFigures {
 struct PicturedRuns {
   std::string scenario;
   Calibration calibration = Calibration::kCalibrated;
-  std::map<std::string, Run> by_method;
+  std::map<std::string, RunFrames> by_method;
 };
 
 struct BenchmarkResult {

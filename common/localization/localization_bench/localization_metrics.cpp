@@ -33,11 +33,11 @@ double nearest_rank(std::vector<double> values, double q) {
   return values[std::min(n - 1, rank == 0 ? 0 : rank - 1)];
 }
 
-TrackingFigures tracking_figures(const std::vector<const Run*>& runs, double skip_s) {
+TrackingFigures tracking_figures(const std::vector<const RunFrames*>& runs, double skip_s) {
   TrackingFigures f;
   std::vector<double> position, heading;
   double nees = 0.0;
-  for (const Run* run : runs) {
+  for (const RunFrames* run : runs) {
     for (const FrameRecord& r : *run) {
       if (r.t_s < skip_s) continue;
       position.push_back(position_error(r));
@@ -63,7 +63,7 @@ TrackingFigures tracking_figures(const std::vector<const Run*>& runs, double ski
   return f;
 }
 
-int false_jumps(const Run& run) {
+int false_jumps(const RunFrames& run) {
   int jumps = 0;
   for (std::size_t i = 1; i < run.size(); ++i) {
     if (run[i].kidnapped) continue;
@@ -78,11 +78,11 @@ int false_jumps(const Run& run) {
   return jumps;
 }
 
-KidnapFigures kidnap_figures(const std::vector<const Run*>& kidnap_runs,
-                             const std::vector<const Run*>& jump_runs) {
+KidnapFigures kidnap_figures(const std::vector<const RunFrames*>& kidnap_runs,
+                             const std::vector<const RunFrames*>& jump_runs) {
   KidnapFigures f;
   std::vector<double> times;
-  for (const Run* run : kidnap_runs) {
+  for (const RunFrames* run : kidnap_runs) {
     for (std::size_t k = 0; k < run->size(); ++k) {
       if (!(*run)[k].kidnapped) continue;
       ++f.kidnaps;
@@ -112,13 +112,13 @@ KidnapFigures kidnap_figures(const std::vector<const Run*>& kidnap_runs,
   }
   f.recovery_median_s = nearest_rank(times, 0.5);
   f.recovery_p95_s = nearest_rank(times, 0.95);
-  for (const Run* run : jump_runs) f.false_jumps += false_jumps(*run);
+  for (const RunFrames* run : jump_runs) f.false_jumps += false_jumps(*run);
   return f;
 }
 
-double side_correct_share(const std::vector<const Run*>& runs, double skip_s) {
+double side_correct_share(const std::vector<const RunFrames*>& runs, double skip_s) {
   int frames = 0, correct = 0;
-  for (const Run* run : runs) {
+  for (const RunFrames* run : runs) {
     for (const FrameRecord& r : *run) {
       if (r.t_s < skip_s) continue;
       ++frames;

@@ -36,17 +36,17 @@ struct KidnapFigures {
   int recovered = 0;
 };
 
-using Run = std::vector<FrameRecord>;
+using RunFrames = std::vector<FrameRecord>;
 
 // The nearest-rank quantile (q in [0, 1]) of `values`; 0 when empty.
 double nearest_rank(std::vector<double> values, double q);
 
-TrackingFigures tracking_figures(const std::vector<const Run*>& runs, double skip_s);
+TrackingFigures tracking_figures(const std::vector<const RunFrames*>& runs, double skip_s);
 // Recovery times of every kidnap of `runs` (kidnaps and recovered counted in `figures`), and the
 // false jumps of `jump_runs`.
-KidnapFigures kidnap_figures(const std::vector<const Run*>& kidnap_runs,
-                             const std::vector<const Run*>& jump_runs);
-int false_jumps(const Run& run);
-double side_correct_share(const std::vector<const Run*>& runs, double skip_s);
+KidnapFigures kidnap_figures(const std::vector<const RunFrames*>& kidnap_runs,
+                             const std::vector<const RunFrames*>& jump_runs);
+int false_jumps(const RunFrames& run);
+double side_correct_share(const std::vector<const RunFrames*>& runs, double skip_s);
 
 }  // namespace naoloop::localization_bench

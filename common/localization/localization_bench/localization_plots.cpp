@@ -27,8 +27,8 @@ plot::FieldFrame frame_of(const field::FieldDimensions& f) {
 
 // A path as line pieces, broken where it jumps (a kidnap, a relocalisation) by more than 0.5 m.
 template <typename Pose>
-void draw_path(cv::Mat& img, const plot::FieldFrame& f, const Run& run, Pose pose, const cv::Scalar& colour,
-               int thickness) {
+void draw_path(cv::Mat& img, const plot::FieldFrame& f, const RunFrames& run, Pose pose,
+               const cv::Scalar& colour, int thickness) {
   for (std::size_t i = 1; i < run.size(); ++i) {
     const field::FieldPose a = pose(run[i - 1]), b = pose(run[i]);
     if ((a.position_m() - b.position_m()).norm() > 0.5) continue;

@@ -14,7 +14,7 @@ namespace naoloop::amcl {
 namespace {
 
 using localization_bench::Calibration;
-using FilterRun = localization_bench::Run;
+using FilterRun = localization_bench::RunFrames;
 
 const kinematics::NaoModel& nao() {
   static const kinematics::NaoModel model = kinematics::NaoModel::load_default();
