@@ -46,6 +46,8 @@ struct AmclParameters {
   double injection_from_percepts = 0.8;
   // The field is point symmetric: of a random pose and its mirror, inject the one nearer the last
   // estimate (a robot carried off is carried a few metres, not across the centre and turned round).
+  // (The last estimate that fitted, carried on by odometry, was tried and found 3 of 6 kidnaps
+  // where this finds 6 of 6: a kidnapped filter's estimate drifts towards where the robot is.)
   bool inject_keeps_side = true;
 
   // Low-variance resampling only when the effective sample size 1 / sum(w^2) falls below this
@@ -59,9 +61,9 @@ struct AmclParameters {
   double gate_sigma = 3.0;
   // The percepts of one frame share their torso-tilt error (and every frame the calibration's
   // residual), so they are not independent: each percept's log-likelihood is scaled by this exponent
-  // (1: independent). Measured in bench-localization (2 seeds): 1 gave a NEES of 5.7 (overconfident),
-  // 0.5 gave 2.3, 0.3 gave 1.7 with slower kidnap recovery.
-  double likelihood_exponent = 0.5;
+  // (1: independent). Chosen on bench-localization's worlds (calibrated robot): 1 gave a NEES of 5.7
+  // (overconfident, 2 seeds), 0.5 gave 2.2 and 0.7 gave 3.2 (3 seeds).
+  double likelihood_exponent = 0.7;
 
   // The estimate is the mean of the main cluster: the particles within these radii of the heaviest
   // cell's weighted mean (the cloud as a whole may hold the field's mirror image too).

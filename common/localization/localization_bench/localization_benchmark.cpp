@@ -57,12 +57,16 @@ BenchmarkResult run_localization_benchmark(const BenchmarkConfig& config, const 
   for (const MethodSpec& m : methods) {
     result.methods.push_back(m.name);
     MethodFigures& f = result.figures[m.name];
-    std::vector<const RunFrames*> all, kidnap_runs;
+    std::vector<const RunFrames*> all, kidnap_runs, mirrored_runs;
     std::vector<double> update_ms;
     f.min_particles_seen = 1 << 30;
     for (const Calibration c : kConditions) {
       std::vector<const RunFrames*> tracking;
       for (const auto& [scenario, seeds] : runs[m.name][c]) {
+        std::vector<const RunFrames*> these;
+        for (const RunFrames& run : seeds) these.push_back(&run);
+        f.side_correct_by_run[scenario + " " + calibration_name(c)] =
+            side_correct_share(these, config.skip_s);
         for (const RunFrames& run : seeds) {
           all.push_back(&run);
           if (scenario != "kidnap") {
@@ -70,6 +74,7 @@ BenchmarkResult run_localization_benchmark(const BenchmarkConfig& config, const 
             f.false_jumps_without_kidnap += false_jumps(run);
           }
           if (scenario == "kidnap" && c == Calibration::kCalibrated) kidnap_runs.push_back(&run);
+          if (scenario == "mirrored_start") mirrored_runs.push_back(&run);
           for (const FrameRecord& r : run) {
             update_ms.push_back(r.update_ms);
             f.min_particles_seen = std::min(f.min_particles_seen, r.particles);
@@ -81,6 +86,7 @@ BenchmarkResult run_localization_benchmark(const BenchmarkConfig& config, const 
     }
     f.kidnap = kidnap_figures(kidnap_runs, all);
     f.side_correct = side_correct_share(all, config.skip_s);
+    f.side_correct_mirrored_start = side_correct_share(mirrored_runs, 0.0);
     double sum = 0.0;
     for (const double ms : update_ms) sum += ms;
     f.update_ms = update_ms.empty() ? 0.0 : sum / static_cast<double>(update_ms.size());
@@ -103,6 +109,8 @@ nlohmann::json benchmark_json(const BenchmarkResult& r) {
                    {"kidnaps", f.kidnap.kidnaps},
                    {"recovered", f.kidnap.recovered}};
     m["side_correct"] = f.side_correct;
+    m["side_correct_mirrored_start"] = f.side_correct_mirrored_start;
+    m["side_correct_by_run"] = f.side_correct_by_run;
     m["update_ms"] = f.update_ms;
     m["update_p95_ms"] = f.update_p95_ms;
     m["particles_min"] = f.min_particles_seen;
@@ -160,8 +168,8 @@ void print_benchmark(std::ostream& out, const BenchmarkResult& r) {
   std::snprintf(line, sizeof(line), "%-17s %-17s %9.3f %9.3f %9.2f %9.2f %7.2f\n", "target", "", kTargetRmseM,
                 kTargetP95M, kTargetHeadingRmseDeg, kTargetHeadingP95Deg, kTargetNees);
   out << line << "\n";
-  std::snprintf(line, sizeof(line), "%-17s %8s %8s %9s %6s %7s %8s %9s %11s\n", "method", "rec_p50",
-                "rec_p95", "recovered", "jumps", "side", "growth", "update_ms", "particles");
+  std::snprintf(line, sizeof(line), "%-17s %8s %8s %9s %9s %7s %8s %8s %9s %11s\n", "method", "rec_p50",
+                "rec_p95", "recovered", "jumps", "side", "side_mir", "growth", "update_ms", "particles");
   out << line;
   for (const std::string& name : r.methods) {
     const MethodFigures& f = r.figures.at(name);
@@ -169,15 +177,18 @@ void print_benchmark(std::ostream& out, const BenchmarkResult& r) {
     std::snprintf(particles, sizeof(particles), "%d..%d", f.min_particles_seen, f.max_particles_seen);
     char jumps[32];
     std::snprintf(jumps, sizeof(jumps), "%d (%d)", f.kidnap.false_jumps, f.false_jumps_without_kidnap);
-    std::snprintf(line, sizeof(line), "%-17s %8.1f %8.1f %5d/%-3d %9s %7.4f %8.2f %9.3f %11s\n", name.c_str(),
-                  f.kidnap.recovery_median_s, f.kidnap.recovery_p95_s, f.kidnap.recovered, f.kidnap.kidnaps,
-                  jumps, f.side_correct, growth(f), f.update_ms, particles);
+    std::snprintf(line, sizeof(line), "%-17s %8.1f %8.1f %5d/%-3d %9s %7.4f %8.4f %8.2f %9.3f %11s\n",
+                  name.c_str(), f.kidnap.recovery_median_s, f.kidnap.recovery_p95_s, f.kidnap.recovered,
+                  f.kidnap.kidnaps, jumps, f.side_correct, f.side_correct_mirrored_start, growth(f),
+                  f.update_ms, particles);
     out << line;
   }
-  std::snprintf(line, sizeof(line), "%-17s %8.1f %8s %9s %9s %7.3f %8s %9.3f\n", "target",
-                kTargetRecoveryMedianS, "", "", "", kTargetSide, "", kTargetUpdateMs);
+  std::snprintf(line, sizeof(line), "%-17s %8.1f %8s %9s %9s %7.3f %8.3f %8s %9.3f\n", "target",
+                kTargetRecoveryMedianS, "", "", "", kTargetSide, kTargetSide, "", kTargetUpdateMs);
   out << line;
+  out << "recovered: kidnaps of the calibrated robot found again (within 0.3 m and 10 deg for 1 s)\n";
   out << "jumps: false jumps in every run (in brackets: in the runs without a kidnap)\n";
+  out << "side: share of frames on the right half, every run; side_mir: the mirrored-start runs alone\n";
   out << "growth: position RMSE with 1 deg pitch uncalibrated / calibrated (target: amcl <= "
       << kTargetAwareGrowth << ", fixed_covariance >= " << kTargetFixedGrowth << ")\n\n";
 

@@ -2,7 +2,7 @@
 // scenario (scenarios.h) and calibration condition, judged (localization_metrics.h):
 //   tracking[condition]  from the walk and mirrored_start runs of that condition, frames from skip_s on;
 //   kidnap               the kidnap runs of the calibrated robot (false jumps: every run);
-//   side_correct         every run, both conditions;
+//   side_correct         every run, both conditions (and the mirrored_start runs alone);
 //   update_ms            wall time of one frame's percept conversion, predict, update and estimate
 //                        (mean; this machine's, not part of any pass or fail).
 #pragma once
@@ -28,7 +28,9 @@ struct MethodFigures {
   std::map<Calibration, TrackingFigures> tracking;
   KidnapFigures kidnap;
   double side_correct = 0.0;
-  int false_jumps_without_kidnap = 0;  // in the walk and mirrored_start runs
+  double side_correct_mirrored_start = 0.0;           // the mirrored_start runs alone
+  std::map<std::string, double> side_correct_by_run;  // "<scenario> <condition>": that run set's share
+  int false_jumps_without_kidnap = 0;                 // in the walk and mirrored_start runs
   double update_ms = 0.0;
   double update_p95_ms = 0.0;
   int min_particles_seen = 0;
