@@ -62,7 +62,11 @@ struct AmclParameters {
   // The percepts of one frame share their torso-tilt error (and every frame the calibration's
   // residual), so they are not independent: each percept's log-likelihood is scaled by this exponent
   // (1: independent). Chosen on bench-localization's worlds (calibrated robot): 1 gave a NEES of 5.7
-  // (overconfident, 2 seeds), 0.5 gave 2.2 and 0.7 gave 3.2 (3 seeds).
+  // (overconfident, 2 seeds), 0.5 gave 2.2 and 0.7 gave 3.2 (3 seeds). Weighing a frame's percepts
+  // jointly instead, their shared angles marginalised by the matrix inversion lemma, was tried: with
+  // the small independent part left the cloud collapsed (NEES 1e6) and, with 3 deg of pitch prior, a
+  // pose sliding along what a common tilt explains lost the uncalibrated robot (RMSE 1.7 m).
+
   double likelihood_exponent = 0.7;
 
   // The estimate is the mean of the main cluster: the particles within these radii of the heaviest

@@ -30,16 +30,7 @@ Eigen::Matrix2d pixel_part(const GroundCamera& camera, const GroundRay& g, const
   return pixel_stddev_px * pixel_stddev_px * j * j.transpose();
 }
 
-Eigen::Matrix2d torso_part(const GroundCamera& camera, const GroundRay& g, double roll_variance,
-                           double pitch_variance) {
-  const Eigen::Matrix2d j = jacobian_torso_tilt(camera, g);
-  return j * Eigen::Vector2d(roll_variance, pitch_variance).asDiagonal() * j.transpose();
-}
-
-Eigen::Matrix2d with_floor(Eigen::Matrix2d sigma, double min_stddev_m) {
-  sigma.diagonal().array() += min_stddev_m * min_stddev_m;
-  return sigma;
-}
+double square(double x) { return x * x; }
 
 }  // namespace
 
@@ -54,6 +45,19 @@ CalibrationUncertainty uncertainty_of(const offsets::RobotOffsets& offsets,
   return u;
 }
 
+SharedJacobian shared_jacobian(const GroundCamera& camera, kinematics::CameraId id, const GroundRay& g) {
+  SharedJacobian j = SharedJacobian::Zero();
+  j.leftCols<2>() = jacobian_torso_tilt(camera, g);
+  j.middleCols<3>(id == kinematics::CameraId::kTop ? 2 : 5) = jacobian_camera_rotation(camera, g);
+  return j;
+}
+
+Eigen::Matrix2d GroundCovarianceModel::covariance(const GroundCamera& camera, kinematics::CameraId id,
+                                                  const GroundRay& g, const Eigen::Vector2d& uv_px) const {
+  const SharedJacobian j = shared_jacobian(camera, id, g);
+  return independent_covariance(camera, g, uv_px) + j * shared_variance_rad2().asDiagonal() * j.transpose();
+}
+
 CalibrationAwareModel::CalibrationAwareModel(const CalibrationAwareParameters& parameters,
                                              const CalibrationUncertainty& calibration)
     : parameters_(parameters), calibration_(calibration) {
@@ -64,20 +68,23 @@ CalibrationAwareModel::CalibrationAwareModel(const CalibrationAwareParameters& p
   check(calibration, "calibration");
 }
 
-Eigen::Matrix2d CalibrationAwareModel::covariance(const GroundCamera& camera, kinematics::CameraId id,
-                                                  const GroundRay& g, const Eigen::Vector2d& uv_px) const {
-  const std::array<double, 3>& cam = calibration_.camera(id);
-  const Eigen::Matrix<double, 2, 3> jc = jacobian_camera_rotation(camera, g);
-  const Eigen::Vector3d cam_variance(cam[0] * cam[0], cam[1] * cam[1], cam[2] * cam[2]);
-  const auto torso_variance = [&](int axis) {
-    const double calibrated = calibration_.inertial_stddev_rad[axis];
-    const double estimate = parameters_.tilt_estimate_stddev_rad[axis];
-    return calibrated * calibrated + estimate * estimate;
-  };
-  const Eigen::Matrix2d sigma = pixel_part(camera, g, uv_px, parameters_.pixel_stddev_px) +
-                                jc * cam_variance.asDiagonal() * jc.transpose() +
-                                torso_part(camera, g, torso_variance(0), torso_variance(1));
-  return with_floor(sigma, parameters_.min_stddev_m);
+SharedAngles CalibrationAwareModel::shared_variance_rad2() const {
+  SharedAngles v;
+  for (int axis = 0; axis < 2; ++axis) {
+    v[axis] =
+        square(calibration_.inertial_stddev_rad[axis]) + square(parameters_.tilt_estimate_stddev_rad[axis]);
+  }
+  for (int k = 0; k < 3; ++k) {
+    v[2 + k] = square(calibration_.camera_top_stddev_rad[k]);
+    v[5 + k] = square(calibration_.camera_bottom_stddev_rad[k]);
+  }
+  return v;
+}
+
+Eigen::Matrix2d CalibrationAwareModel::independent_covariance(const GroundCamera& camera, const GroundRay& g,
+                                                              const Eigen::Vector2d& uv_px) const {
+  return pixel_part(camera, g, uv_px, parameters_.pixel_stddev_px) +
+         square(parameters_.min_stddev_m) * Eigen::Matrix2d::Identity();
 }
 
 FixedCovarianceModel::FixedCovarianceModel(const FixedCovarianceParameters& parameters)
@@ -87,13 +94,17 @@ FixedCovarianceModel::FixedCovarianceModel(const FixedCovarianceParameters& para
   check_stddev(parameters.min_stddev_m, "min_stddev_m");
 }
 
-Eigen::Matrix2d FixedCovarianceModel::covariance(const GroundCamera& camera, kinematics::CameraId /*id*/,
-                                                 const GroundRay& g, const Eigen::Vector2d& uv_px) const {
-  const double roll = parameters_.torso_rotation_stddev_rad[0];
-  const double pitch = parameters_.torso_rotation_stddev_rad[1];
-  const Eigen::Matrix2d sigma = pixel_part(camera, g, uv_px, parameters_.pixel_stddev_px) +
-                                torso_part(camera, g, roll * roll, pitch * pitch);
-  return with_floor(sigma, parameters_.min_stddev_m);
+SharedAngles FixedCovarianceModel::shared_variance_rad2() const {
+  SharedAngles v = SharedAngles::Zero();
+  v[0] = square(parameters_.torso_rotation_stddev_rad[0]);
+  v[1] = square(parameters_.torso_rotation_stddev_rad[1]);
+  return v;
+}
+
+Eigen::Matrix2d FixedCovarianceModel::independent_covariance(const GroundCamera& camera, const GroundRay& g,
+                                                             const Eigen::Vector2d& uv_px) const {
+  return pixel_part(camera, g, uv_px, parameters_.pixel_stddev_px) +
+         square(parameters_.min_stddev_m) * Eigen::Matrix2d::Identity();
 }
 
 }  // namespace naoloop::percepts

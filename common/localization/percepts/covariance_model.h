@@ -13,7 +13,10 @@
 //   rotation whatever the calibration (0.02 rad roll, 0.06 rad pitch while walking), with the same
 //   pixel noise: Sigma = J_pixel (s_px^2 I) J_pixel^T + J_torso diag(0.02^2, 0.06^2) J_torso^T.
 // Jacobians: ground_jacobians.h. A floor `min_stddev_m` (each axis) keeps a near point's covariance
-// from collapsing below what a detector can place.
+// from collapsing below what a detector can place. Both models say which part of the covariance is
+// each percept's own (pixel noise, floor) and which comes from angles every percept of a frame
+// shares (torso tilt, camera rotations), for a filter that weighs a frame's percepts jointly (the
+// AMCL here does not yet: amcl_parameters.h, likelihood_exponent).
 #pragma once
 
 #include <Eigen/Core>
@@ -59,13 +62,29 @@ struct FixedCovarianceParameters {
 CalibrationUncertainty uncertainty_of(const offsets::RobotOffsets& offsets,
                                       const CalibrationUncertainty& uncalibrated);
 
+// The angles whose errors every percept of a frame shares (radians): the torso's tilt (roll, pitch),
+// then each camera's rotation (roll, pitch, yaw) for the top and the bottom camera. A frame's
+// percepts are correlated through them: Sigma_ij = J_i diag(shared variance) J_j^T for i != j.
+inline constexpr int kSharedAngles = 8;
+using SharedAngles = Eigen::Matrix<double, kSharedAngles, 1>;
+using SharedJacobian = Eigen::Matrix<double, 2, kSharedAngles>;
+// d(ground point)/d(shared angles) of a percept of camera `id`: torso columns from
+// jacobian_torso_tilt, that camera's columns from jacobian_camera_rotation, the other camera's zero.
+SharedJacobian shared_jacobian(const GroundCamera& camera, kinematics::CameraId id, const GroundRay& g);
+
 class GroundCovarianceModel {
  public:
   virtual ~GroundCovarianceModel() = default;
   virtual std::string name() const = 0;
-  // The 2x2 covariance (m^2, robot frame) of the ground point `g` of pixel `uv_px` of `camera`.
-  virtual Eigen::Matrix2d covariance(const GroundCamera& camera, kinematics::CameraId id, const GroundRay& g,
-                                     const Eigen::Vector2d& uv_px) const = 0;
+  // The variances of the shared angles (rad^2).
+  virtual SharedAngles shared_variance_rad2() const = 0;
+  // The part of the covariance no other percept shares: pixel noise and the floor (m^2, robot frame).
+  virtual Eigen::Matrix2d independent_covariance(const GroundCamera& camera, const GroundRay& g,
+                                                 const Eigen::Vector2d& uv_px) const = 0;
+  // The 2x2 covariance (m^2, robot frame) of the ground point `g` of pixel `uv_px` of `camera`: the
+  // independent part + J_shared diag(shared variance) J_shared^T.
+  Eigen::Matrix2d covariance(const GroundCamera& camera, kinematics::CameraId id, const GroundRay& g,
+                             const Eigen::Vector2d& uv_px) const;
 };
 
 class CalibrationAwareModel final : public GroundCovarianceModel {
@@ -74,8 +93,9 @@ class CalibrationAwareModel final : public GroundCovarianceModel {
   CalibrationAwareModel(const CalibrationAwareParameters& parameters,
                         const CalibrationUncertainty& calibration);
   std::string name() const override { return "calibration_aware"; }
-  Eigen::Matrix2d covariance(const GroundCamera& camera, kinematics::CameraId id, const GroundRay& g,
-                             const Eigen::Vector2d& uv_px) const override;
+  SharedAngles shared_variance_rad2() const override;
+  Eigen::Matrix2d independent_covariance(const GroundCamera& camera, const GroundRay& g,
+                                         const Eigen::Vector2d& uv_px) const override;
 
  private:
   CalibrationAwareParameters parameters_;
@@ -86,8 +106,9 @@ class FixedCovarianceModel final : public GroundCovarianceModel {
  public:
   explicit FixedCovarianceModel(const FixedCovarianceParameters& parameters);
   std::string name() const override { return "fixed"; }
-  Eigen::Matrix2d covariance(const GroundCamera& camera, kinematics::CameraId id, const GroundRay& g,
-                             const Eigen::Vector2d& uv_px) const override;
+  SharedAngles shared_variance_rad2() const override;
+  Eigen::Matrix2d independent_covariance(const GroundCamera& camera, const GroundRay& g,
+                                         const Eigen::Vector2d& uv_px) const override;
 
  private:
   FixedCovarianceParameters parameters_;
