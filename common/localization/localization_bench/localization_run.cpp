@@ -54,6 +54,21 @@ std::vector<MethodSpec> benchmark_methods() {
   return {aware, fixed, baseline};
 }
 
+std::array<double, 2> camera_heights_m(const kinematics::NaoModel& nao,
+                                       const percept_sim::CameraSimParameters& camera) {
+  const std::array<double, 2> head{0.0, camera.head_pitch_rad};
+  const std::array<double, 3> no_correction{};
+  const std::array<double, 2> no_tilt{};
+  std::array<double, 2> out{};
+  int i = 0;
+  for (const kinematics::CameraId id : {kinematics::CameraId::kTop, kinematics::CameraId::kBottom}) {
+    out[i++] = percepts::robot_from_optical_in_stance(nao, id, camera.walk_leg_rad.data(), head.data(),
+                                                      no_correction.data(), no_tilt.data())
+                   .translation.z();
+  }
+  return out;
+}
+
 World simulate_world(const Scenario& scenario, Calibration calibration, const field::FieldModel& field,
                      const kinematics::NaoModel& nao,
                      const std::map<std::string, camera::CameraIntrinsics>& cameras,

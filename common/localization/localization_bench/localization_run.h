@@ -50,6 +50,11 @@ struct WorldSettings {
   double pitch_error_rad = 1.0 * field::kPi / 180;
 };
 
+// The heights of the top and bottom cameras above the ground (m) in the simulation's walk stance,
+// from the NAO's kinematic chain (head yaw 0).
+std::array<double, 2> camera_heights_m(const kinematics::NaoModel& nao,
+                                       const percept_sim::CameraSimParameters& camera);
+
 struct World {
   std::vector<percept_sim::TruthSample> truth;
   std::vector<field::FieldPose> odometry;                   // [i]: from frame i-1 to i ([0] zero)

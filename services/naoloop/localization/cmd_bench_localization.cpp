@@ -10,6 +10,7 @@
 // "heading_rmse_deg", "heading_p95_deg", "nees", "frames"}. --quick: one seed of short walks, the same
 // keys. --plots: the field with the true and estimated paths of seed 1. Deterministic for the
 // seeds except update_ms (this machine's wall time). A bad field file: exit 2.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -51,6 +52,10 @@ int run_bench_localization(const BenchLocalizationOptions& o) {
   const localization_bench::BenchmarkResult result =
       localization_bench::run_localization_benchmark(config, field, nao, cameras);
   localization_bench::print_benchmark(std::cout, result);
+  const std::array<double, 2> heights = localization_bench::camera_heights_m(nao, config.settings.camera);
+  std::printf(
+      "cameras from the NAO's kinematic chain (walk stance): top %.3f m, bottom %.3f m above the ground\n",
+      heights[0], heights[1]);
   if (!o.json_out.empty()) {
     std::ofstream file(o.json_out);
     if (!file) throw util::InputError("--json", "", "cannot write " + o.json_out);

@@ -129,5 +129,23 @@ TEST(Percept, APixelFeatureBecomesAGroundPointWithItsOrientation) {
   EXPECT_GT(p->covariance_m2.determinant(), 0.0);
 }
 
+TEST(CovarianceModel, TheIndependentAndSharedPartsMakeTheCovariance) {
+  const GroundCamera cam = testing::camera_in_stance(CameraId::kBottom, {0.2, 0.0});
+  const auto g = ground_ray(cam, {400.0, 300.0});
+  ASSERT_TRUE(g.has_value());
+  const CalibrationAwareModel aware({}, calibrated());
+  const FixedCovarianceModel fixed({});
+  for (const GroundCovarianceModel* m : {static_cast<const GroundCovarianceModel*>(&aware),
+                                         static_cast<const GroundCovarianceModel*>(&fixed)}) {
+    const SharedJacobian j = shared_jacobian(cam, CameraId::kBottom, *g);
+    EXPECT_TRUE(j.middleCols<3>(2).isZero()) << "the top camera's angles do not move a bottom camera percept";
+    const Eigen::Matrix2d sum = m->independent_covariance(cam, *g, {400.0, 300.0}) +
+                                j * m->shared_variance_rad2().asDiagonal() * j.transpose();
+    EXPECT_NEAR((sum - m->covariance(cam, CameraId::kBottom, *g, {400.0, 300.0})).norm(), 0.0, 1e-15);
+  }
+  EXPECT_DOUBLE_EQ(fixed.shared_variance_rad2()[1], 0.06 * 0.06);
+  EXPECT_DOUBLE_EQ(fixed.shared_variance_rad2()[3], 0.0);
+}
+
 }  // namespace
 }  // namespace naoloop::percepts
