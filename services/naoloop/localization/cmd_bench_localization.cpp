@@ -3,13 +3,14 @@
 // mirrored start), each with a calibrated robot and with 1 deg of camera pitch left uncalibrated
 // (common/localization/localization_bench).
 //
-//   naoloop bench-localization [--quick] [--seeds N] [--field FILE] [--json OUT] [--plots DIR]
+//   naoloop bench-localization [--quick] [--seeds N] [--field FILE] [--percept-models FILE] [--json OUT]
+//                              [--plots DIR]
 // --json writes {"methods": {"amcl"|"fixed_covariance"|"baseline": M}, "config", "targets", "notes"},
 // M = {"calibrated": T, "pitch_error_1deg": T, "kidnap": {"recovery_median_s", "recovery_p95_s",
 // "false_jumps", ...}, "side_correct", "update_ms", ...}, T = {"position_rmse_m", "position_p95_m",
 // "heading_rmse_deg", "heading_p95_deg", "nees", "frames"}. --quick: one seed of short walks, the same
 // keys. --plots: the field with the true and estimated paths of seed 1. Deterministic for the
-// seeds except update_ms (this machine's wall time). A bad field file: exit 2.
+// seeds except update_ms (this machine's wall time). A bad field or models file: exit 2.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,7 @@
 #include "localization/field/field_model.h"
 #include "localization/localization_bench/localization_benchmark.h"
 #include "localization/localization_bench/localization_plots.h"
+#include "localization/percepts/percept_models_file.h"
 #include "localization_commands.h"
 #include "platform/kinematics/nao_model.h"
 #include "platform/util/input_error.h"
@@ -33,6 +35,7 @@ struct BenchLocalizationOptions {
   bool quick = false;
   int seeds = 3;
   std::string field_path;
+  std::string percept_models_path;
   std::string json_out;
   std::string plots_dir;
 };
@@ -44,6 +47,10 @@ int run_bench_localization(const BenchLocalizationOptions& o) {
   localization_bench::BenchmarkConfig config;
   config.seeds = o.quick ? 1 : o.seeds;
   if (o.quick) config.durations = localization_bench::quick_durations();
+  const percepts::PerceptModels models = percepts::load_percept_models(o.percept_models_path);
+  config.settings.aware = models.calibration_aware;
+  config.settings.fixed = models.fixed;
+  config.settings.orientation_stddev_rad = models.intersection_orientation_stddev_rad;
   if (!o.plots_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.plots_dir, ec);
@@ -82,6 +89,8 @@ void add_bench_localization_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quick", o->quick, "one seed of short walks (the same JSON keys)");
   cmd->add_option("--seeds", o->seeds, "seeds (worlds) per scenario and robot")->check(CLI::Range(1, 100));
   cmd->add_option("--field", o->field_path, "the field file (default: config/field/spl_field.yaml)");
+  cmd->add_option("--percept-models", o->percept_models_path,
+                  "the percept covariance models (default: config/localization/percept_models.yaml)");
   cmd->add_option("--json", o->json_out, "write the figures as JSON");
   cmd->add_option("--plots", o->plots_dir, "write PNG pictures of the paths here");
   cmd->callback([o, &exit_code] { exit_code = run_bench_localization(*o); });
