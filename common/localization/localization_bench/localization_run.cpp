@@ -51,6 +51,7 @@ std::vector<MethodSpec> benchmark_methods() {
   baseline.amcl.fixed_particles = 500;
   baseline.amcl.augmented = false;
   baseline.amcl.resample_ess_fraction = 1.0;
+  baseline.amcl.likelihood_exponent = 1.0;  // plain: the percepts taken as independent
   return {aware, fixed, baseline};
 }
 

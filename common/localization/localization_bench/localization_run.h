@@ -35,7 +35,7 @@ struct MethodSpec {
 };
 // amcl (calibration-aware), fixed_covariance (the same filter, B-Human's fixed model), baseline
 // (plain MCL: a fixed count of 500 particles resampled every update, no KLD, no augmentation, the
-// fixed model).
+// percepts taken as independent (no tempering), the fixed model).
 std::vector<MethodSpec> benchmark_methods();
 
 struct WorldSettings {
