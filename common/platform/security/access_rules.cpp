@@ -90,6 +90,8 @@ const std::vector<RobotAccess>& robot_access() {
       {"naoloop/team_state", true, true, "team messages: each robot writes its own and reads its mates'"},
       {"naoloop/team_decision", true, true, "team messages: roles"},
       {"naoloop/game_control", true, true, "the GameController state a robot relays"},
+      {"naoloop/robot_pose", true, true,
+       "the robot's localization writes its pose; its team service reads it (teammates' come by team message)"},
   };
   return kAccess;
 }
