@@ -43,7 +43,9 @@ PoseEstimate main_cluster_estimate(const std::vector<Particle>& particles, doubl
   }
   const auto heaviest = std::max_element(cells.begin(), cells.end(),
                                          [](const auto& a, const auto& b) { return a.second < b.second; });
-  const auto& [cx, cy, ct] = heaviest->first;
+  // Plain names, not a structured binding: a lambda cannot capture one in C++17.
+  const long cx = std::get<0>(heaviest->first), cy = std::get<1>(heaviest->first),
+             ct = std::get<2>(heaviest->first);
   const double reference = field::wrap_angle_rad(static_cast<double>(ct) * radius_rad);
   Mean m = weighted_mean(particles, reference, [&](const field::FieldPose& q) {
     return std::lround(q.x_m / radius_m) == cx && std::lround(q.y_m / radius_m) == cy &&

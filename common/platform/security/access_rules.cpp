@@ -91,7 +91,8 @@ const std::vector<RobotAccess>& robot_access() {
       {"naoloop/team_decision", true, true, "team messages: roles"},
       {"naoloop/game_control", true, true, "the GameController state a robot relays"},
       {"naoloop/robot_pose", true, true,
-       "the robot's localization writes its pose; its team service reads it (teammates' come by team message)"},
+       "the robot's localization writes its pose; its team service reads it (teammates' come by team "
+       "message)"},
   };
   return kAccess;
 }
