@@ -138,11 +138,7 @@ bool ClaimsRobot::on_message(const ClaimsMessage& m, double now_s) {
 }
 
 int ClaimsRobot::heard_within(double now_s, double age_s) const {
-  int n = now_s - own_heard_s_ <= age_s ? 1 : 0;
-  for (int p = 1; p <= config_.team_size; ++p) {
-    if (p != config_.player && table_.held(p) && now_s - table_.received_s(p) <= age_s) ++n;
-  }
-  return n;
+  return (now_s - own_heard_s_ <= age_s ? 1 : 0) + table_.heard_within(now_s, age_s, config_.player);
 }
 
 double ClaimsRobot::proposal_tokens() const {

@@ -19,39 +19,17 @@ team::TeammateState state_of_message(const TeamMessage& m) {
   return s;
 }
 
-bool TeammateTable::receive(const TeamMessage& message, double now_s) {
-  if (message.player < 1 || message.player > team::kMaxPlayers) return false;
-  Held& h = held_[message.player];
-  if (h.message && now_s - h.received_s < restart_after_s_) {
-    const auto ahead =
-        static_cast<std::int16_t>(static_cast<std::uint16_t>(message.sequence - h.message->sequence));
-    if (ahead <= 0) return false;
-  }
-  h.message = message;
-  h.received_s = now_s;
-  return true;
-}
-
 std::vector<team::TeammateState> TeammateTable::team(double now_s, const std::array<bool, 6>& penalised,
                                                      bool penalties_known) const {
   std::vector<team::TeammateState> out;
   for (int p = 1; p <= team::kMaxPlayers; ++p) {
-    const Held& h = held_[static_cast<std::size_t>(p)];
-    if (!h.message) continue;
-    team::TeammateState s = state_of_message(*h.message);
-    s.heard_age_s = now_s - h.received_s;
+    if (!latest_.held(p)) continue;
+    team::TeammateState s = state_of_message(*latest_.held(p));
+    s.heard_age_s = now_s - latest_.received_s(p);
     if (penalties_known) s.penalised = penalised[static_cast<std::size_t>(p)];
     out.push_back(s);
   }
   return out;
-}
-
-int TeammateTable::heard_within(double now_s, double age_s) const {
-  int n = 0;
-  for (const Held& h : held_) {
-    if (h.message && now_s - h.received_s <= age_s) ++n;
-  }
-  return n;
 }
 
 }  // namespace naoloop::spl

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "team/core/team_state.h"
+#include "team/spl/latest_per_player.h"
 #include "team/spl/team_message.h"
 
 namespace naoloop::spl {
@@ -22,27 +23,20 @@ team::TeammateState state_of_message(const TeamMessage& message);
 
 class TeammateTable {
  public:
-  explicit TeammateTable(double restart_after_s = 10.0) : restart_after_s_(restart_after_s) {}
+  explicit TeammateTable(double restart_after_s = 10.0) : latest_(restart_after_s) {}
 
   // False (stale, or a player outside 1..5) if not newer than the message held for its player.
-  bool receive(const TeamMessage& message, double now_s);
+  bool receive(const TeamMessage& message, double now_s) { return latest_.receive(message, now_s); }
   // Every player heard, heard_age_s = now_s - arrival; `penalised` (index = player) from the
   // GameController overrides the heard flag when `penalties_known`.
   std::vector<team::TeammateState> team(double now_s, const std::array<bool, 6>& penalised,
                                         bool penalties_known) const;
   // Players heard within age_s of now_s.
-  int heard_within(double now_s, double age_s) const;
-  const std::optional<TeamMessage>& held(int player) const {
-    return held_[static_cast<std::size_t>(player)].message;
-  }
+  int heard_within(double now_s, double age_s) const { return latest_.heard_within(now_s, age_s); }
+  const std::optional<TeamMessage>& held(int player) const { return latest_.held(player); }
 
  private:
-  struct Held {
-    std::optional<TeamMessage> message;
-    double received_s = 0.0;
-  };
-  double restart_after_s_;
-  std::array<Held, 6> held_{};
+  LatestPerPlayer<TeamMessage> latest_;
 };
 
 }  // namespace naoloop::spl
