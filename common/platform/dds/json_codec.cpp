@@ -376,6 +376,19 @@ nlohmann::ordered_json to_json(const msg::StabilityState& m) {
           {"compute_ms", m.compute_ms()}};
 }
 
+nlohmann::ordered_json to_json(const msg::Odometry& m) {
+  return {{"robot_id", m.robot_id()},
+          {"cycle", m.cycle()},
+          {"stamp_ns", m.stamp_ns()},
+          {"engine", m.engine()},
+          {"x_m", m.x_m()},
+          {"y_m", m.y_m()},
+          {"theta_rad", m.theta_rad()},
+          {"forward_mps", m.forward_mps()},
+          {"left_mps", m.left_mps()},
+          {"turn_rad_s", m.turn_rad_s()}};
+}
+
 nlohmann::ordered_json to_json(const msg::PushCommand& m) {
   return {{"robot_id", m.robot_id()}, {"push_id", m.push_id()},        {"start_cycle", m.start_cycle()},
           {"body", m.body()},         {"force_n", array(m.force_n())}, {"duration_s", m.duration_s()},

@@ -31,6 +31,7 @@ nlohmann::ordered_json to_json(const msg::FootPressure& m);
 nlohmann::ordered_json to_json(const msg::WalkRequest& m);
 nlohmann::ordered_json to_json(const msg::StabilityState& m);
 nlohmann::ordered_json to_json(const msg::PushCommand& m);
+nlohmann::ordered_json to_json(const msg::Odometry& m);
 // idl/team.idl (team_json.cpp)
 nlohmann::ordered_json to_json(const msg::TeamState& m);
 nlohmann::ordered_json to_json(const msg::TeamDecision& m);
@@ -38,6 +39,7 @@ nlohmann::ordered_json to_json(const msg::TeamPerception& m);
 nlohmann::ordered_json to_json(const msg::GameControl& m);
 // idl/localization.idl (team_json.cpp)
 nlohmann::ordered_json to_json(const msg::RobotPose& m);
+nlohmann::ordered_json to_json(const msg::FieldFeatures& m);
 
 // The inverse of to_json(CalibrationSample), for the station's session files (wire/NNNN.json);
 // files older than station_id and approach_sign are read as well. Throws util::InputError naming
@@ -48,6 +50,7 @@ const char* motion_mode_name(msg::MotionMode mode);
 const char* support_foot_name(msg::SupportFoot foot);
 const char* camera_name(msg::CameraId camera);
 const char* team_role_name(msg::TeamRole role);  // "GoalKeeper", ..., "None" (common/team/core's names)
+const char* field_feature_type_name(msg::FieldFeatureType type);  // "line", "L", "T", "X", ..., "ball"
 
 // The view of any wire type; `with_image_data` adds an image's bytes (CameraImage only).
 template <typename Message>

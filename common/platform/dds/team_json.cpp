@@ -140,6 +140,47 @@ json to_json(const msg::GameControl& m) {
               {"packets_dropped", m.packets_dropped()}};
 }
 
+const char* field_feature_type_name(msg::FieldFeatureType type) {
+  switch (type) {
+    case msg::FEATURE_LINE:
+      return "line";
+    case msg::FEATURE_L_CORNER:
+      return "L";
+    case msg::FEATURE_T_JUNCTION:
+      return "T";
+    case msg::FEATURE_X_CROSS:
+      return "X";
+    case msg::FEATURE_CENTRE_CIRCLE:
+      return "centre_circle";
+    case msg::FEATURE_PENALTY_MARK:
+      return "penalty_mark";
+    case msg::FEATURE_GOAL_POST:
+      return "goal_post";
+    case msg::FEATURE_BALL:
+      return "ball";
+  }
+  return "unknown";
+}
+
+json to_json(const msg::FieldFeatures& m) {
+  json features = json::array();
+  for (const auto& f : m.features()) {
+    features.push_back({{"type", field_feature_type_name(f.type())},
+                        {"x_m", f.x_m()},
+                        {"y_m", f.y_m()},
+                        {"covariance_m2", f.covariance_m2()},
+                        {"orientation_rad", f.orientation_rad()},
+                        {"orientation_stddev_rad", f.orientation_stddev_rad()},
+                        {"u_px", f.u_px()},
+                        {"v_px", f.v_px()}});
+  }
+  return json{{"robot_id", m.robot_id()},
+              {"camera", camera_name(m.camera())},
+              {"stamp_ns", m.stamp_ns()},
+              {"image_sequence_number", m.image_sequence_number()},
+              {"features", features}};
+}
+
 json to_json(const msg::RobotPose& m) {
   return json{{"robot_id", m.robot_id()}, {"stamp_ns", m.stamp_ns()},
               {"pose", pose(m.pose())},   {"covariance", m.covariance()},

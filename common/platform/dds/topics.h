@@ -95,12 +95,20 @@ inline constexpr Topic<msg::PushCommand> kPushCommand{"naoloop/push_command", "p
 // effort like every stream (the next estimate replaces a lost one).
 inline constexpr Topic<msg::RobotPose> kRobotPose{"naoloop/robot_pose", "sensor_stream_writer",
                                                   "sensor_stream_reader"};
+// The field features of each camera frame (keyed by robot and camera), a stream like the images.
+inline constexpr Topic<msg::FieldFeatures> kFieldFeatures{"naoloop/field_features", "sensor_stream_writer",
+                                                          "sensor_stream_reader"};
+// The walking engine's odometry (idl/motion.idl), each cycle: a stream, the next sample replaces a
+// lost one (it is a pose since start, not a delta).
+inline constexpr Topic<msg::Odometry> kOdometry{"naoloop/odometry", "sensor_stream_writer",
+                                                "sensor_stream_reader"};
 
-inline constexpr std::array<TopicSpec, 19> kAll = {
+inline constexpr std::array<TopicSpec, 21> kAll = {
     kJointState,        kInertialState,     kCameraImage,        kMarkerDetection,   kCalibrationCommand,
     kCalibrationSample, kCalibrationStatus, kCalibrationOffsets, kCalibrationResult, kJointCommand,
     kFootPressure,      kWalkRequest,       kStabilityState,     kTeamState,         kTeamDecision,
-    kTeamPerception,    kGameControl,       kPushCommand,        kRobotPose};
+    kTeamPerception,    kGameControl,       kPushCommand,        kRobotPose,         kFieldFeatures,
+    kOdometry};
 }  // namespace topics
 
 // The spec of a topic by its full name ("naoloop/joint_state") or short name ("joint_state");

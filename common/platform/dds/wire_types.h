@@ -29,6 +29,8 @@
   X(TeamPerception)           \
   X(GameControl)              \
   X(PushCommand)              \
+  X(Odometry)                 \
+  X(FieldFeatures)            \
   X(RobotPose)
 
 namespace naoloop::msg {

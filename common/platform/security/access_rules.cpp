@@ -90,6 +90,10 @@ const std::vector<RobotAccess>& robot_access() {
       {"naoloop/team_state", true, true, "team messages: each robot writes its own and reads its mates'"},
       {"naoloop/team_decision", true, true, "team messages: roles"},
       {"naoloop/game_control", true, true, "the GameController state a robot relays"},
+      {"naoloop/field_features", true, true,
+       "the robot's feature detection writes what its cameras show; its localization reads it"},
+      {"naoloop/odometry", true, true,
+       "the robot's walking engine writes its odometry; its localization reads it"},
       {"naoloop/robot_pose", true, true,
        "the robot's localization writes its pose; its team service reads it (teammates' come by team "
        "message)"},

@@ -385,6 +385,42 @@ std::string all_views() {
     m.particle_count(400);
     add(out, "RobotPose", m);
   }
+  {
+    msg::FieldFeatures m;
+    m.robot_id("nao-7");
+    m.camera(msg::CAMERA_BOTTOM);
+    m.stamp_ns(61);
+    m.image_sequence_number(62);
+    for (int k = 0; k < 2; ++k) {
+      msg::FieldFeature f;
+      f.type(k == 0 ? msg::FEATURE_T_JUNCTION : msg::FEATURE_BALL);
+      f.x_m(1.5 + k);
+      f.y_m(k == 0 ? 0.0 : -0.25);
+      auto c = f.covariance_m2();
+      ramp(c, 0.001, 0.0005);
+      f.covariance_m2(c);
+      f.orientation_rad(k == 0 ? 0.5 : 0.0);
+      f.orientation_stddev_rad(k == 0 ? 0.05 : 0.0);
+      f.u_px(320.5f + k);
+      f.v_px(240.25f);
+      m.features().push_back(f);
+    }
+    add(out, "FieldFeatures", m);
+  }
+  {
+    msg::Odometry m;
+    m.robot_id("nao-7");
+    m.cycle(63);
+    m.stamp_ns(64);
+    m.engine("preview");
+    m.x_m(0.75);
+    m.y_m(-0.125);
+    m.theta_rad(0.25);
+    m.forward_mps(0.3);
+    m.left_mps(0.05);
+    m.turn_rad_s(-0.5);
+    add(out, "Odometry", m);
+  }
   return out.str();
 }
 
