@@ -60,3 +60,11 @@ naoloop_test(benchmark_quick_integration_tests
   LIBS nlohmann_json::nlohmann_json
   LABELS integration dds)
 add_dependencies(benchmark_quick_integration_tests naoloop naoloop-sensing naoloop-stability naoloop-team)
+
+# naoloop-localization as a process: a simulated walk's odometry and field features in, the pose out
+# (DDS, domain 217).
+naoloop_test(localization_integration_tests
+  SOURCES localization_integration_test.cpp
+  LIBS naoloop_dds naoloop_self_locator naoloop_percept_sim naoloop_util nlohmann_json::nlohmann_json
+  LABELS integration dds localization)
+add_dependencies(localization_integration_tests naoloop-localization)

@@ -1,0 +1,2 @@
+# The localization process: naoloop-localization.
+add_subdirectory(self_localization)

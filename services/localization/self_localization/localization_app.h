@@ -1,0 +1,67 @@
+// naoloop-localization: one robot's self-localization on DDS (common/localization/self_locator's
+// SelfLocator between its samples).
+//
+// READS   naoloop/field_features (FieldFeatures, best effort; own key, both cameras): each frame's
+//                                 landmarks on the ground with the covariance its detector gave
+//                                 them (the calibration-aware model: the detector reads the robot's
+//                                 offsets, joints and torso tilt); the ball is left out
+//         naoloop/odometry        (Odometry, best effort; own key): the walking engine's pose since
+//                                 start; a frame is moved by the newest pose at or before its
+//                                 exposure (odometry_track.h)
+//         naoloop/game_control    (GameControl, durable latest; own key, relayed by naoloop-team):
+//                                 INITIAL places the robot on its touchline poses, the end of its
+//                                 penalty at the re-entry poses (game_resets.h)
+// WRITES  naoloop/robot_pose      (RobotPose, best effort; own key): after each frame, the estimate
+//                                 with its covariance, quality and particle count, stamped with the
+//                                 frame's exposure time
+// Each frame waits until the odometry of its time has arrived, or at most odometry_wait_s (no
+// odometry at all: a robot whose engine does not run is taken as standing still). A frame with a
+// feature that is not one (NaN, a covariance that is not one) is refused whole and counted.
+// PARAMETERS
+//   robot_id, player (1..5), field_file (default config/field/spl_field.yaml), seed (the filter's),
+//   odometry_wait_s, duration_s (0: until stopped)
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "platform/dds/dds_options.h"
+#include "platform/util/application.h"
+#include "platform/util/stop_signal.h"
+
+namespace naoloop::self_localization {
+
+struct LocalizationConfig {
+  std::string robot_id;
+  int player = 1;
+  std::string field_file;  // empty: config/field/spl_field.yaml
+  std::uint64_t seed = 1;
+  double odometry_wait_s = 0.1;
+  double duration_s = 0.0;
+};
+
+struct LocalizationSummary {
+  std::uint64_t frames = 0, frames_refused = 0, percepts = 0, poses_published = 0;
+  std::uint64_t game_packets = 0, initial_resets = 0, reentry_resets = 0;
+  std::uint64_t odometry_samples = 0, odometry_refused = 0, odometry_restarts = 0;
+};
+
+class LocalizationApp final : public util::Application {
+ public:
+  // Throws util::InputError for a bad configuration or field file.
+  LocalizationApp(const dds::DdsOptions& dds_options, const LocalizationConfig& config);
+  ~LocalizationApp() override;
+  // Until stop() or duration_s: one JSON line on stdout when ready, one at the end with the counters.
+  void run() override;
+  void stop() override { stop_.request(); }
+
+ private:
+  LocalizationSummary run_until_stopped();
+
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  util::StopSignal stop_;
+};
+
+}  // namespace naoloop::self_localization

@@ -1,0 +1,30 @@
+// The localization's samples and the self-locator's types (common/localization/self_locator), both
+// ways, each number checked on the way in.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "localization/percepts/percept.h"
+#include "localization/self_locator/self_locator.h"
+#include "platform/dds/messages.h"
+
+namespace naoloop::self_localization {
+
+// A frame's landmarks as percepts (robot frame). The ball is no landmark and is left out. Empty, with
+// `why` set, when a feature is not one: a coordinate or covariance not finite, a covariance that is
+// not symmetric positive definite, a negative orientation deviation, a type out of range.
+std::optional<std::vector<percepts::Percept>> percepts_from_wire(const msg::FieldFeatures& m,
+                                                                 std::string* why);
+
+// This player's view of a GameController packet (player 1..5).
+self_locator::GameView game_view_from_wire(const msg::GameControl& m, int player);
+
+// The engine's pose since start (odometry frame); empty when a number is not finite.
+std::optional<field::FieldPose> odometry_from_wire(const msg::Odometry& m);
+
+msg::RobotPose robot_pose_to_wire(const std::string& robot_id, std::uint64_t stamp_ns,
+                                  const self_locator::LocatorEstimate& e);
+
+}  // namespace naoloop::self_localization
