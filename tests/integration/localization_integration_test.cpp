@@ -175,7 +175,7 @@ TEST(LocalizationProcess, FollowsAWalkFromTheTouchlineAndRefusesWhatIsNoFrame) {
   EXPECT_GT(last->covariance()[0], 0.0);
   EXPECT_GT(last->quality(), 0.0);
 
-  // Not a frame: a NaN covariance. Refused whole.
+  // Not a frame: a NaN covariance. Refused whole, nothing published for it.
   msg::FieldFeatures bad;
   bad.robot_id(kRobot);
   bad.stamp_ns(9'000'000'000ull);
@@ -184,7 +184,7 @@ TEST(LocalizationProcess, FollowsAWalkFromTheTouchlineAndRefusesWhatIsNoFrame) {
   f.x_m(1.0);
   f.covariance_m2({std::nan(""), 0.0, 0.0, 0.01});
   bad.features().push_back(f);
-  peer.features.write(bad);
+  for (int k = 0; k < 3; ++k) peer.features.write(bad);  // best effort: one of three arrives
   // A penalty and its end: the re-entry poses.
   peer.game.write(game(msg::TEAM_GAME_PLAYING, true));
   std::this_thread::sleep_for(300ms);
@@ -195,7 +195,8 @@ TEST(LocalizationProcess, FollowsAWalkFromTheTouchlineAndRefusesWhatIsNoFrame) {
   std::optional<nlohmann::json> stopped;
   while (auto line = process.read_line(1000ms)) stopped = nlohmann::json::parse(*line);
   ASSERT_TRUE(stopped.has_value());
-  EXPECT_EQ((*stopped)["frames_refused"], 1);
+  EXPECT_GE((*stopped)["frames_refused"].get<int>(), 1);
+  EXPECT_LE((*stopped)["frames_refused"].get<int>(), 3);
   EXPECT_EQ((*stopped)["initial_resets"], 1);
   EXPECT_EQ((*stopped)["reentry_resets"], 1);
   EXPECT_GE((*stopped)["frames"].get<int>(), 100);
