@@ -44,9 +44,9 @@ const char* calibration_name(Calibration c) {
 }
 
 std::vector<MethodSpec> benchmark_methods() {
-  MethodSpec aware{"amcl", {}, true};
-  MethodSpec fixed{"fixed_covariance", {}, false};
-  MethodSpec baseline{"baseline", {}, false};
+  MethodSpec aware{"amcl", {}, true, true};
+  MethodSpec fixed{"fixed_covariance", {}, false, false};
+  MethodSpec baseline{"baseline", {}, false, false};
   baseline.amcl.kld_sampling = false;
   baseline.amcl.fixed_particles = 500;
   baseline.amcl.augmented = false;
@@ -107,6 +107,10 @@ std::vector<FrameRecord> run_filter(const World& world, const Scenario& scenario
     model = std::make_unique<percepts::FixedCovarianceModel>(settings.fixed);
   }
   amcl::Amcl filter(field, method.amcl, seed * 31 + 5);
+  const amcl::AssociationGrid grid(field);
+  amcl::SharedAngleEstimator angles;
+  angles.set_prior(
+      {model->persistent_variance_rad2(), model->shared_variance_rad2() - model->persistent_variance_rad2()});
   if (scenario.start == Start::kKnownPose) {
     filter.reset_to({scenario.script.start}, {0.1, 0.1, 0.05});
   } else {
@@ -127,8 +131,13 @@ std::vector<FrameRecord> run_filter(const World& world, const Scenario& scenario
       }
     }
     if (i > 0) filter.predict(world.odometry[i]);
-    filter.update(frame_percepts);
+    if (method.learns_calibration_residual) {
+      filter.update(angles.corrected(frame_percepts));
+    } else {
+      filter.update(frame_percepts);
+    }
     const amcl::PoseEstimate e = filter.estimate();
+    if (method.learns_calibration_residual) angles.learn(frame_percepts, e.pose, e.covariance, grid);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     FrameRecord r;

@@ -17,6 +17,7 @@
 
 #include "calibration/offsets/robot_offsets.h"
 #include "localization/amcl/amcl_parameters.h"
+#include "localization/amcl/shared_angle_estimator.h"
 #include "localization/field/field_model.h"
 #include "localization/localization_bench/scenarios.h"
 #include "localization/percept_sim/camera_sim.h"
@@ -32,6 +33,8 @@ struct MethodSpec {
   std::string name;
   amcl::AmclParameters amcl;
   bool calibration_aware = true;  // else the fixed covariance model
+  // Learn the errors the calibration left (amcl/shared_angle_estimator.h) from its covariance.
+  bool learns_calibration_residual = true;
 };
 // amcl (calibration-aware), fixed_covariance (the same filter, B-Human's fixed model), baseline
 // (plain MCL: a fixed count of 500 particles resampled every update, no KLD, no augmentation, the

@@ -81,6 +81,16 @@ SharedAngles CalibrationAwareModel::shared_variance_rad2() const {
   return v;
 }
 
+SharedAngles CalibrationAwareModel::persistent_variance_rad2() const {
+  SharedAngles v;
+  for (int axis = 0; axis < 2; ++axis) v[axis] = square(calibration_.inertial_stddev_rad[axis]);
+  for (int k = 0; k < 3; ++k) {
+    v[2 + k] = square(calibration_.camera_top_stddev_rad[k]);
+    v[5 + k] = square(calibration_.camera_bottom_stddev_rad[k]);
+  }
+  return v;
+}
+
 Eigen::Matrix2d CalibrationAwareModel::independent_covariance(const GroundCamera& camera, const GroundRay& g,
                                                               const Eigen::Vector2d& uv_px) const {
   return pixel_part(camera, g, uv_px, parameters_.pixel_stddev_px) +

@@ -78,6 +78,10 @@ class GroundCovarianceModel {
   virtual std::string name() const = 0;
   // The variances of the shared angles (rad^2).
   virtual SharedAngles shared_variance_rad2() const = 0;
+  // Of those, the part that stays from frame to frame: the errors the calibration left (camera
+  // rotations, the inertial unit's offset), which a filter may learn; the rest (the tilt estimate's
+  // own error while walking) is new every frame.
+  virtual SharedAngles persistent_variance_rad2() const = 0;
   // The part of the covariance no other percept shares: pixel noise and the floor (m^2, robot frame).
   virtual Eigen::Matrix2d independent_covariance(const GroundCamera& camera, const GroundRay& g,
                                                  const Eigen::Vector2d& uv_px) const = 0;
@@ -94,6 +98,7 @@ class CalibrationAwareModel final : public GroundCovarianceModel {
                         const CalibrationUncertainty& calibration);
   std::string name() const override { return "calibration_aware"; }
   SharedAngles shared_variance_rad2() const override;
+  SharedAngles persistent_variance_rad2() const override;
   Eigen::Matrix2d independent_covariance(const GroundCamera& camera, const GroundRay& g,
                                          const Eigen::Vector2d& uv_px) const override;
 
@@ -107,6 +112,8 @@ class FixedCovarianceModel final : public GroundCovarianceModel {
   explicit FixedCovarianceModel(const FixedCovarianceParameters& parameters);
   std::string name() const override { return "fixed"; }
   SharedAngles shared_variance_rad2() const override;
+  // Zero: the fixed model's torso deviation is a deviation while walking, new every frame.
+  SharedAngles persistent_variance_rad2() const override { return SharedAngles::Zero(); }
   Eigen::Matrix2d independent_covariance(const GroundCamera& camera, const GroundRay& g,
                                          const Eigen::Vector2d& uv_px) const override;
 

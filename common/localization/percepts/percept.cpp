@@ -12,7 +12,11 @@ std::optional<Percept> percept_from_pixel(const PixelFeature& feature, const Gro
   Percept p;
   p.type = feature.type;
   p.position_m = g->ground.head<2>();
-  p.covariance_m2 = model.covariance(camera, id, *g, feature.uv_px);
+  p.independent_covariance_m2 = model.independent_covariance(camera, *g, feature.uv_px);
+  p.shared_jacobian = shared_jacobian(camera, id, *g);
+  p.covariance_m2 = p.independent_covariance_m2 + p.shared_jacobian *
+                                                      model.shared_variance_rad2().asDiagonal() *
+                                                      p.shared_jacobian.transpose();
   if (field::has_orientation(feature.type)) {
     const std::optional<Eigen::Vector2d> along = camera.ground_of_pixel(feature.direction_uv_px);
     if (!along) return std::nullopt;

@@ -17,6 +17,11 @@ struct Percept {
   Eigen::Matrix2d covariance_m2 = Eigen::Matrix2d::Identity();  // of position_m
   double orientation_rad = 0.0;                                 // L, T, X only (field/README.md), robot frame
   double orientation_stddev_rad = 0.0;                          // 0 when the type has none
+  // The parts of covariance_m2: the percept's own (pixel noise, floor) and what the frame's shared
+  // angles add through shared_jacobian (covariance_model.h). Zero when the percept's source does not
+  // say (covariance_m2 is then all there is).
+  Eigen::Matrix2d independent_covariance_m2 = Eigen::Matrix2d::Zero();
+  SharedJacobian shared_jacobian = SharedJacobian::Zero();  // d(position_m) / d(shared angles)
 };
 
 // One camera's image of the frame: the camera as the robot believes it placed, its id (which
