@@ -61,6 +61,12 @@ msg::FieldFeatures features_of(const percept_sim::CameraView& view,
   m.camera(view.id == kinematics::CameraId::kTop ? msg::CAMERA_TOP : msg::CAMERA_BOTTOM);
   m.stamp_ns(stamp_ns);
   m.image_sequence_number(sequence);
+  const percepts::SharedAngles persistent = model.persistent_variance_rad2();
+  const percepts::SharedAngles white = model.shared_variance_rad2() - persistent;
+  for (int k = 0; k < percepts::kSharedAngles; ++k) {
+    m.persistent_variance_rad2()[static_cast<std::size_t>(k)] = persistent[k];
+    m.white_variance_rad2()[static_cast<std::size_t>(k)] = white[k];
+  }
   for (const auto& f : view.features) {
     const auto p = percepts::percept_from_pixel(f, view.believed, view.id, model, 0.1);
     if (!p) continue;
@@ -70,6 +76,13 @@ msg::FieldFeatures features_of(const percept_sim::CameraView& view,
     w.y_m(p->position_m.y());
     w.covariance_m2(
         {p->covariance_m2(0, 0), p->covariance_m2(0, 1), p->covariance_m2(1, 0), p->covariance_m2(1, 1)});
+    const Eigen::Matrix2d& own = p->independent_covariance_m2;
+    w.own_covariance_m2({own(0, 0), own(0, 1), own(1, 0), own(1, 1)});
+    for (int r = 0; r < 2; ++r) {
+      for (int c = 0; c < percepts::kSharedAngles; ++c)
+        w.shared_jacobian()[static_cast<std::size_t>(r * percepts::kSharedAngles + c)] =
+            p->shared_jacobian(r, c);
+    }
     w.orientation_rad(p->orientation_rad);
     w.orientation_stddev_rad(p->orientation_stddev_rad);
     w.u_px(static_cast<float>(f.uv_px.x()));

@@ -48,6 +48,16 @@ struct FrameAngleVariances {
   percepts::SharedAngles white_rad2 = percepts::SharedAngles::Zero();       // new every frame
 };
 
+// One scalar residual of a frame: y = g e + q (pose error) + own noise.
+struct ResidualRow {
+  double y = 0.0;
+  Eigen::Matrix<double, 1, percepts::kSharedAngles> g =
+      Eigen::Matrix<double, 1, percepts::kSharedAngles>::Zero();  // d(y)/d(shared angles)
+  Eigen::RowVector3d q = Eigen::RowVector3d::Zero();              // d(y)/d(pose)
+  int percept = 0;                                                // which percept (its rows share noise)
+  Eigen::Vector2d own_direction = Eigen::Vector2d::Zero();        // y's direction in the robot frame
+};
+
 class SharedAngleEstimator {
  public:
   explicit SharedAngleEstimator(const SharedAngleEstimatorParameters& parameters = {});
@@ -68,6 +78,13 @@ class SharedAngleEstimator {
   bool active() const { return active_; }
 
  private:
+  // The frame's white angles and the angles not learned (rad^2): noise in every residual.
+  percepts::SharedAngles noise_angles_rad2() const;
+  // The rows of every percept associated at `pose` whose innovation passes the gate; `used` percepts.
+  std::vector<ResidualRow> gated_rows(const std::vector<percepts::Percept>& percepts,
+                                      const field::FieldPose& pose, const Eigen::Matrix3d& pose_covariance,
+                                      const AssociationGrid& grid, int* used) const;
+
   using Matrix8 = Eigen::Matrix<double, percepts::kSharedAngles, percepts::kSharedAngles>;
 
   SharedAngleEstimatorParameters parameters_;

@@ -17,7 +17,7 @@ SelfLocatorConfig checked(const SelfLocatorConfig& config) {
 }  // namespace
 
 SelfLocator::SelfLocator(const field::FieldModel& field, const SelfLocatorConfig& config, std::uint64_t seed)
-    : field_(field), config_(checked(config)), filter_(field, config.amcl, seed) {}
+    : field_(field), config_(checked(config)), filter_(field, config.amcl, seed), grid_(field) {}
 
 std::optional<Reset> SelfLocator::on_game(const GameView& view) {
   const std::optional<Reset> reset = resets_.on_packet(view);
@@ -52,6 +52,17 @@ void SelfLocator::on_frame(const std::vector<percepts::Percept>& percepts) {
   filter_.update(percepts);
   ++counters_.frames;
   counters_.percepts += percepts.size();
+}
+
+void SelfLocator::on_frame(const std::vector<percepts::Percept>& percepts,
+                           const amcl::FrameAngleVariances& variances) {
+  angles_.set_prior(variances);
+  filter_.predict(take_motion());
+  filter_.update(angles_.corrected(percepts));
+  ++counters_.frames;
+  counters_.percepts += percepts.size();
+  const amcl::PoseEstimate e = filter_.estimate();
+  if (angles_.learn(percepts, e.pose, e.covariance, grid_) > 0) ++counters_.frames_learned_from;
 }
 
 void SelfLocator::reset_to(const std::vector<field::FieldPose>& poses, const amcl::PoseSpread& spread) {

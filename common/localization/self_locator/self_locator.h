@@ -4,9 +4,11 @@
 //
 // Per camera frame: the odometry's motion since the previous frame (the delta between two poses of
 // the odometry frame, in the robot frame of the first: field::FieldPose::delta_to) moves the
-// particles, then the frame's percepts weigh them. Odometry that starts again (the engine
-// restarted: its pose since start goes back) gives no motion for that frame.
-// Before the first GameController packet the filter is uniform over the field (lost), unless
+// particles, then the frame's percepts weigh them. Given the variances of the frame's shared angles
+// (what the calibration left, and the frame's own), the percepts are first corrected by what has been
+// learned of the calibration's residual, and the frame then teaches it (amcl/shared_angle_estimator.h).
+// Odometry that starts again (the engine restarted: its pose since start goes back) gives no motion for that
+// frame. Before the first GameController packet the filter is uniform over the field (lost), unless
 // reset_to() placed it.
 #pragma once
 
@@ -17,6 +19,8 @@
 
 #include "localization/amcl/amcl.h"
 #include "localization/amcl/amcl_parameters.h"
+#include "localization/amcl/association_grid.h"
+#include "localization/amcl/shared_angle_estimator.h"
 #include "localization/field/field_model.h"
 #include "localization/percepts/percept.h"
 #include "localization/self_locator/game_resets.h"
@@ -39,9 +43,10 @@ struct LocatorEstimate {
 };
 
 struct LocatorCounters {
-  std::uint64_t frames = 0;             // percept frames taken
-  std::uint64_t percepts = 0;           // percepts in them
-  std::uint64_t odometry_restarts = 0;  // odometry that started again
+  std::uint64_t frames = 0;               // percept frames taken
+  std::uint64_t frames_learned_from = 0;  // frames that taught the calibration's residual
+  std::uint64_t percepts = 0;             // percepts in them
+  std::uint64_t odometry_restarts = 0;    // odometry that started again
   std::uint64_t initial_resets = 0, reentry_resets = 0;
 };
 
@@ -57,12 +62,15 @@ class SelfLocator {
   // One camera frame's percepts (robot frame): the motion since the last frame, then the percepts.
   // Throws std::invalid_argument for a percept with non-finite values or a bad covariance.
   void on_frame(const std::vector<percepts::Percept>& percepts);
+  // The same, with the variances of the frame's shared angles: corrected, then learned from.
+  void on_frame(const std::vector<percepts::Percept>& percepts, const amcl::FrameAngleVariances& variances);
   // Places the filter around `poses` (a known start).
   void reset_to(const std::vector<field::FieldPose>& poses, const amcl::PoseSpread& spread);
 
   LocatorEstimate estimate() const;
   const LocatorCounters& counters() const { return counters_; }
   const amcl::Amcl& filter() const { return filter_; }
+  const amcl::SharedAngleEstimator& calibration_residual() const { return angles_; }
 
  private:
   field::FieldPose take_motion();
@@ -70,6 +78,8 @@ class SelfLocator {
   const field::FieldModel& field_;
   SelfLocatorConfig config_;
   amcl::Amcl filter_;
+  amcl::AssociationGrid grid_;
+  amcl::SharedAngleEstimator angles_;
   GameResets resets_;
   std::optional<field::FieldPose> odometry_now_;       // the latest odometry pose
   std::optional<field::FieldPose> odometry_at_frame_;  // the odometry pose the filter last moved to

@@ -169,6 +169,8 @@ json to_json(const msg::FieldFeatures& m) {
                         {"x_m", f.x_m()},
                         {"y_m", f.y_m()},
                         {"covariance_m2", f.covariance_m2()},
+                        {"own_covariance_m2", f.own_covariance_m2()},
+                        {"shared_jacobian", f.shared_jacobian()},
                         {"orientation_rad", f.orientation_rad()},
                         {"orientation_stddev_rad", f.orientation_stddev_rad()},
                         {"u_px", f.u_px()},
@@ -178,6 +180,8 @@ json to_json(const msg::FieldFeatures& m) {
               {"camera", camera_name(m.camera())},
               {"stamp_ns", m.stamp_ns()},
               {"image_sequence_number", m.image_sequence_number()},
+              {"persistent_variance_rad2", m.persistent_variance_rad2()},
+              {"white_variance_rad2", m.white_variance_rad2()},
               {"features", features}};
 }
 

@@ -122,7 +122,8 @@ struct LocalizationApp::Impl {
   void localize(const msg::FieldFeatures& m, const std::optional<OdometryAtFrame>& odometry_at_frame) {
     std::string why;
     const auto percepts = percepts_from_wire(m, &why);
-    if (!percepts) {
+    const auto variances = percepts ? angle_variances_from_wire(m, &why) : std::nullopt;
+    if (!percepts || !variances) {
       ++summary.frames_refused;
       std::cerr << "naoloop-localization: frame " << m.image_sequence_number() << " refused: " << why
                 << std::endl;
@@ -130,7 +131,7 @@ struct LocalizationApp::Impl {
     }
     if (odometry_at_frame) locator.on_odometry(odometry_at_frame->since_start, odometry_at_frame->restarted);
     try {
-      locator.on_frame(*percepts);
+      locator.on_frame(*percepts, *variances);
     } catch (const std::invalid_argument& e) {  // what the filter refuses that the checks let through
       ++summary.frames_refused;
       std::cerr << "naoloop-localization: frame " << m.image_sequence_number() << " refused: " << e.what()
@@ -178,6 +179,7 @@ LocalizationSummary LocalizationApp::run_until_stopped() {
   LocalizationSummary s = impl_->summary;
   const auto& c = impl_->locator.counters();
   s.initial_resets = c.initial_resets;
+  s.frames_learned_from = c.frames_learned_from;
   s.reentry_resets = c.reentry_resets;
   s.odometry_restarts = impl_->odometry.restarts();
   return s;
@@ -193,6 +195,7 @@ void LocalizationApp::run() {
                               {"frames", s.frames},
                               {"frames_refused", s.frames_refused},
                               {"percepts", s.percepts},
+                              {"frames_learned_from", s.frames_learned_from},
                               {"poses_published", s.poses_published},
                               {"game_packets", s.game_packets},
                               {"initial_resets", s.initial_resets},

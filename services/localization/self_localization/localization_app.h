@@ -5,6 +5,8 @@
 //                                 landmarks on the ground with the covariance its detector gave
 //                                 them (the calibration-aware model: the detector reads the robot's
 //                                 offsets, joints and torso tilt); the ball is left out
+//                                 and the variances of the frame's shared angles, from which the
+//                                 calibration's residual is learned (shared_angle_estimator.h)
 //         naoloop/odometry        (Odometry, best effort; own key): the walking engine's pose since
 //                                 start; a frame is moved by the newest pose at or before its
 //                                 exposure (odometry_track.h)
@@ -43,6 +45,7 @@ struct LocalizationConfig {
 
 struct LocalizationSummary {
   std::uint64_t frames = 0, frames_refused = 0, percepts = 0, poses_published = 0;
+  std::uint64_t frames_learned_from = 0;  // frames that taught the calibration's residual
   std::uint64_t game_packets = 0, initial_resets = 0, reentry_resets = 0;
   std::uint64_t odometry_samples = 0, odometry_refused = 0, odometry_restarts = 0;
 };

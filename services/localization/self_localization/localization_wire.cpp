@@ -54,6 +54,17 @@ std::optional<std::vector<percepts::Percept>> percepts_from_wire(const msg::Fiel
     p.position_m = {f.x_m(), f.y_m()};
     const auto& c = f.covariance_m2();
     p.covariance_m2 << c[0], c[1], c[2], c[3];
+    const auto& own = f.own_covariance_m2();
+    p.independent_covariance_m2 << own[0], own[1], own[2], own[3];
+    for (int r = 0; r < 2; ++r) {
+      for (int c = 0; c < percepts::kSharedAngles; ++c)
+        p.shared_jacobian(r, c) =
+            f.shared_jacobian()[static_cast<std::size_t>(r * percepts::kSharedAngles + c)];
+    }
+    if (!p.independent_covariance_m2.allFinite() || !p.shared_jacobian.allFinite()) {
+      *why = which + ": own covariance or shared Jacobian not finite";
+      return std::nullopt;
+    }
     p.orientation_rad = f.orientation_rad();
     p.orientation_stddev_rad = f.orientation_stddev_rad();
     if (!p.position_m.allFinite() || !std::isfinite(p.orientation_rad)) {
@@ -75,6 +86,21 @@ std::optional<std::vector<percepts::Percept>> percepts_from_wire(const msg::Fiel
     out.push_back(p);
   }
   return out;
+}
+
+std::optional<amcl::FrameAngleVariances> angle_variances_from_wire(const msg::FieldFeatures& m,
+                                                                   std::string* why) {
+  amcl::FrameAngleVariances v;
+  for (int k = 0; k < percepts::kSharedAngles; ++k) {
+    v.persistent_rad2[k] = m.persistent_variance_rad2()[static_cast<std::size_t>(k)];
+    v.white_rad2[k] = m.white_variance_rad2()[static_cast<std::size_t>(k)];
+    if (!std::isfinite(v.persistent_rad2[k]) || v.persistent_rad2[k] < 0 || !std::isfinite(v.white_rad2[k]) ||
+        v.white_rad2[k] < 0) {
+      *why = "shared angle " + std::to_string(k) + ": variance not a finite number >= 0";
+      return std::nullopt;
+    }
+  }
+  return v;
 }
 
 self_locator::GameView game_view_from_wire(const msg::GameControl& m, int player) {

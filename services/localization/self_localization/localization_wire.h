@@ -18,6 +18,11 @@ namespace naoloop::self_localization {
 std::optional<std::vector<percepts::Percept>> percepts_from_wire(const msg::FieldFeatures& m,
                                                                  std::string* why);
 
+// The variances of the frame's shared angles; empty, with `why` set, when one is not a finite number
+// >= 0.
+std::optional<amcl::FrameAngleVariances> angle_variances_from_wire(const msg::FieldFeatures& m,
+                                                                   std::string* why);
+
 // This player's view of a GameController packet (player 1..5).
 self_locator::GameView game_view_from_wire(const msg::GameControl& m, int player);
 

@@ -391,6 +391,12 @@ std::string all_views() {
     m.camera(msg::CAMERA_BOTTOM);
     m.stamp_ns(61);
     m.image_sequence_number(62);
+    auto persistent = m.persistent_variance_rad2();
+    ramp(persistent, 1e-6, 1e-6);
+    m.persistent_variance_rad2(persistent);
+    auto white = m.white_variance_rad2();
+    ramp(white, 2e-5, 0.0);
+    m.white_variance_rad2(white);
     for (int k = 0; k < 2; ++k) {
       msg::FieldFeature f;
       f.type(k == 0 ? msg::FEATURE_T_JUNCTION : msg::FEATURE_BALL);
@@ -399,6 +405,10 @@ std::string all_views() {
       auto c = f.covariance_m2();
       ramp(c, 0.001, 0.0005);
       f.covariance_m2(c);
+      f.own_covariance_m2({0.0001, 0.0, 0.0, 0.0002});
+      auto j = f.shared_jacobian();
+      ramp(j, -0.5, 0.0625);
+      f.shared_jacobian(j);
       f.orientation_rad(k == 0 ? 0.5 : 0.0);
       f.orientation_stddev_rad(k == 0 ? 0.05 : 0.0);
       f.u_px(320.5f + k);
