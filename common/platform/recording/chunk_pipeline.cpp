@@ -1,14 +1,29 @@
 #include "platform/recording/chunk_pipeline.h"
 
+#include <sched.h>
+
 #include <string>
 
 #include "platform/recording/mcap_types.h"
 
 namespace naoloop::recording {
+namespace {
+
+// The processors this process may run on (its affinity mask; 1 if it cannot be read).
+int processors_available() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof(set), &set) != 0) return 1;
+  const int count = CPU_COUNT(&set);
+  return count > 0 ? count : 1;
+}
+
+}  // namespace
 
 ChunkPipeline::ChunkPipeline(int zstd_level, int threads, std::size_t max_in_flight, WriteFn write)
     : zstd_level_(zstd_level),
       max_in_flight_(max_in_flight < 1 ? 1 : max_in_flight),
+      caller_helps_(threads < processors_available()),
       write_(std::move(write)) {
   caller_compressor_ = std::make_unique<ZstdChunkCompressor>(zstd_level_);
   for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { worker_loop(); });
@@ -54,12 +69,13 @@ void ChunkPipeline::wait_idle() {
   finish_locked(lock, 0);
 }
 
-// Until at most `keep` chunks are in flight: the caller compresses the oldest waiting chunk itself
-// rather than sleep while there is work (on a busy machine a sleeping thread may wait long for the
-// processor again), and only waits when the workers hold every chunk left.
+// Until at most `keep` chunks are in flight. Where a processor is left beside the workers, the
+// caller compresses the oldest waiting chunk itself rather than sleep while there is work; where the
+// workers have every processor, it waits: a third compressor could only take turns with them, and
+// while it compressed it would fill no chunk, so the workers would run dry (measured on 2 cores).
 void ChunkPipeline::finish_locked(std::unique_lock<std::mutex>& lock, std::size_t keep) {
   while (in_order_.size() > keep && error_ == nullptr) {
-    if (to_compress_.empty()) {
+    if (to_compress_.empty() || !caller_helps_) {
       progress_.wait(lock);
       continue;
     }

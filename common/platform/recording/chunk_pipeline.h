@@ -4,10 +4,12 @@
 // is submitted, a worker computes its CRC and compresses it (zstd, one context per worker), and the
 // chunks are written, one at a time and strictly in submission order, by a writer thread of the
 // pipeline's own, so no compressing thread waits while a write blocks (the kernel may hold a write
-// while it writes the file back or commits its journal). At most `max_in_flight` chunks wait at once: beyond
-// that submit() compresses waiting chunks itself (and waits only for chunks a worker holds), so a writer
-// faster than the compressors is slowed down, never buffered without end, and a busy machine that leaves the
-// workers no processor is never slower than compressing on one thread.
+// while it writes the file back or commits its journal). At most `max_in_flight` chunks wait at once, so a
+// writer faster than the compressors is slowed down, never buffered without end: beyond that submit()
+// waits for room, or, where the process has more processors than workers, compresses waiting chunks
+// itself (and waits only for chunks a worker holds). Where the workers have every processor a third
+// compressor could only take turns with them, and the chunks it did not fill meanwhile would leave them
+// idle (on 2 cores it cost 10-15 % of the writer's speed).
 //
 // With 0 threads everything happens inside submit() on the caller's thread.
 // A failure (compression or the write callback throwing) is kept and thrown by the next submit()
@@ -81,6 +83,7 @@ class ChunkPipeline {
 
   const int zstd_level_;
   const std::size_t max_in_flight_;
+  const bool caller_helps_;  // fewer workers than processors: submit() compresses when in_flight is full
   WriteFn write_;
   std::unique_ptr<ZstdChunkCompressor> caller_compressor_;  // the submitting thread's, when it helps
 
