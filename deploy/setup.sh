@@ -37,8 +37,8 @@ packages=(
   libgl-dev libopengl-dev
   # configuration, command lines, JSON, compression
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev libtinyxml2-dev
-  # the recorder's CRC-32 (libdeflate's is carry-less-multiply accelerated)
-  libdeflate-dev
+  # the recorder's CRC-32: ISA-L's folds 512 bits at a time with VPCLMULQDQ (3.5x libdeflate's)
+  libisal-dev
   # DDS Security: the team PKI (certificates, S/MIME-signed governance and permissions)
   libssl-dev
   # naoloop view: the Foxglove WebSocket server is Boost.Beast (header-only, on Boost.Asio)

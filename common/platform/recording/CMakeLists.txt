@@ -2,7 +2,7 @@
 # that records and replays the project's topics as raw CDR (sources in common/platform/dds/raw_*).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
-pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # CRC-32, several times zlib's speed
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)  # ISA-L's CRC-32: several times zlib's speed
 find_package(ZLIB REQUIRED)
 
 # The IDL text, embedded at build time for the schemas recordings carry.
@@ -18,7 +18,7 @@ add_custom_command(
 
 naoloop_library(naoloop_recording
   SOURCES mcap_format.cpp mcap_writer.cpp chunk_pipeline.cpp zstd_chunk_compressor.cpp chunk_buffer.cpp mcap_reader.cpp idl_schema.cpp ${embedded_idl}
-  PRIVATE_LIBS PkgConfig::ZSTD PkgConfig::DEFLATE ZLIB::ZLIB)
+  PRIVATE_LIBS PkgConfig::ZSTD PkgConfig::ISAL ZLIB::ZLIB)
 
 naoloop_library(naoloop_dds_raw
   SOURCES ${CMAKE_SOURCE_DIR}/common/platform/dds/raw_topics.cpp ${CMAKE_SOURCE_DIR}/common/platform/dds/raw_recorder.cpp

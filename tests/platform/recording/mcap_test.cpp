@@ -2,6 +2,7 @@
 // recovery of files cut short, the IDL schema text, typed decoding; and the independent Node
 // checker on a file holding every project type.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <fstream>
@@ -326,6 +327,26 @@ TEST(McapFormat, AnEmptyWriteKeepsTheRunningCrc) {
   sink.write(std::vector<std::uint8_t>{});
   EXPECT_EQ(sink.crc(), crc);
   sink.sync_and_close();
+}
+
+// The CRC-32 is zlib's, MCAP's: for every length around the widths a folding CRC works in (16, 64 and
+// 256 bytes), from unaligned starts, and continued from a CRC of the bytes before.
+TEST(McapFormat, TheCrcIsZlibsForEveryLengthStartAndContinuation) {
+  std::mt19937 random(7);
+  std::vector<std::uint8_t> bytes(3 * 4096 + 64);
+  for (auto& b : bytes) b = static_cast<std::uint8_t>(random());
+  const auto zlib = [&](std::size_t from, std::size_t size) {
+    return static_cast<std::uint32_t>(::crc32(0, bytes.data() + from, static_cast<uInt>(size)));
+  };
+  for (std::size_t size = 0; size <= 1100; ++size) {
+    const std::size_t from = size % 61;
+    ASSERT_EQ(recording::mcap::crc32(0, bytes.data() + from, size), zlib(from, size)) << size;
+  }
+  for (const std::size_t size : {4095u, 4096u, 4097u, 3 * 4096u + 63}) {
+    ASSERT_EQ(recording::mcap::crc32(0, bytes.data() + 1, size - 1), zlib(1, size - 1)) << size;
+    const std::uint32_t head = recording::mcap::crc32(0, bytes.data(), 1000);
+    EXPECT_EQ(recording::mcap::crc32(head, bytes.data() + 1000, size - 1000), zlib(0, size)) << size;
+  }
 }
 
 // A corrupt chunk in the middle (its records, or its length so that its end is lost) costs that
