@@ -1,15 +1,14 @@
 #include "platform/recording/mcap_format.h"
 
-#include <fcntl.h>
 #include <isa-l/crc.h>
-#include <unistd.h>
 #include <zlib.h>
 #include <zstd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstring>
 #include <memory>
+
+#include "platform/recording/file_sink.h"
 
 namespace naoloop::recording::mcap {
 
@@ -337,99 +336,6 @@ std::uint32_t crc32(std::uint32_t crc, const void* data, std::size_t size) {
 
 std::uint32_t crc32_combine(std::uint32_t crc_a, std::uint32_t crc_b, std::size_t size_b) {
   return static_cast<std::uint32_t>(::crc32_combine64(crc_a, crc_b, static_cast<z_off64_t>(size_b)));
-}
-
-// --- FileSink ---
-
-FileSink::FileSink(const std::string& path, std::uint64_t durable_every_bytes)
-    : path_(path), durable_every_bytes_(durable_every_bytes) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw McapError("cannot create " + path + ": " + std::strerror(errno));
-  if (durable_every_bytes_ > 0) syncer_ = std::thread([this] { sync_loop(); });
-}
-
-FileSink::~FileSink() {
-  stop_syncing();
-  if (fd_ >= 0) ::close(fd_);
-}
-
-void FileSink::sync_loop() {
-  std::unique_lock<std::mutex> lock(sync_mutex_);
-  std::uint64_t durable_to = 0;
-  for (;;) {
-    sync_wanted_.wait(lock, [&] { return sync_stop_ || sync_target_ > durable_to; });
-    if (sync_stop_) return;
-    const std::uint64_t target = sync_target_;
-    lock.unlock();
-    const int result = ::fdatasync(fd_);  // fd_ stays open until this thread is joined
-    const int error = errno;
-    lock.lock();
-    if (result != 0 && sync_errno_ == 0) sync_errno_ = error;
-    durable_to = target;
-  }
-}
-
-void FileSink::stop_syncing() noexcept {
-  if (!syncer_.joinable()) return;
-  {
-    std::lock_guard<std::mutex> lock(sync_mutex_);
-    sync_stop_ = true;
-  }
-  sync_wanted_.notify_one();
-  syncer_.join();
-}
-
-void FileSink::write(const void* data, std::size_t size) {
-  write_bytes(data, size);
-  crc_ = crc32(crc_, data, size);
-  offset_ += size;
-}
-
-void FileSink::write_bytes(const void* data, std::size_t size) {
-  const auto* p = static_cast<const std::uint8_t*>(data);
-  std::size_t left = size;
-  while (left > 0) {
-    const ssize_t n = ::write(fd_, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw McapError("cannot write " + path_ + ": " + std::strerror(errno));
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-}
-
-void FileSink::write(const void* data, std::size_t size, std::uint32_t crc_of_data) {
-  write_bytes(data, size);
-  crc_ = crc32_combine(crc_, crc_of_data, size);
-  offset_ += size;
-}
-
-void FileSink::start_writeback() {
-  if (fd_ < 0 || offset_ <= writeback_from_) return;
-  (void)::sync_file_range(fd_, static_cast<off64_t>(writeback_from_),
-                          static_cast<off64_t>(offset_ - writeback_from_), SYNC_FILE_RANGE_WRITE);
-  writeback_from_ = offset_;
-  if (durable_every_bytes_ > 0 && offset_ - sync_asked_to_ >= durable_every_bytes_) {
-    sync_asked_to_ = offset_;
-    {
-      std::lock_guard<std::mutex> lock(sync_mutex_);
-      sync_target_ = offset_;
-    }
-    sync_wanted_.notify_one();
-  }
-}
-
-void FileSink::sync_and_close() {
-  if (fd_ < 0) return;
-  stop_syncing();
-  const int synced = ::fsync(fd_);
-  const int error = synced != 0 ? errno : 0;
-  const int closed = ::close(fd_);
-  const int close_error = closed != 0 ? errno : 0;
-  fd_ = -1;
-  const int first = sync_errno_ != 0 ? sync_errno_ : error != 0 ? error : close_error;
-  if (first != 0) throw McapError("cannot finish writing " + path_ + ": " + std::strerror(first));
 }
 
 // --- the tail ---

@@ -3,13 +3,10 @@
 // users want those instead.
 #pragma once
 
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
-#include <mutex>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -102,55 +99,7 @@ std::uint32_t crc32(std::uint32_t crc, const void* data, std::size_t size);
 // The CRC-32 of A followed by B, from the CRCs of each and B's length.
 std::uint32_t crc32_combine(std::uint32_t crc_a, std::uint32_t crc_b, std::size_t size_b);
 
-// An output file written with write(2): no user-space buffer, so whatever write() returned from is
-// in the kernel and survives the process being killed. Keeps the offset and a running CRC.
-//
-// With `durable_every_bytes` > 0 the sink also makes the file durable as it grows: a thread of its
-// own calls fdatasync(2) each time start_writeback() finds that many more bytes written, so the
-// data is on the disk a few chunks behind the writer (a power cut loses at most that much) and
-// sync_and_close() waits only for the rest. The thread sleeps in the kernel while the disk works.
-class FileSink {
- public:
-  // Creates or truncates `path`; throws McapError.
-  explicit FileSink(const std::string& path, std::uint64_t durable_every_bytes = 0);
-  ~FileSink();
-  FileSink(const FileSink&) = delete;
-  FileSink& operator=(const FileSink&) = delete;
-
-  void write(const void* data, std::size_t size);
-  void write(const Bytes& bytes) { write(bytes.data(), bytes.size()); }
-  // The same, for bytes whose CRC-32 the caller already has (computed on another thread).
-  void write(const void* data, std::size_t size, std::uint32_t crc_of_data);
-  // Asks the kernel to start writing what was written since the last call to the disk, without
-  // waiting for it (advice: ignored where the call is not supported), and wakes the sink's sync
-  // thread when durable_every_bytes more were written since it was last woken.
-  void start_writeback();
-  std::uint64_t offset() const { return offset_; }
-  std::uint32_t crc() const { return crc_; }
-  void reset_crc() { crc_ = 0; }
-  // fsync, close; throws McapError, also for a failed background sync.
-  void sync_and_close();
-
- private:
-  void write_bytes(const void* data, std::size_t size);
-  void sync_loop();
-  void stop_syncing() noexcept;
-
-  int fd_ = -1;
-  std::string path_;
-  std::uint64_t offset_ = 0;
-  std::uint64_t writeback_from_ = 0;  // the first byte start_writeback() has not yet handed on
-  std::uint32_t crc_ = 0;
-
-  const std::uint64_t durable_every_bytes_;
-  std::uint64_t sync_asked_to_ = 0;  // the offset the sync thread was last asked to make durable
-  std::mutex sync_mutex_;            // the fields below
-  std::condition_variable sync_wanted_;
-  std::uint64_t sync_target_ = 0;  // make the file durable up to here
-  bool sync_stop_ = false;
-  int sync_errno_ = 0;  // the first background fdatasync failure (fsync reports an error only once)
-  std::thread syncer_;  // last: started once the fields it uses exist
-};
+class FileSink;  // file_sink.h
 
 // Everything the summary section repeats or indexes.
 struct SummaryState {

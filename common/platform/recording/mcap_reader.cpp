@@ -13,6 +13,7 @@
 #include <set>
 #include <tuple>
 
+#include "platform/recording/file_sink.h"
 #include "platform/recording/mcap_format.h"
 
 namespace naoloop::recording {

@@ -18,7 +18,7 @@ using mcap::RecordBuilder;
 McapWriter::McapWriter(std::string path, McapWriterOptions options)
     : path_(std::move(path)), options_(std::move(options)) {
   check_zstd_level(options_.zstd_level);  // before the file exists
-  sink_ = std::make_unique<mcap::FileSink>(temp_path(), options_.durable_every_bytes);
+  sink_ = std::make_unique<mcap::FileSink>(temp_path(), options_.durable_every_bytes, options_.direct_io);
   Bytes head(mcap::kMagic, mcap::kMagic + sizeof(mcap::kMagic));
   mcap::append_header(head, Header{options_.profile, options_.library});
   sink_->write(head);
@@ -170,21 +170,22 @@ void McapWriter::write_compressed_chunk(const ChunkJob& job) {
   b.u32(job.crc);
   b.string(compression);
   b.u64(records_size);
-  // One write for the whole chunk and its indexes would need a copy of the records; two writes
-  // leave at worst a torn chunk at the end of a killed file, which recovery drops.
-  sink_->write(head);
-  sink_->write(records, records_size, job.stored_crc());  // its CRC comes from the worker
-  index.chunk_length = sink_->offset() - index.chunk_start_offset;
+  index.chunk_length = head.size() + records_size;
 
   Bytes indexes;
-  const std::uint64_t indexes_start = sink_->offset();
+  const std::uint64_t indexes_start = index.chunk_start_offset + index.chunk_length;
   for (const auto& [channel, entries] : job.index) {
     index.message_index_offsets[channel] = indexes_start + indexes.size();
     mcap::append_message_index(indexes, channel, entries);
   }
-  sink_->write(indexes);
-  sink_->start_writeback();
   index.message_index_length = indexes.size();
+  // The chunk and its indexes in one go (with direct I/O gathered in the sink's staging buffer; else
+  // as three writes, which leave at worst a torn chunk at the end of a killed file: recovery drops it).
+  // The records' CRC comes from the worker.
+  sink_->write_pieces({{head.data(), head.size(), false, 0},
+                       {records, records_size, true, job.stored_crc()},
+                       {indexes.data(), indexes.size(), false, 0}});
+  sink_->start_writeback();
 
   state_.chunk_indexes.push_back(std::move(index));
   ++state_.statistics.chunk_count;

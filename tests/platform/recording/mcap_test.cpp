@@ -11,6 +11,7 @@
 #include <regex>
 
 #include "platform/recording/cdr_decode.h"
+#include "platform/recording/file_sink.h"
 #include "platform/recording/idl_schema.h"
 #include "platform/recording/mcap_format.h"
 #include "platform/recording/mcap_reader.h"
@@ -667,6 +668,54 @@ TEST(McapWriter, ChunksCompressedOnWorkerThreadsMakeTheSameFileAsOneThread) {
   r.for_each_message({}, [&](const MessageView& m) { EXPECT_EQ(m.sequence, sequence++); });
   EXPECT_EQ(sequence, 2000u);
   EXPECT_EQ(read_bytes(pipelined_path), read_bytes(inline_path));
+}
+
+// Chunks of camera-sized messages (300 KB and more: the sink writes them with direct I/O where the
+// file system takes it) make the same file as through the page cache, and after a flush the .part
+// file recovers every message while the writer runs on, as a kill -9 would leave it.
+TEST(McapWriter, DirectIoMakesTheSameFileAndKeepsEveryChunkInThePartFile) {
+  ScratchDir dir("direct-io");
+  std::mt19937 random(5);
+  std::vector<std::vector<std::uint8_t>> images;
+  for (int i = 0; i < 9; ++i) {
+    std::vector<std::uint8_t> image(300'000 + static_cast<std::size_t>(i) * 1237);
+    for (auto& b : image) b = static_cast<std::uint8_t>(random() % 32);
+    images.push_back(std::move(image));
+  }
+  std::vector<std::vector<std::uint8_t>> files;
+  for (const bool direct : {true, false}) {
+    McapWriterOptions options;
+    options.chunk_size_bytes = 700 << 10;  // about two images a chunk
+    options.direct_io = direct;
+    const std::string path = dir.file(direct ? "direct.mcap" : "buffered.mcap");
+    McapWriter w(path, options);
+    const auto schema =
+        w.add_schema("test::Image", "omgidl", "module test { struct Image { sequence<octet> d; }; };");
+    const auto camera = w.add_channel(schema, "image", "cdr", {});
+    for (std::size_t i = 0; i < images.size(); ++i) {
+      if (i == 4) w.add_channel(schema, "image2", "cdr", {});  // a small record between chunks
+      w.write(camera, static_cast<std::uint32_t>(i), 1000 + i, 1000 + i, images[i].data(), images[i].size());
+      if (i == 6) {
+        w.flush();
+        const std::string copy = dir.file(direct ? "killed-direct.mcap.part" : "killed-buffered.mcap.part");
+        test::fs::copy_file(path + ".part", copy);
+        const auto report = recording::recover(copy, copy + ".mcap");
+        EXPECT_EQ(report.messages, 7u) << (direct ? "direct" : "buffered");
+      }
+    }
+    w.close();
+    const McapReader r(path);
+    EXPECT_TRUE(r.verify().ok());
+    std::size_t i = 0;
+    r.for_each_message({}, [&](const MessageView& m) {
+      ASSERT_LT(i, images.size());
+      EXPECT_EQ(std::vector<std::uint8_t>(m.data, m.data + m.size), images[i]) << "image " << i;
+      ++i;
+    });
+    EXPECT_EQ(i, images.size());
+    files.push_back(read_bytes(path));
+  }
+  EXPECT_EQ(files[0], files[1]);
 }
 
 // A camera-like image: a smooth scene with sensor noise, Y and UV bytes interleaved (YUV422).
