@@ -129,7 +129,10 @@ void FileSink::write_pieces(std::initializer_list<Piece> pieces) {
   // No direct write touches a block the page cache holds.
   const std::size_t lead = static_cast<std::size_t>(offset_ % kBlock);
   const std::size_t used = lead + total;
-  if (staging_.size() < used) staging_.resize(std::max<std::size_t>(used + (1 << 20), 2 << 20));
+  if (staging_.size() < used) {  // a fresh buffer: resize() would copy the old bytes over first
+    ChunkBytes().swap(staging_);
+    staging_.resize(std::max<std::size_t>(used + (1 << 20), 2 << 20));
+  }
   std::size_t at = lead;
   for (const auto& piece : pieces) {
     if (piece.size == 0) continue;

@@ -32,8 +32,9 @@ class ZstdChunkCompressor {
   ZstdChunkCompressor(const ZstdChunkCompressor&) = delete;
   ZstdChunkCompressor& operator=(const ZstdChunkCompressor&) = delete;
 
-  // Compresses `size` bytes into one zstd frame in the first bytes of `out` (grown when too small,
-  // never shrunk or zeroed); returns the frame's size. Throws McapError.
+  // Compresses `size` bytes into one zstd frame in the first bytes of `out` (when too small replaced
+  // by a larger buffer, its old bytes dropped; never shrunk or zeroed); returns the frame's size.
+  // Throws McapError.
   std::size_t compress(const std::uint8_t* data, std::size_t size, ChunkBytes& out);
 
  private:
