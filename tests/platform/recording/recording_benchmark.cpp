@@ -12,11 +12,13 @@
 // at --zstd-level, at the fast --fast-level, and uncompressed; indexes, CRCs) and as their bare
 // payload bytes to a plain file, each with a final fsync, interleaved; the ratios are the cost of
 // the MCAP writer against the bare disk write, and each line gives its file's compression. Under
-// each zstd line, zstd alone on the same chunks in memory on the writer's threads.
+// each zstd line, zstd alone on the same chunks in memory on the writer's threads, in wall time
+// (the target) and in the process's processor time (which other load moves much less).
 // Two data sets, interleaved: the recorded messages as they are (camera frames with sensor noise,
 // sigma 3 on luma), and the same messages with a real video's frames as the camera images
 // (--video, cropped to 640x480 YUYV; skipped if it cannot be read). A last table puts the MCAP
-// writer's ratio to zstd alone side by side for both sets and both levels, against its target.
+// writer's ratio to zstd alone side by side for both sets and both levels, against its target, with
+// the load average around the offline runs.
 // Exit code 1 if a reliable sample was lost.
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -116,10 +118,37 @@ struct DataSet {
 
 // What the offline comparison found for one data set.
 struct OfflineResult {
-  double level_ratio = 0;  // MCAP at --zstd-level against zstd alone at that level (median times)
-  double fast_ratio = 0;   // the same at --fast-level
-  double level_mb_s = 0;   // MCAP at --zstd-level, MB/s of payload
+  double level_ratio = 0;      // MCAP at --zstd-level against zstd alone at that level (median times)
+  double fast_ratio = 0;       // the same at --fast-level
+  double level_cpu_ratio = 0;  // the same in processor time (the process's, all threads)
+  double fast_cpu_ratio = 0;
+  double level_mb_s = 0;  // MCAP at --zstd-level, MB/s of payload
 };
+
+// One timed run: wall-clock seconds and the process's processor seconds (user + system, all threads).
+struct Timing {
+  double wall_s = 0;
+  double cpu_s = 0;
+};
+
+// Times `run`; the processor time is the whole process's, so nothing else of it may run meanwhile.
+template <typename Run>
+Timing timed(Run&& run) {
+  const double cpu0 = cpu_seconds();
+  const auto t0 = Clock::now();
+  run();
+  return {std::chrono::duration<double>(Clock::now() - t0).count(), cpu_seconds() - cpu0};
+}
+
+// The 1-minute load average (other processes compete for the same processors), or -1.
+double load_average() {
+  double load = -1;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = -1;
+    std::fclose(f);
+  }
+  return load;
+}
 
 // The ratio the recorder should reach against zstd alone, at both levels and on both kinds of frames.
 constexpr double kTargetRatio = 0.9;
@@ -183,22 +212,22 @@ std::vector<OfflineResult> run_offline(const std::vector<DataSet>& sets,
   // also time the kernel freeing the old one's pages and blocks, which is no part of writing.
   const auto time_mcap = [&](const std::vector<Message>& messages, int level) {
     std::filesystem::remove(mcap_out);
-    const auto t0 = Clock::now();
-    recording::McapWriterOptions o;
-    o.zstd_level = level;
-    recording::McapWriter w(mcap_out, o);
-    std::map<std::uint16_t, std::uint16_t> schema_ids;
-    std::map<std::uint16_t, std::uint16_t> channel_ids;
-    for (const auto& [id, s] : schemas) schema_ids[id] = w.add_schema(s.name, s.encoding, s.data);
-    for (const auto& [id, c] : channels) {
-      channel_ids[id] = w.add_channel(schema_ids[c.schema_id], c.topic, c.message_encoding, c.metadata);
-    }
-    std::uint32_t sequence = 0;
-    for (const auto& m : messages) {
-      w.write(channel_ids[m.channel], sequence++, m.log_time, m.log_time, m.data.data(), m.data.size());
-    }
-    w.close();
-    return std::chrono::duration<double>(Clock::now() - t0).count();
+    return timed([&] {
+      recording::McapWriterOptions o;
+      o.zstd_level = level;
+      recording::McapWriter w(mcap_out, o);
+      std::map<std::uint16_t, std::uint16_t> schema_ids;
+      std::map<std::uint16_t, std::uint16_t> channel_ids;
+      for (const auto& [id, s] : schemas) schema_ids[id] = w.add_schema(s.name, s.encoding, s.data);
+      for (const auto& [id, c] : channels) {
+        channel_ids[id] = w.add_channel(schema_ids[c.schema_id], c.topic, c.message_encoding, c.metadata);
+      }
+      std::uint32_t sequence = 0;
+      for (const auto& m : messages) {
+        w.write(channel_ids[m.channel], sequence++, m.log_time, m.log_time, m.data.data(), m.data.size());
+      }
+      w.close();
+    });
   };
   const auto time_plain = [&](const std::vector<Message>& messages) {
     std::filesystem::remove(plain_out);
@@ -214,27 +243,29 @@ std::vector<OfflineResult> run_offline(const std::vector<DataSet>& sets,
   };
   const int workers = recording::McapWriterOptions{}.compression_threads;
   const auto time_zstd_alone = [&](const std::vector<std::vector<std::uint8_t>>& chunks, int level) {
-    const auto t0 = Clock::now();
-    std::vector<std::thread> threads;
-    for (int t = 0; t < workers; ++t) {
-      threads.emplace_back([&, t] {
-        recording::ZstdChunkCompressor compressor(level);
-        recording::ChunkBytes out;
-        for (std::size_t k = static_cast<std::size_t>(t); k < chunks.size();
-             k += static_cast<std::size_t>(workers))
-          compressor.compress(chunks[k].data(), chunks[k].size(), out);
-      });
-    }
-    for (auto& t : threads) t.join();
-    return std::chrono::duration<double>(Clock::now() - t0).count();
+    return timed([&] {
+      std::vector<std::thread> threads;
+      for (int t = 0; t < workers; ++t) {
+        threads.emplace_back([&, t] {
+          recording::ZstdChunkCompressor compressor(level);
+          recording::ChunkBytes out;
+          for (std::size_t k = static_cast<std::size_t>(t); k < chunks.size();
+               k += static_cast<std::size_t>(workers))
+            compressor.compress(chunks[k].data(), chunks[k].size(), out);
+        });
+      }
+      for (auto& t : threads) t.join();
+    });
   };
   struct Variant {
     Variant(std::string line_start, int zstd_level) : label(std::move(line_start)), level(zstd_level) {}
     std::string label;  // the line's start, padded to line up
     int level;
     std::vector<double> seconds;
+    std::vector<double> cpu_seconds;
     double file_mb = 0;
     std::vector<double> zstd_alone_seconds;  // for zstd levels
+    std::vector<double> zstd_alone_cpu_seconds;
   };
   struct SetRun {
     std::vector<std::vector<std::uint8_t>> chunks;  // the payloads as the writer's chunks hold them
@@ -260,17 +291,25 @@ std::vector<OfflineResult> run_offline(const std::vector<DataSet>& sets,
         {label("MCAP, uncompressed chunks:"), 0}};
   }
   const int repetitions = options.quick ? 1 : 3;
+  const double load_before = load_average();
   for (int i = 0; i < repetitions; ++i) {
     for (std::size_t k = 0; k < sets.size(); ++k) {
       auto& run = runs[k];
       run.plain.push_back(time_plain(sets[k].messages));
       for (auto& v : run.variants) {
-        v.seconds.push_back(time_mcap(sets[k].messages, v.level));
+        const Timing mcap = time_mcap(sets[k].messages, v.level);
+        v.seconds.push_back(mcap.wall_s);
+        v.cpu_seconds.push_back(mcap.cpu_s);
         v.file_mb = static_cast<double>(std::filesystem::file_size(mcap_out)) / 1e6;
-        if (v.level != 0) v.zstd_alone_seconds.push_back(time_zstd_alone(run.chunks, v.level));
+        if (v.level == 0) continue;
+        const Timing alone = time_zstd_alone(run.chunks, v.level);
+        v.zstd_alone_seconds.push_back(alone.wall_s);
+        v.zstd_alone_cpu_seconds.push_back(alone.cpu_s);
       }
     }
   }
+  std::cout << "(load average " << load_before << " before the offline runs, " << load_average()
+            << " after, on " << std::thread::hardware_concurrency() << " processors)\n";
 
   std::vector<OfflineResult> results;
   for (std::size_t k = 0; k < sets.size(); ++k) {
@@ -286,22 +325,29 @@ std::vector<OfflineResult> run_offline(const std::vector<DataSet>& sets,
                 << "x the plain file)  compression " << run.total_mb / v.file_mb << "x\n";
       if (v.level == 0) continue;
       const double alone_s = median(v.zstd_alone_seconds);
+      const double cpu_ratio = median(v.zstd_alone_cpu_seconds) / median(v.cpu_seconds);
       std::cout << label("  zstd level " + std::to_string(v.level) + " alone, " + std::to_string(workers) +
                          " threads:")
                 << run.total_mb / alone_s << " MB/s  (the MCAP writer reaches " << alone_s / s
-                << "x of it)\n";
+                << "x of it; in processor time " << cpu_ratio << "x)\n";
       (v.level == options.zstd_level ? result.level_ratio : result.fast_ratio) = alone_s / s;
+      (v.level == options.zstd_level ? result.level_cpu_ratio : result.fast_cpu_ratio) = cpu_ratio;
     }
     result.level_mb_s = run.total_mb / median(run.variants.front().seconds);
     results.push_back(result);
   }
+  // Wall time is the target's measure; processor time (zstd alone's over the writer's) shows what the
+  // writer costs beyond zstd whatever else runs on the machine, which moves the wall-time figures.
   std::cout << "== the MCAP writer against zstd alone on the same chunks and threads (target >= "
             << kTargetRatio << "x) ==\n"
             << label("frames") << std::setw(9) << ("level " + std::to_string(options.zstd_level))
-            << std::setw(12) << ("level " + std::to_string(options.fast_level)) << "\n";
+            << std::setw(12) << ("level " + std::to_string(options.fast_level))
+            << "   processor time: " << ("level " + std::to_string(options.zstd_level)) << std::setw(12)
+            << ("level " + std::to_string(options.fast_level)) << "\n";
   for (std::size_t k = 0; k < sets.size(); ++k) {
     std::cout << label(sets[k].name) << std::setw(8) << results[k].level_ratio << "x" << std::setw(11)
-              << results[k].fast_ratio << "x\n";
+              << results[k].fast_ratio << "x" << std::setw(24) << results[k].level_cpu_ratio << "x"
+              << std::setw(11) << results[k].fast_cpu_ratio << "x\n";
   }
   std::filesystem::remove(mcap_out);
   std::filesystem::remove(plain_out);
