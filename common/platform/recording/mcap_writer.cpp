@@ -18,7 +18,11 @@ using mcap::RecordBuilder;
 McapWriter::McapWriter(std::string path, McapWriterOptions options)
     : path_(std::move(path)), options_(std::move(options)) {
   check_zstd_level(options_.zstd_level);  // before the file exists
-  sink_ = std::make_unique<mcap::FileSink>(temp_path(), options_.durable_every_bytes, options_.direct_io);
+  // Direct I/O saves the processor the page-cache copy, which counts where zstd keeps it busy;
+  // uncompressed chunks come faster than one synchronous write at a time takes them to the disk,
+  // and the page cache's write-behind serves them better.
+  const bool direct = options_.direct_io && options_.zstd_level != 0;
+  sink_ = std::make_unique<mcap::FileSink>(temp_path(), options_.durable_every_bytes, direct);
   Bytes head(mcap::kMagic, mcap::kMagic + sizeof(mcap::kMagic));
   mcap::append_header(head, Header{options_.profile, options_.library});
   sink_->write(head);

@@ -39,8 +39,8 @@ struct McapWriterOptions {
   std::size_t chunks_in_flight = 4;              // chunks waiting to be compressed or written, at most
   std::uint64_t durable_every_bytes = 16 << 20;  // fdatasync on a thread of its own each time the file
                                                  // grew this much (mcap::FileSink); 0: only on close
-  bool direct_io = true;                         // chunks skip the page cache (O_DIRECT, file_sink.h)
-                                                 // where the file system takes it
+  bool direct_io = true;                         // compressed chunks skip the page cache (O_DIRECT,
+                                                 // file_sink.h) where the file system takes it
   std::string profile;                           // MCAP profile: "" (no well-known profile applies)
   std::string library = "naoloop";               // MCAP header: who wrote the file
 };
