@@ -26,6 +26,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -243,14 +244,16 @@ std::vector<OfflineResult> run_offline(const std::vector<DataSet>& sets,
   };
   const int workers = recording::McapWriterOptions{}.compression_threads;
   const auto time_zstd_alone = [&](const std::vector<std::vector<std::uint8_t>>& chunks, int level) {
+    // Each thread takes the next chunk left (not every other one), so that neither idles at the end
+    // while the other still has two chunks: the best two threads can do.
     return timed([&] {
+      std::atomic<std::size_t> next{0};
       std::vector<std::thread> threads;
       for (int t = 0; t < workers; ++t) {
-        threads.emplace_back([&, t] {
+        threads.emplace_back([&] {
           recording::ZstdChunkCompressor compressor(level);
           recording::ChunkBytes out;
-          for (std::size_t k = static_cast<std::size_t>(t); k < chunks.size();
-               k += static_cast<std::size_t>(workers))
+          for (std::size_t k = next++; k < chunks.size(); k = next++)
             compressor.compress(chunks[k].data(), chunks[k].size(), out);
         });
       }
