@@ -199,6 +199,120 @@ std::vector<std::vector<std::uint8_t>> load_video_frames(const std::string& path
   return frames;
 }
 
+// The payloads of `messages` to a plain file (write + fsync), as a baseline: wall seconds.
+double time_plain(const std::vector<Message>& messages, const std::string& path) {
+  std::filesystem::remove(path);  // as for the MCAP file: no freeing of an old file's blocks
+  const auto t0 = Clock::now();
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  for (const auto& m : messages) {
+    if (::write(fd, m.data.data(), m.data.size()) != static_cast<ssize_t>(m.data.size()))
+      std::perror("write");
+  }
+  ::fsync(fd);
+  ::close(fd);
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// zstd alone on `chunks` in memory on `workers` threads, each with its context as the writer's workers.
+// Each thread takes the next chunk left (not every other one), so that neither idles at the end
+// while the other still has two chunks: the best that many threads can do.
+Timing time_zstd_alone(const std::vector<std::vector<std::uint8_t>>& chunks, int level, int workers) {
+  return timed([&] {
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> threads;
+    for (int t = 0; t < workers; ++t) {
+      threads.emplace_back([&] {
+        recording::ZstdChunkCompressor compressor(level);
+        recording::ChunkBytes out;
+        for (std::size_t k = next++; k < chunks.size(); k = next++)
+          compressor.compress(chunks[k].data(), chunks[k].size(), out);
+      });
+    }
+    for (auto& t : threads) t.join();
+  });
+}
+
+// One MCAP line of the offline comparison and its timings.
+struct OfflineVariant {
+  OfflineVariant(std::string line_start, int zstd_level) : label(std::move(line_start)), level(zstd_level) {}
+  std::string label;  // the line's start, padded to line up
+  int level;
+  std::vector<double> seconds;
+  std::vector<double> cpu_seconds;
+  double file_mb = 0;
+  std::vector<double> zstd_alone_seconds;  // for zstd levels
+  std::vector<double> zstd_alone_cpu_seconds;
+};
+
+// One data set's offline runs.
+struct OfflineSet {
+  std::vector<std::vector<std::uint8_t>> chunks;  // the payloads as the writer's chunks hold them
+  double total_mb = 0;
+  std::vector<double> plain;
+  std::vector<OfflineVariant> variants;
+};
+
+OfflineSet prepare_offline_set(const DataSet& set, const BenchmarkOptions& options) {
+  OfflineSet run;
+  run.chunks.emplace_back();
+  std::uint64_t bytes = 0;
+  for (const auto& m : set.messages) {
+    if (run.chunks.back().size() >= recording::McapWriterOptions{}.chunk_size_bytes)
+      run.chunks.emplace_back();
+    run.chunks.back().insert(run.chunks.back().end(), m.data.begin(), m.data.end());
+    bytes += m.data.size();
+  }
+  run.total_mb = static_cast<double>(bytes) / 1e6;
+  run.variants = {
+      {label("MCAP, zstd level " + std::to_string(options.zstd_level) + " chunks:"), options.zstd_level},
+      {label("MCAP, zstd level " + std::to_string(options.fast_level) + " chunks:"), options.fast_level},
+      {label("MCAP, uncompressed chunks:"), 0}};
+  return run;
+}
+
+// Prints one data set's lines and returns its ratios to zstd alone.
+OfflineResult report_offline_set(const DataSet& set, const OfflineSet& run, int repetitions, int workers,
+                                 const BenchmarkOptions& options) {
+  const double plain_s = median(run.plain);
+  std::cout << "== offline, " << set.name << ": " << set.messages.size() << " messages, " << run.total_mb
+            << " MB, median of " << repetitions << " ==\n"
+            << label("plain file (write + fsync):") << run.total_mb / plain_s << " MB/s\n";
+  OfflineResult result;
+  for (const auto& v : run.variants) {
+    const double s = median(v.seconds);
+    std::cout << v.label << run.total_mb / s << " MB/s  (" << plain_s / s << "x the plain file)  compression "
+              << run.total_mb / v.file_mb << "x\n";
+    if (v.level == 0) continue;
+    const double alone_s = median(v.zstd_alone_seconds);
+    const double cpu_ratio = median(v.zstd_alone_cpu_seconds) / median(v.cpu_seconds);
+    std::cout << label("  zstd level " + std::to_string(v.level) + " alone, " + std::to_string(workers) +
+                       " threads:")
+              << run.total_mb / alone_s << " MB/s  (the MCAP writer reaches " << alone_s / s
+              << "x of it; in processor time " << cpu_ratio << "x)\n";
+    (v.level == options.zstd_level ? result.level_ratio : result.fast_ratio) = alone_s / s;
+    (v.level == options.zstd_level ? result.level_cpu_ratio : result.fast_cpu_ratio) = cpu_ratio;
+  }
+  result.level_mb_s = run.total_mb / median(run.variants.front().seconds);
+  return result;
+}
+
+// Wall time is the target's measure; processor time (zstd alone's over the writer's) shows what the
+// writer costs beyond zstd whatever else runs on the machine, which moves the wall-time figures.
+void print_ratio_table(const std::vector<DataSet>& sets, const std::vector<OfflineResult>& results,
+                       const BenchmarkOptions& options) {
+  std::cout << "== the MCAP writer against zstd alone on the same chunks and threads (target >= "
+            << kTargetRatio << "x) ==\n"
+            << label("frames") << std::setw(9) << ("level " + std::to_string(options.zstd_level))
+            << std::setw(12) << ("level " + std::to_string(options.fast_level))
+            << "   processor time: " << ("level " + std::to_string(options.zstd_level)) << std::setw(12)
+            << ("level " + std::to_string(options.fast_level)) << "\n";
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    std::cout << label(sets[k].name) << std::setw(8) << results[k].level_ratio << "x" << std::setw(11)
+              << results[k].fast_ratio << "x" << std::setw(24) << results[k].level_cpu_ratio << "x"
+              << std::setw(11) << results[k].fast_cpu_ratio << "x\n";
+  }
+}
+
 // The offline comparison for each data set, the sets interleaved round by round so that each
 // line sees the same machine: the MCAP writer at the two zstd levels and uncompressed against a
 // plain file of the payloads, and zstd alone on the same chunks in memory on as many threads as
@@ -230,82 +344,22 @@ std::vector<OfflineResult> run_offline(const std::vector<DataSet>& sets,
       w.close();
     });
   };
-  const auto time_plain = [&](const std::vector<Message>& messages) {
-    std::filesystem::remove(plain_out);
-    const auto t0 = Clock::now();
-    const int fd = ::open(plain_out.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    for (const auto& m : messages) {
-      if (::write(fd, m.data.data(), m.data.size()) != static_cast<ssize_t>(m.data.size()))
-        std::perror("write");
-    }
-    ::fsync(fd);
-    ::close(fd);
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  };
   const int workers = recording::McapWriterOptions{}.compression_threads;
-  const auto time_zstd_alone = [&](const std::vector<std::vector<std::uint8_t>>& chunks, int level) {
-    // Each thread takes the next chunk left (not every other one), so that neither idles at the end
-    // while the other still has two chunks: the best two threads can do.
-    return timed([&] {
-      std::atomic<std::size_t> next{0};
-      std::vector<std::thread> threads;
-      for (int t = 0; t < workers; ++t) {
-        threads.emplace_back([&] {
-          recording::ZstdChunkCompressor compressor(level);
-          recording::ChunkBytes out;
-          for (std::size_t k = next++; k < chunks.size(); k = next++)
-            compressor.compress(chunks[k].data(), chunks[k].size(), out);
-        });
-      }
-      for (auto& t : threads) t.join();
-    });
-  };
-  struct Variant {
-    Variant(std::string line_start, int zstd_level) : label(std::move(line_start)), level(zstd_level) {}
-    std::string label;  // the line's start, padded to line up
-    int level;
-    std::vector<double> seconds;
-    std::vector<double> cpu_seconds;
-    double file_mb = 0;
-    std::vector<double> zstd_alone_seconds;  // for zstd levels
-    std::vector<double> zstd_alone_cpu_seconds;
-  };
-  struct SetRun {
-    std::vector<std::vector<std::uint8_t>> chunks;  // the payloads as the writer's chunks hold them
-    double total_mb = 0;
-    std::vector<double> plain;
-    std::vector<Variant> variants;
-  };
-  std::vector<SetRun> runs(sets.size());
-  for (std::size_t k = 0; k < sets.size(); ++k) {
-    auto& run = runs[k];
-    run.chunks.emplace_back();
-    std::uint64_t bytes = 0;
-    for (const auto& m : sets[k].messages) {
-      if (run.chunks.back().size() >= recording::McapWriterOptions{}.chunk_size_bytes)
-        run.chunks.emplace_back();
-      run.chunks.back().insert(run.chunks.back().end(), m.data.begin(), m.data.end());
-      bytes += m.data.size();
-    }
-    run.total_mb = static_cast<double>(bytes) / 1e6;
-    run.variants = {
-        {label("MCAP, zstd level " + std::to_string(options.zstd_level) + " chunks:"), options.zstd_level},
-        {label("MCAP, zstd level " + std::to_string(options.fast_level) + " chunks:"), options.fast_level},
-        {label("MCAP, uncompressed chunks:"), 0}};
-  }
+  std::vector<OfflineSet> runs;
+  for (const auto& set : sets) runs.push_back(prepare_offline_set(set, options));
   const int repetitions = options.quick ? 1 : 3;
   const double load_before = load_average();
   for (int i = 0; i < repetitions; ++i) {
     for (std::size_t k = 0; k < sets.size(); ++k) {
       auto& run = runs[k];
-      run.plain.push_back(time_plain(sets[k].messages));
+      run.plain.push_back(time_plain(sets[k].messages, plain_out));
       for (auto& v : run.variants) {
         const Timing mcap = time_mcap(sets[k].messages, v.level);
         v.seconds.push_back(mcap.wall_s);
         v.cpu_seconds.push_back(mcap.cpu_s);
         v.file_mb = static_cast<double>(std::filesystem::file_size(mcap_out)) / 1e6;
         if (v.level == 0) continue;
-        const Timing alone = time_zstd_alone(run.chunks, v.level);
+        const Timing alone = time_zstd_alone(run.chunks, v.level, workers);
         v.zstd_alone_seconds.push_back(alone.wall_s);
         v.zstd_alone_cpu_seconds.push_back(alone.cpu_s);
       }
@@ -313,45 +367,11 @@ std::vector<OfflineResult> run_offline(const std::vector<DataSet>& sets,
   }
   std::cout << "(load average " << load_before << " before the offline runs, " << load_average()
             << " after, on " << std::thread::hardware_concurrency() << " processors)\n";
-
   std::vector<OfflineResult> results;
   for (std::size_t k = 0; k < sets.size(); ++k) {
-    const auto& run = runs[k];
-    const double plain_s = median(run.plain);
-    std::cout << "== offline, " << sets[k].name << ": " << sets[k].messages.size() << " messages, "
-              << run.total_mb << " MB, median of " << repetitions << " ==\n"
-              << label("plain file (write + fsync):") << run.total_mb / plain_s << " MB/s\n";
-    OfflineResult result;
-    for (const auto& v : run.variants) {
-      const double s = median(v.seconds);
-      std::cout << v.label << run.total_mb / s << " MB/s  (" << plain_s / s
-                << "x the plain file)  compression " << run.total_mb / v.file_mb << "x\n";
-      if (v.level == 0) continue;
-      const double alone_s = median(v.zstd_alone_seconds);
-      const double cpu_ratio = median(v.zstd_alone_cpu_seconds) / median(v.cpu_seconds);
-      std::cout << label("  zstd level " + std::to_string(v.level) + " alone, " + std::to_string(workers) +
-                         " threads:")
-                << run.total_mb / alone_s << " MB/s  (the MCAP writer reaches " << alone_s / s
-                << "x of it; in processor time " << cpu_ratio << "x)\n";
-      (v.level == options.zstd_level ? result.level_ratio : result.fast_ratio) = alone_s / s;
-      (v.level == options.zstd_level ? result.level_cpu_ratio : result.fast_cpu_ratio) = cpu_ratio;
-    }
-    result.level_mb_s = run.total_mb / median(run.variants.front().seconds);
-    results.push_back(result);
+    results.push_back(report_offline_set(sets[k], runs[k], repetitions, workers, options));
   }
-  // Wall time is the target's measure; processor time (zstd alone's over the writer's) shows what the
-  // writer costs beyond zstd whatever else runs on the machine, which moves the wall-time figures.
-  std::cout << "== the MCAP writer against zstd alone on the same chunks and threads (target >= "
-            << kTargetRatio << "x) ==\n"
-            << label("frames") << std::setw(9) << ("level " + std::to_string(options.zstd_level))
-            << std::setw(12) << ("level " + std::to_string(options.fast_level))
-            << "   processor time: " << ("level " + std::to_string(options.zstd_level)) << std::setw(12)
-            << ("level " + std::to_string(options.fast_level)) << "\n";
-  for (std::size_t k = 0; k < sets.size(); ++k) {
-    std::cout << label(sets[k].name) << std::setw(8) << results[k].level_ratio << "x" << std::setw(11)
-              << results[k].fast_ratio << "x" << std::setw(24) << results[k].level_cpu_ratio << "x"
-              << std::setw(11) << results[k].fast_cpu_ratio << "x\n";
-  }
+  print_ratio_table(sets, results, options);
   std::filesystem::remove(mcap_out);
   std::filesystem::remove(plain_out);
   return results;
