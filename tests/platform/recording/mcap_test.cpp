@@ -2,6 +2,7 @@
 // recovery of files cut short, the IDL schema text, typed decoding; and the independent Node
 // checker on a file holding every project type.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <regex>
 
 #include "platform/recording/cdr_decode.h"
+#include "platform/recording/file_sink.h"
 #include "platform/recording/idl_schema.h"
 #include "platform/recording/mcap_format.h"
 #include "platform/recording/mcap_reader.h"
@@ -326,6 +328,26 @@ TEST(McapFormat, AnEmptyWriteKeepsTheRunningCrc) {
   sink.write(std::vector<std::uint8_t>{});
   EXPECT_EQ(sink.crc(), crc);
   sink.sync_and_close();
+}
+
+// The CRC-32 is zlib's, MCAP's: for every length around the widths a folding CRC works in (16, 64 and
+// 256 bytes), from unaligned starts, and continued from a CRC of the bytes before.
+TEST(McapFormat, TheCrcIsZlibsForEveryLengthStartAndContinuation) {
+  std::mt19937 random(7);
+  std::vector<std::uint8_t> bytes(3 * 4096 + 64);
+  for (auto& b : bytes) b = static_cast<std::uint8_t>(random());
+  const auto zlib = [&](std::size_t from, std::size_t size) {
+    return static_cast<std::uint32_t>(::crc32(0, bytes.data() + from, static_cast<uInt>(size)));
+  };
+  for (std::size_t size = 0; size <= 1100; ++size) {
+    const std::size_t from = size % 61;
+    ASSERT_EQ(recording::mcap::crc32(0, bytes.data() + from, size), zlib(from, size)) << size;
+  }
+  for (const std::size_t size : {4095u, 4096u, 4097u, 3 * 4096u + 63}) {
+    ASSERT_EQ(recording::mcap::crc32(0, bytes.data() + 1, size - 1), zlib(1, size - 1)) << size;
+    const std::uint32_t head = recording::mcap::crc32(0, bytes.data(), 1000);
+    EXPECT_EQ(recording::mcap::crc32(head, bytes.data() + 1000, size - 1000), zlib(0, size)) << size;
+  }
 }
 
 // A corrupt chunk in the middle (its records, or its length so that its end is lost) costs that
@@ -646,6 +668,54 @@ TEST(McapWriter, ChunksCompressedOnWorkerThreadsMakeTheSameFileAsOneThread) {
   r.for_each_message({}, [&](const MessageView& m) { EXPECT_EQ(m.sequence, sequence++); });
   EXPECT_EQ(sequence, 2000u);
   EXPECT_EQ(read_bytes(pipelined_path), read_bytes(inline_path));
+}
+
+// Chunks of camera-sized messages (300 KB and more: the sink writes them with direct I/O where the
+// file system takes it) make the same file as through the page cache, and after a flush the .part
+// file recovers every message while the writer runs on, as a kill -9 would leave it.
+TEST(McapWriter, DirectIoMakesTheSameFileAndKeepsEveryChunkInThePartFile) {
+  ScratchDir dir("direct-io");
+  std::mt19937 random(5);
+  std::vector<std::vector<std::uint8_t>> images;
+  for (int i = 0; i < 9; ++i) {
+    std::vector<std::uint8_t> image(300'000 + static_cast<std::size_t>(i) * 1237);
+    for (auto& b : image) b = static_cast<std::uint8_t>(random() % 32);
+    images.push_back(std::move(image));
+  }
+  std::vector<std::vector<std::uint8_t>> files;
+  for (const bool direct : {true, false}) {
+    McapWriterOptions options;
+    options.chunk_size_bytes = 700 << 10;  // about two images a chunk
+    options.direct_io = direct;
+    const std::string path = dir.file(direct ? "direct.mcap" : "buffered.mcap");
+    McapWriter w(path, options);
+    const auto schema =
+        w.add_schema("test::Image", "omgidl", "module test { struct Image { sequence<octet> d; }; };");
+    const auto camera = w.add_channel(schema, "image", "cdr", {});
+    for (std::size_t i = 0; i < images.size(); ++i) {
+      if (i == 4) w.add_channel(schema, "image2", "cdr", {});  // a small record between chunks
+      w.write(camera, static_cast<std::uint32_t>(i), 1000 + i, 1000 + i, images[i].data(), images[i].size());
+      if (i == 6) {
+        w.flush();
+        const std::string copy = dir.file(direct ? "killed-direct.mcap.part" : "killed-buffered.mcap.part");
+        test::fs::copy_file(path + ".part", copy);
+        const auto report = recording::recover(copy, copy + ".mcap");
+        EXPECT_EQ(report.messages, 7u) << (direct ? "direct" : "buffered");
+      }
+    }
+    w.close();
+    const McapReader r(path);
+    EXPECT_TRUE(r.verify().ok());
+    std::size_t i = 0;
+    r.for_each_message({}, [&](const MessageView& m) {
+      ASSERT_LT(i, images.size());
+      EXPECT_EQ(std::vector<std::uint8_t>(m.data, m.data + m.size), images[i]) << "image " << i;
+      ++i;
+    });
+    EXPECT_EQ(i, images.size());
+    files.push_back(read_bytes(path));
+  }
+  EXPECT_EQ(files[0], files[1]);
 }
 
 // A camera-like image: a smooth scene with sensor noise, Y and UV bytes interleaved (YUV422).
