@@ -9,7 +9,6 @@
 #include <random>
 #include <stdexcept>
 
-#include "calibration/vision/yuv422.h"
 #include "platform/config/yaml_fields.h"
 #include "platform/util/angles.h"
 #include "platform/util/config_dir.h"
@@ -62,19 +61,6 @@ double area_in_box(const Poly& q, double a0, double a1, double b0, double b1) {
   clip_halfplane(t2, 0.0, 1.0, -b0, &t1);
   clip_halfplane(t1, 0.0, -1.0, b1, &t2);
   return poly_area(t2);
-}
-
-cv::Vec3f to_linear_bgr(const Rgb& c, double gamma) {
-  const auto lin = [gamma](double v) {
-    return static_cast<float>(std::pow(std::clamp(v / 255.0, 0.0, 1.0), gamma));
-  };
-  return {lin(c.b), lin(c.g), lin(c.r)};
-}
-
-cv::Vec3f desaturate(const cv::Vec3f& c, double s) {
-  const float grey = (c[0] + c[1] + c[2]) / 3.0f;
-  const float k = static_cast<float>(s);
-  return {grey + k * (c[0] - grey), grey + k * (c[1] - grey), grey + k * (c[2] - grey)};
 }
 
 // A convex polygon as inward half-planes (unit normals), for coverage tests.
@@ -144,59 +130,16 @@ double region_coverage(const ConvexRegion& r, int u, int v) {
   return poly_area(a);
 }
 
-double draw(std::mt19937_64& rng, const Range& r) {
-  if (r.max <= r.min) return r.min;
-  return std::uniform_real_distribution<double>(r.min, r.max)(rng);
-}
-
-// A number or [min, max] inside `bounds`.
-void read_range(const config::Fields& f, const std::string& key, const config::Range& bounds, Range* r) {
-  if (!f.has(key)) return;
-  if (f.node()[key].IsScalar()) {
-    r->min = r->max = f.number(key, bounds);
-    return;
-  }
-  const std::vector<double> v = f.numbers(key, 2, 2, bounds);
-  if (!(v[0] <= v[1])) throw f.error(key, "must be [min, max] with min <= max");
-  r->min = v[0];
-  r->max = v[1];
-}
-
 }  // namespace
 
 RenderSettings RenderSettings::ideal() {
   RenderSettings s;
-  s.exposure = {1.0, 1.0};
-  s.white_balance_jitter = 0.0;
-  s.saturation = {1.0, 1.0};
-  s.illumination_gradient = {0.0, 0.0};
-  s.vignetting = {0.0, 0.0};
-  s.blur_sigma_px = {0.0, 0.0};
-  s.read_noise_dn = {0.0, 0.0};
-  s.shot_noise_dn2_per_dn = 0.0;
-  s.gamma = 1.0;
-  s.yuv422 = false;
+  static_cast<SensorSettings&>(s) = SensorSettings::ideal();
   return s;
 }
 
 void RenderSettings::validate() const {
-  const auto check = [](const Range& r, double lo, double hi, const char* name) {
-    if (!(r.min >= lo && r.max <= hi && r.min <= r.max)) {
-      throw std::invalid_argument(std::string("render setting '") + name + "' out of range");
-    }
-  };
-  check(exposure, 0.01, 100.0, "exposure");
-  check(saturation, 0.0, 1.0, "saturation");
-  check(illumination_gradient, 0.0, 0.9, "illumination_gradient");
-  check(vignetting, 0.0, 0.95, "vignetting");
-  check(blur_sigma_px, 0.0, 20.0, "blur_sigma_px");
-  check(read_noise_dn, 0.0, 100.0, "read_noise_dn");
-  if (!(white_balance_jitter >= 0.0 && white_balance_jitter < 0.9)) {
-    throw std::invalid_argument("render setting 'white_balance_jitter' out of range");
-  }
-  if (!(shot_noise_dn2_per_dn >= 0.0))
-    throw std::invalid_argument("render setting 'shot_noise_dn2_per_dn' < 0");
-  if (!(gamma >= 0.2 && gamma <= 5.0)) throw std::invalid_argument("render setting 'gamma' out of range");
+  SensorSettings::validate();
   if (!(carpet_radius_m > 0.0))
     throw std::invalid_argument("render setting 'carpet_radius_m' must be positive");
   if (!(random_occluder_probability >= 0.0 && random_occluder_probability <= 1.0)) {
@@ -206,23 +149,12 @@ void RenderSettings::validate() const {
 
 RenderSettings load_render_settings(const std::string& path) {
   const config::Fields root = config::YamlFile::load(path).root();
-  root.allow_only({"exposure", "white_balance_jitter", "saturation", "illumination_gradient", "vignetting",
-                   "blur_sigma_px", "read_noise_dn", "shot_noise_dn2_per_dn", "gamma", "yuv422",
-                   "random_occluder_probability", "carpet_radius_m", "background_rgb"});
+  std::vector<std::string> keys = sensor_setting_keys();
+  keys.insert(keys.end(), {"random_occluder_probability", "carpet_radius_m", "background_rgb"});
+  root.allow_only(keys);
   using config::Range;
   RenderSettings s;
-  read_range(root, "exposure", Range::closed(0.01, 100.0), &s.exposure);
-  read_range(root, "saturation", Range::closed(0.0, 1.0), &s.saturation);
-  read_range(root, "illumination_gradient", Range::closed(0.0, 0.9), &s.illumination_gradient);
-  read_range(root, "vignetting", Range::closed(0.0, 0.95), &s.vignetting);
-  read_range(root, "blur_sigma_px", Range::closed(0.0, 20.0), &s.blur_sigma_px);
-  read_range(root, "read_noise_dn", Range::closed(0.0, 100.0), &s.read_noise_dn);
-  s.white_balance_jitter =
-      root.number_or("white_balance_jitter", s.white_balance_jitter, {0.0, 0.9, false, true});
-  s.shot_noise_dn2_per_dn =
-      root.number_or("shot_noise_dn2_per_dn", s.shot_noise_dn2_per_dn, Range::closed(0.0, 100.0));
-  s.gamma = root.number_or("gamma", s.gamma, Range::closed(0.2, 5.0));
-  s.yuv422 = root.flag_or("yuv422", s.yuv422);
+  read_sensor_settings(root, &s);
   s.carpet_radius_m = root.number_or("carpet_radius_m", s.carpet_radius_m, Range::positive(1000.0));
   s.random_occluder_probability =
       root.number_or("random_occluder_probability", s.random_occluder_probability, Range::closed(0.0, 1.0));
@@ -287,26 +219,6 @@ struct Labels {
 Labels labels_of(const Checkerboard& board) {
   const int n_sq = board.squares_x * board.squares_y;
   return {n_sq, n_sq + 1, n_sq + 2};
-}
-
-// The frame's random draws, in the order they take values from the seed's stream; the ones the
-// frame reports go to `out`, the others are returned.
-struct Lighting {
-  double wb_r, wb_b, gradient, gradient_angle;
-};
-
-Lighting draw_lighting(std::mt19937_64& rng, const RenderSettings& s, int w, RenderedFrame& out) {
-  Lighting l;
-  out.exposure = draw(rng, s.exposure);
-  l.wb_r = 1.0 + std::uniform_real_distribution<double>(-1.0, 1.0)(rng) * s.white_balance_jitter;
-  l.wb_b = 1.0 + std::uniform_real_distribution<double>(-1.0, 1.0)(rng) * s.white_balance_jitter;
-  out.saturation = draw(rng, s.saturation);
-  l.gradient = draw(rng, s.illumination_gradient);
-  l.gradient_angle = std::uniform_real_distribution<double>(0.0, 2.0 * kPi)(rng);
-  out.vignetting = draw(rng, s.vignetting);
-  out.blur_sigma_px = draw(rng, s.blur_sigma_px) * w / 640.0;
-  out.read_noise_dn = draw(rng, s.read_noise_dn);
-  return l;
 }
 
 // Colour table in linear light: squares, then carpet, far ground, sky.
@@ -564,70 +476,23 @@ std::vector<bool> corner_visibility(const std::vector<cv::Point2d>& corners_px,
   return visible;
 }
 
-// Illumination, white balance, gamma, noise and quantisation, per pixel: the 8-bit image.
-cv::Mat expose(const cv::Mat& linear, const RenderSettings& s, const RenderedFrame& frame, const Lighting& l,
-               std::uint64_t seed) {
-  const int w = linear.cols, h = linear.rows;
-  constexpr int kLut = 4096;
-  std::vector<float> lut(kLut + 2);
-  for (int k = 0; k <= kLut + 1; ++k) {
-    lut[static_cast<std::size_t>(k)] =
-        static_cast<float>(255.0 * std::pow(std::min(1.0, static_cast<double>(k) / kLut), 1.0 / s.gamma));
-  }
-  cv::Mat noise(1, w, CV_32FC3);
-  cv::RNG cvrng(seed * 0x9E3779B97F4A7C15ULL + 0x2545F4914F6CDD1DULL);
-  const float gain[3] = {static_cast<float>(frame.exposure * l.wb_b), static_cast<float>(frame.exposure),
-                         static_cast<float>(frame.exposure * l.wb_r)};
-  const double half_diag = 0.5 * std::hypot(w, h);
-  const double gdx = std::cos(l.gradient_angle) * l.gradient / half_diag;
-  const double gdy = std::sin(l.gradient_angle) * l.gradient / half_diag;
-  const float read2 = static_cast<float>(frame.read_noise_dn * frame.read_noise_dn);
-  const float shot = static_cast<float>(s.shot_noise_dn2_per_dn);
-  const bool linear_lut = std::abs(s.gamma - 1.0) < 1e-12;
-  cv::Mat bgr(h, w, CV_8UC3);
-  for (int v = 0; v < h; ++v) {
-    const auto* px = linear.ptr<cv::Vec3f>(v);
-    cvrng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
-    const auto* nz = noise.ptr<cv::Vec3f>(0);
-    auto* o = bgr.ptr<cv::Vec3b>(v);
-    const double dy = v - 0.5 * (h - 1);
-    for (int u = 0; u < w; ++u) {
-      const double dx = u - 0.5 * (w - 1);
-      const double r2 = (dx * dx + dy * dy) / (half_diag * half_diag);
-      const float field = static_cast<float>((1.0 + gdx * dx + gdy * dy) * (1.0 - frame.vignetting * r2));
-      for (int ch = 0; ch < 3; ++ch) {
-        const float lin = std::clamp(px[u][ch] * gain[ch] * field, 0.0f, 1.0f);
-        float dn;
-        if (linear_lut) {
-          dn = 255.0f * lin;
-        } else {
-          const float x = lin * kLut;
-          const int k = static_cast<int>(x);
-          const float t = x - static_cast<float>(k);
-          dn = lut[static_cast<std::size_t>(k)] +
-               t * (lut[static_cast<std::size_t>(k + 1)] - lut[static_cast<std::size_t>(k)]);
-        }
-        if (read2 > 0.0f || shot > 0.0f) dn += std::sqrt(read2 + shot * dn) * nz[u][ch];
-        o[u][ch] = cv::saturate_cast<uchar>(dn);
-      }
-    }
-  }
-  return bgr;
-}
-
 }  // namespace
 
 RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings& s,
                                     std::uint64_t seed) const {
   s.validate();
   const int w = camera_.width_px, h = camera_.height_px;
-  if (s.yuv422 && w % 2 != 0) throw std::invalid_argument("render: YUV422 needs an even image width");
   if (!(pose.camera_centre_feet().z > 1e-6))
     throw std::invalid_argument("render: the camera must be above the ground (z > 0 in the feet frame)");
 
   std::mt19937_64 rng(seed);
   RenderedFrame out;
-  const Lighting lighting = draw_lighting(rng, s, w, out);
+  const SensorDraw sensor = draw_sensor(rng, s, w);
+  out.exposure = sensor.exposure;
+  out.saturation = sensor.saturation;
+  out.blur_sigma_px = sensor.blur_sigma_px;
+  out.read_noise_dn = sensor.read_noise_dn;
+  out.vignetting = sensor.vignetting;
 
   // The board, carpet and background by exact area integrals.
   const std::vector<cv::Vec3f> colour = colour_table(board_, s, out.saturation);
@@ -644,14 +509,8 @@ RenderedFrame BoardRenderer::render(const BoardPose& pose, const RenderSettings&
   const std::vector<ConvexRegion> regions = paint_occluders(linear, out.occluders, s.gamma);
   out.corner_visible = corner_visibility(out.corners_px, regions, w, h);
 
-  // Lens blur in linear light.
-  if (out.blur_sigma_px > 0.02) {
-    cv::GaussianBlur(linear, linear, cv::Size(0, 0), out.blur_sigma_px, out.blur_sigma_px,
-                     cv::BORDER_REFLECT);
-  }
-
-  out.bgr = expose(linear, s, out, lighting, seed);
-  if (s.yuv422) out.bgr = yuyv_to_bgr(bgr_to_yuyv(out.bgr));
+  // Lens blur in linear light, then the sensor (sensor_model.h).
+  out.bgr = sensor_image(linear, s, sensor, seed);
   return out;
 }
 

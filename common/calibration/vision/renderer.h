@@ -22,6 +22,7 @@
 
 #include "calibration/vision/board.h"
 #include "calibration/vision/camera_model.h"
+#include "calibration/vision/sensor_model.h"
 
 namespace naoloop::vision {
 
@@ -31,26 +32,11 @@ struct Occluder {
   Rgb colour{200, 200, 200};
 };
 
-// A closed interval a per-frame value is drawn from uniformly.
-struct Range {
-  double min = 0.0;
-  double max = 0.0;
-};
-
-// How a frame looks. Ranges are drawn once per frame from the seed; set min == max to fix a value.
-struct RenderSettings {
+// How a frame looks: the sensor's settings (sensor_model.h: exposure, blur, noise, gamma, YUV422;
+// the board's colours are what `saturation` pulls towards grey) and the scene's.
+struct RenderSettings : SensorSettings {
   Rgb background{175, 175, 170};             // above the horizon and beyond the carpet
   double carpet_radius_m = 6.0;              // carpet extent around the marker origin
-  Range exposure{0.8, 1.2};                  // linear-light gain
-  double white_balance_jitter = 0.08;        // red and blue gains drawn from [1 - j, 1 + j]
-  Range saturation{0.75, 1.0};               // board colours pulled towards grey (1: as configured)
-  Range illumination_gradient{0.0, 0.15};    // brightness change from image centre to corner (fraction)
-  Range vignetting{0.0, 0.3};                // brightness lost at the image corners (fraction)
-  Range blur_sigma_px{0.35, 0.8};            // Gaussian lens blur at 640 px width (scales with width)
-  Range read_noise_dn{1.0, 2.5};             // Gaussian noise sigma, 8-bit DN
-  double shot_noise_dn2_per_dn = 0.015;      // signal-dependent noise variance, DN^2 per DN
-  double gamma = 2.2;                        // encoding gamma (config colours are gamma encoded); 1: linear
-  bool yuv422 = true;                        // pass the image through YUYV (chroma shared by pixel pairs)
   double random_occluder_probability = 0.0;  // chance of one random occluder over the board
   std::vector<Occluder> occluders;           // always drawn
 
