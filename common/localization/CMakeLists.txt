@@ -3,5 +3,6 @@
 add_subdirectory(field)
 add_subdirectory(percepts)
 add_subdirectory(percept_sim)
+add_subdirectory(field_render)
 add_subdirectory(amcl)
 add_subdirectory(localization_bench)
