@@ -29,7 +29,7 @@ namespace naoloop::field_render {
 struct TruthSettings {
   double margin_px = 2.0;
   double line_step_m = 0.1;
-  double min_circle_fraction = 0.25;
+  double min_circle_fraction = 0.15;  // about the arc a detector needs (1 rad)
 };
 
 struct TrueFeature {

@@ -10,5 +10,6 @@ namespace naoloop::cli {
 void add_localization_commands(CLI::App& app, int& exit_code);
 
 void add_bench_localization_command(CLI::App& app, int& exit_code);  // cmd_bench_localization.cpp
+void add_bench_features_command(CLI::App& app, int& exit_code);      // cmd_bench_features.cpp
 
 }  // namespace naoloop::cli

@@ -1,0 +1,4 @@
+naoloop_test(localization_field_features_tests
+  SOURCES field_feature_detector_test.cpp
+  LIBS naoloop_field_features naoloop_field_render naoloop_util LABELS unit localization)
+target_include_directories(localization_field_features_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../field_render)
