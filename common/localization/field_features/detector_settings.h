@@ -17,9 +17,9 @@ struct LinePointSettings {
   int scan_step_px = 4;          // spacing of the vertical and the horizontal scanlines
   double max_range_m = 6.0;      // points farther away are not taken (a pixel there spans ~10 cm)
   double min_width_ratio = 0.3;  // a run's width against the line's expected 50 mm in pixels
-  double max_width_ratio = 2.8;
-  double slack_px = 2.0;  // blur widens a run by about this much
-  int green_gap_px = 4;   // green must follow a run within this many pixels on both sides
+  double max_width_ratio = 1.7;  // either scan direction crosses a line within 45 deg (1.41), a post is 2
+  double slack_px = 2.0;         // blur widens a run by about this much
+  int green_gap_px = 4;          // green must follow a run within this many pixels on both sides
 };
 
 struct LineFitSettings {
