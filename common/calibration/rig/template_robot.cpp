@@ -113,24 +113,23 @@ double gravity_load(std::size_t wire, double torso_roll, double torso_pitch, dou
 
 }  // namespace
 
+calibration::ParamVector draw_hidden_parameters(std::uint64_t seed, const TemplateRobotOptions& options) {
+  std::mt19937_64 rng(seed ^ 0x5bd1e995ULL);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  calibration::ParamVector p{};
+  for (int i = 0; i < calibration::kNumParams; ++i) {
+    if (i == calibration::kRHipYawPitchDelta) continue;  // one rigid linkage by default
+    const double range = calibration::is_camera_param(i) ? options.camera_offset_range_rad
+                         : calibration::is_imu_param(i)  ? options.imu_offset_range_rad
+                                                         : options.joint_offset_range_rad;
+    p[i] = range * u(rng);
+  }
+  return p;
+}
+
 TemplateRobot::TemplateRobot(const kinematics::NaoModel& model, const kinematics::FeetPlacement& feet,
                              std::uint64_t seed, const TemplateRobotOptions& options)
-    : TemplateRobot(
-          model, feet,
-          [&] {
-            std::mt19937_64 rng(seed ^ 0x5bd1e995ULL);
-            std::uniform_real_distribution<double> u(-1.0, 1.0);
-            calibration::ParamVector p{};
-            for (int i = 0; i < calibration::kNumParams; ++i) {
-              if (i == calibration::kRHipYawPitchDelta) continue;  // one rigid linkage by default
-              const double range = calibration::is_camera_param(i) ? options.camera_offset_range_rad
-                                   : calibration::is_imu_param(i)  ? options.imu_offset_range_rad
-                                                                   : options.joint_offset_range_rad;
-              p[i] = range * u(rng);
-            }
-            return p;
-          }(),
-          seed, options) {}
+    : TemplateRobot(model, feet, draw_hidden_parameters(seed, options), seed, options) {}
 
 TemplateRobot::TemplateRobot(const kinematics::NaoModel& model, const kinematics::FeetPlacement& feet,
                              const calibration::ParamVector& hidden_rad, std::uint64_t seed,

@@ -49,6 +49,11 @@ struct TemplateRobotOptions {
   double imu_offset_range_rad = 0.0175;    // 1 deg
 };
 
+// The hidden calibration parameters a seed gives a simulated robot (uniform in +-range per
+// parameter, the right HipYawPitch delta 0): the template robot's, and those of any other simulated
+// NAO that should be the same robot (the physics backend's cameras).
+calibration::ParamVector draw_hidden_parameters(std::uint64_t seed, const TemplateRobotOptions& options = {});
+
 class TemplateRobot {
  public:
   // Hidden parameters drawn from `seed`.

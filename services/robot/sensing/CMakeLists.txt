@@ -22,9 +22,11 @@ target_compile_options(naoloop_sensing_app PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(naoloop_sensing_app PUBLIC naoloop_sensing_sim)
 
 # physics: a MuJoCo NAO.
-add_library(naoloop_sensing_physics STATIC physics_backend.cpp truth_summary.cpp)
+# Its cameras see the SPL field (the field renderer), through the template rig's hidden offsets.
+add_library(naoloop_sensing_physics STATIC physics_backend.cpp truth_summary.cpp field_camera.cpp)
 target_compile_options(naoloop_sensing_physics PRIVATE ${NAOLOOP_WARNINGS})
-target_link_libraries(naoloop_sensing_physics PUBLIC naoloop_sensing_core naoloop_physics)
+target_link_libraries(naoloop_sensing_physics PUBLIC naoloop_sensing_sim naoloop_physics naoloop_field_render
+                      naoloop_rig naoloop_kinematics)
 target_link_libraries(naoloop_sensing_app PUBLIC naoloop_sensing_physics)
 target_compile_definitions(naoloop_sensing_app PUBLIC NAOLOOP_HAVE_PHYSICS)
 

@@ -28,6 +28,7 @@ struct SensingFlags {
   double rate_hz = 0.0;
   std::string clock = "realtime";
   int rt_priority = 0;
+  std::vector<double> field_start{-3.0, 0.0, 0.0};  // physics.field_start
   CLI::Option* robot = nullptr;
   CLI::Option* socket = nullptr;
   CLI::Option* rate = nullptr;
@@ -69,6 +70,14 @@ void add_physics_options(CLI::App& app, SensingFlags& f) {
                    ->check(CLI::Range(0, 99));
   f.stats = app.add_option("--loop-stats-out", f.config.loop_stats_out,
                            "physics: write latency, missed cycles and jitter as JSON at exit");
+  app.add_option("--field-image-rate-hz", f.config.physics.field_image_rate_hz,
+                 "physics: camera images of the SPL field per second per camera (0: none; --image-width, "
+                 "--image-height, --image-encoding apply)")
+      ->check(CLI::Range(0.0, 30.0));
+  app.add_option("--field-start", f.field_start,
+                 "physics: where the robot starts on the field: x_m y_m theta_rad (field frame)")
+      ->expected(3)
+      ->check(CLI::Range(-10.0, 10.0));
 }
 
 // Phase 1c: the simulated robot and its rendered cameras.
@@ -155,6 +164,7 @@ void check_backend_options(const SensingFlags& f) {
 SensingConfig resolved(SensingFlags& f) {
   SensingConfig config = f.config;
   if (config.backend != "lola" && f.rate->count() > 0) config.rate_hz = f.rate_hz;
+  std::copy(f.field_start.begin(), f.field_start.end(), config.physics.field_start.begin());
   config.physics.clock =
       f.clock == "lockstep" ? naoloop::sensing::LoopClock::kLockstep : naoloop::sensing::LoopClock::kRealtime;
   naoloop::sensing::check_robot_backend(config);  // before the priority: a bad rate exits 2 first

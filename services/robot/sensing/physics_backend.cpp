@@ -2,13 +2,19 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 
+#include "calibration/core/parameters.h"
 #include "calibration/offsets/robot_offsets.h"
+#include "calibration/rig/template_robot.h"
+#include "localization/field/field_dimensions.h"
+#include "platform/robot/nao_joints.h"
 #include "platform/util/input_error.h"
+#include "robot/sensing/field_camera.h"
 #include "robot/sensing/wall_clock.h"
 
 namespace naoloop::sensing {
@@ -80,16 +86,68 @@ PhysicsBackend::PhysicsBackend(const dds::DdsOptions& dds_options, const Sensing
       robot_id_guard_(participant_, discovery_, config.robot_id, config.duplicate_check_s, stop),
       samples_(participant_, config.robot_id, true),
       command_reader_(participant_, dds::topics::kJointCommand,
-                      [this](const msg::JointCommand& m, const auto&) { on_command(m); }) {
+                      [this](const msg::JointCommand& m, const auto&) { on_command(m); }),
+      nao_(kinematics::NaoModel::load_default()),
+      field_(field::load_field_dimensions(field::default_field_path())) {
   if (config_.robot_id.empty()) throw util::InputError("--robot", "", "is empty");
   if (config_.duration_s > 0.0)
     max_cycles_ = static_cast<std::uint64_t>(std::llround(config_.duration_s / cycle_s_));
   initial_ = standing_initial();
   applied_ = initial_;
   robot_.reset(initial_.position_rad);
+  snapshot_camera_pose();
+  if (physics_.field_image_rate_hz > 0.0) start_field_images();
 }
 
 PhysicsBackend::~PhysicsBackend() = default;
+
+void PhysicsBackend::start_field_images() {
+  // The same robot as the template rig's of this seed: its hidden camera offsets.
+  const calibration::ParamVector hidden = rig::draw_hidden_parameters(config_.seed);
+  for (const kinematics::CameraId id : {kinematics::CameraId::kTop, kinematics::CameraId::kBottom}) {
+    const double* xyz = calibration::camera_correction(hidden.data(), id);
+    std::copy(xyz, xyz + 3, hidden_camera_xyz_rad_[id == kinematics::CameraId::kTop ? 0 : 1].begin());
+  }
+  const SensingConfig& c = config_;
+  const ImageEncoding encoding = image_encoding_from_name(c.sim.image_encoding);
+  image_writer_ = std::make_unique<dds::CameraImageWriter>(participant_, dds::topics::kCameraImage);
+  field_images_ = std::make_unique<SimCameraStream>(
+      *image_writer_,
+      SimCameraStreamConfig{c.robot_id, c.seed, physics_.field_image_rate_hz, c.sim.image_width_px,
+                            c.sim.image_height_px, c.sim.image_encoding, "naoloop-sensing"},
+      [this](kinematics::CameraId camera) { return field_from_optical(camera); },
+      std::make_unique<FieldCamera>(field_, "top", c.sim.image_width_px, c.sim.image_height_px, encoding,
+                                    field_render::FieldScene{}),
+      std::make_unique<FieldCamera>(field_, "bottom", c.sim.image_width_px, c.sim.image_height_px, encoding,
+                                    field_render::FieldScene{}));
+}
+
+void PhysicsBackend::snapshot_camera_pose() {
+  const physics::GroundTruth gt = robot_.ground_truth();
+  const physics::JointArray joints = robot_.true_joint_positions_rad();
+  std::lock_guard<std::mutex> lock(camera_mutex_);
+  torso_in_world_ = gt.torso_in_world;
+  head_rad_ = {joints[*robot::joint_index("HeadYaw")], joints[*robot::joint_index("HeadPitch")]};
+}
+
+kinematics::Transformd PhysicsBackend::field_from_optical(kinematics::CameraId camera) {
+  Eigen::Isometry3d torso;
+  std::array<double, 2> head;
+  {
+    std::lock_guard<std::mutex> lock(camera_mutex_);
+    torso = torso_in_world_;
+    head = head_rad_;
+  }
+  const auto& start = physics_.field_start;
+  kinematics::Transformd field_from_world =
+      kinematics::Transformd::FromRotation(kinematics::rotation_z(start[2]));
+  field_from_world.translation = Eigen::Vector3d(start[0], start[1], 0.0);
+  kinematics::Transformd world_from_torso;
+  world_from_torso.rotation = torso.rotation();
+  world_from_torso.translation = torso.translation();
+  const auto& correction = hidden_camera_xyz_rad_[camera == kinematics::CameraId::kTop ? 0 : 1];
+  return field_from_world * world_from_torso * nao_.optical_in_torso(camera, head.data(), correction.data());
+}
 
 void PhysicsBackend::on_command(const msg::JointCommand& command) {
   if (command.robot_id() != config_.robot_id) return;
@@ -264,6 +322,7 @@ void PhysicsBackend::step_cycle(const std::optional<ReceivedCommand>& received) 
     robot_.push(p.body(), Eigen::Vector3d(p.force_n()[0], p.force_n()[1], p.force_n()[2]), p.duration_s());
   });
   robot_.step_cycle();
+  if (field_images_) snapshot_camera_pose();
   ++cycle_;
   stats_.count_cycle();
   record_truth();

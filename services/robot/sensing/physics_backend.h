@@ -6,6 +6,10 @@
 //                                 accelerometer
 //         naoloop/foot_pressure   (sensor_stream) every cycle: the 8 FSRs in LoLA order, per-foot totals
 //         All three carry the cycle's sequence number and one stamp.
+//         naoloop/camera_image    (image QoS; physics.field_image_rate_hz per camera, 0: none) what both
+//                                 cameras see of the SPL field from the MuJoCo robot's head, placed on the
+//                                 field at physics.field_start, through the robot's hidden camera offsets
+//                                 (drawn from the seed as the template rig draws them; never published)
 // READS   naoloop/joint_command   (command_stream; this robot's key): the targets, applied from the next
 //                                 physics cycle; the first command per frame counts
 //         naoloop/joint_state     (other writers of this robot's key: robot_id_guard.h)
@@ -37,9 +41,11 @@
 #include <optional>
 #include <string>
 
+#include "localization/field/field_model.h"
 #include "motion/physics/physics_robot.h"
 #include "platform/dds/discovery_monitor.h"
 #include "platform/dds/messages.h"
+#include "platform/kinematics/nao_model.h"
 #include "platform/util/stop_signal.h"
 #include "robot/sensing/joint_safety.h"
 #include "robot/sensing/loop_stats.h"
@@ -47,6 +53,7 @@
 #include "robot/sensing/robot_backend.h"
 #include "robot/sensing/robot_id_guard.h"
 #include "robot/sensing/sample_publisher.h"
+#include "robot/sensing/sim_camera_stream.h"
 #include "robot/sensing/truth_summary.h"
 
 namespace naoloop::sensing {
@@ -90,6 +97,10 @@ class PhysicsBackend final : public RobotBackend {
   void run_realtime();
   void run_lockstep();
   void write_outputs();
+  // The camera images' inputs after a cycle: the torso's true pose and head angles.
+  void snapshot_camera_pose();
+  kinematics::Transformd field_from_optical(kinematics::CameraId camera);  // the image thread's
+  void start_field_images();
 
   SensingConfig config_;
   PhysicsBackendConfig physics_;  // config_.physics
@@ -116,7 +127,17 @@ class PhysicsBackend final : public RobotBackend {
   PushSubscriber pushes_;  // before the robot-id check's wait: senders find it early
   RobotIdGuard robot_id_guard_;
   SamplePublisher samples_;                 // joint state (no offsets), inertial state, foot pressure
-  dds::JointCommandReader command_reader_;  // last: its callback uses the members above
+  dds::JointCommandReader command_reader_;  // its callback uses the members above
+
+  // The field camera images (physics.field_image_rate_hz > 0).
+  kinematics::NaoModel nao_;
+  field::FieldModel field_;
+  std::array<std::array<double, 3>, 2> hidden_camera_xyz_rad_{};  // top, bottom: roll, pitch, yaw
+  std::mutex camera_mutex_;
+  Eigen::Isometry3d torso_in_world_ = Eigen::Isometry3d::Identity();
+  std::array<double, 2> head_rad_{};
+  std::unique_ptr<dds::CameraImageWriter> image_writer_;
+  std::unique_ptr<SimCameraStream> field_images_;  // last: its thread uses the members above
 };
 
 }  // namespace naoloop::sensing

@@ -3,6 +3,7 @@
 // shared fields and its own section (robot_backend.h), so nothing is copied field by field.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -30,6 +31,12 @@ struct PhysicsBackendConfig {
   double floor_pitch_deg = 0.0;  // positive: uphill along +x
   SafetyParameters safety;
   int truth_decimation = 4;  // a ground truth sample every 4 cycles (48 ms at 83.3 Hz)
+  // Camera images of the SPL field (field_camera.h) per second per camera; 0: none. Resolution and
+  // encoding: the shared sim.image_* fields.
+  double field_image_rate_hz = 0.0;
+  // Where the world frame (the floor under the initial torso, x along the initial heading) is on
+  // the field (field frame: common/localization/field/README.md): x_m, y_m, theta_rad.
+  std::array<double, 3> field_start{-3.0, 0.0, 0.0};
 };
 
 // lola (lola_backend.h): a NAO V6 (or `naoloop fake-lola`) behind LoLA's socket.

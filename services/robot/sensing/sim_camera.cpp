@@ -34,21 +34,24 @@ SimCamera::SimCamera(const std::string& camera, int width_px, int height_px, Ima
 EncodedImage SimCamera::render(const kinematics::Transformd& optical_in_feet, std::uint64_t seed) const {
   const auto pose =
       vision::BoardPose::from_optical_in_feet(optical_in_feet.rotation, optical_in_feet.translation);
-  const vision::RenderedFrame frame = renderer_->render(pose, settings_, seed);
+  return encode_image(renderer_->render(pose, settings_, seed).bgr, encoding_, jpeg_quality_);
+}
+
+EncodedImage encode_image(const cv::Mat& bgr, ImageEncoding encoding, int jpeg_quality) {
   EncodedImage out;
-  out.width_px = frame.bgr.cols;
-  out.height_px = frame.bgr.rows;
-  out.encoding = encoding_;
+  out.width_px = bgr.cols;
+  out.height_px = bgr.rows;
+  out.encoding = encoding;
   cv::Mat pixels;
-  switch (encoding_) {
+  switch (encoding) {
     case ImageEncoding::kYuv422:
-      pixels = vision::bgr_to_yuyv(frame.bgr);
+      pixels = vision::bgr_to_yuyv(bgr);
       break;
     case ImageEncoding::kBgr8:
-      pixels = frame.bgr;
+      pixels = bgr;
       break;
     case ImageEncoding::kJpeg: {
-      cv::imencode(".jpg", frame.bgr, out.bytes, {cv::IMWRITE_JPEG_QUALITY, jpeg_quality_});
+      cv::imencode(".jpg", bgr, out.bytes, {cv::IMWRITE_JPEG_QUALITY, jpeg_quality});
       return out;
     }
   }

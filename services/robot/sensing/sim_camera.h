@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -23,14 +24,24 @@ struct EncodedImage {
   std::vector<std::uint8_t> bytes;
 };
 
-class SimCamera {
+// An 8-bit BGR image as the encoding asks (JPEG at jpeg_quality).
+EncodedImage encode_image(const cv::Mat& bgr, ImageEncoding encoding, int jpeg_quality);
+
+// A simulated camera: the image it sees from a pose of its optical frame (in the renderer's world).
+class CameraRenderer {
+ public:
+  virtual ~CameraRenderer() = default;
+  virtual EncodedImage render(const kinematics::Transformd& optical_pose, std::uint64_t seed) const = 0;
+};
+
+class SimCamera final : public CameraRenderer {
  public:
   // `camera` is "top" or "bottom" of config/cameras; images at width x height.
   SimCamera(const std::string& camera, int width_px, int height_px, ImageEncoding encoding,
             int jpeg_quality = 90);
 
   // The image seen from `optical_in_feet` (the camera's true optical frame in the feet frame).
-  EncodedImage render(const kinematics::Transformd& optical_in_feet, std::uint64_t seed) const;
+  EncodedImage render(const kinematics::Transformd& optical_in_feet, std::uint64_t seed) const override;
 
  private:
   std::unique_ptr<vision::BoardRenderer> renderer_;

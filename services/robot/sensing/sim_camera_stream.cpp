@@ -9,13 +9,20 @@ namespace naoloop::sensing {
 
 SimCameraStream::SimCameraStream(dds::CameraImageWriter& writer, SimCameraStreamConfig config,
                                  CameraPoseSource camera_pose)
+    : SimCameraStream(writer, config, std::move(camera_pose),
+                      std::make_unique<SimCamera>("top", config.image_width_px, config.image_height_px,
+                                                  image_encoding_from_name(config.image_encoding)),
+                      std::make_unique<SimCamera>("bottom", config.image_width_px, config.image_height_px,
+                                                  image_encoding_from_name(config.image_encoding))) {}
+
+SimCameraStream::SimCameraStream(dds::CameraImageWriter& writer, SimCameraStreamConfig config,
+                                 CameraPoseSource camera_pose, std::unique_ptr<CameraRenderer> top,
+                                 std::unique_ptr<CameraRenderer> bottom)
     : writer_(writer),
       config_(std::move(config)),
       camera_pose_(std::move(camera_pose)),
-      top_("top", config_.image_width_px, config_.image_height_px,
-           image_encoding_from_name(config_.image_encoding)),
-      bottom_("bottom", config_.image_width_px, config_.image_height_px,
-              image_encoding_from_name(config_.image_encoding)),
+      top_(std::move(top)),
+      bottom_(std::move(bottom)),
       thread_([this] { loop(); }) {}
 
 SimCameraStream::~SimCameraStream() {
@@ -33,7 +40,7 @@ void SimCameraStream::loop() {
     for (auto camera : {kinematics::CameraId::kTop, kinematics::CameraId::kBottom}) {
       const kinematics::Transformd pose = camera_pose_(camera);
       const std::uint64_t stamp_ns = wall_clock_ns();
-      const SimCamera& sim_camera = camera == kinematics::CameraId::kTop ? top_ : bottom_;
+      const CameraRenderer& sim_camera = camera == kinematics::CameraId::kTop ? *top_ : *bottom_;
       EncodedImage image;
       try {
         image = sim_camera.render(

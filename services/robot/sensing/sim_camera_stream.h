@@ -1,5 +1,6 @@
 // The simulated robot's two cameras on DDS: a thread that renders, at a fixed rate, what each
-// camera sees from its true pose (sim_camera.h) and publishes it.
+// camera sees from its true pose (sim_camera.h: the marker board, or field_camera.h: the field) and
+// publishes it.
 //
 // WRITES  naoloop/camera_image  (image QoS; robot_id's key, image_rate_hz per camera) on the writer
 //                               it is given; top then bottom, both with the frame count as sequence
@@ -14,6 +15,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -34,13 +36,18 @@ struct SimCameraStreamConfig {
   std::string log_name;
 };
 
-// The camera's true optical frame in the feet frame now; called from the image thread.
+// The camera's true optical frame now, in the renderers' world (the feet frame for the board, the
+// field frame for the field); called from the image thread.
 using CameraPoseSource = std::function<kinematics::Transformd(kinematics::CameraId)>;
 
 class SimCameraStream {
  public:
-  // Loads both cameras (throws on a bad encoding or camera file), then starts the thread.
+  // The marker board's cameras: loads both (throws on a bad encoding or camera file), then starts
+  // the thread.
   SimCameraStream(dds::CameraImageWriter& writer, SimCameraStreamConfig config, CameraPoseSource camera_pose);
+  // Any cameras (top, bottom) at config's resolution and encoding; starts the thread.
+  SimCameraStream(dds::CameraImageWriter& writer, SimCameraStreamConfig config, CameraPoseSource camera_pose,
+                  std::unique_ptr<CameraRenderer> top, std::unique_ptr<CameraRenderer> bottom);
   ~SimCameraStream();
 
   // Asks the thread to end after the frame it renders; returns at once.
@@ -52,8 +59,8 @@ class SimCameraStream {
   dds::CameraImageWriter& writer_;
   const SimCameraStreamConfig config_;
   const CameraPoseSource camera_pose_;
-  SimCamera top_;
-  SimCamera bottom_;
+  std::unique_ptr<CameraRenderer> top_;
+  std::unique_ptr<CameraRenderer> bottom_;
   std::atomic<bool> stop_{false};
   std::thread thread_;  // last: it uses the members above
 };

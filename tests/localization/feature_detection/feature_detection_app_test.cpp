@@ -14,6 +14,7 @@
 #include "localization/feature_detection/believed_camera.h"
 #include "localization/field_render/field_renderer.h"
 #include "platform/robot/nao_joints.h"
+#include "support/running_app.h"
 
 namespace naoloop::feature_detection {
 namespace {
@@ -24,29 +25,6 @@ using Clock = std::chrono::steady_clock;
 constexpr char kRobot[] = "nao-field";
 constexpr std::array<double, 6> kWalkLegRad{0.0, 0.0, -0.45, 0.9, -0.45, 0.0};
 constexpr double kCameraPitchCorrection_rad = 0.05;  // what the robot's calibration found
-
-class Running {
- public:
-  explicit Running(util::Application& app)
-      : thread_([this, &app] {
-          try {
-            app.run();
-          } catch (const std::exception& e) {
-            std::lock_guard<std::mutex> lock(mutex_);
-            failure_ = e.what();
-          }
-        }) {}
-  ~Running() { thread_.join(); }
-  std::string failure() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return failure_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::string failure_;
-  std::thread thread_;
-};
 
 msg::JointState joint_state() {
   msg::JointState m;
@@ -151,7 +129,7 @@ TEST(FeatureDetectionApp, PublishesTheFeaturesOfARenderedImageInTheRobotFrameThr
   dds::CameraImageWriter image_writer(feeder, dds::topics::kCameraImage);
   FeaturesHeard heard(feeder);
   offsets_writer.write(wire::to_message(calibrated_offsets()));
-  Running running(app);
+  test::RunningApp running(app);
 
   // Until a frame's mark is placed through the offsets (without them it is ~15 cm off).
   double error_m = std::numeric_limits<double>::infinity(), stddev_m = 0.0;

@@ -11,3 +11,10 @@ naoloop_test(sensing_app_tests
   SOURCES sensing_app_test.cpp
   LIBS naoloop_sensing_app naoloop_marker_detection_app
   LABELS unit dds sensing)
+
+# The physics backend's field camera images, read by the field feature service: DDS inside the test
+# process only (domain 197).
+naoloop_test(sensing_field_images_tests
+  SOURCES physics_field_images_test.cpp
+  LIBS naoloop_sensing_app naoloop_feature_detection_app
+  LABELS unit dds sensing localization)
