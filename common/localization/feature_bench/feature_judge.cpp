@@ -22,11 +22,11 @@ Eigen::Matrix2d rotation(double theta_rad) {
 
 double nees_of(const Eigen::Vector2d& e, const Eigen::Matrix2d& cov) { return e.dot(cov.ldlt().solve(e)); }
 
-// Matches the truths of one type against its candidates (module comment).
-void match(const std::vector<Eigen::Vector2d>& truths, std::vector<Candidate>* candidates, double radius_m,
-           TypeFigures* f) {
+// Matches the truths of one type against its candidates (module comment). `far` are the truths in
+// sight beyond the judged range: a candidate left over near one of them is not judged.
+void match(const std::vector<Eigen::Vector2d>& truths, const std::vector<Eigen::Vector2d>& far,
+           std::vector<Candidate>* candidates, double radius_m, TypeFigures* f) {
   f->truths += static_cast<int>(truths.size());
-  f->detections += static_cast<int>(candidates->size());
   for (const Eigen::Vector2d& t : truths) {
     Candidate* best = nullptr;
     double best_d = radius_m;
@@ -40,7 +40,13 @@ void match(const std::vector<Eigen::Vector2d>& truths, std::vector<Candidate>* c
     f->errors_m.push_back(best_d);
     f->nees.push_back(nees_of(best->field_m - t, best->covariance_field_m2));
   }
-  for (const Candidate& c : *candidates) f->false_positives += !c.used;
+  for (const Candidate& c : *candidates) {
+    const bool unjudged = !c.used && std::any_of(far.begin(), far.end(), [&](const Eigen::Vector2d& t) {
+      return (c.field_m - t).norm() <= radius_m;
+    });
+    f->detections += !unjudged;
+    f->false_positives += !c.used && !unjudged;
+  }
 }
 
 }  // namespace
@@ -66,11 +72,11 @@ void FeatureJudge::add_frame(const field_render::FieldTruth& truth,
   ++figures->frames;
   const Eigen::Matrix2d r = rotation(pose.theta_rad);
   for (int type = 1; type < field::kFeatureTypeCount; ++type) {
-    std::vector<Eigen::Vector2d> truths;
+    std::vector<Eigen::Vector2d> truths, far;
     for (const field_render::TrueFeature& t : truth.points) {
-      if (static_cast<int>(t.type) == type &&
-          (t.field_m - pose.position_m()).norm() <= settings_.max_point_range_m)
-        truths.push_back(t.field_m);
+      if (static_cast<int>(t.type) != type) continue;
+      const bool judged = (t.field_m - pose.position_m()).norm() <= settings_.max_point_range_m;
+      (judged ? truths : far).push_back(t.field_m);
     }
     std::vector<Candidate> candidates;
     for (const field_features::DetectedFeature& d : det.features) {
@@ -78,17 +84,19 @@ void FeatureJudge::add_frame(const field_render::FieldTruth& truth,
       candidates.push_back(
           {pose.to_field(d.percept.position_m), r * d.percept.covariance_m2 * r.transpose()});
     }
-    match(truths, &candidates, settings_.match_radius_m, &figures->types[static_cast<std::size_t>(type)]);
+    match(truths, far, &candidates, settings_.match_radius_m,
+          &figures->types[static_cast<std::size_t>(type)]);
   }
-  std::vector<Eigen::Vector2d> balls;
-  if (truth.ball && (truth.ball->field_m - pose.position_m()).norm() <= settings_.max_point_range_m) {
-    balls.push_back(truth.ball->field_m);
+  std::vector<Eigen::Vector2d> balls, far_balls;
+  if (truth.ball) {
+    const bool judged = (truth.ball->field_m - pose.position_m()).norm() <= settings_.max_point_range_m;
+    (judged ? balls : far_balls).push_back(truth.ball->field_m);
   }
   std::vector<Candidate> ball_candidates;
   for (const field_features::BallPercept& b : det.balls) {
     ball_candidates.push_back({pose.to_field(b.position_m), r * b.covariance_m2 * r.transpose()});
   }
-  match(balls, &ball_candidates, settings_.match_radius_m, &figures->types[kBallIndex]);
+  match(balls, far_balls, &ball_candidates, settings_.match_radius_m, &figures->types[kBallIndex]);
   judge_lines(truth, det, pose, &figures->types[static_cast<std::size_t>(field::FeatureType::kLine)]);
 }
 

@@ -4,12 +4,13 @@
 // Point features (L, T, X, centre circle, penalty mark, goal post, ball): each true feature of a
 // type in sight and within max_point_range_m of the robot takes the nearest unmatched detection of
 // that type within match_radius_m (in the order of the truth); a detection left over is a false
-// positive (a T reported as an L is a false L and a missed T). Lines: a line percept is true when
-// it lies within line_tolerance_m of a field line (the centre circle included), else a false
-// positive; a true line point in sight within max_line_range_m is detected when a line percept lies
-// within line_coverage_m of it. Errors: the distance between a matched detection and its truth on
-// the ground (a line percept's: to the nearest field line point); NEES: e^T Sigma^-1 e of the
-// matched detections, whose mean is 2 for a covariance that states its error.
+// positive (a T reported as an L is a false L and a missed T), unless it lies within match_radius_m
+// of a true feature of its type in sight beyond the range: that one is not judged (not counted). Lines: a
+// line percept is true when it lies within line_tolerance_m of a field line (the centre circle included),
+// else a false positive; a true line point in sight within max_line_range_m is detected when a line percept
+// lies within line_coverage_m of it. Errors: the distance between a matched detection and its truth on the
+// ground (a line percept's: to the nearest field line point); NEES: e^T Sigma^-1 e of the matched detections,
+// whose mean is 2 for a covariance that states its error.
 #pragma once
 
 #include <array>

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include "localization/field_features/ball.h"
 #include "localization/field_features/goal_posts.h"
 
 namespace naoloop::field_features {
@@ -55,26 +56,6 @@ std::optional<GroundBlob> penalty_mark(const ColourImage& col, const percepts::G
   return GroundBlob{r.centroid, *g, 0.0};
 }
 
-std::optional<GroundBlob> ball(const ColourImage& col, const percepts::GroundCamera& cam, const Region& r,
-                               const BlobSettings& s) {
-  const cv::Rect& b = r.box;
-  const Eigen::Vector2d centre(b.x + 0.5 * (b.width - 1), b.y + 0.5 * (b.height - 1));
-  const std::optional<Eigen::Vector3d> ray = cam.ray_of_pixel(centre);
-  const Eigen::Vector3d c = cam.centre_m();
-  if (!ray || !(ray->z() < 0.0) || c.z() <= s.ball_radius_m) return std::nullopt;
-  const Eigen::Vector3d ball_centre = c + ((s.ball_radius_m - c.z()) / ray->z()) * *ray;
-  const double radius_px = cam.intrinsics.fx_px * s.ball_radius_m / (ball_centre - c).norm();
-  const double tol = s.ball_size_tolerance;
-  for (const int side : {b.width, b.height}) {
-    if (std::abs(side / (2.0 * radius_px) - 1.0) > tol) return std::nullopt;
-  }
-  if (share_of(col.classes, b, kDark) < s.ball_min_dark_share) return std::nullopt;
-  if (share_of(col.classes, b, kWhite) < s.ball_min_white_share) return std::nullopt;
-  const Eigen::Vector2d ground = ball_centre.head<2>();
-  const std::optional<Eigen::Vector2d> uv = cam.pixel_of_ground(ground);
-  return GroundBlob{uv ? *uv : centre, ground, radius_px};
-}
-
 std::vector<Region> regions_below(const cv::Mat& classes, int first_row, int min_pixels) {
   cv::Mat mask = (classes == kWhite) | (classes == kDark);
   mask.rowRange(0, std::clamp(first_row, 0, mask.rows)).setTo(0);
@@ -98,8 +79,8 @@ Blobs find_blobs(const ColourImage& colours, const percepts::GroundCamera& camer
   Blobs out;
   for (const Region& r : regions_below(colours.classes, first_row, s.min_pixels)) {
     if (const auto mark = penalty_mark(colours, camera, r, s)) out.penalty_marks.push_back(*mark);
-    if (const auto b = ball(colours, camera, r, s)) out.balls.push_back(*b);
   }
+  out.balls = find_balls(colours, camera, first_row, s);
   out.posts = find_posts(colours, camera, s);
   return out;
 }

@@ -1,24 +1,21 @@
 // The field's objects that are not lines, found in the colour classes (colour_classes.h) with the
-// believed camera (robot frame):
+// believed camera (robot frame).
 //
-// Penalty marks and the ball: the connected regions of white or dark pixels below the horizon row.
-//   a penalty mark: within mark_max_range_m, no dark pixels, its ground extent (across and along the view,
-//   through its box's
-//                   middle row and column) between mark_min_m and mark_max_m, not at the border,
-//                   green around it (three quarters of a ring as wide as its box: a
-//                   broken far line's dashes have neighbours there), nothing as bright as a
-//                   line on its row for twice its width either side; its point the
-//                   region's centroid
-//   the ball:       its box as wide and high as the ball's image there (the ray of the box centre
-//                   meets the plane z = r at the ball centre B; its image radius fx r / |B - C|)
-//                   within ball_size_tolerance, dark and white shares of the box above their minimum
+// Penalty marks: the connected regions of white or dark pixels below the horizon row that are within
+//   mark_max_range_m, have no dark pixels, a ground extent (across and along the view, through the
+//   box's middle row and column) between mark_min_m and mark_max_m, do not touch the border, have
+//   green around them (three quarters of a ring as wide as the box: a broken far line's dashes have
+//   neighbours there) and nothing as bright as a line on their row for twice their width either
+//   side; the mark's point is the region's centroid.
+// The ball: ball.h.
 // Goal posts: columns whose longest vertical white run stands up from the ground to at least
 //   post_min_visible_height_m above its bottom (the height of the run's top on the vertical line
 //   above the foot), or to the image top; neighbouring such columns form a post when most of them
 //   reach down to about the lowest one's bottom (the foot: a post leaning in the image ends higher
-//   on its outer columns, a slanted line on most), its ground width at the foot is a post's, and
-//   most foot columns are still white 60 % of the way up (a line running away from the camera
-//   narrows with distance). The post's centre is its radius beyond the foot, away from the camera.
+//   on its outer columns, a slanted line on most), its ground width at the foot is a post's (and
+//   half way up no wider, at the foot's metres per pixel: a robot's round foot is not), and most
+//   foot columns are still white 60 % of the way up (a line running away from the camera narrows
+//   with distance). The post's centre is its radius beyond the foot, away from the camera.
 #pragma once
 
 #include <Eigen/Core>

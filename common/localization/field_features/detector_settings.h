@@ -50,9 +50,10 @@ struct BlobSettings {
   double mark_max_m = 0.2;
   double mark_max_range_m = 4.0;  // farther, a broken far line's dashes look alike
   double ball_radius_m = 0.05;
-  double ball_size_tolerance = 0.35;  // the blob's size against the ball's expected one
-  double ball_min_dark_share = 0.05;
+  double ball_min_cover = 0.8;        // of its image disc, not green (blur greys patches and rim)
+  double ball_min_dark_share = 0.02;  // a football's pentagons are ~28 % of it; blur greys them
   double ball_min_white_share = 0.3;
+  double ball_min_ring_green = 0.35;  // around it: carpet, a line or two crossing
   double post_radius_m = 0.05;
   double post_min_width_m = 0.06;  // a line seen along its length is 0.05 m wide
   double post_max_width_m = 0.2;

@@ -73,6 +73,13 @@ std::optional<GroundBlob> post_of(const std::vector<Column>& group, const percep
   const auto covering =
       std::count_if(foot.begin(), foot.end(), [mid](const Column& c) { return c.top <= mid; });
   if (covering < 0.6 * static_cast<double>(foot.size())) return std::nullopt;
+  // Half way up, no wider than a post either (a robot's round foot reaches the lowest row only in
+  // its middle columns): the columns white there, at the foot's metres per pixel.
+  const double half = bottom - 0.5 * (bottom - top);
+  const auto across = std::count_if(group.begin(), group.end(),
+                                    [half](const Column& c) { return c.top <= half && c.bottom >= half; });
+  const double metres_per_px = width / (right - left);
+  if (static_cast<double>(across * kColumnStepPx) * metres_per_px > s.post_max_width_m) return std::nullopt;
   const Eigen::Vector2d foot_uv(0.5 * (foot.front().u + foot.back().u), bottom);
   const std::optional<Eigen::Vector2d> foot_m = cam.ground_of_pixel(foot_uv);
   if (!foot_m) return std::nullopt;

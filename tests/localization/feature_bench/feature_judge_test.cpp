@@ -47,6 +47,23 @@ TEST(FeatureJudge, MatchesByTypeWithinTheRadiusThroughTheTruePose) {
   EXPECT_EQ(of(f, field::FeatureType::kLCorner).false_positives, 1);
 }
 
+TEST(FeatureJudge, ADetectionOfAFeatureBeyondTheRangeIsNotJudged) {
+  JudgeSettings settings;
+  settings.max_point_range_m = 2.0;
+  const FeatureJudge judge(spl(), settings);
+  const field::FieldPose pose{-1.0, 0.0, field::kPi};
+  field_render::FieldTruth truth;
+  truth.points.push_back({field::FeatureType::kPenaltyMark, {-3.2, 0.0}, {320, 300}, 0.0});  // 2.2 m away
+  field_features::FeatureDetection d;
+  d.features.push_back(detected(field::FeatureType::kPenaltyMark, 2.25, 0.0));  // that mark
+  d.features.push_back(detected(field::FeatureType::kPenaltyMark, 1.0, 1.0));   // nothing there
+  JudgeFigures f;
+  judge.add_frame(truth, d, pose, &f);
+  EXPECT_EQ(of(f, field::FeatureType::kPenaltyMark).truths, 0);
+  EXPECT_EQ(of(f, field::FeatureType::kPenaltyMark).detections, 1);
+  EXPECT_EQ(of(f, field::FeatureType::kPenaltyMark).false_positives, 1);
+}
+
 TEST(FeatureJudge, LinePerceptsAreJudgedByTheirDistanceToTheFieldsLines) {
   const FeatureJudge judge(spl(), JudgeSettings{});
   const field::FieldPose pose{0.0, 0.0, 0.0};
