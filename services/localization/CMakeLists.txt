@@ -1,2 +1,3 @@
-# The localization process: naoloop-localization.
-add_subdirectory(self_localization)
+# The localization processes: the field feature service and the self-localization.
+add_subdirectory(feature_detection)  # naoloop-field-features
+add_subdirectory(self_localization)  # naoloop-localization
