@@ -110,7 +110,7 @@ std::optional<msg::FieldFeatures> FeatureDetectionApp::process(const msg::Camera
   const percepts::CalibrationAwareModel model(
       models_.calibration_aware,
       percepts::uncertainty_of(state.offsets, models_.calibration_aware.uncalibrated));
-  return features_message(image, detector_.detect(bgr, camera, id, model));
+  return features_message(image, detector_.detect(bgr, camera, id, model), model);
 }
 
 FeatureDetectionApp::Counts FeatureDetectionApp::detect_until_stopped() {

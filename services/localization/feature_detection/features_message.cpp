@@ -37,9 +37,15 @@ msg::FieldFeatureType wire_type(field::FeatureType type) {
   return msg::FEATURE_LINE;
 }
 
-msg::FieldFeatures features_message(const msg::CameraImage& image,
-                                    const field_features::FeatureDetection& d) {
+msg::FieldFeatures features_message(const msg::CameraImage& image, const field_features::FeatureDetection& d,
+                                    const percepts::GroundCovarianceModel& model) {
   msg::FieldFeatures out;
+  const percepts::SharedAngles persistent = model.persistent_variance_rad2();
+  const percepts::SharedAngles white = model.shared_variance_rad2() - persistent;
+  for (int k = 0; k < percepts::kSharedAngles; ++k) {
+    out.persistent_variance_rad2()[static_cast<std::size_t>(k)] = persistent[k];
+    out.white_variance_rad2()[static_cast<std::size_t>(k)] = white[k];
+  }
   out.robot_id(image.robot_id());
   out.camera(image.camera());
   out.stamp_ns(image.stamp_ns());
@@ -54,6 +60,13 @@ msg::FieldFeatures features_message(const msg::CameraImage& image,
         continue;
       msg::FieldFeature w =
           wire_feature(wire_type(f.percept.type), f.percept.position_m, f.percept.covariance_m2, f.uv_px);
+      const Eigen::Matrix2d& own = f.percept.independent_covariance_m2;
+      w.own_covariance_m2({own(0, 0), own(0, 1), own(1, 0), own(1, 1)});
+      for (int r = 0; r < 2; ++r) {
+        for (int c = 0; c < percepts::kSharedAngles; ++c)
+          w.shared_jacobian()[static_cast<std::size_t>(r * percepts::kSharedAngles + c)] =
+              f.percept.shared_jacobian(r, c);
+      }
       w.orientation_rad(f.percept.orientation_rad);
       w.orientation_stddev_rad(f.percept.orientation_stddev_rad);
       features.push_back(w);

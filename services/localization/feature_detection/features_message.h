@@ -5,14 +5,18 @@
 
 #include "localization.h"
 #include "localization/field_features/field_feature_detector.h"
+#include "localization/percepts/covariance_model.h"
 
 namespace naoloop::feature_detection {
 
 inline constexpr std::size_t kMaxWireFeatures = 128;
 
 msg::FieldFeatureType wire_type(field::FeatureType type);
-// robot_id, camera, stamps from the image; the features from the detection.
+// robot_id, camera, stamps from the image; the features from the detection (each with its own
+// covariance and shared Jacobian); the variances of the frame's shared angles from `model`, the one
+// the detection used.
 msg::FieldFeatures features_message(const msg::CameraImage& image,
-                                    const field_features::FeatureDetection& detection);
+                                    const field_features::FeatureDetection& detection,
+                                    const percepts::GroundCovarianceModel& model);
 
 }  // namespace naoloop::feature_detection
