@@ -2,5 +2,6 @@
 add_subdirectory(physics)
 add_subdirectory(walk)
 add_subdirectory(preview_walk)
+add_subdirectory(walk_engines)
 add_subdirectory(stability)
 add_subdirectory(stability_experiments)

@@ -20,7 +20,8 @@ std::string foot_box(const char* name) {
   const double half_x = 0.5 * (kFootFrontM + kFootBackM);
   const double half_z = 0.5 * kFootBoxThicknessM;
   out << "name=\"" << name << "\" pos=\"" << center_x << " 0 " << -kSoleBelowAnkleM + half_z << "\" size=\""
-      << half_x << " " << kFootHalfWidthM << " " << half_z << "\"";
+      << half_x << " " << kFootHalfWidthM << " " << half_z << "\" condim=\"6\" friction=\""
+      << kFootSlidingFriction << " " << kFootTorsionalFrictionM << " " << kFootRollingFrictionM << "\"";
   return out.str();
 }
 

@@ -19,6 +19,20 @@ inline constexpr double kFootBackM = 0.054;
 inline constexpr double kFootHalfWidthM = 0.044;
 inline constexpr double kFootBoxThicknessM = 0.012;  // contact box height above the sole
 
+// The soles' contact with the carpet (MuJoCo condim 6: sliding, torsional and rolling friction; the
+// contact takes the larger of the two geoms' coefficients, the floor's are smaller).
+//  - sliding: 1.0, the floor's (rubber soles on the SPL carpet).
+//  - torsional (a length: the torque about the contact normal is at most mu_t times the normal force):
+//    Coulomb friction over a flat sole under uniform pressure resists a twist with mu r_mean F, r_mean
+//    the mean distance of the sole's points from its centre, 0.048 m for this 158 x 88 mm sole; in
+//    single support the pressure gathers under the front or rear half (r_mean about halves), and the
+//    box's corner contacts already carry part of the twist through their sliding friction, so 0.025 m.
+//  - rolling (a length as well): the carpet's pile gives way under the sole's edge; the centre of
+//    pressure of a rolling edge moves by about the pile's compression, 0.5 mm.
+inline constexpr double kFootSlidingFriction = 1.0;
+inline constexpr double kFootTorsionalFrictionM = 0.025;
+inline constexpr double kFootRollingFrictionM = 0.0005;
+
 enum class Side { kLeft, kRight };
 
 // FSR positions (x, y) in the ankle frame, LoLA order, metres.

@@ -27,12 +27,6 @@ double lead_share(double per_step, bool left_swings) {
   return 0.0;
 }
 
-StancePose moved(const StancePose& s, const StancePose& step) {
-  const double c = std::cos(s.yaw_rad);
-  const double n = std::sin(s.yaw_rad);
-  return {s.x_m + c * step.x_m - n * step.y_m, s.y_m + n * step.x_m + c * step.y_m, s.yaw_rad + step.yaw_rad};
-}
-
 }  // namespace
 
 FootstepPlanner::FootstepPlanner(StepLimits limits, GaitTiming timing) : limits_(limits), timing_(timing) {
@@ -46,6 +40,12 @@ FootstepPlanner::FootstepPlanner(StepLimits limits, GaitTiming timing) : limits_
   require_positive(timing_.stance_width_m, "stance_width_m");
   if (timing_.double_support_s >= timing_.step_s)
     throw std::invalid_argument("footstep planner: double_support_s must be shorter than step_s");
+}
+
+StancePose FootstepPlanner::moved(const StancePose& s, const StancePose& step) {
+  const double c = std::cos(s.yaw_rad);
+  const double n = std::sin(s.yaw_rad);
+  return {s.x_m + c * step.x_m - n * step.y_m, s.y_m + n * step.x_m + c * step.y_m, s.yaw_rad + step.yaw_rad};
 }
 
 Eigen::Vector2d FootstepPlanner::foot_of(const StancePose& stance, bool left) const {

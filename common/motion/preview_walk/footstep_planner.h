@@ -64,8 +64,13 @@ class FootstepPlanner {
   // The stance change of the next step from `previous` (the change of the step before), limited.
   StancePose limited_step(const WalkCommand& command, const StancePose& previous, bool left_swings) const;
 
- private:
+  // Where a foot of a stance stands: +-stance_width_m / 2 along the stance's y.
   Eigen::Vector2d foot_of(const StancePose& stance, bool left) const;
+  // The stance moved by a step's change, given in the stance's own frame.
+  static StancePose moved(const StancePose& stance, const StancePose& change);
+  const GaitTiming& timing() const { return timing_; }
+
+ private:
   StepLimits limits_;
   GaitTiming timing_;
 };

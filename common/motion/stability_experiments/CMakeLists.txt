@@ -2,5 +2,5 @@
 # process, lockstep, seeded (no DDS).
 naoloop_library(naoloop_stability_experiments
   SOURCES scenario_run.cpp run_metrics.cpp experiments.cpp stability_benchmark.cpp tuning.cpp
-  PUBLIC_LIBS naoloop_physics naoloop_walk naoloop_stability naoloop_kinematics
+  PUBLIC_LIBS naoloop_physics naoloop_walk naoloop_walk_engines naoloop_stability naoloop_kinematics
   PRIVATE_LIBS naoloop_util)

@@ -175,7 +175,7 @@ double max_survived_impulse(const ExperimentPlan& plan, ImpulseDirection directi
 double max_forward_speed(const ExperimentPlan& plan, const ControllerFactory& controller,
                          const RunSettings& settings) {
   RunSettings s = settings;
-  s.walk.max_forward_mps = std::max(s.walk.max_forward_mps, plan.speed_max_mps);
+  walk_engines::lift_forward_limit(s.engine, plan.speed_max_mps, s.engines);
   double best = 0.0;
   for (double v = plan.speed_start_mps; v <= plan.speed_max_mps + 1e-9; v += plan.speed_step_mps) {
     if (!survives_every_seed(plan, forward_walk(plan, v), controller, s)) break;

@@ -57,7 +57,7 @@ double scenario_seconds(const Scenario& scenario) {
 }
 
 RunMetrics run_scenario(const Scenario& scenario, const ControllerFactory& controller,
-                        const RunSettings& settings, Trace* trace) {
+                        const RunSettings& settings, Trace* trace, const CycleObserver& observer) {
   physics::PhysicsConfig config;
   config.cycle_s = settings.cycle_s;
   config.seed = settings.seed;
@@ -68,7 +68,8 @@ RunMetrics run_scenario(const Scenario& scenario, const ControllerFactory& contr
     robot = std::make_unique<physics::PhysicsRobot>(config);
   }
   robot->reset(robot::standing_pose_rad());
-  walk::WalkEngine engine(nao_model(), settings.walk);
+  const std::unique_ptr<walk::WalkingEngine> engine =
+      walk_engines::make_walking_engine(settings.engine, nao_model(), settings.engines);
   const std::unique_ptr<stability::BalanceController> balance = controller();
 
   std::vector<double> window_error;
@@ -77,7 +78,7 @@ RunMetrics run_scenario(const Scenario& scenario, const ControllerFactory& contr
   double fell_at_s = -1, time_s = 0, heading_change = 0, last_heading = heading(robot->ground_truth());
   const double cycle_s = settings.cycle_s;
   for (const ScenarioPart& part : scenario.parts) {
-    engine.request(part.request);
+    engine->request(part.request);
     const long cycles = std::lround(part.seconds / cycle_s);
     for (long c = 0; c < cycles && !(fell && settings.stop_at_fall); ++c) {
       for (std::size_t p = 0; p < scenario.pushes.size(); ++p) {
@@ -94,7 +95,7 @@ RunMetrics run_scenario(const Scenario& scenario, const ControllerFactory& contr
       in.gyro_rad_s = s.gyro_rad_s;
       in.torso_roll_rad = s.torso_roll_rad;
       in.torso_pitch_rad = s.torso_pitch_rad;
-      const walk::WalkOutput out = engine.step(in, balance.get());
+      const walk::WalkOutput out = engine->step(in, balance.get());
       physics::JointCommandFrame command;
       command.position_rad = out.position_rad;
       command.stiffness = out.stiffness;
@@ -113,6 +114,7 @@ RunMetrics run_scenario(const Scenario& scenario, const ControllerFactory& contr
       robot->step_cycle();
       time_s += cycle_s;
       const physics::GroundTruth truth = robot->ground_truth();  // the judge's view only
+      if (observer) observer(time_s, in, out, truth);
       const double h = heading(truth);
       heading_change += std::remainder(h - last_heading, 2 * M_PI);
       last_heading = h;

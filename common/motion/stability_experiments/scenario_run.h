@@ -14,10 +14,12 @@
 #include <string>
 #include <vector>
 
+#include "motion/physics/frames.h"
 #include "motion/stability/balance_controller.h"
 #include "motion/stability_experiments/run_metrics.h"
 #include "motion/walk/walk_engine.h"
 #include "motion/walk/walk_parameters.h"
+#include "motion/walk_engines/engine_factory.h"
 
 namespace naoloop::stability_experiments {
 
@@ -49,8 +51,9 @@ struct Scenario {
 struct RunSettings {
   double cycle_s = 0.01;  // the report's 10 ms frames
   std::uint64_t seed = 1;
-  walk::WalkParameters walk = walk::load_walk_parameters();
-  bool stop_at_fall = true;  // end the run at the fall (the metrics need nothing after it)
+  std::string engine = "walk2014";         // the walking engine by name (walk_engines/engine_factory.h)
+  walk_engines::EngineParameters engines;  // both engines' parameters (walk.yaml, preview_walk.yaml)
+  bool stop_at_fall = true;                // end the run at the fall (the metrics need nothing after it)
 };
 
 struct Trace {  // one entry per cycle
@@ -65,8 +68,14 @@ ControllerFactory named_controller(const std::string& name, const std::string& b
 
 double scenario_seconds(const Scenario& scenario);
 
+// What a cycle of a run looked like (benchmarks' judges): the engine's sensors and output, and the
+// simulator's ground truth after the cycle.
+using CycleObserver = std::function<void(double time_s, const walk::WalkSensors& sensors,
+                                         const walk::WalkOutput& out, const physics::GroundTruth& truth)>;
+
 RunMetrics run_scenario(const Scenario& scenario, const ControllerFactory& controller,
-                        const RunSettings& settings, Trace* trace = nullptr);
+                        const RunSettings& settings, Trace* trace = nullptr,
+                        const CycleObserver& observer = {});
 
 walk::WalkRequest walk_request(double forward_mps);
 walk::WalkRequest stand_request();

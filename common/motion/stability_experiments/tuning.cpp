@@ -62,7 +62,7 @@ double tuning_objective(const TuningPlan& plan, const ControllerFactory& control
   runs.push_back(kick_side_impulse(e, e.kick_impulse_ns));
   runs.push_back(forward_walk(e, plan.tuning_speed_mps));
   RunSettings s = settings;
-  s.walk.max_forward_mps = std::max(s.walk.max_forward_mps, plan.tuning_speed_mps);
+  walk_engines::lift_forward_limit(s.engine, plan.tuning_speed_mps, s.engines);
   double total = 0;
   for (std::uint64_t seed : e.seeds) {
     s.seed = seed;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "motion/walk/joint_targets.h"
 #include "motion/walk/kick_motion.h"
 
 namespace naoloop::walk {
@@ -15,59 +16,8 @@ using robot::Joint;
 using stability::MotionMode;
 using stability::SupportFoot;
 
-constexpr std::array<Joint, 6> kLeftLeg = {Joint::kLHipYawPitch, Joint::kLHipRoll,    Joint::kLHipPitch,
-                                           Joint::kLKneePitch,   Joint::kLAnklePitch, Joint::kLAnkleRoll};
-constexpr std::array<Joint, 5> kRightLeg = {Joint::kRHipRoll, Joint::kRHipPitch, Joint::kRKneePitch,
-                                            Joint::kRAnklePitch, Joint::kRAnkleRoll};
-
 double left_load_kg(const std::array<double, 8>& fsr) { return fsr[0] + fsr[1] + fsr[2] + fsr[3]; }
 double right_load_kg(const std::array<double, 8>& fsr) { return fsr[4] + fsr[5] + fsr[6] + fsr[7]; }
-
-bool is_stiffness_leg(std::size_t j) {
-  return j >= index(Joint::kLHipYawPitch) && j <= index(Joint::kRAnkleRoll);
-}
-
-void set_stiffness(const WalkParameters& p, WalkOutput& out) {
-  for (std::size_t j = 0; j < robot::kNumJoints; ++j) {
-    out.stiffness[j] = is_stiffness_leg(j)             ? p.leg_stiffness
-                       : j <= index(Joint::kHeadPitch) ? p.head_stiffness
-                                                       : p.arm_stiffness;
-  }
-}
-
-stability::BalanceInput balance_input(double dt, const WalkSensors& sensors, const WalkOutput& out) {
-  stability::BalanceInput in;
-  in.dt_s = dt;
-  in.gyro_rad_s = sensors.gyro_rad_s;
-  in.torso_roll_rad = sensors.torso_roll_rad;
-  in.torso_pitch_rad = sensors.torso_pitch_rad;
-  in.reference_roll_rad = out.reference_roll_rad;
-  in.reference_pitch_rad = out.reference_pitch_rad;
-  in.fsr_kg = sensors.fsr_kg;
-  in.mode = out.mode;
-  in.support = out.support;
-  in.phase = out.phase;
-  return in;
-}
-
-// The balance offsets added to the targets, then the targets clamped to the joint limits.
-void add_balance_and_clamp(WalkOutput& out) {
-  const stability::BalanceAdjustment& b = out.balance;
-  out.position_rad[index(Joint::kLAnklePitch)] += b.left_ankle_pitch_rad;
-  out.position_rad[index(Joint::kRAnklePitch)] += b.right_ankle_pitch_rad;
-  out.position_rad[index(Joint::kLAnkleRoll)] += b.left_ankle_roll_rad;
-  out.position_rad[index(Joint::kRAnkleRoll)] += b.right_ankle_roll_rad;
-  out.position_rad[index(Joint::kLHipPitch)] += b.left_hip_pitch_rad;
-  out.position_rad[index(Joint::kRHipPitch)] += b.right_hip_pitch_rad;
-  out.position_rad[index(Joint::kLHipRoll)] += b.left_hip_roll_rad;
-  out.position_rad[index(Joint::kRHipRoll)] += b.right_hip_roll_rad;
-  for (std::size_t j = 0; j < robot::kNumJoints; ++j) {
-    const robot::JointLimits lim = robot::joint_limits(static_cast<Joint>(j));
-    const double clamped = std::clamp(out.position_rad[j], lim.lower_rad, lim.upper_rad);
-    if (clamped != out.position_rad[j]) ++out.clamped_joints;
-    out.position_rad[j] = clamped;
-  }
-}
 
 }  // namespace
 
@@ -87,8 +37,7 @@ WalkEngine::WalkEngine(const kinematics::NaoModel& model, WalkParameters paramet
   }
   last_legs_ = legs.angles;
   stand_pose_ = robot::standing_pose_rad();
-  for (int i = 0; i < 6; ++i) stand_pose_[index(kLeftLeg[i])] = legs.angles.left_rad[i];
-  for (int i = 0; i < 5; ++i) stand_pose_[index(kRightLeg[i])] = legs.angles.right_rad[i + 1];
+  write_legs(legs.angles, stand_pose_);
 }
 
 void WalkEngine::request(const WalkRequest& request) {
@@ -120,8 +69,7 @@ std::array<double, robot::kNumJoints> WalkEngine::joints_for(const FeetPlaces& f
   if (legs.converged) last_legs_ = legs.angles;
   out.ik_residual = legs.max_residual;
   std::array<double, robot::kNumJoints> q = stand_pose_;
-  for (int i = 0; i < 6; ++i) q[index(kLeftLeg[i])] = last_legs_.left_rad[i];
-  for (int i = 0; i < 5; ++i) q[index(kRightLeg[i])] = last_legs_.right_rad[i + 1];
+  write_legs(last_legs_, q);
   const double swing = parameters_.arm_swing_rad_per_m;
   q[index(Joint::kLShoulderPitch)] -= swing * feet.right.x_m;
   q[index(Joint::kRShoulderPitch)] -= swing * feet.left.x_m;
@@ -164,6 +112,15 @@ void WalkEngine::end_step() {
   stage_time_s_ = 0;
 }
 
+// The commanded speeds integrated: where the open-loop gait thinks the torso went.
+void WalkEngine::integrate_odometry(double dt) {
+  if (stage_ != Stage::kWalk) return;
+  const double c = std::cos(odometry_.theta_rad), s = std::sin(odometry_.theta_rad);
+  odometry_.x_m += (c * speeds_.forward_mps - s * speeds_.left_mps) * dt;
+  odometry_.y_m += (s * speeds_.forward_mps + c * speeds_.left_mps) * dt;
+  odometry_.theta_rad = std::remainder(odometry_.theta_rad + speeds_.turn_rad_s * dt, 2 * M_PI);
+}
+
 void WalkEngine::start_kick() {
   kick_pending_ = false;
   kick_left_ = request_.kick_foot == WalkRequest::KickFoot::kLeft;
@@ -198,7 +155,10 @@ WalkEngine::StageCycle WalkEngine::advance_stage(const WalkSensors& sensors,
       start_walk();
     }
   }
-  if (stage_ == Stage::kWalk) advance_walk(dt, sensors, cycle);
+  if (stage_ == Stage::kWalk) {
+    advance_walk(dt, sensors, cycle);
+    integrate_odometry(dt);
+  }
   if (stage_ == Stage::kKick) {
     stage_time_s_ += dt;
     cycle.kick_left = kick_left_;
@@ -289,11 +249,12 @@ WalkOutput WalkEngine::step(const WalkSensors& sensors, stability::BalanceContro
   out.turn_rad_s = stage_ == Stage::kWalk ? speeds_.turn_rad_s : 0.0;
   out.reference_pitch_rad = parameters_.torso_pitch_rad;
   out.reference_roll_rad = 0.0;
-  set_stiffness(parameters_, out);
+  out.odometry = odometry_;
+  set_stiffness(parameters_.leg_stiffness, parameters_.arm_stiffness, parameters_.head_stiffness, out);
   if (out.standing_up) return out;
 
   // 2. The balance controller (it may move the swing foot's landing place).
-  if (balance != nullptr) out.balance = balance->update(balance_input(sensors.dt_s, sensors, out));
+  if (balance != nullptr) out.balance = balance->update(balance_input(sensors, out));
 
   // 3. Where the feet are, then the joints.
   const FeetAtPhase feet = place_feet(cycle.phase, cycle.kick_left, out.balance);

@@ -46,6 +46,8 @@
 //   to the IK joint angles, its step adjustment to the swing foot's landing place. The targets are
 //   then clamped to the joint limits (clamped_joints counts how many were).
 // LEG IK (leg_ik.h): the sole poses in the torso frame -> 11 leg joints (HipYawPitch shared).
+// ODOMETRY: the current speeds (after the acceleration limits) integrated over the walking cycles, in
+//   the odometry frame of walking_engine.h (open loop: what the gait commands, not what the feet did).
 #pragma once
 
 #include <array>
@@ -56,56 +58,26 @@
 #include "motion/walk/gait_step.h"
 #include "motion/walk/leg_ik.h"
 #include "motion/walk/walk_parameters.h"
+#include "motion/walk/walking_engine.h"
 #include "platform/kinematics/nao_model.h"
 #include "platform/robot/nao_joints.h"
 
 namespace naoloop::walk {
 
-struct WalkRequest {
-  stability::MotionMode mode = stability::MotionMode::kStand;
-  double forward_mps = 0, left_mps = 0, turn_rad_s = 0;  // clamped to the engine's limits
-  enum class KickFoot { kLeft, kRight } kick_foot = KickFoot::kLeft;
-};
-
-struct WalkSensors {
-  double dt_s = 0.012;
-  std::array<double, robot::kNumJoints> joint_position_rad{};
-  std::array<double, 8> fsr_kg{};
-  std::array<double, 3> gyro_rad_s{};
-  double torso_roll_rad = 0, torso_pitch_rad = 0;
-};
-
-struct WalkOutput {
-  std::array<double, robot::kNumJoints> position_rad{};  // joint targets incl. the balance adjustment
-  std::array<double, robot::kNumJoints> stiffness{};
-  stability::MotionMode mode = stability::MotionMode::kStand;
-  stability::SupportFoot support = stability::SupportFoot::kBoth;
-  double phase = 0;
-  std::uint64_t step_count = 0;
-  double forward_mps = 0, left_mps = 0, turn_rad_s = 0;    // current (after acceleration limits)
-  double left_foot_height_m = 0, right_foot_height_m = 0;  // commanded swing heights
-  double reference_roll_rad = 0, reference_pitch_rad = 0;
-  stability::BalanceAdjustment balance;  // as applied
-  // Added: the state behind the targets.
-  bool standing_up = false;  // still interpolating to the stand pose
-  int clamped_joints = 0;    // targets clamped to the joint limits this cycle
-  double ik_residual = 0;    // of the leg IK (m / rad)
-  FeetPlaces feet;           // current foot places (offsets from the stand places, H frame)
-  double sway_left_m = 0;    // lateral torso shift in H (sway or kick shift)
-};
-
-class WalkEngine {
+class WalkEngine final : public WalkingEngine {
  public:
   // `model` must outlive the engine (it is kept by reference). Throws std::runtime_error when the stand
   // pose is out of the legs' reach.
   WalkEngine(const kinematics::NaoModel& model, WalkParameters parameters);
-  void request(const WalkRequest& request);  // takes effect at the next step boundary
+  std::string name() const override { return "walk2014"; }
+  void request(const WalkRequest& request) override;  // takes effect at the next step boundary
   // One cycle: stands up from whatever pose the joints are in (first call), then follows the request.
-  WalkOutput step(const WalkSensors& sensors, stability::BalanceController* balance /* may be null */);
+  WalkOutput step(const WalkSensors& sensors,
+                  stability::BalanceController* balance /* may be null */) override;
 
   const WalkParameters& parameters() const { return parameters_; }
   // The stand pose the engine stands in (wire order).
-  const std::array<double, robot::kNumJoints>& stand_pose_rad() const { return stand_pose_; }
+  const std::array<double, robot::kNumJoints>& stand_pose_rad() const override { return stand_pose_; }
   // T_torso_sole of a sole at a place (offset from its stand place), lifted and with the torso shifted
   // left by sway_left_m: the geometry of the file comment.
   kinematics::Transformd sole_in_torso(bool left, const FootPlace& place, double lift_m,
@@ -131,6 +103,7 @@ class WalkEngine {
 
   void start_walk();
   void start_kick();
+  void integrate_odometry(double dt);
   void end_step();
   std::array<double, robot::kNumJoints> joints_for(const FeetPlaces& feet, double left_lift_m,
                                                    double right_lift_m, double sway_left_m, WalkOutput& out);
@@ -156,6 +129,7 @@ class WalkEngine {
   Speeds speeds_;
   std::uint64_t step_count_ = 0;
   bool kick_left_ = true;
+  WalkOdometry odometry_;  // the commanded speeds integrated over the walking cycles
 };
 
 }  // namespace naoloop::walk

@@ -1,7 +1,8 @@
 // stability_probe CONTROLLER EXPERIMENT VALUE [--balance FILE] [--seed N] [--trace]: one experiment run
 // (common/motion/stability_experiments) and its metrics, for exploring gains by hand. EXPERIMENT: front,
 // back, side_kick (VALUE = impulse, N s), obstacle (VALUE = impulse), incline (VALUE = signed slope, deg),
-// speed (VALUE = m/s, 30 s). --trace prints the measured angle every 10 cycles.
+// speed (VALUE = m/s, 30 s or --seconds), side (VALUE = m/s left), turn (VALUE = rad/s); --engine NAME.
+// --trace prints the measured angle every 10 cycles.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   const double value = std::atof(argv[3]);
   std::string balance;
   RunSettings settings;
+  ExperimentPlan plan;
   bool print_trace = false;
   for (int i = 4; i < argc; ++i) {
     const std::string a = argv[i];
@@ -27,10 +29,13 @@ int main(int argc, char** argv) {
       balance = argv[++i];
     else if (a == "--seed" && i + 1 < argc)
       settings.seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--engine" && i + 1 < argc)
+      settings.engine = argv[++i];
+    else if (a == "--seconds" && i + 1 < argc)
+      plan.speed_seconds = std::atof(argv[++i]);
     else if (a == "--trace")
       print_trace = true;
   }
-  ExperimentPlan plan;
   Scenario s;
   if (experiment == "front")
     s = walk_in_place_impulse(plan, ImpulseDirection::kFront, value);
@@ -44,8 +49,13 @@ int main(int argc, char** argv) {
   } else if (experiment == "incline")
     s = incline_walk(plan, value);
   else if (experiment == "speed") {
-    settings.walk.max_forward_mps = 0.6;
+    naoloop::walk_engines::lift_forward_limit(settings.engine, 0.6, settings.engines);
     s = forward_walk(plan, value);
+  } else if (experiment == "side" || experiment == "turn") {
+    naoloop::walk_engines::lift_forward_limit(settings.engine, 0.6, settings.engines);
+    s = forward_walk(plan, 0.0);
+    (experiment == "side" ? s.parts[1].request.left_mps : s.parts[1].request.turn_rad_s) = value;
+    s.max_heading_change_rad = 1e9;
   } else {
     std::fprintf(stderr, "unknown experiment %s\n", experiment.c_str());
     return 2;

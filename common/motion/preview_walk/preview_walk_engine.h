@@ -1,0 +1,120 @@
+// The ZMP preview-control walking engine ("preview"): Kajita et al. 2003's cart-table walk, run cycle
+// by cycle behind the walking-engine interface (motion/walk/walking_engine.h), with the leg IK of
+// common/motion/walk and a balance controller plugged in by name.
+//
+// FRAMES
+//   ground  the walk's ground frame (zmp_reference.h): origin on the floor midway between the sole
+//           origins at the engine's start, x forward, y left, z up; yaw counter-clockwise. The footsteps,
+//           the ZMP and the CoM live in it. The odometry (walking_engine.h) is the hip centre's pose in
+//           it minus the pose at the start.
+//   body    the level hip frame H of walk_engine.h: origin at the hip centre (midway between the
+//           HipYawPitch joints), z up against gravity, x forward; its yaw psi is the mean of the two
+//           soles' yaws. The torso is pitched by torso_pitch_rad (theta) in it: R_H_torso = Ry(theta),
+//           p_torso = c + Ry(theta)^T p_H, c the hip centre in the torso (from the URDF).
+//   sole    each sole's frame of the URDF (kinematics/nao_model.h), flat on the floor when down.
+//
+// EACH CYCLE k (t = k dt, dt the sensors' cycle; the gains are solved again if it changes)
+//   1. Steps (step_queue.h): at a support change the plan after the next landing is re-made from the
+//      request (forward v_x, left v_y, turn w_z, clamped to the max speeds): each step moves the stance
+//      by (v_x T, 2 v_y T or 0, 2 w_z T or 0) (the leading foot carries the sideways and turning share),
+//      limited to the ellipsoid (v_x,max T, 2 v_y,max T, 2 w_z,max T) and by a forward change of at
+//      most forward_accel T^2 per step. A stand request plans the stop on both feet.
+//   2. ZMP reference p_ref(t) (zmp_reference.h): on the support sole's ZMP target (its origin moved
+//      zmp_forward_m along the sole's x and zmp_inward_m towards the other foot), crossing to the next
+//      within the last double_support_s of each support of length T = step_s.
+//   3. Preview control, one axis at a time (preview_controller.h): x(k) = [c, c', c''] of the
+//      cart-table with z_c = com_height_m,
+//        u(k) = -G_I sum e - G_x x(k) - sum_{j=1..N} G_d(j) p_ref(t + j dt),  x(k+1) = A x(k) + B u(k),
+//      N = preview_s / dt. The commanded CoM is c(k+1) (the targets are where the robot is to be at
+//      the next cycle). Gains from the Riccati solution, once per cycle length: Qe = zmp_error_weight,
+//      R = jerk_weight (defaults Kajita's 1 and 1e-6; the preview 1.2 s: preview_controller.h says why).
+//   4. Feet at t + dt (step_queue.h, swing_trajectory.h): the support sole flat at its place, the swing
+//      sole on the quintic from lift-off to touchdown, lifted step_height_m at mid-swing.
+//   5. Body: psi = mean(yaw_left, yaw_right); the hip centre h = c - R(psi) (com_forward_m, 0) at
+//      height hip_height_m: the CoM is taken as a point fixed in the level body frame, com_forward_m
+//      ahead of the hip centre (the mass model's trim; config).
+//   6. Soles in H: p_H = R(psi)^T (p_ground - h), yaw_H = yaw - psi; in the torso by the pitch above;
+//      leg IK (leg_ik.h) from the previous cycle's answer.
+//   7. Balance controller (mode walk while walking, else stand; support = the foot carrying the robot,
+//      both in double support; phase of the support): its offsets added, then the joint limits.
+//   Step adjustment (capture_step.h), in single support when max_step_shift_m > 0: the next landing
+//      moves by the capture point's deviation at touchdown, the measured CoM (the planned one moved by
+//      the measured torso tilt: z_c tan(tilt - reference) in the body frame) against the planned one,
+//      at most max_step_shift_m.
+//   Measured ZMP (reported in WalkOutput::zmp, not fed back): the FSRs' centre of pressure through the
+//      planned sole poses (the left FSR positions of the config, mirrored in y for the right foot).
+//
+// STAND-UP: the first step() moves every joint from the measured pose to the stand pose along
+//   q0 + (q_s - q0) (1 - cos(pi t / stand_up_s)) / 2, the balance controller not called (reset at the end).
+// STAND: the CoM at rest above the middle of the feet's ZMP targets. A kick request is a stand request
+//   (this engine does not kick).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "motion/preview_walk/preview_controller.h"
+#include "motion/preview_walk/preview_walk_parameters.h"
+#include "motion/preview_walk/step_queue.h"
+#include "motion/walk/leg_ik.h"
+#include "motion/walk/walking_engine.h"
+#include "platform/kinematics/nao_model.h"
+
+namespace naoloop::preview_walk {
+
+class PreviewWalkEngine final : public walk::WalkingEngine {
+ public:
+  // `model` must outlive the engine. Throws std::runtime_error when the stand pose is out of reach.
+  PreviewWalkEngine(const kinematics::NaoModel& model, PreviewWalkParameters parameters);
+
+  std::string name() const override { return "preview"; }
+  void request(const walk::WalkRequest& request) override;
+  walk::WalkOutput step(const walk::WalkSensors& sensors, stability::BalanceController* balance) override;
+  const std::array<double, robot::kNumJoints>& stand_pose_rad() const override { return stand_pose_; }
+
+  const PreviewWalkParameters& parameters() const { return parameters_; }
+  // T_torso_sole of a sole at a ground pose, the hip centre at `hip` (ground, m) with yaw `psi_rad`.
+  kinematics::Transformd sole_in_torso(const FootPose& sole, const Eigen::Vector2d& hip,
+                                       double psi_rad) const;
+
+ private:
+  enum class Stage { kStandUp, kStand, kWalk };
+
+  WalkCommand command() const;  // the request clamped to the max speeds (zero unless walking)
+  void ensure_gains(double dt_s);
+  bool stand_up(double dt_s, walk::WalkOutput& out);
+  void advance_stage(double now_s);
+  void track_zmp(double now_s, double dt_s);
+  FeetNow feet(double t_s) const;
+  void adjust_step(const walk::WalkSensors& sensors, double now_s);
+  void write_state(const FeetNow& feet, const Eigen::Vector2d& hip, double psi, double now_s,
+                   const walk::WalkSensors& sensors, walk::WalkOutput& out) const;
+  void solve_legs(const FeetNow& feet, const Eigen::Vector2d& hip, double psi, walk::WalkOutput& out);
+
+  const kinematics::NaoModel& model_;
+  PreviewWalkParameters parameters_;
+  walk::LegIk ik_;
+  Eigen::Vector3d hip_centre_in_torso_;
+  double hip_half_width_m_ = 0.05;
+  StepQueue queue_;
+  std::array<double, robot::kNumJoints> stand_pose_{};
+  walk::LegAngles last_legs_;
+
+  walk::WalkRequest request_;
+  Stage stage_ = Stage::kStandUp;
+  bool started_ = false;
+  std::array<double, robot::kNumJoints> stand_up_from_{};
+  double stand_up_time_s_ = 0.0;
+  long long cycle_ = 0;  // engine clock: t = cycle_ dt
+  double dt_s_ = 0.0;    // the cycle the gains were solved for
+  StancePose stance_;    // the feet's stance while standing
+  std::unique_ptr<PreviewController> x_, y_;
+  std::vector<double> ref_x_, ref_y_;  // p_ref(t .. t + N dt)
+  Eigen::Vector2d zmp_reference_now_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d hip_at_start_ = Eigen::Vector2d::Zero();
+  bool adjusted_this_support_ = false;
+  std::uint64_t step_count_ = 0;
+};
+
+}  // namespace naoloop::preview_walk

@@ -1,0 +1,78 @@
+#include "motion/preview_walk/preview_walk_parameters.h"
+
+#include "platform/config/yaml_fields.h"
+#include "platform/util/config_dir.h"
+
+namespace naoloop::preview_walk {
+namespace {
+
+using config::Range;
+
+void read_geometry(const config::Fields& f, PreviewWalkParameters& p) {
+  p.hip_height_m = f.number_or("hip_height_m", p.hip_height_m, Range::positive(2.0));
+  p.com_height_m = f.number_or("com_height_m", p.com_height_m, Range::positive(3.0));
+  p.com_forward_m = f.number_or("com_forward_m", p.com_forward_m, Range::closed(-0.1, 0.1));
+  p.torso_pitch_rad = f.number_or("torso_pitch_rad", p.torso_pitch_rad, Range::closed(-0.3, 0.5));
+  p.foot_spread_m = f.number_or("foot_spread_m", p.foot_spread_m, Range::closed(-0.05, 0.1));
+  p.step_height_m = f.number_or("step_height_m", p.step_height_m, Range::closed(0.0, 0.2));
+  p.zmp_forward_m = f.number_or("zmp_forward_m", p.zmp_forward_m, Range::closed(-0.1, 0.1));
+  p.zmp_inward_m = f.number_or("zmp_inward_m", p.zmp_inward_m, Range::closed(-0.05, 0.05));
+  if (const auto foot = f.optional_map("foot")) {
+    foot->allow_only({"front_m", "back_m", "inner_m", "outer_m"});
+    p.foot.front_m = foot->number_or("front_m", p.foot.front_m, Range::positive(0.5));
+    p.foot.back_m = foot->number_or("back_m", p.foot.back_m, Range::positive(0.5));
+    p.foot.inner_m = foot->number_or("inner_m", p.foot.inner_m, Range::positive(0.5));
+    p.foot.outer_m = foot->number_or("outer_m", p.foot.outer_m, Range::positive(0.5));
+  }
+  std::vector<double> fallback;
+  for (const auto& xy : p.fsr_left_m) fallback.insert(fallback.end(), xy.begin(), xy.end());
+  const std::vector<double> fsr = f.numbers_or("fsr_left_m", fallback, 8, 8, Range::closed(-0.5, 0.5));
+  for (std::size_t i = 0; i < 4; ++i) p.fsr_left_m[i] = {fsr[2 * i], fsr[2 * i + 1]};
+}
+
+void read_timing(const config::Fields& f, PreviewWalkParameters& p) {
+  p.step_s = f.number_or("step_s", p.step_s, Range::closed(0.1, 2.0));
+  p.double_support_s = f.number_or("double_support_s", p.double_support_s, Range::positive(1.0));
+  if (p.double_support_s >= p.step_s) throw f.error("double_support_s", "must be shorter than step_s");
+  p.start_s = f.number_or("start_s", p.start_s, Range::closed(0.0, 5.0));
+  p.stop_settle_s = f.number_or("stop_settle_s", p.stop_settle_s, Range::closed(0.0, 5.0));
+  p.preview_s = f.number_or("preview_s", p.preview_s, Range::closed(0.05, 5.0));
+  p.zmp_error_weight = f.number_or("zmp_error_weight", p.zmp_error_weight, Range::positive(1e6));
+  p.jerk_weight = f.number_or("jerk_weight", p.jerk_weight, Range::positive(1e3));
+}
+
+void read_limits(const config::Fields& f, PreviewWalkParameters& p) {
+  p.max_forward_mps = f.number_or("max_forward_mps", p.max_forward_mps, Range::positive(2.0));
+  p.max_backward_mps = f.number_or("max_backward_mps", p.max_backward_mps, Range::positive(2.0));
+  p.max_left_mps = f.number_or("max_left_mps", p.max_left_mps, Range::positive(2.0));
+  p.max_turn_rad_s = f.number_or("max_turn_rad_s", p.max_turn_rad_s, Range::positive(6.0));
+  p.forward_accel_mps2 = f.number_or("forward_accel_mps2", p.forward_accel_mps2, Range::positive(10.0));
+  p.max_step_shift_m = f.number_or("max_step_shift_m", p.max_step_shift_m, Range::closed(0.0, 0.2));
+  p.stand_up_s = f.number_or("stand_up_s", p.stand_up_s, Range::closed(0.0, 10.0));
+  p.leg_stiffness = f.number_or("leg_stiffness", p.leg_stiffness, Range::closed(0.0, 1.0));
+  p.arm_stiffness = f.number_or("arm_stiffness", p.arm_stiffness, Range::closed(0.0, 1.0));
+  p.head_stiffness = f.number_or("head_stiffness", p.head_stiffness, Range::closed(0.0, 1.0));
+}
+
+}  // namespace
+
+PreviewWalkParameters load_preview_walk_parameters(const std::string& path_in) {
+  const std::string path = path_in.empty() ? util::config_path("motion/preview_walk.yaml") : path_in;
+  const config::YamlFile file = config::YamlFile::load(path);
+  PreviewWalkParameters p;
+  if (file.empty()) return p;
+  const config::Fields f = file.root();
+  f.allow_only({"hip_height_m",   "com_height_m",       "com_forward_m",    "torso_pitch_rad",
+                "foot_spread_m",  "step_height_m",      "zmp_forward_m",    "zmp_inward_m",
+                "foot",           "fsr_left_m",         "step_s",           "double_support_s",
+                "start_s",        "stop_settle_s",      "preview_s",        "zmp_error_weight",
+                "jerk_weight",    "max_forward_mps",    "max_backward_mps", "max_left_mps",
+                "max_turn_rad_s", "forward_accel_mps2", "max_step_shift_m", "stand_up_s",
+                "leg_stiffness",  "arm_stiffness",      "head_stiffness"});
+  read_geometry(f, p);
+  read_timing(f, p);
+  read_limits(f, p);
+  return p;
+}
+
+}  // namespace naoloop::preview_walk

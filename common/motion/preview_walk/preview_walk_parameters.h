@@ -1,0 +1,59 @@
+// The preview walk's parameters (config/motion/preview_walk.yaml), with units. The equations each one
+// enters are at the top of preview_walk_engine.h. Every figure of the robot is here or in the URDF the
+// engine's kinematics model reads: nothing NAO-specific is in the engine's code.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace naoloop::preview_walk {
+
+struct FootOutline {  // the sole's support polygon from the sole frame's origin, metres (a rectangle)
+  double front_m = 0.104, back_m = 0.054, inner_m = 0.044, outer_m = 0.044;
+};
+
+struct PreviewWalkParameters {
+  // Geometry
+  double hip_height_m = 0.23;    // hip centre above the floor, standing and walking
+  double com_height_m = 0.26;    // z_c, the cart-table's CoM height
+  double com_forward_m = 0.0;    // the CoM ahead of the hip centre (level body frame): the mass trim
+  double torso_pitch_rad = 0.0;  // torso lean held (the balance reference)
+  double foot_spread_m = 0.0;    // soles further out than the hip joints, each side
+  double step_height_m = 0.02;   // swing sole's peak lift
+  double zmp_forward_m = 0.02;   // the ZMP target ahead of the sole origin
+  double zmp_inward_m = 0.0;     // the ZMP target towards the other foot
+  FootOutline foot;              // the support polygon (step adjustment, the benchmarks' judge)
+  // FSR positions of the LEFT sole (x, y from its origin, m; LoLA order front-left, front-right,
+  // rear-left, rear-right); the right foot's mirror them in y.
+  std::array<std::array<double, 2>, 4> fsr_left_m{
+      {{0.07025, 0.0299}, {0.07025, -0.0231}, {-0.03025, 0.0299}, {-0.02965, -0.0191}}};
+  // Timing
+  double step_s = 0.25;            // one support (single + double), T
+  double double_support_s = 0.05;  // both feet down at the end of each support
+  double start_s = 0.4;            // from the walk request to the first lift (the CoM shifts first)
+  double stop_settle_s = 0.4;      // after the last double support, before the stand
+  // Preview control (preview_controller.h)
+  double preview_s = 1.2;
+  double zmp_error_weight = 1.0;
+  double jerk_weight = 1e-6;
+  // Speeds and their limits (steps: the stance moves speed * T per step)
+  double max_forward_mps = 0.35;
+  double max_backward_mps = 0.25;
+  double max_left_mps = 0.2;  // 0.22: the outer ankle roll reaches its limit (the leading foot opens 2 v_y T)
+  double max_turn_rad_s = 2.1;
+  double forward_accel_mps2 = 0.5;  // a forward step changes by at most accel * T^2
+  // Step adjustment from the capture point (capture_step.h)
+  double max_step_shift_m = 0.04;  // 0: off
+  // Stand-up and stiffness
+  double stand_up_s = 1.0;
+  double leg_stiffness = 1.0;
+  double arm_stiffness = 0.4;
+  double head_stiffness = 0.4;
+};
+
+// Reads preview_walk.yaml (empty path: config/motion/preview_walk.yaml). Every key is optional
+// (defaults above) but known; bad values and unknown keys throw util::InputError naming the file
+// and the field; a double support not shorter than the step too.
+PreviewWalkParameters load_preview_walk_parameters(const std::string& path = "");
+
+}  // namespace naoloop::preview_walk

@@ -1,0 +1,205 @@
+// The preview walk engine on an ideal robot (the joints follow the targets), checked through the
+// forward kinematics of the leg IK: the feet where the plan puts them, the CoM tracking the preview,
+// the stop on both feet, the stand pose in reach.
+#include "motion/preview_walk/preview_walk_engine.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "motion/preview_walk/preview_walk_parameters.h"
+#include "platform/util/input_error.h"
+
+namespace naoloop::preview_walk {
+namespace {
+
+using robot::index;
+using robot::Joint;
+using stability::MotionMode;
+using stability::SupportFoot;
+
+constexpr double kDt = 0.01;
+
+walk::LegAngles legs_of(const std::array<double, robot::kNumJoints>& q) {
+  walk::LegAngles a;
+  const Joint left[6] = {Joint::kLHipYawPitch, Joint::kLHipRoll,    Joint::kLHipPitch,
+                         Joint::kLKneePitch,   Joint::kLAnklePitch, Joint::kLAnkleRoll};
+  const Joint right[6] = {Joint::kLHipYawPitch, Joint::kRHipRoll,    Joint::kRHipPitch,
+                          Joint::kRKneePitch,   Joint::kRAnklePitch, Joint::kRAnkleRoll};
+  for (int i = 0; i < 6; ++i) {
+    a.left_rad[i] = q[index(left[i])];
+    a.right_rad[i] = q[index(right[i])];
+  }
+  return a;
+}
+
+walk::WalkRequest walking(double forward, double left = 0, double turn = 0) {
+  walk::WalkRequest r;
+  r.mode = MotionMode::kWalk;
+  r.forward_mps = forward;
+  r.left_mps = left;
+  r.turn_rad_s = turn;
+  return r;
+}
+
+class Rig {
+ public:
+  explicit Rig(PreviewWalkParameters p = load_preview_walk_parameters())
+      : model_(kinematics::NaoModel::load_default()), engine_(model_, p), ik_(model_) {
+    sensors_.dt_s = kDt;
+    sensors_.joint_position_rad = engine_.stand_pose_rad();
+  }
+  PreviewWalkEngine& engine() { return engine_; }
+  walk::WalkOutput cycle() {
+    const walk::WalkOutput out = engine_.step(sensors_, nullptr);
+    sensors_.joint_position_rad = out.position_rad;
+    return out;
+  }
+  walk::WalkOutput run(double seconds) {
+    walk::WalkOutput out;
+    for (long i = 0; i < std::lround(seconds / kDt); ++i) out = cycle();
+    return out;
+  }
+  // The soles in the torso frame, from the commanded joints (forward kinematics).
+  std::array<kinematics::Transformd, 2> soles(const walk::WalkOutput& out) const {
+    return ik_.soles_in_torso(legs_of(out.position_rad));
+  }
+
+ private:
+  kinematics::NaoModel model_;
+  PreviewWalkEngine engine_;
+  walk::LegIk ik_;
+  walk::WalkSensors sensors_;
+};
+
+// The vector from the right sole to the left one, in the ground frame (through the body's yaw), from
+// the forward kinematics of the targets: what the robot's legs really do.
+Eigen::Vector3d right_to_left(const Rig& rig, const walk::WalkOutput& out) {
+  const auto soles = rig.soles(out);
+  return soles[0].translation - soles[1].translation;
+}
+
+TEST(PreviewWalkEngine, StandsUpIntoAStandPoseInReach) {
+  Rig rig;
+  const walk::WalkOutput first = rig.cycle();
+  EXPECT_TRUE(first.standing_up);
+  const walk::WalkOutput stood = rig.run(1.5);
+  EXPECT_FALSE(stood.standing_up);
+  EXPECT_EQ(stood.mode, MotionMode::kStand);
+  EXPECT_LT(stood.ik_residual, 1e-9);
+  EXPECT_EQ(stood.clamped_joints, 0);
+  const auto soles = rig.soles(stood);
+  EXPECT_NEAR(soles[0].translation.z(), soles[1].translation.z(), 1e-6);
+  EXPECT_NEAR(soles[0].translation.x(), soles[1].translation.x(), 1e-6);
+}
+
+TEST(PreviewWalkEngine, FeetLandWherePlannedAndTheFkAgrees) {
+  Rig rig;
+  rig.run(1.2);
+  rig.engine().request(walking(0.25));
+  double max_mismatch_m = 0, max_lift_m = 0;
+  for (int i = 0; i < 600; ++i) {
+    const walk::WalkOutput out = rig.cycle();
+    ASSERT_LT(out.ik_residual, 1e-6) << "cycle " << i;
+    ASSERT_EQ(out.clamped_joints, 0) << "cycle " << i;
+    // The commanded left-minus-right sole, planned (ground, rotated into the body) against the FK.
+    const double psi = 0.5 * (out.zmp.left_foot[2] + out.zmp.right_foot[2]);
+    const Eigen::Vector2d planned(out.zmp.left_foot[0] - out.zmp.right_foot[0],
+                                  out.zmp.left_foot[1] - out.zmp.right_foot[1]);
+    const Eigen::Vector2d planned_body = Eigen::Rotation2Dd(-psi) * planned;
+    const Eigen::Vector3d fk = right_to_left(rig, out);  // torso frame; no torso pitch in the config
+    max_mismatch_m = std::max(max_mismatch_m, (fk.head<2>() - planned_body).norm());
+    max_lift_m = std::max(max_lift_m, std::abs(fk.z()));
+  }
+  EXPECT_LT(max_mismatch_m, 1e-6);
+  EXPECT_NEAR(max_lift_m, rig.engine().parameters().step_height_m, 1e-3);
+}
+
+TEST(PreviewWalkEngine, WalksForwardAtTheCommandedSpeedAndTheCoMTracksThePreview) {
+  Rig rig;
+  rig.run(1.2);
+  rig.engine().request(walking(0.3));
+  walk::WalkOutput out = rig.run(4.0);
+  const double x0 = out.odometry.x_m;
+  double error_sq = 0;
+  int single = 0, n = 0;
+  for (int i = 0; i < 400; ++i) {
+    out = rig.cycle();
+    const double ex = out.zmp.model_m[0] - out.zmp.reference_m[0];
+    const double ey = out.zmp.model_m[1] - out.zmp.reference_m[1];
+    error_sq += ex * ex + ey * ey;
+    ++n;
+    if (out.support != SupportFoot::kBoth) ++single;
+  }
+  EXPECT_NEAR((out.odometry.x_m - x0) / 4.0, 0.3, 0.01);  // odometry of the plan: the commanded speed
+  EXPECT_NEAR(out.forward_mps, 0.3, 1e-9);
+  EXPECT_LT(std::sqrt(error_sq / n), 0.01);  // the model's ZMP within 1 cm RMS of the reference
+  EXPECT_NEAR(static_cast<double>(single) / n, 0.8, 0.05);  // single support: (T - T_ds) / T
+  EXPECT_LT(std::abs(out.odometry.y_m), 0.03);
+}
+
+TEST(PreviewWalkEngine, StopsOnBothFeetBesideEachOther) {
+  Rig rig;
+  rig.run(1.2);
+  rig.engine().request(walking(0.3, 0.0, 0.5));
+  rig.run(3.0);
+  rig.engine().request(walk::WalkRequest{});
+  walk::WalkOutput out = rig.run(3.0);
+  EXPECT_EQ(out.mode, MotionMode::kStand);
+  EXPECT_EQ(out.support, SupportFoot::kBoth);
+  const std::uint64_t steps = out.step_count;
+  out = rig.run(1.0);
+  EXPECT_EQ(out.step_count, steps);
+  const Eigen::Vector3d d = right_to_left(rig, out);
+  EXPECT_NEAR(d.x(), 0.0, 1e-6);  // side by side, the stance width apart
+  EXPECT_NEAR(d.z(), 0.0, 1e-6);
+  EXPECT_NEAR(d.y(), 0.1, 1e-3);
+  // The CoM at rest above the middle of the feet's ZMP targets (zmp_forward_m ahead of the soles).
+  const double yaw = out.zmp.left_foot[2], ahead = rig.engine().parameters().zmp_forward_m;
+  EXPECT_NEAR(out.zmp.com_m[0], 0.5 * (out.zmp.left_foot[0] + out.zmp.right_foot[0]) + ahead * std::cos(yaw),
+              2e-3);
+  EXPECT_NEAR(out.zmp.com_m[1], 0.5 * (out.zmp.left_foot[1] + out.zmp.right_foot[1]) + ahead * std::sin(yaw),
+              2e-3);
+}
+
+TEST(PreviewWalkEngine, TurnsAndWalksSidewaysAsCommanded) {
+  Rig turn;
+  turn.run(1.2);
+  turn.engine().request(walking(0, 0, 1.0));
+  const walk::WalkOutput turned = turn.run(4.0);
+  // 3.6 s of stepping after the start delay, the turn share carried every other step.
+  EXPECT_GT(turned.odometry.theta_rad + 2 * M_PI * (turned.odometry.theta_rad < 0), 2.5);
+  Rig side;
+  side.run(1.2);
+  side.engine().request(walking(0, 0.15));
+  const walk::WalkOutput moved = side.run(4.0);
+  EXPECT_GT(moved.odometry.y_m, 0.15 * 3.0);
+  EXPECT_EQ(moved.clamped_joints, 0);
+}
+
+TEST(PreviewWalkEngine, ReachesEveryMaxSpeedWithinTheJointLimits) {
+  const PreviewWalkParameters p = load_preview_walk_parameters();
+  for (const walk::WalkRequest& r :
+       {walking(p.max_forward_mps), walking(-p.max_backward_mps), walking(0, p.max_left_mps),
+        walking(0, -p.max_left_mps), walking(0, 0, p.max_turn_rad_s)}) {
+    Rig rig(p);
+    rig.run(1.2);
+    rig.engine().request(r);
+    for (int i = 0; i < 400; ++i) {
+      const walk::WalkOutput out = rig.cycle();
+      ASSERT_LT(out.ik_residual, 1e-6) << r.forward_mps << " " << r.left_mps << " " << r.turn_rad_s;
+      ASSERT_EQ(out.clamped_joints, 0) << r.forward_mps << " " << r.left_mps << " " << r.turn_rad_s;
+    }
+  }
+}
+
+TEST(PreviewWalkEngine, AHipTooHighForTheLegsIsRefused) {
+  PreviewWalkParameters p;
+  p.hip_height_m = 0.40;
+  const kinematics::NaoModel model = kinematics::NaoModel::load_default();
+  EXPECT_THROW(PreviewWalkEngine(model, p), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace naoloop::preview_walk
