@@ -23,7 +23,7 @@ max_backward_mps: 0.25
 max_left_mps: 0.2
 max_turn_rad_s: 2.1
 forward_accel_mps2: 0.5   # a forward step changes by at most accel * T^2
-max_step_shift_m: 0.04    # capture-point step adjustment (0: off)
+max_step_shift_m: 0.0      # capture-point step adjustment (0: off; its trigger from the torso tilt fires on the gait's own sway: falls at 0.15 m/s)
 stand_up_s: 1.0
 leg_stiffness: 1.0
 arm_stiffness: 0.4

@@ -14,6 +14,7 @@
 
 #include "command.h"
 #include "motion/stability_experiments/stability_benchmark.h"
+#include "motion/walk_engines/engine_factory.h"
 #include "motion_commands.h"
 #include "platform/plot/plot.h"
 #include "platform/plot/time_series.h"
@@ -31,6 +32,7 @@ struct BenchStabilityOptions {
   std::string plots_dir;
   std::vector<std::string> controllers = {"none", "unsw", "mrl", "ours"};
   std::string balance_path;
+  std::string engine = "walk2014";
   unsigned threads = 0;
 };
 
@@ -164,9 +166,11 @@ int run_bench_stability(const BenchStabilityOptions& o) {
   std::vector<se::ControllerFactory> factories;
   for (const std::string& name : o.controllers)
     factories.push_back(se::named_controller(name, o.balance_path));
+  walk_engines::check_engine_name(o.engine);
   se::RunSettings settings;
-  std::cerr << "bench-stability: " << o.controllers.size() << " controllers, " << plan.seeds.size()
-            << " seed(s), " << (o.quick ? "quick" : "full") << " plan, 10 ms cycles\n";
+  settings.engine = o.engine;
+  std::cerr << "bench-stability: " << o.engine << " engine, " << o.controllers.size() << " controllers, "
+            << plan.seeds.size() << " seed(s), " << (o.quick ? "quick" : "full") << " plan, 10 ms cycles\n";
   std::vector<se::ControllerSummary> results(o.controllers.size());
   std::mutex log_mutex;
   se::parallel_for(
@@ -185,6 +189,7 @@ int run_bench_stability(const BenchStabilityOptions& o) {
     doc["quick"] = o.quick;
     doc["seeds"] = plan.seeds;
     doc["cycle_s"] = settings.cycle_s;
+    doc["engine"] = o.engine;
     doc["impulse_ns"] = plan.impulse_ns;
     doc["slopes_deg"] = plan.slopes_deg;
     nlohmann::ordered_json controllers = nlohmann::ordered_json::object();
@@ -211,6 +216,7 @@ void add_bench_stability_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--plots", o->plots_dir, "write the report's figures (PNG) into this folder");
   cmd->add_option("--controllers", o->controllers, "controllers to run (default none unsw mrl ours)");
   cmd->add_option("--balance", o->balance_path, "balance gains file (default config/motion/balance.yaml)");
+  cmd->add_option("--engine", o->engine, "walking engine: walk2014 (default) or preview");
   cmd->add_option("--threads", o->threads, "worker threads (default: the machine's cores)");
   cmd->callback([o, &exit_code] { exit_code = run_bench_stability(*o); });
 }

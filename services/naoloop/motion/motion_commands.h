@@ -12,6 +12,7 @@ void add_motion_commands(CLI::App& app, int& exit_code);
 void add_bench_loop_command(CLI::App& app, int& exit_code);       // cmd_bench_loop.cpp
 void add_raw_echo_command(CLI::App& app, int& exit_code);         // cmd_bench_loop.cpp
 void add_bench_stability_command(CLI::App& app, int& exit_code);  // cmd_bench_stability.cpp
+void add_bench_walk_command(CLI::App& app, int& exit_code);       // cmd_bench_walk.cpp
 void add_demo_walk_command(CLI::App& app, int& exit_code);        // cmd_demo_walk.cpp
 void add_physics_model_command(CLI::App& app, int& exit_code);    // cmd_physics_model.cpp
 void add_push_command(CLI::App& app, int& exit_code);             // cmd_push.cpp

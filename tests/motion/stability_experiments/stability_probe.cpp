@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   std::string balance;
   RunSettings settings;
   ExperimentPlan plan;
-  bool print_trace = false;
+  bool print_trace = false, print_cycles = false;
   for (int i = 4; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--balance" && i + 1 < argc)
@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
       settings.engine = argv[++i];
     else if (a == "--seconds" && i + 1 < argc)
       plan.speed_seconds = std::atof(argv[++i]);
+    else if (a == "--cycles")
+      print_cycles = true;
     else if (a == "--trace")
       print_trace = true;
   }
@@ -61,7 +63,21 @@ int main(int argc, char** argv) {
     return 2;
   }
   Trace trace;
-  const RunMetrics m = run_scenario(s, named_controller(controller, balance), settings, &trace);
+  long cycle = 0;
+  const CycleObserver observer = [&](double t, const naoloop::walk::WalkSensors& in,
+                                     const naoloop::walk::WalkOutput& out,
+                                     const naoloop::physics::GroundTruth& truth) {
+    if (!print_cycles || cycle++ % 5 != 0) return;
+    const auto& z = out.zmp;
+    std::printf(
+        "%6.2f %-5s %-5s ph %.2f com %6.3f %6.3f ref %6.3f %6.3f meas %6.3f %6.3f | true com %6.3f %6.3f "
+        "pitch %6.3f roll %6.3f clamp %d\n",
+        t, naoloop::stability::motion_mode_name(out.mode), naoloop::stability::support_foot_name(out.support),
+        out.phase, z.com_m[0], z.com_m[1], z.reference_m[0], z.reference_m[1], z.measured_m[0],
+        z.measured_m[1], truth.com_in_world.x(), truth.com_in_world.y(), in.torso_pitch_rad,
+        in.torso_roll_rad, out.clamped_joints);
+  };
+  const RunMetrics m = run_scenario(s, named_controller(controller, balance), settings, &trace, observer);
   if (print_trace) {
     for (std::size_t k = 0; k < trace.time_s.size(); k += 10) {
       std::printf("%6zu %7.3f %8.4f\n", k, trace.time_s[k], trace.angle_rad[k]);
