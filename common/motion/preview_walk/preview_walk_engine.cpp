@@ -77,9 +77,11 @@ kinematics::Transformd PreviewWalkEngine::sole_in_torso(const FootPose& sole, co
 WalkCommand PreviewWalkEngine::command() const {
   if (request_.mode != MotionMode::kWalk) return {};
   const PreviewWalkParameters& p = parameters_;
+  const double hold = std::clamp(-p.heading_gain_per_s * heading_error_rad_, -p.max_heading_correction_rad_s,
+                                 p.max_heading_correction_rad_s);
   return {std::clamp(request_.forward_mps, -p.max_backward_mps, p.max_forward_mps),
           std::clamp(request_.left_mps, -p.max_left_mps, p.max_left_mps),
-          std::clamp(request_.turn_rad_s, -p.max_turn_rad_s, p.max_turn_rad_s)};
+          std::clamp(request_.turn_rad_s, -p.max_turn_rad_s, p.max_turn_rad_s) + hold};
 }
 
 void PreviewWalkEngine::ensure_gains(double dt_s) {
@@ -259,17 +261,27 @@ walk::WalkOutput PreviewWalkEngine::step(const walk::WalkSensors& sensors,
     if (balance != nullptr) balance->reset();
   }
   const double now_s = static_cast<double>(cycle_) * dt_s_;
+  // The heading hold (straight walks only): the gyro's yaw rate against the heading the walk holds.
+  measured_yaw_rad_ += sensors.gyro_rad_s[2] * sensors.dt_s;
+  const bool straight = stage_ == Stage::kWalk && request_.turn_rad_s == 0.0;
+  if (!straight) held_yaw_rad_ = measured_yaw_rad_;
+  heading_error_rad_ = std::remainder(measured_yaw_rad_ - held_yaw_rad_, 2 * M_PI);
   advance_stage(now_s);
   adjust_step(sensors, now_s);
   track_zmp(now_s, dt_s_);
   ++cycle_;
-  const FeetNow f = feet(now_s + dt_s_);
+  FeetNow f = feet(now_s + dt_s_);
   const double psi = mean_yaw(f.left.yaw_rad, f.right.yaw_rad);
   const Eigen::Vector2d hip =
       Eigen::Vector2d(x_->state()(0), y_->state()(0)) - rotated(psi, {parameters_.com_forward_m, 0.0});
   write_state(f, hip, psi, now_s, sensors, out);
   out.step_count = step_count_;
   if (balance != nullptr) out.balance = balance->update(walk::balance_input(sensors, out));
+  // The balance controller's step adjustment (body frame) moves the landing of the foot in the air.
+  if (stage_ == Stage::kWalk) {
+    queue_.set_landing_shift(rotated(psi, {out.balance.step_forward_m, out.balance.step_left_m}));
+    f = feet(now_s + dt_s_);
+  }
   solve_legs(f, hip, psi, out);
   walk::add_balance_and_clamp(out);
   return out;

@@ -44,6 +44,10 @@
 //   Measured ZMP (reported in WalkOutput::zmp, not fed back): the FSRs' centre of pressure through the
 //      planned sole poses (the left FSR positions of the config, mirrored in y for the right foot).
 //
+// HEADING HOLD: while walking without a turn request, the gyro's yaw rate integrated is compared with
+//   the heading the walk had when it last stopped turning; the steps' turn gets -heading_gain_per_s
+//   times the difference (at most max_heading_correction_rad_s), so steps slipping in yaw on the floor
+//   are turned back from the next support change on. Not while standing or asked to turn.
 // STAND-UP: the first step() moves every joint from the measured pose to the stand pose along
 //   q0 + (q_s - q0) (1 - cos(pi t / stand_up_s)) / 2, the balance controller not called (reset at the end).
 // STAND: the CoM at rest above the middle of the feet's ZMP targets. A kick request is a stand request
@@ -115,6 +119,9 @@ class PreviewWalkEngine final : public walk::WalkingEngine {
   Eigen::Vector2d hip_at_start_ = Eigen::Vector2d::Zero();
   bool adjusted_this_support_ = false;
   std::uint64_t step_count_ = 0;
+  double measured_yaw_rad_ = 0.0;  // the gyro's yaw rate integrated
+  double held_yaw_rad_ = 0.0;      // the heading a straight walk holds
+  double heading_error_rad_ = 0.0;
 };
 
 }  // namespace naoloop::preview_walk

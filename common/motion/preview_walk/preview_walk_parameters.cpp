@@ -15,8 +15,10 @@ void read_geometry(const config::Fields& f, PreviewWalkParameters& p) {
   p.torso_pitch_rad = f.number_or("torso_pitch_rad", p.torso_pitch_rad, Range::closed(-0.3, 0.5));
   p.foot_spread_m = f.number_or("foot_spread_m", p.foot_spread_m, Range::closed(-0.05, 0.1));
   p.step_height_m = f.number_or("step_height_m", p.step_height_m, Range::closed(0.0, 0.2));
+  p.swing_linear_share = f.number_or("swing_linear_share", p.swing_linear_share, Range::closed(0.0, 0.9));
   p.zmp_forward_m = f.number_or("zmp_forward_m", p.zmp_forward_m, Range::closed(-0.1, 0.1));
   p.zmp_inward_m = f.number_or("zmp_inward_m", p.zmp_inward_m, Range::closed(-0.05, 0.05));
+  p.zmp_roll_fraction = f.number_or("zmp_roll_fraction", p.zmp_roll_fraction, Range::closed(0.0, 1.0));
   if (const auto foot = f.optional_map("foot")) {
     foot->allow_only({"front_m", "back_m", "inner_m", "outer_m"});
     p.foot.front_m = foot->number_or("front_m", p.foot.front_m, Range::positive(0.5));
@@ -48,6 +50,9 @@ void read_limits(const config::Fields& f, PreviewWalkParameters& p) {
   p.max_turn_rad_s = f.number_or("max_turn_rad_s", p.max_turn_rad_s, Range::positive(6.0));
   p.forward_accel_mps2 = f.number_or("forward_accel_mps2", p.forward_accel_mps2, Range::positive(10.0));
   p.max_step_shift_m = f.number_or("max_step_shift_m", p.max_step_shift_m, Range::closed(0.0, 0.2));
+  p.heading_gain_per_s = f.number_or("heading_gain_per_s", p.heading_gain_per_s, Range::closed(0.0, 20.0));
+  p.max_heading_correction_rad_s =
+      f.number_or("max_heading_correction_rad_s", p.max_heading_correction_rad_s, Range::closed(0.0, 3.0));
   p.stand_up_s = f.number_or("stand_up_s", p.stand_up_s, Range::closed(0.0, 10.0));
   p.leg_stiffness = f.number_or("leg_stiffness", p.leg_stiffness, Range::closed(0.0, 1.0));
   p.arm_stiffness = f.number_or("arm_stiffness", p.arm_stiffness, Range::closed(0.0, 1.0));
@@ -62,13 +67,37 @@ PreviewWalkParameters load_preview_walk_parameters(const std::string& path_in) {
   PreviewWalkParameters p;
   if (file.empty()) return p;
   const config::Fields f = file.root();
-  f.allow_only({"hip_height_m",   "com_height_m",       "com_forward_m",    "torso_pitch_rad",
-                "foot_spread_m",  "step_height_m",      "zmp_forward_m",    "zmp_inward_m",
-                "foot",           "fsr_left_m",         "step_s",           "double_support_s",
-                "start_s",        "stop_settle_s",      "preview_s",        "zmp_error_weight",
-                "jerk_weight",    "max_forward_mps",    "max_backward_mps", "max_left_mps",
-                "max_turn_rad_s", "forward_accel_mps2", "max_step_shift_m", "stand_up_s",
-                "leg_stiffness",  "arm_stiffness",      "head_stiffness"});
+  f.allow_only({"hip_height_m",
+                "com_height_m",
+                "com_forward_m",
+                "torso_pitch_rad",
+                "foot_spread_m",
+                "step_height_m",
+                "swing_linear_share",
+                "zmp_forward_m",
+                "zmp_inward_m",
+                "zmp_roll_fraction",
+                "foot",
+                "fsr_left_m",
+                "step_s",
+                "double_support_s",
+                "start_s",
+                "stop_settle_s",
+                "preview_s",
+                "zmp_error_weight",
+                "jerk_weight",
+                "max_forward_mps",
+                "max_backward_mps",
+                "max_left_mps",
+                "max_turn_rad_s",
+                "forward_accel_mps2",
+                "max_step_shift_m",
+                "heading_gain_per_s",
+                "max_heading_correction_rad_s",
+                "stand_up_s",
+                "leg_stiffness",
+                "arm_stiffness",
+                "head_stiffness"});
   read_geometry(f, p);
   read_timing(f, p);
   read_limits(f, p);

@@ -14,15 +14,17 @@ struct FootOutline {  // the sole's support polygon from the sole frame's origin
 
 struct PreviewWalkParameters {
   // Geometry
-  double hip_height_m = 0.23;    // hip centre above the floor, standing and walking
-  double com_height_m = 0.26;    // z_c, the cart-table's CoM height
-  double com_forward_m = 0.0;    // the CoM ahead of the hip centre (level body frame): the mass trim
-  double torso_pitch_rad = 0.0;  // torso lean held (the balance reference)
-  double foot_spread_m = 0.0;    // soles further out than the hip joints, each side
-  double step_height_m = 0.02;   // swing sole's peak lift
-  double zmp_forward_m = 0.02;   // the ZMP target ahead of the sole origin
-  double zmp_inward_m = 0.0;     // the ZMP target towards the other foot
-  FootOutline foot;              // the support polygon (step adjustment, the benchmarks' judge)
+  double hip_height_m = 0.23;       // hip centre above the floor, standing and walking
+  double com_height_m = 0.26;       // z_c, the cart-table's CoM height
+  double com_forward_m = 0.0;       // the CoM ahead of the hip centre (level body frame): the mass trim
+  double torso_pitch_rad = 0.0;     // torso lean held (the balance reference)
+  double foot_spread_m = 0.0;       // soles further out than the hip joints, each side
+  double step_height_m = 0.02;      // swing sole's peak lift
+  double swing_linear_share = 0.5;  // the swing's constant-speed share (swing_trajectory.h)
+  double zmp_forward_m = 0.02;      // the ZMP target ahead of the sole origin
+  double zmp_inward_m = 0.02;       // the ZMP target towards the other foot
+  double zmp_roll_fraction = 0.8;   // the ZMP travels this share of the step along the sole, heel to toe
+  FootOutline foot;                 // the support polygon (step adjustment, the benchmarks' judge)
   // FSR positions of the LEFT sole (x, y from its origin, m; LoLA order front-left, front-right,
   // rear-left, rear-right); the right foot's mirror them in y.
   std::array<std::array<double, 2>, 4> fsr_left_m{
@@ -44,6 +46,9 @@ struct PreviewWalkParameters {
   double forward_accel_mps2 = 0.5;  // a forward step changes by at most accel * T^2
   // Step adjustment from the capture point (capture_step.h)
   double max_step_shift_m = 0.04;  // 0: off
+  // Heading hold: the gyro's yaw rate integrated against the plan's heading turns the next steps back
+  double heading_gain_per_s = 3.0;            // turn command per rad of heading error (0: off)
+  double max_heading_correction_rad_s = 0.5;  // at most this much turn added
   // Stand-up and stiffness
   double stand_up_s = 1.0;
   double leg_stiffness = 1.0;

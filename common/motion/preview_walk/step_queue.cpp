@@ -82,6 +82,8 @@ void StepQueue::extend(const WalkCommand& command, bool stop, double horizon_s) 
 bool StepQueue::advance(double now_s, const WalkCommand& command, bool stop) {
   bool new_support = false;
   while (supports_.size() >= 2 && now_s >= supports_[1].start_s) {
+    supports_[1].foot.position_m.head<2>() += landing_shift_m_;
+    landing_shift_m_.setZero();
     swing_from_ = supports_[0].foot;
     supports_.pop_front();
     new_support = true;
@@ -134,9 +136,11 @@ FeetNow StepQueue::feet_at(double now_s) const {
   Swing swing;
   swing.from = swing_from_;
   swing.to = next_landing();
+  swing.to.position_m.head<2>() += landing_shift_m_;
   swing.lift_off_s = current.start_s;
   swing.touchdown_s = next_touchdown_s();
   swing.height_m = parameters_.step_height_m;
+  swing.linear_share = parameters_.swing_linear_share;
   const FootPose swinging = swing_foot_at(swing, now_s);
   (current.left ? out.left : out.right) = current.foot;
   (current.left ? out.right : out.left) = swinging;
@@ -150,7 +154,15 @@ FootstepPlan StepQueue::zmp_plan() const {
   FootstepPlan plan;
   plan.double_support_s = parameters_.double_support_s;
   plan.start_m = stance_zmp(start_stance_);
-  for (const PlannedSupport& s : supports_) plan.supports.push_back({zmp_target(s.foot, s.left), s.start_s});
+  for (std::size_t i = 0; i < supports_.size(); ++i) {
+    const PlannedSupport& s = supports_[i];
+    // The ZMP rolls along the sole by a share of the mean forward step around it (constant CoM speed
+    // at share 1: the ZMP travels with the CoM).
+    const double next_x = i + 1 < supports_.size() ? supports_[i + 1].change.x_m : s.change.x_m;
+    const double roll_x = parameters_.zmp_roll_fraction * 0.5 * (s.change.x_m + next_x);
+    const Eigen::Vector2d roll(std::cos(s.foot.yaw_rad) * roll_x, std::sin(s.foot.yaw_rad) * roll_x);
+    plan.supports.push_back({zmp_target(s.foot, s.left), s.start_s, roll});
+  }
   const PlannedSupport& last = supports_.back();
   if (stopped_) {
     plan.end_s = end_s_;

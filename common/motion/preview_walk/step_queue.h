@@ -54,6 +54,10 @@ class StepQueue {
   // after it with `command`.
   void adjust_next_landing(const Eigen::Vector2d& shift_m, const WalkCommand& command, double now_s);
 
+  // A shift of the next landing that the plan does not see (a balance controller's step adjustment,
+  // ground frame, m): the swing foot goes there, and it stays there once down.
+  void set_landing_shift(const Eigen::Vector2d& shift_m) { landing_shift_m_ = shift_m; }
+
   bool stopping() const { return stopped_; }
   // The stop planned and its ZMP back in the middle for stop_settle_s.
   bool finished(double now_s) const;
@@ -81,6 +85,7 @@ class StepQueue {
   bool stopped_ = false;  // the last support is planned
   double end_s_ = 0.0;    // the last swing lands; the ZMP crosses to the middle
   FootPose final_foot_;   // where the last swing lands
+  Eigen::Vector2d landing_shift_m_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace naoloop::preview_walk

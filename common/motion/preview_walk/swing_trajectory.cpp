@@ -17,11 +17,14 @@ void check_swing(const Swing& swing) {
   if (!swing.from.position_m.allFinite() || !swing.to.position_m.allFinite() ||
       !std::isfinite(swing.from.yaw_rad) || !std::isfinite(swing.to.yaw_rad))
     throw std::invalid_argument("swing: the from and to poses must be finite");
+  if (!(swing.linear_share >= 0.0 && swing.linear_share < 1.0))
+    throw std::invalid_argument("swing: linear_share must be in [0, 1)");
 }
 
 FootPose swing_foot_at(const Swing& swing, double t_s) {
   const double s = std::clamp((t_s - swing.lift_off_s) / (swing.touchdown_s - swing.lift_off_s), 0.0, 1.0);
-  const double q = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+  const double l = swing.linear_share;
+  const double q = l * s + (1.0 - l) * s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
   const double rise = 64.0 * std::pow(s * (1.0 - s), 3);
   FootPose pose;
   pose.position_m = swing.from.position_m + (swing.to.position_m - swing.from.position_m) * q;

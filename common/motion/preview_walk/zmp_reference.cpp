@@ -24,6 +24,7 @@ void check_plan(const FootstepPlan& p) {
     const std::string name = "support " + std::to_string(i);
     require_finite(s.foot_m.x() + s.foot_m.y(), name + "'s foot_m");
     require_finite(s.start_s, name + "'s start_s");
+    require_finite(s.roll_m.x() + s.roll_m.y(), name + "'s roll_m");
     if (i > 0 && s.start_s - p.supports[i - 1].start_s < p.double_support_s)
       throw std::invalid_argument("footstep plan: " + name +
                                   " starts less than one double support after the one before");
@@ -62,12 +63,18 @@ Eigen::Vector2d ZmpReference::crossing(const Eigen::Vector2d& from, const Eigen:
 Eigen::Vector2d ZmpReference::at(double t_s) const {
   const auto& s = plan_.supports;
   if (s.empty()) return plan_.start_m;
-  if (t_s < s.front().start_s) return crossing(plan_.start_m, s.front().foot_m, t_s, s.front().start_s);
+  const auto heel = [](const Support& x) -> Eigen::Vector2d { return x.foot_m - 0.5 * x.roll_m; };
+  const auto toe = [](const Support& x) -> Eigen::Vector2d { return x.foot_m + 0.5 * x.roll_m; };
+  if (t_s < s.front().start_s) return crossing(plan_.start_m, heel(s.front()), t_s, s.front().start_s);
   if (t_s >= plan_.end_s)
-    return crossing(s.back().foot_m, plan_.end_m, t_s, plan_.end_s + plan_.double_support_s);
+    return crossing(toe(s.back()), plan_.end_m, t_s, plan_.end_s + plan_.double_support_s);
   const auto i = static_cast<std::size_t>(support_at(t_s));
-  if (i + 1 < s.size()) return crossing(s[i].foot_m, s[i + 1].foot_m, t_s, s[i + 1].start_s);
-  return s[i].foot_m;
+  const bool last = i + 1 == s.size();
+  const double single_end_s = last ? plan_.end_s : s[i + 1].start_s - plan_.double_support_s;
+  if (t_s >= single_end_s) return crossing(toe(s[i]), heel(s[i + 1]), t_s, s[i + 1].start_s);
+  const double span_s = single_end_s - s[i].start_s;
+  const double progress = span_s > 0.0 ? std::clamp((t_s - s[i].start_s) / span_s, 0.0, 1.0) : 0.0;
+  return heel(s[i]) + s[i].roll_m * progress;
 }
 
 }  // namespace naoloop::preview_walk

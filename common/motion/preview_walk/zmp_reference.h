@@ -3,7 +3,9 @@
 //
 // Support i is the foot on the ground from supports[i].start_s until supports[i+1].start_s. The
 // ZMP rests on that foot, then crosses to the next one along a straight line during the last
-// double_support_s of the support (both feet on the ground). Before the first support the ZMP is
+// double_support_s of the support (both feet on the ground). A support with a roll r moves its ZMP
+// from foot - r / 2 to foot + r / 2 at constant speed over its single support (heel to toe), and the
+// crossings run between those ends. Before the first support the ZMP is
 // at `start_m` (between the feet) and crosses to the first foot during the double support before
 // supports[0].start_s; after the last support's start it stays on that foot until `end_s`, then
 // crosses back to `end_m` (between the feet again) within one double support.
@@ -17,6 +19,7 @@ namespace naoloop::preview_walk {
 struct Support {
   Eigen::Vector2d foot_m;  // the supporting foot's ZMP target (its sole's centre), ground frame
   double start_s = 0.0;    // single support on this foot begins (the previous foot lifts)
+  Eigen::Vector2d roll_m = Eigen::Vector2d::Zero();  // the ZMP's travel along the foot (heel to toe)
 };
 
 struct FootstepPlan {

@@ -10,13 +10,13 @@ namespace naoloop::walk_engines {
 
 std::vector<std::string> walking_engine_names() { return {"walk2014", "preview"}; }
 
-void check_engine_name(const std::string& name) {
+void check_engine_name(const std::string& name, const std::string& source) {
   for (const std::string& known : walking_engine_names()) {
     if (name == known) return;
   }
   std::string list;
   for (const std::string& known : walking_engine_names()) list += (list.empty() ? "" : ", ") + known;
-  throw util::InputError("--engine", "", "unknown walking engine '" + name + "' (known: " + list + ")");
+  throw util::InputError(source, "", "unknown walking engine '" + name + "' (known: " + list + ")");
 }
 
 std::unique_ptr<walk::WalkingEngine> make_walking_engine(const std::string& name,

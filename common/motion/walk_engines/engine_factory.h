@@ -36,6 +36,6 @@ std::unique_ptr<walk::WalkingEngine> make_walking_engine(const std::string& name
 void lift_forward_limit(const std::string& name, double max_mps, EngineParameters& parameters);
 std::vector<std::string> walking_engine_names();  // "walk2014", "preview"
 // Throws util::InputError naming the known engines unless `name` is one.
-void check_engine_name(const std::string& name);
+void check_engine_name(const std::string& name, const std::string& source = "--engine");
 
 }  // namespace naoloop::walk_engines

@@ -105,6 +105,7 @@ std::vector<std::string> CalibrationSolverLaunch::argv(const std::string& bin) c
 std::vector<std::string> StabilityLaunch::argv(const std::string& bin) const {
   return Args(bin + "/naoloop-stability")
       .add("--robot", robot)
+      .add("--engine", engine)
       .add("--controller", controller)
       .add("--rate-hz", rate_hz)
       .add_priority(rt_priority)

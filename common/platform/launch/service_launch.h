@@ -77,6 +77,7 @@ struct CalibrationSolverLaunch {
 // naoloop-stability (services/motion/stability_control).
 struct StabilityLaunch {
   std::string robot;
+  std::string engine;  // empty: the service's default
   std::string controller;
   std::optional<double> rate_hz;
   int rt_priority = 0;  // 0: not passed

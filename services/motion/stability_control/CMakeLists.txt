@@ -2,7 +2,7 @@
 add_library(naoloop_stability_control_app STATIC stability_app.cpp frame_assembler.cpp request_schedule.cpp service_config.cpp)
 target_compile_options(naoloop_stability_control_app PRIVATE ${NAOLOOP_WARNINGS})
 target_include_directories(naoloop_stability_control_app PUBLIC ${CMAKE_SOURCE_DIR}/services)
-target_link_libraries(naoloop_stability_control_app PUBLIC naoloop_dds naoloop_walk naoloop_stability naoloop_kinematics naoloop_config naoloop_util)
+target_link_libraries(naoloop_stability_control_app PUBLIC naoloop_dds naoloop_walk naoloop_walk_engines naoloop_stability naoloop_kinematics naoloop_config naoloop_util)
 
 add_executable(naoloop-stability main.cpp)
 target_compile_options(naoloop-stability PRIVATE ${NAOLOOP_WARNINGS})

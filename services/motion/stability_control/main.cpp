@@ -5,6 +5,7 @@
 
 #include "motion/stability_control/service_config.h"
 #include "motion/stability_control/stability_app.h"
+#include "motion/walk_engines/engine_factory.h"
 #include "platform/dds/cli_options.h"
 #include "platform/util/application.h"
 #include "platform/util/cli_validators.h"
@@ -18,10 +19,16 @@ int main(int argc, char** argv) {
       ->required()
       ->check(naoloop::util::safe_name_validator());
   std::string config_file;
-  app.add_option("--config", config_file,
-                 "service settings (YAML: controller, rate_hz, walk_config, balance_config, duration_s); "
-                 "flags win over the file")
+  app.add_option(
+         "--config", config_file,
+         "service settings (YAML: engine, controller, rate_hz, walk_config, preview_config, balance_config, "
+         "duration_s); "
+         "flags win over the file")
       ->check(CLI::ExistingFile);
+  auto* engine_option = app.add_option("--engine", config.engine,
+                                       "walking engine: walk2014 (the Walk2014 port) or preview (ZMP preview "
+                                       "control) (default " +
+                                           config.engine + ")");
   auto* controller_option =
       app.add_option("--controller", config.controller,
                      "balance controller, one of: " + naoloop::stability_control::known_controller_names() +
@@ -32,6 +39,9 @@ int main(int argc, char** argv) {
   auto* walk_option = app.add_option("--walk-config", config.walk_config,
                                      "walking parameters (default: config/motion/walk.yaml)")
                           ->check(CLI::ExistingFile);
+  auto* preview_option = app.add_option("--preview-config", config.preview_config,
+                                        "preview walk parameters (default: config/motion/preview_walk.yaml)")
+                             ->check(CLI::ExistingFile);
   auto* balance_option = app.add_option("--balance-config", config.balance_config,
                                         "balance controller parameters (default: config/motion/balance.yaml)")
                              ->check(CLI::ExistingFile);
@@ -46,14 +56,17 @@ int main(int argc, char** argv) {
   return naoloop::util::run_service("naoloop-stability", app, argc, argv, [&] {
     if (!config_file.empty()) {
       naoloop::stability_control::GivenOnCommandLine given;
+      given.engine = engine_option->count() > 0;
       given.controller = controller_option->count() > 0;
       given.rate_hz = rate_option->count() > 0;
       given.walk_config = walk_option->count() > 0;
+      given.preview_config = preview_option->count() > 0;
       given.balance_config = balance_option->count() > 0;
       given.duration_s = duration_option->count() > 0;
       naoloop::stability_control::apply_config_file(config_file, given, config);
     }
     naoloop::stability_control::check_controller_name(config.controller, "--controller");
+    naoloop::walk_engines::check_engine_name(config.engine);
     if (const std::string why = naoloop::util::set_realtime_priority(rt_priority); !why.empty()) {
       std::cerr << "naoloop-stability: " << why << "; normal scheduling\n";
     }

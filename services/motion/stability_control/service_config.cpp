@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "motion/stability/balance_controller.h"
+#include "motion/walk_engines/engine_factory.h"
 #include "platform/config/yaml_fields.h"
 #include "platform/util/input_error.h"
 
@@ -46,7 +47,11 @@ void apply_config_file(const std::string& path, const GivenOnCommandLine& given,
   const config::YamlFile file = config::YamlFile::load(path);
   if (file.empty()) return;
   const config::Fields root = file.root();
-  root.allow_only({"controller", "rate_hz", "walk_config", "balance_config", "duration_s"});
+  root.allow_only(
+      {"engine", "controller", "rate_hz", "walk_config", "preview_config", "balance_config", "duration_s"});
+  if (!given.engine && root.has("engine")) {
+    config.engine = root.choice("engine", walk_engines::walking_engine_names());
+  }
   if (!given.controller && root.has("controller")) {
     config.controller = root.text("controller");
     if (!is_controller_name(config.controller))
@@ -56,6 +61,8 @@ void apply_config_file(const std::string& path, const GivenOnCommandLine& given,
     config.rate_hz = root.number("rate_hz", config::Range::closed(1, 1000));
   if (!given.walk_config && root.has("walk_config"))
     config.walk_config = parameter_file(root, "walk_config", path);
+  if (!given.preview_config && root.has("preview_config"))
+    config.preview_config = parameter_file(root, "preview_config", path);
   if (!given.balance_config && root.has("balance_config")) {
     config.balance_config = parameter_file(root, "balance_config", path);
   }

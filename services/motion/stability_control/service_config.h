@@ -2,9 +2,11 @@
 // one check of a balance controller's name, whichever source named it.
 //
 // FILE (YAML, every key optional; a flag given on the command line wins over the file):
+//   engine: walk2014           # walk2014 or preview (walk_engines::walking_engine_names())
 //   controller: torso_p        # any name stability::balance_controller_names() lists
 //   rate_hz: 83.333            # the robot's cycle rate
 //   walk_config: walk.yaml     # relative paths are relative to the config file
+//   preview_config: preview_walk.yaml
 //   balance_config: balance.yaml
 //   duration_s: 0
 #pragma once
@@ -17,9 +19,11 @@ namespace naoloop::stability_control {
 
 // Which fields of a StabilityConfig the command line set (those the file must not overwrite).
 struct GivenOnCommandLine {
+  bool engine = false;
   bool controller = false;
   bool rate_hz = false;
   bool walk_config = false;
+  bool preview_config = false;
   bool balance_config = false;
   bool duration_s = false;
 };

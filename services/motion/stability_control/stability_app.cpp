@@ -4,6 +4,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "motion/walk_engines/engine_factory.h"
 #include "platform/dds/json_codec.h"
 #include "platform/util/clock.h"
 #include "platform/util/input_error.h"
@@ -76,11 +77,13 @@ StabilityApp::StabilityApp(const dds::DdsOptions& dds_options, const StabilityCo
     : config_(config),
       dt_s_(1.0 / checked_rate(config.rate_hz)),
       model_(kinematics::NaoModel::load_default()),
-      engine_(model_, walk::load_walk_parameters(config.walk_config)),
+      engine_(walk_engines::make_walking_engine(config.engine, model_,
+                                                {config.walk_config, config.preview_config})),
       controller_(stability::make_balance_controller(config.controller, config.balance_config)),
       participant_(dds_options, "stability/" + config.robot_id),
       command_writer_(participant_, dds::topics::kJointCommand),
       state_writer_(participant_, dds::topics::kStabilityState),
+      odometry_writer_(participant_, dds::topics::kOdometry),
       joint_reader_(participant_, dds::topics::kJointState,
                     [this](const msg::JointState& m, const auto&) {
                       if (m.robot_id() != config_.robot_id) return;
@@ -178,7 +181,7 @@ StabilityCounters StabilityApp::answer_until_stopped() {
       due = schedule_.due(frame->sequence_number);
     }
     for (const auto& request : due) {
-      engine_.request(to_engine(request));
+      engine_->request(to_engine(request));
       request_in_force_ = request.request_id();
       std::cerr << "naoloop-stability: request " << request.request_id() << " ("
                 << dds::motion_mode_name(request.mode()) << ", forward " << request.forward_mps()
@@ -205,7 +208,7 @@ void StabilityApp::answer(const SensorFrame& frame, std::uint64_t cycles) {
   sensors.gyro_rad_s = frame.inertial.gyro_rad_s();
   sensors.torso_roll_rad = frame.inertial.torso_roll_rad();
   sensors.torso_pitch_rad = frame.inertial.torso_pitch_rad();
-  const walk::WalkOutput out = engine_.step(sensors, controller_.get());
+  const walk::WalkOutput out = engine_->step(sensors, controller_.get());
 
   msg::JointCommand command;
   command.robot_id(config_.robot_id);
@@ -246,6 +249,22 @@ void StabilityApp::answer(const SensorFrame& frame, std::uint64_t cycles) {
   state.request_id(request_in_force_);
   state.compute_ms(static_cast<double>(command.stamp_ns() - frame.completed_ns) * 1e-6);
   state_writer_.write(state);
+  publish_odometry(frame, out);
+}
+
+void StabilityApp::publish_odometry(const SensorFrame& frame, const walk::WalkOutput& out) {
+  msg::Odometry odometry;
+  odometry.robot_id(config_.robot_id);
+  odometry.cycle(frame.sequence_number);
+  odometry.stamp_ns(frame.joints.stamp_ns());
+  odometry.engine(engine_->name());
+  odometry.x_m(out.odometry.x_m);
+  odometry.y_m(out.odometry.y_m);
+  odometry.theta_rad(out.odometry.theta_rad);
+  odometry.forward_mps(out.forward_mps);
+  odometry.left_mps(out.left_mps);
+  odometry.turn_rad_s(out.turn_rad_s);
+  odometry_writer_.write(odometry);
 }
 
 }  // namespace naoloop::stability_control

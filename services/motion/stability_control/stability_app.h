@@ -10,11 +10,16 @@
 //                                  sequence number, sensor_stamp_ns = its stamp
 //         naoloop/stability_state  (sensor_stream QoS) one per answered frame: mode, phase, support foot,
 //                                  torso angle errors, controller terms, cycles_behind
+//         naoloop/odometry         (sensor_stream QoS) one per answered frame: the engine's own estimate
+//                                  of the torso's ground pose since its start (walking_engine.h), the
+//                                  engine's name and its current speeds
 // PARAMETERS
 //   robot_id      the key it reads and writes
+//   engine        walking engine (walk_engines::walking_engine_names(): "walk2014", "preview")
 //   controller    balance controller (stability::balance_controller_names(): "none", "torso_p", ...)
 //   rate_hz       the robot's cycle rate (the engine's dt = 1 / rate_hz; must match the sensing service)
-//   walk_config, balance_config  parameter files (empty: config/motion/walk.yaml, balance.yaml)
+//   walk_config, preview_config, balance_config  parameter files (empty: config/motion/walk.yaml,
+//                 preview_walk.yaml, balance.yaml)
 //   duration_s    stop after this long (0: until SIGINT/SIGTERM)
 //
 // Each new complete frame is answered once. A frame seen again (a lockstep robot repeats its first frame
@@ -37,7 +42,7 @@
 #include "motion/stability/balance_controller.h"
 #include "motion/stability_control/frame_assembler.h"
 #include "motion/stability_control/request_schedule.h"
-#include "motion/walk/walk_engine.h"
+#include "motion/walk/walking_engine.h"
 #include "platform/dds/messages.h"
 #include "platform/kinematics/nao_model.h"
 #include "platform/util/application.h"
@@ -47,9 +52,11 @@ namespace naoloop::stability_control {
 
 struct StabilityConfig {
   std::string robot_id;
+  std::string engine = "walk2014";
   std::string controller = "torso_p";
   double rate_hz = 1.0 / 0.012;
   std::string walk_config;
+  std::string preview_config;
   std::string balance_config;
   double duration_s = 0.0;
 };
@@ -62,7 +69,7 @@ struct StabilityCounters {
 
 class StabilityApp final : public util::Application {
  public:
-  // Throws util::InputError for an unknown controller or a bad parameter file.
+  // Throws util::InputError for an unknown engine or controller or a bad parameter file.
   StabilityApp(const dds::DdsOptions& dds_options, const StabilityConfig& config);
   ~StabilityApp() override;
 
@@ -76,12 +83,13 @@ class StabilityApp final : public util::Application {
   // Steps the engine by `cycles` robot cycles (more than 1 after skipped frames) and publishes.
   void answer(const SensorFrame& frame, std::uint64_t cycles);
   void publish(const msg::JointCommand& command);
+  void publish_odometry(const SensorFrame& frame, const walk::WalkOutput& out);
 
   StabilityConfig config_;
   util::StopSignal stop_;
   double dt_s_;
   kinematics::NaoModel model_;
-  walk::WalkEngine engine_;
+  std::unique_ptr<walk::WalkingEngine> engine_;
   std::unique_ptr<stability::BalanceController> controller_;
 
   std::mutex mutex_;  // the assembler, the schedule and the wake-up
@@ -100,6 +108,7 @@ class StabilityApp final : public util::Application {
   dds::Participant participant_;
   dds::JointCommandWriter command_writer_;
   dds::StabilityStateWriter state_writer_;
+  dds::OdometryWriter odometry_writer_;
   // Readers last: their callbacks use the members above.
   dds::JointStateReader joint_reader_;
   dds::InertialStateReader inertial_reader_;

@@ -121,7 +121,7 @@ void write_figures(const std::string& dir, const se::EngineFigures& f) {
 }
 
 int run_bench_walk(const BenchWalkOptions& o) {
-  for (const std::string& e : o.engines) walk_engines::check_engine_name(e);
+  for (const std::string& e : o.engines) walk_engines::check_engine_name(e, "--engines");
   se::WalkBenchPlan plan = o.quick ? se::WalkBenchPlan::quick() : se::WalkBenchPlan::full();
   if (o.seeds > 0) {
     plan.seeds.clear();

@@ -25,6 +25,7 @@
 #include "command.h"
 #include "motion/stability_control/motion_loop_run.h"
 #include "motion/stability_control/push_sender.h"
+#include "motion/walk_engines/engine_factory.h"
 #include "motion_commands.h"
 #include "platform/dds/cli_options.h"
 #include "platform/launch/executable_dir.h"
@@ -55,6 +56,7 @@ struct DemoWalkOptions {
   double rate_hz = 1.0 / 0.012;
   double floor_pitch_deg = 0.0;
   std::string controller = "torso_p";
+  std::string engine = "walk2014";
   double raw_seconds = 3.0;
   std::string json_out;
   std::string record_file;
@@ -103,6 +105,7 @@ std::unique_ptr<util::ChildProcess> start_stability(const DemoWalkOptions& o,
   requests.send(3, forward_cycle, msg::MOTION_WALK, o.speed_mps);
   launch::StabilityLaunch stability_launch;
   stability_launch.robot = o.robot;
+  stability_launch.engine = o.engine;
   stability_launch.controller = o.controller;
   stability_launch.rate_hz = o.rate_hz;
   stability_launch.dds = launch::ChildDds::from(dds_options);
@@ -218,6 +221,7 @@ void write_walk_json(const DemoWalkOptions& o, const WalkOutcome& r,
       {"seed", o.seed},
       {"speed_mps", o.speed_mps},
       {"controller", o.controller},
+      {"engine", o.engine},
       {"jitter_ms", r.stats["jitter_ms"]}};
   if (push) {
     doc["push"] = {{"at_s", *o.push_at_s},
@@ -366,6 +370,9 @@ void add_demo_walk_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(-20.0, 20.0));
   cmd->add_option("--controller", o->controller,
                   "the stability service's balance controller (any name `naoloop-stability --help` lists)");
+  cmd->add_option("--engine", o->engine,
+                  "the stability service's walking engine: walk2014 (default) or preview")
+      ->check(CLI::IsMember(walk_engines::walking_engine_names()));
   cmd->add_option("--robot", o->robot, "robot id")->check(util::safe_name_validator());
   cmd->add_option("--raw-seconds", o->raw_seconds, "raw DDS round trip measured first (0: none)")
       ->check(CLI::Range(0.0, 600.0));

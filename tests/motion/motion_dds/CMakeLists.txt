@@ -11,3 +11,10 @@ naoloop_test(motion_dds_integration_tests
   LIBS naoloop_stability naoloop_dds naoloop_util nlohmann_json::nlohmann_json
   LABELS integration dds)
 add_dependencies(motion_dds_integration_tests naoloop naoloop-sensing naoloop-stability)
+
+# naoloop-stability's odometry by engine (domain 213).
+naoloop_test(motion_odometry_tests
+  SOURCES odometry_test.cpp
+  LIBS naoloop_dds naoloop_util
+  LABELS integration dds)
+add_dependencies(motion_odometry_tests naoloop-stability)

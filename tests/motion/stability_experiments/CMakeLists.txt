@@ -12,6 +12,11 @@ naoloop_test(stability_experiments_cli_tests
   LIBS naoloop_util nlohmann_json::nlohmann_json
   LABELS integration stability)
 add_dependencies(stability_experiments_cli_tests naoloop)
+naoloop_test(bench_walk_cli_tests
+  SOURCES bench_walk_cli_test.cpp
+  LIBS naoloop_util nlohmann_json::nlohmann_json
+  LABELS integration walk)
+add_dependencies(bench_walk_cli_tests naoloop)
 
 # Tool: one stability experiment run and its metrics (common/motion/stability_experiments/README.md).
 add_executable(stability_probe stability_probe.cpp)

@@ -3,6 +3,7 @@
 // back, side_kick (VALUE = impulse, N s), obstacle (VALUE = impulse), incline (VALUE = signed slope, deg),
 // speed (VALUE = m/s, 30 s or --seconds), side (VALUE = m/s left), turn (VALUE = rad/s); --engine NAME.
 // --trace prints the measured angle every 10 cycles.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -71,11 +72,12 @@ int main(int argc, char** argv) {
     const auto& z = out.zmp;
     std::printf(
         "%6.2f %-5s %-5s ph %.2f com %6.3f %6.3f ref %6.3f %6.3f meas %6.3f %6.3f | true com %6.3f %6.3f "
-        "pitch %6.3f roll %6.3f clamp %d\n",
+        "yaw %6.3f pitch %6.3f roll %6.3f clamp %d\n",
         t, naoloop::stability::motion_mode_name(out.mode), naoloop::stability::support_foot_name(out.support),
         out.phase, z.com_m[0], z.com_m[1], z.reference_m[0], z.reference_m[1], z.measured_m[0],
-        z.measured_m[1], truth.com_in_world.x(), truth.com_in_world.y(), in.torso_pitch_rad,
-        in.torso_roll_rad, out.clamped_joints);
+        z.measured_m[1], truth.com_in_world.x(), truth.com_in_world.y(),
+        std::atan2(truth.torso_in_world.rotation()(1, 0), truth.torso_in_world.rotation()(0, 0)),
+        in.torso_pitch_rad, in.torso_roll_rad, out.clamped_joints);
   };
   const RunMetrics m = run_scenario(s, named_controller(controller, balance), settings, &trace, observer);
   if (print_trace) {
