@@ -4,17 +4,17 @@
 hip_height_m: 0.23        # hip centre above the floor
 com_height_m: 0.26        # z_c of the cart-table (FACTS: the NAO's CoM at about 0.26 m)
 com_forward_m: 0.0        # CoM ahead of the hip centre, level body frame
-torso_pitch_rad: 0.0      # torso lean held (the balance reference)
+torso_pitch_rad: 0.05     # torso lean held (the balance reference)
 foot_spread_m: 0.0        # soles further out than the hip joints, each side
 step_height_m: 0.02       # swing sole's peak lift
-swing_linear_share: 0.5   # the swing's constant-speed share (swing_trajectory.h: less reaction on the support foot)
+swing_linear_share: 0.3   # the swing's constant-speed share (swing_trajectory.h: less reaction on the support foot)
 zmp_forward_m: 0.02       # ZMP target ahead of the sole origin
 zmp_inward_m: 0.02        # ZMP target towards the other foot (less sway: the CoP stays off the outer edge)
 zmp_roll_fraction: 0.8    # the ZMP rolls this share of the step along the sole, heel to toe
 foot: {front_m: 0.104, back_m: 0.054, inner_m: 0.044, outer_m: 0.044}   # the sole's support polygon
 fsr_left_m: [0.07025, 0.0299, 0.07025, -0.0231, -0.03025, 0.0299, -0.02965, -0.0191]  # x, y per FSR, LoLA order
 step_s: 0.25              # one support (single + double), T
-double_support_s: 0.05
+double_support_s: 0.02
 start_s: 0.4              # walk request to the first lift
 stop_settle_s: 0.4
 preview_s: 1.2            # preview horizon (preview_controller.h says why)
@@ -24,10 +24,10 @@ max_forward_mps: 0.35
 max_backward_mps: 0.25
 max_left_mps: 0.2
 max_turn_rad_s: 2.1
-forward_accel_mps2: 0.5   # a forward step changes by at most accel * T^2
+forward_accel_mps2: 0.15  # a forward step changes by at most accel * T^2
 max_step_shift_m: 0.0      # capture-point step adjustment (0: off; its trigger from the torso tilt fires on the gait's own sway: falls at 0.15 m/s)
 heading_gain_per_s: 3.0   # heading hold: turn per rad of gyro-integrated heading error (0: off)
-max_heading_correction_rad_s: 0.5
+max_heading_correction_rad_s: 0.35
 stand_up_s: 1.0
 leg_stiffness: 1.0
 arm_stiffness: 0.4

@@ -262,7 +262,10 @@ walk::WalkOutput PreviewWalkEngine::step(const walk::WalkSensors& sensors,
   }
   const double now_s = static_cast<double>(cycle_) * dt_s_;
   // The heading hold (straight walks only): the gyro's yaw rate against the heading the walk holds.
-  measured_yaw_rad_ += sensors.gyro_rad_s[2] * sensors.dt_s;
+  // ZYX Euler rates: psi' = (w_y sin(roll) + w_z cos(roll)) / cos(pitch), the torso's tilt as measured.
+  const double roll = sensors.torso_roll_rad, pitch = sensors.torso_pitch_rad;
+  measured_yaw_rad_ += (sensors.gyro_rad_s[1] * std::sin(roll) + sensors.gyro_rad_s[2] * std::cos(roll)) /
+                       std::cos(pitch) * sensors.dt_s;
   const bool straight = stage_ == Stage::kWalk && request_.turn_rad_s == 0.0;
   if (!straight) held_yaw_rad_ = measured_yaw_rad_;
   heading_error_rad_ = std::remainder(measured_yaw_rad_ - held_yaw_rad_, 2 * M_PI);

@@ -17,10 +17,10 @@ struct PreviewWalkParameters {
   double hip_height_m = 0.23;       // hip centre above the floor, standing and walking
   double com_height_m = 0.26;       // z_c, the cart-table's CoM height
   double com_forward_m = 0.0;       // the CoM ahead of the hip centre (level body frame): the mass trim
-  double torso_pitch_rad = 0.0;     // torso lean held (the balance reference)
+  double torso_pitch_rad = 0.05;    // torso lean held (the balance reference)
   double foot_spread_m = 0.0;       // soles further out than the hip joints, each side
   double step_height_m = 0.02;      // swing sole's peak lift
-  double swing_linear_share = 0.5;  // the swing's constant-speed share (swing_trajectory.h)
+  double swing_linear_share = 0.3;  // the swing's constant-speed share (swing_trajectory.h)
   double zmp_forward_m = 0.02;      // the ZMP target ahead of the sole origin
   double zmp_inward_m = 0.02;       // the ZMP target towards the other foot
   double zmp_roll_fraction = 0.8;   // the ZMP travels this share of the step along the sole, heel to toe
@@ -31,7 +31,7 @@ struct PreviewWalkParameters {
       {{0.07025, 0.0299}, {0.07025, -0.0231}, {-0.03025, 0.0299}, {-0.02965, -0.0191}}};
   // Timing
   double step_s = 0.25;            // one support (single + double), T
-  double double_support_s = 0.05;  // both feet down at the end of each support
+  double double_support_s = 0.02;  // both feet down at the end of each support
   double start_s = 0.4;            // from the walk request to the first lift (the CoM shifts first)
   double stop_settle_s = 0.4;      // after the last double support, before the stand
   // Preview control (preview_controller.h)
@@ -43,12 +43,12 @@ struct PreviewWalkParameters {
   double max_backward_mps = 0.25;
   double max_left_mps = 0.2;  // 0.22: the outer ankle roll reaches its limit (the leading foot opens 2 v_y T)
   double max_turn_rad_s = 2.1;
-  double forward_accel_mps2 = 0.5;  // a forward step changes by at most accel * T^2
+  double forward_accel_mps2 = 0.15;  // a forward step changes by at most accel * T^2
   // Step adjustment from the capture point (capture_step.h)
-  double max_step_shift_m = 0.04;  // 0: off
+  double max_step_shift_m = 0.0;  // 0: off (its trigger from the torso tilt fires on the sway)
   // Heading hold: the gyro's yaw rate integrated against the plan's heading turns the next steps back
-  double heading_gain_per_s = 3.0;            // turn command per rad of heading error (0: off)
-  double max_heading_correction_rad_s = 0.5;  // at most this much turn added
+  double heading_gain_per_s = 3.0;             // turn command per rad of heading error (0: off)
+  double max_heading_correction_rad_s = 0.35;  // at most this much turn added
   // Stand-up and stiffness
   double stand_up_s = 1.0;
   double leg_stiffness = 1.0;

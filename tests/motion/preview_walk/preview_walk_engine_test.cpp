@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <fstream>
 
 #include "motion/preview_walk/preview_walk_parameters.h"
 #include "platform/util/input_error.h"
@@ -90,8 +91,11 @@ TEST(PreviewWalkEngine, StandsUpIntoAStandPoseInReach) {
   EXPECT_LT(stood.ik_residual, 1e-9);
   EXPECT_EQ(stood.clamped_joints, 0);
   const auto soles = rig.soles(stood);
-  EXPECT_NEAR(soles[0].translation.z(), soles[1].translation.z(), 1e-6);
-  EXPECT_NEAR(soles[0].translation.x(), soles[1].translation.x(), 1e-6);
+  const Eigen::Vector3d d =
+      Eigen::AngleAxisd(rig.engine().parameters().torso_pitch_rad, Eigen::Vector3d::UnitY()) *
+      (soles[0].translation - soles[1].translation);
+  EXPECT_NEAR(d.z(), 0.0, 1e-6);
+  EXPECT_NEAR(d.x(), 0.0, 1e-6);
 }
 
 TEST(PreviewWalkEngine, FeetLandWherePlannedAndTheFkAgrees) {
@@ -108,7 +112,10 @@ TEST(PreviewWalkEngine, FeetLandWherePlannedAndTheFkAgrees) {
     const Eigen::Vector2d planned(out.zmp.left_foot[0] - out.zmp.right_foot[0],
                                   out.zmp.left_foot[1] - out.zmp.right_foot[1]);
     const Eigen::Vector2d planned_body = Eigen::Rotation2Dd(-psi) * planned;
-    const Eigen::Vector3d fk = right_to_left(rig, out);  // torso frame; no torso pitch in the config
+    // The FK's vector is in the torso frame, pitched by torso_pitch_rad in the level body frame.
+    const Eigen::Vector3d fk =
+        Eigen::AngleAxisd(rig.engine().parameters().torso_pitch_rad, Eigen::Vector3d::UnitY()) *
+        right_to_left(rig, out);
     max_mismatch_m = std::max(max_mismatch_m, (fk.head<2>() - planned_body).norm());
     max_lift_m = std::max(max_lift_m, std::abs(fk.z()));
   }
@@ -135,7 +142,10 @@ TEST(PreviewWalkEngine, WalksForwardAtTheCommandedSpeedAndTheCoMTracksThePreview
   EXPECT_NEAR((out.odometry.x_m - x0) / 4.0, 0.3, 0.01);  // odometry of the plan: the commanded speed
   EXPECT_NEAR(out.forward_mps, 0.3, 1e-9);
   EXPECT_LT(std::sqrt(error_sq / n), 0.01);  // the model's ZMP within 1 cm RMS of the reference
-  EXPECT_NEAR(static_cast<double>(single) / n, 0.8, 0.05);  // single support: (T - T_ds) / T
+  const PreviewWalkParameters& p = rig.engine().parameters();
+  // single support: (T - T_ds) / T, to a cycle per step
+  EXPECT_NEAR(static_cast<double>(single) / n, (p.step_s - p.double_support_s) / p.step_s,
+              1.5 * kDt / p.step_s);
   EXPECT_LT(std::abs(out.odometry.y_m), 0.03);
 }
 
@@ -151,7 +161,9 @@ TEST(PreviewWalkEngine, StopsOnBothFeetBesideEachOther) {
   const std::uint64_t steps = out.step_count;
   out = rig.run(1.0);
   EXPECT_EQ(out.step_count, steps);
-  const Eigen::Vector3d d = right_to_left(rig, out);
+  const Eigen::Vector3d d =
+      Eigen::AngleAxisd(rig.engine().parameters().torso_pitch_rad, Eigen::Vector3d::UnitY()) *
+      right_to_left(rig, out);
   EXPECT_NEAR(d.x(), 0.0, 1e-6);  // side by side, the stance width apart
   EXPECT_NEAR(d.z(), 0.0, 1e-6);
   EXPECT_NEAR(d.y(), 0.1, 1e-3);
@@ -199,6 +211,50 @@ TEST(PreviewWalkEngine, AHipTooHighForTheLegsIsRefused) {
   p.hip_height_m = 0.40;
   const kinematics::NaoModel model = kinematics::NaoModel::load_default();
   EXPECT_THROW(PreviewWalkEngine(model, p), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace naoloop::preview_walk
+
+namespace naoloop::preview_walk {
+namespace {
+
+TEST(PreviewWalkParameters, TheShippedFileHoldsTheCodesDefaults) {
+  const PreviewWalkParameters shipped = load_preview_walk_parameters();
+  const PreviewWalkParameters code;
+  EXPECT_EQ(shipped.hip_height_m, code.hip_height_m);
+  EXPECT_EQ(shipped.com_height_m, code.com_height_m);
+  EXPECT_EQ(shipped.torso_pitch_rad, code.torso_pitch_rad);
+  EXPECT_EQ(shipped.zmp_forward_m, code.zmp_forward_m);
+  EXPECT_EQ(shipped.zmp_inward_m, code.zmp_inward_m);
+  EXPECT_EQ(shipped.zmp_roll_fraction, code.zmp_roll_fraction);
+  EXPECT_EQ(shipped.swing_linear_share, code.swing_linear_share);
+  EXPECT_EQ(shipped.step_s, code.step_s);
+  EXPECT_EQ(shipped.double_support_s, code.double_support_s);
+  EXPECT_EQ(shipped.preview_s, code.preview_s);
+  EXPECT_EQ(shipped.max_forward_mps, code.max_forward_mps);
+  EXPECT_EQ(shipped.max_left_mps, code.max_left_mps);
+  EXPECT_EQ(shipped.max_turn_rad_s, code.max_turn_rad_s);
+  EXPECT_EQ(shipped.max_step_shift_m, code.max_step_shift_m);
+  EXPECT_EQ(shipped.heading_gain_per_s, code.heading_gain_per_s);
+  EXPECT_EQ(shipped.max_heading_correction_rad_s, code.max_heading_correction_rad_s);
+  EXPECT_EQ(shipped.fsr_left_m, code.fsr_left_m);
+}
+
+TEST(PreviewWalkParameters, AnUnknownKeyOrADoubleSupportAsLongAsTheStepIsRefusedByName) {
+  const std::string path = ::testing::TempDir() + "/preview_walk_bad.yaml";
+  for (const auto& [text, field] : std::vector<std::pair<std::string, std::string>>{
+           {"step_s: 0.25\nsped: 1\n", "sped"},
+           {"step_s: 0.2\ndouble_support_s: 0.2\n", "double_support_s"},
+           {"fsr_left_m: [1, 2]\n", "fsr_left_m"}}) {
+    { std::ofstream(path) << text; }
+    try {
+      load_preview_walk_parameters(path);
+      ADD_FAILURE() << text;
+    } catch (const util::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "platform/util/child_process.h"
+#include "support/process_helpers.h"
 
 namespace naoloop {
 namespace {
@@ -72,8 +73,9 @@ TEST(BenchWalkCli, QuickJsonHasBothEnginesWithEveryKeyInRange) {
 }
 
 TEST(BenchWalkCli, AnUnknownEngineIsExitTwoNamingTheKnownOnes) {
-  int code = -1;
-  const std::string text = run_tool({"--engines", "magic"}, &code);
+  std::string text;
+  const int code =
+      test::run({std::string(NAOLOOP_BIN_DIR) + "/naoloop", "bench-walk", "--engines", "magic"}, &text);
   EXPECT_EQ(code, 2) << text;
   EXPECT_NE(text.find("walk2014"), std::string::npos) << text;
 }

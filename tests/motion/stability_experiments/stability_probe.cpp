@@ -65,19 +65,24 @@ int main(int argc, char** argv) {
   }
   Trace trace;
   long cycle = 0;
+  double gyro_yaw = 0;
   const CycleObserver observer = [&](double t, const naoloop::walk::WalkSensors& in,
                                      const naoloop::walk::WalkOutput& out,
                                      const naoloop::physics::GroundTruth& truth) {
+    gyro_yaw +=
+        (in.gyro_rad_s[1] * std::sin(in.torso_roll_rad) + in.gyro_rad_s[2] * std::cos(in.torso_roll_rad)) /
+        std::cos(in.torso_pitch_rad) * in.dt_s;
     if (!print_cycles || cycle++ % 5 != 0) return;
     const auto& z = out.zmp;
+    const double true_yaw =
+        std::atan2(truth.torso_in_world.rotation()(1, 0), truth.torso_in_world.rotation()(0, 0));
     std::printf(
-        "%6.2f %-5s %-5s ph %.2f com %6.3f %6.3f ref %6.3f %6.3f meas %6.3f %6.3f | true com %6.3f %6.3f "
-        "yaw %6.3f pitch %6.3f roll %6.3f clamp %d\n",
+        "%6.2f %-5s %-5s ph %.2f com %6.3f %6.3f ref %6.3f %6.3f meas %6.3f %6.3f | true %6.3f %6.3f "
+        "yaw %6.3f gyro %6.3f odo %6.3f pitch %6.3f roll %6.3f turn %6.3f\n",
         t, naoloop::stability::motion_mode_name(out.mode), naoloop::stability::support_foot_name(out.support),
         out.phase, z.com_m[0], z.com_m[1], z.reference_m[0], z.reference_m[1], z.measured_m[0],
-        z.measured_m[1], truth.com_in_world.x(), truth.com_in_world.y(),
-        std::atan2(truth.torso_in_world.rotation()(1, 0), truth.torso_in_world.rotation()(0, 0)),
-        in.torso_pitch_rad, in.torso_roll_rad, out.clamped_joints);
+        z.measured_m[1], truth.com_in_world.x(), truth.com_in_world.y(), true_yaw, gyro_yaw,
+        out.odometry.theta_rad, in.torso_pitch_rad, in.torso_roll_rad, out.turn_rad_s);
   };
   const RunMetrics m = run_scenario(s, named_controller(controller, balance), settings, &trace, observer);
   if (print_trace) {
