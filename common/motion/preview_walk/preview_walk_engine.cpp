@@ -77,8 +77,13 @@ kinematics::Transformd PreviewWalkEngine::sole_in_torso(const FootPose& sole, co
 WalkCommand PreviewWalkEngine::command() const {
   if (request_.mode != MotionMode::kWalk) return {};
   const PreviewWalkParameters& p = parameters_;
-  const double hold = std::clamp(-p.heading_gain_per_s * heading_error_rad_, -p.max_heading_correction_rad_s,
-                                 p.max_heading_correction_rad_s);
+  double hold = std::clamp(-p.heading_gain_per_s * heading_error_rad_, -p.max_heading_correction_rad_s,
+                           p.max_heading_correction_rad_s);
+  // Anti-windup: a plan turned kMaxPlanDeviation away from the held heading without the robot following
+  // (its feet twisting back on the floor) is turned no further.
+  constexpr double kMaxPlanDeviation_rad = 0.3;
+  const double deviation = std::remainder(planned_yaw_rad_ - held_yaw_rad_, 2 * M_PI);
+  if (std::abs(deviation) > kMaxPlanDeviation_rad && deviation * hold > 0.0) hold = 0.0;
   return {std::clamp(request_.forward_mps, -p.max_backward_mps, p.max_forward_mps),
           std::clamp(request_.left_mps, -p.max_left_mps, p.max_left_mps),
           std::clamp(request_.turn_rad_s, -p.max_turn_rad_s, p.max_turn_rad_s) + hold};
@@ -268,6 +273,7 @@ walk::WalkOutput PreviewWalkEngine::step(const walk::WalkSensors& sensors,
                        std::cos(pitch) * sensors.dt_s;
   const bool straight = stage_ == Stage::kWalk && request_.turn_rad_s == 0.0;
   if (!straight) held_yaw_rad_ = measured_yaw_rad_;
+  if (!straight) planned_yaw_rad_ = measured_yaw_rad_;
   heading_error_rad_ = std::remainder(measured_yaw_rad_ - held_yaw_rad_, 2 * M_PI);
   advance_stage(now_s);
   adjust_step(sensors, now_s);
@@ -275,6 +281,11 @@ walk::WalkOutput PreviewWalkEngine::step(const walk::WalkSensors& sensors,
   ++cycle_;
   FeetNow f = feet(now_s + dt_s_);
   const double psi = mean_yaw(f.left.yaw_rad, f.right.yaw_rad);
+  // The plan's heading in the gyro's terms (its change since the hold began), for the anti-windup.
+  if (stage_ == Stage::kWalk && request_.turn_rad_s == 0.0) {
+    planned_yaw_rad_ += std::remainder(psi - last_psi_rad_, 2 * M_PI);
+  }
+  last_psi_rad_ = psi;
   const Eigen::Vector2d hip =
       Eigen::Vector2d(x_->state()(0), y_->state()(0)) - rotated(psi, {parameters_.com_forward_m, 0.0});
   write_state(f, hip, psi, now_s, sensors, out);

@@ -47,7 +47,8 @@
 // HEADING HOLD: while walking without a turn request, the gyro's yaw rate integrated is compared with
 //   the heading the walk had when it last stopped turning; the steps' turn gets -heading_gain_per_s
 //   times the difference (at most max_heading_correction_rad_s), so steps slipping in yaw on the floor
-//   are turned back from the next support change on. Not while standing or asked to turn.
+//   are turned back from the next support change on. Not while standing or asked to turn. Anti-windup:
+//   once the plan's heading is 0.3 rad off the held one (the robot not following), it turns no further.
 // STAND-UP: the first step() moves every joint from the measured pose to the stand pose along
 //   q0 + (q_s - q0) (1 - cos(pi t / stand_up_s)) / 2, the balance controller not called (reset at the end).
 // STAND: the CoM at rest above the middle of the feet's ZMP targets. A kick request is a stand request
@@ -121,6 +122,8 @@ class PreviewWalkEngine final : public walk::WalkingEngine {
   std::uint64_t step_count_ = 0;
   double measured_yaw_rad_ = 0.0;  // the gyro's yaw rate integrated
   double held_yaw_rad_ = 0.0;      // the heading a straight walk holds
+  double planned_yaw_rad_ = 0.0;   // the plan's heading, moved with the plan from held_yaw_rad_ on
+  double last_psi_rad_ = 0.0;      // the plan's body yaw, last cycle
   double heading_error_rad_ = 0.0;
 };
 

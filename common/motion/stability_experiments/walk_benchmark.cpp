@@ -180,6 +180,7 @@ LadderResult climb(const WalkBenchPlan& plan, Motion m, const SpeedLadder& ladde
       drift = std::max(drift, std::abs(h.heading_change_rad));
     }
     if (fell) break;
+    if (best.commanded > 0 && worst <= best.over_ground) continue;  // held, but no faster over the ground
     best.commanded = v;
     best.over_ground = worst;
     best.heading_drift_rad = drift;

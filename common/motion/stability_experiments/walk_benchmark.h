@@ -3,9 +3,9 @@
 // for stand_s (stand-up included), then holds one request for hold_s. A run falls when the judge's
 // ground truth says so. Figures, each the worst over the seeds:
 //
-//   forward_mps, backward_mps, sideways_mps  the speed over the ground (the torso's displacement along
-//             the start heading's x, -x or y, over hold_s) at the fastest commanded speed of the
-//             ladder held on every seed (the ladder stops at the first speed that falls)
+//   forward_mps, backward_mps, sideways_mps  the fastest speed over the ground (the torso's displacement
+//             along the start heading's x, -x or y, over hold_s; the worst seed) among the ladder's
+//             commanded speeds held on every seed (the ladder stops at the first speed that falls)
 //   turn_rad_s  the same for turning in place: the ground-truth heading change over hold_s
 //   heading_drift_rad  |heading change| over the forward walk at that speed
 //   speed_ratio  forward_mps / the commanded speed

@@ -175,6 +175,30 @@ TEST(PreviewWalkEngine, StopsOnBothFeetBesideEachOther) {
               2e-3);
 }
 
+TEST(PreviewWalkEngine, AWalkRequestDuringTheStopWalksOnAndTheFeetNeverJump) {
+  Rig rig;
+  rig.run(1.2);
+  rig.engine().request(walking(0.2));
+  rig.run(3.0);
+  rig.engine().request(walk::WalkRequest{});
+  walk::WalkOutput last = rig.run(0.3);
+  rig.engine().request(walking(0.2));
+  double max_jump_m = 0;
+  for (int i = 0; i < 300; ++i) {
+    const walk::WalkOutput out = rig.cycle();
+    ASSERT_LT(out.ik_residual, 1e-6);
+    for (int k = 0; k < 2; ++k) {
+      const double jump = std::max(std::abs(out.zmp.left_foot[k] - last.zmp.left_foot[k]),
+                                   std::abs(out.zmp.right_foot[k] - last.zmp.right_foot[k]));
+      max_jump_m = std::max(max_jump_m, jump);
+    }
+    last = out;
+  }
+  EXPECT_EQ(last.mode, MotionMode::kWalk);
+  EXPECT_GT(last.forward_mps, 0.1);
+  EXPECT_LT(max_jump_m, 0.012);  // a swing foot moves at most ~1 cm per 10 ms cycle; nothing teleports
+}
+
 TEST(PreviewWalkEngine, TurnsAndWalksSidewaysAsCommanded) {
   Rig turn;
   turn.run(1.2);
