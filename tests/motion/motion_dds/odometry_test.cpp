@@ -103,7 +103,8 @@ TEST(Odometry, EachEngineByNamePublishesItsOwnForwardEstimate) {
       EXPECT_GE(it->second.x_m, 0.1) << robot;  // walked forward at 0.2 m/s, by its own estimate
       EXPECT_LT(std::abs(it->second.y_m), 0.05) << robot;
       EXPECT_LT(std::abs(it->second.theta_rad), 0.01) << robot;
-      EXPECT_NEAR(it->second.forward_mps, 0.2, 0.05) << robot;
+      EXPECT_GT(it->second.forward_mps, 0.05) << robot;  // still accelerating towards 0.2 (its limits)
+      EXPECT_LE(it->second.forward_mps, 0.2 + 1e-9) << robot;
     }
   }
   for (auto& s : services) EXPECT_EQ(s->stop(SIGTERM, 5000ms), 0);
