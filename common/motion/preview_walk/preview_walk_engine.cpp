@@ -36,8 +36,7 @@ bool inside_sole(const FootPose& sole, bool left, const FootOutline& outline, co
 }  // namespace
 
 PreviewWalkEngine::PreviewWalkEngine(const kinematics::NaoModel& model, PreviewWalkParameters parameters)
-    : model_(model),
-      parameters_(parameters),
+    : parameters_(parameters),
       ik_(model),
       hip_half_width_m_(0.5 *
                         (model.robot().joint(kinematics::kLeftLegJointNames[0]).origin.translation.y() -

@@ -97,7 +97,6 @@ class PreviewWalkEngine final : public walk::WalkingEngine {
                    const walk::WalkSensors& sensors, walk::WalkOutput& out) const;
   void solve_legs(const FeetNow& feet, const Eigen::Vector2d& hip, double psi, walk::WalkOutput& out);
 
-  const kinematics::NaoModel& model_;
   PreviewWalkParameters parameters_;
   walk::LegIk ik_;
   Eigen::Vector3d hip_centre_in_torso_;

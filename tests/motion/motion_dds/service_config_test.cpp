@@ -102,3 +102,28 @@ TEST_F(ConfigFile, BadContentNamesTheFileAndTheField) {
 
 }  // namespace
 }  // namespace naoloop::stability_control
+
+namespace naoloop::stability_control {
+namespace {
+
+TEST_F(ConfigFile, TheEngineAndThePreviewFileComeFromTheFileUnlessTheCommandLineGaveThem) {
+  write("preview.yaml", "step_s: 0.25\n");
+  const std::string path = write("stability.yaml", "engine: preview\npreview_config: preview.yaml\n");
+  StabilityConfig config;
+  apply_config_file(path, {}, config);
+  EXPECT_EQ(config.engine, "preview");
+  EXPECT_EQ(config.preview_config, (dir / "preview.yaml").string());
+  StabilityConfig flagged;
+  flagged.engine = "walk2014";
+  GivenOnCommandLine given;
+  given.engine = true;
+  apply_config_file(path, given, flagged);
+  EXPECT_EQ(flagged.engine, "walk2014");
+  const std::string bad = write("bad.yaml", "engine: magic\n");
+  const std::string what = message_of(bad);
+  EXPECT_NE(what.find("engine"), std::string::npos) << what;
+  EXPECT_NE(what.find("preview"), std::string::npos) << what;
+}
+
+}  // namespace
+}  // namespace naoloop::stability_control
