@@ -65,6 +65,7 @@ add_dependencies(benchmark_quick_integration_tests naoloop naoloop-sensing naolo
 # (DDS, domain 217).
 naoloop_test(localization_integration_tests
   SOURCES localization_integration_test.cpp
-  LIBS naoloop_dds naoloop_self_locator naoloop_percept_sim naoloop_util nlohmann_json::nlohmann_json
+  LIBS naoloop_dds naoloop_self_locator naoloop_percept_sim naoloop_feature_detection_app naoloop_util
+       nlohmann_json::nlohmann_json
   LABELS integration dds localization)
 add_dependencies(localization_integration_tests naoloop-localization)

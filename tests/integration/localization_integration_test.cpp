@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "localization/feature_detection/features_message.h"
 #include "localization/field/field_model.h"
 #include "localization/percept_sim/camera_sim.h"
 #include "localization/percepts/covariance_model.h"
@@ -33,26 +34,6 @@ constexpr int kDomain = 217;
 constexpr int kPlayer = 2;
 const char* const kRobot = "nao-2";
 
-msg::FieldFeatureType wire_type(field::FeatureType t) {
-  switch (t) {
-    case field::FeatureType::kLine:
-      return msg::FEATURE_LINE;
-    case field::FeatureType::kLCorner:
-      return msg::FEATURE_L_CORNER;
-    case field::FeatureType::kTJunction:
-      return msg::FEATURE_T_JUNCTION;
-    case field::FeatureType::kXCross:
-      return msg::FEATURE_X_CROSS;
-    case field::FeatureType::kCentreCircle:
-      return msg::FEATURE_CENTRE_CIRCLE;
-    case field::FeatureType::kPenaltyMark:
-      return msg::FEATURE_PENALTY_MARK;
-    case field::FeatureType::kGoalPost:
-      return msg::FEATURE_GOAL_POST;
-  }
-  return msg::FEATURE_BALL;
-}
-
 msg::FieldFeatures features_of(const percept_sim::CameraView& view,
                                const percepts::GroundCovarianceModel& model, std::uint64_t stamp_ns,
                                std::uint64_t sequence) {
@@ -71,7 +52,7 @@ msg::FieldFeatures features_of(const percept_sim::CameraView& view,
     const auto p = percepts::percept_from_pixel(f, view.believed, view.id, model, 0.1);
     if (!p) continue;
     msg::FieldFeature w;
-    w.type(wire_type(p->type));
+    w.type(feature_detection::wire_type(p->type));
     w.x_m(p->position_m.x());
     w.y_m(p->position_m.y());
     w.covariance_m2(
