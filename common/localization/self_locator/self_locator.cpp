@@ -48,10 +48,7 @@ field::FieldPose SelfLocator::take_motion() {
 }
 
 void SelfLocator::on_frame(const std::vector<percepts::Percept>& percepts) {
-  filter_.predict(take_motion());
-  filter_.update(percepts);
-  ++counters_.frames;
-  counters_.percepts += percepts.size();
+  on_frame(percepts, amcl::FrameAngleVariances{});  // no prior: nothing corrected, nothing learned
 }
 
 void SelfLocator::on_frame(const std::vector<percepts::Percept>& percepts,
@@ -61,6 +58,7 @@ void SelfLocator::on_frame(const std::vector<percepts::Percept>& percepts,
   filter_.update(angles_.corrected(percepts));
   ++counters_.frames;
   counters_.percepts += percepts.size();
+  if (!angles_.active()) return;
   const amcl::PoseEstimate e = filter_.estimate();
   if (angles_.learn(percepts, e.pose, e.covariance, grid_) > 0) ++counters_.frames_learned_from;
 }

@@ -12,7 +12,10 @@ void OdometryTrack::add(std::uint64_t stamp_ns, std::uint64_t cycle, const std::
   }
   if (s.restart) ++restarts_;
   samples_.push_back(s);
-  while (samples_.size() > max_samples_) samples_.pop_front();
+  while (samples_.size() > max_samples_) {
+    samples_.pop_front();
+    front_taken_ = false;
+  }
 }
 
 bool OdometryTrack::covers(std::uint64_t stamp_ns) const {
@@ -23,15 +26,13 @@ std::optional<OdometryAtFrame> OdometryTrack::take_for_frame(std::uint64_t stamp
   if (samples_.empty()) return std::nullopt;
   std::size_t pick = 0;
   for (std::size_t k = 0; k < samples_.size() && samples_[k].stamp_ns <= stamp_ns; ++k) pick = k;
-  // Restarts up to and including the picked sample: every one of them lies before it.
-  std::uint64_t restarts_until_pick = restarts_;
-  for (std::size_t k = pick + 1; k < samples_.size(); ++k) {
-    if (samples_[k].restart) --restarts_until_pick;
-  }
-  OdometryAtFrame out{samples_[pick].since_start, restarts_until_pick > restarts_taken_};
-  restarts_taken_ = restarts_until_pick;
+  // A restart between the previous frame's sample (the front, once taken) and this one.
+  bool restarted = false;
+  for (std::size_t k = front_taken_ ? 1 : 0; k <= pick; ++k) restarted = restarted || samples_[k].restart;
+  const OdometryAtFrame out{samples_[pick].since_start, restarted};
   // What is older than the picked sample is no frame's any more (frames come in order).
   samples_.erase(samples_.begin(), samples_.begin() + static_cast<std::ptrdiff_t>(pick));
+  front_taken_ = true;
   return out;
 }
 

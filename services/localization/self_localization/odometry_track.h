@@ -45,7 +45,7 @@ class OdometryTrack {
   std::size_t max_samples_;
   std::deque<OdometrySample> samples_;
   std::uint64_t restarts_ = 0;
-  std::uint64_t restarts_taken_ = 0;  // restarts before the sample the last frame took
+  bool front_taken_ = false;  // samples_.front() is the sample the previous frame took
 };
 
 }  // namespace naoloop::self_localization
