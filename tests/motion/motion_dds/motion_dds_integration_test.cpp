@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "motion/motion_dds/sensor_frames.h"
 #include "motion/stability/balance_controller.h"
 #include "platform/dds/messages.h"
 #include "platform/util/child_process.h"
@@ -184,21 +185,7 @@ std::map<std::string, std::string> controllers_answering(const std::string& doma
       std::lock_guard<std::mutex> lock(mutex);
       if (controller_of.size() >= robots.size()) break;
     }
-    for (const auto& robot : robots) {
-      msg::JointState j;
-      j.robot_id(robot);
-      j.sequence_number(seq);
-      joints.write(j);
-      msg::InertialState in;
-      in.robot_id(robot);
-      in.sequence_number(seq);
-      in.accel_m_s2({0.0, 0.0, 9.81});
-      inertial.write(in);
-      msg::FootPressure f;
-      f.robot_id(robot);
-      f.sequence_number(seq);
-      feet.write(f);
-    }
+    for (const auto& robot : robots) motion_test::write_sensor_frame(joints, inertial, feet, robot, seq);
     std::this_thread::sleep_for(20ms);
   }
   std::lock_guard<std::mutex> lock(mutex);

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "motion/motion_dds/sensor_frames.h"
 #include "platform/dds/messages.h"
 #include "platform/util/child_process.h"
 #include "support/process_helpers.h"
@@ -28,23 +29,6 @@ struct Seen {
   double x_m = 0, y_m = 0, theta_rad = 0, forward_mps = 0;
   std::uint64_t samples = 0;
 };
-
-void write_frame(dds::JointStateWriter& joints, dds::InertialStateWriter& inertial,
-                 dds::FootPressureWriter& feet, const std::string& robot, std::uint64_t seq) {
-  msg::JointState j;
-  j.robot_id(robot);
-  j.sequence_number(seq);
-  joints.write(j);
-  msg::InertialState in;
-  in.robot_id(robot);
-  in.sequence_number(seq);
-  in.accel_m_s2({0.0, 0.0, 9.81});
-  inertial.write(in);
-  msg::FootPressure f;
-  f.robot_id(robot);
-  f.sequence_number(seq);
-  feet.write(f);
-}
 
 TEST(Odometry, EachEngineByNamePublishesItsOwnForwardEstimate) {
   const std::map<std::string, std::string> engine_of = {{"odo-w", "walk2014"}, {"odo-p", "preview"}};
@@ -91,7 +75,8 @@ TEST(Odometry, EachEngineByNamePublishesItsOwnForwardEstimate) {
   };
   const auto deadline = std::chrono::steady_clock::now() + 60s;
   for (std::uint64_t seq = 1; std::chrono::steady_clock::now() < deadline && !moved(); ++seq) {
-    for (const auto& [robot, engine] : engine_of) write_frame(joints, inertial, feet, robot, seq);
+    for (const auto& [robot, engine] : engine_of)
+      motion_test::write_sensor_frame(joints, inertial, feet, robot, seq);
     std::this_thread::sleep_for(10ms);
   }
   {
