@@ -48,6 +48,11 @@ void validate(const AmclParameters& p) {
   require(p.injection_ratio > 0.0 && p.injection_ratio <= 1.0, "injection_ratio must be in (0, 1]");
   require(p.injection_from_percepts >= 0.0 && p.injection_from_percepts <= 1.0,
           "injection_from_percepts must be in [0, 1]");
+  require(p.mirror_ball_fit_sigma2 > 0.0 && std::isfinite(p.mirror_ball_fit_sigma2),
+          "mirror_ball_fit_sigma2 must be positive");
+  require(p.mirror_share >= 0.0 && p.mirror_share <= 1.0, "mirror_share must be in [0, 1]");
+  require(p.mirror_after_sightings >= 1, "mirror_after_sightings must be >= 1");
+  require(p.mirror_min_ball_separation_m >= 0.0, "mirror_min_ball_separation_m must be >= 0");
   require(p.resample_ess_fraction > 0.0 && p.resample_ess_fraction <= 1.0,
           "resample_ess_fraction must be in (0, 1]");
   const MotionNoise& m = p.motion;
@@ -127,20 +132,29 @@ double Amcl::injection_probability() const {
   return std::max(0.0, 1.0 - w_fast_ / (parameters_.injection_ratio * w_slow_));
 }
 
-void Amcl::update(const std::vector<percepts::Percept>& percepts) {
+void Amcl::update(const std::vector<percepts::Percept>& percepts, const std::optional<BallSighting>& ball) {
   const std::vector<PreparedPercept> prepared = prepare(percepts);
+  if (ball) check_ball_sighting(*ball);
+  const std::optional<BallSighting> side_ball = parameters_.ball_decides_side ? ball : std::nullopt;
   last_injected_ = 0;
   if (prepared.empty()) return;
+  if (side_ball) mirror_if_ball_disagrees(*side_ball);
   std::vector<double> gated(particles_.size());
+  std::vector<double> log_likelihood(particles_.size());
   double best = -std::numeric_limits<double>::infinity();
+  const double gate2 = parameters_.gate_sigma * parameters_.gate_sigma;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     gated[i] = measurement_.gated_sum(particles_[i].pose, prepared);
-    best = std::max(best, measurement_.log_likelihood(gated[i]));
+    log_likelihood[i] = measurement_.log_likelihood(gated[i]);
+    if (side_ball) {
+      log_likelihood[i] -= 0.5 * std::min(gate2, ball_squared_mahalanobis(particles_[i].pose, *side_ball));
+    }
+    best = std::max(best, log_likelihood[i]);
   }
   double average_fit = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     average_fit += particles_[i].weight * measurement_.fit(gated[i], prepared.size());
-    particles_[i].weight *= std::exp(measurement_.log_likelihood(gated[i]) - best);
+    particles_[i].weight *= std::exp(log_likelihood[i] - best);
   }
   normalise(particles_);
   if (parameters_.augmented) {
@@ -152,9 +166,25 @@ void Amcl::update(const std::vector<percepts::Percept>& percepts) {
   const double ess = 1.0 / sum_w2;
   if (ess < parameters_.resample_ess_fraction * static_cast<double>(particles_.size()) ||
       parameters_.resample_ess_fraction >= 1.0 || injection_probability() > 0.0) {
-    resample(prepared);
+    resample(prepared, side_ball);
   }
   last_estimate_ = estimate().pose;
+}
+
+void Amcl::mirror_if_ball_disagrees(const BallSighting& ball) {
+  const double gate2 = parameters_.gate_sigma * parameters_.gate_sigma;
+  const field::FieldPose e = estimate().pose;
+  // The estimate and its mirror image put the ball at f and -f: near the centre mark it tells nothing.
+  const bool telling = 2.0 * e.to_field(ball.own_robot_m).norm() >= parameters_.mirror_min_ball_separation_m;
+  const bool disagrees = telling && ball_squared_mahalanobis(e, ball) > gate2 &&
+                         ball_squared_mahalanobis(e.mirrored(), ball) < parameters_.mirror_ball_fit_sigma2;
+  ball_disagreements_ = disagrees ? ball_disagreements_ + 1 : 0;
+  if (ball_disagreements_ < parameters_.mirror_after_sightings) return;
+  ball_disagreements_ = 0;
+  for (Particle& p : particles_) {
+    if (uniform_(rng_) < parameters_.mirror_share) p.pose = p.pose.mirrored();
+  }
+  ++mirrorings_;
 }
 
 int Amcl::particle_count_target(std::vector<Particle>& pool) {
@@ -196,11 +226,15 @@ std::optional<field::FieldPose> Amcl::pose_from_percept(const std::vector<Prepar
   return field::FieldPose{at.x(), at.y(), theta};
 }
 
-field::FieldPose Amcl::injected_pose(const std::vector<PreparedPercept>& percepts) {
+field::FieldPose Amcl::injected_pose(const std::vector<PreparedPercept>& percepts,
+                                     const std::optional<BallSighting>& ball) {
   std::optional<field::FieldPose> pose;
   if (uniform_(rng_) < parameters_.injection_from_percepts) pose = pose_from_percept(percepts);
   field::FieldPose r = pose ? *pose : random_pose();
-  if (parameters_.inject_keeps_side) {
+  if (ball) {
+    const field::FieldPose m = r.mirrored();
+    if (ball_squared_mahalanobis(m, *ball) < ball_squared_mahalanobis(r, *ball)) r = m;
+  } else if (parameters_.inject_keeps_side) {
     const field::FieldPose m = r.mirrored();
     if ((m.position_m() - last_estimate_.position_m()).norm() <
         (r.position_m() - last_estimate_.position_m()).norm()) {
@@ -210,7 +244,7 @@ field::FieldPose Amcl::injected_pose(const std::vector<PreparedPercept>& percept
   return r;
 }
 
-void Amcl::resample(const std::vector<PreparedPercept>& percepts) {
+void Amcl::resample(const std::vector<PreparedPercept>& percepts, const std::optional<BallSighting>& ball) {
   const int pool_size = parameters_.kld_sampling ? parameters_.max_particles : parameters_.fixed_particles;
   // Low-variance (systematic) resampling: one random offset, pool_size equally spaced pointers.
   std::vector<Particle> pool(static_cast<std::size_t>(pool_size));
@@ -229,7 +263,7 @@ void Amcl::resample(const std::vector<PreparedPercept>& percepts) {
   for (Particle& p : pool) {
     p.weight = 1.0 / n;
     if (inject > 0.0 && uniform_(rng_) < inject) {
-      p.pose = injected_pose(percepts);
+      p.pose = injected_pose(percepts, ball);
       ++last_injected_;
     }
   }

@@ -3,7 +3,10 @@
 //   predict(odometry)  each particle moves by the odometry's motion (robot frame of the previous
 //                      step) with noise drawn from the odometry motion model (MotionNoise,
 //                      amcl_parameters.h);
-//   update(percepts)   each weight is multiplied by the percepts' likelihood (measurement_model.h);
+//   update(percepts[, ball])
+//                      each weight is multiplied by the percepts' likelihood (measurement_model.h)
+//                      and, when the robot sees the ball and its teammates say where it is, by the
+//                      ball's (team_ball.h: what tells the field's two halves apart);
 //                      Augmented MCL's averages of the fit are updated; when the effective sample
 //                      size falls below resample_ess_fraction of the count (or random particles are
 //                      due), a low-variance resampling draws the new cloud, its size chosen by
@@ -24,6 +27,7 @@
 #include "localization/amcl/association_grid.h"
 #include "localization/amcl/measurement_model.h"
 #include "localization/amcl/pose_estimate.h"
+#include "localization/amcl/team_ball.h"
 #include "localization/field/field_model.h"
 #include "localization/percepts/percept.h"
 
@@ -56,8 +60,10 @@ class Amcl {
   void reset_uniform();
 
   void predict(const field::FieldPose& odometry_delta);
-  // Throws std::invalid_argument for a percept with non-finite values or a bad covariance.
-  void update(const std::vector<percepts::Percept>& percepts);
+  // Throws std::invalid_argument for a percept or ball sighting with non-finite values or a bad
+  // covariance (the filter is left as it was).
+  void update(const std::vector<percepts::Percept>& percepts,
+              const std::optional<BallSighting>& ball = std::nullopt);
   PoseEstimate estimate() const;
 
   const std::vector<Particle>& particles() const { return particles_; }
@@ -66,16 +72,25 @@ class Amcl {
   double injection_probability() const;
   // Random particles injected by the last resampling.
   int last_injected() const { return last_injected_; }
+  // How often a ball sighting put part of the cloud on the other half (mirror_if_ball_disagrees).
+  int mirrorings() const { return mirrorings_; }
   // 0 (lost) .. 1: the main cluster's weight times min(1, w_fast / w_slow).
   double quality() const;
 
  private:
-  void resample(const std::vector<PreparedPercept>& percepts);
+  void resample(const std::vector<PreparedPercept>& percepts, const std::optional<BallSighting>& ball);
+  // When the ball is beyond the gate where the estimate puts it and fits where the estimate's mirror
+  // image puts it, in mirror_after_sightings sightings in a row, a share of the particles goes to
+  // their mirror images; the ball's likelihood then
+  // weighs both halves (a filter that found itself on the wrong half has no particle on the right
+  // one, and its field features fit there just as well).
+  void mirror_if_ball_disagrees(const BallSighting& ball);
   field::FieldPose random_pose();
   // A pose that puts a random intersection percept of the frame on a random field intersection of its
   // type (orientation included), or empty when the frame has none.
   std::optional<field::FieldPose> pose_from_percept(const std::vector<PreparedPercept>& percepts);
-  field::FieldPose injected_pose(const std::vector<PreparedPercept>& percepts);
+  field::FieldPose injected_pose(const std::vector<PreparedPercept>& percepts,
+                                 const std::optional<BallSighting>& ball);
   field::FieldPose sample_motion(const field::FieldPose& pose, const field::FieldPose& delta);
   int particle_count_target(std::vector<Particle>& pool);
 
@@ -90,6 +105,8 @@ class Amcl {
   double w_slow_ = 0.0;
   double w_fast_ = 0.0;
   int last_injected_ = 0;
+  int mirrorings_ = 0;
+  int ball_disagreements_ = 0;  // consecutive sightings
   field::FieldPose last_estimate_;
 };
 

@@ -49,6 +49,20 @@ struct AmclParameters {
   // (The last estimate that fitted, carried on by odometry, was tried and found 3 of 6 kidnaps
   // where this finds 6 of 6: a kidnapped filter's estimate drifts towards where the robot is.)
   bool inject_keeps_side = true;
+  // When the frame has a ball sighting (team_ball.h), the side is the one that puts the robot's ball
+  // where its teammates say it is, not the one nearer the last estimate (a robot carried across the
+  // centre line is otherwise found on the wrong half). The ball's likelihood weighs every update.
+  bool ball_decides_side = true;
+  // Ball sightings that put the ball beyond the gate where the estimate says it is, and within
+  // mirror_ball_fit_sigma2 (squared Mahalanobis distance; 2 sigma) of the teammates' ball from the
+  // estimate's mirror image, mirror_after_sightings frames in a row (a teammate's one wrong ball, a
+  // kick since its message, does not flip the robot), send mirror_share of the particles to their
+  // mirror images (amcl.h). A ball within mirror_min_ball_separation_m / 2 of the centre mark looks
+  // the same from both halves and decides nothing.
+  double mirror_ball_fit_sigma2 = 4.0;
+  int mirror_after_sightings = 3;
+  double mirror_min_ball_separation_m = 1.0;
+  double mirror_share = 0.5;
 
   // Low-variance resampling only when the effective sample size 1 / sum(w^2) falls below this
   // fraction of the particle count (1: every update), or while injecting.

@@ -1,6 +1,7 @@
 #include "localization/localization_bench/localization_run.h"
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <random>
 
@@ -52,6 +53,7 @@ std::vector<MethodSpec> benchmark_methods() {
   baseline.amcl.augmented = false;
   baseline.amcl.resample_ess_fraction = 1.0;
   baseline.amcl.likelihood_exponent = 1.0;  // plain: the percepts taken as independent
+  baseline.amcl.ball_decides_side = false;  // plain: the field's features only
   return {aware, fixed, baseline};
 }
 
@@ -80,8 +82,13 @@ World simulate_world(const Scenario& scenario, Calibration calibration, const fi
   percept_sim::OdometrySimulator odometry(settings.odometry, seed * 31 + 1);
   percept_sim::CameraSimulator cameras_sim(field, nao, cameras, settings.camera,
                                            hidden_errors(calibration, settings, seed), seed * 31 + 2);
+  std::vector<double> times_s;
+  for (const percept_sim::TruthSample& t : w.truth) times_s.push_back(t.t_s);
+  const std::vector<percept_sim::BallSample> balls =
+      percept_sim::simulate_ball(times_s, field.dimensions(), settings.ball, seed * 31 + 3);
   w.odometry.reserve(w.truth.size());
   w.views.reserve(w.truth.size());
+  w.team_ball.reserve(w.truth.size());
   for (std::size_t i = 0; i < w.truth.size(); ++i) {
     if (i == 0) {
       w.odometry.push_back({});
@@ -91,9 +98,34 @@ World simulate_world(const Scenario& scenario, Calibration calibration, const fi
           w.truth[i].kidnapped ? field::FieldPose{} : w.truth[i - 1].pose.delta_to(w.truth[i].pose);
       w.odometry.push_back(odometry.report(walked));
     }
-    w.views.push_back(cameras_sim.views(w.truth[i].pose, w.truth[i].t_s));
+    w.views.push_back(cameras_sim.views(w.truth[i].pose, w.truth[i].t_s, balls[i].true_position_m));
+    w.team_ball.push_back(balls[i].team);
   }
   return w;
+}
+
+std::optional<amcl::BallSighting> ball_sighting(const std::vector<percept_sim::CameraView>& views,
+                                                const std::optional<percept_sim::TeamBall>& team,
+                                                const percepts::GroundCovarianceModel& model,
+                                                const WorldSettings& settings) {
+  if (!team || team->rolling) return std::nullopt;
+  for (const percept_sim::CameraView& v : views) {
+    if (!v.ball_uv_px) continue;
+    percepts::PixelFeature ball;
+    ball.type = field::FeatureType::kPenaltyMark;  // a point on the ground without orientation
+    ball.uv_px = *v.ball_uv_px;
+    const std::optional<percepts::Percept> p =
+        percepts::percept_from_pixel(ball, v.believed, v.id, model, 0.0);
+    if (!p) continue;
+    amcl::BallSighting s;
+    s.own_robot_m = p->position_m;
+    s.own_covariance_m2 =
+        p->covariance_m2 + std::pow(settings.ball_percept_floor_m, 2) * Eigen::Matrix2d::Identity();
+    s.team_field_m = team->position_m;
+    s.team_covariance_m2 = std::pow(team->stddev_m, 2) * Eigen::Matrix2d::Identity();
+    return s;
+  }
+  return std::nullopt;
 }
 
 std::vector<FrameRecord> run_filter(const World& world, const Scenario& scenario, const MethodSpec& method,
@@ -130,11 +162,13 @@ std::vector<FrameRecord> run_filter(const World& world, const Scenario& scenario
         }
       }
     }
+    const std::optional<amcl::BallSighting> ball =
+        ball_sighting(world.views[i], world.team_ball[i], *model, settings);
     if (i > 0) filter.predict(world.odometry[i]);
     if (method.learns_calibration_residual) {
-      filter.update(angles.corrected(frame_percepts));
+      filter.update(angles.corrected(frame_percepts), ball);
     } else {
-      filter.update(frame_percepts);
+      filter.update(frame_percepts, ball);
     }
     const amcl::PoseEstimate e = filter.estimate();
     if (method.learns_calibration_residual) angles.learn(frame_percepts, e.pose, e.covariance, grid);

@@ -12,14 +12,17 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "calibration/offsets/robot_offsets.h"
 #include "localization/amcl/amcl_parameters.h"
 #include "localization/amcl/shared_angle_estimator.h"
+#include "localization/amcl/team_ball.h"
 #include "localization/field/field_model.h"
 #include "localization/localization_bench/scenarios.h"
+#include "localization/percept_sim/ball_script.h"
 #include "localization/percept_sim/camera_sim.h"
 #include "localization/percept_sim/odometry_sim.h"
 #include "localization/percepts/covariance_model.h"
@@ -51,6 +54,8 @@ struct WorldSettings {
   std::array<double, 3> calibrated_camera_stddev_rad{0.001, 0.0015, 0.001};
   std::array<double, 2> calibrated_inertial_stddev_rad{0.001, 0.001};
   double pitch_error_rad = 1.0 * field::kPi / 180;
+  percept_sim::BallScriptParameters ball;
+  double ball_percept_floor_m = 0.05;  // a ball detector's own error on the ground, per axis
 };
 
 // The heights of the top and bottom cameras above the ground (m) in the simulation's walk stance,
@@ -60,9 +65,10 @@ std::array<double, 2> camera_heights_m(const kinematics::NaoModel& nao,
 
 struct World {
   std::vector<percept_sim::TruthSample> truth;
-  std::vector<field::FieldPose> odometry;                   // [i]: from frame i-1 to i ([0] zero)
-  std::vector<std::vector<percept_sim::CameraView>> views;  // [i]: what frame i's cameras saw
-  offsets::RobotOffsets offsets;                            // what the robot knows of itself
+  std::vector<field::FieldPose> odometry;                       // [i]: from frame i-1 to i ([0] zero)
+  std::vector<std::vector<percept_sim::CameraView>> views;      // [i]: what frame i's cameras saw
+  std::vector<std::optional<percept_sim::TeamBall>> team_ball;  // [i]: what the teammates said
+  offsets::RobotOffsets offsets;                                // what the robot knows of itself
 };
 
 World simulate_world(const Scenario& scenario, Calibration calibration, const field::FieldModel& field,
@@ -80,6 +86,14 @@ struct FrameRecord {
   int particles = 0;
   int percepts = 0;
 };
+
+// A frame's ball sighting for the filter (amcl/team_ball.h): the first camera's ball percept, through
+// the camera the robot believes it has and the covariance model (plus ball_percept_floor_m), with the
+// teammates' ball; empty unless both exist and the team did not see the ball rolling.
+std::optional<amcl::BallSighting> ball_sighting(const std::vector<percept_sim::CameraView>& views,
+                                                const std::optional<percept_sim::TeamBall>& team,
+                                                const percepts::GroundCovarianceModel& model,
+                                                const WorldSettings& settings);
 
 std::vector<FrameRecord> run_filter(const World& world, const Scenario& scenario, const MethodSpec& method,
                                     const field::FieldModel& field, const WorldSettings& settings,

@@ -22,6 +22,9 @@ void check(const CameraSimParameters& p) {
   if (!(p.line_sample_step_m > 0.01)) fail("line_sample_step_m must be above 0.01 m");
   if (!(p.max_point_range_m > 0.0 && p.max_line_range_m > 0.0)) fail("ranges must be positive");
   if (p.max_line_points_per_camera < 0) fail("max_line_points_per_camera must be >= 0");
+  if (!(p.head_cycle_s > 0.0) || !(p.ball_look_share >= 0.0 && p.ball_look_share <= 1.0)) {
+    fail("head_cycle_s must be positive and ball_look_share in [0, 1]");
+  }
 }
 
 std::vector<Eigen::Vector2d> sample_lines(const field::FieldModel& field, double step_m) {
@@ -45,7 +48,12 @@ CameraSimulator::CameraSimulator(const field::FieldModel& field, const kinematic
                                  const std::map<std::string, camera::CameraIntrinsics>& cameras,
                                  const CameraSimParameters& parameters, const HiddenCameraErrors& hidden,
                                  std::uint64_t seed)
-    : field_(field), model_(model), parameters_(parameters), hidden_(hidden), rng_(seed) {
+    : field_(field),
+      model_(model),
+      parameters_(parameters),
+      hidden_(hidden),
+      rng_(seed),
+      ball_rng_(seed * 6151 + 17) {
   check(parameters);
   for (const CameraId id : {CameraId::kTop, CameraId::kBottom}) {
     const auto it = cameras.find(kinematics::camera_name(id));
@@ -58,28 +66,41 @@ CameraSimulator::CameraSimulator(const field::FieldModel& field, const kinematic
   line_points_m_ = sample_lines(field, parameters.line_sample_step_m);
 }
 
-std::vector<CameraView> CameraSimulator::views(const field::FieldPose& truth, double t_s) {
-  const double yaw =
-      parameters_.head_yaw_amplitude_rad * std::sin(2 * field::kPi * t_s / parameters_.head_yaw_period_s);
-  const std::array<double, 2> head{yaw, parameters_.head_pitch_rad};
+std::vector<CameraView> CameraSimulator::views(const field::FieldPose& truth, double t_s,
+                                               const std::optional<Eigen::Vector2d>& ball_m) {
+  const std::array<double, 2> head = head_angles_rad(truth, t_s, ball_m);
   // The torso-tilt estimate's error of this frame: one body, both cameras.
   const std::array<double, 2> tilt{
       hidden_.torso_tilt_offset_rp_rad[0] + parameters_.tilt_estimate_noise_rad[0] * normal_(rng_),
       hidden_.torso_tilt_offset_rp_rad[1] + parameters_.tilt_estimate_noise_rad[1] * normal_(rng_)};
-  return {view(CameraId::kTop, truth, head, tilt), view(CameraId::kBottom, truth, head, tilt)};
+  return {view(CameraId::kTop, truth, head, tilt, ball_m),
+          view(CameraId::kBottom, truth, head, tilt, ball_m)};
+}
+
+std::array<double, 2> CameraSimulator::head_angles_rad(const field::FieldPose& truth, double t_s,
+                                                       const std::optional<Eigen::Vector2d>& ball_m) const {
+  const CameraSimParameters& p = parameters_;
+  const double phase = std::fmod(t_s, p.head_cycle_s) / p.head_cycle_s;
+  if (ball_m && phase >= 1.0 - p.ball_look_share) {
+    const Eigen::Vector2d b = truth.to_robot(*ball_m);
+    const double bearing = std::atan2(b.y(), b.x());
+    if (std::abs(bearing) <= p.ball_look_max_yaw_rad) return {bearing, p.head_pitch_rad};
+  }
+  return {p.head_yaw_amplitude_rad * std::sin(2 * field::kPi * t_s / p.head_yaw_period_s), p.head_pitch_rad};
 }
 
 bool CameraSimulator::noisy_pixel(const percepts::GroundCamera& truth_camera, const Eigen::Vector2d& ground_m,
-                                  Eigen::Vector2d* uv_px) {
+                                  Eigen::Vector2d* uv_px, std::mt19937_64& rng,
+                                  std::normal_distribution<double>& normal) {
   const std::optional<Eigen::Vector2d> uv = truth_camera.pixel_of_ground(ground_m);
   if (!uv || !truth_camera.intrinsics.inside_image(*uv, parameters_.image_margin_px)) return false;
-  *uv_px = *uv + parameters_.pixel_noise_px * Eigen::Vector2d(normal_(rng_), normal_(rng_));
+  *uv_px = *uv + parameters_.pixel_noise_px * Eigen::Vector2d(normal(rng), normal(rng));
   return truth_camera.intrinsics.inside_image(*uv_px);
 }
 
 CameraView CameraSimulator::view(CameraId id, const field::FieldPose& truth,
-                                 const std::array<double, 2>& head_rad,
-                                 const std::array<double, 2>& tilt_rad) {
+                                 const std::array<double, 2>& head_rad, const std::array<double, 2>& tilt_rad,
+                                 const std::optional<Eigen::Vector2d>& ball_m) {
   const std::array<double, 3>& error = id == CameraId::kTop ? hidden_.top_rpy_rad : hidden_.bottom_rpy_rad;
   const std::array<double, 3> no_correction{};
   const std::array<double, 2> no_tilt{};
@@ -98,12 +119,12 @@ CameraView CameraSimulator::view(CameraId id, const field::FieldPose& truth,
     if (robot_m.norm() > parameters_.max_point_range_m) continue;
     percepts::PixelFeature f;
     f.type = p.type;
-    if (!noisy_pixel(true_camera, robot_m, &f.uv_px)) continue;
+    if (!noisy_pixel(true_camera, robot_m, &f.uv_px, rng_, normal_)) continue;
     if (field::has_orientation(p.type)) {
       const Eigen::Vector2d arm =
           p.position_m + parameters_.orientation_arm_m *
                              Eigen::Vector2d(std::cos(p.orientation_rad), std::sin(p.orientation_rad));
-      if (!noisy_pixel(true_camera, truth.to_robot(arm), &f.direction_uv_px)) continue;
+      if (!noisy_pixel(true_camera, truth.to_robot(arm), &f.direction_uv_px, rng_, normal_)) continue;
     }
     if (uniform_(rng_) >= parameters_.detection_probability) continue;
     v.features.push_back(f);
@@ -114,7 +135,7 @@ CameraView CameraSimulator::view(CameraId id, const field::FieldPose& truth,
     const Eigen::Vector2d robot_m = truth.to_robot(q);
     if (robot_m.norm() > parameters_.max_line_range_m) continue;
     Eigen::Vector2d uv;
-    if (!noisy_pixel(true_camera, robot_m, &uv)) continue;
+    if (!noisy_pixel(true_camera, robot_m, &uv, rng_, normal_)) continue;
     if (uniform_(rng_) >= parameters_.detection_probability) continue;
     seen.push_back(uv);
   }
@@ -125,7 +146,17 @@ CameraView CameraSimulator::view(CameraId id, const field::FieldPose& truth,
     f.uv_px = seen[i * seen.size() / keep];
     v.features.push_back(f);
   }
+  if (ball_m) see_ball(true_camera, truth.to_robot(*ball_m), &v);
   return v;
+}
+
+void CameraSimulator::see_ball(const percepts::GroundCamera& truth_camera,
+                               const Eigen::Vector2d& ball_robot_m, CameraView* v) {
+  if (ball_robot_m.norm() > parameters_.max_point_range_m) return;
+  Eigen::Vector2d uv;
+  if (!noisy_pixel(truth_camera, ball_robot_m, &uv, ball_rng_, ball_normal_)) return;
+  if (uniform_(ball_rng_) >= parameters_.detection_probability) return;
+  v->ball_uv_px = uv;
 }
 
 }  // namespace naoloop::percept_sim

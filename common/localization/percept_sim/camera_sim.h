@@ -11,13 +11,17 @@
 //   detected with detection_probability; its pixel gets N(0, pixel_noise_px) per axis. An
 //   intersection also gets the pixel of the point orientation_arm_m along its orientation (noisy too).
 //   Of the line points, at most max_line_points_per_camera, spread evenly over those seen.
-// The head scans: yaw = head_yaw_amplitude_rad sin(2 pi t / head_yaw_period_s), pitch fixed; the
-// robot knows its head angles (joint encoders), so both cameras share them.
+// The head scans: yaw = head_yaw_amplitude_rad sin(2 pi t / head_yaw_period_s), pitch fixed; with a
+// ball in the world it looks at the ball for the last ball_look_share of every head_cycle_s (as a
+// head control that keeps the ball in sight between scans does) when the ball lies within
+// ball_look_max_yaw_rad of straight ahead. The robot knows its head angles (joint encoders), so both
+// cameras share them.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -52,12 +56,18 @@ struct CameraSimParameters {
   double head_pitch_rad = 0.15;
   double head_yaw_amplitude_rad = 0.6;
   double head_yaw_period_s = 3.0;
+  double head_cycle_s = 4.0;
+  double ball_look_share = 0.5;
+  double ball_look_max_yaw_rad = 1.8;
 };
 
 struct CameraView {
   kinematics::CameraId id = kinematics::CameraId::kTop;
   percepts::GroundCamera believed;
   std::vector<percepts::PixelFeature> features;
+  // The pixel of the ground point under the ball's centre (what a ball detector gives, the ball's
+  // radius taken off along the ray), when this camera saw the ball.
+  std::optional<Eigen::Vector2d> ball_uv_px;
 };
 
 class CameraSimulator {
@@ -69,16 +79,24 @@ class CameraSimulator {
                   const CameraSimParameters& parameters, const HiddenCameraErrors& hidden,
                   std::uint64_t seed);
 
-  // The views of both cameras from the true pose at time t_s.
-  std::vector<CameraView> views(const field::FieldPose& truth, double t_s);
+  // The views of both cameras from the true pose at time t_s; with a ball at ball_m (field frame),
+  // within max_point_range_m and inside an image, detected with detection_probability. The ball's
+  // draws come from a stream of their own: a world with a ball sees the same field features.
+  std::vector<CameraView> views(const field::FieldPose& truth, double t_s,
+                                const std::optional<Eigen::Vector2d>& ball_m = std::nullopt);
 
   const CameraSimParameters& parameters() const { return parameters_; }
 
  private:
+  std::array<double, 2> head_angles_rad(const field::FieldPose& truth, double t_s,
+                                        const std::optional<Eigen::Vector2d>& ball_m) const;
   CameraView view(kinematics::CameraId id, const field::FieldPose& truth,
-                  const std::array<double, 2>& head_rad, const std::array<double, 2>& tilt_rad);
+                  const std::array<double, 2>& head_rad, const std::array<double, 2>& tilt_rad,
+                  const std::optional<Eigen::Vector2d>& ball_m);
   bool noisy_pixel(const percepts::GroundCamera& truth_camera, const Eigen::Vector2d& ground_m,
-                   Eigen::Vector2d* uv_px);
+                   Eigen::Vector2d* uv_px, std::mt19937_64& rng, std::normal_distribution<double>& normal);
+  void see_ball(const percepts::GroundCamera& truth_camera, const Eigen::Vector2d& ball_robot_m,
+                CameraView* v);
 
   const field::FieldModel& field_;
   const kinematics::NaoModel& model_;
@@ -87,6 +105,8 @@ class CameraSimulator {
   HiddenCameraErrors hidden_;
   std::vector<Eigen::Vector2d> line_points_m_;  // field frame
   std::mt19937_64 rng_;
+  std::mt19937_64 ball_rng_;
+  std::normal_distribution<double> ball_normal_{0.0, 1.0};
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
 };

@@ -90,6 +90,56 @@ TEST(Amcl, StaysOnOurHalfForAMirroredStartFromTheReentryPoses) {
   }
 }
 
+// A filter put on the wrong half (the mirror image of the truth, where every field feature fits as
+// well) is taken to the right one by the teammates' ball once the robot sees the ball; with the ball
+// ignored it stays there.
+FilterRun run_from_the_mirror_image(bool ball_decides_side) {
+  Fixture f(1);
+  localization_bench::ScenarioDurations durations;
+  durations.walk_s = 60.0;
+  const localization_bench::Scenario walk =
+      localization_bench::benchmark_scenarios(f.field.dimensions(), durations, 1).front();
+  EXPECT_EQ(walk.name, "walk");
+  const auto world = localization_bench::simulate_world(walk, Calibration::kCalibrated, f.field, nao(),
+                                                        camera::load_default_cameras(), f.settings, 1);
+  const percepts::FixedCovarianceModel model(f.settings.fixed);
+  AmclParameters p;
+  p.ball_decides_side = ball_decides_side;
+  Amcl filter(f.field, p, 7);
+  filter.reset_to({walk.script.start.mirrored()}, {0.1, 0.1, 0.05});
+  FilterRun run;
+  for (std::size_t i = 0; i < world.truth.size(); ++i) {
+    std::vector<percepts::Percept> percepts;
+    for (const auto& v : world.views[i]) {
+      for (const auto& px : v.features) {
+        if (auto q = percepts::percept_from_pixel(px, v.believed, v.id, model, 0.1)) percepts.push_back(*q);
+      }
+    }
+    if (i > 0) filter.predict(world.odometry[i]);
+    filter.update(percepts,
+                  localization_bench::ball_sighting(world.views[i], world.team_ball[i], model, f.settings));
+    localization_bench::FrameRecord r;
+    r.t_s = world.truth[i].t_s;
+    r.truth = world.truth[i].pose;
+    r.estimate = filter.estimate().pose;
+    run.push_back(r);
+  }
+  return run;
+}
+
+TEST(Amcl, TheTeammatesBallTakesAFilterOnTheWrongHalfToTheRightOne) {
+  const FilterRun with_ball = run_from_the_mirror_image(true);
+  const FilterRun without = run_from_the_mirror_image(false);
+  ASSERT_GT(with_ball.size(), 200u);
+  // The first frames are on the wrong half in both.
+  EXPECT_EQ(localization_bench::side_correct_share({&with_ball}, 0.0) < 1.0, true);
+  EXPECT_LT(localization_bench::side_correct_share({&without}, 0.0), 0.05);
+  // With the ball, the right half once the robot has seen it, in three sightings, where the team
+  // says and not rolling (seed 1: from 52 s on), and close to the truth.
+  EXPECT_DOUBLE_EQ(localization_bench::side_correct_share({&with_ball}, 55.0), 1.0);
+  EXPECT_LT(error_m(with_ball.back()), 0.15);
+}
+
 TEST(Amcl, KldSamplingShrinksAConvergedCloudWithinItsBounds) {
   Fixture f(1);
   const FilterRun run = f.run("walk", 1);
@@ -145,6 +195,12 @@ TEST(Amcl, BadInputIsRefused) {
   Amcl filter(field, {}, 1);
   EXPECT_THROW(filter.predict({std::nan(""), 0.0, 0.0}), std::invalid_argument);
   EXPECT_THROW(filter.reset_to({}, {}), std::invalid_argument);
+  BallSighting nan_ball;
+  nan_ball.team_field_m.x() = std::nan("");
+  EXPECT_THROW(filter.update({}, nan_ball), std::invalid_argument);
+  p = {};
+  p.mirror_share = 1.5;
+  EXPECT_THROW(Amcl(field, p, 1), std::invalid_argument);
 }
 
 }  // namespace

@@ -97,3 +97,39 @@ TEST(CameraSim, TheSameSeedSeesTheSame) {
 
 }  // namespace
 }  // namespace naoloop::percept_sim
+
+namespace naoloop::percept_sim {
+namespace {
+
+// The head looks at a ball ahead for the last half of each head cycle, the ball's pixel leads back to
+// the ground under it, a ball behind the robot is not seen, and the field features are those of a
+// world without a ball whenever the head points the same way.
+TEST(CameraSim, SeesABallAheadWhereItIsAndNotOneBehind) {
+  const field::FieldModel field{field::FieldDimensions{}};
+  const field::FieldPose truth{-2.0, -1.0, 0.4};
+  const Eigen::Vector2d ahead = truth.to_field({1.5, 0.6}), behind = truth.to_field({-1.5, 0.0});
+  CameraSimulator with_ball(field, nao(), camera::load_default_cameras(), exact(), {}, 1);
+  CameraSimulator without(field, nao(), camera::load_default_cameras(), exact(), {}, 1);
+  int seen_ahead = 0, seen_behind = 0;
+  for (double t = 0.0; t < 8.0; t += 0.1) {
+    const bool looking = std::fmod(t, 4.0) >= 2.0;
+    const std::vector<CameraView> a = with_ball.views(truth, t, looking ? ahead : behind);
+    const std::vector<CameraView> b = without.views(truth, t);
+    for (std::size_t c = 0; c < a.size(); ++c) {
+      if (!a[c].ball_uv_px) continue;
+      (looking ? seen_ahead : seen_behind)++;
+      const std::optional<Eigen::Vector2d> g = a[c].believed.ground_of_pixel(*a[c].ball_uv_px);
+      ASSERT_TRUE(g);
+      EXPECT_LT((*g - Eigen::Vector2d(1.5, 0.6)).norm(), 1e-6);
+    }
+    if (!looking) {
+      ASSERT_EQ(a[0].features.size(), b[0].features.size()) << "t = " << t;
+      EXPECT_FALSE(a[0].ball_uv_px || a[1].ball_uv_px);
+    }
+  }
+  EXPECT_GE(seen_ahead, 20);
+  EXPECT_EQ(seen_behind, 0);
+}
+
+}  // namespace
+}  // namespace naoloop::percept_sim
