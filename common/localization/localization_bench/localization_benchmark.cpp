@@ -14,6 +14,20 @@ constexpr double kTargetRmseM = 0.05, kTargetP95M = 0.12, kTargetHeadingRmseDeg 
 constexpr double kTargetRecoveryMedianS = 5.0, kTargetSide = 0.995, kTargetNees = 3.0, kTargetNeesBand = 0.5;
 constexpr double kTargetUpdateMs = 1.0, kTargetAwareGrowth = 1.3, kTargetFixedGrowth = 2.0;
 
+// What the baseline is and what of the percepts it takes (mrpt_mcl/README.md says why).
+constexpr const char* kNotes =
+    "baseline is MRPT 2.5's Monte Carlo localization (libmrpt-dev: CMonteCarloLocalization2D with "
+    "CParticleFilter, pfStandardProposal, KLD-sampling within 100..2000 particles, the Gaussian odometry "
+    "model of CActionRobotMovement2D) on the same odometry, percepts and resets; its map is a "
+    "CSimplePointsMap of the field's paint (every line and the centre circle every 2 cm, the penalty and "
+    "centre marks) and each frame's percepts are one CObservationPointCloud scored by the points map's "
+    "likelihood field. MRPT takes every percept's position but not an intersection's orientation, a "
+    "percept's type or its covariance: a points map has none of them, and MRPT's landmark map "
+    "(CLandmarksMap) computes no likelihood for bearing-range observations and scores beacon ranges "
+    "only by a known beacon identity, which the field's repeated features do not give. plain_mcl is "
+    "this project's filter as a plain MCL (500 particles, resampled every update, no KLD, no "
+    "augmentation, fixed covariance)";
+
 nlohmann::json tracking_json(const TrackingFigures& t) {
   return {{"position_rmse_m", t.position_rmse_m},
           {"position_p95_m", t.position_p95_m},
@@ -118,33 +132,28 @@ nlohmann::json benchmark_json(const BenchmarkResult& r) {
     m["rmse_growth_with_pitch_error"] = growth(f);
     methods[name] = m;
   }
-  return {
-      {"methods", methods},
-      {"config",
-       {{"seeds", r.config.seeds},
-        {"walk_s", r.config.durations.walk_s},
-        {"kidnap_s", r.config.durations.kidnap_s},
-        {"kidnaps_per_run", r.config.durations.kidnaps},
-        {"mirrored_s", r.config.durations.mirrored_s},
-        {"skip_s", r.config.skip_s},
-        {"frame_s", 0.1}}},
-      {"targets",
-       {{"position_rmse_m", kTargetRmseM},
-        {"position_p95_m", kTargetP95M},
-        {"heading_rmse_deg", kTargetHeadingRmseDeg},
-        {"heading_p95_deg", kTargetHeadingP95Deg},
-        {"recovery_median_s", kTargetRecoveryMedianS},
-        {"side_correct", kTargetSide},
-        {"nees", kTargetNees},
-        {"update_ms", kTargetUpdateMs},
-        {"aware_growth_max", kTargetAwareGrowth},
-        {"fixed_growth_min", kTargetFixedGrowth}}},
-      {"notes",
-       "baseline is this project's plain MCL (500 particles, resampled every update, no KLD, no "
-       "augmentation, fixed covariance); MRPT's localizer (libmrpt-dev) was not used: it is not installed "
-       "and the project adds no packages, and a baseline inside the same harness sees exactly the same "
-       "percepts and odometry"},
-      {"run_time_s", r.run_time_s}};
+  return {{"methods", methods},
+          {"config",
+           {{"seeds", r.config.seeds},
+            {"walk_s", r.config.durations.walk_s},
+            {"kidnap_s", r.config.durations.kidnap_s},
+            {"kidnaps_per_run", r.config.durations.kidnaps},
+            {"mirrored_s", r.config.durations.mirrored_s},
+            {"skip_s", r.config.skip_s},
+            {"frame_s", 0.1}}},
+          {"targets",
+           {{"position_rmse_m", kTargetRmseM},
+            {"position_p95_m", kTargetP95M},
+            {"heading_rmse_deg", kTargetHeadingRmseDeg},
+            {"heading_p95_deg", kTargetHeadingP95Deg},
+            {"recovery_median_s", kTargetRecoveryMedianS},
+            {"side_correct", kTargetSide},
+            {"nees", kTargetNees},
+            {"update_ms", kTargetUpdateMs},
+            {"aware_growth_max", kTargetAwareGrowth},
+            {"fixed_growth_min", kTargetFixedGrowth}}},
+          {"notes", kNotes},
+          {"run_time_s", r.run_time_s}};
 }
 
 void print_benchmark(std::ostream& out, const BenchmarkResult& r) {
@@ -152,7 +161,9 @@ void print_benchmark(std::ostream& out, const BenchmarkResult& r) {
   out << "localization benchmark: " << r.config.seeds << " seed(s); walk " << r.config.durations.walk_s
       << " s, kidnap " << r.config.durations.kidnap_s << " s (" << r.config.durations.kidnaps
       << " kidnap(s)), mirrored start " << r.config.durations.mirrored_s << " s; frames of 0.1 s\n";
-  out << "baseline: plain MCL of this project (MRPT not used: not installed, and no new packages)\n\n";
+  out << "baseline: MRPT 2.5's Monte Carlo localization (CMonteCarloLocalization2D, KLD-sampling, a points "
+         "map of the field's paint; percept positions only); plain_mcl: this project's filter as a plain "
+         "MCL\n\n";
   std::snprintf(line, sizeof(line), "%-17s %-17s %9s %9s %9s %9s %7s\n", "method", "robot", "rmse_m", "p95_m",
                 "rmse_deg", "p95_deg", "nees");
   out << line;

@@ -37,6 +37,77 @@ offsets::RobotOffsets known_offsets(Calibration c, const WorldSettings& s) {
   return o;
 }
 
+// A filter under test, either kind, through the hooks the harness drives.
+class Filter {
+ public:
+  virtual ~Filter() = default;
+  virtual void reset_to(const field::FieldPose& pose, const amcl::PoseSpread& spread) = 0;
+  virtual void reset_to_penalty_reentry() = 0;
+  virtual void predict(const field::FieldPose& odometry_delta) = 0;
+  virtual void update(const std::vector<percepts::Percept>& percepts) = 0;
+  virtual amcl::PoseEstimate estimate() const = 0;
+  virtual int particle_count() const = 0;
+};
+
+class AmclFilter final : public Filter {
+ public:
+  AmclFilter(const field::FieldModel& field, const amcl::AmclParameters& p, std::uint64_t seed)
+      : amcl_(field, p, seed) {}
+  void reset_to(const field::FieldPose& pose, const amcl::PoseSpread& spread) override {
+    amcl_.reset_to({pose}, spread);
+  }
+  void reset_to_penalty_reentry() override { amcl_.reset_to_penalty_reentry(); }
+  void predict(const field::FieldPose& delta) override { amcl_.predict(delta); }
+  void update(const std::vector<percepts::Percept>& percepts) override { amcl_.update(percepts); }
+  amcl::PoseEstimate estimate() const override { return amcl_.estimate(); }
+  int particle_count() const override { return static_cast<int>(amcl_.particles().size()); }
+
+ private:
+  amcl::Amcl amcl_;
+};
+
+class MrptFilter final : public Filter {
+ public:
+  MrptFilter(const field::FieldModel& field, const mrpt_mcl::MrptMclParameters& p, std::uint64_t seed)
+      : mcl_(field, p, seed) {}
+  void reset_to(const field::FieldPose& pose, const amcl::PoseSpread& spread) override {
+    mcl_.reset_to({pose}, spread);
+  }
+  void reset_to_penalty_reentry() override { mcl_.reset_to_penalty_reentry(); }
+  void predict(const field::FieldPose& delta) override { mcl_.predict(delta); }
+  void update(const std::vector<percepts::Percept>& percepts) override { mcl_.update(percepts); }
+  amcl::PoseEstimate estimate() const override { return mcl_.estimate(); }
+  int particle_count() const override { return mcl_.particle_count(); }
+
+ private:
+  mrpt_mcl::MrptMcl mcl_;
+};
+
+std::unique_ptr<Filter> make_filter(const MethodSpec& method, const field::FieldModel& field,
+                                    std::uint64_t seed) {
+  if (method.filter == FilterKind::kMrpt) return std::make_unique<MrptFilter>(field, method.mrpt, seed);
+  return std::make_unique<AmclFilter>(field, method.amcl, seed);
+}
+
+std::unique_ptr<percepts::GroundCovarianceModel> covariance_model(const MethodSpec& method,
+                                                                  const World& world,
+                                                                  const WorldSettings& settings) {
+  if (method.calibration_aware) {
+    return std::make_unique<percepts::CalibrationAwareModel>(
+        settings.aware, percepts::uncertainty_of(world.offsets, settings.aware.uncalibrated));
+  }
+  return std::make_unique<percepts::FixedCovarianceModel>(settings.fixed);
+}
+
+MethodSpec method(const std::string& name, bool calibration_aware, FilterKind filter) {
+  MethodSpec m;
+  m.name = name;
+  m.calibration_aware = calibration_aware;
+  m.learns_calibration_residual = calibration_aware;
+  m.filter = filter;
+  return m;
+}
+
 }  // namespace
 
 const char* calibration_name(Calibration c) {
@@ -44,15 +115,16 @@ const char* calibration_name(Calibration c) {
 }
 
 std::vector<MethodSpec> benchmark_methods() {
-  MethodSpec aware{"amcl", {}, true, true};
-  MethodSpec fixed{"fixed_covariance", {}, false, false};
-  MethodSpec baseline{"baseline", {}, false, false};
-  baseline.amcl.kld_sampling = false;
-  baseline.amcl.fixed_particles = 500;
-  baseline.amcl.augmented = false;
-  baseline.amcl.resample_ess_fraction = 1.0;
-  baseline.amcl.likelihood_exponent = 1.0;  // plain: the percepts taken as independent
-  return {aware, fixed, baseline};
+  const MethodSpec aware = method("amcl", true, FilterKind::kAmcl);
+  const MethodSpec fixed = method("fixed_covariance", false, FilterKind::kAmcl);
+  const MethodSpec baseline = method("baseline", false, FilterKind::kMrpt);
+  MethodSpec plain = method("plain_mcl", false, FilterKind::kAmcl);
+  plain.amcl.kld_sampling = false;
+  plain.amcl.fixed_particles = 500;
+  plain.amcl.augmented = false;
+  plain.amcl.resample_ess_fraction = 1.0;
+  plain.amcl.likelihood_exponent = 1.0;  // plain: the percepts taken as independent
+  return {aware, fixed, baseline, plain};
 }
 
 std::array<double, 2> camera_heights_m(const kinematics::NaoModel& nao,
@@ -99,22 +171,16 @@ World simulate_world(const Scenario& scenario, Calibration calibration, const fi
 std::vector<FrameRecord> run_filter(const World& world, const Scenario& scenario, const MethodSpec& method,
                                     const field::FieldModel& field, const WorldSettings& settings,
                                     std::uint64_t seed) {
-  std::unique_ptr<percepts::GroundCovarianceModel> model;
-  if (method.calibration_aware) {
-    model = std::make_unique<percepts::CalibrationAwareModel>(
-        settings.aware, percepts::uncertainty_of(world.offsets, settings.aware.uncalibrated));
-  } else {
-    model = std::make_unique<percepts::FixedCovarianceModel>(settings.fixed);
-  }
-  amcl::Amcl filter(field, method.amcl, seed * 31 + 5);
+  const std::unique_ptr<percepts::GroundCovarianceModel> model = covariance_model(method, world, settings);
+  const std::unique_ptr<Filter> filter = make_filter(method, field, seed * 31 + 5);
   const amcl::AssociationGrid grid(field);
   amcl::SharedAngleEstimator angles;
   angles.set_prior(
       {model->persistent_variance_rad2(), model->shared_variance_rad2() - model->persistent_variance_rad2()});
   if (scenario.start == Start::kKnownPose) {
-    filter.reset_to({scenario.script.start}, {0.1, 0.1, 0.05});
+    filter->reset_to(scenario.script.start, {0.1, 0.1, 0.05});
   } else {
-    filter.reset_to_penalty_reentry();
+    filter->reset_to_penalty_reentry();
   }
   std::vector<FrameRecord> out;
   out.reserve(world.truth.size());
@@ -130,13 +196,13 @@ std::vector<FrameRecord> run_filter(const World& world, const Scenario& scenario
         }
       }
     }
-    if (i > 0) filter.predict(world.odometry[i]);
+    if (i > 0) filter->predict(world.odometry[i]);
     if (method.learns_calibration_residual) {
-      filter.update(angles.corrected(frame_percepts));
+      filter->update(angles.corrected(frame_percepts));
     } else {
-      filter.update(frame_percepts);
+      filter->update(frame_percepts);
     }
-    const amcl::PoseEstimate e = filter.estimate();
+    const amcl::PoseEstimate e = filter->estimate();
     if (method.learns_calibration_residual) angles.learn(frame_percepts, e.pose, e.covariance, grid);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -147,7 +213,7 @@ std::vector<FrameRecord> run_filter(const World& world, const Scenario& scenario
     r.estimate = e.pose;
     r.covariance = e.covariance;
     r.update_ms = ms;
-    r.particles = static_cast<int>(filter.particles().size());
+    r.particles = filter->particle_count();
     r.percepts = static_cast<int>(frame_percepts.size());
     out.push_back(r);
   }

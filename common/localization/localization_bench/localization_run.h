@@ -20,6 +20,7 @@
 #include "localization/amcl/shared_angle_estimator.h"
 #include "localization/field/field_model.h"
 #include "localization/localization_bench/scenarios.h"
+#include "localization/mrpt_mcl/mrpt_mcl.h"
 #include "localization/percept_sim/camera_sim.h"
 #include "localization/percept_sim/odometry_sim.h"
 #include "localization/percepts/covariance_model.h"
@@ -29,15 +30,22 @@ namespace naoloop::localization_bench {
 enum class Calibration { kCalibrated, kPitchError1Deg };
 const char* calibration_name(Calibration c);  // "calibrated", "pitch_error_1deg"
 
+// Which filter a method runs: the project's (amcl/amcl.h) or MRPT's (mrpt_mcl/mrpt_mcl.h).
+enum class FilterKind { kAmcl, kMrpt };
+
 struct MethodSpec {
   std::string name;
   amcl::AmclParameters amcl;
   bool calibration_aware = true;  // else the fixed covariance model
   // Learn the errors the calibration left (amcl/shared_angle_estimator.h) from its covariance.
   bool learns_calibration_residual = true;
+  FilterKind filter = FilterKind::kAmcl;
+  mrpt_mcl::MrptMclParameters mrpt;  // FilterKind::kMrpt only
 };
 // amcl (calibration-aware), fixed_covariance (the same filter, B-Human's fixed model), baseline
-// (plain MCL: a fixed count of 500 particles resampled every update, no KLD, no augmentation, the
+// (MRPT's Monte Carlo localization: KLD-sampling, a likelihood field of the field's paint; it
+// takes the percepts' positions and not their covariance), plain_mcl (this project's filter as a
+// plain MCL: a fixed count of 500 particles resampled every update, no KLD, no augmentation, the
 // percepts taken as independent (no tempering), the fixed model).
 std::vector<MethodSpec> benchmark_methods();
 

@@ -1,11 +1,13 @@
 // naoloop bench-localization: the calibration-aware AMCL against the same filter with B-Human's fixed
-// covariance and a plain MCL baseline, on the same simulated walks (a game-like path, kidnaps, a
-// mirrored start), each with a calibrated robot and with 1 deg of camera pitch left uncalibrated
+// covariance, MRPT's Monte Carlo localization (the baseline) and the project's filter as a plain
+// MCL, on the same simulated walks (a game-like path, kidnaps, a mirrored start), each with a
+// calibrated robot and with 1 deg of camera pitch left uncalibrated
 // (common/localization/localization_bench).
 //
 //   naoloop bench-localization [--quick] [--seeds N] [--field FILE] [--percept-models FILE] [--json OUT]
 //                              [--plots DIR]
-// --json writes {"methods": {"amcl"|"fixed_covariance"|"baseline": M}, "config", "targets", "notes"},
+// --json writes {"methods": {"amcl"|"fixed_covariance"|"baseline"|"plain_mcl": M}, "config", "targets",
+// "notes"},
 // M = {"calibrated": T, "pitch_error_1deg": T, "kidnap": {"recovery_median_s", "recovery_p95_s",
 // "false_jumps", ...}, "side_correct", "update_ms", ...}, T = {"position_rmse_m", "position_p95_m",
 // "heading_rmse_deg", "heading_p95_deg", "nees", "frames"}. --quick: one seed of short walks, the same
@@ -83,9 +85,10 @@ int run_bench_localization(const BenchLocalizationOptions& o) {
 void add_bench_localization_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BenchLocalizationOptions>();
   auto* cmd = app.add_subcommand("bench-localization",
-                                 "the calibration-aware AMCL against a fixed-covariance filter and a plain "
-                                 "MCL on simulated walks, kidnaps and a mirrored start, calibrated and with "
-                                 "1 deg of camera pitch uncalibrated");
+                                 "the calibration-aware AMCL against a fixed-covariance filter, MRPT's "
+                                 "Monte Carlo localization (baseline) and a plain MCL on simulated walks, "
+                                 "kidnaps and a mirrored start, calibrated and with 1 deg of camera pitch "
+                                 "uncalibrated");
   cmd->add_flag("--quick", o->quick, "one seed of short walks (the same JSON keys)");
   cmd->add_option("--seeds", o->seeds, "seeds (worlds) per scenario and robot")->check(CLI::Range(1, 100));
   cmd->add_option("--field", o->field_path, "the field file (default: config/field/spl_field.yaml)");

@@ -99,8 +99,8 @@ TEST(Amcl, KldSamplingShrinksAConvergedCloudWithinItsBounds) {
     EXPECT_LE(r.particles, p.max_particles);
   }
   EXPECT_LT(run.back().particles, p.max_particles / 4);
-  const FilterRun baseline = f.run("walk", 1, "baseline");
-  for (const auto& r : baseline) EXPECT_EQ(r.particles, 500);
+  const FilterRun plain = f.run("walk", 1, "plain_mcl");
+  for (const auto& r : plain) EXPECT_EQ(r.particles, 500);
 }
 
 TEST(Amcl, TheSameSeedGivesTheSameEstimates) {

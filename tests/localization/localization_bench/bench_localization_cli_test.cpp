@@ -21,11 +21,11 @@ TEST(BenchLocalizationCli, QuickWritesEveryMethodsFiguresUnderThePromisedKeys) {
                       &output),
             0)
       << output;
-  EXPECT_NE(output.find("MRPT not used"), std::string::npos) << output;
+  EXPECT_NE(output.find("baseline: MRPT 2.5's Monte Carlo localization"), std::string::npos) << output;
   EXPECT_NE(output.find("target"), std::string::npos);
   const nlohmann::json j = test::read_json(json_path);
   ASSERT_TRUE(j.contains("methods")) << j.dump();
-  for (const char* method : {"amcl", "fixed_covariance", "baseline"}) {
+  for (const char* method : {"amcl", "fixed_covariance", "baseline", "plain_mcl"}) {
     ASSERT_TRUE(j["methods"].contains(method)) << method;
     const nlohmann::json& m = j["methods"][method];
     for (const char* robot : {"calibrated", "pitch_error_1deg"}) {
@@ -45,8 +45,8 @@ TEST(BenchLocalizationCli, QuickWritesEveryMethodsFiguresUnderThePromisedKeys) {
     EXPECT_LE(m["side_correct"].get<double>(), 1.0);
   }
   // Machine-independent properties of the fixed seed: the calibration-aware filter tracks the walk,
-  // finds itself after the kidnap and keeps to the right half; KLD-sampling varies its count, the
-  // baseline's is fixed.
+  // finds itself after the kidnap and keeps to the right half; KLD-sampling varies its count (and
+  // MRPT's, the baseline's, within 100..2000), plain_mcl's is fixed.
   const nlohmann::json& amcl = j["methods"]["amcl"];
   EXPECT_LT(amcl["calibrated"]["position_rmse_m"].get<double>(), 0.05);
   EXPECT_LT(amcl["calibrated"]["heading_rmse_deg"].get<double>(), 2.0);
@@ -54,8 +54,14 @@ TEST(BenchLocalizationCli, QuickWritesEveryMethodsFiguresUnderThePromisedKeys) {
   EXPECT_LT(amcl["kidnap"]["recovery_median_s"].get<double>(), 5.0);
   EXPECT_GE(amcl["side_correct"].get<double>(), 0.99);
   EXPECT_LT(amcl["particles_min"].get<int>(), amcl["particles_max"].get<int>());
-  EXPECT_EQ(j["methods"]["baseline"]["particles_min"].get<int>(), 500);
-  EXPECT_EQ(j["methods"]["baseline"]["particles_max"].get<int>(), 500);
+  const nlohmann::json& baseline = j["methods"]["baseline"];
+  EXPECT_GE(baseline["particles_min"].get<int>(), 100);
+  EXPECT_LT(baseline["particles_min"].get<int>(), baseline["particles_max"].get<int>());
+  EXPECT_LE(baseline["particles_max"].get<int>(), 2000);
+  EXPECT_LT(baseline["calibrated"]["position_rmse_m"].get<double>(), 0.1);
+  EXPECT_NE(j["notes"].get<std::string>().find("CMonteCarloLocalization2D"), std::string::npos);
+  EXPECT_EQ(j["methods"]["plain_mcl"]["particles_min"].get<int>(), 500);
+  EXPECT_EQ(j["methods"]["plain_mcl"]["particles_max"].get<int>(), 500);
   EXPECT_FALSE(test::read_text(dir / "plots" / "paths_walk_calibrated.png").empty());
   EXPECT_FALSE(test::read_text(dir / "plots" / "paths_kidnap_calibrated.png").empty());
 }
