@@ -101,7 +101,10 @@ std::vector<Eigen::Vector2d> field_paint_points(const field::FieldModel& field, 
 MrptMcl::MrptMcl(const field::FieldModel& field, const MrptMclParameters& parameters, std::uint64_t seed)
     : field_(field), parameters_(parameters), mrpt_(std::make_unique<Mrpt>()) {
   validate(parameters_);
-  mrpt::random::getRandomGenerator().randomize(static_cast<std::uint32_t>(seed ^ (seed >> 32)));
+  // A fresh generator, not randomize(seed): that seeds the engine but keeps the normal
+  // distribution's spare draw, so a run would depend on what ran before it in the process.
+  mrpt::random::getRandomGenerator() =
+      mrpt::random::CRandomGenerator(static_cast<std::uint32_t>(seed ^ (seed >> 32)));
   for (const Eigen::Vector2d& p : field_paint_points(field_, parameters_.point_spacing_m)) {
     mrpt_->map->insertPoint(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f);
   }

@@ -16,7 +16,8 @@
 // Every percept is taken by its position only: a points map has neither the orientation of an L, T
 // or X nor the type of a point (README.md says why MRPT's landmark maps cannot take them either).
 // MRPT draws from its process-wide generator (mrpt::random::getRandomGenerator()): the constructor
-// seeds it, so a run is deterministic for a seed as long as one filter runs at a time in a process.
+// replaces it by one seeded with `seed`, so a run is deterministic for a seed, whatever ran before
+// it, as long as one filter runs at a time in a process.
 // The filter reads odometry and percepts only. MRPT's headers stay inside mrpt_mcl.cpp.
 #pragma once
 
@@ -49,10 +50,10 @@ struct MrptMclParameters {
   double point_spacing_m = 0.02;  // between the map's points along a line or the circle
   // The points map's likelihood (CPointsMap::TLikelihoodOptions): sigma_dist is a variance (m^2)
   // dividing the mean squared distance; max_corr_distance caps an outlier's distance. MRPT's
-  // defaults: of sigma_dist 0.0025, 0.01, 0.04 with max_corr_distance 0.5 and 1 on
-  // bench-localization (2 seeds), they gave the lowest position RMSE of the calibrated robot
-  // (0.023 m; 0.026 to 0.046 m for the others); none tracked the uncalibrated robot better than
-  // 0.13 m.
+  // defaults: of sigma_dist 0.0025, 0.01 and 0.04 with max_corr_distance 0.5 and 1 on
+  // bench-localization (2 seeds), sigma_dist 0.0025 gave the lowest position RMSE of the calibrated
+  // robot (0.025 and 0.026 m; 0.032 to 0.045 m for the others); none tracked the uncalibrated robot
+  // better than 0.14 m.
   double sigma_dist_m2 = 0.0025;
   double max_corr_distance_m = 1.0;
   // CParticleFilter::TParticleFilterOptions and TKLDParams: pfStandardProposal; KLD-sampling with

@@ -140,9 +140,11 @@ TEST(MrptMcl, TracksTheScriptedWalkFromTheKnownStart) {
   EXPECT_LT(run.back().particles, MrptMclParameters{}.max_particles);  // KLD shrank the cloud
 }
 
-TEST(MrptMcl, TheSameSeedGivesTheSameEstimates) {
+TEST(MrptMcl, TheSameSeedGivesTheSameEstimatesWhateverRanBefore) {
   const Walk walk(2);
-  const localization_bench::RunFrames a = walk.run(2), b = walk.run(2);
+  const localization_bench::RunFrames a = walk.run(2);
+  Walk(1).run(1);  // leaves MRPT's process-wide generator elsewhere
+  const localization_bench::RunFrames b = walk.run(2);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); i += 25) {
     EXPECT_EQ(a[i].estimate.x_m, b[i].estimate.x_m);
