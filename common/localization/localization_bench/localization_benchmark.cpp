@@ -22,11 +22,11 @@ constexpr const char* kNotes =
     "CSimplePointsMap of the field's paint (every line and the centre circle every 2 cm, the penalty and "
     "centre marks) and each frame's percepts are one CObservationPointCloud scored by the points map's "
     "likelihood field. MRPT takes every percept's position but not an intersection's orientation, a "
-    "percept's type or its covariance: a points map has none of them, and MRPT's landmark map "
-    "(CLandmarksMap) computes no likelihood for bearing-range observations and scores beacon ranges "
-    "only by a known beacon identity, which the field's repeated features do not give. plain_mcl is "
-    "this project's filter as a plain MCL (500 particles, resampled every update, no KLD, no "
-    "augmentation, fixed covariance)";
+    "percept's type or its covariance: a points map has none of them, no metric map of MRPT 2.5 "
+    "computes a likelihood for bearing-range observations, and its landmark and beacon maps score "
+    "beacon ranges only by a known beacon identity, which the field's repeated features do not give. "
+    "MRPT's MCL injects no random particles. plain_mcl is this project's filter as a plain MCL (500 "
+    "particles, resampled every update, no KLD, no augmentation, fixed covariance)";
 
 nlohmann::json tracking_json(const TrackingFigures& t) {
   return {{"position_rmse_m", t.position_rmse_m},
