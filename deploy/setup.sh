@@ -36,8 +36,10 @@ packages=(
   # MuJoCo's CMake package asks for OpenGL (headers, libOpenGL, libGLX) even though no viewer is built
   libgl-dev libopengl-dev
   # localization: MRPT 2.5's Monte Carlo localization, the baseline naoloop bench-localization holds
-  # the project's filter against (what a user would pick instead; common/localization/mrpt_mcl)
-  libmrpt-dev
+  # the project's filter against (what a user would pick instead; common/localization/mrpt_mcl).
+  # Its slam module and what that depends on (maps, obs, bayes, vision, ...), not the libmrpt-dev
+  # meta package of every module (GUI, hardware drivers, the ROS 1 bridge)
+  libmrpt-slam-dev
   # configuration, command lines, JSON, compression
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libzstd-dev zlib1g-dev libtinyxml2-dev
   # the recorder's CRC-32: ISA-L's folds 512 bits at a time with VPCLMULQDQ (3.5x libdeflate's)
