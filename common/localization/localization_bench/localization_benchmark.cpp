@@ -16,7 +16,7 @@ constexpr double kTargetUpdateMs = 1.0, kTargetAwareGrowth = 1.3, kTargetFixedGr
 
 // What the baseline is and what of the percepts it takes (mrpt_mcl/README.md says why).
 constexpr const char* kNotes =
-    "baseline is MRPT 2.5's Monte Carlo localization (libmrpt-dev: CMonteCarloLocalization2D with "
+    "baseline is MRPT 2.5's Monte Carlo localization (libmrpt-slam-dev: CMonteCarloLocalization2D with "
     "CParticleFilter, pfStandardProposal, KLD-sampling within 100..2000 particles, the Gaussian odometry "
     "model of CActionRobotMovement2D) on the same odometry, percepts and resets; its map is a "
     "CSimplePointsMap of the field's paint (every line and the centre circle every 2 cm, the penalty and "

@@ -1,6 +1,6 @@
-// MRPT's Monte Carlo localization (libmrpt-dev 2.5: mrpt::slam::CMonteCarloLocalization2D run by
-// mrpt::bayes::CParticleFilter) on the SPL field, fed the project's odometry and percepts. Frames:
-// the field frame (field/README.md) and the robot frame (percepts/README.md).
+// MRPT's Monte Carlo localization (Debian 12 libmrpt-slam-dev 2.5: mrpt::slam::CMonteCarloLocalization2D run
+// by mrpt::bayes::CParticleFilter) on the SPL field, fed the project's odometry and percepts. Frames: the
+// field frame (field/README.md) and the robot frame (percepts/README.md).
 //   map          the field's white paint as an mrpt::maps::CSimplePointsMap: every line and the
 //                centre circle sampled every point_spacing_m, the penalty marks and the centre mark;
 //   predict      the odometry increment becomes an mrpt::obs::CActionRobotMovement2D with MRPT's
