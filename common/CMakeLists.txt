@@ -15,3 +15,4 @@ add_subdirectory(motion)       # physics, walk, preview_walk, stability, stabili
 add_subdirectory(team)         # core, spl, team_sim
 add_subdirectory(robot_io)     # lola, v4l2, fakes (test doubles)
 add_subdirectory(localization) # field, percepts, percept_sim, amcl, localization_bench
+add_subdirectory(behaviour)    # core: pose, team decision and game state to a walk request
