@@ -3,6 +3,7 @@ add_subdirectory(calibration)  # naoloop-marker-detection, the station, naoloop-
 add_subdirectory(motion)       # naoloop-stability
 add_subdirectory(team)         # naoloop-team
 add_subdirectory(localization) # naoloop-field-features, naoloop-localization
+add_subdirectory(behaviour)    # naoloop-behaviour
 add_subdirectory(naoloop)      # the naoloop command line
 
 # The main job (`naoloop demo`: a full calibration of a simulated robot over DDS) and the processes it

@@ -69,3 +69,11 @@ naoloop_test(localization_integration_tests
        nlohmann_json::nlohmann_json
   LABELS integration dds localization)
 add_dependencies(localization_integration_tests naoloop-localization)
+
+# naoloop-behaviour as a process: a pose, a team decision and PLAYING in, walk requests out; stale
+# input stands (DDS, domain 43).
+naoloop_test(behaviour_integration_tests
+  SOURCES behaviour_integration_test.cpp
+  LIBS naoloop_dds naoloop_util nlohmann_json::nlohmann_json
+  LABELS integration dds behaviour)
+add_dependencies(behaviour_integration_tests naoloop-behaviour)
