@@ -19,7 +19,7 @@ add_subdirectory(platform)     # bag, bench-dds, echo, fk, record, replay, secur
 add_subdirectory(robot)        # fake-lola
 add_subdirectory(calibration)  # bench-accuracy, calibrate, demo, detect, observe, offsets, plan-poses, sim-render, solve
 add_subdirectory(motion)       # bench-loop, bench-stability, demo-walk, physics-model, push, tune-balance
-add_subdirectory(team)         # bench-team, sim-team
+add_subdirectory(team)         # bench-team, game-controller, sim-team
 add_subdirectory(localization) # bench-localization, bench-features
 
 # The whole command tree (command.h): what main() parses and what tests/cli walks.

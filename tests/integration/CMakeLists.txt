@@ -77,3 +77,10 @@ naoloop_test(behaviour_integration_tests
   LIBS naoloop_dds naoloop_util nlohmann_json::nlohmann_json
   LABELS integration dds behaviour)
 add_dependencies(behaviour_integration_tests naoloop-behaviour)
+
+# naoloop game-controller: the half script's packets on 127.0.0.1, parsed as a robot parses them.
+naoloop_test(game_controller_integration_tests
+  SOURCES game_controller_integration_test.cpp
+  LIBS naoloop_spl naoloop_util
+  LABELS integration team)
+add_dependencies(game_controller_integration_tests naoloop)

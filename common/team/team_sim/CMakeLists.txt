@@ -8,4 +8,6 @@ naoloop_library(naoloop_team_sim
 # The team channel of `naoloop sim-team`: a relay over UDP on 127.0.0.1 with loss, delay and the
 # message budget (team_relay.h; no DDS).
 target_sources(naoloop_team_sim PRIVATE team_relay.cpp)
-target_link_libraries(naoloop_team_sim PUBLIC naoloop_spl)
+# The scripted GameController on 127.0.0.1 (`naoloop game-controller`; game_controller_sender.h).
+target_sources(naoloop_team_sim PRIVATE game_controller_sender.cpp)
+target_link_libraries(naoloop_team_sim PUBLIC naoloop_spl naoloop_util)

@@ -44,7 +44,8 @@ spl::GameControlData game_control_packet(const GameControllerModel& gc, double t
   d.packet_number = packet_number;
   d.players_per_team = team::kMaxPlayers;
   d.state = gc_state(info.state);
-  d.first_half = false;  // the run is the whole game: secsRemaining is what is left of it
+  d.first_half =
+      gc.script().first_half;  // false: the run is the whole game, secsRemaining what is left of it
   d.kicking_team = static_cast<std::uint8_t>(info.our_kickoff ? our_team : their_team);
   d.secs_remaining = static_cast<std::int16_t>(std::clamp(std::ceil(game_duration_s - time_s), 0.0, 32767.0));
   for (int side = 0; side < 2; ++side) {
@@ -54,9 +55,13 @@ spl::GameControlData game_control_packet(const GameControllerModel& gc, double t
     t.goalkeeper_colour = static_cast<std::uint8_t>(side + 2);
     t.goalkeeper = static_cast<std::uint8_t>(side == 0 ? gc.goalkeeper() : 1);
     t.message_budget = static_cast<std::uint16_t>(side == 0 ? std::clamp(budget_remaining, 0, 65535) : 1200);
+    t.score = static_cast<std::uint8_t>(std::min(gc.score(side == 1), 255));
     for (int p = 1; p <= team::kMaxPlayers; ++p) {
-      if (gc.penalised(p, side == 1))
-        t.players[static_cast<std::size_t>(p - 1)].penalty = kPenaltyPlayerPushing;
+      if (!gc.penalised(p, side == 1)) continue;
+      auto& robot = t.players[static_cast<std::size_t>(p - 1)];
+      robot.penalty = kPenaltyPlayerPushing;
+      robot.secs_till_unpenalised =
+          static_cast<std::uint8_t>(std::clamp(gc.secs_till_unpenalised(p, side == 1), 0, 255));
     }
   }
   return d;

@@ -1,6 +1,7 @@
 #include "team/team_sim/game_script.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace naoloop::team_sim {
 namespace {
@@ -52,6 +53,26 @@ GameScript default_script(double duration_s) {
   return s;
 }
 
+GameScript half_script(double duration_s) {
+  GameScript s;
+  s.duration_s = duration_s;
+  s.first_half = true;
+  s.ready_s = 0.05 * duration_s;
+  s.set_s = 0.02 * duration_s;
+  const auto at = [&](double fraction) { return fraction * duration_s; };
+  GameEvent goal;
+  goal.time_s = at(0.5);
+  goal.kind = GameEventKind::kGoal;
+  s.events = {state_event(0.0, GameState::kInitial, true),
+              state_event(at(0.02), GameState::kReady, true),
+              state_event(at(0.07), GameState::kSet, true),
+              state_event(at(0.09), GameState::kPlaying, true),
+              robot_event(at(0.25), GameEventKind::kPenalty, 3, false, at(0.075)),
+              goal,
+              state_event(at(0.98), GameState::kFinished, false)};
+  return s;
+}
+
 GameControllerModel::GameControllerModel(GameScript script) : script_(std::move(script)) {
   std::stable_sort(script_.events.begin(), script_.events.end(),
                    [](const GameEvent& a, const GameEvent& b) { return a.time_s < b.time_s; });
@@ -65,14 +86,18 @@ void GameControllerModel::set_state(GameState state, bool our_kickoff, double ti
   info_.our_kickoff = our_kickoff;
 }
 
+void GameControllerModel::goal(bool for_us) {
+  if (info_.state != GameState::kPlaying) return;
+  ++score_[for_us ? 0 : 1];
+  set_state(GameState::kReady, !for_us, time_s_);  // the team that conceded kicks off
+  goal_ready_until_s_ = time_s_ + script_.ready_s;
+  goal_set_until_s_ = goal_ready_until_s_ + script_.set_s;
+}
+
 void GameControllerModel::advance(double time_s, bool goal_for_us, bool goal_for_them) {
   time_s_ = std::max(time_s_, time_s);
   state_changed_ = false;
-  if (info_.state == GameState::kPlaying && (goal_for_us || goal_for_them)) {
-    set_state(GameState::kReady, goal_for_them, time_s_);  // the team that conceded kicks off
-    goal_ready_until_s_ = time_s_ + script_.ready_s;
-    goal_set_until_s_ = goal_ready_until_s_ + script_.set_s;
-  }
+  if (goal_for_us || goal_for_them) goal(!goal_for_them);  // both: theirs counts (we kick off)
   if (goal_ready_until_s_ >= 0.0 && info_.state == GameState::kReady && time_s_ >= goal_ready_until_s_) {
     set_state(GameState::kSet, info_.our_kickoff, time_s_);
   }
@@ -95,6 +120,9 @@ void GameControllerModel::advance(double time_s, bool goal_for_us, bool goal_for
       case GameEventKind::kFall:
         if (valid_player) fallen_until_s_[side][e.player] = e.time_s + e.duration_s;
         break;
+      case GameEventKind::kGoal:
+        goal(!e.opponent);
+        break;
     }
   }
   info_.secs_since_playing = info_.state == GameState::kPlaying ? time_s_ - playing_since_s_ : 0.0;
@@ -112,6 +140,11 @@ int GameControllerModel::goalkeeper() const {
     if (!penalised(p, false)) return p;
   }
   return 0;
+}
+
+int GameControllerModel::secs_till_unpenalised(int player, bool opponent) const {
+  if (!penalised(player, opponent)) return 0;
+  return static_cast<int>(std::ceil(penalised_until_s_[opponent ? 1 : 0][player] - time_s_ - 1e-9));
 }
 
 bool GameControllerModel::fallen(int player, bool opponent) const {

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+#include <vector>
+
 namespace naoloop::team_sim {
 namespace {
 
@@ -52,6 +55,41 @@ TEST(GameController, AGoalGivesTheKickoffToTheTeamThatConceded) {
   gc.advance(10.0 + script.ready_s + script.set_s + 0.1, false, false);
   EXPECT_EQ(gc.info().state, GameState::kPlaying);
   EXPECT_FALSE(gc.info().our_kickoff);
+}
+
+// The half, stepped as the GameController sends it (every 0.5 s): each change of state, kick-off,
+// player 3's penalty or the score, at its time.
+TEST(GameController, TheHalfScriptPlaysPenaltyGoalAndBothKickoffs) {
+  GameControllerModel gc(half_script(600.0));
+  using Step =
+      std::tuple<double, GameState, bool, bool, int>;  // time, state, our kick-off, 3 penalised, our score
+  std::vector<Step> changes;
+  for (int k = 0; k < 1200; ++k) {
+    const double t = 0.5 * k;
+    gc.advance(t, false, false);
+    const Step now{t, gc.info().state, gc.info().our_kickoff, gc.penalised(3, false), gc.score(false)};
+    if (changes.empty() || std::get<1>(changes.back()) != std::get<1>(now) ||
+        std::get<2>(changes.back()) != std::get<2>(now) || std::get<3>(changes.back()) != std::get<3>(now) ||
+        std::get<4>(changes.back()) != std::get<4>(now))
+      changes.push_back(now);
+  }
+  const std::vector<Step> expected = {
+      {0.0, GameState::kInitial, true, false, 0},    {12.0, GameState::kReady, true, false, 0},
+      {42.0, GameState::kSet, true, false, 0},       {54.0, GameState::kPlaying, true, false, 0},
+      {150.0, GameState::kPlaying, true, true, 0},   {195.0, GameState::kPlaying, true, false, 0},
+      {300.0, GameState::kReady, false, false, 1},   {330.0, GameState::kSet, false, false, 1},
+      {342.0, GameState::kPlaying, false, false, 1}, {588.0, GameState::kFinished, false, false, 1}};
+  EXPECT_EQ(changes, expected);
+  EXPECT_TRUE(gc.script().first_half);
+}
+
+TEST(GameController, TellsThePenalisedPlayerWhenItReturns) {
+  GameControllerModel gc(half_script(600.0));
+  gc.advance(150.0, false, false);
+  EXPECT_EQ(gc.secs_till_unpenalised(3, false), 45);
+  gc.advance(170.5, false, false);
+  EXPECT_EQ(gc.secs_till_unpenalised(3, false), 25);
+  EXPECT_EQ(gc.secs_till_unpenalised(2, false), 0);
 }
 
 }  // namespace
