@@ -2,7 +2,7 @@
 # naoloop command tree walked in the test's process (the executable's own objects), and every
 # executable run as a process.
 set(NAOLOOP_SERVICE_EXECUTABLES naoloop-sensing naoloop-marker-detection naoloop-calibration-solver naoloop-stability
-    naoloop-team naoloop-field-features)
+    naoloop-team naoloop-field-features naoloop-behaviour)
 naoloop_test(cli_numeric_flags_tests
   SOURCES numeric_flags_test.cpp
   LIBS naoloop_commands

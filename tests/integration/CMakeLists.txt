@@ -36,7 +36,8 @@ add_dependencies(station_recovery_tests naoloop naoloop-sensing naoloop-marker-d
 naoloop_test(bad_input_tests
   SOURCES bad_input_test.cpp
   LABELS integration)
-add_dependencies(bad_input_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
+add_dependencies(bad_input_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver
+                 naoloop-team naoloop-behaviour)
 
 # The motion loop: physics sensing, the stability service, demo-walk and bench-loop (real processes).
 naoloop_test(motion_loop_integration_tests

@@ -98,6 +98,7 @@ const std::string kSensing = kBin + "/naoloop-sensing";
 const std::string kDetection = kBin + "/naoloop-marker-detection";
 const std::string kSolver = kBin + "/naoloop-calibration-solver";
 const std::string kTeam = kBin + "/naoloop-team";
+const std::string kBehaviour = kBin + "/naoloop-behaviour";
 
 // A samples file that is sound but for what each case spoils.
 std::string samples_json(const std::string& robot_id_value, const std::string& camera_value) {
@@ -184,6 +185,17 @@ std::vector<BadInputCase> catalogue() {
        {},
        "--method"},
       {"SimTeamMethodUnknown", {kNaoloop, "sim-team", "--method", "striker_first"}, {}, {}, "--method"},
+      {"BehaviourRateOutOfRange", {kBehaviour, "--robot", "nao-2", "--rate-hz", "0"}, {}, {}, "--rate-hz"},
+      {"BehaviourMalformedFormation",
+       {kBehaviour, "--robot", "nao-2", "--formation", "{dir}/f.yaml"},
+       {{"f.yaml", "keeper: [unclosed\n"}},
+       {},
+       "{dir}/f.yaml"},
+      {"GameControllerPortOutOfRange",
+       {kNaoloop, "game-controller", "--script", "half", "--port", "70000"},
+       {},
+       {},
+       "--port"},
       {"SolveSessionDirNotASession",
        {kNaoloop, "solve", "--session-dir", "{dir}"},
        {{"s.json", samples_json("\"nao-1\"", "\"bottom\"")}},

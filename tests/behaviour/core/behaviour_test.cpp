@@ -61,6 +61,33 @@ TEST(Behaviour, ReadyWalksToTheKickoffPosition) {
             Action::kAtPost);
 }
 
+// The commands integrated at dt 0.1 s (speeds in the robot frame): from the side line, facing away
+// from the post, the robot turns, walks, aligns and ends standing at its post with its heading.
+TEST(Behaviour, ReachesItsPostAndStandsThere) {
+  Behaviour b;
+  const team::Pose2 post{-2.2, -0.64, 0.3};
+  BehaviourInput in = input(Role::kDefender, GameState::kReady, {-1.0, -3.0, -M_PI / 2}, post);
+  BehaviourOutput out;
+  int steps = 0;
+  for (; steps < 1000; ++steps) {
+    out = b.step(in, 0.1 * steps);
+    if (out.action == Action::kAtPost) break;
+    const WalkCommand& c = out.command;
+    team::Pose2& p = in.own.pose;
+    p.x_m += 0.1 * (std::cos(p.theta_rad) * c.forward_mps - std::sin(p.theta_rad) * c.left_mps);
+    p.y_m += 0.1 * (std::sin(p.theta_rad) * c.forward_mps + std::cos(p.theta_rad) * c.left_mps);
+    p.theta_rad += 0.1 * c.turn_rad_s;
+  }
+  ASSERT_EQ(out.action, Action::kAtPost) << "after " << steps << " steps";
+  EXPECT_LT(std::hypot(in.own.pose.x_m - post.x_m, in.own.pose.y_m - post.y_m), GoToParameters{}.arrive_m);
+  EXPECT_LT(std::abs(std::remainder(in.own.pose.theta_rad - post.theta_rad, 2 * M_PI)),
+            GoToParameters{}.heading_tolerance_rad);
+  // 2.6 m at up to 0.3 m/s, with the turns: well under a minute.
+  EXPECT_LT(steps, 300);
+  // Standing there, it stays standing.
+  EXPECT_EQ(b.step(in, 0.1 * steps + 0.1).command.motion, Motion::kStand);
+}
+
 TEST(Behaviour, FieldPlayersWalkToTheirPostInPlaying) {
   for (Role r : {Role::kDefender, Role::kSupporter, Role::kLeader2, Role::kPalang}) {
     Behaviour b;
