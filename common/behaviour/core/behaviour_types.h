@@ -118,9 +118,9 @@ struct BallParameters {
   double kick_reach_m = 0.22;               // kick when the ball is this close in front (robot frame x)
   double foot_offset_m = 0.05;              // the feet's lateral offset from the torso (hip offset)
   double kick_lateral_tolerance_m = 0.04;   // the ball within this of a foot's line
-  double kick_hold_s = 3.2;                 // after a kick request: stand this long (Walk2014's kick lasts
-                                            // 2.95 s; each kick request arms one more kick)
-  double max_age_s = 4.0;                   // a ball seen longer ago is not played (go to the target)
+  double kick_hold_s = 3.5;  // after a kick request: stand this long (Walk2014 stops at the next
+                             // step boundary, then kicks for 2.95 s; each kick request arms one more)
+  double max_age_s = 4.0;    // a ball seen longer ago is not played (go to the target)
 };
 
 struct KeeperParameters {
