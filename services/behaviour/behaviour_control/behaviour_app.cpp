@@ -135,6 +135,7 @@ struct BehaviourApp::Impl {
     std::string why;
     const bool playing = game.sample->state() == msg::TEAM_GAME_PLAYING;
     const auto view = decision_from_wire(*decision.sample, playing, formation.leader.behind_ball_m, &why);
+    if (!view) return behaviour::WalkCommand{};  // checked on arrival; never here
     behaviour::BehaviourInput in;
     in.own = *pose.sample;
     in.order = view->order;
