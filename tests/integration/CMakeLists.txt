@@ -36,7 +36,8 @@ add_dependencies(station_recovery_tests naoloop naoloop-sensing naoloop-marker-d
 naoloop_test(bad_input_tests
   SOURCES bad_input_test.cpp
   LABELS integration)
-add_dependencies(bad_input_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver)
+add_dependencies(bad_input_tests naoloop naoloop-sensing naoloop-marker-detection naoloop-calibration-solver
+                 naoloop-team naoloop-behaviour)
 
 # The motion loop: physics sensing, the stability service, demo-walk and bench-loop (real processes).
 naoloop_test(motion_loop_integration_tests
@@ -69,3 +70,18 @@ naoloop_test(localization_integration_tests
        nlohmann_json::nlohmann_json
   LABELS integration dds localization)
 add_dependencies(localization_integration_tests naoloop-localization)
+
+# naoloop-behaviour as a process: a pose, a team decision and PLAYING in, walk requests out; stale
+# input stands (DDS, domain 43).
+naoloop_test(behaviour_integration_tests
+  SOURCES behaviour_integration_test.cpp
+  LIBS naoloop_dds naoloop_util nlohmann_json::nlohmann_json
+  LABELS integration dds behaviour)
+add_dependencies(behaviour_integration_tests naoloop-behaviour)
+
+# naoloop game-controller: the half script's packets on 127.0.0.1, parsed as a robot parses them.
+naoloop_test(game_controller_integration_tests
+  SOURCES game_controller_integration_test.cpp
+  LIBS naoloop_spl naoloop_util
+  LABELS integration team)
+add_dependencies(game_controller_integration_tests naoloop)
