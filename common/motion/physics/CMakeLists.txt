@@ -15,6 +15,6 @@ set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "$
 naoloop_library(naoloop_physics
   SOURCES physics_config.cpp link_masses.cpp servo_parameters.cpp sensor_parameters.cpp servo_model.cpp
           torso_angle_filter.cpp fsr_distribution.cpp collision_shapes.cpp mjcf_generator.cpp sensor_model.cpp
-          physics_robot.cpp
+          mujoco_model.cpp nao_body.cpp physics_robot.cpp
   PUBLIC_LIBS Eigen3::Eigen naoloop_robot naoloop_kinematics naoloop_util
   PRIVATE_LIBS naoloop_config mujoco::mujoco)

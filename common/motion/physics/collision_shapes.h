@@ -14,7 +14,9 @@ inline constexpr const char* kLeftFootGeom = "l_foot";
 inline constexpr const char* kRightFootGeom = "r_foot";
 inline constexpr const char* kFloorGeom = "floor";
 
-// The <geom .../> lines for `link` ("" when it has none), each line indented by `indent`.
-std::string collision_geoms(const std::string& link, const std::string& indent);
+// The <geom .../> lines for `link` ("" when it has none), each line indented by `indent`, of the default
+// class `geom_class`; named geoms (the feet) carry `name_prefix` (one robot's in a model of several).
+std::string collision_geoms(const std::string& link, const std::string& indent,
+                            const std::string& geom_class = "robot", const std::string& name_prefix = "");
 
 }  // namespace naoloop::physics
