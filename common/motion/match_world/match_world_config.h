@@ -1,0 +1,69 @@
+// The settings of one match world (match_world.h): who stands where, the ball, the physics.
+//
+// Field frame (the world's): origin at the centre spot, x towards the opponent goal, y left, z up; the
+// floor is the plane z = 0 (the field is flat). Our team plays towards +x; a pose is the torso's
+// place on the floor and its heading about z (0: facing +x).
+// The SPL field (FACTS.md, rules 2025): 9 x 6 m inside the lines; the carpet with its border is
+// 10.4 x 7.4 m. The ball (SPL rules; not in FACTS.md): 100 mm diameter, about 44 g, a hollow plastic
+// ball (moment of inertia 2/3 m r^2).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "motion/physics/physics_config.h"
+
+namespace naoloop::match_world {
+
+inline constexpr int kMaxRobots = 5;  // of our team
+inline constexpr double kFieldLengthM = 9.0;
+inline constexpr double kFieldWidthM = 6.0;
+inline constexpr double kCarpetLengthM = 10.4;
+inline constexpr double kCarpetWidthM = 7.4;
+
+struct FieldPose {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double heading_rad = 0.0;
+};
+
+enum class Opponents {
+  kNone,
+  kStatic,  // standing obstacles the size of a NAO, fixed to the floor
+};
+
+struct BallParameters {
+  double diameter_m = 0.10;
+  double mass_kg = 0.044;
+  // MuJoCo's rolling friction (a length: the resisting torque is this times the normal force). A ball
+  // rolling on the carpet decelerates by g mu_r / r / (1 + 2/3) = 0.8 m/s^2 with 0.0068 m: one rolled
+  // at 2 m/s stops after about 2.5 m.
+  double rolling_friction_m = 0.0068;
+  double sliding_friction = 0.8;
+};
+
+struct MatchWorldConfig {
+  std::vector<FieldPose> robots;  // our team, 1..kMaxRobots
+  Opponents opponents = Opponents::kNone;
+  std::vector<FieldPose> opponent_poses;  // kStatic; empty: our poses mirrored through the centre spot
+  double ball_x_m = 0.0;                  // the ball at rest on the floor here
+  double ball_y_m = 0.0;
+  BallParameters ball;
+  // Cycle (LoLA's 12 ms), step, model files, sensor noise; its seed is the world's: robot k (0-based)
+  // draws its noise from seed + k. The floor angles must be 0.
+  physics::PhysicsConfig physics;
+};
+
+// Our team's kick-off poses for n robots (1..kMaxRobots): the goalkeeper on the goal line, then
+// defenders and strikers in our half, everyone facing +x, at least 1 m apart.
+std::vector<FieldPose> kickoff_poses(int robots);
+
+// Throws util::InputError naming the field: no robot or more than kMaxRobots, a pose off the carpet or
+// not finite, two players closer than 0.4 m (their bodies would overlap), a ball inside a player, bad
+// ball parameters, a tilted floor.
+void validate(const MatchWorldConfig& config);
+
+// The opponents' poses of a config (empty for kNone).
+std::vector<FieldPose> opponent_poses_of(const MatchWorldConfig& config);
+
+}  // namespace naoloop::match_world
