@@ -4,3 +4,9 @@ naoloop_library(naoloop_match_world
   SOURCES match_world_config.cpp world_scene.cpp match_world.cpp
   PUBLIC_LIBS Eigen3::Eigen naoloop_physics naoloop_util
   PRIVATE_LIBS naoloop_kinematics naoloop_robot mujoco::mujoco)
+
+# Its LoLA side: one socket per robot (fakes::LolaPort), the lockstep.
+naoloop_library(naoloop_match_world_lola
+  SOURCES world_lola_server.cpp
+  PUBLIC_LIBS naoloop_match_world naoloop_robot_io_fakes naoloop_util
+  PRIVATE_LIBS nlohmann_json::nlohmann_json)

@@ -5,7 +5,7 @@ naoloop_library(naoloop_robot_io_fakes
   SOURCES fake_uvc_camera.cpp
   PUBLIC_LIBS naoloop_v4l2)
 if(TARGET naoloop_lola)
-  target_sources(naoloop_robot_io_fakes PRIVATE fake_lola_robots.cpp fake_lola_server.cpp)
+  target_sources(naoloop_robot_io_fakes PRIVATE fake_lola_robots.cpp fake_lola_server.cpp lola_port.cpp)
   target_link_libraries(naoloop_robot_io_fakes PUBLIC naoloop_lola naoloop_rig naoloop_calibration_data naoloop_util
                         PRIVATE naoloop_offsets nlohmann_json::nlohmann_json)
   # The physics NAO behind the socket (--physics) when common/motion/physics is in the tree.

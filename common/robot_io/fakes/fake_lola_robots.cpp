@@ -82,25 +82,8 @@ class PhysicsLolaRobot final : public FakeLolaRobot {
     hold.stiffness.fill(1.0);
     robot_.set_command(hold);  // put down standing and stiff, as the physics backend does
   }
-  lola::SensorFrame sense() override {
-    const physics::SensorFrame s = robot_.sensors();
-    lola::SensorFrame f = base_frame(config_);
-    f.position_rad = s.position_rad;
-    f.stiffness = s.stiffness;
-    f.current_a = s.current_a;
-    f.temperature_c = s.temperature_c;
-    f.gyro_rad_s = s.gyro_rad_s;
-    f.accel_m_s2 = s.accel_m_s2;
-    f.angles_rad = {s.torso_roll_rad, s.torso_pitch_rad};
-    f.fsr_kg = s.fsr_kg;
-    return f;
-  }
-  void actuate(const lola::ActuatorFrame& a) override {
-    physics::JointCommandFrame frame;
-    frame.position_rad = a.position_rad;
-    frame.stiffness = a.stiffness;
-    robot_.set_command(frame);
-  }
+  lola::SensorFrame sense() override { return physics_sensor_frame(robot_.sensors(), config_); }
+  void actuate(const lola::ActuatorFrame& a) override { robot_.set_command(physics_command(a)); }
   void step() override { robot_.step_cycle(); }
 
  private:
@@ -139,6 +122,26 @@ std::unique_ptr<FakeLolaRobot> make_replay_robot(const std::string& file) {
 #ifdef NAOLOOP_HAVE_PHYSICS
 std::unique_ptr<FakeLolaRobot> make_physics_robot(const std::string& body_id, std::uint64_t seed) {
   return std::make_unique<PhysicsLolaRobot>(body_id, seed);
+}
+
+lola::SensorFrame physics_sensor_frame(const physics::SensorFrame& s, const lola::RobotConfig& config) {
+  lola::SensorFrame f = base_frame(config);
+  f.position_rad = s.position_rad;
+  f.stiffness = s.stiffness;
+  f.current_a = s.current_a;
+  f.temperature_c = s.temperature_c;
+  f.gyro_rad_s = s.gyro_rad_s;
+  f.accel_m_s2 = s.accel_m_s2;
+  f.angles_rad = {s.torso_roll_rad, s.torso_pitch_rad};
+  f.fsr_kg = s.fsr_kg;
+  return f;
+}
+
+physics::JointCommandFrame physics_command(const lola::ActuatorFrame& a) {
+  physics::JointCommandFrame frame;
+  frame.position_rad = a.position_rad;
+  frame.stiffness = a.stiffness;
+  return frame;
 }
 #endif
 

@@ -19,6 +19,9 @@
 #include "calibration/rig/template_robot.h"
 #include "platform/kinematics/rigid_transform.h"
 #include "robot_io/lola/frames.h"
+#ifdef NAOLOOP_HAVE_PHYSICS
+#include "motion/physics/frames.h"
+#endif
 
 namespace naoloop::fakes {
 
@@ -36,6 +39,11 @@ std::unique_ptr<FakeLolaRobot> make_standing_robot(const std::string& body_id);
 std::unique_ptr<FakeLolaRobot> make_replay_robot(const std::string& file);  // util::InputError naming it
 #ifdef NAOLOOP_HAVE_PHYSICS
 std::unique_ptr<FakeLolaRobot> make_physics_robot(const std::string& body_id, std::uint64_t seed);
+
+// A physics NAO's readings as its LoLA sends them (the fake's battery, sonar and temperatures besides),
+// and the physics command of an answer: the physics robot's and the match world's LoLA side.
+lola::SensorFrame physics_sensor_frame(const physics::SensorFrame& readings, const lola::RobotConfig& config);
+physics::JointCommandFrame physics_command(const lola::ActuatorFrame& answer);
 #endif
 
 // The calibration template's robot; camera_pose() is thread-safe (the image thread asks).

@@ -1,5 +1,5 @@
 // The fake LoLA's socket side (`naoloop fake-lola`, tests): serves a FakeLolaRobot
-// (fake_lola_robots.h) on a Unix socket as a NAO V6's LoLA does. No DDS.
+// (fake_lola_robots.h) on a Unix socket as a NAO V6's LoLA does (lola_port.h), paced. No DDS.
 //
 // Every 12 ms, on absolute deadlines (CLOCK_MONOTONIC), it sends one sensor frame in the robot's
 // exact layout (lola/codec.h) and waits for the answer until the next deadline; the answer is
@@ -16,6 +16,7 @@
 
 #include "platform/util/stop_signal.h"
 #include "robot_io/fakes/fake_lola_robots.h"
+#include "robot_io/fakes/lola_port.h"
 
 namespace naoloop::fakes {
 
@@ -25,15 +26,6 @@ struct FakeLolaServerConfig {
   std::string stats_out;    // empty: no stats file
   double duration_s = 0.0;  // wall time from the start; 0: until the stop signal
   std::string robot_kind;   // the stats' "robot" and the first line's name of the robot behind
-};
-
-struct FakeLolaCounts {
-  std::uint64_t cycles = 0;
-  std::uint64_t answered = 0;
-  std::uint64_t missed = 0;               // no answer before the next frame, after the first answer
-  std::uint64_t before_first_answer = 0;  // frames sent before the client's first answer
-  std::uint64_t malformed = 0;
-  std::uint64_t clients = 0;
 };
 
 // Opens the record file (util::InputError --record-out) and the socket, says "fake LoLA (kind)

@@ -3,3 +3,9 @@ naoloop_test(match_world_tests
   SOURCES match_world_test.cpp
   LIBS naoloop_match_world naoloop_robot naoloop_util
   LABELS unit physics)
+
+# Its LoLA side: two robots served to test clients in this process (sockets, no DDS).
+naoloop_test(match_world_lola_tests
+  SOURCES world_lola_server_test.cpp
+  LIBS naoloop_match_world_lola naoloop_lola naoloop_robot naoloop_util
+  LABELS unit physics lola)
