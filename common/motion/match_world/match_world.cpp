@@ -192,7 +192,10 @@ WorldTruth MatchWorld::truth() const {
   WorldTruth truth;
   truth.cycle = s.cycle;
   truth.time_s = time_s();
-  for (const physics::NaoBody& robot : s.robots) truth.robots.push_back(robot.ground_truth(m, d));
+  for (const physics::NaoBody& robot : s.robots) {
+    truth.robots.push_back(robot.ground_truth(m, d));
+    truth.joint_positions_rad.push_back(robot.true_joint_positions_rad(d));
+  }
   const mjtNum* q = d->qpos + s.ball_qpos;
   const mjtNum* v = d->qvel + s.ball_dof;
   truth.ball.position_m = Eigen::Vector3d(q[0], q[1], q[2]);

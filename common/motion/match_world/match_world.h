@@ -36,6 +36,9 @@ struct WorldTruth {  // THE JUDGE'S ONLY
   std::uint64_t cycle = 0;
   double time_s = 0.0;
   std::vector<physics::GroundTruth> robots;  // torso_in_world in the field frame
+  // Each robot's true joint angles (wire order): with the torso, where its cameras look from (the
+  // cameras' renderer, like services/robot/sensing/physics_backend's, takes HeadYaw and HeadPitch).
+  std::vector<physics::JointArray> joint_positions_rad;
   BallTruth ball;
   // Contacts this cycle between the bodies of two different players (ours or opponents): how many,
   // and the deepest overlap of their shapes (MuJoCo's contact distance, 0 when none overlaps).

@@ -9,3 +9,7 @@ naoloop_test(match_world_lola_tests
   SOURCES world_lola_server_test.cpp
   LIBS naoloop_match_world_lola naoloop_lola naoloop_robot naoloop_util
   LABELS unit physics lola)
+
+# `naoloop sim-world`: help, bad options, a bounded run.
+naoloop_test(sim_world_cli_tests SOURCES sim_world_cli_test.cpp LIBS naoloop_util LABELS integration physics)
+add_dependencies(sim_world_cli_tests naoloop)

@@ -158,6 +158,10 @@ TEST(MatchWorld, TheSameSeedAndCommandsGiveTheSameWorldBitForBit) {
   }
   EXPECT_TRUE(first.ball.position_m == second.ball.position_m);
   EXPECT_TRUE(first.ball.velocity_m_s == second.ball.velocity_m_s);
+  for (int r = 0; r < 2; ++r) {  // the truth's head follows the command
+    const double head_rad = first.joint_positions_rad[r][robot::index(robot::Joint::kHeadYaw)];
+    EXPECT_NEAR(head_rad, nodding(119 + r).position_rad[robot::index(robot::Joint::kHeadYaw)], 0.1);
+  }
   // Each robot its own noise; another seed, other noise.
   EXPECT_FALSE(same_frames(first_frames[0], first_frames[1]));
   MatchWorldConfig other = config;
