@@ -10,3 +10,9 @@ naoloop_library(naoloop_match_world_lola
   SOURCES world_lola_server.cpp
   PUBLIC_LIBS naoloop_match_world naoloop_robot_io_fakes naoloop_util
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
+
+# What each robot's cameras see (common/localization/field_render), through its hidden camera offsets.
+naoloop_library(naoloop_match_world_cameras
+  SOURCES world_cameras.cpp
+  PUBLIC_LIBS naoloop_match_world naoloop_field_render naoloop_field naoloop_kinematics naoloop_camera
+  PRIVATE_LIBS naoloop_rig naoloop_calibration_data naoloop_robot)

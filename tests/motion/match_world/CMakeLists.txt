@@ -13,3 +13,9 @@ naoloop_test(match_world_lola_tests
 # `naoloop sim-world`: help, bad options, a bounded run.
 naoloop_test(sim_world_cli_tests SOURCES sim_world_cli_test.cpp LIBS naoloop_util LABELS integration physics)
 add_dependencies(sim_world_cli_tests naoloop)
+
+# What the robots' cameras see of the world (field_render through each robot's hidden offsets).
+naoloop_test(match_world_cameras_tests
+  SOURCES world_cameras_test.cpp
+  LIBS naoloop_match_world_cameras naoloop_util
+  LABELS unit physics localization)

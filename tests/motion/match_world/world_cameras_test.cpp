@@ -1,0 +1,68 @@
+// What the robots' cameras see of the match world: the ball ahead, hidden behind another robot, each
+// robot's own camera offsets.
+#include "motion/match_world/world_cameras.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "match_world_test_support.h"
+
+namespace naoloop::match_world {
+namespace {
+
+using kinematics::CameraId;
+using testing::test_config;
+
+constexpr int kWidthPx = 320, kHeightPx = 240;
+
+TEST(WorldCameras, ARobotSeesTheBallAheadOfItNearTheImagesMiddle) {
+  MatchWorldConfig config = test_config(2);
+  config.robots = {{-1.0, 0.0, 0.0}, {-1.0, 2.0, 0.0}};
+  config.ball_x_m = 1.0;  // 2 m ahead of robot 1
+  MatchWorld world(config);
+  const WorldCameras cameras(world, kWidthPx, kHeightPx);
+  const WorldTruth truth = world.truth();
+  const kinematics::Transformd top = cameras.field_from_optical(truth, 0, CameraId::kTop);
+  EXPECT_NEAR(top.translation.x(), -1.0, 0.1);
+  EXPECT_NEAR(top.translation.z(), 0.51, 0.05);  // a standing NAO's top camera
+  EXPECT_GT(top.rotation.col(2).x(), 0.95);      // looking along +x
+  const field_render::FieldFrame frame = cameras.render(truth, 0, CameraId::kTop, 1);
+  ASSERT_EQ(frame.bgr.cols, kWidthPx);
+  ASSERT_TRUE(frame.truth.ball.has_value());
+  EXPECT_NEAR(frame.truth.ball->uv_px.x(), 0.5 * kWidthPx, 0.1 * kWidthPx);
+  // The other robot stands 2 m to the left: it is in the scene, the viewer itself is not.
+  const field_render::FieldScene scene = cameras.scene_seen_by(truth, 0);
+  ASSERT_EQ(scene.robots.size(), 1u);
+  EXPECT_NEAR(scene.robots[0].position_m.y(), 2.0, 0.05);
+}
+
+TEST(WorldCameras, ARobotInBetweenHidesTheBall) {
+  MatchWorldConfig config = test_config(2);
+  config.robots = {{-1.0, 0.0, 0.0}, {-0.3, 0.0, M_PI}};
+  config.ball_x_m = 1.0;
+  MatchWorld world(config);
+  const WorldCameras cameras(world, kWidthPx, kHeightPx);
+  const field_render::FieldFrame frame = cameras.render(world.truth(), 0, CameraId::kTop, 1);
+  EXPECT_FALSE(frame.truth.ball.has_value());
+  // From the robot in between, facing the other way, the ball is behind: not seen either.
+  EXPECT_FALSE(cameras.render(world.truth(), 1, CameraId::kTop, 1).truth.ball.has_value());
+}
+
+TEST(WorldCameras, EachRobotHasItsOwnHiddenCameraOffsets) {
+  MatchWorldConfig config = test_config(2);
+  config.robots = {{-1.0, 0.0, 0.0}, {-1.0, 2.0, 0.0}};
+  MatchWorld world(config);
+  const WorldCameras cameras(world, kWidthPx, kHeightPx);
+  const WorldTruth truth = world.truth();
+  // The two stand alike: their cameras' orientations differ by their offsets (up to 2 deg a
+  // parameter) and by how each stands (well under that).
+  const Eigen::Matrix3d a = cameras.field_from_optical(truth, 0, CameraId::kTop).rotation;
+  const Eigen::Matrix3d b = cameras.field_from_optical(truth, 1, CameraId::kTop).rotation;
+  const double angle_rad = Eigen::AngleAxisd(a.transpose() * b).angle();
+  EXPECT_GT(angle_rad, 0.1 * M_PI / 180.0);
+  EXPECT_LT(angle_rad, 6.0 * M_PI / 180.0);
+}
+
+}  // namespace
+}  // namespace naoloop::match_world
