@@ -34,7 +34,9 @@ class Ports {
     for (int k = 1; k <= robots; ++k) {
       ports_.push_back(std::make_unique<fakes::LolaPort>(socket_path(lola_dir, k), "",
                                                          "naoloop sim-world robot " + std::to_string(k)));
-      configs_.push_back(fakes::fake_robot_config(body_id(k)));
+      lola::RobotConfig config = fakes::fake_robot_config(body_id(k));
+      config.head_id = head_id(k);
+      configs_.push_back(config);
     }
   }
   std::size_t size() const { return ports_.size(); }
@@ -111,6 +113,8 @@ std::string socket_path(const std::string& lola_dir, int robot) {
 }
 
 std::string body_id(int robot) { return "P000000000000000SIM" + std::to_string(robot); }
+
+std::string head_id(int robot) { return "P00000000000000SIMH" + std::to_string(robot); }
 
 void validate(const WorldServerConfig& config, int robots) {
   struct stat info {};

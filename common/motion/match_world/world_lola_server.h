@@ -2,7 +2,8 @@
 // a NAO V6's LoLA does (common/robot_io/lola; the socket code is fakes::LolaPort, as `naoloop
 // fake-lola`'s), the world stepped in lockstep with the robots' answers. No DDS.
 //
-// Sockets: lola_dir/robot<k>.sock for robot k = 1..N; robot k's RobotConfig body id is body_id(k).
+// Sockets: lola_dir/robot<k>.sock for robot k = 1..N; robot k's RobotConfig body id is body_id(k),
+// its head id head_id(k).
 // Per cycle (the world at cycle c):
 //   1. a robot not connected is accepted if its client is waiting (no wait);
 //   2. every connected robot is sent its sensor frame of cycle c (exactly one per cycle);
@@ -46,7 +47,8 @@ struct WorldServerResult {
 };
 
 std::string socket_path(const std::string& lola_dir, int robot);  // robot 1..N
-std::string body_id(int robot);                                   // "P00000000000000000S1" for robot 1
+std::string body_id(int robot);                                   // "P000000000000000SIM1" for robot 1
+std::string head_id(int robot);                                   // "P00000000000000SIMH1" for robot 1
 
 // Throws util::InputError naming the field: no such directory, a socket path too long for a Unix
 // socket, a timeout out of range.

@@ -55,6 +55,7 @@ physics::JointCommandFrame as_received(const lola::ActuatorFrame& a) {
 struct ClientRecord {
   std::uint64_t frames = 0;
   std::string body_id;
+  std::string head_id;
 };
 
 // A robot's side: connects (retrying while the socket is not there yet, at most 10 s), answers every
@@ -73,6 +74,7 @@ void run_client(const std::string& path, const std::set<std::uint64_t>& skip, Cl
     while (const auto bytes = stream->read(std::chrono::milliseconds(5000))) {
       const lola::SensorFrame frame = lola::decode_sensor_frame(*bytes);
       record.body_id = frame.robot_config.body_id;
+      record.head_id = frame.robot_config.head_id;
       if (skip.count(record.frames) == 0)
         stream->write(lola::encode_actuator_frame(answer_for(record.frames)));
       ++record.frames;
@@ -103,6 +105,7 @@ TEST(WorldLolaServer, EachRobotGetsOneFramePerCycleAndAMissingAnswerIsAMissedCyc
   EXPECT_EQ(second.frames, 150u);
   EXPECT_EQ(first.body_id, body_id(1));
   EXPECT_EQ(second.body_id, body_id(2));
+  EXPECT_EQ(second.head_id, head_id(2));
   EXPECT_EQ(result.robots[0].cycles, 150u);
   EXPECT_EQ(result.robots[0].answered, 150u);
   EXPECT_EQ(result.robots[0].missed, 0u);
