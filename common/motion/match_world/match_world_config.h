@@ -37,7 +37,7 @@ struct BallParameters {
   double mass_kg = 0.044;
   // MuJoCo's rolling friction (a length: the resisting torque is this times the normal force). A ball
   // rolling on the carpet decelerates by g mu_r / r / (1 + 2/3) = 0.8 m/s^2 with 0.0068 m: one rolled
-  // at 2 m/s stops after about 2.5 m.
+  // at 2 m/s stops after about 2.5 m (measured: 2.8 m; README.md).
   double rolling_friction_m = 0.0068;
   double sliding_friction = 0.8;
 };
