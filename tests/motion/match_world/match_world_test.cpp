@@ -121,6 +121,22 @@ TEST(MatchWorld, ABallRolledAtARobotsFeetIsStoppedByThem) {
   EXPECT_LT(ball.velocity_m_s.norm(), 0.01);
 }
 
+TEST(MatchWorld, ARobotFallingOntoTheBallMovesIt) {
+  MatchWorldConfig config = test_config(1);
+  config.robots = {{0.0, 0.0, 0.0}};
+  config.ball_x_m = 0.3;  // lying ahead of the robot
+  MatchWorld world(config);
+  const Eigen::Vector3d before = world.truth().ball.position_m;
+  world.push(0, "torso", Eigen::Vector3d(40.0, 0.0, 0.0), 0.3);
+  int contacts = 0;
+  for (int k = 0; k < cycles_for(config, 2.0); ++k) {
+    world.step_cycle();
+    contacts += world.truth().ball_contacts_with_players;
+  }
+  EXPECT_GT(contacts, 0);
+  EXPECT_GT((world.truth().ball.position_m - before).head<2>().norm(), 0.05);
+}
+
 physics::JointCommandFrame nodding(std::uint64_t cycle) {
   physics::JointCommandFrame command;
   command.position_rad = robot::standing_pose_rad();
