@@ -3,11 +3,13 @@
 //
 //   naoloop sim-world --lola-dir DIR [--robots N] [--opponents none|static] [--seed S] [--cycles N]
 //                     [--real-time] [--answer-timeout-cycles K] [--wait-for-robots-s S]
-//                     [--progress-every-s S] [--stats-out FILE]
+//                     [--progress-every-s S] [--stats-out FILE] [--images-out DIR]
 // Robot k (1..N) is served on DIR/robot<k>.sock with the body id P000000000000000SIM<k>; run each
 // robot's software on its socket (naoloop-sensing --backend lola --lola-socket DIR/robot1.sock).
 // Prints a progress line every --progress-every-s simulated seconds and, at the end, the run's
 // figures (cycles, simulated and wall time, real-time factor) and every robot's cycle counts.
+// --images-out DIR: at the end, what each robot's two cameras see (match_world/world_cameras.h), as
+// DIR/robot<k>_top.png and DIR/robot<k>_bottom.png (640 x 480).
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -18,8 +20,10 @@
 
 #include "command.h"
 #include "motion/match_world/match_world.h"
+#include "motion/match_world/world_cameras.h"
 #include "motion/match_world/world_lola_server.h"
 #include "motion_commands.h"
+#include "platform/plot/plot.h"
 #include "platform/util/input_error.h"
 #include "platform/util/stop_on_signal.h"
 
@@ -31,12 +35,15 @@ struct SimWorldOptions {
   std::string opponents = "none";
   std::uint64_t seed = 1;
   double progress_every_s = 1.0;
+  std::string images_out;
   match_world::WorldServerConfig server;
 };
 
-void make_directory(const std::string& dir) {
-  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) {
-    throw util::InputError("--lola-dir", "", "cannot create '" + dir + "'");
+void make_directory(const std::string& dir, const char* option = "--lola-dir") {
+  struct stat info {};
+  if ((::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) || ::stat(dir.c_str(), &info) != 0 ||
+      !S_ISDIR(info.st_mode)) {
+    throw util::InputError(option, "", "cannot create the directory '" + dir + "'");
   }
 }
 
@@ -61,8 +68,22 @@ void report(const match_world::WorldServerResult& r) {
   }
 }
 
+void write_images(const match_world::MatchWorld& world, const std::string& dir) {
+  const match_world::WorldCameras cameras(world, 640, 480);
+  const match_world::WorldTruth truth = world.truth();
+  for (int k = 0; k < world.robot_count(); ++k) {
+    for (const kinematics::CameraId camera : {kinematics::CameraId::kTop, kinematics::CameraId::kBottom}) {
+      const std::string path = dir + "/robot" + std::to_string(k + 1) +
+                               (camera == kinematics::CameraId::kTop ? "_top.png" : "_bottom.png");
+      plot::write_png(path, cameras.render(truth, k, camera, world.cycle()).bgr);
+    }
+  }
+  std::cout << "sim-world: the robots' camera images in " << dir << "\n";
+}
+
 int run_sim_world(SimWorldOptions& o) {
   make_directory(o.server.lola_dir);
+  if (!o.images_out.empty()) make_directory(o.images_out, "--images-out");
   match_world::validate(o.server, o.robots);
   util::StopSignal stop;
   const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM end the run after the cycle
@@ -72,6 +93,7 @@ int run_sim_world(SimWorldOptions& o) {
   const match_world::WorldServerResult result =
       match_world::serve_match_world(o.server, world, stop, std::cout);
   report(result);
+  if (!o.images_out.empty()) write_images(world, o.images_out);
   return stop.requested() && o.server.cycles != 0 && result.cycles < o.server.cycles ? kInterrupted : kOk;
 }
 
@@ -103,6 +125,8 @@ void add_sim_world_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.012, 3600.0));
   cmd->add_option("--stats-out", o->server.stats_out,
                   "write the run's figures and counts as JSON at the end");
+  cmd->add_option("--images-out", o->images_out,
+                  "at the end, write what each robot's two cameras see as PNGs here (created)");
   cmd->callback([o, &exit_code] { exit_code = run_sim_world(*o); });
 }
 

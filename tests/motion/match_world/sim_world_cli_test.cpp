@@ -40,6 +40,7 @@ TEST(SimWorldCli, BadOptionsExitTwoNamingThem) {
       {{"--lola-dir", "/proc/naoloop-no-such-dir"}, "--lola-dir"},
       {{"--lola-dir", dir, "--cycles", "-3"}, "--cycles"},
       {{"--lola-dir", dir, "--answer-timeout-cycles", "0"}, "--answer-timeout-cycles"},
+      {{"--lola-dir", dir, "--images-out", "/proc/naoloop-no-such-dir"}, "--images-out"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> argv = {naoloop_bin(), "sim-world"};
@@ -56,7 +57,7 @@ TEST(SimWorldCli, ABoundedRunStepsTheWorldAndWritesItsFigures) {
   std::string out;
   ASSERT_EQ(test::run({naoloop_bin(), "sim-world", "--robots", "2", "--opponents", "static", "--seed", "3",
                        "--cycles", "100", "--lola-dir", (dir / "lola").string(), "--stats-out", stats,
-                       "--progress-every-s", "0.6"},
+                       "--progress-every-s", "0.6", "--images-out", (dir / "images").string()},
                       &out),
             0)
       << out;
@@ -67,6 +68,9 @@ TEST(SimWorldCli, ABoundedRunStepsTheWorldAndWritesItsFigures) {
   EXPECT_EQ(figures["cycles"], 100);
   ASSERT_EQ(figures["robots"].size(), 2u);
   EXPECT_EQ(figures["robots"][0]["frames"], 0);  // nobody connected
+  for (const char* image : {"robot1_top.png", "robot1_bottom.png", "robot2_top.png", "robot2_bottom.png"}) {
+    EXPECT_GT(std::filesystem::file_size(dir / "images" / image), 1000u) << image;
+  }
 }
 
 // True once the process catches SIGINT (bit 2 of the SigCgt mask); false if it ended first.
