@@ -26,21 +26,6 @@ namespace fs = std::filesystem;
 const std::string kNaoloop = std::string(NAOLOOP_BIN_DIR) + "/naoloop";
 const std::string kDomain = "211";
 
-// True once the process catches SIGINT (bit 2 of the SigCgt mask); false if it ended first.
-bool catches_sigint(util::ChildProcess& process, std::chrono::seconds limit) {
-  const auto deadline = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < deadline && process.running()) {
-    std::ifstream status("/proc/" + std::to_string(process.pid()) + "/status");
-    for (std::string line; std::getline(status, line);) {
-      if (line.rfind("SigCgt:", 0) != 0) continue;
-      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
-      if (mask & (1ull << (SIGINT - 1))) return true;
-    }
-    std::this_thread::sleep_for(10ms);
-  }
-  return false;
-}
-
 struct InterruptCase {
   std::string name;
   std::vector<std::string> argv;  // after `naoloop`; every one would wait 120 s without the signal
@@ -72,7 +57,7 @@ TEST_P(Interrupt, TheCommandEndsWithWhatItHas) {
   argv.insert(argv.end(), c.argv.begin(), c.argv.end());
   argv.insert(argv.end(), {"--domain", kDomain});
   util::ChildProcess process(argv, true);
-  ASSERT_TRUE(catches_sigint(process, 30s))
+  ASSERT_TRUE(test::catches_sigint(process, 30s))
       << "the command installed no SIGINT handler: " << process.how_it_ended();
   ASSERT_EQ(::kill(process.pid(), SIGINT), 0);
   std::string output;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "platform/util/child_process.h"
+
 namespace naoloop::test {
 
 // Longer than any command of a test runs: a command that hangs fails its test instead of stalling it.
@@ -44,5 +46,9 @@ std::string read_text(const std::filesystem::path& path);
 
 // The file's JSON; null if it cannot be read or is not JSON.
 nlohmann::json read_json(const std::filesystem::path& path);
+
+// True once the process catches SIGINT (its handler is installed: bit 2 of /proc's SigCgt mask);
+// false if it ended first or `limit` passed.
+bool catches_sigint(util::ChildProcess& process, std::chrono::seconds limit);
 
 }  // namespace naoloop::test

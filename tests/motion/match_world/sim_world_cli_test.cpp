@@ -73,27 +73,12 @@ TEST(SimWorldCli, ABoundedRunStepsTheWorldAndWritesItsFigures) {
   }
 }
 
-// True once the process catches SIGINT (bit 2 of the SigCgt mask); false if it ended first.
-bool catches_sigint(util::ChildProcess& process, std::chrono::seconds limit) {
-  const auto deadline = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < deadline && process.running()) {
-    std::ifstream status("/proc/" + std::to_string(process.pid()) + "/status");
-    for (std::string line; std::getline(status, line);) {
-      if (line.rfind("SigCgt:", 0) != 0) continue;
-      const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
-      if (mask & (1ull << (SIGINT - 1))) return true;
-    }
-    std::this_thread::sleep_for(10ms);
-  }
-  return false;
-}
-
 TEST(SimWorldCli, UntilStoppedItRunsAndSigintEndsItWithItsFigures) {
   const auto dir = test::fresh_dir("sim-world-stop");
   util::ChildProcess world(
       {naoloop_bin(), "sim-world", "--robots", "1", "--real-time", "--lola-dir", (dir / "lola").string()},
       true);
-  ASSERT_TRUE(catches_sigint(world, 30s)) << world.how_it_ended();
+  ASSERT_TRUE(test::catches_sigint(world, 30s)) << world.how_it_ended();
   // Running: its socket is there.
   for (int k = 0; k < 3000 && !std::filesystem::exists(dir / "lola" / "robot1.sock"); ++k) {
     std::this_thread::sleep_for(10ms);
