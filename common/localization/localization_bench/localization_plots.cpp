@@ -1,5 +1,6 @@
 #include "localization/localization_bench/localization_plots.h"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "platform/plot/plot.h"
@@ -37,6 +38,21 @@ void draw_path(cv::Mat& img, const plot::FieldFrame& f, const RunFrames& run, Po
   }
 }
 
+// amcl's particle clouds after each kidnap (kCloudSecondsAfterKidnap), a shade per moment: the cloud
+// the kidnap leaves, the injected particles, the cloud that found the robot again.
+void draw_clouds(cv::Mat& img, const plot::FieldFrame& f, const PicturedRuns& runs) {
+  const auto it = runs.by_method.find("amcl");
+  if (it == runs.by_method.end()) return;
+  const cv::Scalar shades[] = {cv::Scalar(0, 0, 200), cv::Scalar(0, 160, 255), cv::Scalar(255, 255, 0)};
+  int moment = 0;
+  for (const FrameRecord& r : it->second) {
+    if (r.kidnapped) moment = 0;
+    if (r.cloud_m.empty()) continue;
+    const cv::Scalar& shade = shades[std::min(moment++, 2)];
+    for (const Eigen::Vector2d& p : r.cloud_m) cv::circle(img, f.px(p.x(), p.y()), 2, shade, cv::FILLED);
+  }
+}
+
 }  // namespace
 
 cv::Mat draw_paths(const PicturedRuns& runs, const std::vector<std::string>& methods,
@@ -58,10 +74,15 @@ cv::Mat draw_paths(const PicturedRuns& runs, const std::vector<std::string>& met
         img, f, it->second, [](const FrameRecord& r) { return r.estimate; }, colour, 1);
     legend.push_back({methods[m], colour});
   }
+  draw_clouds(img, f, runs);
   for (const FrameRecord& r : any) {
     if (!r.kidnapped) continue;
     const cv::Point p = f.px(r.truth.x_m, r.truth.y_m);
     plot::cross(img, p.x, p.y, 8, cv::Scalar(0, 0, 255), 2);
+  }
+  if (runs.scenario == "kidnap") {
+    plot::text(img, "amcl's particles at a kidnap (dark red), 1 s (orange) and 3 s (cyan) after",
+               {10, img.rows - 12}, 0.45);
   }
   plot::draw_legend_row(img, legend, img.cols - 10, 46);
   return img;

@@ -50,6 +50,8 @@ class Filter {
                       const std::optional<amcl::BallSighting>& ball) = 0;
   virtual amcl::PoseEstimate estimate() const = 0;
   virtual int particle_count() const = 0;
+  // The particles' positions, field frame (empty: the filter does not say).
+  virtual std::vector<Eigen::Vector2d> particle_positions_m() const = 0;
 };
 
 class AmclFilter final : public Filter {
@@ -67,6 +69,12 @@ class AmclFilter final : public Filter {
   }
   amcl::PoseEstimate estimate() const override { return amcl_.estimate(); }
   int particle_count() const override { return static_cast<int>(amcl_.particles().size()); }
+  std::vector<Eigen::Vector2d> particle_positions_m() const override {
+    std::vector<Eigen::Vector2d> out;
+    out.reserve(amcl_.particles().size());
+    for (const amcl::Particle& p : amcl_.particles()) out.push_back(p.pose.position_m());
+    return out;
+  }
 
  private:
   amcl::Amcl amcl_;
@@ -88,10 +96,19 @@ class MrptFilter final : public Filter {
   }
   amcl::PoseEstimate estimate() const override { return mcl_.estimate(); }
   int particle_count() const override { return mcl_.particle_count(); }
+  std::vector<Eigen::Vector2d> particle_positions_m() const override { return {}; }
 
  private:
   mrpt_mcl::MrptMcl mcl_;
 };
+
+// True at the frame (of step dt_s) nearest each of kCloudSecondsAfterKidnap after the last kidnap.
+bool shows_cloud(double t_s, double last_kidnap_s, double dt_s) {
+  for (const double after_s : kCloudSecondsAfterKidnap) {
+    if (std::abs(t_s - last_kidnap_s - after_s) < 0.5 * dt_s) return true;
+  }
+  return false;
+}
 
 std::unique_ptr<Filter> make_filter(const MethodSpec& method, const field::FieldModel& field,
                                     std::uint64_t seed) {
@@ -226,6 +243,7 @@ std::vector<FrameRecord> run_filter(const World& world, const Scenario& scenario
   std::vector<FrameRecord> out;
   out.reserve(world.truth.size());
   std::vector<percepts::Percept> frame_percepts;
+  double last_kidnap_s = -1e9;
   for (std::size_t i = 0; i < world.truth.size(); ++i) {
     const auto start = std::chrono::steady_clock::now();
     frame_percepts.clear();
@@ -258,6 +276,11 @@ std::vector<FrameRecord> run_filter(const World& world, const Scenario& scenario
     r.update_ms = ms;
     r.particles = filter->particle_count();
     r.percepts = static_cast<int>(frame_percepts.size());
+    if (r.kidnapped) last_kidnap_s = r.t_s;
+    if (shows_cloud(r.t_s, last_kidnap_s,
+                    world.truth.size() > 1 ? world.truth[1].t_s - world.truth[0].t_s : 0.1)) {
+      r.cloud_m = filter->particle_positions_m();
+    }
     out.push_back(r);
   }
   return out;

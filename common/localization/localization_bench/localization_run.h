@@ -93,7 +93,12 @@ struct FrameRecord {
   double update_ms = 0.0;
   int particles = 0;
   int percepts = 0;
+  // The particles' positions (field frame) at the frames after a kidnap the pictures show the cloud
+  // at (kCloudSecondsAfterKidnap); empty at every other frame and for a filter that does not say.
+  std::vector<Eigen::Vector2d> cloud_m;
 };
+// When, after each kidnap, a run keeps its filter's particle cloud: at once, and 1 s and 3 s after.
+inline constexpr double kCloudSecondsAfterKidnap[] = {0.0, 1.0, 3.0};
 
 // A frame's ball sighting for the filter (amcl/team_ball.h): the first camera's ball percept, through
 // the camera the robot believes it has and the covariance model (plus ball_percept_floor_m), with the
