@@ -74,6 +74,23 @@ TEST(Amcl, RecoversFromAKidnap) {
   EXPECT_LT(k.recovery_median_s, 5.0);
 }
 
+TEST(Amcl, AKidnapRunKeepsTheCloudAtTheKidnapAndOneAndThreeSecondsAfter) {
+  Fixture f(1);
+  const FilterRun run = f.run("kidnap", 1);
+  std::vector<double> kept_s;
+  double kidnap_s = -1.0;
+  for (const auto& r : run) {
+    if (r.kidnapped) kidnap_s = r.t_s;
+    if (r.cloud_m.empty()) continue;
+    kept_s.push_back(r.t_s - kidnap_s);
+    EXPECT_EQ(static_cast<int>(r.cloud_m.size()), r.particles);
+  }
+  ASSERT_EQ(kept_s.size(), 3u);  // one kidnap in the quick run
+  EXPECT_NEAR(kept_s[0], 0.0, 1e-9);
+  EXPECT_NEAR(kept_s[1], 1.0, 1e-9);
+  EXPECT_NEAR(kept_s[2], 3.0, 1e-9);
+}
+
 TEST(Amcl, StaysOnOurHalfForAMirroredStartFromTheReentryPoses) {
   for (const std::uint64_t seed : {1u, 2u}) {
     Fixture f(seed);
