@@ -17,10 +17,14 @@ if [ "${1:-}" = --fix ]; then
   echo "check-format: formatted ${#files[@]} files"
   exit 0
 fi
-bad=()
-for f in "${files[@]}"; do
-  if ! "$clang_format" --dry-run --Werror "$f" >/dev/null 2>&1; then bad+=("$f"); fi
-done
+# One clang-format for every file (one process per file took minutes on a loaded machine): with
+# --dry-run --Werror it names each line to change as "<file>:<line>:<col>: error: ...".
+report=$("$clang_format" --dry-run --Werror "${files[@]}" 2>&1 >/dev/null || true)
+mapfile -t bad < <(printf '%s\n' "$report" | grep -oE '^[^:]+:[0-9]+:[0-9]+: error' | cut -d: -f1 | sort -u)
+if [ -n "$report" ] && [ ${#bad[@]} -eq 0 ]; then
+  echo "check-format: $clang_format failed: $report" >&2
+  exit 2
+fi
 if [ ${#bad[@]} -gt 0 ]; then
   echo "check-format: ${#bad[@]} of ${#files[@]} files differ from .clang-format (fix: bash deploy/check-format.sh --fix):" >&2
   printf '  %s\n' "${bad[@]}" >&2
