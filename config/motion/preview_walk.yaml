@@ -25,7 +25,15 @@ max_backward_mps: 0.25
 max_left_mps: 0.2
 max_turn_rad_s: 2.1
 forward_accel_mps2: 0.15  # a forward step changes by at most accel * T^2
-max_step_shift_m: 0.0      # capture-point step adjustment (0: off; its trigger from the torso tilt fires on the gait's own sway: falls at 0.15 m/s)
+max_step_shift_m: 0.0      # capture-point step adjustment (0: off): the next landing moves by the observed capture point's deviation, at most this far
+# The state observer (zmp_observer.h) in the loop: the kinematic CoM and the FSR centre of pressure.
+#  delay_cycles: the readings' lag. The physics NAO's readings are of the cycle just ended: the kinematic
+#    CoM lags the commanded one by 0 cycles (tests/observer_delay_probe). The real NAO's is about 3 LoLA
+#    frames (40 ms: FACTS.md; NaoDevils compensate 4): set 3 on the robot.
+#  feedback: 0, the preview controllers stay on their own model; the observer triggers the capture step.
+#    Fed back (0.05 .. 1) the physics NAO falls within 20 s at 0.25 m/s: its FSR centre of pressure is
+#    6 cm RMS from the model's ZMP (bench-walk zmp_mm) and the estimate follows it.
+observer: {delay_cycles: 0, com_noise_m: 0.002, zmp_noise_m: 0.01, jerk_noise_m_s3: 5.0, feedback: 0.0}
 heading_gain_per_s: 3.0   # heading hold: turn per rad of gyro-integrated heading error (0: off)
 max_heading_correction_rad_s: 0.35
 stand_up_s: 1.0

@@ -107,6 +107,8 @@ void PreviewWalkEngine::ensure_gains(double dt_s) {
   y_ = std::make_unique<PreviewController>(settings, gains);
   x_->reset(x0);
   y_->reset(y0);
+  observer_ = std::make_unique<WalkObserver>(parameters_.observer, dt_s, parameters_.com_height_m);
+  observer_->reset(x0, y0);
   ref_x_.assign(x_->preview_length() + 1, 0.0);
   ref_y_.assign(x_->preview_length() + 1, 0.0);
   dt_s_ = dt_s;
@@ -143,7 +145,7 @@ void PreviewWalkEngine::advance_stage(double now_s) {
 }
 
 // The preview controllers one cycle on, fed the plan's ZMP from now to N cycles ahead.
-void PreviewWalkEngine::track_zmp(double now_s, double dt_s) {
+Eigen::Vector2d PreviewWalkEngine::track_zmp(double now_s, double dt_s) {
   FootstepPlan plan;
   if (stage_ == Stage::kWalk) {
     plan = queue_.zmp_plan();
@@ -157,8 +159,8 @@ void PreviewWalkEngine::track_zmp(double now_s, double dt_s) {
     ref_y_[j] = p.y();
   }
   zmp_reference_now_ = {ref_x_[1], ref_y_[1]};  // at t + dt, as the state the step moves to
-  x_->step(ref_x_);
-  y_->step(ref_y_);
+  const double jerk_x = x_->step(ref_x_);
+  return {jerk_x, y_->step(ref_y_)};
 }
 
 FeetNow PreviewWalkEngine::feet(double t_s) const {
@@ -169,21 +171,81 @@ FeetNow PreviewWalkEngine::feet(double t_s) const {
   return f;
 }
 
-// The capture point of the measured CoM (the planned one moved by the torso's measured tilt) against
-// the planned one: when the ZMP it needs leaves the support polygon, the next landing moves under it.
-void PreviewWalkEngine::adjust_step(const walk::WalkSensors& sensors, double now_s) {
+// The kinematic CoM: the engine's CoM point (com_forward_m ahead of the hip centre, com_height_m up, in
+// the level body frame at the planned torso pitch) carried through the measured legs from the planned
+// ground pose of each sole on the floor; the mean of both in double support.
+Eigen::Vector2d PreviewWalkEngine::kinematic_com_m(const walk::WalkSensors& sensors,
+                                                   const FeetNow& feet) const {
+  const std::array<kinematics::Transformd, 2> soles =
+      ik_.soles_in_torso(walk::read_legs(sensors.joint_position_rad));
+  const Eigen::Matrix3d torso_in_h =
+      Eigen::AngleAxisd(parameters_.torso_pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Vector3d com_in_torso =
+      hip_centre_in_torso_ +
+      torso_in_h.transpose() * Eigen::Vector3d(parameters_.com_forward_m, 0.0,
+                                               parameters_.com_height_m - parameters_.hip_height_m);
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int count = 0;
+  for (int foot = 0; foot < 2; ++foot) {
+    const bool left = foot == 0;
+    if ((left && feet.contact == Contact::kRight) || (!left && feet.contact == Contact::kLeft)) continue;
+    const FootPose& sole = left ? feet.left : feet.right;
+    kinematics::Transformd ground_sole;
+    ground_sole.rotation = Eigen::AngleAxisd(sole.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    ground_sole.translation = Eigen::Vector3d(sole.position_m.x(), sole.position_m.y(), 0.0);
+    sum += ((ground_sole * soles[static_cast<std::size_t>(foot)].inverse()) * com_in_torso).head<2>();
+    ++count;
+  }
+  return sum / static_cast<double>(count);
+}
+
+// The FSRs' centre of pressure through the planned sole poses (none below 1 kg in all).
+std::optional<Eigen::Vector2d> PreviewWalkEngine::measured_zmp_m(const walk::WalkSensors& sensors,
+                                                                 const FeetNow& feet) const {
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+  double total_kg = 0.0;
+  for (int foot = 0; foot < 2; ++foot) {
+    const FootPose& sole = foot == 0 ? feet.left : feet.right;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const double kg = sensors.fsr_kg[4 * foot + i];
+      const Eigen::Vector2d local(parameters_.fsr_left_m[i][0],
+                                  (foot == 0 ? 1 : -1) * parameters_.fsr_left_m[i][1]);
+      moment += kg * (sole.position_m.head<2>() + rotated(sole.yaw_rad, local));
+      total_kg += kg;
+    }
+  }
+  if (total_kg <= 1.0) return std::nullopt;
+  return moment / total_kg;
+}
+
+// The observer corrected by this cycle's readings; the controllers take `feedback` of its difference.
+void PreviewWalkEngine::observe(const walk::WalkSensors& sensors, double now_s) {
+  const FeetNow now = feet(now_s);
+  if (!observing_) {
+    observer_->reset(x_->state(), y_->state());
+    observing_ = true;
+  }
+  kinematic_com_m_ = kinematic_com_m(sensors, now);
+  observer_->correct(kinematic_com_m_, measured_zmp_m(sensors, now));
+  const double f = parameters_.observer.feedback;
+  if (f <= 0.0) return;
+  x_->set_state(x_->state() + f * (observer_->x() - x_->state()));
+  y_->set_state(y_->state() + f * (observer_->y() - y_->state()));
+}
+
+// The observed capture point against the plan's: when the ZMP it needs leaves the support polygon,
+// the next landing moves under it (capture_step.h), once per support.
+void PreviewWalkEngine::adjust_step(double now_s) {
   if (parameters_.max_step_shift_m <= 0.0 || stage_ != Stage::kWalk || adjusted_this_support_) return;
   const FeetNow now = queue_.feet_at(now_s);
   if (now.contact == Contact::kBoth || queue_.supports().empty()) return;
   const double z = parameters_.com_height_m;
-  const double psi = mean_yaw(now.left.yaw_rad, now.right.yaw_rad);
-  const double pitch = sensors.torso_pitch_rad - parameters_.torso_pitch_rad, roll = sensors.torso_roll_rad;
   CoMState2d planned;
   planned.position_m = {x_->state()(0), y_->state()(0)};
   planned.velocity_mps = {x_->state()(1), y_->state()(1)};
-  CoMState2d measured = planned;
-  measured.position_m += rotated(psi, {z * std::tan(pitch), -z * std::tan(roll)});
-  measured.velocity_mps += rotated(psi, {z * sensors.gyro_rad_s[1], -z * sensors.gyro_rad_s[0]});
+  CoMState2d measured;
+  measured.position_m = observer_->com_m();
+  measured.velocity_mps = observer_->velocity_mps();
   const double w = std::sqrt(kGravity_m_s2 / z);
   const Eigen::Vector2d deviation =
       (measured.position_m + measured.velocity_mps / w) - (planned.position_m + planned.velocity_mps / w);
@@ -195,6 +257,7 @@ void PreviewWalkEngine::adjust_step(const walk::WalkSensors& sensors, double now
                                                 to_touchdown_s, z, parameters_.max_step_shift_m);
   queue_.adjust_next_landing(moved - planned_foot, command(), now_s);
   adjusted_this_support_ = true;
+  ++capture_steps_;
 }
 
 void PreviewWalkEngine::write_state(const FeetNow& feet, const Eigen::Vector2d& hip, double psi, double now_s,
@@ -223,20 +286,13 @@ void PreviewWalkEngine::write_state(const FeetNow& feet, const Eigen::Vector2d& 
   z.model_m = {x_->zmp_m(), y_->zmp_m()};
   z.left_foot = {feet.left.position_m.x(), feet.left.position_m.y(), feet.left.yaw_rad};
   z.right_foot = {feet.right.position_m.x(), feet.right.position_m.y(), feet.right.yaw_rad};
-  Eigen::Vector2d moment = Eigen::Vector2d::Zero();
-  double total_kg = 0.0;
-  for (int foot = 0; foot < 2; ++foot) {
-    const FootPose& sole = foot == 0 ? feet.left : feet.right;
-    for (std::size_t i = 0; i < 4; ++i) {
-      const double kg = sensors.fsr_kg[4 * foot + i];
-      const Eigen::Vector2d local(parameters_.fsr_left_m[i][0],
-                                  (foot == 0 ? 1 : -1) * parameters_.fsr_left_m[i][1]);
-      moment += kg * (sole.position_m.head<2>() + rotated(sole.yaw_rad, local));
-      total_kg += kg;
-    }
-  }
-  z.measured_valid = total_kg > 1.0;
-  if (z.measured_valid) z.measured_m = {moment.x() / total_kg, moment.y() / total_kg};
+  const std::optional<Eigen::Vector2d> measured = measured_zmp_m(sensors, feet);
+  z.measured_valid = measured.has_value();
+  if (measured) z.measured_m = {measured->x(), measured->y()};
+  z.capture_steps = capture_steps_;
+  z.kinematic_com_m = {kinematic_com_m_.x(), kinematic_com_m_.y()};
+  z.observed_com_m = {observer_->com_m().x(), observer_->com_m().y()};
+  z.observed_zmp_m = {observer_->zmp_m().x(), observer_->zmp_m().y()};
 }
 
 void PreviewWalkEngine::solve_legs(const FeetNow& feet, const Eigen::Vector2d& hip, double psi,
@@ -275,8 +331,9 @@ walk::WalkOutput PreviewWalkEngine::step(const walk::WalkSensors& sensors,
   if (!straight) planned_yaw_rad_ = measured_yaw_rad_;
   heading_error_rad_ = std::remainder(measured_yaw_rad_ - held_yaw_rad_, 2 * M_PI);
   advance_stage(now_s);
-  adjust_step(sensors, now_s);
-  track_zmp(now_s, dt_s_);
+  observe(sensors, now_s);
+  adjust_step(now_s);
+  observer_->predict(track_zmp(now_s, dt_s_));
   ++cycle_;
   FeetNow f = feet(now_s + dt_s_);
   const double psi = mean_yaw(f.left.yaw_rad, f.right.yaw_rad);

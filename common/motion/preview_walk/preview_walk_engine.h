@@ -37,12 +37,17 @@
 //      leg IK (leg_ik.h) from the previous cycle's answer.
 //   7. Balance controller (mode walk while walking, else stand; support = the foot carrying the robot,
 //      both in double support; phase of the support): its offsets added, then the joint limits.
-//   Step adjustment (capture_step.h), in single support when max_step_shift_m > 0: the next landing
-//      moves by the capture point's deviation at touchdown, the measured CoM (the planned one moved by
-//      the measured torso tilt: z_c tan(tilt - reference) in the body frame) against the planned one,
-//      at most max_step_shift_m.
-//   Measured ZMP (reported in WalkOutput::zmp, not fed back): the FSRs' centre of pressure through the
-//      planned sole poses (the left FSR positions of the config, mirrored in y for the right foot).
+//   Observer (walk_observer.h, before 3.): the readings of this cycle correct x(k) per axis: the
+//      kinematic CoM (the CoM point of 5. carried through the measured legs from the planned support
+//      sole, flat on the floor; the mean of both soles in double support) and the measured ZMP below
+//      (none in the air), delay_cycles late, moved forward with the jerks applied since. The
+//      controllers take `observer.feedback` of the difference (0: they run on their own model).
+//   Step adjustment (capture_step.h), in single support when max_step_shift_m > 0, once per support:
+//      when the observed capture point's deviation from the plan's, xi = c + c'/w, put on the ZMP
+//      reference leaves the support sole, the next landing moves by the deviation predicted at
+//      touchdown, at most max_step_shift_m.
+//   Measured ZMP (WalkOutput::zmp): the FSRs' centre of pressure through the planned sole poses (the
+//      left FSR positions of the config, mirrored in y for the right foot).
 //
 // HEADING HOLD: while walking without a turn request, the gyro's yaw rate integrated is compared with
 //   the heading the walk had when it last stopped turning; the steps' turn gets -heading_gain_per_s
@@ -57,11 +62,13 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "motion/preview_walk/preview_controller.h"
 #include "motion/preview_walk/preview_walk_parameters.h"
 #include "motion/preview_walk/step_queue.h"
+#include "motion/preview_walk/walk_observer.h"
 #include "motion/walk/leg_ik.h"
 #include "motion/walk/walking_engine.h"
 #include "platform/kinematics/nao_model.h"
@@ -90,9 +97,12 @@ class PreviewWalkEngine final : public walk::WalkingEngine {
   void ensure_gains(double dt_s);
   bool stand_up(double dt_s, walk::WalkOutput& out);
   void advance_stage(double now_s);
-  void track_zmp(double now_s, double dt_s);
+  Eigen::Vector2d track_zmp(double now_s, double dt_s);  // returns the jerks applied
   FeetNow feet(double t_s) const;
-  void adjust_step(const walk::WalkSensors& sensors, double now_s);
+  Eigen::Vector2d kinematic_com_m(const walk::WalkSensors& sensors, const FeetNow& feet) const;
+  std::optional<Eigen::Vector2d> measured_zmp_m(const walk::WalkSensors& sensors, const FeetNow& feet) const;
+  void observe(const walk::WalkSensors& sensors, double now_s);
+  void adjust_step(double now_s);
   void write_state(const FeetNow& feet, const Eigen::Vector2d& hip, double psi, double now_s,
                    const walk::WalkSensors& sensors, walk::WalkOutput& out) const;
   void solve_legs(const FeetNow& feet, const Eigen::Vector2d& hip, double psi, walk::WalkOutput& out);
@@ -114,15 +124,19 @@ class PreviewWalkEngine final : public walk::WalkingEngine {
   double dt_s_ = 0.0;    // the cycle the gains were solved for
   StancePose stance_;    // the feet's stance while standing
   std::unique_ptr<PreviewController> x_, y_;
+  std::unique_ptr<WalkObserver> observer_;
+  Eigen::Vector2d kinematic_com_m_ = Eigen::Vector2d::Zero();  // this cycle's reading
+  bool observing_ = false;             // the observer runs (from the first cycle after the stand-up)
   std::vector<double> ref_x_, ref_y_;  // p_ref(t .. t + N dt)
   Eigen::Vector2d zmp_reference_now_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d hip_at_start_ = Eigen::Vector2d::Zero();
   bool adjusted_this_support_ = false;
   std::uint64_t step_count_ = 0;
-  double measured_yaw_rad_ = 0.0;  // the gyro's yaw rate integrated
-  double held_yaw_rad_ = 0.0;      // the heading a straight walk holds
-  double planned_yaw_rad_ = 0.0;   // the plan's heading, moved with the plan from held_yaw_rad_ on
-  double last_psi_rad_ = 0.0;      // the plan's body yaw, last cycle
+  std::uint64_t capture_steps_ = 0;  // landings moved by adjust_step()
+  double measured_yaw_rad_ = 0.0;    // the gyro's yaw rate integrated
+  double held_yaw_rad_ = 0.0;        // the heading a straight walk holds
+  double planned_yaw_rad_ = 0.0;     // the plan's heading, moved with the plan from held_yaw_rad_ on
+  double last_psi_rad_ = 0.0;        // the plan's body yaw, last cycle
   double heading_error_rad_ = 0.0;
 };
 

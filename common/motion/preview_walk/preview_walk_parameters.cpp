@@ -50,6 +50,15 @@ void read_limits(const config::Fields& f, PreviewWalkParameters& p) {
   p.max_turn_rad_s = f.number_or("max_turn_rad_s", p.max_turn_rad_s, Range::positive(6.0));
   p.forward_accel_mps2 = f.number_or("forward_accel_mps2", p.forward_accel_mps2, Range::positive(10.0));
   p.max_step_shift_m = f.number_or("max_step_shift_m", p.max_step_shift_m, Range::closed(0.0, 0.2));
+  if (const auto o = f.optional_map("observer")) {
+    o->allow_only({"delay_cycles", "com_noise_m", "zmp_noise_m", "jerk_noise_m_s3", "feedback"});
+    ObserverParameters& ob = p.observer;
+    ob.delay_cycles = o->integer_or("delay_cycles", ob.delay_cycles, 0, 50);
+    ob.com_noise_m = o->number_or("com_noise_m", ob.com_noise_m, Range::positive(1.0));
+    ob.zmp_noise_m = o->number_or("zmp_noise_m", ob.zmp_noise_m, Range::positive(1.0));
+    ob.jerk_noise_m_s3 = o->number_or("jerk_noise_m_s3", ob.jerk_noise_m_s3, Range::positive(1e4));
+    ob.feedback = o->number_or("feedback", ob.feedback, Range::closed(0.0, 1.0));
+  }
   p.heading_gain_per_s = f.number_or("heading_gain_per_s", p.heading_gain_per_s, Range::closed(0.0, 20.0));
   p.max_heading_correction_rad_s =
       f.number_or("max_heading_correction_rad_s", p.max_heading_correction_rad_s, Range::closed(0.0, 3.0));
@@ -92,6 +101,7 @@ PreviewWalkParameters load_preview_walk_parameters(const std::string& path_in) {
                 "max_turn_rad_s",
                 "forward_accel_mps2",
                 "max_step_shift_m",
+                "observer",
                 "heading_gain_per_s",
                 "max_heading_correction_rad_s",
                 "stand_up_s",

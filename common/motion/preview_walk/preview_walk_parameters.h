@@ -12,6 +12,16 @@ struct FootOutline {  // the sole's support polygon from the sole frame's origin
   double front_m = 0.104, back_m = 0.054, inner_m = 0.044, outer_m = 0.044;
 };
 
+// The state observer in the loop (zmp_observer.h): the kinematic CoM and the FSR centre of pressure,
+// late by delay_cycles, correct the preview controller's state.
+struct ObserverParameters {
+  int delay_cycles = 0;          // the readings describe this many cycles ago (the physics NAO's: 0)
+  double com_noise_m = 0.002;    // kinematic CoM: encoders and the CoM model
+  double zmp_noise_m = 0.01;     // FSR centre of pressure
+  double jerk_noise_m_s3 = 5.0;  // the model's error per cycle as a jerk
+  double feedback = 0.0;  // share of the estimate's difference the controller takes per cycle (0: open loop)
+};
+
 struct PreviewWalkParameters {
   // Geometry
   double hip_height_m = 0.23;       // hip centre above the floor, standing and walking
@@ -45,7 +55,8 @@ struct PreviewWalkParameters {
   double max_turn_rad_s = 2.1;
   double forward_accel_mps2 = 0.15;  // a forward step changes by at most accel * T^2
   // Step adjustment from the capture point (capture_step.h)
-  double max_step_shift_m = 0.0;  // 0: off (its trigger from the torso tilt fires on the sway)
+  double max_step_shift_m = 0.0;  // 0: off; the trigger is the observer's capture point
+  ObserverParameters observer;
   // Heading hold: the gyro's yaw rate integrated against the plan's heading turns the next steps back
   double heading_gain_per_s = 3.0;             // turn command per rad of heading error (0: off)
   double max_heading_correction_rad_s = 0.35;  // at most this much turn added

@@ -61,4 +61,12 @@ void write_legs(const LegAngles& legs, std::array<double, robot::kNumJoints>& q)
   for (std::size_t i = 0; i < kRightLeg.size(); ++i) q[index(kRightLeg[i])] = legs.right_rad[i + 1];
 }
 
+LegAngles read_legs(const std::array<double, robot::kNumJoints>& q) {
+  LegAngles legs;
+  for (std::size_t i = 0; i < kLeftLeg.size(); ++i) legs.left_rad[i] = q[index(kLeftLeg[i])];
+  legs.right_rad[0] = q[index(Joint::kLHipYawPitch)];
+  for (std::size_t i = 0; i < kRightLeg.size(); ++i) legs.right_rad[i + 1] = q[index(kRightLeg[i])];
+  return legs;
+}
+
 }  // namespace naoloop::walk

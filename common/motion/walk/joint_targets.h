@@ -26,5 +26,7 @@ void add_balance_and_clamp(WalkOutput& out);
 
 // The 11 leg angles written into `q` (wire order; RHipYawPitch is not a motor and keeps q's value).
 void write_legs(const LegAngles& legs, std::array<double, robot::kNumJoints>& q);
+// The leg angles of a wire-order joint array (the right leg's [0] is LHipYawPitch: one motor for both).
+LegAngles read_legs(const std::array<double, robot::kNumJoints>& q);
 
 }  // namespace naoloop::walk

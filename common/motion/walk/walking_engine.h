@@ -29,12 +29,17 @@ struct WalkOdometry {
 
 // The ZMP and CoM an engine plans and measures, in the odometry frame (floor plane, m).
 struct ZmpState {
-  bool valid = false;                   // false: the engine does not plan a ZMP (walk2014)
-  std::array<double, 2> com_m{};        // the CoM the engine commands (its cart-table model)
-  std::array<double, 2> reference_m{};  // the planned ZMP now
-  std::array<double, 2> model_m{};      // the model's ZMP (the preview controller's output)
-  bool measured_valid = false;          // enough foot pressure for a centre of pressure
-  std::array<double, 2> measured_m{};   // centre of pressure of the FSRs, through the planned feet
+  bool valid = false;                       // false: the engine does not plan a ZMP (walk2014)
+  std::array<double, 2> com_m{};            // the CoM the engine commands (its cart-table model)
+  std::array<double, 2> reference_m{};      // the planned ZMP now
+  std::array<double, 2> model_m{};          // the model's ZMP (the preview controller's output)
+  bool measured_valid = false;              // enough foot pressure for a centre of pressure
+  std::array<double, 2> measured_m{};       // centre of pressure of the FSRs, through the planned feet
+  std::array<double, 2> kinematic_com_m{};  // the CoM through the measured joints from the planned support
+  std::array<double, 2>
+      observed_com_m{};  // the state observer's CoM (kinematic CoM and CoP, delay compensated)
+  std::array<double, 2> observed_zmp_m{};  // the observer's ZMP
+  std::uint64_t capture_steps = 0;         // landings moved by the capture-point step adjustment so far
   std::array<double, 3> left_foot{}, right_foot{};  // the soles' planned ground poses: x, y (m), yaw (rad)
 };
 

@@ -263,6 +263,11 @@ TEST(PreviewWalkParameters, TheShippedFileHoldsTheCodesDefaults) {
   EXPECT_EQ(shipped.heading_gain_per_s, code.heading_gain_per_s);
   EXPECT_EQ(shipped.max_heading_correction_rad_s, code.max_heading_correction_rad_s);
   EXPECT_EQ(shipped.fsr_left_m, code.fsr_left_m);
+  EXPECT_EQ(shipped.observer.delay_cycles, code.observer.delay_cycles);
+  EXPECT_EQ(shipped.observer.com_noise_m, code.observer.com_noise_m);
+  EXPECT_EQ(shipped.observer.zmp_noise_m, code.observer.zmp_noise_m);
+  EXPECT_EQ(shipped.observer.jerk_noise_m_s3, code.observer.jerk_noise_m_s3);
+  EXPECT_EQ(shipped.observer.feedback, code.observer.feedback);
 }
 
 TEST(PreviewWalkParameters, AnUnknownKeyOrADoubleSupportAsLongAsTheStepIsRefusedByName) {
@@ -270,7 +275,10 @@ TEST(PreviewWalkParameters, AnUnknownKeyOrADoubleSupportAsLongAsTheStepIsRefused
   for (const auto& [text, field] : std::vector<std::pair<std::string, std::string>>{
            {"step_s: 0.25\nsped: 1\n", "sped"},
            {"step_s: 0.2\ndouble_support_s: 0.2\n", "double_support_s"},
-           {"fsr_left_m: [1, 2]\n", "fsr_left_m"}}) {
+           {"fsr_left_m: [1, 2]\n", "fsr_left_m"},
+           {"observer: {delay_cycles: 51}\n", "delay_cycles"},
+           {"observer: {feedback: 1.5}\n", "feedback"},
+           {"observer: {gain: 1}\n", "gain"}}) {
     { std::ofstream(path) << text; }
     try {
       load_preview_walk_parameters(path);

@@ -23,3 +23,10 @@ add_executable(stability_probe stability_probe.cpp)
 set_target_properties(stability_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 target_compile_options(stability_probe PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(stability_probe PRIVATE naoloop_stability_experiments)
+
+# Tool: the kinematic CoM's lag behind the preview walk's command and the observer's error against the
+# simulator's CoM (common/motion/preview_walk/README.md).
+add_executable(observer_delay_probe observer_delay_probe.cpp)
+set_target_properties(observer_delay_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+target_compile_options(observer_delay_probe PRIVATE ${NAOLOOP_WARNINGS})
+target_link_libraries(observer_delay_probe PRIVATE naoloop_stability_experiments)
