@@ -25,7 +25,8 @@ max_backward_mps: 0.25
 max_left_mps: 0.2
 max_turn_rad_s: 2.1
 forward_accel_mps2: 0.15  # a forward step changes by at most accel * T^2
-max_step_shift_m: 0.0      # capture-point step adjustment (0: off): the next landing moves by the observed capture point's deviation, at most this far
+max_step_shift_m: 0.05     # capture-point step adjustment (0: off): the next landing moves by the observed capture point's deviation, at most this far
+capture_margin_m: 0.02     # the capture point must leave the sole by more than this (the gait's own sway stays within: 0 moves 1 step in 6 at 0.15 m/s)
 # The state observer (zmp_observer.h) in the loop: the kinematic CoM and the FSR centre of pressure.
 #  delay_cycles: the readings' lag. The physics NAO's readings are of the cycle just ended: the kinematic
 #    CoM lags the commanded one by 0 cycles (tests/observer_delay_probe). The real NAO's is about 3 LoLA

@@ -250,7 +250,10 @@ void PreviewWalkEngine::adjust_step(double now_s) {
   const Eigen::Vector2d deviation =
       (measured.position_m + measured.velocity_mps / w) - (planned.position_m + planned.velocity_mps / w);
   const PlannedSupport& support = queue_.supports().front();
-  if (inside_sole(support.foot, support.left, parameters_.foot, zmp_reference_now_ + deviation)) return;
+  FootOutline outline = parameters_.foot;
+  const double margin = parameters_.capture_margin_m;
+  outline.front_m += margin, outline.back_m += margin, outline.inner_m += margin, outline.outer_m += margin;
+  if (inside_sole(support.foot, support.left, outline, zmp_reference_now_ + deviation)) return;
   const double to_touchdown_s = std::max(0.0, queue_.next_touchdown_s() - now_s);
   const Eigen::Vector2d planned_foot = queue_.next_landing().position_m.head<2>();
   const Eigen::Vector2d moved = adjusted_foot_m(planned_foot, planned, measured, zmp_reference_now_,

@@ -50,6 +50,7 @@ void read_limits(const config::Fields& f, PreviewWalkParameters& p) {
   p.max_turn_rad_s = f.number_or("max_turn_rad_s", p.max_turn_rad_s, Range::positive(6.0));
   p.forward_accel_mps2 = f.number_or("forward_accel_mps2", p.forward_accel_mps2, Range::positive(10.0));
   p.max_step_shift_m = f.number_or("max_step_shift_m", p.max_step_shift_m, Range::closed(0.0, 0.2));
+  p.capture_margin_m = f.number_or("capture_margin_m", p.capture_margin_m, Range::closed(0.0, 0.2));
   if (const auto o = f.optional_map("observer")) {
     o->allow_only({"delay_cycles", "com_noise_m", "zmp_noise_m", "jerk_noise_m_s3", "feedback"});
     ObserverParameters& ob = p.observer;
@@ -101,6 +102,7 @@ PreviewWalkParameters load_preview_walk_parameters(const std::string& path_in) {
                 "max_turn_rad_s",
                 "forward_accel_mps2",
                 "max_step_shift_m",
+                "capture_margin_m",
                 "observer",
                 "heading_gain_per_s",
                 "max_heading_correction_rad_s",

@@ -55,7 +55,8 @@ struct PreviewWalkParameters {
   double max_turn_rad_s = 2.1;
   double forward_accel_mps2 = 0.15;  // a forward step changes by at most accel * T^2
   // Step adjustment from the capture point (capture_step.h)
-  double max_step_shift_m = 0.0;  // 0: off; the trigger is the observer's capture point
+  double max_step_shift_m = 0.05;  // 0: off; the trigger is the observer's capture point
+  double capture_margin_m = 0.02;  // the capture point must leave the sole by more than this to move a step
   ObserverParameters observer;
   // Heading hold: the gyro's yaw rate integrated against the plan's heading turns the next steps back
   double heading_gain_per_s = 3.0;             // turn command per rad of heading error (0: off)

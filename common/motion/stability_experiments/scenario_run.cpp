@@ -56,20 +56,28 @@ double scenario_seconds(const Scenario& scenario) {
   return total;
 }
 
+std::shared_ptr<const kinematics::NaoModel> robot_model_of(const RunSettings& settings) {
+  if (settings.urdf_path.empty()) return {std::shared_ptr<const kinematics::NaoModel>{}, &nao_model()};
+  return std::make_shared<const kinematics::NaoModel>(kinematics::NaoModel::load(settings.urdf_path));
+}
+
 RunMetrics run_scenario(const Scenario& scenario, const ControllerFactory& controller,
                         const RunSettings& settings, Trace* trace, const CycleObserver& observer) {
   physics::PhysicsConfig config;
   config.cycle_s = settings.cycle_s;
   config.seed = settings.seed;
   config.floor_pitch_deg = scenario.floor_pitch_deg;
+  config.urdf_path = settings.urdf_path;
+  config.masses_path = settings.masses_path;
   std::unique_ptr<physics::PhysicsRobot> robot;
+  const std::shared_ptr<const kinematics::NaoModel> model = robot_model_of(settings);
   {
     const std::lock_guard<std::mutex> lock(construction_mutex());
     robot = std::make_unique<physics::PhysicsRobot>(config);
   }
   robot->reset(robot::standing_pose_rad());
   const std::unique_ptr<walk::WalkingEngine> engine =
-      walk_engines::make_walking_engine(settings.engine, nao_model(), settings.engines);
+      walk_engines::make_walking_engine(settings.engine, *model, settings.engines);
   const std::unique_ptr<stability::BalanceController> balance = controller();
 
   std::vector<double> window_error;

@@ -54,7 +54,13 @@ struct RunSettings {
   std::string engine = "walk2014";         // the walking engine by name (walk_engines/engine_factory.h)
   walk_engines::EngineParameters engines;  // both engines' parameters (walk.yaml, preview_walk.yaml)
   bool stop_at_fall = true;                // end the run at the fall (the metrics need nothing after it)
+  // The robot: its URDF (the engine's kinematics and the physics model) and mass table (the physics);
+  // empty: config/robots/nao.urdf and nao_masses.yaml.
+  std::string urdf_path, masses_path;
 };
+
+// The robot model of `settings` (its URDF): the NAO's loaded once, another loaded for the caller.
+std::shared_ptr<const kinematics::NaoModel> robot_model_of(const RunSettings& settings);
 
 struct Trace {  // one entry per cycle
   std::vector<double> time_s, angle_rad, reference_rad;

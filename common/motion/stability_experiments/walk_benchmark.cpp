@@ -224,8 +224,8 @@ double thread_cpu_s() {
 // CPU time per engine step (balance controller included) on an ideal robot walking.
 double cycle_time_us(const WalkBenchPlan& plan, const std::string& engine, const ControllerFactory& c,
                      const RunSettings& settings) {
-  static const kinematics::NaoModel model = kinematics::NaoModel::load_default();
-  const auto walker = walk_engines::make_walking_engine(engine, model, settings.engines);
+  const std::shared_ptr<const kinematics::NaoModel> model = robot_model_of(settings);
+  const auto walker = walk_engines::make_walking_engine(engine, *model, settings.engines);
   const auto balance = c();
   walk::WalkSensors in;
   in.dt_s = settings.cycle_s;

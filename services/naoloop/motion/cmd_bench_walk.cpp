@@ -36,7 +36,25 @@ struct BenchWalkOptions {
   std::vector<std::string> engines = {"walk2014", "preview"};
   std::string controller = "ours";
   std::string balance_path;
+  std::string robot_model_dir;  // nao.urdf, nao_masses.yaml and the engines' files of another robot
 };
+
+// The robot of --robot-model: DIR/nao.urdf and DIR/nao_masses.yaml for the engines' kinematics and the
+// physics, DIR/preview_walk.yaml and DIR/walk.yaml (each if present) for the engines.
+void use_robot_model(const std::string& dir, se::RunSettings& settings) {
+  namespace fs = std::filesystem;
+  for (const char* required : {"nao.urdf", "nao_masses.yaml"}) {
+    if (!fs::is_regular_file(fs::path(dir) / required))
+      throw util::InputError("--robot-model", "", "'" + dir + "' holds no " + required);
+  }
+  settings.urdf_path = (fs::path(dir) / "nao.urdf").string();
+  settings.masses_path = (fs::path(dir) / "nao_masses.yaml").string();
+  const fs::path preview = fs::path(dir) / "preview_walk.yaml", walk2014 = fs::path(dir) / "walk.yaml";
+  if (fs::is_regular_file(preview))
+    settings.engines.preview = preview_walk::load_preview_walk_parameters(preview.string());
+  if (fs::is_regular_file(walk2014))
+    settings.engines.walk2014 = walk::load_walk_parameters(walk2014.string());
+}
 
 nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
@@ -130,6 +148,7 @@ int run_bench_walk(const BenchWalkOptions& o) {
   if (o.hold_s > 0) plan.hold_s = o.hold_s;
   const se::ControllerFactory controller = se::named_controller(o.controller, o.balance_path);
   se::RunSettings settings;
+  if (!o.robot_model_dir.empty()) use_robot_model(o.robot_model_dir, settings);
   std::cerr << "bench-walk: " << o.engines.size() << " engine(s) with " << o.controller << ", "
             << plan.seeds.size() << " seed(s), " << plan.hold_s << " s holds, 10 ms cycles\n";
   std::vector<se::EngineFigures> results;
@@ -148,6 +167,7 @@ int run_bench_walk(const BenchWalkOptions& o) {
     doc["hold_s"] = plan.hold_s;
     doc["cycle_s"] = settings.cycle_s;
     doc["controller"] = o.controller;
+    doc["robot_model"] = o.robot_model_dir.empty() ? "config/robots" : o.robot_model_dir;
     nlohmann::ordered_json engines = nlohmann::ordered_json::object();
     for (const auto& f : results) engines[f.engine] = figures_json(f);
     doc["engines"] = engines;
@@ -178,6 +198,10 @@ void add_bench_walk_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--engines", o->engines, "engines to run (default walk2014 preview)");
   cmd->add_option("--controller", o->controller, "balance controller of both engines (default ours)");
   cmd->add_option("--balance", o->balance_path, "balance gains file (default config/motion/balance.yaml)");
+  cmd->add_option(
+      "--robot-model", o->robot_model_dir,
+      "another robot: a folder with nao.urdf, nao_masses.yaml and its preview_walk.yaml / walk.yaml "
+      "(e.g. config/robots/long_legs)");
   cmd->callback([o, &exit_code] { exit_code = run_bench_walk(*o); });
 }
 

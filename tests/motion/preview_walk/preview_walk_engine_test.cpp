@@ -260,6 +260,7 @@ TEST(PreviewWalkParameters, TheShippedFileHoldsTheCodesDefaults) {
   EXPECT_EQ(shipped.max_left_mps, code.max_left_mps);
   EXPECT_EQ(shipped.max_turn_rad_s, code.max_turn_rad_s);
   EXPECT_EQ(shipped.max_step_shift_m, code.max_step_shift_m);
+  EXPECT_EQ(shipped.capture_margin_m, code.capture_margin_m);
   EXPECT_EQ(shipped.heading_gain_per_s, code.heading_gain_per_s);
   EXPECT_EQ(shipped.max_heading_correction_rad_s, code.max_heading_correction_rad_s);
   EXPECT_EQ(shipped.fsr_left_m, code.fsr_left_m);

@@ -2,13 +2,15 @@
 // the targets and the FSRs press at the model's ZMP on the support sole (no reading in double support);
 // its readings are of now (delay_cycles 0).
 // The observer's estimate stays on the commanded CoM; fed back in full it leaves the walk as planned;
-// a push (the measured legs leaning the body forward at 0.35 m/s for 0.15 s) moves the next landing
+// a push (the measured legs leaning the body forward at 0.5 m/s for 0.2 s) moves the next landing
 // forward, within max_step_shift_m; the undisturbed walk's landings are not moved.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "motion/preview_walk/preview_walk_engine.h"
 #include "motion/preview_walk/preview_walk_parameters.h"
@@ -16,8 +18,6 @@
 namespace naoloop::preview_walk {
 namespace {
 
-using robot::index;
-using robot::Joint;
 using stability::MotionMode;
 using stability::SupportFoot;
 
@@ -68,8 +68,8 @@ class Rig {
   walk::WalkOutput cycle(double ankle_rad = 0.0) {
     const walk::WalkOutput out = engine_.step(sensors_, nullptr);
     sensors_.joint_position_rad = out.position_rad;
-    sensors_.joint_position_rad[index(Joint::kLAnklePitch)] += ankle_rad;
-    sensors_.joint_position_rad[index(Joint::kRAnklePitch)] += ankle_rad;
+    sensors_.joint_position_rad[robot::index(robot::Joint::kLAnklePitch)] += ankle_rad;
+    sensors_.joint_position_rad[robot::index(robot::Joint::kRAnklePitch)] += ankle_rad;
     sensors_.fsr_kg.fill(0.0);
     if (out.support == SupportFoot::kLeft)
       press(out.zmp.left_foot, true, out.zmp.model_m, engine_.parameters(), sensors_.fsr_kg);
@@ -129,9 +129,10 @@ TEST(PreviewWalkObserver, FedBackInFullTheIdealRobotWalksAsPlanned) {
   EXPECT_LT(std::sqrt(error_sq / 300), 0.015);
 }
 
-// The feet's ground places over a walk whose measured legs lean forward from push_at_s (0 for none).
+// The feet's ground places over 1.5 s of a walk whose measured legs lean forward from its start.
 struct Landings {
   std::vector<std::array<double, 2>> left, right;
+  std::vector<std::uint64_t> capture_steps;  // landings moved so far
 };
 
 Landings walk_with_push(double max_shift_m, bool push) {
@@ -142,20 +143,22 @@ Landings walk_with_push(double max_shift_m, bool push) {
   rig.engine().request(walking(0.15));
   rig.run(2.0);
   Landings l;
-  const double rate_rad_s = -0.35 / p.com_height_m;  // negative ankle pitch leans the body forward
+  const double rate_rad_s = -0.5 / p.com_height_m;  // negative ankle pitch leans the body forward
   double ankle = 0.0;
   for (int i = 0; i < 150; ++i) {
-    if (push && i < 15) ankle += rate_rad_s * kDt;
+    if (push && i < 20) ankle += rate_rad_s * kDt;
     const walk::WalkOutput out = rig.cycle(ankle);
     l.left.push_back({out.zmp.left_foot[0], out.zmp.left_foot[1]});
     l.right.push_back({out.zmp.right_foot[0], out.zmp.right_foot[1]});
+    l.capture_steps.push_back(out.zmp.capture_steps);
   }
   return l;
 }
 
+// Over the cycles of `a` before its second moved landing (the tilt stays: each support moves another).
 double largest_forward_move_m(const Landings& a, const Landings& b) {
   double most = 0.0;
-  for (std::size_t i = 0; i < a.left.size(); ++i) {
+  for (std::size_t i = 0; i < a.left.size() && a.capture_steps[i] < 2; ++i) {
     most = std::max({most, a.left[i][0] - b.left[i][0], a.right[i][0] - b.right[i][0]});
   }
   return most;
@@ -163,7 +166,7 @@ double largest_forward_move_m(const Landings& a, const Landings& b) {
 
 double largest_move_m(const Landings& a, const Landings& b) {
   double most = 0.0;
-  for (std::size_t i = 0; i < a.left.size(); ++i) {
+  for (std::size_t i = 0; i < a.left.size() && a.capture_steps[i] < 2; ++i) {
     most = std::max({most, std::hypot(a.left[i][0] - b.left[i][0], a.left[i][1] - b.left[i][1]),
                      std::hypot(a.right[i][0] - b.right[i][0], a.right[i][1] - b.right[i][1])});
   }
@@ -174,13 +177,17 @@ TEST(PreviewWalkObserver, APushMovesTheNextLandingTowardsTheCapturePointWithinTh
   const double shift_m = 0.05;
   const Landings pushed = walk_with_push(shift_m, true);
   const Landings fixed = walk_with_push(0.0, true);
+  ASSERT_GE(pushed.capture_steps.back(), 1u);
+  EXPECT_EQ(fixed.capture_steps.back(), 0u);
   const double forward_m = largest_forward_move_m(pushed, fixed);
   EXPECT_GT(forward_m, 0.01);
   EXPECT_LE(largest_move_m(pushed, fixed), shift_m + 1e-9);
 }
 
 TEST(PreviewWalkObserver, TheUndisturbedWalksLandingsAreNotMoved) {
-  EXPECT_LT(largest_move_m(walk_with_push(0.05, false), walk_with_push(0.0, false)), 1e-9);
+  const Landings on = walk_with_push(0.05, false);
+  EXPECT_EQ(on.capture_steps.back(), 0u);
+  EXPECT_LT(largest_move_m(on, walk_with_push(0.0, false)), 1e-9);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@ naoloop_test(stability_experiments_tests
   LIBS naoloop_stability_experiments
   LABELS unit stability)
 naoloop_test(stability_experiments_physics_tests
-  SOURCES experiments_test.cpp
+  SOURCES experiments_test.cpp robot_model_test.cpp
   LIBS naoloop_stability_experiments
   LABELS integration stability physics)
 naoloop_test(stability_experiments_cli_tests

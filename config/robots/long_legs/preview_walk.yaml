@@ -1,0 +1,43 @@
+# The preview walk on the long-legged biped of generate.py (the NAO, legs 1.2x, masses 1.5x): the
+# NAO's config/motion/preview_walk.yaml with the heights of this robot. Every key is optional; the
+# code's defaults are in common/motion/preview_walk/preview_walk_parameters.h.
+hip_height_m: 0.265       # hip centre above the floor: the NAO's knee bend on legs 1.2x longer (0.23 m on the NAO)
+com_height_m: 0.295       # z_c: the NAO's 3 cm of CoM above the hip centre
+com_forward_m: 0.0        # CoM ahead of the hip centre, level body frame
+torso_pitch_rad: 0.05     # torso lean held (the balance reference)
+foot_spread_m: 0.0        # soles further out than the hip joints, each side
+step_height_m: 0.02       # swing sole's peak lift
+swing_linear_share: 0.3   # the swing's constant-speed share (swing_trajectory.h: less reaction on the support foot)
+zmp_forward_m: 0.02       # ZMP target ahead of the sole origin
+zmp_inward_m: 0.02        # ZMP target towards the other foot (less sway: the CoP stays off the outer edge)
+zmp_roll_fraction: 0.8    # the ZMP rolls this share of the step along the sole, heel to toe
+foot: {front_m: 0.104, back_m: 0.054, inner_m: 0.044, outer_m: 0.044}   # the sole's support polygon
+fsr_left_m: [0.07025, 0.0299, 0.07025, -0.0231, -0.03025, 0.0299, -0.02965, -0.0191]  # x, y per FSR, LoLA order
+step_s: 0.25              # one support (single + double), T
+double_support_s: 0.02
+start_s: 0.4              # walk request to the first lift
+stop_settle_s: 0.4
+preview_s: 1.2            # preview horizon (preview_controller.h says why)
+zmp_error_weight: 1.0     # Qe
+jerk_weight: 1.0e-6       # R
+max_forward_mps: 0.35
+max_backward_mps: 0.25
+max_left_mps: 0.2
+max_turn_rad_s: 2.1
+forward_accel_mps2: 0.15  # a forward step changes by at most accel * T^2
+max_step_shift_m: 0.05     # capture-point step adjustment (0: off): the next landing moves by the observed capture point's deviation, at most this far
+capture_margin_m: 0.02     # the capture point must leave the sole by more than this (the gait's own sway stays within: 0 moves 1 step in 6 at 0.15 m/s)
+# The state observer (zmp_observer.h) in the loop: the kinematic CoM and the FSR centre of pressure.
+#  delay_cycles: the readings' lag. The physics NAO's readings are of the cycle just ended: the kinematic
+#    CoM lags the commanded one by 0 cycles (tests/observer_delay_probe). The real NAO's is about 3 LoLA
+#    frames (40 ms: FACTS.md; NaoDevils compensate 4): set 3 on the robot.
+#  feedback: 0, the preview controllers stay on their own model; the observer triggers the capture step.
+#    Fed back (0.05 .. 1) the physics NAO falls within 20 s at 0.25 m/s: its FSR centre of pressure is
+#    6 cm RMS from the model's ZMP (bench-walk zmp_mm) and the estimate follows it.
+observer: {delay_cycles: 0, com_noise_m: 0.002, zmp_noise_m: 0.01, jerk_noise_m_s3: 5.0, feedback: 0.0}
+heading_gain_per_s: 3.0   # heading hold: turn per rad of gyro-integrated heading error (0: off)
+max_heading_correction_rad_s: 0.35
+stand_up_s: 1.0
+leg_stiffness: 1.0
+arm_stiffness: 0.4
+head_stiffness: 0.4
