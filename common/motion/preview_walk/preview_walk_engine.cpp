@@ -41,7 +41,8 @@ PreviewWalkEngine::PreviewWalkEngine(const kinematics::NaoModel& model, PreviewW
       hip_half_width_m_(0.5 *
                         (model.robot().joint(kinematics::kLeftLegJointNames[0]).origin.translation.y() -
                          model.robot().joint(kinematics::kRightLegJointNames[0]).origin.translation.y())),
-      queue_(parameters, hip_half_width_m_) {
+      queue_(parameters, hip_half_width_m_),
+      joint_limits_(walk::joint_limits_of(model.robot())) {
   const auto& robot = model.robot();
   hip_centre_in_torso_ = 0.5 * (robot.joint(kinematics::kLeftLegJointNames[0]).origin.translation +
                                 robot.joint(kinematics::kRightLegJointNames[0]).origin.translation);
@@ -356,7 +357,7 @@ walk::WalkOutput PreviewWalkEngine::step(const walk::WalkSensors& sensors,
     f = feet(now_s + dt_s_);
   }
   solve_legs(f, hip, psi, out);
-  walk::add_balance_and_clamp(out);
+  walk::add_balance_and_clamp(out, joint_limits_);
   return out;
 }
 

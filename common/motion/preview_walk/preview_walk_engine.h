@@ -69,6 +69,7 @@
 #include "motion/preview_walk/preview_walk_parameters.h"
 #include "motion/preview_walk/step_queue.h"
 #include "motion/preview_walk/walk_observer.h"
+#include "motion/walk/joint_targets.h"
 #include "motion/walk/leg_ik.h"
 #include "motion/walk/walking_engine.h"
 #include "platform/kinematics/nao_model.h"
@@ -113,6 +114,7 @@ class PreviewWalkEngine final : public walk::WalkingEngine {
   double hip_half_width_m_ = 0.05;
   StepQueue queue_;
   std::array<double, robot::kNumJoints> stand_pose_{};
+  walk::JointLimitTable joint_limits_;  // the URDF's
   walk::LegAngles last_legs_;
 
   walk::WalkRequest request_;

@@ -39,6 +39,23 @@ stability::BalanceInput balance_input(const WalkSensors& sensors, const WalkOutp
 }
 
 void add_balance_and_clamp(WalkOutput& out) {
+  JointLimitTable limits;
+  for (std::size_t j = 0; j < robot::kNumJoints; ++j) limits[j] = robot::joint_limits(static_cast<Joint>(j));
+  add_balance_and_clamp(out, limits);
+}
+
+JointLimitTable joint_limits_of(const kinematics::RobotModel& robot) {
+  JointLimitTable limits;
+  for (std::size_t j = 0; j < robot::kNumJoints; ++j) {
+    const std::string name(robot::name(static_cast<Joint>(j)));
+    limits[j] = robot::joint_limits(static_cast<Joint>(j));
+    if (robot.has_joint(name) && robot.joint(name).has_limits)
+      limits[j] = {robot.joint(name).lower, robot.joint(name).upper};
+  }
+  return limits;
+}
+
+void add_balance_and_clamp(WalkOutput& out, const JointLimitTable& limits) {
   const stability::BalanceAdjustment& b = out.balance;
   out.position_rad[index(Joint::kLAnklePitch)] += b.left_ankle_pitch_rad;
   out.position_rad[index(Joint::kRAnklePitch)] += b.right_ankle_pitch_rad;
@@ -49,7 +66,7 @@ void add_balance_and_clamp(WalkOutput& out) {
   out.position_rad[index(Joint::kLHipRoll)] += b.left_hip_roll_rad;
   out.position_rad[index(Joint::kRHipRoll)] += b.right_hip_roll_rad;
   for (std::size_t j = 0; j < robot::kNumJoints; ++j) {
-    const robot::JointLimits lim = robot::joint_limits(static_cast<Joint>(j));
+    const robot::JointLimits& lim = limits[j];
     const double clamped = std::clamp(out.position_rad[j], lim.lower_rad, lim.upper_rad);
     if (clamped != out.position_rad[j]) ++out.clamped_joints;
     out.position_rad[j] = clamped;

@@ -23,6 +23,12 @@ stability::BalanceInput balance_input(const WalkSensors& sensors, const WalkOutp
 // out.balance's offsets added to out.position_rad, then every target clamped to its joint's limits
 // (out.clamped_joints counts the clamped ones).
 void add_balance_and_clamp(WalkOutput& out);
+// The same with the robot's own limits (joint_limits_of()).
+using JointLimitTable = std::array<robot::JointLimits, robot::kNumJoints>;
+void add_balance_and_clamp(WalkOutput& out, const JointLimitTable& limits);
+// Every joint's limits from the URDF's <limit lower upper> (robot::joint_limits() for a joint the
+// URDF does not hold).
+JointLimitTable joint_limits_of(const kinematics::RobotModel& robot);
 
 // The 11 leg angles written into `q` (wire order; RHipYawPitch is not a motor and keeps q's value).
 void write_legs(const LegAngles& legs, std::array<double, robot::kNumJoints>& q);
