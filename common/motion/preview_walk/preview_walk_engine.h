@@ -44,8 +44,8 @@
 //      controllers take `observer.feedback` of the difference (0: they run on their own model).
 //   Step adjustment (capture_step.h), in single support when max_step_shift_m > 0, once per support:
 //      when the observed capture point's deviation from the plan's, xi = c + c'/w, put on the ZMP
-//      reference leaves the support sole, the next landing moves by the deviation predicted at
-//      touchdown, at most max_step_shift_m.
+//      reference leaves the support sole by more than capture_margin_m, the next landing moves by the
+//      deviation predicted at touchdown, at most max_step_shift_m.
 //   Measured ZMP (WalkOutput::zmp): the FSRs' centre of pressure through the planned sole poses (the
 //      left FSR positions of the config, mirrored in y for the right foot).
 //

@@ -1,6 +1,6 @@
 // `naoloop bench-walk --quick --json --plots`: the JSON scripts read has both engines with every key of
-// the interface, figures inside their physical ranges, the figures written; a bad engine name is exit 2.
-// No timing is judged (cycle_us is only required to be positive).
+// the interface, figures inside their physical ranges, the figures written; a bad engine name and a robot
+// folder without its URDF are exit 2. No timing is judged (cycle_us is only required to be positive).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -78,6 +78,15 @@ TEST(BenchWalkCli, AnUnknownEngineIsExitTwoNamingTheKnownOnes) {
       test::run({std::string(NAOLOOP_BIN_DIR) + "/naoloop", "bench-walk", "--engines", "magic"}, &text);
   EXPECT_EQ(code, 2) << text;
   EXPECT_NE(text.find("walk2014"), std::string::npos) << text;
+}
+
+TEST(BenchWalkCli, ARobotModelFolderWithoutAUrdfIsExitTwoNamingTheFile) {
+  std::string text;
+  const int code = test::run(
+      {std::string(NAOLOOP_BIN_DIR) + "/naoloop", "bench-walk", "--robot-model", ::testing::TempDir()},
+      &text);
+  EXPECT_EQ(code, 2) << text;
+  EXPECT_NE(text.find("nao.urdf"), std::string::npos) << text;
 }
 
 }  // namespace
