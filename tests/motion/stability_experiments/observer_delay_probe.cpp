@@ -1,10 +1,13 @@
-// observer_delay_probe [SPEED_MPS] [--seconds S] [--seed N] [--preview FILE]: the preview walk on the
-// physics NAO (balance controller ours), and two figures of its state observer (preview_walk/
+// observer_delay_probe [SPEED_MPS] [--seconds S] [--seed N] [--preview FILE] [--push-ns X]: the preview walk
+// on the physics NAO (balance controller ours), and two figures of its state observer (preview_walk/
 // walk_observer.h), lateral axis (the sway):
 //  - the lag of the kinematic CoM behind the CoM the engine commanded, in cycles: the d that makes
 //    kinematic(k) closest to commanded(k - d) (RMS, means removed); the observer's delay_cycles;
 //  - the RMS distance from the simulator's CoM (this tool's judge only) of the commanded CoM, the raw
-//    kinematic CoM and the observer's estimate, each with its mean offset over the walk removed.
+//    kinematic CoM and the observer's estimate, each with its mean offset over the walk removed;
+//  - with --push-ns X (0.1 s along +x, from behind; negative: from the front; 3 s into the walk): how far
+//    the simulator's, the kinematic and the observed CoM get ahead of the commanded one along the push
+//    within 1 s of it (the simulator's with its offset before the push removed).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -44,12 +47,15 @@ int main(int argc, char** argv) {
   plan.speed_seconds = 10.0;
   RunSettings settings;
   settings.engine = "preview";
+  double push_ns = 0.0;  // along +x (from behind); negative: from the front
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seconds" && i + 1 < argc)
       plan.speed_seconds = std::atof(argv[++i]);
     else if (a == "--seed" && i + 1 < argc)
       settings.seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--push-ns" && i + 1 < argc)
+      push_ns = std::atof(argv[++i]);
     else if (a == "--preview" && i + 1 < argc)
       settings.engines.preview = naoloop::preview_walk::load_preview_walk_parameters(argv[++i]);
     else if (a == "--help") {
@@ -60,11 +66,23 @@ int main(int argc, char** argv) {
   }
   std::vector<double> commanded, kinematic, observed, truth;  // lateral, m
   std::size_t walk_from = 0;
+  Scenario scenario = forward_walk(plan, speed);
+  const double push_at_s = plan.stand_s + 3.0;
+  if (push_ns != 0.0) scenario.pushes = {{push_at_s, Eigen::Vector3d(push_ns / 0.1, 0, 0), 0.1}};
+  double kinematic_push_m = 0.0, observed_push_m = 0.0, truth_push_m = 0.0;  // along the push, 1 s after it
+  double truth_offset_m = 0.0;
   std::uint64_t capture_steps = 0, steps = 0;
-  const CycleObserver observer = [&](double, const naoloop::walk::WalkSensors&,
+  const CycleObserver observer = [&](double time_s, const naoloop::walk::WalkSensors&,
                                      const naoloop::walk::WalkOutput& out,
                                      const naoloop::physics::GroundTruth& t) {
     if (!out.zmp.valid || out.standing_up) return;
+    const double sign = push_ns > 0 ? 1.0 : -1.0;
+    if (push_ns != 0.0 && time_s < push_at_s) truth_offset_m = t.com_in_world.x() - out.zmp.com_m[0];
+    if (push_ns != 0.0 && time_s >= push_at_s && time_s < push_at_s + 1.0) {
+      kinematic_push_m = std::max(kinematic_push_m, sign * (out.zmp.kinematic_com_m[0] - out.zmp.com_m[0]));
+      observed_push_m = std::max(observed_push_m, sign * (out.zmp.observed_com_m[0] - out.zmp.com_m[0]));
+      truth_push_m = std::max(truth_push_m, sign * (t.com_in_world.x() - out.zmp.com_m[0] - truth_offset_m));
+    }
     if (walk_from == 0 && out.mode == naoloop::stability::MotionMode::kWalk) walk_from = commanded.size();
     capture_steps = out.zmp.capture_steps;
     steps = out.step_count;
@@ -73,8 +91,7 @@ int main(int argc, char** argv) {
     observed.push_back(out.zmp.observed_com_m[1]);
     truth.push_back(t.com_in_world.y());
   };
-  const RunMetrics m =
-      run_scenario(forward_walk(plan, speed), named_controller("ours"), settings, nullptr, observer);
+  const RunMetrics m = run_scenario(scenario, named_controller("ours"), settings, nullptr, observer);
   const std::size_t from = std::max<std::size_t>(walk_from, 20);
   std::printf(
       "preview walk at %.2f m/s for %.0f s, seed %llu: %s; %llu steps, %llu moved by the capture step\n",
@@ -91,6 +108,12 @@ int main(int argc, char** argv) {
     if (rms < best_rms) best_rms = rms, best = lag;
   }
   std::printf("kinematic CoM lag behind the command: %d cycles (%.1f mm RMS)\n", best, 1000 * best_rms);
+  if (push_ns != 0.0) {
+    std::printf(
+        "push %.1f N s: within 1 s the CoM ahead of the commanded one along it, simulator %.1f mm, "
+        "kinematic %.1f mm, observed %.1f mm\n",
+        push_ns, 1000 * truth_push_m, 1000 * kinematic_push_m, 1000 * observed_push_m);
+  }
   std::printf(
       "against the simulator's CoM (lateral, 1 s moving mean of the difference removed), RMS mm: commanded "
       "%.2f, kinematic %.2f, observed %.2f\n",
