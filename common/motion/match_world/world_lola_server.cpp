@@ -147,6 +147,7 @@ WorldServerResult serve_match_world(const WorldServerConfig& config, MatchWorld&
   const std::uint64_t first = world.cycle();
   while (!stop.requested() && (config.cycles == 0 || world.cycle() - first < config.cycles)) {
     exchange_and_step(ports, world, timeout);
+    if (config.after_cycle) config.after_cycle(world);
     if (config.real_time) {
       next += cycle;
       if (Clock::now() - next > 10 * cycle) next = Clock::now();  // overloaded: no burst afterwards

@@ -10,7 +10,8 @@
 //   3. the world waits until every one of them has answered, each at most answer_timeout_cycles x
 //      12 ms of wall time from the sends: a robot without an answer by then missed the cycle (counted,
 //      from its first answer on; fakes::FakeLolaCounts); the answers become the robots' commands;
-//   4. the world steps one cycle; with real_time, no faster than one cycle per cycle_s of wall time.
+//   4. the world steps one cycle (then after_cycle, if set); with real_time, no faster than one cycle
+//      per cycle_s of wall time.
 // A robot that is not connected holds its last command (at first: standing, stiff); one that
 // disconnects is waited for again on its socket. Every wait is bounded; the stop signal is checked every
 // cycle and in every wait for the robots to connect.
@@ -19,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -37,6 +39,9 @@ struct WorldServerConfig {
   double wait_for_robots_s = 0.0;           // before cycle 0: wait this long for every robot to connect
   std::uint64_t progress_every_cycles = 0;  // a progress line every so many cycles (0: none)
   std::string stats_out;                    // JSON of the run and each robot's counts at the end
+  // Called after every step (the world at its new cycle), on the serving thread: the caller's own
+  // per-cycle work (a DDS adapter publishing the cameras, a judge). The lockstep waits for it.
+  std::function<void(const MatchWorld&)> after_cycle;
 };
 
 struct WorldServerResult {

@@ -4,12 +4,16 @@
 //   naoloop sim-world --lola-dir DIR [--robots N] [--opponents none|static] [--seed S] [--cycles N]
 //                     [--real-time] [--answer-timeout-cycles K] [--wait-for-robots-s S]
 //                     [--progress-every-s S] [--stats-out FILE] [--images-out DIR]
+//                     [--image-rate-hz R [--image-width W --image-height H] [DDS flags]]
 // Robot k (1..N) is served on DIR/robot<k>.sock with the body id P000000000000000SIM<k>; run each
 // robot's software on its socket (naoloop-sensing --backend lola --lola-socket DIR/robot1.sock).
 // Prints a progress line every --progress-every-s simulated seconds and, at the end, the run's
 // figures (cycles, simulated and wall time, real-time factor) and every robot's cycle counts.
 // --images-out DIR: at the end, what each robot's two cameras see (match_world/world_cameras.h), as
 // DIR/robot<k>_top.png and DIR/robot<k>_bottom.png (640 x 480).
+// --image-rate-hz R: every 1/R simulated seconds, each robot's two camera images on
+// naoloop/camera_image under its robot id nao-<k> (match_sim/world_image_publisher.h), on the DDS
+// domain of the DDS flags.
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -19,10 +23,13 @@
 #include <string>
 
 #include "command.h"
+#include "motion/match_sim/world_image_publisher.h"
 #include "motion/match_world/match_world.h"
 #include "motion/match_world/world_cameras.h"
 #include "motion/match_world/world_lola_server.h"
 #include "motion_commands.h"
+#include "platform/dds/cli_options.h"
+#include "platform/dds/participant.h"
 #include "platform/plot/plot.h"
 #include "platform/util/input_error.h"
 #include "platform/util/stop_on_signal.h"
@@ -36,6 +43,9 @@ struct SimWorldOptions {
   std::uint64_t seed = 1;
   double progress_every_s = 1.0;
   std::string images_out;
+  double image_rate_hz = 0.0;  // 0: no images on DDS
+  match_sim::WorldImageConfig images;
+  dds::DdsFlags dds;
   match_world::WorldServerConfig server;
 };
 
@@ -88,11 +98,23 @@ int run_sim_world(SimWorldOptions& o) {
   util::StopSignal stop;
   const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM end the run after the cycle
   match_world::MatchWorld world(world_config(o));
+  std::unique_ptr<dds::Participant> participant;
+  std::unique_ptr<match_sim::WorldImagePublisher> images;
+  if (o.image_rate_hz > 0.0) {
+    o.images.image_rate_hz = o.image_rate_hz;
+    o.images.seed = o.seed;
+    participant = std::make_unique<dds::Participant>(o.dds.resolve(), "naoloop sim-world");
+    std::vector<std::string> ids;
+    for (int k = 1; k <= o.robots; ++k) ids.push_back(match_sim::robot_id(k));
+    images = std::make_unique<match_sim::WorldImagePublisher>(*participant, world, ids, o.images);
+    o.server.after_cycle = [&images](const match_world::MatchWorld& w) { images->on_cycle(w); };
+  }
   o.server.progress_every_cycles =
       static_cast<std::uint64_t>(std::lround(o.progress_every_s / world.config().physics.cycle_s));
   const match_world::WorldServerResult result =
       match_world::serve_match_world(o.server, world, stop, std::cout);
   report(result);
+  if (images) std::cout << "sim-world: " << images->images_published() << " camera images published\n";
   if (!o.images_out.empty()) write_images(world, o.images_out);
   return stop.requested() && o.server.cycles != 0 && result.cycles < o.server.cycles ? kInterrupted : kOk;
 }
@@ -127,6 +149,15 @@ void add_sim_world_command(CLI::App& app, int& exit_code) {
                   "write the run's figures and counts as JSON at the end");
   cmd->add_option("--images-out", o->images_out,
                   "at the end, write what each robot's two cameras see as PNGs here (created)");
+  cmd->add_option("--image-rate-hz", o->image_rate_hz,
+                  "publish each robot's two camera images on naoloop/camera_image this often (simulated "
+                  "time; 0: none)")
+      ->check(CLI::Range(0.0, 60.0));
+  cmd->add_option("--image-width", o->images.width_px, "published images' width in pixels")
+      ->check(CLI::Range(32, 1280));
+  cmd->add_option("--image-height", o->images.height_px, "published images' height in pixels")
+      ->check(CLI::Range(24, 960));
+  o->dds.add_to(*cmd);
   cmd->callback([o, &exit_code] { exit_code = run_sim_world(*o); });
 }
 
