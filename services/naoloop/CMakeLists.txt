@@ -33,3 +33,5 @@ add_executable(naoloop main.cpp)
 target_compile_options(naoloop PRIVATE ${NAOLOOP_WARNINGS})
 target_link_libraries(naoloop PRIVATE naoloop_commands)
 add_dependencies(naoloop naoloop-team)  # sim-team and bench-team start it from beside naoloop
+# sim-match starts every robot's software from beside naoloop.
+add_dependencies(naoloop naoloop-sensing naoloop-field-features naoloop-localization naoloop-stability naoloop-behaviour)

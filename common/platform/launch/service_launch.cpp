@@ -112,6 +112,28 @@ std::vector<std::string> StabilityLaunch::argv(const std::string& bin) const {
       .with(dds);
 }
 
+std::vector<std::string> FieldFeaturesLaunch::argv(const std::string& bin) const {
+  return Args(bin + "/naoloop-field-features").add("--robot", robot).with(dds);
+}
+
+std::vector<std::string> LocalizationLaunch::argv(const std::string& bin) const {
+  return Args(bin + "/naoloop-localization")
+      .add("--robot", robot)
+      .add_number("--player", player)
+      .add("--seed", seed)
+      .with(dds);
+}
+
+std::vector<std::string> BehaviourLaunch::argv(const std::string& bin) const {
+  return Args(bin + "/naoloop-behaviour")
+      .add("--robot", robot)
+      .add_flag("--no-kick", no_kick)
+      .add("--pose-timeout-s", pose_timeout_s)
+      .add("--decision-timeout-s", decision_timeout_s)
+      .add("--game-timeout-s", game_timeout_s)
+      .with(dds);
+}
+
 std::vector<std::string> TeamLaunch::argv(const std::string& bin) const {
   return Args(program.empty() ? bin + "/naoloop-team" : program)
       .add("--robot", robot)

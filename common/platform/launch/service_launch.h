@@ -103,6 +103,36 @@ struct TeamLaunch {
   std::vector<std::string> argv(const std::string& bin) const;
 };
 
+// naoloop-field-features (services/localization/feature_detection).
+struct FieldFeaturesLaunch {
+  std::string robot;
+  ChildDds dds;
+
+  std::vector<std::string> argv(const std::string& bin) const;
+};
+
+// naoloop-localization (services/localization/self_localization).
+struct LocalizationLaunch {
+  std::string robot;
+  int player = 1;
+  std::optional<std::uint64_t> seed;
+  ChildDds dds;
+
+  std::vector<std::string> argv(const std::string& bin) const;
+};
+
+// naoloop-behaviour (services/behaviour/behaviour_control).
+struct BehaviourLaunch {
+  std::string robot;
+  bool no_kick = false;
+  std::optional<double> pose_timeout_s;
+  std::optional<double> decision_timeout_s;
+  std::optional<double> game_timeout_s;
+  ChildDds dds;
+
+  std::vector<std::string> argv(const std::string& bin) const;
+};
+
 // `naoloop fake-lola` (services/robot/sensing/fake_lola.h).
 struct FakeLolaLaunch {
   std::string socket;

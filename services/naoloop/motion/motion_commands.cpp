@@ -10,6 +10,7 @@ void add_motion_commands(CLI::App& app, int& exit_code) {
   add_demo_walk_command(app, exit_code);
   add_physics_model_command(app, exit_code);
   add_push_command(app, exit_code);
+  add_sim_match_command(app, exit_code);
   add_sim_world_command(app, exit_code);
   add_tune_balance_command(app, exit_code);
 }

@@ -16,6 +16,7 @@ void add_bench_walk_command(CLI::App& app, int& exit_code);       // cmd_bench_w
 void add_demo_walk_command(CLI::App& app, int& exit_code);        // cmd_demo_walk.cpp
 void add_physics_model_command(CLI::App& app, int& exit_code);    // cmd_physics_model.cpp
 void add_push_command(CLI::App& app, int& exit_code);             // cmd_push.cpp
+void add_sim_match_command(CLI::App& app, int& exit_code);        // cmd_sim_match.cpp
 void add_sim_world_command(CLI::App& app, int& exit_code);        // cmd_sim_world.cpp
 void add_tune_balance_command(CLI::App& app, int& exit_code);     // cmd_tune_balance.cpp
 

@@ -1,0 +1,66 @@
+// The judge of a simulated match: the only reader of the world's truth. Per robot its falls (the
+// physics' fallen: torso tilted over 45 deg or below 0.15 m, counted when it starts), the distance
+// its torso walked on the floor (sampled every team cycle), its true and estimated paths, and its
+// localization error: each naoloop/robot_pose is stamped with the exposure of the image it came
+// from (world_image_publisher.h), so it is paired with the truth of that image's instant exactly.
+// The ball: touches (a player touching it, counted when a contact starts) and goals (the ball's
+// centre behind a goal line between the posts, counted when it gets there).
+// Field frame of match_world_config.h.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "motion/match_sim/world_image_publisher.h"
+#include "motion/match_world/match_world.h"
+#include "platform/dds/messages.h"
+
+namespace naoloop::match_sim {
+
+struct PathPoint {
+  double time_s = 0.0;
+  double x_m = 0.0, y_m = 0.0, heading_rad = 0.0;
+};
+
+struct RobotVerdict {
+  int falls = 0;
+  double distance_m = 0.0;
+  int poses = 0;            // robot_pose samples received
+  int poses_paired = 0;     // of them paired with an image instant
+  double rmse_m = 0.0;      // over the paired poses while playing (NaN: none)
+  double rmse_all_m = 0.0;  // over every paired pose (NaN: none)
+  std::vector<PathPoint> truth, estimate;
+};
+
+struct MatchVerdict {
+  std::vector<RobotVerdict> robots;
+  int ball_touches = 0;
+  int goals_for = 0, goals_against = 0;
+};
+
+class MatchJudge {
+ public:
+  explicit MatchJudge(int robots);
+  // After each world cycle; `playing` is the GameController's state then.
+  void on_cycle(const match_world::WorldTruth& truth, bool playing);
+  // A robot's (1..N) pose, paired through the image instants.
+  void on_pose(int robot, const msg::RobotPose& pose, const std::map<std::uint64_t, ImageInstant>& instants);
+  MatchVerdict verdict() const;
+
+ private:
+  struct Errors {
+    double sum_sq_m2 = 0.0;
+    int count = 0;
+  };
+  MatchVerdict v_;
+  std::vector<bool> fallen_;
+  std::vector<Errors> playing_errors_, all_errors_;
+  std::vector<double> playing_since_s_;  // the simulated times the judge saw PLAYING start and end
+  bool playing_ = false;
+  bool ball_touched_ = false, ball_in_goal_ = false;
+  double next_sample_s_ = 0.0;
+  bool playing_at(double time_s) const;
+};
+
+}  // namespace naoloop::match_sim

@@ -1,0 +1,123 @@
+// naoloop sim-match: one simulated match in which the robots run their real processes
+// (services/motion/match_sim/match_run.h).
+//
+//   naoloop sim-match [--quick] [--seconds S] [--robots N] [--opponents none|static] [--loss P]
+//                     [--calibration none] [--seed N] [--image-rate-hz R] [--json OUT] [DDS flags]
+// --quick: 60 s, three robots. Prints the run's figures; --json writes them (OUT "-": stdout).
+// Not yet: --opponents walking, --calibration station (refused, exit 2), --plots, --record.
+// Exit code: 0 done with no process crashed, 1 a process crashed, 2 bad usage, 130 interrupted.
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "command.h"
+#include "motion/match_sim/match_run.h"
+#include "motion_commands.h"
+#include "platform/dds/cli_options.h"
+#include "platform/util/input_error.h"
+#include "platform/util/stop_on_signal.h"
+
+namespace naoloop::cli {
+namespace {
+
+struct SimMatchOptions {
+  match_sim::MatchOptions run;
+  bool quick = false;
+  std::string opponents = "none";
+  std::string calibration = "none";
+  double loss_percent = 0.0;
+  std::string json_out;
+  dds::DdsFlags dds;
+};
+
+void resolve(SimMatchOptions& o, const CLI::App& cmd) {
+  if (o.opponents == "walking")
+    throw util::InputError("--opponents", "walking",
+                           "walking opponents are not simulated yet (the match world has none or static)");
+  if (o.calibration == "station")
+    throw util::InputError("--calibration", "station",
+                           "the calibration station before the match is not part of sim-match yet: use none");
+  if (o.quick) {
+    if (cmd.count("--seconds") == 0) o.run.seconds = 60.0;
+    if (cmd.count("--robots") == 0) o.run.robots = 3;
+  }
+  o.run.static_opponents = o.opponents == "static";
+  o.run.loss_rate = o.loss_percent / 100.0;
+  o.run.dds = o.dds.resolve();
+}
+
+void print(const match_sim::MatchResult& r, std::ostream& out) {
+  out << std::fixed << std::setprecision(3) << "sim-match: " << r.sim_s << " s simulated in " << r.wall_s
+      << " s wall (" << r.sim_s / std::max(r.wall_s, 1e-9) << " x real time; setup " << r.setup_wall_s
+      << " s), missed cycles " << r.missed_cycles << ", crashed processes " << r.crashed.size() << " of "
+      << r.processes << "\n";
+  for (std::size_t k = 0; k < r.verdict.robots.size(); ++k) {
+    const auto& v = r.verdict.robots[k];
+    out << "  robot " << k + 1 << ": falls " << v.falls << ", walked " << v.distance_m << " m, poses "
+        << v.poses << " (" << v.poses_paired << " paired), localization RMSE " << v.rmse_m << " m playing, "
+        << v.rmse_all_m << " m overall\n";
+  }
+  out << "  team: valid claims " << r.team.validity.valid_claims_rate << ", view sync " << r.team.sync_rate
+      << ", " << r.team_cycles << " cycles, " << r.missed_decisions << " decisions missed\n";
+  out << "  ball: " << r.verdict.ball_touches << " touches, goals " << r.verdict.goals_for << ":"
+      << r.verdict.goals_against << "\n";
+  for (const auto& c : r.crashed) out << "  crashed: " << c << "\n";
+}
+
+int run_sim_match(SimMatchOptions& o, const CLI::App& cmd) {
+  resolve(o, cmd);
+  util::StopSignal stop;
+  const util::StopOnSignal stop_on_signal(stop);
+  const match_sim::MatchResult r = match_sim::run_match(o.run, stop);
+  std::ostream& out = o.json_out == "-" ? std::cerr : std::cout;
+  print(r, out);
+  if (!o.json_out.empty()) {
+    const auto j = match_sim::match_json(o.run, r);
+    if (o.json_out == "-") {
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::ofstream file(o.json_out);
+      file << j.dump(2) << "\n";
+      if (!file) throw util::InputError("--json", o.json_out, "cannot write the file");
+    }
+  }
+  if (r.interrupted) return kInterrupted;
+  return r.crashed.empty() ? kOk : kFailed;
+}
+
+}  // namespace
+
+void add_sim_match_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<SimMatchOptions>();
+  auto* cmd = app.add_subcommand(
+      "sim-match",
+      "one simulated match: the match world in lockstep, on each robot its own processes (sensing on "
+      "LoLA, field features, localization, team, stability with the preview walk, behaviour), the "
+      "GameController's half and the lossy team channel");
+  cmd->add_flag("--quick", o->quick, "60 s with three robots (unless --seconds / --robots say otherwise)");
+  cmd->add_option("--seconds", o->run.seconds, "simulated seconds (the half's length)")
+      ->check(CLI::Range(10.0, 3600.0));
+  cmd->add_option("--robots", o->run.robots, "our robots")->check(CLI::Range(1, 5));
+  cmd->add_option("--opponents", o->opponents, "none or static (walking: not yet, refused)")
+      ->check(CLI::IsMember({"none", "static", "walking"}));
+  cmd->add_option("--loss", o->loss_percent, "team message loss per receiver, percent")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--calibration", o->calibration,
+                  "none: the robots play uncalibrated (station: the calibration before the match, not yet; "
+                  "refused)")
+      ->check(CLI::IsMember({"none", "station"}));
+  cmd->add_option("--seed", o->run.seed, "seed of the world, the channel and the robots' filters");
+  cmd->add_option("--image-rate-hz", o->run.image_rate_hz, "camera images per camera per simulated second")
+      ->check(CLI::Range(0.5, 30.0));
+  cmd->add_option("--discovery-timeout-s", o->run.discovery_timeout_s,
+                  "wait at most this long for the robots' processes to start")
+      ->check(CLI::Range(5.0, 600.0));
+  cmd->add_option("--lola-dir", o->run.lola_dir,
+                  "directory of the robots' LoLA sockets (created; default /tmp/naoloop-sim-match-<pid>)");
+  cmd->add_option("--json", o->json_out, "write the figures as JSON ('-': stdout)");
+  o->dds.add_to(*cmd);
+  cmd->callback([o, cmd, &exit_code] { exit_code = run_sim_match(*o, *cmd); });
+}
+
+}  // namespace naoloop::cli

@@ -1,0 +1,59 @@
+// naoloop sim-match with every robot's real processes (a short, bounded match): the JSON has every
+// key, no process crashed, every robot's localization published poses paired with the world's
+// truth, and the walk moved a robot. Deterministic checks only: nothing here is timed.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "support/process_helpers.h"
+
+namespace naoloop {
+namespace {
+
+const std::string kBin = NAOLOOP_BIN_DIR;
+constexpr int kDomain = 61;
+
+TEST(SimMatch, TwoRobotsPlayTheirOwnSoftwareAndReportEveryFigure) {
+  const auto dir = test::fresh_dir("sim-match");
+  const std::string json = (dir / "match.json").string();
+  std::string output;
+  const int status =
+      test::run({kBin + "/naoloop", "sim-match", "--robots", "2", "--seconds", "12", "--seed", "3",
+                 "--domain", std::to_string(kDomain), "--lola-dir", (dir / "lola").string(), "--json", json},
+                &output);
+  ASSERT_EQ(status, 0) << output;
+  const nlohmann::json j = test::read_json(json);
+  ASSERT_FALSE(j.is_null()) << output;
+  for (const char* key :
+       {"robots", "team", "calibration", "ball", "crashed_processes", "missed_cycles", "sim_s", "wall_s"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key : {"valid_claims_rate", "view_sync_rate"}) EXPECT_TRUE(j["team"].contains(key)) << key;
+  for (const char* key : {"mode", "seconds", "robots_accepted"})
+    EXPECT_TRUE(j["calibration"].contains(key)) << key;
+  for (const char* key : {"touches", "goals_for", "goals_against"})
+    EXPECT_TRUE(j["ball"].contains(key)) << key;
+  EXPECT_TRUE(j["crashed_processes"].empty()) << j["crashed_processes"].dump();
+  EXPECT_NEAR(j["sim_s"].get<double>(), 12.0, 0.02);
+  ASSERT_EQ(j["robots"].size(), 2u);
+  double walked_m = 0.0;
+  for (const auto& robot : j["robots"]) {
+    for (const char* key : {"id", "falls", "localization_rmse_m", "distance_m"})
+      EXPECT_TRUE(robot.contains(key)) << key;
+    EXPECT_GT(robot["poses_paired"].get<int>(), 0) << robot.dump();
+    walked_m = std::max(walked_m, robot["distance_m"].get<double>());
+  }
+  EXPECT_GT(walked_m, 0.05) << j.dump(2);
+}
+
+TEST(SimMatch, RefusesWhatItDoesNotSimulateYet) {
+  std::string output;
+  EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--calibration", "station"}, &output), 2);
+  EXPECT_NE(output.find("--calibration"), std::string::npos) << output;
+  EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--opponents", "walking"}, &output), 2);
+  EXPECT_NE(output.find("--opponents"), std::string::npos) << output;
+  EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--robots", "9"}, &output), 2);
+}
+
+}  // namespace
+}  // namespace naoloop
