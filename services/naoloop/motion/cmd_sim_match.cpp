@@ -2,16 +2,21 @@
 // (services/motion/match_sim/match_run.h).
 //
 //   naoloop sim-match [--quick] [--seconds S] [--robots N] [--opponents none|static] [--loss P]
-//                     [--calibration none] [--seed N] [--image-rate-hz R] [--json OUT] [DDS flags]
+//                     [--calibration none] [--seed N] [--image-rate-hz R] [--image-width W]
+//                     [--image-height H] [--json OUT] [--plots DIR] [--lola-dir DIR] [DDS flags]
 // --quick: 60 s, three robots. Prints the run's figures; --json writes them (OUT "-": stdout).
-// Not yet: --opponents walking, --calibration station (refused, exit 2), --plots, --record.
+// --plots DIR: DIR/paths.png, every robot's true path and its localization's estimates.
+// Not yet: --opponents walking, --calibration station (refused, exit 2), --record, the roles over
+// time in the picture.
 // Exit code: 0 done with no process crashed, 1 a process crashed, 2 bad usage, 130 interrupted.
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
 #include "command.h"
+#include "motion/match_sim/match_plots.h"
 #include "motion/match_sim/match_run.h"
 #include "motion_commands.h"
 #include "platform/dds/cli_options.h"
@@ -28,6 +33,7 @@ struct SimMatchOptions {
   std::string calibration = "none";
   double loss_percent = 0.0;
   std::string json_out;
+  std::string plots_dir;
   dds::DdsFlags dds;
 };
 
@@ -82,6 +88,10 @@ int run_sim_match(SimMatchOptions& o, const CLI::App& cmd) {
       if (!file) throw util::InputError("--json", o.json_out, "cannot write the file");
     }
   }
+  if (!o.plots_dir.empty()) {
+    std::filesystem::create_directories(o.plots_dir);
+    out << "  wrote " << match_sim::write_path_plot(r.verdict, o.plots_dir) << "\n";
+  }
   if (r.interrupted) return kInterrupted;
   return r.crashed.empty() ? kOk : kFailed;
 }
@@ -110,9 +120,14 @@ void add_sim_match_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", o->run.seed, "seed of the world, the channel and the robots' filters");
   cmd->add_option("--image-rate-hz", o->run.image_rate_hz, "camera images per camera per simulated second")
       ->check(CLI::Range(0.5, 30.0));
+  cmd->add_option("--image-width", o->run.image_width_px, "camera images' width in pixels")
+      ->check(CLI::Range(32, 1280));
+  cmd->add_option("--image-height", o->run.image_height_px, "camera images' height in pixels")
+      ->check(CLI::Range(24, 960));
   cmd->add_option("--discovery-timeout-s", o->run.discovery_timeout_s,
                   "wait at most this long for the robots' processes to start")
       ->check(CLI::Range(5.0, 600.0));
+  cmd->add_option("--plots", o->plots_dir, "write paths.png (true and estimated paths) here (created)");
   cmd->add_option("--lola-dir", o->run.lola_dir,
                   "directory of the robots' LoLA sockets (created; default /tmp/naoloop-sim-match-<pid>)");
   cmd->add_option("--json", o->json_out, "write the figures as JSON ('-': stdout)");

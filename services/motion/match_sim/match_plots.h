@@ -1,0 +1,16 @@
+// The picture of a simulated match: the SPL field (platform/plot/spl_field.h) with every robot's
+// true path (a line, the judge's truth) and its own localization's estimates (dots) in the robot's
+// colour, its start marked with a circle. Field frame of match_world_config.h.
+#pragma once
+
+#include <string>
+
+#include "motion/match_sim/match_judge.h"
+
+namespace naoloop::match_sim {
+
+// Writes dir/paths.png (the directory must exist); returns its path. Throws std::runtime_error when
+// it cannot be written.
+std::string write_path_plot(const MatchVerdict& verdict, const std::string& dir);
+
+}  // namespace naoloop::match_sim
