@@ -127,6 +127,7 @@ void validate(const WorldServerConfig& config, int robots) {
   if (config.answer_timeout_cycles < 1 || config.answer_timeout_cycles > 1000) {
     throw util::InputError("--answer-timeout-cycles", "", "must be 1..1000");
   }
+  if (!(config.pace >= 0.01 && config.pace <= 1.0)) throw util::InputError("--pace", "", "must be 0.01..1");
   if (!(config.wait_for_robots_s >= 0.0 && config.wait_for_robots_s <= 3600.0)) {
     throw util::InputError("--wait-for-robots-s", "", "must be 0..3600");
   }
@@ -141,7 +142,7 @@ WorldServerResult serve_match_world(const WorldServerConfig& config, MatchWorld&
   wait_for_robots(ports, config.wait_for_robots_s, stop);
   const std::chrono::milliseconds timeout = kLolaCycle * config.answer_timeout_cycles;
   const auto cycle = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(world.config().physics.cycle_s));
+      std::chrono::duration<double>(world.config().physics.cycle_s / config.pace));
   const Clock::time_point start = Clock::now();
   Clock::time_point next = start;
   const std::uint64_t first = world.cycle();

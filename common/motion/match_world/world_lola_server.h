@@ -11,7 +11,7 @@
 //      12 ms of wall time from the sends: a robot without an answer by then missed the cycle (counted,
 //      from its first answer on; fakes::FakeLolaCounts); the answers become the robots' commands;
 //   4. the world steps one cycle (then after_cycle, if set); with real_time, no faster than one cycle
-//      per cycle_s of wall time.
+//      per cycle_s / pace of wall time.
 // A robot that is not connected holds its last command (at first: standing, stiff); one that
 // disconnects is waited for again on its socket. Every wait is bounded; the stop signal is checked every
 // cycle and in every wait for the robots to connect.
@@ -32,10 +32,11 @@
 namespace naoloop::match_world {
 
 struct WorldServerConfig {
-  std::string lola_dir;                     // must exist; the sockets are made (and removed) in it
-  std::uint64_t cycles = 0;                 // world cycles to run; 0: until the stop signal
-  int answer_timeout_cycles = 4;            // 1..1000
-  bool real_time = false;                   // pace the cycles at the world's cycle_s
+  std::string lola_dir;           // must exist; the sockets are made (and removed) in it
+  std::uint64_t cycles = 0;       // world cycles to run; 0: until the stop signal
+  int answer_timeout_cycles = 4;  // 1..1000
+  bool real_time = false;         // pace the cycles at the world's cycle_s
+  double pace = 1.0;  // with real_time: at most this many times real time (0.5: half speed), 0.01..1
   double wait_for_robots_s = 0.0;           // before cycle 0: wait this long for every robot to connect
   std::uint64_t progress_every_cycles = 0;  // a progress line every so many cycles (0: none)
   std::string stats_out;                    // JSON of the run and each robot's counts at the end
@@ -56,7 +57,7 @@ std::string body_id(int robot);                                   // "P000000000
 std::string head_id(int robot);                                   // "P00000000000000SIMH1" for robot 1
 
 // Throws util::InputError naming the field: no such directory, a socket path too long for a Unix
-// socket, a timeout out of range.
+// socket, a timeout or a pace out of range.
 void validate(const WorldServerConfig& config, int robots);
 
 // Serves until config.cycles or the stop signal; progress and the summary go to `out`.

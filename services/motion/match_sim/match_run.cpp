@@ -95,6 +95,7 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
   server.lola_dir = lola_dir_of(o);
   server.cycles = static_cast<std::uint64_t>(std::lround(o.seconds / world.config().physics.cycle_s));
   server.real_time = true;  // the robots' services keep wall-clock timers
+  server.pace = o.pace;
   server.wait_for_robots_s = o.discovery_timeout_s;
   server.progress_every_cycles =
       static_cast<std::uint64_t>(std::lround(10.0 / world.config().physics.cycle_s));

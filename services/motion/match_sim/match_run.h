@@ -34,6 +34,9 @@ struct MatchOptions {
   double image_rate_hz = 5.0;
   int image_width_px = 320;
   int image_height_px = 240;
+  // The world runs no faster than pace x real time: the robots' services keep wall-clock timers and
+  // must answer every 12 ms LoLA frame; on a loaded machine a slower pace keeps them in time.
+  double pace = 0.5;
   double discovery_timeout_s = 60.0;
   std::string lola_dir;  // empty: /tmp/naoloop-sim-match-<pid>
   dds::DdsOptions dds;

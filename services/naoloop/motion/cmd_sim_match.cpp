@@ -120,6 +120,10 @@ void add_sim_match_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", o->run.seed, "seed of the world, the channel and the robots' filters");
   cmd->add_option("--image-rate-hz", o->run.image_rate_hz, "camera images per camera per simulated second")
       ->check(CLI::Range(0.5, 30.0));
+  cmd->add_option("--pace", o->run.pace,
+                  "the world runs no faster than this times real time (lockstep; the services keep "
+                  "wall-clock timers)")
+      ->check(CLI::Range(0.01, 1.0));
   cmd->add_option("--image-width", o->run.image_width_px, "camera images' width in pixels")
       ->check(CLI::Range(32, 1280));
   cmd->add_option("--image-height", o->run.image_height_px, "camera images' height in pixels")
