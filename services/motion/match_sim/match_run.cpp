@@ -134,6 +134,7 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
   r.missed_decisions = team.missed_decisions();
   r.team_cycles = team.cycles();
   r.images = images.images_published();
+  r.images_skipped = images.images_skipped();
   r.sim_s = served.simulated_s;
   r.wall_s = served.wall_s;
   r.interrupted = stop.requested() && served.cycles < server.cycles;
@@ -168,6 +169,7 @@ nlohmann::ordered_json match_json(const MatchOptions& o, const MatchResult& r) {
           {"processes", r.processes},
           {"missed_cycles", r.missed_cycles},
           {"images", r.images},
+          {"images_skipped", r.images_skipped},
           {"seed", o.seed},
           {"loss", o.loss_rate},
           {"sim_s", r.sim_s},

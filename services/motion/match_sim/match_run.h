@@ -51,6 +51,7 @@ struct MatchResult {
   std::vector<std::string> crashed;  // processes that ended before the end of the run
   int processes = 0;
   std::uint64_t images = 0;
+  std::uint64_t images_skipped = 0;  // not renderable: a fallen robot's camera on the floor
   double sim_s = 0.0;
   double wall_s = 0.0;        // the world's cycles
   double setup_wall_s = 0.0;  // processes started until the first cycle

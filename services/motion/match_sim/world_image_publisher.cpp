@@ -1,6 +1,7 @@
 #include "motion/match_sim/world_image_publisher.h"
 
 #include <cmath>
+#include <exception>
 
 #include "platform/util/clock.h"
 #include "platform/util/input_error.h"
@@ -48,7 +49,13 @@ void WorldImagePublisher::publish(const match_world::WorldTruth& truth, std::uin
     for (const kinematics::CameraId camera : {kinematics::CameraId::kTop, kinematics::CameraId::kBottom}) {
       const bool top = camera == kinematics::CameraId::kTop;
       const std::uint64_t seed = (config_.seed + k) * 1000003ULL + frame_ * 2 + (top ? 0 : 1);
-      const cv::Mat yuyv = cameras_.render(truth, static_cast<int>(k), camera, seed).yuyv();
+      cv::Mat yuyv;
+      try {
+        yuyv = cameras_.render(truth, static_cast<int>(k), camera, seed).yuyv();
+      } catch (const std::exception&) {  // a fallen robot's camera on or below the floor
+        ++skipped_;
+        continue;
+      }
       msg::CameraImage m;
       m.robot_id(robot_ids_[k]);
       m.camera(top ? msg::CAMERA_TOP : msg::CAMERA_BOTTOM);

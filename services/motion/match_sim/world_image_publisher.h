@@ -4,7 +4,9 @@
 // robot (services/robot/sensing/sim_camera_stream.h).
 //
 // WRITES  naoloop/camera_image  (image QoS; key robot_ids[k] for the world's robot k; top then
-//                               bottom, yuv422, sequence number = the image instant's count)
+//                               bottom, yuv422, sequence number = the image instant's count); an
+//                               image that cannot be rendered (a fallen robot's camera on the
+//                               floor) is skipped and counted
 // Stamps: every robot's software stamps its samples with the wall clock (CLOCK_REALTIME,
 // robot/sensing/wall_clock.h), so the images carry the wall-clock time of the world cycle they show:
 // the joint states of that cycle are stamped within the same cycle. Each instant's stamp and its
@@ -51,6 +53,8 @@ class WorldImagePublisher {
   void on_cycle(const match_world::MatchWorld& world);
 
   std::uint64_t images_published() const { return published_; }
+  // Images that could not be rendered (a fallen robot's camera on the floor): skipped, not sent.
+  std::uint64_t images_skipped() const { return skipped_; }
   int matched_readers() const { return writer_.matched_readers(); }
   // Every instant rendered, by its stamp (ns, the images' stamp_ns).
   const std::map<std::uint64_t, ImageInstant>& instants() const { return instants_; }
@@ -65,6 +69,7 @@ class WorldImagePublisher {
   double next_image_s_ = 0.0;
   std::uint64_t frame_ = 0;
   std::uint64_t published_ = 0;
+  std::uint64_t skipped_ = 0;
   std::map<std::uint64_t, ImageInstant> instants_;
 };
 
