@@ -13,6 +13,7 @@ zmp_inward_m: 0.02        # ZMP target towards the other foot (less sway: the Co
 zmp_roll_fraction: 0.8    # the ZMP rolls this share of the step along the sole, heel to toe
 foot: {front_m: 0.104, back_m: 0.054, inner_m: 0.044, outer_m: 0.044}   # the sole's support polygon
 fsr_left_m: [0.07025, 0.0299, 0.07025, -0.0231, -0.03025, 0.0299, -0.02965, -0.0191]  # x, y per FSR, LoLA order
+min_sole_load_kg: 1.0     # no centre of pressure below this load on both soles (lifted, falling; the NAO: 5.3 kg)
 step_s: 0.25              # one support (single + double), T
 double_support_s: 0.02
 start_s: 0.4              # walk request to the first lift

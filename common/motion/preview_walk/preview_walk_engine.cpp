@@ -200,7 +200,7 @@ Eigen::Vector2d PreviewWalkEngine::kinematic_com_m(const walk::WalkSensors& sens
   return sum / static_cast<double>(count);
 }
 
-// The FSRs' centre of pressure through the planned sole poses (none below 1 kg in all).
+// The FSRs' centre of pressure through the planned sole poses (none below min_sole_load_kg in all).
 std::optional<Eigen::Vector2d> PreviewWalkEngine::measured_zmp_m(const walk::WalkSensors& sensors,
                                                                  const FeetNow& feet) const {
   Eigen::Vector2d moment = Eigen::Vector2d::Zero();
@@ -215,7 +215,7 @@ std::optional<Eigen::Vector2d> PreviewWalkEngine::measured_zmp_m(const walk::Wal
       total_kg += kg;
     }
   }
-  if (total_kg <= 1.0) return std::nullopt;
+  if (total_kg <= parameters_.min_sole_load_kg) return std::nullopt;
   return moment / total_kg;
 }
 

@@ -30,6 +30,7 @@ void read_geometry(const config::Fields& f, PreviewWalkParameters& p) {
   for (const auto& xy : p.fsr_left_m) fallback.insert(fallback.end(), xy.begin(), xy.end());
   const std::vector<double> fsr = f.numbers_or("fsr_left_m", fallback, 8, 8, Range::closed(-0.5, 0.5));
   for (std::size_t i = 0; i < 4; ++i) p.fsr_left_m[i] = {fsr[2 * i], fsr[2 * i + 1]};
+  p.min_sole_load_kg = f.number_or("min_sole_load_kg", p.min_sole_load_kg, Range::positive(100.0));
 }
 
 void read_timing(const config::Fields& f, PreviewWalkParameters& p) {
@@ -89,6 +90,7 @@ PreviewWalkParameters load_preview_walk_parameters(const std::string& path_in) {
                 "zmp_roll_fraction",
                 "foot",
                 "fsr_left_m",
+                "min_sole_load_kg",
                 "step_s",
                 "double_support_s",
                 "start_s",

@@ -39,6 +39,9 @@ struct PreviewWalkParameters {
   // rear-left, rear-right); the right foot's mirror them in y.
   std::array<std::array<double, 2>, 4> fsr_left_m{
       {{0.07025, 0.0299}, {0.07025, -0.0231}, {-0.03025, 0.0299}, {-0.02965, -0.0191}}};
+  // Below this load on both soles together the FSRs give no centre of pressure (the robot is lifted
+  // or falling): about a fifth of the NAO's 5.3 kg.
+  double min_sole_load_kg = 1.0;
   // Timing
   double step_s = 0.25;            // one support (single + double), T
   double double_support_s = 0.02;  // both feet down at the end of each support

@@ -264,6 +264,7 @@ TEST(PreviewWalkParameters, TheShippedFileHoldsTheCodesDefaults) {
   EXPECT_EQ(shipped.heading_gain_per_s, code.heading_gain_per_s);
   EXPECT_EQ(shipped.max_heading_correction_rad_s, code.max_heading_correction_rad_s);
   EXPECT_EQ(shipped.fsr_left_m, code.fsr_left_m);
+  EXPECT_EQ(shipped.min_sole_load_kg, code.min_sole_load_kg);
   EXPECT_EQ(shipped.observer.delay_cycles, code.observer.delay_cycles);
   EXPECT_EQ(shipped.observer.com_noise_m, code.observer.com_noise_m);
   EXPECT_EQ(shipped.observer.zmp_noise_m, code.observer.zmp_noise_m);
@@ -277,6 +278,7 @@ TEST(PreviewWalkParameters, AnUnknownKeyOrADoubleSupportAsLongAsTheStepIsRefused
            {"step_s: 0.25\nsped: 1\n", "sped"},
            {"step_s: 0.2\ndouble_support_s: 0.2\n", "double_support_s"},
            {"fsr_left_m: [1, 2]\n", "fsr_left_m"},
+           {"min_sole_load_kg: -1\n", "min_sole_load_kg"},
            {"observer: {delay_cycles: 51}\n", "delay_cycles"},
            {"observer: {feedback: 1.5}\n", "feedback"},
            {"observer: {gain: 1}\n", "gain"}}) {
