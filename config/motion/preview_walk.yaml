@@ -42,3 +42,5 @@ stand_up_s: 1.0
 leg_stiffness: 1.0
 arm_stiffness: 0.4
 head_stiffness: 0.4
+# The stand's arms (rad; the head stands at 0): arms down along the body. The legs' come from the IK.
+stand_upper_body_rad: {LShoulderPitch: 1.57, RShoulderPitch: 1.57, LShoulderRoll: 0.1, RShoulderRoll: -0.1, LElbowRoll: -0.05, RElbowRoll: 0.05}

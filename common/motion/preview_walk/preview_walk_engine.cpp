@@ -56,6 +56,9 @@ PreviewWalkEngine::PreviewWalkEngine(const kinematics::NaoModel& model, PreviewW
   }
   last_legs_ = legs.angles;
   stand_pose_ = robot::standing_pose_rad();
+  for (const auto& [joint, angle_rad] : parameters_.stand_upper_body_rad) {
+    stand_pose_[*robot::joint_index(joint)] = angle_rad;  // names checked when the file was read
+  }
   walk::write_legs(legs.angles, stand_pose_);
 }
 

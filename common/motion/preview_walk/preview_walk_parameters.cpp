@@ -1,6 +1,7 @@
 #include "motion/preview_walk/preview_walk_parameters.h"
 
 #include "platform/config/yaml_fields.h"
+#include "platform/robot/nao_joints.h"
 #include "platform/util/config_dir.h"
 
 namespace naoloop::preview_walk {
@@ -70,6 +71,23 @@ void read_limits(const config::Fields& f, PreviewWalkParameters& p) {
   p.head_stiffness = f.number_or("head_stiffness", p.head_stiffness, Range::closed(0.0, 1.0));
 }
 
+bool is_leg_joint(const std::string& name) {
+  return name.find("Hip") != std::string::npos || name.find("Knee") != std::string::npos ||
+         name.find("Ankle") != std::string::npos;
+}
+
+// stand_upper_body_rad: {joint name: angle}; an unknown joint or a leg's (the IK's) is refused.
+void read_stand(const config::Fields& f, PreviewWalkParameters& p) {
+  const auto stand = f.optional_map("stand_upper_body_rad");
+  if (!stand) return;
+  for (const std::string& joint : stand->keys()) {
+    if (!robot::joint_index(joint) || is_leg_joint(joint)) {
+      throw stand->error(joint, "not an arm or head joint of the robot (the legs' stand comes from the IK)");
+    }
+    p.stand_upper_body_rad[joint] = stand->number_or(joint, 0.0, Range::closed(-3.2, 3.2));
+  }
+}
+
 }  // namespace
 
 PreviewWalkParameters load_preview_walk_parameters(const std::string& path_in) {
@@ -111,10 +129,12 @@ PreviewWalkParameters load_preview_walk_parameters(const std::string& path_in) {
                 "stand_up_s",
                 "leg_stiffness",
                 "arm_stiffness",
-                "head_stiffness"});
+                "head_stiffness",
+                "stand_upper_body_rad"});
   read_geometry(f, p);
   read_timing(f, p);
   read_limits(f, p);
+  read_stand(f, p);
   return p;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <string>
 
 namespace naoloop::preview_walk {
@@ -69,6 +70,9 @@ struct PreviewWalkParameters {
   double leg_stiffness = 1.0;
   double arm_stiffness = 0.4;
   double head_stiffness = 0.4;
+  // The stand's arm and head angles, by joint name (rad), over the NAO's (robot::standing_pose_rad());
+  // the legs' come from the IK. A biped whose arms hang otherwise says so here.
+  std::map<std::string, double> stand_upper_body_rad;
 };
 
 // Reads preview_walk.yaml (empty path: config/motion/preview_walk.yaml). Every key is optional

@@ -265,11 +265,30 @@ TEST(PreviewWalkParameters, TheShippedFileHoldsTheCodesDefaults) {
   EXPECT_EQ(shipped.max_heading_correction_rad_s, code.max_heading_correction_rad_s);
   EXPECT_EQ(shipped.fsr_left_m, code.fsr_left_m);
   EXPECT_EQ(shipped.min_sole_load_kg, code.min_sole_load_kg);
+  // The shipped stand's arms are the NAO's standing pose.
+  const auto nao = robot::standing_pose_rad();
+  ASSERT_EQ(shipped.stand_upper_body_rad.size(), 6u);
+  for (const auto& [joint, angle_rad] : shipped.stand_upper_body_rad) {
+    EXPECT_EQ(angle_rad, nao[*robot::joint_index(joint)]) << joint;
+  }
   EXPECT_EQ(shipped.observer.delay_cycles, code.observer.delay_cycles);
   EXPECT_EQ(shipped.observer.com_noise_m, code.observer.com_noise_m);
   EXPECT_EQ(shipped.observer.zmp_noise_m, code.observer.zmp_noise_m);
   EXPECT_EQ(shipped.observer.jerk_noise_m_s3, code.observer.jerk_noise_m_s3);
   EXPECT_EQ(shipped.observer.feedback, code.observer.feedback);
+}
+
+TEST(PreviewWalkParameters, TheStandsArmsComeFromTheConfigurationAndTheLegsFromTheIk) {
+  PreviewWalkParameters p = load_preview_walk_parameters();
+  const auto nao = robot::standing_pose_rad();
+  const std::size_t shoulder = robot::index(robot::Joint::kLShoulderPitch);
+  const std::size_t knee = robot::index(robot::Joint::kLKneePitch);
+  Rig shipped(p);
+  p.stand_upper_body_rad["LShoulderPitch"] = 1.2;
+  Rig raised(p);
+  EXPECT_EQ(shipped.engine().stand_pose_rad()[shoulder], nao[shoulder]);
+  EXPECT_EQ(raised.engine().stand_pose_rad()[shoulder], 1.2);
+  EXPECT_EQ(raised.engine().stand_pose_rad()[knee], shipped.engine().stand_pose_rad()[knee]);
 }
 
 TEST(PreviewWalkParameters, AnUnknownKeyOrADoubleSupportAsLongAsTheStepIsRefusedByName) {
@@ -279,6 +298,8 @@ TEST(PreviewWalkParameters, AnUnknownKeyOrADoubleSupportAsLongAsTheStepIsRefused
            {"step_s: 0.2\ndouble_support_s: 0.2\n", "double_support_s"},
            {"fsr_left_m: [1, 2]\n", "fsr_left_m"},
            {"min_sole_load_kg: -1\n", "min_sole_load_kg"},
+           {"stand_upper_body_rad: {LKneePitch: 0.5}\n", "LKneePitch"},
+           {"stand_upper_body_rad: {LWing: 0.5}\n", "LWing"},
            {"observer: {delay_cycles: 51}\n", "delay_cycles"},
            {"observer: {feedback: 1.5}\n", "feedback"},
            {"observer: {gain: 1}\n", "gain"}}) {
