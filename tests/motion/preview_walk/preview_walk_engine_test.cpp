@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "motion/preview_walk/preview_walk_parameters.h"
+#include "motion/walk/joint_targets.h"
 #include "platform/util/input_error.h"
 
 namespace naoloop::preview_walk {
@@ -21,19 +22,6 @@ using stability::MotionMode;
 using stability::SupportFoot;
 
 constexpr double kDt = 0.01;
-
-walk::LegAngles legs_of(const std::array<double, robot::kNumJoints>& q) {
-  walk::LegAngles a;
-  const Joint left[6] = {Joint::kLHipYawPitch, Joint::kLHipRoll,    Joint::kLHipPitch,
-                         Joint::kLKneePitch,   Joint::kLAnklePitch, Joint::kLAnkleRoll};
-  const Joint right[6] = {Joint::kLHipYawPitch, Joint::kRHipRoll,    Joint::kRHipPitch,
-                          Joint::kRKneePitch,   Joint::kRAnklePitch, Joint::kRAnkleRoll};
-  for (int i = 0; i < 6; ++i) {
-    a.left_rad[i] = q[index(left[i])];
-    a.right_rad[i] = q[index(right[i])];
-  }
-  return a;
-}
 
 walk::WalkRequest walking(double forward, double left = 0, double turn = 0) {
   walk::WalkRequest r;
@@ -64,7 +52,7 @@ class Rig {
   }
   // The soles in the torso frame, from the commanded joints (forward kinematics).
   std::array<kinematics::Transformd, 2> soles(const walk::WalkOutput& out) const {
-    return ik_.soles_in_torso(legs_of(out.position_rad));
+    return ik_.soles_in_torso(walk::read_legs(out.position_rad));
   }
 
  private:

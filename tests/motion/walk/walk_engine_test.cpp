@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "motion/stability/torso_p_controller.h"
+#include "motion/walk/joint_targets.h"
 
 namespace naoloop::walk {
 namespace {
@@ -17,19 +18,6 @@ using stability::MotionMode;
 using stability::SupportFoot;
 
 constexpr double kDt = 0.01;
-
-LegAngles legs_of(const std::array<double, robot::kNumJoints>& q) {
-  LegAngles a;
-  const Joint left[6] = {Joint::kLHipYawPitch, Joint::kLHipRoll,    Joint::kLHipPitch,
-                         Joint::kLKneePitch,   Joint::kLAnklePitch, Joint::kLAnkleRoll};
-  const Joint right[6] = {Joint::kLHipYawPitch, Joint::kRHipRoll,    Joint::kRHipPitch,
-                          Joint::kRKneePitch,   Joint::kRAnklePitch, Joint::kRAnkleRoll};
-  for (int i = 0; i < 6; ++i) {
-    a.left_rad[i] = q[index(left[i])];
-    a.right_rad[i] = q[index(right[i])];
-  }
-  return a;
-}
 
 double yaw_of(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
 
@@ -71,7 +59,7 @@ class Rig {
     for (int i = 0; i < 101; ++i) cycle();
   }
   std::array<kinematics::Transformd, 2> soles(const WalkOutput& out) const {
-    return ik_.soles_in_torso(legs_of(out.position_rad));
+    return ik_.soles_in_torso(walk::read_legs(out.position_rad));
   }
   void set_start_pose(const std::array<double, robot::kNumJoints>& q) { sensors_.joint_position_rad = q; }
   void set_lean(double pitch_rad) { sensors_.torso_pitch_rad = pitch_rad; }
