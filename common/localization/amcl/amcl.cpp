@@ -63,6 +63,8 @@ void validate(const AmclParameters& p) {
   require(p.likelihood_exponent > 0.0 && p.likelihood_exponent <= 1.0,
           "likelihood_exponent must be in (0, 1]");
   require(p.cluster_radius_m > 0.0 && p.cluster_radius_rad > 0.0, "cluster radii must be positive");
+  require(p.cluster_switch_ratio >= 1.0 && std::isfinite(p.cluster_switch_ratio),
+          "cluster_switch_ratio must be >= 1");
 }
 
 Amcl::Amcl(const field::FieldModel& field, const AmclParameters& parameters, std::uint64_t seed)
@@ -87,6 +89,7 @@ void Amcl::reset_to(const std::vector<field::FieldPose>& poses, const PoseSpread
   }
   w_slow_ = w_fast_ = 0.0;
   last_estimate_ = poses.front();
+  tracked_.reset();
 }
 
 void Amcl::reset_to_penalty_reentry() {
@@ -101,6 +104,7 @@ void Amcl::reset_uniform() {
     p.weight = 1.0 / n;
   }
   w_slow_ = w_fast_ = 0.0;
+  tracked_.reset();
 }
 
 field::FieldPose Amcl::random_pose() {
@@ -125,6 +129,7 @@ void Amcl::predict(const field::FieldPose& d) {
     throw std::invalid_argument("amcl: odometry with a value that is not finite");
   }
   for (Particle& p : particles_) p.pose = sample_motion(p.pose, d);
+  if (tracked_) tracked_ = tracked_->moved_by(d);
 }
 
 double Amcl::injection_probability() const {
@@ -169,6 +174,7 @@ void Amcl::update(const std::vector<percepts::Percept>& percepts, const std::opt
     resample(prepared, side_ball);
   }
   last_estimate_ = estimate().pose;
+  tracked_ = last_estimate_;
 }
 
 void Amcl::mirror_if_ball_disagrees(const BallSighting& ball) {
@@ -271,7 +277,10 @@ void Amcl::resample(const std::vector<PreparedPercept>& percepts, const std::opt
 }
 
 PoseEstimate Amcl::estimate() const {
-  return main_cluster_estimate(particles_, parameters_.cluster_radius_m, parameters_.cluster_radius_rad);
+  if (!tracked_)
+    return main_cluster_estimate(particles_, parameters_.cluster_radius_m, parameters_.cluster_radius_rad);
+  return tracked_cluster_estimate(particles_, parameters_.cluster_radius_m, parameters_.cluster_radius_rad,
+                                  *tracked_, parameters_.cluster_switch_ratio);
 }
 
 double Amcl::quality() const {

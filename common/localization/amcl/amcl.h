@@ -108,6 +108,9 @@ class Amcl {
   int mirrorings_ = 0;
   int ball_disagreements_ = 0;  // consecutive sightings
   field::FieldPose last_estimate_;
+  // The estimate the next estimate() keeps to (tracked_cluster_estimate), carried by the odometry;
+  // none after a reset (the main cluster then).
+  std::optional<field::FieldPose> tracked_;
 };
 
 }  // namespace naoloop::amcl

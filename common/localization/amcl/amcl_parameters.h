@@ -87,6 +87,12 @@ struct AmclParameters {
   // cell's weighted mean (the cloud as a whole may hold the field's mirror image too).
   double cluster_radius_m = 0.5;
   double cluster_radius_rad = 0.5;
+  // Once the filter has an estimate it keeps to the cluster around it (carried by the odometry) until
+  // the main cluster weighs more than this times it (pose_estimate.h: tracked_cluster_estimate). On
+  // a walking physics robot's rendered images a frame whose percepts a wrong pose fits better came
+  // every few seconds; the heaviest cell alone then jumped metres for a frame or two after each
+  // injection (sim-match, README.md).
+  double cluster_switch_ratio = 2.0;
 };
 
 }  // namespace naoloop::amcl

@@ -28,4 +28,13 @@ struct PoseEstimate {
 PoseEstimate main_cluster_estimate(const std::vector<Particle>& particles, double radius_m,
                                    double radius_rad);
 
+// The same with the estimate kept where it was: the cluster around `previous` (the weighted mean of
+// the particles within the radii of it, re-centred twice) unless the main cluster weighs more than
+// switch_ratio times it (or it holds no weight). An injection's particles, or the cloud's mirror
+// image, take the estimate only once they hold clearly more of the weight than the track does; a
+// single frame that favours them moves nothing.
+PoseEstimate tracked_cluster_estimate(const std::vector<Particle>& particles, double radius_m,
+                                      double radius_rad, const field::FieldPose& previous,
+                                      double switch_ratio);
+
 }  // namespace naoloop::amcl

@@ -46,4 +46,25 @@ kinematics::Transformd robot_from_optical_in_stance(const kinematics::NaoModel& 
                                                     const double* head_rad, const double* correction_rpy_rad,
                                                     const double* torso_tilt_rp_rad);
 
+// Where a camera is from what a robot measures while it stands or walks. The support foot stands
+// flat on the ground: `support` says which (the foot that carries more of the weight by its pressure
+// sensors); without it, the lower sole seen from the torso as the inertial board tilts it (AngleX /
+// AngleY) is taken (worse while walking: the swing sole is only a few cm higher). The leg's kinematic chain
+// from that sole gives the torso's roll and pitch against the ground and its height above it. The chain is
+// the better measure of the tilt while walking (the inertial board's angles carry the gait's accelerations:
+// several degrees; the chain of a flat foot: its joints' encoders), and it already holds the lean of the legs
+// and of the gait (no tilt is added on top of it). Where the chain and the inertial board disagree by more
+// than kFlatFootAgreementRad the foot is not flat (the robot tips over its edge, or lies): the board's angles
+// orient the torso instead. The head chain and the camera's correction as above. The robot frame's origin is
+// on the ground below the torso's origin, x along the torso's x projected on the ground.
+//   T_robot_torso = [R_y(pitch) R_x(roll) | (0, 0, h)],  (roll, pitch, h) of T_sole_torso of the
+//   support leg (its yaw dropped), or the board's (roll, pitch) with h of that sole.
+inline constexpr double kFlatFootAgreementRad = 0.17;  // 10 deg: well beyond the board's error walking
+kinematics::Transformd robot_from_optical_measured(const kinematics::NaoModel& model,
+                                                   kinematics::CameraId camera, const double* left_leg_rad,
+                                                   const double* right_leg_rad, const double* head_rad,
+                                                   const double* correction_rpy_rad,
+                                                   const double* torso_roll_pitch_rad,
+                                                   std::optional<kinematics::Leg> support = std::nullopt);
+
 }  // namespace naoloop::percepts

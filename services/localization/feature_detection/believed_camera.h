@@ -13,25 +13,35 @@
 #include "calibration/offsets/robot_offsets.h"
 #include "localization/percepts/covariance_model.h"
 #include "localization/percepts/ground_camera.h"
+#include "motion.h"
 #include "platform/kinematics/nao_model.h"
 #include "robot_state.h"
 
 namespace naoloop::feature_detection {
 
-// The left leg (kLeftLegJointNames order) and head (HeadYaw, HeadPitch) angles of a joint state:
-// its calibrated positions (position_rad, joint offsets applied).
+// The legs' (kLeftLegJointNames / kRightLegJointNames order) and the head's (HeadYaw, HeadPitch)
+// angles of a joint state: its calibrated positions (position_rad, joint offsets applied).
 struct StanceAngles {
   std::array<double, kinematics::kLegJoints> left_leg_rad{};
+  std::array<double, kinematics::kLegJoints> right_leg_rad{};
   std::array<double, 2> head_rad{};
 };
 StanceAngles stance_angles(const msg::JointState& joints);
 
-// T_robot_optical of camera `id`: the stance, the offsets' camera correction, the torso's measured
-// roll and pitch (offset applied; zero without an inertial state), at `intrinsics`.
+// The foot that carries the robot (more of the weight on its pressure sensors); empty when the feet
+// carry less than kMinSupportKg together (the robot is lifted or lies).
+inline constexpr double kMinSupportKg = 0.5;
+std::optional<kinematics::Leg> support_leg(const msg::FootPressure& feet);
+
+// T_robot_optical of camera `id` (percepts::robot_from_optical_measured): the torso placed by the
+// support leg's chain (the foot pressure's; without it, the lower sole), checked against its
+// measured roll and pitch (zero without an inertial state), the head's angles and the offsets'
+// camera correction, at `intrinsics`.
 percepts::GroundCamera believed_camera(const kinematics::NaoModel& model, kinematics::CameraId id,
                                        const camera::CameraIntrinsics& intrinsics,
                                        const msg::JointState& joints,
                                        const std::optional<msg::InertialState>& inertial,
+                                       const std::optional<msg::FootPressure>& feet,
                                        const offsets::RobotOffsets& offsets);
 
 // The camera's correction from the offsets (roll, pitch, yaw).

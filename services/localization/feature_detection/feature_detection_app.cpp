@@ -41,14 +41,20 @@ FeatureDetectionApp::FeatureDetectionApp(const dds::DdsOptions& dds_options,
                     [this](const msg::JointState& m, const auto&) {
                       if (!wanted(m.robot_id())) return;
                       std::lock_guard<std::mutex> lock(mutex_);
-                      robots_[m.robot_id()].joints = m;
+                      robots_[m.robot_id()].joints.add(m.stamp_ns(), m);
                     }),
       inertial_reader_(participant_, dds::topics::kInertialState,
                        [this](const msg::InertialState& m, const auto&) {
                          if (!wanted(m.robot_id())) return;
                          std::lock_guard<std::mutex> lock(mutex_);
-                         robots_[m.robot_id()].inertial = m;
+                         robots_[m.robot_id()].inertial.add(m.stamp_ns(), m);
                        }),
+      feet_reader_(participant_, dds::topics::kFootPressure,
+                   [this](const msg::FootPressure& m, const auto&) {
+                     if (!wanted(m.robot_id())) return;
+                     std::lock_guard<std::mutex> lock(mutex_);
+                     robots_[m.robot_id()].feet.add(m.stamp_ns(), m);
+                   }),
       offsets_reader_(participant_, dds::topics::kCalibrationOffsets,
                       [this](const msg::CalibrationOffsets& m, const auto&) {
                         if (!wanted(m.robot_id())) return;
@@ -90,12 +96,18 @@ void FeatureDetectionApp::stop() {
 }
 
 std::optional<msg::FieldFeatures> FeatureDetectionApp::process(const msg::CameraImage& image) {
-  RobotState state;
+  std::optional<msg::JointState> joints;
+  std::optional<msg::InertialState> inertial;
+  std::optional<msg::FootPressure> feet;
+  offsets::RobotOffsets offsets;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto it = robots_.find(image.robot_id());
-    if (it == robots_.end() || !it->second.joints) return std::nullopt;
-    state = it->second;
+    if (it == robots_.end() || it->second.joints.empty()) return std::nullopt;
+    joints = it->second.joints.nearest(image.stamp_ns());
+    inertial = it->second.inertial.nearest(image.stamp_ns());
+    feet = it->second.feet.nearest(image.stamp_ns());
+    offsets = it->second.offsets;
   }
   const kinematics::CameraId id =
       image.camera() == msg::CAMERA_TOP ? kinematics::CameraId::kTop : kinematics::CameraId::kBottom;
@@ -104,12 +116,10 @@ std::optional<msg::FieldFeatures> FeatureDetectionApp::process(const msg::Camera
     throw std::invalid_argument("the camera file has no camera of this image");
   const cv::Mat bgr = wire::decode_image(image);
   if (bgr.type() != CV_8UC3) throw std::invalid_argument("the field features need a colour image");
-  const percepts::GroundCamera camera =
-      believed_camera(nao_, id, intrinsics->second.scaled_to(bgr.cols, bgr.rows), *state.joints,
-                      state.inertial, state.offsets);
+  const percepts::GroundCamera camera = believed_camera(
+      nao_, id, intrinsics->second.scaled_to(bgr.cols, bgr.rows), *joints, inertial, feet, offsets);
   const percepts::CalibrationAwareModel model(
-      models_.calibration_aware,
-      percepts::uncertainty_of(state.offsets, models_.calibration_aware.uncalibrated));
+      models_.calibration_aware, percepts::uncertainty_of(offsets, models_.calibration_aware.uncalibrated));
   return features_message(image, detector_.detect(bgr, camera, id, model), model);
 }
 

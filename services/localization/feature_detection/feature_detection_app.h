@@ -4,6 +4,9 @@
 // READS   naoloop/camera_image         (CameraImage; every robot, or one with --robot)
 //         naoloop/joint_state          (JointState: the head and leg angles placing the camera)
 //         naoloop/inertial_state       (InertialState: the torso's roll and pitch; zero until one comes)
+//         naoloop/foot_pressure        (FootPressure: which foot carries the robot; the lower sole until
+//                                       one comes)
+//         (each image placed with the samples stamped nearest its exposure: stamped_history.h)
 //         naoloop/calibration_offsets  (CalibrationOffsets: the cameras' corrections and their standard
 //                                       deviations; an uncalibrated robot's defaults until one comes)
 // WRITES  naoloop/field_features       (FieldFeatures: per image, the features in the robot frame with
@@ -25,6 +28,7 @@
 #include <utility>
 
 #include "calibration/offsets/robot_offsets.h"
+#include "localization/feature_detection/stamped_history.h"
 #include "localization/field/field_model.h"
 #include "localization/field_features/field_feature_detector.h"
 #include "localization/percepts/percept_models_file.h"
@@ -54,8 +58,9 @@ class FeatureDetectionApp final : public util::Application {
 
  private:
   struct RobotState {
-    std::optional<msg::JointState> joints;
-    std::optional<msg::InertialState> inertial;
+    StampedHistory<msg::JointState> joints;
+    StampedHistory<msg::InertialState> inertial;
+    StampedHistory<msg::FootPressure> feet;
     offsets::RobotOffsets offsets;  // version 0 until the robot's offsets come
   };
   struct Counts {
@@ -85,6 +90,7 @@ class FeatureDetectionApp final : public util::Application {
   dds::FieldFeaturesWriter writer_;
   dds::JointStateReader joint_reader_;  // the readers last: their callbacks use the members above
   dds::InertialStateReader inertial_reader_;
+  dds::FootPressureReader feet_reader_;
   dds::CalibrationOffsetsReader offsets_reader_;
   dds::CameraImageReader image_reader_;
 };

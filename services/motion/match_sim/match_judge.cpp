@@ -74,6 +74,7 @@ void MatchJudge::on_pose(int robot, const msg::RobotPose& pose,
   const double time_s = it->second.time_s;
   const PathPoint truth = point_of(time_s, it->second.truth.robots[k].torso_in_world);
   r.estimate.push_back({time_s, pose.pose().x_m(), pose.pose().y_m(), pose.pose().theta_rad()});
+  r.truth_at_estimate.push_back(truth);
   const double e2 = std::pow(pose.pose().x_m() - truth.x_m, 2) + std::pow(pose.pose().y_m() - truth.y_m, 2);
   all_errors_[k].sum_sq_m2 += e2;
   ++all_errors_[k].count;

@@ -31,6 +31,7 @@ struct RobotVerdict {
   double rmse_m = 0.0;      // over the paired poses while playing (NaN: none)
   double rmse_all_m = 0.0;  // over every paired pose (NaN: none)
   std::vector<PathPoint> truth, estimate;
+  std::vector<PathPoint> truth_at_estimate;  // the truth of each estimate's image instant
 };
 
 struct MatchVerdict {

@@ -1,5 +1,9 @@
 #include "motion/match_sim/match_plots.h"
 
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
 #include "platform/plot/plot.h"
 #include "platform/plot/spl_field.h"
 
@@ -29,6 +33,23 @@ std::string write_path_plot(const MatchVerdict& verdict, const std::string& dir)
   }
   const std::string path = dir + "/paths.png";
   plot::write_png(path, img);
+  return path;
+}
+
+std::string write_pose_table(const MatchVerdict& verdict, const std::string& dir) {
+  const std::string path = dir + "/poses.csv";
+  std::ofstream out(path);
+  out << "robot,time_s,x_m,y_m,heading_rad,true_x_m,true_y_m,true_heading_rad,error_m\n";
+  for (std::size_t k = 0; k < verdict.robots.size(); ++k) {
+    const RobotVerdict& r = verdict.robots[k];
+    for (std::size_t i = 0; i < r.estimate.size() && i < r.truth_at_estimate.size(); ++i) {
+      const PathPoint& e = r.estimate[i];
+      const PathPoint& t = r.truth_at_estimate[i];
+      out << k + 1 << ',' << e.time_s << ',' << e.x_m << ',' << e.y_m << ',' << e.heading_rad << ',' << t.x_m
+          << ',' << t.y_m << ',' << t.heading_rad << ',' << std::hypot(e.x_m - t.x_m, e.y_m - t.y_m) << '\n';
+    }
+  }
+  if (!out) throw std::runtime_error("cannot write " + path);
   return path;
 }
 

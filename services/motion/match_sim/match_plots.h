@@ -13,4 +13,8 @@ namespace naoloop::match_sim {
 // it cannot be written.
 std::string write_path_plot(const MatchVerdict& verdict, const std::string& dir);
 
+// Writes dir/poses.csv: one row per paired estimate (robot, time_s, the estimate's x_m, y_m,
+// heading_rad, the truth's at the same instant, the position error_m); returns its path.
+std::string write_pose_table(const MatchVerdict& verdict, const std::string& dir);
+
 }  // namespace naoloop::match_sim

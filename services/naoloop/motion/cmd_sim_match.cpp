@@ -91,6 +91,7 @@ int run_sim_match(SimMatchOptions& o, const CLI::App& cmd) {
   if (!o.plots_dir.empty()) {
     std::filesystem::create_directories(o.plots_dir);
     out << "  wrote " << match_sim::write_path_plot(r.verdict, o.plots_dir) << "\n";
+    out << "  wrote " << match_sim::write_pose_table(r.verdict, o.plots_dir) << "\n";
   }
   if (r.interrupted) return kInterrupted;
   return r.crashed.empty() ? kOk : kFailed;

@@ -59,8 +59,9 @@ offsets::RobotOffsets calibrated_offsets() {
 field_render::FieldFrame rendered_view(const field::FieldModel& field, const field::FieldPose& pose) {
   const kinematics::NaoModel nao = kinematics::NaoModel::load_default();
   const camera::CameraIntrinsics intrinsics = camera::load_default_cameras().at("top");
-  const percepts::GroundCamera truth = believed_camera(nao, kinematics::CameraId::kTop, intrinsics,
-                                                       joint_state(), std::nullopt, calibrated_offsets());
+  const percepts::GroundCamera truth =
+      believed_camera(nao, kinematics::CameraId::kTop, intrinsics, joint_state(), std::nullopt, std::nullopt,
+                      calibrated_offsets());
   const field_render::FieldRenderer renderer(field, intrinsics, 1);
   field_render::FieldRenderSettings settings;
   settings.samples_per_axis = 1;
