@@ -15,4 +15,5 @@ naoloop_library(naoloop_match_world_lola
 naoloop_library(naoloop_match_world_cameras
   SOURCES world_cameras.cpp
   PUBLIC_LIBS naoloop_match_world naoloop_field_render naoloop_field naoloop_kinematics naoloop_camera
-  PRIVATE_LIBS naoloop_rig naoloop_calibration_data naoloop_robot)
+              naoloop_calibration_data
+  PRIVATE_LIBS naoloop_rig naoloop_robot)

@@ -22,6 +22,17 @@ std::unique_ptr<field_render::FieldRenderer> renderer(const field::FieldModel& f
 
 }  // namespace
 
+calibration::ParamVector hidden_parameters(std::uint64_t world_seed, int robot) {
+  const calibration::ParamVector drawn =
+      rig::draw_hidden_parameters(world_seed + static_cast<std::uint64_t>(robot));
+  calibration::ParamVector hidden{};
+  for (const int first : {calibration::kTopCameraX, calibration::kBottomCameraX}) {
+    for (int i = first; i < first + 3; ++i)
+      hidden[static_cast<std::size_t>(i)] = drawn[static_cast<std::size_t>(i)];
+  }
+  return hidden;
+}
+
 WorldCameras::WorldCameras(const MatchWorld& world, int width_px, int height_px)
     : ball_radius_m_(0.5 * world.config().ball.diameter_m),
       nao_(kinematics::NaoModel::load_default()),
@@ -29,8 +40,7 @@ WorldCameras::WorldCameras(const MatchWorld& world, int width_px, int height_px)
       top_(renderer(field_, "top", width_px, height_px)),
       bottom_(renderer(field_, "bottom", width_px, height_px)) {
   for (int k = 0; k < world.robot_count(); ++k) {
-    const calibration::ParamVector hidden =
-        rig::draw_hidden_parameters(world.config().physics.seed + static_cast<std::uint64_t>(k));
+    const calibration::ParamVector hidden = hidden_parameters(world.config().physics.seed, k);
     std::array<double, 6> xyz{};
     const double* top = calibration::camera_correction(hidden.data(), kinematics::CameraId::kTop);
     const double* bottom = calibration::camera_correction(hidden.data(), kinematics::CameraId::kBottom);

@@ -17,12 +17,19 @@
 #include <memory>
 #include <vector>
 
+#include "calibration/core/parameters.h"
 #include "localization/field/field_model.h"
 #include "localization/field_render/field_renderer.h"
 #include "motion/match_world/match_world.h"
 #include "platform/kinematics/nao_model.h"
 
 namespace naoloop::match_world {
+
+// The hidden calibration parameters of robot `robot` (0-based) of a world of seed `world_seed`: the
+// camera corrections of rig::draw_hidden_parameters(world_seed + robot), every joint and inertial
+// offset zero (the physics NAO's encoders and IMU read true). A calibration rig that simulates this
+// robot is given exactly these (services/motion/match_sim/match_calibration.h); the judge's truth.
+calibration::ParamVector hidden_parameters(std::uint64_t world_seed, int robot);
 
 class WorldCameras {
  public:

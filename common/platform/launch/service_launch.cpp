@@ -79,6 +79,7 @@ std::vector<std::string> SensingLaunch::argv(const std::string& bin) const {
       .add("--clock", clock)
       .add("--rate-hz", rate_hz)
       .add("--seed", seed)
+      .add("--hidden", hidden_file)
       .add("--duration-s", duration_s)
       .add("--truth-out", truth_out)
       .add("--config-dir", config_dir)

@@ -40,6 +40,7 @@ struct SensingLaunch {
   std::string robot;
   std::string backend;  // sim (the service's default when empty), physics, lola
   std::optional<std::uint64_t> seed;
+  std::string hidden_file;  // sim: the hidden parameters from this file instead of the seed
   std::string truth_out;
   std::string config_dir;
   std::string image_width;  // pixels, as text ("640")

@@ -1,6 +1,7 @@
 #include "motion/match_sim/match_processes.h"
 
 #include <chrono>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -57,6 +58,9 @@ void MatchProcesses::start_sensing(const MatchProcessesConfig& c) {
     sensing.robot = robot_id(k);
     sensing.backend = "lola";
     sensing.lola_socket = match_world::socket_path(c.lola_dir, k);
+    // Its stored offsets: none at kick-off (the directory emptied), then only the station's over DDS.
+    sensing.config_dir = c.lola_dir + "/" + robot_id(k);
+    std::filesystem::remove_all(sensing.config_dir);
     sensing.dds = c.dds;
     start(robot_id(k) + " naoloop-sensing", sensing.argv(bin));
   }

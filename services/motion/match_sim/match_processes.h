@@ -1,6 +1,7 @@
 // The processes of a simulated match: on each robot k (1..N) exactly the software a NAO runs, each
 // with its own robot id (nao-<k>), its player number k and the run's DDS domain and profile:
-//   naoloop-sensing --backend lola (on the world's socket of robot k), naoloop-field-features,
+//   naoloop-sensing --backend lola (on the world's socket of robot k; its offsets file in
+//   <lola_dir>/nao-<k>, emptied at its start), naoloop-field-features,
 //   naoloop-localization, naoloop-team (claims; its team messages to the relay, the GameController's
 //   return data to the match), naoloop-stability --engine preview, naoloop-behaviour.
 // Every child is a util::ChildProcess: stopped with SIGINT (bounded wait, then SIGKILL) by stop() or

@@ -76,11 +76,28 @@ int robot_of(const std::string& id) {
   }
 }
 
+// With calibration_station: the station up, every robot calibrated in turn (r.calibration).
+std::unique_ptr<MatchCalibrationStation> calibrate_before_kick_off(const MatchOptions& o,
+                                                                   const std::string& lola_dir,
+                                                                   dds::Participant& participant,
+                                                                   const util::StopSignal& stop,
+                                                                   MatchResult& r) {
+  if (!o.calibration_station) return nullptr;
+  const auto start = Clock::now();
+  MatchCalibrationConfig config{o.robots, o.seed, lola_dir + "/calibration", launch::ChildDds{}};
+  config.dds.domain_id = o.dds.domain_id;
+  config.dds.profile = o.dds.profile;
+  auto station = std::make_unique<MatchCalibrationStation>(config);
+  r.calibration = station->calibrate_team(participant, stop);
+  r.calibration_wall_s = seconds_since(start);
+  return station;
+}
+
 }  // namespace
 
 MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
   check(o);
-  const auto start = Clock::now();
+  MatchResult r;
   match_world::MatchWorld world(world_config(o));
   dds::Participant participant(o.dds, "naoloop sim-match");
   std::vector<std::string> ids;
@@ -100,7 +117,13 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
   server.progress_every_cycles =
       static_cast<std::uint64_t>(std::lround(10.0 / world.config().physics.cycle_s));
   match_world::validate(server, o.robots);
+  const auto station = calibrate_before_kick_off(o, server.lola_dir, participant, stop, r);
+  if (stop.requested()) {
+    r.interrupted = true;
+    return r;
+  }
 
+  const auto start = Clock::now();
   MatchProcessesConfig pc{o.robots,           server.lola_dir,       o.seed,
                           launch::ChildDds{}, team.relay_endpoint(), team.gc_return_endpoint()};
   pc.dds.domain_id = o.dds.domain_id;
@@ -110,7 +133,6 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
   wait_discovered(team, images, poses, o, stop);
   processes.start_sensing(pc);
 
-  MatchResult r;
   r.setup_wall_s = seconds_since(start);
   std::vector<std::string> ended;  // checked every simulated second while the world runs
   server.after_cycle = [&](const match_world::MatchWorld& w) {
@@ -127,7 +149,11 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
       match_world::serve_match_world(server, world, stop, std::cout);
   const std::vector<std::string> after = processes.stop();
   r.crashed = ended.size() >= after.size() ? ended : after;  // sensing ends with its socket
-  r.processes = processes.count();
+  if (station) {
+    if (const std::string gone = station->ended(); !gone.empty()) r.crashed.push_back(gone);
+    station->stop();
+  }
+  r.processes = processes.count() + (station ? 1 : 0);  // the station's solver
   for (const auto& c : served.robots) r.missed_cycles += c.missed;
   r.verdict = judge.verdict();
   r.team = team.figures();
@@ -160,7 +186,7 @@ nlohmann::ordered_json match_json(const MatchOptions& o, const MatchResult& r) {
             {"team_cycles", r.team_cycles},
             {"missed_decisions", r.missed_decisions},
             {"messages_sent", r.team.messages_sent}}},
-          {"calibration", {{"mode", "none"}, {"seconds", 0.0}, {"robots_accepted", 0}}},
+          {"calibration", calibration_json(o.calibration_station ? "station" : "none", r.calibration)},
           {"ball",
            {{"touches", r.verdict.ball_touches},
             {"goals_for", r.verdict.goals_for},
@@ -175,6 +201,7 @@ nlohmann::ordered_json match_json(const MatchOptions& o, const MatchResult& r) {
           {"sim_s", r.sim_s},
           {"wall_s", r.wall_s},
           {"setup_wall_s", r.setup_wall_s},
+          {"calibration_wall_s", r.calibration_wall_s},
           {"real_time_factor", r.sim_s / std::max(r.wall_s, 1e-9)}};
 }
 

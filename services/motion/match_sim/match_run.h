@@ -4,7 +4,9 @@
 // (match_team.h), and the judge (match_judge.h), for `seconds` of simulated time.
 //
 // Order: the world is built (the robots standing on their touchline start poses of the rules'
-// INITIAL, self_locator/game_resets.h) -> every process but sensing starts -> the match waits (at
+// INITIAL, self_locator/game_resets.h) -> with calibration_station, the station calibrates every
+// robot in turn and keeps its solver up through the match (match_calibration.h) -> every process
+// but sensing starts -> the match waits (at
 // most discovery_timeout_s) until the robots' localization, team and field features are discovered
 // -> the robots' naoloop-sensing start and connect to their sockets -> the world serves
 // seconds / 12 ms cycles in lockstep -> every process is stopped (bounded waits, then killed).
@@ -18,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "motion/match_sim/match_calibration.h"
 #include "motion/match_sim/match_judge.h"
 #include "platform/dds/dds_options.h"
 #include "platform/util/stop_signal.h"
@@ -31,6 +34,9 @@ struct MatchOptions {
   bool static_opponents = false;
   double loss_rate = 0.0;  // team channel, per receiver
   std::uint64_t seed = 1;
+  // Before kick-off the station calibrates every robot and distributes the offsets over DDS
+  // (match_calibration.h); false: the robots play with their hidden offsets uncorrected.
+  bool calibration_station = false;
   double image_rate_hz = 5.0;
   int image_width_px = 320;
   int image_height_px = 240;
@@ -55,6 +61,8 @@ struct MatchResult {
   double sim_s = 0.0;
   double wall_s = 0.0;        // the world's cycles
   double setup_wall_s = 0.0;  // processes started until the first cycle
+  MatchCalibrationResult calibration;
+  double calibration_wall_s = 0.0;
   bool interrupted = false;
 };
 

@@ -2,12 +2,13 @@
 // (services/motion/match_sim/match_run.h).
 //
 //   naoloop sim-match [--quick] [--seconds S] [--robots N] [--opponents none|static] [--loss P]
-//                     [--calibration none] [--seed N] [--image-rate-hz R] [--image-width W]
+//                     [--calibration none|station] [--seed N] [--image-rate-hz R] [--image-width W]
 //                     [--image-height H] [--json OUT] [--plots DIR] [--lola-dir DIR] [DDS flags]
 // --quick: 60 s, three robots. Prints the run's figures; --json writes them (OUT "-": stdout).
 // --plots DIR: DIR/paths.png, every robot's true path and its localization's estimates.
-// Not yet: --opponents walking, --calibration station (refused, exit 2), --record, the roles over
-// time in the picture.
+// --calibration station: before kick-off the station calibrates every robot in turn over DDS and
+// distributes the offsets (match_calibration.h). Not yet: --opponents walking (refused, exit 2),
+// --record, the roles over time in the picture.
 // Exit code: 0 done with no process crashed, 1 a process crashed, 2 bad usage, 130 interrupted.
 #include <filesystem>
 #include <fstream>
@@ -41,14 +42,12 @@ void resolve(SimMatchOptions& o, const CLI::App& cmd) {
   if (o.opponents == "walking")
     throw util::InputError("--opponents", "walking",
                            "walking opponents are not simulated yet (the match world has none or static)");
-  if (o.calibration == "station")
-    throw util::InputError("--calibration", "station",
-                           "the calibration station before the match is not part of sim-match yet: use none");
   if (o.quick) {
     if (cmd.count("--seconds") == 0) o.run.seconds = 60.0;
     if (cmd.count("--robots") == 0) o.run.robots = 3;
   }
   o.run.static_opponents = o.opponents == "static";
+  o.run.calibration_station = o.calibration == "station";
   o.run.loss_rate = o.loss_percent / 100.0;
   o.run.dds = o.dds.resolve();
 }
@@ -58,6 +57,11 @@ void print(const match_sim::MatchResult& r, std::ostream& out) {
       << " s wall (" << r.sim_s / std::max(r.wall_s, 1e-9) << " x real time; setup " << r.setup_wall_s
       << " s), missed cycles " << r.missed_cycles << ", crashed processes " << r.crashed.size() << " of "
       << r.processes << "\n";
+  if (!r.calibration.robots.empty()) {
+    out << "  calibration: " << r.calibration.robots_accepted << " of " << r.calibration.robots.size()
+        << " robots accepted in " << r.calibration.seconds << " s simulated (" << r.calibration_wall_s
+        << " s wall)\n";
+  }
   for (std::size_t k = 0; k < r.verdict.robots.size(); ++k) {
     const auto& v = r.verdict.robots[k];
     out << "  robot " << k + 1 << ": falls " << v.falls << ", walked " << v.distance_m << " m, poses "
@@ -114,8 +118,10 @@ void add_sim_match_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--loss", o->loss_percent, "team message loss per receiver, percent")
       ->check(CLI::Range(0.0, 100.0));
   cmd->add_option("--calibration", o->calibration,
-                  "none: the robots play uncalibrated (station: the calibration before the match, not yet; "
-                  "refused)")
+                  "none: the robots play with their hidden offsets uncorrected; station: before kick-off "
+                  "the station calibrates every robot in turn over DDS (a simulated robot with that "
+                  "robot's hidden offsets, the dense pose set) and distributes the accepted offsets to "
+                  "the team")
       ->check(CLI::IsMember({"none", "station"}));
   cmd->add_option("--seed", o->run.seed, "seed of the world, the channel and the robots' filters");
   cmd->add_option("--image-rate-hz", o->run.image_rate_hz, "camera images per camera per simulated second")
