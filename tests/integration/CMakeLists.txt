@@ -86,10 +86,12 @@ naoloop_test(game_controller_integration_tests
   LABELS integration team)
 add_dependencies(game_controller_integration_tests naoloop)
 
-# naoloop sim-match: two robots, each with its own real processes, for a short bounded match.
+# naoloop sim-match: two robots, each with its own real processes, for a short bounded match; one
+# robot calibrated by the station before kick-off.
 naoloop_test(sim_match_integration_tests
   SOURCES sim_match_integration_test.cpp
   LIBS nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(sim_match_integration_tests naoloop naoloop-sensing naoloop-field-features naoloop-localization
-                 naoloop-team naoloop-stability naoloop-behaviour)
+                 naoloop-team naoloop-stability naoloop-behaviour naoloop-marker-detection
+                 naoloop-calibration-solver)

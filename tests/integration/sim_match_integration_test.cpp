@@ -1,6 +1,8 @@
 // naoloop sim-match with every robot's real processes (a short, bounded match): the JSON has every
 // key, no process crashed, every robot's localization published poses paired with the world's
-// truth, and the walk moved a robot. Deterministic checks only: nothing here is timed.
+// truth, and the walk moved a robot. With --calibration station: the station calibrated the robot
+// before kick-off and the match's own sensing took the station's offsets over DDS.
+// Deterministic checks only: nothing here is timed.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -13,6 +15,7 @@ namespace {
 
 const std::string kBin = NAOLOOP_BIN_DIR;
 constexpr int kDomain = 61;
+constexpr int kStationDomain = 70;
 
 TEST(SimMatch, TwoRobotsPlayTheirOwnSoftwareAndReportEveryFigure) {
   const auto dir = test::fresh_dir("sim-match");
@@ -31,6 +34,8 @@ TEST(SimMatch, TwoRobotsPlayTheirOwnSoftwareAndReportEveryFigure) {
   for (const char* key : {"valid_claims_rate", "view_sync_rate"}) EXPECT_TRUE(j["team"].contains(key)) << key;
   for (const char* key : {"mode", "seconds", "robots_accepted"})
     EXPECT_TRUE(j["calibration"].contains(key)) << key;
+  EXPECT_EQ(j["calibration"]["mode"], "none");
+  EXPECT_EQ(j["calibration"]["robots_accepted"], 0);
   for (const char* key : {"touches", "goals_for", "goals_against"})
     EXPECT_TRUE(j["ball"].contains(key)) << key;
   EXPECT_TRUE(j["crashed_processes"].empty()) << j["crashed_processes"].dump();
@@ -46,9 +51,43 @@ TEST(SimMatch, TwoRobotsPlayTheirOwnSoftwareAndReportEveryFigure) {
   EXPECT_GT(walked_m, 0.05) << j.dump(2);
 }
 
+// One robot: the station's session against the rig's robot with the world's robot's hidden
+// parameters, accepted; the judge's camera error well under the hidden offsets' range (2 deg); the
+// match's naoloop-sensing stored the station's offsets it was given on the offsets topic.
+TEST(SimMatch, TheStationCalibratesTheRobotBeforeKickOffAndTheRobotPlaysOnItsOffsets) {
+  const auto dir = test::fresh_dir("sim-match-station");
+  const std::string json = (dir / "match.json").string();
+  std::string output;
+  const int status = test::run({kBin + "/naoloop", "sim-match", "--robots", "1", "--seconds", "10", "--seed",
+                                "5", "--calibration", "station", "--domain", std::to_string(kStationDomain),
+                                "--lola-dir", (dir / "lola").string(), "--json", json},
+                               &output);
+  ASSERT_EQ(status, 0) << output;
+  const nlohmann::json j = test::read_json(json);
+  ASSERT_FALSE(j.is_null()) << output;
+  const auto& calibration = j["calibration"];
+  EXPECT_EQ(calibration["mode"], "station");
+  EXPECT_EQ(calibration["robots_accepted"], 1) << calibration.dump(2);
+  EXPECT_GT(calibration["seconds"].get<double>(), 0.0);
+  ASSERT_EQ(calibration["robots"].size(), 1u);
+  const auto& robot = calibration["robots"][0];
+  EXPECT_EQ(robot["id"], "nao-1");
+  EXPECT_TRUE(robot["accepted"].get<bool>()) << robot.dump(2);
+  EXPECT_EQ(robot["samples"], 18);  // the dense pose set
+  EXPECT_LT(robot["camera_error_deg"].get<double>(), 0.5) << robot.dump(2);
+  EXPECT_DOUBLE_EQ(robot["seconds"].get<double>(), calibration["seconds"].get<double>());
+  EXPECT_TRUE(j["crashed_processes"].empty()) << j["crashed_processes"].dump();
+  // The match's own sensing service applied the station's offsets (it stores what it applies).
+  const std::string stored = test::read_text(dir / "lola" / "nao-1" / "offsets.yaml");
+  EXPECT_NE(stored.find("station_id: sim-match-station"), std::string::npos) << stored;
+  EXPECT_NE(stored.find("version: 1"), std::string::npos) << stored;
+  ASSERT_EQ(j["robots"].size(), 1u);
+  EXPECT_GT(j["robots"][0]["poses_paired"].get<int>(), 0) << j["robots"][0].dump();
+}
+
 TEST(SimMatch, RefusesWhatItDoesNotSimulateYet) {
   std::string output;
-  EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--calibration", "station"}, &output), 2);
+  EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--calibration", "rig"}, &output), 2);
   EXPECT_NE(output.find("--calibration"), std::string::npos) << output;
   EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--opponents", "walking"}, &output), 2);
   EXPECT_NE(output.find("--opponents"), std::string::npos) << output;

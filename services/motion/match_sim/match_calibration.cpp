@@ -178,7 +178,9 @@ RobotCalibration MatchCalibrationStation::calibrate(dds::Participant& participan
   session.keep_images = false;
   session.station_dir = (fs::path(config_.work_dir) / "station").string();
   session.station_id = kStationId;
-  session.progress = [&r](const std::string& line) { std::cout << "  " << r.id << ": " << line << "\n"; };
+  session.progress = [&r](const std::string& line) {
+    std::cout << "  " << r.id << ": " << line << "\n" << std::flush;
+  };
   CycleSpan cycles(participant, r.id);
   RigRobot rig(bin_, r.id, dir, config_.dds);
   session.check = [this, &rig] {

@@ -17,5 +17,5 @@ add_dependencies(sim_world_cli_tests naoloop)
 # What the robots' cameras see of the world (field_render through each robot's hidden offsets).
 naoloop_test(match_world_cameras_tests
   SOURCES world_cameras_test.cpp
-  LIBS naoloop_match_world_cameras naoloop_util
+  LIBS naoloop_match_world_cameras naoloop_rig naoloop_util
   LABELS unit physics localization)

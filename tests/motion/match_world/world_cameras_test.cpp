@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "calibration/rig/template_robot.h"
 #include "match_world_test_support.h"
 
 namespace naoloop::match_world {
@@ -62,6 +63,28 @@ TEST(WorldCameras, EachRobotHasItsOwnHiddenCameraOffsets) {
   const double angle_rad = Eigen::AngleAxisd(a.transpose() * b).angle();
   EXPECT_GT(angle_rad, 0.1 * M_PI / 180.0);
   EXPECT_LT(angle_rad, 6.0 * M_PI / 180.0);
+}
+
+// What a calibration rig is given to be robot k: the rig's draw for seed + k, cameras only.
+TEST(WorldCameras, TheHiddenParametersOfARobotAreTheRigsCameraCorrectionsForItsSeed) {
+  constexpr std::uint64_t kSeed = 7;
+  for (int robot = 0; robot < 3; ++robot) {
+    const calibration::ParamVector drawn =
+        rig::draw_hidden_parameters(kSeed + static_cast<std::uint64_t>(robot));
+    const calibration::ParamVector hidden = hidden_parameters(kSeed, robot);
+    double camera_sum_rad = 0.0;
+    for (int p = 0; p < calibration::kNumParams; ++p) {
+      const auto i = static_cast<std::size_t>(p);
+      if (calibration::is_camera_param(p)) {
+        EXPECT_EQ(hidden[i], drawn[i]) << calibration::kParamNames[i];
+        camera_sum_rad += std::abs(hidden[i]);
+      } else {
+        EXPECT_EQ(hidden[i], 0.0)
+            << calibration::kParamNames[i];  // the physics NAO's joints and IMU read true
+      }
+    }
+    EXPECT_GT(camera_sum_rad, 0.0);
+  }
 }
 
 }  // namespace
