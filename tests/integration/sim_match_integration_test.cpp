@@ -52,8 +52,9 @@ TEST(SimMatch, TwoRobotsPlayTheirOwnSoftwareAndReportEveryFigure) {
 }
 
 // One robot: the station's session against the rig's robot with the world's robot's hidden
-// parameters, accepted; the judge's camera error well under the hidden offsets' range (2 deg); the
-// match's naoloop-sensing stored the station's offsets it was given on the offsets topic.
+// parameters, accepted; the judge's camera error (believed orientation against the true one; 0.03
+// to 0.1 deg measured) well under the hidden corrections' range (2 deg); the match's naoloop-sensing
+// stored the offsets it was given on the offsets topic, the station's.
 TEST(SimMatch, TheStationCalibratesTheRobotBeforeKickOffAndTheRobotPlaysOnItsOffsets) {
   const auto dir = test::fresh_dir("sim-match-station");
   const std::string json = (dir / "match.json").string();
@@ -74,7 +75,7 @@ TEST(SimMatch, TheStationCalibratesTheRobotBeforeKickOffAndTheRobotPlaysOnItsOff
   EXPECT_EQ(robot["id"], "nao-1");
   EXPECT_TRUE(robot["accepted"].get<bool>()) << robot.dump(2);
   EXPECT_EQ(robot["samples"], 18);  // the dense pose set
-  EXPECT_LT(robot["camera_error_deg"].get<double>(), 0.5) << robot.dump(2);
+  EXPECT_LT(robot["camera_error_deg"].get<double>(), 0.3) << robot.dump(2);
   EXPECT_DOUBLE_EQ(robot["seconds"].get<double>(), calibration["seconds"].get<double>());
   EXPECT_TRUE(j["crashed_processes"].empty()) << j["crashed_processes"].dump();
   // The match's own sensing service applied the station's offsets (it stores what it applies).

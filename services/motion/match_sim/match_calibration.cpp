@@ -17,6 +17,7 @@
 #include "motion/match_sim/world_image_publisher.h"
 #include "motion/match_world/world_cameras.h"
 #include "platform/dds/messages.h"
+#include "platform/kinematics/nao_model.h"
 #include "platform/launch/executable_dir.h"
 #include "platform/util/child_watch.h"
 #include "platform/util/config_dir.h"
@@ -109,15 +110,32 @@ class RigRobot {
   util::ChildWatch watch_;
 };
 
-// The judge's comparison: the largest error of the six camera corrections, degrees.
+// The judge's comparison, per camera: the angle between the orientation in the torso the robot's
+// software believes (the estimated head offsets on true encoders, the estimated correction) and the
+// true one (the hidden correction), head at zero; the larger of the two cameras, degrees. Each
+// parameter alone is less certain (a camera's pitch trades against HeadPitch's offset).
 double camera_error_deg(const msg::CalibrationOffsets& result, const calibration::ParamVector& hidden) {
-  double worst = 0.0;
-  for (std::size_t i = 0; i < 3; ++i) {
-    worst = std::max(worst, std::abs(result.camera_top_rpy_rad()[i] - hidden[calibration::kTopCameraX + i]));
-    worst = std::max(worst,
-                     std::abs(result.camera_bottom_rpy_rad()[i] - hidden[calibration::kBottomCameraX + i]));
+  calibration::ParamVector estimate{};
+  for (const auto& p : result.parameters()) {
+    if (const auto index = calibration::param_from_name(p.name())) {
+      estimate[static_cast<std::size_t>(*index)] = p.value_rad();
+    }
   }
-  return worst * 180.0 / M_PI;
+  static const kinematics::NaoModel nao = kinematics::NaoModel::load_default();
+  const double head_true_rad[2] = {0.0, 0.0};
+  const double head_believed_rad[2] = {estimate[calibration::kHeadYaw], estimate[calibration::kHeadPitch]};
+  double worst_rad = 0.0;
+  for (const kinematics::CameraId camera : {kinematics::CameraId::kTop, kinematics::CameraId::kBottom}) {
+    const Eigen::Matrix3d believed =
+        nao.optical_in_torso(camera, head_believed_rad,
+                             calibration::camera_correction(estimate.data(), camera))
+            .rotation;
+    const Eigen::Matrix3d truth =
+        nao.optical_in_torso(camera, head_true_rad, calibration::camera_correction(hidden.data(), camera))
+            .rotation;
+    worst_rad = std::max(worst_rad, Eigen::AngleAxisd(truth.transpose() * believed).angle());
+  }
+  return worst_rad * 180.0 / M_PI;
 }
 
 std::vector<pose_planning::PlannedPose> dense_plan() {

@@ -16,8 +16,9 @@
 // one per 10 ms cycle), from the first one the station hears to the last one heard when the session
 // has ended (the robot runs on the new offsets, or the rejection); summed over the robots. The
 // robots' start-up (process start, DDS discovery) is not in it.
-// The judge's part, after each session: the largest error of the six camera corrections estimated
-// against the world's hidden ones. The station never reads them.
+// The judge's part, after each session: how far each camera's orientation in the torso, as the
+// robot's software believes it with the station's offsets (head offsets and camera correction),
+// is from the true one (match_calibration.cpp). The station never reads the hidden parameters.
 // Every wait is bounded (the session's timeouts); every process is stopped (SIGINT, then SIGKILL).
 #pragma once
 
@@ -49,7 +50,7 @@ struct RobotCalibration {
   int samples = 0;
   int retaken = 0;
   double rms_reprojection_px = 0.0;
-  double camera_error_deg = 0.0;  // the judge's: largest |estimate - hidden| of the camera corrections
+  double camera_error_deg = 0.0;  // the judge's: the worse camera's believed orientation against the truth
 };
 
 struct MatchCalibrationResult {
