@@ -194,6 +194,7 @@ RobotCalibration MatchCalibrationStation::calibrate(dds::Participant& participan
   session.poses = dense_plan();
   session.apply = true;
   session.keep_images = false;
+  session.approach_rad = config_.approach_rad;
   session.station_dir = (fs::path(config_.work_dir) / "station").string();
   session.station_id = kStationId;
   session.progress = [&r](const std::string& line) {

@@ -22,6 +22,7 @@
 // Every wait is bounded (the session's timeouts); every process is stopped (SIGINT, then SIGKILL).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -39,6 +40,9 @@ struct MatchCalibrationConfig {
   int robots = 5;
   std::uint64_t seed = 1;  // the world's: robot k's hidden parameters
   std::string work_dir;    // the station's archive and sessions, the rig robots' files (emptied first)
+  // Every leg and head joint reaches each pose from this far below (the session's approach_rad:
+  // the gears' backlash on a known side); 0 moves straight there.
+  double approach_rad = 2.0 * M_PI / 180.0;
   launch::ChildDds dds;
 };
 

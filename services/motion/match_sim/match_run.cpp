@@ -84,7 +84,8 @@ std::unique_ptr<MatchCalibrationStation> calibrate_before_kick_off(const MatchOp
                                                                    MatchResult& r) {
   if (!o.calibration_station) return nullptr;
   const auto start = Clock::now();
-  MatchCalibrationConfig config{o.robots, o.seed, lola_dir + "/calibration", launch::ChildDds{}};
+  MatchCalibrationConfig config{o.robots, o.seed, lola_dir + "/calibration", o.calibration_approach_rad,
+                                launch::ChildDds{}};
   config.dds.domain_id = o.dds.domain_id;
   config.dds.profile = o.dds.profile;
   auto station = std::make_unique<MatchCalibrationStation>(config);

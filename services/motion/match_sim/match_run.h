@@ -15,6 +15,7 @@
 // Every wait is bounded; `stop` ends the run after the current cycle.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -37,6 +38,7 @@ struct MatchOptions {
   // Before kick-off the station calibrates every robot and distributes the offsets over DDS
   // (match_calibration.h); false: the robots play with their hidden offsets uncorrected.
   bool calibration_station = false;
+  double calibration_approach_rad = 2.0 * M_PI / 180.0;  // MatchCalibrationConfig::approach_rad
   double image_rate_hz = 5.0;
   int image_width_px = 320;
   int image_height_px = 240;

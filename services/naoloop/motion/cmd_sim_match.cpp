@@ -2,7 +2,8 @@
 // (services/motion/match_sim/match_run.h).
 //
 //   naoloop sim-match [--quick] [--seconds S] [--robots N] [--opponents none|static] [--loss P]
-//                     [--calibration none|station] [--seed N] [--image-rate-hz R] [--image-width W]
+//                     [--calibration none|station] [--calibration-approach-deg A] [--seed N]
+//                     [--image-rate-hz R] [--image-width W]
 //                     [--image-height H] [--json OUT] [--plots DIR] [--lola-dir DIR] [DDS flags]
 // --quick: 60 s, three robots. Prints the run's figures; --json writes them (OUT "-": stdout).
 // --plots DIR: DIR/paths.png, every robot's true path and its localization's estimates.
@@ -10,6 +11,7 @@
 // distributes the offsets (match_calibration.h). Not yet: --opponents walking (refused, exit 2),
 // --record, the roles over time in the picture.
 // Exit code: 0 done with no process crashed, 1 a process crashed, 2 bad usage, 130 interrupted.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -33,6 +35,7 @@ struct SimMatchOptions {
   std::string opponents = "none";
   std::string calibration = "none";
   double loss_percent = 0.0;
+  double calibration_approach_deg = 2.0;
   std::string json_out;
   std::string plots_dir;
   dds::DdsFlags dds;
@@ -48,6 +51,7 @@ void resolve(SimMatchOptions& o, const CLI::App& cmd) {
   }
   o.run.static_opponents = o.opponents == "static";
   o.run.calibration_station = o.calibration == "station";
+  o.run.calibration_approach_rad = o.calibration_approach_deg * M_PI / 180.0;
   o.run.loss_rate = o.loss_percent / 100.0;
   o.run.dds = o.dds.resolve();
 }
@@ -123,6 +127,10 @@ void add_sim_match_command(CLI::App& app, int& exit_code) {
                   "robot's hidden offsets, the dense pose set) and distributes the accepted offsets to "
                   "the team")
       ->check(CLI::IsMember({"none", "station"}));
+  cmd->add_option("--calibration-approach-deg", o->calibration_approach_deg,
+                  "station: every leg and head joint reaches each pose from this far below, as naoloop "
+                  "calibrate does (2); 0 moves straight to it (the world's robots have no gear backlash)")
+      ->check(CLI::Range(0.0, 5.0));
   cmd->add_option("--seed", o->run.seed, "seed of the world, the channel and the robots' filters");
   cmd->add_option("--image-rate-hz", o->run.image_rate_hz, "camera images per camera per simulated second")
       ->check(CLI::Range(0.5, 30.0));
