@@ -93,6 +93,8 @@ TEST(SimMatch, RefusesWhatItDoesNotSimulateYet) {
   EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--opponents", "walking"}, &output), 2);
   EXPECT_NE(output.find("--opponents"), std::string::npos) << output;
   EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--robots", "9"}, &output), 2);
+  EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--calibration-approach-deg", "0"}, &output), 2);
+  EXPECT_NE(output.find("--calibration station"), std::string::npos) << output;
 }
 
 }  // namespace

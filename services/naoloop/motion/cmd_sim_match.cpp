@@ -45,6 +45,8 @@ void resolve(SimMatchOptions& o, const CLI::App& cmd) {
   if (o.opponents == "walking")
     throw util::InputError("--opponents", "walking",
                            "walking opponents are not simulated yet (the match world has none or static)");
+  if (cmd.count("--calibration-approach-deg") > 0 && o.calibration != "station")
+    throw util::InputError("--calibration-approach-deg", "", "only with --calibration station");
   if (o.quick) {
     if (cmd.count("--seconds") == 0) o.run.seconds = 60.0;
     if (cmd.count("--robots") == 0) o.run.robots = 3;
