@@ -53,7 +53,7 @@ TEST(SimMatch, TwoRobotsPlayTheirOwnSoftwareAndReportEveryFigure) {
 
 // One robot: the station's session against the rig's robot with the world's robot's hidden
 // parameters, accepted; the judge's camera error (believed orientation against the true one; 0.03
-// to 0.1 deg measured) well under the hidden corrections' range (2 deg); the match's naoloop-sensing
+// to 0.12 deg measured) well under the hidden corrections' range (2 deg); the match's naoloop-sensing
 // stored the offsets it was given on the offsets topic, the station's.
 TEST(SimMatch, TheStationCalibratesTheRobotBeforeKickOffAndTheRobotPlaysOnItsOffsets) {
   const auto dir = test::fresh_dir("sim-match-station");
