@@ -146,13 +146,9 @@ void ChunkPipeline::compress_and_write(ZstdChunkCompressor* compressor, ChunkJob
 }
 
 void ChunkPipeline::compress(ZstdChunkCompressor& compressor, ChunkJob& job) const {
-  job.crc = mcap::crc32(0, job.records.data(), job.records.size());
   job.compressed_size = 0;
-  job.compressed_crc = 0;
   if (zstd_level_ == 0) return;
   job.compressed_size = compressor.compress(job.records.data(), job.records.size(), job.compressed);
-  job.compressed_crc =
-      mcap::crc32(0, job.compressed.data(), job.compressed_size);  // for the data section's CRC
 }
 
 // Called with the lock held. One thread at a time writes; it keeps going while the oldest pending

@@ -1,7 +1,8 @@
 // Compresses MCAP chunks on worker threads and hands them back in the order they were submitted.
 //
-// The thread that fills chunks (the MCAP writer's caller) only copies records; each finished chunk
-// is submitted, a worker computes its CRC and compresses it (zstd, one context per worker), and the
+// The thread that fills chunks (the MCAP writer's caller) only copies records (and computes their
+// CRC as it copies them); each finished chunk is submitted, a worker compresses it (zstd, one
+// context per worker), and the
 // chunks are written, one at a time and strictly in submission order, by a writer thread of the
 // pipeline's own, so no compressing thread waits while a write blocks (the kernel may hold a write
 // while it writes the file back or commits its journal). At most `max_in_flight` chunks wait at once, so a
@@ -35,18 +36,16 @@ namespace naoloop::recording {
 struct ChunkJob {
   // Filled by the submitter.
   ChunkBytes records;                                            // the chunk's uncompressed records
+  std::uint32_t crc = 0;                                         // CRC-32 of `records`
   std::map<std::uint16_t, std::vector<mcap::IndexEntry>> index;  // per channel: (log time, offset)
   std::uint64_t start_time_ns = 0;
   std::uint64_t end_time_ns = 0;
   // Filled by the pipeline before the write callback sees the job.
-  std::uint32_t crc = 0;             // CRC-32 of `records`
-  ChunkBytes compressed;             // the zstd frame in its first compressed_size bytes (the
-  std::size_t compressed_size = 0;   // buffer keeps its size across chunks: no zeroing each time)
-  std::uint32_t compressed_crc = 0;  // CRC-32 of the zstd frame (0 when the level is 0)
+  ChunkBytes compressed;            // the zstd frame in its first compressed_size bytes (the
+  std::size_t compressed_size = 0;  // buffer keeps its size across chunks: no zeroing each time)
 
   const std::uint8_t* stored() const { return compressed_size ? compressed.data() : records.data(); }
   std::size_t stored_size() const { return compressed_size ? compressed_size : records.size(); }
-  std::uint32_t stored_crc() const { return compressed_size ? compressed_crc : crc; }
   bool done = false;
   bool failed = false;
 };

@@ -136,8 +136,13 @@ void FileSink::write_pieces(std::initializer_list<Piece> pieces) {
   std::size_t at = lead;
   for (const auto& piece : pieces) {
     if (piece.size == 0) continue;
-    std::memcpy(staging_.data() + at, piece.data, piece.size);
-    crc_ = crc32_combine(crc_, piece.has_crc ? piece.crc : crc32(0, piece.data, piece.size), piece.size);
+    std::uint32_t crc = piece.crc;
+    if (piece.has_crc) {
+      std::memcpy(staging_.data() + at, piece.data, piece.size);
+    } else {
+      crc = copy_with_crc32(staging_.data() + at, piece.data, piece.size, 0);  // one pass over the piece
+    }
+    crc_ = crc32_combine(crc_, crc, piece.size);
     at += piece.size;
   }
   const std::uint64_t block_start = offset_ - lead;

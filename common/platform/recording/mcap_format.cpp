@@ -139,8 +139,9 @@ void append_channel(Bytes& out, const Channel& channel) {
   b.end(start);
 }
 
-void append_message(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
-                    std::uint64_t publish_time, const std::uint8_t* data, std::size_t size) {
+std::uint32_t append_message(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t sequence,
+                             std::uint64_t log_time, std::uint64_t publish_time, const std::uint8_t* data,
+                             std::size_t size, std::uint32_t crc) {
   constexpr std::size_t kHead = 1 + 8 + 2 + 4 + 8 + 8;  // opcode, length, channel, sequence, 2 times
   std::uint8_t head[kHead];
   const auto put = [&head](std::size_t at, std::uint64_t v, int bytes) {
@@ -154,8 +155,8 @@ void append_message(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t seq
   put(23, publish_time, 8);
   const std::size_t at = out.size();
   out.resize(at + kHead + size);  // not zeroed (ChunkAllocator): both parts are copied in
-  std::memcpy(out.data() + at, head, kHead);
-  if (size > 0) std::memcpy(out.data() + at + kHead, data, size);
+  crc = copy_with_crc32(out.data() + at, head, kHead, crc);
+  return copy_with_crc32(out.data() + at + kHead, data, size, crc);
 }
 
 void append_message_index(Bytes& out, std::uint16_t channel_id, const std::vector<IndexEntry>& entries) {
@@ -332,6 +333,18 @@ std::uint32_t crc32(std::uint32_t crc, const void* data, std::size_t size) {
   // ISA-L's reflected CRC-32 is zlib's (the same init and final inversion), folded 512 bits at a time
   // where the processor has VPCLMULQDQ: about 3.5x libdeflate's on the development machine.
   return ::crc32_gzip_refl(crc, static_cast<const unsigned char*>(data), size);
+}
+
+std::uint32_t copy_with_crc32(std::uint8_t* dst, const void* src, std::size_t size, std::uint32_t crc) {
+  constexpr std::size_t kBlock = 64 << 10;  // well inside the first two cache levels
+  const auto* from = static_cast<const std::uint8_t*>(src);
+  for (std::size_t done = 0; done < size;) {
+    const std::size_t n = std::min(kBlock, size - done);
+    std::memcpy(dst + done, from + done, n);
+    crc = crc32(crc, dst + done, n);
+    done += n;
+  }
+  return crc;
 }
 
 std::uint32_t crc32_combine(std::uint32_t crc_a, std::uint32_t crc_b, std::size_t size_b) {

@@ -69,8 +69,11 @@ class ByteReader {
 void append_header(Bytes& out, const Header& header);
 void append_schema(Bytes& out, const Schema& schema);
 void append_channel(Bytes& out, const Channel& channel);
-void append_message(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time,
-                    std::uint64_t publish_time, const std::uint8_t* data, std::size_t size);
+// Appends a Message record to a chunk's records and returns `crc` (the CRC-32 of the records before
+// it) continued over it, computed as it is copied in, while it is in the cache.
+std::uint32_t append_message(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t sequence,
+                             std::uint64_t log_time, std::uint64_t publish_time, const std::uint8_t* data,
+                             std::size_t size, std::uint32_t crc);
 void append_message_index(Bytes& out, std::uint16_t channel_id, const std::vector<IndexEntry>& entries);
 
 Header parse_header(ByteReader content);
@@ -96,6 +99,9 @@ Bytes decompress_chunk(const ChunkHeader& chunk);
 
 // zlib's CRC-32 (the one MCAP uses), continuing from `crc` (0 to start).
 std::uint32_t crc32(std::uint32_t crc, const void* data, std::size_t size);
+// Copies `size` bytes to `dst` and returns `crc` continued over them, block by block, so that the
+// CRC reads what the copy just wrote from the cache instead of the whole range again from memory.
+std::uint32_t copy_with_crc32(std::uint8_t* dst, const void* src, std::size_t size, std::uint32_t crc);
 // The CRC-32 of A followed by B, from the CRCs of each and B's length.
 std::uint32_t crc32_combine(std::uint32_t crc_a, std::uint32_t crc_b, std::size_t size_b);
 

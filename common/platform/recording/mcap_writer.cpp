@@ -105,7 +105,8 @@ void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::ui
     chunk_end_time_ = std::max(chunk_end_time_, log_time_ns);
   }
   chunk_index_[channel_id].emplace_back(log_time_ns, chunk_.size());
-  mcap::append_message(chunk_, channel_id, sequence, log_time_ns, publish_time_ns, data, size);
+  chunk_crc_ = mcap::append_message(chunk_, channel_id, sequence, log_time_ns, publish_time_ns, data, size,
+                                    chunk_crc_);
 
   auto& stats = state_.statistics;
   if (stats.message_count == 0) {
@@ -140,6 +141,8 @@ void McapWriter::flush_if_older(std::uint64_t now_ns) {
 void McapWriter::write_chunk() {
   std::unique_ptr<ChunkJob> job = pipeline_->take_empty();
   job->records.swap(chunk_);  // the recycled job's buffer keeps its capacity for the next chunk
+  job->crc = chunk_crc_;
+  chunk_crc_ = 0;
   job->index.swap(chunk_index_);
   job->start_time_ns = chunk_start_time_;
   job->end_time_ns = chunk_end_time_;
@@ -185,9 +188,10 @@ void McapWriter::write_compressed_chunk(const ChunkJob& job) {
   index.message_index_length = indexes.size();
   // The chunk and its indexes in one go (with direct I/O gathered in the sink's staging buffer; else
   // as three writes, which leave at worst a torn chunk at the end of a killed file: recovery drops it).
-  // The records' CRC comes from the worker.
+  // Uncompressed records come with their CRC (the caller's thread computed it as it copied them in);
+  // the sink computes a zstd frame's as it gathers it.
   sink_->write_pieces({{head.data(), head.size(), false, 0},
-                       {records, records_size, true, job.stored_crc()},
+                       {records, records_size, job.compressed_size == 0, job.crc},
                        {indexes.data(), indexes.size(), false, 0}});
   sink_->start_writeback();
 

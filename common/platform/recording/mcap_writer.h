@@ -91,6 +91,7 @@ class McapWriter {
   mcap::SummaryState state_;
   // The open chunk: its uncompressed records and, per channel, (log_time, offset) of each message.
   ChunkBytes chunk_;
+  std::uint32_t chunk_crc_ = 0;  // CRC-32 of chunk_ so far
   std::map<std::uint16_t, std::vector<mcap::IndexEntry>> chunk_index_;
   std::uint64_t chunk_start_time_ = 0;
   std::uint64_t chunk_end_time_ = 0;
