@@ -43,7 +43,8 @@ class FileSink {
   // The same, for bytes whose CRC-32 the caller already has (computed on another thread).
   void write(const void* data, std::size_t size, std::uint32_t crc_of_data);
 
-  // Bytes to write one after the other; `crc` is theirs when `has_crc` (else the sink computes it).
+  // Bytes to write one after the other; `crc` is theirs when `has_crc` (else the sink computes it,
+  // with direct I/O as it gathers them).
   struct Piece {
     const void* data;
     std::size_t size;

@@ -10,7 +10,8 @@
 // background, so close()'s fsync has only the last chunks left to wait for.
 //
 // Chunks are compressed on `compression_threads` worker threads (chunk_pipeline.h) and written in
-// order as soon as each is compressed; the caller's thread only copies records into the open chunk.
+// order as soon as each is compressed; the caller's thread only copies records into the open chunk
+// (computing the chunk's CRC as it copies).
 // Not thread-safe: one thread calls the writer (the recorder queues messages to its writer thread).
 #pragma once
 
