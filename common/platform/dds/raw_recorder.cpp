@@ -300,15 +300,19 @@ void Recorder::write_item(Item& item) {
     state.channel_id =
         mcap.add_channel(schema->second, std::string(state.spec.name), "cdr", std::move(metadata));
   }
-  mcap.write(state.channel_id, item.sequence, item.log_time_ns, item.publish_time_ns, item.payload.cdr.data(),
-             item.payload.cdr.size());
-  if (impl_->native) {
-    impl_->native->write(state.spec.name, item.payload.cdr.data(), item.payload.cdr.size(), item.log_time_ns,
+  const std::size_t size = item.payload.cdr.size();
+  if (impl_->native) {  // the native channels read the payload after it is written: copied
+    mcap.write(state.channel_id, item.sequence, item.log_time_ns, item.publish_time_ns,
+               item.payload.cdr.data(), size);
+    impl_->native->write(state.spec.name, item.payload.cdr.data(), size, item.log_time_ns,
                          item.publish_time_ns);
+  } else {  // handed over: a compression worker copies it into its chunk
+    mcap.write(state.channel_id, item.sequence, item.log_time_ns, item.publish_time_ns,
+               std::move(item.payload.cdr));
   }
   ++state.written;
   ++messages_written_;
-  payload_bytes_written_ += item.payload.cdr.size();
+  payload_bytes_written_ += size;
   file_bytes_ = mcap.size_estimate();
 }
 

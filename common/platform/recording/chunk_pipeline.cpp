@@ -145,7 +145,28 @@ void ChunkPipeline::compress_and_write(ZstdChunkCompressor* compressor, ChunkJob
   }
 }
 
+namespace {
+
+// Copies the moved payloads into their places in the records and returns the records' CRC-32,
+// computed in one pass in file order (each payload as it is copied in, from the cache).
+std::uint32_t place_moved_payloads(ChunkJob& job) {
+  std::uint32_t crc = 0;
+  std::size_t done = 0;
+  for (const auto& payload : job.moved) {
+    crc = mcap::crc32(crc, job.records.data() + done, payload.offset - done);
+    crc = mcap::copy_with_crc32(job.records.data() + payload.offset, payload.bytes.data(),
+                                payload.bytes.size(), crc);
+    done = payload.offset + payload.bytes.size();
+  }
+  crc = mcap::crc32(crc, job.records.data() + done, job.records.size() - done);
+  job.moved.clear();  // the payloads' memory goes back now, not when the chunk is written
+  return crc;
+}
+
+}  // namespace
+
 void ChunkPipeline::compress(ZstdChunkCompressor& compressor, ChunkJob& job) const {
+  if (!job.moved.empty()) job.crc = place_moved_payloads(job);
   job.compressed_size = 0;
   if (zstd_level_ == 0) return;
   job.compressed_size = compressor.compress(job.records.data(), job.records.size(), job.compressed);
@@ -175,6 +196,7 @@ void ChunkPipeline::write_done_in_order(std::unique_lock<std::mutex>& lock) {
     in_order_.pop_front();
     pending_bytes_ -= job->records.size();
     job->records.clear();
+    job->moved.clear();
     job->index.clear();
     free_.push_back(std::move(job));
     progress_.notify_all();

@@ -33,10 +33,18 @@
 
 namespace naoloop::recording {
 
+// A payload the caller gave up (McapWriter::write with a vector): the pipeline copies it into the
+// chunk's records at `offset` before compressing them, on a worker instead of the caller's thread.
+struct MovedPayload {
+  std::size_t offset;
+  std::vector<std::uint8_t> bytes;
+};
+
 struct ChunkJob {
   // Filled by the submitter.
-  ChunkBytes records;                                            // the chunk's uncompressed records
-  std::uint32_t crc = 0;                                         // CRC-32 of `records`
+  ChunkBytes records;               // the chunk's uncompressed records (without the moved payloads)
+  std::vector<MovedPayload> moved;  // in offset order; the pipeline empties it
+  std::uint32_t crc = 0;            // CRC-32 of `records` (with `moved`: computed by the pipeline)
   std::map<std::uint16_t, std::vector<mcap::IndexEntry>> index;  // per channel: (log time, offset)
   std::uint64_t start_time_ns = 0;
   std::uint64_t end_time_ns = 0;

@@ -139,9 +139,8 @@ void append_channel(Bytes& out, const Channel& channel) {
   b.end(start);
 }
 
-std::uint32_t append_message(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t sequence,
-                             std::uint64_t log_time, std::uint64_t publish_time, const std::uint8_t* data,
-                             std::size_t size, std::uint32_t crc) {
+std::size_t append_message_head(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t sequence,
+                                std::uint64_t log_time, std::uint64_t publish_time, std::size_t size) {
   constexpr std::size_t kHead = 1 + 8 + 2 + 4 + 8 + 8;  // opcode, length, channel, sequence, 2 times
   std::uint8_t head[kHead];
   const auto put = [&head](std::size_t at, std::uint64_t v, int bytes) {
@@ -154,9 +153,18 @@ std::uint32_t append_message(ChunkBytes& out, std::uint16_t channel_id, std::uin
   put(15, log_time, 8);
   put(23, publish_time, 8);
   const std::size_t at = out.size();
-  out.resize(at + kHead + size);  // not zeroed (ChunkAllocator): both parts are copied in
-  crc = copy_with_crc32(out.data() + at, head, kHead, crc);
-  return copy_with_crc32(out.data() + at + kHead, data, size, crc);
+  out.resize(at + kHead + size);  // not zeroed (ChunkAllocator): the head now, the data by the caller
+  std::memcpy(out.data() + at, head, kHead);
+  return at + kHead;
+}
+
+std::uint32_t append_message(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t sequence,
+                             std::uint64_t log_time, std::uint64_t publish_time, const std::uint8_t* data,
+                             std::size_t size, std::uint32_t crc) {
+  const std::size_t head_at = out.size();
+  const std::size_t data_at = append_message_head(out, channel_id, sequence, log_time, publish_time, size);
+  crc = crc32(crc, out.data() + head_at, data_at - head_at);
+  return copy_with_crc32(out.data() + data_at, data, size, crc);
 }
 
 void append_message_index(Bytes& out, std::uint16_t channel_id, const std::vector<IndexEntry>& entries) {

@@ -74,6 +74,10 @@ void append_channel(Bytes& out, const Channel& channel);
 std::uint32_t append_message(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t sequence,
                              std::uint64_t log_time, std::uint64_t publish_time, const std::uint8_t* data,
                              std::size_t size, std::uint32_t crc);
+// Appends a Message record's fields before its data and room for `size` bytes of data (not
+// written: the caller copies them in later); returns the data's offset in `out`.
+std::size_t append_message_head(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t sequence,
+                                std::uint64_t log_time, std::uint64_t publish_time, std::size_t size);
 void append_message_index(Bytes& out, std::uint16_t channel_id, const std::vector<IndexEntry>& entries);
 
 Header parse_header(ByteReader content);

@@ -91,8 +91,7 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, std::string topic
   return id;
 }
 
-void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
-                       std::uint64_t publish_time_ns, const std::uint8_t* data, std::size_t size) {
+void McapWriter::count_message(std::uint16_t channel_id, std::uint64_t log_time_ns, std::size_t size) {
   if (closed_) throw McapError("write on a closed MCAP writer");
   auto count = state_.statistics.channel_message_counts.find(channel_id);
   if (count == state_.statistics.channel_message_counts.end()) {
@@ -105,8 +104,6 @@ void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::ui
     chunk_end_time_ = std::max(chunk_end_time_, log_time_ns);
   }
   chunk_index_[channel_id].emplace_back(log_time_ns, chunk_.size());
-  chunk_crc_ = mcap::append_message(chunk_, channel_id, sequence, log_time_ns, publish_time_ns, data, size,
-                                    chunk_crc_);
 
   auto& stats = state_.statistics;
   if (stats.message_count == 0) {
@@ -118,7 +115,26 @@ void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::ui
   ++stats.message_count;
   ++count->second;
   payload_bytes_ += size;
+}
 
+void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
+                       std::uint64_t publish_time_ns, const std::uint8_t* data, std::size_t size) {
+  count_message(channel_id, log_time_ns, size);
+  chunk_crc_ = mcap::append_message(chunk_, channel_id, sequence, log_time_ns, publish_time_ns, data, size,
+                                    chunk_crc_);
+  write_chunk_if_full();
+}
+
+void McapWriter::write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
+                       std::uint64_t publish_time_ns, std::vector<std::uint8_t>&& payload) {
+  count_message(channel_id, log_time_ns, payload.size());
+  const std::size_t at =
+      mcap::append_message_head(chunk_, channel_id, sequence, log_time_ns, publish_time_ns, payload.size());
+  moved_.push_back({at, std::move(payload)});
+  write_chunk_if_full();
+}
+
+void McapWriter::write_chunk_if_full() {
   if (chunk_.size() >= options_.chunk_size_bytes ||
       chunk_end_time_ - chunk_start_time_ >= options_.chunk_span_ns) {
     write_chunk();
@@ -141,7 +157,9 @@ void McapWriter::flush_if_older(std::uint64_t now_ns) {
 void McapWriter::write_chunk() {
   std::unique_ptr<ChunkJob> job = pipeline_->take_empty();
   job->records.swap(chunk_);  // the recycled job's buffer keeps its capacity for the next chunk
-  job->crc = chunk_crc_;
+  job->crc = chunk_crc_;      // replaced by the pipeline's if payloads were moved in
+  job->moved.swap(moved_);
+  moved_.clear();
   chunk_crc_ = 0;
   job->index.swap(chunk_index_);
   job->start_time_ns = chunk_start_time_;

@@ -63,6 +63,10 @@ class McapWriter {
   // Appends one message to the open chunk; closes the chunk when it is full or spans too long.
   void write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
              std::uint64_t publish_time_ns, const std::uint8_t* data, std::size_t size);
+  // The same for a payload the caller gives up: it is not copied on the caller's thread but by a
+  // compression worker, just before it compresses the chunk (the file is the same byte for byte).
+  void write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
+             std::uint64_t publish_time_ns, std::vector<std::uint8_t>&& payload);
 
   // Writes the open chunk (if it has messages) to the file now, and waits for every chunk before it.
   void flush();
@@ -82,6 +86,9 @@ class McapWriter {
   bool closed() const { return closed_; }
 
  private:
+  // Checks the channel and counts a message of `size` bytes whose record starts at chunk_.size().
+  void count_message(std::uint16_t channel_id, std::uint64_t log_time_ns, std::size_t size);
+  void write_chunk_if_full();
   void write_chunk();                                // hands the open chunk to the pipeline
   void write_compressed_chunk(const ChunkJob& job);  // the pipeline's in-order write
 
@@ -92,7 +99,8 @@ class McapWriter {
   mcap::SummaryState state_;
   // The open chunk: its uncompressed records and, per channel, (log_time, offset) of each message.
   ChunkBytes chunk_;
-  std::uint32_t chunk_crc_ = 0;  // CRC-32 of chunk_ so far
+  std::uint32_t chunk_crc_ = 0;      // CRC-32 of chunk_ so far (while moved_ is empty)
+  std::vector<MovedPayload> moved_;  // payloads moved in, for their places in chunk_
   std::map<std::uint16_t, std::vector<mcap::IndexEntry>> chunk_index_;
   std::uint64_t chunk_start_time_ = 0;
   std::uint64_t chunk_end_time_ = 0;

@@ -670,6 +670,60 @@ TEST(McapWriter, ChunksCompressedOnWorkerThreadsMakeTheSameFileAsOneThread) {
   EXPECT_EQ(read_bytes(pipelined_path), read_bytes(inline_path));
 }
 
+// Payloads handed over (write with a vector, copied into the chunk by a compression worker) make
+// the same file byte for byte as payloads copied in by the caller, mixed with copied ones, with
+// chunks compressed on workers, on the caller's thread, or stored uncompressed.
+TEST(McapWriter, HandedOverPayloadsMakeTheSameFileAsCopiedOnes) {
+  ScratchDir dir("moved");
+  std::mt19937 random(9);
+  std::vector<std::vector<std::uint8_t>> payloads;
+  for (int i = 0; i < 300; ++i) {
+    std::vector<std::uint8_t> bytes(i % 5 == 0 ? 20'000 + static_cast<std::size_t>(i) * 7 : i % 40);
+    for (auto& b : bytes) b = static_cast<std::uint8_t>(random() % 64);
+    payloads.push_back(std::move(bytes));
+  }
+  for (const int level : {1, 0}) {
+    for (const int threads : {0, 2}) {
+      std::vector<std::vector<std::uint8_t>> files;
+      for (const bool hand_over : {false, true}) {
+        McapWriterOptions options;
+        options.zstd_level = level;
+        options.compression_threads = threads;
+        options.chunk_size_bytes = 64 << 10;  // about twenty chunks
+        const std::string path = dir.file("f" + std::to_string(level) + std::to_string(threads) +
+                                          (hand_over ? "moved.mcap" : "copied.mcap"));
+        McapWriter w(path, options);
+        const auto schema =
+            w.add_schema("test::Blob", "omgidl", "module test { struct Blob { sequence<octet> d; }; };");
+        const auto channel = w.add_channel(schema, "blob", "cdr", {});
+        for (std::size_t i = 0; i < payloads.size(); ++i) {
+          const auto n = static_cast<std::uint32_t>(i);
+          if (hand_over && i % 3 != 1) {  // every third copied in between
+            w.write(channel, n, 1000 + i, 999 + i, std::vector<std::uint8_t>(payloads[i]));
+          } else {
+            w.write(channel, n, 1000 + i, 999 + i, payloads[i].data(), payloads[i].size());
+          }
+          if (i == 150) w.flush();
+        }
+        w.close();
+        const auto v = McapReader(path).verify();
+        EXPECT_TRUE(v.ok()) << (v.problems.empty() ? "" : v.problems.front());
+        EXPECT_EQ(v.messages, payloads.size());
+        files.push_back(read_bytes(path));
+      }
+      EXPECT_EQ(files[0], files[1]) << "level " << level << ", " << threads << " threads";
+    }
+  }
+  const McapReader r(dir.file("f12moved.mcap"));
+  std::size_t i = 0;
+  r.for_each_message({}, [&](const MessageView& m) {
+    ASSERT_LT(i, payloads.size());
+    EXPECT_EQ(std::vector<std::uint8_t>(m.data, m.data + m.size), payloads[i]);
+    ++i;
+  });
+  EXPECT_EQ(i, payloads.size());
+}
+
 // Chunks of camera-sized messages (300 KB and more: the sink writes them with direct I/O where the
 // file system takes it) make the same file as through the page cache, and after a flush the .part
 // file recovers every message while the writer runs on, as a kill -9 would leave it.

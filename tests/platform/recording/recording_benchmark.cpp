@@ -9,7 +9,8 @@
 // records everything over the loopback profile. Reported: samples published, recorded and lost
 // per topic (no reliable sample may be lost), recorded MB/s and the process's CPU share.
 // Offline: the recorded messages are written again as fast as possible, as MCAP (chunks with zstd
-// at --zstd-level, at the fast --fast-level, and uncompressed; indexes, CRCs) and as their bare
+// at --zstd-level, at the fast --fast-level, and uncompressed; indexes, CRCs; each payload handed
+// over in its own buffer, as the recorder does) and as their bare
 // payload bytes to a plain file, each with a final fsync, interleaved; the ratios are the cost of
 // the MCAP writer against the bare disk write, and each line gives its file's compression. Under
 // each zstd line, zstd alone on the same chunks in memory on the writer's threads, in wall time
@@ -327,6 +328,11 @@ std::vector<OfflineResult> run_offline(const std::vector<DataSet>& sets,
   // also time the kernel freeing the old one's pages and blocks, which is no part of writing.
   const auto time_mcap = [&](const std::vector<Message>& messages, int level) {
     std::filesystem::remove(mcap_out);
+    // Each payload in a buffer of its own that the writer takes over, as the recorder holds the
+    // samples it received (copied here, before the clock starts; freed by the writer, timed).
+    std::vector<std::vector<std::uint8_t>> payloads;
+    payloads.reserve(messages.size());
+    for (const auto& m : messages) payloads.push_back(m.data);
     return timed([&] {
       recording::McapWriterOptions o;
       o.zstd_level = level;
@@ -337,9 +343,10 @@ std::vector<OfflineResult> run_offline(const std::vector<DataSet>& sets,
       for (const auto& [id, c] : channels) {
         channel_ids[id] = w.add_channel(schema_ids[c.schema_id], c.topic, c.message_encoding, c.metadata);
       }
-      std::uint32_t sequence = 0;
-      for (const auto& m : messages) {
-        w.write(channel_ids[m.channel], sequence++, m.log_time, m.log_time, m.data.data(), m.data.size());
+      for (std::size_t k = 0; k < messages.size(); ++k) {
+        const auto& m = messages[k];
+        w.write(channel_ids[m.channel], static_cast<std::uint32_t>(k), m.log_time, m.log_time,
+                std::move(payloads[k]));
       }
       w.close();
     });
