@@ -25,6 +25,7 @@ double rms(double sum_sq, int count) {
 MatchJudge::MatchJudge(int robots)
     : fallen_(static_cast<std::size_t>(robots), false),
       playing_errors_(static_cast<std::size_t>(robots)),
+      upright_errors_(static_cast<std::size_t>(robots)),
       all_errors_(static_cast<std::size_t>(robots)) {
   v_.robots.resize(static_cast<std::size_t>(robots));
 }
@@ -81,6 +82,10 @@ void MatchJudge::on_pose(int robot, const msg::RobotPose& pose,
   if (playing_at(time_s)) {
     playing_errors_[k].sum_sq_m2 += e2;
     ++playing_errors_[k].count;
+    if (!it->second.truth.robots[k].fallen) {
+      upright_errors_[k].sum_sq_m2 += e2;
+      ++upright_errors_[k].count;
+    }
   }
 }
 
@@ -89,6 +94,7 @@ MatchVerdict MatchJudge::verdict() const {
   for (std::size_t k = 0; k < v.robots.size(); ++k) {
     v.robots[k].rmse_m = rms(playing_errors_[k].sum_sq_m2, playing_errors_[k].count);
     v.robots[k].rmse_all_m = rms(all_errors_[k].sum_sq_m2, all_errors_[k].count);
+    v.robots[k].rmse_upright_m = rms(upright_errors_[k].sum_sq_m2, upright_errors_[k].count);
   }
   return v;
 }

@@ -30,6 +30,9 @@ struct RobotVerdict {
   int poses_paired = 0;     // of them paired with an image instant
   double rmse_m = 0.0;      // over the paired poses while playing (NaN: none)
   double rmse_all_m = 0.0;  // over every paired pose (NaN: none)
+  // Over the paired poses while playing and standing (not fallen at the image's instant): the
+  // localization of a robot in play, apart from what a fall does to it (NaN: none).
+  double rmse_upright_m = 0.0;
   std::vector<PathPoint> truth, estimate;
   std::vector<PathPoint> truth_at_estimate;  // the truth of each estimate's image instant
 };
@@ -56,7 +59,7 @@ class MatchJudge {
   };
   MatchVerdict v_;
   std::vector<bool> fallen_;
-  std::vector<Errors> playing_errors_, all_errors_;
+  std::vector<Errors> playing_errors_, all_errors_, upright_errors_;
   std::vector<double> playing_since_s_;  // the simulated times the judge saw PLAYING start and end
   bool playing_ = false;
   bool ball_touched_ = false, ball_in_goal_ = false;

@@ -176,6 +176,7 @@ nlohmann::ordered_json match_json(const MatchOptions& o, const MatchResult& r) {
                       {"falls", v.falls},
                       {"localization_rmse_m", v.rmse_m},
                       {"localization_rmse_all_m", v.rmse_all_m},
+                      {"localization_rmse_upright_m", v.rmse_upright_m},
                       {"poses", v.poses},
                       {"poses_paired", v.poses_paired},
                       {"distance_m", v.distance_m}});

@@ -16,6 +16,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kFrameTimeout = std::chrono::milliseconds(1000);  // LoLA silent this long: it is gone
+constexpr double kCommandStreamS = 0.5;  // a command within this long: the motion loop is running
 constexpr double kReportEveryS = 10.0;
 
 JointTargets initial_targets(const lola::SensorFrame& first) {
@@ -114,8 +115,23 @@ LolaBackend::~LolaBackend() = default;
 
 void LolaBackend::on_joint_command(const msg::JointCommand& command) {
   if (command.robot_id() != config_.robot_id) return;
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!newest_command_ || command.cycle() >= newest_command_->cycle()) newest_command_ = command;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!newest_command_ || command.cycle() >= newest_command_->cycle()) newest_command_ = command;
+    last_command_arrival_ = std::chrono::steady_clock::now();
+  }
+  command_came_.notify_all();
+}
+
+void LolaBackend::wait_for_command(std::unique_lock<std::mutex>& lock, std::uint64_t sequence) {
+  const double wait_s = config_.lola.command_wait_s;
+  const auto now = std::chrono::steady_clock::now();
+  const bool commands_come =
+      newest_command_ && now - last_command_arrival_ < std::chrono::duration<double>(kCommandStreamS);
+  if (!(wait_s > 0.0) || !commands_come || poses_.active()) return;
+  const auto answered = [&] { return newest_command_->cycle() >= sequence; };
+  if (!command_came_.wait_for(lock, std::chrono::duration<double>(wait_s), answered))
+    ++counts_.answered_with_older;
 }
 
 void LolaBackend::on_calibration_command(const msg::CalibrationCommand& command) {
@@ -149,8 +165,10 @@ bool LolaBackend::pose_moving() const { return poses_.moving(); }
 void LolaBackend::cycle(const lola::SensorFrame& frame) {
   std::optional<RobotCalibrationLink::AnsweredCommand> settled;  // the command the robot settled for
   lola::ActuatorFrame answer;
+  const std::uint64_t sequence = publish(frame);
   {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_);
+    wait_for_command(lock, sequence);
     std::optional<JointTargets> command;
     if (poses_.active()) {
       command = poses_.step(frame.position_rad);  // the calibration session drives the joints
@@ -177,7 +195,6 @@ void LolaBackend::cycle(const lola::SensorFrame& frame) {
   }
   connection_.stream->write(lola::encode_actuator_frame(answer));
   ++counts_.cycles;
-  publish(frame);
   if (settled) calibration_.publish_status(msg::STATE_IDLE, "settled", *settled);
   const SafetyState state = safety_.state();
   if (state != reported_state_) {
@@ -186,7 +203,7 @@ void LolaBackend::cycle(const lola::SensorFrame& frame) {
   }
 }
 
-void LolaBackend::publish(const lola::SensorFrame& frame) {
+std::uint64_t LolaBackend::publish(const lola::SensorFrame& frame) {
   const std::uint64_t stamp_ns = wall_clock_ns();
   RobotSample sample;
   sample.position_rad = frame.position_rad;
@@ -203,12 +220,15 @@ void LolaBackend::publish(const lola::SensorFrame& frame) {
     sample.commanded_rad = safety_.output().position_rad;  // the targets sent
     sample.moving = poses_.active() ? poses_.moving() : safety_.state() == SafetyState::kFollowing;
   }
-  samples_.publish(stamp_ns, sequence_++, sample, calibration_.applied());
+  const std::uint64_t sequence = sequence_++;
+  samples_.publish(stamp_ns, sequence, sample, calibration_.applied());
+  return sequence;
 }
 
 void LolaBackend::report_counts(const char* when) {
   std::cerr << "naoloop-sensing: LoLA " << when << ": " << counts_.cycles << " cycles, " << counts_.late
-            << " late, " << counts_.missed << " missed, " << counts_.malformed << " malformed frames\n";
+            << " late, " << counts_.missed << " missed, " << counts_.malformed << " malformed frames, "
+            << counts_.answered_with_older << " answered before their own command came\n";
 }
 
 void LolaBackend::write_stats() {
@@ -221,6 +241,7 @@ void LolaBackend::write_stats() {
                                 {"late_cycles", counts_.late},
                                 {"missed_cycles", counts_.missed},
                                 {"malformed_frames", counts_.malformed},
+                                {"answered_with_older_command", counts_.answered_with_older},
                                 {"safety_state_at_end", safety_state_name(safety_.state())},
                                 {"speed_limited_cycles", safety_.speed_limited_cycles()},
                                 {"clamped_cycles", safety_.clamped_cycles()}};

@@ -30,6 +30,8 @@
 // the service ends after the frame that answered with stiffness 0.
 #pragma once
 
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -58,6 +60,7 @@ struct LolaCycleCounts {
   std::uint64_t late = 0;
   std::uint64_t missed = 0;
   std::uint64_t malformed = 0;
+  std::uint64_t answered_with_older = 0;  // while commands came, the frame's own command was late
 };
 
 class LolaBackend final : public RobotBackend, private CalibrationPoses {
@@ -88,7 +91,11 @@ class LolaBackend final : public RobotBackend, private CalibrationPoses {
   void return_from_session() override;  // to the pose it stood in before the first pose
   bool pose_moving() const override;
   void cycle(const lola::SensorFrame& frame);
-  void publish(const lola::SensorFrame& frame);
+  // Publishes the frame's state; returns its sequence number.
+  std::uint64_t publish(const lola::SensorFrame& frame);
+  // With mutex_ held: waits up to command_wait_s for the command answering `sequence` while commands
+  // come; counts the frames answered with an older one.
+  void wait_for_command(std::unique_lock<std::mutex>& lock, std::uint64_t sequence);
   void report_counts(const char* when);
   void write_stats();
 
@@ -104,6 +111,8 @@ class LolaBackend final : public RobotBackend, private CalibrationPoses {
 
   std::mutex mutex_;  // everything below, shared with the DDS callbacks
   std::optional<msg::JointCommand> newest_command_;
+  std::condition_variable command_came_;
+  std::chrono::steady_clock::time_point last_command_arrival_{};
   std::optional<std::uint64_t> applied_command_cycle_;
   std::array<double, robot::kNumJoints> session_start_{};  // the pose before the first calibration pose
   bool pending_release_ = false;

@@ -31,6 +31,8 @@ struct SensingFlags {
   std::vector<double> field_start{-3.0, 0.0, 0.0};  // physics.field_start
   CLI::Option* robot = nullptr;
   CLI::Option* socket = nullptr;
+  CLI::Option* command_wait = nullptr;
+  double command_wait_ms = 6.0;
   CLI::Option* rate = nullptr;
   CLI::Option* clock_option = nullptr;
   CLI::Option* pitch = nullptr;
@@ -46,6 +48,10 @@ void add_robot_options(CLI::App& app, SensingFlags& f) {
                            "robot id, the key of every sample (e.g. nao-7); lola: the body id by default")
                 ->check(naoloop::util::safe_name_validator());
   f.socket = app.add_option("--lola-socket", c.lola.socket_path, "lola: LoLA's Unix socket");
+  f.command_wait = app.add_option("--lola-command-wait-ms", f.command_wait_ms,
+                                  "lola: how long a frame's answer waits for the joint command of that frame "
+                                  "(0: answer at once with the newest)")
+                       ->check(CLI::Range(0.0, 11.0));
   app.add_option(
          "--backend", c.backend,
          "robot backend: sim (the calibration template), physics (a MuJoCo NAO on a floor) or lola (a NAO "
@@ -148,6 +154,8 @@ void check_backend_options(const SensingFlags& f) {
   }
   if (backend != "lola" && f.socket->count() > 0)
     throw InputError("--lola-socket", "", "only with --backend lola");
+  if (backend != "lola" && f.command_wait->count() > 0)
+    throw InputError("--lola-command-wait-ms", "", "only with --backend lola");
   if (backend == "lola") {
     for (const auto* option : {f.clock_option, f.pitch, f.priority}) {
       if (option->count() > 0) throw InputError(option->get_name(), "", "not with --backend lola");
@@ -164,6 +172,7 @@ void check_backend_options(const SensingFlags& f) {
 SensingConfig resolved(SensingFlags& f) {
   SensingConfig config = f.config;
   if (config.backend != "lola" && f.rate->count() > 0) config.rate_hz = f.rate_hz;
+  config.lola.command_wait_s = 1e-3 * f.command_wait_ms;
   std::copy(f.field_start.begin(), f.field_start.end(), config.physics.field_start.begin());
   config.physics.clock =
       f.clock == "lockstep" ? naoloop::sensing::LoopClock::kLockstep : naoloop::sensing::LoopClock::kRealtime;

@@ -45,6 +45,11 @@ struct LolaBackendConfig {
   double connect_timeout_s = 10.0;  // LoLA starts with the robot: the socket may appear late
   SafetyParameters safety;
   PoseExecutorParameters poses;
+  // Each frame's state is published first, then its answer waits up to this long for the joint
+  // command of that very frame (the motion loop's answer within the cycle, as an in-process
+  // framework gives it); past it the newest command goes out. Waited only while commands come (one
+  // within the last kCommandStreamS). 0: answer at once with the newest command.
+  double command_wait_s = 0.006;  // half of LoLA's 12 ms cycle
 };
 
 struct SensingConfig {
