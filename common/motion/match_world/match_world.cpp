@@ -71,6 +71,7 @@ struct MatchWorld::Impl {
       robot.apply_servos(m, d);
     }
     world.step();
+    for (physics::NaoBody& robot : robots) robot.sample_inertial(d);
   }
 
   void cycle_steps() {

@@ -126,6 +126,9 @@ void NaoBody::lay_on_floor(const mjModel* m, mjData* d, const Eigen::Quaterniond
 void NaoBody::start(const mjModel* m, const mjData* d, const JointArray& joints_rad, std::uint64_t seed) {
   pushes_.clear();
   for (std::size_t i = 0; i < robot::kNumJoints; ++i) servos_[i].reset(joints_rad[i]);
+  gyro_sum_rad_s_ = {};
+  accel_sum_m_s2_ = {};
+  inertial_samples_ = 0;
   frame_ = sensor_model_.reset(seed, true_readings(m, d));
 }
 
@@ -151,8 +154,26 @@ void NaoBody::apply_pushes(const mjModel*, mjData* d) const {
   }
 }
 
+void NaoBody::sample_inertial(const mjData* d) {
+  for (int k = 0; k < 3; ++k) {
+    gyro_sum_rad_s_[k] += d->sensordata[gyro_adr_ + k];
+    accel_sum_m_s2_[k] += d->sensordata[accel_adr_ + k];
+  }
+  ++inertial_samples_;
+}
+
 void NaoBody::read_sensors(const mjModel* m, const mjData* d, std::uint64_t cycle, double cycle_s) {
-  frame_ = sensor_model_.update(true_readings(m, d), cycle_s);
+  TrueReadings readings = true_readings(m, d);
+  if (inertial_samples_ > 0) {
+    for (int k = 0; k < 3; ++k) {
+      readings.gyro_rad_s[k] = gyro_sum_rad_s_[k] / inertial_samples_;
+      readings.accel_m_s2[k] = accel_sum_m_s2_[k] / inertial_samples_;
+    }
+  }
+  gyro_sum_rad_s_ = {};
+  accel_sum_m_s2_ = {};
+  inertial_samples_ = 0;
+  frame_ = sensor_model_.update(readings, cycle_s);
   frame_.cycle = cycle;
   frame_.time_s = static_cast<double>(cycle) * cycle_s;
 }

@@ -51,6 +51,7 @@ struct PhysicsRobot::Impl {
     body.apply_pushes(m, d);
     body.apply_servos(m, d);
     world.step();
+    body.sample_inertial(d);
   }
 
   void cycle_steps() {

@@ -25,8 +25,8 @@ double rms(double sum_sq, int count) {
 MatchJudge::MatchJudge(int robots)
     : fallen_(static_cast<std::size_t>(robots), false),
       playing_errors_(static_cast<std::size_t>(robots)),
-      upright_errors_(static_cast<std::size_t>(robots)),
-      all_errors_(static_cast<std::size_t>(robots)) {
+      all_errors_(static_cast<std::size_t>(robots)),
+      upright_errors_(static_cast<std::size_t>(robots)) {
   v_.robots.resize(static_cast<std::size_t>(robots));
 }
 
@@ -38,7 +38,10 @@ void MatchJudge::on_cycle(const match_world::WorldTruth& truth, bool playing) {
   for (std::size_t k = 0; k < v_.robots.size(); ++k) {
     RobotVerdict& r = v_.robots[k];
     const physics::GroundTruth& g = truth.robots[k];
-    if (g.fallen && !fallen_[k]) ++r.falls;
+    if (g.fallen && !fallen_[k]) {
+      ++r.falls;
+      r.fall_times_s.push_back(truth.time_s);
+    }
     fallen_[k] = g.fallen;
     if (!sample) continue;
     const PathPoint p = point_of(truth.time_s, g.torso_in_world);

@@ -25,6 +25,7 @@ struct PathPoint {
 
 struct RobotVerdict {
   int falls = 0;
+  std::vector<double> fall_times_s;  // the simulated time of each fall
   double distance_m = 0.0;
   int poses = 0;            // robot_pose samples received
   int poses_paired = 0;     // of them paired with an image instant

@@ -177,6 +177,7 @@ nlohmann::ordered_json match_json(const MatchOptions& o, const MatchResult& r) {
                       {"localization_rmse_m", v.rmse_m},
                       {"localization_rmse_all_m", v.rmse_all_m},
                       {"localization_rmse_upright_m", v.rmse_upright_m},
+                      {"fall_times_s", v.fall_times_s},
                       {"poses", v.poses},
                       {"poses_paired", v.poses_paired},
                       {"distance_m", v.distance_m}});

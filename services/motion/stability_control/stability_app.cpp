@@ -249,18 +249,24 @@ void StabilityApp::answer(const SensorFrame& frame, std::uint64_t cycles) {
   state.request_id(request_in_force_);
   state.compute_ms(static_cast<double>(command.stamp_ns() - frame.completed_ns) * 1e-6);
   state_writer_.write(state);
-  publish_odometry(frame, out);
+  publish_odometry(frame, sensors, out);
 }
 
-void StabilityApp::publish_odometry(const SensorFrame& frame, const walk::WalkOutput& out) {
+void StabilityApp::publish_odometry(const SensorFrame& frame, const walk::WalkSensors& sensors,
+                                    const walk::WalkOutput& out) {
+  const bool standing = out.mode == stability::MotionMode::kStand && out.forward_mps == 0.0 &&
+                        out.left_mps == 0.0 && out.turn_rad_s == 0.0;
+  const walk::WalkOdometry pose =
+      gyro_odometry_.update(out.odometry, sensors.gyro_rad_s, sensors.torso_roll_rad, sensors.torso_pitch_rad,
+                            sensors.dt_s, standing);
   msg::Odometry odometry;
   odometry.robot_id(config_.robot_id);
   odometry.cycle(frame.sequence_number);
   odometry.stamp_ns(frame.joints.stamp_ns());
   odometry.engine(engine_->name());
-  odometry.x_m(out.odometry.x_m);
-  odometry.y_m(out.odometry.y_m);
-  odometry.theta_rad(out.odometry.theta_rad);
+  odometry.x_m(pose.x_m);
+  odometry.y_m(pose.y_m);
+  odometry.theta_rad(pose.theta_rad);
   odometry.forward_mps(out.forward_mps);
   odometry.left_mps(out.left_mps);
   odometry.turn_rad_s(out.turn_rad_s);

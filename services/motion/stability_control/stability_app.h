@@ -10,9 +10,10 @@
 //                                  sequence number, sensor_stamp_ns = its stamp
 //         naoloop/stability_state  (sensor_stream QoS) one per answered frame: mode, phase, support foot,
 //                                  torso angle errors, controller terms, cycles_behind
-//         naoloop/odometry         (sensor_stream QoS) one per answered frame: the engine's own estimate
-//                                  of the torso's ground pose since its start (walking_engine.h), the
-//                                  engine's name and its current speeds
+//         naoloop/odometry         (sensor_stream QoS) one per answered frame: the torso's ground pose
+//                                  since the service started, the engine's own steps turned by the
+//                                  gyro's yaw (walk/gyro_odometry.h), the engine's name and its
+//                                  current speeds
 // PARAMETERS
 //   robot_id      the key it reads and writes
 //   engine        walking engine (walk_engines::walking_engine_names(): "walk2014", "preview")
@@ -42,6 +43,7 @@
 #include "motion/stability/balance_controller.h"
 #include "motion/stability_control/frame_assembler.h"
 #include "motion/stability_control/request_schedule.h"
+#include "motion/walk/gyro_odometry.h"
 #include "motion/walk/walking_engine.h"
 #include "platform/dds/messages.h"
 #include "platform/kinematics/nao_model.h"
@@ -83,7 +85,8 @@ class StabilityApp final : public util::Application {
   // Steps the engine by `cycles` robot cycles (more than 1 after skipped frames) and publishes.
   void answer(const SensorFrame& frame, std::uint64_t cycles);
   void publish(const msg::JointCommand& command);
-  void publish_odometry(const SensorFrame& frame, const walk::WalkOutput& out);
+  void publish_odometry(const SensorFrame& frame, const walk::WalkSensors& sensors,
+                        const walk::WalkOutput& out);
 
   StabilityConfig config_;
   util::StopSignal stop_;
@@ -109,6 +112,7 @@ class StabilityApp final : public util::Application {
   dds::JointCommandWriter command_writer_;
   dds::StabilityStateWriter state_writer_;
   dds::OdometryWriter odometry_writer_;
+  walk::GyroOdometry gyro_odometry_;  // the engine's steps, the gyro's turns
   // Readers last: their callbacks use the members above.
   dds::JointStateReader joint_reader_;
   dds::InertialStateReader inertial_reader_;

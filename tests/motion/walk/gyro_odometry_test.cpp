@@ -1,0 +1,63 @@
+// The odometry's heading from the gyro, its steps from the engine.
+#include "motion/walk/gyro_odometry.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace naoloop::walk {
+namespace {
+
+constexpr double kDt = 0.01;
+
+TEST(GyroOdometry, TheEnginesStepsGoWhereTheGyroSaysTheTorsoFaces) {
+  GyroOdometry odometry;
+  // The engine walks 1 m on an arc it turns 1 rad along; the gyro measures half the turn.
+  WalkOdometry engine;
+  WalkOdometry pose;
+  for (int i = 0; i <= 100; ++i) {
+    const double turn_rad_s = 1.0, forward_mps = 1.0;
+    pose = odometry.update(engine, {0.0, 0.0, 0.5 * turn_rad_s}, 0.0, 0.0, kDt, false);
+    engine.x_m += forward_mps * kDt * std::cos(engine.theta_rad);
+    engine.y_m += forward_mps * kDt * std::sin(engine.theta_rad);
+    engine.theta_rad += turn_rad_s * kDt;
+  }
+  EXPECT_NEAR(pose.theta_rad, 0.5 * 1.01, 1e-9);  // 101 cycles of the gyro
+  // One metre along an arc of 0.5 rad (radius 2 m): a chord of 4 sin(0.25), a quarter radian off x.
+  EXPECT_NEAR(std::hypot(pose.x_m, pose.y_m), 4.0 * std::sin(0.25), 0.01);
+  EXPECT_NEAR(std::atan2(pose.y_m, pose.x_m), 0.25, 0.01);
+}
+
+TEST(GyroOdometry, TheBiasLearnedStandingIsNotTakenForATurn) {
+  GyroOdometry odometry;
+  const WalkOdometry still;
+  for (int i = 0; i < 2000; ++i) odometry.update(still, {0.0, 0.0, 0.02}, 0.0, 0.0, kDt, true);  // 20 s
+  EXPECT_NEAR(odometry.bias_rad_s(), 0.02, 1e-4);
+  const double before = odometry.pose().theta_rad;
+  for (int i = 0; i < 100; ++i) odometry.update(still, {0.0, 0.0, 0.02}, 0.0, 0.0, kDt, false);
+  EXPECT_NEAR(odometry.pose().theta_rad, before, 1e-5);
+}
+
+TEST(GyroOdometry, ATiltedTorsosYawRateIsTurnedToTheVertical) {
+  GyroOdometry odometry;
+  const WalkOdometry still;
+  const double roll = 0.3;
+  // Turning about the vertical at 1 rad/s, rolled by 0.3 rad: the gyro sees it on its y and z axes.
+  odometry.update(still, {0.0, std::sin(roll), std::cos(roll)}, roll, 0.0, 0.1, false);
+  EXPECT_NEAR(odometry.pose().theta_rad, 0.1, 1e-12);
+}
+
+TEST(GyroOdometry, ANonFiniteReadingLeavesThePose) {
+  GyroOdometry odometry;
+  WalkOdometry engine;
+  odometry.update(engine, {0.0, 0.0, 0.1}, 0.0, 0.0, kDt, false);
+  const WalkOdometry before = odometry.pose();
+  engine.x_m = NAN;
+  odometry.update(engine, {0.0, 0.0, 0.1}, 0.0, 0.0, kDt, false);
+  odometry.update({}, {0.0, 0.0, NAN}, 0.0, 0.0, kDt, false);
+  EXPECT_EQ(odometry.pose().theta_rad, before.theta_rad);
+  EXPECT_EQ(odometry.pose().x_m, before.x_m);
+}
+
+}  // namespace
+}  // namespace naoloop::walk
