@@ -26,7 +26,9 @@ TEST(StabilityExperiments, TheSameSeedGivesTheSameMetrics) {
 
 // The magnitude comes from the measurements in common/motion/stability_experiments/README.md (full plan, seed
 // 1: none falls at 2.75 N s from the back, unsw / mrl / ours peak at 0.39 / 0.31 / 0.21 rad and stay up).
-constexpr double kSeparatingImpulseNs = 2.75;
+// Since the inertial board reports its gyro averaged over the cycle (physics/README.md) unsw falls at
+// 2.75 N s from the back; at 2.5 none still falls and the three stay up.
+constexpr double kSeparatingImpulseNs = 2.5;
 constexpr ImpulseDirection kSeparatingDirection = ImpulseDirection::kBack;
 
 TEST(StabilityExperiments, WithoutFeedbackTheRobotFallsFromAnImpulseEveryControllerSurvives) {
