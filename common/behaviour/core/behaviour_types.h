@@ -85,14 +85,16 @@ struct BehaviourOutput {
   Action action = Action::kStand;
 };
 
-// The walking engines' speed limits (common/motion/walk/walk_parameters.h, Walk2014: the lower of the
-// two engines; the preview engine accepts 0.35 / 0.25 / 0.2 m/s and 2.1 rad/s). The engine clamps
-// again; the behaviour stays within these so what it asks is what the robot does.
+// What the behaviour asks of the walk: what the preview engine holds under a match's changing
+// requests on the physics NAO, not what the engines accept (Walk2014 0.3 / 0.15 / 0.1 m/s and 0.8
+// rad/s, the preview engine 0.35 / 0.25 / 0.2 m/s and 2.1 rad/s). Asked 0.3 m/s and 0.8 rad/s, all
+// three robots of a quick sim-match fell 5-9 s into their first walk; at these limits two of three
+// walked the minute through (services/motion/match_sim/README.md). The engine clamps again.
 struct WalkLimits {
-  double max_forward_mps = 0.3;
-  double max_backward_mps = 0.15;
-  double max_left_mps = 0.1;
-  double max_turn_rad_s = 0.8;
+  double max_forward_mps = 0.15;
+  double max_backward_mps = 0.1;
+  double max_left_mps = 0.08;
+  double max_turn_rad_s = 0.4;
 };
 
 struct GoToParameters {
@@ -112,7 +114,7 @@ struct BallParameters {
   double behind_margin_m = 0.1;       // "behind the ball": at least this far behind it along the aim line
   double through_lateral_m = 0.12;    // and within this of the aim line,
   double through_heading_rad = 0.35;  // and facing the aim within this: walk through it
-  double dribble_mps = 0.2;           // forward speed through the ball
+  double dribble_mps = 0.15;          // forward speed through the ball (the walk's limit)
   double dribble_lateral_gain_per_s = 1.5;  // sideways speed per metre of the ball's lateral offset
   bool kick = true;                         // the engine kicks (Walk2014); false: dribble only (preview)
   double kick_reach_m = 0.22;               // kick when the ball is this close in front (robot frame x)

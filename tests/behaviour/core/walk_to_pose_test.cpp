@@ -30,11 +30,11 @@ TEST(WalkToPose, WalksForwardAtTheLimitTowardsATargetAhead) {
 }
 
 TEST(WalkToPose, AlignsToTheTargetsHeadingWhenClose) {
-  // 0.3 m ahead and 0.1 m to the left of a robot facing +y: the target is at (0.3 of its left...)
-  const GoToResult r = walk_to_pose(at(1.0, 1.0, kPi / 2), {1.1, 1.3, 0.0}, false, {}, {});
+  // 0.1 m ahead and 0.05 m to the right of a robot facing +y (within the walk's limits at 1/s)
+  const GoToResult r = walk_to_pose(at(1.0, 1.0, kPi / 2), {1.05, 1.1, 0.0}, false, {}, {});
   EXPECT_EQ(r.output.action, Action::kAlign);
-  EXPECT_NEAR(r.output.command.forward_mps, 0.3, 1e-9);                         // robot frame: 0.3 m ahead
-  EXPECT_NEAR(r.output.command.left_mps, -0.1, 1e-9);                           // 0.1 m to its right
+  EXPECT_NEAR(r.output.command.forward_mps, 0.1, 1e-9);                         // robot frame: 0.1 m ahead
+  EXPECT_NEAR(r.output.command.left_mps, -0.05, 1e-9);                          // 0.05 m to its right
   EXPECT_DOUBLE_EQ(r.output.command.turn_rad_s, -WalkLimits{}.max_turn_rad_s);  // turn right to theta 0
 }
 
