@@ -55,10 +55,7 @@ std::uint16_t McapWriter::add_schema(std::string name, std::string encoding, std
   schema.data = std::move(data);
   scratch_.clear();
   mcap::append_schema(scratch_, schema);
-  {
-    std::lock_guard<std::mutex> lock(sink_mutex_);
-    sink_->write(scratch_);
-  }
+  write_record_after_chunks(scratch_);
   const auto id = schema.id;
   state_.schemas.emplace(id, std::move(schema));
   state_.statistics.schema_count = static_cast<std::uint16_t>(state_.schemas.size());
@@ -80,15 +77,20 @@ std::uint16_t McapWriter::add_channel(std::uint16_t schema_id, std::string topic
   channel.metadata = std::move(metadata);
   scratch_.clear();
   mcap::append_channel(scratch_, channel);
-  {
-    std::lock_guard<std::mutex> lock(sink_mutex_);
-    sink_->write(scratch_);
-  }
+  write_record_after_chunks(scratch_);
   const auto id = channel.id;
   state_.channels.emplace(id, std::move(channel));
   state_.statistics.channel_count = static_cast<std::uint32_t>(state_.channels.size());
   state_.statistics.channel_message_counts[id] = 0;
   return id;
+}
+
+// Chunks submitted before the record are in the file before it: the file's order is the order of
+// the calls, whatever the workers' timing (a new topic mid-recording waits for the chunks in flight).
+void McapWriter::write_record_after_chunks(const Bytes& record) {
+  pipeline_->wait_idle();
+  std::lock_guard<std::mutex> lock(sink_mutex_);
+  sink_->write(record);
 }
 
 void McapWriter::count_message(std::uint16_t channel_id, std::uint64_t log_time_ns, std::size_t size) {

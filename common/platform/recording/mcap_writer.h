@@ -3,7 +3,8 @@
 // summary offsets and the footer, with every CRC the format defines.
 //
 // Crash safety: the file is written as `<path>.part` and renamed to `<path>` by close(). Schema and
-// Channel records go straight into the data section when added, and every finished chunk is
+// Channel records go into the data section when added, after the chunks submitted before them (the
+// same calls make the same file, however the workers are timed), and every finished chunk is
 // handed to the kernel at once, so after a kill -9 the .part file holds every complete chunk and
 // `recover()` (mcap_reader.h) turns it into a valid file. The kernel is also asked to start writing
 // each chunk to the disk at once, and the file is made durable every `durable_every_bytes` in the
@@ -86,6 +87,7 @@ class McapWriter {
   bool closed() const { return closed_; }
 
  private:
+  void write_record_after_chunks(const mcap::Bytes& record);  // a schema or channel, in call order
   // Checks the channel and counts a message of `size` bytes whose record starts at chunk_.size().
   void count_message(std::uint16_t channel_id, std::uint64_t log_time_ns, std::size_t size);
   void write_chunk_if_full();

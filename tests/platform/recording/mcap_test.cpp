@@ -724,6 +724,37 @@ TEST(McapWriter, HandedOverPayloadsMakeTheSameFileAsCopiedOnes) {
   EXPECT_EQ(i, payloads.size());
 }
 
+// A channel added while a chunk is still being compressed is written after that chunk: the file's
+// order is the order of the calls (a slow level keeps the chunk on its worker long enough).
+TEST(McapWriter, AChannelAddedWhileAChunkCompressesFollowsThatChunk) {
+  ScratchDir dir("record-order");
+  std::mt19937 random(9);
+  std::vector<std::uint8_t> image(1 << 20);
+  for (auto& b : image) b = static_cast<std::uint8_t>(random() % 32);
+  McapWriterOptions options;
+  options.zstd_level = 12;
+  options.chunk_size_bytes = 512 << 10;
+  const std::string path = dir.file("order.mcap");
+  {
+    McapWriter w(path, options);
+    const auto schema =
+        w.add_schema("test::Image", "omgidl", "module test { struct Image { sequence<octet> d; }; };");
+    const auto camera = w.add_channel(schema, "image", "cdr", {});
+    w.write(camera, 0, 1000, 1000, image.data(), image.size());  // fills a chunk: handed to a worker
+    w.add_channel(schema, "late-topic", "cdr", {});
+    w.close();
+  }
+  const McapReader r(path);
+  ASSERT_EQ(r.chunk_indexes().size(), 1u);
+  const auto bytes = read_bytes(path);
+  const std::string topic = "late-topic";
+  const auto found = std::search(bytes.begin(), bytes.end(), topic.begin(), topic.end());
+  ASSERT_NE(found, bytes.end());
+  const auto& chunk = r.chunk_indexes()[0];
+  EXPECT_GE(static_cast<std::uint64_t>(found - bytes.begin()),
+            chunk.chunk_start_offset + chunk.chunk_length + chunk.message_index_length);
+}
+
 // Chunks of camera-sized messages (300 KB and more: the sink writes them with direct I/O where the
 // file system takes it) make the same file as through the page cache, and after a flush the .part
 // file recovers every message while the writer runs on, as a kill -9 would leave it.
