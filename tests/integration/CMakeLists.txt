@@ -90,7 +90,7 @@ add_dependencies(game_controller_integration_tests naoloop)
 # robot calibrated by the station before kick-off.
 naoloop_test(sim_match_integration_tests
   SOURCES sim_match_integration_test.cpp
-  LIBS nlohmann_json::nlohmann_json
+  LIBS naoloop_recording nlohmann_json::nlohmann_json
   LABELS integration)
 add_dependencies(sim_match_integration_tests naoloop naoloop-sensing naoloop-field-features naoloop-localization
                  naoloop-team naoloop-stability naoloop-behaviour naoloop-marker-detection

@@ -5,9 +5,13 @@
 // Deterministic checks only: nothing here is timed.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
+#include "platform/recording/mcap_reader.h"
 #include "support/process_helpers.h"
 
 namespace naoloop {
@@ -21,10 +25,10 @@ TEST(SimMatch, TwoRobotsPlayTheirOwnSoftwareAndReportEveryFigure) {
   const auto dir = test::fresh_dir("sim-match");
   const std::string json = (dir / "match.json").string();
   std::string output;
-  const int status =
-      test::run({kBin + "/naoloop", "sim-match", "--robots", "2", "--seconds", "12", "--seed", "3",
-                 "--domain", std::to_string(kDomain), "--lola-dir", (dir / "lola").string(), "--json", json},
-                &output);
+  const int status = test::run({kBin + "/naoloop", "sim-match", "--robots", "2", "--seconds", "12", "--seed",
+                                "3", "--domain", std::to_string(kDomain), "--lola-dir",
+                                (dir / "lola").string(), "--json", json, "--plots", (dir / "plots").string()},
+                               &output);
   ASSERT_EQ(status, 0) << output;
   const nlohmann::json j = test::read_json(json);
   ASSERT_FALSE(j.is_null()) << output;
@@ -49,19 +53,38 @@ TEST(SimMatch, TwoRobotsPlayTheirOwnSoftwareAndReportEveryFigure) {
     walked_m = std::max(walked_m, robot["distance_m"].get<double>());
   }
   EXPECT_GT(walked_m, 0.05) << j.dump(2);
+
+  // --plots: the paths, the estimates beside the truth, and the roles of every team cycle.
+  for (const char* name : {"paths.png", "poses.csv", "roles.png", "roles.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "plots" / name)) << name;
+  std::istringstream roles(test::read_text(dir / "plots" / "roles.csv"));
+  std::string line;
+  std::getline(roles, line);
+  EXPECT_EQ(line, "time_s,state,role_1,role_2");
+  int cycles = 0, playing_leaders = 0;
+  while (std::getline(roles, line)) {
+    ++cycles;
+    line += ',';
+    if (line.find(",playing,") != std::string::npos && line.find(",Leader,") != std::string::npos)
+      ++playing_leaders;
+  }
+  EXPECT_EQ(cycles, j["team"]["team_cycles"].get<int>());
+  EXPECT_GT(playing_leaders, 0);
 }
 
 // One robot: the station's session against the rig's robot with the world's robot's hidden
 // parameters, accepted; the judge's camera error (believed orientation against the true one; 0.03
 // to 0.12 deg measured) well under the hidden corrections' range (2 deg); the match's naoloop-sensing
-// stored the offsets it was given on the offsets topic, the station's.
+// stored the offsets it was given on the offsets topic, the station's. --record: the file holds the
+// station's session (samples, the offsets) and the match (poses, camera images).
 TEST(SimMatch, TheStationCalibratesTheRobotBeforeKickOffAndTheRobotPlaysOnItsOffsets) {
   const auto dir = test::fresh_dir("sim-match-station");
   const std::string json = (dir / "match.json").string();
+  const std::string recording = (dir / "match.mcap").string();
   std::string output;
   const int status = test::run({kBin + "/naoloop", "sim-match", "--robots", "1", "--seconds", "10", "--seed",
                                 "5", "--calibration", "station", "--domain", std::to_string(kStationDomain),
-                                "--lola-dir", (dir / "lola").string(), "--json", json},
+                                "--lola-dir", (dir / "lola").string(), "--json", json, "--record", recording},
                                &output);
   ASSERT_EQ(status, 0) << output;
   const nlohmann::json j = test::read_json(json);
@@ -84,6 +107,17 @@ TEST(SimMatch, TheStationCalibratesTheRobotBeforeKickOffAndTheRobotPlaysOnItsOff
   EXPECT_NE(stored.find("version: 1"), std::string::npos) << stored;
   ASSERT_EQ(j["robots"].size(), 1u);
   EXPECT_GT(j["robots"][0]["poses_paired"].get<int>(), 0) << j["robots"][0].dump();
+
+  EXPECT_EQ(j["recording"]["file"], recording);
+  EXPECT_TRUE(j["recording"]["finished"].get<bool>());
+  const recording::McapReader file(recording);
+  EXPECT_TRUE(file.verify().ok());
+  std::map<std::string, int> messages;
+  file.for_each_message({}, [&](const recording::MessageView& m) { ++messages[m.channel->topic]; });
+  EXPECT_EQ(messages["naoloop/calibration_sample"], 18);
+  EXPECT_GE(messages["naoloop/calibration_offsets"], 1);
+  EXPECT_GT(messages["naoloop/robot_pose"], 0);
+  EXPECT_GT(messages["naoloop/camera_image"], 0);
 }
 
 TEST(SimMatch, RefusesWhatItDoesNotSimulateYet) {
@@ -95,6 +129,9 @@ TEST(SimMatch, RefusesWhatItDoesNotSimulateYet) {
   EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--robots", "9"}, &output), 2);
   EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--calibration-approach-deg", "0"}, &output), 2);
   EXPECT_NE(output.find("--calibration station"), std::string::npos) << output;
+  EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--record", "/no/such/directory/match.mcap"}, &output),
+            2);
+  EXPECT_NE(output.find("--record"), std::string::npos) << output;
 }
 
 }  // namespace

@@ -53,4 +53,23 @@ std::string write_pose_table(const MatchVerdict& verdict, const std::string& dir
   return path;
 }
 
+std::vector<std::string> write_roles(const team_sim::ClaimsTimeline& roles, int robots,
+                                     const std::string& dir) {
+  const std::string picture = dir + "/roles.png";
+  plot::write_png(picture, team_sim::draw_claims_timeline(roles, "roles claimed over the match"));
+  const std::string table = dir + "/roles.csv";
+  std::ofstream out(table);
+  out << "time_s,state";
+  for (int k = 1; k <= robots; ++k) out << ",role_" << k;
+  out << '\n';
+  for (std::size_t c = 0; c < roles.state.size(); ++c) {
+    out << static_cast<double>(c) * roles.cycle_s << ',' << team::game_state_name(roles.state[c]);
+    for (int k = 1; k <= robots; ++k)
+      out << ',' << team::role_name(roles.claimed[c][static_cast<std::size_t>(k)]);
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("cannot write " + table);
+  return {picture, table};
+}
+
 }  // namespace naoloop::match_sim

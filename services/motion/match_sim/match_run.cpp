@@ -13,6 +13,8 @@
 #include "motion/match_sim/world_image_publisher.h"
 #include "motion/match_world/world_lola_server.h"
 #include "platform/dds/participant.h"
+#include "platform/launch/executable_dir.h"
+#include "platform/launch/run_recording.h"
 #include "platform/util/input_error.h"
 
 namespace naoloop::match_sim {
@@ -99,6 +101,8 @@ std::unique_ptr<MatchCalibrationStation> calibrate_before_kick_off(const MatchOp
 MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
   check(o);
   MatchResult r;
+  launch::RunRecording recording("naoloop sim-match", launch::executable_dir(), o.record_file,
+                                 launch::ChildDds::from(o.dds));
   match_world::MatchWorld world(world_config(o));
   dds::Participant participant(o.dds, "naoloop sim-match");
   std::vector<std::string> ids;
@@ -154,10 +158,12 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
     if (const std::string gone = station->ended(); !gone.empty()) r.crashed.push_back(gone);
     station->stop();
   }
+  r.recorded = recording.active() && recording.stop();
   r.processes = processes.count() + (station ? 1 : 0);  // the station's solver
   for (const auto& c : served.robots) r.missed_cycles += c.missed;
   r.verdict = judge.verdict();
   r.team = team.figures();
+  r.roles = team.timeline();
   r.missed_decisions = team.missed_decisions();
   r.team_cycles = team.cycles();
   r.images = images.images_published();
@@ -205,6 +211,9 @@ nlohmann::ordered_json match_json(const MatchOptions& o, const MatchResult& r) {
           {"wall_s", r.wall_s},
           {"setup_wall_s", r.setup_wall_s},
           {"calibration_wall_s", r.calibration_wall_s},
+          {"recording", o.record_file.empty()
+                            ? nlohmann::ordered_json(nullptr)
+                            : nlohmann::ordered_json{{"file", o.record_file}, {"finished", r.recorded}}},
           {"real_time_factor", r.sim_s / std::max(r.wall_s, 1e-9)}};
 }
 

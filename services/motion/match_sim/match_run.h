@@ -3,13 +3,14 @@
 // software a NAO runs (match_processes.h), the GameController's half and the lossy team channel
 // (match_team.h), and the judge (match_judge.h), for `seconds` of simulated time.
 //
-// Order: the world is built (the robots standing on their touchline start poses of the rules'
-// INITIAL, self_locator/game_resets.h) -> with calibration_station, the station calibrates every
-// robot in turn and keeps its solver up through the match (match_calibration.h) -> every process
-// but sensing starts -> the match waits (at
-// most discovery_timeout_s) until the robots' localization, team and field features are discovered
+// Order: with record_file, naoloop record starts -> the world is built (the robots standing on their
+// touchline start poses of the rules' INITIAL, self_locator/game_resets.h) -> with calibration_station, the
+// station calibrates every robot in turn and keeps its solver up through the match (match_calibration.h) ->
+// every process but sensing starts -> the match waits (at most discovery_timeout_s) until the robots'
+// localization, team and field features are discovered
 // -> the robots' naoloop-sensing start and connect to their sockets -> the world serves
-// seconds / 12 ms cycles in lockstep -> every process is stopped (bounded waits, then killed).
+// seconds / 12 ms cycles in lockstep -> every process is stopped (bounded waits, then killed) ->
+// the recording is finished.
 // Per world cycle (after the step): the cameras due, the team cycles due, the judge; the poses
 // received are given to the judge and to the team's perceptions.
 // Every wait is bounded; `stop` ends the run after the current cycle.
@@ -25,6 +26,7 @@
 #include "motion/match_sim/match_judge.h"
 #include "platform/dds/dds_options.h"
 #include "platform/util/stop_signal.h"
+#include "team/team_sim/claims_timeline.h"
 #include "team/team_sim/sync_metrics.h"
 
 namespace naoloop::match_sim {
@@ -47,12 +49,16 @@ struct MatchOptions {
   double pace = 0.5;
   double discovery_timeout_s = 60.0;
   std::string lola_dir;  // empty: /tmp/naoloop-sim-match-<pid>
+  // Every topic of the run, the station's calibration included, into this MCAP file (naoloop
+  // record, from before the calibration until every process stopped); empty: no recording.
+  std::string record_file;
   dds::DdsOptions dds;
 };
 
 struct MatchResult {
   MatchVerdict verdict;
   team_sim::SyncMetrics team;
+  team_sim::ClaimsTimeline roles;  // every team cycle's claimed roles
   int missed_decisions = 0;
   std::uint64_t team_cycles = 0;
   std::uint64_t missed_cycles = 0;   // the world's: answers not in time, every robot summed
@@ -65,6 +71,7 @@ struct MatchResult {
   double setup_wall_s = 0.0;  // processes started until the first cycle
   MatchCalibrationResult calibration;
   double calibration_wall_s = 0.0;
+  bool recorded = false;  // with record_file: the recorder finished the file
   bool interrupted = false;
 };
 

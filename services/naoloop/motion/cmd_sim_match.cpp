@@ -4,13 +4,16 @@
 //   naoloop sim-match [--quick] [--seconds S] [--robots N] [--opponents none|static] [--loss P]
 //                     [--calibration none|station] [--calibration-approach-deg A] [--seed N]
 //                     [--image-rate-hz R] [--image-width W]
-//                     [--image-height H] [--json OUT] [--plots DIR] [--lola-dir DIR] [DDS flags]
+//                     [--image-height H] [--json OUT] [--plots DIR] [--record F.mcap]
+//                     [--lola-dir DIR] [DDS flags]
 // --quick: 60 s, three robots. Prints the run's figures; --json writes them (OUT "-": stdout).
-// --plots DIR: DIR/paths.png, every robot's true path and its localization's estimates.
+// --plots DIR: DIR/paths.png, every robot's true path and its localization's estimates; poses.csv,
+// the estimates beside the truth; roles.png and roles.csv, the roles claimed over time.
 // --calibration station: before kick-off the station calibrates every robot in turn over DDS and
-// distributes the offsets (match_calibration.h). Not yet: --opponents walking (refused, exit 2),
-// --record, the roles over time in the picture.
-// Exit code: 0 done with no process crashed, 1 a process crashed, 2 bad usage, 130 interrupted.
+// distributes the offsets (match_calibration.h). --record F.mcap: every topic of the run, the
+// calibration included (naoloop record). Not yet: --opponents walking (refused, exit 2).
+// Exit code: 0 done with no process crashed (and the recording finished), 1 a process crashed or
+// the recording failed, 2 bad usage, 130 interrupted.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -47,6 +50,12 @@ void resolve(SimMatchOptions& o, const CLI::App& cmd) {
                            "walking opponents are not simulated yet (the match world has none or static)");
   if (cmd.count("--calibration-approach-deg") > 0 && o.calibration != "station")
     throw util::InputError("--calibration-approach-deg", "", "only with --calibration station");
+  if (!o.run.record_file.empty()) {
+    const auto parent = std::filesystem::absolute(o.run.record_file).parent_path();
+    if (!std::filesystem::is_directory(parent))
+      throw util::InputError("--record", o.run.record_file,
+                             "its directory " + parent.string() + " does not exist");
+  }
   if (o.quick) {
     if (cmd.count("--seconds") == 0) o.run.seconds = 60.0;
     if (cmd.count("--robots") == 0) o.run.robots = 3;
@@ -58,7 +67,7 @@ void resolve(SimMatchOptions& o, const CLI::App& cmd) {
   o.run.dds = o.dds.resolve();
 }
 
-void print(const match_sim::MatchResult& r, std::ostream& out) {
+void print(const match_sim::MatchResult& r, const std::string& record_file, std::ostream& out) {
   out << std::fixed << std::setprecision(3) << "sim-match: " << r.sim_s << " s simulated in " << r.wall_s
       << " s wall (" << r.sim_s / std::max(r.wall_s, 1e-9) << " x real time; setup " << r.setup_wall_s
       << " s), missed cycles " << r.missed_cycles << ", crashed processes " << r.crashed.size() << " of "
@@ -79,6 +88,8 @@ void print(const match_sim::MatchResult& r, std::ostream& out) {
   out << "  ball: " << r.verdict.ball_touches << " touches, goals " << r.verdict.goals_for << ":"
       << r.verdict.goals_against << "\n";
   for (const auto& c : r.crashed) out << "  crashed: " << c << "\n";
+  if (!record_file.empty())
+    out << "  recording: " << record_file << (r.recorded ? "" : " (not finished)") << "\n";
 }
 
 int run_sim_match(SimMatchOptions& o, const CLI::App& cmd) {
@@ -87,7 +98,7 @@ int run_sim_match(SimMatchOptions& o, const CLI::App& cmd) {
   const util::StopOnSignal stop_on_signal(stop);
   const match_sim::MatchResult r = match_sim::run_match(o.run, stop);
   std::ostream& out = o.json_out == "-" ? std::cerr : std::cout;
-  print(r, out);
+  print(r, o.run.record_file, out);
   if (!o.json_out.empty()) {
     const auto j = match_sim::match_json(o.run, r);
     if (o.json_out == "-") {
@@ -102,8 +113,11 @@ int run_sim_match(SimMatchOptions& o, const CLI::App& cmd) {
     std::filesystem::create_directories(o.plots_dir);
     out << "  wrote " << match_sim::write_path_plot(r.verdict, o.plots_dir) << "\n";
     out << "  wrote " << match_sim::write_pose_table(r.verdict, o.plots_dir) << "\n";
+    for (const auto& path : match_sim::write_roles(r.roles, o.run.robots, o.plots_dir))
+      out << "  wrote " << path << "\n";
   }
   if (r.interrupted) return kInterrupted;
+  if (!o.run.record_file.empty() && !r.recorded) return kFailed;
   return r.crashed.empty() ? kOk : kFailed;
 }
 
@@ -148,7 +162,12 @@ void add_sim_match_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--discovery-timeout-s", o->run.discovery_timeout_s,
                   "wait at most this long for the robots' processes to start")
       ->check(CLI::Range(5.0, 600.0));
-  cmd->add_option("--plots", o->plots_dir, "write paths.png (true and estimated paths) here (created)");
+  cmd->add_option("--plots", o->plots_dir,
+                  "write paths.png (true and estimated paths), poses.csv, roles.png and roles.csv (the roles "
+                  "claimed over time) here (created)");
+  cmd->add_option(
+      "--record", o->run.record_file,
+      "record every topic of the run, the calibration included, into this MCAP file (naoloop record)");
   cmd->add_option("--lola-dir", o->run.lola_dir,
                   "directory of the robots' LoLA sockets (created; default /tmp/naoloop-sim-match-<pid>)");
   cmd->add_option("--json", o->json_out, "write the figures as JSON ('-': stdout)");
