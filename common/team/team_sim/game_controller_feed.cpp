@@ -37,7 +37,8 @@ GameControllerFeedConfig feed_config_for(double loss_rate, std::uint64_t channel
 }
 
 spl::GameControlData game_control_packet(const GameControllerModel& gc, double time_s, int budget_remaining,
-                                         double game_duration_s, std::uint8_t packet_number, int our_team) {
+                                         double game_duration_s, std::uint8_t packet_number, int our_team,
+                                         int our_players) {
   const int their_team = our_team + 1;
   spl::GameControlData d;
   const team::GameInfo info = gc.info();
@@ -57,6 +58,10 @@ spl::GameControlData game_control_packet(const GameControllerModel& gc, double t
     t.message_budget = static_cast<std::uint16_t>(side == 0 ? std::clamp(budget_remaining, 0, 65535) : 1200);
     t.score = static_cast<std::uint8_t>(std::min(gc.score(side == 1), 255));
     for (int p = 1; p <= team::kMaxPlayers; ++p) {
+      if (side == 0 && p > our_players) {
+        t.players[static_cast<std::size_t>(p - 1)].penalty = spl::kPenaltySubstitute;
+        continue;
+      }
       if (!gc.penalised(p, side == 1)) continue;
       auto& robot = t.players[static_cast<std::size_t>(p - 1)];
       robot.penalty = kPenaltyPlayerPushing;
@@ -76,9 +81,9 @@ std::array<std::optional<std::vector<std::uint8_t>>, 6> GameControllerFeed::step
   std::array<std::optional<std::vector<std::uint8_t>>, 6> out;
   if (time_s < next_s_ - 1e-9) return out;
   next_s_ += config_.period_s;
-  const auto bytes =
-      spl::serialise_game_control(game_control_packet(gc, time_s, budget_remaining, config_.game_duration_s,
-                                                      static_cast<std::uint8_t>(packets_), config_.our_team));
+  const auto bytes = spl::serialise_game_control(
+      game_control_packet(gc, time_s, budget_remaining, config_.game_duration_s,
+                          static_cast<std::uint8_t>(packets_), config_.our_team, config_.our_players));
   ++packets_;
   model_.admit(0, cycle, &scratch_);
   for (const Delivery& d : scratch_) out[static_cast<std::size_t>(d.receiver)] = bytes;

@@ -1,9 +1,10 @@
 // The GameController of the simulation on the wire: twice a second a RoboCupGameControlData v18
 // packet (spl/game_control_data.h, serialised and parsed as on the field) with the scripted state,
 // the kicking team, our penalties, the goalkeeper it names (GameControllerModel::goalkeeper) and
-// the team's remaining message budget. Each robot receives each packet through the channel model
-// (channel_model.h) with the team channel's loss rate, so robots know the game only as late as the
-// packets they got.
+// the team's remaining message budget. Our players numbered after `our_players` carry the
+// substitute penalty (14), as the GameController shows robots that are not on the field. Each robot receives
+// each packet through the channel model (channel_model.h) with the team channel's loss rate, so robots know
+// the game only as late as the packets they got.
 #pragma once
 
 #include <array>
@@ -24,8 +25,9 @@ struct GameControllerFeedConfig {
   double period_s = 0.5;  // GameController 3: 2 Hz
   double loss_rate = 0.0;
   std::uint64_t seed = 1;
-  double game_duration_s = 600.0;  // secsRemaining counts down from this (one half, no second)
-  int our_team = kOurTeam;         // the opponents are our_team + 1
+  double game_duration_s = 600.0;       // secsRemaining counts down from this (one half, no second)
+  int our_team = kOurTeam;              // the opponents are our_team + 1
+  int our_players = team::kMaxPlayers;  // ours on the field: players after them are substitutes
 };
 
 // The feed of a run whose team channel has `loss_rate` and `channel_seed` (the GameController's
@@ -36,7 +38,7 @@ GameControllerFeedConfig feed_config_for(double loss_rate, std::uint64_t channel
 // The packet of the simulated GameController now.
 spl::GameControlData game_control_packet(const GameControllerModel& gc, double time_s, int budget_remaining,
                                          double game_duration_s, std::uint8_t packet_number,
-                                         int our_team = kOurTeam);
+                                         int our_team = kOurTeam, int our_players = team::kMaxPlayers);
 
 class GameControllerFeed {
  public:

@@ -27,13 +27,20 @@ team::Pose2 pose_of(const Eigen::Isometry3d& torso) {
   return {torso.translation().x(), torso.translation().y(), std::atan2(x_axis.y(), x_axis.x())};
 }
 
+// The match's robots are the team on the field: the GameController shows the others as substitutes.
+team_sim::GameControllerFeedConfig feed_config(const MatchTeamConfig& config) {
+  auto f = team_sim::feed_config_for(config.loss_rate, relay_config(config, 0).seed, config.seconds);
+  f.our_players = config.robots;
+  return f;
+}
+
 }  // namespace
 
 MatchTeam::MatchTeam(dds::Participant& participant, const MatchTeamConfig& config)
     : config_(config),
       budget_(static_cast<int>(std::lround(config.seconds))),  // SPL: 1200 messages in 2 x 600 s
       gc_(team_sim::half_script(config.seconds)),
-      feed_(team_sim::feed_config_for(config.loss_rate, relay_config(config, 0).seed, config.seconds)),
+      feed_(feed_config(config)),
       relay_(relay_config(config, budget_)),
       gc_socket_(spl::Endpoint{"127.0.0.1", 0}),
       perception_writer_(participant, dds::topics::kTeamPerception),

@@ -113,6 +113,29 @@ TEST(GameControllerFeed, NamesASubstituteKeeperWhilePlayerOneIsPenalised) {
   EXPECT_EQ(gc.goalkeeper(), 1);
 }
 
+// A team of three on the field: the GameController shows players 4 and 5 as substitutes (penalty
+// 14), so every robot cuts the formation's tasks to the players it has; the opponents keep theirs.
+TEST(GameControllerFeed, PlayersAfterTheTeamOnTheFieldAreSubstitutes) {
+  GameScript script;
+  script.duration_s = 100.0;
+  const GameControllerModel gc(script);
+  const auto packet = game_control_packet(gc, 5.0, 10, 100.0, 0, kOurTeam, 3);
+  for (int p = 0; p < 3; ++p)
+    EXPECT_EQ(packet.teams[0].players[static_cast<std::size_t>(p)].penalty, 0) << p + 1;
+  for (int p = 3; p < 5; ++p)
+    EXPECT_EQ(packet.teams[0].players[static_cast<std::size_t>(p)].penalty, 14) << p + 1;
+  for (int p = 0; p < 5; ++p)
+    EXPECT_EQ(packet.teams[1].players[static_cast<std::size_t>(p)].penalty, 0) << p + 1;
+  GameControllerFeedConfig config;
+  config.our_players = 3;
+  GameControllerFeed feed(config, 3);
+  const auto bytes = feed.step(gc, 0.0, 0, 10)[1];
+  ASSERT_TRUE(bytes.has_value());
+  const auto parsed = spl::parse_game_control(*bytes, kOurTeam);
+  ASSERT_TRUE(parsed.ok);
+  EXPECT_EQ(parsed.value.teams[0].players[3].penalty, 14);
+}
+
 TEST(LossyChannel, RejectsABadConfiguration) {
   ChannelConfig c;
   c.loss_rate = 1.5;
