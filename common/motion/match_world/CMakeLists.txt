@@ -1,7 +1,7 @@
 # The match world: N MuJoCo NAOs, the opponents and the ball in one model, in lockstep (no DDS, no
 # sockets); its LoLA side, one socket per robot (naoloop_match_world_lola).
 naoloop_library(naoloop_match_world
-  SOURCES match_world_config.cpp world_scene.cpp match_world.cpp
+  SOURCES match_world_config.cpp walking_opponents.cpp world_scene.cpp match_world.cpp
   PUBLIC_LIBS Eigen3::Eigen naoloop_physics naoloop_util
   PRIVATE_LIBS naoloop_kinematics naoloop_robot mujoco::mujoco)
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "motion/match_world/walking_opponents.h"
 #include "motion/match_world/world_scene.h"
 #include "motion/physics/mujoco_model.h"
 #include "motion/physics/nao_body.h"
@@ -29,9 +30,14 @@ struct MatchWorld::Impl {
   std::vector<physics::NaoBody> robots;
   std::vector<int> player_of_geom;  // robot k: k; opponent k: robots + k; floor and ball: kNoPlayer
   int ball_geom = 0, ball_qpos = 0, ball_dof = 0;
+  // The opponents where they stand (kStatic) or walk (kWalking: stepped with the physics, each the
+  // mocap body of opponent_mocap[k]).
+  WalkingOpponents opponents;
+  std::vector<int> opponent_mocap;
   std::uint64_t cycle = 0;
 
-  Impl(const MatchWorldConfig& c, std::string xml) : config(c), mjcf(std::move(xml)), world(mjcf) {
+  Impl(const MatchWorldConfig& c, std::string xml)
+      : config(c), mjcf(std::move(xml)), world(mjcf), opponents(opponent_poses_of(c), c.walkers) {
     const mjModel* m = world.model();
     const physics::ServoParameters servo = physics::load_servo_parameters(physics::servo_path_of(c.physics));
     const physics::SensorParameters sensors =
@@ -57,14 +63,40 @@ struct MatchWorld::Impl {
       const int body = mj_name2id(m, mjOBJ_BODY, ("o" + std::to_string(k + 1)).c_str());
       if (body < 0) throw std::logic_error("generated world lacks opponent " + std::to_string(k + 1));
       player_of_root[m->body_rootid[body]] = static_cast<int>(robots.size() + k);
+      if (config.opponents == Opponents::kWalking) opponent_mocap.push_back(m->body_mocapid[body]);
     }
     player_of_geom.resize(m->ngeom);
     for (int g = 0; g < m->ngeom; ++g) player_of_geom[g] = player_of_root[m->body_rootid[m->geom_bodyid[g]]];
   }
 
-  void physics_step() {
+  // Each walker's pose on its mocap body (a turn about z; the body's origin on the floor).
+  void place_opponents() {
+    mjData* d = world.data();
+    for (std::size_t k = 0; k < opponent_mocap.size(); ++k) {
+      const FieldPose& p = opponents.poses()[k];
+      mjtNum* pos = d->mocap_pos + 3 * opponent_mocap[k];
+      mjtNum* quat = d->mocap_quat + 4 * opponent_mocap[k];
+      pos[0] = p.x_m;
+      pos[1] = p.y_m;
+      pos[2] = 0.0;
+      quat[0] = std::cos(0.5 * p.heading_rad);
+      quat[1] = quat[2] = 0.0;
+      quat[3] = std::sin(0.5 * p.heading_rad);
+    }
+  }
+
+  void walk_opponents() {
+    if (opponent_mocap.empty()) return;
+    const mjtNum* ball = world.data()->qpos + ball_qpos;
+    opponents.step(Eigen::Vector2d(ball[0], ball[1]), config.physics.timestep_s);
+    place_opponents();
+  }
+
+  // `walking`: the walkers take their step first (not while the world settles before time 0).
+  void physics_step(bool walking) {
     mjModel* m = world.model();
     mjData* d = world.data();
+    if (walking) walk_opponents();
     mju_zero(d->xfrc_applied, 6 * m->nbody);
     for (physics::NaoBody& robot : robots) {
       robot.apply_pushes(m, d);
@@ -74,9 +106,9 @@ struct MatchWorld::Impl {
     for (physics::NaoBody& robot : robots) robot.sample_inertial(d);
   }
 
-  void cycle_steps() {
+  void cycle_steps(bool walking) {
     const int steps = physics::steps_per_cycle(config.physics);
-    for (int k = 0; k < steps; ++k) physics_step();
+    for (int k = 0; k < steps; ++k) physics_step(walking);
     mj_forward(world.model(), world.data());
   }
 
@@ -89,6 +121,8 @@ struct MatchWorld::Impl {
     mjModel* m = world.model();
     mjData* d = world.data();
     mj_resetData(m, d);
+    opponents.reset();
+    place_opponents();
     const physics::JointArray standing = robot::standing_pose_rad();
     for (const physics::NaoBody& robot : robots) robot.set_joints(d, standing);
     mj_kinematics(m, d);
@@ -157,7 +191,7 @@ void MatchWorld::reset() {
   s.place_ball(s.config.ball_x_m, s.config.ball_y_m, Eigen::Vector2d::Zero());
   const int settle_cycles = static_cast<int>(std::lround(kSettleS / s.config.physics.cycle_s));
   for (int k = 0; k < settle_cycles; ++k) {
-    s.cycle_steps();
+    s.cycle_steps(false);
     s.read_sensors(0);
   }
   s.cycle = 0;
@@ -171,7 +205,7 @@ void MatchWorld::set_command(int robot, const physics::JointCommandFrame& comman
 
 void MatchWorld::step_cycle() {
   Impl& s = *impl_;
-  s.cycle_steps();
+  s.cycle_steps(true);
   ++s.cycle;
   s.read_sensors(s.cycle);
 }
@@ -201,6 +235,7 @@ WorldTruth MatchWorld::truth() const {
   const mjtNum* v = d->qvel + s.ball_dof;
   truth.ball.position_m = Eigen::Vector3d(q[0], q[1], q[2]);
   truth.ball.velocity_m_s = Eigen::Vector3d(v[0], v[1], v[2]);
+  truth.opponents = s.opponents.poses();
   s.contacts(truth);
   return truth;
 }
@@ -216,6 +251,8 @@ void MatchWorld::push(int robot, const std::string& body, const Eigen::Vector3d&
   impl_->robots.at(static_cast<std::size_t>(robot))
       .push(impl_->world.model(), impl_->world.data(), body, force_n, duration_s);
 }
+
+const std::vector<FieldPose>& MatchWorld::opponent_poses() const { return impl_->opponents.poses(); }
 
 const MatchWorldConfig& MatchWorld::config() const { return impl_->config; }
 

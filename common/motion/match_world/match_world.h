@@ -1,11 +1,12 @@
-// One MuJoCo world of a match: our N NAOs (1..5), the standing opponents if any, and the ball on the
-// field's floor, stepped together in lockstep.
+// One MuJoCo world of a match: our N NAOs (1..5), the opponents if any (standing, or walking towards
+// the ball: walking_opponents.h), and the ball on the field's floor, stepped together in lockstep.
 //
 // Each robot is a physics::NaoBody (common/motion/physics/nao_body.h): its own servos, sensor model and
 // seeded noise (robot k: seed + k), exactly as PhysicsRobot runs one NAO. One step_cycle() advances
 // every robot one robot cycle (12 ms): each robot's latest command applied, the physics stepped
-// (cycle_s / timestep_s steps), every robot's sensors read. Same config and the same commands give the
-// same world, bit for bit.
+// (cycle_s / timestep_s steps; before each, every walker takes its step from the ball's place and
+// its pose is set on its mocap body, so it pushes what it meets), every robot's sensors read. Same config and
+// the same commands give the same world, bit for bit.
 //
 // Frames: match_world_config.h's field frame (the world's): origin at the centre spot, x towards the
 // opponent goal, y left, z up. Sensor frames are each robot's own (physics/frames.h: torso frame).
@@ -13,7 +14,8 @@
 //
 // At construction (and reset()) every robot is put down in the standing pose at its pose, stiff,
 // holding that pose; the world settles for 1 s (the robots' inertial boards converge, the contacts take
-// the weight), then the clock starts at 0 with the ball at rest at its place.
+// the weight; the opponents stand at their start poses), then the clock starts at 0 with the ball at
+// rest at its place.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -45,6 +47,7 @@ struct WorldTruth {  // THE JUDGE'S ONLY
   int player_contacts = 0;
   double deepest_player_overlap_m = 0.0;
   int ball_contacts_with_players = 0;  // the ball touching a robot or an opponent this cycle
+  std::vector<FieldPose> opponents;    // each opponent's pose now (kWalking: where it has walked)
 };
 
 class MatchWorld {
@@ -71,6 +74,8 @@ class MatchWorld {
   void roll_ball(double x_m, double y_m, const Eigen::Vector2d& velocity_m_s);
   // A push on robot k's body ("torso" or a moving link), world-frame force at its centre of mass.
   void push(int robot, const std::string& body, const Eigen::Vector3d& force_n, double duration_s);
+  // Each opponent's pose now (empty for kNone): kStatic where it stands, kWalking where it has walked.
+  const std::vector<FieldPose>& opponent_poses() const;
   const MatchWorldConfig& config() const;
   const std::string& mjcf() const;
 

@@ -23,7 +23,27 @@ void check_pose(const FieldPose& pose, const std::string& field) {
 
 double distance(const FieldPose& a, double x_m, double y_m) { return std::hypot(a.x_m - x_m, a.y_m - y_m); }
 
+void check_walkers(const WalkerParameters& w) {
+  if (!(w.speed_m_s > 0.0 && w.speed_m_s <= 0.5))
+    throw util::InputError("match world", "walkers.speed_m_s", "must be in (0, 0.5] m/s");
+  if (!(w.turn_rad_s > 0.0 && w.turn_rad_s <= 3.0))
+    throw util::InputError("match world", "walkers.turn_rad_s", "must be in (0, 3] rad/s");
+  if (!(w.stop_short_m >= 0.0 && w.stop_short_m <= 2.0))
+    throw util::InputError("match world", "walkers.stop_short_m", "must be in [0, 2] m");
+}
+
+constexpr const char* kOpponentNames[] = {"none", "static", "walking"};
+
 }  // namespace
+
+const char* opponents_name(Opponents opponents) { return kOpponentNames[static_cast<int>(opponents)]; }
+
+Opponents opponents_from_name(const std::string& name, const std::string& field) {
+  for (const Opponents o : {Opponents::kNone, Opponents::kStatic, Opponents::kWalking}) {
+    if (name == opponents_name(o)) return o;
+  }
+  throw util::InputError(field, "", "'" + name + "': must be none, static or walking");
+}
 
 std::vector<FieldPose> kickoff_poses(int robots) {
   if (robots < 1 || robots > kMaxRobots) {
@@ -71,6 +91,7 @@ void validate(const MatchWorldConfig& config) {
     }
   }
   check_pose({config.ball_x_m, config.ball_y_m, 0.0}, "ball_x_m/ball_y_m");
+  if (config.opponents == Opponents::kWalking) check_walkers(config.walkers);
   const BallParameters& b = config.ball;
   if (!(b.diameter_m > 0.0 && b.diameter_m < 0.5) || !(b.mass_kg > 0.0 && b.mass_kg < 1.0) ||
       !(b.rolling_friction_m >= 0.0 && b.rolling_friction_m < 0.1) ||

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "motion/physics/physics_config.h"
@@ -29,7 +30,19 @@ struct FieldPose {
 
 enum class Opponents {
   kNone,
-  kStatic,  // standing obstacles the size of a NAO, fixed to the floor
+  kStatic,   // standing obstacles the size of a NAO, fixed to the floor
+  kWalking,  // the same obstacles walking towards the ball (walking_opponents.h)
+};
+
+// "none", "static", "walking"; opponents_from_name throws util::InputError naming `field` otherwise.
+const char* opponents_name(Opponents opponents);
+Opponents opponents_from_name(const std::string& name, const std::string& field);
+
+// The walkers of Opponents::kWalking (walking_opponents.h): a NAO's walk, stopping short of the ball.
+struct WalkerParameters {
+  double speed_m_s = 0.15;     // forward, facing the ball (0 < v <= 0.5)
+  double turn_rad_s = 0.5;     // the most it turns (0 < w <= 3)
+  double stop_short_m = 0.25;  // centre to the ball's centre where it stops (0..2; 0: it pushes the ball)
 };
 
 struct BallParameters {
@@ -45,8 +58,10 @@ struct BallParameters {
 struct MatchWorldConfig {
   std::vector<FieldPose> robots;  // our team, 1..kMaxRobots
   Opponents opponents = Opponents::kNone;
-  std::vector<FieldPose> opponent_poses;  // kStatic; empty: our poses mirrored through the centre spot
-  double ball_x_m = 0.0;                  // the ball at rest on the floor here
+  // kStatic, kWalking (where they start); empty: our poses mirrored through the centre spot.
+  std::vector<FieldPose> opponent_poses;
+  WalkerParameters walkers;  // kWalking
+  double ball_x_m = 0.0;     // the ball at rest on the floor here
   double ball_y_m = 0.0;
   BallParameters ball;
   // Cycle (LoLA's 12 ms), step, model files, sensor noise; its seed is the world's: robot k (0-based)
@@ -60,10 +75,10 @@ std::vector<FieldPose> kickoff_poses(int robots);
 
 // Throws util::InputError naming the field: no robot or more than kMaxRobots, a pose off the carpet or
 // not finite, two players closer than 0.4 m (their bodies would overlap), a ball inside a player, bad
-// ball parameters, a tilted floor.
+// ball parameters, a tilted floor, bad walker parameters (with kWalking).
 void validate(const MatchWorldConfig& config);
 
-// The opponents' poses of a config (empty for kNone).
+// The opponents' poses of a config (empty for kNone); with kWalking where they start.
 std::vector<FieldPose> opponent_poses_of(const MatchWorldConfig& config);
 
 }  // namespace naoloop::match_world

@@ -68,10 +68,12 @@ std::string ball_body(const MatchWorldConfig& config) {
 std::string opponent_bodies(const MatchWorldConfig& config) {
   const std::vector<FieldPose> poses = opponent_poses_of(config);
   const int robots = static_cast<int>(config.robots.size());
+  // A walker is a mocap body: no joint, no dynamics; the world sets its pose every step.
+  const char* mocap = config.opponents == Opponents::kWalking ? " mocap=\"true\"" : "";
   std::ostringstream out;
   for (std::size_t k = 0; k < poses.size(); ++k) {
     out << "    <body name=\"o" << k + 1 << "\" pos=\"" << num(poses[k].x_m) << " " << num(poses[k].y_m)
-        << " 0\" euler=\"0 0 " << num(poses[k].heading_rad) << "\">\n"
+        << " 0\" euler=\"0 0 " << num(poses[k].heading_rad) << "\"" << mocap << ">\n"
         << "      <geom type=\"box\" pos=\"0 0 " << num(kObstacleHalfZ) << "\" size=\"" << num(kObstacleHalfX)
         << " " << num(kObstacleHalfY) << " " << num(kObstacleHalfZ) << "\" contype=\"" << kOpponentBit
         << "\" conaffinity=\"" << (kBallBit | all_robot_bits(robots)) << "\" rgba=\"0.9 0.2 0.2 1\"/>\n"

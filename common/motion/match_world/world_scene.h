@@ -1,8 +1,9 @@
 // The match world's MJCF: N NAOs (common/motion/physics's generator, one name prefix each), the ball,
-// the standing opponents, on the field's floor.
+// the opponents (standing or walking), on the field's floor.
 //
 // Names: our robot k (0-based) is "r<k+1>/" ("r1/torso", "r1/HeadYaw"); the ball body and geom "ball"
-// (free joint "ball_root"); opponent k the static body "o<k+1>".
+// (free joint "ball_root"); opponent k the body "o<k+1>": static (kStatic), or a mocap body whose
+// pose the world sets every physics step (kWalking).
 // Who touches whom (MuJoCo: two geoms touch when contype of one & conaffinity of the other): bit 0 the
 // floor, bit 1 the ball, bit 2 the opponents, bit 3 + k our robot k. Robot k's geoms have contype
 // bit 3 + k and an affinity for everything but its own bit, so robots touch the floor, the ball, the

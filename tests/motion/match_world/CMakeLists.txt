@@ -1,6 +1,7 @@
-# The match world (common/motion/match_world): robots standing, bodies touching, the ball, determinism.
+# The match world (common/motion/match_world): robots standing, bodies touching, the ball, determinism;
+# the walking opponents, on their own and in the world.
 naoloop_test(match_world_tests
-  SOURCES match_world_test.cpp
+  SOURCES match_world_test.cpp walking_opponents_test.cpp walking_world_test.cpp
   LIBS naoloop_match_world naoloop_robot naoloop_util
   LABELS unit physics)
 
