@@ -48,7 +48,6 @@ WorldCameras::WorldCameras(const MatchWorld& world, int width_px, int height_px)
     std::copy(bottom, bottom + 3, xyz.begin() + 3);
     corrections_.push_back(xyz);
   }
-  for (const FieldPose& p : opponent_poses_of(world.config())) opponents_m_.emplace_back(p.x_m, p.y_m);
   settings_.samples_per_axis = kSamplesPerAxis;
 }
 
@@ -76,9 +75,9 @@ field_render::FieldScene WorldCameras::scene_seen_by(const WorldTruth& truth, in
     other.position_m = truth.robots[k].torso_in_world.translation().head<2>();
     scene.robots.push_back(other);
   }
-  for (const Eigen::Vector2d& at : opponents_m_) {
+  for (const FieldPose& at : truth.opponents) {  // where they are at the truth's instant
     field_render::SceneRobot other;
-    other.position_m = at;
+    other.position_m = Eigen::Vector2d(at.x_m, at.y_m);
     scene.robots.push_back(other);
   }
   return scene;

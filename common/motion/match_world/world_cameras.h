@@ -8,8 +8,9 @@
 //   T_field_optical = T_field_torso (MuJoCo's torso, the truth) * optical_in_torso(camera, true head
 //                     angles, hidden correction)            (kinematics::NaoModel)
 // Frames: the field frame of match_world_config.h; the optical frame x right, y down, z along the view.
-// The scene a robot sees: the ball at its ground point, every other player (ours at its torso,
-// the opponents at their poses) as field_render's upright cylinder; never itself.
+// The scene a robot sees, all of it from the truth it is given (the world's at one instant): the ball
+// at its ground point, every other player (ours at its torso, the opponents at their poses then,
+// walking ones where they have walked) as field_render's upright cylinder; never itself.
 #pragma once
 
 #include <array>
@@ -49,7 +50,6 @@ class WorldCameras {
 
  private:
   std::vector<std::array<double, 6>> corrections_;  // per robot: top x y z, bottom x y z (rad)
-  std::vector<Eigen::Vector2d> opponents_m_;
   double ball_radius_m_;
   kinematics::NaoModel nao_;
   field::FieldModel field_;

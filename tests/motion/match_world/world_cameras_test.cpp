@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "calibration/camera/pinhole_camera.h"
 #include "calibration/rig/template_robot.h"
 #include "match_world_test_support.h"
 
@@ -63,6 +64,60 @@ TEST(WorldCameras, EachRobotHasItsOwnHiddenCameraOffsets) {
   const double angle_rad = Eigen::AngleAxisd(a.transpose() * b).angle();
   EXPECT_GT(angle_rad, 0.1 * M_PI / 180.0);
   EXPECT_LT(angle_rad, 6.0 * M_PI / 180.0);
+}
+
+// Brightness (B + G + R) of the image around a pixel, a 5 x 5 window.
+double brightness_at(const cv::Mat& bgr, const Eigen::Vector2d& uv_px) {
+  const int u = static_cast<int>(std::lround(uv_px.x())), v = static_cast<int>(std::lround(uv_px.y()));
+  double sum = 0.0;
+  for (int dv = -2; dv <= 2; ++dv) {
+    for (int du = -2; du <= 2; ++du) {
+      const cv::Vec3b& p = bgr.at<cv::Vec3b>(v + dv, u + du);
+      sum += p[0] + p[1] + p[2];
+    }
+  }
+  return sum / 25.0;
+}
+
+// Where a point of the field appears in robot 0's top image, at 320 x 240.
+Eigen::Vector2d pixel_of(const WorldCameras& cameras, const WorldTruth& truth,
+                         const Eigen::Vector3d& field_m) {
+  const auto intrinsics =
+      camera::load_camera(camera::default_camera_path(), "top").scaled_to(kWidthPx, kHeightPx);
+  return intrinsics.project(cameras.field_from_optical(truth, 0, CameraId::kTop).inverse() * field_m);
+}
+
+// A walker crossing robot 0's view from its left towards the ball on its right: the image shows it
+// where it has walked to, and no longer where it started.
+TEST(WorldCameras, AWalkingOpponentIsSeenWhereItHasWalked) {
+  MatchWorldConfig config = test_config(1);
+  config.robots = {{-1.0, 0.0, 0.0}};
+  config.opponents = Opponents::kWalking;
+  config.opponent_poses = {{1.5, 0.9, -M_PI / 2}};  // facing the ball
+  config.ball_x_m = 1.5;
+  config.ball_y_m = -1.5;
+  MatchWorld world(config);
+  const WorldCameras cameras(world, kWidthPx, kHeightPx);
+  const WorldTruth before = world.truth();
+  for (int k = 0; k < testing::cycles_for(config, 6.0); ++k) world.step_cycle();
+  const WorldTruth after = world.truth();
+  const FieldPose& now = after.opponents.at(0);
+  ASSERT_NEAR(now.y_m, 0.9 - 6.0 * 0.15, 0.01);  // in front of the robot now
+  const field_render::FieldScene scene = cameras.scene_seen_by(after, 0);
+  ASSERT_EQ(scene.robots.size(), 1u);
+  EXPECT_EQ(scene.robots[0].position_m, Eigen::Vector2d(now.x_m, now.y_m));
+  const cv::Mat first = cameras.render(before, 0, CameraId::kTop, 1).bgr;
+  const cv::Mat second = cameras.render(after, 0, CameraId::kTop, 1).bgr;
+  // The walker's (white) body 0.15 m above the floor, against the green carpet behind it.
+  const Eigen::Vector2d was_px = pixel_of(cameras, before, Eigen::Vector3d(1.5 - 0.12, 0.9, 0.15));
+  const Eigen::Vector2d is_px = pixel_of(cameras, after, Eigen::Vector3d(now.x_m - 0.12, now.y_m, 0.15));
+  ASSERT_GT(is_px.x() - was_px.x(), 40.0);  // it crossed from the left towards the middle
+  for (const Eigen::Vector2d& uv : {was_px, is_px}) {
+    ASSERT_TRUE(uv.x() > 3 && uv.x() < kWidthPx - 3 && uv.y() > 3 && uv.y() < kHeightPx - 3)
+        << uv.transpose();
+  }
+  EXPECT_GT(brightness_at(second, is_px), brightness_at(first, is_px) + 150.0);
+  EXPECT_GT(brightness_at(first, was_px), brightness_at(second, was_px) + 150.0);
 }
 
 // What a calibration rig is given to be robot k: the rig's draw for seed + k, cameras only.
