@@ -90,11 +90,26 @@ TEST(SimMatch, RefusesWhatItDoesNotSimulateYet) {
   std::string output;
   EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--calibration", "rig"}, &output), 2);
   EXPECT_NE(output.find("--calibration"), std::string::npos) << output;
-  EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--opponents", "walking"}, &output), 2);
+  EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--opponents", "running"}, &output), 2);
   EXPECT_NE(output.find("--opponents"), std::string::npos) << output;
   EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--robots", "9"}, &output), 2);
   EXPECT_EQ(test::run({kBin + "/naoloop", "sim-match", "--calibration-approach-deg", "0"}, &output), 2);
   EXPECT_NE(output.find("--calibration station"), std::string::npos) << output;
+}
+
+// Walking opponents are taken (no DDS: the run stops at the next check of the options, the
+// approach without the station, which comes after the opponents').
+TEST(SimMatch, AcceptsWalkingOpponents) {
+  std::string output;
+  ASSERT_EQ(test::run({kBin + "/naoloop", "sim-match", "--help"}, &output), 0) << output;
+  EXPECT_NE(output.find("walking"), std::string::npos) << output;
+  EXPECT_EQ(output.find("not yet"), std::string::npos) << output;
+  EXPECT_EQ(
+      test::run({kBin + "/naoloop", "sim-match", "--opponents", "walking", "--calibration-approach-deg", "1"},
+                &output),
+      2);
+  EXPECT_NE(output.find("--calibration-approach-deg"), std::string::npos) << output;
+  EXPECT_EQ(output.find("--opponents"), std::string::npos) << output;
 }
 
 }  // namespace

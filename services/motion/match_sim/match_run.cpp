@@ -40,7 +40,7 @@ match_world::FieldPose touchline_pose(int player) {
 match_world::MatchWorldConfig world_config(const MatchOptions& o) {
   match_world::MatchWorldConfig c;
   for (int p = 1; p <= o.robots; ++p) c.robots.push_back(touchline_pose(p));
-  c.opponents = o.static_opponents ? match_world::Opponents::kStatic : match_world::Opponents::kNone;
+  c.opponents = o.opponents;
   c.physics.seed = o.seed;
   return c;
 }
@@ -201,6 +201,7 @@ nlohmann::ordered_json match_json(const MatchOptions& o, const MatchResult& r) {
           {"images_skipped", r.images_skipped},
           {"seed", o.seed},
           {"loss", o.loss_rate},
+          {"opponents", match_world::opponents_name(o.opponents)},
           {"sim_s", r.sim_s},
           {"wall_s", r.wall_s},
           {"setup_wall_s", r.setup_wall_s},

@@ -23,6 +23,7 @@
 
 #include "motion/match_sim/match_calibration.h"
 #include "motion/match_sim/match_judge.h"
+#include "motion/match_world/match_world_config.h"
 #include "platform/dds/dds_options.h"
 #include "platform/util/stop_signal.h"
 #include "team/team_sim/sync_metrics.h"
@@ -32,7 +33,9 @@ namespace naoloop::match_sim {
 struct MatchOptions {
   double seconds = 600.0;  // simulated
   int robots = 5;
-  bool static_opponents = false;
+  // none, static (standing at our poses mirrored) or walking towards the ball
+  // (match_world/walking_opponents.h: 0.15 m/s, 0.5 rad/s, stopping 0.25 m short of the ball).
+  match_world::Opponents opponents = match_world::Opponents::kNone;
   double loss_rate = 0.0;  // team channel, per receiver
   std::uint64_t seed = 1;
   // Before kick-off the station calibrates every robot and distributes the offsets over DDS

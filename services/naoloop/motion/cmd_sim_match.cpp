@@ -1,15 +1,15 @@
 // naoloop sim-match: one simulated match in which the robots run their real processes
 // (services/motion/match_sim/match_run.h).
 //
-//   naoloop sim-match [--quick] [--seconds S] [--robots N] [--opponents none|static] [--loss P]
+//   naoloop sim-match [--quick] [--seconds S] [--robots N] [--opponents none|static|walking] [--loss P]
 //                     [--calibration none|station] [--calibration-approach-deg A] [--seed N]
 //                     [--image-rate-hz R] [--image-width W]
 //                     [--image-height H] [--json OUT] [--plots DIR] [--lola-dir DIR] [DDS flags]
 // --quick: 60 s, three robots. Prints the run's figures; --json writes them (OUT "-": stdout).
 // --plots DIR: DIR/paths.png, every robot's true path and its localization's estimates.
 // --calibration station: before kick-off the station calibrates every robot in turn over DDS and
-// distributes the offsets (match_calibration.h). Not yet: --opponents walking (refused, exit 2),
-// --record, the roles over time in the picture.
+// distributes the offsets (match_calibration.h). --opponents walking: the opponents walk towards the
+// ball (match_world/walking_opponents.h). Not yet: --record, the roles over time in the picture.
 // Exit code: 0 done with no process crashed, 1 a process crashed, 2 bad usage, 130 interrupted.
 #include <cmath>
 #include <filesystem>
@@ -42,16 +42,13 @@ struct SimMatchOptions {
 };
 
 void resolve(SimMatchOptions& o, const CLI::App& cmd) {
-  if (o.opponents == "walking")
-    throw util::InputError("--opponents", "walking",
-                           "walking opponents are not simulated yet (the match world has none or static)");
   if (cmd.count("--calibration-approach-deg") > 0 && o.calibration != "station")
     throw util::InputError("--calibration-approach-deg", "", "only with --calibration station");
   if (o.quick) {
     if (cmd.count("--seconds") == 0) o.run.seconds = 60.0;
     if (cmd.count("--robots") == 0) o.run.robots = 3;
   }
-  o.run.static_opponents = o.opponents == "static";
+  o.run.opponents = match_world::opponents_from_name(o.opponents, "--opponents");
   o.run.calibration_station = o.calibration == "station";
   o.run.calibration_approach_rad = o.calibration_approach_deg * M_PI / 180.0;
   o.run.loss_rate = o.loss_percent / 100.0;
@@ -120,7 +117,10 @@ void add_sim_match_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seconds", o->run.seconds, "simulated seconds (the half's length)")
       ->check(CLI::Range(10.0, 3600.0));
   cmd->add_option("--robots", o->run.robots, "our robots")->check(CLI::Range(1, 5));
-  cmd->add_option("--opponents", o->opponents, "none or static (walking: not yet, refused)")
+  cmd->add_option("--opponents", o->opponents,
+                  "none; static: standing obstacles at our poses mirrored through the centre spot; "
+                  "walking: the same, walking towards the ball at 0.15 m/s (turning at most 0.5 rad/s) "
+                  "and stopping 0.25 m short of it, pushing whatever is in the way")
       ->check(CLI::IsMember({"none", "static", "walking"}));
   cmd->add_option("--loss", o->loss_percent, "team message loss per receiver, percent")
       ->check(CLI::Range(0.0, 100.0));

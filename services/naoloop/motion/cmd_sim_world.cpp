@@ -1,7 +1,7 @@
 // naoloop sim-world: one MuJoCo world of N NAOs and the ball, each robot behind its own LoLA socket,
 // in lockstep (common/motion/match_world).
 //
-//   naoloop sim-world --lola-dir DIR [--robots N] [--opponents none|static] [--seed S] [--cycles N]
+//   naoloop sim-world --lola-dir DIR [--robots N] [--opponents none|static|walking] [--seed S] [--cycles N]
 //                     [--real-time] [--answer-timeout-cycles K] [--wait-for-robots-s S]
 //                     [--progress-every-s S] [--stats-out FILE] [--images-out DIR]
 //                     [--image-rate-hz R [--image-width W --image-height H] [DDS flags]]
@@ -60,8 +60,7 @@ void make_directory(const std::string& dir, const char* option = "--lola-dir") {
 match_world::MatchWorldConfig world_config(const SimWorldOptions& o) {
   match_world::MatchWorldConfig config;
   config.robots = match_world::kickoff_poses(o.robots);
-  config.opponents =
-      o.opponents == "static" ? match_world::Opponents::kStatic : match_world::Opponents::kNone;
+  config.opponents = match_world::opponents_from_name(o.opponents, "--opponents");
   config.physics.seed = o.seed;
   return config;
 }
@@ -130,8 +129,10 @@ void add_sim_world_command(CLI::App& app, int& exit_code) {
                   "directory of the robots' sockets (robot<k>.sock; created)")
       ->required();
   cmd->add_option("--robots", o->robots, "our robots, at their kick-off poses")->check(CLI::Range(1, 5));
-  cmd->add_option("--opponents", o->opponents, "none, or static: standing obstacles at our poses mirrored")
-      ->check(CLI::IsMember({"none", "static"}));
+  cmd->add_option("--opponents", o->opponents,
+                  "none; static: standing obstacles at our poses mirrored; walking: the same, walking "
+                  "towards the ball (0.15 m/s, stopping 0.25 m short of it)")
+      ->check(CLI::IsMember({"none", "static", "walking"}));
   cmd->add_option("--seed", o->seed, "the world's seed (robot k's sensor noise: seed + k - 1)");
   cmd->add_option("--cycles", o->server.cycles, "world cycles of 12 ms to run (0: until SIGINT/SIGTERM)");
   cmd->add_flag("--real-time", o->server.real_time,

@@ -1,5 +1,5 @@
 // `naoloop sim-world`: its help, bad options exit 2 naming them, a bounded run with no robot software
-// connected steps the world and writes its figures.
+// connected steps the world and writes its figures, with standing or walking opponents.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -71,6 +71,21 @@ TEST(SimWorldCli, ABoundedRunStepsTheWorldAndWritesItsFigures) {
   for (const char* image : {"robot1_top.png", "robot1_bottom.png", "robot2_top.png", "robot2_bottom.png"}) {
     EXPECT_GT(std::filesystem::file_size(dir / "images" / image), 1000u) << image;
   }
+}
+
+TEST(SimWorldCli, WalkingOpponentsAreAcceptedAndTheWorldRunsWithThem) {
+  std::string help;
+  ASSERT_EQ(test::run({naoloop_bin(), "sim-world", "--help"}, &help), 0) << help;
+  EXPECT_NE(help.find("walking"), std::string::npos) << help;
+  const auto dir = test::fresh_dir("sim-world-walking");
+  const std::string stats = (dir / "stats.json").string();
+  std::string out;
+  ASSERT_EQ(test::run({naoloop_bin(), "sim-world", "--robots", "1", "--opponents", "walking", "--cycles",
+                       "50", "--lola-dir", (dir / "lola").string(), "--stats-out", stats},
+                      &out),
+            0)
+      << out;
+  EXPECT_EQ(test::read_json(stats)["cycles"], 50) << out;
 }
 
 TEST(SimWorldCli, UntilStoppedItRunsAndSigintEndsItWithItsFigures) {
