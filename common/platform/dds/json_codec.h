@@ -40,6 +40,7 @@ nlohmann::ordered_json to_json(const msg::GameControl& m);
 // idl/localization.idl (team_json.cpp)
 nlohmann::ordered_json to_json(const msg::RobotPose& m);
 nlohmann::ordered_json to_json(const msg::FieldFeatures& m);
+nlohmann::ordered_json to_json(const msg::BallEstimate& m);
 
 // The inverse of to_json(CalibrationSample), for the station's session files (wire/NNNN.json);
 // files older than station_id and approach_sign are read as well. Throws util::InputError naming

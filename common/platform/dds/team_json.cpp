@@ -191,4 +191,12 @@ json to_json(const msg::RobotPose& m) {
               {"quality", m.quality()},   {"particle_count", m.particle_count()}};
 }
 
+json to_json(const msg::BallEstimate& m) {
+  return json{{"robot_id", m.robot_id()}, {"stamp_ns", m.stamp_ns()},
+              {"known", m.known()},       {"x_m", m.x_m()},
+              {"y_m", m.y_m()},           {"vx_mps", m.vx_mps()},
+              {"vy_mps", m.vy_mps()},     {"covariance_m2", m.covariance_m2()},
+              {"age_s", m.age_s()},       {"sightings", m.sightings()}};
+}
+
 }  // namespace naoloop::dds

@@ -95,6 +95,10 @@ inline constexpr Topic<msg::PushCommand> kPushCommand{"naoloop/push_command", "p
 // effort like every stream (the next estimate replaces a lost one).
 inline constexpr Topic<msg::RobotPose> kRobotPose{"naoloop/robot_pose", "sensor_stream_writer",
                                                   "sensor_stream_reader"};
+// Each robot's ball from its own sightings (idl/localization.idl), with each localized frame: a
+// stream like the poses.
+inline constexpr Topic<msg::BallEstimate> kBallEstimate{"naoloop/ball_estimate", "sensor_stream_writer",
+                                                        "sensor_stream_reader"};
 // The field features of each camera frame (keyed by robot and camera), a stream like the images.
 inline constexpr Topic<msg::FieldFeatures> kFieldFeatures{"naoloop/field_features", "sensor_stream_writer",
                                                           "sensor_stream_reader"};
@@ -103,12 +107,12 @@ inline constexpr Topic<msg::FieldFeatures> kFieldFeatures{"naoloop/field_feature
 inline constexpr Topic<msg::Odometry> kOdometry{"naoloop/odometry", "sensor_stream_writer",
                                                 "sensor_stream_reader"};
 
-inline constexpr std::array<TopicSpec, 21> kAll = {
+inline constexpr std::array<TopicSpec, 22> kAll = {
     kJointState,        kInertialState,     kCameraImage,        kMarkerDetection,   kCalibrationCommand,
     kCalibrationSample, kCalibrationStatus, kCalibrationOffsets, kCalibrationResult, kJointCommand,
     kFootPressure,      kWalkRequest,       kStabilityState,     kTeamState,         kTeamDecision,
     kTeamPerception,    kGameControl,       kPushCommand,        kRobotPose,         kFieldFeatures,
-    kOdometry};
+    kOdometry,          kBallEstimate};
 }  // namespace topics
 
 // The spec of a topic by its full name ("naoloop/joint_state") or short name ("joint_state");

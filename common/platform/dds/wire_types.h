@@ -31,7 +31,8 @@
   X(PushCommand)              \
   X(Odometry)                 \
   X(FieldFeatures)            \
-  X(RobotPose)
+  X(RobotPose)                \
+  X(BallEstimate)
 
 namespace naoloop::msg {
 #define NAOLOOP_DECLARE_WIRE_TYPE(Type) \

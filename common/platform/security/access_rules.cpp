@@ -97,6 +97,8 @@ const std::vector<RobotAccess>& robot_access() {
       {"naoloop/robot_pose", true, true,
        "the robot's localization writes its pose; its team service reads it (teammates' come by team "
        "message)"},
+      {"naoloop/ball_estimate", true, true,
+       "the robot's localization writes the ball it sees; its team service reads it into its team messages"},
   };
   return kAccess;
 }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "localization/ball_filter/ball_filter.h"
 #include "localization/field/field_dimensions.h"
 #include "localization/field/field_model.h"
 #include "localization/self_locator/self_locator.h"
@@ -51,6 +52,8 @@ struct LocalizationApp::Impl {
   self_locator::SelfLocator locator;
   dds::Participant participant;
   dds::RobotPoseWriter pose_writer;
+  dds::BallEstimateWriter ball_writer;
+  ball_filter::BallFilter ball;
   std::mutex mutex;
   std::condition_variable news;
   std::deque<WaitingFrame> frames;
@@ -68,6 +71,7 @@ struct LocalizationApp::Impl {
         locator(field, locator_config(c), c.seed),
         participant(options, "localization/" + c.robot_id),
         pose_writer(participant, dds::topics::kRobotPose),
+        ball_writer(participant, dds::topics::kBallEstimate),
         features_reader(participant, dds::topics::kFieldFeatures,
                         [this](const msg::FieldFeatures& m, const eprosima::fastdds::dds::SampleInfo&) {
                           if (m.robot_id() != config.robot_id) return;
@@ -140,8 +144,36 @@ struct LocalizationApp::Impl {
     }
     ++summary.frames;
     summary.percepts += percepts->size();
-    pose_writer.write(robot_pose_to_wire(config.robot_id, m.stamp_ns(), locator.estimate()));
+    const self_locator::LocatorEstimate estimate = locator.estimate();
+    pose_writer.write(robot_pose_to_wire(config.robot_id, m.stamp_ns(), estimate));
     ++summary.poses_published;
+    track_ball(m, estimate);
+  }
+
+  // The frame's balls into the ball filter through the frame's pose estimate; the estimate on DDS.
+  void track_ball(const msg::FieldFeatures& m, const self_locator::LocatorEstimate& estimate) {
+    std::string why;
+    const auto balls = balls_from_wire(m, &why);
+    const double time_s = static_cast<double>(m.stamp_ns()) * 1e-9;
+    if (!balls) {
+      ++summary.ball_frames_refused;
+      std::cerr << "naoloop-localization: frame " << m.image_sequence_number() << " balls refused: " << why
+                << std::endl;
+    } else {
+      try {
+        const auto outcome = ball.add_frame(time_s, *balls, {estimate.pose, estimate.covariance});
+        summary.ball_sightings_fused += outcome == ball_filter::FrameOutcome::kFused ? 1 : 0;
+        summary.ball_tracks_started +=
+            outcome == ball_filter::FrameOutcome::kStarted || outcome == ball_filter::FrameOutcome::kRestarted
+                ? 1
+                : 0;
+      } catch (const std::invalid_argument& e) {
+        ++summary.ball_frames_refused;
+        std::cerr << "naoloop-localization: frame " << m.image_sequence_number()
+                  << " balls refused: " << e.what() << std::endl;
+      }
+    }
+    ball_writer.write(ball_estimate_to_wire(config.robot_id, m.stamp_ns(), ball.estimate(time_s)));
   }
 
   // Everything that is due, in order: the game's packets first (a reset applies to the frames after
@@ -202,7 +234,10 @@ void LocalizationApp::run() {
                               {"reentry_resets", s.reentry_resets},
                               {"odometry_samples", s.odometry_samples},
                               {"odometry_refused", s.odometry_refused},
-                              {"odometry_restarts", s.odometry_restarts}}
+                              {"odometry_restarts", s.odometry_restarts},
+                              {"ball_sightings_fused", s.ball_sightings_fused},
+                              {"ball_tracks_started", s.ball_tracks_started},
+                              {"ball_frames_refused", s.ball_frames_refused}}
                    .dump()
             << std::endl;
 }

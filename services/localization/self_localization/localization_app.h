@@ -4,7 +4,8 @@
 // READS   naoloop/field_features (FieldFeatures, best effort; own key, both cameras): each frame's
 //                                 landmarks on the ground with the covariance its detector gave
 //                                 them (the calibration-aware model: the detector reads the robot's
-//                                 offsets, joints and torso tilt); the ball is left out
+//                                 offsets, joints and torso tilt); the balls go to the ball
+//                                 filter (common/localization/ball_filter), not the self-locator;
 //                                 and the variances of the frame's shared angles, from which the
 //                                 calibration's residual is learned (shared_angle_estimator.h)
 //         naoloop/odometry        (Odometry, best effort; own key): the walking engine's pose since
@@ -16,6 +17,10 @@
 // WRITES  naoloop/robot_pose      (RobotPose, best effort; own key): after each frame, the estimate
 //                                 with its covariance, quality and particle count, stamped with the
 //                                 frame's exposure time
+//         naoloop/ball_estimate   (BallEstimate, best effort; own key): after each frame, the ball
+//                                 filter's estimate at the frame's exposure, the frame's balls placed
+//                                 through the frame's pose estimate and its covariance (a frame whose
+//                                 balls are not ones has its balls refused and counted)
 // Each frame waits until the odometry of its time has arrived, or at most odometry_wait_s (no
 // odometry at all: a robot whose engine does not run is taken as standing still). A frame with a
 // feature that is not one (NaN, a covariance that is not one) is refused whole and counted.
@@ -48,6 +53,7 @@ struct LocalizationSummary {
   std::uint64_t frames_learned_from = 0;  // frames that taught the calibration's residual
   std::uint64_t game_packets = 0, initial_resets = 0, reentry_resets = 0;
   std::uint64_t odometry_samples = 0, odometry_refused = 0, odometry_restarts = 0;
+  std::uint64_t ball_sightings_fused = 0, ball_tracks_started = 0, ball_frames_refused = 0;
 };
 
 class LocalizationApp final : public util::Application {

@@ -88,6 +88,27 @@ std::optional<std::vector<percepts::Percept>> percepts_from_wire(const msg::Fiel
   return out;
 }
 
+std::optional<std::vector<ball_filter::BallSighting>> balls_from_wire(const msg::FieldFeatures& m,
+                                                                      std::string* why) {
+  std::vector<ball_filter::BallSighting> out;
+  for (std::size_t k = 0; k < m.features().size(); ++k) {
+    const msg::FieldFeature& f = m.features()[k];
+    if (f.type() != msg::FEATURE_BALL) continue;
+    ball_filter::BallSighting b;
+    b.robot_m = {f.x_m(), f.y_m()};
+    const auto& c = f.covariance_m2();
+    b.covariance_m2 << c[0], c[1], c[2], c[3];
+    if (!b.robot_m.allFinite() || !is_covariance(b.covariance_m2)) {
+      *why = "feature " + std::to_string(k) +
+             " (ball): position or covariance not finite, or the covariance "
+             "not symmetric positive definite";
+      return std::nullopt;
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
 std::optional<amcl::FrameAngleVariances> angle_variances_from_wire(const msg::FieldFeatures& m,
                                                                    std::string* why) {
   amcl::FrameAngleVariances v;
@@ -150,6 +171,23 @@ msg::RobotPose robot_pose_to_wire(const std::string& robot_id, std::uint64_t sta
   }
   m.quality(e.quality);
   m.particle_count(static_cast<std::uint32_t>(e.particle_count));
+  return m;
+}
+
+msg::BallEstimate ball_estimate_to_wire(const std::string& robot_id, std::uint64_t stamp_ns,
+                                        const ball_filter::BallEstimate& e) {
+  msg::BallEstimate m;
+  m.robot_id(robot_id);
+  m.stamp_ns(stamp_ns);
+  m.known(e.known);
+  m.x_m(e.position_m.x());
+  m.y_m(e.position_m.y());
+  m.vx_mps(e.velocity_mps.x());
+  m.vy_mps(e.velocity_mps.y());
+  m.covariance_m2({e.position_covariance_m2(0, 0), e.position_covariance_m2(0, 1),
+                   e.position_covariance_m2(1, 0), e.position_covariance_m2(1, 1)});
+  m.age_s(e.age_s);
+  m.sightings(static_cast<std::uint32_t>(e.sightings));
   return m;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "localization/ball_filter/ball_filter.h"
 #include "localization/percepts/percept.h"
 #include "localization/self_locator/self_locator.h"
 #include "platform/dds/messages.h"
@@ -17,6 +18,11 @@ namespace naoloop::self_localization {
 // not symmetric positive definite, a negative orientation deviation, a type out of range.
 std::optional<std::vector<percepts::Percept>> percepts_from_wire(const msg::FieldFeatures& m,
                                                                  std::string* why);
+
+// The frame's balls (robot frame, with their covariance). Empty, with `why` set, when a ball's
+// position or covariance is not finite or its covariance not symmetric positive definite.
+std::optional<std::vector<ball_filter::BallSighting>> balls_from_wire(const msg::FieldFeatures& m,
+                                                                      std::string* why);
 
 // The variances of the frame's shared angles; empty, with `why` set, when one is not a finite number
 // >= 0.
@@ -31,5 +37,8 @@ std::optional<field::FieldPose> odometry_from_wire(const msg::Odometry& m);
 
 msg::RobotPose robot_pose_to_wire(const std::string& robot_id, std::uint64_t stamp_ns,
                                   const self_locator::LocatorEstimate& e);
+
+msg::BallEstimate ball_estimate_to_wire(const std::string& robot_id, std::uint64_t stamp_ns,
+                                        const ball_filter::BallEstimate& e);
 
 }  // namespace naoloop::self_localization

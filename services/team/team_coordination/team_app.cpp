@@ -91,9 +91,13 @@ struct TeamApp::Impl {
   // The latest valid estimate of this robot's localization, and the team cycles done when it arrived.
   std::optional<LocalizedPose> localized;
   std::uint64_t localized_at_cycle = 0;
+  std::optional<msg::BallEstimate> ball;  // the localization's latest, under `mutex`
+  std::uint64_t ball_at_cycle = 0;
+  std::uint64_t balls_refused = 0;
   std::uint64_t poses_refused = 0;
   std::uint64_t cycles_done = 0;  // counted under `mutex` (the pose listener reads it)
   dds::RobotPoseReader pose_reader;
+  dds::BallEstimateReader ball_reader;
   GameControllerLink gc;
   TeamBridge bridge;
   std::unique_ptr<team_robot::TeamRobot> robot;
@@ -132,6 +136,17 @@ struct TeamApp::Impl {
                       }
                       localized = pose;
                       localized_at_cycle = cycles_done;
+                    }),
+        ball_reader(participant, dds::topics::kBallEstimate,
+                    [this](const msg::BallEstimate& b, const eprosima::fastdds::dds::SampleInfo&) {
+                      if (b.robot_id() != config.robot_id) return;
+                      std::lock_guard<std::mutex> lock(mutex);
+                      if (!ball_estimate_usable(b)) {
+                        ++balls_refused;
+                        return;
+                      }
+                      ball = b;
+                      ball_at_cycle = cycles_done;
                     }),
         gc(spl::Endpoint{c.bind_address, static_cast<std::uint16_t>(c.gc_port)}, c.team,
            static_cast<std::uint16_t>(c.return_port)),
@@ -193,6 +208,7 @@ struct TeamApp::Impl {
     take_packets(now);
     team::TeammateState own = perception_from_wire(p, config.player);
     const bool from_localization = use_localized_pose(own);
+    use_localized_ball(own);
     own.penalised = penalised_by_game_controller();
     own.intention = last_decision.role_of_player[config.player];
 
@@ -215,6 +231,19 @@ struct TeamApp::Impl {
     own.pose = localized->pose;
     own.pose_std_m = localized->pose_std_m;
     return true;
+  }
+
+  // The localization's ball replaces the perception's under the same rule as the pose; its age is
+  // the filter's at the frame plus the time since the frame.
+  void use_localized_ball(team::TeammateState& own) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!ball || cycles_done - ball_at_cycle > static_cast<std::uint64_t>(config.pose_timeout_cycles)) return;
+    own.ball_seen = ball->known();
+    own.ball_x_m = ball->x_m();
+    own.ball_y_m = ball->y_m();
+    const double since_frame_s =
+        std::max(0.0, static_cast<double>(now_ns()) - static_cast<double>(ball->stamp_ns())) * 1e-9;
+    own.ball_age_s = ball->known() ? ball->age_s() + since_frame_s : 1e9;
   }
 
   void publish_state_and_decision(const team::TeammateState& own, const msg::TeamPerception& p, double now,

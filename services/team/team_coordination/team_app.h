@@ -20,6 +20,10 @@
 //                                  arrived within pose_timeout_cycles team cycles (team_state says
 //                                  which; cycles, not seconds, so a slow simulation ages it alike), a sample
 //                                  that is not a pose (NaN, a negative variance) refused and counted
+//         naoloop/ball_estimate   (BallEstimate, best effort; own key only): the localization's ball
+//                                  filter; its ball (seen, where, how old) replaces the perception's
+//                                  under the same rule, so the team messages carry the ball the
+//                                  robot itself sees
 //         UDP GameController data (RGme v18 on gc_port): state, kick-off, penalties, budget
 //         UDP team messages       (on team_port; own broadcast heard back included)
 // Every UDP packet is validated field by field; a refused one is counted by reason and dropped.

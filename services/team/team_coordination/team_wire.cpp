@@ -129,4 +129,9 @@ msg::TeamGameState game_state_to_wire(spl::GcState state) {
   return static_cast<msg::TeamGameState>(static_cast<int>(state));
 }
 
+bool ball_estimate_usable(const msg::BallEstimate& ball) {
+  return std::isfinite(ball.x_m()) && std::isfinite(ball.y_m()) && std::isfinite(ball.age_s()) &&
+         ball.age_s() >= 0.0;
+}
+
 }  // namespace naoloop::team_coordination

@@ -34,6 +34,8 @@ struct LocalizedPose {
   double pose_std_m = 0.0;
 };
 std::optional<LocalizedPose> localized_pose_from_wire(const msg::RobotPose& pose);
+// A ball estimate the team can use: position and age finite, the age >= 0.
+bool ball_estimate_usable(const msg::BallEstimate& ball);
 
 msg::TeamDecision decision_to_wire(const team::Assignment& assignment, const std::string& robot_id,
                                    std::uint32_t cycle, int player, team::AssignmentMethod method,

@@ -431,6 +431,20 @@ std::string all_views() {
     m.turn_rad_s(-0.5);
     add(out, "Odometry", m);
   }
+  {
+    msg::BallEstimate m;
+    m.robot_id("nao-7");
+    m.stamp_ns(65);
+    m.known(true);
+    m.x_m(1.5);
+    m.y_m(-0.75);
+    m.vx_mps(0.5);
+    m.vy_mps(-0.25);
+    m.covariance_m2({0.01, 0.002, 0.002, 0.02});
+    m.age_s(0.125);
+    m.sightings(12);
+    add(out, "BallEstimate", m);
+  }
   return out.str();
 }
 
