@@ -47,7 +47,8 @@ TEST(SimMatch, TwoRobotsPlayTheirOwnSoftwareAndReportEveryFigure) {
   ASSERT_EQ(j["robots"].size(), 2u);
   double walked_m = 0.0;
   for (const auto& robot : j["robots"]) {
-    for (const char* key : {"id", "falls", "localization_rmse_m", "distance_m"})
+    for (const char* key :
+         {"id", "falls", "localization_rmse_m", "distance_m", "ball_known_rate", "ball_rmse_m"})
       EXPECT_TRUE(robot.contains(key)) << key;
     EXPECT_GT(robot["poses_paired"].get<int>(), 0) << robot.dump();
     walked_m = std::max(walked_m, robot["distance_m"].get<double>());

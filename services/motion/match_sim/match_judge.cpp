@@ -26,7 +26,8 @@ MatchJudge::MatchJudge(int robots)
     : fallen_(static_cast<std::size_t>(robots), false),
       playing_errors_(static_cast<std::size_t>(robots)),
       all_errors_(static_cast<std::size_t>(robots)),
-      upright_errors_(static_cast<std::size_t>(robots)) {
+      upright_errors_(static_cast<std::size_t>(robots)),
+      ball_errors_(static_cast<std::size_t>(robots)) {
   v_.robots.resize(static_cast<std::size_t>(robots));
 }
 
@@ -92,11 +93,27 @@ void MatchJudge::on_pose(int robot, const msg::RobotPose& pose,
   }
 }
 
+void MatchJudge::on_ball(int robot, const msg::BallEstimate& ball,
+                         const std::map<std::uint64_t, ImageInstant>& instants) {
+  if (robot < 1 || robot > static_cast<int>(v_.robots.size())) return;
+  const std::size_t k = static_cast<std::size_t>(robot - 1);
+  const auto it = instants.find(ball.stamp_ns());
+  if (it == instants.end()) return;
+  RobotVerdict& r = v_.robots[k];
+  ++r.ball_estimates_paired;
+  if (!ball.known()) return;
+  ++r.ball_known;
+  const Eigen::Vector3d& b = it->second.truth.ball.position_m;
+  ball_errors_[k].sum_sq_m2 += std::pow(ball.x_m() - b.x(), 2) + std::pow(ball.y_m() - b.y(), 2);
+  ++ball_errors_[k].count;
+}
+
 MatchVerdict MatchJudge::verdict() const {
   MatchVerdict v = v_;
   for (std::size_t k = 0; k < v.robots.size(); ++k) {
     v.robots[k].rmse_m = rms(playing_errors_[k].sum_sq_m2, playing_errors_[k].count);
     v.robots[k].rmse_all_m = rms(all_errors_[k].sum_sq_m2, all_errors_[k].count);
+    v.robots[k].ball_rmse_m = rms(ball_errors_[k].sum_sq_m2, ball_errors_[k].count);
     v.robots[k].rmse_upright_m = rms(upright_errors_[k].sum_sq_m2, upright_errors_[k].count);
   }
   return v;

@@ -4,7 +4,8 @@
 // localization error: each naoloop/robot_pose is stamped with the exposure of the image it came
 // from (world_image_publisher.h), so it is paired with the truth of that image's instant exactly.
 // The ball: touches (a player touching it, counted when a contact starts) and goals (the ball's
-// centre behind a goal line between the posts, counted when it gets there).
+// centre behind a goal line between the posts, counted when it gets there); each robot's own ball
+// estimate against the true ball at its image's instant.
 // Field frame of match_world_config.h.
 #pragma once
 
@@ -36,6 +37,11 @@ struct RobotVerdict {
   double rmse_upright_m = 0.0;
   std::vector<PathPoint> truth, estimate;
   std::vector<PathPoint> truth_at_estimate;  // the truth of each estimate's image instant
+  // The robot's own ball (naoloop/ball_estimate), paired like the poses: how often it knew the ball
+  // and how far its ball was from the true one then (NaN: never known).
+  int ball_estimates_paired = 0;
+  int ball_known = 0;
+  double ball_rmse_m = 0.0;
 };
 
 struct MatchVerdict {
@@ -51,6 +57,9 @@ class MatchJudge {
   void on_cycle(const match_world::WorldTruth& truth, bool playing);
   // A robot's (1..N) pose, paired through the image instants.
   void on_pose(int robot, const msg::RobotPose& pose, const std::map<std::uint64_t, ImageInstant>& instants);
+  // A robot's ball estimate, paired the same way.
+  void on_ball(int robot, const msg::BallEstimate& ball,
+               const std::map<std::uint64_t, ImageInstant>& instants);
   MatchVerdict verdict() const;
 
  private:
@@ -60,7 +69,7 @@ class MatchJudge {
   };
   MatchVerdict v_;
   std::vector<bool> fallen_;
-  std::vector<Errors> playing_errors_, all_errors_, upright_errors_;
+  std::vector<Errors> playing_errors_, all_errors_, upright_errors_, ball_errors_;
   std::vector<double> playing_since_s_;  // the simulated times the judge saw PLAYING start and end
   bool playing_ = false;
   bool ball_touched_ = false, ball_in_goal_ = false;

@@ -111,6 +111,7 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
                              {o.image_rate_hz, o.image_width_px, o.image_height_px, o.seed});
   MatchTeam team(participant, {o.robots, o.seconds, o.loss_rate, o.seed, 2.0});
   dds::RobotPoseReader poses(participant, dds::topics::kRobotPose);
+  dds::BallEstimateReader balls(participant, dds::topics::kBallEstimate);
   MatchJudge judge(o.robots);
 
   match_world::WorldServerConfig server;
@@ -147,6 +148,8 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
       judge.on_pose(robot_of(p.robot_id()), p, images.instants());
       team.note_pose(robot_of(p.robot_id()), p);
     }
+    for (const msg::BallEstimate& b : balls.take())
+      judge.on_ball(robot_of(b.robot_id()), b, images.instants());
     team.on_cycle(w);
     judge.on_cycle(w.truth(), team.state() == team::GameState::kPlaying);
   };
@@ -178,15 +181,19 @@ nlohmann::ordered_json match_json(const MatchOptions& o, const MatchResult& r) {
   nlohmann::ordered_json robots = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < r.verdict.robots.size(); ++k) {
     const RobotVerdict& v = r.verdict.robots[k];
-    robots.push_back({{"id", robot_id(static_cast<int>(k) + 1)},
-                      {"falls", v.falls},
-                      {"localization_rmse_m", v.rmse_m},
-                      {"localization_rmse_all_m", v.rmse_all_m},
-                      {"localization_rmse_upright_m", v.rmse_upright_m},
-                      {"fall_times_s", v.fall_times_s},
-                      {"poses", v.poses},
-                      {"poses_paired", v.poses_paired},
-                      {"distance_m", v.distance_m}});
+    robots.push_back(
+        {{"id", robot_id(static_cast<int>(k) + 1)},
+         {"falls", v.falls},
+         {"localization_rmse_m", v.rmse_m},
+         {"localization_rmse_all_m", v.rmse_all_m},
+         {"localization_rmse_upright_m", v.rmse_upright_m},
+         {"fall_times_s", v.fall_times_s},
+         {"poses", v.poses},
+         {"poses_paired", v.poses_paired},
+         {"distance_m", v.distance_m},
+         {"ball_known_rate",
+          v.ball_estimates_paired > 0 ? static_cast<double>(v.ball_known) / v.ball_estimates_paired : 0.0},
+         {"ball_rmse_m", v.ball_rmse_m}});
   }
   return {{"robots", robots},
           {"team",

@@ -79,7 +79,8 @@ void print(const match_sim::MatchResult& r, const std::string& record_file, std:
     const auto& v = r.verdict.robots[k];
     out << "  robot " << k + 1 << ": falls " << v.falls << ", walked " << v.distance_m << " m, poses "
         << v.poses << " (" << v.poses_paired << " paired), localization RMSE " << v.rmse_m << " m playing ("
-        << v.rmse_upright_m << " m standing), " << v.rmse_all_m << " m overall\n";
+        << v.rmse_upright_m << " m standing), " << v.rmse_all_m << " m overall; ball known in "
+        << v.ball_known << " of " << v.ball_estimates_paired << " frames, RMSE " << v.ball_rmse_m << " m\n";
   }
   out << "  team: valid claims " << r.team.validity.valid_claims_rate << ", view sync " << r.team.sync_rate
       << ", " << r.team_cycles << " cycles, " << r.missed_decisions << " decisions missed\n";
