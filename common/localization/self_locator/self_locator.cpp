@@ -52,10 +52,11 @@ void SelfLocator::on_frame(const std::vector<percepts::Percept>& percepts) {
 }
 
 void SelfLocator::on_frame(const std::vector<percepts::Percept>& percepts,
-                           const amcl::FrameAngleVariances& variances) {
+                           const amcl::FrameAngleVariances& variances,
+                           const std::optional<amcl::BallSighting>& ball) {
   angles_.set_prior(variances);
   filter_.predict(take_motion());
-  filter_.update(angles_.corrected(percepts));
+  filter_.update(angles_.corrected(percepts), ball);
   ++counters_.frames;
   counters_.percepts += percepts.size();
   if (!angles_.active()) return;

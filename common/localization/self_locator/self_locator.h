@@ -62,8 +62,11 @@ class SelfLocator {
   // One camera frame's percepts (robot frame): the motion since the last frame, then the percepts.
   // Throws std::invalid_argument for a percept with non-finite values or a bad covariance.
   void on_frame(const std::vector<percepts::Percept>& percepts);
-  // The same, with the variances of the frame's shared angles: corrected, then learned from.
-  void on_frame(const std::vector<percepts::Percept>& percepts, const amcl::FrameAngleVariances& variances);
+  // The same, with the variances of the frame's shared angles: corrected, then learned from; and,
+  // when given, this frame's ball against the teammates' ball (amcl/team_ball.h: what tells the
+  // field's halves apart).
+  void on_frame(const std::vector<percepts::Percept>& percepts, const amcl::FrameAngleVariances& variances,
+                const std::optional<amcl::BallSighting>& ball = std::nullopt);
   // Places the filter around `poses` (a known start).
   void reset_to(const std::vector<field::FieldPose>& poses, const amcl::PoseSpread& spread);
 

@@ -99,6 +99,10 @@ inline constexpr Topic<msg::RobotPose> kRobotPose{"naoloop/robot_pose", "sensor_
 // stream like the poses.
 inline constexpr Topic<msg::BallEstimate> kBallEstimate{"naoloop/ball_estimate", "sensor_stream_writer",
                                                         "sensor_stream_reader"};
+// The ball a robot's teammates told it (idl/localization.idl's BallEstimate, keyed by the robot that
+// heard it), each team cycle: what its localization weighs its own ball sightings against.
+inline constexpr Topic<msg::BallEstimate> kTeamBall{"naoloop/team_ball", "sensor_stream_writer",
+                                                    "sensor_stream_reader"};
 // The field features of each camera frame (keyed by robot and camera), a stream like the images.
 inline constexpr Topic<msg::FieldFeatures> kFieldFeatures{"naoloop/field_features", "sensor_stream_writer",
                                                           "sensor_stream_reader"};
@@ -107,12 +111,13 @@ inline constexpr Topic<msg::FieldFeatures> kFieldFeatures{"naoloop/field_feature
 inline constexpr Topic<msg::Odometry> kOdometry{"naoloop/odometry", "sensor_stream_writer",
                                                 "sensor_stream_reader"};
 
-inline constexpr std::array<TopicSpec, 22> kAll = {
-    kJointState,        kInertialState,     kCameraImage,        kMarkerDetection,   kCalibrationCommand,
-    kCalibrationSample, kCalibrationStatus, kCalibrationOffsets, kCalibrationResult, kJointCommand,
-    kFootPressure,      kWalkRequest,       kStabilityState,     kTeamState,         kTeamDecision,
-    kTeamPerception,    kGameControl,       kPushCommand,        kRobotPose,         kFieldFeatures,
-    kOdometry,          kBallEstimate};
+inline constexpr std::array<TopicSpec, 23> kAll = {
+    kJointState,         kInertialState,     kCameraImage,       kMarkerDetection,
+    kCalibrationCommand, kCalibrationSample, kCalibrationStatus, kCalibrationOffsets,
+    kCalibrationResult,  kJointCommand,      kFootPressure,      kWalkRequest,
+    kStabilityState,     kTeamState,         kTeamDecision,      kTeamPerception,
+    kGameControl,        kPushCommand,       kRobotPose,         kFieldFeatures,
+    kOdometry,           kBallEstimate,      kTeamBall};
 }  // namespace topics
 
 // The spec of a topic by its full name ("naoloop/joint_state") or short name ("joint_state");

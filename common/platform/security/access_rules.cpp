@@ -99,6 +99,8 @@ const std::vector<RobotAccess>& robot_access() {
        "message)"},
       {"naoloop/ball_estimate", true, true,
        "the robot's localization writes the ball it sees; its team service reads it into its team messages"},
+      {"naoloop/team_ball", true, true,
+       "the robot's team service writes the ball its teammates told; its localization reads it"},
   };
   return kAccess;
 }

@@ -84,6 +84,7 @@ class ClaimsRobot {
   const GameControllerView& game_controller() const { return gc_; }
   const ClaimsSendPolicy& send_policy() const { return policy_; }
   int player() const { return config_.player; }
+  const ClaimsTable& table() const { return table_; }
   // Players heard within age_s of now_s (this robot's own broadcast included).
   int heard_within(double now_s, double age_s) const;
   // Sends an event asked for that this robot's share of the budget held back.

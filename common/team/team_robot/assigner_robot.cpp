@@ -78,4 +78,15 @@ std::optional<std::vector<std::uint8_t>> AssignerRobot::poll_send(double now_s) 
   return spl::encode_team_message(m);
 }
 
+std::optional<TeammateBall> AssignerRobot::teammates_ball(double now_s) const {
+  std::optional<TeammateBall> freshest;
+  for (const team::TeammateState& s : table_.team(now_s, {}, false)) {
+    if (s.player == config_.player || !s.ball_seen) continue;
+    const double age_s = s.ball_age_s + s.heard_age_s;  // as told, plus since it was heard
+    if (freshest && freshest->age_s <= age_s) continue;
+    freshest = TeammateBall{s.player, s.ball_x_m, s.ball_y_m, age_s};
+  }
+  return freshest;
+}
+
 }  // namespace naoloop::team_robot

@@ -23,6 +23,7 @@ class AssignerRobot final : public TeamRobot {
   std::optional<std::vector<std::uint8_t>> poll_send(double now_s) override;
   int heard_within(double now_s, double age_s) const override { return table_.heard_within(now_s, age_s); }
   std::uint64_t sends_held_by_budget() const override { return held_by_budget_; }
+  std::optional<TeammateBall> teammates_ball(double now_s) const override;
 
  private:
   spl::TeamMessage own_message() const;

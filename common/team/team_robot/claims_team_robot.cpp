@@ -34,4 +34,15 @@ std::optional<std::vector<std::uint8_t>> ClaimsTeamRobot::poll_send(double now_s
   return claims::encode_claims_message(*m);
 }
 
+std::optional<TeammateBall> ClaimsTeamRobot::teammates_ball(double now_s) const {
+  std::optional<TeammateBall> freshest;
+  for (int p = 1; p <= team::kMaxPlayers; ++p) {
+    if (p == robot_.player()) continue;
+    const team::TeammateState s = robot_.table().state(p, now_s, {});
+    if (!s.ball_seen || (freshest && freshest->age_s <= s.ball_age_s)) continue;
+    freshest = TeammateBall{p, s.ball_x_m, s.ball_y_m, s.ball_age_s};
+  }
+  return freshest;
+}
+
 }  // namespace naoloop::team_robot

@@ -21,6 +21,7 @@ class ClaimsTeamRobot final : public TeamRobot {
   std::optional<std::vector<std::uint8_t>> poll_send(double now_s) override;
   int heard_within(double now_s, double age_s) const override { return robot_.heard_within(now_s, age_s); }
   std::uint64_t sends_held_by_budget() const override { return robot_.sends_held_by_budget(); }
+  std::optional<TeammateBall> teammates_ball(double now_s) const override;
 
   const claims::ClaimsRobot& robot() const { return robot_; }
 

@@ -29,6 +29,13 @@
 
 namespace naoloop::team_robot {
 
+// A ball a teammate told, aged to now: field frame, as the teammate's own localization placed it.
+struct TeammateBall {
+  int player = 0;
+  double x_m = 0.0, y_m = 0.0;
+  double age_s = 0.0;  // the teammate's age of it when sent plus the time since it was heard
+};
+
 class TeamRobot {
  public:
   virtual ~TeamRobot() = default;
@@ -49,6 +56,10 @@ class TeamRobot {
 
   // Teammates (itself included) heard within age_s of now_s.
   virtual int heard_within(double now_s, double age_s) const = 0;
+  // The freshest ball a teammate (never this robot) told, aged to now_s; nullopt when none did.
+  // What a robot's localization weighs its own ball sightings against (the field's two halves look
+  // alike; the ball does not).
+  virtual std::optional<TeammateBall> teammates_ball(double now_s) const = 0;
   // Sends the policy wanted for a change but this robot's share of the budget held back.
   virtual std::uint64_t sends_held_by_budget() const = 0;
 };

@@ -1,5 +1,6 @@
 #include "self_localization/localization_app.h"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -63,6 +64,9 @@ struct LocalizationApp::Impl {
   dds::FieldFeaturesReader features_reader;
   dds::OdometryReader odometry_reader;
   dds::GameControlReader game_reader;
+  dds::BallEstimateReader team_ball_reader;
+  std::optional<msg::BallEstimate> team_ball;  // under `mutex`
+  Clock::time_point team_ball_arrived;
 
   Impl(const dds::DdsOptions& options, const LocalizationConfig& c)
       : config(c),
@@ -86,7 +90,14 @@ struct LocalizationApp::Impl {
                     [this](const msg::GameControl& m, const eprosima::fastdds::dds::SampleInfo&) {
                       if (m.robot_id() != config.robot_id) return;
                       push([&] { game_packets.push_back(m); });
-                    }) {}
+                    }),
+        team_ball_reader(participant, dds::topics::kTeamBall,
+                         [this](const msg::BallEstimate& m, const eprosima::fastdds::dds::SampleInfo&) {
+                           if (m.robot_id() != config.robot_id) return;
+                           std::lock_guard<std::mutex> lock(mutex);
+                           team_ball = m;
+                           team_ball_arrived = Clock::now();
+                         }) {}
 
   template <typename Change>
   void push(Change change) {
@@ -134,8 +145,11 @@ struct LocalizationApp::Impl {
       return;
     }
     if (odometry_at_frame) locator.on_odometry(odometry_at_frame->since_start, odometry_at_frame->restarted);
+    std::string ball_why;
+    const auto balls = balls_from_wire(m, &ball_why);
+    const auto ball_sighting = balls ? sighting_against_team(*balls) : std::nullopt;
     try {
-      locator.on_frame(*percepts, *variances);
+      locator.on_frame(*percepts, *variances, ball_sighting);
     } catch (const std::invalid_argument& e) {  // what the filter refuses that the checks let through
       ++summary.frames_refused;
       std::cerr << "naoloop-localization: frame " << m.image_sequence_number() << " refused: " << e.what()
@@ -144,16 +158,42 @@ struct LocalizationApp::Impl {
     }
     ++summary.frames;
     summary.percepts += percepts->size();
+    summary.frames_with_team_ball += ball_sighting ? 1 : 0;
     const self_locator::LocatorEstimate estimate = locator.estimate();
     pose_writer.write(robot_pose_to_wire(config.robot_id, m.stamp_ns(), estimate));
     ++summary.poses_published;
-    track_ball(m, estimate);
+    track_ball(m, balls, ball_why, estimate);
+  }
+
+  // The frame's most certain ball against the teammates' ball, when that is known and fresh (under
+  // `mutex`).
+  std::optional<amcl::BallSighting> sighting_against_team(
+      const std::vector<ball_filter::BallSighting>& balls) {
+    if (!config.use_team_ball || balls.empty() || !team_ball || !team_ball->known()) return std::nullopt;
+    if (Clock::now() - team_ball_arrived > std::chrono::duration<double>(config.team_ball_fresh_s))
+      return std::nullopt;
+    const auto most_certain = std::min_element(balls.begin(), balls.end(), [](const auto& a, const auto& b) {
+      return a.covariance_m2.trace() < b.covariance_m2.trace();
+    });
+    amcl::BallSighting s;
+    s.own_robot_m = most_certain->robot_m;
+    s.own_covariance_m2 = most_certain->covariance_m2;
+    s.team_field_m = {team_ball->x_m(), team_ball->y_m()};
+    const auto& c = team_ball->covariance_m2();
+    s.team_covariance_m2 << c[0], c[1], c[2], c[3];
+    try {
+      amcl::check_ball_sighting(s);
+    } catch (const std::invalid_argument&) {
+      ++summary.team_balls_refused;
+      return std::nullopt;
+    }
+    return s;
   }
 
   // The frame's balls into the ball filter through the frame's pose estimate; the estimate on DDS.
-  void track_ball(const msg::FieldFeatures& m, const self_locator::LocatorEstimate& estimate) {
-    std::string why;
-    const auto balls = balls_from_wire(m, &why);
+  void track_ball(const msg::FieldFeatures& m,
+                  const std::optional<std::vector<ball_filter::BallSighting>>& balls, const std::string& why,
+                  const self_locator::LocatorEstimate& estimate) {
     const double time_s = static_cast<double>(m.stamp_ns()) * 1e-9;
     if (!balls) {
       ++summary.ball_frames_refused;
@@ -237,7 +277,9 @@ void LocalizationApp::run() {
                               {"odometry_restarts", s.odometry_restarts},
                               {"ball_sightings_fused", s.ball_sightings_fused},
                               {"ball_tracks_started", s.ball_tracks_started},
-                              {"ball_frames_refused", s.ball_frames_refused}}
+                              {"ball_frames_refused", s.ball_frames_refused},
+                              {"frames_with_team_ball", s.frames_with_team_ball},
+                              {"team_balls_refused", s.team_balls_refused}}
                    .dump()
             << std::endl;
 }

@@ -14,6 +14,10 @@
 //         naoloop/game_control    (GameControl, durable latest; own key, relayed by naoloop-team):
 //                                 INITIAL places the robot on its touchline poses, the end of its
 //                                 penalty at the re-entry poses (game_resets.h)
+//         naoloop/team_ball       (BallEstimate, best effort; own key, from naoloop-team): the ball the
+//                                 teammates told; a frame with a ball of its own weighs its most
+//                                 certain ball against it (amcl/team_ball.h) when it is known and
+//                                 arrived within team_ball_fresh_s (use_team_ball)
 // WRITES  naoloop/robot_pose      (RobotPose, best effort; own key): after each frame, the estimate
 //                                 with its covariance, quality and particle count, stamped with the
 //                                 frame's exposure time
@@ -46,6 +50,10 @@ struct LocalizationConfig {
   std::uint64_t seed = 1;
   double odometry_wait_s = 0.1;
   double duration_s = 0.0;
+  // Weigh each frame's ball against the teammates' ball (naoloop/team_ball) when one is known and
+  // arrived within team_ball_fresh_s.
+  bool use_team_ball = true;
+  double team_ball_fresh_s = 1.0;
 };
 
 struct LocalizationSummary {
@@ -54,6 +62,8 @@ struct LocalizationSummary {
   std::uint64_t game_packets = 0, initial_resets = 0, reentry_resets = 0;
   std::uint64_t odometry_samples = 0, odometry_refused = 0, odometry_restarts = 0;
   std::uint64_t ball_sightings_fused = 0, ball_tracks_started = 0, ball_frames_refused = 0;
+  std::uint64_t frames_with_team_ball = 0;  // frames whose ball was weighed against the teammates'
+  std::uint64_t team_balls_refused = 0;
 };
 
 class LocalizationApp final : public util::Application {

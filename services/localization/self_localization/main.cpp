@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   app.add_option("--odometry-wait-s", config.odometry_wait_s,
                  "how long a frame waits for the odometry of its time")
       ->check(CLI::Range(0.0, 10.0));
+  app.add_option("--team-ball", config.use_team_ball,
+                 "weigh each frame's ball against the teammates' ball (naoloop/team_ball): true or false")
+      ->default_val(true);
   app.add_option("--duration-s", config.duration_s, "stop after this many seconds (0: until SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
   dds_flags.add_to(app);

@@ -98,6 +98,7 @@ struct TeamApp::Impl {
   std::uint64_t cycles_done = 0;  // counted under `mutex` (the pose listener reads it)
   dds::RobotPoseReader pose_reader;
   dds::BallEstimateReader ball_reader;
+  dds::BallEstimateWriter team_ball_writer;
   GameControllerLink gc;
   TeamBridge bridge;
   std::unique_ptr<team_robot::TeamRobot> robot;
@@ -148,6 +149,7 @@ struct TeamApp::Impl {
                       ball = b;
                       ball_at_cycle = cycles_done;
                     }),
+        team_ball_writer(participant, dds::topics::kTeamBall),
         gc(spl::Endpoint{c.bind_address, static_cast<std::uint16_t>(c.gc_port)}, c.team,
            static_cast<std::uint16_t>(c.return_port)),
         bridge(bridge_config(c)),
@@ -217,6 +219,7 @@ struct TeamApp::Impl {
     ++summary.cycles;
 
     publish_state_and_decision(own, p, now, from_localization);
+    team_ball_writer.write(team_ball_to_wire(robot->teammates_ball(now), config.robot_id, now_ns()));
     send_return_data(own, now);
   }
 

@@ -6,6 +6,10 @@
 //         naoloop/team_decision   (TeamDecision, reliable; own key, every team cycle: role, target
 //                                  and task of every player, the hash, the cycle it answers)
 //         naoloop/game_control    (GameControl, durable latest; own key, each accepted packet)
+//         naoloop/team_ball       (BallEstimate, best effort; own key, every team cycle): the
+//                                  freshest ball a teammate told (team_robot.h's teammates_ball),
+//                                  known within 3 s, with the covariance team_wire.h gives it, for
+//                                  this robot's localization
 //         UDP team messages       (the method's: claims/claims_message.h, 42 bytes, or
 //                                  spl/team_message.h, 27 bytes; to team_dest: the team's broadcast
 //                                  address on a field, the simulator's relay on one machine) in

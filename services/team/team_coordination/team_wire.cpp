@@ -134,4 +134,21 @@ bool ball_estimate_usable(const msg::BallEstimate& ball) {
          ball.age_s() >= 0.0;
 }
 
+msg::BallEstimate team_ball_to_wire(const std::optional<team_robot::TeammateBall>& ball,
+                                    const std::string& robot_id, std::uint64_t stamp_ns) {
+  msg::BallEstimate m;
+  m.robot_id(robot_id);
+  m.stamp_ns(stamp_ns);
+  m.age_s(1e9);
+  m.covariance_m2({1.0, 0.0, 0.0, 1.0});
+  if (!ball) return m;
+  m.known(ball->age_s <= kTeamBallKnownFor_s);
+  m.x_m(ball->x_m);
+  m.y_m(ball->y_m);
+  m.age_s(ball->age_s);
+  const double stddev_m = kTeamBallStddev_m + kTeamBallDrift_mps * ball->age_s;
+  m.covariance_m2({stddev_m * stddev_m, 0.0, 0.0, stddev_m * stddev_m});
+  return m;
+}
+
 }  // namespace naoloop::team_coordination

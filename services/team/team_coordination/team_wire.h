@@ -11,6 +11,7 @@
 #include "team/core/roles.h"
 #include "team/core/team_state.h"
 #include "team/spl/game_control_data.h"
+#include "team/team_robot/team_robot.h"
 
 namespace naoloop::team_coordination {
 
@@ -36,6 +37,16 @@ struct LocalizedPose {
 std::optional<LocalizedPose> localized_pose_from_wire(const msg::RobotPose& pose);
 // A ball estimate the team can use: position and age finite, the age >= 0.
 bool ball_estimate_usable(const msg::BallEstimate& ball);
+
+// The teammates' ball for `robot_id`'s localization: known when a teammate told one within
+// kTeamBallKnownFor_s; its covariance is what the teammate's own localization and ball errors
+// leave (kTeamBallStddev_m per axis) grown by how far a ball may have rolled since
+// (kTeamBallDrift_mps per second of age). The messages carry no covariance of their own.
+inline constexpr double kTeamBallKnownFor_s = 3.0;
+inline constexpr double kTeamBallStddev_m = 0.3;
+inline constexpr double kTeamBallDrift_mps = 0.3;
+msg::BallEstimate team_ball_to_wire(const std::optional<team_robot::TeammateBall>& ball,
+                                    const std::string& robot_id, std::uint64_t stamp_ns);
 
 msg::TeamDecision decision_to_wire(const team::Assignment& assignment, const std::string& robot_id,
                                    std::uint32_t cycle, int player, team::AssignmentMethod method,

@@ -63,7 +63,48 @@ std::vector<std::uint8_t> datagram(team::AssignmentMethod method, int player, st
   return spl::encode_team_message(m);
 }
 
+// A datagram of `player` telling a ball at (x_m, y_m) seen age_s ago.
+std::vector<std::uint8_t> ball_datagram(team::AssignmentMethod method, int player, std::uint16_t sequence,
+                                        double x_m, double y_m, double age_s) {
+  if (method == team::AssignmentMethod::kClaims) {
+    claims::ClaimsMessage m;
+    m.team = kTeam;
+    m.player = static_cast<std::uint8_t>(player);
+    m.sequence = sequence;
+    m.ball_seen = true;
+    m.ball_x_m = x_m;
+    m.ball_y_m = y_m;
+    m.ball_age_s = age_s;
+    return claims::encode_claims_message(m);
+  }
+  spl::TeamMessage m;
+  m.team = kTeam;
+  m.player = static_cast<std::uint8_t>(player);
+  m.sequence = sequence;
+  m.ball_seen = true;
+  m.ball_x_m = x_m;
+  m.ball_y_m = y_m;
+  m.ball_age_s = age_s;
+  return spl::encode_team_message(m);
+}
+
 class EveryMethod : public ::testing::TestWithParam<team::AssignmentMethod> {};
+
+// The freshest teammate's ball, aged by the time since it was heard; never the robot's own.
+TEST_P(EveryMethod, TellsTheFreshestBallATeammateToldNeverItsOwn) {
+  auto r = robot(GetParam());  // player 2
+  EXPECT_FALSE(r->teammates_ball(0.0).has_value());
+  EXPECT_FALSE(r->on_datagram(ball_datagram(GetParam(), 2, 1, 0.0, 0.0, 0.0), 1.0).has_value());
+  EXPECT_FALSE(r->teammates_ball(1.0).has_value()) << "its own ball came back as a teammate's";
+  EXPECT_FALSE(r->on_datagram(ball_datagram(GetParam(), 3, 1, 1.2, -0.4, 2.0), 1.0).has_value());
+  EXPECT_FALSE(r->on_datagram(ball_datagram(GetParam(), 4, 1, -1.5, 0.6, 0.5), 1.2).has_value());
+  const auto ball = r->teammates_ball(1.5);
+  ASSERT_TRUE(ball.has_value());
+  EXPECT_EQ(ball->player, 4);
+  EXPECT_NEAR(ball->x_m, -1.5, 0.001);
+  EXPECT_NEAR(ball->y_m, 0.6, 0.001);
+  EXPECT_NEAR(ball->age_s, 0.5 + 0.3, 0.051);  // the age travels in 0.1 s steps
+}
 
 TEST_P(EveryMethod, RefusesDatagramsWithTheirReasonAndCountsWhoWasHeard) {
   auto r = robot(GetParam());
