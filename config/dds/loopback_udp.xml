@@ -16,7 +16,9 @@
         </interfaceWhiteList>
         <sendBufferSize>4194304</sendBufferSize>
         <receiveBufferSize>4194304</receiveBufferSize>
-        <maxInitialPeersRange>32</maxInitialPeersRange>
+        <!-- participant ids 0..63 on this host find each other: a simulated match of five robots
+             with the station runs 33 or more participants on one domain -->
+        <maxInitialPeersRange>64</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
 

@@ -3,7 +3,10 @@
 
 #include <chrono>
 #include <map>
+#include <memory>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "platform/dds/json_codec.h"
 #include "platform/dds/messages.h"
@@ -135,6 +138,21 @@ TEST(PubSub, LargeImagesCrossSharedMemory) {
   }));
   EXPECT_EQ(got[0].data(), data);
   EXPECT_EQ(got[0].camera(), msg::CAMERA_BOTTOM);
+}
+
+// A simulated match of five robots with the station runs more than 32 participants on one domain:
+// the last ones (ids 32 and up) must still find each other, not only the first 32 (the loopback
+// profile's initial peers reach ids 0..63).
+TEST(PubSub, TheFortiethParticipantOnTheHostFindsTheThirtyNinth) {
+  std::vector<std::unique_ptr<Participant>> crowd;
+  for (int k = 0; k < 38; ++k)
+    crowd.push_back(std::make_unique<Participant>(DdsOptions{106, "loopback"}, "crowd-" + std::to_string(k)));
+  Participant writer_side(DdsOptions{106, "loopback"}, "crowd-writer");
+  Participant reader_side(DdsOptions{106, "loopback"}, "crowd-reader");
+  RobotPoseWriter writer(writer_side, topics::kRobotPose);
+  RobotPoseReader reader(reader_side, topics::kRobotPose);
+  EXPECT_TRUE(
+      eventually([&] { return writer.matched_readers() == 1 && reader.matched_writers() == 1; }, 10000ms));
 }
 
 }  // namespace
