@@ -82,7 +82,8 @@ void print_progress(std::ostream& out, const MatchWorld& world, Ports& ports, do
   out << "sim-world: cycle " << world.cycle() << " (" << world.time_s() << " s simulated, "
       << world.time_s() / std::max(wall_s, 1e-9) << " x real time), robots connected " << ports.connected()
       << "/" << ports.size() << ", missed";
-  for (std::size_t k = 0; k < ports.size(); ++k) out << " " << ports[k].counts().missed;
+  for (std::size_t k = 0; k < ports.size(); ++k)
+    out << " " << ports[k].counts().missed + ports[k].counts().skipped;
   out << std::endl;
 }
 
@@ -92,7 +93,8 @@ void write_stats(const std::string& path, const WorldServerResult& result) {
   for (const fakes::FakeLolaCounts& c : result.robots) {
     robots.push_back({{"frames", c.cycles},
                       {"answered", c.answered},
-                      {"missed_cycles", c.missed},
+                      {"missed_cycles", c.missed + c.skipped},
+                      {"skipped_frames", c.skipped},
                       {"cycles_before_first_answer", c.before_first_answer},
                       {"malformed_answers", c.malformed},
                       {"clients", c.clients}});

@@ -33,6 +33,10 @@ bool LolaPort::accept(std::chrono::milliseconds timeout) {
 
 bool LolaPort::send(const lola::SensorFrame& frame) {
   if (!client_) return false;
+  if (!client_->has_room()) {
+    ++counts_.skipped;
+    return false;
+  }
   try {
     client_->write(lola::encode_sensor_frame(frame));
     ++counts_.cycles;

@@ -31,6 +31,10 @@ struct FakeLolaCounts {
   std::uint64_t before_first_answer = 0;  // frames sent before the client's first answer
   std::uint64_t malformed = 0;
   std::uint64_t clients = 0;
+  // Frames not sent because the client had not read the ones before (its socket's buffer half
+  // full): LoLA goes on at its rate whatever a client does, and one client that stops reading must
+  // not hold up the others' frames.
+  std::uint64_t skipped = 0;
 };
 
 class LolaPort {
@@ -44,7 +48,8 @@ class LolaPort {
   bool connected() const { return client_ != nullptr; }
   // Takes a waiting client within `timeout` when none is served; true when one is served.
   bool accept(std::chrono::milliseconds timeout);
-  // One cycle's frame; false when there is no client or it is gone (then dropped).
+  // One cycle's frame; false when there is no client or it is gone (then dropped), or when the
+  // client has not read the frames before (counted in skipped).
   bool send(const lola::SensorFrame& frame);
   // The cycle's answer (see above); nullopt when none came in time, it was malformed, or the client
   // went away (then connected() is false).

@@ -93,6 +93,11 @@ void FrameStream::write(const Bytes& bytes) {
   }
 }
 
+bool FrameStream::has_room() const {
+  pollfd p{fd_, POLLOUT, 0};
+  return ::poll(&p, 1, 0) > 0 && (p.revents & POLLOUT) != 0;
+}
+
 std::vector<Bytes> split_frames(const Bytes& bytes) {
   std::vector<Bytes> frames;
   std::size_t offset = 0;

@@ -29,6 +29,9 @@ class FrameStream {
   std::optional<Bytes> read(std::chrono::milliseconds timeout);
   // Writes all of `bytes`; throws std::runtime_error when the peer is gone.
   void write(const Bytes& bytes);
+  // True when a frame can be written now without waiting: the socket's send buffer is at most
+  // half full (what poll's POLLOUT says of a Unix stream socket), i.e. the peer reads what it gets.
+  bool has_room() const;
 
  private:
   int fd_;

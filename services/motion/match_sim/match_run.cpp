@@ -162,8 +162,8 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
     station->stop();
   }
   r.recorded = recording.active() && recording.stop();
-  r.processes = processes.count() + (station ? 1 : 0);  // the station's solver
-  for (const auto& c : served.robots) r.missed_cycles += c.missed;
+  r.processes = processes.count() + (station ? 1 : 0);                          // the station's solver
+  for (const auto& c : served.robots) r.missed_cycles += c.missed + c.skipped;  // skipped: not read in time
   r.verdict = judge.verdict();
   r.team = team.figures();
   r.roles = team.timeline();

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -114,6 +115,46 @@ TEST(WorldLolaServer, EachRobotGetsOneFramePerCycleAndAMissingAnswerIsAMissedCyc
   EXPECT_EQ(result.robots[1].missed, 3u);
   EXPECT_EQ(result.robots[1].before_first_answer, 0u);
   EXPECT_FALSE(world.truth().robots[0].fallen);
+}
+
+// A robot whose software stops reading (stuck at start-up, say) does not stop the world: once its
+// socket's buffer fills, its frames are skipped and counted as missed cycles, and the robot that
+// reads gets every frame. (Were the world to wait for it, the reader closes after 10 s, which
+// makes this test fail rather than hang.)
+TEST(WorldLolaServer, ARobotThatStopsReadingHoldsUpNobody) {
+  const SocketDir dir;
+  MatchWorld world(test_config(2));
+  WorldServerConfig config;
+  config.lola_dir = dir.path;
+  config.cycles = 400;
+  config.answer_timeout_cycles = 1;
+  config.wait_for_robots_s = 20.0;
+  std::atomic<bool> served{false};
+  ClientRecord reader;
+  std::thread a(run_client, socket_path(dir.path, 1), std::set<std::uint64_t>{}, std::ref(reader));
+  std::thread b([&] {
+    std::unique_ptr<lola::FrameStream> stuck;
+    for (int attempt = 0; attempt < 1000 && !stuck; ++attempt) {
+      try {
+        stuck = lola::connect_lola(socket_path(dir.path, 2));
+      } catch (const std::runtime_error&) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+    }
+    for (int waited_ms = 0; waited_ms < 10000 && !served; waited_ms += 10)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  });
+  util::StopSignal stop;
+  std::ostringstream out;
+  const WorldServerResult result = serve_match_world(config, world, stop, out);
+  served = true;
+  a.join();
+  b.join();
+  ASSERT_EQ(result.robots.size(), 2u);
+  EXPECT_EQ(result.robots[0].cycles, 400u);
+  EXPECT_EQ(result.robots[0].missed, 0u);
+  EXPECT_GT(result.robots[1].skipped, 0u);
+  EXPECT_EQ(result.robots[1].cycles + result.robots[1].skipped, 400u);
 }
 
 TEST(WorldLolaServer, TheServedWorldIsTheWorldCommandedInProcess) {
