@@ -95,6 +95,7 @@ void write_stats(const std::string& path, const WorldServerResult& result) {
                       {"answered", c.answered},
                       {"missed_cycles", c.missed + c.skipped},
                       {"skipped_frames", c.skipped},
+                      {"skipped_before_first_answer", c.skipped_before_first_answer},
                       {"cycles_before_first_answer", c.before_first_answer},
                       {"malformed_answers", c.malformed},
                       {"clients", c.clients}});

@@ -8,7 +8,8 @@
 //   1. a robot not connected is accepted if its client is waiting (no wait);
 //   2. every connected robot is sent its sensor frame of cycle c (exactly one per cycle), but for a
 //      robot that has not read its frames before (its socket's buffer half full): its frame is
-//      skipped, and the cycle counts as missed (no robot holds up the others' frames);
+//      skipped, and the cycle counts as missed once the robot has answered (no robot holds up the
+//      others' frames; one still starting up is not yet counted, as its cycles before its first answer);
 //   3. the world waits until every one of them has answered, each at most answer_timeout_cycles x
 //      12 ms of wall time from the sends: a robot without an answer by then missed the cycle (counted,
 //      from its first answer on; fakes::FakeLolaCounts); the answers become the robots' commands;

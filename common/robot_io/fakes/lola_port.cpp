@@ -34,7 +34,7 @@ bool LolaPort::accept(std::chrono::milliseconds timeout) {
 bool LolaPort::send(const lola::SensorFrame& frame) {
   if (!client_) return false;
   if (!client_->has_room()) {
-    ++counts_.skipped;
+    ++(counts_.answered > 0 ? counts_.skipped : counts_.skipped_before_first_answer);
     return false;
   }
   try {

@@ -33,8 +33,10 @@ struct FakeLolaCounts {
   std::uint64_t clients = 0;
   // Frames not sent because the client had not read the ones before (its socket's buffer half
   // full): LoLA goes on at its rate whatever a client does, and one client that stops reading must
-  // not hold up the others' frames.
+  // not hold up the others' frames. After its first answer (a missed cycle) and before it (a
+  // client still starting, as before_first_answer).
   std::uint64_t skipped = 0;
+  std::uint64_t skipped_before_first_answer = 0;
 };
 
 class LolaPort {

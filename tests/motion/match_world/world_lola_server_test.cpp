@@ -118,9 +118,9 @@ TEST(WorldLolaServer, EachRobotGetsOneFramePerCycleAndAMissingAnswerIsAMissedCyc
 }
 
 // A robot whose software stops reading (stuck at start-up, say) does not stop the world: once its
-// socket's buffer fills, its frames are skipped and counted as missed cycles, and the robot that
-// reads gets every frame. (Were the world to wait for it, the reader closes after 10 s, which
-// makes this test fail rather than hang.)
+// socket's buffer fills, its frames are skipped (counted; as missed cycles once it has answered),
+// and the robot that reads gets every frame. (Were the world to wait for it, the reader closes after 10 s,
+// which makes this test fail rather than hang.)
 TEST(WorldLolaServer, ARobotThatStopsReadingHoldsUpNobody) {
   const SocketDir dir;
   MatchWorld world(test_config(2));
@@ -153,8 +153,9 @@ TEST(WorldLolaServer, ARobotThatStopsReadingHoldsUpNobody) {
   ASSERT_EQ(result.robots.size(), 2u);
   EXPECT_EQ(result.robots[0].cycles, 400u);
   EXPECT_EQ(result.robots[0].missed, 0u);
-  EXPECT_GT(result.robots[1].skipped, 0u);
-  EXPECT_EQ(result.robots[1].cycles + result.robots[1].skipped, 400u);
+  EXPECT_GT(result.robots[1].skipped_before_first_answer, 0u);  // it never answered
+  EXPECT_EQ(result.robots[1].skipped, 0u);
+  EXPECT_EQ(result.robots[1].cycles + result.robots[1].skipped_before_first_answer, 400u);
 }
 
 TEST(WorldLolaServer, TheServedWorldIsTheWorldCommandedInProcess) {
