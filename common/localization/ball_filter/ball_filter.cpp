@@ -135,11 +135,8 @@ FrameOutcome BallFilter::add_frame(double time_s, const std::vector<BallSighting
     }
   }
   if (best_d2 > parameters_.gate * parameters_.gate) {
-    ++ungated_in_a_row_;
-    last_ungated_z_ = best->z;
-    last_ungated_Z_ = best->Z;
-    if (ungated_in_a_row_ < parameters_.restart_after) return FrameOutcome::kGated;
-    start(last_ungated_z_, last_ungated_Z_, t);
+    if (++ungated_in_a_row_ < parameters_.restart_after) return FrameOutcome::kGated;
+    start(best->z, best->Z, t);
     return FrameOutcome::kRestarted;
   }
   Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();

@@ -92,8 +92,6 @@ class BallFilter {
   double last_fused_s_ = -1e18;  // last sighting fused (or the start)
   int sightings_ = 0;
   int ungated_in_a_row_ = 0;
-  Eigen::Vector2d last_ungated_z_ = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d last_ungated_Z_ = Eigen::Matrix2d::Identity();
 };
 
 }  // namespace naoloop::ball_filter

@@ -59,17 +59,22 @@ struct ClientRecord {
   std::string head_id;
 };
 
-// A robot's side: connects (retrying while the socket is not there yet, at most 10 s), answers every
-// frame but those in `skip`, until the world closes the socket (or 5 s without a frame).
-void run_client(const std::string& path, const std::set<std::uint64_t>& skip, ClientRecord& record) {
-  std::unique_ptr<lola::FrameStream> stream;
-  for (int attempt = 0; attempt < 1000 && !stream; ++attempt) {
+// Connects to `path`, retrying while the socket is not there yet (at most 10 s); nullptr if never.
+std::unique_ptr<lola::FrameStream> connect_when_there(const std::string& path) {
+  for (int attempt = 0; attempt < 1000; ++attempt) {
     try {
-      stream = lola::connect_lola(path);
+      return lola::connect_lola(path);
     } catch (const std::runtime_error&) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
+  return nullptr;
+}
+
+// A robot's side: connects (connect_when_there), answers every frame but those in `skip`, until the
+// world closes the socket (or 5 s without a frame).
+void run_client(const std::string& path, const std::set<std::uint64_t>& skip, ClientRecord& record) {
+  const std::unique_ptr<lola::FrameStream> stream = connect_when_there(path);
   if (!stream) return;
   try {
     while (const auto bytes = stream->read(std::chrono::milliseconds(5000))) {
@@ -133,14 +138,7 @@ TEST(WorldLolaServer, ARobotThatStopsReadingHoldsUpNobody) {
   ClientRecord reader;
   std::thread a(run_client, socket_path(dir.path, 1), std::set<std::uint64_t>{}, std::ref(reader));
   std::thread b([&] {
-    std::unique_ptr<lola::FrameStream> stuck;
-    for (int attempt = 0; attempt < 1000 && !stuck; ++attempt) {
-      try {
-        stuck = lola::connect_lola(socket_path(dir.path, 2));
-      } catch (const std::runtime_error&) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      }
-    }
+    const auto stuck = connect_when_there(socket_path(dir.path, 2));  // and never reads
     for (int waited_ms = 0; waited_ms < 10000 && !served; waited_ms += 10)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
   });

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -47,44 +48,31 @@ std::unique_ptr<TeamRobot> robot(team::AssignmentMethod method, int player = 2) 
   return make_team_robot(c);
 }
 
-// A valid datagram of `player` with `sequence` in the method's own message.
-std::vector<std::uint8_t> datagram(team::AssignmentMethod method, int player, std::uint16_t sequence) {
-  if (method == team::AssignmentMethod::kClaims) {
-    claims::ClaimsMessage m;
-    m.team = kTeam;
-    m.player = static_cast<std::uint8_t>(player);
-    m.sequence = sequence;
-    return claims::encode_claims_message(m);
-  }
-  spl::TeamMessage m;
-  m.team = kTeam;
-  m.player = static_cast<std::uint8_t>(player);
-  m.sequence = sequence;
-  return spl::encode_team_message(m);
-}
+// A ball a datagram tells: field frame, seen age_s before it was sent.
+struct ToldBall {
+  double x_m = 0.0, y_m = 0.0, age_s = 0.0;
+};
 
-// A datagram of `player` telling a ball at (x_m, y_m) seen age_s ago.
-std::vector<std::uint8_t> ball_datagram(team::AssignmentMethod method, int player, std::uint16_t sequence,
-                                        double x_m, double y_m, double age_s) {
-  if (method == team::AssignmentMethod::kClaims) {
-    claims::ClaimsMessage m;
+// A valid datagram of `player` with `sequence` in the method's own message, telling `ball` if given.
+std::vector<std::uint8_t> datagram(team::AssignmentMethod method, int player, std::uint16_t sequence,
+                                   std::optional<ToldBall> ball = std::nullopt) {
+  const auto fill = [&](auto& m) {
     m.team = kTeam;
     m.player = static_cast<std::uint8_t>(player);
     m.sequence = sequence;
+    if (!ball) return;
     m.ball_seen = true;
-    m.ball_x_m = x_m;
-    m.ball_y_m = y_m;
-    m.ball_age_s = age_s;
+    m.ball_x_m = ball->x_m;
+    m.ball_y_m = ball->y_m;
+    m.ball_age_s = ball->age_s;
+  };
+  if (method == team::AssignmentMethod::kClaims) {
+    claims::ClaimsMessage m;
+    fill(m);
     return claims::encode_claims_message(m);
   }
   spl::TeamMessage m;
-  m.team = kTeam;
-  m.player = static_cast<std::uint8_t>(player);
-  m.sequence = sequence;
-  m.ball_seen = true;
-  m.ball_x_m = x_m;
-  m.ball_y_m = y_m;
-  m.ball_age_s = age_s;
+  fill(m);
   return spl::encode_team_message(m);
 }
 
@@ -94,10 +82,10 @@ class EveryMethod : public ::testing::TestWithParam<team::AssignmentMethod> {};
 TEST_P(EveryMethod, TellsTheFreshestBallATeammateToldNeverItsOwn) {
   auto r = robot(GetParam());  // player 2
   EXPECT_FALSE(r->teammates_ball(0.0).has_value());
-  EXPECT_FALSE(r->on_datagram(ball_datagram(GetParam(), 2, 1, 0.0, 0.0, 0.0), 1.0).has_value());
+  EXPECT_FALSE(r->on_datagram(datagram(GetParam(), 2, 1, ToldBall{0.0, 0.0, 0.0}), 1.0).has_value());
   EXPECT_FALSE(r->teammates_ball(1.0).has_value()) << "its own ball came back as a teammate's";
-  EXPECT_FALSE(r->on_datagram(ball_datagram(GetParam(), 3, 1, 1.2, -0.4, 2.0), 1.0).has_value());
-  EXPECT_FALSE(r->on_datagram(ball_datagram(GetParam(), 4, 1, -1.5, 0.6, 0.5), 1.2).has_value());
+  EXPECT_FALSE(r->on_datagram(datagram(GetParam(), 3, 1, ToldBall{1.2, -0.4, 2.0}), 1.0).has_value());
+  EXPECT_FALSE(r->on_datagram(datagram(GetParam(), 4, 1, ToldBall{-1.5, 0.6, 0.5}), 1.2).has_value());
   const auto ball = r->teammates_ball(1.5);
   ASSERT_TRUE(ball.has_value());
   EXPECT_EQ(ball->player, 4);
