@@ -44,3 +44,10 @@ arm_stiffness: 0.4
 head_stiffness: 0.4
 # The stand's arms (rad; the head stands at 0): arms down along the body. The legs' come from the IK.
 stand_upper_body_rad: {LShoulderPitch: 1.57, RShoulderPitch: 1.57, LShoulderRoll: 0.1, RShoulderRoll: -0.1, LElbowRoll: -0.05, RElbowRoll: 0.05}
+# The share of the planned steps the physics NAO's feet make over the carpet (they slip back at every
+# step): ground displacement against this engine's odometry, regressed over 1 s windows of two
+# recorded quick matches (`naoloop sim-match --quick --record F`, 0.15 m/s walks, before any fall):
+# forward 0.68 and 0.69 (131 windows), sideways 0.65 and 0.72 (little sideways walking);
+# `naoloop demo-walk --engine preview --clock lockstep --speed-mps 0.10|0.15`: 0.70 and 0.64. A real
+# NAO on its own carpet: measure it there (walk a known distance) and set it here.
+odometry_scale: {forward: 0.68, left: 0.68}

@@ -85,6 +85,7 @@ class PreviewWalkEngine final : public walk::WalkingEngine {
   void request(const walk::WalkRequest& request) override;
   walk::WalkOutput step(const walk::WalkSensors& sensors, stability::BalanceController* balance) override;
   const std::array<double, robot::kNumJoints>& stand_pose_rad() const override { return stand_pose_; }
+  walk::OdometryScale odometry_scale() const override { return parameters_.odometry_scale; }
 
   const PreviewWalkParameters& parameters() const { return parameters_; }
   // T_torso_sole of a sole at a ground pose, the hip centre at `hip` (ground, m) with yaw `psi_rad`.

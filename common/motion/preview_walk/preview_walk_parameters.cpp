@@ -130,11 +130,13 @@ PreviewWalkParameters load_preview_walk_parameters(const std::string& path_in) {
                 "leg_stiffness",
                 "arm_stiffness",
                 "head_stiffness",
-                "stand_upper_body_rad"});
+                "stand_upper_body_rad",
+                "odometry_scale"});
   read_geometry(f, p);
   read_timing(f, p);
   read_limits(f, p);
   read_stand(f, p);
+  walk::read_odometry_scale(f, p.odometry_scale);
   return p;
 }
 

@@ -7,6 +7,8 @@
 #include <map>
 #include <string>
 
+#include "motion/walk/odometry_scale.h"
+
 namespace naoloop::preview_walk {
 
 struct FootOutline {  // the sole's support polygon from the sole frame's origin, metres (a rectangle)
@@ -65,6 +67,7 @@ struct PreviewWalkParameters {
   // Heading hold: the gyro's yaw rate integrated against the plan's heading turns the next steps back
   double heading_gain_per_s = 3.0;             // turn command per rad of heading error (0: off)
   double max_heading_correction_rad_s = 0.35;  // at most this much turn added
+  walk::OdometryScale odometry_scale;          // what its steps make over the floor (walk/odometry_scale.h)
   // Stand-up and stiffness
   double stand_up_s = 1.0;
   double leg_stiffness = 1.0;

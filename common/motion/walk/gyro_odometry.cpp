@@ -24,7 +24,8 @@ WalkOdometry GyroOdometry::update(const WalkOdometry& engine, const std::array<d
   // The engine's step in its torso frame of the last cycle, put where the gyro says the torso faces.
   const double dx = engine.x_m - last_engine_->x_m, dy = engine.y_m - last_engine_->y_m;
   const double c = std::cos(last_engine_->theta_rad), s = std::sin(last_engine_->theta_rad);
-  const double forward_m = c * dx + s * dy, left_m = -s * dx + c * dy;
+  const double forward_m = parameters_.step_scale.forward * (c * dx + s * dy);
+  const double left_m = parameters_.step_scale.left * (-s * dx + c * dy);
   const double cf = std::cos(pose_.theta_rad), sf = std::sin(pose_.theta_rad);
   pose_.x_m += cf * forward_m - sf * left_m;
   pose_.y_m += sf * forward_m + cf * left_m;

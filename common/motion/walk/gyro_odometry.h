@@ -3,8 +3,9 @@
 // partly done (on the physics NAO the preview walk's turns came out at about half: 2.3 rad reported
 // for 1.0 rad turned over 10 s of a simulated match), and a robot whose localization takes the
 // commanded turn for the real one loses its heading. Here each cycle's translation is the engine's
-// (in the torso's own frame, where the feet put it) and each cycle's turn is the gyro's yaw rate
-// about the vertical, less its bias, learned while the robot stands.
+// (in the torso's own frame, where the feet put it), scaled by the share of its steps the feet make
+// over the floor (odometry_scale.h), and each cycle's turn is the gyro's yaw rate about the vertical,
+// less its bias, learned while the robot stands.
 //
 // Frames: the odometry frame of walking_engine.h (the floor, x along the torso at the start, z up);
 // the gyro's rates about the torso's x, y, z; roll and pitch the inertial board's (Z-Y-X Euler
@@ -14,6 +15,7 @@
 #include <array>
 #include <optional>
 
+#include "motion/walk/odometry_scale.h"
 #include "motion/walk/walking_engine.h"
 
 namespace naoloop::walk {
@@ -23,6 +25,7 @@ struct GyroOdometryParameters {
   // gyro bias drifts with temperature over minutes; 2 s averages the noise of a 0.005 rad/s gyro
   // down to 0.0003 rad/s at 100 Hz).
   double bias_time_constant_s = 2.0;
+  OdometryScale step_scale;  // the engine's (WalkingEngine::odometry_scale)
 };
 
 class GyroOdometry {

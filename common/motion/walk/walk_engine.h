@@ -78,6 +78,7 @@ class WalkEngine final : public WalkingEngine {
   const WalkParameters& parameters() const { return parameters_; }
   // The stand pose the engine stands in (wire order).
   const std::array<double, robot::kNumJoints>& stand_pose_rad() const override { return stand_pose_; }
+  OdometryScale odometry_scale() const override { return parameters_.odometry_scale; }
   // T_torso_sole of a sole at a place (offset from its stand place), lifted and with the torso shifted
   // left by sway_left_m: the geometry of the file comment.
   kinematics::Transformd sole_in_torso(bool left, const FootPlace& place, double lift_m,

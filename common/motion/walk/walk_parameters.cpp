@@ -54,7 +54,8 @@ WalkParameters load_walk_parameters(const std::string& path_in) {
                 "arm_stiffness",
                 "head_stiffness",
                 "arm_swing_rad_per_m",
-                "kick"});
+                "kick",
+                "odometry_scale"});
   p.period_s = f.number_or("period_s", p.period_s, Range::closed(0.1, 1.0));
   p.hip_height_m = f.number_or("hip_height_m", p.hip_height_m, Range::closed(0.15, 0.245));
   p.step_height_m = f.number_or("step_height_m", p.step_height_m, Range::closed(0.0, 0.06));
@@ -79,6 +80,7 @@ WalkParameters load_walk_parameters(const std::string& path_in) {
   p.head_stiffness = f.number_or("head_stiffness", p.head_stiffness, Range::closed(0.0, 1.0));
   p.arm_swing_rad_per_m = f.number_or("arm_swing_rad_per_m", p.arm_swing_rad_per_m, Range::closed(0.0, 20.0));
   if (const auto kick = f.optional_map("kick")) read_kick(*kick, p.kick);
+  read_odometry_scale(f, p.odometry_scale);
   return p;
 }
 

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "motion/walk/odometry_scale.h"
+
 namespace naoloop::walk {
 
 struct KickParameters {
@@ -48,6 +50,7 @@ struct WalkParameters {
   double head_stiffness = 0.4;
   double arm_swing_rad_per_m = 0.0;  // shoulder pitch swing against the opposite foot's x
   KickParameters kick;
+  OdometryScale odometry_scale;  // what its steps make over the floor (odometry_scale.h)
 };
 
 // Reads walk.yaml (empty path: config/motion/walk.yaml). Every key is optional (defaults above) but

@@ -19,6 +19,7 @@
 
 #include "motion/stability/balance_controller.h"
 #include "motion/walk/gait_step.h"
+#include "motion/walk/odometry_scale.h"
 #include "platform/robot/nao_joints.h"
 
 namespace naoloop::walk {
@@ -90,6 +91,9 @@ class WalkingEngine {
                           stability::BalanceController* balance /* may be null */) = 0;
   // The stand pose the engine stands in (wire order).
   virtual const std::array<double, robot::kNumJoints>& stand_pose_rad() const = 0;
+  // The share of its planned steps the feet make over the floor (odometry_scale.h), from its
+  // configuration; 1 for an engine whose steps were not measured.
+  virtual OdometryScale odometry_scale() const { return {}; }
 };
 
 }  // namespace naoloop::walk

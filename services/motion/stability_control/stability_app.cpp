@@ -71,6 +71,13 @@ double checked_rate(double rate_hz) {
   return rate_hz;
 }
 
+// The odometry's turns from the gyro, its steps scaled as the engine's configuration says.
+walk::GyroOdometryParameters gyro_odometry_parameters(const walk::WalkingEngine& engine) {
+  walk::GyroOdometryParameters p;
+  p.step_scale = engine.odometry_scale();
+  return p;
+}
+
 }  // namespace
 
 StabilityApp::StabilityApp(const dds::DdsOptions& dds_options, const StabilityConfig& config)
@@ -84,6 +91,7 @@ StabilityApp::StabilityApp(const dds::DdsOptions& dds_options, const StabilityCo
       command_writer_(participant_, dds::topics::kJointCommand),
       state_writer_(participant_, dds::topics::kStabilityState),
       odometry_writer_(participant_, dds::topics::kOdometry),
+      gyro_odometry_(gyro_odometry_parameters(*engine_)),
       joint_reader_(participant_, dds::topics::kJointState,
                     [this](const msg::JointState& m, const auto&) {
                       if (m.robot_id() != config_.robot_id) return;

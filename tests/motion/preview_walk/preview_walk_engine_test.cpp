@@ -279,6 +279,19 @@ TEST(PreviewWalkParameters, TheStandsArmsComeFromTheConfigurationAndTheLegsFromT
   EXPECT_EQ(raised.engine().stand_pose_rad()[knee], shipped.engine().stand_pose_rad()[knee]);
 }
 
+TEST(PreviewWalkParameters, TheOdometryScaleIsReadAndTheEngineTellsIt) {
+  const std::string path = ::testing::TempDir() + "/preview_walk_odometry.yaml";
+  { std::ofstream(path) << "odometry_scale: {forward: 0.7, left: 0.8}\n"; }
+  const PreviewWalkParameters p = load_preview_walk_parameters(path);
+  EXPECT_EQ(p.odometry_scale.forward, 0.7);
+  EXPECT_EQ(p.odometry_scale.left, 0.8);
+  Rig rig(p);
+  EXPECT_EQ(rig.engine().odometry_scale().forward, 0.7);
+  EXPECT_EQ(rig.engine().odometry_scale().left, 0.8);
+  { std::ofstream(path) << "step_s: 0.25\n"; }
+  EXPECT_EQ(load_preview_walk_parameters(path).odometry_scale.forward, 1.0);  // unmeasured: the plan's
+}
+
 TEST(PreviewWalkParameters, AnUnknownKeyOrADoubleSupportAsLongAsTheStepIsRefusedByName) {
   const std::string path = ::testing::TempDir() + "/preview_walk_bad.yaml";
   for (const auto& [text, field] : std::vector<std::pair<std::string, std::string>>{
@@ -290,7 +303,10 @@ TEST(PreviewWalkParameters, AnUnknownKeyOrADoubleSupportAsLongAsTheStepIsRefused
            {"stand_upper_body_rad: {LWing: 0.5}\n", "LWing"},
            {"observer: {delay_cycles: 51}\n", "delay_cycles"},
            {"observer: {feedback: 1.5}\n", "feedback"},
-           {"observer: {gain: 1}\n", "gain"}}) {
+           {"observer: {gain: 1}\n", "gain"},
+           {"odometry_scale: {forward: 0}\n", "forward"},
+           {"odometry_scale: {left: 2.5}\n", "left"},
+           {"odometry_scale: {back: 1}\n", "back"}}) {
     { std::ofstream(path) << text; }
     try {
       load_preview_walk_parameters(path);

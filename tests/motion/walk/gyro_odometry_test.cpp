@@ -28,6 +28,18 @@ TEST(GyroOdometry, TheEnginesStepsGoWhereTheGyroSaysTheTorsoFaces) {
   EXPECT_NEAR(std::atan2(pose.y_m, pose.x_m), 0.25, 0.01);
 }
 
+TEST(GyroOdometry, TheEnginesStepsAreScaledToWhatTheFeetMakeOverTheFloor) {
+  GyroOdometryParameters parameters;
+  parameters.step_scale = {0.7, 0.5};
+  GyroOdometry odometry(parameters);
+  // Facing +y (the gyro turned the pose a quarter turn first), the engine steps 1 m forward and
+  // 0.4 m left in its own frame.
+  odometry.update({}, {0.0, 0.0, M_PI / 2}, 0.0, 0.0, 1.0, false);
+  const WalkOdometry pose = odometry.update({1.0, 0.4, 0.0}, {0.0, 0.0, 0.0}, 0.0, 0.0, kDt, false);
+  EXPECT_NEAR(pose.x_m, -0.5 * 0.4, 1e-12);  // left of +y is -x
+  EXPECT_NEAR(pose.y_m, 0.7 * 1.0, 1e-12);
+}
+
 TEST(GyroOdometry, TheBiasLearnedStandingIsNotTakenForATurn) {
   GyroOdometry odometry;
   const WalkOdometry still;
