@@ -197,6 +197,13 @@ void MatchWorld::reset() {
   s.cycle = 0;
 }
 
+void MatchWorld::carry_robot(int robot, const FieldPose& pose) {
+  Impl& s = *impl_;
+  s.robots.at(static_cast<std::size_t>(robot))
+      .set_down_standing(s.world.model(), s.world.data(), robot::standing_pose_rad(), pose.x_m, pose.y_m,
+                         pose.heading_rad);
+}
+
 int MatchWorld::robot_count() const { return static_cast<int>(impl_->robots.size()); }
 
 void MatchWorld::set_command(int robot, const physics::JointCommandFrame& command) {

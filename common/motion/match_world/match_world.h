@@ -72,6 +72,9 @@ class MatchWorld {
   WorldTruth truth() const;
   // Puts the ball at (x, y) on the floor rolling with this horizontal velocity (spinning as it rolls).
   void roll_ball(double x_m, double y_m, const Eigen::Vector2d& velocity_m_s);
+  // The referee's hands: robot k carried and set down standing at `pose` (the NAO's standing pose, at
+  // rest, servos holding it), as a penalised robot is put on the touchline.
+  void carry_robot(int robot, const FieldPose& pose);
   // A push on robot k's body ("torso" or a moving link), world-frame force at its centre of mass.
   void push(int robot, const std::string& body, const Eigen::Vector3d& force_n, double duration_s);
   // Each opponent's pose now (empty for kNone): kStatic where it stands, kWalking where it has walked.

@@ -77,7 +77,8 @@ NaoBody::NaoBody(const mjModel* m, const std::string& prefix, const ServoParamet
     mimic_qpos_ = m->jnt_qposadr[mimic];
     mimic_dof_ = m->jnt_dofadr[mimic];
   }
-  root_qpos_ = m->jnt_qposadr[id_of(m, mjOBJ_JOINT, prefix + kRootJoint)];
+  root_joint_ = id_of(m, mjOBJ_JOINT, prefix + kRootJoint);
+  root_qpos_ = m->jnt_qposadr[root_joint_];
   torso_ = id_of(m, mjOBJ_BODY, prefix + kTorsoBody);
   left_foot_ = id_of(m, mjOBJ_GEOM, prefix + kLeftFootGeom);
   right_foot_ = id_of(m, mjOBJ_GEOM, prefix + kRightFootGeom);
@@ -121,6 +122,23 @@ void NaoBody::lay_on_floor(const mjModel* m, mjData* d, const Eigen::Quaterniond
   root[4] = torso_in_world.x();
   root[5] = torso_in_world.y();
   root[6] = torso_in_world.z();
+}
+
+void NaoBody::set_down_standing(const mjModel* m, mjData* d, const JointArray& joints_rad, double x_m,
+                                double y_m, double heading_rad) {
+  set_joints(d, joints_rad);
+  mj_kinematics(m, d);
+  lay_on_floor(m, d, Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), floor_normal_), x_m, y_m,
+               heading_rad);
+  const int root_dof = m->jnt_dofadr[root_joint_];
+  for (int k = 0; k < 6; ++k) d->qvel[root_dof + k] = 0.0;
+  for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
+    d->qvel[dof_[i]] = 0.0;
+    servos_[i].reset(joints_rad[i]);
+  }
+  if (mimic_dof_ >= 0) d->qvel[mimic_dof_] = 0.0;
+  pushes_.clear();
+  mj_forward(m, d);
 }
 
 void NaoBody::start(const mjModel* m, const mjData* d, const JointArray& joints_rad, std::uint64_t seed) {

@@ -40,6 +40,10 @@ class NaoBody {
   void set_joints(mjData_* d, const JointArray& joints_rad) const;
   void lay_on_floor(const mjModel_* m, mjData_* d, const Eigen::Quaterniond& floor, double x_m, double y_m,
                     double heading_rad) const;
+  // A handler's placing while the world runs: the joints at q, the soles flat on the floor at (x, y)
+  // facing heading, the body at rest, the servos holding q (the sensor model runs on).
+  void set_down_standing(const mjModel_* m, mjData_* d, const JointArray& joints_rad, double x_m, double y_m,
+                         double heading_rad);
   // At rest at q: servos holding q at stiffness 1, the sensor model restarted from `seed`, no pushes.
   void start(const mjModel_* m, const mjData_* d, const JointArray& joints_rad, std::uint64_t seed);
 
@@ -82,7 +86,7 @@ class NaoBody {
   std::array<int, robot::kNumJoints> qpos_{}, dof_{}, actuator_{};
   std::array<std::pair<double, double>, robot::kNumJoints> range_rad_{};
   int mimic_qpos_ = -1, mimic_dof_ = -1;  // RHipYawPitch
-  int root_qpos_ = 0;
+  int root_joint_ = 0, root_qpos_ = 0;
   int torso_ = 0, left_foot_ = 0, right_foot_ = 0, left_ankle_ = 0, right_ankle_ = 0;
   int gyro_adr_ = 0, accel_adr_ = 0;
   std::array<double, 3> gyro_sum_rad_s_{}, accel_sum_m_s2_{};  // since the last read_sensors()

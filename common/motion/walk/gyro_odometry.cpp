@@ -38,4 +38,9 @@ WalkOdometry GyroOdometry::update(const WalkOdometry& engine, const std::array<d
   return pose_;
 }
 
+WalkOdometry GyroOdometry::hold(const WalkOdometry& engine) {
+  if (finite(engine)) last_engine_ = engine;
+  return pose_;
+}
+
 }  // namespace naoloop::walk

@@ -37,6 +37,10 @@ class GyroOdometry {
   // the first update. Non-finite inputs leave the pose as it was.
   WalkOdometry update(const WalkOdometry& engine, const std::array<double, 3>& gyro_rad_s, double roll_rad,
                       double pitch_rad, double dt_s, bool standing);
+  // A cycle whose motion does not count (the robot lies): the engine's pose is noted, the pose held.
+  WalkOdometry hold(const WalkOdometry& engine);
+  // The engine started again (its odometry from zero): its next pose moves nothing.
+  void engine_restarted() { last_engine_.reset(); }
   const WalkOdometry& pose() const { return pose_; }
   double bias_rad_s() const { return bias_rad_s_; }
 

@@ -386,7 +386,8 @@ nlohmann::ordered_json to_json(const msg::Odometry& m) {
           {"theta_rad", m.theta_rad()},
           {"forward_mps", m.forward_mps()},
           {"left_mps", m.left_mps()},
-          {"turn_rad_s", m.turn_rad_s()}};
+          {"turn_rad_s", m.turn_rad_s()},
+          {"fallen", m.fallen()}};
 }
 
 nlohmann::ordered_json to_json(const msg::PushCommand& m) {

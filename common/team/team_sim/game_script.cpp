@@ -130,6 +130,11 @@ void GameControllerModel::advance(double time_s, bool goal_for_us, bool goal_for
 
 team::GameInfo GameControllerModel::info() const { return info_; }
 
+void GameControllerModel::penalise(int player, bool opponent, double duration_s) {
+  if (player < 1 || player > team::kMaxPlayers || !(duration_s > 0.0)) return;
+  penalised_until_s_[opponent ? 1 : 0][player] = time_s_ + duration_s;
+}
+
 bool GameControllerModel::penalised(int player, bool opponent) const {
   if (player < 1 || player > team::kMaxPlayers) return false;
   return time_s_ < penalised_until_s_[opponent ? 1 : 0][player] - 1e-9;

@@ -58,6 +58,9 @@ class GameControllerModel {
   // cycle (in PLAYING): ready/set/playing follow with the kick-off for the team that conceded.
   void advance(double time_s, bool goal_for_us, bool goal_for_them);
   team::GameInfo info() const;
+  // The referee's call now: `player` penalised for duration_s from the current time (a robot that
+  // lies and does not get up is taken off, SPL's request for pick-up). Out-of-range players: nothing.
+  void penalise(int player, bool opponent, double duration_s);
   // Penalised / fallen by the script (index 1..5; [0] unused).
   bool penalised(int player, bool opponent) const;
   bool fallen(int player, bool opponent) const;

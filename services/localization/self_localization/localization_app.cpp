@@ -115,7 +115,7 @@ struct LocalizationApp::Impl {
       return;
     }
     ++summary.odometry_samples;
-    odometry.add(m.stamp_ns(), m.cycle(), m.engine(), *pose);
+    odometry.add(m.stamp_ns(), m.cycle(), m.engine(), *pose, m.fallen());
   }
 
   // A frame is due when its odometry is known, when it waited long enough, or when there is no
@@ -145,6 +145,14 @@ struct LocalizationApp::Impl {
       return;
     }
     if (odometry_at_frame) locator.on_odometry(odometry_at_frame->since_start, odometry_at_frame->restarted);
+    if (odometry_at_frame && odometry_at_frame->fallen) {  // a camera on the floor: nothing to see
+      ++summary.frames_while_fallen;
+      const self_locator::LocatorEstimate estimate = locator.estimate();
+      pose_writer.write(robot_pose_to_wire(config.robot_id, m.stamp_ns(), estimate));
+      ++summary.poses_published;
+      track_ball(m, std::vector<ball_filter::BallSighting>{}, "", estimate);
+      return;
+    }
     std::string ball_why;
     const auto balls = balls_from_wire(m, &ball_why);
     const auto ball_sighting = balls ? sighting_against_team(*balls) : std::nullopt;
@@ -266,6 +274,7 @@ void LocalizationApp::run() {
   std::cout << nlohmann::json{{"event", "stopped"},
                               {"frames", s.frames},
                               {"frames_refused", s.frames_refused},
+                              {"frames_while_fallen", s.frames_while_fallen},
                               {"percepts", s.percepts},
                               {"frames_learned_from", s.frames_learned_from},
                               {"poses_published", s.poses_published},

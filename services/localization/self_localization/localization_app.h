@@ -58,6 +58,7 @@ struct LocalizationConfig {
 
 struct LocalizationSummary {
   std::uint64_t frames = 0, frames_refused = 0, percepts = 0, poses_published = 0;
+  std::uint64_t frames_while_fallen = 0;  // taken while the odometry said the robot lay: not localized on
   std::uint64_t frames_learned_from = 0;  // frames that taught the calibration's residual
   std::uint64_t game_packets = 0, initial_resets = 0, reentry_resets = 0;
   std::uint64_t odometry_samples = 0, odometry_refused = 0, odometry_restarts = 0;

@@ -3,8 +3,8 @@
 namespace naoloop::self_localization {
 
 void OdometryTrack::add(std::uint64_t stamp_ns, std::uint64_t cycle, const std::string& engine,
-                        const field::FieldPose& since_start) {
-  OdometrySample s{stamp_ns, cycle, engine, since_start, false};
+                        const field::FieldPose& since_start, bool fallen) {
+  OdometrySample s{stamp_ns, cycle, engine, since_start, false, fallen};
   if (!samples_.empty()) {
     const OdometrySample& last = samples_.back();
     if (stamp_ns < last.stamp_ns) return;  // out of order: a stream keeps its order, so a stale sample
@@ -29,7 +29,7 @@ std::optional<OdometryAtFrame> OdometryTrack::take_for_frame(std::uint64_t stamp
   // A restart between the previous frame's sample (the front, once taken) and this one.
   bool restarted = false;
   for (std::size_t k = front_taken_ ? 1 : 0; k <= pick; ++k) restarted = restarted || samples_[k].restart;
-  const OdometryAtFrame out{samples_[pick].since_start, restarted};
+  const OdometryAtFrame out{samples_[pick].since_start, restarted, samples_[pick].fallen};
   // What is older than the picked sample is no frame's any more (frames come in order).
   samples_.erase(samples_.begin(), samples_.begin() + static_cast<std::ptrdiff_t>(pick));
   front_taken_ = true;

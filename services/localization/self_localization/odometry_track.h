@@ -20,11 +20,13 @@ struct OdometrySample {
   std::string engine;
   field::FieldPose since_start;
   bool restart = false;  // the first sample of a new odometry frame
+  bool fallen = false;   // the robot lay (Odometry.fallen)
 };
 
 struct OdometryAtFrame {
   field::FieldPose since_start;
   bool restarted = false;  // a restart since the previous frame's sample
+  bool fallen = false;     // the robot lay at the frame's time
 };
 
 class OdometryTrack {
@@ -32,7 +34,7 @@ class OdometryTrack {
   explicit OdometryTrack(std::size_t max_samples = 1000) : max_samples_(max_samples) {}
 
   void add(std::uint64_t stamp_ns, std::uint64_t cycle, const std::string& engine,
-           const field::FieldPose& since_start);
+           const field::FieldPose& since_start, bool fallen = false);
   // True when a sample at or after `stamp_ns` has arrived (the frame's odometry is known).
   bool covers(std::uint64_t stamp_ns) const;
   bool empty() const { return samples_.empty(); }

@@ -27,13 +27,20 @@ MatchJudge::MatchJudge(int robots)
       playing_errors_(static_cast<std::size_t>(robots)),
       all_errors_(static_cast<std::size_t>(robots)),
       upright_errors_(static_cast<std::size_t>(robots)),
-      ball_errors_(static_cast<std::size_t>(robots)) {
+      ball_errors_(static_cast<std::size_t>(robots)),
+      penalised_since_s_(static_cast<std::size_t>(robots)),
+      penalised_(static_cast<std::size_t>(robots), false) {
   v_.robots.resize(static_cast<std::size_t>(robots));
 }
 
-void MatchJudge::on_cycle(const match_world::WorldTruth& truth, bool playing) {
+void MatchJudge::on_cycle(const match_world::WorldTruth& truth, bool playing,
+                          const std::vector<bool>& penalised) {
   if (playing != playing_) playing_since_s_.push_back(truth.time_s);
   playing_ = playing;
+  for (std::size_t k = 0; k < penalised_.size() && k < penalised.size(); ++k) {
+    if (penalised[k] != penalised_[k]) penalised_since_s_[k].push_back(truth.time_s);
+    penalised_[k] = penalised[k];
+  }
   const bool sample = truth.time_s + 1e-9 >= next_sample_s_;
   if (sample) next_sample_s_ += kSampleEveryS;
   for (std::size_t k = 0; k < v_.robots.size(); ++k) {
@@ -58,13 +65,22 @@ void MatchJudge::on_cycle(const match_world::WorldTruth& truth, bool playing) {
   ball_in_goal_ = in_goal;
 }
 
-bool MatchJudge::playing_at(double time_s) const {
-  bool playing = false;
-  for (const double change_s : playing_since_s_) {
+namespace {
+
+// Whether a flag that started false and toggled at `changes_s` was set at time_s.
+bool set_at(const std::vector<double>& changes_s, double time_s) {
+  bool set = false;
+  for (const double change_s : changes_s) {
     if (change_s > time_s) break;
-    playing = !playing;
+    set = !set;
   }
-  return playing;
+  return set;
+}
+
+}  // namespace
+
+bool MatchJudge::in_play_at(std::size_t robot, double time_s) const {
+  return set_at(playing_since_s_, time_s) && !set_at(penalised_since_s_[robot], time_s);
 }
 
 void MatchJudge::on_pose(int robot, const msg::RobotPose& pose,
@@ -83,7 +99,7 @@ void MatchJudge::on_pose(int robot, const msg::RobotPose& pose,
   const double e2 = std::pow(pose.pose().x_m() - truth.x_m, 2) + std::pow(pose.pose().y_m() - truth.y_m, 2);
   all_errors_[k].sum_sq_m2 += e2;
   ++all_errors_[k].count;
-  if (playing_at(time_s)) {
+  if (in_play_at(k, time_s)) {
     playing_errors_[k].sum_sq_m2 += e2;
     ++playing_errors_[k].count;
     if (!it->second.truth.robots[k].fallen) {

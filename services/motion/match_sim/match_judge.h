@@ -30,7 +30,7 @@ struct RobotVerdict {
   double distance_m = 0.0;
   int poses = 0;            // robot_pose samples received
   int poses_paired = 0;     // of them paired with an image instant
-  double rmse_m = 0.0;      // over the paired poses while playing (NaN: none)
+  double rmse_m = 0.0;      // over the paired poses while playing and not penalised (NaN: none)
   double rmse_all_m = 0.0;  // over every paired pose (NaN: none)
   // Over the paired poses while playing and standing (not fallen at the image's instant): the
   // localization of a robot in play, apart from what a fall does to it (NaN: none).
@@ -53,8 +53,9 @@ struct MatchVerdict {
 class MatchJudge {
  public:
   explicit MatchJudge(int robots);
-  // After each world cycle; `playing` is the GameController's state then.
-  void on_cycle(const match_world::WorldTruth& truth, bool playing);
+  // After each world cycle; `playing` is the GameController's state then, `penalised` each robot's
+  // penalty (a penalised robot is out of play: its poses count in rmse_all_m only; empty: none).
+  void on_cycle(const match_world::WorldTruth& truth, bool playing, const std::vector<bool>& penalised = {});
   // A robot's (1..N) pose, paired through the image instants.
   void on_pose(int robot, const msg::RobotPose& pose, const std::map<std::uint64_t, ImageInstant>& instants);
   // A robot's ball estimate, paired the same way.
@@ -72,9 +73,11 @@ class MatchJudge {
   std::vector<Errors> playing_errors_, all_errors_, upright_errors_, ball_errors_;
   std::vector<double> playing_since_s_;  // the simulated times the judge saw PLAYING start and end
   bool playing_ = false;
+  std::vector<std::vector<double>> penalised_since_s_;  // per robot, the times its penalties began and ended
+  std::vector<bool> penalised_;
   bool ball_touched_ = false, ball_in_goal_ = false;
   double next_sample_s_ = 0.0;
-  bool playing_at(double time_s) const;
+  bool in_play_at(std::size_t robot, double time_s) const;
 };
 
 }  // namespace naoloop::match_sim

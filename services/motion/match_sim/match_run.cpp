@@ -113,6 +113,7 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
   dds::RobotPoseReader poses(participant, dds::topics::kRobotPose);
   dds::BallEstimateReader balls(participant, dds::topics::kBallEstimate);
   MatchJudge judge(o.robots);
+  MatchReferee referee(o.robots, {o.pickup_after_s, world.config().physics.cycle_s});
 
   match_world::WorldServerConfig server;
   server.lola_dir = lola_dir_of(o);
@@ -151,7 +152,10 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
     for (const msg::BallEstimate& b : balls.take())
       judge.on_ball(robot_of(b.robot_id()), b, images.instants());
     team.on_cycle(w);
-    judge.on_cycle(w.truth(), team.state() == team::GameState::kPlaying);
+    referee.on_cycle(world, team);
+    std::vector<bool> penalised;
+    for (int p = 1; p <= o.robots; ++p) penalised.push_back(team.penalised(p));
+    judge.on_cycle(w.truth(), team.state() == team::GameState::kPlaying, penalised);
   };
   const match_world::WorldServerResult served =
       match_world::serve_match_world(server, world, stop, std::cout);
@@ -165,6 +169,7 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
   r.processes = processes.count() + (station ? 1 : 0);                          // the station's solver
   for (const auto& c : served.robots) r.missed_cycles += c.missed + c.skipped;  // skipped: not read in time
   r.verdict = judge.verdict();
+  r.referee = referee.counts();
   r.team = team.figures();
   r.roles = team.timeline();
   r.missed_decisions = team.missed_decisions();
@@ -207,6 +212,7 @@ nlohmann::ordered_json match_json(const MatchOptions& o, const MatchResult& r) {
            {{"touches", r.verdict.ball_touches},
             {"goals_for", r.verdict.goals_for},
             {"goals_against", r.verdict.goals_against}}},
+          {"referee", {{"pickups", r.referee.pickups}, {"carried", r.referee.carried}}},
           {"crashed_processes", r.crashed},
           {"processes", r.processes},
           {"missed_cycles", r.missed_cycles},

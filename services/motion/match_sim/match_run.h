@@ -24,6 +24,7 @@
 
 #include "motion/match_sim/match_calibration.h"
 #include "motion/match_sim/match_judge.h"
+#include "motion/match_sim/match_referee.h"
 #include "motion/match_world/match_world_config.h"
 #include "platform/dds/dds_options.h"
 #include "platform/util/stop_signal.h"
@@ -50,6 +51,8 @@ struct MatchOptions {
   // The world runs no faster than pace x real time: the robots' services keep wall-clock timers and
   // must answer every 12 ms LoLA frame; on a loaded machine a slower pace keeps them in time.
   double pace = 0.5;
+  // The referee takes a robot off that lies this long (match_referee.h); 0: never.
+  double pickup_after_s = 10.0;
   double discovery_timeout_s = 60.0;
   std::string lola_dir;  // empty: /tmp/naoloop-sim-match-<pid>
   // Every topic of the run, the station's calibration included, into this MCAP file (naoloop
@@ -74,6 +77,7 @@ struct MatchResult {
   double setup_wall_s = 0.0;  // processes started until the first cycle
   MatchCalibrationResult calibration;
   double calibration_wall_s = 0.0;
+  RefereeCounts referee;
   bool recorded = false;  // with record_file: the recorder finished the file
   bool interrupted = false;
 };

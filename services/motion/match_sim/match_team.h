@@ -32,6 +32,8 @@
 namespace naoloop::match_sim {
 
 inline constexpr double kTeamCycleS = 0.1;
+// A penalty's length in the half's time (45 s of a 600 s half: the SPL penalty; team_sim's half_script).
+inline constexpr double kPenaltyShare = 0.075;
 
 struct MatchTeamConfig {
   int robots = 5;
@@ -58,6 +60,10 @@ class MatchTeam {
   void on_cycle(const match_world::MatchWorld& world);
 
   team::GameInfo game_info() const { return gc_.info(); }
+  // Our player p's penalty (1..N), and the referee's call of one from now on.
+  bool penalised(int player) const { return gc_.penalised(player, false); }
+  void call_penalty(int player, double duration_s) { gc_.penalise(player, false, duration_s); }
+  double penalty_s() const { return kPenaltyShare * config_.seconds; }
   team::GameState state() const { return gc_.info().state; }
   int goals(bool opponent) const { return gc_.score(opponent); }
   team_sim::SyncMetrics figures() const;

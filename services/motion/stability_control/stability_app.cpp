@@ -134,7 +134,17 @@ void StabilityApp::run() {
             << ", " << config_.rate_hz << " Hz\n";
   const auto counters = answer_until_stopped();
   std::cerr << "naoloop-stability: stopped after " << counters.answered << " frames answered ("
-            << counters.repeated << " repeated, " << counters.cycles_behind << " not answered)\n";
+            << counters.repeated << " repeated, " << counters.cycles_behind << " not answered), "
+            << counters.falls << " falls\n";
+}
+
+void StabilityApp::restart_engine(std::uint64_t cycle) {
+  ++counters_.falls;
+  engine_ = walk_engines::make_walking_engine(config_.engine, model_,
+                                              {config_.walk_config, config_.preview_config});
+  gyro_odometry_.engine_restarted();
+  std::cerr << "naoloop-stability: fallen at cycle " << cycle
+            << ": the engine starts again and stands; requests wait until the robot is up\n";
 }
 
 void StabilityApp::stop() {
@@ -189,6 +199,10 @@ StabilityCounters StabilityApp::answer_until_stopped() {
       due = schedule_.due(frame->sequence_number);
     }
     for (const auto& request : due) {
+      if (fall_detector_.fallen()) {  // a robot on the floor stands; the next request after it is up
+        ++counters_.requests_while_fallen;
+        continue;
+      }
       engine_->request(to_engine(request));
       request_in_force_ = request.request_id();
       std::cerr << "naoloop-stability: request " << request.request_id() << " ("
@@ -216,6 +230,9 @@ void StabilityApp::answer(const SensorFrame& frame, std::uint64_t cycles) {
   sensors.gyro_rad_s = frame.inertial.gyro_rad_s();
   sensors.torso_roll_rad = frame.inertial.torso_roll_rad();
   sensors.torso_pitch_rad = frame.inertial.torso_pitch_rad();
+  const bool was_fallen = fall_detector_.fallen();
+  if (fall_detector_.update(sensors.torso_roll_rad, sensors.torso_pitch_rad, sensors.dt_s) && !was_fallen)
+    restart_engine(frame.sequence_number);
   const walk::WalkOutput out = engine_->step(sensors, controller_.get());
 
   msg::JointCommand command;
@@ -264,9 +281,11 @@ void StabilityApp::publish_odometry(const SensorFrame& frame, const walk::WalkSe
                                     const walk::WalkOutput& out) {
   const bool standing = out.mode == stability::MotionMode::kStand && out.forward_mps == 0.0 &&
                         out.left_mps == 0.0 && out.turn_rad_s == 0.0;
+  const bool fallen = fall_detector_.fallen();
   const walk::WalkOdometry pose =
-      gyro_odometry_.update(out.odometry, sensors.gyro_rad_s, sensors.torso_roll_rad, sensors.torso_pitch_rad,
-                            sensors.dt_s, standing);
+      fallen ? gyro_odometry_.hold(out.odometry)
+             : gyro_odometry_.update(out.odometry, sensors.gyro_rad_s, sensors.torso_roll_rad,
+                                     sensors.torso_pitch_rad, sensors.dt_s, standing);
   msg::Odometry odometry;
   odometry.robot_id(config_.robot_id);
   odometry.cycle(frame.sequence_number);
@@ -278,6 +297,7 @@ void StabilityApp::publish_odometry(const SensorFrame& frame, const walk::WalkSe
   odometry.forward_mps(out.forward_mps);
   odometry.left_mps(out.left_mps);
   odometry.turn_rad_s(out.turn_rad_s);
+  odometry.fallen(fallen);
   odometry_writer_.write(odometry);
 }
 

@@ -43,6 +43,7 @@
 #include "motion/stability/balance_controller.h"
 #include "motion/stability_control/frame_assembler.h"
 #include "motion/stability_control/request_schedule.h"
+#include "motion/walk/fall_detector.h"
 #include "motion/walk/gyro_odometry.h"
 #include "motion/walk/walking_engine.h"
 #include "platform/dds/messages.h"
@@ -64,9 +65,11 @@ struct StabilityConfig {
 };
 
 struct StabilityCounters {
-  std::uint64_t answered = 0;       // frames answered with a new command
-  std::uint64_t repeated = 0;       // frames answered again (seen twice)
-  std::uint64_t cycles_behind = 0;  // frames never answered
+  std::uint64_t answered = 0;               // frames answered with a new command
+  std::uint64_t repeated = 0;               // frames answered again (seen twice)
+  std::uint64_t cycles_behind = 0;          // frames never answered
+  std::uint64_t falls = 0;                  // the fall detector's, each restarting the engine
+  std::uint64_t requests_while_fallen = 0;  // walk requests not taken: the robot lay
 };
 
 class StabilityApp final : public util::Application {
@@ -85,6 +88,8 @@ class StabilityApp final : public util::Application {
   // Steps the engine by `cycles` robot cycles (more than 1 after skipped frames) and publishes.
   void answer(const SensorFrame& frame, std::uint64_t cycles);
   void publish(const msg::JointCommand& command);
+  // A fall: a fresh engine stands up from wherever the joints are; the odometry goes on from its pose.
+  void restart_engine(std::uint64_t cycle);
   void publish_odometry(const SensorFrame& frame, const walk::WalkSensors& sensors,
                         const walk::WalkOutput& out);
 
@@ -113,6 +118,7 @@ class StabilityApp final : public util::Application {
   dds::StabilityStateWriter state_writer_;
   dds::OdometryWriter odometry_writer_;
   walk::GyroOdometry gyro_odometry_;  // the engine's steps, the gyro's turns
+  walk::FallDetector fall_detector_;  // the inertial board's tilt: lying or up
   // Readers last: their callbacks use the members above.
   dds::JointStateReader joint_reader_;
   dds::InertialStateReader inertial_reader_;

@@ -86,6 +86,8 @@ void print(const match_sim::MatchResult& r, const std::string& record_file, std:
       << ", " << r.team_cycles << " cycles, " << r.missed_decisions << " decisions missed\n";
   out << "  ball: " << r.verdict.ball_touches << " touches, goals " << r.verdict.goals_for << ":"
       << r.verdict.goals_against << "\n";
+  out << "  referee: " << r.referee.pickups << " robots taken off lying, " << r.referee.carried
+      << " carried to the touchline for a penalty\n";
   for (const auto& c : r.crashed) out << "  crashed: " << c << "\n";
   if (!record_file.empty())
     out << "  recording: " << record_file << (r.recorded ? "" : " (not finished)") << "\n";
@@ -157,6 +159,10 @@ void add_sim_match_command(CLI::App& app, int& exit_code) {
                   "the world runs no faster than this times real time (lockstep; the services keep "
                   "wall-clock timers)")
       ->check(CLI::Range(0.01, 1.0));
+  cmd->add_option("--pickup-after-s", o->run.pickup_after_s,
+                  "the referee takes a robot that lies this long off for a penalty, then puts it back on "
+                  "the touchline (the robots have no get-up motion); 0: never (10)")
+      ->check(CLI::Range(0.0, 600.0));
   cmd->add_option("--image-width", o->run.image_width_px, "camera images' width in pixels")
       ->check(CLI::Range(32, 1280));
   cmd->add_option("--image-height", o->run.image_height_px, "camera images' height in pixels")

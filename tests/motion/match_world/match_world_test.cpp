@@ -79,6 +79,28 @@ TEST(MatchWorld, ARobotFallingOntoAnotherTouchesItWithoutOverlapping) {
   EXPECT_GT(closest_torsos_m, 0.12);  // the torso boxes are 0.10 m deep
 }
 
+TEST(MatchWorld, AFallenRobotCarriedToTheTouchlineStandsThereAndTheOthersStayPut) {
+  MatchWorldConfig config = test_config(2);
+  config.robots = {{0.0, 1.0, 0.0}, {1.0, -1.0, 0.0}};
+  MatchWorld world(config);
+  world.push(0, "torso", Eigen::Vector3d(40.0, 0.0, 0.0), 0.3);
+  for (int k = 0; k < cycles_for(config, 3.0); ++k) world.step_cycle();
+  ASSERT_TRUE(world.truth().robots[0].fallen);
+  const Eigen::Vector3d other = world.truth().robots[1].torso_in_world.translation();
+  world.carry_robot(0, {-3.2, 3.0, -M_PI / 2});
+  for (int k = 0; k < cycles_for(config, 2.0); ++k) {
+    world.step_cycle();
+    ASSERT_FALSE(world.truth().robots[0].fallen) << "fell again at cycle " << k;
+  }
+  const physics::GroundTruth& carried = world.truth().robots[0];
+  EXPECT_NEAR(carried.torso_in_world.translation().x(), -3.2, 0.05);
+  EXPECT_NEAR(carried.torso_in_world.translation().y(), 3.0, 0.05);
+  EXPECT_NEAR(heading_rad(carried), -M_PI / 2, 0.03);
+  EXPECT_LT(std::abs(carried.left_sole_height_m), 0.003);
+  EXPECT_LT(std::abs(carried.right_sole_height_m), 0.003);
+  EXPECT_LT((world.truth().robots[1].torso_in_world.translation() - other).norm(), 0.005);
+}
+
 TEST(MatchWorld, ARolledBallTravelsAFewMetresAndStops) {
   MatchWorldConfig config = test_config(1);
   MatchWorld world(config);

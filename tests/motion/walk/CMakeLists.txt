@@ -2,7 +2,7 @@
 # support switching, the kick, the parameter file.
 naoloop_test(walk_tests
   SOURCES leg_ik_test.cpp walk_engine_test.cpp walk_parameters_test.cpp joint_targets_test.cpp
-          gyro_odometry_test.cpp
+          gyro_odometry_test.cpp fall_detector_test.cpp
   LIBS naoloop_walk naoloop_stability naoloop_kinematics naoloop_util
   LABELS unit walk)
 

@@ -40,6 +40,19 @@ TEST(GyroOdometry, TheEnginesStepsAreScaledToWhatTheFeetMakeOverTheFloor) {
   EXPECT_NEAR(pose.y_m, 0.7 * 1.0, 1e-12);
 }
 
+TEST(GyroOdometry, HeldCyclesAndAnEngineStartedAgainMoveNothing) {
+  GyroOdometry odometry;
+  odometry.update({0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, 0.0, 0.0, kDt, false);
+  odometry.update({0.5, 0.0, 0.0}, {0.0, 0.0, 0.0}, 0.0, 0.0, kDt, false);
+  // Lying: the engine's pose goes on (it steps in the air), the odometry's does not.
+  EXPECT_EQ(odometry.hold({0.9, 0.2, 0.0}).x_m, 0.5);
+  EXPECT_EQ(odometry.update({1.0, 0.2, 0.0}, {0.0, 0.0, 0.0}, 0.0, 0.0, kDt, false).x_m, 0.6);
+  // A fresh engine starts from zero: no step back.
+  odometry.engine_restarted();
+  EXPECT_EQ(odometry.update({0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, 0.0, 0.0, kDt, false).x_m, 0.6);
+  EXPECT_NEAR(odometry.update({0.1, 0.0, 0.0}, {0.0, 0.0, 0.0}, 0.0, 0.0, kDt, false).x_m, 0.7, 1e-12);
+}
+
 TEST(GyroOdometry, TheBiasLearnedStandingIsNotTakenForATurn) {
   GyroOdometry odometry;
   const WalkOdometry still;

@@ -429,6 +429,7 @@ std::string all_views() {
     m.forward_mps(0.3);
     m.left_mps(0.05);
     m.turn_rad_s(-0.5);
+    m.fallen(true);
     add(out, "Odometry", m);
   }
   {

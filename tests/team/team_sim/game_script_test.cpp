@@ -92,5 +92,21 @@ TEST(GameController, TellsThePenalisedPlayerWhenItReturns) {
   EXPECT_EQ(gc.secs_till_unpenalised(2, false), 0);
 }
 
+TEST(GameController, TheRefereesCallPenalisesFromNowForItsDuration) {
+  GameControllerModel gc(half_script(600.0));
+  gc.advance(100.0, false, false);
+  gc.penalise(2, false, 45.0);
+  EXPECT_TRUE(gc.penalised(2, false));
+  EXPECT_FALSE(gc.penalised(2, true));
+  EXPECT_EQ(gc.secs_till_unpenalised(2, false), 45);
+  gc.advance(144.9, false, false);
+  EXPECT_TRUE(gc.penalised(2, false));
+  gc.advance(145.1, false, false);
+  EXPECT_FALSE(gc.penalised(2, false));
+  gc.penalise(7, false, 45.0);  // no such player
+  gc.penalise(4, false, 0.0);   // no time
+  EXPECT_FALSE(gc.penalised(4, false));
+}
+
 }  // namespace
 }  // namespace naoloop::team_sim
