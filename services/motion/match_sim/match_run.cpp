@@ -112,6 +112,7 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
   MatchTeam team(participant, {o.robots, o.seconds, o.loss_rate, o.seed, 2.0});
   dds::RobotPoseReader poses(participant, dds::topics::kRobotPose);
   dds::BallEstimateReader balls(participant, dds::topics::kBallEstimate);
+  dds::OdometryReader odometry(participant, dds::topics::kOdometry);
   MatchJudge judge(o.robots);
   MatchReferee referee(o.robots, {o.pickup_after_s, world.config().physics.cycle_s});
 
@@ -149,6 +150,7 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
       judge.on_pose(robot_of(p.robot_id()), p, images.instants());
       team.note_pose(robot_of(p.robot_id()), p);
     }
+    for (const msg::Odometry& m : odometry.take()) team.note_fallen(robot_of(m.robot_id()), m.fallen());
     for (const msg::BallEstimate& b : balls.take())
       judge.on_ball(robot_of(b.robot_id()), b, images.instants());
     team.on_cycle(w);

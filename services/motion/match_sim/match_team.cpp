@@ -46,7 +46,8 @@ MatchTeam::MatchTeam(dds::Participant& participant, const MatchTeamConfig& confi
       perception_writer_(participant, dds::topics::kTeamPerception),
       decision_reader_(participant, dds::topics::kTeamDecision),
       recorder_(kTeamCycleS, 1.0, 0.3, team::load_formation("").palang_duration_s),
-      poses_(static_cast<std::size_t>(config.robots) + 1) {
+      poses_(static_cast<std::size_t>(config.robots) + 1),
+      fallen_(static_cast<std::size_t>(config.robots) + 1, false) {
   recorder_.set_formation(team::load_formation(""));
   timeline_.cycle_s = kTeamCycleS;
 }
@@ -63,6 +64,10 @@ bool MatchTeam::discovered() const {
 
 void MatchTeam::note_pose(int robot, const msg::RobotPose& pose) {
   if (robot >= 1 && robot <= config_.robots) poses_[static_cast<std::size_t>(robot)] = pose;
+}
+
+void MatchTeam::note_fallen(int robot, bool fallen) {
+  if (robot >= 1 && robot <= config_.robots) fallen_[static_cast<std::size_t>(robot)] = fallen;
 }
 
 void MatchTeam::on_cycle(const match_world::MatchWorld& world) {
@@ -100,6 +105,7 @@ void MatchTeam::publish_perceptions(double time_s) {
     team::TeammateState own;
     own.player = p;
     own.pose_std_m = 10.0;  // no estimate yet: lost
+    own.fallen = fallen_[static_cast<std::size_t>(p)];
     if (const auto& pose = poses_[static_cast<std::size_t>(p)]) {
       if (const auto localized = team_coordination::localized_pose_from_wire(*pose)) {
         own.pose = localized->pose;

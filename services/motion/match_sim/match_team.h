@@ -4,12 +4,12 @@
 // the team cycle (0.1 s of simulated time) of every robot's naoloop-team.
 //
 // Team cycle k (at simulated time k x 0.1 s): the relay delivers the messages due at k -> the
-// GameController packets due -> each robot's TeamPerception k (its own localization's newest pose,
-// no ball: the robots have no ball tracking yet) -> every robot's TeamDecision k, awaited at most
-// decision_timeout_s of wall time (a missed one counted, the last kept) -> the relay collects the
-// messages sent in k -> the team figures record k (team_sim's SyncMetricsRecorder, as sim-team).
-// READS   naoloop/team_decision (every robot)   WRITES  naoloop/team_perception (every robot)
-// The judge's truth (players' places, the ball) enters the figures only, never a robot.
+// GameController packets due -> each robot's TeamPerception k (its own localization's newest pose and
+// its own fall detector's word; its ball reaches naoloop-team on naoloop/ball_estimate) -> every robot's
+// TeamDecision k, awaited at most decision_timeout_s of wall time (a missed one counted, the last kept) ->
+// the relay collects the messages sent in k -> the team figures record k (team_sim's SyncMetricsRecorder, as
+// sim-team). READS   naoloop/team_decision (every robot)   WRITES  naoloop/team_perception (every robot) The
+// judge's truth (players' places, the ball) enters the figures only, never a robot.
 #pragma once
 
 #include <array>
@@ -55,6 +55,8 @@ class MatchTeam {
   bool discovered() const;
   // A robot's newest pose (own localization), for its perception.
   void note_pose(int robot, const msg::RobotPose& pose);
+  // Whether a robot's own fall detector says it lies (naoloop/odometry), for its perception.
+  void note_fallen(int robot, bool fallen);
 
   // After each world cycle: runs the team cycles that fell due.
   void on_cycle(const match_world::MatchWorld& world);
@@ -89,6 +91,7 @@ class MatchTeam {
   team_sim::SyncMetricsRecorder recorder_;
   team_sim::ClaimsTimeline timeline_;
   std::vector<std::optional<msg::RobotPose>> poses_;
+  std::vector<bool> fallen_;  // each robot's own fall detector's
   std::array<std::optional<team::Assignment>, 6> last_{};
   std::uint64_t cycle_ = 0;
   int missed_decisions_ = 0;
