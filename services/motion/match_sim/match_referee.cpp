@@ -1,5 +1,6 @@
 #include "motion/match_sim/match_referee.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "motion/match_sim/match_team.h"
@@ -16,10 +17,19 @@ bool in_a_half(team::GameState state) {
 
 }  // namespace
 
-match_world::FieldPose penalty_reentry_point(double, double ball_y_m) {
-  const double x_m = -(match_world::kFieldLengthM / 2 - kPenaltyMarkDistanceM);
+match_world::FieldPose penalty_reentry_point(double ball_y_m, const std::vector<Eigen::Vector2d>& occupied) {
+  constexpr double kSpacingM = 0.4, kClearM = 0.35;
   const double side = ball_y_m > 0.0 ? -1.0 : 1.0;  // the touchline farther from the ball
-  return {x_m, side * match_world::kFieldWidthM / 2, -side * M_PI / 2};
+  const Eigen::Vector2d first(-(match_world::kFieldLengthM / 2 - kPenaltyMarkDistanceM),
+                              side * match_world::kFieldWidthM / 2);
+  Eigen::Vector2d place = first;
+  for (int k = 0; k < 8; ++k) {  // up to the goal line's corner
+    place = first - Eigen::Vector2d(k * kSpacingM, 0.0);
+    const bool free = std::none_of(occupied.begin(), occupied.end(),
+                                   [&](const Eigen::Vector2d& p) { return (p - place).norm() < kClearM; });
+    if (free) break;
+  }
+  return {place.x(), place.y(), -side * M_PI / 2};
 }
 
 MatchReferee::MatchReferee(int robots, const RefereeConfig& config)
@@ -39,8 +49,11 @@ void MatchReferee::on_cycle(match_world::MatchWorld& world, MatchTeam& team) {
     }
     const bool penalised = team.penalised(player);
     if (penalised && !penalised_[k]) {
-      world.carry_robot(static_cast<int>(k),
-                        penalty_reentry_point(truth.ball.position_m.x(), truth.ball.position_m.y()));
+      std::vector<Eigen::Vector2d> occupied;
+      for (std::size_t j = 0; j < truth.robots.size(); ++j)
+        if (j != k) occupied.push_back(truth.robots[j].torso_in_world.translation().head<2>());
+      for (const match_world::FieldPose& o : world.opponent_poses()) occupied.emplace_back(o.x_m, o.y_m);
+      world.carry_robot(static_cast<int>(k), penalty_reentry_point(truth.ball.position_m.y(), occupied));
       lying_s_[k] = 0.0;
       ++counts_.carried;
     }

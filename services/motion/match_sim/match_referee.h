@@ -6,10 +6,12 @@
 //   - A robot whose penalty starts (called here or scripted by the half) is carried off and set down
 //     standing at the penalty re-entry point: on a touchline level with our penalty mark, facing into
 //     the field, on the side farther from the ball (where the robots' localization expects it back,
-//     common/localization/self_locator/game_resets.h). It waits there until the penalty ends.
+//     common/localization/self_locator/game_resets.h); where a robot stands already, 0.4 m further
+//     from the halfway line along the touchline. It waits there until the penalty ends.
 // Field frame of match_world_config.h.
 #pragma once
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "motion/match_world/match_world.h"
@@ -28,8 +30,9 @@ struct RefereeCounts {
   int carried = 0;  // robots carried to the re-entry point (every penalty's start)
 };
 
-// The re-entry point on the touchline farther from (ball_x_m, ball_y_m).
-match_world::FieldPose penalty_reentry_point(double ball_x_m, double ball_y_m);
+// The re-entry point on the touchline farther from the ball, or, where one of `occupied` (robots'
+// places, x and y) stands within 0.35 m, the first free one 0.4 m further from the halfway line.
+match_world::FieldPose penalty_reentry_point(double ball_y_m, const std::vector<Eigen::Vector2d>& occupied);
 
 class MatchReferee {
  public:
