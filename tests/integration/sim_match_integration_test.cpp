@@ -32,10 +32,11 @@ TEST(SimMatch, TwoRobotsPlayTheirOwnSoftwareAndReportEveryFigure) {
   ASSERT_EQ(status, 0) << output;
   const nlohmann::json j = test::read_json(json);
   ASSERT_FALSE(j.is_null()) << output;
-  for (const char* key :
-       {"robots", "team", "calibration", "ball", "crashed_processes", "missed_cycles", "sim_s", "wall_s"})
+  for (const char* key : {"robots", "team", "calibration", "ball", "referee", "crashed_processes",
+                          "missed_cycles", "sim_s", "wall_s"})
     EXPECT_TRUE(j.contains(key)) << key;
   for (const char* key : {"valid_claims_rate", "view_sync_rate"}) EXPECT_TRUE(j["team"].contains(key)) << key;
+  for (const char* key : {"pickups", "carried"}) EXPECT_TRUE(j["referee"].contains(key)) << key;
   for (const char* key : {"mode", "seconds", "robots_accepted"})
     EXPECT_TRUE(j["calibration"].contains(key)) << key;
   EXPECT_EQ(j["calibration"]["mode"], "none");

@@ -164,12 +164,23 @@ TemplateRobot::TemplateRobot(const kinematics::NaoModel& model, const kinematics
 }
 
 void TemplateRobot::command(const std::array<double, robot::kNumJoints>& target_measured_rad) {
+  command(target_measured_rad, {});
+}
+
+void TemplateRobot::command(const std::array<double, robot::kNumJoints>& target_measured_rad,
+                            const std::array<double, robot::kNumJoints>& approach_rad) {
   for (std::size_t i = 0; i < target_measured_rad.size(); ++i) {
-    if (!std::isfinite(target_measured_rad[i])) {
-      throw std::invalid_argument("joint target " + std::string(robot::kJointNames[i]) + " is not finite");
+    if (!std::isfinite(target_measured_rad[i]) || !std::isfinite(approach_rad[i])) {
+      throw std::invalid_argument("joint target or approach of " + std::string(robot::kJointNames[i]) +
+                                  " is not finite");
     }
+  }
+  via_pending_ = false;
+  for (std::size_t i = 0; i < target_measured_rad.size(); ++i) {
     const auto limits = robot::joint_limits(static_cast<Joint>(i));
     target_[i] = std::clamp(target_measured_rad[i], limits.lower_rad, limits.upper_rad);
+    via_[i] = std::clamp(target_[i] - approach_rad[i], limits.lower_rad, limits.upper_rad);
+    via_pending_ = via_pending_ || via_[i] != target_[i];
   }
   moving_ = true;
 }
@@ -177,16 +188,21 @@ void TemplateRobot::command(const std::array<double, robot::kNumJoints>& target_
 void TemplateRobot::step(double dt_s) {
   bool arrived = true;
   double fastest = 0.0;
+  const std::array<double, robot::kNumJoints>& goal = via_pending_ ? via_ : target_;
   for (std::size_t i = 0; i < robot::kNumJoints; ++i) {
     const double speed = is_head(i) ? options_.head_speed_rad_s : options_.leg_speed_rad_s;
-    const double delta = target_[i] - commanded_[i];
+    const double delta = goal[i] - commanded_[i];
     const double move = std::clamp(delta, -speed * dt_s, speed * dt_s);
     if (std::abs(move) > 1e-12) {
       approach_sign_[i] = move > 0 ? 1.0 : -1.0;
       fastest = std::max(fastest, std::abs(move) / std::max(dt_s, 1e-9));
     }
     commanded_[i] += move;
-    if (std::abs(target_[i] - commanded_[i]) > 1e-12) arrived = false;
+    if (std::abs(goal[i] - commanded_[i]) > 1e-12) arrived = false;
+  }
+  if (arrived && via_pending_) {  // through the approach point: on to the target, no settling
+    via_pending_ = false;
+    arrived = false;
   }
   if (!arrived) {
     settle_left_s_ = options_.settle_time_s;

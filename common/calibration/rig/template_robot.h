@@ -8,8 +8,8 @@
 //
 // Physics, per cycle of dt:
 //   * Joint targets are measured angles (the controller servos on the encoders). Commanded angles
-//     ramp towards them at the joint speed limit; after arrival the body settles for settle_time_s
-//     with a decaying sway.
+//     ramp towards them at the joint speed limit (through an approach point first, when commanded
+//     so); after arrival the body settles for settle_time_s with a decaying sway.
 //   * True angles theta = commanded + offset (+ sway), then projected to the nearest configuration
 //     in which both soles stay at their template places (the template is rigid, the legs comply):
 //     minimum-norm change of the 11 leg degrees of freedom (the two HipYawPitch joints share one
@@ -66,6 +66,10 @@ class TemplateRobot {
 
   // New joint targets, as measured angles in wire order (arms and hands follow too).
   void command(const std::array<double, robot::kNumJoints>& target_measured_rad);
+  // The same, each joint first to its target minus approach_rad[i], then on to the target without
+  // settling between (the backlash then rests on the side it came from).
+  void command(const std::array<double, robot::kNumJoints>& target_measured_rad,
+               const std::array<double, robot::kNumJoints>& approach_rad);
   // The standing pose (the stance the robot holds in the template at start).
   const std::array<double, robot::kNumJoints>& standing_targets() const { return standing_; }
 
@@ -106,6 +110,8 @@ class TemplateRobot {
 
   std::array<double, robot::kNumJoints> standing_{};
   std::array<double, robot::kNumJoints> target_{};
+  std::array<double, robot::kNumJoints> via_{};  // on the way to target_ while via_pending_
+  bool via_pending_ = false;
   std::array<double, robot::kNumJoints> commanded_{};
   std::array<double, robot::kNumJoints> approach_sign_{};  // +1 / -1: last direction of motion
   std::array<double, robot::kNumJoints> true_{};           // true angles, wire order (legs: projected)

@@ -180,6 +180,7 @@ nlohmann::ordered_json to_json(const msg::CalibrationCommand& m) {
           {"action", action_name(m.action())},
           {"pose", to_json(m.pose())},
           {"joint_target_rad", joints_object(m.joint_target_rad())},
+          {"joint_approach_rad", joints_object(m.joint_approach_rad())},
           {"apply_offsets", m.apply_offsets()},
           {"stamp_ns", m.stamp_ns()}};
 }

@@ -194,15 +194,16 @@ msg::CalibrationPose pose_message(const pose_planning::PlannedPose& pose) {
   return p;
 }
 
-// The pose with every head and leg joint `approach_rad` on the side it approaches from (the
-// approach): below its target for approach_sign +1, above for -1.
-pose_planning::PlannedPose approach_of(const pose_planning::PlannedPose& pose, double approach_rad) {
-  pose_planning::PlannedPose out = pose;
+// Each head and leg joint's approach for the robot (CalibrationCommand::joint_approach_rad): it goes
+// first to its target minus this, `approach_rad` below its target for approach_sign +1, above for -1.
+std::array<double, robot::kNumJoints> approach_of(const pose_planning::PlannedPose& pose,
+                                                  double approach_rad) {
+  std::array<double, robot::kNumJoints> out{};
   const double step = pose.approach_sign < 0 ? -approach_rad : approach_rad;
   for (std::size_t j = 0; j <= robot::index(robot::Joint::kRAnkleRoll); ++j) {
     const bool head = j <= robot::index(robot::Joint::kHeadPitch);
     const bool leg = j >= robot::index(robot::Joint::kLHipYawPitch);
-    if (head || leg) out.targets_rad[j] -= step;
+    if (head || leg) out[j] = step;
   }
   return out;
 }
@@ -296,6 +297,8 @@ class Session {
     c.stamp_ns(now_ns());
     if (pose != nullptr) {
       c.joint_target_rad(pose->targets_rad);
+      if (action == msg::ACTION_MOVE_TO_POSE && o_.approach_rad > 0.0)
+        c.joint_approach_rad(approach_of(*pose, o_.approach_rad));
       c.pose(pose_message(*pose));
     }
     if (!commands_.write(c)) throw std::runtime_error("DDS refused the calibration command");
@@ -415,7 +418,8 @@ class Session {
     }
   }
 
-  // The approach, then the pose; a robot whose service restarted on the way is sent both again.
+  // The pose (the robot moves through its approach point); a robot whose service restarted on the
+  // way is sent it again.
   // Sets `restarts_seen` to the restarts counted when the pose was reached.
   void reach_pose(std::size_t i, int& restarts_seen) {
     const pose_planning::PlannedPose& pose = o_.poses[i];
@@ -424,8 +428,7 @@ class Session {
         restarts_seen = l.restarts_;
         return true;
       });
-      if (o_.approach_rad > 0.0) move_and_settle(approach_of(pose, o_.approach_rad), i, restarts_seen);
-      if (!restarted_since(restarts_seen)) move_and_settle(pose, i, restarts_seen);
+      move_and_settle(pose, i, restarts_seen);  // through the approach point (send())
       if (!restarted_since(restarts_seen)) return;
       if (tries >= 2) {
         throw std::runtime_error("robot " + o_.robot_id + " restarted " + std::to_string(tries + 1) +

@@ -45,8 +45,9 @@ struct SessionOptions {
   double min_quality = 0.5;   // detector quality needed for a sample
   double max_sync_s = 0.015;  // joint / inertial reading to image stamp, at most
   // Every leg and head joint approaches its target from the side its pose says (PlannedPose::
-  // approach_sign; +1: first to target - approach, from below), so the gears' backlash rests on a
-  // known side in every sample (recorded in it); 0 moves straight to the target.
+  // approach_sign; +1: first to target - approach, from below, then on to the target in the same
+  // motion: CalibrationCommand::joint_approach_rad), so the gears' backlash rests on a known side in
+  // every sample (recorded in it); 0 moves straight to the target.
   double approach_rad = 2.0 * M_PI / 180.0;
   // Subscribe to the robot's camera images and store each sample's image beside it (for the
   // report); off: only the detections cross the network.

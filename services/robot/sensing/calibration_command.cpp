@@ -10,7 +10,7 @@ CalibrationReply execute_calibration_command(const msg::CalibrationCommand& comm
   try {
     switch (command.action()) {
       case msg::ACTION_MOVE_TO_POSE:
-        robot.move_to_pose(command.joint_target_rad());
+        robot.move_to_pose(command.joint_target_rad(), command.joint_approach_rad());
         reply.message = "moving to pose";
         break;
       case msg::ACTION_ABORT:

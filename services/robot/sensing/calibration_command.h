@@ -18,7 +18,9 @@ namespace naoloop::sensing {
 // The backend's robot as calibration commands move it; called with the backend's robot lock held.
 class CalibrationPoses {
  public:
-  virtual void move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad) = 0;
+  // Each joint first to its target minus joint_approach_rad, then to the target (zeros: straight).
+  virtual void move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad,
+                            const std::array<double, robot::kNumJoints>& joint_approach_rad) = 0;
   virtual void return_from_session() = 0;
   virtual bool pose_moving() const = 0;
 

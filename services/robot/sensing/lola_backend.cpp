@@ -148,9 +148,10 @@ void LolaBackend::on_calibration_command(const msg::CalibrationCommand& command)
   calibration_.publish_status(reply.state, reply.message, answered);
 }
 
-void LolaBackend::move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad) {
+void LolaBackend::move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad,
+                               const std::array<double, robot::kNumJoints>& joint_approach_rad) {
   if (!poses_.active()) session_start_ = safety_.output().position_rad;
-  poses_.move_to(joint_target_rad, safety_.output().position_rad);
+  poses_.move_to(joint_target_rad, safety_.output().position_rad, joint_approach_rad);
   pending_release_ = false;
 }
 

@@ -87,7 +87,8 @@ class LolaBackend final : public RobotBackend, private CalibrationPoses {
   void on_joint_command(const msg::JointCommand& command);
   void on_calibration_command(const msg::CalibrationCommand& command);
   // CalibrationPoses, with mutex_ held: poses through pose_executor.h, then the safety path.
-  void move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad) override;
+  void move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad,
+                    const std::array<double, robot::kNumJoints>& joint_approach_rad) override;
   void return_from_session() override;  // to the pose it stood in before the first pose
   bool pose_moving() const override;
   void cycle(const lola::SensorFrame& frame);

@@ -1,5 +1,6 @@
 // The calibration command executor of the LoLA backend: moves the joints to the poses the station
-// commands, at the calibration's joint speeds, and says when the robot has settled there.
+// commands, at the calibration's joint speeds (through an approach point first, when commanded so),
+// and says when the robot has settled there.
 //
 // step() is called every cycle with the measured angles and returns this cycle's targets; they go
 // through the one safety path (joint_safety.h) like every other command. Settled: the targets have
@@ -32,8 +33,11 @@ class PoseExecutor {
 
   // A new pose (measured angles, wire order); throws std::invalid_argument naming a joint whose
   // target is not finite. Starts from `from_rad` (the targets sent last) the first time.
+  // approach_rad: each joint goes first to its target minus this, then on to the target without
+  // settling between (the gears' backlash rests on that side); zeros: straight.
   void move_to(const std::array<double, robot::kNumJoints>& target_rad,
-               const std::array<double, robot::kNumJoints>& from_rad);
+               const std::array<double, robot::kNumJoints>& from_rad,
+               const std::array<double, robot::kNumJoints>& approach_rad = {});
   // Ends the session: no more targets from here (the joint commands of the motion loop, if any,
   // take over).
   void release() { active_ = false; }
@@ -49,6 +53,8 @@ class PoseExecutor {
   bool active_ = false;
   bool settled_ = true;
   std::array<double, robot::kNumJoints> target_{};
+  std::array<double, robot::kNumJoints> via_{};  // on the way to target_ while via_pending_
+  bool via_pending_ = false;
   std::array<double, robot::kNumJoints> current_{};
   std::uint64_t arrived_cycles_ = 0;
   std::deque<std::array<double, robot::kNumJoints>> window_;

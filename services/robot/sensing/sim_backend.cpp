@@ -155,8 +155,9 @@ void SimBackend::on_command(const msg::CalibrationCommand& command) {
   calibration_.publish_status(reply.state, reply.message, answered);
 }
 
-void SimBackend::move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad) {
-  robot_.command(joint_target_rad);
+void SimBackend::move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad,
+                              const std::array<double, robot::kNumJoints>& joint_approach_rad) {
+  robot_.command(joint_target_rad, joint_approach_rad);
 }
 
 void SimBackend::return_from_session() { robot_.command(robot_.standing_targets()); }

@@ -67,7 +67,8 @@ class SimBackend final : public RobotBackend, private CalibrationPoses {
   void publish_cycle(std::uint64_t sequence_number);
   void on_command(const msg::CalibrationCommand& command);
   // CalibrationPoses, with robot_mutex_ held: the template robot moves at its own joint speeds.
-  void move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad) override;
+  void move_to_pose(const std::array<double, robot::kNumJoints>& joint_target_rad,
+                    const std::array<double, robot::kNumJoints>& joint_approach_rad) override;
   void return_from_session() override;  // to the standing pose
   bool pose_moving() const override;
 

@@ -118,6 +118,47 @@ TEST(TemplateRobot, BacklashDependsOnTheApproachDirection) {
   EXPECT_NEAR(from_below - from_above, 2 * robot.hidden_backlash_rad()[yaw], 1e-9);
 }
 
+TEST(TemplateRobot, AnApproachPointIsPassedWithoutSettlingAndLeavesTheBacklashOnItsSide) {
+  Rig rig;
+  TemplateRobotOptions options;
+  options.backlash_rad = 0.2 * kDeg;
+  options.backlash_load_weight = 0.0;
+  options.noise.encoder_noise_rad = 0.0;
+  options.noise.encoder_resolution_rad = 1e-9;
+  TemplateRobot robot(rig.setup.model, rig.feet, 4, options);
+  const std::size_t yaw = robot::index(robot::Joint::kHeadYaw);
+  auto targets = robot.standing_targets();
+  targets[yaw] = 0.2;
+  robot.command(targets);
+  settle(robot);
+  targets[yaw] = 0.0;  // settle at 0 coming from above: the reference from above
+  robot.command(targets);
+  settle(robot);
+  targets[yaw] = 0.1;
+  robot.command(targets);
+  settle(robot);
+  const double from_below_straight = robot.read_joints().position_rad[yaw];
+  targets[yaw] = 0.2;
+  robot.command(targets);
+  settle(robot);
+  // From 0.2 down to 0.1, but through 0.1 - 0.035: it arrives from below, in one settle.
+  std::array<double, robot::kNumJoints> approach{};
+  approach[yaw] = 0.035;
+  targets[yaw] = 0.1;
+  robot.command(targets, approach);
+  double lowest = 1.0, t = 0.0;
+  robot.step(0.01);
+  while (robot.moving() && t < 20.0) {
+    lowest = std::min(lowest, robot.read_joints().position_rad[yaw]);
+    robot.step(0.01);
+    t += 0.01;
+  }
+  EXPECT_NEAR(lowest, 0.1 - 0.035, 0.2 * kDeg + 1e-9);  // the reading: within the backlash
+  // (0.135 + 0.035) rad at 1.2 rad/s, then one settle of 0.5 s.
+  EXPECT_NEAR(t, 0.17 / 1.2 + options.settle_time_s, 0.03);
+  EXPECT_NEAR(robot.read_joints().position_rad[yaw], from_below_straight, 1e-9);
+}
+
 TEST(TemplateRobot, EachJointHasItsOwnSeededBacklashAroundTheTypicalSize) {
   Rig rig;
   TemplateRobotOptions options;

@@ -158,6 +158,9 @@ std::string all_views() {
     auto a = m.joint_target_rad();
     ramp(a, 0.0, 0.03);
     m.joint_target_rad(a);
+    auto approach = m.joint_approach_rad();
+    approach[1] = 0.035;  // HeadPitch from 2 deg below
+    m.joint_approach_rad(approach);
     m.apply_offsets(true);
     m.stamp_ns(31);
     add(out, "CalibrationCommand", m);

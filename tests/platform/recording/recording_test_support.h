@@ -133,6 +133,7 @@ inline msg::CalibrationCommand calibration_command(int i) {
   m.action(static_cast<msg::CalibrationAction>(i % 4));
   m.pose(pose(i));
   for (int k = 0; k < 25; ++k) m.joint_target_rad()[k] = value(i, k, 2.0);
+  for (int k = 0; k < 25; ++k) m.joint_approach_rad()[k] = value(i, k, 0.5);
   m.stamp_ns(1'700'000'000'000'000'000ull + static_cast<unsigned>(i));
   return m;
 }
@@ -276,6 +277,7 @@ inline void expect_decoded(const json& d, const msg::CalibrationCommand& m) {
   EXPECT_EQ(d["action"], static_cast<int>(m.action()));
   expect_decoded(d["pose"], m.pose());
   expect_array(d["joint_target_rad"], m.joint_target_rad(), "joint_target_rad");
+  expect_array(d["joint_approach_rad"], m.joint_approach_rad(), "joint_approach_rad");
 }
 
 inline void expect_decoded(const json& d, const msg::CalibrationSample& m) {

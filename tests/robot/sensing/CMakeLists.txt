@@ -18,3 +18,9 @@ naoloop_test(sensing_field_images_tests
   SOURCES physics_field_images_test.cpp
   LIBS naoloop_sensing_app naoloop_feature_detection_app
   LABELS unit dds sensing localization)
+
+# The LoLA backend's pose executor: speeds, the approach point, settling (no socket, no DDS).
+naoloop_test(pose_executor_tests
+  SOURCES pose_executor_test.cpp
+  LIBS naoloop_sensing_lola
+  LABELS unit sensing)
