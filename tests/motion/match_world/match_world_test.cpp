@@ -92,7 +92,7 @@ TEST(MatchWorld, AFallenRobotCarriedToTheTouchlineStandsThereAndTheOthersStayPut
     world.step_cycle();
     ASSERT_FALSE(world.truth().robots[0].fallen) << "fell again at cycle " << k;
   }
-  const physics::GroundTruth& carried = world.truth().robots[0];
+  const physics::GroundTruth carried = world.truth().robots[0];
   EXPECT_NEAR(carried.torso_in_world.translation().x(), -3.2, 0.05);
   EXPECT_NEAR(carried.torso_in_world.translation().y(), 3.0, 0.05);
   EXPECT_NEAR(heading_rad(carried), -M_PI / 2, 0.03);
