@@ -91,13 +91,19 @@ TEST(TemplateRobot, SameSeedSameRobotDifferentSeedDifferentRobot) {
   for (double v : a.hidden_parameters_rad()) EXPECT_LE(std::abs(v), 3.0 * kDeg);
 }
 
-TEST(TemplateRobot, BacklashDependsOnTheApproachDirection) {
-  Rig rig;
+// A robot whose readings err by its backlash only (0.2 deg, the approach direction alone).
+TemplateRobotOptions backlash_only() {
   TemplateRobotOptions options;
   options.backlash_rad = 0.2 * kDeg;
   options.backlash_load_weight = 0.0;
   options.noise.encoder_noise_rad = 0.0;
   options.noise.encoder_resolution_rad = 1e-9;
+  return options;
+}
+
+TEST(TemplateRobot, BacklashDependsOnTheApproachDirection) {
+  Rig rig;
+  const TemplateRobotOptions options = backlash_only();
   TemplateRobot robot(rig.setup.model, rig.feet, 4, options);
   const std::size_t yaw = robot::index(robot::Joint::kHeadYaw);
   auto targets = robot.standing_targets();
@@ -120,11 +126,7 @@ TEST(TemplateRobot, BacklashDependsOnTheApproachDirection) {
 
 TEST(TemplateRobot, AnApproachPointIsPassedWithoutSettlingAndLeavesTheBacklashOnItsSide) {
   Rig rig;
-  TemplateRobotOptions options;
-  options.backlash_rad = 0.2 * kDeg;
-  options.backlash_load_weight = 0.0;
-  options.noise.encoder_noise_rad = 0.0;
-  options.noise.encoder_resolution_rad = 1e-9;
+  const TemplateRobotOptions options = backlash_only();
   TemplateRobot robot(rig.setup.model, rig.feet, 4, options);
   const std::size_t yaw = robot::index(robot::Joint::kHeadYaw);
   auto targets = robot.standing_targets();
