@@ -31,9 +31,12 @@ std::unique_ptr<walk::WalkingEngine> make_walking_engine(const std::string& name
                                                          const kinematics::NaoModel& model,
                                                          const EngineFiles& files) {
   check_engine_name(name);
-  const EngineParameters parameters{walk::load_walk_parameters(files.walk2014),
-                                    preview_walk::load_preview_walk_parameters(files.preview)};
-  return make_walking_engine(name, model, parameters);
+  return make_walking_engine(name, model, load_engine_parameters(files));
+}
+
+EngineParameters load_engine_parameters(const EngineFiles& files) {
+  return {walk::load_walk_parameters(files.walk2014),
+          preview_walk::load_preview_walk_parameters(files.preview)};
 }
 
 void lift_forward_limit(const std::string& name, double max_mps, EngineParameters& parameters) {

@@ -32,6 +32,8 @@ struct EngineParameters {  // both engines' parameters, as loaded (the experimen
 std::unique_ptr<walk::WalkingEngine> make_walking_engine(const std::string& name,
                                                          const kinematics::NaoModel& model,
                                                          const EngineParameters& parameters);
+// Both engines' parameter files, read once (util::InputError naming the file and the field).
+EngineParameters load_engine_parameters(const EngineFiles& files);
 // Lifts the named engine's forward speed limit to at least max_mps (speed searches).
 void lift_forward_limit(const std::string& name, double max_mps, EngineParameters& parameters);
 std::vector<std::string> walking_engine_names();  // "walk2014", "preview"

@@ -37,8 +37,8 @@ MatchReferee::MatchReferee(int robots, const RefereeConfig& config)
       lying_s_(static_cast<std::size_t>(robots), 0.0),
       penalised_(static_cast<std::size_t>(robots), false) {}
 
-void MatchReferee::on_cycle(match_world::MatchWorld& world, MatchTeam& team) {
-  const match_world::WorldTruth truth = world.truth();
+void MatchReferee::on_cycle(const match_world::WorldTruth& truth, match_world::MatchWorld& world,
+                            MatchTeam& team) {
   for (std::size_t k = 0; k < lying_s_.size(); ++k) {
     const int player = static_cast<int>(k) + 1;
     lying_s_[k] = truth.robots[k].fallen ? lying_s_[k] + config_.cycle_s : 0.0;

@@ -37,8 +37,8 @@ match_world::FieldPose penalty_reentry_point(double ball_y_m, const std::vector<
 class MatchReferee {
  public:
   MatchReferee(int robots, const RefereeConfig& config);
-  // After each world cycle (after the team's): calls, then carries, as above.
-  void on_cycle(match_world::MatchWorld& world, MatchTeam& team);
+  // After each world cycle (after the team's), with that cycle's truth: calls, then carries, as above.
+  void on_cycle(const match_world::WorldTruth& truth, match_world::MatchWorld& world, MatchTeam& team);
   const RefereeCounts& counts() const { return counts_; }
 
  private:

@@ -154,10 +154,11 @@ MatchResult run_match(const MatchOptions& o, const util::StopSignal& stop) {
     for (const msg::BallEstimate& b : balls.take())
       judge.on_ball(robot_of(b.robot_id()), b, images.instants());
     team.on_cycle(w);
-    referee.on_cycle(world, team);
+    const match_world::WorldTruth truth = w.truth();  // the cycle's, before any carry
+    referee.on_cycle(truth, world, team);
     std::vector<bool> penalised;
     for (int p = 1; p <= o.robots; ++p) penalised.push_back(team.penalised(p));
-    judge.on_cycle(w.truth(), team.state() == team::GameState::kPlaying, penalised);
+    judge.on_cycle(truth, team.state() == team::GameState::kPlaying, penalised);
   };
   const match_world::WorldServerResult served =
       match_world::serve_match_world(server, world, stop, std::cout);

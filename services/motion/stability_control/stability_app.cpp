@@ -84,8 +84,8 @@ StabilityApp::StabilityApp(const dds::DdsOptions& dds_options, const StabilityCo
     : config_(config),
       dt_s_(1.0 / checked_rate(config.rate_hz)),
       model_(kinematics::NaoModel::load_default()),
-      engine_(walk_engines::make_walking_engine(config.engine, model_,
-                                                {config.walk_config, config.preview_config})),
+      engine_parameters_(walk_engines::load_engine_parameters({config.walk_config, config.preview_config})),
+      engine_(walk_engines::make_walking_engine(config.engine, model_, engine_parameters_)),
       controller_(stability::make_balance_controller(config.controller, config.balance_config)),
       participant_(dds_options, "stability/" + config.robot_id),
       command_writer_(participant_, dds::topics::kJointCommand),
@@ -140,8 +140,7 @@ void StabilityApp::run() {
 
 void StabilityApp::restart_engine(std::uint64_t cycle) {
   ++counters_.falls;
-  engine_ = walk_engines::make_walking_engine(config_.engine, model_,
-                                              {config_.walk_config, config_.preview_config});
+  engine_ = walk_engines::make_walking_engine(config_.engine, model_, engine_parameters_);
   gyro_odometry_.engine_restarted();
   std::cerr << "naoloop-stability: fallen at cycle " << cycle
             << ": the engine starts again and stands; requests wait until the robot is up\n";

@@ -46,6 +46,7 @@
 #include "motion/walk/fall_detector.h"
 #include "motion/walk/gyro_odometry.h"
 #include "motion/walk/walking_engine.h"
+#include "motion/walk_engines/engine_factory.h"
 #include "platform/dds/messages.h"
 #include "platform/kinematics/nao_model.h"
 #include "platform/util/application.h"
@@ -97,6 +98,7 @@ class StabilityApp final : public util::Application {
   util::StopSignal stop_;
   double dt_s_;
   kinematics::NaoModel model_;
+  walk_engines::EngineParameters engine_parameters_;  // read once: a fall starts a fresh engine from them
   std::unique_ptr<walk::WalkingEngine> engine_;
   std::unique_ptr<stability::BalanceController> controller_;
 

@@ -101,25 +101,25 @@ TemplateRobotOptions backlash_only() {
   return options;
 }
 
+// Commands HeadYaw to yaw_rad (the rest as in `targets`) and waits until the robot has settled.
+void move_head_yaw_and_settle(TemplateRobot& robot, std::array<double, robot::kNumJoints>& targets,
+                              double yaw_rad) {
+  targets[robot::index(robot::Joint::kHeadYaw)] = yaw_rad;
+  robot.command(targets);
+  settle(robot);
+}
+
 TEST(TemplateRobot, BacklashDependsOnTheApproachDirection) {
   Rig rig;
   const TemplateRobotOptions options = backlash_only();
   TemplateRobot robot(rig.setup.model, rig.feet, 4, options);
   const std::size_t yaw = robot::index(robot::Joint::kHeadYaw);
   auto targets = robot.standing_targets();
-  targets[yaw] = 0.2;
-  robot.command(targets);
-  settle(robot);
-  targets[yaw] = 0.1;  // approach 0.1 from above
-  robot.command(targets);
-  settle(robot);
+  move_head_yaw_and_settle(robot, targets, 0.2);
+  move_head_yaw_and_settle(robot, targets, 0.1);  // approach 0.1 from above
   const double from_above = robot.read_joints().position_rad[yaw];
-  targets[yaw] = 0.0;
-  robot.command(targets);
-  settle(robot);
-  targets[yaw] = 0.1;  // approach 0.1 from below
-  robot.command(targets);
-  settle(robot);
+  move_head_yaw_and_settle(robot, targets, 0.0);
+  move_head_yaw_and_settle(robot, targets, 0.1);  // approach 0.1 from below
   const double from_below = robot.read_joints().position_rad[yaw];
   EXPECT_NEAR(from_below - from_above, 2 * robot.hidden_backlash_rad()[yaw], 1e-9);
 }
@@ -130,19 +130,11 @@ TEST(TemplateRobot, AnApproachPointIsPassedWithoutSettlingAndLeavesTheBacklashOn
   TemplateRobot robot(rig.setup.model, rig.feet, 4, options);
   const std::size_t yaw = robot::index(robot::Joint::kHeadYaw);
   auto targets = robot.standing_targets();
-  targets[yaw] = 0.2;
-  robot.command(targets);
-  settle(robot);
-  targets[yaw] = 0.0;  // settle at 0 coming from above: the reference from above
-  robot.command(targets);
-  settle(robot);
-  targets[yaw] = 0.1;
-  robot.command(targets);
-  settle(robot);
+  move_head_yaw_and_settle(robot, targets, 0.2);
+  move_head_yaw_and_settle(robot, targets, 0.0);  // settle at 0 coming from above
+  move_head_yaw_and_settle(robot, targets, 0.1);
   const double from_below_straight = robot.read_joints().position_rad[yaw];
-  targets[yaw] = 0.2;
-  robot.command(targets);
-  settle(robot);
+  move_head_yaw_and_settle(robot, targets, 0.2);
   // From 0.2 down to 0.1, but through 0.1 - 0.035: it arrives from below, in one settle.
   std::array<double, robot::kNumJoints> approach{};
   approach[yaw] = 0.035;
