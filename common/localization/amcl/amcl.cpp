@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "localization/amcl/kld_sampling.h"
+#include "localization/amcl/side_choice.h"
 
 namespace naoloop::amcl {
 namespace {
@@ -46,6 +47,8 @@ void validate(const AmclParameters& p) {
   require(p.alpha_slow > 0.0 && p.alpha_slow < p.alpha_fast && p.alpha_fast <= 1.0,
           "need 0 < alpha_slow < alpha_fast <= 1");
   require(p.injection_ratio > 0.0 && p.injection_ratio <= 1.0, "injection_ratio must be in (0, 1]");
+  require(std::isfinite(p.inject_side_heading_m_per_rad) && p.inject_side_heading_m_per_rad >= 0.0,
+          "inject_side_heading_m_per_rad must be finite and >= 0");
   require(p.injection_from_percepts >= 0.0 && p.injection_from_percepts <= 1.0,
           "injection_from_percepts must be in [0, 1]");
   require(p.mirror_ball_fit_sigma2 > 0.0 && std::isfinite(p.mirror_ball_fit_sigma2),
@@ -241,11 +244,7 @@ field::FieldPose Amcl::injected_pose(const std::vector<PreparedPercept>& percept
     const field::FieldPose m = r.mirrored();
     if (ball_squared_mahalanobis(m, *ball) < ball_squared_mahalanobis(r, *ball)) r = m;
   } else if (parameters_.inject_keeps_side) {
-    const field::FieldPose m = r.mirrored();
-    if ((m.position_m() - last_estimate_.position_m()).norm() <
-        (r.position_m() - last_estimate_.position_m()).norm()) {
-      r = m;
-    }
+    r = nearer_of_pose_and_mirror(r, last_estimate_, parameters_.inject_side_heading_m_per_rad);
   }
   return r;
 }

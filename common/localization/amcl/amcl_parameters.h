@@ -49,6 +49,11 @@ struct AmclParameters {
   // (The last estimate that fitted, carried on by odometry, was tried and found 3 of 6 kidnaps
   // where this finds 6 of 6: a kidnapped filter's estimate drifts towards where the robot is.)
   bool inject_keeps_side = true;
+  // Nearer in heading too (side_choice.h): a radian of heading weighs as much as this many metres.
+  // At 1 m/rad the heading decides within about 1.6 m of the centre mark (where the mirror image of
+  // a pose lies within pi metres of it) and the position beyond; by position alone an injection
+  // near the centre mark takes the heading turned by pi as often as the right one.
+  double inject_side_heading_m_per_rad = 1.0;
   // When the frame has a ball sighting (team_ball.h), the side is the one that puts the robot's ball
   // where its teammates say it is, not the one nearer the last estimate (a robot carried across the
   // centre line is otherwise found on the wrong half). The ball's likelihood weighs every update.

@@ -167,6 +167,8 @@ struct LocalizationApp::Impl {
     ++summary.frames;
     summary.percepts += percepts->size();
     summary.frames_with_team_ball += ball_sighting ? 1 : 0;
+    summary.ball_mirrorings = static_cast<std::uint64_t>(locator.filter().mirrorings());
+    summary.particles_injected += static_cast<std::uint64_t>(locator.filter().last_injected());
     const self_locator::LocatorEstimate estimate = locator.estimate();
     pose_writer.write(robot_pose_to_wire(config.robot_id, m.stamp_ns(), estimate));
     ++summary.poses_published;
@@ -288,7 +290,9 @@ void LocalizationApp::run() {
                               {"ball_tracks_started", s.ball_tracks_started},
                               {"ball_frames_refused", s.ball_frames_refused},
                               {"frames_with_team_ball", s.frames_with_team_ball},
-                              {"team_balls_refused", s.team_balls_refused}}
+                              {"team_balls_refused", s.team_balls_refused},
+                              {"ball_mirrorings", s.ball_mirrorings},
+                              {"particles_injected", s.particles_injected}}
                    .dump()
             << std::endl;
 }

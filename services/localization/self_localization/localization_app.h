@@ -65,6 +65,8 @@ struct LocalizationSummary {
   std::uint64_t ball_sightings_fused = 0, ball_tracks_started = 0, ball_frames_refused = 0;
   std::uint64_t frames_with_team_ball = 0;  // frames whose ball was weighed against the teammates'
   std::uint64_t team_balls_refused = 0;
+  std::uint64_t ball_mirrorings = 0;     // the teammates' ball sent part of the cloud to the other half
+  std::uint64_t particles_injected = 0;  // random particles of the filter's resamplings
 };
 
 class LocalizationApp final : public util::Application {
