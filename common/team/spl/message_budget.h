@@ -11,6 +11,10 @@
 
 namespace naoloop::spl {
 
+// The team's messages for a whole game (both halves), as the GameController's champions cup
+// parameters give it.
+inline constexpr int kMessageBudgetPerGame = 1200;
+
 class MessageBudget {
  public:
   // team_size: robots sharing the budget (1..20); reserve: messages kept back for the end.

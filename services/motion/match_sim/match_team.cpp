@@ -5,6 +5,7 @@
 
 #include "motion/match_sim/world_image_publisher.h"
 #include "team/core/formation.h"
+#include "team/spl/message_budget.h"
 #include "team/team_coordination/team_wire.h"
 #include "team/team_sim/channel_model.h"
 
@@ -38,7 +39,9 @@ team_sim::GameControllerFeedConfig feed_config(const MatchTeamConfig& config) {
 
 MatchTeam::MatchTeam(dds::Participant& participant, const MatchTeamConfig& config)
     : config_(config),
-      budget_(static_cast<int>(std::lround(config.seconds))),  // SPL: 1200 messages in 2 x 600 s
+      // The half is the first of a game (half_script): the GameController announces the whole game's
+      // budget, and the robots pace it over this half and the 600 s still to come.
+      budget_(spl::kMessageBudgetPerGame),
       gc_(team_sim::half_script(config.seconds)),
       feed_(feed_config(config)),
       relay_(relay_config(config, budget_)),
