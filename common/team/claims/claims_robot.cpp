@@ -347,11 +347,6 @@ std::optional<ClaimsMessage> ClaimsRobot::poll_send(double now_s) {
   e.relay = relay_ && now_s >= relay_due_s_ - 1e-9;
   e.changed = own_.fallen != last_sent_fallen_ ||
               (e.holder && std::abs(own_time_s_ - last_sent_time_s_) > config_.send.time_change_s);
-  const bool sees_ball = own_.ball_seen && own_.ball_age_s <= config_.send.ball_seen_within_s;
-  e.ball = sees_ball &&
-           (now_s - last_sent_ball_s_ >= config_.send.ball_refresh_s - 1e-9 ||
-            std::hypot(own_.ball_x_m - last_sent_ball_x_m_, own_.ball_y_m - last_sent_ball_y_m_) >
-                config_.send.ball_moved_m);
   if (!policy_.should_send(e, now_s, budget_, gc_.game_secs_left(now_s))) {
     if ((e.urgent || e.relay || e.changed) && !budget_.allows_send()) ++held_by_budget_;
     return std::nullopt;
@@ -364,11 +359,6 @@ std::optional<ClaimsMessage> ClaimsRobot::poll_send(double now_s) {
   if (e.relay) relay_ = false;
   last_sent_time_s_ = own_time_s_;
   last_sent_fallen_ = own_.fallen;
-  if (sees_ball) {
-    last_sent_ball_s_ = now_s;
-    last_sent_ball_x_m_ = own_.ball_x_m;
-    last_sent_ball_y_m_ = own_.ball_y_m;
-  }
   return m;
 }
 

@@ -135,9 +135,6 @@ class ClaimsRobot {
   std::uint16_t sequence_ = 0;
   double last_sent_time_s_ = kTimeToBallMax_s;
   bool last_sent_fallen_ = false;
-  // The ball of the last message that carried one this robot saw (ClaimsSendConfig's ball event).
-  double last_sent_ball_s_ = -1e9;
-  double last_sent_ball_x_m_ = 0.0, last_sent_ball_y_m_ = 0.0;
   double own_heard_s_ = -1e9;  // when this robot last heard its own broadcast
   std::uint64_t held_by_budget_ = 0;
 };

@@ -39,8 +39,7 @@ bool ClaimsSendPolicy::should_send(const SendEvents& events, double now_s, const
   if (!budget.known()) return events.urgent || repeat_due || beat_due;
   if (events.urgent || repeat_due) return tokens_ >= 1.0 - config_.urgent_debt;
   if (beat_due) return tokens_ >= 1.0;
-  if ((events.relay || events.changed) && tokens_ >= config_.event_tokens) return true;
-  return events.ball && tokens_ >= config_.ball_tokens;
+  return (events.relay || events.changed) && tokens_ >= config_.event_tokens;
 }
 
 void ClaimsSendPolicy::on_sent(double now_s) {

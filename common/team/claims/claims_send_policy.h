@@ -6,18 +6,13 @@
 //   - relay: a teammate's message showed it holds an older claim or epoch than this robot;
 //   - changed: the Leader's time to the ball changed by more than time_change_s since its last
 //     message, or this robot fell or stood up;
-//   - ball: this robot sees the ball and its last message's ball is older than ball_refresh_s or
-//     lies more than ball_moved_m from where it sees it now. What teammates do with it: their
-//     localization tells the field's halves apart by it (common/localization/amcl/team_ball.h), and
-//     a ball heard more than a few seconds ago is too uncertain for that;
 //   - heartbeat: every leader_refresh_s for the claim's holder, heartbeat_s for the others.
 // Pacing: tokens accrue at this robot's share of the pace that spends the remaining budget evenly
 // to the end, remaining / (team_size * secs_left) per second (the GameController's remaining
 // budget, so what a quiet teammate leaves raises everyone's pace), speaker_weight times that for the
 // claim's holder and the posts' authority, who speak most (the others' weight is what leaves the
 // team's sum at team_size), up to `burst`; every message
-// spends one. Heartbeats need one token, relays and changes event_tokens, the ball ball_tokens (it
-// leaves what the claims' own events need); urgent messages and their
+// spends one. Heartbeats need one token, relays and changes event_tokens; urgent messages and their
 // repeats may borrow up to urgent_debt (paid back by the accrual). Never two messages within min_interval_s.
 // The hard limit is spl::MessageBudget::allows_send() (this robot's share of what the GameController last
 // announced).
@@ -37,15 +32,6 @@ struct ClaimsSendConfig {
   std::vector<double> repeat_after_s{0.3, 0.7, 1.0, 1.3};
   double burst = 5.0;
   double event_tokens = 1.0;  // tokens a relay or a change needs (more keeps some for urgent ones)
-  // The ball event: a teammate's ball is trusted for 3 s (team_coordination/team_wire.h), heartbeats
-  // come every heartbeat_s. Every 4 s keeps the ball of one robot that sees it fresh at its
-  // teammates 3 s in 4 (without loss). That is more than a robot's even share of the game's 1200
-  // messages (one per 5 s), so the pacing and ball_tokens decide how often it really goes. A ball
-  // seen within ball_seen_within_s counts as seen.
-  double ball_refresh_s = 4.0;
-  double ball_moved_m = 1.0;
-  double ball_seen_within_s = 1.0;
-  double ball_tokens = 2.0;
   double speaker_weight = 1.5;
   double urgent_debt = 0.0;  // an urgent message or its repeat may take the bucket this far below 0  // the
                              // claim's holder and the authority accrue this times the share
@@ -56,7 +42,6 @@ struct SendEvents {
   bool urgent = false;     // took or gave up the claim, made an epoch
   bool relay = false;      // a teammate is behind
   bool changed = false;    // time to ball or fallen changed
-  bool ball = false;       // sees the ball; its last message's ball is old or elsewhere
   bool holder = false;     // this robot holds the Leader claim
   bool authority = false;  // this robot makes the posts' epochs
 };

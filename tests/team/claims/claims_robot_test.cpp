@@ -20,7 +20,6 @@ struct Team {
   std::vector<bool> deaf = std::vector<bool>(6, false);  // receives nothing from teammates
   std::array<team::Assignment, 6> decisions{};
   int sent = 0;
-  std::array<int, 6> sent_by{};
   double t = 0.0;
   bool gc_silent = false;  // no GameController packet reaches the robots
 
@@ -63,7 +62,6 @@ struct Team {
       const auto m = robots[static_cast<std::size_t>(p - 1)].poll_send(t);
       if (!m) continue;
       ++sent;
-      ++sent_by[static_cast<std::size_t>(p)];
       for (auto& r : robots) {
         if (!deaf[static_cast<std::size_t>(r.player())] || r.player() == p) r.on_message(*m, t);
       }
@@ -170,33 +168,6 @@ TEST(ClaimsRobot, NeverSendsBeyondItsShareOfTheBudget) {
   const int before = team.sent;
   for (int k = 0; k < 50; ++k) team.cycle();
   EXPECT_EQ(team.sent, before);
-}
-
-// The ball event (claims_send_policy.h): a robot that sees the ball tells its teammates where at
-// least every ball_refresh_s, and at once when it moved more than ball_moved_m; one that does not
-// see it sends only what the claims need.
-TEST(ClaimsRobot, ARobotThatSeesTheBallTellsItEveryFewSecondsAndWhenItMoves) {
-  Team seeing;
-  Team blind;
-  for (int p = 1; p <= 5; ++p) {
-    blind.perception[static_cast<std::size_t>(p)].ball_seen = false;
-    blind.perception[static_cast<std::size_t>(p)].ball_age_s = 1e9;
-  }
-  for (int k = 0; k < 400; ++k) {  // 40 s
-    seeing.cycle();
-    blind.cycle();
-  }
-  const double refresh_s = ClaimsSendConfig{}.ball_refresh_s;
-  for (int p = 2; p <= 5; ++p) {  // the keeper is quiet unless it holds a claim
-    const auto i = static_cast<std::size_t>(p);
-    EXPECT_GE(seeing.sent_by[i], static_cast<int>(40.0 / refresh_s) - 1) << "player " << p;
-    EXPECT_GT(seeing.sent_by[i], blind.sent_by[i]) << "player " << p;
-  }
-  // The ball rolls 1.5 m: every robot that sees it says so within the minimum interval.
-  const int before = seeing.sent_by[2];
-  for (int p = 1; p <= 5; ++p) seeing.perception[static_cast<std::size_t>(p)].ball_x_m = 2.1;
-  for (int k = 0; k < 4; ++k) seeing.cycle();
-  EXPECT_GT(seeing.sent_by[2], before);
 }
 
 }  // namespace

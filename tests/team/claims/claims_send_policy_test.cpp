@@ -73,23 +73,5 @@ TEST(ClaimsSendPolicy, ARelayWaitsForAToken) {
   EXPECT_LT(policy.tokens(), 1.0);
 }
 
-TEST(ClaimsSendPolicy, TheBallLeavesATokenForTheClaimsOwnEvents) {
-  ClaimsSendPolicy policy;
-  spl::MessageBudget budget(5);
-  budget.update(50, 500.0);  // 0.02 per second per robot: nothing accrues in a few seconds
-  SendEvents ball;
-  ball.ball = true;
-  SendEvents changed;
-  changed.changed = true;
-  double t = 0.0;
-  while (policy.should_send(ball, t, budget, 500.0)) {  // the ball spends the bucket down to 2
-    policy.on_sent(t);
-    t += 0.3;
-  }
-  EXPECT_GE(policy.tokens(), ClaimsSendConfig{}.ball_tokens - 1.0);
-  EXPECT_LT(policy.tokens(), ClaimsSendConfig{}.ball_tokens);
-  EXPECT_TRUE(policy.should_send(changed, t + 0.3, budget, 500.0));  // a change still goes out
-}
-
 }  // namespace
 }  // namespace naoloop::claims
