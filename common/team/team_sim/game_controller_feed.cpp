@@ -1,10 +1,10 @@
 #include "team/team_sim/game_controller_feed.h"
 
-#include "team/spl/message_budget.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "team/spl/message_budget.h"
 
 namespace naoloop::team_sim {
 namespace {
@@ -57,7 +57,8 @@ spl::GameControlData game_control_packet(const GameControllerModel& gc, double t
     t.field_player_colour = static_cast<std::uint8_t>(side);
     t.goalkeeper_colour = static_cast<std::uint8_t>(side + 2);
     t.goalkeeper = static_cast<std::uint8_t>(side == 0 ? gc.goalkeeper() : 1);
-    t.message_budget = static_cast<std::uint16_t>(side == 0 ? std::clamp(budget_remaining, 0, 65535) : spl::kMessageBudgetPerGame);
+    t.message_budget = static_cast<std::uint16_t>(side == 0 ? std::clamp(budget_remaining, 0, 65535)
+                                                            : spl::kMessageBudgetPerGame);
     t.score = static_cast<std::uint8_t>(std::min(gc.score(side == 1), 255));
     for (int p = 1; p <= team::kMaxPlayers; ++p) {
       if (side == 0 && p > our_players) {
