@@ -6,8 +6,8 @@
 // The mirror image of a pose at distance r from the centre mark lies 2 r away from it, turned by pi.
 // Far from the centre mark the position decides; near it the positions of both lie within a metre
 // and only the heading tells the pose the robot has from the one it would have on the other half
-// facing the other way. A comparison by position alone there picks either at random, and an
-// estimate on the centre circle then flips its heading after each injection.
+// facing the other way. A comparison by position alone there picks either about as often, and the
+// injected particles turned by pi can then take the estimate over.
 #pragma once
 
 #include "localization/field/field_pose.h"

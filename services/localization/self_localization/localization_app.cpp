@@ -167,7 +167,6 @@ struct LocalizationApp::Impl {
     ++summary.frames;
     summary.percepts += percepts->size();
     summary.frames_with_team_ball += ball_sighting ? 1 : 0;
-    summary.ball_mirrorings = static_cast<std::uint64_t>(locator.filter().mirrorings());
     summary.particles_injected += static_cast<std::uint64_t>(locator.filter().last_injected());
     const self_locator::LocatorEstimate estimate = locator.estimate();
     pose_writer.write(robot_pose_to_wire(config.robot_id, m.stamp_ns(), estimate));
@@ -264,6 +263,7 @@ LocalizationSummary LocalizationApp::run_until_stopped() {
   s.frames_learned_from = c.frames_learned_from;
   s.reentry_resets = c.reentry_resets;
   s.odometry_restarts = impl_->odometry.restarts();
+  s.ball_mirrorings = static_cast<std::uint64_t>(impl_->locator.filter().mirrorings());
   return s;
 }
 
