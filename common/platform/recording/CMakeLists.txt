@@ -17,7 +17,7 @@ add_custom_command(
     VERBATIM)
 
 naoloop_library(naoloop_recording
-  SOURCES mcap_format.cpp file_sink.cpp mcap_writer.cpp chunk_pipeline.cpp zstd_chunk_compressor.cpp chunk_buffer.cpp mcap_reader.cpp idl_schema.cpp ${embedded_idl}
+  SOURCES mcap_format.cpp chunk_group.cpp file_sink.cpp mcap_writer.cpp chunk_pipeline.cpp zstd_chunk_compressor.cpp chunk_buffer.cpp mcap_reader.cpp idl_schema.cpp ${embedded_idl}
   PRIVATE_LIBS PkgConfig::ZSTD PkgConfig::ISAL ZLIB::ZLIB)
 
 naoloop_library(naoloop_dds_raw

@@ -167,9 +167,13 @@ std::uint32_t place_moved_payloads(ChunkJob& job) {
 
 void ChunkPipeline::compress(ZstdChunkCompressor& compressor, ChunkJob& job) const {
   if (!job.moved.empty()) job.crc = place_moved_payloads(job);
-  job.compressed_size = 0;
+  job.group.size = 0;
   if (zstd_level_ == 0) return;
-  job.compressed_size = compressor.compress(job.records.data(), job.records.size(), job.compressed);
+  const std::size_t frame_size =
+      compressor.compress(job.records.data(), job.records.size(), job.group.bytes, mcap::kZstdChunkHeadBytes,
+                          mcap::chunk_group_tail_room(job.index));
+  mcap::take_frame(job.group, frame_size);
+  mcap::lay_out(job.group, job.fields(), job.index, 0);  // chunks after chunks start on a block boundary
 }
 
 // Called with the lock held. One thread at a time writes; it keeps going while the oldest pending

@@ -2,7 +2,7 @@
 //
 // The thread that fills chunks (the MCAP writer's caller) only copies records (and computes their
 // CRC as it copies them); each finished chunk is submitted, a worker compresses it (zstd, one
-// context per worker), and the
+// context per worker) and lays it out for the disk with its indexes (chunk_group.h), and the
 // chunks are written, one at a time and strictly in submission order, by a writer thread of the
 // pipeline's own, so no compressing thread waits while a write blocks (the kernel may hold a write
 // while it writes the file back or commits its journal). At most `max_in_flight` chunks wait at once, so a
@@ -28,6 +28,7 @@
 #include <thread>
 #include <vector>
 
+#include "platform/recording/chunk_group.h"
 #include "platform/recording/mcap_format.h"
 #include "platform/recording/zstd_chunk_compressor.h"
 
@@ -48,19 +49,20 @@ struct ChunkJob {
   std::map<std::uint16_t, std::vector<mcap::IndexEntry>> index;  // per channel: (log time, offset)
   std::uint64_t start_time_ns = 0;
   std::uint64_t end_time_ns = 0;
-  // Filled by the pipeline before the write callback sees the job.
-  ChunkBytes compressed;            // the zstd frame in its first compressed_size bytes (the
-  std::size_t compressed_size = 0;  // buffer keeps its size across chunks: no zeroing each time)
+  // Filled by the pipeline before the write callback sees the job: compressed, the Chunk record and
+  // its Message Index records laid out for a file offset on a block boundary (chunk_group.h; the
+  // buffer keeps its size across chunks: no zeroing each time); uncompressed, left empty.
+  mcap::ChunkGroup group;
 
-  const std::uint8_t* stored() const { return compressed_size ? compressed.data() : records.data(); }
-  std::size_t stored_size() const { return compressed_size ? compressed_size : records.size(); }
+  bool compressed() const { return group.size > 0; }
+  mcap::ChunkFields fields() const { return {start_time_ns, end_time_ns, records.size(), crc}; }
   bool done = false;
   bool failed = false;
 };
 
 class ChunkPipeline {
  public:
-  using WriteFn = std::function<void(const ChunkJob&)>;
+  using WriteFn = std::function<void(ChunkJob&)>;  // may lay the group out again for its offset
 
   // `zstd_level` 1..19 as zstd's, kMinZstdLevel..-1 its fast levels (with literals still entropy
   // coded), 0 stores chunks uncompressed. Throws McapError for a level outside these or if zstd

@@ -12,10 +12,7 @@
 namespace naoloop::recording::mcap {
 namespace {
 
-// Direct I/O's unit: file offsets, lengths and buffer addresses on multiples of it. 4 KB is a
-// multiple of every common disk's logical block (512 B or 4 KB); a file system that needs more
-// refuses the first write, and the sink then goes on through the page cache.
-constexpr std::size_t kBlock = 4096;
+constexpr std::size_t kBlock = kFileBlockBytes;
 // Smaller records are not worth gathering: they go through the page cache.
 constexpr std::size_t kDirectFrom = 256 << 10;
 
@@ -154,6 +151,19 @@ void FileSink::write_pieces(std::initializer_list<Piece> pieces) {
       write_direct(staging_.data() + first_whole, whole_end - first_whole, block_start + first_whole);
   write_at(staging_.data() + direct_end, used - direct_end, block_start + direct_end);
   offset_ += total;
+}
+
+void FileSink::write_blocks(const std::uint8_t* data, std::size_t size, std::uint32_t crc) {
+  const bool on_blocks =
+      offset_ % kBlock == 0 && size % kBlock == 0 && reinterpret_cast<std::uintptr_t>(data) % kBlock == 0;
+  if (!direct() || !on_blocks || size < kDirectFrom) {
+    write_pieces({{data, size, true, crc}});
+    return;
+  }
+  const std::size_t done = write_direct(data, size, offset_);
+  write_at(data + done, size - done, offset_ + done);  // after a refusal: through the page cache
+  crc_ = crc32_combine(crc_, crc, size);
+  offset_ += size;
 }
 
 void FileSink::start_writeback() {

@@ -30,6 +30,11 @@
 
 namespace naoloop::recording::mcap {
 
+// Direct I/O's unit: file offsets, lengths and buffer addresses on multiples of it. 4 KB is a
+// multiple of every common disk's logical block (512 B or 4 KB); a file system that needs more
+// refuses the first write, and the sink then goes on through the page cache.
+inline constexpr std::size_t kFileBlockBytes = 4096;
+
 class FileSink {
  public:
   // Creates or truncates `path`; throws McapError.
@@ -53,6 +58,10 @@ class FileSink {
   };
   // Writes the pieces in order, as the writes above would, with direct I/O where it applies.
   void write_pieces(std::initializer_list<Piece> pieces);
+  // Bytes whose CRC-32 the caller has, in a buffer that starts on a block boundary: where they also
+  // start and end on block boundaries of the file (a chunk group after another), they go to the disk
+  // with direct I/O from where they are, without the gathering copy; else as write_pieces() writes.
+  void write_blocks(const std::uint8_t* data, std::size_t size, std::uint32_t crc);
 
   // Asks the kernel to start writing what was written since the last call to the disk, without
   // waiting for it (advice: ignored where the call is not supported), and wakes the sink's sync

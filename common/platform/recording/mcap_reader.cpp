@@ -291,7 +291,9 @@ bool sound_record_at(int fd, std::uint64_t size, std::uint64_t at, const std::ui
         if (name_size > kMaxCompressionName) return false;
         const std::string compression(reinterpret_cast<const char*>(r.take(name_size)), name_size);
         if (!compression.empty() && compression != "zstd") return false;
-        if (r.u64() != length - kFixed - 4 - name_size - 8) return false;  // records fill the record
+        // The records fill the record, but for the padding after them (chunk_group.h): fields a
+        // later MCAP may add, which readers skip.
+        if (r.u64() > length - kFixed - 4 - name_size - 8) return false;
         const Bytes body = read_at(fd, content, length, path);
         std::vector<Schema> schemas;
         std::vector<Channel> channels;

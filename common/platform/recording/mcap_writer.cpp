@@ -29,7 +29,7 @@ McapWriter::McapWriter(std::string path, McapWriterOptions options)
   chunk_.reserve(options_.chunk_size_bytes + (1 << 20));
   pipeline_ = std::make_unique<ChunkPipeline>(options_.zstd_level, options_.compression_threads,
                                               options_.chunks_in_flight,
-                                              [this](const ChunkJob& job) { write_compressed_chunk(job); });
+                                              [this](ChunkJob& job) { write_chunk_group(job); });
 }
 
 std::uint64_t McapWriter::size_estimate() const {
@@ -172,32 +172,51 @@ void McapWriter::write_chunk() {
   pipeline_->submit(std::move(job));
 }
 
-void McapWriter::write_compressed_chunk(const ChunkJob& job) {
-  const std::string compression = job.compressed_size > 0 ? "zstd" : "";  // as the pipeline stored it
-  const std::uint8_t* records = job.stored();
-  const std::size_t records_size = job.stored_size();
-
+void McapWriter::write_chunk_group(ChunkJob& job) {
   std::lock_guard<std::mutex> lock(sink_mutex_);
   ChunkIndex index;
   index.message_start_time = job.start_time_ns;
   index.message_end_time = job.end_time_ns;
   index.chunk_start_offset = sink_->offset();
-  index.compression = compression;
-  index.compressed_size = records_size;
   index.uncompressed_size = job.records.size();
+  if (job.compressed()) {
+    mcap::ChunkGroup& group = job.group;
+    // Laid out for a start on a block boundary; after a Schema or Channel record (or the header)
+    // the padding changes so that this group ends on one and the ones after it start on one again.
+    if (index.chunk_start_offset % mcap::kFileBlockBytes != 0) {
+      mcap::lay_out(group, job.fields(), job.index, index.chunk_start_offset);
+    }
+    index.compression = "zstd";
+    index.compressed_size = group.frame_size;
+    index.chunk_length = group.chunk_size;
+    for (const auto& [channel, at] : group.index_offsets) {
+      index.message_index_offsets[channel] = index.chunk_start_offset + at;
+    }
+    index.message_index_length = group.indexes_size();
+    sink_->write_blocks(group.bytes.data(), group.size, group.crc);
+  } else {
+    write_uncompressed_chunk(job, index);
+  }
+  sink_->start_writeback();
+  state_.chunk_indexes.push_back(std::move(index));
+  ++state_.statistics.chunk_count;
+}
 
-  // The chunk record's fixed fields, then its records straight from the buffer.
+// The chunk record's fixed fields, the records as they are, then the indexes (through the page
+// cache: uncompressed chunks come faster than direct writes, one at a time, take them to the disk).
+void McapWriter::write_uncompressed_chunk(const ChunkJob& job, ChunkIndex& index) {
   Bytes head;
   RecordBuilder b(head);
   b.u8(static_cast<std::uint8_t>(Opcode::kChunk));
-  b.u64(8 + 8 + 8 + 4 + 4 + compression.size() + 8 + records_size);
+  b.u64(8 + 8 + 8 + 4 + 4 + 8 + job.records.size());
   b.u64(job.start_time_ns);
   b.u64(job.end_time_ns);
   b.u64(job.records.size());
   b.u32(job.crc);
-  b.string(compression);
-  b.u64(records_size);
-  index.chunk_length = head.size() + records_size;
+  b.string("");
+  b.u64(job.records.size());
+  index.compressed_size = job.records.size();
+  index.chunk_length = head.size() + job.records.size();
 
   Bytes indexes;
   const std::uint64_t indexes_start = index.chunk_start_offset + index.chunk_length;
@@ -206,17 +225,10 @@ void McapWriter::write_compressed_chunk(const ChunkJob& job) {
     mcap::append_message_index(indexes, channel, entries);
   }
   index.message_index_length = indexes.size();
-  // The chunk and its indexes in one go (with direct I/O gathered in the sink's staging buffer; else
-  // as three writes, which leave at worst a torn chunk at the end of a killed file: recovery drops it).
-  // Uncompressed records come with their CRC (the caller's thread computed it as it copied them in);
-  // the sink computes a zstd frame's as it gathers it.
+  // The records come with their CRC (the caller's thread computed it as it copied them in).
   sink_->write_pieces({{head.data(), head.size(), false, 0},
-                       {records, records_size, job.compressed_size == 0, job.crc},
+                       {job.records.data(), job.records.size(), true, job.crc},
                        {indexes.data(), indexes.size(), false, 0}});
-  sink_->start_writeback();
-
-  state_.chunk_indexes.push_back(std::move(index));
-  ++state_.statistics.chunk_count;
 }
 
 void McapWriter::close() {

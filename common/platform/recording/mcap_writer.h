@@ -33,18 +33,18 @@
 namespace naoloop::recording {
 
 struct McapWriterOptions {
-  std::size_t chunk_size_bytes = 4 << 20;        // a chunk closes when its records reach this size
-  std::uint64_t chunk_span_ns = 1'000'000'000;   // ... or when it spans this much log time
-  int zstd_level = 1;                            // 1 .. 19, or -1 .. -50 (zstd's fast levels, faster
-                                                 // still); 0 stores chunks uncompressed
-  int compression_threads = 2;                   // workers compressing chunks; 0: on the caller's thread
-  std::size_t chunks_in_flight = 4;              // chunks waiting to be compressed or written, at most
-  std::uint64_t durable_every_bytes = 16 << 20;  // fdatasync on a thread of its own each time the file
-                                                 // grew this much (mcap::FileSink); 0: only on close
-  bool direct_io = true;                         // compressed chunks skip the page cache (O_DIRECT,
-                                                 // file_sink.h) where the file system takes it
-  std::string profile;                           // MCAP profile: "" (no well-known profile applies)
-  std::string library = "naoloop";               // MCAP header: who wrote the file
+  std::size_t chunk_size_bytes = 4 << 20;       // a chunk closes when its records reach this size
+  std::uint64_t chunk_span_ns = 1'000'000'000;  // ... or when it spans this much log time
+  int zstd_level = 1;                           // 1 .. 19, or -1 .. -50 (zstd's fast levels, faster
+                                                // still); 0 stores chunks uncompressed
+  int compression_threads = 2;                  // workers compressing chunks; 0: on the caller's thread
+  std::size_t chunks_in_flight = 4;             // chunks waiting to be compressed or written, at most
+  std::uint64_t durable_every_bytes = 4 << 20;  // fdatasync on a thread of its own each time the file
+                                                // grew this much (mcap::FileSink); 0: only on close
+  bool direct_io = true;                        // compressed chunks skip the page cache (O_DIRECT,
+                                                // file_sink.h) where the file system takes it
+  std::string profile;                          // MCAP profile: "" (no well-known profile applies)
+  std::string library = "naoloop";              // MCAP header: who wrote the file
 };
 
 class McapWriter {
@@ -91,8 +91,9 @@ class McapWriter {
   // Checks the channel and counts a message of `size` bytes whose record starts at chunk_.size().
   void count_message(std::uint16_t channel_id, std::uint64_t log_time_ns, std::size_t size);
   void write_chunk_if_full();
-  void write_chunk();                                // hands the open chunk to the pipeline
-  void write_compressed_chunk(const ChunkJob& job);  // the pipeline's in-order write
+  void write_chunk();                     // hands the open chunk to the pipeline
+  void write_chunk_group(ChunkJob& job);  // the pipeline's in-order write
+  void write_uncompressed_chunk(const ChunkJob& job, ChunkIndex& index);
 
   std::string path_;
   McapWriterOptions options_;

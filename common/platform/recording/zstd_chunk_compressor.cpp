@@ -56,16 +56,17 @@ ZstdChunkCompressor::ZstdChunkCompressor(int zstd_level) : cctx_(nullptr) {
 
 ZstdChunkCompressor::~ZstdChunkCompressor() { ZSTD_freeCCtx(cctx_); }
 
-std::size_t ZstdChunkCompressor::compress(const std::uint8_t* data, std::size_t size, ChunkBytes& out) {
+std::size_t ZstdChunkCompressor::compress(const std::uint8_t* data, std::size_t size, ChunkBytes& out,
+                                          std::size_t at, std::size_t room_after) {
   const std::size_t bound = ZSTD_compressBound(size);
-  if (out.size() < bound) {
+  if (out.size() < at + bound + room_after) {
     // The last frame is not needed: a fresh buffer instead of resize(), which would copy it over
     // byte by byte (not zeroed: default-initialised); 1 MB more so that the next chunks, a message
     // longer or shorter, fit without growing again.
     ChunkBytes().swap(out);
-    out.resize(bound + (1 << 20));
+    out.resize(at + bound + room_after + (1 << 20));
   }
-  const std::size_t n = ZSTD_compress2(cctx_, out.data(), out.size(), data, size);
+  const std::size_t n = ZSTD_compress2(cctx_, out.data() + at, out.size() - at - room_after, data, size);
   if (ZSTD_isError(n)) throw McapError(std::string("zstd compression failed: ") + ZSTD_getErrorName(n));
   return n;
 }

@@ -32,10 +32,11 @@ class ZstdChunkCompressor {
   ZstdChunkCompressor(const ZstdChunkCompressor&) = delete;
   ZstdChunkCompressor& operator=(const ZstdChunkCompressor&) = delete;
 
-  // Compresses `size` bytes into one zstd frame in the first bytes of `out` (when too small replaced
-  // by a larger buffer, its old bytes dropped; never shrunk or zeroed); returns the frame's size.
-  // Throws McapError.
-  std::size_t compress(const std::uint8_t* data, std::size_t size, ChunkBytes& out);
+  // Compresses `size` bytes into one zstd frame at out[at] (`out` too small for it and `room_after`
+  // bytes more is replaced by a larger buffer, its old bytes dropped; never shrunk or zeroed);
+  // returns the frame's size. Throws McapError.
+  std::size_t compress(const std::uint8_t* data, std::size_t size, ChunkBytes& out, std::size_t at = 0,
+                       std::size_t room_after = 0);
 
  private:
   ZSTD_CCtx_s* cctx_;

@@ -13,6 +13,7 @@
 #include "command.h"
 #include "platform/dds/cli_options.h"
 #include "platform/dds/raw_recorder.h"
+#include "platform/util/sample_memory.h"
 #include "platform/util/stop_on_signal.h"
 #include "platform_commands.h"
 
@@ -39,6 +40,10 @@ std::string mb(std::uint64_t bytes) {
 }
 
 int run_record(const RecordOptions& options) {
+  // Before the recorder's threads start: freed samples stay in the heap for the next ones.
+  if (const std::string refused = util::keep_freed_sample_memory(); !refused.empty()) {
+    std::cerr << "naoloop record: " << refused << "\n";
+  }
   util::StopSignal stop;
   const util::StopOnSignal stop_on_signal(stop);  // SIGINT/SIGTERM: the recording is closed, readable
   dds::RecorderOptions recorder_options;

@@ -10,7 +10,7 @@ foreach(name package.json package-lock.json check_mcap.mjs)
 endforeach()
 
 naoloop_test(recording_tests
-  SOURCES mcap_test.cpp file_sink_test.cpp chunk_buffer_test.cpp
+  SOURCES mcap_test.cpp file_sink_test.cpp chunk_buffer_test.cpp chunk_group_test.cpp
   LIBS naoloop_recording naoloop_dds naoloop_util ZLIB::ZLIB
   LABELS unit recording)
 target_compile_definitions(recording_tests PRIVATE NAOLOOP_RECORDING_JS_DIR="${NAOLOOP_RECORDING_JS_DIR}")

@@ -11,6 +11,7 @@
 #include <regex>
 
 #include "platform/recording/cdr_decode.h"
+#include "platform/recording/chunk_group.h"
 #include "platform/recording/file_sink.h"
 #include "platform/recording/idl_schema.h"
 #include "platform/recording/mcap_format.h"
@@ -57,6 +58,11 @@ std::vector<Written> write_three_channels(McapWriter& w, int n, int flush_every 
     if (flush_every > 0 && (i + 1) % flush_every == 0) w.flush();
   }
   return out;
+}
+
+// A byte near the end of a compressed chunk's zstd frame (after it comes the padding, chunk_group.h).
+std::uint64_t inside_frame(const recording::ChunkIndex& chunk) {
+  return chunk.chunk_start_offset + recording::mcap::kZstdChunkHeadBytes + chunk.compressed_size - 3;
 }
 
 std::vector<std::uint8_t> read_bytes(const std::string& path) {
@@ -192,7 +198,7 @@ TEST(McapReader, RejectsACorruptChunkAndAnUnfinishedFile) {
   McapReader good(path);
   const auto& chunk = good.chunk_indexes().at(1);
   auto bytes = read_bytes(path);
-  bytes[chunk.chunk_start_offset + chunk.chunk_length - 3] ^= 0x5a;  // inside the compressed records
+  bytes[inside_frame(chunk)] ^= 0x5a;
   write_bytes(dir.file("bad.mcap"), bytes, bytes.size());
   const McapReader bad(dir.file("bad.mcap"));
   EXPECT_THROW(bad.for_each_message({}, [](const MessageView&) {}), McapError);
@@ -381,9 +387,9 @@ TEST(McapRecover, ContinuesPastACorruptChunkToTheChunksAfterIt) {
     bool finished;  // the file keeps its summary (else it is cut after the last chunk, as a .part)
   };
   const std::vector<Corruption> corruptions = {
-      {"records", bad.chunk_start_offset + bad.chunk_length - 3, 0x5a, true},
+      {"records", inside_frame(bad), 0x5a, true},
       {"length", bad.chunk_start_offset + 1 + 4, 0x01, true},  // 4 GiB longer: its end is lost
-      {"records of a .part", bad.chunk_start_offset + bad.chunk_length - 3, 0x5a, false},
+      {"records of a .part", inside_frame(bad), 0x5a, false},
       {"length in a .part", bad.chunk_start_offset + 1 + 4, 0x01, false},
   };
   for (const auto& c : corruptions) {

@@ -11,7 +11,9 @@
 // Offline: the recorded messages are written again as fast as possible, as MCAP (chunks with zstd
 // at --zstd-level, at the fast --fast-level, and uncompressed; indexes, CRCs; each payload handed
 // over in its own buffer, as the recorder does) and as their bare
-// payload bytes to a plain file, each with a final fsync, interleaved; the ratios are the cost of
+// payload bytes to a plain file, each with a final fsync, interleaved, each from a settled disk (the
+// last file removed and synced away before the clock starts), in 5 rounds (medians) after one that
+// warms up and is not counted (--quick: one round, no warm-up); the ratios are the cost of
 // the MCAP writer against the bare disk write, and each line gives its file's compression. Under
 // each zstd line, zstd alone on the same chunks in memory on the writer's threads, in wall time
 // (the target) and in the process's processor time (which other load moves much less).
@@ -48,6 +50,7 @@
 #include "platform/recording/mcap_reader.h"
 #include "platform/recording/mcap_writer.h"
 #include "platform/recording/zstd_chunk_compressor.h"
+#include "platform/util/sample_memory.h"
 
 namespace naoloop {
 namespace {
@@ -200,9 +203,18 @@ std::vector<std::vector<std::uint8_t>> load_video_frames(const std::string& path
   return frames;
 }
 
+// Removes the last run's file and waits until the disk has settled: its blocks freed (on a file
+// system mounted with `discard` the freeing is a trim that the next journal commit would wait for,
+// inside the next run's first fsync) and what the run before wrote on its way to the disk. Each
+// timed write then starts from the same idle disk, whatever the lines before it wrote.
+void start_from_a_settled_disk(const std::string& path) {
+  std::filesystem::remove(path);
+  ::sync();
+}
+
 // The payloads of `messages` to a plain file (write + fsync), as a baseline: wall seconds.
 double time_plain(const std::vector<Message>& messages, const std::string& path) {
-  std::filesystem::remove(path);  // as for the MCAP file: no freeing of an old file's blocks
+  start_from_a_settled_disk(path);
   const auto t0 = Clock::now();
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   for (const auto& m : messages) {
@@ -327,7 +339,7 @@ std::vector<OfflineResult> run_offline(const std::vector<DataSet>& sets,
   // Each timed write starts without the file of the last one: replacing an existing file would
   // also time the kernel freeing the old one's pages and blocks, which is no part of writing.
   const auto time_mcap = [&](const std::vector<Message>& messages, int level) {
-    std::filesystem::remove(mcap_out);
+    start_from_a_settled_disk(mcap_out);
     // Each payload in a buffer of its own that the writer takes over, as the recorder holds the
     // samples it received (copied here, before the clock starts; freed by the writer, timed).
     std::vector<std::vector<std::uint8_t>> payloads;
@@ -354,24 +366,31 @@ std::vector<OfflineResult> run_offline(const std::vector<DataSet>& sets,
   const int workers = recording::McapWriterOptions{}.compression_threads;
   std::vector<OfflineSet> runs;
   for (const auto& set : sets) runs.push_back(prepare_offline_set(set, options));
-  const int repetitions = options.quick ? 1 : 3;
-  const double load_before = load_average();
-  for (int i = 0; i < repetitions; ++i) {
+  // One round: every line once, for each data set in turn. The first round warms up and is not
+  // counted: the process's first writer faults in its chunk buffers and its first payloads' heap
+  // (tens of ms, once per recorder process, which a recording of minutes does not notice).
+  const auto round = [&](bool counted) {
     for (std::size_t k = 0; k < sets.size(); ++k) {
       auto& run = runs[k];
-      run.plain.push_back(time_plain(sets[k].messages, plain_out));
+      const double plain_s = time_plain(sets[k].messages, plain_out);
+      if (counted) run.plain.push_back(plain_s);
       for (auto& v : run.variants) {
         const Timing mcap = time_mcap(sets[k].messages, v.level);
+        v.file_mb = static_cast<double>(std::filesystem::file_size(mcap_out)) / 1e6;
+        const Timing alone = v.level == 0 ? Timing{} : time_zstd_alone(run.chunks, v.level, workers);
+        if (!counted) continue;
         v.seconds.push_back(mcap.wall_s);
         v.cpu_seconds.push_back(mcap.cpu_s);
-        v.file_mb = static_cast<double>(std::filesystem::file_size(mcap_out)) / 1e6;
         if (v.level == 0) continue;
-        const Timing alone = time_zstd_alone(run.chunks, v.level, workers);
         v.zstd_alone_seconds.push_back(alone.wall_s);
         v.zstd_alone_cpu_seconds.push_back(alone.cpu_s);
       }
     }
-  }
+  };
+  const int repetitions = options.quick ? 1 : 5;
+  const double load_before = load_average();
+  if (!options.quick) round(false);
+  for (int i = 0; i < repetitions; ++i) round(true);
   std::cout << "(load average " << load_before << " before the offline runs, " << load_average()
             << " after, on " << std::thread::hardware_concurrency() << " processors)\n";
   std::vector<OfflineResult> results;
@@ -569,6 +588,11 @@ int main(int argc, char** argv) {
                  "the video whose frames make the second offline data set (opencv-doc's vtest.avi)");
   CLI11_PARSE(app, argc, argv);
   if (options.quick && duration->count() == 0) options.duration_s = 2.0;
+  // The process keeps freed samples' memory as `naoloop record` does, so that the writer frees the
+  // payloads it took over as the recorder's writer does.
+  if (const std::string refused = naoloop::util::keep_freed_sample_memory(); !refused.empty()) {
+    std::cerr << "recording_benchmark: " << refused << "\n";
+  }
   try {
     return naoloop::run(options);
   } catch (const std::exception& e) {
