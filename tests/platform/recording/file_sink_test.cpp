@@ -83,5 +83,41 @@ TEST(FileSink, DirectWritesMakeTheFileAndCrcThatPlainWritesMake) {
   EXPECT_EQ(files[0], files[1]);
 }
 
+// Whole-block groups (as chunk groups are: block-aligned buffers, lengths that end on a block
+// boundary of the file) written at an aligned offset, and at an unaligned one after a small write:
+// the same file and CRC with direct I/O and without, and every byte in the file when the call returns.
+TEST(FileSink, BlockGroupsMakeTheSameFileDirectOrNotWhereverTheyStart) {
+  ScratchDir dir("file-sink-blocks");
+  std::mt19937 random(23);
+  std::vector<std::vector<std::uint8_t>> files;
+  for (const bool direct : {true, false}) {
+    random.seed(23);
+    const std::string path = dir.file(direct ? "direct.bin" : "plain.bin");
+    std::vector<std::uint8_t> expected;
+    FileSink sink(path, 1 << 20, direct);
+    for (int round = 0; round < 6; ++round) {
+      if (round == 3) {  // a small record between groups: the next group starts off a block boundary
+        const auto small = random_bytes(random, 1000);
+        sink.write(small);
+        expected.insert(expected.end(), small.begin(), small.end());
+      }
+      const std::size_t lead = static_cast<std::size_t>(sink.offset() % recording::mcap::kFileBlockBytes);
+      const std::size_t size =
+          (300 << 10) + static_cast<std::size_t>(round) * recording::mcap::kFileBlockBytes - lead;
+      recording::ChunkBytes group(2 << 20);  // 2 MB aligned, as chunk buffers are
+      for (std::size_t k = 0; k < size; ++k) group[k] = static_cast<std::uint8_t>(random());
+      const std::vector<std::uint8_t> bytes(group.begin(), group.begin() + static_cast<std::ptrdiff_t>(size));
+      sink.write_blocks(group.data(), size, zlib_crc(bytes));
+      expected.insert(expected.end(), bytes.begin(), bytes.end());
+      ASSERT_EQ(sink.offset() % recording::mcap::kFileBlockBytes, 0u);
+      ASSERT_EQ(file_bytes(path), expected) << "round " << round;
+    }
+    EXPECT_EQ(sink.crc(), zlib_crc(expected));
+    sink.sync_and_close();
+    files.push_back(file_bytes(path));
+  }
+  EXPECT_EQ(files[0], files[1]);
+}
+
 }  // namespace
 }  // namespace naoloop
