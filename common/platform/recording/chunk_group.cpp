@@ -53,13 +53,14 @@ void lay_out(ChunkGroup& group, const ChunkFields& fields,
              const std::map<std::uint16_t, std::vector<IndexEntry>>& index, std::uint64_t start_offset) {
   const std::size_t indexes = message_indexes_size(index);
   const std::size_t unpadded = kZstdChunkHeadBytes + group.frame_size + indexes;
+  // The padding extends the last Message Index record; without one there is nothing to extend.
   const std::size_t padding =
-      (kFileBlockBytes - (start_offset + unpadded) % kFileBlockBytes) % kFileBlockBytes;
+      index.empty() ? 0 : (kFileBlockBytes - (start_offset + unpadded) % kFileBlockBytes) % kFileBlockBytes;
   if (group.bytes.size() < unpadded + padding) {
-    throw McapError("chunk group buffer too small for its padding and indexes");
+    throw McapError("chunk group buffer too small for its indexes and padding");
   }
-  group.chunk_size = kZstdChunkHeadBytes + group.frame_size + padding;
-  group.size = group.chunk_size + indexes;
+  group.chunk_size = kZstdChunkHeadBytes + group.frame_size;
+  group.size = unpadded + padding;
 
   std::uint8_t* out = group.bytes.data();
   std::size_t at = put(out, 0, static_cast<std::uint8_t>(Opcode::kChunk), 1);
@@ -70,21 +71,25 @@ void lay_out(ChunkGroup& group, const ChunkFields& fields,
   at = put(out, at, fields.uncompressed_crc, 4);
   at = put(out, at, sizeof(kZstd) - 1, 4);
   std::memcpy(out + at, kZstd, sizeof(kZstd) - 1);
-  at = put(out, at + sizeof(kZstd) - 1, group.frame_size, 8);  // == kZstdChunkHeadBytes
+  put(out, at + sizeof(kZstd) - 1, group.frame_size, 8);  // ends at kZstdChunkHeadBytes
 
-  at += group.frame_size;
-  std::memset(out + at, 0, padding);
-  at += padding;
+  at = group.chunk_size;
+  std::size_t last_index_at = at;
   group.index_offsets.clear();
   for (const auto& [channel, entries] : index) {
-    group.index_offsets[channel] = at;
+    group.index_offsets[channel] = last_index_at = at;
     at = put_message_index(out, at, channel, entries);
+  }
+  if (padding > 0) {
+    const std::uint64_t last_length = at - last_index_at - kRecordPrefixSize;
+    put(out, last_index_at + 1, last_length + padding, 8);
+    std::memset(out + at, 0, padding);
   }
   // The frame's CRC is known (it stays where it is when the group is laid out again): only the
   // bytes around it are read.
   const std::uint32_t head = crc32(0, out, kZstdChunkHeadBytes);
-  group.crc = crc32(crc32_combine(head, group.frame_crc, group.frame_size),
-                    out + kZstdChunkHeadBytes + group.frame_size, padding + indexes);
+  group.crc = crc32(crc32_combine(head, group.frame_crc, group.frame_size), out + group.chunk_size,
+                    indexes + padding);
 }
 
 }  // namespace naoloop::recording::mcap

@@ -2,16 +2,18 @@
 // it, laid out in one buffer so that the group ends on a 4 KB boundary of the file.
 //
 //   [Chunk: opcode, length, start and end time, uncompressed size and CRC, "zstd", frame size]
-//   [the zstd frame][zero padding] [Message Index per channel]
+//   [the zstd frame] [Message Index per channel, the last one followed by zero padding]
 //
-// The padding is part of the Chunk record (its length counts it) after the record's last field:
-// MCAP lets records grow by fields at their end and readers skip what they do not know, so every
-// reader sees the chunk as if the padding were not there. A group that starts on a block boundary
-// (every chunk after another chunk) therefore ends on one too, and goes to the disk with direct I/O
-// straight from the buffer the compressor wrote, without the gathering copy. The compressor writes
-// the frame at kZstdChunkHeadBytes into the buffer; lay_out() then fills in the fields around it for
-// the offset the group will start at, and may be called again when that offset changes (a Schema or
-// Channel record written between two chunks): only the padding and the indexes after it move.
+// The padding belongs to the last Message Index record (its length counts it) and follows the
+// record's last field: MCAP lets records grow by fields at their end and readers skip what they do
+// not know, so every reader sees the indexes as if the padding were not there; the Chunk record
+// stays exact, which a streaming reader that decompresses the chunk in place needs (mcap's Go
+// lexer continues right after the frame). A group that starts on a block boundary (every chunk
+// after another chunk) therefore ends on one too, and goes to the disk with direct I/O straight
+// from the buffer the compressor wrote, without the gathering copy. The compressor writes the frame
+// at kZstdChunkHeadBytes into the buffer; lay_out() then fills in the fields around it for the
+// offset the group will start at, and may be called again when that offset changes (a Schema or
+// Channel record written between two chunks): only the padding changes.
 #pragma once
 
 #include <cstddef>
@@ -39,12 +41,13 @@ struct ChunkFields {
 
 struct ChunkGroup {
   ChunkBytes bytes;             // [0, size) is the group; the frame at kZstdChunkHeadBytes
-  std::size_t size = 0;         // a multiple of kFileBlockBytes less the start offset's remainder
+  std::size_t size = 0;         // ends on a block boundary of the file from the start offset laid out for
   std::size_t frame_size = 0;   // the zstd frame's bytes
   std::uint32_t frame_crc = 0;  // and their CRC-32
-  std::size_t chunk_size = 0;   // the Chunk record's bytes, prefix and padding included
+  std::size_t chunk_size = 0;   // the Chunk record's bytes, prefix included
   std::uint32_t crc = 0;        // CRC-32 of [0, size)
   std::map<std::uint16_t, std::uint64_t> index_offsets;  // per channel: its Message Index in the group
+                                                         // (the padding after the last one's entries)
 
   std::uint8_t* frame() { return bytes.data() + kZstdChunkHeadBytes; }
   std::size_t indexes_size() const { return size - chunk_size; }
@@ -53,16 +56,17 @@ struct ChunkGroup {
 // The Message Index records' bytes for `index` (per channel: its entries).
 std::size_t message_indexes_size(const std::map<std::uint16_t, std::vector<IndexEntry>>& index);
 
-// Bytes the buffer must hold after the frame: the largest padding and the indexes.
+// Bytes the buffer must hold after the frame: the indexes and the largest padding.
 std::size_t chunk_group_tail_room(const std::map<std::uint16_t, std::vector<IndexEntry>>& index);
 
 // The compressor wrote a frame of `frame_size` bytes at group.frame(): its size and CRC (computed now,
 // while it is in the cache).
 void take_frame(ChunkGroup& group, std::size_t frame_size);
 
-// With the frame in place (take_frame()): writes the head, the padding and the indexes so
-// that a group starting at a file offset `start_offset` ends on a block boundary, and computes its
-// CRC. The buffer must hold kZstdChunkHeadBytes + frame_size + chunk_group_tail_room(index).
+// With the frame in place (take_frame()): writes the head, the indexes and the padding so that a
+// group starting at a file offset `start_offset` ends on a block boundary (unless `index` is
+// empty: no record to pad), and computes its CRC. The buffer must hold kZstdChunkHeadBytes + frame_size +
+// chunk_group_tail_room(index).
 void lay_out(ChunkGroup& group, const ChunkFields& fields,
              const std::map<std::uint16_t, std::vector<IndexEntry>>& index, std::uint64_t start_offset);
 

@@ -269,7 +269,13 @@ bool sound_record_at(int fd, std::uint64_t size, std::uint64_t at, const std::ui
         ByteReader r(head.data(), head.size());
         r.u16();
         const std::uint32_t bytes = r.u32();
-        return bytes % 16 == 0 && bytes == length - 6;
+        // The array fills the record, but for padding after it (chunk_group.h: fields a later
+        // MCAP may add, which readers skip), less than a block of zeros.
+        if (bytes % 16 != 0 || bytes > length - 6 || length - 6 - bytes >= mcap::kFileBlockBytes)
+          return false;
+        if (length - 6 == bytes) return true;
+        const Bytes padding = read_at(fd, content + 6 + bytes, length - 6 - bytes, path);
+        return std::all_of(padding.begin(), padding.end(), [](std::uint8_t b) { return b == 0; });
       }
       case Opcode::kSchema:
       case Opcode::kChannel: {
@@ -291,9 +297,7 @@ bool sound_record_at(int fd, std::uint64_t size, std::uint64_t at, const std::ui
         if (name_size > kMaxCompressionName) return false;
         const std::string compression(reinterpret_cast<const char*>(r.take(name_size)), name_size);
         if (!compression.empty() && compression != "zstd") return false;
-        // The records fill the record, but for the padding after them (chunk_group.h): fields a
-        // later MCAP may add, which readers skip.
-        if (r.u64() > length - kFixed - 4 - name_size - 8) return false;
+        if (r.u64() != length - kFixed - 4 - name_size - 8) return false;  // records fill the record
         const Bytes body = read_at(fd, content, length, path);
         std::vector<Schema> schemas;
         std::vector<Channel> channels;

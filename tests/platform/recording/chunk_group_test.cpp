@@ -1,5 +1,6 @@
 // A compressed chunk laid out for the disk (chunk_group.h): the group ends on a 4 KB boundary of
-// the file wherever it starts, its Chunk record reads as if the padding were not there, and the
+// the file wherever it starts, its Chunk record is exact and its Message Index records read as if
+// the padding after the last one were not there, and the
 // MCAP writer's chunks after the first start on a block boundary, so that direct I/O writes them
 // from the compressor's buffer.
 #include "platform/recording/chunk_group.h"
@@ -55,10 +56,10 @@ TEST(ChunkGroup, EndsOnABlockBoundaryWhereverItStartsAndReadsAsAPlainChunk) {
     SCOPED_TRACE(start);
     recording::mcap::lay_out(group, fields, index, start);
     EXPECT_EQ((start + group.size) % kFileBlockBytes, 0u);
-    EXPECT_LT(group.chunk_size, kZstdChunkHeadBytes + frame + kFileBlockBytes);  // at most a block of padding
+    EXPECT_EQ(group.chunk_size, kZstdChunkHeadBytes + frame);
     EXPECT_EQ(group.crc, zlib_crc(group.bytes.data(), group.size));
 
-    // The Chunk record: its length counts the padding, its fields read the frame alone.
+    // The Chunk record: exactly its fields and the frame.
     ASSERT_EQ(group.bytes[0], static_cast<std::uint8_t>(recording::mcap::Opcode::kChunk));
     ByteReader prefix(group.bytes.data() + 1, 8);
     const std::uint64_t length = prefix.u64();
@@ -71,16 +72,20 @@ TEST(ChunkGroup, EndsOnABlockBoundaryWhereverItStartsAndReadsAsAPlainChunk) {
     const auto decompressed = recording::mcap::decompress_chunk(chunk);  // size and CRC checked
     EXPECT_EQ(decompressed, records);
 
-    // The Message Index records follow the padding, where the offsets say.
+    // The Message Index records follow the chunk, where the offsets say; the last one's length
+    // counts the padding, zeros after its entries, and reaches the group's end.
     ASSERT_EQ(group.index_offsets.size(), 2u);
     EXPECT_EQ(group.index_offsets.at(1), group.chunk_size);
     for (const auto& [channel, at] : group.index_offsets) {
       ASSERT_EQ(group.bytes[at], static_cast<std::uint8_t>(recording::mcap::Opcode::kMessageIndex));
-      ByteReader r(group.bytes.data() + at + 9, group.size - at - 9);
+      ByteReader r(group.bytes.data() + at + 1, group.size - at - 1);
+      const std::uint64_t length = r.u64();
       EXPECT_EQ(r.u16(), channel);
       EXPECT_EQ(r.u32(), 16 * index.at(channel).size());
+      EXPECT_EQ(at + 9 + length, channel == 1 ? group.index_offsets.at(3) : group.size);
     }
-    EXPECT_EQ(group.index_offsets.at(3) + 9 + 2 + 4 + 16, group.size);
+    const std::size_t entries_end = group.index_offsets.at(3) + 9 + 2 + 4 + 16;
+    for (std::size_t k = entries_end; k < group.size; ++k) ASSERT_EQ(group.bytes[k], 0) << k;
   }
 }
 
