@@ -7,29 +7,8 @@
 namespace naoloop::recording::mcap {
 namespace {
 
-constexpr char kZstd[] = "zstd";
-
-// Little-endian at `at`; returns the offset after it.
-std::size_t put(std::uint8_t* out, std::size_t at, std::uint64_t value, int bytes) {
-  for (int i = 0; i < bytes; ++i) out[at + i] = static_cast<std::uint8_t>(value >> (8 * i));
-  return at + bytes;
-}
-
 std::size_t message_index_size(const std::vector<IndexEntry>& entries) {
   return kRecordPrefixSize + 2 + 4 + 16 * entries.size();
-}
-
-std::size_t put_message_index(std::uint8_t* out, std::size_t at, std::uint16_t channel,
-                              const std::vector<IndexEntry>& entries) {
-  at = put(out, at, static_cast<std::uint8_t>(Opcode::kMessageIndex), 1);
-  at = put(out, at, message_index_size(entries) - kRecordPrefixSize, 8);
-  at = put(out, at, channel, 2);
-  at = put(out, at, 16 * entries.size(), 4);
-  for (const auto& [time, offset] : entries) {
-    at = put(out, at, time, 8);
-    at = put(out, at, offset, 8);
-  }
-  return at;
 }
 
 }  // namespace
@@ -62,33 +41,33 @@ void lay_out(ChunkGroup& group, const ChunkFields& fields,
   group.chunk_size = kZstdChunkHeadBytes + group.frame_size;
   group.size = unpadded + padding;
 
+  // The head and the indexes as mcap_format writes them, copied around the frame (a few hundred
+  // bytes: the frame is not moved).
   std::uint8_t* out = group.bytes.data();
-  std::size_t at = put(out, 0, static_cast<std::uint8_t>(Opcode::kChunk), 1);
-  at = put(out, at, group.chunk_size - kRecordPrefixSize, 8);
-  at = put(out, at, fields.message_start_time, 8);
-  at = put(out, at, fields.message_end_time, 8);
-  at = put(out, at, fields.uncompressed_size, 8);
-  at = put(out, at, fields.uncompressed_crc, 4);
-  at = put(out, at, sizeof(kZstd) - 1, 4);
-  std::memcpy(out + at, kZstd, sizeof(kZstd) - 1);
-  put(out, at + sizeof(kZstd) - 1, group.frame_size, 8);  // ends at kZstdChunkHeadBytes
+  Bytes head;
+  append_chunk_head(head, fields.message_start_time, fields.message_end_time, fields.uncompressed_size,
+                    fields.uncompressed_crc, "zstd", group.frame_size);
+  if (head.size() != kZstdChunkHeadBytes) throw McapError("zstd chunk head is not kZstdChunkHeadBytes long");
+  std::memcpy(out, head.data(), head.size());
 
-  at = group.chunk_size;
-  std::size_t last_index_at = at;
+  Bytes records;
+  std::size_t last_index_at = 0;
   group.index_offsets.clear();
   for (const auto& [channel, entries] : index) {
-    group.index_offsets[channel] = last_index_at = at;
-    at = put_message_index(out, at, channel, entries);
+    last_index_at = records.size();
+    group.index_offsets[channel] = group.chunk_size + last_index_at;
+    append_message_index(records, channel, entries);
   }
-  if (padding > 0) {
-    const std::uint64_t last_length = at - last_index_at - kRecordPrefixSize;
-    put(out, last_index_at + 1, last_length + padding, 8);
-    std::memset(out + at, 0, padding);
+  if (padding > 0) {  // the last Message Index record grows by the padding
+    const std::uint64_t length = records.size() - last_index_at - kRecordPrefixSize + padding;
+    for (int i = 0; i < 8; ++i) records[last_index_at + 1 + i] = static_cast<std::uint8_t>(length >> (8 * i));
   }
+  std::memcpy(out + group.chunk_size, records.data(), records.size());
+  std::memset(out + group.chunk_size + records.size(), 0, padding);
   // The frame's CRC is known (it stays where it is when the group is laid out again): only the
   // bytes around it are read.
-  const std::uint32_t head = crc32(0, out, kZstdChunkHeadBytes);
-  group.crc = crc32(crc32_combine(head, group.frame_crc, group.frame_size), out + group.chunk_size,
+  const std::uint32_t head_crc = crc32(0, out, kZstdChunkHeadBytes);
+  group.crc = crc32(crc32_combine(head_crc, group.frame_crc, group.frame_size), out + group.chunk_size,
                     indexes + padding);
 }
 

@@ -179,6 +179,20 @@ void append_message_index(Bytes& out, std::uint16_t channel_id, const std::vecto
   b.end(start);
 }
 
+void append_chunk_head(Bytes& out, std::uint64_t start_time, std::uint64_t end_time,
+                       std::uint64_t uncompressed_size, std::uint32_t uncompressed_crc,
+                       const std::string& compression, std::uint64_t records_size) {
+  RecordBuilder b(out);
+  b.u8(static_cast<std::uint8_t>(Opcode::kChunk));
+  b.u64(8 + 8 + 8 + 4 + 4 + compression.size() + 8 + records_size);
+  b.u64(start_time);
+  b.u64(end_time);
+  b.u64(uncompressed_size);
+  b.u32(uncompressed_crc);
+  b.string(compression);
+  b.u64(records_size);
+}
+
 namespace {
 
 void append_chunk_index(Bytes& out, const ChunkIndex& index) {

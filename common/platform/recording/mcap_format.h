@@ -79,6 +79,10 @@ std::uint32_t append_message(ChunkBytes& out, std::uint16_t channel_id, std::uin
 std::size_t append_message_head(ChunkBytes& out, std::uint16_t channel_id, std::uint32_t sequence,
                                 std::uint64_t log_time, std::uint64_t publish_time, std::size_t size);
 void append_message_index(Bytes& out, std::uint16_t channel_id, const std::vector<IndexEntry>& entries);
+// Appends a Chunk record's prefix and fields, up to its records (`records_size` bytes, not written).
+void append_chunk_head(Bytes& out, std::uint64_t start_time, std::uint64_t end_time,
+                       std::uint64_t uncompressed_size, std::uint32_t uncompressed_crc,
+                       const std::string& compression, std::uint64_t records_size);
 
 Header parse_header(ByteReader content);
 Schema parse_schema(ByteReader content);

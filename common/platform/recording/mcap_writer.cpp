@@ -13,7 +13,6 @@ namespace naoloop::recording {
 
 using mcap::Bytes;
 using mcap::Opcode;
-using mcap::RecordBuilder;
 
 McapWriter::McapWriter(std::string path, McapWriterOptions options)
     : path_(std::move(path)), options_(std::move(options)) {
@@ -206,15 +205,8 @@ void McapWriter::write_chunk_group(ChunkJob& job) {
 // cache: uncompressed chunks come faster than direct writes, one at a time, take them to the disk).
 void McapWriter::write_uncompressed_chunk(const ChunkJob& job, ChunkIndex& index) {
   Bytes head;
-  RecordBuilder b(head);
-  b.u8(static_cast<std::uint8_t>(Opcode::kChunk));
-  b.u64(8 + 8 + 8 + 4 + 4 + 8 + job.records.size());
-  b.u64(job.start_time_ns);
-  b.u64(job.end_time_ns);
-  b.u64(job.records.size());
-  b.u32(job.crc);
-  b.string("");
-  b.u64(job.records.size());
+  mcap::append_chunk_head(head, job.start_time_ns, job.end_time_ns, job.records.size(), job.crc, "",
+                          job.records.size());
   index.compressed_size = job.records.size();
   index.chunk_length = head.size() + job.records.size();
 
